@@ -1,0 +1,75 @@
+# whirl — rotor-dynamics language and toolchain.
+cmake_minimum_required(VERSION 3.18)
+project(whirl VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(WHIRL_WERROR "Treat warnings as errors" ON)
+option(WHIRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WHIRL_FUZZ "Build the libFuzzer target (clang only)" OFF)
+
+add_compile_definitions(_XOPEN_SOURCE=700 WHIRL_VERSION="${PROJECT_VERSION}")
+add_compile_options(-Wall -Wextra)
+if(WHIRL_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(WHIRL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+find_package(FLEX 2.6 REQUIRED)
+find_package(BISON 3.6 REQUIRED)
+find_path(LAPACKE_INCLUDE_DIR lapacke.h PATH_SUFFIXES lapacke)
+find_library(LAPACKE_LIB lapacke)
+find_library(LAPACK_LIB lapack)
+find_library(BLAS_LIB blas)
+if(NOT LAPACKE_INCLUDE_DIR OR NOT LAPACKE_LIB OR NOT LAPACK_LIB)
+  message(FATAL_ERROR "LAPACKE/LAPACK not found: run 'make deps' (liblapacke-dev liblapack-dev)")
+endif()
+
+# --- front end: grammar + compiler ------------------------------------------
+set(GEN ${CMAKE_CURRENT_BINARY_DIR}/grammar)
+file(MAKE_DIRECTORY ${GEN})
+bison_target(whirl_parser grammar/parser.y ${GEN}/parser.c
+  DEFINES_FILE ${GEN}/parser.h COMPILE_FLAGS "-Wall -Wno-yacc")
+flex_target(whirl_lexer grammar/lexer.l ${GEN}/lexer.c DEFINES_FILE ${GEN}/lexer.h)
+add_flex_bison_dependency(whirl_lexer whirl_parser)
+# flex's skeleton compares signed and unsigned sizes; that code is not ours.
+set_source_files_properties(${FLEX_whirl_lexer_OUTPUTS} PROPERTIES
+  COMPILE_OPTIONS "-Wno-sign-compare;-Wno-unused-function;-Wno-unused-parameter")
+
+add_library(whirl_front STATIC
+  grammar/ast.c grammar/parse.c
+  ${BISON_whirl_parser_OUTPUTS} ${FLEX_whirl_lexer_OUTPUTS}
+  compiler/diag.c compiler/units.c compiler/eval.c compiler/fields.c
+  compiler/check.c compiler/check_rotor.c compiler/check_speed.c
+  compiler/check_bearing.c compiler/check_analysis.c
+  compiler/lower.c compiler/dof_order.c compiler/ir.c compiler/ir_json.c
+  compiler/front.c
+  runtime/io/json.c)
+target_include_directories(whirl_front PUBLIC ${GEN} ${CMAKE_CURRENT_SOURCE_DIR}/grammar
+  ${CMAKE_CURRENT_SOURCE_DIR}/compiler)
+target_link_libraries(whirl_front PUBLIC m)
+
+# --- runtime: assembly, eigen-solvers, analyses, result files ------------------
+add_library(whirl_runtime STATIC
+  runtime/assemble.c runtime/eigen.c runtime/modal.c runtime/campbell.c
+  runtime/stability.c runtime/io/outfile.c runtime/io/modal_io.c)
+target_include_directories(whirl_runtime PUBLIC ${LAPACKE_INCLUDE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/runtime)
+target_link_libraries(whirl_runtime PUBLIC whirl_front ${LAPACKE_LIB} ${LAPACK_LIB} ${BLAS_LIB} m)
+
+# --- the whirl command ---------------------------------------------------------
+add_executable(whirl compiler/main.c compiler/cli.c compiler/cmd_check.c compiler/cmd_modal.c)
+target_link_libraries(whirl PRIVATE whirl_runtime)
+
+enable_testing()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,50 @@
+# whirl — a thin wrapper over CMake.  `make demo` and `make test` do all the
+# set-up on a fresh Debian machine (they run `make deps` first).
+BUILD      ?= build
+ASAN_BUILD ?= build-asan
+JOBS       ?= 2
+SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+# Debian packages the build and the tests need.
+DEB_PACKAGES := cmake make gcc clang flex bison liblapacke-dev liblapack-dev \
+                libopenblas0-serial liblua5.4-dev libfftw3-dev
+
+.PHONY: all deps build test check asan demo format clean
+
+all: build
+
+deps:
+	@missing=$$(for p in $(DEB_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "make deps: installing $$missing"; \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y $$missing || \
+	  { $(SUDO) apt-get update && \
+	    $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y $$missing; }; \
+	fi
+
+build: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	@cmake --build $(BUILD) -j$(JOBS)
+
+# The whole suite with gcc, then again built by clang with AddressSanitizer
+# and UndefinedBehaviorSanitizer.
+test: check asan
+
+check: build
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+asan: deps
+	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_C_COMPILER=clang -DWHIRL_SANITIZE=ON \
+	       -DCMAKE_BUILD_TYPE=Debug >/dev/null
+	@cmake --build $(ASAN_BUILD) -j$(JOBS)
+	ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS)
+
+demo: build
+	./$(BUILD)/whirl check models/dual_rotor.rotor
+	./$(BUILD)/whirl campbell models/dual_rotor.rotor
+
+format:
+	clang-format -i $$(git ls-files '*.c' '*.h')
+
+clean:
+	rm -rf $(BUILD) $(ASAN_BUILD) results

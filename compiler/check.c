@@ -1,0 +1,293 @@
+/*
+ * check.c — the checker's driver: top-level statements, the symbol table,
+ * params, materials and `dofs`.  Rotors, bearings and analyses have files
+ * of their own (check_rotor.c, check_bearing.c, check_analysis.c).
+ */
+#include "check.h"
+
+#include "sema.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const top_words[] = {"param", "material", "rotor", "rigid",
+                                        "bearing", "analysis", "dofs"};
+enum { NTOP = sizeof top_words / sizeof top_words[0] };
+
+const char *sym_kind_name(sym_kind k)
+{
+    switch (k) {
+    case SYM_PARAM: return "parameter";
+    case SYM_MATERIAL: return "material";
+    case SYM_ROTOR: return "rotor";
+    case SYM_BEARING: return "bearing";
+    }
+    return "name";
+}
+
+sym *sym_find(chk *c, const char *name)
+{
+    for (int i = 0; i < c->nsyms; i++)
+        if (strcmp(c->syms[i].name, name) == 0) return &c->syms[i];
+    return NULL;
+}
+
+static void sym_add(chk *c, const char *name, ast_loc loc, sym_kind kind, ast_stmt *s)
+{
+    sym *old = sym_find(c, name);
+    if (old) {
+        CHK_ERROR(c, loc, "'%s' is already defined as a %s", name, sym_kind_name(old->kind));
+        diag_note(c->diag, old->kind == SYM_PARAM ? old->stmt->param_name_loc : old->stmt->value->loc,
+                  "previous definition is here");
+        return;
+    }
+    if (units_lookup(name, strlen(name)) || strcmp(name, "pi") == 0)
+        /* still defined below, so its uses do not cascade into more errors */
+        CHK_ERROR(c, loc, "'%s' is the name of a unit or constant; choose another name", name);
+    if (c->nsyms == c->capsyms) {
+        c->capsyms = c->capsyms ? c->capsyms * 2 : 32;
+        c->syms = realloc(c->syms, (size_t)c->capsyms * sizeof *c->syms);
+        if (!c->syms) abort();
+    }
+    sym y = {name, kind, s, -1};
+    c->syms[c->nsyms++] = y;
+}
+
+/* The name after a block word: `material steel {`. */
+static const char *block_name(chk *c, const ast_stmt *s, ast_loc *loc)
+{
+    if (!s->value || s->value->kind != AST_PATH || s->value->npath != 1) {
+        CHK_ERROR(c, s->value ? s->value->loc : s->head_loc, "'%s' needs a name: '%s NAME ... {'",
+                  s->head, s->head);
+        return NULL;
+    }
+    if (!s->has_body) {
+        CHK_ERROR(c, s->loc, "'%s %s' needs a block '{ ... }'", s->head, s->value->path[0]);
+        return NULL;
+    }
+    *loc = s->value->loc;
+    return s->value->path[0];
+}
+
+/* Pass 1: names of everything at the top level. */
+static void collect_symbols(chk *c)
+{
+    for (int i = 0; i < c->file->nstmts; i++) {
+        ast_stmt *s = c->file->stmts[i];
+        ast_loc loc;
+        if (s->is_param) {
+            sym_add(c, s->param_name, s->param_name_loc, SYM_PARAM, s);
+            continue;
+        }
+        const char *h = s->head;
+        sym_kind kind;
+        if (strcmp(h, "material") == 0)
+            kind = SYM_MATERIAL;
+        else if (strcmp(h, "rotor") == 0 || strcmp(h, "rigid") == 0)
+            kind = SYM_ROTOR;
+        else if (strcmp(h, "bearing") == 0)
+            kind = SYM_BEARING;
+        else
+            continue;
+        const char *name = block_name(c, s, &loc);
+        if (name) sym_add(c, name, loc, kind, s);
+    }
+}
+
+void check_material(chk *c, const ast_stmt *s)
+{
+    char what[128];
+    snprintf(what, sizeof what, "material '%s'", s->value->path[0]);
+    fieldset fs;
+    fields_begin(&fs, c, s, what);
+    m_material mat = {s->value->path[0], s->value->loc, 0, 0, 0};
+    field_number(&fs, "density", "kg/m^3", FLD_REQUIRED | FLD_NONNEG, &mat.density);
+    bool hasE = field_number(&fs, "E", "Pa", FLD_REQUIRED | FLD_POSITIVE, &mat.E);
+    double nu = 0;
+    bool hasG = field_number(&fs, "G", "Pa", FLD_POSITIVE, &mat.G);
+    const ast_stmt *pn = field_stmt(&fs, "poisson");
+    bool hasnu = false;
+    if (pn && stmt_plain(c, pn) && eval_as(c, pn->value, NULL, "poisson", &nu)) {
+        hasnu = true;
+        if (!(nu > -1.0 && nu < 0.5)) {
+            CHK_ERROR(c, pn->value->loc, "'poisson' must lie between -1 and 0.5 (got %g)", nu);
+            hasnu = false;
+        }
+    }
+    if (hasG && pn) {
+        CHK_ERROR(c, pn->head_loc, "%s gives both 'G' and 'poisson'; give one of them", what);
+    } else if (!hasG && !pn && hasE) {
+        CHK_ERROR(c, s->head_loc, "%s needs 'G' or 'poisson'", what);
+    } else if (hasnu && hasE) {
+        mat.G = mat.E / (2.0 * (1.0 + nu));
+    }
+    fields_end(&fs);
+    model *m = c->m;
+    m->materials = realloc(m->materials, (size_t)(m->nmaterials + 1) * sizeof *m->materials);
+    if (!m->materials) abort();
+    sym_find(c, mat.name)->index = m->nmaterials;
+    m->materials[m->nmaterials++] = mat;
+}
+
+static void check_dofs(chk *c, const ast_stmt *s, int *seen)
+{
+    if (*seen) {
+        CHK_ERROR(c, s->head_loc, "'dofs' is given twice");
+        return;
+    }
+    *seen = 1;
+    if (!stmt_plain(c, s)) return;
+    /* lateral | lateral + torsion | all, written as a sum of words */
+    int lat = 0, tor = 0, ax = 0, bad = 0;
+    const ast_expr *stack[8];
+    int n = 0;
+    stack[n++] = s->value;
+    while (n > 0 && !bad) {
+        const ast_expr *e = stack[--n];
+        if (e->kind == AST_ADD && n < 6) {
+            stack[n++] = e->a;
+            stack[n++] = e->b;
+        } else if (e->kind == AST_PATH && e->npath == 1) {
+            const char *w = e->path[0];
+            if (!strcmp(w, "lateral")) lat = 1;
+            else if (!strcmp(w, "torsion")) tor = 1;
+            else if (!strcmp(w, "axial")) ax = 1;
+            else if (!strcmp(w, "all")) lat = tor = ax = 1;
+            else bad = 1;
+        } else {
+            bad = 1;
+        }
+    }
+    if (bad || !lat || (ax && !tor)) {
+        CHK_ERROR(c, s->value->loc, "'dofs' must be lateral, lateral+torsion or all");
+        return;
+    }
+    c->m->dofset = ax ? IR_DOFS_ALL : tor ? IR_DOFS_LATERAL_TORSION : IR_DOFS_LATERAL;
+}
+
+static void check_param(chk *c, const ast_stmt *s)
+{
+    value v = eval_expr(c, s->value);
+    (void)v; /* errors reported; the value is used where the param is */
+}
+
+static void unknown_statement(chk *c, const ast_stmt *s)
+{
+    const char *near = suggest(s->head, top_words, NTOP);
+    if (near)
+        CHK_ERROR(c, s->head_loc, "unknown statement '%s'; did you mean '%s'?", s->head, near);
+    else
+        CHK_ERROR(c, s->head_loc,
+                  "unknown statement '%s' (expected param, material, rotor, rigid, bearing, "
+                  "analysis or dofs)",
+                  s->head);
+}
+
+/* Params given on the command line must exist and fit their dimension. */
+static void check_overrides(chk *c)
+{
+    for (int i = 0; i < c->noverrides; i++) {
+        check_override *o = &c->overrides[i];
+        sym *y = sym_find(c, o->name);
+        if (!y || y->kind != SYM_PARAM) {
+            diag_error(c->diag, diag_noloc(), "--set %s: the model has no param '%s'", o->name,
+                       o->name);
+            continue;
+        }
+        value v = eval_expr(c, y->stmt->value);
+        char want[48], got[48];
+        if (v.ok && !dim_same(v.dim, o->dim))
+            diag_error(c->diag, diag_noloc(), "--set %s: expects %s but got %s", o->name,
+                       dim_format(v.dim, want, sizeof want), dim_format(o->dim, got, sizeof got));
+    }
+}
+
+static void check_statements(chk *c)
+{
+    int seen_dofs = 0;
+    for (int i = 0; i < c->file->nstmts; i++) {
+        ast_stmt *s = c->file->stmts[i];
+        if (s->is_param) check_param(c, s);
+        else if (!strcmp(s->head, "dofs")) check_dofs(c, s, &seen_dofs);
+        else if (!strcmp(s->head, "material") || !strcmp(s->head, "rotor") ||
+                 !strcmp(s->head, "rigid") || !strcmp(s->head, "bearing") ||
+                 !strcmp(s->head, "analysis"))
+            continue;
+        else unknown_statement(c, s);
+    }
+    /* in dependency order: materials, rotors, their speeds, bearings, analyses */
+    static const char *const order[] = {"material", "rotor", "bearing", "analysis"};
+    for (int pass = 0; pass < 4; pass++) {
+        if (pass == 2) check_rotor_speeds(c);
+        for (int i = 0; i < c->file->nstmts; i++) {
+            ast_stmt *s = c->file->stmts[i];
+            if (s->is_param) continue;
+            int rigid = !strcmp(s->head, "rigid");
+            if (strcmp(s->head, order[pass]) != 0 && !(pass == 1 && rigid)) continue;
+            if (pass == 3) {
+                check_analysis(c, s);
+                continue;
+            }
+            if (!s->value || s->value->kind != AST_PATH || !s->has_body) continue;
+            sym *y = sym_find(c, s->value->path[0]);
+            if (!y || y->stmt != s) continue; /* duplicate name: already reported */
+            if (pass == 0) check_material(c, s);
+            else if (pass == 1 && rigid) check_rigid(c, s, y);
+            else if (pass == 1) check_rotor(c, s, y);
+            else check_bearing(c, s);
+        }
+    }
+}
+
+int check_file(ast_file *f, diag_ctx *d, const param_override *ov, int nov, model **out)
+{
+    *out = NULL;
+    chk c;
+    memset(&c, 0, sizeof c);
+    c.file = f;
+    c.diag = d;
+    c.memo = &c.values;
+    c.m = calloc(1, sizeof *c.m);
+    if (!c.m) abort();
+    c.m->dofset = IR_DOFS_LATERAL;
+    if (nov > 0) {
+        c.overrides = calloc((size_t)nov, sizeof *c.overrides);
+        if (!c.overrides) abort();
+        for (int i = 0; i < nov; i++) {
+            c.overrides[i].name = ov[i].name;
+            c.overrides[i].value = ov[i].value;
+            c.overrides[i].dim = ov[i].dim;
+        }
+        c.noverrides = nov;
+    }
+    int errors_before = d->nerrors;
+    collect_symbols(&c);
+    check_overrides(&c);
+    check_statements(&c);
+    if (c.m->nrotors == 0 && d->nerrors == errors_before)
+        diag_error(d, diag_noloc(), "the model has no rotor (declare one with 'rotor NAME { ... }')");
+    memo_free(&c.values);
+    memo_free(&c.scratch);
+    free(c.syms);
+    free(c.overrides);
+    if (d->nerrors > errors_before) {
+        model_free(c.m);
+        return 1;
+    }
+    *out = c.m;
+    return 0;
+}
+
+void model_free(model *m)
+{
+    if (!m) return;
+    for (int i = 0; i < m->nrotors; i++) {
+        free(m->rotors[i].sections);
+        free(m->rotors[i].points);
+    }
+    free(m->materials);
+    free(m->rotors);
+    free(m->bearings);
+    free(m->analyses);
+    free(m);
+}

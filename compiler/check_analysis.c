@@ -1,0 +1,110 @@
+/*
+ * check_analysis.c — `analysis modes { ... }` and `analysis campbell { ... }`.
+ */
+#include "sema.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { MAX_MODES = 200, MAX_SPEEDS = 10001 };
+
+static const char *const analysis_kinds[] = {"modes", "campbell"};
+
+/* `reference LP;` — must be a rotor with an independent speed. */
+static int check_reference(chk *c, fieldset *fs)
+{
+    ast_loc loc;
+    const char *name = field_name(fs, "reference", 0, &loc);
+    if (!name) return -1;
+    sym *y = sym_find(c, name);
+    if (!y || y->kind != SYM_ROTOR) {
+        CHK_ERROR(c, loc, "'reference' expects a rotor, and '%s' is not one", name);
+        return -1;
+    }
+    if (y->index < 0) return -1;
+    const m_rotor *r = &c->m->rotors[y->index];
+    if (r->speed_of >= 0) {
+        CHK_ERROR(c, loc, "rotor '%s' follows the speed of '%s'; use '%s' as the reference", name,
+                  c->m->rotors[r->speed_of].name, c->m->rotors[r->speed_of].name);
+        return -1;
+    }
+    return y->index;
+}
+
+/* `speeds 0 rpm .. 15000 rpm step 250 rpm;` */
+static void check_speeds(chk *c, fieldset *fs, m_analysis *a)
+{
+    const ast_stmt *s = field_stmt(fs, "speeds");
+    if (!s) {
+        CHK_ERROR(c, fs->block->head_loc,
+                  "campbell needs 'speeds FROM .. TO step STEP;' (e.g. 0 rpm .. 15000 rpm step 250 rpm)");
+        return;
+    }
+    if (!s->value || s->value->kind != AST_RANGE || s->has_body) {
+        CHK_ERROR(c, s->value ? s->value->loc : s->head_loc,
+                  "'speeds' expects a range: 'speeds 0 rpm .. 15000 rpm step 250 rpm;'");
+        return;
+    }
+    bool ok = eval_as(c, s->value->a, "rad/s", "speeds", &a->from);
+    ok &= eval_as(c, s->value->b, "rad/s", "speeds", &a->to);
+    pairset ps;
+    pairs_begin(&ps, c, s);
+    ok &= pair_number(&ps, "step", "rad/s", FLD_REQUIRED | FLD_POSITIVE, &a->step);
+    pairs_end(&ps);
+    if (!ok) return;
+    if (a->to <= a->from) {
+        CHK_ERROR(c, s->value->loc, "the speed range must increase (from %g rpm to %g rpm)",
+                  a->from * 30 / M_PI, a->to * 30 / M_PI);
+        return;
+    }
+    double n = floor((a->to - a->from) / a->step + 1e-9) + 1;
+    if (n > MAX_SPEEDS)
+        CHK_ERROR(c, s->value->loc, "the range has %.0f speeds; at most %d are allowed", n, MAX_SPEEDS);
+    else if (n < 2)
+        CHK_ERROR(c, s->value->loc, "the range holds a single speed; make the step smaller");
+}
+
+void check_analysis(chk *c, const ast_stmt *s)
+{
+    const ast_expr *v = s->value;
+    if (!v || v->kind != AST_PATH || v->npath != 1 || !s->has_body) {
+        CHK_ERROR(c, v ? v->loc : s->head_loc,
+                  "'analysis' needs a kind and a block: 'analysis campbell { ... }'");
+        return;
+    }
+    m_analysis a;
+    memset(&a, 0, sizeof a);
+    a.loc = v->loc;
+    a.reference = -1;
+    if (!strcmp(v->path[0], "modes")) {
+        a.kind = IR_ANALYSIS_MODES;
+        a.nmodes = 10;
+    } else if (!strcmp(v->path[0], "campbell")) {
+        a.kind = IR_ANALYSIS_CAMPBELL;
+        a.nmodes = 8;
+    } else {
+        const char *near = suggest(v->path[0], analysis_kinds, 2);
+        if (near)
+            CHK_ERROR(c, v->loc, "unknown analysis '%s'; did you mean '%s'?", v->path[0], near);
+        else
+            CHK_ERROR(c, v->loc, "unknown analysis '%s' (known: modes, campbell)", v->path[0]);
+        return;
+    }
+    if (s->npairs) CHK_ERROR(c, s->pairs[0].key_loc, "unexpected '%s' in 'analysis'", s->pairs[0].key);
+    char what[64];
+    snprintf(what, sizeof what, "analysis '%s'", v->path[0]);
+    fieldset fs;
+    fields_begin(&fs, c, s, what);
+    field_int(&fs, "modes", 1, MAX_MODES, 0, &a.nmodes);
+    a.reference = check_reference(c, &fs);
+    if (a.kind == IR_ANALYSIS_MODES)
+        a.has_speed = field_number(&fs, "speed", "rad/s", 0, &a.speed);
+    else
+        check_speeds(c, &fs, &a);
+    fields_end(&fs);
+    model *m = c->m;
+    m->analyses = realloc(m->analyses, (size_t)(m->nanalyses + 1) * sizeof *m->analyses);
+    if (!m->analyses) abort();
+    m->analyses[m->nanalyses++] = a;
+}

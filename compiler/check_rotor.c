@@ -1,0 +1,339 @@
+/*
+ * check_rotor.c — checking `rotor` (flexible shaft with disks) and `rigid`
+ * blocks, and the speed relations between rotors.
+ */
+#include "sema.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+
+enum { MAX_ELEMENTS_PER_SECTION = 1000 };
+
+static m_rotor *new_rotor(chk *c, const ast_stmt *s, sym *y, int rigid)
+{
+    model *m = c->m;
+    m->rotors = realloc(m->rotors, (size_t)(m->nrotors + 1) * sizeof *m->rotors);
+    if (!m->rotors) abort();
+    y->index = m->nrotors;
+    m_rotor *r = &m->rotors[m->nrotors++];
+    memset(r, 0, sizeof *r);
+    r->name = y->name;
+    r->loc = s->value->loc;
+    r->rigid = rigid;
+    r->speed_of = -1;
+    r->speed_ratio = 1.0;
+    pairset ps;
+    pairs_begin(&ps, c, s);
+    pair_number(&ps, "at", "m", 0, &r->origin);
+    pairs_end(&ps);
+    return r;
+}
+
+static m_point *new_point(m_rotor *r, m_point_kind kind, const char *name, ast_loc loc)
+{
+    r->points = realloc(r->points, (size_t)(r->npoints + 1) * sizeof *r->points);
+    if (!r->points) abort();
+    m_point *p = &r->points[r->npoints++];
+    memset(p, 0, sizeof *p);
+    p->kind = kind;
+    p->name = name;
+    p->loc = loc;
+    return p;
+}
+
+/* `unbalance 24.5 g*mm at 0 deg;` */
+static void check_unbalance(chk *c, const ast_stmt *s, double *me, double *phase)
+{
+    if (!s) return;
+    if (!s->value || s->has_body) {
+        CHK_ERROR(c, s->head_loc, "'unbalance' needs a value: 'unbalance 24.5 g*mm at 0 deg;'");
+        return;
+    }
+    double v;
+    if (eval_as(c, s->value, "kg*m", "unbalance", &v) &&
+        check_range(c, s->value->loc, "unbalance", v, FLD_NONNEG, "kg*m"))
+        *me = v;
+    pairset ps;
+    pairs_begin(&ps, c, s);
+    pair_number(&ps, "at", "rad", 0, phase);
+    pairs_end(&ps);
+}
+
+/* The name and position of a child: `disk LPC at 330 mm`. */
+static bool child_header(chk *c, const ast_stmt *s, const char **name, double *z, int want_body)
+{
+    if (!s->value || s->value->kind != AST_PATH || s->value->npath != 1) {
+        CHK_ERROR(c, s->value ? s->value->loc : s->head_loc,
+                  "'%s' needs a name and a position: '%s NAME at 100 mm%s'", s->head, s->head,
+                  want_body ? " { ... }" : ";");
+        return false;
+    }
+    *name = s->value->path[0];
+    if (want_body && !s->has_body) {
+        CHK_ERROR(c, s->loc, "'%s %s' needs a block '{ ... }'", s->head, *name);
+        return false;
+    }
+    if (!want_body && s->has_body) {
+        CHK_ERROR(c, s->head_loc, "'%s' takes no block", s->head);
+        return false;
+    }
+    pairset ps;
+    pairs_begin(&ps, c, s);
+    bool ok = pair_number(&ps, "at", "m", FLD_REQUIRED, z);
+    pairs_end(&ps);
+    return ok;
+}
+
+static bool duplicate_child(chk *c, m_rotor *r, const char *name, ast_loc loc)
+{
+    for (int i = 0; i < r->npoints; i++)
+        if (strcmp(r->points[i].name, name) == 0) {
+            CHK_ERROR(c, loc, "rotor '%s' already has an element named '%s'", r->name, name);
+            diag_note(c->diag, r->points[i].loc, "previous definition is here");
+            return true;
+        }
+    return false;
+}
+
+/* Solid or annular disk of uniform thickness (Friswell et al. 2010, §5.3). */
+static void disk_from_geometry(double rho, double od, double id, double w, m_point *p)
+{
+    double ro = od / 2, ri = id / 2;
+    p->mass = rho * M_PI * (ro * ro - ri * ri) * w;
+    p->Ip = p->mass * (ro * ro + ri * ri) / 2.0;
+    p->Id = p->Ip / 2.0 + p->mass * w * w / 12.0;
+}
+
+static void check_disk(chk *c, m_rotor *r, const ast_stmt *s)
+{
+    const char *name;
+    double z;
+    if (!child_header(c, s, &name, &z, 1)) return;
+    if (duplicate_child(c, r, name, s->value->loc)) return;
+    char what[128];
+    snprintf(what, sizeof what, "disk '%s'", name);
+    fieldset fs;
+    fields_begin(&fs, c, s, what);
+    m_point p = {M_DISK, name, s->value->loc, z, 0, 0, 0, 0, 0};
+    const ast_stmt *ms = field_stmt(&fs, "mass"), *od = field_stmt(&fs, "od");
+    if (ms && od) {
+        CHK_ERROR(c, od->head_loc,
+                  "%s gives both 'mass' and 'od': give its mass and inertias, or its geometry",
+                  what);
+    } else if (ms) {
+        field_number(&fs, "mass", "kg", FLD_POSITIVE, &p.mass);
+        field_number(&fs, "Id", "kg*m^2", FLD_NONNEG, &p.Id);
+        field_number(&fs, "Ip", "kg*m^2", FLD_NONNEG, &p.Ip);
+    } else if (od) {
+        double dout = 0, din = 0, w = 0;
+        ast_loc mloc;
+        bool ok = field_number(&fs, "od", "m", FLD_POSITIVE, &dout);
+        field_number(&fs, "id", "m", FLD_NONNEG, &din);
+        ok &= field_number(&fs, "width", "m", FLD_REQUIRED | FLD_POSITIVE, &w);
+        const char *mat = field_name(&fs, "material", FLD_REQUIRED, &mloc);
+        sym *y = mat ? sym_find(c, mat) : NULL;
+        if (mat && (!y || y->kind != SYM_MATERIAL)) {
+            CHK_ERROR(c, mloc, "unknown material '%s'", mat);
+            ok = false;
+        }
+        if (ok && din >= dout) {
+            CHK_ERROR(c, s->head_loc, "%s: inner diameter %g mm is not smaller than outer %g mm",
+                      what, din * 1e3, dout * 1e3);
+            ok = false;
+        }
+        if (ok && y && y->index >= 0)
+            disk_from_geometry(c->m->materials[y->index].density, dout, din, w, &p);
+    } else {
+        CHK_ERROR(c, s->head_loc, "%s needs 'mass' (with 'Id', 'Ip') or 'od', 'width' and 'material'",
+                  what);
+    }
+    /* fields of the other form must not be silently ignored */
+    static const char *const by_mass[] = {"Id", "Ip"}, *const by_geom[] = {"id", "width", "material"};
+    for (int k = 0; k < 3 && ms; k++) {
+        const ast_stmt *x = field_stmt(&fs, by_geom[k]);
+        if (x) CHK_ERROR(c, x->head_loc, "'%s' does not apply: %s is given by its 'mass'",
+                         by_geom[k], what);
+    }
+    for (int k = 0; k < 2 && !ms; k++) {
+        const ast_stmt *x = field_stmt(&fs, by_mass[k]);
+        if (x) CHK_ERROR(c, x->head_loc, "'%s' needs the disk's 'mass'; with 'od' it is computed",
+                         by_mass[k]);
+    }
+    check_unbalance(c, field_stmt(&fs, "unbalance"), &p.unbalance, &p.phase);
+    fields_end(&fs);
+    *new_point(r, M_DISK, name, p.loc) = p;
+}
+
+static void check_mass(chk *c, m_rotor *r, const ast_stmt *s)
+{
+    const char *name;
+    double z;
+    if (!child_header(c, s, &name, &z, 1)) return;
+    if (duplicate_child(c, r, name, s->value->loc)) return;
+    char what[128];
+    snprintf(what, sizeof what, "mass '%s'", name);
+    fieldset fs;
+    fields_begin(&fs, c, s, what);
+    m_point p = {M_MASS, name, s->value->loc, z, 0, 0, 0, 0, 0};
+    field_number(&fs, "mass", "kg", FLD_REQUIRED | FLD_POSITIVE, &p.mass);
+    check_unbalance(c, field_stmt(&fs, "unbalance"), &p.unbalance, &p.phase);
+    fields_end(&fs);
+    *new_point(r, M_MASS, name, p.loc) = p;
+}
+
+static void check_station(chk *c, m_rotor *r, const ast_stmt *s)
+{
+    const char *name;
+    double z;
+    if (!child_header(c, s, &name, &z, 0)) return;
+    if (duplicate_child(c, r, name, s->value->loc)) return;
+    new_point(r, M_STATION, name, s->value->loc)->z = z;
+}
+
+/* `section 185 mm od 65 mm id 20 mm elements 4 material steel;` */
+static void check_section(chk *c, m_rotor *r, const ast_stmt *s, int shaft_mat)
+{
+    if (!s->value || s->has_body) {
+        CHK_ERROR(c, s->head_loc, "'section' needs a length: 'section 185 mm od 65 mm;'");
+        return;
+    }
+    m_section sec = {s->head_loc, 0, 0, 0, shaft_mat, 1};
+    bool ok = eval_as(c, s->value, "m", "section", &sec.length) &&
+              check_range(c, s->value->loc, "section length", sec.length, FLD_POSITIVE, "m");
+    pairset ps;
+    pairs_begin(&ps, c, s);
+    ok &= pair_number(&ps, "od", "m", FLD_REQUIRED | FLD_POSITIVE, &sec.od);
+    pair_number(&ps, "id", "m", FLD_NONNEG, &sec.id);
+    const ast_expr *ne = pair_value(&ps, "elements");
+    const ast_expr *me = pair_value(&ps, "material");
+    pairs_end(&ps);
+    double n;
+    if (ne && eval_as(c, ne, NULL, "elements", &n)) {
+        if (n != floor(n) || n < 1 || n > MAX_ELEMENTS_PER_SECTION) {
+            CHK_ERROR(c, ne->loc, "'elements' must be a whole number from 1 to %d (got %g)",
+                      MAX_ELEMENTS_PER_SECTION, n);
+            ok = false;
+        } else {
+            sec.elements = (int)n;
+        }
+    }
+    if (me) {
+        sym *y = me->kind == AST_PATH && me->npath == 1 ? sym_find(c, me->path[0]) : NULL;
+        if (!y || y->kind != SYM_MATERIAL) {
+            CHK_ERROR(c, me->loc, "'material' expects the name of a material");
+            ok = false;
+        } else {
+            sec.material = y->index;
+        }
+    }
+    if (ok && sec.material < 0) {
+        CHK_ERROR(c, s->head_loc,
+                  "the section has no material: write 'shaft MATERIAL { ... }' or 'material M' in it");
+        ok = false;
+    }
+    if (ok && sec.id >= sec.od) {
+        CHK_ERROR(c, s->head_loc, "inner diameter %g mm is not smaller than outer diameter %g mm",
+                  sec.id * 1e3, sec.od * 1e3);
+        ok = false;
+    }
+    if (!ok) return;
+    r->sections = realloc(r->sections, (size_t)(r->nsections + 1) * sizeof *r->sections);
+    if (!r->sections) abort();
+    r->sections[r->nsections++] = sec;
+    r->length += sec.length;
+}
+
+static void check_shaft(chk *c, m_rotor *r, const ast_stmt *s)
+{
+    int mat = -1;
+    if (s->value) {
+        const ast_expr *e = s->value;
+        sym *y = e->kind == AST_PATH && e->npath == 1 ? sym_find(c, e->path[0]) : NULL;
+        if (!y || y->kind != SYM_MATERIAL)
+            CHK_ERROR(c, e->loc, "'shaft' expects the name of a material: 'shaft steel { ... }'");
+        else
+            mat = y->index;
+    }
+    if (!s->has_body) {
+        CHK_ERROR(c, s->head_loc, "'shaft' needs a block of sections: 'shaft steel { section ...; }'");
+        return;
+    }
+    if (s->npairs) CHK_ERROR(c, s->pairs[0].key_loc, "unexpected '%s' in 'shaft'", s->pairs[0].key);
+    int nsec = 0;
+    for (int i = 0; i < s->nbody; i++) {
+        const ast_stmt *b = s->body[i];
+        if (!strcmp(b->head, "section")) {
+            check_section(c, r, b, mat);
+            nsec++;
+        } else {
+            CHK_ERROR(c, b->head_loc, "unknown statement '%s' in 'shaft' (only 'section')", b->head);
+        }
+    }
+    if (nsec == 0) CHK_ERROR(c, s->head_loc, "the shaft of rotor '%s' has no section", r->name);
+}
+
+/* Positions of disks, masses and stations must lie on the shaft. */
+static void check_positions(chk *c, const m_rotor *r)
+{
+    const double tol = 1e-9;
+    for (int i = 0; i < r->npoints; i++) {
+        const m_point *p = &r->points[i];
+        if (p->z < -tol || p->z > r->length + tol)
+            CHK_ERROR(c, p->loc, "'%s' at %g mm lies outside the shaft of rotor '%s' (0 mm to %g mm)",
+                      p->name, p->z * 1e3, r->name, r->length * 1e3);
+    }
+}
+
+void check_rotor(chk *c, const ast_stmt *s, sym *y)
+{
+    m_rotor *r = new_rotor(c, s, y, 0);
+    int ri = y->index;
+    char what[128];
+    snprintf(what, sizeof what, "rotor '%s'", y->name);
+    fieldset fs;
+    fields_begin(&fs, c, s, what);
+    field_known(&fs, "speed"); /* checked with the other rotors' speeds */
+    const ast_stmt *shaft = field_stmt(&fs, "shaft");
+    if (shaft) check_shaft(c, &c->m->rotors[ri], shaft);
+    else CHK_ERROR(c, s->head_loc, "%s needs a 'shaft { section ...; }'", what);
+    for (int i = 0; i < s->nbody; i++) {
+        const ast_stmt *b = s->body[i];
+        r = &c->m->rotors[ri];
+        if (!strcmp(b->head, "disk")) check_disk(c, r, b);
+        else if (!strcmp(b->head, "mass")) check_mass(c, r, b);
+        else if (!strcmp(b->head, "station")) check_station(c, r, b);
+    }
+    field_known(&fs, "disk");
+    field_known(&fs, "mass");
+    field_known(&fs, "station");
+    fields_end(&fs);
+    if (shaft) check_positions(c, &c->m->rotors[ri]);
+}
+
+void check_rigid(chk *c, const ast_stmt *s, sym *y)
+{
+    m_rotor *r = new_rotor(c, s, y, 1);
+    char what[128];
+    snprintf(what, sizeof what, "rigid rotor '%s'", y->name);
+    fieldset fs;
+    fields_begin(&fs, c, s, what);
+    field_known(&fs, "speed");
+    field_number(&fs, "mass", "kg", FLD_REQUIRED | FLD_POSITIVE, &r->mass);
+    field_number(&fs, "Id", "kg*m^2", FLD_REQUIRED | FLD_NONNEG, &r->Id);
+    field_number(&fs, "Ip", "kg*m^2", FLD_REQUIRED | FLD_NONNEG, &r->Ip);
+    field_number(&fs, "cg", "m", 0, &r->cg);
+    check_unbalance(c, field_stmt(&fs, "unbalance"), &r->unbalance, &r->phase);
+    r->body_loc = s->value->loc;
+    for (int i = 0; i < s->nbody; i++)
+        if (!strcmp(s->body[i]->head, "station")) check_station(c, r, s->body[i]);
+    field_known(&fs, "station");
+    fields_end(&fs);
+    double lo = r->cg, hi = r->cg;
+    for (int i = 0; i < r->npoints; i++) {
+        lo = fmin(lo, r->points[i].z);
+        hi = fmax(hi, r->points[i].z);
+    }
+    r->length = hi - lo;
+}

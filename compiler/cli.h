@@ -1,0 +1,57 @@
+/*
+ * cli.h — the whirl command line: options shared by the commands, and
+ * the commands themselves (cmd_*.c).
+ */
+#ifndef WHIRL_CLI_H
+#define WHIRL_CLI_H
+
+#include "front.h"
+#include "units.h"
+
+#include <stdbool.h>
+
+enum { CLI_MAX_SETS = 64 };
+
+/* Exit codes. */
+enum { EXIT_MODEL_ERROR = 1, EXIT_USAGE = 2, EXIT_RUN_ERROR = 3 };
+
+typedef struct cli_opts {
+    const char *command;
+    const char *file;
+    const char *out;       /* --out DIR / -o FILE */
+    bool has_speed;        /* --speed Q */
+    double speed;
+    bool has_speeds;       /* --speeds FROM:TO:STEP */
+    double from, to, step;
+    int modes;             /* --modes N, 0: from the model */
+    const char *reference; /* --reference ROTOR */
+    param_override sets[CLI_MAX_SETS];
+    int nsets;
+    bool quiet;
+} cli_opts;
+
+/* Option letters a command accepts: s speed, S speeds, m modes, o out,
+   r reference, p set, q quiet. */
+int cli_parse(int argc, char **argv, const char *accepts, cli_opts *o);
+void cli_opts_free(cli_opts *o);
+
+/* Parse "8800rpm", "0.08 mm", "12" into SI value and dimension. */
+bool cli_quantity(const char *text, double *value, unit_dim *dim);
+
+/* Compile o->file; on errors print diagnostics and return NULL.  Warnings
+   are printed either way.  Caller frees unit and IR. */
+ir_model *cli_compile(const cli_opts *o, front_unit *unit);
+
+/* Default results folder: results/<model stem>/ (caller frees). */
+char *cli_results_dir(const cli_opts *o);
+
+/* The reference rotor chosen by --reference, or the model's default; −1
+   (message printed) if the name is unknown or not independent. */
+int cli_reference(const cli_opts *o, const ir_model *ir, int fallback);
+
+int cmd_check(int argc, char **argv);
+int cmd_ir(int argc, char **argv);
+int cmd_modes(int argc, char **argv);
+int cmd_campbell(int argc, char **argv);
+
+#endif

@@ -1,0 +1,269 @@
+/*
+ * fields.c — reading the fields of a block (`density 7850 kg/m^3;`) and the
+ * keyword pairs of a statement (`section 185 mm od 65 mm`), with the checks
+ * every field shares: duplicates, missing required fields, unknown names
+ * (with a suggestion), dimension and sign.
+ */
+#include "sema.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* Levenshtein distance, capped: enough to suggest a close name. */
+static int edit_distance(const char *a, const char *b)
+{
+    int la = (int)strlen(a), lb = (int)strlen(b);
+    if (la > 40 || lb > 40) return 99;
+    int row[41];
+    for (int j = 0; j <= lb; j++) row[j] = j;
+    for (int i = 1; i <= la; i++) {
+        int prev = row[0];
+        row[0] = i;
+        for (int j = 1; j <= lb; j++) {
+            int cur = row[j];
+            int cost = a[i - 1] == b[j - 1] ? 0 : 1;
+            int best = prev + cost;
+            if (row[j] + 1 < best) best = row[j] + 1;
+            if (row[j - 1] + 1 < best) best = row[j - 1] + 1;
+            row[j] = best;
+            prev = cur;
+        }
+    }
+    return row[lb];
+}
+
+const char *suggest(const char *word, const char *const *cands, int n)
+{
+    const char *best = NULL;
+    int bestd = 99;
+    int limit = strlen(word) <= 3 ? 1 : 2;
+    for (int i = 0; i < n; i++) {
+        int d = edit_distance(word, cands[i]);
+        if (d < bestd) {
+            bestd = d;
+            best = cands[i];
+        }
+    }
+    return bestd <= limit ? best : NULL;
+}
+
+const char *fmt_length(double metres, char *buf, int size)
+{
+    snprintf(buf, (size_t)size, "%g mm", metres * 1e3);
+    return buf;
+}
+
+bool check_range(chk *c, ast_loc loc, const char *what, double v, unsigned flags, const char *unit)
+{
+    const char *u = unit ? unit : "";
+    double shown = v;
+    /* show the value in the unit the field is usually written in */
+    if (unit && strcmp(unit, "m") == 0) {
+        shown = v * 1e3;
+        u = "mm";
+    }
+    if ((flags & FLD_POSITIVE) && !(v > 0)) {
+        CHK_ERROR(c, loc, "'%s' must be positive (got %g%s%s)", what, shown, *u ? " " : "", u);
+        return false;
+    }
+    if ((flags & FLD_NONNEG) && !(v >= 0)) {
+        CHK_ERROR(c, loc, "'%s' must not be negative (got %g%s%s)", what, shown, *u ? " " : "", u);
+        return false;
+    }
+    return true;
+}
+
+/* --- fields of a block -------------------------------------------------- */
+
+void fields_begin(fieldset *fs, chk *c, const ast_stmt *block, const char *what)
+{
+    memset(fs, 0, sizeof *fs);
+    fs->c = c;
+    fs->block = block;
+    fs->what = what;
+    fs->used = calloc((size_t)(block->nbody ? block->nbody : 1), 1);
+    if (!fs->used) abort();
+}
+
+static void remember(fieldset *fs, const char *name)
+{
+    for (int i = 0; i < fs->nknown; i++)
+        if (strcmp(fs->known[i], name) == 0) return;
+    if (fs->nknown < (int)(sizeof fs->known / sizeof fs->known[0])) fs->known[fs->nknown++] = name;
+}
+
+void field_known(fieldset *fs, const char *name)
+{
+    remember(fs, name);
+    for (int i = 0; i < fs->block->nbody; i++)
+        if (strcmp(fs->block->body[i]->head, name) == 0) fs->used[i] = 1;
+}
+
+void fields_end(fieldset *fs)
+{
+    chk *c = fs->c;
+    for (int i = 0; i < fs->block->nbody; i++) {
+        if (fs->used[i]) continue;
+        const ast_stmt *s = fs->block->body[i];
+        const char *near = suggest(s->head, fs->known, fs->nknown);
+        if (s->is_param)
+            CHK_ERROR(c, s->head_loc, "'param' is only allowed at the top level of the file");
+        else if (near)
+            CHK_ERROR(c, s->head_loc, "unknown field '%s' in %s; did you mean '%s'?", s->head,
+                      fs->what, near);
+        else
+            CHK_ERROR(c, s->head_loc, "unknown field '%s' in %s", s->head, fs->what);
+    }
+    free(fs->used);
+    fs->used = NULL;
+}
+
+const ast_stmt *field_stmt(fieldset *fs, const char *name)
+{
+    remember(fs, name);
+    const ast_stmt *found = NULL;
+    for (int i = 0; i < fs->block->nbody; i++) {
+        const ast_stmt *s = fs->block->body[i];
+        if (s->is_param || strcmp(s->head, name) != 0) continue;
+        fs->used[i] = 1;
+        if (!found) {
+            found = s;
+            continue;
+        }
+        CHK_ERROR(fs->c, s->head_loc, "'%s' is given twice in %s", name, fs->what);
+        if (!fs->c->quiet) diag_note(fs->c->diag, found->head_loc, "first given here");
+    }
+    return found;
+}
+
+bool stmt_plain(chk *c, const ast_stmt *s)
+{
+    if (!s->value) {
+        CHK_ERROR(c, s->head_loc, "'%s' needs a value", s->head);
+        return false;
+    }
+    if (s->has_body) {
+        CHK_ERROR(c, s->head_loc, "'%s' takes a value, not a block", s->head);
+        return false;
+    }
+    if (s->npairs) {
+        CHK_ERROR(c, s->pairs[0].key_loc, "unexpected '%s' after the value of '%s' (missing ';'?)",
+                  s->pairs[0].key, s->head);
+        return false;
+    }
+    return true;
+}
+
+static void missing(fieldset *fs, const char *name)
+{
+    CHK_ERROR(fs->c, fs->block->head_loc, "%s needs '%s'", fs->what, name);
+}
+
+bool field_number(fieldset *fs, const char *name, const char *unit, unsigned flags, double *out)
+{
+    const ast_stmt *s = field_stmt(fs, name);
+    if (!s) {
+        if (flags & FLD_REQUIRED) missing(fs, name);
+        return false;
+    }
+    if (!stmt_plain(fs->c, s)) return false;
+    double v;
+    if (!eval_as(fs->c, s->value, unit, name, &v)) return false;
+    if (!check_range(fs->c, s->value->loc, name, v, flags, unit)) return false;
+    *out = v;
+    return true;
+}
+
+bool field_int(fieldset *fs, const char *name, int lo, int hi, unsigned flags, int *out)
+{
+    const ast_stmt *s = field_stmt(fs, name);
+    if (!s) {
+        if (flags & FLD_REQUIRED) missing(fs, name);
+        return false;
+    }
+    if (!stmt_plain(fs->c, s)) return false;
+    double v;
+    if (!eval_as(fs->c, s->value, NULL, name, &v)) return false;
+    if (v != (double)(long long)v || v < lo || v > hi) {
+        CHK_ERROR(fs->c, s->value->loc, "'%s' must be a whole number from %d to %d (got %g)", name,
+                  lo, hi, v);
+        return false;
+    }
+    *out = (int)v;
+    return true;
+}
+
+const char *field_name(fieldset *fs, const char *name, unsigned flags, ast_loc *loc)
+{
+    const ast_stmt *s = field_stmt(fs, name);
+    if (!s) {
+        if (flags & FLD_REQUIRED) missing(fs, name);
+        return NULL;
+    }
+    if (!stmt_plain(fs->c, s)) return NULL;
+    const ast_expr *e = s->value;
+    if (e->kind != AST_PATH || e->npath != 1) {
+        CHK_ERROR(fs->c, e->loc, "'%s' expects a name, not %s", name, ast_expr_kind_name(e->kind));
+        return NULL;
+    }
+    *loc = e->loc;
+    return e->path[0];
+}
+
+/* --- pairs of one statement -------------------------------------------- */
+
+void pairs_begin(pairset *ps, chk *c, const ast_stmt *s)
+{
+    memset(ps, 0, sizeof *ps);
+    ps->c = c;
+    ps->stmt = s;
+}
+
+void pairs_end(pairset *ps)
+{
+    for (int i = 0; i < ps->stmt->npairs; i++) {
+        if (i < 32 && ps->used[i]) continue;
+        const ast_pair *p = &ps->stmt->pairs[i];
+        const char *near = suggest(p->key, ps->known, ps->nknown);
+        if (near)
+            CHK_ERROR(ps->c, p->key_loc, "unexpected '%s' in '%s'; did you mean '%s'?", p->key,
+                      ps->stmt->head, near);
+        else if (ps->nknown == 0)
+            CHK_ERROR(ps->c, p->key_loc, "unexpected '%s' after the value of '%s' (missing ';'?)",
+                      p->key, ps->stmt->head);
+        else
+            CHK_ERROR(ps->c, p->key_loc, "unexpected '%s' in '%s'", p->key, ps->stmt->head);
+    }
+}
+
+const ast_expr *pair_value(pairset *ps, const char *key)
+{
+    if (ps->nknown < 16) ps->known[ps->nknown++] = key;
+    const ast_expr *found = NULL;
+    for (int i = 0; i < ps->stmt->npairs && i < 32; i++) {
+        const ast_pair *p = &ps->stmt->pairs[i];
+        if (strcmp(p->key, key) != 0) continue;
+        ps->used[i] = 1;
+        if (found) {
+            CHK_ERROR(ps->c, p->key_loc, "'%s' is given twice in '%s'", key, ps->stmt->head);
+            continue;
+        }
+        found = p->value;
+    }
+    return found;
+}
+
+bool pair_number(pairset *ps, const char *key, const char *unit, unsigned flags, double *out)
+{
+    const ast_expr *e = pair_value(ps, key);
+    if (!e) {
+        if (flags & FLD_REQUIRED)
+            CHK_ERROR(ps->c, ps->stmt->head_loc, "'%s' needs '%s'", ps->stmt->head, key);
+        return false;
+    }
+    double v;
+    if (!eval_as(ps->c, e, unit, key, &v)) return false;
+    if (!check_range(ps->c, e->loc, key, v, flags, unit)) return false;
+    *out = v;
+    return true;
+}

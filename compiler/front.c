@@ -1,0 +1,107 @@
+/*
+ * front.c — read, parse, check, lower.
+ */
+#include "front.h"
+
+#include "../grammar/parse.h"
+#include "lower.h"
+
+#include <errno.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { MAX_SOURCE = 64 * 1024 * 1024 };
+
+char *front_read_file(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    size_t cap = 4096, n = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        size_t got = fread(buf + n, 1, cap - n - 1, f);
+        n += got;
+        if (got == 0) break;
+        if (n + 1 == cap) {
+            if (cap >= MAX_SOURCE) {
+                free(buf);
+                buf = NULL;
+                errno = EFBIG;
+                break;
+            }
+            char *nb = realloc(buf, cap * 2);
+            if (!nb) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = nb;
+            cap *= 2;
+        }
+    }
+    int err = errno;
+    if (buf && ferror(f)) {
+        free(buf);
+        buf = NULL;
+    }
+    fclose(f);
+    if (!buf) {
+        errno = err ? err : EIO;
+        return NULL;
+    }
+    buf[n] = '\0';
+    *len = n;
+    return buf;
+}
+
+static void model_hash(const char *text, size_t len, char out[17])
+{
+    uint64_t h = 1469598103934665603ULL; /* FNV-1a 64 */
+    for (size_t i = 0; i < len; i++) {
+        h ^= (unsigned char)text[i];
+        h *= 1099511628211ULL;
+    }
+    snprintf(out, 17, "%016llx", (unsigned long long)h);
+}
+
+ir_model *front_compile(front_unit *unit, const char *path, const char *text, size_t len,
+                        const param_override *ov, int nov)
+{
+    memset(unit, 0, sizeof *unit);
+    unit->path = malloc(strlen(path) + 1);
+    if (!unit->path) return NULL;
+    strcpy(unit->path, path);
+    char *owned = NULL;
+    if (!text) {
+        owned = front_read_file(path, &len);
+        if (!owned) {
+            diag_init(&unit->diag, unit->path, NULL, 0);
+            diag_error(&unit->diag, diag_noloc(), "cannot read the file: %s", strerror(errno));
+            return NULL;
+        }
+        text = owned;
+    }
+    unit->ast = parse_source(unit->path, text, len, &unit->diag);
+    free(owned);
+    if (!unit->ast) {
+        diag_init(&unit->diag, unit->path, NULL, 0);
+        diag_error(&unit->diag, diag_noloc(), "out of memory");
+        return NULL;
+    }
+    model *m = NULL;
+    if (unit->diag.nerrors > 0) return NULL; /* syntax errors: meaning would only mislead */
+    if (check_file(unit->ast, &unit->diag, ov, nov, &m) != 0) return NULL;
+    ir_model *ir = lower_model(m, path);
+    model_free(m);
+    model_hash(unit->ast->text, unit->ast->len, ir->hash);
+    return ir;
+}
+
+void front_unit_free(front_unit *unit)
+{
+    diag_free(&unit->diag);
+    ast_file_free(unit->ast);
+    free(unit->path);
+    memset(unit, 0, sizeof *unit);
+}

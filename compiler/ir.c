@@ -1,0 +1,121 @@
+/*
+ * ir.c — creating, growing and freeing the IR, and small queries on it.
+ */
+#include "ir.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+ir_model *ir_create(void)
+{
+    return calloc(1, sizeof(ir_model));
+}
+
+void ir_free(ir_model *m)
+{
+    if (!m) return;
+    for (int i = 0; i < m->nrotors; i++) free(m->rotors[i].name);
+    for (int i = 0; i < m->nstations; i++) free(m->stations[i].name);
+    for (int i = 0; i < m->ndisks; i++) free(m->disks[i].name);
+    for (int i = 0; i < m->nbearings; i++) free(m->bearings[i].name);
+    free(m->rotors);
+    free(m->nodes);
+    free(m->stations);
+    free(m->elements);
+    free(m->disks);
+    free(m->bearings);
+    free(m->analyses);
+    free(m->source);
+    free(m);
+}
+
+char *ir_strdup(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *p = malloc(n);
+    if (!p) abort();
+    memcpy(p, s, n);
+    return p;
+}
+
+/* Append one zeroed element of `size` bytes to *arr (count *n); abort on OOM. */
+static int grow(void **arr, int *n, size_t size)
+{
+    if ((*n & (*n - 1)) == 0) { /* capacity doubles at powers of two */
+        size_t cap = *n ? (size_t)*n * 2 : 1;
+        void *p = realloc(*arr, cap * size);
+        if (!p) abort();
+        *arr = p;
+    }
+    memset((char *)*arr + (size_t)*n * size, 0, size);
+    return (*n)++;
+}
+
+#define GROW(m, field, count) grow((void **)&(m)->field, &(m)->count, sizeof *(m)->field)
+
+int ir_add_rotor(ir_model *m)
+{
+    int i = GROW(m, rotors, nrotors);
+    m->rotors[i].speed_of = -1;
+    m->rotors[i].speed_ratio = 1.0;
+    return i;
+}
+
+int ir_add_node(ir_model *m)
+{
+    int i = GROW(m, nodes, nnodes);
+    for (int k = 0; k < IR_NLOCAL; k++) m->nodes[i].dof[k] = -1;
+    return i;
+}
+
+int ir_add_station(ir_model *m) { return GROW(m, stations, nstations); }
+int ir_add_element(ir_model *m) { return GROW(m, elements, nelements); }
+int ir_add_disk(ir_model *m) { return GROW(m, disks, ndisks); }
+
+int ir_add_bearing(ir_model *m)
+{
+    int i = GROW(m, bearings, nbearings);
+    m->bearings[i].node_b = -1;
+    m->bearings[i].pedestal_node = -1;
+    return i;
+}
+
+int ir_add_analysis(ir_model *m) { return GROW(m, analyses, nanalyses); }
+
+int ir_dofs_per_node(ir_dofset s)
+{
+    return s == IR_DOFS_LATERAL ? 4 : s == IR_DOFS_LATERAL_TORSION ? 5 : 6;
+}
+
+const char *ir_dofset_name(ir_dofset s)
+{
+    return s == IR_DOFS_LATERAL ? "lateral" : s == IR_DOFS_LATERAL_TORSION ? "lateral+torsion" : "all";
+}
+
+const char *ir_local_dof_name(int local)
+{
+    static const char *const names[IR_NLOCAL] = {"x", "y", "rx", "ry", "rz", "z"};
+    return local >= 0 && local < IR_NLOCAL ? names[local] : "?";
+}
+
+/* Speed of rotor r given the reference; recursion depth is bounded by the
+   number of rotors because the checker rejects cycles. */
+static double rotor_speed(const ir_model *m, int r, int ref, double speed, int depth)
+{
+    const ir_rotor *ro = &m->rotors[r];
+    if (r == ref) return speed;
+    if (ro->speed_of < 0 || depth > m->nrotors) return ro->speed;
+    return ro->speed_ratio * rotor_speed(m, ro->speed_of, ref, speed, depth + 1) + ro->speed_offset;
+}
+
+void ir_rotor_speeds(const ir_model *m, int ref, double speed, double *speeds)
+{
+    for (int r = 0; r < m->nrotors; r++) speeds[r] = rotor_speed(m, r, ref, speed, 0);
+}
+
+int ir_find_station(const ir_model *m, int rotor, const char *name)
+{
+    for (int i = 0; i < m->nstations; i++)
+        if (m->stations[i].rotor == rotor && strcmp(m->stations[i].name, name) == 0) return i;
+    return -1;
+}

@@ -1,0 +1,168 @@
+/*
+ * ir.h — the intermediate representation: the fully resolved machine.
+ *
+ * This is the one contract between the front end (grammar/, compiler/)
+ * and the back ends (runtime/ interpreter, compiler/ emitter).  It holds
+ * no pointers into the syntax tree, every number is SI, and every element
+ * remembers the .rotor line it came from (for run-time messages).
+ *
+ * Conventions (see docs/physics.md):
+ *   - the rotor axis is z; lateral displacements x, y; rotations θx, θy
+ *     with θy = ∂x/∂z and θx = −∂y/∂z (Friswell et al. 2010, §5.2);
+ *   - a positive speed spins about +z; forward whirl has that same sense;
+ *   - local DOF order at a node: x, y, θx, θy, then θz (torsion), z (axial).
+ */
+#ifndef WHIRL_IR_H
+#define WHIRL_IR_H
+
+#include <stdio.h>
+
+typedef struct ir_src {
+    int line, col; /* 0 when generated, not written */
+} ir_src;
+
+enum ir_local_dof { IR_UX, IR_UY, IR_RX, IR_RY, IR_RZ, IR_UZ, IR_NLOCAL };
+
+typedef enum ir_dofset {
+    IR_DOFS_LATERAL,         /* x, y, θx, θy */
+    IR_DOFS_LATERAL_TORSION, /* + θz */
+    IR_DOFS_ALL              /* + θz, z */
+} ir_dofset;
+
+typedef enum ir_node_kind {
+    IR_NODE_SHAFT,   /* a station of a flexible shaft */
+    IR_NODE_RIGID,   /* the centre of gravity of a rigid rotor */
+    IR_NODE_PEDESTAL /* a bearing pedestal mass (x, y only) */
+} ir_node_kind;
+
+typedef struct ir_node {
+    ir_node_kind kind;
+    int rotor; /* owning rotor; -1 for a pedestal */
+    double z;  /* rotor-local axial position, m (pedestal: of its bearing seat) */
+    int dof[IR_NLOCAL]; /* global DOF index, -1 where absent or held */
+    unsigned fixed;     /* bit k set: local DOF k is held at zero (rigid support) */
+} ir_node;
+
+typedef struct ir_rotor {
+    char *name;
+    ir_src src;
+    int rigid;
+    double origin; /* global axial position of local z = 0, m */
+    double length; /* axial extent, m */
+    double speed;  /* design speed, rad/s, signed (+ spins about +z) */
+    int speed_of;  /* rotor whose speed this one follows, -1 if independent */
+    double speed_ratio, speed_offset; /* speed = ratio * speed(speed_of) + offset */
+    int first_node, nnodes; /* nodes of a rotor are contiguous in ir_model.nodes */
+    double mass;   /* total rotating mass, kg */
+} ir_rotor;
+
+/* A named point of a rotor: disk, point mass, `station`.  On a flexible
+   shaft a station is a node; on a rigid rotor it sits `offset` from the
+   centre-of-gravity node along the axis. */
+typedef struct ir_station {
+    char *name;
+    int rotor, node;
+    double z;      /* rotor-local axial position, m */
+    double offset; /* z − z(node); nonzero only on rigid rotors */
+} ir_station;
+
+/* Timoshenko shaft element between two nodes of one rotor. */
+typedef struct ir_shaft_element {
+    int rotor, node1, node2;
+    int section; /* index of the `section` (within its rotor) it meshes */
+    double length, od, id;    /* m */
+    double density, E, G;     /* kg/m^3, Pa, Pa */
+    ir_src src;
+} ir_shaft_element;
+
+/* Rigid disk, point mass, or the body of a rigid rotor. */
+typedef struct ir_disk {
+    char *name;
+    ir_src src;
+    int rotor, node;
+    double mass, Id, Ip;  /* kg, kg*m^2 (diametral, polar) */
+    double unbalance;     /* m*e, kg*m */
+    double phase;         /* angle of the unbalance at t = 0 from +x, rad */
+} ir_disk;
+
+/* Linear bearing: station A to ground, to a pedestal, or to station B of
+   another rotor (inter-shaft).  Coefficients act on the displacement of
+   A relative to the other side: f_A = −k (u_A − u_B) − c (u̇_A − u̇_B). */
+typedef struct ir_bearing {
+    char *name;
+    ir_src src;
+    int node_a;
+    double offset_a;
+    int node_b;      /* −1: ground (or the pedestal, if pedestal_node ≥ 0) */
+    double offset_b;
+    double k[4], c[4];     /* xx, xy, yx, yy — N/m, N*s/m */
+    double kzz, czz;       /* axial, used when axial DOFs are on */
+    int pedestal_node;     /* −1: none */
+    double ped_mass;
+    double ped_k[2], ped_c[2]; /* pedestal to ground, x and y */
+    int rigid;             /* a rigid support: holds x, y of node_a at zero */
+} ir_bearing;
+
+typedef enum ir_analysis_kind { IR_ANALYSIS_MODES, IR_ANALYSIS_CAMPBELL } ir_analysis_kind;
+
+typedef struct ir_analysis {
+    ir_analysis_kind kind;
+    ir_src src;
+    int reference; /* the rotor whose speed is set; the others follow */
+    double speed;  /* modes: reference speed, rad/s */
+    double speed_from, speed_to, speed_step; /* campbell, rad/s */
+    int nmodes;
+} ir_analysis;
+
+typedef struct ir_model {
+    char *source; /* .rotor file name */
+    char hash[17]; /* FNV-1a 64 of the source text, hex */
+    ir_dofset dofset;
+    int ndof;
+    int half_bandwidth; /* max |i − j| over coupled DOFs after ordering */
+    int reference;      /* default reference rotor (first independent one) */
+    ir_rotor *rotors;
+    int nrotors;
+    ir_node *nodes;
+    int nnodes;
+    ir_station *stations;
+    int nstations;
+    ir_shaft_element *elements;
+    int nelements;
+    ir_disk *disks;
+    int ndisks;
+    ir_bearing *bearings;
+    int nbearings;
+    ir_analysis *analyses;
+    int nanalyses;
+} ir_model;
+
+ir_model *ir_create(void);
+void ir_free(ir_model *m);
+
+/* Growth helpers used by lowering: append a zeroed record, return its index. */
+int ir_add_rotor(ir_model *m);
+int ir_add_node(ir_model *m);
+int ir_add_station(ir_model *m);
+int ir_add_element(ir_model *m);
+int ir_add_disk(ir_model *m);
+int ir_add_bearing(ir_model *m);
+int ir_add_analysis(ir_model *m);
+char *ir_strdup(const char *s);
+
+/* Number of local DOFs per shaft node for a DOF set (4, 5 or 6). */
+int ir_dofs_per_node(ir_dofset s);
+const char *ir_dofset_name(ir_dofset s);
+const char *ir_local_dof_name(int local);
+
+/* Rotor speeds when the reference rotor `ref` runs at `speed` (rad/s):
+   fills speeds[nrotors].  Rotors not following `ref` keep their design speed. */
+void ir_rotor_speeds(const ir_model *m, int ref, double speed, double *speeds);
+
+/* Find a station by rotor and name; −1 if absent. */
+int ir_find_station(const ir_model *m, int rotor, const char *name);
+
+/* Write the model as JSON. */
+void ir_write_json(const ir_model *m, FILE *out);
+
+#endif

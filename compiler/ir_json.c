@@ -1,0 +1,209 @@
+/*
+ * ir_json.c — the IR as JSON (`whirl ir model.rotor`): exactly what the
+ * front end understood, in SI units.
+ */
+#include "ir.h"
+
+#include "../runtime/io/json.h"
+
+#include <math.h>
+
+static const char *node_kind(ir_node_kind k)
+{
+    return k == IR_NODE_SHAFT ? "shaft" : k == IR_NODE_RIGID ? "rigid" : "pedestal";
+}
+
+static void src(jw *w, ir_src s)
+{
+    if (s.line > 0) jw_int(w, "line", s.line);
+}
+
+static void write_rotors(jw *w, const ir_model *m)
+{
+    jw_array(w, "rotors");
+    for (int i = 0; i < m->nrotors; i++) {
+        const ir_rotor *r = &m->rotors[i];
+        jw_object(w, NULL);
+        jw_string(w, "name", r->name);
+        jw_string(w, "kind", r->rigid ? "rigid" : "flexible");
+        jw_number(w, "origin_m", r->origin);
+        jw_number(w, "length_m", r->length);
+        jw_number(w, "speed_rad_s", r->speed);
+        jw_number(w, "speed_rpm", r->speed * 30.0 / M_PI);
+        if (r->speed_of >= 0) {
+            jw_string(w, "follows", m->rotors[r->speed_of].name);
+            jw_number(w, "ratio", r->speed_ratio);
+            jw_number(w, "offset_rad_s", r->speed_offset);
+        }
+        jw_int(w, "first_node", r->first_node);
+        jw_int(w, "nodes", r->nnodes);
+        jw_number(w, "mass_kg", r->mass);
+        src(w, r->src);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void write_nodes(jw *w, const ir_model *m)
+{
+    jw_array(w, "nodes");
+    for (int i = 0; i < m->nnodes; i++) {
+        const ir_node *n = &m->nodes[i];
+        jw_object(w, NULL);
+        jw_int(w, "index", i);
+        jw_string(w, "kind", node_kind(n->kind));
+        if (n->rotor >= 0) jw_string(w, "rotor", m->rotors[n->rotor].name);
+        jw_number(w, "z_m", n->z);
+        jw_object(w, "dofs");
+        for (int k = 0; k < IR_NLOCAL; k++)
+            if (n->dof[k] >= 0) jw_int(w, ir_local_dof_name(k), n->dof[k]);
+        jw_end(w);
+        if (n->fixed) {
+            jw_array_inline(w, "held");
+            for (int k = 0; k < IR_NLOCAL; k++)
+                if (n->fixed & 1u << k) jw_string(w, NULL, ir_local_dof_name(k));
+            jw_end(w);
+        }
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void write_elements(jw *w, const ir_model *m)
+{
+    jw_array(w, "shaft_elements");
+    for (int i = 0; i < m->nelements; i++) {
+        const ir_shaft_element *e = &m->elements[i];
+        jw_object(w, NULL);
+        jw_string(w, "rotor", m->rotors[e->rotor].name);
+        jw_int(w, "node1", e->node1);
+        jw_int(w, "node2", e->node2);
+        jw_int(w, "section", e->section);
+        jw_number(w, "length_m", e->length);
+        jw_number(w, "od_m", e->od);
+        jw_number(w, "id_m", e->id);
+        jw_number(w, "density_kg_m3", e->density);
+        jw_number(w, "E_Pa", e->E);
+        jw_number(w, "G_Pa", e->G);
+        src(w, e->src);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void write_disks(jw *w, const ir_model *m)
+{
+    jw_array(w, "disks");
+    for (int i = 0; i < m->ndisks; i++) {
+        const ir_disk *d = &m->disks[i];
+        jw_object(w, NULL);
+        jw_string(w, "name", d->name);
+        jw_string(w, "rotor", m->rotors[d->rotor].name);
+        jw_int(w, "node", d->node);
+        jw_number(w, "mass_kg", d->mass);
+        jw_number(w, "Id_kg_m2", d->Id);
+        jw_number(w, "Ip_kg_m2", d->Ip);
+        jw_number(w, "unbalance_kg_m", d->unbalance);
+        jw_number(w, "phase_rad", d->phase);
+        src(w, d->src);
+        jw_end(w);
+    }
+    jw_end(w);
+    jw_array(w, "stations");
+    for (int i = 0; i < m->nstations; i++) {
+        const ir_station *s = &m->stations[i];
+        jw_object(w, NULL);
+        jw_string(w, "name", s->name);
+        jw_string(w, "rotor", m->rotors[s->rotor].name);
+        jw_int(w, "node", s->node);
+        jw_number(w, "z_m", s->z);
+        jw_number(w, "offset_m", s->offset);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void write_coeffs(jw *w, const char *key, const double *v, int n)
+{
+    jw_array_inline(w, key);
+    for (int i = 0; i < n; i++) jw_number(w, NULL, v[i]);
+    jw_end(w);
+}
+
+static void write_bearings(jw *w, const ir_model *m)
+{
+    jw_array(w, "bearings");
+    for (int i = 0; i < m->nbearings; i++) {
+        const ir_bearing *b = &m->bearings[i];
+        jw_object(w, NULL);
+        jw_string(w, "name", b->name);
+        jw_int(w, "node_a", b->node_a);
+        jw_number(w, "offset_a_m", b->offset_a);
+        if (b->node_b >= 0) {
+            jw_int(w, "node_b", b->node_b);
+            jw_number(w, "offset_b_m", b->offset_b);
+        } else {
+            jw_string(w, "to", b->pedestal_node >= 0 ? "pedestal" : "ground");
+        }
+        if (b->rigid) jw_bool(w, "rigid", 1);
+        write_coeffs(w, "k_N_m", b->k, 4);
+        write_coeffs(w, "c_N_s_m", b->c, 4);
+        jw_number(w, "kzz_N_m", b->kzz);
+        jw_number(w, "czz_N_s_m", b->czz);
+        if (b->pedestal_node >= 0) {
+            jw_object(w, "pedestal");
+            jw_int(w, "node", b->pedestal_node);
+            jw_number(w, "mass_kg", b->ped_mass);
+            write_coeffs(w, "k_N_m", b->ped_k, 2);
+            write_coeffs(w, "c_N_s_m", b->ped_c, 2);
+            jw_end(w);
+        }
+        src(w, b->src);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void write_analyses(jw *w, const ir_model *m)
+{
+    jw_array(w, "analyses");
+    for (int i = 0; i < m->nanalyses; i++) {
+        const ir_analysis *a = &m->analyses[i];
+        jw_object(w, NULL);
+        jw_string(w, "kind", a->kind == IR_ANALYSIS_MODES ? "modes" : "campbell");
+        jw_string(w, "reference", m->rotors[a->reference].name);
+        if (a->kind == IR_ANALYSIS_MODES) {
+            jw_number(w, "speed_rad_s", a->speed);
+        } else {
+            jw_number(w, "from_rad_s", a->speed_from);
+            jw_number(w, "to_rad_s", a->speed_to);
+            jw_number(w, "step_rad_s", a->speed_step);
+        }
+        jw_int(w, "modes", a->nmodes);
+        src(w, a->src);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+void ir_write_json(const ir_model *m, FILE *out)
+{
+    jw w;
+    jw_init(&w, out);
+    jw_object(&w, NULL);
+    jw_string(&w, "whirl_version", WHIRL_VERSION);
+    jw_string(&w, "source", m->source);
+    jw_string(&w, "model_hash", m->hash);
+    jw_string(&w, "dofs", ir_dofset_name(m->dofset));
+    jw_int(&w, "ndof", m->ndof);
+    jw_int(&w, "half_bandwidth", m->half_bandwidth);
+    jw_string(&w, "reference", m->nrotors ? m->rotors[m->reference].name : NULL);
+    write_rotors(&w, m);
+    write_nodes(&w, m);
+    write_elements(&w, m);
+    write_disks(&w, m);
+    write_bearings(&w, m);
+    write_analyses(&w, m);
+    jw_end(&w);
+    jw_finish(&w);
+}

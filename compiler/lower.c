@@ -1,0 +1,252 @@
+/*
+ * lower.c — meshing shafts and resolving places into nodes.
+ */
+#include "lower.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Positions closer than this are one node. */
+#define SNAP 1e-9
+
+typedef struct zlist {
+    double *z;
+    int n, cap;
+} zlist;
+
+static void zpush(zlist *l, double z)
+{
+    if (l->n == l->cap) {
+        l->cap = l->cap ? l->cap * 2 : 32;
+        l->z = realloc(l->z, (size_t)l->cap * sizeof *l->z);
+        if (!l->z) abort();
+    }
+    l->z[l->n++] = z;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* Axial positions of the nodes of a flexible rotor: section ends, equal
+   subdivisions, and every place something is attached. */
+static void shaft_breakpoints(const model *m, int ri, zlist *out)
+{
+    const m_rotor *r = &m->rotors[ri];
+    double z0 = 0;
+    zpush(out, 0.0);
+    for (int s = 0; s < r->nsections; s++) {
+        const m_section *sec = &r->sections[s];
+        for (int k = 1; k <= sec->elements; k++) zpush(out, z0 + sec->length * k / sec->elements);
+        z0 += sec->length;
+    }
+    for (int p = 0; p < r->npoints; p++) zpush(out, r->points[p].z);
+    for (int b = 0; b < m->nbearings; b++) {
+        const m_bearing *br = &m->bearings[b];
+        if (br->a.rotor == ri) zpush(out, br->a.z);
+        if (br->has_b && br->b.rotor == ri) zpush(out, br->b.z);
+    }
+    qsort(out->z, (size_t)out->n, sizeof *out->z, cmp_double);
+    int w = 0;
+    for (int i = 0; i < out->n; i++) {
+        double z = fmin(fmax(out->z[i], 0.0), r->length);
+        if (w > 0 && z - out->z[w - 1] <= SNAP) continue;
+        out->z[w++] = z;
+    }
+    out->n = w;
+}
+
+/* The section holding axial position z (the midpoint of an element). */
+static int section_at(const m_rotor *r, double z)
+{
+    double z0 = 0;
+    for (int s = 0; s < r->nsections; s++) {
+        z0 += r->sections[s].length;
+        if (z < z0) return s;
+    }
+    return r->nsections - 1;
+}
+
+static void lower_shaft(const model *m, int ri, ir_model *ir)
+{
+    const m_rotor *r = &m->rotors[ri];
+    zlist zl = {0};
+    shaft_breakpoints(m, ri, &zl);
+    int first = ir->nnodes;
+    for (int i = 0; i < zl.n; i++) {
+        int n = ir_add_node(ir);
+        ir->nodes[n].kind = IR_NODE_SHAFT;
+        ir->nodes[n].rotor = ri;
+        ir->nodes[n].z = zl.z[i];
+    }
+    for (int i = 0; i + 1 < zl.n; i++) {
+        int s = section_at(r, 0.5 * (zl.z[i] + zl.z[i + 1]));
+        const m_section *sec = &r->sections[s];
+        const m_material *mat = &m->materials[sec->material];
+        int e = ir_add_element(ir);
+        ir_shaft_element *el = &ir->elements[e];
+        el->rotor = ri;
+        el->node1 = first + i;
+        el->node2 = first + i + 1;
+        el->section = s;
+        el->length = zl.z[i + 1] - zl.z[i];
+        el->od = sec->od;
+        el->id = sec->id;
+        el->density = mat->density;
+        el->E = mat->E;
+        el->G = mat->G;
+        el->src.line = sec->loc.line;
+        el->src.col = sec->loc.col;
+        ir->rotors[ri].mass += mat->density * M_PI / 4 * (sec->od * sec->od - sec->id * sec->id) *
+                               el->length;
+    }
+    ir->rotors[ri].first_node = first;
+    ir->rotors[ri].nnodes = zl.n;
+    free(zl.z);
+}
+
+/* Node of rotor ri at local position z, and the offset from it. */
+static int node_at(const ir_model *ir, int ri, double z, double *offset)
+{
+    const ir_rotor *r = &ir->rotors[ri];
+    if (r->rigid) {
+        *offset = z - ir->nodes[r->first_node].z;
+        return r->first_node;
+    }
+    int best = r->first_node;
+    for (int n = r->first_node; n < r->first_node + r->nnodes; n++)
+        if (fabs(ir->nodes[n].z - z) < fabs(ir->nodes[best].z - z)) best = n;
+    *offset = 0.0;
+    return best;
+}
+
+static ir_src src_of(ast_loc l)
+{
+    ir_src s = {l.line, l.col};
+    return s;
+}
+
+static void add_disk(ir_model *ir, int ri, int node, const char *name, ast_loc loc, double mass,
+                     double Id, double Ip, double me, double phase)
+{
+    int d = ir_add_disk(ir);
+    ir_disk *dk = &ir->disks[d];
+    dk->name = ir_strdup(name);
+    dk->src = src_of(loc);
+    dk->rotor = ri;
+    dk->node = node;
+    dk->mass = mass;
+    dk->Id = Id;
+    dk->Ip = Ip;
+    dk->unbalance = me;
+    dk->phase = phase;
+    ir->rotors[ri].mass += mass;
+}
+
+static void lower_rotor(const model *m, int ri, ir_model *ir)
+{
+    const m_rotor *r = &m->rotors[ri];
+    int k = ir_add_rotor(ir);
+    ir_rotor *ro = &ir->rotors[k];
+    ro->name = ir_strdup(r->name);
+    ro->src = src_of(r->loc);
+    ro->rigid = r->rigid;
+    ro->origin = r->origin;
+    ro->length = r->length;
+    ro->speed = r->speed;
+    ro->speed_of = r->speed_of;
+    ro->speed_ratio = r->speed_ratio;
+    ro->speed_offset = r->speed_offset;
+    if (r->rigid) {
+        int n = ir_add_node(ir);
+        ir->nodes[n].kind = IR_NODE_RIGID;
+        ir->nodes[n].rotor = ri;
+        ir->nodes[n].z = r->cg;
+        ir->rotors[ri].first_node = n;
+        ir->rotors[ri].nnodes = 1;
+        add_disk(ir, ri, n, r->name, r->body_loc, r->mass, r->Id, r->Ip, r->unbalance, r->phase);
+    } else {
+        lower_shaft(m, ri, ir);
+    }
+    for (int p = 0; p < r->npoints; p++) {
+        const m_point *pt = &r->points[p];
+        double off;
+        int node = node_at(ir, ri, pt->z, &off);
+        int s = ir_add_station(ir);
+        ir->stations[s].name = ir_strdup(pt->name);
+        ir->stations[s].rotor = ri;
+        ir->stations[s].node = node;
+        ir->stations[s].z = pt->z;
+        ir->stations[s].offset = off;
+        if (pt->kind != M_STATION)
+            add_disk(ir, ri, node, pt->name, pt->loc, pt->mass, pt->Id, pt->Ip, pt->unbalance,
+                     pt->phase);
+    }
+}
+
+static void lower_bearing(const m_bearing *b, ir_model *ir)
+{
+    int i = ir_add_bearing(ir);
+    ir_bearing *ib = &ir->bearings[i];
+    ib->name = ir_strdup(b->name);
+    ib->src = src_of(b->loc);
+    ib->node_a = node_at(ir, b->a.rotor, b->a.z, &ib->offset_a);
+    if (b->has_b) ib->node_b = node_at(ir, b->b.rotor, b->b.z, &ib->offset_b);
+    memcpy(ib->k, b->k, sizeof ib->k);
+    memcpy(ib->c, b->c, sizeof ib->c);
+    ib->kzz = b->kzz;
+    ib->czz = b->czz;
+    ib->rigid = b->rigid;
+    if (b->rigid) ir->nodes[ib->node_a].fixed |= 1u << IR_UX | 1u << IR_UY;
+    if (b->has_pedestal) {
+        int n = ir_add_node(ir);
+        ir->nodes[n].kind = IR_NODE_PEDESTAL;
+        ir->nodes[n].rotor = -1;
+        ir->nodes[n].z = b->a.z;
+        ib = &ir->bearings[i];
+        ib->pedestal_node = n;
+        ib->ped_mass = b->ped_mass;
+        memcpy(ib->ped_k, b->ped_k, sizeof ib->ped_k);
+        memcpy(ib->ped_c, b->ped_c, sizeof ib->ped_c);
+    }
+}
+
+static void lower_analyses(const model *m, ir_model *ir)
+{
+    for (int i = 0; i < m->nanalyses; i++) {
+        const m_analysis *a = &m->analyses[i];
+        int k = ir_add_analysis(ir);
+        ir_analysis *ia = &ir->analyses[k];
+        ia->kind = a->kind;
+        ia->src = src_of(a->loc);
+        ia->reference = a->reference >= 0 ? a->reference : ir->reference;
+        ia->speed = a->has_speed ? a->speed : ir->rotors[ia->reference].speed;
+        ia->speed_from = a->from;
+        ia->speed_to = a->to;
+        ia->speed_step = a->step;
+        ia->nmodes = a->nmodes;
+    }
+}
+
+ir_model *lower_model(const model *m, const char *source)
+{
+    ir_model *ir = ir_create();
+    if (!ir) abort();
+    ir->source = ir_strdup(source);
+    ir->dofset = m->dofset;
+    for (int r = 0; r < m->nrotors; r++) lower_rotor(m, r, ir);
+    /* rotors must be laid out before bearings: nodes of a rotor are contiguous */
+    for (int b = 0; b < m->nbearings; b++) lower_bearing(&m->bearings[b], ir);
+    ir->reference = 0;
+    for (int r = 0; r < ir->nrotors; r++)
+        if (ir->rotors[r].speed_of < 0) {
+            ir->reference = r;
+            break;
+        }
+    lower_analyses(m, ir);
+    lower_number_dofs(ir);
+    return ir;
+}

@@ -1,0 +1,97 @@
+/*
+ * model.h — the checked model: what the checker understood, in SI, with
+ * source locations.  Internal to the compiler: check.c fills it, lower.c
+ * turns it into the IR (mesh, nodes, DOF numbers).
+ */
+#ifndef WHIRL_MODEL_H
+#define WHIRL_MODEL_H
+
+#include "../grammar/ast.h"
+#include "ir.h"
+
+typedef struct m_material {
+    const char *name;
+    ast_loc loc;
+    double density, E, G; /* kg/m^3, Pa, Pa */
+} m_material;
+
+typedef struct m_section {
+    ast_loc loc;
+    double length, od, id; /* m */
+    int material;          /* index into model.materials */
+    int elements;          /* number of equal elements (before station splits) */
+} m_section;
+
+typedef enum m_point_kind { M_DISK, M_MASS, M_STATION } m_point_kind;
+
+/* Something at an axial position of a rotor: a disk, a point mass, a station. */
+typedef struct m_point {
+    m_point_kind kind;
+    const char *name;
+    ast_loc loc;
+    double z;            /* rotor-local, m */
+    double mass, Id, Ip; /* disks and masses */
+    double unbalance, phase;
+} m_point;
+
+typedef struct m_rotor {
+    const char *name;
+    ast_loc loc;
+    int rigid;
+    double origin;
+    double speed;        /* design, rad/s */
+    int speed_of;        /* −1 if independent */
+    double speed_ratio, speed_offset;
+    /* flexible: sections in order from the left end (z = 0) */
+    m_section *sections;
+    int nsections;
+    double length;
+    /* rigid: body properties, cg position */
+    double mass, Id, Ip, cg, unbalance, phase;
+    ast_loc body_loc;
+    m_point *points;
+    int npoints;
+} m_rotor;
+
+/* A place on a rotor: `LP:330 mm` or `LP.LPC`. */
+typedef struct m_place {
+    int rotor;
+    double z;
+    ast_loc loc;
+} m_place;
+
+typedef struct m_bearing {
+    const char *name;
+    ast_loc loc;
+    m_place a, b;
+    int has_b;
+    double k[4], c[4], kzz, czz;
+    int has_pedestal;
+    double ped_mass, ped_k[2], ped_c[2];
+    int rigid; /* x = y = 0 at the station: a constraint, not a spring */
+} m_bearing;
+
+typedef struct m_analysis {
+    ir_analysis_kind kind;
+    ast_loc loc;
+    int reference;
+    int has_speed;
+    double speed, from, to, step;
+    int nmodes;
+} m_analysis;
+
+typedef struct model {
+    ir_dofset dofset;
+    m_material *materials;
+    int nmaterials;
+    m_rotor *rotors;
+    int nrotors;
+    m_bearing *bearings;
+    int nbearings;
+    m_analysis *analyses;
+    int nanalyses;
+} model;
+
+void model_free(model *m);
+
+#endif

@@ -1,0 +1,160 @@
+/*
+ * sema.h — internals shared by the checker's files: the checker context,
+ * the symbol table, expression evaluation and field access helpers.
+ * Not a public interface; compiler/check.h is.
+ */
+#ifndef WHIRL_SEMA_H
+#define WHIRL_SEMA_H
+
+#include "../grammar/ast.h"
+#include "diag.h"
+#include "model.h"
+#include "units.h"
+
+#include <stdbool.h>
+
+typedef enum sym_kind {
+    SYM_PARAM,
+    SYM_MATERIAL,
+    SYM_ROTOR,
+    SYM_BEARING,
+} sym_kind;
+
+typedef struct sym {
+    const char *name;
+    sym_kind kind;
+    ast_stmt *stmt;
+    int index; /* position in the model array of its kind, once checked */
+} sym;
+
+/* Memo of one evaluated expression (params and fields are evaluated once). */
+typedef struct memo {
+    const ast_expr *key;
+    int state; /* MEMO_VISITING, MEMO_DONE, MEMO_FAILED */
+    double value;
+    unit_dim dim;
+} memo;
+
+/* Open-addressing table keyed by expression pointer; cap is a power of two. */
+typedef struct memo_table {
+    memo *slots;
+    int n, cap;
+} memo_table;
+
+/* Parameter overrides given from outside the file (CLI, scripts). */
+typedef struct check_override {
+    const char *name;
+    double value; /* SI */
+    unit_dim dim;
+    int used;
+} check_override;
+
+typedef struct chk {
+    ast_file *file;
+    diag_ctx *diag;
+    sym *syms;
+    int nsyms, capsyms;
+    memo_table values;  /* params and fields evaluated so far */
+    memo_table scratch; /* speed probing and dependency walks */
+    memo_table *memo;   /* the table in use */
+    int quiet; /* evaluate without reporting (speed probing) */
+    const ast_expr *override_expr; /* evaluate this expression as override_value */
+    double override_value;
+    check_override *overrides;
+    int noverrides;
+    model *m;
+} chk;
+
+/* A value as evaluated: SI number and dimension. */
+typedef struct value {
+    double v;
+    unit_dim dim;
+    bool ok;
+} value;
+
+/* --- symbols (check.c) --- */
+sym *sym_find(chk *c, const char *name);
+const char *sym_kind_name(sym_kind k);
+
+/* --- evaluation (eval.c) --- */
+void memo_clear(memo_table *t);
+void memo_free(memo_table *t);
+/* True if this expression was evaluated before and failed (already reported). */
+bool memo_failed(chk *c, const ast_expr *e);
+/* Report an error unless the checker is probing quietly. */
+#define CHK_ERROR(c, loc, ...)                                                                     \
+    do {                                                                                           \
+        if (!(c)->quiet) diag_error((c)->diag, (loc), __VA_ARGS__);                                \
+    } while (0)
+value eval_expr(chk *c, const ast_expr *e);
+/* Evaluate and require a dimension given as a unit string ("N/m"; NULL:
+   dimensionless).  `what` names the field in messages. */
+bool eval_as(chk *c, const ast_expr *e, const char *unit, const char *what, double *out);
+/* Value of a field statement inside a block: `speed` of rotor LP. */
+ast_stmt *block_field(const ast_stmt *block, const char *name);
+/* Rotors whose `speed` the expression depends on (directly or through
+   params and fields).  Writes up to `max` rotor symbol pointers. */
+int speed_dependencies(chk *c, const ast_expr *e, sym **out, int max);
+
+/* --- fields of a block and pairs of a statement (fields.c) --- */
+enum {
+    FLD_REQUIRED = 1,
+    FLD_POSITIVE = 2, /* > 0 */
+    FLD_NONNEG = 4,   /* >= 0 */
+};
+
+typedef struct fieldset {
+    chk *c;
+    const ast_stmt *block; /* the statement whose body holds the fields */
+    const char *what;      /* "material 'steel'" for messages */
+    const char *known[48]; /* field names asked for (for did-you-mean) */
+    int nknown;
+    unsigned char *used;   /* per body statement */
+} fieldset;
+
+void fields_begin(fieldset *fs, chk *c, const ast_stmt *block, const char *what);
+/* Unknown fields are reported here; releases the fieldset. */
+void fields_end(fieldset *fs);
+/* The one body statement with this head (duplicates reported), or NULL. */
+const ast_stmt *field_stmt(fieldset *fs, const char *name);
+/* Mark a sub-block kind as known (handled by the caller's own loop). */
+void field_known(fieldset *fs, const char *name);
+bool field_number(fieldset *fs, const char *name, const char *unit, unsigned flags, double *out);
+bool field_int(fieldset *fs, const char *name, int lo, int hi, unsigned flags, int *out);
+/* A bare name value (`material steel;`); returns it and its location. */
+const char *field_name(fieldset *fs, const char *name, unsigned flags, ast_loc *loc);
+/* The statement must be `name value;` with no pairs and no body. */
+bool stmt_plain(chk *c, const ast_stmt *s);
+
+typedef struct pairset {
+    chk *c;
+    const ast_stmt *stmt;
+    unsigned char used[32];
+    const char *known[16];
+    int nknown;
+} pairset;
+
+void pairs_begin(pairset *ps, chk *c, const ast_stmt *s);
+void pairs_end(pairset *ps);
+const ast_expr *pair_value(pairset *ps, const char *key);
+bool pair_number(pairset *ps, const char *key, const char *unit, unsigned flags, double *out);
+
+/* Range checks with a message naming the field and the value. */
+bool check_range(chk *c, ast_loc loc, const char *what, double v, unsigned flags,
+                 const char *unit);
+/* "did you mean" suggestion among candidates, or NULL. */
+const char *suggest(const char *word, const char *const *cands, int n);
+
+/* --- statement checkers --- */
+void check_material(chk *c, const ast_stmt *s);
+void check_rotor(chk *c, const ast_stmt *s, sym *y);
+void check_rigid(chk *c, const ast_stmt *s, sym *y);
+void check_rotor_speeds(chk *c);
+void check_bearing(chk *c, const ast_stmt *s);
+void check_analysis(chk *c, const ast_stmt *s);
+bool check_place(chk *c, const ast_expr *e, const char *what, m_place *out);
+
+/* Format a length for messages: "330 mm". */
+const char *fmt_length(double metres, char *buf, int size);
+
+#endif

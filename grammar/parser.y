@@ -1,0 +1,291 @@
+/*
+ * parser.y — the grammar of the .rotor language (see docs/language.md).
+ *
+ *   file      = { statement } ;
+ *   statement = "param" NAME "=" expr ";"
+ *             | WORD [ value { WORD value } ] ( ";" | "{" { statement } "}" ) ;
+ *   value     = item { "," item } ;
+ *   item      = expr | expr ".." expr | NAME ":" expr ;
+ *   expr      = arithmetic over numbers (with units), names, paths, calls.
+ *
+ * The parser builds the tree only; meaning is checked in compiler/check.c.
+ */
+%define api.pure full
+%define api.prefix {whirl_yy}
+%define parse.error custom
+%locations
+%param {void *scanner}
+%parse-param {parse_state *ps}
+
+%code requires {
+#include "ast.h"
+#include "parse.h"
+#define WHIRL_YYLTYPE ast_loc
+#define WHIRL_YYLTYPE_IS_DECLARED 1
+#define WHIRL_YYLTYPE_IS_TRIVIAL 1
+#define YYMAXDEPTH 2000
+#define YYLOCATION_PRINT(File, Loc) ((void)0)
+}
+
+%code provides {
+int whirl_yylex(WHIRL_YYSTYPE *lval, WHIRL_YYLTYPE *loc, void *scanner);
+}
+
+%code {
+#include <string.h>
+
+#define YYLLOC_DEFAULT(Cur, Rhs, N)                                                             \
+    do {                                                                                        \
+        if (N) {                                                                                \
+            (Cur).line = YYRHSLOC(Rhs, 1).line;                                                 \
+            (Cur).col = YYRHSLOC(Rhs, 1).col;                                                   \
+            (Cur).end_line = YYRHSLOC(Rhs, N).end_line;                                         \
+            (Cur).end_col = YYRHSLOC(Rhs, N).end_col;                                           \
+        } else {                                                                                \
+            (Cur).line = (Cur).end_line = YYRHSLOC(Rhs, 0).end_line;                            \
+            (Cur).col = (Cur).end_col = YYRHSLOC(Rhs, 0).end_col;                               \
+        }                                                                                       \
+    } while (0)
+
+static void whirl_yyerror(ast_loc *loc, void *scanner, parse_state *ps, const char *msg)
+{
+    (void)scanner;
+    if (strcmp(msg, "memory exhausted") == 0)
+        diag_error(ps->diag, *loc, "nesting is too deep (more than %d levels)", YYMAXDEPTH / 4);
+    else
+        diag_error(ps->diag, *loc, "%s", msg);
+}
+
+static ast_expr *path_new(parse_state *ps, const char *name, ast_loc loc)
+{
+    ast_expr *e = ast_expr_new(ps->file, AST_PATH, loc);
+    e->path = ast_alloc(ps->file, sizeof *e->path);
+    e->path[0] = name;
+    e->npath = 1;
+    return e;
+}
+
+static ast_expr *path_extend(parse_state *ps, ast_expr *p, const char *name, ast_loc loc)
+{
+    const char **np = ast_alloc(ps->file, (size_t)(p->npath + 1) * sizeof *np);
+    memcpy(np, p->path, (size_t)p->npath * sizeof *np);
+    np[p->npath] = name;
+    p->path = np;
+    p->npath++;
+    p->loc = ast_span(p->loc, loc);
+    return p;
+}
+
+static ast_expr *list_of(parse_state *ps, ast_vec *v, ast_loc loc)
+{
+    ast_expr *e = ast_expr_new(ps->file, AST_LIST, loc);
+    e->items = (ast_expr **)v->v;
+    e->nitems = v->n;
+    return e;
+}
+
+static ast_stmt *stmt_new(parse_state *ps, const char *head, ast_loc head_loc)
+{
+    ast_stmt *s = ast_alloc(ps->file, sizeof *s);
+    s->head = head;
+    s->head_loc = head_loc;
+    s->loc = head_loc;
+    return s;
+}
+
+static void stmt_set_body(ast_stmt *s, ast_vec *body)
+{
+    s->has_body = 1;
+    s->body = (ast_stmt **)body->v;
+    s->nbody = body->n;
+}
+
+static void stmt_set_pairs(parse_state *ps, ast_stmt *s, ast_vec *pairs)
+{
+    s->npairs = pairs->n;
+    if (!pairs->n) return;
+    s->pairs = ast_alloc(ps->file, (size_t)pairs->n * sizeof *s->pairs);
+    for (int i = 0; i < pairs->n; i++) s->pairs[i] = *(ast_pair *)pairs->v[i];
+}
+}
+
+%union {
+    ast_expr *expr;
+    const char *str;
+    ast_stmt *stmt;
+    ast_vec vec;
+}
+
+%token <expr> NUMBER "number"
+%token <str> IDENT "name"
+%token <str> STRING "string"
+%token PARAM "'param'"
+%token DOTDOT "'..'"
+
+%type <expr> expr primary path item value
+%type <stmt> statement
+%type <vec> statements items args arglist pairs body
+
+%left '+' '-'
+%left '*' '/'
+%precedence NEG
+%right '^'
+
+%%
+
+file
+    : statements                    { ps->top = $1; }
+    ;
+
+statements
+    : %empty                        { memset(&$$, 0, sizeof $$); }
+    | statements statement          { $$ = $1; if ($2) ast_vec_push(ps->file, &$$, $2); }
+    ;
+
+statement
+    : PARAM IDENT '=' expr ';'      {
+          $$ = stmt_new(ps, "param", @1);
+          $$->is_param = 1;
+          $$->param_name = $2;
+          $$->param_name_loc = @2;
+          $$->value = $4;
+          $$->loc = @$;
+      }
+    | IDENT ';'                     { $$ = stmt_new(ps, $1, @1); $$->loc = @$; }
+    | IDENT body                    { $$ = stmt_new(ps, $1, @1); stmt_set_body($$, &$2); $$->loc = @$; }
+    | IDENT value pairs ';'         {
+          $$ = stmt_new(ps, $1, @1);
+          $$->value = $2;
+          stmt_set_pairs(ps, $$, &$3);
+          $$->loc = @$;
+      }
+    | IDENT value pairs body        {
+          $$ = stmt_new(ps, $1, @1);
+          $$->value = $2;
+          stmt_set_pairs(ps, $$, &$3);
+          stmt_set_body($$, &$4);
+          $$->loc = @$;
+      }
+    | error ';'                     { $$ = NULL; yyerrok; }
+    ;
+
+/* A block; after an error inside it, recovery resumes at its own '}'. */
+body
+    : '{' statements '}'            { $$ = $2; }
+    | '{' statements error '}'      { $$ = $2; yyerrok; }
+    ;
+
+pairs
+    : %empty                        { memset(&$$, 0, sizeof $$); }
+    | pairs IDENT value             {
+          $$ = $1;
+          ast_pair *pr = ast_alloc(ps->file, sizeof *pr);
+          pr->key = $2;
+          pr->key_loc = @2;
+          pr->value = $3;
+          ast_vec_push(ps->file, &$$, pr);
+      }
+    ;
+
+value
+    : items                         { $$ = $1.n == 1 ? (ast_expr *)$1.v[0] : list_of(ps, &$1, @$); }
+    ;
+
+items
+    : item                          { memset(&$$, 0, sizeof $$); ast_vec_push(ps->file, &$$, $1); }
+    | items ',' item                { $$ = $1; ast_vec_push(ps->file, &$$, $3); }
+    ;
+
+item
+    : expr                          { $$ = $1; }
+    | expr DOTDOT expr              { $$ = ast_binary(ps->file, AST_RANGE, $1, $3); }
+    | IDENT ':' expr                {
+          $$ = ast_expr_new(ps->file, AST_PLACE, @$);
+          $$->path = ast_alloc(ps->file, sizeof *$$->path);
+          $$->path[0] = $1;
+          $$->npath = 1;
+          $$->b = $3;
+      }
+    ;
+
+expr
+    : primary                       { $$ = $1; }
+    | expr '+' expr                 { $$ = ast_binary(ps->file, AST_ADD, $1, $3); }
+    | expr '-' expr                 { $$ = ast_binary(ps->file, AST_SUB, $1, $3); }
+    | expr '*' expr                 { $$ = ast_binary(ps->file, AST_MUL, $1, $3); }
+    | expr '/' expr                 { $$ = ast_binary(ps->file, AST_DIV, $1, $3); }
+    | expr '^' expr                 { $$ = ast_binary(ps->file, AST_POW, $1, $3); }
+    | '-' expr %prec NEG            { $$ = ast_expr_new(ps->file, AST_NEG, @$); $$->a = $2; }
+    | '+' expr %prec NEG            { $$ = $2; $$->loc = @$; }
+    ;
+
+primary
+    : NUMBER                        { $$ = $1; }
+    | STRING                        {
+          $$ = ast_expr_new(ps->file, AST_STRING, @$);
+          $$->text = $1;
+      }
+    | path                          { $$ = $1; }
+    | path '(' args ')'             {
+          $$ = $1;
+          $$->kind = AST_CALL;
+          $$->items = (ast_expr **)$3.v;
+          $$->nitems = $3.n;
+          $$->loc = @$;
+      }
+    | '(' expr ')'                  { $$ = $2; $$->loc = @$; }
+    ;
+
+path
+    : IDENT                         { $$ = path_new(ps, $1, @1); }
+    | path '.' IDENT                { $$ = path_extend(ps, $1, $3, @3); }
+    ;
+
+args
+    : %empty                        { memset(&$$, 0, sizeof $$); }
+    | arglist                       { $$ = $1; }
+    ;
+
+arglist
+    : item                          { memset(&$$, 0, sizeof $$); ast_vec_push(ps->file, &$$, $1); }
+    | arglist ',' item              { $$ = $1; ast_vec_push(ps->file, &$$, $3); }
+    ;
+
+%%
+
+/* Token names as written above, without the quotes bison keeps. */
+static void token_name(yysymbol_kind_t sym, char *buf, size_t size)
+{
+    const char *n = yysymbol_name(sym);
+    size_t len = strlen(n);
+    if (len >= 2 && n[0] == '"' && n[len - 1] == '"') {
+        n++;
+        len -= 2;
+    }
+    if (sym == YYSYMBOL_YYEOF) {
+        n = "end of file";
+        len = strlen(n);
+    }
+    snprintf(buf, size, "%.*s", (int)len, n);
+}
+
+static int yyreport_syntax_error(const yypcontext_t *ctx, void *scanner, parse_state *ps)
+{
+    (void)scanner;
+    enum { MAXEXP = 6 };
+    yysymbol_kind_t expected[MAXEXP];
+    int n = yypcontext_expected_tokens(ctx, expected, MAXEXP);
+    char msg[512], name[64];
+    size_t at = 0;
+    token_name(yypcontext_token(ctx), name, sizeof name);
+    at += (size_t)snprintf(msg + at, sizeof msg - at, "unexpected %s", name);
+    if (n > 0 && n < MAXEXP) {
+        for (int i = 0; i < n && at < sizeof msg; i++) {
+            token_name(expected[i], name, sizeof name);
+            at += (size_t)snprintf(msg + at, sizeof msg - at, "%s%s",
+                                   i == 0 ? ", expected " : i == n - 1 ? " or " : ", ", name);
+        }
+    }
+    diag_error(ps->diag, *yypcontext_location(ctx), "%s", msg);
+    return 0;
+}

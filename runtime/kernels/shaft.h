@@ -1,0 +1,157 @@
+/*
+ * shaft.h — Timoshenko shaft element: mass, gyroscopic and stiffness matrices.
+ *
+ * Pure functions of the element's geometry and material; shared by the
+ * interpreter's assembly and the emitter (docs/physics.md §2).
+ *
+ * Formulation: the "interdependent interpolation" Timoshenko beam element
+ * (Friedman & Kosmatka 1993; Nelson 1980; Friswell et al. 2010, §5.4.3):
+ * cubic displacement and quadratic rotation shape functions that satisfy the
+ * homogeneous Timoshenko equations, so shear strain is constant along the
+ * element.  φ = 12 EI / (κ G A L²).  The matrices are the exact integrals
+ *     K  = ∫ EI Nβ'ᵀNβ' dz + ∫ κGA (Nw' − Nβ)ᵀ(Nw' − Nβ) dz
+ *     Mt = ∫ ρA NwᵀNw dz,   Mr = ∫ ρI NβᵀNβ dz,
+ *     G  = ∫ ρJ (RθᵀRψ − RψᵀRθ) dz      (J = 2I, per unit speed)
+ * evaluated by 4-point Gauss–Legendre quadrature, exact for these
+ * polynomials (degree ≤ 6).  Shear coefficient: Cowper (1966) for a
+ * hollow circular section.
+ *
+ * Element DOFs: (x1, y1, θx1, θy1, x2, y2, θx2, θy2) with θy = ∂x/∂z and
+ * θx = −∂y/∂z.  The x–z plane uses planar DOFs (x, θy), the y–z plane
+ * (y, −θx).  All matrices are row-major.
+ */
+#ifndef WHIRL_KERNEL_SHAFT_H
+#define WHIRL_KERNEL_SHAFT_H
+
+#include <math.h>
+#include <string.h>
+
+typedef struct shaft_props {
+    double L;           /* length, m */
+    double EI, kGA;     /* bending and shear rigidity */
+    double rhoA, rhoI;  /* mass and diametral inertia per length */
+    double GJ, EA;      /* torsional and axial rigidity */
+    double rhoJ;        /* polar inertia per length (= 2 ρI) */
+    double phi;         /* shear parameter 12EI/(κGAL²) */
+} shaft_props;
+
+static inline double shaft_area(double od, double id)
+{
+    return M_PI / 4.0 * (od * od - id * id);
+}
+
+static inline double shaft_second_moment(double od, double id)
+{
+    return M_PI / 64.0 * (od * od * od * od - id * id * id * id);
+}
+
+/* Cowper (1966), hollow circular section, m = id/od:
+   κ = 6(1+ν)(1+m²)² / ((7+6ν)(1+m²)² + (20+12ν)m²); solid: 6(1+ν)/(7+6ν). */
+static inline double shaft_cowper_kappa(double od, double id, double nu)
+{
+    double m = id / od, m2 = m * m, a = (1.0 + m2) * (1.0 + m2);
+    return 6.0 * (1.0 + nu) * a / ((7.0 + 6.0 * nu) * a + (20.0 + 12.0 * nu) * m2);
+}
+
+static inline shaft_props shaft_properties(double L, double od, double id, double rho, double E,
+                                           double G)
+{
+    shaft_props p;
+    double A = shaft_area(od, id), Ixx = shaft_second_moment(od, id);
+    double nu = E / (2.0 * G) - 1.0;
+    p.L = L;
+    p.EI = E * Ixx;
+    p.kGA = shaft_cowper_kappa(od, id, nu) * G * A;
+    p.rhoA = rho * A;
+    p.rhoI = rho * Ixx;
+    p.GJ = G * 2.0 * Ixx;
+    p.EA = E * A;
+    p.rhoJ = rho * 2.0 * Ixx;
+    p.phi = 12.0 * p.EI / (p.kGA * L * L);
+    return p;
+}
+
+/* Shape functions at ξ = z/L: displacement Nw, rotation Nβ, and their
+   z-derivatives, for planar DOFs (w1, β1, w2, β2). */
+static inline void shaft_shape(double xi, double L, double phi, double Nw[4], double Nb[4],
+                               double dNw[4], double dNb[4])
+{
+    double c = 1.0 / (1.0 + phi), x2 = xi * xi, x3 = x2 * xi;
+    Nw[0] = c * (1.0 - 3.0 * x2 + 2.0 * x3 + phi * (1.0 - xi));
+    Nw[1] = c * L * (xi - 2.0 * x2 + x3 + 0.5 * phi * (xi - x2));
+    Nw[2] = c * (3.0 * x2 - 2.0 * x3 + phi * xi);
+    Nw[3] = c * L * (-x2 + x3 + 0.5 * phi * (x2 - xi));
+    Nb[0] = c * 6.0 * (x2 - xi) / L;
+    Nb[1] = c * (1.0 - 4.0 * xi + 3.0 * x2 + phi * (1.0 - xi));
+    Nb[2] = -Nb[0];
+    Nb[3] = c * (-2.0 * xi + 3.0 * x2 + phi * xi);
+    dNw[0] = c * (-6.0 * xi + 6.0 * x2 - phi) / L;
+    dNw[1] = c * (1.0 - 4.0 * xi + 3.0 * x2 + 0.5 * phi * (1.0 - 2.0 * xi));
+    dNw[2] = -dNw[0];
+    dNw[3] = c * (-2.0 * xi + 3.0 * x2 + 0.5 * phi * (2.0 * xi - 1.0));
+    dNb[0] = c * 6.0 * (2.0 * xi - 1.0) / (L * L);
+    dNb[1] = c * (-4.0 + 6.0 * xi - phi) / L;
+    dNb[2] = -dNb[0];
+    dNb[3] = c * (-2.0 + 6.0 * xi + phi) / L;
+}
+
+/* Element matrices: M = Mt + Mr, G (gyroscopic, per rad/s of spin), K. */
+static inline void shaft_lateral_matrices(const shaft_props *p, double M[64], double G[64],
+                                          double K[64])
+{
+    static const double gx[4] = {-0.86113631159405258, -0.33998104358485626, 0.33998104358485626,
+                                 0.86113631159405258};
+    static const double gw[4] = {0.34785484513745385, 0.65214515486254614, 0.65214515486254614,
+                                 0.34785484513745385};
+    /* planar DOF j of the x–z plane is element DOF ix[j]; of the y–z plane iy[j], sign sy[j] */
+    static const int ix[4] = {0, 3, 4, 7}, iy[4] = {1, 2, 5, 6};
+    static const double sy[4] = {1.0, -1.0, 1.0, -1.0};
+    double L = p->L;
+    memset(M, 0, 64 * sizeof *M);
+    memset(G, 0, 64 * sizeof *G);
+    memset(K, 0, 64 * sizeof *K);
+    for (int q = 0; q < 4; q++) {
+        double xi = 0.5 * (1.0 + gx[q]), w = 0.5 * gw[q] * L;
+        double Nw[4], Nb[4], dNw[4], dNb[4], gam[4];
+        shaft_shape(xi, L, p->phi, Nw, Nb, dNw, dNb);
+        for (int j = 0; j < 4; j++) gam[j] = dNw[j] - Nb[j];
+        double Rpsi[8] = {0}, Rtheta[8] = {0}; /* θy and θx as rows over element DOFs */
+        for (int j = 0; j < 4; j++) {
+            Rpsi[ix[j]] = Nb[j];
+            Rtheta[iy[j]] = -sy[j] * Nb[j];
+        }
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++) {
+                double k = w * (p->EI * dNb[i] * dNb[j] + p->kGA * gam[i] * gam[j]);
+                double m = w * (p->rhoA * Nw[i] * Nw[j] + p->rhoI * Nb[i] * Nb[j]);
+                K[ix[i] * 8 + ix[j]] += k;
+                M[ix[i] * 8 + ix[j]] += m;
+                K[iy[i] * 8 + iy[j]] += sy[i] * sy[j] * k;
+                M[iy[i] * 8 + iy[j]] += sy[i] * sy[j] * m;
+            }
+        for (int i = 0; i < 8; i++)
+            for (int j = 0; j < 8; j++)
+                G[i * 8 + j] += w * p->rhoJ * (Rtheta[i] * Rpsi[j] - Rpsi[i] * Rtheta[j]);
+    }
+}
+
+/* Two-node bar in torsion (θz1, θz2) and in tension (z1, z2): consistent mass. */
+static inline void shaft_torsion_matrices(const shaft_props *p, double M[4], double K[4])
+{
+    double k = p->GJ / p->L, m = p->rhoJ * p->L / 6.0;
+    K[0] = K[3] = k;
+    K[1] = K[2] = -k;
+    M[0] = M[3] = 2.0 * m;
+    M[1] = M[2] = m;
+}
+
+static inline void shaft_axial_matrices(const shaft_props *p, double M[4], double K[4])
+{
+    double k = p->EA / p->L, m = p->rhoA * p->L / 6.0;
+    K[0] = K[3] = k;
+    K[1] = K[2] = -k;
+    M[0] = M[3] = 2.0 * m;
+    M[1] = M[2] = m;
+}
+
+#endif

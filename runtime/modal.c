@@ -1,0 +1,281 @@
+/*
+ * modal.c — from eigenpairs to modes: selection, normalisation, whirl.
+ */
+#include "modal.h"
+
+#include "eigen.h"
+#include "stability.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* |λ| below this fraction of the largest |λ| counts as a rigid-body mode:
+   round-off leaves free-body eigenvalues near sqrt(ε) |λ|max. */
+#define RIGID_FRACTION 1e-6
+
+const char *modal_whirl_name(modal_whirl w)
+{
+    switch (w) {
+    case WHIRL_FORWARD: return "forward";
+    case WHIRL_BACKWARD: return "backward";
+    case WHIRL_MIXED: return "mixed";
+    case WHIRL_PLANAR: return "planar";
+    case WHIRL_NONLATERAL: return "none";
+    }
+    return "?";
+}
+
+void modal_orbit(double complex X, double complex Y, double *rf, double *rb)
+{
+    *rf = 0.5 * cabs(X + I * Y);
+    *rb = 0.5 * cabs(X - I * Y);
+}
+
+double modal_mac(int n, const double complex *a, const double complex *b)
+{
+    double complex ab = 0;
+    double aa = 0, bb = 0;
+    for (int i = 0; i < n; i++) {
+        ab += conj(a[i]) * b[i];
+        aa += creal(conj(a[i]) * a[i]);
+        bb += creal(conj(b[i]) * b[i]);
+    }
+    if (aa == 0 || bb == 0) return 0;
+    return creal(ab * conj(ab)) / (aa * bb);
+}
+
+/* Points whose orbits describe a mode: every node's (x, y), and on rigid
+   rotors the stations and bearing seats off the centre of gravity (a tilt
+   shows only there), or ± the radius of gyration if there are none.
+   Point p moves as X = φ[x] + a φ[θy], Y = φ[y] − a φ[θx]. */
+typedef struct mpoint {
+    int node;
+    double a;
+} mpoint;
+
+static int add_point(mpoint *pts, int n, int cap, int node, double a)
+{
+    for (int i = 0; i < n; i++)
+        if (pts[i].node == node && fabs(pts[i].a - a) < 1e-12) return n;
+    if (n < cap) pts[n].node = node, pts[n].a = a, n++;
+    return n;
+}
+
+static int mode_points(const ir_model *ir, mpoint **out)
+{
+    int cap = ir->nnodes + ir->nstations + 2 * ir->nbearings + 2 * ir->nrotors + 1, n = 0;
+    mpoint *pts = malloc((size_t)cap * sizeof *pts);
+    if (!pts) abort();
+    for (int k = 0; k < ir->nnodes; k++) n = add_point(pts, n, cap, k, 0.0);
+    for (int s = 0; s < ir->nstations; s++)
+        if (ir->stations[s].offset != 0.0)
+            n = add_point(pts, n, cap, ir->stations[s].node, ir->stations[s].offset);
+    for (int b = 0; b < ir->nbearings; b++) {
+        const ir_bearing *br = &ir->bearings[b];
+        if (br->offset_a != 0.0) n = add_point(pts, n, cap, br->node_a, br->offset_a);
+        if (br->node_b >= 0 && br->offset_b != 0.0) n = add_point(pts, n, cap, br->node_b, br->offset_b);
+    }
+    for (int d = 0; d < ir->ndisks; d++) {
+        const ir_rotor *r = &ir->rotors[ir->disks[d].rotor];
+        const ir_disk *dk = &ir->disks[d];
+        if (!r->rigid || dk->mass <= 0) continue;
+        int has = 0;
+        for (int i = 0; i < n; i++) has |= pts[i].node == dk->node && pts[i].a != 0.0;
+        if (has) continue;
+        double rg = sqrt(dk->Id / dk->mass);
+        if (rg > 0) {
+            n = add_point(pts, n, cap, dk->node, rg);
+            n = add_point(pts, n, cap, dk->node, -rg);
+        }
+    }
+    *out = pts;
+    return n;
+}
+
+void modal_point_xy(const ir_model *ir, const double complex *phi, int node, double a,
+                    double complex *X, double complex *Y)
+{
+    const int *dof = ir->nodes[node].dof;
+    *X = dof[IR_UX] >= 0 ? phi[dof[IR_UX]] : 0; /* a held DOF does not move */
+    *Y = dof[IR_UY] >= 0 ? phi[dof[IR_UY]] : 0;
+    if (a != 0.0 && dof[IR_RX] >= 0) {
+        *X += a * phi[dof[IR_RY]];
+        *Y -= a * phi[dof[IR_RX]];
+    }
+}
+
+static void point_xy(const ir_model *ir, const double complex *phi, mpoint p, double complex *X,
+                     double complex *Y)
+{
+    modal_point_xy(ir, phi, p.node, p.a, X, Y);
+}
+
+/* Scale φ so the largest orbit semi-axis is 1 and that point's larger
+   lateral component is real and positive.  A mode without lateral motion
+   (torsion, axial) is scaled by its largest DOF. */
+static void normalise(const ir_model *ir, const mpoint *pts, int npts, double complex *phi, int n)
+{
+    double best = 0, maxdof = 0;
+    double complex ref = 0, refdof = 0;
+    for (int i = 0; i < n; i++)
+        if (cabs(phi[i]) > maxdof) maxdof = cabs(phi[i]), refdof = phi[i];
+    for (int k = 0; k < npts; k++) {
+        double complex X, Y;
+        point_xy(ir, phi, pts[k], &X, &Y);
+        double rf, rb;
+        modal_orbit(X, Y, &rf, &rb);
+        if (rf + rb > best * (1 + 1e-12)) {
+            best = rf + rb;
+            ref = cabs(X) >= cabs(Y) ? X : Y;
+        }
+    }
+    if (best <= 1e-9 * maxdof) {
+        ref = refdof;
+        best = 1.0;
+    }
+    if (cabs(ref) == 0) return;
+    double complex s = conj(ref) / cabs(ref) / best;
+    for (int i = 0; i < n; i++) phi[i] *= s;
+}
+
+/* Whirl sense of a normalised mode, relative to +z times spin_sign. */
+static void classify_whirl(const ir_model *ir, const mpoint *pts, int npts, modal_mode *md,
+                           double spin_sign)
+{
+    double sf = 0, sb = 0, maxdof = 0;
+    int nf = 0, nb = 0;
+    for (int i = 0; i < ir->ndof; i++) maxdof = fmax(maxdof, cabs(md->phi[i]));
+    for (int k = 0; k < npts; k++) {
+        if (ir->nodes[pts[k].node].kind == IR_NODE_PEDESTAL) continue;
+        double complex X, Y;
+        point_xy(ir, md->phi, pts[k], &X, &Y);
+        double rf, rb;
+        modal_orbit(X, Y, &rf, &rb);
+        if (spin_sign < 0) {
+            double t = rf;
+            rf = rb;
+            rb = t;
+        }
+        sf += rf * rf;
+        sb += rb * rb;
+        if (rf + rb < 1e-3) continue; /* too small to say (largest is 1) */
+        if (fabs(rf - rb) <= 1e-6 * (rf + rb)) continue; /* straight line */
+        if (rf > rb) nf++;
+        else nb++;
+    }
+    md->forward_fraction = sf + sb > 0 ? sf / (sf + sb) : 0.5;
+    if (sqrt(sf + sb) <= 1e-9 * maxdof) md->whirl = WHIRL_NONLATERAL;
+    else if (nf && !nb) md->whirl = WHIRL_FORWARD;
+    else if (nb && !nf) md->whirl = WHIRL_BACKWARD;
+    else if (!nf && !nb) md->whirl = WHIRL_PLANAR;
+    else md->whirl = WHIRL_MIXED;
+}
+
+static int by_frequency(const void *a, const void *b)
+{
+    const modal_mode *x = a, *y = b;
+    return x->freq < y->freq ? -1 : x->freq > y->freq;
+}
+
+static void rk4_limit(const eig_result *e, modal_result *out)
+{
+    if (e->singular_mass) {
+        out->rk4_step = 0.0; /* massless DOFs: the first-order form has no M⁻¹ */
+        return;
+    }
+    int lim;
+    out->rk4_step = stab_rk4_step(e->lambda, e->count, &lim);
+    out->rk4_limit_freq = lim >= 0 ? cabs(e->lambda[lim]) : 0.0;
+}
+
+/* Keep oscillating modes (Im λ > 0), drop rigid-body and real ones. */
+static int select_modes(const ir_model *ir, const eig_result *e, double spin_sign, int max_modes,
+                        modal_result *out)
+{
+    int n = e->n;
+    for (int j = 0; j < e->count; j++)
+        if (cabs(e->lambda[j]) > out->lambda_max) out->lambda_max = cabs(e->lambda[j]);
+    double rigid = RIGID_FRACTION * out->lambda_max;
+    out->modes = calloc((size_t)(e->count ? e->count : 1), sizeof *out->modes);
+    if (!out->modes) return -1;
+    for (int j = 0; j < e->count; j++) {
+        double complex l = e->lambda[j];
+        if (cabs(l) <= rigid) {
+            if (cimag(l) >= 0) out->nrigid++;
+            continue;
+        }
+        if (creal(l) > 1e-9 * cabs(l)) out->nunstable += cimag(l) >= 0;
+        if (fabs(cimag(l)) <= 1e-9 * cabs(l)) {
+            out->nreal++;
+            continue;
+        }
+        if (cimag(l) < 0) continue;
+        if (fabs(creal(l)) <= 1e-12 * cabs(l)) l = I * cimag(l); /* round-off, not damping */
+        modal_mode *md = &out->modes[out->nmodes++];
+        md->lambda = l;
+        md->freq = cimag(l);
+        md->wn = cabs(l);
+        md->zeta = -creal(l) / cabs(l);
+        md->logdec = -2.0 * M_PI * creal(l) / cimag(l);
+        md->eig_index = j;
+    }
+    qsort(out->modes, (size_t)out->nmodes, sizeof *out->modes, by_frequency);
+    if (out->nmodes > max_modes) out->nmodes = max_modes;
+    mpoint *pts;
+    int npts = mode_points(ir, &pts);
+    for (int k = 0; k < out->nmodes; k++) {
+        modal_mode *md = &out->modes[k];
+        int j = md->eig_index;
+        md->phi = malloc((size_t)n * sizeof *md->phi);
+        if (!md->phi) {
+            free(pts);
+            return -1;
+        }
+        memcpy(md->phi, e->phi + (size_t)j * n, (size_t)n * sizeof *md->phi);
+        normalise(ir, pts, npts, md->phi, n);
+        classify_whirl(ir, pts, npts, md, spin_sign);
+    }
+    free(pts);
+    return 0;
+}
+
+int modal_solve(const ir_model *ir, const asm_system *sys, const double *speeds, double spin_sign,
+                int max_modes, modal_result *out, char *err, size_t errsize)
+{
+    memset(out, 0, sizeof *out);
+    int n = sys->n;
+    out->n = n;
+    if (n == 0) {
+        snprintf(err, errsize, "the model has no free degree of freedom (everything is held)");
+        return -1;
+    }
+    double *D = malloc((size_t)n * n * sizeof *D + 1);
+    if (!D) {
+        snprintf(err, errsize, "out of memory");
+        return -1;
+    }
+    asm_damping(sys, speeds, D);
+    eig_result e;
+    int rc = eig_quadratic(n, sys->M, D, sys->K, &e, err, errsize);
+    free(D);
+    if (rc) return -1;
+    out->singular_mass = e.singular_mass;
+    rc = select_modes(ir, &e, spin_sign, max_modes, out);
+    if (rc == 0) rk4_limit(&e, out);
+    eig_free(&e);
+    if (rc) {
+        modal_free(out);
+        snprintf(err, errsize, "out of memory");
+    }
+    return rc;
+}
+
+void modal_free(modal_result *r)
+{
+    if (r->modes)
+        for (int k = 0; k < r->nmodes; k++) free(r->modes[k].phi);
+    free(r->modes);
+    memset(r, 0, sizeof *r);
+}

@@ -1,0 +1,70 @@
+/*
+ * modal.h — modal analysis at one set of rotor speeds: damped natural
+ * frequencies, damping ratios, log decrements, whirl directions and
+ * normalised mode shapes with orbit axes.  See docs/physics.md §4.
+ */
+#ifndef WHIRL_MODAL_H
+#define WHIRL_MODAL_H
+
+#include "../compiler/ir.h"
+#include "assemble.h"
+
+#include <complex.h>
+#include <stddef.h>
+
+typedef enum modal_whirl {
+    WHIRL_BACKWARD = -1,
+    WHIRL_MIXED = 0,
+    WHIRL_FORWARD = 1,
+    WHIRL_PLANAR = 2, /* straight-line orbits (no whirl sense) */
+    WHIRL_NONLATERAL = 3 /* torsional or axial mode, no lateral motion */
+} modal_whirl;
+
+typedef struct modal_mode {
+    double complex lambda; /* eigenvalue, 1/s */
+    double freq;           /* damped natural frequency Im λ, rad/s */
+    double wn;             /* |λ|, rad/s */
+    double zeta;           /* damping ratio −Re λ/|λ| */
+    double logdec;         /* logarithmic decrement −2π Re λ/Im λ */
+    modal_whirl whirl;
+    double forward_fraction; /* Σ r_f² / Σ (r_f² + r_b²) over rotor nodes */
+    double complex *phi;   /* n DOFs; largest orbit semi-axis 1, its DOF real */
+    int eig_index;         /* position among the solver's eigenpairs */
+} modal_mode;
+
+typedef struct modal_result {
+    int n;          /* DOFs */
+    int nmodes;
+    modal_mode *modes;   /* by increasing damped frequency */
+    int nrigid;     /* rigid-body (zero-frequency) pairs left out */
+    int nreal;      /* non-oscillating (overdamped) eigenvalues left out */
+    int nunstable;  /* modes with growing amplitude (Re λ > 0) */
+    double lambda_max;   /* largest |λ| of the system, 1/s */
+    double rk4_step;     /* largest stable RK4 step, s (0 if not applicable) */
+    double rk4_limit_freq; /* |λ| of the eigenvalue that sets it, rad/s */
+    int singular_mass;
+} modal_result;
+
+/* Modes of the system at rotor speeds `speeds` (rad/s, one per rotor).
+   `spin_sign` (+1/−1) is the sense of the reference rotor: forward whirl
+   means the orbit turns the same way.  Keeps the lowest `max_modes`.
+   Returns 0, or −1 with a message in err. */
+int modal_solve(const ir_model *ir, const asm_system *sys, const double *speeds, double spin_sign,
+                int max_modes, modal_result *out, char *err, size_t errsize);
+void modal_free(modal_result *r);
+
+/* Modal assurance criterion of two complex vectors, 0..1. */
+double modal_mac(int n, const double complex *a, const double complex *b);
+
+/* Orbit of one node in a mode: forward and backward circular components
+   r_f = |X + iY|/2, r_b = |X − iY|/2; semi-axes r_f + r_b, |r_f − r_b|. */
+void modal_orbit(double complex X, double complex Y, double *rf, double *rb);
+
+const char *modal_whirl_name(modal_whirl w);
+
+/* Lateral motion (X, Y) of a point at axial offset a from node `node` in the
+   DOF vector phi: X = x + a θy, Y = y − a θx (held DOFs count as zero). */
+void modal_point_xy(const ir_model *ir, const double complex *phi, int node, double a,
+                    double complex *X, double complex *Y);
+
+#endif

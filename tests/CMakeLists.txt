@@ -1,0 +1,44 @@
+# Test suites (ctest): unit, validation (against independent values),
+# checker corpus, golden IR, CLI.
+add_library(whirl_testlib STATIC support/testlib.c)
+target_link_libraries(whirl_testlib PUBLIC whirl_runtime)
+
+function(whirl_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE whirl_testlib)
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+whirl_test(unit_units unit/test_units.c)
+whirl_test(unit_shaft_element unit/test_shaft_element.c)
+whirl_test(unit_dof_order unit/test_dof_order.c)
+whirl_test(validation_jeffcott validation/test_jeffcott.c)
+whirl_test(validation_beams validation/test_beams.c)
+whirl_test(validation_gyroscopic validation/test_gyroscopic.c)
+whirl_test(validation_campbell validation/test_campbell.c)
+whirl_test(validation_intershaft validation/test_intershaft.c)
+
+# Every bad file of the checker corpus must give exactly its expected message.
+file(GLOB BAD_MODELS ${CMAKE_CURRENT_SOURCE_DIR}/check/bad/*.rotor)
+foreach(model ${BAD_MODELS})
+  get_filename_component(stem ${model} NAME_WE)
+  add_test(NAME check_bad_${stem}
+    COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl> -DMODEL=${model}
+            -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check/run_bad.cmake)
+endforeach()
+
+# Every bundled model must check cleanly.
+file(GLOB GOOD_MODELS ${CMAKE_SOURCE_DIR}/models/*.rotor ${CMAKE_CURRENT_SOURCE_DIR}/check/good/*.rotor)
+foreach(model ${GOOD_MODELS})
+  get_filename_component(stem ${model} NAME_WE)
+  add_test(NAME check_good_${stem} COMMAND whirl check ${model})
+endforeach()
+
+# Golden IR: `whirl ir` must print exactly the stored JSON.
+file(GLOB GOLDEN_MODELS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.rotor)
+foreach(model ${GOLDEN_MODELS})
+  get_filename_component(stem ${model} NAME_WE)
+  add_test(NAME golden_ir_${stem}
+    COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl> -DMODEL=${model}
+            -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
+endforeach()
