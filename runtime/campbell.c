@@ -28,13 +28,12 @@ int cb_speed_count(double from, double to, double step)
     return (int)floor((to - from) / step + 1e-9) + 1;
 }
 
-/* Modes at reference speed w (zero is moved to a tiny speed so that
-   forward and backward whirl separate, as in the limit Ω → 0+). */
+/* Modes at reference speed w (at rest, degenerate pairs come split into
+   backward and forward circular modes, the limit Ω → 0+: see modal.c). */
 static int modes_at(sweep *s, double w, modal_result *mr)
 {
-    double we = w == 0.0 ? 1e-6 * s->step : w;
-    ir_rotor_speeds(s->ir, s->ref, we, s->speeds);
-    double sign = we < 0 ? -1.0 : 1.0;
+    ir_rotor_speeds(s->ir, s->ref, w, s->speeds);
+    double sign = w < 0 ? -1.0 : 1.0;
     return modal_solve(s->ir, s->sys, s->speeds, sign, s->ncand, mr, s->err, s->errsize);
 }
 

@@ -173,6 +173,60 @@ static void classify_whirl(const ir_model *ir, const mpoint *pts, int npts, moda
     else md->whirl = WHIRL_MIXED;
 }
 
+/* Forward (+1) or backward (−1) circular content of φ at every point:
+   Σ_p |X_p ± i Y_p|², as a Hermitian form on a pair of vectors. */
+static void circular_form(const ir_model *ir, const mpoint *pts, int npts,
+                          const double complex *u, const double complex *v, double sign,
+                          double complex F[4])
+{
+    F[0] = F[1] = F[2] = F[3] = 0;
+    for (int k = 0; k < npts; k++) {
+        double complex Xu, Yu, Xv, Yv;
+        point_xy(ir, u, pts[k], &Xu, &Yu);
+        point_xy(ir, v, pts[k], &Xv, &Yv);
+        double complex a = Xu + sign * I * Yu, b = Xv + sign * I * Yv;
+        F[0] += conj(a) * a;
+        F[1] += conj(a) * b;
+        F[2] += conj(b) * a;
+        F[3] += conj(b) * b;
+    }
+}
+
+/* A degenerate pair (isotropic supports, no gyroscopic split, e.g. at rest)
+   has no preferred basis; present it as its backward and forward circular
+   modes, the limit of Ω → 0+.  Solves the 2×2 Hermitian problem
+   F c = μ (F + B) c; the largest μ is the most forward combination. */
+static void split_pair(const ir_model *ir, const mpoint *pts, int npts, int n, double complex *u,
+                       double complex *v)
+{
+    double complex F[4], B[4], T[4];
+    circular_form(ir, pts, npts, u, v, 1.0, F);
+    circular_form(ir, pts, npts, u, v, -1.0, B);
+    for (int i = 0; i < 4; i++) T[i] = F[i] + B[i];
+    /* det(F − μT) = 0: a μ² + b μ + c = 0 with real coefficients */
+    double a = creal(T[0] * T[3] - T[1] * T[2]);
+    double b = -creal(F[0] * T[3] + F[3] * T[0] - F[1] * T[2] - F[2] * T[1]);
+    double c = creal(F[0] * F[3] - F[1] * F[2]);
+    double scale = creal(T[0] + T[3]);
+    if (!(scale > 0) || fabs(a) < 1e-12 * scale * scale) return; /* no lateral motion */
+    double disc = sqrt(fmax(b * b - 4 * a * c, 0.0));
+    double mu[2] = {(-b - disc) / (2 * a), (-b + disc) / (2 * a)}; /* backward, forward */
+    double complex *w = malloc(2 * (size_t)n * sizeof *w);
+    if (!w) return;
+    for (int r = 0; r < 2; r++) {
+        /* null vector of (F − μT): (−(F01 − μT01), F00 − μT00) or from row 2 */
+        double complex m00 = F[0] - mu[r] * T[0], m01 = F[1] - mu[r] * T[1];
+        double complex m10 = F[2] - mu[r] * T[2], m11 = F[3] - mu[r] * T[3];
+        double complex c0 = -m01, c1 = m00;
+        if (cabs(m10) + cabs(m11) > cabs(m00) + cabs(m01)) c0 = -m11, c1 = m10;
+        if (cabs(c0) + cabs(c1) == 0) c0 = r == 0, c1 = r == 1;
+        for (int i = 0; i < n; i++) w[r * (size_t)n + i] = c0 * u[i] + c1 * v[i];
+    }
+    memcpy(u, w, (size_t)n * sizeof *u);
+    memcpy(v, w + n, (size_t)n * sizeof *v);
+    free(w);
+}
+
 static int by_frequency(const void *a, const void *b)
 {
     const modal_mode *x = a, *y = b;
@@ -203,7 +257,7 @@ static int select_modes(const ir_model *ir, const eig_result *e, double spin_sig
     for (int j = 0; j < e->count; j++) {
         double complex l = e->lambda[j];
         if (cabs(l) <= rigid) {
-            if (cimag(l) >= 0) out->nrigid++;
+            out->nrigid++; /* two eigenvalues (λ² = 0) per rigid-body mode */
             continue;
         }
         if (creal(l) > 1e-9 * cabs(l)) out->nunstable += cimag(l) >= 0;
@@ -212,7 +266,7 @@ static int select_modes(const ir_model *ir, const eig_result *e, double spin_sig
             continue;
         }
         if (cimag(l) < 0) continue;
-        if (fabs(creal(l)) <= 1e-12 * cabs(l)) l = I * cimag(l); /* round-off, not damping */
+        if (fabs(creal(l)) <= 1e-10 * cabs(l)) l = I * cimag(l); /* round-off, not damping */
         modal_mode *md = &out->modes[out->nmodes++];
         md->lambda = l;
         md->freq = cimag(l);
@@ -221,6 +275,7 @@ static int select_modes(const ir_model *ir, const eig_result *e, double spin_sig
         md->logdec = -2.0 * M_PI * creal(l) / cimag(l);
         md->eig_index = j;
     }
+    out->nrigid = (out->nrigid + 1) / 2;
     qsort(out->modes, (size_t)out->nmodes, sizeof *out->modes, by_frequency);
     if (out->nmodes > max_modes) out->nmodes = max_modes;
     mpoint *pts;
@@ -234,8 +289,19 @@ static int select_modes(const ir_model *ir, const eig_result *e, double spin_sig
             return -1;
         }
         memcpy(md->phi, e->phi + (size_t)j * n, (size_t)n * sizeof *md->phi);
-        normalise(ir, pts, npts, md->phi, n);
-        classify_whirl(ir, pts, npts, md, spin_sign);
+    }
+    for (int k = 0; k + 1 < out->nmodes; k++) {
+        modal_mode *a = &out->modes[k], *b = &out->modes[k + 1];
+        int triple = k + 2 < out->nmodes &&
+                     cabs(out->modes[k + 2].lambda - b->lambda) <= 1e-8 * cabs(b->lambda);
+        if (cabs(a->lambda - b->lambda) <= 1e-8 * cabs(a->lambda) && !triple) {
+            split_pair(ir, pts, npts, n, a->phi, b->phi);
+            k++;
+        }
+    }
+    for (int k = 0; k < out->nmodes; k++) {
+        normalise(ir, pts, npts, out->modes[k].phi, n);
+        classify_whirl(ir, pts, npts, &out->modes[k], spin_sign);
     }
     free(pts);
     return 0;

@@ -17,6 +17,9 @@ whirl_test(validation_beams validation/test_beams.c)
 whirl_test(validation_gyroscopic validation/test_gyroscopic.c)
 whirl_test(validation_campbell validation/test_campbell.c)
 whirl_test(validation_intershaft validation/test_intershaft.c)
+add_executable(validation_friswell validation/test_friswell.c)
+target_link_libraries(validation_friswell PRIVATE whirl_testlib)
+add_test(NAME validation_friswell COMMAND validation_friswell ${CMAKE_SOURCE_DIR}/models/two_disk.rotor)
 
 # Every bad file of the checker corpus must give exactly its expected message.
 file(GLOB BAD_MODELS ${CMAKE_CURRENT_SOURCE_DIR}/check/bad/*.rotor)

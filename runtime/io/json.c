@@ -15,6 +15,7 @@ void jw_init(jw *w, FILE *f)
 
 const char *jw_format_double(double v, char *buf)
 {
+    if (v == 0.0) v = 0.0; /* no "-0" */
     for (int prec = 15; prec <= 17; prec++) {
         snprintf(buf, 32, "%.*g", prec, v);
         if (strtod(buf, NULL) == v) break;
