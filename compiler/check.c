@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const top_words[] = {"param", "material", "rotor", "rigid",
+static const char *const top_words[] = {"param",   "material", "rotor", "rigid",
                                         "bearing", "analysis", "dofs"};
 enum { NTOP = sizeof top_words / sizeof top_words[0] };
 
@@ -37,7 +37,8 @@ static void sym_add(chk *c, const char *name, ast_loc loc, sym_kind kind, ast_st
     sym *old = sym_find(c, name);
     if (old) {
         CHK_ERROR(c, loc, "'%s' is already defined as a %s", name, sym_kind_name(old->kind));
-        diag_note(c->diag, old->kind == SYM_PARAM ? old->stmt->param_name_loc : old->stmt->value->loc,
+        diag_note(c->diag,
+                  old->kind == SYM_PARAM ? old->stmt->param_name_loc : old->stmt->value->loc,
                   "previous definition is here");
         return;
     }
@@ -149,11 +150,16 @@ static void check_dofs(chk *c, const ast_stmt *s, int *seen)
             stack[n++] = e->b;
         } else if (e->kind == AST_PATH && e->npath == 1) {
             const char *w = e->path[0];
-            if (!strcmp(w, "lateral")) lat = 1;
-            else if (!strcmp(w, "torsion")) tor = 1;
-            else if (!strcmp(w, "axial")) ax = 1;
-            else if (!strcmp(w, "all")) lat = tor = ax = 1;
-            else bad = 1;
+            if (!strcmp(w, "lateral"))
+                lat = 1;
+            else if (!strcmp(w, "torsion"))
+                tor = 1;
+            else if (!strcmp(w, "axial"))
+                ax = 1;
+            else if (!strcmp(w, "all"))
+                lat = tor = ax = 1;
+            else
+                bad = 1;
         } else {
             bad = 1;
         }
@@ -207,13 +213,16 @@ static void check_statements(chk *c)
     int seen_dofs = 0;
     for (int i = 0; i < c->file->nstmts; i++) {
         ast_stmt *s = c->file->stmts[i];
-        if (s->is_param) check_param(c, s);
-        else if (!strcmp(s->head, "dofs")) check_dofs(c, s, &seen_dofs);
+        if (s->is_param)
+            check_param(c, s);
+        else if (!strcmp(s->head, "dofs"))
+            check_dofs(c, s, &seen_dofs);
         else if (!strcmp(s->head, "material") || !strcmp(s->head, "rotor") ||
                  !strcmp(s->head, "rigid") || !strcmp(s->head, "bearing") ||
                  !strcmp(s->head, "analysis"))
             continue;
-        else unknown_statement(c, s);
+        else
+            unknown_statement(c, s);
     }
     /* in dependency order: materials, rotors, their speeds, bearings, analyses */
     static const char *const order[] = {"material", "rotor", "bearing", "analysis"};
@@ -231,10 +240,14 @@ static void check_statements(chk *c)
             if (!s->value || s->value->kind != AST_PATH || !s->has_body) continue;
             sym *y = sym_find(c, s->value->path[0]);
             if (!y || y->stmt != s) continue; /* duplicate name: already reported */
-            if (pass == 0) check_material(c, s);
-            else if (pass == 1 && rigid) check_rigid(c, s, y);
-            else if (pass == 1) check_rotor(c, s, y);
-            else check_bearing(c, s);
+            if (pass == 0)
+                check_material(c, s);
+            else if (pass == 1 && rigid)
+                check_rigid(c, s, y);
+            else if (pass == 1)
+                check_rotor(c, s, y);
+            else
+                check_bearing(c, s);
         }
     }
 }
@@ -265,7 +278,8 @@ int check_file(ast_file *f, diag_ctx *d, const param_override *ov, int nov, mode
     check_overrides(&c);
     check_statements(&c);
     if (c.m->nrotors == 0 && d->nerrors == errors_before)
-        diag_error(d, diag_noloc(), "the model has no rotor (declare one with 'rotor NAME { ... }')");
+        diag_error(d, diag_noloc(),
+                   "the model has no rotor (declare one with 'rotor NAME { ... }')");
     memo_free(&c.values);
     memo_free(&c.scratch);
     free(c.syms);

@@ -37,8 +37,9 @@ static void check_speeds(chk *c, fieldset *fs, m_analysis *a)
 {
     const ast_stmt *s = field_stmt(fs, "speeds");
     if (!s) {
-        CHK_ERROR(c, fs->block->head_loc,
-                  "campbell needs 'speeds FROM .. TO step STEP;' (e.g. 0 rpm .. 15000 rpm step 250 rpm)");
+        CHK_ERROR(
+            c, fs->block->head_loc,
+            "campbell needs 'speeds FROM .. TO step STEP;' (e.g. 0 rpm .. 15000 rpm step 250 rpm)");
         return;
     }
     if (!s->value || s->value->kind != AST_RANGE || s->has_body) {
@@ -60,7 +61,8 @@ static void check_speeds(chk *c, fieldset *fs, m_analysis *a)
     }
     double n = floor((a->to - a->from) / a->step + 1e-9) + 1;
     if (n > MAX_SPEEDS)
-        CHK_ERROR(c, s->value->loc, "the range has %.0f speeds; at most %d are allowed", n, MAX_SPEEDS);
+        CHK_ERROR(c, s->value->loc, "the range has %.0f speeds; at most %d are allowed", n,
+                  MAX_SPEEDS);
     else if (n < 2)
         CHK_ERROR(c, s->value->loc, "the range holds a single speed; make the step smaller");
 }
@@ -91,7 +93,8 @@ void check_analysis(chk *c, const ast_stmt *s)
             CHK_ERROR(c, v->loc, "unknown analysis '%s' (known: modes, campbell)", v->path[0]);
         return;
     }
-    if (s->npairs) CHK_ERROR(c, s->pairs[0].key_loc, "unexpected '%s' in 'analysis'", s->pairs[0].key);
+    if (s->npairs)
+        CHK_ERROR(c, s->pairs[0].key_loc, "unexpected '%s' in 'analysis'", s->pairs[0].key);
     char what[64];
     snprintf(what, sizeof what, "analysis '%s'", v->path[0]);
     fieldset fs;

@@ -62,7 +62,8 @@ bool check_place(chk *c, const ast_expr *e, const char *what, m_place *out)
     double z;
     if (!eval_as(c, e->b, "m", what, &z) || !r) return false;
     if (!r->rigid && (z < -1e-9 || z > r->length + 1e-9)) {
-        CHK_ERROR(c, e->loc, "there is no station of rotor '%s' at %g mm: its shaft spans 0 mm to %g mm",
+        CHK_ERROR(c, e->loc,
+                  "there is no station of rotor '%s' at %g mm: its shaft spans 0 mm to %g mm",
                   r->name, z * 1e3, r->length * 1e3);
         return false;
     }
@@ -75,7 +76,8 @@ bool check_place(chk *c, const ast_expr *e, const char *what, m_place *out)
 /* Stiffness or damping: `k` (isotropic) or the four terms xx, xy, yx, yy. */
 static void coefficients(fieldset *fs, const char *iso, const char *unit, double out[4], int full)
 {
-    static const char *const kn[] = {"kxx", "kxy", "kyx", "kyy"}, *const cn[] = {"cxx", "cxy", "cyx", "cyy"};
+    static const char *const kn[] = {"kxx", "kxy", "kyx", "kyy"}, *const cn[] = {"cxx", "cxy",
+                                                                                 "cyx", "cyy"};
     const char *const *names = iso[0] == 'k' ? kn : cn;
     double v;
     const ast_stmt *s_iso = field_stmt(fs, iso);
@@ -86,8 +88,8 @@ static void coefficients(fieldset *fs, const char *iso, const char *unit, double
         const ast_stmt *s = field_stmt(fs, names[i]);
         if (!s) continue;
         if (s_iso && (i == 0 || i == 3)) {
-            CHK_ERROR(fs->c, s->head_loc, "'%s' conflicts with '%s' (which sets %s and %s)", names[i],
-                      iso, names[0], names[3]);
+            CHK_ERROR(fs->c, s->head_loc, "'%s' conflicts with '%s' (which sets %s and %s)",
+                      names[i], iso, names[0], names[3]);
             continue;
         }
         unsigned flags = (i == 0 || i == 3) ? FLD_NONNEG : 0;
@@ -99,7 +101,8 @@ static void check_pedestal(chk *c, m_bearing *b, const ast_stmt *s, const char *
 {
     if (!s) return;
     if (s->value || !s->has_body) {
-        CHK_ERROR(c, s->head_loc, "'pedestal' takes a block: 'pedestal { mass 20 kg; k 1e7 N/m; }'");
+        CHK_ERROR(c, s->head_loc,
+                  "'pedestal' takes a block: 'pedestal { mass 20 kg; k 1e7 N/m; }'");
         return;
     }
     if (b->has_b) {
@@ -134,8 +137,9 @@ static bool check_rigid_support(chk *c, m_bearing *b, const ast_stmt *s)
     for (int i = 0; i < 4; i++) coeffs |= b->k[i] != 0 || b->c[i] != 0;
     if (b->has_b || b->has_pedestal || coeffs) {
         CHK_ERROR(c, s->head_loc, "a rigid bearing holds its station to ground: it takes no %s",
-                  b->has_b ? "second place ('to')" : b->has_pedestal ? "pedestal"
-                                                   : "stiffness or damping");
+                  b->has_b          ? "second place ('to')"
+                  : b->has_pedestal ? "pedestal"
+                                    : "stiffness or damping");
         return false;
     }
     const m_rotor *r = &c->m->rotors[b->a.rotor];
@@ -173,9 +177,10 @@ void check_bearing(chk *c, const ast_stmt *s)
         b.has_b = 1;
         ok &= check_place(c, to, "to", &b.b);
         if (ok && b.a.rotor == b.b.rotor) {
-            CHK_ERROR(c, to->loc,
-                      "bearing '%s' joins rotor '%s' to itself; an inter-shaft bearing joins two rotors",
-                      name, c->m->rotors[b.a.rotor].name);
+            CHK_ERROR(
+                c, to->loc,
+                "bearing '%s' joins rotor '%s' to itself; an inter-shaft bearing joins two rotors",
+                name, c->m->rotors[b.a.rotor].name);
             ok = false;
         }
     }

@@ -8,7 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-
 enum { MAX_ELEMENTS_PER_SECTION = 1000 };
 
 static m_rotor *new_rotor(chk *c, const ast_stmt *s, sym *y, int rigid)
@@ -146,20 +145,23 @@ static void check_disk(chk *c, m_rotor *r, const ast_stmt *s)
         if (ok && y && y->index >= 0)
             disk_from_geometry(c->m->materials[y->index].density, dout, din, w, &p);
     } else {
-        CHK_ERROR(c, s->head_loc, "%s needs 'mass' (with 'Id', 'Ip') or 'od', 'width' and 'material'",
-                  what);
+        CHK_ERROR(c, s->head_loc,
+                  "%s needs 'mass' (with 'Id', 'Ip') or 'od', 'width' and 'material'", what);
     }
     /* fields of the other form must not be silently ignored */
-    static const char *const by_mass[] = {"Id", "Ip"}, *const by_geom[] = {"id", "width", "material"};
+    static const char *const by_mass[] = {"Id", "Ip"}, *const by_geom[] = {"id", "width",
+                                                                           "material"};
     for (int k = 0; k < 3 && ms; k++) {
         const ast_stmt *x = field_stmt(&fs, by_geom[k]);
-        if (x) CHK_ERROR(c, x->head_loc, "'%s' does not apply: %s is given by its 'mass'",
-                         by_geom[k], what);
+        if (x)
+            CHK_ERROR(c, x->head_loc, "'%s' does not apply: %s is given by its 'mass'", by_geom[k],
+                      what);
     }
     for (int k = 0; k < 2 && !ms; k++) {
         const ast_stmt *x = field_stmt(&fs, by_mass[k]);
-        if (x) CHK_ERROR(c, x->head_loc, "'%s' needs the disk's 'mass'; with 'od' it is computed",
-                         by_mass[k]);
+        if (x)
+            CHK_ERROR(c, x->head_loc, "'%s' needs the disk's 'mass'; with 'od' it is computed",
+                      by_mass[k]);
     }
     check_unbalance(c, field_stmt(&fs, "unbalance"), &p.unbalance, &p.phase);
     fields_end(&fs);
@@ -229,8 +231,9 @@ static void check_section(chk *c, m_rotor *r, const ast_stmt *s, int shaft_mat)
         }
     }
     if (ok && sec.material < 0) {
-        CHK_ERROR(c, s->head_loc,
-                  "the section has no material: write 'shaft MATERIAL { ... }' or 'material M' in it");
+        CHK_ERROR(
+            c, s->head_loc,
+            "the section has no material: write 'shaft MATERIAL { ... }' or 'material M' in it");
         ok = false;
     }
     if (ok && sec.id >= sec.od) {
@@ -257,7 +260,8 @@ static void check_shaft(chk *c, m_rotor *r, const ast_stmt *s)
             mat = y->index;
     }
     if (!s->has_body) {
-        CHK_ERROR(c, s->head_loc, "'shaft' needs a block of sections: 'shaft steel { section ...; }'");
+        CHK_ERROR(c, s->head_loc,
+                  "'shaft' needs a block of sections: 'shaft steel { section ...; }'");
         return;
     }
     if (s->npairs) CHK_ERROR(c, s->pairs[0].key_loc, "unexpected '%s' in 'shaft'", s->pairs[0].key);
@@ -268,7 +272,8 @@ static void check_shaft(chk *c, m_rotor *r, const ast_stmt *s)
             check_section(c, r, b, mat);
             nsec++;
         } else {
-            CHK_ERROR(c, b->head_loc, "unknown statement '%s' in 'shaft' (only 'section')", b->head);
+            CHK_ERROR(c, b->head_loc, "unknown statement '%s' in 'shaft' (only 'section')",
+                      b->head);
         }
     }
     if (nsec == 0) CHK_ERROR(c, s->head_loc, "the shaft of rotor '%s' has no section", r->name);
@@ -281,8 +286,9 @@ static void check_positions(chk *c, const m_rotor *r)
     for (int i = 0; i < r->npoints; i++) {
         const m_point *p = &r->points[i];
         if (p->z < -tol || p->z > r->length + tol)
-            CHK_ERROR(c, p->loc, "'%s' at %g mm lies outside the shaft of rotor '%s' (0 mm to %g mm)",
-                      p->name, p->z * 1e3, r->name, r->length * 1e3);
+            CHK_ERROR(c, p->loc,
+                      "'%s' at %g mm lies outside the shaft of rotor '%s' (0 mm to %g mm)", p->name,
+                      p->z * 1e3, r->name, r->length * 1e3);
     }
 }
 
@@ -296,14 +302,19 @@ void check_rotor(chk *c, const ast_stmt *s, sym *y)
     fields_begin(&fs, c, s, what);
     field_known(&fs, "speed"); /* checked with the other rotors' speeds */
     const ast_stmt *shaft = field_stmt(&fs, "shaft");
-    if (shaft) check_shaft(c, &c->m->rotors[ri], shaft);
-    else CHK_ERROR(c, s->head_loc, "%s needs a 'shaft { section ...; }'", what);
+    if (shaft)
+        check_shaft(c, &c->m->rotors[ri], shaft);
+    else
+        CHK_ERROR(c, s->head_loc, "%s needs a 'shaft { section ...; }'", what);
     for (int i = 0; i < s->nbody; i++) {
         const ast_stmt *b = s->body[i];
         r = &c->m->rotors[ri];
-        if (!strcmp(b->head, "disk")) check_disk(c, r, b);
-        else if (!strcmp(b->head, "mass")) check_mass(c, r, b);
-        else if (!strcmp(b->head, "station")) check_station(c, r, b);
+        if (!strcmp(b->head, "disk"))
+            check_disk(c, r, b);
+        else if (!strcmp(b->head, "mass"))
+            check_mass(c, r, b);
+        else if (!strcmp(b->head, "station"))
+            check_station(c, r, b);
     }
     field_known(&fs, "disk");
     field_known(&fs, "mass");

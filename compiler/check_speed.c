@@ -145,8 +145,11 @@ void check_rotor_speeds(chk *c)
             const ast_stmt *any = NULL;
             for (int i = 0; rs && i < rs->nbody; i++)
                 if (!strcmp(rs->body[i]->head, "speed")) any = rs->body[i];
-            if (any) stmt_plain(c, any);
-            else CHK_ERROR(c, c->m->rotors[r].loc, "rotor '%s' needs a 'speed'", c->m->rotors[r].name);
+            if (any)
+                stmt_plain(c, any);
+            else
+                CHK_ERROR(c, c->m->rotors[r].loc, "rotor '%s' needs a 'speed'",
+                          c->m->rotors[r].name);
             si[r].bad = 1;
             continue;
         }

@@ -66,7 +66,8 @@ static bool parse_speeds(const char *cmd, const char *text, cli_opts *o)
     double *dst[3] = {&o->from, &o->to, &o->step};
     for (int i = 0; i < 3; i++) {
         char q[128];
-        int has_unit = strpbrk(part[i], "abcdfghijklmnopqrstuvwxyzABCDFGHIJKLMNOPQRSTUVWXYZ") != NULL;
+        int has_unit =
+            strpbrk(part[i], "abcdfghijklmnopqrstuvwxyzABCDFGHIJKLMNOPQRSTUVWXYZ") != NULL;
         snprintf(q, sizeof q, "%s%s", part[i], has_unit ? "" : unit);
         if (!need_dim(cmd, "--speeds", q, dst[i], "rad/s")) return false;
     }
@@ -170,8 +171,8 @@ ir_model *cli_compile(const cli_opts *o, front_unit *unit)
     ir_model *ir = front_compile(unit, o->file, NULL, 0, o->sets, o->nsets);
     diag_print(&unit->diag, stderr);
     if (!ir && unit->diag.nerrors > 0)
-        fprintf(stderr, "%d error%s in %s\n", unit->diag.nerrors, unit->diag.nerrors == 1 ? "" : "s",
-                o->file);
+        fprintf(stderr, "%d error%s in %s\n", unit->diag.nerrors,
+                unit->diag.nerrors == 1 ? "" : "s", o->file);
     return ir;
 }
 

@@ -18,10 +18,10 @@ enum { EXIT_MODEL_ERROR = 1, EXIT_USAGE = 2, EXIT_RUN_ERROR = 3 };
 typedef struct cli_opts {
     const char *command;
     const char *file;
-    const char *out;       /* --out DIR / -o FILE */
-    bool has_speed;        /* --speed Q */
+    const char *out; /* --out DIR / -o FILE */
+    bool has_speed;  /* --speed Q */
     double speed;
-    bool has_speeds;       /* --speeds FROM:TO:STEP */
+    bool has_speeds; /* --speeds FROM:TO:STEP */
     double from, to, step;
     int modes;             /* --modes N, 0: from the model */
     const char *reference; /* --reference ROTOR */

@@ -92,9 +92,11 @@ static int print_modes(const ir_model *ir)
         printf("    %2d  %12.4f Hz  %-9s damping ratio %.4f\n", k + 1,
                mr.modes[k].freq / (2 * M_PI), modal_whirl_name(mr.modes[k].whirl),
                mr.modes[k].zeta);
-    if (mr.nrigid) printf("    (%d rigid-body mode%s left out)\n", mr.nrigid, mr.nrigid > 1 ? "s" : "");
-    if (mr.nunstable) printf("    warning: %d mode%s grow at the design speed (unstable)\n",
-                             mr.nunstable, mr.nunstable > 1 ? "s" : "");
+    if (mr.nrigid)
+        printf("    (%d rigid-body mode%s left out)\n", mr.nrigid, mr.nrigid > 1 ? "s" : "");
+    if (mr.nunstable)
+        printf("    warning: %d mode%s grow at the design speed (unstable)\n", mr.nunstable,
+               mr.nunstable > 1 ? "s" : "");
     if (mr.singular_mass)
         printf("  explicit RK4: not applicable (some DOFs have no mass or inertia)\n");
     else if (isfinite(mr.rk4_step))

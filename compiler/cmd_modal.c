@@ -15,8 +15,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#define RPM(w) ((w) * 30.0 / M_PI)
-#define HZ(w) ((w) / (2.0 * M_PI))
+#define RPM(w) ((w)*30.0 / M_PI)
+#define HZ(w)  ((w) / (2.0 * M_PI))
 
 static const char modes_help[] =
     "usage: whirl modes MODEL.rotor [--speed Q] [--reference ROTOR] [--modes N]\n"
@@ -106,8 +106,11 @@ static void print_mode_table(const ir_model *ir, const double *speeds, const mod
         printf("  %4d  %12.4f  %13.4f   %13.5f  %8.5f   %s\n", k + 1, HZ(md->freq), md->freq,
                md->zeta, md->logdec, modal_whirl_name(md->whirl));
     }
-    if (mr->nrigid) printf("  (%d rigid-body mode%s left out)\n", mr->nrigid, mr->nrigid > 1 ? "s" : "");
-    if (mr->nreal) printf("  (%d non-oscillating eigenvalue%s left out)\n", mr->nreal, mr->nreal > 1 ? "s" : "");
+    if (mr->nrigid)
+        printf("  (%d rigid-body mode%s left out)\n", mr->nrigid, mr->nrigid > 1 ? "s" : "");
+    if (mr->nreal)
+        printf("  (%d non-oscillating eigenvalue%s left out)\n", mr->nreal,
+               mr->nreal > 1 ? "s" : "");
 }
 
 int cmd_modes(int argc, char **argv)
@@ -125,7 +128,9 @@ int cmd_modes(int argc, char **argv)
         job_end(&j);
         return EXIT_USAGE;
     }
-    double w = j.o.has_speed ? j.o.speed : a && ref == a->reference ? a->speed : j.ir->rotors[ref].speed;
+    double w = j.o.has_speed              ? j.o.speed
+               : a && ref == a->reference ? a->speed
+                                          : j.ir->rotors[ref].speed;
     int nmodes = j.o.modes ? j.o.modes : a ? a->nmodes : 10;
     double *speeds = malloc((size_t)j.ir->nrotors * sizeof *speeds);
     modal_result mr;
@@ -173,8 +178,10 @@ static void print_campbell(const ir_model *ir, const cb_result *cb)
         printf("  %10.1f", RPM(cb->speeds[k]));
         for (int m = 0; m < cb->ncurves; m++) {
             size_t at = (size_t)m * cb->nspeeds + k;
-            printf("  %8.2f%s", HZ(cb->freq[at]), cb->whirl[at] == WHIRL_FORWARD ? "F"
-                                                   : cb->whirl[at] == WHIRL_BACKWARD ? "B" : " ");
+            printf("  %8.2f%s", HZ(cb->freq[at]),
+                   cb->whirl[at] == WHIRL_FORWARD    ? "F"
+                   : cb->whirl[at] == WHIRL_BACKWARD ? "B"
+                                                     : " ");
         }
         printf("\n");
     }

@@ -139,8 +139,8 @@ static int compare_primary(const void *pa, const void *pb)
 static void print_one(const diag_ctx *d, const diag_entry *e, FILE *out)
 {
     if (e->loc.line > 0)
-        fprintf(out, "%s:%d:%d: %s: %s\n", d->path, e->loc.line, e->loc.col,
-                level_name(e->level), e->msg);
+        fprintf(out, "%s:%d:%d: %s: %s\n", d->path, e->loc.line, e->loc.col, level_name(e->level),
+                e->msg);
     else
         fprintf(out, "%s: %s: %s\n", d->path, level_name(e->level), e->msg);
     print_excerpt(d, e, out);

@@ -22,7 +22,7 @@ typedef struct diag_entry {
     diag_level level;
     ast_loc loc; /* line 0: no location */
     char *msg;
-    int order; /* issue order, for a stable sort */
+    int order;  /* issue order, for a stable sort */
     int parent; /* for a note: index of the entry it belongs to */
 } diag_entry;
 
@@ -33,7 +33,7 @@ typedef struct diag_ctx {
     diag_entry *entries;
     int n, cap;
     int nerrors, nwarnings;
-    int max_errors; /* stop recording errors beyond this (0: default) */
+    int max_errors;   /* stop recording errors beyond this (0: default) */
     int last_primary; /* index of the last error/warning, for notes */
 } diag_ctx;
 

@@ -11,7 +11,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-
 enum { MEMO_NONE, MEMO_VISITING, MEMO_DONE, MEMO_FAILED };
 
 static value bad(void)
@@ -142,8 +141,9 @@ static value eval_field(chk *c, const ast_stmt *block, const char *owner, const 
     char label[160];
     snprintf(label, sizeof label, "%s.%s", owner, field);
     const ast_stmt *f = block_field(block, field);
-    if (f) return eval_memo(c, f->value, strcmp(field, "speed") == 0 ? owner : label, e->loc,
-                            strcmp(field, "speed") == 0 && strcmp(block->head, "rotor") == 0);
+    if (f)
+        return eval_memo(c, f->value, strcmp(field, "speed") == 0 ? owner : label, e->loc,
+                         strcmp(field, "speed") == 0 && strcmp(block->head, "rotor") == 0);
     const ast_pair *p = header_pair(block, field);
     if (p) return eval_memo(c, p->value, label, e->loc, 0);
     CHK_ERROR(c, e->loc, "'%s' has no field '%s' with a value", owner, field);
@@ -188,8 +188,9 @@ static value eval_path(chk *c, const ast_expr *e)
         if (y->kind == SYM_ROTOR && rotor_child(y->stmt, e->path[1])) {
             char what[160];
             snprintf(what, sizeof what, "%s.%s", n0, e->path[1]);
-            CHK_ERROR(c, e->loc, "'%s' is an element, not a number; name one of its fields, as '%s.mass'",
-                   what, what);
+            CHK_ERROR(c, e->loc,
+                      "'%s' is an element, not a number; name one of its fields, as '%s.mass'",
+                      what, what);
             return bad();
         }
         return eval_field(c, y->stmt, n0, e->path[1], e);
@@ -205,7 +206,7 @@ static value eval_path(chk *c, const ast_expr *e)
         return eval_field(c, child, owner, e->path[2], e);
     }
     CHK_ERROR(c, e->loc, "'%s' cannot be followed by more than %s", n0,
-           y->kind == SYM_ROTOR ? "an element and a field name" : "a field name");
+              y->kind == SYM_ROTOR ? "an element and a field name" : "a field name");
     return bad();
 }
 
@@ -220,7 +221,8 @@ static value eval_call(chk *c, const ast_expr *e)
         if (e->npath == 1 && strcmp(f, one[i]) == 0) n1 = i;
     int two = e->npath == 1 && (!strcmp(f, "min") || !strcmp(f, "max") || !strcmp(f, "atan2"));
     if (n1 < 0 && !two) {
-        CHK_ERROR(c, e->loc, "unknown function '%s' (known: sqrt sin cos tan exp log abs min max atan2)", f);
+        CHK_ERROR(c, e->loc,
+                  "unknown function '%s' (known: sqrt sin cos tan exp log abs min max atan2)", f);
         return bad();
     }
     int want = two ? 2 : 1;
@@ -242,7 +244,8 @@ static value eval_call(chk *c, const ast_expr *e)
     }
     if (n1 == 0) {
         if (!dim_halvable(a.dim)) {
-            CHK_ERROR(c, e->loc, "cannot take the square root of a value in %s", dim_format(a.dim, (char[48]){0}, 48));
+            CHK_ERROR(c, e->loc, "cannot take the square root of a value in %s",
+                      dim_format(a.dim, (char[48]){0}, 48));
             return bad();
         }
         if (a.v < 0) {
@@ -262,8 +265,11 @@ static value eval_call(chk *c, const ast_expr *e)
         CHK_ERROR(c, e->loc, "log of a number that is not positive");
         return bad();
     }
-    double r = n1 == 1 ? sin(a.v) : n1 == 2 ? cos(a.v) : n1 == 3 ? tan(a.v)
-             : n1 == 4 ? exp(a.v) : log(a.v);
+    double r = n1 == 1   ? sin(a.v)
+               : n1 == 2 ? cos(a.v)
+               : n1 == 3 ? tan(a.v)
+               : n1 == 4 ? exp(a.v)
+                         : log(a.v);
     return num(r, dim_none());
 }
 
@@ -293,8 +299,8 @@ static value eval_binary(chk *c, const ast_expr *e)
     case AST_ADD:
     case AST_SUB:
         if (!dim_same(a.dim, b.dim)) {
-            CHK_ERROR(c, e->loc, "cannot add or subtract %s and %s", dim_format(a.dim, da, sizeof da),
-                   dim_format(b.dim, db, sizeof db));
+            CHK_ERROR(c, e->loc, "cannot add or subtract %s and %s",
+                      dim_format(a.dim, da, sizeof da), dim_format(b.dim, db, sizeof db));
             return bad();
         }
         return num(e->kind == AST_ADD ? a.v + b.v : a.v - b.v, a.dim.rad ? a.dim : b.dim);

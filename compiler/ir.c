@@ -68,9 +68,18 @@ int ir_add_node(ir_model *m)
     return i;
 }
 
-int ir_add_station(ir_model *m) { return GROW(m, stations, nstations); }
-int ir_add_element(ir_model *m) { return GROW(m, elements, nelements); }
-int ir_add_disk(ir_model *m) { return GROW(m, disks, ndisks); }
+int ir_add_station(ir_model *m)
+{
+    return GROW(m, stations, nstations);
+}
+int ir_add_element(ir_model *m)
+{
+    return GROW(m, elements, nelements);
+}
+int ir_add_disk(ir_model *m)
+{
+    return GROW(m, disks, ndisks);
+}
 
 int ir_add_bearing(ir_model *m)
 {
@@ -80,7 +89,10 @@ int ir_add_bearing(ir_model *m)
     return i;
 }
 
-int ir_add_analysis(ir_model *m) { return GROW(m, analyses, nanalyses); }
+int ir_add_analysis(ir_model *m)
+{
+    return GROW(m, analyses, nanalyses);
+}
 
 int ir_dofs_per_node(ir_dofset s)
 {
@@ -89,7 +101,9 @@ int ir_dofs_per_node(ir_dofset s)
 
 const char *ir_dofset_name(ir_dofset s)
 {
-    return s == IR_DOFS_LATERAL ? "lateral" : s == IR_DOFS_LATERAL_TORSION ? "lateral+torsion" : "all";
+    return s == IR_DOFS_LATERAL           ? "lateral"
+           : s == IR_DOFS_LATERAL_TORSION ? "lateral+torsion"
+                                          : "all";
 }
 
 const char *ir_local_dof_name(int local)

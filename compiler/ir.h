@@ -37,8 +37,8 @@ typedef enum ir_node_kind {
 
 typedef struct ir_node {
     ir_node_kind kind;
-    int rotor; /* owning rotor; -1 for a pedestal */
-    double z;  /* rotor-local axial position, m (pedestal: of its bearing seat) */
+    int rotor;          /* owning rotor; -1 for a pedestal */
+    double z;           /* rotor-local axial position, m (pedestal: of its bearing seat) */
     int dof[IR_NLOCAL]; /* global DOF index, -1 where absent or held */
     unsigned fixed;     /* bit k set: local DOF k is held at zero (rigid support) */
 } ir_node;
@@ -47,13 +47,13 @@ typedef struct ir_rotor {
     char *name;
     ir_src src;
     int rigid;
-    double origin; /* global axial position of local z = 0, m */
-    double length; /* axial extent, m */
-    double speed;  /* design speed, rad/s, signed (+ spins about +z) */
-    int speed_of;  /* rotor whose speed this one follows, -1 if independent */
+    double origin;                    /* global axial position of local z = 0, m */
+    double length;                    /* axial extent, m */
+    double speed;                     /* design speed, rad/s, signed (+ spins about +z) */
+    int speed_of;                     /* rotor whose speed this one follows, -1 if independent */
     double speed_ratio, speed_offset; /* speed = ratio * speed(speed_of) + offset */
-    int first_node, nnodes; /* nodes of a rotor are contiguous in ir_model.nodes */
-    double mass;   /* total rotating mass, kg */
+    int first_node, nnodes;           /* nodes of a rotor are contiguous in ir_model.nodes */
+    double mass;                      /* total rotating mass, kg */
 } ir_rotor;
 
 /* A named point of a rotor: disk, point mass, `station`.  On a flexible
@@ -69,9 +69,9 @@ typedef struct ir_station {
 /* Timoshenko shaft element between two nodes of one rotor. */
 typedef struct ir_shaft_element {
     int rotor, node1, node2;
-    int section; /* index of the `section` (within its rotor) it meshes */
-    double length, od, id;    /* m */
-    double density, E, G;     /* kg/m^3, Pa, Pa */
+    int section;           /* index of the `section` (within its rotor) it meshes */
+    double length, od, id; /* m */
+    double density, E, G;  /* kg/m^3, Pa, Pa */
     ir_src src;
 } ir_shaft_element;
 
@@ -80,9 +80,9 @@ typedef struct ir_disk {
     char *name;
     ir_src src;
     int rotor, node;
-    double mass, Id, Ip;  /* kg, kg*m^2 (diametral, polar) */
-    double unbalance;     /* m*e, kg*m */
-    double phase;         /* angle of the unbalance at t = 0 from +x, rad */
+    double mass, Id, Ip; /* kg, kg*m^2 (diametral, polar) */
+    double unbalance;    /* m*e, kg*m */
+    double phase;        /* angle of the unbalance at t = 0 from +x, rad */
 } ir_disk;
 
 /* Linear bearing: station A to ground, to a pedestal, or to station B of
@@ -93,14 +93,14 @@ typedef struct ir_bearing {
     ir_src src;
     int node_a;
     double offset_a;
-    int node_b;      /* −1: ground (or the pedestal, if pedestal_node ≥ 0) */
+    int node_b; /* −1: ground (or the pedestal, if pedestal_node ≥ 0) */
     double offset_b;
-    double k[4], c[4];     /* xx, xy, yx, yy — N/m, N*s/m */
-    double kzz, czz;       /* axial, used when axial DOFs are on */
-    int pedestal_node;     /* −1: none */
+    double k[4], c[4]; /* xx, xy, yx, yy — N/m, N*s/m */
+    double kzz, czz;   /* axial, used when axial DOFs are on */
+    int pedestal_node; /* −1: none */
     double ped_mass;
     double ped_k[2], ped_c[2]; /* pedestal to ground, x and y */
-    int rigid;             /* a rigid support: holds x, y of node_a at zero */
+    int rigid;                 /* a rigid support: holds x, y of node_a at zero */
 } ir_bearing;
 
 typedef enum ir_analysis_kind { IR_ANALYSIS_MODES, IR_ANALYSIS_CAMPBELL } ir_analysis_kind;
@@ -108,14 +108,14 @@ typedef enum ir_analysis_kind { IR_ANALYSIS_MODES, IR_ANALYSIS_CAMPBELL } ir_ana
 typedef struct ir_analysis {
     ir_analysis_kind kind;
     ir_src src;
-    int reference; /* the rotor whose speed is set; the others follow */
-    double speed;  /* modes: reference speed, rad/s */
+    int reference;                           /* the rotor whose speed is set; the others follow */
+    double speed;                            /* modes: reference speed, rad/s */
     double speed_from, speed_to, speed_step; /* campbell, rad/s */
     int nmodes;
 } ir_analysis;
 
 typedef struct ir_model {
-    char *source; /* .rotor file name */
+    char *source;  /* .rotor file name */
     char hash[17]; /* FNV-1a 64 of the source text, hex */
     ir_dofset dofset;
     int ndof;

@@ -100,8 +100,8 @@ static void lower_shaft(const model *m, int ri, ir_model *ir)
         el->G = mat->G;
         el->src.line = sec->loc.line;
         el->src.col = sec->loc.col;
-        ir->rotors[ri].mass += mat->density * M_PI / 4 * (sec->od * sec->od - sec->id * sec->id) *
-                               el->length;
+        ir->rotors[ri].mass +=
+            mat->density * M_PI / 4 * (sec->od * sec->od - sec->id * sec->id) * el->length;
     }
     ir->rotors[ri].first_node = first;
     ir->rotors[ri].nnodes = zl.n;

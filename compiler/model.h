@@ -39,8 +39,8 @@ typedef struct m_rotor {
     ast_loc loc;
     int rigid;
     double origin;
-    double speed;        /* design, rad/s */
-    int speed_of;        /* −1 if independent */
+    double speed; /* design, rad/s */
+    int speed_of; /* −1 if independent */
     double speed_ratio, speed_offset;
     /* flexible: sections in order from the left end (z = 0) */
     m_section *sections;

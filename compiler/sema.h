@@ -54,10 +54,10 @@ typedef struct chk {
     diag_ctx *diag;
     sym *syms;
     int nsyms, capsyms;
-    memo_table values;  /* params and fields evaluated so far */
-    memo_table scratch; /* speed probing and dependency walks */
-    memo_table *memo;   /* the table in use */
-    int quiet; /* evaluate without reporting (speed probing) */
+    memo_table values;             /* params and fields evaluated so far */
+    memo_table scratch;            /* speed probing and dependency walks */
+    memo_table *memo;              /* the table in use */
+    int quiet;                     /* evaluate without reporting (speed probing) */
     const ast_expr *override_expr; /* evaluate this expression as override_value */
     double override_value;
     check_override *overrides;
@@ -109,7 +109,7 @@ typedef struct fieldset {
     const char *what;      /* "material 'steel'" for messages */
     const char *known[48]; /* field names asked for (for did-you-mean) */
     int nknown;
-    unsigned char *used;   /* per body statement */
+    unsigned char *used; /* per body statement */
 } fieldset;
 
 void fields_begin(fieldset *fs, chk *c, const ast_stmt *block, const char *what);
@@ -140,8 +140,7 @@ const ast_expr *pair_value(pairset *ps, const char *key);
 bool pair_number(pairset *ps, const char *key, const char *unit, unsigned flags, double *out);
 
 /* Range checks with a message naming the field and the value. */
-bool check_range(chk *c, ast_loc loc, const char *what, double v, unsigned flags,
-                 const char *unit);
+bool check_range(chk *c, ast_loc loc, const char *what, double v, unsigned flags, const char *unit);
 /* "did you mean" suggestion among candidates, or NULL. */
 const char *suggest(const char *word, const char *const *cands, int n);
 

@@ -9,9 +9,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-
 /*                          m  kg   s rad */
-#define D(m, kg, s, rad) {m, kg, s, rad}
+#define D(m, kg, s, rad)                                                                           \
+    {                                                                                              \
+        m, kg, s, rad                                                                              \
+    }
 
 static const unit_def unit_table[] = {
     /* length */
@@ -216,10 +218,9 @@ bool dim_halvable(unit_dim a)
 
 /* Names tried, in order, when printing a dimension. */
 static const char *const display_names[] = {
-    "m",      "kg",      "s",      "rad",     "N",       "Pa",    "N/m",    "N*s/m",
-    "kg*m^2", "kg/m^3",  "rad/s",  "m/s",     "m/s^2",   "kg*m",  "N*m",    "N*m/rad",
-    "N*m*s/rad", "Pa*s", "kg/m",   "m^2",     "m^3",     "m^4",   "s/m",    "W",
-    "rad/s^2",
+    "m",      "kg",    "s",   "rad",   "N",    "Pa",  "N/m",     "N*s/m",     "kg*m^2",
+    "kg/m^3", "rad/s", "m/s", "m/s^2", "kg*m", "N*m", "N*m/rad", "N*m*s/rad", "Pa*s",
+    "kg/m",   "m^2",   "m^3", "m^4",   "s/m",  "W",   "rad/s^2",
 };
 
 static void append(char *buf, size_t size, size_t *at, const char *s)

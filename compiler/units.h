@@ -46,9 +46,9 @@ unit_dim dim_none(void);
 unit_dim dim_mul(unit_dim a, unit_dim b);
 unit_dim dim_div(unit_dim a, unit_dim b);
 unit_dim dim_pow(unit_dim a, int p);
-bool dim_is_none(unit_dim a);               /* dimensionless, angle ignored */
-bool dim_same(unit_dim a, unit_dim b);      /* equal, angle ignored */
-bool dim_halvable(unit_dim a);              /* all exponents even (for sqrt) */
+bool dim_is_none(unit_dim a);          /* dimensionless, angle ignored */
+bool dim_same(unit_dim a, unit_dim b); /* equal, angle ignored */
+bool dim_halvable(unit_dim a);         /* all exponents even (for sqrt) */
 
 /* Write a readable form of a dimension ("N/m", "kg*m^2", "rad/s", or an
    SI base form) into buf; returns buf.  "a plain number" if none. */

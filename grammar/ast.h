@@ -76,7 +76,7 @@ typedef struct ast_stmt ast_stmt;
 struct ast_stmt {
     const char *head; /* statement word: rotor, disk, section, ... */
     ast_loc head_loc;
-    ast_loc loc; /* whole statement */
+    ast_loc loc;  /* whole statement */
     int is_param; /* `param NAME = expr;` : name in param_name, value */
     const char *param_name;
     ast_loc param_name_loc;

@@ -21,9 +21,9 @@ ast_file *parse_source(const char *path, const char *text, size_t len, diag_ctx 
 typedef struct parse_state {
     ast_file *file;
     diag_ctx *diag;
-    int line, col;      /* position of the next character */
-    int paren_depth;    /* for the nesting limit */
-    ast_vec top;        /* top-level statements */
+    int line, col;   /* position of the next character */
+    int paren_depth; /* for the nesting limit */
+    ast_vec top;     /* top-level statements */
 } parse_state;
 
 #endif

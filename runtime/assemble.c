@@ -77,7 +77,8 @@ static side side_of(const ir_model *m, int node, double offset)
 }
 
 /* A += sa * T_pᵀ k T_q on the DOFs of sides p (rows) and q (columns). */
-static void add_coupling(double *A, int n, const side *p, const side *q, const double k[4], double sa)
+static void add_coupling(double *A, int n, const side *p, const side *q, const double k[4],
+                         double sa)
 {
     for (int i = 0; i < 4; i++) {
         if (p->dofs[i] < 0) continue;

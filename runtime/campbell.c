@@ -15,10 +15,10 @@ typedef struct sweep {
     const asm_system *sys;
     int ref, nmodes, ncand, n;
     double step;
-    double *speeds;            /* rotor speeds, scratch */
-    double complex *shape;     /* ncurves × n: last shape of each curve */
-    double complex *prev;      /* shapes at the previous speed */
-    double *prev_freq;         /* per curve, previous speed */
+    double *speeds;        /* rotor speeds, scratch */
+    double complex *shape; /* ncurves × n: last shape of each curve */
+    double complex *prev;  /* shapes at the previous speed */
+    double *prev_freq;     /* per curve, previous speed */
     char *err;
     size_t errsize;
 } sweep;
@@ -63,7 +63,8 @@ static void clusters(const modal_result *mr, int *cluster)
     for (int j = 0; j < mr->nmodes; j++) {
         cluster[j] = j;
         for (int i = 0; i < j; i++)
-            if (cabs(mr->modes[i].lambda - mr->modes[j].lambda) <= 1e-8 * cabs(mr->modes[j].lambda)) {
+            if (cabs(mr->modes[i].lambda - mr->modes[j].lambda) <=
+                1e-8 * cabs(mr->modes[j].lambda)) {
                 cluster[j] = cluster[i];
                 break;
             }
@@ -279,7 +280,8 @@ static int sweep_point(sweep *s, cb_result *out, int k)
         int match[256];
         double macs[256];
         memcpy(s->prev, s->shape, (size_t)out->ncurves * s->n * sizeof *s->prev);
-        for (int c = 0; c < out->ncurves; c++) s->prev_freq[c] = out->freq[c * out->nspeeds + k - 1];
+        for (int c = 0; c < out->ncurves; c++)
+            s->prev_freq[c] = out->freq[c * out->nspeeds + k - 1];
         assign(s, &mr, out->ncurves, match, macs);
         for (int c = 0; c < out->ncurves; c++) {
             if (match[c] < 0) {
@@ -297,16 +299,17 @@ static int sweep_point(sweep *s, cb_result *out, int k)
     return rc;
 }
 
-int cb_run(const ir_model *ir, const asm_system *sys, int ref, double from, double to,
-           double step, int nmodes, cb_progress_fn progress, void *pctx, cb_result *out,
-           char *err, size_t errsize)
+int cb_run(const ir_model *ir, const asm_system *sys, int ref, double from, double to, double step,
+           int nmodes, cb_progress_fn progress, void *pctx, cb_result *out, char *err,
+           size_t errsize)
 {
     memset(out, 0, sizeof *out);
     out->reference = ref;
     if (nmodes > 128) nmodes = 128;
     int ns = cb_speed_count(from, to, step);
-    sweep s = {ir, sys, ref, nmodes, nmodes + (nmodes > 4 ? nmodes : 4), sys->n, step,
-               NULL, NULL, NULL, NULL, err, errsize};
+    sweep s = {ir,     sys,  ref,    nmodes, nmodes + (nmodes > 4 ? nmodes : 4),
+               sys->n, step, NULL,   NULL,   NULL,
+               NULL,   err,  errsize};
     s.speeds = malloc((size_t)(ir->nrotors + 1) * sizeof *s.speeds);
     s.shape = malloc((size_t)nmodes * s.n * sizeof *s.shape + 1);
     s.prev = malloc((size_t)nmodes * s.n * sizeof *s.prev + 1);

@@ -19,17 +19,17 @@ typedef struct cb_critical {
     double freq;        /* natural frequency there, rad/s */
     double zeta;
     modal_whirl whirl;
-    int iterations;     /* eigen-solves spent refining */
+    int iterations; /* eigen-solves spent refining */
 } cb_critical;
 
 typedef struct cb_result {
     int reference;
     int nspeeds, ncurves;
-    double *speeds;     /* reference rotor speeds, rad/s */
+    double *speeds; /* reference rotor speeds, rad/s */
     /* per curve c and speed k at [c * nspeeds + k] */
     double *freq, *zeta, *logdec, *fwd;
     int *whirl;
-    double *mac_min;    /* per curve: lowest MAC between neighbouring speeds */
+    double *mac_min; /* per curve: lowest MAC between neighbouring speeds */
     cb_critical *crit;
     int ncrit;
 } cb_result;
@@ -38,9 +38,9 @@ typedef void (*cb_progress_fn)(void *ctx, int done, int total);
 
 /* Run the diagram for speeds from..to step `step` of rotor `ref`, tracking
    `nmodes` modes.  Returns 0, or −1 with a message in err. */
-int cb_run(const ir_model *ir, const asm_system *sys, int ref, double from, double to,
-           double step, int nmodes, cb_progress_fn progress, void *pctx, cb_result *out,
-           char *err, size_t errsize);
+int cb_run(const ir_model *ir, const asm_system *sys, int ref, double from, double to, double step,
+           int nmodes, cb_progress_fn progress, void *pctx, cb_result *out, char *err,
+           size_t errsize);
 void cb_free(cb_result *r);
 
 /* Number of grid points of a range (inclusive of `from`, not beyond `to`). */

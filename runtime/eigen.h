@@ -15,11 +15,11 @@
 #include <stddef.h>
 
 typedef struct eig_result {
-    int n;                 /* DOFs */
-    int count;             /* finite eigenvalues found */
+    int n;     /* DOFs */
+    int count; /* finite eigenvalues found */
     double complex *lambda;
-    double complex *phi;   /* n × count, column-major: displacement part */
-    int singular_mass;     /* 1 if the dggev path was taken */
+    double complex *phi; /* n × count, column-major: displacement part */
+    int singular_mass;   /* 1 if the dggev path was taken */
 } eig_result;
 
 /* Returns 0, or −1 with a message in err (solver failure, out of memory). */

@@ -75,7 +75,8 @@ static int mode_points(const ir_model *ir, mpoint **out)
     for (int b = 0; b < ir->nbearings; b++) {
         const ir_bearing *br = &ir->bearings[b];
         if (br->offset_a != 0.0) n = add_point(pts, n, cap, br->node_a, br->offset_a);
-        if (br->node_b >= 0 && br->offset_b != 0.0) n = add_point(pts, n, cap, br->node_b, br->offset_b);
+        if (br->node_b >= 0 && br->offset_b != 0.0)
+            n = add_point(pts, n, cap, br->node_b, br->offset_b);
     }
     for (int d = 0; d < ir->ndisks; d++) {
         const ir_rotor *r = &ir->rotors[ir->disks[d].rotor];
@@ -160,24 +161,30 @@ static void classify_whirl(const ir_model *ir, const mpoint *pts, int npts, moda
         }
         sf += rf * rf;
         sb += rb * rb;
-        if (rf + rb < 1e-3) continue; /* too small to say (largest is 1) */
+        if (rf + rb < 1e-3) continue;                    /* too small to say (largest is 1) */
         if (fabs(rf - rb) <= 1e-6 * (rf + rb)) continue; /* straight line */
-        if (rf > rb) nf++;
-        else nb++;
+        if (rf > rb)
+            nf++;
+        else
+            nb++;
     }
     md->forward_fraction = sf + sb > 0 ? sf / (sf + sb) : 0.5;
-    if (sqrt(sf + sb) <= 1e-9 * maxdof) md->whirl = WHIRL_NONLATERAL;
-    else if (nf && !nb) md->whirl = WHIRL_FORWARD;
-    else if (nb && !nf) md->whirl = WHIRL_BACKWARD;
-    else if (!nf && !nb) md->whirl = WHIRL_PLANAR;
-    else md->whirl = WHIRL_MIXED;
+    if (sqrt(sf + sb) <= 1e-9 * maxdof)
+        md->whirl = WHIRL_NONLATERAL;
+    else if (nf && !nb)
+        md->whirl = WHIRL_FORWARD;
+    else if (nb && !nf)
+        md->whirl = WHIRL_BACKWARD;
+    else if (!nf && !nb)
+        md->whirl = WHIRL_PLANAR;
+    else
+        md->whirl = WHIRL_MIXED;
 }
 
 /* Forward (+1) or backward (−1) circular content of φ at every point:
    Σ_p |X_p ± i Y_p|², as a Hermitian form on a pair of vectors. */
-static void circular_form(const ir_model *ir, const mpoint *pts, int npts,
-                          const double complex *u, const double complex *v, double sign,
-                          double complex F[4])
+static void circular_form(const ir_model *ir, const mpoint *pts, int npts, const double complex *u,
+                          const double complex *v, double sign, double complex F[4])
 {
     F[0] = F[1] = F[2] = F[3] = 0;
     for (int k = 0; k < npts; k++) {

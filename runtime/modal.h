@@ -16,7 +16,7 @@ typedef enum modal_whirl {
     WHIRL_BACKWARD = -1,
     WHIRL_MIXED = 0,
     WHIRL_FORWARD = 1,
-    WHIRL_PLANAR = 2, /* straight-line orbits (no whirl sense) */
+    WHIRL_PLANAR = 2,    /* straight-line orbits (no whirl sense) */
     WHIRL_NONLATERAL = 3 /* torsional or axial mode, no lateral motion */
 } modal_whirl;
 
@@ -28,19 +28,19 @@ typedef struct modal_mode {
     double logdec;         /* logarithmic decrement −2π Re λ/Im λ */
     modal_whirl whirl;
     double forward_fraction; /* Σ r_f² / Σ (r_f² + r_b²) over rotor nodes */
-    double complex *phi;   /* n DOFs; largest orbit semi-axis 1, its DOF real */
-    int eig_index;         /* position among the solver's eigenpairs */
+    double complex *phi;     /* n DOFs; largest orbit semi-axis 1, its DOF real */
+    int eig_index;           /* position among the solver's eigenpairs */
 } modal_mode;
 
 typedef struct modal_result {
-    int n;          /* DOFs */
+    int n; /* DOFs */
     int nmodes;
-    modal_mode *modes;   /* by increasing damped frequency */
-    int nrigid;     /* rigid-body (zero-frequency) pairs left out */
-    int nreal;      /* non-oscillating (overdamped) eigenvalues left out */
-    int nunstable;  /* modes with growing amplitude (Re λ > 0) */
-    double lambda_max;   /* largest |λ| of the system, 1/s */
-    double rk4_step;     /* largest stable RK4 step, s (0 if not applicable) */
+    modal_mode *modes;     /* by increasing damped frequency */
+    int nrigid;            /* rigid-body (zero-frequency) pairs left out */
+    int nreal;             /* non-oscillating (overdamped) eigenvalues left out */
+    int nunstable;         /* modes with growing amplitude (Re λ > 0) */
+    double lambda_max;     /* largest |λ| of the system, 1/s */
+    double rk4_step;       /* largest stable RK4 step, s (0 if not applicable) */
     double rk4_limit_freq; /* |λ| of the eigenvalue that sets it, rad/s */
     int singular_mass;
 } modal_result;

@@ -19,8 +19,10 @@ double stab_rk4_reach(double complex u)
     double lo = t, hi = t + dt; /* gain ≤ 1 at lo, > 1 at hi */
     for (int i = 0; i < 60; i++) {
         double mid = 0.5 * (lo + hi);
-        if (rk4_gain(mid * u) <= 1.0 + 1e-13) lo = mid;
-        else hi = mid;
+        if (rk4_gain(mid * u) <= 1.0 + 1e-13)
+            lo = mid;
+        else
+            hi = mid;
     }
     return lo;
 }

@@ -40,8 +40,10 @@ static void write_string(FILE *f, const char *s)
         case '\t': fputs("\\t", f); break;
         case '\r': fputs("\\r", f); break;
         default:
-            if (*p < 0x20) fprintf(f, "\\u%04x", *p);
-            else fputc(*p, f);
+            if (*p < 0x20)
+                fprintf(f, "\\u%04x", *p);
+            else
+                fputc(*p, f);
         }
     }
     fputc('"', f);
@@ -74,9 +76,18 @@ static void open_container(jw *w, const char *key, char c, int inl)
     if (inl && !w->inline_level) w->inline_level = w->depth;
 }
 
-void jw_object(jw *w, const char *key) { open_container(w, key, '{', 0); }
-void jw_array(jw *w, const char *key) { open_container(w, key, '[', 0); }
-void jw_array_inline(jw *w, const char *key) { open_container(w, key, '[', 1); }
+void jw_object(jw *w, const char *key)
+{
+    open_container(w, key, '{', 0);
+}
+void jw_array(jw *w, const char *key)
+{
+    open_container(w, key, '[', 0);
+}
+void jw_array_inline(jw *w, const char *key)
+{
+    open_container(w, key, '[', 1);
+}
 
 void jw_end(jw *w)
 {
@@ -106,8 +117,10 @@ void jw_int(jw *w, const char *key, long v)
 void jw_string(jw *w, const char *key, const char *s)
 {
     begin_value(w, key);
-    if (s) write_string(w->f, s);
-    else fputs("null", w->f);
+    if (s)
+        write_string(w->f, s);
+    else
+        fputs("null", w->f);
 }
 
 void jw_bool(jw *w, const char *key, int v)

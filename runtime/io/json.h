@@ -14,9 +14,9 @@ enum { JW_MAX_DEPTH = 32 };
 typedef struct jw {
     FILE *f;
     int depth;
-    int count[JW_MAX_DEPTH]; /* values written at each level */
+    int count[JW_MAX_DEPTH];  /* values written at each level */
     char close[JW_MAX_DEPTH]; /* bracket that ends each level */
-    int inline_level;        /* depth from which arrays print on one line, 0: none */
+    int inline_level;         /* depth from which arrays print on one line, 0: none */
 } jw;
 
 void jw_init(jw *w, FILE *f);

@@ -11,8 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define RPM(w) ((w) * 30.0 / M_PI)
-#define HZ(w) ((w) / (2.0 * M_PI))
+#define RPM(w) ((w)*30.0 / M_PI)
+#define HZ(w)  ((w) / (2.0 * M_PI))
 
 typedef void (*writer_fn)(FILE *f, const void *ctx);
 
@@ -82,7 +82,11 @@ static void write_shape(jw *w, const ir_model *ir, const modal_mode *md)
         jw_number(w, "y_im", cimag(Y));
         jw_number(w, "major", rf + rb);
         jw_number(w, "minor", fabs(rf - rb));
-        jw_string(w, "whirl", rf + rb < 1e-12 ? "none" : rf > rb ? "ccw" : rf < rb ? "cw" : "planar");
+        jw_string(w, "whirl",
+                  rf + rb < 1e-12 ? "none"
+                  : rf > rb       ? "ccw"
+                  : rf < rb       ? "cw"
+                                  : "planar");
         jw_end(w);
     }
     jw_end(w);
@@ -137,8 +141,8 @@ static void modes_csv(FILE *f, const void *p)
                "forward_fraction\n");
     for (int k = 0; k < c->mr->nmodes; k++) {
         const modal_mode *md = &c->mr->modes[k];
-        fprintf(f, "%d,%.10g,%.10g,%.10g,%.6g,%.6g,%s,%.4f\n", k + 1, HZ(md->freq), md->freq, md->wn,
-                md->zeta, md->logdec, modal_whirl_name(md->whirl), md->forward_fraction);
+        fprintf(f, "%d,%.10g,%.10g,%.10g,%.6g,%.6g,%s,%.4f\n", k + 1, HZ(md->freq), md->freq,
+                md->wn, md->zeta, md->logdec, modal_whirl_name(md->whirl), md->forward_fraction);
     }
 }
 
@@ -219,7 +223,8 @@ static void campbell_json(FILE *f, const void *p)
         jw_int(&w, "mode", m + 1);
         jw_number(&w, "min_mac", cb->mac_min[m]);
         jw_array_inline(&w, "frequency_hz");
-        for (int k = 0; k < cb->nspeeds; k++) jw_number(&w, NULL, HZ(cb->freq[m * cb->nspeeds + k]));
+        for (int k = 0; k < cb->nspeeds; k++)
+            jw_number(&w, NULL, HZ(cb->freq[m * cb->nspeeds + k]));
         jw_end(&w);
         jw_array_inline(&w, "damping_ratio");
         for (int k = 0; k < cb->nspeeds; k++) jw_number(&w, NULL, cb->zeta[m * cb->nspeeds + k]);
@@ -241,7 +246,8 @@ static void campbell_csv(FILE *f, const void *p)
     const cb_ctx *c = p;
     const cb_result *cb = c->cb;
     fprintf(f, "speed_rpm,speed_rad_s");
-    for (int m = 0; m < cb->ncurves; m++) fprintf(f, ",mode%d_hz,mode%d_zeta,mode%d_whirl", m + 1, m + 1, m + 1);
+    for (int m = 0; m < cb->ncurves; m++)
+        fprintf(f, ",mode%d_hz,mode%d_zeta,mode%d_whirl", m + 1, m + 1, m + 1);
     fputc('\n', f);
     for (int k = 0; k < cb->nspeeds; k++) {
         fprintf(f, "%.10g,%.10g", RPM(cb->speeds[k]), cb->speeds[k]);
@@ -267,8 +273,8 @@ static void critical_csv(FILE *f, const void *p)
     }
 }
 
-int mio_write_campbell(const char *dir, const run_info *ri, const ir_model *ir,
-                       const cb_result *cb, char *err, size_t errsize)
+int mio_write_campbell(const char *dir, const run_info *ri, const ir_model *ir, const cb_result *cb,
+                       char *err, size_t errsize)
 {
     if (make_dirs(dir) != 0) {
         snprintf(err, errsize, "cannot create the results folder %s: %s", dir, strerror(errno));

@@ -11,18 +11,18 @@
 
 /* Run metadata recorded in every JSON summary. */
 typedef struct run_info {
-    const char *command;   /* "modes", "campbell" */
-    const char *model;     /* path of the .rotor file */
-    int reference;         /* reference rotor */
+    const char *command; /* "modes", "campbell" */
+    const char *model;   /* path of the .rotor file */
+    int reference;       /* reference rotor */
 } run_info;
 
 /* modes.json, modes.csv, mode_shapes.csv.  Returns 0, or −1 with errno
    (message in err). */
-int mio_write_modes(const char *dir, const run_info *ri, const ir_model *ir,
-                    const double *speeds, const modal_result *mr, char *err, size_t errsize);
+int mio_write_modes(const char *dir, const run_info *ri, const ir_model *ir, const double *speeds,
+                    const modal_result *mr, char *err, size_t errsize);
 
 /* campbell.json, campbell.csv, critical_speeds.csv. */
-int mio_write_campbell(const char *dir, const run_info *ri, const ir_model *ir,
-                       const cb_result *cb, char *err, size_t errsize);
+int mio_write_campbell(const char *dir, const run_info *ri, const ir_model *ir, const cb_result *cb,
+                       char *err, size_t errsize);
 
 #endif

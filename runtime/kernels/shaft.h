@@ -27,12 +27,12 @@
 #include <string.h>
 
 typedef struct shaft_props {
-    double L;           /* length, m */
-    double EI, kGA;     /* bending and shear rigidity */
-    double rhoA, rhoI;  /* mass and diametral inertia per length */
-    double GJ, EA;      /* torsional and axial rigidity */
-    double rhoJ;        /* polar inertia per length (= 2 ρI) */
-    double phi;         /* shear parameter 12EI/(κGAL²) */
+    double L;          /* length, m */
+    double EI, kGA;    /* bending and shear rigidity */
+    double rhoA, rhoI; /* mass and diametral inertia per length */
+    double GJ, EA;     /* torsional and axial rigidity */
+    double rhoJ;       /* polar inertia per length (= 2 ρI) */
+    double phi;        /* shear parameter 12EI/(κGAL²) */
 } shaft_props;
 
 static inline double shaft_area(double od, double id)

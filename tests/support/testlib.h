@@ -25,8 +25,7 @@ extern int test_checks;
     } while (0)
 
 /* |got − want| ≤ rel·|want| (+ abs), printing both on failure. */
-#define CHECK_CLOSE(got, want, rel)                                                                \
-    test_close(__FILE__, __LINE__, #got, (got), (want), (rel), 0.0)
+#define CHECK_CLOSE(got, want, rel) test_close(__FILE__, __LINE__, #got, (got), (want), (rel), 0.0)
 #define CHECK_NEAR(got, want, abs_tol)                                                             \
     test_close(__FILE__, __LINE__, #got, (got), (want), 0.0, (abs_tol))
 

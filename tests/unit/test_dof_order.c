@@ -28,10 +28,10 @@ static void permutation(const ir_model *ir)
 
 int main(void)
 {
-    ir_model *one = test_compile(
-        "material steel { density 7850 kg/m^3; E 210 GPa; poisson 0.3; }\n"
-        "rotor R { speed 0 rpm; shaft steel { section 1 m od 50 mm elements 20; } }\n"
-        "bearing A at R:0 m { k 1e7 N/m; }\nbearing B at R:1 m { k 1e7 N/m; }\n");
+    ir_model *one =
+        test_compile("material steel { density 7850 kg/m^3; E 210 GPa; poisson 0.3; }\n"
+                     "rotor R { speed 0 rpm; shaft steel { section 1 m od 50 mm elements 20; } }\n"
+                     "bearing A at R:0 m { k 1e7 N/m; }\nbearing B at R:1 m { k 1e7 N/m; }\n");
     CHECK(one->ndof == 21 * 4);
     CHECK(one->half_bandwidth == 7);
     permutation(one);

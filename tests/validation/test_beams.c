@@ -50,10 +50,11 @@ static double euler_bernoulli_ss(const beam *b, int n)
 static void fe_beam(const beam *b, int nel, int pinned, int nfreq, double *out, int *nrigid)
 {
     char text[1024];
-    int n = snprintf(text, sizeof text,
-                     "material mat { density %.17g kg/m^3; E %.17g Pa; poisson %.17g; }\n"
-                     "rotor R { speed 0 rpm; shaft mat { section %.17g m od %.17g m elements %d; } }\n",
-                     b->rho, b->E, b->nu, b->L, b->d, nel);
+    int n =
+        snprintf(text, sizeof text,
+                 "material mat { density %.17g kg/m^3; E %.17g Pa; poisson %.17g; }\n"
+                 "rotor R { speed 0 rpm; shaft mat { section %.17g m od %.17g m elements %d; } }\n",
+                 b->rho, b->E, b->nu, b->L, b->d, nel);
     if (pinned)
         snprintf(text + n, sizeof text - (size_t)n,
                  "bearing A at R:0 m { rigid; }\nbearing B at R:%.17g m { rigid; }\n", b->L);
@@ -82,9 +83,11 @@ static void convergence_rate(void)
     fe_beam(&b, 32, 1, 3, f32, NULL);
     for (int n = 1; n <= 3; n++) {
         double exact = timoshenko_ss(&b, n);
-        double e8 = f8[n - 1] / exact - 1, e16 = f16[n - 1] / exact - 1, e32 = f32[n - 1] / exact - 1;
+        double e8 = f8[n - 1] / exact - 1, e16 = f16[n - 1] / exact - 1,
+               e32 = f32[n - 1] / exact - 1;
         double r1 = log2(e8 / e16), r2 = log2(e16 / e32);
-        printf("slender mode %d: errors %.3e %.3e %.3e, rates %.3f %.3f\n", n, e8, e16, e32, r1, r2);
+        printf("slender mode %d: errors %.3e %.3e %.3e, rates %.3f %.3f\n", n, e8, e16, e32, r1,
+               r2);
         CHECK(e8 > 0 && e16 > 0 && e32 > 0); /* consistent mass: from above */
         CHECK(r1 >= 3.8 && r1 <= 4.2);
         CHECK(r2 >= 3.8 && r2 <= 4.2);

@@ -42,10 +42,14 @@ static void rigid_rotor(void)
         int got_fw = 0, got_bw = 0, got_tr = 0;
         for (int i = 0; i < mr.nmodes; i++) {
             const modal_mode *md = &mr.modes[i];
-            if (fabs(md->freq - tr) < 1e-9 * tr) got_tr++;
-            else if (fabs(md->freq - fw) < 1e-9 * fw) got_fw += md->whirl == WHIRL_FORWARD;
-            else if (fabs(md->freq - bw) < 1e-9 * bw) got_bw += md->whirl == WHIRL_BACKWARD;
-            else fprintf(stderr, "speed %g: unexpected mode at %.10g rad/s\n", W, md->freq);
+            if (fabs(md->freq - tr) < 1e-9 * tr)
+                got_tr++;
+            else if (fabs(md->freq - fw) < 1e-9 * fw)
+                got_fw += md->whirl == WHIRL_FORWARD;
+            else if (fabs(md->freq - bw) < 1e-9 * bw)
+                got_bw += md->whirl == WHIRL_BACKWARD;
+            else
+                fprintf(stderr, "speed %g: unexpected mode at %.10g rad/s\n", W, md->freq);
         }
         CHECK(got_tr == 2);
         CHECK(got_fw == 1);
@@ -60,7 +64,8 @@ static double whirl_residual(double w, double W, double k, double sgn, const dou
 {
     double rhoA = p[0], rhoI = p[1], EI = p[2], kGA = p[3], rhoJ = 2 * rhoI;
     double a = kGA * k * k - rhoA * w * w, da = -2 * rhoA * w;
-    double b = EI * k * k + kGA - rhoI * w * w + sgn * rhoJ * W * w, db = -2 * rhoI * w + sgn * rhoJ * W;
+    double b = EI * k * k + kGA - rhoI * w * w + sgn * rhoJ * W * w,
+           db = -2 * rhoI * w + sgn * rhoJ * W;
     *dr = da * b + a * db;
     return a * b - kGA * kGA * k * k;
 }
@@ -116,7 +121,8 @@ static void spinning_shaft(void)
     fe_shaft(80, W, &bw2, &fw2, &r2);
     double rate = log2((r1 - rest) / (r2 - rest));
     printf("spinning shaft at %g rad/s: exact forward %.10g, backward %.10g (rest %.10g); "
-           "FE rate %.3f\n", W, fw, bw, rest, rate);
+           "FE rate %.3f\n",
+           W, fw, bw, rest, rate);
     CHECK(rate >= 1.9 && rate <= 2.1);
     CHECK(fw > rest && bw < rest);
     CHECK_CLOSE((4 * bw2 - bw1) / 3, bw, 1e-7);

@@ -18,13 +18,13 @@
 static void flexible_jeffcott(void)
 {
     const double L = 0.5, d = 0.010, E = 211e9, nu = 0.3, m = 1.0, kb = 1e12;
-    const char *text =
-        "material steel { density 0 kg/m^3; E 211 GPa; poisson 0.3; }\n"
-        "rotor R { speed 0 rpm;\n"
-        "  shaft steel { section 250 mm od 10 mm elements 3; section 250 mm od 10 mm elements 5; }\n"
-        "  disk D at 250 mm { mass 1 kg; } }\n"
-        "bearing A at R:0 mm { k 1e12 N/m; }\n"
-        "bearing B at R:500 mm { k 1e12 N/m; }\n";
+    const char *text = "material steel { density 0 kg/m^3; E 211 GPa; poisson 0.3; }\n"
+                       "rotor R { speed 0 rpm;\n"
+                       "  shaft steel { section 250 mm od 10 mm elements 3; section 250 mm od 10 "
+                       "mm elements 5; }\n"
+                       "  disk D at 250 mm { mass 1 kg; } }\n"
+                       "bearing A at R:0 mm { k 1e12 N/m; }\n"
+                       "bearing B at R:500 mm { k 1e12 N/m; }\n";
     ir_model *ir = test_compile(text);
     double Iz = M_PI * pow(d, 4) / 64, A = M_PI * d * d / 4, G = E / (2 * (1 + nu));
     double kappa = 6 * (1 + nu) / (7 + 6 * nu); /* Cowper, solid circle */

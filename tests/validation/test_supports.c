@@ -21,11 +21,11 @@
 static void damped(void)
 {
     const double m = 10, k = 1e6, c = 400;
-    ir_model *ir = test_compile(
-        "rigid R { speed 0 rpm; mass 10 kg; Id 0.1 kg*m^2; Ip 0.05 kg*m^2;\n"
-        "  station A at -200 mm; station B at 200 mm; }\n"
-        "bearing BA at R.A { k 1e6 N/m; c 400 N*s/m; }\n"
-        "bearing BB at R.B { k 1e6 N/m; c 400 N*s/m; }\n");
+    ir_model *ir =
+        test_compile("rigid R { speed 0 rpm; mass 10 kg; Id 0.1 kg*m^2; Ip 0.05 kg*m^2;\n"
+                     "  station A at -200 mm; station B at 200 mm; }\n"
+                     "bearing BA at R.A { k 1e6 N/m; c 400 N*s/m; }\n"
+                     "bearing BB at R.B { k 1e6 N/m; c 400 N*s/m; }\n");
     double wn = sqrt(2 * k / m), zeta = 2 * c / (2 * sqrt(2 * k * m));
     modal_result mr;
     test_modes(ir, 0.0, 4, &mr);
@@ -42,11 +42,11 @@ static void damped(void)
 static void anisotropic(void)
 {
     const double m = 10;
-    ir_model *ir = test_compile(
-        "rigid R { speed 0 rpm; mass 10 kg; Id 0.5 kg*m^2; Ip 0.05 kg*m^2;\n"
-        "  station A at -200 mm; station B at 200 mm; }\n"
-        "bearing BA at R.A { kxx 1e6 N/m; kyy 4e5 N/m; }\n"
-        "bearing BB at R.B { kxx 1e6 N/m; kyy 4e5 N/m; }\n");
+    ir_model *ir =
+        test_compile("rigid R { speed 0 rpm; mass 10 kg; Id 0.5 kg*m^2; Ip 0.05 kg*m^2;\n"
+                     "  station A at -200 mm; station B at 200 mm; }\n"
+                     "bearing BA at R.A { kxx 1e6 N/m; kyy 4e5 N/m; }\n"
+                     "bearing BB at R.B { kxx 1e6 N/m; kyy 4e5 N/m; }\n");
     modal_result mr;
     test_modes(ir, 0.0, 4, &mr);
     /* tilt: sqrt(2 k a²/Id) = 178.9 (y), 282.8 (x); translation 282.8 (y), 447.2 (x) */
@@ -66,9 +66,9 @@ static void anisotropic(void)
 static void pedestal(void)
 {
     const double m = 10, mp = 25, k1 = 2e6, k2 = 5e6;
-    ir_model *ir = test_compile(
-        "rigid R { speed 0 rpm; mass 10 kg; Id 0 kg*m^2; Ip 0 kg*m^2; }\n"
-        "bearing B at R:0 mm { k 2e6 N/m; pedestal { mass 25 kg; k 5e6 N/m; } }\n");
+    ir_model *ir =
+        test_compile("rigid R { speed 0 rpm; mass 10 kg; Id 0 kg*m^2; Ip 0 kg*m^2; }\n"
+                     "bearing B at R:0 mm { k 2e6 N/m; pedestal { mass 25 kg; k 5e6 N/m; } }\n");
     double a = m * mp, b = -(k1 * (m + mp) + k2 * m), c = k1 * k2;
     double w1 = sqrt((-b - sqrt(b * b - 4 * a * c)) / (2 * a));
     double w2 = sqrt((-b + sqrt(b * b - 4 * a * c)) / (2 * a));
@@ -87,11 +87,11 @@ static void pedestal(void)
 static void cross_coupled(void)
 {
     const double m = 10, k = 1e6, q = 2e5;
-    ir_model *ir = test_compile(
-        "rigid R { speed 0 rpm; mass 10 kg; Id 0.5 kg*m^2; Ip 0.05 kg*m^2;\n"
-        "  station A at -200 mm; station B at 200 mm; }\n"
-        "bearing BA at R.A { k 1e6 N/m; kxy 2e5 N/m; kyx -2e5 N/m; }\n"
-        "bearing BB at R.B { k 1e6 N/m; kxy 2e5 N/m; kyx -2e5 N/m; }\n");
+    ir_model *ir =
+        test_compile("rigid R { speed 0 rpm; mass 10 kg; Id 0.5 kg*m^2; Ip 0.05 kg*m^2;\n"
+                     "  station A at -200 mm; station B at 200 mm; }\n"
+                     "bearing BA at R.A { k 1e6 N/m; kxy 2e5 N/m; kyx -2e5 N/m; }\n"
+                     "bearing BB at R.B { k 1e6 N/m; kxy 2e5 N/m; kyx -2e5 N/m; }\n");
     modal_result mr;
     test_modes(ir, 0.0, 4, &mr);
     double complex l2 = -(2 * k + 2 * I * q) / m, lam = csqrt(l2);

@@ -55,11 +55,11 @@ static void uniform_torsion(void)
 {
     const double L = 1.0, rho = 7850, G = 80e9;
     const int N = 20;
-    ir_model *ir = test_compile(
-        "dofs lateral + torsion;\n"
-        "material st { density 7850 kg/m^3; E 208 GPa; G 80 GPa; }\n"
-        "rotor R { speed 0 rpm; shaft st { section 1 m od 30 mm elements 20; } }\n"
-        "bearing K1 at R:0 m { rigid; }\nbearing K2 at R:1 m { rigid; }\n");
+    ir_model *ir =
+        test_compile("dofs lateral + torsion;\n"
+                     "material st { density 7850 kg/m^3; E 208 GPa; G 80 GPa; }\n"
+                     "rotor R { speed 0 rpm; shaft st { section 1 m od 30 mm elements 20; } }\n"
+                     "bearing K1 at R:0 m { rigid; }\nbearing K2 at R:1 m { rigid; }\n");
     modal_result mr;
     test_modes(ir, 0.0, 40, &mr);
     double c2 = G / rho, h = L / N;
@@ -88,7 +88,8 @@ static void axial_pair(void)
     double ka = E * M_PI * d * d / 4 / L;
     modal_result mr;
     test_modes(ir, 0.0, 20, &mr);
-    double want = sqrt(ka * (m1 + m2) / (m1 * m2)), tors = sqrt(200e9 / 2.6 * M_PI * pow(d, 4) / 32 / L * (0.024) / (0.02 * 0.004));
+    double want = sqrt(ka * (m1 + m2) / (m1 * m2)),
+           tors = sqrt(200e9 / 2.6 * M_PI * pow(d, 4) / 32 / L * (0.024) / (0.02 * 0.004));
     int found = 0;
     for (int i = 0; i < mr.nmodes; i++) {
         const modal_mode *md = &mr.modes[i];
@@ -96,7 +97,7 @@ static void axial_pair(void)
         if (fabs(md->freq - want) < 1e-8 * want) found |= 1;
         if (fabs(md->freq - tors) < 1e-8 * tors) found |= 2;
     }
-    CHECK(found == 3); /* the axial and the torsional mode */
+    CHECK(found == 3);     /* the axial and the torsional mode */
     CHECK(mr.nrigid == 2); /* free axial translation and free spin */
     modal_free(&mr);
     ir_free(ir);

@@ -1,0 +1,20 @@
+#!/bin/sh
+# Build the front-end fuzz harness outside the main build tree.
+#   tests/fuzz/build.sh [BUILD_DIR]      (default /tmp/fuzzbuild)
+# Produces BUILD_DIR/fuzz_front (libFuzzer) and BUILD_DIR/fuzz_front_standalone.
+set -eu
+SRC=$(cd "$(dirname "$0")/../.." && pwd)
+B=${1:-/tmp/fuzzbuild}
+# -fsanitize=fuzzer-no-link gives the libraries the coverage instrumentation
+# libFuzzer needs; WHIRL_SANITIZE adds ASan+UBSan (no recovery).
+cmake -S "$SRC" -B "$B" -DCMAKE_C_COMPILER=clang -DWHIRL_SANITIZE=ON \
+      -DCMAKE_BUILD_TYPE=Debug -DCMAKE_C_FLAGS=-fsanitize=fuzzer-no-link >/dev/null
+cmake --build "$B" --target whirl_front whirl_runtime
+CFLAGS="-g -O1 -Wall -Wextra -D_XOPEN_SOURCE=700 -DWHIRL_VERSION=\"fuzz\" \
+ -I$B/grammar -I$SRC/grammar -I$SRC/compiler -fno-omit-frame-pointer"
+LIBS="$B/libwhirl_front.a -llapacke -llapack -lm"
+clang $CFLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+      "$SRC/tests/fuzz/fuzz_front.c" $LIBS -o "$B/fuzz_front"
+clang $CFLAGS -DFUZZ_STANDALONE -fsanitize=fuzzer-no-link,address,undefined \
+      -fno-sanitize-recover=all "$SRC/tests/fuzz/fuzz_front.c" $LIBS -o "$B/fuzz_front_standalone"
+echo "built $B/fuzz_front $B/fuzz_front_standalone"
