@@ -45,13 +45,13 @@ set_source_files_properties(${FLEX_whirl_lexer_OUTPUTS} PROPERTIES
   COMPILE_OPTIONS "-Wno-sign-compare;-Wno-unused-function;-Wno-unused-parameter")
 
 add_library(whirl_front STATIC
-  grammar/ast.c grammar/parse.c
+  grammar/ast.c grammar/parse.c grammar/lex_unit.c
   ${BISON_whirl_parser_OUTPUTS} ${FLEX_whirl_lexer_OUTPUTS}
   compiler/diag.c compiler/units.c compiler/eval.c compiler/fields.c
   compiler/check.c compiler/check_rotor.c compiler/check_speed.c
   compiler/check_bearing.c compiler/check_analysis.c
   compiler/lower.c compiler/dof_order.c compiler/ir.c compiler/ir_json.c
-  compiler/front.c
+  compiler/front.c compiler/names.c
   runtime/io/json.c)
 target_include_directories(whirl_front PUBLIC ${GEN} ${CMAKE_CURRENT_SOURCE_DIR}/grammar
   ${CMAKE_CURRENT_SOURCE_DIR}/compiler)

@@ -27,15 +27,32 @@ const char *sym_kind_name(sym_kind k)
 
 sym *sym_find(chk *c, const char *name)
 {
-    for (int i = 0; i < c->nsyms; i++)
-        if (strcmp(c->syms[i].name, name) == 0) return &c->syms[i];
-    return NULL;
+    int i = names_get(&c->sym_index, name);
+    return i >= 0 ? &c->syms[i] : NULL;
+}
+
+int is_top_level_word(const char *w)
+{
+    for (int i = 0; i < NTOP; i++)
+        if (strcmp(top_words[i], w) == 0) return 1;
+    return 0;
+}
+
+const char *sym_suggest(chk *c, const char *name, int kind)
+{
+    enum { MAXC = 256 };
+    const char *cands[MAXC];
+    int n = 0;
+    for (int i = 0; i < c->nsyms && n < MAXC; i++)
+        if (kind < 0 || (int)c->syms[i].kind == kind) cands[n++] = c->syms[i].name;
+    return suggest(name, cands, n);
 }
 
 static void sym_add(chk *c, const char *name, ast_loc loc, sym_kind kind, ast_stmt *s)
 {
     sym *old = sym_find(c, name);
     if (old) {
+        old->dup = 1;
         CHK_ERROR(c, loc, "'%s' is already defined as a %s", name, sym_kind_name(old->kind));
         diag_note(c->diag,
                   old->kind == SYM_PARAM ? old->stmt->param_name_loc : old->stmt->value->loc,
@@ -50,7 +67,8 @@ static void sym_add(chk *c, const char *name, ast_loc loc, sym_kind kind, ast_st
         c->syms = realloc(c->syms, (size_t)c->capsyms * sizeof *c->syms);
         if (!c->syms) abort();
     }
-    sym y = {name, kind, s, -1};
+    sym y = {name, kind, s, -1, 0};
+    names_put(&c->sym_index, name, c->nsyms);
     c->syms[c->nsyms++] = y;
 }
 
@@ -139,8 +157,9 @@ static void check_dofs(chk *c, const ast_stmt *s, int *seen)
     *seen = 1;
     if (!stmt_plain(c, s)) return;
     /* lateral | lateral + torsion | all, written as a sum of words */
-    int lat = 0, tor = 0, ax = 0, bad = 0;
-    const ast_expr *stack[8];
+    static const char *const words[] = {"lateral", "torsion", "axial", "all"};
+    int lat = 0, tor = 0, ax = 0;
+    const ast_expr *stack[8], *bad = NULL;
     int n = 0;
     stack[n++] = s->value;
     while (n > 0 && !bad) {
@@ -159,13 +178,23 @@ static void check_dofs(chk *c, const ast_stmt *s, int *seen)
             else if (!strcmp(w, "all"))
                 lat = tor = ax = 1;
             else
-                bad = 1;
+                bad = e;
         } else {
-            bad = 1;
+            bad = e;
         }
     }
-    if (bad || !lat || (ax && !tor)) {
-        CHK_ERROR(c, s->value->loc, "'dofs' must be lateral, lateral+torsion or all");
+    if (bad) {
+        const char *near = bad->kind == AST_PATH ? suggest(bad->path[0], words, 4) : NULL;
+        if (near)
+            CHK_ERROR(c, bad->loc, "unknown DOF set '%s'; did you mean '%s'?", bad->path[0], near);
+        else
+            CHK_ERROR(c, bad->loc, "'dofs' must be lateral, lateral+torsion or all");
+        return;
+    }
+    if (!lat || (ax && !tor)) {
+        CHK_ERROR(c, s->value->loc, "%s",
+                  !lat ? "'dofs' must include lateral (x, y, θx, θy)"
+                       : "axial motion comes with torsion: write 'dofs all'");
         return;
     }
     c->m->dofset = ax ? IR_DOFS_ALL : tor ? IR_DOFS_LATERAL_TORSION : IR_DOFS_LATERAL;
@@ -173,8 +202,8 @@ static void check_dofs(chk *c, const ast_stmt *s, int *seen)
 
 static void check_param(chk *c, const ast_stmt *s)
 {
-    value v = eval_expr(c, s->value);
-    (void)v; /* errors reported; the value is used where the param is */
+    sym *y = sym_find(c, s->param_name);
+    if (y && y->stmt == s) eval_param(c, y); /* reported here once; used where referenced */
 }
 
 static void unknown_statement(chk *c, const ast_stmt *s)
@@ -282,6 +311,7 @@ int check_file(ast_file *f, diag_ctx *d, const param_override *ov, int nov, mode
                    "the model has no rotor (declare one with 'rotor NAME { ... }')");
     memo_free(&c.values);
     memo_free(&c.scratch);
+    names_free(&c.sym_index);
     free(c.syms);
     free(c.overrides);
     if (d->nerrors > errors_before) {
@@ -298,6 +328,7 @@ void model_free(model *m)
     for (int i = 0; i < m->nrotors; i++) {
         free(m->rotors[i].sections);
         free(m->rotors[i].points);
+        names_free(&m->rotors[i].children);
     }
     free(m->materials);
     free(m->rotors);

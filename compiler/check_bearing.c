@@ -11,9 +11,13 @@
 static const m_rotor *place_rotor(chk *c, const char *name, ast_loc loc, int *index)
 {
     sym *y = sym_find(c, name);
+    if (y && y->dup) return NULL; /* defined twice: reported at the definition */
     if (!y || y->kind != SYM_ROTOR) {
+        const char *near = sym_suggest(c, name, SYM_ROTOR);
         if (y)
             CHK_ERROR(c, loc, "'%s' is a %s, not a rotor", name, sym_kind_name(y->kind));
+        else if (near)
+            CHK_ERROR(c, loc, "unknown rotor '%s'; did you mean '%s'?", name, near);
         else
             CHK_ERROR(c, loc, "unknown rotor '%s'", name);
         return NULL;
@@ -29,17 +33,16 @@ static bool place_named(chk *c, const ast_expr *e, m_place *out)
     const m_rotor *r = place_rotor(c, e->path[0], e->loc, &ri);
     if (!r) return false;
     const char *name = e->path[1];
+    int i = names_get(&r->children, name);
+    if (i >= 0) {
+        out->rotor = ri;
+        out->z = r->points[i].z;
+        out->loc = e->loc;
+        return true;
+    }
     const char *cands[64];
     int nc = 0;
-    for (int i = 0; i < r->npoints; i++) {
-        if (strcmp(r->points[i].name, name) == 0) {
-            out->rotor = ri;
-            out->z = r->points[i].z;
-            out->loc = e->loc;
-            return true;
-        }
-        if (nc < 64) cands[nc++] = r->points[i].name;
-    }
+    for (int k = 0; k < r->npoints && nc < 64; k++) cands[nc++] = r->points[k].name;
     const char *near = suggest(name, cands, nc);
     if (near)
         CHK_ERROR(c, e->loc, "rotor '%s' has no station '%s'; did you mean '%s'?", r->name, name,
@@ -61,10 +64,10 @@ bool check_place(chk *c, const ast_expr *e, const char *what, m_place *out)
     const m_rotor *r = place_rotor(c, e->path[0], e->loc, &ri);
     double z;
     if (!eval_as(c, e->b, "m", what, &z) || !r) return false;
+    if (!r->shaft_ok) return false; /* the shaft's own errors are reported */
     if (!r->rigid && (z < -1e-9 || z > r->length + 1e-9)) {
-        CHK_ERROR(c, e->loc,
-                  "there is no station of rotor '%s' at %g mm: its shaft spans 0 mm to %g mm",
-                  r->name, z * 1e3, r->length * 1e3);
+        CHK_ERROR(c, e->loc, "%g mm is not on rotor '%s': its shaft runs from 0 mm to %g mm",
+                  z * 1e3, r->name, r->length * 1e3);
         return false;
     }
     out->rotor = ri;
@@ -157,6 +160,7 @@ static bool check_rigid_support(chk *c, m_bearing *b, const ast_stmt *s)
 void check_bearing(chk *c, const ast_stmt *s)
 {
     const char *name = s->value->path[0];
+    int errors_before = c->diag->nerrors;
     m_bearing b;
     memset(&b, 0, sizeof b);
     b.name = name;
@@ -193,11 +197,12 @@ void check_bearing(chk *c, const ast_stmt *s)
     field_number(&fs, "kzz", "N/m", FLD_NONNEG, &b.kzz);
     field_number(&fs, "czz", "N*s/m", FLD_NONNEG, &b.czz);
     check_pedestal(c, &b, field_stmt(&fs, "pedestal"), name);
-    ok &= check_rigid_support(c, &b, field_stmt(&fs, "rigid"));
+    const ast_stmt *rs = field_stmt(&fs, "rigid");
+    if (ok) ok = check_rigid_support(c, &b, rs); /* needs a valid place */
     fields_end(&fs);
     int any = 0;
     for (int i = 0; i < 4; i++) any |= b.k[i] != 0 || b.c[i] != 0;
-    if (ok && !any && b.kzz == 0 && b.czz == 0 && !b.rigid)
+    if (c->diag->nerrors == errors_before && !any && b.kzz == 0 && b.czz == 0 && !b.rigid)
         diag_warning(c->diag, s->value->loc, "bearing '%s' has no stiffness and no damping", name);
     if (!ok) return;
     model *m = c->m;

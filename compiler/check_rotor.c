@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { MAX_ELEMENTS_PER_SECTION = 1000 };
+enum { MAX_ELEMENTS_PER_SECTION = 1000, MAX_NODES_PER_ROTOR = 20000 };
 
 static m_rotor *new_rotor(chk *c, const ast_stmt *s, sym *y, int rigid)
 {
@@ -34,6 +34,7 @@ static m_point *new_point(m_rotor *r, m_point_kind kind, const char *name, ast_l
 {
     r->points = realloc(r->points, (size_t)(r->npoints + 1) * sizeof *r->points);
     if (!r->points) abort();
+    names_put(&r->children, name, r->npoints);
     m_point *p = &r->points[r->npoints++];
     memset(p, 0, sizeof *p);
     p->kind = kind;
@@ -56,7 +57,8 @@ static void check_unbalance(chk *c, const ast_stmt *s, double *me, double *phase
         *me = v;
     pairset ps;
     pairs_begin(&ps, c, s);
-    pair_number(&ps, "at", "rad", 0, phase);
+    const ast_expr *at = pair_value(&ps, "at");
+    if (at) eval_as(c, at, "rad", "unbalance phase", phase);
     pairs_end(&ps);
 }
 
@@ -87,13 +89,30 @@ static bool child_header(chk *c, const ast_stmt *s, const char **name, double *z
 
 static bool duplicate_child(chk *c, m_rotor *r, const char *name, ast_loc loc)
 {
-    for (int i = 0; i < r->npoints; i++)
-        if (strcmp(r->points[i].name, name) == 0) {
-            CHK_ERROR(c, loc, "rotor '%s' already has an element named '%s'", r->name, name);
-            diag_note(c->diag, r->points[i].loc, "previous definition is here");
-            return true;
-        }
-    return false;
+    int i = names_get(&r->children, name);
+    if (i < 0) return false;
+    CHK_ERROR(c, loc, "rotor '%s' already has an element named '%s'", r->name, name);
+    diag_note(c->diag, r->points[i].loc, "previous definition is here");
+    return true;
+}
+
+int check_material_ref(chk *c, const ast_expr *e, const char *what)
+{
+    if (e->kind != AST_PATH || e->npath != 1) {
+        CHK_ERROR(c, e->loc, "'%s' expects the name of a material", what);
+        return -1;
+    }
+    const char *name = e->path[0];
+    sym *y = sym_find(c, name);
+    if (y && y->kind == SYM_MATERIAL) return y->dup ? -1 : y->index;
+    const char *near = sym_suggest(c, name, SYM_MATERIAL);
+    if (y)
+        CHK_ERROR(c, e->loc, "'%s' is a %s, not a material", name, sym_kind_name(y->kind));
+    else if (near)
+        CHK_ERROR(c, e->loc, "unknown material '%s'; did you mean '%s'?", name, near);
+    else
+        CHK_ERROR(c, e->loc, "unknown material '%s'", name);
+    return -1;
 }
 
 /* Solid or annular disk of uniform thickness (Friswell et al. 2010, §5.3). */
@@ -121,29 +140,31 @@ static void check_disk(chk *c, m_rotor *r, const ast_stmt *s)
         CHK_ERROR(c, od->head_loc,
                   "%s gives both 'mass' and 'od': give its mass and inertias, or its geometry",
                   what);
+        static const char *const all[] = {"Id", "Ip", "id", "width", "material"};
+        for (int k = 0; k < 5; k++) field_known(&fs, all[k]); /* no follow-on errors */
     } else if (ms) {
         field_number(&fs, "mass", "kg", FLD_POSITIVE, &p.mass);
         field_number(&fs, "Id", "kg*m^2", FLD_NONNEG, &p.Id);
         field_number(&fs, "Ip", "kg*m^2", FLD_NONNEG, &p.Ip);
     } else if (od) {
         double dout = 0, din = 0, w = 0;
-        ast_loc mloc;
         bool ok = field_number(&fs, "od", "m", FLD_POSITIVE, &dout);
-        field_number(&fs, "id", "m", FLD_NONNEG, &din);
+        const ast_stmt *ids = field_stmt(&fs, "id");
+        ok &= !ids || field_number(&fs, "id", "m", FLD_NONNEG, &din);
         ok &= field_number(&fs, "width", "m", FLD_REQUIRED | FLD_POSITIVE, &w);
-        const char *mat = field_name(&fs, "material", FLD_REQUIRED, &mloc);
-        sym *y = mat ? sym_find(c, mat) : NULL;
-        if (mat && (!y || y->kind != SYM_MATERIAL)) {
-            CHK_ERROR(c, mloc, "unknown material '%s'", mat);
+        const ast_stmt *ms2 = field_stmt(&fs, "material");
+        int mat = -1;
+        if (!ms2)
+            CHK_ERROR(c, s->head_loc, "%s needs 'material' to compute its mass", what);
+        else if (stmt_plain(c, ms2))
+            mat = check_material_ref(c, ms2->value, "material");
+        if (ok && ids && din >= dout) {
+            CHK_ERROR(c, ids->value->loc,
+                      "%s: inner diameter %g mm is not smaller than the outer %g mm", what,
+                      din * 1e3, dout * 1e3);
             ok = false;
         }
-        if (ok && din >= dout) {
-            CHK_ERROR(c, s->head_loc, "%s: inner diameter %g mm is not smaller than outer %g mm",
-                      what, din * 1e3, dout * 1e3);
-            ok = false;
-        }
-        if (ok && y && y->index >= 0)
-            disk_from_geometry(c->m->materials[y->index].density, dout, din, w, &p);
+        if (ok && mat >= 0) disk_from_geometry(c->m->materials[mat].density, dout, din, w, &p);
     } else {
         CHK_ERROR(c, s->head_loc,
                   "%s needs 'mass' (with 'Id', 'Ip') or 'od', 'width' and 'material'", what);
@@ -201,13 +222,17 @@ static void check_section(chk *c, m_rotor *r, const ast_stmt *s, int shaft_mat)
         CHK_ERROR(c, s->head_loc, "'section' needs a length: 'section 185 mm od 65 mm;'");
         return;
     }
-    m_section sec = {s->head_loc, 0, 0, 0, shaft_mat, 1};
+    m_section sec = {s->head_loc, 0, 0, 0, shaft_mat < 0 ? -1 : shaft_mat, 1};
     bool ok = eval_as(c, s->value, "m", "section", &sec.length) &&
               check_range(c, s->value->loc, "section length", sec.length, FLD_POSITIVE, "m");
     pairset ps;
     pairs_begin(&ps, c, s);
     ok &= pair_number(&ps, "od", "m", FLD_REQUIRED | FLD_POSITIVE, &sec.od);
-    pair_number(&ps, "id", "m", FLD_NONNEG, &sec.id);
+    const ast_expr *ide = pair_value(&ps, "id");
+    if (ide) {
+        ok &= eval_as(c, ide, "m", "id", &sec.id) &&
+              check_range(c, ide->loc, "id", sec.id, FLD_NONNEG, "m");
+    }
     const ast_expr *ne = pair_value(&ps, "elements");
     const ast_expr *me = pair_value(&ps, "material");
     pairs_end(&ps);
@@ -222,26 +247,26 @@ static void check_section(chk *c, m_rotor *r, const ast_stmt *s, int shaft_mat)
         }
     }
     if (me) {
-        sym *y = me->kind == AST_PATH && me->npath == 1 ? sym_find(c, me->path[0]) : NULL;
-        if (!y || y->kind != SYM_MATERIAL) {
-            CHK_ERROR(c, me->loc, "'material' expects the name of a material");
-            ok = false;
-        } else {
-            sec.material = y->index;
-        }
+        sec.material = check_material_ref(c, me, "material");
+        ok &= sec.material >= 0;
     }
-    if (ok && sec.material < 0) {
+    /* shaft_mat == -2: the shaft named a material that failed (already reported) */
+    if (ok && sec.material < 0 && shaft_mat != -2) {
         CHK_ERROR(
             c, s->head_loc,
             "the section has no material: write 'shaft MATERIAL { ... }' or 'material M' in it");
         ok = false;
     }
+    if (ok && sec.material < 0) ok = false;
     if (ok && sec.id >= sec.od) {
-        CHK_ERROR(c, s->head_loc, "inner diameter %g mm is not smaller than outer diameter %g mm",
+        CHK_ERROR(c, ide->loc, "inner diameter %g mm is not smaller than the outer %g mm",
                   sec.id * 1e3, sec.od * 1e3);
         ok = false;
     }
-    if (!ok) return;
+    if (!ok) {
+        r->shaft_ok = 0;
+        return;
+    }
     r->sections = realloc(r->sections, (size_t)(r->nsections + 1) * sizeof *r->sections);
     if (!r->sections) abort();
     r->sections[r->nsections++] = sec;
@@ -251,13 +276,13 @@ static void check_section(chk *c, m_rotor *r, const ast_stmt *s, int shaft_mat)
 static void check_shaft(chk *c, m_rotor *r, const ast_stmt *s)
 {
     int mat = -1;
+    r->shaft_ok = 1;
     if (s->value) {
-        const ast_expr *e = s->value;
-        sym *y = e->kind == AST_PATH && e->npath == 1 ? sym_find(c, e->path[0]) : NULL;
-        if (!y || y->kind != SYM_MATERIAL)
-            CHK_ERROR(c, e->loc, "'shaft' expects the name of a material: 'shaft steel { ... }'");
-        else
-            mat = y->index;
+        mat = check_material_ref(c, s->value, "shaft");
+        if (mat < 0) {
+            mat = -2; /* reported: sections without their own material stay quiet */
+            r->shaft_ok = 0;
+        }
     }
     if (!s->has_body) {
         CHK_ERROR(c, s->head_loc,
@@ -276,7 +301,10 @@ static void check_shaft(chk *c, m_rotor *r, const ast_stmt *s)
                       b->head);
         }
     }
-    if (nsec == 0) CHK_ERROR(c, s->head_loc, "the shaft of rotor '%s' has no section", r->name);
+    if (nsec == 0) {
+        CHK_ERROR(c, s->head_loc, "the shaft of rotor '%s' has no section", r->name);
+        r->shaft_ok = 0;
+    }
 }
 
 /* Positions of disks, masses and stations must lie on the shaft. */
@@ -300,7 +328,7 @@ void check_rotor(chk *c, const ast_stmt *s, sym *y)
     snprintf(what, sizeof what, "rotor '%s'", y->name);
     fieldset fs;
     fields_begin(&fs, c, s, what);
-    field_known(&fs, "speed"); /* checked with the other rotors' speeds */
+    field_stmt(&fs, "speed"); /* (given twice is reported) checked with the other speeds */
     const ast_stmt *shaft = field_stmt(&fs, "shaft");
     if (shaft)
         check_shaft(c, &c->m->rotors[ri], shaft);
@@ -320,17 +348,24 @@ void check_rotor(chk *c, const ast_stmt *s, sym *y)
     field_known(&fs, "mass");
     field_known(&fs, "station");
     fields_end(&fs);
-    if (shaft) check_positions(c, &c->m->rotors[ri]);
+    r = &c->m->rotors[ri];
+    if (shaft && r->shaft_ok) check_positions(c, r);
+    int nodes = 1 + r->npoints;
+    for (int i = 0; i < r->nsections; i++) nodes += r->sections[i].elements;
+    if (nodes > MAX_NODES_PER_ROTOR)
+        CHK_ERROR(c, r->loc, "rotor '%s' would have %d nodes; at most %d are allowed", r->name,
+                  nodes, MAX_NODES_PER_ROTOR);
 }
 
 void check_rigid(chk *c, const ast_stmt *s, sym *y)
 {
     m_rotor *r = new_rotor(c, s, y, 1);
+    r->shaft_ok = 1; /* a rigid body: every axial position is on it */
     char what[128];
     snprintf(what, sizeof what, "rigid rotor '%s'", y->name);
     fieldset fs;
     fields_begin(&fs, c, s, what);
-    field_known(&fs, "speed");
+    field_stmt(&fs, "speed");
     field_number(&fs, "mass", "kg", FLD_REQUIRED | FLD_POSITIVE, &r->mass);
     field_number(&fs, "Id", "kg*m^2", FLD_REQUIRED | FLD_NONNEG, &r->Id);
     field_number(&fs, "Ip", "kg*m^2", FLD_REQUIRED | FLD_NONNEG, &r->Ip);

@@ -173,6 +173,7 @@ ir_model *cli_compile(const cli_opts *o, front_unit *unit)
     if (!ir && unit->diag.nerrors > 0)
         fprintf(stderr, "%d error%s in %s\n", unit->diag.nerrors,
                 unit->diag.nerrors == 1 ? "" : "s", o->file);
+    fflush(stderr);
     return ir;
 }
 

@@ -67,8 +67,14 @@ static void print_counts(const ir_model *ir)
            ir_dofset_name(ir->dofset), ir->half_bandwidth);
 }
 
+enum { CHECK_MAX_DOF = 1000 }; /* a summary should take seconds, not minutes */
+
 static int print_modes(const ir_model *ir)
 {
+    if (ir->ndof > CHECK_MAX_DOF) {
+        printf("  (%d DOFs: natural frequencies not computed here; run 'whirl modes')\n", ir->ndof);
+        return 0;
+    }
     asm_system sys;
     if (asm_build(ir, &sys) != 0) {
         fprintf(stderr, "whirl check: out of memory assembling %d DOFs\n", ir->ndof);

@@ -162,6 +162,7 @@ static void progress(void *ctx, int done, int total)
     (void)ctx;
     fprintf(stderr, "\rcampbell: %d/%d speeds", done, total);
     if (done == total) fputs("\r\033[K", stderr);
+    fflush(stderr);
 }
 
 static void print_campbell(const ir_model *ir, const cb_result *cb)

@@ -94,27 +94,43 @@ static const char *line_start(const diag_ctx *d, int line, size_t *len)
     return p;
 }
 
-/* Print the source line and a caret under columns [col, end_col]. */
+enum { EXCERPT_WIDTH = 120 };
+
+/* Print the source line and a caret under columns [col, end_col].  A long
+   line is cut to a window around the caret, marked with "...". */
 static void print_excerpt(const diag_ctx *d, const diag_entry *e, FILE *out)
 {
     size_t len;
     const char *src = line_start(d, e->loc.line, &len);
     if (!src) return;
-    fprintf(out, "%5d | ", e->loc.line);
-    for (size_t i = 0; i < len; i++) {
+    size_t col = e->loc.col > 0 ? (size_t)e->loc.col - 1 : 0; /* 0-based */
+    size_t last =
+        e->loc.end_line == e->loc.line && e->loc.end_col > 0 ? (size_t)e->loc.end_col - 1 : col;
+    if (last < col) last = col;
+    size_t from = 0, to = len;
+    if (len > EXCERPT_WIDTH) {
+        from = col > EXCERPT_WIDTH / 3 ? col - EXCERPT_WIDTH / 3 : 0;
+        to = from + EXCERPT_WIDTH < len ? from + EXCERPT_WIDTH : len;
+        while (from > 0 && ((unsigned char)src[from] & 0xC0) == 0x80) from--; /* UTF-8 start */
+    }
+    /* the caret may sit one past the shown text (an error at the end of a line) */
+    if (col > to) col = to;
+    if (last > to) last = to;
+    if (last < col) last = col;
+    const char *pre = from > 0 ? "..." : "", *post = to < len ? "..." : "";
+    fprintf(out, "%5d | %s", e->loc.line, pre);
+    for (size_t i = from; i < to; i++) {
         unsigned char c = (unsigned char)src[i];
         fputc(c < 0x20 && c != '\t' ? ' ' : c, out);
     }
-    fputs("\n      | ", out);
-    int last = e->loc.end_line == e->loc.line ? e->loc.end_col : (int)len;
-    if (last < e->loc.col) last = e->loc.col;
-    for (int c = 1; c <= last && (size_t)(c - 1) <= len; c++) {
-        unsigned char ch = c - 1 < (int)len ? (unsigned char)src[c - 1] : ' ';
+    fprintf(out, "%s\n      | %s", post, from > 0 ? "   " : "");
+    for (size_t i = from; i <= last && i < to + 1; i++) {
+        unsigned char ch = i < len ? (unsigned char)src[i] : ' ';
         if ((ch & 0xC0) == 0x80) continue; /* UTF-8 continuation: no column of its own */
-        if (c < e->loc.col)
+        if (i < col)
             fputc(ch == '\t' ? '\t' : ' ', out);
         else
-            fputc(c == e->loc.col ? '^' : '~', out);
+            fputc(i == col ? '^' : '~', out);
     }
     fputc('\n', out);
 }

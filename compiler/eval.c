@@ -91,7 +91,7 @@ static value eval_memo(chk *c, const ast_expr *e, const char *label, ast_loc ref
                       "another rotor's speed)",
                       label);
         else
-            CHK_ERROR(c, ref, "'%s' depends on itself", label);
+            CHK_ERROR(c, ref, "'%s' depends on itself (directly or through what it uses)", label);
         return bad();
     }
     mo->state = MEMO_VISITING;
@@ -157,28 +157,54 @@ static check_override *find_override(chk *c, const char *name)
     return NULL;
 }
 
+value eval_param(chk *c, sym *y)
+{
+    value v = eval_memo(c, y->stmt->value, y->name, y->stmt->param_name_loc, 0);
+    check_override *o = find_override(c, y->name);
+    if (v.ok && o) {
+        o->used = 1;
+        if (!dim_same(o->dim, v.dim)) return bad(); /* reported by check_overrides() */
+        v.v = o->value;
+    }
+    return v;
+}
+
+/* An unknown name: say what it might have been. */
+static void unknown_name(chk *c, const ast_expr *e, const char *n0)
+{
+    size_t len = strlen(n0), k = len;
+    while (k > 0 && n0[k - 1] >= '0' && n0[k - 1] <= '9') k--;
+    const char *near = sym_suggest(c, n0, -1);
+    if (units_lookup(n0, len))
+        CHK_ERROR(c, e->loc,
+                  "'%s' is a unit: write units right after a number, without spaces "
+                  "(as 1e6 N/m)",
+                  n0);
+    else if (k > 0 && k < len && units_lookup(n0, k))
+        CHK_ERROR(c, e->loc, "unknown name '%s'; for a power of a unit write %.*s^%s", n0, (int)k,
+                  n0, n0 + k);
+    else if (near)
+        CHK_ERROR(c, e->loc, "unknown name '%s'; did you mean '%s'?", n0, near);
+    else
+        CHK_ERROR(c, e->loc, "unknown name '%s'", n0);
+}
+
 static value eval_path(chk *c, const ast_expr *e)
 {
     const char *n0 = e->path[0];
     if (e->npath == 1 && strcmp(n0, "pi") == 0) return num(M_PI, dim_none());
     sym *y = sym_find(c, n0);
     if (!y) {
-        CHK_ERROR(c, e->loc, "unknown name '%s'", n0);
+        unknown_name(c, e, n0);
         return bad();
     }
+    if (y->dup) return bad(); /* defined twice: reported at the definition */
     if (e->npath == 1) {
         if (y->kind != SYM_PARAM) {
             CHK_ERROR(c, e->loc, "'%s' is a %s, not a number", n0, sym_kind_name(y->kind));
             return bad();
         }
-        value v = eval_memo(c, y->stmt->value, n0, e->loc, 0);
-        check_override *o = find_override(c, n0);
-        if (v.ok && o) {
-            o->used = 1;
-            if (!dim_same(o->dim, v.dim)) return bad(); /* reported by check_overrides() */
-            v.v = o->value;
-        }
-        return v;
+        return eval_param(c, y);
     }
     if (y->kind == SYM_PARAM) {
         CHK_ERROR(c, e->loc, "'%s' is a parameter; it has no field '%s'", n0, e->path[1]);
@@ -333,7 +359,12 @@ value eval_expr(chk *c, const ast_expr *e)
     case AST_DIV:
     case AST_POW: v = eval_binary(c, e); break;
     default:
-        CHK_ERROR(c, e->loc, "expected a number, not %s", ast_expr_kind_name(e->kind));
+        if (e->kind == AST_LIST && e->nitems == 2 && e->items[0]->kind == AST_NUM &&
+            e->items[1]->kind == AST_NUM)
+            CHK_ERROR(c, e->loc,
+                      "expected a number, not a list (the decimal mark is '.', not ',')");
+        else
+            CHK_ERROR(c, e->loc, "expected a number, not %s", ast_expr_kind_name(e->kind));
         return bad();
     }
     if (v.ok && !isfinite(v.v)) {
@@ -350,7 +381,7 @@ bool eval_as(chk *c, const ast_expr *e, const char *unit, const char *what, doub
     unit_dim want = unit ? dim_of(unit) : dim_none();
     if (!dim_same(v.dim, want)) {
         char got[48];
-        CHK_ERROR(c, e->loc, "'%s' expects %s but got %s", what, unit ? unit : "a plain number",
+        CHK_ERROR(c, e->loc, "'%s' expects %s but got %s", what, unit_description(unit),
                   dim_format(v.dim, got, sizeof got));
         return false;
     }

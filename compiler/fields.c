@@ -32,19 +32,45 @@ static int edit_distance(const char *a, const char *b)
     return row[lb];
 }
 
+/* Words rotor engineers write for whirl's field names. */
+static const char *const synonyms[][2] = {
+    {"thickness", "width"}, {"length", "section"}, {"diameter", "od"},   {"outer", "od"},
+    {"inner", "id"},        {"bore", "id"},        {"stiffness", "k"},   {"damping", "c"},
+    {"rho", "density"},     {"nu", "poisson"},     {"young", "E"},       {"shear", "G"},
+    {"Ix", "Id"},           {"Iy", "Id"},          {"Iz", "Ip"},         {"Jp", "Ip"},
+    {"Jd", "Id"},           {"rpm", "speed"},      {"omega", "speed"},   {"position", "at"},
+    {"disc", "disk"},       {"nodes", "elements"}, {"mesh", "elements"},
+};
+
 const char *suggest(const char *word, const char *const *cands, int n)
 {
+    for (size_t s = 0; s < sizeof synonyms / sizeof synonyms[0]; s++)
+        if (strcmp(word, synonyms[s][0]) == 0)
+            for (int i = 0; i < n; i++)
+                if (strcmp(cands[i], synonyms[s][1]) == 0) return cands[i];
     const char *best = NULL;
-    int bestd = 99;
-    int limit = strlen(word) <= 3 ? 1 : 2;
+    int bestd = 99, bestprefix = 0;
+    size_t wl = strlen(word);
+    int limit = wl <= 3 ? 1 : 2;
     for (int i = 0; i < n; i++) {
         int d = edit_distance(word, cands[i]);
-        if (d < bestd) {
+        int prefix = strncmp(cands[i], word, wl) == 0; /* `kx` → `kxx` before `k` */
+        if (d < bestd || (d == bestd && prefix && !bestprefix)) {
             bestd = d;
             best = cands[i];
+            bestprefix = prefix;
         }
     }
-    return bestd <= limit ? best : NULL;
+    /* a one-letter name "resembles" every other one: require something in common */
+    return bestd <= limit && (size_t)bestd < wl ? best : NULL;
+}
+
+const char *unit_description(const char *unit)
+{
+    if (!unit) return "a plain number";
+    if (strcmp(unit, "rad/s") == 0) return "an angular speed (rad/s, rpm or Hz)";
+    if (strcmp(unit, "rad") == 0) return "an angle (deg or rad)";
+    return unit;
 }
 
 const char *fmt_length(double metres, char *buf, int size)
@@ -99,15 +125,21 @@ void field_known(fieldset *fs, const char *name)
         if (strcmp(fs->block->body[i]->head, name) == 0) fs->used[i] = 1;
 }
 
+static void report_missing(fieldset *fs);
+
 void fields_end(fieldset *fs)
 {
     chk *c = fs->c;
+    report_missing(fs);
     for (int i = 0; i < fs->block->nbody; i++) {
         if (fs->used[i]) continue;
         const ast_stmt *s = fs->block->body[i];
         const char *near = suggest(s->head, fs->known, fs->nknown);
         if (s->is_param)
             CHK_ERROR(c, s->head_loc, "'param' is only allowed at the top level of the file");
+        else if (is_top_level_word(s->head))
+            CHK_ERROR(c, s->head_loc, "'%s' belongs at the top level of the file, not in %s",
+                      s->head, fs->what);
         else if (near)
             CHK_ERROR(c, s->head_loc, "unknown field '%s' in %s; did you mean '%s'?", s->head,
                       fs->what, near);
@@ -154,9 +186,26 @@ bool stmt_plain(chk *c, const ast_stmt *s)
     return true;
 }
 
+/* A required field is absent: reported by fields_end(), unless an unknown
+   field stands for it (a misspelling), whose error then says it all. */
 static void missing(fieldset *fs, const char *name)
 {
-    CHK_ERROR(fs->c, fs->block->head_loc, "%s needs '%s'", fs->what, name);
+    if (fs->nmissing < (int)(sizeof fs->missing / sizeof fs->missing[0]))
+        fs->missing[fs->nmissing++] = name;
+}
+
+static void report_missing(fieldset *fs)
+{
+    for (int m = 0; m < fs->nmissing; m++) {
+        int replaced = 0;
+        for (int i = 0; i < fs->block->nbody && !replaced; i++) {
+            const ast_stmt *s = fs->block->body[i];
+            const char *cand[1] = {fs->missing[m]};
+            replaced = !fs->used[i] && !s->is_param && suggest(s->head, cand, 1) != NULL;
+        }
+        if (!replaced)
+            CHK_ERROR(fs->c, fs->block->head_loc, "%s needs '%s'", fs->what, fs->missing[m]);
+    }
 }
 
 bool field_number(fieldset *fs, const char *name, const char *unit, unsigned flags, double *out)
@@ -239,18 +288,19 @@ void pairs_end(pairset *ps)
 const ast_expr *pair_value(pairset *ps, const char *key)
 {
     if (ps->nknown < 16) ps->known[ps->nknown++] = key;
-    const ast_expr *found = NULL;
+    const ast_pair *found = NULL;
     for (int i = 0; i < ps->stmt->npairs && i < 32; i++) {
         const ast_pair *p = &ps->stmt->pairs[i];
         if (strcmp(p->key, key) != 0) continue;
         ps->used[i] = 1;
         if (found) {
             CHK_ERROR(ps->c, p->key_loc, "'%s' is given twice in '%s'", key, ps->stmt->head);
+            if (!ps->c->quiet) diag_note(ps->c->diag, found->key_loc, "first given here");
             continue;
         }
-        found = p->value;
+        found = p;
     }
-    return found;
+    return found ? found->value : NULL;
 }
 
 bool pair_number(pairset *ps, const char *key, const char *unit, unsigned flags, double *out)

@@ -90,8 +90,14 @@ ir_model *front_compile(front_unit *unit, const char *path, const char *text, si
         return NULL;
     }
     model *m = NULL;
-    if (unit->diag.nerrors > 0) return NULL; /* syntax errors: meaning would only mislead */
+    /* after a syntax error the tree has holes: checking it would mostly report noise.
+       Errors the scanner corrected in place (a unit in the wrong case) do not stop it. */
+    if (unit->ast->syntax_errors) return NULL;
     if (check_file(unit->ast, &unit->diag, ov, nov, &m) != 0) return NULL;
+    if (unit->diag.nerrors > 0) { /* errors the scanner corrected still count */
+        model_free(m);
+        return NULL;
+    }
     ir_model *ir = lower_model(m, path);
     model_free(m);
     model_hash(unit->ast->text, unit->ast->len, ir->hash);

@@ -33,6 +33,8 @@ static const struct {
 
 int main(int argc, char **argv)
 {
+    static char errbuf[1 << 14];
+    setvbuf(stderr, errbuf, _IOFBF, sizeof errbuf); /* messages come out whole, not byte by byte */
     if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") ||
         !strcmp(argv[1], "help")) {
         fputs(usage, argc < 2 ? stderr : stdout);

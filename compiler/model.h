@@ -8,6 +8,7 @@
 
 #include "../grammar/ast.h"
 #include "ir.h"
+#include "names.h"
 
 typedef struct m_material {
     const char *name;
@@ -51,6 +52,8 @@ typedef struct m_rotor {
     ast_loc body_loc;
     m_point *points;
     int npoints;
+    int shaft_ok;        /* the shaft checked without errors: positions can be judged */
+    name_table children; /* element name → index in points */
 } m_rotor;
 
 /* A place on a rotor: `LP:330 mm` or `LP.LPC`. */

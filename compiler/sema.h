@@ -9,6 +9,7 @@
 #include "../grammar/ast.h"
 #include "diag.h"
 #include "model.h"
+#include "names.h"
 #include "units.h"
 
 #include <stdbool.h>
@@ -25,6 +26,7 @@ typedef struct sym {
     sym_kind kind;
     ast_stmt *stmt;
     int index; /* position in the model array of its kind, once checked */
+    int dup;   /* defined twice: reported once, uses stay silent */
 } sym;
 
 /* Memo of one evaluated expression (params and fields are evaluated once). */
@@ -54,6 +56,7 @@ typedef struct chk {
     diag_ctx *diag;
     sym *syms;
     int nsyms, capsyms;
+    name_table sym_index;          /* name → position in syms */
     memo_table values;             /* params and fields evaluated so far */
     memo_table scratch;            /* speed probing and dependency walks */
     memo_table *memo;              /* the table in use */
@@ -75,6 +78,10 @@ typedef struct value {
 /* --- symbols (check.c) --- */
 sym *sym_find(chk *c, const char *name);
 const char *sym_kind_name(sym_kind k);
+/* A name like `name` among the symbols of kind `kind` (−1: any), or NULL. */
+const char *sym_suggest(chk *c, const char *name, int kind);
+/* Top-level statement words (for hints). */
+int is_top_level_word(const char *w);
 
 /* --- evaluation (eval.c) --- */
 void memo_clear(memo_table *t);
@@ -87,6 +94,8 @@ bool memo_failed(chk *c, const ast_expr *e);
         if (!(c)->quiet) diag_error((c)->diag, (loc), __VA_ARGS__);                                \
     } while (0)
 value eval_expr(chk *c, const ast_expr *e);
+/* The value of a param (evaluated once, errors reported once). */
+value eval_param(chk *c, sym *y);
 /* Evaluate and require a dimension given as a unit string ("N/m"; NULL:
    dimensionless).  `what` names the field in messages. */
 bool eval_as(chk *c, const ast_expr *e, const char *unit, const char *what, double *out);
@@ -109,6 +118,8 @@ typedef struct fieldset {
     const char *what;      /* "material 'steel'" for messages */
     const char *known[48]; /* field names asked for (for did-you-mean) */
     int nknown;
+    const char *missing[8]; /* required fields not given */
+    int nmissing;
     unsigned char *used; /* per body statement */
 } fieldset;
 
@@ -143,6 +154,8 @@ bool pair_number(pairset *ps, const char *key, const char *unit, unsigned flags,
 bool check_range(chk *c, ast_loc loc, const char *what, double v, unsigned flags, const char *unit);
 /* "did you mean" suggestion among candidates, or NULL. */
 const char *suggest(const char *word, const char *const *cands, int n);
+/* How a unit string reads in messages: "rad/s" → "an angular speed (rad/s, rpm or Hz)". */
+const char *unit_description(const char *unit);
 
 /* --- statement checkers --- */
 void check_material(chk *c, const ast_stmt *s);
@@ -152,6 +165,8 @@ void check_rotor_speeds(chk *c);
 void check_bearing(chk *c, const ast_stmt *s);
 void check_analysis(chk *c, const ast_stmt *s);
 bool check_place(chk *c, const ast_expr *e, const char *what, m_place *out);
+/* Name a material: `steel`; −1 with a message (and a suggestion) if it is not one. */
+int check_material_ref(chk *c, const ast_expr *e, const char *what);
 
 /* Format a length for messages: "330 mm". */
 const char *fmt_length(double metres, char *buf, int size);

@@ -98,6 +98,7 @@ ast_expr *ast_expr_new(ast_file *f, ast_expr_kind kind, ast_loc loc)
     e->kind = kind;
     e->loc = loc;
     e->unit_factor = 1.0;
+    e->depth = 1;
     return e;
 }
 
@@ -114,6 +115,7 @@ ast_expr *ast_binary(ast_file *f, ast_expr_kind kind, ast_expr *a, ast_expr *b)
     ast_expr *e = ast_expr_new(f, kind, ast_span(a->loc, b->loc));
     e->a = a;
     e->b = b;
+    e->depth = 1 + (a->depth > b->depth ? a->depth : b->depth);
     return e;
 }
 

@@ -49,6 +49,7 @@ typedef struct ast_expr ast_expr;
 struct ast_expr {
     ast_expr_kind kind;
     ast_loc loc;
+    int depth; /* height of the subtree (1 for a leaf), bounded by the parser */
     /* AST_NUM: value as written, unit factor to SI and dimension. */
     double num;
     double unit_factor;
@@ -96,6 +97,7 @@ typedef struct ast_file {
     size_t len;
     ast_stmt **stmts;
     int nstmts;
+    int syntax_errors; /* errors the checker cannot work around */
     ast_arena *arena;
 } ast_file;
 

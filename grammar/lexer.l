@@ -2,11 +2,15 @@
  * lexer.l — tokens of the .rotor language.
  *
  * Numbers may carry a unit written right after them: `65 mm`, `7850 kg/m^3`,
- * `24.5 g*mm`, `1e7 N/m`.  The unit is the longest run of known unit names
- * joined by '*' or '/' (no spaces inside), each with an optional integer
- * power; it is converted to SI here, so the parser sees a number, its SI
+ * `24.5 g*mm`, `1e7 N/m`.  The unit is the longest run of unit names joined
+ * by '*' or '/' (no spaces inside), each with an optional integer power; it
+ * is converted to SI here (lex_unit.c), so the parser sees a number, its SI
  * factor and its dimension.  A word after a number that is not a unit is an
  * ordinary name (`elements 4 material steel`).
+ *
+ * Errors a user can recover from in place (a unit in the wrong case) are
+ * reported and corrected; anything else sets ps->fatal, so the checker does
+ * not run on a broken tree.
  */
 %option reentrant bison-bridge bison-locations
 %option noyywrap nounput noinput nodefault never-interactive
@@ -18,14 +22,12 @@
 #include "parser.h"
 #define YYSTYPE WHIRL_YYSTYPE
 #define YYLTYPE WHIRL_YYLTYPE
-#include "../compiler/units.h"
+#include "lex_unit.h"
 
-#include <errno.h>
-#include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #define YY_EXIT_FAILURE 2
+
 /* Column bookkeeping: every action calls STEP() once its length is final. */
 static void lex_step(parse_state *ps, YYLTYPE *loc, const char *text, int len)
 {
@@ -48,10 +50,20 @@ static void lex_step(parse_state *ps, YYLTYPE *loc, const char *text, int len)
     ps->col = col;
 }
 #define STEP() lex_step(yyextra, yylloc, yytext, (int)yyleng)
-#define LOC_NOW() (*yylloc)
+/* Return a token, remembering where the previous one ended (for messages
+   such as "expected ';' after ..."). */
+#define RET(tok)                                                                                   \
+    do {                                                                                           \
+        yyextra->prev_tok = yyextra->cur_tok;                                                      \
+        yyextra->cur_tok = *yylloc;                                                                \
+        return (tok);                                                                              \
+    } while (0)
 
-static void lex_number(parse_state *ps, YYSTYPE *lval, YYLTYPE *loc, const char *text, int len,
-                       const char *unit, int unit_len);
+static void open_brace(parse_state *ps, ast_loc loc)
+{
+    if (ps->brace_depth < PARSE_MAX_BRACES) ps->braces[ps->brace_depth] = loc;
+    ps->brace_depth++;
+}
 %}
 
 DIGITS  [0-9]+
@@ -61,6 +73,7 @@ UNAME   {UCH}({UCH}|[0-9])*
 UCOMP   {UNAME}(\^-?[0-9]+)?
 UEXPR   {UCOMP}([*/]{UCOMP})*
 IDENT   [A-Za-z_][A-Za-z0-9_]*
+UTF8    [\xC2-\xF4][\x80-\xBF]+
 
 %%
 
@@ -70,99 +83,49 @@ IDENT   [A-Za-z_][A-Za-z0-9_]*
 "//"[^\n]*              { STEP(); }
 
 {NUM}[ \t]*{UEXPR}      {
-                            /* split: number, blanks, unit candidate */
-                            const char *t = yytext;
-                            char *end;
-                            errno = 0;
-                            (void)strtod(t, &end);
-                            int numlen = (int)(end - t);
-                            int u = numlen;
-                            while (t[u] == ' ' || t[u] == '\t') u++;
-                            int ulen = (int)yyleng - u;
-                            int good = (int)units_valid_prefix(t + u, (size_t)ulen);
-                            if (good == 0) {
-                                /* first word is not a unit: maybe a miscased one */
-                                int w = 0;
-                                while (w < ulen && t[u + w] != '*' && t[u + w] != '/' &&
-                                       t[u + w] != '^')
-                                    w++;
-                                const unit_def *near = units_lookup_nocase(t + u, (size_t)w);
-                                if (near) {
-                                    yyless(u + w);
-                                    STEP();
-                                    YYLTYPE uloc = *yylloc;
-                                    uloc.col += u;
-                                    diag_error(yyextra->diag, uloc,
-                                               "unknown unit '%.*s'; did you mean '%s'?", w,
-                                               t + u, near->name);
-                                    lex_number(yyextra, yylval, yylloc, t, numlen, near->name,
-                                               (int)strlen(near->name));
-                                    return NUMBER;
-                                }
-                                yyless(numlen);
-                                STEP();
-                                lex_number(yyextra, yylval, yylloc, t, numlen, NULL, 0);
-                                return NUMBER;
-                            }
-                            yyless(u + good);
+                            /* number, blanks, then as much of a unit as there is */
+                            int keep = lex_number_with_unit(yyextra, yylval, yylloc, yytext,
+                                                            (int)yyleng);
+                            yyless(keep);
                             STEP();
-                            lex_number(yyextra, yylval, yylloc, t, numlen, t + u, good);
-                            return NUMBER;
+                            lex_finish_number(yyextra, yylval, yylloc);
+                            RET(NUMBER);
                         }
-{NUM}                   { STEP(); lex_number(yyextra, yylval, yylloc, yytext, (int)yyleng, NULL, 0);
-                          return NUMBER; }
+{NUM}                   { STEP();
+                          lex_number_with_unit(yyextra, yylval, yylloc, yytext, (int)yyleng);
+                          lex_finish_number(yyextra, yylval, yylloc);
+                          RET(NUMBER); }
 
-"param"                 { STEP(); return PARAM; }
+"param"                 { STEP(); RET(PARAM); }
 {IDENT}                 { STEP();
                           yylval->str = ast_strdup(yyextra->file, yytext, yyleng);
-                          return IDENT; }
+                          RET(IDENT); }
 
 \"([^"\\\n]|\\.)*\"     { STEP();
                           yylval->str = ast_strdup(yyextra->file, yytext + 1, yyleng - 2);
-                          return STRING; }
+                          RET(STRING); }
 \"([^"\\\n]|\\.)*       { STEP();
-                          diag_error(yyextra->diag, LOC_NOW(), "unterminated string");
+                          diag_error(yyextra->diag, *yylloc, "unterminated string");
+                          yyextra->fatal = 1;
                           yylval->str = ast_strdup(yyextra->file, yytext + 1, yyleng - 1);
-                          return STRING; }
+                          RET(STRING); }
 
-".."                    { STEP(); return DOTDOT; }
-[;{}(),.:=+\-*/^]       { STEP(); return yytext[0]; }
+".."                    { STEP(); RET(DOTDOT); }
+"/*"                    { STEP();
+                          diag_error(yyextra->diag, *yylloc,
+                                     "'/*' does not start a comment: comments run from '#' or "
+                                     "'//' to the end of the line");
+                          yyextra->fatal = 1;
+                          RET(BADCHAR); }
+"{"                     { STEP(); open_brace(yyextra, *yylloc); RET('{'); }
+"}"                     { STEP(); if (yyextra->brace_depth > 0) yyextra->brace_depth--; RET('}'); }
+[;(),.:=+\-*/^]         { STEP(); RET(yytext[0]); }
 
+{UTF8}                  { STEP();
+                          lex_bad_utf8(yyextra, *yylloc, yytext, (int)yyleng);
+                          RET(BADCHAR); }
 .                       { STEP();
-                          unsigned char c = (unsigned char)yytext[0];
-                          if (c >= 0x20 && c < 0x7f)
-                              diag_error(yyextra->diag, LOC_NOW(), "unexpected character '%c'", c);
-                          else
-                              diag_error(yyextra->diag, LOC_NOW(),
-                                         "unexpected byte 0x%02x (only ASCII is allowed outside comments, and 'µ' in units)", c);
-                        }
+                          lex_bad_byte(yyextra, *yylloc, (unsigned char)yytext[0]);
+                          RET(BADCHAR); }
 
 %%
-
-static void lex_number(parse_state *ps, YYSTYPE *lval, YYLTYPE *loc, const char *text, int len,
-                       const char *unit, int unit_len)
-{
-    ast_expr *e = ast_expr_new(ps->file, AST_NUM, *loc);
-    char buf[128];
-    int n = len < (int)sizeof buf - 1 ? len : (int)sizeof buf - 1;
-    memcpy(buf, text, (size_t)n);
-    buf[n] = '\0';
-    errno = 0;
-    e->num = strtod(buf, NULL);
-    if (errno == ERANGE && fabs(e->num) > 1.0) {
-        YYLTYPE nl = *loc;
-        nl.end_line = nl.line;
-        nl.end_col = nl.col + len - 1;
-        diag_error(ps->diag, nl, "number '%s' is too large", buf);
-        e->num = 0.0;
-    }
-    if (unit) {
-        size_t bad_at, bad_len;
-        e->unit_text = ast_strdup(ps->file, unit, (size_t)unit_len);
-        if (!units_parse(unit, (size_t)unit_len, &e->unit_factor, &e->dim, &bad_at, &bad_len)) {
-            e->unit_factor = 1.0;
-            e->dim = dim_none();
-        }
-    }
-    lval->expr = e;
-}

@@ -32,5 +32,6 @@ ast_file *parse_source(const char *path, const char *text, size_t len, diag_ctx 
 
     f->stmts = (ast_stmt **)ps.top.v;
     f->nstmts = ps.top.n;
+    f->syntax_errors = ps.fatal;
     return f;
 }

@@ -17,13 +17,21 @@
    text (diag_init(d, f->path, f->text, f->len)) — parse_source does it. */
 ast_file *parse_source(const char *path, const char *text, size_t len, diag_ctx *diag);
 
+enum { PARSE_MAX_BRACES = 64, PARSE_MAX_EXPR_DEPTH = 500 };
+
 /* Internal: state shared by the scanner and the parser. */
 typedef struct parse_state {
     ast_file *file;
     diag_ctx *diag;
-    int line, col;   /* position of the next character */
-    int paren_depth; /* for the nesting limit */
-    ast_vec top;     /* top-level statements */
+    int line, col;                    /* position of the next character */
+    int fatal;                        /* an error the checker cannot work around */
+    ast_loc cur_tok, prev_tok;        /* the last two tokens returned */
+    ast_loc braces[PARSE_MAX_BRACES]; /* '{' not yet closed, innermost last */
+    int brace_depth;
+    const char *pending_num; /* the number being scanned */
+    char pending_unit[128];  /* its unit, canonical spelling */
+    int pending_has_unit;
+    ast_vec top; /* top-level statements */
 } parse_state;
 
 #endif

@@ -50,10 +50,30 @@ int whirl_yylex(WHIRL_YYSTYPE *lval, WHIRL_YYLTYPE *loc, void *scanner);
 static void whirl_yyerror(ast_loc *loc, void *scanner, parse_state *ps, const char *msg)
 {
     (void)scanner;
+    ps->fatal = 1;
     if (strcmp(msg, "memory exhausted") == 0)
-        diag_error(ps->diag, *loc, "nesting is too deep (more than %d levels)", YYMAXDEPTH / 4);
+        diag_error(ps->diag, *loc, "the file is nested too deeply (blocks or parentheses)");
     else
         diag_error(ps->diag, *loc, "%s", msg);
+}
+
+/* Expressions are evaluated recursively: bound their height. */
+static ast_expr *bounded(parse_state *ps, ast_expr *e)
+{
+    if (e->depth == PARSE_MAX_EXPR_DEPTH + 1) {
+        diag_error(ps->diag, e->loc, "the expression is too long or nested too deeply "
+                                     "(more than %d operations deep)", PARSE_MAX_EXPR_DEPTH);
+        ps->fatal = 1;
+    }
+    return e;
+}
+
+static ast_expr *unary(parse_state *ps, ast_expr *a, ast_loc loc)
+{
+    ast_expr *e = ast_expr_new(ps->file, AST_NEG, loc);
+    e->a = a;
+    e->depth = a->depth + 1;
+    return bounded(ps, e);
 }
 
 static ast_expr *path_new(parse_state *ps, const char *name, ast_loc loc)
@@ -81,6 +101,8 @@ static ast_expr *list_of(parse_state *ps, ast_vec *v, ast_loc loc)
     ast_expr *e = ast_expr_new(ps->file, AST_LIST, loc);
     e->items = (ast_expr **)v->v;
     e->nitems = v->n;
+    for (int i = 0; i < e->nitems; i++)
+        if (e->items[i]->depth + 1 > e->depth) e->depth = e->items[i]->depth + 1;
     return e;
 }
 
@@ -121,6 +143,7 @@ static void stmt_set_pairs(parse_state *ps, ast_stmt *s, ast_vec *pairs)
 %token <str> STRING "string"
 %token PARAM "'param'"
 %token DOTDOT "'..'"
+%token BADCHAR "character"
 
 %type <expr> expr primary path item value
 %type <stmt> statement
@@ -198,24 +221,26 @@ items
 
 item
     : expr                          { $$ = $1; }
-    | expr DOTDOT expr              { $$ = ast_binary(ps->file, AST_RANGE, $1, $3); }
+    | expr DOTDOT expr              { $$ = bounded(ps, ast_binary(ps->file, AST_RANGE, $1, $3)); }
     | IDENT ':' expr                {
           $$ = ast_expr_new(ps->file, AST_PLACE, @$);
           $$->path = ast_alloc(ps->file, sizeof *$$->path);
           $$->path[0] = $1;
           $$->npath = 1;
           $$->b = $3;
+          $$->depth = $3->depth + 1;
+          $$ = bounded(ps, $$);
       }
     ;
 
 expr
     : primary                       { $$ = $1; }
-    | expr '+' expr                 { $$ = ast_binary(ps->file, AST_ADD, $1, $3); }
-    | expr '-' expr                 { $$ = ast_binary(ps->file, AST_SUB, $1, $3); }
-    | expr '*' expr                 { $$ = ast_binary(ps->file, AST_MUL, $1, $3); }
-    | expr '/' expr                 { $$ = ast_binary(ps->file, AST_DIV, $1, $3); }
-    | expr '^' expr                 { $$ = ast_binary(ps->file, AST_POW, $1, $3); }
-    | '-' expr %prec NEG            { $$ = ast_expr_new(ps->file, AST_NEG, @$); $$->a = $2; }
+    | expr '+' expr                 { $$ = bounded(ps, ast_binary(ps->file, AST_ADD, $1, $3)); }
+    | expr '-' expr                 { $$ = bounded(ps, ast_binary(ps->file, AST_SUB, $1, $3)); }
+    | expr '*' expr                 { $$ = bounded(ps, ast_binary(ps->file, AST_MUL, $1, $3)); }
+    | expr '/' expr                 { $$ = bounded(ps, ast_binary(ps->file, AST_DIV, $1, $3)); }
+    | expr '^' expr                 { $$ = bounded(ps, ast_binary(ps->file, AST_POW, $1, $3)); }
+    | '-' expr %prec NEG            { $$ = unary(ps, $2, @$); }
     | '+' expr %prec NEG            { $$ = $2; $$->loc = @$; }
     ;
 
@@ -232,6 +257,9 @@ primary
           $$->items = (ast_expr **)$3.v;
           $$->nitems = $3.n;
           $$->loc = @$;
+          for (int i = 0; i < $$->nitems; i++)
+              if ($$->items[i]->depth + 1 > $$->depth) $$->depth = $$->items[i]->depth + 1;
+          $$ = bounded(ps, $$);
       }
     | '(' expr ')'                  { $$ = $2; $$->loc = @$; }
     ;
@@ -269,23 +297,59 @@ static void token_name(yysymbol_kind_t sym, char *buf, size_t size)
     snprintf(buf, size, "%.*s", (int)len, n);
 }
 
+/* Is sym the character token c?  (bison numbers them in order of use.) */
+static int is_char(yysymbol_kind_t sym, char c)
+{
+    const char *n = yysymbol_name(sym);
+    return n[0] == '\'' && n[1] == c && n[2] == '\'' && n[3] == '\0';
+}
+
+static int expects_char(const yysymbol_kind_t *exp, int n, char c)
+{
+    for (int i = 0; i < n; i++)
+        if (is_char(exp[i], c)) return 1;
+    return 0;
+}
+
 static int yyreport_syntax_error(const yypcontext_t *ctx, void *scanner, parse_state *ps)
 {
     (void)scanner;
-    enum { MAXEXP = 6 };
+    enum { MAXEXP = 8 };
     yysymbol_kind_t expected[MAXEXP];
     int n = yypcontext_expected_tokens(ctx, expected, MAXEXP);
+    yysymbol_kind_t tok = yypcontext_token(ctx);
+    ast_loc at = *yypcontext_location(ctx);
+    ps->fatal = 1;
+    if (tok == YYSYMBOL_BADCHAR) return 0; /* the scanner has said what is wrong */
+    int want_semi = n > 0 && expects_char(expected, n, ';');
+    if (want_semi && (is_char(tok, '}') || at.line > ps->prev_tok.end_line)) {
+        /* a statement not closed by ';': point just after its last token */
+        ast_loc after = ps->prev_tok;
+        after.line = after.end_line;
+        after.col = after.end_col = after.end_col + 1;
+        diag_error(ps->diag, after, "expected ';' at the end of the statement");
+        return 0;
+    }
+    if (is_char(tok, '=')) {
+        diag_error(ps->diag, at, "unexpected '=': fields are written 'name value;' (only 'param' "
+                                 "takes '=')");
+        return 0;
+    }
     char msg[512], name[64];
-    size_t at = 0;
-    token_name(yypcontext_token(ctx), name, sizeof name);
-    at += (size_t)snprintf(msg + at, sizeof msg - at, "unexpected %s", name);
+    size_t len = 0;
+    token_name(tok, name, sizeof name);
+    len += (size_t)snprintf(msg + len, sizeof msg - len, "unexpected %s", name);
     if (n > 0 && n < MAXEXP) {
-        for (int i = 0; i < n && at < sizeof msg; i++) {
+        for (int i = 0; i < n && len < sizeof msg; i++) {
             token_name(expected[i], name, sizeof name);
-            at += (size_t)snprintf(msg + at, sizeof msg - at, "%s%s",
-                                   i == 0 ? ", expected " : i == n - 1 ? " or " : ", ", name);
+            len += (size_t)snprintf(msg + len, sizeof msg - len, "%s%s",
+                                    i == 0 ? ", expected " : i == n - 1 ? " or " : ", ", name);
         }
     }
-    diag_error(ps->diag, *yypcontext_location(ctx), "%s", msg);
+    diag_error(ps->diag, at, "%s", msg);
+    if (tok == YYSYMBOL_YYEOF && ps->brace_depth > 0) {
+        int k = ps->brace_depth <= PARSE_MAX_BRACES ? ps->brace_depth - 1 : PARSE_MAX_BRACES - 1;
+        diag_note(ps->diag, ps->braces[k], "this '{' is not closed");
+    }
     return 0;
 }

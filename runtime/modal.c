@@ -324,6 +324,13 @@ int modal_solve(const ir_model *ir, const asm_system *sys, const double *speeds,
         snprintf(err, errsize, "the model has no free degree of freedom (everything is held)");
         return -1;
     }
+    if (n > MODAL_MAX_DOF) {
+        snprintf(err, errsize,
+                 "the model has %d DOFs; the dense eigen-solver handles at most %d (it would need "
+                 "about %.0f GB): use fewer elements",
+                 n, MODAL_MAX_DOF, 8.0 * 4 * 4 * (double)n * n / 1e9);
+        return -1;
+    }
     double *D = malloc((size_t)n * n * sizeof *D + 1);
     if (!D) {
         snprintf(err, errsize, "out of memory");

@@ -12,6 +12,9 @@
 #include <complex.h>
 #include <stddef.h>
 
+/* Largest system the dense state-space solver is asked to handle. */
+enum { MODAL_MAX_DOF = 4000 };
+
 typedef enum modal_whirl {
     WHIRL_BACKWARD = -1,
     WHIRL_MIXED = 0,

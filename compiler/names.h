@@ -1,0 +1,24 @@
+/*
+ * names.h — a small hash table from names to indices, so that looking a
+ * name up stays cheap however many a model defines.
+ */
+#ifndef WHIRL_NAMES_H
+#define WHIRL_NAMES_H
+
+typedef struct name_slot {
+    const char *key; /* not owned */
+    int value;
+} name_slot;
+
+typedef struct name_table {
+    name_slot *slots;
+    int n, cap; /* cap is 0 or a power of two */
+} name_table;
+
+/* The value stored for key, or −1. */
+int names_get(const name_table *t, const char *key);
+/* Store key → value (replacing an earlier value).  Aborts when out of memory. */
+void names_put(name_table *t, const char *key, int value);
+void names_free(name_table *t);
+
+#endif
