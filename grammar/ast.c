@@ -134,6 +134,7 @@ const char *ast_expr_kind_name(ast_expr_kind kind)
     case AST_RANGE: return "a range";
     case AST_PLACE: return "a place";
     case AST_LIST: return "a list";
+    case AST_TAG: return "a qualified value";
     case AST_STRING: return "a string";
     }
     return "a value";

@@ -42,6 +42,7 @@ typedef enum ast_expr_kind {
     AST_RANGE, /* a .. b */
     AST_PLACE, /* ROTOR : position */
     AST_LIST,  /* a, b, c */
+    AST_TAG,   /* WORD value: `ramp 0 rpm .. 12000 rpm` (word in path[0], value in a) */
     AST_STRING /* "text" (file names, labels) */
 } ast_expr_kind;
 

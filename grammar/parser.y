@@ -96,6 +96,20 @@ static ast_expr *path_extend(parse_state *ps, ast_expr *p, const char *name, ast
     return p;
 }
 
+/* `WORD value`: a value qualified by a word, as `ramp 0 rpm .. 12000 rpm`. */
+static ast_expr *tagged(parse_state *ps, const char *word, ast_loc word_loc, ast_expr *v,
+                        ast_loc loc)
+{
+    ast_expr *e = ast_expr_new(ps->file, AST_TAG, loc);
+    e->path = ast_alloc(ps->file, sizeof *e->path);
+    e->path[0] = word;
+    e->npath = 1;
+    e->a = v;
+    e->depth = v->depth + 1;
+    (void)word_loc;
+    return e;
+}
+
 static ast_expr *list_of(parse_state *ps, ast_vec *v, ast_loc loc)
 {
     ast_expr *e = ast_expr_new(ps->file, AST_LIST, loc);
@@ -145,7 +159,7 @@ static void stmt_set_pairs(parse_state *ps, ast_stmt *s, ast_vec *pairs)
 %token DOTDOT "'..'"
 %token BADCHAR "character"
 
-%type <expr> expr primary path item value
+%type <expr> expr primary path item value nexpr
 %type <stmt> statement
 %type <vec> statements items args arglist pairs body
 
@@ -231,6 +245,21 @@ item
           $$->depth = $3->depth + 1;
           $$ = bounded(ps, $$);
       }
+    | IDENT nexpr                   { $$ = tagged(ps, $1, @1, $2, @$); }
+    | IDENT nexpr DOTDOT expr       {
+          $$ = tagged(ps, $1, @1, bounded(ps, ast_binary(ps->file, AST_RANGE, $2, $4)), @$);
+      }
+    ;
+
+/* An expression that starts with a number: the value of a tagged item
+   (`ramp 0 rpm .. 12000 rpm`), where a name cannot start it. */
+nexpr
+    : NUMBER                        { $$ = $1; }
+    | nexpr '+' expr                { $$ = bounded(ps, ast_binary(ps->file, AST_ADD, $1, $3)); }
+    | nexpr '-' expr                { $$ = bounded(ps, ast_binary(ps->file, AST_SUB, $1, $3)); }
+    | nexpr '*' expr                { $$ = bounded(ps, ast_binary(ps->file, AST_MUL, $1, $3)); }
+    | nexpr '/' expr                { $$ = bounded(ps, ast_binary(ps->file, AST_DIV, $1, $3)); }
+    | nexpr '^' expr                { $$ = bounded(ps, ast_binary(ps->file, AST_POW, $1, $3)); }
     ;
 
 expr
