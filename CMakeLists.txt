@@ -33,6 +33,13 @@ if(NOT LAPACKE_INCLUDE_DIR OR NOT LAPACKE_LIB OR NOT LAPACK_LIB)
   message(FATAL_ERROR "LAPACKE/LAPACK not found: run 'make deps' (liblapacke-dev liblapack-dev)")
 endif()
 
+find_path(FFTW3_INCLUDE_DIR fftw3.h)
+find_library(FFTW3_LIB fftw3)
+if(NOT FFTW3_INCLUDE_DIR OR NOT FFTW3_LIB)
+  message(FATAL_ERROR "FFTW3 not found: run 'make deps' (libfftw3-dev)")
+endif()
+find_package(Threads REQUIRED)
+
 # --- front end: grammar + compiler ------------------------------------------
 set(GEN ${CMAKE_CURRENT_BINARY_DIR}/grammar)
 file(MAKE_DIRECTORY ${GEN})
@@ -49,7 +56,7 @@ add_library(whirl_front STATIC
   ${BISON_whirl_parser_OUTPUTS} ${FLEX_whirl_lexer_OUTPUTS}
   compiler/diag.c compiler/units.c compiler/eval.c compiler/fields.c
   compiler/check.c compiler/check_rotor.c compiler/check_speed.c
-  compiler/check_bearing.c compiler/check_analysis.c
+  compiler/check_bearing.c compiler/check_analysis.c compiler/check_element.c compiler/check_sim.c
   compiler/lower.c compiler/dof_order.c compiler/ir.c compiler/ir_json.c
   compiler/front.c compiler/names.c
   runtime/io/json.c)
@@ -60,13 +67,19 @@ target_link_libraries(whirl_front PUBLIC m)
 # --- runtime: assembly, eigen-solvers, analyses, result files ------------------
 add_library(whirl_runtime STATIC
   runtime/assemble.c runtime/eigen.c runtime/modal.c runtime/campbell.c
-  runtime/stability.c runtime/io/outfile.c runtime/io/modal_io.c)
-target_include_directories(whirl_runtime PUBLIC ${LAPACKE_INCLUDE_DIR}
+  runtime/stability.c runtime/io/outfile.c runtime/io/modal_io.c
+  runtime/io/npy.c runtime/io/table.c runtime/io/progress.c runtime/io/runinfo.c
+  runtime/spectrum.c runtime/classify.c
+  runtime/band.c runtime/nlel.c runtime/tsys.c runtime/newmark.c runtime/rk.c runtime/integ.c
+  runtime/probe.c runtime/transient.c runtime/unbalance.c runtime/sweep.c runtime/sweep_point.c)
+target_include_directories(whirl_runtime PUBLIC ${LAPACKE_INCLUDE_DIR} ${FFTW3_INCLUDE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/runtime)
-target_link_libraries(whirl_runtime PUBLIC whirl_front ${LAPACKE_LIB} ${LAPACK_LIB} ${BLAS_LIB} m)
+target_link_libraries(whirl_runtime PUBLIC whirl_front ${LAPACKE_LIB} ${LAPACK_LIB} ${BLAS_LIB}
+  ${FFTW3_LIB} m Threads::Threads)
 
 # --- the whirl command ---------------------------------------------------------
-add_executable(whirl compiler/main.c compiler/cli.c compiler/cmd_check.c compiler/cmd_modal.c)
+add_executable(whirl compiler/main.c compiler/cli.c compiler/cmd_check.c compiler/cmd_modal.c
+  compiler/cmd_run.c compiler/cli_sweep.c)
 target_link_libraries(whirl PRIVATE whirl_runtime)
 
 enable_testing()

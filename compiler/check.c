@@ -10,8 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const top_words[] = {"param",   "material", "rotor", "rigid",
-                                        "bearing", "analysis", "dofs"};
+static const char *const top_words[] = {"param", "material", "rotor",   "rigid",    "bearing",
+                                        "rub",   "force",    "gravity", "analysis", "dofs"};
 enum { NTOP = sizeof top_words / sizeof top_words[0] };
 
 const char *sym_kind_name(sym_kind k)
@@ -21,6 +21,8 @@ const char *sym_kind_name(sym_kind k)
     case SYM_MATERIAL: return "material";
     case SYM_ROTOR: return "rotor";
     case SYM_BEARING: return "bearing";
+    case SYM_ELEMENT: return "rub";
+    case SYM_FORCE: return "force";
     }
     return "name";
 }
@@ -106,6 +108,10 @@ static void collect_symbols(chk *c)
             kind = SYM_ROTOR;
         else if (strcmp(h, "bearing") == 0)
             kind = SYM_BEARING;
+        else if (strcmp(h, "rub") == 0)
+            kind = SYM_ELEMENT;
+        else if (strcmp(h, "force") == 0)
+            kind = SYM_FORCE;
         else
             continue;
         const char *name = block_name(c, s, &loc);
@@ -120,6 +126,7 @@ void check_material(chk *c, const ast_stmt *s)
     fieldset fs;
     fields_begin(&fs, c, s, what);
     m_material mat = {s->value->path[0], s->value->loc, 0, 0, 0};
+    fs.owner = mat.name;
     field_number(&fs, "density", "kg/m^3", FLD_REQUIRED | FLD_NONNEG, &mat.density);
     bool hasE = field_number(&fs, "E", "Pa", FLD_REQUIRED | FLD_POSITIVE, &mat.E);
     double nu = 0;
@@ -214,26 +221,59 @@ static void unknown_statement(chk *c, const ast_stmt *s)
     else
         CHK_ERROR(c, s->head_loc,
                   "unknown statement '%s' (expected param, material, rotor, rigid, bearing, "
-                  "analysis or dofs)",
+                  "rub, force, gravity, analysis or dofs)",
                   s->head);
 }
 
-/* Params given on the command line must exist and fit their dimension. */
-static void check_overrides(chk *c)
+/* Every value set from outside must have found its param or field: one
+   that names nothing, or a structural field that cannot be set (a mesh
+   count, a section's diameter), is refused by name. */
+static void check_overrides_used(chk *c)
 {
     for (int i = 0; i < c->noverrides; i++) {
         check_override *o = &c->overrides[i];
-        sym *y = sym_find(c, o->name);
-        if (!y || y->kind != SYM_PARAM) {
+        if (o->used || o->reported) continue;
+        if (!strchr(o->name, '.'))
             diag_error(c->diag, diag_noloc(), "--set %s: the model has no param '%s'", o->name,
                        o->name);
+        else
+            diag_error(c->diag, diag_noloc(),
+                       "--set %s: the model has no field '%s' that can be set (params, and "
+                       "fields of named blocks written 'field value;', can)",
+                       o->name, o->name);
+    }
+}
+
+/* Statement kinds checked in order: each may refer to what comes before
+   (materials → rotors → their speeds → bearings and elements → analyses). */
+static void check_pass(chk *c, const char *head, int pass)
+{
+    for (int i = 0; i < c->file->nstmts; i++) {
+        ast_stmt *s = c->file->stmts[i];
+        int rotor_kind = !strcmp(head, "rotor") && !strcmp(s->head, "rigid"); /* file order */
+        if (s->is_param || (strcmp(s->head, head) != 0 && !rotor_kind)) continue;
+        if (pass == 3) { /* analyses and gravity take no name */
+            if (!strcmp(head, "analysis"))
+                check_analysis(c, s);
+            else
+                check_gravity(c, s);
             continue;
         }
-        value v = eval_expr(c, y->stmt->value);
-        char want[48], got[48];
-        if (v.ok && !dim_same(v.dim, o->dim))
-            diag_error(c->diag, diag_noloc(), "--set %s: expects %s but got %s", o->name,
-                       dim_format(v.dim, want, sizeof want), dim_format(o->dim, got, sizeof got));
+        if (!s->value || s->value->kind != AST_PATH || !s->has_body) continue;
+        sym *y = sym_find(c, s->value->path[0]);
+        if (!y || y->stmt != s) continue; /* duplicate name: already reported */
+        if (!strcmp(head, "material"))
+            check_material(c, s);
+        else if (!strcmp(s->head, "rigid"))
+            check_rigid(c, s, y);
+        else if (!strcmp(head, "rotor"))
+            check_rotor(c, s, y);
+        else if (!strcmp(head, "bearing"))
+            check_bearing(c, s);
+        else if (!strcmp(head, "rub"))
+            check_rub(c, s);
+        else if (!strcmp(head, "force"))
+            check_force(c, s);
     }
 }
 
@@ -246,39 +286,17 @@ static void check_statements(chk *c)
             check_param(c, s);
         else if (!strcmp(s->head, "dofs"))
             check_dofs(c, s, &seen_dofs);
-        else if (!strcmp(s->head, "material") || !strcmp(s->head, "rotor") ||
-                 !strcmp(s->head, "rigid") || !strcmp(s->head, "bearing") ||
-                 !strcmp(s->head, "analysis"))
-            continue;
-        else
+        else if (!is_top_level_word(s->head))
             unknown_statement(c, s);
     }
-    /* in dependency order: materials, rotors, their speeds, bearings, analyses */
-    static const char *const order[] = {"material", "rotor", "bearing", "analysis"};
-    for (int pass = 0; pass < 4; pass++) {
-        if (pass == 2) check_rotor_speeds(c);
-        for (int i = 0; i < c->file->nstmts; i++) {
-            ast_stmt *s = c->file->stmts[i];
-            if (s->is_param) continue;
-            int rigid = !strcmp(s->head, "rigid");
-            if (strcmp(s->head, order[pass]) != 0 && !(pass == 1 && rigid)) continue;
-            if (pass == 3) {
-                check_analysis(c, s);
-                continue;
-            }
-            if (!s->value || s->value->kind != AST_PATH || !s->has_body) continue;
-            sym *y = sym_find(c, s->value->path[0]);
-            if (!y || y->stmt != s) continue; /* duplicate name: already reported */
-            if (pass == 0)
-                check_material(c, s);
-            else if (pass == 1 && rigid)
-                check_rigid(c, s, y);
-            else if (pass == 1)
-                check_rotor(c, s, y);
-            else
-                check_bearing(c, s);
-        }
-    }
+    check_pass(c, "material", 0);
+    check_pass(c, "rotor", 1); /* and rigid rotors */
+    check_rotor_speeds(c);
+    check_pass(c, "bearing", 2);
+    check_pass(c, "rub", 2);
+    check_pass(c, "force", 2);
+    check_pass(c, "gravity", 3);
+    check_pass(c, "analysis", 3);
 }
 
 int check_file(ast_file *f, diag_ctx *d, const param_override *ov, int nov, model **out)
@@ -304,8 +322,8 @@ int check_file(ast_file *f, diag_ctx *d, const param_override *ov, int nov, mode
     }
     int errors_before = d->nerrors;
     collect_symbols(&c);
-    check_overrides(&c);
     check_statements(&c);
+    check_overrides_used(&c);
     if (c.m->nrotors == 0 && d->nerrors == errors_before)
         diag_error(d, diag_noloc(),
                    "the model has no rotor (declare one with 'rotor NAME { ... }')");
@@ -328,11 +346,19 @@ void model_free(model *m)
     for (int i = 0; i < m->nrotors; i++) {
         free(m->rotors[i].sections);
         free(m->rotors[i].points);
+        free(m->rotors[i].table_t);
+        free(m->rotors[i].table_w);
         names_free(&m->rotors[i].children);
+    }
+    for (int i = 0; i < m->nanalyses; i++) {
+        free(m->analyses[i].probes);
+        free(m->analyses[i].measures);
     }
     free(m->materials);
     free(m->rotors);
     free(m->bearings);
+    free(m->rubs);
+    free(m->forces);
     free(m->analyses);
     free(m);
 }

@@ -9,7 +9,17 @@
 
 enum { MAX_MODES = 200, MAX_SPEEDS = 10001 };
 
-static const char *const analysis_kinds[] = {"modes", "campbell"};
+static const char *const analysis_kinds[] = {"modes",     "campbell", "transient",
+                                             "unbalance", "sweep",    "bifurcation"};
+enum { NKINDS = sizeof analysis_kinds / sizeof analysis_kinds[0] };
+
+static void append_analysis(chk *c, const m_analysis *a)
+{
+    model *m = c->m;
+    m->analyses = realloc(m->analyses, (size_t)(m->nanalyses + 1) * sizeof *m->analyses);
+    if (!m->analyses) abort();
+    m->analyses[m->nanalyses++] = *a;
+}
 
 /* `reference LP;` — must be a rotor with an independent speed. */
 static int check_reference(chk *c, fieldset *fs)
@@ -85,12 +95,20 @@ void check_analysis(chk *c, const ast_stmt *s)
     } else if (!strcmp(v->path[0], "campbell")) {
         a.kind = IR_ANALYSIS_CAMPBELL;
         a.nmodes = 8;
+    } else if (check_sim_analysis(c, s, &a, v->path[0])) {
+        if (s->npairs)
+            CHK_ERROR(c, s->pairs[0].key_loc, "unexpected '%s' in 'analysis'", s->pairs[0].key);
+        append_analysis(c, &a);
+        return;
     } else {
-        const char *near = suggest(v->path[0], analysis_kinds, 2);
+        const char *near = suggest(v->path[0], analysis_kinds, NKINDS);
         if (near)
             CHK_ERROR(c, v->loc, "unknown analysis '%s'; did you mean '%s'?", v->path[0], near);
         else
-            CHK_ERROR(c, v->loc, "unknown analysis '%s' (known: modes, campbell)", v->path[0]);
+            CHK_ERROR(c, v->loc,
+                      "unknown analysis '%s' (known: modes, campbell, transient, unbalance, "
+                      "sweep, bifurcation)",
+                      v->path[0]);
         return;
     }
     if (s->npairs)
@@ -106,8 +124,5 @@ void check_analysis(chk *c, const ast_stmt *s)
     else
         check_speeds(c, &fs, &a);
     fields_end(&fs);
-    model *m = c->m;
-    m->analyses = realloc(m->analyses, (size_t)(m->nanalyses + 1) * sizeof *m->analyses);
-    if (!m->analyses) abort();
-    m->analyses[m->nanalyses++] = a;
+    append_analysis(c, &a);
 }

@@ -192,6 +192,7 @@ void check_bearing(chk *c, const ast_stmt *s)
     snprintf(what, sizeof what, "bearing '%s'", name);
     fieldset fs;
     fields_begin(&fs, c, s, what);
+    fs.owner = name;
     coefficients(&fs, "k", "N/m", b.k, 1);
     coefficients(&fs, "c", "N*s/m", b.c, 1);
     field_number(&fs, "kzz", "N/m", FLD_NONNEG, &b.kzz);

@@ -115,6 +115,14 @@ int check_material_ref(chk *c, const ast_expr *e, const char *what)
     return -1;
 }
 
+/* "ROTOR.ELEMENT", kept in the tree's arena (for overrides). */
+static const char *child_path(chk *c, const m_rotor *r, const char *name)
+{
+    char buf[256];
+    int n = snprintf(buf, sizeof buf, "%s.%s", r->name, name);
+    return ast_strdup(c->file, buf, (size_t)(n < (int)sizeof buf ? n : (int)sizeof buf - 1));
+}
+
 /* Solid or annular disk of uniform thickness (Friswell et al. 2010, §5.3). */
 static void disk_from_geometry(double rho, double od, double id, double w, m_point *p)
 {
@@ -134,6 +142,7 @@ static void check_disk(chk *c, m_rotor *r, const ast_stmt *s)
     snprintf(what, sizeof what, "disk '%s'", name);
     fieldset fs;
     fields_begin(&fs, c, s, what);
+    fs.owner = child_path(c, r, name);
     m_point p = {M_DISK, name, s->value->loc, z, 0, 0, 0, 0, 0};
     const ast_stmt *ms = field_stmt(&fs, "mass"), *od = field_stmt(&fs, "od");
     if (ms && od) {
@@ -199,6 +208,7 @@ static void check_mass(chk *c, m_rotor *r, const ast_stmt *s)
     snprintf(what, sizeof what, "mass '%s'", name);
     fieldset fs;
     fields_begin(&fs, c, s, what);
+    fs.owner = child_path(c, r, name);
     m_point p = {M_MASS, name, s->value->loc, z, 0, 0, 0, 0, 0};
     field_number(&fs, "mass", "kg", FLD_REQUIRED | FLD_POSITIVE, &p.mass);
     check_unbalance(c, field_stmt(&fs, "unbalance"), &p.unbalance, &p.phase);
@@ -328,6 +338,7 @@ void check_rotor(chk *c, const ast_stmt *s, sym *y)
     snprintf(what, sizeof what, "rotor '%s'", y->name);
     fieldset fs;
     fields_begin(&fs, c, s, what);
+    fs.owner = y->name;
     field_stmt(&fs, "speed"); /* (given twice is reported) checked with the other speeds */
     const ast_stmt *shaft = field_stmt(&fs, "shaft");
     if (shaft)
@@ -365,6 +376,7 @@ void check_rigid(chk *c, const ast_stmt *s, sym *y)
     snprintf(what, sizeof what, "rigid rotor '%s'", y->name);
     fieldset fs;
     fields_begin(&fs, c, s, what);
+    fs.owner = y->name;
     field_stmt(&fs, "speed");
     field_number(&fs, "mass", "kg", FLD_REQUIRED | FLD_POSITIVE, &r->mass);
     field_number(&fs, "Id", "kg*m^2", FLD_REQUIRED | FLD_NONNEG, &r->Id);

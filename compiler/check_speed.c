@@ -1,8 +1,16 @@
 /*
- * check_speed.c — rotor speeds: a constant, or a linear function of one
- * other rotor's speed (a speed ratio, `speed 1.364 * LP.speed;`; a minus
- * sign makes the rotor counter-rotate).  The relation is recorded as
- * ratio and offset so analyses can move the reference rotor's speed.
+ * check_speed.c — rotor speeds.
+ *
+ * A rotor's speed is one of
+ *   speed EXPR;                                  a constant, or proportional to one
+ *                                                other rotor's speed (a ratio:
+ *                                                `speed 1.364 * LP.speed;`; negative:
+ *                                                counter-rotating), plus a constant
+ *   speed ramp W0 .. W1 over T [from T0];        linear run-up or run-down
+ *   speed table { point T, W; ... }              piecewise linear in time
+ * A relation is recorded as ratio and offset so analyses can move the
+ * reference rotor's speed; a law's design speed is its final speed.
+ * `--set LP.speed=...` replaces the whole statement by a constant.
  */
 #include "sema.h"
 
@@ -11,13 +19,15 @@
 #include <string.h>
 
 enum { SPEED_UNSEEN, SPEED_VISITING, SPEED_DONE };
+enum { MAX_TABLE_POINTS = 100000 };
 
 typedef struct speed_info {
     const ast_stmt *stmt; /* the `speed` statement, or NULL */
     int dep;              /* rotor index it follows, −1 none */
-    int ndeps;
     int state;
     int bad;
+    int done;            /* design speed known */
+    check_override *set; /* `--set R.speed=…` */
 } speed_info;
 
 static const ast_stmt *rotor_stmt(chk *c, int r)
@@ -26,9 +36,21 @@ static const ast_stmt *rotor_stmt(chk *c, int r)
     return y ? y->stmt : NULL;
 }
 
-static int rotor_index(sym *y)
+/* The rotor's `speed` statement in any form (the first; duplicates are
+   reported by the rotor's own check). */
+static const ast_stmt *speed_stmt(const ast_stmt *rs)
 {
-    return y && y->kind == SYM_ROTOR ? y->index : -1;
+    for (int i = 0; rs && i < rs->nbody; i++)
+        if (!rs->body[i]->is_param && !strcmp(rs->body[i]->head, "speed")) return rs->body[i];
+    return NULL;
+}
+
+static int is_law(const ast_stmt *s)
+{
+    const ast_expr *v = s->value;
+    return v &&
+           ((v->kind == AST_TAG && !strcmp(v->path[0], "ramp")) ||
+            (v->kind == AST_PATH && v->npath == 1 && !strcmp(v->path[0], "table") && s->has_body));
 }
 
 /* Find rotors on a loop of `follows` links; report each loop once. */
@@ -39,7 +61,6 @@ static void find_loops(chk *c, speed_info *si, int r)
         return;
     }
     if (si[r].state == SPEED_VISITING) {
-        /* r closes a loop: mark everything on it */
         const m_rotor *ro = &c->m->rotors[r];
         if (memo_failed(c, si[r].stmt->value))
             ; /* already reported while evaluating a param */
@@ -66,35 +87,38 @@ static void find_loops(chk *c, speed_info *si, int r)
     if (si[si[r].dep].bad) si[r].bad = 1;
 }
 
-/* Evaluate rotor r's speed with its reference rotor's speed set to x. */
-static bool probe(chk *c, speed_info *si, int r, double x, double *out)
+/* Evaluate rotor r's speed expression with its reference rotor's speed set
+   to x; quietly (for probing) or not (to report errors once). */
+static bool speed_with(chk *c, speed_info *si, int r, double x, int quiet, double *out)
 {
     const ast_stmt *ref = si[si[r].dep].stmt;
     memo_table *saved = c->memo;
     memo_clear(&c->scratch);
     c->memo = &c->scratch;
-    c->quiet++;
+    c->quiet += quiet;
     c->override_expr = ref->value;
     c->override_value = x;
-    value v = eval_expr(c, si[r].stmt->value);
+    double v = 0;
+    bool ok = eval_as(c, si[r].stmt->value, "rad/s", "speed", &v);
     c->override_expr = NULL;
-    c->quiet--;
+    c->quiet -= quiet;
     c->memo = saved;
-    *out = v.v;
-    return v.ok;
+    *out = v;
+    return ok;
 }
 
-static void speed_relation(chk *c, speed_info *si, int r)
+/* A follower: ratio and offset from three probes of the relation. */
+static void follower(chk *c, speed_info *si, int r)
 {
     m_rotor *ro = &c->m->rotors[r];
     const ast_expr *e = si[r].stmt->value;
-    if (!eval_as(c, e, "rad/s", "speed", &ro->speed)) {
+    double wref = c->m->rotors[si[r].dep].speed, f0, f1, f2, x = 100.0;
+    if (!speed_with(c, si, r, wref, 0, &ro->speed)) {
         si[r].bad = 1;
         return;
     }
-    if (si[r].dep < 0) return;
-    double f0, f1, f2, x = 100.0;
-    if (!probe(c, si, r, 0.0, &f0) || !probe(c, si, r, x, &f1) || !probe(c, si, r, 2 * x, &f2)) {
+    if (!speed_with(c, si, r, 0.0, 1, &f0) || !speed_with(c, si, r, x, 1, &f1) ||
+        !speed_with(c, si, r, 2 * x, 1, &f2)) {
         CHK_ERROR(c, e->loc, "the speed of rotor '%s' cannot be evaluated at other speeds of '%s'",
                   ro->name, c->m->rotors[si[r].dep].name);
         si[r].bad = 1;
@@ -111,22 +135,130 @@ static void speed_relation(chk *c, speed_info *si, int r)
     }
     ro->speed_of = si[r].dep;
     ro->speed_ratio = ratio;
-    ro->speed_offset = f0;
+    ro->speed_offset = fabs(f0) < 1e-12 * scale ? 0.0 : f0;
+}
+
+/* `speed ramp W0 .. W1 over T [from T0];` */
+static bool ramp_law(chk *c, const ast_stmt *s, m_rotor *ro)
+{
+    const ast_expr *range = s->value->a;
+    if (range->kind != AST_RANGE) {
+        CHK_ERROR(c, range->loc,
+                  "a ramp runs between two speeds: 'speed ramp 0 rpm .. 12000 rpm "
+                  "over 2 s;'");
+        return false;
+    }
+    bool ok = eval_as(c, range->a, "rad/s", "speed", &ro->ramp_w0);
+    ok &= eval_as(c, range->b, "rad/s", "speed", &ro->ramp_w1);
+    double over = 0, from = 0;
+    pairset ps;
+    pairs_begin(&ps, c, s);
+    ok &= pair_number(&ps, "over", "s", FLD_REQUIRED | FLD_POSITIVE, &over);
+    pair_number(&ps, "from", "s", FLD_NONNEG, &from);
+    pairs_end(&ps);
+    if (!ok) return false;
+    ro->law = IR_SPEED_RAMP;
+    ro->ramp_t0 = from;
+    ro->ramp_t1 = from + over;
+    ro->speed = ro->ramp_w1;
+    return true;
+}
+
+/* `speed table { point 0 s, 0 rpm; point 1 s, 3000 rpm; }` */
+static bool table_law(chk *c, const ast_stmt *s, m_rotor *ro)
+{
+    int n = 0;
+    bool ok = true;
+    ro->table_t = malloc((size_t)(s->nbody + 1) * sizeof *ro->table_t);
+    ro->table_w = malloc((size_t)(s->nbody + 1) * sizeof *ro->table_w);
+    if (!ro->table_t || !ro->table_w) abort();
+    for (int i = 0; i < s->nbody && n < MAX_TABLE_POINTS; i++) {
+        const ast_stmt *p = s->body[i];
+        const ast_expr *v = p->value;
+        if (strcmp(p->head, "point") != 0 || !v || v->kind != AST_LIST || v->nitems != 2 ||
+            p->npairs || p->has_body) {
+            CHK_ERROR(c, p->head_loc, "a speed table holds points: 'point 1 s, 3000 rpm;'");
+            ok = false;
+            continue;
+        }
+        double t, w;
+        if (!eval_as(c, v->items[0], "s", "time", &t) ||
+            !eval_as(c, v->items[1], "rad/s", "speed", &w)) {
+            ok = false;
+            continue;
+        }
+        if (n > 0 && !(t > ro->table_t[n - 1])) {
+            CHK_ERROR(c, v->items[0]->loc, "the times of a speed table must increase");
+            ok = false;
+            continue;
+        }
+        ro->table_t[n] = t;
+        ro->table_w[n] = w;
+        n++;
+    }
+    if (ok && n == 0) {
+        CHK_ERROR(c, s->head_loc, "the speed table has no point");
+        ok = false;
+    }
+    ro->ntable = n;
+    if (!ok) return false;
+    ro->law = IR_SPEED_TABLE;
+    ro->speed = ro->table_w[n - 1];
+    return true;
 }
 
 static void find_dependency(chk *c, speed_info *si, int r)
 {
+    if (si[r].set || is_law(si[r].stmt)) return; /* no relation to another rotor */
     sym *deps[8];
     int n = speed_dependencies(c, si[r].stmt->value, deps, 8);
-    si[r].ndeps = n;
     if (n > 1) {
         CHK_ERROR(c, si[r].stmt->value->loc,
                   "the speed of rotor '%s' may follow one other rotor, but refers to '%s' and '%s'",
                   c->m->rotors[r].name, deps[0]->name, deps[1]->name);
         si[r].bad = 1;
     } else if (n == 1) {
-        si[r].dep = rotor_index(deps[0]);
+        si[r].dep = deps[0]->kind == SYM_ROTOR ? deps[0]->index : -1;
         if (si[r].dep < 0) si[r].bad = 1; /* a rotor that failed its own checks */
+    }
+}
+
+/* An independent rotor: a set value, a law, or a constant expression. */
+static void independent(chk *c, speed_info *si, int r)
+{
+    m_rotor *ro = &c->m->rotors[r];
+    const ast_stmt *s = si[r].stmt;
+    if (si[r].set) {
+        if (!override_apply(c, si[r].set, dim_of("rad/s"), &ro->speed)) si[r].bad = 1;
+        return;
+    }
+    bool ok;
+    if (is_law(s)) {
+        ok = s->value->kind == AST_TAG ? ramp_law(c, s, ro) : table_law(c, s, ro);
+    } else {
+        ok = stmt_plain(c, s) && eval_as(c, s->value, "rad/s", "speed", &ro->speed);
+    }
+    if (!ok) si[r].bad = 1;
+}
+
+static void collect(chk *c, speed_info *si, int n)
+{
+    for (int r = 0; r < n; r++) {
+        si[r].dep = -1;
+        const ast_stmt *s = speed_stmt(rotor_stmt(c, r));
+        si[r].stmt = s;
+        if (!s) {
+            CHK_ERROR(c, c->m->rotors[r].loc, "rotor '%s' needs a 'speed'", c->m->rotors[r].name);
+            si[r].bad = 1;
+            continue;
+        }
+        si[r].set = override_find(c, c->m->rotors[r].name, "speed");
+        if (!s->value) {
+            CHK_ERROR(c, s->head_loc, "'speed' needs a value");
+            si[r].bad = 1;
+            continue;
+        }
+        find_dependency(c, si, r);
     }
 }
 
@@ -136,31 +268,28 @@ void check_rotor_speeds(chk *c)
     if (n == 0) return;
     speed_info *si = calloc((size_t)n, sizeof *si);
     if (!si) abort();
-    for (int r = 0; r < n; r++) {
-        si[r].dep = -1;
-        const ast_stmt *rs = rotor_stmt(c, r);
-        const ast_stmt *s = rs ? block_field(rs, "speed") : NULL;
-        si[r].stmt = s;
-        if (!s) {
-            const ast_stmt *any = NULL;
-            for (int i = 0; rs && i < rs->nbody; i++)
-                if (!strcmp(rs->body[i]->head, "speed")) any = rs->body[i];
-            if (any)
-                stmt_plain(c, any);
-            else
-                CHK_ERROR(c, c->m->rotors[r].loc, "rotor '%s' needs a 'speed'",
-                          c->m->rotors[r].name);
-            si[r].bad = 1;
-            continue;
-        }
-        stmt_plain(c, s);
-        find_dependency(c, si, r);
-    }
+    collect(c, si, n);
     for (int r = 0; r < n; r++)
         if (!si[r].bad && si[r].dep >= 0 && si[si[r].dep].stmt == NULL) si[r].bad = 1;
     for (int r = 0; r < n; r++)
         if (!si[r].bad) find_loops(c, si, r);
+    /* in dependency order: a follower needs its reference's design speed */
     for (int r = 0; r < n; r++)
-        if (!si[r].bad) speed_relation(c, si, r);
+        if (!si[r].bad && si[r].dep < 0) {
+            independent(c, si, r);
+            si[r].done = 1;
+        }
+    for (int pass = 0, progress = 1; progress && pass < n; pass++) {
+        progress = 0;
+        for (int r = 0; r < n; r++) {
+            if (si[r].bad || si[r].done || !si[si[r].dep].done) continue;
+            if (si[si[r].dep].bad) {
+                si[r].bad = 1;
+                continue;
+            }
+            follower(c, si, r);
+            si[r].done = progress = 1;
+        }
+    }
     free(si);
 }

@@ -120,6 +120,17 @@ static bool option_value(const char *cmd, char opt, const char *flag, const char
     case 'o': o->out = val; return true;
     case 'r': o->reference = val; return true;
     case 'p': return parse_set(cmd, val, o);
+    case 'a': o->analysis = val; return true;
+    case 't': {
+        char *end;
+        long n = strtol(val, &end, 10);
+        if (*end || n < 0 || n > 1024) {
+            fprintf(stderr, "whirl %s: --threads expects a whole number (0: all cores)\n", cmd);
+            return false;
+        }
+        o->threads = (int)n;
+        return true;
+    }
     }
     return false;
 }
@@ -129,15 +140,18 @@ static const struct {
     char opt;
     bool takes_value;
 } options[] = {
-    {"--speed", 's', true}, {"--speeds", 'S', true}, {"--modes", 'm', true},
-    {"--out", 'o', true},   {"-o", 'o', true},       {"--reference", 'r', true},
-    {"--set", 'p', true},   {"--quiet", 'q', false}, {"-q", 'q', false},
+    {"--speed", 's', true},    {"--speeds", 'S', true},  {"--modes", 'm', true},
+    {"--out", 'o', true},      {"-o", 'o', true},        {"--reference", 'r', true},
+    {"--set", 'p', true},      {"--quiet", 'q', false},  {"-q", 'q', false},
+    {"--analysis", 'a', true}, {"--threads", 't', true}, {"--resume", 'R', false},
 };
 
 int cli_parse(int argc, char **argv, const char *accepts, cli_opts *o)
 {
     memset(o, 0, sizeof *o);
     o->command = argv[0];
+    o->argc = argc;
+    o->argv = argv;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (a[0] != '-' || a[1] == '\0') {
@@ -150,7 +164,10 @@ int cli_parse(int argc, char **argv, const char *accepts, cli_opts *o)
         if (k == nopt || !strchr(accepts, options[k].opt))
             return usage_error(o->command, "unknown option '%s'", a);
         if (!options[k].takes_value) {
-            o->quiet = true;
+            if (options[k].opt == 'q')
+                o->quiet = true;
+            else
+                o->resume = true;
             continue;
         }
         if (i + 1 >= argc) return usage_error(o->command, "option '%s' needs a value", a);

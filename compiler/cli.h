@@ -5,6 +5,7 @@
 #ifndef WHIRL_CLI_H
 #define WHIRL_CLI_H
 
+#include "../runtime/assemble.h"
 #include "front.h"
 #include "units.h"
 
@@ -28,6 +29,11 @@ typedef struct cli_opts {
     param_override sets[CLI_MAX_SETS];
     int nsets;
     bool quiet;
+    bool resume;          /* --resume */
+    int threads;          /* --threads N */
+    const char *analysis; /* --analysis KIND or N */
+    int argc;             /* the command line, for result metadata */
+    char **argv;
 } cli_opts;
 
 /* Option letters a command accepts: s speed, S speeds, m modes, o out,
@@ -49,7 +55,24 @@ char *cli_results_dir(const cli_opts *o);
    (message printed) if the name is unknown or not independent. */
 int cli_reference(const cli_opts *o, const ir_model *ir, int fallback);
 
+/* The modal analyses, shared by `whirl modes|campbell` and `whirl run`:
+   print, write the results folder; an exit code. */
+int run_modes(const ir_model *ir, const asm_system *sys, int ref, double w, int nmodes,
+              const char *dir, const char *model, int quiet);
+int run_campbell(const ir_model *ir, const asm_system *sys, int ref, double from, double to,
+                 double step, int nmodes, const char *dir, const char *model, int quiet);
+
 int cmd_check(int argc, char **argv);
+int cmd_run(int argc, char **argv);
+
+/* Sweeps from the command line (cli_sweep.c): each point recompiles the
+   model's text with the swept value set. */
+struct sw_summary;
+struct an_context;
+int sw_run_cli(const cli_opts *o, const ir_model *ir, const ir_analysis *a,
+               const struct an_context *cx, struct sw_summary *s, char *err, size_t errsize);
+void sw_print(const ir_model *ir, const ir_analysis *a, const struct sw_summary *s,
+              const char *dir);
 int cmd_ir(int argc, char **argv);
 int cmd_modes(int argc, char **argv);
 int cmd_campbell(int argc, char **argv);

@@ -132,28 +132,35 @@ int cmd_modes(int argc, char **argv)
                : a && ref == a->reference ? a->speed
                                           : j.ir->rotors[ref].speed;
     int nmodes = j.o.modes ? j.o.modes : a ? a->nmodes : 10;
-    double *speeds = malloc((size_t)j.ir->nrotors * sizeof *speeds);
+    rc = run_modes(j.ir, &j.sys, ref, w, nmodes, j.dir, j.o.file, j.o.quiet);
+    job_end(&j);
+    return rc;
+}
+
+int run_modes(const ir_model *ir, const asm_system *sys, int ref, double w, int nmodes,
+              const char *dir, const char *model, int quiet)
+{
+    double *speeds = malloc((size_t)ir->nrotors * sizeof *speeds);
     modal_result mr;
     char err[512];
-    ir_rotor_speeds(j.ir, ref, w, speeds);
-    if (modal_solve(j.ir, &j.sys, speeds, w < 0 ? -1 : 1, nmodes, &mr, err, sizeof err)) {
+    if (!speeds) return EXIT_RUN_ERROR;
+    ir_rotor_speeds(ir, ref, w, speeds);
+    if (modal_solve(ir, sys, speeds, w < 0 ? -1 : 1, nmodes, &mr, err, sizeof err)) {
         fprintf(stderr, "whirl modes: %s\n", err);
         free(speeds);
-        job_end(&j);
         return EXIT_RUN_ERROR;
     }
-    if (!j.o.quiet) print_mode_table(j.ir, speeds, &mr);
-    run_info ri = {"modes", j.o.file, ref};
-    rc = 0;
-    if (mio_write_modes(j.dir, &ri, j.ir, speeds, &mr, err, sizeof err)) {
+    if (!quiet) print_mode_table(ir, speeds, &mr);
+    run_info ri = {"modes", model, ref};
+    int rc = 0;
+    if (mio_write_modes(dir, &ri, ir, speeds, &mr, err, sizeof err)) {
         fprintf(stderr, "whirl modes: %s\n", err);
         rc = EXIT_RUN_ERROR;
-    } else if (!j.o.quiet) {
-        printf("results: %s/modes.json, modes.csv, mode_shapes.csv\n", j.dir);
+    } else if (!quiet) {
+        printf("results: %s/modes.json, modes.csv, mode_shapes.csv\n", dir);
     }
     modal_free(&mr);
     free(speeds);
-    job_end(&j);
     return rc;
 }
 
@@ -233,27 +240,33 @@ int cmd_campbell(int argc, char **argv)
         job_end(&j);
         return EXIT_USAGE;
     }
+    rc = run_campbell(j.ir, &j.sys, ref, from, to, step, nmodes, j.dir, j.o.file, j.o.quiet);
+    job_end(&j);
+    return rc;
+}
+
+int run_campbell(const ir_model *ir, const asm_system *sys, int ref, double from, double to,
+                 double step, int nmodes, const char *dir, const char *model, int quiet)
+{
     cb_result cb;
     char err[512];
-    int tty = !j.o.quiet && isatty(STDERR_FILENO);
-    if (cb_run(j.ir, &j.sys, ref, from, to, step, nmodes, tty ? progress : NULL, NULL, &cb, err,
+    int rc = 0, tty = !quiet && isatty(STDERR_FILENO);
+    if (cb_run(ir, sys, ref, from, to, step, nmodes, tty ? progress : NULL, NULL, &cb, err,
                sizeof err)) {
         fprintf(stderr, "whirl campbell: %s\n", err);
-        job_end(&j);
         return EXIT_RUN_ERROR;
     }
-    if (!j.o.quiet) {
-        print_campbell(j.ir, &cb);
-        print_critical(j.ir, &cb);
+    if (!quiet) {
+        print_campbell(ir, &cb);
+        print_critical(ir, &cb);
     }
-    run_info ri = {"campbell", j.o.file, ref};
-    if (mio_write_campbell(j.dir, &ri, j.ir, &cb, err, sizeof err)) {
+    run_info ri = {"campbell", model, ref};
+    if (mio_write_campbell(dir, &ri, ir, &cb, err, sizeof err)) {
         fprintf(stderr, "whirl campbell: %s\n", err);
         rc = EXIT_RUN_ERROR;
-    } else if (!j.o.quiet) {
-        printf("results: %s/campbell.json, campbell.csv, critical_speeds.csv\n", j.dir);
+    } else if (!quiet) {
+        printf("results: %s/campbell.json, campbell.csv, critical_speeds.csv\n", dir);
     }
     cb_free(&cb);
-    job_end(&j);
     return rc;
 }

@@ -141,31 +141,57 @@ static value eval_field(chk *c, const ast_stmt *block, const char *owner, const 
     char label[160];
     snprintf(label, sizeof label, "%s.%s", owner, field);
     const ast_stmt *f = block_field(block, field);
-    if (f)
-        return eval_memo(c, f->value, strcmp(field, "speed") == 0 ? owner : label, e->loc,
-                         strcmp(field, "speed") == 0 && strcmp(block->head, "rotor") == 0);
+    if (f) {
+        int is_speed = strcmp(field, "speed") == 0 &&
+                       (strcmp(block->head, "rotor") == 0 || strcmp(block->head, "rigid") == 0);
+        if (c->override_expr && f->value == c->override_expr) /* probing a speed relation */
+            return num(c->override_value, dim_of("rad/s"));
+        check_override *o = override_find(c, owner, field);
+        if (o && is_speed) return num(o->value, o->dim); /* a set speed stands alone */
+        value v = eval_memo(c, f->value, is_speed ? owner : label, e->loc, is_speed);
+        if (v.ok && o && !override_apply(c, o, v.dim, &v.v)) return bad();
+        return v;
+    }
     const ast_pair *p = header_pair(block, field);
     if (p) return eval_memo(c, p->value, label, e->loc, 0);
     CHK_ERROR(c, e->loc, "'%s' has no field '%s' with a value", owner, field);
     return bad();
 }
 
-static check_override *find_override(chk *c, const char *name)
+check_override *override_find(chk *c, const char *owner, const char *field)
 {
+    char path[256];
+    if (owner)
+        snprintf(path, sizeof path, "%s.%s", owner, field);
+    else
+        snprintf(path, sizeof path, "%s", field);
     for (int i = 0; i < c->noverrides; i++)
-        if (strcmp(c->overrides[i].name, name) == 0) return &c->overrides[i];
+        if (strcmp(c->overrides[i].name, path) == 0) {
+            c->overrides[i].used = 1;
+            return &c->overrides[i];
+        }
     return NULL;
+}
+
+bool override_apply(chk *c, check_override *o, unit_dim dim, double *v)
+{
+    if (!dim_same(o->dim, dim)) {
+        char want[48], got[48];
+        if (!o->reported && !c->quiet)
+            diag_error(c->diag, diag_noloc(), "--set %s: expects %s but got %s", o->name,
+                       dim_format(dim, want, sizeof want), dim_format(o->dim, got, sizeof got));
+        o->reported = 1;
+        return false;
+    }
+    *v = o->value;
+    return true;
 }
 
 value eval_param(chk *c, sym *y)
 {
     value v = eval_memo(c, y->stmt->value, y->name, y->stmt->param_name_loc, 0);
-    check_override *o = find_override(c, y->name);
-    if (v.ok && o) {
-        o->used = 1;
-        if (!dim_same(o->dim, v.dim)) return bad(); /* reported by check_overrides() */
-        v.v = o->value;
-    }
+    check_override *o = override_find(c, NULL, y->name);
+    if (v.ok && o && !override_apply(c, o, v.dim, &v.v)) return bad();
     return v;
 }
 

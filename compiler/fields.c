@@ -218,6 +218,8 @@ bool field_number(fieldset *fs, const char *name, const char *unit, unsigned fla
     if (!stmt_plain(fs->c, s)) return false;
     double v;
     if (!eval_as(fs->c, s->value, unit, name, &v)) return false;
+    check_override *o = fs->owner ? override_find(fs->c, fs->owner, name) : NULL;
+    if (o && !override_apply(fs->c, o, unit ? dim_of(unit) : dim_none(), &v)) return false;
     if (!check_range(fs->c, s->value->loc, name, v, flags, unit)) return false;
     *out = v;
     return true;

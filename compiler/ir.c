@@ -18,6 +18,21 @@ void ir_free(ir_model *m)
     for (int i = 0; i < m->nstations; i++) free(m->stations[i].name);
     for (int i = 0; i < m->ndisks; i++) free(m->disks[i].name);
     for (int i = 0; i < m->nbearings; i++) free(m->bearings[i].name);
+    for (int i = 0; i < m->nrotors; i++) {
+        free(m->rotors[i].table_t);
+        free(m->rotors[i].table_w);
+    }
+    for (int i = 0; i < m->nnl; i++) free(m->nl[i].name);
+    for (int i = 0; i < m->nforces; i++) free(m->forces[i].name);
+    for (int i = 0; i < m->nanalyses; i++) {
+        ir_analysis *a = &m->analyses[i];
+        for (int k = 0; k < a->nprobes; k++) free(a->probes[k].name);
+        free(a->probes);
+        free(a->measures);
+        free(a->vary);
+    }
+    free(m->nl);
+    free(m->forces);
     free(m->rotors);
     free(m->nodes);
     free(m->stations);
@@ -92,6 +107,85 @@ int ir_add_bearing(ir_model *m)
 int ir_add_analysis(ir_model *m)
 {
     return GROW(m, analyses, nanalyses);
+}
+int ir_add_nl(ir_model *m)
+{
+    return GROW(m, nl, nnl);
+}
+int ir_add_force(ir_model *m)
+{
+    return GROW(m, forces, nforces);
+}
+
+const char *ir_method_name(ir_method m)
+{
+    return m == IR_NEWMARK ? "newmark" : m == IR_RK4 ? "rk4" : "dp54";
+}
+
+const char *ir_analysis_name(ir_analysis_kind k)
+{
+    static const char *const names[] = {"modes",     "campbell", "transient",
+                                        "unbalance", "sweep",    "bifurcation"};
+    return k <= IR_ANALYSIS_BIFURCATION ? names[k] : "?";
+}
+
+/* Speed, acceleration and angle of an independent rotor's law at t.  The
+   angle is the exact integral of the piecewise-linear speed. */
+static void law_at(const ir_rotor *r, double t, double *w, double *a, double *th)
+{
+    if (r->law == IR_SPEED_RAMP) {
+        double t0 = r->ramp_t0, t1 = r->ramp_t1, w0 = r->ramp_w0, w1 = r->ramp_w1;
+        double slope = (w1 - w0) / (t1 - t0);
+        if (t <= t0) {
+            *w = w0, *a = 0, *th = w0 * t;
+        } else if (t < t1) {
+            *w = w0 + slope * (t - t0), *a = slope;
+            *th = w0 * t + 0.5 * slope * (t - t0) * (t - t0);
+        } else {
+            *w = w1, *a = 0;
+            *th = w0 * t0 + 0.5 * (w0 + w1) * (t1 - t0) + w1 * (t - t1);
+        }
+        return;
+    }
+    if (r->law == IR_SPEED_TABLE && r->ntable > 0) {
+        const double *T = r->table_t, *W = r->table_w;
+        int n = r->ntable;
+        if (t <= T[0]) {
+            *w = W[0], *a = 0, *th = W[0] * t;
+            return;
+        }
+        double th0 = W[0] * T[0]; /* constant speed before the first point */
+        for (int i = 0; i + 1 < n; i++) {
+            double dt = T[i + 1] - T[i], slope = (W[i + 1] - W[i]) / dt;
+            if (t < T[i + 1]) {
+                double s = t - T[i];
+                *w = W[i] + slope * s, *a = slope;
+                *th = th0 + W[i] * s + 0.5 * slope * s * s;
+                return;
+            }
+            th0 += 0.5 * (W[i] + W[i + 1]) * dt;
+        }
+        *w = W[n - 1], *a = 0, *th = th0 + W[n - 1] * (t - T[n - 1]);
+        return;
+    }
+    *w = r->speed, *a = 0, *th = r->speed * t;
+}
+
+void ir_speeds_at(const ir_model *m, double t, double *speed, double *accel, double *angle)
+{
+    /* independent rotors first, then followers in dependency order (the
+       checker rejects loops, so nrotors passes suffice) */
+    for (int r = 0; r < m->nrotors; r++)
+        if (m->rotors[r].speed_of < 0) law_at(&m->rotors[r], t, &speed[r], &accel[r], &angle[r]);
+    for (int pass = 0; pass < m->nrotors; pass++)
+        for (int r = 0; r < m->nrotors; r++) {
+            const ir_rotor *ro = &m->rotors[r];
+            if (ro->speed_of < 0) continue;
+            int s = ro->speed_of;
+            speed[r] = ro->speed_ratio * speed[s] + ro->speed_offset;
+            accel[r] = ro->speed_ratio * accel[s];
+            angle[r] = ro->speed_ratio * angle[s] + ro->speed_offset * t;
+        }
 }
 
 int ir_dofs_per_node(ir_dofset s)

@@ -43,17 +43,29 @@ typedef struct ir_node {
     unsigned fixed;     /* bit k set: local DOF k is held at zero (rigid support) */
 } ir_node;
 
+/* How an independent rotor's speed varies in time (a following rotor
+   follows its reference's law through ratio and offset). */
+typedef enum ir_speed_law {
+    IR_SPEED_CONSTANT, /* speed */
+    IR_SPEED_RAMP,     /* linear from ramp_w0 at ramp_t0 to ramp_w1 at ramp_t1, constant outside */
+    IR_SPEED_TABLE     /* piecewise linear through (table_t, table_w), constant outside */
+} ir_speed_law;
+
 typedef struct ir_rotor {
     char *name;
     ir_src src;
     int rigid;
-    double origin;                    /* global axial position of local z = 0, m */
-    double length;                    /* axial extent, m */
-    double speed;                     /* design speed, rad/s, signed (+ spins about +z) */
-    int speed_of;                     /* rotor whose speed this one follows, -1 if independent */
+    double origin; /* global axial position of local z = 0, m */
+    double length; /* axial extent, m */
+    double speed;  /* design speed, rad/s, signed (+ spins about +z); a law's final speed */
+    int speed_of;  /* rotor whose speed this one follows, -1 if independent */
     double speed_ratio, speed_offset; /* speed = ratio * speed(speed_of) + offset */
-    int first_node, nnodes;           /* nodes of a rotor are contiguous in ir_model.nodes */
-    double mass;                      /* total rotating mass, kg */
+    ir_speed_law law;
+    double ramp_w0, ramp_w1, ramp_t0, ramp_t1; /* rad/s, s */
+    int ntable;
+    double *table_t, *table_w; /* s, rad/s; ntable points, increasing t */
+    int first_node, nnodes;    /* nodes of a rotor are contiguous in ir_model.nodes */
+    double mass;               /* total rotating mass, kg */
 } ir_rotor;
 
 /* A named point of a rotor: disk, point mass, `station`.  On a flexible
@@ -103,15 +115,104 @@ typedef struct ir_bearing {
     int rigid;                 /* a rigid support: holds x, y of node_a at zero */
 } ir_bearing;
 
-typedef enum ir_analysis_kind { IR_ANALYSIS_MODES, IR_ANALYSIS_CAMPBELL } ir_analysis_kind;
+/* A point of a rotor where something acts or is observed. */
+typedef struct ir_point {
+    int rotor, node;
+    double offset; /* from the node along the axis (rigid rotors) */
+} ir_point;
+
+/* Nonlinear force elements: each kind is a kernel in runtime/kernels/ and an
+   entry in runtime/nlel.c's table; param holds its parameters in SI, in the
+   order the kernel documents. */
+typedef enum ir_element_kind { IR_EL_RUB } ir_element_kind;
+enum { IR_EL_MAX_PARAMS = 16 };
+
+typedef struct ir_element {
+    ir_element_kind kind;
+    char *name;
+    ir_src src;
+    ir_point at;
+    double param[IR_EL_MAX_PARAMS];
+} ir_element;
+
+/* A harmonic force at a point: amplitude cos(omega t + phase) along dir
+   (x, y), or, when rotating, turning with omega in the x–y plane. */
+typedef struct ir_force {
+    char *name;
+    ir_src src;
+    ir_point at;
+    double amplitude, omega, phase; /* N, rad/s, rad */
+    double dir[2];
+    int rotating;
+} ir_force;
+
+/* Something recorded during a time integration. */
+typedef enum ir_probe_kind {
+    IR_PROBE_STATION, /* x, y, vx, vy of a point */
+    IR_PROBE_ELEMENT, /* a nonlinear element's outputs (forces) */
+    IR_PROBE_BEARING  /* a bearing's force */
+} ir_probe_kind;
+
+typedef struct ir_probe {
+    ir_probe_kind kind;
+    char *name;  /* as written: "LP.LPT", "R1", "K4" */
+    ir_point at; /* station */
+    int index;   /* element or bearing */
+} ir_probe;
+
+typedef enum ir_method { IR_NEWMARK, IR_RK4, IR_DP54 } ir_method;
+
+/* What a sweep measures at each point, on a probe. */
+typedef enum ir_measure_kind {
+    IR_MEASURE_RMS,      /* eq. (18) of the synchronous-impact paper */
+    IR_MEASURE_PP,       /* peak-to-peak, largest of x and y */
+    IR_MEASURE_MAXFORCE, /* largest force of an element or bearing */
+    IR_MEASURE_POINCARE, /* once-per-revolution points, and the motion's class */
+    IR_MEASURE_SPECTRUM  /* amplitude spectrum of x and y */
+} ir_measure_kind;
+
+typedef struct ir_measure {
+    ir_measure_kind kind;
+    int probe; /* index in the analysis's probes */
+} ir_measure;
+
+typedef enum ir_analysis_kind {
+    IR_ANALYSIS_MODES,
+    IR_ANALYSIS_CAMPBELL,
+    IR_ANALYSIS_TRANSIENT,
+    IR_ANALYSIS_UNBALANCE,
+    IR_ANALYSIS_SWEEP,
+    IR_ANALYSIS_BIFURCATION
+} ir_analysis_kind;
 
 typedef struct ir_analysis {
     ir_analysis_kind kind;
     ir_src src;
     int reference;                           /* the rotor whose speed is set; the others follow */
     double speed;                            /* modes: reference speed, rad/s */
-    double speed_from, speed_to, speed_step; /* campbell, rad/s */
+    double speed_from, speed_to, speed_step; /* campbell, unbalance, rad/s */
     int nmodes;
+    /* time integration (transient, sweep, bifurcation) */
+    ir_method method;
+    double duration, step; /* s */
+    double beta, gamma;    /* Newmark */
+    double rtol, atol;     /* DP5(4) */
+    int every;             /* record every n-th step (fixed-step methods) */
+    double sample;         /* output interval, s (DP5(4)); 0: every step */
+    ir_probe *probes;
+    int nprobes;
+    /* sweeps: vary a param or field over a range, settle and keep revolutions */
+    char *vary;                           /* "LP.speed", "R1.clearance", "c0" */
+    double vary_from, vary_to, vary_step; /* SI */
+    int vary_count;
+    char vary_unit[24];      /* the unit the range was written in, for tables */
+    signed char vary_dim[4]; /* dimension of the swept quantity: m, kg, s, rad exponents */
+    double vary_unit_factor;
+    double settle_rev, keep_rev;
+    int rev_rotor;     /* revolutions (and Poincaré sections) of this rotor */
+    int steps_per_rev; /* fixed-step methods in sweeps */
+    ir_measure *measures;
+    int nmeasures;
 } ir_analysis;
 
 typedef struct ir_model {
@@ -133,6 +234,11 @@ typedef struct ir_model {
     int ndisks;
     ir_bearing *bearings;
     int nbearings;
+    ir_element *nl; /* nonlinear force elements */
+    int nnl;
+    ir_force *forces;
+    int nforces;
+    double gravity[3]; /* m/s^2, along x, y, z */
     ir_analysis *analyses;
     int nanalyses;
 } ir_model;
@@ -148,6 +254,8 @@ int ir_add_element(ir_model *m);
 int ir_add_disk(ir_model *m);
 int ir_add_bearing(ir_model *m);
 int ir_add_analysis(ir_model *m);
+int ir_add_nl(ir_model *m);
+int ir_add_force(ir_model *m);
 char *ir_strdup(const char *s);
 
 /* Number of local DOFs per shaft node for a DOF set (4, 5 or 6). */
@@ -161,6 +269,13 @@ void ir_rotor_speeds(const ir_model *m, int ref, double speed, double *speeds);
 
 /* Find a station by rotor and name; −1 if absent. */
 int ir_find_station(const ir_model *m, int rotor, const char *name);
+
+/* Speed of every rotor at time t under their speed laws (rad/s), their
+   angular accelerations (rad/s²) and angles (rad, from 0 at t = 0). */
+void ir_speeds_at(const ir_model *m, double t, double *speed, double *accel, double *angle);
+
+const char *ir_method_name(ir_method m);
+const char *ir_analysis_name(ir_analysis_kind k);
 
 /* Write the model as JSON. */
 void ir_write_json(const ir_model *m, FILE *out);

@@ -34,6 +34,20 @@ static void write_rotors(jw *w, const ir_model *m)
             jw_string(w, "follows", m->rotors[r->speed_of].name);
             jw_number(w, "ratio", r->speed_ratio);
             jw_number(w, "offset_rad_s", r->speed_offset);
+        } else if (r->law == IR_SPEED_RAMP) {
+            jw_object(w, "ramp");
+            jw_number(w, "from_rad_s", r->ramp_w0);
+            jw_number(w, "to_rad_s", r->ramp_w1);
+            jw_number(w, "start_s", r->ramp_t0);
+            jw_number(w, "end_s", r->ramp_t1);
+            jw_end(w);
+        } else if (r->law == IR_SPEED_TABLE) {
+            jw_array_inline(w, "table_s");
+            for (int k = 0; k < r->ntable; k++) jw_number(w, NULL, r->table_t[k]);
+            jw_end(w);
+            jw_array_inline(w, "table_rad_s");
+            for (int k = 0; k < r->ntable; k++) jw_number(w, NULL, r->table_w[k]);
+            jw_end(w);
         }
         jw_int(w, "first_node", r->first_node);
         jw_int(w, "nodes", r->nnodes);
@@ -164,22 +178,126 @@ static void write_bearings(jw *w, const ir_model *m)
     jw_end(w);
 }
 
+static void point(jw *w, const char *key, const ir_model *m, ir_point p)
+{
+    jw_object(w, key);
+    jw_string(w, "rotor", m->rotors[p.rotor].name);
+    jw_int(w, "node", p.node);
+    jw_number(w, "offset_m", p.offset);
+    jw_end(w);
+}
+
+static void write_loads(jw *w, const ir_model *m)
+{
+    static const char *const rub_params[] = {
+        "clearance_m", "stiffness_N_m", "friction",   "damping_N_s_m",
+        "radius_m",    "stator_x_m",    "stator_y_m", "friction_velocity_m_s"};
+    jw_array(w, "elements");
+    for (int i = 0; i < m->nnl; i++) {
+        const ir_element *e = &m->nl[i];
+        jw_object(w, NULL);
+        jw_string(w, "name", e->name);
+        jw_string(w, "kind", "rub");
+        point(w, "at", m, e->at);
+        for (int k = 0; k < 8; k++) jw_number(w, rub_params[k], e->param[k]);
+        src(w, e->src);
+        jw_end(w);
+    }
+    jw_end(w);
+    jw_array(w, "forces");
+    for (int i = 0; i < m->nforces; i++) {
+        const ir_force *f = &m->forces[i];
+        jw_object(w, NULL);
+        jw_string(w, "name", f->name);
+        point(w, "at", m, f->at);
+        jw_number(w, "amplitude_N", f->amplitude);
+        jw_number(w, "frequency_rad_s", f->omega);
+        jw_number(w, "phase_rad", f->phase);
+        if (f->rotating)
+            jw_bool(w, "rotating", 1);
+        else
+            write_coeffs(w, "direction", f->dir, 2);
+        src(w, f->src);
+        jw_end(w);
+    }
+    jw_end(w);
+    write_coeffs(w, "gravity_m_s2", m->gravity, 3);
+}
+
+static void write_probes(jw *w, const ir_model *m, const ir_analysis *a)
+{
+    static const char *const kinds[] = {"station", "element", "bearing"};
+    static const char *const measures[] = {"rms", "pp", "maxforce", "poincare", "spectrum"};
+    jw_array(w, "probes");
+    for (int p = 0; p < a->nprobes; p++) {
+        const ir_probe *pr = &a->probes[p];
+        jw_object(w, NULL);
+        jw_string(w, "name", pr->name);
+        jw_string(w, "kind", kinds[pr->kind]);
+        if (pr->kind == IR_PROBE_STATION)
+            point(w, "at", m, pr->at);
+        else
+            jw_int(w, "index", pr->index);
+        jw_end(w);
+    }
+    jw_end(w);
+    if (!a->nmeasures) return;
+    jw_array(w, "measures");
+    for (int k = 0; k < a->nmeasures; k++) {
+        jw_object(w, NULL);
+        jw_string(w, "kind", measures[a->measures[k].kind]);
+        jw_string(w, "probe", a->probes[a->measures[k].probe].name);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void write_time_settings(jw *w, const ir_analysis *a)
+{
+    jw_string(w, "method", ir_method_name(a->method));
+    if (a->kind == IR_ANALYSIS_TRANSIENT) jw_number(w, "duration_s", a->duration);
+    if (a->step > 0) jw_number(w, "step_s", a->step);
+    if (a->method == IR_NEWMARK) {
+        jw_number(w, "beta", a->beta);
+        jw_number(w, "gamma", a->gamma);
+    }
+    if (a->method == IR_DP54) {
+        jw_number(w, "rtol", a->rtol);
+        jw_number(w, "atol_m", a->atol);
+    }
+    if (a->kind != IR_ANALYSIS_TRANSIENT) {
+        jw_string(w, "vary", a->vary);
+        jw_number(w, "vary_from", a->vary_from);
+        jw_number(w, "vary_to", a->vary_to);
+        jw_number(w, "vary_step", a->vary_step);
+        jw_int(w, "points", a->vary_count);
+        jw_number(w, "settle_rev", a->settle_rev);
+        jw_number(w, "keep_rev", a->keep_rev);
+        if (a->steps_per_rev) jw_int(w, "steps_per_rev", a->steps_per_rev);
+    } else {
+        jw_int(w, "every", a->every);
+    }
+}
+
 static void write_analyses(jw *w, const ir_model *m)
 {
     jw_array(w, "analyses");
     for (int i = 0; i < m->nanalyses; i++) {
         const ir_analysis *a = &m->analyses[i];
         jw_object(w, NULL);
-        jw_string(w, "kind", a->kind == IR_ANALYSIS_MODES ? "modes" : "campbell");
+        jw_string(w, "kind", ir_analysis_name(a->kind));
         jw_string(w, "reference", m->rotors[a->reference].name);
         if (a->kind == IR_ANALYSIS_MODES) {
             jw_number(w, "speed_rad_s", a->speed);
-        } else {
+        } else if (a->kind == IR_ANALYSIS_CAMPBELL || a->kind == IR_ANALYSIS_UNBALANCE) {
             jw_number(w, "from_rad_s", a->speed_from);
             jw_number(w, "to_rad_s", a->speed_to);
             jw_number(w, "step_rad_s", a->speed_step);
         }
-        jw_int(w, "modes", a->nmodes);
+        if (a->kind <= IR_ANALYSIS_CAMPBELL) jw_int(w, "modes", a->nmodes);
+        if (a->kind == IR_ANALYSIS_TRANSIENT || a->kind >= IR_ANALYSIS_SWEEP)
+            write_time_settings(w, a);
+        if (a->kind >= IR_ANALYSIS_TRANSIENT) write_probes(w, m, a);
         src(w, a->src);
         jw_end(w);
     }
@@ -203,6 +321,7 @@ void ir_write_json(const ir_model *m, FILE *out)
     write_elements(&w, m);
     write_disks(&w, m);
     write_bearings(&w, m);
+    write_loads(&w, m);
     write_analyses(&w, m);
     jw_end(&w);
     jw_finish(&w);

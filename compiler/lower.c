@@ -49,6 +49,15 @@ static void shaft_breakpoints(const model *m, int ri, zlist *out)
         if (br->a.rotor == ri) zpush(out, br->a.z);
         if (br->has_b && br->b.rotor == ri) zpush(out, br->b.z);
     }
+    for (int e = 0; e < m->nrubs; e++)
+        if (m->rubs[e].at.rotor == ri) zpush(out, m->rubs[e].at.z);
+    for (int f = 0; f < m->nforces; f++)
+        if (m->forces[f].at.rotor == ri) zpush(out, m->forces[f].at.z);
+    for (int a = 0; a < m->nanalyses; a++)
+        for (int p = 0; p < m->analyses[a].nprobes; p++) {
+            const m_probe *pr = &m->analyses[a].probes[p];
+            if (pr->kind == IR_PROBE_STATION && pr->at.rotor == ri) zpush(out, pr->at.z);
+        }
     qsort(out->z, (size_t)out->n, sizeof *out->z, cmp_double);
     int w = 0;
     for (int i = 0; i < out->n; i++) {
@@ -160,6 +169,19 @@ static void lower_rotor(const model *m, int ri, ir_model *ir)
     ro->speed_of = r->speed_of;
     ro->speed_ratio = r->speed_ratio;
     ro->speed_offset = r->speed_offset;
+    ro->law = r->law;
+    ro->ramp_w0 = r->ramp_w0;
+    ro->ramp_w1 = r->ramp_w1;
+    ro->ramp_t0 = r->ramp_t0;
+    ro->ramp_t1 = r->ramp_t1;
+    if (r->ntable > 0) {
+        ro->ntable = r->ntable;
+        ro->table_t = malloc((size_t)r->ntable * sizeof *ro->table_t);
+        ro->table_w = malloc((size_t)r->ntable * sizeof *ro->table_w);
+        if (!ro->table_t || !ro->table_w) abort();
+        memcpy(ro->table_t, r->table_t, (size_t)r->ntable * sizeof *ro->table_t);
+        memcpy(ro->table_w, r->table_w, (size_t)r->ntable * sizeof *ro->table_w);
+    }
     if (r->rigid) {
         int n = ir_add_node(ir);
         ir->nodes[n].kind = IR_NODE_RIGID;
@@ -214,6 +236,67 @@ static void lower_bearing(const m_bearing *b, ir_model *ir)
     }
 }
 
+static ir_point point_of(const ir_model *ir, m_place p)
+{
+    ir_point q;
+    q.rotor = p.rotor;
+    q.node = node_at(ir, p.rotor, p.z, &q.offset);
+    return q;
+}
+
+/* Rubs become nonlinear elements; parameter order as runtime/kernels/rub.h. */
+static void lower_elements(const model *m, ir_model *ir)
+{
+    for (int e = 0; e < m->nrubs; e++) {
+        const m_rub *r = &m->rubs[e];
+        int k = ir_add_nl(ir); /* may move ir->nl */
+        ir_element *el = &ir->nl[k];
+        el->kind = IR_EL_RUB;
+        el->name = ir_strdup(r->name);
+        el->src = src_of(r->loc);
+        el->at = point_of(ir, r->at);
+        double p[8] = {r->clearance, r->stiffness, r->friction,  r->damping,
+                       r->radius,    r->offset[0], r->offset[1], r->vfric};
+        memcpy(el->param, p, sizeof p);
+    }
+    for (int f = 0; f < m->nforces; f++) {
+        const m_force *mf = &m->forces[f];
+        int k = ir_add_force(ir);
+        ir_force *fo = &ir->forces[k];
+        fo->name = ir_strdup(mf->name);
+        fo->src = src_of(mf->loc);
+        fo->at = point_of(ir, mf->at);
+        fo->amplitude = mf->amplitude;
+        fo->omega = mf->omega;
+        fo->phase = mf->phase;
+        fo->dir[0] = mf->dir[0];
+        fo->dir[1] = mf->dir[1];
+        fo->rotating = mf->rotating;
+    }
+    memcpy(ir->gravity, m->gravity, sizeof ir->gravity);
+}
+
+static void lower_probes(const ir_model *ir, const m_analysis *a, ir_analysis *ia)
+{
+    ia->nprobes = a->nprobes;
+    ia->probes = calloc((size_t)(a->nprobes ? a->nprobes : 1), sizeof *ia->probes);
+    if (!ia->probes) abort();
+    for (int p = 0; p < a->nprobes; p++) {
+        const m_probe *mp = &a->probes[p];
+        ir_probe *q = &ia->probes[p];
+        q->kind = mp->kind;
+        q->name = ir_strdup(mp->name);
+        q->index = mp->index;
+        if (mp->kind == IR_PROBE_STATION) q->at = point_of(ir, mp->at);
+    }
+    ia->nmeasures = a->nmeasures;
+    if (a->nmeasures) {
+        ia->measures = malloc((size_t)a->nmeasures * sizeof *ia->measures);
+        if (!ia->measures) abort();
+        memcpy(ia->measures, a->measures, (size_t)a->nmeasures * sizeof *ia->measures);
+    }
+}
+
 static void lower_analyses(const model *m, ir_model *ir)
 {
     for (int i = 0; i < m->nanalyses; i++) {
@@ -228,6 +311,31 @@ static void lower_analyses(const model *m, ir_model *ir)
         ia->speed_to = a->to;
         ia->speed_step = a->step;
         ia->nmodes = a->nmodes;
+        ia->method = a->method;
+        ia->duration = a->duration;
+        ia->step = a->tstep;
+        ia->beta = a->beta;
+        ia->gamma = a->gamma;
+        ia->rtol = a->rtol;
+        ia->atol = a->atol;
+        ia->every = a->every;
+        ia->sample = a->sample;
+        ia->vary = a->vary ? ir_strdup(a->vary) : NULL;
+        ia->vary_from = a->vary_from;
+        ia->vary_to = a->vary_to;
+        ia->vary_step = a->vary_step;
+        ia->vary_count = a->vary_count;
+        ia->vary_dim[0] = a->vary_dim.m;
+        ia->vary_dim[1] = a->vary_dim.kg;
+        ia->vary_dim[2] = a->vary_dim.s;
+        ia->vary_dim[3] = a->vary_dim.rad;
+        ia->vary_unit_factor = a->vary_factor > 0 ? a->vary_factor : 1.0;
+        snprintf(ia->vary_unit, sizeof ia->vary_unit, "%s", a->vary_unit ? a->vary_unit : "");
+        ia->settle_rev = a->settle_rev;
+        ia->keep_rev = a->keep_rev;
+        ia->rev_rotor = a->rev_rotor >= 0 ? a->rev_rotor : ia->reference;
+        ia->steps_per_rev = a->steps_per_rev;
+        lower_probes(ir, a, ia);
     }
 }
 
@@ -246,6 +354,7 @@ ir_model *lower_model(const model *m, const char *source)
             ir->reference = r;
             break;
         }
+    lower_elements(m, ir);
     lower_analyses(m, ir);
     lower_number_dofs(ir);
     return ir;

@@ -16,6 +16,7 @@ static const char usage[] =
     "  ir         print the intermediate representation as JSON\n"
     "  modes      natural frequencies, damping, whirl and mode shapes at a speed\n"
     "  campbell   Campbell diagram and critical speeds over a speed range\n"
+    "  run        run the analyses the model declares (transient, sweep, ...)\n"
     "\n"
     "'whirl COMMAND --help' describes a command's options.\n";
 
@@ -25,10 +26,8 @@ static const struct {
     const char *name;
     command_fn fn;
 } commands[] = {
-    {"check", cmd_check},
-    {"ir", cmd_ir},
-    {"modes", cmd_modes},
-    {"campbell", cmd_campbell},
+    {"check", cmd_check},       {"ir", cmd_ir},   {"modes", cmd_modes},
+    {"campbell", cmd_campbell}, {"run", cmd_run},
 };
 
 int main(int argc, char **argv)

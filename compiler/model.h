@@ -43,6 +43,10 @@ typedef struct m_rotor {
     double speed; /* design, rad/s */
     int speed_of; /* −1 if independent */
     double speed_ratio, speed_offset;
+    ir_speed_law law;
+    double ramp_w0, ramp_w1, ramp_t0, ramp_t1;
+    int ntable;
+    double *table_t, *table_w; /* owned */
     /* flexible: sections in order from the left end (z = 0) */
     m_section *sections;
     int nsections;
@@ -74,6 +78,29 @@ typedef struct m_bearing {
     int rigid; /* x = y = 0 at the station: a constraint, not a spring */
 } m_bearing;
 
+/* A radial rub between a rotor station and a stator (runtime/kernels/rub.h). */
+typedef struct m_rub {
+    const char *name;
+    ast_loc loc;
+    m_place at;
+    double clearance, stiffness, friction, damping, radius, offset[2], vfric;
+} m_rub;
+
+typedef struct m_force {
+    const char *name;
+    ast_loc loc;
+    m_place at;
+    double amplitude, omega, phase, dir[2];
+    int rotating;
+} m_force;
+
+typedef struct m_probe {
+    ir_probe_kind kind;
+    const char *name;
+    m_place at; /* station probes */
+    int index;  /* rub (element) or bearing */
+} m_probe;
+
 typedef struct m_analysis {
     ir_analysis_kind kind;
     ast_loc loc;
@@ -81,6 +108,22 @@ typedef struct m_analysis {
     int has_speed;
     double speed, from, to, step;
     int nmodes;
+    /* time integration */
+    ir_method method;
+    double duration, tstep, beta, gamma, rtol, atol, sample;
+    int every;
+    m_probe *probes; /* owned */
+    int nprobes;
+    /* sweeps */
+    const char *vary;
+    double vary_from, vary_to, vary_step, vary_factor;
+    const char *vary_unit;
+    ast_dim vary_dim;
+    int vary_count;
+    double settle_rev, keep_rev;
+    int rev_rotor, steps_per_rev;
+    ir_measure *measures; /* owned */
+    int nmeasures;
 } m_analysis;
 
 typedef struct model {
@@ -91,6 +134,12 @@ typedef struct model {
     int nrotors;
     m_bearing *bearings;
     int nbearings;
+    m_rub *rubs;
+    int nrubs;
+    m_force *forces;
+    int nforces;
+    double gravity[3];
+    int has_gravity;
     m_analysis *analyses;
     int nanalyses;
 } model;

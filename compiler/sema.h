@@ -19,6 +19,8 @@ typedef enum sym_kind {
     SYM_MATERIAL,
     SYM_ROTOR,
     SYM_BEARING,
+    SYM_ELEMENT, /* a nonlinear force element: rub */
+    SYM_FORCE,
 } sym_kind;
 
 typedef struct sym {
@@ -43,12 +45,14 @@ typedef struct memo_table {
     int n, cap;
 } memo_table;
 
-/* Parameter overrides given from outside the file (CLI, scripts). */
+/* Values set from outside the file (CLI, scripts, sweeps): a param by name,
+   or a field by path ("R1.clearance", "LP.speed", "LP.LPC.mass"). */
 typedef struct check_override {
     const char *name;
     double value; /* SI */
     unit_dim dim;
     int used;
+    int reported; /* a dimension mismatch already said */
 } check_override;
 
 typedef struct chk {
@@ -88,6 +92,13 @@ void memo_clear(memo_table *t);
 void memo_free(memo_table *t);
 /* True if this expression was evaluated before and failed (already reported). */
 bool memo_failed(chk *c, const ast_expr *e);
+/* The override for field `field` of block `owner` (NULL: a param named
+   field), or NULL.  Marks it used. */
+check_override *override_find(chk *c, const char *owner, const char *field);
+/* Apply an override to a value just evaluated with dimension `dim`:
+   false (reported) if the dimensions disagree. */
+bool override_apply(chk *c, check_override *o, unit_dim dim, double *v);
+
 /* Report an error unless the checker is probing quietly. */
 #define CHK_ERROR(c, loc, ...)                                                                     \
     do {                                                                                           \
@@ -116,6 +127,7 @@ typedef struct fieldset {
     chk *c;
     const ast_stmt *block; /* the statement whose body holds the fields */
     const char *what;      /* "material 'steel'" for messages */
+    const char *owner;     /* path of the block for overrides ("R1", "LP.LPC"), or NULL */
     const char *known[48]; /* field names asked for (for did-you-mean) */
     int nknown;
     const char *missing[8]; /* required fields not given */
@@ -164,6 +176,13 @@ void check_rigid(chk *c, const ast_stmt *s, sym *y);
 void check_rotor_speeds(chk *c);
 void check_bearing(chk *c, const ast_stmt *s);
 void check_analysis(chk *c, const ast_stmt *s);
+void check_rub(chk *c, const ast_stmt *s);
+void check_force(chk *c, const ast_stmt *s);
+void check_gravity(chk *c, const ast_stmt *s);
+/* Analyses that integrate in time (check_sim.c); false if s is not one. */
+bool check_sim_analysis(chk *c, const ast_stmt *s, m_analysis *a, const char *kind);
+/* An angle written with its unit (`200 rev`); a plain number is refused. */
+bool eval_angle(chk *c, const ast_expr *e, const char *what, double *out);
 bool check_place(chk *c, const ast_expr *e, const char *what, m_place *out);
 /* Name a material: `steel`; −1 with a message (and a suggestion) if it is not one. */
 int check_material_ref(chk *c, const ast_expr *e, const char *what);

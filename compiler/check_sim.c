@@ -1,0 +1,392 @@
+/*
+ * check_sim.c — analyses that integrate in time or solve per speed:
+ *
+ *   analysis transient   { duration T; step H; [method newmark|rk4|dp54;]
+ *                          [beta B; gamma G;] [rtol R; atol A; sample S;]
+ *                          [every N;] [record P, ...;] }
+ *   analysis unbalance   { speeds A .. B step S; [reference R;] [record P, ...;] }
+ *   analysis sweep       { vary PATH over A .. B step S; [settle N rev;] [keep M rev;]
+ *                          [revolutions ROTOR;] [steps_per_rev N | step H;]
+ *                          [method ...;] [measure rms(P), pp(P), maxforce(E),
+ *                          poincare(P), spectrum(P);] }
+ *   analysis bifurcation { the same; measures Poincaré points by default }
+ *
+ * A probe P is a station (ROTOR.NAME or ROTOR:POSITION), a rub or a bearing.
+ */
+#include "sema.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { MAX_PROBES = 256, MAX_SWEEP_POINTS = 100000, MAX_STEPS = 2000000000 };
+
+static void add_measure(m_analysis *a, ir_measure_kind kind, int probe);
+
+static int add_probe(m_analysis *a, m_probe p)
+{
+    for (int i = 0; i < a->nprobes; i++)
+        if (!strcmp(a->probes[i].name, p.name)) return i;
+    if (a->nprobes >= MAX_PROBES) return -1;
+    a->probes = realloc(a->probes, (size_t)(a->nprobes + 1) * sizeof *a->probes);
+    if (!a->probes) abort();
+    a->probes[a->nprobes] = p;
+    return a->nprobes++;
+}
+
+/* Text of a probe as written ("LP.LPT", "R1", "LP:300 mm"), in the arena. */
+static const char *probe_text(chk *c, const ast_expr *e)
+{
+    char buf[256];
+    size_t n = 0;
+    for (int i = 0; i < e->npath && n < sizeof buf; i++)
+        n += (size_t)snprintf(buf + n, sizeof buf - n, "%s%s", i ? "." : "", e->path[i]);
+    if (e->kind == AST_PLACE && n < sizeof buf) {
+        int len = e->b->loc.end_col - e->b->loc.col + 1;
+        const char *src = c->file->text;
+        int line = 1;
+        const char *p = src;
+        while (line < e->b->loc.line && (p = strchr(p, '\n'))) p++, line++;
+        if (p && len > 0 && len < 64)
+            n += (size_t)snprintf(buf + n, sizeof buf - n, ":%.*s", len, p + e->b->loc.col - 1);
+    }
+    return ast_strdup(c->file, buf, n < sizeof buf ? n : sizeof buf - 1);
+}
+
+/* A probe: a station, a rub or a bearing. */
+static int probe(chk *c, m_analysis *a, const ast_expr *e)
+{
+    m_probe p;
+    memset(&p, 0, sizeof p);
+    if (e->kind == AST_PATH && e->npath == 1) {
+        sym *y = sym_find(c, e->path[0]);
+        if (y && (y->kind == SYM_ELEMENT || y->kind == SYM_BEARING) && y->index >= 0) {
+            p.kind = y->kind == SYM_ELEMENT ? IR_PROBE_ELEMENT : IR_PROBE_BEARING;
+            p.index = y->index;
+        } else {
+            if (!y || !y->dup)
+                CHK_ERROR(c, e->loc, "'%s' is not a station, rub or bearing that can be recorded",
+                          e->path[0]);
+            return -1;
+        }
+    } else if (check_place(c, e, "record", &p.at)) {
+        p.kind = IR_PROBE_STATION;
+    } else {
+        return -1;
+    }
+    p.name = probe_text(c, e);
+    int i = add_probe(a, p);
+    if (i < 0) CHK_ERROR(c, e->loc, "at most %d probes per analysis", MAX_PROBES);
+    return i;
+}
+
+static void check_record(chk *c, fieldset *fs, m_analysis *a)
+{
+    const ast_stmt *s = field_stmt(fs, "record");
+    if (!s || !stmt_plain(c, s)) return;
+    const ast_expr *v = s->value;
+    int n = v->kind == AST_LIST ? v->nitems : 1;
+    for (int i = 0; i < n; i++) probe(c, a, v->kind == AST_LIST ? v->items[i] : v);
+}
+
+/* By default record every disk and every rub. */
+static void default_probes(chk *c, m_analysis *a)
+{
+    for (int r = 0; r < c->m->nrotors; r++) {
+        const m_rotor *ro = &c->m->rotors[r];
+        for (int k = 0; k < ro->npoints; k++) {
+            if (ro->points[k].kind != M_DISK) continue;
+            char buf[256];
+            int n = snprintf(buf, sizeof buf, "%s.%s", ro->name, ro->points[k].name);
+            m_probe p = {IR_PROBE_STATION,
+                         ast_strdup(c->file, buf, (size_t)n),
+                         {r, ro->points[k].z, ro->points[k].loc},
+                         0};
+            add_probe(a, p);
+        }
+    }
+    for (int e = 0; e < c->m->nrubs; e++) {
+        m_probe p = {IR_PROBE_ELEMENT, c->m->rubs[e].name, {0, 0, c->m->rubs[e].loc}, e};
+        add_probe(a, p);
+    }
+}
+
+static const char *const method_names[] = {"newmark", "rk4", "dp54"};
+
+static void check_method(chk *c, fieldset *fs, m_analysis *a)
+{
+    ast_loc loc;
+    const char *m = field_name(fs, "method", 0, &loc);
+    a->method = IR_NEWMARK;
+    if (!m) return;
+    for (int i = 0; i < 3; i++)
+        if (!strcmp(m, method_names[i])) {
+            a->method = (ir_method)i;
+            return;
+        }
+    const char *near = suggest(m, method_names, 3);
+    CHK_ERROR(c, loc, "unknown method '%s'%s%s%s (newmark, rk4 or dp54)", m,
+              near ? "; did you mean '" : "", near ? near : "", near ? "'?" : "");
+}
+
+/* Step, Newmark and DP5(4) settings shared by transients and sweeps. */
+static void check_integrator(chk *c, fieldset *fs, m_analysis *a)
+{
+    check_method(c, fs, a);
+    a->beta = 0.25;
+    a->gamma = 0.5;
+    a->rtol = 1e-6;
+    a->atol = 1e-9;
+    field_number(fs, "beta", NULL, FLD_POSITIVE, &a->beta);
+    field_number(fs, "gamma", NULL, FLD_POSITIVE, &a->gamma);
+    field_number(fs, "rtol", NULL, FLD_POSITIVE, &a->rtol);
+    field_number(fs, "atol", "m", FLD_POSITIVE, &a->atol);
+    if (a->gamma < 0.5 || a->beta < 0.25 * (a->gamma + 0.5) * (a->gamma + 0.5))
+        diag_warning(c->diag, fs->block->head_loc,
+                     "Newmark with beta %g, gamma %g is not unconditionally stable (needs gamma "
+                     ">= 1/2 and beta >= (gamma + 1/2)^2 / 4)",
+                     a->beta, a->gamma);
+}
+
+static void check_transient(chk *c, fieldset *fs, m_analysis *a)
+{
+    check_integrator(c, fs, a);
+    bool ok = field_number(fs, "duration", "s", FLD_REQUIRED | FLD_POSITIVE, &a->duration);
+    ok &= field_number(fs, "step", "s", FLD_REQUIRED | FLD_POSITIVE, &a->tstep);
+    a->every = 1;
+    field_int(fs, "every", 1, 1000000, 0, &a->every);
+    field_number(fs, "sample", "s", FLD_POSITIVE, &a->sample);
+    if (ok && a->duration / a->tstep > MAX_STEPS)
+        CHK_ERROR(c, fs->block->head_loc, "%.3g steps are too many; make the step larger",
+                  a->duration / a->tstep);
+    check_record(c, fs, a);
+    if (a->nprobes == 0) default_probes(c, a);
+}
+
+/* `speeds FROM .. TO step STEP;` for the frequency-domain response. */
+static void check_unbalance(chk *c, fieldset *fs, m_analysis *a)
+{
+    const ast_stmt *s = field_stmt(fs, "speeds");
+    if (!s) {
+        CHK_ERROR(c, fs->block->head_loc, "unbalance needs 'speeds FROM .. TO step STEP;'");
+        return;
+    }
+    if (!s->value || s->value->kind != AST_RANGE || s->has_body) {
+        CHK_ERROR(c, s->head_loc,
+                  "'speeds' expects a range: 'speeds 0 rpm .. 12000 rpm step 50 rpm;'");
+        return;
+    }
+    bool ok = eval_as(c, s->value->a, "rad/s", "speeds", &a->from);
+    ok &= eval_as(c, s->value->b, "rad/s", "speeds", &a->to);
+    pairset ps;
+    pairs_begin(&ps, c, s);
+    ok &= pair_number(&ps, "step", "rad/s", FLD_REQUIRED | FLD_POSITIVE, &a->step);
+    pairs_end(&ps);
+    if (ok && !(a->to > a->from))
+        CHK_ERROR(c, s->value->loc, "the speed range must increase");
+    else if (ok && (a->to - a->from) / a->step + 1 > MAX_SWEEP_POINTS)
+        CHK_ERROR(c, s->value->loc, "the range has too many speeds (at most %d)", MAX_SWEEP_POINTS);
+    check_record(c, fs, a);
+    if (a->nprobes == 0) default_probes(c, a);
+}
+
+/* The dimension of what PATH names now (a param or a field), for `vary`. */
+static bool vary_target(chk *c, const ast_expr *e, unit_dim *dim)
+{
+    if (e->kind != AST_PATH || e->npath < 1 || e->npath > 3) {
+        CHK_ERROR(c, e->loc,
+                  "'vary' names a param or a field: 'vary LP.speed ...', 'vary R1.clearance ...'");
+        return false;
+    }
+    value v = eval_expr(c, e);
+    *dim = v.dim;
+    return v.ok;
+}
+
+static void check_vary(chk *c, fieldset *fs, m_analysis *a)
+{
+    const ast_stmt *s = field_stmt(fs, "vary");
+    if (!s) {
+        CHK_ERROR(c, fs->block->head_loc, "a sweep needs 'vary PATH over FROM .. TO step STEP;'");
+        return;
+    }
+    unit_dim dim;
+    if (!s->value || s->has_body || !vary_target(c, s->value, &dim)) return;
+    pairset ps;
+    pairs_begin(&ps, c, s);
+    const ast_expr *over = pair_value(&ps, "over"), *step = pair_value(&ps, "step");
+    pairs_end(&ps);
+    if (!over || over->kind != AST_RANGE || !step) {
+        CHK_ERROR(c, s->head_loc, "'vary' needs 'over FROM .. TO step STEP'");
+        return;
+    }
+    char unit[48];
+    dim_format(dim, unit, sizeof unit);
+    const char *u = dim_is_none(dim) && dim.rad == 0 ? NULL : unit;
+    if (dim_same(dim, dim_of("rad/s"))) u = "rad/s";
+    bool ok = eval_as(c, over->a, u, "vary", &a->vary_from) &&
+              eval_as(c, over->b, u, "vary", &a->vary_to) &&
+              eval_as(c, step, u, "step", &a->vary_step);
+    if (!ok) return;
+    if (!(a->vary_step > 0) || !(a->vary_to > a->vary_from)) {
+        CHK_ERROR(c, over->loc, "the range must increase with a positive step");
+        return;
+    }
+    double n = floor((a->vary_to - a->vary_from) / a->vary_step + 1e-9) + 1;
+    if (n > MAX_SWEEP_POINTS) {
+        CHK_ERROR(c, over->loc, "the sweep has %.0f points; at most %d are allowed", n,
+                  MAX_SWEEP_POINTS);
+        return;
+    }
+    a->vary_count = (int)n;
+    a->vary_dim = dim;
+    a->vary = probe_text(c, s->value);
+    a->vary_factor = over->a->kind == AST_NUM ? over->a->unit_factor : 1.0;
+    a->vary_unit = over->a->kind == AST_NUM && over->a->unit_text ? over->a->unit_text : "";
+}
+
+/* `measure rms(P), pp(P), maxforce(E), poincare(P), spectrum(P);` */
+static void check_measures(chk *c, fieldset *fs, m_analysis *a)
+{
+    static const char *const names[] = {"rms", "pp", "maxforce", "poincare", "spectrum"};
+    const ast_stmt *s = field_stmt(fs, "measure");
+    if (!s || !stmt_plain(c, s)) return;
+    const ast_expr *v = s->value;
+    int n = v->kind == AST_LIST ? v->nitems : 1;
+    for (int i = 0; i < n; i++) {
+        const ast_expr *m = v->kind == AST_LIST ? v->items[i] : v;
+        int k = -1;
+        for (int j = 0; m->kind == AST_CALL && j < 5; j++)
+            if (m->npath == 1 && !strcmp(m->path[0], names[j])) k = j;
+        if (k < 0 || m->nitems != 1) {
+            CHK_ERROR(c, m->loc,
+                      "a measure is rms(P), pp(P), maxforce(E), poincare(P) or spectrum(P)");
+            continue;
+        }
+        int p = probe(c, a, m->items[0]);
+        if (p < 0) continue;
+        int station = a->probes[p].kind == IR_PROBE_STATION;
+        if ((k == IR_MEASURE_MAXFORCE) == station) {
+            CHK_ERROR(c, m->items[0]->loc, "%s() measures %s", names[k],
+                      k == IR_MEASURE_MAXFORCE ? "a rub or a bearing" : "a station");
+            continue;
+        }
+        add_measure(a, (ir_measure_kind)k, p);
+    }
+}
+
+static void add_measure(m_analysis *a, ir_measure_kind kind, int probe)
+{
+    a->measures = realloc(a->measures, (size_t)(a->nmeasures + 1) * sizeof *a->measures);
+    if (!a->measures) abort();
+    a->measures[a->nmeasures].kind = kind;
+    a->measures[a->nmeasures].probe = probe;
+    a->nmeasures++;
+}
+
+/* Default measures: RMS (sweeps) and Poincaré points of the first disk, and
+   the largest force of every rub. */
+static void default_measures(chk *c, m_analysis *a, int bifurcation)
+{
+    m_analysis all;
+    memset(&all, 0, sizeof all);
+    default_probes(c, &all);
+    int station_done = 0;
+    for (int i = 0; i < all.nprobes; i++) {
+        m_probe *p = &all.probes[i];
+        if (p->kind == IR_PROBE_STATION) {
+            if (station_done++) continue;
+            int j = add_probe(a, *p);
+            if (!bifurcation) add_measure(a, IR_MEASURE_RMS, j);
+            add_measure(a, IR_MEASURE_POINCARE, j);
+        } else {
+            add_measure(a, IR_MEASURE_MAXFORCE, add_probe(a, *p));
+        }
+    }
+    free(all.probes);
+}
+
+bool eval_angle(chk *c, const ast_expr *e, const char *what, double *out)
+{
+    value v = eval_expr(c, e);
+    if (!v.ok) return false;
+    if (!dim_is_none(v.dim) || v.dim.rad != 1) {
+        char got[48];
+        CHK_ERROR(c, e->loc,
+                  "'%s' expects revolutions, written with their unit (200 rev), but got %s", what,
+                  dim_format(v.dim, got, sizeof got));
+        return false;
+    }
+    *out = v.v;
+    return true;
+}
+
+static void check_revolutions(chk *c, fieldset *fs, m_analysis *a)
+{
+    a->settle_rev = 100, a->keep_rev = 50;
+    const ast_stmt *st = field_stmt(fs, "settle"), *kp = field_stmt(fs, "keep");
+    double v;
+    if (st && stmt_plain(c, st) && eval_angle(c, st->value, "settle", &v))
+        a->settle_rev = v / (2 * M_PI);
+    if (kp && stmt_plain(c, kp) && eval_angle(c, kp->value, "keep", &v))
+        a->keep_rev = v / (2 * M_PI);
+    if (a->settle_rev < 0 || !(a->keep_rev >= 1))
+        CHK_ERROR(c, fs->block->head_loc,
+                  "keep at least 1 revolution (and settle no fewer than 0)");
+    ast_loc loc;
+    const char *rn = field_name(fs, "revolutions", 0, &loc);
+    a->rev_rotor = -1;
+    if (rn) {
+        sym *y = sym_find(c, rn);
+        if (!y || y->kind != SYM_ROTOR)
+            CHK_ERROR(c, loc, "'revolutions' names a rotor, and '%s' is not one", rn);
+        else
+            a->rev_rotor = y->index;
+    }
+    a->steps_per_rev = 0;
+    bool spr = field_int(fs, "steps_per_rev", 8, 1000000, 0, &a->steps_per_rev);
+    bool st2 = field_number(fs, "step", "s", FLD_POSITIVE, &a->tstep);
+    if (spr && st2) CHK_ERROR(c, fs->block->head_loc, "give 'steps_per_rev' or 'step', not both");
+    if (!spr && !st2) a->steps_per_rev = 256;
+}
+
+static void check_sweep(chk *c, fieldset *fs, m_analysis *a, int bifurcation)
+{
+    check_integrator(c, fs, a);
+    check_vary(c, fs, a);
+    check_revolutions(c, fs, a);
+    check_measures(c, fs, a);
+    check_record(c, fs, a);
+    if (a->nmeasures == 0) default_measures(c, a, bifurcation);
+}
+
+bool check_sim_analysis(chk *c, const ast_stmt *s, m_analysis *a, const char *kind)
+{
+    static const char *const kinds[] = {"transient", "unbalance", "sweep", "bifurcation"};
+    int k = -1;
+    for (int i = 0; i < 4; i++)
+        if (!strcmp(kind, kinds[i])) k = i;
+    if (k < 0) return false;
+    a->kind = (ir_analysis_kind)(IR_ANALYSIS_TRANSIENT + k);
+    char what[64];
+    snprintf(what, sizeof what, "analysis '%s'", kind);
+    fieldset fs;
+    fields_begin(&fs, c, s, what);
+    ast_loc loc;
+    const char *ref = field_name(&fs, "reference", 0, &loc);
+    if (ref) {
+        sym *y = sym_find(c, ref);
+        if (!y || y->kind != SYM_ROTOR)
+            CHK_ERROR(c, loc, "'reference' expects a rotor, and '%s' is not one", ref);
+        else
+            a->reference = y->index;
+    }
+    if (k == 0)
+        check_transient(c, &fs, a);
+    else if (k == 1)
+        check_unbalance(c, &fs, a);
+    else
+        check_sweep(c, &fs, a, k == 3);
+    fields_end(&fs);
+    return true;
+}

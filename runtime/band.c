@@ -1,0 +1,78 @@
+/*
+ * band.c — band matrix storage, products (BLAS) and LU (LAPACK).
+ */
+#include "band.h"
+
+#include <cblas.h>
+#include <lapacke.h>
+#include <stdlib.h>
+#include <string.h>
+
+band_mat *band_create(int n, int k)
+{
+    if (k >= n) k = n > 0 ? n - 1 : 0;
+    band_mat *m = malloc(sizeof *m);
+    if (!m) return NULL;
+    m->n = n;
+    m->k = k;
+    m->ld = 3 * k + 1;
+    m->a = calloc((size_t)m->ld * (size_t)(n > 0 ? n : 1), sizeof *m->a);
+    if (!m->a) {
+        free(m);
+        return NULL;
+    }
+    return m;
+}
+
+void band_free(band_mat *m)
+{
+    if (!m) return;
+    free(m->a);
+    free(m);
+}
+
+int band_from_dense(band_mat *m, const double *dense)
+{
+    int n = m->n, k = m->k;
+    memset(m->a, 0, (size_t)m->ld * (size_t)n * sizeof *m->a);
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++) {
+            double v = dense[(size_t)j * n + i];
+            if (v == 0.0) continue;
+            if (i - j > k || j - i > k) return -1;
+            *band_at(m, i, j) = v;
+        }
+    return 0;
+}
+
+void band_combine(band_mat *m, int count, const double *c, const band_mat *const *x)
+{
+    size_t len = (size_t)m->ld * (size_t)m->n;
+    memset(m->a, 0, len * sizeof *m->a);
+    for (int t = 0; t < count; t++) {
+        if (c[t] == 0.0) continue;
+        const double *src = x[t]->a;
+        double ct = c[t];
+        for (size_t i = 0; i < len; i++) m->a[i] += ct * src[i];
+    }
+}
+
+void band_matvec(const band_mat *m, double alpha, const double *x, double beta, double *y)
+{
+    /* skip the k fill-in rows: the band proper starts at row k of the storage */
+    cblas_dgbmv(CblasColMajor, CblasNoTrans, m->n, m->n, m->k, m->k, alpha, m->a + m->k, m->ld, x,
+                1, beta, y, 1);
+}
+
+int band_lu(band_mat *m, int *ipiv)
+{
+    lapack_int info = LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, m->n, m->n, m->k, m->k, m->a, m->ld,
+                                          (lapack_int *)ipiv);
+    return (int)info;
+}
+
+void band_solve(const band_mat *lu, const int *ipiv, double *b, int nrhs)
+{
+    LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', lu->n, lu->k, lu->k, nrhs, lu->a, lu->ld,
+                        (const lapack_int *)ipiv, b, lu->n);
+}

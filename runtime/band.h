@@ -1,0 +1,43 @@
+/*
+ * band.h — square band matrices in LAPACK's general band storage, with the
+ * extra rows LU factorisation needs, so a matrix can be factorised in place.
+ *
+ * A(i, j) with |i − j| ≤ k lives at a[(2k + i − j) + j·ld], ld = 3k + 1
+ * (kl = ku = k; rows 0..k−1 of each column are LU fill-in).  Products use
+ * BLAS dgbmv; factorisation and solves LAPACK dgbtrf/dgbtrs.
+ */
+#ifndef WHIRL_BAND_H
+#define WHIRL_BAND_H
+
+typedef struct band_mat {
+    int n, k, ld;
+    double *a; /* ld × n, column-major */
+} band_mat;
+
+/* Zero matrix; NULL when out of memory.  Free with band_free. */
+band_mat *band_create(int n, int k);
+void band_free(band_mat *m);
+
+/* Copy the band of a dense column-major n×n matrix (entries outside the
+   band must be zero: returns −1 if one is not, so nothing is lost). */
+int band_from_dense(band_mat *m, const double *dense);
+
+/* m = Σ c_i x_i over matrices of the same shape (no allocation). */
+void band_combine(band_mat *m, int count, const double *c, const band_mat *const *x);
+
+/* y = alpha A x + beta y. */
+void band_matvec(const band_mat *m, double alpha, const double *x, double beta, double *y);
+
+/* LU-factorise in place (partial pivoting); ipiv has n entries.  Returns 0,
+   or the 1-based index of a zero pivot (the matrix is singular). */
+int band_lu(band_mat *m, int *ipiv);
+
+/* Solve with a factorised matrix: b (n × nrhs, column-major) is overwritten. */
+void band_solve(const band_mat *lu, const int *ipiv, double *b, int nrhs);
+
+static inline double *band_at(band_mat *m, int i, int j)
+{
+    return &m->a[(2 * m->k + i - j) + (long)j * m->ld];
+}
+
+#endif

@@ -1,0 +1,136 @@
+/*
+ * integ.c — dispatch to Newmark or Runge–Kutta, and state sampling.
+ */
+#include "integ.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+integ_settings integ_from_analysis(const ir_analysis *a, double h)
+{
+    integ_settings s = {a->method, h, a->beta, a->gamma, a->rtol, a->atol};
+    if (!(s.beta > 0)) s.beta = 0.25;
+    if (!(s.gamma > 0)) s.gamma = 0.5;
+    if (!(s.rtol > 0)) s.rtol = 1e-6;
+    if (!(s.atol > 0)) s.atol = 1e-9;
+    return s;
+}
+
+int integ_init(integ *g, const ts_system *sys, const integ_settings *s, const double *q0,
+               const double *v0, double t0, char *err, size_t errsize)
+{
+    memset(g, 0, sizeof *g);
+    g->method = s->method;
+    g->sys = sys;
+    int n = sys->n, ne = sys->nl.count;
+    g->qs = calloc((size_t)n + 1, sizeof *g->qs);
+    g->vs = calloc((size_t)n + 1, sizeof *g->vs);
+    g->fS = calloc((size_t)sys->nl.ns + 1, sizeof *g->fS);
+    g->out = calloc((size_t)ne * NL_MAX_OUT + 1, sizeof *g->out);
+    g->w = calloc((size_t)sys->nrot + 1, sizeof *g->w);
+    g->wa = calloc((size_t)sys->nrot + 1, sizeof *g->wa);
+    g->wth = calloc((size_t)sys->nrot + 1, sizeof *g->wth);
+    if (!g->qs || !g->vs || !g->fS || !g->out || !g->w || !g->wa || !g->wth) {
+        integ_free(g);
+        return -1;
+    }
+    int rc;
+    if (s->method == IR_NEWMARK) {
+        nm_opts o = nm_defaults(s->h);
+        o.beta = s->beta;
+        o.gamma = s->gamma;
+        rc = nm_init(&g->nm, sys, &o, q0, v0, t0, err, errsize);
+    } else {
+        rc = rk_init(&g->rk, sys, s->method == IR_RK4 ? RK_RK4 : RK_DP54, s->h, s->rtol, s->atol,
+                     q0, v0, t0, err, errsize);
+    }
+    if (rc) integ_free(g);
+    return rc;
+}
+
+int integ_step(integ *g, double t_limit, char *err, size_t errsize)
+{
+    if (g->method == IR_NEWMARK) return nm_step(&g->nm, err, errsize);
+    double hmax = g->method == IR_DP54 && t_limit > g->rk.t ? t_limit - g->rk.t : 0;
+    return rk_step(&g->rk, hmax, err, errsize);
+}
+
+double integ_time(const integ *g)
+{
+    return g->method == IR_NEWMARK ? g->nm.t : g->rk.t;
+}
+
+void integ_sample(integ *g, double t)
+{
+    const ts_system *sys = g->sys;
+    int n = sys->n;
+    if (g->method == IR_NEWMARK) {
+        memcpy(g->qs, g->nm.q, (size_t)n * sizeof *g->qs);
+        memcpy(g->vs, g->nm.v, (size_t)n * sizeof *g->vs);
+    } else if (g->method == IR_DP54 && g->rk.h_last > 0 && t < g->rk.t) {
+        double *x = g->rk.xs; /* scratch of 2n */
+        rk_dense(&g->rk, t, x);
+        memcpy(g->qs, x, (size_t)n * sizeof *g->qs);
+        memcpy(g->vs, x + n, (size_t)n * sizeof *g->vs);
+    } else {
+        memcpy(g->qs, g->rk.x, (size_t)n * sizeof *g->qs);
+        memcpy(g->vs, g->rk.x + n, (size_t)n * sizeof *g->vs);
+    }
+    if (sys->nl.count > 0) {
+        ir_speeds_at(sys->ir, t, g->w, g->wa, g->wth);
+        nl_eval(&sys->nl, g->qs, g->vs, g->w, g->fS, NULL, NULL, g->out, NULL);
+    }
+}
+
+void integ_stats(const integ *g, long out[5])
+{
+    if (g->method == IR_NEWMARK) {
+        out[0] = g->nm.stats.steps;
+        out[1] = 0;
+        out[2] = g->nm.stats.newton_iterations;
+        out[3] = g->nm.stats.max_iterations;
+        out[4] = g->nm.stats.factorisations;
+    } else {
+        out[0] = g->rk.stats.steps;
+        out[1] = g->rk.stats.rejected;
+        out[2] = out[3] = 0;
+        out[4] = 1;
+    }
+}
+
+void integ_free(integ *g)
+{
+    if (g->method == IR_NEWMARK)
+        nm_free(&g->nm);
+    else
+        rk_free(&g->rk);
+    free(g->qs);
+    free(g->vs);
+    free(g->fS);
+    free(g->out);
+    free(g->w);
+    free(g->wa);
+    free(g->wth);
+    memset(g, 0, sizeof *g);
+}
+
+int integ_static_start(const ts_system *sys, double *q0)
+{
+    int n = sys->n;
+    memset(q0, 0, (size_t)n * sizeof *q0);
+    if (!sys->has_gravity) return 0;
+    band_mat *K = band_create(n, sys->k);
+    int *ipiv = malloc((size_t)(n ? n : 1) * sizeof *ipiv);
+    int rc = -1;
+    if (K && ipiv) {
+        memcpy(K->a, sys->K->a, (size_t)K->ld * n * sizeof *K->a);
+        if (band_lu(K, ipiv) == 0) {
+            memcpy(q0, sys->fgrav, (size_t)n * sizeof *q0);
+            band_solve(K, ipiv, q0, 1);
+            rc = 0;
+        }
+    }
+    band_free(K);
+    free(ipiv);
+    return rc;
+}

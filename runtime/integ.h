@@ -1,0 +1,48 @@
+/*
+ * integ.h — one interface over the time integrators (Newmark, RK4, DP54),
+ * for the analyses: advance, read the state, sample between steps.
+ */
+#ifndef WHIRL_INTEG_H
+#define WHIRL_INTEG_H
+
+#include "newmark.h"
+#include "rk.h"
+
+typedef struct integ {
+    ir_method method;
+    nm_state nm;
+    rk_state rk;
+    const ts_system *sys;
+    double *qs, *vs;      /* sampled state (dense output) */
+    double *fS, *out;     /* element forces and outputs at a sample */
+    double *w, *wa, *wth; /* rotor speeds at a sample */
+} integ;
+
+typedef struct integ_settings {
+    ir_method method;
+    double h;           /* fixed step, or DP54's first step */
+    double beta, gamma; /* Newmark */
+    double rtol, atol;  /* DP54 */
+} integ_settings;
+
+integ_settings integ_from_analysis(const ir_analysis *a, double h);
+
+int integ_init(integ *g, const ts_system *sys, const integ_settings *s, const double *q0,
+               const double *v0, double t0, char *err, size_t errsize);
+/* Advance one step (DP54: an adaptive step not beyond t_limit). */
+int integ_step(integ *g, double t_limit, char *err, size_t errsize);
+double integ_time(const integ *g);
+/* State at t, within the last step (DP54: dense output; fixed-step
+   methods: t must be the current time).  Fills g->qs, g->vs, and the
+   element outputs g->out (NL_MAX_OUT per element) for recording. */
+void integ_sample(integ *g, double t);
+/* Counters for the run summary: steps, rejected steps, Newton iterations,
+   most Newton iterations in one step, factorisations. */
+void integ_stats(const integ *g, long out[5]);
+void integ_free(integ *g);
+
+/* Static deflection under gravity with the linear model, K q = f_grav, as
+   the start of a run (zero if there is no gravity or K is singular). */
+int integ_static_start(const ts_system *sys, double *q0);
+
+#endif

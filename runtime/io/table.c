@@ -1,0 +1,459 @@
+/*
+ * table.c — CSV tables: atomic or append-and-sync writing, column reading.
+ */
+#include "table.h"
+
+#include "outfile.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+struct tab_writer {
+    FILE *f;
+    outfile o;  /* atomic mode: the temporary file (f == o.f) */
+    int append; /* in-place mode: every row flushed, synced at most once a second */
+    int ncols;
+    long rows;        /* written through this writer */
+    int err;          /* errno of the first failed write, or 0 */
+    char *path;       /* owned, for messages */
+    double last_sync; /* CLOCK_MONOTONIC of the last fsync (append mode) */
+};
+
+/* fsync if a second has passed since the last one; 0 or −1. */
+static int sync_now(tab_writer *t)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    double now = ts.tv_sec + 1e-9 * ts.tv_nsec;
+    if (now - t->last_sync < 1.0) return 0;
+    t->last_sync = now;
+    return fsync(fileno(t->f));
+}
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 4, 5)))
+#endif
+static int
+fail(char *err, size_t n, int e, const char *fmt, ...)
+{
+    if (err && n) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(err, n, fmt, ap);
+        va_end(ap);
+    }
+    errno = e;
+    return -1;
+}
+
+static int io_errno(void)
+{
+    return errno ? errno : EIO;
+}
+
+/* --- CSV text -------------------------------------------------------------- */
+
+static void put_name(FILE *f, const char *s)
+{
+    if (!strpbrk(s, ",\"")) {
+        fputs(s, f);
+        return;
+    }
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"') fputc('"', f);
+        fputc(*s, f);
+    }
+    fputc('"', f);
+}
+
+/* The header line with its '\n' (malloc'ed), or NULL with a message. */
+static char *header_line(const char *path, int ncols, const char *const *names, char *err, size_t n)
+{
+    if (ncols < 1 || !names) {
+        fail(err, n, EINVAL, "cannot write %s: a table needs at least one column", path);
+        return NULL;
+    }
+    for (int i = 0; i < ncols; i++) {
+        if (names[i] && !strpbrk(names[i], "\r\n")) continue;
+        fail(err, n, EINVAL, "cannot write %s: column %d has no name or a line break", path, i + 1);
+        return NULL;
+    }
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *m = open_memstream(&buf, &len);
+    if (!m) {
+        fail(err, n, ENOMEM, "cannot write %s: out of memory", path);
+        return NULL;
+    }
+    for (int i = 0; i < ncols; i++) {
+        if (i) fputc(',', m);
+        put_name(m, names[i]);
+    }
+    fputc('\n', m);
+    if (fclose(m) != 0) {
+        free(buf);
+        fail(err, n, ENOMEM, "cannot write %s: out of memory", path);
+        return NULL;
+    }
+    return buf;
+}
+
+/* The next field of a CSV line at *p, unquoted in place and NUL-terminated;
+ *p moves past its comma, or becomes NULL after the last field. */
+static char *csv_next(char **p)
+{
+    char *r = *p, *w = *p, *start = *p;
+    if (*r == '"') {
+        for (r++; *r;) {
+            if (*r == '"' && r[1] != '"') {
+                r++;
+                break;
+            }
+            if (*r == '"') r++;
+            *w++ = *r++;
+        }
+    }
+    while (*r && *r != ',') *w++ = *r++;
+    *p = *r == ',' ? r + 1 : NULL;
+    *w = '\0';
+    return start;
+}
+
+/* A whole field as a number (strtod syntax, so also "nan", "inf"). */
+static int parse_number(const char *s, double *v)
+{
+    char *end;
+    if (!*s) return -1;
+    *v = strtod(s, &end);
+    return *end == '\0' ? 0 : -1;
+}
+
+/* Terminate the line [line, nl) at nl, dropping a '\r' before it; −1 if
+   the line holds a NUL byte (a line of zeros left by a crash, say). */
+static int cut_line(char *line, char *nl)
+{
+    size_t len = (size_t)(nl - line);
+    *nl = '\0';
+    if (len && line[len - 1] == '\r') line[--len] = '\0';
+    return strlen(line) == len ? 0 : -1;
+}
+
+/* Read a whole file descriptor into a NUL-terminated buffer (malloc'ed). */
+static int read_all(int fd, char **buf, size_t *len)
+{
+    size_t cap = 4096, n = 0;
+    char *b = malloc(cap);
+    for (;;) {
+        if (!b) return errno = ENOMEM, -1;
+        ssize_t got = read(fd, b + n, cap - n - 1);
+        if (got < 0 && errno == EINTR) continue;
+        if (got < 0) {
+            int e = errno;
+            free(b);
+            return errno = e, -1;
+        }
+        if (got == 0) break;
+        n += (size_t)got;
+        if (cap - n - 1 == 0) {
+            char *nb = cap < ((size_t)-1) / 2 ? realloc(b, cap *= 2) : NULL;
+            if (!nb) free(b);
+            b = nb;
+        }
+    }
+    b[n] = '\0';
+    *buf = b;
+    *len = n;
+    return 0;
+}
+
+/* --- writing --------------------------------------------------------------- */
+
+static tab_writer *writer_new(const char *path, int ncols, int append, char *err, size_t n)
+{
+    tab_writer *t = calloc(1, sizeof *t);
+    size_t len = strlen(path) + 1;
+    if (!t || !(t->path = malloc(len))) {
+        free(t);
+        fail(err, n, ENOMEM, "cannot write %s: out of memory", path);
+        return NULL;
+    }
+    memcpy(t->path, path, len);
+    t->ncols = ncols;
+    t->append = append;
+    return t;
+}
+
+static void writer_free(tab_writer *t)
+{
+    free(t->path);
+    free(t);
+}
+
+tab_writer *tab_open(const char *path, int ncols, const char *const *names, char *err,
+                     size_t errsize)
+{
+    char *header = header_line(path, ncols, names, err, errsize);
+    tab_writer *t = header ? writer_new(path, ncols, 0, err, errsize) : NULL;
+    if (t && outfile_open(&t->o, path) != 0) {
+        fail(err, errsize, errno, "cannot write %s: %s", path, strerror(errno));
+        writer_free(t);
+        t = NULL;
+    }
+    if (t) {
+        t->f = t->o.f;
+        errno = 0;
+        if (fputs(header, t->f) == EOF) t->err = io_errno();
+    }
+    free(header);
+    return t;
+}
+
+int tab_row(tab_writer *t, const double *values)
+{
+    if (!t || !values) return errno = EINVAL, -1;
+    if (t->err) return errno = t->err, -1;
+    errno = 0;
+    for (int i = 0; i < t->ncols; i++) {
+        if (i) putc(',', t->f);
+        if (isnan(values[i]))
+            fputs("nan", t->f);
+        else
+            fprintf(t->f, "%.17g", values[i]);
+    }
+    putc('\n', t->f);
+    /* append mode: every row reaches the OS at once (it survives the process
+       being killed); it reaches the disk (fsync) at most once a second, so
+       short points are not slowed down by the disk */
+    if (ferror(t->f) || (t->append && (fflush(t->f) != 0 || sync_now(t)))) {
+        t->err = io_errno();
+        return errno = t->err, -1;
+    }
+    t->rows++;
+    return 0;
+}
+
+long tab_rows(const tab_writer *t)
+{
+    return t ? t->rows : 0;
+}
+
+static int close_atomic(tab_writer *t, int ok, char *err, size_t n)
+{
+    if (ok && t->err) {
+        outfile_close(&t->o, 0);
+        return fail(err, n, t->err, "cannot write %s: %s", t->path, strerror(t->err));
+    }
+    if (outfile_close(&t->o, ok) != 0 && ok)
+        return fail(err, n, errno, "cannot write %s: %s", t->path, strerror(errno));
+    return 0;
+}
+
+static int close_append(tab_writer *t, int ok, char *err, size_t n)
+{
+    int e = t->err;
+    errno = 0;
+    if ((fflush(t->f) != 0 || fsync(fileno(t->f)) != 0) && !e) e = io_errno();
+    if (fclose(t->f) != 0 && !e) e = io_errno();
+    if (ok && e) return fail(err, n, e, "cannot write %s: %s", t->path, strerror(e));
+    return 0;
+}
+
+int tab_close(tab_writer *t, int ok, char *err, size_t errsize)
+{
+    if (!t) return fail(err, errsize, EINVAL, "table: not open");
+    int rc = t->append ? close_append(t, ok, err, errsize) : close_atomic(t, ok, err, errsize);
+    writer_free(t);
+    return rc;
+}
+
+/* --- append mode ----------------------------------------------------------- */
+
+/* A line of exactly ncols numbers? */
+static int check_row(char *line, int ncols)
+{
+    int k = 0;
+    for (char *p = line; p;) {
+        double v;
+        if (++k > ncols || parse_number(csv_next(&p), &v) != 0) return -1;
+    }
+    return k == ncols ? 0 : -1;
+}
+
+/* Check an existing table against `header`: *keep is the length of its
+   complete lines, *rows their data rows.  Returns 0; 1 when the file is an
+   unfinished header (empty, say) to be written anew; −1 with a message. */
+static int scan_table(const char *path, char *buf, size_t len, const char *header, int ncols,
+                      size_t *keep, long *rows, char *err, size_t n)
+{
+    size_t hl = strlen(header);
+    if (len < hl && !memchr(buf, '\n', len) && memcmp(buf, header, len) == 0) return 1;
+    if (len < hl || memcmp(buf, header, hl) != 0)
+        return fail(err, n, EINVAL, "cannot append to %s: its columns differ from this table's",
+                    path);
+    size_t end = len;
+    while (buf[end - 1] != '\n') end--; /* stops at the header's '\n' at the latest */
+    *keep = end;
+    *rows = 0;
+    for (char *line = buf + hl, *nl; line < buf + end; line = nl + 1) {
+        nl = memchr(line, '\n', (size_t)(buf + end - line));
+        if (cut_line(line, nl) != 0 || check_row(line, ncols) != 0)
+            return fail(err, n, EINVAL, "cannot append to %s: line %ld is not a row of %d numbers",
+                        path, *rows + 2, ncols);
+        (*rows)++;
+    }
+    return 0;
+}
+
+/* A new table holding only the header, written atomically. */
+static int create_table(const char *path, const char *header, char *err, size_t n)
+{
+    outfile o;
+    if (outfile_open(&o, path) != 0)
+        return fail(err, n, errno, "cannot write %s: %s", path, strerror(errno));
+    errno = 0;
+    int ok = fputs(header, o.f) != EOF;
+    int e = io_errno();
+    if (outfile_close(&o, ok) != 0 || !ok) {
+        e = ok ? errno : e;
+        return fail(err, n, e, "cannot write %s: %s", path, strerror(e));
+    }
+    return 0;
+}
+
+/* Make `path` a table with this header and complete lines only (cutting a
+   torn last line), and count its data rows. */
+static int prepare_append(const char *path, const char *header, int ncols, long *rows, char *err,
+                          size_t n)
+{
+    *rows = 0;
+    int fd = open(path, O_RDWR);
+    if (fd < 0 && errno == ENOENT) return create_table(path, header, err, n);
+    if (fd < 0) return fail(err, n, errno, "cannot open %s: %s", path, strerror(errno));
+    char *buf;
+    size_t len, keep = 0;
+    if (read_all(fd, &buf, &len) != 0) {
+        int e = errno;
+        close(fd);
+        return fail(err, n, e, "cannot read %s: %s", path, strerror(e));
+    }
+    int rc = scan_table(path, buf, len, header, ncols, &keep, rows, err, n);
+    free(buf);
+    if (rc == 0 && keep < len && (ftruncate(fd, (off_t)keep) != 0 || fsync(fd) != 0))
+        rc = fail(err, n, errno, "cannot truncate %s: %s", path, strerror(errno));
+    close(fd);
+    if (rc == 1) rc = create_table(path, header, err, n);
+    return rc;
+}
+
+tab_writer *tab_open_append(const char *path, int ncols, const char *const *names,
+                            long *rows_present, char *err, size_t errsize)
+{
+    char *header = header_line(path, ncols, names, err, errsize);
+    long rows = 0;
+    tab_writer *t = NULL;
+    if (header && prepare_append(path, header, ncols, &rows, err, errsize) == 0)
+        t = writer_new(path, ncols, 1, err, errsize);
+    free(header);
+    if (t && !(t->f = fopen(path, "a"))) {
+        fail(err, errsize, errno, "cannot append to %s: %s", path, strerror(errno));
+        writer_free(t);
+        t = NULL;
+    }
+    if (t && rows_present) *rows_present = rows;
+    return t;
+}
+
+/* --- reading --------------------------------------------------------------- */
+
+/* Index of column `name` in a header line (first match) or −1; *ncols. */
+static int find_column(char *header, const char *name, int *ncols)
+{
+    int col = -1, k = 0;
+    for (char *p = header; p; k++)
+        if (strcmp(csv_next(&p), name) == 0 && col < 0) col = k;
+    *ncols = k;
+    return col;
+}
+
+/* Field `col` of a line of ncols fields: 0, 1 (field count), 2 (not a number). */
+static int row_field(char *line, int col, int ncols, double *v)
+{
+    int k = 0, bad = 0;
+    for (char *p = line; p; k++) {
+        char *f = csv_next(&p);
+        if (k == col && parse_number(f, v) != 0) bad = 2;
+    }
+    return k != ncols ? 1 : bad;
+}
+
+static int push(double **v, long *n, long *cap, double x)
+{
+    if (*n == *cap) {
+        long nc = *cap ? 2 * *cap : 64;
+        double *nv =
+            (size_t)nc < ((size_t)-1) / sizeof *nv ? realloc(*v, (size_t)nc * sizeof *nv) : NULL;
+        if (!nv) return -1;
+        *v = nv;
+        *cap = nc;
+    }
+    (*v)[(*n)++] = x;
+    return 0;
+}
+
+static int read_column(const char *path, char *buf, size_t len, const char *name, double **values,
+                       long *n, char *err, size_t errsize)
+{
+    char *end = buf + len, *nl = memchr(buf, '\n', len);
+    int ncols, col;
+    if (!nl || cut_line(buf, nl) != 0)
+        return fail(err, errsize, EINVAL, "%s: no header line", path);
+    if ((col = find_column(buf, name, &ncols)) < 0)
+        return fail(err, errsize, EINVAL, "%s: no column \"%s\"", path, name);
+    long cap = 0, lineno = 2;
+    for (char *line = nl + 1; (nl = memchr(line, '\n', (size_t)(end - line))); line = nl + 1) {
+        double v = 0;
+        int bad = cut_line(line, nl) != 0 ? 1 : row_field(line, col, ncols, &v);
+        if (bad)
+            return fail(err, errsize, EINVAL,
+                        bad == 1 ? "%s:%ld: not a row of the table's %d columns"
+                                 : "%s:%ld: no number in column %d",
+                        path, lineno, bad == 1 ? ncols : col + 1);
+        if (push(values, n, &cap, v) != 0)
+            return fail(err, errsize, ENOMEM, "cannot read %s: out of memory", path);
+        lineno++;
+    }
+    return 0;
+}
+
+int tab_read_column(const char *path, const char *name, double **values, long *n, char *err,
+                    size_t errsize)
+{
+    *values = NULL;
+    *n = 0;
+    int fd = open(path, O_RDONLY);
+    char *buf;
+    size_t len;
+    if (fd < 0 || read_all(fd, &buf, &len) != 0) {
+        int e = errno;
+        if (fd >= 0) close(fd);
+        return fail(err, errsize, e, "cannot read %s: %s", path, strerror(e));
+    }
+    close(fd);
+    int rc = read_column(path, buf, len, name, values, n, err, errsize);
+    free(buf);
+    if (rc != 0) {
+        free(*values);
+        *values = NULL;
+        *n = 0;
+    }
+    return rc;
+}

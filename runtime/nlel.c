@@ -1,0 +1,159 @@
+/*
+ * nlel.c — the element table and the mapping of ports to global DOFs.
+ */
+#include "nlel.h"
+
+#include "kernels/rub.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int rub_kernel(const double *param, const double *q, const double *v, double omega,
+                      double *f, double *dfdq, double *dfdv, double *out)
+{
+    return rub_force(param, q, v, omega, f, dfdq, dfdv, out);
+}
+
+static const char *const rub_outputs[] = {"fn", "ft", "penetration", "torque", "fx", "fy"};
+
+static const nl_kind kinds[] = {
+    {IR_EL_RUB, "rub", 1, RUB_NOUT, rub_outputs, rub_kernel},
+};
+
+const nl_kind *nl_kind_of(ir_element_kind k)
+{
+    for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+        if (kinds[i].kind == k) return &kinds[i];
+    return NULL;
+}
+
+/* DOFs of one port and the 2×(4) map of its station coordinates. */
+static void port_dofs(const ir_model *ir, ir_point p, nl_inst *e, int port)
+{
+    const int *d = ir->nodes[p.node].dof;
+    int local[4] = {d[IR_UX], d[IR_UY], d[IR_RX], d[IR_RY]};
+    /* T rows: x_s = x + a θy, y_s = y − a θx */
+    double row[2][4] = {{1, 0, 0, p.offset}, {0, 1, -p.offset, 0}};
+    for (int j = 0; j < 4; j++) {
+        if (local[j] < 0) continue;              /* held DOF: does not move */
+        if (j >= 2 && p.offset == 0.0) continue; /* rotations only matter off the node */
+        int slot = e->ndof++;
+        e->dof[slot] = local[j];
+        for (int r = 0; r < 2; r++) e->T[(2 * port + r) * NL_MAX_ELDOF + slot] = row[r][j];
+    }
+}
+
+static int cmp_int(const void *a, const void *b)
+{
+    int x = *(const int *)a, y = *(const int *)b;
+    return x < y ? -1 : x > y;
+}
+
+int nl_build(const ir_model *ir, nl_set *set, char *err, size_t errsize)
+{
+    memset(set, 0, sizeof *set);
+    if (ir->nnl == 0) return 0;
+    set->el = calloc((size_t)ir->nnl, sizeof *set->el);
+    set->S = malloc((size_t)ir->nnl * NL_MAX_ELDOF * sizeof *set->S);
+    if (!set->el || !set->S) {
+        snprintf(err, errsize, "out of memory");
+        return -1;
+    }
+    int nall = 0;
+    for (int i = 0; i < ir->nnl; i++) {
+        nl_inst *e = &set->el[i];
+        e->el = &ir->nl[i];
+        e->kind = nl_kind_of(e->el->kind);
+        e->rotor = e->el->at.rotor;
+        if (!e->kind) {
+            snprintf(err, errsize, "internal error: no kernel for element '%s'", e->el->name);
+            return -1;
+        }
+        port_dofs(ir, e->el->at, e, 0);
+        for (int j = 0; j < e->ndof; j++) set->S[nall++] = e->dof[j];
+    }
+    set->count = ir->nnl;
+    qsort(set->S, (size_t)nall, sizeof *set->S, cmp_int);
+    int w = 0;
+    for (int i = 0; i < nall; i++)
+        if (w == 0 || set->S[i] != set->S[w - 1]) set->S[w++] = set->S[i];
+    set->ns = w;
+    for (int i = 0; i < set->count; i++) {
+        nl_inst *e = &set->el[i];
+        for (int j = 0; j < e->ndof; j++) {
+            int *hit = bsearch(&e->dof[j], set->S, (size_t)set->ns, sizeof *set->S, cmp_int);
+            e->s[j] = (int)(hit - set->S);
+        }
+    }
+    return 0;
+}
+
+void nl_free(nl_set *set)
+{
+    free(set->el);
+    free(set->S);
+    memset(set, 0, sizeof *set);
+}
+
+/* One element: port motion from global q, v; force and Jacobians back onto S. */
+static int eval_one(const nl_set *set, const nl_inst *e, const double *q, const double *v,
+                    double omega, double *fS, double *Jq, double *Jv, double *out)
+{
+    int np = e->kind->nports, m = 2 * np, nd = e->ndof, ns = set->ns;
+    double pq[2 * NL_MAX_PORTS] = {0}, pv[2 * NL_MAX_PORTS] = {0};
+    for (int r = 0; r < m; r++)
+        for (int j = 0; j < nd; j++) {
+            double t = e->T[r * NL_MAX_ELDOF + j];
+            pq[r] += t * q[e->dof[j]];
+            pv[r] += t * v[e->dof[j]];
+        }
+    double f[2 * NL_MAX_PORTS], dq[4 * NL_MAX_PORTS * NL_MAX_PORTS],
+        dv[4 * NL_MAX_PORTS * NL_MAX_PORTS];
+    double o[NL_MAX_OUT];
+    int contact = e->kind->kernel(e->el->param, pq, pv, omega, f, dq, dv, o);
+    for (int r = 0; r < m; r++)
+        if (!isfinite(f[r])) return -1;
+    if (out) memcpy(out, o, (size_t)e->kind->nout * sizeof *o);
+    /* f_el = Tᵀ f_port ; J_el = Tᵀ J_port T */
+    for (int j = 0; j < nd; j++) {
+        double s = 0;
+        for (int r = 0; r < m; r++) s += e->T[r * NL_MAX_ELDOF + j] * f[r];
+        fS[e->s[j]] += s;
+    }
+    if (!Jq || !contact) return contact;
+    for (int i = 0; i < nd; i++)
+        for (int j = 0; j < nd; j++) {
+            double aq = 0, av = 0;
+            for (int r = 0; r < m; r++)
+                for (int c = 0; c < m; c++) {
+                    double w = e->T[r * NL_MAX_ELDOF + i] * e->T[c * NL_MAX_ELDOF + j];
+                    aq += w * dq[r * m + c];
+                    av += w * dv[r * m + c];
+                }
+            Jq[(size_t)e->s[j] * ns + e->s[i]] += aq;
+            Jv[(size_t)e->s[j] * ns + e->s[i]] += av;
+        }
+    return contact;
+}
+
+int nl_eval(const nl_set *set, const double *q, const double *v, const double *speeds, double *fS,
+            double *Jq, double *Jv, double *out, int *bad)
+{
+    int ns = set->ns, contacts = 0;
+    memset(fS, 0, (size_t)ns * sizeof *fS);
+    if (Jq) memset(Jq, 0, (size_t)ns * ns * sizeof *Jq);
+    if (Jv) memset(Jv, 0, (size_t)ns * ns * sizeof *Jv);
+    for (int i = 0; i < set->count; i++) {
+        const nl_inst *e = &set->el[i];
+        int c = eval_one(set, e, q, v, speeds[e->rotor], fS, Jq, Jv,
+                         out ? out + (size_t)i * NL_MAX_OUT : NULL);
+        if (c < 0) {
+            if (bad) *bad = i;
+            return -1;
+        }
+        contacts += c;
+    }
+    return contacts;
+}

@@ -1,0 +1,64 @@
+/*
+ * probe.c — recorded columns of stations, elements and bearings.
+ */
+#include "probe.h"
+
+#include "kernels/bearing.h"
+
+#include <math.h>
+#include <stdio.h>
+
+static const char *const station_cols[] = {"x", "y", "vx", "vy"};
+static const char *const bearing_cols[] = {"fx", "fy"};
+
+int probe_ncols(const ts_system *sys, const ir_probe *p)
+{
+    switch (p->kind) {
+    case IR_PROBE_STATION: return 4;
+    case IR_PROBE_ELEMENT: return sys->nl.el[p->index].kind->nout;
+    case IR_PROBE_BEARING: return 2;
+    }
+    return 0;
+}
+
+void probe_col_name(const ts_system *sys, const ir_probe *p, int k, char *buf, size_t size)
+{
+    const char *col = p->kind == IR_PROBE_STATION   ? station_cols[k]
+                      : p->kind == IR_PROBE_BEARING ? bearing_cols[k]
+                                                    : sys->nl.el[p->index].kind->out_names[k];
+    snprintf(buf, size, "%s.%s", p->name, col);
+}
+
+/* Relative motion of a bearing's station to its other side. */
+static void bearing_force(const ts_system *sys, const ir_bearing *b, const double *q,
+                          const double *v, double f[2])
+{
+    const ir_model *ir = sys->ir;
+    if (b->rigid) {
+        f[0] = f[1] = NAN;
+        return;
+    }
+    ir_point a = {ir->nodes[b->node_a].rotor, b->node_a, b->offset_a};
+    double xa[2], va[2], xb[2] = {0, 0}, vb[2] = {0, 0};
+    ts_point(ir, a, q, v, xa, va);
+    int other = b->node_b >= 0 ? b->node_b : b->pedestal_node;
+    if (other >= 0) {
+        ir_point o = {ir->nodes[other].rotor, other, b->node_b >= 0 ? b->offset_b : 0.0};
+        ts_point(ir, o, q, v, xb, vb);
+    }
+    double d[2] = {xa[0] - xb[0], xa[1] - xb[1]}, dv[2] = {va[0] - vb[0], va[1] - vb[1]};
+    bearing_linear_force(b->k, b->c, d, dv, f);
+}
+
+void probe_values(const ts_system *sys, const ir_probe *p, const double *q, const double *v,
+                  const double *el_out, double *vals)
+{
+    if (p->kind == IR_PROBE_STATION) {
+        ts_point(sys->ir, p->at, q, v, vals, vals + 2);
+    } else if (p->kind == IR_PROBE_BEARING) {
+        bearing_force(sys, &sys->ir->bearings[p->index], q, v, vals);
+    } else {
+        int n = sys->nl.el[p->index].kind->nout;
+        for (int k = 0; k < n; k++) vals[k] = el_out[(size_t)p->index * NL_MAX_OUT + k];
+    }
+}

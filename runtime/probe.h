@@ -1,0 +1,23 @@
+/*
+ * probe.h — what a probe records: column names and values at a state.
+ *
+ *   station:  x, y, vx, vy (m, m/s) of the point
+ *   element:  its kernel's outputs (rub: fn, ft, penetration, torque, fx, fy)
+ *   bearing:  fx, fy, the force on its first station (N); a rigid bearing's
+ *             reaction is not computed (NaN)
+ */
+#ifndef WHIRL_PROBE_H
+#define WHIRL_PROBE_H
+
+#include "tsys.h"
+
+enum { PROBE_MAX_COLS = NL_MAX_OUT, PROBE_NAME = 96 };
+
+int probe_ncols(const ts_system *sys, const ir_probe *p);
+/* Column k's name, "LP.LPT.x", into buf. */
+void probe_col_name(const ts_system *sys, const ir_probe *p, int k, char *buf, size_t size);
+/* Values at state (q, v) with element outputs el_out (NL_MAX_OUT per element). */
+void probe_values(const ts_system *sys, const ir_probe *p, const double *q, const double *v,
+                  const double *el_out, double *vals);
+
+#endif

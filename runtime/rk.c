@@ -1,0 +1,251 @@
+/*
+ * rk.c — RK4 and Dormand–Prince 5(4) on the rotor equations (see rk.h).
+ */
+#include "rk.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Dormand & Prince (1980), RK5(4)7M. */
+static const double C[7] = {0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1, 1};
+static const double A[7][6] = {
+    {0},
+    {1.0 / 5},
+    {3.0 / 40, 9.0 / 40},
+    {44.0 / 45, -56.0 / 15, 32.0 / 9},
+    {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729},
+    {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
+    {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84},
+};
+/* error: 5th-order minus embedded 4th-order weights */
+static const double E[7] = {71.0 / 57600,      0,          -71.0 / 16695, 71.0 / 1920,
+                            -17253.0 / 339200, 22.0 / 525, -1.0 / 40};
+/* dense output (Hairer's DOPRI5) */
+static const double D[7] = {-12715105075.0 / 11282082432.0,  0,
+                            87487479700.0 / 32700410799.0,   -10690763975.0 / 1880347072.0,
+                            701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0,
+                            69997945.0 / 29380423.0};
+
+/* dx = f(t, x): q̇ = v, v̇ = M⁻¹(f_ext + f_nl − K q − D v).  −1 if not finite. */
+static int rhs(rk_state *s, double t, const double *x, double *dx)
+{
+    const ts_system *sys = s->sys;
+    int n = sys->n;
+    const double *q = x, *v = x + n;
+    ir_speeds_at(sys->ir, t, s->w, s->alpha, s->theta);
+    ts_external(sys, t, s->w, s->alpha, s->theta, s->f);
+    double *acc = dx + n;
+    ts_linear_force(sys, s->w, q, v, acc);
+    for (int i = 0; i < n; i++) acc[i] = s->f[i] - acc[i];
+    if (sys->nl.count > 0) {
+        if (nl_eval(&sys->nl, q, v, s->w, s->fS, NULL, NULL, NULL, NULL) < 0) return -1;
+        for (int j = 0; j < sys->nl.ns; j++) acc[sys->nl.S[j]] += s->fS[j];
+    }
+    band_solve(s->Mlu, s->ipiv, acc, 1);
+    memcpy(dx, v, (size_t)n * sizeof *dx);
+    s->stats.evaluations++;
+    return 0;
+}
+
+int rk_init(rk_state *s, const ts_system *sys, rk_method m, double h, double rtol, double atol,
+            const double *q0, const double *v0, double t0, char *err, size_t errsize)
+{
+    memset(s, 0, sizeof *s);
+    s->sys = sys;
+    s->method = m;
+    s->t = s->t0 = t0;
+    s->h = h;
+    s->rtol = rtol;
+    s->atol = atol;
+    int n = sys->n, n2 = 2 * n;
+    s->n2 = n2;
+    s->hmin = 1e-14 * (fabs(t0) + h);
+    if (sys->mass_singular) {
+        snprintf(err, errsize,
+                 "explicit integration needs M⁻¹, and the model has DOFs without mass or "
+                 "inertia (give the shaft a density, disks Id and Ip), or use 'method newmark'");
+        return -1;
+    }
+    s->Mlu = band_create(n, sys->k);
+    s->ipiv = malloc((size_t)(n ? n : 1) * sizeof *s->ipiv);
+    size_t bytes = (size_t)(n2 ? n2 : 1) * sizeof(double);
+    int ok = s->Mlu && s->ipiv;
+    for (int i = 0; i < 7; i++) ok = ok && (s->k[i] = malloc(bytes));
+    ok = ok && (s->x = calloc(1, bytes)) && (s->xs = malloc(bytes)) && (s->xnew = malloc(bytes)) &&
+         (s->err = malloc(bytes)) && (s->f = malloc(bytes)) &&
+         (s->fS = malloc((size_t)(sys->nl.ns + 1) * sizeof *s->fS)) &&
+         (s->rcont = malloc(5 * bytes)) && (s->w = calloc((size_t)sys->nrot + 1, sizeof *s->w)) &&
+         (s->alpha = calloc((size_t)sys->nrot + 1, sizeof *s->alpha)) &&
+         (s->theta = calloc((size_t)sys->nrot + 1, sizeof *s->theta));
+    if (!ok) {
+        rk_free(s);
+        snprintf(err, errsize, "out of memory for the Runge-Kutta integrator");
+        return -1;
+    }
+    memcpy(s->Mlu->a, sys->M->a, (size_t)s->Mlu->ld * n * sizeof *s->Mlu->a);
+    if (band_lu(s->Mlu, s->ipiv) != 0) {
+        rk_free(s);
+        snprintf(err, errsize, "the mass matrix is singular: explicit integration needs M⁻¹");
+        return -1;
+    }
+    if (q0) memcpy(s->x, q0, (size_t)n * sizeof *s->x);
+    if (v0) memcpy(s->x + n, v0, (size_t)n * sizeof *s->x);
+    s->vscale = 1.0;
+    for (int r = 0; r < sys->nrot; r++) s->vscale = fmax(s->vscale, fabs(sys->ir->rotors[r].speed));
+    return 0;
+}
+
+static int fail(const rk_state *s, double t, char *err, size_t errsize)
+{
+    snprintf(err, errsize,
+             "the solution is not finite at t = %.9g s: reduce the step (now %g s) or use 'method "
+             "newmark'",
+             t, s->h);
+    return -1;
+}
+
+static int rk4_step(rk_state *s, char *err, size_t errsize)
+{
+    int n2 = s->n2;
+    double h = s->h, t = s->t;
+    static const double cw[4] = {0, 0.5, 0.5, 1};
+    for (int st = 0; st < 4; st++) {
+        const double *xin = s->x;
+        if (st > 0) {
+            for (int i = 0; i < n2; i++) s->xs[i] = s->x[i] + cw[st] * h * s->k[st - 1][i];
+            xin = s->xs;
+        }
+        if (rhs(s, t + cw[st] * h, xin, s->k[st])) return fail(s, t, err, errsize);
+    }
+    double sum = 0;
+    for (int i = 0; i < n2; i++) {
+        s->x[i] += h / 6 * (s->k[0][i] + 2 * s->k[1][i] + 2 * s->k[2][i] + s->k[3][i]);
+        sum += s->x[i];
+    }
+    s->t_last = t;
+    s->h_last = h;
+    s->stats.steps++;
+    s->t = s->t0 + s->stats.steps * h;
+    return isfinite(sum) ? 0 : fail(s, s->t, err, errsize);
+}
+
+/* The seven DP stages for a step of h; error norm returned. */
+static double dp_try(rk_state *s, double h, int *bad)
+{
+    int n = s->sys->n, n2 = s->n2;
+    double t = s->t;
+    if (!s->fsal && rhs(s, t, s->x, s->k[0])) {
+        *bad = 1;
+        return INFINITY;
+    }
+    s->fsal = 1;
+    for (int st = 1; st < 7; st++) {
+        for (int i = 0; i < n2; i++) {
+            double acc = s->x[i];
+            for (int j = 0; j < st; j++) acc += h * A[st][j] * s->k[j][i];
+            s->xs[i] = acc;
+        }
+        if (rhs(s, t + C[st] * h, s->xs, s->k[st])) {
+            *bad = 1;
+            return INFINITY;
+        }
+    }
+    memcpy(s->xnew, s->xs, (size_t)n2 * sizeof *s->xnew); /* stage 7 is the new state */
+    double e2 = 0;
+    for (int i = 0; i < n2; i++) {
+        double e = 0;
+        for (int j = 0; j < 7; j++) e += E[j] * s->k[j][i];
+        e *= h;
+        double atol = i < n ? s->atol : s->atol * s->vscale;
+        double sc = atol + s->rtol * fmax(fabs(s->x[i]), fabs(s->xnew[i]));
+        e2 += (e / sc) * (e / sc);
+    }
+    return sqrt(e2 / n2);
+}
+
+/* Coefficients of the continuous extension for the accepted step. */
+static void dp_dense_prepare(rk_state *s, double h)
+{
+    int n2 = s->n2;
+    double *r1 = s->rcont, *r2 = r1 + n2, *r3 = r2 + n2, *r4 = r3 + n2, *r5 = r4 + n2;
+    for (int i = 0; i < n2; i++) {
+        double y0 = s->x[i], y1 = s->xnew[i], dy = y1 - y0;
+        double bsp = h * s->k[0][i] - dy;
+        r1[i] = y0;
+        r2[i] = dy;
+        r3[i] = bsp;
+        r4[i] = dy - h * s->k[6][i] - bsp;
+        double d = 0;
+        for (int j = 0; j < 7; j++) d += D[j] * s->k[j][i];
+        r5[i] = h * d;
+    }
+}
+
+static int dp_step(rk_state *s, double h_max, char *err, size_t errsize)
+{
+    for (int tries = 0; tries < 100; tries++) {
+        double h = s->h;
+        if (h_max > 0 && h > h_max) h = h_max;
+        int bad = 0;
+        double en = dp_try(s, h, &bad);
+        if (bad) {
+            s->fsal = 0;
+            s->h = 0.25 * h;
+            s->stats.rejected++;
+            if (s->h < s->hmin) return fail(s, s->t, err, errsize);
+            continue;
+        }
+        double fac = en > 0 ? 0.9 * pow(en, -0.2) : 5.0;
+        fac = fmin(5.0, fmax(0.2, fac));
+        if (en <= 1.0) {
+            dp_dense_prepare(s, h);
+            memcpy(s->x, s->xnew, (size_t)s->n2 * sizeof *s->x);
+            double *tmp = s->k[0]; /* first same as last: f(t+h) is stage 7 */
+            s->k[0] = s->k[6];
+            s->k[6] = tmp;
+            s->t_last = s->t;
+            s->h_last = h;
+            s->t += h;
+            s->h = h * fac;
+            s->stats.steps++;
+            return 0;
+        }
+        s->h = h * fac;
+        s->stats.rejected++;
+        if (s->h < s->hmin) {
+            snprintf(err, errsize,
+                     "the step fell below %g s at t = %.9g s without meeting the tolerance "
+                     "(rtol %g, atol %g m): the motion is too stiff for dp54, use 'method newmark'",
+                     s->hmin, s->t, s->rtol, s->atol);
+            return -1;
+        }
+    }
+    snprintf(err, errsize, "dp54 rejected 100 steps in a row at t = %.9g s", s->t);
+    return -1;
+}
+
+int rk_step(rk_state *s, double h_max, char *err, size_t errsize)
+{
+    return s->method == RK_RK4 ? rk4_step(s, err, errsize) : dp_step(s, h_max, err, errsize);
+}
+
+void rk_dense(const rk_state *s, double t, double *x)
+{
+    int n2 = s->n2;
+    double th = s->h_last > 0 ? (t - s->t_last) / s->h_last : 1.0, th1 = 1.0 - th;
+    const double *r1 = s->rcont, *r2 = r1 + n2, *r3 = r2 + n2, *r4 = r3 + n2, *r5 = r4 + n2;
+    for (int i = 0; i < n2; i++)
+        x[i] = r1[i] + th * (r2[i] + th1 * (r3[i] + th * (r4[i] + th1 * r5[i])));
+}
+
+void rk_free(rk_state *s)
+{
+    band_free(s->Mlu);
+    free(s->ipiv);
+    for (int i = 0; i < 7; i++) free(s->k[i]);
+    free(s->x), free(s->xs), free(s->xnew), free(s->err), free(s->f), free(s->fS);
+    free(s->rcont), free(s->w), free(s->alpha), free(s->theta);
+    memset(s, 0, sizeof *s);
+}

@@ -1,0 +1,35 @@
+/*
+ * transient.h — the `transient` analysis: integrate the model in time and
+ * record its probes into a results folder:
+ *
+ *   transient.csv   t and every probe column, one row per output time
+ *   transient.npy   the same table as a float64 array (rows × columns)
+ *   transient.json  run metadata, settings, columns, solver statistics and
+ *                   a summary per probe (docs/results.md)
+ *
+ * A run that fails (divergence, Newton failure) keeps what it computed:
+ * the files are written up to the failure and the summary says where.
+ */
+#ifndef WHIRL_TRANSIENT_H
+#define WHIRL_TRANSIENT_H
+
+#include "../compiler/ir.h"
+#include "analysis.h"
+#include "tsys.h"
+
+#include <stddef.h>
+
+typedef struct tr_summary {
+    long steps, rejected, newton_iterations, factorisations;
+    int max_iterations;
+    double wall_s, steps_per_s;
+    double t_end; /* how far it got */
+    int failed;
+} tr_summary;
+
+/* Run analysis a of model ir.  0, or −1 with a message (results up to a
+   failure are still written). */
+int tr_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, tr_summary *sum,
+           char *err, size_t errsize);
+
+#endif

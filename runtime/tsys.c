@@ -1,0 +1,204 @@
+/*
+ * tsys.c — building the time-domain system from the IR.
+ */
+#include "tsys.h"
+
+#include "assemble.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static band_mat *banded(const double *dense, int n, int k, char *err, size_t errsize)
+{
+    band_mat *b = band_create(n, k);
+    if (!b) {
+        snprintf(err, errsize, "out of memory");
+        return NULL;
+    }
+    if (band_from_dense(b, dense) != 0) {
+        snprintf(err, errsize, "internal error: a matrix entry lies outside the band");
+        band_free(b);
+        return NULL;
+    }
+    return b;
+}
+
+/* Gravity on every mass: f = M u, u the rigid translation by g (exact for
+   consistent mass: the total force is the total mass times g). */
+static int gravity_load(const ir_model *ir, const asm_system *a, ts_system *s)
+{
+    s->fgrav = calloc((size_t)(s->n ? s->n : 1), sizeof *s->fgrav);
+    if (!s->fgrav) return -1;
+    double *u = calloc((size_t)(s->n ? s->n : 1), sizeof *u);
+    if (!u) return -1;
+    for (int k = 0; k < ir->nnodes; k++)
+        for (int d = 0; d < 3; d++) {
+            int dof = ir->nodes[k].dof[d == 2 ? IR_UZ : d];
+            if (dof >= 0) u[dof] = ir->gravity[d];
+        }
+    int n = s->n;
+    for (int j = 0; j < n; j++) {
+        if (u[j] == 0) continue;
+        for (int i = 0; i < n; i++) s->fgrav[i] += a->M[(size_t)j * n + i] * u[j];
+    }
+    free(u);
+    s->has_gravity = ir->gravity[0] != 0 || ir->gravity[1] != 0 || ir->gravity[2] != 0;
+    return 0;
+}
+
+static int loads(const ir_model *ir, ts_system *s)
+{
+    s->ub = calloc((size_t)(ir->ndisks ? ir->ndisks : 1), sizeof *s->ub);
+    s->forces = calloc((size_t)(ir->nforces ? ir->nforces : 1), sizeof *s->forces);
+    if (!s->ub || !s->forces) return -1;
+    for (int d = 0; d < ir->ndisks; d++) {
+        const ir_disk *dk = &ir->disks[d];
+        if (dk->unbalance == 0) continue;
+        ts_unbalance *u = &s->ub[s->nub++];
+        u->dx = ir->nodes[dk->node].dof[IR_UX];
+        u->dy = ir->nodes[dk->node].dof[IR_UY];
+        u->rotor = dk->rotor;
+        u->me = dk->unbalance;
+        u->phase = dk->phase;
+    }
+    for (int i = 0; i < ir->nforces; i++) {
+        const ir_force *f = &ir->forces[i];
+        ts_force *t = &s->forces[s->nforces++];
+        const int *d = ir->nodes[f->at.node].dof;
+        int local[4] = {d[IR_UX], d[IR_UY], d[IR_RX], d[IR_RY]};
+        double row[2][4] = {{1, 0, 0, f->at.offset}, {0, 1, -f->at.offset, 0}};
+        for (int j = 0; j < 4; j++) {
+            if (local[j] < 0 || (j >= 2 && f->at.offset == 0.0)) continue;
+            t->dof[t->ndof] = local[j];
+            t->T[t->ndof] = row[0][j];
+            t->T[4 + t->ndof] = row[1][j];
+            t->ndof++;
+        }
+        t->amplitude = f->amplitude;
+        t->omega = f->omega;
+        t->phase = f->phase;
+        t->dir[0] = f->dir[0];
+        t->dir[1] = f->dir[1];
+        t->rotating = f->rotating;
+    }
+    return 0;
+}
+
+static int mass_singular(const ts_system *s)
+{
+    band_mat *m = band_create(s->n, s->k);
+    int *ipiv = malloc((size_t)(s->n ? s->n : 1) * sizeof *ipiv);
+    int singular = 1;
+    if (m && ipiv) {
+        memcpy(m->a, s->M->a, (size_t)m->ld * s->n * sizeof *m->a);
+        singular = band_lu(m, ipiv) != 0;
+    }
+    band_free(m);
+    free(ipiv);
+    return singular;
+}
+
+int ts_build(const ir_model *ir, ts_system *s, char *err, size_t errsize)
+{
+    memset(s, 0, sizeof *s);
+    s->ir = ir;
+    s->n = ir->ndof;
+    s->k = ir->half_bandwidth;
+    s->nrot = ir->nrotors;
+    asm_system a;
+    if (asm_build(ir, &a) != 0) {
+        snprintf(err, errsize, "out of memory assembling %d DOFs", ir->ndof);
+        return -1;
+    }
+    int rc = -1;
+    s->G = calloc((size_t)(s->nrot ? s->nrot : 1), sizeof *s->G);
+    if (!s->G) goto done;
+    if (!(s->M = banded(a.M, s->n, s->k, err, errsize))) goto done;
+    if (!(s->C = banded(a.C, s->n, s->k, err, errsize))) goto done;
+    if (!(s->K = banded(a.K, s->n, s->k, err, errsize))) goto done;
+    for (int r = 0; r < s->nrot; r++)
+        if (!(s->G[r] = banded(a.G[r], s->n, s->k, err, errsize))) goto done;
+    if (gravity_load(ir, &a, s) || loads(ir, s)) {
+        snprintf(err, errsize, "out of memory");
+        goto done;
+    }
+    if (nl_build(ir, &s->nl, err, errsize)) goto done;
+    s->mass_singular = mass_singular(s);
+    rc = 0;
+done:
+    asm_free(&a);
+    if (rc) ts_free(s);
+    return rc;
+}
+
+void ts_free(ts_system *s)
+{
+    band_free(s->M);
+    band_free(s->C);
+    band_free(s->K);
+    if (s->G)
+        for (int r = 0; r < s->nrot; r++) band_free(s->G[r]);
+    free(s->G);
+    free(s->fgrav);
+    free(s->ub);
+    free(s->forces);
+    nl_free(&s->nl);
+    memset(s, 0, sizeof *s);
+}
+
+void ts_external(const ts_system *s, double t, const double *w, const double *alpha,
+                 const double *theta, double *f)
+{
+    if (s->has_gravity)
+        memcpy(f, s->fgrav, (size_t)s->n * sizeof *f);
+    else
+        memset(f, 0, (size_t)s->n * sizeof *f);
+    for (int i = 0; i < s->nub; i++) {
+        /* mass m at e(cos φ, sin φ), φ = θ + phase: force on the shaft is −m × its
+           acceleration: m e (Ω² cos φ + Ω̇ sin φ, Ω² sin φ − Ω̇ cos φ) */
+        const ts_unbalance *u = &s->ub[i];
+        double W = w[u->rotor], A = alpha[u->rotor], ph = theta[u->rotor] + u->phase;
+        double c = cos(ph), sn = sin(ph);
+        if (u->dx >= 0) f[u->dx] += u->me * (W * W * c + A * sn);
+        if (u->dy >= 0) f[u->dy] += u->me * (W * W * sn - A * c);
+    }
+    for (int i = 0; i < s->nforces; i++) {
+        const ts_force *h = &s->forces[i];
+        double ph = h->omega * t + h->phase, fx, fy;
+        if (h->rotating) {
+            fx = h->amplitude * cos(ph);
+            fy = h->amplitude * sin(ph);
+        } else {
+            fx = h->amplitude * cos(ph) * h->dir[0];
+            fy = h->amplitude * cos(ph) * h->dir[1];
+        }
+        for (int j = 0; j < h->ndof; j++) f[h->dof[j]] += h->T[j] * fx + h->T[4 + j] * fy;
+    }
+}
+
+void ts_linear_force(const ts_system *s, const double *w, const double *q, const double *v,
+                     double *p)
+{
+    band_matvec(s->K, 1.0, q, 0.0, p);
+    band_matvec(s->C, 1.0, v, 1.0, p);
+    for (int r = 0; r < s->nrot; r++)
+        if (w[r] != 0.0) band_matvec(s->G[r], w[r], v, 1.0, p);
+}
+
+void ts_point(const ir_model *ir, ir_point p, const double *q, const double *v, double xy[2],
+              double vxy[2])
+{
+    const int *d = ir->nodes[p.node].dof;
+    xy[0] = d[IR_UX] >= 0 ? q[d[IR_UX]] : 0;
+    xy[1] = d[IR_UY] >= 0 ? q[d[IR_UY]] : 0;
+    vxy[0] = d[IR_UX] >= 0 ? v[d[IR_UX]] : 0;
+    vxy[1] = d[IR_UY] >= 0 ? v[d[IR_UY]] : 0;
+    if (p.offset != 0.0 && d[IR_RX] >= 0) {
+        xy[0] += p.offset * q[d[IR_RY]];
+        xy[1] -= p.offset * q[d[IR_RX]];
+        vxy[0] += p.offset * v[d[IR_RY]];
+        vxy[1] -= p.offset * v[d[IR_RX]];
+    }
+}

@@ -1,0 +1,67 @@
+/*
+ * tsys.h — the system a time integrator advances:
+ *
+ *     M q̈ + (C + Σ_r Ω_r(t) G_r) q̇ + K q = f_ext(t) + f_nl(q, q̇, Ω)
+ *
+ * with band matrices (the DOF numbering keeps the band narrow), the rotors'
+ * speed laws, external forces (gravity, unbalance with the angular
+ * acceleration term, harmonic forces) and the nonlinear elements.
+ * Built once per model; read-only while integrating, so several
+ * integrators (sweep threads) can share one.
+ */
+#ifndef WHIRL_TSYS_H
+#define WHIRL_TSYS_H
+
+#include "../compiler/ir.h"
+#include "band.h"
+#include "nlel.h"
+
+#include <stddef.h>
+
+typedef struct ts_unbalance {
+    int dx, dy; /* global DOFs of the disk's node */
+    int rotor;
+    double me, phase; /* kg·m, rad */
+} ts_unbalance;
+
+typedef struct ts_force {
+    int ndof, dof[4];
+    double T[8]; /* station (x, y) = T · q over dof */
+    double amplitude, omega, phase, dir[2];
+    int rotating;
+} ts_force;
+
+typedef struct ts_system {
+    const ir_model *ir;
+    int n, k, nrot;
+    band_mat *M, *C, *K;
+    band_mat **G;  /* per rotor, per rad/s */
+    double *fgrav; /* gravity load, n */
+    int has_gravity;
+    ts_unbalance *ub;
+    int nub;
+    ts_force *forces;
+    int nforces;
+    nl_set nl;
+    int mass_singular; /* M has massless DOFs (no explicit methods) */
+} ts_system;
+
+/* Build from the IR.  0, or −1 with a message. */
+int ts_build(const ir_model *ir, ts_system *s, char *err, size_t errsize);
+void ts_free(ts_system *s);
+
+/* External force at time t given the rotors' speeds, accelerations and
+   angles: f = gravity + unbalance + harmonic.  No allocation. */
+void ts_external(const ts_system *s, double t, const double *w, const double *alpha,
+                 const double *theta, double *f);
+
+/* Linear internal force p = K q + (C + Σ w_r G_r) v (the left-hand side
+   without inertia).  tmp is caller scratch of n doubles. */
+void ts_linear_force(const ts_system *s, const double *w, const double *q, const double *v,
+                     double *p);
+
+/* Station motion: x, y of a point and its velocity from q, v. */
+void ts_point(const ir_model *ir, ir_point p, const double *q, const double *v, double xy[2],
+              double vxy[2]);
+
+#endif

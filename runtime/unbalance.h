@@ -1,0 +1,31 @@
+/*
+ * unbalance.h — the `unbalance` analysis: steady-state response of the
+ * linear model to the disks' unbalance, in the frequency domain.
+ *
+ * For each speed of the reference rotor and each rotor e that carries
+ * unbalance, the response at e's frequency ω = Ω_e (signed) solves
+ *     (K − ω² M + i ω (C + Σ_r Ω_r G_r)) X = F_e,
+ *     F_e: m e ω² e^{iφ} (1, −i) on the x, y DOFs of each of e's disks,
+ * so x(t) = Re(X e^{iωt}).  Rotors at different speeds excite different
+ * frequencies; their responses are given separately.  Nonlinear elements
+ * are not part of this linear analysis (a note says so).
+ *
+ *   unbalance.csv   per speed: for each excitation and station probe, the
+ *                   amplitudes and phases of x and y and the orbit's
+ *                   semi-major axis
+ *   unbalance.json  metadata and, per excitation and probe, the peak response
+ */
+#ifndef WHIRL_UNBALANCE_H
+#define WHIRL_UNBALANCE_H
+
+#include "transient.h"
+
+int ub_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, char *err,
+           size_t errsize);
+
+/* The complex response X (n) to rotor e's unbalance with all rotors at the
+   given speeds; 0, or −1 if the dynamic stiffness is singular.  Exposed for
+   the tests that compare it with a transient's steady state. */
+int ub_response(const ts_system *sys, const double *speeds, int e, double _Complex *X);
+
+#endif
