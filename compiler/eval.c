@@ -393,6 +393,10 @@ value eval_expr(chk *c, const ast_expr *e)
             CHK_ERROR(c, e->loc, "expected a number, not %s", ast_expr_kind_name(e->kind));
         return bad();
     }
+    if (v.ok && !dim_in_range(v.dim)) {
+        CHK_ERROR(c, e->loc, "the unit of this value has a power beyond %d", UNITS_MAX_POWER);
+        return bad();
+    }
     if (v.ok && !isfinite(v.v)) {
         CHK_ERROR(c, e->loc, "the value is not a finite number");
         return bad();

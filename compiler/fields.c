@@ -6,6 +6,7 @@
  */
 #include "sema.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -235,7 +236,7 @@ bool field_int(fieldset *fs, const char *name, int lo, int hi, unsigned flags, i
     if (!stmt_plain(fs->c, s)) return false;
     double v;
     if (!eval_as(fs->c, s->value, NULL, name, &v)) return false;
-    if (v != (double)(long long)v || v < lo || v > hi) {
+    if (!(v >= lo && v <= hi) || v != floor(v)) { /* range first: no overflowing cast */
         CHK_ERROR(fs->c, s->value->loc, "'%s' must be a whole number from %d to %d (got %g)", name,
                   lo, hi, v);
         return false;

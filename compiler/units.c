@@ -180,25 +180,35 @@ unit_dim dim_none(void)
     return d;
 }
 
+/* Exponents saturate instead of wrapping (signed char): the evaluator
+   refuses any beyond UNITS_MAX_POWER, so saturation is never a result. */
+static signed char sat(int e)
+{
+    return (signed char)(e > 100 ? 100 : e < -100 ? -100 : e);
+}
+
 unit_dim dim_mul(unit_dim a, unit_dim b)
 {
-    unit_dim d = {(signed char)(a.m + b.m), (signed char)(a.kg + b.kg), (signed char)(a.s + b.s),
-                  (signed char)(a.rad + b.rad)};
+    unit_dim d = {sat(a.m + b.m), sat(a.kg + b.kg), sat(a.s + b.s), sat(a.rad + b.rad)};
     return d;
 }
 
 unit_dim dim_div(unit_dim a, unit_dim b)
 {
-    unit_dim d = {(signed char)(a.m - b.m), (signed char)(a.kg - b.kg), (signed char)(a.s - b.s),
-                  (signed char)(a.rad - b.rad)};
+    unit_dim d = {sat(a.m - b.m), sat(a.kg - b.kg), sat(a.s - b.s), sat(a.rad - b.rad)};
     return d;
 }
 
 unit_dim dim_pow(unit_dim a, int p)
 {
-    unit_dim d = {(signed char)(a.m * p), (signed char)(a.kg * p), (signed char)(a.s * p),
-                  (signed char)(a.rad * p)};
+    unit_dim d = {sat(a.m * p), sat(a.kg * p), sat(a.s * p), sat(a.rad * p)};
     return d;
+}
+
+bool dim_in_range(unit_dim a)
+{
+    return abs(a.m) <= UNITS_MAX_POWER && abs(a.kg) <= UNITS_MAX_POWER &&
+           abs(a.s) <= UNITS_MAX_POWER && abs(a.rad) <= UNITS_MAX_POWER;
 }
 
 bool dim_is_none(unit_dim a)

@@ -207,7 +207,9 @@ static int measures(const ir_analysis *a, const signals *sg, int per_rev, double
         case IR_MEASURE_POINCARE: {
             for (int k = 0; k < nrev; k++)
                 xs[k] = sg->x[p][(k + 1) * per_rev - 1], ys[k] = sg->y[p][(k + 1) * per_rev - 1];
-            cls_result r = cls_classify(xs, ys, nrev, MAX_PERIOD);
+            /* a period needs two repetitions in the kept revolutions */
+            int maxp = nrev / 2 < MAX_PERIOD ? nrev / 2 : MAX_PERIOD;
+            cls_result r = cls_classify(xs, ys, nrev, maxp > 0 ? maxp : 1);
             values[c] = period_code(r);
             values[c + 1] = r.measure;
             if (first_poincare) {

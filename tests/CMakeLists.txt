@@ -22,6 +22,10 @@ whirl_test(validation_campbell validation/test_campbell.c)
 whirl_test(validation_intershaft validation/test_intershaft.c)
 whirl_test(validation_torsion_axial validation/test_torsion_axial.c)
 whirl_test(validation_supports validation/test_supports.c)
+whirl_test(validation_integrators validation/test_integrators.c)
+whirl_test(validation_rub validation/test_rub.c)
+whirl_test(validation_steady_state validation/test_steady_state.c)
+whirl_test(validation_sweep validation/test_sweep.c)
 add_executable(validation_friswell validation/test_friswell.c)
 target_link_libraries(validation_friswell PRIVATE whirl_testlib)
 add_test(NAME validation_friswell COMMAND validation_friswell ${CMAKE_SOURCE_DIR}/models/two_disk.rotor)
@@ -50,3 +54,6 @@ foreach(model ${GOLDEN_MODELS})
     COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl> -DMODEL=${model}
             -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
 endforeach()
+
+# The fuzz harness's seeds, fixed-seed mutants and past crashes.
+add_subdirectory(fuzz)
