@@ -299,27 +299,42 @@ static void check_statements(chk *c)
     check_pass(c, "analysis", 3);
 }
 
+static void chk_init(chk *c, ast_file *f, diag_ctx *d, const param_override *ov, int nov)
+{
+    memset(c, 0, sizeof *c);
+    c->file = f;
+    c->diag = d;
+    c->memo = &c->values;
+    c->m = calloc(1, sizeof *c->m);
+    if (!c->m) abort();
+    c->m->dofset = IR_DOFS_LATERAL;
+    if (nov > 0) {
+        c->overrides = calloc((size_t)nov, sizeof *c->overrides);
+        if (!c->overrides) abort();
+        for (int i = 0; i < nov; i++) {
+            c->overrides[i].name = ov[i].name;
+            c->overrides[i].value = ov[i].value;
+            c->overrides[i].dim = ov[i].dim;
+            c->overrides[i].si = ov[i].si;
+        }
+        c->noverrides = nov;
+    }
+}
+
+static void chk_release(chk *c)
+{
+    memo_free(&c->values);
+    memo_free(&c->scratch);
+    names_free(&c->sym_index);
+    free(c->syms);
+    free(c->overrides);
+}
+
 int check_file(ast_file *f, diag_ctx *d, const param_override *ov, int nov, model **out)
 {
     *out = NULL;
     chk c;
-    memset(&c, 0, sizeof c);
-    c.file = f;
-    c.diag = d;
-    c.memo = &c.values;
-    c.m = calloc(1, sizeof *c.m);
-    if (!c.m) abort();
-    c.m->dofset = IR_DOFS_LATERAL;
-    if (nov > 0) {
-        c.overrides = calloc((size_t)nov, sizeof *c.overrides);
-        if (!c.overrides) abort();
-        for (int i = 0; i < nov; i++) {
-            c.overrides[i].name = ov[i].name;
-            c.overrides[i].value = ov[i].value;
-            c.overrides[i].dim = ov[i].dim;
-        }
-        c.noverrides = nov;
-    }
+    chk_init(&c, f, d, ov, nov);
     int errors_before = d->nerrors;
     collect_symbols(&c);
     check_statements(&c);
@@ -327,16 +342,45 @@ int check_file(ast_file *f, diag_ctx *d, const param_override *ov, int nov, mode
     if (c.m->nrotors == 0 && d->nerrors == errors_before)
         diag_error(d, diag_noloc(),
                    "the model has no rotor (declare one with 'rotor NAME { ... }')");
-    memo_free(&c.values);
-    memo_free(&c.scratch);
-    names_free(&c.sym_index);
-    free(c.syms);
-    free(c.overrides);
+    chk_release(&c);
     if (d->nerrors > errors_before) {
         model_free(c.m);
         return 1;
     }
     *out = c.m;
+    return 0;
+}
+
+int check_eval_path(ast_file *f, diag_ctx *d, const param_override *ov, int nov, const char *path,
+                    double *out_value, unit_dim *out_dim)
+{
+    chk c;
+    chk_init(&c, f, d, ov, nov);
+    collect_symbols(&c);
+    /* a path expression built in the tree's arena */
+    ast_loc none = diag_noloc();
+    ast_expr *e = ast_expr_new(f, AST_PATH, none);
+    const char *parts[4];
+    int n = 0;
+    for (const char *p = path; *p && n < 4;) {
+        const char *dot = strchr(p, '.');
+        size_t len = dot ? (size_t)(dot - p) : strlen(p);
+        parts[n++] = ast_strdup(f, p, len);
+        p += len + (dot ? 1 : 0);
+        if (!dot) break;
+    }
+    e->path = ast_alloc(f, (size_t)(n ? n : 1) * sizeof *e->path);
+    memcpy(e->path, parts, (size_t)n * sizeof *parts);
+    e->npath = n;
+    int errors_before = d->nerrors;
+    value v = n > 0 ? eval_expr(&c, e) : (value){0, {0, 0, 0, 0}, false};
+    if (!v.ok && d->nerrors == errors_before)
+        diag_error(d, diag_noloc(), "'%s' is not a param or field with a value", path);
+    chk_release(&c);
+    model_free(c.m);
+    if (!v.ok) return 1;
+    *out_value = v.v;
+    *out_dim = v.dim;
     return 0;
 }
 

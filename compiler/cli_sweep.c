@@ -31,6 +31,7 @@ static ir_model *point_model(void *arg, double value, char *err, size_t errsize)
     ov[n].name = c->vary;
     ov[n].value = value;
     ov[n].dim = c->dim;
+    ov[n].si = 0;
     front_unit u;
     ir_model *ir = front_compile(&u, c->path, c->text, c->len, ov, n + 1);
     if (!ir) {

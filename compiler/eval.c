@@ -175,7 +175,7 @@ check_override *override_find(chk *c, const char *owner, const char *field)
 
 bool override_apply(chk *c, check_override *o, unit_dim dim, double *v)
 {
-    if (!dim_same(o->dim, dim)) {
+    if (!o->si && !dim_same(o->dim, dim)) {
         char want[48], got[48];
         if (!o->reported && !c->quiet)
             diag_error(c->diag, diag_noloc(), "--set %s: expects %s but got %s", o->name,

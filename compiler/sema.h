@@ -51,6 +51,7 @@ typedef struct check_override {
     const char *name;
     double value; /* SI */
     unit_dim dim;
+    int si; /* takes the dimension of what it sets */
     int used;
     int reported; /* a dimension mismatch already said */
 } check_override;

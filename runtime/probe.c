@@ -11,21 +11,21 @@
 static const char *const station_cols[] = {"x", "y", "vx", "vy"};
 static const char *const bearing_cols[] = {"fx", "fy"};
 
-int probe_ncols(const ts_system *sys, const ir_probe *p)
+int probe_ncols(const ir_model *ir, const ir_probe *p)
 {
     switch (p->kind) {
     case IR_PROBE_STATION: return 4;
-    case IR_PROBE_ELEMENT: return sys->nl.el[p->index].kind->nout;
+    case IR_PROBE_ELEMENT: return nl_kind_of(ir->nl[p->index].kind)->nout;
     case IR_PROBE_BEARING: return 2;
     }
     return 0;
 }
 
-void probe_col_name(const ts_system *sys, const ir_probe *p, int k, char *buf, size_t size)
+void probe_col_name(const ir_model *ir, const ir_probe *p, int k, char *buf, size_t size)
 {
     const char *col = p->kind == IR_PROBE_STATION   ? station_cols[k]
                       : p->kind == IR_PROBE_BEARING ? bearing_cols[k]
-                                                    : sys->nl.el[p->index].kind->out_names[k];
+                                                    : nl_kind_of(ir->nl[p->index].kind)->out_names[k];
     snprintf(buf, size, "%s.%s", p->name, col);
 }
 

@@ -18,86 +18,33 @@
 #include <string.h>
 #include <time.h>
 
-/* The record: column names, and per-probe running statistics. */
-typedef struct record {
-    int ncols;
-    char **names;
-    double *row;
-    double *mean, *m2, *lo, *hi; /* per column */
-    long nrows;
-} record;
-
-static int record_init(record *r, const ts_system *sys, const ir_analysis *a)
+int tr_columns(const ir_model *ir, const ir_analysis *a, char ***names, int *ncols)
 {
-    memset(r, 0, sizeof *r);
-    r->ncols = 1;
-    for (int p = 0; p < a->nprobes; p++) r->ncols += probe_ncols(sys, &a->probes[p]);
-    r->names = calloc((size_t)r->ncols, sizeof *r->names);
-    r->row = calloc((size_t)r->ncols, sizeof *r->row);
-    r->mean = calloc((size_t)r->ncols, sizeof *r->mean);
-    r->m2 = calloc((size_t)r->ncols, sizeof *r->m2);
-    r->lo = malloc((size_t)r->ncols * sizeof *r->lo);
-    r->hi = malloc((size_t)r->ncols * sizeof *r->hi);
-    if (!r->names || !r->row || !r->mean || !r->m2 || !r->lo || !r->hi) return -1;
-    r->names[0] = strdup("t");
+    int n = 1;
+    for (int p = 0; p < a->nprobes; p++) n += probe_ncols(ir, &a->probes[p]);
+    char **nm = calloc((size_t)n, sizeof *nm);
+    if (!nm) return -1;
+    nm[0] = strdup("t");
     int c = 1;
     for (int p = 0; p < a->nprobes; p++)
-        for (int k = 0; k < probe_ncols(sys, &a->probes[p]); k++, c++) {
-            r->names[c] = malloc(PROBE_NAME);
-            if (!r->names[c]) return -1;
-            probe_col_name(sys, &a->probes[p], k, r->names[c], PROBE_NAME);
+        for (int k = 0; k < probe_ncols(ir, &a->probes[p]); k++, c++) {
+            nm[c] = malloc(PROBE_NAME);
+            if (nm[c]) probe_col_name(ir, &a->probes[p], k, nm[c], PROBE_NAME);
         }
-    for (int i = 0; i < r->ncols; i++) r->lo[i] = INFINITY, r->hi[i] = -INFINITY;
-    return r->names[0] ? 0 : -1;
+    for (int i = 0; i < n; i++)
+        if (!nm[i]) {
+            tr_columns_free(nm, n);
+            return -1;
+        }
+    *names = nm;
+    *ncols = n;
+    return 0;
 }
 
-static void record_free(record *r)
+void tr_columns_free(char **names, int ncols)
 {
-    for (int i = 0; r->names && i < r->ncols; i++) free(r->names[i]);
-    free(r->names), free(r->row), free(r->mean), free(r->m2), free(r->lo), free(r->hi);
-}
-
-/* Fill the row at time t from the sampled state; update statistics (Welford). */
-static void record_row(record *r, const ts_system *sys, const ir_analysis *a, integ *g, double t)
-{
-    r->row[0] = t;
-    int c = 1;
-    for (int p = 0; p < a->nprobes; p++) {
-        probe_values(sys, &a->probes[p], g->qs, g->vs, g->out, r->row + c);
-        c += probe_ncols(sys, &a->probes[p]);
-    }
-    r->nrows++;
-    for (int i = 1; i < r->ncols; i++) {
-        double x = r->row[i], d = x - r->mean[i];
-        if (!isfinite(x)) continue;
-        r->mean[i] += d / r->nrows;
-        r->m2[i] += d * (x - r->mean[i]);
-        r->lo[i] = fmin(r->lo[i], x);
-        r->hi[i] = fmax(r->hi[i], x);
-    }
-}
-
-typedef struct outputs {
-    tab_writer *csv;
-    npy_stream *npy;
-} outputs;
-
-static int open_outputs(outputs *o, const char *dir, const record *r, char *err, size_t errsize)
-{
-    char *csv = path_join(dir, "transient.csv"), *npy = path_join(dir, "transient.npy");
-    o->csv = csv ? tab_open(csv, r->ncols, (const char *const *)r->names, err, errsize) : NULL;
-    o->npy = o->csv && npy ? npy_stream_open(npy, r->ncols, err, errsize) : NULL;
-    free(csv);
-    free(npy);
-    return o->csv && o->npy ? 0 : -1;
-}
-
-static int close_outputs(outputs *o, int ok, char *err, size_t errsize)
-{
-    int rc = 0;
-    if (o->csv && tab_close(o->csv, ok, err, errsize)) rc = -1;
-    if (o->npy && npy_stream_close(o->npy, ok, err, errsize)) rc = -1;
-    return rc;
+    for (int i = 0; names && i < ncols; i++) free(names[i]);
+    free(names);
 }
 
 static double now_s(void)
@@ -107,9 +54,148 @@ static double now_s(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
+/* One output row at time t from the sampled state. */
+static void fill_row(const ts_system *sys, const ir_analysis *a, integ *g, double t, double *row)
+{
+    row[0] = t;
+    int c = 1;
+    for (int p = 0; p < a->nprobes; p++) {
+        probe_values(sys, &a->probes[p], g->qs, g->vs, g->out, row + c);
+        c += probe_ncols(sys->ir, &a->probes[p]);
+    }
+}
+
+/* Step to the end, handing a row to fn at every output time. */
+static int integrate(const ts_system *sys, const ir_analysis *a, integ *g, double *row, int ncols,
+                     int progress, tr_row_fn fn, void *ctx, char *err, size_t errsize)
+{
+    double h = a->step, T = a->duration;
+    int every = a->every > 0 ? a->every : 1, dense = a->method == IR_DP54;
+    double dt_out = dense ? (a->sample > 0 ? a->sample : h) : h * every;
+    long nout = (long)floor(T / dt_out + 1e-9), k = 1, step = 0;
+    prog_bar *bar = prog_start("transient", nout, progress);
+    integ_sample(g, 0.0);
+    fill_row(sys, a, g, 0.0, row);
+    int rc = fn(ctx, row, ncols) ? -2 : 0;
+    while (rc == 0 && k <= nout) {
+        double tk;
+        if (dense) { /* step past the output time, then read it off the dense output */
+            tk = k * dt_out;
+            if (integ_time(g) < tk - 1e-12 * tk) {
+                rc = integ_step(g, T, err, errsize);
+                continue;
+            }
+        } else {
+            if ((rc = integ_step(g, T, err, errsize))) break;
+            if (++step % every != 0) continue;
+            tk = integ_time(g);
+        }
+        integ_sample(g, tk);
+        fill_row(sys, a, g, tk, row);
+        if (fn(ctx, row, ncols)) rc = -2;
+        prog_update(bar, k);
+        k++;
+    }
+    prog_finish(bar);
+    if (rc == -2) snprintf(err, errsize, "cannot keep the results");
+    return rc ? -1 : 0;
+}
+
+int tr_simulate(const ir_model *ir, const ir_analysis *a, int progress, tr_row_fn fn, void *ctx,
+                tr_summary *sum, char *err, size_t errsize)
+{
+    memset(sum, 0, sizeof *sum);
+    ts_system sys;
+    if (ts_build(ir, &sys, err, errsize)) return -1;
+    int ncols = 1;
+    for (int p = 0; p < a->nprobes; p++) ncols += probe_ncols(ir, &a->probes[p]);
+    double *q0 = calloc((size_t)sys.n + 1, sizeof *q0), *row = calloc((size_t)ncols, sizeof *row);
+    integ g;
+    int rc = -1;
+    if (!q0 || !row) {
+        snprintf(err, errsize, "out of memory");
+        goto done;
+    }
+    integ_static_start(&sys, q0);
+    integ_settings st = integ_from_analysis(a, a->step);
+    if (integ_init(&g, &sys, &st, q0, NULL, 0.0, err, errsize)) goto done;
+    double t0 = now_s();
+    rc = integrate(&sys, a, &g, row, ncols, progress, fn, ctx, err, errsize);
+    sum->wall_s = now_s() - t0;
+    long st5[5];
+    integ_stats(&g, st5);
+    sum->steps = st5[0], sum->rejected = st5[1], sum->newton_iterations = st5[2];
+    sum->max_iterations = (int)st5[3], sum->factorisations = st5[4];
+    sum->steps_per_s = sum->wall_s > 0 ? sum->steps / sum->wall_s : 0;
+    sum->t_end = integ_time(&g);
+    sum->failed = rc != 0;
+    integ_free(&g);
+done:
+    free(q0);
+    free(row);
+    ts_free(&sys);
+    return rc;
+}
+
+/* --- the results folder ------------------------------------------------------ */
+
+/* Rows go to CSV and NPY; per-column statistics for the summary (Welford). */
+typedef struct writer {
+    tab_writer *csv;
+    npy_stream *npy;
+    int ncols, failed;
+    double *mean, *m2, *lo, *hi;
+    long nrows;
+} writer;
+
+static int write_row(void *ctx, const double *row, int ncols)
+{
+    writer *w = ctx;
+    if (tab_row(w->csv, row) || npy_stream_rows(w->npy, row, 1)) return w->failed = 1;
+    w->nrows++;
+    for (int i = 1; i < ncols; i++) {
+        double x = row[i], d = x - w->mean[i];
+        if (!isfinite(x)) continue;
+        w->mean[i] += d / w->nrows;
+        w->m2[i] += d * (x - w->mean[i]);
+        w->lo[i] = fmin(w->lo[i], x);
+        w->hi[i] = fmax(w->hi[i], x);
+    }
+    return 0;
+}
+
+static int writer_open(writer *w, const char *dir, char **names, int ncols, char *err,
+                       size_t errsize)
+{
+    memset(w, 0, sizeof *w);
+    w->ncols = ncols;
+    w->mean = calloc((size_t)ncols, sizeof *w->mean);
+    w->m2 = calloc((size_t)ncols, sizeof *w->m2);
+    w->lo = malloc((size_t)ncols * sizeof *w->lo);
+    w->hi = malloc((size_t)ncols * sizeof *w->hi);
+    if (!w->mean || !w->m2 || !w->lo || !w->hi) return -1;
+    for (int i = 0; i < ncols; i++) w->lo[i] = INFINITY, w->hi[i] = -INFINITY;
+    char *csv = path_join(dir, "transient.csv"), *npy = path_join(dir, "transient.npy");
+    w->csv = csv ? tab_open(csv, ncols, (const char *const *)names, err, errsize) : NULL;
+    w->npy = w->csv && npy ? npy_stream_open(npy, ncols, err, errsize) : NULL;
+    free(csv);
+    free(npy);
+    return w->csv && w->npy ? 0 : -1;
+}
+
+/* Close the tables: keep what was computed, even after a failure. */
+static int writer_close(writer *w, char *err, size_t errsize)
+{
+    int rc = 0;
+    if (w->csv && tab_close(w->csv, 1, err, errsize)) rc = -1;
+    if (w->npy && npy_stream_close(w->npy, 1, err, errsize)) rc = -1;
+    free(w->mean), free(w->m2), free(w->lo), free(w->hi);
+    return rc;
+}
+
 static void write_summary(const char *dir, const ir_model *ir, const ir_analysis *a,
-                          const an_context *cx, const record *r, const tr_summary *s,
-                          const char *failure)
+                          const an_context *cx, char **names, const writer *wr,
+                          const tr_summary *s, const char *failure)
 {
     char *path = path_join(dir, "transient.json");
     outfile f;
@@ -148,66 +234,23 @@ static void write_summary(const char *dir, const ir_model *ir, const ir_analysis
     jw_number(&w, "steps_per_s", s->steps_per_s);
     jw_end(&w);
     jw_array(&w, "columns");
-    for (int i = 0; i < r->ncols; i++) {
+    for (int i = 0; i < wr->ncols; i++) {
         jw_object(&w, NULL);
-        jw_string(&w, "name", r->names[i]);
-        if (i > 0 && r->nrows > 0) {
-            jw_number(&w, "min", r->lo[i]);
-            jw_number(&w, "max", r->hi[i]);
-            jw_number(&w, "mean", r->mean[i]);
-            jw_number(&w, "std", r->nrows > 1 ? sqrt(r->m2[i] / r->nrows) : 0);
+        jw_string(&w, "name", names[i]);
+        if (i > 0 && wr->nrows > 0) {
+            jw_number(&w, "min", wr->lo[i]);
+            jw_number(&w, "max", wr->hi[i]);
+            jw_number(&w, "mean", wr->mean[i]);
+            jw_number(&w, "std", sqrt(wr->m2[i] / wr->nrows));
         }
         jw_end(&w);
     }
     jw_end(&w);
-    jw_int(&w, "rows", r->nrows);
+    jw_int(&w, "rows", wr->nrows);
     jw_end(&w);
     jw_finish(&w);
     outfile_close(&f, 1);
     free(path);
-}
-
-/* Step to the end, writing a row at every output time. */
-static int integrate(const ts_system *sys, const ir_analysis *a, integ *g, record *r, outputs *o,
-                     const an_context *cx, char *err, size_t errsize)
-{
-    double h = a->step, T = a->duration;
-    long nsteps = (long)llround(T / h);
-    int dense = a->method == IR_DP54;
-    double dt_out = dense ? (a->sample > 0 ? a->sample : h) : h * (a->every > 0 ? a->every : 1);
-    long nout = (long)floor(T / dt_out + 1e-9);
-    prog_bar *bar = prog_start("transient", nout, cx->progress);
-    integ_sample(g, 0.0);
-    record_row(r, sys, a, g, 0.0);
-    tab_row(o->csv, r->row);
-    npy_stream_rows(o->npy, r->row, 1);
-    int rc = 0;
-    long k = 1, step = 0;
-    while (k <= nout) {
-        double tk = k * dt_out;
-        if (!dense && step < nsteps) {
-            if ((rc = integ_step(g, T, err, errsize))) break;
-            step++;
-            if (step % (a->every > 0 ? a->every : 1) != 0) continue;
-            tk = integ_time(g);
-        } else if (dense && integ_time(g) < tk - 1e-12 * tk) {
-            if ((rc = integ_step(g, T, err, errsize))) break;
-            continue;
-        } else if (!dense) {
-            break;
-        }
-        integ_sample(g, tk);
-        record_row(r, sys, a, g, tk);
-        if (tab_row(o->csv, r->row) || npy_stream_rows(o->npy, r->row, 1)) {
-            snprintf(err, errsize, "cannot write the results");
-            rc = -1;
-            break;
-        }
-        prog_update(bar, k);
-        k++;
-    }
-    prog_finish(bar);
-    return rc;
 }
 
 int tr_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, tr_summary *sum,
@@ -218,45 +261,21 @@ int tr_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, tr_su
         snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
         return -1;
     }
-    ts_system sys;
-    if (ts_build(ir, &sys, err, errsize)) return -1;
-    double *q0 = calloc((size_t)sys.n + 1, sizeof *q0);
-    record r;
-    memset(&r, 0, sizeof r);
-    outputs o = {NULL, NULL};
-    char cerr[256];
-    integ g;
-    int rc = -1, started = 0;
-    if (!q0 || record_init(&r, &sys, a)) {
+    char **names;
+    int ncols;
+    if (tr_columns(ir, a, &names, &ncols)) {
         snprintf(err, errsize, "out of memory");
-        goto done;
+        return -1;
     }
-    integ_static_start(&sys, q0);
-    integ_settings st = integ_from_analysis(a, a->step);
-    if (integ_init(&g, &sys, &st, q0, NULL, 0.0, err, errsize)) goto done;
-    started = 1;
-    if (open_outputs(&o, cx->dir, &r, err, errsize)) goto done;
-    double t0 = now_s();
-    rc = integrate(&sys, a, &g, &r, &o, cx, err, errsize);
-    sum->wall_s = now_s() - t0;
-    long st5[5];
-    integ_stats(&g, st5);
-    sum->steps = st5[0], sum->rejected = st5[1], sum->newton_iterations = st5[2];
-    sum->max_iterations = (int)st5[3], sum->factorisations = st5[4];
-    sum->steps_per_s = sum->wall_s > 0 ? sum->steps / sum->wall_s : 0;
-    sum->t_end = integ_time(&g);
-    sum->failed = rc != 0;
-    if (close_outputs(&o, 1, cerr, sizeof cerr) && rc == 0) {
+    writer w;
+    int rc = writer_open(&w, cx->dir, names, ncols, err, errsize);
+    if (rc == 0) rc = tr_simulate(ir, a, cx->progress, write_row, &w, sum, err, errsize);
+    char cerr[256];
+    if (writer_close(&w, cerr, sizeof cerr) && rc == 0) {
         snprintf(err, errsize, "%s", cerr);
         rc = -1;
     }
-    o.csv = NULL, o.npy = NULL;
-    write_summary(cx->dir, ir, a, cx, &r, sum, rc ? err : NULL);
-done:
-    if (o.csv || o.npy) close_outputs(&o, 0, cerr, sizeof cerr);
-    if (started) integ_free(&g);
-    record_free(&r);
-    free(q0);
-    ts_free(&sys);
+    write_summary(cx->dir, ir, a, cx, names, &w, sum, rc ? err : NULL);
+    tr_columns_free(names, ncols);
     return rc;
 }

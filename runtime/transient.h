@@ -32,4 +32,13 @@ typedef struct tr_summary {
 int tr_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, tr_summary *sum,
            char *err, size_t errsize);
 
+/* The same integration for callers that keep the rows themselves (Lua):
+   fn gets each output row (t, then the probe columns); a non-zero return
+   stops the run.  Column names: tr_columns (free with tr_columns_free). */
+typedef int (*tr_row_fn)(void *ctx, const double *row, int ncols);
+int tr_columns(const ir_model *ir, const ir_analysis *a, char ***names, int *ncols);
+void tr_columns_free(char **names, int ncols);
+int tr_simulate(const ir_model *ir, const ir_analysis *a, int progress, tr_row_fn fn, void *ctx,
+                tr_summary *sum, char *err, size_t errsize);
+
 #endif
