@@ -9,8 +9,8 @@
 
 enum { MAX_MODES = 200, MAX_SPEEDS = 10001 };
 
-static const char *const analysis_kinds[] = {"modes",     "campbell", "transient",
-                                             "unbalance", "sweep",    "bifurcation"};
+static const char *const analysis_kinds[] = {"modes", "campbell",    "transient", "unbalance",
+                                             "sweep", "bifurcation", "spectrum",  "waterfall"};
 enum { NKINDS = sizeof analysis_kinds / sizeof analysis_kinds[0] };
 
 static void append_analysis(chk *c, const m_analysis *a)
@@ -107,7 +107,7 @@ void check_analysis(chk *c, const ast_stmt *s)
         else
             CHK_ERROR(c, v->loc,
                       "unknown analysis '%s' (known: modes, campbell, transient, unbalance, "
-                      "sweep, bifurcation)",
+                      "sweep, bifurcation, spectrum, waterfall)",
                       v->path[0]);
         return;
     }

@@ -13,6 +13,8 @@ enum { MAX_ELEMENTS_PER_SECTION = 1000, MAX_NODES_PER_ROTOR = 20000 };
 static m_rotor *new_rotor(chk *c, const ast_stmt *s, sym *y, int rigid)
 {
     model *m = c->m;
+    if (m->nrotors == IR_MAX_ROTORS)
+        CHK_ERROR(c, s->value->loc, "at most %d rotors are allowed in one model", IR_MAX_ROTORS);
     m->rotors = realloc(m->rotors, (size_t)(m->nrotors + 1) * sizeof *m->rotors);
     if (!m->rotors) abort();
     y->index = m->nrotors;

@@ -10,6 +10,11 @@
  *                          [method ...;] [measure rms(P), pp(P), maxforce(E),
  *                          poincare(P), spectrum(P);] }
  *   analysis bifurcation { the same; measures Poincaré points by default }
+ *   analysis spectrum    { [settle N rev; keep M rev; revolutions ROTOR;]
+ *                          [steps_per_rev N | step H;] [method ...;]
+ *                          [window flattop|hann|rect;] [fmax F;] [record P, ...;] }
+ *   analysis waterfall   { the fields of transient; [segment S; hop H;]
+ *                          [window hann|flattop|rect;] [fmax F;] }
  *
  * A probe P is a station (ROTOR.NAME or ROTOR:POSITION), a rub or a bearing.
  */
@@ -350,6 +355,60 @@ static void check_revolutions(chk *c, fieldset *fs, m_analysis *a)
     if (!spr && !st2) a->steps_per_rev = 256;
 }
 
+static const char *const window_names[] = {"rect", "hann", "flattop"};
+
+/* `window W;` and `fmax F;` of spectra. */
+static void check_window(chk *c, fieldset *fs, m_analysis *a, ir_window dflt)
+{
+    a->window = dflt;
+    field_number(fs, "fmax", "Hz", FLD_POSITIVE, &a->fmax);
+    ast_loc loc;
+    const char *w = field_name(fs, "window", 0, &loc);
+    if (!w) return;
+    for (int i = 0; i < 3; i++)
+        if (!strcmp(w, window_names[i])) {
+            a->window = (ir_window)i;
+            return;
+        }
+    const char *near = suggest(w, window_names, 3);
+    CHK_ERROR(c, loc, "unknown window '%s'%s%s%s (flattop, hann or rect)", w,
+              near ? "; did you mean '" : "", near ? near : "", near ? "'?" : "");
+}
+
+static void check_spectrum(chk *c, fieldset *fs, m_analysis *a)
+{
+    check_integrator(c, fs, a);
+    check_revolutions(c, fs, a);
+    check_window(c, fs, a, IR_WINDOW_FLATTOP);
+    check_record(c, fs, a);
+    if (a->nprobes == 0) default_probes(c, a);
+}
+
+/* A transient cut into overlapping segments, each with its spectrum. */
+static void check_waterfall(chk *c, fieldset *fs, m_analysis *a)
+{
+    check_transient(c, fs, a);
+    check_window(c, fs, a, IR_WINDOW_HANN);
+    if (!(a->duration > 0 && a->tstep > 0)) return;
+    a->segment = a->duration / 16;
+    bool seg = field_number(fs, "segment", "s", FLD_POSITIVE, &a->segment);
+    a->hop = a->segment / 4;
+    field_number(fs, "hop", "s", FLD_POSITIVE, &a->hop);
+    double dt = a->method == IR_DP54 && a->sample > 0 ? a->sample : a->tstep * a->every;
+    const ast_stmt *at = seg ? field_stmt(fs, "segment") : NULL;
+    ast_loc loc = at ? at->head_loc : fs->block->head_loc;
+    if (a->segment > a->duration)
+        CHK_ERROR(c, loc, "the segment (%g s) is longer than the run (%g s)", a->segment,
+                  a->duration);
+    else if (a->segment / dt < 16)
+        CHK_ERROR(c, loc,
+                  "a segment of %g s holds only %.0f samples; make it longer or record more often",
+                  a->segment, floor(a->segment / dt));
+    else if (a->segment / dt > 1 << 22)
+        CHK_ERROR(c, loc, "a segment of %.0f samples is too long (at most %d)",
+                  floor(a->segment / dt), 1 << 22);
+}
+
 static void check_sweep(chk *c, fieldset *fs, m_analysis *a, int bifurcation)
 {
     check_integrator(c, fs, a);
@@ -362,9 +421,10 @@ static void check_sweep(chk *c, fieldset *fs, m_analysis *a, int bifurcation)
 
 bool check_sim_analysis(chk *c, const ast_stmt *s, m_analysis *a, const char *kind)
 {
-    static const char *const kinds[] = {"transient", "unbalance", "sweep", "bifurcation"};
+    static const char *const kinds[] = {"transient",   "unbalance", "sweep",
+                                        "bifurcation", "spectrum",  "waterfall"};
     int k = -1;
-    for (int i = 0; i < 4; i++)
+    for (int i = 0; i < 6; i++)
         if (!strcmp(kind, kinds[i])) k = i;
     if (k < 0) return false;
     a->kind = (ir_analysis_kind)(IR_ANALYSIS_TRANSIENT + k);
@@ -385,8 +445,12 @@ bool check_sim_analysis(chk *c, const ast_stmt *s, m_analysis *a, const char *ki
         check_transient(c, &fs, a);
     else if (k == 1)
         check_unbalance(c, &fs, a);
-    else
+    else if (k <= 3)
         check_sweep(c, &fs, a, k == 3);
+    else if (k == 4)
+        check_spectrum(c, &fs, a);
+    else
+        check_waterfall(c, &fs, a);
     fields_end(&fs);
     return true;
 }

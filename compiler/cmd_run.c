@@ -6,9 +6,11 @@
 
 #include "../runtime/assemble.h"
 #include "../runtime/campbell.h"
+#include "../runtime/steady_spectrum.h"
 #include "../runtime/sweep.h"
 #include "../runtime/transient.h"
 #include "../runtime/unbalance.h"
+#include "../runtime/waterfall.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,7 +22,7 @@ static const char run_help[] =
     "                 [--threads N] [--resume] [--quiet]\n"
     "\n"
     "Runs the analyses the model declares ('analysis modes', 'campbell', 'transient',\n"
-    "'unbalance', 'sweep', 'bifurcation'), in file order, each into\n"
+    "'unbalance', 'sweep', 'bifurcation', 'spectrum', 'waterfall'), in file order, each into\n"
     "DIR/<analysis>/ (DIR defaults to results/<model>/; a second analysis of the\n"
     "same kind goes to <analysis>-2/).  --analysis runs one of them, by kind or by\n"
     "position (1, 2, ...).  Sweeps use N threads (default: all cores) and give the\n"
@@ -78,6 +80,32 @@ static void print_transient(const char *dir, const tr_summary *s)
     printf("\nresults: %s/transient.csv, transient.npy, transient.json\n", dir);
 }
 
+static void print_spectrum(const char *dir, const ir_model *ir, const ir_analysis *a,
+                           const ssp_result *r)
+{
+    printf("spectrum: %d revolutions of %s, %d samples, resolution %.4g Hz, in %.3g s\n",
+           r->rec.n / r->rec.per_rev, ir->rotors[a->rev_rotor].name, r->rec.n, r->df, r->wall_s);
+    for (int s = 0; s < r->nsig; s += 2) {
+        int p = r->sig_probe[s];
+        double rms, pp;
+        st_rms_pp(r->rec.x[p], r->rec.y[p], r->rec.n, &rms, &pp);
+        printf("  %-20s rms %.4g um", a->probes[p].name, rms * 1e6);
+        if (r->npeaks[s] > 0)
+            printf(", strongest x line %.4g um at %.5g Hz", r->peaks[s][0].amplitude * 1e6,
+                   r->peaks[s][0].freq_hz);
+        printf("\n");
+    }
+    printf("results: %s/spectrum.csv, orbit.csv, spectrum.json\n", dir);
+}
+
+static void print_waterfall(const char *dir, const wf_result *r)
+{
+    printf("waterfall: %d segments of %d samples (%.4g Hz resolution, up to %.5g Hz), "
+           "%ld steps in %.3g s\n",
+           r->nseg, r->seglen, r->df, (r->nbins - 1) * r->df, r->sim.steps, r->sim.wall_s);
+    printf("results: %s/waterfall.csv, waterfall.npy, tracks.csv, waterfall.json\n", dir);
+}
+
 static int run_one(const cli_opts *o, const ir_model *ir, int k, const char *dir)
 {
     const ir_analysis *a = &ir->analyses[k];
@@ -112,6 +140,22 @@ static int run_one(const cli_opts *o, const ir_model *ir, int k, const char *dir
         }
         if (!o->quiet) sw_print(ir, a, &s, dir);
         return 0;
+    }
+    case IR_ANALYSIS_SPECTRUM: {
+        ssp_result r;
+        int rc = ssp_run(ir, a, &cx, &r, err, sizeof err);
+        if (rc) fprintf(stderr, "whirl run: spectrum: %s\n", err);
+        if (!rc && !o->quiet) print_spectrum(dir, ir, a, &r);
+        ssp_result_free(&r);
+        return rc ? EXIT_RUN_ERROR : 0;
+    }
+    case IR_ANALYSIS_WATERFALL: {
+        wf_result r;
+        int rc = wf_run(ir, a, &cx, &r, err, sizeof err);
+        if (rc) fprintf(stderr, "whirl run: waterfall: %s\n", err);
+        if (!rc && !o->quiet) print_waterfall(dir, &r);
+        wf_result_free(&r);
+        return rc ? EXIT_RUN_ERROR : 0;
     }
     }
     return 0;

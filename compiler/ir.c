@@ -124,9 +124,14 @@ const char *ir_method_name(ir_method m)
 
 const char *ir_analysis_name(ir_analysis_kind k)
 {
-    static const char *const names[] = {"modes",     "campbell", "transient",
-                                        "unbalance", "sweep",    "bifurcation"};
-    return k <= IR_ANALYSIS_BIFURCATION ? names[k] : "?";
+    static const char *const names[] = {"modes", "campbell",    "transient", "unbalance",
+                                        "sweep", "bifurcation", "spectrum",  "waterfall"};
+    return k <= IR_ANALYSIS_WATERFALL ? names[k] : "?";
+}
+
+const char *ir_window_name(ir_window w)
+{
+    return w == IR_WINDOW_RECT ? "rect" : w == IR_WINDOW_HANN ? "hann" : "flattop";
 }
 
 /* Speed, acceleration and angle of an independent rotor's law at t.  The

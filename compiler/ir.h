@@ -182,8 +182,15 @@ typedef enum ir_analysis_kind {
     IR_ANALYSIS_TRANSIENT,
     IR_ANALYSIS_UNBALANCE,
     IR_ANALYSIS_SWEEP,
-    IR_ANALYSIS_BIFURCATION
+    IR_ANALYSIS_BIFURCATION,
+    IR_ANALYSIS_SPECTRUM, /* steady-state orbits and spectra */
+    IR_ANALYSIS_WATERFALL /* short-time spectra along a transient (run-up) */
 } ir_analysis_kind;
+
+enum { IR_MAX_ROTORS = 64 }; /* rotors in one model */
+
+/* Spectral windows (runtime/spectrum.h). */
+typedef enum ir_window { IR_WINDOW_RECT, IR_WINDOW_HANN, IR_WINDOW_FLATTOP } ir_window;
 
 typedef struct ir_analysis {
     ir_analysis_kind kind;
@@ -213,6 +220,10 @@ typedef struct ir_analysis {
     int steps_per_rev; /* fixed-step methods in sweeps */
     ir_measure *measures;
     int nmeasures;
+    /* spectra */
+    ir_window window;
+    double segment, hop; /* waterfall: window length and advance, s */
+    double fmax;         /* highest frequency written, Hz (0: Nyquist) */
 } ir_analysis;
 
 typedef struct ir_model {
@@ -276,6 +287,7 @@ void ir_speeds_at(const ir_model *m, double t, double *speed, double *accel, dou
 
 const char *ir_method_name(ir_method m);
 const char *ir_analysis_name(ir_analysis_kind k);
+const char *ir_window_name(ir_window w);
 
 /* Write the model as JSON. */
 void ir_write_json(const ir_model *m, FILE *out);

@@ -252,10 +252,21 @@ static void write_probes(jw *w, const ir_model *m, const ir_analysis *a)
     jw_end(w);
 }
 
+static void write_spectral(jw *w, const ir_analysis *a)
+{
+    jw_string(w, "window", ir_window_name(a->window));
+    if (a->fmax > 0) jw_number(w, "fmax_hz", a->fmax);
+    if (a->kind == IR_ANALYSIS_WATERFALL) {
+        jw_number(w, "segment_s", a->segment);
+        jw_number(w, "hop_s", a->hop);
+    }
+}
+
 static void write_time_settings(jw *w, const ir_analysis *a)
 {
+    int timed = a->kind == IR_ANALYSIS_TRANSIENT || a->kind == IR_ANALYSIS_WATERFALL;
     jw_string(w, "method", ir_method_name(a->method));
-    if (a->kind == IR_ANALYSIS_TRANSIENT) jw_number(w, "duration_s", a->duration);
+    if (timed) jw_number(w, "duration_s", a->duration);
     if (a->step > 0) jw_number(w, "step_s", a->step);
     if (a->method == IR_NEWMARK) {
         jw_number(w, "beta", a->beta);
@@ -265,18 +276,21 @@ static void write_time_settings(jw *w, const ir_analysis *a)
         jw_number(w, "rtol", a->rtol);
         jw_number(w, "atol_m", a->atol);
     }
-    if (a->kind != IR_ANALYSIS_TRANSIENT) {
-        jw_string(w, "vary", a->vary);
-        jw_number(w, "vary_from", a->vary_from);
-        jw_number(w, "vary_to", a->vary_to);
-        jw_number(w, "vary_step", a->vary_step);
-        jw_int(w, "points", a->vary_count);
+    if (timed) {
+        jw_int(w, "every", a->every);
+    } else {
+        if (a->vary) {
+            jw_string(w, "vary", a->vary);
+            jw_number(w, "vary_from", a->vary_from);
+            jw_number(w, "vary_to", a->vary_to);
+            jw_number(w, "vary_step", a->vary_step);
+            jw_int(w, "points", a->vary_count);
+        }
         jw_number(w, "settle_rev", a->settle_rev);
         jw_number(w, "keep_rev", a->keep_rev);
         if (a->steps_per_rev) jw_int(w, "steps_per_rev", a->steps_per_rev);
-    } else {
-        jw_int(w, "every", a->every);
     }
+    if (a->kind >= IR_ANALYSIS_SPECTRUM) write_spectral(w, a);
 }
 
 static void write_analyses(jw *w, const ir_model *m)

@@ -335,6 +335,10 @@ static void lower_analyses(const model *m, ir_model *ir)
         ia->keep_rev = a->keep_rev;
         ia->rev_rotor = a->rev_rotor >= 0 ? a->rev_rotor : ia->reference;
         ia->steps_per_rev = a->steps_per_rev;
+        ia->window = a->window;
+        ia->segment = a->segment;
+        ia->hop = a->hop;
+        ia->fmax = a->fmax;
         lower_probes(ir, a, ia);
     }
 }

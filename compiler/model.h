@@ -124,6 +124,9 @@ typedef struct m_analysis {
     int rev_rotor, steps_per_rev;
     ir_measure *measures; /* owned */
     int nmeasures;
+    /* spectra */
+    ir_window window;
+    double segment, hop, fmax;
 } m_analysis;
 
 typedef struct model {

@@ -48,8 +48,8 @@ unit_dim dim_div(unit_dim a, unit_dim b);
 unit_dim dim_pow(unit_dim a, int p);
 bool dim_is_none(unit_dim a);          /* dimensionless, angle ignored */
 bool dim_same(unit_dim a, unit_dim b); /* equal, angle ignored */
-bool dim_halvable(unit_dim a);              /* all exponents even (for sqrt) */
-bool dim_in_range(unit_dim a);              /* no exponent beyond UNITS_MAX_POWER */
+bool dim_halvable(unit_dim a);         /* all exponents even (for sqrt) */
+bool dim_in_range(unit_dim a);         /* no exponent beyond UNITS_MAX_POWER */
 
 /* Largest power of a base unit a value may carry (m^24 is already absurd). */
 #define UNITS_MAX_POWER 24

@@ -23,9 +23,10 @@ int probe_ncols(const ir_model *ir, const ir_probe *p)
 
 void probe_col_name(const ir_model *ir, const ir_probe *p, int k, char *buf, size_t size)
 {
-    const char *col = p->kind == IR_PROBE_STATION   ? station_cols[k]
-                      : p->kind == IR_PROBE_BEARING ? bearing_cols[k]
-                                                    : nl_kind_of(ir->nl[p->index].kind)->out_names[k];
+    const char *col = p->kind == IR_PROBE_STATION ? station_cols[k]
+                      : p->kind == IR_PROBE_BEARING
+                          ? bearing_cols[k]
+                          : nl_kind_of(ir->nl[p->index].kind)->out_names[k];
     snprintf(buf, size, "%s.%s", p->name, col);
 }
 

@@ -117,6 +117,11 @@ int sp_plan_bins(const sp_plan *p)
     return p->nbins;
 }
 
+const double *sp_plan_window(const sp_plan *p)
+{
+    return p->w;
+}
+
 double sp_plan_gain(const sp_plan *p)
 {
     return p->gain;

@@ -44,6 +44,8 @@ int sp_plan_length(const sp_plan *p);
 int sp_plan_bins(const sp_plan *p);
 /* The window's coherent gain Σw/n. */
 double sp_plan_gain(const sp_plan *p);
+/* The window's n values. */
+const double *sp_plan_window(const sp_plan *p);
 
 /* Frequency of bin k of an n-point transform sampled every dt seconds. */
 double sp_bin_hz(int k, int n, double dt);

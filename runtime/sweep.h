@@ -9,8 +9,9 @@
  *   maxforce(E)  the largest force of a rub (F_n) or a bearing (|f|)
  *   poincare(P)  the points once per revolution, and the motion's class
  *                (runtime/classify.h)
- *   spectrum(P)  Hann-windowed amplitude spectra of x and y; the peak is
- *                reported and the spectra written per point
+ *   spectrum(P)  the strongest line of the Hann-windowed amplitude spectra
+ *                of x and y: frequency and amplitude (the whole spectra of
+ *                a steady state: the `spectrum` analysis)
  *
  * Points run on worker threads; each point's numbers depend only on its
  * value, and results are written in point order as they complete, so a
@@ -18,7 +19,7 @@
  * run can be resumed from its last complete point.
  *
  * Files (docs/results.md): sweep.csv, poincare.csv (bifurcation.csv for a
- * bifurcation), spectra/point-NNNNN.csv, sweep.json; while running, the
+ * bifurcation), sweep.json; while running, the
  * tables are *.partial and are renamed when the sweep completes.
  */
 #ifndef WHIRL_SWEEP_H

@@ -194,8 +194,8 @@ static int writer_close(writer *w, char *err, size_t errsize)
 }
 
 static void write_summary(const char *dir, const ir_model *ir, const ir_analysis *a,
-                          const an_context *cx, char **names, const writer *wr,
-                          const tr_summary *s, const char *failure)
+                          const an_context *cx, char **names, const writer *wr, const tr_summary *s,
+                          const char *failure)
 {
     char *path = path_join(dir, "transient.json");
     outfile f;

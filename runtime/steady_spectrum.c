@@ -1,0 +1,308 @@
+/*
+ * steady_spectrum.c — steady-state orbits and spectra (steady_spectrum.h).
+ */
+#include "steady_spectrum.h"
+
+#include "io/json.h"
+#include "io/outfile.h"
+#include "io/runinfo.h"
+#include "io/table.h"
+#include "probe.h"
+#include "spectrum.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* The largest local maxima of amp[1..n−1], largest first; lines below
+   1e-6 of the largest are noise and left out. */
+static int find_peaks(const double *amp, int n, double df, ssp_line *out)
+{
+    int np = 0;
+    double top = 0;
+    for (int k = 1; k < n; k++) top = fmax(top, amp[k]);
+    for (int k = 1; k < n; k++) {
+        double left = amp[k - 1], right = k + 1 < n ? amp[k + 1] : 0;
+        if (!(amp[k] > left && amp[k] >= right && amp[k] > 1e-6 * top)) continue;
+        int at = np < SSP_PEAKS ? np++ : SSP_PEAKS;
+        if (at == SSP_PEAKS && amp[k] <= out[SSP_PEAKS - 1].amplitude) continue;
+        if (at == SSP_PEAKS) at = SSP_PEAKS - 1;
+        while (at > 0 && out[at - 1].amplitude < amp[k]) {
+            out[at] = out[at - 1];
+            at--;
+        }
+        out[at].freq_hz = k * df;
+        out[at].amplitude = amp[k];
+    }
+    return np;
+}
+
+static int alloc_signals(ssp_result *r, const ir_analysis *a, int nb)
+{
+    r->nsig = 0;
+    for (int p = 0; p < a->nprobes; p++)
+        if (a->probes[p].kind == IR_PROBE_STATION) r->nsig += 2;
+    int n = r->nsig + 1;
+    r->sig_probe = calloc((size_t)n, sizeof *r->sig_probe);
+    r->amp = calloc((size_t)n, sizeof *r->amp);
+    r->peaks = calloc((size_t)n, sizeof *r->peaks);
+    r->npeaks = calloc((size_t)n, sizeof *r->npeaks);
+    if (!r->sig_probe || !r->amp || !r->peaks || !r->npeaks) return -1;
+    for (int p = 0, s = 0; p < a->nprobes; p++) {
+        if (a->probes[p].kind != IR_PROBE_STATION) continue;
+        for (int c = 0; c < 2; c++, s++) {
+            r->sig_probe[s] = p;
+            if (!(r->amp[s] = malloc((size_t)nb * sizeof **r->amp))) return -1;
+        }
+    }
+    return 0;
+}
+
+int ssp_compute(const ir_model *ir, const ir_analysis *a, ssp_result *r, char *err, size_t errsize)
+{
+    memset(r, 0, sizeof *r);
+    double t0 = now_s();
+    unsigned char *want = malloc((size_t)a->nprobes + 1);
+    if (!want) return -1;
+    memset(want, 1, (size_t)a->nprobes + 1);
+    int rc = st_run(ir, a, want, &r->rec, err, errsize);
+    free(want);
+    if (rc) return -1;
+    int n = r->rec.n, nb = n / 2 + 1;
+    r->df = 1.0 / (n * r->rec.dt);
+    r->nbins = a->fmax > 0 ? (int)fmin(nb, floor(a->fmax / r->df + 1e-9) + 1) : nb;
+    sp_plan *plan = sp_plan_create(n, (sp_window)a->window, err, errsize);
+    if (!plan) return -1;
+    if (alloc_signals(r, a, nb)) {
+        sp_plan_free(plan);
+        snprintf(err, errsize, "out of memory for %d spectra", r->nsig);
+        return -1;
+    }
+    for (int s = 0; s < r->nsig; s++) {
+        int p = r->sig_probe[s];
+        sp_amplitude(plan, s % 2 ? r->rec.y[p] : r->rec.x[p], r->amp[s]);
+        r->npeaks[s] = find_peaks(r->amp[s], r->nbins, r->df, r->peaks[s]);
+    }
+    sp_plan_free(plan);
+    r->wall_s = now_s() - t0;
+    return 0;
+}
+
+void ssp_result_free(ssp_result *r)
+{
+    for (int s = 0; r->amp && s < r->nsig; s++) free(r->amp[s]);
+    free(r->amp), free(r->sig_probe), free(r->peaks), free(r->npeaks);
+    st_record_free(&r->rec);
+    memset(r, 0, sizeof *r);
+}
+
+/* --- files ----------------------------------------------------------------- */
+
+/* Column names: a leading block, then "<probe>.x", "<probe>.y" per signal. */
+static char **signal_names(const ir_analysis *a, const ssp_result *r, int lead, int *ncols)
+{
+    int n = lead + r->nsig;
+    char **nm = calloc((size_t)n, sizeof *nm);
+    if (!nm) return NULL;
+    for (int s = 0; s < r->nsig; s++) {
+        char buf[PROBE_NAME + 4];
+        snprintf(buf, sizeof buf, "%s.%c", a->probes[r->sig_probe[s]].name, s % 2 ? 'y' : 'x');
+        nm[lead + s] = strdup(buf);
+    }
+    *ncols = n;
+    return nm;
+}
+
+static void names_free(char **nm, int n)
+{
+    for (int i = 0; nm && i < n; i++) free(nm[i]);
+    free(nm);
+}
+
+static int write_table(const char *dir, const char *file, char **names, int ncols, int nrows,
+                       void (*row)(const ssp_result *, const ir_model *, int, double *),
+                       const ssp_result *r, const ir_model *ir, char *err, size_t errsize)
+{
+    for (int i = 0; i < ncols; i++)
+        if (!names[i]) {
+            snprintf(err, errsize, "out of memory");
+            return -1;
+        }
+    char *path = path_join(dir, file);
+    double *v = malloc((size_t)ncols * sizeof *v);
+    tab_writer *t =
+        path && v ? tab_open(path, ncols, (const char *const *)names, err, errsize) : NULL;
+    int ok = t != NULL;
+    for (int i = 0; ok && i < nrows; i++) {
+        row(r, ir, i, v);
+        ok = tab_row(t, v) == 0;
+    }
+    int rc = t ? tab_close(t, ok, err, errsize) : -1;
+    if (!path || !v) snprintf(err, errsize, "out of memory");
+    free(path);
+    free(v);
+    return ok && rc == 0 ? 0 : -1;
+}
+
+static void orbit_row(const ssp_result *r, const ir_model *ir, int i, double *v)
+{
+    (void)ir;
+    v[0] = r->rec.t_first + i * r->rec.dt;
+    for (int s = 0; s < r->nsig; s++) {
+        int p = r->sig_probe[s];
+        v[1 + s] = s % 2 ? r->rec.y[p][i] : r->rec.x[p][i];
+    }
+}
+
+/* Rotors that turn, for the order columns. */
+static int turning(const ir_model *ir, double *speed, int *which)
+{
+    int n = 0;
+    for (int k = 0; k < ir->nrotors; k++)
+        if (ir->rotors[k].speed != 0) {
+            which[n] = k;
+            speed[n++] = fabs(ir->rotors[k].speed) / (2 * M_PI); /* Hz */
+        }
+    return n;
+}
+
+static void spectrum_row(const ssp_result *r, const ir_model *ir, int k, double *v)
+{
+    double f = k * r->df, hz[IR_MAX_ROTORS];
+    int which[IR_MAX_ROTORS], nt = turning(ir, hz, which);
+    v[0] = f;
+    for (int j = 0; j < nt; j++) v[1 + j] = f / hz[j];
+    for (int s = 0; s < r->nsig; s++) v[1 + nt + s] = r->amp[s][k];
+}
+
+static int write_tables(const char *dir, const ir_model *ir, const ir_analysis *a,
+                        const ssp_result *r, char *err, size_t errsize)
+{
+    int ncols, nt, which[IR_MAX_ROTORS];
+    double hz[IR_MAX_ROTORS];
+    char **nm = signal_names(a, r, 1, &ncols);
+    if (!nm) return -1;
+    nm[0] = strdup("t");
+    int rc = write_table(dir, "orbit.csv", nm, ncols, r->rec.n, orbit_row, r, ir, err, errsize);
+    names_free(nm, ncols);
+    if (rc) return -1;
+    nt = turning(ir, hz, which);
+    if (!(nm = signal_names(a, r, 1 + nt, &ncols))) return -1;
+    nm[0] = strdup("f_Hz");
+    for (int j = 0; j < nt; j++) {
+        char buf[128];
+        snprintf(buf, sizeof buf, "order_%s", ir->rotors[which[j]].name);
+        nm[1 + j] = strdup(buf);
+    }
+    rc = write_table(dir, "spectrum.csv", nm, ncols, r->nbins, spectrum_row, r, ir, err, errsize);
+    names_free(nm, ncols);
+    return rc;
+}
+
+static void write_lines(jw *w, const ir_model *ir, const ssp_result *r, int s)
+{
+    double hz[IR_MAX_ROTORS];
+    int which[IR_MAX_ROTORS], nt = turning(ir, hz, which);
+    jw_array(w, "lines");
+    for (int i = 0; i < r->npeaks[s]; i++) {
+        jw_object(w, NULL);
+        jw_number(w, "freq_hz", r->peaks[s][i].freq_hz);
+        jw_number(w, "amplitude_m", r->peaks[s][i].amplitude);
+        jw_object(w, "order");
+        for (int j = 0; j < nt; j++)
+            jw_number(w, ir->rotors[which[j]].name, r->peaks[s][i].freq_hz / hz[j]);
+        jw_end(w);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void write_stations(jw *w, const ir_model *ir, const ir_analysis *a, const ssp_result *r)
+{
+    jw_array(w, "stations");
+    for (int s = 0; s < r->nsig; s += 2) {
+        int p = r->sig_probe[s];
+        const double *x = r->rec.x[p], *y = r->rec.y[p];
+        double rms, pp, rmax = 0;
+        st_rms_pp(x, y, r->rec.n, &rms, &pp);
+        for (int i = 0; i < r->rec.n; i++) rmax = fmax(rmax, hypot(x[i], y[i]));
+        jw_object(w, NULL);
+        jw_string(w, "name", a->probes[p].name);
+        jw_number(w, "rms_m", rms);
+        jw_number(w, "pp_m", pp);
+        jw_number(w, "max_radius_m", rmax);
+        for (int c = 0; c < 2; c++) {
+            jw_object(w, c ? "y" : "x");
+            write_lines(w, ir, r, s + c);
+            jw_end(w);
+        }
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static int write_summary(const char *dir, const ir_model *ir, const ir_analysis *a,
+                         const an_context *cx, const ssp_result *r)
+{
+    char *path = path_join(dir, "spectrum.json");
+    outfile f;
+    if (!path || outfile_open(&f, path) != 0) {
+        free(path);
+        return -1;
+    }
+    run_meta m;
+    run_meta_init(&m, "spectrum", cx->argc, cx->argv);
+    m.model_path = cx->model_path;
+    m.model_hash = ir->hash;
+    m.solver = ir_method_name(a->method);
+    run_meta_number(&m, "step", r->rec.dt, "s");
+    run_meta_number(&m, "settle", floor(a->settle_rev + 0.5), "rev");
+    run_meta_number(&m, "keep", floor(a->keep_rev + 1e-9), "rev");
+    run_meta_text(&m, "window", ir_window_name(a->window));
+    m.duration_s = r->wall_s;
+    jw w;
+    jw_init(&w, f.f);
+    jw_object(&w, NULL);
+    run_meta_write(&w, &m);
+    jw_string(&w, "revolutions_of", ir->rotors[a->rev_rotor].name);
+    jw_int(&w, "samples", r->rec.n);
+    jw_int(&w, "samples_per_rev", r->rec.per_rev);
+    jw_number(&w, "resolution_hz", r->df);
+    jw_int(&w, "bins", r->nbins);
+    jw_int(&w, "steps", r->rec.steps);
+    jw_object(&w, "speeds_rpm");
+    for (int k = 0; k < ir->nrotors; k++)
+        jw_number(&w, ir->rotors[k].name, ir->rotors[k].speed * 30 / M_PI);
+    jw_end(&w);
+    write_stations(&w, ir, a, r);
+    jw_end(&w);
+    jw_finish(&w);
+    int rc = outfile_close(&f, 1);
+    free(path);
+    return rc;
+}
+
+int ssp_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, ssp_result *r,
+            char *err, size_t errsize)
+{
+    if (make_dirs(cx->dir) != 0) {
+        snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
+        return -1;
+    }
+    if (ssp_compute(ir, a, r, err, errsize)) return -1;
+    if (write_tables(cx->dir, ir, a, r, err, errsize)) return -1;
+    if (write_summary(cx->dir, ir, a, cx, r)) {
+        snprintf(err, errsize, "cannot write %s/spectrum.json", cx->dir);
+        return -1;
+    }
+    return 0;
+}

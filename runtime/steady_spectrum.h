@@ -1,0 +1,55 @@
+/*
+ * steady_spectrum.h — the `spectrum` analysis: the steady-state orbits of the
+ * recorded stations and their amplitude spectra, with the frequency axis
+ * also in orders of every rotor's speed.
+ *
+ * The record is steady.h's: settle N revolutions of the counting rotor, keep
+ * M, sampled per_rev times a revolution.  The spectrum of M whole
+ * revolutions puts order k of that rotor on bin k·M exactly; with the
+ * default flat-top window a line reads its amplitude within 0.11% wherever
+ * it falls (spectrum.h).
+ *
+ * Files (docs/results.md):
+ *   orbit.csv      t, then x and y of every station over the kept revolutions
+ *   spectrum.csv   f_Hz, order_<ROTOR> per turning rotor, then the amplitude
+ *                  of x and y of every station (m, peak)
+ *   spectrum.json  metadata, settings, and per signal its largest lines
+ *                  (frequency, orders, amplitude) and orbit measures
+ */
+#ifndef WHIRL_STEADY_SPECTRUM_H
+#define WHIRL_STEADY_SPECTRUM_H
+
+#include "../compiler/ir.h"
+#include "analysis.h"
+#include "steady.h"
+
+#include <stddef.h>
+
+enum { SSP_PEAKS = 5 };
+
+typedef struct ssp_line {
+    double freq_hz, amplitude;
+} ssp_line;
+
+typedef struct ssp_result {
+    st_record rec;  /* the orbits */
+    int nbins;      /* bins written (up to fmax) */
+    double df;      /* bin spacing, Hz */
+    int nsig;       /* 2 per station probe: x, y */
+    int *sig_probe; /* per signal: its probe */
+    double **amp;   /* per signal: nbins amplitudes (m) */
+    ssp_line (*peaks)[SSP_PEAKS];
+    int *npeaks;
+    double wall_s;
+} ssp_result;
+
+/* Compute the record and its spectra.  0, or −1 with a message; free r
+   with ssp_result_free either way. */
+int ssp_compute(const ir_model *ir, const ir_analysis *a, ssp_result *r, char *err, size_t errsize);
+void ssp_result_free(ssp_result *r);
+
+/* Compute and write the results folder.  0, or −1 with a message. */
+int ssp_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, ssp_result *r,
+            char *err, size_t errsize);
+
+#endif

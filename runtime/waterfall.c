@@ -1,0 +1,385 @@
+/*
+ * waterfall.c — short-time spectra along a transient (waterfall.h).
+ */
+#include "waterfall.h"
+
+#include "io/json.h"
+#include "io/npy.h"
+#include "io/outfile.h"
+#include "io/runinfo.h"
+#include "io/table.h"
+#include "probe.h"
+#include "spectrum.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { DEFAULT_ORDERS = 8 }; /* default fmax: this many orders of the fastest rotor */
+
+/* The station signals of every output row, kept in memory. */
+typedef struct collector {
+    int nsig;
+    int *col;    /* per signal: its column in a row */
+    double **x;  /* per signal: samples */
+    long n, cap; /* samples kept, room */
+} collector;
+
+static int collect_row(void *ctx, const double *row, int ncols)
+{
+    collector *c = ctx;
+    (void)ncols;
+    if (c->n >= c->cap) return 1; /* sized for the run: cannot happen */
+    for (int s = 0; s < c->nsig; s++) c->x[s][c->n] = row[c->col[s]];
+    c->n++;
+    return 0;
+}
+
+static double output_interval(const ir_analysis *a)
+{
+    if (a->method == IR_DP54) return a->sample > 0 ? a->sample : a->step;
+    return a->step * (a->every > 0 ? a->every : 1);
+}
+
+static int collector_init(collector *c, wf_result *r, const ir_model *ir, const ir_analysis *a)
+{
+    memset(c, 0, sizeof *c);
+    int nsig = 0;
+    for (int p = 0; p < a->nprobes; p++)
+        if (a->probes[p].kind == IR_PROBE_STATION) nsig += 2;
+    c->nsig = r->nsig = nsig;
+    c->cap = (long)floor(a->duration / output_interval(a) + 1e-9) + 2;
+    c->col = calloc((size_t)nsig + 1, sizeof *c->col);
+    c->x = calloc((size_t)nsig + 1, sizeof *c->x);
+    r->sig_probe = calloc((size_t)nsig + 1, sizeof *r->sig_probe);
+    if (!c->col || !c->x || !r->sig_probe) return -1;
+    for (int p = 0, col = 1, s = 0; p < a->nprobes; p++) {
+        if (a->probes[p].kind == IR_PROBE_STATION)
+            for (int k = 0; k < 2; k++, s++) {
+                c->col[s] = col + k;
+                r->sig_probe[s] = p;
+                if (!(c->x[s] = malloc((size_t)c->cap * sizeof **c->x))) return -1;
+            }
+        col += probe_ncols(ir, &a->probes[p]);
+    }
+    return 0;
+}
+
+/* Segment times, speeds and the bins to keep. */
+static int plan_segments(wf_result *r, const ir_model *ir, const ir_analysis *a, long nsamples)
+{
+    r->dt = output_interval(a);
+    r->seglen = (int)floor(a->segment / r->dt + 0.5);
+    r->hop = (int)fmax(1, floor(a->hop / r->dt + 0.5));
+    if (r->seglen < 16 || nsamples < r->seglen) return -1;
+    r->nseg = (int)((nsamples - r->seglen) / r->hop) + 1;
+    r->stride = r->seglen / 2 + 1;
+    r->df = 1.0 / (r->seglen * r->dt);
+    r->t_mid = malloc((size_t)r->nseg * sizeof *r->t_mid);
+    r->speed = malloc((size_t)r->nseg * (size_t)ir->nrotors * sizeof *r->speed);
+    double *acc = malloc((size_t)ir->nrotors * sizeof *acc),
+           *ang = malloc((size_t)ir->nrotors * sizeof *ang);
+    int ok = r->t_mid && r->speed && acc && ang;
+    double fastest = 0;
+    for (int g = 0; ok && g < r->nseg; g++) {
+        r->t_mid[g] = ((double)g * r->hop + 0.5 * (r->seglen - 1)) * r->dt;
+        double *w = r->speed + (size_t)g * (size_t)ir->nrotors;
+        ir_speeds_at(ir, r->t_mid[g], w, acc, ang);
+        for (int k = 0; k < ir->nrotors; k++) fastest = fmax(fastest, fabs(w[k]) / (2 * M_PI));
+    }
+    free(acc), free(ang);
+    if (!ok) return -2;
+    r->fmax = a->fmax > 0 ? a->fmax : fastest > 0 ? DEFAULT_ORDERS * fastest : 0.5 / r->dt;
+    r->nbins = (int)fmin(r->stride, floor(r->fmax / r->df + 1e-9) + 1);
+    return 0;
+}
+
+/* The angle of every rotor at every sample, from the speed laws. */
+static int rotor_angles(wf_result *r, const ir_model *ir)
+{
+    int nr = ir->nrotors;
+    r->theta = calloc((size_t)nr, sizeof *r->theta);
+    double *w = malloc((size_t)nr * sizeof *w), *acc = malloc((size_t)nr * sizeof *acc),
+           *ang = malloc((size_t)nr * sizeof *ang);
+    int ok = r->theta && w && acc && ang;
+    for (int k = 0; ok && k < nr; k++)
+        ok = (r->theta[k] = malloc((size_t)r->nsamples * sizeof **r->theta)) != NULL;
+    for (long i = 0; ok && i < r->nsamples; i++) {
+        ir_speeds_at(ir, i * r->dt, w, acc, ang);
+        for (int k = 0; k < nr; k++) r->theta[k][i] = ang[k];
+    }
+    free(w), free(acc), free(ang);
+    return ok ? 0 : -1;
+}
+
+static int spectra(wf_result *r, const ir_analysis *a, char *err, size_t errsize)
+{
+    sp_plan *plan = sp_plan_create(r->seglen, (sp_window)a->window, err, errsize);
+    if (!plan) return -1;
+    r->win = malloc((size_t)r->seglen * sizeof *r->win);
+    r->amp = calloc((size_t)r->nsig + 1, sizeof *r->amp);
+    int ok = r->win && r->amp;
+    if (ok) memcpy(r->win, sp_plan_window(plan), (size_t)r->seglen * sizeof *r->win);
+    for (int s = 0; ok && s < r->nsig; s++) {
+        r->amp[s] = malloc((size_t)r->nseg * (size_t)r->stride * sizeof **r->amp);
+        if (!(ok = r->amp[s] != NULL)) break;
+        sp_waterfall(plan, r->x[s], (int)r->nsamples, r->hop, r->amp[s], r->nseg);
+    }
+    sp_plan_free(plan);
+    if (!ok) snprintf(err, errsize, "out of memory for the spectra");
+    return ok ? 0 : -1;
+}
+
+int wf_compute(const ir_model *ir, const ir_analysis *a, int progress, wf_result *r, char *err,
+               size_t errsize)
+{
+    memset(r, 0, sizeof *r);
+    collector c;
+    int rc = collector_init(&c, r, ir, a);
+    r->x = c.x; /* the result owns the signals from here */
+    r->nir = ir->nrotors;
+    if (rc) {
+        snprintf(err, errsize, "out of memory keeping the signals");
+        free(c.col);
+        return -1;
+    }
+    rc = tr_simulate(ir, a, progress, collect_row, &c, &r->sim, err, errsize);
+    free(c.col);
+    r->nsamples = c.n;
+    if (rc) return -1;
+    int pl = plan_segments(r, ir, a, c.n);
+    if (pl == -1)
+        snprintf(err, errsize, "the run gave %ld samples, too few for a segment of %g s", c.n,
+                 a->segment);
+    else if (pl == -2 || rotor_angles(r, ir))
+        snprintf(err, errsize, "out of memory");
+    else
+        return spectra(r, a, err, errsize);
+    return -1;
+}
+
+void wf_result_free(wf_result *r)
+{
+    for (int s = 0; r->amp && s < r->nsig; s++) free(r->amp[s]);
+    for (int s = 0; r->x && s < r->nsig; s++) free(r->x[s]);
+    for (int k = 0; r->theta && k < r->nir; k++) free(r->theta[k]);
+    free(r->amp), free(r->x), free(r->theta), free(r->win);
+    free(r->sig_probe), free(r->t_mid), free(r->speed);
+    memset(r, 0, sizeof *r);
+}
+
+double wf_order_amplitude(const wf_result *r, int s, int g, int k, double order)
+{
+    long i0 = (long)g * r->hop;
+    int n = r->seglen;
+    const double *x = r->x[s] + i0, *th = r->theta[k] + i0, *w = r->win;
+    double cycles = fabs(order * (th[n - 1] - th[0])) / (2 * M_PI);
+    if (!(cycles >= 2)) return NAN;
+    double mean = 0, re = 0, im = 0, sw = 0;
+    for (int i = 0; i < n; i++) mean += x[i];
+    mean /= n;
+    for (int i = 0; i < n; i++) {
+        double phase = order * th[i];
+        re += w[i] * (x[i] - mean) * cos(phase);
+        im -= w[i] * (x[i] - mean) * sin(phase);
+        sw += w[i];
+    }
+    return 2 * hypot(re, im) / sw;
+}
+
+/* --- files ----------------------------------------------------------------- */
+
+/* Names: t_s, <ROTOR>_rpm per rotor, then `tail`. */
+typedef struct names {
+    char **v;
+    int n;
+} names;
+
+static int names_add(names *nm, const char *s)
+{
+    char **v = realloc(nm->v, (size_t)(nm->n + 1) * sizeof *v);
+    if (!v) return -1;
+    nm->v = v;
+    return (nm->v[nm->n++] = strdup(s)) ? 0 : -1;
+}
+
+static void names_free(names *nm)
+{
+    for (int i = 0; i < nm->n; i++) free(nm->v[i]);
+    free(nm->v);
+}
+
+static int names_lead(names *nm, const ir_model *ir)
+{
+    int rc = names_add(nm, "t_s");
+    for (int k = 0; k < ir->nrotors; k++) {
+        char buf[128];
+        snprintf(buf, sizeof buf, "%s_rpm", ir->rotors[k].name);
+        rc |= names_add(nm, buf);
+    }
+    return rc;
+}
+
+static void signal_name(const ir_analysis *a, const wf_result *r, int s, char *buf, size_t n)
+{
+    snprintf(buf, n, "%s.%c", a->probes[r->sig_probe[s]].name, s % 2 ? 'y' : 'x');
+}
+
+static int lead_values(const wf_result *r, const ir_model *ir, int g, double *v)
+{
+    v[0] = r->t_mid[g];
+    for (int k = 0; k < ir->nrotors; k++)
+        v[1 + k] = r->speed[(size_t)g * (size_t)ir->nrotors + (size_t)k] * 30 / M_PI;
+    return 1 + ir->nrotors;
+}
+
+static int write_waterfall(const char *dir, const ir_model *ir, const ir_analysis *a,
+                           const wf_result *r, char *err, size_t errsize)
+{
+    names nm = {0};
+    int rc = names_lead(&nm, ir) | names_add(&nm, "f_Hz");
+    char buf[PROBE_NAME + 64];
+    snprintf(buf, sizeof buf, "order_%s", ir->rotors[a->reference].name);
+    rc |= names_add(&nm, buf);
+    for (int s = 0; s < r->nsig; s++) {
+        signal_name(a, r, s, buf, sizeof buf);
+        rc |= names_add(&nm, buf);
+    }
+    char *csv = path_join(dir, "waterfall.csv"), *npy = path_join(dir, "waterfall.npy");
+    double *v = malloc((size_t)nm.n * sizeof *v);
+    tab_writer *t =
+        !rc && csv && v ? tab_open(csv, nm.n, (const char *const *)nm.v, err, errsize) : NULL;
+    npy_stream *ns = t && npy ? npy_stream_open(npy, nm.n, err, errsize) : NULL;
+    int ok = t && ns;
+    for (int g = 0; ok && g < r->nseg; g++) {
+        int c = lead_values(r, ir, g, v);
+        double fref = fabs(v[1 + a->reference]) / 60;
+        for (int b = 0; ok && b < r->nbins; b++) {
+            v[c] = b * r->df;
+            v[c + 1] = fref > 0 ? v[c] / fref : NAN;
+            for (int s = 0; s < r->nsig; s++)
+                v[c + 2 + s] = r->amp[s][(size_t)g * (size_t)r->stride + (size_t)b];
+            ok = tab_row(t, v) == 0 && npy_stream_rows(ns, v, 1) == 0;
+        }
+    }
+    int crc = t ? tab_close(t, ok, err, errsize) : -1;
+    crc |= ns ? npy_stream_close(ns, ok, err, errsize) : -1;
+    if (rc || !csv || !npy || !v) snprintf(err, errsize, "out of memory");
+    free(csv), free(npy), free(v);
+    names_free(&nm);
+    return ok && crc == 0 ? 0 : -1;
+}
+
+static int write_tracks(const char *dir, const ir_model *ir, const ir_analysis *a,
+                        const wf_result *r, char *err, size_t errsize)
+{
+    names nm = {0};
+    int rc = names_lead(&nm, ir);
+    for (int k = 0; k < ir->nrotors; k++)
+        for (int s = 0; ir->rotors[k].speed != 0 && s < r->nsig; s++) {
+            char sig[PROBE_NAME + 4], buf[PROBE_NAME + 140];
+            signal_name(a, r, s, sig, sizeof sig);
+            snprintf(buf, sizeof buf, "%s@1X_%s", sig, ir->rotors[k].name);
+            rc |= names_add(&nm, buf);
+        }
+    char *path = path_join(dir, "tracks.csv");
+    double *v = malloc((size_t)nm.n * sizeof *v);
+    tab_writer *t =
+        !rc && path && v ? tab_open(path, nm.n, (const char *const *)nm.v, err, errsize) : NULL;
+    int ok = t != NULL;
+    for (int g = 0; ok && g < r->nseg; g++) {
+        int c = lead_values(r, ir, g, v);
+        for (int k = 0; k < ir->nrotors; k++)
+            for (int s = 0; ir->rotors[k].speed != 0 && s < r->nsig; s++)
+                v[c++] = wf_order_amplitude(r, s, g, k, 1.0);
+        ok = tab_row(t, v) == 0;
+    }
+    int crc = t ? tab_close(t, ok, err, errsize) : -1;
+    if (rc || !path || !v) snprintf(err, errsize, "out of memory");
+    free(path), free(v);
+    names_free(&nm);
+    return ok && crc == 0 ? 0 : -1;
+}
+
+/* The largest line of signal s: amplitude, segment and bin. */
+static void strongest(const wf_result *r, int s, double *amp, int *seg, int *bin)
+{
+    *amp = -1, *seg = 0, *bin = 0;
+    for (int g = 0; g < r->nseg; g++)
+        for (int b = 1; b < r->nbins; b++) {
+            double x = r->amp[s][(size_t)g * (size_t)r->stride + (size_t)b];
+            if (x > *amp) *amp = x, *seg = g, *bin = b;
+        }
+}
+
+static int write_summary(const char *dir, const ir_model *ir, const ir_analysis *a,
+                         const an_context *cx, const wf_result *r)
+{
+    char *path = path_join(dir, "waterfall.json");
+    outfile f;
+    if (!path || outfile_open(&f, path) != 0) {
+        free(path);
+        return -1;
+    }
+    run_meta m;
+    run_meta_init(&m, "waterfall", cx->argc, cx->argv);
+    m.model_path = cx->model_path;
+    m.model_hash = ir->hash;
+    m.solver = ir_method_name(a->method);
+    run_meta_number(&m, "step", a->step, "s");
+    run_meta_number(&m, "duration", a->duration, "s");
+    run_meta_number(&m, "segment", r->seglen * r->dt, "s");
+    run_meta_number(&m, "hop", r->hop * r->dt, "s");
+    run_meta_text(&m, "window", ir_window_name(a->window));
+    m.duration_s = r->sim.wall_s;
+    jw w;
+    jw_init(&w, f.f);
+    jw_object(&w, NULL);
+    run_meta_write(&w, &m);
+    jw_int(&w, "segments", r->nseg);
+    jw_int(&w, "samples_per_segment", r->seglen);
+    jw_number(&w, "sample_interval_s", r->dt);
+    jw_number(&w, "resolution_hz", r->df);
+    jw_number(&w, "fmax_hz", (r->nbins - 1) * r->df);
+    jw_int(&w, "steps", r->sim.steps);
+    jw_array(&w, "signals");
+    for (int s = 0; s < r->nsig; s++) {
+        char name[PROBE_NAME + 4];
+        double amp;
+        int g, b;
+        signal_name(a, r, s, name, sizeof name);
+        strongest(r, s, &amp, &g, &b);
+        jw_object(&w, NULL);
+        jw_string(&w, "name", name);
+        jw_number(&w, "largest_amplitude_m", amp);
+        jw_number(&w, "at_freq_hz", b * r->df);
+        jw_number(&w, "at_t_s", r->t_mid[g]);
+        jw_number(&w, "at_reference_rpm",
+                  r->speed[(size_t)g * (size_t)ir->nrotors + (size_t)a->reference] * 30 / M_PI);
+        jw_end(&w);
+    }
+    jw_end(&w);
+    jw_end(&w);
+    jw_finish(&w);
+    int rc = outfile_close(&f, 1);
+    free(path);
+    return rc;
+}
+
+int wf_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, wf_result *r, char *err,
+           size_t errsize)
+{
+    if (make_dirs(cx->dir) != 0) {
+        snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
+        return -1;
+    }
+    if (wf_compute(ir, a, cx->progress, r, err, errsize)) return -1;
+    if (write_waterfall(cx->dir, ir, a, r, err, errsize)) return -1;
+    if (write_tracks(cx->dir, ir, a, r, err, errsize)) return -1;
+    if (write_summary(cx->dir, ir, a, cx, r)) {
+        snprintf(err, errsize, "cannot write %s/waterfall.json", cx->dir);
+        return -1;
+    }
+    return 0;
+}
