@@ -39,6 +39,11 @@ if(NOT FFTW3_INCLUDE_DIR OR NOT FFTW3_LIB)
   message(FATAL_ERROR "FFTW3 not found: run 'make deps' (libfftw3-dev)")
 endif()
 find_package(Threads REQUIRED)
+find_path(LUA_INCLUDE_DIR lua.h PATH_SUFFIXES lua5.4 NO_DEFAULT_PATH PATHS /usr/include /usr/local/include)
+find_library(LUA_LIB NAMES lua5.4 lua54)
+if(NOT LUA_INCLUDE_DIR OR NOT LUA_LIB)
+  message(FATAL_ERROR "Lua 5.4 not found: run 'make deps' (liblua5.4-dev)")
+endif()
 
 # --- front end: grammar + compiler ------------------------------------------
 set(GEN ${CMAKE_CURRENT_BINARY_DIR}/grammar)
@@ -71,17 +76,25 @@ add_library(whirl_runtime STATIC
   runtime/io/npy.c runtime/io/table.c runtime/io/progress.c runtime/io/runinfo.c
   runtime/spectrum.c runtime/classify.c
   runtime/band.c runtime/nlel.c runtime/tsys.c runtime/newmark.c runtime/rk.c runtime/integ.c
-  runtime/probe.c runtime/transient.c runtime/unbalance.c runtime/sweep.c runtime/sweep_point.c runtime/steady.c
+  runtime/probe.c runtime/transient.c runtime/unbalance.c runtime/sweep.c runtime/sweep_point.c runtime/sweep_text.c runtime/steady.c
   runtime/steady_spectrum.c runtime/waterfall.c)
 target_include_directories(whirl_runtime PUBLIC ${LAPACKE_INCLUDE_DIR} ${FFTW3_INCLUDE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/runtime)
 target_link_libraries(whirl_runtime PUBLIC whirl_front ${LAPACKE_LIB} ${LAPACK_LIB} ${BLAS_LIB}
   ${FFTW3_LIB} m Threads::Threads)
 
-# --- the whirl command ---------------------------------------------------------
-add_executable(whirl compiler/main.c compiler/cli.c compiler/cmd_check.c compiler/cmd_modal.c
+# --- the command line, the Lua module and the whirl command ------------------------
+add_library(whirl_cli STATIC compiler/cli.c compiler/cmd_check.c compiler/cmd_modal.c
   compiler/cmd_run.c compiler/cli_sweep.c)
-target_link_libraries(whirl PRIVATE whirl_runtime)
+target_link_libraries(whirl_cli PUBLIC whirl_runtime)
+
+add_library(whirl_lua STATIC runtime/lua/lw_module.c runtime/lua/lw_model.c
+  runtime/lua/lw_analysis.c runtime/lua/lw_table.c)
+target_include_directories(whirl_lua PUBLIC ${LUA_INCLUDE_DIR})
+target_link_libraries(whirl_lua PUBLIC whirl_cli ${LUA_LIB})
+
+add_executable(whirl compiler/main.c compiler/cmd_script.c)
+target_link_libraries(whirl PRIVATE whirl_lua)
 
 enable_testing()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)

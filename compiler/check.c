@@ -225,6 +225,17 @@ static void unknown_statement(chk *c, const ast_stmt *s)
                   s->head);
 }
 
+/* The model's param nearest to a misspelt name, or NULL. */
+static const char *nearest_param(chk *c, const char *name)
+{
+    enum { MAX = 256 };
+    const char *names[MAX];
+    int n = 0;
+    for (int i = 0; i < c->file->nstmts && n < MAX; i++)
+        if (c->file->stmts[i]->is_param) names[n++] = c->file->stmts[i]->param_name;
+    return n ? suggest(name, names, n) : NULL;
+}
+
 /* Every value set from outside must have found its param or field: one
    that names nothing, or a structural field that cannot be set (a mesh
    count, a section's diameter), is refused by name. */
@@ -233,10 +244,12 @@ static void check_overrides_used(chk *c)
     for (int i = 0; i < c->noverrides; i++) {
         check_override *o = &c->overrides[i];
         if (o->used || o->reported) continue;
-        if (!strchr(o->name, '.'))
-            diag_error(c->diag, diag_noloc(), "--set %s: the model has no param '%s'", o->name,
-                       o->name);
-        else
+        if (!strchr(o->name, '.')) {
+            const char *near = nearest_param(c, o->name);
+            diag_error(c->diag, diag_noloc(), "--set %s: the model has no param '%s'%s%s%s",
+                       o->name, o->name, near ? "; did you mean '" : "", near ? near : "",
+                       near ? "'?" : "");
+        } else
             diag_error(c->diag, diag_noloc(),
                        "--set %s: the model has no field '%s' that can be set (params, and "
                        "fields of named blocks written 'field value;', can)",

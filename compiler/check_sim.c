@@ -69,7 +69,9 @@ static int probe(chk *c, m_analysis *a, const ast_expr *e)
             p.kind = y->kind == SYM_ELEMENT ? IR_PROBE_ELEMENT : IR_PROBE_BEARING;
             p.index = y->index;
         } else {
-            if (!y || !y->dup)
+            /* a rub or bearing with errors of its own was reported already */
+            int failed = y && (y->kind == SYM_ELEMENT || y->kind == SYM_BEARING);
+            if (!y || (!y->dup && !failed))
                 CHK_ERROR(c, e->loc, "'%s' is not a station, rub or bearing that can be recorded",
                           e->path[0]);
             return -1;

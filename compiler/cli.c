@@ -8,22 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-bool cli_quantity(const char *text, double *value, unit_dim *dim)
-{
-    char *end;
-    errno = 0;
-    double v = strtod(text, &end);
-    if (end == text || errno == ERANGE) return false;
-    while (*end == ' ' || *end == '\t') end++;
-    double f = 1.0;
-    unit_dim d = dim_none();
-    size_t n = strlen(end), at, len;
-    if (n > 0 && !units_parse(end, n, &f, &d, &at, &len)) return false;
-    *value = v * f;
-    *dim = d;
-    return true;
-}
-
 static int usage_error(const char *cmd, const char *fmt, const char *arg)
 {
     fprintf(stderr, "whirl %s: ", cmd);
@@ -37,7 +21,7 @@ static bool need_dim(const char *cmd, const char *opt, const char *text, double 
 {
     unit_dim d;
     char want[32], got[32];
-    if (!cli_quantity(text, v, &d)) {
+    if (!units_quantity(text, v, &d)) {
         fprintf(stderr, "whirl %s: %s: cannot read '%s' (write e.g. 8800rpm)\n", cmd, opt, text);
         return false;
     }
@@ -91,7 +75,7 @@ static bool parse_set(const char *cmd, const char *text, cli_opts *o)
     if (!name) return false;
     memcpy(name, text, (size_t)(eq - text));
     name[eq - text] = '\0';
-    if (!cli_quantity(eq + 1, &s->value, &s->dim)) {
+    if (!units_quantity(eq + 1, &s->value, &s->dim)) {
         fprintf(stderr, "whirl %s: --set %s: cannot read '%s'\n", cmd, name, eq + 1);
         free(name);
         return false;

@@ -41,9 +41,6 @@ typedef struct cli_opts {
 int cli_parse(int argc, char **argv, const char *accepts, cli_opts *o);
 void cli_opts_free(cli_opts *o);
 
-/* Parse "8800rpm", "0.08 mm", "12" into SI value and dimension. */
-bool cli_quantity(const char *text, double *value, unit_dim *dim);
-
 /* Compile o->file; on errors print diagnostics and return NULL.  Warnings
    are printed either way.  Caller frees unit and IR. */
 ir_model *cli_compile(const cli_opts *o, front_unit *unit);
@@ -64,6 +61,10 @@ int run_campbell(const ir_model *ir, const asm_system *sys, int ref, double from
 
 int cmd_check(int argc, char **argv);
 int cmd_run(int argc, char **argv);
+int cmd_script(int argc, char **argv);
+/* `whirl run` after its options: compile o->file and run the analyses
+   selected, each into its results folder.  Returns an exit code. */
+int cli_run_analyses(const cli_opts *o);
 
 /* Sweeps from the command line (cli_sweep.c): each point recompiles the
    model's text with the swept value set. */

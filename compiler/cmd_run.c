@@ -161,6 +161,36 @@ static int run_one(const cli_opts *o, const ir_model *ir, int k, const char *dir
     return 0;
 }
 
+int cli_run_analyses(const cli_opts *o)
+{
+    front_unit unit;
+    ir_model *ir = cli_compile(o, &unit);
+    if (!ir) {
+        front_unit_free(&unit);
+        return EXIT_MODEL_ERROR;
+    }
+    char *base = o->out ? strdup(o->out) : cli_results_dir(o);
+    int ran = 0, rc = 0;
+    for (int k = 0; k < ir->nanalyses && rc == 0; k++) {
+        if (!selected(o, ir, k)) continue;
+        char *dir = base ? analysis_dir(base, ir, k) : NULL;
+        rc = dir ? run_one(o, ir, k, dir) : EXIT_RUN_ERROR;
+        free(dir);
+        ran++;
+    }
+    if (ran == 0 && rc == 0) {
+        fprintf(stderr,
+                o->analysis ? "whirl run: the model has no analysis '%s'\n"
+                            : "whirl run: the model declares no analysis%s\n",
+                o->analysis ? o->analysis : " (add 'analysis transient { ... }' or another)");
+        rc = EXIT_USAGE;
+    }
+    free(base);
+    ir_free(ir);
+    front_unit_free(&unit);
+    return rc;
+}
+
 int cmd_run(int argc, char **argv)
 {
     for (int i = 1; i < argc; i++)
@@ -170,33 +200,7 @@ int cmd_run(int argc, char **argv)
         }
     cli_opts o;
     int rc = cli_parse(argc, argv, "oparRtq", &o);
-    if (rc) return rc;
-    front_unit unit;
-    ir_model *ir = cli_compile(&o, &unit);
-    if (!ir) {
-        front_unit_free(&unit);
-        cli_opts_free(&o);
-        return EXIT_MODEL_ERROR;
-    }
-    char *base = o.out ? strdup(o.out) : cli_results_dir(&o);
-    int ran = 0;
-    for (int k = 0; k < ir->nanalyses && rc == 0; k++) {
-        if (!selected(&o, ir, k)) continue;
-        char *dir = analysis_dir(base, ir, k);
-        rc = dir ? run_one(&o, ir, k, dir) : EXIT_RUN_ERROR;
-        free(dir);
-        ran++;
-    }
-    if (ran == 0 && rc == 0) {
-        fprintf(stderr,
-                o.analysis ? "whirl run: the model has no analysis '%s'\n"
-                           : "whirl run: the model declares no analysis%s\n",
-                o.analysis ? o.analysis : " (add 'analysis transient { ... }' or another)");
-        rc = EXIT_USAGE;
-    }
-    free(base);
-    ir_free(ir);
-    front_unit_free(&unit);
+    if (rc == 0) rc = cli_run_analyses(&o);
     cli_opts_free(&o);
     return rc;
 }

@@ -17,6 +17,7 @@ static const char usage[] =
     "  modes      natural frequencies, damping, whirl and mode shapes at a speed\n"
     "  campbell   Campbell diagram and critical speeds over a speed range\n"
     "  run        run the analyses the model declares (transient, sweep, ...)\n"
+    "  script     run a Lua script that drives models (whirl script FILE.lua)\n"
     "\n"
     "'whirl COMMAND --help' describes a command's options.\n";
 
@@ -27,7 +28,7 @@ static const struct {
     command_fn fn;
 } commands[] = {
     {"check", cmd_check},       {"ir", cmd_ir},   {"modes", cmd_modes},
-    {"campbell", cmd_campbell}, {"run", cmd_run},
+    {"campbell", cmd_campbell}, {"run", cmd_run}, {"script", cmd_script},
 };
 
 int main(int argc, char **argv)

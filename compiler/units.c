@@ -4,6 +4,7 @@
 #include "units.h"
 
 #include <ctype.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -308,4 +309,20 @@ unit_dim dim_of(const char *unit_text)
         abort();
     }
     return d;
+}
+
+bool units_quantity(const char *text, double *value, unit_dim *dim)
+{
+    char *end;
+    errno = 0;
+    double v = strtod(text, &end);
+    if (end == text || errno == ERANGE) return false;
+    while (*end == ' ' || *end == '\t') end++;
+    double f = 1.0;
+    unit_dim d = dim_none();
+    size_t n = strlen(end), at, len;
+    if (n > 0 && !units_parse(end, n, &f, &d, &at, &len)) return false;
+    *value = v * f;
+    *dim = d;
+    return true;
 }

@@ -65,4 +65,8 @@ unit_dim dim_of(const char *unit_text);
 /* Standard gravity, m/s^2 (CGPM 1901). */
 #define UNITS_STANDARD_GRAVITY 9.80665
 
+/* A number with an optional unit, "0.08mm", "3000 rpm", "12": its SI value
+   and dimension.  False if the text is not one. */
+bool units_quantity(const char *text, double *value, unit_dim *dim);
+
 #endif

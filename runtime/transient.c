@@ -47,6 +47,17 @@ void tr_columns_free(char **names, int ncols)
     free(names);
 }
 
+double tr_output_interval(const ir_analysis *a)
+{
+    if (a->method == IR_DP54) return a->sample > 0 ? a->sample : a->step;
+    return a->step * (a->every > 0 ? a->every : 1);
+}
+
+long tr_output_rows(const ir_analysis *a)
+{
+    return (long)floor(a->duration / tr_output_interval(a) + 1e-9) + 1;
+}
+
 static double now_s(void)
 {
     struct timespec ts;
@@ -69,10 +80,9 @@ static void fill_row(const ts_system *sys, const ir_analysis *a, integ *g, doubl
 static int integrate(const ts_system *sys, const ir_analysis *a, integ *g, double *row, int ncols,
                      int progress, tr_row_fn fn, void *ctx, char *err, size_t errsize)
 {
-    double h = a->step, T = a->duration;
+    double T = a->duration, dt_out = tr_output_interval(a);
     int every = a->every > 0 ? a->every : 1, dense = a->method == IR_DP54;
-    double dt_out = dense ? (a->sample > 0 ? a->sample : h) : h * every;
-    long nout = (long)floor(T / dt_out + 1e-9), k = 1, step = 0;
+    long nout = tr_output_rows(a) - 1, k = 1, step = 0;
     prog_bar *bar = prog_start("transient", nout, progress);
     integ_sample(g, 0.0);
     fill_row(sys, a, g, 0.0, row);

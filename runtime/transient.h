@@ -36,6 +36,9 @@ int tr_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, tr_su
    fn gets each output row (t, then the probe columns); a non-zero return
    stops the run.  Column names: tr_columns (free with tr_columns_free). */
 typedef int (*tr_row_fn)(void *ctx, const double *row, int ncols);
+/* Output interval (s) and the number of rows a run hands over (t = 0 included). */
+double tr_output_interval(const ir_analysis *a);
+long tr_output_rows(const ir_analysis *a);
 int tr_columns(const ir_model *ir, const ir_analysis *a, char ***names, int *ncols);
 void tr_columns_free(char **names, int ncols);
 int tr_simulate(const ir_model *ir, const ir_analysis *a, int progress, tr_row_fn fn, void *ctx,

@@ -36,12 +36,6 @@ static int collect_row(void *ctx, const double *row, int ncols)
     return 0;
 }
 
-static double output_interval(const ir_analysis *a)
-{
-    if (a->method == IR_DP54) return a->sample > 0 ? a->sample : a->step;
-    return a->step * (a->every > 0 ? a->every : 1);
-}
-
 static int collector_init(collector *c, wf_result *r, const ir_model *ir, const ir_analysis *a)
 {
     memset(c, 0, sizeof *c);
@@ -49,7 +43,7 @@ static int collector_init(collector *c, wf_result *r, const ir_model *ir, const 
     for (int p = 0; p < a->nprobes; p++)
         if (a->probes[p].kind == IR_PROBE_STATION) nsig += 2;
     c->nsig = r->nsig = nsig;
-    c->cap = (long)floor(a->duration / output_interval(a) + 1e-9) + 2;
+    c->cap = tr_output_rows(a) + 1;
     c->col = calloc((size_t)nsig + 1, sizeof *c->col);
     c->x = calloc((size_t)nsig + 1, sizeof *c->x);
     r->sig_probe = calloc((size_t)nsig + 1, sizeof *r->sig_probe);
@@ -69,7 +63,7 @@ static int collector_init(collector *c, wf_result *r, const ir_model *ir, const 
 /* Segment times, speeds and the bins to keep. */
 static int plan_segments(wf_result *r, const ir_model *ir, const ir_analysis *a, long nsamples)
 {
-    r->dt = output_interval(a);
+    r->dt = tr_output_interval(a);
     r->seglen = (int)floor(a->segment / r->dt + 0.5);
     r->hop = (int)fmax(1, floor(a->hop / r->dt + 0.5));
     if (r->seglen < 16 || nsamples < r->seglen) return -1;

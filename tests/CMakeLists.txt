@@ -58,3 +58,21 @@ endforeach()
 
 # The fuzz harness's seeds, fixed-seed mutants and past crashes.
 add_subdirectory(fuzz)
+
+# Lua: the module's API against known values, error reports, the example scripts.
+add_test(NAME lua_api COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_api.lua
+  ${CMAKE_CURRENT_BINARY_DIR}/lua-api)
+add_test(NAME lua_error_model COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/lua/error_model.lua
+  "-DPATTERNS=103-spectrum-window-misspelt.rotor:13:41: error: unknown window 'flatop'@@\\^~~~~~@@stack traceback:@@in (local|upvalue|function) 'open_it'@@error_model.lua:7: in main chunk"
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/lua/run_error.cmake)
+add_test(NAME lua_error_script COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/lua/error_lua.lua
+  "-DPATTERNS=error_lua.lua:4: attempt to index a nil value@@stack traceback:@@in (local|upvalue|function) 'inner'@@in (local|upvalue|function) 'outer'"
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/lua/run_error.cmake)
+file(GLOB EXAMPLE_SCRIPTS ${CMAKE_SOURCE_DIR}/models/*.lua)
+foreach(script ${EXAMPLE_SCRIPTS})
+  get_filename_component(stem ${script} NAME_WE)
+  add_test(NAME lua_example_${stem} COMMAND whirl script ${script}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()

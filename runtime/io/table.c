@@ -457,3 +457,40 @@ int tab_read_column(const char *path, const char *name, double **values, long *n
     }
     return rc;
 }
+
+int tab_read_header(const char *path, char ***names, int *ncols, char *err, size_t errsize)
+{
+    *names = NULL;
+    *ncols = 0;
+    int fd = open(path, O_RDONLY);
+    char *buf;
+    size_t len;
+    if (fd < 0 || read_all(fd, &buf, &len) != 0) {
+        int e = errno;
+        if (fd >= 0) close(fd);
+        return fail(err, errsize, e, "cannot read %s: %s", path, strerror(e));
+    }
+    close(fd);
+    char *nl = memchr(buf, '\n', len);
+    int rc =
+        !nl || cut_line(buf, nl) != 0 ? fail(err, errsize, EINVAL, "%s: no header line", path) : 0;
+    int n = 0;
+    for (char *p = buf; rc == 0 && p; n++) {
+        char **nn = realloc(*names, (size_t)(n + 1) * sizeof *nn);
+        char *f = nn ? csv_next(&p) : NULL;
+        if (nn) *names = nn;
+        if (!nn || !((*names)[n] = strdup(f))) {
+            rc = fail(err, errsize, ENOMEM, "cannot read %s: out of memory", path);
+            break;
+        }
+    }
+    free(buf);
+    if (rc != 0) {
+        for (int i = 0; i < n; i++) free((*names)[i]);
+        free(*names);
+        *names = NULL;
+        n = 0;
+    }
+    *ncols = n;
+    return rc;
+}

@@ -60,4 +60,8 @@ int tab_close(tab_writer *t, int ok, char *err, size_t errsize);
 int tab_read_column(const char *path, const char *name, double **values, long *n, char *err,
                     size_t errsize);
 
+/* The column names of a table: *names (each and the array malloc'ed, the
+   caller frees) and *ncols.  Returns 0, or −1 with a message in err. */
+int tab_read_header(const char *path, char ***names, int *ncols, char *err, size_t errsize);
+
 #endif

@@ -1,0 +1,99 @@
+-- test_api.lua — the whirl Lua module against values known independently.
+--
+-- The rigid Jeffcott rotor of models/jeffcott_rub.rotor: m = 10 kg on two
+-- bearings of k = 5e5 N/m, c = 100 N·s/m each, unbalance m·e = 2e-4 kg·m at
+-- its centre of mass, so its centre moves as a single-DOF system
+--     ω_n = sqrt(2k/m) = 316.228 rad/s,  ζ = 2c / (2 sqrt(2k m)) = 0.0316228,
+--     damped frequency ω_n sqrt(1 − ζ²) = 316.070 rad/s = 50.3043 Hz,
+--     unbalance response at Ω = 2900 rpm = 303.687 rad/s:
+--     m e Ω² / sqrt((2k − mΩ²)² + (2cΩ)²) = 18.445 / 98 627 = 1.87019e-4 m.
+-- Run as: whirl script tests/lua/test_api.lua OUTDIR.
+
+local out = assert(arg[1], "usage: test_api.lua OUTDIR")
+local failures, checks = 0, 0
+
+local function check(cond, what)
+    checks = checks + 1
+    if not cond then
+        failures = failures + 1
+        io.stderr:write("check failed: " .. what .. "\n" .. debug.traceback() .. "\n")
+    end
+end
+
+local function close(got, want, rel, what)
+    check(math.abs(got - want) <= rel * math.abs(want),
+          string.format("%s = %.9g, expected %.9g (within %g)", what, got, want, rel))
+end
+
+local here = arg[0]:match("^(.*/)") or "./"
+local m = whirl.load(here .. "../../models/jeffcott_rub.rotor")
+local info = m:info()
+check(info.dofs == 4 and info.rotors[1].name == "JR", "info: 4 DOFs of rotor JR")
+close(info.rotors[1].rpm, 2900, 1e-12, "info: design speed")
+
+-- get and set, with and without units
+local v, unit = m:get("R1.clearance")
+close(v, 1e-4, 1e-12, "get R1.clearance")
+check(unit == "m", "get: the unit is m")
+m:set("clearance", "0.12 mm")
+close(m:get("R1.clearance"), 1.2e-4, 1e-12, "a param set with a unit reaches its field")
+m:set("R1.clearance", 10e-3) -- a bare number is SI: 10 mm, never touched
+close(m:get("R1.clearance"), 10e-3, 1e-12, "a field set in SI")
+local ok, msg = pcall(m.set, m, "clearence", 1e-4)
+check(not ok and msg:find("no param 'clearence'; did you mean 'clearance'", 1, true),
+      "a misspelt param is refused with a suggestion: " .. tostring(msg))
+ok, msg = pcall(m.set, m, "R1.clearance", "-1 mm")
+check(not ok and msg:find("jeffcott_rub.rotor:%d+:%d+: error: 'clearance' must be positive"),
+      "a bad value is reported at the model's line: " .. tostring(msg))
+close(m:get("R1.clearance"), 10e-3, 1e-12, "a refused value leaves the last good one")
+close(whirl.si("3000 rpm"), 100 * math.pi, 1e-12, "whirl.si")
+
+-- modes against the single-DOF values
+local modes = m:modes{speed = 0, modes = 2}
+close(modes[1].freq_rad_s, 316.228 * math.sqrt(1 - 0.0316228 ^ 2), 1e-5, "damped frequency")
+close(modes[1].zeta, 0.0316228, 1e-5, "damping ratio")
+
+-- a transient with the clearance opened: no contact force ever
+local r = m:transient{duration = 0.1, step = 2e-5, record = {"JR.C", "R1"}, quiet = true}
+check(#r.t == 5001 and #r["JR.C.x"] == 5001, "transient: 0.1 s / 20 us + 1 rows")
+close(r.t[#r.t], 0.1, 1e-12, "transient: ends at its duration")
+check(r["R1.fn"]:max() == 0, "transient: the rub never engages")
+check(r.info.steps == 5000, "transient: steps counted")
+ok, msg = pcall(m.transient, m, {durations = 0.1, step = 1e-5})
+check(not ok and msg:find("unknown field 'durations'", 1, true) and
+      msg:find("did you mean 'duration'", 1, true), "a misspelt option: " .. tostring(msg))
+
+-- the steady orbit: its 1X line equals the single-DOF response
+local s = m:spectrum{settle = 200, keep = 64, steps_per_rev = 128, record = "JR.C",
+                     out = out .. "/spectrum"}
+local line = s.info.lines["JR.C.x"][1]
+close(line.freq_hz, 2900 / 60, 1e-12, "spectrum: 1X on its bin")
+close(line.amplitude, 1.87019e-4, 5e-3, "spectrum: 1X amplitude")
+check(#s.info.orbit == 64 * 128, "spectrum: the kept orbit")
+
+-- a sweep of the clearance: points that do not touch give the free orbit
+local sw = m:sweep{vary = "R1.clearance", from = 0.1e-3, to = 0.3e-3, by = 0.1e-3,
+                   settle = 200, keep = 16, steps_per_rev = 128,
+                   measure = {"rms(JR.C)", "maxforce(R1)", "poincare(JR.C)"},
+                   out = out .. "/sweep", quiet = true}
+check(#sw == 3 and sw.info.points == 3, "sweep: 3 points")
+close(sw["R1.clearance"][2], 0.2e-3, 1e-12, "sweep: the swept values")
+for i = 2, 3 do
+    close(sw["rms(JR.C)"][i], 1.87019e-4, 5e-3, "sweep: free orbit RMS at point " .. i)
+    check(sw["maxforce(R1)"][i] == 0, "sweep: no contact at point " .. i)
+    check(sw["poincare(JR.C).period"][i] == 1, "sweep: period-1 at point " .. i)
+end
+check(sw["maxforce(R1)"][1] > 0 and sw["rms(JR.C)"][1] < 1.87019e-4, "sweep: contact at 0.1 mm")
+
+-- results written and read back exactly
+local csv = out .. "/transient.csv"
+r:write(csv)
+local back = whirl.read(csv)
+check(#back == #r and back["JR.C.y"][777] == r["JR.C.y"][777], "write and read a table")
+r["JR.C.x"]:write(out .. "/x.npy")
+local f = assert(io.open(out .. "/x.npy", "rb"))
+check(f:read(6) == "\x93NUMPY", "an array written as .npy")
+f:close()
+
+print(string.format("test_api.lua: %d checks, %d failed", checks, failures))
+os.exit(failures == 0 and 0 or 1)
