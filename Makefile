@@ -9,7 +9,7 @@ SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEB_PACKAGES := cmake make gcc clang flex bison liblapacke-dev liblapack-dev \
                 libopenblas0-serial liblua5.4-dev libfftw3-dev
 
-.PHONY: all deps build test check asan demo format clean
+.PHONY: all deps build test check asan demo bench format clean
 
 all: build
 
@@ -39,9 +39,16 @@ asan: deps
 	@cmake --build $(ASAN_BUILD) -j$(JOBS)
 	ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS)
 
+# The dual-rotor rig: its Campbell diagram and critical speeds, then with a
+# rub of the HP turbine disk a transient and a sweep of the LP speed.
 demo: build
 	./$(BUILD)/whirl check models/dual_rotor.rotor
 	./$(BUILD)/whirl campbell models/dual_rotor.rotor
+	./$(BUILD)/whirl script models/dual_rotor_demo.lua
+
+# Speed of the interpreter (steps/s, sweep speed-up); not part of the tests.
+bench: build
+	./$(BUILD)/whirl script bench/interpreter.lua
 
 format:
 	clang-format -i $$(git ls-files '*.c' '*.h')

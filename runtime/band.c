@@ -1,9 +1,17 @@
 /*
- * band.c — band matrix storage, products (BLAS) and LU (LAPACK).
+ * band.c — band matrix storage, products and solves, LU (LAPACK).
+ *
+ * The product and the two triangular solves after LAPACK's dgbtrf are
+ * written out here rather than called as BLAS dgbmv and LAPACK dgbtrs: they
+ * run every time step, with bands of a few dozen entries, from several
+ * sweep threads at once, and the OpenBLAS build we link (serial, with
+ * locking) serialises concurrent calls — a 31-point sweep of the 4-DOF
+ * Jeffcott rub model ran 0.53× as fast on 2 threads as on 1, and 2.2× slower
+ * than with these loops (bench/interpreter.lua; numbers in the issue notes).
+ * The loops follow dgbmv and dgbtrs (LAPACK 3.11) operation for operation.
  */
 #include "band.h"
 
-#include <cblas.h>
 #include <lapacke.h>
 #include <stdlib.h>
 #include <string.h>
@@ -59,9 +67,19 @@ void band_combine(band_mat *m, int count, const double *c, const band_mat *const
 
 void band_matvec(const band_mat *m, double alpha, const double *x, double beta, double *y)
 {
-    /* skip the k fill-in rows: the band proper starts at row k of the storage */
-    cblas_dgbmv(CblasColMajor, CblasNoTrans, m->n, m->n, m->k, m->k, alpha, m->a + m->k, m->ld, x,
-                1, beta, y, 1);
+    int n = m->n, k = m->k;
+    if (beta == 0.0)
+        memset(y, 0, (size_t)n * sizeof *y);
+    else if (beta != 1.0)
+        for (int i = 0; i < n; i++) y[i] *= beta;
+    for (int j = 0; j < n; j++) {
+        double xj = alpha * x[j];
+        if (xj == 0.0) continue;
+        const double *restrict col = m->a + (size_t)j * m->ld + 2 * k - j; /* A(i, j) */
+        double *restrict out = y;
+        int lo = j - k > 0 ? j - k : 0, hi = j + k < n - 1 ? j + k : n - 1;
+        for (int i = lo; i <= hi; i++) out[i] += col[i] * xj;
+    }
 }
 
 int band_lu(band_mat *m, int *ipiv)
@@ -73,6 +91,28 @@ int band_lu(band_mat *m, int *ipiv)
 
 void band_solve(const band_mat *lu, const int *ipiv, double *b, int nrhs)
 {
-    LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', lu->n, lu->k, lu->k, nrhs, lu->a, lu->ld,
-                        (const lapack_int *)ipiv, b, lu->n);
+    int n = lu->n, k = lu->k, kd = 2 * k; /* the diagonal's row in the storage */
+    for (int r = 0; r < nrhs; r++, b += n) {
+        /* L: the row interchanges and unit lower factor, column by column */
+        for (int j = 0; k > 0 && j < n - 1; j++) {
+            int lm = k < n - 1 - j ? k : n - 1 - j, l = ipiv[j] - 1;
+            if (l != j) {
+                double t = b[l];
+                b[l] = b[j], b[j] = t;
+            }
+            const double *restrict col = lu->a + (size_t)j * lu->ld + kd;
+            double *restrict below = b + j;
+            double bj = b[j];
+            if (bj != 0.0)
+                for (int i = 1; i <= lm; i++) below[i] -= col[i] * bj;
+        }
+        /* U: upper triangular with 2k superdiagonals */
+        for (int j = n - 1; j >= 0; j--) {
+            const double *restrict col = lu->a + (size_t)j * lu->ld + kd - j; /* U(i, j) */
+            if (b[j] == 0.0) continue;
+            double t = b[j] /= col[j];
+            double *restrict above = b;
+            for (int i = j - kd > 0 ? j - kd : 0; i < j; i++) above[i] -= col[i] * t;
+        }
+    }
 }

@@ -3,8 +3,8 @@
  * extra rows LU factorisation needs, so a matrix can be factorised in place.
  *
  * A(i, j) with |i − j| ≤ k lives at a[(2k + i − j) + j·ld], ld = 3k + 1
- * (kl = ku = k; rows 0..k−1 of each column are LU fill-in).  Products use
- * BLAS dgbmv; factorisation and solves LAPACK dgbtrf/dgbtrs.
+ * (kl = ku = k; rows 0..k−1 of each column are LU fill-in).  Factorisation
+ * is LAPACK's dgbtrf; products and solves are loops (band.c says why).
  */
 #ifndef WHIRL_BAND_H
 #define WHIRL_BAND_H

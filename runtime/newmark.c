@@ -27,6 +27,7 @@ static int alloc_work(nm_state *s)
     int n = s->sys->n, ns = s->sys->nl.ns, nr = s->sys->nrot;
     int ne = s->sys->nl.count;
     s->A = band_create(n, s->sys->k);
+    s->D = band_create(n, s->sys->k);
     s->ipiv = malloc((size_t)(n ? n : 1) * sizeof *s->ipiv);
     s->piv_s = malloc((size_t)(ns ? ns : 1) * sizeof *s->piv_s);
     double **v[] = {&s->q, &s->v, &s->a, &s->b, &s->qt, &s->vt, &s->tmp, &s->fext, &s->p};
@@ -43,27 +44,21 @@ static int alloc_work(nm_state *s)
     s->theta = vec((size_t)nr);
     s->wfact = vec((size_t)nr);
     s->out = vec((size_t)ne * NL_MAX_OUT);
-    int ok = s->A && s->ipiv && s->piv_s && s->Z && s->W && s->Jq && s->Jv && s->J && s->fS &&
-             s->g && s->dS && s->qS && s->w && s->alpha && s->theta && s->wfact && s->out;
+    int ok = s->A && s->D && s->ipiv && s->piv_s && s->Z && s->W && s->Jq && s->Jv && s->J &&
+             s->fS && s->g && s->dS && s->qS && s->w && s->alpha && s->theta && s->wfact && s->out;
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) ok = ok && *v[i];
     return ok ? 0 : -1;
 }
 
-/* A = K + c1 (C + Σ w_r G_r) + c0 M, factorised; Z = A⁻¹ P_S, W = P_Sᵀ Z. */
+/* D = C + Σ w_r G_r; A = K + c1 D + c0 M, factorised; Z = A⁻¹ P_S, W = P_Sᵀ Z. */
 static int factorise(nm_state *s, char *err, size_t errsize)
 {
     const ts_system *sys = s->sys;
     double h = s->o.h, c0 = 1.0 / (s->o.beta * h * h), c1 = s->o.gamma / (s->o.beta * h);
-    enum { MAXT = 64 };
-    double coef[MAXT];
-    const band_mat *mats[MAXT];
-    int nt = 0;
-    coef[nt] = 1.0, mats[nt++] = sys->K;
-    coef[nt] = c1, mats[nt++] = sys->C;
-    coef[nt] = c0, mats[nt++] = sys->M;
-    for (int r = 0; r < sys->nrot && nt < MAXT; r++)
-        coef[nt] = c1 * s->w[r], mats[nt++] = sys->G[r];
-    band_combine(s->A, nt, coef, mats);
+    ts_damping(sys, s->w, s->D);
+    const band_mat *mats[3] = {sys->K, s->D, sys->M};
+    const double coef[3] = {1.0, c1, c0};
+    band_combine(s->A, 3, coef, mats);
     int info = band_lu(s->A, s->ipiv);
     if (info != 0) {
         snprintf(err, errsize,
@@ -109,7 +104,8 @@ static int initial_acceleration(nm_state *s, char *err, size_t errsize)
     const ts_system *sys = s->sys;
     int n = sys->n, bad = -1;
     ts_external(sys, s->t, s->w, s->alpha, s->theta, s->fext);
-    ts_linear_force(sys, s->w, s->q, s->v, s->p);
+    ts_damping(sys, s->w, s->D);
+    ts_linear_force(sys, s->D, s->q, s->v, s->p);
     if (nl_eval(&sys->nl, s->q, s->v, s->w, s->fS, NULL, NULL, s->out, &bad) < 0) {
         char what[160];
         element_message(s, bad, what, sizeof what);
@@ -171,9 +167,7 @@ static void linear_predictor(nm_state *s)
     ts_external(sys, s->t + h, s->w, s->alpha, s->theta, s->b);
     band_matvec(sys->M, c0, s->qt, 1.0, s->b);
     for (int i = 0; i < n; i++) s->tmp[i] = c1 * s->qt[i] - s->vt[i];
-    band_matvec(sys->C, 1.0, s->tmp, 1.0, s->b);
-    for (int r = 0; r < sys->nrot; r++)
-        if (s->w[r] != 0.0) band_matvec(sys->G[r], s->w[r], s->tmp, 1.0, s->b);
+    band_matvec(s->D, 1.0, s->tmp, 1.0, s->b);
     band_solve(s->A, s->ipiv, s->b, 1);
 }
 
@@ -302,6 +296,7 @@ int nm_step(nm_state *s, char *err, size_t errsize)
 void nm_free(nm_state *s)
 {
     band_free(s->A);
+    band_free(s->D);
     free(s->ipiv);
     free(s->piv_s);
     double *bufs[] = {s->q,  s->v,  s->a, s->b,     s->qt,    s->vt,    s->tmp, s->fext,

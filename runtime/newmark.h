@@ -41,6 +41,7 @@ typedef struct nm_state {
     nm_stats stats;
     /* workspace, allocated once */
     band_mat *A;
+    band_mat *D; /* C + Σ w_r G_r at the speeds of the factorisation */
     int *ipiv;
     double *Z, *W, *b, *qt, *vt, *tmp, *fext, *p;
     double *fS, *Jq, *Jv, *J, *g, *dS, *qS;

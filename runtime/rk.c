@@ -37,7 +37,12 @@ static int rhs(rk_state *s, double t, const double *x, double *dx)
     ir_speeds_at(sys->ir, t, s->w, s->alpha, s->theta);
     ts_external(sys, t, s->w, s->alpha, s->theta, s->f);
     double *acc = dx + n;
-    ts_linear_force(sys, s->w, q, v, acc);
+    if (!s->has_D || memcmp(s->wD, s->w, (size_t)sys->nrot * sizeof *s->w) != 0) {
+        ts_damping(sys, s->w, s->D);
+        memcpy(s->wD, s->w, (size_t)sys->nrot * sizeof *s->w);
+        s->has_D = 1;
+    }
+    ts_linear_force(sys, s->D, q, v, acc);
     for (int i = 0; i < n; i++) acc[i] = s->f[i] - acc[i];
     if (sys->nl.count > 0) {
         if (nl_eval(&sys->nl, q, v, s->w, s->fS, NULL, NULL, NULL, NULL) < 0) return -1;
@@ -69,9 +74,11 @@ int rk_init(rk_state *s, const ts_system *sys, rk_method m, double h, double rto
         return -1;
     }
     s->Mlu = band_create(n, sys->k);
+    s->D = band_create(n, sys->k);
+    s->wD = calloc((size_t)sys->nrot + 1, sizeof *s->wD);
     s->ipiv = malloc((size_t)(n ? n : 1) * sizeof *s->ipiv);
     size_t bytes = (size_t)(n2 ? n2 : 1) * sizeof(double);
-    int ok = s->Mlu && s->ipiv;
+    int ok = s->Mlu && s->D && s->wD && s->ipiv;
     for (int i = 0; i < 7; i++) ok = ok && (s->k[i] = malloc(bytes));
     ok = ok && (s->x = calloc(1, bytes)) && (s->xs = malloc(bytes)) && (s->xnew = malloc(bytes)) &&
          (s->err = malloc(bytes)) && (s->f = malloc(bytes)) &&
@@ -243,6 +250,8 @@ void rk_dense(const rk_state *s, double t, double *x)
 void rk_free(rk_state *s)
 {
     band_free(s->Mlu);
+    band_free(s->D);
+    free(s->wD);
     free(s->ipiv);
     for (int i = 0; i < 7; i++) free(s->k[i]);
     free(s->x), free(s->xs), free(s->xnew), free(s->err), free(s->f), free(s->fS);

@@ -33,6 +33,9 @@ typedef struct rk_state {
     double t_last, h_last; /* the last accepted step, for dense output */
     /* workspace */
     band_mat *Mlu;
+    band_mat *D; /* C + Σ w_r G_r at the speeds wD */
+    double *wD;
+    int has_D;
     int *ipiv;
     double *k[7], *xs, *xnew, *err, *f, *fS, *rcont;
     double *w, *alpha, *theta;

@@ -178,13 +178,23 @@ void ts_external(const ts_system *s, double t, const double *w, const double *al
     }
 }
 
-void ts_linear_force(const ts_system *s, const double *w, const double *q, const double *v,
+void ts_damping(const ts_system *s, const double *w, band_mat *D)
+{
+    enum { MAXT = 65 };
+    double coef[MAXT];
+    const band_mat *mats[MAXT];
+    int nt = 0;
+    coef[nt] = 1.0, mats[nt++] = s->C;
+    for (int r = 0; r < s->nrot && nt < MAXT; r++)
+        if (w[r] != 0.0) coef[nt] = w[r], mats[nt++] = s->G[r];
+    band_combine(D, nt, coef, mats);
+}
+
+void ts_linear_force(const ts_system *s, const band_mat *D, const double *q, const double *v,
                      double *p)
 {
     band_matvec(s->K, 1.0, q, 0.0, p);
-    band_matvec(s->C, 1.0, v, 1.0, p);
-    for (int r = 0; r < s->nrot; r++)
-        if (w[r] != 0.0) band_matvec(s->G[r], w[r], v, 1.0, p);
+    band_matvec(D, 1.0, v, 1.0, p);
 }
 
 void ts_point(const ir_model *ir, ir_point p, const double *q, const double *v, double xy[2],

@@ -55,9 +55,13 @@ void ts_free(ts_system *s);
 void ts_external(const ts_system *s, double t, const double *w, const double *alpha,
                  const double *theta, double *f);
 
-/* Linear internal force p = K q + (C + Σ w_r G_r) v (the left-hand side
-   without inertia).  tmp is caller scratch of n doubles. */
-void ts_linear_force(const ts_system *s, const double *w, const double *q, const double *v,
+/* D = C + Σ_r w_r G_r: damping and gyroscopic terms at rotor speeds w.
+   D has the shape of s->C (band_create(n, k)).  No allocation. */
+void ts_damping(const ts_system *s, const double *w, band_mat *D);
+
+/* Linear internal force p = K q + D v (the left-hand side without
+   inertia), with D from ts_damping. */
+void ts_linear_force(const ts_system *s, const band_mat *D, const double *q, const double *v,
                      double *p);
 
 /* Station motion: x, y of a point and its velocity from q, v. */

@@ -1,7 +1,8 @@
 /*
  * lw_analysis.c — analyses run from a script, with results as Lua values:
  *
- *   m:modes{speed=, modes=, reference=}               a list of modes
+ *   m:modes{speed=, modes=, reference=}               a list of modes (and
+ *                      rk4_step_s, the largest stable RK4 step; unstable)
  *   m:campbell{from=, to=, step=, modes=, reference=}  a table; info.critical
  *   m:transient{...}   the probes' time histories, in memory
  *   m:spectrum{...}    spectrum.csv as a table; info.orbit, info.lines
@@ -455,11 +456,15 @@ static int lw_modes(lua_State *L)
     if (modal_solve(ir, sys, speeds, w < 0 ? -1 : 1, n, mr, err, sizeof err))
         return luaL_error(L, "modes: %s", err);
     box_live(mr);
-    lua_createtable(L, mr->nmodes, 0);
+    lua_createtable(L, mr->nmodes, 4);
     for (int i = 0; i < mr->nmodes; i++) {
         push_mode(L, &mr->modes[i], i);
         lua_rawseti(L, -2, i + 1);
     }
+    lua_pushnumber(L, mr->rk4_step);
+    lua_setfield(L, -2, "rk4_step_s"); /* the largest stable RK4 step, 0 if none */
+    lua_pushinteger(L, mr->nunstable);
+    lua_setfield(L, -2, "unstable");
     return 1;
 }
 

@@ -7,13 +7,15 @@
  *   r:rows()           the number of rows
  *   r:row(i)           row i as a Lua table {name = value}
  *   r.info             what the analysis reports besides the numbers
- *   r:write(path)      CSV, or NumPy .npy when the name ends so (atomic)
+ *   r:write(path)      CSV, or NumPy .npy when the name ends so (atomic; the
+ *                      folder is created if missing)
  *   a[i], #a           values, 1-based
  *   a:min() a:max() a:mean() a:rms() a:argmax() a:totable() a:write(path)
  */
 #include "lw.h"
 
 #include "../io/npy.h"
+#include "../io/outfile.h"
 #include "../io/table.h"
 
 #include <math.h>
@@ -102,6 +104,13 @@ static int ends_with(const char *s, const char *tail)
 static int write_columns(const lw_table *t, int c0, int nc, const char *path, char *err,
                          size_t errsize)
 {
+    const char *slash = strrchr(path, '/');
+    if (slash && slash != path) { /* the folder is made if missing */
+        char dir[4096];
+        snprintf(dir, sizeof dir, "%.*s", (int)(slash - path), path);
+        if (make_dirs(dir) != 0)
+            return snprintf(err, errsize, "cannot create the folder of %s", path), -1;
+    }
     double *row = malloc((size_t)nc * sizeof *row);
     if (!row) return snprintf(err, errsize, "out of memory"), -1;
     int rc = 0;
