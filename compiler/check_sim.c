@@ -118,22 +118,27 @@ static void default_probes(chk *c, m_analysis *a)
     }
 }
 
-static const char *const method_names[] = {"newmark", "rk4", "dp54"};
+/* A field naming one of n choices ("method newmark;"): its index, dflt
+   when absent or unknown (an unknown name is reported, with a suggestion). */
+static int field_choice(chk *c, fieldset *fs, const char *key, const char *const *names, int n,
+                        int dflt, const char *list)
+{
+    ast_loc loc;
+    const char *w = field_name(fs, key, 0, &loc);
+    if (!w) return dflt;
+    for (int i = 0; i < n; i++)
+        if (!strcmp(w, names[i])) return i;
+    const char *near = suggest(w, names, n);
+    CHK_ERROR(c, loc, "unknown %s '%s'%s%s%s (%s)", key, w, near ? "; did you mean '" : "",
+              near ? near : "", near ? "'?" : "", list);
+    return dflt;
+}
 
 static void check_method(chk *c, fieldset *fs, m_analysis *a)
 {
-    ast_loc loc;
-    const char *m = field_name(fs, "method", 0, &loc);
-    a->method = IR_NEWMARK;
-    if (!m) return;
-    for (int i = 0; i < 3; i++)
-        if (!strcmp(m, method_names[i])) {
-            a->method = (ir_method)i;
-            return;
-        }
-    const char *near = suggest(m, method_names, 3);
-    CHK_ERROR(c, loc, "unknown method '%s'%s%s%s (newmark, rk4 or dp54)", m,
-              near ? "; did you mean '" : "", near ? near : "", near ? "'?" : "");
+    static const char *const names[] = {"newmark", "rk4", "dp54"};
+    a->method =
+        (ir_method)field_choice(c, fs, "method", names, 3, IR_NEWMARK, "newmark, rk4 or dp54");
 }
 
 /* Step, Newmark and DP5(4) settings shared by transients and sweeps. */
@@ -357,24 +362,13 @@ static void check_revolutions(chk *c, fieldset *fs, m_analysis *a)
     if (!spr && !st2) a->steps_per_rev = 256;
 }
 
-static const char *const window_names[] = {"rect", "hann", "flattop"};
-
 /* `window W;` and `fmax F;` of spectra. */
 static void check_window(chk *c, fieldset *fs, m_analysis *a, ir_window dflt)
 {
-    a->window = dflt;
+    static const char *const names[] = {"rect", "hann", "flattop"};
     field_number(fs, "fmax", "Hz", FLD_POSITIVE, &a->fmax);
-    ast_loc loc;
-    const char *w = field_name(fs, "window", 0, &loc);
-    if (!w) return;
-    for (int i = 0; i < 3; i++)
-        if (!strcmp(w, window_names[i])) {
-            a->window = (ir_window)i;
-            return;
-        }
-    const char *near = suggest(w, window_names, 3);
-    CHK_ERROR(c, loc, "unknown window '%s'%s%s%s (flattop, hann or rect)", w,
-              near ? "; did you mean '" : "", near ? near : "", near ? "'?" : "");
+    a->window =
+        (ir_window)field_choice(c, fs, "window", names, 3, (int)dflt, "flattop, hann or rect");
 }
 
 static void check_spectrum(chk *c, fieldset *fs, m_analysis *a)

@@ -434,20 +434,27 @@ static int read_column(const char *path, char *buf, size_t len, const char *name
     return 0;
 }
 
-int tab_read_column(const char *path, const char *name, double **values, long *n, char *err,
-                    size_t errsize)
+/* A whole file into *buf (NUL-terminated, the caller frees); 0 or −1. */
+static int read_file(const char *path, char **buf, size_t *len, char *err, size_t errsize)
 {
-    *values = NULL;
-    *n = 0;
     int fd = open(path, O_RDONLY);
-    char *buf;
-    size_t len;
-    if (fd < 0 || read_all(fd, &buf, &len) != 0) {
+    if (fd < 0 || read_all(fd, buf, len) != 0) {
         int e = errno;
         if (fd >= 0) close(fd);
         return fail(err, errsize, e, "cannot read %s: %s", path, strerror(e));
     }
     close(fd);
+    return 0;
+}
+
+int tab_read_column(const char *path, const char *name, double **values, long *n, char *err,
+                    size_t errsize)
+{
+    *values = NULL;
+    *n = 0;
+    char *buf;
+    size_t len;
+    if (read_file(path, &buf, &len, err, errsize)) return -1;
     int rc = read_column(path, buf, len, name, values, n, err, errsize);
     free(buf);
     if (rc != 0) {
@@ -462,15 +469,9 @@ int tab_read_header(const char *path, char ***names, int *ncols, char *err, size
 {
     *names = NULL;
     *ncols = 0;
-    int fd = open(path, O_RDONLY);
     char *buf;
     size_t len;
-    if (fd < 0 || read_all(fd, &buf, &len) != 0) {
-        int e = errno;
-        if (fd >= 0) close(fd);
-        return fail(err, errsize, e, "cannot read %s: %s", path, strerror(e));
-    }
-    close(fd);
+    if (read_file(path, &buf, &len, err, errsize)) return -1;
     char *nl = memchr(buf, '\n', len);
     int rc =
         !nl || cut_line(buf, nl) != 0 ? fail(err, errsize, EINVAL, "%s: no header line", path) : 0;
