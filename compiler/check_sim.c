@@ -296,8 +296,27 @@ static void add_measure(m_analysis *a, ir_measure_kind kind, int probe)
     a->nmeasures++;
 }
 
-/* Default measures: RMS (sweeps) and Poincaré points of the first disk, and
-   the largest force of every rub. */
+/* A station probe at the first rub's place, named after the point there
+   (a model without disks still has a station to measure); 0 or −1. */
+static int rub_station(chk *c, m_probe *out)
+{
+    if (c->m->nrubs == 0) return -1;
+    const m_place *at = &c->m->rubs[0].at;
+    const m_rotor *ro = &c->m->rotors[at->rotor];
+    for (int k = 0; k < ro->npoints; k++) {
+        if (fabs(ro->points[k].z - at->z) > 1e-12) continue;
+        char buf[256];
+        int n = snprintf(buf, sizeof buf, "%s.%s", ro->name, ro->points[k].name);
+        m_probe p = {IR_PROBE_STATION, ast_strdup(c->file, buf, (size_t)n), *at, 0};
+        *out = p;
+        return 0;
+    }
+    return -1;
+}
+
+/* Default measures: RMS (sweeps) and Poincaré points of the first disk (or,
+   with no disk, of the station of the first rub), and the largest force of
+   every rub. */
 static void default_measures(chk *c, m_analysis *a, int bifurcation)
 {
     m_analysis all;
@@ -314,6 +333,12 @@ static void default_measures(chk *c, m_analysis *a, int bifurcation)
         } else {
             add_measure(a, IR_MEASURE_MAXFORCE, add_probe(a, *p));
         }
+    }
+    m_probe st;
+    if (!station_done && rub_station(c, &st) == 0) {
+        int j = add_probe(a, st);
+        if (!bifurcation) add_measure(a, IR_MEASURE_RMS, j);
+        add_measure(a, IR_MEASURE_POINCARE, j);
     }
     free(all.probes);
 }

@@ -10,62 +10,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Levenshtein distance, capped: enough to suggest a close name. */
-static int edit_distance(const char *a, const char *b)
-{
-    int la = (int)strlen(a), lb = (int)strlen(b);
-    if (la > 40 || lb > 40) return 99;
-    int row[41];
-    for (int j = 0; j <= lb; j++) row[j] = j;
-    for (int i = 1; i <= la; i++) {
-        int prev = row[0];
-        row[0] = i;
-        for (int j = 1; j <= lb; j++) {
-            int cur = row[j];
-            int cost = a[i - 1] == b[j - 1] ? 0 : 1;
-            int best = prev + cost;
-            if (row[j] + 1 < best) best = row[j] + 1;
-            if (row[j - 1] + 1 < best) best = row[j - 1] + 1;
-            row[j] = best;
-            prev = cur;
-        }
-    }
-    return row[lb];
-}
-
-/* Words rotor engineers write for whirl's field names. */
-static const char *const synonyms[][2] = {
-    {"thickness", "width"}, {"length", "section"}, {"diameter", "od"},   {"outer", "od"},
-    {"inner", "id"},        {"bore", "id"},        {"stiffness", "k"},   {"damping", "c"},
-    {"rho", "density"},     {"nu", "poisson"},     {"young", "E"},       {"shear", "G"},
-    {"Ix", "Id"},           {"Iy", "Id"},          {"Iz", "Ip"},         {"Jp", "Ip"},
-    {"Jd", "Id"},           {"rpm", "speed"},      {"omega", "speed"},   {"position", "at"},
-    {"disc", "disk"},       {"nodes", "elements"}, {"mesh", "elements"},
-};
-
-const char *suggest(const char *word, const char *const *cands, int n)
-{
-    for (size_t s = 0; s < sizeof synonyms / sizeof synonyms[0]; s++)
-        if (strcmp(word, synonyms[s][0]) == 0)
-            for (int i = 0; i < n; i++)
-                if (strcmp(cands[i], synonyms[s][1]) == 0) return cands[i];
-    const char *best = NULL;
-    int bestd = 99, bestprefix = 0;
-    size_t wl = strlen(word);
-    int limit = wl <= 3 ? 1 : 2;
-    for (int i = 0; i < n; i++) {
-        int d = edit_distance(word, cands[i]);
-        int prefix = strncmp(cands[i], word, wl) == 0; /* `kx` → `kxx` before `k` */
-        if (d < bestd || (d == bestd && prefix && !bestprefix)) {
-            bestd = d;
-            best = cands[i];
-            bestprefix = prefix;
-        }
-    }
-    /* a one-letter name "resembles" every other one: require something in common */
-    return bestd <= limit && (size_t)bestd < wl ? best : NULL;
-}
-
 const char *unit_description(const char *unit)
 {
     if (!unit) return "a plain number";

@@ -55,16 +55,6 @@ char *front_read_file(const char *path, size_t *len)
     return buf;
 }
 
-static void model_hash(const char *text, size_t len, char out[17])
-{
-    uint64_t h = 1469598103934665603ULL; /* FNV-1a 64 */
-    for (size_t i = 0; i < len; i++) {
-        h ^= (unsigned char)text[i];
-        h *= 1099511628211ULL;
-    }
-    snprintf(out, 17, "%016llx", (unsigned long long)h);
-}
-
 ir_model *front_compile(front_unit *unit, const char *path, const char *text, size_t len,
                         const param_override *ov, int nov)
 {
@@ -100,7 +90,7 @@ ir_model *front_compile(front_unit *unit, const char *path, const char *text, si
     }
     ir_model *ir = lower_model(m, path);
     model_free(m);
-    model_hash(unit->ast->text, unit->ast->len, ir->hash);
+    ir_hash_text(unit->ast->text, unit->ast->len, ir->hash);
     return ir;
 }
 

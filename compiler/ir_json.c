@@ -7,6 +7,9 @@
 #include "../runtime/io/json.h"
 
 #include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
 
 static const char *node_kind(ir_node_kind k)
 {
@@ -339,4 +342,30 @@ void ir_write_json(const ir_model *m, FILE *out)
     write_analyses(&w, m);
     jw_end(&w);
     jw_finish(&w);
+}
+
+void ir_hash_text(const char *text, size_t len, char out[17])
+{
+    uint64_t h = 1469598103934665603ULL;
+    for (size_t i = 0; i < len; i++) {
+        h ^= (unsigned char)text[i];
+        h *= 1099511628211ULL;
+    }
+    snprintf(out, 17, "%016llx", (unsigned long long)h);
+}
+
+int ir_fingerprint(const ir_model *m, char out[17])
+{
+    char *buf = NULL;
+    size_t n = 0;
+    FILE *f = open_memstream(&buf, &n);
+    if (!f) return -1;
+    ir_write_json(m, f);
+    if (fclose(f) != 0 || !buf) {
+        free(buf);
+        return -1;
+    }
+    ir_hash_text(buf, n, out);
+    free(buf);
+    return 0;
 }

@@ -165,8 +165,6 @@ bool pair_number(pairset *ps, const char *key, const char *unit, unsigned flags,
 
 /* Range checks with a message naming the field and the value. */
 bool check_range(chk *c, ast_loc loc, const char *what, double v, unsigned flags, const char *unit);
-/* "did you mean" suggestion among candidates, or NULL. */
-const char *suggest(const char *word, const char *const *cands, int n);
 /* How a unit string reads in messages: "rad/s" → "an angular speed (rad/s, rpm or Hz)". */
 const char *unit_description(const char *unit);
 

@@ -19,7 +19,7 @@ static int rub_kernel(const double *param, const double *q, const double *v, dou
 static const char *const rub_outputs[] = {"fn", "ft", "penetration", "torque", "fx", "fy"};
 
 static const nl_kind kinds[] = {
-    {IR_EL_RUB, "rub", 1, RUB_NOUT, rub_outputs, rub_kernel},
+    {IR_EL_RUB, "rub", 1, RUB_NOUT, rub_outputs, rub_kernel, 1},
 };
 
 const nl_kind *nl_kind_of(ir_element_kind k)
@@ -156,4 +156,22 @@ int nl_eval(const nl_set *set, const double *q, const double *v, const double *s
         contacts += c;
     }
     return contacts;
+}
+
+void nl_add_stiffness_diagonal(const nl_set *set, double *kdiag)
+{
+    for (int e = 0; e < set->count; e++) {
+        const nl_inst *el = &set->el[e];
+        int ip = el->kind->stiffness_param;
+        if (ip < 0) continue;
+        double k = el->el->param[ip];
+        for (int j = 0; j < el->ndof; j++) {
+            double s = 0;
+            for (int r = 0; r < 2 * el->kind->nports; r++) {
+                double t = el->T[r * NL_MAX_ELDOF + j];
+                s += t * t;
+            }
+            kdiag[el->dof[j]] += k * s;
+        }
+    }
 }

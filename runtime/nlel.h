@@ -33,6 +33,8 @@ typedef struct nl_kind {
     int nout;
     const char *const *out_names; /* "fn", "ft", ... */
     nl_kernel kernel;
+    int stiffness_param; /* the parameter bounding its stiffness (N/m), −1 if none:
+                            for the explicit step limit */
 } nl_kind;
 
 typedef struct nl_inst {
@@ -57,6 +59,10 @@ const nl_kind *nl_kind_of(ir_element_kind k);
 /* Build the element instances of a model.  0, or −1 with a message. */
 int nl_build(const ir_model *ir, nl_set *set, char *err, size_t errsize);
 void nl_free(nl_set *set);
+
+/* Add each element's largest stiffness (nl_kind.stiffness_param, isotropic
+   at its ports) to the diagonal of the n-vector kdiag: k Σ_r T_rj² on DOF j. */
+void nl_add_stiffness_diagonal(const nl_set *set, double *kdiag);
 
 /* Forces of all elements at global q, v with rotor speeds: fS (ns) is
    overwritten; Jq, Jv (ns × ns, column-major) likewise if not NULL; each

@@ -54,6 +54,33 @@ static int rhs(rk_state *s, double t, const double *x, double *dx)
     return 0;
 }
 
+/* The highest natural frequency of M⁻¹(K + K_c), K_c the elements' largest
+   contact stiffness on the diagonal, by power iteration with the Rayleigh
+   quotient (a lower bound converging from below), for RK4's step limit. */
+static double highest_frequency(rk_state *s)
+{
+    const ts_system *sys = s->sys;
+    int n = sys->n;
+    double *x = s->k[0], *y = s->k[1], *mx = s->k[2], *kd = s->k[3], lambda = 0;
+    memset(kd, 0, (size_t)n * sizeof *kd);
+    nl_add_stiffness_diagonal(&sys->nl, kd);
+    for (int i = 0; i < n; i++) x[i] = 1.0 + 0.37 * sin(1.7 * i); /* not orthogonal to the top */
+    for (int it = 0; it < 300; it++) {
+        band_matvec(sys->K, 1.0, x, 0.0, y);
+        for (int i = 0; i < n; i++) y[i] += kd[i] * x[i];
+        band_matvec(sys->M, 1.0, x, 0.0, mx);
+        double xky = 0, xmx = 0;
+        for (int i = 0; i < n; i++) xky += x[i] * y[i], xmx += x[i] * mx[i];
+        if (xmx > 0) lambda = fmax(lambda, xky / xmx);
+        band_solve(s->Mlu, s->ipiv, y, 1); /* y = M⁻¹ (K + K_c) x */
+        double norm = 0;
+        for (int i = 0; i < n; i++) norm = fmax(norm, fabs(y[i]));
+        if (!(norm > 0) || !isfinite(norm)) break;
+        for (int i = 0; i < n; i++) x[i] = y[i] / norm;
+    }
+    return sqrt(fmax(lambda, 0));
+}
+
 int rk_init(rk_state *s, const ts_system *sys, rk_method m, double h, double rtol, double atol,
             const double *q0, const double *v0, double t0, char *err, size_t errsize)
 {
@@ -101,6 +128,18 @@ int rk_init(rk_state *s, const ts_system *sys, rk_method m, double h, double rto
     if (v0) memcpy(s->x + n, v0, (size_t)n * sizeof *s->x);
     s->vscale = 1.0;
     for (int r = 0; r < sys->nrot; r++) s->vscale = fmax(s->vscale, fabs(sys->ir->rotors[r].speed));
+    if (m == RK_RK4) { /* stable for h ω ≤ 2√2 on the imaginary axis (docs/physics.md §6) */
+        double w = highest_frequency(s), hmax = 2 * M_SQRT2 / w;
+        if (w > 0 && h > hmax) {
+            snprintf(err, errsize,
+                     "the step %g s is beyond RK4's stability limit for this model, about %.3g s "
+                     "(highest natural frequency %.4g rad/s, contact stiffness included): use a "
+                     "step of at most %.3g s, or 'method newmark'",
+                     h, hmax, w, 0.9 * hmax);
+            rk_free(s);
+            return -1;
+        }
+    }
     return 0;
 }
 

@@ -251,7 +251,7 @@ static void write_stations(jw *w, const ir_model *ir, const ir_analysis *a, cons
 }
 
 static int write_summary(const char *dir, const ir_model *ir, const ir_analysis *a,
-                         const an_context *cx, const ssp_result *r)
+                         const an_context *cx, run_clock start, const ssp_result *r)
 {
     char *path = path_join(dir, "spectrum.json");
     outfile f;
@@ -261,6 +261,7 @@ static int write_summary(const char *dir, const ir_model *ir, const ir_analysis 
     }
     run_meta m;
     run_meta_init(&m, "spectrum", cx->argc, cx->argv);
+    run_meta_started(&m, start);
     m.model_path = cx->model_path;
     m.model_hash = ir->hash;
     m.solver = ir_method_name(a->method);
@@ -268,7 +269,6 @@ static int write_summary(const char *dir, const ir_model *ir, const ir_analysis 
     run_meta_number(&m, "settle", floor(a->settle_rev + 0.5), "rev");
     run_meta_number(&m, "keep", floor(a->keep_rev + 1e-9), "rev");
     run_meta_text(&m, "window", ir_window_name(a->window));
-    m.duration_s = r->wall_s;
     jw w;
     jw_init(&w, f.f);
     jw_object(&w, NULL);
@@ -294,13 +294,14 @@ static int write_summary(const char *dir, const ir_model *ir, const ir_analysis 
 int ssp_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, ssp_result *r,
             char *err, size_t errsize)
 {
+    run_clock start = run_clock_now();
     if (make_dirs(cx->dir) != 0) {
         snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
         return -1;
     }
     if (ssp_compute(ir, a, r, err, errsize)) return -1;
     if (write_tables(cx->dir, ir, a, r, err, errsize)) return -1;
-    if (write_summary(cx->dir, ir, a, cx, r)) {
+    if (write_summary(cx->dir, ir, a, cx, start, r)) {
         snprintf(err, errsize, "cannot write %s/spectrum.json", cx->dir);
         return -1;
     }

@@ -77,6 +77,13 @@ static void *worker(void *arg)
     }
 }
 
+static int has_poincare(const ir_analysis *a)
+{
+    for (int m = 0; m < a->nmeasures; m++)
+        if (a->measures[m].kind == IR_MEASURE_POINCARE) return 1;
+    return 0;
+}
+
 /* --- result files ---------------------------------------------------------- */
 
 typedef struct files {
@@ -146,6 +153,70 @@ static int trim_poincare(const char *path, int keep, char *err, size_t errsize)
     return outfile_close(&o, 1) == 0 ? 0 : -1;
 }
 
+/* sweep.key holds the fingerprint of the model and settings a sweep runs
+   (ir_fingerprint): a resume must find the same, or its rows would mix two
+   different sweeps. */
+static int check_key(const sweep_run *s, const an_context *cx, int resume, char *err,
+                     size_t errsize)
+{
+    char key[17], old[64] = "";
+    if (ir_fingerprint(s->base, key)) return snprintf(err, errsize, "out of memory"), -1;
+    char *path = path_join(cx->dir, "sweep.key"), *part = path_join(cx->dir, "sweep.csv.partial");
+    if (!path || !part) {
+        free(path), free(part);
+        return snprintf(err, errsize, "out of memory"), -1;
+    }
+    int rc = 0;
+    FILE *f = resume ? fopen(path, "r") : NULL;
+    if (f) {
+        if (!fgets(old, sizeof old, f)) old[0] = '\0';
+        fclose(f);
+        old[strcspn(old, "\n")] = '\0';
+    }
+    int partial = access(part, F_OK) == 0;
+    if (resume && partial && strcmp(old, key) != 0) {
+        snprintf(err, errsize,
+                 "cannot resume the sweep in %s: it was run with another model or other settings "
+                 "(start it again without --resume, or give another --out)",
+                 cx->dir);
+        rc = -1;
+    } else {
+        outfile o;
+        rc = outfile_open(&o, path) == 0 && fprintf(o.f, "%s\n", key) > 0 ? outfile_close(&o, 1)
+                                                                          : -1;
+        if (rc) snprintf(err, errsize, "cannot write %s", path);
+    }
+    free(path), free(part);
+    return rc;
+}
+
+/* The class counts and failures of the points a resumed sweep takes over. */
+static void tally_resumed(sw_summary *sum, const sweep_run *s, const char *table, int done)
+{
+    int ncols;
+    char **names = table_names(s->a, &ncols), err[256];
+    int period_col = -1;
+    for (int c = 3; names && c < ncols && period_col < 0; c++)
+        if (strstr(names[c], ").period") && !strncmp(names[c], "poincare(", 9)) period_col = c;
+    double *first = NULL, *period = NULL;
+    long n1 = 0, n2 = 0;
+    if (names && ncols > 3) tab_read_column(table, names[3], &first, &n1, err, sizeof err);
+    if (period_col >= 0) tab_read_column(table, names[period_col], &period, &n2, err, sizeof err);
+    for (long i = 0; i < n1 && i < done; i++) {
+        if (isnan(first[i])) {
+            if (sum->failed++ == 0) {
+                sum->first_failed = (int)i;
+                snprintf(sum->first_error, sizeof sum->first_error, "(in the resumed part)");
+            }
+        } else if (period && i < n2) {
+            double p = period[i];
+            sum->classes[p > 0 ? 0 : p == 0 ? 1 : p == -1 ? 2 : 3]++;
+        }
+    }
+    free(first), free(period);
+    free_names(names, ncols);
+}
+
 static int open_files(files *fl, const sweep_run *s, const an_context *cx, int *done, char *err,
                       size_t errsize)
 {
@@ -163,6 +234,10 @@ static int open_files(files *fl, const sweep_run *s, const an_context *cx, int *
     if (!fl->table_final || !fl->poinc_final || !fl->table_path || !fl->poinc_path || !names) {
         free_names(names, ncols);
         snprintf(err, errsize, "out of memory");
+        return -1;
+    }
+    if (check_key(s, cx, cx->resume, err, errsize)) {
+        free_names(names, ncols);
         return -1;
     }
     if (!cx->resume) {
@@ -188,7 +263,7 @@ static int write_point(files *fl, const sweep_run *s, int i, const point *p)
     row[2] = p->value / s->a->vary_unit_factor;
     for (int c = 0; c < s->ncols; c++) row[3 + c] = p->ok ? p->values[c] : NAN;
     int rc = 0;
-    for (int k = 0; p->ok && k < p->npoinc && rc == 0; k++) {
+    for (int k = 0; p->ok && has_poincare(s->a) && k < p->npoinc && rc == 0; k++) {
         double pr[5] = {i, p->value, k, p->px[k], p->py[k]};
         rc = tab_row(fl->poinc, pr);
     }
@@ -215,8 +290,8 @@ static int close_files(files *fl, int complete, char *err, size_t errsize)
 
 /* --- summary ---------------------------------------------------------------- */
 
-static void write_json(const sweep_run *s, const an_context *cx, const sw_summary *sum,
-                       const char *failure)
+static void write_json(const sweep_run *s, const an_context *cx, run_clock start,
+                       const sw_summary *sum, const char *failure)
 {
     char *path = path_join(cx->dir, "sweep.json");
     outfile f;
@@ -227,16 +302,16 @@ static void write_json(const sweep_run *s, const an_context *cx, const sw_summar
     const ir_analysis *a = s->a;
     run_meta m;
     run_meta_init(&m, ir_analysis_name(a->kind), cx->argc, cx->argv);
+    run_meta_started(&m, start);
     m.model_path = cx->model_path;
     m.model_hash = s->base->hash;
     m.solver = ir_method_name(a->method);
-    run_meta_number(&m, "settle", a->settle_rev, "rev");
-    run_meta_number(&m, "keep", a->keep_rev, "rev");
+    run_meta_number(&m, "settle", floor(a->settle_rev + 0.5), "rev");
+    run_meta_number(&m, "keep", floor(a->keep_rev + 1e-9), "rev");
     if (a->steps_per_rev)
         run_meta_number(&m, "steps_per_rev", a->steps_per_rev, "1");
     else
-        run_meta_number(&m, "step", a->step, "s");
-    m.duration_s = sum->wall_s;
+        run_meta_number(&m, "step", a->step, "s"); /* shortened to fill each revolution */
     jw w;
     jw_init(&w, f.f);
     jw_object(&w, NULL);
@@ -310,15 +385,13 @@ static void tally(sw_summary *sum, const sweep_run *s, int i, const point *p)
         }
         return;
     }
-    int has_poinc = 0;
-    for (int m = 0; m < s->a->nmeasures; m++)
-        has_poinc |= s->a->measures[m].kind == IR_MEASURE_POINCARE;
-    if (has_poinc) sum->classes[p->cls.kind]++;
+    if (has_poincare(s->a)) sum->classes[p->cls.kind]++;
 }
 
 int sw_run(const ir_model *base, int index, sw_model_fn make, void *ctx, const an_context *cx,
            sw_summary *out, char *err, size_t errsize)
 {
+    run_clock start = run_clock_now();
     memset(out, 0, sizeof *out);
     sweep_run s;
     memset(&s, 0, sizeof s);
@@ -333,11 +406,13 @@ int sw_run(const ir_model *base, int index, sw_model_fn make, void *ctx, const a
     }
     files fl;
     memset(&fl, 0, sizeof fl);
-    int done = 0, rc = -1;
+    int done = 0, rc = -1, opened = 0;
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
     if (alloc_points(&s) || open_files(&fl, &s, cx, &done, err, errsize)) goto finish;
+    opened = 1;
     out->resumed = done;
+    if (done > 0) tally_resumed(out, &s, fl.table_path, done);
     s.first = s.next = done;
     out->threads = worker_count(cx->threads);
     if (out->threads > s.npoints - done) out->threads = s.npoints - done > 0 ? s.npoints - done : 1;
@@ -381,7 +456,7 @@ finish:;
     }
     clock_gettime(CLOCK_MONOTONIC, &t1);
     out->wall_s = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
-    write_json(&s, cx, out, rc ? err : NULL);
+    if (opened) write_json(&s, cx, start, out, rc ? err : NULL); /* a refused resume leaves it */
     free_points(&s);
     return rc;
 }

@@ -83,7 +83,7 @@ static int integrate(const ts_system *sys, const ir_analysis *a, integ *g, doubl
     double T = a->duration, dt_out = tr_output_interval(a);
     int every = a->every > 0 ? a->every : 1, dense = a->method == IR_DP54;
     long nout = tr_output_rows(a) - 1, k = 1, step = 0;
-    prog_bar *bar = prog_start("transient", nout, progress);
+    prog_bar *bar = prog_start(ir_analysis_name(a->kind), nout, progress);
     integ_sample(g, 0.0);
     fill_row(sys, a, g, 0.0, row);
     int rc = fn(ctx, row, ncols) ? -2 : 0;
@@ -155,6 +155,7 @@ typedef struct writer {
     npy_stream *npy;
     int ncols, failed;
     double *mean, *m2, *lo, *hi;
+    long *count; /* finite values per column */
     long nrows;
 } writer;
 
@@ -166,7 +167,7 @@ static int write_row(void *ctx, const double *row, int ncols)
     for (int i = 1; i < ncols; i++) {
         double x = row[i], d = x - w->mean[i];
         if (!isfinite(x)) continue;
-        w->mean[i] += d / w->nrows;
+        w->mean[i] += d / ++w->count[i];
         w->m2[i] += d * (x - w->mean[i]);
         w->lo[i] = fmin(w->lo[i], x);
         w->hi[i] = fmax(w->hi[i], x);
@@ -183,7 +184,8 @@ static int writer_open(writer *w, const char *dir, char **names, int ncols, char
     w->m2 = calloc((size_t)ncols, sizeof *w->m2);
     w->lo = malloc((size_t)ncols * sizeof *w->lo);
     w->hi = malloc((size_t)ncols * sizeof *w->hi);
-    if (!w->mean || !w->m2 || !w->lo || !w->hi) return -1;
+    w->count = calloc((size_t)ncols, sizeof *w->count);
+    if (!w->mean || !w->m2 || !w->lo || !w->hi || !w->count) return -1;
     for (int i = 0; i < ncols; i++) w->lo[i] = INFINITY, w->hi[i] = -INFINITY;
     char *csv = path_join(dir, "transient.csv"), *npy = path_join(dir, "transient.npy");
     w->csv = csv ? tab_open(csv, ncols, (const char *const *)names, err, errsize) : NULL;
@@ -199,13 +201,18 @@ static int writer_close(writer *w, char *err, size_t errsize)
     int rc = 0;
     if (w->csv && tab_close(w->csv, 1, err, errsize)) rc = -1;
     if (w->npy && npy_stream_close(w->npy, 1, err, errsize)) rc = -1;
-    free(w->mean), free(w->m2), free(w->lo), free(w->hi);
+    w->csv = NULL, w->npy = NULL;
     return rc;
 }
 
+static void writer_free(writer *w)
+{
+    free(w->mean), free(w->m2), free(w->lo), free(w->hi), free(w->count);
+}
+
 static void write_summary(const char *dir, const ir_model *ir, const ir_analysis *a,
-                          const an_context *cx, char **names, const writer *wr, const tr_summary *s,
-                          const char *failure)
+                          const an_context *cx, run_clock start, char **names, const writer *wr,
+                          const tr_summary *s, const char *failure)
 {
     char *path = path_join(dir, "transient.json");
     outfile f;
@@ -215,6 +222,7 @@ static void write_summary(const char *dir, const ir_model *ir, const ir_analysis
     }
     run_meta m;
     run_meta_init(&m, "transient", cx->argc, cx->argv);
+    run_meta_started(&m, start);
     m.model_path = cx->model_path;
     m.model_hash = ir->hash;
     m.solver = ir_method_name(a->method);
@@ -226,8 +234,9 @@ static void write_summary(const char *dir, const ir_model *ir, const ir_analysis
     } else if (a->method == IR_DP54) {
         run_meta_number(&m, "rtol", a->rtol, "1");
         run_meta_number(&m, "atol", a->atol, "m");
+        if (a->sample > 0) run_meta_number(&m, "sample", a->sample, "s");
     }
-    m.duration_s = s->wall_s;
+    if (a->method != IR_DP54) run_meta_number(&m, "every", a->every > 0 ? a->every : 1, "1");
     jw w;
     jw_init(&w, f.f);
     jw_object(&w, NULL);
@@ -247,11 +256,11 @@ static void write_summary(const char *dir, const ir_model *ir, const ir_analysis
     for (int i = 0; i < wr->ncols; i++) {
         jw_object(&w, NULL);
         jw_string(&w, "name", names[i]);
-        if (i > 0 && wr->nrows > 0) {
+        if (i > 0 && wr->count && wr->count[i] > 0) { /* over the finite values */
             jw_number(&w, "min", wr->lo[i]);
             jw_number(&w, "max", wr->hi[i]);
             jw_number(&w, "mean", wr->mean[i]);
-            jw_number(&w, "std", sqrt(wr->m2[i] / wr->nrows));
+            jw_number(&w, "std", sqrt(wr->m2[i] / wr->count[i]));
         }
         jw_end(&w);
     }
@@ -266,6 +275,7 @@ static void write_summary(const char *dir, const ir_model *ir, const ir_analysis
 int tr_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, tr_summary *sum,
            char *err, size_t errsize)
 {
+    run_clock start = run_clock_now();
     memset(sum, 0, sizeof *sum);
     if (make_dirs(cx->dir) != 0) {
         snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
@@ -285,7 +295,8 @@ int tr_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, tr_su
         snprintf(err, errsize, "%s", cerr);
         rc = -1;
     }
-    write_summary(cx->dir, ir, a, cx, names, &w, sum, rc ? err : NULL);
+    write_summary(cx->dir, ir, a, cx, start, names, &w, sum, rc ? err : NULL);
+    writer_free(&w);
     tr_columns_free(names, ncols);
     return rc;
 }

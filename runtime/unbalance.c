@@ -122,8 +122,8 @@ static void station_row(const ir_model *ir, const ir_probe *p, const double comp
 }
 
 static void write_summary(const char *dir, const ir_model *ir, const ir_analysis *a,
-                          const an_context *cx, const int *ex, int nex, const double *peak,
-                          const double *peak_speed)
+                          const an_context *cx, run_clock start, const int *ex, int nex,
+                          const double *peak, const double *peak_speed)
 {
     char *path = path_join(dir, "unbalance.json");
     outfile f;
@@ -133,10 +133,13 @@ static void write_summary(const char *dir, const ir_model *ir, const ir_analysis
     }
     run_meta m;
     run_meta_init(&m, "unbalance", cx->argc, cx->argv);
+    run_meta_started(&m, start);
     m.model_path = cx->model_path;
     m.model_hash = ir->hash;
     m.solver = "banded complex LU (LAPACK zgbsv) per speed and excitation";
-    m.duration_s = -1;
+    run_meta_number(&m, "from", a->speed_from, "rad/s");
+    run_meta_number(&m, "to", a->speed_to, "rad/s");
+    run_meta_number(&m, "step", a->speed_step, "rad/s");
     jw w;
     jw_init(&w, f.f);
     jw_object(&w, NULL);
@@ -166,6 +169,7 @@ static void write_summary(const char *dir, const ir_model *ir, const ir_analysis
 int ub_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, char *err,
            size_t errsize)
 {
+    run_clock start = run_clock_now();
     if (make_dirs(cx->dir) != 0) {
         snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
         return -1;
@@ -216,7 +220,7 @@ int ub_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, char 
     }
     rc = tab_close(t, 1, err, errsize);
     t = NULL;
-    if (rc == 0) write_summary(cx->dir, ir, a, cx, ex, nex, peak, peak_at);
+    if (rc == 0) write_summary(cx->dir, ir, a, cx, start, ex, nex, peak, peak_at);
 done:
     if (t) tab_close(t, 0, err, errsize);
     free(path), free(X), free(row), free(speeds), free(peak), free(peak_at), free(ex);

@@ -265,13 +265,21 @@ static int write_waterfall(const char *dir, const ir_model *ir, const ir_analysi
     return ok && crc == 0 ? 0 : -1;
 }
 
+/* Whether rotor k turns in some segment (a run-down ends at rest). */
+static int turns(const wf_result *r, const ir_model *ir, int k)
+{
+    for (int g = 0; g < r->nseg; g++)
+        if (r->speed[(size_t)g * (size_t)ir->nrotors + (size_t)k] != 0) return 1;
+    return 0;
+}
+
 static int write_tracks(const char *dir, const ir_model *ir, const ir_analysis *a,
                         const wf_result *r, char *err, size_t errsize)
 {
     names nm = {0};
     int rc = names_lead(&nm, ir);
     for (int k = 0; k < ir->nrotors; k++)
-        for (int s = 0; ir->rotors[k].speed != 0 && s < r->nsig; s++) {
+        for (int s = 0; turns(r, ir, k) && s < r->nsig; s++) {
             char sig[PROBE_NAME + 4], buf[PROBE_NAME + 140];
             signal_name(a, r, s, sig, sizeof sig);
             snprintf(buf, sizeof buf, "%s@1X_%s", sig, ir->rotors[k].name);
@@ -285,7 +293,7 @@ static int write_tracks(const char *dir, const ir_model *ir, const ir_analysis *
     for (int g = 0; ok && g < r->nseg; g++) {
         int c = lead_values(r, ir, g, v);
         for (int k = 0; k < ir->nrotors; k++)
-            for (int s = 0; ir->rotors[k].speed != 0 && s < r->nsig; s++)
+            for (int s = 0; turns(r, ir, k) && s < r->nsig; s++)
                 v[c++] = wf_order_amplitude(r, s, g, k, 1.0);
         ok = tab_row(t, v) == 0;
     }
@@ -308,7 +316,7 @@ static void strongest(const wf_result *r, int s, double *amp, int *seg, int *bin
 }
 
 static int write_summary(const char *dir, const ir_model *ir, const ir_analysis *a,
-                         const an_context *cx, const wf_result *r)
+                         const an_context *cx, run_clock start, const wf_result *r)
 {
     char *path = path_join(dir, "waterfall.json");
     outfile f;
@@ -318,6 +326,7 @@ static int write_summary(const char *dir, const ir_model *ir, const ir_analysis 
     }
     run_meta m;
     run_meta_init(&m, "waterfall", cx->argc, cx->argv);
+    run_meta_started(&m, start);
     m.model_path = cx->model_path;
     m.model_hash = ir->hash;
     m.solver = ir_method_name(a->method);
@@ -326,7 +335,13 @@ static int write_summary(const char *dir, const ir_model *ir, const ir_analysis 
     run_meta_number(&m, "segment", r->seglen * r->dt, "s");
     run_meta_number(&m, "hop", r->hop * r->dt, "s");
     run_meta_text(&m, "window", ir_window_name(a->window));
-    m.duration_s = r->sim.wall_s;
+    if (a->method == IR_NEWMARK) {
+        run_meta_number(&m, "beta", a->beta, "1");
+        run_meta_number(&m, "gamma", a->gamma, "1");
+    } else if (a->method == IR_DP54) {
+        run_meta_number(&m, "rtol", a->rtol, "1");
+        run_meta_number(&m, "atol", a->atol, "m");
+    }
     jw w;
     jw_init(&w, f.f);
     jw_object(&w, NULL);
@@ -364,6 +379,7 @@ static int write_summary(const char *dir, const ir_model *ir, const ir_analysis 
 int wf_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, wf_result *r, char *err,
            size_t errsize)
 {
+    run_clock start = run_clock_now();
     if (make_dirs(cx->dir) != 0) {
         snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
         return -1;
@@ -371,7 +387,7 @@ int wf_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, wf_re
     if (wf_compute(ir, a, cx->progress, r, err, errsize)) return -1;
     if (write_waterfall(cx->dir, ir, a, r, err, errsize)) return -1;
     if (write_tracks(cx->dir, ir, a, r, err, errsize)) return -1;
-    if (write_summary(cx->dir, ir, a, cx, r)) {
+    if (write_summary(cx->dir, ir, a, cx, start, r)) {
         snprintf(err, errsize, "cannot write %s/waterfall.json", cx->dir);
         return -1;
     }

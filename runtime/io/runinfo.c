@@ -14,6 +14,21 @@
 #error "WHIRL_VERSION must be defined (the build does)"
 #endif
 
+run_clock run_clock_now(void)
+{
+    run_clock c;
+    c.wall = time(NULL);
+    clock_gettime(CLOCK_MONOTONIC, &c.mono);
+    return c;
+}
+
+void run_meta_started(run_meta *m, run_clock c)
+{
+    m->started = c.wall;
+    m->t0 = c.mono;
+    m->duration_s = -1.0;
+}
+
 void run_meta_init(run_meta *m, const char *analysis, int argc, char *const *argv)
 {
     memset(m, 0, sizeof *m);

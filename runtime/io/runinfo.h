@@ -1,17 +1,18 @@
 /*
- * runinfo.h — the run metadata that every results JSON summary starts
- * with, and the results folder of a run.
+ * runinfo.h — the run metadata that the JSON summaries of `whirl run`'s
+ * analyses start with, and the results folder of a run.
  *
  *     "whirl_version": "0.1.0",
- *     "analysis": "campbell",
- *     "model": "models/dual_rotor.rotor",
+ *     "analysis": "transient",
+ *     "model": "models/jeffcott_rub.rotor",
  *     "model_hash": "9c2d…",
- *     "solver": "LAPACK dggev",
- *     "solver_settings": {"tolerance": {"value": 1e-09, "unit": "1"},
- *                         "ordering": "frequency"},
- *     "command_line": ["whirl", "campbell", "models/dual_rotor.rotor"],
- *     "started_utc": "2025-03-01T09:30:00Z",
+ *     "solver": "newmark",
+ *     "solver_settings": {"step": {"value": 2e-05, "unit": "s"}, "window": "hann"},
+ *     "command_line": ["run", "models/jeffcott_rub.rotor", "--analysis", "transient"],
+ *     "started_utc": "2026-12-14T09:30:00Z",
  *     "duration_s": 1.27
+ *
+ * (command_line is the command's own arguments, from its name on.)
  *
  * The struct borrows every string: they must live until run_meta_write.
  */
@@ -50,6 +51,16 @@ typedef struct run_meta {
 
 /* Zero m and record the start (now) and the command line. */
 void run_meta_init(run_meta *m, const char *analysis, int argc, char *const *argv);
+
+/* The moment a run began, taken before its work, for metadata written
+   after it: run_meta_started puts it into m (and the duration is then
+   measured from it when m is written). */
+typedef struct run_clock {
+    time_t wall;
+    struct timespec mono;
+} run_clock;
+run_clock run_clock_now(void);
+void run_meta_started(run_meta *m, run_clock c);
 /* Add a solver setting.  Return 0, or −1 (errno ENOSPC) when full. */
 int run_meta_number(run_meta *m, const char *key, double value, const char *unit);
 int run_meta_text(run_meta *m, const char *key, const char *text);

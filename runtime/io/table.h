@@ -11,7 +11,7 @@
  *                    successful tab_close (see outfile.h);
  *   tab_open_append  in place, for sweeps that record each point as it
  *                    completes and may be resumed after a crash: every
- *                    row is flushed and fsync'ed.  This mode cannot be
+ *                    row is flushed, and fsync'ed at most once a second.  This mode cannot be
  *                    atomic — the point is that the rows written so far
  *                    survive — so a reader may see a partial table (but
  *                    only complete lines once the writer has reopened it).

@@ -15,6 +15,7 @@
 #define WHIRL_LW_H
 
 #include "../../compiler/front.h"
+#include "../../compiler/names.h"
 
 #include <lauxlib.h>
 #include <lua.h>

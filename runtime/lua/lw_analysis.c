@@ -121,9 +121,8 @@ static ir_model *compile_boxed(lua_State *L, const lw_model *m, const char *extr
 
 static const struct {
     const char *key, *unit;
-} si_units[] = {{"duration", "s"}, {"step", "s"},     {"sample", "s"}, {"segment", "s"},
-                {"hop", "s"},      {"fmax", "Hz"},    {"atol", "m"},   {"settle", "rev"},
-                {"keep", "rev"},   {"speed", "rad/s"}};
+} si_units[] = {{"duration", "s"}, {"step", "s"}, {"sample", "s"},   {"segment", "s"}, {"hop", "s"},
+                {"fmax", "Hz"},    {"atol", "m"}, {"settle", "rev"}, {"keep", "rev"}};
 
 static const char *const run_options[] = {"out", "threads", "resume", "quiet"};
 
@@ -225,6 +224,18 @@ static int push_range(lua_State *L, int t, const char *key, const char *unit)
     return 1;
 }
 
+/* Whether an options table holds analysis fields (not only run options). */
+static int has_fields(lua_State *L, int t)
+{
+    int any = 0;
+    lua_pushnil(L);
+    while (lua_next(L, t)) {
+        lua_pop(L, 1);
+        if (lua_type(L, -1) != LUA_TSTRING || !is_run_option(lua_tostring(L, -1))) any = 1;
+    }
+    return any;
+}
+
 static int compare_keys(const void *a, const void *b)
 {
     return strcmp(*(const char *const *)a, *(const char *const *)b);
@@ -245,6 +256,11 @@ static void push_block(lua_State *L, const lw_model *m, const char *kind, int t)
         int range = !strcmp(k, "from") || !strcmp(k, "to") || !strcmp(k, "by");
         if (is_run_option(k) || ((sweep || unbalance) && range) || (sweep && !strcmp(k, "vary")))
             continue;
+        lua_pushvalue(L, -1);
+        lua_gettable(L, t);
+        int off = lua_type(L, -1) == LUA_TBOOLEAN && !lua_toboolean(L, -1); /* false: left out */
+        lua_pop(L, 1);
+        if (off) continue;
         if (nk == 64) luaL_error(L, "%s: too many options", kind);
         keys[nk++] = k; /* referenced by the table */
     }
@@ -278,14 +294,14 @@ static void push_block(lua_State *L, const lw_model *m, const char *kind, int t)
 
 /* Compile the model for an analysis of `kind`: with options (table at 2)
    a block written from them (the last analysis; its text in *extra), else
-   the model's first of that kind.  Leaves the text and the IR's box on the
-   stack; *index is the analysis. */
+   (no options, or only run options) the model's first of that kind.  Leaves the text and the IR's
+   box on the stack; *index is the analysis. */
 static ir_model *compile_for(lua_State *L, const lw_model *m, const char *kind, ir_analysis_kind k,
                              int *index, const char **extra)
 {
     ir_model *ir;
     if (extra) *extra = NULL;
-    if (lua_type(L, 2) == LUA_TTABLE) {
+    if (lua_type(L, 2) == LUA_TTABLE && has_fields(L, 2)) {
         push_block(L, m, kind, 2); /* stays on the stack below the box */
         const char *text = lua_tostring(L, -1);
         if (extra) *extra = text;
@@ -308,7 +324,8 @@ static an_context run_context(lua_State *L, const lw_model *m, const char *kind,
     char stem[256];
     const char *base = strrchr(m->path, '/');
     base = base ? base + 1 : m->path;
-    size_t n = strcspn(base, ".");
+    const char *dot = strrchr(base, '.');
+    size_t n = dot && dot != base ? (size_t)(dot - base) : strlen(base);
     snprintf(stem, sizeof stem, "%.*s", (int)n, base);
     char **slot = box_new(L, sizeof *slot, fin_mem);
     size_t len = (out ? strlen(out) : strlen(stem) + strlen(kind) + 16) + 1;
@@ -370,7 +387,8 @@ static void set_info_string(lua_State *L, int idx, const char *key, const char *
 
 /* --- modes and campbell ------------------------------------------------------ */
 
-static double opt_quantity(lua_State *L, int t, const char *key, double dflt, int *given)
+/* A speed option: a number in rad/s or a string with a unit of speed. */
+static double opt_speed(lua_State *L, int t, const char *key, double dflt, int *given)
 {
     if (given) *given = 0;
     if (lua_type(L, t) != LUA_TTABLE) return dflt;
@@ -381,20 +399,63 @@ static double opt_quantity(lua_State *L, int t, const char *key, double dflt, in
         if (given) *given = 1;
     } else if (lua_type(L, -1) == LUA_TSTRING) {
         unit_dim d;
-        if (!units_quantity(lua_tostring(L, -1), &v, &d))
-            luaL_error(L, "%s: cannot read '%s' as a number and a unit", key, lua_tostring(L, -1));
+        const char *q = lua_tostring(L, -1);
+        if (!units_quantity(q, &v, &d))
+            luaL_error(L, "%s: cannot read '%s' as a number and a unit", key, q);
+        if (!dim_same(d, dim_of("rad/s")) && !(dim_is_none(d) && d.rad == 0))
+            luaL_error(L, "%s: '%s' is not a speed (rpm, rad/s, Hz)", key, q);
         if (given) *given = 1;
     } else if (!lua_isnil(L, -1)) {
-        luaL_error(L, "%s: give a number (SI) or a string with a unit", key);
+        luaL_error(L, "%s: give a number (rad/s) or a string with a unit", key);
     }
     lua_pop(L, 1);
     return v;
 }
 
-static int opt_reference(lua_State *L, const ir_model *ir, int t)
+/* Refuse option names outside `known` (a NULL-terminated list). */
+static void check_option_names(lua_State *L, int t, const char *what, const char *const *known)
+{
+    if (lua_type(L, t) != LUA_TTABLE) return;
+    lua_pushnil(L);
+    while (lua_next(L, t)) {
+        lua_pop(L, 1);
+        const char *k = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "?";
+        int ok = 0;
+        for (int i = 0; known[i] && !ok; i++) ok = !strcmp(known[i], k);
+        if (!ok) {
+            const char *near = NULL;
+            int n = 0;
+            while (known[n]) n++;
+            near = suggest(k, known, n);
+            luaL_error(L, "%s: unknown option '%s'%s%s%s", what, k, near ? "; did you mean '" : "",
+                       near ? near : "", near ? "'?" : "");
+        }
+    }
+}
+
+static int opt_modes(lua_State *L, int t, int dflt)
+{
+    int n = dflt;
+    if (lua_type(L, t) == LUA_TTABLE) {
+        lua_getfield(L, t, "modes");
+        n = (int)luaL_optinteger(L, -1, dflt);
+        lua_pop(L, 1);
+    }
+    if (n < 1 || n > 200) luaL_error(L, "modes: between 1 and 200, not %d", n);
+    return n;
+}
+
+static const ir_analysis *declared(const ir_model *ir, ir_analysis_kind k)
+{
+    for (int i = 0; i < ir->nanalyses; i++)
+        if (ir->analyses[i].kind == k) return &ir->analyses[i];
+    return NULL;
+}
+
+static int opt_reference(lua_State *L, const ir_model *ir, int t, int dflt)
 {
     const char *name = lua_type(L, t) == LUA_TTABLE ? opt_string(L, t, "reference") : NULL;
-    if (!name) return ir->reference;
+    if (!name) return dflt;
     for (int r = 0; r < ir->nrotors; r++)
         if (!strcmp(ir->rotors[r].name, name)) {
             if (ir->rotors[r].speed_of >= 0)
@@ -436,18 +497,15 @@ static void push_mode(lua_State *L, const modal_mode *md, int i)
 
 static int lw_modes(lua_State *L)
 {
+    static const char *const known[] = {"speed", "modes", "reference", NULL};
     lw_model *m = lw_check_model(L, 1);
+    check_option_names(L, 2, "modes", known);
     ir_model *ir = compile_boxed(L, m, NULL);
-    int ref = opt_reference(L, ir, 2), given;
-    double w = opt_quantity(L, 2, "speed", ir->rotors[ref].speed, &given);
-    (void)given;
-    int n = 10;
-    if (lua_type(L, 2) == LUA_TTABLE) {
-        lua_getfield(L, 2, "modes");
-        n = (int)luaL_optinteger(L, -1, 10);
-        lua_pop(L, 1);
-    }
-    luaL_argcheck(L, n >= 1 && n <= 1000, 2, "modes: between 1 and 1000");
+    const ir_analysis *decl = declared(ir, IR_ANALYSIS_MODES);
+    int ref = opt_reference(L, ir, 2, decl ? decl->reference : ir->reference), given;
+    double w = opt_speed(L, 2, "speed", ir->rotors[ref].speed, &given);
+    if (!given && decl && ref == decl->reference) w = decl->speed;
+    int n = opt_modes(L, 2, decl ? decl->nmodes : 10);
     asm_system *sys = assemble_boxed(L, ir);
     double *speeds = lua_newuserdatauv(L, (size_t)ir->nrotors * sizeof *speeds, 0);
     ir_rotor_speeds(ir, ref, w, speeds);
@@ -492,25 +550,22 @@ static void push_criticals(lua_State *L, const ir_model *ir, const cb_result *cb
 
 static int lw_campbell(lua_State *L)
 {
+    static const char *const known[] = {"from", "to", "step", "modes", "reference", NULL};
     lw_model *m = lw_check_model(L, 1);
+    check_option_names(L, 2, "campbell", known);
     ir_model *ir = compile_boxed(L, m, NULL);
-    const ir_analysis *decl = NULL;
-    for (int i = 0; i < ir->nanalyses && !decl; i++)
-        if (ir->analyses[i].kind == IR_ANALYSIS_CAMPBELL) decl = &ir->analyses[i];
-    int ref = opt_reference(L, ir, 2), g1, g2, g3;
-    double from = opt_quantity(L, 2, "from", decl ? decl->speed_from : 0, &g1);
-    double to = opt_quantity(L, 2, "to", decl ? decl->speed_to : 0, &g2);
-    double step = opt_quantity(L, 2, "step", decl ? decl->speed_step : 0, &g3);
+    const ir_analysis *decl = declared(ir, IR_ANALYSIS_CAMPBELL);
+    int ref = opt_reference(L, ir, 2, decl ? decl->reference : ir->reference), g1, g2, g3;
+    double from = opt_speed(L, 2, "from", decl ? decl->speed_from : 0, &g1);
+    double to = opt_speed(L, 2, "to", decl ? decl->speed_to : 0, &g2);
+    double step = opt_speed(L, 2, "step", decl ? decl->speed_step : 0, &g3);
     if (!decl && !(g1 && g2 && g3))
         return luaL_error(L, "campbell: give from, to and step (rad/s, or strings with units)");
-    int n = decl ? decl->nmodes : 8;
-    if (lua_type(L, 2) == LUA_TTABLE) {
-        lua_getfield(L, 2, "modes");
-        n = (int)luaL_optinteger(L, -1, n);
-        lua_pop(L, 1);
-    }
-    if (!(step > 0) || !(to > from) || n < 1 || cb_speed_count(from, to, step) > 100001)
+    int n = opt_modes(L, 2, decl ? decl->nmodes : 8);
+    if (!(step > 0) || !(to > from))
         return luaL_error(L, "campbell: the speeds must increase by a positive step");
+    if (cb_speed_count(from, to, step) > 10001)
+        return luaL_error(L, "campbell: %d speeds; at most 10001", cb_speed_count(from, to, step));
     asm_system *sys = assemble_boxed(L, ir);
     cb_result *cb = box_new(L, sizeof *cb, fin_cb);
     char err[512];

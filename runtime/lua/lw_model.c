@@ -209,11 +209,9 @@ static int model_info(lua_State *L)
     const struct {
         const char *key;
         int n;
-    } counts[] = {{"disks", ir->ndisks},
-                  {"bearings", ir->nbearings},
-                  {"elements", ir->nnl},
-                  {"forces", ir->nforces},
-                  {"nodes", ir->nnodes}};
+    } counts[] = {{"disks", ir->ndisks},           {"bearings", ir->nbearings},
+                  {"nonlinear_elements", ir->nnl}, {"shaft_elements", ir->nelements},
+                  {"forces", ir->nforces},         {"nodes", ir->nnodes}};
     for (size_t i = 0; i < sizeof counts / sizeof counts[0]; i++) {
         lua_pushinteger(L, counts[i].n);
         lua_setfield(L, -2, counts[i].key);
@@ -252,6 +250,15 @@ static int opt_int(lua_State *L, int t, const char *key, int dflt)
     return v;
 }
 
+static int opt_bool(lua_State *L, int t, const char *key)
+{
+    if (lua_type(L, t) != LUA_TTABLE) return 0;
+    lua_getfield(L, t, key);
+    int v = lua_toboolean(L, -1);
+    lua_pop(L, 1);
+    return v;
+}
+
 static int model_run(lua_State *L)
 {
     lw_model *m = lw_check_model(L, 1);
@@ -262,7 +269,7 @@ static int model_run(lua_State *L)
     o.file = m->path;
     char which[32];
     if (lua_type(L, 2) == LUA_TNUMBER) {
-        snprintf(which, sizeof which, "%d", (int)lua_tointeger(L, 2));
+        snprintf(which, sizeof which, "%d", (int)luaL_checkinteger(L, 2));
         o.analysis = which;
     } else if (lua_type(L, 2) == LUA_TSTRING) {
         o.analysis = lua_tostring(L, 2);
@@ -273,8 +280,8 @@ static int model_run(lua_State *L)
         lua_pop(L, 1); /* the string stays referenced by the options table */
     }
     o.threads = opt_int(L, t, "threads", 0);
-    o.resume = opt_int(L, t, "resume", 0) != 0;
-    o.quiet = opt_int(L, t, "quiet", 0) != 0;
+    o.resume = opt_bool(L, t, "resume");
+    o.quiet = opt_bool(L, t, "quiet");
     for (int i = 0; i < m->nsets; i++) o.sets[i] = m->sets[i];
     o.nsets = m->nsets;
     char *argv[] = {"script", m->path, NULL};

@@ -95,5 +95,39 @@ local f = assert(io.open(out .. "/x.npy", "rb"))
 check(f:read(6) == "\x93NUMPY", "an array written as .npy")
 f:close()
 
+-- RK4 beyond its stability limit is refused before it starts: with the rub's
+-- contact stiffness the highest frequency is sqrt((2k + k_c)/m) =
+-- sqrt((1e6 + 1e7)/10) = 1048.8 rad/s, limit 2√2/1048.8 = 2.697 ms
+ok, msg = pcall(m.transient, m, {duration = 0.1, step = 5e-3, method = "rk4", quiet = true})
+local lim = msg and tonumber(tostring(msg):match("limit for this model, about ([%d.e-]+) s"))
+check(not ok and lim, "rk4 beyond its limit is refused: " .. tostring(msg))
+close(lim or 0, 2 * math.sqrt(2) / math.sqrt(1.1e6), 2e-3, "rk4 limit with contact")
+
+-- the declared analyses through m:run: transient.json's statistics are those
+-- of transient.csv (a column's max, mean and std computed here by hand)
+local dir = m:run("transient", {out = out .. "/run", quiet = true})
+check(dir == out .. "/run", "run returns its folder")
+local tcsv = whirl.read(dir .. "/transient/transient.csv")
+local jf = assert(io.open(dir .. "/transient/transient.json"))
+local json = jf:read("a")
+jf:close()
+local x = tcsv["JR.C.x"]
+local block = json:match('"name": "JR%.C%.x",(.-)}')
+local jmax = tonumber(block and block:match('"max": ([-%d.e+]+)'))
+local jmean = tonumber(block and block:match('"mean": ([-%d.e+]+)'))
+close(jmax or 0, x:max(), 1e-15, "transient.json max of JR.C.x")
+close(jmean or 0, x:mean(), 1e-9, "transient.json mean of JR.C.x")
+check(json:find('"name": "R1.fn",', 1, true), "transient.json lists the rub's columns")
+
+-- modes without options use the declared analysis (speed, count)
+local td = whirl.load(here .. "../../models/two_disk.rotor")
+local tm = td:modes()
+check(#tm == 6, "modes: the declared 'modes 6' (got " .. #tm .. ")")
+ok, msg = pcall(td.modes, td, {sped = 0})
+check(not ok and msg:find("unknown option 'sped'; did you mean 'speed'", 1, true),
+      "modes: a misspelt option is refused: " .. tostring(msg))
+ok, msg = pcall(td.modes, td, {speed = "5 mm"})
+check(not ok and msg:find("is not a speed", 1, true), "modes: a length is not a speed")
+
 print(string.format("test_api.lua: %d checks, %d failed", checks, failures))
 os.exit(failures == 0 and 0 or 1)

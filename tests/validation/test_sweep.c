@@ -85,17 +85,15 @@ static int same_file(const char *a, const char *b)
     return same;
 }
 
-static void run_in(const char *dir, int threads, int resume)
+static int run_in(const char *dir, int threads, int resume, sw_summary *s)
 {
     ir_model *ir = make(NULL, 0, NULL, 0);
     an_context cx = {dir, "sweep.rotor", 0, NULL, 0, threads, resume};
-    sw_summary s;
     char err[256];
-    int rc = sw_run(ir, 0, make, NULL, &cx, &s, err, sizeof err);
+    int rc = sw_run(ir, 0, make, NULL, &cx, s, err, sizeof err);
     if (rc) fprintf(stderr, "sweep: %s\n", err);
-    CHECK(rc == 0);
-    CHECK(s.failed == 0);
     ir_free(ir);
+    return rc;
 }
 
 /* Keep the first `rows` data lines of a CSV (plus the header). */
@@ -121,8 +119,9 @@ static void bookkeeping(void)
     snprintf(d1, sizeof d1, "%s/serial", base);
     snprintf(d2, sizeof d2, "%s/parallel", base);
     snprintf(d3, sizeof d3, "%s/resumed", base);
-    run_in(d1, 1, 0);
-    run_in(d2, 2, 0);
+    sw_summary s1, s2, s3;
+    CHECK(run_in(d1, 1, 0, &s1) == 0 && s1.failed == 0);
+    CHECK(run_in(d2, 2, 0, &s2) == 0 && s2.failed == 0);
     static const char *files[] = {"sweep.csv", "poincare.csv"};
     for (int i = 0; i < 2; i++) {
         snprintf(p, sizeof p, "%s/%s", d1, files[i]);
@@ -139,7 +138,14 @@ static void bookkeeping(void)
     snprintf(p, sizeof p, "%s/poincare.csv", d1);
     snprintf(q, sizeof q, "%s/poincare.csv.partial", d3);
     cut(p, q, 4 * 16, "4,280,0,1,1\n4,280,1,");
-    run_in(d3, 2, 1);
+    /* without the interrupted run's key (model and settings) it is refused */
+    CHECK(run_in(d3, 2, 1, &s3) != 0);
+    snprintf(cmd, sizeof cmd, "cp %s/sweep.key %s/", d1, d3);
+    CHECK(system(cmd) == 0);
+    CHECK(run_in(d3, 2, 1, &s3) == 0);
+    /* the resumed run counts the points it took over */
+    CHECK(s3.resumed == 4 && s3.computed == s1.points - 4);
+    for (int k = 0; k < 4; k++) CHECK(s3.classes[k] == s1.classes[k]);
     for (int i = 0; i < 2; i++) {
         snprintf(p, sizeof p, "%s/%s", d1, files[i]);
         snprintf(q, sizeof q, "%s/%s", d3, files[i]);
