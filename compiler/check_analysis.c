@@ -42,14 +42,13 @@ static int check_reference(chk *c, fieldset *fs)
     return y->index;
 }
 
-/* `speeds 0 rpm .. 15000 rpm step 250 rpm;` */
-static void check_speeds(chk *c, fieldset *fs, m_analysis *a)
+void check_speed_range(chk *c, fieldset *fs, m_analysis *a, const char *kind, int max_speeds)
 {
     const ast_stmt *s = field_stmt(fs, "speeds");
     if (!s) {
-        CHK_ERROR(
-            c, fs->block->head_loc,
-            "campbell needs 'speeds FROM .. TO step STEP;' (e.g. 0 rpm .. 15000 rpm step 250 rpm)");
+        CHK_ERROR(c, fs->block->head_loc,
+                  "%s needs 'speeds FROM .. TO step STEP;' (e.g. 0 rpm .. 15000 rpm step 250 rpm)",
+                  kind);
         return;
     }
     if (!s->value || s->value->kind != AST_RANGE || s->has_body) {
@@ -70,9 +69,9 @@ static void check_speeds(chk *c, fieldset *fs, m_analysis *a)
         return;
     }
     double n = floor((a->to - a->from) / a->step + 1e-9) + 1;
-    if (n > MAX_SPEEDS)
+    if (n > max_speeds)
         CHK_ERROR(c, s->value->loc, "the range has %.0f speeds; at most %d are allowed", n,
-                  MAX_SPEEDS);
+                  max_speeds);
     else if (n < 2)
         CHK_ERROR(c, s->value->loc, "the range holds a single speed; make the step smaller");
 }
@@ -122,7 +121,7 @@ void check_analysis(chk *c, const ast_stmt *s)
     if (a.kind == IR_ANALYSIS_MODES)
         a.has_speed = field_number(&fs, "speed", "rad/s", 0, &a.speed);
     else
-        check_speeds(c, &fs, &a);
+        check_speed_range(c, &fs, &a, "campbell", MAX_SPEEDS);
     fields_end(&fs);
     append_analysis(c, &a);
 }

@@ -178,26 +178,7 @@ static void check_transient(chk *c, fieldset *fs, m_analysis *a)
 /* `speeds FROM .. TO step STEP;` for the frequency-domain response. */
 static void check_unbalance(chk *c, fieldset *fs, m_analysis *a)
 {
-    const ast_stmt *s = field_stmt(fs, "speeds");
-    if (!s) {
-        CHK_ERROR(c, fs->block->head_loc, "unbalance needs 'speeds FROM .. TO step STEP;'");
-        return;
-    }
-    if (!s->value || s->value->kind != AST_RANGE || s->has_body) {
-        CHK_ERROR(c, s->head_loc,
-                  "'speeds' expects a range: 'speeds 0 rpm .. 12000 rpm step 50 rpm;'");
-        return;
-    }
-    bool ok = eval_as(c, s->value->a, "rad/s", "speeds", &a->from);
-    ok &= eval_as(c, s->value->b, "rad/s", "speeds", &a->to);
-    pairset ps;
-    pairs_begin(&ps, c, s);
-    ok &= pair_number(&ps, "step", "rad/s", FLD_REQUIRED | FLD_POSITIVE, &a->step);
-    pairs_end(&ps);
-    if (ok && !(a->to > a->from))
-        CHK_ERROR(c, s->value->loc, "the speed range must increase");
-    else if (ok && (a->to - a->from) / a->step + 1 > MAX_SWEEP_POINTS)
-        CHK_ERROR(c, s->value->loc, "the range has too many speeds (at most %d)", MAX_SWEEP_POINTS);
+    check_speed_range(c, fs, a, "unbalance", MAX_SWEEP_POINTS);
     check_record(c, fs, a);
     if (a->nprobes == 0) default_probes(c, a);
 }

@@ -179,6 +179,9 @@ void check_rub(chk *c, const ast_stmt *s);
 void check_force(chk *c, const ast_stmt *s);
 void check_gravity(chk *c, const ast_stmt *s);
 /* Analyses that integrate in time (check_sim.c); false if s is not one. */
+/* `speeds FROM .. TO step STEP;` of a campbell or unbalance analysis, into
+   a->from, a->to, a->step (rad/s): increasing, at most max_speeds. */
+void check_speed_range(chk *c, fieldset *fs, m_analysis *a, const char *kind, int max_speeds);
 bool check_sim_analysis(chk *c, const ast_stmt *s, m_analysis *a, const char *kind);
 /* An angle written with its unit (`200 rev`); a plain number is refused. */
 bool eval_angle(chk *c, const ast_expr *e, const char *what, double *out);

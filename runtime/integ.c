@@ -3,6 +3,8 @@
  */
 #include "integ.h"
 
+#include "io/runinfo.h"
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -133,4 +135,19 @@ int integ_static_start(const ts_system *sys, double *q0)
     band_free(K);
     free(ipiv);
     return rc;
+}
+
+void integ_describe(const ir_analysis *a, struct run_meta *m)
+{
+    if (a->method == IR_NEWMARK) {
+        run_meta_number(m, "beta", a->beta, "1");
+        run_meta_number(m, "gamma", a->gamma, "1");
+    } else if (a->method == IR_DP54) {
+        run_meta_number(m, "rtol", a->rtol, "1");
+        run_meta_number(m, "atol", a->atol, "m");
+        if (a->sample > 0) run_meta_number(m, "sample", a->sample, "s");
+    }
+    int timed = a->kind == IR_ANALYSIS_TRANSIENT || a->kind == IR_ANALYSIS_WATERFALL;
+    if (timed && a->method != IR_DP54)
+        run_meta_number(m, "every", a->every > 0 ? a->every : 1, "1");
 }

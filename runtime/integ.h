@@ -41,6 +41,11 @@ void integ_sample(integ *g, double t);
 void integ_stats(const integ *g, long out[5]);
 void integ_free(integ *g);
 
+/* The integrator's own settings (Newmark β, γ; DP5(4) rtol, atol, sample;
+   `every` of fixed-step transients) into run metadata. */
+struct run_meta;
+void integ_describe(const ir_analysis *a, struct run_meta *m);
+
 /* Static deflection under gravity with the linear model, K q = f_grav, as
    the start of a run (zero if there is no gravity or K is singular). */
 int integ_static_start(const ts_system *sys, double *q0);

@@ -3,6 +3,7 @@
  */
 #include "steady_spectrum.h"
 
+#include "integ.h"
 #include "io/json.h"
 #include "io/outfile.h"
 #include "io/runinfo.h"
@@ -269,6 +270,7 @@ static int write_summary(const char *dir, const ir_model *ir, const ir_analysis 
     run_meta_number(&m, "settle", floor(a->settle_rev + 0.5), "rev");
     run_meta_number(&m, "keep", floor(a->keep_rev + 1e-9), "rev");
     run_meta_text(&m, "window", ir_window_name(a->window));
+    integ_describe(a, &m);
     jw w;
     jw_init(&w, f.f);
     jw_object(&w, NULL);

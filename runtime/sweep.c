@@ -4,6 +4,7 @@
  */
 #include "sweep.h"
 
+#include "integ.h"
 #include "io/json.h"
 #include "io/outfile.h"
 #include "io/progress.h"
@@ -312,6 +313,7 @@ static void write_json(const sweep_run *s, const an_context *cx, run_clock start
         run_meta_number(&m, "steps_per_rev", a->steps_per_rev, "1");
     else
         run_meta_number(&m, "step", a->step, "s"); /* shortened to fill each revolution */
+    integ_describe(a, &m);
     jw w;
     jw_init(&w, f.f);
     jw_object(&w, NULL);

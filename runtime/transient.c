@@ -228,15 +228,7 @@ static void write_summary(const char *dir, const ir_model *ir, const ir_analysis
     m.solver = ir_method_name(a->method);
     run_meta_number(&m, "step", a->step, "s");
     run_meta_number(&m, "duration", a->duration, "s");
-    if (a->method == IR_NEWMARK) {
-        run_meta_number(&m, "beta", a->beta, "1");
-        run_meta_number(&m, "gamma", a->gamma, "1");
-    } else if (a->method == IR_DP54) {
-        run_meta_number(&m, "rtol", a->rtol, "1");
-        run_meta_number(&m, "atol", a->atol, "m");
-        if (a->sample > 0) run_meta_number(&m, "sample", a->sample, "s");
-    }
-    if (a->method != IR_DP54) run_meta_number(&m, "every", a->every > 0 ? a->every : 1, "1");
+    integ_describe(a, &m);
     jw w;
     jw_init(&w, f.f);
     jw_object(&w, NULL);

@@ -3,6 +3,7 @@
  */
 #include "waterfall.h"
 
+#include "integ.h"
 #include "io/json.h"
 #include "io/npy.h"
 #include "io/outfile.h"
@@ -335,13 +336,7 @@ static int write_summary(const char *dir, const ir_model *ir, const ir_analysis 
     run_meta_number(&m, "segment", r->seglen * r->dt, "s");
     run_meta_number(&m, "hop", r->hop * r->dt, "s");
     run_meta_text(&m, "window", ir_window_name(a->window));
-    if (a->method == IR_NEWMARK) {
-        run_meta_number(&m, "beta", a->beta, "1");
-        run_meta_number(&m, "gamma", a->gamma, "1");
-    } else if (a->method == IR_DP54) {
-        run_meta_number(&m, "rtol", a->rtol, "1");
-        run_meta_number(&m, "atol", a->atol, "m");
-    }
+    integ_describe(a, &m);
     jw w;
     jw_init(&w, f.f);
     jw_object(&w, NULL);

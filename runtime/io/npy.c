@@ -7,7 +7,6 @@
 
 #include <errno.h>
 #include <limits.h>
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -24,22 +23,6 @@ struct npy_stream {
     int err;        /* errno of the first failed write, or 0 */
     char *path;     /* final name, for messages (owned) */
 };
-
-#if defined(__GNUC__)
-__attribute__((format(printf, 4, 5)))
-#endif
-static int
-fail(char *err, size_t n, int e, const char *fmt, ...)
-{
-    if (err && n) {
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(err, n, fmt, ap);
-        va_end(ap);
-    }
-    errno = e;
-    return -1;
-}
 
 /* Preamble, dict and padding for `shape`, `size` bytes long, or at least
    long enough and rounded up to NPY_ALIGN when size == 0.  Returns the
@@ -114,22 +97,22 @@ int npy_write_f64(const char *path, const double *data, long rows, long cols, ch
 {
     long count = rows >= 0 && cols >= 0 ? value_count(rows, cols) : -1;
     if (count < 0 || (count > 0 && !data))
-        return fail(err, errsize, EINVAL, "cannot write %s: bad array shape %ld x %ld", path, rows,
-                    cols);
+        return io_fail(err, errsize, EINVAL, "cannot write %s: bad array shape %ld x %ld", path,
+                       rows, cols);
     unsigned char head[NPY_HEADER_MAX];
     size_t hsize = npy_header(head, rows, cols, 0);
     outfile o;
     if (outfile_open(&o, path) != 0)
-        return fail(err, errsize, errno, "cannot write %s: %s", path, strerror(errno));
+        return io_fail(err, errsize, errno, "cannot write %s: %s", path, strerror(errno));
     errno = 0;
     int ok = fwrite(head, 1, hsize, o.f) == hsize && write_le(o.f, data, (size_t)count) == 0;
     int e = io_errno();
     if (!ok) {
         outfile_close(&o, 0);
-        return fail(err, errsize, e, "cannot write %s: %s", path, strerror(e));
+        return io_fail(err, errsize, e, "cannot write %s: %s", path, strerror(e));
     }
     if (outfile_close(&o, 1) != 0)
-        return fail(err, errsize, errno, "cannot write %s: %s", path, strerror(errno));
+        return io_fail(err, errsize, errno, "cannot write %s: %s", path, strerror(errno));
     return 0;
 }
 
@@ -144,14 +127,14 @@ static void stream_free(npy_stream *s)
 npy_stream *npy_stream_open(const char *path, long cols, char *err, size_t errsize)
 {
     if (cols < 0) {
-        fail(err, errsize, EINVAL, "cannot write %s: bad column count %ld", path, cols);
+        io_fail(err, errsize, EINVAL, "cannot write %s: bad column count %ld", path, cols);
         return NULL;
     }
     npy_stream *s = calloc(1, sizeof *s);
     size_t n = strlen(path) + 1;
     if (!s || !(s->path = malloc(n))) {
         free(s);
-        fail(err, errsize, ENOMEM, "cannot write %s: out of memory", path);
+        io_fail(err, errsize, ENOMEM, "cannot write %s: out of memory", path);
         return NULL;
     }
     memcpy(s->path, path, n);
@@ -160,7 +143,7 @@ npy_stream *npy_stream_open(const char *path, long cols, char *err, size_t errsi
     s->data_at = npy_header(head, LONG_MAX, cols, 0); /* room for any row count */
     npy_header(head, 0, cols, s->data_at);
     if (outfile_open(&s->o, path) != 0) {
-        fail(err, errsize, errno, "cannot write %s: %s", path, strerror(errno));
+        io_fail(err, errsize, errno, "cannot write %s: %s", path, strerror(errno));
         stream_free(s);
         return NULL;
     }
@@ -205,15 +188,15 @@ static int finish_header(npy_stream *s)
 
 int npy_stream_close(npy_stream *s, int ok, char *err, size_t errsize)
 {
-    if (!s) return fail(err, errsize, EINVAL, "npy stream: not open");
+    if (!s) return io_fail(err, errsize, EINVAL, "npy stream: not open");
     int rc = 0;
     if (ok && !s->err && finish_header(s) != 0) s->err = errno;
     if (ok && s->err) {
-        rc = fail(err, errsize, s->err, "cannot write %s: %s", s->path, strerror(s->err));
+        rc = io_fail(err, errsize, s->err, "cannot write %s: %s", s->path, strerror(s->err));
         ok = 0;
     }
     if (outfile_close(&s->o, ok) != 0 && ok)
-        rc = fail(err, errsize, errno, "cannot write %s: %s", s->path, strerror(errno));
+        rc = io_fail(err, errsize, errno, "cannot write %s: %s", s->path, strerror(errno));
     stream_free(s);
     return rc;
 }

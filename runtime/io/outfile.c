@@ -4,6 +4,8 @@
 #include "outfile.h"
 
 #include <errno.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -92,4 +94,16 @@ int make_dirs(const char *path)
         return -1;
     }
     return 0;
+}
+
+int io_fail(char *err, size_t n, int e, const char *fmt, ...)
+{
+    if (err && n) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(err, n, fmt, ap);
+        va_end(ap);
+    }
+    errno = e;
+    return -1;
 }

@@ -8,6 +8,7 @@
 #ifndef WHIRL_OUTFILE_H
 #define WHIRL_OUTFILE_H
 
+#include <stddef.h>
 #include <stdio.h>
 
 typedef struct outfile {
@@ -28,5 +29,12 @@ int make_dirs(const char *path);
 
 /* Join dir and name into a new string (caller frees). */
 char *path_join(const char *dir, const char *name);
+
+/* The io modules' failure: the message into err (n bytes, may be NULL),
+   errno = e, and −1 to return. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 4, 5)))
+#endif
+int io_fail(char *err, size_t n, int e, const char *fmt, ...);
 
 #endif

@@ -6,7 +6,6 @@
 #include "outfile.h"
 
 #include <errno.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -130,22 +129,6 @@ int run_model_stem(const char *model_path, char *out, size_t outsize)
     return 0;
 }
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 4, 5)))
-#endif
-static int
-fail(char *err, size_t n, int e, const char *fmt, ...)
-{
-    if (err && n) {
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(err, n, fmt, ap);
-        va_end(ap);
-    }
-    errno = e;
-    return -1;
-}
-
 /* One path component: not empty, ".", ".." and without '/'. */
 static int is_component(const char *s)
 {
@@ -155,18 +138,18 @@ static int is_component(const char *s)
 int run_results_dir(const char *base, const char *model_stem, const char *analysis, char *out,
                     size_t outsize, char *err, size_t errsize)
 {
-    if (!base || !*base) return fail(err, errsize, EINVAL, "no results folder given");
+    if (!base || !*base) return io_fail(err, errsize, EINVAL, "no results folder given");
     if (!is_component(model_stem) || !is_component(analysis))
-        return fail(err, errsize, EINVAL, "bad results folder name \"%s/%s\"",
-                    model_stem ? model_stem : "", analysis ? analysis : "");
+        return io_fail(err, errsize, EINVAL, "bad results folder name \"%s/%s\"",
+                       model_stem ? model_stem : "", analysis ? analysis : "");
     size_t b = strlen(base);
     const char *sep = base[b - 1] == '/' ? "" : "/";
     int len = snprintf(out, outsize, "%s%s%s/%s", base, sep, model_stem, analysis);
     if (len < 0 || (size_t)len >= outsize)
-        return fail(err, errsize, ENAMETOOLONG, "results folder name too long: %s%s%s/%s", base,
-                    sep, model_stem, analysis);
+        return io_fail(err, errsize, ENAMETOOLONG, "results folder name too long: %s%s%s/%s", base,
+                       sep, model_stem, analysis);
     if (make_dirs(out) != 0)
-        return fail(err, errsize, errno, "cannot create results folder %s: %s", out,
-                    strerror(errno));
+        return io_fail(err, errsize, errno, "cannot create results folder %s: %s", out,
+                       strerror(errno));
     return 0;
 }

@@ -8,7 +8,6 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -38,22 +37,6 @@ static int sync_now(tab_writer *t)
     return fsync(fileno(t->f));
 }
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 4, 5)))
-#endif
-static int
-fail(char *err, size_t n, int e, const char *fmt, ...)
-{
-    if (err && n) {
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(err, n, fmt, ap);
-        va_end(ap);
-    }
-    errno = e;
-    return -1;
-}
-
 static int io_errno(void)
 {
     return errno ? errno : EIO;
@@ -79,19 +62,20 @@ static void put_name(FILE *f, const char *s)
 static char *header_line(const char *path, int ncols, const char *const *names, char *err, size_t n)
 {
     if (ncols < 1 || !names) {
-        fail(err, n, EINVAL, "cannot write %s: a table needs at least one column", path);
+        io_fail(err, n, EINVAL, "cannot write %s: a table needs at least one column", path);
         return NULL;
     }
     for (int i = 0; i < ncols; i++) {
         if (names[i] && !strpbrk(names[i], "\r\n")) continue;
-        fail(err, n, EINVAL, "cannot write %s: column %d has no name or a line break", path, i + 1);
+        io_fail(err, n, EINVAL, "cannot write %s: column %d has no name or a line break", path,
+                i + 1);
         return NULL;
     }
     char *buf = NULL;
     size_t len = 0;
     FILE *m = open_memstream(&buf, &len);
     if (!m) {
-        fail(err, n, ENOMEM, "cannot write %s: out of memory", path);
+        io_fail(err, n, ENOMEM, "cannot write %s: out of memory", path);
         return NULL;
     }
     for (int i = 0; i < ncols; i++) {
@@ -101,7 +85,7 @@ static char *header_line(const char *path, int ncols, const char *const *names, 
     fputc('\n', m);
     if (fclose(m) != 0) {
         free(buf);
-        fail(err, n, ENOMEM, "cannot write %s: out of memory", path);
+        io_fail(err, n, ENOMEM, "cannot write %s: out of memory", path);
         return NULL;
     }
     return buf;
@@ -183,7 +167,7 @@ static tab_writer *writer_new(const char *path, int ncols, int append, char *err
     size_t len = strlen(path) + 1;
     if (!t || !(t->path = malloc(len))) {
         free(t);
-        fail(err, n, ENOMEM, "cannot write %s: out of memory", path);
+        io_fail(err, n, ENOMEM, "cannot write %s: out of memory", path);
         return NULL;
     }
     memcpy(t->path, path, len);
@@ -204,7 +188,7 @@ tab_writer *tab_open(const char *path, int ncols, const char *const *names, char
     char *header = header_line(path, ncols, names, err, errsize);
     tab_writer *t = header ? writer_new(path, ncols, 0, err, errsize) : NULL;
     if (t && outfile_open(&t->o, path) != 0) {
-        fail(err, errsize, errno, "cannot write %s: %s", path, strerror(errno));
+        io_fail(err, errsize, errno, "cannot write %s: %s", path, strerror(errno));
         writer_free(t);
         t = NULL;
     }
@@ -250,10 +234,10 @@ static int close_atomic(tab_writer *t, int ok, char *err, size_t n)
 {
     if (ok && t->err) {
         outfile_close(&t->o, 0);
-        return fail(err, n, t->err, "cannot write %s: %s", t->path, strerror(t->err));
+        return io_fail(err, n, t->err, "cannot write %s: %s", t->path, strerror(t->err));
     }
     if (outfile_close(&t->o, ok) != 0 && ok)
-        return fail(err, n, errno, "cannot write %s: %s", t->path, strerror(errno));
+        return io_fail(err, n, errno, "cannot write %s: %s", t->path, strerror(errno));
     return 0;
 }
 
@@ -263,13 +247,13 @@ static int close_append(tab_writer *t, int ok, char *err, size_t n)
     errno = 0;
     if ((fflush(t->f) != 0 || fsync(fileno(t->f)) != 0) && !e) e = io_errno();
     if (fclose(t->f) != 0 && !e) e = io_errno();
-    if (ok && e) return fail(err, n, e, "cannot write %s: %s", t->path, strerror(e));
+    if (ok && e) return io_fail(err, n, e, "cannot write %s: %s", t->path, strerror(e));
     return 0;
 }
 
 int tab_close(tab_writer *t, int ok, char *err, size_t errsize)
 {
-    if (!t) return fail(err, errsize, EINVAL, "table: not open");
+    if (!t) return io_fail(err, errsize, EINVAL, "table: not open");
     int rc = t->append ? close_append(t, ok, err, errsize) : close_atomic(t, ok, err, errsize);
     writer_free(t);
     return rc;
@@ -297,8 +281,8 @@ static int scan_table(const char *path, char *buf, size_t len, const char *heade
     size_t hl = strlen(header);
     if (len < hl && !memchr(buf, '\n', len) && memcmp(buf, header, len) == 0) return 1;
     if (len < hl || memcmp(buf, header, hl) != 0)
-        return fail(err, n, EINVAL, "cannot append to %s: its columns differ from this table's",
-                    path);
+        return io_fail(err, n, EINVAL, "cannot append to %s: its columns differ from this table's",
+                       path);
     size_t end = len;
     while (buf[end - 1] != '\n') end--; /* stops at the header's '\n' at the latest */
     *keep = end;
@@ -306,8 +290,9 @@ static int scan_table(const char *path, char *buf, size_t len, const char *heade
     for (char *line = buf + hl, *nl; line < buf + end; line = nl + 1) {
         nl = memchr(line, '\n', (size_t)(buf + end - line));
         if (cut_line(line, nl) != 0 || check_row(line, ncols) != 0)
-            return fail(err, n, EINVAL, "cannot append to %s: line %ld is not a row of %d numbers",
-                        path, *rows + 2, ncols);
+            return io_fail(err, n, EINVAL,
+                           "cannot append to %s: line %ld is not a row of %d numbers", path,
+                           *rows + 2, ncols);
         (*rows)++;
     }
     return 0;
@@ -318,13 +303,13 @@ static int create_table(const char *path, const char *header, char *err, size_t 
 {
     outfile o;
     if (outfile_open(&o, path) != 0)
-        return fail(err, n, errno, "cannot write %s: %s", path, strerror(errno));
+        return io_fail(err, n, errno, "cannot write %s: %s", path, strerror(errno));
     errno = 0;
     int ok = fputs(header, o.f) != EOF;
     int e = io_errno();
     if (outfile_close(&o, ok) != 0 || !ok) {
         e = ok ? errno : e;
-        return fail(err, n, e, "cannot write %s: %s", path, strerror(e));
+        return io_fail(err, n, e, "cannot write %s: %s", path, strerror(e));
     }
     return 0;
 }
@@ -337,18 +322,18 @@ static int prepare_append(const char *path, const char *header, int ncols, long 
     *rows = 0;
     int fd = open(path, O_RDWR);
     if (fd < 0 && errno == ENOENT) return create_table(path, header, err, n);
-    if (fd < 0) return fail(err, n, errno, "cannot open %s: %s", path, strerror(errno));
+    if (fd < 0) return io_fail(err, n, errno, "cannot open %s: %s", path, strerror(errno));
     char *buf;
     size_t len, keep = 0;
     if (read_all(fd, &buf, &len) != 0) {
         int e = errno;
         close(fd);
-        return fail(err, n, e, "cannot read %s: %s", path, strerror(e));
+        return io_fail(err, n, e, "cannot read %s: %s", path, strerror(e));
     }
     int rc = scan_table(path, buf, len, header, ncols, &keep, rows, err, n);
     free(buf);
     if (rc == 0 && keep < len && (ftruncate(fd, (off_t)keep) != 0 || fsync(fd) != 0))
-        rc = fail(err, n, errno, "cannot truncate %s: %s", path, strerror(errno));
+        rc = io_fail(err, n, errno, "cannot truncate %s: %s", path, strerror(errno));
     close(fd);
     if (rc == 1) rc = create_table(path, header, err, n);
     return rc;
@@ -364,7 +349,7 @@ tab_writer *tab_open_append(const char *path, int ncols, const char *const *name
         t = writer_new(path, ncols, 1, err, errsize);
     free(header);
     if (t && !(t->f = fopen(path, "a"))) {
-        fail(err, errsize, errno, "cannot append to %s: %s", path, strerror(errno));
+        io_fail(err, errsize, errno, "cannot append to %s: %s", path, strerror(errno));
         writer_free(t);
         t = NULL;
     }
@@ -415,20 +400,20 @@ static int read_column(const char *path, char *buf, size_t len, const char *name
     char *end = buf + len, *nl = memchr(buf, '\n', len);
     int ncols, col;
     if (!nl || cut_line(buf, nl) != 0)
-        return fail(err, errsize, EINVAL, "%s: no header line", path);
+        return io_fail(err, errsize, EINVAL, "%s: no header line", path);
     if ((col = find_column(buf, name, &ncols)) < 0)
-        return fail(err, errsize, EINVAL, "%s: no column \"%s\"", path, name);
+        return io_fail(err, errsize, EINVAL, "%s: no column \"%s\"", path, name);
     long cap = 0, lineno = 2;
     for (char *line = nl + 1; (nl = memchr(line, '\n', (size_t)(end - line))); line = nl + 1) {
         double v = 0;
         int bad = cut_line(line, nl) != 0 ? 1 : row_field(line, col, ncols, &v);
         if (bad)
-            return fail(err, errsize, EINVAL,
-                        bad == 1 ? "%s:%ld: not a row of the table's %d columns"
-                                 : "%s:%ld: no number in column %d",
-                        path, lineno, bad == 1 ? ncols : col + 1);
+            return io_fail(err, errsize, EINVAL,
+                           bad == 1 ? "%s:%ld: not a row of the table's %d columns"
+                                    : "%s:%ld: no number in column %d",
+                           path, lineno, bad == 1 ? ncols : col + 1);
         if (push(values, n, &cap, v) != 0)
-            return fail(err, errsize, ENOMEM, "cannot read %s: out of memory", path);
+            return io_fail(err, errsize, ENOMEM, "cannot read %s: out of memory", path);
         lineno++;
     }
     return 0;
@@ -441,7 +426,7 @@ static int read_file(const char *path, char **buf, size_t *len, char *err, size_
     if (fd < 0 || read_all(fd, buf, len) != 0) {
         int e = errno;
         if (fd >= 0) close(fd);
-        return fail(err, errsize, e, "cannot read %s: %s", path, strerror(e));
+        return io_fail(err, errsize, e, "cannot read %s: %s", path, strerror(e));
     }
     close(fd);
     return 0;
@@ -473,15 +458,16 @@ int tab_read_header(const char *path, char ***names, int *ncols, char *err, size
     size_t len;
     if (read_file(path, &buf, &len, err, errsize)) return -1;
     char *nl = memchr(buf, '\n', len);
-    int rc =
-        !nl || cut_line(buf, nl) != 0 ? fail(err, errsize, EINVAL, "%s: no header line", path) : 0;
+    int rc = !nl || cut_line(buf, nl) != 0
+                 ? io_fail(err, errsize, EINVAL, "%s: no header line", path)
+                 : 0;
     int n = 0;
     for (char *p = buf; rc == 0 && p; n++) {
         char **nn = realloc(*names, (size_t)(n + 1) * sizeof *nn);
         char *f = nn ? csv_next(&p) : NULL;
         if (nn) *names = nn;
         if (!nn || !((*names)[n] = strdup(f))) {
-            rc = fail(err, errsize, ENOMEM, "cannot read %s: out of memory", path);
+            rc = io_fail(err, errsize, ENOMEM, "cannot read %s: out of memory", path);
             break;
         }
     }
