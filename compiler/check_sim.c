@@ -24,7 +24,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { MAX_PROBES = 256, MAX_SWEEP_POINTS = 100000, MAX_STEPS = 2000000000 };
+enum {
+    MAX_PROBES = 256,
+    MAX_SWEEP_POINTS = 100000,
+    MAX_STEPS = 2000000000,
+    MAX_REVOLUTIONS = 1000000
+};
 
 static void add_measure(m_analysis *a, ir_measure_kind kind, int probe);
 
@@ -171,6 +176,10 @@ static void check_transient(chk *c, fieldset *fs, m_analysis *a)
     if (ok && a->duration / a->tstep > MAX_STEPS)
         CHK_ERROR(c, fs->block->head_loc, "%.3g steps are too many; make the step larger",
                   a->duration / a->tstep);
+    else if (ok && a->sample > 0 && a->duration / a->sample > MAX_STEPS)
+        CHK_ERROR(c, field_stmt(fs, "sample")->head_loc,
+                  "%.3g output samples are too many; make the 'sample' interval larger",
+                  a->duration / a->sample);
     check_record(c, fs, a);
     if (a->nprobes == 0) default_probes(c, a);
 }
@@ -351,6 +360,9 @@ static void check_revolutions(chk *c, fieldset *fs, m_analysis *a)
     if (a->settle_rev < 0 || !(a->keep_rev >= 1))
         CHK_ERROR(c, fs->block->head_loc,
                   "keep at least 1 revolution (and settle no fewer than 0)");
+    else if (a->keep_rev > MAX_REVOLUTIONS || a->settle_rev > MAX_REVOLUTIONS)
+        CHK_ERROR(c, (a->keep_rev > MAX_REVOLUTIONS ? kp : st)->head_loc,
+                  "settle and keep at most %d revolutions each", MAX_REVOLUTIONS);
     ast_loc loc;
     const char *rn = field_name(fs, "revolutions", 0, &loc);
     a->rev_rotor = -1;
@@ -395,8 +407,12 @@ static void check_waterfall(chk *c, fieldset *fs, m_analysis *a)
     a->segment = a->duration / 16;
     bool seg = field_number(fs, "segment", "s", FLD_POSITIVE, &a->segment);
     a->hop = a->segment / 4;
-    field_number(fs, "hop", "s", FLD_POSITIVE, &a->hop);
-    double dt = a->method == IR_DP54 && a->sample > 0 ? a->sample : a->tstep * a->every;
+    bool hop = field_number(fs, "hop", "s", FLD_POSITIVE, &a->hop);
+    if (hop && a->hop > a->duration)
+        CHK_ERROR(c, field_stmt(fs, "hop")->head_loc,
+                  "the hop (%g s) is longer than the run (%g s)", a->hop, a->duration);
+    /* the output interval, as the transient gives it (tr_output_interval) */
+    double dt = a->method == IR_DP54 ? (a->sample > 0 ? a->sample : a->tstep) : a->tstep * a->every;
     const ast_stmt *at = seg ? field_stmt(fs, "segment") : NULL;
     ast_loc loc = at ? at->head_loc : fs->block->head_loc;
     if (a->segment > a->duration)

@@ -3,6 +3,7 @@
  */
 #include "ir.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -134,9 +135,9 @@ const char *ir_window_name(ir_window w)
     return w == IR_WINDOW_RECT ? "rect" : w == IR_WINDOW_HANN ? "hann" : "flattop";
 }
 
-/* Speed, acceleration and angle of an independent rotor's law at t.  The
-   angle is the exact integral of the piecewise-linear speed. */
-static void law_at(const ir_rotor *r, double t, double *w, double *a, double *th)
+/* Speed, acceleration and an antiderivative G of the speed of an
+   independent rotor's law at t (exact for the piecewise-linear speed). */
+static void law_raw(const ir_rotor *r, double t, double *w, double *a, double *th)
 {
     if (r->law == IR_SPEED_RAMP) {
         double t0 = r->ramp_t0, t1 = r->ramp_t1, w0 = r->ramp_w0, w1 = r->ramp_w1;
@@ -174,6 +175,29 @@ static void law_at(const ir_rotor *r, double t, double *w, double *a, double *th
         return;
     }
     *w = r->speed, *a = 0, *th = r->speed * t;
+}
+
+/* The law at t, with the angle θ(t) = G(t) − G(0): zero at t = 0 whatever
+   the law's times (a table or ramp may start before 0). */
+static void law_at(const ir_rotor *r, double t, double *w, double *a, double *th)
+{
+    double w0, a0, g0;
+    law_raw(r, 0.0, &w0, &a0, &g0);
+    law_raw(r, t, w, a, th);
+    *th -= g0;
+}
+
+double ir_rotor_peak_speed(const ir_model *m, int r)
+{
+    const ir_rotor *ro = &m->rotors[r];
+    if (ro->speed_of >= 0 && ro->speed_of != r)
+        return fabs(ro->speed_ratio) * ir_rotor_peak_speed(m, ro->speed_of) +
+               fabs(ro->speed_offset);
+    double top = fabs(ro->speed);
+    if (ro->law == IR_SPEED_RAMP) top = fmax(fabs(ro->ramp_w0), fabs(ro->ramp_w1));
+    for (int i = 0; ro->law == IR_SPEED_TABLE && i < ro->ntable; i++)
+        top = fmax(top, fabs(ro->table_w[i]));
+    return top;
 }
 
 void ir_speeds_at(const ir_model *m, double t, double *speed, double *accel, double *angle)

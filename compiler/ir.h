@@ -285,6 +285,10 @@ int ir_find_station(const ir_model *m, int rotor, const char *name);
    angular accelerations (rad/s²) and angles (rad, from 0 at t = 0). */
 void ir_speeds_at(const ir_model *m, double t, double *speed, double *accel, double *angle);
 
+/* The largest |speed| rotor r reaches under its law (a bound for a follower:
+   |ratio| · the other's + |offset|), rad/s. */
+double ir_rotor_peak_speed(const ir_model *m, int r);
+
 const char *ir_method_name(ir_method m);
 const char *ir_analysis_name(ir_analysis_kind k);
 const char *ir_window_name(ir_window w);

@@ -338,7 +338,7 @@ static void lower_analyses(const model *m, ir_model *ir)
         ia->window = a->window;
         ia->segment = a->segment;
         ia->hop = a->hop;
-        ia->fmax = a->fmax;
+        ia->fmax = a->fmax / (2 * M_PI); /* checked as a frequency (rad/s), kept in Hz */
         lower_probes(ir, a, ia);
     }
 }

@@ -127,7 +127,8 @@ int rk_init(rk_state *s, const ts_system *sys, rk_method m, double h, double rto
     if (q0) memcpy(s->x, q0, (size_t)n * sizeof *s->x);
     if (v0) memcpy(s->x + n, v0, (size_t)n * sizeof *s->x);
     s->vscale = 1.0;
-    for (int r = 0; r < sys->nrot; r++) s->vscale = fmax(s->vscale, fabs(sys->ir->rotors[r].speed));
+    for (int r = 0; r < sys->nrot; r++)
+        s->vscale = fmax(s->vscale, ir_rotor_peak_speed(sys->ir, r));
     if (m == RK_RK4) { /* stable for h ω ≤ 2√2 on the imaginary axis (docs/physics.md §6) */
         double w = highest_frequency(s), hmax = 2 * M_SQRT2 / w;
         if (w > 0 && h > hmax) {

@@ -28,7 +28,15 @@ int st_plan(const ir_model *ir, const ir_analysis *a, double *T, int *per_rev, d
         return -1;
     }
     *T = 2 * M_PI / W;
-    *per_rev = a->steps_per_rev > 0 ? a->steps_per_rev : (int)ceil(*T / a->step - 1e-9);
+    double spr = a->steps_per_rev > 0 ? a->steps_per_rev : ceil(*T / a->step - 1e-9);
+    if (!(spr <= ST_MAX_PER_REV)) {
+        snprintf(
+            err, errsize,
+            "a step of %g s gives %.3g steps a revolution of '%s' (at most %d): make it larger",
+            a->step, spr, ir->rotors[a->rev_rotor].name, ST_MAX_PER_REV);
+        return -1;
+    }
+    *per_rev = (int)spr;
     if (*per_rev < 8) *per_rev = 8;
     *h = *T / *per_rev;
     return 0;
@@ -73,7 +81,7 @@ static void record_sample(st_record *r, const ts_system *sys, const ir_analysis 
             r->y[p][i] = vals[1];
         } else {
             double f = pr->kind == IR_PROBE_ELEMENT ? fabs(vals[0]) : hypot(vals[0], vals[1]);
-            if (f > r->fmax[p]) r->fmax[p] = f;
+            if (isnan(f) || f > r->fmax[p]) r->fmax[p] = f; /* not computed (rigid): NaN */
         }
     }
 }
@@ -120,7 +128,15 @@ int st_run(const ir_model *ir, const ir_analysis *a, const unsigned char *want, 
     double h;
     if (st_plan(ir, a, &r->T, &r->per_rev, &h, err, errsize)) return -1;
     r->dt = r->T / r->per_rev;
-    r->n = (int)floor(a->keep_rev + 1e-9) * r->per_rev;
+    double n = floor(a->keep_rev + 1e-9) * r->per_rev;
+    if (n > ST_MAX_SAMPLES) {
+        snprintf(err, errsize,
+                 "keeping %.0f revolutions at %d steps each is %.3g samples (at most %d): keep "
+                 "fewer revolutions or take fewer steps a revolution",
+                 floor(a->keep_rev + 1e-9), r->per_rev, n, ST_MAX_SAMPLES);
+        return -1;
+    }
+    r->n = (int)n;
     if (record_init(r, a, want)) {
         snprintf(err, errsize, "out of memory keeping %d samples", r->n);
         return -1;

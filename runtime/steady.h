@@ -16,6 +16,8 @@
 
 #include <stddef.h>
 
+enum { ST_MAX_PER_REV = 1000000, ST_MAX_SAMPLES = 100000000 };
+
 typedef struct st_record {
     int n;          /* samples kept: keep_rev · per_rev */
     int per_rev;    /* samples per revolution */

@@ -26,13 +26,13 @@ static double now_s(void)
 
 /* The largest local maxima of amp[1..n−1], largest first; lines below
    1e-6 of the largest are noise and left out. */
-static int find_peaks(const double *amp, int n, double df, ssp_line *out)
+static int find_peaks(const double *amp, int n, int nall, double df, ssp_line *out)
 {
     int np = 0;
     double top = 0;
     for (int k = 1; k < n; k++) top = fmax(top, amp[k]);
-    for (int k = 1; k < n; k++) {
-        double left = amp[k - 1], right = k + 1 < n ? amp[k + 1] : 0;
+    for (int k = 1; k < n; k++) { /* neighbours beyond the cut n still count */
+        double left = amp[k - 1], right = k + 1 < nall ? amp[k + 1] : 0;
         if (!(amp[k] > left && amp[k] >= right && amp[k] > 1e-6 * top)) continue;
         int at = np < SSP_PEAKS ? np++ : SSP_PEAKS;
         if (at == SSP_PEAKS && amp[k] <= out[SSP_PEAKS - 1].amplitude) continue;
@@ -91,7 +91,7 @@ int ssp_compute(const ir_model *ir, const ir_analysis *a, ssp_result *r, char *e
     for (int s = 0; s < r->nsig; s++) {
         int p = r->sig_probe[s];
         sp_amplitude(plan, s % 2 ? r->rec.y[p] : r->rec.x[p], r->amp[s]);
-        r->npeaks[s] = find_peaks(r->amp[s], r->nbins, r->df, r->peaks[s]);
+        r->npeaks[s] = find_peaks(r->amp[s], r->nbins, nb, r->df, r->peaks[s]);
     }
     sp_plan_free(plan);
     r->wall_s = now_s() - t0;
@@ -297,6 +297,7 @@ int ssp_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, ssp_
             char *err, size_t errsize)
 {
     run_clock start = run_clock_now();
+    memset(r, 0, sizeof *r); /* freed by the caller whatever happens */
     if (make_dirs(cx->dir) != 0) {
         snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
         return -1;

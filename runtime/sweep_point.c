@@ -48,7 +48,8 @@ static int spectrum_peaks(const st_record *sg, int p, double dt, double *out, ch
     const double *sig[2] = {sg->x[p], sg->y[p]};
     for (int c = 0; c < 2; c++) {
         sp_amplitude(plan, sig[c], amp);
-        sp_peak(amp, nb, dt, sg->n, &out[2 * c], &out[2 * c + 1]);
+        if (sp_peak(amp, nb, dt, sg->n, &out[2 * c], &out[2 * c + 1]) != 0)
+            out[2 * c] = out[2 * c + 1] = NAN; /* no motion: no line */
     }
     free(amp);
     sp_plan_free(plan);

@@ -55,7 +55,8 @@ double tr_output_interval(const ir_analysis *a)
 
 long tr_output_rows(const ir_analysis *a)
 {
-    return (long)floor(a->duration / tr_output_interval(a) + 1e-9) + 1;
+    double n = floor(a->duration / tr_output_interval(a) + 1e-9) + 1;
+    return n < 4e18 ? (long)n : -1; /* the checker keeps it far below */
 }
 
 static double now_s(void)

@@ -66,7 +66,7 @@ static int plan_segments(wf_result *r, const ir_model *ir, const ir_analysis *a,
 {
     r->dt = tr_output_interval(a);
     r->seglen = (int)floor(a->segment / r->dt + 0.5);
-    r->hop = (int)fmax(1, floor(a->hop / r->dt + 0.5));
+    r->hop = (int)fmax(1, fmin(floor(a->hop / r->dt + 0.5), (double)nsamples));
     if (r->seglen < 16 || nsamples < r->seglen) return -1;
     r->nseg = (int)((nsamples - r->seglen) / r->hop) + 1;
     r->stride = r->seglen / 2 + 1;
@@ -375,6 +375,7 @@ int wf_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, wf_re
            size_t errsize)
 {
     run_clock start = run_clock_now();
+    memset(r, 0, sizeof *r); /* freed by the caller whatever happens */
     if (make_dirs(cx->dir) != 0) {
         snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
         return -1;

@@ -103,6 +103,15 @@ local lim = msg and tonumber(tostring(msg):match("limit for this model, about ([
 check(not ok and lim, "rk4 beyond its limit is refused: " .. tostring(msg))
 close(lim or 0, 2 * math.sqrt(2) / math.sqrt(1.1e6), 2e-3, "rk4 limit with contact")
 
+-- a results folder that cannot be made is an error, not a crash
+local blocker = out .. "/a-file"
+local bf = assert(io.open(blocker, "w"))
+bf:write("x")
+bf:close()
+ok, msg = pcall(m.spectrum, m, {out = blocker .. "/spectrum", quiet = true})
+check(not ok and tostring(msg):find("cannot create the results folder", 1, true),
+      "an impossible results folder: " .. tostring(msg))
+
 -- the declared analyses through m:run: transient.json's statistics are those
 -- of transient.csv (a column's max, mean and std computed here by hand)
 local dir = m:run("transient", {out = out .. "/run", quiet = true})

@@ -95,6 +95,13 @@ static void steady_spectrum(void)
     CHECK_CLOSE(0.5 * (hi - lo), ub, 0.005);
     ssp_result_free(&r);
     ir_free(ir);
+    /* fmax cuts the bins at that frequency (in Hz): 40 Hz / 0.5208 Hz = bin 76 */
+    ir = compile("2000 rpm", "analysis spectrum { settle 50 rev; keep 64 rev; steps_per_rev 128; "
+                             "record JR.C; fmax 40 Hz; }");
+    CHECK(ssp_compute(ir, &ir->analyses[0], &r, err, sizeof err) == 0);
+    CHECK((r.nbins - 1) * r.df <= 40 && r.nbins * r.df > 40);
+    ssp_result_free(&r);
+    ir_free(ir);
 }
 
 static void runup_waterfall(void)
