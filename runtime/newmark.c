@@ -30,7 +30,8 @@ static int alloc_work(nm_state *s)
     s->D = band_create(n, s->sys->k);
     s->ipiv = malloc((size_t)(n ? n : 1) * sizeof *s->ipiv);
     s->piv_s = malloc((size_t)(ns ? ns : 1) * sizeof *s->piv_s);
-    double **v[] = {&s->q, &s->v, &s->a, &s->b, &s->qt, &s->vt, &s->tmp, &s->fext, &s->p};
+    double **v[] = {&s->q,   &s->v,    &s->a, &s->b,  &s->qt, &s->vt,
+                    &s->tmp, &s->fext, &s->p, &s->bf, &s->vk, &s->qk};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) *v[i] = vec((size_t)n);
     s->Z = vec((size_t)n * ns);
     double **w[] = {&s->W, &s->Jq, &s->Jv, &s->J};
@@ -79,12 +80,18 @@ static int factorise(nm_state *s, char *err, size_t errsize)
     return 0;
 }
 
-static int speeds_changed(const nm_state *s)
+/* How far the speeds moved since the factorisation, as h·max|Ω − Ω_f|: the
+   contraction factor of the drift iteration (nm_step) is about this. */
+static double speed_drift(const nm_state *s)
 {
-    for (int r = 0; r < s->sys->nrot; r++)
-        if (s->w[r] != s->wfact[r]) return 1;
-    return 0;
+    double d = 0;
+    for (int r = 0; r < s->sys->nrot; r++) d = fmax(d, fabs(s->w[r] - s->wfact[r]));
+    return d * s->o.h;
 }
+
+/* Refactorise when the drift iteration would converge slower than this. */
+#define NM_MAX_DRIFT 1e-4
+enum { NM_DRIFT_ITERATIONS = 12 };
 
 /* Scatter the elements' forces on S into a full vector (added). */
 static void add_nl(const ts_system *sys, const double *fS, double *f)
@@ -153,7 +160,7 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
     return 0;
 }
 
-/* b = f_ext + c0 M q̃ + D (c1 q̃ − ṽ), then y = A⁻¹ b (in s->b). */
+/* b = f_ext + c0 M q̃ + D (c1 q̃ − ṽ) (in s->b), D at the factorisation. */
 static void linear_predictor(nm_state *s)
 {
     const ts_system *sys = s->sys;
@@ -168,7 +175,6 @@ static void linear_predictor(nm_state *s)
     band_matvec(sys->M, c0, s->qt, 1.0, s->b);
     for (int i = 0; i < n; i++) s->tmp[i] = c1 * s->qt[i] - s->vt[i];
     band_matvec(s->D, 1.0, s->tmp, 1.0, s->b);
-    band_solve(s->A, s->ipiv, s->b, 1);
 }
 
 static double inf_norm(const double *x, int n)
@@ -250,24 +256,79 @@ static int newton(nm_state *s, char *err, size_t errsize)
     return 0;
 }
 
+/* q_{n+1} (into s->b) from the right-hand side in s->b: y = A⁻¹ b, Newton
+   on S, q = y + Z f_S.  0 or −1. */
+static int solve_step(nm_state *s, char *err, size_t errsize)
+{
+    const ts_system *sys = s->sys;
+    int n = sys->n, ns = sys->nl.ns;
+    band_solve(s->A, s->ipiv, s->b, 1);
+    if (ns == 0) return 0;
+    if (newton(s, err, errsize)) return -1;
+    for (int j = 0; j < ns; j++) {
+        double fj = s->fS[j];
+        if (fj == 0.0) continue;
+        const double *zj = s->Z + (size_t)j * n;
+        for (int i = 0; i < n; i++) s->b[i] += zj[i] * fj;
+    }
+    return 0;
+}
+
+/* The step when the speeds moved since A was factorised, D = D_f + ΔD,
+   ΔD = Σ (Ω_r − Ω_f,r) G_r: the step's equations are exactly
+       A_f q = b_f − ΔD v,   v = ṽ + c₁ (q − q̃),
+   solved by iterating on v from v_n + h a_n.  The iteration contracts by
+   about c = h |ΔΩ| ‖M⁻¹G‖ ≤ 2 h |ΔΩ| (G/M ≤ Ip/Id ≤ 2), kept below 2·10⁻⁴
+   by refactorising, so the error left in q after an iteration is at most
+   about c times its change; it stops when that is within Newton's
+   increment tolerance (o.tol_inc, relative to |q|∞ + L).
+   0, −1 on failure, or 1 if it did not converge (the caller factorises). */
+static int drift_solve(nm_state *s, char *err, size_t errsize)
+{
+    const ts_system *sys = s->sys;
+    int n = sys->n;
+    double h = s->o.h, c1 = s->o.gamma / (s->o.beta * h);
+    double c = 2 * speed_drift(s);
+    memcpy(s->bf, s->b, (size_t)n * sizeof *s->b);
+    for (int i = 0; i < n; i++) {
+        s->vk[i] = s->v[i] + h * s->a[i];
+        s->qk[i] = s->qt[i] + (s->vk[i] - s->vt[i]) / c1; /* the q the guess implies */
+    }
+    for (int it = 0; it < NM_DRIFT_ITERATIONS; it++) {
+        memcpy(s->b, s->bf, (size_t)n * sizeof *s->b);
+        for (int r = 0; r < sys->nrot; r++) {
+            double dw = s->w[r] - s->wfact[r];
+            if (dw != 0.0) band_matvec(sys->G[r], -dw, s->vk, 1.0, s->b);
+        }
+        if (solve_step(s, err, errsize)) return -1;
+        double dq = 0, scale = s->length_scale;
+        for (int i = 0; i < n; i++) {
+            dq = fmax(dq, fabs(s->b[i] - s->qk[i]));
+            scale = fmax(scale, fabs(s->b[i]));
+            s->qk[i] = s->b[i];
+            s->vk[i] = s->vt[i] + c1 * (s->b[i] - s->qt[i]);
+        }
+        s->stats.drift_iterations++;
+        if (c * dq <= s->o.tol_inc * scale) return 0;
+    }
+    return 1;
+}
+
 int nm_step(nm_state *s, char *err, size_t errsize)
 {
     const ts_system *sys = s->sys;
     int n = sys->n, ns = sys->nl.ns;
     double h = s->o.h, be = s->o.beta, ga = s->o.gamma, c0 = 1.0 / (be * h * h);
     ir_speeds_at(sys->ir, s->t + h, s->w, s->alpha, s->theta);
-    if ((!s->factored || speeds_changed(s)) && factorise(s, err, errsize)) return -1;
-    linear_predictor(s); /* s->b = y = A⁻¹ b */
-    if (ns > 0) {
-        if (newton(s, err, errsize)) return -1;
-        /* q = y + Z f_S */
-        for (int j = 0; j < ns; j++) {
-            double fj = s->fS[j];
-            if (fj == 0.0) continue;
-            const double *zj = s->Z + (size_t)j * n;
-            for (int i = 0; i < n; i++) s->b[i] += zj[i] * fj;
-        }
+    if ((!s->factored || speed_drift(s) > NM_MAX_DRIFT) && factorise(s, err, errsize)) return -1;
+    linear_predictor(s);
+    int rc = speed_drift(s) > 0 ? drift_solve(s, err, errsize) : solve_step(s, err, errsize);
+    if (rc > 0) { /* the drift iteration stalled: factorise at these speeds */
+        if (factorise(s, err, errsize)) return -1;
+        linear_predictor(s);
+        rc = solve_step(s, err, errsize);
     }
+    if (rc) return -1;
     double sum = 0;
     for (int i = 0; i < n; i++) {
         double q1 = s->b[i], a1 = c0 * (q1 - s->qt[i]);
@@ -299,9 +360,9 @@ void nm_free(nm_state *s)
     band_free(s->D);
     free(s->ipiv);
     free(s->piv_s);
-    double *bufs[] = {s->q,  s->v,  s->a, s->b,     s->qt,    s->vt,    s->tmp, s->fext,
-                      s->p,  s->Z,  s->W, s->Jq,    s->Jv,    s->J,     s->fS,  s->g,
-                      s->dS, s->qS, s->w, s->alpha, s->theta, s->wfact, s->out};
+    double *bufs[] = {s->q, s->v,     s->a,     s->b,     s->qt,  s->vt, s->tmp, s->fext, s->p,
+                      s->Z, s->W,     s->Jq,    s->Jv,    s->J,   s->fS, s->g,   s->dS,   s->qS,
+                      s->w, s->alpha, s->theta, s->wfact, s->out, s->bf, s->vk,  s->qk};
     for (size_t i = 0; i < sizeof bufs / sizeof bufs[0]; i++) free(bufs[i]);
     memset(s, 0, sizeof *s);
 }

@@ -29,8 +29,9 @@ nm_opts nm_defaults(double h);
 
 typedef struct nm_stats {
     long steps, newton_iterations, factorisations;
-    int max_iterations; /* most iterations in one step */
-    long contact_steps; /* steps with an element in contact */
+    int max_iterations;    /* most iterations in one step */
+    long contact_steps;    /* steps with an element in contact */
+    long drift_iterations; /* corrections for speeds that moved since the factorisation */
 } nm_stats;
 
 typedef struct nm_state {
@@ -44,6 +45,7 @@ typedef struct nm_state {
     band_mat *D; /* C + Σ w_r G_r at the speeds of the factorisation */
     int *ipiv;
     double *Z, *W, *b, *qt, *vt, *tmp, *fext, *p;
+    double *bf, *vk, *qk; /* speed-drift iterations: b_f, velocity and displacement iterates */
     double *fS, *Jq, *Jv, *J, *g, *dS, *qS;
     int *piv_s;
     double *w, *alpha, *theta, *wfact; /* rotor speeds now and at the factorisation */
