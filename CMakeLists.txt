@@ -77,7 +77,7 @@ add_library(whirl_runtime STATIC
   runtime/spectrum.c runtime/classify.c
   runtime/band.c runtime/nlel.c runtime/tsys.c runtime/newmark.c runtime/rk.c runtime/integ.c
   runtime/probe.c runtime/transient.c runtime/unbalance.c runtime/sweep.c runtime/sweep_point.c runtime/sweep_text.c runtime/steady.c
-  runtime/steady_spectrum.c runtime/waterfall.c)
+  runtime/steady_spectrum.c runtime/waterfall.c runtime/analysis.c)
 target_include_directories(whirl_runtime PUBLIC ${LAPACKE_INCLUDE_DIR} ${FFTW3_INCLUDE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/runtime)
 target_link_libraries(whirl_runtime PUBLIC whirl_front ${LAPACKE_LIB} ${LAPACK_LIB} ${BLAS_LIB}

@@ -5,6 +5,9 @@
 #ifndef WHIRL_ANALYSIS_H
 #define WHIRL_ANALYSIS_H
 
+#include "../compiler/ir.h"
+#include "io/runinfo.h"
+
 typedef struct an_context {
     const char *dir;        /* results folder (created) */
     const char *model_path; /* for the metadata */
@@ -14,5 +17,11 @@ typedef struct an_context {
     int threads;  /* sweeps: worker threads (0: all cores) */
     int resume;   /* sweeps: continue an interrupted run */
 } an_context;
+
+/* Run metadata for the summary of analysis a of ir: kind, command line,
+   model path and hash, start (taken before the work) and, as solver, the
+   integration method (callers that do not integrate set m->solver). */
+void an_meta_init(run_meta *m, const an_context *cx, const ir_model *ir, const ir_analysis *a,
+                  run_clock start);
 
 #endif

@@ -261,11 +261,7 @@ static int write_summary(const char *dir, const ir_model *ir, const ir_analysis 
         return -1;
     }
     run_meta m;
-    run_meta_init(&m, "spectrum", cx->argc, cx->argv);
-    run_meta_started(&m, start);
-    m.model_path = cx->model_path;
-    m.model_hash = ir->hash;
-    m.solver = ir_method_name(a->method);
+    an_meta_init(&m, cx, ir, a, start);
     run_meta_number(&m, "step", r->rec.dt, "s");
     run_meta_number(&m, "settle", floor(a->settle_rev + 0.5), "rev");
     run_meta_number(&m, "keep", floor(a->keep_rev + 1e-9), "rev");

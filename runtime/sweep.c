@@ -302,11 +302,7 @@ static void write_json(const sweep_run *s, const an_context *cx, run_clock start
     }
     const ir_analysis *a = s->a;
     run_meta m;
-    run_meta_init(&m, ir_analysis_name(a->kind), cx->argc, cx->argv);
-    run_meta_started(&m, start);
-    m.model_path = cx->model_path;
-    m.model_hash = s->base->hash;
-    m.solver = ir_method_name(a->method);
+    an_meta_init(&m, cx, s->base, a, start);
     run_meta_number(&m, "settle", floor(a->settle_rev + 0.5), "rev");
     run_meta_number(&m, "keep", floor(a->keep_rev + 1e-9), "rev");
     if (a->steps_per_rev)

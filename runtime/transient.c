@@ -222,11 +222,7 @@ static void write_summary(const char *dir, const ir_model *ir, const ir_analysis
         return;
     }
     run_meta m;
-    run_meta_init(&m, "transient", cx->argc, cx->argv);
-    run_meta_started(&m, start);
-    m.model_path = cx->model_path;
-    m.model_hash = ir->hash;
-    m.solver = ir_method_name(a->method);
+    an_meta_init(&m, cx, ir, a, start);
     run_meta_number(&m, "step", a->step, "s");
     run_meta_number(&m, "duration", a->duration, "s");
     integ_describe(a, &m);

@@ -132,10 +132,7 @@ static void write_summary(const char *dir, const ir_model *ir, const ir_analysis
         return;
     }
     run_meta m;
-    run_meta_init(&m, "unbalance", cx->argc, cx->argv);
-    run_meta_started(&m, start);
-    m.model_path = cx->model_path;
-    m.model_hash = ir->hash;
+    an_meta_init(&m, cx, ir, a, start);
     m.solver = "banded complex LU (LAPACK zgbsv) per speed and excitation";
     run_meta_number(&m, "from", a->speed_from, "rad/s");
     run_meta_number(&m, "to", a->speed_to, "rad/s");
