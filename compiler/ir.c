@@ -3,6 +3,8 @@
  */
 #include "ir.h"
 
+#include "../runtime/kernels/speed_law.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -135,56 +137,12 @@ const char *ir_window_name(ir_window w)
     return w == IR_WINDOW_RECT ? "rect" : w == IR_WINDOW_HANN ? "hann" : "flattop";
 }
 
-/* Speed, acceleration and an antiderivative G of the speed of an
-   independent rotor's law at t (exact for the piecewise-linear speed). */
-static void law_raw(const ir_rotor *r, double t, double *w, double *a, double *th)
-{
-    if (r->law == IR_SPEED_RAMP) {
-        double t0 = r->ramp_t0, t1 = r->ramp_t1, w0 = r->ramp_w0, w1 = r->ramp_w1;
-        double slope = (w1 - w0) / (t1 - t0);
-        if (t <= t0) {
-            *w = w0, *a = 0, *th = w0 * t;
-        } else if (t < t1) {
-            *w = w0 + slope * (t - t0), *a = slope;
-            *th = w0 * t + 0.5 * slope * (t - t0) * (t - t0);
-        } else {
-            *w = w1, *a = 0;
-            *th = w0 * t0 + 0.5 * (w0 + w1) * (t1 - t0) + w1 * (t - t1);
-        }
-        return;
-    }
-    if (r->law == IR_SPEED_TABLE && r->ntable > 0) {
-        const double *T = r->table_t, *W = r->table_w;
-        int n = r->ntable;
-        if (t <= T[0]) {
-            *w = W[0], *a = 0, *th = W[0] * t;
-            return;
-        }
-        double th0 = W[0] * T[0]; /* constant speed before the first point */
-        for (int i = 0; i + 1 < n; i++) {
-            double dt = T[i + 1] - T[i], slope = (W[i + 1] - W[i]) / dt;
-            if (t < T[i + 1]) {
-                double s = t - T[i];
-                *w = W[i] + slope * s, *a = slope;
-                *th = th0 + W[i] * s + 0.5 * slope * s * s;
-                return;
-            }
-            th0 += 0.5 * (W[i] + W[i + 1]) * dt;
-        }
-        *w = W[n - 1], *a = 0, *th = th0 + W[n - 1] * (t - T[n - 1]);
-        return;
-    }
-    *w = r->speed, *a = 0, *th = r->speed * t;
-}
-
-/* The law at t, with the angle θ(t) = G(t) − G(0): zero at t = 0 whatever
-   the law's times (a table or ramp may start before 0). */
+/* The law of an independent rotor at t (runtime/kernels/speed_law.h). */
 static void law_at(const ir_rotor *r, double t, double *w, double *a, double *th)
 {
-    double w0, a0, g0;
-    law_raw(r, 0.0, &w0, &a0, &g0);
-    law_raw(r, t, w, a, th);
-    *th -= g0;
+    speed_law law = {(int)r->law,  r->speed,  r->ramp_t0,  r->ramp_t1,
+                     r->ramp_w0,   r->ramp_w1, r->ntable, r->table_t, r->table_w};
+    speed_law_at(&law, t, w, a, th);
 }
 
 double ir_rotor_peak_speed(const ir_model *m, int r)
@@ -211,9 +169,8 @@ void ir_speeds_at(const ir_model *m, double t, double *speed, double *accel, dou
             const ir_rotor *ro = &m->rotors[r];
             if (ro->speed_of < 0) continue;
             int s = ro->speed_of;
-            speed[r] = ro->speed_ratio * speed[s] + ro->speed_offset;
-            accel[r] = ro->speed_ratio * accel[s];
-            angle[r] = ro->speed_ratio * angle[s] + ro->speed_offset * t;
+            speed_law_follow(ro->speed_ratio, ro->speed_offset, t, speed[s], accel[s], angle[s],
+                             &speed[r], &accel[r], &angle[r]);
         }
 }
 
@@ -256,3 +213,7 @@ int ir_find_station(const ir_model *m, int rotor, const char *name)
         if (m->stations[i].rotor == rotor && strcmp(m->stations[i].name, name) == 0) return i;
     return -1;
 }
+
+_Static_assert((int)IR_SPEED_CONSTANT == SPEED_LAW_CONSTANT && (int)IR_SPEED_RAMP == SPEED_LAW_RAMP &&
+                   (int)IR_SPEED_TABLE == SPEED_LAW_TABLE,
+               "the IR's speed laws and the kernel's must agree");

@@ -12,6 +12,8 @@
  */
 #include "band.h"
 
+#include "kernels/band_ops.h"
+
 #include <lapacke.h>
 #include <stdlib.h>
 #include <string.h>
@@ -67,19 +69,7 @@ void band_combine(band_mat *m, int count, const double *c, const band_mat *const
 
 void band_matvec(const band_mat *m, double alpha, const double *x, double beta, double *y)
 {
-    int n = m->n, k = m->k;
-    if (beta == 0.0)
-        memset(y, 0, (size_t)n * sizeof *y);
-    else if (beta != 1.0)
-        for (int i = 0; i < n; i++) y[i] *= beta;
-    for (int j = 0; j < n; j++) {
-        double xj = alpha * x[j];
-        if (xj == 0.0) continue;
-        const double *restrict col = m->a + (size_t)j * m->ld + 2 * k - j; /* A(i, j) */
-        double *restrict out = y;
-        int lo = j - k > 0 ? j - k : 0, hi = j + k < n - 1 ? j + k : n - 1;
-        for (int i = lo; i <= hi; i++) out[i] += col[i] * xj;
-    }
+    band_ops_matvec(m->n, m->k, m->ld, m->a, alpha, x, beta, y);
 }
 
 int band_lu(band_mat *m, int *ipiv)
@@ -91,28 +81,5 @@ int band_lu(band_mat *m, int *ipiv)
 
 void band_solve(const band_mat *lu, const int *ipiv, double *b, int nrhs)
 {
-    int n = lu->n, k = lu->k, kd = 2 * k; /* the diagonal's row in the storage */
-    for (int r = 0; r < nrhs; r++, b += n) {
-        /* L: the row interchanges and unit lower factor, column by column */
-        for (int j = 0; k > 0 && j < n - 1; j++) {
-            int lm = k < n - 1 - j ? k : n - 1 - j, l = ipiv[j] - 1;
-            if (l != j) {
-                double t = b[l];
-                b[l] = b[j], b[j] = t;
-            }
-            const double *restrict col = lu->a + (size_t)j * lu->ld + kd;
-            double *restrict below = b + j;
-            double bj = b[j];
-            if (bj != 0.0)
-                for (int i = 1; i <= lm; i++) below[i] -= col[i] * bj;
-        }
-        /* U: upper triangular with 2k superdiagonals */
-        for (int j = n - 1; j >= 0; j--) {
-            const double *restrict col = lu->a + (size_t)j * lu->ld + kd - j; /* U(i, j) */
-            if (b[j] == 0.0) continue;
-            double t = b[j] /= col[j];
-            double *restrict above = b;
-            for (int i = j - kd > 0 ? j - kd : 0; i < j; i++) above[i] -= col[i] * t;
-        }
-    }
+    for (int r = 0; r < nrhs; r++, b += lu->n) band_ops_solve(lu->n, lu->k, lu->ld, lu->a, ipiv, b);
 }

@@ -12,47 +12,20 @@
  * with the full tangent I − W (∂f/∂q + γ/(βh) ∂f/∂v) from the kernels.
  * Converged when |δq_S| ≤ tol_inc·(|q_S| + |δ|) and |g| ≤ tol_res·(|q_S| + |δ|) (∞-norms;
  * |δ| the nonlinear elements' length scale).  The time loop does not allocate.
+ *
+ * The arithmetic is runtime/kernels/newmark_core.h, shared with generated
+ * solvers; this module connects it to a ts_system.
  */
 #ifndef WHIRL_NEWMARK_H
 #define WHIRL_NEWMARK_H
 
+#include "kernels/newmark_core.h"
 #include "tsys.h"
 
-typedef struct nm_opts {
-    double h, beta, gamma;
-    double tol_inc, tol_res; /* relative to the state plus a length scale */
-    int max_iter;
-} nm_opts;
+typedef nmk_state nm_state;
 
 /* Defaults: average acceleration (β = 1/4, γ = 1/2), tolerances 1e-10, 30 iterations. */
 nm_opts nm_defaults(double h);
-
-typedef struct nm_stats {
-    long steps, newton_iterations, factorisations;
-    int max_iterations;    /* most iterations in one step */
-    long contact_steps;    /* steps with an element in contact */
-    long drift_iterations; /* corrections for speeds that moved since the factorisation */
-} nm_stats;
-
-typedef struct nm_state {
-    const ts_system *sys;
-    nm_opts o;
-    double t, t0;
-    double *q, *v, *a;
-    nm_stats stats;
-    /* workspace, allocated once */
-    band_mat *A;
-    band_mat *D; /* C + Σ w_r G_r at the speeds of the factorisation */
-    int *ipiv;
-    double *Z, *W, *b, *qt, *vt, *tmp, *fext, *p;
-    double *bf, *vk, *qk; /* speed-drift iterations: b_f, velocity and displacement iterates */
-    double *fS, *Jq, *Jv, *J, *g, *dS, *qS;
-    int *piv_s;
-    double *w, *alpha, *theta, *wfact; /* rotor speeds now and at the factorisation */
-    double *out;                       /* element outputs of the last step */
-    int factored;
-    double length_scale;
-} nm_state;
 
 /* Start at time t0 from q0, v0 (NULL: zero); the initial acceleration is
    solved from the equations (M must be invertible on the massive DOFs;
@@ -64,5 +37,9 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
 int nm_step(nm_state *s, char *err, size_t errsize);
 
 void nm_free(nm_state *s);
+
+/* The nonlinear elements' length scale: the largest first parameter
+   (a clearance), for Newton's tolerances. */
+double nm_length_scale(const nl_set *nl);
 
 #endif

@@ -3,6 +3,7 @@
  */
 #include "nlel.h"
 
+#include "kernels/nl_port.h"
 #include "kernels/rub.h"
 
 #include <math.h>
@@ -97,18 +98,15 @@ void nl_free(nl_set *set)
     memset(set, 0, sizeof *set);
 }
 
+_Static_assert((int)NL_PORT_MAXDOF == (int)NL_MAX_ELDOF, "T's row stride");
+
 /* One element: port motion from global q, v; force and Jacobians back onto S. */
 static int eval_one(const nl_set *set, const nl_inst *e, const double *q, const double *v,
                     double omega, double *fS, double *Jq, double *Jv, double *out)
 {
-    int np = e->kind->nports, m = 2 * np, nd = e->ndof, ns = set->ns;
+    int m = 2 * e->kind->nports, nd = e->ndof;
     double pq[2 * NL_MAX_PORTS] = {0}, pv[2 * NL_MAX_PORTS] = {0};
-    for (int r = 0; r < m; r++)
-        for (int j = 0; j < nd; j++) {
-            double t = e->T[r * NL_MAX_ELDOF + j];
-            pq[r] += t * q[e->dof[j]];
-            pv[r] += t * v[e->dof[j]];
-        }
+    nl_port_gather(e->T, e->dof, nd, m, q, v, pq, pv);
     double f[2 * NL_MAX_PORTS], dq[4 * NL_MAX_PORTS * NL_MAX_PORTS],
         dv[4 * NL_MAX_PORTS * NL_MAX_PORTS];
     double o[NL_MAX_OUT];
@@ -116,25 +114,8 @@ static int eval_one(const nl_set *set, const nl_inst *e, const double *q, const 
     for (int r = 0; r < m; r++)
         if (!isfinite(f[r])) return -1;
     if (out) memcpy(out, o, (size_t)e->kind->nout * sizeof *o);
-    /* f_el = Tᵀ f_port ; J_el = Tᵀ J_port T */
-    for (int j = 0; j < nd; j++) {
-        double s = 0;
-        for (int r = 0; r < m; r++) s += e->T[r * NL_MAX_ELDOF + j] * f[r];
-        fS[e->s[j]] += s;
-    }
-    if (!Jq || !contact) return contact;
-    for (int i = 0; i < nd; i++)
-        for (int j = 0; j < nd; j++) {
-            double aq = 0, av = 0;
-            for (int r = 0; r < m; r++)
-                for (int c = 0; c < m; c++) {
-                    double w = e->T[r * NL_MAX_ELDOF + i] * e->T[c * NL_MAX_ELDOF + j];
-                    aq += w * dq[r * m + c];
-                    av += w * dv[r * m + c];
-                }
-            Jq[(size_t)e->s[j] * ns + e->s[i]] += aq;
-            Jv[(size_t)e->s[j] * ns + e->s[i]] += av;
-        }
+    nl_port_scatter_force(e->T, e->s, nd, m, f, fS);
+    if (Jq && contact) nl_port_scatter_jacobian(e->T, e->s, nd, m, set->ns, dq, dv, Jq, Jv);
     return contact;
 }
 

@@ -151,31 +151,8 @@ void ts_free(ts_system *s)
 void ts_external(const ts_system *s, double t, const double *w, const double *alpha,
                  const double *theta, double *f)
 {
-    if (s->has_gravity)
-        memcpy(f, s->fgrav, (size_t)s->n * sizeof *f);
-    else
-        memset(f, 0, (size_t)s->n * sizeof *f);
-    for (int i = 0; i < s->nub; i++) {
-        /* mass m at e(cos φ, sin φ), φ = θ + phase: force on the shaft is −m × its
-           acceleration: m e (Ω² cos φ + Ω̇ sin φ, Ω² sin φ − Ω̇ cos φ) */
-        const ts_unbalance *u = &s->ub[i];
-        double W = w[u->rotor], A = alpha[u->rotor], ph = theta[u->rotor] + u->phase;
-        double c = cos(ph), sn = sin(ph);
-        if (u->dx >= 0) f[u->dx] += u->me * (W * W * c + A * sn);
-        if (u->dy >= 0) f[u->dy] += u->me * (W * W * sn - A * c);
-    }
-    for (int i = 0; i < s->nforces; i++) {
-        const ts_force *h = &s->forces[i];
-        double ph = h->omega * t + h->phase, fx, fy;
-        if (h->rotating) {
-            fx = h->amplitude * cos(ph);
-            fy = h->amplitude * sin(ph);
-        } else {
-            fx = h->amplitude * cos(ph) * h->dir[0];
-            fy = h->amplitude * cos(ph) * h->dir[1];
-        }
-        for (int j = 0; j < h->ndof; j++) f[h->dof[j]] += h->T[j] * fx + h->T[4 + j] * fy;
-    }
+    excite_forces(s->n, s->has_gravity ? s->fgrav : NULL, s->ub, s->nub, s->forces, s->nforces,
+                  t, w, alpha, theta, f);
 }
 
 void ts_damping(const ts_system *s, const double *w, band_mat *D)

@@ -14,22 +14,10 @@
 
 #include "../compiler/ir.h"
 #include "band.h"
+#include "kernels/excite.h"
 #include "nlel.h"
 
 #include <stddef.h>
-
-typedef struct ts_unbalance {
-    int dx, dy; /* global DOFs of the disk's node */
-    int rotor;
-    double me, phase; /* kg·m, rad */
-} ts_unbalance;
-
-typedef struct ts_force {
-    int ndof, dof[4];
-    double T[8]; /* station (x, y) = T · q over dof */
-    double amplitude, omega, phase, dir[2];
-    int rotating;
-} ts_force;
 
 typedef struct ts_system {
     const ir_model *ir;
