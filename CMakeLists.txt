@@ -93,8 +93,35 @@ add_library(whirl_lua STATIC runtime/lua/lw_module.c runtime/lua/lw_model.c
 target_include_directories(whirl_lua PUBLIC ${LUA_INCLUDE_DIR})
 target_link_libraries(whirl_lua PUBLIC whirl_cli ${LUA_LIB})
 
+# --- code generation: the sources a generated solver is made of -------------------
+# Order matters: each text may use the ones before it (emit.c writes them so).
+set(WHIRL_EMBEDDED
+  grammar/dim.h compiler/units.h compiler/units.c
+  runtime/io/outfile.h runtime/io/outfile.c runtime/io/json.h runtime/io/json.c
+  runtime/io/table.h runtime/io/table.c runtime/io/npy.h runtime/io/npy.c
+  runtime/io/runinfo.h runtime/io/runinfo.c runtime/classify.h runtime/classify.c
+  runtime/kernels/band_ops.h runtime/kernels/dense_lu.h runtime/kernels/speed_law.h
+  runtime/kernels/excite.h runtime/kernels/nl_port.h runtime/kernels/rub.h
+  runtime/kernels/bearing.h runtime/kernels/orbit.h runtime/kernels/station.h
+  runtime/kernels/newmark_core.h runtime/gen/solver_types.h runtime/gen/solver_rt.c)
+add_executable(embed_tool compiler/embed_tool.c)
+set(EMBED_ARGS)
+set(EMBED_DEPS)
+foreach(f ${WHIRL_EMBEDDED})
+  list(APPEND EMBED_ARGS "${f}=${CMAKE_CURRENT_SOURCE_DIR}/${f}")
+  list(APPEND EMBED_DEPS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+endforeach()
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c
+  COMMAND embed_tool ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c ${EMBED_ARGS}
+  DEPENDS embed_tool ${EMBED_DEPS} COMMENT "Embedding the generated-solver sources")
+add_library(whirl_emit STATIC compiler/emit.c compiler/emit_model.c compiler/emit_params.c
+  compiler/cmd_emit.c ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c)
+target_include_directories(whirl_emit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/compiler)
+target_link_libraries(whirl_emit PUBLIC whirl_cli)
+target_compile_definitions(whirl_emit PRIVATE WHIRL_LAPACKE_INCLUDE="${LAPACKE_INCLUDE_DIR}")
+
 add_executable(whirl compiler/main.c compiler/cmd_script.c)
-target_link_libraries(whirl PRIVATE whirl_lua)
+target_link_libraries(whirl PRIVATE whirl_lua whirl_emit)
 
 enable_testing()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)

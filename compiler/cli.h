@@ -61,6 +61,7 @@ int run_campbell(const ir_model *ir, const asm_system *sys, int ref, double from
 
 int cmd_check(int argc, char **argv);
 int cmd_run(int argc, char **argv);
+int cmd_emit(int argc, char **argv); /* emit and build (cmd_emit.c) */
 int cmd_script(int argc, char **argv);
 /* `whirl run` after its options: compile o->file and run the analyses
    selected, each into its results folder.  Returns an exit code. */

@@ -18,6 +18,8 @@ static const char usage[] =
     "  campbell   Campbell diagram and critical speeds over a speed range\n"
     "  run        run the analyses the model declares (transient, sweep, ...)\n"
     "  script     run a Lua script that drives models (whirl script FILE.lua)\n"
+    "  emit       write a standalone C solver for the model (whirl emit M.rotor -o solver.c)\n"
+    "  build      emit and compile it (whirl build M.rotor -o solver [--mpi])\n"
     "\n"
     "'whirl COMMAND --help' describes a command's options.\n";
 
@@ -29,6 +31,7 @@ static const struct {
 } commands[] = {
     {"check", cmd_check},       {"ir", cmd_ir},   {"modes", cmd_modes},
     {"campbell", cmd_campbell}, {"run", cmd_run}, {"script", cmd_script},
+    {"emit", cmd_emit},         {"build", cmd_emit},
 };
 
 int main(int argc, char **argv)

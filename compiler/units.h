@@ -10,7 +10,7 @@
 #ifndef WHIRL_UNITS_H
 #define WHIRL_UNITS_H
 
-#include "../grammar/ast.h"
+#include "../grammar/dim.h"
 
 #include <stdbool.h>
 #include <stddef.h>

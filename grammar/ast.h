@@ -16,6 +16,8 @@
 #ifndef WHIRL_AST_H
 #define WHIRL_AST_H
 
+#include "dim.h"
+
 #include <stddef.h>
 
 /* A source span, 1-based lines and byte columns, end inclusive. */
@@ -24,10 +26,6 @@ typedef struct ast_loc {
     int end_line, end_col;
 } ast_loc;
 
-/* Physical dimension as exponents of metre, kilogram, second, radian. */
-typedef struct ast_dim {
-    signed char m, kg, s, rad;
-} ast_dim;
 
 typedef enum ast_expr_kind {
     AST_NUM,   /* literal, possibly with a unit */

@@ -72,10 +72,9 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
         return -1;
     }
     for (int e = 0; e < ne; e++) nm[e] = sys->nl.el[e].el->name, line[e] = sys->nl.el[e].el->src.line;
-    nmk_sys y = {sys->n,         sys->K->k,  sys->K->ld, sys->nl.ns, sys->nrot,    ne,
-                 NL_MAX_OUT,     sys->M->a,  sys->C->a,  sys->K->a,  NULL,         sys->nl.S,
-                 sys->mass_singular, (void *)sys, speeds_cb, external_cb, nonlinear_cb, factor_cb,
-                 nm,             line};
+    nmk_sys y = {sys->n,    sys->K->k,   sys->K->ld,   sys->nl.ns,  sys->nrot, ne,
+                 NL_MAX_OUT, sys->nl.S, sys->mass_singular, speeds_cb, external_cb,
+                 nonlinear_cb, factor_cb, nm, line};
     const double **G = calloc((size_t)sys->nrot + 1, sizeof *G);
     if (!G) {
         free(nm), free(line);
@@ -83,8 +82,8 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
         return -1;
     }
     for (int r = 0; r < sys->nrot; r++) G[r] = sys->G[r]->a;
-    y.G = G;
-    if (nmk_init(&y, s, o, q0, v0, t0, nm_length_scale(&sys->nl), err, errsize)) {
+    nmk_mats mats = {sys->M->a, sys->C->a, sys->K->a, G, (void *)sys};
+    if (nmk_init(&y, &mats, s, o, q0, v0, t0, nm_length_scale(&sys->nl), err, errsize)) {
         free(nm), free(line), free(G);
         return -1;
     }
@@ -102,6 +101,6 @@ void nm_free(nm_state *s)
 {
     free((void *)s->view.el_name);
     free((void *)s->view.el_line);
-    free((void *)s->view.G);
+    free((void *)s->mat.G);
     nmk_free(s);
 }

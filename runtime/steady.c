@@ -4,6 +4,7 @@
 #include "steady.h"
 
 #include "integ.h"
+#include "kernels/orbit.h"
 #include "probe.h"
 
 #include <math.h>
@@ -150,14 +151,5 @@ int st_run(const ir_model *ir, const ir_analysis *a, const unsigned char *want, 
 
 void st_rms_pp(const double *x, const double *y, int n, double *rms, double *pp)
 {
-    double mx = 0, my = 0, lox = INFINITY, hix = -INFINITY, loy = INFINITY, hiy = -INFINITY;
-    for (int i = 0; i < n; i++) {
-        mx += x[i], my += y[i];
-        lox = fmin(lox, x[i]), hix = fmax(hix, x[i]), loy = fmin(loy, y[i]), hiy = fmax(hiy, y[i]);
-    }
-    mx /= n, my /= n;
-    double s = 0;
-    for (int i = 0; i < n; i++) s += (x[i] - mx) * (x[i] - mx) + (y[i] - my) * (y[i] - my);
-    *rms = sqrt(s / n);
-    *pp = fmax(hix - lox, hiy - loy);
+    orbit_rms_pp(x, y, n, rms, pp);
 }

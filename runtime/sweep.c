@@ -92,7 +92,7 @@ typedef struct files {
     char *table_path, *poinc_path, *table_final, *poinc_final;
 } files;
 
-static char **table_names(const ir_analysis *a, int *ncols)
+char **sw_table_columns(const ir_analysis *a, int *ncols)
 {
     int nm = sw_measure_columns(a);
     *ncols = 3 + nm;
@@ -195,7 +195,7 @@ static int check_key(const sweep_run *s, const an_context *cx, int resume, char 
 static void tally_resumed(sw_summary *sum, const sweep_run *s, const char *table, int done)
 {
     int ncols;
-    char **names = table_names(s->a, &ncols), err[256];
+    char **names = sw_table_columns(s->a, &ncols), err[256];
     int period_col = -1;
     for (int c = 3; names && c < ncols && period_col < 0; c++)
         if (strstr(names[c], ").period") && !strncmp(names[c], "poincare(", 9)) period_col = c;
@@ -229,7 +229,7 @@ static int open_files(files *fl, const sweep_run *s, const an_context *cx, int *
     fl->table_path = path_join(cx->dir, "sweep.csv.partial");
     snprintf(part, sizeof part, "%s.partial", pname);
     fl->poinc_path = path_join(cx->dir, part);
-    char **names = table_names(s->a, &ncols);
+    char **names = sw_table_columns(s->a, &ncols);
     static const char *const pnames[] = {"point", "value", "rev", "x", "y"};
     long present = 0, pp;
     if (!fl->table_final || !fl->poinc_final || !fl->table_path || !fl->poinc_path || !names) {

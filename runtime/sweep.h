@@ -58,5 +58,8 @@ int sw_point(const ir_model *ir, const ir_analysis *a, double *values, double *p
 
 /* Number of measure columns sw_point writes. */
 int sw_measure_columns(const ir_analysis *a);
+/* The columns of sweep.csv: point, the varied value (SI and as written),
+   then the measures.  Free each name and the array (tr_columns_free). */
+char **sw_table_columns(const ir_analysis *a, int *ncols);
 
 #endif

@@ -4,6 +4,7 @@
 #include "tsys.h"
 
 #include "assemble.h"
+#include "kernels/station.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -178,14 +179,6 @@ void ts_point(const ir_model *ir, ir_point p, const double *q, const double *v, 
               double vxy[2])
 {
     const int *d = ir->nodes[p.node].dof;
-    xy[0] = d[IR_UX] >= 0 ? q[d[IR_UX]] : 0;
-    xy[1] = d[IR_UY] >= 0 ? q[d[IR_UY]] : 0;
-    vxy[0] = d[IR_UX] >= 0 ? v[d[IR_UX]] : 0;
-    vxy[1] = d[IR_UY] >= 0 ? v[d[IR_UY]] : 0;
-    if (p.offset != 0.0 && d[IR_RX] >= 0) {
-        xy[0] += p.offset * q[d[IR_RY]];
-        xy[1] -= p.offset * q[d[IR_RX]];
-        vxy[0] += p.offset * v[d[IR_RY]];
-        vxy[1] -= p.offset * v[d[IR_RX]];
-    }
+    int dof[4] = {d[IR_UX], d[IR_UY], d[IR_RX], d[IR_RY]};
+    station_motion(dof, p.offset, q, v, xy, vxy);
 }

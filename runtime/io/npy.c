@@ -50,11 +50,6 @@ static size_t npy_header(unsigned char *buf, long rows, long cols, size_t size)
 }
 
 /* errno after a failed stdio call, which need not set it. */
-static int io_errno(void)
-{
-    return errno ? errno : EIO;
-}
-
 static int host_is_le(void)
 {
     const uint16_t one = 1;

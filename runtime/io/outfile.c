@@ -107,3 +107,8 @@ int io_fail(char *err, size_t n, int e, const char *fmt, ...)
     errno = e;
     return -1;
 }
+
+int io_errno(void)
+{
+    return errno ? errno : EIO;
+}

@@ -37,4 +37,7 @@ __attribute__((format(printf, 4, 5)))
 #endif
 int io_fail(char *err, size_t n, int e, const char *fmt, ...);
 
+/* errno after a failed write, or EIO if the library left it zero. */
+int io_errno(void);
+
 #endif

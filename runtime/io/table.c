@@ -37,11 +37,6 @@ static int sync_now(tab_writer *t)
     return fsync(fileno(t->f));
 }
 
-static int io_errno(void)
-{
-    return errno ? errno : EIO;
-}
-
 /* --- CSV text -------------------------------------------------------------- */
 
 static void put_name(FILE *f, const char *s)

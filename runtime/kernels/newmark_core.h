@@ -24,11 +24,8 @@
 
 typedef struct nmk_sys {
     int n, k, ld, ns, nrot, nel, nout; /* nout: outputs per element (NL_MAX_OUT) */
-    const double *M, *C, *K;           /* band arrays, ld × n */
-    const double *const *G;            /* per rotor, per rad/s */
     const int *S;                      /* DOFs of the nonlinear elements, increasing */
     int mass_singular;                 /* massless DOFs: start from zero acceleration */
-    void *ctx;
     void (*speeds)(void *ctx, double t, double *w, double *alpha, double *theta);
     void (*external)(void *ctx, double t, const double *w, const double *alpha,
                      const double *theta, double *f);
@@ -40,6 +37,15 @@ typedef struct nmk_sys {
     const char *const *el_name;                    /* for messages */
     const int *el_line;
 } nmk_sys;
+
+/* The matrices of one integration and the callbacks' context: apart from
+   nmk_sys so that a generated solver's nmk_sys is one constant, while
+   every sweep point has its own values. */
+typedef struct nmk_mats {
+    const double *M, *C, *K; /* band arrays, ld × n */
+    const double *const *G;  /* per rotor, per rad/s */
+    void *ctx;
+} nmk_mats;
 
 typedef struct nm_opts {
     double h, beta, gamma;
@@ -55,6 +61,7 @@ typedef struct nm_stats {
 } nm_stats;
 
 typedef struct nmk_state {
+    nmk_mats mat;
     nm_opts o;
     double t, t0;
     double *q, *v, *a;
@@ -133,15 +140,15 @@ static inline void nmk_combine(size_t len, double *m, int count, const double *c
 }
 
 /* D = C + Σ_r w_r G_r (the rotors that turn). */
-static inline void nmk_damping(const nmk_sys *y, const double *w, double *D)
+static inline void nmk_damping(const nmk_sys *y, const nmk_mats *x, const double *w, double *D)
 {
     enum { MAXT = 65 };
     double coef[MAXT];
     const double *mats[MAXT];
     int nt = 0;
-    coef[nt] = 1.0, mats[nt++] = y->C;
+    coef[nt] = 1.0, mats[nt++] = x->C;
     for (int r = 0; r < y->nrot && nt < MAXT; r++)
-        if (w[r] != 0.0) coef[nt] = w[r], mats[nt++] = y->G[r];
+        if (w[r] != 0.0) coef[nt] = w[r], mats[nt++] = x->G[r];
     nmk_combine((size_t)y->ld * y->n, D, nt, coef, mats);
 }
 
@@ -149,11 +156,11 @@ static inline void nmk_damping(const nmk_sys *y, const double *w, double *D)
 static inline int nmk_factorise(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
 {
     double h = s->o.h, c0 = 1.0 / (s->o.beta * h * h), c1 = s->o.gamma / (s->o.beta * h);
-    nmk_damping(y, s->w, s->D);
-    const double *mats[3] = {y->K, s->D, y->M};
+    nmk_damping(y, &s->mat, s->w, s->D);
+    const double *mats[3] = {s->mat.K, s->D, s->mat.M};
     const double coef[3] = {1.0, c1, c0};
     nmk_combine((size_t)y->ld * y->n, s->A, 3, coef, mats);
-    int info = y->factor(y->ctx, s->A, s->ipiv);
+    int info = y->factor(s->mat.ctx, s->A, s->ipiv);
     if (info != 0) {
         snprintf(err, errsize,
                  info < 0 ? "the Newmark matrix cannot be factorised at t = %g s: this solver "
@@ -194,11 +201,11 @@ static inline int nmk_initial_acceleration(const nmk_sys *y, nmk_state *s, char 
                                            size_t errsize)
 {
     int n = y->n, bad = -1;
-    y->external(y->ctx, s->t, s->w, s->alpha, s->theta, s->fext);
-    nmk_damping(y, s->w, s->D);
-    band_ops_matvec(n, y->k, y->ld, y->K, 1.0, s->q, 0.0, s->p);
+    y->external(s->mat.ctx, s->t, s->w, s->alpha, s->theta, s->fext);
+    nmk_damping(y, &s->mat, s->w, s->D);
+    band_ops_matvec(n, y->k, y->ld, s->mat.K, 1.0, s->q, 0.0, s->p);
     band_ops_matvec(n, y->k, y->ld, s->D, 1.0, s->v, 1.0, s->p);
-    if (y->nonlinear(y->ctx, s->q, s->v, s->w, s->fS, NULL, NULL, s->out, &bad) < 0) {
+    if (y->nonlinear(s->mat.ctx, s->q, s->v, s->w, s->fS, NULL, NULL, s->out, &bad) < 0) {
         char what[160];
         nmk_element_message(y, bad, what, sizeof what);
         snprintf(err, errsize, "%s gives a force that is not finite at t = %g s", what, s->t);
@@ -210,8 +217,8 @@ static inline int nmk_initial_acceleration(const nmk_sys *y, nmk_state *s, char 
         memset(s->a, 0, (size_t)n * sizeof *s->a);
         return 0;
     }
-    memcpy(s->A, y->M, (size_t)y->ld * n * sizeof *s->A);
-    if (y->factor(y->ctx, s->A, s->ipiv) != 0) {
+    memcpy(s->A, s->mat.M, (size_t)y->ld * n * sizeof *s->A);
+    if (y->factor(s->mat.ctx, s->A, s->ipiv) != 0) {
         memset(s->a, 0, (size_t)n * sizeof *s->a);
         return 0;
     }
@@ -220,10 +227,12 @@ static inline int nmk_initial_acceleration(const nmk_sys *y, nmk_state *s, char 
 }
 
 /* Start at t0 from q0, v0 (NULL: zero); L is the elements' length scale. */
-static inline int nmk_init(const nmk_sys *y, nmk_state *s, const nm_opts *o, const double *q0,
-                           const double *v0, double t0, double L, char *err, size_t errsize)
+static inline int nmk_init(const nmk_sys *y, const nmk_mats *mat, nmk_state *s, const nm_opts *o,
+                           const double *q0, const double *v0, double t0, double L, char *err,
+                           size_t errsize)
 {
     memset(s, 0, sizeof *s);
+    s->mat = *mat;
     s->o = *o;
     s->t = s->t0 = t0;
     if (nmk_alloc(y, s)) {
@@ -234,7 +243,7 @@ static inline int nmk_init(const nmk_sys *y, nmk_state *s, const nm_opts *o, con
     if (q0) memcpy(s->q, q0, (size_t)y->n * sizeof *s->q);
     if (v0) memcpy(s->v, v0, (size_t)y->n * sizeof *s->v);
     s->length_scale = L > 0 ? L : 1e-6;
-    y->speeds(y->ctx, t0, s->w, s->alpha, s->theta);
+    y->speeds(s->mat.ctx, t0, s->w, s->alpha, s->theta);
     if (nmk_initial_acceleration(y, s, err, errsize)) {
         nmk_free(s);
         return -1;
@@ -252,8 +261,8 @@ static inline void nmk_linear_predictor(const nmk_sys *y, nmk_state *s)
         s->qt[i] = s->q[i] + h * s->v[i] + h * h * (0.5 - be) * s->a[i];
         s->vt[i] = s->v[i] + (1.0 - ga) * h * s->a[i];
     }
-    y->external(y->ctx, s->t + h, s->w, s->alpha, s->theta, s->b);
-    band_ops_matvec(n, y->k, y->ld, y->M, c0, s->qt, 1.0, s->b);
+    y->external(s->mat.ctx, s->t + h, s->w, s->alpha, s->theta, s->b);
+    band_ops_matvec(n, y->k, y->ld, s->mat.M, c0, s->qt, 1.0, s->b);
     for (int i = 0; i < n; i++) s->tmp[i] = c1 * s->qt[i] - s->vt[i];
     band_ops_matvec(n, y->k, y->ld, s->D, 1.0, s->tmp, 1.0, s->b);
 }
@@ -286,7 +295,7 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
             q[d] = s->qS[i];
             v[d] = s->vt[d] + c1 * (s->qS[i] - s->qt[d]);
         }
-        int contacts = y->nonlinear(y->ctx, q, v, s->w, s->fS, s->Jq, s->Jv, s->out, &bad);
+        int contacts = y->nonlinear(s->mat.ctx, q, v, s->w, s->fS, s->Jq, s->Jv, s->out, &bad);
         if (contacts < 0) {
             char what[160];
             nmk_element_message(y, bad, what, sizeof what);
@@ -368,7 +377,7 @@ static inline int nmk_drift_solve(const nmk_sys *y, nmk_state *s, char *err, siz
         memcpy(s->b, s->bf, (size_t)n * sizeof *s->b);
         for (int r = 0; r < y->nrot; r++) {
             double dw = s->w[r] - s->wfact[r];
-            if (dw != 0.0) band_ops_matvec(n, y->k, y->ld, y->G[r], -dw, s->vk, 1.0, s->b);
+            if (dw != 0.0) band_ops_matvec(n, y->k, y->ld, s->mat.G[r], -dw, s->vk, 1.0, s->b);
         }
         if (nmk_solve_step(y, s, err, errsize)) return -1;
         double dq = 0, scale = s->length_scale;
@@ -389,7 +398,7 @@ static inline int nmk_step(const nmk_sys *y, nmk_state *s, char *err, size_t err
 {
     int n = y->n, ns = y->ns;
     double h = s->o.h, be = s->o.beta, ga = s->o.gamma, c0 = 1.0 / (be * h * h);
-    y->speeds(y->ctx, s->t + h, s->w, s->alpha, s->theta);
+    y->speeds(s->mat.ctx, s->t + h, s->w, s->alpha, s->theta);
     if ((!s->factored || nmk_speed_drift(y, s) > NMK_MAX_DRIFT) &&
         nmk_factorise(y, s, err, errsize))
         return -1;
