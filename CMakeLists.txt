@@ -118,7 +118,6 @@ add_library(whirl_emit STATIC compiler/emit.c compiler/emit_model.c compiler/emi
   compiler/cmd_emit.c ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c)
 target_include_directories(whirl_emit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/compiler)
 target_link_libraries(whirl_emit PUBLIC whirl_cli)
-target_compile_definitions(whirl_emit PRIVATE WHIRL_LAPACKE_INCLUDE="${LAPACKE_INCLUDE_DIR}")
 
 add_executable(whirl compiler/main.c compiler/cmd_script.c)
 target_link_libraries(whirl PRIVATE whirl_lua whirl_emit)

@@ -15,10 +15,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#ifndef WHIRL_LAPACKE_INCLUDE
-#define WHIRL_LAPACKE_INCLUDE "/usr/include"
-#endif
-
 static const char emit_help[] =
     "usage: whirl emit MODEL.rotor -o SOLVER.c [--set NAME=VALUE]... [--quiet]\n"
     "       whirl build MODEL.rotor -o SOLVER [--set NAME=VALUE]... [--mpi] [--no-lapack]\n\n"
@@ -75,14 +71,11 @@ static int compile(const char *cc, const char *src, const char *out, const char 
         argv[a++] = "-O2";
         argv[a++] = "-std=c11";
         if (mpi) argv[a++] = "-DWHIRL_MPI";
-        if (lapack) {
-            argv[a++] = "-DWHIRL_LAPACK";
-            argv[a++] = "-I" WHIRL_LAPACKE_INCLUDE;
-        }
+        if (lapack) argv[a++] = "-DWHIRL_LAPACK";
         argv[a++] = "-o";
         argv[a++] = out;
         argv[a++] = src;
-        if (lapack) argv[a++] = "-llapacke", argv[a++] = "-llapack";
+        if (lapack) argv[a++] = "-llapack";
         argv[a++] = "-lm";
         argv[a++] = "-lpthread";
         argv[a] = NULL;

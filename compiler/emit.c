@@ -142,10 +142,23 @@ static void write_source(FILE *f, const emit_source *s)
     }
 }
 
+/* The support code (units, result files, classification) runs once per
+   run or sweep point: it is compiled for size of work, not speed, which
+   takes a third off the build; the kernels and the runtime keep -O2. */
 static void write_sources(FILE *f, int runtime)
 {
-    for (const emit_source *s = emit_sources; s->name; s++)
-        if ((strcmp(s->name, "runtime/gen/solver_rt.c") == 0) == runtime) write_source(f, s);
+    int support = 0;
+    for (const emit_source *s = emit_sources; s->name; s++) {
+        if ((strcmp(s->name, "runtime/gen/solver_rt.c") == 0) != runtime) continue;
+        int hot = !strncmp(s->name, "runtime/kernels/", 16) || !strncmp(s->name, "runtime/gen/", 12);
+        if (!hot && !support)
+            fputs("#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC push_options\n"
+                  "#pragma GCC optimize(\"O1\")\n#endif\n", f);
+        if (hot && support) fputs("#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC pop_options\n#endif\n", f);
+        support = !hot;
+        write_source(f, s);
+    }
+    if (support) fputs("#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC pop_options\n#endif\n", f);
 }
 
 /* --- choosing the analyses -------------------------------------------------------- */
@@ -217,7 +230,7 @@ static void write_header(FILE *f, const emit_job *job)
     emit_comment_text(f, job->path);
     fprintf(f, "\n * (model hash %s): %d DOFs, band %d, %d nonlinear element(s).\n"
                " *\n *   cc -O2 solver.c -lm -lpthread                       declared analyses\n"
-               " *   cc -O2 -DWHIRL_LAPACK solver.c -llapacke -llapack -lm -lpthread   any settings\n"
+               " *   cc -O2 -DWHIRL_LAPACK solver.c -llapack -lm -lpthread        any settings\n"
                " *   ./solver --help\n *\n"
                " * Generated code: edit the model, not this file (docs/codegen.md).\n */\n"
                "#ifndef _XOPEN_SOURCE\n#define _XOPEN_SOURCE 700\n#endif\n"

@@ -17,7 +17,10 @@
 #include <time.h>
 #include <unistd.h>
 #ifdef WHIRL_LAPACK
-#include <lapacke.h>
+/* LAPACK's band LU (Fortran interface; what LAPACKE_dgbtrf calls for
+   column-major storage, declared here so no LAPACKE header is needed). */
+extern void dgbtrf_(const int *m, const int *n, const int *kl, const int *ku, double *ab,
+                    const int *ldab, int *ipiv, int *info);
 #endif
 #ifdef WHIRL_MPI
 #include <mpi.h>
@@ -46,7 +49,9 @@ static int gen_factor(void *ctx, double *a, int *ipiv)
             return 0;
         }
 #ifdef WHIRL_LAPACK
-    return (int)LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, GEN_N, GEN_N, GEN_K, GEN_K, a, GEN_LD, ipiv);
+    int n = GEN_N, k = GEN_K, ld = GEN_LD, info = 0;
+    dgbtrf_(&n, &n, &k, &k, a, &ld, ipiv, &info);
+    return info;
 #else
     return -1;
 #endif
@@ -860,7 +865,7 @@ static void gen_help(void)
 #else
     printf("\nBuilt without LAPACK: it runs the declared transients at their own settings;\n"
            "changing the step, a speed, a stiffness or sweeping needs a build with\n"
-           "-DWHIRL_LAPACK ... -llapacke -llapack (whirl build does this).\n");
+           "-DWHIRL_LAPACK ... -llapack (whirl build does this).\n");
 #endif
 }
 

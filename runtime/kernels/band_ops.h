@@ -58,4 +58,112 @@ static inline void band_ops_solve(int n, int k, int ld, const double *lu, const 
     }
 }
 
+/* Rows padded to a multiple of 4 entries, for the products of the time
+   loop: row i holds A(i, i − k + c) at r[i·W + c], c < W, zero outside the
+   band and the matrix, so the loop has no remainder and vectorises. */
+static inline int band_ops_width(int k)
+{
+    return (2 * k + 1 + 3) & ~3;
+}
+
+static inline void band_ops_rows(int n, int k, int ld, const double *a, double *r)
+{
+    int w = band_ops_width(k);
+    for (int i = 0; i < n; i++)
+        for (int c = 0; c < w; c++) {
+            int j = i - k + c;
+            r[(size_t)i * w + c] =
+                j >= 0 && j < n && c <= 2 * k ? a[(2 * k + i - j) + (size_t)j * ld] : 0.0;
+        }
+}
+
+/* Σ a1[c] x1[c] + a2[c] x2[c] over c < w (w a multiple of 4) in four partial
+   sums added pairwise: a fixed order, so every caller gets the same number. */
+static inline double band_ops_dot2(int w, const double *restrict a1, const double *restrict x1,
+                                   const double *restrict a2, const double *restrict x2)
+{
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+    for (int c = 0; c < w; c += 4) {
+        s0 += a1[c] * x1[c] + a2[c] * x2[c];
+        s1 += a1[c + 1] * x1[c + 1] + a2[c + 1] * x2[c + 1];
+        s2 += a1[c + 2] * x1[c + 2] + a2[c + 2] * x2[c + 2];
+        s3 += a1[c + 3] * x1[c + 3] + a2[c + 3] * x2[c + 3];
+    }
+    return (s0 + s1) + (s2 + s3);
+}
+
+/* A dgbtrf factorisation rearranged for the solves of the time loop: L's
+   k multipliers a column, U compact with its actual superdiagonals ku (k
+   without row interchanges, up to 2k with), U's diagonal as reciprocals,
+   0-based pivots.  l: k·n, u: (2k + 1)·n, rd, piv: n entries. */
+typedef struct band_ops_split {
+    int n, k, ku, pivoted;
+    double *l, *u, *rd;
+    int *piv;
+} band_ops_split;
+
+static inline void band_ops_split_lu(int ld, const double *lu, const int *ipiv, band_ops_split *f)
+{
+    int n = f->n, k = f->k, kd = 2 * k, ku = 0;
+    for (int j = 0; j < n; j++)
+        for (int d = kd < j ? kd : j; d > ku; d--)
+            if (lu[(kd - d) + (size_t)j * ld] != 0.0) { /* U(j − d, j) */
+                ku = d;
+                break;
+            }
+    f->ku = ku, f->pivoted = 0;
+    for (int j = 0; j < n; j++) {
+        f->piv[j] = ipiv[j] - 1;
+        if (f->piv[j] != j) f->pivoted = 1;
+        for (int i = 1; i <= k; i++)
+            f->l[(i - 1) + (size_t)j * k] = j + i < n ? lu[(kd + i) + (size_t)j * ld] : 0.0;
+        for (int d = 0; d <= ku; d++)
+            f->u[(ku - d) + (size_t)j * (ku + 1)] = d <= j ? lu[(kd - d) + (size_t)j * ld] : 0.0;
+        f->rd[j] = 1.0 / lu[kd + (size_t)j * ld];
+    }
+}
+
+/* Solve A x = b in place with a split factorisation.  Both sweeps are
+   chains (each unknown needs the one before), so their speed is the latency
+   of a link: the next unknown is updated first and carried in a register,
+   then the rest of the column; U's diagonal is applied as a product.  The
+   column updates stay scalar: their window slides by one entry a column,
+   so vector loads would straddle the last column's stores. */
+static inline void band_ops_solve_split(const band_ops_split *f, double *restrict b)
+{
+    const int n = f->n, k = f->k, ku = f->ku;
+    const double *restrict l = f->l, *restrict u = f->u, *restrict rd = f->rd;
+    double bj = b[0];
+    for (int j = 0; k > 0 && j < n - 1; j++) { /* L, with the interchanges */
+        if (f->pivoted) {
+            int p = f->piv[j];
+            if (p != j) { /* p > j: b[p] in memory is current */
+                double t = b[p];
+                b[p] = bj, bj = t;
+            }
+        }
+        b[j] = bj;
+        const double *restrict col = l + (size_t)j * k; /* col[i − 1] = L(j + i, j) */
+        int lm = k < n - 1 - j ? k : n - 1 - j;
+        double next = b[j + 1] - col[0] * bj;
+        for (int i = 2; i <= lm; i++) b[j + i] -= col[i - 1] * bj;
+        bj = next;
+    }
+    if (k > 0 && n > 0) b[n - 1] = bj;
+    bj = n > 0 ? b[n - 1] : 0.0;
+    for (int j = n - 1; j >= 0; j--) { /* U */
+        const double *restrict col = u + (size_t)j * (ku + 1) + ku - j; /* col[i] = U(i, j) */
+        double t = bj * rd[j];
+        b[j] = t;
+        if (j == 0) break;
+        if (ku == 0) {
+            bj = b[j - 1];
+            continue;
+        }
+        int lo = j - ku > 0 ? j - ku : 0;
+        bj = b[j - 1] - col[j - 1] * t;
+        for (int i = lo; i < j - 1; i++) b[i] -= col[i] * t;
+    }
+}
+
 #endif

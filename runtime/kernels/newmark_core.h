@@ -68,6 +68,9 @@ typedef struct nmk_state {
     nm_stats stats;
     /* workspace, allocated once */
     double *A, *D; /* band arrays: the factorised Newmark matrix; C + Σ w_r G_r */
+    double *Mr, *Dr;  /* M and D as padded rows (band_ops.h), for the time loop */
+    double *xm, *xd;  /* the vectors M and D multiply, with k + W zeros of padding */
+    band_ops_split F; /* A's factors for the time loop's solves */
     int *ipiv;
     double *Z, *W, *b, *qt, *vt, *tmp, *fext, *p;
     double *bf, *vk, *qk; /* speed-drift iterations */
@@ -95,10 +98,11 @@ static inline void nmk_free(nmk_state *s)
     double *bufs[] = {s->q,  s->v,  s->a,  s->b,  s->qt, s->vt, s->tmp,   s->fext, s->p,
                       s->Z,  s->W,  s->Jq, s->Jv, s->J,  s->fS, s->g,     s->dS,   s->qS,
                       s->w,  s->alpha, s->theta, s->wfact, s->out, s->bf, s->vk, s->qk,
-                      s->A,  s->D};
+                      s->A,  s->D, s->Mr, s->Dr, s->xm, s->xd, s->F.l, s->F.u, s->F.rd};
     for (size_t i = 0; i < sizeof bufs / sizeof bufs[0]; i++) free(bufs[i]);
     free(s->ipiv);
     free(s->piv_s);
+    free(s->F.piv);
     memset(s, 0, sizeof *s);
 }
 
@@ -107,6 +111,16 @@ static inline int nmk_alloc(const nmk_sys *y, nmk_state *s)
     size_t n = (size_t)y->n, ns = (size_t)y->ns, nr = (size_t)y->nrot;
     s->A = nmk_vec((size_t)y->ld * n);
     s->D = nmk_vec((size_t)y->ld * n);
+    size_t W = (size_t)band_ops_width(y->k);
+    s->Mr = nmk_vec(W * n);
+    s->Dr = nmk_vec(W * n);
+    s->xm = nmk_vec(n + W + (size_t)y->k);
+    s->xd = nmk_vec(n + W + (size_t)y->k);
+    s->F.n = y->n, s->F.k = y->k;
+    s->F.l = nmk_vec((size_t)y->k * n);
+    s->F.u = nmk_vec((size_t)(2 * y->k + 1) * n);
+    s->F.rd = nmk_vec(n);
+    s->F.piv = malloc((n ? n : 1) * sizeof *s->F.piv);
     s->ipiv = malloc((n ? n : 1) * sizeof *s->ipiv);
     s->piv_s = malloc((ns ? ns : 1) * sizeof *s->piv_s);
     double **v[] = {&s->q, &s->v, &s->a, &s->b, &s->qt, &s->vt, &s->tmp, &s->fext, &s->p,
@@ -120,7 +134,8 @@ static inline int nmk_alloc(const nmk_sys *y, nmk_state *s)
     double **r[] = {&s->w, &s->alpha, &s->theta, &s->wfact};
     for (size_t i = 0; i < sizeof r / sizeof r[0]; i++) *r[i] = nmk_vec(nr);
     s->out = nmk_vec((size_t)y->nel * (size_t)y->nout);
-    int ok = s->A && s->D && s->ipiv && s->piv_s && s->Z && s->out;
+    int ok = s->A && s->D && s->Mr && s->Dr && s->xm && s->xd && s->F.l && s->F.u && s->F.rd &&
+             s->F.piv && s->ipiv && s->piv_s && s->Z && s->out;
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) ok = ok && *v[i];
     for (size_t i = 0; i < 4; i++) ok = ok && *w[i] && *u[i] && *r[i];
     return ok ? 0 : -1;
@@ -157,23 +172,27 @@ static inline int nmk_factorise(const nmk_sys *y, nmk_state *s, char *err, size_
 {
     double h = s->o.h, c0 = 1.0 / (s->o.beta * h * h), c1 = s->o.gamma / (s->o.beta * h);
     nmk_damping(y, &s->mat, s->w, s->D);
+    band_ops_rows(y->n, y->k, y->ld, s->D, s->Dr);
     const double *mats[3] = {s->mat.K, s->D, s->mat.M};
     const double coef[3] = {1.0, c1, c0};
     nmk_combine((size_t)y->ld * y->n, s->A, 3, coef, mats);
     int info = y->factor(s->mat.ctx, s->A, s->ipiv);
     if (info != 0) {
         snprintf(err, errsize,
-                 info < 0 ? "the Newmark matrix cannot be factorised at t = %g s: this solver "
-                            "has no LAPACK (see its --help)"
+                 info < 0 ? "the Newmark matrix must be factorised at t = %g s (new settings) and "
+                            "this solver has no LAPACK: build it with whirl build, or cc "
+                            "-DWHIRL_LAPACK ... -llapack"
                           : "the Newmark matrix is singular at t = %g s (DOF %d): a part of the "
                             "model is free to move without stiffness or mass",
                  s->t, info - 1);
         return -1;
     }
     int n = y->n, ns = y->ns;
+    band_ops_split_lu(y->ld, s->A, s->ipiv, &s->F);
     memset(s->Z, 0, (size_t)n * ns * sizeof *s->Z);
     for (int j = 0; j < ns; j++) s->Z[(size_t)j * n + y->S[j]] = 1.0;
-    for (int j = 0; j < ns; j++) band_ops_solve(n, y->k, y->ld, s->A, s->ipiv, s->Z + (size_t)j * n);
+    for (int j = 0; j < ns; j++)
+        band_ops_solve_split(&s->F, s->Z + (size_t)j * n);
     for (int j = 0; j < ns; j++)
         for (int i = 0; i < ns; i++) s->W[(size_t)j * ns + i] = s->Z[(size_t)j * n + y->S[i]];
     memcpy(s->wfact, s->w, (size_t)y->nrot * sizeof *s->w);
@@ -243,6 +262,7 @@ static inline int nmk_init(const nmk_sys *y, const nmk_mats *mat, nmk_state *s, 
     if (q0) memcpy(s->q, q0, (size_t)y->n * sizeof *s->q);
     if (v0) memcpy(s->v, v0, (size_t)y->n * sizeof *s->v);
     s->length_scale = L > 0 ? L : 1e-6;
+    band_ops_rows(y->n, y->k, y->ld, s->mat.M, s->Mr);
     y->speeds(s->mat.ctx, t0, s->w, s->alpha, s->theta);
     if (nmk_initial_acceleration(y, s, err, errsize)) {
         nmk_free(s);
@@ -251,20 +271,24 @@ static inline int nmk_init(const nmk_sys *y, const nmk_mats *mat, nmk_state *s, 
     return 0;
 }
 
-/* b = f_ext + c0 M q̃ + D (c1 q̃ − ṽ) (in s->b), D at the factorisation. */
+/* b = f_ext + c0 M q̃ + D (c1 q̃ − ṽ) (in s->b), D at the factorisation:
+   one pass over the rows of M and D side by side. */
 static inline void nmk_linear_predictor(const nmk_sys *y, nmk_state *s)
 {
-    int n = y->n;
+    int n = y->n, k = y->k, w = band_ops_width(k);
     double h = s->o.h, be = s->o.beta, ga = s->o.gamma;
     double c0 = 1.0 / (be * h * h), c1 = ga / (be * h);
+    double *restrict xm = s->xm + k, *restrict xd = s->xd + k;
     for (int i = 0; i < n; i++) {
         s->qt[i] = s->q[i] + h * s->v[i] + h * h * (0.5 - be) * s->a[i];
         s->vt[i] = s->v[i] + (1.0 - ga) * h * s->a[i];
+        xm[i] = c0 * s->qt[i];
+        xd[i] = c1 * s->qt[i] - s->vt[i];
     }
     y->external(s->mat.ctx, s->t + h, s->w, s->alpha, s->theta, s->b);
-    band_ops_matvec(n, y->k, y->ld, s->mat.M, c0, s->qt, 1.0, s->b);
-    for (int i = 0; i < n; i++) s->tmp[i] = c1 * s->qt[i] - s->vt[i];
-    band_ops_matvec(n, y->k, y->ld, s->D, 1.0, s->tmp, 1.0, s->b);
+    for (int i = 0; i < n; i++)
+        s->b[i] += band_ops_dot2(w, s->Mr + (size_t)i * w, s->xm + i, s->Dr + (size_t)i * w,
+                                 s->xd + i);
 }
 
 static inline double nmk_inf_norm(const double *x, int n)
@@ -348,7 +372,7 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
 static inline int nmk_solve_step(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
 {
     int n = y->n, ns = y->ns;
-    band_ops_solve(n, y->k, y->ld, s->A, s->ipiv, s->b);
+    band_ops_solve_split(&s->F, s->b);
     if (ns == 0) return 0;
     if (nmk_newton(y, s, err, errsize)) return -1;
     for (int j = 0; j < ns; j++) {
