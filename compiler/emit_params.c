@@ -50,6 +50,23 @@ static int same_frozen(const emit_values *a, const emit_values *b)
     return 1;
 }
 
+/* What a value of struct gen_data is, in words, for messages. */
+static const char *what_value(const char *expr)
+{
+    static const struct {
+        const char *prefix, *words;
+    } names[] = {{"M[", "the mass matrix"},           {"C[", "the damping matrix"},
+                 {"K[", "the stiffness matrix"},      {"G[", "the gyroscopic matrix"},
+                 {"load[", "the gravity load"},       {"ub[", "an unbalance"},
+                 {"force[", "a harmonic force"},      {"law[", "a speed law"},
+                 {"ratio[", "a speed ratio"},         {"offset[", "a speed offset"},
+                 {"rotor_speed[", "a rotor speed"},   {"P[", "a nonlinear element"},
+                 {"bk[", "a bearing stiffness"},      {"bc[", "a bearing damping"}};
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (!strncmp(expr, names[i].prefix, strlen(names[i].prefix))) return names[i].words;
+    return "the model";
+}
+
 /* Maps of parameter p from the values at p0, p0 + δ, p0 + 2δ. */
 static int maps_from(emit_param *p, const emit_values *v0, const emit_values *v1,
                      const emit_values *v2, double p0, double p1, double p2)
@@ -65,7 +82,7 @@ static int maps_from(emit_param *p, const emit_values *v0, const emit_values *v1
         double scale = fmax(fabs(x0), fmax(fabs(x1), fabs(x2)));
         if (!(fabs(x2 - 2 * x1 + x0) <= 1e-9 * scale)) {
             snprintf(p->refused, sizeof p->refused,
-                     "changes the model's matrices or forces nonlinearly (%s)", v0->v[i].expr);
+                     "changes %s nonlinearly (as geometry does)", what_value(v0->v[i].expr));
             return 0;
         }
         emit_map *m = &p->maps[p->nmaps++];

@@ -78,3 +78,36 @@ foreach(script ${EXAMPLE_SCRIPTS})
   add_test(NAME lua_example_${stem} COMMAND whirl script ${script}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
+
+# Code generation: generated solvers against the interpreter (bit for bit
+# at the model's own settings; within a stated bound where a parameter
+# reaches the model through an affine map), their command line and errors.
+add_executable(csv_close codegen/csv_close.c)
+target_link_libraries(csv_close PRIVATE m)
+set(CG ${CMAKE_CURRENT_SOURCE_DIR}/codegen)
+function(whirl_codegen_test name model analyses)
+  add_test(NAME codegen_${name} COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+    -DMODEL=${model} "-DANALYSES=${analyses}" -DWORK=${CMAKE_CURRENT_BINARY_DIR}/codegen/${name}
+    ${ARGN} -P ${CG}/run_diff.cmake)
+endfunction()
+whirl_codegen_test(jeffcott_rub ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor "transient;sweep")
+whirl_codegen_test(dual_rotor_rub ${CMAKE_SOURCE_DIR}/models/dual_rotor_rub.rotor "transient;sweep")
+whirl_codegen_test(golden_jeffcott_rub ${CMAKE_CURRENT_SOURCE_DIR}/golden/jeffcott_rub.rotor "transient")
+whirl_codegen_test(runup_rub ${CG}/runup_rub.rotor "transient")
+whirl_codegen_test(params ${CG}/params.rotor "transient;sweep;bifurcation")
+whirl_codegen_test(params_speed ${CG}/params.rotor "transient;sweep" "-DSETS=P.speed=2500rpm")
+# stiffness: K = K₀ + slope·(k − k₀), round-off from the assembly's k: 1e-9 of each column's largest value
+whirl_codegen_test(params_overrides ${CG}/params.rotor "transient;sweep"
+  "-DSETS=kb=6.5e5N/m;c0=0.09mm" -DCLOSE=$<TARGET_FILE:csv_close> -DTOL=1e-9)
+find_program(MPIRUN mpirun)
+find_program(MPICC mpicc)
+if(MPIRUN AND MPICC)
+  add_test(NAME codegen_mpi COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+    -DMODEL=${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor -DANALYSES=sweep -DMPIRUN=${MPIRUN}
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/codegen/mpi -P ${CG}/run_diff.cmake)
+  set_tests_properties(codegen_mpi PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endif()
+add_test(NAME codegen_errors COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DSRC=${CMAKE_SOURCE_DIR} -DCC=${CMAKE_C_COMPILER} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/codegen/errors
+  -P ${CG}/run_errors.cmake)

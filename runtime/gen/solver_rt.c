@@ -970,6 +970,13 @@ static int gen_parse(int argc, char **argv, gen_opts *o, const char **system_fil
    file: docs/codegen.md). */
 static int gen_write_system(const char *path, const gen_opts *o)
 {
+    int plain = GEN_NFORCE == 0;
+    for (int r = 0; r < GEN_NROT; r++) plain = plain && gen_base.law[r].law == SPEED_LAW_CONSTANT;
+    if (!plain) {
+        fprintf(stderr, "%s: --write-system: the format holds constant speeds and no harmonic "
+                        "forces; this model has more\n", gen_program);
+        return -1;
+    }
     struct gen_data *d = calloc(1, sizeof *d);
     FILE *f = fopen(path, "w");
     if (!d || !f) {

@@ -1,0 +1,86 @@
+# What a generated solver does with bad input, and what whirl emit/build do
+# when they cannot help (docs/codegen.md):
+#   -DWHIRL=... -DSRC=repo -DWORK=dir -DCC=compiler
+function(expect rc_want pattern)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+    TIMEOUT 120)
+  if(NOT rc EQUAL ${rc_want})
+    message(FATAL_ERROR "${ARGN}: exit ${rc}, expected ${rc_want}\n${out}${err}")
+  endif()
+  if(NOT "${out}${err}" MATCHES "${pattern}")
+    message(FATAL_ERROR "${ARGN}: output lacks /${pattern}/:\n${out}${err}")
+  endif()
+endfunction()
+
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(J ${SRC}/models/jeffcott_rub.rotor)
+set(P ${SRC}/tests/codegen/params.rotor)
+
+# a model with nothing to run in a solver
+expect(1 "declares no analysis a generated solver runs" ${WHIRL} emit ${SRC}/models/jeffcott.rotor -o ${WORK}/x.c)
+# the C compiler failing is an internal error that keeps the file and the log
+expect(3 "internal error: the generated solver did not compile" ${CMAKE_COMMAND} -E env CC=false ${WHIRL} build ${J} -o ${WORK}/broken -q)
+if(NOT EXISTS ${WORK}/broken.c OR NOT EXISTS ${WORK}/broken.build.log)
+  message(FATAL_ERROR "whirl build did not keep broken.c and broken.build.log")
+endif()
+
+# a model path with quotes, a trigraph, a comment end (the folder's '*' and
+# the '/') and a newline (CMake cannot make a file name with a backslash)
+set(weird "${WORK}/we\"i'rd ??= */na\nme.rotor")
+configure_file(${J} ${weird} COPYONLY)
+expect(0 "" ${WHIRL} build ${weird} -o ${WORK}/weird -q)
+expect(0 "Parameters" ${WORK}/weird --help)
+
+# the solver's own command line
+expect(0 "" ${WHIRL} build ${P} -o ${WORK}/params -q)
+expect(0 "kb +default 400000 N/m.*c0 +default 0.00012 m.*P.speed.*Fixed in this build.*d +changes"
+  ${WORK}/params --help)
+expect(2 "--set d: changes the mass matrix nonlinearly \\(as geometry does\\); rebuild: whirl build MODEL --set d=30mm" ${WORK}/params --set d=30mm)
+expect(2 "--set kb: '3mm' is m, but kb is N/m" ${WORK}/params --set kb=3mm)
+expect(2 "--set zz: not a parameter of this solver" ${WORK}/params --set zz=1)
+expect(2 "--duration: cannot read 'soon'" ${WORK}/params --duration soon)
+expect(2 "--analysis modes: not one of this solver's analyses" ${WORK}/params --analysis modes)
+expect(2 "unknown option --frobnicate" ${WORK}/params --frobnicate 1)
+expect(2 "--sweep expects NAME=FROM:TO:STEP" ${WORK}/params --sweep c0=1mm)
+
+# a numerical failure names the element and its line, as in the interpreter
+set(N ${SRC}/tests/codegen/newton_fails.rotor)
+expect(0 "" ${WHIRL} build ${N} -o ${WORK}/newton -q)
+set(msg "Newton's method did not converge at t = 0.005 s on element 'R1' \\(line 23\\)")
+expect(3 "${msg}" ${WHIRL} run ${N} --analysis transient --out ${WORK}/ni -q)
+expect(1 "${msg}" ${WORK}/newton --analysis transient --out ${WORK}/ng -q)
+if(NOT EXISTS ${WORK}/ng/transient/transient.csv)
+  message(FATAL_ERROR "the failed run did not keep what it computed")
+endif()
+
+# without LAPACK: the declared transient runs and matches; new settings are refused
+execute_process(COMMAND ${WHIRL} emit ${J} -o ${WORK}/plain.c -q RESULT_VARIABLE rc)
+execute_process(COMMAND ${CC} -O2 -std=c11 -o ${WORK}/plain ${WORK}/plain.c -lm -lpthread
+  RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "cc -O2 solver.c -lm does not build:\n${err}")
+endif()
+expect(0 "" ${WORK}/plain --analysis transient --out ${WORK}/pg -q)
+expect(0 "" ${WHIRL} run ${J} --analysis transient --out ${WORK}/pi -q)
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/pg/transient/transient.csv
+  ${WORK}/pi/transient/transient.csv RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the solver built without LAPACK differs from the interpreter")
+endif()
+expect(1 "this solver has no LAPACK" ${WORK}/plain --analysis transient --set JR.speed=3000rpm --out ${WORK}/pg2 -q)
+
+# --sweep on the command line: the same points as the model's own sweep
+expect(0 "" ${WHIRL} build ${J} -o ${WORK}/jr -q)
+expect(0 "" ${WORK}/jr --analysis sweep --sweep "JR.speed=200rad/s:220rad/s:10rad/s" --out ${WORK}/sw -q)
+expect(0 "" ${WORK}/jr --analysis sweep --out ${WORK}/sw2 -q)
+file(STRINGS ${WORK}/sw/sweep/sweep.csv a)
+file(STRINGS ${WORK}/sw2/sweep/sweep.csv b)
+list(LENGTH a na)
+if(NOT na EQUAL 4)
+  message(FATAL_ERROR "--sweep of 3 points wrote ${na} lines")
+endif()
+list(SUBLIST b 0 4 b4)
+if(NOT "${a}" STREQUAL "${b4}")
+  message(FATAL_ERROR "--sweep points differ from the declared sweep's:\n${a}\n${b4}")
+endif()
