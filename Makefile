@@ -7,7 +7,7 @@ SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 # Debian packages the build and the tests need.
 DEB_PACKAGES := cmake make gcc clang flex bison liblapacke-dev liblapack-dev \
-                libopenblas0-serial liblua5.4-dev libfftw3-dev
+                libopenblas0-serial liblua5.4-dev libfftw3-dev openmpi-bin libopenmpi-dev
 
 .PHONY: all deps build test check asan demo bench format clean
 
@@ -46,9 +46,11 @@ demo: build
 	./$(BUILD)/whirl campbell models/dual_rotor.rotor
 	./$(BUILD)/whirl script models/dual_rotor_demo.lua
 
-# Speed of the interpreter (steps/s, sweep speed-up); not part of the tests.
+# Speed of the interpreter (steps/s, sweep speed-up) and of generated solvers
+# against it and a hand-written baseline (docs/performance.md); not tests.
 bench: build
 	./$(BUILD)/whirl script bench/interpreter.lua
+	bench/codegen.sh 3 $(BUILD)
 
 format:
 	clang-format -i $$(git ls-files '*.c' '*.h')

@@ -214,6 +214,21 @@ static int check_sweeps(const emit_job *job, char *err, size_t errsize)
     return 0;
 }
 
+/* Which parameters the solver takes at run time, and why the others not. */
+static void report_params(FILE *notes, const emit_job *job)
+{
+    int n = 0;
+    for (int i = 0; i < job->nparams; i++)
+        if (!job->params[i].refused[0])
+            fprintf(notes, "%s %s [%s]", n++ ? "," : "whirl emit: set at run time (--set):",
+                    job->params[i].name, job->params[i].unit);
+    if (n) fprintf(notes, "\n");
+    for (int i = 0; i < job->nparams; i++)
+        if (job->params[i].refused[0])
+            fprintf(notes, "whirl emit: fixed in this build: %s: %s\n", job->params[i].name,
+                    job->params[i].refused);
+}
+
 static void job_free(emit_job *job)
 {
     for (int i = 0; i < job->nparams; i++) free(job->params[i].name), free(job->params[i].maps);
@@ -267,6 +282,7 @@ int emit_solver(FILE *f, const char *path, const param_override *sets, int nsets
         goto done;
     }
     if (emit_classify(&job, &unit, err, errsize) || check_sweeps(&job, err, errsize)) goto done;
+    if (notes) report_params(notes, &job);
     rec.sys = &job.sys;
     for (int k = 0; k < job.nanalyses; k++) {
         const ir_analysis *a = &job.ir->analyses[job.analyses[k]];

@@ -106,7 +106,7 @@ if(MPIRUN AND MPICC)
     -DMODEL=${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor -DANALYSES=sweep -DMPIRUN=${MPIRUN}
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/codegen/mpi -P ${CG}/run_diff.cmake)
   set_tests_properties(codegen_mpi PROPERTIES
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_plm_rsh_agent=false")
 endif()
 add_test(NAME codegen_errors COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DSRC=${CMAKE_SOURCE_DIR} -DCC=${CMAKE_C_COMPILER} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/codegen/errors

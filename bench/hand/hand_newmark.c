@@ -281,15 +281,16 @@ static void read_model(const char *path, model *m)
     reader rd = {path, buf, len, 0, 1, 0, NULL, 0}, *r = &rd;
     memset(m, 0, sizeof *m);
     expect_word(r, "whirl-system", "the first word of a system file");
-    read_int(r, "the format version 1", 1, 1);
+    if (read_int(r, "the format version", 0, 1000000) != 1)
+        fail_file(r, "format version 1 (the only one this reader knows)");
 
     expect_word(r, "n", "the size line 'n N k K ld LD nrot R'");
     m->n = (int)read_int(r, "the number of DOFs N", 1, 10000000);
     expect_word(r, "k", "the size line 'n N k K ld LD nrot R'");
     m->k = (int)read_int(r, "the half-bandwidth K (below N)", 0, m->n - 1);
     expect_word(r, "ld", "the size line 'n N k K ld LD nrot R'");
-    m->ld = (int)read_int(r, "the band array's leading dimension LD = 3K + 1", 3 * m->k + 1,
-                          3 * m->k + 1);
+    m->ld = (int)read_int(r, "the band array's leading dimension LD", 1, 1000000000);
+    if (m->ld != 3 * m->k + 1) fail_file(r, "LD = 3K + 1 = %d", 3 * m->k + 1);
     expect_word(r, "nrot", "the size line 'n N k K ld LD nrot R'");
     m->nrot = (int)read_int(r, "the number of rotors R", 0, 100000);
     if ((double)m->ld * m->n > 1e9) fail_file(r, "a smaller system (LD*N above 1e9)");

@@ -302,11 +302,10 @@ static inline double nmk_inf_norm(const double *x, int n)
    entries being iterated, v the matching velocities on S. */
 static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
 {
-    int n = y->n, ns = y->ns, bad = -1, it;
+    int ns = y->ns, bad = -1, it;
     const int *S = y->S;
     double c1 = s->o.gamma / (s->o.beta * s->o.h), L = s->length_scale;
-    double *q = s->p, *v = s->tmp; /* full-size scratch; only S entries are read */
-    memcpy(q, s->b, (size_t)n * sizeof *q);
+    double *q = s->p, *v = s->tmp; /* full-size scratch; the elements read only S */
     for (int i = 0; i < ns; i++) { /* predictor: last step's forces */
         double acc = s->b[S[i]];
         for (int j = 0; j < ns; j++) acc += s->W[(size_t)j * ns + i] * s->fS[j];

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# bench/codegen.sh — speed of generated solvers, side by side in one run:
+#   (a) the interpreter (whirl run), (b) the generated solver (whirl build),
+#   (c) the hand-written baseline bench/hand/hand_newmark.c,
+# in Newmark steps per second on the same model and step, best of REPEATS;
+# the cost per step per DOF of the FE shaft at 50, 100, 200 elements; and
+# the time of `whirl build` of the dual rotor.
+#
+#   make bench            (or: bench/codegen.sh [REPEATS] [BUILD_DIR])
+#
+# (a) and (b) report the integration loop with their probe recording
+# (transient.json steps_per_s; rows every 10 or 100 steps), (c) the loop
+# alone.  Not a test: machines are noisy, so only the ratios within one run
+# mean much.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+repeats=${1:-3}
+build=${2:-$here/../build}
+whirl=$build/whirl
+work=$(mktemp -d /tmp/whirl-bench.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+
+cc -O2 -Wall -Wextra -o "$work/hand" "$here/hand/hand_newmark.c" -llapacke -llapack -lm
+
+rate() { sed -n 's/.*"steps_per_s": \([0-9.e+]*\).*/\1/p' "$1" | head -1; }
+best() { sort -g | tail -1; }
+
+# model copies that record every 100th step for a long enough run
+sed 's/duration 0.5 s;/duration 5 s; every 100;/' "$here/../models/jeffcott_rub.rotor" > "$work/jeffcott_rub.rotor"
+sed 's/duration [0-9.]* s;/duration 0.3 s; every 100;/' "$here/../models/dual_rotor_rub.rotor" > "$work/dual_rotor_rub.rotor"
+for n in 50 100 200; do cp "$here/models/fe_shaft_$n.rotor" "$work/"; done
+
+printf 'whirl %s, %s, best of %d\n\n' "$("$whirl" --version | cut -d' ' -f2)" "$(cc --version | head -1)" "$repeats"
+printf 'whirl build of the dual rotor (emit + cc -O2, LAPACK):'
+for i in $(seq "$repeats"); do
+    /usr/bin/env time -f "%e" "$whirl" build "$here/../models/dual_rotor_rub.rotor" -o "$work/db" -q 2>&1 >/dev/null | tail -1
+done | sort -g | head -1 | awk '{ printf " %.2f s (best of runs)\n\n", $1 }'
+printf '| model | DOFs | interpreter | generated | hand-written | generated / interpreter | hand-written / generated |\n'
+printf '|---|---|---|---|---|---|---|\n'
+for m in jeffcott_rub dual_rotor_rub fe_shaft_50 fe_shaft_100 fe_shaft_200; do
+    "$whirl" build "$work/$m.rotor" -o "$work/$m" -q 2>/dev/null
+    "$work/$m" --write-system "$work/$m.sys"
+    dofs=$(sed -n 's/^n \([0-9]*\) .*/\1/p' "$work/$m.sys")
+    ri=$(for i in $(seq "$repeats"); do
+        "$whirl" run "$work/$m.rotor" --analysis transient --out "$work/i" -q
+        rate "$work/i/transient/transient.json"; done | best)
+    rg=$(for i in $(seq "$repeats"); do
+        "$work/$m" --analysis transient --out "$work/g" -q
+        rate "$work/g/transient/transient.json"; done | best)
+    rh=$(for i in $(seq "$repeats"); do "$work/hand" "$work/$m.sys" | awk '{print $6}'; done | best)
+    cmp -s "$work/i/transient/transient.csv" "$work/g/transient/transient.csv" || echo "warning: $m: tables differ" >&2
+    awk -v m="$m" -v d="$dofs" -v a="$ri" -v b="$rg" -v c="$rh" 'BEGIN {
+        printf "| %s | %d | %.0f | %.0f | %.0f | %.2f | %.2f |\n", m, d, a, b, c, b / a, c / b }'
+    echo "$m $dofs $rg" >> "$work/per_dof"
+done
+
+printf '\ncost per step of the generated solver, FE shaft:\n\n| model | DOFs | us/step | ns/step/DOF |\n|---|---|---|---|\n'
+grep fe_shaft "$work/per_dof" | awk '{ printf "| %s | %d | %.2f | %.1f |\n", $1, $2, 1e6 / $3, 1e9 / $3 / $2 }'
+
