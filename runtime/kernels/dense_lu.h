@@ -5,8 +5,9 @@
  * definition for the interpreter and generated solvers, so both take the
  * same arithmetic path; at these sizes a LAPACK call costs more than the
  * work, and the serial OpenBLAS we link locks around it (band.c).  The
- * operations are those of LAPACK's unblocked dgetf2 / dgetrs (first largest
- * pivot, multipliers by division).
+ * algorithm is LAPACK's unblocked dgetf2 / dgetrs (right-looking, the first
+ * largest pivot of a column), with the multipliers formed by division
+ * rather than dgetf2's product with a reciprocal.
  */
 #ifndef WHIRL_KERNEL_DENSE_LU_H
 #define WHIRL_KERNEL_DENSE_LU_H

@@ -26,8 +26,10 @@ typedef struct table {
 static int load(const char *path, table *t)
 {
     FILE *f = fopen(path, "r");
+    t->v = NULL;
     if (!f || !fgets(t->header, sizeof t->header, f)) {
         fprintf(stderr, "csv_close: cannot read %s\n", path);
+        if (f) fclose(f);
         return -1;
     }
     t->cols = 1;
@@ -66,6 +68,8 @@ int main(int argc, char **argv)
     if (strcmp(a.header, b.header) != 0 || a.rows != b.rows) {
         fprintf(stderr, "csv_close: %s and %s differ in columns or rows (%ld, %ld)\n", argv[1],
                 argv[2], a.rows, b.rows);
+        free(a.v);
+        free(b.v);
         return 1;
     }
     double worst = 0;
@@ -85,5 +89,7 @@ int main(int argc, char **argv)
         }
     }
     printf("largest difference %.3g of the column's largest value (bound %.3g)\n", worst, tol);
+    free(a.v);
+    free(b.v);
     return bad || worst > tol ? 1 : 0;
 }
