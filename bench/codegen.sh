@@ -57,3 +57,20 @@ done
 printf '\ncost per step of the generated solver, FE shaft:\n\n| model | DOFs | us/step | ns/step/DOF |\n|---|---|---|---|\n'
 grep fe_shaft "$work/per_dof" | awk '{ printf "| %s | %d | %.2f | %.1f |\n", $1, $2, 1e6 / $3, 1e9 / $3 / $2 }'
 
+
+printf '\nsweeps (wall time of the sweep, sweep.json duration_s):\n\n'
+printf '| sweep | threads | interpreter | generated | interpreter / generated |\n|---|---|---|---|---|\n'
+dur() { sed -n 's/.*"duration_s": \([0-9.e+-]*\).*/\1/p' "$1" | head -1; }
+for m in jeffcott_rub dual_rotor_rub; do
+    for t in 1 2; do
+        wi=$(for i in $(seq "$repeats"); do
+            "$whirl" run "$here/../models/$m.rotor" --analysis sweep --threads "$t" --out "$work/si" -q
+            dur "$work/si/sweep/sweep.json"; done | sort -g | head -1)
+        wg=$(for i in $(seq "$repeats"); do
+            "$work/$m" --analysis sweep --threads "$t" --out "$work/sg" -q
+            dur "$work/sg/sweep/sweep.json"; done | sort -g | head -1)
+        cmp -s "$work/si/sweep/sweep.csv" "$work/sg/sweep/sweep.csv" || echo "warning: $m sweep tables differ" >&2
+        awk -v m="$m" -v t="$t" -v a="$wi" -v b="$wg" 'BEGIN {
+            printf "| %s | %d | %.3f s | %.3f s | %.2f |\n", m, t, a, b, a / b }'
+    done
+done

@@ -244,6 +244,10 @@ static void check_overrides_used(chk *c)
     for (int i = 0; i < c->noverrides; i++) {
         check_override *o = &c->overrides[i];
         if (o->used || o->reported) continue;
+        int superseded = 0; /* --set x=1 --set x=2: the last one counts */
+        for (int j = 0; j < c->noverrides; j++)
+            superseded |= j != i && c->overrides[j].used && !strcmp(c->overrides[j].name, o->name);
+        if (superseded) continue;
         if (!strchr(o->name, '.')) {
             const char *near = nearest_param(c, o->name);
             diag_error(c->diag, diag_noloc(), "--set %s: the model has no param '%s'%s%s%s",

@@ -23,6 +23,7 @@ static const char emit_help[] =
     "and bifurcation analyses, with a command line (SOLVER --help).  build also compiles\n"
     "it with $CC (default cc; mpicc with --mpi, so that mpirun -n K SOLVER splits sweeps\n"
     "across ranks); --no-lapack builds without LAPACK (declared settings only).\n"
+    "$CC may hold words (\"ccache gcc\"); $CFLAGS are added to whirl's -O2 -std=c11.\n"
     "It lists which parameters the solver can change at run time (docs/codegen.md).\n";
 
 /* Write the solver to path atomically (a temporary renamed into place). */
@@ -34,12 +35,16 @@ static int write_solver(const cli_opts *o, const char *path, int quiet)
     snprintf(tmp, n, "%s.tmp", path);
     FILE *f = fopen(tmp, "w");
     if (!f) {
-        fprintf(stderr, "whirl %s: cannot write %s: %s\n", o->command, tmp, strerror(errno));
+        fprintf(stderr, "whirl %s: cannot write %s: %s\n", o->command, path, strerror(errno));
         free(tmp);
         return EXIT_RUN_ERROR;
     }
-    char err[1024] = "";
-    int rc = emit_solver(f, o->file, o->sets, o->nsets, quiet ? NULL : stderr, err, sizeof err);
+    char err[1024] = "", sets[2048] = "";
+    size_t at = 0;
+    for (int i = 1; i + 1 < o->argc; i++) /* the --set options as written */
+        if (!strcmp(o->argv[i], "--set") && at + strlen(o->argv[i + 1]) + 8 < sizeof sets)
+            at += (size_t)snprintf(sets + at, sizeof sets - at, "%s--set %s", at ? " " : "", o->argv[i + 1]);
+    int rc = emit_solver(f, o->file, o->sets, o->nsets, sets, quiet ? NULL : stderr, err, sizeof err);
     if (fclose(f) != 0 && rc == 0) {
         snprintf(err, sizeof err, "cannot write %s: %s", tmp, strerror(errno));
         rc = -1;
@@ -56,31 +61,39 @@ static int write_solver(const cli_opts *o, const char *path, int quiet)
     return rc ? EXIT_MODEL_ERROR : 0;
 }
 
-/* Run the compiler; its output goes to log. */
+/* Run the compiler ($CC may hold words: "ccache gcc", "gcc -m64"); its
+   output goes to log. */
 static int compile(const char *cc, const char *src, const char *out, const char *log, int mpi,
                    int lapack)
 {
+    char words[512];
+    snprintf(words, sizeof words, "%s", cc);
+    const char *argv[64];
+    int a = 0;
+    for (char *w = strtok(words, " \t"); w && a < 40; w = strtok(NULL, " \t")) argv[a++] = w;
+    if (a == 0) argv[a++] = "cc";
+    argv[a++] = "-O2";
+    argv[a++] = "-std=c11";
+    char flags[512]; /* $CFLAGS, added after whirl's own */
+    snprintf(flags, sizeof flags, "%s", getenv("CFLAGS") ? getenv("CFLAGS") : "");
+    for (char *w = strtok(flags, " \t"); w && a < 52; w = strtok(NULL, " \t")) argv[a++] = w;
+    if (mpi) argv[a++] = "-DWHIRL_MPI";
+    if (lapack) argv[a++] = "-DWHIRL_LAPACK";
+    argv[a++] = "-o";
+    argv[a++] = out;
+    argv[a++] = src;
+    if (lapack) argv[a++] = "-llapack";
+    argv[a++] = "-lm";
+    argv[a++] = "-lpthread";
+    argv[a] = NULL;
+    fflush(NULL);
     pid_t pid = fork();
     if (pid < 0) return -1;
     if (pid == 0) {
         FILE *l = freopen(log, "w", stdout);
         if (!l || dup2(fileno(stdout), 2) < 0) _exit(127);
-        const char *argv[32];
-        int a = 0;
-        argv[a++] = cc;
-        argv[a++] = "-O2";
-        argv[a++] = "-std=c11";
-        if (mpi) argv[a++] = "-DWHIRL_MPI";
-        if (lapack) argv[a++] = "-DWHIRL_LAPACK";
-        argv[a++] = "-o";
-        argv[a++] = out;
-        argv[a++] = src;
-        if (lapack) argv[a++] = "-llapack";
-        argv[a++] = "-lm";
-        argv[a++] = "-lpthread";
-        argv[a] = NULL;
-        execvp(cc, (char *const *)argv);
-        fprintf(stderr, "cannot run %s: %s\n", cc, strerror(errno));
+        execvp(argv[0], (char *const *)argv);
+        dprintf(2, "cannot run %s: %s\n", argv[0], strerror(errno));
         _exit(127);
     }
     int status;

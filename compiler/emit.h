@@ -68,7 +68,10 @@ typedef struct emit_job {
     int nparams;
     int *analyses; /* indices of the analyses emitted */
     int nanalyses;
+    char *sets_text; /* the emit-time --set options, as written, for the record */
 } emit_job;
+
+enum { EMIT_MAX_SWEEP_POINTS = 100000 }; /* as the checker's limit (check_sim.c) */
 
 /* Classify the model's params, independent rotors' speeds and swept
    paths.  0, or −1 with a message. */
@@ -81,9 +84,10 @@ int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize);
 void emit_string(FILE *f, const char *s);
 void emit_comment_text(FILE *f, const char *s);
 
-/* The whole solver for `path` into f; notes about what is not emitted go
-   to notes (may be NULL).  0, or −1 with a message. */
-int emit_solver(FILE *f, const char *path, const param_override *sets, int nsets, FILE *notes,
-                char *err, size_t errsize);
+/* The whole solver for `path` into f (sets_text: the emit-time --set
+   options as written, recorded in the file); notes about what is not
+   emitted go to notes (may be NULL).  0, or −1 with a message. */
+int emit_solver(FILE *f, const char *path, const param_override *sets, int nsets,
+                const char *sets_text, FILE *notes, char *err, size_t errsize);
 
 #endif

@@ -9,6 +9,7 @@
 #include "emit.h"
 
 #include "../runtime/nlel.h"
+#include "../runtime/steady.h"
 #include "../runtime/sweep.h"
 #include "../runtime/transient.h"
 
@@ -133,13 +134,13 @@ int emit_collect(const ir_model *ir, const ts_system *s, emit_values *ev)
     }
     for (int r = 0; r < ir->nrotors; r++) {
         const ir_rotor *ro = &ir->rotors[r];
+        if (ro->speed_of >= 0) continue; /* a follower runs at ratio × leader + offset */
         rc |= add(ev, ro->speed, "law[%d].speed", r) | add(ev, ro->ramp_t0, "law[%d].ramp_t0", r) |
               add(ev, ro->ramp_t1, "law[%d].ramp_t1", r) | add(ev, ro->ramp_w0, "law[%d].ramp_w0", r) |
               add(ev, ro->ramp_w1, "law[%d].ramp_w1", r);
     }
     for (int r = 0; r < ir->nrotors; r++) rc |= add(ev, ir->rotors[r].speed_ratio, "ratio[%d]", r);
     for (int r = 0; r < ir->nrotors; r++) rc |= add(ev, ir->rotors[r].speed_offset, "offset[%d]", r);
-    for (int r = 0; r < ir->nrotors; r++) rc |= add(ev, ir->rotors[r].speed, "rotor_speed[%d]", r);
     for (int e = 0; e < ir->nnl; e++)
         for (int j = 0; j < IR_EL_MAX_PARAMS; j++) rc |= add(ev, ir->nl[e].param[j], "P[%d][%d]", e, j);
     for (int b = 0; b < ir->nbearings; b++)
@@ -195,7 +196,7 @@ static void write_struct(FILE *f, const emit_job *job)
                "    ts_unbalance ub[GEN_NUB + 1];\n"
                "    ts_force force[GEN_NFORCE + 1];\n"
                "    speed_law law[GEN_NROT];\n"
-               "    double ratio[GEN_NROT], offset[GEN_NROT], rotor_speed[GEN_NROT];\n"
+               "    double ratio[GEN_NROT], offset[GEN_NROT];\n"
                "    double P[GEN_NEL + 1][%d];\n"
                "    double bk[GEN_NBEAR + 1][4], bc[GEN_NBEAR + 1][4];\n"
                "};\n\n",
@@ -294,7 +295,7 @@ static int write_elements(FILE *f, const emit_job *job, char *err, size_t errsiz
                "                       const double *w, double *fS, double *Jq, double *Jv, double *out,\n"
                "                       int *bad)\n{\n"
                "    int contacts = 0;\n    (void)d, (void)q, (void)v, (void)w, (void)out, (void)bad;\n"
-               "    memset(fS, 0, (GEN_NS + 1) * sizeof *fS);\n"
+               "    memset(fS, 0, (size_t)GEN_NS * sizeof *fS);\n"
                "    if (Jq) memset(Jq, 0, (size_t)GEN_NS * GEN_NS * sizeof *Jq);\n"
                "    if (Jv) memset(Jv, 0, (size_t)GEN_NS * GEN_NS * sizeof *Jv);\n");
     for (int e = 0; e < s->nl.count; e++) {
@@ -344,6 +345,41 @@ static int write_elements(FILE *f, const emit_job *job, char *err, size_t errsiz
     }
     fprintf(f, "}\n\n");
     return 0;
+}
+
+/* The model's own range checks on values a parameter can reach at run
+   time (compiler/check_element.c, check_bearing.c): 0, or −1 naming what. */
+static void write_validate(FILE *f, const emit_job *job)
+{
+    const ir_model *ir = job->ir;
+    static const struct {
+        int param, positive;
+        const char *field;
+    } rub_rules[] = {{0, 1, "clearance"}, {1, 1, "stiffness"}, {2, 0, "friction"},
+                     {3, 0, "damping"},   {7, 1, "friction_velocity"}};
+    fprintf(f, "static int gen_validate(const struct gen_data *d, char *err, size_t size)\n{\n"
+               "    (void)d, (void)err, (void)size;\n");
+    for (int e = 0; e < ir->nnl; e++)
+        for (size_t r = 0; ir->nl[e].kind == IR_EL_RUB && r < sizeof rub_rules / sizeof rub_rules[0]; r++) {
+            fprintf(f, "    if (!(d->P[%d][%d] %s 0)) return snprintf(err, size, \"rub '%%s': '%s' must be %s, not %%g\", ",
+                    e, rub_rules[r].param, rub_rules[r].positive ? ">" : ">=", rub_rules[r].field,
+                    rub_rules[r].positive ? "positive" : "at least 0");
+            emit_string(f, ir->nl[e].name);
+            fprintf(f, ", d->P[%d][%d]), -1;\n", e, rub_rules[r].param);
+        }
+    for (int b = 0; b < ir->nbearings; b++) {
+        if (ir->bearings[b].rigid) continue;
+        for (int j = 0; j < 4; j += 3) {
+            const char *kn[] = {"kxx", "", "", "kyy"}, *cn[] = {"cxx", "", "", "cyy"};
+            fprintf(f, "    if (!(d->bk[%d][%d] >= 0)) return snprintf(err, size, \"bearing '%%s': '%s' must not be negative, not %%g\", ", b, j, kn[j]);
+            emit_string(f, ir->bearings[b].name);
+            fprintf(f, ", d->bk[%d][%d]), -1;\n", b, j);
+            fprintf(f, "    if (!(d->bc[%d][%d] >= 0)) return snprintf(err, size, \"bearing '%%s': '%s' must not be negative, not %%g\", ", b, j, cn[j]);
+            emit_string(f, ir->bearings[b].name);
+            fprintf(f, ", d->bc[%d][%d]), -1;\n", b, j);
+        }
+    }
+    fprintf(f, "    return 0;\n}\n\n");
 }
 
 static void write_station(FILE *f, const ir_model *ir, ir_point p, const char *q, const char *v,
@@ -454,7 +490,7 @@ static void write_analysis(FILE *f, const emit_job *job, int k, int ncols)
     const ir_analysis *a = &ir->analyses[k];
     char dir[64];
     int tr = a->kind == IR_ANALYSIS_TRANSIENT;
-    fprintf(f, "    {%s, ", tr ? "GEN_TRANSIENT" : a->kind == IR_ANALYSIS_SWEEP ? "GEN_SWEEP" : "GEN_BIFURCATION");
+    fprintf(f, "    {%s, %d, ", tr ? "GEN_TRANSIENT" : a->kind == IR_ANALYSIS_SWEEP ? "GEN_SWEEP" : "GEN_BIFURCATION", k);
     emit_string(f, ir_analysis_name(a->kind));
     fprintf(f, ", ");
     emit_string(f, dir_of(ir, k, dir, sizeof dir));
@@ -504,7 +540,7 @@ int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize)
 {
     const ir_model *ir = job->ir;
     const ts_system *s = &job->sys;
-    int maxcols = 1, maxm = 1, maxp = 1, maxrev = 1;
+    int maxcols = 1, maxm = 1, maxp = 1;
     for (int i = 0; i < job->nanalyses; i++) {
         const ir_analysis *a = &ir->analyses[job->analyses[i]];
         int n = 1;
@@ -512,31 +548,27 @@ int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize)
         if (n > maxcols) maxcols = n;
         if (sw_measure_columns(a) > maxm) maxm = sw_measure_columns(a);
         if (a->nprobes > maxp) maxp = a->nprobes;
-        if ((int)floor(a->keep_rev + 1e-9) > maxrev) maxrev = (int)floor(a->keep_rev + 1e-9);
     }
-    char stem[128];
-    const char *slash = strrchr(job->path, '/');
-    snprintf(stem, sizeof stem, "%s", slash ? slash + 1 : job->path);
-    char *dot = strrchr(stem, '.');
-    if (dot && dot != stem) *dot = '\0';
-    for (char *c = stem; *c; c++)
-        if (!((*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') || *c == '_' || *c == '-')) *c = '_';
     fprintf(f, "/* ==== the model ==== */\n\n"
                "enum { GEN_N = %d, GEN_K = %d, GEN_LD = %d, GEN_NS = %d, GEN_NROT = %d, GEN_NEL = %d,\n"
                "       GEN_OUT = %d, GEN_NUB = %d, GEN_NFORCE = %d, GEN_NBEAR = %d, GEN_HAS_LOAD = %d,\n"
                "       GEN_MASS_SINGULAR = %d, GEN_NPARAMS = %d, GEN_NANALYSES = %d,\n"
-               "       GEN_MAXCOLS = %d, GEN_MAXMCOLS = %d, GEN_MAXPROBES = %d, GEN_MAXREV = %d };\n",
+               "       GEN_MAXCOLS = %d, GEN_MAXMCOLS = %d, GEN_MAXPROBES = %d,\n"
+               "       GEN_ST_MAX_PER_REV = %d, GEN_ST_MAX_SAMPLES = %d, GEN_MAX_SWEEP_POINTS = %d };\n",
             s->n, s->K->k, s->K->ld, s->nl.ns, s->nrot, s->nl.count, NL_MAX_OUT, s->nub,
             s->nforces, ir->nbearings, s->has_gravity, s->mass_singular, job->nparams,
-            job->nanalyses, maxcols, maxm, maxp, maxrev);
+            job->nanalyses, maxcols, maxm, maxp, ST_MAX_PER_REV, ST_MAX_SAMPLES,
+            EMIT_MAX_SWEEP_POINTS);
     fprintf(f, "#define GEN_MODEL_PATH ");
     emit_string(f, job->path);
-    fprintf(f, "\n#define GEN_MODEL_HASH \"%s\"\n#define GEN_MODEL_STEM \"%s\"\n"
-               "static const char *gen_program = \"solver\";\n\n", ir->hash, stem);
+    fprintf(f, "\n#define GEN_MODEL_HASH \"%s\"\n#define GEN_BUILD_SETS ", ir->hash);
+    emit_string(f, job->sets_text ? job->sets_text : "");
+    fprintf(f, "\nstatic const char *gen_program = \"solver\";\n\n");
     write_struct(f, job);
     write_base(f, job);
     write_tables(f, job);
     if (write_elements(f, job, err, errsize)) return -1;
+    write_validate(f, job);
     write_params(f, job);
     int *ncols = calloc((size_t)job->nanalyses + 1, sizeof *ncols);
     if (!ncols) return -1;

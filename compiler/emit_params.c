@@ -18,16 +18,19 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The model compiled with path = value on top of the job's overrides. */
-static int values_at(const emit_job *job, const char *path, double value, unit_dim dim,
-                     emit_values *ev)
+/* The model compiled with the given values on top of the job's overrides
+   (a value given here replaces an emit-time --set of the same name). */
+static int values_with(const emit_job *job, const param_override *mine, int nmine, emit_values *ev)
 {
-    param_override ov[64];
+    param_override *ov = calloc((size_t)job->nsets + (size_t)nmine + 1, sizeof *ov);
+    if (!ov) return -1;
     int n = 0;
-    for (int i = 0; i < job->nsets && n < 63; i++)
-        if (strcmp(job->sets[i].name, path) != 0) ov[n++] = job->sets[i];
-    param_override mine = {path, value, dim, 1};
-    ov[n++] = mine;
+    for (int i = 0; i < job->nsets; i++) {
+        int replaced = 0;
+        for (int k = 0; k < nmine; k++) replaced |= !strcmp(job->sets[i].name, mine[k].name);
+        if (!replaced) ov[n++] = job->sets[i];
+    }
+    for (int k = 0; k < nmine; k++) ov[n++] = mine[k];
     front_unit u;
     ir_model *ir = front_compile(&u, job->path, job->text, job->len, ov, n);
     int rc = -1;
@@ -39,7 +42,30 @@ static int values_at(const emit_job *job, const char *path, double value, unit_d
     }
     if (ir) ir_free(ir);
     front_unit_free(&u);
+    free(ov);
     return rc;
+}
+
+static int values_at(const emit_job *job, const char *path, double value, unit_dim dim,
+                     emit_values *ev)
+{
+    param_override mine = {path, value, dim, 1};
+    return values_with(job, &mine, 1, ev);
+}
+
+/* The largest magnitude among the values of x's array (the text of its
+   expression before the first '['), so round-off is judged against the
+   whole matrix or load, not one entry. */
+static double group_scale(const emit_values *v0, int i)
+{
+    const char *e = v0->v[i].expr, *br = strchr(e, '[');
+    size_t len = br ? (size_t)(br - e) : strlen(e);
+    double m = 0;
+    for (int k = i; k >= 0 && !strncmp(v0->v[k].expr, e, len) && v0->v[k].expr[len] == '['; k--)
+        m = fmax(m, fabs(v0->v[k].x));
+    for (int k = i + 1; k < v0->n && !strncmp(v0->v[k].expr, e, len) && v0->v[k].expr[len] == '['; k++)
+        m = fmax(m, fabs(v0->v[k].x));
+    return m;
 }
 
 static int same_frozen(const emit_values *a, const emit_values *b)
@@ -60,7 +86,7 @@ static const char *what_value(const char *expr)
                  {"load[", "the gravity load"},       {"ub[", "an unbalance"},
                  {"force[", "a harmonic force"},      {"law[", "a speed law"},
                  {"ratio[", "a speed ratio"},         {"offset[", "a speed offset"},
-                 {"rotor_speed[", "a rotor speed"},   {"P[", "a nonlinear element"},
+                 {"P[", "a nonlinear element"},
                  {"bk[", "a bearing stiffness"},      {"bc[", "a bearing damping"}};
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
         if (!strncmp(expr, names[i].prefix, strlen(names[i].prefix))) return names[i].words;
@@ -79,10 +105,11 @@ static int maps_from(emit_param *p, const emit_values *v0, const emit_values *v1
     for (int i = 0; i < v0->n; i++) {
         double x0 = v0->v[i].x, x1 = v1->v[i].x, x2 = v2->v[i].x;
         if (x0 == x1 && x0 == x2) continue;
-        double scale = fmax(fabs(x0), fmax(fabs(x1), fabs(x2)));
+        double scale = fmax(fmax(fabs(x0), fmax(fabs(x1), fabs(x2))), group_scale(v0, i));
         if (!(fabs(x2 - 2 * x1 + x0) <= 1e-9 * scale)) {
-            snprintf(p->refused, sizeof p->refused,
-                     "changes %s nonlinearly (as geometry does)", what_value(v0->v[i].expr));
+            const char *what = what_value(v0->v[i].expr);
+            snprintf(p->refused, sizeof p->refused, "changes %s nonlinearly%s", what,
+                     strstr(what, "matrix") ? " (as geometry does)" : "");
             return 0;
         }
         emit_map *m = &p->maps[p->nmaps++];
@@ -118,6 +145,110 @@ static int classify_one(emit_job *job, front_unit *unit, emit_param *p)
     return rc;
 }
 
+/* --- parameters inside functions -------------------------------------------------- */
+
+typedef struct names {
+    const char **v;
+    int n, cap;
+} names;
+
+static int has_name(const names *s, const char *x)
+{
+    for (int i = 0; i < s->n; i++)
+        if (!strcmp(s->v[i], x)) return 1;
+    return 0;
+}
+
+static void add_name(names *s, const char *x)
+{
+    if (has_name(s, x)) return;
+    if (s->n == s->cap) {
+        int cap = s->cap ? 2 * s->cap : 16;
+        const char **v = realloc(s->v, (size_t)cap * sizeof *v);
+        if (!v) return;
+        s->v = v, s->cap = cap;
+    }
+    s->v[s->n++] = x;
+}
+
+/* Names (first path part) an expression refers to; inside: only those
+   within a function's arguments. */
+static void refs(const ast_expr *e, int inside, names *out)
+{
+    if (!e) return;
+    if (e->kind == AST_PATH && inside && e->npath > 0) add_name(out, e->path[0]);
+    int in = inside || e->kind == AST_CALL;
+    refs(e->a, in, out);
+    refs(e->b, in, out);
+    for (int i = 0; i < e->nitems; i++) refs(e->items[i], in, out);
+}
+
+static void stmt_refs(const ast_stmt *s, names *out)
+{
+    refs(s->value, 0, out);
+    for (int i = 0; i < s->npairs; i++) refs(s->pairs[i].value, 0, out);
+    for (int i = 0; i < s->nbody; i++) stmt_refs(s->body[i], out);
+}
+
+/* The params that reach a function of the model (min, max, sqrt, …),
+   directly or through other params: their effect is not a straight line
+   however it looks near the emit-time value. */
+static void params_in_functions(const ast_file *f, names *out)
+{
+    for (int i = 0; i < f->nstmts; i++) {
+        const ast_stmt *s = f->stmts[i];
+        names tmp = {0};
+        refs(s->value, 0, &tmp);
+        for (int k = 0; k < s->npairs; k++) refs(s->pairs[k].value, 0, &tmp);
+        for (int k = 0; k < s->nbody; k++) stmt_refs(s->body[k], &tmp);
+        for (int k = 0; k < tmp.n; k++) add_name(out, tmp.v[k]);
+        free(tmp.v);
+    }
+    for (int pass = 0; pass < f->nstmts; pass++) /* through params' definitions */
+        for (int i = 0; i < f->nstmts; i++) {
+            const ast_stmt *s = f->stmts[i];
+            if (!s->is_param || !has_name(out, s->param_name)) continue;
+            names deps = {0};
+            refs(s->value, 1, &deps);
+            for (int k = 0; k < deps.n; k++) add_name(out, deps.v[k]);
+            free(deps.v);
+        }
+}
+
+/* Two settable parameters whose effects do not add (a product, a ratio):
+   both are fixed. */
+static int check_pairs(emit_job *job)
+{
+    for (int i = 0; i < job->nparams; i++)
+        for (int j = i + 1; j < job->nparams; j++) {
+            emit_param *a = &job->params[i], *b = &job->params[j];
+            if (a->refused[0] || b->refused[0] || !a->nmaps || !b->nmaps) continue;
+            double da = a->value != 0 ? 0.01 * fabs(a->value) : 1e-3,
+                   db = b->value != 0 ? 0.01 * fabs(b->value) : 1e-3;
+            param_override both[2] = {{a->name, a->value + da, a->dim, 1},
+                                      {b->name, b->value + db, b->dim, 1}};
+            emit_values v;
+            memset(&v, 0, sizeof v);
+            if (values_with(job, both, 2, &v)) return -1;
+            for (int m = 0; m < v.n && !a->refused[0]; m++) {
+                double x = job->values.v[m].x, pred = x;
+                for (int k = 0; k < a->nmaps; k++)
+                    if (a->maps[k].index == m) pred += a->maps[k].slope * da;
+                for (int k = 0; k < b->nmaps; k++)
+                    if (b->maps[k].index == m) pred += b->maps[k].slope * db;
+                double scale = fmax(fmax(fabs(x), fabs(v.v[m].x)), group_scale(&job->values, m));
+                if (fabs(v.v[m].x - pred) > 1e-9 * scale) {
+                    snprintf(a->refused, sizeof a->refused,
+                             "acts together with %s (a product or ratio)", b->name);
+                    snprintf(b->refused, sizeof b->refused,
+                             "acts together with %s (a product or ratio)", a->name);
+                }
+            }
+            emit_values_free(&v);
+        }
+    return 0;
+}
+
 static int add_candidate(emit_job *job, const char *name)
 {
     for (int i = 0; i < job->nparams; i++)
@@ -149,7 +280,21 @@ int emit_classify(emit_job *job, front_unit *unit, char *err, size_t errsize)
         const ir_analysis *a = &job->ir->analyses[job->analyses[k]];
         if (a->vary) rc = add_candidate(job, a->vary);
     }
-    for (int i = 0; rc == 0 && i < job->nparams; i++) rc = classify_one(job, unit, &job->params[i]);
+    names in_fn = {0};
+    params_in_functions(f, &in_fn);
+    for (int i = 0; rc == 0 && i < job->nparams; i++) {
+        emit_param *p = &job->params[i];
+        if (!strchr(p->name, '.') && has_name(&in_fn, p->name)) {
+            if (check_eval_path(unit->ast, &unit->diag, job->sets, job->nsets, p->name, &p->value, &p->dim) == 0)
+                dim_format(p->dim, p->unit, sizeof p->unit);
+            snprintf(p->refused, sizeof p->refused,
+                     "enters a function of the model (min, max, sqrt, ...): not a straight line");
+            continue;
+        }
+        rc = classify_one(job, unit, p);
+    }
+    free(in_fn.v);
+    if (rc == 0) rc = check_pairs(job);
     if (rc) snprintf(err, errsize, "out of memory classifying the parameters");
     return rc;
 }

@@ -165,7 +165,7 @@ check_override *override_find(chk *c, const char *owner, const char *field)
         snprintf(path, sizeof path, "%s.%s", owner, field);
     else
         snprintf(path, sizeof path, "%s", field);
-    for (int i = 0; i < c->noverrides; i++)
+    for (int i = c->noverrides - 1; i >= 0; i--) /* the last --set of a name wins */
         if (strcmp(c->overrides[i].name, path) == 0) {
             c->overrides[i].used = 1;
             return &c->overrides[i];

@@ -22,7 +22,14 @@ int st_plan(const ir_model *ir, const ir_analysis *a, double *T, int *per_rev, d
                      ir_analysis_name(a->kind), ir->rotors[r].name);
             return -1;
         }
-    double W = fabs(ir->rotors[a->rev_rotor].speed);
+    /* the speed the integration runs at (a follower: ratio × leader + offset) */
+    double w[IR_MAX_ROTORS], al[IR_MAX_ROTORS], th[IR_MAX_ROTORS];
+    if (ir->nrotors > IR_MAX_ROTORS) {
+        snprintf(err, errsize, "too many rotors (%d) for a steady state", ir->nrotors);
+        return -1;
+    }
+    ir_speeds_at(ir, 0.0, w, al, th);
+    double W = fabs(w[a->rev_rotor]);
     if (!(W > 0)) {
         snprintf(err, errsize, "rotor '%s' does not turn, so it has no revolutions to count",
                  ir->rotors[a->rev_rotor].name);

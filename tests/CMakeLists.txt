@@ -111,3 +111,20 @@ endif()
 add_test(NAME codegen_errors COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DSRC=${CMAKE_SOURCE_DIR} -DCC=${CMAKE_C_COMPILER} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/codegen/errors
   -P ${CG}/run_errors.cmake)
+# With the sanitizers on, the generated solvers are built with them too.
+if(WHIRL_SANITIZE)
+  get_property(all_tests DIRECTORY PROPERTY TESTS)
+  foreach(t ${all_tests})
+    if(t MATCHES "^codegen_")
+      get_test_property(${t} ENVIRONMENT env)
+      if(NOT env)
+        set(env "")
+      endif()
+      list(APPEND env "CFLAGS=-fsanitize=address,undefined -fno-sanitize-recover=all -g")
+      if(t STREQUAL "codegen_mpi")
+        list(APPEND env "ASAN_OPTIONS=detect_leaks=0") # OpenMPI's own allocations at exit
+      endif()
+      set_tests_properties(${t} PROPERTIES ENVIRONMENT "${env}")
+    endif()
+  endforeach()
+endif()

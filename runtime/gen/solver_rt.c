@@ -159,23 +159,39 @@ static int gen_find_param(const char *name)
     return -1;
 }
 
-/* Put parameter i = value (SI) into d. */
-static void gen_apply(struct gen_data *d, int i, double value)
+/* Apply one kind of map of parameter i = value (SI) to d: the moves by
+   slope·(value − p₀) (exact = 0), or the values that are the parameter. */
+static void gen_apply(struct gen_data *d, int i, double value, int exact)
 {
     const gen_param *p = &gen_params[i];
     for (int m = p->first_map; m < p->first_map + p->nmaps; m++) {
+        if (gen_maps[m].exact != exact) continue;
         double *x = (double *)((char *)d + gen_maps[m].off);
-        if (gen_maps[m].exact)
+        if (exact)
             *x = value;
         else
             *x += gen_maps[m].slope * (value - p->value);
     }
 }
 
-static void gen_model(struct gen_data *d, const gen_set *sets, int nsets)
+/* The model with the --set values (the last of a name wins) and, if
+   vary ≥ 0, parameter vary = value on top (a sweep's point replaces a
+   --set of the same parameter).  As in the interpreter, a field set by
+   its path (NAME.field) wins over the params its expression uses: moves
+   first, then the params set exactly, then the paths. */
+static void gen_model(struct gen_data *d, const gen_set *sets, int nsets, int vary, double value)
 {
+    double v[GEN_NPARAMS + 1];
+    int set[GEN_NPARAMS + 1];
+    memset(set, 0, sizeof set);
+    for (int i = 0; i < nsets; i++) v[sets[i].param] = sets[i].value, set[sets[i].param] = 1;
+    if (vary >= 0) v[vary] = value, set[vary] = 1;
     memcpy(d, &gen_base, sizeof *d);
-    for (int i = 0; i < nsets; i++) gen_apply(d, sets[i].param, sets[i].value);
+    for (int i = 0; i < GEN_NPARAMS; i++)
+        if (set[i]) gen_apply(d, i, v[i], 0);
+    for (int path = 0; path < 2; path++)
+        for (int i = 0; i < GEN_NPARAMS; i++)
+            if (set[i] && (strchr(gen_params[i].name, '.') != NULL) == path) gen_apply(d, i, v[i], 1);
 }
 
 static int gen_dim_same(const signed char *a, unit_dim b)
@@ -183,13 +199,14 @@ static int gen_dim_same(const signed char *a, unit_dim b)
     return a[0] == b.m && a[1] == b.kg && a[2] == b.s; /* angles are dimensionless */
 }
 
-/* NAME=VALUE with a unit: the parameter and its SI value, or −1 with a message. */
-static int gen_parse_set(const char *text, gen_set *out)
+/* NAME=VALUE with a unit (opt: the option, for messages): the parameter
+   and its SI value, or −1 with a message. */
+static int gen_parse_set(const char *opt, const char *text, gen_set *out)
 {
     const char *eq = strchr(text, '=');
     char name[128];
     if (!eq || eq == text || (size_t)(eq - text) >= sizeof name) {
-        fprintf(stderr, "%s: --set expects NAME=VALUE, e.g. --set %s=...\n", gen_program,
+        fprintf(stderr, "%s: %s expects NAME=VALUE, e.g. %s %s=...\n", gen_program, opt, opt,
                 GEN_NPARAMS ? gen_params[0].name : "c0");
         return -1;
     }
@@ -198,30 +215,34 @@ static int gen_parse_set(const char *text, gen_set *out)
     int i = gen_find_param(name);
     if (i < 0) {
         fprintf(stderr,
-                "%s: --set %s: not a parameter of this solver (see --help); to change "
+                "%s: %s %s: not a parameter of this solver (see --help); to change "
                 "another value, rebuild: whirl build MODEL --set %s=...\n",
-                gen_program, name, name);
+                gen_program, opt, name, name);
         return -1;
     }
     if (gen_params[i].refused) {
-        fprintf(stderr, "%s: --set %s: %s; rebuild: whirl build MODEL --set %s\n", gen_program,
-                name, gen_params[i].refused, text);
+        fprintf(stderr, "%s: %s %s: %s; rebuild: whirl build MODEL --set %s\n", gen_program,
+                opt, name, gen_params[i].refused, text);
         return -1;
     }
     unit_dim dim;
     double v;
     if (!units_quantity(eq + 1, &v, &dim)) {
-        fprintf(stderr, "%s: --set %s: cannot read '%s' (a number with a unit, e.g. 0.08mm)\n",
-                gen_program, name, eq + 1);
+        fprintf(stderr, "%s: %s %s: cannot read '%s' (a number with a unit, e.g. 0.08mm)\n",
+                gen_program, opt, name, eq + 1);
         return -1;
     }
-    int bare = dim_is_none(dim) && strspn(eq + 1, "0123456789.eE+- ") == strlen(eq + 1);
-    if (!bare && !gen_dim_same(gen_params[i].dim, dim)) {
+    if (!gen_dim_same(gen_params[i].dim, dim)) {
         char want[64], got[64];
         unit_dim w = {gen_params[i].dim[0], gen_params[i].dim[1], gen_params[i].dim[2],
                       gen_params[i].dim[3]};
-        fprintf(stderr, "%s: --set %s: '%s' is %s, but %s is %s\n", gen_program, name, eq + 1,
-                dim_format(dim, got, sizeof got), name, dim_format(w, want, sizeof want));
+        dim_format(w, want, sizeof want);
+        if (dim_is_none(dim))
+            fprintf(stderr, "%s: %s %s: '%s' is a plain number, but %s is %s (give its unit)\n",
+                    gen_program, opt, name, eq + 1, name, want);
+        else
+            fprintf(stderr, "%s: %s %s: '%s' is %s, but %s is %s\n", gen_program, opt, name,
+                    eq + 1, dim_format(dim, got, sizeof got), name, want);
         return -1;
     }
     out->param = i;
@@ -261,13 +282,15 @@ static void gen_fill_row(const gen_analysis *a, gen_run *r, double t, double *ro
 
 typedef struct gen_opts {
     const char *out;
-    int analysis; /* −1: all */
     double duration, step; /* 0: the model's */
     gen_set sets[64];
     int nsets;
     int threads, quiet;
     int sweep_param;
-    double sweep_from, sweep_to, sweep_step;
+    double sweep_from, sweep_to, sweep_step, sweep_factor;
+    char sweep_unit[32], sweep_col[200];
+    int only_index;       /* --analysis N: the model's N-th analysis (0-based), or −1 */
+    const char *only_kind; /* --analysis KIND, or NULL */
     int argc;
     char **argv;
 } gen_opts;
@@ -279,6 +302,7 @@ static void gen_meta(run_meta *m, const gen_opts *o, const gen_analysis *a, run_
     m->model_path = GEN_MODEL_PATH;
     m->model_hash = GEN_MODEL_HASH;
     m->solver = "newmark";
+    if (GEN_BUILD_SETS[0]) run_meta_text(m, "built_with", GEN_BUILD_SETS);
 }
 
 static void gen_describe(run_meta *m, const gen_analysis *a)
@@ -395,7 +419,7 @@ static int gen_transient(const gen_analysis *a, const gen_opts *o, const char *d
         return -1;
     }
     for (int i = 0; i < a->ncols; i++) w->lo[i] = INFINITY, w->hi[i] = -INFINITY;
-    gen_model(&r->d, o->sets, o->nsets);
+    gen_model(&r->d, o->sets, o->nsets, -1, 0.0);
     char *cp = path_join(dir, "transient.csv"), *np = path_join(dir, "transient.npy");
     tab_writer *csv = cp ? tab_open(cp, a->ncols, a->cols, err, sizeof err) : NULL;
     npy_stream *npy = csv && np ? npy_stream_open(np, a->ncols, err, sizeof err) : NULL;
@@ -427,8 +451,6 @@ static int gen_transient(const gen_analysis *a, const gen_opts *o, const char *d
 
 /* --- sweeps ----------------------------------------------------------------------- */
 
-#define GEN_ST_MAX_PER_REV 100000
-
 typedef struct gen_point {
     double value;
     int ok, ready, cls_kind;
@@ -441,7 +463,7 @@ typedef struct gen_sweep {
     const gen_analysis *a;
     const gen_opts *o;
     int vary_param, npoints, nrev, ncols;
-    double from, step;
+    double from, step, unit_factor;
     gen_point *pts;
     int *mine, nmine, next; /* the points of this rank, and the next to take */
     pthread_mutex_t lock;
@@ -458,7 +480,9 @@ static int gen_plan(const gen_analysis *a, const struct gen_data *d, double *T, 
                      a->name, gen_rotor_name[r]);
             return -1;
         }
-    double W = fabs(d->rotor_speed[a->rev_rotor]);
+    double w[GEN_NROT], al[GEN_NROT], th[GEN_NROT]; /* as the integration runs */
+    gen_speeds((void *)d, 0.0, w, al, th);
+    double W = fabs(w[a->rev_rotor]);
     if (!(W > 0)) {
         snprintf(err, errsize, "rotor '%s' does not turn, so it has no revolutions to count",
                  a->rev_rotor_name);
@@ -516,10 +540,15 @@ static int gen_advance_to(gen_run *r, double t, char *err, size_t errsize)
     return 0;
 }
 
-static void gen_measures(const gen_analysis *a, const gen_record *rec, gen_point *pt)
+static int gen_measures(const gen_analysis *a, const gen_record *rec, gen_point *pt)
 {
     int c = 0, first = 1, per_rev = rec->per_rev, nrev = rec->n / per_rev;
-    double xs[GEN_MAXREV + 1], ys[GEN_MAXREV + 1];
+    double *xs = malloc((size_t)(nrev + 1) * sizeof *xs), *ys = malloc((size_t)(nrev + 1) * sizeof *ys);
+    if (!xs || !ys) {
+        free(xs), free(ys);
+        snprintf(pt->err, sizeof pt->err, "out of memory for %d revolutions", nrev);
+        return -1;
+    }
     for (int m = 0; m < a->nmeasures; m++) {
         int p = a->measures[m].probe;
         double rms, pp;
@@ -551,6 +580,8 @@ static void gen_measures(const gen_analysis *a, const gen_record *rec, gen_point
         }
         }
     }
+    free(xs), free(ys);
+    return 0;
 }
 
 static void gen_sweep_point(gen_sweep *sw, int i)
@@ -565,13 +596,21 @@ static void gen_sweep_point(gen_sweep *sw, int i)
         snprintf(pt->err, sizeof pt->err, "out of memory");
         return;
     }
-    gen_model(&r->d, sw->o->sets, sw->o->nsets);
-    gen_apply(&r->d, sw->vary_param, pt->value);
+    gen_model(&r->d, sw->o->sets, sw->o->nsets, sw->vary_param, pt->value);
     double h;
-    int ok = gen_plan(a, &r->d, &rec.T, &rec.per_rev, &h, pt->err, sizeof pt->err) == 0;
+    int ok = gen_validate(&r->d, pt->err, sizeof pt->err) == 0 &&
+             gen_plan(a, &r->d, &rec.T, &rec.per_rev, &h, pt->err, sizeof pt->err) == 0;
+    double nsamp = floor(a->keep_rev + 1e-9) * rec.per_rev;
+    if (ok && nsamp > GEN_ST_MAX_SAMPLES) {
+        snprintf(pt->err, sizeof pt->err,
+                 "keeping %.0f revolutions at %d steps each is %.3g samples (at most %d): keep "
+                 "fewer revolutions or take fewer steps a revolution",
+                 floor(a->keep_rev + 1e-9), rec.per_rev, nsamp, GEN_ST_MAX_SAMPLES);
+        ok = 0;
+    }
     if (ok) {
         rec.dt = rec.T / rec.per_rev;
-        rec.n = (int)(floor(a->keep_rev + 1e-9) * rec.per_rev);
+        rec.n = (int)nsamp;
         for (int p = 0; p < a->nprobes; p++) {
             int want = 0;
             for (int m = 0; m < a->nmeasures; m++) want |= a->measures[m].probe == p;
@@ -595,7 +634,7 @@ static void gen_sweep_point(gen_sweep *sw, int i)
             }
         }
     }
-    if (ok) gen_measures(a, &rec, pt);
+    if (ok) ok = gen_measures(a, &rec, pt) == 0;
     pt->ok = ok;
     if (started) nmk_free(&r->s);
     for (int p = 0; p < GEN_MAXPROBES; p++) free(rec.x[p]), free(rec.y[p]);
@@ -626,7 +665,7 @@ static int gen_write_point(tab_writer *table, tab_writer *poinc, const gen_sweep
     double row[GEN_MAXMCOLS + 4];
     row[0] = i;
     row[1] = p->value;
-    row[2] = p->value / sw->a->vary_unit_factor;
+    row[2] = p->value / sw->unit_factor;
     for (int c = 0; c < sw->ncols; c++) row[3 + c] = p->ok ? p->values[c] : NAN;
     int rc = 0;
     for (int k = 0; p->ok && has_poincare && k < sw->nrev && rc == 0; k++) {
@@ -719,7 +758,8 @@ static void gen_mpi_point(gen_sweep *sw, int i, int owner)
 {
     gen_point *p = &sw->pts[i];
     int nd = 3 + sw->ncols + 2 * sw->nrev;
-    double buf[3 + GEN_MAXMCOLS + 2 * GEN_MAXREV + 2];
+    double *buf = malloc((size_t)nd * sizeof *buf);
+    if (!buf) MPI_Abort(MPI_COMM_WORLD, 1);
     if (gen_rank == owner) {
         buf[0] = p->ok, buf[1] = p->cls_kind, buf[2] = p->value;
         memcpy(buf + 3, p->values, (size_t)sw->ncols * sizeof *buf);
@@ -735,6 +775,7 @@ static void gen_mpi_point(gen_sweep *sw, int i, int owner)
         memcpy(p->px, buf + 3 + sw->ncols, (size_t)sw->nrev * sizeof *buf);
         memcpy(p->py, buf + 3 + sw->ncols + sw->nrev, (size_t)sw->nrev * sizeof *buf);
     }
+    free(buf);
 }
 #endif
 
@@ -749,7 +790,10 @@ static int gen_sweep_files(const gen_sweep *sw, const char *dir, gen_sw_sum *sum
     static const char *const pnames[] = {"point", "value", "rev", "x", "y"};
     const char *cols[GEN_MAXMCOLS + 4];
     for (int c = 0; c < sw->ncols + 3; c++) cols[c] = a->mcols[c];
-    if (sw->vary_param != a->vary_param) cols[1] = gen_params[sw->vary_param].name;
+    if (sw->vary_param != a->vary_param || sw->o->sweep_param >= 0) {
+        cols[1] = gen_params[sw->vary_param].name;
+        cols[2] = sw->o->sweep_col;
+    }
     tab_writer *table = tp ? tab_open(tp, sw->ncols + 3, cols, err, errsize) : NULL;
     tab_writer *poinc = table && pp ? tab_open(pp, 5, pnames, err, errsize) : NULL;
     free(tp), free(pp);
@@ -784,16 +828,18 @@ static int gen_sweep_run(const gen_analysis *a, const gen_opts *o, const char *d
     sw.a = a, sw.o = o, sw.ncols = a->nmcols;
     sw.nrev = (int)floor(a->keep_rev + 1e-9);
     sw.vary_param = a->vary_param, sw.from = a->vary_from, sw.step = a->vary_step;
-    sw.npoints = a->vary_count;
+    sw.npoints = a->vary_count, sw.unit_factor = a->vary_unit_factor;
     if (o->sweep_param >= 0) {
         sw.vary_param = o->sweep_param, sw.from = o->sweep_from, sw.step = o->sweep_step;
         sw.npoints = (int)floor((o->sweep_to - o->sweep_from) / o->sweep_step + 1e-9) + 1;
+        sw.unit_factor = o->sweep_factor;
     }
-    if (sw.nrev > GEN_MAXREV) {
-        fprintf(stderr, "%s: %s keeps %d revolutions: this solver was built for at most %d\n",
-                gen_program, a->name, sw.nrev, GEN_MAXREV);
-        return -1;
-    }
+#ifndef WHIRL_LAPACK
+    fprintf(stderr, "%s: %s: every point factorises at its own speed and step, and this solver "
+                    "has no LAPACK: build it with whirl build, or cc -DWHIRL_LAPACK ... -llapack\n",
+            gen_program, a->name);
+    return -1;
+#endif
     if (gen_rank == 0 && make_dirs(dir) != 0) {
         fprintf(stderr, "%s: cannot create the results folder %s\n", gen_program, dir);
         return -1;
@@ -843,9 +889,10 @@ static void gen_help(void)
            "It runs the model's analyses into DIR/<analysis>/ (default results/%s/), with the\n"
            "files and numbers of `whirl run`.\n\nAnalyses:\n",
            gen_program, (int)strlen(gen_program), "", WHIRL_VERSION, GEN_MODEL_PATH,
-           GEN_MODEL_HASH, GEN_MODEL_STEM);
+           GEN_MODEL_HASH, "<model>");
     for (int i = 0; i < GEN_NANALYSES; i++)
-        printf("  %d  %-12s line %d\n", i + 1, gen_analyses[i].name, gen_analyses[i].line);
+        printf("  %d  %-12s line %d\n", gen_analyses[i].index + 1, gen_analyses[i].name,
+               gen_analyses[i].line);
     printf("\nParameters (--set NAME=VALUE, units accepted; --sweep NAME=FROM:TO:STEP):\n");
     for (int i = 0; i < GEN_NPARAMS; i++) {
         const gen_param *p = &gen_params[i];
@@ -882,7 +929,11 @@ static int gen_number(const char *opt, const char *text, double *v, int want_tim
 
 static int gen_parse_sweep(const char *text, gen_opts *o)
 {
-    char buf[256];
+    char buf[512];
+    if (strlen(text) >= sizeof buf) {
+        fprintf(stderr, "%s: --sweep: the argument is too long\n", gen_program);
+        return -1;
+    }
     snprintf(buf, sizeof buf, "%s", text);
     char *eq = strchr(buf, '='), *c1 = eq ? strchr(eq + 1, ':') : NULL,
          *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
@@ -893,31 +944,44 @@ static int gen_parse_sweep(const char *text, gen_opts *o)
     }
     *c1 = *c2 = '\0';
     gen_set s[3];
-    char part[300];
+    char part[600];
     const char *vals[3] = {eq + 1, c1 + 1, c2 + 1};
     *eq = '\0';
     for (int k = 0; k < 3; k++) {
         snprintf(part, sizeof part, "%s=%s", buf, vals[k]);
-        if (gen_parse_set(part, &s[k])) return -1;
+        if (gen_parse_set("--sweep", part, &s[k])) return -1;
     }
-    if (!(s[2].value > 0) || !(s[1].value >= s[0].value)) {
-        fprintf(stderr, "%s: --sweep %s: needs FROM <= TO and a positive STEP\n", gen_program, text);
+    double n = s[2].value > 0 ? floor((s[1].value - s[0].value) / s[2].value + 1e-9) + 1 : -1;
+    if (!(s[2].value > 0) || !(s[1].value >= s[0].value) || !(n <= GEN_MAX_SWEEP_POINTS)) {
+        fprintf(stderr, "%s: --sweep %s: needs FROM <= TO, a positive STEP and at most %d points\n",
+                gen_program, text, GEN_MAX_SWEEP_POINTS);
         return -1;
     }
     o->sweep_param = s[0].param;
     o->sweep_from = s[0].value, o->sweep_to = s[1].value, o->sweep_step = s[2].value;
+    /* the unit FROM was written in, for the table's third column */
+    const char *u = vals[0];
+    strtod(u, (char **)&u);
+    while (*u == ' ') u++;
+    unit_dim d;
+    char one[64];
+    snprintf(one, sizeof one, "1 %s", u);
+    o->sweep_factor = 1;
+    snprintf(o->sweep_unit, sizeof o->sweep_unit, "%s", *u ? u : "SI");
+    if (*u && !units_quantity(one, &o->sweep_factor, &d)) o->sweep_factor = 1;
+    snprintf(o->sweep_col, sizeof o->sweep_col, "%s [%s]", gen_params[s[0].param].name, o->sweep_unit);
     return 0;
 }
 
 static int gen_parse(int argc, char **argv, gen_opts *o, const char **system_file)
 {
     memset(o, 0, sizeof *o);
-    o->analysis = -1, o->sweep_param = -1, o->argc = argc, o->argv = argv;
+    o->sweep_param = -1, o->only_index = -1, o->argc = argc, o->argv = argv;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            gen_help();
-            exit(0);
+            if (gen_rank == 0) gen_help();
+            return 1;
         }
         if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
             o->quiet = 1;
@@ -939,19 +1003,21 @@ static int gen_parse(int argc, char **argv, gen_opts *o, const char **system_fil
                 return -1;
             }
         } else if (!strcmp(a, "--analysis")) {
-            o->analysis = -2;
+            int found = 0, num = atoi(v);
             for (int k = 0; k < GEN_NANALYSES; k++)
-                if (!strcmp(gen_analyses[k].name, v) || atoi(v) == k + 1) o->analysis = k;
-            if (o->analysis < 0) {
+                found |= !strcmp(gen_analyses[k].name, v) || gen_analyses[k].index + 1 == num;
+            if (!found) {
                 fprintf(stderr, "%s: --analysis %s: not one of this solver's analyses (see --help)\n", gen_program, v);
                 return -1;
             }
+            if (num > 0) o->only_index = num - 1;
+            else o->only_kind = v;
         } else if (!strcmp(a, "--set")) {
             if (o->nsets >= 64) {
                 fprintf(stderr, "%s: too many --set options (at most 64)\n", gen_program);
                 return -1;
             }
-            if (gen_parse_set(v, &o->sets[o->nsets++])) return -1;
+            if (gen_parse_set("--set", v, &o->sets[o->nsets++])) return -1;
         } else if (!strcmp(a, "--sweep")) {
             if (gen_parse_sweep(v, o)) return -1;
         } else {
@@ -985,7 +1051,7 @@ static int gen_write_system(const char *path, const gen_opts *o)
         if (f) fclose(f);
         return -1;
     }
-    gen_model(d, o->sets, o->nsets);
+    gen_model(d, o->sets, o->nsets, -1, 0.0);
     const gen_analysis *a = NULL;
     for (int i = 0; i < GEN_NANALYSES && !a; i++)
         if (gen_analyses[i].kind == GEN_TRANSIENT) a = &gen_analyses[i];
@@ -1020,34 +1086,47 @@ static int gen_write_system(const char *path, const gen_opts *o)
     return fclose(f) == 0 ? 0 : -1;
 }
 
-int main(int argc, char **argv)
+/* Would analysis a run under these options? */
+static int gen_selected(const gen_analysis *a, const gen_opts *o)
 {
-    gen_program = argc > 0 && argv[0] ? argv[0] : "solver";
-#ifdef WHIRL_MPI
-    MPI_Init(&argc, &argv);
-    MPI_Comm_rank(MPI_COMM_WORLD, &gen_rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &gen_ranks);
-#endif
+    if (o->only_index >= 0) return a->index == o->only_index;
+    if (o->only_kind) return strcmp(a->name, o->only_kind) == 0;
+    return o->sweep_param < 0 || a->kind != GEN_TRANSIENT; /* --sweep: the sweeps */
+}
+
+static int gen_main(int argc, char **argv)
+{
     gen_opts o;
     const char *system_file = NULL;
-    int rc = gen_parse(argc, argv, &o, &system_file) ? 2 : 0;
-    if (rc == 0 && system_file) rc = gen_write_system(system_file, &o) ? 1 : 0;
-    else if (rc == 0 && o.sweep_param >= 0) {
-        int found = 0;
-        for (int i = 0; i < GEN_NANALYSES; i++)
-            if (gen_analyses[i].kind != GEN_TRANSIENT && (o.analysis < 0 || o.analysis == i)) found = 1;
-        if (!found) {
-            fprintf(stderr, "%s: --sweep needs a sweep or bifurcation analysis in the model "
-                            "(it says what to measure, how long to settle and keep)\n", gen_program);
-            rc = 2;
-        }
+    int rc = gen_parse(argc, argv, &o, &system_file);
+    if (rc) return rc > 0 ? 0 : 2; /* --help, or a usage error */
+    struct gen_data *d = malloc(sizeof *d);
+    char err[256];
+    if (!d) return 1;
+    gen_model(d, o.sets, o.nsets, -1, 0.0);
+    rc = gen_validate(d, err, sizeof err);
+    free(d);
+    if (rc) {
+        fprintf(stderr, "%s: --set: %s (the model's checker would refuse it)\n", gen_program, err);
+        return 2;
     }
-    const char *base = o.out ? o.out : "results/" GEN_MODEL_STEM;
-    for (int i = 0; rc == 0 && !system_file && i < GEN_NANALYSES; i++) {
+    if (system_file) return gen_write_system(system_file, &o) ? 1 : 0;
+    int found = 0;
+    for (int i = 0; i < GEN_NANALYSES; i++)
+        if (gen_selected(&gen_analyses[i], &o) && (o.sweep_param < 0 || gen_analyses[i].kind != GEN_TRANSIENT))
+            found = 1;
+    if (!found && o.sweep_param >= 0) {
+        fprintf(stderr, "%s: --sweep needs a sweep or bifurcation analysis in the model "
+                        "(it says what to measure, how long to settle and keep)\n", gen_program);
+        return 2;
+    }
+    char stem[256], base[300];
+    if (run_model_stem(GEN_MODEL_PATH, stem, sizeof stem) != 0) snprintf(stem, sizeof stem, "model");
+    snprintf(base, sizeof base, "results/%s", stem);
+    for (int i = 0; rc == 0 && i < GEN_NANALYSES; i++) {
         const gen_analysis *a = &gen_analyses[i];
-        if (o.analysis >= 0 && o.analysis != i) continue;
-        if (o.sweep_param >= 0 && a->kind == GEN_TRANSIENT && o.analysis < 0) continue;
-        char *dir = path_join(base, a->dir);
+        if (!gen_selected(a, &o) || (o.sweep_param >= 0 && a->kind == GEN_TRANSIENT)) continue;
+        char *dir = path_join(o.out ? o.out : base, a->dir);
         if (!dir) rc = 1;
         else if (a->kind == GEN_TRANSIENT) {
             if (gen_rank == 0 && gen_transient(a, &o, dir)) rc = 1;
@@ -1055,6 +1134,19 @@ int main(int argc, char **argv)
             rc = 1;
         free(dir);
     }
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    gen_program = argc > 0 && argv[0] ? argv[0] : "solver";
+#ifdef WHIRL_MPI
+    int provided;
+    MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+    MPI_Comm_rank(MPI_COMM_WORLD, &gen_rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &gen_ranks);
+#endif
+    int rc = gen_main(argc, argv);
 #ifdef WHIRL_MPI
     MPI_Finalize();
 #endif

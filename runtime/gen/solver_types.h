@@ -27,6 +27,7 @@ typedef void (*gen_probe_fn)(const struct gen_data *d, int p, const double *q, c
 
 typedef struct gen_analysis {
     int kind;         /* GEN_TRANSIENT, GEN_SWEEP, GEN_BIFURCATION */
+    int index;        /* its position among the model's analyses (0-based) */
     const char *name; /* "transient", "sweep", "bifurcation" */
     const char *dir;  /* results subfolder, as `whirl run` names it */
     int line;         /* in the .rotor file */

@@ -84,3 +84,38 @@ list(SUBLIST b 0 4 b4)
 if(NOT "${a}" STREQUAL "${b4}")
   message(FATAL_ERROR "--sweep points differ from the declared sweep's:\n${a}\n${b4}")
 endif()
+
+# parameters that are not straight lines, alone or together, are fixed;
+# gravity, whose load entries carry round-off, is not
+set(I ${SRC}/tests/codegen/interact.rotor)
+expect(0 "set at run time \\(--set\\): gg \\[m/s\\^2\\], Q.speed.*kb: enters a function.*kmin: enters a function.*f: acts together with ks.*ks: acts together with f"
+  ${WHIRL} build ${I} -o ${WORK}/interact)
+expect(0 "" ${WORK}/interact --set gg=2gn --out ${WORK}/ig -q)
+expect(0 "" ${WHIRL} run ${I} --set gg=2gn --out ${WORK}/ii -q)
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/ig/transient/transient.csv
+  ${WORK}/ii/transient/transient.csv RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "gravity set at run time differs from the interpreter")
+endif()
+
+# values the model's checker refuses are refused at run time too; units are required
+expect(2 "bearing 'BA': 'kxx' must not be negative" ${WORK}/params --set kb=-5e5N/m)
+expect(2 "rub 'R': 'clearance' must be positive" ${WORK}/params --set c0=-0.1mm)
+expect(2 "'5e5' is a plain number, but kb is N/m" ${WORK}/params --set kb=5e5)
+# the last --set of a name wins, in both
+expect(0 "" ${WORK}/params --analysis 1 --set kb=6e5N/m --set kb=5e5N/m --out ${WORK}/lg -q)
+expect(0 "" ${WHIRL} run ${P} --analysis 1 --set kb=6e5N/m --set kb=5e5N/m --out ${WORK}/li -q)
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/lg/transient/transient.csv
+  ${WORK}/li/transient/transient.csv RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "repeated --set: the solver and the interpreter differ")
+endif()
+# --analysis N counts the model's analyses; --sweep labels its own unit
+expect(0 "  2  sweep  +line 30" ${WORK}/params --help)
+expect(0 "" ${WORK}/params --analysis sweep --sweep P.speed=2000rpm:3000rpm:1000rpm --out ${WORK}/su -q)
+file(STRINGS ${WORK}/su/sweep/sweep.csv su)
+list(GET su 0 head)
+list(GET su 1 row)
+if(NOT head MATCHES "^point,P.speed,P.speed \\[rpm\\],rms" OR NOT row MATCHES "^0,209.439[0-9]*,2000,")
+  message(FATAL_ERROR "--sweep table columns: ${head} / ${row}")
+endif()
