@@ -69,6 +69,7 @@ typedef struct emit_job {
     int *analyses; /* indices of the analyses emitted */
     int nanalyses;
     char *sets_text; /* the emit-time --set options, as written, for the record */
+    double *scales;  /* while classifying: each value's array magnitude */
 } emit_job;
 
 enum { EMIT_MAX_SWEEP_POINTS = 100000 }; /* as the checker's limit (check_sim.c) */

@@ -53,19 +53,25 @@ static int values_at(const emit_job *job, const char *path, double value, unit_d
     return values_with(job, &mine, 1, ev);
 }
 
-/* The largest magnitude among the values of x's array (the text of its
+/* For each value, the largest magnitude in its array (the text of its
    expression before the first '['), so round-off is judged against the
-   whole matrix or load, not one entry. */
-static double group_scale(const emit_values *v0, int i)
+   whole matrix or load, not one entry.  One pass; free the result. */
+static double *group_scales(const emit_values *v)
 {
-    const char *e = v0->v[i].expr, *br = strchr(e, '[');
-    size_t len = br ? (size_t)(br - e) : strlen(e);
-    double m = 0;
-    for (int k = i; k >= 0 && !strncmp(v0->v[k].expr, e, len) && v0->v[k].expr[len] == '['; k--)
-        m = fmax(m, fabs(v0->v[k].x));
-    for (int k = i + 1; k < v0->n && !strncmp(v0->v[k].expr, e, len) && v0->v[k].expr[len] == '['; k++)
-        m = fmax(m, fabs(v0->v[k].x));
-    return m;
+    double *g = calloc((size_t)v->n + 1, sizeof *g);
+    if (!g) return NULL;
+    for (int i = 0; i < v->n;) {
+        const char *e = v->v[i].expr, *br = strchr(e, '[');
+        size_t len = br ? (size_t)(br - e) : strlen(e);
+        int j = i;
+        double m = 0;
+        while (j < v->n && !strncmp(v->v[j].expr, e, len) && v->v[j].expr[len] == (br ? '[' : '\0'))
+            m = fmax(m, fabs(v->v[j++].x));
+        if (j == i) j = i + 1, m = fabs(v->v[i].x);
+        for (int k = i; k < j; k++) g[k] = m;
+        i = j;
+    }
+    return g;
 }
 
 static int same_frozen(const emit_values *a, const emit_values *b)
@@ -95,7 +101,7 @@ static const char *what_value(const char *expr)
 
 /* Maps of parameter p from the values at p0, p0 + δ, p0 + 2δ. */
 static int maps_from(emit_param *p, const emit_values *v0, const emit_values *v1,
-                     const emit_values *v2, double p0, double p1, double p2)
+                     const emit_values *v2, double p0, double p1, double p2, const double *gs)
 {
     int n = 0;
     for (int i = 0; i < v0->n; i++)
@@ -105,7 +111,7 @@ static int maps_from(emit_param *p, const emit_values *v0, const emit_values *v1
     for (int i = 0; i < v0->n; i++) {
         double x0 = v0->v[i].x, x1 = v1->v[i].x, x2 = v2->v[i].x;
         if (x0 == x1 && x0 == x2) continue;
-        double scale = fmax(fmax(fabs(x0), fmax(fabs(x1), fabs(x2))), group_scale(v0, i));
+        double scale = fmax(fmax(fabs(x0), fmax(fabs(x1), fabs(x2))), gs[i]);
         if (!(fabs(x2 - 2 * x1 + x0) <= 1e-9 * scale)) {
             const char *what = what_value(v0->v[i].expr);
             snprintf(p->refused, sizeof p->refused, "changes %s nonlinearly%s", what,
@@ -139,7 +145,7 @@ static int classify_one(emit_job *job, front_unit *unit, emit_param *p)
         snprintf(p->refused, sizeof p->refused,
                  "changes the model's structure or geometry (mesh, DOFs, elements, analyses)");
     else
-        rc = maps_from(p, &job->values, &v1, &v2, p0, p0 + d, p0 + 2 * d);
+        rc = maps_from(p, &job->values, &v1, &v2, p0, p0 + d, p0 + 2 * d, job->scales);
     emit_values_free(&v1);
     emit_values_free(&v2);
     return rc;
@@ -236,7 +242,7 @@ static int check_pairs(emit_job *job)
                     if (a->maps[k].index == m) pred += a->maps[k].slope * da;
                 for (int k = 0; k < b->nmaps; k++)
                     if (b->maps[k].index == m) pred += b->maps[k].slope * db;
-                double scale = fmax(fmax(fabs(x), fabs(v.v[m].x)), group_scale(&job->values, m));
+                double scale = fmax(fmax(fabs(x), fabs(v.v[m].x)), job->scales[m]);
                 if (fabs(v.v[m].x - pred) > 1e-9 * scale) {
                     snprintf(a->refused, sizeof a->refused,
                              "acts together with %s (a product or ratio)", b->name);
@@ -280,6 +286,8 @@ int emit_classify(emit_job *job, front_unit *unit, char *err, size_t errsize)
         const ir_analysis *a = &job->ir->analyses[job->analyses[k]];
         if (a->vary) rc = add_candidate(job, a->vary);
     }
+    job->scales = group_scales(&job->values);
+    if (!job->scales) rc = -1;
     names in_fn = {0};
     params_in_functions(f, &in_fn);
     for (int i = 0; rc == 0 && i < job->nparams; i++) {
@@ -295,6 +303,8 @@ int emit_classify(emit_job *job, front_unit *unit, char *err, size_t errsize)
     }
     free(in_fn.v);
     if (rc == 0) rc = check_pairs(job);
+    free(job->scales);
+    job->scales = NULL;
     if (rc) snprintf(err, errsize, "out of memory classifying the parameters");
     return rc;
 }
