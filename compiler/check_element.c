@@ -77,6 +77,154 @@ static bool element_place(chk *c, const ast_stmt *s, const char *kind, m_place *
     return check_place(c, *where, "at", at);
 }
 
+/* `contact F at P;`: the force at one penetration, K = F / Pⁿ. */
+static bool contact_point(chk *c, const ast_stmt *st, double n, double *K)
+{
+    double F, P = 0;
+    if (!st->value || !eval_as(c, st->value, "N", "contact force", &F) ||
+        !check_range(c, st->value->loc, "contact force", F, FLD_POSITIVE, "N"))
+        return false;
+    pairset ps;
+    pairs_begin(&ps, c, st);
+    bool ok = pair_number(&ps, "at", "m", FLD_REQUIRED | FLD_POSITIVE, &P);
+    pairs_end(&ps);
+    if (!ok) return false;
+    *K = F / pow(P, n);
+    return true;
+}
+
+/* Hertz contact of the rotor (radius R) inside the stator's bore (R + δ):
+   K = 4/3 E* sqrt(R*), 1/E* = (1 − ν₁²)/E₁ + (1 − ν₂²)/E₂,
+   R* = R (R + δ) / δ (internal contact; Johnson, Contact Mechanics, §4.2). */
+static int hertz_materials(chk *c, fieldset *fs, const m_rub *rb, double *K)
+{
+    const ast_stmt *me = field_stmt(fs, "moduli"), *po = field_stmt(fs, "poisson");
+    if (!me && !po) return 0;
+    double E[2], nu[2];
+    for (int k = 0; k < 2; k++) {
+        const ast_stmt *st = k ? po : me;
+        const char *name = k ? "poisson" : "moduli", *unit = k ? NULL : "Pa";
+        double *out = k ? nu : E;
+        if (!st || !st->value || st->value->kind != AST_LIST || st->value->nitems != 2) {
+            CHK_ERROR(c, (st ? st : fs->block)->head_loc,
+                      "a Hertz contact from materials needs 'moduli E_ROTOR, E_STATOR;' and "
+                      "'poisson NU_ROTOR, NU_STATOR;' (two values each; '%s' is missing or not a pair)",
+                      name);
+            return -1;
+        }
+        for (int i = 0; i < 2; i++)
+            if (!eval_as(c, st->value->items[i], unit, name, &out[i]) ||
+                !check_range(c, st->value->items[i]->loc, name, out[i],
+                             k ? FLD_NONNEG : FLD_POSITIVE, unit))
+                return -1;
+        if (k && (nu[0] >= 0.5 || nu[1] >= 0.5)) {
+            CHK_ERROR(c, st->value->loc, "Poisson's ratios must be below 0.5");
+            return -1;
+        }
+    }
+    if (!(rb->radius > 0)) {
+        CHK_ERROR(c, me->head_loc, "a Hertz contact from materials needs the rotor's 'radius'");
+        return -1;
+    }
+    double Es = 1 / ((1 - nu[0] * nu[0]) / E[0] + (1 - nu[1] * nu[1]) / E[1]);
+    double Rs = rb->radius * (rb->radius + rb->clearance) / rb->clearance;
+    *K = 4.0 / 3.0 * Es * sqrt(Rs);
+    return 1;
+}
+
+/* The contact law of a rub and its fields (docs/language.md, rub). */
+static bool rub_law(chk *c, fieldset *fs, m_rub *rb)
+{
+    static const char *const laws[] = {"linear", "hertz", "impact"};
+    static const char *const law_fields[] = {"stiffness", "damping",    "contact",
+                                             "exponent",  "dissipation", "moduli",
+                                             "poisson",   "max_damping", "damping_depth"};
+    int before = c->diag->nerrors;
+    rb->law = field_choice(c, fs, "law", laws, 3, 0, "linear, hertz or impact");
+    if (c->diag->nerrors > before) { /* an unknown law: its fields mean nothing yet */
+        for (size_t i = 0; i < sizeof law_fields / sizeof law_fields[0]; i++)
+            field_known(fs, law_fields[i]);
+        return false;
+    }
+    if (rb->law == 0) {
+        bool ok = field_number(fs, "stiffness", "N/m", FLD_REQUIRED | FLD_POSITIVE, &rb->stiffness);
+        field_number(fs, "damping", "N*s/m", FLD_NONNEG, &rb->damping);
+        return ok;
+    }
+    bool ok = true, have = false;
+    rb->exponent = 1.5;
+    field_number(fs, "exponent", NULL, 0, &rb->exponent);
+    if (!(rb->exponent >= 1 && rb->exponent <= 3)) {
+        CHK_ERROR(c, field_stmt(fs, "exponent")->value->loc,
+                  "'exponent' must be from 1 to 3 (3/2 for Hertz point contact), not %g", rb->exponent);
+        ok = false, rb->exponent = 1.5;
+    }
+    const ast_stmt *st = field_stmt(fs, "stiffness");
+    if (st) {
+        CHK_ERROR(c, st->head_loc,
+                  "with law %s the stiffness is in N/m^n: give it as 'contact F at P;' (the force "
+                  "at a penetration)%s",
+                  laws[rb->law], rb->law == 1 ? " or from 'moduli' and 'poisson'" : "");
+        ok = false, have = true; /* reported: no "needs its stiffness" as well */
+    }
+    const ast_stmt *cp = field_stmt(fs, "contact");
+    if (cp) {
+        bool got = contact_point(c, cp, rb->exponent, &rb->stiffness);
+        ok &= got, have |= got || true; /* a bad contact was reported */
+    }
+    if (rb->law == 1) {
+        double K;
+        int hm = hertz_materials(c, fs, rb, &K);
+        if (hm > 0) {
+            if (cp) {
+                CHK_ERROR(c, cp->head_loc, "give either 'contact' or 'moduli' and 'poisson', not both");
+                return false;
+            }
+            if (rb->exponent != 1.5) {
+                CHK_ERROR(c, field_stmt(fs, "moduli")->head_loc,
+                          "a Hertz stiffness from materials has the exponent 3/2, not %g", rb->exponent);
+                return false;
+            }
+            rb->stiffness = K, have = true;
+        } else if (hm < 0) {
+            return false;
+        }
+        field_number(fs, "dissipation", "s/m", FLD_NONNEG, &rb->dissipation);
+    } else {
+        ok &= field_number(fs, "max_damping", "N*s/m", FLD_REQUIRED | FLD_NONNEG, &rb->damping);
+        ok &= field_number(fs, "damping_depth", "m", FLD_REQUIRED | FLD_POSITIVE, &rb->depth);
+    }
+    if (ok && !have) {
+        CHK_ERROR(c, fs->block->head_loc, "rub with law %s needs its stiffness: 'contact F at P;'%s",
+                  laws[rb->law], rb->law == 1 ? " or 'moduli' and 'poisson'" : "");
+        return false;
+    }
+    return ok;
+}
+
+/* `sector FROM .. TO;` of a local stator segment (angles counter-clockwise from +x). */
+static bool rub_sector(chk *c, fieldset *fs, m_rub *rb)
+{
+    const ast_stmt *st = field_stmt(fs, "sector");
+    if (!st) return true;
+    if (!st->value || st->value->kind != AST_RANGE) {
+        CHK_ERROR(c, st->head_loc, "'sector' is a range of angles: 'sector 30 deg .. 120 deg;'");
+        return false;
+    }
+    double a, b;
+    if (!eval_as(c, st->value->a, "rad", "sector start", &a) ||
+        !eval_as(c, st->value->b, "rad", "sector end", &b))
+        return false;
+    if (!(b > a) || b - a >= 2 * M_PI) {
+        CHK_ERROR(c, st->value->loc,
+                  "a sector runs counter-clockwise from its start to a larger end angle, less than "
+                  "a full turn (the full ring: leave 'sector' out)");
+        return false;
+    }
+    rb->sector[0] = a, rb->sector[1] = b - a;
+    return true;
+}
+
 void check_rub(chk *c, const ast_stmt *s)
 {
     const char *name = s->value->path[0];
@@ -93,15 +241,15 @@ void check_rub(chk *c, const ast_stmt *s)
     fields_begin(&fs, c, s, what);
     fs.owner = name;
     ok &= field_number(&fs, "clearance", "m", FLD_REQUIRED | FLD_POSITIVE, &rb.clearance);
-    ok &= field_number(&fs, "stiffness", "N/m", FLD_REQUIRED | FLD_POSITIVE, &rb.stiffness);
     field_number(&fs, "friction", NULL, FLD_NONNEG, &rb.friction);
-    field_number(&fs, "damping", "N*s/m", FLD_NONNEG, &rb.damping);
     field_number(&fs, "friction_velocity", "m/s", FLD_POSITIVE, &rb.vfric);
     bool has_radius = field_number(&fs, "radius", "m", FLD_POSITIVE, &rb.radius);
+    if (ok && !has_radius) rb.radius = rotor_radius_at(c, &rb.at, where);
     ok &= pair_of_lengths(c, field_stmt(&fs, "offset"), "offset", rb.offset);
+    ok &= rub_law(c, &fs, &rb);
+    ok &= rub_sector(c, &fs, &rb);
     fields_end(&fs);
     if (!ok) return;
-    if (!has_radius) rb.radius = rotor_radius_at(c, &rb.at, where);
     if (!(rb.radius > 0) && rb.friction > 0) {
         CHK_ERROR(c, s->head_loc,
                   "rub '%s' needs the rotor's 'radius' at the contact (for the surface speed of "

@@ -123,22 +123,6 @@ static void default_probes(chk *c, m_analysis *a)
     }
 }
 
-/* A field naming one of n choices ("method newmark;"): its index, dflt
-   when absent or unknown (an unknown name is reported, with a suggestion). */
-static int field_choice(chk *c, fieldset *fs, const char *key, const char *const *names, int n,
-                        int dflt, const char *list)
-{
-    ast_loc loc;
-    const char *w = field_name(fs, key, 0, &loc);
-    if (!w) return dflt;
-    for (int i = 0; i < n; i++)
-        if (!strcmp(w, names[i])) return i;
-    const char *near = suggest(w, names, n);
-    CHK_ERROR(c, loc, "unknown %s '%s'%s%s%s (%s)", key, w, near ? "; did you mean '" : "",
-              near ? near : "", near ? "'?" : "", list);
-    return dflt;
-}
-
 static void check_method(chk *c, fieldset *fs, m_analysis *a)
 {
     static const char *const names[] = {"newmark", "rk4", "dp54"};

@@ -8,6 +8,7 @@
  */
 #include "emit.h"
 
+#include "../runtime/kernels/rub.h"
 #include "../runtime/nlel.h"
 #include "../runtime/steady.h"
 #include "../runtime/sweep.h"
@@ -367,6 +368,17 @@ static void write_validate(FILE *f, const emit_job *job)
             emit_string(f, ir->nl[e].name);
             fprintf(f, ", d->P[%d][%d]), -1;\n", e, rub_rules[r].param);
         }
+    for (int e = 0; e < ir->nnl; e++) {
+        if (ir->nl[e].kind != IR_EL_RUB || ir->nl[e].param[8] == RUB_LINEAR) continue;
+        fprintf(f, "    if (!(d->P[%d][9] >= 1 && d->P[%d][9] <= 3)) return snprintf(err, size, \"rub '%%s': 'exponent' must be from 1 to 3, not %%g\", ", e, e);
+        emit_string(f, ir->nl[e].name);
+        fprintf(f, ", d->P[%d][9]), -1;\n", e);
+        if (ir->nl[e].param[8] == RUB_IMPACT) {
+            fprintf(f, "    if (!(d->P[%d][11] > 0)) return snprintf(err, size, \"rub '%%s': 'damping_depth' must be positive, not %%g\", ", e);
+            emit_string(f, ir->nl[e].name);
+            fprintf(f, ", d->P[%d][11]), -1;\n", e);
+        }
+    }
     for (int b = 0; b < ir->nbearings; b++) {
         if (ir->bearings[b].rigid) continue;
         for (int j = 0; j < 4; j += 3) {

@@ -264,3 +264,17 @@ bool pair_number(pairset *ps, const char *key, const char *unit, unsigned flags,
     *out = v;
     return true;
 }
+
+int field_choice(chk *c, fieldset *fs, const char *key, const char *const *names, int n, int dflt,
+                 const char *list)
+{
+    ast_loc loc;
+    const char *w = field_name(fs, key, 0, &loc);
+    if (!w) return dflt;
+    for (int i = 0; i < n; i++)
+        if (!strcmp(w, names[i])) return i;
+    const char *near = suggest(w, names, n);
+    CHK_ERROR(c, loc, "unknown %s '%s'%s%s%s (%s)", key, w, near ? "; did you mean '" : "",
+              near ? near : "", near ? "'?" : "", list);
+    return dflt;
+}

@@ -202,7 +202,24 @@ static void write_loads(jw *w, const ir_model *m)
         jw_string(w, "name", e->name);
         jw_string(w, "kind", "rub");
         point(w, "at", m, e->at);
-        for (int k = 0; k < 8; k++) jw_number(w, rub_params[k], e->param[k]);
+        int law = (int)e->param[8];
+        for (int k = 0; k < 8; k++) {
+            const char *key = rub_params[k];
+            if (law && k == 1) key = "stiffness_N_m^n";
+            if (law == 2 && k == 3) key = "max_damping_N_s_m";
+            jw_number(w, key, e->param[k]);
+        }
+        if (law) {
+            static const char *const laws[] = {"linear", "hertz", "impact"};
+            jw_string(w, "law", laws[law]);
+            jw_number(w, "exponent", e->param[9]);
+            if (law == 1) jw_number(w, "dissipation_s_m", e->param[10]);
+            if (law == 2) jw_number(w, "damping_depth_m", e->param[11]);
+        }
+        if (e->param[13] > 0) {
+            jw_number(w, "sector_start_rad", e->param[12]);
+            jw_number(w, "sector_span_rad", e->param[13]);
+        }
         src(w, e->src);
         jw_end(w);
     }

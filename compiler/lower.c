@@ -255,8 +255,9 @@ static void lower_elements(const model *m, ir_model *ir)
         el->name = ir_strdup(r->name);
         el->src = src_of(r->loc);
         el->at = point_of(ir, r->at);
-        double p[8] = {r->clearance, r->stiffness, r->friction,  r->damping,
-                       r->radius,    r->offset[0], r->offset[1], r->vfric};
+        double p[14] = {r->clearance, r->stiffness,  r->friction,     r->damping,  r->radius,
+                        r->offset[0], r->offset[1],  r->vfric,        r->law,      r->exponent,
+                        r->dissipation, r->depth,    r->sector[0],    r->sector[1]};
         memcpy(el->param, p, sizeof p);
     }
     for (int f = 0; f < m->nforces; f++) {

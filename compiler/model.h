@@ -84,6 +84,10 @@ typedef struct m_rub {
     ast_loc loc;
     m_place at;
     double clearance, stiffness, friction, damping, radius, offset[2], vfric;
+    int law;                     /* RUB_LINEAR, RUB_HERTZ, RUB_IMPACT (runtime/kernels/rub.h) */
+    double exponent, dissipation; /* hertz: n, Hunt–Crossley α (s/m); impact: e */
+    double depth;                 /* impact: penetration of full damping (m) */
+    double sector[2];             /* local rub: start angle, span (rad); span 0: the ring */
 } m_rub;
 
 typedef struct m_force {

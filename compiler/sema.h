@@ -147,6 +147,11 @@ bool field_number(fieldset *fs, const char *name, const char *unit, unsigned fla
 bool field_int(fieldset *fs, const char *name, int lo, int hi, unsigned flags, int *out);
 /* A bare name value (`material steel;`); returns it and its location. */
 const char *field_name(fieldset *fs, const char *name, unsigned flags, ast_loc *loc);
+/* A field naming one of n choices ("method newmark;"): its index, dflt
+   when absent or unknown (an unknown name is reported, with a suggestion;
+   list says the choices). */
+int field_choice(chk *c, fieldset *fs, const char *key, const char *const *names, int n, int dflt,
+                 const char *list);
 /* The statement must be `name value;` with no pairs and no body. */
 bool stmt_plain(chk *c, const ast_stmt *s);
 

@@ -1,26 +1,34 @@
 /*
- * rub.h — radial rub-impact between a rotor station and a rigid stator.
+ * rub.h — radial rub-impact between a rotor station and a stator ring.
  *
- * Piecewise-linear normal force with Coulomb friction, the model of the
- * misalignment paper, sec. 2.2 (../shared/papers/misalignment-rub-impact-
- * power-turbine-rotor.txt; Ma et al. 2014 review), with optional contact
- * damping and a stator centre offset.  With d = (x − cx, y − cy), r = |d|,
- * n = d / r, t = (−n_y, n_x) (counter-clockwise), penetration p = r − δ:
+ * With d = (x − cx, y − cy), r = |d|, n = d / r, t = (−n_y, n_x)
+ * (counter-clockwise), penetration p = r − δ and ṗ = n·v:
  *
- *   no contact (r ≤ δ):   f = 0
- *   contact:              F_n = k p + c ṗ  (≥ 0: contact does not pull), ṗ = n·v
- *                         v_rel = Ω R + t·v   (surface speed of the rotor at the
- *                                              contact point, plus the whirl)
- *                         f = −F_n n − μ F_n s t,   s = tanh(v_rel / v_ε)
+ *   no contact (r ≤ δ, or n outside a local stator's sector):   f = 0
+ *   contact:    F_n = F(p, ṗ) ≥ 0 (contact does not pull), by the law:
+ *     linear    F = k p + c ṗ                     misalignment paper §2.2
+ *     hertz     F = K pⁿ (1 + 3/2 α ṗ)            Hertz with Hunt–Crossley dissipation
+ *                                                 (maneuvering-flight paper §2.3, α in s/m)
+ *     impact    F = K pᵉ + c(p) ṗ,  c(p) = c_max·S(p/d), S(u) = u²(3 − 2u)
+ *               for u < 1, else 1                 (the IMPACT function of the dual-rotor
+ *                                                 multibody paper, Table 3)
+ *     v_rel = Ω R + t·v   (surface speed of the rotor at the contact, plus the whirl)
+ *     f = −F_n n − μ F_n s t,   s = tanh(v_rel / v_ε)
  *
  * s is Coulomb's sign(v_rel), regularised over v_ε so that Newton's method
  * sees a continuous tangent; with Ω R ≫ v_ε it is ±1.  For Ω > 0 and no
  * whirl this is the paper's F_x = −F_n (x − μ y)/r, F_y = −F_n (μ x + y)/r.
  * The friction torque on the rotor is −μ F_n s R (it opposes rotation).
+ * A local (fixed-point) rub: the stator is a segment spanning the angles
+ * θ_a … θ_a + span (counter-clockwise from +x); contact needs n there.
  *
  * Parameters, SI, in this order (IR: ir_element.param):
- *   0 δ clearance, 1 k stiffness, 2 μ friction, 3 c contact damping,
- *   4 R rotor radius, 5 cx, 6 cy stator centre, 7 v_ε friction velocity.
+ *   0 δ clearance, 1 k or K stiffness (N/m, or N/mⁿ), 2 μ friction,
+ *   3 c contact damping (linear), or c_max (impact), 4 R rotor radius,
+ *   5 cx, 6 cy stator centre, 7 v_ε friction velocity, 8 law (RUB_LINEAR,
+ *   RUB_HERTZ, RUB_IMPACT), 9 exponent n or e (≥ 1), 10 α (hertz, s/m),
+ *   11 d damping depth (impact, m), 12 θ_a sector start, 13 sector span
+ *   (0: the full ring).
  * Outputs: f (force on the rotor), df/dq and df/dv (2×2, row-major), and
  * out = {F_n, F_t (= μ F_n s), p, torque, f_x, f_y}.  Returns 1 in contact, else 0.
  */
@@ -29,12 +37,46 @@
 
 #include <math.h>
 
-enum { RUB_NPARAM = 8, RUB_NOUT = 6 };
+enum { RUB_NPARAM = 14, RUB_NOUT = 6 };
+enum { RUB_LINEAR, RUB_HERTZ, RUB_IMPACT };
+
+/* The normal force of the contact law at penetration p > 0 and rate pd,
+   with ∂F/∂p and ∂F/∂ṗ (before the no-pull limit). */
+static inline double rub_normal(const double *prm, double p, double pd, double *Fp, double *Fv)
+{
+    const double k = prm[1], c = prm[3];
+    if (prm[8] == RUB_HERTZ) {
+        double n = prm[9], a = 1.5 * prm[10], pn = pow(p, n);
+        *Fp = k * n * pow(p, n - 1) * (1 + a * pd);
+        *Fv = k * pn * a;
+        return k * pn * (1 + a * pd);
+    }
+    if (prm[8] == RUB_IMPACT) {
+        double e = prm[9], d = prm[11], u = d > 0 ? p / d : 1, S = 1, dS = 0;
+        if (u < 1) S = u * u * (3 - 2 * u), dS = 6 * u * (1 - u) / d;
+        *Fp = k * e * pow(p, e - 1) + c * dS * pd;
+        *Fv = c * S;
+        return k * pow(p, e) + c * S * pd;
+    }
+    *Fp = k;
+    *Fv = c;
+    return k * p + c * pd;
+}
+
+/* Is direction n within a local stator's sector (always, for a ring)? */
+static inline int rub_in_sector(const double *prm, const double n[2])
+{
+    double span = prm[13];
+    if (!(span > 0)) return 1;
+    double a = atan2(n[1], n[0]) - prm[12], two_pi = 6.283185307179586;
+    a -= two_pi * floor(a / two_pi);
+    return a <= span;
+}
 
 static inline int rub_force(const double *p, const double q[2], const double v[2], double omega,
                             double f[2], double dfdq[4], double dfdv[4], double out[RUB_NOUT])
 {
-    const double delta = p[0], k = p[1], mu = p[2], c = p[3], R = p[4], veps = p[7];
+    const double delta = p[0], mu = p[2], R = p[4], veps = p[7];
     double dx = q[0] - p[5], dy = q[1] - p[6];
     double r = sqrt(dx * dx + dy * dy);
     for (int i = 0; i < 4; i++) dfdq[i] = dfdv[i] = 0.0;
@@ -42,14 +84,15 @@ static inline int rub_force(const double *p, const double q[2], const double v[2
     for (int i = 0; i < RUB_NOUT; i++) out[i] = 0.0;
     if (!(r > delta)) return 0;
     double n[2] = {dx / r, dy / r}, t[2] = {-n[1], n[0]};
-    double pen = r - delta, pdot = n[0] * v[0] + n[1] * v[1];
-    double Fn = k * pen + c * pdot;
+    if (!rub_in_sector(p, n)) return 0;
+    double pen = r - delta, pdot = n[0] * v[0] + n[1] * v[1], Fp, Fv;
+    double Fn = rub_normal(p, pen, pdot, &Fp, &Fv);
     /* ∂n_i/∂q_j = (δ_ij − n_i n_j)/r ; t = (−n_y, n_x) */
     double dn[2][2] = {{(1 - n[0] * n[0]) / r, -n[0] * n[1] / r},
                        {-n[1] * n[0] / r, (1 - n[1] * n[1]) / r}};
     double dt[2][2] = {{-dn[1][0], -dn[1][1]}, {dn[0][0], dn[0][1]}};
-    double dFn_q[2], dFn_v[2] = {c * n[0], c * n[1]};
-    for (int j = 0; j < 2; j++) dFn_q[j] = k * n[j] + c * (v[0] * dn[0][j] + v[1] * dn[1][j]);
+    double dFn_q[2], dFn_v[2] = {Fv * n[0], Fv * n[1]};
+    for (int j = 0; j < 2; j++) dFn_q[j] = Fp * n[j] + Fv * (v[0] * dn[0][j] + v[1] * dn[1][j]);
     if (Fn < 0) { /* separating faster than the spring pushes: no pull */
         Fn = 0;
         dFn_q[0] = dFn_q[1] = dFn_v[0] = dFn_v[1] = 0;

@@ -25,7 +25,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const double P[8] = {1e-4, 1e7, 0.1, 0, 0.05, 0, 0, 1e-3};
+static const double P[RUB_NPARAM] = {1e-4, 1e7, 0.1, 0, 0.05, 0, 0, 1e-3};
 
 static void hand_values(void)
 {
@@ -49,7 +49,7 @@ static void hand_values(void)
     CHECK(rub_force(P, at, v, 100.0, f, J, Jv, out) == 1);
     CHECK_CLOSE(-f[0], 1e7 * 1e-10, 1e-6);
     /* stator offset: the contact is measured from the stator's centre */
-    double Po[8] = {1e-4, 1e7, 0, 0, 0.05, 5e-5, 0, 1e-3}, qo[2] = {1.2e-4, 0};
+    double Po[RUB_NPARAM] = {1e-4, 1e7, 0, 0, 0.05, 5e-5, 0, 1e-3}, qo[2] = {1.2e-4, 0};
     CHECK(rub_force(Po, qo, v, 0, f, J, Jv, out) == 0); /* 0.07 mm from the stator centre */
     qo[0] = -6e-5;
     CHECK(rub_force(Po, qo, v, 0, f, J, Jv, out) == 1); /* 0.11 mm away, to the left */
@@ -59,7 +59,7 @@ static void hand_values(void)
 static void jacobians(void)
 {
     /* with damping and a whirl velocity, near the friction's regularisation */
-    double Pd[8] = {1e-4, 1e7, 0.2, 300, 0.05, 1e-5, -2e-5, 1e-3};
+    double Pd[RUB_NPARAM] = {1e-4, 1e7, 0.2, 300, 0.05, 1e-5, -2e-5, 1e-3};
     double states[3][4] = {
         {2.5e-4, 1e-4, 0.02, -0.03}, {-1e-4, -1.6e-4, -0.1, 0.05}, {1.3e-4, 0, 0, 5e-4}};
     double omegas[3] = {300, -50, 0.0};
