@@ -289,6 +289,56 @@ static bool direction(chk *c, const ast_expr *e, double dir[2])
     return false;
 }
 
+static void add_force(chk *c, const char *name, const m_force *f)
+{
+    model *m = c->m;
+    m->forces = realloc(m->forces, (size_t)(m->nforces + 1) * sizeof *m->forces);
+    if (!m->forces) abort();
+    sym_find(c, name)->index = m->nforces;
+    m->forces[m->nforces++] = *f;
+}
+
+/* Three values of a list field (`harmonics 1, 0.5, 0.333;`), or its default. */
+static bool three_values(chk *c, fieldset *fs, const char *key, const char *unit, double out[3])
+{
+    const ast_stmt *st = field_stmt(fs, key);
+    if (!st) return true;
+    const ast_expr *v = st->value;
+    if (!v || v->kind != AST_LIST || v->nitems != 3 || st->has_body) {
+        CHK_ERROR(c, st->head_loc, "'%s' takes three values, one for each harmonic: '%s %s;'", key,
+                  key, unit ? "0 deg, 30 deg, 60 deg" : "1, 0.5, 0.333");
+        return false;
+    }
+    for (int i = 0; i < 3; i++)
+        if (!eval_as(c, v->items[i], unit, key, &out[i])) return false;
+    return true;
+}
+
+/* `force NAME at PLACE { blades Z; amplitude F0; ... }`: the aerodynamic
+   excitation of a bladed stage, F₀ (1 + Σ a_k cos(k Z θ + φ_k)) along the
+   rotor's angle θ (+ phase); synchronous-impact paper, eqs. (10)–(11). */
+static bool blade_force(chk *c, fieldset *fs, m_force *f)
+{
+    bool ok = field_int(fs, "blades", 1, 10000, FLD_REQUIRED, &f->blades);
+    f->harm[0] = 1, f->harm[1] = 0.5, f->harm[2] = 1.0 / 3;
+    ok &= three_values(c, fs, "harmonics", NULL, f->harm);
+    ok &= three_values(c, fs, "phases", "rad", f->harm_phase);
+    const ast_stmt *ph = field_stmt(fs, "phase");
+    if (ph && stmt_plain(c, ph)) ok &= eval_as(c, ph->value, "rad", "phase", &f->phase);
+    static const char *const not_here[] = {"frequency", "direction", "rotating"};
+    for (int i = 0; i < 3; i++) {
+        const ast_stmt *st = field_stmt(fs, not_here[i]);
+        if (st) {
+            CHK_ERROR(c, st->head_loc,
+                      "a blade force turns with its rotor at the blade-passing frequency: it has "
+                      "no '%s'",
+                      not_here[i]);
+            ok = false;
+        }
+    }
+    return ok;
+}
+
 void check_force(chk *c, const ast_stmt *s)
 {
     const char *name = s->value->path[0];
@@ -305,6 +355,13 @@ void check_force(chk *c, const ast_stmt *s)
     fields_begin(&fs, c, s, what);
     fs.owner = name;
     ok &= field_number(&fs, "amplitude", "N", FLD_REQUIRED | FLD_NONNEG, &f.amplitude);
+    if (field_stmt(&fs, "blades")) {
+        ok &= blade_force(c, &fs, &f);
+        fields_end(&fs);
+        if (!ok) return;
+        add_force(c, name, &f);
+        return;
+    }
     ok &= field_number(&fs, "frequency", "rad/s", FLD_REQUIRED | FLD_NONNEG, &f.omega);
     const ast_stmt *ph = field_stmt(&fs, "phase");
     if (ph && stmt_plain(c, ph)) ok &= eval_as(c, ph->value, "rad", "phase", &f.phase);
@@ -324,11 +381,7 @@ void check_force(chk *c, const ast_stmt *s)
     }
     fields_end(&fs);
     if (!ok) return;
-    model *m = c->m;
-    m->forces = realloc(m->forces, (size_t)(m->nforces + 1) * sizeof *m->forces);
-    if (!m->forces) abort();
-    sym_find(c, name)->index = m->nforces;
-    m->forces[m->nforces++] = f;
+    add_force(c, name, &f);
 }
 
 void check_gravity(chk *c, const ast_stmt *s)

@@ -144,6 +144,8 @@ typedef struct ir_force {
     double amplitude, omega, phase; /* N, rad/s, rad */
     double dir[2];
     int rotating;
+    int blades;                   /* > 0: aerodynamic blade excitation (docs/physics.md §9b) */
+    double harm[3], harm_phase[3]; /* its harmonics' amplitudes (of F₀) and phases */
 } ir_force;
 
 /* Something recorded during a time integration. */

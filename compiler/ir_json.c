@@ -231,6 +231,15 @@ static void write_loads(jw *w, const ir_model *m)
         jw_string(w, "name", f->name);
         point(w, "at", m, f->at);
         jw_number(w, "amplitude_N", f->amplitude);
+        if (f->blades > 0) {
+            jw_int(w, "blades", f->blades);
+            jw_number(w, "phase_rad", f->phase);
+            write_coeffs(w, "harmonics", f->harm, 3);
+            write_coeffs(w, "harmonic_phases_rad", f->harm_phase, 3);
+            src(w, f->src);
+            jw_end(w);
+            continue;
+        }
         jw_number(w, "frequency_rad_s", f->omega);
         jw_number(w, "phase_rad", f->phase);
         if (f->rotating)

@@ -273,6 +273,8 @@ static void lower_elements(const model *m, ir_model *ir)
         fo->dir[0] = mf->dir[0];
         fo->dir[1] = mf->dir[1];
         fo->rotating = mf->rotating;
+        fo->blades = mf->blades;
+        for (int h = 0; h < 3; h++) fo->harm[h] = mf->harm[h], fo->harm_phase[h] = mf->harm_phase[h];
     }
     memcpy(ir->gravity, m->gravity, sizeof ir->gravity);
 }

@@ -96,6 +96,8 @@ typedef struct m_force {
     m_place at;
     double amplitude, omega, phase, dir[2];
     int rotating;
+    int blades; /* aerodynamic blade excitation */
+    double harm[3], harm_phase[3];
 } m_force;
 
 typedef struct m_probe {

@@ -83,6 +83,9 @@ static int loads(const ir_model *ir, ts_system *s)
         t->dir[0] = f->dir[0];
         t->dir[1] = f->dir[1];
         t->rotating = f->rotating;
+        t->blades = f->blades;
+        t->rotor = f->at.rotor;
+        for (int k = 0; k < 3; k++) t->harm[k] = f->harm[k], t->hphase[k] = f->harm_phase[k];
     }
     return 0;
 }

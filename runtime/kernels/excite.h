@@ -1,7 +1,7 @@
 /*
  * excite.h — the external forces of a time integration (docs/physics.md §9):
- * a constant load (gravity), unbalances with the angular-acceleration term
- * and harmonic forces, fixed or rotating.  Plain data, so the interpreter
+ * a constant load (gravity), unbalances with the angular-acceleration term,
+ * harmonic forces, fixed or rotating, and aerodynamic blade excitation.  Plain data, so the interpreter
  * (runtime/tsys.c) and generated solvers evaluate them with one definition.
  */
 #ifndef WHIRL_KERNEL_EXCITE_H
@@ -22,6 +22,10 @@ typedef struct ts_force {
     double T[8]; /* station (x, y) = T · q over dof */
     double amplitude, omega, phase, dir[2];
     int rotating;
+    /* aerodynamic blade excitation (blades > 0): F₀ (1 + Σ_k a_k cos(k Z θ + φ_k))
+       along the rotor's angle θ + phase (synchronous-impact paper, eqs. (10)–(11)) */
+    int blades, rotor;
+    double harm[3], hphase[3];
 } ts_force;
 
 /* f = load + unbalance + harmonic at time t, given the rotors' speeds w,
@@ -46,7 +50,13 @@ static inline void excite_forces(int n, const double *load, const ts_unbalance *
     for (int i = 0; i < nforces; i++) {
         const ts_force *h = &forces[i];
         double ph = h->omega * t + h->phase, fx, fy;
-        if (h->rotating) {
+        if (h->blades > 0) {
+            double th = theta[h->rotor], z = h->blades * th, fb = 1;
+            for (int k = 0; k < 3; k++) fb += h->harm[k] * cos((k + 1) * z + h->hphase[k]);
+            fb *= h->amplitude;
+            fx = fb * cos(th + h->phase);
+            fy = fb * sin(th + h->phase);
+        } else if (h->rotating) {
             fx = h->amplitude * cos(ph);
             fy = h->amplitude * sin(ph);
         } else {
