@@ -10,8 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const top_words[] = {"param", "material", "rotor",   "rigid",    "bearing",
-                                        "rub",   "force",    "gravity", "analysis", "dofs"};
+static const char *const top_words[] = {"param", "material", "rotor",    "rigid", "bearing", "rub",
+                                        "sfd",   "force",    "gravity",  "analysis", "dofs"};
 enum { NTOP = sizeof top_words / sizeof top_words[0] };
 
 const char *sym_kind_name(sym_kind k)
@@ -21,7 +21,7 @@ const char *sym_kind_name(sym_kind k)
     case SYM_MATERIAL: return "material";
     case SYM_ROTOR: return "rotor";
     case SYM_BEARING: return "bearing";
-    case SYM_ELEMENT: return "rub";
+    case SYM_ELEMENT: return "element";
     case SYM_FORCE: return "force";
     }
     return "name";
@@ -108,7 +108,7 @@ static void collect_symbols(chk *c)
             kind = SYM_ROTOR;
         else if (strcmp(h, "bearing") == 0)
             kind = SYM_BEARING;
-        else if (strcmp(h, "rub") == 0)
+        else if (strcmp(h, "rub") == 0 || strcmp(h, "sfd") == 0)
             kind = SYM_ELEMENT;
         else if (strcmp(h, "force") == 0)
             kind = SYM_FORCE;
@@ -289,6 +289,8 @@ static void check_pass(chk *c, const char *head, int pass)
             check_bearing(c, s);
         else if (!strcmp(head, "rub"))
             check_rub(c, s);
+        else if (!strcmp(head, "sfd"))
+            check_sfd(c, s);
         else if (!strcmp(head, "force"))
             check_force(c, s);
     }
@@ -311,6 +313,7 @@ static void check_statements(chk *c)
     check_rotor_speeds(c);
     check_pass(c, "bearing", 2);
     check_pass(c, "rub", 2);
+    check_pass(c, "sfd", 2);
     check_pass(c, "force", 2);
     check_pass(c, "gravity", 3);
     check_pass(c, "analysis", 3);

@@ -264,6 +264,44 @@ void check_rub(chk *c, const ast_stmt *s)
     m->rubs[m->nrubs++] = rb;
 }
 
+/* `sfd NAME at PLACE { … }`: a squeeze-film damper between the rotor and
+   ground (runtime/kernels/sfd.h), kept in the model's list of nonlinear
+   elements beside the rubs. */
+void check_sfd(chk *c, const ast_stmt *s)
+{
+    const char *name = s->value->path[0];
+    m_rub e;
+    memset(&e, 0, sizeof e);
+    e.name = name;
+    e.loc = s->value->loc;
+    e.sfd = 1;
+    const ast_expr *where;
+    bool ok = element_place(c, s, "sfd", &e.at, &where);
+    char what[128];
+    snprintf(what, sizeof what, "sfd '%s'", name);
+    fieldset fs;
+    fields_begin(&fs, c, s, what);
+    fs.owner = name;
+    double *p = e.sfd_param;
+    ok &= field_number(&fs, "clearance", "m", FLD_REQUIRED | FLD_POSITIVE, &p[0]);
+    ok &= field_number(&fs, "radius", "m", FLD_REQUIRED | FLD_POSITIVE, &p[1]);
+    ok &= field_number(&fs, "length", "m", FLD_REQUIRED | FLD_POSITIVE, &p[2]);
+    ok &= field_number(&fs, "viscosity", "Pa*s", FLD_REQUIRED | FLD_POSITIVE, &p[3]);
+    field_number(&fs, "centring_stiffness", "N/m", FLD_NONNEG, &p[4]);
+    field_number(&fs, "damping", "N*s/m", FLD_NONNEG, &p[5]);
+    ok &= pair_of_lengths(c, field_stmt(&fs, "offset"), "offset", &p[6]);
+    static const char *const films[] = {"pi", "full"};
+    p[8] = field_choice(c, &fs, "film", films, 2, 0, "pi (cavitated) or full");
+    fields_end(&fs);
+    e.clearance = p[0];
+    if (!ok) return;
+    model *m = c->m;
+    m->rubs = realloc(m->rubs, (size_t)(m->nrubs + 1) * sizeof *m->rubs);
+    if (!m->rubs) abort();
+    sym_find(c, name)->index = m->nrubs;
+    m->rubs[m->nrubs++] = e;
+}
+
 /* A direction in the x–y plane: a word (x, y, -x, -y) or two numbers. */
 static bool direction(chk *c, const ast_expr *e, double dir[2])
 {

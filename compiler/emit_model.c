@@ -280,7 +280,9 @@ static void write_tables(FILE *f, const emit_job *job)
     }
     fprintf(f, "};\nstatic const char *const gen_el_name[GEN_NEL + 1] = {");
     for (int e = 0; e < ir->nnl; e++) emit_string(f, ir->nl[e].name), fprintf(f, ", ");
-    fprintf(f, "NULL};\nstatic const int gen_el_line[GEN_NEL + 1] = {");
+    fprintf(f, "NULL};\nstatic const int gen_el_kind[GEN_NEL + 1] = {");
+    for (int e = 0; e < ir->nnl; e++) fprintf(f, "%d, ", (int)ir->nl[e].kind);
+    fprintf(f, "0};\nstatic const int gen_el_line[GEN_NEL + 1] = {");
     for (int e = 0; e < ir->nnl; e++) fprintf(f, "%d, ", ir->nl[e].src.line);
     fprintf(f, "0};\n\n");
 }
@@ -290,6 +292,7 @@ static const char *kernel_of(ir_element_kind k, int *nout)
 {
     switch (k) {
     case IR_EL_RUB: *nout = 6; return "rub_force";
+    case IR_EL_SFD: *nout = 5; return "sfd_force";
     }
     return NULL;
 }
@@ -385,6 +388,16 @@ static void write_validate(FILE *f, const emit_job *job)
             fprintf(f, ", d->P[%d][11]), -1;\n", e);
         }
     }
+    static const char *const sfd_fields[] = {"clearance", "radius",             "length",
+                                             "viscosity", "centring_stiffness", "damping"};
+    for (int e = 0; e < ir->nnl; e++)
+        for (int k = 0; ir->nl[e].kind == IR_EL_SFD && k < 6; k++) {
+            int pos = k < 4;
+            fprintf(f, "    if (!(d->P[%d][%d] %s 0)) return snprintf(err, size, \"sfd '%%s': '%s' must be %s, not %%g\", ",
+                    e, k, pos ? ">" : ">=", sfd_fields[k], pos ? "positive" : "at least 0");
+            emit_string(f, ir->nl[e].name);
+            fprintf(f, ", d->P[%d][%d]), -1;\n", e, k);
+        }
     for (int b = 0; b < ir->nbearings; b++) {
         if (ir->bearings[b].rigid) continue;
         for (int j = 0; j < 4; j += 3) {

@@ -200,8 +200,18 @@ static void write_loads(jw *w, const ir_model *m)
         const ir_element *e = &m->nl[i];
         jw_object(w, NULL);
         jw_string(w, "name", e->name);
-        jw_string(w, "kind", "rub");
+        jw_string(w, "kind", e->kind == IR_EL_SFD ? "sfd" : "rub");
         point(w, "at", m, e->at);
+        if (e->kind == IR_EL_SFD) {
+            static const char *const sfd_params[] = {
+                "clearance_m", "radius_m",   "length_m",   "viscosity_Pa_s",
+                "centring_stiffness_N_m", "damping_N_s_m", "housing_x_m", "housing_y_m"};
+            for (int k = 0; k < 8; k++) jw_number(w, sfd_params[k], e->param[k]);
+            jw_string(w, "film", e->param[8] ? "full" : "pi");
+            src(w, e->src);
+            jw_end(w);
+            continue;
+        }
         int law = (int)e->param[8];
         for (int k = 0; k < 8; k++) {
             const char *key = rub_params[k];

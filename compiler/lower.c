@@ -251,10 +251,14 @@ static void lower_elements(const model *m, ir_model *ir)
         const m_rub *r = &m->rubs[e];
         int k = ir_add_nl(ir); /* may move ir->nl */
         ir_element *el = &ir->nl[k];
-        el->kind = IR_EL_RUB;
+        el->kind = r->sfd ? IR_EL_SFD : IR_EL_RUB;
         el->name = ir_strdup(r->name);
         el->src = src_of(r->loc);
         el->at = point_of(ir, r->at);
+        if (r->sfd) {
+            memcpy(el->param, r->sfd_param, sizeof r->sfd_param);
+            continue;
+        }
         double p[14] = {r->clearance, r->stiffness,  r->friction,     r->damping,  r->radius,
                         r->offset[0], r->offset[1],  r->vfric,        r->law,      r->exponent,
                         r->dissipation, r->depth,    r->sector[0],    r->sector[1]};

@@ -88,6 +88,8 @@ typedef struct m_rub {
     double exponent, dissipation; /* hertz: n, Hunt–Crossley α (s/m); impact: e */
     double depth;                 /* impact: penetration of full damping (m) */
     double sector[2];             /* local rub: start angle, span (rad); span 0: the ring */
+    int sfd;                      /* a squeeze-film damper (runtime/kernels/sfd.h), not a rub */
+    double sfd_param[9];          /* its parameters, in the kernel's order */
 } m_rub;
 
 typedef struct m_force {

@@ -5,6 +5,7 @@
 
 #include "kernels/nl_port.h"
 #include "kernels/rub.h"
+#include "kernels/sfd.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -17,10 +18,18 @@ static int rub_kernel(const double *param, const double *q, const double *v, dou
     return rub_force(param, q, v, omega, f, dfdq, dfdv, out);
 }
 
+static int sfd_kernel(const double *param, const double *q, const double *v, double omega,
+                      double *f, double *dfdq, double *dfdv, double *out)
+{
+    return sfd_force(param, q, v, omega, f, dfdq, dfdv, out);
+}
+
 static const char *const rub_outputs[] = {"fn", "ft", "penetration", "torque", "fx", "fy"};
+static const char *const sfd_outputs[] = {"fx", "fy", "fr", "ft", "eccentricity"};
 
 static const nl_kind kinds[] = {
     {IR_EL_RUB, "rub", 1, RUB_NOUT, rub_outputs, rub_kernel, 1},
+    {IR_EL_SFD, "sfd", 1, SFD_NOUT, sfd_outputs, sfd_kernel, 4},
 };
 
 const nl_kind *nl_kind_of(ir_element_kind k)

@@ -1,0 +1,97 @@
+/*
+ * sfd.h — squeeze-film damper: the short-bearing (Ocvirk) oil film between
+ * a non-rotating journal and its housing, cavitated (π film) or full
+ * (2π), in parallel with the support's centring spring (docs/physics.md §9c;
+ * the maneuvering-flight paper, sec. 2.2, its refs. 42–43; San Andrés,
+ * *Squeeze film dampers*, the short-length model).
+ *
+ * With d = q − (cx, cy) the journal's offset in the housing, n(θ) = (cos θ,
+ * sin θ), film h(θ) = c − d·n and squeeze rate ḣ = −v·n, the axially
+ * integrated short-bearing pressure is P(θ) = μ L³ (v·n) / h³ (zero where
+ * it would be negative, in the π film), and the film force on the journal
+ *
+ *     f = −R ∫ P n dθ = −μ R L³ M v,    M = ∫ n nᵀ / h³ dθ
+ *
+ * over the half circle v·n ≥ 0 (π film) or the whole circle (full film).
+ * Its Jacobians: ∂f/∂v = −μ R L³ M (the limits move where the integrand is
+ * zero), ∂f/∂q_j = −μ R L³ ∫ (v·n) n 3 n_j / h⁴ dθ.  The integrals are 32-point
+ * Gauss–Legendre on each side of the thinnest film.  The centring spring
+ * and support damping add −k_s d − c_s v.  The journal is held to
+ * ε = |d|/c ≤ 0.99 (contact with the housing is not modelled).
+ *
+ * Parameters (SI): 0 c radial clearance, 1 R radius, 2 L length, 3 μ
+ * viscosity, 4 k_s centring stiffness, 5 c_s support damping, 6 cx, 7 cy
+ * housing centre, 8 film (SFD_PI or SFD_FULL).
+ * Outputs: {f_x, f_y, f_r (along d), f_t (across it, counter-clockwise), ε}.
+ * Returns 1 (the film always acts).
+ */
+#ifndef WHIRL_KERNEL_SFD_H
+#define WHIRL_KERNEL_SFD_H
+
+#include <math.h>
+
+enum { SFD_NPARAM = 9, SFD_NOUT = 5 };
+enum { SFD_PI, SFD_FULL };
+
+static const double sfd_gl_x[16] = {0.99726386184948157, 0.98561151154526838, 0.96476225558750639, 0.93490607593773967, 0.89632115576605209, 0.84936761373256997, 0.79448379596794239, 0.73218211874028971, 0.66304426693021523, 0.5877157572407623, 0.50689990893222936, 0.42135127613063533, 0.33186860228212767, 0.23928736225213706, 0.14447196158279649, 0.048307665687738303};
+static const double sfd_gl_w[16] = {0.0070186100094701363, 0.016274394730905709, 0.025392065309262139, 0.034273862913021411, 0.042835898022226704, 0.050998059262376154, 0.058684093478535579, 0.065822222776361947, 0.072345794108848616, 0.078193895787070436, 0.083311924226946721, 0.087652093004403742, 0.091173878695763905, 0.093844399080804539, 0.095638720079274847, 0.096540088514727854};
+
+/* Add the film integrals over [a, b] to M (2×2, row-major) and A
+   (A[2i + j] = ∫ (v·n) n_i 3 n_j / h⁴). */
+static inline void sfd_panel(double c, const double d[2], const double v[2], double a, double b,
+                             double M[4], double A[4])
+{
+    double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    for (int k = 0; k < 32; k++) {
+        double x = k < 16 ? sfd_gl_x[k] : -sfd_gl_x[k - 16], w = half * sfd_gl_w[k % 16];
+        double th = mid + half * x, n[2] = {cos(th), sin(th)};
+        double h = c - d[0] * n[0] - d[1] * n[1], h3 = h * h * h, s = v[0] * n[0] + v[1] * n[1];
+        for (int i = 0; i < 2; i++)
+            for (int j = 0; j < 2; j++) {
+                M[2 * i + j] += w * n[i] * n[j] / h3;
+                A[2 * i + j] += w * s * n[i] * 3 * n[j] / (h3 * h);
+            }
+    }
+}
+
+static inline int sfd_force(const double *p, const double q[2], const double v[2], double omega,
+                            double f[2], double dfdq[4], double dfdv[4], double out[SFD_NOUT])
+{
+    (void)omega; /* the journal does not spin */
+    const double c = p[0], K = p[3] * p[1] * p[2] * p[2] * p[2], ks = p[4], cs = p[5];
+    const double pi = 3.141592653589793;
+    double d[2] = {q[0] - p[6], q[1] - p[7]}, r = hypot(d[0], d[1]), hold = 1;
+    if (r > 0.99 * c) hold = 0.99 * c / r, d[0] *= hold, d[1] *= hold;
+    double M[4] = {0, 0, 0, 0}, A[4] = {0, 0, 0, 0}, tm = atan2(d[1], d[0]);
+    double speed = hypot(v[0], v[1]);
+    if (p[8] == SFD_FULL || speed == 0) { /* whole circle, split at the thinnest film */
+        sfd_panel(c, d, v, tm - pi, tm, M, A);
+        sfd_panel(c, d, v, tm, tm + pi, M, A);
+        if (p[8] != SFD_FULL) /* π film at rest: no force; the tangent of a start */
+            for (int i = 0; i < 4; i++) M[i] *= 0.5, A[i] = 0;
+    } else {
+        double a = atan2(v[1], v[0]) - 0.5 * pi, b = a + pi;
+        double m = tm - 2 * pi * floor((tm - a) / (2 * pi)); /* tm moved into [a, a + 2π) */
+        if (r > 0 && m > a && m < b) {
+            sfd_panel(c, d, v, a, m, M, A);
+            sfd_panel(c, d, v, m, b, M, A);
+        } else {
+            sfd_panel(c, d, v, a, b, M, A);
+        }
+    }
+    for (int i = 0; i < 2; i++) {
+        f[i] = -K * (M[2 * i] * v[0] + M[2 * i + 1] * v[1]) - ks * d[i] - cs * v[i];
+        for (int j = 0; j < 2; j++) {
+            dfdv[2 * i + j] = -K * M[2 * i + j] - (i == j ? cs : 0);
+            dfdq[2 * i + j] = -K * A[2 * i + j] * hold - (i == j ? ks * hold : 0);
+        }
+    }
+    double er[2] = {r > 0 ? d[0] / (r * hold) : 1, r > 0 ? d[1] / (r * hold) : 0};
+    out[0] = f[0], out[1] = f[1];
+    out[2] = f[0] * er[0] + f[1] * er[1];
+    out[3] = -f[0] * er[1] + f[1] * er[0];
+    out[4] = r * hold / c;
+    return 1;
+}
+
+#endif
