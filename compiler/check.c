@@ -10,8 +10,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const top_words[] = {"param", "material", "rotor",    "rigid", "bearing", "rub",
-                                        "sfd",   "force",    "gravity",  "analysis", "dofs"};
+static const char *const top_words[] = {"param",   "material", "rotor",        "rigid",
+                                        "bearing", "rub",      "sfd",          "force",
+                                        "misalignment", "gravity", "analysis", "dofs"};
 enum { NTOP = sizeof top_words / sizeof top_words[0] };
 
 const char *sym_kind_name(sym_kind k)
@@ -110,7 +111,7 @@ static void collect_symbols(chk *c)
             kind = SYM_BEARING;
         else if (strcmp(h, "rub") == 0 || strcmp(h, "sfd") == 0)
             kind = SYM_ELEMENT;
-        else if (strcmp(h, "force") == 0)
+        else if (strcmp(h, "force") == 0 || strcmp(h, "misalignment") == 0)
             kind = SYM_FORCE;
         else
             continue;
@@ -293,6 +294,8 @@ static void check_pass(chk *c, const char *head, int pass)
             check_sfd(c, s);
         else if (!strcmp(head, "force"))
             check_force(c, s);
+        else if (!strcmp(head, "misalignment"))
+            check_misalignment(c, s);
     }
 }
 
@@ -315,6 +318,7 @@ static void check_statements(chk *c)
     check_pass(c, "rub", 2);
     check_pass(c, "sfd", 2);
     check_pass(c, "force", 2);
+    check_pass(c, "misalignment", 2);
     check_pass(c, "gravity", 3);
     check_pass(c, "analysis", 3);
 }

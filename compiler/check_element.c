@@ -377,6 +377,53 @@ static bool blade_force(chk *c, fieldset *fs, m_force *f)
     return ok;
 }
 
+/* `misalignment NAME at PLACE { angle A; direction B; inertia J; torque T; }`
+   or `{ offset DX, DY over L; … }`: a misaligned coupling or bearing line
+   (misalignment paper, sec. 2.1; docs/physics.md §9d). */
+void check_misalignment(chk *c, const ast_stmt *s)
+{
+    const char *name = s->value->path[0];
+    m_force f;
+    memset(&f, 0, sizeof f);
+    f.name = name;
+    f.loc = s->value->loc;
+    f.misalign = 1;
+    const ast_expr *where;
+    bool ok = element_place(c, s, "misalignment", &f.at, &where);
+    char what[128];
+    snprintf(what, sizeof what, "misalignment '%s'", name);
+    fieldset fs;
+    fields_begin(&fs, c, s, what);
+    fs.owner = name;
+    const ast_stmt *off = field_stmt(&fs, "offset"), *ang = field_stmt(&fs, "angle");
+    if (off && ang) {
+        CHK_ERROR(c, off->head_loc, "give the misalignment as 'angle' (and 'direction') or as "
+                                    "'offset DX, DY over L;', not both");
+        ok = false;
+    } else if (off) {
+        double d[2], L = 0;
+        ok &= pair_of_lengths(c, off, "offset", d);
+        pairset ps;
+        pairs_begin(&ps, c, off);
+        ok &= pair_number(&ps, "over", "m", FLD_REQUIRED | FLD_POSITIVE, &L);
+        pairs_end(&ps);
+        if (ok) f.mis[0] = atan(hypot(d[0], d[1]) / L), f.mis[1] = atan2(d[0], d[1]);
+    } else {
+        ok &= field_number(&fs, "angle", "rad", FLD_REQUIRED | FLD_NONNEG, &f.mis[0]);
+        field_number(&fs, "direction", "rad", 0, &f.mis[1]);
+    }
+    if (ok && !(f.mis[0] < M_PI / 4)) {
+        CHK_ERROR(c, (ang ? ang : off)->value->loc,
+                  "a misalignment angle is small (below 45 deg), not %g deg", f.mis[0] * 180 / M_PI);
+        ok = false;
+    }
+    ok &= field_number(&fs, "inertia", "kg*m^2", FLD_REQUIRED | FLD_NONNEG, &f.mis[2]);
+    field_number(&fs, "torque", "N*m", 0, &f.mis[3]);
+    fields_end(&fs);
+    if (!ok) return;
+    add_force(c, name, &f);
+}
+
 void check_force(chk *c, const ast_stmt *s)
 {
     const char *name = s->value->path[0];

@@ -73,7 +73,7 @@ static void collect_shape(const ir_model *ir, const ts_system *s, emit_values *e
     for (int u = 0; u < s->nub; u++) shape(ev, s->ub[u].dx), shape(ev, s->ub[u].dy), shape(ev, s->ub[u].rotor);
     for (int f = 0; f < s->nforces; f++) {
         shape(ev, s->forces[f].ndof), shape(ev, s->forces[f].rotating);
-        shape(ev, s->forces[f].blades), shape(ev, s->forces[f].rotor);
+        shape(ev, s->forces[f].blades), shape(ev, s->forces[f].rotor), shape(ev, s->forces[f].misalign);
         for (int j = 0; j < 4; j++) shape(ev, s->forces[f].dof[j]);
     }
     for (int r = 0; r < ir->nrotors; r++)
@@ -136,6 +136,7 @@ int emit_collect(const ir_model *ir, const ts_system *s, emit_values *ev)
         for (int j = 0; j < 3; j++)
             rc |= add(ev, h->harm[j], "force[%d].harm[%d]", f, j) |
                   add(ev, h->hphase[j], "force[%d].hphase[%d]", f, j);
+        for (int j = 0; j < 4; j++) rc |= add(ev, h->mis[j], "force[%d].mis[%d]", f, j);
     }
     for (int r = 0; r < ir->nrotors; r++) {
         const ir_rotor *ro = &ir->rotors[r];
@@ -251,8 +252,8 @@ static void write_base(FILE *f, const emit_job *job)
     for (int k = 0; k < s->nforces; k++) {
         const ts_force *h = &s->forces[k];
         fprintf(f, "    .force[%d].ndof = %d, .force[%d].rotating = %d, .force[%d].blades = %d, "
-                   ".force[%d].rotor = %d,",
-                k, h->ndof, k, h->rotating, k, h->blades, k, h->rotor);
+                   ".force[%d].rotor = %d, .force[%d].misalign = %d,",
+                k, h->ndof, k, h->rotating, k, h->blades, k, h->rotor, k, h->misalign);
         for (int j = 0; j < 4; j++) fprintf(f, " .force[%d].dof[%d] = %d,", k, j, h->dof[j]);
         fprintf(f, "\n");
     }

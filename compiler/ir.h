@@ -146,6 +146,8 @@ typedef struct ir_force {
     int rotating;
     int blades;                   /* > 0: aerodynamic blade excitation (docs/physics.md §9b) */
     double harm[3], harm_phase[3]; /* its harmonics' amplitudes (of F₀) and phases */
+    int misalign;                  /* a misaligned coupling: moments (docs/physics.md §9d) */
+    double mis[4];                 /* angle α, direction β (from +y), inertia J, torque T₀ */
 } ir_force;
 
 /* Something recorded during a time integration. */

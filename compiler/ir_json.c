@@ -240,6 +240,16 @@ static void write_loads(jw *w, const ir_model *m)
         jw_object(w, NULL);
         jw_string(w, "name", f->name);
         point(w, "at", m, f->at);
+        if (f->misalign) {
+            jw_string(w, "kind", "misalignment");
+            jw_number(w, "angle_rad", f->mis[0]);
+            jw_number(w, "direction_rad", f->mis[1]);
+            jw_number(w, "inertia_kg_m2", f->mis[2]);
+            jw_number(w, "torque_N_m", f->mis[3]);
+            src(w, f->src);
+            jw_end(w);
+            continue;
+        }
         jw_number(w, "amplitude_N", f->amplitude);
         if (f->blades > 0) {
             jw_int(w, "blades", f->blades);

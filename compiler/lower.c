@@ -278,6 +278,8 @@ static void lower_elements(const model *m, ir_model *ir)
         fo->dir[1] = mf->dir[1];
         fo->rotating = mf->rotating;
         fo->blades = mf->blades;
+        fo->misalign = mf->misalign;
+        memcpy(fo->mis, mf->mis, sizeof fo->mis);
         for (int h = 0; h < 3; h++) fo->harm[h] = mf->harm[h], fo->harm_phase[h] = mf->harm_phase[h];
     }
     memcpy(ir->gravity, m->gravity, sizeof ir->gravity);

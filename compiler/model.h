@@ -100,6 +100,8 @@ typedef struct m_force {
     int rotating;
     int blades; /* aerodynamic blade excitation */
     double harm[3], harm_phase[3];
+    int misalign; /* a misaligned coupling */
+    double mis[4];
 } m_force;
 
 typedef struct m_probe {

@@ -70,13 +70,22 @@ static int loads(const ir_model *ir, ts_system *s)
         const int *d = ir->nodes[f->at.node].dof;
         int local[4] = {d[IR_UX], d[IR_UY], d[IR_RX], d[IR_RY]};
         double row[2][4] = {{1, 0, 0, f->at.offset}, {0, 1, -f->at.offset, 0}};
-        for (int j = 0; j < 4; j++) {
-            if (local[j] < 0 || (j >= 2 && f->at.offset == 0.0)) continue;
-            t->dof[t->ndof] = local[j];
-            t->T[t->ndof] = row[0][j];
-            t->T[4 + t->ndof] = row[1][j];
-            t->ndof++;
-        }
+        if (f->misalign) { /* moments about x and y: the node's rotations */
+            for (int j = 2; j < 4; j++) {
+                if (local[j] < 0) continue;
+                t->dof[t->ndof] = local[j];
+                t->T[t->ndof] = j == 2;
+                t->T[4 + t->ndof] = j == 3;
+                t->ndof++;
+            }
+        } else
+            for (int j = 0; j < 4; j++) {
+                if (local[j] < 0 || (j >= 2 && f->at.offset == 0.0)) continue;
+                t->dof[t->ndof] = local[j];
+                t->T[t->ndof] = row[0][j];
+                t->T[4 + t->ndof] = row[1][j];
+                t->ndof++;
+            }
         t->amplitude = f->amplitude;
         t->omega = f->omega;
         t->phase = f->phase;
@@ -84,6 +93,8 @@ static int loads(const ir_model *ir, ts_system *s)
         t->dir[1] = f->dir[1];
         t->rotating = f->rotating;
         t->blades = f->blades;
+        t->misalign = f->misalign;
+        memcpy(t->mis, f->mis, sizeof t->mis);
         t->rotor = f->at.rotor;
         for (int k = 0; k < 3; k++) t->harm[k] = f->harm[k], t->hphase[k] = f->harm_phase[k];
     }

@@ -1,7 +1,8 @@
 /*
  * excite.h — the external forces of a time integration (docs/physics.md §9):
  * a constant load (gravity), unbalances with the angular-acceleration term,
- * harmonic forces, fixed or rotating, and aerodynamic blade excitation.  Plain data, so the interpreter
+ * harmonic forces, fixed or rotating, aerodynamic blade excitation, and
+ * the bending moments of a misaligned coupling.  Plain data, so the interpreter
  * (runtime/tsys.c) and generated solvers evaluate them with one definition.
  */
 #ifndef WHIRL_KERNEL_EXCITE_H
@@ -26,7 +27,27 @@ typedef struct ts_force {
        along the rotor's angle θ + phase (synchronous-impact paper, eqs. (10)–(11)) */
     int blades, rotor;
     double harm[3], hphase[3];
+    /* coupling misalignment (misalign ≠ 0): moments on (θx, θy), see below */
+    int misalign;
+    double mis[4]; /* angle α, direction β (from +y), driven inertia J, mean torque T₀ */
 } ts_force;
+
+/* The bending moment of a misaligned coupling (misalignment paper, sec.
+   2.1; Hooke's-joint kinematics): the driven side turns at
+   ω_d = ω M / (1 − N cos 2θ), M = 4 cos α / (3 + cos 2α),
+   N = (1 − cos 2α) / (3 + cos 2α); accelerating its inertia J takes
+   T = T₀ + J dω_d/dt, and the part of T across the tilted shaft,
+   T sin α, bends the rotor: (M_x, M_y) = T sin α (sin β, cos β). */
+static inline void excite_misalignment(const double mis[4], double w, double wdot, double th,
+                                       double m[2])
+{
+    double a = mis[0], c2 = cos(2 * a), M = 4 * cos(a) / (3 + c2), N = (1 - c2) / (3 + c2);
+    double den = 1 - N * cos(2 * th);
+    double eps = M * (wdot * den - 2 * N * w * w * sin(2 * th)) / (den * den);
+    double T = (mis[3] + mis[2] * eps) * sin(a);
+    m[0] = T * sin(mis[1]);
+    m[1] = T * cos(mis[1]);
+}
 
 /* f = load + unbalance + harmonic at time t, given the rotors' speeds w,
    accelerations alpha and angles theta (load NULL: none). */
@@ -50,7 +71,11 @@ static inline void excite_forces(int n, const double *load, const ts_unbalance *
     for (int i = 0; i < nforces; i++) {
         const ts_force *h = &forces[i];
         double ph = h->omega * t + h->phase, fx, fy;
-        if (h->blades > 0) {
+        if (h->misalign) {
+            double m[2];
+            excite_misalignment(h->mis, w[h->rotor], alpha[h->rotor], theta[h->rotor], m);
+            fx = m[0], fy = m[1]; /* on the rotations: T maps them there */
+        } else if (h->blades > 0) {
             double th = theta[h->rotor], z = h->blades * th, fb = 1;
             for (int k = 0; k < 3; k++) fb += h->harm[k] * cos((k + 1) * z + h->hphase[k]);
             fb *= h->amplitude;
