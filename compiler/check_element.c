@@ -378,7 +378,7 @@ static bool blade_force(chk *c, fieldset *fs, m_force *f)
 }
 
 /* `misalignment NAME at PLACE { angle A; direction B; inertia J; torque T; }`
-   or `{ offset DX, DY over L; … }`: a misaligned coupling or bearing line
+   or `{ offset DX, DY; span L; … }`: a misaligned coupling or bearing line
    (misalignment paper, sec. 2.1; docs/physics.md §9d). */
 void check_misalignment(chk *c, const ast_stmt *s)
 {
@@ -398,15 +398,13 @@ void check_misalignment(chk *c, const ast_stmt *s)
     const ast_stmt *off = field_stmt(&fs, "offset"), *ang = field_stmt(&fs, "angle");
     if (off && ang) {
         CHK_ERROR(c, off->head_loc, "give the misalignment as 'angle' (and 'direction') or as "
-                                    "'offset DX, DY over L;', not both");
+                                    "'offset DX, DY;' with 'span L;', not both");
+        field_known(&fs, "span");
         ok = false;
     } else if (off) {
         double d[2], L = 0;
         ok &= pair_of_lengths(c, off, "offset", d);
-        pairset ps;
-        pairs_begin(&ps, c, off);
-        ok &= pair_number(&ps, "over", "m", FLD_REQUIRED | FLD_POSITIVE, &L);
-        pairs_end(&ps);
+        ok &= field_number(&fs, "span", "m", FLD_REQUIRED | FLD_POSITIVE, &L);
         if (ok) f.mis[0] = atan(hypot(d[0], d[1]) / L), f.mis[1] = atan2(d[0], d[1]);
     } else {
         ok &= field_number(&fs, "angle", "rad", FLD_REQUIRED | FLD_NONNEG, &f.mis[0]);

@@ -121,7 +121,7 @@ static void offset_angle(void)
     ir_model *ir = test_compile(
         "rigid JR { speed 300 rad/s; mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2; station C at 0 mm; }\n"
         "bearing B at JR.C { k 1e6 N/m; }\n"
-        "misalignment M at JR.C { offset 0.1 mm, 0.2 mm over 200 mm; inertia 0.08 kg*m^2; }\n");
+        "misalignment M at JR.C { offset 0.1 mm, 0.2 mm; span 200 mm; inertia 0.08 kg*m^2; }\n");
     CHECK(ir != NULL);
     if (!ir) return;
     CHECK_CLOSE(ir->forces[0].mis[0], atan(sqrt(0.05) / 200), 1e-12);
