@@ -101,7 +101,7 @@ set(WHIRL_EMBEDDED
   runtime/io/table.h runtime/io/table.c runtime/io/npy.h runtime/io/npy.c
   runtime/io/runinfo.h runtime/io/runinfo.c runtime/classify.h runtime/classify.c
   runtime/kernels/band_ops.h runtime/kernels/dense_lu.h runtime/kernels/speed_law.h
-  runtime/kernels/excite.h runtime/kernels/nl_port.h runtime/kernels/rub.h runtime/kernels/sfd.h
+  runtime/kernels/excite.h runtime/kernels/nl_port.h runtime/kernels/rub.h runtime/kernels/sfd.h runtime/kernels/rolling.h
   runtime/kernels/bearing.h runtime/kernels/orbit.h runtime/kernels/station.h
   runtime/kernels/newmark_core.h runtime/gen/solver_types.h runtime/gen/solver_rt.c)
 add_executable(embed_tool compiler/embed_tool.c)

@@ -11,7 +11,7 @@
 #include <string.h>
 
 static const char *const top_words[] = {"param",   "material", "rotor",        "rigid",
-                                        "bearing", "rub",      "sfd",          "force",
+                                        "bearing", "rub",      "sfd",          "rolling", "force",
                                         "misalignment", "gravity", "analysis", "dofs"};
 enum { NTOP = sizeof top_words / sizeof top_words[0] };
 
@@ -109,7 +109,7 @@ static void collect_symbols(chk *c)
             kind = SYM_ROTOR;
         else if (strcmp(h, "bearing") == 0)
             kind = SYM_BEARING;
-        else if (strcmp(h, "rub") == 0 || strcmp(h, "sfd") == 0)
+        else if (strcmp(h, "rub") == 0 || strcmp(h, "sfd") == 0 || strcmp(h, "rolling") == 0)
             kind = SYM_ELEMENT;
         else if (strcmp(h, "force") == 0 || strcmp(h, "misalignment") == 0)
             kind = SYM_FORCE;
@@ -292,6 +292,8 @@ static void check_pass(chk *c, const char *head, int pass)
             check_rub(c, s);
         else if (!strcmp(head, "sfd"))
             check_sfd(c, s);
+        else if (!strcmp(head, "rolling"))
+            check_rolling(c, s);
         else if (!strcmp(head, "force"))
             check_force(c, s);
         else if (!strcmp(head, "misalignment"))
@@ -317,6 +319,7 @@ static void check_statements(chk *c)
     check_pass(c, "bearing", 2);
     check_pass(c, "rub", 2);
     check_pass(c, "sfd", 2);
+    check_pass(c, "rolling", 2);
     check_pass(c, "force", 2);
     check_pass(c, "misalignment", 2);
     check_pass(c, "gravity", 3);

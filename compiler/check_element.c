@@ -225,6 +225,16 @@ static bool rub_sector(chk *c, fieldset *fs, m_rub *rb)
     return true;
 }
 
+/* Append a nonlinear element to the model (rubs and the other kinds share one list). */
+static void add_element(chk *c, const char *name, const m_rub *e)
+{
+    model *m = c->m;
+    m->rubs = realloc(m->rubs, (size_t)(m->nrubs + 1) * sizeof *m->rubs);
+    if (!m->rubs) abort();
+    sym_find(c, name)->index = m->nrubs;
+    m->rubs[m->nrubs++] = *e;
+}
+
 void check_rub(chk *c, const ast_stmt *s)
 {
     const char *name = s->value->path[0];
@@ -257,11 +267,7 @@ void check_rub(chk *c, const ast_stmt *s)
                   name);
         return;
     }
-    model *m = c->m;
-    m->rubs = realloc(m->rubs, (size_t)(m->nrubs + 1) * sizeof *m->rubs);
-    if (!m->rubs) abort();
-    sym_find(c, name)->index = m->nrubs;
-    m->rubs[m->nrubs++] = rb;
+    add_element(c, name, &rb);
 }
 
 /* `sfd NAME at PLACE { … }`: a squeeze-film damper between the rotor and
@@ -274,7 +280,7 @@ void check_sfd(chk *c, const ast_stmt *s)
     memset(&e, 0, sizeof e);
     e.name = name;
     e.loc = s->value->loc;
-    e.sfd = 1;
+    e.other = IR_EL_SFD;
     const ast_expr *where;
     bool ok = element_place(c, s, "sfd", &e.at, &where);
     char what[128];
@@ -282,7 +288,7 @@ void check_sfd(chk *c, const ast_stmt *s)
     fieldset fs;
     fields_begin(&fs, c, s, what);
     fs.owner = name;
-    double *p = e.sfd_param;
+    double *p = e.other_param;
     ok &= field_number(&fs, "clearance", "m", FLD_REQUIRED | FLD_POSITIVE, &p[0]);
     ok &= field_number(&fs, "radius", "m", FLD_REQUIRED | FLD_POSITIVE, &p[1]);
     ok &= field_number(&fs, "length", "m", FLD_REQUIRED | FLD_POSITIVE, &p[2]);
@@ -294,12 +300,59 @@ void check_sfd(chk *c, const ast_stmt *s)
     p[8] = field_choice(c, &fs, "film", films, 2, 0, "pi (cavitated) or full");
     fields_end(&fs);
     e.clearance = p[0];
-    if (!ok) return;
-    model *m = c->m;
-    m->rubs = realloc(m->rubs, (size_t)(m->nrubs + 1) * sizeof *m->rubs);
-    if (!m->rubs) abort();
-    sym_find(c, name)->index = m->nrubs;
-    m->rubs[m->nrubs++] = e;
+    if (ok) add_element(c, name, &e);
+}
+
+/* `rolling NAME at PLACE { … }`: a rolling-element bearing to ground with
+   Hertz contact and varying compliance (runtime/kernels/rolling.h). */
+void check_rolling(chk *c, const ast_stmt *s)
+{
+    const char *name = s->value->path[0];
+    m_rub e;
+    memset(&e, 0, sizeof e);
+    e.name = name;
+    e.loc = s->value->loc;
+    e.other = IR_EL_ROLLING;
+    const ast_expr *where;
+    bool ok = element_place(c, s, "rolling", &e.at, &where);
+    char what[128];
+    snprintf(what, sizeof what, "rolling bearing '%s'", name);
+    fieldset fs;
+    fields_begin(&fs, c, s, what);
+    fs.owner = name;
+    double *p = e.other_param;
+    int nb = 0;
+    ok &= field_int(&fs, "elements", 3, 200, FLD_REQUIRED, &nb);
+    p[3] = nb;
+    field_number(&fs, "clearance", "m", FLD_NONNEG, &p[0]);
+    p[2] = 1.5;
+    field_number(&fs, "exponent", NULL, 0, &p[2]);
+    if (!(p[2] >= 1 && p[2] <= 3)) {
+        CHK_ERROR(c, field_stmt(&fs, "exponent")->value->loc,
+                  "'exponent' must be from 1 to 3 (3/2 for balls, 10/9 for rollers), not %g", p[2]);
+        ok = false, p[2] = 1.5;
+    }
+    const ast_stmt *cp = field_stmt(&fs, "contact");
+    if (!cp) {
+        CHK_ERROR(c, s->head_loc,
+                  "rolling bearing '%s' needs its contact stiffness: 'contact F at P;' (an "
+                  "element's force at a compression)",
+                  name);
+        ok = false;
+    } else {
+        ok &= contact_point(c, cp, p[2], &p[1]);
+    }
+    ok &= field_number(&fs, "inner_radius", "m", FLD_REQUIRED | FLD_POSITIVE, &p[4]);
+    ok &= field_number(&fs, "outer_radius", "m", FLD_REQUIRED | FLD_POSITIVE, &p[5]);
+    field_number(&fs, "cage_angle", "rad", 0, &p[6]);
+    field_number(&fs, "damping", "N*s/m", FLD_NONNEG, &p[7]);
+    fields_end(&fs);
+    if (ok && !(p[5] > p[4])) {
+        CHK_ERROR(c, s->head_loc, "rolling bearing '%s': the outer race radius must exceed the inner's", name);
+        ok = false;
+    }
+    e.clearance = p[0];
+    if (ok) add_element(c, name, &e);
 }
 
 /* A direction in the x–y plane: a word (x, y, -x, -y) or two numbers. */

@@ -288,12 +288,15 @@ static void write_tables(FILE *f, const emit_job *job)
     fprintf(f, "0};\n\n");
 }
 
-/* The kernel of an element kind: function, outputs. */
-static const char *kernel_of(ir_element_kind k, int *nout)
+/* The kernel of an element kind: function, outputs, and whether it takes
+   the rotor's angle. */
+static const char *kernel_of(ir_element_kind k, int *nout, int *angle)
 {
+    *angle = 0;
     switch (k) {
     case IR_EL_RUB: *nout = 6; return "rub_force";
     case IR_EL_SFD: *nout = 5; return "sfd_force";
+    case IR_EL_ROLLING: *nout = 4, *angle = 1; return "rolling_force";
     }
     return NULL;
 }
@@ -303,16 +306,19 @@ static int write_elements(FILE *f, const emit_job *job, char *err, size_t errsiz
     const ts_system *s = &job->sys;
     fprintf(f, "/* The nonlinear elements (runtime/nlel.c's nl_eval, element by element). */\n"
                "static int gen_nl_eval(const struct gen_data *d, const double *q, const double *v,\n"
-               "                       const double *w, double *fS, double *Jq, double *Jv, double *out,\n"
-               "                       int *bad)\n{\n"
-               "    int contacts = 0;\n    (void)d, (void)q, (void)v, (void)w, (void)out, (void)bad;\n"
+               "                       const double *w, const double *th, double *fS, double *Jq,\n"
+               "                       double *Jv, double *out, int *bad)\n{\n"
+               "    int contacts = 0;\n"
+               "    (void)d, (void)q, (void)v, (void)w, (void)th, (void)out, (void)bad;\n"
                "    memset(fS, 0, (size_t)GEN_NS * sizeof *fS);\n"
                "    if (Jq) memset(Jq, 0, (size_t)GEN_NS * GEN_NS * sizeof *Jq);\n"
                "    if (Jv) memset(Jv, 0, (size_t)GEN_NS * GEN_NS * sizeof *Jv);\n");
     for (int e = 0; e < s->nl.count; e++) {
         const nl_inst *in = &s->nl.el[e];
-        int nout, m = 2 * in->kind->nports;
-        const char *kern = kernel_of(in->el->kind, &nout);
+        int nout, m = 2 * in->kind->nports, angle;
+        const char *kern = kernel_of(in->el->kind, &nout, &angle);
+        char th[32] = "";
+        if (angle) snprintf(th, sizeof th, ", th[%d]", in->rotor);
         if (!kern || nout != in->kind->nout) {
             snprintf(err, errsize, "internal error: no generated kernel for element '%s'", in->el->name);
             return -1;
@@ -330,7 +336,7 @@ static int write_elements(FILE *f, const emit_job *job, char *err, size_t errsiz
         fprintf(f, "};\n"
                    "        double pq[%d] = {0}, pv[%d] = {0}, f[%d], dq[%d], dv[%d], o[GEN_OUT];\n"
                    "        nl_port_gather(T, dof, %d, %d, q, v, pq, pv);\n"
-                   "        int c = %s(d->P[%d], pq, pv, w[%d], f, dq, dv, o);\n"
+                   "        int c = %s(d->P[%d], pq, pv, w[%d]%s, f, dq, dv, o);\n"
                    "        for (int r = 0; r < %d; r++)\n"
                    "            if (!isfinite(f[r])) {\n                if (bad) *bad = %d;\n"
                    "                return -1;\n            }\n"
@@ -338,7 +344,7 @@ static int write_elements(FILE *f, const emit_job *job, char *err, size_t errsiz
                    "        nl_port_scatter_force(T, s, %d, %d, f, fS);\n"
                    "        if (Jq && c) nl_port_scatter_jacobian(T, s, %d, %d, GEN_NS, dq, dv, Jq, Jv);\n"
                    "        contacts += c;\n    }\n",
-                m, m, m, m * m, m * m, in->ndof, m, kern, e, in->rotor, m, e, e, nout, in->ndof, m,
+                m, m, m, m * m, m * m, in->ndof, m, kern, e, in->rotor, th, m, e, e, nout, in->ndof, m,
                 in->ndof, m);
     }
     fprintf(f, "    return contacts;\n}\n\n");
@@ -399,6 +405,13 @@ static void write_validate(FILE *f, const emit_job *job)
             emit_string(f, ir->nl[e].name);
             fprintf(f, ", d->P[%d][%d]), -1;\n", e, k);
         }
+    for (int e = 0; e < ir->nnl; e++) {
+        if (ir->nl[e].kind != IR_EL_ROLLING) continue;
+        fprintf(f, "    if (!(d->P[%d][1] > 0 && d->P[%d][0] >= 0 && d->P[%d][7] >= 0)) return snprintf(err, size, "
+                   "\"rolling bearing '%%s': its stiffness must be positive and clearance and damping at least 0\", ", e, e, e);
+        emit_string(f, ir->nl[e].name);
+        fprintf(f, "), -1;\n");
+    }
     for (int b = 0; b < ir->nbearings; b++) {
         if (ir->bearings[b].rigid) continue;
         for (int j = 0; j < 4; j += 3) {

@@ -124,7 +124,7 @@ typedef struct ir_point {
 /* Nonlinear force elements: each kind is a kernel in runtime/kernels/ and an
    entry in runtime/nlel.c's table; param holds its parameters in SI, in the
    order the kernel documents. */
-typedef enum ir_element_kind { IR_EL_RUB, IR_EL_SFD } ir_element_kind;
+typedef enum ir_element_kind { IR_EL_RUB, IR_EL_SFD, IR_EL_ROLLING } ir_element_kind;
 enum { IR_EL_MAX_PARAMS = 16 };
 
 typedef struct ir_element {

@@ -200,8 +200,17 @@ static void write_loads(jw *w, const ir_model *m)
         const ir_element *e = &m->nl[i];
         jw_object(w, NULL);
         jw_string(w, "name", e->name);
-        jw_string(w, "kind", e->kind == IR_EL_SFD ? "sfd" : "rub");
+        jw_string(w, "kind", e->kind == IR_EL_SFD ? "sfd" : e->kind == IR_EL_ROLLING ? "rolling" : "rub");
         point(w, "at", m, e->at);
+        if (e->kind == IR_EL_ROLLING) {
+            static const char *const rp[] = {"clearance_m", "stiffness_N_m^n", "exponent", "elements",
+                                             "inner_radius_m", "outer_radius_m", "cage_angle_rad",
+                                             "damping_N_s_m"};
+            for (int k = 0; k < 8; k++) jw_number(w, rp[k], e->param[k]);
+            src(w, e->src);
+            jw_end(w);
+            continue;
+        }
         if (e->kind == IR_EL_SFD) {
             static const char *const sfd_params[] = {
                 "clearance_m", "radius_m",   "length_m",   "viscosity_Pa_s",

@@ -251,12 +251,12 @@ static void lower_elements(const model *m, ir_model *ir)
         const m_rub *r = &m->rubs[e];
         int k = ir_add_nl(ir); /* may move ir->nl */
         ir_element *el = &ir->nl[k];
-        el->kind = r->sfd ? IR_EL_SFD : IR_EL_RUB;
+        el->kind = r->other ? (ir_element_kind)r->other : IR_EL_RUB;
         el->name = ir_strdup(r->name);
         el->src = src_of(r->loc);
         el->at = point_of(ir, r->at);
-        if (r->sfd) {
-            memcpy(el->param, r->sfd_param, sizeof r->sfd_param);
+        if (r->other) {
+            memcpy(el->param, r->other_param, sizeof r->other_param);
             continue;
         }
         double p[14] = {r->clearance, r->stiffness,  r->friction,     r->damping,  r->radius,

@@ -88,8 +88,8 @@ typedef struct m_rub {
     double exponent, dissipation; /* hertz: n, Hunt–Crossley α (s/m); impact: e */
     double depth;                 /* impact: penetration of full damping (m) */
     double sector[2];             /* local rub: start angle, span (rad); span 0: the ring */
-    int sfd;                      /* a squeeze-film damper (runtime/kernels/sfd.h), not a rub */
-    double sfd_param[9];          /* its parameters, in the kernel's order */
+    int other;                    /* another element kind (IR_EL_SFD, IR_EL_ROLLING), not a rub */
+    double other_param[16];       /* its parameters, in its kernel's order */
 } m_rub;
 
 typedef struct m_force {

@@ -182,6 +182,7 @@ void check_bearing(chk *c, const ast_stmt *s);
 void check_analysis(chk *c, const ast_stmt *s);
 void check_rub(chk *c, const ast_stmt *s);
 void check_sfd(chk *c, const ast_stmt *s);
+void check_rolling(chk *c, const ast_stmt *s);
 void check_misalignment(chk *c, const ast_stmt *s);
 void check_force(chk *c, const ast_stmt *s);
 void check_gravity(chk *c, const ast_stmt *s);

@@ -80,7 +80,7 @@ void integ_sample(integ *g, double t)
     }
     if (sys->nl.count > 0) {
         ir_speeds_at(sys->ir, t, g->w, g->wa, g->wth);
-        nl_eval(&sys->nl, g->qs, g->vs, g->w, g->fS, NULL, NULL, g->out, NULL);
+        nl_eval(&sys->nl, g->qs, g->vs, g->w, g->wth, g->fS, NULL, NULL, g->out, NULL);
     }
 }
 

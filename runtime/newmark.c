@@ -39,11 +39,11 @@ static void external_cb(void *ctx, double t, const double *w, const double *alph
     ts_external(ctx, t, w, alpha, theta, f);
 }
 
-static int nonlinear_cb(void *ctx, const double *q, const double *v, const double *w, double *fS,
-                        double *Jq, double *Jv, double *out, int *bad)
+static int nonlinear_cb(void *ctx, const double *q, const double *v, const double *w,
+                        const double *th, double *fS, double *Jq, double *Jv, double *out, int *bad)
 {
     const ts_system *sys = ctx;
-    return nl_eval(&sys->nl, q, v, w, fS, Jq, Jv, out, bad);
+    return nl_eval(&sys->nl, q, v, w, th, fS, Jq, Jv, out, bad);
 }
 
 static int factor_cb(void *ctx, double *a, int *ipiv)

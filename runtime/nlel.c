@@ -6,6 +6,7 @@
 #include "kernels/nl_port.h"
 #include "kernels/rub.h"
 #include "kernels/sfd.h"
+#include "kernels/rolling.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -13,23 +14,33 @@
 #include <string.h>
 
 static int rub_kernel(const double *param, const double *q, const double *v, double omega,
-                      double *f, double *dfdq, double *dfdv, double *out)
+                      double theta, double *f, double *dfdq, double *dfdv, double *out)
 {
+    (void)theta;
     return rub_force(param, q, v, omega, f, dfdq, dfdv, out);
 }
 
 static int sfd_kernel(const double *param, const double *q, const double *v, double omega,
-                      double *f, double *dfdq, double *dfdv, double *out)
+                      double theta, double *f, double *dfdq, double *dfdv, double *out)
 {
+    (void)theta;
     return sfd_force(param, q, v, omega, f, dfdq, dfdv, out);
+}
+
+static int rolling_kernel(const double *param, const double *q, const double *v, double omega,
+                          double theta, double *f, double *dfdq, double *dfdv, double *out)
+{
+    return rolling_force(param, q, v, omega, theta, f, dfdq, dfdv, out);
 }
 
 static const char *const rub_outputs[] = {"fn", "ft", "penetration", "torque", "fx", "fy"};
 static const char *const sfd_outputs[] = {"fx", "fy", "fr", "ft", "eccentricity"};
+static const char *const rolling_outputs[] = {"fx", "fy", "loaded", "cage_angle"};
 
 static const nl_kind kinds[] = {
     {IR_EL_RUB, "rub", 1, RUB_NOUT, rub_outputs, rub_kernel, 1},
     {IR_EL_SFD, "sfd", 1, SFD_NOUT, sfd_outputs, sfd_kernel, 4},
+    {IR_EL_ROLLING, "rolling", 1, ROLLING_NOUT, rolling_outputs, rolling_kernel, -1},
 };
 
 const nl_kind *nl_kind_of(ir_element_kind k)
@@ -111,7 +122,7 @@ _Static_assert((int)NL_PORT_MAXDOF == (int)NL_MAX_ELDOF, "T's row stride");
 
 /* One element: port motion from global q, v; force and Jacobians back onto S. */
 static int eval_one(const nl_set *set, const nl_inst *e, const double *q, const double *v,
-                    double omega, double *fS, double *Jq, double *Jv, double *out)
+                    double omega, double theta, double *fS, double *Jq, double *Jv, double *out)
 {
     int m = 2 * e->kind->nports, nd = e->ndof;
     double pq[2 * NL_MAX_PORTS] = {0}, pv[2 * NL_MAX_PORTS] = {0};
@@ -119,7 +130,7 @@ static int eval_one(const nl_set *set, const nl_inst *e, const double *q, const 
     double f[2 * NL_MAX_PORTS], dq[4 * NL_MAX_PORTS * NL_MAX_PORTS],
         dv[4 * NL_MAX_PORTS * NL_MAX_PORTS];
     double o[NL_MAX_OUT];
-    int contact = e->kind->kernel(e->el->param, pq, pv, omega, f, dq, dv, o);
+    int contact = e->kind->kernel(e->el->param, pq, pv, omega, theta, f, dq, dv, o);
     for (int r = 0; r < m; r++)
         if (!isfinite(f[r])) return -1;
     if (out) memcpy(out, o, (size_t)e->kind->nout * sizeof *o);
@@ -128,8 +139,8 @@ static int eval_one(const nl_set *set, const nl_inst *e, const double *q, const 
     return contact;
 }
 
-int nl_eval(const nl_set *set, const double *q, const double *v, const double *speeds, double *fS,
-            double *Jq, double *Jv, double *out, int *bad)
+int nl_eval(const nl_set *set, const double *q, const double *v, const double *speeds,
+            const double *angles, double *fS, double *Jq, double *Jv, double *out, int *bad)
 {
     int ns = set->ns, contacts = 0;
     memset(fS, 0, (size_t)ns * sizeof *fS);
@@ -137,7 +148,7 @@ int nl_eval(const nl_set *set, const double *q, const double *v, const double *s
     if (Jv) memset(Jv, 0, (size_t)ns * ns * sizeof *Jv);
     for (int i = 0; i < set->count; i++) {
         const nl_inst *e = &set->el[i];
-        int c = eval_one(set, e, q, v, speeds[e->rotor], fS, Jq, Jv,
+        int c = eval_one(set, e, q, v, speeds[e->rotor], angles[e->rotor], fS, Jq, Jv,
                          out ? out + (size_t)i * NL_MAX_OUT : NULL);
         if (c < 0) {
             if (bad) *bad = i;

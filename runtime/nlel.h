@@ -21,10 +21,10 @@
 enum { NL_MAX_PORTS = 2, NL_MAX_ELDOF = 4 * NL_MAX_PORTS, NL_MAX_OUT = 8 };
 
 /* A kernel: ports' displacements q and velocities v (2 per port), the
-   rotor speed; force f on the ports, Jacobians (row-major, 2·np square),
+   rotor's speed and angle; force f on the ports, Jacobians (row-major, 2·np square),
    outputs for recording. */
 typedef int (*nl_kernel)(const double *param, const double *q, const double *v, double omega,
-                         double *f, double *dfdq, double *dfdv, double *out);
+                         double theta, double *f, double *dfdq, double *dfdv, double *out);
 
 typedef struct nl_kind {
     ir_element_kind kind;
@@ -64,12 +64,12 @@ void nl_free(nl_set *set);
    at its ports) to the diagonal of the n-vector kdiag: k Σ_r T_rj² on DOF j. */
 void nl_add_stiffness_diagonal(const nl_set *set, double *kdiag);
 
-/* Forces of all elements at global q, v with rotor speeds: fS (ns) is
+/* Forces of all elements at global q, v with rotor speeds and angles: fS (ns) is
    overwritten; Jq, Jv (ns × ns, column-major) likewise if not NULL; each
    element's outputs go to out[e · NL_MAX_OUT ...] if out is not NULL.
    Returns the number of elements in contact (kernel return values summed),
    or −1 (with the element in *bad) if a result is not finite. */
-int nl_eval(const nl_set *set, const double *q, const double *v, const double *speeds, double *fS,
-            double *Jq, double *Jv, double *out, int *bad);
+int nl_eval(const nl_set *set, const double *q, const double *v, const double *speeds,
+            const double *angles, double *fS, double *Jq, double *Jv, double *out, int *bad);
 
 #endif

@@ -81,10 +81,10 @@ static void gen_external(void *ctx, double t, const double *w, const double *alp
                   alpha, theta, f);
 }
 
-static int gen_nonlinear(void *ctx, const double *q, const double *v, const double *w, double *fS,
-                         double *Jq, double *Jv, double *out, int *bad)
+static int gen_nonlinear(void *ctx, const double *q, const double *v, const double *w,
+                         const double *th, double *fS, double *Jq, double *Jv, double *out, int *bad)
 {
-    return gen_nl_eval(ctx, q, v, w, fS, Jq, Jv, out, bad);
+    return gen_nl_eval(ctx, q, v, w, th, fS, Jq, Jv, out, bad);
 }
 
 /* The system: one constant, so the compiler folds its sizes and calls the
@@ -141,7 +141,7 @@ static void gen_sample(gen_run *r, double t)
     memcpy(r->vs, r->s.v, sizeof r->vs);
     if (GEN_NEL > 0) {
         gen_speeds(&r->d, t, r->w, r->wa, r->wth);
-        gen_nl_eval(&r->d, r->qs, r->vs, r->w, r->fS, NULL, NULL, r->out, NULL);
+        gen_nl_eval(&r->d, r->qs, r->vs, r->w, r->wth, r->fS, NULL, NULL, r->out, NULL);
     }
 }
 

@@ -31,8 +31,8 @@ typedef struct nmk_sys {
                      const double *theta, double *f);
     /* forces on S (overwritten), Jacobians (ns × ns, column-major, if not
        NULL), outputs; the number of elements in contact, or −1 (*bad) */
-    int (*nonlinear)(void *ctx, const double *q, const double *v, const double *w, double *fS,
-                     double *Jq, double *Jv, double *out, int *bad);
+    int (*nonlinear)(void *ctx, const double *q, const double *v, const double *w,
+                     const double *theta, double *fS, double *Jq, double *Jv, double *out, int *bad);
     int (*factor)(void *ctx, double *a, int *ipiv); /* band LU in place: 0, or a zero pivot */
     const char *const *el_name;                    /* for messages */
     const int *el_line;
@@ -224,7 +224,7 @@ static inline int nmk_initial_acceleration(const nmk_sys *y, nmk_state *s, char 
     nmk_damping(y, &s->mat, s->w, s->D);
     band_ops_matvec(n, y->k, y->ld, s->mat.K, 1.0, s->q, 0.0, s->p);
     band_ops_matvec(n, y->k, y->ld, s->D, 1.0, s->v, 1.0, s->p);
-    if (y->nonlinear(s->mat.ctx, s->q, s->v, s->w, s->fS, NULL, NULL, s->out, &bad) < 0) {
+    if (y->nonlinear(s->mat.ctx, s->q, s->v, s->w, s->theta, s->fS, NULL, NULL, s->out, &bad) < 0) {
         char what[160];
         nmk_element_message(y, bad, what, sizeof what);
         snprintf(err, errsize, "%s gives a force that is not finite at t = %g s", what, s->t);
@@ -318,7 +318,8 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
             q[d] = s->qS[i];
             v[d] = s->vt[d] + c1 * (s->qS[i] - s->qt[d]);
         }
-        int contacts = y->nonlinear(s->mat.ctx, q, v, s->w, s->fS, s->Jq, s->Jv, s->out, &bad);
+        int contacts =
+            y->nonlinear(s->mat.ctx, q, v, s->w, s->theta, s->fS, s->Jq, s->Jv, s->out, &bad);
         if (contacts < 0) {
             char what[160];
             nmk_element_message(y, bad, what, sizeof what);

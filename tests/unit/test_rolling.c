@@ -1,0 +1,67 @@
+/*
+ * test_rolling.c — the rolling-element bearing kernel
+ * (runtime/kernels/rolling.h) by hand: 4 balls, K = 1e9 N/m^1.5, races of
+ * 20 and 30 mm, so the cage turns at 2/5 of the rotor's angle.
+ */
+#include "../support/testlib.h"
+
+#include "../../runtime/kernels/rolling.h"
+
+#include <string.h>
+
+static void values(void)
+{
+    double p[ROLLING_NPARAM] = {0, 1e9, 1.5, 4, 0.02, 0.03, 0, 0}, f[2], J[4], Jv[4], o[ROLLING_NOUT];
+    double q[2] = {1e-5, 0}, v[2] = {0, 0};
+    /* rotor angle 0: balls at 0, 90, 180, 270 deg; only the first is compressed,
+       by 10 um: F = 1e9 (1e-5)^1.5 = 31.6227766 N, dF/dx = 1.5e9 (1e-5)^0.5 = 4.74341649e6 */
+    CHECK(rolling_force(p, q, v, 100, 0, f, J, Jv, o) == 1);
+    CHECK_CLOSE(f[0], -31.6227766017, 1e-10);
+    CHECK(fabs(f[1]) < 1e-20);
+    CHECK_CLOSE(J[0], -4.74341649025e6, 1e-10);
+    CHECK(o[2] >= 1 && o[2] <= 2); /* the balls at 90 deg: |x| cos(90 deg) ~ 1e-21 m */
+    /* a clearance of 5 um: 5 um left, F = 1e9 (5e-6)^1.5 = 11.1803399 N */
+    p[0] = 5e-6;
+    rolling_force(p, q, v, 100, 0, f, J, Jv, o);
+    CHECK_CLOSE(f[0], -11.1803398875, 1e-10);
+    /* inside the clearance: nothing */
+    double qs[2] = {4e-6, 0};
+    CHECK(rolling_force(p, qs, v, 100, 0, f, J, Jv, o) == 0 && f[0] == 0 && f[1] == 0);
+    /* rotor angle 1 rad: cage at 0.4 rad; along it, ball 0 carries all:
+       |q| = 2e-5, δ = 2e-5 − 5e-6 = 1.5e-5, F = 1e9 (1.5e-5)^1.5 = 58.0947502 N */
+    p[0] = 5e-6;
+    double qa[2] = {2e-5 * cos(0.4), 2e-5 * sin(0.4)};
+    CHECK(rolling_force(p, qa, v, 100, 1.0, f, J, Jv, o) == 1);
+    CHECK_CLOSE(o[3], 0.4, 1e-15);
+    CHECK_CLOSE(hypot(f[0], f[1]), 58.0947501931, 1e-9);
+    CHECK_CLOSE(atan2(-f[1], -f[0]), 0.4, 1e-12);
+    /* damping in parallel */
+    p[7] = 200;
+    double vv[2] = {0.01, -0.02};
+    rolling_force(p, qs, vv, 100, 0, f, J, Jv, o);
+    CHECK_CLOSE(f[0], -2.0, 1e-14);
+    CHECK_CLOSE(f[1], 4.0, 1e-14);
+    CHECK(Jv[0] == -200 && Jv[3] == -200 && Jv[1] == 0);
+}
+
+static void jacobian(void)
+{
+    double p[ROLLING_NPARAM] = {2e-6, 3e9, 10.0 / 9, 9, 0.02, 0.03, 0.3, 50};
+    double q[2] = {1.2e-5, -0.7e-5}, v[2] = {0.01, 0.02}, f[2], J[4], Jv[4], o[ROLLING_NOUT];
+    rolling_force(p, q, v, 100, 2.2, f, J, Jv, o);
+    for (int j = 0; j < 2; j++) {
+        double h = 1e-11, x[2] = {q[0], q[1]}, fp[2], fm[2], t1[4], t2[4], oo[ROLLING_NOUT];
+        x[j] += h;
+        rolling_force(p, x, v, 100, 2.2, fp, t1, t2, oo);
+        x[j] -= 2 * h;
+        rolling_force(p, x, v, 100, 2.2, fm, t1, t2, oo);
+        for (int i = 0; i < 2; i++) CHECK_CLOSE(J[2 * i + j], (fp[i] - fm[i]) / (2 * h), 1e-5);
+    }
+}
+
+int main(void)
+{
+    values();
+    jacobian();
+    return test_report("rolling bearing");
+}
