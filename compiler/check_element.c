@@ -303,6 +303,33 @@ void check_sfd(chk *c, const ast_stmt *s)
     if (ok) add_element(c, name, &e);
 }
 
+/* A local race defect: `defect inner|outer; defect_depth D; defect_span L;
+   [defect_angle A;] [defect_force F;]` (the span is the arc length on its race). */
+static bool rolling_defect(chk *c, fieldset *fs, double *p)
+{
+    static const char *const races[] = {"inner", "outer"};
+    if (!field_stmt(fs, "defect")) {
+        static const char *const others[] = {"defect_depth", "defect_span", "defect_angle", "defect_force"};
+        for (int i = 0; i < 4; i++) {
+            const ast_stmt *st = field_stmt(fs, others[i]);
+            if (st) {
+                CHK_ERROR(c, st->head_loc, "'%s' describes a race defect: give 'defect inner;' or 'defect outer;'", others[i]);
+                return false;
+            }
+        }
+        return true;
+    }
+    p[8] = 1 + field_choice(c, fs, "defect", races, 2, 0, "inner or outer");
+    double span = 0;
+    bool ok = field_number(fs, "defect_depth", "m", FLD_REQUIRED | FLD_POSITIVE, &p[9]);
+    ok &= field_number(fs, "defect_span", "m", FLD_REQUIRED | FLD_POSITIVE, &span);
+    field_number(fs, "defect_angle", "rad", 0, &p[11]);
+    field_number(fs, "defect_force", "N", FLD_NONNEG, &p[12]);
+    double r = p[8] == 1 ? p[4] : p[5];
+    if (ok && r > 0) p[10] = 0.5 * span / r;
+    return ok;
+}
+
 /* `rolling NAME at PLACE { … }`: a rolling-element bearing to ground with
    Hertz contact and varying compliance (runtime/kernels/rolling.h). */
 void check_rolling(chk *c, const ast_stmt *s)
@@ -346,6 +373,7 @@ void check_rolling(chk *c, const ast_stmt *s)
     ok &= field_number(&fs, "outer_radius", "m", FLD_REQUIRED | FLD_POSITIVE, &p[5]);
     field_number(&fs, "cage_angle", "rad", 0, &p[6]);
     field_number(&fs, "damping", "N*s/m", FLD_NONNEG, &p[7]);
+    ok &= rolling_defect(c, &fs, p);
     fields_end(&fs);
     if (ok && !(p[5] > p[4])) {
         CHK_ERROR(c, s->head_loc, "rolling bearing '%s': the outer race radius must exceed the inner's", name);

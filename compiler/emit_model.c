@@ -407,8 +407,9 @@ static void write_validate(FILE *f, const emit_job *job)
         }
     for (int e = 0; e < ir->nnl; e++) {
         if (ir->nl[e].kind != IR_EL_ROLLING) continue;
-        fprintf(f, "    if (!(d->P[%d][1] > 0 && d->P[%d][0] >= 0 && d->P[%d][7] >= 0)) return snprintf(err, size, "
-                   "\"rolling bearing '%%s': its stiffness must be positive and clearance and damping at least 0\", ", e, e, e);
+        fprintf(f, "    if (!(d->P[%d][1] > 0 && d->P[%d][0] >= 0 && d->P[%d][7] >= 0 && d->P[%d][9] >= 0 && d->P[%d][12] >= 0)) "
+                   "return snprintf(err, size, \"rolling bearing '%%s': its stiffness must be positive, its clearance, "
+                   "damping, defect depth and force at least 0\", ", e, e, e, e, e);
         emit_string(f, ir->nl[e].name);
         fprintf(f, "), -1;\n");
     }

@@ -207,6 +207,13 @@ static void write_loads(jw *w, const ir_model *m)
                                              "inner_radius_m", "outer_radius_m", "cage_angle_rad",
                                              "damping_N_s_m"};
             for (int k = 0; k < 8; k++) jw_number(w, rp[k], e->param[k]);
+            if (e->param[8] != 0) {
+                jw_string(w, "defect", e->param[8] == 1 ? "inner" : "outer");
+                jw_number(w, "defect_depth_m", e->param[9]);
+                jw_number(w, "defect_half_angle_rad", e->param[10]);
+                jw_number(w, "defect_angle_rad", e->param[11]);
+                jw_number(w, "defect_force_N", e->param[12]);
+            }
             src(w, e->src);
             jw_end(w);
             continue;

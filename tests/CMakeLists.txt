@@ -108,6 +108,7 @@ whirl_codegen_test(jeffcott_fan ${CMAKE_SOURCE_DIR}/models/jeffcott_fan.rotor "t
 whirl_codegen_test(jeffcott_sfd ${CMAKE_SOURCE_DIR}/models/jeffcott_sfd.rotor "transient;sweep" "-DSETS=visc=0.03Pa*s")
 whirl_codegen_test(misaligned_rub ${CMAKE_SOURCE_DIR}/models/misaligned_rub.rotor "transient;sweep" "-DSETS=alpha=4deg")
 whirl_codegen_test(rolling_rotor ${CMAKE_SOURCE_DIR}/models/rolling_rotor.rotor "transient" "-DSETS=gap=5um")
+whirl_codegen_test(rolling_defect ${CMAKE_SOURCE_DIR}/models/rolling_defect.rotor "transient" "-DSETS=depth=4um")
 whirl_codegen_test(params ${CG}/params.rotor "transient;sweep;bifurcation")
 whirl_codegen_test(params_speed ${CG}/params.rotor "transient;sweep" "-DSETS=P.speed=2500rpm")
 # stiffness: K = K₀ + slope·(k − k₀), round-off from the assembly's k: 1e-9 of each column's largest value

@@ -14,8 +14,17 @@
  *     f = −K Σ_j max(δ_j, 0)ⁿ (cos θ_j, sin θ_j),   n = 3/2 (balls), 10/9 (rollers)
  *
  * so the stiffness varies at the varying-compliance frequency N_b ω_c.
+ *
+ * A local race defect (synchronous-impact paper, eqs. (4)–(9)) of depth
+ * δ_e spanning the half-angle h about θ_e — on the inner race θ_e = θ + φ
+ * (it turns with the rotor), on the outer θ_e = φ: an element within
+ * |θ_j − θ_e| < h loses δ_e of its compression, and while one is there the
+ * rotor takes the rectangular impact force A (cos θ_e, sin θ_e) away from
+ * the defect.  Its passing frequency is N_b (ω − ω_c) inner, N_b ω_c outer
+ * (the paper's eq. (8)).
  * Parameters (SI): 0 γ, 1 K (N/mⁿ), 2 n, 3 N_b, 4 R_i, 5 R_o, 6 θ₀,
- * 7 c (viscous damping in parallel, N s/m).
+ * 7 c (viscous damping in parallel, N s/m), 8 defect race (0 none,
+ * ROLLING_INNER, ROLLING_OUTER), 9 δ_e, 10 h, 11 φ, 12 A.
  * Outputs: {f_x, f_y, elements loaded, cage angle}.  Returns 1 if an
  * element is loaded.
  */
@@ -24,7 +33,8 @@
 
 #include <math.h>
 
-enum { ROLLING_NPARAM = 8, ROLLING_NOUT = 4 };
+enum { ROLLING_NPARAM = 13, ROLLING_NOUT = 4 };
+enum { ROLLING_INNER = 1, ROLLING_OUTER = 2 };
 
 static inline int rolling_force(const double *p, const double q[2], const double v[2],
                                 double omega, double theta, double f[2], double dfdq[4],
@@ -36,10 +46,17 @@ static inline int rolling_force(const double *p, const double q[2], const double
     const double tc = theta * p[4] / (p[4] + p[5]) + p[6], step = 6.283185307179586 / nb;
     f[0] = -c * v[0], f[1] = -c * v[1];
     for (int i = 0; i < 4; i++) dfdq[i] = 0, dfdv[i] = i == 0 || i == 3 ? -c : 0;
-    int loaded = 0;
+    int loaded = 0, in_defect = 0;
+    const double two_pi = 6.283185307179586;
+    double te = p[8] == ROLLING_INNER ? theta + p[11] : p[11];
     for (int j = 0; j < nb; j++) {
         double th = tc + j * step, cs = cos(th), sn = sin(th);
         double d = q[0] * cs + q[1] * sn - gap;
+        if (p[8] != 0) {
+            double dt = th - te;
+            dt -= two_pi * floor(dt / two_pi + 0.5); /* into [−π, π) */
+            if (fabs(dt) < p[10]) d -= p[9], in_defect = 1;
+        }
         if (!(d > 0)) continue;
         double F = K * pow(d, n), dF = K * n * pow(d, n - 1);
         f[0] -= F * cs, f[1] -= F * sn;
@@ -47,6 +64,7 @@ static inline int rolling_force(const double *p, const double q[2], const double
         dfdq[2] -= dF * sn * cs, dfdq[3] -= dF * sn * sn;
         loaded++;
     }
+    if (in_defect && p[12] != 0) f[0] -= p[12] * cos(te), f[1] -= p[12] * sin(te);
     out[0] = f[0], out[1] = f[1], out[2] = loaded, out[3] = tc;
     return loaded > 0;
 }

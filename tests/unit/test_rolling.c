@@ -59,9 +59,33 @@ static void jacobian(void)
     }
 }
 
+/* An inner-race defect 3 um deep spanning ±0.1 rad at φ = 0 (it turns
+   with the rotor), with a 5 N impact force: at rotor angle 0 ball 0 sits in
+   it, compressed 10 − 3 = 7 um: F = 1e9 (7e-6)^1.5 = 18.5202592 N, plus 5 N
+   away from the defect; half a turn later (rotor angle π, the defect at
+   180 deg, the cage at 0.4π) no ball is in it. */
+static void defect(void)
+{
+    double p[ROLLING_NPARAM] = {0, 1e9, 1.5, 4, 0.02, 0.03, 0, 0, ROLLING_INNER, 3e-6, 0.1, 0, 5};
+    double q[2] = {1e-5, 0}, v[2] = {0, 0}, f[2], J[4], Jv[4], o[ROLLING_NOUT];
+    rolling_force(p, q, v, 100, 0, f, J, Jv, o);
+    CHECK_CLOSE(f[0], -18.5202591775 - 5, 1e-10);
+    CHECK_CLOSE(J[0], -1.5e9 * sqrt(7e-6), 1e-10);
+    rolling_force(p, q, v, 100, M_PI, f, J, Jv, o);
+    /* cage at 0.4π: balls at 72°, 162°, 252°, 342°; those at 342° and 72° are
+       compressed 1e-5 cos 18° and 1e-5 cos 72°, and the defect (at 180°) holds none */
+    double c18 = cos(M_PI / 10), c72 = cos(0.4 * M_PI);
+    CHECK_CLOSE(f[0], -1e9 * (pow(1e-5 * c18, 1.5) * c18 + pow(1e-5 * c72, 1.5) * c72), 1e-10);
+    /* an outer-race defect stays put: at φ = 0 it holds ball 0 whatever the rotor angle */
+    p[8] = ROLLING_OUTER;
+    rolling_force(p, q, v, 100, 0, f, J, Jv, o);
+    CHECK_CLOSE(f[0], -18.5202591775 - 5, 1e-10);
+}
+
 int main(void)
 {
     values();
+    defect();
     jacobian();
     return test_report("rolling bearing");
 }

@@ -12,6 +12,9 @@
  * the load the sag is γ + (F/K)^(2/3) = 3.340 um, with two at ±22.5°
  * (γ + (F/(2K cos 22.5°))^(2/3)) / cos 22.5° = 3.128 um; as the cage turns
  * it moves between the two, so its mean lies strictly between.
+ * With a 3 um deep defect on the inner race (it turns with the rotor), the
+ * defect's passing frequency N_b (ω − ω_c) = 1440 rad/s (the paper's eq.
+ * (8)) appears: ten times its level without the defect.
  */
 #include "../support/testlib.h"
 
@@ -41,9 +44,7 @@ static int row(void *ctx, const double *r, int ncols)
     return 0;
 }
 
-int main(void)
-{
-    const char *text =
+static const char *base_text =
         "rigid JR { speed 300 rad/s; mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2;\n"
         "  station A at -100 mm; station B at 100 mm; station C at 0 mm; }\n"
         "rolling RA at JR.A { elements 8; clearance 2 um; contact 1000 N at 10 um;\n"
@@ -52,7 +53,48 @@ int main(void)
         "  inner_radius 20 mm; outer_radius 30 mm; damping 200 N*s/m; }\n"
         "gravity 1 gn;\n"
         "analysis transient { duration 1 s; step 10 us; method newmark; every 2; record JR.C; }\n";
-    ir_model *ir = test_compile(text);
+
+/* The amplitude of y about its mean at W rad/s. */
+static double line(const rec *p, double mean, double W)
+{
+    double complex c = 0;
+    for (long i = 0; i < p->n; i++) c += (p->y[i] - mean) * cexp(-I * W * p->t[i]);
+    return 2 * cabs(c) / p->n;
+}
+
+static void defect_line(void)
+{
+    char text[2048];
+    double a[2];
+    for (int k = 0; k < 2; k++) {
+        snprintf(text, sizeof text, "%s", base_text);
+        if (k) {
+            char *at = strstr(text, "damping 200 N*s/m; }");
+            const char *d = "damping 200 N*s/m; defect inner; defect_depth 3 um; defect_span 2 mm; }";
+            char rest[1024];
+            snprintf(rest, sizeof rest, "%s", at + strlen("damping 200 N*s/m; }"));
+            snprintf(at, sizeof text - (size_t)(at - text), "%s%s", d, rest);
+        }
+        ir_model *ir = test_compile(text);
+        if (!ir) return;
+        rec p = {0};
+        tr_summary s;
+        char err[256];
+        CHECK(tr_simulate(ir, &ir->analyses[0], 0, row, &p, &s, err, sizeof err) == 0);
+        double mean = 0;
+        for (long i = 0; i < p.n; i++) mean += p.y[i];
+        mean /= p.n;
+        a[k] = line(&p, mean, 1440);
+        free(p.t), free(p.y);
+        ir_free(ir);
+    }
+    printf("1440 rad/s: %.3g um without the defect, %.3g um with it\n", a[0] * 1e6, a[1] * 1e6);
+    CHECK(a[1] > 10 * a[0]);
+}
+
+int main(void)
+{
+    ir_model *ir = test_compile(base_text);
     if (!ir) return 1;
     rec p = {0};
     tr_summary s;
@@ -84,5 +126,6 @@ int main(void)
     CHECK(-mean > two && -mean < one);
     free(p.t), free(p.y);
     ir_free(ir);
+    defect_line();
     return test_report("rolling bearings in a rotor");
 }
