@@ -258,6 +258,17 @@ void check_rub(chk *c, const ast_stmt *s)
     ok &= pair_of_lengths(c, field_stmt(&fs, "offset"), "offset", rb.offset);
     ok &= rub_law(c, &fs, &rb);
     ok &= rub_sector(c, &fs, &rb);
+    const ast_stmt *cs = field_stmt(&fs, "casing");
+    if (cs) { /* `casing BODY.STATION;`: the stator is a body of the model */
+        if (!cs->value || !check_place(c, cs->value, "casing", &rb.casing)) {
+            ok = false;
+        } else if (rb.casing.rotor == rb.at.rotor) {
+            CHK_ERROR(c, cs->value->loc, "a rub's casing is another body than the rotor it rubs");
+            ok = false;
+        } else {
+            rb.has_casing = 1;
+        }
+    }
     fields_end(&fs);
     if (!ok) return;
     if (!(rb.radius > 0) && rb.friction > 0) {

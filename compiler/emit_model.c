@@ -297,6 +297,7 @@ static const char *kernel_of(ir_element_kind k, int *nout, int *angle)
     case IR_EL_RUB: *nout = 6; return "rub_force";
     case IR_EL_SFD: *nout = 5; return "sfd_force";
     case IR_EL_ROLLING: *nout = 4, *angle = 1; return "rolling_force";
+    case IR_EL_RUB_CASING: *nout = 6; return "rub_casing_force";
     }
     return NULL;
 }

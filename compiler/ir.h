@@ -124,7 +124,12 @@ typedef struct ir_point {
 /* Nonlinear force elements: each kind is a kernel in runtime/kernels/ and an
    entry in runtime/nlel.c's table; param holds its parameters in SI, in the
    order the kernel documents. */
-typedef enum ir_element_kind { IR_EL_RUB, IR_EL_SFD, IR_EL_ROLLING } ir_element_kind;
+typedef enum ir_element_kind {
+    IR_EL_RUB,
+    IR_EL_SFD,
+    IR_EL_ROLLING,
+    IR_EL_RUB_CASING /* a rub against a casing body (a second port) */
+} ir_element_kind;
 enum { IR_EL_MAX_PARAMS = 16 };
 
 typedef struct ir_element {
@@ -132,6 +137,7 @@ typedef struct ir_element {
     char *name;
     ir_src src;
     ir_point at;
+    ir_point at2; /* the second port (a casing), for two-port kinds */
     double param[IR_EL_MAX_PARAMS];
 } ir_element;
 

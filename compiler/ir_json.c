@@ -228,6 +228,7 @@ static void write_loads(jw *w, const ir_model *m)
             jw_end(w);
             continue;
         }
+        if (e->kind == IR_EL_RUB_CASING) point(w, "casing", m, e->at2);
         int law = (int)e->param[8];
         for (int k = 0; k < 8; k++) {
             const char *key = rub_params[k];

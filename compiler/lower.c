@@ -251,7 +251,8 @@ static void lower_elements(const model *m, ir_model *ir)
         const m_rub *r = &m->rubs[e];
         int k = ir_add_nl(ir); /* may move ir->nl */
         ir_element *el = &ir->nl[k];
-        el->kind = r->other ? (ir_element_kind)r->other : IR_EL_RUB;
+        el->kind = r->other ? (ir_element_kind)r->other : r->has_casing ? IR_EL_RUB_CASING : IR_EL_RUB;
+        if (r->has_casing) el->at2 = point_of(ir, r->casing);
         el->name = ir_strdup(r->name);
         el->src = src_of(r->loc);
         el->at = point_of(ir, r->at);

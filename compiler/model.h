@@ -89,6 +89,8 @@ typedef struct m_rub {
     double depth;                 /* impact: penetration of full damping (m) */
     double sector[2];             /* local rub: start angle, span (rad); span 0: the ring */
     int other;                    /* another element kind (IR_EL_SFD, IR_EL_ROLLING), not a rub */
+    int has_casing;               /* a rub against a casing body at `casing` */
+    m_place casing;
     double other_param[16];       /* its parameters, in its kernel's order */
 } m_rub;
 

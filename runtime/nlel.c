@@ -20,6 +20,13 @@ static int rub_kernel(const double *param, const double *q, const double *v, dou
     return rub_force(param, q, v, omega, f, dfdq, dfdv, out);
 }
 
+static int rub_casing_kernel(const double *param, const double *q, const double *v, double omega,
+                             double theta, double *f, double *dfdq, double *dfdv, double *out)
+{
+    (void)theta;
+    return rub_casing_force(param, q, v, omega, f, dfdq, dfdv, out);
+}
+
 static int sfd_kernel(const double *param, const double *q, const double *v, double omega,
                       double theta, double *f, double *dfdq, double *dfdv, double *out)
 {
@@ -41,6 +48,7 @@ static const nl_kind kinds[] = {
     {IR_EL_RUB, "rub", 1, RUB_NOUT, rub_outputs, rub_kernel, 1},
     {IR_EL_SFD, "sfd", 1, SFD_NOUT, sfd_outputs, sfd_kernel, 4},
     {IR_EL_ROLLING, "rolling", 1, ROLLING_NOUT, rolling_outputs, rolling_kernel, -1},
+    {IR_EL_RUB_CASING, "rub", 2, RUB_NOUT, rub_outputs, rub_casing_kernel, 1},
 };
 
 const nl_kind *nl_kind_of(ir_element_kind k)
@@ -93,6 +101,7 @@ int nl_build(const ir_model *ir, nl_set *set, char *err, size_t errsize)
             return -1;
         }
         port_dofs(ir, e->el->at, e, 0);
+        if (e->kind->nports == 2) port_dofs(ir, e->el->at2, e, 1);
         for (int j = 0; j < e->ndof; j++) set->S[nall++] = e->dof[j];
     }
     set->count = ir->nnl;

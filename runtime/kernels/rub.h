@@ -119,4 +119,26 @@ static inline int rub_force(const double *p, const double q[2], const double v[2
     return 1;
 }
 
+/* A rub between the rotor (port 1) and a casing body (port 2) with its own
+   mass, stiffness and damping: the law above on the relative motion
+   d = q₁ − q₂ (the casing does not spin), the force f on the rotor and −f
+   on the casing.  q, v: (x₁, y₁, x₂, y₂); Jacobians 4×4 row-major,
+   [[J, −J], [−J, J]]. */
+static inline int rub_casing_force(const double *p, const double q[4], const double v[4],
+                                   double omega, double f[4], double dfdq[16], double dfdv[16],
+                                   double out[RUB_NOUT])
+{
+    double dq[2] = {q[0] - q[2], q[1] - q[3]}, dv[2] = {v[0] - v[2], v[1] - v[3]};
+    double f1[2], J[4], Jv[4];
+    int c = rub_force(p, dq, dv, omega, f1, J, Jv, out);
+    f[0] = f1[0], f[1] = f1[1], f[2] = -f1[0], f[3] = -f1[1];
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            double s = (i < 2) == (j < 2) ? 1 : -1;
+            dfdq[4 * i + j] = s * J[2 * (i % 2) + j % 2];
+            dfdv[4 * i + j] = s * Jv[2 * (i % 2) + j % 2];
+        }
+    return c;
+}
+
 #endif

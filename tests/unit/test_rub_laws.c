@@ -134,9 +134,39 @@ static void jacobians(void)
     }
 }
 
+/* The casing rub: the ring law on the relative motion, −f on the casing,
+   and its 4×4 Jacobian against central differences. */
+static void casing(void)
+{
+    double p[RUB_NPARAM];
+    params(p, RUB_HERTZ, 1e9, 1.5, 0, 0.16, 0);
+    double q[4] = {1.3e-4, 0.2e-4, 0.1e-4, -0.05e-4}, v[4] = {0.01, -0.02, 0.003, 0.001};
+    double f[4], J[16], Jv[16], out[RUB_NOUT], f1[2], J1[4], Jv1[4], o1[RUB_NOUT];
+    double dq[2] = {q[0] - q[2], q[1] - q[3]}, dv[2] = {v[0] - v[2], v[1] - v[3]};
+    CHECK(rub_casing_force(p, q, v, 80, f, J, Jv, out) == 1);
+    rub_force(p, dq, dv, 80, f1, J1, Jv1, o1);
+    CHECK(f[0] == f1[0] && f[1] == f1[1] && f[2] == -f1[0] && f[3] == -f1[1]);
+    double worst = 0;
+    for (int j = 0; j < 8; j++) {
+        double x[8] = {q[0], q[1], q[2], q[3], v[0], v[1], v[2], v[3]}, h = j < 4 ? 1e-10 : 1e-7;
+        double fp[4], fm[4], t1[16], t2[16], o[RUB_NOUT];
+        x[j] += h;
+        rub_casing_force(p, x, x + 4, 80, fp, t1, t2, o);
+        x[j] -= 2 * h;
+        rub_casing_force(p, x, x + 4, 80, fm, t1, t2, o);
+        for (int i = 0; i < 4; i++) {
+            double fd = (fp[i] - fm[i]) / (2 * h), an = j < 4 ? J[4 * i + j] : Jv[4 * i + j - 4];
+            double unit = (fabs(f[0]) + fabs(f[1])) / (j < 4 ? 1e-5 : 0.01);
+            worst = fmax(worst, fabs(fd - an) / unit);
+        }
+    }
+    CHECK(worst < 1e-6);
+}
+
 int main(void)
 {
     hertz_values();
+    casing();
     impact_values();
     sector_values();
     jacobians();
