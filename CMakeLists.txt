@@ -73,7 +73,7 @@ target_link_libraries(whirl_front PUBLIC m)
 add_library(whirl_runtime STATIC
   runtime/assemble.c runtime/eigen.c runtime/modal.c runtime/campbell.c
   runtime/stability.c runtime/io/outfile.c runtime/io/modal_io.c
-  runtime/io/npy.c runtime/io/table.c runtime/io/progress.c runtime/io/runinfo.c
+  runtime/io/npy.c runtime/io/table.c runtime/io/progress.c runtime/io/runinfo.c runtime/io/runstats.c
   runtime/spectrum.c runtime/classify.c
   runtime/band.c runtime/nlel.c runtime/tsys.c runtime/newmark.c runtime/rk.c runtime/integ.c
   runtime/probe.c runtime/transient.c runtime/unbalance.c runtime/sweep.c runtime/sweep_point.c runtime/sweep_text.c runtime/steady.c
@@ -99,7 +99,8 @@ set(WHIRL_EMBEDDED
   grammar/dim.h compiler/units.h compiler/units.c
   runtime/io/outfile.h runtime/io/outfile.c runtime/io/json.h runtime/io/json.c
   runtime/io/table.h runtime/io/table.c runtime/io/npy.h runtime/io/npy.c
-  runtime/io/runinfo.h runtime/io/runinfo.c runtime/classify.h runtime/classify.c
+  runtime/io/runinfo.h runtime/io/runinfo.c runtime/io/runstats.h runtime/io/runstats.c
+  runtime/classify.h runtime/classify.c
   runtime/kernels/band_ops.h runtime/kernels/dense_lu.h runtime/kernels/speed_law.h
   runtime/kernels/excite.h runtime/kernels/nl_port.h runtime/kernels/rub.h runtime/kernels/sfd.h runtime/kernels/rolling.h
   runtime/kernels/bearing.h runtime/kernels/orbit.h runtime/kernels/station.h

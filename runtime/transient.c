@@ -9,6 +9,7 @@
 #include "io/outfile.h"
 #include "io/progress.h"
 #include "io/runinfo.h"
+#include "io/runstats.h"
 #include "io/table.h"
 #include "probe.h"
 
@@ -150,29 +151,20 @@ done:
 
 /* --- the results folder ------------------------------------------------------ */
 
-/* Rows go to CSV and NPY; per-column statistics for the summary (Welford). */
+/* Rows go to CSV and NPY; per-column statistics for the summary. */
 typedef struct writer {
     tab_writer *csv;
     npy_stream *npy;
     int ncols, failed;
-    double *mean, *m2, *lo, *hi;
-    long *count; /* finite values per column */
-    long nrows;
+    rstat_cols stats;
 } writer;
 
 static int write_row(void *ctx, const double *row, int ncols)
 {
     writer *w = ctx;
+    (void)ncols;
     if (tab_row(w->csv, row) || npy_stream_rows(w->npy, row, 1)) return w->failed = 1;
-    w->nrows++;
-    for (int i = 1; i < ncols; i++) {
-        double x = row[i], d = x - w->mean[i];
-        if (!isfinite(x)) continue;
-        w->mean[i] += d / ++w->count[i];
-        w->m2[i] += d * (x - w->mean[i]);
-        w->lo[i] = fmin(w->lo[i], x);
-        w->hi[i] = fmax(w->hi[i], x);
-    }
+    rstat_cols_row(&w->stats, row);
     return 0;
 }
 
@@ -181,13 +173,7 @@ static int writer_open(writer *w, const char *dir, char **names, int ncols, char
 {
     memset(w, 0, sizeof *w);
     w->ncols = ncols;
-    w->mean = calloc((size_t)ncols, sizeof *w->mean);
-    w->m2 = calloc((size_t)ncols, sizeof *w->m2);
-    w->lo = malloc((size_t)ncols * sizeof *w->lo);
-    w->hi = malloc((size_t)ncols * sizeof *w->hi);
-    w->count = calloc((size_t)ncols, sizeof *w->count);
-    if (!w->mean || !w->m2 || !w->lo || !w->hi || !w->count) return -1;
-    for (int i = 0; i < ncols; i++) w->lo[i] = INFINITY, w->hi[i] = -INFINITY;
+    if (rstat_cols_init(&w->stats, ncols)) return -1;
     char *csv = path_join(dir, "transient.csv"), *npy = path_join(dir, "transient.npy");
     w->csv = csv ? tab_open(csv, ncols, (const char *const *)names, err, errsize) : NULL;
     w->npy = w->csv && npy ? npy_stream_open(npy, ncols, err, errsize) : NULL;
@@ -208,7 +194,7 @@ static int writer_close(writer *w, char *err, size_t errsize)
 
 static void writer_free(writer *w)
 {
-    free(w->mean), free(w->m2), free(w->lo), free(w->hi), free(w->count);
+    rstat_cols_free(&w->stats);
 }
 
 static void write_summary(const char *dir, const ir_model *ir, const ir_analysis *a,
@@ -233,28 +219,9 @@ static void write_summary(const char *dir, const ir_model *ir, const ir_analysis
     jw_string(&w, "status", failure ? "failed" : "completed");
     if (failure) jw_string(&w, "error", failure);
     jw_number(&w, "t_end_s", s->t_end);
-    jw_object(&w, "statistics");
-    jw_int(&w, "steps", s->steps);
-    jw_int(&w, "rejected_steps", s->rejected);
-    jw_int(&w, "newton_iterations", s->newton_iterations);
-    jw_int(&w, "max_newton_iterations_per_step", s->max_iterations);
-    jw_int(&w, "factorisations", s->factorisations);
-    jw_number(&w, "steps_per_s", s->steps_per_s);
-    jw_end(&w);
-    jw_array(&w, "columns");
-    for (int i = 0; i < wr->ncols; i++) {
-        jw_object(&w, NULL);
-        jw_string(&w, "name", names[i]);
-        if (i > 0 && wr->count && wr->count[i] > 0) { /* over the finite values */
-            jw_number(&w, "min", wr->lo[i]);
-            jw_number(&w, "max", wr->hi[i]);
-            jw_number(&w, "mean", wr->mean[i]);
-            jw_number(&w, "std", sqrt(wr->m2[i] / wr->count[i]));
-        }
-        jw_end(&w);
-    }
-    jw_end(&w);
-    jw_int(&w, "rows", wr->nrows);
+    rstat_solver_write(&w, s->steps, s->rejected, s->newton_iterations, s->max_iterations,
+                       s->factorisations, s->steps_per_s);
+    rstat_cols_write(&w, &wr->stats, (const char *const *)names);
     jw_end(&w);
     jw_finish(&w);
     outfile_close(&f, 1);

@@ -252,24 +252,6 @@ static int gen_parse_set(const char *opt, const char *text, gen_set *out)
 
 /* --- transient --------------------------------------------------------------------- */
 
-typedef struct gen_stats_cols {
-    double mean[GEN_MAXCOLS], m2[GEN_MAXCOLS], lo[GEN_MAXCOLS], hi[GEN_MAXCOLS];
-    long count[GEN_MAXCOLS], nrows;
-} gen_stats_cols;
-
-static void gen_row_stats(gen_stats_cols *w, const double *row, int ncols)
-{
-    w->nrows++;
-    for (int i = 1; i < ncols; i++) {
-        double x = row[i], d = x - w->mean[i];
-        if (!isfinite(x)) continue;
-        w->mean[i] += d / ++w->count[i];
-        w->m2[i] += d * (x - w->mean[i]);
-        w->lo[i] = fmin(w->lo[i], x);
-        w->hi[i] = fmax(w->hi[i], x);
-    }
-}
-
 static void gen_fill_row(const gen_analysis *a, gen_run *r, double t, double *row)
 {
     row[0] = t;
@@ -320,7 +302,7 @@ typedef struct gen_tr_sum {
 
 static void gen_transient_json(const char *dir, const gen_opts *o, const gen_analysis *a,
                                double duration, double step, run_clock start,
-                               const gen_stats_cols *w, const gen_tr_sum *s, const char *failure)
+                               const rstat_cols *w, const gen_tr_sum *s, const char *failure)
 {
     char *path = path_join(dir, "transient.json");
     outfile f;
@@ -340,28 +322,9 @@ static void gen_transient_json(const char *dir, const gen_opts *o, const gen_ana
     jw_string(&j, "status", failure ? "failed" : "completed");
     if (failure) jw_string(&j, "error", failure);
     jw_number(&j, "t_end_s", s->t_end);
-    jw_object(&j, "statistics");
-    jw_int(&j, "steps", s->steps);
-    jw_int(&j, "rejected_steps", 0);
-    jw_int(&j, "newton_iterations", s->newton);
-    jw_int(&j, "max_newton_iterations_per_step", s->max_it);
-    jw_int(&j, "factorisations", s->factorisations);
-    jw_number(&j, "steps_per_s", s->wall > 0 ? s->steps / s->wall : 0);
-    jw_end(&j);
-    jw_array(&j, "columns");
-    for (int i = 0; i < a->ncols; i++) {
-        jw_object(&j, NULL);
-        jw_string(&j, "name", a->cols[i]);
-        if (i > 0 && w->count[i] > 0) {
-            jw_number(&j, "min", w->lo[i]);
-            jw_number(&j, "max", w->hi[i]);
-            jw_number(&j, "mean", w->mean[i]);
-            jw_number(&j, "std", sqrt(w->m2[i] / w->count[i]));
-        }
-        jw_end(&j);
-    }
-    jw_end(&j);
-    jw_int(&j, "rows", w->nrows);
+    rstat_solver_write(&j, s->steps, 0, s->newton, s->max_it, s->factorisations,
+                       s->wall > 0 ? s->steps / s->wall : 0);
+    rstat_cols_write(&j, w, a->cols);
     jw_end(&j);
     jw_finish(&j);
     outfile_close(&f, 1);
@@ -377,7 +340,7 @@ static double gen_now(void)
 
 /* Integrate and write rows (runtime/transient.c's integrate). */
 static int gen_transient_loop(const gen_analysis *a, gen_run *r, double T, double h,
-                              tab_writer *csv, npy_stream *npy, gen_stats_cols *w, char *err,
+                              tab_writer *csv, npy_stream *npy, rstat_cols *w, char *err,
                               size_t errsize)
 {
     int every = a->every > 0 ? a->every : 1, rc = 0;
@@ -387,7 +350,7 @@ static int gen_transient_loop(const gen_analysis *a, gen_run *r, double T, doubl
     gen_sample(r, 0.0);
     gen_fill_row(a, r, 0.0, row);
     if (tab_row(csv, row) || npy_stream_rows(npy, row, 1)) rc = -2;
-    if (!rc) gen_row_stats(w, row, a->ncols);
+    if (!rc) rstat_cols_row(w, row);
     for (long k = 1; rc == 0 && k <= nout;) {
         if ((rc = nmk_step(&gen_sys, &r->s, err, errsize))) break;
         if (++step % every != 0) continue;
@@ -395,7 +358,7 @@ static int gen_transient_loop(const gen_analysis *a, gen_run *r, double T, doubl
         gen_sample(r, tk);
         gen_fill_row(a, r, tk, row);
         if (tab_row(csv, row) || npy_stream_rows(npy, row, 1)) rc = -2;
-        else gen_row_stats(w, row, a->ncols);
+        else rstat_cols_row(w, row);
         k++;
     }
     if (rc == -2) snprintf(err, errsize, "cannot keep the results");
@@ -411,14 +374,13 @@ static int gen_transient(const gen_analysis *a, const gen_opts *o, const char *d
         fprintf(stderr, "%s: cannot create the results folder %s\n", gen_program, dir);
         return -1;
     }
-    gen_stats_cols *w = calloc(1, sizeof *w);
+    rstat_cols stats, *w = &stats;
     gen_run *r = calloc(1, sizeof *r);
-    if (!w || !r) {
-        free(w), free(r);
+    if (rstat_cols_init(w, a->ncols) || !r) {
+        rstat_cols_free(w), free(r);
         fprintf(stderr, "%s: out of memory\n", gen_program);
         return -1;
     }
-    for (int i = 0; i < a->ncols; i++) w->lo[i] = INFINITY, w->hi[i] = -INFINITY;
     gen_model(&r->d, o->sets, o->nsets, -1, 0.0);
     char *cp = path_join(dir, "transient.csv"), *np = path_join(dir, "transient.npy");
     tab_writer *csv = cp ? tab_open(cp, a->ncols, a->cols, err, sizeof err) : NULL;
@@ -445,7 +407,7 @@ static int gen_transient(const gen_analysis *a, const gen_opts *o, const char *d
     else if (!o->quiet)
         printf("%s: %ld steps in %.3g s (%.3g steps/s) -> %s\n", a->name, sum.steps, sum.wall,
                sum.wall > 0 ? sum.steps / sum.wall : 0.0, dir);
-    free(w), free(r);
+    rstat_cols_free(w), free(r);
     return rc;
 }
 
