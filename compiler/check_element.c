@@ -385,6 +385,17 @@ void check_rolling(chk *c, const ast_stmt *s)
     field_number(&fs, "cage_angle", "rad", 0, &p[6]);
     field_number(&fs, "damping", "N*s/m", FLD_NONNEG, &p[7]);
     ok &= rolling_defect(c, &fs, p);
+    const ast_stmt *outer = field_stmt(&fs, "outer");
+    if (outer) { /* `outer ROTOR.STATION;`: an inter-shaft bearing, the outer ring on that rotor */
+        if (!outer->value || !check_place(c, outer->value, "outer", &e.casing)) {
+            ok = false;
+        } else if (e.casing.rotor == e.at.rotor) {
+            CHK_ERROR(c, outer->value->loc, "an inter-shaft bearing's outer ring is on another rotor");
+            ok = false;
+        } else {
+            e.has_casing = 1;
+        }
+    }
     fields_end(&fs);
     if (ok && !(p[5] > p[4])) {
         CHK_ERROR(c, s->head_loc, "rolling bearing '%s': the outer race radius must exceed the inner's", name);

@@ -298,6 +298,7 @@ static const char *kernel_of(ir_element_kind k, int *nout, int *angle)
     case IR_EL_SFD: *nout = 5; return "sfd_force";
     case IR_EL_ROLLING: *nout = 4, *angle = 1; return "rolling_force";
     case IR_EL_RUB_CASING: *nout = 6; return "rub_casing_force";
+    case IR_EL_ROLLING_PAIR: *nout = 4, *angle = 2; return "rolling_pair_force";
     }
     return NULL;
 }
@@ -319,7 +320,8 @@ static int write_elements(FILE *f, const emit_job *job, char *err, size_t errsiz
         int nout, m = 2 * in->kind->nports, angle;
         const char *kern = kernel_of(in->el->kind, &nout, &angle);
         char th[32] = "";
-        if (angle) snprintf(th, sizeof th, ", th[%d]", in->rotor);
+        if (angle == 1) snprintf(th, sizeof th, ", th[%d]", in->rotor);
+        if (angle == 2) snprintf(th, sizeof th, ", th[%d], th[%d]", in->rotor, in->rotor2);
         if (!kern || nout != in->kind->nout) {
             snprintf(err, errsize, "internal error: no generated kernel for element '%s'", in->el->name);
             return -1;
@@ -407,7 +409,7 @@ static void write_validate(FILE *f, const emit_job *job)
             fprintf(f, ", d->P[%d][%d]), -1;\n", e, k);
         }
     for (int e = 0; e < ir->nnl; e++) {
-        if (ir->nl[e].kind != IR_EL_ROLLING) continue;
+        if (ir->nl[e].kind != IR_EL_ROLLING && ir->nl[e].kind != IR_EL_ROLLING_PAIR) continue;
         fprintf(f, "    if (!(d->P[%d][1] > 0 && d->P[%d][0] >= 0 && d->P[%d][7] >= 0 && d->P[%d][9] >= 0 && d->P[%d][12] >= 0)) "
                    "return snprintf(err, size, \"rolling bearing '%%s': its stiffness must be positive, its clearance, "
                    "damping, defect depth and force at least 0\", ", e, e, e, e, e);

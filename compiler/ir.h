@@ -128,7 +128,8 @@ typedef enum ir_element_kind {
     IR_EL_RUB,
     IR_EL_SFD,
     IR_EL_ROLLING,
-    IR_EL_RUB_CASING /* a rub against a casing body (a second port) */
+    IR_EL_RUB_CASING,   /* a rub against a casing body (a second port) */
+    IR_EL_ROLLING_PAIR  /* a rolling bearing between two rotors (inner ring, outer ring) */
 } ir_element_kind;
 enum { IR_EL_MAX_PARAMS = 16 };
 

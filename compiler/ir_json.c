@@ -200,9 +200,11 @@ static void write_loads(jw *w, const ir_model *m)
         const ir_element *e = &m->nl[i];
         jw_object(w, NULL);
         jw_string(w, "name", e->name);
-        jw_string(w, "kind", e->kind == IR_EL_SFD ? "sfd" : e->kind == IR_EL_ROLLING ? "rolling" : "rub");
+        int rolling = e->kind == IR_EL_ROLLING || e->kind == IR_EL_ROLLING_PAIR;
+        jw_string(w, "kind", e->kind == IR_EL_SFD ? "sfd" : rolling ? "rolling" : "rub");
         point(w, "at", m, e->at);
-        if (e->kind == IR_EL_ROLLING) {
+        if (rolling) {
+            if (e->kind == IR_EL_ROLLING_PAIR) point(w, "outer", m, e->at2);
             static const char *const rp[] = {"clearance_m", "stiffness_N_m^n", "exponent", "elements",
                                              "inner_radius_m", "outer_radius_m", "cage_angle_rad",
                                              "damping_N_s_m"};

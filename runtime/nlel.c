@@ -14,30 +14,38 @@
 #include <string.h>
 
 static int rub_kernel(const double *param, const double *q, const double *v, double omega,
-                      double theta, double *f, double *dfdq, double *dfdv, double *out)
+                      double theta, double theta2, double *f, double *dfdq, double *dfdv, double *out)
 {
-    (void)theta;
+    (void)theta, (void)theta2;
     return rub_force(param, q, v, omega, f, dfdq, dfdv, out);
 }
 
 static int rub_casing_kernel(const double *param, const double *q, const double *v, double omega,
-                             double theta, double *f, double *dfdq, double *dfdv, double *out)
+                             double theta, double theta2, double *f, double *dfdq, double *dfdv, double *out)
 {
-    (void)theta;
+    (void)theta, (void)theta2;
     return rub_casing_force(param, q, v, omega, f, dfdq, dfdv, out);
 }
 
 static int sfd_kernel(const double *param, const double *q, const double *v, double omega,
-                      double theta, double *f, double *dfdq, double *dfdv, double *out)
+                      double theta, double theta2, double *f, double *dfdq, double *dfdv, double *out)
 {
-    (void)theta;
+    (void)theta, (void)theta2;
     return sfd_force(param, q, v, omega, f, dfdq, dfdv, out);
 }
 
 static int rolling_kernel(const double *param, const double *q, const double *v, double omega,
-                          double theta, double *f, double *dfdq, double *dfdv, double *out)
+                          double theta, double theta2, double *f, double *dfdq, double *dfdv, double *out)
 {
+    (void)theta2;
     return rolling_force(param, q, v, omega, theta, f, dfdq, dfdv, out);
+}
+
+static int rolling_pair_kernel(const double *param, const double *q, const double *v, double omega,
+                               double theta, double theta2, double *f, double *dfdq, double *dfdv,
+                               double *out)
+{
+    return rolling_pair_force(param, q, v, omega, theta, theta2, f, dfdq, dfdv, out);
 }
 
 static const char *const rub_outputs[] = {"fn", "ft", "penetration", "torque", "fx", "fy"};
@@ -49,6 +57,7 @@ static const nl_kind kinds[] = {
     {IR_EL_SFD, "sfd", 1, SFD_NOUT, sfd_outputs, sfd_kernel, 4},
     {IR_EL_ROLLING, "rolling", 1, ROLLING_NOUT, rolling_outputs, rolling_kernel, -1},
     {IR_EL_RUB_CASING, "rub", 2, RUB_NOUT, rub_outputs, rub_casing_kernel, 1},
+    {IR_EL_ROLLING_PAIR, "rolling", 2, ROLLING_NOUT, rolling_outputs, rolling_pair_kernel, -1},
 };
 
 const nl_kind *nl_kind_of(ir_element_kind k)
@@ -96,6 +105,7 @@ int nl_build(const ir_model *ir, nl_set *set, char *err, size_t errsize)
         e->el = &ir->nl[i];
         e->kind = nl_kind_of(e->el->kind);
         e->rotor = e->el->at.rotor;
+        e->rotor2 = e->kind && e->kind->nports == 2 ? e->el->at2.rotor : e->rotor;
         if (!e->kind) {
             snprintf(err, errsize, "internal error: no kernel for element '%s'", e->el->name);
             return -1;
@@ -131,7 +141,8 @@ _Static_assert((int)NL_PORT_MAXDOF == (int)NL_MAX_ELDOF, "T's row stride");
 
 /* One element: port motion from global q, v; force and Jacobians back onto S. */
 static int eval_one(const nl_set *set, const nl_inst *e, const double *q, const double *v,
-                    double omega, double theta, double *fS, double *Jq, double *Jv, double *out)
+                    double omega, double theta, double theta2, double *fS, double *Jq, double *Jv,
+                    double *out)
 {
     int m = 2 * e->kind->nports, nd = e->ndof;
     double pq[2 * NL_MAX_PORTS] = {0}, pv[2 * NL_MAX_PORTS] = {0};
@@ -139,7 +150,7 @@ static int eval_one(const nl_set *set, const nl_inst *e, const double *q, const 
     double f[2 * NL_MAX_PORTS], dq[4 * NL_MAX_PORTS * NL_MAX_PORTS],
         dv[4 * NL_MAX_PORTS * NL_MAX_PORTS];
     double o[NL_MAX_OUT];
-    int contact = e->kind->kernel(e->el->param, pq, pv, omega, theta, f, dq, dv, o);
+    int contact = e->kind->kernel(e->el->param, pq, pv, omega, theta, theta2, f, dq, dv, o);
     for (int r = 0; r < m; r++)
         if (!isfinite(f[r])) return -1;
     if (out) memcpy(out, o, (size_t)e->kind->nout * sizeof *o);
@@ -157,7 +168,7 @@ int nl_eval(const nl_set *set, const double *q, const double *v, const double *s
     if (Jv) memset(Jv, 0, (size_t)ns * ns * sizeof *Jv);
     for (int i = 0; i < set->count; i++) {
         const nl_inst *e = &set->el[i];
-        int c = eval_one(set, e, q, v, speeds[e->rotor], angles[e->rotor], fS, Jq, Jv,
+        int c = eval_one(set, e, q, v, speeds[e->rotor], angles[e->rotor], angles[e->rotor2], fS, Jq, Jv,
                          out ? out + (size_t)i * NL_MAX_OUT : NULL);
         if (c < 0) {
             if (bad) *bad = i;

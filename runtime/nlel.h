@@ -21,10 +21,11 @@
 enum { NL_MAX_PORTS = 2, NL_MAX_ELDOF = 4 * NL_MAX_PORTS, NL_MAX_OUT = 8 };
 
 /* A kernel: ports' displacements q and velocities v (2 per port), the
-   rotor's speed and angle; force f on the ports, Jacobians (row-major, 2·np square),
+   rotor's speed and angle (and the second port's rotor's angle); force f on the ports, Jacobians (row-major, 2·np square),
    outputs for recording. */
 typedef int (*nl_kernel)(const double *param, const double *q, const double *v, double omega,
-                         double theta, double *f, double *dfdq, double *dfdv, double *out);
+                         double theta, double theta2, double *f, double *dfdq, double *dfdv,
+                         double *out);
 
 typedef struct nl_kind {
     ir_element_kind kind;
@@ -40,7 +41,7 @@ typedef struct nl_kind {
 typedef struct nl_inst {
     const nl_kind *kind;
     const ir_element *el;
-    int rotor;
+    int rotor, rotor2; /* the ports' rotors (rotor2 = rotor for one port) */
     int ndof;                                  /* DOFs touched */
     int dof[NL_MAX_ELDOF];                     /* global DOF numbers */
     int s[NL_MAX_ELDOF];                       /* their positions in S */

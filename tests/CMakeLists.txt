@@ -111,6 +111,7 @@ whirl_codegen_test(misaligned_rub ${CMAKE_SOURCE_DIR}/models/misaligned_rub.roto
 whirl_codegen_test(rolling_rotor ${CMAKE_SOURCE_DIR}/models/rolling_rotor.rotor "transient" "-DSETS=gap=5um")
 whirl_codegen_test(rolling_defect ${CMAKE_SOURCE_DIR}/models/rolling_defect.rotor "transient" "-DSETS=depth=4um")
 whirl_codegen_test(jeffcott_casing ${CMAKE_SOURCE_DIR}/models/jeffcott_casing.rotor "transient;sweep" "-DSETS=mount=5e6N/m")
+whirl_codegen_test(dual_rotor_intershaft ${CMAKE_SOURCE_DIR}/models/dual_rotor_intershaft.rotor "transient")
 whirl_codegen_test(params ${CG}/params.rotor "transient;sweep;bifurcation")
 whirl_codegen_test(params_speed ${CG}/params.rotor "transient;sweep" "-DSETS=P.speed=2500rpm")
 # stiffness: K = K₀ + slope·(k − k₀), round-off from the assembly's k: 1e-9 of each column's largest value

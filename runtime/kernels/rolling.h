@@ -22,6 +22,9 @@
  * rotor takes the rectangular impact force A (cos θ_e, sin θ_e) away from
  * the defect.  Its passing frequency is N_b (ω − ω_c) inner, N_b ω_c outer
  * (the paper's eq. (8)).
+ * Between two rotors (an inter-shaft bearing, rolling_pair_force) the
+ * outer ring turns too: ω_c = (ω_i R_i + ω_o R_o)/(R_i + R_o), and the
+ * passing frequencies follow |ω_i − ω_o| (the paper's eq. (8)).
  * Parameters (SI): 0 γ, 1 K (N/mⁿ), 2 n, 3 N_b, 4 R_i, 5 R_o, 6 θ₀,
  * 7 c (viscous damping in parallel, N s/m), 8 defect race (0 none,
  * ROLLING_INNER, ROLLING_OUTER), 9 δ_e, 10 h, 11 φ, 12 A.
@@ -36,19 +39,19 @@
 enum { ROLLING_NPARAM = 13, ROLLING_NOUT = 4 };
 enum { ROLLING_INNER = 1, ROLLING_OUTER = 2 };
 
-static inline int rolling_force(const double *p, const double q[2], const double v[2],
-                                double omega, double theta, double f[2], double dfdq[4],
-                                double dfdv[4], double out[ROLLING_NOUT])
+/* The elements on the relative motion q, v of the inner ring in the outer,
+   the cage at tc and the defect at te: force on the inner ring. */
+static inline int rolling_contact(const double *p, const double q[2], const double v[2], double tc,
+                                  double te, double f[2], double dfdq[4], double dfdv[4],
+                                  double out[ROLLING_NOUT])
 {
-    (void)omega;
     const double gap = p[0], K = p[1], n = p[2], c = p[7];
     const int nb = (int)p[3];
-    const double tc = theta * p[4] / (p[4] + p[5]) + p[6], step = 6.283185307179586 / nb;
+    const double step = 6.283185307179586 / nb;
     f[0] = -c * v[0], f[1] = -c * v[1];
     for (int i = 0; i < 4; i++) dfdq[i] = 0, dfdv[i] = i == 0 || i == 3 ? -c : 0;
     int loaded = 0, in_defect = 0;
     const double two_pi = 6.283185307179586;
-    double te = p[8] == ROLLING_INNER ? theta + p[11] : p[11];
     for (int j = 0; j < nb; j++) {
         double th = tc + j * step, cs = cos(th), sn = sin(th);
         double d = q[0] * cs + q[1] * sn - gap;
@@ -67,6 +70,42 @@ static inline int rolling_force(const double *p, const double q[2], const double
     if (in_defect && p[12] != 0) f[0] -= p[12] * cos(te), f[1] -= p[12] * sin(te);
     out[0] = f[0], out[1] = f[1], out[2] = loaded, out[3] = tc;
     return loaded > 0;
+}
+
+/* A bearing to ground: the outer ring still. */
+static inline int rolling_force(const double *p, const double q[2], const double v[2],
+                                double omega, double theta, double f[2], double dfdq[4],
+                                double dfdv[4], double out[ROLLING_NOUT])
+{
+    (void)omega;
+    double tc = theta * p[4] / (p[4] + p[5]) + p[6];
+    double te = p[8] == ROLLING_INNER ? theta + p[11] : p[11];
+    return rolling_contact(p, q, v, tc, te, f, dfdq, dfdv, out);
+}
+
+/* An inter-shaft bearing: the inner ring on rotor 1 (angle θ_i, port 1),
+   the outer ring on rotor 2 (angle θ_o, port 2); the cage at
+   (θ_i R_i + θ_o R_o)/(R_i + R_o) + θ₀, a defect turning with its ring;
+   q, v = (x₁, y₁, x₂, y₂), −f on the outer ring, Jacobians 4×4 row-major
+   [[J, −J], [−J, J]]. */
+static inline int rolling_pair_force(const double *p, const double q[4], const double v[4],
+                                     double omega, double theta_i, double theta_o, double f[4],
+                                     double dfdq[16], double dfdv[16], double out[ROLLING_NOUT])
+{
+    (void)omega;
+    double dq[2] = {q[0] - q[2], q[1] - q[3]}, dv[2] = {v[0] - v[2], v[1] - v[3]};
+    double tc = (theta_i * p[4] + theta_o * p[5]) / (p[4] + p[5]) + p[6];
+    double te = (p[8] == ROLLING_INNER ? theta_i : theta_o) + p[11];
+    double f1[2], J[4], Jv[4];
+    int c = rolling_contact(p, dq, dv, tc, te, f1, J, Jv, out);
+    f[0] = f1[0], f[1] = f1[1], f[2] = -f1[0], f[3] = -f1[1];
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            double s = (i < 2) == (j < 2) ? 1 : -1;
+            dfdq[4 * i + j] = s * J[2 * (i % 2) + j % 2];
+            dfdv[4 * i + j] = s * Jv[2 * (i % 2) + j % 2];
+        }
+    return c;
 }
 
 #endif

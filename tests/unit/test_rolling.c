@@ -82,9 +82,37 @@ static void defect(void)
     CHECK_CLOSE(f[0], -18.5202591775 - 5, 1e-10);
 }
 
+/* The inter-shaft form: with the outer ring still and at rest it is the
+   ground bearing; both rings turning set the cage at (θ_i R_i + θ_o R_o) /
+   (R_i + R_o); the outer ring takes −f; the 4×4 Jacobian by differences. */
+static void pair(void)
+{
+    double p[ROLLING_NPARAM] = {2e-6, 1e9, 1.5, 7, 0.02, 0.03, 0.1, 20, ROLLING_INNER, 1e-6, 0.05, 0.3, 3};
+    double q[4] = {1.1e-5, -0.4e-5, 0, 0}, v[4] = {0.01, 0.02, 0, 0}, f[4], J[16], Jv[16], o[ROLLING_NOUT];
+    double f1[2], J1[4], Jv1[4], o1[ROLLING_NOUT];
+    rolling_pair_force(p, q, v, 100, 1.7, 0, f, J, Jv, o);
+    rolling_force(p, q, v, 100, 1.7, f1, J1, Jv1, o1);
+    CHECK(f[0] == f1[0] && f[1] == f1[1] && f[2] == -f1[0] && f[3] == -f1[1]);
+    CHECK(J[0] == J1[0] && J[5] == J1[3] && J[2] == -J1[0] && Jv[0] == Jv1[0]);
+    rolling_pair_force(p, q, v, 100, 1.7, 0.9, f, J, Jv, o);
+    CHECK_CLOSE(o[3], (1.7 * 0.02 + 0.9 * 0.03) / 0.05 + 0.1, 1e-14);
+    double x0[4] = {1.3e-5, 0.5e-5, 0.2e-5, -0.1e-5}, v0[4] = {0.01, -0.01, 0.002, 0.003};
+    rolling_pair_force(p, x0, v0, 100, 2.1, -0.4, f, J, Jv, o);
+    for (int j = 0; j < 4; j++) {
+        double h = 1e-11, x[4] = {x0[0], x0[1], x0[2], x0[3]}, fp[4], fm[4], t1[16], t2[16], oo[ROLLING_NOUT];
+        x[j] += h;
+        rolling_pair_force(p, x, v0, 100, 2.1, -0.4, fp, t1, t2, oo);
+        x[j] -= 2 * h;
+        rolling_pair_force(p, x, v0, 100, 2.1, -0.4, fm, t1, t2, oo);
+        for (int i = 0; i < 4; i++)
+            if (fabs(J[4 * i + j]) > 1) CHECK_CLOSE(J[4 * i + j], (fp[i] - fm[i]) / (2 * h), 1e-5);
+    }
+}
+
 int main(void)
 {
     values();
+    pair();
     defect();
     jacobian();
     return test_report("rolling bearing");

@@ -15,6 +15,9 @@
  * With a 3 um deep defect on the inner race (it turns with the rotor), the
  * defect's passing frequency N_b (ω − ω_c) = 1440 rad/s (the paper's eq.
  * (8)) appears: ten times its level without the defect.
+ * As an inter-shaft bearing (`outer BODY.STATION;`) whose outer ring sits on
+ * a still housing held by 1e12 N/m, the same bearings give the same sag
+ * (1e-4) and the same 960 rad/s line (1e-3).
  */
 #include "../support/testlib.h"
 
@@ -92,8 +95,49 @@ static void defect_line(void)
     CHECK(a[1] > 10 * a[0]);
 }
 
+/* Mean sag and the 960 rad/s line of a model. */
+static void sag_and_line(const char *text, double *sag, double *vc)
+{
+    ir_model *ir = test_compile(text);
+    if (!ir) return;
+    rec p = {0};
+    tr_summary s;
+    char err[256];
+    CHECK(tr_simulate(ir, &ir->analyses[0], 0, row, &p, &s, err, sizeof err) == 0);
+    double mean = 0;
+    for (long i = 0; i < p.n; i++) mean += p.y[i];
+    *sag = -mean / p.n;
+    *vc = line(&p, -*sag, 960);
+    free(p.t), free(p.y);
+    ir_free(ir);
+}
+
+static void intershaft(void)
+{
+    const char *text =
+        "rigid JR { speed 300 rad/s; mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2;\n"
+        "  station A at -100 mm; station B at 100 mm; station C at 0 mm; }\n"
+        "rigid H { speed 0 rpm; mass 1 kg; Id 0.01 kg*m^2; Ip 0.01 kg*m^2;\n"
+        "  station A at -100 mm; station B at 100 mm; }\n"
+        "bearing HA at H.A { k 1e12 N/m; }\nbearing HB at H.B { k 1e12 N/m; }\n"
+        "rolling RA at JR.A { elements 8; clearance 2 um; contact 1000 N at 10 um;\n"
+        "  inner_radius 20 mm; outer_radius 30 mm; damping 200 N*s/m; outer H.A; }\n"
+        "rolling RB at JR.B { elements 8; clearance 2 um; contact 1000 N at 10 um;\n"
+        "  inner_radius 20 mm; outer_radius 30 mm; damping 200 N*s/m; outer H.B; }\n"
+        "gravity 1 gn;\n"
+        "analysis transient { duration 1 s; step 10 us; method newmark; every 2; record JR.C; }\n";
+    double s0, v0, s1, v1;
+    sag_and_line(base_text, &s0, &v0);
+    sag_and_line(text, &s1, &v1);
+    printf("ground: sag %.6g um, line %.5g um; inter-shaft on a still housing: %.6g um, %.5g um\n",
+           s0 * 1e6, v0 * 1e6, s1 * 1e6, v1 * 1e6);
+    CHECK_CLOSE(s1, s0, 1e-4);
+    CHECK_CLOSE(v1, v0, 1e-3);
+}
+
 int main(void)
 {
+    intershaft();
     ir_model *ir = test_compile(base_text);
     if (!ir) return 1;
     rec p = {0};
