@@ -77,6 +77,30 @@ static bool element_place(chk *c, const ast_stmt *s, const char *kind, m_place *
     return check_place(c, *where, "at", at);
 }
 
+/* A nonlinear element of kind other (0: a rub) named by statement s. */
+static m_rub element_new(const ast_stmt *s, int other)
+{
+    m_rub e;
+    memset(&e, 0, sizeof e);
+    e.name = s->value->path[0];
+    e.loc = s->value->loc;
+    e.other = other;
+    return e;
+}
+
+/* The place and the fields of an element statement `KIND NAME at PLACE
+   { … }`: what (128 bytes, borrowed by fs) names it in messages ("rub 'R1'"). */
+static bool element_begin(chk *c, const ast_stmt *s, const char *kind, const char *label,
+                          m_place *at, const ast_expr **where, fieldset *fs, char what[128])
+{
+    const char *name = s->value->path[0];
+    bool ok = element_place(c, s, kind, at, where);
+    snprintf(what, 128, "%s '%s'", label, name);
+    fields_begin(fs, c, s, what);
+    fs->owner = name;
+    return ok;
+}
+
 /* `contact F at P;`: the force at one penetration, K = F / Pⁿ. */
 static bool contact_point(chk *c, const ast_stmt *st, double n, double *K)
 {
@@ -238,18 +262,12 @@ static void add_element(chk *c, const char *name, const m_rub *e)
 void check_rub(chk *c, const ast_stmt *s)
 {
     const char *name = s->value->path[0];
-    m_rub rb;
-    memset(&rb, 0, sizeof rb);
-    rb.name = name;
-    rb.loc = s->value->loc;
+    m_rub rb = element_new(s, 0);
     rb.vfric = DEFAULT_FRICTION_VELOCITY;
     const ast_expr *where;
-    bool ok = element_place(c, s, "rub", &rb.at, &where);
     char what[128];
-    snprintf(what, sizeof what, "rub '%s'", name);
     fieldset fs;
-    fields_begin(&fs, c, s, what);
-    fs.owner = name;
+    bool ok = element_begin(c, s, "rub", "rub", &rb.at, &where, &fs, what);
     ok &= field_number(&fs, "clearance", "m", FLD_REQUIRED | FLD_POSITIVE, &rb.clearance);
     field_number(&fs, "friction", NULL, FLD_NONNEG, &rb.friction);
     field_number(&fs, "friction_velocity", "m/s", FLD_POSITIVE, &rb.vfric);
@@ -287,18 +305,11 @@ void check_rub(chk *c, const ast_stmt *s)
 void check_sfd(chk *c, const ast_stmt *s)
 {
     const char *name = s->value->path[0];
-    m_rub e;
-    memset(&e, 0, sizeof e);
-    e.name = name;
-    e.loc = s->value->loc;
-    e.other = IR_EL_SFD;
+    m_rub e = element_new(s, IR_EL_SFD);
     const ast_expr *where;
-    bool ok = element_place(c, s, "sfd", &e.at, &where);
     char what[128];
-    snprintf(what, sizeof what, "sfd '%s'", name);
     fieldset fs;
-    fields_begin(&fs, c, s, what);
-    fs.owner = name;
+    bool ok = element_begin(c, s, "sfd", "sfd", &e.at, &where, &fs, what);
     double *p = e.other_param;
     ok &= field_number(&fs, "clearance", "m", FLD_REQUIRED | FLD_POSITIVE, &p[0]);
     ok &= field_number(&fs, "radius", "m", FLD_REQUIRED | FLD_POSITIVE, &p[1]);
@@ -346,18 +357,11 @@ static bool rolling_defect(chk *c, fieldset *fs, double *p)
 void check_rolling(chk *c, const ast_stmt *s)
 {
     const char *name = s->value->path[0];
-    m_rub e;
-    memset(&e, 0, sizeof e);
-    e.name = name;
-    e.loc = s->value->loc;
-    e.other = IR_EL_ROLLING;
+    m_rub e = element_new(s, IR_EL_ROLLING);
     const ast_expr *where;
-    bool ok = element_place(c, s, "rolling", &e.at, &where);
     char what[128];
-    snprintf(what, sizeof what, "rolling bearing '%s'", name);
     fieldset fs;
-    fields_begin(&fs, c, s, what);
-    fs.owner = name;
+    bool ok = element_begin(c, s, "rolling", "rolling bearing", &e.at, &where, &fs, what);
     double *p = e.other_param;
     int nb = 0;
     ok &= field_int(&fs, "elements", 3, 200, FLD_REQUIRED, &nb);
@@ -492,12 +496,9 @@ void check_misalignment(chk *c, const ast_stmt *s)
     f.loc = s->value->loc;
     f.misalign = 1;
     const ast_expr *where;
-    bool ok = element_place(c, s, "misalignment", &f.at, &where);
     char what[128];
-    snprintf(what, sizeof what, "misalignment '%s'", name);
     fieldset fs;
-    fields_begin(&fs, c, s, what);
-    fs.owner = name;
+    bool ok = element_begin(c, s, "misalignment", "misalignment", &f.at, &where, &fs, what);
     const ast_stmt *off = field_stmt(&fs, "offset"), *ang = field_stmt(&fs, "angle");
     if (off && ang) {
         CHK_ERROR(c, off->head_loc, "give the misalignment as 'angle' (and 'direction') or as "
@@ -534,12 +535,9 @@ void check_force(chk *c, const ast_stmt *s)
     f.loc = s->value->loc;
     f.dir[0] = 1;
     const ast_expr *where;
-    bool ok = element_place(c, s, "force", &f.at, &where);
     char what[128];
-    snprintf(what, sizeof what, "force '%s'", name);
     fieldset fs;
-    fields_begin(&fs, c, s, what);
-    fs.owner = name;
+    bool ok = element_begin(c, s, "force", "force", &f.at, &where, &fs, what);
     ok &= field_number(&fs, "amplitude", "N", FLD_REQUIRED | FLD_NONNEG, &f.amplitude);
     if (field_stmt(&fs, "blades")) {
         ok &= blade_force(c, &fs, &f);

@@ -509,7 +509,13 @@ static int write_analysis_tables(FILE *f, const emit_job *job, int k)
     const ir_model *ir = job->ir;
     const ir_analysis *a = &ir->analyses[k];
     fprintf(f, "static const int gen_probe_kind_%d[] = {", k);
-    for (int p = 0; p < a->nprobes; p++) fprintf(f, "%d, ", (int)a->probes[p].kind);
+    for (int p = 0; p < a->nprobes; p++) {
+        const ir_probe *pr = &a->probes[p];
+        int kind = pr->kind;
+        if (kind == IR_PROBE_ELEMENT && !nl_measures_normal(nl_kind_of(ir->nl[pr->index].kind)))
+            kind = 3; /* GEN_PROBE_ELEMENT_XY */
+        fprintf(f, "%d, ", kind);
+    }
     fprintf(f, "0};\nstatic const int gen_probe_ncols_%d[] = {", k);
     for (int p = 0; p < a->nprobes; p++) {
         const ir_probe *pr = &a->probes[p];

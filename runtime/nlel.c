@@ -67,6 +67,11 @@ const nl_kind *nl_kind_of(ir_element_kind k)
     return NULL;
 }
 
+int nl_measures_normal(const nl_kind *k)
+{
+    return k->kind == IR_EL_RUB || k->kind == IR_EL_RUB_CASING;
+}
+
 /* DOFs of one port and the 2×(4) map of its station coordinates. */
 static void port_dofs(const ir_model *ir, ir_point p, nl_inst *e, int port)
 {

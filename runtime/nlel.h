@@ -57,6 +57,10 @@ typedef struct nl_set {
 
 const nl_kind *nl_kind_of(ir_element_kind k);
 
+/* Does maxforce of this kind read its first output alone (a rub's normal
+   force)?  Otherwise its first two outputs are (f_x, f_y). */
+int nl_measures_normal(const nl_kind *k);
+
 /* Build the element instances of a model.  0, or −1 with a message. */
 int nl_build(const ir_model *ir, nl_set *set, char *err, size_t errsize);
 void nl_free(nl_set *set);

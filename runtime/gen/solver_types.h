@@ -10,7 +10,9 @@
 #include <stddef.h>
 
 enum { GEN_TRANSIENT, GEN_SWEEP, GEN_BIFURCATION };
-enum { GEN_PROBE_STATION, GEN_PROBE_ELEMENT, GEN_PROBE_BEARING };
+enum { GEN_PROBE_STATION, GEN_PROBE_ELEMENT, GEN_PROBE_BEARING, GEN_PROBE_ELEMENT_XY };
+/* GEN_PROBE_ELEMENT: a rub (maxforce reads its normal force); _XY: another
+   element, whose first outputs are (f_x, f_y), as a bearing's. */
 enum { GEN_RMS, GEN_PP, GEN_MAXFORCE, GEN_POINCARE };
 
 typedef struct gen_measure {

@@ -65,6 +65,33 @@ static double line(const rec *p, double mean, double W)
     return 2 * cabs(c) / p->n;
 }
 
+/* Run a model, keeping y after the fall has decayed, and its mean. 0 or −1. */
+static int simulate(const char *text, rec *p, double *mean)
+{
+    memset(p, 0, sizeof *p);
+    ir_model *ir = test_compile(text);
+    if (!ir) return -1;
+    tr_summary s;
+    char err[256];
+    int rc = tr_simulate(ir, &ir->analyses[0], 0, row, p, &s, err, sizeof err);
+    CHECK(rc == 0);
+    ir_free(ir);
+    *mean = 0;
+    for (long i = 0; i < p->n; i++) *mean += p->y[i];
+    *mean /= p->n > 0 ? p->n : 1;
+    return rc;
+}
+
+/* Mean sag and the line at W rad/s of a model. */
+static void sag_and_line(const char *text, double W, double *sag, double *amp)
+{
+    rec p;
+    double mean;
+    *sag = *amp = 0;
+    if (simulate(text, &p, &mean) == 0) *sag = -mean, *amp = line(&p, mean, W);
+    free(p.t), free(p.y);
+}
+
 static void defect_line(void)
 {
     char text[2048];
@@ -78,38 +105,11 @@ static void defect_line(void)
             snprintf(rest, sizeof rest, "%s", at + strlen("damping 200 N*s/m; }"));
             snprintf(at, sizeof text - (size_t)(at - text), "%s%s", d, rest);
         }
-        ir_model *ir = test_compile(text);
-        if (!ir) return;
-        rec p = {0};
-        tr_summary s;
-        char err[256];
-        CHECK(tr_simulate(ir, &ir->analyses[0], 0, row, &p, &s, err, sizeof err) == 0);
-        double mean = 0;
-        for (long i = 0; i < p.n; i++) mean += p.y[i];
-        mean /= p.n;
-        a[k] = line(&p, mean, 1440);
-        free(p.t), free(p.y);
-        ir_free(ir);
+        double sag;
+        sag_and_line(text, 1440, &sag, &a[k]);
     }
     printf("1440 rad/s: %.3g um without the defect, %.3g um with it\n", a[0] * 1e6, a[1] * 1e6);
     CHECK(a[1] > 10 * a[0]);
-}
-
-/* Mean sag and the 960 rad/s line of a model. */
-static void sag_and_line(const char *text, double *sag, double *vc)
-{
-    ir_model *ir = test_compile(text);
-    if (!ir) return;
-    rec p = {0};
-    tr_summary s;
-    char err[256];
-    CHECK(tr_simulate(ir, &ir->analyses[0], 0, row, &p, &s, err, sizeof err) == 0);
-    double mean = 0;
-    for (long i = 0; i < p.n; i++) mean += p.y[i];
-    *sag = -mean / p.n;
-    *vc = line(&p, -*sag, 960);
-    free(p.t), free(p.y);
-    ir_free(ir);
 }
 
 static void intershaft(void)
@@ -127,8 +127,8 @@ static void intershaft(void)
         "gravity 1 gn;\n"
         "analysis transient { duration 1 s; step 10 us; method newmark; every 2; record JR.C; }\n";
     double s0, v0, s1, v1;
-    sag_and_line(base_text, &s0, &v0);
-    sag_and_line(text, &s1, &v1);
+    sag_and_line(base_text, 960, &s0, &v0);
+    sag_and_line(text, 960, &s1, &v1);
     printf("ground: sag %.6g um, line %.5g um; inter-shaft on a still housing: %.6g um, %.5g um\n",
            s0 * 1e6, v0 * 1e6, s1 * 1e6, v1 * 1e6);
     CHECK_CLOSE(s1, s0, 1e-4);
@@ -138,15 +138,9 @@ static void intershaft(void)
 int main(void)
 {
     intershaft();
-    ir_model *ir = test_compile(base_text);
-    if (!ir) return 1;
-    rec p = {0};
-    tr_summary s;
-    char err[256];
-    CHECK(tr_simulate(ir, &ir->analyses[0], 0, row, &p, &s, err, sizeof err) == 0);
-    double mean = 0;
-    for (long i = 0; i < p.n; i++) mean += p.y[i];
-    mean /= p.n;
+    rec p;
+    double mean;
+    if (simulate(base_text, &p, &mean)) return 1;
     double best_w = 0, best = 0, at[3] = {0};
     for (int W = 700; W <= 1240; W += 10) {
         double complex c = 0;
@@ -169,7 +163,6 @@ int main(void)
     printf("sag between %.4g and %.4g um\n", two * 1e6, one * 1e6);
     CHECK(-mean > two && -mean < one);
     free(p.t), free(p.y);
-    ir_free(ir);
     defect_line();
     return test_report("rolling bearings in a rotor");
 }
