@@ -9,7 +9,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-option(WHIRL_WERROR "Treat warnings as errors" ON)
+# Warnings fail the build in CI and `make test` (WHIRL_WERROR=ON), never in a
+# user's own build: a newer compiler's new warning must not stop it.
+option(WHIRL_WERROR "Treat warnings as errors (CI and make test)" OFF)
 option(WHIRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WHIRL_FUZZ "Build the libFuzzer target (clang only)" OFF)
 

@@ -22,20 +22,24 @@ deps:
 	    $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y $$missing; }; \
 	fi
 
+# A user's build: warnings are shown, never fatal.
 build: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWHIRL_WERROR=OFF >/dev/null
 	@cmake --build $(BUILD) -j$(JOBS)
 
 # The whole suite with gcc, then again built by clang with AddressSanitizer
 # and UndefinedBehaviorSanitizer.
 test: check asan
 
-check: build
+# The tests build with warnings as errors (as CI does).
+check: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWHIRL_WERROR=ON >/dev/null
+	@cmake --build $(BUILD) -j$(JOBS)
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
 asan: deps
 	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_C_COMPILER=clang -DWHIRL_SANITIZE=ON \
-	       -DCMAKE_BUILD_TYPE=Debug >/dev/null
+	       -DWHIRL_WERROR=ON -DCMAKE_BUILD_TYPE=Debug >/dev/null
 	@cmake --build $(ASAN_BUILD) -j$(JOBS)
 	ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS)
 

@@ -718,7 +718,7 @@ static int run_sweep(lua_State *L, const char *kind, ir_analysis_kind kk)
     ir_model *ir = compile_for(L, m, kind, kk, &k, &extra);
     char *dir;
     an_context cx = run_context(L, m, kind, &dir);
-    size_t len;
+    size_t len = 0;
     char **text = box_new(L, sizeof *text, fin_mem);
     if (!(*text = lw_model_text(m, extra, &len))) return luaL_error(L, "out of memory");
     box_live(text);

@@ -59,7 +59,7 @@ static void push_diagnostics(lua_State *L, const front_unit *u)
 
 ir_model *lw_compile(lua_State *L, const lw_model *m, const char *extra)
 {
-    size_t len;
+    size_t len = 0;
     char *text = lw_model_text(m, extra, &len);
     if (!text) luaL_error(L, "out of memory");
     front_unit u;
@@ -129,7 +129,7 @@ static int model_set(lua_State *L)
     int at = put_set(m, path, v);
     if (at < 0)
         return luaL_error(L, "set %s: too many values set (at most %d)", path, CLI_MAX_SETS);
-    size_t len;
+    size_t len = 0;
     char *text = lw_model_text(m, NULL, &len);
     if (!text) return luaL_error(L, "out of memory");
     front_unit u;
@@ -314,7 +314,7 @@ int lw_model_load(lua_State *L)
     if (!(m->text = front_read_file(path, &m->len)))
         return luaL_error(L, "cannot read the model %s", path);
     /* check it now, and show its warnings once */
-    size_t len;
+    size_t len = 0;
     char *text = lw_model_text(m, NULL, &len);
     if (!text) return luaL_error(L, "out of memory");
     front_unit u;

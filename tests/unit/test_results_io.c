@@ -646,7 +646,7 @@ static void remove_tree(const char *path, int depth)
     for (struct dirent *e; d && (e = readdir(d));) {
         if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
         char sub[1024];
-        snprintf(sub, sizeof sub, "%s/%s", path, e->d_name);
+        if (snprintf(sub, sizeof sub, "%s/%s", path, e->d_name) >= (int)sizeof sub) continue;
         if (unlink(sub) != 0 && depth < 4) remove_tree(sub, depth + 1);
     }
     if (d) closedir(d);
