@@ -47,7 +47,37 @@ if(NOT LUA_INCLUDE_DIR OR NOT LUA_LIB)
   message(FATAL_ERROR "Lua 5.4 not found: run 'make deps' (liblua5.4-dev)")
 endif()
 
-# --- front end: grammar + compiler ------------------------------------------
+# Every source includes by its path from the repository root
+# (#include "runtime/laws/rub.h"); generated sources (the parser, the
+# lexer, the embedded solver sources) mirror that layout in the build tree.
+# One library per layer (docs/architecture.md); a layer links only the
+# layers below it.
+include_directories(${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+
+# --- base: source places, diagnostics, units, JSON ----------------------------
+add_library(whirl_base STATIC runtime/base/diag.c runtime/base/units.c runtime/base/json.c)
+target_link_libraries(whirl_base PUBLIC m)
+
+# --- laws and numerics: header-only, shared with generated solvers ------------
+add_library(whirl_laws INTERFACE)
+target_link_libraries(whirl_laws INTERFACE whirl_base)
+add_library(whirl_numerics INTERFACE)
+target_link_libraries(whirl_numerics INTERFACE whirl_base)
+
+# --- io: result files ---------------------------------------------------------
+add_library(whirl_io STATIC runtime/io/outfile.c runtime/io/npy.c runtime/io/table.c
+  runtime/io/progress.c runtime/io/runinfo.c runtime/io/runstats.c)
+target_link_libraries(whirl_io PUBLIC whirl_base)
+
+# --- drive: what both back ends run the same way ------------------------------
+add_library(whirl_drive STATIC runtime/drive/classify.c)
+target_link_libraries(whirl_drive PUBLIC whirl_io whirl_laws whirl_numerics)
+
+# --- ir: the intermediate representation ---------------------------------------
+add_library(whirl_ir STATIC compiler/ir/ir.c compiler/ir/ir_json.c)
+target_link_libraries(whirl_ir PUBLIC whirl_laws whirl_base)
+
+# --- grammar: the parser --------------------------------------------------------
 set(GEN ${CMAKE_CURRENT_BINARY_DIR}/grammar)
 file(MAKE_DIRECTORY ${GEN})
 bison_target(whirl_parser grammar/parser.y ${GEN}/parser.c
@@ -57,58 +87,57 @@ add_flex_bison_dependency(whirl_lexer whirl_parser)
 # flex's skeleton compares signed and unsigned sizes; that code is not ours.
 set_source_files_properties(${FLEX_whirl_lexer_OUTPUTS} PROPERTIES
   COMPILE_OPTIONS "-Wno-sign-compare;-Wno-unused-function;-Wno-unused-parameter")
+add_library(whirl_grammar STATIC grammar/ast.c grammar/parse.c grammar/lex_unit.c
+  ${BISON_whirl_parser_OUTPUTS} ${FLEX_whirl_lexer_OUTPUTS})
+target_include_directories(whirl_grammar PRIVATE ${GEN}) # the generated files' own includes
+target_link_libraries(whirl_grammar PUBLIC whirl_base)
 
-add_library(whirl_front STATIC
-  grammar/ast.c grammar/parse.c grammar/lex_unit.c
-  ${BISON_whirl_parser_OUTPUTS} ${FLEX_whirl_lexer_OUTPUTS}
-  compiler/diag.c compiler/units.c compiler/eval.c compiler/fields.c
-  compiler/check.c compiler/check_rotor.c compiler/check_speed.c
-  compiler/check_bearing.c compiler/check_analysis.c compiler/check_element.c compiler/check_axial.c compiler/check_sim.c
-  compiler/lower.c compiler/dof_order.c compiler/ir.c compiler/ir_json.c
-  compiler/front.c compiler/names.c
-  runtime/io/json.c)
-target_include_directories(whirl_front PUBLIC ${GEN} ${CMAKE_CURRENT_SOURCE_DIR}/grammar
-  ${CMAKE_CURRENT_SOURCE_DIR}/compiler)
-target_link_libraries(whirl_front PUBLIC m)
+# --- compiler: the checker and lowering (text to IR) ---------------------------
+add_library(whirl_compiler STATIC
+  compiler/eval.c compiler/fields.c compiler/names.c
+  compiler/check.c compiler/check_rotor.c compiler/check_speed.c compiler/check_bearing.c
+  compiler/check_analysis.c compiler/check_element.c compiler/check_axial.c compiler/check_sim.c
+  compiler/lower.c compiler/dof_order.c compiler/front.c)
+target_link_libraries(whirl_compiler PUBLIC whirl_grammar whirl_ir)
 
-# --- runtime: assembly, eigen-solvers, analyses, result files ------------------
+# --- runtime: the interpreter (assembly, solvers, analyses) --------------------
 add_library(whirl_runtime STATIC
-  runtime/assemble.c runtime/eigen.c runtime/modal.c runtime/campbell.c
-  runtime/stability.c runtime/io/outfile.c runtime/io/modal_io.c
-  runtime/io/npy.c runtime/io/table.c runtime/io/progress.c runtime/io/runinfo.c runtime/io/runstats.c
-  runtime/spectrum.c runtime/classify.c
+  runtime/assemble.c runtime/eigen.c runtime/modal.c runtime/campbell.c runtime/modal_io.c
+  runtime/stability.c runtime/spectrum.c
   runtime/band.c runtime/nlel.c runtime/tsys.c runtime/newmark.c runtime/rk.c runtime/integ.c
-  runtime/probe.c runtime/transient.c runtime/unbalance.c runtime/sweep.c runtime/sweep_point.c runtime/sweep_text.c runtime/steady.c
-  runtime/steady_spectrum.c runtime/waterfall.c runtime/analysis.c)
-target_include_directories(whirl_runtime PUBLIC ${LAPACKE_INCLUDE_DIR} ${FFTW3_INCLUDE_DIR}
-  ${CMAKE_CURRENT_SOURCE_DIR}/runtime)
-target_link_libraries(whirl_runtime PUBLIC whirl_front ${LAPACKE_LIB} ${LAPACK_LIB} ${BLAS_LIB}
-  ${FFTW3_LIB} m Threads::Threads)
+  runtime/probe.c runtime/transient.c runtime/unbalance.c runtime/sweep.c runtime/sweep_point.c
+  runtime/steady.c runtime/steady_spectrum.c runtime/waterfall.c runtime/analysis.c)
+target_include_directories(whirl_runtime PUBLIC ${LAPACKE_INCLUDE_DIR} ${FFTW3_INCLUDE_DIR})
+target_link_libraries(whirl_runtime PUBLIC whirl_ir whirl_drive whirl_io whirl_numerics
+  whirl_laws whirl_base ${LAPACKE_LIB} ${LAPACK_LIB} ${BLAS_LIB} ${FFTW3_LIB} m Threads::Threads)
 
-# --- the command line, the Lua module and the whirl command ------------------------
-add_library(whirl_cli STATIC compiler/cli.c compiler/cmd_check.c compiler/cmd_modal.c
-  compiler/cmd_run.c compiler/cli_sweep.c)
-target_link_libraries(whirl_cli PUBLIC whirl_runtime)
+# --- session, the Lua module, the command line -----------------------------------
+add_library(whirl_session STATIC compiler/session/sweep_text.c)
+target_link_libraries(whirl_session PUBLIC whirl_compiler whirl_runtime)
 
-add_library(whirl_lua STATIC runtime/lua/lw_module.c runtime/lua/lw_model.c
-  runtime/lua/lw_analysis.c runtime/lua/lw_table.c)
+add_library(whirl_cli STATIC compiler/cli/cli.c compiler/cli/cmd_check.c compiler/cli/cmd_modal.c
+  compiler/cli/cmd_run.c compiler/cli/cli_sweep.c)
+target_link_libraries(whirl_cli PUBLIC whirl_session)
+
+add_library(whirl_lua STATIC compiler/lua/lw_module.c compiler/lua/lw_model.c
+  compiler/lua/lw_analysis.c compiler/lua/lw_table.c)
 target_include_directories(whirl_lua PUBLIC ${LUA_INCLUDE_DIR})
 target_link_libraries(whirl_lua PUBLIC whirl_cli ${LUA_LIB})
 
 # --- code generation: the sources a generated solver is made of -------------------
 # Order matters: each text may use the ones before it (emit.c writes them so).
 set(WHIRL_EMBEDDED
-  grammar/dim.h compiler/units.h compiler/units.c
-  runtime/io/outfile.h runtime/io/outfile.c runtime/io/json.h runtime/io/json.c
+  runtime/base/dim.h runtime/base/units.h runtime/base/units.c
+  runtime/io/outfile.h runtime/io/outfile.c runtime/base/json.h runtime/base/json.c
   runtime/io/table.h runtime/io/table.c runtime/io/npy.h runtime/io/npy.c
   runtime/io/runinfo.h runtime/io/runinfo.c runtime/io/runstats.h runtime/io/runstats.c
-  runtime/classify.h runtime/classify.c
-  runtime/kernels/band_ops.h runtime/kernels/dense_lu.h runtime/kernels/speed_law.h
-  runtime/kernels/excite.h runtime/kernels/nl_port.h runtime/kernels/rub.h runtime/kernels/sfd.h runtime/kernels/rolling.h
-  runtime/kernels/axial_rub.h runtime/kernels/unbalance_torsion.h
-  runtime/kernels/bearing.h runtime/kernels/orbit.h runtime/kernels/station.h
-  runtime/kernels/newmark_core.h runtime/gen/solver_types.h runtime/gen/solver_rt.c)
-add_executable(embed_tool compiler/embed_tool.c)
+  runtime/drive/classify.h runtime/drive/classify.c
+  runtime/numerics/band_ops.h runtime/numerics/dense_lu.h runtime/laws/speed_law.h
+  runtime/laws/excite.h runtime/numerics/nl_port.h runtime/laws/rub.h runtime/laws/sfd.h runtime/laws/rolling.h
+  runtime/laws/axial_rub.h runtime/laws/unbalance_torsion.h
+  runtime/laws/bearing.h runtime/laws/orbit.h runtime/laws/station.h
+  runtime/numerics/newmark_core.h compiler/emit/gen/solver_types.h compiler/emit/gen/solver_rt.c)
+add_executable(embed_tool compiler/emit/embed_tool.c)
 set(EMBED_ARGS)
 set(EMBED_DEPS)
 foreach(f ${WHIRL_EMBEDDED})
@@ -118,13 +147,12 @@ endforeach()
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c
   COMMAND embed_tool ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c ${EMBED_ARGS}
   DEPENDS embed_tool ${EMBED_DEPS} COMMENT "Embedding the generated-solver sources")
-add_library(whirl_emit STATIC compiler/emit.c compiler/emit_model.c compiler/emit_params.c
-  compiler/cmd_emit.c ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c)
-target_include_directories(whirl_emit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/compiler)
-target_link_libraries(whirl_emit PUBLIC whirl_cli)
+add_library(whirl_emit STATIC compiler/emit/emit.c compiler/emit/emit_model.c
+  compiler/emit/emit_params.c ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c)
+target_link_libraries(whirl_emit PUBLIC whirl_compiler whirl_runtime)
 
-add_executable(whirl compiler/main.c compiler/cmd_script.c)
-target_link_libraries(whirl PRIVATE whirl_lua whirl_emit)
+add_executable(whirl compiler/cli/main.c compiler/cli/cmd_script.c compiler/cli/cmd_emit.c)
+target_link_libraries(whirl PRIVATE whirl_lua whirl_emit whirl_cli)
 
 enable_testing()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)

@@ -20,7 +20,7 @@ whirl=$build/whirl
 work=$(mktemp -d /tmp/whirl-bench.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 
-cc -O2 -Wall -Wextra -o "$work/hand" "$here/hand/hand_newmark.c" -llapacke -llapack -lm
+cc -O2 -Wall -Wextra -I"$here/.." -o "$work/hand" "$here/hand/hand_newmark.c" -llapacke -llapack -lm
 
 rate() { sed -n 's/.*"steps_per_s": \([0-9.e+]*\).*/\1/p' "$1" | head -1; }
 best() { sort -g | tail -1; }

@@ -3,9 +3,9 @@
  * params, materials and `dofs`.  Rotors, bearings and analyses have files
  * of their own (check_rotor.c, check_bearing.c, check_analysis.c).
  */
-#include "check.h"
+#include "compiler/check.h"
 
-#include "sema.h"
+#include "compiler/sema.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -52,7 +52,7 @@ const char *sym_suggest(chk *c, const char *name, int kind)
     return suggest(name, cands, n);
 }
 
-static void sym_add(chk *c, const char *name, ast_loc loc, sym_kind kind, ast_stmt *s)
+static void sym_add(chk *c, const char *name, src_loc loc, sym_kind kind, ast_stmt *s)
 {
     sym *old = sym_find(c, name);
     if (old) {
@@ -77,7 +77,7 @@ static void sym_add(chk *c, const char *name, ast_loc loc, sym_kind kind, ast_st
 }
 
 /* The name after a block word: `material steel {`. */
-static const char *block_name(chk *c, const ast_stmt *s, ast_loc *loc)
+static const char *block_name(chk *c, const ast_stmt *s, src_loc *loc)
 {
     if (!s->value || s->value->kind != AST_PATH || s->value->npath != 1) {
         CHK_ERROR(c, s->value ? s->value->loc : s->head_loc, "'%s' needs a name: '%s NAME ... {'",
@@ -97,7 +97,7 @@ static void collect_symbols(chk *c)
 {
     for (int i = 0; i < c->file->nstmts; i++) {
         ast_stmt *s = c->file->stmts[i];
-        ast_loc loc;
+        src_loc loc;
         if (s->is_param) {
             sym_add(c, s->param_name, s->param_name_loc, SYM_PARAM, s);
             continue;
@@ -395,7 +395,7 @@ int check_eval_path(ast_file *f, diag_ctx *d, const param_override *ov, int nov,
     chk_init(&c, f, d, ov, nov);
     collect_symbols(&c);
     /* a path expression built in the tree's arena */
-    ast_loc none = diag_noloc();
+    src_loc none = diag_noloc();
     ast_expr *e = ast_expr_new(f, AST_PATH, none);
     const char *parts[4];
     int n = 0;

@@ -9,10 +9,10 @@
 #ifndef WHIRL_CHECK_H
 #define WHIRL_CHECK_H
 
-#include "../grammar/ast.h"
-#include "diag.h"
-#include "model.h"
-#include "units.h"
+#include "grammar/ast.h"
+#include "runtime/base/diag.h"
+#include "compiler/model.h"
+#include "runtime/base/units.h"
 
 /* A parameter set from outside the file: `--set c0=0.08mm`. */
 typedef struct param_override {

@@ -1,7 +1,7 @@
 /*
  * check_analysis.c — `analysis modes { ... }` and `analysis campbell { ... }`.
  */
-#include "sema.h"
+#include "compiler/sema.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -24,7 +24,7 @@ static void append_analysis(chk *c, const m_analysis *a)
 /* `reference LP;` — must be a rotor with an independent speed. */
 static int check_reference(chk *c, fieldset *fs)
 {
-    ast_loc loc;
+    src_loc loc;
     const char *name = field_name(fs, "reference", 0, &loc);
     if (!name) return -1;
     sym *y = sym_find(c, name);

@@ -12,9 +12,9 @@
  * and the rules that tie them to the DOF set and the integrators
  * (docs/physics.md §9f–9h).
  */
-#include "sema.h"
+#include "compiler/sema.h"
 
-#include "../runtime/kernels/axial_rub.h"
+#include "runtime/laws/axial_rub.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -23,7 +23,7 @@
 enum { AXR_MAX_POINTS = 4 };
 
 /* The node at a place must carry the DOFs the element acts on. */
-static bool needs_dofs(chk *c, ast_loc loc, const char *what, int axial)
+static bool needs_dofs(chk *c, src_loc loc, const char *what, int axial)
 {
     ir_dofset d = c->m->dofset;
     if (axial && d != IR_DOFS_ALL) {
@@ -203,7 +203,7 @@ void check_spins(chk *c)
 
 /* Integrators: forces that depend on accelerations (an unbalance with
    torsion DOFs) and the axial rub run with Newmark. */
-bool check_method_allowed(chk *c, ast_loc loc, ir_method method)
+bool check_method_allowed(chk *c, src_loc loc, ir_method method)
 {
     const model *m = c->m;
     if (method == IR_NEWMARK) return true;

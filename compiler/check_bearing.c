@@ -2,13 +2,13 @@
  * check_bearing.c — places on rotors (`LP:330 mm`, `LP.LPC`) and linear
  * bearings: to ground, through a pedestal, or between two rotors.
  */
-#include "sema.h"
+#include "compiler/sema.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-static const m_rotor *place_rotor(chk *c, const char *name, ast_loc loc, int *index)
+static const m_rotor *place_rotor(chk *c, const char *name, src_loc loc, int *index)
 {
     sym *y = sym_find(c, name);
     if (y && y->dup) return NULL; /* defined twice: reported at the definition */

@@ -7,13 +7,13 @@
  *                         [direction x | y | -x | -y | DX, DY;] [rotating;] }
  *   gravity G [direction -y];
  */
-#include "sema.h"
+#include "compiler/sema.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* Default regularisation of Coulomb friction's sign (runtime/kernels/rub.h). */
+/* Default regularisation of Coulomb friction's sign (runtime/laws/rub.h). */
 #define DEFAULT_FRICTION_VELOCITY 1e-3
 
 /* The outer radius of the rotor at a place: a disk given by geometry, or
@@ -300,7 +300,7 @@ void check_rub(chk *c, const ast_stmt *s)
 }
 
 /* `sfd NAME at PLACE { … }`: a squeeze-film damper between the rotor and
-   ground (runtime/kernels/sfd.h), kept in the model's list of nonlinear
+   ground (runtime/laws/sfd.h), kept in the model's list of nonlinear
    elements beside the rubs. */
 void check_sfd(chk *c, const ast_stmt *s)
 {
@@ -353,7 +353,7 @@ static bool rolling_defect(chk *c, fieldset *fs, double *p)
 }
 
 /* `rolling NAME at PLACE { … }`: a rolling-element bearing to ground with
-   Hertz contact and varying compliance (runtime/kernels/rolling.h). */
+   Hertz contact and varying compliance (runtime/laws/rolling.h). */
 void check_rolling(chk *c, const ast_stmt *s)
 {
     const char *name = s->value->path[0];

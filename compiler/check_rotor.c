@@ -2,7 +2,7 @@
  * check_rotor.c — checking `rotor` (flexible shaft with disks) and `rigid`
  * blocks, and the speed relations between rotors.
  */
-#include "sema.h"
+#include "compiler/sema.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -32,7 +32,7 @@ static m_rotor *new_rotor(chk *c, const ast_stmt *s, sym *y, int rigid)
     return r;
 }
 
-static m_point *new_point(m_rotor *r, m_point_kind kind, const char *name, ast_loc loc)
+static m_point *new_point(m_rotor *r, m_point_kind kind, const char *name, src_loc loc)
 {
     r->points = realloc(r->points, (size_t)(r->npoints + 1) * sizeof *r->points);
     if (!r->points) abort();
@@ -89,7 +89,7 @@ static bool child_header(chk *c, const ast_stmt *s, const char **name, double *z
     return ok;
 }
 
-static bool duplicate_child(chk *c, m_rotor *r, const char *name, ast_loc loc)
+static bool duplicate_child(chk *c, m_rotor *r, const char *name, src_loc loc)
 {
     int i = names_get(&r->children, name);
     if (i < 0) return false;

@@ -18,7 +18,7 @@
  *
  * A probe P is a station (ROTOR.NAME or ROTOR:POSITION), a rub or a bearing.
  */
-#include "sema.h"
+#include "compiler/sema.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -349,7 +349,7 @@ static void check_revolutions(chk *c, fieldset *fs, m_analysis *a)
     else if (a->keep_rev > MAX_REVOLUTIONS || a->settle_rev > MAX_REVOLUTIONS)
         CHK_ERROR(c, (a->keep_rev > MAX_REVOLUTIONS ? kp : st)->head_loc,
                   "settle and keep at most %d revolutions each", MAX_REVOLUTIONS);
-    ast_loc loc;
+    src_loc loc;
     const char *rn = field_name(fs, "revolutions", 0, &loc);
     a->rev_rotor = -1;
     if (rn) {
@@ -400,7 +400,7 @@ static void check_waterfall(chk *c, fieldset *fs, m_analysis *a)
     /* the output interval, as the transient gives it (tr_output_interval) */
     double dt = a->method == IR_DP54 ? (a->sample > 0 ? a->sample : a->tstep) : a->tstep * a->every;
     const ast_stmt *at = seg ? field_stmt(fs, "segment") : NULL;
-    ast_loc loc = at ? at->head_loc : fs->block->head_loc;
+    src_loc loc = at ? at->head_loc : fs->block->head_loc;
     if (a->segment > a->duration)
         CHK_ERROR(c, loc, "the segment (%g s) is longer than the run (%g s)", a->segment,
                   a->duration);
@@ -436,7 +436,7 @@ bool check_sim_analysis(chk *c, const ast_stmt *s, m_analysis *a, const char *ki
     snprintf(what, sizeof what, "analysis '%s'", kind);
     fieldset fs;
     fields_begin(&fs, c, s, what);
-    ast_loc loc;
+    src_loc loc;
     const char *ref = field_name(&fs, "reference", 0, &loc);
     if (ref) {
         sym *y = sym_find(c, ref);

@@ -12,7 +12,7 @@
  * reference rotor's speed; a law's design speed is its final speed.
  * `--set LP.speed=...` replaces the whole statement by a constant.
  */
-#include "sema.h"
+#include "compiler/sema.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -9,7 +9,7 @@
  * node's DOFs are then numbered consecutively in the local order
  * x, y, θx, θy, θz, z.
  */
-#include "lower.h"
+#include "compiler/lower.h"
 
 #include <stdlib.h>
 #include <string.h>

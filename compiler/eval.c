@@ -4,7 +4,7 @@
  * math functions.  Params and fields are evaluated once (memo); a value
  * that depends on itself is reported, not looped on.
  */
-#include "sema.h"
+#include "compiler/sema.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -78,7 +78,7 @@ void memo_free(memo_table *t)
 
 /* Evaluate the value of a param or field once.  `label` names it in the
    message if it turns out to depend on itself. */
-static value eval_memo(chk *c, const ast_expr *e, const char *label, ast_loc ref, int is_speed)
+static value eval_memo(chk *c, const ast_expr *e, const char *label, src_loc ref, int is_speed)
 {
     if (c->override_expr && e == c->override_expr) return num(c->override_value, dim_of("rad/s"));
     memo *mo = memo_slot(c->memo, e);

@@ -4,7 +4,7 @@
  * every field shares: duplicates, missing required fields, unknown names
  * (with a suggestion), dimension and sign.
  */
-#include "sema.h"
+#include "compiler/sema.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -24,7 +24,7 @@ const char *fmt_length(double metres, char *buf, int size)
     return buf;
 }
 
-bool check_range(chk *c, ast_loc loc, const char *what, double v, unsigned flags, const char *unit)
+bool check_range(chk *c, src_loc loc, const char *what, double v, unsigned flags, const char *unit)
 {
     const char *u = unit ? unit : "";
     double shown = v;
@@ -189,7 +189,7 @@ bool field_int(fieldset *fs, const char *name, int lo, int hi, unsigned flags, i
     return true;
 }
 
-const char *field_name(fieldset *fs, const char *name, unsigned flags, ast_loc *loc)
+const char *field_name(fieldset *fs, const char *name, unsigned flags, src_loc *loc)
 {
     const ast_stmt *s = field_stmt(fs, name);
     if (!s) {
@@ -268,7 +268,7 @@ bool pair_number(pairset *ps, const char *key, const char *unit, unsigned flags,
 int field_choice(chk *c, fieldset *fs, const char *key, const char *const *names, int n, int dflt,
                  const char *list)
 {
-    ast_loc loc;
+    src_loc loc;
     const char *w = field_name(fs, key, 0, &loc);
     if (!w) return dflt;
     for (int i = 0; i < n; i++)

@@ -1,10 +1,10 @@
 /*
  * front.c — read, parse, check, lower.
  */
-#include "front.h"
+#include "compiler/front.h"
 
-#include "../grammar/parse.h"
-#include "lower.h"
+#include "grammar/parse.h"
+#include "compiler/lower.h"
 
 #include <errno.h>
 #include <stdint.h>

@@ -5,9 +5,9 @@
 #ifndef WHIRL_FRONT_H
 #define WHIRL_FRONT_H
 
-#include "check.h"
-#include "diag.h"
-#include "ir.h"
+#include "compiler/check.h"
+#include "runtime/base/diag.h"
+#include "compiler/ir/ir.h"
 
 /* Owns the source text and its diagnostics (which point into it). */
 typedef struct front_unit {

@@ -1,7 +1,7 @@
 /*
  * lower.c — meshing shafts and resolving places into nodes.
  */
-#include "lower.h"
+#include "compiler/lower.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -132,13 +132,13 @@ static int node_at(const ir_model *ir, int ri, double z, double *offset)
     return best;
 }
 
-static ir_src src_of(ast_loc l)
+static ir_src src_of(src_loc l)
 {
     ir_src s = {l.line, l.col};
     return s;
 }
 
-static void add_disk(ir_model *ir, int ri, int node, const char *name, ast_loc loc, double mass,
+static void add_disk(ir_model *ir, int ri, int node, const char *name, src_loc loc, double mass,
                      double Id, double Ip, double me, double phase)
 {
     int d = ir_add_disk(ir);
@@ -245,7 +245,7 @@ static ir_point point_of(const ir_model *ir, m_place p)
 }
 
 /* With torsion DOFs: each unbalance becomes an element coupling lateral
-   and torsional motion (runtime/kernels/unbalance_torsion.h), after the
+   and torsional motion (runtime/laws/unbalance_torsion.h), after the
    model's own elements; drives and free spins go to their rotors. */
 static void lower_twist(const model *m, ir_model *ir)
 {
@@ -278,7 +278,7 @@ static void lower_twist(const model *m, ir_model *ir)
     }
 }
 
-/* Rubs become nonlinear elements; parameter order as runtime/kernels/rub.h. */
+/* Rubs become nonlinear elements; parameter order as runtime/laws/rub.h. */
 static void lower_elements(const model *m, ir_model *ir)
 {
     for (int e = 0; e < m->nrubs; e++) {

@@ -6,8 +6,8 @@
 #ifndef WHIRL_LOWER_H
 #define WHIRL_LOWER_H
 
-#include "ir.h"
-#include "model.h"
+#include "compiler/ir/ir.h"
+#include "compiler/model.h"
 
 /* Build the IR.  Cannot fail on a checked model (aborts only when out of
    memory).  `source` is the file name recorded in the IR. */

@@ -6,18 +6,18 @@
 #ifndef WHIRL_MODEL_H
 #define WHIRL_MODEL_H
 
-#include "../grammar/ast.h"
-#include "ir.h"
-#include "names.h"
+#include "grammar/ast.h"
+#include "compiler/ir/ir.h"
+#include "compiler/names.h"
 
 typedef struct m_material {
     const char *name;
-    ast_loc loc;
+    src_loc loc;
     double density, E, G; /* kg/m^3, Pa, Pa */
 } m_material;
 
 typedef struct m_section {
-    ast_loc loc;
+    src_loc loc;
     double length, od, id; /* m */
     int material;          /* index into model.materials */
     int elements;          /* number of equal elements (before station splits) */
@@ -29,7 +29,7 @@ typedef enum m_point_kind { M_DISK, M_MASS, M_STATION } m_point_kind;
 typedef struct m_point {
     m_point_kind kind;
     const char *name;
-    ast_loc loc;
+    src_loc loc;
     double z;            /* rotor-local, m */
     double mass, Id, Ip; /* disks and masses */
     double unbalance, phase;
@@ -37,7 +37,7 @@ typedef struct m_point {
 
 typedef struct m_rotor {
     const char *name;
-    ast_loc loc;
+    src_loc loc;
     int rigid;
     double origin;
     double speed; /* design, rad/s */
@@ -53,21 +53,21 @@ typedef struct m_rotor {
     double length;
     /* rigid: body properties, cg position */
     double mass, Id, Ip, cg, unbalance, phase;
-    ast_loc body_loc;
+    src_loc body_loc;
     m_point *points;
     int npoints;
     int shaft_ok;        /* the shaft checked without errors: positions can be judged */
     name_table children; /* element name → index in points */
     int spin_free;       /* `spin free;`: its speed is integrated */
-    ast_loc spin_loc;
+    src_loc spin_loc;
     int has_drive; /* a `drive` couples it to its speed law */
     struct m_place {
         int rotor;
         double z;
-        ast_loc loc;
+        src_loc loc;
     } drive_at;
     double drive_k, drive_c;
-    ast_loc drive_loc;
+    src_loc drive_loc;
 } m_rotor;
 
 /* A place on a rotor: `LP:330 mm` or `LP.LPC`. */
@@ -75,7 +75,7 @@ typedef struct m_place m_place;
 
 typedef struct m_bearing {
     const char *name;
-    ast_loc loc;
+    src_loc loc;
     m_place a, b;
     int has_b;
     double k[4], c[4], kzz, czz;
@@ -84,13 +84,13 @@ typedef struct m_bearing {
     int rigid; /* x = y = 0 at the station: a constraint, not a spring */
 } m_bearing;
 
-/* A radial rub between a rotor station and a stator (runtime/kernels/rub.h). */
+/* A radial rub between a rotor station and a stator (runtime/laws/rub.h). */
 typedef struct m_rub {
     const char *name;
-    ast_loc loc;
+    src_loc loc;
     m_place at;
     double clearance, stiffness, friction, damping, radius, offset[2], vfric;
-    int law;                     /* RUB_LINEAR, RUB_HERTZ, RUB_IMPACT (runtime/kernels/rub.h) */
+    int law;                     /* RUB_LINEAR, RUB_HERTZ, RUB_IMPACT (runtime/laws/rub.h) */
     double exponent, dissipation; /* hertz: n, Hunt–Crossley α (s/m); impact: e */
     double depth;                 /* impact: penetration of full damping (m) */
     double sector[2];             /* local rub: start angle, span (rad); span 0: the ring */
@@ -102,7 +102,7 @@ typedef struct m_rub {
 
 typedef struct m_force {
     const char *name;
-    ast_loc loc;
+    src_loc loc;
     m_place at;
     double amplitude, omega, phase, dir[2];
     int rotating;
@@ -123,7 +123,7 @@ typedef struct m_probe {
 
 typedef struct m_analysis {
     ir_analysis_kind kind;
-    ast_loc loc;
+    src_loc loc;
     int reference;
     int has_speed;
     double speed, from, to, step;
@@ -138,7 +138,7 @@ typedef struct m_analysis {
     const char *vary;
     double vary_from, vary_to, vary_step, vary_factor;
     const char *vary_unit;
-    ast_dim vary_dim;
+    unit_dim vary_dim;
     int vary_count;
     double settle_rev, keep_rev;
     int rev_rotor, steps_per_rev;

@@ -1,7 +1,7 @@
 /*
  * names.c — open-addressing hash table of names (FNV-1a).
  */
-#include "names.h"
+#include "compiler/names.h"
 
 #include <stdint.h>
 #include <stdlib.h>

@@ -6,11 +6,11 @@
 #ifndef WHIRL_SEMA_H
 #define WHIRL_SEMA_H
 
-#include "../grammar/ast.h"
-#include "diag.h"
-#include "model.h"
-#include "names.h"
-#include "units.h"
+#include "grammar/ast.h"
+#include "runtime/base/diag.h"
+#include "compiler/model.h"
+#include "compiler/names.h"
+#include "runtime/base/units.h"
 
 #include <stdbool.h>
 
@@ -146,7 +146,7 @@ void field_known(fieldset *fs, const char *name);
 bool field_number(fieldset *fs, const char *name, const char *unit, unsigned flags, double *out);
 bool field_int(fieldset *fs, const char *name, int lo, int hi, unsigned flags, int *out);
 /* A bare name value (`material steel;`); returns it and its location. */
-const char *field_name(fieldset *fs, const char *name, unsigned flags, ast_loc *loc);
+const char *field_name(fieldset *fs, const char *name, unsigned flags, src_loc *loc);
 /* A field naming one of n choices ("method newmark;"): its index, dflt
    when absent or unknown (an unknown name is reported, with a suggestion;
    list says the choices). */
@@ -169,7 +169,7 @@ const ast_expr *pair_value(pairset *ps, const char *key);
 bool pair_number(pairset *ps, const char *key, const char *unit, unsigned flags, double *out);
 
 /* Range checks with a message naming the field and the value. */
-bool check_range(chk *c, ast_loc loc, const char *what, double v, unsigned flags, const char *unit);
+bool check_range(chk *c, src_loc loc, const char *what, double v, unsigned flags, const char *unit);
 /* How a unit string reads in messages: "rad/s" → "an angular speed (rad/s, rpm or Hz)". */
 const char *unit_description(const char *unit);
 
@@ -191,7 +191,7 @@ void check_axial_rub(chk *c, const ast_stmt *s);
 void check_drive(chk *c, const ast_stmt *s);
 bool check_steady_force(chk *c, fieldset *fs, m_force *f);
 void check_spins(chk *c);
-bool check_method_allowed(chk *c, ast_loc loc, ir_method method);
+bool check_method_allowed(chk *c, src_loc loc, ir_method method);
 /* Shared by the element checkers (check_element.c). */
 bool element_begin(chk *c, const ast_stmt *s, const char *kind, const char *label, m_place *at,
                    const ast_expr **where, fieldset *fs, char what[128]);

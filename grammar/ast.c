@@ -1,7 +1,7 @@
 /*
  * ast.c — arena allocation and node constructors for the syntax tree.
  */
-#include "ast.h"
+#include "grammar/ast.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -92,7 +92,7 @@ void ast_file_free(ast_file *f)
     free(f);
 }
 
-ast_expr *ast_expr_new(ast_file *f, ast_expr_kind kind, ast_loc loc)
+ast_expr *ast_expr_new(ast_file *f, ast_expr_kind kind, src_loc loc)
 {
     ast_expr *e = ast_alloc(f, sizeof *e);
     e->kind = kind;
@@ -102,9 +102,9 @@ ast_expr *ast_expr_new(ast_file *f, ast_expr_kind kind, ast_loc loc)
     return e;
 }
 
-ast_loc ast_span(ast_loc a, ast_loc b)
+src_loc ast_span(src_loc a, src_loc b)
 {
-    ast_loc r = a;
+    src_loc r = a;
     r.end_line = b.end_line;
     r.end_col = b.end_col;
     return r;

@@ -16,15 +16,11 @@
 #ifndef WHIRL_AST_H
 #define WHIRL_AST_H
 
-#include "dim.h"
+#include "runtime/base/dim.h"
+#include "runtime/base/loc.h"
 
 #include <stddef.h>
 
-/* A source span, 1-based lines and byte columns, end inclusive. */
-typedef struct ast_loc {
-    int line, col;
-    int end_line, end_col;
-} ast_loc;
 
 
 typedef enum ast_expr_kind {
@@ -47,12 +43,12 @@ typedef enum ast_expr_kind {
 typedef struct ast_expr ast_expr;
 struct ast_expr {
     ast_expr_kind kind;
-    ast_loc loc;
+    src_loc loc;
     int depth; /* height of the subtree (1 for a leaf), bounded by the parser */
     /* AST_NUM: value as written, unit factor to SI and dimension. */
     double num;
     double unit_factor;
-    ast_dim dim;
+    unit_dim dim;
     const char *unit_text; /* NULL for a plain number */
     /* AST_STRING: the text between the quotes, escapes kept as written */
     const char *text;
@@ -68,18 +64,18 @@ struct ast_expr {
 
 typedef struct ast_pair {
     const char *key;
-    ast_loc key_loc;
+    src_loc key_loc;
     ast_expr *value;
 } ast_pair;
 
 typedef struct ast_stmt ast_stmt;
 struct ast_stmt {
     const char *head; /* statement word: rotor, disk, section, ... */
-    ast_loc head_loc;
-    ast_loc loc;  /* whole statement */
+    src_loc head_loc;
+    src_loc loc;  /* whole statement */
     int is_param; /* `param NAME = expr;` : name in param_name, value */
     const char *param_name;
-    ast_loc param_name_loc;
+    src_loc param_name_loc;
     ast_expr *value; /* main value after the head, or NULL */
     ast_pair *pairs;
     int npairs;
@@ -115,9 +111,9 @@ ast_file *ast_file_create(const char *path, const char *text, size_t len);
 void ast_file_free(ast_file *f);
 
 /* Node constructors used by the parser. */
-ast_expr *ast_expr_new(ast_file *f, ast_expr_kind kind, ast_loc loc);
+ast_expr *ast_expr_new(ast_file *f, ast_expr_kind kind, src_loc loc);
 ast_expr *ast_binary(ast_file *f, ast_expr_kind kind, ast_expr *a, ast_expr *b);
-ast_loc ast_span(ast_loc a, ast_loc b);
+src_loc ast_span(src_loc a, src_loc b);
 
 /* Human-readable name of an expression kind (for messages). */
 const char *ast_expr_kind_name(ast_expr_kind kind);

@@ -8,9 +8,9 @@
  * component that is not a unit ends the unit, and the rest is scanned again
  * as ordinary tokens (`2 mm*od` is 2 mm times `od`).
  */
-#include "lex_unit.h"
+#include "grammar/lex_unit.h"
 
-#include "../compiler/units.h"
+#include "runtime/base/units.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -66,9 +66,9 @@ static int component(const char *t, int len, int *pos, int *name_at, int *name_l
     return 1;
 }
 
-static ast_loc sub_loc(ast_loc base, int from, int n)
+static src_loc sub_loc(src_loc base, int from, int n)
 {
-    ast_loc l = base;
+    src_loc l = base;
     l.col = base.col + from;
     l.end_line = l.line;
     l.end_col = l.col + (n > 0 ? n - 1 : 0);
@@ -88,7 +88,7 @@ static void append_component(char *buf, size_t size, char op, const char *name, 
 
 /* The unit at t[u..len): fills ps->pending_unit (canonical text) and returns
    the bytes it covers (0 if the first word is no unit). */
-static int scan_unit(parse_state *ps, ast_loc base, const char *t, int u, int len)
+static int scan_unit(parse_state *ps, src_loc base, const char *t, int u, int len)
 {
     int pos = u, covered = 0;
     char op = 0;
@@ -128,7 +128,7 @@ int lex_number_with_unit(parse_state *ps, WHIRL_YYSTYPE *lval, WHIRL_YYLTYPE *lo
     if (numlen == 1 && text[0] == '0' && len > 1 && (text[1] == 'x' || text[1] == 'X')) {
         int h = 2;
         while (h < len && isxdigit((unsigned char)text[h])) h++;
-        ast_loc l = *loc;
+        src_loc l = *loc;
         l.line = l.end_line = ps->line;
         l.col = ps->col;
         l.end_col = ps->col + h - 1;
@@ -140,7 +140,7 @@ int lex_number_with_unit(parse_state *ps, WHIRL_YYSTYPE *lval, WHIRL_YYLTYPE *lo
     }
     int u = numlen;
     while (u < len && (text[u] == ' ' || text[u] == '\t')) u++;
-    ast_loc base = *loc;
+    src_loc base = *loc;
     base.col = ps->col; /* the location has not been stepped yet */
     base.line = ps->line;
     int ulen = u < len ? scan_unit(ps, base, text, u, len) : 0;
@@ -156,7 +156,7 @@ void lex_finish_number(parse_state *ps, WHIRL_YYSTYPE *lval, WHIRL_YYLTYPE *loc)
     errno = 0;
     e->num = strtod(ps->pending_num, NULL);
     if (errno == ERANGE) {
-        ast_loc nl = *loc;
+        src_loc nl = *loc;
         nl.end_col = nl.col + (int)strlen(ps->pending_num) - 1;
         diag_error(ps->diag, nl, "number '%s' is too %s for a double", ps->pending_num,
                    fabs(e->num) > 1.0 ? "large" : "small");
@@ -187,7 +187,7 @@ static const struct {
     {"\xe2\x80\x9c", "write \" for quotes"}, {"\xe2\x80\x9d", "write \" for quotes"},
 };
 
-void lex_bad_utf8(parse_state *ps, ast_loc loc, const char *text, int len)
+void lex_bad_utf8(parse_state *ps, src_loc loc, const char *text, int len)
 {
     const char *hint = "names and numbers are ASCII; other characters belong in comments";
     for (size_t i = 0; i < sizeof hints / sizeof hints[0]; i++)
@@ -197,7 +197,7 @@ void lex_bad_utf8(parse_state *ps, ast_loc loc, const char *text, int len)
     ps->fatal = 1;
 }
 
-void lex_bad_byte(parse_state *ps, ast_loc loc, unsigned char c)
+void lex_bad_byte(parse_state *ps, src_loc loc, unsigned char c)
 {
     if (c >= 0x20 && c < 0x7f)
         diag_error(ps->diag, loc, "unexpected character '%c'", c);

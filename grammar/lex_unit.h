@@ -5,8 +5,8 @@
 #ifndef WHIRL_LEX_UNIT_H
 #define WHIRL_LEX_UNIT_H
 
-#include "parse.h"
-#include "parser.h"
+#include "grammar/parse.h"
+#include "grammar/parser.h"
 
 /* Scan the number and unit at the start of text (len bytes: number,
    blanks, unit candidate).  Stores the pending number in ps and returns how
@@ -19,7 +19,7 @@ int lex_number_with_unit(parse_state *ps, WHIRL_YYSTYPE *lval, WHIRL_YYLTYPE *lo
 void lex_finish_number(parse_state *ps, WHIRL_YYSTYPE *lval, WHIRL_YYLTYPE *loc);
 
 /* A multi-byte UTF-8 character, or a stray byte, outside a comment. */
-void lex_bad_utf8(parse_state *ps, ast_loc loc, const char *text, int len);
-void lex_bad_byte(parse_state *ps, ast_loc loc, unsigned char c);
+void lex_bad_utf8(parse_state *ps, src_loc loc, const char *text, int len);
+void lex_bad_byte(parse_state *ps, src_loc loc, unsigned char c);
 
 #endif

@@ -18,11 +18,11 @@
 %option prefix="whirl_yy"
 
 %{
-#include "parse.h"
-#include "parser.h"
+#include "grammar/parse.h"
+#include "grammar/parser.h"
 #define YYSTYPE WHIRL_YYSTYPE
 #define YYLTYPE WHIRL_YYLTYPE
-#include "lex_unit.h"
+#include "grammar/lex_unit.h"
 
 #include <string.h>
 
@@ -59,7 +59,7 @@ static void lex_step(parse_state *ps, YYLTYPE *loc, const char *text, int len)
         return (tok);                                                                              \
     } while (0)
 
-static void open_brace(parse_state *ps, ast_loc loc)
+static void open_brace(parse_state *ps, src_loc loc)
 {
     if (ps->brace_depth < PARSE_MAX_BRACES) ps->braces[ps->brace_depth] = loc;
     ps->brace_depth++;

@@ -1,12 +1,12 @@
 /*
  * parse.c — drive the flex scanner and bison parser over one source text.
  */
-#include "parse.h"
+#include "grammar/parse.h"
 
-#include "parser.h"
+#include "grammar/parser.h"
 #define YYSTYPE WHIRL_YYSTYPE
 #define YYLTYPE WHIRL_YYLTYPE
-#include "lexer.h"
+#include "grammar/lexer.h"
 
 ast_file *parse_source(const char *path, const char *text, size_t len, diag_ctx *diag)
 {

@@ -8,8 +8,8 @@
 #ifndef WHIRL_PARSE_H
 #define WHIRL_PARSE_H
 
-#include "../compiler/diag.h"
-#include "ast.h"
+#include "runtime/base/diag.h"
+#include "grammar/ast.h"
 
 /* Parse `text` (len bytes; need not be NUL-terminated).  `path` is the
    name used in messages.  Returns NULL only when out of memory.  The
@@ -25,8 +25,8 @@ typedef struct parse_state {
     diag_ctx *diag;
     int line, col;                    /* position of the next character */
     int fatal;                        /* an error the checker cannot work around */
-    ast_loc cur_tok, prev_tok;        /* the last two tokens returned */
-    ast_loc braces[PARSE_MAX_BRACES]; /* '{' not yet closed, innermost last */
+    src_loc cur_tok, prev_tok;        /* the last two tokens returned */
+    src_loc braces[PARSE_MAX_BRACES]; /* '{' not yet closed, innermost last */
     int brace_depth;
     const char *pending_num; /* the number being scanned */
     char pending_unit[128];  /* its unit, canonical spelling */

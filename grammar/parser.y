@@ -18,9 +18,9 @@
 %parse-param {parse_state *ps}
 
 %code requires {
-#include "ast.h"
-#include "parse.h"
-#define WHIRL_YYLTYPE ast_loc
+#include "grammar/ast.h"
+#include "grammar/parse.h"
+#define WHIRL_YYLTYPE src_loc
 #define WHIRL_YYLTYPE_IS_DECLARED 1
 #define WHIRL_YYLTYPE_IS_TRIVIAL 1
 #define YYMAXDEPTH 2000
@@ -47,7 +47,7 @@ int whirl_yylex(WHIRL_YYSTYPE *lval, WHIRL_YYLTYPE *loc, void *scanner);
         }                                                                                       \
     } while (0)
 
-static void whirl_yyerror(ast_loc *loc, void *scanner, parse_state *ps, const char *msg)
+static void whirl_yyerror(src_loc *loc, void *scanner, parse_state *ps, const char *msg)
 {
     (void)scanner;
     ps->fatal = 1;
@@ -68,7 +68,7 @@ static ast_expr *bounded(parse_state *ps, ast_expr *e)
     return e;
 }
 
-static ast_expr *unary(parse_state *ps, ast_expr *a, ast_loc loc)
+static ast_expr *unary(parse_state *ps, ast_expr *a, src_loc loc)
 {
     ast_expr *e = ast_expr_new(ps->file, AST_NEG, loc);
     e->a = a;
@@ -76,7 +76,7 @@ static ast_expr *unary(parse_state *ps, ast_expr *a, ast_loc loc)
     return bounded(ps, e);
 }
 
-static ast_expr *path_new(parse_state *ps, const char *name, ast_loc loc)
+static ast_expr *path_new(parse_state *ps, const char *name, src_loc loc)
 {
     ast_expr *e = ast_expr_new(ps->file, AST_PATH, loc);
     e->path = ast_alloc(ps->file, sizeof *e->path);
@@ -85,7 +85,7 @@ static ast_expr *path_new(parse_state *ps, const char *name, ast_loc loc)
     return e;
 }
 
-static ast_expr *path_extend(parse_state *ps, ast_expr *p, const char *name, ast_loc loc)
+static ast_expr *path_extend(parse_state *ps, ast_expr *p, const char *name, src_loc loc)
 {
     const char **np = ast_alloc(ps->file, (size_t)(p->npath + 1) * sizeof *np);
     memcpy(np, p->path, (size_t)p->npath * sizeof *np);
@@ -97,8 +97,8 @@ static ast_expr *path_extend(parse_state *ps, ast_expr *p, const char *name, ast
 }
 
 /* `WORD value`: a value qualified by a word, as `ramp 0 rpm .. 12000 rpm`. */
-static ast_expr *tagged(parse_state *ps, const char *word, ast_loc word_loc, ast_expr *v,
-                        ast_loc loc)
+static ast_expr *tagged(parse_state *ps, const char *word, src_loc word_loc, ast_expr *v,
+                        src_loc loc)
 {
     ast_expr *e = ast_expr_new(ps->file, AST_TAG, loc);
     e->path = ast_alloc(ps->file, sizeof *e->path);
@@ -110,7 +110,7 @@ static ast_expr *tagged(parse_state *ps, const char *word, ast_loc word_loc, ast
     return e;
 }
 
-static ast_expr *list_of(parse_state *ps, ast_vec *v, ast_loc loc)
+static ast_expr *list_of(parse_state *ps, ast_vec *v, src_loc loc)
 {
     ast_expr *e = ast_expr_new(ps->file, AST_LIST, loc);
     e->items = (ast_expr **)v->v;
@@ -120,7 +120,7 @@ static ast_expr *list_of(parse_state *ps, ast_vec *v, ast_loc loc)
     return e;
 }
 
-static ast_stmt *stmt_new(parse_state *ps, const char *head, ast_loc head_loc)
+static ast_stmt *stmt_new(parse_state *ps, const char *head, src_loc head_loc)
 {
     ast_stmt *s = ast_alloc(ps->file, sizeof *s);
     s->head = head;
@@ -347,13 +347,13 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, void *scanner, parse_s
     yysymbol_kind_t expected[MAXEXP];
     int n = yypcontext_expected_tokens(ctx, expected, MAXEXP);
     yysymbol_kind_t tok = yypcontext_token(ctx);
-    ast_loc at = *yypcontext_location(ctx);
+    src_loc at = *yypcontext_location(ctx);
     ps->fatal = 1;
     if (tok == YYSYMBOL_BADCHAR) return 0; /* the scanner has said what is wrong */
     int want_semi = n > 0 && expects_char(expected, n, ';');
     if (want_semi && (is_char(tok, '}') || at.line > ps->prev_tok.end_line)) {
         /* a statement not closed by ';': point just after its last token */
-        ast_loc after = ps->prev_tok;
+        src_loc after = ps->prev_tok;
         after.line = after.end_line;
         after.col = after.end_col = after.end_col + 1;
         diag_error(ps->diag, after, "expected ';' at the end of the statement");

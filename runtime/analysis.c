@@ -1,7 +1,7 @@
 /*
  * analysis.c — what every analysis's summary starts with (analysis.h).
  */
-#include "analysis.h"
+#include "runtime/analysis.h"
 
 void an_meta_init(run_meta *m, const an_context *cx, const ir_model *ir, const ir_analysis *a,
                   run_clock start)

@@ -5,8 +5,8 @@
 #ifndef WHIRL_ANALYSIS_H
 #define WHIRL_ANALYSIS_H
 
-#include "../compiler/ir.h"
-#include "io/runinfo.h"
+#include "compiler/ir/ir.h"
+#include "runtime/io/runinfo.h"
 
 typedef struct an_context {
     const char *dir;        /* results folder (created) */

@@ -1,11 +1,11 @@
 /*
  * assemble.c — assembling element matrices into the global M, C, G, K.
  */
-#include "assemble.h"
+#include "runtime/assemble.h"
 
-#include "kernels/bearing.h"
-#include "kernels/disk.h"
-#include "kernels/shaft.h"
+#include "runtime/laws/bearing.h"
+#include "runtime/laws/disk.h"
+#include "runtime/laws/shaft.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -9,7 +9,7 @@
 #ifndef WHIRL_ASSEMBLE_H
 #define WHIRL_ASSEMBLE_H
 
-#include "../compiler/ir.h"
+#include "compiler/ir/ir.h"
 
 typedef struct asm_system {
     int n;

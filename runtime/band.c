@@ -10,9 +10,9 @@
  * than with these loops (bench/interpreter.lua; numbers in the issue notes).
  * The loops follow dgbmv and dgbtrs (LAPACK 3.11) operation for operation.
  */
-#include "band.h"
+#include "runtime/band.h"
 
-#include "kernels/band_ops.h"
+#include "runtime/numerics/band_ops.h"
 
 #include <lapacke.h>
 #include <stdlib.h>

@@ -1,7 +1,7 @@
 /*
  * campbell.c — speed sweep, MAC tracking, crossing refinement.
  */
-#include "campbell.h"
+#include "runtime/campbell.h"
 
 #include <complex.h>
 #include <math.h>

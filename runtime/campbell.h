@@ -7,9 +7,9 @@
 #ifndef WHIRL_CAMPBELL_H
 #define WHIRL_CAMPBELL_H
 
-#include "../compiler/ir.h"
-#include "assemble.h"
-#include "modal.h"
+#include "compiler/ir/ir.h"
+#include "runtime/assemble.h"
+#include "runtime/modal.h"
 
 typedef struct cb_critical {
     int rotor;          /* whose 1X excitation line */

@@ -2,7 +2,7 @@
  * eigen.c — state-space eigenproblem through LAPACKE (dpotrf, dtrtrs,
  * dgeev; dggev when the mass matrix is singular).
  */
-#include "eigen.h"
+#include "runtime/eigen.h"
 
 #include <lapacke.h>
 #include <math.h>

@@ -1,10 +1,10 @@
 /*
  * integ.c — dispatch to Newmark or Runge–Kutta, and state sampling.
  */
-#include "integ.h"
+#include "runtime/integ.h"
 
-#include "io/runinfo.h"
-#include "kernels/band_ops.h"
+#include "runtime/io/runinfo.h"
+#include "runtime/numerics/band_ops.h"
 
 #include <stdlib.h>
 #include <string.h>

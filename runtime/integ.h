@@ -5,8 +5,8 @@
 #ifndef WHIRL_INTEG_H
 #define WHIRL_INTEG_H
 
-#include "newmark.h"
-#include "rk.h"
+#include "runtime/newmark.h"
+#include "runtime/rk.h"
 
 typedef struct integ {
     ir_method method;

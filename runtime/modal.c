@@ -1,10 +1,10 @@
 /*
  * modal.c — from eigenpairs to modes: selection, normalisation, whirl.
  */
-#include "modal.h"
+#include "runtime/modal.h"
 
-#include "eigen.h"
-#include "stability.h"
+#include "runtime/eigen.h"
+#include "runtime/stability.h"
 
 #include <math.h>
 #include <stdio.h>

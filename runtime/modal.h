@@ -6,8 +6,8 @@
 #ifndef WHIRL_MODAL_H
 #define WHIRL_MODAL_H
 
-#include "../compiler/ir.h"
-#include "assemble.h"
+#include "compiler/ir/ir.h"
+#include "runtime/assemble.h"
 
 #include <complex.h>
 #include <stddef.h>

@@ -1,6 +1,6 @@
 /*
  * newmark.c — Newmark-β on a ts_system: the callbacks and the view that
- * runtime/kernels/newmark_core.h integrates with (see newmark.h).
+ * runtime/numerics/newmark_core.h integrates with (see newmark.h).
  *
  * Speed drift under speed laws: A stays factorised at nearby speeds and
  * each step is solved exactly by iterating on the gyroscopic difference,
@@ -10,7 +10,7 @@
  * error left in q after an iteration is at most about c times its change;
  * it stops when that is within Newton's increment tolerance.
  */
-#include "newmark.h"
+#include "runtime/newmark.h"
 
 #include <lapacke.h>
 #include <math.h>

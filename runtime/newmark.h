@@ -13,14 +13,14 @@
  * Converged when |δq_S| ≤ tol_inc·(|q_S| + |δ|) and |g| ≤ tol_res·(|q_S| + |δ|) (∞-norms;
  * |δ| the nonlinear elements' length scale).  The time loop does not allocate.
  *
- * The arithmetic is runtime/kernels/newmark_core.h, shared with generated
+ * The arithmetic is runtime/numerics/newmark_core.h, shared with generated
  * solvers; this module connects it to a ts_system.
  */
 #ifndef WHIRL_NEWMARK_H
 #define WHIRL_NEWMARK_H
 
-#include "kernels/newmark_core.h"
-#include "tsys.h"
+#include "runtime/numerics/newmark_core.h"
+#include "runtime/tsys.h"
 
 typedef nmk_state nm_state;
 

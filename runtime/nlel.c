@@ -1,14 +1,14 @@
 /*
  * nlel.c — the element table and the mapping of ports to global DOFs.
  */
-#include "nlel.h"
+#include "runtime/nlel.h"
 
-#include "kernels/nl_port.h"
-#include "kernels/rub.h"
-#include "kernels/sfd.h"
-#include "kernels/rolling.h"
-#include "kernels/axial_rub.h"
-#include "kernels/unbalance_torsion.h"
+#include "runtime/numerics/nl_port.h"
+#include "runtime/laws/rub.h"
+#include "runtime/laws/sfd.h"
+#include "runtime/laws/rolling.h"
+#include "runtime/laws/axial_rub.h"
+#include "runtime/laws/unbalance_torsion.h"
 
 #include <math.h>
 #include <stdio.h>

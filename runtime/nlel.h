@@ -2,7 +2,7 @@
  * nlel.h — the nonlinear force element framework.
  *
  * An element acts at ports (points of rotors); each kind is a kernel in
- * runtime/kernels/ (pure: force and its Jacobians from the ports' motion)
+ * runtime/laws/ (pure: force and its Jacobians from the ports' motion)
  * and one entry in the table of nlel.c.  The framework maps ports to global
  * DOFs (x_s = x + a θy, y_s = y − a θx for a station at offset a) and keeps
  * every force and Jacobian on S, the union of DOFs the elements touch, so
@@ -14,7 +14,7 @@
 #ifndef WHIRL_NLEL_H
 #define WHIRL_NLEL_H
 
-#include "../compiler/ir.h"
+#include "compiler/ir/ir.h"
 
 #include <stddef.h>
 

@@ -1,9 +1,9 @@
 /*
  * probe.c — recorded columns of stations, elements and bearings.
  */
-#include "probe.h"
+#include "runtime/probe.h"
 
-#include "kernels/bearing.h"
+#include "runtime/laws/bearing.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -9,7 +9,7 @@
 #ifndef WHIRL_PROBE_H
 #define WHIRL_PROBE_H
 
-#include "tsys.h"
+#include "runtime/tsys.h"
 
 enum { PROBE_MAX_COLS = NL_MAX_OUT, PROBE_NAME = 96 };
 

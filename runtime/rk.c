@@ -1,7 +1,7 @@
 /*
  * rk.c — RK4 and Dormand–Prince 5(4) on the rotor equations (see rk.h).
  */
-#include "rk.h"
+#include "runtime/rk.h"
 
 #include <math.h>
 #include <stdio.h>

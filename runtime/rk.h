@@ -15,7 +15,7 @@
 #ifndef WHIRL_RK_H
 #define WHIRL_RK_H
 
-#include "tsys.h"
+#include "runtime/tsys.h"
 
 typedef enum rk_method { RK_RK4, RK_DP54 } rk_method;
 

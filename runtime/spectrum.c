@@ -2,7 +2,7 @@
  * spectrum.c — windowed, amplitude-correct FFT spectra, peak interpolation
  * and waterfalls.  Conventions and accuracy are in spectrum.h.
  */
-#include "spectrum.h"
+#include "runtime/spectrum.h"
 
 #include <fftw3.h>
 #include <math.h>

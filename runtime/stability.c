@@ -1,7 +1,7 @@
 /*
  * stability.c — the RK4 stability region along rays from the origin.
  */
-#include "stability.h"
+#include "runtime/stability.h"
 
 #include <math.h>
 

@@ -1,11 +1,11 @@
 /*
  * steady.c — the steady-state record shared by sweeps and spectra (steady.h).
  */
-#include "steady.h"
+#include "runtime/steady.h"
 
-#include "integ.h"
-#include "kernels/orbit.h"
-#include "probe.h"
+#include "runtime/integ.h"
+#include "runtime/laws/orbit.h"
+#include "runtime/probe.h"
 
 #include <math.h>
 #include <stdio.h>

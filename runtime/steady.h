@@ -12,7 +12,7 @@
 #ifndef WHIRL_STEADY_H
 #define WHIRL_STEADY_H
 
-#include "../compiler/ir.h"
+#include "compiler/ir/ir.h"
 
 #include <stddef.h>
 

@@ -1,15 +1,15 @@
 /*
  * steady_spectrum.c — steady-state orbits and spectra (steady_spectrum.h).
  */
-#include "steady_spectrum.h"
+#include "runtime/steady_spectrum.h"
 
-#include "integ.h"
-#include "io/json.h"
-#include "io/outfile.h"
-#include "io/runinfo.h"
-#include "io/table.h"
-#include "probe.h"
-#include "spectrum.h"
+#include "runtime/integ.h"
+#include "runtime/base/json.h"
+#include "runtime/io/outfile.h"
+#include "runtime/io/runinfo.h"
+#include "runtime/io/table.h"
+#include "runtime/probe.h"
+#include "runtime/spectrum.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -19,9 +19,9 @@
 #ifndef WHIRL_STEADY_SPECTRUM_H
 #define WHIRL_STEADY_SPECTRUM_H
 
-#include "../compiler/ir.h"
-#include "analysis.h"
-#include "steady.h"
+#include "compiler/ir/ir.h"
+#include "runtime/analysis.h"
+#include "runtime/steady.h"
 
 #include <stddef.h>
 

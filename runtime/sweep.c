@@ -2,14 +2,14 @@
  * sweep.c — running a sweep's points on worker threads and writing their
  * results in point order (see sweep.h).
  */
-#include "sweep.h"
+#include "runtime/sweep.h"
 
-#include "integ.h"
-#include "io/json.h"
-#include "io/outfile.h"
-#include "io/progress.h"
-#include "io/runinfo.h"
-#include "io/table.h"
+#include "runtime/integ.h"
+#include "runtime/base/json.h"
+#include "runtime/io/outfile.h"
+#include "runtime/io/progress.h"
+#include "runtime/io/runinfo.h"
+#include "runtime/io/table.h"
 
 #include <errno.h>
 #include <math.h>

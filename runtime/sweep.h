@@ -8,7 +8,7 @@
  *   pp(P)        peak-to-peak, the larger of x and y
  *   maxforce(E)  the largest force of a rub (F_n) or a bearing (|f|)
  *   poincare(P)  the points once per revolution, and the motion's class
- *                (runtime/classify.h)
+ *                (runtime/drive/classify.h)
  *   spectrum(P)  the strongest line of the Hann-windowed amplitude spectra
  *                of x and y: frequency and amplitude (the whole spectra of
  *                a steady state: the `spectrum` analysis)
@@ -25,9 +25,9 @@
 #ifndef WHIRL_SWEEP_H
 #define WHIRL_SWEEP_H
 
-#include "../compiler/ir.h"
-#include "analysis.h"
-#include "classify.h"
+#include "compiler/ir/ir.h"
+#include "runtime/analysis.h"
+#include "runtime/drive/classify.h"
 
 #include <stddef.h>
 

@@ -1,10 +1,10 @@
 /*
  * sweep_point.c — one point of a sweep: settle, keep, measure.
  */
-#include "sweep.h"
+#include "runtime/sweep.h"
 
-#include "spectrum.h"
-#include "steady.h"
+#include "runtime/spectrum.h"
+#include "runtime/steady.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -1,17 +1,17 @@
 /*
  * transient.c — time histories of the probes.
  */
-#include "transient.h"
+#include "runtime/transient.h"
 
-#include "integ.h"
-#include "io/json.h"
-#include "io/npy.h"
-#include "io/outfile.h"
-#include "io/progress.h"
-#include "io/runinfo.h"
-#include "io/runstats.h"
-#include "io/table.h"
-#include "probe.h"
+#include "runtime/integ.h"
+#include "runtime/base/json.h"
+#include "runtime/io/npy.h"
+#include "runtime/io/outfile.h"
+#include "runtime/io/progress.h"
+#include "runtime/io/runinfo.h"
+#include "runtime/io/runstats.h"
+#include "runtime/io/table.h"
+#include "runtime/probe.h"
 
 #include <math.h>
 #include <stdio.h>

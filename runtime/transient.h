@@ -13,9 +13,9 @@
 #ifndef WHIRL_TRANSIENT_H
 #define WHIRL_TRANSIENT_H
 
-#include "../compiler/ir.h"
-#include "analysis.h"
-#include "tsys.h"
+#include "compiler/ir/ir.h"
+#include "runtime/analysis.h"
+#include "runtime/tsys.h"
 
 #include <stddef.h>
 

@@ -1,10 +1,10 @@
 /*
  * tsys.c — building the time-domain system from the IR.
  */
-#include "tsys.h"
+#include "runtime/tsys.h"
 
-#include "assemble.h"
-#include "kernels/station.h"
+#include "runtime/assemble.h"
+#include "runtime/laws/station.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -12,10 +12,10 @@
 #ifndef WHIRL_TSYS_H
 #define WHIRL_TSYS_H
 
-#include "../compiler/ir.h"
-#include "band.h"
-#include "kernels/excite.h"
-#include "nlel.h"
+#include "compiler/ir/ir.h"
+#include "runtime/band.h"
+#include "runtime/laws/excite.h"
+#include "runtime/nlel.h"
 
 #include <stddef.h>
 

@@ -1,14 +1,14 @@
 /*
  * unbalance.c — frequency-domain unbalance response (banded complex solve).
  */
-#include "unbalance.h"
+#include "runtime/unbalance.h"
 
-#include "io/json.h"
-#include "io/outfile.h"
-#include "io/runinfo.h"
-#include "io/table.h"
-#include "modal.h"
-#include "probe.h"
+#include "runtime/base/json.h"
+#include "runtime/io/outfile.h"
+#include "runtime/io/runinfo.h"
+#include "runtime/io/table.h"
+#include "runtime/modal.h"
+#include "runtime/probe.h"
 
 #include <complex.h>
 #include <lapacke.h>

@@ -18,7 +18,7 @@
 #ifndef WHIRL_UNBALANCE_H
 #define WHIRL_UNBALANCE_H
 
-#include "transient.h"
+#include "runtime/transient.h"
 
 int ub_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, char *err,
            size_t errsize);

@@ -1,16 +1,16 @@
 /*
  * waterfall.c — short-time spectra along a transient (waterfall.h).
  */
-#include "waterfall.h"
+#include "runtime/waterfall.h"
 
-#include "integ.h"
-#include "io/json.h"
-#include "io/npy.h"
-#include "io/outfile.h"
-#include "io/runinfo.h"
-#include "io/table.h"
-#include "probe.h"
-#include "spectrum.h"
+#include "runtime/integ.h"
+#include "runtime/base/json.h"
+#include "runtime/io/npy.h"
+#include "runtime/io/outfile.h"
+#include "runtime/io/runinfo.h"
+#include "runtime/io/table.h"
+#include "runtime/probe.h"
+#include "runtime/spectrum.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -27,9 +27,9 @@
 #ifndef WHIRL_WATERFALL_H
 #define WHIRL_WATERFALL_H
 
-#include "../compiler/ir.h"
-#include "analysis.h"
-#include "transient.h"
+#include "compiler/ir/ir.h"
+#include "runtime/analysis.h"
+#include "runtime/transient.h"
 
 #include <stddef.h>
 

@@ -1,7 +1,7 @@
 # Test suites (ctest): unit, validation (against independent values),
 # checker corpus, golden IR, CLI.
 add_library(whirl_testlib STATIC support/testlib.c)
-target_link_libraries(whirl_testlib PUBLIC whirl_runtime)
+target_link_libraries(whirl_testlib PUBLIC whirl_compiler whirl_runtime)
 
 function(whirl_test name source)
   add_executable(${name} ${source})

@@ -17,7 +17,7 @@
  * iteration costs a few rub evaluations and an |S| x |S| dense solve.
  * Convergence as the interpreter's: increment and residual within 1e-10
  * (|q_S|inf + the largest clearance), at most 30 iterations.  The rub force
- * is the shared kernel runtime/kernels/rub.h; everything else is here.
+ * is the shared kernel runtime/laws/rub.h; everything else is here.
  *
  * A step is one pass for the predictor, the right-hand side as one dot
  * product a row over M and D stored side by side (rows padded to a multiple
@@ -58,7 +58,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-#include "../../runtime/kernels/rub.h"
+#include "runtime/laws/rub.h"
 
 #include <errno.h>
 #include <lapacke.h>

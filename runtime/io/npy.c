@@ -1,9 +1,9 @@
 /*
  * npy.c — NumPy .npy writer: format 1.0, '<f8', C order, 64-byte aligned.
  */
-#include "npy.h"
+#include "runtime/io/npy.h"
 
-#include "outfile.h"
+#include "runtime/io/outfile.h"
 
 #include <errno.h>
 #include <limits.h>

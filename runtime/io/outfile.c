@@ -1,7 +1,7 @@
 /*
  * outfile.c — atomic writes (temporary file + fsync + rename) and mkdir -p.
  */
-#include "outfile.h"
+#include "runtime/io/outfile.h"
 
 #include <errno.h>
 #include <stdarg.h>

@@ -1,7 +1,7 @@
 /*
  * progress.c — rate-limited, thread-safe progress bar on stderr.
  */
-#include "progress.h"
+#include "runtime/io/progress.h"
 
 #include <pthread.h>
 #include <stdio.h>

@@ -1,9 +1,9 @@
 /*
  * runinfo.c — run metadata for result summaries; results folders.
  */
-#include "runinfo.h"
+#include "runtime/io/runinfo.h"
 
-#include "outfile.h"
+#include "runtime/io/outfile.h"
 
 #include <errno.h>
 #include <stdio.h>

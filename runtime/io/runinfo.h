@@ -19,7 +19,7 @@
 #ifndef WHIRL_RUNINFO_H
 #define WHIRL_RUNINFO_H
 
-#include "json.h"
+#include "runtime/base/json.h"
 
 #include <stddef.h>
 #include <time.h>

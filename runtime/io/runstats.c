@@ -1,7 +1,7 @@
 /*
  * runstats.c — statistics of a time integration's summary (runstats.h).
  */
-#include "runstats.h"
+#include "runtime/io/runstats.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -3,12 +3,12 @@
  * per recorded column its min, max, mean and std over the finite values
  * (Welford's running update), the row count, and the solver's counters.
  * Shared by the interpreter's transient (runtime/transient.c) and
- * generated solvers (runtime/gen/solver_rt.c), so their summaries agree.
+ * generated solvers (compiler/emit/gen/solver_rt.c), so their summaries agree.
  */
 #ifndef WHIRL_RUNSTATS_H
 #define WHIRL_RUNSTATS_H
 
-#include "json.h"
+#include "runtime/base/json.h"
 
 typedef struct rstat_cols {
     int ncols;

@@ -1,9 +1,9 @@
 /*
  * table.c — CSV tables: atomic or append-and-sync writing, column reading.
  */
-#include "table.h"
+#include "runtime/io/table.h"
 
-#include "outfile.h"
+#include "runtime/io/outfile.h"
 
 #include <errno.h>
 #include <fcntl.h>

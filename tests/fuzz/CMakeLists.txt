@@ -2,7 +2,7 @@
 # The libFuzzer build is tests/fuzz/build.sh (clang, outside the main build).
 add_executable(fuzz_front_standalone fuzz_front.c)
 target_compile_definitions(fuzz_front_standalone PRIVATE FUZZ_STANDALONE)
-target_link_libraries(fuzz_front_standalone PRIVATE whirl_front)
+target_link_libraries(fuzz_front_standalone PRIVATE whirl_compiler)
 
 file(GLOB FUZZ_SEEDS ${CMAKE_SOURCE_DIR}/models/*.rotor ${CMAKE_CURRENT_SOURCE_DIR}/seeds/*.rotor)
 add_test(NAME fuzz_front_seeds COMMAND fuzz_front_standalone ${FUZZ_SEEDS})

@@ -28,7 +28,7 @@
  *
  * See tests/fuzz/README.md for the build commands and the findings.
  */
-#include "front.h"
+#include "compiler/front.h"
 
 #include <stdint.h>
 #include <stdio.h>

@@ -1,9 +1,9 @@
 /*
  * testlib.c — helpers for the test programs.
  */
-#include "testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../compiler/front.h"
+#include "compiler/front.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -5,9 +5,9 @@
 #ifndef WHIRL_TESTLIB_H
 #define WHIRL_TESTLIB_H
 
-#include "../../compiler/ir.h"
-#include "../../runtime/assemble.h"
-#include "../../runtime/modal.h"
+#include "compiler/ir/ir.h"
+#include "runtime/assemble.h"
+#include "runtime/modal.h"
 
 #include <math.h>
 #include <stdio.h>

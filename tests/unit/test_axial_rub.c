@@ -1,6 +1,6 @@
 /*
  * test_axial_rub.c — the axial (thrust-face) rub kernel
- * (runtime/kernels/axial_rub.h) against hand calculations and an
+ * (runtime/laws/axial_rub.h) against hand calculations and an
  * independent fine integration over the annulus:
  *
  *   no contact; full contact without tilt, both sides and both spins
@@ -16,9 +16,9 @@
  *   R2⁴ − R1⁴ = 4.100625e-6 − 3.90625e-7 = 3.71e-6 m⁴
  *   r_m = 2 · 7.55e-5 / (3 · 1.4e-3) = 1.51e-4 / 4.2e-3 = 0.0359523809524 m
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/kernels/axial_rub.h"
+#include "runtime/laws/axial_rub.h"
 
 #include <string.h>
 

@@ -7,9 +7,9 @@
  * leave a residual |A x − b|∞ ≤ 1e-12 |b|∞ for each of three right-hand
  * sides.  Also the edge cases k = 0 (diagonal) and n = 1.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/band.h"
+#include "runtime/band.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -7,8 +7,8 @@
  * tolerance argument, a noisy section, a thick band rotating in order and an
  * orbit longer than max_period.
  */
-#include "../support/testlib.h"
-#include "../../runtime/classify.h"
+#include "tests/support/testlib.h"
+#include "runtime/drive/classify.h"
 
 #include <string.h>
 

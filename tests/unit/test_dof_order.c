@@ -5,7 +5,7 @@
  * joined by an inter-shaft bearing at distant node numbers must not widen
  * the band to the distance between them (reverse Cuthill–McKee).
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
 #include <stdlib.h>
 

@@ -4,11 +4,11 @@
  * atomicity), the progress bar (silent when off, two threads) and the run
  * metadata.  A plain program: exits non-zero on failure.
  */
-#include "../../runtime/io/json.h"
-#include "../../runtime/io/npy.h"
-#include "../../runtime/io/progress.h"
-#include "../../runtime/io/runinfo.h"
-#include "../../runtime/io/table.h"
+#include "runtime/base/json.h"
+#include "runtime/io/npy.h"
+#include "runtime/io/progress.h"
+#include "runtime/io/runinfo.h"
+#include "runtime/io/table.h"
 
 #include <dirent.h>
 #include <errno.h>

@@ -1,11 +1,11 @@
 /*
  * test_rolling.c — the rolling-element bearing kernel
- * (runtime/kernels/rolling.h) by hand: 4 balls, K = 1e9 N/m^1.5, races of
+ * (runtime/laws/rolling.h) by hand: 4 balls, K = 1e9 N/m^1.5, races of
  * 20 and 30 mm, so the cage turns at 2/5 of the rotor's angle.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/kernels/rolling.h"
+#include "runtime/laws/rolling.h"
 
 #include <string.h>
 

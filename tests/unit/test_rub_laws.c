@@ -1,5 +1,5 @@
 /*
- * test_rub_laws.c — the contact laws of runtime/kernels/rub.h against hand
+ * test_rub_laws.c — the contact laws of runtime/laws/rub.h against hand
  * calculations (docs/physics.md §9):
  *
  *   hertz   F = K pⁿ (1 + 3/2 α ṗ)           (Hunt–Crossley)
@@ -10,9 +10,9 @@
  * the friction direction for both spins, a local stator's sector (inside,
  * outside, across 360°), and every Jacobian against central differences.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/kernels/rub.h"
+#include "runtime/laws/rub.h"
 
 #include <string.h>
 

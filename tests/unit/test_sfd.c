@@ -1,5 +1,5 @@
 /*
- * test_sfd.c — the squeeze-film damper kernel (runtime/kernels/sfd.h)
+ * test_sfd.c — the squeeze-film damper kernel (runtime/laws/sfd.h)
  * against the closed-form short-bearing forces of a circular centred orbit
  * (journal at eccentricity e = εc, whirling at ω; Vance, *Rotordynamics of
  * Turbomachinery*, 1988, §6; San Andrés' notes on SFDs):
@@ -12,9 +12,9 @@
  * spring; a journal at rest (no film force); and the Jacobians against
  * central differences.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/kernels/sfd.h"
+#include "runtime/laws/sfd.h"
 
 #include <string.h>
 

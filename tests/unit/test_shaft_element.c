@@ -10,9 +10,9 @@
  * 6(1+ν)/(7+6ν) for a solid circle, 2(1+ν)/(4+3ν) for a thin tube.
  * Plus structure: symmetry, skew G, rigid-body modes of K, total mass.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/kernels/shaft.h"
+#include "runtime/laws/shaft.h"
 
 static const int ix[4] = {0, 3, 4, 7}, iy[4] = {1, 2, 5, 6};
 static const double sy[4] = {1, -1, 1, -1};

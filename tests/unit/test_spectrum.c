@@ -5,8 +5,8 @@
  * Nyquist bin, interpolated peaks, waterfalls, and bit-identical results
  * from repeated runs and from plans made in concurrent threads.
  */
-#include "../support/testlib.h"
-#include "../../runtime/spectrum.h"
+#include "tests/support/testlib.h"
+#include "runtime/spectrum.h"
 
 #include <pthread.h>
 #include <stdlib.h>

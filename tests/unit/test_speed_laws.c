@@ -13,7 +13,7 @@
  * (θ counts from t = 0, whatever the table's first time).
  * A follower at −1.5 × plus 10 rad/s: Ω_f = −1.5 Ω + 10, θ_f = −1.5 θ + 10 t.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
 static void ramp(void)
 {

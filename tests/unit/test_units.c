@@ -3,9 +3,9 @@
  * hand-computed factors (SI Brochure, 9th ed.; 1 rpm = 2π/60 rad/s,
  * 1 Hz = one revolution per second = 2π rad/s, gn = 9.80665 m/s²).
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../compiler/units.h"
+#include "runtime/base/units.h"
 
 #include <string.h>
 

@@ -25,9 +25,9 @@
  *    c_t = 2, Ω = 100 rad/s).  Without gravity and with circular whirl the
  *    coupling torque U(ẍ sin ψ − ÿ cos ψ) vanishes: no twist.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/transient.h"
+#include "runtime/transient.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -19,7 +19,7 @@
  * e.g. Rao, Vibration of Continuous Systems, eq. 11.140):
  *    (ρ²I/κG) ω⁴ − (ρA + ρI k² + ρ E I k²/κG) ω² + E I k⁴ = 0, lower root.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
 #include <stdlib.h>
 

@@ -3,7 +3,7 @@
  * paper, eqs. (10)–(11)): F_b = F₀ (1 + Σ_k a_k cos(k Z θ + φ_k)) along
  * the rotor's angle θ.
  *
- * 1. The kernel (runtime/kernels/excite.h) against a hand calculation at
+ * 1. The kernel (runtime/laws/excite.h) against a hand calculation at
  *    one angle.
  * 2. A rigid rotor (10 kg, k = 1e6 N/m, c = 200 N s/m in translation) at
  *    Ω = 100 rad/s with a 6-blade force of F₀ = 100 N at its centre of
@@ -14,10 +14,10 @@
  *    projecting 10 whole revolutions (all lines are whole orders) after
  *    the transient has decayed (e^(−10·1.4) of it left).
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/kernels/excite.h"
-#include "../../runtime/transient.h"
+#include "runtime/laws/excite.h"
+#include "runtime/transient.h"
 
 #include <stdlib.h>
 #include <string.h>

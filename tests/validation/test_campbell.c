@@ -11,9 +11,9 @@
  * i.e. at A's speed divided by 1.5.  Crossings are root-found, so they must
  * match to ~1e-9 although the grid step (37 rad/s) is coarse and not aligned.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/campbell.h"
+#include "runtime/campbell.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -13,9 +13,9 @@
  *    in series with the contact, softens it: the largest contact force is
  *    lower than against the fixed ring.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/transient.h"
+#include "runtime/transient.h"
 
 #include <stdlib.h>
 #include <string.h>

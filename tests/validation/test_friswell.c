@@ -11,9 +11,9 @@
  * figure; the third at rest is 716.786, printed 716.78 in the book.)
  * At 4000 rpm the modes come in backward/forward pairs.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../compiler/front.h"
+#include "compiler/front.h"
 
 #include <stdlib.h>
 #include <string.h>

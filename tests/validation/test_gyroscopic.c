@@ -15,7 +15,7 @@
  *    solved here by Newton's method; the FE gyroscopic matrix must match.
  * 3. A counter-rotating rotor (negative speed): forward whirl follows its spin.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
 #include <stdlib.h>
 

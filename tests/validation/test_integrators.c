@@ -16,9 +16,9 @@
  *    50·rtol·x0 (local error control: the global error is a modest
  *    multiple of the tolerance), also at dense-output points between steps.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/integ.h"
+#include "runtime/integ.h"
 
 #include <stdlib.h>
 #include <string.h>

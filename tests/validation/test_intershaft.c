@@ -17,7 +17,7 @@
  * 8-DOF problem adds gyroscopic couplings Ω Ip between θx and θy of each
  * rotor; it is solved here in first-order form with dgeev.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
 #include <complex.h>
 #include <lapacke.h>

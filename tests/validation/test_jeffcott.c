@@ -9,9 +9,9 @@
  * condenses a static point load exactly, so agreement is to round-off.
  * Also the rigid-body form: a rigid rotor on two springs, ω = sqrt(2k/m).
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/kernels/shaft.h"
+#include "runtime/laws/shaft.h"
 
 #include <stdlib.h>
 

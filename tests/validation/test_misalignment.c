@@ -1,6 +1,6 @@
 /*
  * test_misalignment.c — the bending moment of a misaligned coupling
- * (misalignment paper, sec. 2.1; runtime/kernels/excite.h):
+ * (misalignment paper, sec. 2.1; runtime/laws/excite.h):
  *   ω_d = ω M / (1 − N cos 2θ), M = 4cosα/(3 + cos2α), N = (1 − cos2α)/(3 + cos2α),
  *   (M_x, M_y) = (T₀ + J ω̇_d) sin α (sin β, cos β).
  *
@@ -14,10 +14,10 @@
  *    amplitude grows with α as the 2X Fourier coefficient of the moment,
  *    computed here from the formula by quadrature (a linear rotor).
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/kernels/excite.h"
-#include "../../runtime/transient.h"
+#include "runtime/laws/excite.h"
+#include "runtime/transient.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -19,9 +19,9 @@
  * a still housing held by 1e12 N/m, the same bearings give the same sag
  * (1e-4) and the same 960 rad/s line (1e-3).
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/transient.h"
+#include "runtime/transient.h"
 
 #include <complex.h>
 #include <stdlib.h>

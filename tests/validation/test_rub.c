@@ -1,7 +1,7 @@
 /*
  * test_rub.c — the radial rub kernel and rubbing rotors.
  *
- * 1. Kernel values by hand (runtime/kernels/rub.h): δ = 0.1 mm, k = 1e7 N/m,
+ * 1. Kernel values by hand (runtime/laws/rub.h): δ = 0.1 mm, k = 1e7 N/m,
  *    μ = 0.1, R = 50 mm, the rotor centre at r = 0.3 mm, 30° from x, at
  *    rest, spinning at +100 rad/s (surface speed 5 m/s ≫ v_ε = 1 mm/s, so
  *    s = 1):  p = 0.2 mm, F_n = k p = 2000 N, n = (cos 30°, sin 30°) =
@@ -17,10 +17,10 @@
  *    m ẍ + c ẋ + k x = m e (Ω² cos Ωt) + f_rub,x, with f_rub computed here
  *    from the state with the formula above, not by the kernel.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/integ.h"
-#include "../../runtime/kernels/rub.h"
+#include "runtime/integ.h"
+#include "runtime/laws/rub.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -3,7 +3,7 @@
  * sqrt(2k/m) = 316 rad/s; the unbalance response peaks at 330 rad/s in
  * this run-up) run up from 250 to 450 rad/s in 2 s, once free and once
  * with a stator ring 50 um away under each contact law of
- * runtime/kernels/rub.h — linear, hertz (Hunt–Crossley), impact — and with
+ * runtime/laws/rub.h — linear, hertz (Hunt–Crossley), impact — and with
  * a local stator spanning half the ring.  All laws give 100 N at 10 um.
  *
  * The misalignment paper (sec. 3) reports that the rub's stiffening raises
@@ -16,9 +16,9 @@
  * F = K p^1.5 with K = 100 N / (10 um)^1.5 (the rate terms vanish there,
  * at the turning point of the penetration: 0.5 % allowed for them).
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/transient.h"
+#include "runtime/transient.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -13,9 +13,9 @@
  * per damper: the steady radius X solves, here by bisection,
  *   (m Ω² X − 2 k X + 2 F_r(X))² + (2 F_t(X))² = (m e Ω²)².
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/transient.h"
+#include "runtime/transient.h"
 
 #include <stdlib.h>
 #include <string.h>

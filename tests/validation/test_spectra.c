@@ -28,10 +28,10 @@
  *    holds within 1 %; the amplitude's curvature over the segment adds
  *    < 0.5 % below 2300 rpm).
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/steady_spectrum.h"
-#include "../../runtime/waterfall.h"
+#include "runtime/steady_spectrum.h"
+#include "runtime/waterfall.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -15,10 +15,10 @@
  *    §4.9): the response lags the sweeping excitation.  The slow ramp's peak
  *    lies within 1 % of ω_c.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../runtime/integ.h"
-#include "../../runtime/unbalance.h"
+#include "runtime/integ.h"
+#include "runtime/unbalance.h"
 
 #include <complex.h>
 #include <stdlib.h>

@@ -14,7 +14,7 @@
  *    the translational eigenvalues are λ² = −(2k ± 2iq)/m, so one of the
  *    pair grows: Re λ > 0 (the classic destabilising follower force).
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
 #include <complex.h>
 

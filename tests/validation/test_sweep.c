@@ -14,10 +14,10 @@
  *    Poincaré rows of a 5th point written before the crash) resumes to the
  *    same files as an uninterrupted run.
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
-#include "../../compiler/front.h"
-#include "../../runtime/sweep.h"
+#include "compiler/front.h"
+#include "runtime/sweep.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -14,7 +14,7 @@
  *    ω = sqrt(EA/L (m1 + m2)/(m1 m2)).
  * Torsional and axial modes have no lateral motion: whirl "none".
  */
-#include "../support/testlib.h"
+#include "tests/support/testlib.h"
 
 #include <stdlib.h>
 

@@ -1,0 +1,166 @@
+/*
+ * cmd_check.c — `whirl check` (diagnostics and a model summary) and
+ * `whirl ir` (the IR as JSON).
+ */
+#include "compiler/cli/cli.h"
+
+#include "runtime/assemble.h"
+#include "runtime/modal.h"
+#include "runtime/io/outfile.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char check_help[] =
+    "usage: whirl check MODEL.rotor [--set NAME=VALUE]...\n"
+    "\n"
+    "Checks the model and reports every error with its location.  When the\n"
+    "model is valid, prints a summary: rotors, nodes, DOFs, masses, the first\n"
+    "natural frequencies at the design speed and the largest stable explicit\n"
+    "(RK4) time step.  Exit status: 0 valid, 1 errors in the model, 2 usage.\n";
+
+static const char ir_help[] =
+    "usage: whirl ir MODEL.rotor [-o FILE] [--set NAME=VALUE]...\n"
+    "\n"
+    "Prints the intermediate representation (all values in SI) as JSON.\n";
+
+static int wants_help(int argc, char **argv, const char *text)
+{
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            fputs(text, stdout);
+            return 1;
+        }
+    return 0;
+}
+
+static void print_rotors(const ir_model *ir)
+{
+    printf("  rotors:\n");
+    for (int r = 0; r < ir->nrotors; r++) {
+        const ir_rotor *ro = &ir->rotors[r];
+        char speed[96];
+        int n = snprintf(speed, sizeof speed, "%.6g rpm", ro->speed * 30 / M_PI);
+        if (ro->speed_of >= 0)
+            snprintf(speed + n, sizeof speed - (size_t)n, " (%.6g x %s%s)", ro->speed_ratio,
+                     ir->rotors[ro->speed_of].name, ro->speed_offset != 0 ? " + offset" : "");
+        int nel = 0;
+        for (int e = 0; e < ir->nelements; e++) nel += ir->elements[e].rotor == r;
+        printf("    %-10s %-8s %-28s nodes %-4d elements %-4d mass %.4g kg\n", ro->name,
+               ro->rigid ? "rigid" : "flexible", speed, ro->nnodes, nel, ro->mass);
+    }
+}
+
+static void print_counts(const ir_model *ir)
+{
+    int inter = 0, ped = 0;
+    for (int b = 0; b < ir->nbearings; b++) {
+        inter += ir->bearings[b].node_b >= 0;
+        ped += ir->bearings[b].pedestal_node >= 0;
+    }
+    printf("  bearings %d (%d inter-shaft, %d with pedestal), disks and masses %d\n", ir->nbearings,
+           inter, ped, ir->ndisks);
+    printf("  nodes %d, DOFs %d (%s), half-bandwidth %d\n", ir->nnodes, ir->ndof,
+           ir_dofset_name(ir->dofset), ir->half_bandwidth);
+}
+
+enum { CHECK_MAX_DOF = 1000 }; /* a summary should take seconds, not minutes */
+
+static int print_modes(const ir_model *ir)
+{
+    if (ir->ndof > CHECK_MAX_DOF) {
+        printf("  (%d DOFs: natural frequencies not computed here; run 'whirl modes')\n", ir->ndof);
+        return 0;
+    }
+    asm_system sys;
+    if (asm_build(ir, &sys) != 0) {
+        fprintf(stderr, "whirl check: out of memory assembling %d DOFs\n", ir->ndof);
+        return EXIT_RUN_ERROR;
+    }
+    double speeds[64];
+    double *sp = ir->nrotors <= 64 ? speeds : malloc((size_t)ir->nrotors * sizeof *sp);
+    for (int r = 0; r < ir->nrotors; r++) sp[r] = ir->rotors[r].speed;
+    double sign = ir->rotors[ir->reference].speed < 0 ? -1 : 1;
+    modal_result mr;
+    char err[256];
+    int rc = modal_solve(ir, &sys, sp, sign, 6, &mr, err, sizeof err);
+    if (sp != speeds) free(sp);
+    asm_free(&sys);
+    if (rc) {
+        fprintf(stderr, "whirl check: modal analysis failed: %s\n", err);
+        return EXIT_RUN_ERROR;
+    }
+    printf("  first natural frequencies at the design speed:\n");
+    for (int k = 0; k < mr.nmodes; k++)
+        printf("    %2d  %12.4f Hz  %-9s damping ratio %.4f\n", k + 1,
+               mr.modes[k].freq / (2 * M_PI), modal_whirl_name(mr.modes[k].whirl),
+               mr.modes[k].zeta);
+    if (mr.nrigid)
+        printf("    (%d rigid-body mode%s left out)\n", mr.nrigid, mr.nrigid > 1 ? "s" : "");
+    if (mr.nunstable)
+        printf("    warning: %d mode%s grow at the design speed (unstable)\n", mr.nunstable,
+               mr.nunstable > 1 ? "s" : "");
+    if (mr.singular_mass)
+        printf("  explicit RK4: not applicable (some DOFs have no mass or inertia)\n");
+    else if (isfinite(mr.rk4_step))
+        printf("  largest stable RK4 step: %.4g s (set by an eigenvalue of magnitude %.4g Hz)\n",
+               mr.rk4_step, mr.rk4_limit_freq / (2 * M_PI));
+    modal_free(&mr);
+    return 0;
+}
+
+int cmd_check(int argc, char **argv)
+{
+    if (wants_help(argc, argv, check_help)) return 0;
+    cli_opts o;
+    int rc = cli_parse(argc, argv, "pq", &o);
+    if (rc) return rc;
+    front_unit unit;
+    ir_model *ir = cli_compile(&o, &unit);
+    if (!ir) {
+        front_unit_free(&unit);
+        cli_opts_free(&o);
+        return EXIT_MODEL_ERROR;
+    }
+    printf("%s: ok\n", o.file);
+    print_rotors(ir);
+    print_counts(ir);
+    rc = print_modes(ir);
+    ir_free(ir);
+    front_unit_free(&unit);
+    cli_opts_free(&o);
+    return rc;
+}
+
+int cmd_ir(int argc, char **argv)
+{
+    if (wants_help(argc, argv, ir_help)) return 0;
+    cli_opts o;
+    int rc = cli_parse(argc, argv, "op", &o);
+    if (rc) return rc;
+    front_unit unit;
+    ir_model *ir = cli_compile(&o, &unit);
+    rc = ir ? 0 : EXIT_MODEL_ERROR;
+    if (ir && o.out) {
+        outfile f;
+        if (outfile_open(&f, o.out) != 0) {
+            fprintf(stderr, "whirl ir: cannot write %s: %s\n", o.out, strerror(errno));
+            rc = EXIT_RUN_ERROR;
+        } else {
+            ir_write_json(ir, f.f);
+            if (outfile_close(&f, 1) != 0) {
+                fprintf(stderr, "whirl ir: cannot write %s: %s\n", o.out, strerror(errno));
+                rc = EXIT_RUN_ERROR;
+            }
+        }
+    } else if (ir) {
+        ir_write_json(ir, stdout);
+    }
+    ir_free(ir);
+    front_unit_free(&unit);
+    cli_opts_free(&o);
+    return rc;
+}

@@ -1,0 +1,159 @@
+/*
+ * cmd_emit.c — `whirl emit MODEL -o solver.c` and `whirl build MODEL -o
+ * solver [--mpi] [--no-lapack]`: write a generated solver (emit.h) and
+ * compile it with $CC (mpicc for --mpi).  A compiler failure is whirl's
+ * fault, not the user's: it is reported as an internal error, with the C
+ * file and the compiler's log kept.
+ */
+#include "compiler/cli/cli.h"
+#include "compiler/emit/emit.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+static const char emit_help[] =
+    "usage: whirl emit MODEL.rotor -o SOLVER.c [--set NAME=VALUE]... [--quiet]\n"
+    "       whirl build MODEL.rotor -o SOLVER [--set NAME=VALUE]... [--mpi] [--no-lapack]\n\n"
+    "emit writes one self-contained C file: the model's matrices and forces, its nonlinear\n"
+    "elements, the Newmark integrator specialised for its sizes, and its transient, sweep\n"
+    "and bifurcation analyses, with a command line (SOLVER --help).  build also compiles\n"
+    "it with $CC (default cc; mpicc with --mpi, so that mpirun -n K SOLVER splits sweeps\n"
+    "across ranks); --no-lapack builds without LAPACK (declared settings only).\n"
+    "$CC may hold words (\"ccache gcc\"); $CFLAGS are added to whirl's -O2 -std=c11.\n"
+    "It lists which parameters the solver can change at run time (docs/codegen.md).\n";
+
+/* Write the solver to path atomically (a temporary renamed into place). */
+static int write_solver(const cli_opts *o, const char *path, int quiet)
+{
+    size_t n = strlen(path) + 8;
+    char *tmp = malloc(n);
+    if (!tmp) return EXIT_RUN_ERROR;
+    snprintf(tmp, n, "%s.tmp", path);
+    FILE *f = fopen(tmp, "w");
+    if (!f) {
+        fprintf(stderr, "whirl %s: cannot write %s: %s\n", o->command, path, strerror(errno));
+        free(tmp);
+        return EXIT_RUN_ERROR;
+    }
+    char err[1024] = "", sets[2048] = "";
+    size_t at = 0;
+    for (int i = 1; i + 1 < o->argc; i++) /* the --set options as written */
+        if (!strcmp(o->argv[i], "--set") && at + strlen(o->argv[i + 1]) + 8 < sizeof sets)
+            at += (size_t)snprintf(sets + at, sizeof sets - at, "%s--set %s", at ? " " : "", o->argv[i + 1]);
+    int rc = emit_solver(f, o->file, o->sets, o->nsets, sets, quiet ? NULL : stderr, err, sizeof err);
+    if (fclose(f) != 0 && rc == 0) {
+        snprintf(err, sizeof err, "cannot write %s: %s", tmp, strerror(errno));
+        rc = -1;
+    }
+    if (rc == 0 && rename(tmp, path) != 0) {
+        snprintf(err, sizeof err, "cannot rename %s into place: %s", tmp, strerror(errno));
+        rc = -1;
+    }
+    if (rc) {
+        unlink(tmp);
+        fprintf(stderr, "whirl %s: %s\n", o->command, err);
+    }
+    free(tmp);
+    return rc ? EXIT_MODEL_ERROR : 0;
+}
+
+/* Run the compiler ($CC may hold words: "ccache gcc", "gcc -m64"); its
+   output goes to log. */
+static int compile(const char *cc, const char *src, const char *out, const char *log, int mpi,
+                   int lapack)
+{
+    char words[512];
+    snprintf(words, sizeof words, "%s", cc);
+    const char *argv[64];
+    int a = 0;
+    for (char *w = strtok(words, " \t"); w && a < 40; w = strtok(NULL, " \t")) argv[a++] = w;
+    if (a == 0) argv[a++] = "cc";
+    argv[a++] = "-O2";
+    argv[a++] = "-std=c11";
+    char flags[512]; /* $CFLAGS, added after whirl's own */
+    snprintf(flags, sizeof flags, "%s", getenv("CFLAGS") ? getenv("CFLAGS") : "");
+    for (char *w = strtok(flags, " \t"); w && a < 52; w = strtok(NULL, " \t")) argv[a++] = w;
+    if (mpi) argv[a++] = "-DWHIRL_MPI";
+    if (lapack) argv[a++] = "-DWHIRL_LAPACK";
+    argv[a++] = "-o";
+    argv[a++] = out;
+    argv[a++] = src;
+    if (lapack) argv[a++] = "-llapack";
+    argv[a++] = "-lm";
+    argv[a++] = "-lpthread";
+    argv[a] = NULL;
+    fflush(NULL);
+    pid_t pid = fork();
+    if (pid < 0) return -1;
+    if (pid == 0) {
+        FILE *l = freopen(log, "w", stdout);
+        if (!l || dup2(fileno(stdout), 2) < 0) _exit(127);
+        execvp(argv[0], (char *const *)argv);
+        dprintf(2, "cannot run %s: %s\n", argv[0], strerror(errno));
+        _exit(127);
+    }
+    int status;
+    if (waitpid(pid, &status, 0) < 0) return -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+static int build(const cli_opts *o, int mpi, int lapack)
+{
+    size_t n = strlen(o->out) + 16;
+    char *src = malloc(n), *log = malloc(n);
+    if (!src || !log) return EXIT_RUN_ERROR;
+    snprintf(src, n, "%s.c", o->out);
+    snprintf(log, n, "%s.build.log", o->out);
+    int rc = write_solver(o, src, o->quiet);
+    if (rc == 0) {
+        const char *cc = mpi ? "mpicc" : getenv("CC") && *getenv("CC") ? getenv("CC") : "cc";
+        int status = compile(cc, src, o->out, log, mpi, lapack);
+        if (status != 0) {
+            fprintf(stderr,
+                    "whirl build: internal error: the generated solver did not compile (%s "
+                    "exited with %d).\nThis is a whirl bug, not a model error; the C file is "
+                    "kept at %s and the compiler's messages at %s.\n",
+                    cc, status, src, log);
+            rc = EXIT_RUN_ERROR;
+        } else {
+            unlink(log);
+            if (!o->quiet) printf("built %s (from %s; source kept at %s)\n", o->out, o->file, src);
+        }
+    }
+    free(src), free(log);
+    return rc;
+}
+
+int cmd_emit(int argc, char **argv)
+{
+    int mpi = 0, lapack = 1, k = 0;
+    char **args = calloc((size_t)argc + 1, sizeof *args);
+    if (!args) return EXIT_RUN_ERROR;
+    for (int i = 0; i < argc; i++) {
+        if (i > 0 && (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))) {
+            fputs(emit_help, stdout);
+            free(args);
+            return 0;
+        }
+        int is_build = !strcmp(argv[0], "build");
+        if (is_build && !strcmp(argv[i], "--mpi")) mpi = 1;
+        else if (is_build && !strcmp(argv[i], "--no-lapack")) lapack = 0;
+        else args[k++] = argv[i];
+    }
+    cli_opts o;
+    int rc = cli_parse(k, args, "opq", &o);
+    if (rc == 0 && !o.out) {
+        fprintf(stderr, "whirl %s: give the output with -o (see whirl %s --help)\n", o.command,
+                o.command);
+        rc = EXIT_USAGE;
+    }
+    if (rc == 0) rc = !strcmp(o.command, "build") ? build(&o, mpi, lapack) : write_solver(&o, o.out, o.quiet);
+    if (rc == 0 && !o.quiet && !strcmp(o.command, "emit")) printf("wrote %s (from %s)\n", o.out, o.file);
+    cli_opts_free(&o);
+    free(args);
+    return rc;
+}

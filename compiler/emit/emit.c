@@ -1,0 +1,315 @@
+/*
+ * emit.c — one self-contained C file for a model (emit.h): a header with
+ * the whirl version and the model hash, the embedded shared sources
+ * (kernels, result writers), the model section, the factorisations baked
+ * at emit time, and the solver runtime.
+ */
+#include "compiler/emit/emit.h"
+
+#include "runtime/numerics/band_ops.h"
+
+#include "compiler/emit/emit_sources.h"
+
+#include "runtime/newmark.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* --- baked factorisations ------------------------------------------------------ */
+
+typedef struct baked {
+    unsigned long long hash;
+    double *lu;
+    int *ipiv;
+} baked;
+
+typedef struct recorder {
+    const ts_system *sys;
+    baked *b;
+    int n, cap;
+    int failed;
+} recorder;
+
+static unsigned long long hash_band(const double *a, size_t n)
+{
+    const unsigned char *p = (const unsigned char *)a;
+    unsigned long long h = 1469598103934665603ULL;
+    for (size_t i = 0; i < n * sizeof *a; i++) h = (h ^ p[i]) * 1099511628211ULL;
+    return h;
+}
+
+/* A factorisation callback that keeps what it factorises. */
+static int record_factor(recorder *r, double *a, int *ipiv)
+{
+    const ts_system *s = r->sys;
+    size_t len = (size_t)s->K->ld * s->n;
+    unsigned long long h = hash_band(a, len);
+    int info = (int)LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, s->n, s->n, s->K->k, s->K->k, a,
+                                        s->K->ld, ipiv);
+    if (info != 0) return info;
+    for (int i = 0; i < r->n; i++)
+        if (r->b[i].hash == h) return 0;
+    if (r->n == r->cap) {
+        int cap = r->cap ? 2 * r->cap : 4;
+        baked *nb = realloc(r->b, (size_t)cap * sizeof *nb);
+        if (!nb) return r->failed = 1, 0;
+        r->b = nb, r->cap = cap;
+    }
+    baked *b = &r->b[r->n];
+    b->lu = malloc(len * sizeof *b->lu);
+    b->ipiv = malloc((size_t)s->n * sizeof *b->ipiv);
+    if (!b->lu || !b->ipiv) {
+        free(b->lu), free(b->ipiv);
+        return r->failed = 1, 0;
+    }
+    b->hash = h;
+    memcpy(b->lu, a, len * sizeof *a);
+    memcpy(b->ipiv, ipiv, (size_t)s->n * sizeof *ipiv);
+    r->n++;
+    return 0;
+}
+
+static recorder *the_recorder; /* emit runs single-threaded */
+
+static int record_cb(void *ctx, double *a, int *ipiv)
+{
+    (void)ctx;
+    return record_factor(the_recorder, a, ipiv);
+}
+
+/* Take one Newmark step of transient a as the solver will, keeping the
+   factorisations: the static start, M, and the Newmark matrix. */
+static int bake_transient(const ts_system *sys, const ir_analysis *a, recorder *r)
+{
+    int n = sys->n;
+    double *q0 = calloc((size_t)n + 1, sizeof *q0), *K = calloc((size_t)sys->K->ld * n + 1, sizeof *K);
+    int *ipiv = calloc((size_t)n + 1, sizeof *ipiv);
+    int rc = -1;
+    if (q0 && K && ipiv) {
+        if (sys->has_gravity) {
+            memcpy(K, sys->K->a, (size_t)sys->K->ld * n * sizeof *K);
+            for (int i = 0; i < sys->nhold; i++) band_ops_hold(n, sys->k, sys->K->ld, K, sys->hold[i]);
+            if (record_factor(r, K, ipiv) == 0) { /* as integ_static_start */
+                memcpy(q0, sys->fgrav, (size_t)n * sizeof *q0);
+                for (int i = 0; i < sys->nhold; i++) q0[sys->hold[i]] = 0.0;
+                band_solve(&(band_mat){n, sys->K->k, sys->K->ld, K}, ipiv, q0, 1);
+            }
+        }
+        nm_state s;
+        nm_opts o = nm_defaults(a->step);
+        o.beta = a->beta, o.gamma = a->gamma;
+        char err[256];
+        if (nm_init(&s, sys, &o, q0, NULL, 0.0, err, sizeof err) == 0) {
+            the_recorder = r;
+            s.view.factor = record_cb;
+            /* the initial acceleration was factorised by LAPACK directly: once more, kept */
+            memcpy(s.A, sys->M->a, (size_t)sys->M->ld * n * sizeof *s.A);
+            if (!sys->mass_singular) record_factor(r, s.A, s.ipiv);
+            rc = nm_step(&s, err, sizeof err) == 0 ? 0 : -1;
+            nm_free(&s);
+        }
+    }
+    free(q0), free(K), free(ipiv);
+    return rc;
+}
+
+static void write_baked(FILE *f, const recorder *r, const ts_system *s)
+{
+    size_t len = (size_t)s->K->ld * s->n;
+    fprintf(f, "#ifndef WHIRL_LAPACK /* with LAPACK, dgbtrf computes exactly these */\n");
+    for (int i = 0; i < r->n; i++) {
+        fprintf(f, "static const double gen_lu%d[] = {", i);
+        for (size_t j = 0; j < len; j++) fprintf(f, "%s%a", j == 0 ? "\n    " : j % 6 ? ", " : ",\n    ", r->b[i].lu[j]);
+        fprintf(f, "};\nstatic const int gen_piv%d[] = {", i);
+        for (int j = 0; j < s->n; j++) fprintf(f, "%s%d", j ? ", " : "", r->b[i].ipiv[j]);
+        fprintf(f, "};\n");
+    }
+    fprintf(f, "enum { GEN_NBAKED = %d };\nstatic const gen_baked gen_baked_lu[GEN_NBAKED + 1] = {\n", r->n);
+    for (int i = 0; i < r->n; i++) fprintf(f, "    {0x%llxULL, gen_lu%d, gen_piv%d},\n", r->b[i].hash, i, i);
+    fprintf(f, "    {0, NULL, NULL}};\n#else\nenum { GEN_NBAKED = 0 };\n"
+               "static const gen_baked gen_baked_lu[1] = {{0, NULL, NULL}};\n#endif\n\n");
+}
+
+/* --- the embedded sources -------------------------------------------------------- */
+
+static void write_source(FILE *f, const emit_source *s)
+{
+    fprintf(f, "/* ==== %s (whirl sources) ==== */\n", s->name);
+    const char *p = s->text;
+    while (*p) {
+        const char *nl = strchr(p, '\n');
+        size_t len = nl ? (size_t)(nl - p) : strlen(p);
+        if (!(len > 10 && strncmp(p, "#include \"", 10) == 0)) fprintf(f, "%.*s\n", (int)len, p);
+        p += len + (nl ? 1 : 0);
+    }
+}
+
+/* The support code (units, result files, classification) runs once per
+   run or sweep point: it is compiled for size of work, not speed, which
+   takes a third off the build; the kernels and the runtime keep -O2. */
+static void write_sources(FILE *f, int runtime)
+{
+    int support = 0;
+    for (const emit_source *s = emit_sources; s->name; s++) {
+        if ((strcmp(s->name, "compiler/emit/gen/solver_rt.c") == 0) != runtime) continue;
+        int hot = !strncmp(s->name, "runtime/laws/", 13) || !strncmp(s->name, "runtime/numerics/", 17) ||
+                  !strncmp(s->name, "compiler/emit/gen/", 18);
+        if (!hot && !support)
+            fputs("#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC push_options\n"
+                  "#pragma GCC optimize(\"O1\")\n#endif\n", f);
+        if (hot && support) fputs("#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC pop_options\n#endif\n", f);
+        support = !hot;
+        write_source(f, s);
+    }
+    if (support) fputs("#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC pop_options\n#endif\n", f);
+}
+
+/* --- choosing the analyses -------------------------------------------------------- */
+
+static int choose(emit_job *job, FILE *notes, char *err, size_t errsize)
+{
+    const ir_model *ir = job->ir;
+    job->analyses = calloc((size_t)ir->nanalyses + 1, sizeof *job->analyses);
+    if (!job->analyses) return -1;
+    for (int k = 0; k < ir->nanalyses; k++) {
+        const ir_analysis *a = &ir->analyses[k];
+        const char *name = ir_analysis_name(a->kind);
+        int timed = a->kind == IR_ANALYSIS_TRANSIENT || a->kind == IR_ANALYSIS_SWEEP ||
+                    a->kind == IR_ANALYSIS_BIFURCATION;
+        const char *why = !timed ? "runs in the interpreter only (whirl run)"
+                          : a->method != IR_NEWMARK
+                              ? "uses a Runge-Kutta method; generated solvers integrate with Newmark"
+                              : NULL;
+        for (int m = 0; !why && m < a->nmeasures; m++)
+            if (a->measures[m].kind == IR_MEASURE_SPECTRUM)
+                why = "measures a spectrum (FFTW): generated solvers do not";
+        if (why) {
+            if (notes) fprintf(notes, "whirl emit: %s:%d: analysis %s %s; not in the solver\n", job->path, a->src.line, name, why);
+            continue;
+        }
+        job->analyses[job->nanalyses++] = k;
+    }
+    if (job->nanalyses == 0) {
+        snprintf(err, errsize,
+                 "%s declares no analysis a generated solver runs (transient, sweep or "
+                 "bifurcation, integrated with Newmark)",
+                 job->path);
+        return -1;
+    }
+    return 0;
+}
+
+static int check_sweeps(const emit_job *job, char *err, size_t errsize)
+{
+    for (int k = 0; k < job->nanalyses; k++) {
+        const ir_analysis *a = &job->ir->analyses[job->analyses[k]];
+        if (!a->vary) continue;
+        for (int i = 0; i < job->nparams; i++)
+            if (strcmp(job->params[i].name, a->vary) == 0 && job->params[i].refused[0]) {
+                snprintf(err, errsize,
+                         "%s:%d: the %s varies %s, which %s: a generated solver cannot sweep it "
+                         "(run it with whirl run)",
+                         job->path, a->src.line, ir_analysis_name(a->kind), a->vary,
+                         job->params[i].refused);
+                return -1;
+            }
+    }
+    return 0;
+}
+
+/* Which parameters the solver takes at run time, and why the others not. */
+static void report_params(FILE *notes, const emit_job *job)
+{
+    int n = 0;
+    for (int i = 0; i < job->nparams; i++)
+        if (!job->params[i].refused[0])
+            fprintf(notes, "%s %s [%s]", n++ ? "," : "whirl emit: set at run time (--set):",
+                    job->params[i].name, job->params[i].unit);
+    if (n) fprintf(notes, "\n");
+    for (int i = 0; i < job->nparams; i++)
+        if (job->params[i].refused[0])
+            fprintf(notes, "whirl emit: fixed in this build: %s: %s\n", job->params[i].name,
+                    job->params[i].refused);
+}
+
+static void job_free(emit_job *job)
+{
+    for (int i = 0; i < job->nparams; i++) free(job->params[i].name), free(job->params[i].maps);
+    free(job->params);
+    free(job->analyses);
+    emit_values_free(&job->values);
+    ts_free(&job->sys);
+    if (job->ir) ir_free(job->ir);
+}
+
+static void write_header(FILE *f, const emit_job *job)
+{
+    fprintf(f, "/*\n * A rotor-dynamics solver generated by whirl %s from ", WHIRL_VERSION);
+    emit_comment_text(f, job->path);
+    if (job->sets_text && *job->sets_text) {
+        fprintf(f, "\n * built with ");
+        emit_comment_text(f, job->sets_text);
+    }
+    fprintf(f, "\n * (model hash %s): %d DOFs, band %d, %d nonlinear element(s).\n"
+               " *\n *   cc -O2 solver.c -lm -lpthread                       declared analyses\n"
+               " *   cc -O2 -DWHIRL_LAPACK solver.c -llapack -lm -lpthread        any settings\n"
+               " *   ./solver --help\n *\n"
+               " * Generated code: edit the model, not this file (docs/codegen.md).\n */\n"
+               "#ifndef _XOPEN_SOURCE\n#define _XOPEN_SOURCE 700\n#endif\n"
+               "#define WHIRL_VERSION \"%s\"\n#define WHIRL_GENERATED 1\n\n",
+            job->ir->hash, job->sys.n, job->sys.k, job->sys.nl.count, WHIRL_VERSION);
+}
+
+int emit_solver(FILE *f, const char *path, const param_override *sets, int nsets,
+                const char *sets_text, FILE *notes, char *err, size_t errsize)
+{
+    emit_job job;
+    memset(&job, 0, sizeof job);
+    job.path = path, job.sets = sets, job.nsets = nsets;
+    job.sets_text = (char *)sets_text;
+    size_t len;
+    char *text = front_read_file(path, &len);
+    if (!text) {
+        snprintf(err, errsize, "cannot read %s", path);
+        return -1;
+    }
+    job.text = text, job.len = len;
+    front_unit unit;
+    job.ir = front_compile(&unit, path, text, len, sets, nsets);
+    int rc = -1;
+    recorder rec = {0};
+    if (!job.ir) {
+        diag_print(&unit.diag, stderr);
+        snprintf(err, errsize, "%s has errors", path);
+        goto done;
+    }
+    if (choose(&job, notes, err, errsize)) goto done;
+    if (ts_build(job.ir, &job.sys, err, errsize)) goto done;
+    if (emit_collect(job.ir, &job.sys, &job.values)) {
+        snprintf(err, errsize, "out of memory");
+        goto done;
+    }
+    if (emit_classify(&job, &unit, err, errsize) || check_sweeps(&job, err, errsize)) goto done;
+    if (notes) report_params(notes, &job);
+    rec.sys = &job.sys;
+    for (int k = 0; k < job.nanalyses; k++) {
+        const ir_analysis *a = &job.ir->analyses[job.analyses[k]];
+        if (a->kind == IR_ANALYSIS_TRANSIENT) bake_transient(&job.sys, a, &rec);
+    }
+    write_header(f, &job);
+    write_sources(f, 0);
+    if (emit_model(f, &job, err, errsize)) goto done;
+    write_baked(f, &rec, &job.sys);
+    write_sources(f, 1);
+    rc = ferror(f) ? -1 : 0;
+    if (rc) snprintf(err, errsize, "cannot write the solver");
+done:
+    for (int i = 0; i < rec.n; i++) free(rec.b[i].lu), free(rec.b[i].ipiv);
+    free(rec.b);
+    job_free(&job);
+    front_unit_free(&unit);
+    free(text);
+    return rc;
+}

@@ -1,0 +1,94 @@
+/*
+ * emit.h — code generation: a .rotor model as one self-contained C file
+ * that compiles into a standalone solver (docs/codegen.md).
+ *
+ *   emit.c         the file: header, embedded sources, model, runtime
+ *   emit_model.c   the model section: values, tables, element and probe code
+ *   emit_params.c  which parameters a solver can take at run time
+ *   cmd_emit.c     `whirl emit` and `whirl build`
+ */
+#ifndef WHIRL_EMIT_H
+#define WHIRL_EMIT_H
+
+#include "compiler/front.h"
+#include "compiler/ir/ir.h"
+
+#include <stdio.h>
+
+#include "runtime/tsys.h"
+
+/* One value of the model section: the C lvalue inside struct gen_data
+   ("K[12]", "ub[0].me") and its number. */
+typedef struct emit_value {
+    char expr[40];
+    double x;
+} emit_value;
+
+/* The values a parameter can change (overridable part) in struct order,
+   plus the numbers it must not change (frozen) and a hash of the structure. */
+typedef struct emit_values {
+    emit_value *v;
+    int n, cap;
+    double *frozen;
+    int nfrozen, capf;
+    unsigned long long shape;
+} emit_values;
+
+int emit_collect(const ir_model *ir, const ts_system *sys, emit_values *out);
+void emit_values_free(emit_values *ev);
+
+/* A parameter or path the solver knows, with what it changes. */
+typedef struct emit_map {
+    int index; /* into emit_values.v */
+    int exact;
+    double slope;
+} emit_map;
+
+typedef struct emit_param {
+    char *name;
+    char unit[32];
+    unit_dim dim;
+    double value;
+    char refused[200]; /* empty: overridable */
+    emit_map *maps;
+    int nmaps;
+} emit_param;
+
+/* The model as emitted: IR, system, analyses kept, parameters. */
+typedef struct emit_job {
+    const char *path; /* .rotor as given */
+    const char *text;
+    size_t len;
+    const param_override *sets; /* --set at emit time */
+    int nsets;
+    ir_model *ir;
+    ts_system sys;
+    emit_values values;
+    emit_param *params;
+    int nparams;
+    int *analyses; /* indices of the analyses emitted */
+    int nanalyses;
+    char *sets_text; /* the emit-time --set options, as written, for the record */
+    double *scales;  /* while classifying: each value's array magnitude */
+} emit_job;
+
+enum { EMIT_MAX_SWEEP_POINTS = 100000 }; /* as the checker's limit (check_sim.c) */
+
+/* Classify the model's params, independent rotors' speeds and swept
+   paths.  0, or −1 with a message. */
+int emit_classify(emit_job *job, front_unit *unit, char *err, size_t errsize);
+
+/* Write the model section. */
+int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize);
+
+/* Write a C string literal of s (any bytes) / text safe inside a comment. */
+void emit_string(FILE *f, const char *s);
+void emit_comment_text(FILE *f, const char *s);
+
+/* The whole solver for `path` into f (sets_text: the emit-time --set
+   options as written, recorded in the file); notes about what is not
+   emitted go to notes (may be NULL).  0, or −1 with a message. */
+int emit_solver(FILE *f, const char *path, const param_override *sets, int nsets,
+                const char *sets_text, FILE *notes, char *err, size_t errsize);
+
+#endif

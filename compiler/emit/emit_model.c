@@ -1,0 +1,699 @@
+/*
+ * emit_model.c — the model section of a generated solver: struct gen_data
+ * (every value a parameter can change, in one struct so a sweep point can
+ * copy it), its emit-time contents gen_base, and the code that depends on
+ * the model's structure: the nonlinear elements (gen_nl_eval) and the
+ * probes of each analysis.  Numbers are written as C99 hex floats, so the
+ * solver starts from exactly the interpreter's values.
+ */
+#include "compiler/emit/emit.h"
+
+#include "runtime/laws/rub.h"
+#include "runtime/nlel.h"
+#include "runtime/probe.h"
+#include "runtime/steady.h"
+#include "runtime/sweep.h"
+#include "runtime/transient.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* --- the values ----------------------------------------------------------------- */
+
+static int add(emit_values *ev, double x, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
+#include <stdarg.h>
+
+static int add(emit_values *ev, double x, const char *fmt, ...)
+{
+    if (ev->n == ev->cap) {
+        int cap = ev->cap ? 2 * ev->cap : 1024;
+        emit_value *v = realloc(ev->v, (size_t)cap * sizeof *v);
+        if (!v) return -1;
+        ev->v = v, ev->cap = cap;
+    }
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(ev->v[ev->n].expr, sizeof ev->v[ev->n].expr, fmt, ap);
+    va_end(ap);
+    ev->v[ev->n++].x = x;
+    return 0;
+}
+
+static int freeze(emit_values *ev, double x)
+{
+    if (ev->nfrozen == ev->capf) {
+        int cap = ev->capf ? 2 * ev->capf : 256;
+        double *f = realloc(ev->frozen, (size_t)cap * sizeof *f);
+        if (!f) return -1;
+        ev->frozen = f, ev->capf = cap;
+    }
+    ev->frozen[ev->nfrozen++] = x;
+    return 0;
+}
+
+static void shape(emit_values *ev, long x)
+{
+    for (int i = 0; i < 8; i++) ev->shape = (ev->shape ^ (unsigned char)(x >> (8 * i))) * 1099511628211ULL;
+}
+
+static int band(emit_values *ev, const char *name, const band_mat *m)
+{
+    int rc = 0;
+    for (long i = 0; i < (long)m->ld * m->n; i++) rc |= add(ev, m->a[i], "%s[%ld]", name, i);
+    return rc;
+}
+
+static void collect_shape(const ir_model *ir, const ts_system *s, emit_values *ev)
+{
+    long head[] = {s->n, s->k, s->nl.ns, s->nub, s->nforces, s->nrot, s->nl.count,
+                   ir->nbearings, ir->nanalyses, s->has_gravity, s->mass_singular};
+    for (size_t i = 0; i < sizeof head / sizeof head[0]; i++) shape(ev, head[i]);
+    for (int j = 0; j < s->nl.ns; j++) shape(ev, s->nl.S[j]);
+    for (int u = 0; u < s->nub; u++) shape(ev, s->ub[u].dx), shape(ev, s->ub[u].dy), shape(ev, s->ub[u].rotor);
+    for (int f = 0; f < s->nforces; f++) {
+        shape(ev, s->forces[f].ndof), shape(ev, s->forces[f].rotating);
+        shape(ev, s->forces[f].blades), shape(ev, s->forces[f].rotor), shape(ev, s->forces[f].misalign);
+        for (int j = 0; j < 4; j++) shape(ev, s->forces[f].dof[j]);
+    }
+    for (int r = 0; r < ir->nrotors; r++)
+        shape(ev, ir->rotors[r].speed_of), shape(ev, ir->rotors[r].law), shape(ev, ir->rotors[r].ntable);
+    for (int e = 0; e < s->nl.count; e++) {
+        const nl_inst *in = &s->nl.el[e];
+        shape(ev, in->ndof), shape(ev, in->rotor), shape(ev, in->el->kind);
+        for (int j = 0; j < in->ndof; j++) shape(ev, in->dof[j]), shape(ev, in->s[j]);
+    }
+    for (int b = 0; b < ir->nbearings; b++) {
+        const ir_bearing *br = &ir->bearings[b];
+        shape(ev, br->node_a), shape(ev, br->node_b), shape(ev, br->pedestal_node), shape(ev, br->rigid);
+    }
+    for (int k = 0; k < ir->nanalyses; k++) {
+        const ir_analysis *a = &ir->analyses[k];
+        shape(ev, a->kind), shape(ev, a->method), shape(ev, a->nprobes), shape(ev, a->nmeasures);
+        shape(ev, a->vary_count), shape(ev, a->rev_rotor), shape(ev, a->every), shape(ev, a->steps_per_rev);
+        for (int p = 0; p < a->nprobes; p++)
+            shape(ev, a->probes[p].kind), shape(ev, a->probes[p].at.node), shape(ev, a->probes[p].index);
+        for (int m = 0; m < a->nmeasures; m++) shape(ev, a->measures[m].kind), shape(ev, a->measures[m].probe);
+    }
+}
+
+static int collect_frozen(const ir_model *ir, const ts_system *s, emit_values *ev)
+{
+    int rc = 0;
+    for (int e = 0; e < s->nl.count; e++)
+        for (int j = 0; j < NL_MAX_COORD * NL_MAX_ELDOF; j++) rc |= freeze(ev, s->nl.el[e].T[j]);
+    for (int i = 0; i < s->nspin; i++) rc |= freeze(ev, s->spin_wgt[i]);
+    for (int i = 0; i < s->nframe; i++) rc |= freeze(ev, s->frame[i].inertia);
+    for (int r = 0; r < ir->nrotors; r++)
+        for (int i = 0; i < ir->rotors[r].ntable; i++)
+            rc |= freeze(ev, ir->rotors[r].table_t[i]) | freeze(ev, ir->rotors[r].table_w[i]);
+    for (int b = 0; b < ir->nbearings; b++)
+        rc |= freeze(ev, ir->bearings[b].offset_a) | freeze(ev, ir->bearings[b].offset_b);
+    for (int k = 0; k < ir->nanalyses; k++) {
+        const ir_analysis *a = &ir->analyses[k];
+        double x[] = {a->duration, a->step, a->beta, a->gamma, a->settle_rev, a->keep_rev,
+                      a->vary_from, a->vary_to, a->vary_step};
+        for (size_t i = 0; i < sizeof x / sizeof x[0]; i++) rc |= freeze(ev, x[i]);
+        for (int p = 0; p < a->nprobes; p++) rc |= freeze(ev, a->probes[p].at.offset);
+    }
+    return rc;
+}
+
+int emit_collect(const ir_model *ir, const ts_system *s, emit_values *ev)
+{
+    memset(ev, 0, sizeof *ev);
+    ev->shape = 1469598103934665603ULL;
+    int rc = band(ev, "M", s->M) | band(ev, "C", s->C) | band(ev, "K", s->K);
+    for (int r = 0; r < s->nrot; r++)
+        for (long i = 0; i < (long)s->G[r]->ld * s->n; i++) rc |= add(ev, s->G[r]->a[i], "G[%d][%ld]", r, i);
+    for (int i = 0; i < s->n; i++) rc |= add(ev, s->has_gravity ? s->fgrav[i] : 0.0, "load[%d]", i);
+    for (int u = 0; u < s->nub; u++)
+        rc |= add(ev, s->ub[u].me, "ub[%d].me", u) | add(ev, s->ub[u].phase, "ub[%d].phase", u);
+    for (int f = 0; f < s->nforces; f++) {
+        const ts_force *h = &s->forces[f];
+        rc |= add(ev, h->amplitude, "force[%d].amplitude", f) | add(ev, h->omega, "force[%d].omega", f) |
+              add(ev, h->phase, "force[%d].phase", f) | add(ev, h->dir[0], "force[%d].dir[0]", f) |
+              add(ev, h->dir[1], "force[%d].dir[1]", f);
+        for (int j = 0; j < 8; j++) rc |= add(ev, h->T[j], "force[%d].T[%d]", f, j);
+        for (int j = 0; j < 3; j++)
+            rc |= add(ev, h->harm[j], "force[%d].harm[%d]", f, j) |
+                  add(ev, h->hphase[j], "force[%d].hphase[%d]", f, j);
+        for (int j = 0; j < 4; j++) rc |= add(ev, h->mis[j], "force[%d].mis[%d]", f, j);
+    }
+    for (int r = 0; r < ir->nrotors; r++) {
+        const ir_rotor *ro = &ir->rotors[r];
+        if (ro->speed_of >= 0) continue; /* a follower runs at ratio × leader + offset */
+        rc |= add(ev, ro->speed, "law[%d].speed", r) | add(ev, ro->ramp_t0, "law[%d].ramp_t0", r) |
+              add(ev, ro->ramp_t1, "law[%d].ramp_t1", r) | add(ev, ro->ramp_w0, "law[%d].ramp_w0", r) |
+              add(ev, ro->ramp_w1, "law[%d].ramp_w1", r);
+    }
+    for (int r = 0; r < ir->nrotors; r++) rc |= add(ev, ir->rotors[r].speed_ratio, "ratio[%d]", r);
+    for (int r = 0; r < ir->nrotors; r++) rc |= add(ev, ir->rotors[r].speed_offset, "offset[%d]", r);
+    for (int e = 0; e < ir->nnl; e++)
+        for (int j = 0; j < IR_EL_MAX_PARAMS; j++) rc |= add(ev, ir->nl[e].param[j], "P[%d][%d]", e, j);
+    for (int b = 0; b < ir->nbearings; b++)
+        for (int j = 0; j < 4; j++)
+            rc |= add(ev, ir->bearings[b].k[j], "bk[%d][%d]", b, j) |
+                  add(ev, ir->bearings[b].c[j], "bc[%d][%d]", b, j);
+    collect_shape(ir, s, ev);
+    rc |= collect_frozen(ir, s, ev);
+    return rc ? -1 : 0;
+}
+
+void emit_values_free(emit_values *ev)
+{
+    free(ev->v);
+    free(ev->frozen);
+    memset(ev, 0, sizeof *ev);
+}
+
+/* --- writing C safely ---------------------------------------------------------------- */
+
+void emit_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (const unsigned char *p = (const unsigned char *)(s ? s : ""); *p; p++) {
+        if ((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') || (*p >= '0' && *p <= '9') ||
+            strchr(" _.,:;-+=()[]/#<>!@$%^&{}~|'", *p))
+            fputc(*p, f);
+        else
+            fprintf(f, "\\%03o", *p); /* quotes, backslashes, '?', newlines, bytes */
+    }
+    fputc('"', f);
+}
+
+void emit_comment_text(FILE *f, const char *s)
+{
+    for (const unsigned char *p = (const unsigned char *)(s ? s : ""); *p; p++)
+        fputc((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') || (*p >= '0' && *p <= '9') ||
+                      *p == '_' || *p == '.' || *p == '-'
+                  ? *p
+                  : '_',
+              f);
+}
+
+/* --- the data section ------------------------------------------------------------- */
+
+static void write_struct(FILE *f, const emit_job *job)
+{
+    const ir_model *ir = job->ir;
+    fprintf(f, "struct gen_data {\n"
+               "    double M[GEN_LD * GEN_N], C[GEN_LD * GEN_N], K[GEN_LD * GEN_N];\n"
+               "    double G[GEN_NROT][GEN_LD * GEN_N];\n"
+               "    double load[GEN_N];\n"
+               "    ts_unbalance ub[GEN_NUB + 1];\n"
+               "    ts_force force[GEN_NFORCE + 1];\n"
+               "    speed_law law[GEN_NROT];\n"
+               "    double ratio[GEN_NROT], offset[GEN_NROT];\n"
+               "    double P[GEN_NEL + 1][%d];\n"
+               "    double bk[GEN_NBEAR + 1][4], bc[GEN_NBEAR + 1][4];\n"
+               "};\n\n",
+            IR_EL_MAX_PARAMS);
+    for (int r = 0; r < ir->nrotors; r++) {
+        const ir_rotor *ro = &ir->rotors[r];
+        if (ro->ntable == 0) continue;
+        fprintf(f, "static const double gen_table_t%d[] = {", r);
+        for (int i = 0; i < ro->ntable; i++) fprintf(f, "%s%a", i ? ", " : "", ro->table_t[i]);
+        fprintf(f, "};\nstatic const double gen_table_w%d[] = {", r);
+        for (int i = 0; i < ro->ntable; i++) fprintf(f, "%s%a", i ? ", " : "", ro->table_w[i]);
+        fprintf(f, "};\n");
+    }
+}
+
+static void write_base(FILE *f, const emit_job *job)
+{
+    const ir_model *ir = job->ir;
+    const ts_system *s = &job->sys;
+    fprintf(f, "static const struct gen_data gen_base = {\n");
+    const emit_value *v = job->values.v;
+    for (int i = 0; i < job->values.n;) {
+        /* whole arrays (band matrices, the load) positionally: quicker to compile */
+        const char *br = strrchr(v[i].expr, '[');
+        size_t stem = br ? (size_t)(br - v[i].expr) : 0;
+        int j = i;
+        while (j < job->values.n && br && strncmp(v[j].expr, v[i].expr, stem) == 0 &&
+               v[j].expr[stem] == '[' && atoi(v[j].expr + stem + 1) == j - i)
+            j++;
+        if (j - i > 16 && strchr("MCKGl", v[i].expr[0])) {
+            fprintf(f, "    .%.*s = {", (int)stem, v[i].expr);
+            for (int k = i; k < j; k++) {
+                if (v[k].x == 0.0 && !signbit(v[k].x)) fprintf(f, "%s0", k > i ? "," : "");
+                else fprintf(f, "%s%a", k > i ? "," : "", v[k].x);
+                if ((k - i) % 8 == 7) fputc('\n', f);
+            }
+            fprintf(f, "},\n");
+            i = j;
+            continue;
+        }
+        if (v[i].x != 0.0 || signbit(v[i].x)) fprintf(f, "    .%s = %a,\n", v[i].expr, v[i].x);
+        i++;
+    }
+    for (int u = 0; u < s->nub; u++)
+        fprintf(f, "    .ub[%d].dx = %d, .ub[%d].dy = %d, .ub[%d].rotor = %d,\n", u, s->ub[u].dx, u,
+                s->ub[u].dy, u, s->ub[u].rotor);
+    for (int k = 0; k < s->nforces; k++) {
+        const ts_force *h = &s->forces[k];
+        fprintf(f, "    .force[%d].ndof = %d, .force[%d].rotating = %d, .force[%d].blades = %d, "
+                   ".force[%d].rotor = %d, .force[%d].misalign = %d,",
+                k, h->ndof, k, h->rotating, k, h->blades, k, h->rotor, k, h->misalign);
+        for (int j = 0; j < 4; j++) fprintf(f, " .force[%d].dof[%d] = %d,", k, j, h->dof[j]);
+        fprintf(f, "\n");
+    }
+    for (int r = 0; r < ir->nrotors; r++) {
+        const ir_rotor *ro = &ir->rotors[r];
+        fprintf(f, "    .law[%d].law = %d, .law[%d].ntable = %d,", r, (int)ro->law, r, ro->ntable);
+        if (ro->ntable) fprintf(f, " .law[%d].table_t = gen_table_t%d, .law[%d].table_w = gen_table_w%d,", r, r, r, r);
+        fprintf(f, "\n");
+    }
+    fprintf(f, "};\n\n");
+}
+
+static void write_tables(FILE *f, const emit_job *job)
+{
+    const ir_model *ir = job->ir;
+    const ts_system *s = &job->sys;
+    fprintf(f, "static const int gen_S[GEN_NS + 1] = {");
+    for (int j = 0; j < s->nl.ns; j++) fprintf(f, "%d, ", s->nl.S[j]);
+    fprintf(f, "0};\nstatic const int gen_speed_of[GEN_NROT] = {");
+    for (int r = 0; r < ir->nrotors; r++) fprintf(f, "%s%d", r ? ", " : "", ir->rotors[r].speed_of);
+    fprintf(f, "};\nstatic const char *const gen_rotor_name[GEN_NROT] = {");
+    for (int r = 0; r < ir->nrotors; r++) {
+        if (r) fprintf(f, ", ");
+        emit_string(f, ir->rotors[r].name);
+    }
+    fprintf(f, "};\nstatic const char *const gen_el_name[GEN_NEL + 1] = {");
+    for (int e = 0; e < ir->nnl; e++) emit_string(f, ir->nl[e].name), fprintf(f, ", ");
+    fprintf(f, "NULL};\nstatic const int gen_el_kind[GEN_NEL + 1] = {");
+    for (int e = 0; e < ir->nnl; e++) fprintf(f, "%d, ", (int)ir->nl[e].kind);
+    fprintf(f, "0};\nstatic const int gen_el_line[GEN_NEL + 1] = {");
+    for (int e = 0; e < ir->nnl; e++) fprintf(f, "%d, ", ir->nl[e].src.line);
+    fprintf(f, "0};\nstatic const int gen_el_length[GEN_NEL + 1] = {");
+    for (int e = 0; e < s->nl.count; e++) fprintf(f, "%d, ", s->nl.el[e].kind->length_param);
+    fprintf(f, "0};\n");
+    /* free spins: the weights of each rotor's mean twist rate */
+    fprintf(f, "enum { GEN_ACCEL = %d, GEN_NSPIN = %d, GEN_NFRAME = %d };\n", s->nl.inertia,
+            s->nspin, s->nframe);
+    fprintf(f, "enum { GEN_HAS_TWIST = %d };\nstatic const unsigned char gen_twist[GEN_N + 1] = {",
+            s->twist != NULL);
+    for (int i = 0; s->twist && i < s->n; i++) fprintf(f, "%d, ", s->twist[i]);
+    fprintf(f, "0};\n");
+    fprintf(f, "enum { GEN_NHOLD = %d };\nstatic const int gen_hold[GEN_NHOLD + 1] = {", s->nhold);
+    for (int i = 0; i < s->nhold; i++) fprintf(f, "%d, ", s->hold[i]);
+    fprintf(f, "0};\n");
+    fprintf(f, "static const ts_frame gen_frame[GEN_NFRAME + 1] = {");
+    for (int i = 0; i < s->nframe; i++)
+        fprintf(f, "{%d, %d, %a}, ", s->frame[i].dof, s->frame[i].rotor, s->frame[i].inertia);
+    fprintf(f, "{0, 0, 0}};\n");
+    fprintf(f, "static const int gen_spin_rotor[GEN_NSPIN + 1] = {");
+    for (int i = 0; i < s->nspin; i++) fprintf(f, "%d, ", s->spin_rotor[i]);
+    fprintf(f, "0};\nstatic const int gen_spin_dof[GEN_NSPIN + 1] = {");
+    for (int i = 0; i < s->nspin; i++) fprintf(f, "%d, ", s->spin_dof[i]);
+    fprintf(f, "0};\nstatic const double gen_spin_wgt[GEN_NSPIN + 1] = {");
+    for (int i = 0; i < s->nspin; i++) fprintf(f, "%a, ", s->spin_wgt[i]);
+    fprintf(f, "0};\n\n");
+}
+
+/* The call of an element kind's kernel after (param, pq, pv: its
+   arguments in the order of runtime/nlel.c's wrappers) and its outputs. */
+static const char *kernel_call(const nl_inst *in, char *args, size_t size, int *nout)
+{
+    int r = in->rotor, r2 = in->rotor2;
+    switch (in->el->kind) {
+    case IR_EL_RUB: *nout = 6; snprintf(args, size, "w[%d], f, dq, dv", r); return "rub_force";
+    case IR_EL_SFD: *nout = 5; snprintf(args, size, "w[%d], f, dq, dv", r); return "sfd_force";
+    case IR_EL_ROLLING:
+        *nout = 4, snprintf(args, size, "w[%d], th[%d], f, dq, dv", r, r);
+        return "rolling_force";
+    case IR_EL_RUB_CASING:
+        *nout = 6, snprintf(args, size, "w[%d], f, dq, dv", r);
+        return "rub_casing_force";
+    case IR_EL_ROLLING_PAIR:
+        *nout = 4, snprintf(args, size, "w[%d], th[%d], th[%d], f, dq, dv", r, r, r2);
+        return "rolling_pair_force";
+    case IR_EL_RUB_TORSION:
+        *nout = 6, snprintf(args, size, "w[%d], f, dq, dv", r);
+        return "rub_torsion_force";
+    case IR_EL_AXIAL_RUB:
+        *nout = 6, snprintf(args, size, "w[%d], t, f, dq, dv", r);
+        return "axial_rub_force";
+    case IR_EL_UNBALANCE:
+        *nout = 4, snprintf(args, size, "pa, w[%d], al[%d], th[%d], f, dq, dv, da", r, r, r);
+        return "unbalance_torsion_force";
+    }
+    return NULL;
+}
+
+static int write_elements(FILE *f, const emit_job *job, char *err, size_t errsize)
+{
+    const ts_system *s = &job->sys;
+    fprintf(f, "/* The nonlinear elements (runtime/nlel.c's nl_eval, element by element). */\n"
+               "static int gen_nl_eval(const struct gen_data *d, double t, const double *q,\n"
+               "                       const double *v, const double *a, const double *w,\n"
+               "                       const double *al, const double *th, double *fS, double *Jq,\n"
+               "                       double *Jv, double *Ja, double *out, int *bad)\n{\n"
+               "    int contacts = 0;\n"
+               "    (void)d, (void)t, (void)q, (void)v, (void)a, (void)w, (void)al, (void)th;\n"
+               "    (void)out, (void)bad;\n"
+               "    memset(fS, 0, (size_t)GEN_NS * sizeof *fS);\n"
+               "    if (Jq) memset(Jq, 0, (size_t)GEN_NS * GEN_NS * sizeof *Jq);\n"
+               "    if (Jv) memset(Jv, 0, (size_t)GEN_NS * GEN_NS * sizeof *Jv);\n"
+               "    if (Ja) memset(Ja, 0, (size_t)GEN_NS * GEN_NS * sizeof *Ja);\n");
+    for (int e = 0; e < s->nl.count; e++) {
+        const nl_inst *in = &s->nl.el[e];
+        int nout = 0, m = (int)in->kind->coords * in->kind->nports, inertia = in->kind->inertia;
+        char args[96];
+        const char *kern = kernel_call(in, args, sizeof args, &nout);
+        if (!kern || nout != in->kind->nout) {
+            snprintf(err, errsize, "internal error: no generated kernel for element '%s'", in->el->name);
+            return -1;
+        }
+        fprintf(f, "    { /* %s ", in->kind->name);
+        emit_comment_text(f, in->el->name);
+        fprintf(f, ", ");
+        emit_comment_text(f, job->path);
+        fprintf(f, ":%d */\n        static const double T[%d] = {", in->el->src.line, NL_MAX_COORD * NL_MAX_ELDOF);
+        for (int j = 0; j < NL_MAX_COORD * NL_MAX_ELDOF; j++) fprintf(f, "%s%a", j ? ", " : "", in->T[j]);
+        fprintf(f, "};\n        static const int dof[%d] = {", in->ndof);
+        for (int j = 0; j < in->ndof; j++) fprintf(f, "%s%d", j ? ", " : "", in->dof[j]);
+        fprintf(f, "}, s[%d] = {", in->ndof);
+        for (int j = 0; j < in->ndof; j++) fprintf(f, "%s%d", j ? ", " : "", in->s[j]);
+        fprintf(f, "};\n"
+                   "        double pq[%d] = {0}, pv[%d] = {0}, f[%d], dq[%d], dv[%d], o[GEN_OUT];\n"
+                   "        nl_port_gather(T, dof, %d, %d, q, v, pq, pv);\n",
+                m, m, m, m * m, m * m, in->ndof, m);
+        if (inertia)
+            fprintf(f, "        double pa[%d] = {0}, da[%d] = {0};\n"
+                       "        if (a) nl_port_gather1(T, dof, %d, %d, a, pa);\n",
+                    m, m * m, in->ndof, m);
+        fprintf(f, "        int c = %s(d->P[%d], pq, pv, %s, o);\n"
+                   "        for (int r = 0; r < %d; r++)\n"
+                   "            if (!isfinite(f[r])) {\n                if (bad) *bad = %d;\n"
+                   "                return -1;\n            }\n"
+                   "        if (out) memcpy(out + %d * GEN_OUT, o, %d * sizeof *o);\n"
+                   "        nl_port_scatter_force(T, s, %d, %d, f, fS);\n"
+                   "        if (Jq && c) nl_port_scatter_jacobian(T, s, %d, %d, GEN_NS, dq, dv, Jq, Jv);\n",
+                kern, e, args, m, e, e, nout, in->ndof, m, in->ndof, m);
+        if (inertia)
+            fprintf(f, "        if (Ja && c) nl_port_scatter_one(T, s, %d, %d, GEN_NS, da, Ja);\n",
+                    in->ndof, m);
+        fprintf(f, "        contacts += c;\n    }\n");
+    }
+    fprintf(f, "    return contacts;\n}\n\n");
+    /* the elements for --write-system */
+    fprintf(f, "static void gen_write_elements(FILE *f, const struct gen_data *d)\n{\n"
+               "    fprintf(f, \"rub %d\\n\");\n    (void)d;\n", s->nl.count);
+    for (int e = 0; e < s->nl.count; e++) {
+        const nl_inst *in = &s->nl.el[e];
+        fprintf(f, "    fprintf(f, \"%d %d", in->rotor, in->ndof);
+        for (int j = 0; j < in->ndof; j++) fprintf(f, " %d", in->dof[j]);
+        for (int r = 0; r < 2; r++)
+            for (int j = 0; j < in->ndof; j++) fprintf(f, " %.17g", in->T[r * NL_MAX_ELDOF + j]);
+        fprintf(f, "\");\n    for (int j = 0; j < 8; j++) fprintf(f, \" %%.17g\", d->P[%d][j]);\n"
+                   "    fprintf(f, \"\\n\");\n", e);
+    }
+    fprintf(f, "}\n\n");
+    return 0;
+}
+
+/* The model's own range checks on values a parameter can reach at run
+   time (compiler/check_element.c, check_bearing.c): 0, or −1 naming what. */
+static void write_validate(FILE *f, const emit_job *job)
+{
+    const ir_model *ir = job->ir;
+    static const struct {
+        int param, positive;
+        const char *field;
+    } rub_rules[] = {{0, 1, "clearance"}, {1, 1, "stiffness"}, {2, 0, "friction"},
+                     {3, 0, "damping"},   {7, 1, "friction_velocity"}};
+    fprintf(f, "static int gen_validate(const struct gen_data *d, char *err, size_t size)\n{\n"
+               "    (void)d, (void)err, (void)size;\n");
+    for (int e = 0; e < ir->nnl; e++)
+        for (size_t r = 0; (ir->nl[e].kind == IR_EL_RUB || ir->nl[e].kind == IR_EL_RUB_TORSION) && r < sizeof rub_rules / sizeof rub_rules[0]; r++) {
+            fprintf(f, "    if (!(d->P[%d][%d] %s 0)) return snprintf(err, size, \"rub '%%s': '%s' must be %s, not %%g\", ",
+                    e, rub_rules[r].param, rub_rules[r].positive ? ">" : ">=", rub_rules[r].field,
+                    rub_rules[r].positive ? "positive" : "at least 0");
+            emit_string(f, ir->nl[e].name);
+            fprintf(f, ", d->P[%d][%d]), -1;\n", e, rub_rules[r].param);
+        }
+    for (int e = 0; e < ir->nnl; e++) {
+        if ((ir->nl[e].kind != IR_EL_RUB && ir->nl[e].kind != IR_EL_RUB_TORSION) || ir->nl[e].param[8] == RUB_LINEAR) continue;
+        fprintf(f, "    if (!(d->P[%d][9] >= 1 && d->P[%d][9] <= 3)) return snprintf(err, size, \"rub '%%s': 'exponent' must be from 1 to 3, not %%g\", ", e, e);
+        emit_string(f, ir->nl[e].name);
+        fprintf(f, ", d->P[%d][9]), -1;\n", e);
+        if (ir->nl[e].param[8] == RUB_IMPACT) {
+            fprintf(f, "    if (!(d->P[%d][11] > 0)) return snprintf(err, size, \"rub '%%s': 'damping_depth' must be positive, not %%g\", ", e);
+            emit_string(f, ir->nl[e].name);
+            fprintf(f, ", d->P[%d][11]), -1;\n", e);
+        }
+    }
+    static const char *const sfd_fields[] = {"clearance", "radius",             "length",
+                                             "viscosity", "centring_stiffness", "damping"};
+    for (int e = 0; e < ir->nnl; e++)
+        for (int k = 0; ir->nl[e].kind == IR_EL_SFD && k < 6; k++) {
+            int pos = k < 4;
+            fprintf(f, "    if (!(d->P[%d][%d] %s 0)) return snprintf(err, size, \"sfd '%%s': '%s' must be %s, not %%g\", ",
+                    e, k, pos ? ">" : ">=", sfd_fields[k], pos ? "positive" : "at least 0");
+            emit_string(f, ir->nl[e].name);
+            fprintf(f, ", d->P[%d][%d]), -1;\n", e, k);
+        }
+    for (int e = 0; e < ir->nnl; e++) {
+        if (ir->nl[e].kind != IR_EL_ROLLING && ir->nl[e].kind != IR_EL_ROLLING_PAIR) continue;
+        fprintf(f, "    if (!(d->P[%d][1] > 0 && d->P[%d][0] >= 0 && d->P[%d][7] >= 0 && d->P[%d][9] >= 0 && d->P[%d][12] >= 0)) "
+                   "return snprintf(err, size, \"rolling bearing '%%s': its stiffness must be positive, its clearance, "
+                   "damping, defect depth and force at least 0\", ", e, e, e, e, e);
+        emit_string(f, ir->nl[e].name);
+        fprintf(f, "), -1;\n");
+    }
+    for (int b = 0; b < ir->nbearings; b++) {
+        if (ir->bearings[b].rigid) continue;
+        for (int j = 0; j < 4; j += 3) {
+            const char *kn[] = {"kxx", "", "", "kyy"}, *cn[] = {"cxx", "", "", "cyy"};
+            fprintf(f, "    if (!(d->bk[%d][%d] >= 0)) return snprintf(err, size, \"bearing '%%s': '%s' must not be negative, not %%g\", ", b, j, kn[j]);
+            emit_string(f, ir->bearings[b].name);
+            fprintf(f, ", d->bk[%d][%d]), -1;\n", b, j);
+            fprintf(f, "    if (!(d->bc[%d][%d] >= 0)) return snprintf(err, size, \"bearing '%%s': '%s' must not be negative, not %%g\", ", b, j, cn[j]);
+            emit_string(f, ir->bearings[b].name);
+            fprintf(f, ", d->bc[%d][%d]), -1;\n", b, j);
+        }
+    }
+    fprintf(f, "    return 0;\n}\n\n");
+}
+
+static void write_station(FILE *f, const ir_model *ir, ir_point p, const char *q, const char *v,
+                          const char *xy, const char *vxy)
+{
+    const int *d = ir->nodes[p.node].dof;
+    fprintf(f, "        { static const int dof[4] = {%d, %d, %d, %d};\n"
+               "          station_motion(dof, %a, %s, %s, %s, %s); }\n",
+            d[IR_UX], d[IR_UY], d[IR_RX], d[IR_RY], p.offset, q, v, xy, vxy);
+}
+
+/* Probe values of analysis k (runtime/probe.c's probe_values). */
+static void write_probes(FILE *f, const emit_job *job, int k)
+{
+    const ir_model *ir = job->ir;
+    const ir_analysis *a = &ir->analyses[k];
+    fprintf(f, "static void gen_probe_%d(const struct gen_data *d, int p, const double *q, const double *v,\n"
+               "                        const double *out, double *vals)\n{\n"
+               "    (void)d, (void)q, (void)v, (void)out;\n    switch (p) {\n", k);
+    for (int p = 0; p < a->nprobes; p++) {
+        const ir_probe *pr = &a->probes[p];
+        fprintf(f, "    case %d: /* ", p);
+        emit_comment_text(f, pr->name);
+        fprintf(f, " */\n");
+        if (pr->kind == IR_PROBE_STATION) {
+            write_station(f, ir, pr->at, "q", "v", "vals", "vals + 2");
+            const int *dz = ir->nodes[pr->at.node].dof;
+            int k4 = 4;
+            for (int l = IR_RZ; l <= IR_UZ; l++)
+                if (dz[l] >= 0) {
+                    fprintf(f, "        vals[%d] = q[%d], vals[%d] = v[%d];\n", k4, dz[l], k4 + 1, dz[l]);
+                    k4 += 2;
+                }
+        } else if (pr->kind == IR_PROBE_ELEMENT) {
+            int nout = nl_kind_of(ir->nl[pr->index].kind)->nout;
+            fprintf(f, "        for (int k = 0; k < %d; k++) vals[k] = out[(size_t)%d * GEN_OUT + k];\n", nout, pr->index);
+        } else {
+            const ir_bearing *b = &ir->bearings[pr->index];
+            if (b->rigid) {
+                fprintf(f, "        vals[0] = vals[1] = NAN;\n        break;\n");
+                continue;
+            }
+            fprintf(f, "    {\n        double xa[2], va[2], xb[2] = {0, 0}, vb[2] = {0, 0};\n");
+            ir_point pa = {ir->nodes[b->node_a].rotor, b->node_a, b->offset_a};
+            write_station(f, ir, pa, "q", "v", "xa", "va");
+            int other = b->node_b >= 0 ? b->node_b : b->pedestal_node;
+            if (other >= 0) {
+                ir_point o = {ir->nodes[other].rotor, other, b->node_b >= 0 ? b->offset_b : 0.0};
+                write_station(f, ir, o, "q", "v", "xb", "vb");
+            }
+            fprintf(f, "        double dd[2] = {xa[0] - xb[0], xa[1] - xb[1]}, dv[2] = {va[0] - vb[0], va[1] - vb[1]};\n"
+                       "        bearing_linear_force(d->bk[%d], d->bc[%d], dd, dv, vals);\n    }\n",
+                    pr->index, pr->index);
+        }
+        fprintf(f, "        break;\n");
+    }
+    fprintf(f, "    }\n}\n\n");
+}
+
+static const char *dir_of(const ir_model *ir, int k, char *buf, size_t size)
+{
+    int same = 0, total = 0;
+    for (int i = 0; i < ir->nanalyses; i++)
+        if (ir->analyses[i].kind == ir->analyses[k].kind) {
+            total++;
+            if (i <= k) same++;
+        }
+    const char *kind = ir_analysis_name(ir->analyses[k].kind);
+    if (total > 1 && same > 1)
+        snprintf(buf, size, "%s-%d", kind, same);
+    else
+        snprintf(buf, size, "%s", kind);
+    return buf;
+}
+
+static int param_index(const emit_job *job, const char *name)
+{
+    for (int i = 0; i < job->nparams; i++)
+        if (strcmp(job->params[i].name, name) == 0) return i;
+    return -1;
+}
+
+static int write_analysis_tables(FILE *f, const emit_job *job, int k)
+{
+    const ir_model *ir = job->ir;
+    const ir_analysis *a = &ir->analyses[k];
+    fprintf(f, "static const int gen_probe_kind_%d[] = {", k);
+    for (int p = 0; p < a->nprobes; p++) {
+        const ir_probe *pr = &a->probes[p];
+        int kind = pr->kind;
+        if (kind == IR_PROBE_ELEMENT && !nl_measures_normal(nl_kind_of(ir->nl[pr->index].kind)))
+            kind = 3; /* GEN_PROBE_ELEMENT_XY */
+        fprintf(f, "%d, ", kind);
+    }
+    fprintf(f, "0};\nstatic const int gen_probe_ncols_%d[] = {", k);
+    for (int p = 0; p < a->nprobes; p++) {
+        const ir_probe *pr = &a->probes[p];
+        fprintf(f, "%d, ", probe_ncols(ir, pr));
+    }
+    fprintf(f, "0};\n");
+    char **names;
+    int ncols;
+    if (a->kind == IR_ANALYSIS_TRANSIENT) {
+        if (tr_columns(ir, a, &names, &ncols)) return -1;
+    } else {
+        if (!(names = sw_table_columns(a, &ncols))) return -1;
+        fprintf(f, "static const gen_measure gen_measures_%d[] = {", k);
+        for (int m = 0; m < a->nmeasures; m++) fprintf(f, "{%d, %d}, ", (int)a->measures[m].kind, a->measures[m].probe);
+        fprintf(f, "{0, 0}};\n");
+    }
+    fprintf(f, "static const char *const gen_cols_%d[] = {", k);
+    for (int c = 0; c < ncols; c++) emit_string(f, names[c]), fprintf(f, ", ");
+    fprintf(f, "NULL};\n");
+    tr_columns_free(names, ncols);
+    return ncols;
+}
+
+static void write_analysis(FILE *f, const emit_job *job, int k, int ncols)
+{
+    const ir_model *ir = job->ir;
+    const ir_analysis *a = &ir->analyses[k];
+    char dir[64];
+    int tr = a->kind == IR_ANALYSIS_TRANSIENT;
+    fprintf(f, "    {%s, %d, ", tr ? "GEN_TRANSIENT" : a->kind == IR_ANALYSIS_SWEEP ? "GEN_SWEEP" : "GEN_BIFURCATION", k);
+    emit_string(f, ir_analysis_name(a->kind));
+    fprintf(f, ", ");
+    emit_string(f, dir_of(ir, k, dir, sizeof dir));
+    fprintf(f, ", %d, %a, %a, %a, %a, %d, %d, gen_probe_kind_%d, gen_probe_ncols_%d, gen_probe_%d,\n",
+            a->src.line, a->duration, a->step, a->beta, a->gamma, a->every, a->nprobes, k, k, k);
+    if (tr) {
+        fprintf(f, "     %d, gen_cols_%d, .vary_param = -1},\n", ncols, k);
+        return;
+    }
+    fprintf(f, "     0, NULL, %d, ", a->vary ? param_index(job, a->vary) : -1);
+    emit_string(f, a->vary);
+    fprintf(f, ", ");
+    emit_string(f, a->vary_unit[0] ? a->vary_unit : "SI");
+    fprintf(f, ", %a, %a, %a, %a, %d, %a, %a, %d, %d, ", a->vary_from, a->vary_to, a->vary_step,
+            a->vary_unit_factor, a->vary_count, a->settle_rev, a->keep_rev, a->rev_rotor, a->steps_per_rev);
+    emit_string(f, ir->rotors[a->rev_rotor].name);
+    fprintf(f, ",\n     %d, gen_measures_%d, %d, gen_cols_%d},\n", a->nmeasures, k, ncols - 3, k);
+}
+
+static void write_params(FILE *f, const emit_job *job)
+{
+    int nm = 0;
+    fprintf(f, "static const gen_map gen_maps[] = {\n");
+    for (int i = 0; i < job->nparams; i++)
+        for (int m = 0; m < job->params[i].nmaps; m++, nm++) {
+            const emit_map *mp = &job->params[i].maps[m];
+            fprintf(f, "    {offsetof(struct gen_data, %s), %d, %a},\n", job->values.v[mp->index].expr, mp->exact, mp->slope);
+        }
+    fprintf(f, "    {0, 0, 0}};\nstatic const gen_param gen_params[GEN_NPARAMS + 1] = {\n");
+    nm = 0;
+    for (int i = 0; i < job->nparams; i++) {
+        const emit_param *p = &job->params[i];
+        fprintf(f, "    {");
+        emit_string(f, p->name);
+        fprintf(f, ", ");
+        emit_string(f, p->unit);
+        fprintf(f, ", {%d, %d, %d, %d}, %a, ", p->dim.m, p->dim.kg, p->dim.s, p->dim.rad, p->value);
+        if (p->refused[0]) emit_string(f, p->refused);
+        else fprintf(f, "NULL");
+        fprintf(f, ", %d, %d},\n", nm, p->nmaps);
+        nm += p->nmaps;
+    }
+    fprintf(f, "    {NULL, NULL, {0, 0, 0, 0}, 0, NULL, 0, 0}};\n\n");
+}
+
+int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize)
+{
+    const ir_model *ir = job->ir;
+    const ts_system *s = &job->sys;
+    int maxcols = 1, maxm = 1, maxp = 1;
+    for (int i = 0; i < job->nanalyses; i++) {
+        const ir_analysis *a = &ir->analyses[job->analyses[i]];
+        int n = 1;
+        for (int p = 0; p < a->nprobes; p++) n += 4 + 8;
+        if (n > maxcols) maxcols = n;
+        if (sw_measure_columns(a) > maxm) maxm = sw_measure_columns(a);
+        if (a->nprobes > maxp) maxp = a->nprobes;
+    }
+    fprintf(f, "/* ==== the model ==== */\n\n"
+               "enum { GEN_N = %d, GEN_K = %d, GEN_LD = %d, GEN_NS = %d, GEN_NROT = %d, GEN_NEL = %d,\n"
+               "       GEN_OUT = %d, GEN_NUB = %d, GEN_NFORCE = %d, GEN_NBEAR = %d, GEN_HAS_LOAD = %d,\n"
+               "       GEN_MASS_SINGULAR = %d, GEN_NPARAMS = %d, GEN_NANALYSES = %d,\n"
+               "       GEN_MAXCOLS = %d, GEN_MAXMCOLS = %d, GEN_MAXPROBES = %d,\n"
+               "       GEN_ST_MAX_PER_REV = %d, GEN_ST_MAX_SAMPLES = %d, GEN_MAX_SWEEP_POINTS = %d };\n",
+            s->n, s->K->k, s->K->ld, s->nl.ns, s->nrot, s->nl.count, NL_MAX_OUT, s->nub,
+            s->nforces, ir->nbearings, s->has_gravity, s->mass_singular, job->nparams,
+            job->nanalyses, maxcols, maxm, maxp, ST_MAX_PER_REV, ST_MAX_SAMPLES,
+            EMIT_MAX_SWEEP_POINTS);
+    fprintf(f, "#define GEN_MODEL_PATH ");
+    emit_string(f, job->path);
+    fprintf(f, "\n#define GEN_MODEL_HASH \"%s\"\n#define GEN_BUILD_SETS ", ir->hash);
+    emit_string(f, job->sets_text ? job->sets_text : "");
+    fprintf(f, "\nstatic const char *gen_program = \"solver\";\n\n");
+    write_struct(f, job);
+    write_base(f, job);
+    write_tables(f, job);
+    if (write_elements(f, job, err, errsize)) return -1;
+    write_validate(f, job);
+    write_params(f, job);
+    int *ncols = calloc((size_t)job->nanalyses + 1, sizeof *ncols);
+    if (!ncols) return -1;
+    for (int i = 0; i < job->nanalyses; i++) {
+        write_probes(f, job, job->analyses[i]);
+        if ((ncols[i] = write_analysis_tables(f, job, job->analyses[i])) < 0) {
+            free(ncols);
+            snprintf(err, errsize, "out of memory");
+            return -1;
+        }
+    }
+    fprintf(f, "static const gen_analysis gen_analyses[GEN_NANALYSES + 1] = {\n");
+    for (int i = 0; i < job->nanalyses; i++) write_analysis(f, job, job->analyses[i], ncols[i]);
+    fprintf(f, "    {.name = NULL}};\n\n");
+    free(ncols);
+    return 0;
+}

@@ -1,0 +1,219 @@
+/*
+ * ir.c — creating, growing and freeing the IR, and small queries on it.
+ */
+#include "compiler/ir/ir.h"
+
+#include "runtime/laws/speed_law.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+ir_model *ir_create(void)
+{
+    return calloc(1, sizeof(ir_model));
+}
+
+void ir_free(ir_model *m)
+{
+    if (!m) return;
+    for (int i = 0; i < m->nrotors; i++) free(m->rotors[i].name);
+    for (int i = 0; i < m->nstations; i++) free(m->stations[i].name);
+    for (int i = 0; i < m->ndisks; i++) free(m->disks[i].name);
+    for (int i = 0; i < m->nbearings; i++) free(m->bearings[i].name);
+    for (int i = 0; i < m->nrotors; i++) {
+        free(m->rotors[i].table_t);
+        free(m->rotors[i].table_w);
+    }
+    for (int i = 0; i < m->nnl; i++) free(m->nl[i].name);
+    for (int i = 0; i < m->nforces; i++) free(m->forces[i].name);
+    for (int i = 0; i < m->nanalyses; i++) {
+        ir_analysis *a = &m->analyses[i];
+        for (int k = 0; k < a->nprobes; k++) free(a->probes[k].name);
+        free(a->probes);
+        free(a->measures);
+        free(a->vary);
+    }
+    free(m->nl);
+    free(m->forces);
+    free(m->rotors);
+    free(m->nodes);
+    free(m->stations);
+    free(m->elements);
+    free(m->disks);
+    free(m->bearings);
+    free(m->analyses);
+    free(m->source);
+    free(m);
+}
+
+char *ir_strdup(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *p = malloc(n);
+    if (!p) abort();
+    memcpy(p, s, n);
+    return p;
+}
+
+/* Append one zeroed element of `size` bytes to *arr (count *n); abort on OOM. */
+static int grow(void **arr, int *n, size_t size)
+{
+    if ((*n & (*n - 1)) == 0) { /* capacity doubles at powers of two */
+        size_t cap = *n ? (size_t)*n * 2 : 1;
+        void *p = realloc(*arr, cap * size);
+        if (!p) abort();
+        *arr = p;
+    }
+    memset((char *)*arr + (size_t)*n * size, 0, size);
+    return (*n)++;
+}
+
+#define GROW(m, field, count) grow((void **)&(m)->field, &(m)->count, sizeof *(m)->field)
+
+int ir_add_rotor(ir_model *m)
+{
+    int i = GROW(m, rotors, nrotors);
+    m->rotors[i].speed_of = -1;
+    m->rotors[i].speed_ratio = 1.0;
+    return i;
+}
+
+int ir_add_node(ir_model *m)
+{
+    int i = GROW(m, nodes, nnodes);
+    for (int k = 0; k < IR_NLOCAL; k++) m->nodes[i].dof[k] = -1;
+    return i;
+}
+
+int ir_add_station(ir_model *m)
+{
+    return GROW(m, stations, nstations);
+}
+int ir_add_element(ir_model *m)
+{
+    return GROW(m, elements, nelements);
+}
+int ir_add_disk(ir_model *m)
+{
+    return GROW(m, disks, ndisks);
+}
+
+int ir_add_bearing(ir_model *m)
+{
+    int i = GROW(m, bearings, nbearings);
+    m->bearings[i].node_b = -1;
+    m->bearings[i].pedestal_node = -1;
+    return i;
+}
+
+int ir_add_analysis(ir_model *m)
+{
+    return GROW(m, analyses, nanalyses);
+}
+int ir_add_nl(ir_model *m)
+{
+    return GROW(m, nl, nnl);
+}
+int ir_add_force(ir_model *m)
+{
+    return GROW(m, forces, nforces);
+}
+
+const char *ir_method_name(ir_method m)
+{
+    return m == IR_NEWMARK ? "newmark" : m == IR_RK4 ? "rk4" : "dp54";
+}
+
+const char *ir_analysis_name(ir_analysis_kind k)
+{
+    static const char *const names[] = {"modes", "campbell",    "transient", "unbalance",
+                                        "sweep", "bifurcation", "spectrum",  "waterfall"};
+    return k <= IR_ANALYSIS_WATERFALL ? names[k] : "?";
+}
+
+const char *ir_window_name(ir_window w)
+{
+    return w == IR_WINDOW_RECT ? "rect" : w == IR_WINDOW_HANN ? "hann" : "flattop";
+}
+
+/* The law of an independent rotor at t (runtime/laws/speed_law.h). */
+static void law_at(const ir_rotor *r, double t, double *w, double *a, double *th)
+{
+    speed_law law = {(int)r->law,  r->speed,  r->ramp_t0,  r->ramp_t1,
+                     r->ramp_w0,   r->ramp_w1, r->ntable, r->table_t, r->table_w};
+    speed_law_at(&law, t, w, a, th);
+}
+
+double ir_rotor_peak_speed(const ir_model *m, int r)
+{
+    const ir_rotor *ro = &m->rotors[r];
+    if (ro->speed_of >= 0 && ro->speed_of != r)
+        return fabs(ro->speed_ratio) * ir_rotor_peak_speed(m, ro->speed_of) +
+               fabs(ro->speed_offset);
+    double top = fabs(ro->speed);
+    if (ro->law == IR_SPEED_RAMP) top = fmax(fabs(ro->ramp_w0), fabs(ro->ramp_w1));
+    for (int i = 0; ro->law == IR_SPEED_TABLE && i < ro->ntable; i++)
+        top = fmax(top, fabs(ro->table_w[i]));
+    return top;
+}
+
+void ir_speeds_at(const ir_model *m, double t, double *speed, double *accel, double *angle)
+{
+    /* independent rotors first, then followers in dependency order (the
+       checker rejects loops, so nrotors passes suffice) */
+    for (int r = 0; r < m->nrotors; r++)
+        if (m->rotors[r].speed_of < 0) law_at(&m->rotors[r], t, &speed[r], &accel[r], &angle[r]);
+    for (int pass = 0; pass < m->nrotors; pass++)
+        for (int r = 0; r < m->nrotors; r++) {
+            const ir_rotor *ro = &m->rotors[r];
+            if (ro->speed_of < 0) continue;
+            int s = ro->speed_of;
+            speed_law_follow(ro->speed_ratio, ro->speed_offset, t, speed[s], accel[s], angle[s],
+                             &speed[r], &accel[r], &angle[r]);
+        }
+}
+
+int ir_dofs_per_node(ir_dofset s)
+{
+    return s == IR_DOFS_LATERAL ? 4 : s == IR_DOFS_LATERAL_TORSION ? 5 : 6;
+}
+
+const char *ir_dofset_name(ir_dofset s)
+{
+    return s == IR_DOFS_LATERAL           ? "lateral"
+           : s == IR_DOFS_LATERAL_TORSION ? "lateral+torsion"
+                                          : "all";
+}
+
+const char *ir_local_dof_name(int local)
+{
+    static const char *const names[IR_NLOCAL] = {"x", "y", "rx", "ry", "rz", "z"};
+    return local >= 0 && local < IR_NLOCAL ? names[local] : "?";
+}
+
+/* Speed of rotor r given the reference; recursion depth is bounded by the
+   number of rotors because the checker rejects cycles. */
+static double rotor_speed(const ir_model *m, int r, int ref, double speed, int depth)
+{
+    const ir_rotor *ro = &m->rotors[r];
+    if (r == ref) return speed;
+    if (ro->speed_of < 0 || depth > m->nrotors) return ro->speed;
+    return ro->speed_ratio * rotor_speed(m, ro->speed_of, ref, speed, depth + 1) + ro->speed_offset;
+}
+
+void ir_rotor_speeds(const ir_model *m, int ref, double speed, double *speeds)
+{
+    for (int r = 0; r < m->nrotors; r++) speeds[r] = rotor_speed(m, r, ref, speed, 0);
+}
+
+int ir_find_station(const ir_model *m, int rotor, const char *name)
+{
+    for (int i = 0; i < m->nstations; i++)
+        if (m->stations[i].rotor == rotor && strcmp(m->stations[i].name, name) == 0) return i;
+    return -1;
+}
+
+_Static_assert((int)IR_SPEED_CONSTANT == SPEED_LAW_CONSTANT && (int)IR_SPEED_RAMP == SPEED_LAW_RAMP &&
+                   (int)IR_SPEED_TABLE == SPEED_LAW_TABLE,
+               "the IR's speed laws and the kernel's must agree");

@@ -1,0 +1,326 @@
+/*
+ * ir.h — the intermediate representation: the fully resolved machine.
+ *
+ * This is the one contract between the front end (grammar/, compiler/)
+ * and the back ends (runtime/ interpreter, compiler/ emitter).  It holds
+ * no pointers into the syntax tree, every number is SI, and every element
+ * remembers the .rotor line it came from (for run-time messages).
+ *
+ * Conventions (see docs/physics.md):
+ *   - the rotor axis is z; lateral displacements x, y; rotations θx, θy
+ *     with θy = ∂x/∂z and θx = −∂y/∂z (Friswell et al. 2010, §5.2);
+ *   - a positive speed spins about +z; forward whirl has that same sense;
+ *   - local DOF order at a node: x, y, θx, θy, then θz (torsion), z (axial).
+ */
+#ifndef WHIRL_IR_H
+#define WHIRL_IR_H
+
+#include <stdio.h>
+
+typedef struct ir_src {
+    int line, col; /* 0 when generated, not written */
+} ir_src;
+
+enum ir_local_dof { IR_UX, IR_UY, IR_RX, IR_RY, IR_RZ, IR_UZ, IR_NLOCAL };
+
+typedef enum ir_dofset {
+    IR_DOFS_LATERAL,         /* x, y, θx, θy */
+    IR_DOFS_LATERAL_TORSION, /* + θz */
+    IR_DOFS_ALL              /* + θz, z */
+} ir_dofset;
+
+typedef enum ir_node_kind {
+    IR_NODE_SHAFT,   /* a station of a flexible shaft */
+    IR_NODE_RIGID,   /* the centre of gravity of a rigid rotor */
+    IR_NODE_PEDESTAL /* a bearing pedestal mass (x, y only) */
+} ir_node_kind;
+
+typedef struct ir_node {
+    ir_node_kind kind;
+    int rotor;          /* owning rotor; -1 for a pedestal */
+    double z;           /* rotor-local axial position, m (pedestal: of its bearing seat) */
+    int dof[IR_NLOCAL]; /* global DOF index, -1 where absent or held */
+    unsigned fixed;     /* bit k set: local DOF k is held at zero (rigid support) */
+} ir_node;
+
+/* How an independent rotor's speed varies in time (a following rotor
+   follows its reference's law through ratio and offset). */
+typedef enum ir_speed_law {
+    IR_SPEED_CONSTANT, /* speed */
+    IR_SPEED_RAMP,     /* linear from ramp_w0 at ramp_t0 to ramp_w1 at ramp_t1, constant outside */
+    IR_SPEED_TABLE     /* piecewise linear through (table_t, table_w), constant outside */
+} ir_speed_law;
+
+typedef struct ir_rotor {
+    char *name;
+    ir_src src;
+    int rigid;
+    double origin; /* global axial position of local z = 0, m */
+    double length; /* axial extent, m */
+    double speed;  /* design speed, rad/s, signed (+ spins about +z); a law's final speed */
+    int speed_of;  /* rotor whose speed this one follows, -1 if independent */
+    double speed_ratio, speed_offset; /* speed = ratio * speed(speed_of) + offset */
+    ir_speed_law law;
+    double ramp_w0, ramp_w1, ramp_t0, ramp_t1; /* rad/s, s */
+    int ntable;
+    double *table_t, *table_w; /* s, rad/s; ntable points, increasing t */
+    int first_node, nnodes;    /* nodes of a rotor are contiguous in ir_model.nodes */
+    double mass;               /* total rotating mass, kg */
+    int spin_free; /* its speed is integrated (torsion DOFs; docs/physics.md §9h) */
+    int drive_node;                    /* a drive's torsional coupling at this node, −1: none */
+    double drive_k, drive_c;           /* N·m/rad, N·m·s/rad */
+} ir_rotor;
+
+/* A named point of a rotor: disk, point mass, `station`.  On a flexible
+   shaft a station is a node; on a rigid rotor it sits `offset` from the
+   centre-of-gravity node along the axis. */
+typedef struct ir_station {
+    char *name;
+    int rotor, node;
+    double z;      /* rotor-local axial position, m */
+    double offset; /* z − z(node); nonzero only on rigid rotors */
+} ir_station;
+
+/* Timoshenko shaft element between two nodes of one rotor. */
+typedef struct ir_shaft_element {
+    int rotor, node1, node2;
+    int section;           /* index of the `section` (within its rotor) it meshes */
+    double length, od, id; /* m */
+    double density, E, G;  /* kg/m^3, Pa, Pa */
+    ir_src src;
+} ir_shaft_element;
+
+/* Rigid disk, point mass, or the body of a rigid rotor. */
+typedef struct ir_disk {
+    char *name;
+    ir_src src;
+    int rotor, node;
+    double mass, Id, Ip; /* kg, kg*m^2 (diametral, polar) */
+    double unbalance;    /* m*e, kg*m */
+    double phase;        /* angle of the unbalance at t = 0 from +x, rad */
+} ir_disk;
+
+/* Linear bearing: station A to ground, to a pedestal, or to station B of
+   another rotor (inter-shaft).  Coefficients act on the displacement of
+   A relative to the other side: f_A = −k (u_A − u_B) − c (u̇_A − u̇_B). */
+typedef struct ir_bearing {
+    char *name;
+    ir_src src;
+    int node_a;
+    double offset_a;
+    int node_b; /* −1: ground (or the pedestal, if pedestal_node ≥ 0) */
+    double offset_b;
+    double k[4], c[4]; /* xx, xy, yx, yy — N/m, N*s/m */
+    double kzz, czz;   /* axial, used when axial DOFs are on */
+    int pedestal_node; /* −1: none */
+    double ped_mass;
+    double ped_k[2], ped_c[2]; /* pedestal to ground, x and y */
+    int rigid;                 /* a rigid support: holds x, y of node_a at zero */
+} ir_bearing;
+
+/* A point of a rotor where something acts or is observed. */
+typedef struct ir_point {
+    int rotor, node;
+    double offset; /* from the node along the axis (rigid rotors) */
+} ir_point;
+
+/* Nonlinear force elements: each kind is a kernel in runtime/laws/ and an
+   entry in runtime/nlel.c's table; param holds its parameters in SI, in the
+   order the kernel documents. */
+typedef enum ir_element_kind {
+    IR_EL_RUB,
+    IR_EL_SFD,
+    IR_EL_ROLLING,
+    IR_EL_RUB_CASING,   /* a rub against a casing body (a second port) */
+    IR_EL_ROLLING_PAIR, /* a rolling bearing between two rotors (inner ring, outer ring) */
+    IR_EL_AXIAL_RUB,    /* a thrust face against a stator face (axial rub) */
+    IR_EL_UNBALANCE,    /* an unbalance coupling lateral and torsional motion (torsion DOFs) */
+    IR_EL_RUB_TORSION   /* a rub whose friction twists the rotor (torsion DOFs) */
+} ir_element_kind;
+enum { IR_EL_MAX_PARAMS = 16 };
+
+typedef struct ir_element {
+    ir_element_kind kind;
+    char *name;
+    ir_src src;
+    ir_point at;
+    ir_point at2; /* the second port (a casing), for two-port kinds */
+    double param[IR_EL_MAX_PARAMS];
+} ir_element;
+
+/* A harmonic force at a point: amplitude cos(omega t + phase) along dir
+   (x, y), or, when rotating, turning with omega in the x–y plane. */
+typedef struct ir_force {
+    char *name;
+    ir_src src;
+    ir_point at;
+    double amplitude, omega, phase; /* N, rad/s, rad */
+    double dir[2];
+    int rotating;
+    int blades;                   /* > 0: aerodynamic blade excitation (docs/physics.md §9b) */
+    double harm[3], harm_phase[3]; /* its harmonics' amplitudes (of F₀) and phases */
+    int misalign;                  /* a misaligned coupling: moments (docs/physics.md §9d) */
+    double mis[4];                 /* angle α, direction β (from +y), inertia J, torque T₀ */
+    int steady;                    /* a constant load: axial force and torque about +z only */
+    double axial, torque;          /* N along +z, N·m about +z */
+} ir_force;
+
+/* Something recorded during a time integration. */
+typedef enum ir_probe_kind {
+    IR_PROBE_STATION, /* x, y, vx, vy of a point */
+    IR_PROBE_ELEMENT, /* a nonlinear element's outputs (forces) */
+    IR_PROBE_BEARING  /* a bearing's force */
+} ir_probe_kind;
+
+typedef struct ir_probe {
+    ir_probe_kind kind;
+    char *name;  /* as written: "LP.LPT", "R1", "K4" */
+    ir_point at; /* station */
+    int index;   /* element or bearing */
+} ir_probe;
+
+typedef enum ir_method { IR_NEWMARK, IR_RK4, IR_DP54 } ir_method;
+
+/* What a sweep measures at each point, on a probe. */
+typedef enum ir_measure_kind {
+    IR_MEASURE_RMS,      /* eq. (18) of the synchronous-impact paper */
+    IR_MEASURE_PP,       /* peak-to-peak, largest of x and y */
+    IR_MEASURE_MAXFORCE, /* largest force of an element or bearing */
+    IR_MEASURE_POINCARE, /* once-per-revolution points, and the motion's class */
+    IR_MEASURE_SPECTRUM  /* amplitude spectrum of x and y */
+} ir_measure_kind;
+
+typedef struct ir_measure {
+    ir_measure_kind kind;
+    int probe; /* index in the analysis's probes */
+} ir_measure;
+
+typedef enum ir_analysis_kind {
+    IR_ANALYSIS_MODES,
+    IR_ANALYSIS_CAMPBELL,
+    IR_ANALYSIS_TRANSIENT,
+    IR_ANALYSIS_UNBALANCE,
+    IR_ANALYSIS_SWEEP,
+    IR_ANALYSIS_BIFURCATION,
+    IR_ANALYSIS_SPECTRUM, /* steady-state orbits and spectra */
+    IR_ANALYSIS_WATERFALL /* short-time spectra along a transient (run-up) */
+} ir_analysis_kind;
+
+enum { IR_MAX_ROTORS = 64 }; /* rotors in one model */
+
+/* Spectral windows (runtime/spectrum.h). */
+typedef enum ir_window { IR_WINDOW_RECT, IR_WINDOW_HANN, IR_WINDOW_FLATTOP } ir_window;
+
+typedef struct ir_analysis {
+    ir_analysis_kind kind;
+    ir_src src;
+    int reference;                           /* the rotor whose speed is set; the others follow */
+    double speed;                            /* modes: reference speed, rad/s */
+    double speed_from, speed_to, speed_step; /* campbell, unbalance, rad/s */
+    int nmodes;
+    /* time integration (transient, sweep, bifurcation) */
+    ir_method method;
+    double duration, step; /* s */
+    double beta, gamma;    /* Newmark */
+    double rtol, atol;     /* DP5(4) */
+    int every;             /* record every n-th step (fixed-step methods) */
+    double sample;         /* output interval, s (DP5(4)); 0: every step */
+    ir_probe *probes;
+    int nprobes;
+    /* sweeps: vary a param or field over a range, settle and keep revolutions */
+    char *vary;                           /* "LP.speed", "R1.clearance", "c0" */
+    double vary_from, vary_to, vary_step; /* SI */
+    int vary_count;
+    char vary_unit[24];      /* the unit the range was written in, for tables */
+    signed char vary_dim[4]; /* dimension of the swept quantity: m, kg, s, rad exponents */
+    double vary_unit_factor;
+    double settle_rev, keep_rev;
+    int rev_rotor;     /* revolutions (and Poincaré sections) of this rotor */
+    int steps_per_rev; /* fixed-step methods in sweeps */
+    ir_measure *measures;
+    int nmeasures;
+    /* spectra */
+    ir_window window;
+    double segment, hop; /* waterfall: window length and advance, s */
+    double fmax;         /* highest frequency written, Hz (0: Nyquist) */
+} ir_analysis;
+
+typedef struct ir_model {
+    char *source;  /* .rotor file name */
+    char hash[17]; /* FNV-1a 64 of the source text, hex */
+    ir_dofset dofset;
+    int ndof;
+    int half_bandwidth; /* max |i − j| over coupled DOFs after ordering */
+    int reference;      /* default reference rotor (first independent one) */
+    ir_rotor *rotors;
+    int nrotors;
+    ir_node *nodes;
+    int nnodes;
+    ir_station *stations;
+    int nstations;
+    ir_shaft_element *elements;
+    int nelements;
+    ir_disk *disks;
+    int ndisks;
+    ir_bearing *bearings;
+    int nbearings;
+    ir_element *nl; /* nonlinear force elements */
+    int nnl;
+    ir_force *forces;
+    int nforces;
+    double gravity[3]; /* m/s^2, along x, y, z */
+    ir_analysis *analyses;
+    int nanalyses;
+} ir_model;
+
+ir_model *ir_create(void);
+void ir_free(ir_model *m);
+
+/* Growth helpers used by lowering: append a zeroed record, return its index. */
+int ir_add_rotor(ir_model *m);
+int ir_add_node(ir_model *m);
+int ir_add_station(ir_model *m);
+int ir_add_element(ir_model *m);
+int ir_add_disk(ir_model *m);
+int ir_add_bearing(ir_model *m);
+int ir_add_analysis(ir_model *m);
+int ir_add_nl(ir_model *m);
+int ir_add_force(ir_model *m);
+char *ir_strdup(const char *s);
+
+/* Number of local DOFs per shaft node for a DOF set (4, 5 or 6). */
+int ir_dofs_per_node(ir_dofset s);
+const char *ir_dofset_name(ir_dofset s);
+const char *ir_local_dof_name(int local);
+
+/* Rotor speeds when the reference rotor `ref` runs at `speed` (rad/s):
+   fills speeds[nrotors].  Rotors not following `ref` keep their design speed. */
+void ir_rotor_speeds(const ir_model *m, int ref, double speed, double *speeds);
+
+/* Find a station by rotor and name; −1 if absent. */
+int ir_find_station(const ir_model *m, int rotor, const char *name);
+
+/* Speed of every rotor at time t under their speed laws (rad/s), their
+   angular accelerations (rad/s²) and angles (rad, from 0 at t = 0). */
+void ir_speeds_at(const ir_model *m, double t, double *speed, double *accel, double *angle);
+
+/* The largest |speed| rotor r reaches under its law (a bound for a follower:
+   |ratio| · the other's + |offset|), rad/s. */
+double ir_rotor_peak_speed(const ir_model *m, int r);
+
+const char *ir_method_name(ir_method m);
+const char *ir_analysis_name(ir_analysis_kind k);
+const char *ir_window_name(ir_window w);
+
+/* Write the model as JSON. */
+void ir_write_json(const ir_model *m, FILE *out);
+
+/* FNV-1a 64 of len bytes, as 16 hex digits. */
+void ir_hash_text(const char *text, size_t len, char out[17]);
+/* The fingerprint of the model as understood — every value after
+   overrides, every analysis setting: the hash of its JSON (ir_write_json).
+   Two models with equal fingerprints compute the same numbers.  0, or −1
+   when out of memory. */
+int ir_fingerprint(const ir_model *m, char out[17]);
+
+#endif

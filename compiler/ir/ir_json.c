@@ -1,0 +1,485 @@
+/*
+ * ir_json.c — the IR as JSON (`whirl ir model.rotor`): exactly what the
+ * front end understood, in SI units.
+ */
+#include "compiler/ir/ir.h"
+
+#include "runtime/base/json.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static const char *node_kind(ir_node_kind k)
+{
+    return k == IR_NODE_SHAFT ? "shaft" : k == IR_NODE_RIGID ? "rigid" : "pedestal";
+}
+
+static void src(jw *w, ir_src s)
+{
+    if (s.line > 0) jw_int(w, "line", s.line);
+}
+
+static void write_rotors(jw *w, const ir_model *m)
+{
+    jw_array(w, "rotors");
+    for (int i = 0; i < m->nrotors; i++) {
+        const ir_rotor *r = &m->rotors[i];
+        jw_object(w, NULL);
+        jw_string(w, "name", r->name);
+        jw_string(w, "kind", r->rigid ? "rigid" : "flexible");
+        jw_number(w, "origin_m", r->origin);
+        jw_number(w, "length_m", r->length);
+        jw_number(w, "speed_rad_s", r->speed);
+        jw_number(w, "speed_rpm", r->speed * 30.0 / M_PI);
+        if (r->speed_of >= 0) {
+            jw_string(w, "follows", m->rotors[r->speed_of].name);
+            jw_number(w, "ratio", r->speed_ratio);
+            jw_number(w, "offset_rad_s", r->speed_offset);
+        } else if (r->law == IR_SPEED_RAMP) {
+            jw_object(w, "ramp");
+            jw_number(w, "from_rad_s", r->ramp_w0);
+            jw_number(w, "to_rad_s", r->ramp_w1);
+            jw_number(w, "start_s", r->ramp_t0);
+            jw_number(w, "end_s", r->ramp_t1);
+            jw_end(w);
+        } else if (r->law == IR_SPEED_TABLE) {
+            jw_array_inline(w, "table_s");
+            for (int k = 0; k < r->ntable; k++) jw_number(w, NULL, r->table_t[k]);
+            jw_end(w);
+            jw_array_inline(w, "table_rad_s");
+            for (int k = 0; k < r->ntable; k++) jw_number(w, NULL, r->table_w[k]);
+            jw_end(w);
+        }
+        jw_int(w, "first_node", r->first_node);
+        jw_int(w, "nodes", r->nnodes);
+        jw_number(w, "mass_kg", r->mass);
+        if (r->spin_free) jw_bool(w, "spin_free", 1);
+        if (r->drive_node >= 0) {
+            jw_object(w, "drive");
+            jw_int(w, "node", r->drive_node);
+            jw_number(w, "stiffness_N_m_rad", r->drive_k);
+            jw_number(w, "damping_N_m_s_rad", r->drive_c);
+            jw_end(w);
+        }
+        src(w, r->src);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void write_nodes(jw *w, const ir_model *m)
+{
+    jw_array(w, "nodes");
+    for (int i = 0; i < m->nnodes; i++) {
+        const ir_node *n = &m->nodes[i];
+        jw_object(w, NULL);
+        jw_int(w, "index", i);
+        jw_string(w, "kind", node_kind(n->kind));
+        if (n->rotor >= 0) jw_string(w, "rotor", m->rotors[n->rotor].name);
+        jw_number(w, "z_m", n->z);
+        jw_object(w, "dofs");
+        for (int k = 0; k < IR_NLOCAL; k++)
+            if (n->dof[k] >= 0) jw_int(w, ir_local_dof_name(k), n->dof[k]);
+        jw_end(w);
+        if (n->fixed) {
+            jw_array_inline(w, "held");
+            for (int k = 0; k < IR_NLOCAL; k++)
+                if (n->fixed & 1u << k) jw_string(w, NULL, ir_local_dof_name(k));
+            jw_end(w);
+        }
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void write_elements(jw *w, const ir_model *m)
+{
+    jw_array(w, "shaft_elements");
+    for (int i = 0; i < m->nelements; i++) {
+        const ir_shaft_element *e = &m->elements[i];
+        jw_object(w, NULL);
+        jw_string(w, "rotor", m->rotors[e->rotor].name);
+        jw_int(w, "node1", e->node1);
+        jw_int(w, "node2", e->node2);
+        jw_int(w, "section", e->section);
+        jw_number(w, "length_m", e->length);
+        jw_number(w, "od_m", e->od);
+        jw_number(w, "id_m", e->id);
+        jw_number(w, "density_kg_m3", e->density);
+        jw_number(w, "E_Pa", e->E);
+        jw_number(w, "G_Pa", e->G);
+        src(w, e->src);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void write_disks(jw *w, const ir_model *m)
+{
+    jw_array(w, "disks");
+    for (int i = 0; i < m->ndisks; i++) {
+        const ir_disk *d = &m->disks[i];
+        jw_object(w, NULL);
+        jw_string(w, "name", d->name);
+        jw_string(w, "rotor", m->rotors[d->rotor].name);
+        jw_int(w, "node", d->node);
+        jw_number(w, "mass_kg", d->mass);
+        jw_number(w, "Id_kg_m2", d->Id);
+        jw_number(w, "Ip_kg_m2", d->Ip);
+        jw_number(w, "unbalance_kg_m", d->unbalance);
+        jw_number(w, "phase_rad", d->phase);
+        src(w, d->src);
+        jw_end(w);
+    }
+    jw_end(w);
+    jw_array(w, "stations");
+    for (int i = 0; i < m->nstations; i++) {
+        const ir_station *s = &m->stations[i];
+        jw_object(w, NULL);
+        jw_string(w, "name", s->name);
+        jw_string(w, "rotor", m->rotors[s->rotor].name);
+        jw_int(w, "node", s->node);
+        jw_number(w, "z_m", s->z);
+        jw_number(w, "offset_m", s->offset);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void write_coeffs(jw *w, const char *key, const double *v, int n)
+{
+    jw_array_inline(w, key);
+    for (int i = 0; i < n; i++) jw_number(w, NULL, v[i]);
+    jw_end(w);
+}
+
+static void write_bearings(jw *w, const ir_model *m)
+{
+    jw_array(w, "bearings");
+    for (int i = 0; i < m->nbearings; i++) {
+        const ir_bearing *b = &m->bearings[i];
+        jw_object(w, NULL);
+        jw_string(w, "name", b->name);
+        jw_int(w, "node_a", b->node_a);
+        jw_number(w, "offset_a_m", b->offset_a);
+        if (b->node_b >= 0) {
+            jw_int(w, "node_b", b->node_b);
+            jw_number(w, "offset_b_m", b->offset_b);
+        } else {
+            jw_string(w, "to", b->pedestal_node >= 0 ? "pedestal" : "ground");
+        }
+        if (b->rigid) jw_bool(w, "rigid", 1);
+        write_coeffs(w, "k_N_m", b->k, 4);
+        write_coeffs(w, "c_N_s_m", b->c, 4);
+        jw_number(w, "kzz_N_m", b->kzz);
+        jw_number(w, "czz_N_s_m", b->czz);
+        if (b->pedestal_node >= 0) {
+            jw_object(w, "pedestal");
+            jw_int(w, "node", b->pedestal_node);
+            jw_number(w, "mass_kg", b->ped_mass);
+            write_coeffs(w, "k_N_m", b->ped_k, 2);
+            write_coeffs(w, "c_N_s_m", b->ped_c, 2);
+            jw_end(w);
+        }
+        src(w, b->src);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void point(jw *w, const char *key, const ir_model *m, ir_point p)
+{
+    jw_object(w, key);
+    jw_string(w, "rotor", m->rotors[p.rotor].name);
+    jw_int(w, "node", p.node);
+    jw_number(w, "offset_m", p.offset);
+    jw_end(w);
+}
+
+/* An axial rub, or the lateral–torsional coupling of an unbalance. */
+static void write_axial_element(jw *w, const ir_model *m, const ir_element *e)
+{
+    const double *p = e->param;
+    if (e->kind == IR_EL_UNBALANCE) {
+        jw_string(w, "kind", "unbalance_torsion");
+        point(w, "at", m, e->at);
+        jw_number(w, "unbalance_kg_m", p[0]);
+        jw_number(w, "phase_rad", p[1]);
+        write_coeffs(w, "gravity_m_s2", p + 2, 2);
+    } else {
+        jw_string(w, "kind", "axial_rub");
+        point(w, "at", m, e->at);
+        static const char *const keys[] = {"stiffness_N_m", "friction",      "inner_radius_m",
+                                           "outer_radius_m", "side",         "damping_N_s_m",
+                                           "friction_velocity_m_s"};
+        for (int k = 0; k < 7; k++) jw_number(w, keys[k], p[k]);
+        int n = (int)p[7];
+        jw_array_inline(w, "clearance_times_s");
+        for (int k = 0; k < n; k++) jw_number(w, NULL, p[8 + 2 * k]);
+        jw_end(w);
+        jw_array_inline(w, "clearances_m");
+        for (int k = 0; k < n; k++) jw_number(w, NULL, p[9 + 2 * k]);
+        jw_end(w);
+    }
+    src(w, e->src);
+    jw_end(w);
+}
+
+static void write_loads(jw *w, const ir_model *m)
+{
+    static const char *const rub_params[] = {
+        "clearance_m", "stiffness_N_m", "friction",   "damping_N_s_m",
+        "radius_m",    "stator_x_m",    "stator_y_m", "friction_velocity_m_s"};
+    jw_array(w, "elements");
+    for (int i = 0; i < m->nnl; i++) {
+        const ir_element *e = &m->nl[i];
+        jw_object(w, NULL);
+        jw_string(w, "name", e->name);
+        int rolling = e->kind == IR_EL_ROLLING || e->kind == IR_EL_ROLLING_PAIR;
+        if (e->kind == IR_EL_AXIAL_RUB || e->kind == IR_EL_UNBALANCE) {
+            write_axial_element(w, m, e);
+            continue;
+        }
+        jw_string(w, "kind", e->kind == IR_EL_SFD ? "sfd" : rolling ? "rolling" : "rub");
+        point(w, "at", m, e->at);
+        if (rolling) {
+            if (e->kind == IR_EL_ROLLING_PAIR) point(w, "outer", m, e->at2);
+            static const char *const rp[] = {"clearance_m", "stiffness_N_m^n", "exponent", "elements",
+                                             "inner_radius_m", "outer_radius_m", "cage_angle_rad",
+                                             "damping_N_s_m"};
+            for (int k = 0; k < 8; k++) jw_number(w, rp[k], e->param[k]);
+            if (e->param[8] != 0) {
+                jw_string(w, "defect", e->param[8] == 1 ? "inner" : "outer");
+                jw_number(w, "defect_depth_m", e->param[9]);
+                jw_number(w, "defect_half_angle_rad", e->param[10]);
+                jw_number(w, "defect_angle_rad", e->param[11]);
+                jw_number(w, "defect_force_N", e->param[12]);
+            }
+            src(w, e->src);
+            jw_end(w);
+            continue;
+        }
+        if (e->kind == IR_EL_SFD) {
+            static const char *const sfd_params[] = {
+                "clearance_m", "radius_m",   "length_m",   "viscosity_Pa_s",
+                "centring_stiffness_N_m", "damping_N_s_m", "housing_x_m", "housing_y_m"};
+            for (int k = 0; k < 8; k++) jw_number(w, sfd_params[k], e->param[k]);
+            jw_string(w, "film", e->param[8] ? "full" : "pi");
+            src(w, e->src);
+            jw_end(w);
+            continue;
+        }
+        if (e->kind == IR_EL_RUB_CASING) point(w, "casing", m, e->at2);
+        int law = (int)e->param[8];
+        for (int k = 0; k < 8; k++) {
+            const char *key = rub_params[k];
+            if (law && k == 1) key = "stiffness_N_m^n";
+            if (law == 2 && k == 3) key = "max_damping_N_s_m";
+            jw_number(w, key, e->param[k]);
+        }
+        if (law) {
+            static const char *const laws[] = {"linear", "hertz", "impact"};
+            jw_string(w, "law", laws[law]);
+            jw_number(w, "exponent", e->param[9]);
+            if (law == 1) jw_number(w, "dissipation_s_m", e->param[10]);
+            if (law == 2) jw_number(w, "damping_depth_m", e->param[11]);
+        }
+        if (e->param[13] > 0) {
+            jw_number(w, "sector_start_rad", e->param[12]);
+            jw_number(w, "sector_span_rad", e->param[13]);
+        }
+        src(w, e->src);
+        jw_end(w);
+    }
+    jw_end(w);
+    jw_array(w, "forces");
+    for (int i = 0; i < m->nforces; i++) {
+        const ir_force *f = &m->forces[i];
+        jw_object(w, NULL);
+        jw_string(w, "name", f->name);
+        point(w, "at", m, f->at);
+        if (f->steady) {
+            jw_string(w, "kind", "constant");
+            jw_number(w, "axial_N", f->axial);
+            jw_number(w, "torque_N_m", f->torque);
+            src(w, f->src);
+            jw_end(w);
+            continue;
+        }
+        if (f->misalign) {
+            jw_string(w, "kind", "misalignment");
+            jw_number(w, "angle_rad", f->mis[0]);
+            jw_number(w, "direction_rad", f->mis[1]);
+            jw_number(w, "inertia_kg_m2", f->mis[2]);
+            jw_number(w, "torque_N_m", f->mis[3]);
+            src(w, f->src);
+            jw_end(w);
+            continue;
+        }
+        jw_number(w, "amplitude_N", f->amplitude);
+        if (f->blades > 0) {
+            jw_int(w, "blades", f->blades);
+            jw_number(w, "phase_rad", f->phase);
+            write_coeffs(w, "harmonics", f->harm, 3);
+            write_coeffs(w, "harmonic_phases_rad", f->harm_phase, 3);
+            src(w, f->src);
+            jw_end(w);
+            continue;
+        }
+        jw_number(w, "frequency_rad_s", f->omega);
+        jw_number(w, "phase_rad", f->phase);
+        if (f->rotating)
+            jw_bool(w, "rotating", 1);
+        else
+            write_coeffs(w, "direction", f->dir, 2);
+        src(w, f->src);
+        jw_end(w);
+    }
+    jw_end(w);
+    write_coeffs(w, "gravity_m_s2", m->gravity, 3);
+}
+
+static void write_probes(jw *w, const ir_model *m, const ir_analysis *a)
+{
+    static const char *const kinds[] = {"station", "element", "bearing"};
+    static const char *const measures[] = {"rms", "pp", "maxforce", "poincare", "spectrum"};
+    jw_array(w, "probes");
+    for (int p = 0; p < a->nprobes; p++) {
+        const ir_probe *pr = &a->probes[p];
+        jw_object(w, NULL);
+        jw_string(w, "name", pr->name);
+        jw_string(w, "kind", kinds[pr->kind]);
+        if (pr->kind == IR_PROBE_STATION)
+            point(w, "at", m, pr->at);
+        else
+            jw_int(w, "index", pr->index);
+        jw_end(w);
+    }
+    jw_end(w);
+    if (!a->nmeasures) return;
+    jw_array(w, "measures");
+    for (int k = 0; k < a->nmeasures; k++) {
+        jw_object(w, NULL);
+        jw_string(w, "kind", measures[a->measures[k].kind]);
+        jw_string(w, "probe", a->probes[a->measures[k].probe].name);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void write_spectral(jw *w, const ir_analysis *a)
+{
+    jw_string(w, "window", ir_window_name(a->window));
+    if (a->fmax > 0) jw_number(w, "fmax_hz", a->fmax);
+    if (a->kind == IR_ANALYSIS_WATERFALL) {
+        jw_number(w, "segment_s", a->segment);
+        jw_number(w, "hop_s", a->hop);
+    }
+}
+
+static void write_time_settings(jw *w, const ir_analysis *a)
+{
+    int timed = a->kind == IR_ANALYSIS_TRANSIENT || a->kind == IR_ANALYSIS_WATERFALL;
+    jw_string(w, "method", ir_method_name(a->method));
+    if (timed) jw_number(w, "duration_s", a->duration);
+    if (a->step > 0) jw_number(w, "step_s", a->step);
+    if (a->method == IR_NEWMARK) {
+        jw_number(w, "beta", a->beta);
+        jw_number(w, "gamma", a->gamma);
+    }
+    if (a->method == IR_DP54) {
+        jw_number(w, "rtol", a->rtol);
+        jw_number(w, "atol_m", a->atol);
+    }
+    if (timed) {
+        jw_int(w, "every", a->every);
+    } else {
+        if (a->vary) {
+            jw_string(w, "vary", a->vary);
+            jw_number(w, "vary_from", a->vary_from);
+            jw_number(w, "vary_to", a->vary_to);
+            jw_number(w, "vary_step", a->vary_step);
+            jw_int(w, "points", a->vary_count);
+        }
+        jw_number(w, "settle_rev", a->settle_rev);
+        jw_number(w, "keep_rev", a->keep_rev);
+        if (a->steps_per_rev) jw_int(w, "steps_per_rev", a->steps_per_rev);
+    }
+    if (a->kind >= IR_ANALYSIS_SPECTRUM) write_spectral(w, a);
+}
+
+static void write_analyses(jw *w, const ir_model *m)
+{
+    jw_array(w, "analyses");
+    for (int i = 0; i < m->nanalyses; i++) {
+        const ir_analysis *a = &m->analyses[i];
+        jw_object(w, NULL);
+        jw_string(w, "kind", ir_analysis_name(a->kind));
+        jw_string(w, "reference", m->rotors[a->reference].name);
+        if (a->kind == IR_ANALYSIS_MODES) {
+            jw_number(w, "speed_rad_s", a->speed);
+        } else if (a->kind == IR_ANALYSIS_CAMPBELL || a->kind == IR_ANALYSIS_UNBALANCE) {
+            jw_number(w, "from_rad_s", a->speed_from);
+            jw_number(w, "to_rad_s", a->speed_to);
+            jw_number(w, "step_rad_s", a->speed_step);
+        }
+        if (a->kind <= IR_ANALYSIS_CAMPBELL) jw_int(w, "modes", a->nmodes);
+        if (a->kind == IR_ANALYSIS_TRANSIENT || a->kind >= IR_ANALYSIS_SWEEP)
+            write_time_settings(w, a);
+        if (a->kind >= IR_ANALYSIS_TRANSIENT) write_probes(w, m, a);
+        src(w, a->src);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+void ir_write_json(const ir_model *m, FILE *out)
+{
+    jw w;
+    jw_init(&w, out);
+    jw_object(&w, NULL);
+    jw_string(&w, "whirl_version", WHIRL_VERSION);
+    jw_string(&w, "source", m->source);
+    jw_string(&w, "model_hash", m->hash);
+    jw_string(&w, "dofs", ir_dofset_name(m->dofset));
+    jw_int(&w, "ndof", m->ndof);
+    jw_int(&w, "half_bandwidth", m->half_bandwidth);
+    jw_string(&w, "reference", m->nrotors ? m->rotors[m->reference].name : NULL);
+    write_rotors(&w, m);
+    write_nodes(&w, m);
+    write_elements(&w, m);
+    write_disks(&w, m);
+    write_bearings(&w, m);
+    write_loads(&w, m);
+    write_analyses(&w, m);
+    jw_end(&w);
+    jw_finish(&w);
+}
+
+void ir_hash_text(const char *text, size_t len, char out[17])
+{
+    uint64_t h = 1469598103934665603ULL;
+    for (size_t i = 0; i < len; i++) {
+        h ^= (unsigned char)text[i];
+        h *= 1099511628211ULL;
+    }
+    snprintf(out, 17, "%016llx", (unsigned long long)h);
+}
+
+int ir_fingerprint(const ir_model *m, char out[17])
+{
+    char *buf = NULL;
+    size_t n = 0;
+    FILE *f = open_memstream(&buf, &n);
+    if (!f) return -1;
+    ir_write_json(m, f);
+    if (fclose(f) != 0 || !buf) {
+        free(buf);
+        return -1;
+    }
+    ir_hash_text(buf, n, out);
+    free(buf);
+    return 0;
+}

@@ -1,0 +1,794 @@
+/*
+ * lw_analysis.c — analyses run from a script, with results as Lua values:
+ *
+ *   m:modes{speed=, modes=, reference=}               a list of modes (and
+ *                      rk4_step_s, the largest stable RK4 step; unstable)
+ *   m:campbell{from=, to=, step=, modes=, reference=}  a table; info.critical
+ *   m:transient{...}   the probes' time histories, in memory
+ *   m:spectrum{...}    spectrum.csv as a table; info.orbit, info.lines
+ *   m:waterfall{...}   tracks.csv as a table; info.spectra (waterfall.csv)
+ *   m:sweep{...}, m:bifurcation{...}
+ *                      sweep.csv as a table; info.poincare, info.summary
+ *   m:unbalance{...}   unbalance.csv as a table
+ *
+ * Without options, the model's own first analysis of that kind runs.  With
+ * options, an analysis block is written from them and compiled with the
+ * model, so it is checked exactly as a file is: keys are the block's fields
+ * (docs/language.md), numbers are SI (the field's unit is added: duration,
+ * step, sample, segment, hop in s, fmax in Hz, atol in m, settle and keep in
+ * revolutions), strings are written as in a .rotor file ("0.5 s"), lists
+ * give record and measure.  Sweeps take vary = PATH, from, to, by (numbers
+ * in the SI unit of what PATH names); unbalance takes from, to, by (rad/s).
+ * Analyses that write files (all but modes, campbell, transient) write the
+ * results folder `whirl run` would (results/<model>/<kind>), or out = DIR.
+ * Run options: out, threads, resume, quiet.
+ */
+#include "compiler/lua/lw.h"
+
+#include "runtime/assemble.h"
+#include "runtime/campbell.h"
+#include "runtime/io/outfile.h"
+#include "runtime/modal.h"
+#include "runtime/steady_spectrum.h"
+#include "compiler/session/sweep_text.h"
+#include "runtime/transient.h"
+#include "runtime/unbalance.h"
+#include "runtime/waterfall.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+/* --- C data freed by Lua's collector, so that errors cannot leak it --------- */
+
+typedef struct box {
+    void (*fin)(void *);
+    int live;
+    double payload[]; /* aligned storage */
+} box;
+
+static int box_gc(lua_State *L)
+{
+    box *b = luaL_checkudata(L, 1, "whirl.box");
+    if (b->live && b->fin) b->fin(b->payload);
+    b->live = 0;
+    return 0;
+}
+
+/* Zeroed storage of `size` bytes; fin(payload) runs when it is collected
+   (once set live).  The box stays on the stack. */
+static void *box_new(lua_State *L, size_t size, void (*fin)(void *))
+{
+    box *b = lua_newuserdatauv(L, sizeof *b + size, 0);
+    memset(b, 0, sizeof *b + size);
+    b->fin = fin;
+    if (luaL_newmetatable(L, "whirl.box")) {
+        lua_pushcfunction(L, box_gc);
+        lua_setfield(L, -2, "__gc");
+    }
+    lua_setmetatable(L, -2);
+    return b->payload;
+}
+
+static void box_live(void *payload)
+{
+    box *b = (box *)((char *)payload - offsetof(box, payload));
+    b->live = 1;
+}
+
+static void fin_ir(void *p)
+{
+    ir_free(*(ir_model **)p);
+}
+static void fin_asm(void *p)
+{
+    asm_free(p);
+}
+static void fin_modal(void *p)
+{
+    modal_free(p);
+}
+static void fin_cb(void *p)
+{
+    cb_free(p);
+}
+static void fin_ssp(void *p)
+{
+    ssp_result_free(p);
+}
+static void fin_wf(void *p)
+{
+    wf_result_free(p);
+}
+static void fin_mem(void *p)
+{
+    free(*(void **)p);
+}
+
+/* The model compiled with extra analysis text, owned by a box on the stack. */
+static ir_model *compile_boxed(lua_State *L, const lw_model *m, const char *extra)
+{
+    ir_model **slot = box_new(L, sizeof *slot, fin_ir);
+    *slot = lw_compile(L, m, extra);
+    box_live(slot);
+    return *slot;
+}
+
+/* --- options ------------------------------------------------------------------ */
+
+static const struct {
+    const char *key, *unit;
+} si_units[] = {{"duration", "s"}, {"step", "s"}, {"sample", "s"},   {"segment", "s"}, {"hop", "s"},
+                {"fmax", "Hz"},    {"atol", "m"}, {"settle", "rev"}, {"keep", "rev"}};
+
+static const char *const run_options[] = {"out", "threads", "resume", "quiet"};
+
+static const char *unit_of(const char *key)
+{
+    for (size_t i = 0; i < sizeof si_units / sizeof si_units[0]; i++)
+        if (!strcmp(si_units[i].key, key)) return si_units[i].unit;
+    return NULL;
+}
+
+static int is_run_option(const char *key)
+{
+    for (size_t i = 0; i < sizeof run_options / sizeof run_options[0]; i++)
+        if (!strcmp(run_options[i], key)) return 1;
+    return 0;
+}
+
+/* Push the text of the value at idx: a number (with unit), a string as
+   written, or a list joined by commas. */
+static void push_value_text(lua_State *L, int idx, const char *unit, const char *key)
+{
+    idx = lua_absindex(L, idx);
+    switch (lua_type(L, idx)) {
+    case LUA_TNUMBER: {
+        /* the shortest of %.15g, %.17g that reads back exactly */
+        char buf[96];
+        double v = lua_tonumber(L, idx);
+        snprintf(buf, sizeof buf, "%.15g", v);
+        if (strtod(buf, NULL) != v) snprintf(buf, sizeof buf, "%.17g", v);
+        lua_pushfstring(L, "%s%s%s", buf, unit ? " " : "", unit ? unit : "");
+        break;
+    }
+    case LUA_TSTRING: lua_pushvalue(L, idx); break;
+    case LUA_TBOOLEAN: lua_pushliteral(L, ""); break;
+    case LUA_TTABLE: {
+        int n = (int)luaL_len(L, idx), parts = 0;
+        for (int i = 1; i <= n; i++) {
+            luaL_checkstack(L, 4, "option list too long");
+            if (i > 1) lua_pushliteral(L, ", "), parts++;
+            lua_geti(L, idx, i);
+            push_value_text(L, -1, unit, key);
+            lua_remove(L, -2);
+            parts++;
+            if (parts > 32) lua_concat(L, parts), parts = 1;
+        }
+        lua_concat(L, parts);
+        break;
+    }
+    default: luaL_error(L, "option '%s': give a number, a string or a list", key);
+    }
+}
+
+/* The unit of what a path names now, as text ("" for a plain number). */
+static void path_unit(lua_State *L, const lw_model *m, const char *path, char *unit, size_t n)
+{
+    front_unit u;
+    ir_model *ir = front_compile(&u, m->path, m->text, m->len, m->sets, m->nsets);
+    ir_free(ir);
+    diag_ctx d;
+    diag_init(&d, m->path, m->text, m->len);
+    double v;
+    unit_dim dim = dim_none();
+    int rc = u.ast ? check_eval_path(u.ast, &d, m->sets, m->nsets, path, &v, &dim) : 1;
+    char msg[400];
+    snprintf(msg, sizeof msg, "%s", d.n > 0 ? d.entries[0].msg : "the model has errors");
+    diag_free(&d);
+    front_unit_free(&u);
+    if (rc) luaL_error(L, "vary %s: %s", path, msg);
+    if (dim_same(dim, dim_of("rad/s")))
+        snprintf(unit, n, "rad/s");
+    else if (dim_is_none(dim) && dim.rad == 0)
+        unit[0] = '\0';
+    else
+        dim_format(dim, unit, n);
+}
+
+static const char *opt_string(lua_State *L, int t, const char *key)
+{
+    lua_getfield(L, t, key);
+    const char *s = lua_isnil(L, -1) ? NULL : luaL_checkstring(L, -1);
+    lua_pop(L, 1); /* still referenced by the options table */
+    return s;
+}
+
+/* `KEY FROM .. TO step BY;` from the options from, to, by. */
+static int push_range(lua_State *L, int t, const char *key, const char *unit)
+{
+    const char *names[3] = {"from", "to", "by"};
+    lua_pushfstring(L, " %s ", key);
+    for (int i = 0; i < 3; i++) {
+        lua_getfield(L, t, names[i]);
+        if (lua_isnil(L, -1))
+            return luaL_error(L, "%s needs from, to and by (the range's step)", key);
+        push_value_text(L, -1, *unit ? unit : NULL, names[i]);
+        lua_remove(L, -2);
+        lua_pushstring(L, i == 0 ? " .. " : i == 1 ? " step " : ";");
+    }
+    lua_concat(L, 7);
+    return 1;
+}
+
+/* Whether an options table holds analysis fields (not only run options). */
+static int has_fields(lua_State *L, int t)
+{
+    int any = 0;
+    lua_pushnil(L);
+    while (lua_next(L, t)) {
+        lua_pop(L, 1);
+        if (lua_type(L, -1) != LUA_TSTRING || !is_run_option(lua_tostring(L, -1))) any = 1;
+    }
+    return any;
+}
+
+static int compare_keys(const void *a, const void *b)
+{
+    return strcmp(*(const char *const *)a, *(const char *const *)b);
+}
+
+/* Push `analysis KIND { ... }` written from the options table t. */
+static void push_block(lua_State *L, const lw_model *m, const char *kind, int t)
+{
+    int sweep = !strcmp(kind, "sweep") || !strcmp(kind, "bifurcation");
+    int unbalance = !strcmp(kind, "unbalance");
+    const char *keys[64];
+    int nk = 0;
+    lua_pushnil(L);
+    while (lua_next(L, t)) {
+        lua_pop(L, 1);
+        if (lua_type(L, -1) != LUA_TSTRING) luaL_error(L, "%s: option names are strings", kind);
+        const char *k = lua_tostring(L, -1);
+        int range = !strcmp(k, "from") || !strcmp(k, "to") || !strcmp(k, "by");
+        if (is_run_option(k) || ((sweep || unbalance) && range) || (sweep && !strcmp(k, "vary")))
+            continue;
+        lua_pushvalue(L, -1);
+        lua_gettable(L, t);
+        int off = lua_type(L, -1) == LUA_TBOOLEAN && !lua_toboolean(L, -1); /* false: left out */
+        lua_pop(L, 1);
+        if (off) continue;
+        if (nk == 64) luaL_error(L, "%s: too many options", kind);
+        keys[nk++] = k; /* referenced by the table */
+    }
+    qsort(keys, (size_t)nk, sizeof *keys, compare_keys);
+    luaL_checkstack(L, 3 * nk + 8, "too many options");
+    int parts = 0;
+    lua_pushfstring(L, "analysis %s {", kind), parts++;
+    if (sweep) {
+        const char *path = opt_string(L, t, "vary");
+        if (!path) luaL_error(L, "%s needs vary = PATH (a param or field)", kind);
+        char unit[64];
+        path_unit(L, m, path, unit, sizeof unit);
+        lua_pushfstring(L, " vary %s", path), parts++;
+        push_range(L, t, "over", unit), parts++;
+        /* " over A .. B step C;" reads as the vary statement's pairs */
+    } else if (unbalance) {
+        push_range(L, t, "speeds", "rad/s"), parts++;
+    }
+    for (int i = 0; i < nk; i++) {
+        lua_getfield(L, t, keys[i]);
+        lua_pushfstring(L, " %s ", keys[i]);
+        push_value_text(L, -2, unit_of(keys[i]), keys[i]);
+        lua_pushliteral(L, ";");
+        lua_concat(L, 3);
+        lua_remove(L, -2);
+        parts++;
+    }
+    lua_pushliteral(L, " }\n"), parts++;
+    lua_concat(L, parts);
+}
+
+/* Compile the model for an analysis of `kind`: with options (table at 2)
+   a block written from them (the last analysis; its text in *extra), else
+   (no options, or only run options) the model's first of that kind.  Leaves the text and the IR's
+   box on the stack; *index is the analysis. */
+static ir_model *compile_for(lua_State *L, const lw_model *m, const char *kind, ir_analysis_kind k,
+                             int *index, const char **extra)
+{
+    ir_model *ir;
+    if (extra) *extra = NULL;
+    if (lua_type(L, 2) == LUA_TTABLE && has_fields(L, 2)) {
+        push_block(L, m, kind, 2); /* stays on the stack below the box */
+        const char *text = lua_tostring(L, -1);
+        if (extra) *extra = text;
+        ir = compile_boxed(L, m, text);
+        *index = ir->nanalyses - 1;
+        return ir;
+    }
+    ir = compile_boxed(L, m, NULL);
+    for (int i = 0; i < ir->nanalyses; i++)
+        if (ir->analyses[i].kind == k) return *index = i, ir;
+    luaL_error(L, "the model declares no %s analysis: give its settings, m:%s{ ... }", kind, kind);
+    return NULL;
+}
+
+static an_context run_context(lua_State *L, const lw_model *m, const char *kind, char **dir)
+{
+    an_context cx;
+    memset(&cx, 0, sizeof cx);
+    const char *out = lua_type(L, 2) == LUA_TTABLE ? opt_string(L, 2, "out") : NULL;
+    char stem[256];
+    const char *base = strrchr(m->path, '/');
+    base = base ? base + 1 : m->path;
+    const char *dot = strrchr(base, '.');
+    size_t n = dot && dot != base ? (size_t)(dot - base) : strlen(base);
+    snprintf(stem, sizeof stem, "%.*s", (int)n, base);
+    char **slot = box_new(L, sizeof *slot, fin_mem);
+    size_t len = (out ? strlen(out) : strlen(stem) + strlen(kind) + 16) + 1;
+    if (!(*slot = malloc(len))) luaL_error(L, "out of memory");
+    box_live(slot);
+    if (out)
+        snprintf(*slot, len, "%s", out);
+    else
+        snprintf(*slot, len, "results/%s/%s", stem, kind);
+    *dir = *slot;
+    cx.dir = *slot;
+    cx.model_path = m->path;
+    int t = lua_type(L, 2) == LUA_TTABLE;
+    if (t) {
+        lua_getfield(L, 2, "threads");
+        cx.threads = (int)luaL_optinteger(L, -1, 0);
+        lua_getfield(L, 2, "resume");
+        cx.resume = lua_toboolean(L, -1);
+        lua_getfield(L, 2, "quiet");
+        cx.progress = !lua_toboolean(L, -1) && isatty(STDERR_FILENO);
+        lua_pop(L, 3);
+    } else {
+        cx.progress = isatty(STDERR_FILENO);
+    }
+    return cx;
+}
+
+/* Read dir/file as a table (pushed). */
+static void push_file_table(lua_State *L, const char *dir, const char *file)
+{
+    char *path = path_join(dir, file);
+    if (!path) luaL_error(L, "out of memory");
+    lua_pushstring(L, path);
+    free(path);
+    lw_table_read(L, lua_tostring(L, -1));
+    lua_remove(L, -2);
+}
+
+static void set_info_number(lua_State *L, int idx, const char *key, double v)
+{
+    idx = lua_absindex(L, idx);
+    lua_pushnumber(L, v);
+    lw_table_set_info(L, idx, key);
+}
+
+static void set_info_int(lua_State *L, int idx, const char *key, long v)
+{
+    idx = lua_absindex(L, idx);
+    lua_pushinteger(L, v);
+    lw_table_set_info(L, idx, key);
+}
+
+static void set_info_string(lua_State *L, int idx, const char *key, const char *v)
+{
+    idx = lua_absindex(L, idx);
+    lua_pushstring(L, v);
+    lw_table_set_info(L, idx, key);
+}
+
+/* --- modes and campbell ------------------------------------------------------ */
+
+/* A speed option: a number in rad/s or a string with a unit of speed. */
+static double opt_speed(lua_State *L, int t, const char *key, double dflt, int *given)
+{
+    if (given) *given = 0;
+    if (lua_type(L, t) != LUA_TTABLE) return dflt;
+    lua_getfield(L, t, key);
+    double v = dflt;
+    if (lua_type(L, -1) == LUA_TNUMBER) {
+        v = lua_tonumber(L, -1);
+        if (given) *given = 1;
+    } else if (lua_type(L, -1) == LUA_TSTRING) {
+        unit_dim d;
+        const char *q = lua_tostring(L, -1);
+        if (!units_quantity(q, &v, &d))
+            luaL_error(L, "%s: cannot read '%s' as a number and a unit", key, q);
+        if (!dim_same(d, dim_of("rad/s")) && !(dim_is_none(d) && d.rad == 0))
+            luaL_error(L, "%s: '%s' is not a speed (rpm, rad/s, Hz)", key, q);
+        if (given) *given = 1;
+    } else if (!lua_isnil(L, -1)) {
+        luaL_error(L, "%s: give a number (rad/s) or a string with a unit", key);
+    }
+    lua_pop(L, 1);
+    return v;
+}
+
+/* Refuse option names outside `known` (a NULL-terminated list). */
+static void check_option_names(lua_State *L, int t, const char *what, const char *const *known)
+{
+    if (lua_type(L, t) != LUA_TTABLE) return;
+    lua_pushnil(L);
+    while (lua_next(L, t)) {
+        lua_pop(L, 1);
+        const char *k = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "?";
+        int ok = 0;
+        for (int i = 0; known[i] && !ok; i++) ok = !strcmp(known[i], k);
+        if (!ok) {
+            const char *near = NULL;
+            int n = 0;
+            while (known[n]) n++;
+            near = suggest(k, known, n);
+            luaL_error(L, "%s: unknown option '%s'%s%s%s", what, k, near ? "; did you mean '" : "",
+                       near ? near : "", near ? "'?" : "");
+        }
+    }
+}
+
+static int opt_modes(lua_State *L, int t, int dflt)
+{
+    int n = dflt;
+    if (lua_type(L, t) == LUA_TTABLE) {
+        lua_getfield(L, t, "modes");
+        n = (int)luaL_optinteger(L, -1, dflt);
+        lua_pop(L, 1);
+    }
+    if (n < 1 || n > 200) luaL_error(L, "modes: between 1 and 200, not %d", n);
+    return n;
+}
+
+static const ir_analysis *declared(const ir_model *ir, ir_analysis_kind k)
+{
+    for (int i = 0; i < ir->nanalyses; i++)
+        if (ir->analyses[i].kind == k) return &ir->analyses[i];
+    return NULL;
+}
+
+static int opt_reference(lua_State *L, const ir_model *ir, int t, int dflt)
+{
+    const char *name = lua_type(L, t) == LUA_TTABLE ? opt_string(L, t, "reference") : NULL;
+    if (!name) return dflt;
+    for (int r = 0; r < ir->nrotors; r++)
+        if (!strcmp(ir->rotors[r].name, name)) {
+            if (ir->rotors[r].speed_of >= 0)
+                luaL_error(L, "reference: rotor '%s' follows '%s'; use that one", name,
+                           ir->rotors[ir->rotors[r].speed_of].name);
+            return r;
+        }
+    return luaL_error(L, "reference: the model has no rotor '%s'", name);
+}
+
+static asm_system *assemble_boxed(lua_State *L, const ir_model *ir)
+{
+    asm_system *sys = box_new(L, sizeof *sys, fin_asm);
+    if (asm_build(ir, sys)) luaL_error(L, "out of memory assembling %d DOFs", ir->ndof);
+    box_live(sys);
+    return sys;
+}
+
+static void push_mode(lua_State *L, const modal_mode *md, int i)
+{
+    lua_createtable(L, 0, 8);
+    lua_pushinteger(L, i + 1);
+    lua_setfield(L, -2, "index");
+    lua_pushnumber(L, md->freq / (2 * M_PI));
+    lua_setfield(L, -2, "freq_hz");
+    lua_pushnumber(L, md->freq);
+    lua_setfield(L, -2, "freq_rad_s");
+    lua_pushnumber(L, md->wn);
+    lua_setfield(L, -2, "wn_rad_s");
+    lua_pushnumber(L, md->zeta);
+    lua_setfield(L, -2, "zeta");
+    lua_pushnumber(L, md->logdec);
+    lua_setfield(L, -2, "logdec");
+    lua_pushstring(L, modal_whirl_name(md->whirl));
+    lua_setfield(L, -2, "whirl");
+    lua_pushnumber(L, md->forward_fraction);
+    lua_setfield(L, -2, "forward_fraction");
+}
+
+static int lw_modes(lua_State *L)
+{
+    static const char *const known[] = {"speed", "modes", "reference", NULL};
+    lw_model *m = lw_check_model(L, 1);
+    check_option_names(L, 2, "modes", known);
+    ir_model *ir = compile_boxed(L, m, NULL);
+    const ir_analysis *decl = declared(ir, IR_ANALYSIS_MODES);
+    int ref = opt_reference(L, ir, 2, decl ? decl->reference : ir->reference), given;
+    double w = opt_speed(L, 2, "speed", ir->rotors[ref].speed, &given);
+    if (!given && decl && ref == decl->reference) w = decl->speed;
+    int n = opt_modes(L, 2, decl ? decl->nmodes : 10);
+    asm_system *sys = assemble_boxed(L, ir);
+    double *speeds = lua_newuserdatauv(L, (size_t)ir->nrotors * sizeof *speeds, 0);
+    ir_rotor_speeds(ir, ref, w, speeds);
+    modal_result *mr = box_new(L, sizeof *mr, fin_modal);
+    char err[512];
+    if (modal_solve(ir, sys, speeds, w < 0 ? -1 : 1, n, mr, err, sizeof err))
+        return luaL_error(L, "modes: %s", err);
+    box_live(mr);
+    lua_createtable(L, mr->nmodes, 4);
+    for (int i = 0; i < mr->nmodes; i++) {
+        push_mode(L, &mr->modes[i], i);
+        lua_rawseti(L, -2, i + 1);
+    }
+    lua_pushnumber(L, mr->rk4_step);
+    lua_setfield(L, -2, "rk4_step_s"); /* the largest stable RK4 step, 0 if none */
+    lua_pushinteger(L, mr->nunstable);
+    lua_setfield(L, -2, "unstable");
+    return 1;
+}
+
+static void push_criticals(lua_State *L, const ir_model *ir, const cb_result *cb)
+{
+    lua_createtable(L, cb->ncrit, 0);
+    for (int i = 0; i < cb->ncrit; i++) {
+        const cb_critical *c = &cb->crit[i];
+        lua_createtable(L, 0, 6);
+        lua_pushstring(L, ir->rotors[c->rotor].name);
+        lua_setfield(L, -2, "rotor");
+        lua_pushinteger(L, c->curve + 1);
+        lua_setfield(L, -2, "mode");
+        lua_pushnumber(L, c->ref_speed * 30 / M_PI);
+        lua_setfield(L, -2, "speed_rpm");
+        lua_pushnumber(L, c->freq / (2 * M_PI));
+        lua_setfield(L, -2, "freq_hz");
+        lua_pushnumber(L, c->zeta);
+        lua_setfield(L, -2, "zeta");
+        lua_pushstring(L, modal_whirl_name(c->whirl));
+        lua_setfield(L, -2, "whirl");
+        lua_rawseti(L, -2, i + 1);
+    }
+}
+
+static int lw_campbell(lua_State *L)
+{
+    static const char *const known[] = {"from", "to", "step", "modes", "reference", NULL};
+    lw_model *m = lw_check_model(L, 1);
+    check_option_names(L, 2, "campbell", known);
+    ir_model *ir = compile_boxed(L, m, NULL);
+    const ir_analysis *decl = declared(ir, IR_ANALYSIS_CAMPBELL);
+    int ref = opt_reference(L, ir, 2, decl ? decl->reference : ir->reference), g1, g2, g3;
+    double from = opt_speed(L, 2, "from", decl ? decl->speed_from : 0, &g1);
+    double to = opt_speed(L, 2, "to", decl ? decl->speed_to : 0, &g2);
+    double step = opt_speed(L, 2, "step", decl ? decl->speed_step : 0, &g3);
+    if (!decl && !(g1 && g2 && g3))
+        return luaL_error(L, "campbell: give from, to and step (rad/s, or strings with units)");
+    int n = opt_modes(L, 2, decl ? decl->nmodes : 8);
+    if (!(step > 0) || !(to > from))
+        return luaL_error(L, "campbell: the speeds must increase by a positive step");
+    if (cb_speed_count(from, to, step) > 10001)
+        return luaL_error(L, "campbell: %d speeds; at most 10001", cb_speed_count(from, to, step));
+    asm_system *sys = assemble_boxed(L, ir);
+    cb_result *cb = box_new(L, sizeof *cb, fin_cb);
+    char err[512];
+    if (cb_run(ir, sys, ref, from, to, step, n, NULL, NULL, cb, err, sizeof err))
+        return luaL_error(L, "campbell: %s", err);
+    box_live(cb);
+    lw_table *t = lw_table_push(L, 2 + cb->ncurves, cb->nspeeds);
+    lw_table_name(t, 0, "speed_rpm");
+    lw_table_name(t, 1, "speed_rad_s");
+    for (int c = 0; c < cb->ncurves; c++) {
+        char name[32];
+        snprintf(name, sizeof name, "mode%d_hz", c + 1);
+        lw_table_name(t, 2 + c, name);
+    }
+    for (int k = 0; k < cb->nspeeds; k++) {
+        t->cols[0][k] = cb->speeds[k] * 30 / M_PI;
+        t->cols[1][k] = cb->speeds[k];
+        for (int c = 0; c < cb->ncurves; c++)
+            t->cols[2 + c][k] = cb->freq[c * cb->nspeeds + k] / (2 * M_PI);
+    }
+    push_criticals(L, ir, cb);
+    lw_table_set_info(L, -2, "critical");
+    return 1;
+}
+
+/* --- transient: the rows kept in memory ------------------------------------------ */
+
+static int keep_row(void *ctx, const double *row, int ncols)
+{
+    lw_table *t = ctx;
+    if (t->nrows >= t->cap) return 1;
+    for (int c = 0; c < ncols; c++) t->cols[c][t->nrows] = row[c];
+    t->nrows++;
+    return 0;
+}
+
+static void fin_names(void *p)
+{
+    struct {
+        char **v;
+        int n;
+    } *nm = p;
+    tr_columns_free(nm->v, nm->n);
+}
+
+static int lw_transient(lua_State *L)
+{
+    lw_model *m = lw_check_model(L, 1);
+    int k;
+    ir_model *ir = compile_for(L, m, "transient", IR_ANALYSIS_TRANSIENT, &k, NULL);
+    const ir_analysis *a = &ir->analyses[k];
+    struct {
+        char **v;
+        int n;
+    } *nm = box_new(L, sizeof *nm, fin_names);
+    if (tr_columns(ir, a, &nm->v, &nm->n)) return luaL_error(L, "out of memory");
+    box_live(nm);
+    lw_table *t = lw_table_push(L, nm->n, tr_output_rows(a) + 1);
+    for (int c = 0; c < nm->n; c++) lw_table_name(t, c, nm->v[c]);
+    t->nrows = 0;
+    int quiet = 0;
+    if (lua_type(L, 2) == LUA_TTABLE) {
+        lua_getfield(L, 2, "quiet");
+        quiet = lua_toboolean(L, -1);
+        lua_pop(L, 1);
+    }
+    tr_summary s;
+    char err[512];
+    if (tr_simulate(ir, a, !quiet && isatty(STDERR_FILENO), keep_row, t, &s, err, sizeof err))
+        return luaL_error(L, "transient: %s", err);
+    set_info_int(L, -1, "steps", s.steps);
+    set_info_int(L, -1, "rejected_steps", s.rejected);
+    set_info_int(L, -1, "newton_iterations", s.newton_iterations);
+    set_info_int(L, -1, "factorisations", s.factorisations);
+    set_info_number(L, -1, "steps_per_s", s.steps_per_s);
+    set_info_number(L, -1, "wall_s", s.wall_s);
+    set_info_number(L, -1, "t_end", s.t_end);
+    set_info_string(L, -1, "method", ir_method_name(a->method));
+    return 1;
+}
+
+/* --- analyses that write their folder -------------------------------------------------- */
+
+static int lw_spectrum(lua_State *L)
+{
+    lw_model *m = lw_check_model(L, 1);
+    int k;
+    ir_model *ir = compile_for(L, m, "spectrum", IR_ANALYSIS_SPECTRUM, &k, NULL);
+    char *dir;
+    an_context cx = run_context(L, m, "spectrum", &dir);
+    ssp_result *r = box_new(L, sizeof *r, fin_ssp);
+    box_live(r);
+    char err[512];
+    if (ssp_run(ir, &ir->analyses[k], &cx, r, err, sizeof err))
+        return luaL_error(L, "spectrum: %s", err);
+    push_file_table(L, dir, "spectrum.csv");
+    int res = lua_gettop(L);
+    push_file_table(L, dir, "orbit.csv");
+    lw_table_set_info(L, res, "orbit");
+    lua_createtable(L, 0, r->nsig);
+    for (int s = 0; s < r->nsig; s++) {
+        lua_createtable(L, r->npeaks[s], 0);
+        for (int i = 0; i < r->npeaks[s]; i++) {
+            lua_createtable(L, 0, 2);
+            lua_pushnumber(L, r->peaks[s][i].freq_hz);
+            lua_setfield(L, -2, "freq_hz");
+            lua_pushnumber(L, r->peaks[s][i].amplitude);
+            lua_setfield(L, -2, "amplitude");
+            lua_rawseti(L, -2, i + 1);
+        }
+        lua_pushfstring(L, "%s.%c", ir->analyses[k].probes[r->sig_probe[s]].name,
+                        s % 2 ? 'y' : 'x');
+        lua_insert(L, -2);
+        lua_settable(L, -3);
+    }
+    lw_table_set_info(L, res, "lines");
+    set_info_number(L, res, "resolution_hz", r->df);
+    set_info_string(L, res, "dir", dir);
+    lua_settop(L, res);
+    return 1;
+}
+
+static int lw_waterfall(lua_State *L)
+{
+    lw_model *m = lw_check_model(L, 1);
+    int k;
+    ir_model *ir = compile_for(L, m, "waterfall", IR_ANALYSIS_WATERFALL, &k, NULL);
+    char *dir;
+    an_context cx = run_context(L, m, "waterfall", &dir);
+    wf_result *r = box_new(L, sizeof *r, fin_wf);
+    box_live(r);
+    char err[512];
+    if (wf_run(ir, &ir->analyses[k], &cx, r, err, sizeof err))
+        return luaL_error(L, "waterfall: %s", err);
+    push_file_table(L, dir, "tracks.csv");
+    int res = lua_gettop(L);
+    push_file_table(L, dir, "waterfall.csv");
+    lw_table_set_info(L, res, "spectra");
+    set_info_number(L, res, "resolution_hz", r->df);
+    set_info_int(L, res, "segments", r->nseg);
+    set_info_string(L, res, "dir", dir);
+    return 1;
+}
+
+static int run_sweep(lua_State *L, const char *kind, ir_analysis_kind kk)
+{
+    lw_model *m = lw_check_model(L, 1);
+    int k;
+    const char *extra; /* compiled again for every point */
+    ir_model *ir = compile_for(L, m, kind, kk, &k, &extra);
+    char *dir;
+    an_context cx = run_context(L, m, kind, &dir);
+    size_t len = 0;
+    char **text = box_new(L, sizeof *text, fin_mem);
+    if (!(*text = lw_model_text(m, extra, &len))) return luaL_error(L, "out of memory");
+    box_live(text);
+    sw_summary s;
+    char err[512];
+    if (sw_run_text(m->path, *text, len, m->sets, m->nsets, ir, &ir->analyses[k], &cx, &s, err,
+                    sizeof err))
+        return luaL_error(L, "%s: %s", kind, err);
+    if (s.failed == s.points)
+        return luaL_error(L, "%s: every point failed; the first: %s", kind, s.first_error);
+    if (s.failed)
+        fprintf(stderr,
+                "whirl: %s: %d of %d points failed (NaN in the table); the first, point %d: %s\n",
+                kind, s.failed, s.points, s.first_failed, s.first_error);
+    push_file_table(L, dir, "sweep.csv");
+    int res = lua_gettop(L);
+    push_file_table(L, dir, kk == IR_ANALYSIS_BIFURCATION ? "bifurcation.csv" : "poincare.csv");
+    lw_table_set_info(L, res, "poincare");
+    const char *cls[4] = {"periodic", "quasi_periodic", "chaotic", "undetermined"};
+    lua_createtable(L, 0, 4);
+    for (int i = 0; i < 4; i++) {
+        lua_pushinteger(L, s.classes[i]);
+        lua_setfield(L, -2, cls[i]);
+    }
+    lw_table_set_info(L, res, "classes");
+    set_info_int(L, res, "points", s.points);
+    set_info_int(L, res, "failed", s.failed);
+    set_info_int(L, res, "threads", s.threads);
+    set_info_number(L, res, "wall_s", s.wall_s);
+    set_info_string(L, res, "dir", dir);
+    if (s.failed) set_info_string(L, res, "first_error", s.first_error);
+    lua_settop(L, res);
+    return 1;
+}
+
+static int lw_sweep(lua_State *L)
+{
+    return run_sweep(L, "sweep", IR_ANALYSIS_SWEEP);
+}
+static int lw_bifurcation(lua_State *L)
+{
+    return run_sweep(L, "bifurcation", IR_ANALYSIS_BIFURCATION);
+}
+
+static int lw_unbalance(lua_State *L)
+{
+    lw_model *m = lw_check_model(L, 1);
+    int k;
+    ir_model *ir = compile_for(L, m, "unbalance", IR_ANALYSIS_UNBALANCE, &k, NULL);
+    char *dir;
+    an_context cx = run_context(L, m, "unbalance", &dir);
+    char err[512];
+    if (ub_run(ir, &ir->analyses[k], &cx, err, sizeof err))
+        return luaL_error(L, "unbalance: %s", err);
+    push_file_table(L, dir, "unbalance.csv");
+    set_info_string(L, -1, "dir", dir);
+    return 1;
+}
+
+static const luaL_Reg analysis_methods[] = {{"modes", lw_modes},
+                                            {"campbell", lw_campbell},
+                                            {"transient", lw_transient},
+                                            {"spectrum", lw_spectrum},
+                                            {"waterfall", lw_waterfall},
+                                            {"sweep", lw_sweep},
+                                            {"bifurcation", lw_bifurcation},
+                                            {"unbalance", lw_unbalance},
+                                            {NULL, NULL}};
+
+void lw_analysis_register(lua_State *L)
+{
+    luaL_setfuncs(L, analysis_methods, 0);
+}

@@ -1,0 +1,346 @@
+/*
+ * lw_model.c — a model in a script (userdata whirl.model):
+ *
+ *   m:set(path, value)   a param or field, by path ("c0", "R1.clearance"):
+ *                        a number in SI units, or a string with its unit
+ *                        ("0.08 mm"); checked at once
+ *   m:get(path)          its value in SI units, and the unit
+ *   m:info()             DOFs, rotors and their speeds, declared analyses
+ *   m:copy()             an independent copy with the same values set
+ *   m:text()             the model's source
+ *   m:run([kind|n], {out=, threads=, resume=, quiet=})
+ *                        the declared analyses into results folders, as
+ *                        `whirl run` does; returns the folder
+ */
+#include "compiler/lua/lw.h"
+
+#include "compiler/cli/cli.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+lw_model *lw_check_model(lua_State *L, int idx)
+{
+    return luaL_checkudata(L, idx, LW_MODEL);
+}
+
+char *lw_model_text(const lw_model *m, const char *extra, size_t *len)
+{
+    size_t ne = extra ? strlen(extra) : 0;
+    char *t = malloc(m->len + ne + 2);
+    if (!t) return NULL;
+    memcpy(t, m->text, m->len);
+    *len = m->len;
+    if (extra) {
+        t[(*len)++] = '\n';
+        memcpy(t + *len, extra, ne);
+        *len += ne;
+    }
+    t[*len] = '\0';
+    return t;
+}
+
+/* The diagnostics as one string (pushed). */
+static void push_diagnostics(lua_State *L, const front_unit *u)
+{
+    char *buf = NULL;
+    size_t n = 0;
+    FILE *f = open_memstream(&buf, &n);
+    if (f) {
+        diag_print(&u->diag, f);
+        fprintf(f, "%d error%s in %s", u->diag.nerrors, u->diag.nerrors == 1 ? "" : "s",
+                u->path ? u->path : "the model");
+        fclose(f);
+    }
+    lua_pushstring(L, buf ? buf : "the model has errors");
+    free(buf);
+}
+
+ir_model *lw_compile(lua_State *L, const lw_model *m, const char *extra)
+{
+    size_t len = 0;
+    char *text = lw_model_text(m, extra, &len);
+    if (!text) luaL_error(L, "out of memory");
+    front_unit u;
+    ir_model *ir = front_compile(&u, m->path, text, len, m->sets, m->nsets);
+    if (!ir) push_diagnostics(L, &u);
+    front_unit_free(&u);
+    free(text);
+    if (!ir) lua_error(L);
+    return ir;
+}
+
+/* --- methods ---------------------------------------------------------------- */
+
+static int model_gc(lua_State *L)
+{
+    lw_model *m = lw_check_model(L, 1);
+    for (int i = 0; i < m->nsets; i++) free((char *)m->sets[i].name);
+    free(m->sets), free(m->text), free(m->path);
+    memset(m, 0, sizeof *m);
+    return 0;
+}
+
+static lw_model *push_model(lua_State *L)
+{
+    lw_model *m = lua_newuserdatauv(L, sizeof *m, 0);
+    memset(m, 0, sizeof *m);
+    luaL_setmetatable(L, LW_MODEL);
+    return m;
+}
+
+/* Put (or replace) a value set on the model; the name is copied. */
+static int put_set(lw_model *m, const char *name, param_override v)
+{
+    for (int i = 0; i < m->nsets; i++)
+        if (!strcmp(m->sets[i].name, name)) {
+            v.name = m->sets[i].name;
+            m->sets[i] = v;
+            return i;
+        }
+    if (m->nsets == CLI_MAX_SETS) return -1;
+    param_override *s = realloc(m->sets, (size_t)(m->nsets + 1) * sizeof *s);
+    if (!s) return -1;
+    m->sets = s;
+    if (!(v.name = strdup(name))) return -1;
+    m->sets[m->nsets] = v;
+    return m->nsets++;
+}
+
+static int model_set(lua_State *L)
+{
+    lw_model *m = lw_check_model(L, 1);
+    const char *path = luaL_checkstring(L, 2);
+    param_override v = {NULL, 0, dim_none(), 0};
+    if (lua_type(L, 3) == LUA_TNUMBER) {
+        v.value = lua_tonumber(L, 3);
+        v.si = 1;
+    } else {
+        const char *q = luaL_checkstring(L, 3);
+        if (!units_quantity(q, &v.value, &v.dim))
+            return luaL_error(L, "set %s: cannot read '%s' as a number and a unit", path, q);
+    }
+    /* keep the old value, to put back if the new one is refused */
+    param_override old = {NULL, 0, dim_none(), 0};
+    int had = -1;
+    for (int i = 0; i < m->nsets; i++)
+        if (!strcmp(m->sets[i].name, path)) had = i, old = m->sets[i];
+    int at = put_set(m, path, v);
+    if (at < 0)
+        return luaL_error(L, "set %s: too many values set (at most %d)", path, CLI_MAX_SETS);
+    size_t len = 0;
+    char *text = lw_model_text(m, NULL, &len);
+    if (!text) return luaL_error(L, "out of memory");
+    front_unit u;
+    ir_model *ir = front_compile(&u, m->path, text, len, m->sets, m->nsets);
+    free(text);
+    if (ir) {
+        ir_free(ir);
+        front_unit_free(&u);
+        lua_settop(L, 1);
+        return 1; /* the model, so calls chain */
+    }
+    push_diagnostics(L, &u);
+    front_unit_free(&u);
+    if (had >= 0) {
+        m->sets[at] = old;
+    } else {
+        free((char *)m->sets[at].name);
+        m->nsets--;
+    }
+    return lua_error(L);
+}
+
+static int model_get(lua_State *L)
+{
+    lw_model *m = lw_check_model(L, 1);
+    const char *path = luaL_checkstring(L, 2);
+    front_unit u;
+    ir_model *ir = front_compile(&u, m->path, m->text, m->len, m->sets, m->nsets);
+    ir_free(ir);
+    diag_ctx d;
+    diag_init(&d, m->path, m->text, m->len);
+    double v = 0;
+    unit_dim dim = dim_none();
+    int rc = u.ast ? check_eval_path(u.ast, &d, m->sets, m->nsets, path, &v, &dim) : 1;
+    char msg[512] = "";
+    if (rc)
+        snprintf(msg, sizeof msg, "get %s: %s", path,
+                 d.n > 0 ? d.entries[0].msg : "the model has errors");
+    diag_free(&d);
+    front_unit_free(&u);
+    if (rc) return luaL_error(L, "%s", msg);
+    char unit[48];
+    lua_pushnumber(L, v);
+    lua_pushstring(L, dim_is_none(dim) && dim.rad == 0 ? "" : dim_format(dim, unit, sizeof unit));
+    return 2;
+}
+
+static int model_info(lua_State *L)
+{
+    lw_model *m = lw_check_model(L, 1);
+    ir_model *ir = lw_compile(L, m, NULL);
+    lua_createtable(L, 0, 8);
+    lua_pushstring(L, m->path);
+    lua_setfield(L, -2, "path");
+    lua_pushinteger(L, ir->ndof);
+    lua_setfield(L, -2, "dofs");
+    lua_pushstring(L, ir_dofset_name(ir->dofset));
+    lua_setfield(L, -2, "dof_set");
+    lua_createtable(L, ir->nrotors, 0);
+    for (int r = 0; r < ir->nrotors; r++) {
+        lua_createtable(L, 0, 3);
+        lua_pushstring(L, ir->rotors[r].name);
+        lua_setfield(L, -2, "name");
+        lua_pushnumber(L, ir->rotors[r].speed);
+        lua_setfield(L, -2, "speed");
+        lua_pushnumber(L, ir->rotors[r].speed * 30 / 3.14159265358979323846);
+        lua_setfield(L, -2, "rpm");
+        lua_rawseti(L, -2, r + 1);
+    }
+    lua_setfield(L, -2, "rotors");
+    lua_createtable(L, ir->nanalyses, 0);
+    for (int a = 0; a < ir->nanalyses; a++) {
+        lua_pushstring(L, ir_analysis_name(ir->analyses[a].kind));
+        lua_rawseti(L, -2, a + 1);
+    }
+    lua_setfield(L, -2, "analyses");
+    const struct {
+        const char *key;
+        int n;
+    } counts[] = {{"disks", ir->ndisks},           {"bearings", ir->nbearings},
+                  {"nonlinear_elements", ir->nnl}, {"shaft_elements", ir->nelements},
+                  {"forces", ir->nforces},         {"nodes", ir->nnodes}};
+    for (size_t i = 0; i < sizeof counts / sizeof counts[0]; i++) {
+        lua_pushinteger(L, counts[i].n);
+        lua_setfield(L, -2, counts[i].key);
+    }
+    ir_free(ir);
+    return 1;
+}
+
+static int model_copy(lua_State *L)
+{
+    lw_model *m = lw_check_model(L, 1);
+    lw_model *c = push_model(L);
+    c->path = strdup(m->path);
+    c->text = malloc(m->len + 1);
+    if (!c->path || !c->text) return luaL_error(L, "out of memory");
+    memcpy(c->text, m->text, m->len + 1);
+    c->len = m->len;
+    for (int i = 0; i < m->nsets; i++)
+        if (put_set(c, m->sets[i].name, m->sets[i]) < 0) return luaL_error(L, "out of memory");
+    return 1;
+}
+
+static int model_text(lua_State *L)
+{
+    lw_model *m = lw_check_model(L, 1);
+    lua_pushlstring(L, m->text, m->len);
+    return 1;
+}
+
+static int opt_int(lua_State *L, int t, const char *key, int dflt)
+{
+    if (lua_type(L, t) != LUA_TTABLE) return dflt;
+    lua_getfield(L, t, key);
+    int v = lua_isnil(L, -1) ? dflt : (int)luaL_checkinteger(L, -1);
+    lua_pop(L, 1);
+    return v;
+}
+
+static int opt_bool(lua_State *L, int t, const char *key)
+{
+    if (lua_type(L, t) != LUA_TTABLE) return 0;
+    lua_getfield(L, t, key);
+    int v = lua_toboolean(L, -1);
+    lua_pop(L, 1);
+    return v;
+}
+
+static int model_run(lua_State *L)
+{
+    lw_model *m = lw_check_model(L, 1);
+    int t = lua_type(L, 2) == LUA_TTABLE ? 2 : 3;
+    cli_opts o;
+    memset(&o, 0, sizeof o);
+    o.command = "run";
+    o.file = m->path;
+    char which[32];
+    if (lua_type(L, 2) == LUA_TNUMBER) {
+        snprintf(which, sizeof which, "%d", (int)luaL_checkinteger(L, 2));
+        o.analysis = which;
+    } else if (lua_type(L, 2) == LUA_TSTRING) {
+        o.analysis = lua_tostring(L, 2);
+    }
+    if (lua_type(L, t) == LUA_TTABLE) {
+        lua_getfield(L, t, "out");
+        o.out = lua_isnil(L, -1) ? NULL : luaL_checkstring(L, -1);
+        lua_pop(L, 1); /* the string stays referenced by the options table */
+    }
+    o.threads = opt_int(L, t, "threads", 0);
+    o.resume = opt_bool(L, t, "resume");
+    o.quiet = opt_bool(L, t, "quiet");
+    for (int i = 0; i < m->nsets; i++) o.sets[i] = m->sets[i];
+    o.nsets = m->nsets;
+    char *argv[] = {"script", m->path, NULL};
+    o.argc = 2;
+    o.argv = argv;
+    int rc = cli_run_analyses(&o);
+    if (rc) return luaL_error(L, "run %s: failed (see the messages above)", m->path);
+    char *dir = o.out ? strdup(o.out) : cli_results_dir(&o);
+    lua_pushstring(L, dir ? dir : "");
+    free(dir);
+    return 1;
+}
+
+static int model_tostring(lua_State *L)
+{
+    lw_model *m = lw_check_model(L, 1);
+    lua_pushfstring(L, "whirl model %s (%d values set)", m->path, m->nsets);
+    return 1;
+}
+
+static const luaL_Reg model_methods[] = {
+    {"set", model_set},   {"get", model_get}, {"info", model_info}, {"copy", model_copy},
+    {"text", model_text}, {"run", model_run}, {NULL, NULL}};
+
+int lw_model_load(lua_State *L)
+{
+    const char *path = luaL_checkstring(L, 1);
+    lw_model *m = push_model(L);
+    if (!(m->path = strdup(path))) return luaL_error(L, "out of memory");
+    if (!(m->text = front_read_file(path, &m->len)))
+        return luaL_error(L, "cannot read the model %s", path);
+    /* check it now, and show its warnings once */
+    size_t len = 0;
+    char *text = lw_model_text(m, NULL, &len);
+    if (!text) return luaL_error(L, "out of memory");
+    front_unit u;
+    ir_model *ir = front_compile(&u, m->path, text, len, NULL, 0);
+    free(text);
+    if (!ir) {
+        push_diagnostics(L, &u);
+        front_unit_free(&u);
+        return lua_error(L);
+    }
+    diag_print(&u.diag, stderr);
+    ir_free(ir);
+    front_unit_free(&u);
+    return 1;
+}
+
+void lw_model_register(lua_State *L)
+{
+    luaL_newmetatable(L, LW_MODEL);
+    lua_newtable(L);
+    luaL_setfuncs(L, model_methods, 0);
+    lw_analysis_register(L);
+    lua_setfield(L, -2, "__index");
+    lua_pushcfunction(L, model_gc);
+    lua_setfield(L, -2, "__gc");
+    lua_pushcfunction(L, model_tostring);
+    lua_setfield(L, -2, "__tostring");
+    lua_pop(L, 1);
+}

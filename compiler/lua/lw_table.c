@@ -1,0 +1,413 @@
+/*
+ * lw_table.c — results as Lua values: a table of named columns of numbers
+ * (userdata whirl.table) and its columns (userdata whirl.array).
+ *
+ *   r.t, r["JR.C.x"]   a column, as an array
+ *   r:columns()        the column names, in order
+ *   r:rows()           the number of rows
+ *   r:row(i)           row i as a Lua table {name = value}
+ *   r.info             what the analysis reports besides the numbers
+ *   r:write(path)      CSV, or NumPy .npy when the name ends so (atomic; the
+ *                      folder is created if missing)
+ *   a[i], #a           values, 1-based
+ *   a:min() a:max() a:mean() a:rms() a:argmax() a:totable() a:write(path)
+ */
+#include "compiler/lua/lw.h"
+
+#include "runtime/io/npy.h"
+#include "runtime/io/outfile.h"
+#include "runtime/io/table.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct lw_array {
+    lw_table *t;
+    int col;
+} lw_array;
+
+static void table_free_parts(lw_table *t)
+{
+    for (int i = 0; t->names && i < t->ncols; i++) free(t->names[i]);
+    for (int i = 0; t->cols && i < t->ncols; i++) free(t->cols[i]);
+    free(t->names), free(t->cols);
+    t->names = NULL, t->cols = NULL;
+    t->ncols = 0;
+}
+
+lw_table *lw_table_push(lua_State *L, int ncols, long nrows)
+{
+    lw_table *t = lua_newuserdatauv(L, sizeof *t, 1);
+    memset(t, 0, sizeof *t);
+    luaL_setmetatable(L, LW_TABLE);
+    lua_newtable(L);
+    lua_setiuservalue(L, -2, 1);
+    t->names = calloc((size_t)ncols + 1, sizeof *t->names);
+    t->cols = calloc((size_t)ncols + 1, sizeof *t->cols);
+    if (!t->names || !t->cols) luaL_error(L, "out of memory");
+    t->ncols = ncols;
+    t->nrows = t->cap = nrows;
+    for (int i = 0; i < ncols; i++)
+        if (!(t->cols[i] = calloc((size_t)nrows + 1, sizeof **t->cols)))
+            luaL_error(L, "out of memory for a table of %ld rows", nrows);
+    return t;
+}
+
+void lw_table_name(lw_table *t, int col, const char *name)
+{
+    free(t->names[col]);
+    t->names[col] = strdup(name);
+}
+
+void lw_table_set_info(lua_State *L, int idx, const char *key)
+{
+    idx = lua_absindex(L, idx);
+    lua_getiuservalue(L, idx, 1);
+    lua_insert(L, -2);
+    lua_setfield(L, -2, key);
+    lua_pop(L, 1);
+}
+
+static lw_table *check_table(lua_State *L, int idx)
+{
+    return luaL_checkudata(L, idx, LW_TABLE);
+}
+
+static int find_column(const lw_table *t, const char *name)
+{
+    for (int i = 0; i < t->ncols; i++)
+        if (t->names[i] && !strcmp(t->names[i], name)) return i;
+    return -1;
+}
+
+static void push_array(lua_State *L, int table_idx, int col)
+{
+    table_idx = lua_absindex(L, table_idx);
+    lw_array *a = lua_newuserdatauv(L, sizeof *a, 1);
+    a->t = check_table(L, table_idx);
+    a->col = col;
+    luaL_setmetatable(L, LW_ARRAY);
+    lua_pushvalue(L, table_idx); /* the array keeps its table alive */
+    lua_setiuservalue(L, -2, 1);
+}
+
+/* --- writing ---------------------------------------------------------------- */
+
+static int ends_with(const char *s, const char *tail)
+{
+    size_t n = strlen(s), m = strlen(tail);
+    return n >= m && !strcmp(s + n - m, tail);
+}
+
+/* Columns [c0, c0 + nc) of t to path; 0, or −1 with a message. */
+static int write_columns(const lw_table *t, int c0, int nc, const char *path, char *err,
+                         size_t errsize)
+{
+    const char *slash = strrchr(path, '/');
+    if (slash && slash != path) { /* the folder is made if missing */
+        char dir[4096];
+        snprintf(dir, sizeof dir, "%.*s", (int)(slash - path), path);
+        if (make_dirs(dir) != 0)
+            return snprintf(err, errsize, "cannot create the folder of %s", path), -1;
+    }
+    double *row = malloc((size_t)nc * sizeof *row);
+    if (!row) return snprintf(err, errsize, "out of memory"), -1;
+    int rc = 0;
+    if (ends_with(path, ".npy")) {
+        double *all = malloc((size_t)(t->nrows ? t->nrows : 1) * (size_t)nc * sizeof *all);
+        if (!all) {
+            free(row);
+            return snprintf(err, errsize, "out of memory"), -1;
+        }
+        for (long i = 0; i < t->nrows; i++)
+            for (int c = 0; c < nc; c++) all[i * nc + c] = t->cols[c0 + c][i];
+        rc = npy_write_f64(path, all, t->nrows, nc == 1 ? 0 : nc, err, errsize);
+        free(all);
+    } else {
+        tab_writer *w = tab_open(path, nc, (const char *const *)t->names + c0, err, errsize);
+        int ok = w != NULL;
+        for (long i = 0; ok && i < t->nrows; i++) {
+            for (int c = 0; c < nc; c++) row[c] = t->cols[c0 + c][i];
+            ok = tab_row(w, row) == 0;
+        }
+        rc = w ? tab_close(w, ok, err, errsize) : -1;
+        if (w && !ok && rc == 0) rc = -1, snprintf(err, errsize, "cannot write %s", path);
+    }
+    free(row);
+    return rc;
+}
+
+/* --- whirl.table ------------------------------------------------------------- */
+
+static int table_columns(lua_State *L)
+{
+    lw_table *t = check_table(L, 1);
+    lua_createtable(L, t->ncols, 0);
+    for (int i = 0; i < t->ncols; i++) {
+        lua_pushstring(L, t->names[i] ? t->names[i] : "");
+        lua_rawseti(L, -2, i + 1);
+    }
+    return 1;
+}
+
+static int table_rows(lua_State *L)
+{
+    lua_pushinteger(L, check_table(L, 1)->nrows);
+    return 1;
+}
+
+static int table_row(lua_State *L)
+{
+    lw_table *t = check_table(L, 1);
+    lua_Integer i = luaL_checkinteger(L, 2);
+    luaL_argcheck(L, i >= 1 && i <= t->nrows, 2, "row out of range");
+    lua_createtable(L, 0, t->ncols);
+    for (int c = 0; c < t->ncols; c++) {
+        lua_pushnumber(L, t->cols[c][i - 1]);
+        lua_setfield(L, -2, t->names[c] ? t->names[c] : "");
+    }
+    return 1;
+}
+
+static int table_write(lua_State *L)
+{
+    lw_table *t = check_table(L, 1);
+    const char *path = luaL_checkstring(L, 2);
+    char err[512];
+    if (write_columns(t, 0, t->ncols, path, err, sizeof err)) return luaL_error(L, "%s", err);
+    lua_pushstring(L, path);
+    return 1;
+}
+
+static const luaL_Reg table_methods[] = {{"columns", table_columns},
+                                         {"rows", table_rows},
+                                         {"row", table_row},
+                                         {"write", table_write},
+                                         {NULL, NULL}};
+
+static int table_index(lua_State *L)
+{
+    lw_table *t = check_table(L, 1);
+    const char *key = luaL_checkstring(L, 2);
+    for (const luaL_Reg *m = table_methods; m->name; m++)
+        if (!strcmp(m->name, key)) {
+            lua_pushcfunction(L, m->func);
+            return 1;
+        }
+    if (!strcmp(key, "info")) {
+        lua_getiuservalue(L, 1, 1);
+        return 1;
+    }
+    int c = find_column(t, key);
+    if (c < 0) {
+        luaL_Buffer b;
+        luaL_buffinit(L, &b);
+        for (int i = 0; i < t->ncols && i < 12; i++) {
+            luaL_addstring(&b, i ? ", " : "");
+            luaL_addstring(&b, t->names[i] ? t->names[i] : "");
+        }
+        if (t->ncols > 12) luaL_addstring(&b, ", ...");
+        luaL_pushresult(&b);
+        return luaL_error(L, "the result has no column '%s' (columns: %s)", key,
+                          lua_tostring(L, -1));
+    }
+    push_array(L, 1, c);
+    return 1;
+}
+
+static int table_len(lua_State *L)
+{
+    lua_pushinteger(L, check_table(L, 1)->nrows);
+    return 1;
+}
+
+static int table_tostring(lua_State *L)
+{
+    lw_table *t = check_table(L, 1);
+    lua_pushfstring(L, "whirl result: %d columns, %d rows", t->ncols, (int)t->nrows);
+    return 1;
+}
+
+static int table_gc(lua_State *L)
+{
+    table_free_parts(check_table(L, 1));
+    return 0;
+}
+
+/* --- whirl.array ------------------------------------------------------------- */
+
+static lw_array *check_array(lua_State *L, int idx)
+{
+    return luaL_checkudata(L, idx, LW_ARRAY);
+}
+
+static const double *array_values(const lw_array *a, long *n)
+{
+    *n = a->t->nrows;
+    return a->t->cols[a->col];
+}
+
+static int array_stat(lua_State *L, int which)
+{
+    long n;
+    const double *x = array_values(check_array(L, 1), &n);
+    if (n == 0) return luaL_error(L, "the array is empty");
+    double lo = INFINITY, hi = -INFINITY, s = 0, s2 = 0;
+    long at = 0;
+    for (long i = 0; i < n; i++) {
+        if (x[i] > hi) hi = x[i], at = i;
+        lo = fmin(lo, x[i]);
+        s += x[i], s2 += x[i] * x[i];
+    }
+    double v = which == 0 ? lo : which == 1 ? hi : which == 2 ? s / n : sqrt(s2 / n);
+    if (which == 4)
+        lua_pushinteger(L, at + 1);
+    else
+        lua_pushnumber(L, v);
+    return 1;
+}
+
+static int array_min(lua_State *L)
+{
+    return array_stat(L, 0);
+}
+static int array_max(lua_State *L)
+{
+    return array_stat(L, 1);
+}
+static int array_mean(lua_State *L)
+{
+    return array_stat(L, 2);
+}
+static int array_rms(lua_State *L)
+{
+    return array_stat(L, 3);
+}
+static int array_argmax(lua_State *L)
+{
+    return array_stat(L, 4);
+}
+
+static int array_totable(lua_State *L)
+{
+    long n;
+    const double *x = array_values(check_array(L, 1), &n);
+    lua_createtable(L, (int)n, 0);
+    for (long i = 0; i < n; i++) {
+        lua_pushnumber(L, x[i]);
+        lua_rawseti(L, -2, i + 1);
+    }
+    return 1;
+}
+
+static int array_write(lua_State *L)
+{
+    lw_array *a = check_array(L, 1);
+    const char *path = luaL_checkstring(L, 2);
+    char err[512];
+    if (write_columns(a->t, a->col, 1, path, err, sizeof err)) return luaL_error(L, "%s", err);
+    lua_pushstring(L, path);
+    return 1;
+}
+
+static const luaL_Reg array_methods[] = {{"min", array_min},       {"max", array_max},
+                                         {"mean", array_mean},     {"rms", array_rms},
+                                         {"argmax", array_argmax}, {"totable", array_totable},
+                                         {"write", array_write},   {NULL, NULL}};
+
+static int array_index(lua_State *L)
+{
+    lw_array *a = check_array(L, 1);
+    if (lua_type(L, 2) == LUA_TSTRING) {
+        const char *key = lua_tostring(L, 2);
+        for (const luaL_Reg *m = array_methods; m->name; m++)
+            if (!strcmp(m->name, key)) {
+                lua_pushcfunction(L, m->func);
+                return 1;
+            }
+        if (!strcmp(key, "name")) {
+            lua_pushstring(L, a->t->names[a->col] ? a->t->names[a->col] : "");
+            return 1;
+        }
+        return luaL_error(L, "an array has no field '%s'", key);
+    }
+    lua_Integer i = luaL_checkinteger(L, 2);
+    long n;
+    const double *x = array_values(a, &n);
+    if (i < 1 || i > n)
+        return luaL_error(L, "index %d is outside the array (1 .. %d)", (int)i, (int)n);
+    lua_pushnumber(L, x[i - 1]);
+    return 1;
+}
+
+static int array_len(lua_State *L)
+{
+    lua_pushinteger(L, check_array(L, 1)->t->nrows);
+    return 1;
+}
+
+static int array_tostring(lua_State *L)
+{
+    lw_array *a = check_array(L, 1);
+    lua_pushfstring(L, "whirl array '%s' (%d values)",
+                    a->t->names[a->col] ? a->t->names[a->col] : "", (int)a->t->nrows);
+    return 1;
+}
+
+static int array_newindex(lua_State *L)
+{
+    return luaL_error(L, "results are read-only (copy with a:totable())");
+}
+
+/* --- reading and registering ---------------------------------------------------- */
+
+lw_table *lw_table_read(lua_State *L, const char *path)
+{
+    char err[512], **names;
+    int ncols;
+    if (tab_read_header(path, &names, &ncols, err, sizeof err)) luaL_error(L, "%s", err);
+    double **cols = calloc((size_t)ncols + 1, sizeof *cols);
+    long n = 0;
+    int rc = cols ? 0 : -1;
+    for (int c = 0; rc == 0 && c < ncols; c++)
+        rc = tab_read_column(path, names[c], &cols[c], &n, err, sizeof err);
+    lw_table *t = NULL;
+    if (rc == 0) {
+        t = lw_table_push(L, 0, 0); /* filled with what was read */
+        free(t->names), free(t->cols);
+        t->names = names, t->cols = cols, t->ncols = ncols;
+        t->nrows = t->cap = n;
+        return t;
+    }
+    for (int c = 0; c < ncols; c++) free(names[c]), free(cols ? cols[c] : NULL);
+    free(names), free(cols);
+    luaL_error(L, "%s", cols ? err : "out of memory");
+    return NULL;
+}
+
+void lw_table_register(lua_State *L)
+{
+    luaL_newmetatable(L, LW_TABLE);
+    lua_pushcfunction(L, table_index);
+    lua_setfield(L, -2, "__index");
+    lua_pushcfunction(L, table_len);
+    lua_setfield(L, -2, "__len");
+    lua_pushcfunction(L, table_tostring);
+    lua_setfield(L, -2, "__tostring");
+    lua_pushcfunction(L, table_gc);
+    lua_setfield(L, -2, "__gc");
+    lua_pushcfunction(L, array_newindex);
+    lua_setfield(L, -2, "__newindex");
+    lua_pop(L, 1);
+    luaL_newmetatable(L, LW_ARRAY);
+    lua_pushcfunction(L, array_index);
+    lua_setfield(L, -2, "__index");
+    lua_pushcfunction(L, array_len);
+    lua_setfield(L, -2, "__len");
+    lua_pushcfunction(L, array_tostring);
+    lua_setfield(L, -2, "__tostring");
+    lua_pushcfunction(L, array_newindex);
+    lua_setfield(L, -2, "__newindex");
+    lua_pop(L, 1);
+}

@@ -1,0 +1,287 @@
+/*
+ * modal_io.c — writing modal and Campbell results.
+ */
+#include "runtime/modal_io.h"
+
+#include "runtime/base/json.h"
+#include "runtime/io/outfile.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define RPM(w) ((w)*30.0 / M_PI)
+#define HZ(w)  ((w) / (2.0 * M_PI))
+
+typedef void (*writer_fn)(FILE *f, const void *ctx);
+
+/* Write one file of the results folder atomically. */
+static int write_file(const char *dir, const char *name, writer_fn fn, const void *ctx, char *err,
+                      size_t errsize)
+{
+    char *path = path_join(dir, name);
+    outfile o;
+    if (!path || outfile_open(&o, path) != 0) {
+        snprintf(err, errsize, "cannot write %s: %s", path ? path : name, strerror(errno));
+        free(path);
+        return -1;
+    }
+    fn(o.f, ctx);
+    if (outfile_close(&o, 1) != 0) {
+        snprintf(err, errsize, "cannot write %s: %s", path, strerror(errno));
+        free(path);
+        return -1;
+    }
+    free(path);
+    return 0;
+}
+
+static void meta(jw *w, const run_info *ri, const ir_model *ir)
+{
+    jw_string(w, "whirl_version", WHIRL_VERSION);
+    jw_string(w, "analysis", ri->command);
+    jw_string(w, "model", ri->model);
+    jw_string(w, "model_hash", ir->hash);
+    jw_string(w, "dofs", ir_dofset_name(ir->dofset));
+    jw_int(w, "ndof", ir->ndof);
+    jw_string(w, "reference_rotor", ir->rotors[ri->reference].name);
+    jw_string(w, "solver", "state-space eigenproblem, LAPACK dgeev (Cholesky-reduced) or dggev");
+}
+
+/* --- modes ----------------------------------------------------------------- */
+
+typedef struct modes_ctx {
+    const run_info *ri;
+    const ir_model *ir;
+    const double *speeds;
+    const modal_result *mr;
+} modes_ctx;
+
+static double node_z(const ir_model *ir, const ir_node *nd)
+{
+    return nd->z + (nd->rotor >= 0 ? ir->rotors[nd->rotor].origin : 0.0);
+}
+
+static void write_shape(jw *w, const ir_model *ir, const modal_mode *md)
+{
+    jw_array(w, "shape");
+    for (int k = 0; k < ir->nnodes; k++) {
+        const ir_node *nd = &ir->nodes[k];
+        double complex X, Y;
+        modal_point_xy(ir, md->phi, k, 0.0, &X, &Y);
+        double rf, rb;
+        modal_orbit(X, Y, &rf, &rb);
+        jw_object(w, NULL);
+        jw_int(w, "node", k);
+        jw_string(w, "rotor", nd->rotor >= 0 ? ir->rotors[nd->rotor].name : "pedestal");
+        jw_number(w, "z_m", node_z(ir, nd));
+        jw_number(w, "x_re", creal(X));
+        jw_number(w, "x_im", cimag(X));
+        jw_number(w, "y_re", creal(Y));
+        jw_number(w, "y_im", cimag(Y));
+        jw_number(w, "major", rf + rb);
+        jw_number(w, "minor", fabs(rf - rb));
+        jw_string(w, "whirl",
+                  rf + rb < 1e-12 ? "none"
+                  : rf > rb       ? "ccw"
+                  : rf < rb       ? "cw"
+                                  : "planar");
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void modes_json(FILE *f, const void *p)
+{
+    const modes_ctx *c = p;
+    jw w;
+    jw_init(&w, f);
+    jw_object(&w, NULL);
+    meta(&w, c->ri, c->ir);
+    jw_array(&w, "rotor_speeds");
+    for (int r = 0; r < c->ir->nrotors; r++) {
+        jw_object(&w, NULL);
+        jw_string(&w, "rotor", c->ir->rotors[r].name);
+        jw_number(&w, "rad_s", c->speeds[r]);
+        jw_number(&w, "rpm", RPM(c->speeds[r]));
+        jw_end(&w);
+    }
+    jw_end(&w);
+    jw_int(&w, "rigid_body_modes", c->mr->nrigid);
+    jw_int(&w, "overdamped_eigenvalues", c->mr->nreal);
+    jw_int(&w, "unstable_modes", c->mr->nunstable);
+    jw_number(&w, "rk4_max_step_s", c->mr->rk4_step > 0 ? c->mr->rk4_step : NAN);
+    jw_array(&w, "modes");
+    for (int k = 0; k < c->mr->nmodes; k++) {
+        const modal_mode *md = &c->mr->modes[k];
+        jw_object(&w, NULL);
+        jw_int(&w, "mode", k + 1);
+        jw_number(&w, "eigenvalue_re", creal(md->lambda));
+        jw_number(&w, "eigenvalue_im", cimag(md->lambda));
+        jw_number(&w, "frequency_hz", HZ(md->freq));
+        jw_number(&w, "frequency_rad_s", md->freq);
+        jw_number(&w, "undamped_rad_s", md->wn);
+        jw_number(&w, "damping_ratio", md->zeta);
+        jw_number(&w, "log_decrement", md->logdec);
+        jw_string(&w, "whirl", modal_whirl_name(md->whirl));
+        jw_number(&w, "forward_fraction", md->forward_fraction);
+        write_shape(&w, c->ir, md);
+        jw_end(&w);
+    }
+    jw_end(&w);
+    jw_end(&w);
+    jw_finish(&w);
+}
+
+static void modes_csv(FILE *f, const void *p)
+{
+    const modes_ctx *c = p;
+    fprintf(f, "mode,frequency_hz,frequency_rad_s,undamped_rad_s,damping_ratio,log_decrement,whirl,"
+               "forward_fraction\n");
+    for (int k = 0; k < c->mr->nmodes; k++) {
+        const modal_mode *md = &c->mr->modes[k];
+        fprintf(f, "%d,%.10g,%.10g,%.10g,%.6g,%.6g,%s,%.4f\n", k + 1, HZ(md->freq), md->freq,
+                md->wn, md->zeta, md->logdec, modal_whirl_name(md->whirl), md->forward_fraction);
+    }
+}
+
+static void shapes_csv(FILE *f, const void *p)
+{
+    const modes_ctx *c = p;
+    fprintf(f, "mode,node,rotor,z_m,x_re,x_im,y_re,y_im,major,minor\n");
+    for (int k = 0; k < c->mr->nmodes; k++)
+        for (int j = 0; j < c->ir->nnodes; j++) {
+            const ir_node *nd = &c->ir->nodes[j];
+            double complex X, Y;
+            modal_point_xy(c->ir, c->mr->modes[k].phi, j, 0.0, &X, &Y);
+            double rf, rb;
+            modal_orbit(X, Y, &rf, &rb);
+            fprintf(f, "%d,%d,%s,%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g\n", k + 1, j,
+                    nd->rotor >= 0 ? c->ir->rotors[nd->rotor].name : "pedestal", node_z(c->ir, nd),
+                    creal(X), cimag(X), creal(Y), cimag(Y), rf + rb, fabs(rf - rb));
+        }
+}
+
+int mio_write_modes(const char *dir, const run_info *ri, const ir_model *ir, const double *speeds,
+                    const modal_result *mr, char *err, size_t errsize)
+{
+    if (make_dirs(dir) != 0) {
+        snprintf(err, errsize, "cannot create the results folder %s: %s", dir, strerror(errno));
+        return -1;
+    }
+    modes_ctx c = {ri, ir, speeds, mr};
+    if (write_file(dir, "modes.json", modes_json, &c, err, errsize)) return -1;
+    if (write_file(dir, "modes.csv", modes_csv, &c, err, errsize)) return -1;
+    return write_file(dir, "mode_shapes.csv", shapes_csv, &c, err, errsize);
+}
+
+/* --- Campbell -------------------------------------------------------------- */
+
+typedef struct cb_ctx {
+    const run_info *ri;
+    const ir_model *ir;
+    const cb_result *cb;
+} cb_ctx;
+
+static void critical_json(jw *w, const ir_model *ir, const cb_result *cb)
+{
+    jw_array(w, "critical_speeds");
+    for (int i = 0; i < cb->ncrit; i++) {
+        const cb_critical *cr = &cb->crit[i];
+        jw_object(w, NULL);
+        jw_string(w, "excitation", ir->rotors[cr->rotor].name);
+        jw_string(w, "order", "1X");
+        jw_int(w, "mode", cr->curve + 1);
+        jw_string(w, "whirl", modal_whirl_name(cr->whirl));
+        jw_number(w, "rotor_speed_rpm", RPM(cr->rotor_speed));
+        jw_number(w, "rotor_speed_rad_s", cr->rotor_speed);
+        jw_number(w, "reference_speed_rpm", RPM(cr->ref_speed));
+        jw_number(w, "frequency_hz", HZ(cr->freq));
+        jw_number(w, "damping_ratio", cr->zeta);
+        jw_int(w, "refinement_solves", cr->iterations);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void campbell_json(FILE *f, const void *p)
+{
+    const cb_ctx *c = p;
+    const cb_result *cb = c->cb;
+    jw w;
+    jw_init(&w, f);
+    jw_object(&w, NULL);
+    meta(&w, c->ri, c->ir);
+    jw_string(&w, "tracking", "modal assurance criterion between neighbouring speeds");
+    jw_array_inline(&w, "speeds_rpm");
+    for (int k = 0; k < cb->nspeeds; k++) jw_number(&w, NULL, RPM(cb->speeds[k]));
+    jw_end(&w);
+    jw_array(&w, "curves");
+    for (int m = 0; m < cb->ncurves; m++) {
+        jw_object(&w, NULL);
+        jw_int(&w, "mode", m + 1);
+        jw_number(&w, "min_mac", cb->mac_min[m]);
+        jw_array_inline(&w, "frequency_hz");
+        for (int k = 0; k < cb->nspeeds; k++)
+            jw_number(&w, NULL, HZ(cb->freq[m * cb->nspeeds + k]));
+        jw_end(&w);
+        jw_array_inline(&w, "damping_ratio");
+        for (int k = 0; k < cb->nspeeds; k++) jw_number(&w, NULL, cb->zeta[m * cb->nspeeds + k]);
+        jw_end(&w);
+        jw_array_inline(&w, "whirl");
+        for (int k = 0; k < cb->nspeeds; k++)
+            jw_string(&w, NULL, modal_whirl_name((modal_whirl)cb->whirl[m * cb->nspeeds + k]));
+        jw_end(&w);
+        jw_end(&w);
+    }
+    jw_end(&w);
+    critical_json(&w, c->ir, cb);
+    jw_end(&w);
+    jw_finish(&w);
+}
+
+static void campbell_csv(FILE *f, const void *p)
+{
+    const cb_ctx *c = p;
+    const cb_result *cb = c->cb;
+    fprintf(f, "speed_rpm,speed_rad_s");
+    for (int m = 0; m < cb->ncurves; m++)
+        fprintf(f, ",mode%d_hz,mode%d_zeta,mode%d_whirl", m + 1, m + 1, m + 1);
+    fputc('\n', f);
+    for (int k = 0; k < cb->nspeeds; k++) {
+        fprintf(f, "%.10g,%.10g", RPM(cb->speeds[k]), cb->speeds[k]);
+        for (int m = 0; m < cb->ncurves; m++) {
+            size_t at = (size_t)m * cb->nspeeds + k;
+            fprintf(f, ",%.10g,%.6g,%s", HZ(cb->freq[at]), cb->zeta[at],
+                    modal_whirl_name((modal_whirl)cb->whirl[at]));
+        }
+        fputc('\n', f);
+    }
+}
+
+static void critical_csv(FILE *f, const void *p)
+{
+    const cb_ctx *c = p;
+    fprintf(f, "excitation,order,mode,whirl,rotor_speed_rpm,reference_speed_rpm,frequency_hz,"
+               "damping_ratio\n");
+    for (int i = 0; i < c->cb->ncrit; i++) {
+        const cb_critical *cr = &c->cb->crit[i];
+        fprintf(f, "%s,1X,%d,%s,%.10g,%.10g,%.10g,%.6g\n", c->ir->rotors[cr->rotor].name,
+                cr->curve + 1, modal_whirl_name(cr->whirl), RPM(cr->rotor_speed),
+                RPM(cr->ref_speed), HZ(cr->freq), cr->zeta);
+    }
+}
+
+int mio_write_campbell(const char *dir, const run_info *ri, const ir_model *ir, const cb_result *cb,
+                       char *err, size_t errsize)
+{
+    if (make_dirs(dir) != 0) {
+        snprintf(err, errsize, "cannot create the results folder %s: %s", dir, strerror(errno));
+        return -1;
+    }
+    cb_ctx c = {ri, ir, cb};
+    if (write_file(dir, "campbell.json", campbell_json, &c, err, errsize)) return -1;
+    if (write_file(dir, "campbell.csv", campbell_csv, &c, err, errsize)) return -1;
+    return write_file(dir, "critical_speeds.csv", critical_csv, &c, err, errsize);
+}

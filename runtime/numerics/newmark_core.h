@@ -1,0 +1,522 @@
+/*
+ * newmark_core.h — the arithmetic of the Newmark-β step with Newton on the
+ * nonlinear DOFs (runtime/newmark.h has the equations), written once for
+ * the interpreter (runtime/newmark.c) and for generated solvers.
+ *
+ * The system is seen through nmk_sys: sizes, band arrays (band_ops.h
+ * storage) and callbacks for the rotors' speeds, the external and the
+ * nonlinear forces and the band factorisation.  Every function takes the
+ * nmk_sys as its own argument: a generated solver passes a constant one,
+ * so the C compiler folds the sizes, unrolls the loops and calls its
+ * kernels directly — the same operations in the same order, hence the same
+ * numbers as the interpreter.  The time loop does not allocate.
+ */
+#ifndef WHIRL_KERNEL_NEWMARK_CORE_H
+#define WHIRL_KERNEL_NEWMARK_CORE_H
+
+#include "runtime/numerics/band_ops.h"
+#include "runtime/numerics/dense_lu.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct nmk_sys {
+    int n, k, ld, ns, nrot, nel, nout; /* nout: outputs per element (NL_MAX_OUT) */
+    const int *S;                      /* DOFs of the nonlinear elements, increasing */
+    int mass_singular;                 /* massless DOFs: start from zero acceleration */
+    void (*speeds)(void *ctx, double t, double *w, double *alpha, double *theta);
+    void (*external)(void *ctx, double t, const double *w, const double *alpha,
+                     const double *theta, double *f);
+    /* forces on S at time t (overwritten), Jacobians with respect to q, v
+       and a (ns × ns, column-major, if not NULL; Ja only when accel),
+       outputs; the number of elements in contact, or −1 (*bad) */
+    int (*nonlinear)(void *ctx, double t, const double *q, const double *v, const double *a,
+                     const double *w, const double *alpha, const double *theta, double *fS,
+                     double *Jq, double *Jv, double *Ja, double *out, int *bad);
+    int (*factor)(void *ctx, double *a, int *ipiv); /* band LU in place: 0, or a zero pivot */
+    const char *const *el_name;                    /* for messages */
+    const int *el_line;
+    int accel; /* an element's force depends on accelerations */
+    /* rotors whose spin is free (docs/physics.md §9h): the gyroscopic
+       matrices see Ω_r + Σ wgt·φ̇ over these (rotor, θz DOF, weight) */
+    int nspin;
+    const int *spin_rotor, *spin_dof;
+    const double *spin_wgt;
+    /* the DOFs that are twist angles, n flags (NULL: none): the tolerance
+       scales of Newton and of the drift iteration are lengths and leave
+       them out; each is judged against its own size */
+    const unsigned char *twist;
+} nmk_sys;
+
+/* The matrices of one integration and the callbacks' context: apart from
+   nmk_sys so that a generated solver's nmk_sys is one constant, while
+   every sweep point has its own values. */
+typedef struct nmk_mats {
+    const double *M, *C, *K; /* band arrays, ld × n */
+    const double *const *G;  /* per rotor, per rad/s */
+    void *ctx;
+} nmk_mats;
+
+typedef struct nm_opts {
+    double h, beta, gamma;
+    double tol_inc, tol_res; /* relative to the state plus a length scale */
+    int max_iter;
+} nm_opts;
+
+typedef struct nm_stats {
+    long steps, newton_iterations, factorisations;
+    int max_iterations;    /* most iterations in one step */
+    long contact_steps;    /* steps with an element in contact */
+    long drift_iterations; /* corrections for speeds that moved since the factorisation */
+} nm_stats;
+
+typedef struct nmk_state {
+    nmk_mats mat;
+    nm_opts o;
+    double t, t0;
+    double *q, *v, *a;
+    nm_stats stats;
+    /* workspace, allocated once */
+    double *A, *D; /* band arrays: the factorised Newmark matrix; C + Σ w_r G_r */
+    double *Mr, *Dr;  /* M and D as padded rows (band_ops.h), for the time loop */
+    double *xm, *xd;  /* the vectors M and D multiply, with k + W zeros of padding */
+    band_ops_split F; /* A's factors for the time loop's solves */
+    int *ipiv;
+    double *Z, *W, *b, *qt, *vt, *tmp, *fext, *p;
+    double *bf, *vk, *qk; /* speed-drift iterations */
+    double *fS, *Jq, *Jv, *J, *g, *dS, *qS;
+    int *piv_s;
+    double *w, *alpha, *theta, *wfact; /* rotor speeds now and at the factorisation */
+    double *wg;                        /* the speeds the gyroscopic matrices see */
+    double *an, *Ja;                   /* accelerations on S in Newton; their Jacobian */
+    double *out;                       /* element outputs of the last step */
+    int factored;
+    double length_scale;
+    nmk_sys view;    /* the interpreter's view of its system (runtime/newmark.c) */
+    const void *sys; /* the interpreter's ts_system */
+} nmk_state;
+
+/* Refactorise when the drift iteration would converge slower than this. */
+#define NMK_MAX_DRIFT 1e-4
+enum { NMK_DRIFT_ITERATIONS = 12 };
+
+static inline double *nmk_vec(size_t n)
+{
+    return calloc(n ? n : 1, sizeof(double));
+}
+
+static inline void nmk_free(nmk_state *s)
+{
+    double *bufs[] = {s->q,  s->v,  s->a,  s->b,  s->qt, s->vt, s->tmp,   s->fext, s->p,
+                      s->Z,  s->W,  s->Jq, s->Jv, s->J,  s->fS, s->g,     s->dS,   s->qS,
+                      s->w,  s->alpha, s->theta, s->wfact, s->out, s->bf, s->vk, s->qk, s->wg, s->an, s->Ja,
+                      s->A,  s->D, s->Mr, s->Dr, s->xm, s->xd, s->F.l, s->F.u, s->F.rd};
+    for (size_t i = 0; i < sizeof bufs / sizeof bufs[0]; i++) free(bufs[i]);
+    free(s->ipiv);
+    free(s->piv_s);
+    free(s->F.piv);
+    memset(s, 0, sizeof *s);
+}
+
+static inline int nmk_alloc(const nmk_sys *y, nmk_state *s)
+{
+    size_t n = (size_t)y->n, ns = (size_t)y->ns, nr = (size_t)y->nrot;
+    s->A = nmk_vec((size_t)y->ld * n);
+    s->D = nmk_vec((size_t)y->ld * n);
+    size_t W = (size_t)band_ops_width(y->k);
+    s->Mr = nmk_vec(W * n);
+    s->Dr = nmk_vec(W * n);
+    s->xm = nmk_vec(n + W + (size_t)y->k);
+    s->xd = nmk_vec(n + W + (size_t)y->k);
+    s->F.n = y->n, s->F.k = y->k;
+    s->F.l = nmk_vec((size_t)y->k * n);
+    s->F.u = nmk_vec((size_t)(2 * y->k + 1) * n);
+    s->F.rd = nmk_vec(n);
+    s->F.piv = malloc((n ? n : 1) * sizeof *s->F.piv);
+    s->ipiv = malloc((n ? n : 1) * sizeof *s->ipiv);
+    s->piv_s = malloc((ns ? ns : 1) * sizeof *s->piv_s);
+    double **v[] = {&s->q, &s->v, &s->a, &s->b, &s->qt, &s->vt, &s->tmp, &s->fext, &s->p,
+                    &s->bf, &s->vk, &s->qk, &s->an};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) *v[i] = nmk_vec(n);
+    s->Z = nmk_vec(n * ns);
+    double **w[] = {&s->W, &s->Jq, &s->Jv, &s->J, &s->Ja};
+    for (size_t i = 0; i < sizeof w / sizeof w[0]; i++) *w[i] = nmk_vec(ns * ns);
+    double **u[] = {&s->fS, &s->g, &s->dS, &s->qS};
+    for (size_t i = 0; i < sizeof u / sizeof u[0]; i++) *u[i] = nmk_vec(ns);
+    double **r[] = {&s->w, &s->alpha, &s->theta, &s->wfact, &s->wg};
+    for (size_t i = 0; i < sizeof r / sizeof r[0]; i++) *r[i] = nmk_vec(nr);
+    s->out = nmk_vec((size_t)y->nel * (size_t)y->nout);
+    int ok = s->A && s->D && s->Mr && s->Dr && s->xm && s->xd && s->F.l && s->F.u && s->F.rd &&
+             s->F.piv && s->ipiv && s->piv_s && s->Z && s->out;
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) ok = ok && *v[i];
+    for (size_t i = 0; i < 4; i++) ok = ok && *w[i] && *u[i] && *r[i];
+    ok = ok && s->Ja && s->wg;
+    return ok ? 0 : -1;
+}
+
+/* m = Σ c_i x_i over band arrays of len entries (terms with c_i = 0 skipped). */
+static inline void nmk_combine(size_t len, double *m, int count, const double *c,
+                               const double *const *x)
+{
+    memset(m, 0, len * sizeof *m);
+    for (int t = 0; t < count; t++) {
+        if (c[t] == 0.0) continue;
+        const double *src = x[t];
+        double ct = c[t];
+        for (size_t i = 0; i < len; i++) m[i] += ct * src[i];
+    }
+}
+
+/* D = C + Σ_r w_r G_r (the rotors that turn). */
+static inline void nmk_damping(const nmk_sys *y, const nmk_mats *x, const double *w, double *D)
+{
+    enum { MAXT = 65 };
+    double coef[MAXT];
+    const double *mats[MAXT];
+    int nt = 0;
+    coef[nt] = 1.0, mats[nt++] = x->C;
+    for (int r = 0; r < y->nrot && nt < MAXT; r++)
+        if (w[r] != 0.0) coef[nt] = w[r], mats[nt++] = x->G[r];
+    nmk_combine((size_t)y->ld * y->n, D, nt, coef, mats);
+}
+
+/* D at the speeds w; A = K + c1 D + c0 M, factorised; Z = A⁻¹ P_S, W = P_Sᵀ Z. */
+static inline int nmk_factorise(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
+{
+    double h = s->o.h, c0 = 1.0 / (s->o.beta * h * h), c1 = s->o.gamma / (s->o.beta * h);
+    nmk_damping(y, &s->mat, s->wg, s->D);
+    band_ops_rows(y->n, y->k, y->ld, s->D, s->Dr);
+    const double *mats[3] = {s->mat.K, s->D, s->mat.M};
+    const double coef[3] = {1.0, c1, c0};
+    nmk_combine((size_t)y->ld * y->n, s->A, 3, coef, mats);
+    int info = y->factor(s->mat.ctx, s->A, s->ipiv);
+    if (info != 0) {
+        snprintf(err, errsize,
+                 info < 0 ? "the Newmark matrix must be factorised at t = %g s (new settings) and "
+                            "this solver has no LAPACK: build it with whirl build, or cc "
+                            "-DWHIRL_LAPACK ... -llapack"
+                          : "the Newmark matrix is singular at t = %g s (DOF %d): a part of the "
+                            "model is free to move without stiffness or mass",
+                 s->t, info - 1);
+        return -1;
+    }
+    int n = y->n, ns = y->ns;
+    band_ops_split_lu(y->ld, s->A, s->ipiv, &s->F);
+    memset(s->Z, 0, (size_t)n * ns * sizeof *s->Z);
+    for (int j = 0; j < ns; j++) s->Z[(size_t)j * n + y->S[j]] = 1.0;
+    for (int j = 0; j < ns; j++)
+        band_ops_solve_split(&s->F, s->Z + (size_t)j * n);
+    for (int j = 0; j < ns; j++)
+        for (int i = 0; i < ns; i++) s->W[(size_t)j * ns + i] = s->Z[(size_t)j * n + y->S[i]];
+    memcpy(s->wfact, s->wg, (size_t)y->nrot * sizeof *s->wg);
+    s->factored = 1;
+    s->stats.factorisations++;
+    return 0;
+}
+
+/* The rotors' speeds at t from their laws, and the speeds the gyroscopic
+   matrices see: a free spin adds its rotor's mean twist rate, from the
+   last step's velocities (one step behind). */
+static inline void nmk_speeds(const nmk_sys *y, nmk_state *s, double t)
+{
+    y->speeds(s->mat.ctx, t, s->w, s->alpha, s->theta);
+    memcpy(s->wg, s->w, (size_t)y->nrot * sizeof *s->w);
+    for (int i = 0; i < y->nspin; i++) s->wg[y->spin_rotor[i]] += y->spin_wgt[i] * s->v[y->spin_dof[i]];
+}
+
+/* How far the speeds moved since the factorisation, as h·max|Ω − Ω_f|: the
+   contraction factor of the drift iteration (nmk_step) is about this. */
+static inline double nmk_speed_drift(const nmk_sys *y, const nmk_state *s)
+{
+    double d = 0;
+    for (int r = 0; r < y->nrot; r++) d = fmax(d, fabs(s->wg[r] - s->wfact[r]));
+    return d * s->o.h;
+}
+
+static inline void nmk_element_message(const nmk_sys *y, int e, char *buf, size_t size)
+{
+    snprintf(buf, size, "element '%s' (line %d)", y->el_name[e], y->el_line[e]);
+}
+
+/* Initial acceleration from M a = f − K q − D v (+ nonlinear forces). */
+static inline int nmk_initial_acceleration(const nmk_sys *y, nmk_state *s, char *err,
+                                           size_t errsize)
+{
+    int n = y->n, bad = -1;
+    y->external(s->mat.ctx, s->t, s->w, s->alpha, s->theta, s->fext);
+    nmk_damping(y, &s->mat, s->wg, s->D);
+    band_ops_matvec(n, y->k, y->ld, s->mat.K, 1.0, s->q, 0.0, s->p);
+    band_ops_matvec(n, y->k, y->ld, s->D, 1.0, s->v, 1.0, s->p);
+    memcpy(s->A, s->mat.M, (size_t)y->ld * n * sizeof *s->A);
+    int singular = y->mass_singular || y->factor(s->mat.ctx, s->A, s->ipiv) != 0;
+    /* forces that depend on accelerations: a few passes from a = 0 (their
+       inertia is far below the masses', so each pass gains many digits) */
+    int passes = y->accel && !singular ? 4 : 1;
+    memset(s->a, 0, (size_t)n * sizeof *s->a);
+    for (int pass = 0; pass < passes; pass++) {
+        if (y->nonlinear(s->mat.ctx, s->t, s->q, s->v, s->a, s->w, s->alpha, s->theta, s->fS,
+                         NULL, NULL, NULL, s->out, &bad) < 0) {
+            char what[160];
+            nmk_element_message(y, bad, what, sizeof what);
+            snprintf(err, errsize, "%s gives a force that is not finite at t = %g s", what, s->t);
+            return -1;
+        }
+        for (int i = 0; i < n; i++) s->a[i] = s->fext[i] - s->p[i];
+        for (int j = 0; j < y->ns; j++) s->a[y->S[j]] += s->fS[j];
+        if (singular) {
+            memset(s->a, 0, (size_t)n * sizeof *s->a);
+            return 0;
+        }
+        band_ops_solve(n, y->k, y->ld, s->A, s->ipiv, s->a);
+    }
+    return 0;
+}
+
+/* Start at t0 from q0, v0 (NULL: zero); L is the elements' length scale. */
+static inline int nmk_init(const nmk_sys *y, const nmk_mats *mat, nmk_state *s, const nm_opts *o,
+                           const double *q0, const double *v0, double t0, double L, char *err,
+                           size_t errsize)
+{
+    memset(s, 0, sizeof *s);
+    s->mat = *mat;
+    s->o = *o;
+    s->t = s->t0 = t0;
+    if (nmk_alloc(y, s)) {
+        nmk_free(s);
+        snprintf(err, errsize, "out of memory for the Newmark integrator");
+        return -1;
+    }
+    if (q0) memcpy(s->q, q0, (size_t)y->n * sizeof *s->q);
+    if (v0) memcpy(s->v, v0, (size_t)y->n * sizeof *s->v);
+    s->length_scale = L > 0 ? L : 1e-6;
+    band_ops_rows(y->n, y->k, y->ld, s->mat.M, s->Mr);
+    nmk_speeds(y, s, t0);
+    if (nmk_initial_acceleration(y, s, err, errsize)) {
+        nmk_free(s);
+        return -1;
+    }
+    return 0;
+}
+
+/* b = f_ext + c0 M q̃ + D (c1 q̃ − ṽ) (in s->b), D at the factorisation:
+   one pass over the rows of M and D side by side. */
+static inline void nmk_linear_predictor(const nmk_sys *y, nmk_state *s)
+{
+    int n = y->n, k = y->k, w = band_ops_width(k);
+    double h = s->o.h, be = s->o.beta, ga = s->o.gamma;
+    double c0 = 1.0 / (be * h * h), c1 = ga / (be * h);
+    double *restrict xm = s->xm + k, *restrict xd = s->xd + k;
+    for (int i = 0; i < n; i++) {
+        s->qt[i] = s->q[i] + h * s->v[i] + h * h * (0.5 - be) * s->a[i];
+        s->vt[i] = s->v[i] + (1.0 - ga) * h * s->a[i];
+        xm[i] = c0 * s->qt[i];
+        xd[i] = c1 * s->qt[i] - s->vt[i];
+    }
+    y->external(s->mat.ctx, s->t + h, s->w, s->alpha, s->theta, s->b);
+    for (int i = 0; i < n; i++)
+        s->b[i] += band_ops_dot2(w, s->Mr + (size_t)i * w, s->xm + i, s->Dr + (size_t)i * w,
+                                 s->xd + i);
+}
+
+static inline double nmk_inf_norm(const double *x, int n)
+{
+    double m = 0;
+    for (int i = 0; i < n; i++) m = fmax(m, fabs(x[i]));
+    return m;
+}
+
+/* Newton's scale: |q_S|∞ over the lengths (twist angles left out) + L. */
+static inline double nmk_newton_scale(const nmk_sys *y, const double *qS, double L)
+{
+    if (!y->twist) return nmk_inf_norm(qS, y->ns) + L;
+    double m = 0;
+    for (int i = 0; i < y->ns; i++)
+        if (!y->twist[y->S[i]]) m = fmax(m, fabs(qS[i]));
+    return m + L;
+}
+
+/* Is x (a residual or an increment on S) within tol: |x_i| ≤ tol·scale on
+   the lengths, ≤ tol·(scale + |q_i|) on twist angles? */
+static inline int nmk_newton_small(const nmk_sys *y, const double *x, const double *qS,
+                                   double tol, double scale)
+{
+    if (!y->twist) return nmk_inf_norm(x, y->ns) <= tol * scale;
+    for (int i = 0; i < y->ns; i++)
+        if (!(fabs(x[i]) <= tol * (scale + (y->twist[y->S[i]] ? fabs(qS[i]) : 0.0)))) return 0;
+    return 1;
+}
+
+/* Newton on q_S: g = q_S − y_S − W f_S(q_S, v_S).  q holds y with the S
+   entries being iterated, v the matching velocities on S. */
+static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
+{
+    int ns = y->ns, bad = -1, it;
+    const int *S = y->S;
+    double c1 = s->o.gamma / (s->o.beta * s->o.h), L = s->length_scale;
+    double c0 = 1.0 / (s->o.beta * s->o.h * s->o.h);
+    double *q = s->p, *v = s->tmp, *a = s->an; /* full-size scratch; the elements read only S */
+    for (int i = 0; i < ns; i++) { /* predictor: last step's forces */
+        double acc = s->b[S[i]];
+        for (int j = 0; j < ns; j++) acc += s->W[(size_t)j * ns + i] * s->fS[j];
+        s->qS[i] = acc;
+    }
+    for (it = 0; it <= s->o.max_iter; it++) {
+        for (int i = 0; i < ns; i++) {
+            int d = S[i];
+            q[d] = s->qS[i];
+            v[d] = s->vt[d] + c1 * (s->qS[i] - s->qt[d]);
+            if (y->accel) a[d] = c0 * (s->qS[i] - s->qt[d]);
+        }
+        int contacts = y->nonlinear(s->mat.ctx, s->t + s->o.h, q, v, a, s->w, s->alpha, s->theta,
+                                    s->fS, s->Jq, s->Jv, y->accel ? s->Ja : NULL, s->out, &bad);
+        if (contacts < 0) {
+            char what[160];
+            nmk_element_message(y, bad, what, sizeof what);
+            snprintf(err, errsize, "%s gives a force that is not finite at t = %.9g s", what,
+                     s->t + s->o.h);
+            return -1;
+        }
+        for (int i = 0; i < ns; i++) {
+            double acc = s->qS[i] - s->b[S[i]];
+            for (int j = 0; j < ns; j++) acc -= s->W[(size_t)j * ns + i] * s->fS[j];
+            s->g[i] = acc;
+        }
+        double scale = nmk_newton_scale(y, s->qS, L);
+        if (nmk_newton_small(y, s->g, s->qS, s->o.tol_res, scale) &&
+            ((it > 0 && nmk_newton_small(y, s->dS, s->qS, s->o.tol_inc, scale)) ||
+             (it == 0 && contacts == 0)))
+            break; /* a step without contact is linear: the predictor is the solution */
+        if (it == s->o.max_iter) break;
+        /* J = I − W (Jq + c1 Jv + c0 Ja), solve J δ = −g */
+        if (y->accel)
+            for (size_t i = 0; i < (size_t)ns * ns; i++) s->Jq[i] += c0 * s->Ja[i];
+        for (int j = 0; j < ns; j++)
+            for (int i = 0; i < ns; i++) {
+                double acc = i == j ? 1.0 : 0.0;
+                for (int k = 0; k < ns; k++)
+                    acc -= s->W[(size_t)k * ns + i] *
+                           (s->Jq[(size_t)j * ns + k] + c1 * s->Jv[(size_t)j * ns + k]);
+                s->J[(size_t)j * ns + i] = acc;
+            }
+        for (int i = 0; i < ns; i++) s->dS[i] = -s->g[i];
+        if (dense_lu_factor(ns, s->J, s->piv_s) != 0) break;
+        dense_lu_solve(ns, s->J, s->piv_s, s->dS);
+        for (int i = 0; i < ns; i++) s->qS[i] += s->dS[i];
+        s->stats.newton_iterations++;
+    }
+    if (it > s->stats.max_iterations) s->stats.max_iterations = it;
+    double scale = nmk_newton_scale(y, s->qS, L);
+    if (!nmk_newton_small(y, s->g, s->qS, s->o.tol_res, scale)) {
+        char what[160] = "the nonlinear elements";
+        if (y->nel == 1) nmk_element_message(y, 0, what, sizeof what);
+        snprintf(err, errsize,
+                 "Newton's method did not converge at t = %.9g s on %s (residual %.3g m after %d "
+                 "iterations): reduce the step (now %g s)",
+                 s->t + s->o.h, what, nmk_inf_norm(s->g, ns), it, s->o.h);
+        return -1;
+    }
+    return 0;
+}
+
+/* q_{n+1} (into s->b) from the right-hand side in s->b: y = A⁻¹ b, Newton
+   on S, q = y + Z f_S.  0 or −1. */
+static inline int nmk_solve_step(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
+{
+    int n = y->n, ns = y->ns;
+    band_ops_solve_split(&s->F, s->b);
+    if (ns == 0) return 0;
+    if (nmk_newton(y, s, err, errsize)) return -1;
+    for (int j = 0; j < ns; j++) {
+        double fj = s->fS[j];
+        if (fj == 0.0) continue;
+        const double *zj = s->Z + (size_t)j * n;
+        for (int i = 0; i < n; i++) s->b[i] += zj[i] * fj;
+    }
+    return 0;
+}
+
+/* The step when the speeds moved since A was factorised (newmark.c says
+   why this converges): A_f q = b_f − ΔD v, v = ṽ + c₁ (q − q̃), iterated on v.
+   0, −1 on failure, or 1 if it did not converge (the caller factorises). */
+static inline int nmk_drift_solve(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
+{
+    int n = y->n;
+    double h = s->o.h, c1 = s->o.gamma / (s->o.beta * h);
+    double c = 2 * nmk_speed_drift(y, s);
+    memcpy(s->bf, s->b, (size_t)n * sizeof *s->b);
+    for (int i = 0; i < n; i++) {
+        s->vk[i] = s->v[i] + h * s->a[i];
+        s->qk[i] = s->qt[i] + (s->vk[i] - s->vt[i]) / c1; /* the q the guess implies */
+    }
+    for (int it = 0; it < NMK_DRIFT_ITERATIONS; it++) {
+        memcpy(s->b, s->bf, (size_t)n * sizeof *s->b);
+        for (int r = 0; r < y->nrot; r++) {
+            double dw = s->wg[r] - s->wfact[r];
+            if (dw != 0.0) band_ops_matvec(n, y->k, y->ld, s->mat.G[r], -dw, s->vk, 1.0, s->b);
+        }
+        if (nmk_solve_step(y, s, err, errsize)) return -1;
+        /* within c |Δq_i| ≤ tol (scale + |q_i| on twist angles), scale over the lengths */
+        double dq = 0, scale = s->length_scale, twist = -INFINITY, tol = s->o.tol_inc;
+        for (int i = 0; i < n; i++) {
+            double d = fabs(s->b[i] - s->qk[i]);
+            if (y->twist && y->twist[i]) {
+                twist = fmax(twist, c * d - tol * fabs(s->b[i]));
+            } else {
+                dq = fmax(dq, d);
+                scale = fmax(scale, fabs(s->b[i]));
+            }
+            s->qk[i] = s->b[i];
+            s->vk[i] = s->vt[i] + c1 * (s->b[i] - s->qt[i]);
+        }
+        s->stats.drift_iterations++;
+        if (c * dq <= tol * scale && twist <= tol * scale) return 0;
+    }
+    return 1;
+}
+
+/* Advance one step.  0, or −1 with a message naming the time and element. */
+static inline int nmk_step(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
+{
+    int n = y->n, ns = y->ns;
+    double h = s->o.h, be = s->o.beta, ga = s->o.gamma, c0 = 1.0 / (be * h * h);
+    nmk_speeds(y, s, s->t + h);
+    if ((!s->factored || nmk_speed_drift(y, s) > NMK_MAX_DRIFT) &&
+        nmk_factorise(y, s, err, errsize))
+        return -1;
+    nmk_linear_predictor(y, s);
+    int rc = nmk_speed_drift(y, s) > 0 ? nmk_drift_solve(y, s, err, errsize)
+                                       : nmk_solve_step(y, s, err, errsize);
+    if (rc > 0) { /* the drift iteration stalled: factorise at these speeds */
+        if (nmk_factorise(y, s, err, errsize)) return -1;
+        nmk_linear_predictor(y, s);
+        rc = nmk_solve_step(y, s, err, errsize);
+    }
+    if (rc) return -1;
+    double sum = 0;
+    for (int i = 0; i < n; i++) {
+        double q1 = s->b[i], a1 = c0 * (q1 - s->qt[i]);
+        s->v[i] = s->vt[i] + ga * h * a1;
+        s->a[i] = a1;
+        s->q[i] = q1;
+        sum += q1;
+    }
+    s->stats.steps++;
+    s->t = s->t0 + s->stats.steps * h; /* no drift from summing h */
+    for (int j = 0; j < ns; j++)
+        if (s->fS[j] != 0.0) {
+            s->stats.contact_steps++;
+            break;
+        }
+    if (!isfinite(sum)) {
+        snprintf(err, errsize,
+                 "the solution is not finite at t = %.9g s: the model diverged (check supports "
+                 "and stiffnesses, or reduce the step, now %g s)",
+                 s->t, h);
+        return -1;
+    }
+    return 0;
+}
+
+#endif
