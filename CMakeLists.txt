@@ -112,17 +112,14 @@ target_link_libraries(whirl_runtime PUBLIC whirl_ir whirl_drive whirl_io whirl_n
   whirl_laws whirl_base ${LAPACKE_LIB} ${LAPACK_LIB} ${BLAS_LIB} ${FFTW3_LIB} m Threads::Threads)
 
 # --- session, the Lua module, the command line -----------------------------------
-add_library(whirl_session STATIC compiler/session/sweep_text.c)
+add_library(whirl_session STATIC compiler/session/session.c compiler/session/session_modal.c
+  compiler/session/session_sweep.c)
 target_link_libraries(whirl_session PUBLIC whirl_compiler whirl_runtime)
-
-add_library(whirl_cli STATIC compiler/cli/cli.c compiler/cli/cmd_check.c compiler/cli/cmd_modal.c
-  compiler/cli/cmd_run.c compiler/cli/cli_sweep.c)
-target_link_libraries(whirl_cli PUBLIC whirl_session)
 
 add_library(whirl_lua STATIC compiler/lua/lw_module.c compiler/lua/lw_model.c
   compiler/lua/lw_analysis.c compiler/lua/lw_table.c)
 target_include_directories(whirl_lua PUBLIC ${LUA_INCLUDE_DIR})
-target_link_libraries(whirl_lua PUBLIC whirl_cli ${LUA_LIB})
+target_link_libraries(whirl_lua PUBLIC whirl_session ${LUA_LIB})
 
 # --- code generation: the sources a generated solver is made of -------------------
 # Order matters: each text may use the ones before it (emit.c writes them so).
@@ -151,8 +148,9 @@ add_library(whirl_emit STATIC compiler/emit/emit.c compiler/emit/emit_model.c
   compiler/emit/emit_params.c ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c)
 target_link_libraries(whirl_emit PUBLIC whirl_compiler whirl_runtime)
 
-add_executable(whirl compiler/cli/main.c compiler/cli/cmd_script.c compiler/cli/cmd_emit.c)
-target_link_libraries(whirl PRIVATE whirl_lua whirl_emit whirl_cli)
+add_executable(whirl compiler/cli/main.c compiler/cli/cli.c compiler/cli/cmd_check.c
+  compiler/cli/cmd_modal.c compiler/cli/cmd_run.c compiler/cli/cmd_script.c compiler/cli/cmd_emit.c)
+target_link_libraries(whirl PRIVATE whirl_lua whirl_emit whirl_session)
 
 enable_testing()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)

@@ -167,27 +167,20 @@ void cli_opts_free(cli_opts *o)
     o->nsets = 0;
 }
 
-ir_model *cli_compile(const cli_opts *o, front_unit *unit)
+session cli_session(const cli_opts *o, char *who, size_t whosize)
 {
-    ir_model *ir = front_compile(unit, o->file, NULL, 0, o->sets, o->nsets);
-    diag_print(&unit->diag, stderr);
-    if (!ir && unit->diag.nerrors > 0)
-        fprintf(stderr, "%d error%s in %s\n", unit->diag.nerrors,
-                unit->diag.nerrors == 1 ? "" : "s", o->file);
-    fflush(stderr);
-    return ir;
-}
-
-char *cli_results_dir(const cli_opts *o)
-{
-    const char *base = strrchr(o->file, '/');
-    base = base ? base + 1 : o->file;
-    size_t n = strlen(base);
-    const char *dot = strrchr(base, '.');
-    if (dot && dot != base) n = (size_t)(dot - base);
-    char *dir = malloc(n + 16);
-    if (dir) snprintf(dir, n + 16, "results/%.*s", (int)n, base);
-    return dir;
+    snprintf(who, whosize, "whirl %s", o->command);
+    session s = {.who = who,
+                 .path = o->file,
+                 .sets = o->sets,
+                 .nsets = o->nsets,
+                 .out = o->out,
+                 .quiet = o->quiet,
+                 .threads = o->threads,
+                 .resume = o->resume,
+                 .argc = o->argc,
+                 .argv = o->argv};
+    return s;
 }
 
 int cli_reference(const cli_opts *o, const ir_model *ir, int fallback)

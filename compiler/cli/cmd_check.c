@@ -119,7 +119,9 @@ int cmd_check(int argc, char **argv)
     int rc = cli_parse(argc, argv, "pq", &o);
     if (rc) return rc;
     front_unit unit;
-    ir_model *ir = cli_compile(&o, &unit);
+    char who[64];
+    session ses = cli_session(&o, who, sizeof who);
+    ir_model *ir = session_compile(&ses, &unit);
     if (!ir) {
         front_unit_free(&unit);
         cli_opts_free(&o);
@@ -142,7 +144,9 @@ int cmd_ir(int argc, char **argv)
     int rc = cli_parse(argc, argv, "op", &o);
     if (rc) return rc;
     front_unit unit;
-    ir_model *ir = cli_compile(&o, &unit);
+    char who[64];
+    session ses = cli_session(&o, who, sizeof who);
+    ir_model *ir = session_compile(&ses, &unit);
     rc = ir ? 0 : EXIT_MODEL_ERROR;
     if (ir && o.out) {
         outfile f;

@@ -20,6 +20,8 @@
 #include <lauxlib.h>
 #include <lua.h>
 
+enum { LW_MAX_SETS = 64 }; /* values set on one model */
+
 #define LW_MODEL "whirl.model"
 #define LW_TABLE "whirl.table"
 #define LW_ARRAY "whirl.array"

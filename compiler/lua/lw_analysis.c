@@ -25,12 +25,13 @@
  */
 #include "compiler/lua/lw.h"
 
+#include "compiler/session/session.h"
+
 #include "runtime/assemble.h"
 #include "runtime/campbell.h"
 #include "runtime/io/outfile.h"
 #include "runtime/modal.h"
 #include "runtime/steady_spectrum.h"
-#include "compiler/session/sweep_text.h"
 #include "runtime/transient.h"
 #include "runtime/unbalance.h"
 #include "runtime/waterfall.h"
@@ -724,8 +725,9 @@ static int run_sweep(lua_State *L, const char *kind, ir_analysis_kind kk)
     box_live(text);
     sw_summary s;
     char err[512];
-    if (sw_run_text(m->path, *text, len, m->sets, m->nsets, ir, &ir->analyses[k], &cx, &s, err,
-                    sizeof err))
+    session ses = {.who = kind, .path = m->path, .text = *text, .len = len, .sets = m->sets,
+                   .nsets = m->nsets};
+    if (session_sweep(&ses, ir, &ir->analyses[k], &cx, &s, err, sizeof err))
         return luaL_error(L, "%s: %s", kind, err);
     if (s.failed == s.points)
         return luaL_error(L, "%s: every point failed; the first: %s", kind, s.first_error);

@@ -14,7 +14,7 @@
  */
 #include "compiler/lua/lw.h"
 
-#include "compiler/cli/cli.h"
+#include "compiler/session/session.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -99,7 +99,7 @@ static int put_set(lw_model *m, const char *name, param_override v)
             m->sets[i] = v;
             return i;
         }
-    if (m->nsets == CLI_MAX_SETS) return -1;
+    if (m->nsets == LW_MAX_SETS) return -1;
     param_override *s = realloc(m->sets, (size_t)(m->nsets + 1) * sizeof *s);
     if (!s) return -1;
     m->sets = s;
@@ -128,7 +128,7 @@ static int model_set(lua_State *L)
         if (!strcmp(m->sets[i].name, path)) had = i, old = m->sets[i];
     int at = put_set(m, path, v);
     if (at < 0)
-        return luaL_error(L, "set %s: too many values set (at most %d)", path, CLI_MAX_SETS);
+        return luaL_error(L, "set %s: too many values set (at most %d)", path, LW_MAX_SETS);
     size_t len = 0;
     char *text = lw_model_text(m, NULL, &len);
     if (!text) return luaL_error(L, "out of memory");
@@ -263,33 +263,27 @@ static int model_run(lua_State *L)
 {
     lw_model *m = lw_check_model(L, 1);
     int t = lua_type(L, 2) == LUA_TTABLE ? 2 : 3;
-    cli_opts o;
-    memset(&o, 0, sizeof o);
-    o.command = "run";
-    o.file = m->path;
     char which[32];
+    const char *sel = NULL;
     if (lua_type(L, 2) == LUA_TNUMBER) {
         snprintf(which, sizeof which, "%d", (int)luaL_checkinteger(L, 2));
-        o.analysis = which;
+        sel = which;
     } else if (lua_type(L, 2) == LUA_TSTRING) {
-        o.analysis = lua_tostring(L, 2);
+        sel = lua_tostring(L, 2);
     }
+    char *argv[] = {"script", m->path, NULL};
+    session s = {.who = "m:run", .path = m->path, .text = m->text, .len = m->len,
+                 .sets = m->sets, .nsets = m->nsets, .argc = 2, .argv = argv};
     if (lua_type(L, t) == LUA_TTABLE) {
         lua_getfield(L, t, "out");
-        o.out = lua_isnil(L, -1) ? NULL : luaL_checkstring(L, -1);
+        s.out = lua_isnil(L, -1) ? NULL : luaL_checkstring(L, -1);
         lua_pop(L, 1); /* the string stays referenced by the options table */
     }
-    o.threads = opt_int(L, t, "threads", 0);
-    o.resume = opt_bool(L, t, "resume");
-    o.quiet = opt_bool(L, t, "quiet");
-    for (int i = 0; i < m->nsets; i++) o.sets[i] = m->sets[i];
-    o.nsets = m->nsets;
-    char *argv[] = {"script", m->path, NULL};
-    o.argc = 2;
-    o.argv = argv;
-    int rc = cli_run_analyses(&o);
-    if (rc) return luaL_error(L, "run %s: failed (see the messages above)", m->path);
-    char *dir = o.out ? strdup(o.out) : cli_results_dir(&o);
+    s.threads = opt_int(L, t, "threads", 0);
+    s.resume = opt_bool(L, t, "resume");
+    s.quiet = opt_bool(L, t, "quiet");
+    if (session_run(&s, sel)) return luaL_error(L, "run %s: failed (see the messages above)", m->path);
+    char *dir = session_base(&s);
     lua_pushstring(L, dir ? dir : "");
     free(dir);
     return 1;

@@ -128,6 +128,22 @@ close(jmax or 0, x:max(), 1e-15, "transient.json max of JR.C.x")
 close(jmean or 0, x:mean(), 1e-9, "transient.json mean of JR.C.x")
 check(json:find('"name": "R1.fn",', 1, true), "transient.json lists the rub's columns")
 
+-- m:run runs the text whirl.load read, not the file as it is later: a copy
+-- of the model is loaded, then the copy is overwritten with garbage
+local src = assert(io.open(here .. "../../models/jeffcott_rub.rotor")):read("a")
+local copy_path = out .. "/copy.rotor"
+local cf = assert(io.open(copy_path, "w"))
+cf:write(src)
+cf:close()
+local cm = whirl.load(copy_path)
+cf = assert(io.open(copy_path, "w"))
+cf:write("this is not a model {")
+cf:close()
+ok, msg = pcall(cm.run, cm, "transient", {out = out .. "/run-copy", quiet = true})
+check(ok, "m:run uses the loaded text after the file changed: " .. tostring(msg))
+local copied = ok and whirl.read(out .. "/run-copy/transient/transient.csv")
+check(copied and #copied["JR.C.x"] == #x, "m:run of the loaded text gives the whole transient")
+
 -- modes without options use the declared analysis (speed, count)
 local td = whirl.load(here .. "../../models/two_disk.rotor")
 local tm = td:modes()

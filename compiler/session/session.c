@@ -1,0 +1,218 @@
+/*
+ * session.c — compiling a session's model and running the analyses it
+ * declares, each into its own results folder (session.h).
+ */
+#include "compiler/session/session.h"
+
+#include "runtime/campbell.h"
+#include "runtime/io/outfile.h"
+#include "runtime/io/runinfo.h"
+#include "runtime/steady_spectrum.h"
+#include "runtime/transient.h"
+#include "runtime/unbalance.h"
+#include "runtime/waterfall.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+ir_model *session_compile(const session *s, front_unit *unit)
+{
+    ir_model *ir = front_compile(unit, s->path, s->text, s->len, s->sets, s->nsets);
+    diag_print(&unit->diag, stderr);
+    if (!ir && unit->diag.nerrors > 0)
+        fprintf(stderr, "%d error%s in %s\n", unit->diag.nerrors,
+                unit->diag.nerrors == 1 ? "" : "s", s->path);
+    fflush(stderr);
+    return ir;
+}
+
+char *session_base(const session *s)
+{
+    if (s->out) return strdup(s->out);
+    char stem[256];
+    if (run_model_stem(s->path, stem, sizeof stem) != 0) snprintf(stem, sizeof stem, "model");
+    return path_join("results", stem);
+}
+
+/* The folder of the k-th analysis: its kind, numbered if the kind repeats. */
+static char *analysis_dir(const char *base, const ir_model *ir, int k)
+{
+    int same = 0, total = 0;
+    for (int i = 0; i < ir->nanalyses; i++)
+        if (ir->analyses[i].kind == ir->analyses[k].kind) {
+            total++;
+            if (i <= k) same++;
+        }
+    const char *kind = ir_analysis_name(ir->analyses[k].kind);
+    size_t n = strlen(base) + strlen(kind) + 16;
+    char *dir = malloc(n);
+    if (!dir) return NULL;
+    if (total > 1 && same > 1)
+        snprintf(dir, n, "%s/%s-%d", base, kind, same);
+    else
+        snprintf(dir, n, "%s/%s", base, kind);
+    return dir;
+}
+
+static int selected(const char *which, const ir_model *ir, int k)
+{
+    if (!which) return 1;
+    char *end;
+    long idx = strtol(which, &end, 10);
+    if (*end == '\0') return idx == k + 1;
+    return strcmp(which, ir_analysis_name(ir->analyses[k].kind)) == 0;
+}
+
+static int run_modal(const session *s, const ir_model *ir, const ir_analysis *a, const char *dir)
+{
+    asm_system sys;
+    if (asm_build(ir, &sys) != 0) {
+        fprintf(stderr, "%s: out of memory assembling %d DOFs\n", s->who, ir->ndof);
+        return EXIT_RUN_ERROR;
+    }
+    int rc = a->kind == IR_ANALYSIS_MODES
+                 ? session_modes(s, ir, &sys, a->reference, a->speed, a->nmodes, dir)
+                 : session_campbell(s, ir, &sys, a->reference, a->speed_from, a->speed_to,
+                                    a->speed_step, a->nmodes, dir);
+    asm_free(&sys);
+    return rc;
+}
+
+static void print_transient(const char *dir, const tr_summary *s)
+{
+    printf("transient: %ld steps in %.3g s (%.0f steps/s), t = %.6g s", s->steps, s->wall_s,
+           s->steps_per_s, s->t_end);
+    if (s->newton_iterations) printf(", %ld Newton iterations", s->newton_iterations);
+    printf("\nresults: %s/transient.csv, transient.npy, transient.json\n", dir);
+}
+
+static void print_sweep(const ir_analysis *a, const sw_summary *s, const char *dir)
+{
+    printf("%s of %s: %d points (%d computed, %d resumed) on %d thread%s in %.3g s\n",
+           ir_analysis_name(a->kind), a->vary, s->points, s->computed, s->resumed, s->threads,
+           s->threads == 1 ? "" : "s", s->wall_s);
+    if (s->classes[0] + s->classes[1] + s->classes[2] + s->classes[3] > 0)
+        printf("  motion: %d periodic, %d quasi-periodic, %d chaotic, %d undetermined\n",
+               s->classes[0], s->classes[1], s->classes[2], s->classes[3]);
+    if (s->failed)
+        printf("  %d point%s failed; the first (point %d): %s\n", s->failed,
+               s->failed == 1 ? "" : "s", s->first_failed, s->first_error);
+    printf("results: %s/sweep.csv, %s, sweep.json\n", dir,
+           a->kind == IR_ANALYSIS_BIFURCATION ? "bifurcation.csv" : "poincare.csv");
+}
+
+static void print_spectrum(const char *dir, const ir_model *ir, const ir_analysis *a,
+                           const ssp_result *r)
+{
+    printf("spectrum: %d revolutions of %s, %d samples, resolution %.4g Hz, in %.3g s\n",
+           r->rec.n / r->rec.per_rev, ir->rotors[a->rev_rotor].name, r->rec.n, r->df, r->wall_s);
+    for (int s = 0; s < r->nsig; s += 2) {
+        int p = r->sig_probe[s];
+        double rms, pp;
+        st_rms_pp(r->rec.x[p], r->rec.y[p], r->rec.n, &rms, &pp);
+        printf("  %-20s rms %.4g um", a->probes[p].name, rms * 1e6);
+        if (r->npeaks[s] > 0)
+            printf(", strongest x line %.4g um at %.5g Hz", r->peaks[s][0].amplitude * 1e6,
+                   r->peaks[s][0].freq_hz);
+        printf("\n");
+    }
+    printf("results: %s/spectrum.csv, orbit.csv, spectrum.json\n", dir);
+}
+
+static void print_waterfall(const char *dir, const wf_result *r)
+{
+    printf("waterfall: %d segments of %d samples (%.4g Hz resolution, up to %.5g Hz), "
+           "%ld steps in %.3g s\n",
+           r->nseg, r->seglen, r->df, (r->nbins - 1) * r->df, r->sim.steps, r->sim.wall_s);
+    printf("results: %s/waterfall.csv, waterfall.npy, tracks.csv, waterfall.json\n", dir);
+}
+
+static int run_one(const session *s, const ir_model *ir, int k, const char *dir)
+{
+    const ir_analysis *a = &ir->analyses[k];
+    an_context cx = {.dir = dir,
+                     .model_path = s->path,
+                     .argc = s->argc,
+                     .argv = s->argv,
+                     .progress = !s->quiet && isatty(STDERR_FILENO),
+                     .threads = s->threads,
+                     .resume = s->resume};
+    const char *kind = ir_analysis_name(a->kind);
+    char err[1024];
+    int rc = 0;
+    switch (a->kind) {
+    case IR_ANALYSIS_MODES:
+    case IR_ANALYSIS_CAMPBELL: return run_modal(s, ir, a, dir);
+    case IR_ANALYSIS_TRANSIENT: {
+        tr_summary sum;
+        rc = tr_run(ir, a, &cx, &sum, err, sizeof err);
+        if (!rc && !s->quiet) print_transient(dir, &sum);
+        break;
+    }
+    case IR_ANALYSIS_UNBALANCE:
+        rc = ub_run(ir, a, &cx, err, sizeof err);
+        if (!rc && !s->quiet) printf("unbalance response: %s/unbalance.csv, unbalance.json\n", dir);
+        break;
+    case IR_ANALYSIS_SWEEP:
+    case IR_ANALYSIS_BIFURCATION: {
+        sw_summary sum;
+        rc = session_sweep(s, ir, a, &cx, &sum, err, sizeof err);
+        if (!rc && !s->quiet) print_sweep(a, &sum, dir);
+        break;
+    }
+    case IR_ANALYSIS_SPECTRUM: {
+        ssp_result r;
+        rc = ssp_run(ir, a, &cx, &r, err, sizeof err);
+        if (!rc && !s->quiet) print_spectrum(dir, ir, a, &r);
+        ssp_result_free(&r);
+        break;
+    }
+    case IR_ANALYSIS_WATERFALL: {
+        wf_result r;
+        rc = wf_run(ir, a, &cx, &r, err, sizeof err);
+        if (!rc && !s->quiet) print_waterfall(dir, &r);
+        wf_result_free(&r);
+        break;
+    }
+    }
+    if (rc) fprintf(stderr, "%s: %s: %s\n", s->who, kind, err);
+    return rc ? EXIT_RUN_ERROR : 0;
+}
+
+int session_run(const session *s, const char *which)
+{
+    front_unit unit;
+    ir_model *ir = session_compile(s, &unit);
+    if (!ir) {
+        front_unit_free(&unit);
+        return EXIT_MODEL_ERROR;
+    }
+    /* sweep points compile the text this run compiled (read once) */
+    session run = *s;
+    run.text = unit.ast->text, run.len = unit.ast->len;
+    char *base = session_base(s);
+    int ran = 0, rc = 0;
+    for (int k = 0; k < ir->nanalyses && rc == 0; k++) {
+        if (!selected(which, ir, k)) continue;
+        char *dir = base ? analysis_dir(base, ir, k) : NULL;
+        rc = dir ? run_one(&run, ir, k, dir) : EXIT_RUN_ERROR;
+        free(dir);
+        ran++;
+    }
+    if (ran == 0 && rc == 0) {
+        if (which)
+            fprintf(stderr, "%s: the model has no analysis '%s'\n", s->who, which);
+        else
+            fprintf(stderr,
+                    "%s: the model declares no analysis (add 'analysis transient { ... }' or "
+                    "another)\n",
+                    s->who);
+        rc = EXIT_USAGE;
+    }
+    free(base);
+    ir_free(ir);
+    front_unit_free(&unit);
+    return rc;
+}

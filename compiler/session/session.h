@@ -1,0 +1,66 @@
+/*
+ * session.h — a model run as its user asked: compile its text, run the
+ * analyses it declares, each into its results folder, and say what was
+ * done.  The whirl command (`whirl run`, `whirl modes`, `whirl campbell`)
+ * and the Lua module (m:run) run models through it, so both give the same
+ * folders, files, messages and exit codes.
+ *
+ *   session.c         compiling, choosing analyses, running them
+ *   session_modal.c   the modal analyses' tables and files
+ *   session_sweep.c   sweeps whose points compile the text again
+ */
+#ifndef WHIRL_SESSION_H
+#define WHIRL_SESSION_H
+
+#include "compiler/front.h"
+#include "runtime/analysis.h"
+#include "runtime/assemble.h"
+#include "runtime/sweep.h"
+
+#include <stddef.h>
+
+/* Exit codes of the whirl command. */
+enum { EXIT_MODEL_ERROR = 1, EXIT_USAGE = 2, EXIT_RUN_ERROR = 3 };
+
+typedef struct session {
+    const char *who;  /* what messages start with: "whirl run", "m:run" */
+    const char *path; /* the model file as given (messages, metadata, results folder) */
+    const char *text; /* its text; NULL: read path */
+    size_t len;
+    const param_override *sets; /* values set from outside (--set, m:set) */
+    int nsets;
+    const char *out; /* the results base (--out); NULL: results/<model stem> */
+    int quiet;       /* print nothing but errors */
+    int threads;     /* sweeps: worker threads (0: all cores) */
+    int resume;      /* sweeps: continue an interrupted run */
+    int argc;        /* the command line, for the results' metadata */
+    char *const *argv;
+} session;
+
+/* Compile the model: its text, or the file.  Diagnostics (warnings too)
+   go to stderr; NULL if it has errors.  Free unit and IR. */
+ir_model *session_compile(const session *s, front_unit *unit);
+
+/* The results base of the session: --out, or results/<model stem>
+   (malloc'ed, NULL when out of memory). */
+char *session_base(const session *s);
+
+/* Run the declared analyses that `which` selects — a kind ("sweep"), a
+   1-based position ("2"), or NULL for all — in file order, each into its
+   folder under the base.  Returns an exit code. */
+int session_run(const session *s, const char *which);
+
+/* The modal analyses at the given settings into dir: print the table
+   (unless quiet), write the files.  An exit code. */
+int session_modes(const session *s, const ir_model *ir, const asm_system *sys, int ref, double w,
+                  int nmodes, const char *dir);
+int session_campbell(const session *s, const ir_model *ir, const asm_system *sys, int ref,
+                     double from, double to, double step, int nmodes, const char *dir);
+
+/* Analysis a of ir (compiled from the session's text) as a sweep whose
+   points compile the text again with the swept param or field set, so
+   that anything the file can say can be swept.  0, or −1 with a message. */
+int session_sweep(const session *s, const ir_model *ir, const ir_analysis *a,
+                  const an_context *cx, sw_summary *sum, char *err, size_t errsize);
+
+#endif
