@@ -150,3 +150,7 @@ if(WHIRL_SANITIZE)
     endif()
   endforeach()
 endif()
+
+# Layers: every include between folders points down the table of docs/architecture.md.
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/run_layering.cmake)
