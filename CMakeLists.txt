@@ -59,8 +59,8 @@ add_library(whirl_base STATIC runtime/base/diag.c runtime/base/units.c runtime/b
 target_link_libraries(whirl_base PUBLIC m)
 
 # --- laws and numerics: header-only, shared with generated solvers ------------
-add_library(whirl_laws INTERFACE)
-target_link_libraries(whirl_laws INTERFACE whirl_base)
+add_library(whirl_laws STATIC runtime/laws/kinds.c)
+target_link_libraries(whirl_laws PUBLIC whirl_base)
 add_library(whirl_numerics INTERFACE)
 target_link_libraries(whirl_numerics INTERFACE whirl_base)
 
@@ -97,6 +97,7 @@ add_library(whirl_compiler STATIC
   compiler/eval.c compiler/fields.c compiler/names.c
   compiler/check.c compiler/check_rotor.c compiler/check_speed.c compiler/check_bearing.c
   compiler/check_analysis.c compiler/check_element.c compiler/check_axial.c compiler/check_sim.c
+  compiler/check_law.c
   compiler/lower.c compiler/dof_order.c compiler/front.c)
 target_link_libraries(whirl_compiler PUBLIC whirl_grammar whirl_ir)
 
@@ -130,7 +131,8 @@ set(WHIRL_EMBEDDED
   runtime/io/runinfo.h runtime/io/runinfo.c runtime/io/runstats.h runtime/io/runstats.c
   runtime/drive/classify.h runtime/drive/classify.c
   runtime/numerics/band_ops.h runtime/numerics/dense_lu.h runtime/laws/speed_law.h
-  runtime/laws/excite.h runtime/numerics/nl_port.h runtime/laws/rub.h runtime/laws/sfd.h runtime/laws/rolling.h
+  runtime/laws/excite.h runtime/numerics/nl_port.h runtime/laws/law.h runtime/laws/kinds.h
+  runtime/laws/rub.h runtime/laws/sfd.h runtime/laws/rolling.h
   runtime/laws/axial_rub.h runtime/laws/unbalance_torsion.h
   runtime/laws/bearing.h runtime/laws/orbit.h runtime/laws/station.h
   runtime/numerics/newmark_core.h compiler/emit/gen/solver_types.h compiler/emit/gen/solver_rt.c)

@@ -10,11 +10,80 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const top_words[] = {"param",   "material", "rotor",        "rigid",
-                                        "bearing", "rub",      "sfd",          "rolling", "force",
-                                        "misalignment", "gravity", "analysis", "dofs",
-                                        "axial_rub",    "drive"};
-enum { NTOP = sizeof top_words / sizeof top_words[0] };
+static void check_dofs(chk *c, const ast_stmt *s);
+static void check_rotor_stmt(chk *c, const ast_stmt *s);
+static void check_sfd(chk *c, const ast_stmt *s);
+
+/* The checking passes, in order: each statement may refer to what the
+   passes before it checked (materials, rotors, their speeds, then
+   bearings, elements and loads, then analyses). */
+enum {
+    PASS_DOFS,
+    PASS_MATERIALS,
+    PASS_ROTORS, /* rotor and rigid, in file order; then the rotors' speeds */
+    PASS_BEARINGS,
+    PASS_RUBS,
+    PASS_SFDS,
+    PASS_ROLLING,
+    PASS_FORCES,
+    PASS_MISALIGNMENTS,
+    PASS_AXIAL_RUBS,
+    PASS_DRIVES, /* then the free spins */
+    PASS_ELEMENTS, /* element kinds with plain fields only (runtime/laws/kinds.h) */
+    PASS_GRAVITY,
+    PASS_ANALYSES,
+    NPASSES
+};
+
+/* The statements of a file: the word, the kind of name it declares (−1:
+   none), the pass that checks it and how.  Nonlinear element kinds whose
+   fields are all plain need no row: check_law_element reads them by their
+   law's schema. */
+typedef struct stmt_rule {
+    const char *word;
+    int sym;
+    int pass;
+    void (*check)(chk *c, const ast_stmt *s);
+} stmt_rule;
+
+static const stmt_rule rules[] = {
+    {"dofs", -1, PASS_DOFS, check_dofs},
+    {"material", SYM_MATERIAL, PASS_MATERIALS, check_material},
+    {"rotor", SYM_ROTOR, PASS_ROTORS, check_rotor_stmt},
+    {"rigid", SYM_ROTOR, PASS_ROTORS, check_rotor_stmt},
+    {"bearing", SYM_BEARING, PASS_BEARINGS, check_bearing},
+    {"rub", SYM_ELEMENT, PASS_RUBS, check_rub},
+    {"sfd", SYM_ELEMENT, PASS_SFDS, check_sfd},
+    {"rolling", SYM_ELEMENT, PASS_ROLLING, check_rolling},
+    {"force", SYM_FORCE, PASS_FORCES, check_force},
+    {"misalignment", SYM_FORCE, PASS_MISALIGNMENTS, check_misalignment},
+    {"axial_rub", SYM_ELEMENT, PASS_AXIAL_RUBS, check_axial_rub},
+    {"drive", SYM_FORCE, PASS_DRIVES, check_drive},
+    {"gravity", -1, PASS_GRAVITY, check_gravity},
+    {"analysis", -1, PASS_ANALYSES, check_analysis},
+};
+enum { NRULES = sizeof rules / sizeof rules[0] };
+
+/* The element kind a word declares with plain fields only, or NULL. */
+static const law_kind *plain_element(const char *word)
+{
+    for (int id = LAW_NONE + 1; id < LAW_NKINDS; id++) {
+        const law_kind *k = law_kind_of(id);
+        if (k->word && !strcmp(k->word, word)) return k;
+    }
+    return NULL;
+}
+
+/* The rule of a statement word; a plain element kind gets the generic one
+   (*plain set), and NULL is no statement. */
+static const stmt_rule *rule_of(const char *word, const law_kind **plain)
+{
+    static const stmt_rule element = {NULL, SYM_ELEMENT, PASS_ELEMENTS, NULL};
+    *plain = NULL;
+    for (int i = 0; i < NRULES; i++)
+        if (!strcmp(rules[i].word, word)) return &rules[i];
+    return (*plain = plain_element(word)) ? &element : NULL;
+}
 
 const char *sym_kind_name(sym_kind k)
 {
@@ -37,9 +106,8 @@ sym *sym_find(chk *c, const char *name)
 
 int is_top_level_word(const char *w)
 {
-    for (int i = 0; i < NTOP; i++)
-        if (strcmp(top_words[i], w) == 0) return 1;
-    return 0;
+    const law_kind *plain;
+    return !strcmp(w, "param") || rule_of(w, &plain) != NULL;
 }
 
 const char *sym_suggest(chk *c, const char *name, int kind)
@@ -102,24 +170,11 @@ static void collect_symbols(chk *c)
             sym_add(c, s->param_name, s->param_name_loc, SYM_PARAM, s);
             continue;
         }
-        const char *h = s->head;
-        sym_kind kind;
-        if (strcmp(h, "material") == 0)
-            kind = SYM_MATERIAL;
-        else if (strcmp(h, "rotor") == 0 || strcmp(h, "rigid") == 0)
-            kind = SYM_ROTOR;
-        else if (strcmp(h, "bearing") == 0)
-            kind = SYM_BEARING;
-        else if (strcmp(h, "rub") == 0 || strcmp(h, "sfd") == 0 || strcmp(h, "rolling") == 0 ||
-                 strcmp(h, "axial_rub") == 0)
-            kind = SYM_ELEMENT;
-        else if (strcmp(h, "force") == 0 || strcmp(h, "misalignment") == 0 ||
-                 strcmp(h, "drive") == 0)
-            kind = SYM_FORCE;
-        else
-            continue;
+        const law_kind *plain;
+        const stmt_rule *r = rule_of(s->head, &plain);
+        if (!r || r->sym < 0) continue;
         const char *name = block_name(c, s, &loc);
-        if (name) sym_add(c, name, loc, kind, s);
+        if (name) sym_add(c, name, loc, (sym_kind)r->sym, s);
     }
 }
 
@@ -159,13 +214,13 @@ void check_material(chk *c, const ast_stmt *s)
     m->materials[m->nmaterials++] = mat;
 }
 
-static void check_dofs(chk *c, const ast_stmt *s, int *seen)
+static void check_dofs(chk *c, const ast_stmt *s)
 {
-    if (*seen) {
+    if (c->seen_dofs) {
         CHK_ERROR(c, s->head_loc, "'dofs' is given twice");
         return;
     }
-    *seen = 1;
+    c->seen_dofs = 1;
     if (!stmt_plain(c, s)) return;
     /* lateral | lateral + torsion | all, written as a sum of words */
     static const char *const words[] = {"lateral", "torsion", "axial", "all"};
@@ -219,7 +274,17 @@ static void check_param(chk *c, const ast_stmt *s)
 
 static void unknown_statement(chk *c, const ast_stmt *s)
 {
-    const char *near = suggest(s->head, top_words, NTOP);
+    const char *words[NRULES + LAW_NKINDS + 1];
+    int n = 0;
+    words[n++] = "param";
+    for (int i = 0; i < NRULES; i++) words[n++] = rules[i].word;
+    for (int id = LAW_NONE + 1; id < LAW_NKINDS; id++) {
+        const char *w = law_kind_of(id)->word;
+        int listed = !w;
+        for (int i = 0; i < n && !listed; i++) listed = !strcmp(words[i], w);
+        if (!listed) words[n++] = w;
+    }
+    const char *near = suggest(s->head, words, n);
     if (near)
         CHK_ERROR(c, s->head_loc, "unknown statement '%s'; did you mean '%s'?", s->head, near);
     else
@@ -265,75 +330,56 @@ static void check_overrides_used(chk *c)
     }
 }
 
-/* Statement kinds checked in order: each may refer to what comes before
-   (materials → rotors → their speeds → bearings and elements → analyses). */
-static void check_pass(chk *c, const char *head, int pass)
+static void check_rotor_stmt(chk *c, const ast_stmt *s)
+{
+    sym *y = sym_find(c, s->value->path[0]);
+    if (!strcmp(s->head, "rigid"))
+        check_rigid(c, s, y);
+    else
+        check_rotor(c, s, y);
+}
+
+static void check_sfd(chk *c, const ast_stmt *s)
+{
+    check_law_element(c, s, LAW_SFD);
+}
+
+/* One pass over the file: the statements whose rule is of this pass.  A
+   statement that declares a name is checked once, as its name's first
+   definition (a duplicate was reported), and only with its block. */
+static void check_pass(chk *c, int pass)
 {
     for (int i = 0; i < c->file->nstmts; i++) {
         ast_stmt *s = c->file->stmts[i];
-        int rotor_kind = !strcmp(head, "rotor") && !strcmp(s->head, "rigid"); /* file order */
-        if (s->is_param || (strcmp(s->head, head) != 0 && !rotor_kind)) continue;
-        if (pass == 3) { /* analyses and gravity take no name */
-            if (!strcmp(head, "analysis"))
-                check_analysis(c, s);
-            else
-                check_gravity(c, s);
-            continue;
+        const law_kind *plain;
+        const stmt_rule *r = s->is_param ? NULL : rule_of(s->head, &plain);
+        if (!r || r->pass != pass) continue;
+        if (r->sym >= 0) {
+            if (!s->value || s->value->kind != AST_PATH || !s->has_body) continue;
+            sym *y = sym_find(c, s->value->path[0]);
+            if (!y || y->stmt != s) continue; /* duplicate name: already reported */
         }
-        if (!s->value || s->value->kind != AST_PATH || !s->has_body) continue;
-        sym *y = sym_find(c, s->value->path[0]);
-        if (!y || y->stmt != s) continue; /* duplicate name: already reported */
-        if (!strcmp(head, "material"))
-            check_material(c, s);
-        else if (!strcmp(s->head, "rigid"))
-            check_rigid(c, s, y);
-        else if (!strcmp(head, "rotor"))
-            check_rotor(c, s, y);
-        else if (!strcmp(head, "bearing"))
-            check_bearing(c, s);
-        else if (!strcmp(head, "rub"))
-            check_rub(c, s);
-        else if (!strcmp(head, "sfd"))
-            check_sfd(c, s);
-        else if (!strcmp(head, "rolling"))
-            check_rolling(c, s);
-        else if (!strcmp(head, "force"))
-            check_force(c, s);
-        else if (!strcmp(head, "misalignment"))
-            check_misalignment(c, s);
-        else if (!strcmp(head, "axial_rub"))
-            check_axial_rub(c, s);
-        else if (!strcmp(head, "drive"))
-            check_drive(c, s);
+        if (plain)
+            check_law_element(c, s, plain->id);
+        else
+            r->check(c, s);
     }
 }
 
 static void check_statements(chk *c)
 {
-    int seen_dofs = 0;
     for (int i = 0; i < c->file->nstmts; i++) {
         ast_stmt *s = c->file->stmts[i];
         if (s->is_param)
             check_param(c, s);
-        else if (!strcmp(s->head, "dofs"))
-            check_dofs(c, s, &seen_dofs);
         else if (!is_top_level_word(s->head))
             unknown_statement(c, s);
     }
-    check_pass(c, "material", 0);
-    check_pass(c, "rotor", 1); /* and rigid rotors */
-    check_rotor_speeds(c);
-    check_pass(c, "bearing", 2);
-    check_pass(c, "rub", 2);
-    check_pass(c, "sfd", 2);
-    check_pass(c, "rolling", 2);
-    check_pass(c, "force", 2);
-    check_pass(c, "misalignment", 2);
-    check_pass(c, "axial_rub", 2);
-    check_pass(c, "drive", 2);
-    check_spins(c);
-    check_pass(c, "gravity", 3);
-    check_pass(c, "analysis", 3);
+    for (int pass = 0; pass < NPASSES; pass++) {
+        check_pass(c, pass);
+        if (pass == PASS_ROTORS) check_rotor_speeds(c);
+        if (pass == PASS_DRIVES) check_spins(c);
+    }
 }
 
 static void chk_init(chk *c, ast_file *f, diag_ctx *d, const param_override *ov, int nov)
@@ -438,7 +484,7 @@ void model_free(model *m)
     free(m->materials);
     free(m->rotors);
     free(m->bearings);
-    free(m->rubs);
+    free(m->elements);
     free(m->forces);
     free(m->analyses);
     free(m);

@@ -20,25 +20,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { AXR_MAX_POINTS = 4 };
-
-/* The node at a place must carry the DOFs the element acts on. */
-static bool needs_dofs(chk *c, src_loc loc, const char *what, int axial)
-{
-    ir_dofset d = c->m->dofset;
-    if (axial && d != IR_DOFS_ALL) {
-        CHK_ERROR(c, loc, "%s acts along the axis: it needs 'dofs all;' (axial and torsion DOFs)",
-                  what);
-        return false;
-    }
-    if (!axial && d == IR_DOFS_LATERAL) {
-        CHK_ERROR(c, loc, "%s acts about the axis: it needs 'dofs lateral + torsion;' or 'dofs all;'",
-                  what);
-        return false;
-    }
-    return true;
-}
-
 /* `clearance table { point 0.06 s, 0 um; point 0.2 s, -0.11 um; }` */
 static bool clearance_table(chk *c, const ast_stmt *st, double *p)
 {
@@ -116,22 +97,14 @@ static bool axial_side(chk *c, fieldset *fs, double *s)
 
 void check_axial_rub(chk *c, const ast_stmt *s)
 {
-    const char *name = s->value->path[0];
-    m_rub e;
-    memset(&e, 0, sizeof e);
-    e.name = name, e.loc = s->value->loc, e.other = IR_EL_AXIAL_RUB;
+    const law_kind *k = law_kind_of(LAW_AXIAL_RUB);
+    m_element e;
     const ast_expr *where;
     char what[128];
     fieldset fs;
-    bool ok = element_begin(c, s, "axial_rub", "axial rub", &e.at, &where, &fs, what);
-    double *p = e.other_param;
-    ok &= field_number(&fs, "stiffness", "N/m", FLD_REQUIRED | FLD_POSITIVE, &p[AXR_K]);
-    field_number(&fs, "friction", NULL, FLD_NONNEG, &p[AXR_MU]);
-    ok &= field_number(&fs, "inner_radius", "m", FLD_NONNEG | FLD_REQUIRED, &p[AXR_R1]);
-    ok &= field_number(&fs, "outer_radius", "m", FLD_REQUIRED | FLD_POSITIVE, &p[AXR_R2]);
-    field_number(&fs, "damping", "N*s/m", FLD_NONNEG, &p[AXR_C]);
-    p[AXR_VF] = 1e-3; /* as a radial rub's (check_element.c) */
-    field_number(&fs, "friction_velocity", "m/s", FLD_POSITIVE, &p[AXR_VF]);
+    bool ok = law_element_begin(c, s, LAW_AXIAL_RUB, &e, &where, &fs, what);
+    double *p = e.p;
+    ok &= law_fields(&fs, k, p);
     ok &= axial_side(c, &fs, &p[AXR_SIDE]);
     ok &= axial_clearance(c, &fs, p);
     fields_end(&fs);
@@ -139,8 +112,8 @@ void check_axial_rub(chk *c, const ast_stmt *s)
         CHK_ERROR(c, s->head_loc, "%s: the outer radius must exceed the inner", what);
         ok = false;
     }
-    ok = ok && needs_dofs(c, s->head_loc, what, 1);
-    if (ok) add_element(c, name, &e);
+    ok = ok && law_dofs(c, s->head_loc, k, what);
+    if (ok) add_element(c, &e);
 }
 
 /* `drive NAME at PLACE { stiffness K; damping C; }`: the rotor's speed law
@@ -156,7 +129,7 @@ void check_drive(chk *c, const ast_stmt *s)
     ok &= field_number(&fs, "stiffness", "N*m/rad", FLD_REQUIRED | FLD_POSITIVE, &k);
     field_number(&fs, "damping", "N*m*s/rad", FLD_NONNEG, &cd);
     fields_end(&fs);
-    if (!ok || !needs_dofs(c, s->head_loc, what, 0)) return;
+    if (!ok || !needs_dofs(c, s->head_loc, what, LAW_NEEDS_TORSION)) return;
     m_rotor *r = &c->m->rotors[at.rotor];
     if (r->has_drive) {
         CHK_ERROR(c, s->head_loc, "rotor '%s' has a drive already", r->name);
@@ -172,11 +145,11 @@ bool check_steady_force(chk *c, fieldset *fs, m_force *f)
     bool ok = true;
     if (ax) {
         ok &= stmt_plain(c, ax) && eval_as(c, ax->value, "N", "axial", &f->axial);
-        ok = ok && needs_dofs(c, ax->head_loc, "an axial load", 1);
+        ok = ok && needs_dofs(c, ax->head_loc, "an axial load", LAW_NEEDS_ALL);
     }
     if (tq) {
         ok &= stmt_plain(c, tq) && eval_as(c, tq->value, "N*m", "torque", &f->torque);
-        ok = ok && needs_dofs(c, tq->head_loc, "a torque", 0);
+        ok = ok && needs_dofs(c, tq->head_loc, "a torque", LAW_NEEDS_TORSION);
     }
     f->steady = 1;
     return ok;
@@ -208,13 +181,13 @@ bool check_method_allowed(chk *c, src_loc loc, ir_method method)
     const model *m = c->m;
     if (method == IR_NEWMARK) return true;
     const char *what = NULL;
-    for (int e = 0; !what && e < m->nrubs; e++)
-        if (m->rubs[e].other == IR_EL_AXIAL_RUB) what = "an axial rub";
+    for (int e = 0; !what && e < m->nelements; e++)
+        what = law_kind_of(m->elements[e].kind)->newmark_only;
     for (int r = 0; !what && m->dofset != IR_DOFS_LATERAL && r < m->nrotors; r++) {
         const m_rotor *ro = &m->rotors[r];
         int ub = ro->unbalance != 0;
         for (int i = 0; i < ro->npoints; i++) ub |= ro->points[i].unbalance != 0;
-        if (ub) what = "an unbalance with torsion DOFs (lateral-torsional coupling)";
+        if (ub) what = law_kind_of(LAW_UNBALANCE)->newmark_only; /* lowering makes one each */
     }
     if (!what) return true;
     CHK_ERROR(c, loc, "the model has %s, which runs with 'method newmark;'", what);

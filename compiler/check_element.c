@@ -9,12 +9,12 @@
  */
 #include "compiler/sema.h"
 
+#include "runtime/laws/rolling.h"
+#include "runtime/laws/rub.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-/* Default regularisation of Coulomb friction's sign (runtime/laws/rub.h). */
-#define DEFAULT_FRICTION_VELOCITY 1e-3
 
 /* The outer radius of the rotor at a place: a disk given by geometry, or
    the shaft section there; 0 if unknown (rigid rotors, disks by mass). */
@@ -47,20 +47,6 @@ static double rotor_radius_at(chk *c, const m_place *p, const ast_expr *at)
     return best;
 }
 
-/* `offset DX, DY;` — two lengths. */
-static bool pair_of_lengths(chk *c, const ast_stmt *s, const char *what, double out[2])
-{
-    if (!s) return true;
-    if (!stmt_plain(c, s)) return false;
-    const ast_expr *v = s->value;
-    if (v->kind != AST_LIST || v->nitems != 2) {
-        CHK_ERROR(c, v->loc, "'%s' expects two lengths: '%s 0.02 mm, 0 mm;'", what, what);
-        return false;
-    }
-    return eval_as(c, v->items[0], "m", what, &out[0]) &&
-           eval_as(c, v->items[1], "m", what, &out[1]);
-}
-
 /* Name and place of an element statement: `rub NAME at PLACE {`. */
 static bool element_place(chk *c, const ast_stmt *s, const char *kind, m_place *at,
                           const ast_expr **where)
@@ -75,17 +61,6 @@ static bool element_place(chk *c, const ast_stmt *s, const char *kind, m_place *
         return false;
     }
     return check_place(c, *where, "at", at);
-}
-
-/* A nonlinear element of kind other (0: a rub) named by statement s. */
-static m_rub element_new(const ast_stmt *s, int other)
-{
-    m_rub e;
-    memset(&e, 0, sizeof e);
-    e.name = s->value->path[0];
-    e.loc = s->value->loc;
-    e.other = other;
-    return e;
 }
 
 /* The place and the fields of an element statement `KIND NAME at PLACE
@@ -120,7 +95,7 @@ static bool contact_point(chk *c, const ast_stmt *st, double n, double *K)
 /* Hertz contact of the rotor (radius R) inside the stator's bore (R + δ):
    K = 4/3 E* sqrt(R*), 1/E* = (1 − ν₁²)/E₁ + (1 − ν₂²)/E₂,
    R* = R (R + δ) / δ (internal contact; Johnson, Contact Mechanics, §4.2). */
-static int hertz_materials(chk *c, fieldset *fs, const m_rub *rb, double *K)
+static int hertz_materials(chk *c, fieldset *fs, const double *p, double *K)
 {
     const ast_stmt *me = field_stmt(fs, "moduli"), *po = field_stmt(fs, "poisson");
     if (!me && !po) return 0;
@@ -146,88 +121,85 @@ static int hertz_materials(chk *c, fieldset *fs, const m_rub *rb, double *K)
             return -1;
         }
     }
-    if (!(rb->radius > 0)) {
+    const double R = p[RUB_RADIUS], delta = p[RUB_CLEARANCE];
+    if (!(R > 0)) {
         CHK_ERROR(c, me->head_loc, "a Hertz contact from materials needs the rotor's 'radius'");
         return -1;
     }
     double Es = 1 / ((1 - nu[0] * nu[0]) / E[0] + (1 - nu[1] * nu[1]) / E[1]);
-    double Rs = rb->radius * (rb->radius + rb->clearance) / rb->clearance;
+    double Rs = R * (R + delta) / delta;
     *K = 4.0 / 3.0 * Es * sqrt(Rs);
     return 1;
 }
 
 /* The contact law of a rub and its fields (docs/language.md, rub). */
-static bool rub_law(chk *c, fieldset *fs, m_rub *rb)
+static bool rub_law(chk *c, fieldset *fs, const law_kind *k, double *p)
 {
-    static const char *const laws[] = {"linear", "hertz", "impact"};
     static const char *const law_fields[] = {"stiffness", "damping",    "contact",
                                              "exponent",  "dissipation", "moduli",
                                              "poisson",   "max_damping", "damping_depth"};
     int before = c->diag->nerrors;
-    rb->law = field_choice(c, fs, "law", laws, 3, 0, "linear, hertz or impact");
+    law_field(fs, k, RUB_LAW, 0, p);
     if (c->diag->nerrors > before) { /* an unknown law: its fields mean nothing yet */
         for (size_t i = 0; i < sizeof law_fields / sizeof law_fields[0]; i++)
             field_known(fs, law_fields[i]);
         return false;
     }
-    if (rb->law == 0) {
-        bool ok = field_number(fs, "stiffness", "N/m", FLD_REQUIRED | FLD_POSITIVE, &rb->stiffness);
-        field_number(fs, "damping", "N*s/m", FLD_NONNEG, &rb->damping);
+    const char *name = p[RUB_LAW] == RUB_HERTZ ? "hertz" : "impact";
+    if (p[RUB_LAW] == RUB_LINEAR) {
+        bool ok = law_field(fs, k, RUB_STIFFNESS, LAW_REQUIRED, p);
+        law_field(fs, k, RUB_DAMPING, 0, p);
         return ok;
     }
-    bool ok = true, have = false;
-    rb->exponent = 1.5;
-    field_number(fs, "exponent", NULL, 0, &rb->exponent);
-    if (!(rb->exponent >= 1 && rb->exponent <= 3)) {
-        CHK_ERROR(c, field_stmt(fs, "exponent")->value->loc,
-                  "'exponent' must be from 1 to 3 (3/2 for Hertz point contact), not %g", rb->exponent);
-        ok = false, rb->exponent = 1.5;
-    }
+    bool ok = law_field(fs, k, RUB_EXPONENT, 0, p), have = false;
     const ast_stmt *st = field_stmt(fs, "stiffness");
     if (st) {
         CHK_ERROR(c, st->head_loc,
                   "with law %s the stiffness is in N/m^n: give it as 'contact F at P;' (the force "
                   "at a penetration)%s",
-                  laws[rb->law], rb->law == 1 ? " or from 'moduli' and 'poisson'" : "");
+                  name, p[RUB_LAW] == RUB_HERTZ ? " or from 'moduli' and 'poisson'" : "");
         ok = false, have = true; /* reported: no "needs its stiffness" as well */
     }
     const ast_stmt *cp = field_stmt(fs, "contact");
     if (cp) {
-        bool got = contact_point(c, cp, rb->exponent, &rb->stiffness);
+        bool got = contact_point(c, cp, p[RUB_EXPONENT], &p[RUB_STIFFNESS]);
         ok &= got, have |= got || true; /* a bad contact was reported */
     }
-    if (rb->law == 1) {
+    if (p[RUB_LAW] == RUB_HERTZ) {
         double K;
-        int hm = hertz_materials(c, fs, rb, &K);
+        int hm = hertz_materials(c, fs, p, &K);
         if (hm > 0) {
             if (cp) {
                 CHK_ERROR(c, cp->head_loc, "give either 'contact' or 'moduli' and 'poisson', not both");
                 return false;
             }
-            if (rb->exponent != 1.5) {
+            if (p[RUB_EXPONENT] != 1.5) {
                 CHK_ERROR(c, field_stmt(fs, "moduli")->head_loc,
-                          "a Hertz stiffness from materials has the exponent 3/2, not %g", rb->exponent);
+                          "a Hertz stiffness from materials has the exponent 3/2, not %g",
+                          p[RUB_EXPONENT]);
                 return false;
             }
-            rb->stiffness = K, have = true;
+            p[RUB_STIFFNESS] = K, have = true;
         } else if (hm < 0) {
             return false;
         }
-        field_number(fs, "dissipation", "s/m", FLD_NONNEG, &rb->dissipation);
+        law_field(fs, k, RUB_DISSIPATION, 0, p);
     } else {
-        ok &= field_number(fs, "max_damping", "N*s/m", FLD_REQUIRED | FLD_NONNEG, &rb->damping);
-        ok &= field_number(fs, "damping_depth", "m", FLD_REQUIRED | FLD_POSITIVE, &rb->depth);
+        /* the impact law calls its damping the largest one, reached at the depth */
+        ok &= field_number(fs, "max_damping", k->params[RUB_DAMPING].unit,
+                           FLD_REQUIRED | FLD_NONNEG, &p[RUB_DAMPING]);
+        ok &= law_field(fs, k, RUB_DEPTH, 0, p);
     }
     if (ok && !have) {
         CHK_ERROR(c, fs->block->head_loc, "rub with law %s needs its stiffness: 'contact F at P;'%s",
-                  laws[rb->law], rb->law == 1 ? " or 'moduli' and 'poisson'" : "");
+                  name, p[RUB_LAW] == RUB_HERTZ ? " or 'moduli' and 'poisson'" : "");
         return false;
     }
     return ok;
 }
 
 /* `sector FROM .. TO;` of a local stator segment (angles counter-clockwise from +x). */
-static bool rub_sector(chk *c, fieldset *fs, m_rub *rb)
+static bool rub_sector(chk *c, fieldset *fs, double *p)
 {
     const ast_stmt *st = field_stmt(fs, "sector");
     if (!st) return true;
@@ -245,92 +217,46 @@ static bool rub_sector(chk *c, fieldset *fs, m_rub *rb)
                   "a full turn (the full ring: leave 'sector' out)");
         return false;
     }
-    rb->sector[0] = a, rb->sector[1] = b - a;
+    p[RUB_SECTOR_START] = a, p[RUB_SECTOR_SPAN] = b - a;
     return true;
-}
-
-/* Append a nonlinear element to the model (rubs and the other kinds share one list). */
-void add_element(chk *c, const char *name, const m_rub *e)
-{
-    model *m = c->m;
-    m->rubs = realloc(m->rubs, (size_t)(m->nrubs + 1) * sizeof *m->rubs);
-    if (!m->rubs) abort();
-    sym_find(c, name)->index = m->nrubs;
-    m->rubs[m->nrubs++] = *e;
 }
 
 void check_rub(chk *c, const ast_stmt *s)
 {
-    const char *name = s->value->path[0];
-    m_rub rb = element_new(s, 0);
-    rb.vfric = DEFAULT_FRICTION_VELOCITY;
+    const law_kind *k = law_kind_of(LAW_RUB);
+    m_element e;
     const ast_expr *where;
     char what[128];
     fieldset fs;
-    bool ok = element_begin(c, s, "rub", "rub", &rb.at, &where, &fs, what);
-    ok &= field_number(&fs, "clearance", "m", FLD_REQUIRED | FLD_POSITIVE, &rb.clearance);
-    field_number(&fs, "friction", NULL, FLD_NONNEG, &rb.friction);
-    field_number(&fs, "friction_velocity", "m/s", FLD_POSITIVE, &rb.vfric);
-    bool has_radius = field_number(&fs, "radius", "m", FLD_POSITIVE, &rb.radius);
-    if (ok && !has_radius) rb.radius = rotor_radius_at(c, &rb.at, where);
-    ok &= pair_of_lengths(c, field_stmt(&fs, "offset"), "offset", rb.offset);
-    ok &= rub_law(c, &fs, &rb);
-    ok &= rub_sector(c, &fs, &rb);
-    const ast_stmt *cs = field_stmt(&fs, "casing");
-    if (cs) { /* `casing BODY.STATION;`: the stator is a body of the model */
-        if (!cs->value || !check_place(c, cs->value, "casing", &rb.casing)) {
-            ok = false;
-        } else if (rb.casing.rotor == rb.at.rotor) {
-            CHK_ERROR(c, cs->value->loc, "a rub's casing is another body than the rotor it rubs");
-            ok = false;
-        } else {
-            rb.has_casing = 1;
-        }
-    }
+    bool ok = law_element_begin(c, s, LAW_RUB, &e, &where, &fs, what);
+    double *p = e.p;
+    ok &= law_field(&fs, k, RUB_CLEARANCE, 0, p);
+    law_field(&fs, k, RUB_FRICTION, 0, p);
+    law_field(&fs, k, RUB_FRICTION_VELOCITY, 0, p);
+    bool has_radius = field_find(&fs, "radius") != NULL;
+    law_field(&fs, k, RUB_RADIUS, 0, p);
+    if (ok && !has_radius) p[RUB_RADIUS] = rotor_radius_at(c, &e.at, where);
+    ok &= law_field(&fs, k, RUB_STATOR_X, 0, p);
+    ok &= rub_law(c, &fs, k, p);
+    ok &= rub_sector(c, &fs, p);
+    ok &= law_port2(c, &fs, k, &e);
     fields_end(&fs);
     if (!ok) return;
-    if (!(rb.radius > 0) && rb.friction > 0) {
+    if (!(p[RUB_RADIUS] > 0) && p[RUB_FRICTION] > 0) {
         CHK_ERROR(c, s->head_loc,
                   "rub '%s' needs the rotor's 'radius' at the contact (for the surface speed of "
                   "friction)",
-                  name);
+                  e.name);
         return;
     }
-    add_element(c, name, &rb);
-}
-
-/* `sfd NAME at PLACE { … }`: a squeeze-film damper between the rotor and
-   ground (runtime/laws/sfd.h), kept in the model's list of nonlinear
-   elements beside the rubs. */
-void check_sfd(chk *c, const ast_stmt *s)
-{
-    const char *name = s->value->path[0];
-    m_rub e = element_new(s, IR_EL_SFD);
-    const ast_expr *where;
-    char what[128];
-    fieldset fs;
-    bool ok = element_begin(c, s, "sfd", "sfd", &e.at, &where, &fs, what);
-    double *p = e.other_param;
-    ok &= field_number(&fs, "clearance", "m", FLD_REQUIRED | FLD_POSITIVE, &p[0]);
-    ok &= field_number(&fs, "radius", "m", FLD_REQUIRED | FLD_POSITIVE, &p[1]);
-    ok &= field_number(&fs, "length", "m", FLD_REQUIRED | FLD_POSITIVE, &p[2]);
-    ok &= field_number(&fs, "viscosity", "Pa*s", FLD_REQUIRED | FLD_POSITIVE, &p[3]);
-    field_number(&fs, "centring_stiffness", "N/m", FLD_NONNEG, &p[4]);
-    field_number(&fs, "damping", "N*s/m", FLD_NONNEG, &p[5]);
-    ok &= pair_of_lengths(c, field_stmt(&fs, "offset"), "offset", &p[6]);
-    static const char *const films[] = {"pi", "full"};
-    p[8] = field_choice(c, &fs, "film", films, 2, 0, "pi (cavitated) or full");
-    fields_end(&fs);
-    e.clearance = p[0];
-    if (ok) add_element(c, name, &e);
+    add_element(c, &e);
 }
 
 /* A local race defect: `defect inner|outer; defect_depth D; defect_span L;
    [defect_angle A;] [defect_force F;]` (the span is the arc length on its race). */
-static bool rolling_defect(chk *c, fieldset *fs, double *p)
+static bool rolling_defect(chk *c, fieldset *fs, const law_kind *k, double *p)
 {
-    static const char *const races[] = {"inner", "outer"};
-    if (!field_stmt(fs, "defect")) {
+    if (!field_find(fs, "defect")) {
         static const char *const others[] = {"defect_depth", "defect_span", "defect_angle", "defect_force"};
         for (int i = 0; i < 4; i++) {
             const ast_stmt *st = field_stmt(fs, others[i]);
@@ -341,72 +267,49 @@ static bool rolling_defect(chk *c, fieldset *fs, double *p)
         }
         return true;
     }
-    p[8] = 1 + field_choice(c, fs, "defect", races, 2, 0, "inner or outer");
+    law_field(fs, k, ROLLING_DEFECT, 0, p);
+    if (p[ROLLING_DEFECT] == 0) p[ROLLING_DEFECT] = ROLLING_INNER; /* a misspelt race, reported */
     double span = 0;
-    bool ok = field_number(fs, "defect_depth", "m", FLD_REQUIRED | FLD_POSITIVE, &p[9]);
+    bool ok = law_field(fs, k, ROLLING_DEFECT_DEPTH, 0, p);
     ok &= field_number(fs, "defect_span", "m", FLD_REQUIRED | FLD_POSITIVE, &span);
-    field_number(fs, "defect_angle", "rad", 0, &p[11]);
-    field_number(fs, "defect_force", "N", FLD_NONNEG, &p[12]);
-    double r = p[8] == 1 ? p[4] : p[5];
-    if (ok && r > 0) p[10] = 0.5 * span / r;
+    law_field(fs, k, ROLLING_DEFECT_ANGLE, 0, p);
+    law_field(fs, k, ROLLING_DEFECT_FORCE, 0, p);
+    double r = p[ROLLING_DEFECT] == ROLLING_INNER ? p[ROLLING_INNER_RADIUS] : p[ROLLING_OUTER_RADIUS];
+    if (ok && r > 0) p[ROLLING_DEFECT_HALF_ANGLE] = 0.5 * span / r;
     return ok;
 }
 
-/* `rolling NAME at PLACE { … }`: a rolling-element bearing to ground with
-   Hertz contact and varying compliance (runtime/laws/rolling.h). */
+/* `rolling NAME at PLACE { … }`: a rolling-element bearing to ground, or
+   between two rotors, with Hertz contact and varying compliance
+   (runtime/laws/rolling.h). */
 void check_rolling(chk *c, const ast_stmt *s)
 {
-    const char *name = s->value->path[0];
-    m_rub e = element_new(s, IR_EL_ROLLING);
+    const law_kind *k = law_kind_of(LAW_ROLLING);
+    m_element e;
     const ast_expr *where;
     char what[128];
     fieldset fs;
-    bool ok = element_begin(c, s, "rolling", "rolling bearing", &e.at, &where, &fs, what);
-    double *p = e.other_param;
-    int nb = 0;
-    ok &= field_int(&fs, "elements", 3, 200, FLD_REQUIRED, &nb);
-    p[3] = nb;
-    field_number(&fs, "clearance", "m", FLD_NONNEG, &p[0]);
-    p[2] = 1.5;
-    field_number(&fs, "exponent", NULL, 0, &p[2]);
-    if (!(p[2] >= 1 && p[2] <= 3)) {
-        CHK_ERROR(c, field_stmt(&fs, "exponent")->value->loc,
-                  "'exponent' must be from 1 to 3 (3/2 for balls, 10/9 for rollers), not %g", p[2]);
-        ok = false, p[2] = 1.5;
-    }
+    bool ok = law_element_begin(c, s, LAW_ROLLING, &e, &where, &fs, what);
+    double *p = e.p;
+    ok &= law_fields(&fs, k, p);
     const ast_stmt *cp = field_stmt(&fs, "contact");
     if (!cp) {
         CHK_ERROR(c, s->head_loc,
                   "rolling bearing '%s' needs its contact stiffness: 'contact F at P;' (an "
                   "element's force at a compression)",
-                  name);
+                  e.name);
         ok = false;
     } else {
-        ok &= contact_point(c, cp, p[2], &p[1]);
+        ok &= contact_point(c, cp, p[ROLLING_EXPONENT], &p[ROLLING_STIFFNESS]);
     }
-    ok &= field_number(&fs, "inner_radius", "m", FLD_REQUIRED | FLD_POSITIVE, &p[4]);
-    ok &= field_number(&fs, "outer_radius", "m", FLD_REQUIRED | FLD_POSITIVE, &p[5]);
-    field_number(&fs, "cage_angle", "rad", 0, &p[6]);
-    field_number(&fs, "damping", "N*s/m", FLD_NONNEG, &p[7]);
-    ok &= rolling_defect(c, &fs, p);
-    const ast_stmt *outer = field_stmt(&fs, "outer");
-    if (outer) { /* `outer ROTOR.STATION;`: an inter-shaft bearing, the outer ring on that rotor */
-        if (!outer->value || !check_place(c, outer->value, "outer", &e.casing)) {
-            ok = false;
-        } else if (e.casing.rotor == e.at.rotor) {
-            CHK_ERROR(c, outer->value->loc, "an inter-shaft bearing's outer ring is on another rotor");
-            ok = false;
-        } else {
-            e.has_casing = 1;
-        }
-    }
+    ok &= rolling_defect(c, &fs, k, p);
+    ok &= law_port2(c, &fs, k, &e);
     fields_end(&fs);
-    if (ok && !(p[5] > p[4])) {
-        CHK_ERROR(c, s->head_loc, "rolling bearing '%s': the outer race radius must exceed the inner's", name);
+    if (ok && !(p[ROLLING_OUTER_RADIUS] > p[ROLLING_INNER_RADIUS])) {
+        CHK_ERROR(c, s->head_loc, "rolling bearing '%s': the outer race radius must exceed the inner's", e.name);
         ok = false;
     }
-    e.clearance = p[0];
-    if (ok) add_element(c, name, &e);
+    if (ok) add_element(c, &e);
 }
 
 /* A direction in the x–y plane: a word (x, y, -x, -y) or two numbers. */
@@ -507,7 +410,7 @@ void check_misalignment(chk *c, const ast_stmt *s)
         ok = false;
     } else if (off) {
         double d[2], L = 0;
-        ok &= pair_of_lengths(c, off, "offset", d);
+        ok &= stmt_pair(c, off, "m", "offset", d);
         ok &= field_number(&fs, "span", "m", FLD_REQUIRED | FLD_POSITIVE, &L);
         if (ok) f.mis[0] = atan(hypot(d[0], d[1]) / L), f.mis[1] = atan2(d[0], d[1]);
     } else {

@@ -117,8 +117,9 @@ static void default_probes(chk *c, m_analysis *a)
             add_probe(a, p);
         }
     }
-    for (int e = 0; e < c->m->nrubs; e++) {
-        m_probe p = {IR_PROBE_ELEMENT, c->m->rubs[e].name, {0, 0, c->m->rubs[e].loc}, e};
+    for (int e = 0; e < c->m->nelements; e++) {
+        const m_element *el = &c->m->elements[e];
+        m_probe p = {IR_PROBE_ELEMENT, el->name, {0, 0, el->loc}, e};
         add_probe(a, p);
     }
 }
@@ -276,8 +277,8 @@ static void add_measure(m_analysis *a, ir_measure_kind kind, int probe)
    (a model without disks still has a station to measure); 0 or −1. */
 static int rub_station(chk *c, m_probe *out)
 {
-    if (c->m->nrubs == 0) return -1;
-    const m_place *at = &c->m->rubs[0].at;
+    if (c->m->nelements == 0) return -1;
+    const m_place *at = &c->m->elements[0].at;
     const m_rotor *ro = &c->m->rotors[at->rotor];
     for (int k = 0; k < ro->npoints; k++) {
         if (fabs(ro->points[k].z - at->z) > 1e-12) continue;

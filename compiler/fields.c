@@ -95,6 +95,15 @@ void fields_end(fieldset *fs)
     fs->used = NULL;
 }
 
+const ast_stmt *field_find(const fieldset *fs, const char *name)
+{
+    for (int i = 0; i < fs->block->nbody; i++) {
+        const ast_stmt *s = fs->block->body[i];
+        if (!s->is_param && strcmp(s->head, name) == 0) return s;
+    }
+    return NULL;
+}
+
 const ast_stmt *field_stmt(fieldset *fs, const char *name)
 {
     remember(fs, name);
@@ -129,6 +138,19 @@ bool stmt_plain(chk *c, const ast_stmt *s)
         return false;
     }
     return true;
+}
+
+bool stmt_pair(chk *c, const ast_stmt *s, const char *unit, const char *what, double out[2])
+{
+    if (!s) return true;
+    if (!stmt_plain(c, s)) return false;
+    const ast_expr *v = s->value;
+    if (v->kind != AST_LIST || v->nitems != 2) {
+        CHK_ERROR(c, v->loc, "'%s' expects two lengths: '%s 0.02 mm, 0 mm;'", what, what);
+        return false;
+    }
+    return eval_as(c, v->items[0], unit, what, &out[0]) &&
+           eval_as(c, v->items[1], unit, what, &out[1]);
 }
 
 /* A required field is absent: reported by fields_end(), unless an unknown

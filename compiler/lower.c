@@ -3,6 +3,8 @@
  */
 #include "compiler/lower.h"
 
+#include "runtime/laws/unbalance_torsion.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -49,8 +51,8 @@ static void shaft_breakpoints(const model *m, int ri, zlist *out)
         if (br->a.rotor == ri) zpush(out, br->a.z);
         if (br->has_b && br->b.rotor == ri) zpush(out, br->b.z);
     }
-    for (int e = 0; e < m->nrubs; e++)
-        if (m->rubs[e].at.rotor == ri) zpush(out, m->rubs[e].at.z);
+    for (int e = 0; e < m->nelements; e++)
+        if (m->elements[e].at.rotor == ri) zpush(out, m->elements[e].at.z);
     for (int f = 0; f < m->nforces; f++)
         if (m->forces[f].at.rotor == ri) zpush(out, m->forces[f].at.z);
     for (int a = 0; a < m->nanalyses; a++)
@@ -267,39 +269,41 @@ static void lower_twist(const model *m, ir_model *ir)
         int k = ir_add_nl(ir);
         ir_element *el = &ir->nl[k];
         dk = &ir->disks[d];
-        el->kind = IR_EL_UNBALANCE;
+        el->kind = LAW_UNBALANCE;
         char name[256];
         snprintf(name, sizeof name, "%s.unbalance", dk->name ? dk->name : ir->rotors[dk->rotor].name);
         el->name = ir_strdup(name);
         el->src = dk->src;
         el->at.rotor = dk->rotor, el->at.node = dk->node, el->at.offset = 0;
-        double p[4] = {dk->unbalance, dk->phase, ir->gravity[0], ir->gravity[1]};
-        memcpy(el->param, p, sizeof p);
+        el->param[UBT_U] = dk->unbalance, el->param[UBT_PHASE] = dk->phase;
+        el->param[UBT_GX] = ir->gravity[0], el->param[UBT_GY] = ir->gravity[1];
     }
 }
 
-/* Rubs become nonlinear elements; parameter order as runtime/laws/rub.h. */
+/* The element kind as lowered: the variant with a second port, then the
+   one with torsion DOFs (runtime/laws/kinds.h). */
+static law_kind_id lowered_kind(const ir_model *ir, const m_element *e)
+{
+    law_kind_id id = e->kind;
+    if (e->has_port2 && law_kind_of(id)->with_port2) id = law_kind_of(id)->with_port2;
+    if (ir->dofset != IR_DOFS_LATERAL && law_kind_of(id)->with_torsion)
+        id = law_kind_of(id)->with_torsion;
+    return id;
+}
+
+/* Nonlinear elements, loads and gravity. */
 static void lower_elements(const model *m, ir_model *ir)
 {
-    for (int e = 0; e < m->nrubs; e++) {
-        const m_rub *r = &m->rubs[e];
+    for (int e = 0; e < m->nelements; e++) {
+        const m_element *me = &m->elements[e];
         int k = ir_add_nl(ir); /* may move ir->nl */
         ir_element *el = &ir->nl[k];
-        el->kind = r->other ? (ir_element_kind)r->other : r->has_casing ? IR_EL_RUB_CASING : IR_EL_RUB;
-        if (r->other == IR_EL_ROLLING && r->has_casing) el->kind = IR_EL_ROLLING_PAIR;
-        if (el->kind == IR_EL_RUB && ir->dofset != IR_DOFS_LATERAL) el->kind = IR_EL_RUB_TORSION;
-        if (r->has_casing) el->at2 = point_of(ir, r->casing);
-        el->name = ir_strdup(r->name);
-        el->src = src_of(r->loc);
-        el->at = point_of(ir, r->at);
-        if (r->other) {
-            memcpy(el->param, r->other_param, sizeof r->other_param);
-            continue;
-        }
-        double p[14] = {r->clearance, r->stiffness,  r->friction,     r->damping,  r->radius,
-                        r->offset[0], r->offset[1],  r->vfric,        r->law,      r->exponent,
-                        r->dissipation, r->depth,    r->sector[0],    r->sector[1]};
-        memcpy(el->param, p, sizeof p);
+        el->kind = lowered_kind(ir, me);
+        el->name = ir_strdup(me->name);
+        el->src = src_of(me->loc);
+        el->at = point_of(ir, me->at);
+        if (me->has_port2) el->at2 = point_of(ir, me->port2);
+        memcpy(el->param, me->p, sizeof el->param);
     }
     for (int f = 0; f < m->nforces; f++) {
         const m_force *mf = &m->forces[f];

@@ -84,21 +84,18 @@ typedef struct m_bearing {
     int rigid; /* x = y = 0 at the station: a constraint, not a spring */
 } m_bearing;
 
-/* A radial rub between a rotor station and a stator (runtime/laws/rub.h). */
-typedef struct m_rub {
+/* A nonlinear element (runtime/laws/kinds.h): its kind as declared, its
+   place, a second port (a casing, an outer ring), and its law's
+   parameters, addressed by the law's names (p[RUB_CLEARANCE]). */
+typedef struct m_element {
     const char *name;
     src_loc loc;
+    law_kind_id kind;
     m_place at;
-    double clearance, stiffness, friction, damping, radius, offset[2], vfric;
-    int law;                     /* RUB_LINEAR, RUB_HERTZ, RUB_IMPACT (runtime/laws/rub.h) */
-    double exponent, dissipation; /* hertz: n, Hunt–Crossley α (s/m); impact: e */
-    double depth;                 /* impact: penetration of full damping (m) */
-    double sector[2];             /* local rub: start angle, span (rad); span 0: the ring */
-    int other;                    /* another element kind (IR_EL_SFD, IR_EL_ROLLING), not a rub */
-    int has_casing;               /* a rub against a casing body at `casing` */
-    m_place casing;
-    double other_param[16];       /* its parameters, in its kernel's order */
-} m_rub;
+    int has_port2;
+    m_place port2;
+    double p[LAW_MAX_PARAMS];
+} m_element;
 
 typedef struct m_force {
     const char *name;
@@ -157,8 +154,8 @@ typedef struct model {
     int nrotors;
     m_bearing *bearings;
     int nbearings;
-    m_rub *rubs;
-    int nrubs;
+    m_element *elements; /* nonlinear elements, in the order checked */
+    int nelements;
     m_force *forces;
     int nforces;
     double gravity[3];

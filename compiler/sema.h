@@ -19,7 +19,7 @@ typedef enum sym_kind {
     SYM_MATERIAL,
     SYM_ROTOR,
     SYM_BEARING,
-    SYM_ELEMENT, /* a nonlinear force element: rub */
+    SYM_ELEMENT, /* a nonlinear force element (runtime/laws/kinds.h) */
     SYM_FORCE,
 } sym_kind;
 
@@ -70,6 +70,7 @@ typedef struct chk {
     double override_value;
     check_override *overrides;
     int noverrides;
+    int seen_dofs; /* a `dofs` statement was checked */
     model *m;
 } chk;
 
@@ -141,6 +142,9 @@ void fields_begin(fieldset *fs, chk *c, const ast_stmt *block, const char *what)
 void fields_end(fieldset *fs);
 /* The one body statement with this head (duplicates reported), or NULL. */
 const ast_stmt *field_stmt(fieldset *fs, const char *name);
+/* The first body statement with this head, without marking or reporting
+   anything (for its place in a message, or whether it is there). */
+const ast_stmt *field_find(const fieldset *fs, const char *name);
 /* Mark a sub-block kind as known (handled by the caller's own loop). */
 void field_known(fieldset *fs, const char *name);
 bool field_number(fieldset *fs, const char *name, const char *unit, unsigned flags, double *out);
@@ -154,6 +158,8 @@ int field_choice(chk *c, fieldset *fs, const char *key, const char *const *names
                  const char *list);
 /* The statement must be `name value;` with no pairs and no body. */
 bool stmt_plain(chk *c, const ast_stmt *s);
+/* `name X, Y;` (s may be NULL: nothing given), both in unit. */
+bool stmt_pair(chk *c, const ast_stmt *s, const char *unit, const char *what, double out[2]);
 
 typedef struct pairset {
     chk *c;
@@ -181,7 +187,6 @@ void check_rotor_speeds(chk *c);
 void check_bearing(chk *c, const ast_stmt *s);
 void check_analysis(chk *c, const ast_stmt *s);
 void check_rub(chk *c, const ast_stmt *s);
-void check_sfd(chk *c, const ast_stmt *s);
 void check_rolling(chk *c, const ast_stmt *s);
 void check_misalignment(chk *c, const ast_stmt *s);
 void check_force(chk *c, const ast_stmt *s);
@@ -195,7 +200,29 @@ bool check_method_allowed(chk *c, src_loc loc, ir_method method);
 /* Shared by the element checkers (check_element.c). */
 bool element_begin(chk *c, const ast_stmt *s, const char *kind, const char *label, m_place *at,
                    const ast_expr **where, fieldset *fs, char what[128]);
-void add_element(chk *c, const char *name, const m_rub *e);
+
+/* --- nonlinear elements through their law's schema (check_law.c) --- */
+/* Parameter i of kind k as the field of its name (its unit, default,
+   constraints, range; extra: flags on top of the schema's, such as
+   LAW_REQUIRED), into p[i]; skipped when its condition does not hold.
+   False if it is wrong, or required and missing (reported either way). */
+bool law_field(fieldset *fs, const law_kind *k, int i, unsigned extra, double *p);
+/* Every plain field (LAW_FIELD) of the kind. */
+bool law_fields(fieldset *fs, const law_kind *k, double *p);
+/* `WORD NAME at PLACE {`: e zeroed, named, placed, its parameters at
+   their defaults; the fieldset opened (close it with fields_end). */
+bool law_element_begin(chk *c, const ast_stmt *s, law_kind_id kind, m_element *e,
+                       const ast_expr **where, fieldset *fs, char what[128]);
+/* The second port's field (k->port2: `casing BODY.STATION;`), if given. */
+bool law_port2(chk *c, fieldset *fs, const law_kind *k, m_element *e);
+/* The DOF set the kind needs (k->dofs), or an error at loc. */
+bool law_dofs(chk *c, src_loc loc, const law_kind *k, const char *what);
+/* The DOF set needed (LAW_NEEDS_TORSION, LAW_NEEDS_ALL) by what acts at loc. */
+bool needs_dofs(chk *c, src_loc loc, const char *what, int needs);
+/* Append a checked element to the model. */
+void add_element(chk *c, const m_element *e);
+/* An element whose fields are all plain ones: place, fields, second port. */
+void check_law_element(chk *c, const ast_stmt *s, law_kind_id kind);
 /* Analyses that integrate in time (check_sim.c); false if s is not one. */
 /* `speeds FROM .. TO step STEP;` of a campbell or unbalance analysis, into
    a->from, a->to, a->step (rad/s): increasing, at most max_speeds. */

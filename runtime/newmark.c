@@ -59,7 +59,7 @@ double nm_length_scale(const nl_set *nl)
 {
     double L = 0;
     for (int e = 0; e < nl->count; e++) {
-        int ip = nl->el[e].kind->length_param;
+        int ip = law_param_of(nl->el[e].kind->length);
         if (ip >= 0) L = fmax(L, nl->el[e].el->param[ip]);
     }
     return L;

@@ -4,118 +4,23 @@
 #include "runtime/nlel.h"
 
 #include "runtime/numerics/nl_port.h"
-#include "runtime/laws/rub.h"
-#include "runtime/laws/sfd.h"
-#include "runtime/laws/rolling.h"
-#include "runtime/laws/axial_rub.h"
-#include "runtime/laws/unbalance_torsion.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-static int rub_kernel(const double *param, const nl_motion *mo, double *f, double *dfdq,
-                      double *dfdv, double *dfda, double *out)
-{
-    (void)dfda;
-    return rub_force(param, mo->q, mo->v, mo->omega, f, dfdq, dfdv, out);
-}
-
-static int rub_torsion_kernel(const double *param, const nl_motion *mo, double *f, double *dfdq,
-                              double *dfdv, double *dfda, double *out)
-{
-    (void)dfda;
-    return rub_torsion_force(param, mo->q, mo->v, mo->omega, f, dfdq, dfdv, out);
-}
-
-static int rub_casing_kernel(const double *param, const nl_motion *mo, double *f, double *dfdq,
-                             double *dfdv, double *dfda, double *out)
-{
-    (void)dfda;
-    return rub_casing_force(param, mo->q, mo->v, mo->omega, f, dfdq, dfdv, out);
-}
-
-static int sfd_kernel(const double *param, const nl_motion *mo, double *f, double *dfdq,
-                      double *dfdv, double *dfda, double *out)
-{
-    (void)dfda;
-    return sfd_force(param, mo->q, mo->v, mo->omega, f, dfdq, dfdv, out);
-}
-
-static int rolling_kernel(const double *param, const nl_motion *mo, double *f, double *dfdq,
-                          double *dfdv, double *dfda, double *out)
-{
-    (void)dfda;
-    return rolling_force(param, mo->q, mo->v, mo->omega, mo->theta, f, dfdq, dfdv, out);
-}
-
-static int rolling_pair_kernel(const double *param, const nl_motion *mo, double *f, double *dfdq,
-                               double *dfdv, double *dfda, double *out)
-{
-    (void)dfda;
-    return rolling_pair_force(param, mo->q, mo->v, mo->omega, mo->theta, mo->theta2, f, dfdq,
-                              dfdv, out);
-}
-
-static int axial_rub_kernel(const double *param, const nl_motion *mo, double *f, double *dfdq,
-                            double *dfdv, double *dfda, double *out)
-{
-    (void)dfda;
-    return axial_rub_force(param, mo->q, mo->v, mo->omega, mo->t, f, dfdq, dfdv, out);
-}
-
-static int unbalance_kernel(const double *param, const nl_motion *mo, double *f, double *dfdq,
-                            double *dfdv, double *dfda, double *out)
-{
-    return unbalance_torsion_force(param, mo->q, mo->v, mo->a, mo->omega, mo->alpha, mo->theta, f,
-                                   dfdq, dfdv, dfda, out);
-}
-
-static const char *const rub_outputs[] = {"fn", "ft", "penetration", "torque", "fx", "fy"};
-static const char *const sfd_outputs[] = {"fx", "fy", "fr", "ft", "eccentricity"};
-static const char *const rolling_outputs[] = {"fx", "fy", "loaded", "cage_angle"};
-static const char *const axial_outputs[] = {"fz", "torque", "penetration", "contact", "fx", "fy"};
-static const char *const unbalance_outputs[] = {"fx", "fy", "torque", "angle"};
-
-static const nl_kind kinds[] = {
-    {IR_EL_RUB, "rub", 1, NL_XY, 0, RUB_NOUT, rub_outputs, rub_kernel, 1, 0},
-    {IR_EL_SFD, "sfd", 1, NL_XY, 0, SFD_NOUT, sfd_outputs, sfd_kernel, 4, 0},
-    {IR_EL_ROLLING, "rolling", 1, NL_XY, 0, ROLLING_NOUT, rolling_outputs, rolling_kernel, -1, 0},
-    {IR_EL_RUB_CASING, "rub", 2, NL_XY, 0, RUB_NOUT, rub_outputs, rub_casing_kernel, 1, 0},
-    {IR_EL_ROLLING_PAIR, "rolling", 2, NL_XY, 0, ROLLING_NOUT, rolling_outputs,
-     rolling_pair_kernel, -1, 0},
-    {IR_EL_RUB_TORSION, "rub", 1, NL_XYT, 0, RUB_NOUT, rub_outputs, rub_torsion_kernel, 1, 0},
-    {IR_EL_AXIAL_RUB, "axial_rub", 1, NL_ALL, 0, AXR_NOUT, axial_outputs, axial_rub_kernel, -1,
-     -1},
-    {IR_EL_UNBALANCE, "unbalance", 1, NL_XYT, 1, UBT_NOUT, unbalance_outputs, unbalance_kernel,
-     -1, -1},
-};
-
-const nl_kind *nl_kind_of(ir_element_kind k)
-{
-    for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
-        if (kinds[i].kind == k) return &kinds[i];
-    return NULL;
-}
-
-int nl_measures_normal(const nl_kind *k)
-{
-    return k->kind == IR_EL_RUB || k->kind == IR_EL_RUB_CASING || k->kind == IR_EL_AXIAL_RUB ||
-           k->kind == IR_EL_RUB_TORSION;
-}
-
 /* DOFs of one port and the map of its coordinates (nl_coords): the
    station's x_s = x + a θy, y_s = y − a θx, then θz, or θx, θy, θz, z. */
 static void port_dofs(const ir_model *ir, ir_point p, nl_inst *e, int port)
 {
     const int *d = ir->nodes[p.node].dof;
-    int nc = (int)e->kind->coords, row0 = nc * port;
+    int nc = e->kind->coords, row0 = nc * port;
     int local[6] = {d[IR_UX], d[IR_UY], d[IR_RX], d[IR_RY], d[IR_RZ], d[IR_UZ]};
     /* row of each coordinate in the local DOFs x, y, θx, θy, θz, z */
     double row[6][6] = {{1, 0, 0, p.offset, 0, 0}, {0, 1, -p.offset, 0, 0, 0}};
-    if (nc == NL_XYT) row[2][4] = 1;
-    if (nc == NL_ALL)
+    if (nc == LAW_XYT) row[2][4] = 1;
+    if (nc == LAW_ALL)
         for (int c = 2; c < 6; c++) row[c][c] = 1;
     for (int j = 0; j < 6; j++) {
         if (local[j] < 0) continue; /* held or absent DOF: does not move */
@@ -148,16 +53,16 @@ int nl_build(const ir_model *ir, nl_set *set, char *err, size_t errsize)
     for (int i = 0; i < ir->nnl; i++) {
         nl_inst *e = &set->el[i];
         e->el = &ir->nl[i];
-        e->kind = nl_kind_of(e->el->kind);
+        e->kind = law_kind_of(e->el->kind);
         e->rotor = e->el->at.rotor;
-        e->rotor2 = e->kind && e->kind->nports == 2 ? e->el->at2.rotor : e->rotor;
+        e->rotor2 = e->kind && law_ports(e->kind) == 2 ? e->el->at2.rotor : e->rotor;
         if (!e->kind) {
             snprintf(err, errsize, "internal error: no kernel for element '%s'", e->el->name);
             return -1;
         }
         set->inertia |= e->kind->inertia;
         port_dofs(ir, e->el->at, e, 0);
-        if (e->kind->nports == 2) port_dofs(ir, e->el->at2, e, 1);
+        if (law_ports(e->kind) == 2) port_dofs(ir, e->el->at2, e, 1);
         for (int j = 0; j < e->ndof; j++) set->S[nall++] = e->dof[j];
     }
     set->count = ir->nnl;
@@ -186,19 +91,19 @@ void nl_free(nl_set *set)
 _Static_assert((int)NL_PORT_MAXDOF == (int)NL_MAX_ELDOF, "T's row stride");
 
 /* One element: port motion from global q, v (a); force and Jacobians back onto S. */
-static int eval_one(const nl_set *set, const nl_inst *e, nl_motion *mo, const double *q,
+static int eval_one(const nl_set *set, const nl_inst *e, law_motion *mo, const double *q,
                     const double *v, const double *a, double *fS, double *Jq, double *Jv,
                     double *Ja, double *out)
 {
     enum { MC = NL_MAX_COORD };
-    int m = (int)e->kind->coords * e->kind->nports, nd = e->ndof;
+    int m = e->kind->coords * law_ports(e->kind), nd = e->ndof;
     double pq[MC] = {0}, pv[MC] = {0}, pa[MC] = {0};
     nl_port_gather(e->T, e->dof, nd, m, q, v, pq, pv);
     if (e->kind->inertia && a) nl_port_gather1(e->T, e->dof, nd, m, a, pa);
     mo->q = pq, mo->v = pv, mo->a = pa;
     double f[MC], dq[MC * MC], dv[MC * MC], da[MC * MC] = {0};
     double o[NL_MAX_OUT];
-    int contact = e->kind->kernel(e->el->param, mo, f, dq, dv, da, o);
+    int contact = e->kind->kernel(e->el->param, mo, f, dq, dv, e->kind->inertia ? da : NULL, o);
     for (int r = 0; r < m; r++)
         if (!isfinite(f[r])) return -1;
     if (out) memcpy(out, o, (size_t)e->kind->nout * sizeof *o);
@@ -220,8 +125,11 @@ int nl_eval(const nl_set *set, double t, const double *q, const double *v, const
     if (Ja) memset(Ja, 0, nn * sizeof *Ja);
     for (int i = 0; i < set->count; i++) {
         const nl_inst *e = &set->el[i];
-        nl_motion mo = {NULL, NULL, NULL, rot->w[e->rotor], rot->alpha[e->rotor],
-                        rot->theta[e->rotor], rot->theta[e->rotor2], t};
+        law_motion mo = {.omega = rot->w[e->rotor],
+                         .alpha = rot->alpha[e->rotor],
+                         .theta = rot->theta[e->rotor],
+                         .theta2 = rot->theta[e->rotor2],
+                         .t = t};
         int c = eval_one(set, e, &mo, q, v, a, fS, Jq, Jv, Ja,
                          out ? out + (size_t)i * NL_MAX_OUT : NULL);
         if (c < 0) {
@@ -237,13 +145,13 @@ void nl_add_stiffness_diagonal(const nl_set *set, double *kdiag)
 {
     for (int e = 0; e < set->count; e++) {
         const nl_inst *el = &set->el[e];
-        int ip = el->kind->stiffness_param;
+        int ip = law_param_of(el->kind->stiffness);
         if (ip < 0) continue;
         double k = el->el->param[ip];
         for (int j = 0; j < el->ndof; j++) {
             double s = 0;
-            for (int port = 0; port < el->kind->nports; port++) /* the contact acts on x, y */
-                for (int r = port * (int)el->kind->coords, c = 0; c < 2; c++, r++) {
+            for (int port = 0; port < law_ports(el->kind); port++) /* the contact acts on x, y */
+                for (int r = port * el->kind->coords, c = 0; c < 2; c++, r++) {
                     double t = el->T[r * NL_MAX_ELDOF + j];
                     s += t * t;
                 }

@@ -1,59 +1,26 @@
 /*
- * nlel.h — the nonlinear force element framework.
+ * nlel.h — the nonlinear force element framework of the interpreter.
  *
- * An element acts at ports (points of rotors); each kind is a kernel in
- * runtime/laws/ (pure: force and its Jacobians from the ports' motion)
- * and one entry in the table of nlel.c.  The framework maps ports to global
- * DOFs (x_s = x + a θy, y_s = y − a θx for a station at offset a) and keeps
- * every force and Jacobian on S, the union of DOFs the elements touch, so
- * the integrators do nonlinear work only there.
- *
- * Adding a kind: a kernel header, an IR kind, a table row here, a grammar
- * and check rule (compiler/check_element.c), a docs/physics.md section.
+ * An element acts at ports (points of rotors); its kind (runtime/laws/
+ * kinds.h) names the law that computes its force and Jacobians from the
+ * ports' motion.  The framework maps ports to global DOFs (x_s = x + a θy,
+ * y_s = y − a θx for a station at offset a) and keeps every force and
+ * Jacobian on S, the union of DOFs the elements touch, so the integrators
+ * do nonlinear work only there.  A new kind needs nothing here
+ * (docs/architecture.md, "Adding an element").
  */
 #ifndef WHIRL_NLEL_H
 #define WHIRL_NLEL_H
 
 #include "compiler/ir/ir.h"
+#include "runtime/laws/kinds.h"
 
 #include <stddef.h>
 
 enum { NL_MAX_PORTS = 2, NL_MAX_ELDOF = 12, NL_MAX_COORD = 8, NL_MAX_OUT = 8 };
 
-/* The coordinates of a port: a station's (x, y); or (x, y, θz), adding the
-   twist (torsion DOFs); or all six (x, y, θx, θy, θz, z). */
-typedef enum nl_coords { NL_XY = 2, NL_XYT = 3, NL_ALL = 6 } nl_coords;
-
-/* What a kernel sees: the ports' coordinates (coords per port), their
-   rates and accelerations; the rotor's speed, angular acceleration and
-   angle from its law, the second port's rotor's angle, and the time. */
-typedef struct nl_motion {
-    const double *q, *v, *a;
-    double omega, alpha, theta, theta2, t;
-} nl_motion;
-
-/* A kernel: force f on the ports' coordinates, Jacobians with respect to
-   q, v and a (row-major, m × m, m = coords · ports; dfda is zeroed by the
-   caller and only kinds with inertia fill it), outputs for recording. */
-typedef int (*nl_kernel)(const double *param, const nl_motion *mo, double *f, double *dfdq,
-                         double *dfdv, double *dfda, double *out);
-
-typedef struct nl_kind {
-    ir_element_kind kind;
-    const char *name;
-    int nports;
-    nl_coords coords; /* per port */
-    int inertia;      /* the force depends on accelerations (dfda) */
-    int nout;
-    const char *const *out_names; /* "fn", "ft", ... */
-    nl_kernel kernel;
-    int stiffness_param; /* the parameter bounding its stiffness (N/m), −1 if none:
-                            for the explicit step limit */
-    int length_param;    /* a length setting Newton's tolerance scale, −1 if none */
-} nl_kind;
-
 typedef struct nl_inst {
-    const nl_kind *kind;
+    const law_kind *kind;
     const ir_element *el;
     int rotor, rotor2; /* the ports' rotors (rotor2 = rotor for one port) */
     int ndof;                                  /* DOFs touched */
@@ -70,17 +37,11 @@ typedef struct nl_set {
     int inertia; /* some element's force depends on accelerations */
 } nl_set;
 
-const nl_kind *nl_kind_of(ir_element_kind k);
-
-/* Does maxforce of this kind read its first output alone (a rub's normal
-   force)?  Otherwise its first two outputs are (f_x, f_y). */
-int nl_measures_normal(const nl_kind *k);
-
 /* Build the element instances of a model.  0, or −1 with a message. */
 int nl_build(const ir_model *ir, nl_set *set, char *err, size_t errsize);
 void nl_free(nl_set *set);
 
-/* Add each element's largest stiffness (nl_kind.stiffness_param, isotropic
+/* Add each element's largest stiffness (law_kind.stiffness, isotropic
    at its ports) to the diagonal of the n-vector kdiag: k Σ_r T_rj² on DOF j,
    r over the ports' x, y rows. */
 void nl_add_stiffness_diagonal(const nl_set *set, double *kdiag);

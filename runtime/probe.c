@@ -23,7 +23,7 @@ int probe_ncols(const ir_model *ir, const ir_probe *p)
 {
     switch (p->kind) {
     case IR_PROBE_STATION: return station_ncols(ir, p->at);
-    case IR_PROBE_ELEMENT: return nl_kind_of(ir->nl[p->index].kind)->nout;
+    case IR_PROBE_ELEMENT: return law_kind_of(ir->nl[p->index].kind)->nout;
     case IR_PROBE_BEARING: return 2;
     }
     return 0;
@@ -34,7 +34,7 @@ void probe_col_name(const ir_model *ir, const ir_probe *p, int k, char *buf, siz
     const char *col = p->kind == IR_PROBE_STATION ? station_cols[k] /* z needs θz (check.c) */
                       : p->kind == IR_PROBE_BEARING
                           ? bearing_cols[k]
-                          : nl_kind_of(ir->nl[p->index].kind)->out_names[k];
+                          : law_kind_of(ir->nl[p->index].kind)->outputs[k];
     snprintf(buf, size, "%s.%s", p->name, col);
 }
 

@@ -89,7 +89,7 @@ static void record_sample(st_record *r, const ts_system *sys, const ir_analysis 
             r->y[p][i] = vals[1];
         } else {
             /* a rub's normal force; the magnitude of (fx, fy) of a bearing or another element */
-            int normal = pr->kind == IR_PROBE_ELEMENT && nl_measures_normal(sys->nl.el[pr->index].kind);
+            int normal = pr->kind == IR_PROBE_ELEMENT && sys->nl.el[pr->index].kind->normal_force;
             double f = normal ? fabs(vals[0]) : hypot(vals[0], vals[1]);
             if (isnan(f) || f > r->fmax[p]) r->fmax[p] = f; /* not computed (rigid): NaN */
         }

@@ -57,7 +57,7 @@ static int loads(const ir_model *ir, ts_system *s)
     for (int d = 0; d < ir->ndisks; d++) {
         const ir_disk *dk = &ir->disks[d];
         if (dk->unbalance == 0) continue;
-        if (ir->nodes[dk->node].dof[IR_RZ] >= 0) continue; /* an IR_EL_UNBALANCE element */
+        if (ir->nodes[dk->node].dof[IR_RZ] >= 0) continue; /* a LAW_UNBALANCE element acts there */
         ts_unbalance *u = &s->ub[s->nub++];
         u->dx = ir->nodes[dk->node].dof[IR_UX];
         u->dy = ir->nodes[dk->node].dof[IR_UY];

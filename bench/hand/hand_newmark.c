@@ -386,15 +386,19 @@ static void read_model(const char *path, model *m)
             snprintf(what, sizeof what, "Ty_%d of rub %d", j, e);
             el->Ty[j] = read_double(r, what);
         }
-        static const char *const pname[RUB_NPARAM] = {
+        /* the file's eight parameters of a linear full-ring rub, by name */
+        static const int slot[8] = {RUB_CLEARANCE, RUB_STIFFNESS, RUB_FRICTION, RUB_DAMPING,
+                                    RUB_RADIUS,    RUB_STATOR_X,  RUB_STATOR_Y, RUB_FRICTION_VELOCITY};
+        static const char *const pname[8] = {
             "clearance", "stiffness", "friction", "contact damping",
             "radius",    "cx",        "cy",       "v_eps (friction velocity)"};
-        for (int j = 0; j < RUB_NPARAM; j++) {
+        memset(el->p, 0, sizeof el->p); /* the law linear, no sector */
+        for (int j = 0; j < 8; j++) {
             snprintf(what, sizeof what, "parameter %d (%s) of rub %d", j, pname[j], e);
-            el->p[j] = read_double(r, what);
+            el->p[slot[j]] = read_double(r, what);
         }
-        if (!(el->p[0] >= 0)) fail_file(r, "a clearance >= 0 for rub %d", e);
-        if (!(el->p[7] > 0)) fail_file(r, "a positive v_eps for rub %d", e);
+        if (!(el->p[RUB_CLEARANCE] >= 0)) fail_file(r, "a clearance >= 0 for rub %d", e);
+        if (!(el->p[RUB_FRICTION_VELOCITY] > 0)) fail_file(r, "a positive v_eps for rub %d", e);
     }
 
     expect_word(r, "q0", "the initial displacement");
@@ -597,7 +601,7 @@ static int rub_forces(solver *s, const double *qS, const double *vS, double *fS,
             v[0] += el->Tx[j] * vS[el->s[j]];
             v[1] += el->Ty[j] * vS[el->s[j]];
         }
-        int c = rub_force(el->p, x, v, m->w[el->rotor], f, dq, dv, out);
+        int c = rub_contact(el->p, x, v, m->w[el->rotor], f, dq, dv, out);
         if (!isfinite(f[0]) || !isfinite(f[1])) return -1;
         for (int j = 0; j < el->ndof; j++) fS[el->s[j]] += el->Tx[j] * f[0] + el->Ty[j] * f[1];
         if (!c) continue;
@@ -731,7 +735,7 @@ static int solver_init(solver *s, const model *m, double *q, double *v, double *
     s->Z = xcalloc((size_t)n * ns, sizeof *s->Z);
     s->piv = xcalloc((size_t)ns, sizeof *s->piv);
     s->L = 0;
-    for (int e = 0; e < m->nrub; e++) s->L = fmax(s->L, m->rub[e].p[0]);
+    for (int e = 0; e < m->nrub; e++) s->L = fmax(s->L, m->rub[e].p[RUB_CLEARANCE]);
     if (s->L == 0) s->L = 1e-6;
 
     /* initial acceleration: M a0 = f(0) - K q0 - D v0 + f_rub(q0, v0), v0 = 0 */

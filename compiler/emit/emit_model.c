@@ -150,8 +150,11 @@ int emit_collect(const ir_model *ir, const ts_system *s, emit_values *ev)
     }
     for (int r = 0; r < ir->nrotors; r++) rc |= add(ev, ir->rotors[r].speed_ratio, "ratio[%d]", r);
     for (int r = 0; r < ir->nrotors; r++) rc |= add(ev, ir->rotors[r].speed_offset, "offset[%d]", r);
-    for (int e = 0; e < ir->nnl; e++)
-        for (int j = 0; j < IR_EL_MAX_PARAMS; j++) rc |= add(ev, ir->nl[e].param[j], "P[%d][%d]", e, j);
+    for (int e = 0; e < ir->nnl; e++) {
+        const law_kind *k = law_kind_of(ir->nl[e].kind);
+        for (int j = 0; j < k->nparams; j++)
+            rc |= add(ev, ir->nl[e].param[j], "P[%d][%s]", e, k->params[j].id);
+    }
     for (int b = 0; b < ir->nbearings; b++)
         for (int j = 0; j < 4; j++)
             rc |= add(ev, ir->bearings[b].k[j], "bk[%d][%d]", b, j) |
@@ -209,7 +212,7 @@ static void write_struct(FILE *f, const emit_job *job)
                "    double P[GEN_NEL + 1][%d];\n"
                "    double bk[GEN_NBEAR + 1][4], bc[GEN_NBEAR + 1][4];\n"
                "};\n\n",
-            IR_EL_MAX_PARAMS);
+            LAW_MAX_PARAMS);
     for (int r = 0; r < ir->nrotors; r++) {
         const ir_rotor *ro = &ir->rotors[r];
         if (ro->ntable == 0) continue;
@@ -285,11 +288,11 @@ static void write_tables(FILE *f, const emit_job *job)
     fprintf(f, "};\nstatic const char *const gen_el_name[GEN_NEL + 1] = {");
     for (int e = 0; e < ir->nnl; e++) emit_string(f, ir->nl[e].name), fprintf(f, ", ");
     fprintf(f, "NULL};\nstatic const int gen_el_kind[GEN_NEL + 1] = {");
-    for (int e = 0; e < ir->nnl; e++) fprintf(f, "%d, ", (int)ir->nl[e].kind);
-    fprintf(f, "0};\nstatic const int gen_el_line[GEN_NEL + 1] = {");
+    for (int e = 0; e < ir->nnl; e++) fprintf(f, "%s, ", law_kind_of(ir->nl[e].kind)->ident);
+    fprintf(f, "LAW_NONE};\nstatic const int gen_el_line[GEN_NEL + 1] = {");
     for (int e = 0; e < ir->nnl; e++) fprintf(f, "%d, ", ir->nl[e].src.line);
     fprintf(f, "0};\nstatic const int gen_el_length[GEN_NEL + 1] = {");
-    for (int e = 0; e < s->nl.count; e++) fprintf(f, "%d, ", s->nl.el[e].kind->length_param);
+    for (int e = 0; e < s->nl.count; e++) fprintf(f, "%d, ", law_param_of(s->nl.el[e].kind->length));
     fprintf(f, "0};\n");
     /* free spins: the weights of each rotor's mean twist rate */
     fprintf(f, "enum { GEN_ACCEL = %d, GEN_NSPIN = %d, GEN_NFRAME = %d };\n", s->nl.inertia,
@@ -314,37 +317,7 @@ static void write_tables(FILE *f, const emit_job *job)
     fprintf(f, "0};\n\n");
 }
 
-/* The call of an element kind's kernel after (param, pq, pv: its
-   arguments in the order of runtime/nlel.c's wrappers) and its outputs. */
-static const char *kernel_call(const nl_inst *in, char *args, size_t size, int *nout)
-{
-    int r = in->rotor, r2 = in->rotor2;
-    switch (in->el->kind) {
-    case IR_EL_RUB: *nout = 6; snprintf(args, size, "w[%d], f, dq, dv", r); return "rub_force";
-    case IR_EL_SFD: *nout = 5; snprintf(args, size, "w[%d], f, dq, dv", r); return "sfd_force";
-    case IR_EL_ROLLING:
-        *nout = 4, snprintf(args, size, "w[%d], th[%d], f, dq, dv", r, r);
-        return "rolling_force";
-    case IR_EL_RUB_CASING:
-        *nout = 6, snprintf(args, size, "w[%d], f, dq, dv", r);
-        return "rub_casing_force";
-    case IR_EL_ROLLING_PAIR:
-        *nout = 4, snprintf(args, size, "w[%d], th[%d], th[%d], f, dq, dv", r, r, r2);
-        return "rolling_pair_force";
-    case IR_EL_RUB_TORSION:
-        *nout = 6, snprintf(args, size, "w[%d], f, dq, dv", r);
-        return "rub_torsion_force";
-    case IR_EL_AXIAL_RUB:
-        *nout = 6, snprintf(args, size, "w[%d], t, f, dq, dv", r);
-        return "axial_rub_force";
-    case IR_EL_UNBALANCE:
-        *nout = 4, snprintf(args, size, "pa, w[%d], al[%d], th[%d], f, dq, dv, da", r, r, r);
-        return "unbalance_torsion_force";
-    }
-    return NULL;
-}
-
-static int write_elements(FILE *f, const emit_job *job, char *err, size_t errsize)
+static void write_elements(FILE *f, const emit_job *job)
 {
     const ts_system *s = &job->sys;
     fprintf(f, "/* The nonlinear elements (runtime/nlel.c's nl_eval, element by element). */\n"
@@ -361,14 +334,9 @@ static int write_elements(FILE *f, const emit_job *job, char *err, size_t errsiz
                "    if (Ja) memset(Ja, 0, (size_t)GEN_NS * GEN_NS * sizeof *Ja);\n");
     for (int e = 0; e < s->nl.count; e++) {
         const nl_inst *in = &s->nl.el[e];
-        int nout = 0, m = (int)in->kind->coords * in->kind->nports, inertia = in->kind->inertia;
-        char args[96];
-        const char *kern = kernel_call(in, args, sizeof args, &nout);
-        if (!kern || nout != in->kind->nout) {
-            snprintf(err, errsize, "internal error: no generated kernel for element '%s'", in->el->name);
-            return -1;
-        }
-        fprintf(f, "    { /* %s ", in->kind->name);
+        const law_kind *k = in->kind;
+        int m = k->coords * law_ports(k), inertia = k->inertia;
+        fprintf(f, "    { /* %s ", k->label);
         emit_comment_text(f, in->el->name);
         fprintf(f, ", ");
         emit_comment_text(f, job->path);
@@ -386,14 +354,17 @@ static int write_elements(FILE *f, const emit_job *job, char *err, size_t errsiz
             fprintf(f, "        double pa[%d] = {0}, da[%d] = {0};\n"
                        "        if (a) nl_port_gather1(T, dof, %d, %d, a, pa);\n",
                     m, m * m, in->ndof, m);
-        fprintf(f, "        int c = %s(d->P[%d], pq, pv, %s, o);\n"
+        fprintf(f, "        const law_motion mo = {.q = pq, .v = pv, .a = %s, .omega = w[%d], .alpha = al[%d],\n"
+                   "                               .theta = th[%d], .theta2 = th[%d], .t = t};\n"
+                   "        int c = %s(d->P[%d], &mo, f, dq, dv, %s, o);\n"
                    "        for (int r = 0; r < %d; r++)\n"
                    "            if (!isfinite(f[r])) {\n                if (bad) *bad = %d;\n"
                    "                return -1;\n            }\n"
                    "        if (out) memcpy(out + %d * GEN_OUT, o, %d * sizeof *o);\n"
                    "        nl_port_scatter_force(T, s, %d, %d, f, fS);\n"
                    "        if (Jq && c) nl_port_scatter_jacobian(T, s, %d, %d, GEN_NS, dq, dv, Jq, Jv);\n",
-                kern, e, args, m, e, e, nout, in->ndof, m, in->ndof, m);
+                inertia ? "pa" : "NULL", in->rotor, in->rotor, in->rotor, in->rotor2, k->kernel_name, e,
+                inertia ? "da" : "NULL", m, e, e, k->nout, in->ndof, m, in->ndof, m);
         if (inertia)
             fprintf(f, "        if (Ja && c) nl_port_scatter_one(T, s, %d, %d, GEN_NS, da, Ja);\n",
                     in->ndof, m);
@@ -409,61 +380,60 @@ static int write_elements(FILE *f, const emit_job *job, char *err, size_t errsiz
         for (int j = 0; j < in->ndof; j++) fprintf(f, " %d", in->dof[j]);
         for (int r = 0; r < 2; r++)
             for (int j = 0; j < in->ndof; j++) fprintf(f, " %.17g", in->T[r * NL_MAX_ELDOF + j]);
-        fprintf(f, "\");\n    for (int j = 0; j < 8; j++) fprintf(f, \" %%.17g\", d->P[%d][j]);\n"
+        fprintf(f, "\");\n    { static const int k[8] = {RUB_CLEARANCE, RUB_STIFFNESS, RUB_FRICTION, RUB_DAMPING,\n"
+                   "                               RUB_RADIUS, RUB_STATOR_X, RUB_STATOR_Y, RUB_FRICTION_VELOCITY};\n"
+                   "      for (int j = 0; j < 8; j++) fprintf(f, \" %%.17g\", d->P[%d][k[j]]); }\n"
                    "    fprintf(f, \"\\n\");\n", e);
     }
     fprintf(f, "}\n\n");
+}
+
+/* One run-time check: C text of the condition on x that the value must
+   meet, and the message's words for it (as the checker says them). */
+static int param_rule(const law_param *q, char *cond, size_t n, char *words, size_t wn)
+{
+    if (q->flags & (LAW_RANGE | LAW_INT)) {
+        snprintf(cond, n, "x >= %a && x <= %a%s", q->lo, q->hi, q->flags & LAW_INT ? " && x == floor(x)" : "");
+        snprintf(words, wn, "must be %sfrom %g to %g", q->flags & LAW_INT ? "a whole number " : "", q->lo, q->hi);
+        return 1;
+    }
+    if (q->flags & LAW_POSITIVE) {
+        snprintf(cond, n, "x > 0");
+        snprintf(words, wn, "must be positive");
+        return 1;
+    }
+    if (q->flags & LAW_NONNEG) {
+        snprintf(cond, n, "x >= 0");
+        snprintf(words, wn, "must not be negative");
+        return 1;
+    }
     return 0;
 }
 
-/* The model's own range checks on values a parameter can reach at run
-   time (compiler/check_element.c, check_bearing.c): 0, or −1 naming what. */
+/* The model's own constraints on the values a parameter can reach at run
+   time, from the laws' schemas (runtime/laws/law.h) and the bearings'
+   rules (compiler/check_bearing.c): 0, or −1 naming what.  A constraint
+   the emit-time value does not meet was not the checker's for that value
+   (a radius derived as 0 where the geometry gives none): it is left out. */
 static void write_validate(FILE *f, const emit_job *job)
 {
     const ir_model *ir = job->ir;
-    static const struct {
-        int param, positive;
-        const char *field;
-    } rub_rules[] = {{0, 1, "clearance"}, {1, 1, "stiffness"}, {2, 0, "friction"},
-                     {3, 0, "damping"},   {7, 1, "friction_velocity"}};
     fprintf(f, "static int gen_validate(const struct gen_data *d, char *err, size_t size)\n{\n"
                "    (void)d, (void)err, (void)size;\n");
-    for (int e = 0; e < ir->nnl; e++)
-        for (size_t r = 0; (ir->nl[e].kind == IR_EL_RUB || ir->nl[e].kind == IR_EL_RUB_TORSION) && r < sizeof rub_rules / sizeof rub_rules[0]; r++) {
-            fprintf(f, "    if (!(d->P[%d][%d] %s 0)) return snprintf(err, size, \"rub '%%s': '%s' must be %s, not %%g\", ",
-                    e, rub_rules[r].param, rub_rules[r].positive ? ">" : ">=", rub_rules[r].field,
-                    rub_rules[r].positive ? "positive" : "at least 0");
-            emit_string(f, ir->nl[e].name);
-            fprintf(f, ", d->P[%d][%d]), -1;\n", e, rub_rules[r].param);
-        }
     for (int e = 0; e < ir->nnl; e++) {
-        if ((ir->nl[e].kind != IR_EL_RUB && ir->nl[e].kind != IR_EL_RUB_TORSION) || ir->nl[e].param[8] == RUB_LINEAR) continue;
-        fprintf(f, "    if (!(d->P[%d][9] >= 1 && d->P[%d][9] <= 3)) return snprintf(err, size, \"rub '%%s': 'exponent' must be from 1 to 3, not %%g\", ", e, e);
-        emit_string(f, ir->nl[e].name);
-        fprintf(f, ", d->P[%d][9]), -1;\n", e);
-        if (ir->nl[e].param[8] == RUB_IMPACT) {
-            fprintf(f, "    if (!(d->P[%d][11] > 0)) return snprintf(err, size, \"rub '%%s': 'damping_depth' must be positive, not %%g\", ", e);
+        const law_kind *k = law_kind_of(ir->nl[e].kind);
+        const double *p = ir->nl[e].param;
+        for (int i = 0; i < k->nparams; i++) {
+            const law_param *q = &k->params[i];
+            char cond[160], words[80];
+            if (!q->name || !law_holds(q->when, p) || !param_rule(q, cond, sizeof cond, words, sizeof words))
+                continue;
+            if (!law_param_ok(q, p[i])) continue;
+            fprintf(f, "    { double x = d->P[%d][%s];\n      if (!(%s)) return snprintf(err, size, \"%s '%%s': '%s' %s, not %%g\", ",
+                    e, q->id, cond, k->label, q->name, words);
             emit_string(f, ir->nl[e].name);
-            fprintf(f, ", d->P[%d][11]), -1;\n", e);
+            fprintf(f, ", x), -1; }\n");
         }
-    }
-    static const char *const sfd_fields[] = {"clearance", "radius",             "length",
-                                             "viscosity", "centring_stiffness", "damping"};
-    for (int e = 0; e < ir->nnl; e++)
-        for (int k = 0; ir->nl[e].kind == IR_EL_SFD && k < 6; k++) {
-            int pos = k < 4;
-            fprintf(f, "    if (!(d->P[%d][%d] %s 0)) return snprintf(err, size, \"sfd '%%s': '%s' must be %s, not %%g\", ",
-                    e, k, pos ? ">" : ">=", sfd_fields[k], pos ? "positive" : "at least 0");
-            emit_string(f, ir->nl[e].name);
-            fprintf(f, ", d->P[%d][%d]), -1;\n", e, k);
-        }
-    for (int e = 0; e < ir->nnl; e++) {
-        if (ir->nl[e].kind != IR_EL_ROLLING && ir->nl[e].kind != IR_EL_ROLLING_PAIR) continue;
-        fprintf(f, "    if (!(d->P[%d][1] > 0 && d->P[%d][0] >= 0 && d->P[%d][7] >= 0 && d->P[%d][9] >= 0 && d->P[%d][12] >= 0)) "
-                   "return snprintf(err, size, \"rolling bearing '%%s': its stiffness must be positive, its clearance, "
-                   "damping, defect depth and force at least 0\", ", e, e, e, e, e);
-        emit_string(f, ir->nl[e].name);
-        fprintf(f, "), -1;\n");
     }
     for (int b = 0; b < ir->nbearings; b++) {
         if (ir->bearings[b].rigid) continue;
@@ -512,7 +482,7 @@ static void write_probes(FILE *f, const emit_job *job, int k)
                     k4 += 2;
                 }
         } else if (pr->kind == IR_PROBE_ELEMENT) {
-            int nout = nl_kind_of(ir->nl[pr->index].kind)->nout;
+            int nout = law_kind_of(ir->nl[pr->index].kind)->nout;
             fprintf(f, "        for (int k = 0; k < %d; k++) vals[k] = out[(size_t)%d * GEN_OUT + k];\n", nout, pr->index);
         } else {
             const ir_bearing *b = &ir->bearings[pr->index];
@@ -568,7 +538,7 @@ static int write_analysis_tables(FILE *f, const emit_job *job, int k)
     for (int p = 0; p < a->nprobes; p++) {
         const ir_probe *pr = &a->probes[p];
         int kind = pr->kind;
-        if (kind == IR_PROBE_ELEMENT && !nl_measures_normal(nl_kind_of(ir->nl[pr->index].kind)))
+        if (kind == IR_PROBE_ELEMENT && !law_kind_of(ir->nl[pr->index].kind)->normal_force)
             kind = 3; /* GEN_PROBE_ELEMENT_XY */
         fprintf(f, "%d, ", kind);
     }
@@ -678,7 +648,7 @@ int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize)
     write_struct(f, job);
     write_base(f, job);
     write_tables(f, job);
-    if (write_elements(f, job, err, errsize)) return -1;
+    write_elements(f, job);
     write_validate(f, job);
     write_params(f, job);
     int *ncols = calloc((size_t)job->nanalyses + 1, sizeof *ncols);

@@ -15,6 +15,8 @@
 #ifndef WHIRL_IR_H
 #define WHIRL_IR_H
 
+#include "runtime/laws/kinds.h"
+
 #include <stdio.h>
 
 typedef struct ir_src {
@@ -124,28 +126,16 @@ typedef struct ir_point {
     double offset; /* from the node along the axis (rigid rotors) */
 } ir_point;
 
-/* Nonlinear force elements: each kind is a kernel in runtime/laws/ and an
-   entry in runtime/nlel.c's table; param holds its parameters in SI, in the
-   order the kernel documents. */
-typedef enum ir_element_kind {
-    IR_EL_RUB,
-    IR_EL_SFD,
-    IR_EL_ROLLING,
-    IR_EL_RUB_CASING,   /* a rub against a casing body (a second port) */
-    IR_EL_ROLLING_PAIR, /* a rolling bearing between two rotors (inner ring, outer ring) */
-    IR_EL_AXIAL_RUB,    /* a thrust face against a stator face (axial rub) */
-    IR_EL_UNBALANCE,    /* an unbalance coupling lateral and torsional motion (torsion DOFs) */
-    IR_EL_RUB_TORSION   /* a rub whose friction twists the rotor (torsion DOFs) */
-} ir_element_kind;
-enum { IR_EL_MAX_PARAMS = 16 };
-
+/* A nonlinear force element: its kind (runtime/laws/kinds.h) names the law
+   whose kernel computes its force; param holds the law's parameters in SI,
+   addressed by the law's names (p[RUB_CLEARANCE]). */
 typedef struct ir_element {
-    ir_element_kind kind;
+    law_kind_id kind;
     char *name;
     ir_src src;
     ir_point at;
     ir_point at2; /* the second port (a casing), for two-port kinds */
-    double param[IR_EL_MAX_PARAMS];
+    double param[LAW_MAX_PARAMS];
 } ir_element;
 
 /* A harmonic force at a point: amplitude cos(omega t + phase) along dir

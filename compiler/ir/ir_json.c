@@ -10,6 +10,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 static const char *node_kind(ir_node_kind k)
 {
@@ -198,101 +199,60 @@ static void point(jw *w, const char *key, const ir_model *m, ir_point p)
     jw_end(w);
 }
 
-/* An axial rub, or the lateral–torsional coupling of an unbalance. */
-static void write_axial_element(jw *w, const ir_model *m, const ir_element *e)
+/* A choice parameter's word ("hertz"): the value − lo'th of its words. */
+static void write_choice(jw *w, const char *key, const law_param *q, double v)
 {
-    const double *p = e->param;
-    if (e->kind == IR_EL_UNBALANCE) {
-        jw_string(w, "kind", "unbalance_torsion");
-        point(w, "at", m, e->at);
-        jw_number(w, "unbalance_kg_m", p[0]);
-        jw_number(w, "phase_rad", p[1]);
-        write_coeffs(w, "gravity_m_s2", p + 2, 2);
-    } else {
-        jw_string(w, "kind", "axial_rub");
-        point(w, "at", m, e->at);
-        static const char *const keys[] = {"stiffness_N_m", "friction",      "inner_radius_m",
-                                           "outer_radius_m", "side",         "damping_N_s_m",
-                                           "friction_velocity_m_s"};
-        for (int k = 0; k < 7; k++) jw_number(w, keys[k], p[k]);
-        int n = (int)p[7];
-        jw_array_inline(w, "clearance_times_s");
-        for (int k = 0; k < n; k++) jw_number(w, NULL, p[8 + 2 * k]);
-        jw_end(w);
-        jw_array_inline(w, "clearances_m");
-        for (int k = 0; k < n; k++) jw_number(w, NULL, p[9 + 2 * k]);
-        jw_end(w);
+    char words[256];
+    snprintf(words, sizeof words, "%s", q->words);
+    int k = (int)(v - q->lo), i = 0;
+    for (char *p = words, *tok; (tok = strtok_r(p, " ", &p)); i++)
+        if (i == k) {
+            jw_string(w, key, tok);
+            return;
+        }
+    jw_number(w, key, v);
+}
+
+/* The parameters of a nonlinear element, by its law's schema: each under
+   its JSON key when its condition holds, choices as their words, tables
+   as arrays. */
+static void write_params(jw *w, const law_kind *k, const double *p)
+{
+    for (int i = 0; i < k->nparams; i++) {
+        const law_param *q = &k->params[i];
+        if ((q->flags & LAW_HIDDEN) || !law_holds(q->when, p)) continue;
+        const char *key = q->json_alt && law_holds(q->alt, p) ? q->json_alt : q->json;
+        if (q->array) {
+            int n = q->array > 0 ? q->array : (int)p[-q->array - 1];
+            jw_array_inline(w, key);
+            for (int j = 0; j < n && i + j * q->stride < k->nparams; j++)
+                jw_number(w, NULL, p[i + j * q->stride]);
+            jw_end(w);
+        } else if (q->flags & LAW_CHOICE) {
+            write_choice(w, key, q, p[i]);
+        } else {
+            jw_number(w, key, p[i]);
+        }
     }
+}
+
+static void write_element(jw *w, const ir_model *m, const ir_element *e)
+{
+    const law_kind *k = law_kind_of(e->kind);
+    jw_object(w, NULL);
+    jw_string(w, "name", e->name);
+    jw_string(w, "kind", k->json);
+    point(w, "at", m, e->at);
+    if (law_ports(k) == 2) point(w, k->port2, m, e->at2);
+    write_params(w, k, e->param);
     src(w, e->src);
     jw_end(w);
 }
 
 static void write_loads(jw *w, const ir_model *m)
 {
-    static const char *const rub_params[] = {
-        "clearance_m", "stiffness_N_m", "friction",   "damping_N_s_m",
-        "radius_m",    "stator_x_m",    "stator_y_m", "friction_velocity_m_s"};
     jw_array(w, "elements");
-    for (int i = 0; i < m->nnl; i++) {
-        const ir_element *e = &m->nl[i];
-        jw_object(w, NULL);
-        jw_string(w, "name", e->name);
-        int rolling = e->kind == IR_EL_ROLLING || e->kind == IR_EL_ROLLING_PAIR;
-        if (e->kind == IR_EL_AXIAL_RUB || e->kind == IR_EL_UNBALANCE) {
-            write_axial_element(w, m, e);
-            continue;
-        }
-        jw_string(w, "kind", e->kind == IR_EL_SFD ? "sfd" : rolling ? "rolling" : "rub");
-        point(w, "at", m, e->at);
-        if (rolling) {
-            if (e->kind == IR_EL_ROLLING_PAIR) point(w, "outer", m, e->at2);
-            static const char *const rp[] = {"clearance_m", "stiffness_N_m^n", "exponent", "elements",
-                                             "inner_radius_m", "outer_radius_m", "cage_angle_rad",
-                                             "damping_N_s_m"};
-            for (int k = 0; k < 8; k++) jw_number(w, rp[k], e->param[k]);
-            if (e->param[8] != 0) {
-                jw_string(w, "defect", e->param[8] == 1 ? "inner" : "outer");
-                jw_number(w, "defect_depth_m", e->param[9]);
-                jw_number(w, "defect_half_angle_rad", e->param[10]);
-                jw_number(w, "defect_angle_rad", e->param[11]);
-                jw_number(w, "defect_force_N", e->param[12]);
-            }
-            src(w, e->src);
-            jw_end(w);
-            continue;
-        }
-        if (e->kind == IR_EL_SFD) {
-            static const char *const sfd_params[] = {
-                "clearance_m", "radius_m",   "length_m",   "viscosity_Pa_s",
-                "centring_stiffness_N_m", "damping_N_s_m", "housing_x_m", "housing_y_m"};
-            for (int k = 0; k < 8; k++) jw_number(w, sfd_params[k], e->param[k]);
-            jw_string(w, "film", e->param[8] ? "full" : "pi");
-            src(w, e->src);
-            jw_end(w);
-            continue;
-        }
-        if (e->kind == IR_EL_RUB_CASING) point(w, "casing", m, e->at2);
-        int law = (int)e->param[8];
-        for (int k = 0; k < 8; k++) {
-            const char *key = rub_params[k];
-            if (law && k == 1) key = "stiffness_N_m^n";
-            if (law == 2 && k == 3) key = "max_damping_N_s_m";
-            jw_number(w, key, e->param[k]);
-        }
-        if (law) {
-            static const char *const laws[] = {"linear", "hertz", "impact"};
-            jw_string(w, "law", laws[law]);
-            jw_number(w, "exponent", e->param[9]);
-            if (law == 1) jw_number(w, "dissipation_s_m", e->param[10]);
-            if (law == 2) jw_number(w, "damping_depth_m", e->param[11]);
-        }
-        if (e->param[13] > 0) {
-            jw_number(w, "sector_start_rad", e->param[12]);
-            jw_number(w, "sector_span_rad", e->param[13]);
-        }
-        src(w, e->src);
-        jw_end(w);
-    }
+    for (int i = 0; i < m->nnl; i++) write_element(w, m, &m->nl[i]);
     jw_end(w);
     jw_array(w, "forces");
     for (int i = 0; i < m->nforces; i++) {

@@ -44,10 +44,10 @@
  * t increasing, constant before the first and after the last; g < 0 is a
  * preload.
  *
- * Parameters, SI, in this order: 0 K face stiffness (N/m), 1 μ friction,
- * 2 R1, 3 R2 inner and outer radius, 4 s side (±1), 5 C face damping
- * (N·s/m), 6 v_f friction velocity (m/s; 0: plain sign), 7 npts (1..4),
- * 8..15 t0, g0, t1, g1, t2, g2, t3, g3.
+ * Parameters: AXR_PARAMS below (SI): the face stiffness K (N/m), the
+ * friction μ, the inner and outer radii R1, R2, the side s (±1), the face
+ * damping C (N·s/m), the friction velocity v_f (m/s; 0: plain sign), and
+ * the clearance profile: npts (1..AXR_MAX_POINTS) points t_i, g_i.
  * Outputs: f (6, on the rotor in q's order), df/dq and df/dv (6×6,
  * row-major, [i*6 + j] = ∂f_i/∂q_j), and out = {F_z, T_z, s z − g (mean
  * penetration), contact fraction (share of ∫dA), F_x, F_y}.
@@ -56,21 +56,44 @@
 #ifndef WHIRL_KERNEL_AXIAL_RUB_H
 #define WHIRL_KERNEL_AXIAL_RUB_H
 
+#include "runtime/laws/law.h"
+
 #include <math.h>
 
-enum { /* the parameters' indices */
-    AXR_K, AXR_MU, AXR_R1, AXR_R2, AXR_SIDE, AXR_C, AXR_VF, AXR_NPTS,
-    AXR_T0, AXR_G0, AXR_T1, AXR_G1, AXR_T2, AXR_G2, AXR_T3, AXR_G3,
-    AXR_NPARAM /* 16 */
-};
-enum { AXR_NOUT = 6, AXR_NANG = 36 };
+/* The side and the clearance (a value or a table in time) are read by the
+   checker's rule (compiler/check_axial.c). */
+#define AXR_PARAMS(X)                                                                              \
+    X(AXR_K, .name = "stiffness", .unit = "N/m", .json = "stiffness_N_m",                          \
+      .flags = LAW_FIELD | LAW_REQUIRED | LAW_POSITIVE)                                            \
+    X(AXR_MU, .name = "friction", .json = "friction", .flags = LAW_FIELD | LAW_NONNEG)             \
+    X(AXR_R1, .name = "inner_radius", .unit = "m", .json = "inner_radius_m",                       \
+      .flags = LAW_FIELD | LAW_REQUIRED | LAW_NONNEG)                                              \
+    X(AXR_R2, .name = "outer_radius", .unit = "m", .json = "outer_radius_m",                       \
+      .flags = LAW_FIELD | LAW_REQUIRED | LAW_POSITIVE)                                            \
+    X(AXR_SIDE, .name = "side", .json = "side", .dflt = 1)                                         \
+    X(AXR_C, .name = "damping", .unit = "N*s/m", .json = "damping_N_s_m",                          \
+      .flags = LAW_FIELD | LAW_NONNEG)                                                             \
+    X(AXR_VF, .name = "friction_velocity", .unit = "m/s", .json = "friction_velocity_m_s",         \
+      .flags = LAW_FIELD | LAW_POSITIVE, .dflt = 1e-3)                                             \
+    X(AXR_NPTS, .name = "clearance_points", .flags = LAW_HIDDEN)                                   \
+    X(AXR_T0, .name = "clearance_time", .unit = "s", .json = "clearance_times_s",                  \
+      .array = LAW_ARRAY_BY(AXR_NPTS), .stride = 2)                                                \
+    X(AXR_G0, .name = "clearance", .unit = "m", .json = "clearances_m",                            \
+      .array = LAW_ARRAY_BY(AXR_NPTS), .stride = 2)                                                \
+    X(AXR_T1, .flags = LAW_HIDDEN) X(AXR_G1, .flags = LAW_HIDDEN)                                  \
+    X(AXR_T2, .flags = LAW_HIDDEN) X(AXR_G2, .flags = LAW_HIDDEN)                                  \
+    X(AXR_T3, .flags = LAW_HIDDEN) X(AXR_G3, .flags = LAW_HIDDEN)
+enum { AXR_PARAMS(LAW_ENUM) AXR_NPARAM };
+/* The outputs a probe records, in out[]'s order. */
+#define AXR_OUTPUTS "fz", "torque", "penetration", "contact", "fx", "fy"
+enum { AXR_NOUT = 6, AXR_NANG = 36, AXR_MAX_POINTS = (AXR_NPARAM - AXR_T0) / 2 };
 
 /* g(t): piecewise linear through the profile's points. */
 static inline double axial_rub_gap(const double *p, double t)
 {
     int n = (int)p[AXR_NPTS];
     if (n < 1) n = 1;
-    if (n > 4) n = 4;
+    if (n > AXR_MAX_POINTS) n = AXR_MAX_POINTS;
     const double *pt = p + AXR_T0;
     if (!(t > pt[0])) return pt[1];
     for (int i = 1; i < n; i++)
@@ -118,12 +141,14 @@ static inline int axial_rub_point(const double *p, const double *q, const double
     return 1;
 }
 
-/* The rub at time t, spin omega (q, v: the 6 port coordinates and rates).
-   f, dfdq, dfdv and out are always filled (zeros out of contact, but
-   out[2] = s z − g). */
-static inline int axial_rub_force(const double *p, const double *q, const double *v, double omega,
-                                  double t, double *f, double *dfdq, double *dfdv, double *out)
+/* The rub at time mo->t, spin mo->omega (q, v: the 6 port coordinates
+   and rates).  f, dfdq, dfdv and out are always filled (zeros out of
+   contact, but out[2] = s z − g). */
+static inline int axial_rub_force(const double *p, const law_motion *mo, double *f, double *dfdq,
+                                  double *dfdv, double *dfda, double *out)
 {
+    (void)dfda;
+    const double *q = mo->q, *v = mo->v, omega = mo->omega, t = mo->t;
     static const double gx[4] = {-0.86113631159405258, -0.33998104358485626, 0.33998104358485626,
                                  0.86113631159405258};
     static const double gw[4] = {0.34785484513745386, 0.65214515486254614, 0.65214515486254614,

@@ -25,19 +25,55 @@
  * Between two rotors (an inter-shaft bearing, rolling_pair_force) the
  * outer ring turns too: ω_c = (ω_i R_i + ω_o R_o)/(R_i + R_o), and the
  * passing frequencies follow |ω_i − ω_o| (the paper's eq. (8)).
- * Parameters (SI): 0 γ, 1 K (N/mⁿ), 2 n, 3 N_b, 4 R_i, 5 R_o, 6 θ₀,
- * 7 c (viscous damping in parallel, N s/m), 8 defect race (0 none,
- * ROLLING_INNER, ROLLING_OUTER), 9 δ_e, 10 h, 11 φ, 12 A.
+ * Parameters: ROLLING_PARAMS below (SI): γ, K (N/mⁿ), n, N_b, R_i, R_o,
+ * θ₀, c (viscous damping in parallel, N s/m), the defect's race (0 none,
+ * ROLLING_INNER, ROLLING_OUTER), δ_e, h, φ and A.
  * Outputs: {f_x, f_y, elements loaded, cage angle}.  Returns 1 if an
  * element is loaded.
  */
 #ifndef WHIRL_KERNEL_ROLLING_H
 #define WHIRL_KERNEL_ROLLING_H
 
+#include "runtime/laws/law.h"
+
 #include <math.h>
 
-enum { ROLLING_NPARAM = 13, ROLLING_NOUT = 4 };
 enum { ROLLING_INNER = 1, ROLLING_OUTER = 2 };
+
+/* The contact stiffness (from `contact F at P;`), the defect's race and
+   its span (an arc length, kept as the half-angle h) are read by the
+   checker's rule (compiler/check_element.c). */
+#define ROLLING_PARAMS(X)                                                                          \
+    X(ROLLING_CLEARANCE, .name = "clearance", .unit = "m", .json = "clearance_m",                  \
+      .flags = LAW_FIELD | LAW_NONNEG)                                                             \
+    X(ROLLING_STIFFNESS, .name = "stiffness", .json = "stiffness_N_m^n",          \
+      .flags = LAW_POSITIVE)                                                                       \
+    X(ROLLING_EXPONENT, .name = "exponent", .json = "exponent", .flags = LAW_FIELD | LAW_RANGE,    \
+      .lo = 1, .hi = 3, .dflt = 1.5, .hint = "3/2 for balls, 10/9 for rollers")                    \
+    X(ROLLING_ELEMENTS, .name = "elements", .json = "elements",                                    \
+      .flags = LAW_FIELD | LAW_REQUIRED | LAW_INT, .lo = 3, .hi = 200)                             \
+    X(ROLLING_INNER_RADIUS, .name = "inner_radius", .unit = "m", .json = "inner_radius_m",         \
+      .flags = LAW_FIELD | LAW_REQUIRED | LAW_POSITIVE)                                            \
+    X(ROLLING_OUTER_RADIUS, .name = "outer_radius", .unit = "m", .json = "outer_radius_m",         \
+      .flags = LAW_FIELD | LAW_REQUIRED | LAW_POSITIVE)                                            \
+    X(ROLLING_CAGE_ANGLE, .name = "cage_angle", .unit = "rad", .json = "cage_angle_rad",           \
+      .flags = LAW_FIELD)                                                                          \
+    X(ROLLING_DAMPING, .name = "damping", .unit = "N*s/m", .json = "damping_N_s_m",                \
+      .flags = LAW_FIELD | LAW_NONNEG)                                                             \
+    X(ROLLING_DEFECT, .name = "defect", .json = "defect", .flags = LAW_CHOICE, .lo = 1,            \
+      .words = "inner outer", .hint = "inner or outer", .when = LAW_IF(ROLLING_DEFECT, NE, 0))      \
+    X(ROLLING_DEFECT_DEPTH, .name = "defect_depth", .unit = "m", .json = "defect_depth_m",         \
+      .flags = LAW_REQUIRED | LAW_POSITIVE, .when = LAW_IF(ROLLING_DEFECT, NE, 0))                 \
+    X(ROLLING_DEFECT_HALF_ANGLE, .name = "defect_half_angle", .unit = "rad",                       \
+      .json = "defect_half_angle_rad", .when = LAW_IF(ROLLING_DEFECT, NE, 0))                      \
+    X(ROLLING_DEFECT_ANGLE, .name = "defect_angle", .unit = "rad", .json = "defect_angle_rad",     \
+      .when = LAW_IF(ROLLING_DEFECT, NE, 0))                                                       \
+    X(ROLLING_DEFECT_FORCE, .name = "defect_force", .unit = "N", .json = "defect_force_N",         \
+      .flags = LAW_NONNEG, .when = LAW_IF(ROLLING_DEFECT, NE, 0))
+enum { ROLLING_PARAMS(LAW_ENUM) ROLLING_NPARAM };
+/* The outputs a probe records, in out[]'s order. */
+#define ROLLING_OUTPUTS "fx", "fy", "loaded", "cage_angle"
+enum { ROLLING_NOUT = 4 };
 
 /* The elements on the relative motion q, v of the inner ring in the outer,
    the cage at tc and the defect at te: force on the inner ring. */
@@ -45,8 +81,9 @@ static inline int rolling_contact(const double *p, const double q[2], const doub
                                   double te, double f[2], double dfdq[4], double dfdv[4],
                                   double out[ROLLING_NOUT])
 {
-    const double gap = p[0], K = p[1], n = p[2], c = p[7];
-    const int nb = (int)p[3];
+    const double gap = p[ROLLING_CLEARANCE], K = p[ROLLING_STIFFNESS], n = p[ROLLING_EXPONENT];
+    const double c = p[ROLLING_DAMPING];
+    const int nb = (int)p[ROLLING_ELEMENTS];
     const double step = 6.283185307179586 / nb;
     f[0] = -c * v[0], f[1] = -c * v[1];
     for (int i = 0; i < 4; i++) dfdq[i] = 0, dfdv[i] = i == 0 || i == 3 ? -c : 0;
@@ -55,10 +92,10 @@ static inline int rolling_contact(const double *p, const double q[2], const doub
     for (int j = 0; j < nb; j++) {
         double th = tc + j * step, cs = cos(th), sn = sin(th);
         double d = q[0] * cs + q[1] * sn - gap;
-        if (p[8] != 0) {
+        if (p[ROLLING_DEFECT] != 0) {
             double dt = th - te;
             dt -= two_pi * floor(dt / two_pi + 0.5); /* into [−π, π) */
-            if (fabs(dt) < p[10]) d -= p[9], in_defect = 1;
+            if (fabs(dt) < p[ROLLING_DEFECT_HALF_ANGLE]) d -= p[ROLLING_DEFECT_DEPTH], in_defect = 1;
         }
         if (!(d > 0)) continue;
         double F = K * pow(d, n), dF = K * n * pow(d, n - 1);
@@ -67,20 +104,22 @@ static inline int rolling_contact(const double *p, const double q[2], const doub
         dfdq[2] -= dF * sn * cs, dfdq[3] -= dF * sn * sn;
         loaded++;
     }
-    if (in_defect && p[12] != 0) f[0] -= p[12] * cos(te), f[1] -= p[12] * sin(te);
+    const double A = p[ROLLING_DEFECT_FORCE];
+    if (in_defect && A != 0) f[0] -= A * cos(te), f[1] -= A * sin(te);
     out[0] = f[0], out[1] = f[1], out[2] = loaded, out[3] = tc;
     return loaded > 0;
 }
 
 /* A bearing to ground: the outer ring still. */
-static inline int rolling_force(const double *p, const double q[2], const double v[2],
-                                double omega, double theta, double f[2], double dfdq[4],
-                                double dfdv[4], double out[ROLLING_NOUT])
+static inline int rolling_force(const double *p, const law_motion *mo, double *f, double *dfdq,
+                                double *dfdv, double *dfda, double *out)
 {
-    (void)omega;
-    double tc = theta * p[4] / (p[4] + p[5]) + p[6];
-    double te = p[8] == ROLLING_INNER ? theta + p[11] : p[11];
-    return rolling_contact(p, q, v, tc, te, f, dfdq, dfdv, out);
+    (void)dfda;
+    const double Ri = p[ROLLING_INNER_RADIUS], Ro = p[ROLLING_OUTER_RADIUS], theta = mo->theta;
+    double tc = theta * Ri / (Ri + Ro) + p[ROLLING_CAGE_ANGLE];
+    double te = p[ROLLING_DEFECT] == ROLLING_INNER ? theta + p[ROLLING_DEFECT_ANGLE]
+                                                   : p[ROLLING_DEFECT_ANGLE];
+    return rolling_contact(p, mo->q, mo->v, tc, te, f, dfdq, dfdv, out);
 }
 
 /* An inter-shaft bearing: the inner ring on rotor 1 (angle θ_i, port 1),
@@ -88,14 +127,15 @@ static inline int rolling_force(const double *p, const double q[2], const double
    (θ_i R_i + θ_o R_o)/(R_i + R_o) + θ₀, a defect turning with its ring;
    q, v = (x₁, y₁, x₂, y₂), −f on the outer ring, Jacobians 4×4 row-major
    [[J, −J], [−J, J]]. */
-static inline int rolling_pair_force(const double *p, const double q[4], const double v[4],
-                                     double omega, double theta_i, double theta_o, double f[4],
-                                     double dfdq[16], double dfdv[16], double out[ROLLING_NOUT])
+static inline int rolling_pair_force(const double *p, const law_motion *mo, double *f,
+                                     double *dfdq, double *dfdv, double *dfda, double *out)
 {
-    (void)omega;
+    (void)dfda;
+    const double *q = mo->q, *v = mo->v, theta_i = mo->theta, theta_o = mo->theta2;
+    const double Ri = p[ROLLING_INNER_RADIUS], Ro = p[ROLLING_OUTER_RADIUS];
     double dq[2] = {q[0] - q[2], q[1] - q[3]}, dv[2] = {v[0] - v[2], v[1] - v[3]};
-    double tc = (theta_i * p[4] + theta_o * p[5]) / (p[4] + p[5]) + p[6];
-    double te = (p[8] == ROLLING_INNER ? theta_i : theta_o) + p[11];
+    double tc = (theta_i * Ri + theta_o * Ro) / (Ri + Ro) + p[ROLLING_CAGE_ANGLE];
+    double te = (p[ROLLING_DEFECT] == ROLLING_INNER ? theta_i : theta_o) + p[ROLLING_DEFECT_ANGLE];
     double f1[2], J[4], Jv[4];
     int c = rolling_contact(p, dq, dv, tc, te, f1, J, Jv, out);
     f[0] = f1[0], f[1] = f1[1], f[2] = -f1[0], f[3] = -f1[1];

@@ -22,37 +22,68 @@
  * A local (fixed-point) rub: the stator is a segment spanning the angles
  * θ_a … θ_a + span (counter-clockwise from +x); contact needs n there.
  *
- * Parameters, SI, in this order (IR: ir_element.param):
- *   0 δ clearance, 1 k or K stiffness (N/m, or N/mⁿ), 2 μ friction,
- *   3 c contact damping (linear), or c_max (impact), 4 R rotor radius,
- *   5 cx, 6 cy stator centre, 7 v_ε friction velocity, 8 law (RUB_LINEAR,
- *   RUB_HERTZ, RUB_IMPACT), 9 exponent n or e (≥ 1), 10 α (hertz, s/m),
- *   11 d damping depth (impact, m), 12 θ_a sector start, 13 sector span
- *   (0: the full ring).
+ * Parameters: RUB_PARAMS below (SI), each addressed by its name.
  * Outputs: f (force on the rotor), df/dq and df/dv (2×2, row-major), and
  * out = {F_n, F_t (= μ F_n s), p, torque, f_x, f_y}.  Returns 1 in contact, else 0.
  */
 #ifndef WHIRL_KERNEL_RUB_H
 #define WHIRL_KERNEL_RUB_H
 
+#include "runtime/laws/law.h"
+
 #include <math.h>
 
-enum { RUB_NPARAM = 14, RUB_NOUT = 6 };
 enum { RUB_LINEAR, RUB_HERTZ, RUB_IMPACT };
+
+/* The parameters (runtime/laws/law.h).  The law's own fields (stiffness,
+   damping, exponent, dissipation, damping depth), the sector and the
+   casing are read by the checker's rub rule (compiler/check_element.c). */
+#define RUB_PARAMS(X)                                                                              \
+    X(RUB_CLEARANCE, .name = "clearance", .unit = "m", .json = "clearance_m",                      \
+      .flags = LAW_FIELD | LAW_REQUIRED | LAW_POSITIVE)                                            \
+    X(RUB_STIFFNESS, .name = "stiffness", .unit = "N/m", .json = "stiffness_N_m",                  \
+      .flags = LAW_POSITIVE, .json_alt = "stiffness_N_m^n", .alt = LAW_IF(RUB_LAW, NE, RUB_LINEAR)) \
+    X(RUB_FRICTION, .name = "friction", .json = "friction", .flags = LAW_FIELD | LAW_NONNEG)       \
+    X(RUB_DAMPING, .name = "damping", .unit = "N*s/m", .json = "damping_N_s_m",                    \
+      .flags = LAW_NONNEG, .json_alt = "max_damping_N_s_m", .alt = LAW_IF(RUB_LAW, EQ, RUB_IMPACT)) \
+    X(RUB_RADIUS, .name = "radius", .unit = "m", .json = "radius_m",                               \
+      .flags = LAW_FIELD | LAW_POSITIVE)                                                           \
+    X(RUB_STATOR_X, .name = "offset", .unit = "m", .json = "stator_x_m",                           \
+      .flags = LAW_FIELD | LAW_PAIR)                                                               \
+    X(RUB_STATOR_Y, .name = "offset", .unit = "m", .json = "stator_y_m")                         \
+    X(RUB_FRICTION_VELOCITY, .name = "friction_velocity", .unit = "m/s",                           \
+      .json = "friction_velocity_m_s", .flags = LAW_FIELD | LAW_POSITIVE, .dflt = 1e-3)            \
+    X(RUB_LAW, .name = "law", .json = "law", .flags = LAW_CHOICE,                                  \
+      .words = "linear hertz impact", .hint = "linear, hertz or impact",                          \
+      .when = LAW_IF(RUB_LAW, NE, RUB_LINEAR))                                                     \
+    X(RUB_EXPONENT, .name = "exponent", .json = "exponent", .flags = LAW_RANGE, .lo = 1, .hi = 3,  \
+      .dflt = 1.5, .hint = "3/2 for Hertz point contact", .when = LAW_IF(RUB_LAW, NE, RUB_LINEAR)) \
+    X(RUB_DISSIPATION, .name = "dissipation", .unit = "s/m", .json = "dissipation_s_m",            \
+      .flags = LAW_NONNEG, .when = LAW_IF(RUB_LAW, EQ, RUB_HERTZ))                                 \
+    X(RUB_DEPTH, .name = "damping_depth", .unit = "m", .json = "damping_depth_m",                  \
+      .flags = LAW_REQUIRED | LAW_POSITIVE, .when = LAW_IF(RUB_LAW, EQ, RUB_IMPACT))               \
+    X(RUB_SECTOR_START, .name = "sector_start", .unit = "rad", .json = "sector_start_rad",         \
+      .when = LAW_IF(RUB_SECTOR_SPAN, GT, 0))                                                      \
+    X(RUB_SECTOR_SPAN, .name = "sector_span", .unit = "rad", .json = "sector_span_rad",            \
+      .when = LAW_IF(RUB_SECTOR_SPAN, GT, 0))
+enum { RUB_PARAMS(LAW_ENUM) RUB_NPARAM };
+/* The outputs a probe records, in out[]'s order. */
+#define RUB_OUTPUTS "fn", "ft", "penetration", "torque", "fx", "fy"
+enum { RUB_NOUT = 6 };
 
 /* The normal force of the contact law at penetration p > 0 and rate pd,
    with ∂F/∂p and ∂F/∂ṗ (before the no-pull limit). */
 static inline double rub_normal(const double *prm, double p, double pd, double *Fp, double *Fv)
 {
-    const double k = prm[1], c = prm[3];
-    if (prm[8] == RUB_HERTZ) {
-        double n = prm[9], a = 1.5 * prm[10], pn = pow(p, n);
+    const double k = prm[RUB_STIFFNESS], c = prm[RUB_DAMPING];
+    if (prm[RUB_LAW] == RUB_HERTZ) {
+        double n = prm[RUB_EXPONENT], a = 1.5 * prm[RUB_DISSIPATION], pn = pow(p, n);
         *Fp = k * n * pow(p, n - 1) * (1 + a * pd);
         *Fv = k * pn * a;
         return k * pn * (1 + a * pd);
     }
-    if (prm[8] == RUB_IMPACT) {
-        double e = prm[9], d = prm[11], u = d > 0 ? p / d : 1, S = 1, dS = 0;
+    if (prm[RUB_LAW] == RUB_IMPACT) {
+        double e = prm[RUB_EXPONENT], d = prm[RUB_DEPTH], u = d > 0 ? p / d : 1, S = 1, dS = 0;
         if (u < 1) S = u * u * (3 - 2 * u), dS = 6 * u * (1 - u) / d;
         *Fp = k * e * pow(p, e - 1) + c * dS * pd;
         *Fv = c * S;
@@ -66,18 +97,21 @@ static inline double rub_normal(const double *prm, double p, double pd, double *
 /* Is direction n within a local stator's sector (always, for a ring)? */
 static inline int rub_in_sector(const double *prm, const double n[2])
 {
-    double span = prm[13];
+    double span = prm[RUB_SECTOR_SPAN];
     if (!(span > 0)) return 1;
-    double a = atan2(n[1], n[0]) - prm[12], two_pi = 6.283185307179586;
+    double a = atan2(n[1], n[0]) - prm[RUB_SECTOR_START], two_pi = 6.283185307179586;
     a -= two_pi * floor(a / two_pi);
     return a <= span;
 }
 
-static inline int rub_force(const double *p, const double q[2], const double v[2], double omega,
-                            double f[2], double dfdq[4], double dfdv[4], double out[RUB_NOUT])
+/* The contact of the rotor's point q (velocity v, spinning at omega) with
+   the stator: the law of the header's comment. */
+static inline int rub_contact(const double *p, const double q[2], const double v[2], double omega,
+                              double f[2], double dfdq[4], double dfdv[4], double out[RUB_NOUT])
 {
-    const double delta = p[0], mu = p[2], R = p[4], veps = p[7];
-    double dx = q[0] - p[5], dy = q[1] - p[6];
+    const double delta = p[RUB_CLEARANCE], mu = p[RUB_FRICTION], R = p[RUB_RADIUS];
+    const double veps = p[RUB_FRICTION_VELOCITY];
+    double dx = q[0] - p[RUB_STATOR_X], dy = q[1] - p[RUB_STATOR_Y];
     double r = sqrt(dx * dx + dy * dy);
     for (int i = 0; i < 4; i++) dfdq[i] = dfdv[i] = 0.0;
     f[0] = f[1] = 0.0;
@@ -119,18 +153,27 @@ static inline int rub_force(const double *p, const double q[2], const double v[2
     return 1;
 }
 
+/* The kernel of a rub on a rotor point (x, y). */
+static inline int rub_force(const double *p, const law_motion *mo, double *f, double *dfdq,
+                            double *dfdv, double *dfda, double *out)
+{
+    (void)dfda;
+    return rub_contact(p, mo->q, mo->v, mo->omega, f, dfdq, dfdv, out);
+}
+
 /* A rub between the rotor (port 1) and a casing body (port 2) with its own
    mass, stiffness and damping: the law above on the relative motion
    d = q₁ − q₂ (the casing does not spin), the force f on the rotor and −f
    on the casing.  q, v: (x₁, y₁, x₂, y₂); Jacobians 4×4 row-major,
    [[J, −J], [−J, J]]. */
-static inline int rub_casing_force(const double *p, const double q[4], const double v[4],
-                                   double omega, double f[4], double dfdq[16], double dfdv[16],
-                                   double out[RUB_NOUT])
+static inline int rub_casing_force(const double *p, const law_motion *mo, double *f, double *dfdq,
+                                   double *dfdv, double *dfda, double *out)
 {
+    (void)dfda;
+    const double *q = mo->q, *v = mo->v;
     double dq[2] = {q[0] - q[2], q[1] - q[3]}, dv[2] = {v[0] - v[2], v[1] - v[3]};
     double f1[2], J[4], Jv[4];
-    int c = rub_force(p, dq, dv, omega, f1, J, Jv, out);
+    int c = rub_contact(p, dq, dv, mo->omega, f1, J, Jv, out);
     f[0] = f1[0], f[1] = f1[1], f[2] = -f1[0], f[3] = -f1[1];
     for (int i = 0; i < 4; i++)
         for (int j = 0; j < 4; j++) {
@@ -145,17 +188,18 @@ static inline int rub_casing_force(const double *p, const double q[4], const dou
    slides at (Ω + φ̇) R + t·v, and the contact force at the contact point
    R n twists the rotor by T = R (n × f) = −μ F_n s R (docs/physics.md
    §9g).  f, dfdq, dfdv: 3 entries, 3×3 row-major. */
-static inline int rub_torsion_force(const double *p, const double q[3], const double v[3],
-                                    double omega, double f[3], double dfdq[9], double dfdv[9],
-                                    double out[RUB_NOUT])
+static inline int rub_torsion_force(const double *p, const law_motion *mo, double *f, double *dfdq,
+                                    double *dfdv, double *dfda, double *out)
 {
+    (void)dfda;
+    const double *q = mo->q, *v = mo->v;
     double f2[2], J[4], Jv[4];
     for (int i = 0; i < 9; i++) dfdq[i] = dfdv[i] = 0.0;
-    int c = rub_force(p, q, v, omega + v[2], f2, J, Jv, out);
+    int c = rub_contact(p, q, v, mo->omega + v[2], f2, J, Jv, out);
     f[0] = f2[0], f[1] = f2[1], f[2] = out[3];
     if (!c) return 0;
-    const double R = p[4];
-    double dx = q[0] - p[5], dy = q[1] - p[6], r = sqrt(dx * dx + dy * dy);
+    const double R = p[RUB_RADIUS];
+    double dx = q[0] - p[RUB_STATOR_X], dy = q[1] - p[RUB_STATOR_Y], r = sqrt(dx * dx + dy * dy);
     double n[2] = {dx / r, dy / r}, t[2] = {-n[1], n[0]};
     double dn[2][2] = {{(1 - n[0] * n[0]) / r, -n[0] * n[1] / r},
                        {-n[1] * n[0] / r, (1 - n[1] * n[1]) / r}};

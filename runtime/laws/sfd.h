@@ -19,19 +19,43 @@
  * and support damping add −k_s d − c_s v.  The journal is held to
  * ε = |d|/c ≤ 0.99 (contact with the housing is not modelled).
  *
- * Parameters (SI): 0 c radial clearance, 1 R radius, 2 L length, 3 μ
- * viscosity, 4 k_s centring stiffness, 5 c_s support damping, 6 cx, 7 cy
- * housing centre, 8 film (SFD_PI or SFD_FULL).
+ * Parameters: SFD_PARAMS below (SI): the radial clearance c, the radius R
+ * and length L, the oil's viscosity μ, the centring spring k_s and support
+ * damping c_s, the housing centre (cx, cy) and the film (SFD_PI, SFD_FULL).
  * Outputs: {f_x, f_y, f_r (along d), f_t (across it, counter-clockwise), ε}.
  * Returns 1 (the film always acts).
  */
 #ifndef WHIRL_KERNEL_SFD_H
 #define WHIRL_KERNEL_SFD_H
 
+#include "runtime/laws/law.h"
+
 #include <math.h>
 
-enum { SFD_NPARAM = 9, SFD_NOUT = 5 };
 enum { SFD_PI, SFD_FULL };
+
+#define SFD_PARAMS(X)                                                                              \
+    X(SFD_CLEARANCE, .name = "clearance", .unit = "m", .json = "clearance_m",                      \
+      .flags = LAW_FIELD | LAW_REQUIRED | LAW_POSITIVE)                                            \
+    X(SFD_RADIUS, .name = "radius", .unit = "m", .json = "radius_m",                               \
+      .flags = LAW_FIELD | LAW_REQUIRED | LAW_POSITIVE)                                            \
+    X(SFD_LENGTH, .name = "length", .unit = "m", .json = "length_m",                               \
+      .flags = LAW_FIELD | LAW_REQUIRED | LAW_POSITIVE)                                            \
+    X(SFD_VISCOSITY, .name = "viscosity", .unit = "Pa*s", .json = "viscosity_Pa_s",                \
+      .flags = LAW_FIELD | LAW_REQUIRED | LAW_POSITIVE)                                            \
+    X(SFD_CENTRING, .name = "centring_stiffness", .unit = "N/m", .json = "centring_stiffness_N_m", \
+      .flags = LAW_FIELD | LAW_NONNEG)                                                             \
+    X(SFD_DAMPING, .name = "damping", .unit = "N*s/m", .json = "damping_N_s_m",                    \
+      .flags = LAW_FIELD | LAW_NONNEG)                                                             \
+    X(SFD_HOUSING_X, .name = "offset", .unit = "m", .json = "housing_x_m",                         \
+      .flags = LAW_FIELD | LAW_PAIR)                                                               \
+    X(SFD_HOUSING_Y, .name = "offset", .unit = "m", .json = "housing_y_m")                         \
+    X(SFD_FILM, .name = "film", .json = "film", .flags = LAW_FIELD | LAW_CHOICE,                   \
+      .words = "pi full", .hint = "pi (cavitated) or full")
+enum { SFD_PARAMS(LAW_ENUM) SFD_NPARAM };
+/* The outputs a probe records, in out[]'s order. */
+#define SFD_OUTPUTS "fx", "fy", "fr", "ft", "eccentricity"
+enum { SFD_NOUT = 5 };
 
 static const double sfd_gl_x[16] = {0.99726386184948157, 0.98561151154526838, 0.96476225558750639, 0.93490607593773967, 0.89632115576605209, 0.84936761373256997, 0.79448379596794239, 0.73218211874028971, 0.66304426693021523, 0.5877157572407623, 0.50689990893222936, 0.42135127613063533, 0.33186860228212767, 0.23928736225213706, 0.14447196158279649, 0.048307665687738303};
 static const double sfd_gl_w[16] = {0.0070186100094701363, 0.016274394730905709, 0.025392065309262139, 0.034273862913021411, 0.042835898022226704, 0.050998059262376154, 0.058684093478535579, 0.065822222776361947, 0.072345794108848616, 0.078193895787070436, 0.083311924226946721, 0.087652093004403742, 0.091173878695763905, 0.093844399080804539, 0.095638720079274847, 0.096540088514727854};
@@ -54,20 +78,24 @@ static inline void sfd_panel(double c, const double d[2], const double v[2], dou
     }
 }
 
-static inline int sfd_force(const double *p, const double q[2], const double v[2], double omega,
-                            double f[2], double dfdq[4], double dfdv[4], double out[SFD_NOUT])
+static inline int sfd_force(const double *p, const law_motion *mo, double *f, double *dfdq,
+                            double *dfdv, double *dfda, double *out)
 {
-    (void)omega; /* the journal does not spin */
-    const double c = p[0], K = p[3] * p[1] * p[2] * p[2] * p[2], ks = p[4], cs = p[5];
+    (void)dfda; /* the journal does not spin: mo->omega is not used either */
+    const double *q = mo->q, *v = mo->v;
+    const double c = p[SFD_CLEARANCE], L = p[SFD_LENGTH];
+    const double K = p[SFD_VISCOSITY] * p[SFD_RADIUS] * L * L * L;
+    const double ks = p[SFD_CENTRING], cs = p[SFD_DAMPING];
     const double pi = 3.141592653589793;
-    double d[2] = {q[0] - p[6], q[1] - p[7]}, r = hypot(d[0], d[1]), hold = 1;
+    double d[2] = {q[0] - p[SFD_HOUSING_X], q[1] - p[SFD_HOUSING_Y]}, r = hypot(d[0], d[1]);
+    double hold = 1;
     if (r > 0.99 * c) hold = 0.99 * c / r, d[0] *= hold, d[1] *= hold;
     double M[4] = {0, 0, 0, 0}, A[4] = {0, 0, 0, 0}, tm = atan2(d[1], d[0]);
     double speed = hypot(v[0], v[1]);
-    if (p[8] == SFD_FULL || speed == 0) { /* whole circle, split at the thinnest film */
+    if (p[SFD_FILM] == SFD_FULL || speed == 0) { /* whole circle, split at the thinnest film */
         sfd_panel(c, d, v, tm - pi, tm, M, A);
         sfd_panel(c, d, v, tm, tm + pi, M, A);
-        if (p[8] != SFD_FULL) /* π film at rest: no force; the tangent of a start */
+        if (p[SFD_FILM] != SFD_FULL) /* π film at rest: no force; the tangent of a start */
             for (int i = 0; i < 4; i++) M[i] *= 0.5, A[i] = 0;
     } else {
         double a = atan2(v[1], v[0]) - 0.5 * pi, b = a + pi;

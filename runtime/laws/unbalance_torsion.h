@@ -17,25 +17,35 @@
  * unbalance force (runtime/laws/excite.h); the θ̈ and ẍ, ÿ terms are
  * a symmetric inertia coupling, so the force depends on accelerations.
  *
- * Port coordinates q, v, a: (x, y, φ) of the disk's node.  Parameters
- * (SI): 0 U (kg m), 1 β (rad), 2 g_x, 3 g_y (m/s²).  Outputs: {f_x, f_y,
- * T, ψ}.  Jacobians 3×3 row-major.  Returns 1 (always acting).
+ * Port coordinates q, v, a: (x, y, φ) of the disk's node.  Parameters:
+ * UBT_PARAMS below (SI; lowering makes one element of each unbalance, so
+ * none is a field a user writes).  Outputs: {f_x, f_y, T, ψ}.  Jacobians
+ * 3×3 row-major.  Returns 1 (always acting).
  */
 #ifndef WHIRL_KERNEL_UNBALANCE_TORSION_H
 #define WHIRL_KERNEL_UNBALANCE_TORSION_H
 
+#include "runtime/laws/law.h"
+
 #include <math.h>
 
-enum { UBT_NPARAM = 4, UBT_NOUT = 4 };
+#define UBT_PARAMS(X)                                                                              \
+    X(UBT_U, .name = "unbalance", .unit = "kg*m", .json = "unbalance_kg_m")                        \
+    X(UBT_PHASE, .name = "phase", .unit = "rad", .json = "phase_rad")                              \
+    X(UBT_GX, .name = "gravity", .unit = "m/s^2", .json = "gravity_m_s2", .array = 2, .stride = 1) \
+    X(UBT_GY, .name = "gravity", .unit = "m/s^2", .flags = LAW_HIDDEN)
+enum { UBT_PARAMS(LAW_ENUM) UBT_NPARAM };
+/* The outputs a probe records, in out[]'s order. */
+#define UBT_OUTPUTS "fx", "fy", "torque", "angle"
+enum { UBT_NOUT = 4 };
 
-static inline int unbalance_torsion_force(const double *p, const double *q, const double *v,
-                                          const double *a, double omega, double alpha,
-                                          double theta, double f[3], double dfdq[9],
-                                          double dfdv[9], double dfda[9], double out[UBT_NOUT])
+static inline int unbalance_torsion_force(const double *p, const law_motion *mo, double *f,
+                                          double *dfdq, double *dfdv, double *dfda, double *out)
 {
-    double U = p[0], gx = p[2], gy = p[3];
-    double psi = theta + q[2] + p[1], c = cos(psi), s = sin(psi);
-    double w = omega + v[2], acc = alpha + a[2], w2 = w * w;
+    const double *q = mo->q, *v = mo->v, *a = mo->a;
+    double U = p[UBT_U], gx = p[UBT_GX], gy = p[UBT_GY];
+    double psi = mo->theta + q[2] + p[UBT_PHASE], c = cos(psi), s = sin(psi);
+    double w = mo->omega + v[2], acc = mo->alpha + a[2], w2 = w * w;
     f[0] = U * (w2 * c + acc * s);
     f[1] = U * (w2 * s - acc * c);
     f[2] = U * (a[0] * s - a[1] * c) + U * (gy * c - gx * s);

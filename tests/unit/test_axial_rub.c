@@ -20,6 +20,14 @@
 
 #include "runtime/laws/axial_rub.h"
 
+/* The kernel with the motion spelled out. */
+static int axial_at(const double *p, const double *q, const double *v, double omega, double t,
+                    double *f, double *J, double *Jv, double *out)
+{
+    law_motion mo = {.q = q, .v = v, .omega = omega, .t = t};
+    return axial_rub_force(p, &mo, f, J, Jv, NULL, out);
+}
+
 #include <string.h>
 
 static const double PI = 3.141592653589793;
@@ -63,7 +71,7 @@ static void fine_force(const double *p, const double *q, const double *v, double
 static double fine_error(const double *p, const double *q, const double *v, double omega, double t)
 {
     double f[6], J[36], Jv[36], out[AXR_NOUT], fine[6], big = 0, worst = 0;
-    axial_rub_force(p, q, v, omega, t, f, J, Jv, out);
+    axial_at(p, q, v, omega, t, f, J, Jv, out);
     fine_force(p, q, v, omega, t, 2000, fine);
     for (int i = 0; i < 6; i++) big = fmax(big, fabs(fine[i]));
     for (int i = 0; i < 6; i++)
@@ -77,7 +85,7 @@ static void no_contact(void)
     /* gap 1 um, z = 0.5 um, a tilt of 1e-6 rad: s w − g ≤ 0.5e-6 + 0.045e-6 − 1e-6 < 0 */
     params(p, 1, 1e4, 0, 1e-6);
     double q[6] = {1e-5, -2e-5, 1e-6, -0.5e-6, 0.1, 0.5e-6}, v[6] = {0, 0, 0.01, 0, 0, 0.01};
-    CHECK(axial_rub_force(p, q, v, 300, 0, f, J, Jv, out) == 0);
+    CHECK(axial_at(p, q, v, 300, 0, f, J, Jv, out) == 0);
     int zero = 1;
     for (int i = 0; i < 6; i++) zero &= f[i] == 0;
     for (int i = 0; i < 36; i++) zero &= J[i] == 0 && Jv[i] == 0;
@@ -87,7 +95,7 @@ static void no_contact(void)
     /* the other side: the face moving toward +z never reaches a −z stator */
     params(p, -1, 0, 0, 0);
     double q2[6] = {0, 0, 0, 0, 0, 1e-7};
-    CHECK(axial_rub_force(p, q2, v, 300, 0, f, J, Jv, out) == 0 && f[5] == 0 && out[3] == 0);
+    CHECK(axial_at(p, q2, v, 300, 0, f, J, Jv, out) == 0 && f[5] == 0 && out[3] == 0);
 }
 
 /* F_z = −s K (s z − g) = −s · 5e9 · 1e-7 = −s 500 N;
@@ -102,7 +110,7 @@ static void full_contact(double *Fz_shown, double *Tz_shown)
             double s = side ? -1 : 1, w = spin ? -300 : 300;
             params(p, s, 0, 0, 0);
             double q[6] = {3e-5, -1e-5, 0, 0, 0.2, s * 1e-7}; /* x, y, θz play no part */
-            CHECK(axial_rub_force(p, q, v, w, 0, f, J, Jv, out) == 1);
+            CHECK(axial_at(p, q, v, w, 0, f, J, Jv, out) == 1);
             CHECK_CLOSE(f[5], -s * 500, 1e-12);
             CHECK_CLOSE(f[4], spin ? -Tz : Tz, 1e-12); /* the torque opposes the spin */
             CHECK(fabs(f[0]) < 1e-9 * 500 && fabs(f[1]) < 1e-9 * 500);
@@ -117,13 +125,13 @@ static void full_contact(double *Fz_shown, double *Tz_shown)
     /* a preload g < 0 with the face at z = 0: the same force, out[2] = −g */
     params(p, 1, 0, 0, -1e-7);
     double q0[6] = {0};
-    CHECK(axial_rub_force(p, q0, v, 300, 0, f, J, Jv, out) == 1);
+    CHECK(axial_at(p, q0, v, 300, 0, f, J, Jv, out) == 1);
     CHECK_CLOSE(f[5], -500, 1e-12);
     CHECK_CLOSE(out[2], 1e-7, 1e-12);
     /* at rest (Ω = 0, v_f = 0): sign(0) = 0, no friction */
     params(p, 1, 0, 0, 0);
     double q1[6] = {0, 0, 0, 0, 0, 1e-7};
-    CHECK(axial_rub_force(p, q1, v, 0, 0, f, J, Jv, out) == 1);
+    CHECK(axial_at(p, q1, v, 0, 0, f, J, Jv, out) == 1);
     CHECK(f[4] == 0 && f[0] == 0 && f[1] == 0);
     CHECK_CLOSE(f[5], -500, 1e-12);
 }
@@ -153,7 +161,7 @@ static void tilt(void)
             double s = side ? -1 : 1;
             params(p, s, 0, 0, 0);
             double q[6] = {0, 0, axis ? 0 : 1e-6, axis ? 1e-6 : 0, 0, s * 1e-7};
-            CHECK(axial_rub_force(p, q, v, 300, 0, f, J, Jv, out) == 1);
+            CHECK(axial_at(p, q, v, 300, 0, f, J, Jv, out) == 1);
             CHECK_CLOSE(out[3], 1, 1e-14);
             CHECK_CLOSE(f[5], -s * 500, 1e-10);
             CHECK_CLOSE(f[4], Tz, 1e-10);
@@ -177,7 +185,7 @@ static double partial(void)
     double p[AXR_NPARAM], f[6], J[36], Jv[36], out[AXR_NOUT], v[6] = {0};
     params(p, 1, 0, 0, 0);
     double q[6] = {0, 0, 1.2e-5, -0.5e-5, 0, 2e-7};
-    CHECK(axial_rub_force(p, q, v, 300, 0, f, J, Jv, out) == 1);
+    CHECK(axial_at(p, q, v, 300, 0, f, J, Jv, out) == 1);
     CHECK(out[3] > 0.2 && out[3] < 0.8);
     CHECK(f[5] < 0); /* pushed back toward −z */
     double worst = fine_error(p, q, v, 300, 0);
@@ -185,7 +193,7 @@ static double partial(void)
     /* the other side, mirrored: the same magnitudes */
     params(p, -1, 0, 0, 0);
     double qm[6] = {0, 0, -1.2e-5, 0.5e-5, 0, -2e-7}, fm[6];
-    CHECK(axial_rub_force(p, qm, v, 300, 0, fm, J, Jv, out) == 1);
+    CHECK(axial_at(p, qm, v, 300, 0, fm, J, Jv, out) == 1);
     CHECK_CLOSE(fm[5], -f[5], 1e-12);
     CHECK_CLOSE(fm[4], f[4], 1e-12);
     CHECK_CLOSE(fm[2], -f[2], 1e-12); /* M_x = −s ∫ r sin ψ p: the same p, s flips */
@@ -195,7 +203,7 @@ static double partial(void)
     /* a lighter touch: z = −1e-7, so only the edge of the face rubs */
     params(p, 1, 0, 0, 0);
     double q2[6] = {0, 0, 1.0e-5, 0.3e-5, 0, -1e-7};
-    CHECK(axial_rub_force(p, q2, v, 300, 0, f, J, Jv, out) == 1);
+    CHECK(axial_at(p, q2, v, 300, 0, f, J, Jv, out) == 1);
     CHECK(out[3] > 0 && out[3] < 0.5 && f[5] < 0);
     worst = fmax(worst, fine_error(p, q2, v, 300, 0));
     CHECK(worst < 5e-3);
@@ -216,8 +224,8 @@ static void gap_profile(void)
     CHECK_CLOSE(axial_rub_gap(p, 0.13), -0.055e-6, 1e-12);
     CHECK_CLOSE(axial_rub_gap(p, 0.2), -0.11e-6, 1e-12);
     CHECK_CLOSE(axial_rub_gap(p, 0.5), -0.11e-6, 1e-12);
-    CHECK(axial_rub_force(p, q, v, 300, 0.03, f, J, Jv, out) == 0); /* g = 0: just touching */
-    CHECK(axial_rub_force(p, q, v, 300, 0.2, f, J, Jv, out) == 1);
+    CHECK(axial_at(p, q, v, 300, 0.03, f, J, Jv, out) == 0); /* g = 0: just touching */
+    CHECK(axial_at(p, q, v, 300, 0.2, f, J, Jv, out) == 1);
     CHECK_CLOSE(f[5], -550, 1e-12);
     CHECK_CLOSE(out[2], 0.11e-6, 1e-12);
     /* four points: (0, 1), (1, 3), (2, 3), (4, −1) (units of um):
@@ -251,12 +259,12 @@ static double damping(void)
         double s = side ? -1 : 1;
         params(p, s, 2e4, 0, 0);
         double q[6] = {0, 0, 0, 0, 0, s * 1e-7}, v[6] = {0, 0, 0, 0, 0, s * 1e-3};
-        CHECK(axial_rub_force(p, q, v, 300, 0, f, J, Jv, out) == 1);
+        CHECK(axial_at(p, q, v, 300, 0, f, J, Jv, out) == 1);
         CHECK_CLOSE(f[5], -s * 520, 1e-12);
         CHECK_CLOSE(f[4], -0.3 * 520 * RM, 1e-12);
         CHECK_CLOSE(Jv[6 * 5 + 5], -2e4, 1e-12); /* ∂F_z/∂ż = −s · s C */
         double away[6] = {0, 0, 0, 0, 0, -s * 0.1};
-        CHECK(axial_rub_force(p, q, away, 300, 0, f, J, Jv, out) == 1);
+        CHECK(axial_at(p, q, away, 300, 0, f, J, Jv, out) == 1);
         int zero = 1;
         for (int i = 0; i < 6; i++) zero &= f[i] == 0;
         for (int i = 0; i < 36; i++) zero &= J[i] == 0 && Jv[i] == 0;
@@ -264,7 +272,7 @@ static double damping(void)
     }
     params(p, 1, 2e4, 0, 0);
     double q[6] = {0, 0, 0, 0, 0, 1e-7}, v[6] = {0, 0, 2, 0, 0, 0};
-    CHECK(axial_rub_force(p, q, v, 300, 0, f, J, Jv, out) == 1);
+    CHECK(axial_at(p, q, v, 300, 0, f, J, Jv, out) == 1);
     CHECK(f[5] < -500 * (1 + 1e-3));
     CHECK_CLOSE(out[3], 1, 1e-14);
     double worst = fine_error(p, q, v, 300, 0);
@@ -282,15 +290,15 @@ static double jacobian_error(const double *p, const double *q, const double *v, 
 {
     static const double scale[12] = {1e-6, 1e-6, 1e-5, 1e-5, 1e-5, 1e-6, 0.1, 0.1, 10, 10, 0, 0.1};
     double f[6], J[36], Jv[36], out[AXR_NOUT], worst = 0;
-    axial_rub_force(p, q, v, omega, t, f, J, Jv, out);
+    axial_at(p, q, v, omega, t, f, J, Jv, out);
     for (int j = 0; j < 12; j++) {
         double x[12], fp[6], fm[6], t1[36], t2[36], o[AXR_NOUT];
         double h = 1e-9 * (j == 10 ? fmax(p[AXR_VF], 1e-3) / RM : scale[j]);
         memcpy(x, q, 6 * sizeof *x), memcpy(x + 6, v, 6 * sizeof *x);
         x[j] += h;
-        axial_rub_force(p, x, x + 6, omega, t, fp, t1, t2, o);
+        axial_at(p, x, x + 6, omega, t, fp, t1, t2, o);
         x[j] -= 2 * h;
-        axial_rub_force(p, x, x + 6, omega, t, fm, t1, t2, o);
+        axial_at(p, x, x + 6, omega, t, fm, t1, t2, o);
         double col = 0, err = 0;
         for (int i = 0; i < 6; i++) {
             double an = j < 6 ? J[6 * i + j] : Jv[6 * i + j - 6];
@@ -324,7 +332,7 @@ static void jacobians(void)
         params(p, cases[k].s, cases[k].C, cases[k].vf, 0);
         p[AXR_NPTS] = 2, p[AXR_T0] = 0.06, p[AXR_G0] = 0, p[AXR_T1] = 0.2, p[AXR_G1] = -0.11e-6;
         double f[6], J[36], Jv[36], out[AXR_NOUT];
-        CHECK(axial_rub_force(p, cases[k].q, cases[k].v, cases[k].omega, cases[k].t, f, J, Jv,
+        CHECK(axial_at(p, cases[k].q, cases[k].v, cases[k].omega, cases[k].t, f, J, Jv,
                               out) == 1);
         double worst = jacobian_error(p, cases[k].q, cases[k].v, cases[k].omega, cases[k].t);
         if (worst >= 1e-5) printf("case %zu: Jacobian off by %.3g\n", k, worst);

@@ -7,6 +7,21 @@
 
 #include "runtime/laws/rolling.h"
 
+/* The kernels with the motion spelled out. */
+static int rolling_at(const double *p, const double *q, const double *v, double omega,
+                      double theta, double *f, double *J, double *Jv, double *out)
+{
+    law_motion mo = {.q = q, .v = v, .omega = omega, .theta = theta};
+    return rolling_force(p, &mo, f, J, Jv, NULL, out);
+}
+
+static int pair_at(const double *p, const double *q, const double *v, double omega,
+                   double theta_i, double theta_o, double *f, double *J, double *Jv, double *out)
+{
+    law_motion mo = {.q = q, .v = v, .omega = omega, .theta = theta_i, .theta2 = theta_o};
+    return rolling_pair_force(p, &mo, f, J, Jv, NULL, out);
+}
+
 #include <string.h>
 
 static void values(void)
@@ -15,30 +30,30 @@ static void values(void)
     double q[2] = {1e-5, 0}, v[2] = {0, 0};
     /* rotor angle 0: balls at 0, 90, 180, 270 deg; only the first is compressed,
        by 10 um: F = 1e9 (1e-5)^1.5 = 31.6227766 N, dF/dx = 1.5e9 (1e-5)^0.5 = 4.74341649e6 */
-    CHECK(rolling_force(p, q, v, 100, 0, f, J, Jv, o) == 1);
+    CHECK(rolling_at(p, q, v, 100, 0, f, J, Jv, o) == 1);
     CHECK_CLOSE(f[0], -31.6227766017, 1e-10);
     CHECK(fabs(f[1]) < 1e-20);
     CHECK_CLOSE(J[0], -4.74341649025e6, 1e-10);
     CHECK(o[2] >= 1 && o[2] <= 2); /* the balls at 90 deg: |x| cos(90 deg) ~ 1e-21 m */
     /* a clearance of 5 um: 5 um left, F = 1e9 (5e-6)^1.5 = 11.1803399 N */
     p[0] = 5e-6;
-    rolling_force(p, q, v, 100, 0, f, J, Jv, o);
+    rolling_at(p, q, v, 100, 0, f, J, Jv, o);
     CHECK_CLOSE(f[0], -11.1803398875, 1e-10);
     /* inside the clearance: nothing */
     double qs[2] = {4e-6, 0};
-    CHECK(rolling_force(p, qs, v, 100, 0, f, J, Jv, o) == 0 && f[0] == 0 && f[1] == 0);
+    CHECK(rolling_at(p, qs, v, 100, 0, f, J, Jv, o) == 0 && f[0] == 0 && f[1] == 0);
     /* rotor angle 1 rad: cage at 0.4 rad; along it, ball 0 carries all:
        |q| = 2e-5, δ = 2e-5 − 5e-6 = 1.5e-5, F = 1e9 (1.5e-5)^1.5 = 58.0947502 N */
     p[0] = 5e-6;
     double qa[2] = {2e-5 * cos(0.4), 2e-5 * sin(0.4)};
-    CHECK(rolling_force(p, qa, v, 100, 1.0, f, J, Jv, o) == 1);
+    CHECK(rolling_at(p, qa, v, 100, 1.0, f, J, Jv, o) == 1);
     CHECK_CLOSE(o[3], 0.4, 1e-15);
     CHECK_CLOSE(hypot(f[0], f[1]), 58.0947501931, 1e-9);
     CHECK_CLOSE(atan2(-f[1], -f[0]), 0.4, 1e-12);
     /* damping in parallel */
     p[7] = 200;
     double vv[2] = {0.01, -0.02};
-    rolling_force(p, qs, vv, 100, 0, f, J, Jv, o);
+    rolling_at(p, qs, vv, 100, 0, f, J, Jv, o);
     CHECK_CLOSE(f[0], -2.0, 1e-14);
     CHECK_CLOSE(f[1], 4.0, 1e-14);
     CHECK(Jv[0] == -200 && Jv[3] == -200 && Jv[1] == 0);
@@ -48,13 +63,13 @@ static void jacobian(void)
 {
     double p[ROLLING_NPARAM] = {2e-6, 3e9, 10.0 / 9, 9, 0.02, 0.03, 0.3, 50};
     double q[2] = {1.2e-5, -0.7e-5}, v[2] = {0.01, 0.02}, f[2], J[4], Jv[4], o[ROLLING_NOUT];
-    rolling_force(p, q, v, 100, 2.2, f, J, Jv, o);
+    rolling_at(p, q, v, 100, 2.2, f, J, Jv, o);
     for (int j = 0; j < 2; j++) {
         double h = 1e-11, x[2] = {q[0], q[1]}, fp[2], fm[2], t1[4], t2[4], oo[ROLLING_NOUT];
         x[j] += h;
-        rolling_force(p, x, v, 100, 2.2, fp, t1, t2, oo);
+        rolling_at(p, x, v, 100, 2.2, fp, t1, t2, oo);
         x[j] -= 2 * h;
-        rolling_force(p, x, v, 100, 2.2, fm, t1, t2, oo);
+        rolling_at(p, x, v, 100, 2.2, fm, t1, t2, oo);
         for (int i = 0; i < 2; i++) CHECK_CLOSE(J[2 * i + j], (fp[i] - fm[i]) / (2 * h), 1e-5);
     }
 }
@@ -68,17 +83,17 @@ static void defect(void)
 {
     double p[ROLLING_NPARAM] = {0, 1e9, 1.5, 4, 0.02, 0.03, 0, 0, ROLLING_INNER, 3e-6, 0.1, 0, 5};
     double q[2] = {1e-5, 0}, v[2] = {0, 0}, f[2], J[4], Jv[4], o[ROLLING_NOUT];
-    rolling_force(p, q, v, 100, 0, f, J, Jv, o);
+    rolling_at(p, q, v, 100, 0, f, J, Jv, o);
     CHECK_CLOSE(f[0], -18.5202591775 - 5, 1e-10);
     CHECK_CLOSE(J[0], -1.5e9 * sqrt(7e-6), 1e-10);
-    rolling_force(p, q, v, 100, M_PI, f, J, Jv, o);
+    rolling_at(p, q, v, 100, M_PI, f, J, Jv, o);
     /* cage at 0.4π: balls at 72°, 162°, 252°, 342°; those at 342° and 72° are
        compressed 1e-5 cos 18° and 1e-5 cos 72°, and the defect (at 180°) holds none */
     double c18 = cos(M_PI / 10), c72 = cos(0.4 * M_PI);
     CHECK_CLOSE(f[0], -1e9 * (pow(1e-5 * c18, 1.5) * c18 + pow(1e-5 * c72, 1.5) * c72), 1e-10);
     /* an outer-race defect stays put: at φ = 0 it holds ball 0 whatever the rotor angle */
     p[8] = ROLLING_OUTER;
-    rolling_force(p, q, v, 100, 0, f, J, Jv, o);
+    rolling_at(p, q, v, 100, 0, f, J, Jv, o);
     CHECK_CLOSE(f[0], -18.5202591775 - 5, 1e-10);
 }
 
@@ -90,20 +105,20 @@ static void pair(void)
     double p[ROLLING_NPARAM] = {2e-6, 1e9, 1.5, 7, 0.02, 0.03, 0.1, 20, ROLLING_INNER, 1e-6, 0.05, 0.3, 3};
     double q[4] = {1.1e-5, -0.4e-5, 0, 0}, v[4] = {0.01, 0.02, 0, 0}, f[4], J[16], Jv[16], o[ROLLING_NOUT];
     double f1[2], J1[4], Jv1[4], o1[ROLLING_NOUT];
-    rolling_pair_force(p, q, v, 100, 1.7, 0, f, J, Jv, o);
-    rolling_force(p, q, v, 100, 1.7, f1, J1, Jv1, o1);
+    pair_at(p, q, v, 100, 1.7, 0, f, J, Jv, o);
+    rolling_at(p, q, v, 100, 1.7, f1, J1, Jv1, o1);
     CHECK(f[0] == f1[0] && f[1] == f1[1] && f[2] == -f1[0] && f[3] == -f1[1]);
     CHECK(J[0] == J1[0] && J[5] == J1[3] && J[2] == -J1[0] && Jv[0] == Jv1[0]);
-    rolling_pair_force(p, q, v, 100, 1.7, 0.9, f, J, Jv, o);
+    pair_at(p, q, v, 100, 1.7, 0.9, f, J, Jv, o);
     CHECK_CLOSE(o[3], (1.7 * 0.02 + 0.9 * 0.03) / 0.05 + 0.1, 1e-14);
     double x0[4] = {1.3e-5, 0.5e-5, 0.2e-5, -0.1e-5}, v0[4] = {0.01, -0.01, 0.002, 0.003};
-    rolling_pair_force(p, x0, v0, 100, 2.1, -0.4, f, J, Jv, o);
+    pair_at(p, x0, v0, 100, 2.1, -0.4, f, J, Jv, o);
     for (int j = 0; j < 4; j++) {
         double h = 1e-11, x[4] = {x0[0], x0[1], x0[2], x0[3]}, fp[4], fm[4], t1[16], t2[16], oo[ROLLING_NOUT];
         x[j] += h;
-        rolling_pair_force(p, x, v0, 100, 2.1, -0.4, fp, t1, t2, oo);
+        pair_at(p, x, v0, 100, 2.1, -0.4, fp, t1, t2, oo);
         x[j] -= 2 * h;
-        rolling_pair_force(p, x, v0, 100, 2.1, -0.4, fm, t1, t2, oo);
+        pair_at(p, x, v0, 100, 2.1, -0.4, fm, t1, t2, oo);
         for (int i = 0; i < 4; i++)
             if (fabs(J[4 * i + j]) > 1) CHECK_CLOSE(J[4 * i + j], (fp[i] - fm[i]) / (2 * h), 1e-5);
     }

@@ -16,6 +16,21 @@
 
 #include <string.h>
 
+/* The kernels with the motion spelled out. */
+static int casing_at(const double *p, const double *q, const double *v, double omega, double *f,
+                     double *J, double *Jv, double *out)
+{
+    law_motion mo = {.q = q, .v = v, .omega = omega};
+    return rub_casing_force(p, &mo, f, J, Jv, NULL, out);
+}
+
+static int torsion_at(const double *p, const double *q, const double *v, double omega, double *f,
+                      double *J, double *Jv, double *out)
+{
+    law_motion mo = {.q = q, .v = v, .omega = omega};
+    return rub_torsion_force(p, &mo, f, J, Jv, NULL, out);
+}
+
 /* clearance 0.1 mm, K, μ 0.1, c, R 50 mm, centred stator, v_ε 1 mm/s */
 static void params(double *p, int law, double K, double n, double c, double alpha, double depth)
 {
@@ -31,29 +46,29 @@ static void hertz_values(void)
     double v0[2] = {0, 0}, v[2] = {0.01, 0};
     /* inside, and on the boundary: no force */
     double in[2] = {0.9e-4, 0}, at[2] = {1e-4, 0};
-    CHECK(rub_force(p, in, v, 100, f, J, Jv, out) == 0 && f[0] == 0 && f[1] == 0);
-    CHECK(rub_force(p, at, v, 100, f, J, Jv, out) == 0 && f[0] == 0);
+    CHECK(rub_contact(p, in, v, 100, f, J, Jv, out) == 0 && f[0] == 0 && f[1] == 0);
+    CHECK(rub_contact(p, at, v, 100, f, J, Jv, out) == 0 && f[0] == 0);
     /* p = 10 um along +x, approaching at 10 mm/s:
        F = 1e9 (1e-5)^1.5 (1 + 1.5·0.16·0.01) = 31.6227766 · 1.0024 = 31.69867126 N */
     double q[2] = {1.1e-4, 0};
-    CHECK(rub_force(p, q, v, 100, f, J, Jv, out) == 1);
+    CHECK(rub_contact(p, q, v, 100, f, J, Jv, out) == 1);
     CHECK_CLOSE(out[0], 31.69867126, 1e-9);
     CHECK_CLOSE(f[0], -31.69867126, 1e-9);
     /* spin Ω = +100 rad/s: surface speed +5 m/s along t = (0, 1), friction −μF t */
     CHECK_CLOSE(f[1], -3.169867126, 1e-9);
     CHECK_CLOSE(out[3], -0.1 * 31.69867126 * 0.05, 1e-9); /* torque opposes the spin */
-    CHECK(rub_force(p, q, v, -100, f, J, Jv, out) == 1);
+    CHECK(rub_contact(p, q, v, -100, f, J, Jv, out) == 1);
     CHECK_CLOSE(f[1], 3.169867126, 1e-9); /* the other spin: the other way */
     /* at rest, no dissipation term: F = 31.6227766 N */
-    CHECK(rub_force(p, q, v0, 100, f, J, Jv, out) == 1);
+    CHECK(rub_contact(p, q, v0, 100, f, J, Jv, out) == 1);
     CHECK_CLOSE(out[0], 31.6227766017, 1e-10);
     /* separating at 10 m/s: 1 + 1.5·0.16·(−10) < 0, the contact does not pull */
     double away[2] = {-10, 0};
-    rub_force(p, q, away, 100, f, J, Jv, out);
+    rub_contact(p, q, away, 100, f, J, Jv, out);
     CHECK(out[0] == 0 && f[0] == 0 && f[1] == 0);
     /* along 45°: the force is along −n */
     double q45[2] = {1.1e-4 / sqrt(2), 1.1e-4 / sqrt(2)};
-    CHECK(rub_force(p, q45, v0, 0, f, J, Jv, out) == 1);
+    CHECK(rub_contact(p, q45, v0, 0, f, J, Jv, out) == 1);
     CHECK_CLOSE(f[0], -31.6227766017 / sqrt(2), 1e-9);
     CHECK_CLOSE(f[1], -31.6227766017 / sqrt(2), 1e-9);
 }
@@ -67,15 +82,15 @@ static void impact_values(void)
     /* p = 5 um: u = 1/2, S = 1/4 (3 − 1) = 1/2, c = 50 N s/m:
        F = 1e9 (5e-6)^1.5 + 50 · 0.01 = 11.18033989 + 0.5 = 11.68033989 N */
     double q[2] = {1.05e-4, 0};
-    CHECK(rub_force(p, q, v, 0, f, J, Jv, out) == 1);
+    CHECK(rub_contact(p, q, v, 0, f, J, Jv, out) == 1);
     CHECK_CLOSE(out[0], 11.68033989, 1e-9);
     /* p = 20 um, beyond d: full damping: F = 1e9 (2e-5)^1.5 + 100 · 0.01 = 89.4427191 + 1 */
     double q2[2] = {1.2e-4, 0};
-    CHECK(rub_force(p, q2, v, 0, f, J, Jv, out) == 1);
+    CHECK(rub_contact(p, q2, v, 0, f, J, Jv, out) == 1);
     CHECK_CLOSE(out[0], 90.4427191, 1e-9);
     /* p = 1 nm: hardly any damping yet (S = 3e-4 − 2e-6) */
     double q3[2] = {1.00001e-4, 0};
-    CHECK(rub_force(p, q3, v, 0, f, J, Jv, out) == 1);
+    CHECK(rub_contact(p, q3, v, 0, f, J, Jv, out) == 1);
     CHECK_CLOSE(out[0], 1e9 * pow(1e-9, 1.5) + 100 * (3e-8 - 2e-12) * 0.01, 1e-6);
 }
 
@@ -88,7 +103,7 @@ static void sector_values(void)
     int want[] = {1, 1, 1, 0, 0, 1, 0};
     for (int i = 0; i < 7; i++) {
         double a = angles[i] * M_PI / 180, q[2] = {2e-4 * cos(a), 2e-4 * sin(a)};
-        int c = rub_force(p, q, v, 0, f, J, Jv, out);
+        int c = rub_contact(p, q, v, 0, f, J, Jv, out);
         CHECK(c == want[i]);
         if (c) CHECK_CLOSE(out[0], 1e7 * 1e-4, 1e-12); /* the ring's law inside the sector */
     }
@@ -113,15 +128,15 @@ static void jacobians(void)
         for (int s = 0; s < 3; s++) {
             double q[2] = {states[s][0], states[s][1]}, v[2] = {states[s][2], states[s][3]};
             double f[2], J[4], Jv[4], out[RUB_NOUT];
-            CHECK(rub_force(p, q, v, 80, f, J, Jv, out) == 1);
+            CHECK(rub_contact(p, q, v, 80, f, J, Jv, out) == 1);
             double worst = 0, scale = fabs(f[0]) + fabs(f[1]);
             for (int j = 0; j < 4; j++) {
                 double x[4] = {q[0], q[1], v[0], v[1]}, h = j < 2 ? 1e-10 : 1e-7, fp[2], fm[2],
                        t1[4], t2[4], o[RUB_NOUT];
                 x[j] += h;
-                rub_force(p, x, x + 2, 80, fp, t1, t2, o);
+                rub_contact(p, x, x + 2, 80, fp, t1, t2, o);
                 x[j] -= 2 * h;
-                rub_force(p, x, x + 2, 80, fm, t1, t2, o);
+                rub_contact(p, x, x + 2, 80, fm, t1, t2, o);
                 for (int i = 0; i < 2; i++) {
                     double fd = (fp[i] - fm[i]) / (2 * h), an = j < 2 ? J[2 * i + j] : Jv[2 * i + j - 2];
                     double unit = j < 2 ? scale / 1e-5 : scale / 0.01; /* force per typical change */
@@ -143,17 +158,17 @@ static void casing(void)
     double q[4] = {1.3e-4, 0.2e-4, 0.1e-4, -0.05e-4}, v[4] = {0.01, -0.02, 0.003, 0.001};
     double f[4], J[16], Jv[16], out[RUB_NOUT], f1[2], J1[4], Jv1[4], o1[RUB_NOUT];
     double dq[2] = {q[0] - q[2], q[1] - q[3]}, dv[2] = {v[0] - v[2], v[1] - v[3]};
-    CHECK(rub_casing_force(p, q, v, 80, f, J, Jv, out) == 1);
-    rub_force(p, dq, dv, 80, f1, J1, Jv1, o1);
+    CHECK(casing_at(p, q, v, 80, f, J, Jv, out) == 1);
+    rub_contact(p, dq, dv, 80, f1, J1, Jv1, o1);
     CHECK(f[0] == f1[0] && f[1] == f1[1] && f[2] == -f1[0] && f[3] == -f1[1]);
     double worst = 0;
     for (int j = 0; j < 8; j++) {
         double x[8] = {q[0], q[1], q[2], q[3], v[0], v[1], v[2], v[3]}, h = j < 4 ? 1e-10 : 1e-7;
         double fp[4], fm[4], t1[16], t2[16], o[RUB_NOUT];
         x[j] += h;
-        rub_casing_force(p, x, x + 4, 80, fp, t1, t2, o);
+        casing_at(p, x, x + 4, 80, fp, t1, t2, o);
         x[j] -= 2 * h;
-        rub_casing_force(p, x, x + 4, 80, fm, t1, t2, o);
+        casing_at(p, x, x + 4, 80, fm, t1, t2, o);
         for (int i = 0; i < 4; i++) {
             double fd = (fp[i] - fm[i]) / (2 * h), an = j < 4 ? J[4 * i + j] : Jv[4 * i + j - 4];
             double unit = (fabs(f[0]) + fabs(f[1])) / (j < 4 ? 1e-5 : 0.01);
@@ -175,8 +190,8 @@ static void torsion(void)
     double q[3] = {0.8e-4, 0.9e-4, 0.3}, v[3] = {0.002, -0.001, 0.004};
     double f[3], J[9], Jv[9], out[RUB_NOUT], f1[2], J1[4], Jv1[4], o1[RUB_NOUT];
     double w = 0.01; /* v_rel = (w + φ̇) R + t·v ≈ 1e-3 m/s, of order v_ε */
-    CHECK(rub_torsion_force(p, q, v, w, f, J, Jv, out) == 1);
-    rub_force(p, q, v, w + v[2], f1, J1, Jv1, o1);
+    CHECK(torsion_at(p, q, v, w, f, J, Jv, out) == 1);
+    rub_contact(p, q, v, w + v[2], f1, J1, Jv1, o1);
     CHECK(f[0] == f1[0] && f[1] == f1[1]);
     CHECK_CLOSE(f[2], -o1[1] * 0.05, 1e-12);
     double r = hypot(q[0], q[1]), n[2] = {q[0] / r, q[1] / r};
@@ -186,9 +201,9 @@ static void torsion(void)
         double x[6] = {q[0], q[1], q[2], v[0], v[1], v[2]}, h = j < 3 ? 1e-11 : 1e-8;
         double fp[3], fm[3], t1[9], t2[9], o[RUB_NOUT];
         x[j] += h;
-        rub_torsion_force(p, x, x + 3, w, fp, t1, t2, o);
+        torsion_at(p, x, x + 3, w, fp, t1, t2, o);
         x[j] -= 2 * h;
-        rub_torsion_force(p, x, x + 3, w, fm, t1, t2, o);
+        torsion_at(p, x, x + 3, w, fm, t1, t2, o);
         for (int i = 0; i < 3; i++) {
             double fd = (fp[i] - fm[i]) / (2 * h), an = j < 3 ? J[3 * i + j] : Jv[3 * i + j - 3];
             double unit = (fabs(f[0]) + fabs(f[1])) * (i == 2 ? 0.05 : 1) / (j < 3 ? 1e-5 : 1e-3);

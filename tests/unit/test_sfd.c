@@ -16,6 +16,14 @@
 
 #include "runtime/laws/sfd.h"
 
+/* The kernel with the motion spelled out. */
+static int sfd_at(const double *p, const double *q, const double *v, double omega, double *f,
+                  double *J, double *Jv, double *out)
+{
+    law_motion mo = {.q = q, .v = v, .omega = omega};
+    return sfd_force(p, &mo, f, J, Jv, NULL, out);
+}
+
 #include <string.h>
 
 /* c 0.2 mm, R 50 mm, L 20 mm, μ 0.02 Pa s, no spring */
@@ -39,7 +47,7 @@ static void circular_orbits(void)
             for (int rot = 0; rot < 2; rot++) {
                 double a = rot ? 130 * M_PI / 180 : 0, ca = cos(a), sa = sin(a);
                 double q[2] = {e * c * ca, e * c * sa}, v[2] = {-e * c * w * sa, e * c * w * ca};
-                CHECK(sfd_force(p, q, v, 0, f, J, Jv, out) == 1);
+                CHECK(sfd_at(p, q, v, 0, f, J, Jv, out) == 1);
                 if (film)
                     CHECK(fabs(out[2]) < 1e-9 * fabs(ft));
                 else
@@ -54,7 +62,7 @@ static void circular_orbits(void)
     /* at rest in the π film: no force, and the centring spring alone */
     params(p, SFD_PI, 5e5);
     double q[2] = {1e-4, -5e-5}, v0[2] = {0, 0};
-    sfd_force(p, q, v0, 0, f, J, Jv, out);
+    sfd_at(p, q, v0, 0, f, J, Jv, out);
     CHECK_CLOSE(f[0], -50, 1e-12);
     CHECK_CLOSE(f[1], 25, 1e-12);
 }
@@ -70,15 +78,15 @@ static void jacobians(void)
         for (int s = 0; s < 3; s++) {
             double q[2] = {states[s][0], states[s][1]}, v[2] = {states[s][2], states[s][3]};
             double f[2], J[4], Jv[4], out[SFD_NOUT];
-            sfd_force(p, q, v, 0, f, J, Jv, out);
+            sfd_at(p, q, v, 0, f, J, Jv, out);
             double worst = 0;
             for (int j = 0; j < 4; j++) {
                 double x[4] = {q[0], q[1], v[0], v[1]}, h = j < 2 ? 1e-10 : 1e-7, fp[2], fm[2],
                        t1[4], t2[4], o[SFD_NOUT];
                 x[j] += h;
-                sfd_force(p, x, x + 2, 0, fp, t1, t2, o);
+                sfd_at(p, x, x + 2, 0, fp, t1, t2, o);
                 x[j] -= 2 * h;
-                sfd_force(p, x, x + 2, 0, fm, t1, t2, o);
+                sfd_at(p, x, x + 2, 0, fm, t1, t2, o);
                 double an_scale = 0;
                 for (int i = 0; i < 2; i++) an_scale = fmax(an_scale, fabs(j < 2 ? J[2 * i + j] : Jv[2 * i + j - 2]));
                 for (int i = 0; i < 2; i++) {

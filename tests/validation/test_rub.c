@@ -31,28 +31,28 @@ static void hand_values(void)
 {
     double c30 = cos(M_PI / 6), s30 = 0.5;
     double q[2] = {3e-4 * c30, 3e-4 * s30}, v[2] = {0, 0}, f[2], J[4], Jv[4], out[RUB_NOUT];
-    CHECK(rub_force(P, q, v, 100.0, f, J, Jv, out) == 1);
+    CHECK(rub_contact(P, q, v, 100.0, f, J, Jv, out) == 1);
     CHECK_CLOSE(out[0], 2000.0, 1e-12);
     CHECK_CLOSE(f[0], -2000.0 * (c30 - 0.1 * s30), 1e-12);
     CHECK_CLOSE(f[1], -2000.0 * (s30 + 0.1 * c30), 1e-12);
     CHECK_NEAR(f[0], -1632.05, 0.01);
     CHECK_NEAR(f[1], -1173.21, 0.01);
     CHECK_CLOSE(out[3], -10.0, 1e-12);
-    CHECK(rub_force(P, q, v, -100.0, f, J, Jv, out) == 1); /* friction opposes the spin */
+    CHECK(rub_contact(P, q, v, -100.0, f, J, Jv, out) == 1); /* friction opposes the spin */
     CHECK_CLOSE(f[0], -2000.0 * (c30 + 0.1 * s30), 1e-12);
     CHECK_CLOSE(f[1], -2000.0 * (s30 - 0.1 * c30), 1e-12);
     CHECK_CLOSE(out[3], 10.0, 1e-12);
     /* the boundary */
     double in[2] = {1e-4 * (1 - 1e-12), 0}, at[2] = {1e-4 * (1 + 1e-6), 0};
-    CHECK(rub_force(P, in, v, 100.0, f, J, Jv, out) == 0);
+    CHECK(rub_contact(P, in, v, 100.0, f, J, Jv, out) == 0);
     CHECK(f[0] == 0 && f[1] == 0);
-    CHECK(rub_force(P, at, v, 100.0, f, J, Jv, out) == 1);
+    CHECK(rub_contact(P, at, v, 100.0, f, J, Jv, out) == 1);
     CHECK_CLOSE(-f[0], 1e7 * 1e-10, 1e-6);
     /* stator offset: the contact is measured from the stator's centre */
     double Po[RUB_NPARAM] = {1e-4, 1e7, 0, 0, 0.05, 5e-5, 0, 1e-3}, qo[2] = {1.2e-4, 0};
-    CHECK(rub_force(Po, qo, v, 0, f, J, Jv, out) == 0); /* 0.07 mm from the stator centre */
+    CHECK(rub_contact(Po, qo, v, 0, f, J, Jv, out) == 0); /* 0.07 mm from the stator centre */
     qo[0] = -6e-5;
-    CHECK(rub_force(Po, qo, v, 0, f, J, Jv, out) == 1); /* 0.11 mm away, to the left */
+    CHECK(rub_contact(Po, qo, v, 0, f, J, Jv, out) == 1); /* 0.11 mm away, to the left */
     CHECK_CLOSE(f[0], 1e7 * 1e-5, 1e-9);
 }
 
@@ -66,19 +66,19 @@ static void jacobians(void)
     for (int s = 0; s < 3; s++) {
         double q[2] = {states[s][0], states[s][1]}, v[2] = {states[s][2], states[s][3]};
         double f[2], J[4], Jv[4], out[RUB_NOUT];
-        rub_force(Pd, q, v, omegas[s], f, J, Jv, out);
+        rub_contact(Pd, q, v, omegas[s], f, J, Jv, out);
         for (int j = 0; j < 2; j++) {
             double hq = 1e-10, hv = 1e-7, fp[2], fm[2], d[4], dv[4], o[RUB_NOUT];
             double qp[2] = {q[0], q[1]}, qm[2] = {q[0], q[1]}, vp[2] = {v[0], v[1]},
                    vm[2] = {v[0], v[1]};
             qp[j] += hq, qm[j] -= hq;
-            rub_force(Pd, qp, v, omegas[s], fp, d, dv, o);
-            rub_force(Pd, qm, v, omegas[s], fm, d, dv, o);
+            rub_contact(Pd, qp, v, omegas[s], fp, d, dv, o);
+            rub_contact(Pd, qm, v, omegas[s], fm, d, dv, o);
             for (int i = 0; i < 2; i++)
                 CHECK_NEAR(J[2 * i + j], (fp[i] - fm[i]) / (2 * hq), 1e-5 * 1e7);
             vp[j] += hv, vm[j] -= hv;
-            rub_force(Pd, q, vp, omegas[s], fp, d, dv, o);
-            rub_force(Pd, q, vm, omegas[s], fm, d, dv, o);
+            rub_contact(Pd, q, vp, omegas[s], fp, d, dv, o);
+            rub_contact(Pd, q, vm, omegas[s], fm, d, dv, o);
             for (int i = 0; i < 2; i++)
                 CHECK_NEAR(Jv[2 * i + j], (fp[i] - fm[i]) / (2 * hv), 1e-4 * (300 + 2e5));
         }

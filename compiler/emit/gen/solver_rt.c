@@ -1008,7 +1008,8 @@ static int gen_write_system(const char *path, const gen_opts *o)
     int plain = GEN_NFORCE == 0;
     for (int r = 0; r < GEN_NROT; r++) plain = plain && gen_base.law[r].law == SPEED_LAW_CONSTANT;
     for (int e = 0; e < GEN_NEL; e++)
-        plain = plain && gen_el_kind[e] == 0 && gen_base.P[e][8] == RUB_LINEAR && !(gen_base.P[e][13] > 0);
+        plain = plain && gen_el_kind[e] == LAW_RUB && gen_base.P[e][RUB_LAW] == RUB_LINEAR &&
+                !(gen_base.P[e][RUB_SECTOR_SPAN] > 0);
     if (!plain) {
         fprintf(stderr, "%s: --write-system: the format holds constant speeds, linear full-ring "
                         "rubs and no harmonic forces; this model has more\n", gen_program);

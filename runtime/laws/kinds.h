@@ -1,0 +1,105 @@
+/*
+ * kinds.h — the nonlinear element kinds, one row each: its law's kernel,
+ * parameters (the law's schema, runtime/laws/law.h) and outputs, its
+ * ports, and the words the language and the results use for it.  The
+ * checker, lowering, `whirl ir`, the interpreter (runtime/nlel.c) and the
+ * emitter all read this one table (runtime/laws/kinds.c expands it).
+ *
+ * Adding a kind: its law header (kernel, X-macro of parameters, outputs),
+ * one row below, its #include in kinds.c; then, if it has fields beyond
+ * plain ones, its rule in the checker; docs/physics.md and tests
+ * (docs/architecture.md, "Adding an element").
+ */
+#ifndef WHIRL_KINDS_H
+#define WHIRL_KINDS_H
+
+#include "runtime/laws/law.h"
+
+/* X(ID, PARAMS, fields of law_kind...): the kinds, in the order of their
+   ids.  Kinds that share a statement share its word (a rub with a casing
+   is LAW_RUB_CASING; lowering picks the variant, see with_port2). */
+#define LAW_KINDS(X)                                                                               \
+    X(LAW_RUB, RUB_PARAMS, .word = "rub", .label = "rub", .json = "rub", LAW_KERNEL(rub_force),     \
+      .coords = LAW_XY, LAW_OUTPUTS(RUB_OUTPUTS), .length = LAW_P(RUB_CLEARANCE),         \
+      .stiffness = LAW_P(RUB_STIFFNESS), .normal_force = 1, .port2 = "casing",                      \
+      .port2_same = "a rub's casing is another body than the rotor it rubs",                        \
+      .with_port2 = LAW_RUB_CASING, .with_torsion = LAW_RUB_TORSION)                                 \
+    X(LAW_SFD, SFD_PARAMS, .word = "sfd", .label = "sfd", .json = "sfd", LAW_KERNEL(sfd_force),     \
+      .coords = LAW_XY, LAW_OUTPUTS(SFD_OUTPUTS), .length = LAW_P(SFD_CLEARANCE),         \
+      .stiffness = LAW_P(SFD_CENTRING))                                                              \
+    X(LAW_ROLLING, ROLLING_PARAMS, .word = "rolling", .label = "rolling bearing",                   \
+      .json = "rolling", LAW_KERNEL(rolling_force), .coords = LAW_XY,                                \
+      LAW_OUTPUTS(ROLLING_OUTPUTS), .length = LAW_P(ROLLING_CLEARANCE),                  \
+      .port2 = "outer", .port2_same = "an inter-shaft bearing's outer ring is on another rotor",      \
+      .with_port2 = LAW_ROLLING_PAIR)                                                                \
+    X(LAW_RUB_CASING, RUB_PARAMS, .word = "rub", .label = "rub", .json = "rub",                      \
+      LAW_KERNEL(rub_casing_force), .ports = 2, .port2 = "casing", .coords = LAW_XY,                 \
+      LAW_OUTPUTS(RUB_OUTPUTS), .length = LAW_P(RUB_CLEARANCE),                           \
+      .stiffness = LAW_P(RUB_STIFFNESS), .normal_force = 1)                                          \
+    X(LAW_ROLLING_PAIR, ROLLING_PARAMS, .word = "rolling", .label = "rolling bearing",              \
+      .json = "rolling", LAW_KERNEL(rolling_pair_force), .ports = 2, .port2 = "outer",               \
+      .coords = LAW_XY, LAW_OUTPUTS(ROLLING_OUTPUTS),                                     \
+      .length = LAW_P(ROLLING_CLEARANCE))                                                            \
+    X(LAW_AXIAL_RUB, AXR_PARAMS, .word = "axial_rub", .label = "axial rub", .json = "axial_rub",    \
+      LAW_KERNEL(axial_rub_force), .coords = LAW_ALL, LAW_OUTPUTS(AXR_OUTPUTS),           \
+      .normal_force = 1, .dofs = LAW_NEEDS_ALL, .newmark_only = "an axial rub")                       \
+    X(LAW_UNBALANCE, UBT_PARAMS, .label = "unbalance", .json = "unbalance_torsion",                  \
+      LAW_KERNEL(unbalance_torsion_force), .coords = LAW_XYT, .inertia = 1,                          \
+      LAW_OUTPUTS(UBT_OUTPUTS),                                                           \
+      .newmark_only = "an unbalance with torsion DOFs (lateral-torsional coupling)")                 \
+    X(LAW_RUB_TORSION, RUB_PARAMS, .word = "rub", .label = "rub", .json = "rub",                     \
+      LAW_KERNEL(rub_torsion_force), .coords = LAW_XYT, LAW_OUTPUTS(RUB_OUTPUTS),         \
+      .length = LAW_P(RUB_CLEARANCE), .stiffness = LAW_P(RUB_STIFFNESS), .normal_force = 1)
+
+/* The kinds' ids; 0 is no kind. */
+#define LAW_KIND_ENUM(name, ...) name,
+typedef enum law_kind_id { LAW_NONE, LAW_KINDS(LAW_KIND_ENUM) LAW_NKINDS } law_kind_id;
+
+/* The DOF set a kind needs (law_kind.dofs). */
+enum { LAW_NEEDS_LATERAL, LAW_NEEDS_TORSION, LAW_NEEDS_ALL };
+
+typedef struct law_kind {
+    law_kind_id id;
+    const char *ident; /* the id's name, "LAW_RUB" (generated solvers name it so) */
+    const char *word;  /* the statement that declares it ("rub"); NULL: made by lowering */
+    const char *label; /* what messages call it ("rolling bearing") */
+    const char *json;  /* its "kind" in `whirl ir` */
+    const law_param *params;
+    int nparams;
+    law_kernel kernel;
+    const char *kernel_name; /* the same function, by name, for generated solvers */
+    int ports;               /* 2: a second port (0 in a row means 1) */
+    const char *port2;       /* the field naming the second port ("casing", "outer") */
+    const char *port2_same;  /* the error when that port is on the first one's body */
+    int coords;              /* per port: LAW_XY, LAW_XYT, LAW_ALL */
+    int inertia;             /* the force depends on accelerations */
+    const char *const *outputs;
+    int nout;
+    int length;          /* LAW_P(a length setting Newton's tolerance scale), 0: none */
+    int stiffness;       /* LAW_P(the stiffness bounding the explicit step, N/m), 0: none */
+    int normal_force;    /* maxforce reads output 0 (a normal force); else |(f_x, f_y)| */
+    law_kind_id with_port2, with_torsion; /* the kind with a second port, with torsion DOFs */
+    int dofs;                 /* LAW_NEEDS_... */
+    const char *newmark_only; /* integrated by Newmark only: what the model "has", for messages */
+} law_kind;
+
+/* A parameter named in a row: LAW_P(RUB_CLEARANCE); law_param_of gives it back (−1: none). */
+#define LAW_P(i) ((i) + 1)
+static inline int law_param_of(int ref)
+{
+    return ref - 1;
+}
+
+#define LAW_KERNEL(fn) .kernel = fn, .kernel_name = #fn
+#define LAW_OUTPUTS(...)                                                                           \
+    .outputs = (const char *const[]){__VA_ARGS__},                                                 \
+    .nout = (int)(sizeof((const char *const[]){__VA_ARGS__}) / sizeof(const char *))
+
+/* The kind of an id; NULL if there is none. */
+const law_kind *law_kind_of(int id);
+/* Its number of ports (1 or 2). */
+int law_ports(const law_kind *k);
+/* The parameter of kind k named name (a field), −1 if none. */
+int law_param_named(const law_kind *k, const char *name);
+
+#endif
