@@ -44,7 +44,8 @@ static int write_solver(const cli_opts *o, const char *path, int quiet)
     for (int i = 1; i + 1 < o->argc; i++) /* the --set options as written */
         if (!strcmp(o->argv[i], "--set") && at + strlen(o->argv[i + 1]) + 8 < sizeof sets)
             at += (size_t)snprintf(sets + at, sizeof sets - at, "%s--set %s", at ? " " : "", o->argv[i + 1]);
-    int rc = emit_solver(f, o->file, o->sets, o->nsets, sets, quiet ? NULL : stderr, err, sizeof err);
+    int rc = emit_solver(f, o->file, path, o->sets, o->nsets, sets, quiet ? NULL : stderr, err,
+                         sizeof err);
     if (fclose(f) != 0 && rc == 0) {
         snprintf(err, sizeof err, "cannot write %s: %s", tmp, strerror(errno));
         rc = -1;

@@ -134,21 +134,55 @@ static void write_baked(FILE *f, const recorder *r, const ts_system *s)
 
 /* --- the embedded sources -------------------------------------------------------- */
 
+/* Each embedded source starts with `#line 1 "its path"` (its #include lines
+   are left blank, so its numbering holds), and the generated text after it
+   with `#line N "the solver's file"`: a C compiler's message about a
+   generated solver names the line of whirl's source or of the generated
+   file it is about.  N is known only once the whole file is written, so
+   a marker line stands for it until then (emit_solver). */
+#define SELF_LINE "#line 0 \"@whirl-self@\""
+
 static void write_source(FILE *f, const emit_source *s)
 {
-    fprintf(f, "/* ==== %s (whirl sources) ==== */\n", s->name);
+    fprintf(f, "/* ==== %s (whirl sources) ==== */\n#line 1 \"%s\"\n", s->name, s->name);
     const char *p = s->text;
     while (*p) {
         const char *nl = strchr(p, '\n');
         size_t len = nl ? (size_t)(nl - p) : strlen(p);
-        if (!(len > 10 && strncmp(p, "#include \"", 10) == 0)) fprintf(f, "%.*s\n", (int)len, p);
+        if (len > 10 && strncmp(p, "#include \"", 10) == 0)
+            fputc('\n', f); /* pasted before: the line stays, empty */
+        else
+            fprintf(f, "%.*s\n", (int)len, p);
         p += len + (nl ? 1 : 0);
     }
+    fputs(SELF_LINE "\n", f);
+}
+
+/* Copy the text to f, each marker line made `#line N "name"`. */
+static int copy_with_lines(FILE *f, const char *text, size_t len, const char *name)
+{
+    long line = 1;
+    size_t mlen = strlen(SELF_LINE);
+    for (size_t i = 0; i < len;) {
+        const char *nl = memchr(text + i, '\n', len - i);
+        size_t n = nl ? (size_t)(nl - (text + i)) + 1 : len - i;
+        if (n == mlen + 1 && !strncmp(text + i, SELF_LINE, mlen)) {
+            fprintf(f, "#line %ld ", line + 1);
+            emit_string(f, name);
+            fputc('\n', f);
+        } else {
+            fwrite(text + i, 1, n, f);
+        }
+        i += n;
+        line++;
+    }
+    return ferror(f) ? -1 : 0;
 }
 
 /* The support code (units, result files, classification) runs once per
    run or sweep point: it is compiled for size of work, not speed, which
-   takes a third off the build; the kernels and the runtime keep -O2. */
+   takes a third off the build; the laws, the numerics and the runtime
+   keep -O2. */
 static void write_sources(FILE *f, int runtime)
 {
     int support = 0;
@@ -262,8 +296,19 @@ static void write_header(FILE *f, const emit_job *job)
             job->ir->hash, job->sys.n, job->sys.k, job->sys.nl.count, WHIRL_VERSION);
 }
 
-int emit_solver(FILE *f, const char *path, const param_override *sets, int nsets,
-                const char *sets_text, FILE *notes, char *err, size_t errsize)
+/* The solver into f (see emit.h), built in memory first for its #line directives. */
+static int write_solver(FILE *f, emit_job *job, recorder *rec, char *err, size_t errsize)
+{
+    write_header(f, job);
+    write_sources(f, 0);
+    if (emit_model(f, job, err, errsize)) return -1;
+    write_baked(f, rec, &job->sys);
+    write_sources(f, 1);
+    return 0;
+}
+
+int emit_solver(FILE *f, const char *path, const char *out_name, const param_override *sets,
+                int nsets, const char *sets_text, FILE *notes, char *err, size_t errsize)
 {
     emit_job job;
     memset(&job, 0, sizeof job);
@@ -280,6 +325,9 @@ int emit_solver(FILE *f, const char *path, const param_override *sets, int nsets
     job.ir = front_compile(&unit, path, text, len, sets, nsets);
     int rc = -1;
     recorder rec = {0};
+    char *buf = NULL;
+    size_t buflen = 0;
+    FILE *mem = NULL;
     if (!job.ir) {
         diag_print(&unit.diag, stderr);
         snprintf(err, errsize, "%s has errors", path);
@@ -298,14 +346,21 @@ int emit_solver(FILE *f, const char *path, const param_override *sets, int nsets
         const ir_analysis *a = &job.ir->analyses[job.analyses[k]];
         if (a->kind == IR_ANALYSIS_TRANSIENT) bake_transient(&job.sys, a, &rec);
     }
-    write_header(f, &job);
-    write_sources(f, 0);
-    if (emit_model(f, &job, err, errsize)) goto done;
-    write_baked(f, &rec, &job.sys);
-    write_sources(f, 1);
-    rc = ferror(f) ? -1 : 0;
-    if (rc) snprintf(err, errsize, "cannot write the solver");
+    if (!(mem = open_memstream(&buf, &buflen))) {
+        snprintf(err, errsize, "out of memory");
+        goto done;
+    }
+    rc = write_solver(mem, &job, &rec, err, errsize);
+    if (fclose(mem) != 0 && rc == 0) {
+        snprintf(err, errsize, "out of memory writing the solver");
+        rc = -1;
+    }
+    if (rc == 0 && copy_with_lines(f, buf, buflen, out_name ? out_name : "solver.c")) {
+        snprintf(err, errsize, "cannot write the solver");
+        rc = -1;
+    }
 done:
+    free(buf);
     for (int i = 0; i < rec.n; i++) free(rec.b[i].lu), free(rec.b[i].ipiv);
     free(rec.b);
     job_free(&job);

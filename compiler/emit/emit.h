@@ -85,10 +85,11 @@ int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize);
 void emit_string(FILE *f, const char *s);
 void emit_comment_text(FILE *f, const char *s);
 
-/* The whole solver for `path` into f (sets_text: the emit-time --set
-   options as written, recorded in the file); notes about what is not
+/* The whole solver for `path` into f, which is the file out_name (for the
+   compiler's messages; NULL: "solver.c"); sets_text: the emit-time --set
+   options as written, recorded in the file; notes about what is not
    emitted go to notes (may be NULL).  0, or −1 with a message. */
-int emit_solver(FILE *f, const char *path, const param_override *sets, int nsets,
-                const char *sets_text, FILE *notes, char *err, size_t errsize);
+int emit_solver(FILE *f, const char *path, const char *out_name, const param_override *sets,
+                int nsets, const char *sets_text, FILE *notes, char *err, size_t errsize);
 
 #endif

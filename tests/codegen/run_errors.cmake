@@ -119,3 +119,12 @@ list(GET su 1 row)
 if(NOT head MATCHES "^point,P.speed,P.speed \\[rpm\\],rms" OR NOT row MATCHES "^0,209.439[0-9]*,2000,")
   message(FATAL_ERROR "--sweep table columns: ${head} / ${row}")
 endif()
+
+# a C compiler's message about a generated solver names whirl's own source
+# and line (#line directives): here a macro breaks the definition of a
+# function of runtime/numerics/nl_port.h, so the error must point there
+execute_process(COMMAND ${CC} -std=c11 -fsyntax-only "-Dnl_port_gather1=(" ${WORK}/plain.c
+  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
+if(rc EQUAL 0 OR NOT "${out}${err}" MATCHES "runtime/numerics/nl_port\\.h:[0-9]+")
+  message(FATAL_ERROR "the compiler's message does not name runtime/numerics/nl_port.h:\n${out}${err}")
+endif()
