@@ -18,12 +18,6 @@ const char *unit_description(const char *unit)
     return unit;
 }
 
-const char *fmt_length(double metres, char *buf, int size)
-{
-    snprintf(buf, (size_t)size, "%g mm", metres * 1e3);
-    return buf;
-}
-
 bool check_range(chk *c, src_loc loc, const char *what, double v, unsigned flags, const char *unit)
 {
     const char *u = unit ? unit : "";

@@ -234,7 +234,4 @@ bool check_place(chk *c, const ast_expr *e, const char *what, m_place *out);
 /* Name a material: `steel`; −1 with a message (and a suggestion) if it is not one. */
 int check_material_ref(chk *c, const ast_expr *e, const char *what);
 
-/* Format a length for messages: "330 mm". */
-const char *fmt_length(double metres, char *buf, int size);
-
 #endif

@@ -192,17 +192,3 @@ void asm_damping(const asm_system *s, const double *speeds, double *D)
         for (size_t i = 0; i < nn; i++) D[i] += w * G[i];
     }
 }
-
-double asm_translating_mass(const ir_model *m, const asm_system *s)
-{
-    /* uᵀ M u with u = 1 on every x DOF: rigid translation in x */
-    double total = 0;
-    for (int a = 0; a < m->nnodes; a++) {
-        int i = m->nodes[a].dof[IR_UX];
-        for (int b = 0; b < m->nnodes && i >= 0; b++) {
-            int j = m->nodes[b].dof[IR_UX];
-            if (j >= 0) total += AT(s->M, s->n, i, j);
-        }
-    }
-    return total;
-}

@@ -25,8 +25,4 @@ void asm_free(asm_system *s);
 /* D = C + Σ_r speeds[r] G_r (D is n×n, caller's storage). */
 void asm_damping(const asm_system *s, const double *speeds, double *D);
 
-/* Total of the mass matrix along the x DOFs: the system's translating mass
-   (a check on assembly: equals the sum of rotor and pedestal masses). */
-double asm_translating_mass(const ir_model *m, const asm_system *s);
-
 #endif

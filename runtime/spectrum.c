@@ -107,11 +107,6 @@ void sp_plan_free(sp_plan *p)
     sp_fftw_unlock();
 }
 
-int sp_plan_length(const sp_plan *p)
-{
-    return p->n;
-}
-
 int sp_plan_bins(const sp_plan *p)
 {
     return p->nbins;

@@ -39,7 +39,6 @@ typedef struct sp_plan sp_plan;
 sp_plan *sp_plan_create(int n, sp_window w, char *err, size_t errsize);
 void sp_plan_free(sp_plan *p);
 
-int sp_plan_length(const sp_plan *p);
 /* Number of single-sided bins, n/2 + 1. */
 int sp_plan_bins(const sp_plan *p);
 /* The window's coherent gain Σw/n. */

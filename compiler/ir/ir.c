@@ -207,13 +207,6 @@ void ir_rotor_speeds(const ir_model *m, int ref, double speed, double *speeds)
     for (int r = 0; r < m->nrotors; r++) speeds[r] = rotor_speed(m, r, ref, speed, 0);
 }
 
-int ir_find_station(const ir_model *m, int rotor, const char *name)
-{
-    for (int i = 0; i < m->nstations; i++)
-        if (m->stations[i].rotor == rotor && strcmp(m->stations[i].name, name) == 0) return i;
-    return -1;
-}
-
 _Static_assert((int)IR_SPEED_CONSTANT == SPEED_LAW_CONSTANT && (int)IR_SPEED_RAMP == SPEED_LAW_RAMP &&
                    (int)IR_SPEED_TABLE == SPEED_LAW_TABLE,
                "the IR's speed laws and the kernel's must agree");

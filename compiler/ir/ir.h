@@ -287,9 +287,6 @@ const char *ir_local_dof_name(int local);
    fills speeds[nrotors].  Rotors not following `ref` keep their design speed. */
 void ir_rotor_speeds(const ir_model *m, int ref, double speed, double *speeds);
 
-/* Find a station by rotor and name; −1 if absent. */
-int ir_find_station(const ir_model *m, int rotor, const char *name);
-
 /* Speed of every rotor at time t under their speed laws (rad/s), their
    angular accelerations (rad/s²) and angles (rad, from 0 at t = 0). */
 void ir_speeds_at(const ir_model *m, double t, double *speed, double *accel, double *angle);

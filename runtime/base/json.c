@@ -129,12 +129,6 @@ void jw_bool(jw *w, const char *key, int v)
     fputs(v ? "true" : "false", w->f);
 }
 
-void jw_null(jw *w, const char *key)
-{
-    begin_value(w, key);
-    fputs("null", w->f);
-}
-
 void jw_finish(jw *w)
 {
     fputc('\n', w->f);

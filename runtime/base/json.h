@@ -30,7 +30,6 @@ void jw_number(jw *w, const char *key, double v);
 void jw_int(jw *w, const char *key, long v);
 void jw_string(jw *w, const char *key, const char *s);
 void jw_bool(jw *w, const char *key, int v);
-void jw_null(jw *w, const char *key);
 /* Finish the document with a newline. */
 void jw_finish(jw *w);
 
