@@ -133,7 +133,7 @@ set(WHIRL_EMBEDDED
   runtime/numerics/band_ops.h runtime/numerics/dense_lu.h runtime/laws/speed_law.h
   runtime/laws/excite.h runtime/numerics/nl_port.h runtime/laws/law.h runtime/laws/kinds.h
   runtime/laws/rub.h runtime/laws/sfd.h runtime/laws/rolling.h
-  runtime/laws/axial_rub.h runtime/laws/unbalance_torsion.h
+  runtime/laws/quadrature.h runtime/laws/axial_rub.h runtime/laws/unbalance_torsion.h
   runtime/laws/bearing.h runtime/laws/orbit.h runtime/laws/station.h
   runtime/numerics/newmark_core.h compiler/emit/gen/solver_types.h compiler/emit/gen/solver_rt.c)
 add_executable(embed_tool compiler/emit/embed_tool.c)

@@ -57,6 +57,7 @@
 #define WHIRL_KERNEL_AXIAL_RUB_H
 
 #include "runtime/laws/law.h"
+#include "runtime/laws/quadrature.h"
 
 #include <math.h>
 
@@ -149,10 +150,7 @@ static inline int axial_rub_force(const double *p, const law_motion *mo, double 
 {
     (void)dfda;
     const double *q = mo->q, *v = mo->v, omega = mo->omega, t = mo->t;
-    static const double gx[4] = {-0.86113631159405258, -0.33998104358485626, 0.33998104358485626,
-                                 0.86113631159405258};
-    static const double gw[4] = {0.34785484513745386, 0.65214515486254614, 0.65214515486254614,
-                                 0.34785484513745386};
+    const double *gx = quad_gl4_x, *gw = quad_gl4_w; /* runtime/laws/quadrature.h */
     const double K = p[AXR_K], C = p[AXR_C], mu = p[AXR_MU], s = p[AXR_SIDE];
     const double R1 = p[AXR_R1], R2 = p[AXR_R2], two_pi = 6.283185307179586;
     double g = axial_rub_gap(p, t), mom[6] = {0}, N[36] = {0}, Wc = 0, Wall = 0;

@@ -23,6 +23,8 @@
 #ifndef WHIRL_KERNEL_SHAFT_H
 #define WHIRL_KERNEL_SHAFT_H
 
+#include "runtime/laws/quadrature.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -99,10 +101,7 @@ static inline void shaft_shape(double xi, double L, double phi, double Nw[4], do
 static inline void shaft_lateral_matrices(const shaft_props *p, double M[64], double G[64],
                                           double K[64])
 {
-    static const double gx[4] = {-0.86113631159405258, -0.33998104358485626, 0.33998104358485626,
-                                 0.86113631159405258};
-    static const double gw[4] = {0.34785484513745385, 0.65214515486254614, 0.65214515486254614,
-                                 0.34785484513745385};
+    const double *gx = quad_gl4_x, *gw = quad_gl4_w; /* runtime/laws/quadrature.h */
     /* planar DOF j of the x–z plane is element DOF ix[j]; of the y–z plane iy[j], sign sy[j] */
     static const int ix[4] = {0, 3, 4, 7}, iy[4] = {1, 2, 5, 6};
     static const double sy[4] = {1.0, -1.0, 1.0, -1.0};
