@@ -66,6 +66,10 @@ void test_modes(const ir_model *ir, double w, int nmodes, modal_result *out)
 
 int test_report(const char *name)
 {
+    if (test_checks == 0) { /* a test that checked nothing proves nothing */
+        fprintf(stderr, "%s: FAILED: no check was run\n", name);
+        return 1;
+    }
     if (test_failures)
         fprintf(stderr, "%s: %d of %d checks FAILED\n", name, test_failures, test_checks);
     else

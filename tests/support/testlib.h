@@ -41,7 +41,8 @@ char *test_compile_errors(const char *text);
    reference: reference rotor at speed w (rad/s). Aborts on failure. */
 void test_modes(const ir_model *ir, double w, int nmodes, modal_result *out);
 
-/* Summary line and exit code for main(). */
+/* Summary line and exit code for main(): 1 if a check failed or if no
+   check ran at all, else 0. */
 int test_report(const char *name);
 
 #endif
