@@ -70,8 +70,10 @@ add_library(whirl_io STATIC runtime/io/outfile.c runtime/io/npy.c runtime/io/tab
 target_link_libraries(whirl_io PUBLIC whirl_base)
 
 # --- drive: what both back ends run the same way ------------------------------
-add_library(whirl_drive STATIC runtime/drive/classify.c)
-target_link_libraries(whirl_drive PUBLIC whirl_io whirl_laws whirl_numerics)
+add_library(whirl_drive STATIC runtime/drive/classify.c runtime/drive/analysis.c
+  runtime/drive/summary.c runtime/drive/layout.c runtime/drive/transient.c runtime/drive/steady.c
+  runtime/drive/sweep.c)
+target_link_libraries(whirl_drive PUBLIC whirl_io whirl_laws whirl_numerics Threads::Threads)
 
 # --- ir: the intermediate representation ---------------------------------------
 add_library(whirl_ir STATIC compiler/ir/ir.c compiler/ir/ir_json.c)
@@ -106,7 +108,7 @@ add_library(whirl_runtime STATIC
   runtime/assemble.c runtime/eigen.c runtime/modal.c runtime/campbell.c runtime/modal_io.c
   runtime/stability.c runtime/spectrum.c
   runtime/band.c runtime/nlel.c runtime/tsys.c runtime/newmark.c runtime/rk.c runtime/integ.c
-  runtime/probe.c runtime/transient.c runtime/unbalance.c runtime/sweep.c runtime/sweep_point.c
+  runtime/probe.c runtime/simulation.c runtime/transient.c runtime/unbalance.c runtime/sweep.c
   runtime/steady.c runtime/steady_spectrum.c runtime/waterfall.c runtime/analysis.c)
 target_include_directories(whirl_runtime PUBLIC ${LAPACKE_INCLUDE_DIR} ${FFTW3_INCLUDE_DIR})
 target_link_libraries(whirl_runtime PUBLIC whirl_ir whirl_drive whirl_io whirl_numerics
@@ -125,17 +127,22 @@ target_link_libraries(whirl_lua PUBLIC whirl_session ${LUA_LIB})
 # --- code generation: the sources a generated solver is made of -------------------
 # Order matters: each text may use the ones before it (emit.c writes them so).
 set(WHIRL_EMBEDDED
-  runtime/base/dim.h runtime/base/units.h runtime/base/units.c
+  runtime/base/dim.h runtime/base/units.h runtime/base/units.c runtime/base/hash.h
   runtime/io/outfile.h runtime/io/outfile.c runtime/base/json.h runtime/base/json.c
   runtime/io/table.h runtime/io/table.c runtime/io/npy.h runtime/io/npy.c
   runtime/io/runinfo.h runtime/io/runinfo.c runtime/io/runstats.h runtime/io/runstats.c
-  runtime/drive/classify.h runtime/drive/classify.c
+  runtime/io/progress.h runtime/io/progress.c
   runtime/numerics/band_ops.h runtime/numerics/dense_lu.h runtime/laws/speed_law.h
   runtime/laws/excite.h runtime/numerics/nl_port.h runtime/laws/law.h runtime/laws/kinds.h
   runtime/laws/rub.h runtime/laws/sfd.h runtime/laws/rolling.h
   runtime/laws/quadrature.h runtime/laws/axial_rub.h runtime/laws/unbalance_torsion.h
   runtime/laws/bearing.h runtime/laws/orbit.h runtime/laws/station.h
-  runtime/numerics/newmark_core.h compiler/emit/gen/solver_types.h compiler/emit/gen/solver_rt.c)
+  runtime/numerics/newmark_core.h
+  runtime/drive/classify.h runtime/drive/classify.c runtime/drive/analysis.h runtime/drive/analysis.c
+  runtime/drive/summary.h runtime/drive/summary.c runtime/drive/layout.h runtime/drive/layout.c
+  runtime/drive/transient.h runtime/drive/transient.c runtime/drive/steady.h runtime/drive/steady.c
+  runtime/drive/sweep.h runtime/drive/sweep.c
+  compiler/emit/gen/solver_types.h compiler/emit/gen/solver_rt.c)
 add_executable(embed_tool compiler/emit/embed_tool.c)
 set(EMBED_ARGS)
 set(EMBED_DEPS)
@@ -147,7 +154,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c
   COMMAND embed_tool ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c ${EMBED_ARGS}
   DEPENDS embed_tool ${EMBED_DEPS} COMMENT "Embedding the generated-solver sources")
 add_library(whirl_emit STATIC compiler/emit/emit.c compiler/emit/emit_model.c
-  compiler/emit/emit_params.c ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c)
+  compiler/emit/emit_analysis.c compiler/emit/emit_params.c ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c)
 target_link_libraries(whirl_emit PUBLIC whirl_compiler whirl_runtime)
 
 add_executable(whirl compiler/cli/main.c compiler/cli/cli.c compiler/cli/cmd_check.c

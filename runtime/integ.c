@@ -3,6 +3,7 @@
  */
 #include "runtime/integ.h"
 
+#include "runtime/drive/analysis.h"
 #include "runtime/io/runinfo.h"
 #include "runtime/numerics/band_ops.h"
 
@@ -119,40 +120,39 @@ void integ_free(integ *g)
     memset(g, 0, sizeof *g);
 }
 
+static int lapack_factor(void *ctx, double *a, int *ipiv)
+{
+    const ts_system *sys = ctx;
+    band_mat m = {.n = sys->n, .k = sys->k, .ld = sys->K->ld, .a = a};
+    return band_lu(&m, ipiv);
+}
+
 int integ_static_start(const ts_system *sys, double *q0)
 {
     int n = sys->n;
     memset(q0, 0, (size_t)n * sizeof *q0);
     if (!sys->has_gravity) return 0;
-    band_mat *K = band_create(n, sys->k);
+    double *work = malloc((size_t)sys->K->ld * n * sizeof *work + 1);
     int *ipiv = malloc((size_t)(n ? n : 1) * sizeof *ipiv);
-    int rc = -1;
-    if (K && ipiv) {
-        memcpy(K->a, sys->K->a, (size_t)K->ld * n * sizeof *K->a);
-        for (int i = 0; i < sys->nhold; i++) band_ops_hold(n, sys->k, K->ld, K->a, sys->hold[i]);
-        if (band_lu(K, ipiv) == 0) {
-            memcpy(q0, sys->fgrav, (size_t)n * sizeof *q0);
-            for (int i = 0; i < sys->nhold; i++) q0[sys->hold[i]] = 0.0;
-            band_solve(K, ipiv, q0, 1);
-            rc = 0;
-        }
-    }
-    band_free(K);
+    int rc = work && ipiv ? band_ops_static(n, sys->k, sys->K->ld, sys->K->a, sys->fgrav, sys->hold,
+                                            sys->nhold, lapack_factor, (void *)sys, work, ipiv, q0)
+                          : -1;
+    free(work);
     free(ipiv);
     return rc;
 }
 
 void integ_describe(const ir_analysis *a, struct run_meta *m)
 {
-    if (a->method == IR_NEWMARK) {
-        run_meta_number(m, "beta", a->beta, "1");
-        run_meta_number(m, "gamma", a->gamma, "1");
-    } else if (a->method == IR_DP54) {
-        run_meta_number(m, "rtol", a->rtol, "1");
-        run_meta_number(m, "atol", a->atol, "m");
-        if (a->sample > 0) run_meta_number(m, "sample", a->sample, "s");
-    }
     int timed = a->kind == IR_ANALYSIS_TRANSIENT || a->kind == IR_ANALYSIS_WATERFALL;
-    if (timed && a->method != IR_DP54)
-        run_meta_number(m, "every", a->every > 0 ? a->every : 1, "1");
+    dv_analysis d = {.kind = timed ? DV_TRANSIENT : DV_SWEEP, /* what `every` applies to */
+                     .solver = ir_method_name(a->method),
+                     .dense = a->method == IR_DP54,
+                     .every = a->every,
+                     .sample = a->sample,
+                     .beta = a->beta,
+                     .gamma = a->gamma,
+                     .rtol = a->rtol,
+                     .atol = a->atol};
+    dv_describe(&d, m);
 }

@@ -23,8 +23,7 @@ _Static_assert(NL_MAX_OUT > 0, "element outputs");
 
 nm_opts nm_defaults(double h)
 {
-    nm_opts o = {h, 0.25, 0.5, 1e-10, 1e-10, 30};
-    return o;
+    return nmk_defaults(h);
 }
 
 static void speeds_cb(void *ctx, double t, double *w, double *alpha, double *theta)
@@ -77,10 +76,27 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
         return -1;
     }
     for (int e = 0; e < ne; e++) nm[e] = sys->nl.el[e].el->name, line[e] = sys->nl.el[e].el->src.line;
-    nmk_sys y = {sys->n,    sys->K->k,   sys->K->ld,   sys->nl.ns,  sys->nrot, ne,
-                 NL_MAX_OUT, sys->nl.S, sys->mass_singular, speeds_cb, external_cb,
-                 nonlinear_cb, factor_cb, nm, line, sys->nl.inertia, sys->nspin,
-                 sys->spin_rotor, sys->spin_dof, sys->spin_wgt, sys->twist};
+    nmk_sys y = {.n = sys->n,
+                 .k = sys->K->k,
+                 .ld = sys->K->ld,
+                 .ns = sys->nl.ns,
+                 .nrot = sys->nrot,
+                 .nel = ne,
+                 .nout = NL_MAX_OUT,
+                 .S = sys->nl.S,
+                 .mass_singular = sys->mass_singular,
+                 .speeds = speeds_cb,
+                 .external = external_cb,
+                 .nonlinear = nonlinear_cb,
+                 .factor = factor_cb,
+                 .el_name = nm,
+                 .el_line = line,
+                 .accel = sys->nl.inertia,
+                 .nspin = sys->nspin,
+                 .spin_rotor = sys->spin_rotor,
+                 .spin_dof = sys->spin_dof,
+                 .spin_wgt = sys->spin_wgt,
+                 .twist = sys->twist};
     const double **G = calloc((size_t)sys->nrot + 1, sizeof *G);
     if (!G) {
         free(nm), free(line);
@@ -88,7 +104,8 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
         return -1;
     }
     for (int r = 0; r < sys->nrot; r++) G[r] = sys->G[r]->a;
-    nmk_mats mats = {sys->M->a, sys->C->a, sys->K->a, G, (void *)sys};
+    nmk_mats mats = {.M = sys->M->a, .C = sys->C->a, .K = sys->K->a, .G = G, .ctx = (void *)sys,
+                     .factor_ctx = (void *)sys};
     if (nmk_init(&y, &mats, s, o, q0, v0, t0, nm_length_scale(&sys->nl), err, errsize)) {
         free(nm), free(line), free(G);
         return -1;

@@ -6,6 +6,7 @@
  */
 #include "compiler/emit/emit.h"
 
+#include "runtime/base/hash.h"
 #include "runtime/numerics/band_ops.h"
 
 #include "compiler/emit/emit_sources.h"
@@ -32,20 +33,12 @@ typedef struct recorder {
     int failed;
 } recorder;
 
-static unsigned long long hash_band(const double *a, size_t n)
-{
-    const unsigned char *p = (const unsigned char *)a;
-    unsigned long long h = 1469598103934665603ULL;
-    for (size_t i = 0; i < n * sizeof *a; i++) h = (h ^ p[i]) * 1099511628211ULL;
-    return h;
-}
-
 /* A factorisation callback that keeps what it factorises. */
 static int record_factor(recorder *r, double *a, int *ipiv)
 {
     const ts_system *s = r->sys;
     size_t len = (size_t)s->K->ld * s->n;
-    unsigned long long h = hash_band(a, len);
+    unsigned long long h = hash_fnv1a(HASH_FNV_OFFSET, a, len * sizeof *a); /* as gen_factor */
     int info = (int)LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, s->n, s->n, s->K->k, s->K->k, a,
                                         s->K->ld, ipiv);
     if (info != 0) return info;
@@ -71,12 +64,9 @@ static int record_factor(recorder *r, double *a, int *ipiv)
     return 0;
 }
 
-static recorder *the_recorder; /* emit runs single-threaded */
-
 static int record_cb(void *ctx, double *a, int *ipiv)
 {
-    (void)ctx;
-    return record_factor(the_recorder, a, ipiv);
+    return record_factor(ctx, a, ipiv);
 }
 
 /* Take one Newmark step of transient a as the solver will, keeping the
@@ -88,22 +78,17 @@ static int bake_transient(const ts_system *sys, const ir_analysis *a, recorder *
     int *ipiv = calloc((size_t)n + 1, sizeof *ipiv);
     int rc = -1;
     if (q0 && K && ipiv) {
-        if (sys->has_gravity) {
-            memcpy(K, sys->K->a, (size_t)sys->K->ld * n * sizeof *K);
-            for (int i = 0; i < sys->nhold; i++) band_ops_hold(n, sys->k, sys->K->ld, K, sys->hold[i]);
-            if (record_factor(r, K, ipiv) == 0) { /* as integ_static_start */
-                memcpy(q0, sys->fgrav, (size_t)n * sizeof *q0);
-                for (int i = 0; i < sys->nhold; i++) q0[sys->hold[i]] = 0.0;
-                band_solve(&(band_mat){n, sys->K->k, sys->K->ld, K}, ipiv, q0, 1);
-            }
-        }
+        if (sys->has_gravity && /* as integ_static_start */
+            band_ops_static(n, sys->k, sys->K->ld, sys->K->a, sys->fgrav, sys->hold, sys->nhold,
+                            record_cb, r, K, ipiv, q0) != 0)
+            memset(q0, 0, (size_t)n * sizeof *q0);
         nm_state s;
         nm_opts o = nm_defaults(a->step);
         o.beta = a->beta, o.gamma = a->gamma;
         char err[256];
         if (nm_init(&s, sys, &o, q0, NULL, 0.0, err, sizeof err) == 0) {
-            the_recorder = r;
             s.view.factor = record_cb;
+            s.mat.factor_ctx = r;
             /* the initial acceleration was factorised by LAPACK directly: once more, kept */
             memcpy(s.A, sys->M->a, (size_t)sys->M->ld * n * sizeof *s.A);
             if (!sys->mass_singular) record_factor(r, s.A, s.ipiv);

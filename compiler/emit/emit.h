@@ -4,6 +4,7 @@
  *
  *   emit.c         the file: header, embedded sources, model, runtime
  *   emit_model.c   the model section: values, tables, element and probe code
+ *   emit_analysis.c  the analyses: probes as code, settings as the drivers' data
  *   emit_params.c  which parameters a solver can take at run time
  *   cmd_emit.c     `whirl emit` and `whirl build`
  */
@@ -78,8 +79,9 @@ enum { EMIT_MAX_SWEEP_POINTS = 100000 }; /* as the checker's limit (check_sim.c)
    paths.  0, or −1 with a message. */
 int emit_classify(emit_job *job, front_unit *unit, char *err, size_t errsize);
 
-/* Write the model section. */
+/* Write the model section; it ends with the analyses (emit_analysis.c). */
 int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize);
+int emit_analyses(FILE *f, const emit_job *job, char *err, size_t errsize);
 
 /* Write a C string literal of s (any bytes) / text safe inside a comment. */
 void emit_string(FILE *f, const char *s);

@@ -8,12 +8,9 @@
  */
 #include "compiler/emit/emit.h"
 
+#include "runtime/base/hash.h"
 #include "runtime/laws/rub.h"
 #include "runtime/nlel.h"
-#include "runtime/probe.h"
-#include "runtime/steady.h"
-#include "runtime/sweep.h"
-#include "runtime/transient.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -55,7 +52,9 @@ static int freeze(emit_values *ev, double x)
 
 static void shape(emit_values *ev, long x)
 {
-    for (int i = 0; i < 8; i++) ev->shape = (ev->shape ^ (unsigned char)(x >> (8 * i))) * 1099511628211ULL;
+    unsigned char b[8]; /* little-endian, whatever the machine */
+    for (int i = 0; i < 8; i++) b[i] = (unsigned char)((unsigned long)x >> (8 * i));
+    ev->shape = hash_fnv1a(ev->shape, b, sizeof b);
 }
 
 static int band(emit_values *ev, const char *name, const band_mat *m)
@@ -123,7 +122,7 @@ static int collect_frozen(const ir_model *ir, const ts_system *s, emit_values *e
 int emit_collect(const ir_model *ir, const ts_system *s, emit_values *ev)
 {
     memset(ev, 0, sizeof *ev);
-    ev->shape = 1469598103934665603ULL;
+    ev->shape = HASH_FNV_OFFSET;
     int rc = band(ev, "M", s->M) | band(ev, "C", s->C) | band(ev, "K", s->K);
     for (int r = 0; r < s->nrot; r++)
         for (long i = 0; i < (long)s->G[r]->ld * s->n; i++) rc |= add(ev, s->G[r]->a[i], "G[%d][%ld]", r, i);
@@ -321,10 +320,11 @@ static void write_elements(FILE *f, const emit_job *job)
 {
     const ts_system *s = &job->sys;
     fprintf(f, "/* The nonlinear elements (runtime/nlel.c's nl_eval, element by element). */\n"
-               "static int gen_nl_eval(const struct gen_data *d, double t, const double *q,\n"
-               "                       const double *v, const double *a, const double *w,\n"
-               "                       const double *al, const double *th, double *fS, double *Jq,\n"
-               "                       double *Jv, double *Ja, double *out, int *bad)\n{\n"
+               "static int gen_nl_eval(void *ctx, double t, const double *q, const double *v,\n"
+               "                       const double *a, const double *w, const double *al,\n"
+               "                       const double *th, double *fS, double *Jq, double *Jv,\n"
+               "                       double *Ja, double *out, int *bad)\n{\n"
+               "    const struct gen_data *d = ctx;\n"
                "    int contacts = 0;\n"
                "    (void)d, (void)t, (void)q, (void)v, (void)a, (void)w, (void)al, (void)th;\n"
                "    (void)out, (void)bad;\n"
@@ -450,147 +450,6 @@ static void write_validate(FILE *f, const emit_job *job)
     fprintf(f, "    return 0;\n}\n\n");
 }
 
-static void write_station(FILE *f, const ir_model *ir, ir_point p, const char *q, const char *v,
-                          const char *xy, const char *vxy)
-{
-    const int *d = ir->nodes[p.node].dof;
-    fprintf(f, "        { static const int dof[4] = {%d, %d, %d, %d};\n"
-               "          station_motion(dof, %a, %s, %s, %s, %s); }\n",
-            d[IR_UX], d[IR_UY], d[IR_RX], d[IR_RY], p.offset, q, v, xy, vxy);
-}
-
-/* Probe values of analysis k (runtime/probe.c's probe_values). */
-static void write_probes(FILE *f, const emit_job *job, int k)
-{
-    const ir_model *ir = job->ir;
-    const ir_analysis *a = &ir->analyses[k];
-    fprintf(f, "static void gen_probe_%d(const struct gen_data *d, int p, const double *q, const double *v,\n"
-               "                        const double *out, double *vals)\n{\n"
-               "    (void)d, (void)q, (void)v, (void)out;\n    switch (p) {\n", k);
-    for (int p = 0; p < a->nprobes; p++) {
-        const ir_probe *pr = &a->probes[p];
-        fprintf(f, "    case %d: /* ", p);
-        emit_comment_text(f, pr->name);
-        fprintf(f, " */\n");
-        if (pr->kind == IR_PROBE_STATION) {
-            write_station(f, ir, pr->at, "q", "v", "vals", "vals + 2");
-            const int *dz = ir->nodes[pr->at.node].dof;
-            int k4 = 4;
-            for (int l = IR_RZ; l <= IR_UZ; l++)
-                if (dz[l] >= 0) {
-                    fprintf(f, "        vals[%d] = q[%d], vals[%d] = v[%d];\n", k4, dz[l], k4 + 1, dz[l]);
-                    k4 += 2;
-                }
-        } else if (pr->kind == IR_PROBE_ELEMENT) {
-            int nout = law_kind_of(ir->nl[pr->index].kind)->nout;
-            fprintf(f, "        for (int k = 0; k < %d; k++) vals[k] = out[(size_t)%d * GEN_OUT + k];\n", nout, pr->index);
-        } else {
-            const ir_bearing *b = &ir->bearings[pr->index];
-            if (b->rigid) {
-                fprintf(f, "        vals[0] = vals[1] = NAN;\n        break;\n");
-                continue;
-            }
-            fprintf(f, "    {\n        double xa[2], va[2], xb[2] = {0, 0}, vb[2] = {0, 0};\n");
-            ir_point pa = {ir->nodes[b->node_a].rotor, b->node_a, b->offset_a};
-            write_station(f, ir, pa, "q", "v", "xa", "va");
-            int other = b->node_b >= 0 ? b->node_b : b->pedestal_node;
-            if (other >= 0) {
-                ir_point o = {ir->nodes[other].rotor, other, b->node_b >= 0 ? b->offset_b : 0.0};
-                write_station(f, ir, o, "q", "v", "xb", "vb");
-            }
-            fprintf(f, "        double dd[2] = {xa[0] - xb[0], xa[1] - xb[1]}, dv[2] = {va[0] - vb[0], va[1] - vb[1]};\n"
-                       "        bearing_linear_force(d->bk[%d], d->bc[%d], dd, dv, vals);\n    }\n",
-                    pr->index, pr->index);
-        }
-        fprintf(f, "        break;\n");
-    }
-    fprintf(f, "    }\n}\n\n");
-}
-
-static const char *dir_of(const ir_model *ir, int k, char *buf, size_t size)
-{
-    int same = 0, total = 0;
-    for (int i = 0; i < ir->nanalyses; i++)
-        if (ir->analyses[i].kind == ir->analyses[k].kind) {
-            total++;
-            if (i <= k) same++;
-        }
-    const char *kind = ir_analysis_name(ir->analyses[k].kind);
-    if (total > 1 && same > 1)
-        snprintf(buf, size, "%s-%d", kind, same);
-    else
-        snprintf(buf, size, "%s", kind);
-    return buf;
-}
-
-static int param_index(const emit_job *job, const char *name)
-{
-    for (int i = 0; i < job->nparams; i++)
-        if (strcmp(job->params[i].name, name) == 0) return i;
-    return -1;
-}
-
-static int write_analysis_tables(FILE *f, const emit_job *job, int k)
-{
-    const ir_model *ir = job->ir;
-    const ir_analysis *a = &ir->analyses[k];
-    fprintf(f, "static const int gen_probe_kind_%d[] = {", k);
-    for (int p = 0; p < a->nprobes; p++) {
-        const ir_probe *pr = &a->probes[p];
-        int kind = pr->kind;
-        if (kind == IR_PROBE_ELEMENT && !law_kind_of(ir->nl[pr->index].kind)->normal_force)
-            kind = 3; /* GEN_PROBE_ELEMENT_XY */
-        fprintf(f, "%d, ", kind);
-    }
-    fprintf(f, "0};\nstatic const int gen_probe_ncols_%d[] = {", k);
-    for (int p = 0; p < a->nprobes; p++) {
-        const ir_probe *pr = &a->probes[p];
-        fprintf(f, "%d, ", probe_ncols(ir, pr));
-    }
-    fprintf(f, "0};\n");
-    char **names;
-    int ncols;
-    if (a->kind == IR_ANALYSIS_TRANSIENT) {
-        if (tr_columns(ir, a, &names, &ncols)) return -1;
-    } else {
-        if (!(names = sw_table_columns(a, &ncols))) return -1;
-        fprintf(f, "static const gen_measure gen_measures_%d[] = {", k);
-        for (int m = 0; m < a->nmeasures; m++) fprintf(f, "{%d, %d}, ", (int)a->measures[m].kind, a->measures[m].probe);
-        fprintf(f, "{0, 0}};\n");
-    }
-    fprintf(f, "static const char *const gen_cols_%d[] = {", k);
-    for (int c = 0; c < ncols; c++) emit_string(f, names[c]), fprintf(f, ", ");
-    fprintf(f, "NULL};\n");
-    tr_columns_free(names, ncols);
-    return ncols;
-}
-
-static void write_analysis(FILE *f, const emit_job *job, int k, int ncols)
-{
-    const ir_model *ir = job->ir;
-    const ir_analysis *a = &ir->analyses[k];
-    char dir[64];
-    int tr = a->kind == IR_ANALYSIS_TRANSIENT;
-    fprintf(f, "    {%s, %d, ", tr ? "GEN_TRANSIENT" : a->kind == IR_ANALYSIS_SWEEP ? "GEN_SWEEP" : "GEN_BIFURCATION", k);
-    emit_string(f, ir_analysis_name(a->kind));
-    fprintf(f, ", ");
-    emit_string(f, dir_of(ir, k, dir, sizeof dir));
-    fprintf(f, ", %d, %a, %a, %a, %a, %d, %d, gen_probe_kind_%d, gen_probe_ncols_%d, gen_probe_%d,\n",
-            a->src.line, a->duration, a->step, a->beta, a->gamma, a->every, a->nprobes, k, k, k);
-    if (tr) {
-        fprintf(f, "     %d, gen_cols_%d, .vary_param = -1},\n", ncols, k);
-        return;
-    }
-    fprintf(f, "     0, NULL, %d, ", a->vary ? param_index(job, a->vary) : -1);
-    emit_string(f, a->vary);
-    fprintf(f, ", ");
-    emit_string(f, a->vary_unit[0] ? a->vary_unit : "SI");
-    fprintf(f, ", %a, %a, %a, %a, %d, %a, %a, %d, %d, ", a->vary_from, a->vary_to, a->vary_step,
-            a->vary_unit_factor, a->vary_count, a->settle_rev, a->keep_rev, a->rev_rotor, a->steps_per_rev);
-    emit_string(f, ir->rotors[a->rev_rotor].name);
-    fprintf(f, ",\n     %d, gen_measures_%d, %d, gen_cols_%d},\n", a->nmeasures, k, ncols - 3, k);
-}
-
 static void write_params(FILE *f, const emit_job *job)
 {
     int nm = 0;
@@ -621,25 +480,14 @@ int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize)
 {
     const ir_model *ir = job->ir;
     const ts_system *s = &job->sys;
-    int maxcols = 1, maxm = 1, maxp = 1;
-    for (int i = 0; i < job->nanalyses; i++) {
-        const ir_analysis *a = &ir->analyses[job->analyses[i]];
-        int n = 1;
-        for (int p = 0; p < a->nprobes; p++) n += 4 + 8;
-        if (n > maxcols) maxcols = n;
-        if (sw_measure_columns(a) > maxm) maxm = sw_measure_columns(a);
-        if (a->nprobes > maxp) maxp = a->nprobes;
-    }
     fprintf(f, "/* ==== the model ==== */\n\n"
                "enum { GEN_N = %d, GEN_K = %d, GEN_LD = %d, GEN_NS = %d, GEN_NROT = %d, GEN_NEL = %d,\n"
                "       GEN_OUT = %d, GEN_NUB = %d, GEN_NFORCE = %d, GEN_NBEAR = %d, GEN_HAS_LOAD = %d,\n"
                "       GEN_MASS_SINGULAR = %d, GEN_NPARAMS = %d, GEN_NANALYSES = %d,\n"
-               "       GEN_MAXCOLS = %d, GEN_MAXMCOLS = %d, GEN_MAXPROBES = %d,\n"
-               "       GEN_ST_MAX_PER_REV = %d, GEN_ST_MAX_SAMPLES = %d, GEN_MAX_SWEEP_POINTS = %d };\n",
+               "       GEN_MAX_SWEEP_POINTS = %d };\n",
             s->n, s->K->k, s->K->ld, s->nl.ns, s->nrot, s->nl.count, NL_MAX_OUT, s->nub,
             s->nforces, ir->nbearings, s->has_gravity, s->mass_singular, job->nparams,
-            job->nanalyses, maxcols, maxm, maxp, ST_MAX_PER_REV, ST_MAX_SAMPLES,
-            EMIT_MAX_SWEEP_POINTS);
+            job->nanalyses, EMIT_MAX_SWEEP_POINTS);
     fprintf(f, "#define GEN_MODEL_PATH ");
     emit_string(f, job->path);
     fprintf(f, "\n#define GEN_MODEL_HASH \"%s\"\n#define GEN_BUILD_SETS ", ir->hash);
@@ -651,19 +499,5 @@ int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize)
     write_elements(f, job);
     write_validate(f, job);
     write_params(f, job);
-    int *ncols = calloc((size_t)job->nanalyses + 1, sizeof *ncols);
-    if (!ncols) return -1;
-    for (int i = 0; i < job->nanalyses; i++) {
-        write_probes(f, job, job->analyses[i]);
-        if ((ncols[i] = write_analysis_tables(f, job, job->analyses[i])) < 0) {
-            free(ncols);
-            snprintf(err, errsize, "out of memory");
-            return -1;
-        }
-    }
-    fprintf(f, "static const gen_analysis gen_analyses[GEN_NANALYSES + 1] = {\n");
-    for (int i = 0; i < job->nanalyses; i++) write_analysis(f, job, job->analyses[i], ncols[i]);
-    fprintf(f, "    {.name = NULL}};\n\n");
-    free(ncols);
-    return 0;
+    return emit_analyses(f, job, err, errsize);
 }

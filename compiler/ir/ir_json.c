@@ -4,6 +4,7 @@
  */
 #include "compiler/ir/ir.h"
 
+#include "runtime/base/hash.h"
 #include "runtime/base/json.h"
 
 #include <math.h>
@@ -420,12 +421,7 @@ void ir_write_json(const ir_model *m, FILE *out)
 
 void ir_hash_text(const char *text, size_t len, char out[17])
 {
-    uint64_t h = 1469598103934665603ULL;
-    for (size_t i = 0; i < len; i++) {
-        h ^= (unsigned char)text[i];
-        h *= 1099511628211ULL;
-    }
-    snprintf(out, 17, "%016llx", (unsigned long long)h);
+    snprintf(out, 17, "%016llx", (unsigned long long)hash_fnv1a(HASH_FNV_OFFSET, text, len));
 }
 
 int ir_fingerprint(const ir_model *m, char out[17])

@@ -5,8 +5,9 @@
 #include "compiler/session/session.h"
 
 #include "runtime/campbell.h"
+#include "runtime/drive/layout.h"
 #include "runtime/io/outfile.h"
-#include "runtime/io/runinfo.h"
+#include "runtime/simulation.h"
 #include "runtime/steady_spectrum.h"
 #include "runtime/transient.h"
 #include "runtime/unbalance.h"
@@ -30,30 +31,15 @@ ir_model *session_compile(const session *s, front_unit *unit)
 
 char *session_base(const session *s)
 {
-    if (s->out) return strdup(s->out);
-    char stem[256];
-    if (run_model_stem(s->path, stem, sizeof stem) != 0) snprintf(stem, sizeof stem, "model");
-    return path_join("results", stem);
+    return dv_layout_base(s->out, s->path);
 }
 
-/* The folder of the k-th analysis: its kind, numbered if the kind repeats. */
+/* The folder of the k-th analysis under base (runtime/drive/layout.h). */
 static char *analysis_dir(const char *base, const ir_model *ir, int k)
 {
-    int same = 0, total = 0;
-    for (int i = 0; i < ir->nanalyses; i++)
-        if (ir->analyses[i].kind == ir->analyses[k].kind) {
-            total++;
-            if (i <= k) same++;
-        }
-    const char *kind = ir_analysis_name(ir->analyses[k].kind);
-    size_t n = strlen(base) + strlen(kind) + 16;
-    char *dir = malloc(n);
-    if (!dir) return NULL;
-    if (total > 1 && same > 1)
-        snprintf(dir, n, "%s/%s-%d", base, kind, same);
-    else
-        snprintf(dir, n, "%s/%s", base, kind);
-    return dir;
+    char name[96];
+    sim_analysis_dir(ir, k, name, sizeof name);
+    return path_join(base, name);
 }
 
 static int selected(const char *which, const ir_model *ir, int k)

@@ -176,4 +176,24 @@ static inline void band_ops_solve_split(const band_ops_split *f, double *restric
     }
 }
 
+/* The static deflection K q = f of a run's start, the DOFs hold[0..nhold)
+   held at zero: K is copied into work (ld × n) and factorised there by
+   factor(ctx, work, ipiv) (0: done), then q0 solved.  Returns 0, or −1
+   when K is singular (q0 zero).  The interpreter factorises with LAPACK,
+   a generated solver with its baked factorisations. */
+static inline int band_ops_static(int n, int k, int ld, const double *K, const double *f,
+                                  const int *hold, int nhold,
+                                  int (*factor)(void *ctx, double *a, int *ipiv), void *ctx,
+                                  double *work, int *ipiv, double *q0)
+{
+    memset(q0, 0, (size_t)n * sizeof *q0);
+    memcpy(work, K, (size_t)ld * n * sizeof *work);
+    for (int i = 0; i < nhold; i++) band_ops_hold(n, k, ld, work, hold[i]);
+    if (factor(ctx, work, ipiv) != 0) return -1;
+    memcpy(q0, f, (size_t)n * sizeof *q0);
+    for (int i = 0; i < nhold; i++) q0[hold[i]] = 0.0;
+    band_ops_solve(n, k, ld, work, ipiv, q0);
+    return 0;
+}
+
 #endif

@@ -56,7 +56,8 @@ typedef struct nmk_sys {
 typedef struct nmk_mats {
     const double *M, *C, *K; /* band arrays, ld × n */
     const double *const *G;  /* per rotor, per rad/s */
-    void *ctx;
+    void *ctx;               /* of the speeds, external and nonlinear callbacks */
+    void *factor_ctx;        /* of the factorisation */
 } nmk_mats;
 
 typedef struct nm_opts {
@@ -64,6 +65,12 @@ typedef struct nm_opts {
     double tol_inc, tol_res; /* relative to the state plus a length scale */
     int max_iter;
 } nm_opts;
+
+/* Average acceleration (β = 1/4, γ = 1/2), tolerances 1e-10, 30 iterations. */
+static inline nm_opts nmk_defaults(double h)
+{
+    return (nm_opts){.h = h, .beta = 0.25, .gamma = 0.5, .tol_inc = 1e-10, .tol_res = 1e-10, .max_iter = 30};
+}
 
 typedef struct nm_stats {
     long steps, newton_iterations, factorisations;
@@ -191,7 +198,7 @@ static inline int nmk_factorise(const nmk_sys *y, nmk_state *s, char *err, size_
     const double *mats[3] = {s->mat.K, s->D, s->mat.M};
     const double coef[3] = {1.0, c1, c0};
     nmk_combine((size_t)y->ld * y->n, s->A, 3, coef, mats);
-    int info = y->factor(s->mat.ctx, s->A, s->ipiv);
+    int info = y->factor(s->mat.factor_ctx, s->A, s->ipiv);
     if (info != 0) {
         snprintf(err, errsize,
                  info < 0 ? "the Newmark matrix must be factorised at t = %g s (new settings) and "
@@ -250,7 +257,7 @@ static inline int nmk_initial_acceleration(const nmk_sys *y, nmk_state *s, char 
     band_ops_matvec(n, y->k, y->ld, s->mat.K, 1.0, s->q, 0.0, s->p);
     band_ops_matvec(n, y->k, y->ld, s->D, 1.0, s->v, 1.0, s->p);
     memcpy(s->A, s->mat.M, (size_t)y->ld * n * sizeof *s->A);
-    int singular = y->mass_singular || y->factor(s->mat.ctx, s->A, s->ipiv) != 0;
+    int singular = y->mass_singular || y->factor(s->mat.factor_ctx, s->A, s->ipiv) != 0;
     /* forces that depend on accelerations: a few passes from a = 0 (their
        inertia is far below the masses', so each pass gains many digits) */
     int passes = y->accel && !singular ? 4 : 1;

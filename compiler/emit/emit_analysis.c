@@ -1,0 +1,188 @@
+/*
+ * emit_analysis.c — the analyses of a generated solver: each one's probes
+ * as code (a case per probe, with its DOFs and offsets), and its settings
+ * as the plain data the shared drivers run (runtime/drive/analysis.h),
+ * made from the IR by the function the interpreter uses
+ * (runtime/simulation.h), so that both back ends run the same analysis.
+ */
+#include "compiler/emit/emit.h"
+
+#include "runtime/probe.h"
+#include "runtime/simulation.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static void write_station(FILE *f, const ir_model *ir, ir_point p, const char *q, const char *v,
+                          const char *xy, const char *vxy)
+{
+    const int *d = ir->nodes[p.node].dof;
+    fprintf(f, "        { static const int dof[4] = {%d, %d, %d, %d};\n"
+               "          station_motion(dof, %a, %s, %s, %s, %s); }\n",
+            d[IR_UX], d[IR_UY], d[IR_RX], d[IR_RY], p.offset, q, v, xy, vxy);
+}
+
+/* Probe values of analysis k (runtime/probe.c's probe_values). */
+static void write_probes(FILE *f, const emit_job *job, int k)
+{
+    const ir_model *ir = job->ir;
+    const ir_analysis *a = &ir->analyses[k];
+    fprintf(f, "static void gen_probe_%d(const struct gen_data *d, int p, const double *q, const double *v,\n"
+               "                        const double *out, double *vals)\n{\n"
+               "    (void)d, (void)q, (void)v, (void)out;\n    switch (p) {\n", k);
+    for (int p = 0; p < a->nprobes; p++) {
+        const ir_probe *pr = &a->probes[p];
+        fprintf(f, "    case %d: /* ", p);
+        emit_comment_text(f, pr->name);
+        fprintf(f, " */\n");
+        if (pr->kind == IR_PROBE_STATION) {
+            write_station(f, ir, pr->at, "q", "v", "vals", "vals + 2");
+            const int *dz = ir->nodes[pr->at.node].dof;
+            int k4 = 4;
+            for (int l = IR_RZ; l <= IR_UZ; l++)
+                if (dz[l] >= 0) {
+                    fprintf(f, "        vals[%d] = q[%d], vals[%d] = v[%d];\n", k4, dz[l], k4 + 1, dz[l]);
+                    k4 += 2;
+                }
+        } else if (pr->kind == IR_PROBE_ELEMENT) {
+            int nout = law_kind_of(ir->nl[pr->index].kind)->nout;
+            fprintf(f, "        for (int k = 0; k < %d; k++) vals[k] = out[(size_t)%d * GEN_OUT + k];\n", nout, pr->index);
+        } else {
+            const ir_bearing *b = &ir->bearings[pr->index];
+            if (b->rigid) {
+                fprintf(f, "        vals[0] = vals[1] = NAN;\n        break;\n");
+                continue;
+            }
+            fprintf(f, "    {\n        double xa[2], va[2], xb[2] = {0, 0}, vb[2] = {0, 0};\n");
+            ir_point pa = {ir->nodes[b->node_a].rotor, b->node_a, b->offset_a};
+            write_station(f, ir, pa, "q", "v", "xa", "va");
+            int other = b->node_b >= 0 ? b->node_b : b->pedestal_node;
+            if (other >= 0) {
+                ir_point o = {ir->nodes[other].rotor, other, b->node_b >= 0 ? b->offset_b : 0.0};
+                write_station(f, ir, o, "q", "v", "xb", "vb");
+            }
+            fprintf(f, "        double dd[2] = {xa[0] - xb[0], xa[1] - xb[1]}, dv[2] = {va[0] - vb[0], va[1] - vb[1]};\n"
+                       "        bearing_linear_force(d->bk[%d], d->bc[%d], dd, dv, vals);\n    }\n",
+                    pr->index, pr->index);
+        }
+        fprintf(f, "        break;\n");
+    }
+    fprintf(f, "    }\n}\n\n");
+}
+
+static int param_index(const emit_job *job, const char *name)
+{
+    for (int i = 0; i < job->nparams; i++)
+        if (strcmp(job->params[i].name, name) == 0) return i;
+    return -1;
+}
+
+/* An int table: name_k[] = {...}, closed with a 0. */
+static void write_ints(FILE *f, const char *name, int k, const int *v, int n)
+{
+    fprintf(f, "static const int %s_%d[] = {", name, k);
+    for (int i = 0; i < n; i++) fprintf(f, "%d, ", v[i]);
+    fprintf(f, "0};\n");
+}
+
+static void write_strings(FILE *f, const char *name, int k, const char *const *v, int n)
+{
+    fprintf(f, "static const char *const %s_%d[] = {", name, k);
+    for (int i = 0; i < n; i++) emit_string(f, v[i]), fprintf(f, ", ");
+    fprintf(f, "NULL};\n");
+}
+
+/* The tables of analysis k, and its dv_analysis as an initialiser. */
+static void write_tables(FILE *f, const dv_analysis *a, int k)
+{
+    write_ints(f, "gen_probe_kind", k, a->probe_kind, a->nprobes);
+    write_ints(f, "gen_probe_ncols", k, a->probe_ncols, a->nprobes);
+    write_strings(f, "gen_probe_names", k, a->probe_names, a->nprobes);
+    write_strings(f, "gen_cols", k, a->cols, a->ncols);
+    fprintf(f, "static const dv_measure gen_measures_%d[] = {", k);
+    for (int m = 0; m < a->nmeasures; m++)
+        fprintf(f, "{.kind = %d, .probe = %d}, ", a->measures[m].kind, a->measures[m].probe);
+    fprintf(f, "{0, 0}};\n");
+}
+
+static void write_number(FILE *f, const char *name, double x)
+{
+    fprintf(f, "          .%s = %a,\n", name, x);
+}
+
+static void write_text(FILE *f, const char *name, const char *s)
+{
+    fprintf(f, "          .%s = ", name);
+    emit_string(f, s);
+    fprintf(f, ",\n");
+}
+
+static void write_dv(FILE *f, const dv_analysis *a, int k)
+{
+    fprintf(f, "    {.a = {.kind = %d, /* dv_kind */\n", a->kind);
+    write_text(f, "name", a->name);
+    fprintf(f, "          .line = %d,\n", a->line);
+    write_text(f, "solver", a->solver);
+    fprintf(f, "          .dense = %d,\n          .every = %d,\n", a->dense, a->every);
+    const struct {
+        const char *name;
+        double x;
+    } nums[] = {{"duration", a->duration}, {"step", a->step},   {"sample", a->sample},
+                {"beta", a->beta},         {"gamma", a->gamma}, {"rtol", a->rtol},
+                {"atol", a->atol}};
+    for (size_t i = 0; i < sizeof nums / sizeof nums[0]; i++) write_number(f, nums[i].name, nums[i].x);
+    fprintf(f, "          .nprobes = %d,\n          .probe_kind = gen_probe_kind_%d,\n"
+               "          .probe_ncols = gen_probe_ncols_%d,\n          .probe_names = gen_probe_names_%d,\n"
+               "          .ncols = %d,\n          .cols = gen_cols_%d,\n",
+            a->nprobes, k, k, k, a->ncols, k);
+    write_text(f, "vary", a->vary);
+    write_text(f, "vary_unit", a->vary_unit);
+    const struct {
+        const char *name;
+        double x;
+    } sw[] = {{"vary_from", a->vary_from}, {"vary_to", a->vary_to},
+              {"vary_step", a->vary_step}, {"vary_unit_factor", a->vary_unit_factor},
+              {"settle_rev", a->settle_rev}, {"keep_rev", a->keep_rev}};
+    for (size_t i = 0; i < sizeof sw / sizeof sw[0]; i++) write_number(f, sw[i].name, sw[i].x);
+    fprintf(f, "          .vary_count = %d,\n          .rev_rotor = %d,\n", a->vary_count, a->rev_rotor);
+    write_text(f, "rev_rotor_name", a->rev_rotor_name);
+    fprintf(f, "          .steps_per_rev = %d,\n          .nmeasures = %d,\n"
+               "          .measures = gen_measures_%d},\n",
+            a->steps_per_rev, a->nmeasures, k);
+}
+
+int emit_analyses(FILE *f, const emit_job *job, char *err, size_t errsize)
+{
+    const ir_model *ir = job->ir;
+    char key[17];
+    if (ir_fingerprint(ir, key)) return snprintf(err, errsize, "out of memory"), -1;
+    sim_analysis *sa = calloc((size_t)job->nanalyses + 1, sizeof *sa);
+    if (!sa) return snprintf(err, errsize, "out of memory"), -1;
+    int rc = 0;
+    for (int i = 0; rc == 0 && i < job->nanalyses; i++) {
+        int k = job->analyses[i];
+        if ((rc = sim_analysis_init(&sa[i], ir, &ir->analyses[k]))) break;
+        write_probes(f, job, k);
+        write_tables(f, &sa[i].a, k);
+    }
+    if (rc == 0) {
+        fprintf(f, "static const gen_analysis gen_analyses[GEN_NANALYSES + 1] = {\n");
+        for (int i = 0; i < job->nanalyses; i++) {
+            int k = job->analyses[i];
+            const ir_analysis *a = &ir->analyses[k];
+            char dir[64];
+            sim_analysis_dir(ir, k, dir, sizeof dir);
+            write_dv(f, &sa[i].a, k);
+            fprintf(f, "     .index = %d,\n     .dir = ", k);
+            emit_string(f, dir);
+            fprintf(f, ",\n     .vary_param = %d,\n     .probe = gen_probe_%d,\n     .key = \"%s\"},\n",
+                    a->vary ? param_index(job, a->vary) : -1, k, key);
+        }
+        fprintf(f, "    {.a = {.name = NULL}}};\n\n");
+    } else {
+        snprintf(err, errsize, "out of memory");
+    }
+    for (int i = 0; i < job->nanalyses; i++) sim_analysis_free(&sa[i]);
+    free(sa);
+    return rc;
+}

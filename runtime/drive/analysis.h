@@ -1,0 +1,117 @@
+/*
+ * analysis.h — what the drivers run, as plain data, and the time
+ * integration they drive.
+ *
+ * The drivers (runtime/drive/: transients, steady states and their
+ * measures, sweeps, summaries, results folders) are written once and run
+ * in both back ends: the interpreter fills a dv_analysis from the IR and
+ * offers its integrators as a dv_sim (runtime/simulation.h); a generated
+ * solver holds its analyses as constant tables and offers its Newmark
+ * integration (compiler/emit/gen/solver_rt.c).  Nothing here points into
+ * the IR.
+ */
+#ifndef WHIRL_DV_ANALYSIS_H
+#define WHIRL_DV_ANALYSIS_H
+
+#include "runtime/io/runinfo.h"
+
+#include <stddef.h>
+
+typedef enum dv_kind { DV_TRANSIENT, DV_SWEEP, DV_BIFURCATION } dv_kind;
+
+/* What a probe records: a station's motion (x, y, vx, vy, then the twist
+   and axial columns its node has); an element's outputs, the first a
+   normal force; or a force whose first two values are (f_x, f_y) (a
+   bearing, another element). */
+typedef enum dv_probe_kind { DV_PROBE_STATION, DV_PROBE_NORMAL, DV_PROBE_FORCE } dv_probe_kind;
+
+/* ORDER IR_MEASURE: as ir_measure_kind (compiler/ir/ir.h), which the
+   interpreter checks (runtime/simulation.c). */
+typedef enum dv_measure_kind { DV_RMS, DV_PP, DV_MAXFORCE, DV_POINCARE, DV_SPECTRUM } dv_measure_kind;
+
+typedef struct dv_measure {
+    int kind;  /* dv_measure_kind */
+    int probe; /* into the analysis's probes */
+} dv_measure;
+
+enum { DV_MAX_PROBE_COLS = 8 }; /* values one probe records */
+
+typedef struct dv_analysis {
+    int kind;         /* dv_kind */
+    const char *name; /* "transient", "sweep", "bifurcation" */
+    int line;         /* of its block in the .rotor file */
+    /* the integration */
+    const char *solver; /* "newmark", "rk4", "dp54" */
+    int dense;          /* outputs at fixed times from dense output (DP5(4)) */
+    double duration, step, sample;
+    int every; /* every n-th step recorded (fixed-step methods) */
+    double beta, gamma, rtol, atol;
+    /* probes: kinds, value counts and names ("JR.C"), and the transient's columns */
+    int nprobes;
+    const int *probe_kind, *probe_ncols;
+    const char *const *probe_names;
+    int ncols;
+    const char *const *cols;
+    /* sweeps: the varied quantity (SI), settling and kept revolutions */
+    const char *vary, *vary_unit; /* the unit the range is written in ("" : SI) */
+    double vary_from, vary_to, vary_step, vary_unit_factor;
+    int vary_count;
+    double settle_rev, keep_rev;
+    int rev_rotor; /* revolutions (and Poincaré sections) of this rotor */
+    const char *rev_rotor_name;
+    int steps_per_rev; /* 0: from the step */
+    int nmeasures;
+    const dv_measure *measures;
+} dv_analysis;
+
+/* A time integration's counters. */
+typedef struct dv_stats {
+    long steps, rejected, newton_iterations, factorisations;
+    int max_iterations; /* most Newton iterations in one step */
+} dv_stats;
+
+/* A model and its integrator, as the drivers drive it.  start begins at
+   the static equilibrium with step h (or DP5(4)'s first step) at t = 0;
+   step advances one step (an adaptive one no further than t_limit);
+   sample takes the state at t within the last step (t the current time
+   for fixed-step methods) for probe to read (vals: probe_ncols[p]
+   values); speed is a rotor's speed at t = 0 as integrated, and unsteady
+   names an independent rotor whose speed varies in time (NULL: none);
+   finish releases what start made. */
+typedef struct dv_sim {
+    void *ctx;
+    int (*start)(void *ctx, double h, char *err, size_t errsize);
+    int (*step)(void *ctx, double t_limit, char *err, size_t errsize);
+    double (*time)(void *ctx);
+    void (*sample)(void *ctx, double t);
+    void (*probe)(void *ctx, int p, double *vals);
+    void (*stats)(void *ctx, dv_stats *out);
+    double (*speed)(void *ctx, int rotor);
+    const char *(*unsteady)(void *ctx);
+    void (*finish)(void *ctx);
+} dv_sim;
+
+/* Where a run writes and what its summary says of it. */
+typedef struct dv_context {
+    const char *dir;        /* results folder (created) */
+    const char *model_path; /* as given */
+    const char *model_hash;
+    const char *built_with; /* a generated solver's emit-time --set options, or NULL */
+    int argc;
+    char *const *argv;
+    int progress; /* a progress bar on a terminal */
+    int threads;  /* sweeps: worker threads (0: all cores) */
+    int resume;   /* sweeps: continue an interrupted run */
+} dv_context;
+
+/* Output interval of a transient (s), and the rows it gives (t = 0 included). */
+double dv_output_interval(const dv_analysis *a);
+long dv_output_rows(const dv_analysis *a);
+
+/* The start of a summary's metadata: the analysis, the command line, the
+   model, the start (taken before the work), the solver and its settings
+   (Newmark's β, γ; DP5(4)'s tolerances; `every` of a fixed-step transient). */
+void dv_meta(run_meta *m, const dv_context *cx, const dv_analysis *a, run_clock start);
+void dv_describe(const dv_analysis *a, run_meta *m);
+
+#endif

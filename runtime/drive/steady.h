@@ -1,0 +1,74 @@
+/*
+ * steady.h — a model integrated at constant speeds to a steady state, a
+ * whole number of revolutions of one rotor kept, sampled at fixed angles,
+ * and the measures of a sweep point taken on them; in both back ends.
+ *
+ * Sweeps, bifurcation diagrams and spectra all measure this record.  The
+ * step is chosen so that a whole number of steps fills one revolution of the
+ * counting rotor (a->rev_rotor): every sample has the same angle modulo
+ * 2π/per_rev, the last sample of each revolution is a Poincaré point, and a
+ * spectrum of the record has the rotor's orders on exact bins (order k is
+ * bin k·keep_rev).  The measures:
+ *
+ *   rms(P)       sqrt(mean((x − x̄)² + (y − ȳ)²)) over the kept samples
+ *                (docs/physics.md [SI] eq. (18))
+ *   pp(P)        peak-to-peak, the larger of x's and y's
+ *   maxforce(E)  the largest force of an element (its normal force, or
+ *                |(f_x, f_y)|) or a bearing
+ *   poincare(P)  the points once per revolution, and the motion's class
+ *                (runtime/drive/classify.h): the period code and its measure
+ *   spectrum(P)  the strongest line of the Hann-windowed spectra of x and y
+ *                (a back end that can: dv_spectrum_fn)
+ */
+#ifndef WHIRL_DV_STEADY_H
+#define WHIRL_DV_STEADY_H
+
+#include "runtime/drive/analysis.h"
+#include "runtime/drive/classify.h"
+
+enum { DV_MAX_PER_REV = 1000000, DV_MAX_SAMPLES = 100000000 };
+
+typedef struct dv_record {
+    int n;          /* samples kept: keep_rev · per_rev */
+    int per_rev;    /* samples per revolution */
+    double T, dt;   /* revolution period, sample interval (s) */
+    double t_first; /* time of the first kept sample */
+    int nprobes;
+    double **x, **y; /* per station probe asked for, else NULL (m) */
+    double *fmax;    /* per force probe: the largest force (N; NaN: not computed) */
+    long steps;      /* integrator steps taken */
+} dv_record;
+
+/* Period, samples per revolution and step of analysis a on the model of
+   sim.  0, or −1 with a message (a rotor without a constant speed, or the
+   counting one not turning). */
+int dv_steady_plan(const dv_analysis *a, const dv_sim *sim, double *T, int *per_rev, double *h,
+                   char *err, size_t errsize);
+
+/* Integrate from the static equilibrium through settle_rev revolutions and
+   keep keep_rev more.  want[p] != 0 keeps x, y of station probe p (force
+   probes always get their largest force).  0, or −1 with a message; free
+   r with dv_record_free either way. */
+int dv_steady_run(const dv_analysis *a, const dv_sim *sim, const unsigned char *want,
+                  dv_record *r, char *err, size_t errsize);
+void dv_record_free(dv_record *r);
+
+/* The strongest spectral line of x and y (n samples dt apart) as
+   (x Hz, x amplitude, y Hz, y amplitude), NaN where there is no motion.
+   0, or −1 with a message. */
+typedef int (*dv_spectrum_fn)(const double *x, const double *y, int n, double dt, double out[4],
+                              char *err, size_t errsize);
+
+/* Columns the measures of a fill (poincare 2, spectrum 4, others 1). */
+int dv_measure_columns(const dv_analysis *a);
+
+/* A sweep point: its steady state and its measures into values
+   (dv_measure_columns of them), the Poincaré points of its first poincare
+   measure into px, py (keep_rev each; may be NULL) and their class into
+   cls (may be NULL).  spectrum may be NULL if a has no spectrum measure.
+   0, or −1 with a message. */
+int dv_steady_point(const dv_analysis *a, const dv_sim *sim, dv_spectrum_fn spectrum,
+                    double *values, double *px, double *py, cls_result *cls, char *err,
+                    size_t errsize);
+
+#endif

@@ -1,0 +1,556 @@
+/*
+ * sweep.c — a sweep's points on worker threads (and ranks), their results
+ * written in point order (sweep.h).
+ */
+#include "runtime/drive/sweep.h"
+
+#include "runtime/drive/summary.h"
+#include "runtime/io/outfile.h"
+#include "runtime/io/progress.h"
+#include "runtime/io/table.h"
+
+#include <errno.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+/* One computed point, waiting to be written in order. */
+typedef struct point {
+    int ready, ok;
+    double value;
+    double *values;  /* measure columns */
+    double *px, *py; /* Poincaré points of the first poincare measure */
+    cls_result cls;
+    char err[256];
+} point;
+
+typedef struct sweep_run {
+    const dv_analysis *a;
+    const dv_points *make;
+    const dv_ranks *ranks;
+    int npoints, ncols, nrev;
+    point *pts;
+    int *mine, nmine, next; /* this rank's points still to compute; the next to take */
+    pthread_mutex_t lock;
+    pthread_cond_t done;
+} sweep_run;
+
+static int owner(const sweep_run *s, int i)
+{
+    return s->ranks ? i % s->ranks->ranks : 0;
+}
+
+static int my_rank(const sweep_run *s)
+{
+    return s->ranks ? s->ranks->rank : 0;
+}
+
+static void compute(sweep_run *s, int i, point *p)
+{
+    const dv_analysis *a = s->a;
+    p->value = a->vary_from + i * a->vary_step;
+    dv_sim sim;
+    if (s->make->make(s->make->ctx, p->value, &sim, &a, p->err, sizeof p->err)) return;
+    p->ok = dv_steady_point(a, &sim, s->make->spectrum, p->values, p->px, p->py, &p->cls, p->err,
+                            sizeof p->err) == 0;
+    s->make->release(s->make->ctx, &sim);
+}
+
+static void *worker(void *arg)
+{
+    sweep_run *s = arg;
+    for (;;) {
+        pthread_mutex_lock(&s->lock);
+        int k = s->next < s->nmine ? s->next++ : -1;
+        pthread_mutex_unlock(&s->lock);
+        if (k < 0) return NULL;
+        point *p = &s->pts[s->mine[k]];
+        compute(s, s->mine[k], p);
+        pthread_mutex_lock(&s->lock);
+        p->ready = 1;
+        pthread_cond_broadcast(&s->done);
+        pthread_mutex_unlock(&s->lock);
+    }
+}
+
+static void wait_ready(sweep_run *s, int i)
+{
+    pthread_mutex_lock(&s->lock);
+    while (!s->pts[i].ready) pthread_cond_wait(&s->done, &s->lock);
+    pthread_mutex_unlock(&s->lock);
+}
+
+static int has_poincare(const dv_analysis *a)
+{
+    for (int m = 0; m < a->nmeasures; m++)
+        if (a->measures[m].kind == DV_POINCARE) return 1;
+    return 0;
+}
+
+/* --- a point between ranks ------------------------------------------------------ */
+
+static size_t point_bytes(const sweep_run *s)
+{
+    return sizeof(int) + sizeof(cls_result) + sizeof(double) * (size_t)(1 + s->ncols + 2 * s->nrev) +
+           sizeof ((point *)0)->err;
+}
+
+static void pack(const sweep_run *s, const point *p, unsigned char *b)
+{
+    memcpy(b, &p->ok, sizeof p->ok), b += sizeof p->ok;
+    memcpy(b, &p->cls, sizeof p->cls), b += sizeof p->cls;
+    memcpy(b, &p->value, sizeof p->value), b += sizeof p->value;
+    memcpy(b, p->values, (size_t)s->ncols * sizeof *p->values), b += (size_t)s->ncols * sizeof(double);
+    memcpy(b, p->px, (size_t)s->nrev * sizeof *p->px), b += (size_t)s->nrev * sizeof(double);
+    memcpy(b, p->py, (size_t)s->nrev * sizeof *p->py), b += (size_t)s->nrev * sizeof(double);
+    memcpy(b, p->err, sizeof p->err);
+}
+
+static void unpack(const sweep_run *s, point *p, const unsigned char *b)
+{
+    memcpy(&p->ok, b, sizeof p->ok), b += sizeof p->ok;
+    memcpy(&p->cls, b, sizeof p->cls), b += sizeof p->cls;
+    memcpy(&p->value, b, sizeof p->value), b += sizeof p->value;
+    memcpy(p->values, b, (size_t)s->ncols * sizeof *p->values), b += (size_t)s->ncols * sizeof(double);
+    memcpy(p->px, b, (size_t)s->nrev * sizeof *p->px), b += (size_t)s->nrev * sizeof(double);
+    memcpy(p->py, b, (size_t)s->nrev * sizeof *p->py), b += (size_t)s->nrev * sizeof(double);
+    memcpy(p->err, b, sizeof p->err);
+    p->err[sizeof p->err - 1] = '\0';
+}
+
+/* --- result files ------------------------------------------------------------ */
+
+typedef struct files {
+    tab_writer *table, *poinc;
+    char *table_path, *poinc_path, *table_final, *poinc_final;
+} files;
+
+char **dv_sweep_columns(const dv_analysis *a, int *ncols)
+{
+    int nm = dv_measure_columns(a);
+    *ncols = 3 + nm;
+    char **n = calloc((size_t)*ncols, sizeof *n);
+    if (!n) return NULL;
+    char vunit[192];
+    snprintf(vunit, sizeof vunit, "%s [%s]", a->vary, a->vary_unit[0] ? a->vary_unit : "SI");
+    n[0] = strdup("point");
+    n[1] = strdup(a->vary);
+    n[2] = strdup(vunit);
+    int c = 3;
+    static const char *const kinds[] = {"rms", "pp", "maxforce", "poincare", "spectrum"};
+    for (int m = 0; m < a->nmeasures; m++) {
+        const dv_measure *me = &a->measures[m];
+        const char *pn = a->probe_names[me->probe];
+        char buf[192];
+        if (me->kind == DV_POINCARE) {
+            snprintf(buf, sizeof buf, "poincare(%s).period", pn), n[c++] = strdup(buf);
+            snprintf(buf, sizeof buf, "poincare(%s).measure", pn), n[c++] = strdup(buf);
+        } else if (me->kind == DV_SPECTRUM) {
+            static const char *const sp[] = {"x_peak_hz", "x_peak_amp", "y_peak_hz", "y_peak_amp"};
+            for (int k = 0; k < 4; k++)
+                snprintf(buf, sizeof buf, "spectrum(%s).%s", pn, sp[k]), n[c++] = strdup(buf);
+        } else {
+            snprintf(buf, sizeof buf, "%s(%s)", kinds[me->kind], pn), n[c++] = strdup(buf);
+        }
+    }
+    for (int i = 0; i < *ncols; i++)
+        if (!n[i]) {
+            dv_sweep_columns_free(n, *ncols);
+            return NULL;
+        }
+    return n;
+}
+
+void dv_sweep_columns_free(char **n, int k)
+{
+    for (int i = 0; n && i < k; i++) free(n[i]);
+    free(n);
+}
+
+/* Drop the rows of points ≥ keep from a partial Poincaré table (a crash
+   may have written them before their point's row in the sweep table). */
+static int trim_poincare(const char *path, int keep, char *err, size_t errsize)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) return 0;
+    outfile o;
+    if (outfile_open(&o, path) != 0) {
+        fclose(f);
+        snprintf(err, errsize, "cannot rewrite %s: %s", path, strerror(errno));
+        return -1;
+    }
+    char line[4096];
+    int header = 1;
+    while (fgets(line, sizeof line, f)) {
+        size_t len = strlen(line);
+        if (len == 0 || line[len - 1] != '\n') break; /* torn last line */
+        if (!header && atoi(line) >= keep) continue;
+        fputs(line, o.f);
+        header = 0;
+    }
+    fclose(f);
+    return outfile_close(&o, 1) == 0 ? 0 : -1;
+}
+
+/* sweep.key holds the fingerprint of the model and settings a sweep runs:
+   a resume must find the same, or its rows would mix two different
+   sweeps. */
+static int check_key(const char *key, const dv_context *cx, char *err, size_t errsize)
+{
+    char old[64] = "";
+    char *path = path_join(cx->dir, "sweep.key"), *part = path_join(cx->dir, "sweep.csv.partial");
+    if (!path || !part) {
+        free(path), free(part);
+        return snprintf(err, errsize, "out of memory"), -1;
+    }
+    int rc = 0;
+    FILE *f = cx->resume ? fopen(path, "r") : NULL;
+    if (f) {
+        if (!fgets(old, sizeof old, f)) old[0] = '\0';
+        fclose(f);
+        old[strcspn(old, "\n")] = '\0';
+    }
+    int partial = access(part, F_OK) == 0;
+    if (cx->resume && partial && strcmp(old, key) != 0) {
+        snprintf(err, errsize,
+                 "cannot resume the sweep in %s: it was run with another model or other settings "
+                 "(start it again without --resume, or give another --out)",
+                 cx->dir);
+        rc = -1;
+    } else {
+        outfile o;
+        rc = outfile_open(&o, path) == 0 && fprintf(o.f, "%s\n", key) > 0 ? outfile_close(&o, 1)
+                                                                          : -1;
+        if (rc) snprintf(err, errsize, "cannot write %s", path);
+    }
+    free(path), free(part);
+    return rc;
+}
+
+/* The class counts and failures of the points a resumed sweep takes over. */
+static void tally_resumed(dv_sweep_summary *sum, const dv_analysis *a, const char *table, int done)
+{
+    int ncols;
+    char **names = dv_sweep_columns(a, &ncols), err[256];
+    int period_col = -1;
+    for (int c = 3; names && c < ncols && period_col < 0; c++)
+        if (strstr(names[c], ").period") && !strncmp(names[c], "poincare(", 9)) period_col = c;
+    double *first = NULL, *period = NULL;
+    long n1 = 0, n2 = 0;
+    if (names && ncols > 3) tab_read_column(table, names[3], &first, &n1, err, sizeof err);
+    if (period_col >= 0) tab_read_column(table, names[period_col], &period, &n2, err, sizeof err);
+    for (long i = 0; i < n1 && i < done; i++) {
+        if (isnan(first[i])) {
+            if (sum->failed++ == 0) {
+                sum->first_failed = (int)i;
+                snprintf(sum->first_error, sizeof sum->first_error, "(in the resumed part)");
+            }
+        } else if (period && i < n2) {
+            double p = period[i];
+            sum->classes[p > 0 ? 0 : p == 0 ? 1 : p == -1 ? 2 : 3]++;
+        }
+    }
+    free(first), free(period);
+    dv_sweep_columns_free(names, ncols);
+}
+
+static int open_files(files *fl, const dv_analysis *a, const dv_context *cx, const char *key,
+                      int *done, char *err, size_t errsize)
+{
+    int bif = a->kind == DV_BIFURCATION, ncols;
+    const char *pname = bif ? "bifurcation.csv" : "poincare.csv";
+    char part[64];
+    fl->table_final = path_join(cx->dir, "sweep.csv");
+    fl->poinc_final = path_join(cx->dir, pname);
+    fl->table_path = path_join(cx->dir, "sweep.csv.partial");
+    snprintf(part, sizeof part, "%s.partial", pname);
+    fl->poinc_path = path_join(cx->dir, part);
+    char **names = dv_sweep_columns(a, &ncols);
+    static const char *const pnames[] = {"point", "value", "rev", "x", "y"};
+    long present = 0, pp;
+    if (!fl->table_final || !fl->poinc_final || !fl->table_path || !fl->poinc_path || !names) {
+        dv_sweep_columns_free(names, ncols);
+        snprintf(err, errsize, "out of memory");
+        return -1;
+    }
+    if (key && check_key(key, cx, err, errsize)) {
+        dv_sweep_columns_free(names, ncols);
+        return -1;
+    }
+    if (!cx->resume) {
+        unlink(fl->table_path);
+        unlink(fl->poinc_path);
+    }
+    fl->table =
+        tab_open_append(fl->table_path, ncols, (const char *const *)names, &present, err, errsize);
+    dv_sweep_columns_free(names, ncols);
+    if (!fl->table) return -1;
+    *done = (int)present;
+    if (trim_poincare(fl->poinc_path, *done, err, errsize)) return -1;
+    fl->poinc = tab_open_append(fl->poinc_path, 5, pnames, &pp, err, errsize);
+    return fl->poinc ? 0 : -1;
+}
+
+static int write_point(files *fl, const sweep_run *s, int i, const point *p)
+{
+    double *row = malloc((size_t)(s->ncols + 3) * sizeof *row);
+    if (!row) return -1;
+    row[0] = i;
+    row[1] = p->value;
+    row[2] = p->value / s->a->vary_unit_factor;
+    for (int c = 0; c < s->ncols; c++) row[3 + c] = p->ok ? p->values[c] : NAN;
+    int rc = 0;
+    for (int k = 0; p->ok && has_poincare(s->a) && k < s->nrev && rc == 0; k++) {
+        double pr[5] = {i, p->value, k, p->px[k], p->py[k]};
+        rc = tab_row(fl->poinc, pr);
+    }
+    if (rc == 0) rc = tab_row(fl->table, row); /* last: the point is complete */
+    free(row);
+    return rc;
+}
+
+static int close_files(files *fl, int complete, char *err, size_t errsize)
+{
+    int rc = 0;
+    if (fl->poinc && tab_close(fl->poinc, 1, err, errsize)) rc = -1;
+    if (fl->table && tab_close(fl->table, 1, err, errsize)) rc = -1;
+    if (rc == 0 && complete) {
+        if (rename(fl->poinc_path, fl->poinc_final) || rename(fl->table_path, fl->table_final)) {
+            snprintf(err, errsize, "cannot rename the results into place: %s", strerror(errno));
+            rc = -1;
+        }
+    }
+    free(fl->table_path), free(fl->poinc_path), free(fl->table_final), free(fl->poinc_final);
+    memset(fl, 0, sizeof *fl);
+    return rc;
+}
+
+/* --- summary ---------------------------------------------------------------- */
+
+static void write_json(const dv_analysis *a, const dv_context *cx, run_clock start,
+                       const dv_sweep_summary *sum, const char *failure)
+{
+    run_meta m;
+    dv_meta(&m, cx, a, start);
+    run_meta_number(&m, "settle", floor(a->settle_rev + 0.5), "rev");
+    run_meta_number(&m, "keep", floor(a->keep_rev + 1e-9), "rev");
+    if (a->steps_per_rev)
+        run_meta_number(&m, "steps_per_rev", a->steps_per_rev, "1");
+    else
+        run_meta_number(&m, "step", a->step, "s"); /* shortened to fill each revolution */
+    dv_describe(a, &m);
+    dv_summary s;
+    if (dv_summary_open(&s, cx->dir, "sweep.json", &m)) return;
+    jw *w = &s.w;
+    jw_string(w, "status", failure ? "interrupted" : "completed");
+    if (failure) jw_string(w, "error", failure);
+    jw_string(w, "vary", a->vary);
+    jw_number(w, "from", a->vary_from);
+    jw_number(w, "to", a->vary_to);
+    jw_number(w, "step", a->vary_step);
+    jw_int(w, "points", sum->points);
+    jw_int(w, "computed", sum->computed);
+    jw_int(w, "resumed", sum->resumed);
+    jw_int(w, "failed_points", sum->failed);
+    if (sum->failed) {
+        jw_int(w, "first_failed_point", sum->first_failed);
+        jw_string(w, "first_failure", sum->first_error);
+    }
+    jw_int(w, "threads", sum->threads);
+    if (sum->ranks > 1) jw_int(w, "mpi_ranks", sum->ranks);
+    jw_string(w, "revolutions_of", a->rev_rotor_name);
+    jw_object(w, "motion");
+    static const char *const k[] = {"periodic", "quasi-periodic", "chaotic", "undetermined"};
+    for (int i = 0; i < 4; i++) jw_int(w, k[i], sum->classes[i]);
+    jw_end(w);
+    jw_string(w, "period_code",
+              "poincare(P).period: n > 0 period-n, 0 quasi-periodic, -1 chaotic, -2 undetermined");
+    dv_summary_close(&s);
+}
+
+/* --- the run ------------------------------------------------------------------ */
+
+static int alloc_points(sweep_run *s)
+{
+    s->pts = calloc((size_t)s->npoints + 1, sizeof *s->pts);
+    s->mine = calloc((size_t)s->npoints + 1, sizeof *s->mine);
+    if (!s->pts || !s->mine) return -1;
+    for (int i = 0; i < s->npoints; i++) {
+        point *p = &s->pts[i];
+        p->values = calloc((size_t)s->ncols + 1, sizeof *p->values);
+        p->px = calloc((size_t)s->nrev + 1, sizeof *p->px);
+        p->py = calloc((size_t)s->nrev + 1, sizeof *p->py);
+        if (!p->values || !p->px || !p->py) return -1;
+    }
+    return 0;
+}
+
+static void free_points(sweep_run *s)
+{
+    for (int i = 0; s->pts && i < s->npoints; i++)
+        free(s->pts[i].values), free(s->pts[i].px), free(s->pts[i].py);
+    free(s->pts);
+    free(s->mine);
+}
+
+static int worker_count(int asked, int points)
+{
+    long n = asked > 0 ? asked : sysconf(_SC_NPROCESSORS_ONLN);
+    if (n < 1) n = 1;
+    if (n > points) n = points > 0 ? points : 1;
+    return (int)n;
+}
+
+static void tally(dv_sweep_summary *sum, const sweep_run *s, int i, const point *p)
+{
+    if (!p->ok) {
+        if (sum->failed++ == 0) {
+            sum->first_failed = i;
+            snprintf(sum->first_error, sizeof sum->first_error, "%s", p->err);
+        }
+        return;
+    }
+    if (has_poincare(s->a)) sum->classes[p->cls.kind]++;
+}
+
+/* Rank 0: each point in order, computed here or received, written and
+   counted; after a failure to write the rest are still received. */
+static int collect(sweep_run *s, files *fl, int done, const dv_context *cx,
+                   dv_sweep_summary *sum, char *err, size_t errsize)
+{
+    const dv_ranks *r = s->ranks;
+    size_t nb = point_bytes(s);
+    unsigned char *buf = r ? malloc(nb) : NULL;
+    int rc = r && !buf ? -1 : 0;
+    prog_bar *bar = prog_start(s->a->name, s->npoints - done, cx->progress);
+    for (int i = done; i < s->npoints; i++) {
+        point *p = &s->pts[i];
+        if (owner(s, i) == 0)
+            wait_ready(s, i);
+        else if (buf && r->recv(r->ctx, owner(s, i), i, buf, nb) == 0)
+            unpack(s, p, buf);
+        else
+            snprintf(p->err, sizeof p->err, "lost on its way from rank %d", owner(s, i));
+        if (rc) continue;
+        if (write_point(fl, s, i, p)) {
+            snprintf(err, errsize, "cannot write the sweep results");
+            rc = -1;
+            pthread_mutex_lock(&s->lock); /* stop this rank's workers early */
+            s->next = s->nmine;
+            pthread_mutex_unlock(&s->lock);
+        }
+        tally(sum, s, i, p);
+        sum->computed++;
+        prog_update(bar, i + 1 - done);
+    }
+    prog_finish(bar);
+    free(buf);
+    return rc;
+}
+
+/* Other ranks: their points in order to rank 0. */
+static int deliver(sweep_run *s)
+{
+    const dv_ranks *r = s->ranks;
+    size_t nb = point_bytes(s);
+    unsigned char *buf = malloc(nb);
+    int rc = buf ? 0 : -1;
+    for (int k = 0; k < s->nmine; k++) {
+        int i = s->mine[k];
+        wait_ready(s, i);
+        if (buf) pack(s, &s->pts[i], buf);
+        if (buf && r->send(r->ctx, 0, i, buf, nb)) rc = -1;
+    }
+    free(buf);
+    return rc;
+}
+
+/* Compute this rank's points ≥ done on threads while rank 0 collects. */
+static int run_points(sweep_run *s, files *fl, int done, const dv_context *cx,
+                      dv_sweep_summary *sum, char *err, size_t errsize)
+{
+    for (int i = done; i < s->npoints; i++)
+        if (owner(s, i) == my_rank(s)) s->mine[s->nmine++] = i;
+    sum->threads = worker_count(cx->threads, s->nmine);
+    pthread_t *th = calloc((size_t)sum->threads, sizeof *th);
+    int started = 0;
+    for (int t = 0; th && t < sum->threads; t++)
+        if (pthread_create(&th[t], NULL, worker, s) == 0) started++;
+    int rc = started > 0 || s->nmine == 0 ? 0 : -1;
+    if (rc) {
+        snprintf(err, errsize, "cannot start worker threads");
+        s->nmine = 0;
+    }
+    if (my_rank(s) == 0) {
+        int crc = collect(s, fl, done, cx, sum, err, errsize);
+        if (rc == 0) rc = crc;
+    } else if (rc == 0) {
+        rc = deliver(s);
+    }
+    for (int t = 0; t < started; t++) pthread_join(th[t], NULL);
+    free(th);
+    return rc;
+}
+
+int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *cx,
+                 const char *key, const dv_ranks *ranks, dv_sweep_summary *sum, char *err,
+                 size_t errsize)
+{
+    run_clock start = run_clock_now();
+    memset(sum, 0, sizeof *sum);
+    sweep_run s;
+    memset(&s, 0, sizeof s);
+    s.a = a, s.make = pts, s.ranks = ranks && ranks->ranks > 1 ? ranks : NULL;
+    s.npoints = a->vary_count;
+    s.ncols = dv_measure_columns(a);
+    s.nrev = (int)floor(a->keep_rev + 1e-9);
+    sum->points = s.npoints;
+    sum->ranks = s.ranks ? s.ranks->ranks : 1;
+    int rank0 = my_rank(&s) == 0;
+    if (rank0 && make_dirs(cx->dir) != 0) {
+        snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
+        if (s.ranks) s.ranks->share(s.ranks->ctx, &(int){-1});
+        return -1;
+    }
+    files fl;
+    memset(&fl, 0, sizeof fl);
+    int done = 0, rc = alloc_points(&s), opened = 0;
+    if (rc) snprintf(err, errsize, "out of memory for %d points", s.npoints);
+    if (rc == 0 && rank0) {
+        rc = open_files(&fl, a, cx, key, &done, err, errsize);
+        opened = rc == 0;
+    }
+    if (s.ranks) { /* every rank starts from rank 0's point, or stops with it */
+        int shared = rc ? -1 : done;
+        s.ranks->share(s.ranks->ctx, &shared);
+        if (shared < 0 && rc == 0) rc = -1, snprintf(err, errsize, "rank 0 could not start");
+        done = shared < 0 ? 0 : shared;
+    }
+    struct timespec t0, t1;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    if (rc == 0) {
+        sum->resumed = done;
+        if (rank0 && done > 0) tally_resumed(sum, a, fl.table_path, done);
+        pthread_mutex_init(&s.lock, NULL);
+        pthread_cond_init(&s.done, NULL);
+        rc = run_points(&s, &fl, done, cx, sum, err, errsize);
+        pthread_mutex_destroy(&s.lock);
+        pthread_cond_destroy(&s.done);
+    }
+    if (rank0) {
+        char cerr[256] = "";
+        if (close_files(&fl, rc == 0, cerr, sizeof cerr) && rc == 0) {
+            snprintf(err, errsize, "%s", cerr);
+            rc = -1;
+        }
+    }
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    sum->wall_s = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+    if (opened) write_json(a, cx, start, sum, rc ? err : NULL); /* a refused resume leaves it */
+    free_points(&s);
+    return rc;
+}

@@ -1,0 +1,182 @@
+/*
+ * transient.c — time histories of the probes (transient.h).
+ */
+#include "runtime/drive/transient.h"
+
+#include "runtime/drive/summary.h"
+#include "runtime/io/npy.h"
+#include "runtime/io/progress.h"
+#include "runtime/io/runstats.h"
+#include "runtime/io/table.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static int row_columns(const dv_analysis *a)
+{
+    int n = 1;
+    for (int p = 0; p < a->nprobes; p++) n += a->probe_ncols[p];
+    return n;
+}
+
+/* The row at time t from the sampled state. */
+static void fill_row(const dv_analysis *a, const dv_sim *sim, double t, double *row)
+{
+    sim->sample(sim->ctx, t);
+    row[0] = t;
+    for (int p = 0, c = 1; p < a->nprobes; c += a->probe_ncols[p], p++)
+        sim->probe(sim->ctx, p, row + c);
+}
+
+/* Step to the end, a row to fn at every output time: every `every`-th
+   step of a fixed-step method, or at multiples of the sample interval
+   from the dense output of an adaptive one. */
+static int integrate(const dv_analysis *a, const dv_sim *sim, double *row, int ncols,
+                     int progress, dv_row_fn fn, void *ctx, char *err, size_t errsize)
+{
+    double T = a->duration, dt_out = dv_output_interval(a);
+    int every = a->every > 0 ? a->every : 1;
+    long nout = dv_output_rows(a) - 1, k = 1, step = 0;
+    prog_bar *bar = prog_start(a->name, nout, progress);
+    fill_row(a, sim, 0.0, row);
+    int rc = fn(ctx, row, ncols) ? -2 : 0;
+    while (rc == 0 && k <= nout) {
+        double tk;
+        if (a->dense) { /* step past the output time, then read it off the dense output */
+            tk = k * dt_out;
+            if (sim->time(sim->ctx) < tk - 1e-12 * tk) {
+                rc = sim->step(sim->ctx, T, err, errsize);
+                continue;
+            }
+        } else {
+            if ((rc = sim->step(sim->ctx, T, err, errsize))) break;
+            if (++step % every != 0) continue;
+            tk = sim->time(sim->ctx);
+        }
+        fill_row(a, sim, tk, row);
+        if (fn(ctx, row, ncols)) rc = -2;
+        prog_update(bar, k);
+        k++;
+    }
+    prog_finish(bar);
+    if (rc == -2) snprintf(err, errsize, "cannot keep the results");
+    return rc ? -1 : 0;
+}
+
+int dv_transient_rows(const dv_analysis *a, const dv_sim *sim, int progress, dv_row_fn fn,
+                      void *ctx, dv_transient_result *res, char *err, size_t errsize)
+{
+    memset(res, 0, sizeof *res);
+    int ncols = row_columns(a);
+    double *row = calloc((size_t)ncols, sizeof *row);
+    if (!row) {
+        snprintf(err, errsize, "out of memory");
+        return -1;
+    }
+    int rc = sim->start(sim->ctx, a->step, err, errsize);
+    if (rc == 0) {
+        double t0 = now_s();
+        rc = integrate(a, sim, row, ncols, progress, fn, ctx, err, errsize);
+        res->wall_s = now_s() - t0;
+        sim->stats(sim->ctx, &res->stats);
+        res->steps_per_s = res->wall_s > 0 ? res->stats.steps / res->wall_s : 0;
+        res->t_end = sim->time(sim->ctx);
+        res->failed = rc != 0;
+        sim->finish(sim->ctx);
+    }
+    free(row);
+    return rc;
+}
+
+/* --- the results folder ------------------------------------------------------ */
+
+/* Rows go to CSV and NPY; per-column statistics for the summary. */
+typedef struct writer {
+    tab_writer *csv;
+    npy_stream *npy;
+    rstat_cols stats;
+} writer;
+
+static int write_row(void *ctx, const double *row, int ncols)
+{
+    writer *w = ctx;
+    (void)ncols;
+    if (tab_row(w->csv, row) || npy_stream_rows(w->npy, row, 1)) return 1;
+    rstat_cols_row(&w->stats, row);
+    return 0;
+}
+
+static int writer_open(writer *w, const dv_analysis *a, const char *dir, char *err,
+                       size_t errsize)
+{
+    memset(w, 0, sizeof *w);
+    if (rstat_cols_init(&w->stats, a->ncols)) return snprintf(err, errsize, "out of memory"), -1;
+    char *csv = path_join(dir, "transient.csv"), *npy = path_join(dir, "transient.npy");
+    w->csv = csv ? tab_open(csv, a->ncols, a->cols, err, errsize) : NULL;
+    w->npy = w->csv && npy ? npy_stream_open(npy, a->ncols, err, errsize) : NULL;
+    free(csv);
+    free(npy);
+    return w->csv && w->npy ? 0 : -1;
+}
+
+/* Close the tables: keep what was computed, even after a failure. */
+static int writer_close(writer *w, char *err, size_t errsize)
+{
+    int rc = 0;
+    if (w->csv && tab_close(w->csv, 1, err, errsize)) rc = -1;
+    if (w->npy && npy_stream_close(w->npy, 1, err, errsize)) rc = -1;
+    w->csv = NULL, w->npy = NULL;
+    return rc;
+}
+
+static void write_summary(const dv_analysis *a, const dv_context *cx, run_clock start,
+                          const writer *wr, const dv_transient_result *r, const char *failure)
+{
+    run_meta m;
+    dv_meta(&m, cx, a, start);
+    run_meta_number(&m, "step", a->step, "s");
+    run_meta_number(&m, "duration", a->duration, "s");
+    dv_describe(a, &m);
+    dv_summary s;
+    if (dv_summary_open(&s, cx->dir, "transient.json", &m)) return;
+    jw *w = &s.w;
+    jw_string(w, "status", failure ? "failed" : "completed");
+    if (failure) jw_string(w, "error", failure);
+    jw_number(w, "t_end_s", r->t_end);
+    const dv_stats *st = &r->stats;
+    rstat_solver_write(w, st->steps, st->rejected, st->newton_iterations, st->max_iterations,
+                       st->factorisations, r->steps_per_s);
+    rstat_cols_write(w, &wr->stats, a->cols);
+    dv_summary_close(&s);
+}
+
+int dv_transient_run(const dv_analysis *a, const dv_sim *sim, const dv_context *cx,
+                     dv_transient_result *res, char *err, size_t errsize)
+{
+    run_clock start = run_clock_now();
+    memset(res, 0, sizeof *res);
+    if (make_dirs(cx->dir) != 0) {
+        snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
+        return -1;
+    }
+    writer w;
+    int rc = writer_open(&w, a, cx->dir, err, errsize);
+    if (rc == 0) rc = dv_transient_rows(a, sim, cx->progress, write_row, &w, res, err, errsize);
+    char cerr[256];
+    if (writer_close(&w, cerr, sizeof cerr) && rc == 0) {
+        snprintf(err, errsize, "%s", cerr);
+        rc = -1;
+    }
+    write_summary(a, cx, start, &w, res, rc ? err : NULL);
+    rstat_cols_free(&w.stats);
+    return rc;
+}

@@ -1,0 +1,245 @@
+/*
+ * simulation.c — the interpreter's analyses and integrations as the
+ * drivers see them (simulation.h).
+ */
+#include "runtime/simulation.h"
+
+#include "runtime/drive/layout.h"
+#include "runtime/probe.h"
+#include "runtime/spectrum.h"
+#include "runtime/transient.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ORDER IR_MEASURE: the drivers' measures are the IR's. */
+_Static_assert((int)DV_RMS == (int)IR_MEASURE_RMS && (int)DV_PP == (int)IR_MEASURE_PP &&
+                   (int)DV_MAXFORCE == (int)IR_MEASURE_MAXFORCE &&
+                   (int)DV_POINCARE == (int)IR_MEASURE_POINCARE &&
+                   (int)DV_SPECTRUM == (int)IR_MEASURE_SPECTRUM,
+               "dv_measure_kind follows ir_measure_kind");
+_Static_assert((int)DV_MAX_PROBE_COLS >= (int)PROBE_MAX_COLS, "a probe's values fit");
+
+static int probe_kind(const ir_model *ir, const ir_probe *p)
+{
+    if (p->kind == IR_PROBE_STATION) return DV_PROBE_STATION;
+    if (p->kind == IR_PROBE_ELEMENT && law_kind_of(ir->nl[p->index].kind)->normal_force)
+        return DV_PROBE_NORMAL;
+    return DV_PROBE_FORCE; /* a bearing, or an element whose outputs start with (f_x, f_y) */
+}
+
+int sim_analysis_init(sim_analysis *s, const ir_model *ir, const ir_analysis *a)
+{
+    memset(s, 0, sizeof *s);
+    int np = a->nprobes;
+    s->kind = calloc((size_t)np + 1, sizeof *s->kind);
+    s->ncols = calloc((size_t)np + 1, sizeof *s->ncols);
+    s->names = calloc((size_t)np + 1, sizeof *s->names);
+    s->measures = calloc((size_t)a->nmeasures + 1, sizeof *s->measures);
+    int ncols = 0;
+    if (!s->kind || !s->ncols || !s->names || !s->measures || tr_columns(ir, a, &s->cols, &ncols))
+        return -1;
+    for (int p = 0; p < np; p++) {
+        s->kind[p] = probe_kind(ir, &a->probes[p]);
+        s->ncols[p] = probe_ncols(ir, &a->probes[p]);
+        s->names[p] = a->probes[p].name;
+    }
+    for (int m = 0; m < a->nmeasures; m++)
+        s->measures[m] = (dv_measure){.kind = (int)a->measures[m].kind, .probe = a->measures[m].probe};
+    int sweep = a->kind == IR_ANALYSIS_SWEEP || a->kind == IR_ANALYSIS_BIFURCATION;
+    s->a = (dv_analysis){
+        .kind = a->kind == IR_ANALYSIS_BIFURCATION ? DV_BIFURCATION : sweep ? DV_SWEEP : DV_TRANSIENT,
+        .name = ir_analysis_name(a->kind),
+        .line = a->src.line,
+        .solver = ir_method_name(a->method),
+        .dense = a->method == IR_DP54,
+        .duration = a->duration,
+        .step = a->step,
+        .sample = a->sample,
+        .every = a->every,
+        .beta = a->beta,
+        .gamma = a->gamma,
+        .rtol = a->rtol,
+        .atol = a->atol,
+        .nprobes = np,
+        .probe_kind = s->kind,
+        .probe_ncols = s->ncols,
+        .probe_names = s->names,
+        .ncols = ncols,
+        .cols = (const char *const *)s->cols,
+        .vary = a->vary ? a->vary : "",
+        .vary_unit = a->vary_unit,
+        .vary_from = a->vary_from,
+        .vary_to = a->vary_to,
+        .vary_step = a->vary_step,
+        .vary_unit_factor = a->vary_unit_factor,
+        .vary_count = a->vary_count,
+        .settle_rev = a->settle_rev,
+        .keep_rev = a->keep_rev,
+        .rev_rotor = a->rev_rotor,
+        .rev_rotor_name = ir->rotors[a->rev_rotor].name,
+        .steps_per_rev = a->steps_per_rev,
+        .nmeasures = a->nmeasures,
+        .measures = s->measures};
+    return 0;
+}
+
+void sim_analysis_free(sim_analysis *s)
+{
+    free(s->kind), free(s->ncols), free(s->names), free(s->measures);
+    tr_columns_free(s->cols, s->a.ncols);
+    memset(s, 0, sizeof *s);
+}
+
+/* --- the integration --------------------------------------------------------- */
+
+static int sim_start(void *ctx, double h, char *err, size_t errsize)
+{
+    sim_run *s = ctx;
+    if (!s->built) {
+        if (ts_build(s->ir, &s->sys, err, errsize)) return -1;
+        s->built = 1;
+    }
+    double *q0 = calloc((size_t)s->sys.n + 1, sizeof *q0);
+    if (!q0) return snprintf(err, errsize, "out of memory"), -1;
+    integ_static_start(&s->sys, q0);
+    integ_settings st = integ_from_analysis(s->a, h);
+    int rc = integ_init(&s->g, &s->sys, &st, q0, NULL, 0.0, err, errsize);
+    free(q0);
+    s->started = rc == 0;
+    return rc;
+}
+
+static int sim_step(void *ctx, double t_limit, char *err, size_t errsize)
+{
+    sim_run *s = ctx;
+    return integ_step(&s->g, t_limit, err, errsize);
+}
+
+static double sim_time(void *ctx)
+{
+    sim_run *s = ctx;
+    return integ_time(&s->g);
+}
+
+static void sim_sample(void *ctx, double t)
+{
+    sim_run *s = ctx;
+    integ_sample(&s->g, t);
+}
+
+static void sim_probe(void *ctx, int p, double *vals)
+{
+    sim_run *s = ctx;
+    probe_values(&s->sys, &s->a->probes[p], s->g.qs, s->g.vs, s->g.out, vals);
+}
+
+static void sim_stats(void *ctx, dv_stats *out)
+{
+    sim_run *s = ctx;
+    long st[5];
+    integ_stats(&s->g, st);
+    *out = (dv_stats){.steps = st[0],
+                      .rejected = st[1],
+                      .newton_iterations = st[2],
+                      .max_iterations = (int)st[3],
+                      .factorisations = st[4]};
+}
+
+static double sim_speed(void *ctx, int rotor)
+{
+    sim_run *s = ctx;
+    double w[IR_MAX_ROTORS], al[IR_MAX_ROTORS], th[IR_MAX_ROTORS];
+    if (s->ir->nrotors > IR_MAX_ROTORS) return 0; /* the checker refuses more */
+    ir_speeds_at(s->ir, 0.0, w, al, th);
+    return w[rotor];
+}
+
+static const char *sim_unsteady(void *ctx)
+{
+    sim_run *s = ctx;
+    for (int r = 0; r < s->ir->nrotors; r++)
+        if (s->ir->rotors[r].speed_of < 0 && s->ir->rotors[r].law != IR_SPEED_CONSTANT)
+            return s->ir->rotors[r].name;
+    return NULL;
+}
+
+static void sim_finish(void *ctx)
+{
+    sim_run *s = ctx;
+    if (s->started) integ_free(&s->g);
+    s->started = 0;
+}
+
+void sim_run_init(sim_run *s, const ir_model *ir, const ir_analysis *a, dv_sim *sim)
+{
+    memset(s, 0, sizeof *s);
+    s->ir = ir, s->a = a;
+    *sim = (dv_sim){.ctx = s,
+                    .start = sim_start,
+                    .step = sim_step,
+                    .time = sim_time,
+                    .sample = sim_sample,
+                    .probe = sim_probe,
+                    .stats = sim_stats,
+                    .speed = sim_speed,
+                    .unsteady = sim_unsteady,
+                    .finish = sim_finish};
+}
+
+void sim_run_free(sim_run *s)
+{
+    sim_finish(s);
+    if (s->built) ts_free(&s->sys);
+    s->built = 0;
+}
+
+void sim_analysis_dir(const ir_model *ir, int k, char *buf, size_t size)
+{
+    const char **kinds = calloc((size_t)ir->nanalyses + 1, sizeof *kinds);
+    if (!kinds) { /* the plain kind: right unless the kind repeats */
+        snprintf(buf, size, "%s", ir_analysis_name(ir->analyses[k].kind));
+        return;
+    }
+    for (int i = 0; i < ir->nanalyses; i++) kinds[i] = ir_analysis_name(ir->analyses[i].kind);
+    dv_layout_analysis(kinds, ir->nanalyses, k, buf, size);
+    free(kinds);
+}
+
+dv_context sim_context(const ir_model *ir, const an_context *cx)
+{
+    return (dv_context){.dir = cx->dir,
+                        .model_path = cx->model_path,
+                        .model_hash = ir->hash,
+                        .argc = cx->argc,
+                        .argv = cx->argv,
+                        .progress = cx->progress,
+                        .threads = cx->threads,
+                        .resume = cx->resume};
+}
+
+/* --- spectra ------------------------------------------------------------------ */
+
+int sim_spectrum_peaks(const double *x, const double *y, int n, double dt, double out[4],
+                       char *err, size_t errsize)
+{
+    sp_plan *plan = sp_plan_create(n, SP_HANN, err, errsize);
+    if (!plan) return -1;
+    int nb = n / 2 + 1;
+    double *amp = malloc((size_t)nb * sizeof *amp);
+    if (!amp) {
+        sp_plan_free(plan);
+        return snprintf(err, errsize, "out of memory"), -1;
+    }
+    const double *sig[2] = {x, y};
+    for (int c = 0; c < 2; c++) {
+        sp_amplitude(plan, sig[c], amp);
+        if (sp_peak(amp, nb, dt, n, &out[2 * c], &out[2 * c + 1]) != 0)
+            out[2 * c] = out[2 * c + 1] = NAN; /* no motion: no line */
+    }
+    free(amp);
+    sp_plan_free(plan);
+    return 0;
+}

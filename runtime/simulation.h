@@ -1,0 +1,57 @@
+/*
+ * simulation.h — the interpreter as the drivers see it (runtime/drive/):
+ * an analysis of the IR as plain data (dv_analysis), and a model's time
+ * integration — its ts_system and integrator — as a dv_sim.  With these,
+ * the interpreter runs the same transient, steady-state and sweep drivers
+ * as generated solvers do.
+ */
+#ifndef WHIRL_SIMULATION_H
+#define WHIRL_SIMULATION_H
+
+#include "compiler/ir/ir.h"
+#include "runtime/analysis.h"
+#include "runtime/drive/analysis.h"
+#include "runtime/integ.h"
+
+#include <stddef.h>
+
+/* Analysis a of ir as plain data, with the storage its tables need. */
+typedef struct sim_analysis {
+    dv_analysis a;
+    int *kind, *ncols;  /* per probe */
+    const char **names; /* per probe, borrowed from the IR */
+    char **cols;        /* the transient's columns */
+    dv_measure *measures;
+} sim_analysis;
+
+/* 0, or −1 when out of memory; free with sim_analysis_free either way. */
+int sim_analysis_init(sim_analysis *s, const ir_model *ir, const ir_analysis *a);
+void sim_analysis_free(sim_analysis *s);
+
+/* The integration of analysis a of ir (both borrowed): its system is built
+   and its integrator started by the dv_sim's start. */
+typedef struct sim_run {
+    const ir_model *ir;
+    const ir_analysis *a;
+    ts_system sys;
+    int built, started;
+    integ g;
+} sim_run;
+
+/* Make s and the dv_sim over it; release with sim_run_free. */
+void sim_run_init(sim_run *s, const ir_model *ir, const ir_analysis *a, dv_sim *sim);
+void sim_run_free(sim_run *s);
+
+/* The results folder name of the k-th analysis of ir (runtime/drive/layout.h). */
+void sim_analysis_dir(const ir_model *ir, int k, char *buf, size_t size);
+
+/* The context of a run of ir from an analysis context (the model's hash
+   from the IR). */
+dv_context sim_context(const ir_model *ir, const an_context *cx);
+
+/* The strongest line of the Hann-windowed amplitude spectra (FFTW), for
+   the spectrum measure (dv_spectrum_fn). */
+int sim_spectrum_peaks(const double *x, const double *y, int n, double dt, double out[4],
+                       char *err, size_t errsize);
+
+#endif
