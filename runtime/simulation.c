@@ -210,14 +210,16 @@ void sim_analysis_dir(const ir_model *ir, int k, char *buf, size_t size)
 
 dv_context sim_context(const ir_model *ir, const an_context *cx)
 {
-    return (dv_context){.dir = cx->dir,
-                        .model_path = cx->model_path,
-                        .model_hash = ir->hash,
-                        .argc = cx->argc,
-                        .argv = cx->argv,
-                        .progress = cx->progress,
-                        .threads = cx->threads,
-                        .resume = cx->resume};
+    dv_context d = {.dir = cx->dir,
+                    .model_path = cx->model_path,
+                    .model_hash = ir->hash,
+                    .argc = cx->argc,
+                    .argv = cx->argv,
+                    .progress = cx->progress,
+                    .threads = cx->threads,
+                    .resume = cx->resume};
+    if (ir_fingerprint(ir, d.key)) d.key[0] = '\0'; /* out of memory: no key kept */
+    return d;
 }
 
 /* --- spectra ------------------------------------------------------------------ */

@@ -45,8 +45,8 @@ void sim_run_free(sim_run *s);
 /* The results folder name of the k-th analysis of ir (runtime/drive/layout.h). */
 void sim_analysis_dir(const ir_model *ir, int k, char *buf, size_t size);
 
-/* The context of a run of ir from an analysis context (the model's hash
-   from the IR). */
+/* The context of a run of ir from an analysis context: the model's hash,
+   and its fingerprint as the run's key (runtime/drive/layout.h). */
 dv_context sim_context(const ir_model *ir, const an_context *cx);
 
 /* The strongest line of the Hann-windowed amplitude spectra (FFTW), for

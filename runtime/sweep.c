@@ -58,8 +58,6 @@ int sw_run(const ir_model *base, int index, sw_model_fn make, void *ctx, const a
            sw_summary *out, char *err, size_t errsize)
 {
     memset(out, 0, sizeof *out);
-    char key[17];
-    if (ir_fingerprint(base, key)) return snprintf(err, errsize, "out of memory"), -1;
     sim_analysis sa;
     if (sim_analysis_init(&sa, base, &base->analyses[index])) {
         sim_analysis_free(&sa);
@@ -71,7 +69,7 @@ int sw_run(const ir_model *base, int index, sw_model_fn make, void *ctx, const a
                      .release = release_point,
                      .spectrum = sim_spectrum_peaks};
     dv_context dcx = sim_context(base, cx);
-    int rc = dv_sweep_run(&sa.a, &pts, &dcx, key, NULL, out, err, errsize);
+    int rc = dv_sweep_run(&sa.a, &pts, &dcx, NULL, out, err, errsize);
     sim_analysis_free(&sa);
     return rc;
 }

@@ -73,7 +73,8 @@ static void summarise(const dv_transient_result *r, tr_summary *sum)
                         .wall_s = r->wall_s,
                         .steps_per_s = r->steps_per_s,
                         .t_end = r->t_end,
-                        .failed = r->failed};
+                        .failed = r->failed,
+                        .replaced = r->replaced};
 }
 
 int tr_simulate(const ir_model *ir, const ir_analysis *a, int progress, tr_row_fn fn, void *ctx,

@@ -25,6 +25,7 @@ typedef struct tr_summary {
     double wall_s, steps_per_s;
     double t_end; /* how far it got */
     int failed;
+    int replaced; /* its folder held the results of another run (runtime/drive/layout.h) */
 } tr_summary;
 
 /* Run analysis a of model ir.  0, or −1 with a message (results up to a

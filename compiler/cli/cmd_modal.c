@@ -26,7 +26,8 @@ static const char modes_help[] =
     "and mode shapes at one speed of the reference rotor (other rotors follow\n"
     "their speed relations).  Defaults come from the model's 'analysis modes'\n"
     "block, else the design speed and 10 modes.  Writes modes.json, modes.csv\n"
-    "and mode_shapes.csv to DIR (default results/<model>/).\n";
+    "and mode_shapes.csv to DIR/modes/ (DIR defaults to results/<model>/), the folder\n"
+    "of the model's modes analysis, as `whirl run` does.\n";
 
 static const char campbell_help[] =
     "usage: whirl campbell MODEL.rotor [--speeds FROM:TO:STEP] [--reference ROTOR]\n"
@@ -36,7 +37,7 @@ static const char campbell_help[] =
     "mode-shape correlation, and the critical speeds where each rotor's 1X line\n"
     "crosses a mode (found by root-finding).  Speeds like 0:15000:250rpm.\n"
     "Defaults come from the model's 'analysis campbell' block.  Writes\n"
-    "campbell.json, campbell.csv and critical_speeds.csv to DIR.\n";
+    "campbell.json, campbell.csv and critical_speeds.csv to DIR/campbell/.\n";
 
 static int wants_help(int argc, char **argv, const char *text)
 {
@@ -67,7 +68,7 @@ typedef struct job {
     int ref;
 } job;
 
-static int job_start(job *j, int argc, char **argv)
+static int job_start(job *j, int argc, char **argv, ir_analysis_kind kind)
 {
     memset(j, 0, sizeof *j);
     int rc = cli_parse(argc, argv, "sSmorpq", &j->o);
@@ -79,7 +80,7 @@ static int job_start(job *j, int argc, char **argv)
         fprintf(stderr, "whirl %s: out of memory assembling %d DOFs\n", j->o.command, j->ir->ndof);
         return EXIT_RUN_ERROR;
     }
-    j->dir = session_base(&j->s);
+    j->dir = session_dir_of(&j->s, j->ir, kind);
     return j->dir ? 0 : EXIT_RUN_ERROR;
 }
 
@@ -96,7 +97,7 @@ int cmd_modes(int argc, char **argv)
 {
     if (wants_help(argc, argv, modes_help)) return 0;
     job j;
-    int rc = job_start(&j, argc, argv);
+    int rc = job_start(&j, argc, argv, IR_ANALYSIS_MODES);
     if (rc) {
         job_end(&j);
         return rc;
@@ -120,7 +121,7 @@ int cmd_campbell(int argc, char **argv)
 {
     if (wants_help(argc, argv, campbell_help)) return 0;
     job j;
-    int rc = job_start(&j, argc, argv);
+    int rc = job_start(&j, argc, argv, IR_ANALYSIS_CAMPBELL);
     if (rc) {
         job_end(&j);
         return rc;

@@ -26,6 +26,7 @@
 #include "compiler/lua/lw.h"
 
 #include "compiler/session/session.h"
+#include "runtime/drive/layout.h"
 
 #include "runtime/assemble.h"
 #include "runtime/campbell.h"
@@ -322,20 +323,16 @@ static an_context run_context(lua_State *L, const lw_model *m, const char *kind,
     an_context cx;
     memset(&cx, 0, sizeof cx);
     const char *out = lua_type(L, 2) == LUA_TTABLE ? opt_string(L, 2, "out") : NULL;
-    char stem[256];
-    const char *base = strrchr(m->path, '/');
-    base = base ? base + 1 : m->path;
-    const char *dot = strrchr(base, '.');
-    size_t n = dot && dot != base ? (size_t)(dot - base) : strlen(base);
-    snprintf(stem, sizeof stem, "%.*s", (int)n, base);
     char **slot = box_new(L, sizeof *slot, fin_mem);
-    size_t len = (out ? strlen(out) : strlen(stem) + strlen(kind) + 16) + 1;
-    if (!(*slot = malloc(len))) luaL_error(L, "out of memory");
+    if (out) { /* the analysis's folder itself */
+        *slot = strdup(out);
+    } else { /* as `whirl run` would write it (runtime/drive/layout.h) */
+        char *base = dv_layout_base(NULL, m->path);
+        *slot = base ? path_join(base, kind) : NULL;
+        free(base);
+    }
+    if (!*slot) luaL_error(L, "out of memory");
     box_live(slot);
-    if (out)
-        snprintf(*slot, len, "%s", out);
-    else
-        snprintf(*slot, len, "results/%s/%s", stem, kind);
     *dir = *slot;
     cx.dir = *slot;
     cx.model_path = m->path;
@@ -727,8 +724,9 @@ static int run_sweep(lua_State *L, const char *kind, ir_analysis_kind kk)
     char err[512];
     session ses = {.who = kind, .path = m->path, .text = *text, .len = len, .sets = m->sets,
                    .nsets = m->nsets};
-    if (session_sweep(&ses, ir, &ir->analyses[k], &cx, &s, err, sizeof err))
-        return luaL_error(L, "%s: %s", kind, err);
+    int rc = session_sweep(&ses, ir, &ir->analyses[k], &cx, &s, err, sizeof err);
+    session_replaced(&ses, s.replaced, dir);
+    if (rc) return luaL_error(L, "%s: %s", kind, err);
     if (s.failed == s.points)
         return luaL_error(L, "%s: every point failed; the first: %s", kind, s.first_error);
     if (s.failed)

@@ -4,6 +4,7 @@
  */
 #include "compiler/session/session.h"
 
+#include "runtime/base/hash.h"
 #include "runtime/campbell.h"
 #include "runtime/drive/layout.h"
 #include "runtime/io/outfile.h"
@@ -42,6 +43,16 @@ static char *analysis_dir(const char *base, const ir_model *ir, int k)
     return path_join(base, name);
 }
 
+char *session_dir_of(const session *s, const ir_model *ir, ir_analysis_kind kind)
+{
+    char *base = session_base(s), *dir = NULL;
+    for (int k = 0; base && !dir && k < ir->nanalyses; k++)
+        if (ir->analyses[k].kind == kind) dir = analysis_dir(base, ir, k);
+    if (base && !dir) dir = path_join(base, ir_analysis_name(kind));
+    free(base);
+    return dir;
+}
+
 static int selected(const char *which, const ir_model *ir, int k)
 {
     if (!which) return 1;
@@ -64,6 +75,32 @@ static int run_modal(const session *s, const ir_model *ir, const ir_analysis *a,
                                     a->speed_step, a->nmodes, dir);
     asm_free(&sys);
     return rc;
+}
+
+void session_replaced(const session *s, int replaced, const char *dir)
+{
+    if (replaced) /* even when quiet: results were lost */
+        fprintf(stderr, "%s: %s held the results of another model or other settings: replaced "
+                        "(give --out DIR to keep both)\n", s->who, dir);
+}
+
+int session_claim(const session *s, const ir_model *ir, const char *stem, const char *settings,
+                  const char *dir)
+{
+    char fp[17], key[24], err[512];
+    if (ir_fingerprint(ir, fp)) {
+        fprintf(stderr, "%s: out of memory\n", s->who);
+        return EXIT_RUN_ERROR;
+    }
+    uint64_t h = hash_fnv1a(hash_fnv1a(HASH_FNV_OFFSET, fp, strlen(fp)), settings, strlen(settings));
+    snprintf(key, sizeof key, "%016llx", (unsigned long long)h);
+    int replaced;
+    if (dv_layout_claim(dir, stem, key, &replaced, err, sizeof err)) {
+        fprintf(stderr, "%s: %s\n", s->who, err);
+        return EXIT_RUN_ERROR;
+    }
+    session_replaced(s, replaced, dir);
+    return 0;
 }
 
 static void print_transient(const char *dir, const tr_summary *s)
@@ -134,10 +171,12 @@ static int run_one(const session *s, const ir_model *ir, int k, const char *dir)
     case IR_ANALYSIS_TRANSIENT: {
         tr_summary sum;
         rc = tr_run(ir, a, &cx, &sum, err, sizeof err);
+        session_replaced(s, sum.replaced, dir);
         if (!rc && !s->quiet) print_transient(dir, &sum);
         break;
     }
     case IR_ANALYSIS_UNBALANCE:
+        if (session_claim(s, ir, kind, "", dir)) return EXIT_RUN_ERROR;
         rc = ub_run(ir, a, &cx, err, sizeof err);
         if (!rc && !s->quiet) printf("unbalance response: %s/unbalance.csv, unbalance.json\n", dir);
         break;
@@ -145,11 +184,13 @@ static int run_one(const session *s, const ir_model *ir, int k, const char *dir)
     case IR_ANALYSIS_BIFURCATION: {
         sw_summary sum;
         rc = session_sweep(s, ir, a, &cx, &sum, err, sizeof err);
+        session_replaced(s, sum.replaced, dir);
         if (!rc && !s->quiet) print_sweep(a, &sum, dir);
         break;
     }
     case IR_ANALYSIS_SPECTRUM: {
         ssp_result r;
+        if (session_claim(s, ir, kind, "", dir)) return EXIT_RUN_ERROR;
         rc = ssp_run(ir, a, &cx, &r, err, sizeof err);
         if (!rc && !s->quiet) print_spectrum(dir, ir, a, &r);
         ssp_result_free(&r);
@@ -157,6 +198,7 @@ static int run_one(const session *s, const ir_model *ir, int k, const char *dir)
     }
     case IR_ANALYSIS_WATERFALL: {
         wf_result r;
+        if (session_claim(s, ir, kind, "", dir)) return EXIT_RUN_ERROR;
         rc = wf_run(ir, a, &cx, &r, err, sizeof err);
         if (!rc && !s->quiet) print_waterfall(dir, &r);
         wf_result_free(&r);

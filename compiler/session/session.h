@@ -45,10 +45,28 @@ ir_model *session_compile(const session *s, front_unit *unit);
    (malloc'ed, NULL when out of memory). */
 char *session_base(const session *s);
 
+/* The folder an analysis of this kind writes: that of the model's first
+   analysis of the kind, or the kind's own (base/modes) if it declares none
+   — so `whirl modes` and `whirl run` of the model's modes analysis write
+   the same folder.  malloc'ed; NULL when out of memory. */
+char *session_dir_of(const session *s, const ir_model *ir, ir_analysis_kind kind);
+
 /* Run the declared analyses that `which` selects — a kind ("sweep"), a
    1-based position ("2"), or NULL for all — in file order, each into its
    folder under the base.  Returns an exit code. */
 int session_run(const session *s, const char *which);
+
+/* Take the results folder dir for a run of the model ir with these
+   settings (as text, "" when the IR holds them all): its key is the
+   model's fingerprint with them, kept in dir/STEM.key; a folder that held
+   another run's results is said to be replaced (runtime/drive/layout.h).
+   0, or an exit code (said). */
+int session_claim(const session *s, const ir_model *ir, const char *stem, const char *settings,
+                  const char *dir);
+
+/* Say that dir held the results of another run, now replaced (on stderr,
+   even when quiet: results were lost). */
+void session_replaced(const session *s, int replaced, const char *dir);
 
 /* The modal analyses at the given settings into dir: print the table
    (unless quiet), write the files.  An exit code. */

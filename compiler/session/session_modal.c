@@ -14,6 +14,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <unistd.h>
 
 #define RPM(w) ((w)*30.0 / M_PI)
@@ -46,6 +47,10 @@ static void print_mode_table(const ir_model *ir, const double *speeds, const mod
 int session_modes(const session *s, const ir_model *ir, const asm_system *sys, int ref, double w,
                   int nmodes, const char *dir)
 {
+    char settings[160];
+    snprintf(settings, sizeof settings, "modes reference %d speed %a modes %d", ref, w, nmodes);
+    int crc = session_claim(s, ir, "modes", settings, dir);
+    if (crc) return crc;
     double *speeds = malloc((size_t)ir->nrotors * sizeof *speeds);
     modal_result mr;
     char err[512];
@@ -122,6 +127,11 @@ static void print_critical(const ir_model *ir, const cb_result *cb)
 int session_campbell(const session *s, const ir_model *ir, const asm_system *sys, int ref,
                      double from, double to, double step, int nmodes, const char *dir)
 {
+    char settings[200];
+    snprintf(settings, sizeof settings, "campbell reference %d speeds %a %a %a modes %d", ref, from,
+             to, step, nmodes);
+    int crc = session_claim(s, ir, "campbell", settings, dir);
+    if (crc) return crc;
     cb_result cb;
     char err[512];
     int rc = 0, tty = !s->quiet && isatty(STDERR_FILENO);

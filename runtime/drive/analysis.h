@@ -97,6 +97,7 @@ typedef struct dv_context {
     const char *model_path; /* as given */
     const char *model_hash;
     const char *built_with; /* a generated solver's emit-time --set options, or NULL */
+    char key[24];           /* the run's fingerprint, kept in its key file (layout.h); "": none */
     int argc;
     char *const *argv;
     int progress; /* a progress bar on a terminal */

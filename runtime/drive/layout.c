@@ -6,7 +6,9 @@
 #include "runtime/io/outfile.h"
 #include "runtime/io/runinfo.h"
 
+#include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 char *dv_layout_base(const char *out, const char *model_path)
@@ -29,4 +31,48 @@ void dv_layout_analysis(const char *const *kinds, int n, int k, char *buf, size_
         snprintf(buf, size, "%s-%d", kinds[k], same);
     else
         snprintf(buf, size, "%s", kinds[k]);
+}
+
+/* dir/STEM.key (malloc'ed). */
+static char *key_path(const char *dir, const char *stem)
+{
+    char name[64];
+    snprintf(name, sizeof name, "%s.key", stem);
+    return path_join(dir, name);
+}
+
+void dv_layout_key(const char *dir, const char *stem, char *old, size_t size)
+{
+    old[0] = '\0';
+    char *path = key_path(dir, stem);
+    FILE *f = path ? fopen(path, "r") : NULL;
+    if (f) {
+        if (!fgets(old, (int)size, f)) old[0] = '\0';
+        fclose(f);
+        old[strcspn(old, "\n")] = '\0';
+    }
+    free(path);
+}
+
+int dv_layout_claim(const char *dir, const char *stem, const char *key, int *replaced, char *err,
+                    size_t errsize)
+{
+    *replaced = 0;
+    if (make_dirs(dir) != 0) {
+        snprintf(err, errsize, "cannot create the results folder %s: %s", dir, strerror(errno));
+        return -1;
+    }
+    char old[64];
+    dv_layout_key(dir, stem, old, sizeof old);
+    *replaced = old[0] && strcmp(old, key) != 0;
+    char *path = key_path(dir, stem);
+    outfile o;
+    int rc = -1;
+    if (path && outfile_open(&o, path) == 0) {
+        int written = fprintf(o.f, "%s\n", key) > 0;
+        rc = outfile_close(&o, written) == 0 && written ? 0 : -1;
+    }
+    if (rc) snprintf(err, errsize, "cannot write %s.key in %s: %s", stem, dir, strerror(errno));
+    free(path);
+    return rc;
 }

@@ -4,6 +4,7 @@
  */
 #include "runtime/drive/sweep.h"
 
+#include "runtime/drive/layout.h"
 #include "runtime/drive/summary.h"
 #include "runtime/io/outfile.h"
 #include "runtime/io/progress.h"
@@ -196,39 +197,24 @@ static int trim_poincare(const char *path, int keep, char *err, size_t errsize)
     return outfile_close(&o, 1) == 0 ? 0 : -1;
 }
 
-/* sweep.key holds the fingerprint of the model and settings a sweep runs:
-   a resume must find the same, or its rows would mix two different
-   sweeps. */
-static int check_key(const char *key, const dv_context *cx, char *err, size_t errsize)
+/* sweep.key holds the fingerprint of the model and settings a sweep runs
+   (layout.h): a resume must find the same, or its rows would mix two
+   different sweeps. */
+static int check_key(const dv_context *cx, int *replaced, char *err, size_t errsize)
 {
-    char old[64] = "";
-    char *path = path_join(cx->dir, "sweep.key"), *part = path_join(cx->dir, "sweep.csv.partial");
-    if (!path || !part) {
-        free(path), free(part);
-        return snprintf(err, errsize, "out of memory"), -1;
-    }
-    int rc = 0;
-    FILE *f = cx->resume ? fopen(path, "r") : NULL;
-    if (f) {
-        if (!fgets(old, sizeof old, f)) old[0] = '\0';
-        fclose(f);
-        old[strcspn(old, "\n")] = '\0';
-    }
+    char old[64], *part = path_join(cx->dir, "sweep.csv.partial");
+    if (!part) return snprintf(err, errsize, "out of memory"), -1;
+    dv_layout_key(cx->dir, "sweep", old, sizeof old);
     int partial = access(part, F_OK) == 0;
-    if (cx->resume && partial && strcmp(old, key) != 0) {
+    free(part);
+    if (cx->resume && partial && strcmp(old, cx->key) != 0) {
         snprintf(err, errsize,
                  "cannot resume the sweep in %s: it was run with another model or other settings "
                  "(start it again without --resume, or give another --out)",
                  cx->dir);
-        rc = -1;
-    } else {
-        outfile o;
-        rc = outfile_open(&o, path) == 0 && fprintf(o.f, "%s\n", key) > 0 ? outfile_close(&o, 1)
-                                                                          : -1;
-        if (rc) snprintf(err, errsize, "cannot write %s", path);
+        return -1;
     }
-    free(path), free(part);
-    return rc;
+    return dv_layout_claim(cx->dir, "sweep", cx->key, replaced, err, errsize);
 }
 
 /* The class counts and failures of the points a resumed sweep takes over. */
@@ -258,8 +244,8 @@ static void tally_resumed(dv_sweep_summary *sum, const dv_analysis *a, const cha
     dv_sweep_columns_free(names, ncols);
 }
 
-static int open_files(files *fl, const dv_analysis *a, const dv_context *cx, const char *key,
-                      int *done, char *err, size_t errsize)
+static int open_files(files *fl, const dv_analysis *a, const dv_context *cx, int *done,
+                      int *replaced, char *err, size_t errsize)
 {
     int bif = a->kind == DV_BIFURCATION, ncols;
     const char *pname = bif ? "bifurcation.csv" : "poincare.csv";
@@ -277,7 +263,7 @@ static int open_files(files *fl, const dv_analysis *a, const dv_context *cx, con
         snprintf(err, errsize, "out of memory");
         return -1;
     }
-    if (key && check_key(key, cx, err, errsize)) {
+    if (cx->key[0] && check_key(cx, replaced, err, errsize)) {
         dv_sweep_columns_free(names, ncols);
         return -1;
     }
@@ -497,8 +483,7 @@ static int run_points(sweep_run *s, files *fl, int done, const dv_context *cx,
 }
 
 int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *cx,
-                 const char *key, const dv_ranks *ranks, dv_sweep_summary *sum, char *err,
-                 size_t errsize)
+                 const dv_ranks *ranks, dv_sweep_summary *sum, char *err, size_t errsize)
 {
     run_clock start = run_clock_now();
     memset(sum, 0, sizeof *sum);
@@ -521,7 +506,7 @@ int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *c
     int done = 0, rc = alloc_points(&s), opened = 0;
     if (rc) snprintf(err, errsize, "out of memory for %d points", s.npoints);
     if (rc == 0 && rank0) {
-        rc = open_files(&fl, a, cx, key, &done, err, errsize);
+        rc = open_files(&fl, a, cx, &done, &sum->replaced, err, errsize);
         opened = rc == 0;
     }
     if (s.ranks) { /* every rank starts from rank 0's point, or stops with it */

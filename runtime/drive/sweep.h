@@ -11,8 +11,9 @@
  *
  * Files (docs/results.md): sweep.csv, poincare.csv (bifurcation.csv for a
  * bifurcation), sweep.json, and sweep.key, the fingerprint of the model and
- * settings a resume must find again; while running, the tables are
- * *.partial and are renamed when the sweep completes.
+ * settings (runtime/drive/layout.h) that a resume must find again; while
+ * running, the tables are *.partial and are renamed when the sweep
+ * completes.
  */
 #ifndef WHIRL_DV_SWEEP_H
 #define WHIRL_DV_SWEEP_H
@@ -51,13 +52,13 @@ typedef struct dv_sweep_summary {
     int classes[4];   /* periodic, quasi-periodic, chaotic, undetermined (first Poincaré measure) */
     int first_failed; /* the first point that failed, and why */
     char first_error[256];
+    int replaced; /* the folder held the results of another run (runtime/drive/layout.h) */
 } dv_sweep_summary;
 
-/* Run sweep a into cx->dir.  key: the fingerprint a resume checks (NULL:
-   none kept).  0, or −1 with a message. */
+/* Run sweep a into cx->dir (a resume needs cx->key).  0, or −1 with a
+   message. */
 int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *cx,
-                 const char *key, const dv_ranks *ranks, dv_sweep_summary *sum, char *err,
-                 size_t errsize);
+                 const dv_ranks *ranks, dv_sweep_summary *sum, char *err, size_t errsize);
 
 /* The columns of sweep.csv: point, the varied value (SI and as written),
    then the measures.  Free with dv_sweep_columns_free. */

@@ -3,6 +3,7 @@
  */
 #include "runtime/drive/transient.h"
 
+#include "runtime/drive/layout.h"
 #include "runtime/drive/summary.h"
 #include "runtime/io/npy.h"
 #include "runtime/io/progress.h"
@@ -168,6 +169,8 @@ int dv_transient_run(const dv_analysis *a, const dv_sim *sim, const dv_context *
         snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
         return -1;
     }
+    int replaced = 0;
+    if (cx->key[0] && dv_layout_claim(cx->dir, "transient", cx->key, &replaced, err, errsize)) return -1;
     writer w;
     int rc = writer_open(&w, a, cx->dir, err, errsize);
     if (rc == 0) rc = dv_transient_rows(a, sim, cx->progress, write_row, &w, res, err, errsize);
@@ -178,5 +181,6 @@ int dv_transient_run(const dv_analysis *a, const dv_sim *sim, const dv_context *
     }
     write_summary(a, cx, start, &w, res, rc ? err : NULL);
     rstat_cols_free(&w.stats);
+    res->replaced = replaced;
     return rc;
 }

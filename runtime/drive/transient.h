@@ -25,6 +25,7 @@ typedef struct dv_transient_result {
     double wall_s, steps_per_s; /* of the integration */
     double t_end;               /* how far it got */
     int failed;
+    int replaced; /* the folder held the results of another run (runtime/drive/layout.h) */
 } dv_transient_result;
 
 /* Start sim and integrate analysis a, handing every row to fn.  0, or −1

@@ -61,6 +61,19 @@ foreach(f ${files})
     message(STATUS "${f}: identical")
   endif()
 endforeach()
+# the same model run the same way has the same key in both (docs/results.md);
+# values set at run time are keyed differently by the two back ends
+if(NOT SETS)
+  file(GLOB_RECURSE keys RELATIVE ${WORK}/int ${WORK}/int/*.key)
+  foreach(f ${keys})
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/int/${f} ${WORK}/gen/${f}
+      RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "${f}: the back ends keyed the same run differently")
+    endif()
+  endforeach()
+endif()
+
 # the summaries say the same, apart from when and how fast the run went
 # and its command line (with MPI, also its threads and ranks)
 file(GLOB_RECURSE summaries RELATIVE ${WORK}/int ${WORK}/int/*.json)

@@ -554,9 +554,9 @@ static dv_analysis gen_settings(const gen_analysis *g, const gen_opts *o)
     return a;
 }
 
-/* The sweep's resume key: the emit-time fingerprint, and what this run
-   sets on top of it. */
-static void gen_key(const gen_analysis *g, const gen_opts *o, char key[17])
+/* The run's key (runtime/drive/layout.h): the emit-time fingerprint, and
+   what this run sets on top of it. */
+static void gen_key(const gen_analysis *g, const gen_opts *o, char key[24])
 {
     unsigned long long h = hash_fnv1a(HASH_FNV_OFFSET, g->key, strlen(g->key));
     for (int i = 0; i < o->nsets; i++) {
@@ -565,23 +565,35 @@ static void gen_key(const gen_analysis *g, const gen_opts *o, char key[17])
     }
     double sweep[4] = {o->sweep_param, o->sweep_from, o->sweep_to, o->sweep_step};
     if (o->sweep_param >= 0) h = hash_fnv1a(h, sweep, sizeof sweep);
-    if (o->nsets == 0 && o->sweep_param < 0)
-        snprintf(key, 17, "%s", g->key); /* as the interpreter's, for the same model */
+    double run[2] = {o->duration, o->step};
+    if (o->duration > 0 || o->step > 0) h = hash_fnv1a(h, run, sizeof run);
+    if (o->nsets == 0 && o->sweep_param < 0 && !(o->duration > 0) && !(o->step > 0))
+        snprintf(key, 24, "%s", g->key); /* as the interpreter's, for the same model */
     else
-        snprintf(key, 17, "%016llx", h);
+        snprintf(key, 24, "%016llx", h);
 }
 
-static dv_context gen_context(const gen_opts *o, const char *dir)
+static dv_context gen_context(const gen_analysis *g, const gen_opts *o, const char *dir)
 {
-    return (dv_context){.dir = dir,
-                        .model_path = GEN_MODEL_PATH,
-                        .model_hash = GEN_MODEL_HASH,
-                        .built_with = GEN_BUILD_SETS,
-                        .argc = o->argc,
-                        .argv = o->argv,
-                        .progress = !o->quiet && gen_rank == 0 && isatty(STDERR_FILENO),
-                        .threads = o->threads,
-                        .resume = o->resume};
+    dv_context cx = {.dir = dir,
+                     .model_path = GEN_MODEL_PATH,
+                     .model_hash = GEN_MODEL_HASH,
+                     .built_with = GEN_BUILD_SETS,
+                     .argc = o->argc,
+                     .argv = o->argv,
+                     .progress = !o->quiet && gen_rank == 0 && isatty(STDERR_FILENO),
+                     .threads = o->threads,
+                     .resume = o->resume};
+    gen_key(g, o, cx.key);
+    return cx;
+}
+
+/* Results of another run were replaced: said, as the interpreter says it. */
+static void gen_replaced(int replaced, const char *dir)
+{
+    if (replaced)
+        fprintf(stderr, "%s: %s held the results of another model or other settings: replaced "
+                        "(give --out DIR to keep both)\n", gen_program, dir);
 }
 
 static int gen_transient(const gen_analysis *g, const gen_opts *o, const char *dir)
@@ -595,10 +607,11 @@ static int gen_transient(const gen_analysis *g, const gen_opts *o, const char *d
     r->g = g;
     gen_model(&r->d, o->sets, o->nsets, -1, 0.0);
     dv_analysis a = gen_settings(g, o);
-    dv_context cx = gen_context(o, dir);
+    dv_context cx = gen_context(g, o, dir);
     dv_sim sim = gen_sim(r);
     dv_transient_result res;
     int rc = dv_transient_run(&a, &sim, &cx, &res, err, sizeof err);
+    gen_replaced(res.replaced, dir);
     if (rc)
         fprintf(stderr, "%s: %s: %s\n", gen_program, a.name, err);
     else if (!o->quiet)
@@ -649,11 +662,10 @@ static int gen_sweep(const gen_analysis *g, const gen_opts *o, const char *dir)
     return -1;
 #else
     dv_analysis a = gen_settings(g, o);
-    dv_context cx = gen_context(o, dir);
+    dv_context cx = gen_context(g, o, dir);
     gen_sweep_ctx c = {g, o, o->sweep_param >= 0 ? o->sweep_param : g->vary_param};
     dv_points pts = {.ctx = &c, .make = gen_point_make, .release = gen_point_release};
-    char key[17], err[512] = "";
-    gen_key(g, o, key);
+    char err[512] = "";
     const dv_ranks *ranks = NULL;
 #ifdef WHIRL_MPI
     dv_ranks mpi = gen_mpi;
@@ -661,8 +673,9 @@ static int gen_sweep(const gen_analysis *g, const gen_opts *o, const char *dir)
     ranks = &mpi;
 #endif
     dv_sweep_summary sum;
-    int rc = dv_sweep_run(&a, &pts, &cx, key, ranks, &sum, err, sizeof err);
+    int rc = dv_sweep_run(&a, &pts, &cx, ranks, &sum, err, sizeof err);
     if (gen_rank != 0) return rc;
+    gen_replaced(sum.replaced, dir);
     if (rc)
         fprintf(stderr, "%s: %s: %s\n", gen_program, a.name, err);
     else if (!o->quiet)
