@@ -125,23 +125,17 @@ target_include_directories(whirl_lua PUBLIC ${LUA_INCLUDE_DIR})
 target_link_libraries(whirl_lua PUBLIC whirl_session ${LUA_LIB})
 
 # --- code generation: the sources a generated solver is made of -------------------
-# Order matters: each text may use the ones before it (emit.c writes them so).
+# Pasted in this order, a layer before the layers that use it; within a
+# layer, a header is pasted at its first #include (compiler/emit/emit.c), so
+# a new law or driver needs no line here.
+file(GLOB EMBED_IO RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS runtime/io/*.[ch])
+file(GLOB EMBED_NUMERICS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS runtime/numerics/*.h)
+file(GLOB EMBED_LAWS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS runtime/laws/*.h)
+file(GLOB EMBED_DRIVE RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS runtime/drive/*.[ch])
 set(WHIRL_EMBEDDED
   runtime/base/dim.h runtime/base/units.h runtime/base/units.c runtime/base/hash.h
-  runtime/io/outfile.h runtime/io/outfile.c runtime/base/json.h runtime/base/json.c
-  runtime/io/table.h runtime/io/table.c runtime/io/npy.h runtime/io/npy.c
-  runtime/io/runinfo.h runtime/io/runinfo.c runtime/io/runstats.h runtime/io/runstats.c
-  runtime/io/progress.h runtime/io/progress.c
-  runtime/numerics/band_ops.h runtime/numerics/dense_lu.h runtime/laws/speed_law.h
-  runtime/laws/excite.h runtime/numerics/nl_port.h runtime/laws/law.h runtime/laws/kinds.h
-  runtime/laws/rub.h runtime/laws/sfd.h runtime/laws/rolling.h
-  runtime/laws/quadrature.h runtime/laws/axial_rub.h runtime/laws/unbalance_torsion.h
-  runtime/laws/bearing.h runtime/laws/orbit.h runtime/laws/station.h
-  runtime/numerics/newmark_core.h
-  runtime/drive/classify.h runtime/drive/classify.c runtime/drive/analysis.h runtime/drive/analysis.c
-  runtime/drive/summary.h runtime/drive/summary.c runtime/drive/layout.h runtime/drive/layout.c
-  runtime/drive/transient.h runtime/drive/transient.c runtime/drive/steady.h runtime/drive/steady.c
-  runtime/drive/sweep.h runtime/drive/sweep.c
+  runtime/base/json.h runtime/base/json.c
+  ${EMBED_IO} ${EMBED_NUMERICS} ${EMBED_LAWS} ${EMBED_DRIVE}
   compiler/emit/gen/solver_types.h compiler/emit/gen/solver_rt.c)
 add_executable(embed_tool compiler/emit/embed_tool.c)
 set(EMBED_ARGS)

@@ -127,17 +127,44 @@ static void write_baked(FILE *f, const recorder *r, const ts_system *s)
    a marker line stands for it until then (emit_solver). */
 #define SELF_LINE "#line 0 \"@whirl-self@\""
 
-static void write_source(FILE *f, const emit_source *s)
+/* The embedded sources, and which are in the file already. */
+typedef struct pasting {
+    FILE *f;
+    unsigned char *done; /* per emit_sources entry */
+} pasting;
+
+static int source_index(const char *name, size_t len)
 {
+    for (int i = 0; emit_sources[i].name; i++)
+        if (strlen(emit_sources[i].name) == len && !strncmp(emit_sources[i].name, name, len)) return i;
+    return -1;
+}
+
+/* Paste source i; each #include of an embedded source not yet pasted
+   pastes that one first, at its include, as SQLite's amalgamation inlines
+   a header at its first #include, so the order of WHIRL_EMBEDDED needs only
+   put whole layers before the ones that use them. */
+static void write_source(pasting *ps, int i)
+{
+    const emit_source *s = &emit_sources[i];
+    FILE *f = ps->f;
+    ps->done[i] = 1;
     fprintf(f, "/* ==== %s (whirl sources) ==== */\n#line 1 \"%s\"\n", s->name, s->name);
     const char *p = s->text;
-    while (*p) {
+    for (int line = 1; *p; line++) {
         const char *nl = strchr(p, '\n');
         size_t len = nl ? (size_t)(nl - p) : strlen(p);
-        if (len > 10 && strncmp(p, "#include \"", 10) == 0)
-            fputc('\n', f); /* pasted before: the line stays, empty */
-        else
+        if (len > 10 && strncmp(p, "#include \"", 10) == 0) {
+            const char *end = memchr(p + 10, '"', len - 10);
+            int k = end ? source_index(p + 10, (size_t)(end - (p + 10))) : -1;
+            if (k >= 0 && !ps->done[k]) {
+                write_source(ps, k);
+                fprintf(f, "#line %d \"%s\"\n", line, s->name); /* the include's own, empty */
+            }
+            fputc('\n', f); /* pasted: the line stays, empty */
+        } else {
             fprintf(f, "%.*s\n", (int)len, p);
+        }
         p += len + (nl ? 1 : 0);
     }
     fputs(SELF_LINE "\n", f);
@@ -164,23 +191,24 @@ static int copy_with_lines(FILE *f, const char *text, size_t len, const char *na
     return ferror(f) ? -1 : 0;
 }
 
-/* The support code (units, result files, classification) runs once per
-   run or sweep point: it is compiled for size of work, not speed, which
-   takes a third off the build; the laws, the numerics and the runtime
-   keep -O2. */
-static void write_sources(FILE *f, int runtime)
+/* The support code (units, result files, drivers) runs once per run or
+   sweep point: it is compiled for size of work, not speed, which takes a
+   third off the build; the laws, the numerics and the runtime keep -O2. */
+static void write_sources(pasting *ps, int runtime)
 {
+    FILE *f = ps->f;
     int support = 0;
-    for (const emit_source *s = emit_sources; s->name; s++) {
-        if ((strcmp(s->name, "compiler/emit/gen/solver_rt.c") == 0) != runtime) continue;
-        int hot = !strncmp(s->name, "runtime/laws/", 13) || !strncmp(s->name, "runtime/numerics/", 17) ||
-                  !strncmp(s->name, "compiler/emit/gen/", 18);
+    for (int i = 0; emit_sources[i].name; i++) {
+        const char *name = emit_sources[i].name;
+        if ((strcmp(name, "compiler/emit/gen/solver_rt.c") == 0) != runtime || ps->done[i]) continue;
+        int hot = !strncmp(name, "runtime/laws/", 13) || !strncmp(name, "runtime/numerics/", 17) ||
+                  !strncmp(name, "compiler/emit/gen/", 18);
         if (!hot && !support)
             fputs("#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC push_options\n"
                   "#pragma GCC optimize(\"O1\")\n#endif\n", f);
         if (hot && support) fputs("#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC pop_options\n#endif\n", f);
         support = !hot;
-        write_source(f, s);
+        write_source(ps, i);
     }
     if (support) fputs("#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC pop_options\n#endif\n", f);
 }
@@ -284,12 +312,19 @@ static void write_header(FILE *f, const emit_job *job)
 /* The solver into f (see emit.h), built in memory first for its #line directives. */
 static int write_solver(FILE *f, emit_job *job, recorder *rec, char *err, size_t errsize)
 {
+    int n = 0;
+    while (emit_sources[n].name) n++;
+    pasting ps = {f, calloc((size_t)n + 1, 1)};
+    if (!ps.done) return snprintf(err, errsize, "out of memory"), -1;
     write_header(f, job);
-    write_sources(f, 0);
-    if (emit_model(f, job, err, errsize)) return -1;
-    write_baked(f, rec, &job->sys);
-    write_sources(f, 1);
-    return 0;
+    write_sources(&ps, 0);
+    int rc = emit_model(f, job, err, errsize);
+    if (rc == 0) {
+        write_baked(f, rec, &job->sys);
+        write_sources(&ps, 1);
+    }
+    free(ps.done);
+    return rc;
 }
 
 int emit_solver(FILE *f, const char *path, const char *out_name, const param_override *sets,
