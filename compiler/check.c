@@ -85,6 +85,27 @@ static const stmt_rule *rule_of(const char *word, const law_kind **plain)
     return (*plain = plain_element(word)) ? &element : NULL;
 }
 
+void *chk_realloc(chk *c, void *p, size_t n, size_t size)
+{
+    void *q = realloc(p, n * size);
+    if (!q) diag_oom(c->diag);
+    return q;
+}
+
+void *chk_calloc(chk *c, size_t n, size_t size)
+{
+    void *q = calloc(n, size);
+    if (!q) diag_oom(c->diag);
+    return q;
+}
+
+const char *chk_strdup(chk *c, const char *s, size_t n)
+{
+    const char *q = ast_strdup(c->file, s, n);
+    if (!q) diag_oom(c->diag);
+    return q;
+}
+
 const char *sym_kind_name(sym_kind k)
 {
     switch (k) {
@@ -135,12 +156,17 @@ static void sym_add(chk *c, const char *name, src_loc loc, sym_kind kind, ast_st
         /* still defined below, so its uses do not cascade into more errors */
         CHK_ERROR(c, loc, "'%s' is the name of a unit or constant; choose another name", name);
     if (c->nsyms == c->capsyms) {
-        c->capsyms = c->capsyms ? c->capsyms * 2 : 32;
-        c->syms = realloc(c->syms, (size_t)c->capsyms * sizeof *c->syms);
-        if (!c->syms) abort();
+        int cap = c->capsyms ? c->capsyms * 2 : 32;
+        sym *grown = chk_realloc(c, c->syms, (size_t)cap, sizeof *grown);
+        if (!grown) return;
+        c->syms = grown;
+        c->capsyms = cap;
+    }
+    if (!names_put(&c->sym_index, name, c->nsyms)) {
+        diag_oom(c->diag);
+        return;
     }
     sym y = {name, kind, s, -1, 0};
-    names_put(&c->sym_index, name, c->nsyms);
     c->syms[c->nsyms++] = y;
 }
 
@@ -163,7 +189,7 @@ static const char *block_name(chk *c, const ast_stmt *s, src_loc *loc)
 /* Pass 1: names of everything at the top level. */
 static void collect_symbols(chk *c)
 {
-    for (int i = 0; i < c->file->nstmts; i++) {
+    for (int i = 0; i < c->file->nstmts && !c->diag->oom; i++) {
         ast_stmt *s = c->file->stmts[i];
         src_loc loc;
         if (s->is_param) {
@@ -208,8 +234,9 @@ void check_material(chk *c, const ast_stmt *s)
     }
     fields_end(&fs);
     model *m = c->m;
-    m->materials = realloc(m->materials, (size_t)(m->nmaterials + 1) * sizeof *m->materials);
-    if (!m->materials) abort();
+    m_material *grown = chk_realloc(c, m->materials, (size_t)m->nmaterials + 1, sizeof *grown);
+    if (!grown) return;
+    m->materials = grown;
     sym_find(c, mat.name)->index = m->nmaterials;
     m->materials[m->nmaterials++] = mat;
 }
@@ -349,7 +376,7 @@ static void check_sfd(chk *c, const ast_stmt *s)
    definition (a duplicate was reported), and only with its block. */
 static void check_pass(chk *c, int pass)
 {
-    for (int i = 0; i < c->file->nstmts; i++) {
+    for (int i = 0; i < c->file->nstmts && !c->diag->oom; i++) {
         ast_stmt *s = c->file->stmts[i];
         const law_kind *plain;
         const stmt_rule *r = s->is_param ? NULL : rule_of(s->head, &plain);
@@ -366,34 +393,37 @@ static void check_pass(chk *c, int pass)
     }
 }
 
+/* Every statement, pass by pass; out of memory stops at the next one. */
 static void check_statements(chk *c)
 {
-    for (int i = 0; i < c->file->nstmts; i++) {
+    for (int i = 0; i < c->file->nstmts && !c->diag->oom; i++) {
         ast_stmt *s = c->file->stmts[i];
         if (s->is_param)
             check_param(c, s);
         else if (!is_top_level_word(s->head))
             unknown_statement(c, s);
     }
-    for (int pass = 0; pass < NPASSES; pass++) {
+    for (int pass = 0; pass < NPASSES && !c->diag->oom; pass++) {
         check_pass(c, pass);
+        if (c->diag->oom) break;
         if (pass == PASS_ROTORS) check_rotor_speeds(c);
         if (pass == PASS_DRIVES) check_spins(c);
     }
 }
 
-static void chk_init(chk *c, ast_file *f, diag_ctx *d, const param_override *ov, int nov)
+/* False when out of memory (reported; release c all the same). */
+static bool chk_init(chk *c, ast_file *f, diag_ctx *d, const param_override *ov, int nov)
 {
     memset(c, 0, sizeof *c);
     c->file = f;
     c->diag = d;
     c->memo = &c->values;
-    c->m = calloc(1, sizeof *c->m);
-    if (!c->m) abort();
+    c->m = chk_calloc(c, 1, sizeof *c->m);
+    if (!c->m) return false;
     c->m->dofset = IR_DOFS_LATERAL;
     if (nov > 0) {
-        c->overrides = calloc((size_t)nov, sizeof *c->overrides);
-        if (!c->overrides) abort();
+        c->overrides = chk_calloc(c, (size_t)nov, sizeof *c->overrides);
+        if (!c->overrides) return false;
         for (int i = 0; i < nov; i++) {
             c->overrides[i].name = ov[i].name;
             c->overrides[i].value = ov[i].value;
@@ -402,6 +432,7 @@ static void chk_init(chk *c, ast_file *f, diag_ctx *d, const param_override *ov,
         }
         c->noverrides = nov;
     }
+    return true;
 }
 
 static void chk_release(chk *c)
@@ -417,11 +448,15 @@ int check_file(ast_file *f, diag_ctx *d, const param_override *ov, int nov, mode
 {
     *out = NULL;
     chk c;
-    chk_init(&c, f, d, ov, nov);
     int errors_before = d->nerrors;
+    if (!chk_init(&c, f, d, ov, nov)) {
+        chk_release(&c);
+        model_free(c.m);
+        return 1;
+    }
     collect_symbols(&c);
-    check_statements(&c);
-    check_overrides_used(&c);
+    if (!d->oom) check_statements(&c);
+    if (!d->oom) check_overrides_used(&c);
     if (c.m->nrotors == 0 && d->nerrors == errors_before)
         diag_error(d, diag_noloc(),
                    "the model has no rotor (declare one with 'rotor NAME { ... }')");
@@ -434,29 +469,38 @@ int check_file(ast_file *f, diag_ctx *d, const param_override *ov, int nov, mode
     return 0;
 }
 
+/* "LP.LPC.mass" as a path expression (at most 4 parts), built in the
+   tree's arena; NULL when out of memory (reported). */
+static ast_expr *path_expr(chk *c, const char *path)
+{
+    ast_expr *e = ast_expr_new(c->file, AST_PATH, diag_noloc());
+    const char **parts = ast_alloc(c->file, 4 * sizeof *parts);
+    if (!e || !parts) {
+        diag_oom(c->diag);
+        return NULL;
+    }
+    e->path = parts;
+    for (const char *p = path; *p && e->npath < 4;) {
+        const char *dot = strchr(p, '.');
+        size_t len = dot ? (size_t)(dot - p) : strlen(p);
+        if (!(parts[e->npath++] = chk_strdup(c, p, len))) return NULL;
+        p += len + (dot ? 1 : 0);
+        if (!dot) break;
+    }
+    return e;
+}
+
 int check_eval_path(ast_file *f, diag_ctx *d, const param_override *ov, int nov, const char *path,
                     double *out_value, unit_dim *out_dim)
 {
     chk c;
-    chk_init(&c, f, d, ov, nov);
-    collect_symbols(&c);
-    /* a path expression built in the tree's arena */
-    src_loc none = diag_noloc();
-    ast_expr *e = ast_expr_new(f, AST_PATH, none);
-    const char *parts[4];
-    int n = 0;
-    for (const char *p = path; *p && n < 4;) {
-        const char *dot = strchr(p, '.');
-        size_t len = dot ? (size_t)(dot - p) : strlen(p);
-        parts[n++] = ast_strdup(f, p, len);
-        p += len + (dot ? 1 : 0);
-        if (!dot) break;
-    }
-    e->path = ast_alloc(f, (size_t)(n ? n : 1) * sizeof *e->path);
-    memcpy(e->path, parts, (size_t)n * sizeof *parts);
-    e->npath = n;
     int errors_before = d->nerrors;
-    value v = n > 0 ? eval_expr(&c, e) : (value){0, {0, 0, 0, 0}, false};
+    value v = {0, {0, 0, 0, 0}, false};
+    if (chk_init(&c, f, d, ov, nov)) {
+        collect_symbols(&c);
+        ast_expr *e = d->oom ? NULL : path_expr(&c, path);
+        if (e && e->npath > 0) v = eval_expr(&c, e);
+    }
     if (!v.ok && d->nerrors == errors_before)
         diag_error(d, diag_noloc(), "'%s' is not a param or field with a value", path);
     chk_release(&c);

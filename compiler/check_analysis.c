@@ -13,11 +13,17 @@ static const char *const analysis_kinds[] = {"modes", "campbell",    "transient"
                                              "sweep", "bifurcation", "spectrum",  "waterfall"};
 enum { NKINDS = sizeof analysis_kinds / sizeof analysis_kinds[0] };
 
+/* The model takes a's probes and measures (freed here if it cannot). */
 static void append_analysis(chk *c, const m_analysis *a)
 {
     model *m = c->m;
-    m->analyses = realloc(m->analyses, (size_t)(m->nanalyses + 1) * sizeof *m->analyses);
-    if (!m->analyses) abort();
+    m_analysis *grown = chk_realloc(c, m->analyses, (size_t)m->nanalyses + 1, sizeof *grown);
+    if (!grown) {
+        free(a->probes);
+        free(a->measures);
+        return;
+    }
+    m->analyses = grown;
     m->analyses[m->nanalyses++] = *a;
 }
 

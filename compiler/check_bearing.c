@@ -207,8 +207,9 @@ void check_bearing(chk *c, const ast_stmt *s)
         diag_warning(c->diag, s->value->loc, "bearing '%s' has no stiffness and no damping", name);
     if (!ok) return;
     model *m = c->m;
-    m->bearings = realloc(m->bearings, (size_t)(m->nbearings + 1) * sizeof *m->bearings);
-    if (!m->bearings) abort();
+    m_bearing *grown = chk_realloc(c, m->bearings, (size_t)m->nbearings + 1, sizeof *grown);
+    if (!grown) return;
+    m->bearings = grown;
     sym_find(c, name)->index = m->nbearings;
     m->bearings[m->nbearings++] = b;
 }

@@ -340,8 +340,9 @@ static bool direction(chk *c, const ast_expr *e, double dir[2])
 static void add_force(chk *c, const char *name, const m_force *f)
 {
     model *m = c->m;
-    m->forces = realloc(m->forces, (size_t)(m->nforces + 1) * sizeof *m->forces);
-    if (!m->forces) abort();
+    m_force *grown = chk_realloc(c, m->forces, (size_t)m->nforces + 1, sizeof *grown);
+    if (!grown) return;
+    m->forces = grown;
     sym_find(c, name)->index = m->nforces;
     m->forces[m->nforces++] = *f;
 }

@@ -125,8 +125,8 @@ bool needs_dofs(chk *c, src_loc loc, const char *what, int needs)
 void add_element(chk *c, const m_element *e)
 {
     model *m = c->m;
-    m_element *grown = realloc(m->elements, (size_t)(m->nelements + 1) * sizeof *grown);
-    if (!grown) abort();
+    m_element *grown = chk_realloc(c, m->elements, (size_t)m->nelements + 1, sizeof *grown);
+    if (!grown) return;
     m->elements = grown;
     sym_find(c, e->name)->index = m->nelements;
     m->elements[m->nelements++] = *e;

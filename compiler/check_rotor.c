@@ -10,13 +10,15 @@
 
 enum { MAX_ELEMENTS_PER_SECTION = 1000, MAX_NODES_PER_ROTOR = 20000 };
 
+/* NULL when out of memory (reported). */
 static m_rotor *new_rotor(chk *c, const ast_stmt *s, sym *y, int rigid)
 {
     model *m = c->m;
     if (m->nrotors == IR_MAX_ROTORS)
         CHK_ERROR(c, s->value->loc, "at most %d rotors are allowed in one model", IR_MAX_ROTORS);
-    m->rotors = realloc(m->rotors, (size_t)(m->nrotors + 1) * sizeof *m->rotors);
-    if (!m->rotors) abort();
+    m_rotor *grown = chk_realloc(c, m->rotors, (size_t)m->nrotors + 1, sizeof *grown);
+    if (!grown) return NULL;
+    m->rotors = grown;
     y->index = m->nrotors;
     m_rotor *r = &m->rotors[m->nrotors++];
     memset(r, 0, sizeof *r);
@@ -32,11 +34,16 @@ static m_rotor *new_rotor(chk *c, const ast_stmt *s, sym *y, int rigid)
     return r;
 }
 
-static m_point *new_point(m_rotor *r, m_point_kind kind, const char *name, src_loc loc)
+/* NULL when out of memory (reported). */
+static m_point *new_point(chk *c, m_rotor *r, m_point_kind kind, const char *name, src_loc loc)
 {
-    r->points = realloc(r->points, (size_t)(r->npoints + 1) * sizeof *r->points);
-    if (!r->points) abort();
-    names_put(&r->children, name, r->npoints);
+    m_point *grown = chk_realloc(c, r->points, (size_t)r->npoints + 1, sizeof *grown);
+    if (!grown) return NULL;
+    r->points = grown;
+    if (!names_put(&r->children, name, r->npoints)) {
+        diag_oom(c->diag);
+        return NULL;
+    }
     m_point *p = &r->points[r->npoints++];
     memset(p, 0, sizeof *p);
     p->kind = kind;
@@ -122,7 +129,7 @@ static const char *child_path(chk *c, const m_rotor *r, const char *name)
 {
     char buf[256];
     int n = snprintf(buf, sizeof buf, "%s.%s", r->name, name);
-    return ast_strdup(c->file, buf, (size_t)(n < (int)sizeof buf ? n : (int)sizeof buf - 1));
+    return chk_strdup(c, buf, (size_t)(n < (int)sizeof buf ? n : (int)sizeof buf - 1));
 }
 
 /* Solid or annular disk of uniform thickness (Friswell et al. 2010, §5.3). */
@@ -197,7 +204,8 @@ static void check_disk(chk *c, m_rotor *r, const ast_stmt *s)
     }
     check_unbalance(c, field_stmt(&fs, "unbalance"), &p.unbalance, &p.phase);
     fields_end(&fs);
-    *new_point(r, M_DISK, name, p.loc) = p;
+    m_point *at = new_point(c, r, M_DISK, name, p.loc);
+    if (at) *at = p;
 }
 
 static void check_mass(chk *c, m_rotor *r, const ast_stmt *s)
@@ -215,7 +223,8 @@ static void check_mass(chk *c, m_rotor *r, const ast_stmt *s)
     field_number(&fs, "mass", "kg", FLD_REQUIRED | FLD_POSITIVE, &p.mass);
     check_unbalance(c, field_stmt(&fs, "unbalance"), &p.unbalance, &p.phase);
     fields_end(&fs);
-    *new_point(r, M_MASS, name, p.loc) = p;
+    m_point *at = new_point(c, r, M_MASS, name, p.loc);
+    if (at) *at = p;
 }
 
 static void check_station(chk *c, m_rotor *r, const ast_stmt *s)
@@ -224,7 +233,8 @@ static void check_station(chk *c, m_rotor *r, const ast_stmt *s)
     double z;
     if (!child_header(c, s, &name, &z, 0)) return;
     if (duplicate_child(c, r, name, s->value->loc)) return;
-    new_point(r, M_STATION, name, s->value->loc)->z = z;
+    m_point *at = new_point(c, r, M_STATION, name, s->value->loc);
+    if (at) at->z = z;
 }
 
 /* `section 185 mm od 65 mm id 20 mm elements 4 material steel;` */
@@ -279,8 +289,12 @@ static void check_section(chk *c, m_rotor *r, const ast_stmt *s, int shaft_mat)
         r->shaft_ok = 0;
         return;
     }
-    r->sections = realloc(r->sections, (size_t)(r->nsections + 1) * sizeof *r->sections);
-    if (!r->sections) abort();
+    m_section *grown = chk_realloc(c, r->sections, (size_t)r->nsections + 1, sizeof *grown);
+    if (!grown) {
+        r->shaft_ok = 0;
+        return;
+    }
+    r->sections = grown;
     r->sections[r->nsections++] = sec;
     r->length += sec.length;
 }
@@ -346,6 +360,7 @@ static void rotor_spin(chk *c, fieldset *fs, m_rotor *r)
 void check_rotor(chk *c, const ast_stmt *s, sym *y)
 {
     m_rotor *r = new_rotor(c, s, y, 0);
+    if (!r) return;
     int ri = y->index;
     char what[128];
     snprintf(what, sizeof what, "rotor '%s'", y->name);
@@ -385,6 +400,7 @@ void check_rotor(chk *c, const ast_stmt *s, sym *y)
 void check_rigid(chk *c, const ast_stmt *s, sym *y)
 {
     m_rotor *r = new_rotor(c, s, y, 1);
+    if (!r) return;
     r->shaft_ok = 1; /* a rigid body: every axial position is on it */
     char what[128];
     snprintf(what, sizeof what, "rigid rotor '%s'", y->name);

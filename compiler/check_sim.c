@@ -31,15 +31,19 @@ enum {
     MAX_REVOLUTIONS = 1000000
 };
 
-static void add_measure(m_analysis *a, ir_measure_kind kind, int probe);
+static void add_measure(chk *c, m_analysis *a, ir_measure_kind kind, int probe);
 
-static int add_probe(m_analysis *a, m_probe p)
+/* The probe's index (one already there by that name), or −1: too many, or
+   out of memory (reported; p.name is NULL if its copy failed). */
+static int add_probe(chk *c, m_analysis *a, m_probe p)
 {
+    if (!p.name) return -1;
     for (int i = 0; i < a->nprobes; i++)
         if (!strcmp(a->probes[i].name, p.name)) return i;
     if (a->nprobes >= MAX_PROBES) return -1;
-    a->probes = realloc(a->probes, (size_t)(a->nprobes + 1) * sizeof *a->probes);
-    if (!a->probes) abort();
+    m_probe *grown = chk_realloc(c, a->probes, (size_t)a->nprobes + 1, sizeof *grown);
+    if (!grown) return -1;
+    a->probes = grown;
     a->probes[a->nprobes] = p;
     return a->nprobes++;
 }
@@ -60,7 +64,7 @@ static const char *probe_text(chk *c, const ast_expr *e)
         if (p && len > 0 && len < 64)
             n += (size_t)snprintf(buf + n, sizeof buf - n, ":%.*s", len, p + e->b->loc.col - 1);
     }
-    return ast_strdup(c->file, buf, n < sizeof buf ? n : sizeof buf - 1);
+    return chk_strdup(c, buf, n < sizeof buf ? n : sizeof buf - 1);
 }
 
 /* A probe: a station, a rub or a bearing. */
@@ -87,8 +91,8 @@ static int probe(chk *c, m_analysis *a, const ast_expr *e)
         return -1;
     }
     p.name = probe_text(c, e);
-    int i = add_probe(a, p);
-    if (i < 0) CHK_ERROR(c, e->loc, "at most %d probes per analysis", MAX_PROBES);
+    int i = add_probe(c, a, p);
+    if (i < 0 && !c->diag->oom) CHK_ERROR(c, e->loc, "at most %d probes per analysis", MAX_PROBES);
     return i;
 }
 
@@ -111,16 +115,16 @@ static void default_probes(chk *c, m_analysis *a)
             char buf[256];
             int n = snprintf(buf, sizeof buf, "%s.%s", ro->name, ro->points[k].name);
             m_probe p = {IR_PROBE_STATION,
-                         ast_strdup(c->file, buf, (size_t)n),
+                         chk_strdup(c, buf, (size_t)n),
                          {r, ro->points[k].z, ro->points[k].loc},
                          0};
-            add_probe(a, p);
+            add_probe(c, a, p);
         }
     }
     for (int e = 0; e < c->m->nelements; e++) {
         const m_element *el = &c->m->elements[e];
         m_probe p = {IR_PROBE_ELEMENT, el->name, {0, 0, el->loc}, e};
-        add_probe(a, p);
+        add_probe(c, a, p);
     }
 }
 
@@ -260,14 +264,15 @@ static void check_measures(chk *c, fieldset *fs, m_analysis *a)
                       k == IR_MEASURE_MAXFORCE ? "a rub or a bearing" : "a station");
             continue;
         }
-        add_measure(a, (ir_measure_kind)k, p);
+        add_measure(c, a, (ir_measure_kind)k, p);
     }
 }
 
-static void add_measure(m_analysis *a, ir_measure_kind kind, int probe)
+static void add_measure(chk *c, m_analysis *a, ir_measure_kind kind, int probe)
 {
-    a->measures = realloc(a->measures, (size_t)(a->nmeasures + 1) * sizeof *a->measures);
-    if (!a->measures) abort();
+    ir_measure *grown = chk_realloc(c, a->measures, (size_t)a->nmeasures + 1, sizeof *grown);
+    if (!grown) return;
+    a->measures = grown;
     a->measures[a->nmeasures].kind = kind;
     a->measures[a->nmeasures].probe = probe;
     a->nmeasures++;
@@ -284,9 +289,9 @@ static int rub_station(chk *c, m_probe *out)
         if (fabs(ro->points[k].z - at->z) > 1e-12) continue;
         char buf[256];
         int n = snprintf(buf, sizeof buf, "%s.%s", ro->name, ro->points[k].name);
-        m_probe p = {IR_PROBE_STATION, ast_strdup(c->file, buf, (size_t)n), *at, 0};
+        m_probe p = {IR_PROBE_STATION, chk_strdup(c, buf, (size_t)n), *at, 0};
         *out = p;
-        return 0;
+        return p.name ? 0 : -1;
     }
     return -1;
 }
@@ -304,18 +309,18 @@ static void default_measures(chk *c, m_analysis *a, int bifurcation)
         m_probe *p = &all.probes[i];
         if (p->kind == IR_PROBE_STATION) {
             if (station_done++) continue;
-            int j = add_probe(a, *p);
-            if (!bifurcation) add_measure(a, IR_MEASURE_RMS, j);
-            add_measure(a, IR_MEASURE_POINCARE, j);
+            int j = add_probe(c, a, *p);
+            if (!bifurcation) add_measure(c, a, IR_MEASURE_RMS, j);
+            add_measure(c, a, IR_MEASURE_POINCARE, j);
         } else {
-            add_measure(a, IR_MEASURE_MAXFORCE, add_probe(a, *p));
+            add_measure(c, a, IR_MEASURE_MAXFORCE, add_probe(c, a, *p));
         }
     }
     m_probe st;
     if (!station_done && rub_station(c, &st) == 0) {
-        int j = add_probe(a, st);
-        if (!bifurcation) add_measure(a, IR_MEASURE_RMS, j);
-        add_measure(a, IR_MEASURE_POINCARE, j);
+        int j = add_probe(c, a, st);
+        if (!bifurcation) add_measure(c, a, IR_MEASURE_RMS, j);
+        add_measure(c, a, IR_MEASURE_POINCARE, j);
     }
     free(all.probes);
 }

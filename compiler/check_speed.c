@@ -169,9 +169,9 @@ static bool table_law(chk *c, const ast_stmt *s, m_rotor *ro)
 {
     int n = 0;
     bool ok = true;
-    ro->table_t = malloc((size_t)(s->nbody + 1) * sizeof *ro->table_t);
-    ro->table_w = malloc((size_t)(s->nbody + 1) * sizeof *ro->table_w);
-    if (!ro->table_t || !ro->table_w) abort();
+    ro->table_t = chk_calloc(c, (size_t)s->nbody + 1, sizeof *ro->table_t);
+    ro->table_w = chk_calloc(c, (size_t)s->nbody + 1, sizeof *ro->table_w);
+    if (!ro->table_t || !ro->table_w) return false; /* model_free frees either */
     for (int i = 0; i < s->nbody && n < MAX_TABLE_POINTS; i++) {
         const ast_stmt *p = s->body[i];
         const ast_expr *v = p->value;
@@ -266,8 +266,8 @@ void check_rotor_speeds(chk *c)
 {
     int n = c->m->nrotors;
     if (n == 0) return;
-    speed_info *si = calloc((size_t)n, sizeof *si);
-    if (!si) abort();
+    speed_info *si = chk_calloc(c, (size_t)n, sizeof *si);
+    if (!si) return;
     collect(c, si, n);
     for (int r = 0; r < n; r++)
         if (!si[r].bad && si[r].dep >= 0 && si[si[r].dep].stmt == NULL) si[r].bad = 1;

@@ -30,12 +30,17 @@ static void add_edge(int *deg, int *pairs, int *np, int a, int b)
     deg[b]++;
 }
 
-static graph node_graph(const ir_model *ir)
+/* The graph of the nodes; false (nothing to free) when out of memory. */
+static bool node_graph(const ir_model *ir, graph *out)
 {
     int maxe = ir->nelements + 2 * ir->nbearings;
     int *pairs = malloc((size_t)(2 * maxe + 2) * sizeof *pairs);
     int *deg = calloc((size_t)ir->nnodes + 1, sizeof *deg);
-    if (!pairs || !deg) abort();
+    graph g = {ir->nnodes, malloc((size_t)(ir->nnodes + 1) * sizeof(int)), NULL};
+    if (!pairs || !deg || !g.start) {
+        free(pairs), free(deg), free(g.start);
+        return false;
+    }
     int np = 0;
     for (int e = 0; e < ir->nelements; e++)
         add_edge(deg, pairs, &np, ir->elements[e].node1, ir->elements[e].node2);
@@ -44,9 +49,11 @@ static graph node_graph(const ir_model *ir)
         add_edge(deg, pairs, &np, br->node_a, br->node_b);
         add_edge(deg, pairs, &np, br->node_a, br->pedestal_node);
     }
-    graph g = {ir->nnodes, malloc((size_t)(ir->nnodes + 1) * sizeof(int)),
-               malloc((size_t)(2 * np + 1) * sizeof(int))};
-    if (!g.start || !g.adj) abort();
+    g.adj = malloc((size_t)(2 * np + 1) * sizeof(int));
+    if (!g.adj) {
+        free(pairs), free(deg), free(g.start);
+        return false;
+    }
     g.start[0] = 0;
     for (int i = 0; i < g.n; i++) g.start[i + 1] = g.start[i] + deg[i];
     memset(deg, 0, (size_t)g.n * sizeof *deg);
@@ -57,7 +64,8 @@ static graph node_graph(const ir_model *ir)
     }
     free(pairs);
     free(deg);
-    return g;
+    *out = g;
+    return true;
 }
 
 static int degree(const graph *g, int v)
@@ -65,11 +73,11 @@ static int degree(const graph *g, int v)
     return g->start[v + 1] - g->start[v];
 }
 
-/* Cuthill–McKee order into `order`; returns the count written. */
-static void cuthill_mckee(const graph *g, int *order)
+/* Cuthill–McKee order of all g->n nodes into `order`; false when out of memory. */
+static bool cuthill_mckee(const graph *g, int *order)
 {
     char *seen = calloc((size_t)g->n + 1, 1);
-    if (!seen) abort();
+    if (!seen) return false;
     int head = 0, tail = 0;
     while (tail < g->n) {
         int startv = -1;
@@ -99,6 +107,7 @@ static void cuthill_mckee(const graph *g, int *order)
         }
     }
     free(seen);
+    return true;
 }
 
 static int node_dof_count(const ir_model *ir, const ir_node *n, int *locals)
@@ -137,13 +146,16 @@ static int half_bandwidth(const ir_model *ir, const graph *g)
     return hb;
 }
 
-void lower_number_dofs(ir_model *ir)
+bool lower_number_dofs(ir_model *ir)
 {
-    if (ir->nnodes == 0) return;
-    graph g = node_graph(ir);
+    if (ir->nnodes == 0) return true;
+    graph g;
+    if (!node_graph(ir, &g)) return false;
     int *order = malloc((size_t)g.n * sizeof *order);
-    if (!order) abort();
-    cuthill_mckee(&g, order);
+    if (!order || !cuthill_mckee(&g, order)) {
+        free(order), free(g.start), free(g.adj);
+        return false;
+    }
     int next = 0;
     for (int i = g.n - 1; i >= 0; i--) { /* reversed */
         ir_node *n = &ir->nodes[order[i]];
@@ -157,4 +169,5 @@ void lower_number_dofs(ir_model *ir)
     free(order);
     free(g.start);
     free(g.adj);
+    return true;
 }

@@ -32,12 +32,13 @@ static uintptr_t memo_hash(const ast_expr *key, int cap)
     return ((uintptr_t)key >> 4) & (uintptr_t)(cap - 1);
 }
 
-static memo *memo_slot(memo_table *t, const ast_expr *key)
+/* The slot of key in t (added, MEMO_NONE, if new); NULL when out of memory. */
+static memo *memo_slot(chk *c, memo_table *t, const ast_expr *key)
 {
     if (t->n * 2 >= t->cap) {
         int cap = t->cap ? t->cap * 2 : 64;
-        memo *slots = calloc((size_t)cap, sizeof *slots);
-        if (!slots) abort();
+        memo *slots = chk_calloc(c, (size_t)cap, sizeof *slots);
+        if (!slots) return NULL;
         for (int i = 0; i < t->cap; i++) {
             if (!t->slots[i].key) continue;
             uintptr_t h = memo_hash(t->slots[i].key, cap);
@@ -66,7 +67,8 @@ void memo_clear(memo_table *t)
 
 bool memo_failed(chk *c, const ast_expr *e)
 {
-    return memo_slot(&c->values, e)->state == MEMO_FAILED;
+    const memo *mo = memo_slot(c, &c->values, e);
+    return mo && mo->state == MEMO_FAILED;
 }
 
 void memo_free(memo_table *t)
@@ -81,7 +83,8 @@ void memo_free(memo_table *t)
 static value eval_memo(chk *c, const ast_expr *e, const char *label, src_loc ref, int is_speed)
 {
     if (c->override_expr && e == c->override_expr) return num(c->override_value, dim_of("rad/s"));
-    memo *mo = memo_slot(c->memo, e);
+    memo *mo = memo_slot(c, c->memo, e);
+    if (!mo) return bad();
     if (mo->state == MEMO_DONE) return num(mo->value, mo->dim);
     if (mo->state == MEMO_FAILED) return bad();
     if (mo->state == MEMO_VISITING) {
@@ -96,7 +99,8 @@ static value eval_memo(chk *c, const ast_expr *e, const char *label, src_loc ref
     }
     mo->state = MEMO_VISITING;
     value v = eval_expr(c, e);
-    mo = memo_slot(c->memo, e); /* the table may have moved */
+    mo = memo_slot(c, c->memo, e); /* the table may have moved */
+    if (!mo) return bad();
     mo->state = v.ok ? MEMO_DONE : MEMO_FAILED;
     mo->value = v.v;
     mo->dim = v.dim;
@@ -432,8 +436,8 @@ static void deps_of(dep_walk *w, const ast_expr *e);
 /* Walk the value of a param or field once (scratch table marks it seen). */
 static void deps_of_value(dep_walk *w, const ast_expr *e)
 {
-    memo *mo = memo_slot(&w->c->scratch, e);
-    if (mo->state != MEMO_NONE) return;
+    memo *mo = memo_slot(w->c, &w->c->scratch, e);
+    if (!mo || mo->state != MEMO_NONE) return;
     mo->state = MEMO_VISITING;
     deps_of(w, e);
 }

@@ -42,12 +42,13 @@ bool check_range(chk *c, src_loc loc, const char *what, double v, unsigned flags
 
 void fields_begin(fieldset *fs, chk *c, const ast_stmt *block, const char *what)
 {
+    static const ast_stmt no_fields; /* no body: nothing to mark used */
     memset(fs, 0, sizeof *fs);
     fs->c = c;
     fs->block = block;
     fs->what = what;
-    fs->used = calloc((size_t)(block->nbody ? block->nbody : 1), 1);
-    if (!fs->used) abort();
+    fs->used = chk_calloc(c, (size_t)(block->nbody ? block->nbody : 1), 1);
+    if (!fs->used) fs->block = &no_fields; /* out of memory (reported): read as empty */
 }
 
 static void remember(fieldset *fs, const char *name)

@@ -60,25 +60,28 @@ ir_model *front_compile(front_unit *unit, const char *path, const char *text, si
 {
     memset(unit, 0, sizeof *unit);
     unit->path = malloc(strlen(path) + 1);
-    if (!unit->path) return NULL;
+    if (!unit->path) { /* name the caller's path: it is printed at once */
+        diag_init(&unit->diag, path, NULL, 0);
+        diag_oom(&unit->diag);
+        return NULL;
+    }
     strcpy(unit->path, path);
+    diag_init(&unit->diag, unit->path, NULL, 0);
     char *owned = NULL;
     if (!text) {
         owned = front_read_file(path, &len);
         if (!owned) {
-            diag_init(&unit->diag, unit->path, NULL, 0);
-            diag_error(&unit->diag, diag_noloc(), "cannot read the file: %s", strerror(errno));
+            if (errno == ENOMEM)
+                diag_oom(&unit->diag);
+            else
+                diag_error(&unit->diag, diag_noloc(), "cannot read the file: %s", strerror(errno));
             return NULL;
         }
         text = owned;
     }
     unit->ast = parse_source(unit->path, text, len, &unit->diag);
     free(owned);
-    if (!unit->ast) {
-        diag_init(&unit->diag, unit->path, NULL, 0);
-        diag_error(&unit->diag, diag_noloc(), "out of memory");
-        return NULL;
-    }
+    if (!unit->ast) return NULL; /* out of memory, said in unit->diag */
     model *m = NULL;
     /* after a syntax error the tree has holes: checking it would mostly report noise.
        Errors the scanner corrected in place (a unit in the wrong case) do not stop it. */
@@ -90,6 +93,10 @@ ir_model *front_compile(front_unit *unit, const char *path, const char *text, si
     }
     ir_model *ir = lower_model(m, path);
     model_free(m);
+    if (!ir) {
+        diag_oom(&unit->diag);
+        return NULL;
+    }
     ir_hash_text(unit->ast->text, unit->ast->len, ir->hash);
     return ir;
 }

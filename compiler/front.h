@@ -17,7 +17,8 @@ typedef struct front_unit {
 } front_unit;
 
 /* Compile `path` (or the given text, if `text` is not NULL).  Returns the
-   IR, or NULL when the file has errors or cannot be read; either way the
+   IR, or NULL when the file has errors, cannot be read or memory runs out
+   (unit->diag.oom; printed "PATH: error: out of memory"); either way the
    diagnostics are in unit->diag (print with diag_print).  Free the unit
    with front_unit_free, the IR with ir_free. */
 ir_model *front_compile(front_unit *unit, const char *path, const char *text, size_t len,

@@ -1,5 +1,8 @@
 /*
  * lower.c — meshing shafts and resolving places into nodes.
+ *
+ * Running out of memory is the only way lowering a checked model can
+ * fail: each step then returns false, and lower_model frees what it built.
  */
 #include "compiler/lower.h"
 
@@ -15,14 +18,21 @@
 typedef struct zlist {
     double *z;
     int n, cap;
+    bool failed; /* out of memory: a position was lost */
 } zlist;
 
 static void zpush(zlist *l, double z)
 {
+    if (l->failed) return;
     if (l->n == l->cap) {
-        l->cap = l->cap ? l->cap * 2 : 32;
-        l->z = realloc(l->z, (size_t)l->cap * sizeof *l->z);
-        if (!l->z) abort();
+        int cap = l->cap ? l->cap * 2 : 32;
+        double *grown = realloc(l->z, (size_t)cap * sizeof *grown);
+        if (!grown) {
+            l->failed = true;
+            return;
+        }
+        l->z = grown;
+        l->cap = cap;
     }
     l->z[l->n++] = z;
 }
@@ -34,8 +44,9 @@ static int cmp_double(const void *a, const void *b)
 }
 
 /* Axial positions of the nodes of a flexible rotor: section ends, equal
-   subdivisions, and every place something is attached. */
-static void shaft_breakpoints(const model *m, int ri, zlist *out)
+   subdivisions, and every place something is attached.  False when out of
+   memory (free out->z either way). */
+static bool shaft_breakpoints(const model *m, int ri, zlist *out)
 {
     const m_rotor *r = &m->rotors[ri];
     double z0 = 0;
@@ -60,6 +71,7 @@ static void shaft_breakpoints(const model *m, int ri, zlist *out)
             const m_probe *pr = &m->analyses[a].probes[p];
             if (pr->kind == IR_PROBE_STATION && pr->at.rotor == ri) zpush(out, pr->at.z);
         }
+    if (out->failed) return false;
     qsort(out->z, (size_t)out->n, sizeof *out->z, cmp_double);
     int w = 0;
     for (int i = 0; i < out->n; i++) {
@@ -68,6 +80,7 @@ static void shaft_breakpoints(const model *m, int ri, zlist *out)
         out->z[w++] = z;
     }
     out->n = w;
+    return true;
 }
 
 /* The section holding axial position z (the midpoint of an element). */
@@ -81,29 +94,31 @@ static int section_at(const m_rotor *r, double z)
     return r->nsections - 1;
 }
 
-static void lower_shaft(const model *m, int ri, ir_model *ir)
+/* The nodes at the breakpoints zl of flexible rotor ri, and the shaft
+   elements between them. */
+static bool mesh_shaft(const model *m, int ri, const zlist *zl, ir_model *ir)
 {
     const m_rotor *r = &m->rotors[ri];
-    zlist zl = {0};
-    shaft_breakpoints(m, ri, &zl);
     int first = ir->nnodes;
-    for (int i = 0; i < zl.n; i++) {
+    for (int i = 0; i < zl->n; i++) {
         int n = ir_add_node(ir);
+        if (n < 0) return false;
         ir->nodes[n].kind = IR_NODE_SHAFT;
         ir->nodes[n].rotor = ri;
-        ir->nodes[n].z = zl.z[i];
+        ir->nodes[n].z = zl->z[i];
     }
-    for (int i = 0; i + 1 < zl.n; i++) {
-        int s = section_at(r, 0.5 * (zl.z[i] + zl.z[i + 1]));
+    for (int i = 0; i + 1 < zl->n; i++) {
+        int s = section_at(r, 0.5 * (zl->z[i] + zl->z[i + 1]));
         const m_section *sec = &r->sections[s];
         const m_material *mat = &m->materials[sec->material];
         int e = ir_add_element(ir);
+        if (e < 0) return false;
         ir_shaft_element *el = &ir->elements[e];
         el->rotor = ri;
         el->node1 = first + i;
         el->node2 = first + i + 1;
         el->section = s;
-        el->length = zl.z[i + 1] - zl.z[i];
+        el->length = zl->z[i + 1] - zl->z[i];
         el->od = sec->od;
         el->id = sec->id;
         el->density = mat->density;
@@ -115,8 +130,16 @@ static void lower_shaft(const model *m, int ri, ir_model *ir)
             mat->density * M_PI / 4 * (sec->od * sec->od - sec->id * sec->id) * el->length;
     }
     ir->rotors[ri].first_node = first;
-    ir->rotors[ri].nnodes = zl.n;
+    ir->rotors[ri].nnodes = zl->n;
+    return true;
+}
+
+static bool lower_shaft(const model *m, int ri, ir_model *ir)
+{
+    zlist zl = {0};
+    bool ok = shaft_breakpoints(m, ri, &zl) && mesh_shaft(m, ri, &zl, ir);
     free(zl.z);
+    return ok;
 }
 
 /* Node of rotor ri at local position z, and the offset from it. */
@@ -140,12 +163,13 @@ static ir_src src_of(src_loc l)
     return s;
 }
 
-static void add_disk(ir_model *ir, int ri, int node, const char *name, src_loc loc, double mass,
+static bool add_disk(ir_model *ir, int ri, int node, const char *name, src_loc loc, double mass,
                      double Id, double Ip, double me, double phase)
 {
     int d = ir_add_disk(ir);
+    if (d < 0) return false;
     ir_disk *dk = &ir->disks[d];
-    dk->name = ir_strdup(name);
+    if (!(dk->name = ir_strdup(name))) return false;
     dk->src = src_of(loc);
     dk->rotor = ri;
     dk->node = node;
@@ -155,14 +179,48 @@ static void add_disk(ir_model *ir, int ri, int node, const char *name, src_loc l
     dk->unbalance = me;
     dk->phase = phase;
     ir->rotors[ri].mass += mass;
+    return true;
 }
 
-static void lower_rotor(const model *m, int ri, ir_model *ir)
+/* A copy of the rotor's speed table (r->ntable > 0). */
+static bool copy_table(const m_rotor *r, ir_rotor *ro)
+{
+    ro->table_t = malloc((size_t)r->ntable * sizeof *ro->table_t);
+    ro->table_w = malloc((size_t)r->ntable * sizeof *ro->table_w);
+    if (!ro->table_t || !ro->table_w) return false; /* ir_free frees either */
+    ro->ntable = r->ntable;
+    memcpy(ro->table_t, r->table_t, (size_t)r->ntable * sizeof *ro->table_t);
+    memcpy(ro->table_w, r->table_w, (size_t)r->ntable * sizeof *ro->table_w);
+    return true;
+}
+
+/* Its stations, and disks at them. */
+static bool lower_points(const m_rotor *r, int ri, ir_model *ir)
+{
+    for (int p = 0; p < r->npoints; p++) {
+        const m_point *pt = &r->points[p];
+        double off;
+        int node = node_at(ir, ri, pt->z, &off);
+        int s = ir_add_station(ir);
+        if (s < 0 || !(ir->stations[s].name = ir_strdup(pt->name))) return false;
+        ir->stations[s].rotor = ri;
+        ir->stations[s].node = node;
+        ir->stations[s].z = pt->z;
+        ir->stations[s].offset = off;
+        if (pt->kind != M_STATION && !add_disk(ir, ri, node, pt->name, pt->loc, pt->mass, pt->Id,
+                                               pt->Ip, pt->unbalance, pt->phase))
+            return false;
+    }
+    return true;
+}
+
+static bool lower_rotor(const model *m, int ri, ir_model *ir)
 {
     const m_rotor *r = &m->rotors[ri];
     int k = ir_add_rotor(ir);
+    if (k < 0) return false;
     ir_rotor *ro = &ir->rotors[k];
-    ro->name = ir_strdup(r->name);
+    if (!(ro->name = ir_strdup(r->name))) return false;
     ro->src = src_of(r->loc);
     ro->rigid = r->rigid;
     ro->origin = r->origin;
@@ -176,46 +234,30 @@ static void lower_rotor(const model *m, int ri, ir_model *ir)
     ro->ramp_w1 = r->ramp_w1;
     ro->ramp_t0 = r->ramp_t0;
     ro->ramp_t1 = r->ramp_t1;
-    if (r->ntable > 0) {
-        ro->ntable = r->ntable;
-        ro->table_t = malloc((size_t)r->ntable * sizeof *ro->table_t);
-        ro->table_w = malloc((size_t)r->ntable * sizeof *ro->table_w);
-        if (!ro->table_t || !ro->table_w) abort();
-        memcpy(ro->table_t, r->table_t, (size_t)r->ntable * sizeof *ro->table_t);
-        memcpy(ro->table_w, r->table_w, (size_t)r->ntable * sizeof *ro->table_w);
-    }
+    if (r->ntable > 0 && !copy_table(r, ro)) return false;
     if (r->rigid) {
         int n = ir_add_node(ir);
+        if (n < 0) return false;
         ir->nodes[n].kind = IR_NODE_RIGID;
         ir->nodes[n].rotor = ri;
         ir->nodes[n].z = r->cg;
         ir->rotors[ri].first_node = n;
         ir->rotors[ri].nnodes = 1;
-        add_disk(ir, ri, n, r->name, r->body_loc, r->mass, r->Id, r->Ip, r->unbalance, r->phase);
-    } else {
-        lower_shaft(m, ri, ir);
+        if (!add_disk(ir, ri, n, r->name, r->body_loc, r->mass, r->Id, r->Ip, r->unbalance,
+                      r->phase))
+            return false;
+    } else if (!lower_shaft(m, ri, ir)) {
+        return false;
     }
-    for (int p = 0; p < r->npoints; p++) {
-        const m_point *pt = &r->points[p];
-        double off;
-        int node = node_at(ir, ri, pt->z, &off);
-        int s = ir_add_station(ir);
-        ir->stations[s].name = ir_strdup(pt->name);
-        ir->stations[s].rotor = ri;
-        ir->stations[s].node = node;
-        ir->stations[s].z = pt->z;
-        ir->stations[s].offset = off;
-        if (pt->kind != M_STATION)
-            add_disk(ir, ri, node, pt->name, pt->loc, pt->mass, pt->Id, pt->Ip, pt->unbalance,
-                     pt->phase);
-    }
+    return lower_points(r, ri, ir);
 }
 
-static void lower_bearing(const m_bearing *b, ir_model *ir)
+static bool lower_bearing(const m_bearing *b, ir_model *ir)
 {
     int i = ir_add_bearing(ir);
+    if (i < 0) return false;
     ir_bearing *ib = &ir->bearings[i];
-    ib->name = ir_strdup(b->name);
+    if (!(ib->name = ir_strdup(b->name))) return false;
     ib->src = src_of(b->loc);
     ib->node_a = node_at(ir, b->a.rotor, b->a.z, &ib->offset_a);
     if (b->has_b) ib->node_b = node_at(ir, b->b.rotor, b->b.z, &ib->offset_b);
@@ -227,6 +269,7 @@ static void lower_bearing(const m_bearing *b, ir_model *ir)
     if (b->rigid) ir->nodes[ib->node_a].fixed |= 1u << IR_UX | 1u << IR_UY;
     if (b->has_pedestal) {
         int n = ir_add_node(ir);
+        if (n < 0) return false;
         ir->nodes[n].kind = IR_NODE_PEDESTAL;
         ir->nodes[n].rotor = -1;
         ir->nodes[n].z = b->a.z;
@@ -236,6 +279,7 @@ static void lower_bearing(const m_bearing *b, ir_model *ir)
         memcpy(ib->ped_k, b->ped_k, sizeof ib->ped_k);
         memcpy(ib->ped_c, b->ped_c, sizeof ib->ped_c);
     }
+    return true;
 }
 
 static ir_point point_of(const ir_model *ir, m_place p)
@@ -249,7 +293,7 @@ static ir_point point_of(const ir_model *ir, m_place p)
 /* With torsion DOFs: each unbalance becomes an element coupling lateral
    and torsional motion (runtime/laws/unbalance_torsion.h), after the
    model's own elements; drives and free spins go to their rotors. */
-static void lower_twist(const model *m, ir_model *ir)
+static bool lower_twist(const model *m, ir_model *ir)
 {
     for (int r = 0; r < m->nrotors; r++) {
         const m_rotor *mr = &m->rotors[r];
@@ -262,22 +306,24 @@ static void lower_twist(const model *m, ir_model *ir)
             ro->drive_c = mr->drive_c;
         }
     }
-    if (ir->dofset == IR_DOFS_LATERAL) return;
+    if (ir->dofset == IR_DOFS_LATERAL) return true;
     for (int d = 0; d < ir->ndisks; d++) {
         const ir_disk *dk = &ir->disks[d];
         if (dk->unbalance == 0) continue;
         int k = ir_add_nl(ir);
+        if (k < 0) return false;
         ir_element *el = &ir->nl[k];
         dk = &ir->disks[d];
         el->kind = LAW_UNBALANCE;
         char name[256];
         snprintf(name, sizeof name, "%s.unbalance", dk->name ? dk->name : ir->rotors[dk->rotor].name);
-        el->name = ir_strdup(name);
+        if (!(el->name = ir_strdup(name))) return false;
         el->src = dk->src;
         el->at.rotor = dk->rotor, el->at.node = dk->node, el->at.offset = 0;
         el->param[UBT_U] = dk->unbalance, el->param[UBT_PHASE] = dk->phase;
         el->param[UBT_GX] = ir->gravity[0], el->param[UBT_GY] = ir->gravity[1];
     }
+    return true;
 }
 
 /* The element kind as lowered: the variant with a second port, then the
@@ -292,14 +338,15 @@ static law_kind_id lowered_kind(const ir_model *ir, const m_element *e)
 }
 
 /* Nonlinear elements, loads and gravity. */
-static void lower_elements(const model *m, ir_model *ir)
+static bool lower_elements(const model *m, ir_model *ir)
 {
     for (int e = 0; e < m->nelements; e++) {
         const m_element *me = &m->elements[e];
         int k = ir_add_nl(ir); /* may move ir->nl */
+        if (k < 0) return false;
         ir_element *el = &ir->nl[k];
         el->kind = lowered_kind(ir, me);
-        el->name = ir_strdup(me->name);
+        if (!(el->name = ir_strdup(me->name))) return false;
         el->src = src_of(me->loc);
         el->at = point_of(ir, me->at);
         if (me->has_port2) el->at2 = point_of(ir, me->port2);
@@ -308,8 +355,9 @@ static void lower_elements(const model *m, ir_model *ir)
     for (int f = 0; f < m->nforces; f++) {
         const m_force *mf = &m->forces[f];
         int k = ir_add_force(ir);
+        if (k < 0) return false;
         ir_force *fo = &ir->forces[k];
-        fo->name = ir_strdup(mf->name);
+        if (!(fo->name = ir_strdup(mf->name))) return false;
         fo->src = src_of(mf->loc);
         fo->at = point_of(ir, mf->at);
         fo->amplitude = mf->amplitude;
@@ -327,35 +375,37 @@ static void lower_elements(const model *m, ir_model *ir)
         fo->torque = mf->torque;
     }
     memcpy(ir->gravity, m->gravity, sizeof ir->gravity);
-    lower_twist(m, ir);
+    return lower_twist(m, ir);
 }
 
-static void lower_probes(const ir_model *ir, const m_analysis *a, ir_analysis *ia)
+static bool lower_probes(const ir_model *ir, const m_analysis *a, ir_analysis *ia)
 {
-    ia->nprobes = a->nprobes;
     ia->probes = calloc((size_t)(a->nprobes ? a->nprobes : 1), sizeof *ia->probes);
-    if (!ia->probes) abort();
+    if (!ia->probes) return false;
+    ia->nprobes = a->nprobes; /* names NULL until copied: ir_free frees them */
     for (int p = 0; p < a->nprobes; p++) {
         const m_probe *mp = &a->probes[p];
         ir_probe *q = &ia->probes[p];
         q->kind = mp->kind;
-        q->name = ir_strdup(mp->name);
+        if (!(q->name = ir_strdup(mp->name))) return false;
         q->index = mp->index;
         if (mp->kind == IR_PROBE_STATION) q->at = point_of(ir, mp->at);
     }
-    ia->nmeasures = a->nmeasures;
     if (a->nmeasures) {
         ia->measures = malloc((size_t)a->nmeasures * sizeof *ia->measures);
-        if (!ia->measures) abort();
+        if (!ia->measures) return false;
+        ia->nmeasures = a->nmeasures;
         memcpy(ia->measures, a->measures, (size_t)a->nmeasures * sizeof *ia->measures);
     }
+    return true;
 }
 
-static void lower_analyses(const model *m, ir_model *ir)
+static bool lower_analyses(const model *m, ir_model *ir)
 {
     for (int i = 0; i < m->nanalyses; i++) {
         const m_analysis *a = &m->analyses[i];
         int k = ir_add_analysis(ir);
+        if (k < 0) return false;
         ir_analysis *ia = &ir->analyses[k];
         ia->kind = a->kind;
         ia->src = src_of(a->loc);
@@ -374,7 +424,7 @@ static void lower_analyses(const model *m, ir_model *ir)
         ia->atol = a->atol;
         ia->every = a->every;
         ia->sample = a->sample;
-        ia->vary = a->vary ? ir_strdup(a->vary) : NULL;
+        if (a->vary && !(ia->vary = ir_strdup(a->vary))) return false;
         ia->vary_from = a->vary_from;
         ia->vary_to = a->vary_to;
         ia->vary_step = a->vary_step;
@@ -393,27 +443,36 @@ static void lower_analyses(const model *m, ir_model *ir)
         ia->segment = a->segment;
         ia->hop = a->hop;
         ia->fmax = a->fmax / (2 * M_PI); /* checked as a frequency (rad/s), kept in Hz */
-        lower_probes(ir, a, ia);
+        if (!lower_probes(ir, a, ia)) return false;
     }
+    return true;
 }
 
-ir_model *lower_model(const model *m, const char *source)
+/* Everything into ir (its dofset set): false when out of memory. */
+static bool lower_all(const model *m, ir_model *ir)
 {
-    ir_model *ir = ir_create();
-    if (!ir) abort();
-    ir->source = ir_strdup(source);
-    ir->dofset = m->dofset;
-    for (int r = 0; r < m->nrotors; r++) lower_rotor(m, r, ir);
+    for (int r = 0; r < m->nrotors; r++)
+        if (!lower_rotor(m, r, ir)) return false;
     /* rotors must be laid out before bearings: nodes of a rotor are contiguous */
-    for (int b = 0; b < m->nbearings; b++) lower_bearing(&m->bearings[b], ir);
+    for (int b = 0; b < m->nbearings; b++)
+        if (!lower_bearing(&m->bearings[b], ir)) return false;
     ir->reference = 0;
     for (int r = 0; r < ir->nrotors; r++)
         if (ir->rotors[r].speed_of < 0) {
             ir->reference = r;
             break;
         }
-    lower_elements(m, ir);
-    lower_analyses(m, ir);
-    lower_number_dofs(ir);
+    return lower_elements(m, ir) && lower_analyses(m, ir) && lower_number_dofs(ir);
+}
+
+ir_model *lower_model(const model *m, const char *source)
+{
+    ir_model *ir = ir_create();
+    if (!ir) return NULL;
+    ir->dofset = m->dofset;
+    if (!(ir->source = ir_strdup(source)) || !lower_all(m, ir)) {
+        ir_free(ir);
+        return NULL;
+    }
     return ir;
 }

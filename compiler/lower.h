@@ -9,11 +9,14 @@
 #include "compiler/ir/ir.h"
 #include "compiler/model.h"
 
-/* Build the IR.  Cannot fail on a checked model (aborts only when out of
-   memory).  `source` is the file name recorded in the IR. */
+#include <stdbool.h>
+
+/* Build the IR.  Cannot fail on a checked model, but for running out of
+   memory: then NULL.  `source` is the file name recorded in the IR. */
 ir_model *lower_model(const model *m, const char *source);
 
-/* Number DOFs by reverse Cuthill–McKee over the node graph (dof_order.c). */
-void lower_number_dofs(ir_model *ir);
+/* Number DOFs by reverse Cuthill–McKee over the node graph (dof_order.c):
+   false when out of memory (the numbering is then not done). */
+bool lower_number_dofs(ir_model *ir);
 
 #endif

@@ -31,11 +31,11 @@ int names_get(const name_table *t, const char *key)
     return t->slots[i].key ? t->slots[i].value : -1;
 }
 
-static void grow(name_table *t)
+static int grow(name_table *t)
 {
     name_table bigger = {NULL, 0, t->cap ? t->cap * 2 : 64};
     bigger.slots = calloc((size_t)bigger.cap, sizeof *bigger.slots);
-    if (!bigger.slots) abort();
+    if (!bigger.slots) return 0;
     for (int i = 0; i < t->cap; i++)
         if (t->slots[i].key) {
             int j = find(&bigger, t->slots[i].key);
@@ -44,17 +44,19 @@ static void grow(name_table *t)
         }
     free(t->slots);
     *t = bigger;
+    return 1;
 }
 
-void names_put(name_table *t, const char *key, int value)
+int names_put(name_table *t, const char *key, int value)
 {
-    if (2 * (t->n + 1) > t->cap) grow(t);
+    if (2 * (t->n + 1) > t->cap && !grow(t)) return 0;
     int i = find(t, key);
     if (!t->slots[i].key) {
         t->slots[i].key = key;
         t->n++;
     }
     t->slots[i].value = value;
+    return 1;
 }
 
 void names_free(name_table *t)

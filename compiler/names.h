@@ -18,8 +18,9 @@ typedef struct name_table {
 
 /* The value stored for key, or −1. */
 int names_get(const name_table *t, const char *key);
-/* Store key → value (replacing an earlier value).  Aborts when out of memory. */
-void names_put(name_table *t, const char *key, int value);
+/* Store key → value (replacing an earlier value): 1, or 0 when out of
+   memory (the table is left as it was). */
+int names_put(name_table *t, const char *key, int value);
 void names_free(name_table *t);
 
 /* The candidate nearest to word (by a word engineers use for it, else by

@@ -81,6 +81,17 @@ typedef struct value {
     bool ok;
 } value;
 
+/* --- memory (check.c) ---
+   Out of memory is reported once (diag_oom) and stops the checking at the
+   next statement; the functions below return NULL then. */
+/* p grown (or shrunk) to n elements of `size` bytes; on failure p is left
+   as it was. */
+void *chk_realloc(chk *c, void *p, size_t n, size_t size);
+/* n zeroed elements of `size` bytes. */
+void *chk_calloc(chk *c, size_t n, size_t size);
+/* A copy of s[0..n) in the tree's arena. */
+const char *chk_strdup(chk *c, const char *s, size_t n);
+
 /* --- symbols (check.c) --- */
 sym *sym_find(chk *c, const char *name);
 const char *sym_kind_name(sym_kind k);
@@ -137,6 +148,7 @@ typedef struct fieldset {
     unsigned char *used; /* per body statement */
 } fieldset;
 
+/* Out of memory (reported) opens the fields of an empty block instead. */
 void fields_begin(fieldset *fs, chk *c, const ast_stmt *block, const char *what);
 /* Unknown fields are reported here; releases the fieldset. */
 void fields_end(fieldset *fs);

@@ -20,13 +20,17 @@ enum { ARENA_BLOCK = 64 * 1024 };
 
 void *ast_alloc(ast_file *f, size_t size)
 {
+    if (f->out_of_memory) return NULL;
     size_t align = sizeof(max_align_t);
     size = (size + align - 1) / align * align;
     arena_block *b = f->arena->head;
     if (!b || b->used + size > b->cap) {
         size_t cap = size > ARENA_BLOCK ? size : ARENA_BLOCK;
         b = malloc(sizeof *b + cap);
-        if (!b) abort(); /* out of memory while parsing: nothing sensible to do */
+        if (!b) {
+            f->out_of_memory = 1;
+            return NULL;
+        }
         b->next = f->arena->head;
         b->used = 0;
         b->cap = cap;
@@ -41,21 +45,24 @@ void *ast_alloc(ast_file *f, size_t size)
 const char *ast_strdup(ast_file *f, const char *s, size_t n)
 {
     char *p = ast_alloc(f, n + 1);
+    if (!p) return NULL;
     memcpy(p, s, n);
     p[n] = '\0';
     return p;
 }
 
-void ast_vec_push(ast_file *f, ast_vec *vec, void *item)
+int ast_vec_push(ast_file *f, ast_vec *vec, void *item)
 {
     if (vec->n == vec->cap) {
         int cap = vec->cap ? vec->cap * 2 : 4;
         void **v = ast_alloc(f, (size_t)cap * sizeof *v);
+        if (!v) return 0;
         if (vec->n) memcpy(v, vec->v, (size_t)vec->n * sizeof *v);
         vec->v = v;
         vec->cap = cap;
     }
     vec->v[vec->n++] = item;
+    return 1;
 }
 
 ast_file *ast_file_create(const char *path, const char *text, size_t len)
@@ -75,6 +82,10 @@ ast_file *ast_file_create(const char *path, const char *text, size_t len)
     f->text = copy;
     f->len = len;
     f->path = ast_strdup(f, path, strlen(path));
+    if (!f->path) {
+        ast_file_free(f);
+        return NULL;
+    }
     return f;
 }
 
@@ -95,6 +106,7 @@ void ast_file_free(ast_file *f)
 ast_expr *ast_expr_new(ast_file *f, ast_expr_kind kind, src_loc loc)
 {
     ast_expr *e = ast_alloc(f, sizeof *e);
+    if (!e) return NULL;
     e->kind = kind;
     e->loc = loc;
     e->unit_factor = 1.0;
@@ -113,6 +125,7 @@ src_loc ast_span(src_loc a, src_loc b)
 ast_expr *ast_binary(ast_file *f, ast_expr_kind kind, ast_expr *a, ast_expr *b)
 {
     ast_expr *e = ast_expr_new(f, kind, ast_span(a->loc, b->loc));
+    if (!e) return NULL;
     e->a = a;
     e->b = b;
     e->depth = 1 + (a->depth > b->depth ? a->depth : b->depth);

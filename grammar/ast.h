@@ -11,7 +11,9 @@
  * carries its source span so later stages can point at it.
  *
  * All nodes live in one arena owned by the ast_file: ast_file_free()
- * releases the whole tree, so error recovery never leaks.
+ * releases the whole tree, so error recovery never leaks.  When memory
+ * runs out the arena says so once and for all (ast_file.out_of_memory):
+ * every allocation from then on returns NULL.
  */
 #ifndef WHIRL_AST_H
 #define WHIRL_AST_H
@@ -93,10 +95,12 @@ typedef struct ast_file {
     ast_stmt **stmts;
     int nstmts;
     int syntax_errors; /* errors the checker cannot work around */
+    int out_of_memory; /* an allocation from the arena failed (sticky) */
     ast_arena *arena;
 } ast_file;
 
-/* Arena allocation: memory lives until ast_file_free(). */
+/* Arena allocation, zeroed: memory lives until ast_file_free().  NULL
+   when out of memory (then f->out_of_memory is set, and stays set). */
 void *ast_alloc(ast_file *f, size_t size);
 const char *ast_strdup(ast_file *f, const char *s, size_t n);
 
@@ -105,12 +109,14 @@ typedef struct ast_vec {
     void **v;
     int n, cap;
 } ast_vec;
-void ast_vec_push(ast_file *f, ast_vec *vec, void *item);
+/* Append item: 1, or 0 when out of memory (the list is left as it was). */
+int ast_vec_push(ast_file *f, ast_vec *vec, void *item);
 
+/* A file with a copy of the text and an empty tree; NULL when out of memory. */
 ast_file *ast_file_create(const char *path, const char *text, size_t len);
 void ast_file_free(ast_file *f);
 
-/* Node constructors used by the parser. */
+/* Node constructors used by the parser: NULL when out of memory. */
 ast_expr *ast_expr_new(ast_file *f, ast_expr_kind kind, src_loc loc);
 ast_expr *ast_binary(ast_file *f, ast_expr_kind kind, ast_expr *a, ast_expr *b);
 src_loc ast_span(src_loc a, src_loc b);

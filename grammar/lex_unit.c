@@ -153,6 +153,8 @@ int lex_number_with_unit(parse_state *ps, WHIRL_YYSTYPE *lval, WHIRL_YYLTYPE *lo
 void lex_finish_number(parse_state *ps, WHIRL_YYSTYPE *lval, WHIRL_YYLTYPE *loc)
 {
     ast_expr *e = ast_expr_new(ps->file, AST_NUM, *loc);
+    lval->expr = e;
+    if (!e) return; /* out of memory: the token is not returned (lexer.l, RET) */
     errno = 0;
     e->num = strtod(ps->pending_num, NULL);
     if (errno == ERANGE) {
@@ -166,6 +168,7 @@ void lex_finish_number(parse_state *ps, WHIRL_YYSTYPE *lval, WHIRL_YYLTYPE *loc)
     if (ps->pending_has_unit) {
         size_t bad_at, bad_len;
         e->unit_text = ast_strdup(ps->file, ps->pending_unit, strlen(ps->pending_unit));
+        if (!e->unit_text) return;
         if (!units_parse(e->unit_text, strlen(e->unit_text), &e->unit_factor, &e->dim, &bad_at,
                          &bad_len)) {
             e->unit_factor = 1.0;
@@ -173,7 +176,6 @@ void lex_finish_number(parse_state *ps, WHIRL_YYSTYPE *lval, WHIRL_YYLTYPE *loc)
         }
     }
     e->depth = 1;
-    lval->expr = e;
 }
 
 /* Hints for characters people paste from documents. */

@@ -11,9 +11,16 @@
  * Errors a user can recover from in place (a unit in the wrong case) are
  * reported and corrected; anything else sets ps->fatal, so the checker does
  * not run on a broken tree.
+ *
+ * Out of memory: the scanner's own buffers come from the tree's arena
+ * (yyalloc below), so they go with the tree; flex cannot return an error
+ * from where it makes them, so it jumps back to parse_source instead
+ * (YY_FATAL_ERROR).  After the arena has run out, the input ends at the
+ * next token.
  */
 %option reentrant bison-bridge bison-locations
 %option noyywrap nounput noinput nodefault never-interactive
+%option noyyalloc noyyrealloc noyyfree
 %option extra-type="parse_state *"
 %option prefix="whirl_yy"
 
@@ -27,6 +34,7 @@
 #include <string.h>
 
 #define YY_EXIT_FAILURE 2
+#define YY_FATAL_ERROR(msg) parse_scanner_failed(yyget_extra(yyscanner), (msg))
 
 /* Column bookkeeping: every action calls STEP() once its length is final. */
 static void lex_step(parse_state *ps, YYLTYPE *loc, const char *text, int len)
@@ -51,9 +59,11 @@ static void lex_step(parse_state *ps, YYLTYPE *loc, const char *text, int len)
 }
 #define STEP() lex_step(yyextra, yylloc, yytext, (int)yyleng)
 /* Return a token, remembering where the previous one ended (for messages
-   such as "expected ';' after ..."). */
+   such as "expected ';' after ..."); or the end of the input, once out of
+   memory (the token's value may be missing). */
 #define RET(tok)                                                                                   \
     do {                                                                                           \
+        if (yyextra->file->out_of_memory) return 0;                                                \
         yyextra->prev_tok = yyextra->cur_tok;                                                      \
         yyextra->cur_tok = *yylloc;                                                                \
         return (tok);                                                                              \
@@ -129,3 +139,33 @@ UTF8    [\xC2-\xF4][\x80-\xBF]+
                           RET(BADCHAR); }
 
 %%
+
+/* Flex's allocations, from the tree's arena, with their size in front
+   (yyrealloc copies that much).  Freed with the tree, not one by one. */
+typedef union flex_block {
+    size_t size;
+    max_align_t align;
+} flex_block;
+
+void *yyalloc(yy_size_t size, yyscan_t scanner)
+{
+    flex_block *b = ast_alloc(yyget_extra(scanner)->file, sizeof *b + size);
+    if (!b) return NULL;
+    b->size = size;
+    return b + 1;
+}
+
+void *yyrealloc(void *p, yy_size_t size, yyscan_t scanner)
+{
+    void *q = yyalloc(size, scanner);
+    if (q && p) {
+        size_t old = ((flex_block *)p - 1)->size;
+        memcpy(q, p, old < size ? old : size);
+    }
+    return q;
+}
+
+void yyfree(void *p, yyscan_t scanner)
+{
+    (void)p, (void)scanner; /* the arena's */
+}

@@ -11,10 +11,14 @@
 #include "runtime/base/diag.h"
 #include "grammar/ast.h"
 
+#include <setjmp.h>
+
 /* Parse `text` (len bytes; need not be NUL-terminated).  `path` is the
-   name used in messages.  Returns NULL only when out of memory.  The
-   diagnostics context should be initialised with the returned file's
-   text (diag_init(d, f->path, f->text, f->len)) — parse_source does it. */
+   name used in messages.  Initialises `diag` with the returned file's
+   text (diag_init(d, f->path, f->text, f->len)).  Out of memory is
+   reported there (diag_oom) and counts as a syntax error; NULL is
+   returned only when not even the file could be made (then diag is
+   initialised with `path`, which must outlive it). */
 ast_file *parse_source(const char *path, const char *text, size_t len, diag_ctx *diag);
 
 enum { PARSE_MAX_BRACES = 64, PARSE_MAX_EXPR_DEPTH = 500 };
@@ -32,6 +36,11 @@ typedef struct parse_state {
     char pending_unit[128];  /* its unit, canonical spelling */
     int pending_has_unit;
     ast_vec top; /* top-level statements */
+    jmp_buf *scanner_failed; /* where parse_scanner_failed jumps to */
 } parse_state;
+
+/* Internal: flex's fatal errors (YY_FATAL_ERROR in lexer.l; out of memory,
+   mostly) end the scan here: reported, then a jump back to parse_source. */
+_Noreturn void parse_scanner_failed(parse_state *ps, const char *msg);
 
 #endif

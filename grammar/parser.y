@@ -9,6 +9,8 @@
  *   expr      = arithmetic over numbers (with units), names, paths, calls.
  *
  * The parser builds the tree only; meaning is checked in compiler/check.c.
+ * When the tree's arena runs out of memory, the action that notices stops
+ * the parse (NEED), and the scanner ends the input; parse_source reports it.
  */
 %define api.pure full
 %define api.prefix {whirl_yy}
@@ -23,7 +25,10 @@
 #define WHIRL_YYLTYPE src_loc
 #define WHIRL_YYLTYPE_IS_DECLARED 1
 #define WHIRL_YYLTYPE_IS_TRIVIAL 1
+/* The stacks start at their largest size, on the C stack, and are never
+   reallocated: bison's "memory exhausted" then only means nesting too deep. */
 #define YYMAXDEPTH 2000
+#define YYINITDEPTH YYMAXDEPTH
 #define YYLOCATION_PRINT(File, Loc) ((void)0)
 }
 
@@ -47,6 +52,12 @@ int whirl_yylex(WHIRL_YYSTYPE *lval, WHIRL_YYLTYPE *loc, void *scanner);
         }                                                                                       \
     } while (0)
 
+/* Stop the parse when p is NULL: an allocation failed (the arena says so). */
+#define NEED(p)                                                                                 \
+    do {                                                                                        \
+        if (!(p)) YYABORT;                                                                      \
+    } while (0)
+
 static void whirl_yyerror(src_loc *loc, void *scanner, parse_state *ps, const char *msg)
 {
     (void)scanner;
@@ -57,10 +68,11 @@ static void whirl_yyerror(src_loc *loc, void *scanner, parse_state *ps, const ch
         diag_error(ps->diag, *loc, "%s", msg);
 }
 
-/* Expressions are evaluated recursively: bound their height. */
+/* Expressions are evaluated recursively: bound their height.  The helpers
+   below return NULL when out of memory, and pass a NULL on. */
 static ast_expr *bounded(parse_state *ps, ast_expr *e)
 {
-    if (e->depth == PARSE_MAX_EXPR_DEPTH + 1) {
+    if (e && e->depth == PARSE_MAX_EXPR_DEPTH + 1) {
         diag_error(ps->diag, e->loc, "the expression is too long or nested too deeply "
                                      "(more than %d operations deep)", PARSE_MAX_EXPR_DEPTH);
         ps->fatal = 1;
@@ -71,6 +83,7 @@ static ast_expr *bounded(parse_state *ps, ast_expr *e)
 static ast_expr *unary(parse_state *ps, ast_expr *a, src_loc loc)
 {
     ast_expr *e = ast_expr_new(ps->file, AST_NEG, loc);
+    if (!e) return NULL;
     e->a = a;
     e->depth = a->depth + 1;
     return bounded(ps, e);
@@ -79,7 +92,7 @@ static ast_expr *unary(parse_state *ps, ast_expr *a, src_loc loc)
 static ast_expr *path_new(parse_state *ps, const char *name, src_loc loc)
 {
     ast_expr *e = ast_expr_new(ps->file, AST_PATH, loc);
-    e->path = ast_alloc(ps->file, sizeof *e->path);
+    if (!e || !(e->path = ast_alloc(ps->file, sizeof *e->path))) return NULL;
     e->path[0] = name;
     e->npath = 1;
     return e;
@@ -88,6 +101,7 @@ static ast_expr *path_new(parse_state *ps, const char *name, src_loc loc)
 static ast_expr *path_extend(parse_state *ps, ast_expr *p, const char *name, src_loc loc)
 {
     const char **np = ast_alloc(ps->file, (size_t)(p->npath + 1) * sizeof *np);
+    if (!np) return NULL;
     memcpy(np, p->path, (size_t)p->npath * sizeof *np);
     np[p->npath] = name;
     p->path = np;
@@ -100,8 +114,9 @@ static ast_expr *path_extend(parse_state *ps, ast_expr *p, const char *name, src
 static ast_expr *tagged(parse_state *ps, const char *word, src_loc word_loc, ast_expr *v,
                         src_loc loc)
 {
+    if (!v) return NULL;
     ast_expr *e = ast_expr_new(ps->file, AST_TAG, loc);
-    e->path = ast_alloc(ps->file, sizeof *e->path);
+    if (!e || !(e->path = ast_alloc(ps->file, sizeof *e->path))) return NULL;
     e->path[0] = word;
     e->npath = 1;
     e->a = v;
@@ -113,6 +128,7 @@ static ast_expr *tagged(parse_state *ps, const char *word, src_loc word_loc, ast
 static ast_expr *list_of(parse_state *ps, ast_vec *v, src_loc loc)
 {
     ast_expr *e = ast_expr_new(ps->file, AST_LIST, loc);
+    if (!e) return NULL;
     e->items = (ast_expr **)v->v;
     e->nitems = v->n;
     for (int i = 0; i < e->nitems; i++)
@@ -123,6 +139,7 @@ static ast_expr *list_of(parse_state *ps, ast_vec *v, src_loc loc)
 static ast_stmt *stmt_new(parse_state *ps, const char *head, src_loc head_loc)
 {
     ast_stmt *s = ast_alloc(ps->file, sizeof *s);
+    if (!s) return NULL;
     s->head = head;
     s->head_loc = head_loc;
     s->loc = head_loc;
@@ -136,12 +153,15 @@ static void stmt_set_body(ast_stmt *s, ast_vec *body)
     s->nbody = body->n;
 }
 
-static void stmt_set_pairs(parse_state *ps, ast_stmt *s, ast_vec *pairs)
+/* False when out of memory. */
+static int stmt_set_pairs(parse_state *ps, ast_stmt *s, ast_vec *pairs)
 {
     s->npairs = pairs->n;
-    if (!pairs->n) return;
+    if (!pairs->n) return 1;
     s->pairs = ast_alloc(ps->file, (size_t)pairs->n * sizeof *s->pairs);
+    if (!s->pairs) return 0;
     for (int i = 0; i < pairs->n; i++) s->pairs[i] = *(ast_pair *)pairs->v[i];
+    return 1;
 }
 }
 
@@ -176,30 +196,34 @@ file
 
 statements
     : %empty                        { memset(&$$, 0, sizeof $$); }
-    | statements statement          { $$ = $1; if ($2) ast_vec_push(ps->file, &$$, $2); }
+    | statements statement          { $$ = $1; if ($2) NEED(ast_vec_push(ps->file, &$$, $2)); }
     ;
 
 statement
     : PARAM IDENT '=' expr ';'      {
-          $$ = stmt_new(ps, "param", @1);
+          NEED($$ = stmt_new(ps, "param", @1));
           $$->is_param = 1;
           $$->param_name = $2;
           $$->param_name_loc = @2;
           $$->value = $4;
           $$->loc = @$;
       }
-    | IDENT ';'                     { $$ = stmt_new(ps, $1, @1); $$->loc = @$; }
-    | IDENT body                    { $$ = stmt_new(ps, $1, @1); stmt_set_body($$, &$2); $$->loc = @$; }
+    | IDENT ';'                     { NEED($$ = stmt_new(ps, $1, @1)); $$->loc = @$; }
+    | IDENT body                    {
+          NEED($$ = stmt_new(ps, $1, @1));
+          stmt_set_body($$, &$2);
+          $$->loc = @$;
+      }
     | IDENT value pairs ';'         {
-          $$ = stmt_new(ps, $1, @1);
+          NEED($$ = stmt_new(ps, $1, @1));
           $$->value = $2;
-          stmt_set_pairs(ps, $$, &$3);
+          NEED(stmt_set_pairs(ps, $$, &$3));
           $$->loc = @$;
       }
     | IDENT value pairs body        {
-          $$ = stmt_new(ps, $1, @1);
+          NEED($$ = stmt_new(ps, $1, @1));
           $$->value = $2;
-          stmt_set_pairs(ps, $$, &$3);
+          NEED(stmt_set_pairs(ps, $$, &$3));
           stmt_set_body($$, &$4);
           $$->loc = @$;
       }
@@ -217,37 +241,38 @@ pairs
     | pairs IDENT value             {
           $$ = $1;
           ast_pair *pr = ast_alloc(ps->file, sizeof *pr);
+          NEED(pr);
           pr->key = $2;
           pr->key_loc = @2;
           pr->value = $3;
-          ast_vec_push(ps->file, &$$, pr);
+          NEED(ast_vec_push(ps->file, &$$, pr));
       }
     ;
 
 value
-    : items                         { $$ = $1.n == 1 ? (ast_expr *)$1.v[0] : list_of(ps, &$1, @$); }
+    : items                         { NEED($$ = $1.n == 1 ? (ast_expr *)$1.v[0] : list_of(ps, &$1, @$)); }
     ;
 
 items
-    : item                          { memset(&$$, 0, sizeof $$); ast_vec_push(ps->file, &$$, $1); }
-    | items ',' item                { $$ = $1; ast_vec_push(ps->file, &$$, $3); }
+    : item                          { memset(&$$, 0, sizeof $$); NEED(ast_vec_push(ps->file, &$$, $1)); }
+    | items ',' item                { $$ = $1; NEED(ast_vec_push(ps->file, &$$, $3)); }
     ;
 
 item
     : expr                          { $$ = $1; }
-    | expr DOTDOT expr              { $$ = bounded(ps, ast_binary(ps->file, AST_RANGE, $1, $3)); }
+    | expr DOTDOT expr              { NEED($$ = bounded(ps, ast_binary(ps->file, AST_RANGE, $1, $3))); }
     | IDENT ':' expr                {
-          $$ = ast_expr_new(ps->file, AST_PLACE, @$);
-          $$->path = ast_alloc(ps->file, sizeof *$$->path);
+          NEED($$ = ast_expr_new(ps->file, AST_PLACE, @$));
+          NEED($$->path = ast_alloc(ps->file, sizeof *$$->path));
           $$->path[0] = $1;
           $$->npath = 1;
           $$->b = $3;
           $$->depth = $3->depth + 1;
           $$ = bounded(ps, $$);
       }
-    | IDENT nexpr                   { $$ = tagged(ps, $1, @1, $2, @$); }
+    | IDENT nexpr                   { NEED($$ = tagged(ps, $1, @1, $2, @$)); }
     | IDENT nexpr DOTDOT expr       {
-          $$ = tagged(ps, $1, @1, bounded(ps, ast_binary(ps->file, AST_RANGE, $2, $4)), @$);
+          NEED($$ = tagged(ps, $1, @1, bounded(ps, ast_binary(ps->file, AST_RANGE, $2, $4)), @$));
       }
     ;
 
@@ -255,28 +280,28 @@ item
    (`ramp 0 rpm .. 12000 rpm`), where a name cannot start it. */
 nexpr
     : NUMBER                        { $$ = $1; }
-    | nexpr '+' expr                { $$ = bounded(ps, ast_binary(ps->file, AST_ADD, $1, $3)); }
-    | nexpr '-' expr                { $$ = bounded(ps, ast_binary(ps->file, AST_SUB, $1, $3)); }
-    | nexpr '*' expr                { $$ = bounded(ps, ast_binary(ps->file, AST_MUL, $1, $3)); }
-    | nexpr '/' expr                { $$ = bounded(ps, ast_binary(ps->file, AST_DIV, $1, $3)); }
-    | nexpr '^' expr                { $$ = bounded(ps, ast_binary(ps->file, AST_POW, $1, $3)); }
+    | nexpr '+' expr                { NEED($$ = bounded(ps, ast_binary(ps->file, AST_ADD, $1, $3))); }
+    | nexpr '-' expr                { NEED($$ = bounded(ps, ast_binary(ps->file, AST_SUB, $1, $3))); }
+    | nexpr '*' expr                { NEED($$ = bounded(ps, ast_binary(ps->file, AST_MUL, $1, $3))); }
+    | nexpr '/' expr                { NEED($$ = bounded(ps, ast_binary(ps->file, AST_DIV, $1, $3))); }
+    | nexpr '^' expr                { NEED($$ = bounded(ps, ast_binary(ps->file, AST_POW, $1, $3))); }
     ;
 
 expr
     : primary                       { $$ = $1; }
-    | expr '+' expr                 { $$ = bounded(ps, ast_binary(ps->file, AST_ADD, $1, $3)); }
-    | expr '-' expr                 { $$ = bounded(ps, ast_binary(ps->file, AST_SUB, $1, $3)); }
-    | expr '*' expr                 { $$ = bounded(ps, ast_binary(ps->file, AST_MUL, $1, $3)); }
-    | expr '/' expr                 { $$ = bounded(ps, ast_binary(ps->file, AST_DIV, $1, $3)); }
-    | expr '^' expr                 { $$ = bounded(ps, ast_binary(ps->file, AST_POW, $1, $3)); }
-    | '-' expr %prec NEG            { $$ = unary(ps, $2, @$); }
+    | expr '+' expr                 { NEED($$ = bounded(ps, ast_binary(ps->file, AST_ADD, $1, $3))); }
+    | expr '-' expr                 { NEED($$ = bounded(ps, ast_binary(ps->file, AST_SUB, $1, $3))); }
+    | expr '*' expr                 { NEED($$ = bounded(ps, ast_binary(ps->file, AST_MUL, $1, $3))); }
+    | expr '/' expr                 { NEED($$ = bounded(ps, ast_binary(ps->file, AST_DIV, $1, $3))); }
+    | expr '^' expr                 { NEED($$ = bounded(ps, ast_binary(ps->file, AST_POW, $1, $3))); }
+    | '-' expr %prec NEG            { NEED($$ = unary(ps, $2, @$)); }
     | '+' expr %prec NEG            { $$ = $2; $$->loc = @$; }
     ;
 
 primary
     : NUMBER                        { $$ = $1; }
     | STRING                        {
-          $$ = ast_expr_new(ps->file, AST_STRING, @$);
+          NEED($$ = ast_expr_new(ps->file, AST_STRING, @$));
           $$->text = $1;
       }
     | path                          { $$ = $1; }
@@ -294,8 +319,8 @@ primary
     ;
 
 path
-    : IDENT                         { $$ = path_new(ps, $1, @1); }
-    | path '.' IDENT                { $$ = path_extend(ps, $1, $3, @3); }
+    : IDENT                         { NEED($$ = path_new(ps, $1, @1)); }
+    | path '.' IDENT                { NEED($$ = path_extend(ps, $1, $3, @3)); }
     ;
 
 args
@@ -304,8 +329,8 @@ args
     ;
 
 arglist
-    : item                          { memset(&$$, 0, sizeof $$); ast_vec_push(ps->file, &$$, $1); }
-    | arglist ',' item              { $$ = $1; ast_vec_push(ps->file, &$$, $3); }
+    : item                          { memset(&$$, 0, sizeof $$); NEED(ast_vec_push(ps->file, &$$, $1)); }
+    | arglist ',' item              { $$ = $1; NEED(ast_vec_push(ps->file, &$$, $3)); }
     ;
 
 %%
@@ -349,6 +374,7 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, void *scanner, parse_s
     yysymbol_kind_t tok = yypcontext_token(ctx);
     src_loc at = *yypcontext_location(ctx);
     ps->fatal = 1;
+    if (ps->file->out_of_memory) return 0; /* the scanner stopped early: reported once */
     if (tok == YYSYMBOL_BADCHAR) return 0; /* the scanner has said what is wrong */
     int want_semi = n > 0 && expects_char(expected, n, ';');
     if (want_semi && (is_char(tok, '}') || at.line > ps->prev_tok.end_line)) {

@@ -69,6 +69,15 @@ foreach(model ${GOLDEN_MODELS})
             -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
 endforeach()
 
+# Out of memory at every allocation of the front end is an error, never a crash,
+# for every model above (skipped, exit 77, where malloc cannot be interposed:
+# sanitizer builds).
+add_executable(unit_front_oom unit/test_front_oom.c)
+target_link_libraries(unit_front_oom PRIVATE whirl_testlib)
+add_test(NAME unit_front_oom
+  COMMAND unit_front_oom ${CMAKE_SOURCE_DIR} ${GOOD_MODELS} ${GOLDEN_MODELS} ${BAD_MODELS})
+set_tests_properties(unit_front_oom PROPERTIES SKIP_RETURN_CODE 77)
+
 # The fuzz harness's seeds, fixed-seed mutants and past crashes.
 add_subdirectory(fuzz)
 

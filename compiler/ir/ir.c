@@ -51,18 +51,18 @@ char *ir_strdup(const char *s)
 {
     size_t n = strlen(s) + 1;
     char *p = malloc(n);
-    if (!p) abort();
-    memcpy(p, s, n);
+    if (p) memcpy(p, s, n);
     return p;
 }
 
-/* Append one zeroed element of `size` bytes to *arr (count *n); abort on OOM. */
+/* Append one zeroed element of `size` bytes to *arr (count *n): its index,
+   or −1 when out of memory (the array is left as it was). */
 static int grow(void **arr, int *n, size_t size)
 {
     if ((*n & (*n - 1)) == 0) { /* capacity doubles at powers of two */
         size_t cap = *n ? (size_t)*n * 2 : 1;
         void *p = realloc(*arr, cap * size);
-        if (!p) abort();
+        if (!p) return -1;
         *arr = p;
     }
     memset((char *)*arr + (size_t)*n * size, 0, size);
@@ -74,6 +74,7 @@ static int grow(void **arr, int *n, size_t size)
 int ir_add_rotor(ir_model *m)
 {
     int i = GROW(m, rotors, nrotors);
+    if (i < 0) return -1;
     m->rotors[i].speed_of = -1;
     m->rotors[i].speed_ratio = 1.0;
     return i;
@@ -82,6 +83,7 @@ int ir_add_rotor(ir_model *m)
 int ir_add_node(ir_model *m)
 {
     int i = GROW(m, nodes, nnodes);
+    if (i < 0) return -1;
     for (int k = 0; k < IR_NLOCAL; k++) m->nodes[i].dof[k] = -1;
     return i;
 }
@@ -102,6 +104,7 @@ int ir_add_disk(ir_model *m)
 int ir_add_bearing(ir_model *m)
 {
     int i = GROW(m, bearings, nbearings);
+    if (i < 0) return -1;
     m->bearings[i].node_b = -1;
     m->bearings[i].pedestal_node = -1;
     return i;

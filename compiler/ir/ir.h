@@ -266,7 +266,8 @@ typedef struct ir_model {
 ir_model *ir_create(void);
 void ir_free(ir_model *m);
 
-/* Growth helpers used by lowering: append a zeroed record, return its index. */
+/* Growth helpers used by lowering: append a zeroed record, return its
+   index; −1 when out of memory.  ir_strdup: NULL when out of memory. */
 int ir_add_rotor(ir_model *m);
 int ir_add_node(ir_model *m);
 int ir_add_station(ir_model *m);

@@ -16,6 +16,7 @@
 
 #include "compiler/session/session.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -53,7 +54,7 @@ static void push_diagnostics(lua_State *L, const front_unit *u)
                 u->path ? u->path : "the model");
         fclose(f);
     }
-    lua_pushstring(L, buf ? buf : "the model has errors");
+    lua_pushstring(L, buf ? buf : u->diag.oom ? "out of memory" : "the model has errors");
     free(buf);
 }
 
@@ -305,8 +306,10 @@ int lw_model_load(lua_State *L)
     const char *path = luaL_checkstring(L, 1);
     lw_model *m = push_model(L);
     if (!(m->path = strdup(path))) return luaL_error(L, "out of memory");
-    if (!(m->text = front_read_file(path, &m->len)))
+    if (!(m->text = front_read_file(path, &m->len))) {
+        if (errno == ENOMEM) return luaL_error(L, "out of memory");
         return luaL_error(L, "cannot read the model %s", path);
+    }
     /* check it now, and show its warnings once */
     size_t len = 0;
     char *text = lw_model_text(m, NULL, &len);

@@ -36,8 +36,11 @@ static ir_model *point_model(void *arg, double value, char *err, size_t errsize)
     ov[at].si = 0;
     front_unit u;
     ir_model *ir = front_compile(&u, c->s->path, c->s->text, c->s->len, ov, at == n ? n + 1 : n);
-    if (!ir) /* the first message says what is wrong with this value */
-        snprintf(err, errsize, "%s", u.diag.n > 0 ? u.diag.entries[0].msg : "the model failed");
+    if (!ir) /* out of memory, or the first message says what is wrong with this value */
+        snprintf(err, errsize, "%s",
+                 u.diag.oom     ? "out of memory"
+                 : u.diag.n > 0 ? u.diag.entries[0].msg
+                                : "the model failed");
     front_unit_free(&u);
     free(ov);
     return ir;

@@ -32,30 +32,51 @@ src_loc diag_noloc(void)
     return l;
 }
 
-void diag_vadd(diag_ctx *d, diag_level level, src_loc loc, const char *fmt, va_list ap)
+void diag_oom(diag_ctx *d)
 {
-    if (level == DIAG_ERROR) {
-        d->nerrors++;
-        if (d->nerrors > d->max_errors) return;
-    } else if (level == DIAG_WARNING) {
-        d->nwarnings++;
-    } else if (d->last_primary < 0) {
-        return; /* a note without an owner (owner was dropped) */
-    }
-    if (d->n == d->cap) {
-        int cap = d->cap ? d->cap * 2 : 16;
-        diag_entry *e = realloc(d->entries, (size_t)cap * sizeof *e);
-        if (!e) return;
-        d->entries = e;
-        d->cap = cap;
-    }
+    if (d->oom) return;
+    d->oom = 1;
+    d->nerrors++;
+}
+
+/* The formatted message, or NULL when out of memory. */
+static char *format(const char *fmt, va_list ap)
+{
     va_list copy;
     va_copy(copy, ap);
     int need = vsnprintf(NULL, 0, fmt, copy);
     va_end(copy);
-    char *msg = malloc((size_t)(need > 0 ? need : 0) + 1);
-    if (!msg) return;
-    vsnprintf(msg, (size_t)need + 1, fmt, ap);
+    if (need < 0) need = 0;
+    char *msg = malloc((size_t)need + 1);
+    if (msg) vsnprintf(msg, (size_t)need + 1, fmt, ap);
+    return msg;
+}
+
+void diag_vadd(diag_ctx *d, diag_level level, src_loc loc, const char *fmt, va_list ap)
+{
+    if (d->oom) return; /* what follows is most likely a consequence */
+    if (level == DIAG_ERROR && d->nerrors >= d->max_errors) {
+        d->nerrors++; /* counted for "too many errors", not kept */
+        return;
+    }
+    if (level == DIAG_NOTE && d->last_primary < 0) return; /* its owner was dropped */
+    if (d->n == d->cap) {
+        int cap = d->cap ? d->cap * 2 : 16;
+        diag_entry *e = realloc(d->entries, (size_t)cap * sizeof *e);
+        if (!e) {
+            diag_oom(d);
+            return;
+        }
+        d->entries = e;
+        d->cap = cap;
+    }
+    char *msg = format(fmt, ap);
+    if (!msg) {
+        diag_oom(d);
+        return;
+    }
+    if (level == DIAG_ERROR) d->nerrors++;
+    if (level == DIAG_WARNING) d->nwarnings++;
     diag_entry *e = &d->entries[d->n];
     e->level = level;
     e->loc = loc;
@@ -162,22 +183,31 @@ static void print_one(const diag_ctx *d, const diag_entry *e, FILE *out)
     print_excerpt(d, e, out);
 }
 
+/* An error or warning, then its notes. */
+static void print_with_notes(const diag_ctx *d, const diag_entry *e, FILE *out)
+{
+    print_one(d, e, out);
+    for (int j = 0; j < d->n; j++)
+        if (d->entries[j].level == DIAG_NOTE && d->entries[j].parent == e->order)
+            print_one(d, &d->entries[j], out);
+}
+
 void diag_print(const diag_ctx *d, FILE *out)
 {
-    int np = 0;
     const diag_entry **prim = malloc((size_t)(d->n ? d->n : 1) * sizeof *prim);
-    if (!prim) return;
-    for (int i = 0; i < d->n; i++)
-        if (d->entries[i].level != DIAG_NOTE) prim[np++] = &d->entries[i];
-    qsort(prim, (size_t)np, sizeof *prim, compare_primary);
-    for (int i = 0; i < np; i++) {
-        print_one(d, prim[i], out);
-        for (int j = 0; j < d->n; j++)
-            if (d->entries[j].level == DIAG_NOTE && d->entries[j].parent == prim[i]->order)
-                print_one(d, &d->entries[j], out);
+    if (prim) {
+        int np = 0;
+        for (int i = 0; i < d->n; i++)
+            if (d->entries[i].level != DIAG_NOTE) prim[np++] = &d->entries[i];
+        qsort(prim, (size_t)np, sizeof *prim, compare_primary);
+        for (int i = 0; i < np; i++) print_with_notes(d, prim[i], out);
+        free(prim);
+    } else { /* no memory to sort: in the order issued */
+        for (int i = 0; i < d->n; i++)
+            if (d->entries[i].level != DIAG_NOTE) print_with_notes(d, &d->entries[i], out);
     }
     if (d->nerrors > d->max_errors)
         fprintf(out, "%s: error: too many errors (%d); stopped after %d\n", d->path, d->nerrors,
                 d->max_errors);
-    free(prim);
+    if (d->oom) fprintf(out, "%s: error: out of memory\n", d->path);
 }

@@ -7,6 +7,11 @@
  *           |                                  ^~~~~
  *
  * A note attaches to the diagnostic issued just before it.
+ *
+ * Out of memory is sticky, as in SQLite: diag_oom marks the context (one
+ * error, printed as "PATH: error: out of memory"), and from then on
+ * messages are neither kept nor counted — they are most likely its
+ * consequences.  A message that cannot be stored marks it too.
  */
 #ifndef WHIRL_DIAG_H
 #define WHIRL_DIAG_H
@@ -35,6 +40,7 @@ typedef struct diag_ctx {
     int nerrors, nwarnings;
     int max_errors;   /* stop recording errors beyond this (0: default) */
     int last_primary; /* index of the last error/warning, for notes */
+    int oom;          /* out of memory (diag_oom) */
 } diag_ctx;
 
 void diag_init(diag_ctx *d, const char *path, const char *text, size_t len);
@@ -48,7 +54,13 @@ void diag_note(diag_ctx *d, src_loc loc, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 void diag_vadd(diag_ctx *d, diag_level level, src_loc loc, const char *fmt, va_list ap);
 
-/* Print everything collected, sorted by location (notes after their owner). */
+/* Out of memory: marks d (counted as one error, however often it is
+   called).  Allocates nothing, so it works when malloc has failed. */
+void diag_oom(diag_ctx *d);
+
+/* Print everything collected, sorted by location (notes after their owner),
+   then the out-of-memory error if there was one.  Works without memory
+   (unsorted then). */
 void diag_print(const diag_ctx *d, FILE *out);
 
 /* A location with no position (whole-file messages). */
