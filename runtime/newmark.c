@@ -68,14 +68,17 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
             double t0, char *err, size_t errsize)
 {
     int ne = sys->nl.count;
-    const char **nm = calloc((size_t)ne + 1, sizeof *nm);
+    const char **nm = calloc((size_t)ne + 1, sizeof *nm), **why = calloc((size_t)ne + 1, sizeof *why);
     int *line = calloc((size_t)ne + 1, sizeof *line);
-    if (!nm || !line) {
-        free(nm), free(line);
+    if (!nm || !line || !why) {
+        free(nm), free(line), free(why);
         snprintf(err, errsize, "out of memory for the Newmark integrator");
         return -1;
     }
-    for (int e = 0; e < ne; e++) nm[e] = sys->nl.el[e].el->name, line[e] = sys->nl.el[e].el->src.line;
+    for (int e = 0; e < ne; e++) {
+        nm[e] = sys->nl.el[e].el->name, line[e] = sys->nl.el[e].el->src.line;
+        why[e] = sys->nl.el[e].kind->beyond;
+    }
     nmk_sys y = {.n = sys->n,
                  .k = sys->K->k,
                  .ld = sys->K->ld,
@@ -91,6 +94,7 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
                  .factor = factor_cb,
                  .el_name = nm,
                  .el_line = line,
+                 .el_beyond = why,
                  .accel = sys->nl.inertia,
                  .nspin = sys->nspin,
                  .spin_rotor = sys->spin_rotor,
@@ -99,7 +103,7 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
                  .twist = sys->twist};
     const double **G = calloc((size_t)sys->nrot + 1, sizeof *G);
     if (!G) {
-        free(nm), free(line);
+        free(nm), free(line), free(why);
         snprintf(err, errsize, "out of memory for the Newmark integrator");
         return -1;
     }
@@ -107,7 +111,7 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
     nmk_mats mats = {.M = sys->M->a, .C = sys->C->a, .K = sys->K->a, .G = G, .ctx = (void *)sys,
                      .factor_ctx = (void *)sys};
     if (nmk_init(&y, &mats, s, o, q0, v0, t0, nm_length_scale(&sys->nl), err, errsize)) {
-        free(nm), free(line), free(G);
+        free(nm), free(line), free(why), free(G);
         return -1;
     }
     s->view = y;
@@ -124,6 +128,7 @@ void nm_free(nm_state *s)
 {
     free((void *)s->view.el_name);
     free((void *)s->view.el_line);
+    free((void *)s->view.el_beyond);
     free((void *)s->mat.G);
     nmk_free(s);
 }

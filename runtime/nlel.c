@@ -3,6 +3,7 @@
  */
 #include "runtime/nlel.h"
 
+#include "runtime/numerics/newmark_core.h"
 #include "runtime/numerics/nl_port.h"
 
 #include <math.h>
@@ -89,8 +90,11 @@ void nl_free(nl_set *set)
 }
 
 _Static_assert((int)NL_PORT_MAXDOF == (int)NL_MAX_ELDOF, "T's row stride");
+_Static_assert((int)NL_NOT_FINITE == (int)NMK_NOT_FINITE && (int)NL_BEYOND == (int)NMK_BEYOND,
+               "the Newmark core reads nl_eval's codes");
 
-/* One element: port motion from global q, v (a); force and Jacobians back onto S. */
+/* One element: port motion from global q, v (a); force and Jacobians back
+   onto S.  1 or 0 (in contact or not), NL_NOT_FINITE or NL_BEYOND. */
 static int eval_one(const nl_set *set, const nl_inst *e, law_motion *mo, const double *q,
                     const double *v, const double *a, double *fS, double *Jq, double *Jv,
                     double *Ja, double *out)
@@ -103,21 +107,22 @@ static int eval_one(const nl_set *set, const nl_inst *e, law_motion *mo, const d
     mo->q = pq, mo->v = pv, mo->a = pa;
     double f[MC], dq[MC * MC], dv[MC * MC], da[MC * MC] = {0};
     double o[NL_MAX_OUT];
-    int contact = e->kind->kernel(e->el->param, mo, f, dq, dv, e->kind->inertia ? da : NULL, o);
+    int k = e->kind->kernel(e->el->param, mo, f, dq, dv, e->kind->inertia ? da : NULL, o);
     for (int r = 0; r < m; r++)
-        if (!isfinite(f[r])) return -1;
+        if (!isfinite(f[r])) return NL_NOT_FINITE;
+    int contact = k == LAW_BEYOND ? 1 : k;
     if (out) memcpy(out, o, (size_t)e->kind->nout * sizeof *o);
     nl_port_scatter_force(e->T, e->s, nd, m, f, fS);
     if (Jq && contact) nl_port_scatter_jacobian(e->T, e->s, nd, m, set->ns, dq, dv, Jq, Jv);
     if (Ja && contact && e->kind->inertia) nl_port_scatter_one(e->T, e->s, nd, m, set->ns, da, Ja);
-    return contact;
+    return k == LAW_BEYOND ? NL_BEYOND : contact;
 }
 
 int nl_eval(const nl_set *set, double t, const double *q, const double *v, const double *a,
             const nl_rotors *rot, double *fS, double *Jq, double *Jv, double *Ja, double *out,
             int *bad)
 {
-    int ns = set->ns, contacts = 0;
+    int ns = set->ns, contacts = 0, beyond = -1;
     size_t nn = (size_t)ns * ns;
     memset(fS, 0, (size_t)ns * sizeof *fS);
     if (Jq) memset(Jq, 0, nn * sizeof *Jq);
@@ -132,11 +137,19 @@ int nl_eval(const nl_set *set, double t, const double *q, const double *v, const
                          .t = t};
         int c = eval_one(set, e, &mo, q, v, a, fS, Jq, Jv, Ja,
                          out ? out + (size_t)i * NL_MAX_OUT : NULL);
-        if (c < 0) {
+        if (c == NL_NOT_FINITE) {
             if (bad) *bad = i;
-            return -1;
+            return NL_NOT_FINITE;
+        }
+        if (c == NL_BEYOND) {
+            if (beyond < 0) beyond = i;
+            c = 1;
         }
         contacts += c;
+    }
+    if (beyond >= 0) {
+        if (bad) *bad = beyond;
+        return NL_BEYOND;
     }
     return contacts;
 }

@@ -19,6 +19,10 @@
 
 enum { NL_MAX_PORTS = 2, NL_MAX_ELDOF = 12, NL_MAX_COORD = 8, NL_MAX_OUT = 8 };
 
+/* What nl_eval returns instead of the elements in contact: a force that is
+   not finite, or a state beyond an element's law (LAW_BEYOND). */
+enum { NL_NOT_FINITE = -1, NL_BEYOND = -2 };
+
 typedef struct nl_inst {
     const law_kind *kind;
     const ir_element *el;
@@ -55,8 +59,10 @@ typedef struct nl_rotors {
    no element has inertia): fS (ns) is overwritten; Jq, Jv, Ja (ns × ns,
    column-major) likewise if not NULL (Ja only with inertia); each
    element's outputs go to out[e · NL_MAX_OUT ...] if out is not NULL.
-   Returns the number of elements in contact (kernel return values summed),
-   or −1 (with the element in *bad) if a result is not finite. */
+   Returns the number of elements in contact (kernel return values summed);
+   NL_NOT_FINITE (the element in *bad) if a force is not finite; or, with
+   every force and Jacobian filled, NL_BEYOND (the first such element in
+   *bad) if the state is beyond an element's law. */
 int nl_eval(const nl_set *set, double t, const double *q, const double *v, const double *a,
             const nl_rotors *rot, double *fS, double *Jq, double *Jv, double *Ja, double *out,
             int *bad);

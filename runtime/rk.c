@@ -28,7 +28,8 @@ static const double D[7] = {-12715105075.0 / 11282082432.0,  0,
                             701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0,
                             69997945.0 / 29380423.0};
 
-/* dx = f(t, x): q̇ = v, v̇ = M⁻¹(f_ext + f_nl − K q − D v).  −1 if not finite. */
+/* dx = f(t, x): q̇ = v, v̇ = M⁻¹(f_ext + f_nl − K q − D v).  −1 if not
+   finite, −2 if beyond an element's law (the element in s->beyond). */
 static int rhs(rk_state *s, double t, const double *x, double *dx)
 {
     const ts_system *sys = s->sys;
@@ -46,8 +47,9 @@ static int rhs(rk_state *s, double t, const double *x, double *dx)
     for (int i = 0; i < n; i++) acc[i] = s->f[i] - acc[i];
     if (sys->nl.count > 0) {
         nl_rotors rot = {s->w, s->alpha, s->theta};
-        if (nl_eval(&sys->nl, t, q, v, NULL, &rot, s->fS, NULL, NULL, NULL, NULL, NULL) < 0)
-            return -1;
+        int bad = 0, c = nl_eval(&sys->nl, t, q, v, NULL, &rot, s->fS, NULL, NULL, NULL, NULL, &bad);
+        if (c == NL_NOT_FINITE) return -1;
+        if (c == NL_BEYOND) return s->beyond = bad, -2;
         for (int j = 0; j < sys->nl.ns; j++) acc[sys->nl.S[j]] += s->fS[j];
     }
     band_solve(s->Mlu, s->ipiv, acc, 1);
@@ -146,6 +148,15 @@ int rk_init(rk_state *s, const ts_system *sys, rk_method m, double h, double rto
     return 0;
 }
 
+/* A stage beyond an element's law: no step size helps, the model must change. */
+static int beyond(const rk_state *s, double t, char *err, size_t errsize)
+{
+    const nl_inst *e = &s->sys->nl.el[s->beyond];
+    snprintf(err, errsize, "element '%s' (line %d) leaves the range of its law at t = %.9g s: %s",
+             e->el->name, e->el->src.line, t, e->kind->beyond ? e->kind->beyond : "its law ends there");
+    return -1;
+}
+
 static int fail(const rk_state *s, double t, char *err, size_t errsize)
 {
     snprintf(err, errsize,
@@ -166,7 +177,8 @@ static int rk4_step(rk_state *s, char *err, size_t errsize)
             for (int i = 0; i < n2; i++) s->xs[i] = s->x[i] + cw[st] * h * s->k[st - 1][i];
             xin = s->xs;
         }
-        if (rhs(s, t + cw[st] * h, xin, s->k[st])) return fail(s, t, err, errsize);
+        int rc = rhs(s, t + cw[st] * h, xin, s->k[st]);
+        if (rc) return rc == -2 ? beyond(s, t, err, errsize) : fail(s, t, err, errsize);
     }
     double sum = 0;
     for (int i = 0; i < n2; i++) {
@@ -185,8 +197,9 @@ static double dp_try(rk_state *s, double h, int *bad)
 {
     int n = s->sys->n, n2 = s->n2;
     double t = s->t;
-    if (!s->fsal && rhs(s, t, s->x, s->k[0])) {
-        *bad = 1;
+    int rc;
+    if (!s->fsal && (rc = rhs(s, t, s->x, s->k[0]))) {
+        *bad = rc == -2 ? 2 : 1;
         return INFINITY;
     }
     s->fsal = 1;
@@ -196,8 +209,8 @@ static double dp_try(rk_state *s, double h, int *bad)
             for (int j = 0; j < st; j++) acc += h * A[st][j] * s->k[j][i];
             s->xs[i] = acc;
         }
-        if (rhs(s, t + C[st] * h, s->xs, s->k[st])) {
-            *bad = 1;
+        if ((rc = rhs(s, t + C[st] * h, s->xs, s->k[st]))) {
+            *bad = rc == -2 ? 2 : 1;
             return INFINITY;
         }
     }
@@ -239,6 +252,7 @@ static int dp_step(rk_state *s, double h_max, char *err, size_t errsize)
         if (h_max > 0 && h > h_max) h = h_max;
         int bad = 0;
         double en = dp_try(s, h, &bad);
+        if (bad == 2) return beyond(s, s->t, err, errsize);
         if (bad) {
             s->fsal = 0;
             s->h = 0.25 * h;

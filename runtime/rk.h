@@ -40,7 +40,8 @@ typedef struct rk_state {
     double *k[7], *xs, *xnew, *err, *f, *fS, *rcont;
     double *w, *alpha, *theta;
     double vscale;
-    int fsal; /* k[0] holds f(t, x) from the last step (DP54) */
+    int fsal;   /* k[0] holds f(t, x) from the last step (DP54) */
+    int beyond; /* the element whose law a stage went beyond */
 } rk_state;
 
 /* 0, or −1 with a message (for example when M is singular). */

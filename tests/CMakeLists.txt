@@ -163,3 +163,8 @@ endif()
 # Layers: every include between folders points down the table of docs/architecture.md.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/run_layering.cmake)
+# Where results go: whirl modes and whirl run's modes analysis share a folder,
+# and results of another model or other settings are replaced with a note.
+add_test(NAME cli_layout COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DMODEL=${CMAKE_SOURCE_DIR}/models/two_disk.rotor -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-layout
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_layout.cmake)

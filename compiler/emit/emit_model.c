@@ -290,7 +290,14 @@ static void write_tables(FILE *f, const emit_job *job)
     for (int e = 0; e < ir->nnl; e++) fprintf(f, "%s, ", law_kind_of(ir->nl[e].kind)->ident);
     fprintf(f, "LAW_NONE};\nstatic const int gen_el_line[GEN_NEL + 1] = {");
     for (int e = 0; e < ir->nnl; e++) fprintf(f, "%d, ", ir->nl[e].src.line);
-    fprintf(f, "0};\nstatic const int gen_el_length[GEN_NEL + 1] = {");
+    fprintf(f, "0};\nstatic const char *const gen_el_beyond[GEN_NEL + 1] = {");
+    for (int e = 0; e < ir->nnl; e++) {
+        const char *why = law_kind_of(ir->nl[e].kind)->beyond;
+        if (why) emit_string(f, why);
+        else fputs("NULL", f);
+        fputs(", ", f);
+    }
+    fprintf(f, "NULL};\nstatic const int gen_el_length[GEN_NEL + 1] = {");
     for (int e = 0; e < s->nl.count; e++) fprintf(f, "%d, ", law_param_of(s->nl.el[e].kind->length));
     fprintf(f, "0};\n");
     /* free spins: the weights of each rotor's mean twist rate */
@@ -325,7 +332,7 @@ static void write_elements(FILE *f, const emit_job *job)
                "                       const double *th, double *fS, double *Jq, double *Jv,\n"
                "                       double *Ja, double *out, int *bad)\n{\n"
                "    const struct gen_data *d = ctx;\n"
-               "    int contacts = 0;\n"
+               "    int contacts = 0, beyond = -1;\n"
                "    (void)d, (void)t, (void)q, (void)v, (void)a, (void)w, (void)al, (void)th;\n"
                "    (void)out, (void)bad;\n"
                "    memset(fS, 0, (size_t)GEN_NS * sizeof *fS);\n"
@@ -359,18 +366,21 @@ static void write_elements(FILE *f, const emit_job *job)
                    "        int c = %s(d->P[%d], &mo, f, dq, dv, %s, o);\n"
                    "        for (int r = 0; r < %d; r++)\n"
                    "            if (!isfinite(f[r])) {\n                if (bad) *bad = %d;\n"
-                   "                return -1;\n            }\n"
+                   "                return NMK_NOT_FINITE;\n            }\n"
+                   "        if (c == LAW_BEYOND && beyond < 0) beyond = %d;\n"
+                   "        if (c == LAW_BEYOND) c = 1;\n"
                    "        if (out) memcpy(out + %d * GEN_OUT, o, %d * sizeof *o);\n"
                    "        nl_port_scatter_force(T, s, %d, %d, f, fS);\n"
                    "        if (Jq && c) nl_port_scatter_jacobian(T, s, %d, %d, GEN_NS, dq, dv, Jq, Jv);\n",
                 inertia ? "pa" : "NULL", in->rotor, in->rotor, in->rotor, in->rotor2, k->kernel_name, e,
-                inertia ? "da" : "NULL", m, e, e, k->nout, in->ndof, m, in->ndof, m);
+                inertia ? "da" : "NULL", m, e, e, e, k->nout, in->ndof, m, in->ndof, m);
         if (inertia)
             fprintf(f, "        if (Ja && c) nl_port_scatter_one(T, s, %d, %d, GEN_NS, da, Ja);\n",
                     in->ndof, m);
         fprintf(f, "        contacts += c;\n    }\n");
     }
-    fprintf(f, "    return contacts;\n}\n\n");
+    fprintf(f, "    if (beyond >= 0) {\n        if (bad) *bad = beyond;\n        return NMK_BEYOND;\n    }\n"
+               "    return contacts;\n}\n\n");
     /* the elements for --write-system */
     fprintf(f, "static void gen_write_elements(FILE *f, const struct gen_data *d)\n{\n"
                "    fprintf(f, \"rub %d\\n\");\n    (void)d;\n", s->nl.count);

@@ -81,7 +81,7 @@ void session_replaced(const session *s, int replaced, const char *dir)
 {
     if (replaced) /* even when quiet: results were lost */
         fprintf(stderr, "%s: %s held the results of another model or other settings: replaced "
-                        "(give --out DIR to keep both)\n", s->who, dir);
+                        "(a different --out DIR keeps both)\n", s->who, dir);
 }
 
 int session_claim(const session *s, const ir_model *ir, const char *stem, const char *settings,

@@ -26,7 +26,7 @@
       .with_port2 = LAW_RUB_CASING, .with_torsion = LAW_RUB_TORSION)                                 \
     X(LAW_SFD, SFD_PARAMS, .word = "sfd", .label = "sfd", .json = "sfd", LAW_KERNEL(sfd_force),     \
       .coords = LAW_XY, LAW_OUTPUTS(SFD_OUTPUTS), .length = LAW_P(SFD_CLEARANCE),         \
-      .stiffness = LAW_P(SFD_CENTRING))                                                              \
+      .stiffness = LAW_P(SFD_CENTRING), .beyond = SFD_BEYOND)                                                              \
     X(LAW_ROLLING, ROLLING_PARAMS, .word = "rolling", .label = "rolling bearing",                   \
       .json = "rolling", LAW_KERNEL(rolling_force), .coords = LAW_XY,                                \
       LAW_OUTPUTS(ROLLING_OUTPUTS), .length = LAW_P(ROLLING_CLEARANCE),                  \
@@ -81,6 +81,7 @@ typedef struct law_kind {
     law_kind_id with_port2, with_torsion; /* the kind with a second port, with torsion DOFs */
     int dofs;                 /* LAW_NEEDS_... */
     const char *newmark_only; /* integrated by Newmark only: what the model "has", for messages */
+    const char *beyond;       /* what a state outside the law's range is, and what to do */
 } law_kind;
 
 /* A parameter named in a row: LAW_P(RUB_CLEARANCE); law_param_of gives it back (−1: none). */

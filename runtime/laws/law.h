@@ -43,7 +43,12 @@ typedef struct law_motion {
    motion, the force f on the port coordinates and its Jacobians with
    respect to q, v and a (m × m row-major, m = coords · ports; dfda is
    NULL for kinds without inertia), and the outputs it records.  Returns 1
-   when the element acts (in contact), else 0. */
+   when the element acts (in contact), 0 when it does not, or
+   LAW_BEYOND when the state lies outside where its law holds (a journal
+   touching its bearing): f and the Jacobians are still filled (from the
+   nearest state it holds for), and an integrator that ends a step there
+   stops, saying why (law_kind.beyond). */
+enum { LAW_BEYOND = -1 };
 typedef int (*law_kernel)(const double *p, const law_motion *mo, double *f, double *dfdq,
                           double *dfdv, double *dfda, double *out);
 

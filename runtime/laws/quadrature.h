@@ -1,14 +1,19 @@
 /*
- * quadrature.h — the 4-point Gauss–Legendre rule on [−1, 1], one table for
- * every law that integrates with it (shaft.h over an element's length,
- * axial_rub.h over a face's radius):
+ * quadrature.h — the Gauss–Legendre rules on [−1, 1] the laws integrate
+ * with, one table each:
  *
- *     ∫₋₁¹ f(x) dx ≈ Σᵢ quad_gl4_w[i] f(quad_gl4_x[i]),  exact to degree 7.
+ *     ∫₋₁¹ f(x) dx ≈ Σᵢ w[i] f(x[i]).
  *
- * Nodes ±√(3/7 ∓ (2/7)√(6/5)), weights (18 ± √30)/36 (Abramowitz & Stegun,
- * Handbook of Mathematical Functions, 1964, table 25.4, n = 4), written to
- * 17 significant digits: each is the double nearest the exact value.
- * Pure data, so that it compiles pasted into a generated solver.
+ * 4 points (exact to degree 7): shaft.h over an element's length,
+ * axial_rub.h over a face's radius.  Nodes ±√(3/7 ∓ (2/7)√(6/5)), weights
+ * (18 ± √30)/36.
+ * 32 points (exact to degree 63): sfd.h and journal.h around a film's
+ * circumference.  The table holds the 16 positive nodes x[i] and their
+ * weights; the rule is x[i] and −x[i], each with w[i].
+ * Both from Abramowitz & Stegun, Handbook of Mathematical Functions, 1964,
+ * table 25.4 (n = 4, n = 32), written to 17 significant digits: each is the
+ * double nearest the exact value.  Pure data, so that it compiles pasted
+ * into a generated solver.
  */
 #ifndef WHIRL_KERNEL_QUADRATURE_H
 #define WHIRL_KERNEL_QUADRATURE_H
@@ -17,5 +22,8 @@ static const double quad_gl4_x[4] = {-0.86113631159405258, -0.33998104358485626,
                                      0.33998104358485626, 0.86113631159405258};
 static const double quad_gl4_w[4] = {0.34785484513745385, 0.65214515486254614, 0.65214515486254614,
                                      0.34785484513745385};
+
+static const double quad_gl32_x[16] = {0.99726386184948157, 0.98561151154526838, 0.96476225558750639, 0.93490607593773967, 0.89632115576605209, 0.84936761373256997, 0.79448379596794239, 0.73218211874028971, 0.66304426693021523, 0.5877157572407623, 0.50689990893222936, 0.42135127613063533, 0.33186860228212767, 0.23928736225213706, 0.14447196158279649, 0.048307665687738303};
+static const double quad_gl32_w[16] = {0.0070186100094701363, 0.016274394730905709, 0.025392065309262139, 0.034273862913021411, 0.042835898022226704, 0.050998059262376154, 0.058684093478535579, 0.065822222776361947, 0.072345794108848616, 0.078193895787070436, 0.083311924226946721, 0.087652093004403742, 0.091173878695763905, 0.093844399080804539, 0.095638720079274847, 0.096540088514727854};
 
 #endif

@@ -9,6 +9,7 @@
 #ifndef WHIRL_KERNEL_BAND_OPS_H
 #define WHIRL_KERNEL_BAND_OPS_H
 
+#include <math.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -189,7 +190,15 @@ static inline int band_ops_static(int n, int k, int ld, const double *K, const d
     memset(q0, 0, (size_t)n * sizeof *q0);
     memcpy(work, K, (size_t)ld * n * sizeof *work);
     for (int i = 0; i < nhold; i++) band_ops_hold(n, k, ld, work, hold[i]);
+    double top = 0;
+    for (size_t i = 0; i < (size_t)ld * n; i++) top = fmax(top, fabs(work[i]));
     if (factor(ctx, work, ipiv) != 0) return -1;
+    /* a rotor that only nonlinear elements hold (a shaft in journal
+       bearings): K is singular but for round-off, which would make a
+       pivot of ~1e-16 ‖K‖ and a start of nonsense; no linear support is
+       ever 1e-11 of the stiffest */
+    for (int j = 0; j < n; j++)
+        if (!(fabs(work[(size_t)j * ld + 2 * k]) > 1e-11 * top)) return -1;
     memcpy(q0, f, (size_t)n * sizeof *q0);
     for (int i = 0; i < nhold; i++) q0[hold[i]] = 0.0;
     band_ops_solve(n, k, ld, work, ipiv, q0);

@@ -31,13 +31,16 @@ typedef struct nmk_sys {
                      const double *theta, double *f);
     /* forces on S at time t (overwritten), Jacobians with respect to q, v
        and a (ns × ns, column-major, if not NULL; Ja only when accel),
-       outputs; the number of elements in contact, or −1 (*bad) */
+       outputs; the number of elements in contact, NMK_NOT_FINITE (*bad),
+       or NMK_BEYOND (*bad: an element whose law the state is beyond, all
+       forces and Jacobians filled) */
     int (*nonlinear)(void *ctx, double t, const double *q, const double *v, const double *a,
                      const double *w, const double *alpha, const double *theta, double *fS,
                      double *Jq, double *Jv, double *Ja, double *out, int *bad);
     int (*factor)(void *ctx, double *a, int *ipiv); /* band LU in place: 0, or a zero pivot */
     const char *const *el_name;                    /* for messages */
     const int *el_line;
+    const char *const *el_beyond; /* per element: what a state beyond its law is (may be NULL) */
     int accel; /* an element's force depends on accelerations */
     /* rotors whose spin is free (docs/physics.md §9h): the gyroscopic
        matrices see Ω_r + Σ wgt·φ̇ over these (rotor, θz DOF, weight) */
@@ -104,6 +107,9 @@ typedef struct nmk_state {
     nmk_sys view;    /* the interpreter's view of its system (runtime/newmark.c) */
     const void *sys; /* the interpreter's ts_system */
 } nmk_state;
+
+/* What the nonlinear callback returns instead of a count (nlel.h). */
+enum { NMK_NOT_FINITE = -1, NMK_BEYOND = -2 };
 
 /* Refactorise when the drift iteration would converge slower than this. */
 #define NMK_MAX_DRIFT 1e-4
@@ -247,6 +253,21 @@ static inline void nmk_element_message(const nmk_sys *y, int e, char *buf, size_
     snprintf(buf, size, "element '%s' (line %d)", y->el_name[e], y->el_line[e]);
 }
 
+/* The failure of a nonlinear callback's code at time t: 0 if it is none. */
+static inline int nmk_element_failure(const nmk_sys *y, int code, int bad, double t, char *err,
+                                      size_t errsize)
+{
+    if (code != NMK_NOT_FINITE && code != NMK_BEYOND) return 0;
+    char what[160];
+    nmk_element_message(y, bad, what, sizeof what);
+    const char *why = y->el_beyond && y->el_beyond[bad] ? y->el_beyond[bad] : "its law ends there";
+    if (code == NMK_NOT_FINITE)
+        snprintf(err, errsize, "%s gives a force that is not finite at t = %.9g s", what, t);
+    else
+        snprintf(err, errsize, "%s leaves the range of its law at t = %.9g s: %s", what, t, why);
+    return -1;
+}
+
 /* Initial acceleration from M a = f − K q − D v (+ nonlinear forces). */
 static inline int nmk_initial_acceleration(const nmk_sys *y, nmk_state *s, char *err,
                                            size_t errsize)
@@ -263,13 +284,9 @@ static inline int nmk_initial_acceleration(const nmk_sys *y, nmk_state *s, char 
     int passes = y->accel && !singular ? 4 : 1;
     memset(s->a, 0, (size_t)n * sizeof *s->a);
     for (int pass = 0; pass < passes; pass++) {
-        if (y->nonlinear(s->mat.ctx, s->t, s->q, s->v, s->a, s->w, s->alpha, s->theta, s->fS,
-                         NULL, NULL, NULL, s->out, &bad) < 0) {
-            char what[160];
-            nmk_element_message(y, bad, what, sizeof what);
-            snprintf(err, errsize, "%s gives a force that is not finite at t = %g s", what, s->t);
-            return -1;
-        }
+        int code = y->nonlinear(s->mat.ctx, s->t, s->q, s->v, s->a, s->w, s->alpha, s->theta,
+                                s->fS, NULL, NULL, NULL, s->out, &bad);
+        if (nmk_element_failure(y, code, bad, s->t, err, errsize)) return -1; /* the start */
         for (int i = 0; i < n; i++) s->a[i] = s->fext[i] - s->p[i];
         for (int j = 0; j < y->ns; j++) s->a[y->S[j]] += s->fS[j];
         if (singular) {
@@ -359,7 +376,7 @@ static inline int nmk_newton_small(const nmk_sys *y, const double *x, const doub
    entries being iterated, v the matching velocities on S. */
 static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
 {
-    int ns = y->ns, bad = -1, it;
+    int ns = y->ns, bad = -1, it, beyond = -1;
     const int *S = y->S;
     double c1 = s->o.gamma / (s->o.beta * s->o.h), L = s->length_scale;
     double c0 = 1.0 / (s->o.beta * s->o.h * s->o.h);
@@ -378,13 +395,11 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
         }
         int contacts = y->nonlinear(s->mat.ctx, s->t + s->o.h, q, v, a, s->w, s->alpha, s->theta,
                                     s->fS, s->Jq, s->Jv, y->accel ? s->Ja : NULL, s->out, &bad);
-        if (contacts < 0) {
-            char what[160];
-            nmk_element_message(y, bad, what, sizeof what);
-            snprintf(err, errsize, "%s gives a force that is not finite at t = %.9g s", what,
-                     s->t + s->o.h);
-            return -1;
-        }
+        if (contacts == NMK_NOT_FINITE)
+            return nmk_element_failure(y, contacts, bad, s->t + s->o.h, err, errsize);
+        /* an iterate beyond an element's law may come back: only the step's end counts */
+        beyond = contacts == NMK_BEYOND ? bad : -1;
+        if (beyond >= 0) contacts = 1;
         for (int i = 0; i < ns; i++) {
             double acc = s->qS[i] - s->b[S[i]];
             for (int j = 0; j < ns; j++) acc -= s->W[(size_t)j * ns + i] * s->fS[j];
@@ -424,6 +439,7 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
                  s->t + s->o.h, what, nmk_inf_norm(s->g, ns), it, s->o.h);
         return -1;
     }
+    if (beyond >= 0) return nmk_element_failure(y, NMK_BEYOND, beyond, s->t + s->o.h, err, errsize);
     return 0;
 }
 

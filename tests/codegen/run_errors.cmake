@@ -54,6 +54,17 @@ if(NOT EXISTS ${WORK}/ng/transient/transient.csv)
   message(FATAL_ERROR "the failed run did not keep what it computed")
 endif()
 
+# a law's state outside its range (a damper's journal at its housing) stops
+# every integrator, and a generated solver, at the same place with the reason
+set(B ${SRC}/tests/codegen/sfd_beyond.rotor)
+set(msg "element 'SA' \\(line 20\\) leaves the range of its law at t = 0.03[0-9]* s: the journal touches its housing \\(eccentricity 0.99\\), where the film model ends: stiffen the centring spring")
+foreach(a 1 2 3)
+  expect(3 "${msg}" ${WHIRL} run ${B} --analysis ${a} --out ${WORK}/bi${a} -q)
+endforeach()
+expect(0 "" ${WHIRL} build ${B} -o ${WORK}/beyond -q)
+expect(1 "t = 0.03678 s: the journal touches" ${WORK}/beyond --analysis 1 --out ${WORK}/bg -q)
+expect(3 "t = 0.03678 s: the journal touches" ${WHIRL} run ${B} --analysis 1 --out ${WORK}/bi -q)
+
 # without LAPACK: the declared transient runs and matches; new settings are refused
 execute_process(COMMAND ${WHIRL} emit ${J} -o ${WORK}/plain.c -q RESULT_VARIABLE rc)
 execute_process(COMMAND ${CC} -O2 -std=c11 -o ${WORK}/plain ${WORK}/plain.c -lm -lpthread

@@ -95,6 +95,7 @@ static const nmk_sys gen_sys = {.n = GEN_N,
                                 .factor = gen_factor,
                                 .el_name = gen_el_name,
                                 .el_line = gen_el_line,
+                                .el_beyond = gen_el_beyond,
                                 .accel = GEN_ACCEL,
                                 .nspin = GEN_NSPIN,
                                 .spin_rotor = gen_spin_rotor,
@@ -593,7 +594,7 @@ static void gen_replaced(int replaced, const char *dir)
 {
     if (replaced)
         fprintf(stderr, "%s: %s held the results of another model or other settings: replaced "
-                        "(give --out DIR to keep both)\n", gen_program, dir);
+                        "(a different --out DIR keeps both)\n", gen_program, dir);
 }
 
 static int gen_transient(const gen_analysis *g, const gen_opts *o, const char *dir)
