@@ -49,7 +49,10 @@
       .newmark_only = "an unbalance with torsion DOFs (lateral-torsional coupling)")                 \
     X(LAW_RUB_TORSION, RUB_PARAMS, .word = "rub", .label = "rub", .json = "rub",                     \
       LAW_KERNEL(rub_torsion_force), .coords = LAW_XYT, LAW_OUTPUTS(RUB_OUTPUTS),         \
-      .length = LAW_P(RUB_CLEARANCE), .stiffness = LAW_P(RUB_STIFFNESS), .normal_force = 1)
+      .length = LAW_P(RUB_CLEARANCE), .stiffness = LAW_P(RUB_STIFFNESS), .normal_force = 1)      \
+    X(LAW_JOURNAL, JOURNAL_PARAMS, .word = "journal", .label = "journal bearing",                  \
+      .json = "journal", LAW_KERNEL(journal_force), .coords = LAW_XY,                              \
+      LAW_OUTPUTS(JOURNAL_OUTPUTS), .length = LAW_P(JOURNAL_CLEARANCE), .beyond = JOURNAL_BEYOND)
 
 /* The kinds' ids; 0 is no kind. */
 #define LAW_KIND_ENUM(name, ...) name,
