@@ -20,6 +20,11 @@ add_compile_options(-Wall -Wextra)
 if(WHIRL_WERROR)
   add_compile_options(-Werror)
 endif()
+# Internal invariants (runtime/base/invariant.h) are checked in the sanitizer
+# and Debug builds.
+if(WHIRL_SANITIZE OR CMAKE_BUILD_TYPE STREQUAL "Debug")
+  add_compile_definitions(WHIRL_CHECK_INVARIANTS)
+endif()
 if(WHIRL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
@@ -133,7 +138,7 @@ file(GLOB EMBED_NUMERICS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS 
 file(GLOB EMBED_LAWS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS runtime/laws/*.h)
 file(GLOB EMBED_DRIVE RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS runtime/drive/*.[ch])
 set(WHIRL_EMBEDDED
-  runtime/base/dim.h runtime/base/units.h runtime/base/units.c runtime/base/hash.h
+  runtime/base/invariant.h runtime/base/dim.h runtime/base/units.h runtime/base/units.c runtime/base/hash.h
   runtime/base/json.h runtime/base/json.c
   ${EMBED_IO} ${EMBED_NUMERICS} ${EMBED_LAWS} ${EMBED_DRIVE}
   compiler/emit/gen/solver_types.h compiler/emit/gen/solver_rt.c)

@@ -3,6 +3,8 @@
  */
 #include "runtime/nlel.h"
 
+#include "runtime/base/invariant.h"
+
 #include "runtime/numerics/newmark_core.h"
 #include "runtime/numerics/nl_port.h"
 
@@ -28,6 +30,7 @@ static void port_dofs(const ir_model *ir, ir_point p, nl_inst *e, int port)
         int used = 0;
         for (int r = 0; r < nc; r++) used |= row[r][j] != 0.0;
         if (!used) continue;
+        WHIRL_ASSERT(e->ndof < NL_MAX_ELDOF, "an element touches at most NL_MAX_ELDOF DOFs");
         int slot = e->ndof++;
         e->dof[slot] = local[j];
         for (int r = 0; r < nc; r++) e->T[(row0 + r) * NL_MAX_ELDOF + slot] = row[r][j];
@@ -76,6 +79,7 @@ int nl_build(const ir_model *ir, nl_set *set, char *err, size_t errsize)
         nl_inst *e = &set->el[i];
         for (int j = 0; j < e->ndof; j++) {
             int *hit = bsearch(&e->dof[j], set->S, (size_t)set->ns, sizeof *set->S, cmp_int);
+            WHIRL_ASSERT(hit, "every DOF of an element is in S, the union of them all");
             e->s[j] = (int)(hit - set->S);
         }
     }

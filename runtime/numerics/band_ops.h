@@ -9,6 +9,8 @@
 #ifndef WHIRL_KERNEL_BAND_OPS_H
 #define WHIRL_KERNEL_BAND_OPS_H
 
+#include "runtime/base/invariant.h"
+
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
@@ -16,6 +18,7 @@
 /* Hold DOF d: its row and column become those of the identity. */
 static inline void band_ops_hold(int n, int k, int ld, double *a, int d)
 {
+    WHIRL_ASSERT(d >= 0 && d < n, "a held DOF is one of the system's");
     for (int j = d - k < 0 ? 0 : d - k; j <= (d + k < n - 1 ? d + k : n - 1); j++) {
         a[(size_t)j * ld + 2 * k + d - j] = 0.0; /* A(d, j) */
         a[(size_t)d * ld + 2 * k + j - d] = 0.0; /* A(j, d) */
@@ -45,6 +48,7 @@ static inline void band_ops_matvec(int n, int k, int ld, const double *a, double
 static inline void band_ops_solve(int n, int k, int ld, const double *lu, const int *ipiv,
                                   double *b)
 {
+    WHIRL_ASSERT(k >= 0 && ld >= 3 * k + 1, "LAPACK's band storage of an LU: ld >= 3k + 1");
     int kd = 2 * k; /* the diagonal's row in the storage */
     /* L: the row interchanges and unit lower factor, column by column */
     for (int j = 0; k > 0 && j < n - 1; j++) {

@@ -10,6 +10,8 @@
 #ifndef WHIRL_KERNEL_NL_PORT_H
 #define WHIRL_KERNEL_NL_PORT_H
 
+#include "runtime/base/invariant.h"
+
 #include <stddef.h>
 
 enum { NL_PORT_MAXDOF = 12 }; /* the row stride of T: NL_MAX_ELDOF */
@@ -18,6 +20,7 @@ enum { NL_PORT_MAXDOF = 12 }; /* the row stride of T: NL_MAX_ELDOF */
 static inline void nl_port_gather1(const double *T, const int *dof, int nd, int m, const double *x,
                                    double *p)
 {
+    WHIRL_ASSERT(nd >= 0 && nd <= NL_PORT_MAXDOF, "an element's DOFs fit a row of T");
     for (int r = 0; r < m; r++) {
         double acc = 0.0;
         for (int j = 0; j < nd; j++) acc += T[r * NL_PORT_MAXDOF + j] * x[dof[j]];
