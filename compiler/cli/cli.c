@@ -198,3 +198,13 @@ int cli_reference(const cli_opts *o, const ir_model *ir, int fallback)
     fprintf(stderr, "whirl %s: the model has no rotor '%s'\n", o->command, o->reference);
     return -1;
 }
+
+int cli_wants_help(int argc, char **argv, const char *text)
+{
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            fputs(text, stdout);
+            return 1;
+        }
+    return 0;
+}

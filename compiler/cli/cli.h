@@ -45,6 +45,9 @@ session cli_session(const cli_opts *o, char *who, size_t whosize);
    (message printed) if the name is unknown or not independent. */
 int cli_reference(const cli_opts *o, const ir_model *ir, int fallback);
 
+/* Is --help or -h among argv[1..argc)?  Then text is printed on stdout. */
+int cli_wants_help(int argc, char **argv, const char *text);
+
 int cmd_check(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_emit(int argc, char **argv); /* emit and build (cmd_emit.c) */

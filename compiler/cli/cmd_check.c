@@ -27,16 +27,6 @@ static const char ir_help[] =
     "\n"
     "Prints the intermediate representation (all values in SI) as JSON.\n";
 
-static int wants_help(int argc, char **argv, const char *text)
-{
-    for (int i = 1; i < argc; i++)
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-            fputs(text, stdout);
-            return 1;
-        }
-    return 0;
-}
-
 static void print_rotors(const ir_model *ir)
 {
     printf("  rotors:\n");
@@ -114,7 +104,7 @@ static int print_modes(const ir_model *ir)
 
 int cmd_check(int argc, char **argv)
 {
-    if (wants_help(argc, argv, check_help)) return 0;
+    if (cli_wants_help(argc, argv, check_help)) return 0;
     cli_opts o;
     int rc = cli_parse(argc, argv, "pq", &o);
     if (rc) return rc;
@@ -139,7 +129,7 @@ int cmd_check(int argc, char **argv)
 
 int cmd_ir(int argc, char **argv)
 {
-    if (wants_help(argc, argv, ir_help)) return 0;
+    if (cli_wants_help(argc, argv, ir_help)) return 0;
     cli_opts o;
     int rc = cli_parse(argc, argv, "op", &o);
     if (rc) return rc;

@@ -131,15 +131,11 @@ static int build(const cli_opts *o, int mpi, int lapack)
 
 int cmd_emit(int argc, char **argv)
 {
+    if (cli_wants_help(argc, argv, emit_help)) return 0;
     int mpi = 0, lapack = 1, k = 0;
     char **args = calloc((size_t)argc + 1, sizeof *args);
     if (!args) return EXIT_RUN_ERROR;
     for (int i = 0; i < argc; i++) {
-        if (i > 0 && (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))) {
-            fputs(emit_help, stdout);
-            free(args);
-            return 0;
-        }
         int is_build = !strcmp(argv[0], "build");
         if (is_build && !strcmp(argv[i], "--mpi")) mpi = 1;
         else if (is_build && !strcmp(argv[i], "--no-lapack")) lapack = 0;

@@ -39,16 +39,6 @@ static const char campbell_help[] =
     "Defaults come from the model's 'analysis campbell' block.  Writes\n"
     "campbell.json, campbell.csv and critical_speeds.csv to DIR/campbell/.\n";
 
-static int wants_help(int argc, char **argv, const char *text)
-{
-    for (int i = 1; i < argc; i++)
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-            fputs(text, stdout);
-            return 1;
-        }
-    return 0;
-}
-
 static const ir_analysis *find_analysis(const ir_model *ir, ir_analysis_kind kind)
 {
     for (int i = 0; i < ir->nanalyses; i++)
@@ -95,7 +85,7 @@ static void job_end(job *j)
 
 int cmd_modes(int argc, char **argv)
 {
-    if (wants_help(argc, argv, modes_help)) return 0;
+    if (cli_wants_help(argc, argv, modes_help)) return 0;
     job j;
     int rc = job_start(&j, argc, argv, IR_ANALYSIS_MODES);
     if (rc) {
@@ -119,7 +109,7 @@ int cmd_modes(int argc, char **argv)
 
 int cmd_campbell(int argc, char **argv)
 {
-    if (wants_help(argc, argv, campbell_help)) return 0;
+    if (cli_wants_help(argc, argv, campbell_help)) return 0;
     job j;
     int rc = job_start(&j, argc, argv, IR_ANALYSIS_CAMPBELL);
     if (rc) {

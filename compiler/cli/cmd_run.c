@@ -21,11 +21,7 @@ static const char run_help[] =
 
 int cmd_run(int argc, char **argv)
 {
-    for (int i = 1; i < argc; i++)
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-            fputs(run_help, stdout);
-            return 0;
-        }
+    if (cli_wants_help(argc, argv, run_help)) return 0;
     cli_opts o;
     int rc = cli_parse(argc, argv, "oparRtq", &o);
     if (rc == 0) {

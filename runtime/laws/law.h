@@ -121,4 +121,20 @@ static inline int law_param_ok(const law_param *q, double x)
     return 1;
 }
 
+/* A law acting on the relative motion d = q₁ − q₂ of two ports (x, y
+   each): from the force f1 on port 1 and its 2×2 Jacobians J, Jv with
+   respect to d and ḋ, the force (f1, −f1) on both ports and the 4×4
+   Jacobians [[J, −J], [−J, J]] (row-major). */
+static inline void law_two_port(const double f1[2], const double J[4], const double Jv[4],
+                                double *f, double *dfdq, double *dfdv)
+{
+    f[0] = f1[0], f[1] = f1[1], f[2] = -f1[0], f[3] = -f1[1];
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            double s = (i < 2) == (j < 2) ? 1 : -1;
+            dfdq[4 * i + j] = s * J[2 * (i % 2) + j % 2];
+            dfdv[4 * i + j] = s * Jv[2 * (i % 2) + j % 2];
+        }
+}
+
 #endif

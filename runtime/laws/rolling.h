@@ -138,13 +138,7 @@ static inline int rolling_pair_force(const double *p, const law_motion *mo, doub
     double te = (p[ROLLING_DEFECT] == ROLLING_INNER ? theta_i : theta_o) + p[ROLLING_DEFECT_ANGLE];
     double f1[2], J[4], Jv[4];
     int c = rolling_contact(p, dq, dv, tc, te, f1, J, Jv, out);
-    f[0] = f1[0], f[1] = f1[1], f[2] = -f1[0], f[3] = -f1[1];
-    for (int i = 0; i < 4; i++)
-        for (int j = 0; j < 4; j++) {
-            double s = (i < 2) == (j < 2) ? 1 : -1;
-            dfdq[4 * i + j] = s * J[2 * (i % 2) + j % 2];
-            dfdv[4 * i + j] = s * Jv[2 * (i % 2) + j % 2];
-        }
+    law_two_port(f1, J, Jv, f, dfdq, dfdv);
     return c;
 }
 

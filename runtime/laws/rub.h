@@ -164,8 +164,7 @@ static inline int rub_force(const double *p, const law_motion *mo, double *f, do
 /* A rub between the rotor (port 1) and a casing body (port 2) with its own
    mass, stiffness and damping: the law above on the relative motion
    d = q₁ − q₂ (the casing does not spin), the force f on the rotor and −f
-   on the casing.  q, v: (x₁, y₁, x₂, y₂); Jacobians 4×4 row-major,
-   [[J, −J], [−J, J]]. */
+   on the casing (law_two_port).  q, v: (x₁, y₁, x₂, y₂). */
 static inline int rub_casing_force(const double *p, const law_motion *mo, double *f, double *dfdq,
                                    double *dfdv, double *dfda, double *out)
 {
@@ -174,13 +173,7 @@ static inline int rub_casing_force(const double *p, const law_motion *mo, double
     double dq[2] = {q[0] - q[2], q[1] - q[3]}, dv[2] = {v[0] - v[2], v[1] - v[3]};
     double f1[2], J[4], Jv[4];
     int c = rub_contact(p, dq, dv, mo->omega, f1, J, Jv, out);
-    f[0] = f1[0], f[1] = f1[1], f[2] = -f1[0], f[3] = -f1[1];
-    for (int i = 0; i < 4; i++)
-        for (int j = 0; j < 4; j++) {
-            double s = (i < 2) == (j < 2) ? 1 : -1;
-            dfdq[4 * i + j] = s * J[2 * (i % 2) + j % 2];
-            dfdv[4 * i + j] = s * Jv[2 * (i % 2) + j % 2];
-        }
+    law_two_port(f1, J, Jv, f, dfdq, dfdv);
     return c;
 }
 
