@@ -196,6 +196,20 @@ void sim_run_free(sim_run *s)
     s->built = 0;
 }
 
+int sim_job_open(sim_job *j, const ir_model *ir, const ir_analysis *a, char *err, size_t errsize)
+{
+    sim_run_init(&j->run, ir, a, &j->sim);
+    if (sim_analysis_init(&j->sa, ir, a) == 0) return 0;
+    snprintf(err, errsize, "out of memory");
+    return -1;
+}
+
+void sim_job_close(sim_job *j)
+{
+    sim_run_free(&j->run);
+    sim_analysis_free(&j->sa);
+}
+
 void sim_analysis_dir(const ir_model *ir, int k, char *buf, size_t size)
 {
     const char **kinds = calloc((size_t)ir->nanalyses + 1, sizeof *kinds);

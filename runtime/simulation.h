@@ -42,6 +42,18 @@ typedef struct sim_run {
 void sim_run_init(sim_run *s, const ir_model *ir, const ir_analysis *a, dv_sim *sim);
 void sim_run_free(sim_run *s);
 
+/* Analysis a of ir ready for a driver: its plain data and a simulation of
+   the model (sim over run: a job does not move once open). */
+typedef struct sim_job {
+    sim_analysis sa;
+    sim_run run;
+    dv_sim sim;
+} sim_job;
+
+/* 0, or −1 with "out of memory" in err; sim_job_close either way. */
+int sim_job_open(sim_job *j, const ir_model *ir, const ir_analysis *a, char *err, size_t errsize);
+void sim_job_close(sim_job *j);
+
 /* The results folder name of the k-th analysis of ir (runtime/drive/layout.h). */
 void sim_analysis_dir(const ir_model *ir, int k, char *buf, size_t size);
 

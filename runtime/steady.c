@@ -13,17 +13,10 @@ int st_run(const ir_model *ir, const ir_analysis *a, const unsigned char *want, 
            char *err, size_t errsize)
 {
     memset(r, 0, sizeof *r);
-    sim_analysis sa;
-    if (sim_analysis_init(&sa, ir, a)) {
-        sim_analysis_free(&sa);
-        return snprintf(err, errsize, "out of memory"), -1;
-    }
-    sim_run run;
-    dv_sim sim;
-    sim_run_init(&run, ir, a, &sim);
-    int rc = dv_steady_run(&sa.a, &sim, want, r, err, errsize);
-    sim_run_free(&run);
-    sim_analysis_free(&sa);
+    sim_job j;
+    int rc = sim_job_open(&j, ir, a, err, errsize);
+    if (rc == 0) rc = dv_steady_run(&j.sa.a, &j.sim, want, r, err, errsize);
+    sim_job_close(&j);
     return rc;
 }
 

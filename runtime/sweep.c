@@ -14,8 +14,7 @@
 /* A point's model, its analysis as plain data and its integration. */
 typedef struct point_sim {
     ir_model *ir;
-    sim_analysis sa;
-    sim_run run;
+    sim_job job;
 } point_sim;
 
 typedef struct sweep_ctx {
@@ -31,25 +30,26 @@ static int make_point(void *arg, double value, dv_sim *sim, const dv_analysis **
     point_sim *p = calloc(1, sizeof *p);
     if (!p) return snprintf(err, errsize, "out of memory"), -1;
     p->ir = c->make(c->ctx, value, err, errsize);
-    const ir_analysis *ia = p->ir ? &p->ir->analyses[c->index] : NULL;
-    if (!p->ir || sim_analysis_init(&p->sa, p->ir, ia)) {
-        if (p->ir) snprintf(err, errsize, "out of memory");
-        sim_analysis_free(&p->sa);
-        if (p->ir) ir_free(p->ir);
+    if (!p->ir) {
         free(p);
         return -1;
     }
-    sim_run_init(&p->run, p->ir, ia, sim);
-    *a = &p->sa.a; /* the point's own settings (a param may reach them) */
+    if (sim_job_open(&p->job, p->ir, &p->ir->analyses[c->index], err, errsize)) {
+        sim_job_close(&p->job);
+        ir_free(p->ir);
+        free(p);
+        return -1;
+    }
+    *sim = p->job.sim;
+    *a = &p->job.sa.a; /* the point's own settings (a param may reach them) */
     return 0;
 }
 
 static void release_point(void *arg, dv_sim *sim)
 {
     (void)arg;
-    point_sim *p = (point_sim *)((char *)sim->ctx - offsetof(point_sim, run));
-    sim_run_free(&p->run);
-    sim_analysis_free(&p->sa);
+    point_sim *p = (point_sim *)((char *)sim->ctx - offsetof(point_sim, job.run));
+    sim_job_close(&p->job);
     ir_free(p->ir);
     free(p);
 }
@@ -77,16 +77,10 @@ int sw_run(const ir_model *base, int index, sw_model_fn make, void *ctx, const a
 int sw_point(const ir_model *ir, const ir_analysis *a, double *values, double *px, double *py,
              cls_result *cls, char *err, size_t errsize)
 {
-    sim_analysis sa;
-    if (sim_analysis_init(&sa, ir, a)) {
-        sim_analysis_free(&sa);
-        return snprintf(err, errsize, "out of memory"), -1;
-    }
-    sim_run run;
-    dv_sim sim;
-    sim_run_init(&run, ir, a, &sim);
-    int rc = dv_steady_point(&sa.a, &sim, sim_spectrum_peaks, values, px, py, cls, err, errsize);
-    sim_run_free(&run);
-    sim_analysis_free(&sa);
+    sim_job j;
+    int rc = sim_job_open(&j, ir, a, err, errsize);
+    if (rc == 0)
+        rc = dv_steady_point(&j.sa.a, &j.sim, sim_spectrum_peaks, values, px, py, cls, err, errsize);
+    sim_job_close(&j);
     return rc;
 }

@@ -81,19 +81,14 @@ int tr_simulate(const ir_model *ir, const ir_analysis *a, int progress, tr_row_f
                 tr_summary *sum, char *err, size_t errsize)
 {
     memset(sum, 0, sizeof *sum);
-    sim_analysis sa;
-    if (sim_analysis_init(&sa, ir, a)) {
-        sim_analysis_free(&sa);
-        return snprintf(err, errsize, "out of memory"), -1;
-    }
-    sim_run run;
-    dv_sim sim;
-    sim_run_init(&run, ir, a, &sim);
+    sim_job j;
     dv_transient_result r;
-    int rc = dv_transient_rows(&sa.a, &sim, progress, fn, ctx, &r, err, errsize);
-    summarise(&r, sum);
-    sim_run_free(&run);
-    sim_analysis_free(&sa);
+    int rc = sim_job_open(&j, ir, a, err, errsize);
+    if (rc == 0) {
+        rc = dv_transient_rows(&j.sa.a, &j.sim, progress, fn, ctx, &r, err, errsize);
+        summarise(&r, sum);
+    }
+    sim_job_close(&j);
     return rc;
 }
 
@@ -101,19 +96,14 @@ int tr_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, tr_su
            char *err, size_t errsize)
 {
     memset(sum, 0, sizeof *sum);
-    sim_analysis sa;
-    if (sim_analysis_init(&sa, ir, a)) {
-        sim_analysis_free(&sa);
-        return snprintf(err, errsize, "out of memory"), -1;
-    }
-    sim_run run;
-    dv_sim sim;
-    sim_run_init(&run, ir, a, &sim);
-    dv_context dcx = sim_context(ir, cx);
+    sim_job j;
     dv_transient_result r;
-    int rc = dv_transient_run(&sa.a, &sim, &dcx, &r, err, errsize);
-    summarise(&r, sum);
-    sim_run_free(&run);
-    sim_analysis_free(&sa);
+    int rc = sim_job_open(&j, ir, a, err, errsize);
+    if (rc == 0) {
+        dv_context dcx = sim_context(ir, cx);
+        rc = dv_transient_run(&j.sa.a, &j.sim, &dcx, &r, err, errsize);
+        summarise(&r, sum);
+    }
+    sim_job_close(&j);
     return rc;
 }
