@@ -647,6 +647,17 @@ static int lw_transient(lua_State *L)
 
 /* --- analyses that write their folder -------------------------------------------------- */
 
+/* Take dir for this model and analysis, as `whirl run` does (a note on
+   stderr when it held another model's results). */
+static void claim_dir(lua_State *L, const lw_model *m, const ir_model *ir, const char *kind,
+                      const char *dir)
+{
+    session ses = {.who = kind, .path = m->path};
+    char err[512];
+    if (session_claim_quiet(&ses, ir, kind, "", dir, err, sizeof err))
+        luaL_error(L, "%s: %s", kind, err);
+}
+
 static int lw_spectrum(lua_State *L)
 {
     lw_model *m = lw_check_model(L, 1);
@@ -654,6 +665,7 @@ static int lw_spectrum(lua_State *L)
     ir_model *ir = compile_for(L, m, "spectrum", IR_ANALYSIS_SPECTRUM, &k, NULL);
     char *dir;
     an_context cx = run_context(L, m, "spectrum", &dir);
+    claim_dir(L, m, ir, "spectrum", dir);
     ssp_result *r = box_new(L, sizeof *r, fin_ssp);
     box_live(r);
     char err[512];
@@ -693,6 +705,7 @@ static int lw_waterfall(lua_State *L)
     ir_model *ir = compile_for(L, m, "waterfall", IR_ANALYSIS_WATERFALL, &k, NULL);
     char *dir;
     an_context cx = run_context(L, m, "waterfall", &dir);
+    claim_dir(L, m, ir, "waterfall", dir);
     wf_result *r = box_new(L, sizeof *r, fin_wf);
     box_live(r);
     char err[512];
@@ -770,6 +783,7 @@ static int lw_unbalance(lua_State *L)
     ir_model *ir = compile_for(L, m, "unbalance", IR_ANALYSIS_UNBALANCE, &k, NULL);
     char *dir;
     an_context cx = run_context(L, m, "unbalance", &dir);
+    claim_dir(L, m, ir, "unbalance", dir);
     char err[512];
     if (ub_run(ir, &ir->analyses[k], &cx, err, sizeof err))
         return luaL_error(L, "unbalance: %s", err);

@@ -84,23 +84,26 @@ void session_replaced(const session *s, int replaced, const char *dir)
                         "(a different --out DIR keeps both)\n", s->who, dir);
 }
 
-int session_claim(const session *s, const ir_model *ir, const char *stem, const char *settings,
-                  const char *dir)
+int session_claim_quiet(const session *s, const ir_model *ir, const char *stem,
+                        const char *settings, const char *dir, char *err, size_t errsize)
 {
-    char fp[17], key[24], err[512];
-    if (ir_fingerprint(ir, fp)) {
-        fprintf(stderr, "%s: out of memory\n", s->who);
-        return EXIT_RUN_ERROR;
-    }
+    char fp[17], key[24];
+    if (ir_fingerprint(ir, fp)) return snprintf(err, errsize, "out of memory"), -1;
     uint64_t h = hash_fnv1a(hash_fnv1a(HASH_FNV_OFFSET, fp, strlen(fp)), settings, strlen(settings));
     snprintf(key, sizeof key, "%016llx", (unsigned long long)h);
     int replaced;
-    if (dv_layout_claim(dir, stem, key, &replaced, err, sizeof err)) {
-        fprintf(stderr, "%s: %s\n", s->who, err);
-        return EXIT_RUN_ERROR;
-    }
+    if (dv_layout_claim(dir, stem, key, &replaced, err, errsize)) return -1;
     session_replaced(s, replaced, dir);
     return 0;
+}
+
+int session_claim(const session *s, const ir_model *ir, const char *stem, const char *settings,
+                  const char *dir)
+{
+    char err[512];
+    if (session_claim_quiet(s, ir, stem, settings, dir, err, sizeof err) == 0) return 0;
+    fprintf(stderr, "%s: %s\n", s->who, err);
+    return EXIT_RUN_ERROR;
 }
 
 static void print_transient(const char *dir, const tr_summary *s)

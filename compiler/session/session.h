@@ -63,6 +63,9 @@ int session_run(const session *s, const char *which);
    0, or an exit code (said). */
 int session_claim(const session *s, const ir_model *ir, const char *stem, const char *settings,
                   const char *dir);
+/* The same, the failure not said but left in err: 0 or −1. */
+int session_claim_quiet(const session *s, const ir_model *ir, const char *stem,
+                        const char *settings, const char *dir, char *err, size_t errsize);
 
 /* Say that dir held the results of another run, now replaced (on stderr,
    even when quiet: results were lost). */

@@ -70,6 +70,11 @@ local line = s.info.lines["JR.C.x"][1]
 close(line.freq_hz, 2900 / 60, 1e-12, "spectrum: 1X on its bin")
 close(line.amplitude, 1.87019e-4, 5e-3, "spectrum: 1X amplitude")
 check(#s.info.orbit == 64 * 128, "spectrum: the kept orbit")
+-- its folder is claimed as `whirl run` claims it (docs/results.md)
+local kf = io.open(out .. "/spectrum/spectrum.key")
+local key = kf and kf:read("l")
+if kf then kf:close() end
+check(key and key:match("^%x+$") and #key == 16, "spectrum: its key file: " .. tostring(key))
 
 -- a sweep of the clearance: points that do not touch give the free orbit
 local sw = m:sweep{vary = "R1.clearance", from = 0.1e-3, to = 0.3e-3, by = 0.1e-3,
