@@ -71,12 +71,12 @@ static void clusters(const modal_result *mr, int *cluster)
     }
 }
 
-/* Orthonormal basis (Gram–Schmidt) of each cluster, in place of the shapes. */
-static double complex *cluster_basis(const sweep *s, const modal_result *mr, const int *cluster)
+/* Orthonormal basis (Gram–Schmidt) of each cluster, in place of the shapes
+   (B: n × nmodes). */
+static void cluster_basis(const sweep *s, const modal_result *mr, const int *cluster,
+                          double complex *B)
 {
     int n = s->n, nc = mr->nmodes;
-    double complex *B = malloc((size_t)n * nc * sizeof *B + 1);
-    if (!B) abort();
     for (int j = 0; j < nc; j++) {
         double complex *v = B + (size_t)j * n;
         memcpy(v, mr->modes[j].phi, (size_t)n * sizeof *v);
@@ -92,7 +92,6 @@ static double complex *cluster_basis(const sweep *s, const modal_result *mr, con
         norm = sqrt(norm);
         for (int k = 0; k < n; k++) v[k] = norm > 0 ? v[k] / norm : 0;
     }
-    return B;
 }
 
 /* Correlation of shape u with candidate j: the MAC, or for a cluster the
@@ -112,16 +111,18 @@ static double correlation(const sweep *s, const double complex *u, const double 
     return uu > 0 ? proj / uu : 0;
 }
 
-/* Greedy assignment of candidates to curves by decreasing correlation. */
-static void assign(const sweep *s, const modal_result *mr, int ncurves, int *match, double *macs)
+/* Greedy assignment of candidates to curves by decreasing correlation.
+   0, or −1 when out of memory. */
+static int assign(const sweep *s, const modal_result *mr, int ncurves, int *match, double *macs)
 {
-    int nc = mr->nmodes;
+    int nc = mr->nmodes, rc = -1;
     double *mac = malloc((size_t)(ncurves * nc + 1) * sizeof *mac);
     char *used = calloc((size_t)nc + 1, 1);
     int *cluster = malloc((size_t)(nc + 1) * sizeof *cluster);
-    if (!mac || !used || !cluster) abort();
+    double complex *B = malloc((size_t)s->n * nc * sizeof *B + 1);
+    if (!mac || !used || !cluster || !B) goto done;
     clusters(mr, cluster);
-    double complex *B = cluster_basis(s, mr, cluster);
+    cluster_basis(s, mr, cluster, B);
     for (int c = 0; c < ncurves; c++) {
         match[c] = -1;
         for (int j = 0; j < nc; j++)
@@ -140,10 +141,13 @@ static void assign(const sweep *s, const modal_result *mr, int ncurves, int *mat
         macs[bc] = bm;
         used[bj] = 1;
     }
+    rc = 0;
+done:
     free(B);
     free(mac);
     free(used);
     free(cluster);
+    return rc;
 }
 
 /* g(w) = ω_curve(w) − |speed of rotor r at w|, the curve followed by MAC. */
@@ -219,7 +223,7 @@ static int find_crossings(sweep *s, cb_result *out, int k)
 {
     double a = out->speeds[k - 1], b = out->speeds[k];
     double *sa = malloc((size_t)s->ir->nrotors * 2 * sizeof *sa);
-    if (!sa) return -1;
+    if (!sa) return snprintf(s->err, s->errsize, "out of memory looking for critical speeds"), -1;
     double *sb = sa + s->ir->nrotors;
     ir_rotor_speeds(s->ir, s->ref, a, sa);
     ir_rotor_speeds(s->ir, s->ref, b, sb);
@@ -231,7 +235,9 @@ static int find_crossings(sweep *s, cb_result *out, int k)
             if ((ga >= 0) == (gb >= 0)) continue;
             cb_critical cr;
             rc = refine(s, r, c, a, ga, b, gb, s->prev + (size_t)c * s->n, &cr);
-            if (rc == 0) rc = add_critical(out, &cr);
+            if (rc == 0 && (rc = add_critical(out, &cr)))
+                snprintf(s->err, s->errsize, "out of memory for %d critical speeds",
+                         out->ncrit + 1);
         }
     free(sa);
     return rc;
@@ -282,7 +288,11 @@ static int sweep_point(sweep *s, cb_result *out, int k)
         memcpy(s->prev, s->shape, (size_t)out->ncurves * s->n * sizeof *s->prev);
         for (int c = 0; c < out->ncurves; c++)
             s->prev_freq[c] = out->freq[c * out->nspeeds + k - 1];
-        assign(s, &mr, out->ncurves, match, macs);
+        if (assign(s, &mr, out->ncurves, match, macs)) {
+            snprintf(s->err, s->errsize, "out of memory tracking the modes");
+            modal_free(&mr);
+            return -1;
+        }
         for (int c = 0; c < out->ncurves; c++) {
             if (match[c] < 0) {
                 snprintf(s->err, s->errsize, "lost track of mode %d at %g rpm", c + 1,

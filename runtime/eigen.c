@@ -59,6 +59,16 @@ static void unpack(int n, int N, const double *VR, const double *wi, int j, doub
     }
 }
 
+/* A LAPACKE failure as a message: its own work arrays may not fit in memory. */
+static void solver_failed(char *err, size_t errsize, const char *what, lapack_int info)
+{
+    if (info == LAPACK_WORK_MEMORY_ERROR || info == LAPACK_TRANSPOSE_MEMORY_ERROR)
+        snprintf(err, errsize, "out of memory in the eigenvalue solver (LAPACK %s)", what);
+    else
+        snprintf(err, errsize, "the eigenvalue solver (LAPACK %s) failed, info = %d", what,
+                 (int)info);
+}
+
 static int alloc_result(eig_result *r, int n, int N)
 {
     r->n = n;
@@ -91,7 +101,7 @@ static int solve_standard(int n, const double *M, const double *D, const double 
     state_matrix(n, Kt, Dt, A);
     lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', N, A, N, wr, wi, NULL, 1, VR, N);
     if (info != 0) {
-        snprintf(err, errsize, "the eigenvalue solver (LAPACK dgeev) failed, info = %d", (int)info);
+        solver_failed(err, errsize, "dgeev", info);
         goto done;
     }
     for (int j = 0; j < N; j++) {
@@ -134,7 +144,7 @@ static int solve_general(int n, const double *M, const double *D, const double *
     lapack_int info =
         LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', 'V', N, A, N, B, N, ar, ai, be, NULL, 1, VR, N);
     if (info != 0) {
-        snprintf(err, errsize, "the eigenvalue solver (LAPACK dggev) failed, info = %d", (int)info);
+        solver_failed(err, errsize, "dggev", info);
         goto done;
     }
     r->singular_mass = 1;
@@ -157,7 +167,7 @@ int eig_quadratic(int n, const double *M, const double *D, const double *K, eig_
     size_t nn = (size_t)n * n;
     double *L = malloc((nn ? nn : 1) * sizeof *L);
     if (!L) {
-        snprintf(err, errsize, "out of memory");
+        snprintf(err, errsize, "out of memory for a %d-DOF eigenproblem", n);
         return -1;
     }
     memcpy(L, M, nn * sizeof *L);

@@ -5,8 +5,8 @@
 
 #include "runtime/drive/analysis.h"
 #include "runtime/io/runinfo.h"
-#include "runtime/numerics/band_ops.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -36,6 +36,7 @@ int integ_init(integ *g, const ts_system *sys, const integ_settings *s, const do
     g->wth = calloc((size_t)sys->nrot + 1, sizeof *g->wth);
     if (!g->qs || !g->vs || !g->fS || !g->out || !g->w || !g->wa || !g->wth) {
         integ_free(g);
+        snprintf(err, errsize, "out of memory for the integrator's samples of %d DOFs", n);
         return -1;
     }
     int rc;
@@ -120,26 +121,10 @@ void integ_free(integ *g)
     memset(g, 0, sizeof *g);
 }
 
-static int lapack_factor(void *ctx, double *a, int *ipiv)
-{
-    const ts_system *sys = ctx;
-    band_mat m = {.n = sys->n, .k = sys->k, .ld = sys->K->ld, .a = a};
-    return band_lu(&m, ipiv);
-}
-
 int integ_static_start(const ts_system *sys, double *q0)
 {
-    int n = sys->n;
-    memset(q0, 0, (size_t)n * sizeof *q0);
-    if (!sys->has_gravity) return 0;
-    double *work = malloc((size_t)sys->K->ld * n * sizeof *work + 1);
-    int *ipiv = malloc((size_t)(n ? n : 1) * sizeof *ipiv);
-    int rc = work && ipiv ? band_ops_static(n, sys->k, sys->K->ld, sys->K->a, sys->fgrav, sys->hold,
-                                            sys->nhold, lapack_factor, (void *)sys, work, ipiv, q0)
-                          : -1;
-    free(work);
-    free(ipiv);
-    return rc;
+    memcpy(q0, sys->q_static, (size_t)sys->n * sizeof *q0); /* solved by ts_build */
+    return sys->static_singular ? -1 : 0;
 }
 
 void integ_describe(const ir_analysis *a, struct run_meta *m)

@@ -27,6 +27,8 @@ typedef struct integ_settings {
 
 integ_settings integ_from_analysis(const ir_analysis *a, double h);
 
+/* Start the integrator at t0 from q0, v0.  0, or −1 with a message ("out of
+   memory ..." when it is that) and nothing to free. */
 int integ_init(integ *g, const ts_system *sys, const integ_settings *s, const double *q0,
                const double *v0, double t0, char *err, size_t errsize);
 /* Advance one step (DP54: an adaptive step not beyond t_limit). */
@@ -47,7 +49,8 @@ struct run_meta;
 void integ_describe(const ir_analysis *a, struct run_meta *m);
 
 /* Static deflection under gravity with the linear model, K q = f_grav, as
-   the start of a run (zero if there is no gravity or K is singular). */
+   the start of a run (zero if there is no gravity or K is singular: then
+   −1).  Solved once by ts_build: no allocation. */
 int integ_static_start(const ts_system *sys, double *q0);
 
 #endif

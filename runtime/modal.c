@@ -63,11 +63,12 @@ static int add_point(mpoint *pts, int n, int cap, int node, double a)
     return n;
 }
 
+/* The points into *out; how many, or −1 when out of memory. */
 static int mode_points(const ir_model *ir, mpoint **out)
 {
     int cap = ir->nnodes + ir->nstations + 2 * ir->nbearings + 2 * ir->nrotors + 1, n = 0;
     mpoint *pts = malloc((size_t)cap * sizeof *pts);
-    if (!pts) abort();
+    if (!pts) return -1;
     for (int k = 0; k < ir->nnodes; k++) n = add_point(pts, n, cap, k, 0.0);
     for (int s = 0; s < ir->nstations; s++)
         if (ir->stations[s].offset != 0.0)
@@ -202,9 +203,10 @@ static void circular_form(const ir_model *ir, const mpoint *pts, int npts, const
 /* A degenerate pair (isotropic supports, no gyroscopic split, e.g. at rest)
    has no preferred basis; present it as its backward and forward circular
    modes, the limit of Ω → 0+.  Solves the 2×2 Hermitian problem
-   F c = μ (F + B) c; the largest μ is the most forward combination. */
-static void split_pair(const ir_model *ir, const mpoint *pts, int npts, int n, double complex *u,
-                       double complex *v)
+   F c = μ (F + B) c; the largest μ is the most forward combination.
+   0, or −1 when out of memory. */
+static int split_pair(const ir_model *ir, const mpoint *pts, int npts, int n, double complex *u,
+                      double complex *v)
 {
     double complex F[4], B[4], T[4];
     circular_form(ir, pts, npts, u, v, 1.0, F);
@@ -215,11 +217,11 @@ static void split_pair(const ir_model *ir, const mpoint *pts, int npts, int n, d
     double b = -creal(F[0] * T[3] + F[3] * T[0] - F[1] * T[2] - F[2] * T[1]);
     double c = creal(F[0] * F[3] - F[1] * F[2]);
     double scale = creal(T[0] + T[3]);
-    if (!(scale > 0) || fabs(a) < 1e-12 * scale * scale) return; /* no lateral motion */
+    if (!(scale > 0) || fabs(a) < 1e-12 * scale * scale) return 0; /* no lateral motion */
     double disc = sqrt(fmax(b * b - 4 * a * c, 0.0));
     double mu[2] = {(-b - disc) / (2 * a), (-b + disc) / (2 * a)}; /* backward, forward */
     double complex *w = malloc(2 * (size_t)n * sizeof *w);
-    if (!w) return;
+    if (!w) return -1;
     for (int r = 0; r < 2; r++) {
         /* null vector of (F − μT): (−(F01 − μT01), F00 − μT00) or from row 2 */
         double complex m00 = F[0] - mu[r] * T[0], m01 = F[1] - mu[r] * T[1];
@@ -232,6 +234,7 @@ static void split_pair(const ir_model *ir, const mpoint *pts, int npts, int n, d
     memcpy(u, w, (size_t)n * sizeof *u);
     memcpy(v, w + n, (size_t)n * sizeof *v);
     free(w);
+    return 0;
 }
 
 static int by_frequency(const void *a, const void *b)
@@ -251,7 +254,31 @@ static void rk4_limit(const eig_result *e, modal_result *out)
     out->rk4_limit_freq = lim >= 0 ? cabs(e->lambda[lim]) : 0.0;
 }
 
-/* Keep oscillating modes (Im λ > 0), drop rigid-body and real ones. */
+/* Split degenerate pairs, normalise the shapes, classify their whirl.
+   0, or −1 when out of memory. */
+static int shape_modes(const ir_model *ir, double spin_sign, modal_result *out)
+{
+    mpoint *pts;
+    int npts = mode_points(ir, &pts), rc = npts < 0 ? -1 : 0;
+    for (int k = 0; rc == 0 && k + 1 < out->nmodes; k++) {
+        modal_mode *a = &out->modes[k], *b = &out->modes[k + 1];
+        int triple = k + 2 < out->nmodes &&
+                     cabs(out->modes[k + 2].lambda - b->lambda) <= 1e-8 * cabs(b->lambda);
+        if (cabs(a->lambda - b->lambda) <= 1e-8 * cabs(a->lambda) && !triple) {
+            rc = split_pair(ir, pts, npts, out->n, a->phi, b->phi);
+            k++;
+        }
+    }
+    for (int k = 0; rc == 0 && k < out->nmodes; k++) {
+        normalise(ir, pts, npts, out->modes[k].phi, out->n);
+        classify_whirl(ir, pts, npts, &out->modes[k], spin_sign);
+    }
+    if (npts >= 0) free(pts);
+    return rc;
+}
+
+/* Keep oscillating modes (Im λ > 0), drop rigid-body and real ones.
+   0, or −1 when out of memory. */
 static int select_modes(const ir_model *ir, const eig_result *e, double spin_sign, int max_modes,
                         modal_result *out)
 {
@@ -285,33 +312,13 @@ static int select_modes(const ir_model *ir, const eig_result *e, double spin_sig
     out->nrigid = (out->nrigid + 1) / 2;
     qsort(out->modes, (size_t)out->nmodes, sizeof *out->modes, by_frequency);
     if (out->nmodes > max_modes) out->nmodes = max_modes;
-    mpoint *pts;
-    int npts = mode_points(ir, &pts);
     for (int k = 0; k < out->nmodes; k++) {
         modal_mode *md = &out->modes[k];
-        int j = md->eig_index;
         md->phi = malloc((size_t)n * sizeof *md->phi);
-        if (!md->phi) {
-            free(pts);
-            return -1;
-        }
-        memcpy(md->phi, e->phi + (size_t)j * n, (size_t)n * sizeof *md->phi);
+        if (!md->phi) return -1;
+        memcpy(md->phi, e->phi + (size_t)md->eig_index * n, (size_t)n * sizeof *md->phi);
     }
-    for (int k = 0; k + 1 < out->nmodes; k++) {
-        modal_mode *a = &out->modes[k], *b = &out->modes[k + 1];
-        int triple = k + 2 < out->nmodes &&
-                     cabs(out->modes[k + 2].lambda - b->lambda) <= 1e-8 * cabs(b->lambda);
-        if (cabs(a->lambda - b->lambda) <= 1e-8 * cabs(a->lambda) && !triple) {
-            split_pair(ir, pts, npts, n, a->phi, b->phi);
-            k++;
-        }
-    }
-    for (int k = 0; k < out->nmodes; k++) {
-        normalise(ir, pts, npts, out->modes[k].phi, n);
-        classify_whirl(ir, pts, npts, &out->modes[k], spin_sign);
-    }
-    free(pts);
-    return 0;
+    return shape_modes(ir, spin_sign, out);
 }
 
 int modal_solve(const ir_model *ir, const asm_system *sys, const double *speeds, double spin_sign,
@@ -333,7 +340,7 @@ int modal_solve(const ir_model *ir, const asm_system *sys, const double *speeds,
     }
     double *D = malloc((size_t)n * n * sizeof *D + 1);
     if (!D) {
-        snprintf(err, errsize, "out of memory");
+        snprintf(err, errsize, "out of memory for the modes of %d DOFs", n);
         return -1;
     }
     asm_damping(sys, speeds, D);
@@ -347,7 +354,7 @@ int modal_solve(const ir_model *ir, const asm_system *sys, const double *speeds,
     eig_free(&e);
     if (rc) {
         modal_free(out);
-        snprintf(err, errsize, "out of memory");
+        snprintf(err, errsize, "out of memory for the modes of %d DOFs", n);
     }
     return rc;
 }

@@ -16,25 +16,39 @@
 
 typedef void (*writer_fn)(FILE *f, const void *ctx);
 
-/* Write one file of the results folder atomically. */
-static int write_file(const char *dir, const char *name, writer_fn fn, const void *ctx, char *err,
-                      size_t errsize)
+typedef struct result_file {
+    const char *name;
+    writer_fn fn;
+} result_file;
+
+enum { MAX_RESULT_FILES = 3 };
+
+/* Write the n files of a results folder, each atomically; all are opened
+   before any is written, so that they are all put into place or none. */
+static int write_files(const char *dir, const result_file *files, int n, const void *ctx, char *err,
+                       size_t errsize)
 {
-    char *path = path_join(dir, name);
-    outfile o;
-    if (!path || outfile_open(&o, path) != 0) {
-        snprintf(err, errsize, "cannot write %s: %s", path ? path : name, strerror(errno));
+    outfile o[MAX_RESULT_FILES];
+    int opened = 0, rc = 0;
+    for (; opened < n; opened++) {
+        char *path = path_join(dir, files[opened].name);
+        int bad = !path || outfile_open(&o[opened], path) != 0, e = errno;
         free(path);
-        return -1;
+        if (bad) {
+            snprintf(err, errsize, "cannot write %s/%s: %s", dir, files[opened].name,
+                     io_strerror(e));
+            rc = -1;
+            break;
+        }
     }
-    fn(o.f, ctx);
-    if (outfile_close(&o, 1) != 0) {
-        snprintf(err, errsize, "cannot write %s: %s", path, strerror(errno));
-        free(path);
-        return -1;
-    }
-    free(path);
-    return 0;
+    for (int i = 0; rc == 0 && i < n; i++) files[i].fn(o[i].f, ctx);
+    for (int i = 0; i < opened; i++)
+        if (outfile_close(&o[i], rc == 0) != 0 && rc == 0) {
+            snprintf(err, errsize, "cannot write %s/%s: %s", dir, files[i].name,
+                     io_strerror(errno));
+            rc = -1; /* the rest are discarded */
+        }
+    return rc;
 }
 
 static void meta(jw *w, const run_info *ri, const ir_model *ir)
@@ -167,13 +181,13 @@ int mio_write_modes(const char *dir, const run_info *ri, const ir_model *ir, con
                     const modal_result *mr, char *err, size_t errsize)
 {
     if (make_dirs(dir) != 0) {
-        snprintf(err, errsize, "cannot create the results folder %s: %s", dir, strerror(errno));
+        snprintf(err, errsize, "cannot create the results folder %s: %s", dir, io_strerror(errno));
         return -1;
     }
     modes_ctx c = {ri, ir, speeds, mr};
-    if (write_file(dir, "modes.json", modes_json, &c, err, errsize)) return -1;
-    if (write_file(dir, "modes.csv", modes_csv, &c, err, errsize)) return -1;
-    return write_file(dir, "mode_shapes.csv", shapes_csv, &c, err, errsize);
+    static const result_file files[] = {
+        {"modes.json", modes_json}, {"modes.csv", modes_csv}, {"mode_shapes.csv", shapes_csv}};
+    return write_files(dir, files, 3, &c, err, errsize);
 }
 
 /* --- Campbell -------------------------------------------------------------- */
@@ -277,11 +291,12 @@ int mio_write_campbell(const char *dir, const run_info *ri, const ir_model *ir, 
                        char *err, size_t errsize)
 {
     if (make_dirs(dir) != 0) {
-        snprintf(err, errsize, "cannot create the results folder %s: %s", dir, strerror(errno));
+        snprintf(err, errsize, "cannot create the results folder %s: %s", dir, io_strerror(errno));
         return -1;
     }
     cb_ctx c = {ri, ir, cb};
-    if (write_file(dir, "campbell.json", campbell_json, &c, err, errsize)) return -1;
-    if (write_file(dir, "campbell.csv", campbell_csv, &c, err, errsize)) return -1;
-    return write_file(dir, "critical_speeds.csv", critical_csv, &c, err, errsize);
+    static const result_file files[] = {{"campbell.json", campbell_json},
+                                        {"campbell.csv", campbell_csv},
+                                        {"critical_speeds.csv", critical_csv}};
+    return write_files(dir, files, 3, &c, err, errsize);
 }

@@ -76,7 +76,7 @@ sp_plan *sp_plan_create(int n, sp_window w, char *err, size_t errsize)
     }
     sp_plan *p = calloc(1, sizeof *p);
     if (!p) {
-        if (err) snprintf(err, errsize, "spectrum: out of memory");
+        if (err) snprintf(err, errsize, "spectrum: out of memory for an FFT of length %d", n);
         return NULL;
     }
     p->n = n;
@@ -86,12 +86,16 @@ sp_plan *sp_plan_create(int n, sp_window w, char *err, size_t errsize)
     sp_fftw_lock();
     p->in = fftw_malloc((size_t)n * sizeof *p->in);
     p->out = fftw_malloc((size_t)p->nbins * sizeof *p->out);
-    if (p->w && p->in && p->out)
-        p->plan = fftw_plan_dft_r2c_1d(n, p->in, p->out, FFTW_ESTIMATE | FFTW_DESTROY_INPUT);
+    int room = p->w && p->in && p->out;
+    if (room) p->plan = fftw_plan_dft_r2c_1d(n, p->in, p->out, FFTW_ESTIMATE | FFTW_DESTROY_INPUT);
     if (!p->plan) {
         sp_release_locked(p);
         sp_fftw_unlock();
-        if (err) snprintf(err, errsize, "spectrum: cannot create an FFT plan of length %d", n);
+        if (err)
+            snprintf(err, errsize,
+                     room ? "spectrum: cannot create an FFT plan of length %d"
+                          : "spectrum: out of memory for an FFT of length %d",
+                     n);
         return NULL;
     }
     sp_fftw_unlock();

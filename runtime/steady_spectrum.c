@@ -11,6 +11,7 @@
 #include "runtime/probe.h"
 #include "runtime/spectrum.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -73,7 +74,7 @@ int ssp_compute(const ir_model *ir, const ir_analysis *a, ssp_result *r, char *e
     memset(r, 0, sizeof *r);
     double t0 = now_s();
     unsigned char *want = malloc((size_t)a->nprobes + 1);
-    if (!want) return -1;
+    if (!want) return snprintf(err, errsize, "out of memory for %d probes", a->nprobes), -1;
     memset(want, 1, (size_t)a->nprobes + 1);
     int rc = st_run(ir, a, want, &r->rec, err, errsize);
     free(want);
@@ -108,18 +109,17 @@ void ssp_result_free(ssp_result *r)
 
 /* --- files ----------------------------------------------------------------- */
 
-/* Column names: a leading block, then "<probe>.x", "<probe>.y" per signal. */
+/* Column names: a leading block, then "<probe>.x", "<probe>.y" per signal
+   (the caller fills the block). */
 static char **signal_names(const ir_analysis *a, const ssp_result *r, int lead, int *ncols)
 {
-    int n = lead + r->nsig;
+    int n = *ncols = lead + r->nsig;
     char **nm = calloc((size_t)n, sizeof *nm);
-    if (!nm) return NULL;
-    for (int s = 0; s < r->nsig; s++) {
+    for (int s = 0; nm && s < r->nsig; s++) {
         char buf[PROBE_NAME + 4];
         snprintf(buf, sizeof buf, "%s.%c", a->probes[r->sig_probe[s]].name, s % 2 ? 'y' : 'x');
         nm[lead + s] = strdup(buf);
     }
-    *ncols = n;
     return nm;
 }
 
@@ -129,39 +129,28 @@ static void names_free(char **nm, int n)
     free(nm);
 }
 
-static int write_table(const char *dir, const char *file, char **names, int ncols, int nrows,
-                       void (*row)(const ssp_result *, const ir_model *, int, double *),
-                       const ssp_result *r, const ir_model *ir, char *err, size_t errsize)
+/* Open dir/file with these columns (names: all allocated, or out of
+   memory).  NULL with a message. */
+static tab_writer *open_table(const char *dir, const char *file, char **names, int ncols, char *err,
+                              size_t errsize)
 {
-    for (int i = 0; i < ncols; i++)
-        if (!names[i]) {
-            snprintf(err, errsize, "out of memory");
-            return -1;
-        }
-    char *path = path_join(dir, file);
-    double *v = malloc((size_t)ncols * sizeof *v);
-    tab_writer *t =
-        path && v ? tab_open(path, ncols, (const char *const *)names, err, errsize) : NULL;
-    int ok = t != NULL;
-    for (int i = 0; ok && i < nrows; i++) {
-        row(r, ir, i, v);
-        ok = tab_row(t, v) == 0;
-    }
-    int rc = t ? tab_close(t, ok, err, errsize) : -1;
-    if (!path || !v) snprintf(err, errsize, "out of memory");
+    int named = names != NULL;
+    for (int i = 0; named && i < ncols; i++) named = names[i] != NULL;
+    char *path = named ? path_join(dir, file) : NULL;
+    tab_writer *t = path ? tab_open(path, ncols, (const char *const *)names, err, errsize) : NULL;
+    if (!path) snprintf(err, errsize, "out of memory for %s", file);
     free(path);
-    free(v);
-    return ok && rc == 0 ? 0 : -1;
+    return t;
 }
 
-static void orbit_row(const ssp_result *r, const ir_model *ir, int i, double *v)
+static tab_writer *open_orbits(const char *dir, const ir_analysis *a, const ssp_result *r,
+                               int *ncols, char *err, size_t errsize)
 {
-    (void)ir;
-    v[0] = r->rec.t_first + i * r->rec.dt;
-    for (int s = 0; s < r->nsig; s++) {
-        int p = r->sig_probe[s];
-        v[1 + s] = s % 2 ? r->rec.y[p][i] : r->rec.x[p][i];
-    }
+    char **nm = signal_names(a, r, 1, ncols);
+    if (nm) nm[0] = strdup("t");
+    tab_writer *t = open_table(dir, "orbit.csv", nm, *ncols, err, errsize);
+    names_free(nm, *ncols);
+    return t;
 }
 
 /* Rotors that turn, for the order columns. */
@@ -176,6 +165,51 @@ static int turning(const ir_model *ir, double *speed, int *which)
     return n;
 }
 
+static tab_writer *open_spectra(const char *dir, const ir_model *ir, const ir_analysis *a,
+                                const ssp_result *r, int *ncols, char *err, size_t errsize)
+{
+    int which[IR_MAX_ROTORS];
+    double hz[IR_MAX_ROTORS];
+    int nt = turning(ir, hz, which);
+    char **nm = signal_names(a, r, 1 + nt, ncols);
+    if (nm) nm[0] = strdup("f_Hz");
+    for (int j = 0; nm && j < nt; j++) {
+        char buf[128];
+        snprintf(buf, sizeof buf, "order_%s", ir->rotors[which[j]].name);
+        nm[1 + j] = strdup(buf);
+    }
+    tab_writer *t = open_table(dir, "spectrum.csv", nm, *ncols, err, errsize);
+    names_free(nm, *ncols);
+    return t;
+}
+
+/* nrows rows of ncols values from row() into t.  0, or −1 with a message. */
+static int write_rows(tab_writer *t, const char *file, int ncols, int nrows,
+                      void (*row)(const ssp_result *, const ir_model *, int, double *),
+                      const ssp_result *r, const ir_model *ir, char *err, size_t errsize)
+{
+    double *v = malloc((size_t)ncols * sizeof *v);
+    if (!v) return snprintf(err, errsize, "out of memory for a row of %s", file), -1;
+    int rc = 0;
+    for (int i = 0; rc == 0 && i < nrows; i++) {
+        row(r, ir, i, v);
+        if (tab_row(t, v))
+            rc = -1, snprintf(err, errsize, "cannot write %s: %s", file, io_strerror(errno));
+    }
+    free(v);
+    return rc;
+}
+
+static void orbit_row(const ssp_result *r, const ir_model *ir, int i, double *v)
+{
+    (void)ir;
+    v[0] = r->rec.t_first + i * r->rec.dt;
+    for (int s = 0; s < r->nsig; s++) {
+        int p = r->sig_probe[s];
+        v[1 + s] = s % 2 ? r->rec.y[p][i] : r->rec.x[p][i];
+    }
+}
+
 static void spectrum_row(const ssp_result *r, const ir_model *ir, int k, double *v)
 {
     double f = k * r->df, hz[IR_MAX_ROTORS];
@@ -183,30 +217,6 @@ static void spectrum_row(const ssp_result *r, const ir_model *ir, int k, double 
     v[0] = f;
     for (int j = 0; j < nt; j++) v[1 + j] = f / hz[j];
     for (int s = 0; s < r->nsig; s++) v[1 + nt + s] = r->amp[s][k];
-}
-
-static int write_tables(const char *dir, const ir_model *ir, const ir_analysis *a,
-                        const ssp_result *r, char *err, size_t errsize)
-{
-    int ncols, nt, which[IR_MAX_ROTORS];
-    double hz[IR_MAX_ROTORS];
-    char **nm = signal_names(a, r, 1, &ncols);
-    if (!nm) return -1;
-    nm[0] = strdup("t");
-    int rc = write_table(dir, "orbit.csv", nm, ncols, r->rec.n, orbit_row, r, ir, err, errsize);
-    names_free(nm, ncols);
-    if (rc) return -1;
-    nt = turning(ir, hz, which);
-    if (!(nm = signal_names(a, r, 1 + nt, &ncols))) return -1;
-    nm[0] = strdup("f_Hz");
-    for (int j = 0; j < nt; j++) {
-        char buf[128];
-        snprintf(buf, sizeof buf, "order_%s", ir->rotors[which[j]].name);
-        nm[1 + j] = strdup(buf);
-    }
-    rc = write_table(dir, "spectrum.csv", nm, ncols, r->nbins, spectrum_row, r, ir, err, errsize);
-    names_free(nm, ncols);
-    return rc;
 }
 
 static void write_lines(jw *w, const ir_model *ir, const ssp_result *r, int s)
@@ -251,15 +261,9 @@ static void write_stations(jw *w, const ir_model *ir, const ir_analysis *a, cons
     jw_end(w);
 }
 
-static int write_summary(const char *dir, const ir_model *ir, const ir_analysis *a,
-                         const an_context *cx, run_clock start, const ssp_result *r)
+static void write_summary(FILE *f, const ir_model *ir, const ir_analysis *a, const an_context *cx,
+                          run_clock start, const ssp_result *r)
 {
-    char *path = path_join(dir, "spectrum.json");
-    outfile f;
-    if (!path || outfile_open(&f, path) != 0) {
-        free(path);
-        return -1;
-    }
     run_meta m;
     an_meta_init(&m, cx, ir, a, start);
     run_meta_number(&m, "step", r->rec.dt, "s");
@@ -268,7 +272,7 @@ static int write_summary(const char *dir, const ir_model *ir, const ir_analysis 
     run_meta_text(&m, "window", ir_window_name(a->window));
     integ_describe(a, &m);
     jw w;
-    jw_init(&w, f.f);
+    jw_init(&w, f);
     jw_object(&w, NULL);
     run_meta_write(&w, &m);
     jw_string(&w, "revolutions_of", ir->rotors[a->rev_rotor].name);
@@ -284,8 +288,41 @@ static int write_summary(const char *dir, const ir_model *ir, const ir_analysis 
     write_stations(&w, ir, a, r);
     jw_end(&w);
     jw_finish(&w);
-    int rc = outfile_close(&f, 1);
-    free(path);
+}
+
+/* The folder's files, all opened before any is written, so that a run puts
+   them all into place or none. */
+typedef struct ssp_files {
+    tab_writer *orbit, *spectrum;
+    int orbit_cols, spectrum_cols;
+    outfile json;
+    int json_open;
+} ssp_files;
+
+static int files_open(ssp_files *f, const char *dir, const ir_model *ir, const ir_analysis *a,
+                      const ssp_result *r, char *err, size_t errsize)
+{
+    memset(f, 0, sizeof *f);
+    if (!(f->orbit = open_orbits(dir, a, r, &f->orbit_cols, err, errsize))) return -1;
+    if (!(f->spectrum = open_spectra(dir, ir, a, r, &f->spectrum_cols, err, errsize))) return -1;
+    char *json = path_join(dir, "spectrum.json");
+    f->json_open = json && outfile_open(&f->json, json) == 0;
+    if (!f->json_open)
+        snprintf(err, errsize, "cannot write %s/spectrum.json: %s", dir, io_strerror(errno));
+    free(json);
+    return f->json_open ? 0 : -1;
+}
+
+/* Put them all into place (ok) or discard them all.  0, or −1 with a message. */
+static int files_close(ssp_files *f, const char *dir, int ok, char *err, size_t errsize)
+{
+    int rc = 0;
+    if (f->orbit && tab_close(f->orbit, ok, err, errsize)) rc = -1, ok = 0;
+    if (f->spectrum && tab_close(f->spectrum, ok, err, errsize)) rc = -1, ok = 0;
+    if (f->json_open && outfile_close(&f->json, ok) && ok) {
+        snprintf(err, errsize, "cannot write %s/spectrum.json: %s", dir, io_strerror(errno));
+        rc = -1;
+    }
     return rc;
 }
 
@@ -295,14 +332,20 @@ int ssp_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, ssp_
     run_clock start = run_clock_now();
     memset(r, 0, sizeof *r); /* freed by the caller whatever happens */
     if (make_dirs(cx->dir) != 0) {
-        snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
+        snprintf(err, errsize, "cannot create the results folder %s: %s", cx->dir,
+                 io_strerror(errno));
         return -1;
     }
     if (ssp_compute(ir, a, r, err, errsize)) return -1;
-    if (write_tables(cx->dir, ir, a, r, err, errsize)) return -1;
-    if (write_summary(cx->dir, ir, a, cx, start, r)) {
-        snprintf(err, errsize, "cannot write %s/spectrum.json", cx->dir);
-        return -1;
-    }
-    return 0;
+    ssp_files f;
+    int rc = files_open(&f, cx->dir, ir, a, r, err, errsize);
+    if (rc == 0)
+        rc = write_rows(f.orbit, "orbit.csv", f.orbit_cols, r->rec.n, orbit_row, r, ir, err,
+                        errsize);
+    if (rc == 0)
+        rc = write_rows(f.spectrum, "spectrum.csv", f.spectrum_cols, r->nbins, spectrum_row, r, ir,
+                        err, errsize);
+    if (rc == 0) write_summary(f.json.f, ir, a, cx, start, r);
+    if (files_close(&f, cx->dir, rc == 0, err, errsize)) rc = -1;
+    return rc;
 }

@@ -5,6 +5,7 @@
 
 #include "runtime/assemble.h"
 #include "runtime/laws/station.h"
+#include "runtime/numerics/band_ops.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -15,7 +16,7 @@ static band_mat *banded(const double *dense, int n, int k, char *err, size_t err
 {
     band_mat *b = band_create(n, k);
     if (!b) {
-        snprintf(err, errsize, "out of memory");
+        snprintf(err, errsize, "out of memory for the band matrices of %d DOFs", n);
         return NULL;
     }
     if (band_from_dense(b, dense) != 0) {
@@ -33,7 +34,7 @@ static int gravity_load(const ir_model *ir, const asm_system *a, ts_system *s)
     s->fgrav = calloc((size_t)(s->n ? s->n : 1), sizeof *s->fgrav);
     if (!s->fgrav) return -1;
     double *u = calloc((size_t)(s->n ? s->n : 1), sizeof *u);
-    if (!u) return -1;
+    if (!u) return -1; /* s->fgrav is ts_free's */
     for (int k = 0; k < ir->nnodes; k++)
         for (int d = 0; d < 3; d++) {
             int dof = ir->nodes[k].dof[d == 2 ? IR_UZ : d];
@@ -189,11 +190,12 @@ static int static_holds(const ir_model *ir, const asm_system *a, ts_system *s)
     return 0;
 }
 
+/* Whether M is singular (1) or not (0); −1 when out of memory. */
 static int mass_singular(const ts_system *s)
 {
     band_mat *m = band_create(s->n, s->k);
     int *ipiv = malloc((size_t)(s->n ? s->n : 1) * sizeof *ipiv);
-    int singular = 1;
+    int singular = -1;
     if (m && ipiv) {
         memcpy(m->a, s->M->a, (size_t)m->ld * s->n * sizeof *m->a);
         singular = band_lu(m, ipiv) != 0;
@@ -201,6 +203,33 @@ static int mass_singular(const ts_system *s)
     band_free(m);
     free(ipiv);
     return singular;
+}
+
+static int factor_band(void *ctx, double *a, int *ipiv)
+{
+    const ts_system *s = ctx;
+    band_mat m = {.n = s->n, .k = s->k, .ld = s->K->ld, .a = a};
+    return band_lu(&m, ipiv);
+}
+
+/* The static deflection (tsys.h), so that a run's start allocates nothing.
+   0, or −1 when out of memory. */
+static int static_deflection(ts_system *s)
+{
+    int n = s->n;
+    s->q_static = calloc((size_t)n + 1, sizeof *s->q_static);
+    if (!s->q_static) return -1;
+    if (!s->has_gravity) return 0;
+    double *work = malloc((size_t)s->K->ld * n * sizeof *work + 1);
+    int *ipiv = malloc((size_t)(n ? n : 1) * sizeof *ipiv), rc = -1;
+    if (work && ipiv) {
+        s->static_singular = band_ops_static(n, s->k, s->K->ld, s->K->a, s->fgrav, s->hold,
+                                             s->nhold, factor_band, s, work, ipiv, s->q_static);
+        rc = 0;
+    }
+    free(work);
+    free(ipiv);
+    return rc;
 }
 
 int ts_build(const ir_model *ir, ts_system *s, char *err, size_t errsize)
@@ -217,7 +246,10 @@ int ts_build(const ir_model *ir, ts_system *s, char *err, size_t errsize)
     }
     int rc = -1;
     s->G = calloc((size_t)(s->nrot ? s->nrot : 1), sizeof *s->G);
-    if (!s->G) goto done;
+    if (!s->G) {
+        snprintf(err, errsize, "out of memory for the matrices of %d DOFs", s->n);
+        goto done;
+    }
     if (!(s->M = banded(a.M, s->n, s->k, err, errsize))) goto done;
     if (!(s->C = banded(a.C, s->n, s->k, err, errsize))) goto done;
     if (!(s->K = banded(a.K, s->n, s->k, err, errsize))) goto done;
@@ -225,12 +257,19 @@ int ts_build(const ir_model *ir, ts_system *s, char *err, size_t errsize)
         if (!(s->G[r] = banded(a.G[r], s->n, s->k, err, errsize))) goto done;
     if (gravity_load(ir, &a, s) || loads(ir, s) || twist_dofs(ir, &a, s) ||
         static_holds(ir, &a, s)) {
-        snprintf(err, errsize, "out of memory");
+        snprintf(err, errsize, "out of memory for the loads of %d DOFs", s->n);
         goto done;
     }
     steady_loads(ir, s);
+    if (static_deflection(s)) {
+        snprintf(err, errsize, "out of memory for the static deflection of %d DOFs", s->n);
+        goto done;
+    }
     if (nl_build(ir, &s->nl, err, errsize)) goto done;
-    s->mass_singular = mass_singular(s);
+    if ((s->mass_singular = mass_singular(s)) < 0) {
+        snprintf(err, errsize, "out of memory factorising the mass matrix of %d DOFs", s->n);
+        goto done;
+    }
     rc = 0;
 done:
     asm_free(&a);
@@ -255,6 +294,7 @@ void ts_free(ts_system *s)
     free(s->spin_rotor);
     free(s->spin_dof);
     free(s->spin_wgt);
+    free(s->q_static);
     nl_free(&s->nl);
     memset(s, 0, sizeof *s);
 }

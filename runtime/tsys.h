@@ -44,9 +44,15 @@ typedef struct ts_system {
     int *hold;
     int nhold;
     unsigned char *twist; /* n flags: θz DOFs (Newton's tolerance scale); NULL if none */
+    /* the static deflection under the constant loads, K q = f_grav with the
+       held DOFs at zero (integ_static_start): zero if there are no loads or
+       K is singular there (static_singular) */
+    double *q_static;
+    int static_singular;
 } ts_system;
 
-/* Build from the IR.  0, or −1 with a message. */
+/* Build from the IR.  0, or −1 with a message ("out of memory ..." when it
+   is that); everything a run needs of the system is allocated here. */
 int ts_build(const ir_model *ir, ts_system *s, char *err, size_t errsize);
 void ts_free(ts_system *s);
 

@@ -11,6 +11,7 @@
 #include "runtime/probe.h"
 
 #include <complex.h>
+#include <errno.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdio.h>
@@ -33,7 +34,10 @@ static void dynamic_stiffness(const ts_system *sys, const double *speeds, double
         }
 }
 
-int ub_response(const ts_system *sys, const double *speeds, int e, double complex *X)
+/* The response X (n) to rotor e's unbalance, with the work space of the
+   solve: ab (ld × n complex) and ipiv (n).  0, or −1 if singular. */
+static int solve(const ts_system *sys, const double *speeds, int e, double complex *X,
+                 double complex *ab, lapack_int *ipiv)
 {
     int n = sys->n, k = sys->k, ld = 3 * k + 1;
     double w = speeds[e];
@@ -45,16 +49,19 @@ int ub_response(const ts_system *sys, const double *speeds, int e, double comple
         if (u->dx >= 0) X[u->dx] += F;
         if (u->dy >= 0) X[u->dy] += -I * F;
     }
+    dynamic_stiffness(sys, speeds, w, ab);
+    return LAPACKE_zgbsv(LAPACK_COL_MAJOR, n, k, k, 1, (lapack_complex_double *)ab, ld, ipiv,
+                         (lapack_complex_double *)X, n) == 0
+               ? 0
+               : -1;
+}
+
+int ub_response(const ts_system *sys, const double *speeds, int e, double complex *X)
+{
+    int n = sys->n, ld = 3 * sys->k + 1;
     double complex *ab = malloc((size_t)ld * (n ? n : 1) * sizeof *ab);
     lapack_int *ipiv = malloc((size_t)(n ? n : 1) * sizeof *ipiv);
-    int rc = -1;
-    if (ab && ipiv) {
-        dynamic_stiffness(sys, speeds, w, ab);
-        rc = LAPACKE_zgbsv(LAPACK_COL_MAJOR, n, k, k, 1, (lapack_complex_double *)ab, ld, ipiv,
-                           (lapack_complex_double *)X, n) == 0
-                 ? 0
-                 : -1;
-    }
+    int rc = ab && ipiv ? solve(sys, speeds, e, X, ab, ipiv) : -2;
     free(ab);
     free(ipiv);
     return rc;
@@ -76,6 +83,13 @@ static int excitations(const ts_system *sys, int *rotors)
 static const char *const cols[] = {"x_amp", "x_phase_deg", "y_amp", "y_phase_deg", "major"};
 enum { NCOLS = 5 };
 
+static void free_names(char **names, int n)
+{
+    for (int i = 0; names && i < n; i++) free(names[i]);
+    free(names);
+}
+
+/* The table's columns, every name allocated, or NULL. */
 static char **column_names(const ir_model *ir, const ir_analysis *a, const int *ex, int nex,
                            int *ncols)
 {
@@ -98,13 +112,12 @@ static char **column_names(const ir_model *ir, const ir_analysis *a, const int *
                 c++;
             }
         }
+    for (int i = 0; i < *ncols; i++)
+        if (!names[i]) {
+            free_names(names, *ncols);
+            return NULL;
+        }
     return names;
-}
-
-static void free_names(char **names, int n)
-{
-    for (int i = 0; names && i < n; i++) free(names[i]);
-    free(names);
 }
 
 /* The response of one station: amplitudes, phases, orbit semi-major axis. */
@@ -121,16 +134,77 @@ static void station_row(const ir_model *ir, const ir_probe *p, const double comp
     row[4] = rf + rb;
 }
 
-static void write_summary(const char *dir, const ir_model *ir, const ir_analysis *a,
-                          const an_context *cx, run_clock start, const int *ex, int nex,
-                          const double *peak, const double *peak_speed)
+/* What a run needs besides the system, allocated before it starts. */
+typedef struct ub_data {
+    int *ex, nex; /* the rotors that excite */
+    char **names;
+    int ncols;
+    double *row, *speeds, *peak, *peak_at; /* peaks per excitation and station */
+    double complex *X, *ab;
+    lapack_int *ipiv;
+} ub_data;
+
+static void data_free(ub_data *d)
 {
-    char *path = path_join(dir, "unbalance.json");
-    outfile f;
-    if (!path || outfile_open(&f, path) != 0) {
-        free(path);
-        return;
+    free(d->ex), free(d->row), free(d->speeds), free(d->peak), free(d->peak_at);
+    free(d->X), free(d->ab), free(d->ipiv);
+    free_names(d->names, d->ncols);
+}
+
+/* 0, or −1 with a message; data_free either way. */
+static int data_init(ub_data *d, const ir_model *ir, const ir_analysis *a, const ts_system *sys,
+                     char *err, size_t errsize)
+{
+    memset(d, 0, sizeof *d);
+    size_t n = (size_t)sys->n + 1, nab = (size_t)(3 * sys->k + 1) * n;
+    if (!(d->ex = malloc((size_t)(sys->nrot + 1) * sizeof *d->ex))) goto oom;
+    d->nex = excitations(sys, d->ex);
+    if (d->nex == 0) {
+        snprintf(err, errsize, "no disk carries an unbalance ('unbalance 10 g*mm at 0 deg;')");
+        return -1;
     }
+    size_t nc = (size_t)(2 + d->nex * a->nprobes * NCOLS) + 1;
+    d->names = column_names(ir, a, d->ex, d->nex, &d->ncols);
+    d->row = calloc(nc, sizeof *d->row);
+    d->speeds = calloc((size_t)sys->nrot + 1, sizeof *d->speeds);
+    d->peak = calloc(nc, sizeof *d->peak);
+    d->peak_at = calloc(nc, sizeof *d->peak_at);
+    d->X = malloc(n * sizeof *d->X);
+    d->ab = malloc(nab * sizeof *d->ab);
+    d->ipiv = malloc(n * sizeof *d->ipiv);
+    if (d->names && d->row && d->speeds && d->peak && d->peak_at && d->X && d->ab && d->ipiv)
+        return 0;
+oom:
+    snprintf(err, errsize, "out of memory for the unbalance response of %d DOFs", sys->n);
+    return -1;
+}
+
+/* One speed W of the reference rotor into d->row, the peaks updated. */
+static void speed_row(const ir_model *ir, const ir_analysis *a, const ts_system *sys, ub_data *d,
+                      double W)
+{
+    ir_rotor_speeds(ir, a->reference, W, d->speeds);
+    d->row[0] = W * 30 / M_PI;
+    d->row[1] = W;
+    int c = 2, s = 0;
+    for (int e = 0; e < d->nex; e++) {
+        int ok = solve(sys, d->speeds, d->ex[e], d->X, d->ab, d->ipiv) == 0;
+        for (int p = 0; p < a->nprobes; p++) {
+            if (a->probes[p].kind != IR_PROBE_STATION) continue;
+            if (ok)
+                station_row(ir, &a->probes[p], d->X, d->row + c);
+            else
+                for (int k = 0; k < NCOLS; k++)
+                    d->row[c + k] = NAN; /* at a resonance of an undamped model */
+            if (d->row[c + 4] > d->peak[s]) d->peak[s] = d->row[c + 4], d->peak_at[s] = W;
+            c += NCOLS, s++;
+        }
+    }
+}
+
+static void write_summary(FILE *f, const ir_model *ir, const ir_analysis *a, const an_context *cx,
+                          run_clock start, const ub_data *d)
+{
     run_meta m;
     an_meta_init(&m, cx, ir, a, start);
     m.solver = "banded complex LU (LAPACK zgbsv) per speed and excitation";
@@ -138,29 +212,60 @@ static void write_summary(const char *dir, const ir_model *ir, const ir_analysis
     run_meta_number(&m, "to", a->speed_to, "rad/s");
     run_meta_number(&m, "step", a->speed_step, "rad/s");
     jw w;
-    jw_init(&w, f.f);
+    jw_init(&w, f);
     jw_object(&w, NULL);
     run_meta_write(&w, &m);
     jw_string(&w, "reference_rotor", ir->rotors[a->reference].name);
     if (ir->nnl) jw_string(&w, "note", "linear model: the nonlinear elements are left out");
     jw_array(&w, "peaks");
     int s = 0;
-    for (int e = 0; e < nex; e++)
+    for (int e = 0; e < d->nex; e++)
         for (int p = 0; p < a->nprobes; p++) {
             if (a->probes[p].kind != IR_PROBE_STATION) continue;
             jw_object(&w, NULL);
             jw_string(&w, "probe", a->probes[p].name);
-            jw_string(&w, "excitation", ir->rotors[ex[e]].name);
-            jw_number(&w, "major_m", peak[s]);
-            jw_number(&w, "at_reference_rpm", peak_speed[s] * 30 / M_PI);
+            jw_string(&w, "excitation", ir->rotors[d->ex[e]].name);
+            jw_number(&w, "major_m", d->peak[s]);
+            jw_number(&w, "at_reference_rpm", d->peak_at[s] * 30 / M_PI);
             jw_end(&w);
             s++;
         }
     jw_end(&w);
     jw_end(&w);
     jw_finish(&w);
-    outfile_close(&f, 1);
-    free(path);
+}
+
+/* The table and the summary, both opened before anything is written, so
+   that a run puts both into place or neither. */
+typedef struct ub_files {
+    tab_writer *table;
+    outfile json;
+    int json_open;
+} ub_files;
+
+static int files_open(ub_files *f, const char *dir, const ub_data *d, char *err, size_t errsize)
+{
+    memset(f, 0, sizeof *f);
+    char *csv = path_join(dir, "unbalance.csv"), *json = path_join(dir, "unbalance.json");
+    if (!csv || !json)
+        snprintf(err, errsize, "out of memory for the result files");
+    else if ((f->table = tab_open(csv, d->ncols, (const char *const *)d->names, err, errsize)) &&
+             !(f->json_open = outfile_open(&f->json, json) == 0))
+        snprintf(err, errsize, "cannot write %s: %s", json, io_strerror(errno));
+    free(csv), free(json);
+    return f->table && f->json_open ? 0 : -1;
+}
+
+/* Put both into place (ok) or discard both.  0, or −1 with a message. */
+static int files_close(ub_files *f, const char *dir, int ok, char *err, size_t errsize)
+{
+    int rc = 0;
+    if (f->table && tab_close(f->table, ok, err, errsize)) rc = -1, ok = 0;
+    if (f->json_open && outfile_close(&f->json, ok) && ok) {
+        snprintf(err, errsize, "cannot write %s/unbalance.json: %s", dir, io_strerror(errno));
+        rc = -1;
+    }
+    return rc;
 }
 
 int ub_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, char *err,
@@ -168,60 +273,26 @@ int ub_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, char 
 {
     run_clock start = run_clock_now();
     if (make_dirs(cx->dir) != 0) {
-        snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
+        snprintf(err, errsize, "cannot create the results folder %s: %s", cx->dir,
+                 io_strerror(errno));
         return -1;
     }
     ts_system sys;
     if (ts_build(ir, &sys, err, errsize)) return -1;
-    int n = sys.n, *ex = malloc((size_t)(sys.nrot + 1) * sizeof *ex), nex = excitations(&sys, ex);
-    int ncols = 0, rc = -1;
-    char **names = column_names(ir, a, ex, nex, &ncols);
-    double *row = calloc((size_t)ncols + 1, sizeof *row),
-           *speeds = calloc((size_t)sys.nrot + 1, sizeof *speeds);
-    double *peak = calloc((size_t)ncols + 1, sizeof *peak),
-           *peak_at = calloc((size_t)ncols + 1, sizeof *peak_at);
-    double complex *X = malloc((size_t)(n + 1) * sizeof *X);
-    char *path = path_join(cx->dir, "unbalance.csv");
-    tab_writer *t = names && row && speeds && X && path && peak && peak_at
-                        ? tab_open(path, ncols, (const char *const *)names, err, errsize)
-                        : NULL;
-    if (!t) goto done;
-    if (nex == 0) {
-        snprintf(err, errsize, "no disk carries an unbalance ('unbalance 10 g*mm at 0 deg;')");
-        goto done;
-    }
+    ub_data d;
+    ub_files f = {0};
+    int rc = data_init(&d, ir, a, &sys, err, errsize);
+    if (rc == 0) rc = files_open(&f, cx->dir, &d, err, errsize);
     long npts = (long)floor((a->speed_to - a->speed_from) / a->speed_step + 1e-9) + 1;
-    for (long i = 0; i < npts; i++) {
-        double W = a->speed_from + i * a->speed_step;
-        ir_rotor_speeds(ir, a->reference, W, speeds);
-        row[0] = W * 30 / M_PI;
-        row[1] = W;
-        int c = 2, s = 0;
-        for (int e = 0; e < nex; e++) {
-            int ok = ub_response(&sys, speeds, ex[e], X) == 0;
-            for (int p = 0; p < a->nprobes; p++) {
-                if (a->probes[p].kind != IR_PROBE_STATION) continue;
-                if (ok)
-                    station_row(ir, &a->probes[p], X, row + c);
-                else
-                    for (int k = 0; k < NCOLS; k++)
-                        row[c + k] = NAN; /* at a resonance of an undamped model */
-                if (row[c + 4] > peak[s]) peak[s] = row[c + 4], peak_at[s] = W;
-                c += NCOLS, s++;
-            }
-        }
-        if (tab_row(t, row)) {
-            snprintf(err, errsize, "cannot write %s", path);
-            goto done;
-        }
+    for (long i = 0; rc == 0 && i < npts; i++) {
+        speed_row(ir, a, &sys, &d, a->speed_from + i * a->speed_step);
+        if (tab_row(f.table, d.row))
+            rc = -1, snprintf(err, errsize, "cannot write %s/unbalance.csv: %s", cx->dir,
+                              io_strerror(errno));
     }
-    rc = tab_close(t, 1, err, errsize);
-    t = NULL;
-    if (rc == 0) write_summary(cx->dir, ir, a, cx, start, ex, nex, peak, peak_at);
-done:
-    if (t) tab_close(t, 0, err, errsize);
-    free(path), free(X), free(row), free(speeds), free(peak), free(peak_at), free(ex);
-    free_names(names, ncols);
+    if (rc == 0) write_summary(f.json.f, ir, a, cx, start, &d);
+    if (files_close(&f, cx->dir, rc == 0, err, errsize)) rc = -1;
+    data_free(&d);
     ts_free(&sys);
     return rc;
 }

@@ -24,8 +24,9 @@ int ub_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, char 
            size_t errsize);
 
 /* The complex response X (n) to rotor e's unbalance with all rotors at the
-   given speeds; 0, or −1 if the dynamic stiffness is singular.  Exposed for
-   the tests that compare it with a transient's steady state. */
+   given speeds; 0, −1 if the dynamic stiffness is singular, or −2 when out
+   of memory.  Exposed for the tests that compare it with a transient's
+   steady state. */
 int ub_response(const ts_system *sys, const double *speeds, int e, double _Complex *X);
 
 #endif

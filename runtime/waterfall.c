@@ -12,6 +12,7 @@
 #include "runtime/probe.h"
 #include "runtime/spectrum.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -148,7 +149,7 @@ int wf_compute(const ir_model *ir, const ir_analysis *a, int progress, wf_result
         snprintf(err, errsize, "the run gave %ld samples, too few for a segment of %g s", c.n,
                  a->segment);
     else if (pl == -2 || rotor_angles(r, ir))
-        snprintf(err, errsize, "out of memory");
+        snprintf(err, errsize, "out of memory for the segments of %ld samples", c.n);
     else
         return spectra(r, a, err, errsize);
     return -1;
@@ -229,41 +230,17 @@ static int lead_values(const wf_result *r, const ir_model *ir, int g, double *v)
     return 1 + ir->nrotors;
 }
 
-static int write_waterfall(const char *dir, const ir_model *ir, const ir_analysis *a,
-                           const wf_result *r, char *err, size_t errsize)
+static int waterfall_names(names *nm, const ir_model *ir, const ir_analysis *a, const wf_result *r)
 {
-    names nm = {0};
-    int rc = names_lead(&nm, ir) | names_add(&nm, "f_Hz");
+    int rc = names_lead(nm, ir) | names_add(nm, "f_Hz");
     char buf[PROBE_NAME + 64];
     snprintf(buf, sizeof buf, "order_%s", ir->rotors[a->reference].name);
-    rc |= names_add(&nm, buf);
+    rc |= names_add(nm, buf);
     for (int s = 0; s < r->nsig; s++) {
         signal_name(a, r, s, buf, sizeof buf);
-        rc |= names_add(&nm, buf);
+        rc |= names_add(nm, buf);
     }
-    char *csv = path_join(dir, "waterfall.csv"), *npy = path_join(dir, "waterfall.npy");
-    double *v = malloc((size_t)nm.n * sizeof *v);
-    tab_writer *t =
-        !rc && csv && v ? tab_open(csv, nm.n, (const char *const *)nm.v, err, errsize) : NULL;
-    npy_stream *ns = t && npy ? npy_stream_open(npy, nm.n, err, errsize) : NULL;
-    int ok = t && ns;
-    for (int g = 0; ok && g < r->nseg; g++) {
-        int c = lead_values(r, ir, g, v);
-        double fref = fabs(v[1 + a->reference]) / 60;
-        for (int b = 0; ok && b < r->nbins; b++) {
-            v[c] = b * r->df;
-            v[c + 1] = fref > 0 ? v[c] / fref : NAN;
-            for (int s = 0; s < r->nsig; s++)
-                v[c + 2 + s] = r->amp[s][(size_t)g * (size_t)r->stride + (size_t)b];
-            ok = tab_row(t, v) == 0 && npy_stream_rows(ns, v, 1) == 0;
-        }
-    }
-    int crc = t ? tab_close(t, ok, err, errsize) : -1;
-    crc |= ns ? npy_stream_close(ns, ok, err, errsize) : -1;
-    if (rc || !csv || !npy || !v) snprintf(err, errsize, "out of memory");
-    free(csv), free(npy), free(v);
-    names_free(&nm);
-    return ok && crc == 0 ? 0 : -1;
+    return rc;
 }
 
 /* Whether rotor k turns in some segment (a run-down ends at rest). */
@@ -274,35 +251,120 @@ static int turns(const wf_result *r, const ir_model *ir, int k)
     return 0;
 }
 
-static int write_tracks(const char *dir, const ir_model *ir, const ir_analysis *a,
-                        const wf_result *r, char *err, size_t errsize)
+static int track_names(names *nm, const ir_model *ir, const ir_analysis *a, const wf_result *r)
 {
-    names nm = {0};
-    int rc = names_lead(&nm, ir);
+    int rc = names_lead(nm, ir);
     for (int k = 0; k < ir->nrotors; k++)
         for (int s = 0; turns(r, ir, k) && s < r->nsig; s++) {
             char sig[PROBE_NAME + 4], buf[PROBE_NAME + 140];
             signal_name(a, r, s, sig, sizeof sig);
             snprintf(buf, sizeof buf, "%s@1X_%s", sig, ir->rotors[k].name);
-            rc |= names_add(&nm, buf);
+            rc |= names_add(nm, buf);
         }
-    char *path = path_join(dir, "tracks.csv");
-    double *v = malloc((size_t)nm.n * sizeof *v);
-    tab_writer *t =
-        !rc && path && v ? tab_open(path, nm.n, (const char *const *)nm.v, err, errsize) : NULL;
-    int ok = t != NULL;
+    return rc;
+}
+
+/* The folder's files, all opened before any is written, so that a run puts
+   them all into place or none. */
+typedef struct wf_files {
+    tab_writer *table, *tracks;
+    npy_stream *npy;
+    int table_cols, track_cols;
+    double *v; /* a row of either table */
+    outfile json;
+    int json_open;
+} wf_files;
+
+/* dir/file with the columns that fill() names (their count in *ncols).
+   NULL with a message. */
+static tab_writer *open_table(const char *dir, const char *file,
+                              int (*fill)(names *, const ir_model *, const ir_analysis *,
+                                          const wf_result *),
+                              const ir_model *ir, const ir_analysis *a, const wf_result *r,
+                              int *ncols, char *err, size_t errsize)
+{
+    names nm = {0};
+    char *path = fill(&nm, ir, a, r) == 0 ? path_join(dir, file) : NULL;
+    tab_writer *t = path ? tab_open(path, nm.n, (const char *const *)nm.v, err, errsize) : NULL;
+    if (!path) snprintf(err, errsize, "out of memory for %s", file);
+    *ncols = nm.n;
+    free(path);
+    names_free(&nm);
+    return t;
+}
+
+static int files_open(wf_files *f, const char *dir, const ir_model *ir, const ir_analysis *a,
+                      const wf_result *r, char *err, size_t errsize)
+{
+    memset(f, 0, sizeof *f);
+    f->table =
+        open_table(dir, "waterfall.csv", waterfall_names, ir, a, r, &f->table_cols, err, errsize);
+    f->tracks = f->table ? open_table(dir, "tracks.csv", track_names, ir, a, r, &f->track_cols, err,
+                                      errsize)
+                         : NULL;
+    if (!f->tracks) return -1;
+    char *npy = path_join(dir, "waterfall.npy"), *json = path_join(dir, "waterfall.json");
+    int n = f->table_cols > f->track_cols ? f->table_cols : f->track_cols;
+    if (!npy || !json || !(f->v = malloc((size_t)n * sizeof *f->v)))
+        snprintf(err, errsize, "out of memory for the result files");
+    else if ((f->npy = npy_stream_open(npy, f->table_cols, err, errsize)) &&
+             !(f->json_open = outfile_open(&f->json, json) == 0))
+        snprintf(err, errsize, "cannot write %s: %s", json, io_strerror(errno));
+    free(npy), free(json);
+    return f->json_open ? 0 : -1;
+}
+
+/* Put them all into place (ok) or discard them all.  0, or −1 with a message. */
+static int files_close(wf_files *f, const char *dir, int ok, char *err, size_t errsize)
+{
+    int rc = 0;
+    if (f->table && tab_close(f->table, ok, err, errsize)) rc = -1, ok = 0;
+    if (f->npy && npy_stream_close(f->npy, ok, err, errsize)) rc = -1, ok = 0;
+    if (f->tracks && tab_close(f->tracks, ok, err, errsize)) rc = -1, ok = 0;
+    if (f->json_open && outfile_close(&f->json, ok) && ok) {
+        snprintf(err, errsize, "cannot write %s/waterfall.json: %s", dir, io_strerror(errno));
+        rc = -1;
+    }
+    free(f->v);
+    return rc;
+}
+
+static int write_waterfall(wf_files *f, const char *dir, const ir_model *ir, const ir_analysis *a,
+                           const wf_result *r, char *err, size_t errsize)
+{
+    double *v = f->v;
+    int ok = 1;
+    for (int g = 0; ok && g < r->nseg; g++) {
+        int c = lead_values(r, ir, g, v);
+        double fref = fabs(v[1 + a->reference]) / 60;
+        for (int b = 0; ok && b < r->nbins; b++) {
+            v[c] = b * r->df;
+            v[c + 1] = fref > 0 ? v[c] / fref : NAN;
+            for (int s = 0; s < r->nsig; s++)
+                v[c + 2 + s] = r->amp[s][(size_t)g * (size_t)r->stride + (size_t)b];
+            ok = tab_row(f->table, v) == 0 && npy_stream_rows(f->npy, v, 1) == 0;
+        }
+    }
+    if (ok) return 0;
+    snprintf(err, errsize, "cannot write the waterfall into %s: %s", dir, io_strerror(errno));
+    return -1;
+}
+
+static int write_tracks(wf_files *f, const char *dir, const ir_model *ir, const wf_result *r,
+                        char *err, size_t errsize)
+{
+    double *v = f->v;
+    int ok = 1;
     for (int g = 0; ok && g < r->nseg; g++) {
         int c = lead_values(r, ir, g, v);
         for (int k = 0; k < ir->nrotors; k++)
             for (int s = 0; turns(r, ir, k) && s < r->nsig; s++)
                 v[c++] = wf_order_amplitude(r, s, g, k, 1.0);
-        ok = tab_row(t, v) == 0;
+        ok = tab_row(f->tracks, v) == 0;
     }
-    int crc = t ? tab_close(t, ok, err, errsize) : -1;
-    if (rc || !path || !v) snprintf(err, errsize, "out of memory");
-    free(path), free(v);
-    names_free(&nm);
-    return ok && crc == 0 ? 0 : -1;
+    if (ok) return 0;
+    snprintf(err, errsize, "cannot write %s/tracks.csv: %s", dir, io_strerror(errno));
+    return -1;
 }
 
 /* The largest line of signal s: amplitude, segment and bin. */
@@ -316,15 +378,9 @@ static void strongest(const wf_result *r, int s, double *amp, int *seg, int *bin
         }
 }
 
-static int write_summary(const char *dir, const ir_model *ir, const ir_analysis *a,
-                         const an_context *cx, run_clock start, const wf_result *r)
+static void write_summary(FILE *f, const ir_model *ir, const ir_analysis *a, const an_context *cx,
+                          run_clock start, const wf_result *r)
 {
-    char *path = path_join(dir, "waterfall.json");
-    outfile f;
-    if (!path || outfile_open(&f, path) != 0) {
-        free(path);
-        return -1;
-    }
     run_meta m;
     an_meta_init(&m, cx, ir, a, start);
     run_meta_number(&m, "step", a->step, "s");
@@ -334,7 +390,7 @@ static int write_summary(const char *dir, const ir_model *ir, const ir_analysis 
     run_meta_text(&m, "window", ir_window_name(a->window));
     integ_describe(a, &m);
     jw w;
-    jw_init(&w, f.f);
+    jw_init(&w, f);
     jw_object(&w, NULL);
     run_meta_write(&w, &m);
     jw_int(&w, "segments", r->nseg);
@@ -362,9 +418,6 @@ static int write_summary(const char *dir, const ir_model *ir, const ir_analysis 
     jw_end(&w);
     jw_end(&w);
     jw_finish(&w);
-    int rc = outfile_close(&f, 1);
-    free(path);
-    return rc;
 }
 
 int wf_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, wf_result *r, char *err,
@@ -373,15 +426,16 @@ int wf_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, wf_re
     run_clock start = run_clock_now();
     memset(r, 0, sizeof *r); /* freed by the caller whatever happens */
     if (make_dirs(cx->dir) != 0) {
-        snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
+        snprintf(err, errsize, "cannot create the results folder %s: %s", cx->dir,
+                 io_strerror(errno));
         return -1;
     }
     if (wf_compute(ir, a, cx->progress, r, err, errsize)) return -1;
-    if (write_waterfall(cx->dir, ir, a, r, err, errsize)) return -1;
-    if (write_tracks(cx->dir, ir, a, r, err, errsize)) return -1;
-    if (write_summary(cx->dir, ir, a, cx, start, r)) {
-        snprintf(err, errsize, "cannot write %s/waterfall.json", cx->dir);
-        return -1;
-    }
-    return 0;
+    wf_files f;
+    int rc = files_open(&f, cx->dir, ir, a, r, err, errsize);
+    if (rc == 0) rc = write_waterfall(&f, cx->dir, ir, a, r, err, errsize);
+    if (rc == 0) rc = write_tracks(&f, cx->dir, ir, r, err, errsize);
+    if (rc == 0) write_summary(f.json.f, ir, a, cx, start, r);
+    if (files_close(&f, cx->dir, rc == 0, err, errsize)) rc = -1;
+    return rc;
 }

@@ -172,3 +172,13 @@ add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR}
 add_test(NAME cli_layout COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DMODEL=${CMAKE_SOURCE_DIR}/models/two_disk.rotor -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-layout
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_layout.cmake)
+
+# Out of memory at every allocation of the runtime's analyses (modes, campbell,
+# unbalance, transient, sweep, spectrum, waterfall) is an error with a message,
+# never a crash or a wrong result, and leaves no result that looks complete
+# (skipped, exit 77, where malloc cannot be interposed: sanitizer builds).
+add_executable(unit_runtime_oom unit/test_runtime_oom.c)
+target_link_libraries(unit_runtime_oom PRIVATE whirl_testlib ${CMAKE_DL_LIBS})
+add_test(NAME unit_runtime_oom
+  COMMAND unit_runtime_oom ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/runtime-oom)
+set_tests_properties(unit_runtime_oom PROPERTIES SKIP_RETURN_CODE 77)

@@ -60,9 +60,9 @@ static int record_init(dv_record *r, const dv_analysis *a, const unsigned char *
 
 void dv_record_free(dv_record *r)
 {
-    for (int p = 0; r->x && p < r->nprobes; p++) {
-        free(r->x[p]);
-        free(r->y[p]);
+    for (int p = 0; p < r->nprobes; p++) { /* either may be missing (out of memory) */
+        if (r->x) free(r->x[p]);
+        if (r->y) free(r->y[p]);
     }
     free(r->x), free(r->y), free(r->fmax);
     r->x = r->y = NULL;

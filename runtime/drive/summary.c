@@ -3,6 +3,7 @@
  */
 #include "runtime/drive/summary.h"
 
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -10,9 +11,9 @@ int dv_summary_open(dv_summary *s, const char *dir, const char *name, const run_
 {
     memset(s, 0, sizeof *s);
     char *path = path_join(dir, name);
-    int rc = path ? outfile_open(&s->f, path) : -1;
+    int rc = path ? outfile_open(&s->f, path) : -1, e = errno;
     free(path);
-    if (rc) return -1;
+    if (rc) return errno = e, -1;
     jw_init(&s->w, s->f.f);
     jw_object(&s->w, NULL);
     run_meta_write(&s->w, m);
@@ -20,11 +21,11 @@ int dv_summary_open(dv_summary *s, const char *dir, const char *name, const run_
     return 0;
 }
 
-void dv_summary_close(dv_summary *s)
+int dv_summary_close(dv_summary *s)
 {
-    if (!s->open) return;
+    if (!s->open) return -1;
     jw_end(&s->w);
     jw_finish(&s->w);
-    outfile_close(&s->f, 1);
     s->open = 0;
+    return outfile_close(&s->f, 1);
 }

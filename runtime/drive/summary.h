@@ -18,9 +18,12 @@ typedef struct dv_summary {
 } dv_summary;
 
 /* Open dir/name (name: "transient.json") and write the metadata m as the
-   first members of its object.  0, or −1 (nothing is written). */
+   first members of its object.  0, or −1 with errno (ENOMEM: out of
+   memory) and nothing written.  Opening is all a summary allocates, so a
+   run that opens its summary before it puts its other files into place
+   never leaves them without one. */
 int dv_summary_open(dv_summary *s, const char *dir, const char *name, const run_meta *m);
-/* End the object and put the file into place. */
-void dv_summary_close(dv_summary *s);
+/* End the object and put the file into place.  0, or −1 with errno. */
+int dv_summary_close(dv_summary *s);
 
 #endif

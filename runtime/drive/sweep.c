@@ -180,8 +180,9 @@ static int trim_poincare(const char *path, int keep, char *err, size_t errsize)
     if (!f) return 0;
     outfile o;
     if (outfile_open(&o, path) != 0) {
+        int e = errno;
         fclose(f);
-        snprintf(err, errsize, "cannot rewrite %s: %s", path, strerror(errno));
+        snprintf(err, errsize, "cannot rewrite %s: %s", path, io_strerror(e));
         return -1;
     }
     char line[4096];
@@ -194,7 +195,9 @@ static int trim_poincare(const char *path, int keep, char *err, size_t errsize)
         header = 0;
     }
     fclose(f);
-    return outfile_close(&o, 1) == 0 ? 0 : -1;
+    if (outfile_close(&o, 1) == 0) return 0;
+    snprintf(err, errsize, "cannot rewrite %s: %s", path, io_strerror(errno));
+    return -1;
 }
 
 /* sweep.key holds the fingerprint of the model and settings a sweep runs
@@ -214,22 +217,29 @@ static int check_key(const dv_context *cx, int *replaced, char *err, size_t errs
                  cx->dir);
         return -1;
     }
-    return dv_layout_claim(cx->dir, "sweep", cx->key, replaced, err, errsize);
+    if (dv_layout_claim(cx->dir, "sweep", cx->key, replaced, err, errsize) == 0) return 0;
+    if (errno == ENOMEM) /* in whirl's words (layout.c gives strerror's) */
+        snprintf(err, errsize, "cannot claim the results folder %s: out of memory", cx->dir);
+    return -1;
 }
 
-/* The class counts and failures of the points a resumed sweep takes over. */
-static void tally_resumed(dv_sweep_summary *sum, const dv_analysis *a, const char *table, int done)
+/* The class counts and failures of the points a resumed sweep takes over.
+   0, or −1 with a message (the table cannot be read). */
+static int tally_resumed(dv_sweep_summary *sum, const dv_analysis *a, const char *table, int done,
+                         char *err, size_t errsize)
 {
     int ncols;
-    char **names = dv_sweep_columns(a, &ncols), err[256];
+    char **names = dv_sweep_columns(a, &ncols);
+    if (!names) return snprintf(err, errsize, "out of memory for the sweep's columns"), -1;
     int period_col = -1;
-    for (int c = 3; names && c < ncols && period_col < 0; c++)
+    for (int c = 3; c < ncols && period_col < 0; c++)
         if (strstr(names[c], ").period") && !strncmp(names[c], "poincare(", 9)) period_col = c;
     double *first = NULL, *period = NULL;
     long n1 = 0, n2 = 0;
-    if (names && ncols > 3) tab_read_column(table, names[3], &first, &n1, err, sizeof err);
-    if (period_col >= 0) tab_read_column(table, names[period_col], &period, &n2, err, sizeof err);
-    for (long i = 0; i < n1 && i < done; i++) {
+    int rc = ncols > 3 ? tab_read_column(table, names[3], &first, &n1, err, errsize) : 0;
+    if (rc == 0 && period_col >= 0)
+        rc = tab_read_column(table, names[period_col], &period, &n2, err, errsize);
+    for (long i = 0; rc == 0 && i < n1 && i < done; i++) {
         if (isnan(first[i])) {
             if (sum->failed++ == 0) {
                 sum->first_failed = (int)i;
@@ -242,6 +252,7 @@ static void tally_resumed(dv_sweep_summary *sum, const dv_analysis *a, const cha
     }
     free(first), free(period);
     dv_sweep_columns_free(names, ncols);
+    return rc;
 }
 
 static int open_files(files *fl, const dv_analysis *a, const dv_context *cx, int *done,
@@ -281,10 +292,9 @@ static int open_files(files *fl, const dv_analysis *a, const dv_context *cx, int
     return fl->poinc ? 0 : -1;
 }
 
-static int write_point(files *fl, const sweep_run *s, int i, const point *p)
+/* Point i's rows, its sweep row (ncols + 3 values) made in row. */
+static int write_point(files *fl, const sweep_run *s, int i, const point *p, double *row)
 {
-    double *row = malloc((size_t)(s->ncols + 3) * sizeof *row);
-    if (!row) return -1;
     row[0] = i;
     row[1] = p->value;
     row[2] = p->value / s->a->vary_unit_factor;
@@ -295,7 +305,6 @@ static int write_point(files *fl, const sweep_run *s, int i, const point *p)
         rc = tab_row(fl->poinc, pr);
     }
     if (rc == 0) rc = tab_row(fl->table, row); /* last: the point is complete */
-    free(row);
     return rc;
 }
 
@@ -306,7 +315,7 @@ static int close_files(files *fl, int complete, char *err, size_t errsize)
     if (fl->table && tab_close(fl->table, 1, err, errsize)) rc = -1;
     if (rc == 0 && complete) {
         if (rename(fl->poinc_path, fl->poinc_final) || rename(fl->table_path, fl->table_final)) {
-            snprintf(err, errsize, "cannot rename the results into place: %s", strerror(errno));
+            snprintf(err, errsize, "cannot rename the results into place: %s", io_strerror(errno));
             rc = -1;
         }
     }
@@ -317,21 +326,20 @@ static int close_files(files *fl, int complete, char *err, size_t errsize)
 
 /* --- summary ---------------------------------------------------------------- */
 
-static void write_json(const dv_analysis *a, const dv_context *cx, run_clock start,
-                       const dv_sweep_summary *sum, const char *failure)
+static void json_meta(const dv_analysis *a, const dv_context *cx, run_clock start, run_meta *m)
 {
-    run_meta m;
-    dv_meta(&m, cx, a, start);
-    run_meta_number(&m, "settle", floor(a->settle_rev + 0.5), "rev");
-    run_meta_number(&m, "keep", floor(a->keep_rev + 1e-9), "rev");
+    dv_meta(m, cx, a, start);
+    run_meta_number(m, "settle", floor(a->settle_rev + 0.5), "rev");
+    run_meta_number(m, "keep", floor(a->keep_rev + 1e-9), "rev");
     if (a->steps_per_rev)
-        run_meta_number(&m, "steps_per_rev", a->steps_per_rev, "1");
+        run_meta_number(m, "steps_per_rev", a->steps_per_rev, "1");
     else
-        run_meta_number(&m, "step", a->step, "s"); /* shortened to fill each revolution */
-    dv_describe(a, &m);
-    dv_summary s;
-    if (dv_summary_open(&s, cx->dir, "sweep.json", &m)) return;
-    jw *w = &s.w;
+        run_meta_number(m, "step", a->step, "s"); /* shortened to fill each revolution */
+    dv_describe(a, m);
+}
+
+static void json_body(jw *w, const dv_analysis *a, const dv_sweep_summary *sum, const char *failure)
+{
     jw_string(w, "status", failure ? "interrupted" : "completed");
     if (failure) jw_string(w, "error", failure);
     jw_string(w, "vary", a->vary);
@@ -355,7 +363,6 @@ static void write_json(const dv_analysis *a, const dv_context *cx, run_clock sta
     jw_end(w);
     jw_string(w, "period_code",
               "poincare(P).period: n > 0 period-n, 0 quasi-periodic, -1 chaotic, -2 undetermined");
-    dv_summary_close(&s);
 }
 
 /* --- the run ------------------------------------------------------------------ */
@@ -411,7 +418,9 @@ static int collect(sweep_run *s, files *fl, int done, const dv_context *cx,
     const dv_ranks *r = s->ranks;
     size_t nb = point_bytes(s);
     unsigned char *buf = r ? malloc(nb) : NULL;
-    int rc = r && !buf ? -1 : 0;
+    double *row = malloc((size_t)(s->ncols + 3) * sizeof *row);
+    int rc = (r && !buf) || !row ? -1 : 0;
+    if (rc) snprintf(err, errsize, "out of memory for the rows of a point");
     prog_bar *bar = prog_start(s->a->name, s->npoints - done, cx->progress);
     for (int i = done; i < s->npoints; i++) {
         point *p = &s->pts[i];
@@ -422,8 +431,8 @@ static int collect(sweep_run *s, files *fl, int done, const dv_context *cx,
         else
             snprintf(p->err, sizeof p->err, "lost on its way from rank %d", owner(s, i));
         if (rc) continue;
-        if (write_point(fl, s, i, p)) {
-            snprintf(err, errsize, "cannot write the sweep results");
+        if (write_point(fl, s, i, p, row)) {
+            snprintf(err, errsize, "cannot write the sweep results: %s", io_strerror(errno));
             rc = -1;
             pthread_mutex_lock(&s->lock); /* stop this rank's workers early */
             s->next = s->nmine;
@@ -435,16 +444,18 @@ static int collect(sweep_run *s, files *fl, int done, const dv_context *cx,
     }
     prog_finish(bar);
     free(buf);
+    free(row);
     return rc;
 }
 
 /* Other ranks: their points in order to rank 0. */
-static int deliver(sweep_run *s)
+static int deliver(sweep_run *s, char *err, size_t errsize)
 {
     const dv_ranks *r = s->ranks;
     size_t nb = point_bytes(s);
     unsigned char *buf = malloc(nb);
     int rc = buf ? 0 : -1;
+    if (!buf) snprintf(err, errsize, "out of memory for a point of %zu bytes", nb);
     for (int k = 0; k < s->nmine; k++) {
         int i = s->mine[k];
         wait_ready(s, i);
@@ -455,31 +466,61 @@ static int deliver(sweep_run *s)
     return rc;
 }
 
-/* Compute this rank's points ≥ done on threads while rank 0 collects. */
+/* Compute this rank's points ≥ done on threads while rank 0 collects;
+   when no thread can be started (out of memory), on this one first. */
 static int run_points(sweep_run *s, files *fl, int done, const dv_context *cx,
                       dv_sweep_summary *sum, char *err, size_t errsize)
 {
     for (int i = done; i < s->npoints; i++)
         if (owner(s, i) == my_rank(s)) s->mine[s->nmine++] = i;
-    sum->threads = worker_count(cx->threads, s->nmine);
-    pthread_t *th = calloc((size_t)sum->threads, sizeof *th);
-    int started = 0;
-    for (int t = 0; th && t < sum->threads; t++)
+    int want = worker_count(cx->threads, s->nmine), started = 0;
+    pthread_t *th = calloc((size_t)want, sizeof *th);
+    for (int t = 0; th && t < want; t++)
         if (pthread_create(&th[t], NULL, worker, s) == 0) started++;
-    int rc = started > 0 || s->nmine == 0 ? 0 : -1;
-    if (rc) {
-        snprintf(err, errsize, "cannot start worker threads");
-        s->nmine = 0;
-    }
-    if (my_rank(s) == 0) {
-        int crc = collect(s, fl, done, cx, sum, err, errsize);
-        if (rc == 0) rc = crc;
-    } else if (rc == 0) {
-        rc = deliver(s);
-    }
+    if (started == 0) worker(s);
+    sum->threads = started > 0 ? started : 1;
+    int rc =
+        my_rank(s) == 0 ? collect(s, fl, done, cx, sum, err, errsize) : deliver(s, err, errsize);
     for (int t = 0; t < started; t++) pthread_join(th[t], NULL);
     free(th);
     return rc;
+}
+
+/* Rank 0: the summary, opened before the tables are renamed into place (a
+   sweep whose summary cannot be written stays partial, to be resumed),
+   then the tables, then what the summary says (rc: how the run went). */
+static int sweep_finish(files *fl, const dv_analysis *a, const dv_context *cx, run_clock start,
+                        const dv_sweep_summary *sum, int rc, char *err, size_t errsize)
+{
+    run_meta m;
+    json_meta(a, cx, start, &m);
+    dv_summary js;
+    int have = dv_summary_open(&js, cx->dir, "sweep.json", &m) == 0;
+    if (!have && rc == 0) {
+        snprintf(err, errsize, "cannot write %s/sweep.json: %s", cx->dir, io_strerror(errno));
+        rc = -1;
+    }
+    char cerr[256] = "";
+    if (close_files(fl, rc == 0, cerr, sizeof cerr) && rc == 0) {
+        snprintf(err, errsize, "%s", cerr);
+        rc = -1;
+    }
+    if (!have) return rc;
+    json_body(&js.w, a, sum, rc ? err : NULL);
+    if (dv_summary_close(&js) && rc == 0) {
+        snprintf(err, errsize, "cannot write %s/sweep.json: %s", cx->dir, io_strerror(errno));
+        rc = -1;
+    }
+    return rc;
+}
+
+/* Rank 0: the folder, the tables (a resume's rows counted), and the point
+   to start from in *done.  0, or −1 with a message. */
+static int start_files(files *fl, const dv_analysis *a, const dv_context *cx, int *done,
+                       dv_sweep_summary *sum, char *err, size_t errsize)
+{
+    if (open_files(fl, a, cx, done, &sum->replaced, err, errsize)) return -1;
+    return *done > 0 ? tally_resumed(sum, a, fl->table_path, *done, err, errsize) : 0;
 }
 
 int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *cx,
@@ -497,7 +538,8 @@ int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *c
     sum->ranks = s.ranks ? s.ranks->ranks : 1;
     int rank0 = my_rank(&s) == 0;
     if (rank0 && make_dirs(cx->dir) != 0) {
-        snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
+        snprintf(err, errsize, "cannot create the results folder %s: %s", cx->dir,
+                 io_strerror(errno));
         if (s.ranks) s.ranks->share(s.ranks->ctx, &(int){-1});
         return -1;
     }
@@ -505,10 +547,7 @@ int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *c
     memset(&fl, 0, sizeof fl);
     int done = 0, rc = alloc_points(&s), opened = 0;
     if (rc) snprintf(err, errsize, "out of memory for %d points", s.npoints);
-    if (rc == 0 && rank0) {
-        rc = open_files(&fl, a, cx, &done, &sum->replaced, err, errsize);
-        opened = rc == 0;
-    }
+    if (rc == 0 && rank0) opened = (rc = start_files(&fl, a, cx, &done, sum, err, errsize)) == 0;
     if (s.ranks) { /* every rank starts from rank 0's point, or stops with it */
         int shared = rc ? -1 : done;
         s.ranks->share(s.ranks->ctx, &shared);
@@ -519,23 +558,18 @@ int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *c
     clock_gettime(CLOCK_MONOTONIC, &t0);
     if (rc == 0) {
         sum->resumed = done;
-        if (rank0 && done > 0) tally_resumed(sum, a, fl.table_path, done);
         pthread_mutex_init(&s.lock, NULL);
         pthread_cond_init(&s.done, NULL);
         rc = run_points(&s, &fl, done, cx, sum, err, errsize);
         pthread_mutex_destroy(&s.lock);
         pthread_cond_destroy(&s.done);
     }
-    if (rank0) {
-        char cerr[256] = "";
-        if (close_files(&fl, rc == 0, cerr, sizeof cerr) && rc == 0) {
-            snprintf(err, errsize, "%s", cerr);
-            rc = -1;
-        }
-    }
     clock_gettime(CLOCK_MONOTONIC, &t1);
     sum->wall_s = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
-    if (opened) write_json(a, cx, start, sum, rc ? err : NULL); /* a refused resume leaves it */
+    if (opened) /* a refused resume leaves the summary as it was */
+        rc = sweep_finish(&fl, a, cx, start, sum, rc, err, errsize);
+    else if (rank0)
+        close_files(&fl, 0, NULL, 0);
     free_points(&s);
     return rc;
 }

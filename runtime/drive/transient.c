@@ -10,6 +10,7 @@
 #include "runtime/io/runstats.h"
 #include "runtime/io/table.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -80,7 +81,7 @@ int dv_transient_rows(const dv_analysis *a, const dv_sim *sim, int progress, dv_
     int ncols = row_columns(a);
     double *row = calloc((size_t)ncols, sizeof *row);
     if (!row) {
-        snprintf(err, errsize, "out of memory");
+        snprintf(err, errsize, "out of memory for a row of %d columns", ncols);
         return -1;
     }
     int rc = sim->start(sim->ctx, a->step, err, errsize);
@@ -116,40 +117,47 @@ static int write_row(void *ctx, const double *row, int ncols)
     return 0;
 }
 
+/* The tables, or none: what was opened is discarded on a failure. */
 static int writer_open(writer *w, const dv_analysis *a, const char *dir, char *err,
                        size_t errsize)
 {
     memset(w, 0, sizeof *w);
-    if (rstat_cols_init(&w->stats, a->ncols)) return snprintf(err, errsize, "out of memory"), -1;
     char *csv = path_join(dir, "transient.csv"), *npy = path_join(dir, "transient.npy");
-    w->csv = csv ? tab_open(csv, a->ncols, a->cols, err, errsize) : NULL;
-    w->npy = w->csv && npy ? npy_stream_open(npy, a->ncols, err, errsize) : NULL;
+    int rc = -1;
+    if (rstat_cols_init(&w->stats, a->ncols) || !csv || !npy)
+        snprintf(err, errsize, "out of memory for the tables of %d columns", a->ncols);
+    else if ((w->csv = tab_open(csv, a->ncols, a->cols, err, errsize)) &&
+             (w->npy = npy_stream_open(npy, a->ncols, err, errsize)))
+        rc = 0;
     free(csv);
     free(npy);
-    return w->csv && w->npy ? 0 : -1;
+    if (rc && w->csv) tab_close(w->csv, 0, NULL, 0);
+    if (rc) w->csv = NULL;
+    return rc;
 }
 
-/* Close the tables: keep what was computed, even after a failure. */
-static int writer_close(writer *w, char *err, size_t errsize)
+/* Close the tables: keep what was computed (ok), even after a failure,
+   or discard them. */
+static int writer_close(writer *w, int ok, char *err, size_t errsize)
 {
     int rc = 0;
-    if (w->csv && tab_close(w->csv, 1, err, errsize)) rc = -1;
-    if (w->npy && npy_stream_close(w->npy, 1, err, errsize)) rc = -1;
+    if (w->csv && tab_close(w->csv, ok, err, errsize)) rc = -1;
+    if (w->npy && npy_stream_close(w->npy, ok, err, errsize)) rc = -1;
     w->csv = NULL, w->npy = NULL;
     return rc;
 }
 
-static void write_summary(const dv_analysis *a, const dv_context *cx, run_clock start,
-                          const writer *wr, const dv_transient_result *r, const char *failure)
+static void summary_meta(const dv_analysis *a, const dv_context *cx, run_clock start, run_meta *m)
 {
-    run_meta m;
-    dv_meta(&m, cx, a, start);
-    run_meta_number(&m, "step", a->step, "s");
-    run_meta_number(&m, "duration", a->duration, "s");
-    dv_describe(a, &m);
-    dv_summary s;
-    if (dv_summary_open(&s, cx->dir, "transient.json", &m)) return;
-    jw *w = &s.w;
+    dv_meta(m, cx, a, start);
+    run_meta_number(m, "step", a->step, "s");
+    run_meta_number(m, "duration", a->duration, "s");
+    dv_describe(a, m);
+}
+
+static void summary_body(jw *w, const dv_analysis *a, const writer *wr,
+                         const dv_transient_result *r, const char *failure)
+{
     jw_string(w, "status", failure ? "failed" : "completed");
     if (failure) jw_string(w, "error", failure);
     jw_number(w, "t_end_s", r->t_end);
@@ -157,7 +165,35 @@ static void write_summary(const dv_analysis *a, const dv_context *cx, run_clock 
     rstat_solver_write(w, st->steps, st->rejected, st->newton_iterations, st->max_iterations,
                        st->factorisations, r->steps_per_s);
     rstat_cols_write(w, &wr->stats, a->cols);
-    dv_summary_close(&s);
+}
+
+/* Put the tables and the summary into place (rc: how the run went).  The
+   summary is opened first, so tables never stand without one: when it
+   cannot be, they are discarded and the folder keeps what it held. */
+static int transient_finish(const dv_analysis *a, const dv_context *cx, run_clock start, writer *wr,
+                            const dv_transient_result *r, int rc, char *err, size_t errsize)
+{
+    run_meta m;
+    summary_meta(a, cx, start, &m);
+    dv_summary s;
+    if (dv_summary_open(&s, cx->dir, "transient.json", &m)) {
+        int e = errno;
+        writer_close(wr, 0, NULL, 0);
+        if (rc == 0)
+            snprintf(err, errsize, "cannot write %s/transient.json: %s", cx->dir, io_strerror(e));
+        return -1;
+    }
+    char cerr[256];
+    if (writer_close(wr, 1, cerr, sizeof cerr) && rc == 0) {
+        snprintf(err, errsize, "%s", cerr);
+        rc = -1;
+    }
+    summary_body(&s.w, a, wr, r, rc ? err : NULL);
+    if (dv_summary_close(&s) && rc == 0) {
+        snprintf(err, errsize, "cannot write %s/transient.json: %s", cx->dir, io_strerror(errno));
+        rc = -1;
+    }
+    return rc;
 }
 
 int dv_transient_run(const dv_analysis *a, const dv_sim *sim, const dv_context *cx,
@@ -166,20 +202,20 @@ int dv_transient_run(const dv_analysis *a, const dv_sim *sim, const dv_context *
     run_clock start = run_clock_now();
     memset(res, 0, sizeof *res);
     if (make_dirs(cx->dir) != 0) {
-        snprintf(err, errsize, "cannot create the results folder %s", cx->dir);
+        snprintf(err, errsize, "cannot create the results folder %s: %s", cx->dir,
+                 io_strerror(errno));
         return -1;
     }
     int replaced = 0;
-    if (cx->key[0] && dv_layout_claim(cx->dir, "transient", cx->key, &replaced, err, errsize)) return -1;
+    if (cx->key[0] && dv_layout_claim(cx->dir, "transient", cx->key, &replaced, err, errsize)) {
+        if (errno == ENOMEM) /* in whirl's words (layout.c gives strerror's) */
+            snprintf(err, errsize, "cannot claim the results folder %s: out of memory", cx->dir);
+        return -1;
+    }
     writer w;
     int rc = writer_open(&w, a, cx->dir, err, errsize);
     if (rc == 0) rc = dv_transient_rows(a, sim, cx->progress, write_row, &w, res, err, errsize);
-    char cerr[256];
-    if (writer_close(&w, cerr, sizeof cerr) && rc == 0) {
-        snprintf(err, errsize, "%s", cerr);
-        rc = -1;
-    }
-    write_summary(a, cx, start, &w, res, rc ? err : NULL);
+    rc = transient_finish(a, cx, start, &w, res, rc, err, errsize);
     rstat_cols_free(&w.stats);
     res->replaced = replaced;
     return rc;

@@ -98,16 +98,16 @@ int npy_write_f64(const char *path, const double *data, long rows, long cols, ch
     size_t hsize = npy_header(head, rows, cols, 0);
     outfile o;
     if (outfile_open(&o, path) != 0)
-        return io_fail(err, errsize, errno, "cannot write %s: %s", path, strerror(errno));
+        return io_fail(err, errsize, errno, "cannot write %s: %s", path, io_strerror(errno));
     errno = 0;
     int ok = fwrite(head, 1, hsize, o.f) == hsize && write_le(o.f, data, (size_t)count) == 0;
     int e = io_errno();
     if (!ok) {
         outfile_close(&o, 0);
-        return io_fail(err, errsize, e, "cannot write %s: %s", path, strerror(e));
+        return io_fail(err, errsize, e, "cannot write %s: %s", path, io_strerror(e));
     }
     if (outfile_close(&o, 1) != 0)
-        return io_fail(err, errsize, errno, "cannot write %s: %s", path, strerror(errno));
+        return io_fail(err, errsize, errno, "cannot write %s: %s", path, io_strerror(errno));
     return 0;
 }
 
@@ -138,7 +138,7 @@ npy_stream *npy_stream_open(const char *path, long cols, char *err, size_t errsi
     s->data_at = npy_header(head, LONG_MAX, cols, 0); /* room for any row count */
     npy_header(head, 0, cols, s->data_at);
     if (outfile_open(&s->o, path) != 0) {
-        io_fail(err, errsize, errno, "cannot write %s: %s", path, strerror(errno));
+        io_fail(err, errsize, errno, "cannot write %s: %s", path, io_strerror(errno));
         stream_free(s);
         return NULL;
     }
@@ -187,11 +187,11 @@ int npy_stream_close(npy_stream *s, int ok, char *err, size_t errsize)
     int rc = 0;
     if (ok && !s->err && finish_header(s) != 0) s->err = errno;
     if (ok && s->err) {
-        rc = io_fail(err, errsize, s->err, "cannot write %s: %s", s->path, strerror(s->err));
+        rc = io_fail(err, errsize, s->err, "cannot write %s: %s", s->path, io_strerror(s->err));
         ok = 0;
     }
     if (outfile_close(&s->o, ok) != 0 && ok)
-        rc = io_fail(err, errsize, errno, "cannot write %s: %s", s->path, strerror(errno));
+        rc = io_fail(err, errsize, errno, "cannot write %s: %s", s->path, io_strerror(errno));
     stream_free(s);
     return rc;
 }

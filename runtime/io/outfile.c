@@ -15,7 +15,10 @@ char *path_join(const char *dir, const char *name)
 {
     size_t a = strlen(dir), b = strlen(name);
     char *p = malloc(a + b + 2);
-    if (!p) return NULL;
+    if (!p) {
+        errno = ENOMEM;
+        return NULL;
+    }
     memcpy(p, dir, a);
     size_t at = a;
     if (a && dir[a - 1] != '/') p[at++] = '/';
@@ -73,7 +76,10 @@ int make_dirs(const char *path)
 {
     size_t n = strlen(path);
     char *p = malloc(n + 1);
-    if (!p) return -1;
+    if (!p) {
+        errno = ENOMEM;
+        return -1;
+    }
     memcpy(p, path, n + 1);
     for (size_t i = 1; i <= n; i++) {
         if (p[i] != '/' && p[i] != '\0') continue;
@@ -111,4 +117,9 @@ int io_fail(char *err, size_t n, int e, const char *fmt, ...)
 int io_errno(void)
 {
     return errno ? errno : EIO;
+}
+
+const char *io_strerror(int e)
+{
+    return e == ENOMEM ? "out of memory" : strerror(e);
 }

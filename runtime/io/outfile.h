@@ -24,10 +24,12 @@ int outfile_open(outfile *o, const char *path);
    or −1 with errno set when the commit failed (the temporary is removed). */
 int outfile_close(outfile *o, int ok);
 
-/* Create a directory and its parents (like mkdir -p).  0 or −1/errno. */
+/* Create a directory and its parents (like mkdir -p).  0 or −1/errno
+   (ENOMEM when out of memory). */
 int make_dirs(const char *path);
 
-/* Join dir and name into a new string (caller frees). */
+/* Join dir and name into a new string (caller frees); NULL and errno
+   ENOMEM when out of memory. */
 char *path_join(const char *dir, const char *name);
 
 /* The io modules' failure: the message into err (n bytes, may be NULL),
@@ -39,5 +41,9 @@ int io_fail(char *err, size_t n, int e, const char *fmt, ...);
 
 /* errno after a failed write, or EIO if the library left it zero. */
 int io_errno(void);
+
+/* strerror(e), but "out of memory" for ENOMEM: the words every message of
+   whirl uses for it. */
+const char *io_strerror(int e);
 
 #endif

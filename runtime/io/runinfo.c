@@ -150,6 +150,6 @@ int run_results_dir(const char *base, const char *model_stem, const char *analys
                        sep, model_stem, analysis);
     if (make_dirs(out) != 0)
         return io_fail(err, errsize, errno, "cannot create results folder %s: %s", out,
-                       strerror(errno));
+                       io_strerror(errno));
     return 0;
 }

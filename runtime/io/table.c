@@ -78,7 +78,8 @@ static char *header_line(const char *path, int ncols, const char *const *names, 
         put_name(m, names[i]);
     }
     fputc('\n', m);
-    if (fclose(m) != 0) {
+    int lost = ferror(m);                 /* a write that found no memory */
+    if (fclose(m) != 0 || lost || !buf) { /* no memory for the final buffer: fclose gives 0 */
         free(buf);
         io_fail(err, n, ENOMEM, "cannot write %s: out of memory", path);
         return NULL;
@@ -183,7 +184,7 @@ tab_writer *tab_open(const char *path, int ncols, const char *const *names, char
     char *header = header_line(path, ncols, names, err, errsize);
     tab_writer *t = header ? writer_new(path, ncols, 0, err, errsize) : NULL;
     if (t && outfile_open(&t->o, path) != 0) {
-        io_fail(err, errsize, errno, "cannot write %s: %s", path, strerror(errno));
+        io_fail(err, errsize, errno, "cannot write %s: %s", path, io_strerror(errno));
         writer_free(t);
         t = NULL;
     }
@@ -229,10 +230,10 @@ static int close_atomic(tab_writer *t, int ok, char *err, size_t n)
 {
     if (ok && t->err) {
         outfile_close(&t->o, 0);
-        return io_fail(err, n, t->err, "cannot write %s: %s", t->path, strerror(t->err));
+        return io_fail(err, n, t->err, "cannot write %s: %s", t->path, io_strerror(t->err));
     }
     if (outfile_close(&t->o, ok) != 0 && ok)
-        return io_fail(err, n, errno, "cannot write %s: %s", t->path, strerror(errno));
+        return io_fail(err, n, errno, "cannot write %s: %s", t->path, io_strerror(errno));
     return 0;
 }
 
@@ -242,7 +243,7 @@ static int close_append(tab_writer *t, int ok, char *err, size_t n)
     errno = 0;
     if ((fflush(t->f) != 0 || fsync(fileno(t->f)) != 0) && !e) e = io_errno();
     if (fclose(t->f) != 0 && !e) e = io_errno();
-    if (ok && e) return io_fail(err, n, e, "cannot write %s: %s", t->path, strerror(e));
+    if (ok && e) return io_fail(err, n, e, "cannot write %s: %s", t->path, io_strerror(e));
     return 0;
 }
 
@@ -298,13 +299,13 @@ static int create_table(const char *path, const char *header, char *err, size_t 
 {
     outfile o;
     if (outfile_open(&o, path) != 0)
-        return io_fail(err, n, errno, "cannot write %s: %s", path, strerror(errno));
+        return io_fail(err, n, errno, "cannot write %s: %s", path, io_strerror(errno));
     errno = 0;
     int ok = fputs(header, o.f) != EOF;
     int e = io_errno();
     if (outfile_close(&o, ok) != 0 || !ok) {
         e = ok ? errno : e;
-        return io_fail(err, n, e, "cannot write %s: %s", path, strerror(e));
+        return io_fail(err, n, e, "cannot write %s: %s", path, io_strerror(e));
     }
     return 0;
 }
@@ -317,18 +318,18 @@ static int prepare_append(const char *path, const char *header, int ncols, long 
     *rows = 0;
     int fd = open(path, O_RDWR);
     if (fd < 0 && errno == ENOENT) return create_table(path, header, err, n);
-    if (fd < 0) return io_fail(err, n, errno, "cannot open %s: %s", path, strerror(errno));
+    if (fd < 0) return io_fail(err, n, errno, "cannot open %s: %s", path, io_strerror(errno));
     char *buf;
     size_t len, keep = 0;
     if (read_all(fd, &buf, &len) != 0) {
         int e = errno;
         close(fd);
-        return io_fail(err, n, e, "cannot read %s: %s", path, strerror(e));
+        return io_fail(err, n, e, "cannot read %s: %s", path, io_strerror(e));
     }
     int rc = scan_table(path, buf, len, header, ncols, &keep, rows, err, n);
     free(buf);
     if (rc == 0 && keep < len && (ftruncate(fd, (off_t)keep) != 0 || fsync(fd) != 0))
-        rc = io_fail(err, n, errno, "cannot truncate %s: %s", path, strerror(errno));
+        rc = io_fail(err, n, errno, "cannot truncate %s: %s", path, io_strerror(errno));
     close(fd);
     if (rc == 1) rc = create_table(path, header, err, n);
     return rc;
@@ -344,7 +345,7 @@ tab_writer *tab_open_append(const char *path, int ncols, const char *const *name
         t = writer_new(path, ncols, 1, err, errsize);
     free(header);
     if (t && !(t->f = fopen(path, "a"))) {
-        io_fail(err, errsize, errno, "cannot append to %s: %s", path, strerror(errno));
+        io_fail(err, errsize, errno, "cannot append to %s: %s", path, io_strerror(errno));
         writer_free(t);
         t = NULL;
     }
@@ -421,7 +422,7 @@ static int read_file(const char *path, char **buf, size_t *len, char *err, size_
     if (fd < 0 || read_all(fd, buf, len) != 0) {
         int e = errno;
         if (fd >= 0) close(fd);
-        return io_fail(err, errsize, e, "cannot read %s: %s", path, strerror(e));
+        return io_fail(err, errsize, e, "cannot read %s: %s", path, io_strerror(e));
     }
     close(fd);
     return 0;
