@@ -222,7 +222,8 @@ void sim_analysis_dir(const ir_model *ir, int k, char *buf, size_t size)
     free(kinds);
 }
 
-dv_context sim_context(const ir_model *ir, const an_context *cx)
+int sim_context(const ir_model *ir, const an_context *cx, dv_context *out, char *err,
+                size_t errsize)
 {
     dv_context d = {.dir = cx->dir,
                     .model_path = cx->model_path,
@@ -232,8 +233,10 @@ dv_context sim_context(const ir_model *ir, const an_context *cx)
                     .progress = cx->progress,
                     .threads = cx->threads,
                     .resume = cx->resume};
-    if (ir_fingerprint(ir, d.key)) d.key[0] = '\0'; /* out of memory: no key kept */
-    return d;
+    *out = d;
+    if (ir_fingerprint(ir, out->key) == 0) return 0;
+    snprintf(err, errsize, "out of memory for the model's fingerprint");
+    return -1;
 }
 
 /* --- spectra ------------------------------------------------------------------ */

@@ -59,7 +59,8 @@ void sim_analysis_dir(const ir_model *ir, int k, char *buf, size_t size);
 
 /* The context of a run of ir from an analysis context: the model's hash,
    and its fingerprint as the run's key (runtime/drive/layout.h). */
-dv_context sim_context(const ir_model *ir, const an_context *cx);
+int sim_context(const ir_model *ir, const an_context *cx, dv_context *out, char *err,
+                size_t errsize); /* 0, or −1: out of memory */
 
 /* The strongest line of the Hann-windowed amplitude spectra (FFTW), for
    the spectrum measure (dv_spectrum_fn). */

@@ -68,8 +68,9 @@ int sw_run(const ir_model *base, int index, sw_model_fn make, void *ctx, const a
                      .make = make_point,
                      .release = release_point,
                      .spectrum = sim_spectrum_peaks};
-    dv_context dcx = sim_context(base, cx);
-    int rc = dv_sweep_run(&sa.a, &pts, &dcx, NULL, out, err, errsize);
+    dv_context dcx;
+    int rc = sim_context(base, cx, &dcx, err, errsize);
+    if (rc == 0) rc = dv_sweep_run(&sa.a, &pts, &dcx, NULL, out, err, errsize);
     sim_analysis_free(&sa);
     return rc;
 }

@@ -98,9 +98,10 @@ int tr_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, tr_su
     memset(sum, 0, sizeof *sum);
     sim_job j;
     dv_transient_result r;
+    dv_context dcx;
     int rc = sim_job_open(&j, ir, a, err, errsize);
+    if (rc == 0) rc = sim_context(ir, cx, &dcx, err, errsize);
     if (rc == 0) {
-        dv_context dcx = sim_context(ir, cx);
         rc = dv_transient_run(&j.sa.a, &j.sim, &dcx, &r, err, errsize);
         summarise(&r, sum);
     }

@@ -71,7 +71,9 @@ static int job_start(job *j, int argc, char **argv, ir_analysis_kind kind)
         return EXIT_RUN_ERROR;
     }
     j->dir = session_dir_of(&j->s, j->ir, kind);
-    return j->dir ? 0 : EXIT_RUN_ERROR;
+    if (j->dir) return 0;
+    fprintf(stderr, "whirl %s: out of memory for the results folder's name\n", j->o.command);
+    return EXIT_RUN_ERROR;
 }
 
 static void job_end(job *j)

@@ -228,6 +228,7 @@ int session_run(const session *s, const char *which)
     for (int k = 0; k < ir->nanalyses && rc == 0; k++) {
         if (!selected(which, ir, k)) continue;
         char *dir = base ? analysis_dir(base, ir, k) : NULL;
+        if (!dir) fprintf(stderr, "%s: out of memory for the results folder's name\n", s->who);
         rc = dir ? run_one(&run, ir, k, dir) : EXIT_RUN_ERROR;
         free(dir);
         ran++;

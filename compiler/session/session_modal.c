@@ -54,7 +54,10 @@ int session_modes(const session *s, const ir_model *ir, const asm_system *sys, i
     double *speeds = malloc((size_t)ir->nrotors * sizeof *speeds);
     modal_result mr;
     char err[512];
-    if (!speeds) return EXIT_RUN_ERROR;
+    if (!speeds) {
+        fprintf(stderr, "%s: modes: out of memory\n", s->who);
+        return EXIT_RUN_ERROR;
+    }
     ir_rotor_speeds(ir, ref, w, speeds);
     if (modal_solve(ir, sys, speeds, w < 0 ? -1 : 1, nmodes, &mr, err, sizeof err)) {
         fprintf(stderr, "%s: modes: %s\n", s->who, err);

@@ -41,17 +41,19 @@ static char *key_path(const char *dir, const char *stem)
     return path_join(dir, name);
 }
 
-void dv_layout_key(const char *dir, const char *stem, char *old, size_t size)
+int dv_layout_key(const char *dir, const char *stem, char *old, size_t size)
 {
     old[0] = '\0';
     char *path = key_path(dir, stem);
-    FILE *f = path ? fopen(path, "r") : NULL;
+    if (!path) return -1;
+    FILE *f = fopen(path, "r");
     if (f) {
         if (!fgets(old, (int)size, f)) old[0] = '\0';
         fclose(f);
         old[strcspn(old, "\n")] = '\0';
     }
     free(path);
+    return 0;
 }
 
 int dv_layout_claim(const char *dir, const char *stem, const char *key, int *replaced, char *err,
@@ -59,20 +61,23 @@ int dv_layout_claim(const char *dir, const char *stem, const char *key, int *rep
 {
     *replaced = 0;
     if (make_dirs(dir) != 0) {
-        snprintf(err, errsize, "cannot create the results folder %s: %s", dir, strerror(errno));
+        snprintf(err, errsize, "cannot create the results folder %s: %s", dir, io_strerror(errno));
         return -1;
     }
-    char old[64];
-    dv_layout_key(dir, stem, old, sizeof old);
+    char old[64], *path = key_path(dir, stem);
+    if (!path || dv_layout_key(dir, stem, old, sizeof old)) {
+        free(path);
+        snprintf(err, errsize, "cannot claim the results folder %s: out of memory", dir);
+        return -1;
+    }
     *replaced = old[0] && strcmp(old, key) != 0;
-    char *path = key_path(dir, stem);
     outfile o;
     int rc = -1;
-    if (path && outfile_open(&o, path) == 0) {
+    if (outfile_open(&o, path) == 0) {
         int written = fprintf(o.f, "%s\n", key) > 0;
         rc = outfile_close(&o, written) == 0 && written ? 0 : -1;
     }
-    if (rc) snprintf(err, errsize, "cannot write %s.key in %s: %s", stem, dir, strerror(errno));
+    if (rc) snprintf(err, errsize, "cannot write %s.key in %s: %s", stem, dir, io_strerror(errno));
     free(path);
     return rc;
 }

@@ -32,7 +32,8 @@ void dv_layout_analysis(const char *const *kinds, int n, int k, char *buf, size_
 int dv_layout_claim(const char *dir, const char *stem, const char *key, int *replaced, char *err,
                     size_t errsize);
 
-/* The key dir/STEM.key holds ("" if none) into old (size bytes). */
-void dv_layout_key(const char *dir, const char *stem, char *old, size_t size);
+/* The key dir/STEM.key holds ("" if none) into old (size bytes): 0, or
+   −1 when out of memory (old ""). */
+int dv_layout_key(const char *dir, const char *stem, char *old, size_t size);
 
 #endif

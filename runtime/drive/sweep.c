@@ -207,7 +207,10 @@ static int check_key(const dv_context *cx, int *replaced, char *err, size_t errs
 {
     char old[64], *part = path_join(cx->dir, "sweep.csv.partial");
     if (!part) return snprintf(err, errsize, "out of memory"), -1;
-    dv_layout_key(cx->dir, "sweep", old, sizeof old);
+    if (dv_layout_key(cx->dir, "sweep", old, sizeof old)) {
+        free(part);
+        return snprintf(err, errsize, "out of memory"), -1;
+    }
     int partial = access(part, F_OK) == 0;
     free(part);
     if (cx->resume && partial && strcmp(old, cx->key) != 0) {
@@ -217,10 +220,7 @@ static int check_key(const dv_context *cx, int *replaced, char *err, size_t errs
                  cx->dir);
         return -1;
     }
-    if (dv_layout_claim(cx->dir, "sweep", cx->key, replaced, err, errsize) == 0) return 0;
-    if (errno == ENOMEM) /* in whirl's words (layout.c gives strerror's) */
-        snprintf(err, errsize, "cannot claim the results folder %s: out of memory", cx->dir);
-    return -1;
+    return dv_layout_claim(cx->dir, "sweep", cx->key, replaced, err, errsize);
 }
 
 /* The class counts and failures of the points a resumed sweep takes over.

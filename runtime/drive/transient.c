@@ -207,11 +207,8 @@ int dv_transient_run(const dv_analysis *a, const dv_sim *sim, const dv_context *
         return -1;
     }
     int replaced = 0;
-    if (cx->key[0] && dv_layout_claim(cx->dir, "transient", cx->key, &replaced, err, errsize)) {
-        if (errno == ENOMEM) /* in whirl's words (layout.c gives strerror's) */
-            snprintf(err, errsize, "cannot claim the results folder %s: out of memory", cx->dir);
+    if (cx->key[0] && dv_layout_claim(cx->dir, "transient", cx->key, &replaced, err, errsize))
         return -1;
-    }
     writer w;
     int rc = writer_open(&w, a, cx->dir, err, errsize);
     if (rc == 0) rc = dv_transient_rows(a, sim, cx->progress, write_row, &w, res, err, errsize);

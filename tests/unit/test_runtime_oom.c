@@ -13,8 +13,7 @@
  * memory" in its message, leaving no result in its (emptied) folder that
  * looks complete — no summary without a failed status, no table without a
  * summary — or succeed with exactly the files of the first run (the C
- * library absorbs a few refusals: a stdio buffer, qsort's scratch; a run
- * that lacks only its key file is counted and said, see as_it_must).  A
+ * library absorbs a few refusals: a stdio buffer, qsort's scratch).  A
  * run in which none was must give those files.  Every run must free all it
  * allocated.
  *
@@ -541,16 +540,13 @@ static void run_once(const prepared *p, outcome *o)
     snapshot_take(&o->files, p->dir);
 }
 
-/* Did the run end as it must (the header)?  0: no; 1: yes; 2: yes, but
-   without its key file — the fingerprint that names the run
-   (sim_context, runtime/simulation.c) found no memory, and the run went
-   on unclaimed.  That is counted and said, not failed here: it is not the
-   runtime's to fix. */
+/* Did the run end as it must (the header)?  A run that succeeded without
+   its key file (snapshot_same 2) did not: its folder is unclaimed. */
 static int as_it_must(const outcome *o, const outcome *base)
 {
     if (o->refused > 0 && o->failed)
         return strstr(o->msg, "out of memory") && !looks_complete(&o->files);
-    return o->failed ? 0 : snapshot_same(&base->files, &o->files);
+    return o->failed ? 0 : snapshot_same(&base->files, &o->files) == 1;
 }
 
 static void report(const prepared *p, const outcome *o, int ok)
@@ -563,8 +559,6 @@ static void report(const prepared *p, const outcome *o, int ok)
             p->c->name, al.fail_at, al.fail_rest ? " and after" : "",
             o->failed ? "failed" : "succeeded", o->msg, o->leaked, o->files.n, why);
 }
-
-static long keyless; /* runs that went on without their key file (as_it_must) */
 
 /* Every failure point of one case; returns how many runs were made. */
 static long run_case(const prepared *p)
@@ -585,7 +579,6 @@ static long run_case(const prepared *p)
             run_once(p, &o);
             runs++;
             int ok = as_it_must(&o, &base);
-            keyless += ok == 2;
             CHECK(ok && o.leaked == 0);
             if (!ok || o.leaked) report(p, &o, ok);
             snapshot_free(&o.files);
@@ -644,10 +637,6 @@ int main(int argc, char **argv)
     }
     printf("runtime_oom: %d analyses, %ld runs with an allocation refused or not, in %.1f s\n",
            ncases, runs, now_s() - t0);
-    if (keyless)
-        printf("runtime_oom: %ld runs went on without their key file: sim_context "
-               "(runtime/simulation.c) ignores a fingerprint that found no memory\n",
-               keyless);
     return test_report("runtime_oom");
 }
 
