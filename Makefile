@@ -6,10 +6,10 @@ JOBS       ?= 2
 SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 # Debian packages the build and the tests need.
-DEB_PACKAGES := cmake make gcc clang flex bison liblapacke-dev liblapack-dev \
+DEB_PACKAGES := cmake make gcc clang clang-format flex bison liblapacke-dev liblapack-dev \
                 libopenblas0-serial liblua5.4-dev libfftw3-dev openmpi-bin libopenmpi-dev
 
-.PHONY: all deps build test check asan demo bench format clean
+.PHONY: all deps build test format-check check asan demo bench format clean
 
 all: build
 
@@ -27,9 +27,14 @@ build: deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWHIRL_WERROR=OFF >/dev/null
 	@cmake --build $(BUILD) -j$(JOBS)
 
-# The whole suite with gcc, then again built by clang with AddressSanitizer
-# and UndefinedBehaviorSanitizer.
-test: check asan
+# The C sources' layout (.clang-format), the whole suite with gcc, then again
+# built by clang with AddressSanitizer and UndefinedBehaviorSanitizer.
+test: format-check check asan
+
+# Every C file as clang-format lays it out (`make format` fixes them).
+C_SOURCES = $$(git ls-files '*.c' '*.h' 2>/dev/null || find . -name '*.[ch]' -not -path './build*')
+format-check: deps
+	@clang-format --dry-run -Werror $(C_SOURCES) && echo "clang-format: every C file is formatted"
 
 # The tests build with warnings as errors (as CI does).
 check: deps
@@ -57,7 +62,7 @@ bench: build
 	bench/codegen.sh 3 $(BUILD)
 
 format:
-	clang-format -i $$(git ls-files '*.c' '*.h')
+	clang-format -i $(C_SOURCES)
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) results

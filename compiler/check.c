@@ -28,7 +28,7 @@ enum {
     PASS_FORCES,
     PASS_MISALIGNMENTS,
     PASS_AXIAL_RUBS,
-    PASS_DRIVES, /* then the free spins */
+    PASS_DRIVES,   /* then the free spins */
     PASS_ELEMENTS, /* element kinds with plain fields only (runtime/laws/kinds.h) */
     PASS_GRAVITY,
     PASS_ANALYSES,

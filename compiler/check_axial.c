@@ -37,7 +37,8 @@ static bool clearance_table(chk *c, const ast_stmt *st, double *p)
             return false;
         }
         double t, g;
-        if (!eval_as(c, v->items[0], "s", "time", &t) || !eval_as(c, v->items[1], "m", "clearance", &g))
+        if (!eval_as(c, v->items[0], "s", "time", &t) ||
+            !eval_as(c, v->items[1], "m", "clearance", &g))
             return false;
         if (n > 0 && !(t > p[AXR_T0 + 2 * (n - 1)])) {
             CHK_ERROR(c, v->items[0]->loc, "the times of a clearance table must increase");
@@ -162,14 +163,16 @@ void check_spins(chk *c)
     for (int r = 0; r < m->nrotors; r++) {
         const m_rotor *ro = &m->rotors[r];
         if (!ro->spin_free) continue;
-        const char *why = m->dofset == IR_DOFS_LATERAL ? "needs torsion DOFs: write 'dofs lateral + torsion;' or 'dofs all;'"
-                          : ro->speed_of >= 0        ? "cannot follow another rotor's speed"
+        const char *why = m->dofset == IR_DOFS_LATERAL
+                              ? "needs torsion DOFs: write 'dofs lateral + torsion;' or 'dofs all;'"
+                          : ro->speed_of >= 0 ? "cannot follow another rotor's speed"
                           : ro->law != IR_SPEED_CONSTANT
                               ? "needs a constant speed: its law gives only the initial speed"
                           : ro->has_drive ? "has a drive: a driven rotor's speed follows its law"
                                           : NULL;
         for (int o = 0; !why && o < m->nrotors; o++)
-            if (m->rotors[o].speed_of == r) why = "is followed by another rotor; a free spin cannot lead";
+            if (m->rotors[o].speed_of == r)
+                why = "is followed by another rotor; a free spin cannot lead";
         if (why) CHK_ERROR(c, ro->spin_loc, "rotor '%s' with 'spin free' %s", ro->name, why);
     }
 }

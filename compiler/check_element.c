@@ -65,8 +65,8 @@ static bool element_place(chk *c, const ast_stmt *s, const char *kind, m_place *
 
 /* The place and the fields of an element statement `KIND NAME at PLACE
    { … }`: what (128 bytes, borrowed by fs) names it in messages ("rub 'R1'"). */
-bool element_begin(chk *c, const ast_stmt *s, const char *kind, const char *label,
-                          m_place *at, const ast_expr **where, fieldset *fs, char what[128])
+bool element_begin(chk *c, const ast_stmt *s, const char *kind, const char *label, m_place *at,
+                   const ast_expr **where, fieldset *fs, char what[128])
 {
     const char *name = s->value->path[0];
     bool ok = element_place(c, s, kind, at, where);
@@ -105,10 +105,11 @@ static int hertz_materials(chk *c, fieldset *fs, const double *p, double *K)
         const char *name = k ? "poisson" : "moduli", *unit = k ? NULL : "Pa";
         double *out = k ? nu : E;
         if (!st || !st->value || st->value->kind != AST_LIST || st->value->nitems != 2) {
-            CHK_ERROR(c, (st ? st : fs->block)->head_loc,
-                      "a Hertz contact from materials needs 'moduli E_ROTOR, E_STATOR;' and "
-                      "'poisson NU_ROTOR, NU_STATOR;' (two values each; '%s' is missing or not a pair)",
-                      name);
+            CHK_ERROR(
+                c, (st ? st : fs->block)->head_loc,
+                "a Hertz contact from materials needs 'moduli E_ROTOR, E_STATOR;' and "
+                "'poisson NU_ROTOR, NU_STATOR;' (two values each; '%s' is missing or not a pair)",
+                name);
             return -1;
         }
         for (int i = 0; i < 2; i++)
@@ -135,7 +136,7 @@ static int hertz_materials(chk *c, fieldset *fs, const double *p, double *K)
 /* The contact law of a rub and its fields (docs/language.md, rub). */
 static bool rub_law(chk *c, fieldset *fs, const law_kind *k, double *p)
 {
-    static const char *const law_fields[] = {"stiffness", "damping",    "contact",
+    static const char *const law_fields[] = {"stiffness", "damping",     "contact",
                                              "exponent",  "dissipation", "moduli",
                                              "poisson",   "max_damping", "damping_depth"};
     int before = c->diag->nerrors;
@@ -170,7 +171,8 @@ static bool rub_law(chk *c, fieldset *fs, const law_kind *k, double *p)
         int hm = hertz_materials(c, fs, p, &K);
         if (hm > 0) {
             if (cp) {
-                CHK_ERROR(c, cp->head_loc, "give either 'contact' or 'moduli' and 'poisson', not both");
+                CHK_ERROR(c, cp->head_loc,
+                          "give either 'contact' or 'moduli' and 'poisson', not both");
                 return false;
             }
             if (p[RUB_EXPONENT] != 1.5) {
@@ -191,8 +193,9 @@ static bool rub_law(chk *c, fieldset *fs, const law_kind *k, double *p)
         ok &= law_field(fs, k, RUB_DEPTH, 0, p);
     }
     if (ok && !have) {
-        CHK_ERROR(c, fs->block->head_loc, "rub with law %s needs its stiffness: 'contact F at P;'%s",
-                  name, p[RUB_LAW] == RUB_HERTZ ? " or 'moduli' and 'poisson'" : "");
+        CHK_ERROR(c, fs->block->head_loc,
+                  "rub with law %s needs its stiffness: 'contact F at P;'%s", name,
+                  p[RUB_LAW] == RUB_HERTZ ? " or 'moduli' and 'poisson'" : "");
         return false;
     }
     return ok;
@@ -257,11 +260,14 @@ void check_rub(chk *c, const ast_stmt *s)
 static bool rolling_defect(chk *c, fieldset *fs, const law_kind *k, double *p)
 {
     if (!field_find(fs, "defect")) {
-        static const char *const others[] = {"defect_depth", "defect_span", "defect_angle", "defect_force"};
+        static const char *const others[] = {"defect_depth", "defect_span", "defect_angle",
+                                             "defect_force"};
         for (int i = 0; i < 4; i++) {
             const ast_stmt *st = field_stmt(fs, others[i]);
             if (st) {
-                CHK_ERROR(c, st->head_loc, "'%s' describes a race defect: give 'defect inner;' or 'defect outer;'", others[i]);
+                CHK_ERROR(c, st->head_loc,
+                          "'%s' describes a race defect: give 'defect inner;' or 'defect outer;'",
+                          others[i]);
                 return false;
             }
         }
@@ -274,7 +280,8 @@ static bool rolling_defect(chk *c, fieldset *fs, const law_kind *k, double *p)
     ok &= field_number(fs, "defect_span", "m", FLD_REQUIRED | FLD_POSITIVE, &span);
     law_field(fs, k, ROLLING_DEFECT_ANGLE, 0, p);
     law_field(fs, k, ROLLING_DEFECT_FORCE, 0, p);
-    double r = p[ROLLING_DEFECT] == ROLLING_INNER ? p[ROLLING_INNER_RADIUS] : p[ROLLING_OUTER_RADIUS];
+    double r =
+        p[ROLLING_DEFECT] == ROLLING_INNER ? p[ROLLING_INNER_RADIUS] : p[ROLLING_OUTER_RADIUS];
     if (ok && r > 0) p[ROLLING_DEFECT_HALF_ANGLE] = 0.5 * span / r;
     return ok;
 }
@@ -306,7 +313,8 @@ void check_rolling(chk *c, const ast_stmt *s)
     ok &= law_port2(c, &fs, k, &e);
     fields_end(&fs);
     if (ok && !(p[ROLLING_OUTER_RADIUS] > p[ROLLING_INNER_RADIUS])) {
-        CHK_ERROR(c, s->head_loc, "rolling bearing '%s': the outer race radius must exceed the inner's", e.name);
+        CHK_ERROR(c, s->head_loc,
+                  "rolling bearing '%s': the outer race radius must exceed the inner's", e.name);
         ok = false;
     }
     if (ok) add_element(c, &e);
@@ -405,8 +413,9 @@ void check_misalignment(chk *c, const ast_stmt *s)
     bool ok = element_begin(c, s, "misalignment", "misalignment", &f.at, &where, &fs, what);
     const ast_stmt *off = field_stmt(&fs, "offset"), *ang = field_stmt(&fs, "angle");
     if (off && ang) {
-        CHK_ERROR(c, off->head_loc, "give the misalignment as 'angle' (and 'direction') or as "
-                                    "'offset DX, DY;' with 'span L;', not both");
+        CHK_ERROR(c, off->head_loc,
+                  "give the misalignment as 'angle' (and 'direction') or as "
+                  "'offset DX, DY;' with 'span L;', not both");
         field_known(&fs, "span");
         ok = false;
     } else if (off) {
@@ -420,7 +429,8 @@ void check_misalignment(chk *c, const ast_stmt *s)
     }
     if (ok && !(f.mis[0] < M_PI / 4)) {
         CHK_ERROR(c, (ang ? ang : off)->value->loc,
-                  "a misalignment angle is small (below 45 deg), not %g deg", f.mis[0] * 180 / M_PI);
+                  "a misalignment angle is small (below 45 deg), not %g deg",
+                  f.mis[0] * 180 / M_PI);
         ok = false;
     }
     ok &= field_number(&fs, "inertia", "kg*m^2", FLD_REQUIRED | FLD_NONNEG, &f.mis[2]);

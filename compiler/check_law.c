@@ -115,7 +115,8 @@ bool needs_dofs(chk *c, src_loc loc, const char *what, int needs)
         return false;
     }
     if (needs == LAW_NEEDS_TORSION && d == IR_DOFS_LATERAL) {
-        CHK_ERROR(c, loc, "%s acts about the axis: it needs 'dofs lateral + torsion;' or 'dofs all;'",
+        CHK_ERROR(c, loc,
+                  "%s acts about the axis: it needs 'dofs lateral + torsion;' or 'dofs all;'",
                   what);
         return false;
     }

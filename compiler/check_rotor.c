@@ -352,7 +352,8 @@ static void rotor_spin(chk *c, fieldset *fs, m_rotor *r)
     const ast_stmt *st = field_stmt(fs, "spin");
     if (!st) return;
     static const char *const spins[] = {"free"};
-    int k = field_choice(c, fs, "spin", spins, 1, -1, "free (its speed integrated from the torques)");
+    int k =
+        field_choice(c, fs, "spin", spins, 1, -1, "free (its speed integrated from the torques)");
     r->spin_free = k == 0;
     r->spin_loc = st->head_loc;
 }

@@ -316,7 +316,8 @@ static bool lower_twist(const model *m, ir_model *ir)
         dk = &ir->disks[d];
         el->kind = LAW_UNBALANCE;
         char name[256];
-        snprintf(name, sizeof name, "%s.unbalance", dk->name ? dk->name : ir->rotors[dk->rotor].name);
+        snprintf(name, sizeof name, "%s.unbalance",
+                 dk->name ? dk->name : ir->rotors[dk->rotor].name);
         if (!(el->name = ir_strdup(name))) return false;
         el->src = dk->src;
         el->at.rotor = dk->rotor, el->at.node = dk->node, el->at.offset = 0;
@@ -369,7 +370,8 @@ static bool lower_elements(const model *m, ir_model *ir)
         fo->blades = mf->blades;
         fo->misalign = mf->misalign;
         memcpy(fo->mis, mf->mis, sizeof fo->mis);
-        for (int h = 0; h < 3; h++) fo->harm[h] = mf->harm[h], fo->harm_phase[h] = mf->harm_phase[h];
+        for (int h = 0; h < 3; h++)
+            fo->harm[h] = mf->harm[h], fo->harm_phase[h] = mf->harm_phase[h];
         fo->steady = mf->steady;
         fo->axial = mf->axial;
         fo->torque = mf->torque;

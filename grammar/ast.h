@@ -23,8 +23,6 @@
 
 #include <stddef.h>
 
-
-
 typedef enum ast_expr_kind {
     AST_NUM,   /* literal, possibly with a unit */
     AST_PATH,  /* name or dotted path: c0, LP.speed, LP.LPC.mass */

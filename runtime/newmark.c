@@ -68,7 +68,8 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
             double t0, char *err, size_t errsize)
 {
     int ne = sys->nl.count;
-    const char **nm = calloc((size_t)ne + 1, sizeof *nm), **why = calloc((size_t)ne + 1, sizeof *why);
+    const char **nm = calloc((size_t)ne + 1, sizeof *nm),
+               **why = calloc((size_t)ne + 1, sizeof *why);
     int *line = calloc((size_t)ne + 1, sizeof *line);
     if (!nm || !line || !why) {
         free(nm), free(line), free(why);
@@ -108,7 +109,11 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
         return -1;
     }
     for (int r = 0; r < sys->nrot; r++) G[r] = sys->G[r]->a;
-    nmk_mats mats = {.M = sys->M->a, .C = sys->C->a, .K = sys->K->a, .G = G, .ctx = (void *)sys,
+    nmk_mats mats = {.M = sys->M->a,
+                     .C = sys->C->a,
+                     .K = sys->K->a,
+                     .G = G,
+                     .ctx = (void *)sys,
                      .factor_ctx = (void *)sys};
     if (nmk_init(&y, &mats, s, o, q0, v0, t0, nm_length_scale(&sys->nl), err, errsize)) {
         free(nm), free(line), free(why), free(G);

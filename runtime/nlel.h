@@ -26,18 +26,18 @@ enum { NL_NOT_FINITE = -1, NL_BEYOND = -2 };
 typedef struct nl_inst {
     const law_kind *kind;
     const ir_element *el;
-    int rotor, rotor2; /* the ports' rotors (rotor2 = rotor for one port) */
-    int ndof;                                  /* DOFs touched */
-    int dof[NL_MAX_ELDOF];                     /* global DOF numbers */
-    int s[NL_MAX_ELDOF];                       /* their positions in S */
+    int rotor, rotor2;                     /* the ports' rotors (rotor2 = rotor for one port) */
+    int ndof;                              /* DOFs touched */
+    int dof[NL_MAX_ELDOF];                 /* global DOF numbers */
+    int s[NL_MAX_ELDOF];                   /* their positions in S */
     double T[NL_MAX_COORD * NL_MAX_ELDOF]; /* port coordinates = T · q_el */
 } nl_inst;
 
 typedef struct nl_set {
     int count;
     nl_inst *el;
-    int ns; /* |S| */
-    int *S; /* global DOF numbers, increasing */
+    int ns;      /* |S| */
+    int *S;      /* global DOF numbers, increasing */
     int inertia; /* some element's force depends on accelerations */
 } nl_set;
 

@@ -47,7 +47,8 @@ static int rhs(rk_state *s, double t, const double *x, double *dx)
     for (int i = 0; i < n; i++) acc[i] = s->f[i] - acc[i];
     if (sys->nl.count > 0) {
         nl_rotors rot = {s->w, s->alpha, s->theta};
-        int bad = 0, c = nl_eval(&sys->nl, t, q, v, NULL, &rot, s->fS, NULL, NULL, NULL, NULL, &bad);
+        int bad = 0,
+            c = nl_eval(&sys->nl, t, q, v, NULL, &rot, s->fS, NULL, NULL, NULL, NULL, &bad);
         if (c == NL_NOT_FINITE) return -1;
         if (c == NL_BEYOND) return s->beyond = bad, -2;
         for (int j = 0; j < sys->nl.ns; j++) acc[sys->nl.S[j]] += s->fS[j];
@@ -153,7 +154,8 @@ static int beyond(const rk_state *s, double t, char *err, size_t errsize)
 {
     const nl_inst *e = &s->sys->nl.el[s->beyond];
     snprintf(err, errsize, "element '%s' (line %d) leaves the range of its law at t = %.9g s: %s",
-             e->el->name, e->el->src.line, t, e->kind->beyond ? e->kind->beyond : "its law ends there");
+             e->el->name, e->el->src.line, t,
+             e->kind->beyond ? e->kind->beyond : "its law ends there");
     return -1;
 }
 

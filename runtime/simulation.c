@@ -47,42 +47,44 @@ int sim_analysis_init(sim_analysis *s, const ir_model *ir, const ir_analysis *a)
         s->names[p] = a->probes[p].name;
     }
     for (int m = 0; m < a->nmeasures; m++)
-        s->measures[m] = (dv_measure){.kind = (int)a->measures[m].kind, .probe = a->measures[m].probe};
+        s->measures[m] =
+            (dv_measure){.kind = (int)a->measures[m].kind, .probe = a->measures[m].probe};
     int sweep = a->kind == IR_ANALYSIS_SWEEP || a->kind == IR_ANALYSIS_BIFURCATION;
-    s->a = (dv_analysis){
-        .kind = a->kind == IR_ANALYSIS_BIFURCATION ? DV_BIFURCATION : sweep ? DV_SWEEP : DV_TRANSIENT,
-        .name = ir_analysis_name(a->kind),
-        .line = a->src.line,
-        .solver = ir_method_name(a->method),
-        .dense = a->method == IR_DP54,
-        .duration = a->duration,
-        .step = a->step,
-        .sample = a->sample,
-        .every = a->every,
-        .beta = a->beta,
-        .gamma = a->gamma,
-        .rtol = a->rtol,
-        .atol = a->atol,
-        .nprobes = np,
-        .probe_kind = s->kind,
-        .probe_ncols = s->ncols,
-        .probe_names = s->names,
-        .ncols = ncols,
-        .cols = (const char *const *)s->cols,
-        .vary = a->vary ? a->vary : "",
-        .vary_unit = a->vary_unit,
-        .vary_from = a->vary_from,
-        .vary_to = a->vary_to,
-        .vary_step = a->vary_step,
-        .vary_unit_factor = a->vary_unit_factor,
-        .vary_count = a->vary_count,
-        .settle_rev = a->settle_rev,
-        .keep_rev = a->keep_rev,
-        .rev_rotor = a->rev_rotor,
-        .rev_rotor_name = ir->rotors[a->rev_rotor].name,
-        .steps_per_rev = a->steps_per_rev,
-        .nmeasures = a->nmeasures,
-        .measures = s->measures};
+    s->a = (dv_analysis){.kind = a->kind == IR_ANALYSIS_BIFURCATION ? DV_BIFURCATION
+                                 : sweep                            ? DV_SWEEP
+                                                                    : DV_TRANSIENT,
+                         .name = ir_analysis_name(a->kind),
+                         .line = a->src.line,
+                         .solver = ir_method_name(a->method),
+                         .dense = a->method == IR_DP54,
+                         .duration = a->duration,
+                         .step = a->step,
+                         .sample = a->sample,
+                         .every = a->every,
+                         .beta = a->beta,
+                         .gamma = a->gamma,
+                         .rtol = a->rtol,
+                         .atol = a->atol,
+                         .nprobes = np,
+                         .probe_kind = s->kind,
+                         .probe_ncols = s->ncols,
+                         .probe_names = s->names,
+                         .ncols = ncols,
+                         .cols = (const char *const *)s->cols,
+                         .vary = a->vary ? a->vary : "",
+                         .vary_unit = a->vary_unit,
+                         .vary_from = a->vary_from,
+                         .vary_to = a->vary_to,
+                         .vary_step = a->vary_step,
+                         .vary_unit_factor = a->vary_unit_factor,
+                         .vary_count = a->vary_count,
+                         .settle_rev = a->settle_rev,
+                         .keep_rev = a->keep_rev,
+                         .rev_rotor = a->rev_rotor,
+                         .rev_rotor_name = ir->rotors[a->rev_rotor].name,
+                         .steps_per_rev = a->steps_per_rev,
+                         .nmeasures = a->nmeasures,
+                         .measures = s->measures};
     return 0;
 }
 
@@ -241,8 +243,8 @@ int sim_context(const ir_model *ir, const an_context *cx, dv_context *out, char 
 
 /* --- spectra ------------------------------------------------------------------ */
 
-int sim_spectrum_peaks(const double *x, const double *y, int n, double dt, double out[4],
-                       char *err, size_t errsize)
+int sim_spectrum_peaks(const double *x, const double *y, int n, double dt, double out[4], char *err,
+                       size_t errsize)
 {
     sp_plan *plan = sp_plan_create(n, SP_HANN, err, errsize);
     if (!plan) return -1;

@@ -64,7 +64,7 @@ int sim_context(const ir_model *ir, const an_context *cx, dv_context *out, char 
 
 /* The strongest line of the Hann-windowed amplitude spectra (FFTW), for
    the spectrum measure (dv_spectrum_fn). */
-int sim_spectrum_peaks(const double *x, const double *y, int n, double dt, double out[4],
-                       char *err, size_t errsize);
+int sim_spectrum_peaks(const double *x, const double *y, int n, double dt, double out[4], char *err,
+                       size_t errsize);
 
 #endif

@@ -64,10 +64,8 @@ int sw_run(const ir_model *base, int index, sw_model_fn make, void *ctx, const a
         return snprintf(err, errsize, "out of memory"), -1;
     }
     sweep_ctx c = {index, make, ctx};
-    dv_points pts = {.ctx = &c,
-                     .make = make_point,
-                     .release = release_point,
-                     .spectrum = sim_spectrum_peaks};
+    dv_points pts = {
+        .ctx = &c, .make = make_point, .release = release_point, .spectrum = sim_spectrum_peaks};
     dv_context dcx;
     int rc = sim_context(base, cx, &dcx, err, errsize);
     if (rc == 0) rc = dv_sweep_run(&sa.a, &pts, &dcx, NULL, out, err, errsize);
@@ -81,7 +79,8 @@ int sw_point(const ir_model *ir, const ir_analysis *a, double *values, double *p
     sim_job j;
     int rc = sim_job_open(&j, ir, a, err, errsize);
     if (rc == 0)
-        rc = dv_steady_point(&j.sa.a, &j.sim, sim_spectrum_peaks, values, px, py, cls, err, errsize);
+        rc =
+            dv_steady_point(&j.sa.a, &j.sim, sim_spectrum_peaks, values, px, py, cls, err, errsize);
     sim_job_close(&j);
     return rc;
 }

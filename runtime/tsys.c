@@ -302,8 +302,8 @@ void ts_free(ts_system *s)
 void ts_external(const ts_system *s, double t, const double *w, const double *alpha,
                  const double *theta, double *f)
 {
-    excite_forces(s->n, s->has_gravity ? s->fgrav : NULL, s->ub, s->nub, s->forces, s->nforces,
-                  t, w, alpha, theta, f);
+    excite_forces(s->n, s->has_gravity ? s->fgrav : NULL, s->ub, s->nub, s->forces, s->nforces, t,
+                  w, alpha, theta, f);
     excite_frame(s->frame, s->nframe, alpha, f);
 }
 

@@ -387,8 +387,9 @@ static void read_model(const char *path, model *m)
             el->Ty[j] = read_double(r, what);
         }
         /* the file's eight parameters of a linear full-ring rub, by name */
-        static const int slot[8] = {RUB_CLEARANCE, RUB_STIFFNESS, RUB_FRICTION, RUB_DAMPING,
-                                    RUB_RADIUS,    RUB_STATOR_X,  RUB_STATOR_Y, RUB_FRICTION_VELOCITY};
+        static const int slot[8] = {RUB_CLEARANCE, RUB_STIFFNESS,        RUB_FRICTION,
+                                    RUB_DAMPING,   RUB_RADIUS,           RUB_STATOR_X,
+                                    RUB_STATOR_Y,  RUB_FRICTION_VELOCITY};
         static const char *const pname[8] = {
             "clearance", "stiffness", "friction", "contact damping",
             "radius",    "cx",        "cy",       "v_eps (friction velocity)"};

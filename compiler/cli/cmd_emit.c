@@ -43,7 +43,8 @@ static int write_solver(const cli_opts *o, const char *path, int quiet)
     size_t at = 0;
     for (int i = 1; i + 1 < o->argc; i++) /* the --set options as written */
         if (!strcmp(o->argv[i], "--set") && at + strlen(o->argv[i + 1]) + 8 < sizeof sets)
-            at += (size_t)snprintf(sets + at, sizeof sets - at, "%s--set %s", at ? " " : "", o->argv[i + 1]);
+            at += (size_t)snprintf(sets + at, sizeof sets - at, "%s--set %s", at ? " " : "",
+                                   o->argv[i + 1]);
     int rc = emit_solver(f, o->file, path, o->sets, o->nsets, sets, quiet ? NULL : stderr, err,
                          sizeof err);
     if (fclose(f) != 0 && rc == 0) {
@@ -137,9 +138,12 @@ int cmd_emit(int argc, char **argv)
     if (!args) return EXIT_RUN_ERROR;
     for (int i = 0; i < argc; i++) {
         int is_build = !strcmp(argv[0], "build");
-        if (is_build && !strcmp(argv[i], "--mpi")) mpi = 1;
-        else if (is_build && !strcmp(argv[i], "--no-lapack")) lapack = 0;
-        else args[k++] = argv[i];
+        if (is_build && !strcmp(argv[i], "--mpi"))
+            mpi = 1;
+        else if (is_build && !strcmp(argv[i], "--no-lapack"))
+            lapack = 0;
+        else
+            args[k++] = argv[i];
     }
     cli_opts o;
     int rc = cli_parse(k, args, "opq", &o);
@@ -148,8 +152,11 @@ int cmd_emit(int argc, char **argv)
                 o.command);
         rc = EXIT_USAGE;
     }
-    if (rc == 0) rc = !strcmp(o.command, "build") ? build(&o, mpi, lapack) : write_solver(&o, o.out, o.quiet);
-    if (rc == 0 && !o.quiet && !strcmp(o.command, "emit")) printf("wrote %s (from %s)\n", o.out, o.file);
+    if (rc == 0)
+        rc =
+            !strcmp(o.command, "build") ? build(&o, mpi, lapack) : write_solver(&o, o.out, o.quiet);
+    if (rc == 0 && !o.quiet && !strcmp(o.command, "emit"))
+        printf("wrote %s (from %s)\n", o.out, o.file);
     cli_opts_free(&o);
     free(args);
     return rc;

@@ -140,4 +140,3 @@ int cmd_campbell(int argc, char **argv)
     job_end(&j);
     return rc;
 }
-

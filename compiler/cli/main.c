@@ -29,9 +29,8 @@ static const struct {
     const char *name;
     command_fn fn;
 } commands[] = {
-    {"check", cmd_check},       {"ir", cmd_ir},   {"modes", cmd_modes},
-    {"campbell", cmd_campbell}, {"run", cmd_run}, {"script", cmd_script},
-    {"emit", cmd_emit},         {"build", cmd_emit},
+    {"check", cmd_check}, {"ir", cmd_ir},         {"modes", cmd_modes}, {"campbell", cmd_campbell},
+    {"run", cmd_run},     {"script", cmd_script}, {"emit", cmd_emit},   {"build", cmd_emit},
 };
 
 int main(int argc, char **argv)

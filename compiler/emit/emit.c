@@ -39,8 +39,8 @@ static int record_factor(recorder *r, double *a, int *ipiv)
     const ts_system *s = r->sys;
     size_t len = (size_t)s->K->ld * s->n;
     unsigned long long h = hash_fnv1a(HASH_FNV_OFFSET, a, len * sizeof *a); /* as gen_factor */
-    int info = (int)LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, s->n, s->n, s->K->k, s->K->k, a,
-                                        s->K->ld, ipiv);
+    int info =
+        (int)LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, s->n, s->n, s->K->k, s->K->k, a, s->K->ld, ipiv);
     if (info != 0) return info;
     for (int i = 0; i < r->n; i++)
         if (r->b[i].hash == h) return 0;
@@ -74,7 +74,8 @@ static int record_cb(void *ctx, double *a, int *ipiv)
 static int bake_transient(const ts_system *sys, const ir_analysis *a, recorder *r)
 {
     int n = sys->n;
-    double *q0 = calloc((size_t)n + 1, sizeof *q0), *K = calloc((size_t)sys->K->ld * n + 1, sizeof *K);
+    double *q0 = calloc((size_t)n + 1, sizeof *q0),
+           *K = calloc((size_t)sys->K->ld * n + 1, sizeof *K);
     int *ipiv = calloc((size_t)n + 1, sizeof *ipiv);
     int rc = -1;
     if (q0 && K && ipiv) {
@@ -106,13 +107,17 @@ static void write_baked(FILE *f, const recorder *r, const ts_system *s)
     fprintf(f, "#ifndef WHIRL_LAPACK /* with LAPACK, dgbtrf computes exactly these */\n");
     for (int i = 0; i < r->n; i++) {
         fprintf(f, "static const double gen_lu%d[] = {", i);
-        for (size_t j = 0; j < len; j++) fprintf(f, "%s%a", j == 0 ? "\n    " : j % 6 ? ", " : ",\n    ", r->b[i].lu[j]);
+        for (size_t j = 0; j < len; j++)
+            fprintf(f, "%s%a", j == 0 ? "\n    " : j % 6 ? ", " : ",\n    ", r->b[i].lu[j]);
         fprintf(f, "};\nstatic const int gen_piv%d[] = {", i);
         for (int j = 0; j < s->n; j++) fprintf(f, "%s%d", j ? ", " : "", r->b[i].ipiv[j]);
         fprintf(f, "};\n");
     }
-    fprintf(f, "enum { GEN_NBAKED = %d };\nstatic const gen_baked gen_baked_lu[GEN_NBAKED + 1] = {\n", r->n);
-    for (int i = 0; i < r->n; i++) fprintf(f, "    {0x%llxULL, gen_lu%d, gen_piv%d},\n", r->b[i].hash, i, i);
+    fprintf(f,
+            "enum { GEN_NBAKED = %d };\nstatic const gen_baked gen_baked_lu[GEN_NBAKED + 1] = {\n",
+            r->n);
+    for (int i = 0; i < r->n; i++)
+        fprintf(f, "    {0x%llxULL, gen_lu%d, gen_piv%d},\n", r->b[i].hash, i, i);
     fprintf(f, "    {0, NULL, NULL}};\n#else\nenum { GEN_NBAKED = 0 };\n"
                "static const gen_baked gen_baked_lu[1] = {{0, NULL, NULL}};\n#endif\n\n");
 }
@@ -136,7 +141,8 @@ typedef struct pasting {
 static int source_index(const char *name, size_t len)
 {
     for (int i = 0; emit_sources[i].name; i++)
-        if (strlen(emit_sources[i].name) == len && !strncmp(emit_sources[i].name, name, len)) return i;
+        if (strlen(emit_sources[i].name) == len && !strncmp(emit_sources[i].name, name, len))
+            return i;
     return -1;
 }
 
@@ -200,17 +206,22 @@ static void write_sources(pasting *ps, int runtime)
     int support = 0;
     for (int i = 0; emit_sources[i].name; i++) {
         const char *name = emit_sources[i].name;
-        if ((strcmp(name, "compiler/emit/gen/solver_rt.c") == 0) != runtime || ps->done[i]) continue;
+        if ((strcmp(name, "compiler/emit/gen/solver_rt.c") == 0) != runtime || ps->done[i])
+            continue;
         int hot = !strncmp(name, "runtime/laws/", 13) || !strncmp(name, "runtime/numerics/", 17) ||
                   !strncmp(name, "compiler/emit/gen/", 18);
         if (!hot && !support)
             fputs("#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC push_options\n"
-                  "#pragma GCC optimize(\"O1\")\n#endif\n", f);
-        if (hot && support) fputs("#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC pop_options\n#endif\n", f);
+                  "#pragma GCC optimize(\"O1\")\n#endif\n",
+                  f);
+        if (hot && support)
+            fputs("#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC pop_options\n#endif\n",
+                  f);
         support = !hot;
         write_source(ps, i);
     }
-    if (support) fputs("#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC pop_options\n#endif\n", f);
+    if (support)
+        fputs("#if defined(__GNUC__) && !defined(__clang__)\n#pragma GCC pop_options\n#endif\n", f);
 }
 
 /* --- choosing the analyses -------------------------------------------------------- */
@@ -225,15 +236,18 @@ static int choose(emit_job *job, FILE *notes, char *err, size_t errsize)
         const char *name = ir_analysis_name(a->kind);
         int timed = a->kind == IR_ANALYSIS_TRANSIENT || a->kind == IR_ANALYSIS_SWEEP ||
                     a->kind == IR_ANALYSIS_BIFURCATION;
-        const char *why = !timed ? "runs in the interpreter only (whirl run)"
-                          : a->method != IR_NEWMARK
-                              ? "uses a Runge-Kutta method; generated solvers integrate with Newmark"
-                              : NULL;
+        const char *why =
+            !timed ? "runs in the interpreter only (whirl run)"
+            : a->method != IR_NEWMARK
+                ? "uses a Runge-Kutta method; generated solvers integrate with Newmark"
+                : NULL;
         for (int m = 0; !why && m < a->nmeasures; m++)
             if (a->measures[m].kind == IR_MEASURE_SPECTRUM)
                 why = "measures a spectrum (FFTW): generated solvers do not";
         if (why) {
-            if (notes) fprintf(notes, "whirl emit: %s:%d: analysis %s %s; not in the solver\n", job->path, a->src.line, name, why);
+            if (notes)
+                fprintf(notes, "whirl emit: %s:%d: analysis %s %s; not in the solver\n", job->path,
+                        a->src.line, name, why);
             continue;
         }
         job->analyses[job->nanalyses++] = k;
@@ -272,8 +286,9 @@ static void report_params(FILE *notes, const emit_job *job)
     int n = 0;
     for (int i = 0; i < job->nparams; i++)
         if (!job->params[i].refused[0])
-            fprintf(notes, "%s %s [%s]", n++ ? "," : "whirl emit: set at run time (--set):",
-                    job->params[i].name, job->params[i].unit);
+            fprintf(notes, "%s %s [%s]",
+                    n++ ? "," : "whirl emit: set at run time (--set):", job->params[i].name,
+                    job->params[i].unit);
     if (n) fprintf(notes, "\n");
     for (int i = 0; i < job->nparams; i++)
         if (job->params[i].refused[0])
@@ -299,13 +314,14 @@ static void write_header(FILE *f, const emit_job *job)
         fprintf(f, "\n * built with ");
         emit_comment_text(f, job->sets_text);
     }
-    fprintf(f, "\n * (model hash %s): %d DOFs, band %d, %d nonlinear element(s).\n"
-               " *\n *   cc -O2 solver.c -lm -lpthread                       declared analyses\n"
-               " *   cc -O2 -DWHIRL_LAPACK solver.c -llapack -lm -lpthread        any settings\n"
-               " *   ./solver --help\n *\n"
-               " * Generated code: edit the model, not this file (docs/codegen.md).\n */\n"
-               "#ifndef _XOPEN_SOURCE\n#define _XOPEN_SOURCE 700\n#endif\n"
-               "#define WHIRL_VERSION \"%s\"\n#define WHIRL_GENERATED 1\n\n",
+    fprintf(f,
+            "\n * (model hash %s): %d DOFs, band %d, %d nonlinear element(s).\n"
+            " *\n *   cc -O2 solver.c -lm -lpthread                       declared analyses\n"
+            " *   cc -O2 -DWHIRL_LAPACK solver.c -llapack -lm -lpthread        any settings\n"
+            " *   ./solver --help\n *\n"
+            " * Generated code: edit the model, not this file (docs/codegen.md).\n */\n"
+            "#ifndef _XOPEN_SOURCE\n#define _XOPEN_SOURCE 700\n#endif\n"
+            "#define WHIRL_VERSION \"%s\"\n#define WHIRL_GENERATED 1\n\n",
             job->ir->hash, job->sys.n, job->sys.k, job->sys.nl.count, WHIRL_VERSION);
 }
 

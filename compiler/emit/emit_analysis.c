@@ -17,8 +17,9 @@ static void write_station(FILE *f, const ir_model *ir, ir_point p, const char *q
                           const char *xy, const char *vxy)
 {
     const int *d = ir->nodes[p.node].dof;
-    fprintf(f, "        { static const int dof[4] = {%d, %d, %d, %d};\n"
-               "          station_motion(dof, %a, %s, %s, %s, %s); }\n",
+    fprintf(f,
+            "        { static const int dof[4] = {%d, %d, %d, %d};\n"
+            "          station_motion(dof, %a, %s, %s, %s, %s); }\n",
             d[IR_UX], d[IR_UY], d[IR_RX], d[IR_RY], p.offset, q, v, xy, vxy);
 }
 
@@ -27,9 +28,12 @@ static void write_probes(FILE *f, const emit_job *job, int k)
 {
     const ir_model *ir = job->ir;
     const ir_analysis *a = &ir->analyses[k];
-    fprintf(f, "static void gen_probe_%d(const struct gen_data *d, int p, const double *q, const double *v,\n"
-               "                        const double *out, double *vals)\n{\n"
-               "    (void)d, (void)q, (void)v, (void)out;\n    switch (p) {\n", k);
+    fprintf(f,
+            "static void gen_probe_%d(const struct gen_data *d, int p, const double *q, const "
+            "double *v,\n"
+            "                        const double *out, double *vals)\n{\n"
+            "    (void)d, (void)q, (void)v, (void)out;\n    switch (p) {\n",
+            k);
     for (int p = 0; p < a->nprobes; p++) {
         const ir_probe *pr = &a->probes[p];
         fprintf(f, "    case %d: /* ", p);
@@ -41,12 +45,16 @@ static void write_probes(FILE *f, const emit_job *job, int k)
             int k4 = 4;
             for (int l = IR_RZ; l <= IR_UZ; l++)
                 if (dz[l] >= 0) {
-                    fprintf(f, "        vals[%d] = q[%d], vals[%d] = v[%d];\n", k4, dz[l], k4 + 1, dz[l]);
+                    fprintf(f, "        vals[%d] = q[%d], vals[%d] = v[%d];\n", k4, dz[l], k4 + 1,
+                            dz[l]);
                     k4 += 2;
                 }
         } else if (pr->kind == IR_PROBE_ELEMENT) {
             int nout = law_kind_of(ir->nl[pr->index].kind)->nout;
-            fprintf(f, "        for (int k = 0; k < %d; k++) vals[k] = out[(size_t)%d * GEN_OUT + k];\n", nout, pr->index);
+            fprintf(
+                f,
+                "        for (int k = 0; k < %d; k++) vals[k] = out[(size_t)%d * GEN_OUT + k];\n",
+                nout, pr->index);
         } else {
             const ir_bearing *b = &ir->bearings[pr->index];
             if (b->rigid) {
@@ -61,8 +69,10 @@ static void write_probes(FILE *f, const emit_job *job, int k)
                 ir_point o = {ir->nodes[other].rotor, other, b->node_b >= 0 ? b->offset_b : 0.0};
                 write_station(f, ir, o, "q", "v", "xb", "vb");
             }
-            fprintf(f, "        double dd[2] = {xa[0] - xb[0], xa[1] - xb[1]}, dv[2] = {va[0] - vb[0], va[1] - vb[1]};\n"
-                       "        bearing_linear_force(d->bk[%d], d->bc[%d], dd, dv, vals);\n    }\n",
+            fprintf(f,
+                    "        double dd[2] = {xa[0] - xb[0], xa[1] - xb[1]}, dv[2] = {va[0] - "
+                    "vb[0], va[1] - vb[1]};\n"
+                    "        bearing_linear_force(d->bk[%d], d->bc[%d], dd, dv, vals);\n    }\n",
                     pr->index, pr->index);
         }
         fprintf(f, "        break;\n");
@@ -130,24 +140,29 @@ static void write_dv(FILE *f, const dv_analysis *a, int k)
     } nums[] = {{"duration", a->duration}, {"step", a->step},   {"sample", a->sample},
                 {"beta", a->beta},         {"gamma", a->gamma}, {"rtol", a->rtol},
                 {"atol", a->atol}};
-    for (size_t i = 0; i < sizeof nums / sizeof nums[0]; i++) write_number(f, nums[i].name, nums[i].x);
-    fprintf(f, "          .nprobes = %d,\n          .probe_kind = gen_probe_kind_%d,\n"
-               "          .probe_ncols = gen_probe_ncols_%d,\n          .probe_names = gen_probe_names_%d,\n"
-               "          .ncols = %d,\n          .cols = gen_cols_%d,\n",
+    for (size_t i = 0; i < sizeof nums / sizeof nums[0]; i++)
+        write_number(f, nums[i].name, nums[i].x);
+    fprintf(f,
+            "          .nprobes = %d,\n          .probe_kind = gen_probe_kind_%d,\n"
+            "          .probe_ncols = gen_probe_ncols_%d,\n          .probe_names = "
+            "gen_probe_names_%d,\n"
+            "          .ncols = %d,\n          .cols = gen_cols_%d,\n",
             a->nprobes, k, k, k, a->ncols, k);
     write_text(f, "vary", a->vary);
     write_text(f, "vary_unit", a->vary_unit);
     const struct {
         const char *name;
         double x;
-    } sw[] = {{"vary_from", a->vary_from}, {"vary_to", a->vary_to},
-              {"vary_step", a->vary_step}, {"vary_unit_factor", a->vary_unit_factor},
+    } sw[] = {{"vary_from", a->vary_from},   {"vary_to", a->vary_to},
+              {"vary_step", a->vary_step},   {"vary_unit_factor", a->vary_unit_factor},
               {"settle_rev", a->settle_rev}, {"keep_rev", a->keep_rev}};
     for (size_t i = 0; i < sizeof sw / sizeof sw[0]; i++) write_number(f, sw[i].name, sw[i].x);
-    fprintf(f, "          .vary_count = %d,\n          .rev_rotor = %d,\n", a->vary_count, a->rev_rotor);
+    fprintf(f, "          .vary_count = %d,\n          .rev_rotor = %d,\n", a->vary_count,
+            a->rev_rotor);
     write_text(f, "rev_rotor_name", a->rev_rotor_name);
-    fprintf(f, "          .steps_per_rev = %d,\n          .nmeasures = %d,\n"
-               "          .measures = gen_measures_%d},\n",
+    fprintf(f,
+            "          .steps_per_rev = %d,\n          .nmeasures = %d,\n"
+            "          .measures = gen_measures_%d},\n",
             a->steps_per_rev, a->nmeasures, k);
 }
 
@@ -175,8 +190,9 @@ int emit_analyses(FILE *f, const emit_job *job, char *err, size_t errsize)
             write_dv(f, &sa[i].a, k);
             fprintf(f, "     .index = %d,\n     .dir = ", k);
             emit_string(f, dir);
-            fprintf(f, ",\n     .vary_param = %d,\n     .probe = gen_probe_%d,\n     .key = \"%s\"},\n",
-                    a->vary ? param_index(job, a->vary) : -1, k, key);
+            fprintf(
+                f, ",\n     .vary_param = %d,\n     .probe = gen_probe_%d,\n     .key = \"%s\"},\n",
+                a->vary ? param_index(job, a->vary) : -1, k, key);
         }
         fprintf(f, "    {.a = {.name = NULL}}};\n\n");
     } else {

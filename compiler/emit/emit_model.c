@@ -18,7 +18,8 @@
 
 /* --- the values ----------------------------------------------------------------- */
 
-static int add(emit_values *ev, double x, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static int add(emit_values *ev, double x, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
 
 #include <stdarg.h>
 
@@ -66,18 +67,22 @@ static int band(emit_values *ev, const char *name, const band_mat *m)
 
 static void collect_shape(const ir_model *ir, const ts_system *s, emit_values *ev)
 {
-    long head[] = {s->n, s->k, s->nl.ns, s->nub, s->nforces, s->nrot, s->nl.count,
-                   ir->nbearings, ir->nanalyses, s->has_gravity, s->mass_singular};
+    long head[] = {s->n,          s->k,           s->nl.ns,        s->nub,
+                   s->nforces,    s->nrot,        s->nl.count,     ir->nbearings,
+                   ir->nanalyses, s->has_gravity, s->mass_singular};
     for (size_t i = 0; i < sizeof head / sizeof head[0]; i++) shape(ev, head[i]);
     for (int j = 0; j < s->nl.ns; j++) shape(ev, s->nl.S[j]);
-    for (int u = 0; u < s->nub; u++) shape(ev, s->ub[u].dx), shape(ev, s->ub[u].dy), shape(ev, s->ub[u].rotor);
+    for (int u = 0; u < s->nub; u++)
+        shape(ev, s->ub[u].dx), shape(ev, s->ub[u].dy), shape(ev, s->ub[u].rotor);
     for (int f = 0; f < s->nforces; f++) {
         shape(ev, s->forces[f].ndof), shape(ev, s->forces[f].rotating);
-        shape(ev, s->forces[f].blades), shape(ev, s->forces[f].rotor), shape(ev, s->forces[f].misalign);
+        shape(ev, s->forces[f].blades), shape(ev, s->forces[f].rotor),
+            shape(ev, s->forces[f].misalign);
         for (int j = 0; j < 4; j++) shape(ev, s->forces[f].dof[j]);
     }
     for (int r = 0; r < ir->nrotors; r++)
-        shape(ev, ir->rotors[r].speed_of), shape(ev, ir->rotors[r].law), shape(ev, ir->rotors[r].ntable);
+        shape(ev, ir->rotors[r].speed_of), shape(ev, ir->rotors[r].law),
+            shape(ev, ir->rotors[r].ntable);
     for (int e = 0; e < s->nl.count; e++) {
         const nl_inst *in = &s->nl.el[e];
         shape(ev, in->ndof), shape(ev, in->rotor), shape(ev, in->el->kind);
@@ -85,15 +90,19 @@ static void collect_shape(const ir_model *ir, const ts_system *s, emit_values *e
     }
     for (int b = 0; b < ir->nbearings; b++) {
         const ir_bearing *br = &ir->bearings[b];
-        shape(ev, br->node_a), shape(ev, br->node_b), shape(ev, br->pedestal_node), shape(ev, br->rigid);
+        shape(ev, br->node_a), shape(ev, br->node_b), shape(ev, br->pedestal_node),
+            shape(ev, br->rigid);
     }
     for (int k = 0; k < ir->nanalyses; k++) {
         const ir_analysis *a = &ir->analyses[k];
         shape(ev, a->kind), shape(ev, a->method), shape(ev, a->nprobes), shape(ev, a->nmeasures);
-        shape(ev, a->vary_count), shape(ev, a->rev_rotor), shape(ev, a->every), shape(ev, a->steps_per_rev);
+        shape(ev, a->vary_count), shape(ev, a->rev_rotor), shape(ev, a->every),
+            shape(ev, a->steps_per_rev);
         for (int p = 0; p < a->nprobes; p++)
-            shape(ev, a->probes[p].kind), shape(ev, a->probes[p].at.node), shape(ev, a->probes[p].index);
-        for (int m = 0; m < a->nmeasures; m++) shape(ev, a->measures[m].kind), shape(ev, a->measures[m].probe);
+            shape(ev, a->probes[p].kind), shape(ev, a->probes[p].at.node),
+                shape(ev, a->probes[p].index);
+        for (int m = 0; m < a->nmeasures; m++)
+            shape(ev, a->measures[m].kind), shape(ev, a->measures[m].probe);
     }
 }
 
@@ -111,8 +120,8 @@ static int collect_frozen(const ir_model *ir, const ts_system *s, emit_values *e
         rc |= freeze(ev, ir->bearings[b].offset_a) | freeze(ev, ir->bearings[b].offset_b);
     for (int k = 0; k < ir->nanalyses; k++) {
         const ir_analysis *a = &ir->analyses[k];
-        double x[] = {a->duration, a->step, a->beta, a->gamma, a->settle_rev, a->keep_rev,
-                      a->vary_from, a->vary_to, a->vary_step};
+        double x[] = {a->duration, a->step,      a->beta,    a->gamma,    a->settle_rev,
+                      a->keep_rev, a->vary_from, a->vary_to, a->vary_step};
         for (size_t i = 0; i < sizeof x / sizeof x[0]; i++) rc |= freeze(ev, x[i]);
         for (int p = 0; p < a->nprobes; p++) rc |= freeze(ev, a->probes[p].at.offset);
     }
@@ -125,15 +134,16 @@ int emit_collect(const ir_model *ir, const ts_system *s, emit_values *ev)
     ev->shape = HASH_FNV_OFFSET;
     int rc = band(ev, "M", s->M) | band(ev, "C", s->C) | band(ev, "K", s->K);
     for (int r = 0; r < s->nrot; r++)
-        for (long i = 0; i < (long)s->G[r]->ld * s->n; i++) rc |= add(ev, s->G[r]->a[i], "G[%d][%ld]", r, i);
+        for (long i = 0; i < (long)s->G[r]->ld * s->n; i++)
+            rc |= add(ev, s->G[r]->a[i], "G[%d][%ld]", r, i);
     for (int i = 0; i < s->n; i++) rc |= add(ev, s->has_gravity ? s->fgrav[i] : 0.0, "load[%d]", i);
     for (int u = 0; u < s->nub; u++)
         rc |= add(ev, s->ub[u].me, "ub[%d].me", u) | add(ev, s->ub[u].phase, "ub[%d].phase", u);
     for (int f = 0; f < s->nforces; f++) {
         const ts_force *h = &s->forces[f];
-        rc |= add(ev, h->amplitude, "force[%d].amplitude", f) | add(ev, h->omega, "force[%d].omega", f) |
-              add(ev, h->phase, "force[%d].phase", f) | add(ev, h->dir[0], "force[%d].dir[0]", f) |
-              add(ev, h->dir[1], "force[%d].dir[1]", f);
+        rc |= add(ev, h->amplitude, "force[%d].amplitude", f) |
+              add(ev, h->omega, "force[%d].omega", f) | add(ev, h->phase, "force[%d].phase", f) |
+              add(ev, h->dir[0], "force[%d].dir[0]", f) | add(ev, h->dir[1], "force[%d].dir[1]", f);
         for (int j = 0; j < 8; j++) rc |= add(ev, h->T[j], "force[%d].T[%d]", f, j);
         for (int j = 0; j < 3; j++)
             rc |= add(ev, h->harm[j], "force[%d].harm[%d]", f, j) |
@@ -144,11 +154,13 @@ int emit_collect(const ir_model *ir, const ts_system *s, emit_values *ev)
         const ir_rotor *ro = &ir->rotors[r];
         if (ro->speed_of >= 0) continue; /* a follower runs at ratio × leader + offset */
         rc |= add(ev, ro->speed, "law[%d].speed", r) | add(ev, ro->ramp_t0, "law[%d].ramp_t0", r) |
-              add(ev, ro->ramp_t1, "law[%d].ramp_t1", r) | add(ev, ro->ramp_w0, "law[%d].ramp_w0", r) |
+              add(ev, ro->ramp_t1, "law[%d].ramp_t1", r) |
+              add(ev, ro->ramp_w0, "law[%d].ramp_w0", r) |
               add(ev, ro->ramp_w1, "law[%d].ramp_w1", r);
     }
     for (int r = 0; r < ir->nrotors; r++) rc |= add(ev, ir->rotors[r].speed_ratio, "ratio[%d]", r);
-    for (int r = 0; r < ir->nrotors; r++) rc |= add(ev, ir->rotors[r].speed_offset, "offset[%d]", r);
+    for (int r = 0; r < ir->nrotors; r++)
+        rc |= add(ev, ir->rotors[r].speed_offset, "offset[%d]", r);
     for (int e = 0; e < ir->nnl; e++) {
         const law_kind *k = law_kind_of(ir->nl[e].kind);
         for (int j = 0; j < k->nparams; j++)
@@ -200,17 +212,18 @@ void emit_comment_text(FILE *f, const char *s)
 static void write_struct(FILE *f, const emit_job *job)
 {
     const ir_model *ir = job->ir;
-    fprintf(f, "struct gen_data {\n"
-               "    double M[GEN_LD * GEN_N], C[GEN_LD * GEN_N], K[GEN_LD * GEN_N];\n"
-               "    double G[GEN_NROT][GEN_LD * GEN_N];\n"
-               "    double load[GEN_N];\n"
-               "    ts_unbalance ub[GEN_NUB + 1];\n"
-               "    ts_force force[GEN_NFORCE + 1];\n"
-               "    speed_law law[GEN_NROT];\n"
-               "    double ratio[GEN_NROT], offset[GEN_NROT];\n"
-               "    double P[GEN_NEL + 1][%d];\n"
-               "    double bk[GEN_NBEAR + 1][4], bc[GEN_NBEAR + 1][4];\n"
-               "};\n\n",
+    fprintf(f,
+            "struct gen_data {\n"
+            "    double M[GEN_LD * GEN_N], C[GEN_LD * GEN_N], K[GEN_LD * GEN_N];\n"
+            "    double G[GEN_NROT][GEN_LD * GEN_N];\n"
+            "    double load[GEN_N];\n"
+            "    ts_unbalance ub[GEN_NUB + 1];\n"
+            "    ts_force force[GEN_NFORCE + 1];\n"
+            "    speed_law law[GEN_NROT];\n"
+            "    double ratio[GEN_NROT], offset[GEN_NROT];\n"
+            "    double P[GEN_NEL + 1][%d];\n"
+            "    double bk[GEN_NBEAR + 1][4], bc[GEN_NBEAR + 1][4];\n"
+            "};\n\n",
             LAW_MAX_PARAMS);
     for (int r = 0; r < ir->nrotors; r++) {
         const ir_rotor *ro = &ir->rotors[r];
@@ -240,8 +253,10 @@ static void write_base(FILE *f, const emit_job *job)
         if (j - i > 16 && strchr("MCKGl", v[i].expr[0])) {
             fprintf(f, "    .%.*s = {", (int)stem, v[i].expr);
             for (int k = i; k < j; k++) {
-                if (v[k].x == 0.0 && !signbit(v[k].x)) fprintf(f, "%s0", k > i ? "," : "");
-                else fprintf(f, "%s%a", k > i ? "," : "", v[k].x);
+                if (v[k].x == 0.0 && !signbit(v[k].x))
+                    fprintf(f, "%s0", k > i ? "," : "");
+                else
+                    fprintf(f, "%s%a", k > i ? "," : "", v[k].x);
                 if ((k - i) % 8 == 7) fputc('\n', f);
             }
             fprintf(f, "},\n");
@@ -256,8 +271,9 @@ static void write_base(FILE *f, const emit_job *job)
                 s->ub[u].dy, u, s->ub[u].rotor);
     for (int k = 0; k < s->nforces; k++) {
         const ts_force *h = &s->forces[k];
-        fprintf(f, "    .force[%d].ndof = %d, .force[%d].rotating = %d, .force[%d].blades = %d, "
-                   ".force[%d].rotor = %d, .force[%d].misalign = %d,",
+        fprintf(f,
+                "    .force[%d].ndof = %d, .force[%d].rotating = %d, .force[%d].blades = %d, "
+                ".force[%d].rotor = %d, .force[%d].misalign = %d,",
                 k, h->ndof, k, h->rotating, k, h->blades, k, h->rotor, k, h->misalign);
         for (int j = 0; j < 4; j++) fprintf(f, " .force[%d].dof[%d] = %d,", k, j, h->dof[j]);
         fprintf(f, "\n");
@@ -265,7 +281,9 @@ static void write_base(FILE *f, const emit_job *job)
     for (int r = 0; r < ir->nrotors; r++) {
         const ir_rotor *ro = &ir->rotors[r];
         fprintf(f, "    .law[%d].law = %d, .law[%d].ntable = %d,", r, (int)ro->law, r, ro->ntable);
-        if (ro->ntable) fprintf(f, " .law[%d].table_t = gen_table_t%d, .law[%d].table_w = gen_table_w%d,", r, r, r, r);
+        if (ro->ntable)
+            fprintf(f, " .law[%d].table_t = gen_table_t%d, .law[%d].table_w = gen_table_w%d,", r, r,
+                    r, r);
         fprintf(f, "\n");
     }
     fprintf(f, "};\n\n");
@@ -293,12 +311,15 @@ static void write_tables(FILE *f, const emit_job *job)
     fprintf(f, "0};\nstatic const char *const gen_el_beyond[GEN_NEL + 1] = {");
     for (int e = 0; e < ir->nnl; e++) {
         const char *why = law_kind_of(ir->nl[e].kind)->beyond;
-        if (why) emit_string(f, why);
-        else fputs("NULL", f);
+        if (why)
+            emit_string(f, why);
+        else
+            fputs("NULL", f);
         fputs(", ", f);
     }
     fprintf(f, "NULL};\nstatic const int gen_el_length[GEN_NEL + 1] = {");
-    for (int e = 0; e < s->nl.count; e++) fprintf(f, "%d, ", law_param_of(s->nl.el[e].kind->length));
+    for (int e = 0; e < s->nl.count; e++)
+        fprintf(f, "%d, ", law_param_of(s->nl.el[e].kind->length));
     fprintf(f, "0};\n");
     /* free spins: the weights of each rotor's mean twist rate */
     fprintf(f, "enum { GEN_ACCEL = %d, GEN_NSPIN = %d, GEN_NFRAME = %d };\n", s->nl.inertia,
@@ -347,53 +368,68 @@ static void write_elements(FILE *f, const emit_job *job)
         emit_comment_text(f, in->el->name);
         fprintf(f, ", ");
         emit_comment_text(f, job->path);
-        fprintf(f, ":%d */\n        static const double T[%d] = {", in->el->src.line, NL_MAX_COORD * NL_MAX_ELDOF);
-        for (int j = 0; j < NL_MAX_COORD * NL_MAX_ELDOF; j++) fprintf(f, "%s%a", j ? ", " : "", in->T[j]);
+        fprintf(f, ":%d */\n        static const double T[%d] = {", in->el->src.line,
+                NL_MAX_COORD * NL_MAX_ELDOF);
+        for (int j = 0; j < NL_MAX_COORD * NL_MAX_ELDOF; j++)
+            fprintf(f, "%s%a", j ? ", " : "", in->T[j]);
         fprintf(f, "};\n        static const int dof[%d] = {", in->ndof);
         for (int j = 0; j < in->ndof; j++) fprintf(f, "%s%d", j ? ", " : "", in->dof[j]);
         fprintf(f, "}, s[%d] = {", in->ndof);
         for (int j = 0; j < in->ndof; j++) fprintf(f, "%s%d", j ? ", " : "", in->s[j]);
-        fprintf(f, "};\n"
-                   "        double pq[%d] = {0}, pv[%d] = {0}, f[%d], dq[%d], dv[%d], o[GEN_OUT];\n"
-                   "        nl_port_gather(T, dof, %d, %d, q, v, pq, pv);\n",
+        fprintf(f,
+                "};\n"
+                "        double pq[%d] = {0}, pv[%d] = {0}, f[%d], dq[%d], dv[%d], o[GEN_OUT];\n"
+                "        nl_port_gather(T, dof, %d, %d, q, v, pq, pv);\n",
                 m, m, m, m * m, m * m, in->ndof, m);
         if (inertia)
-            fprintf(f, "        double pa[%d] = {0}, da[%d] = {0};\n"
-                       "        if (a) nl_port_gather1(T, dof, %d, %d, a, pa);\n",
+            fprintf(f,
+                    "        double pa[%d] = {0}, da[%d] = {0};\n"
+                    "        if (a) nl_port_gather1(T, dof, %d, %d, a, pa);\n",
                     m, m * m, in->ndof, m);
-        fprintf(f, "        const law_motion mo = {.q = pq, .v = pv, .a = %s, .omega = w[%d], .alpha = al[%d],\n"
-                   "                               .theta = th[%d], .theta2 = th[%d], .t = t};\n"
-                   "        int c = %s(d->P[%d], &mo, f, dq, dv, %s, o);\n"
-                   "        for (int r = 0; r < %d; r++)\n"
-                   "            if (!isfinite(f[r])) {\n                if (bad) *bad = %d;\n"
-                   "                return NMK_NOT_FINITE;\n            }\n"
-                   "        if (c == LAW_BEYOND && beyond < 0) beyond = %d;\n"
-                   "        if (c == LAW_BEYOND) c = 1;\n"
-                   "        if (out) memcpy(out + %d * GEN_OUT, o, %d * sizeof *o);\n"
-                   "        nl_port_scatter_force(T, s, %d, %d, f, fS);\n"
-                   "        if (Jq && c) nl_port_scatter_jacobian(T, s, %d, %d, GEN_NS, dq, dv, Jq, Jv);\n",
-                inertia ? "pa" : "NULL", in->rotor, in->rotor, in->rotor, in->rotor2, k->kernel_name, e,
-                inertia ? "da" : "NULL", m, e, e, e, k->nout, in->ndof, m, in->ndof, m);
+        fprintf(f,
+                "        const law_motion mo = {.q = pq, .v = pv, .a = %s, .omega = w[%d], .alpha "
+                "= al[%d],\n"
+                "                               .theta = th[%d], .theta2 = th[%d], .t = t};\n"
+                "        int c = %s(d->P[%d], &mo, f, dq, dv, %s, o);\n"
+                "        for (int r = 0; r < %d; r++)\n"
+                "            if (!isfinite(f[r])) {\n                if (bad) *bad = %d;\n"
+                "                return NMK_NOT_FINITE;\n            }\n"
+                "        if (c == LAW_BEYOND && beyond < 0) beyond = %d;\n"
+                "        if (c == LAW_BEYOND) c = 1;\n"
+                "        if (out) memcpy(out + %d * GEN_OUT, o, %d * sizeof *o);\n"
+                "        nl_port_scatter_force(T, s, %d, %d, f, fS);\n"
+                "        if (Jq && c) nl_port_scatter_jacobian(T, s, %d, %d, GEN_NS, dq, dv, Jq, "
+                "Jv);\n",
+                inertia ? "pa" : "NULL", in->rotor, in->rotor, in->rotor, in->rotor2,
+                k->kernel_name, e, inertia ? "da" : "NULL", m, e, e, e, k->nout, in->ndof, m,
+                in->ndof, m);
         if (inertia)
             fprintf(f, "        if (Ja && c) nl_port_scatter_one(T, s, %d, %d, GEN_NS, da, Ja);\n",
                     in->ndof, m);
         fprintf(f, "        contacts += c;\n    }\n");
     }
-    fprintf(f, "    if (beyond >= 0) {\n        if (bad) *bad = beyond;\n        return NMK_BEYOND;\n    }\n"
+    fprintf(f, "    if (beyond >= 0) {\n        if (bad) *bad = beyond;\n        return "
+               "NMK_BEYOND;\n    }\n"
                "    return contacts;\n}\n\n");
     /* the elements for --write-system */
-    fprintf(f, "static void gen_write_elements(FILE *f, const struct gen_data *d)\n{\n"
-               "    fprintf(f, \"rub %d\\n\");\n    (void)d;\n", s->nl.count);
+    fprintf(f,
+            "static void gen_write_elements(FILE *f, const struct gen_data *d)\n{\n"
+            "    fprintf(f, \"rub %d\\n\");\n    (void)d;\n",
+            s->nl.count);
     for (int e = 0; e < s->nl.count; e++) {
         const nl_inst *in = &s->nl.el[e];
         fprintf(f, "    fprintf(f, \"%d %d", in->rotor, in->ndof);
         for (int j = 0; j < in->ndof; j++) fprintf(f, " %d", in->dof[j]);
         for (int r = 0; r < 2; r++)
             for (int j = 0; j < in->ndof; j++) fprintf(f, " %.17g", in->T[r * NL_MAX_ELDOF + j]);
-        fprintf(f, "\");\n    { static const int k[8] = {RUB_CLEARANCE, RUB_STIFFNESS, RUB_FRICTION, RUB_DAMPING,\n"
-                   "                               RUB_RADIUS, RUB_STATOR_X, RUB_STATOR_Y, RUB_FRICTION_VELOCITY};\n"
-                   "      for (int j = 0; j < 8; j++) fprintf(f, \" %%.17g\", d->P[%d][k[j]]); }\n"
-                   "    fprintf(f, \"\\n\");\n", e);
+        fprintf(f,
+                "\");\n    { static const int k[8] = {RUB_CLEARANCE, RUB_STIFFNESS, RUB_FRICTION, "
+                "RUB_DAMPING,\n"
+                "                               RUB_RADIUS, RUB_STATOR_X, RUB_STATOR_Y, "
+                "RUB_FRICTION_VELOCITY};\n"
+                "      for (int j = 0; j < 8; j++) fprintf(f, \" %%.17g\", d->P[%d][k[j]]); }\n"
+                "    fprintf(f, \"\\n\");\n",
+                e);
     }
     fprintf(f, "}\n\n");
 }
@@ -403,8 +439,10 @@ static void write_elements(FILE *f, const emit_job *job)
 static int param_rule(const law_param *q, char *cond, size_t n, char *words, size_t wn)
 {
     if (q->flags & (LAW_RANGE | LAW_INT)) {
-        snprintf(cond, n, "x >= %a && x <= %a%s", q->lo, q->hi, q->flags & LAW_INT ? " && x == floor(x)" : "");
-        snprintf(words, wn, "must be %sfrom %g to %g", q->flags & LAW_INT ? "a whole number " : "", q->lo, q->hi);
+        snprintf(cond, n, "x >= %a && x <= %a%s", q->lo, q->hi,
+                 q->flags & LAW_INT ? " && x == floor(x)" : "");
+        snprintf(words, wn, "must be %sfrom %g to %g", q->flags & LAW_INT ? "a whole number " : "",
+                 q->lo, q->hi);
         return 1;
     }
     if (q->flags & LAW_POSITIVE) {
@@ -436,10 +474,13 @@ static void write_validate(FILE *f, const emit_job *job)
         for (int i = 0; i < k->nparams; i++) {
             const law_param *q = &k->params[i];
             char cond[160], words[80];
-            if (!q->name || !law_holds(q->when, p) || !param_rule(q, cond, sizeof cond, words, sizeof words))
+            if (!q->name || !law_holds(q->when, p) ||
+                !param_rule(q, cond, sizeof cond, words, sizeof words))
                 continue;
             if (!law_param_ok(q, p[i])) continue;
-            fprintf(f, "    { double x = d->P[%d][%s];\n      if (!(%s)) return snprintf(err, size, \"%s '%%s': '%s' %s, not %%g\", ",
+            fprintf(f,
+                    "    { double x = d->P[%d][%s];\n      if (!(%s)) return snprintf(err, size, "
+                    "\"%s '%%s': '%s' %s, not %%g\", ",
                     e, q->id, cond, k->label, q->name, words);
             emit_string(f, ir->nl[e].name);
             fprintf(f, ", x), -1; }\n");
@@ -449,10 +490,16 @@ static void write_validate(FILE *f, const emit_job *job)
         if (ir->bearings[b].rigid) continue;
         for (int j = 0; j < 4; j += 3) {
             const char *kn[] = {"kxx", "", "", "kyy"}, *cn[] = {"cxx", "", "", "cyy"};
-            fprintf(f, "    if (!(d->bk[%d][%d] >= 0)) return snprintf(err, size, \"bearing '%%s': '%s' must not be negative, not %%g\", ", b, j, kn[j]);
+            fprintf(f,
+                    "    if (!(d->bk[%d][%d] >= 0)) return snprintf(err, size, \"bearing '%%s': "
+                    "'%s' must not be negative, not %%g\", ",
+                    b, j, kn[j]);
             emit_string(f, ir->bearings[b].name);
             fprintf(f, ", d->bk[%d][%d]), -1;\n", b, j);
-            fprintf(f, "    if (!(d->bc[%d][%d] >= 0)) return snprintf(err, size, \"bearing '%%s': '%s' must not be negative, not %%g\", ", b, j, cn[j]);
+            fprintf(f,
+                    "    if (!(d->bc[%d][%d] >= 0)) return snprintf(err, size, \"bearing '%%s': "
+                    "'%s' must not be negative, not %%g\", ",
+                    b, j, cn[j]);
             emit_string(f, ir->bearings[b].name);
             fprintf(f, ", d->bc[%d][%d]), -1;\n", b, j);
         }
@@ -467,7 +514,8 @@ static void write_params(FILE *f, const emit_job *job)
     for (int i = 0; i < job->nparams; i++)
         for (int m = 0; m < job->params[i].nmaps; m++, nm++) {
             const emit_map *mp = &job->params[i].maps[m];
-            fprintf(f, "    {offsetof(struct gen_data, %s), %d, %a},\n", job->values.v[mp->index].expr, mp->exact, mp->slope);
+            fprintf(f, "    {offsetof(struct gen_data, %s), %d, %a},\n",
+                    job->values.v[mp->index].expr, mp->exact, mp->slope);
         }
     fprintf(f, "    {0, 0, 0}};\nstatic const gen_param gen_params[GEN_NPARAMS + 1] = {\n");
     nm = 0;
@@ -478,8 +526,10 @@ static void write_params(FILE *f, const emit_job *job)
         fprintf(f, ", ");
         emit_string(f, p->unit);
         fprintf(f, ", {%d, %d, %d, %d}, %a, ", p->dim.m, p->dim.kg, p->dim.s, p->dim.rad, p->value);
-        if (p->refused[0]) emit_string(f, p->refused);
-        else fprintf(f, "NULL");
+        if (p->refused[0])
+            emit_string(f, p->refused);
+        else
+            fprintf(f, "NULL");
         fprintf(f, ", %d, %d},\n", nm, p->nmaps);
         nm += p->nmaps;
     }
@@ -490,14 +540,16 @@ int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize)
 {
     const ir_model *ir = job->ir;
     const ts_system *s = &job->sys;
-    fprintf(f, "/* ==== the model ==== */\n\n"
-               "enum { GEN_N = %d, GEN_K = %d, GEN_LD = %d, GEN_NS = %d, GEN_NROT = %d, GEN_NEL = %d,\n"
-               "       GEN_OUT = %d, GEN_NUB = %d, GEN_NFORCE = %d, GEN_NBEAR = %d, GEN_HAS_LOAD = %d,\n"
-               "       GEN_MASS_SINGULAR = %d, GEN_NPARAMS = %d, GEN_NANALYSES = %d,\n"
-               "       GEN_MAX_SWEEP_POINTS = %d };\n",
-            s->n, s->K->k, s->K->ld, s->nl.ns, s->nrot, s->nl.count, NL_MAX_OUT, s->nub,
-            s->nforces, ir->nbearings, s->has_gravity, s->mass_singular, job->nparams,
-            job->nanalyses, EMIT_MAX_SWEEP_POINTS);
+    fprintf(
+        f,
+        "/* ==== the model ==== */\n\n"
+        "enum { GEN_N = %d, GEN_K = %d, GEN_LD = %d, GEN_NS = %d, GEN_NROT = %d, GEN_NEL = %d,\n"
+        "       GEN_OUT = %d, GEN_NUB = %d, GEN_NFORCE = %d, GEN_NBEAR = %d, GEN_HAS_LOAD = %d,\n"
+        "       GEN_MASS_SINGULAR = %d, GEN_NPARAMS = %d, GEN_NANALYSES = %d,\n"
+        "       GEN_MAX_SWEEP_POINTS = %d };\n",
+        s->n, s->K->k, s->K->ld, s->nl.ns, s->nrot, s->nl.count, NL_MAX_OUT, s->nub, s->nforces,
+        ir->nbearings, s->has_gravity, s->mass_singular, job->nparams, job->nanalyses,
+        EMIT_MAX_SWEEP_POINTS);
     fprintf(f, "#define GEN_MODEL_PATH ");
     emit_string(f, job->path);
     fprintf(f, "\n#define GEN_MODEL_HASH \"%s\"\n#define GEN_BUILD_SETS ", ir->hash);

@@ -87,13 +87,13 @@ static const char *what_value(const char *expr)
 {
     static const struct {
         const char *prefix, *words;
-    } names[] = {{"M[", "the mass matrix"},           {"C[", "the damping matrix"},
-                 {"K[", "the stiffness matrix"},      {"G[", "the gyroscopic matrix"},
-                 {"load[", "the gravity load"},       {"ub[", "an unbalance"},
-                 {"force[", "a harmonic force"},      {"law[", "a speed law"},
-                 {"ratio[", "a speed ratio"},         {"offset[", "a speed offset"},
-                 {"P[", "a nonlinear element"},
-                 {"bk[", "a bearing stiffness"},      {"bc[", "a bearing damping"}};
+    } names[] = {{"M[", "the mass matrix"},      {"C[", "the damping matrix"},
+                 {"K[", "the stiffness matrix"}, {"G[", "the gyroscopic matrix"},
+                 {"load[", "the gravity load"},  {"ub[", "an unbalance"},
+                 {"force[", "a harmonic force"}, {"law[", "a speed law"},
+                 {"ratio[", "a speed ratio"},    {"offset[", "a speed offset"},
+                 {"P[", "a nonlinear element"},  {"bk[", "a bearing stiffness"},
+                 {"bc[", "a bearing damping"}};
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
         if (!strncmp(expr, names[i].prefix, strlen(names[i].prefix))) return names[i].words;
     return "the model";
@@ -128,7 +128,8 @@ static int maps_from(emit_param *p, const emit_values *v0, const emit_values *v1
 
 static int classify_one(emit_job *job, front_unit *unit, emit_param *p)
 {
-    if (check_eval_path(unit->ast, &unit->diag, job->sets, job->nsets, p->name, &p->value, &p->dim)) {
+    if (check_eval_path(unit->ast, &unit->diag, job->sets, job->nsets, p->name, &p->value,
+                        &p->dim)) {
         snprintf(p->refused, sizeof p->refused, "cannot be evaluated");
         return 0;
     }
@@ -293,7 +294,8 @@ int emit_classify(emit_job *job, front_unit *unit, char *err, size_t errsize)
     for (int i = 0; rc == 0 && i < job->nparams; i++) {
         emit_param *p = &job->params[i];
         if (!strchr(p->name, '.') && has_name(&in_fn, p->name)) {
-            if (check_eval_path(unit->ast, &unit->diag, job->sets, job->nsets, p->name, &p->value, &p->dim) == 0)
+            if (check_eval_path(unit->ast, &unit->diag, job->sets, job->nsets, p->name, &p->value,
+                                &p->dim) == 0)
                 dim_format(p->dim, p->unit, sizeof p->unit);
             snprintf(p->refused, sizeof p->refused,
                      "enters a function of the model (min, max, sqrt, ...): not a straight line");

@@ -143,8 +143,8 @@ const char *ir_window_name(ir_window w)
 /* The law of an independent rotor at t (runtime/laws/speed_law.h). */
 static void law_at(const ir_rotor *r, double t, double *w, double *a, double *th)
 {
-    speed_law law = {(int)r->law,  r->speed,  r->ramp_t0,  r->ramp_t1,
-                     r->ramp_w0,   r->ramp_w1, r->ntable, r->table_t, r->table_w};
+    speed_law law = {(int)r->law, r->speed,  r->ramp_t0, r->ramp_t1, r->ramp_w0,
+                     r->ramp_w1,  r->ntable, r->table_t, r->table_w};
     speed_law_at(&law, t, w, a, th);
 }
 
@@ -210,6 +210,6 @@ void ir_rotor_speeds(const ir_model *m, int ref, double speed, double *speeds)
     for (int r = 0; r < m->nrotors; r++) speeds[r] = rotor_speed(m, r, ref, speed, 0);
 }
 
-_Static_assert((int)IR_SPEED_CONSTANT == SPEED_LAW_CONSTANT && (int)IR_SPEED_RAMP == SPEED_LAW_RAMP &&
-                   (int)IR_SPEED_TABLE == SPEED_LAW_TABLE,
+_Static_assert((int)IR_SPEED_CONSTANT == SPEED_LAW_CONSTANT &&
+                   (int)IR_SPEED_RAMP == SPEED_LAW_RAMP && (int)IR_SPEED_TABLE == SPEED_LAW_TABLE,
                "the IR's speed laws and the kernel's must agree");

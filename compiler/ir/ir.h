@@ -68,9 +68,9 @@ typedef struct ir_rotor {
     double *table_t, *table_w; /* s, rad/s; ntable points, increasing t */
     int first_node, nnodes;    /* nodes of a rotor are contiguous in ir_model.nodes */
     double mass;               /* total rotating mass, kg */
-    int spin_free; /* its speed is integrated (torsion DOFs; docs/physics.md §9h) */
-    int drive_node;                    /* a drive's torsional coupling at this node, −1: none */
-    double drive_k, drive_c;           /* N·m/rad, N·m·s/rad */
+    int spin_free;             /* its speed is integrated (torsion DOFs; docs/physics.md §9h) */
+    int drive_node;            /* a drive's torsional coupling at this node, −1: none */
+    double drive_k, drive_c;   /* N·m/rad, N·m·s/rad */
 } ir_rotor;
 
 /* A named point of a rotor: disk, point mass, `station`.  On a flexible
@@ -147,7 +147,7 @@ typedef struct ir_force {
     double amplitude, omega, phase; /* N, rad/s, rad */
     double dir[2];
     int rotating;
-    int blades;                   /* > 0: aerodynamic blade excitation (docs/physics.md §9b) */
+    int blades;                    /* > 0: aerodynamic blade excitation (docs/physics.md §9b) */
     double harm[3], harm_phase[3]; /* its harmonics' amplitudes (of F₀) and phases */
     int misalign;                  /* a misaligned coupling: moments (docs/physics.md §9d) */
     double mis[4];                 /* angle α, direction β (from +y), inertia J, torque T₀ */

@@ -735,7 +735,11 @@ static int run_sweep(lua_State *L, const char *kind, ir_analysis_kind kk)
     box_live(text);
     sw_summary s;
     char err[512];
-    session ses = {.who = kind, .path = m->path, .text = *text, .len = len, .sets = m->sets,
+    session ses = {.who = kind,
+                   .path = m->path,
+                   .text = *text,
+                   .len = len,
+                   .sets = m->sets,
                    .nsets = m->nsets};
     int rc = session_sweep(&ses, ir, &ir->analyses[k], &cx, &s, err, sizeof err);
     session_replaced(&ses, s.replaced, dir);

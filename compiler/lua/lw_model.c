@@ -128,8 +128,7 @@ static int model_set(lua_State *L)
     for (int i = 0; i < m->nsets; i++)
         if (!strcmp(m->sets[i].name, path)) had = i, old = m->sets[i];
     int at = put_set(m, path, v);
-    if (at < 0)
-        return luaL_error(L, "set %s: too many values set (at most %d)", path, LW_MAX_SETS);
+    if (at < 0) return luaL_error(L, "set %s: too many values set (at most %d)", path, LW_MAX_SETS);
     size_t len = 0;
     char *text = lw_model_text(m, NULL, &len);
     if (!text) return luaL_error(L, "out of memory");
@@ -273,8 +272,14 @@ static int model_run(lua_State *L)
         sel = lua_tostring(L, 2);
     }
     char *argv[] = {"script", m->path, NULL};
-    session s = {.who = "m:run", .path = m->path, .text = m->text, .len = m->len,
-                 .sets = m->sets, .nsets = m->nsets, .argc = 2, .argv = argv};
+    session s = {.who = "m:run",
+                 .path = m->path,
+                 .text = m->text,
+                 .len = m->len,
+                 .sets = m->sets,
+                 .nsets = m->nsets,
+                 .argc = 2,
+                 .argv = argv};
     if (lua_type(L, t) == LUA_TTABLE) {
         lua_getfield(L, t, "out");
         s.out = lua_isnil(L, -1) ? NULL : luaL_checkstring(L, -1);
@@ -283,7 +288,8 @@ static int model_run(lua_State *L)
     s.threads = opt_int(L, t, "threads", 0);
     s.resume = opt_bool(L, t, "resume");
     s.quiet = opt_bool(L, t, "quiet");
-    if (session_run(&s, sel)) return luaL_error(L, "run %s: failed (see the messages above)", m->path);
+    if (session_run(&s, sel))
+        return luaL_error(L, "run %s: failed (see the messages above)", m->path);
     char *dir = session_base(&s);
     lua_pushstring(L, dir ? dir : "");
     free(dir);

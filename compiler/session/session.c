@@ -80,8 +80,10 @@ static int run_modal(const session *s, const ir_model *ir, const ir_analysis *a,
 void session_replaced(const session *s, int replaced, const char *dir)
 {
     if (replaced) /* even when quiet: results were lost */
-        fprintf(stderr, "%s: %s held the results of another model or other settings: replaced "
-                        "(a different --out DIR keeps both)\n", s->who, dir);
+        fprintf(stderr,
+                "%s: %s held the results of another model or other settings: replaced "
+                "(a different --out DIR keeps both)\n",
+                s->who, dir);
 }
 
 int session_claim_quiet(const session *s, const ir_model *ir, const char *stem,
@@ -89,7 +91,8 @@ int session_claim_quiet(const session *s, const ir_model *ir, const char *stem,
 {
     char fp[17], key[24];
     if (ir_fingerprint(ir, fp)) return snprintf(err, errsize, "out of memory"), -1;
-    uint64_t h = hash_fnv1a(hash_fnv1a(HASH_FNV_OFFSET, fp, strlen(fp)), settings, strlen(settings));
+    uint64_t h =
+        hash_fnv1a(hash_fnv1a(HASH_FNV_OFFSET, fp, strlen(fp)), settings, strlen(settings));
     snprintf(key, sizeof key, "%016llx", (unsigned long long)h);
     int replaced;
     if (dv_layout_claim(dir, stem, key, &replaced, err, errsize)) return -1;

@@ -81,7 +81,7 @@ int session_campbell(const session *s, const ir_model *ir, const asm_system *sys
 /* Analysis a of ir (compiled from the session's text) as a sweep whose
    points compile the text again with the swept param or field set, so
    that anything the file can say can be swept.  0, or −1 with a message. */
-int session_sweep(const session *s, const ir_model *ir, const ir_analysis *a,
-                  const an_context *cx, sw_summary *sum, char *err, size_t errsize);
+int session_sweep(const session *s, const ir_model *ir, const ir_analysis *a, const an_context *cx,
+                  sw_summary *sum, char *err, size_t errsize);
 
 #endif

@@ -46,8 +46,8 @@ static ir_model *point_model(void *arg, double value, char *err, size_t errsize)
     return ir;
 }
 
-int session_sweep(const session *s, const ir_model *ir, const ir_analysis *a,
-                  const an_context *cx, sw_summary *sum, char *err, size_t errsize)
+int session_sweep(const session *s, const ir_model *ir, const ir_analysis *a, const an_context *cx,
+                  sw_summary *sum, char *err, size_t errsize)
 {
     if (!s->text) {
         snprintf(err, errsize, "internal error: a sweep needs the model's text");

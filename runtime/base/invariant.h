@@ -23,8 +23,8 @@
 static inline void whirl_invariant_broken(const char *file, int line, const char *cond,
                                           const char *what)
 {
-    fprintf(stderr, "%s:%d: internal error: invariant '%s' broken (%s); please report this\n",
-            file, line, cond, what);
+    fprintf(stderr, "%s:%d: internal error: invariant '%s' broken (%s); please report this\n", file,
+            line, cond, what);
     abort();
 }
 #define WHIRL_ASSERT(cond, what)                                                                   \

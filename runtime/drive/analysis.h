@@ -27,7 +27,13 @@ typedef enum dv_probe_kind { DV_PROBE_STATION, DV_PROBE_NORMAL, DV_PROBE_FORCE }
 
 /* ORDER IR_MEASURE: as ir_measure_kind (compiler/ir/ir.h), which the
    interpreter checks (runtime/simulation.c). */
-typedef enum dv_measure_kind { DV_RMS, DV_PP, DV_MAXFORCE, DV_POINCARE, DV_SPECTRUM } dv_measure_kind;
+typedef enum dv_measure_kind {
+    DV_RMS,
+    DV_PP,
+    DV_MAXFORCE,
+    DV_POINCARE,
+    DV_SPECTRUM
+} dv_measure_kind;
 
 typedef struct dv_measure {
     int kind;  /* dv_measure_kind */

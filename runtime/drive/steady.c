@@ -18,8 +18,9 @@ int dv_steady_plan(const dv_analysis *a, const dv_sim *sim, double *T, int *per_
 {
     const char *varying = sim->unsteady(sim->ctx);
     if (varying) {
-        snprintf(err, errsize, "%s measures a steady state: rotor '%s' must run at a constant speed",
-                 a->name, varying);
+        snprintf(err, errsize,
+                 "%s measures a steady state: rotor '%s' must run at a constant speed", a->name,
+                 varying);
         return -1;
     }
     double W = fabs(sim->speed(sim->ctx, a->rev_rotor)); /* as integrated: a follower's too */
@@ -31,9 +32,10 @@ int dv_steady_plan(const dv_analysis *a, const dv_sim *sim, double *T, int *per_
     *T = 2 * M_PI / W;
     double spr = a->steps_per_rev > 0 ? a->steps_per_rev : ceil(*T / a->step - 1e-9);
     if (!(spr <= DV_MAX_PER_REV)) {
-        snprintf(err, errsize,
-                 "a step of %g s gives %.3g steps a revolution of '%s' (at most %d): make it larger",
-                 a->step, spr, a->rev_rotor_name, DV_MAX_PER_REV);
+        snprintf(
+            err, errsize,
+            "a step of %g s gives %.3g steps a revolution of '%s' (at most %d): make it larger",
+            a->step, spr, a->rev_rotor_name, DV_MAX_PER_REV);
         return -1;
     }
     *per_rev = (int)spr;
@@ -94,8 +96,8 @@ static int advance_to(const dv_sim *sim, double t, char *err, size_t errsize)
     return 0;
 }
 
-static int integrate_steady(const dv_analysis *a, const dv_sim *sim, double h, dv_record *r, char *err,
-                     size_t errsize)
+static int integrate_steady(const dv_analysis *a, const dv_sim *sim, double h, dv_record *r,
+                            char *err, size_t errsize)
 {
     if (sim->start(sim->ctx, h, err, errsize)) return -1;
     double t0 = floor(a->settle_rev + 0.5) * r->T;
@@ -114,8 +116,8 @@ static int integrate_steady(const dv_analysis *a, const dv_sim *sim, double h, d
     return rc;
 }
 
-int dv_steady_run(const dv_analysis *a, const dv_sim *sim, const unsigned char *want,
-                  dv_record *r, char *err, size_t errsize)
+int dv_steady_run(const dv_analysis *a, const dv_sim *sim, const unsigned char *want, dv_record *r,
+                  char *err, size_t errsize)
 {
     memset(r, 0, sizeof *r);
     double h;

@@ -49,8 +49,8 @@ int dv_steady_plan(const dv_analysis *a, const dv_sim *sim, double *T, int *per_
    keep keep_rev more.  want[p] != 0 keeps x, y of station probe p (force
    probes always get their largest force).  0, or −1 with a message; free
    r with dv_record_free either way. */
-int dv_steady_run(const dv_analysis *a, const dv_sim *sim, const unsigned char *want,
-                  dv_record *r, char *err, size_t errsize);
+int dv_steady_run(const dv_analysis *a, const dv_sim *sim, const unsigned char *want, dv_record *r,
+                  char *err, size_t errsize);
 void dv_record_free(dv_record *r);
 
 /* The strongest spectral line of x and y (n samples dt apart) as

@@ -96,8 +96,8 @@ static int has_poincare(const dv_analysis *a)
 
 static size_t point_bytes(const sweep_run *s)
 {
-    return sizeof(int) + sizeof(cls_result) + sizeof(double) * (size_t)(1 + s->ncols + 2 * s->nrev) +
-           sizeof ((point *)0)->err;
+    return sizeof(int) + sizeof(cls_result) +
+           sizeof(double) * (size_t)(1 + s->ncols + 2 * s->nrev) + sizeof((point *)0)->err;
 }
 
 static void pack(const sweep_run *s, const point *p, unsigned char *b)
@@ -105,7 +105,8 @@ static void pack(const sweep_run *s, const point *p, unsigned char *b)
     memcpy(b, &p->ok, sizeof p->ok), b += sizeof p->ok;
     memcpy(b, &p->cls, sizeof p->cls), b += sizeof p->cls;
     memcpy(b, &p->value, sizeof p->value), b += sizeof p->value;
-    memcpy(b, p->values, (size_t)s->ncols * sizeof *p->values), b += (size_t)s->ncols * sizeof(double);
+    memcpy(b, p->values, (size_t)s->ncols * sizeof *p->values),
+        b += (size_t)s->ncols * sizeof(double);
     memcpy(b, p->px, (size_t)s->nrev * sizeof *p->px), b += (size_t)s->nrev * sizeof(double);
     memcpy(b, p->py, (size_t)s->nrev * sizeof *p->py), b += (size_t)s->nrev * sizeof(double);
     memcpy(b, p->err, sizeof p->err);
@@ -116,7 +117,8 @@ static void unpack(const sweep_run *s, point *p, const unsigned char *b)
     memcpy(&p->ok, b, sizeof p->ok), b += sizeof p->ok;
     memcpy(&p->cls, b, sizeof p->cls), b += sizeof p->cls;
     memcpy(&p->value, b, sizeof p->value), b += sizeof p->value;
-    memcpy(p->values, b, (size_t)s->ncols * sizeof *p->values), b += (size_t)s->ncols * sizeof(double);
+    memcpy(p->values, b, (size_t)s->ncols * sizeof *p->values),
+        b += (size_t)s->ncols * sizeof(double);
     memcpy(p->px, b, (size_t)s->nrev * sizeof *p->px), b += (size_t)s->nrev * sizeof(double);
     memcpy(p->py, b, (size_t)s->nrev * sizeof *p->py), b += (size_t)s->nrev * sizeof(double);
     memcpy(p->err, b, sizeof p->err);
@@ -412,8 +414,8 @@ static void tally(dv_sweep_summary *sum, const sweep_run *s, int i, const point 
 
 /* Rank 0: each point in order, computed here or received, written and
    counted; after a failure to write the rest are still received. */
-static int collect(sweep_run *s, files *fl, int done, const dv_context *cx,
-                   dv_sweep_summary *sum, char *err, size_t errsize)
+static int collect(sweep_run *s, files *fl, int done, const dv_context *cx, dv_sweep_summary *sum,
+                   char *err, size_t errsize)
 {
     const dv_ranks *r = s->ranks;
     size_t nb = point_bytes(s);

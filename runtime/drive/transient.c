@@ -42,8 +42,8 @@ static void fill_row(const dv_analysis *a, const dv_sim *sim, double t, double *
 /* Step to the end, a row to fn at every output time: every `every`-th
    step of a fixed-step method, or at multiples of the sample interval
    from the dense output of an adaptive one. */
-static int integrate(const dv_analysis *a, const dv_sim *sim, double *row, int ncols,
-                     int progress, dv_row_fn fn, void *ctx, char *err, size_t errsize)
+static int integrate(const dv_analysis *a, const dv_sim *sim, double *row, int ncols, int progress,
+                     dv_row_fn fn, void *ctx, char *err, size_t errsize)
 {
     double T = a->duration, dt_out = dv_output_interval(a);
     int every = a->every > 0 ? a->every : 1;
@@ -118,8 +118,7 @@ static int write_row(void *ctx, const double *row, int ncols)
 }
 
 /* The tables, or none: what was opened is discarded on a failure. */
-static int writer_open(writer *w, const dv_analysis *a, const char *dir, char *err,
-                       size_t errsize)
+static int writer_open(writer *w, const dv_analysis *a, const char *dir, char *err, size_t errsize)
 {
     memset(w, 0, sizeof *w);
     char *csv = path_join(dir, "transient.csv"), *npy = path_join(dir, "transient.npy");

@@ -63,6 +63,8 @@
 
 /* The side and the clearance (a value or a table in time) are read by the
    checker's rule (compiler/check_axial.c). */
+/* the time, clearance pairs side by side */
+/* clang-format off */
 #define AXR_PARAMS(X)                                                                              \
     X(AXR_K, .name = "stiffness", .unit = "N/m", .json = "stiffness_N_m",                          \
       .flags = LAW_FIELD | LAW_REQUIRED | LAW_POSITIVE)                                            \
@@ -84,6 +86,7 @@
     X(AXR_T1, .flags = LAW_HIDDEN) X(AXR_G1, .flags = LAW_HIDDEN)                                  \
     X(AXR_T2, .flags = LAW_HIDDEN) X(AXR_G2, .flags = LAW_HIDDEN)                                  \
     X(AXR_T3, .flags = LAW_HIDDEN) X(AXR_G3, .flags = LAW_HIDDEN)
+/* clang-format on */
 enum { AXR_PARAMS(LAW_ENUM) AXR_NPARAM };
 /* The outputs a probe records, in out[]'s order. */
 #define AXR_OUTPUTS "fz", "torque", "penetration", "contact", "fx", "fy"

@@ -58,8 +58,8 @@ enum { JOURNAL_PARAMS(LAW_ENUM) JOURNAL_NPARAM };
 #define JOURNAL_OUTPUTS "fx", "fy", "fr", "ft", "eccentricity"
 enum { JOURNAL_NOUT = 5 };
 #define JOURNAL_BEYOND                                                                             \
-    "the journal touches its bearing (eccentricity 0.99), where the film model ends: the film "   \
-    "does not carry this load at this speed (raise the speed, the viscosity or the length, or "   \
+    "the journal touches its bearing (eccentricity 0.99), where the film model ends: the film "    \
+    "does not carry this load at this speed (raise the speed, the viscosity or the length, or "    \
     "lower the clearance), or add a rub there for the metal contact"
 
 static inline int journal_force(const double *p, const law_motion *mo, double *f, double *dfdq,

@@ -13,7 +13,11 @@
 
 #include <string.h>
 
-#define PARAMS_OF(list) (const law_param[]){list(LAW_ROW)}
+#define PARAMS_OF(list)                                                                            \
+    (const law_param[])                                                                            \
+    {                                                                                              \
+        list(LAW_ROW)                                                                              \
+    }
 #define KIND_ROW(kid, list, ...)                                                                   \
     [kid] = {.id = kid,                                                                            \
              .ident = #kid,                                                                        \
@@ -25,7 +29,8 @@ static const law_kind kinds[LAW_NKINDS] = {LAW_KINDS(KIND_ROW)};
 
 _Static_assert((int)RUB_NPARAM <= (int)LAW_MAX_PARAMS && (int)SFD_NPARAM <= (int)LAW_MAX_PARAMS &&
                    (int)ROLLING_NPARAM <= (int)LAW_MAX_PARAMS &&
-                   (int)AXR_NPARAM <= (int)LAW_MAX_PARAMS && (int)UBT_NPARAM <= (int)LAW_MAX_PARAMS &&
+                   (int)AXR_NPARAM <= (int)LAW_MAX_PARAMS &&
+                   (int)UBT_NPARAM <= (int)LAW_MAX_PARAMS &&
                    (int)JOURNAL_NPARAM <= (int)LAW_MAX_PARAMS,
                "an element's parameters fit in LAW_MAX_PARAMS");
 #define NOUT_IS(list, n) (sizeof((const char *const[]){list}) / sizeof(const char *) == (size_t)(n))

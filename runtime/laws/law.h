@@ -74,30 +74,33 @@ typedef struct law_when {
     int param;
     double value;
 } law_when;
-#define LAW_IF(p, op, v) {LAW_IF_##op, (p), (v)}
+#define LAW_IF(p, op, v)                                                                           \
+    {                                                                                              \
+        LAW_IF_##op, (p), (v)                                                                      \
+    }
 
 typedef struct law_param {
-    const char *id;     /* its enum name, "RUB_CLEARANCE" (generated code names it so) */
-    const char *name;   /* its field in the language, in --set paths and in messages */
-    const char *unit;   /* the SI unit it is read in ("m", "N/m"); NULL: a plain number */
-    const char *json;   /* its key in `whirl ir` */
-    unsigned flags;     /* LAW_FIELD, ... */
-    double dflt;        /* its value when not given */
-    double lo, hi;      /* LAW_RANGE and LAW_INT bounds; LAW_CHOICE: the first word's value */
-    const char *words;  /* LAW_CHOICE: the words, space-separated ("linear hertz impact") */
-    const char *hint;   /* said after a range error: "3/2 for Hertz point contact" */
-    law_when when;      /* shown, checked and read only when this holds */
+    const char *id;       /* its enum name, "RUB_CLEARANCE" (generated code names it so) */
+    const char *name;     /* its field in the language, in --set paths and in messages */
+    const char *unit;     /* the SI unit it is read in ("m", "N/m"); NULL: a plain number */
+    const char *json;     /* its key in `whirl ir` */
+    unsigned flags;       /* LAW_FIELD, ... */
+    double dflt;          /* its value when not given */
+    double lo, hi;        /* LAW_RANGE and LAW_INT bounds; LAW_CHOICE: the first word's value */
+    const char *words;    /* LAW_CHOICE: the words, space-separated ("linear hertz impact") */
+    const char *hint;     /* said after a range error: "3/2 for Hertz point contact" */
+    law_when when;        /* shown, checked and read only when this holds */
     const char *json_alt; /* another JSON key, when alt holds ("stiffness_N_m^n") */
     law_when alt;
-    int array, stride;    /* shown as a JSON array of `array` values, every
-                             `stride`-th from here (LAW_ARRAY_BY(P): as many as
-                             parameter P says) */
+    int array, stride; /* shown as a JSON array of `array` values, every
+                          `stride`-th from here (LAW_ARRAY_BY(P): as many as
+                          parameter P says) */
 } law_param;
 #define LAW_ARRAY_BY(p) (-(p)-1)
 
 /* Expand a law's parameter list into its enum, and into a law_param table. */
 #define LAW_ENUM(name, ...) name,
-#define LAW_ROW(name, ...) {.id = #name, __VA_ARGS__},
+#define LAW_ROW(name, ...)  {.id = #name, __VA_ARGS__},
 
 /* Does the condition hold for the parameters p? */
 static inline int law_holds(law_when w, const double *p)

@@ -46,8 +46,7 @@ enum { ROLLING_INNER = 1, ROLLING_OUTER = 2 };
 #define ROLLING_PARAMS(X)                                                                          \
     X(ROLLING_CLEARANCE, .name = "clearance", .unit = "m", .json = "clearance_m",                  \
       .flags = LAW_FIELD | LAW_NONNEG)                                                             \
-    X(ROLLING_STIFFNESS, .name = "stiffness", .json = "stiffness_N_m^n",          \
-      .flags = LAW_POSITIVE)                                                                       \
+    X(ROLLING_STIFFNESS, .name = "stiffness", .json = "stiffness_N_m^n", .flags = LAW_POSITIVE)    \
     X(ROLLING_EXPONENT, .name = "exponent", .json = "exponent", .flags = LAW_FIELD | LAW_RANGE,    \
       .lo = 1, .hi = 3, .dflt = 1.5, .hint = "3/2 for balls, 10/9 for rollers")                    \
     X(ROLLING_ELEMENTS, .name = "elements", .json = "elements",                                    \
@@ -61,7 +60,7 @@ enum { ROLLING_INNER = 1, ROLLING_OUTER = 2 };
     X(ROLLING_DAMPING, .name = "damping", .unit = "N*s/m", .json = "damping_N_s_m",                \
       .flags = LAW_FIELD | LAW_NONNEG)                                                             \
     X(ROLLING_DEFECT, .name = "defect", .json = "defect", .flags = LAW_CHOICE, .lo = 1,            \
-      .words = "inner outer", .hint = "inner or outer", .when = LAW_IF(ROLLING_DEFECT, NE, 0))      \
+      .words = "inner outer", .hint = "inner or outer", .when = LAW_IF(ROLLING_DEFECT, NE, 0))     \
     X(ROLLING_DEFECT_DEPTH, .name = "defect_depth", .unit = "m", .json = "defect_depth_m",         \
       .flags = LAW_REQUIRED | LAW_POSITIVE, .when = LAW_IF(ROLLING_DEFECT, NE, 0))                 \
     X(ROLLING_DEFECT_HALF_ANGLE, .name = "defect_half_angle", .unit = "rad",                       \
@@ -95,7 +94,8 @@ static inline int rolling_contact(const double *p, const double q[2], const doub
         if (p[ROLLING_DEFECT] != 0) {
             double dt = th - te;
             dt -= two_pi * floor(dt / two_pi + 0.5); /* into [−π, π) */
-            if (fabs(dt) < p[ROLLING_DEFECT_HALF_ANGLE]) d -= p[ROLLING_DEFECT_DEPTH], in_defect = 1;
+            if (fabs(dt) < p[ROLLING_DEFECT_HALF_ANGLE])
+                d -= p[ROLLING_DEFECT_DEPTH], in_defect = 1;
         }
         if (!(d > 0)) continue;
         double F = K * pow(d, n), dF = K * n * pow(d, n - 1);
@@ -127,8 +127,8 @@ static inline int rolling_force(const double *p, const law_motion *mo, double *f
    (θ_i R_i + θ_o R_o)/(R_i + R_o) + θ₀, a defect turning with its ring;
    q, v = (x₁, y₁, x₂, y₂), −f on the outer ring, Jacobians 4×4 row-major
    [[J, −J], [−J, J]]. */
-static inline int rolling_pair_force(const double *p, const law_motion *mo, double *f,
-                                     double *dfdq, double *dfdv, double *dfda, double *out)
+static inline int rolling_pair_force(const double *p, const law_motion *mo, double *f, double *dfdq,
+                                     double *dfdv, double *dfda, double *out)
 {
     (void)dfda;
     const double *q = mo->q, *v = mo->v, theta_i = mo->theta, theta_o = mo->theta2;

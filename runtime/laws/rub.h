@@ -42,20 +42,21 @@ enum { RUB_LINEAR, RUB_HERTZ, RUB_IMPACT };
     X(RUB_CLEARANCE, .name = "clearance", .unit = "m", .json = "clearance_m",                      \
       .flags = LAW_FIELD | LAW_REQUIRED | LAW_POSITIVE)                                            \
     X(RUB_STIFFNESS, .name = "stiffness", .unit = "N/m", .json = "stiffness_N_m",                  \
-      .flags = LAW_POSITIVE, .json_alt = "stiffness_N_m^n", .alt = LAW_IF(RUB_LAW, NE, RUB_LINEAR)) \
+      .flags = LAW_POSITIVE, .json_alt = "stiffness_N_m^n",                                        \
+      .alt = LAW_IF(RUB_LAW, NE, RUB_LINEAR))                                                      \
     X(RUB_FRICTION, .name = "friction", .json = "friction", .flags = LAW_FIELD | LAW_NONNEG)       \
     X(RUB_DAMPING, .name = "damping", .unit = "N*s/m", .json = "damping_N_s_m",                    \
-      .flags = LAW_NONNEG, .json_alt = "max_damping_N_s_m", .alt = LAW_IF(RUB_LAW, EQ, RUB_IMPACT)) \
+      .flags = LAW_NONNEG, .json_alt = "max_damping_N_s_m",                                        \
+      .alt = LAW_IF(RUB_LAW, EQ, RUB_IMPACT))                                                      \
     X(RUB_RADIUS, .name = "radius", .unit = "m", .json = "radius_m",                               \
       .flags = LAW_FIELD | LAW_POSITIVE)                                                           \
     X(RUB_STATOR_X, .name = "offset", .unit = "m", .json = "stator_x_m",                           \
       .flags = LAW_FIELD | LAW_PAIR)                                                               \
-    X(RUB_STATOR_Y, .name = "offset", .unit = "m", .json = "stator_y_m")                         \
+    X(RUB_STATOR_Y, .name = "offset", .unit = "m", .json = "stator_y_m")                           \
     X(RUB_FRICTION_VELOCITY, .name = "friction_velocity", .unit = "m/s",                           \
       .json = "friction_velocity_m_s", .flags = LAW_FIELD | LAW_POSITIVE, .dflt = 1e-3)            \
-    X(RUB_LAW, .name = "law", .json = "law", .flags = LAW_CHOICE,                                  \
-      .words = "linear hertz impact", .hint = "linear, hertz or impact",                          \
-      .when = LAW_IF(RUB_LAW, NE, RUB_LINEAR))                                                     \
+    X(RUB_LAW, .name = "law", .json = "law", .flags = LAW_CHOICE, .words = "linear hertz impact",  \
+      .hint = "linear, hertz or impact", .when = LAW_IF(RUB_LAW, NE, RUB_LINEAR))                  \
     X(RUB_EXPONENT, .name = "exponent", .json = "exponent", .flags = LAW_RANGE, .lo = 1, .hi = 3,  \
       .dflt = 1.5, .hint = "3/2 for Hertz point contact", .when = LAW_IF(RUB_LAW, NE, RUB_LINEAR)) \
     X(RUB_DISSIPATION, .name = "dissipation", .unit = "s/m", .json = "dissipation_s_m",            \
@@ -201,7 +202,8 @@ static inline int rub_torsion_force(const double *p, const law_motion *mo, doubl
             dfdq[3 * i + j] = J[2 * i + j];
             dfdv[3 * i + j] = Jv[2 * i + j];
         }
-        dfdv[3 * i + 2] = R * (Jv[2 * i] * t[0] + Jv[2 * i + 1] * t[1]); /* through the surface speed */
+        dfdv[3 * i + 2] =
+            R * (Jv[2 * i] * t[0] + Jv[2 * i + 1] * t[1]); /* through the surface speed */
     }
     for (int j = 0; j < 3; j++) { /* T = R (n_x f_y − n_y f_x) */
         double dnx = j < 2 ? dn[0][j] : 0, dny = j < 2 ? dn[1][j] : 0;

@@ -60,7 +60,7 @@ enum { SFD_PARAMS(LAW_ENUM) SFD_NPARAM };
 #define SFD_OUTPUTS "fx", "fy", "fr", "ft", "eccentricity"
 enum { SFD_NOUT = 5 };
 #define SFD_BEYOND                                                                                 \
-    "the journal touches its housing (eccentricity 0.99), where the film model ends: stiffen "    \
+    "the journal touches its housing (eccentricity 0.99), where the film model ends: stiffen "     \
     "the centring spring or widen the clearance, or add a rub there for the contact"
 
 /* Add the film integrals over [a, b] to M (2×2, row-major) and A

@@ -11,8 +11,8 @@
 enum { SPEED_LAW_CONSTANT, SPEED_LAW_RAMP, SPEED_LAW_TABLE };
 
 typedef struct speed_law {
-    int law;                                /* SPEED_LAW_* */
-    double speed;                           /* constant, rad/s */
+    int law;                                   /* SPEED_LAW_* */
+    double speed;                              /* constant, rad/s */
     double ramp_t0, ramp_t1, ramp_w0, ramp_w1; /* ramp */
     int ntable;
     const double *table_t, *table_w; /* table points */

@@ -7,8 +7,8 @@
 #ifndef WHIRL_KERNEL_STATION_H
 #define WHIRL_KERNEL_STATION_H
 
-static inline void station_motion(const int dof[4], double offset, const double *q,
-                                  const double *v, double xy[2], double vxy[2])
+static inline void station_motion(const int dof[4], double offset, const double *q, const double *v,
+                                  double xy[2], double vxy[2])
 {
     xy[0] = dof[0] >= 0 ? q[dof[0]] : 0;
     xy[1] = dof[1] >= 0 ? q[dof[1]] : 0;

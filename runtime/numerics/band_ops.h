@@ -166,7 +166,7 @@ static inline void band_ops_solve_split(const band_ops_split *f, double *restric
     }
     if (k > 0 && n > 0) b[n - 1] = bj;
     bj = n > 0 ? b[n - 1] : 0.0;
-    for (int j = n - 1; j >= 0; j--) { /* U */
+    for (int j = n - 1; j >= 0; j--) {                                  /* U */
         const double *restrict col = u + (size_t)j * (ku + 1) + ku - j; /* col[i] = U(i, j) */
         double t = bj * rd[j];
         b[j] = t;

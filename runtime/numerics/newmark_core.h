@@ -27,8 +27,8 @@ typedef struct nmk_sys {
     const int *S;                      /* DOFs of the nonlinear elements, increasing */
     int mass_singular;                 /* massless DOFs: start from zero acceleration */
     void (*speeds)(void *ctx, double t, double *w, double *alpha, double *theta);
-    void (*external)(void *ctx, double t, const double *w, const double *alpha,
-                     const double *theta, double *f);
+    void (*external)(void *ctx, double t, const double *w, const double *alpha, const double *theta,
+                     double *f);
     /* forces on S at time t (overwritten), Jacobians with respect to q, v
        and a (ns × ns, column-major, if not NULL; Ja only when accel),
        outputs; the number of elements in contact, NMK_NOT_FINITE (*bad),
@@ -38,10 +38,10 @@ typedef struct nmk_sys {
                      const double *w, const double *alpha, const double *theta, double *fS,
                      double *Jq, double *Jv, double *Ja, double *out, int *bad);
     int (*factor)(void *ctx, double *a, int *ipiv); /* band LU in place: 0, or a zero pivot */
-    const char *const *el_name;                    /* for messages */
+    const char *const *el_name;                     /* for messages */
     const int *el_line;
     const char *const *el_beyond; /* per element: what a state beyond its law is (may be NULL) */
-    int accel; /* an element's force depends on accelerations */
+    int accel;                    /* an element's force depends on accelerations */
     /* rotors whose spin is free (docs/physics.md §9h): the gyroscopic
        matrices see Ω_r + Σ wgt·φ̇ over these (rotor, θz DOF, weight) */
     int nspin;
@@ -72,7 +72,8 @@ typedef struct nm_opts {
 /* Average acceleration (β = 1/4, γ = 1/2), tolerances 1e-10, 30 iterations. */
 static inline nm_opts nmk_defaults(double h)
 {
-    return (nm_opts){.h = h, .beta = 0.25, .gamma = 0.5, .tol_inc = 1e-10, .tol_res = 1e-10, .max_iter = 30};
+    return (nm_opts){
+        .h = h, .beta = 0.25, .gamma = 0.5, .tol_inc = 1e-10, .tol_res = 1e-10, .max_iter = 30};
 }
 
 typedef struct nm_stats {
@@ -89,7 +90,7 @@ typedef struct nmk_state {
     double *q, *v, *a;
     nm_stats stats;
     /* workspace, allocated once */
-    double *A, *D; /* band arrays: the factorised Newmark matrix; C + Σ w_r G_r */
+    double *A, *D;    /* band arrays: the factorised Newmark matrix; C + Σ w_r G_r */
     double *Mr, *Dr;  /* M and D as padded rows (band_ops.h), for the time loop */
     double *xm, *xd;  /* the vectors M and D multiply, with k + W zeros of padding */
     band_ops_split F; /* A's factors for the time loop's solves */
@@ -122,10 +123,11 @@ static inline double *nmk_vec(size_t n)
 
 static inline void nmk_free(nmk_state *s)
 {
-    double *bufs[] = {s->q,  s->v,  s->a,  s->b,  s->qt, s->vt, s->tmp,   s->fext, s->p,
-                      s->Z,  s->W,  s->Jq, s->Jv, s->J,  s->fS, s->g,     s->dS,   s->qS,
-                      s->w,  s->alpha, s->theta, s->wfact, s->out, s->bf, s->vk, s->qk, s->wg, s->an, s->Ja,
-                      s->A,  s->D, s->Mr, s->Dr, s->xm, s->xd, s->F.l, s->F.u, s->F.rd};
+    double *bufs[] = {s->q,  s->v,  s->a,  s->b,     s->qt,    s->vt,    s->tmp, s->fext,
+                      s->p,  s->Z,  s->W,  s->Jq,    s->Jv,    s->J,     s->fS,  s->g,
+                      s->dS, s->qS, s->w,  s->alpha, s->theta, s->wfact, s->out, s->bf,
+                      s->vk, s->qk, s->wg, s->an,    s->Ja,    s->A,     s->D,   s->Mr,
+                      s->Dr, s->xm, s->xd, s->F.l,   s->F.u,   s->F.rd};
     for (size_t i = 0; i < sizeof bufs / sizeof bufs[0]; i++) free(bufs[i]);
     free(s->ipiv);
     free(s->piv_s);
@@ -150,8 +152,8 @@ static inline int nmk_alloc(const nmk_sys *y, nmk_state *s)
     s->F.piv = malloc((n ? n : 1) * sizeof *s->F.piv);
     s->ipiv = malloc((n ? n : 1) * sizeof *s->ipiv);
     s->piv_s = malloc((ns ? ns : 1) * sizeof *s->piv_s);
-    double **v[] = {&s->q, &s->v, &s->a, &s->b, &s->qt, &s->vt, &s->tmp, &s->fext, &s->p,
-                    &s->bf, &s->vk, &s->qk, &s->an};
+    double **v[] = {&s->q,    &s->v, &s->a,  &s->b,  &s->qt, &s->vt, &s->tmp,
+                    &s->fext, &s->p, &s->bf, &s->vk, &s->qk, &s->an};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) *v[i] = nmk_vec(n);
     s->Z = nmk_vec(n * ns);
     double **w[] = {&s->W, &s->Jq, &s->Jv, &s->J, &s->Ja};
@@ -219,8 +221,7 @@ static inline int nmk_factorise(const nmk_sys *y, nmk_state *s, char *err, size_
     band_ops_split_lu(y->ld, s->A, s->ipiv, &s->F);
     memset(s->Z, 0, (size_t)n * ns * sizeof *s->Z);
     for (int j = 0; j < ns; j++) s->Z[(size_t)j * n + y->S[j]] = 1.0;
-    for (int j = 0; j < ns; j++)
-        band_ops_solve_split(&s->F, s->Z + (size_t)j * n);
+    for (int j = 0; j < ns; j++) band_ops_solve_split(&s->F, s->Z + (size_t)j * n);
     for (int j = 0; j < ns; j++)
         for (int i = 0; i < ns; i++) s->W[(size_t)j * ns + i] = s->Z[(size_t)j * n + y->S[i]];
     memcpy(s->wfact, s->wg, (size_t)y->nrot * sizeof *s->wg);
@@ -236,7 +237,8 @@ static inline void nmk_speeds(const nmk_sys *y, nmk_state *s, double t)
 {
     y->speeds(s->mat.ctx, t, s->w, s->alpha, s->theta);
     memcpy(s->wg, s->w, (size_t)y->nrot * sizeof *s->w);
-    for (int i = 0; i < y->nspin; i++) s->wg[y->spin_rotor[i]] += y->spin_wgt[i] * s->v[y->spin_dof[i]];
+    for (int i = 0; i < y->nspin; i++)
+        s->wg[y->spin_rotor[i]] += y->spin_wgt[i] * s->v[y->spin_dof[i]];
 }
 
 /* How far the speeds moved since the factorisation, as h·max|Ω − Ω_f|: the
@@ -284,8 +286,8 @@ static inline int nmk_initial_acceleration(const nmk_sys *y, nmk_state *s, char 
     int passes = y->accel && !singular ? 4 : 1;
     memset(s->a, 0, (size_t)n * sizeof *s->a);
     for (int pass = 0; pass < passes; pass++) {
-        int code = y->nonlinear(s->mat.ctx, s->t, s->q, s->v, s->a, s->w, s->alpha, s->theta,
-                                s->fS, NULL, NULL, NULL, s->out, &bad);
+        int code = y->nonlinear(s->mat.ctx, s->t, s->q, s->v, s->a, s->w, s->alpha, s->theta, s->fS,
+                                NULL, NULL, NULL, s->out, &bad);
         if (nmk_element_failure(y, code, bad, s->t, err, errsize)) return -1; /* the start */
         for (int i = 0; i < n; i++) s->a[i] = s->fext[i] - s->p[i];
         for (int j = 0; j < y->ns; j++) s->a[y->S[j]] += s->fS[j];
@@ -340,8 +342,8 @@ static inline void nmk_linear_predictor(const nmk_sys *y, nmk_state *s)
     }
     y->external(s->mat.ctx, s->t + h, s->w, s->alpha, s->theta, s->b);
     for (int i = 0; i < n; i++)
-        s->b[i] += band_ops_dot2(w, s->Mr + (size_t)i * w, s->xm + i, s->Dr + (size_t)i * w,
-                                 s->xd + i);
+        s->b[i] +=
+            band_ops_dot2(w, s->Mr + (size_t)i * w, s->xm + i, s->Dr + (size_t)i * w, s->xd + i);
 }
 
 static inline double nmk_inf_norm(const double *x, int n)
@@ -363,8 +365,8 @@ static inline double nmk_newton_scale(const nmk_sys *y, const double *qS, double
 
 /* Is x (a residual or an increment on S) within tol: |x_i| ≤ tol·scale on
    the lengths, ≤ tol·(scale + |q_i|) on twist angles? */
-static inline int nmk_newton_small(const nmk_sys *y, const double *x, const double *qS,
-                                   double tol, double scale)
+static inline int nmk_newton_small(const nmk_sys *y, const double *x, const double *qS, double tol,
+                                   double scale)
 {
     if (!y->twist) return nmk_inf_norm(x, y->ns) <= tol * scale;
     for (int i = 0; i < y->ns; i++)
@@ -381,7 +383,7 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
     double c1 = s->o.gamma / (s->o.beta * s->o.h), L = s->length_scale;
     double c0 = 1.0 / (s->o.beta * s->o.h * s->o.h);
     double *q = s->p, *v = s->tmp, *a = s->an; /* full-size scratch; the elements read only S */
-    for (int i = 0; i < ns; i++) { /* predictor: last step's forces */
+    for (int i = 0; i < ns; i++) {             /* predictor: last step's forces */
         double acc = s->b[S[i]];
         for (int j = 0; j < ns; j++) acc += s->W[(size_t)j * ns + i] * s->fS[j];
         s->qS[i] = acc;

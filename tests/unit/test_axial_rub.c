@@ -319,7 +319,12 @@ static void jacobians(void)
         /* full contact with tilt, plain sign */
         {1, 0, 0, 300, 0, {1e-5, 0, 1e-6, -0.7e-6, 0, 1.2e-7}, {0.01, 0, 0.003, 0.002, 0, 1e-3}},
         /* full contact, damping, v_f > 0 with Ω r_m / v_f = 0.36: σ unsaturated */
-        {-1, 2e4, 0.01, 0.1, 0, {0, 0, 0.4e-6, 0.9e-6, 0, -1.5e-7},
+        {-1,
+         2e4,
+         0.01,
+         0.1,
+         0,
+         {0, 0, 0.4e-6, 0.9e-6, 0, -1.5e-7},
          {0, 0, 0.01, -0.02, 0.05, -2e-4}},
         /* partial contact, damping, unsaturated σ */
         {1, 2e4, 0.01, -0.08, 0, {0, 0, 1.2e-5, -0.5e-5, 0, 2e-7}, {0, 0, 0.02, 0.01, 0.03, 1e-4}},
@@ -332,8 +337,7 @@ static void jacobians(void)
         params(p, cases[k].s, cases[k].C, cases[k].vf, 0);
         p[AXR_NPTS] = 2, p[AXR_T0] = 0.06, p[AXR_G0] = 0, p[AXR_T1] = 0.2, p[AXR_G1] = -0.11e-6;
         double f[6], J[36], Jv[36], out[AXR_NOUT];
-        CHECK(axial_at(p, cases[k].q, cases[k].v, cases[k].omega, cases[k].t, f, J, Jv,
-                              out) == 1);
+        CHECK(axial_at(p, cases[k].q, cases[k].v, cases[k].omega, cases[k].t, f, J, Jv, out) == 1);
         double worst = jacobian_error(p, cases[k].q, cases[k].v, cases[k].omega, cases[k].t);
         if (worst >= 1e-5) printf("case %zu: Jacobian off by %.3g\n", k, worst);
         CHECK(worst < 1e-5);

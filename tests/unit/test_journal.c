@@ -58,10 +58,12 @@ static void ocvirk(void)
                 CHECK_CLOSE(out[3], ft, tol[i]);
                 CHECK_CLOSE(out[4], e, 1e-12);
                 if (!film && !rot) { /* the load and its attitude */
-                    double load = K * W / (4 * c * c) * e * sqrt(16 * e * e + M_PI * M_PI * (1 - e * e)) /
+                    double load = K * W / (4 * c * c) * e *
+                                  sqrt(16 * e * e + M_PI * M_PI * (1 - e * e)) /
                                   ((1 - e * e) * (1 - e * e));
                     CHECK_CLOSE(hypot(f[0], f[1]), load, tol[i]);
-                    CHECK_CLOSE(atan2(out[3], -out[2]), atan(M_PI * sqrt(1 - e * e) / (4 * e)), tol[i]);
+                    CHECK_CLOSE(atan2(out[3], -out[2]), atan(M_PI * sqrt(1 - e * e) / (4 * e)),
+                                tol[i]);
                 }
                 if (i == 1 && !rot && !film)
                     printf("eps 0.5: F_r %.6g N (closed form %.6g), F_t %.6g N (%.6g)\n", out[2],
@@ -95,7 +97,8 @@ static void relations(void)
 static void jacobians(void)
 {
     double p[JOURNAL_NPARAM], f[2], J[4], Jv[4], out[JOURNAL_NOUT];
-    const double states[][5] = {{3e-5, -4e-5, 0.002, 0.001, 300}, {-6e-5, 2e-5, 0, 0, 500},
+    const double states[][5] = {{3e-5, -4e-5, 0.002, 0.001, 300},
+                                {-6e-5, 2e-5, 0, 0, 500},
                                 {1e-5, 7e-5, -0.01, 0.003, 200}};
     for (int film = 0; film < 2; film++) {
         params(p, film);
@@ -110,7 +113,8 @@ static void jacobians(void)
                 x[j] -= 2 * h;
                 journal_at(p, x, x + 2, st[4], fm, t1, t2, o);
                 for (int i = 0; i < 2; i++) {
-                    double fd = (fp[i] - fm[i]) / (2 * h), an = j < 2 ? J[2 * i + j] : Jv[2 * i + j - 2];
+                    double fd = (fp[i] - fm[i]) / (2 * h),
+                           an = j < 2 ? J[2 * i + j] : Jv[2 * i + j - 2];
                     double scale = j < 2 ? fabs(J[0]) + fabs(J[3]) : fabs(Jv[0]) + fabs(Jv[3]);
                     CHECK_NEAR(an, fd, 1e-5 * scale);
                 }

@@ -8,15 +8,15 @@
 #include "runtime/laws/rolling.h"
 
 /* The kernels with the motion spelled out. */
-static int rolling_at(const double *p, const double *q, const double *v, double omega,
-                      double theta, double *f, double *J, double *Jv, double *out)
+static int rolling_at(const double *p, const double *q, const double *v, double omega, double theta,
+                      double *f, double *J, double *Jv, double *out)
 {
     law_motion mo = {.q = q, .v = v, .omega = omega, .theta = theta};
     return rolling_force(p, &mo, f, J, Jv, NULL, out);
 }
 
-static int pair_at(const double *p, const double *q, const double *v, double omega,
-                   double theta_i, double theta_o, double *f, double *J, double *Jv, double *out)
+static int pair_at(const double *p, const double *q, const double *v, double omega, double theta_i,
+                   double theta_o, double *f, double *J, double *Jv, double *out)
 {
     law_motion mo = {.q = q, .v = v, .omega = omega, .theta = theta_i, .theta2 = theta_o};
     return rolling_pair_force(p, &mo, f, J, Jv, NULL, out);
@@ -26,7 +26,8 @@ static int pair_at(const double *p, const double *q, const double *v, double ome
 
 static void values(void)
 {
-    double p[ROLLING_NPARAM] = {0, 1e9, 1.5, 4, 0.02, 0.03, 0, 0}, f[2], J[4], Jv[4], o[ROLLING_NOUT];
+    double p[ROLLING_NPARAM] = {0, 1e9, 1.5, 4, 0.02, 0.03, 0, 0}, f[2], J[4], Jv[4],
+           o[ROLLING_NOUT];
     double q[2] = {1e-5, 0}, v[2] = {0, 0};
     /* rotor angle 0: balls at 0, 90, 180, 270 deg; only the first is compressed,
        by 10 um: F = 1e9 (1e-5)^1.5 = 31.6227766 N, dF/dx = 1.5e9 (1e-5)^0.5 = 4.74341649e6 */
@@ -102,8 +103,10 @@ static void defect(void)
    (R_i + R_o); the outer ring takes −f; the 4×4 Jacobian by differences. */
 static void pair(void)
 {
-    double p[ROLLING_NPARAM] = {2e-6, 1e9, 1.5, 7, 0.02, 0.03, 0.1, 20, ROLLING_INNER, 1e-6, 0.05, 0.3, 3};
-    double q[4] = {1.1e-5, -0.4e-5, 0, 0}, v[4] = {0.01, 0.02, 0, 0}, f[4], J[16], Jv[16], o[ROLLING_NOUT];
+    double p[ROLLING_NPARAM] = {2e-6, 1e9,           1.5,  7,    0.02, 0.03, 0.1,
+                                20,   ROLLING_INNER, 1e-6, 0.05, 0.3,  3};
+    double q[4] = {1.1e-5, -0.4e-5, 0, 0}, v[4] = {0.01, 0.02, 0, 0}, f[4], J[16], Jv[16],
+           o[ROLLING_NOUT];
     double f1[2], J1[4], Jv1[4], o1[ROLLING_NOUT];
     pair_at(p, q, v, 100, 1.7, 0, f, J, Jv, o);
     rolling_at(p, q, v, 100, 1.7, f1, J1, Jv1, o1);
@@ -114,7 +117,8 @@ static void pair(void)
     double x0[4] = {1.3e-5, 0.5e-5, 0.2e-5, -0.1e-5}, v0[4] = {0.01, -0.01, 0.002, 0.003};
     pair_at(p, x0, v0, 100, 2.1, -0.4, f, J, Jv, o);
     for (int j = 0; j < 4; j++) {
-        double h = 1e-11, x[4] = {x0[0], x0[1], x0[2], x0[3]}, fp[4], fm[4], t1[16], t2[16], oo[ROLLING_NOUT];
+        double h = 1e-11, x[4] = {x0[0], x0[1], x0[2], x0[3]}, fp[4], fm[4], t1[16], t2[16],
+               oo[ROLLING_NOUT];
         x[j] += h;
         pair_at(p, x, v0, 100, 2.1, -0.4, fp, t1, t2, oo);
         x[j] -= 2 * h;

@@ -121,7 +121,8 @@ static void jacobians(void)
                  {RUB_HERTZ, 3e8, 1.111, 0, 0.5, 0},
                  {RUB_IMPACT, 1e9, 1.5, 100, 0, 1e-5},
                  {RUB_IMPACT, 1e9, 2.0, 100, 0, 5e-5}};
-    double states[3][4] = {{1.1e-4, 2e-5, 0.01, -0.02}, {-0.5e-4, 1.0e-4, 0.03, 0.01},
+    double states[3][4] = {{1.1e-4, 2e-5, 0.01, -0.02},
+                           {-0.5e-4, 1.0e-4, 0.03, 0.01},
                            {1.04e-4, -1e-5, -0.001, 0.002}};
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         params(p, cases[k].law, cases[k].K, cases[k].n, cases[k].c, cases[k].alpha, cases[k].depth);
@@ -138,13 +139,16 @@ static void jacobians(void)
                 x[j] -= 2 * h;
                 rub_contact(p, x, x + 2, 80, fm, t1, t2, o);
                 for (int i = 0; i < 2; i++) {
-                    double fd = (fp[i] - fm[i]) / (2 * h), an = j < 2 ? J[2 * i + j] : Jv[2 * i + j - 2];
-                    double unit = j < 2 ? scale / 1e-5 : scale / 0.01; /* force per typical change */
+                    double fd = (fp[i] - fm[i]) / (2 * h),
+                           an = j < 2 ? J[2 * i + j] : Jv[2 * i + j - 2];
+                    double unit =
+                        j < 2 ? scale / 1e-5 : scale / 0.01; /* force per typical change */
                     worst = fmax(worst, fabs(fd - an) / unit);
                 }
             }
             CHECK(worst < 1e-6);
-            if (worst >= 1e-6) printf("law %d state %d: Jacobian off by %.3g\n", cases[k].law, s, worst);
+            if (worst >= 1e-6)
+                printf("law %d state %d: Jacobian off by %.3g\n", cases[k].law, s, worst);
         }
     }
 }
@@ -210,7 +214,8 @@ static void torsion(void)
             worst = fmax(worst, fabs(fd - an) / unit);
         }
     }
-    printf("rub torque %.6g N m (mu F_n s R %.6g); Jacobian error %.2g\n", f[2], -o1[1] * 0.05, worst);
+    printf("rub torque %.6g N m (mu F_n s R %.6g); Jacobian error %.2g\n", f[2], -o1[1] * 0.05,
+           worst);
     CHECK(worst < 1e-6);
 }
 

@@ -55,7 +55,8 @@ static void circular_orbits(void)
                 CHECK_CLOSE(out[3], ft, tol[i]); /* against the whirl (counter-clockwise) */
                 CHECK_CLOSE(out[4], e, 1e-12);
                 if (i == 1 && rot == 0 && film == 0)
-                    printf("eps 0.5: F_r %.6g N (closed form %.6g), F_t %.6g N (%.6g)\n", out[2], fr, out[3], ft);
+                    printf("eps 0.5: F_r %.6g N (closed form %.6g), F_t %.6g N (%.6g)\n", out[2],
+                           fr, out[3], ft);
             }
         }
     }
@@ -70,8 +71,8 @@ static void circular_orbits(void)
 static void jacobians(void)
 {
     double p[SFD_NPARAM];
-    double states[3][4] = {{5e-5, 2e-5, 0.02, -0.05}, {-1.2e-4, 0.6e-4, -0.01, -0.03},
-                           {1e-6, 1.5e-4, 0.04, 0.001}};
+    double states[3][4] = {
+        {5e-5, 2e-5, 0.02, -0.05}, {-1.2e-4, 0.6e-4, -0.01, -0.03}, {1e-6, 1.5e-4, 0.04, 0.001}};
     for (int film = 0; film < 2; film++) {
         params(p, film, 3e5);
         p[5] = 40;
@@ -88,9 +89,11 @@ static void jacobians(void)
                 x[j] -= 2 * h;
                 sfd_at(p, x, x + 2, 0, fm, t1, t2, o);
                 double an_scale = 0;
-                for (int i = 0; i < 2; i++) an_scale = fmax(an_scale, fabs(j < 2 ? J[2 * i + j] : Jv[2 * i + j - 2]));
+                for (int i = 0; i < 2; i++)
+                    an_scale = fmax(an_scale, fabs(j < 2 ? J[2 * i + j] : Jv[2 * i + j - 2]));
                 for (int i = 0; i < 2; i++) {
-                    double fd = (fp[i] - fm[i]) / (2 * h), an = j < 2 ? J[2 * i + j] : Jv[2 * i + j - 2];
+                    double fd = (fp[i] - fm[i]) / (2 * h),
+                           an = j < 2 ? J[2 * i + j] : Jv[2 * i + j - 2];
                     worst = fmax(worst, fabs(fd - an) / an_scale);
                 }
             }

@@ -84,13 +84,14 @@ static double mean(const series *s, int c, double t0, double t1)
 
 static void free_spin(void)
 {
-    series s = run("dofs all;\n"
-                   "rigid R { speed 1000 rad/s; spin free; mass 10 kg; Id 0.05 kg*m^2; Ip 0.02 kg*m^2;\n"
-                   "  station A at -100 mm; station B at 100 mm; station T at 50 mm; }\n"
-                   "bearing BA at R.A { k 1e6 N/m; kzz 1e7 N/m; }\n"
-                   "bearing BB at R.B { k 1e6 N/m; }\n"
-                   "force M at R.T { torque -0.5 N*m; }\n"
-                   "analysis transient { duration 0.2 s; step 1e-4 s; record R.T; }\n");
+    series s =
+        run("dofs all;\n"
+            "rigid R { speed 1000 rad/s; spin free; mass 10 kg; Id 0.05 kg*m^2; Ip 0.02 kg*m^2;\n"
+            "  station A at -100 mm; station B at 100 mm; station T at 50 mm; }\n"
+            "bearing BA at R.A { k 1e6 N/m; kzz 1e7 N/m; }\n"
+            "bearing BB at R.B { k 1e6 N/m; }\n"
+            "force M at R.T { torque -0.5 N*m; }\n"
+            "analysis transient { duration 0.2 s; step 1e-4 s; record R.T; }\n");
     if (s.n == 0) return;
     /* t, x, y, vx, vy, twist, twist_rate, z, vz */
     CHECK(s.ncols == 9);
@@ -107,17 +108,19 @@ static void axial_rub_onset(void)
 {
     /* the face at the centre of gravity; bearings 20 % apart in stiffness, so
        gravity tilts the rotor (and the face) slightly */
-    series s = run("dofs all;\n"
-                   "rigid R { speed 1000 rad/s; spin free; mass 10 kg; Id 0.05 kg*m^2; Ip 0.02 kg*m^2;\n"
-                   "  unbalance 0.2 g*mm; station A at -100 mm; station B at 100 mm; station T at 0 mm; }\n"
-                   "bearing BA at R.A { k 1e8 N/m; c 2000 N*s/m; kzz 1e8 N/m; czz 2000 N*s/m; }\n"
-                   "bearing BB at R.B { k 1.2e8 N/m; c 2000 N*s/m; }\n"
-                   "axial_rub AR at R.T { stiffness 5e9 N/m; friction 0.3; inner_radius 25 mm;\n"
-                   "  outer_radius 45 mm; clearance table { point 0.01 s, 0.5 um; point 0.05 s, -3 um; } }\n"
-                   "gravity 1 gn;\n"
-                   "analysis transient { duration 0.08 s; step 1e-5 s; record R.T, AR; }\n");
+    series s = run(
+        "dofs all;\n"
+        "rigid R { speed 1000 rad/s; spin free; mass 10 kg; Id 0.05 kg*m^2; Ip 0.02 kg*m^2;\n"
+        "  unbalance 0.2 g*mm; station A at -100 mm; station B at 100 mm; station T at 0 mm; }\n"
+        "bearing BA at R.A { k 1e8 N/m; c 2000 N*s/m; kzz 1e8 N/m; czz 2000 N*s/m; }\n"
+        "bearing BB at R.B { k 1.2e8 N/m; c 2000 N*s/m; }\n"
+        "axial_rub AR at R.T { stiffness 5e9 N/m; friction 0.3; inner_radius 25 mm;\n"
+        "  outer_radius 45 mm; clearance table { point 0.01 s, 0.5 um; point 0.05 s, -3 um; } }\n"
+        "gravity 1 gn;\n"
+        "analysis transient { duration 0.08 s; step 1e-5 s; record R.T, AR; }\n");
     if (s.n == 0) return;
-    /* t, T: x y vx vy twist twist_rate z vz (1–8), AR: fz torque penetration contact fx fy (9–14) */
+    /* t, T: x y vx vy twist twist_rate z vz (1–8), AR: fz torque penetration contact fx fy (9–14)
+     */
     CHECK(s.ncols == 15);
     int last = s.n - 1;
     double z0 = mean(&s, 7, 0.002, 0.01), z1 = mean(&s, 7, 0.06, 0.08);
@@ -169,7 +172,8 @@ static void unbalance_coupling(int gravity)
     char text[1024];
     snprintf(text, sizeof text,
              "dofs lateral + torsion;\n"
-             "rigid R { speed 100 rad/s; mass 10 kg; Id 0.05 kg*m^2; Ip 0.05 kg*m^2; unbalance 1000 g*mm;\n"
+             "rigid R { speed 100 rad/s; mass 10 kg; Id 0.05 kg*m^2; Ip 0.05 kg*m^2; unbalance "
+             "1000 g*mm;\n"
              "  station A at -100 mm; station B at 100 mm; }\n"
              "bearing BA at R.A { k 1e6 N/m; c 100 N*s/m; }\n"
              "bearing BB at R.B { k 1e6 N/m; c 100 N*s/m; }\n"
@@ -197,11 +201,12 @@ static void unbalance_coupling(int gravity)
    the lowest mode (lateral ones are above 1e3 rad/s). */
 static void drive_mode(void)
 {
-    ir_model *ir = test_compile("dofs lateral + torsion;\n"
-                                "rigid R { speed 0 rpm; mass 10 kg; Id 0.05 kg*m^2; Ip 0.05 kg*m^2;\n"
-                                "  station A at -100 mm; station B at 100 mm; }\n"
-                                "bearing BA at R.A { k 1e8 N/m; }\nbearing BB at R.B { k 1e8 N/m; }\n"
-                                "drive D at R.A { stiffness 2000 N*m/rad; }\n");
+    ir_model *ir =
+        test_compile("dofs lateral + torsion;\n"
+                     "rigid R { speed 0 rpm; mass 10 kg; Id 0.05 kg*m^2; Ip 0.05 kg*m^2;\n"
+                     "  station A at -100 mm; station B at 100 mm; }\n"
+                     "bearing BA at R.A { k 1e8 N/m; }\nbearing BB at R.B { k 1e8 N/m; }\n"
+                     "drive D at R.A { stiffness 2000 N*m/rad; }\n");
     if (!ir) {
         CHECK(!"model compiles");
         return;

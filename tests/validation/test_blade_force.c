@@ -60,13 +60,13 @@ static int row(void *ctx, const double *r, int ncols)
 
 static void response_lines(void)
 {
-    const char *text =
-        "rigid JR { speed 100 rad/s; mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2;\n"
-        "  station A at -100 mm; station B at 100 mm; station C at 0 mm; }\n"
-        "bearing BA at JR.A { k 5e5 N/m; c 100 N*s/m; }\n"
-        "bearing BB at JR.B { k 5e5 N/m; c 100 N*s/m; }\n"
-        "force FAN at JR.C { blades 6; amplitude 100 N; }\n"
-        "analysis transient { duration 2.1 s; step 10 us; method newmark; every 5; record JR.C; }\n";
+    const char *text = "rigid JR { speed 100 rad/s; mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2;\n"
+                       "  station A at -100 mm; station B at 100 mm; station C at 0 mm; }\n"
+                       "bearing BA at JR.A { k 5e5 N/m; c 100 N*s/m; }\n"
+                       "bearing BB at JR.B { k 5e5 N/m; c 100 N*s/m; }\n"
+                       "force FAN at JR.C { blades 6; amplitude 100 N; }\n"
+                       "analysis transient { duration 2.1 s; step 10 us; method newmark; every 5; "
+                       "record JR.C; }\n";
     ir_model *ir = test_compile(text);
     if (!ir) {
         CHECK(!"model compiles");
@@ -77,11 +77,13 @@ static void response_lines(void)
     tr_summary s;
     char err[256];
     CHECK(tr_simulate(ir, &ir->analyses[0], 0, row, &p, &s, err, sizeof err) == 0);
-    double want[3] = {100 / hypot(1e6 - 10 * 1e4, 200 * 100.0), 50 / hypot(1e6 - 10 * 4.9e5, 200 * 700.0),
+    double want[3] = {100 / hypot(1e6 - 10 * 1e4, 200 * 100.0),
+                      50 / hypot(1e6 - 10 * 4.9e5, 200 * 700.0),
                       25 / hypot(1e6 - 10 * 1.21e6, 200 * 1100.0)};
     for (int k = 0; k < 3; k++) {
         double amp = 2 * hypot(p.c[k], p.s[k]) / p.n;
-        printf("line at %4.0f rad/s: %.5g um (forced response %.5g um)\n", p.w[k], amp * 1e6, want[k] * 1e6);
+        printf("line at %4.0f rad/s: %.5g um (forced response %.5g um)\n", p.w[k], amp * 1e6,
+               want[k] * 1e6);
         CHECK_CLOSE(amp, want[k], 2e-3);
     }
     ir_free(ir);

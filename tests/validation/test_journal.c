@@ -38,8 +38,12 @@ static double ocvirk_eccentricity(double W, double Omega)
     double lo = 0, hi = 0.99;
     for (int it = 0; it < 200; it++) {
         double e = 0.5 * (lo + hi);
-        double w = s * e * sqrt(16 * e * e + M_PI * M_PI * (1 - e * e)) / ((1 - e * e) * (1 - e * e));
-        if (w > W) hi = e; else lo = e;
+        double w =
+            s * e * sqrt(16 * e * e + M_PI * M_PI * (1 - e * e)) / ((1 - e * e) * (1 - e * e));
+        if (w > W)
+            hi = e;
+        else
+            lo = e;
     }
     return 0.5 * (lo + hi);
 }
@@ -71,13 +75,14 @@ static void settle(double rpm)
     double phi = atan(M_PI * sqrt(1 - e * e) / (4 * e));
     /* columns: t, J1 fx fy fr ft ε, J2 fx fy fr ft ε, x, y, vx, vy */
     const double *j1 = l.row + 1, *j2 = l.row + 6, x = l.row[11], y = l.row[12];
-    printf("%g rpm: eccentricity %.6f (Ocvirk %.6f), attitude %.4f deg (%.4f), film force %.6g N (W %.6g)\n",
+    printf("%g rpm: eccentricity %.6f (Ocvirk %.6f), attitude %.4f deg (%.4f), film force %.6g N "
+           "(W %.6g)\n",
            rpm, j1[4], e, atan2(x, -y) * 180 / M_PI, phi * 180 / M_PI, j1[1], W);
     CHECK_CLOSE(j1[4], e, 1e-6);
     CHECK_CLOSE(j2[4], e, 1e-6);
     CHECK_CLOSE(atan2(x, -y), phi, 1e-6); /* the centre sits ahead of the load line */
     CHECK_CLOSE(hypot(x, y), e * 5e-5, 1e-6);
-    CHECK_CLOSE(j1[1], W, 1e-9);          /* the film carries the weight, vertically */
+    CHECK_CLOSE(j1[1], W, 1e-9); /* the film carries the weight, vertically */
     CHECK_NEAR(j1[0], 0, 1e-9 * W);
     ir_free(ir);
 }

@@ -81,14 +81,17 @@ static void rotor_response(void)
     for (int k = 0; k < 2; k++) {
         double deg = k ? 6 : 3;
         char text[1536];
-        snprintf(text, sizeof text,
-                 "rigid JR { speed 300 rad/s; mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2;\n"
-                 "  station A at -100 mm; station B at 100 mm; station C at 0 mm; station E at 100 mm; }\n"
-                 "bearing BA at JR.A { k 5e5 N/m; c 100 N*s/m; }\n"
-                 "bearing BB at JR.B { k 5e5 N/m; c 100 N*s/m; }\n"
-                 "misalignment CPL at JR.C { angle %g deg; direction 0 deg; inertia 0.08 kg*m^2; }\n"
-                 "analysis transient { duration 1.7 s; step 20 us; method newmark; every 2; record JR.E; }\n",
-                 deg);
+        snprintf(
+            text, sizeof text,
+            "rigid JR { speed 300 rad/s; mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2;\n"
+            "  station A at -100 mm; station B at 100 mm; station C at 0 mm; station E at 100 mm; "
+            "}\n"
+            "bearing BA at JR.A { k 5e5 N/m; c 100 N*s/m; }\n"
+            "bearing BB at JR.B { k 5e5 N/m; c 100 N*s/m; }\n"
+            "misalignment CPL at JR.C { angle %g deg; direction 0 deg; inertia 0.08 kg*m^2; }\n"
+            "analysis transient { duration 1.7 s; step 20 us; method newmark; every 2; record "
+            "JR.E; }\n",
+            deg);
         ir_model *ir = test_compile(text);
         if (!ir) {
             CHECK(!"model compiles");
@@ -119,7 +122,8 @@ static void rotor_response(void)
 static void offset_angle(void)
 {
     ir_model *ir = test_compile(
-        "rigid JR { speed 300 rad/s; mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2; station C at 0 mm; }\n"
+        "rigid JR { speed 300 rad/s; mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2; station C at 0 "
+        "mm; }\n"
         "bearing B at JR.C { k 1e6 N/m; }\n"
         "misalignment M at JR.C { offset 0.1 mm, 0.2 mm; span 200 mm; inertia 0.08 kg*m^2; }\n");
     CHECK(ir != NULL);

@@ -48,14 +48,14 @@ static int row(void *ctx, const double *r, int ncols)
 }
 
 static const char *base_text =
-        "rigid JR { speed 300 rad/s; mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2;\n"
-        "  station A at -100 mm; station B at 100 mm; station C at 0 mm; }\n"
-        "rolling RA at JR.A { elements 8; clearance 2 um; contact 1000 N at 10 um;\n"
-        "  inner_radius 20 mm; outer_radius 30 mm; damping 200 N*s/m; }\n"
-        "rolling RB at JR.B { elements 8; clearance 2 um; contact 1000 N at 10 um;\n"
-        "  inner_radius 20 mm; outer_radius 30 mm; damping 200 N*s/m; }\n"
-        "gravity 1 gn;\n"
-        "analysis transient { duration 1 s; step 10 us; method newmark; every 2; record JR.C; }\n";
+    "rigid JR { speed 300 rad/s; mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2;\n"
+    "  station A at -100 mm; station B at 100 mm; station C at 0 mm; }\n"
+    "rolling RA at JR.A { elements 8; clearance 2 um; contact 1000 N at 10 um;\n"
+    "  inner_radius 20 mm; outer_radius 30 mm; damping 200 N*s/m; }\n"
+    "rolling RB at JR.B { elements 8; clearance 2 um; contact 1000 N at 10 um;\n"
+    "  inner_radius 20 mm; outer_radius 30 mm; damping 200 N*s/m; }\n"
+    "gravity 1 gn;\n"
+    "analysis transient { duration 1 s; step 10 us; method newmark; every 2; record JR.C; }\n";
 
 /* The amplitude of y about its mean at W rad/s. */
 static double line(const rec *p, double mean, double W)
@@ -100,7 +100,8 @@ static void defect_line(void)
         snprintf(text, sizeof text, "%s", base_text);
         if (k) {
             char *at = strstr(text, "damping 200 N*s/m; }");
-            const char *d = "damping 200 N*s/m; defect inner; defect_depth 3 um; defect_span 2 mm; }";
+            const char *d =
+                "damping 200 N*s/m; defect inner; defect_depth 3 um; defect_span 2 mm; }";
             char rest[1024];
             snprintf(rest, sizeof rest, "%s", at + strlen("damping 200 N*s/m; }"));
             snprintf(at, sizeof text - (size_t)(at - text), "%s%s", d, rest);

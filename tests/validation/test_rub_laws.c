@@ -44,7 +44,7 @@ static int row(void *ctx, const double *r, int ncols)
     double a = hypot(r[1], r[2]); /* JR.C.x, y */
     if (a > p->amp) p->amp = a, p->t = r[0];
     if (r[5] > p->fmax) p->fmax = r[5], p->pen_at_fmax = r[7]; /* R1.fn, R1.penetration */
-    if (r[5] > 0 && !(r[8] < 0)) p->torque_wrong++; /* R1.torque: Ω > 0 */
+    if (r[5] > 0 && !(r[8] < 0)) p->torque_wrong++;            /* R1.torque: Ω > 0 */
     return 0;
 }
 
@@ -89,11 +89,12 @@ int main(void)
                "at %.1f rad/s, largest force %.4g N\n",
                laws[i][0], out.fmax, in.amp, w, in.fmax);
         CHECK(out.fmax == 0 && out.amp == free.amp); /* exactly the free response */
-        CHECK(w > 400);                               /* the apparent critical speed rises */
+        CHECK(w > 400);                              /* the apparent critical speed rises */
         CHECK(in.fmax > 0 && in.torque_wrong == 0);
         double K = 100 / pow(1e-5, 1.5), p = in.pen_at_fmax;
         double want = i == 0 || i == 3 ? 1e7 * p : K * pow(p, 1.5);
-        printf("         largest force %.6g N at %.6g um: the law gives %.6g N\n", in.fmax, p * 1e6, want);
+        printf("         largest force %.6g N at %.6g um: the law gives %.6g N\n", in.fmax, p * 1e6,
+               want);
         CHECK_CLOSE(in.fmax, want, i == 0 || i == 3 ? 1e-9 : 5e-3);
     }
     return test_report("rub laws in a run-up");

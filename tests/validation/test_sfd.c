@@ -41,9 +41,13 @@ static double pi_film_radius(void)
     double lo = 0, hi = 1e-5;
     for (int it = 0; it < 200; it++) {
         double X = 0.5 * (lo + hi), e = X / c;
-        double Fr = -sc * 2 * e * e / ((1 - e * e) * (1 - e * e)), Ft = -sc * M_PI * e / (2 * pow(1 - e * e, 1.5));
+        double Fr = -sc * 2 * e * e / ((1 - e * e) * (1 - e * e)),
+               Ft = -sc * M_PI * e / (2 * pow(1 - e * e, 1.5));
         double g = hypot(m * W * W * X - 2 * k * X + 2 * Fr, 2 * Ft) - me * W * W;
-        if (g > 0) hi = X; else lo = X;
+        if (g > 0)
+            hi = X;
+        else
+            lo = X;
     }
     return 0.5 * (lo + hi);
 }

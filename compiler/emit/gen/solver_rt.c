@@ -145,8 +145,8 @@ static int gen_start(void *ctx, double h, char *err, size_t errsize)
     if (gen_static_start(&r->d, q0, work, ipiv) != 0) memset(q0, 0, sizeof q0);
     nm_opts o = nmk_defaults(h);
     o.beta = r->g->a.beta, o.gamma = r->g->a.gamma;
-    int rc = nmk_init(&gen_sys, &mats, &r->s, &o, q0, NULL, 0.0, gen_length_scale(&r->d), err,
-                      errsize);
+    int rc =
+        nmk_init(&gen_sys, &mats, &r->s, &o, q0, NULL, 0.0, gen_length_scale(&r->d), err, errsize);
     r->started = rc == 0;
     return rc;
 }
@@ -274,7 +274,8 @@ static void gen_model(struct gen_data *d, const gen_set *sets, int nsets, int va
         if (set[i]) gen_apply(d, i, v[i], 0);
     for (int path = 0; path < 2; path++)
         for (int i = 0; i < GEN_NPARAMS; i++)
-            if (set[i] && (strchr(gen_params[i].name, '.') != NULL) == path) gen_apply(d, i, v[i], 1);
+            if (set[i] && (strchr(gen_params[i].name, '.') != NULL) == path)
+                gen_apply(d, i, v[i], 1);
 }
 
 static int gen_dim_same(const signed char *a, unit_dim b)
@@ -304,8 +305,8 @@ static int gen_parse_set(const char *opt, const char *text, gen_set *out)
         return -1;
     }
     if (gen_params[i].refused) {
-        fprintf(stderr, "%s: %s %s: %s; rebuild: whirl build MODEL --set %s\n", gen_program,
-                opt, name, gen_params[i].refused, text);
+        fprintf(stderr, "%s: %s %s: %s; rebuild: whirl build MODEL --set %s\n", gen_program, opt,
+                name, gen_params[i].refused, text);
         return -1;
     }
     unit_dim dim;
@@ -324,8 +325,8 @@ static int gen_parse_set(const char *opt, const char *text, gen_set *out)
             fprintf(stderr, "%s: %s %s: '%s' is a plain number, but %s is %s (give its unit)\n",
                     gen_program, opt, name, eq + 1, name, want);
         else
-            fprintf(stderr, "%s: %s %s: '%s' is %s, but %s is %s\n", gen_program, opt, name,
-                    eq + 1, dim_format(dim, got, sizeof got), name, want);
+            fprintf(stderr, "%s: %s %s: '%s' is %s, but %s is %s\n", gen_program, opt, name, eq + 1,
+                    dim_format(dim, got, sizeof got), name, want);
         return -1;
     }
     out->param = i;
@@ -392,8 +393,8 @@ static int gen_number(const char *opt, const char *text, double *v, int want_tim
     unit_dim d;
     if (!units_quantity(text, v, &d) || !(*v > 0) ||
         (want_time && !dim_is_none(d) && !(d.s == 1 && d.m == 0 && d.kg == 0))) {
-        fprintf(stderr, "%s: %s: cannot read '%s' (a positive time, e.g. 0.5s)\n", gen_program,
-                opt, text);
+        fprintf(stderr, "%s: %s: cannot read '%s' (a positive time, e.g. 0.5s)\n", gen_program, opt,
+                text);
         return -1;
     }
     return 0;
@@ -453,10 +454,14 @@ static int gen_option(int argc, char **argv, int *i, gen_opts *o, const char **s
         return -1;
     }
     (*i)++;
-    if (!strcmp(a, "--out")) o->out = v;
-    else if (!strcmp(a, "--write-system")) *system_file = v;
-    else if (!strcmp(a, "--duration")) return gen_number(a, v, &o->duration, 1);
-    else if (!strcmp(a, "--step")) return gen_number(a, v, &o->step, 1);
+    if (!strcmp(a, "--out"))
+        o->out = v;
+    else if (!strcmp(a, "--write-system"))
+        *system_file = v;
+    else if (!strcmp(a, "--duration"))
+        return gen_number(a, v, &o->duration, 1);
+    else if (!strcmp(a, "--step"))
+        return gen_number(a, v, &o->step, 1);
     else if (!strcmp(a, "--threads")) {
         o->threads = atoi(v);
         if (o->threads < 1 || o->threads > 256) {
@@ -472,8 +477,10 @@ static int gen_option(int argc, char **argv, int *i, gen_opts *o, const char **s
                     gen_program, v);
             return -1;
         }
-        if (num > 0) o->only_index = num - 1;
-        else o->only_kind = v;
+        if (num > 0)
+            o->only_index = num - 1;
+        else
+            o->only_kind = v;
     } else if (!strcmp(a, "--set")) {
         if (o->nsets >= 64) {
             fprintf(stderr, "%s: too many --set options (at most 64)\n", gen_program);
@@ -500,9 +507,12 @@ static int gen_parse(int argc, char **argv, gen_opts *o, const char **system_fil
             if (gen_rank == 0) gen_help();
             return 1;
         }
-        if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) o->quiet = 1;
-        else if (!strcmp(a, "--resume")) o->resume = 1;
-        else if (gen_option(argc, argv, &i, o, system_file)) return -1;
+        if (!strcmp(a, "--quiet") || !strcmp(a, "-q"))
+            o->quiet = 1;
+        else if (!strcmp(a, "--resume"))
+            o->resume = 1;
+        else if (gen_option(argc, argv, &i, o, system_file))
+            return -1;
     }
     return 0;
 }
@@ -521,8 +531,8 @@ static int gen_mpi_send(void *ctx, int to, int tag, const void *buf, size_t n)
 static int gen_mpi_recv(void *ctx, int from, int tag, void *buf, size_t n)
 {
     (void)ctx;
-    return MPI_Recv(buf, (int)n, MPI_BYTE, from, tag % 32768, MPI_COMM_WORLD,
-                    MPI_STATUS_IGNORE) == MPI_SUCCESS
+    return MPI_Recv(buf, (int)n, MPI_BYTE, from, tag % 32768, MPI_COMM_WORLD, MPI_STATUS_IGNORE) ==
+                   MPI_SUCCESS
                ? 0
                : -1;
 }
@@ -533,7 +543,8 @@ static int gen_mpi_share(void *ctx, int *value)
     return MPI_Bcast(value, 1, MPI_INT, 0, MPI_COMM_WORLD) == MPI_SUCCESS ? 0 : -1;
 }
 
-static const dv_ranks gen_mpi = {.send = gen_mpi_send, .recv = gen_mpi_recv, .share = gen_mpi_share};
+static const dv_ranks gen_mpi = {
+    .send = gen_mpi_send, .recv = gen_mpi_recv, .share = gen_mpi_share};
 #endif
 
 /* --- running the analyses -------------------------------------------------------------- */
@@ -593,8 +604,10 @@ static dv_context gen_context(const gen_analysis *g, const gen_opts *o, const ch
 static void gen_replaced(int replaced, const char *dir)
 {
     if (replaced)
-        fprintf(stderr, "%s: %s held the results of another model or other settings: replaced "
-                        "(a different --out DIR keeps both)\n", gen_program, dir);
+        fprintf(stderr,
+                "%s: %s held the results of another model or other settings: replaced "
+                "(a different --out DIR keeps both)\n",
+                gen_program, dir);
 }
 
 static int gen_transient(const gen_analysis *g, const gen_opts *o, const char *dir)
@@ -657,8 +670,9 @@ static int gen_sweep(const gen_analysis *g, const gen_opts *o, const char *dir)
 {
 #ifndef WHIRL_LAPACK
     (void)dir;
-    fprintf(stderr, "%s: %s: every point factorises at its own speed and step, and this solver "
-                    "has no LAPACK: build it with whirl build, or cc -DWHIRL_LAPACK ... -llapack\n",
+    fprintf(stderr,
+            "%s: %s: every point factorises at its own speed and step, and this solver "
+            "has no LAPACK: build it with whirl build, or cc -DWHIRL_LAPACK ... -llapack\n",
             gen_program, g->a.name);
     return -1;
 #else
@@ -680,8 +694,9 @@ static int gen_sweep(const gen_analysis *g, const gen_opts *o, const char *dir)
     if (rc)
         fprintf(stderr, "%s: %s: %s\n", gen_program, a.name, err);
     else if (!o->quiet)
-        printf("%s: %d points (%d failed, %d resumed) in %.3g s on %d thread(s) x %d rank(s) -> %s\n",
-               a.name, sum.points, sum.failed, sum.resumed, sum.wall_s, sum.threads, sum.ranks, dir);
+        printf(
+            "%s: %d points (%d failed, %d resumed) in %.3g s on %d thread(s) x %d rank(s) -> %s\n",
+            a.name, sum.points, sum.failed, sum.resumed, sum.wall_s, sum.threads, sum.ranks, dir);
     return rc;
 #endif
 }
@@ -698,8 +713,10 @@ static int gen_write_system(const char *path, const gen_opts *o)
         plain = plain && gen_el_kind[e] == LAW_RUB && gen_base.P[e][RUB_LAW] == RUB_LINEAR &&
                 !(gen_base.P[e][RUB_SECTOR_SPAN] > 0);
     if (!plain) {
-        fprintf(stderr, "%s: --write-system: the format holds constant speeds, linear full-ring "
-                        "rubs and no harmonic forces; this model has more\n", gen_program);
+        fprintf(stderr,
+                "%s: --write-system: the format holds constant speeds, linear full-ring "
+                "rubs and no harmonic forces; this model has more\n",
+                gen_program);
         return -1;
     }
     struct gen_data *d = calloc(1, sizeof *d);
@@ -777,8 +794,10 @@ static int gen_main(int argc, char **argv)
     int found = 0;
     for (int i = 0; i < GEN_NANALYSES; i++) found |= gen_selected(&gen_analyses[i], &o);
     if (!found && o.sweep_param >= 0) {
-        fprintf(stderr, "%s: --sweep needs a sweep or bifurcation analysis in the model "
-                        "(it says what to measure, how long to settle and keep)\n", gen_program);
+        fprintf(stderr,
+                "%s: --sweep needs a sweep or bifurcation analysis in the model "
+                "(it says what to measure, how long to settle and keep)\n",
+                gen_program);
         return 2;
     }
     char *base = dv_layout_base(o.out, GEN_MODEL_PATH);
@@ -786,7 +805,8 @@ static int gen_main(int argc, char **argv)
         const gen_analysis *g = &gen_analyses[i];
         if (!gen_selected(g, &o)) continue;
         char *dir = path_join(base, g->dir);
-        if (!dir) rc = 1;
+        if (!dir)
+            rc = 1;
         else if (g->a.kind == DV_TRANSIENT) {
             if (gen_rank == 0 && gen_transient(g, &o, dir)) rc = 1;
         } else if (gen_sweep(g, &o, dir))

@@ -21,10 +21,10 @@ typedef void (*gen_probe_fn)(const struct gen_data *d, int p, const double *q, c
                              const double *out, double *vals);
 
 typedef struct gen_analysis {
-    dv_analysis a;    /* what the drivers run */
-    int index;        /* its position among the model's analyses (0-based) */
-    const char *dir;  /* its results folder, as `whirl run` names it */
-    int vary_param;   /* the swept parameter, into gen_params (−1: none) */
+    dv_analysis a;   /* what the drivers run */
+    int index;       /* its position among the model's analyses (0-based) */
+    const char *dir; /* its results folder, as `whirl run` names it */
+    int vary_param;  /* the swept parameter, into gen_params (−1: none) */
     gen_probe_fn probe;
     const char *key; /* the fingerprint of the model as emitted (a sweep's resume key) */
 } gen_analysis;
