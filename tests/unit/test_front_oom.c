@@ -13,12 +13,12 @@
  * allocations are still refused; one in which none was must end as the
  * first compile did.  Every run must free all it allocated.
  *
- * malloc, calloc, realloc and free are interposed in this program and
- * passed on to glibc's __libc_* functions.  A sanitizer build (ASan, TSan,
- * MSan: clang or gcc -fsanitize=...) intercepts malloc itself, and other C
- * libraries have no __libc_malloc: there the test is skipped (exit 77,
- * which tests/CMakeLists.txt declares as its SKIP_RETURN_CODE).
+ * The allocator is tests/support/fail_alloc.h's.  Where it cannot work (a
+ * sanitizer build, a C library other than glibc) the test is skipped
+ * (exit 77, which tests/CMakeLists.txt declares as its SKIP_RETURN_CODE).
  */
+#include "tests/support/fail_alloc.h"
+
 #include "tests/support/testlib.h"
 
 #include "compiler/front.h"
@@ -26,79 +26,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) ||                         \
-    __has_feature(memory_sanitizer)
-#define SANITIZED 1
-#endif
-#endif
-#if defined(__GLIBC__) && !defined(SANITIZED)
-#define CAN_INTERPOSE 1
-#endif
-
-#ifdef CAN_INTERPOSE
-
-#include <errno.h>
-
-/* --- the allocator: counts, refuses on demand ----------------------------- */
-
-extern void *__libc_malloc(size_t n);
-extern void *__libc_calloc(size_t k, size_t n);
-extern void *__libc_realloc(void *p, size_t n);
-extern void __libc_free(void *p);
-
-static struct {
-    int armed;     /* counting (and refusing) the calls */
-    long calls;    /* allocations asked for while armed */
-    long fail_at;  /* refuse the call with this number (0: none) */
-    int fail_rest; /* and every one after it */
-    long refused;  /* calls refused */
-    long live;     /* blocks handed out and not freed, armed or not */
-} al;
-
-/* Should this allocation fail? */
-static int refuse(void)
-{
-    if (!al.armed) return 0;
-    long n = ++al.calls;
-    if (al.fail_at > 0 && (n == al.fail_at || (al.fail_rest && n > al.fail_at))) {
-        al.refused++;
-        errno = ENOMEM;
-        return 1;
-    }
-    return 0;
-}
-
-void *malloc(size_t n)
-{
-    void *p = refuse() ? NULL : __libc_malloc(n);
-    if (p) al.live++;
-    return p;
-}
-
-void *calloc(size_t k, size_t n)
-{
-    void *p = refuse() ? NULL : __libc_calloc(k, n);
-    if (p) al.live++;
-    return p;
-}
-
-void *realloc(void *p, size_t n)
-{
-    if (refuse()) return NULL;
-    void *q = __libc_realloc(p, n);
-    if (q && !p) al.live++;
-    if (!q && p && n == 0) al.live--; /* freed */
-    return q;
-}
-
-void free(void *p)
-{
-    if (p) al.live--;
-    __libc_free(p);
-}
+#ifdef FAIL_ALLOC
 
 /* --- the runs --------------------------------------------------------------- */
 
@@ -122,26 +50,26 @@ typedef struct outcome {
     long leaked;  /* blocks not freed by the end */
 } outcome;
 
-/* One compile with the allocator armed as set in `al`; prints the
+/* One compile with the allocator armed as set in `fail_al`; prints the
    diagnostics into `printed` before disarming it. */
 static outcome compile_once(const char *path, const char *text, size_t len,
                             const param_override *set)
 {
     outcome o;
-    long live = al.live;
-    al.calls = al.refused = 0;
-    al.armed = 1;
+    long live = fail_al.live;
+    fail_al.calls = fail_al.refused = 0;
+    fail_al.armed = 1;
     front_unit u;
     ir_model *ir = front_compile(&u, path, text, len, set, set ? 1 : 0);
     o.compiled = ir != NULL;
-    o.refused = al.refused;
+    o.refused = fail_al.refused;
     rewind(print_to);
     diag_print(&u.diag, print_to);
     fputc('\0', print_to);
     ir_free(ir);
     front_unit_free(&u);
-    al.armed = 0;
-    o.leaked = al.live - live;
+    fail_al.armed = 0;
+    o.leaked = fail_al.live - live;
     return o;
 }
 
@@ -154,16 +82,16 @@ static long run_text(const char *path, const char *text, size_t len, const param
     char want[1100];
     snprintf(want, sizeof want, "%s: error: out of memory\n", path);
 
-    al.fail_at = 0;
+    fail_al.fail_at = 0;
     outcome base = compile_once(path, text, len, set);
-    long total = al.calls;
+    long total = fail_al.calls;
     CHECK(base.refused == 0 && base.leaked == 0 && total > 0);
     *compiled = base.compiled;
     long runs = 0, failures_before = test_failures;
     for (int rest = 0; rest <= 1; rest++)
         for (long n = 1; n <= total + 1 && test_failures - failures_before < 5; n++) {
-            al.fail_at = n;
-            al.fail_rest = rest;
+            fail_al.fail_at = n;
+            fail_al.fail_rest = rest;
             outcome o = compile_once(path, text, len, set);
             runs++;
             int ok = o.refused > 0 ? !o.compiled && strstr(printed, want) != NULL
@@ -174,7 +102,7 @@ static long run_text(const char *path, const char *text, size_t len, const param
                         rest ? " and after" : "", o.compiled ? "compiled" : "failed", o.leaked,
                         printed);
         }
-    al.fail_at = 0;
+    fail_al.fail_at = 0;
     return runs;
 }
 

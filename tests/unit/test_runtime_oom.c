@@ -22,13 +22,12 @@
  * fftw_malloc calls are refused), and the front end's while a sweep point
  * compiles its model (test_front_oom covers the front end).
  *
- * malloc, calloc, realloc, the memalign family and free are interposed in
- * this program and passed on to glibc's __libc_* functions.  A sanitizer build
- * intercepts malloc itself, and other C libraries have no __libc_malloc:
- * there the test is skipped (exit 77, its SKIP_RETURN_CODE), as
- * test_front_oom is.
+ * The allocator is tests/support/fail_alloc.h's, with whirl's calls of
+ * fftw_malloc refused too (below).  Where it cannot work (a sanitizer
+ * build, a C library other than glibc) the test is skipped (exit 77, its
+ * SKIP_RETURN_CODE), as test_front_oom is.
  */
-#define _GNU_SOURCE /* dlsym(RTLD_NEXT), dl_iterate_phdr */
+#include "tests/support/fail_alloc.h"
 
 #include "tests/support/testlib.h"
 
@@ -45,148 +44,20 @@
 #include <stdlib.h>
 #include <string.h>
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) ||                         \
-    __has_feature(memory_sanitizer)
-#define SANITIZED 1
-#endif
-#endif
-#if defined(__GLIBC__) && !defined(SANITIZED)
-#define CAN_INTERPOSE 1
-#endif
-
-#ifdef CAN_INTERPOSE
+#ifdef FAIL_ALLOC
 
 #include <dirent.h>
 #include <dlfcn.h>
-#include <errno.h>
-#include <link.h>
 #include <signal.h>
-#include <stdint.h>
 #include <time.h>
 #include <unistd.h>
-
-/* --- the allocator: counts, refuses on demand ----------------------------- */
-
-extern void *__libc_malloc(size_t n);
-extern void *__libc_calloc(size_t k, size_t n);
-extern void *__libc_realloc(void *p, size_t n);
-extern void *__libc_memalign(size_t align, size_t n);
-extern void __libc_free(void *p);
-
-static struct {
-    int armed;     /* counting (and refusing) the calls */
-    long calls;    /* allocations asked for while armed */
-    long fail_at;  /* refuse the call with this number (0: none) */
-    int fail_rest; /* and every one after it */
-    long refused;  /* calls refused */
-    long live;     /* blocks handed out and not freed, armed or not */
-} al;              /* sweeps allocate on two threads: updated atomically */
-
-static __thread int exempt; /* this thread's allocations are not refused (a point's compile) */
-
-/* Code of the libraries whose allocations are not refused (above). */
-enum { MAX_FOREIGN = 32 };
-static struct {
-    uintptr_t lo, hi;
-} foreign[MAX_FOREIGN];
-static int nforeign;
-
-static int note_library(struct dl_phdr_info *info, size_t size, void *data)
-{
-    (void)size, (void)data;
-    const char *name = info->dlpi_name;
-    if (!strstr(name, "fftw") && !strstr(name, "openblas") && !strstr(name, "gfortran")) return 0;
-    for (int i = 0; i < info->dlpi_phnum && nforeign < MAX_FOREIGN; i++) {
-        const ElfW(Phdr) *ph = &info->dlpi_phdr[i];
-        if (ph->p_type != PT_LOAD || !(ph->p_flags & PF_X)) continue;
-        foreign[nforeign].lo = info->dlpi_addr + ph->p_vaddr;
-        foreign[nforeign].hi = foreign[nforeign].lo + ph->p_memsz;
-        nforeign++;
-    }
-    return 0;
-}
-
-static int is_foreign(const void *caller)
-{
-    uintptr_t a = (uintptr_t)caller;
-    for (int i = 0; i < nforeign; i++)
-        if (a >= foreign[i].lo && a < foreign[i].hi) return 1;
-    return 0;
-}
-
-/* Should this allocation, asked for by code at `caller`, fail? */
-static int refuse(const void *caller)
-{
-    if (!__atomic_load_n(&al.armed, __ATOMIC_SEQ_CST) || exempt || is_foreign(caller)) return 0;
-    long n = __atomic_add_fetch(&al.calls, 1, __ATOMIC_SEQ_CST);
-    if (al.fail_at > 0 && (n == al.fail_at || (al.fail_rest && n > al.fail_at))) {
-        __atomic_add_fetch(&al.refused, 1, __ATOMIC_SEQ_CST);
-        errno = ENOMEM;
-        return 1;
-    }
-    return 0;
-}
-
-static void *counted(void *p)
-{
-    if (p) __atomic_add_fetch(&al.live, 1, __ATOMIC_SEQ_CST);
-    return p;
-}
-
-#define CALLER __builtin_return_address(0)
-
-void *malloc(size_t n)
-{
-    return counted(refuse(CALLER) ? NULL : __libc_malloc(n));
-}
-
-void *calloc(size_t k, size_t n)
-{
-    return counted(refuse(CALLER) ? NULL : __libc_calloc(k, n));
-}
-
-void *realloc(void *p, size_t n)
-{
-    if (refuse(CALLER)) return NULL;
-    void *q = __libc_realloc(p, n);
-    if (q && !p) counted(q);
-    if (!q && p && n == 0) __atomic_sub_fetch(&al.live, 1, __ATOMIC_SEQ_CST); /* freed */
-    return q;
-}
-
-void *memalign(size_t align, size_t n)
-{
-    return counted(refuse(CALLER) ? NULL : __libc_memalign(align, n));
-}
-
-int posix_memalign(void **out, size_t align, size_t n)
-{
-    void *p = counted(refuse(CALLER) ? NULL : __libc_memalign(align, n));
-    if (!p) return ENOMEM;
-    *out = p;
-    return 0;
-}
-
-void *aligned_alloc(size_t align, size_t n)
-{
-    return counted(refuse(CALLER) ? NULL : __libc_memalign(align, n));
-}
-
-void free(void *p)
-{
-    if (p) __atomic_sub_fetch(&al.live, 1, __ATOMIC_SEQ_CST);
-    __libc_free(p);
-}
 
 /* whirl's own buffers from FFTW may be refused (FFTW's memalign is not). */
 static void *(*fftw_malloc_next)(size_t);
 
 void *fftw_malloc(size_t n)
 {
-    return refuse(CALLER) ? NULL : fftw_malloc_next(n);
+    return fail_refuse(FAIL_CALLER) ? NULL : fftw_malloc_next(n);
 }
 
 /* LAPACKE says on stdout that its work array found no memory; the message
@@ -470,11 +341,11 @@ static ir_model *point_model(void *arg, double value, char *err, size_t errsize)
     const prepared *p = arg;
     const signed char *d = p->a->vary_dim;
     param_override ov = {p->a->vary, value, {d[0], d[1], d[2], d[3]}, 0};
-    exempt = 1;
+    fail_exempt = 1;
     front_unit u;
     ir_model *ir = front_compile(&u, p->path, p->text, p->len, &ov, 1);
     front_unit_free(&u);
-    exempt = 0;
+    fail_exempt = 0;
     if (!ir) snprintf(err, errsize, "the point's model does not compile");
     return ir;
 }
@@ -523,20 +394,20 @@ typedef struct outcome {
     snapshot files;
 } outcome;
 
-/* One run into an emptied folder with the allocator armed as set in `al`. */
+/* One run into an emptied folder with the allocator armed as set in `fail_al`. */
 static void run_once(const prepared *p, outcome *o)
 {
     empty_dir(p->dir);
-    snprintf(running, sizeof running, "%s, allocation %ld refused%s", p->c->name, al.fail_at,
-             al.fail_rest ? " and after" : "");
+    snprintf(running, sizeof running, "%s, allocation %ld refused%s", p->c->name, fail_al.fail_at,
+             fail_al.fail_rest ? " and after" : "");
     o->msg[0] = '\0';
-    long live = al.live;
-    al.calls = al.refused = 0;
-    __atomic_store_n(&al.armed, 1, __ATOMIC_SEQ_CST);
+    long live = fail_al.live;
+    fail_al.calls = fail_al.refused = 0;
+    __atomic_store_n(&fail_al.armed, 1, __ATOMIC_SEQ_CST);
     o->failed = run_analysis(p, o->msg, sizeof o->msg) != 0;
-    __atomic_store_n(&al.armed, 0, __ATOMIC_SEQ_CST);
-    o->refused = al.refused;
-    o->leaked = al.live - live;
+    __atomic_store_n(&fail_al.armed, 0, __ATOMIC_SEQ_CST);
+    o->refused = fail_al.refused;
+    o->leaked = fail_al.live - live;
     snapshot_take(&o->files, p->dir);
 }
 
@@ -556,7 +427,7 @@ static void report(const prepared *p, const outcome *o, int ok)
                       : !strstr(o->msg, "out of memory") ? ", no \"out of memory\" in the message"
                                                          : ", a result that looks complete";
     fprintf(stderr, "%s, allocation %ld refused%s: %s (%s), %ld blocks leaked, %d files%s\n",
-            p->c->name, al.fail_at, al.fail_rest ? " and after" : "",
+            p->c->name, fail_al.fail_at, fail_al.fail_rest ? " and after" : "",
             o->failed ? "failed" : "succeeded", o->msg, o->leaked, o->files.n, why);
 }
 
@@ -564,18 +435,18 @@ static void report(const prepared *p, const outcome *o, int ok)
 static long run_case(const prepared *p)
 {
     outcome base, o;
-    al.fail_at = 0;
+    fail_al.fail_at = 0;
     run_once(p, &base); /* warm: the C library's and FFTW's first-use allocations */
     snapshot_free(&base.files);
     run_once(p, &base);
-    long total = al.calls;
+    long total = fail_al.calls;
     CHECK(!base.failed && base.refused == 0 && base.leaked == 0 && total > 0);
     if (base.failed) fprintf(stderr, "%s: %s\n", p->c->name, base.msg);
     long runs = 0, failures_before = test_failures;
     for (int rest = 0; rest <= 1; rest++)
         for (long n = 1; n <= total + 1 && test_failures - failures_before < 5; n++) {
-            al.fail_at = n;
-            al.fail_rest = rest;
+            fail_al.fail_at = n;
+            fail_al.fail_rest = rest;
             run_once(p, &o);
             runs++;
             int ok = as_it_must(&o, &base);
@@ -583,7 +454,7 @@ static long run_case(const prepared *p)
             if (!ok || o.leaked) report(p, &o, ok);
             snapshot_free(&o.files);
         }
-    al.fail_at = 0;
+    fail_al.fail_at = 0;
     printf("  %-10s %5ld allocations, %ld runs\n", p->c->name, total, runs);
     snapshot_free(&base.files);
     return runs;
@@ -594,12 +465,12 @@ static long run_case(const prepared *p)
 static int interposed(void)
 {
     void *(*volatile alloc)(size_t) = malloc; /* not a malloc the compiler may drop */
-    al.calls = 0;
-    al.armed = 1;
+    fail_al.calls = 0;
+    fail_al.armed = 1;
     void *p = alloc(16);
-    al.armed = 0;
+    fail_al.armed = 0;
     free(p);
-    return al.calls == 1;
+    return fail_al.calls == 1;
 }
 
 static double now_s(void)
@@ -621,7 +492,7 @@ int main(int argc, char **argv)
         printf("runtime_oom: skipped: malloc is not this program's (valgrind?)\n");
         return 77;
     }
-    dl_iterate_phdr(note_library, NULL);
+    fail_alloc_exempt_libraries();
     fftw_malloc_next = (void *(*)(size_t))dlsym(RTLD_NEXT, "fftw_malloc");
     if (!fftw_malloc_next) return 2;
     signal(SIGSEGV, on_crash), signal(SIGABRT, on_crash), signal(SIGBUS, on_crash);
