@@ -55,18 +55,6 @@ int band_from_dense(band_mat *m, const double *dense)
     return 0;
 }
 
-void band_combine(band_mat *m, int count, const double *c, const band_mat *const *x)
-{
-    size_t len = (size_t)m->ld * (size_t)m->n;
-    memset(m->a, 0, len * sizeof *m->a);
-    for (int t = 0; t < count; t++) {
-        if (c[t] == 0.0) continue;
-        const double *src = x[t]->a;
-        double ct = c[t];
-        for (size_t i = 0; i < len; i++) m->a[i] += ct * src[i];
-    }
-}
-
 void band_matvec(const band_mat *m, double alpha, const double *x, double beta, double *y)
 {
     band_ops_matvec(m->n, m->k, m->ld, m->a, alpha, x, beta, y);

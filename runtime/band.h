@@ -22,9 +22,6 @@ void band_free(band_mat *m);
    band must be zero: returns −1 if one is not, so nothing is lost). */
 int band_from_dense(band_mat *m, const double *dense);
 
-/* m = Σ c_i x_i over matrices of the same shape (no allocation). */
-void band_combine(band_mat *m, int count, const double *c, const band_mat *const *x);
-
 /* y = alpha A x + beta y. */
 void band_matvec(const band_mat *m, double alpha, const double *x, double beta, double *y);
 

@@ -307,16 +307,13 @@ void ts_external(const ts_system *s, double t, const double *w, const double *al
     excite_frame(s->frame, s->nframe, alpha, f);
 }
 
+_Static_assert((int)BAND_OPS_MAX_ROTORS == (int)IR_MAX_ROTORS, "the rotors ts_damping can turn");
+
 void ts_damping(const ts_system *s, const double *w, band_mat *D)
 {
-    enum { MAXT = 65 };
-    double coef[MAXT];
-    const band_mat *mats[MAXT];
-    int nt = 0;
-    coef[nt] = 1.0, mats[nt++] = s->C;
-    for (int r = 0; r < s->nrot && nt < MAXT; r++)
-        if (w[r] != 0.0) coef[nt] = w[r], mats[nt++] = s->G[r];
-    band_combine(D, nt, coef, mats);
+    const double *G[BAND_OPS_MAX_ROTORS];
+    for (int r = 0; r < s->nrot && r < BAND_OPS_MAX_ROTORS; r++) G[r] = s->G[r]->a;
+    band_ops_speed_damping((size_t)D->ld * D->n, s->C->a, s->nrot, G, w, D->a);
 }
 
 void ts_linear_force(const ts_system *s, const band_mat *D, const double *q, const double *v,

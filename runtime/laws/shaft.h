@@ -134,23 +134,28 @@ static inline void shaft_lateral_matrices(const shaft_props *p, double M[64], do
     }
 }
 
-/* Two-node bar in torsion (θz1, θz2) and in tension (z1, z2): consistent mass. */
-static inline void shaft_torsion_matrices(const shaft_props *p, double M[4], double K[4])
+/* A two-node bar of length L, stiffness EA (or GJ) and inertia ρA (or ρJ)
+   per length: K = (EA/L)[[1, −1], [−1, 1]], consistent mass
+   M = (ρA L/6)[[2, 1], [1, 2]]. */
+static inline void shaft_bar_matrices(double stiffness, double inertia, double L, double M[4],
+                                      double K[4])
 {
-    double k = p->GJ / p->L, m = p->rhoJ * p->L / 6.0;
+    double k = stiffness / L, m = inertia * L / 6.0;
     K[0] = K[3] = k;
     K[1] = K[2] = -k;
     M[0] = M[3] = 2.0 * m;
     M[1] = M[2] = m;
 }
 
+/* The element as a bar in torsion (θz1, θz2) and in tension (z1, z2). */
+static inline void shaft_torsion_matrices(const shaft_props *p, double M[4], double K[4])
+{
+    shaft_bar_matrices(p->GJ, p->rhoJ, p->L, M, K);
+}
+
 static inline void shaft_axial_matrices(const shaft_props *p, double M[4], double K[4])
 {
-    double k = p->EA / p->L, m = p->rhoA * p->L / 6.0;
-    K[0] = K[3] = k;
-    K[1] = K[2] = -k;
-    M[0] = M[3] = 2.0 * m;
-    M[1] = M[2] = m;
+    shaft_bar_matrices(p->EA, p->rhoA, p->L, M, K);
 }
 
 #endif

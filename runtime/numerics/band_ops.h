@@ -181,6 +181,38 @@ static inline void band_ops_solve_split(const band_ops_split *f, double *restric
     }
 }
 
+/* m = Σ c_i x_i over band arrays of len entries (terms with c_i = 0 skipped). */
+static inline void band_ops_combine(size_t len, double *m, int count, const double *c,
+                                    const double *const *x)
+{
+    memset(m, 0, len * sizeof *m);
+    for (int t = 0; t < count; t++) {
+        if (c[t] == 0.0) continue;
+        const double *src = x[t];
+        double ct = c[t];
+        for (size_t i = 0; i < len; i++) m[i] += ct * src[i];
+    }
+}
+
+enum { BAND_OPS_MAX_ROTORS = 64 }; /* IR_MAX_ROTORS */
+
+/* D = C + Σ_r w_r G_r over band arrays of len entries: the damping with the
+   gyroscopic matrices (per rad/s) of the nrot rotors at their speeds w
+   (those at rest skipped).  The interpreter's RK integrators
+   (runtime/tsys.c) and the Newmark core both form it here. */
+static inline void band_ops_speed_damping(size_t len, const double *C, int nrot,
+                                          const double *const *G, const double *w, double *D)
+{
+    WHIRL_ASSERT(nrot >= 0 && nrot <= BAND_OPS_MAX_ROTORS, "at most IR_MAX_ROTORS rotors");
+    double coef[BAND_OPS_MAX_ROTORS + 1];
+    const double *mats[BAND_OPS_MAX_ROTORS + 1];
+    int nt = 0;
+    coef[nt] = 1.0, mats[nt++] = C;
+    for (int r = 0; r < nrot && r < BAND_OPS_MAX_ROTORS; r++)
+        if (w[r] != 0.0) coef[nt] = w[r], mats[nt++] = G[r];
+    band_ops_combine(len, D, nt, coef, mats);
+}
+
 /* The static deflection K q = f of a run's start, the DOFs hold[0..nhold)
    held at zero: K is copied into work (ld × n) and factorised there by
    factor(ctx, work, ipiv) (0: done), then q0 solved.  Returns 0, or −1

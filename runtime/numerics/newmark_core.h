@@ -171,30 +171,10 @@ static inline int nmk_alloc(const nmk_sys *y, nmk_state *s)
     return ok ? 0 : -1;
 }
 
-/* m = Σ c_i x_i over band arrays of len entries (terms with c_i = 0 skipped). */
-static inline void nmk_combine(size_t len, double *m, int count, const double *c,
-                               const double *const *x)
-{
-    memset(m, 0, len * sizeof *m);
-    for (int t = 0; t < count; t++) {
-        if (c[t] == 0.0) continue;
-        const double *src = x[t];
-        double ct = c[t];
-        for (size_t i = 0; i < len; i++) m[i] += ct * src[i];
-    }
-}
-
 /* D = C + Σ_r w_r G_r (the rotors that turn). */
 static inline void nmk_damping(const nmk_sys *y, const nmk_mats *x, const double *w, double *D)
 {
-    enum { MAXT = 65 };
-    double coef[MAXT];
-    const double *mats[MAXT];
-    int nt = 0;
-    coef[nt] = 1.0, mats[nt++] = x->C;
-    for (int r = 0; r < y->nrot && nt < MAXT; r++)
-        if (w[r] != 0.0) coef[nt] = w[r], mats[nt++] = x->G[r];
-    nmk_combine((size_t)y->ld * y->n, D, nt, coef, mats);
+    band_ops_speed_damping((size_t)y->ld * y->n, x->C, y->nrot, x->G, w, D);
 }
 
 /* D at the speeds w; A = K + c1 D + c0 M, factorised; Z = A⁻¹ P_S, W = P_Sᵀ Z. */
@@ -205,7 +185,7 @@ static inline int nmk_factorise(const nmk_sys *y, nmk_state *s, char *err, size_
     band_ops_rows(y->n, y->k, y->ld, s->D, s->Dr);
     const double *mats[3] = {s->mat.K, s->D, s->mat.M};
     const double coef[3] = {1.0, c1, c0};
-    nmk_combine((size_t)y->ld * y->n, s->A, 3, coef, mats);
+    band_ops_combine((size_t)y->ld * y->n, s->A, 3, coef, mats);
     int info = y->factor(s->mat.factor_ctx, s->A, s->ipiv);
     if (info != 0) {
         snprintf(err, errsize,
