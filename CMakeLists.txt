@@ -5,6 +5,9 @@ project(whirl VERSION 0.1.0 LANGUAGES C)
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
+# Position-independent code everywhere: the Lua module (whirl.so) is made of
+# the same libraries as the whirl command.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
@@ -124,10 +127,16 @@ add_library(whirl_session STATIC compiler/session/session.c compiler/session/ses
   compiler/session/session_sweep.c)
 target_link_libraries(whirl_session PUBLIC whirl_compiler whirl_runtime)
 
-add_library(whirl_lua STATIC compiler/lua/lw_module.c compiler/lua/lw_model.c
+# The Lua API does not link Lua itself: the whirl command links it, and the
+# module whirl.so takes it from the interpreter that loads it (one Lua).
+add_library(whirl_lua OBJECT compiler/lua/lw_module.c compiler/lua/lw_model.c
   compiler/lua/lw_analysis.c compiler/lua/lw_table.c)
 target_include_directories(whirl_lua PUBLIC ${LUA_INCLUDE_DIR})
-target_link_libraries(whirl_lua PUBLIC whirl_session ${LUA_LIB})
+target_link_libraries(whirl_lua PUBLIC whirl_session)
+add_library(whirl_lua_module MODULE)
+target_link_libraries(whirl_lua_module PRIVATE whirl_lua)
+set_target_properties(whirl_lua_module PROPERTIES OUTPUT_NAME whirl PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lua)
 
 # --- code generation: the sources a generated solver is made of -------------------
 # Pasted in this order, a layer before the layers that use it; within a
@@ -156,9 +165,35 @@ add_library(whirl_emit STATIC compiler/emit/emit.c compiler/emit/emit_model.c
   compiler/emit/emit_analysis.c compiler/emit/emit_params.c ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c)
 target_link_libraries(whirl_emit PUBLIC whirl_compiler whirl_runtime)
 
+# The commit whirl is built from (whirl --version), refreshed at every build.
+add_custom_target(whirl_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/compiler/cli/whirl_commit.h -P ${CMAKE_CURRENT_SOURCE_DIR}/compiler/cli/commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/compiler/cli/whirl_commit.h)
+
 add_executable(whirl compiler/cli/main.c compiler/cli/cli.c compiler/cli/cmd_check.c
   compiler/cli/cmd_modal.c compiler/cli/cmd_run.c compiler/cli/cmd_script.c compiler/cli/cmd_emit.c)
-target_link_libraries(whirl PRIVATE whirl_lua whirl_emit whirl_session)
+target_link_libraries(whirl PRIVATE whirl_lua whirl_emit whirl_session ${LUA_LIB})
+add_dependencies(whirl whirl_commit)
+
+# The man page, from the commands' --help texts.
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/whirl.1
+  COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl> -DVERSION=${PROJECT_VERSION}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/whirl.1 -P ${CMAKE_CURRENT_SOURCE_DIR}/compiler/cli/man.cmake
+  DEPENDS whirl ${CMAKE_CURRENT_SOURCE_DIR}/compiler/cli/man.cmake COMMENT "Writing the man page whirl.1")
+add_custom_target(whirl_man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/whirl.1)
+
+# make install / cmake --install: the command, the Lua module where a
+# standalone Lua 5.4 looks for it (PREFIX/lib/lua/5.4, as Lua's default
+# package.cpath has it), the man page, the models and the documentation.
+include(GNUInstallDirs)
+set(WHIRL_LUA_CMOD_DIR "lib/lua/5.4" CACHE STRING "Where the Lua module whirl.so is installed")
+install(TARGETS whirl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS whirl_lua_module LIBRARY DESTINATION ${WHIRL_LUA_CMOD_DIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/whirl.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/whirl/models)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md LICENSE CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 enable_testing()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)

@@ -9,7 +9,7 @@ SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEB_PACKAGES := cmake make gcc clang clang-format flex bison liblapacke-dev liblapack-dev \
                 libopenblas0-serial liblua5.4-dev libfftw3-dev openmpi-bin libopenmpi-dev
 
-.PHONY: all deps build test format-check check asan demo bench format clean
+.PHONY: all deps build test format-check check asan demo bench format clean install
 
 all: build
 
@@ -63,6 +63,14 @@ bench: build
 
 format:
 	clang-format -i $(C_SOURCES)
+
+# The command, the Lua module, the man page, the models and the docs
+# under PREFIX (README.md, Installing).
+PREFIX ?= /usr/local
+install: build
+	@if [ -w "$(PREFIX)" ] || { [ ! -e "$(PREFIX)" ] && [ -w "$$(dirname "$(PREFIX)")" ]; }; then \
+	  cmake --install $(BUILD) --prefix "$(PREFIX)"; \
+	else $(SUDO) cmake --install $(BUILD) --prefix "$(PREFIX)"; fi
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) results

@@ -182,3 +182,14 @@ target_link_libraries(unit_runtime_oom PRIVATE whirl_testlib ${CMAKE_DL_LIBS})
 add_test(NAME unit_runtime_oom
   COMMAND unit_runtime_oom ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/runtime-oom)
 set_tests_properties(unit_runtime_oom PROPERTIES SKIP_RETURN_CODE 77)
+
+# Installation: the installed tree, the man page and the Lua module loaded
+# by require from a Lua host that does not link whirl.
+add_executable(lua_host install/lua_host.c)
+target_include_directories(lua_host PRIVATE ${LUA_INCLUDE_DIR})
+target_link_libraries(lua_host PRIVATE ${LUA_LIB} m)
+add_test(NAME lua_module_require COMMAND lua_host $<TARGET_FILE_DIR:whirl_lua_module>
+  ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor ${PROJECT_VERSION})
+add_test(NAME install_tree COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-tree -DVERSION=${PROJECT_VERSION}
+  -DHOST=$<TARGET_FILE:lua_host> -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install.cmake)

@@ -2,6 +2,7 @@
  * main.c — the whirl command: dispatch to a subcommand.
  */
 #include "compiler/cli/cli.h"
+#include "compiler/cli/whirl_commit.h" /* generated: compiler/cli/commit.cmake */
 
 #include <stdio.h>
 #include <string.h>
@@ -21,7 +22,8 @@ static const char usage[] =
     "  emit       write a standalone C solver for the model (whirl emit M.rotor -o solver.c)\n"
     "  build      emit and compile it (whirl build M.rotor -o solver [--mpi])\n"
     "\n"
-    "'whirl COMMAND --help' describes a command's options.\n";
+    "'whirl COMMAND --help' describes a command's options; 'whirl --version' prints\n"
+    "the version and the commit it was built from.\n";
 
 typedef int (*command_fn)(int, char **);
 
@@ -43,7 +45,7 @@ int main(int argc, char **argv)
         return argc < 2 ? EXIT_USAGE : 0;
     }
     if (!strcmp(argv[1], "--version")) {
-        printf("whirl %s\n", WHIRL_VERSION);
+        printf("whirl %s (commit %s)\n", WHIRL_VERSION, WHIRL_COMMIT);
         return 0;
     }
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
