@@ -165,6 +165,11 @@ add_library(whirl_emit STATIC compiler/emit/emit.c compiler/emit/emit_model.c
   compiler/emit/emit_analysis.c compiler/emit/emit_params.c ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c)
 target_link_libraries(whirl_emit PUBLIC whirl_compiler whirl_runtime)
 
+# --- plot: the figures of results folders, drawn by gnuplot --------------------
+add_library(whirl_plot STATIC compiler/plot/plot.c compiler/plot/plot_csv.c compiler/plot/plot_fig.c
+  compiler/plot/plot_modal.c compiler/plot/plot_time.c compiler/plot/plot_report.c)
+target_link_libraries(whirl_plot PUBLIC whirl_io m)
+
 # The commit whirl is built from (whirl --version), refreshed at every build.
 add_custom_target(whirl_commit
   COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
@@ -172,8 +177,9 @@ add_custom_target(whirl_commit
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/compiler/cli/whirl_commit.h)
 
 add_executable(whirl compiler/cli/main.c compiler/cli/cli.c compiler/cli/cmd_check.c
-  compiler/cli/cmd_modal.c compiler/cli/cmd_run.c compiler/cli/cmd_script.c compiler/cli/cmd_emit.c)
-target_link_libraries(whirl PRIVATE whirl_lua whirl_emit whirl_session ${LUA_LIB})
+  compiler/cli/cmd_modal.c compiler/cli/cmd_run.c compiler/cli/cmd_script.c compiler/cli/cmd_emit.c
+  compiler/cli/cmd_plot.c)
+target_link_libraries(whirl PRIVATE whirl_lua whirl_emit whirl_session whirl_plot ${LUA_LIB})
 add_dependencies(whirl whirl_commit)
 
 # The man page, from the commands' --help texts.

@@ -7,9 +7,9 @@ SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 # Debian packages the build and the tests need.
 DEB_PACKAGES := cmake make gcc clang clang-format flex bison liblapacke-dev liblapack-dev \
-                libopenblas0-serial liblua5.4-dev libfftw3-dev openmpi-bin libopenmpi-dev
+                libopenblas0-serial liblua5.4-dev libfftw3-dev openmpi-bin libopenmpi-dev gnuplot-nox
 
-.PHONY: all deps build test format-check check asan demo bench format clean install
+.PHONY: all deps build test format-check check asan demo bench format clean install figures
 
 all: build
 
@@ -49,11 +49,23 @@ asan: deps
 	ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS)
 
 # The dual-rotor rig: its Campbell diagram and critical speeds, then with a
-# rub of the HP turbine disk a transient and a sweep of the LP speed.
+# rub of the HP turbine disk a transient and a sweep of the LP speed; then
+# their figures and report.html.
 demo: build
 	./$(BUILD)/whirl check models/dual_rotor.rotor
 	./$(BUILD)/whirl campbell models/dual_rotor.rotor
 	./$(BUILD)/whirl script models/dual_rotor_demo.lua
+	./$(BUILD)/whirl plot results/dual_rotor
+	./$(BUILD)/whirl plot results/dual_rotor_rub
+
+# The figures README.md shows, drawn from the bundled models.
+figures: build
+	./$(BUILD)/whirl campbell models/dual_rotor.rotor --out $(BUILD)/figures -q
+	./$(BUILD)/whirl run models/jeffcott_rub.rotor --analysis transient --out $(BUILD)/figures -q
+	./$(BUILD)/whirl plot $(BUILD)/figures --what campbell,orbit --no-report -q
+	mkdir -p docs/figures
+	cp $(BUILD)/figures/campbell/plots/campbell.png docs/figures/dual_rotor_campbell.png
+	cp $(BUILD)/figures/transient/plots/orbit-JR.C.png docs/figures/jeffcott_rub_orbit.png
 
 # Speed of the interpreter (steps/s, sweep speed-up) and of generated solvers
 # against it and a hand-written baseline (docs/performance.md); not tests.

@@ -193,3 +193,9 @@ add_test(NAME lua_module_require COMMAND lua_host $<TARGET_FILE_DIR:whirl_lua_mo
 add_test(NAME install_tree COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-tree -DVERSION=${PROJECT_VERSION}
   -DHOST=$<TARGET_FILE:lua_host> -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install.cmake)
+
+# whirl plot: figures and report.html of every analysis kind (gnuplot).
+add_test(NAME plot_figures COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DMODEL=${CMAKE_CURRENT_SOURCE_DIR}/plot/plot_rotor.rotor
+  -DTWO_DISK=${CMAKE_SOURCE_DIR}/models/two_disk.rotor -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plot
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/plot/run_plot.cmake)

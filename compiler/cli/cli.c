@@ -128,6 +128,7 @@ static const struct {
     {"--out", 'o', true},      {"-o", 'o', true},        {"--reference", 'r', true},
     {"--set", 'p', true},      {"--quiet", 'q', false},  {"-q", 'q', false},
     {"--analysis", 'a', true}, {"--threads", 't', true}, {"--resume", 'R', false},
+    {"--plot", 'P', false},
 };
 
 int cli_parse(int argc, char **argv, const char *accepts, cli_opts *o)
@@ -150,6 +151,8 @@ int cli_parse(int argc, char **argv, const char *accepts, cli_opts *o)
         if (!options[k].takes_value) {
             if (options[k].opt == 'q')
                 o->quiet = true;
+            else if (options[k].opt == 'P')
+                o->plot = true;
             else
                 o->resume = true;
             continue;

@@ -26,6 +26,7 @@ typedef struct cli_opts {
     int nsets;
     bool quiet;
     bool resume;          /* --resume */
+    bool plot;            /* --plot (whirl run) */
     int threads;          /* --threads N */
     const char *analysis; /* --analysis KIND or N */
     int argc;             /* the command line, for result metadata */
@@ -55,5 +56,10 @@ int cmd_script(int argc, char **argv);
 int cmd_ir(int argc, char **argv);
 int cmd_modes(int argc, char **argv);
 int cmd_campbell(int argc, char **argv);
+int cmd_plot(int argc, char **argv);
+
+/* whirl run --plot: the figures and report of the results base (cmd_plot.c);
+   a failure is reported, and is not the run's. */
+int cli_plot_after_run(const char *base, int quiet);
 
 #endif

@@ -6,28 +6,34 @@
 #include "compiler/cli/cli.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const char run_help[] =
     "usage: whirl run MODEL.rotor [--analysis KIND|N] [--out DIR] [--set NAME=VALUE]...\n"
-    "                 [--threads N] [--resume] [--quiet]\n"
+    "                 [--threads N] [--resume] [--plot] [--quiet]\n"
     "\n"
     "Runs the analyses the model declares ('analysis modes', 'campbell', 'transient',\n"
     "'unbalance', 'sweep', 'bifurcation', 'spectrum', 'waterfall'), in file order, each into\n"
     "DIR/<analysis>/ (DIR defaults to results/<model>/; a second analysis of the\n"
     "same kind goes to <analysis>-2/).  --analysis runs one of them, by kind or by\n"
     "position (1, 2, ...).  Sweeps use N threads (default: all cores) and give the\n"
-    "same numbers as a serial run; --resume continues an interrupted sweep.\n";
+    "same numbers as a serial run; --resume continues an interrupted sweep.\n"
+    "--plot then draws the figures and DIR/report.html as 'whirl plot DIR' does\n"
+    "(without gnuplot: a message, and the run's exit status is unchanged).\n";
 
 int cmd_run(int argc, char **argv)
 {
     if (cli_wants_help(argc, argv, run_help)) return 0;
     cli_opts o;
-    int rc = cli_parse(argc, argv, "oparRtq", &o);
+    int rc = cli_parse(argc, argv, "oparRtqP", &o);
     if (rc == 0) {
         char who[64];
         session ses = cli_session(&o, who, sizeof who);
         rc = session_run(&ses, o.analysis);
+        char *base = rc == 0 && o.plot ? session_base(&ses) : NULL;
+        if (base) cli_plot_after_run(base, o.quiet);
+        free(base);
     }
     cli_opts_free(&o);
     return rc;

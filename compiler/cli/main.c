@@ -21,6 +21,7 @@ static const char usage[] =
     "  script     run a Lua script that drives models (whirl script FILE.lua)\n"
     "  emit       write a standalone C solver for the model (whirl emit M.rotor -o solver.c)\n"
     "  build      emit and compile it (whirl build M.rotor -o solver [--mpi])\n"
+    "  plot       draw a results folder's figures and report.html with gnuplot\n"
     "\n"
     "'whirl COMMAND --help' describes a command's options; 'whirl --version' prints\n"
     "the version and the commit it was built from.\n";
@@ -31,8 +32,9 @@ static const struct {
     const char *name;
     command_fn fn;
 } commands[] = {
-    {"check", cmd_check}, {"ir", cmd_ir},         {"modes", cmd_modes}, {"campbell", cmd_campbell},
-    {"run", cmd_run},     {"script", cmd_script}, {"emit", cmd_emit},   {"build", cmd_emit},
+    {"check", cmd_check},       {"ir", cmd_ir},      {"modes", cmd_modes},
+    {"campbell", cmd_campbell}, {"run", cmd_run},    {"script", cmd_script},
+    {"emit", cmd_emit},         {"build", cmd_emit}, {"plot", cmd_plot},
 };
 
 int main(int argc, char **argv)

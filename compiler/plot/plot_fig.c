@@ -1,0 +1,120 @@
+/*
+ * plot_fig.c — collecting figures and the helpers of their writers
+ * (plot_fig.h).
+ */
+#include "compiler/plot/plot_fig.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+/* Is kind among the comma-separated list what (NULL: everything)? */
+static int wanted(const char *what, const char *kind)
+{
+    if (!what) return 1;
+    size_t n = strlen(kind);
+    for (const char *s = what; *s;) {
+        size_t len = strcspn(s, ",");
+        if (len == n && !strncmp(s, kind, n)) return 1;
+        s += len;
+        if (*s == ',') s++;
+    }
+    return 0;
+}
+
+const char *const plot_summaries[] = {"modes.json",     "campbell.json",    "unbalance.json",
+                                      "transient.json", "sweep.json",       "spectrum.json",
+                                      "waterfall.json", "bifurcation.json", NULL};
+
+FILE *fig_begin(fig_writer *w, plot_figs *figs, const plot_folder *pf, const char *kind,
+                const char *name, const char *what)
+{
+    memset(w, 0, sizeof *w);
+    if (!wanted(figs->what, kind)) return NULL;
+    snprintf(w->fig.name, sizeof w->fig.name, "%s", name);
+    snprintf(w->fig.kind, sizeof w->fig.kind, "%s", kind);
+    snprintf(w->fig.title, sizeof w->fig.title, "%s — %s: %s", pf->model, pf->analysis, what);
+    w->f = open_memstream(&w->buf, &w->len);
+    if (!w->f) {
+        figs->failed = 1;
+        return NULL;
+    }
+    fputs("set datafile separator ','\nset termoption noenhanced\nset grid\n", w->f);
+    fputs("set title ", w->f);
+    gp_str(w->f, w->fig.title);
+    fputc('\n', w->f);
+    return w->f;
+}
+
+void fig_end(fig_writer *w, plot_figs *figs, int curves)
+{
+    if (!w->f) return;
+    int bad = fclose(w->f) != 0 || !w->buf;
+    w->f = NULL;
+    if (!bad && figs->n == figs->cap) {
+        int cap = figs->cap ? 2 * figs->cap : 16;
+        plot_fig *v = realloc(figs->v, (size_t)cap * sizeof *v);
+        if (v) figs->v = v, figs->cap = cap;
+        bad = !v;
+    }
+    if (bad) {
+        free(w->buf);
+        figs->failed = 1;
+        return;
+    }
+    w->fig.body = w->buf;
+    w->fig.curves = curves;
+    figs->v[figs->n++] = w->fig;
+}
+
+void gp_str(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"' || *s == '\\') fputc('\\', f);
+        if (*s == '\n') {
+            fputs("\\n", f);
+            continue;
+        }
+        fputc(*s, f);
+    }
+    fputc('"', f);
+}
+
+void plot_path(char *buf, size_t size, const char *dir, const char *file)
+{
+    snprintf(buf, size, "%s/%s", dir, file);
+}
+
+int plot_has(const char *dir, const char *file)
+{
+    char path[4096];
+    struct stat st;
+    plot_path(path, sizeof path, dir, file);
+    return stat(path, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+/* The string member key of a JSON summary's text (the first one), into
+   out; "" when absent.  The summaries whirl writes put their metadata
+   first, one member a line (runtime/io/runinfo.h). */
+void plot_json_string(const char *path, const char *key, char *out, size_t size)
+{
+    out[0] = '\0';
+    FILE *f = fopen(path, "r");
+    if (!f) return;
+    char text[8192];
+    size_t n = fread(text, 1, sizeof text - 1, f);
+    fclose(f);
+    text[n] = '\0';
+    char want[80];
+    snprintf(want, sizeof want, "\"%s\": \"", key);
+    char *at = strstr(text, want);
+    if (!at) return;
+    at += strlen(want);
+    size_t k = 0;
+    for (; *at && *at != '"' && k + 1 < size; at++) {
+        if (*at == '\\' && at[1]) at++;
+        out[k++] = *at;
+    }
+    out[k] = '\0';
+}

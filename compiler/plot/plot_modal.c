@@ -1,0 +1,332 @@
+/*
+ * plot_modal.c — figures of the frequency-domain analyses: the Campbell
+ * diagram, mode shapes, and the unbalance response's Bode and polar plots.
+ */
+#include "compiler/plot/plot_fig.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { MAX_PANELS = 6 };
+
+/* How a whirl column reads as a gnuplot condition on forward whirl: the
+   word "forward", or a positive code. */
+static void forward_test(FILE *f, const pcsv *t, int col)
+{
+    double v = pcsv_num(t, 0, col);
+    if (isnan(v))
+        fprintf(f, "(strcol(%d) eq \"forward\")", col + 1);
+    else
+        fprintf(f, "(column(%d) > 0)", col + 1);
+}
+
+/* An excitation of critical_speeds.csv: rotor, order, speed ratio. */
+typedef struct excitation {
+    char rotor[64];
+    double order, ratio;
+} excitation;
+
+static int excitations(const pcsv *cs, excitation *ex, int max)
+{
+    int ce = pcsv_col(cs, "excitation"), co = pcsv_col(cs, "order");
+    int crs = pcsv_col(cs, "rotor_speed_rpm"), cref = pcsv_col(cs, "reference_speed_rpm");
+    int n = 0;
+    if (ce < 0 || co < 0 || crs < 0 || cref < 0) return 0;
+    for (long r = 0; r < cs->nrows; r++) {
+        excitation e;
+        snprintf(e.rotor, sizeof e.rotor, "%s", pcsv_cell(cs, r, ce));
+        e.order = strtod(pcsv_cell(cs, r, co), NULL);
+        double rs = pcsv_num(cs, r, crs), ref = pcsv_num(cs, r, cref);
+        if (!(ref != 0) || !isfinite(rs) || !(e.order > 0)) continue;
+        e.ratio = rs / ref;
+        int seen = 0;
+        for (int i = 0; i < n; i++) seen |= !strcmp(ex[i].rotor, e.rotor) && ex[i].order == e.order;
+        if (!seen && n < max) ex[n++] = e;
+    }
+    return n;
+}
+
+void plot_campbell(const plot_folder *pf, plot_figs *figs)
+{
+    char path[4096], err[256];
+    pcsv t, cs;
+    plot_path(path, sizeof path, pf->dir, "campbell.csv");
+    if (pcsv_read(path, 100000, &t, err, sizeof err)) return;
+    int cspeed = pcsv_col(&t, "speed_rpm");
+    fig_writer w;
+    FILE *f = cspeed >= 0 && t.nrows > 0
+                  ? fig_begin(&w, figs, pf, "campbell", "campbell", "Campbell diagram")
+                  : NULL;
+    if (!f) {
+        pcsv_free(&t);
+        return;
+    }
+    double lo = pcsv_num(&t, 0, cspeed), hi = pcsv_num(&t, t.nrows - 1, cspeed);
+    fputs("set xlabel \"reference rotor speed [rpm]\"\nset ylabel \"frequency [Hz]\"\n", f);
+    fputs("set key outside right top\nset yrange [0:*]\n", f);
+    if (hi > lo) fprintf(f, "set xrange [%.17g:%.17g]\n", lo, hi);
+    fputs("plot \\\n", f);
+    int curves = 0;
+    for (int k = 1;; k++) {
+        char hz[32], wh[32];
+        snprintf(hz, sizeof hz, "mode%d_hz", k);
+        snprintf(wh, sizeof wh, "mode%d_whirl", k);
+        int ch = pcsv_col(&t, hz), cw = pcsv_col(&t, wh);
+        if (ch < 0) break;
+        for (int fwd = 1; fwd >= 0; fwd--) {
+            fprintf(f, "%s'../campbell.csv' skip 1 using %d:(", curves ? ", \\\n  " : "  ",
+                    cspeed + 1);
+            if (cw >= 0) {
+                if (!fwd) fputc('!', f);
+                forward_test(f, &t, cw);
+                fprintf(f, " ? column(%d) : NaN)", ch + 1);
+            } else {
+                fprintf(f, "column(%d))", ch + 1);
+            }
+            fprintf(f, " with lines lw 2 dt %d lc rgb '%s' ", fwd ? 1 : 2,
+                    fwd ? "#1f5fbf" : "#c0392b");
+            if (k == 1 && cw >= 0)
+                fputs(fwd ? "title \"forward whirl\"" : "title \"backward whirl\"", f);
+            else
+                fputs("notitle", f);
+            curves++;
+            if (cw < 0) break;
+        }
+    }
+    plot_path(path, sizeof path, pf->dir, "critical_speeds.csv");
+    int have_cs = pcsv_read(path, 100000, &cs, err, sizeof err) == 0;
+    excitation ex[16];
+    int nex = have_cs ? excitations(&cs, ex, 16) : 0;
+    if (nex == 0) {
+        fprintf(f, ", \\\n  x / 60 with lines lc rgb '#606060' dt 3 title \"1X\"");
+        curves++;
+    }
+    for (int i = 0; i < nex; i++) {
+        char label[160];
+        snprintf(label, sizeof label, "%gX %.63s", ex[i].order, ex[i].rotor);
+        fprintf(f, ", \\\n  %.17g * x / 60 with lines lc rgb '#606060' dt %d title ",
+                ex[i].order * ex[i].ratio, 3 + i % 3);
+        gp_str(f, label);
+        curves++;
+    }
+    int cref = have_cs ? pcsv_col(&cs, "reference_speed_rpm") : -1;
+    int cfq = have_cs ? pcsv_col(&cs, "frequency_hz") : -1, cwh = pcsv_col(&cs, "whirl");
+    if (cref >= 0 && cfq >= 0 && cs.nrows > 0) {
+        for (int fwd = 1; fwd >= 0; fwd--) {
+            fprintf(f, ", \\\n  '../critical_speeds.csv' skip 1 using %d:(", cref + 1);
+            if (cwh >= 0) {
+                if (!fwd) fputc('!', f);
+                forward_test(f, &cs, cwh);
+                fprintf(f, " ? column(%d) : NaN)", cfq + 1);
+            } else {
+                fprintf(f, "column(%d))", cfq + 1);
+            }
+            fprintf(f, " with points pt %d ps 1.4 lc rgb 'black' title %s", fwd ? 7 : 6,
+                    fwd ? "\"critical speed (forward)\"" : "\"critical speed (backward)\"");
+            curves++;
+            if (cwh < 0) break;
+        }
+    }
+    fputc('\n', f);
+    fig_end(&w, figs, curves);
+    if (have_cs) pcsv_free(&cs);
+    pcsv_free(&t);
+}
+
+/* The distinct values of column c, in order of appearance. */
+static int distinct(const pcsv *t, int c, const char **out, int max)
+{
+    int n = 0;
+    for (long r = 0; r < t->nrows; r++) {
+        const char *s = pcsv_cell(t, r, c);
+        int seen = 0;
+        for (int i = 0; i < n && !seen; i++) seen = !strcmp(out[i], s);
+        if (!seen && n < max) out[n++] = s;
+    }
+    return n;
+}
+
+/* The nodes of rotor in mode 1: its rows of the first mode. */
+static int nodes_of(const pcsv *t, int crot, int cm, const char *rotor)
+{
+    int n = 0;
+    for (long r = 0; r < t->nrows; r++)
+        n += (int)pcsv_num(t, r, cm) == 1 && !strcmp(pcsv_cell(t, r, crot), rotor);
+    return n;
+}
+
+/* The phase of mode k's largest component (x or y of any node): the
+   shape is drawn at the instant that component is real and largest, so
+   both planes show their deflection (a circular mode's x and y are a
+   quarter period apart). */
+static double largest_phase(const pcsv *t, int k, int cm, int cxr, int cyr)
+{
+    double best = -1, phi = 0;
+    for (long r = 0; r < t->nrows; r++) {
+        if ((int)pcsv_num(t, r, cm) != k) continue;
+        for (int c = 0; c < 2; c++) {
+            int re = c ? cyr : cxr;
+            double a = pcsv_num(t, r, re), b = pcsv_num(t, r, re + 1);
+            if (a * a + b * b > best) best = a * a + b * b, phi = atan2(b, a);
+        }
+    }
+    return phi;
+}
+
+void plot_modes(const plot_folder *pf, plot_figs *figs)
+{
+    char path[4096], err[256];
+    pcsv sh, md;
+    plot_path(path, sizeof path, pf->dir, "mode_shapes.csv");
+    if (pcsv_read(path, 1000000, &sh, err, sizeof err)) return;
+    plot_path(path, sizeof path, pf->dir, "modes.csv");
+    int have_md = pcsv_read(path, 1000, &md, err, sizeof err) == 0;
+    int cm = pcsv_col(&sh, "mode"), crot = pcsv_col(&sh, "rotor"), cz = pcsv_col(&sh, "z_m");
+    int cxr = pcsv_col(&sh, "x_re"), cyr = pcsv_col(&sh, "y_re"), cmaj = pcsv_col(&sh, "major");
+    int nmodes = sh.nrows > 0 ? (int)pcsv_num(&sh, sh.nrows - 1, cm) : 0;
+    if (nmodes > MAX_PANELS) nmodes = MAX_PANELS;
+    int layout = cxr >= 0 && pcsv_col(&sh, "x_im") == cxr + 1 && cyr >= 0 &&
+                 pcsv_col(&sh, "y_im") == cyr + 1; /* Re(u e^{-i phi}) reads re, im */
+    const char *all[8], *rotors[8];
+    int nrot = 0, ok = cm >= 0 && crot >= 0 && cz >= 0 && layout && cmaj >= 0 && nmodes > 0;
+    for (int r = 0, nall = ok ? distinct(&sh, crot, all, 8) : 0; r < nall; r++)
+        if (nodes_of(&sh, crot, cm, all[r]) > 1) rotors[nrot++] = all[r]; /* not a rigid one */
+    fig_writer w;
+    FILE *f = nrot ? fig_begin(&w, figs, pf, "modes", "modes", "mode shapes") : NULL;
+    if (f) {
+        int curves = 0;
+        int cols = nmodes > 1 ? 2 : 1, rows = (nmodes + cols - 1) / cols;
+        fprintf(f, "set multiplot layout %d,%d title ", rows, cols);
+        gp_str(f, w.fig.title);
+        fputs("\nunset title\nset xlabel \"axial position z [m]\"\n", f);
+        fputs("set ylabel \"displacement (normalised)\"\nset key top right font \",8\"\n", f);
+        fputs("# x and y at the instant the largest component is real (plot_modal.c)\n", f);
+        for (int k = 1; k <= nmodes; k++) {
+            char head[160] = "";
+            if (have_md) {
+                int fq = pcsv_col(&md, "frequency_hz"), zt = pcsv_col(&md, "damping_ratio");
+                int wh = pcsv_col(&md, "whirl");
+                snprintf(head, sizeof head, "mode %d: %.4g Hz, zeta %.3g, %s", k,
+                         pcsv_num(&md, k - 1, fq), pcsv_num(&md, k - 1, zt) + 0.0,
+                         pcsv_cell(&md, k - 1, wh));
+            } else {
+                snprintf(head, sizeof head, "mode %d", k);
+            }
+            fputs("set title ", f);
+            gp_str(f, head);
+            double phi = largest_phase(&sh, k, cm, cxr, cyr);
+            fputs("\nplot \\\n", f);
+            for (int r = 0; r < nrot; r++) {
+                const char *what[3] = {"x", "y", "semi-major axis"};
+                for (int q = 0; q < 3; q++) {
+                    fprintf(f,
+                            "%s'../mode_shapes.csv' skip 1 using "
+                            "((column(%d) == %d && strcol(%d) eq ",
+                            r || q ? ", \\\n  " : "  ", cm + 1, k, crot + 1);
+                    gp_str(f, rotors[r]);
+                    fprintf(f, ") ? column(%d) : NaN):", cz + 1);
+                    if (q == 2)
+                        fprintf(f, "%d", cmaj + 1);
+                    else /* Re(u e^{-i phi}) */
+                        fprintf(f, "(column(%d) * %.17g + column(%d) * %.17g)", (q ? cyr : cxr) + 1,
+                                cos(phi), (q ? cyr : cxr) + 2, sin(phi));
+                    fprintf(f, " with linespoints pt 7 ps 0.5 lw %d ", q == 2 ? 2 : 1);
+                    char label[96];
+                    snprintf(label, sizeof label, "%s%s%s", what[q], nrot > 1 ? " " : "",
+                             nrot > 1 ? rotors[r] : "");
+                    fputs("title ", f);
+                    gp_str(f, label);
+                    curves++;
+                }
+            }
+            fputc('\n', f);
+        }
+        fputs("unset multiplot\n", f);
+        fig_end(&w, figs, curves);
+    }
+    if (have_md) pcsv_free(&md);
+    pcsv_free(&sh);
+}
+
+/* Columns named PREFIX...KEY...: the index of each whose name contains key. */
+static int columns_with(const pcsv *t, const char *key, int *out, int max)
+{
+    int n = 0;
+    for (int c = 0; c < t->ncols && n < max; c++)
+        if (strstr(pcsv_name(t, c), key)) out[n++] = c;
+    return n;
+}
+
+/* The column whose name is name with `from` replaced by `to`, or −1. */
+static int partner(const pcsv *t, int c, const char *from, const char *to)
+{
+    const char *name = pcsv_name(t, c), *at = strstr(name, from);
+    char want[512];
+    if (!at) return -1;
+    snprintf(want, sizeof want, "%.*s%s%s", (int)(at - name), name, to, at + strlen(from));
+    return pcsv_col(t, want);
+}
+
+void plot_unbalance(const plot_folder *pf, plot_figs *figs)
+{
+    char path[4096], err[256];
+    pcsv t;
+    plot_path(path, sizeof path, pf->dir, "unbalance.csv");
+    if (pcsv_read(path, 1, &t, err, sizeof err)) return;
+    int cs = pcsv_col(&t, "speed_rpm"), major[32], xamp[32];
+    int nmaj = columns_with(&t, ".major[", major, 32), nx = columns_with(&t, ".x_amp[", xamp, 32);
+    fig_writer w;
+    FILE *f = cs >= 0 && nmaj > 0
+                  ? fig_begin(&w, figs, pf, "bode", "bode", "unbalance response (Bode)")
+                  : NULL;
+    if (f) {
+        int curves = 0;
+        fprintf(f, "set multiplot layout 2,1 title ");
+        gp_str(f, w.fig.title);
+        fputs("\nunset title\nset xlabel \"reference rotor speed [rpm]\"\n", f);
+        fputs("set ylabel \"amplitude [m]\"\nset logscale y\nset key outside right\nplot \\\n", f);
+        for (int i = 0; i < nmaj; i++) {
+            fprintf(f, "%s'../unbalance.csv' skip 1 using %d:%d with lines lw 2 title ",
+                    i ? ", \\\n  " : "  ", cs + 1, major[i] + 1);
+            gp_str(f, pcsv_name(&t, major[i]));
+            curves++;
+        }
+        fputs("\nunset logscale y\nset ylabel \"phase of x [deg]\"\n", f);
+        fputs("set yrange [-180:180]\nset ytics 90\nplot \\\n", f);
+        int nph = 0;
+        for (int i = 0; i < nx; i++) {
+            int ph = partner(&t, xamp[i], ".x_amp[", ".x_phase_deg[");
+            if (ph < 0) continue;
+            fprintf(f, "%s'../unbalance.csv' skip 1 using %d:%d with lines lw 2 title ",
+                    nph++ ? ", \\\n  " : "  ", cs + 1, ph + 1);
+            gp_str(f, pcsv_name(&t, ph));
+            curves++;
+        }
+        if (!nph) fputs("  NaN notitle", f);
+        fputs("\nunset multiplot\n", f);
+        fig_end(&w, figs, curves);
+    }
+    f = cs >= 0 && nx > 0
+            ? fig_begin(&w, figs, pf, "polar", "polar", "unbalance response of x (polar)")
+            : NULL;
+    if (f) {
+        int curves = 0;
+        fputs("set size ratio -1\nset xlabel \"x amplitude · cos(phase) [m]\"\n", f);
+        fputs("set ylabel \"x amplitude · sin(phase) [m]\"\nset key outside right\nplot \\\n", f);
+        for (int i = 0; i < nx; i++) {
+            int ph = partner(&t, xamp[i], ".x_amp[", ".x_phase_deg[");
+            if (ph < 0) continue;
+            fprintf(f,
+                    "%s'../unbalance.csv' skip 1 using (column(%d) * cos(column(%d) * pi / 180))"
+                    ":(column(%d) * sin(column(%d) * pi / 180)) with lines lw 2 title ",
+                    curves ? ", \\\n  " : "  ", xamp[i] + 1, ph + 1, xamp[i] + 1, ph + 1);
+            gp_str(f, pcsv_name(&t, xamp[i]));
+            curves++;
+        }
+        if (!curves) fputs("  NaN notitle", f);
+        fputc('\n', f);
+        fig_end(&w, figs, curves);
+    }
+    pcsv_free(&t);
+}
