@@ -271,14 +271,17 @@ static value eval_path(chk *c, const ast_expr *e)
 static value eval_call(chk *c, const ast_expr *e)
 {
     const char *f = e->path[0];
-    static const char *const one[] = {"sqrt", "sin", "cos", "tan", "exp", "log", "abs"};
+    static const char *const one[] = {"sqrt", "sin", "cos",   "tan",  "exp",
+                                      "log",  "abs", "floor", "ceil", "round"};
     int n1 = -1;
-    for (int i = 0; i < 7; i++)
+    for (int i = 0; i < (int)(sizeof one / sizeof one[0]); i++)
         if (e->npath == 1 && strcmp(f, one[i]) == 0) n1 = i;
     int two = e->npath == 1 && (!strcmp(f, "min") || !strcmp(f, "max") || !strcmp(f, "atan2"));
     if (n1 < 0 && !two) {
         CHK_ERROR(c, e->loc,
-                  "unknown function '%s' (known: sqrt sin cos tan exp log abs min max atan2)", f);
+                  "unknown function '%s' (known: sqrt sin cos tan exp log abs floor ceil round "
+                  "min max atan2)",
+                  f);
         return bad();
     }
     int want = two ? 2 : 1;
@@ -313,6 +316,16 @@ static value eval_call(chk *c, const ast_expr *e)
         return num(sqrt(a.v), h);
     }
     if (n1 == 6) return num(fabs(a.v), a.dim);
+    if (n1 >= 7) { /* floor, ceil, round: of a plain number, or the result depends on the unit */
+        if (!dim_is_none(a.dim) || a.dim.rad != 0) {
+            CHK_ERROR(c, e->loc,
+                      "'%s' needs a plain number: a value in %s would round differently in "
+                      "another unit; divide it by one first, e.g. %s(L / 1 mm)",
+                      f, dim_format(a.dim, (char[48]){0}, 48), f);
+            return bad();
+        }
+        return num(n1 == 7 ? floor(a.v) : n1 == 8 ? ceil(a.v) : round(a.v), dim_none());
+    }
     if (!dim_is_none(a.dim)) {
         CHK_ERROR(c, e->loc, "'%s' needs a plain number or an angle", f);
         return bad();

@@ -199,3 +199,7 @@ add_test(NAME plot_figures COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DMODEL=${CMAKE_CURRENT_SOURCE_DIR}/plot/plot_rotor.rotor
   -DTWO_DISK=${CMAKE_SOURCE_DIR}/models/two_disk.rotor -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plot
   -P ${CMAKE_CURRENT_SOURCE_DIR}/plot/run_plot.cmake)
+
+# floor, ceil and round in model expressions.
+add_test(NAME lua_expr_rounding COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_expr.lua
+  ${CMAKE_CURRENT_BINARY_DIR}/lua-expr)
