@@ -199,6 +199,16 @@ add_test(NAME plot_figures COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DMODEL=${CMAKE_CURRENT_SOURCE_DIR}/plot/plot_rotor.rotor
   -DTWO_DISK=${CMAKE_SOURCE_DIR}/models/two_disk.rotor -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plot
   -P ${CMAKE_CURRENT_SOURCE_DIR}/plot/run_plot.cmake)
+set_tests_properties(plot_figures PROPERTIES FIXTURES_SETUP plot_results)
+# ... and its report rendered by a browser, where Chromium is installed
+find_program(CHROMIUM NAMES chromium chromium-browser)
+if(CHROMIUM)
+  add_test(NAME plot_report_chromium COMMAND ${CMAKE_COMMAND} -DCHROMIUM=${CHROMIUM}
+    -DPAGE=${CMAKE_CURRENT_BINARY_DIR}/plot/res/report.html
+    -DSHOT=${CMAKE_CURRENT_BINARY_DIR}/plot/report-shot.png
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/plot/run_report_shot.cmake)
+  set_tests_properties(plot_report_chromium PROPERTIES FIXTURES_REQUIRED plot_results)
+endif()
 
 # floor, ceil and round in model expressions.
 add_test(NAME lua_expr_rounding COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_expr.lua

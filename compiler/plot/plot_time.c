@@ -153,6 +153,15 @@ void plot_transient(const plot_folder *pf, plot_figs *figs)
     pcsv_free(&t);
 }
 
+/* The first column of a table's last row (the highest frequency of a
+   spectrum), NaN when it has none. */
+static double last_frequency(const char *path)
+{
+    long rows;
+    double mid, end;
+    return time_span(path, &rows, &mid, &end) == 0 ? end : NAN;
+}
+
 void plot_spectrum(const plot_folder *pf, plot_figs *figs)
 {
     char path[4096], err[256];
@@ -175,10 +184,14 @@ void plot_spectrum(const plot_folder *pf, plot_figs *figs)
         /* the first turning rotor's orders on the top axis: f = order · F */
         double fr = pcsv_num(&t, 1, 0), order = first_signal > 1 ? pcsv_num(&t, 1, 1) : NAN;
         if (fr > 0 && order > 0) {
-            double F = fr / order;
+            static const double nice[] = {0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500};
+            double F = fr / order, top = last_frequency(path) / F, step = 1000;
+            for (int i = 9; i >= 0; i--) /* the finest whole step with at most 12 tics */
+                if (!(top / nice[i] > 12)) step = nice[i];
             fprintf(f, "set x2label ");
             gp_str(f, pcsv_name(&t, 1));
-            fprintf(f, "\nset x2tics\nset link x2 via x / %.17g inverse x * %.17g\n", F, F);
+            fprintf(f, "\nset link x2 via x / %.17g inverse x * %.17g\nset x2tics %g\n", F, F,
+                    step);
         }
         fputs("plot \\\n", f);
         int curves = 0;
