@@ -261,8 +261,8 @@ static bool rolling_defect(chk *c, fieldset *fs, const law_kind *k, double *p)
 {
     if (!field_find(fs, "defect")) {
         static const char *const others[] = {"defect_depth", "defect_span", "defect_angle",
-                                             "defect_force"};
-        for (int i = 0; i < 4; i++) {
+                                             "defect_force", "defect_force_on"};
+        for (int i = 0; i < 5; i++) {
             const ast_stmt *st = field_stmt(fs, others[i]);
             if (st) {
                 CHK_ERROR(c, st->head_loc,
@@ -280,6 +280,7 @@ static bool rolling_defect(chk *c, fieldset *fs, const law_kind *k, double *p)
     ok &= field_number(fs, "defect_span", "m", FLD_REQUIRED | FLD_POSITIVE, &span);
     law_field(fs, k, ROLLING_DEFECT_ANGLE, 0, p);
     law_field(fs, k, ROLLING_DEFECT_FORCE, 0, p);
+    ok &= law_field(fs, k, ROLLING_IMPACT_ON, 0, p);
     double r =
         p[ROLLING_DEFECT] == ROLLING_INNER ? p[ROLLING_INNER_RADIUS] : p[ROLLING_OUTER_RADIUS];
     if (ok && r > 0) p[ROLLING_DEFECT_HALF_ANGLE] = 0.5 * span / r;
@@ -311,6 +312,13 @@ void check_rolling(chk *c, const ast_stmt *s)
     }
     ok &= rolling_defect(c, &fs, k, p);
     ok &= law_port2(c, &fs, k, &e);
+    const ast_stmt *on = field_stmt(&fs, "defect_force_on");
+    if (ok && on && !e.has_port2 && p[ROLLING_IMPACT_ON] != ROLLING_IMPACT_BOTH) {
+        CHK_ERROR(c, on->head_loc,
+                  "'defect_force_on' chooses between the rings of an inter-shaft bearing "
+                  "('outer ROTOR.STATION;'); this bearing's outer ring is the ground");
+        ok = false;
+    }
     fields_end(&fs);
     if (ok && !(p[ROLLING_OUTER_RADIUS] > p[ROLLING_INNER_RADIUS])) {
         CHK_ERROR(c, s->head_loc,

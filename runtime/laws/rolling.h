@@ -20,16 +20,19 @@
  * (it turns with the rotor), on the outer θ_e = φ: an element within
  * |θ_j − θ_e| < h loses δ_e of its compression, and while one is there the
  * rotor takes the rectangular impact force A (cos θ_e, sin θ_e) away from
- * the defect.  Its passing frequency is N_b (ω − ω_c) inner, N_b ω_c outer
- * (the paper's eq. (8)).
+ * the defect, −A (cos θ_e, sin θ_e).  Its passing frequency is N_b (ω − ω_c)
+ * inner, N_b ω_c outer (the paper's eq. (8)).  Between two rotors the
+ * impact acts on both rings (equal and opposite), or on one alone
+ * (`defect_force_on inner|outer;`).
  * Between two rotors (an inter-shaft bearing, rolling_pair_force) the
  * outer ring turns too: ω_c = (ω_i R_i + ω_o R_o)/(R_i + R_o), and the
  * passing frequencies follow |ω_i − ω_o| (the paper's eq. (8)).
  * Parameters: ROLLING_PARAMS below (SI): γ, K (N/mⁿ), n, N_b, R_i, R_o,
  * θ₀, c (viscous damping in parallel, N s/m), the defect's race (0 none,
- * ROLLING_INNER, ROLLING_OUTER), δ_e, h, φ and A.
- * Outputs: {f_x, f_y, elements loaded, cage angle}.  Returns 1 if an
- * element is loaded.
+ * ROLLING_INNER, ROLLING_OUTER), δ_e, h, φ, A and the rings A acts on.
+ * Outputs (ROLLING_OUTPUTS): the force on the inner ring, the elements
+ * loaded, the cage angle, and that force split into the bearing load
+ * (Hertz and damping) and the impact.  Returns 1 if an element is loaded.
  */
 #ifndef WHIRL_KERNEL_ROLLING_H
 #define WHIRL_KERNEL_ROLLING_H
@@ -68,11 +71,19 @@ enum { ROLLING_INNER = 1, ROLLING_OUTER = 2 };
     X(ROLLING_DEFECT_ANGLE, .name = "defect_angle", .unit = "rad", .json = "defect_angle_rad",     \
       .when = LAW_IF(ROLLING_DEFECT, NE, 0))                                                       \
     X(ROLLING_DEFECT_FORCE, .name = "defect_force", .unit = "N", .json = "defect_force_N",         \
-      .flags = LAW_NONNEG, .when = LAW_IF(ROLLING_DEFECT, NE, 0))
+      .flags = LAW_NONNEG, .when = LAW_IF(ROLLING_DEFECT, NE, 0))                                  \
+    X(ROLLING_IMPACT_ON, .name = "defect_force_on", .json = "defect_force_on",                     \
+      .flags = LAW_CHOICE, .lo = 0, .words = "both inner outer", .hint = "both, inner or outer",   \
+      .when = LAW_IF(ROLLING_DEFECT, NE, 0))
 enum { ROLLING_PARAMS(LAW_ENUM) ROLLING_NPARAM };
-/* The outputs a probe records, in out[]'s order. */
-#define ROLLING_OUTPUTS "fx", "fy", "loaded", "cage_angle"
-enum { ROLLING_NOUT = 4 };
+/* Which rings take a defect's impact force (ROLLING_IMPACT_ON). */
+enum { ROLLING_IMPACT_BOTH = 0, ROLLING_IMPACT_INNER = 1, ROLLING_IMPACT_OUTER = 2 };
+/* The outputs a probe records, in out[]'s order: the force on the inner
+   ring, the elements loaded, the cage angle, the bearing load (Hertz and
+   damping) and the defect's impact force, each on the inner ring. */
+#define ROLLING_OUTPUTS                                                                            \
+    "fx", "fy", "loaded", "cage_angle", "load_x", "load_y", "impact_x", "impact_y"
+enum { ROLLING_NOUT = 8 };
 
 /* The elements on the relative motion q, v of the inner ring in the outer,
    the cage at tc and the defect at te: force on the inner ring. */
@@ -104,9 +115,12 @@ static inline int rolling_contact(const double *p, const double q[2], const doub
         dfdq[2] -= dF * sn * cs, dfdq[3] -= dF * sn * sn;
         loaded++;
     }
-    const double A = p[ROLLING_DEFECT_FORCE];
-    if (in_defect && A != 0) f[0] -= A * cos(te), f[1] -= A * sin(te);
+    /* the impact, −A (cos θ_e, sin θ_e): away from the defect, as the
+       loaded elements push */
+    const double A = in_defect ? p[ROLLING_DEFECT_FORCE] : 0;
     out[0] = f[0], out[1] = f[1], out[2] = loaded, out[3] = tc;
+    out[4] = f[0], out[5] = f[1];
+    out[6] = A != 0 ? -A * cos(te) : 0, out[7] = A != 0 ? -A * sin(te) : 0;
     return loaded > 0;
 }
 
@@ -119,7 +133,10 @@ static inline int rolling_force(const double *p, const law_motion *mo, double *f
     double tc = theta * Ri / (Ri + Ro) + p[ROLLING_CAGE_ANGLE];
     double te = p[ROLLING_DEFECT] == ROLLING_INNER ? theta + p[ROLLING_DEFECT_ANGLE]
                                                    : p[ROLLING_DEFECT_ANGLE];
-    return rolling_contact(p, mo->q, mo->v, tc, te, f, dfdq, dfdv, out);
+    int c = rolling_contact(p, mo->q, mo->v, tc, te, f, dfdq, dfdv, out);
+    f[0] += out[6], f[1] += out[7]; /* the rotor takes the impact (the checker allows no other) */
+    out[0] = f[0], out[1] = f[1];
+    return c;
 }
 
 /* An inter-shaft bearing: the inner ring on rotor 1 (angle θ_i, port 1),
@@ -139,6 +156,13 @@ static inline int rolling_pair_force(const double *p, const law_motion *mo, doub
     double f1[2], J[4], Jv[4];
     int c = rolling_contact(p, dq, dv, tc, te, f1, J, Jv, out);
     law_two_port(f1, J, Jv, f, dfdq, dfdv);
+    /* the impact on the rings asked for: both (equal and opposite, the
+       default) or one alone (the synchronous-impact paper: the LP rotor) */
+    const int on = (int)p[ROLLING_IMPACT_ON];
+    if (on != ROLLING_IMPACT_OUTER) f[0] += out[6], f[1] += out[7];
+    if (on != ROLLING_IMPACT_INNER) f[2] -= out[6], f[3] -= out[7];
+    if (on == ROLLING_IMPACT_OUTER) out[6] = out[7] = 0; /* none on the inner ring */
+    out[0] = f[0], out[1] = f[1];
     return c;
 }
 

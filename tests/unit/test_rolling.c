@@ -128,11 +128,46 @@ static void pair(void)
     }
 }
 
+/* The force split into the bearing load and the impact, and the rings an
+   inter-shaft bearing's impact acts on.  defect()'s inner-race case at
+   rotor angle 0: load −18.5202592 N (ball 0 in the defect), impact
+   −5 N along x (the defect at 0 rad: −A (cos 0, sin 0)).  Between two
+   rotors (outer ring at rest, θ_o = 0, so the same state): by default the
+   inner ring takes load + impact and the outer −(load + impact); with the
+   impact on the inner ring alone the outer takes only −load; on the outer
+   alone the inner takes only the load, the outer −load − impact. */
+static void impact_split(void)
+{
+    double p[ROLLING_NPARAM] = {0, 1e9, 1.5, 4, 0.02, 0.03, 0, 0, ROLLING_INNER, 3e-6, 0.1, 0, 5};
+    double q[4] = {1e-5, 0, 0, 0}, v[4] = {0}, f[4], J[16], Jv[16], o[ROLLING_NOUT];
+    const double load = -18.5202591775, A = -5;
+    rolling_at(p, q, v, 100, 0, f, J, Jv, o);
+    CHECK_CLOSE(o[4], load, 1e-10);
+    CHECK_CLOSE(o[6], A, 1e-14);
+    CHECK(fabs(o[5]) < 1e-12 && fabs(o[7]) < 1e-12);
+    CHECK(o[0] == f[0] && o[1] == f[1]);
+    CHECK_CLOSE(o[0], o[4] + o[6], 1e-15);
+    pair_at(p, q, v, 100, 0, 0, f, J, Jv, o);
+    CHECK_CLOSE(f[0], load + A, 1e-10);
+    CHECK_CLOSE(f[2], -(load + A), 1e-10);
+    p[ROLLING_IMPACT_ON] = ROLLING_IMPACT_INNER;
+    pair_at(p, q, v, 100, 0, 0, f, J, Jv, o);
+    CHECK_CLOSE(f[0], load + A, 1e-10);
+    CHECK_CLOSE(f[2], -load, 1e-10);
+    CHECK_CLOSE(o[6], A, 1e-14);
+    p[ROLLING_IMPACT_ON] = ROLLING_IMPACT_OUTER;
+    pair_at(p, q, v, 100, 0, 0, f, J, Jv, o);
+    CHECK_CLOSE(f[0], load, 1e-10);
+    CHECK_CLOSE(f[2], -load - A, 1e-10);
+    CHECK(o[6] == 0 && o[0] == f[0]); /* none of it on the inner ring */
+}
+
 int main(void)
 {
     values();
     pair();
     defect();
+    impact_split();
     jacobian();
     return test_report("rolling bearing");
 }
