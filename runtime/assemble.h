@@ -4,25 +4,34 @@
  * The equations of motion are
  *     M q̈ + (C + Σ_r Ω_r G_r) q̇ + K q = f(t)
  * with one gyroscopic matrix G_r per rotor (per rad/s of its own speed Ω_r).
- * Matrices are dense, column-major, n×n, in the IR's DOF numbering.
+ * Matrices are band matrices (band.h) of the IR's half-bandwidth k, in its
+ * DOF numbering: n·(3k + 1) doubles each, so memory grows with the model,
+ * not with its square.  Dense copies are made only for dense solvers
+ * (asm_dense, for the eigen-solvers).
  */
 #ifndef WHIRL_ASSEMBLE_H
 #define WHIRL_ASSEMBLE_H
 
 #include "compiler/ir/ir.h"
+#include "runtime/band.h"
 
 typedef struct asm_system {
-    int n;
+    int n, k; /* DOFs, half-bandwidth of the matrices */
     int nrotors;
-    double *M, *C, *K;
-    double **G; /* G[r], one per rotor */
+    band_mat *M, *C, *K;
+    band_mat **G; /* G[r], one per rotor */
+    int outside;  /* entries that fell outside the band (asm_build fails) */
 } asm_system;
 
-/* Build M, C, K and G_r.  Returns 0, or −1 when out of memory. */
+/* Build M, C, K and G_r.  Returns 0; −1 when out of memory; −2 if an entry
+   lies outside the IR's half-bandwidth (a DOF ordering defect); asm_strerror
+   words it. */
 int asm_build(const ir_model *m, asm_system *s);
 void asm_free(asm_system *s);
+const char *asm_strerror(int rc);
 
-/* D = C + Σ_r speeds[r] G_r (D is n×n, caller's storage). */
-void asm_damping(const asm_system *s, const double *speeds, double *D);
+/* Dense column-major n×n copies (caller's storage, n·n doubles each) of M,
+   K and D = C + Σ_r speeds[r] G_r, for the dense eigen-solvers. */
+void asm_dense(const asm_system *s, const double *speeds, double *M, double *D, double *K);
 
 #endif

@@ -55,6 +55,15 @@ int band_from_dense(band_mat *m, const double *dense)
     return 0;
 }
 
+void band_to_dense(const band_mat *m, double *dense)
+{
+    int n = m->n, k = m->k;
+    memset(dense, 0, (size_t)n * (size_t)n * sizeof *dense);
+    for (int j = 0; j < n; j++)
+        for (int i = j - k < 0 ? 0 : j - k; i <= j + k && i < n; i++)
+            dense[(size_t)j * n + i] = m->a[(2 * k + i - j) + (size_t)j * m->ld];
+}
+
 void band_matvec(const band_mat *m, double alpha, const double *x, double beta, double *y)
 {
     band_ops_matvec(m->n, m->k, m->ld, m->a, alpha, x, beta, y);

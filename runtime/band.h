@@ -22,6 +22,10 @@ void band_free(band_mat *m);
    band must be zero: returns −1 if one is not, so nothing is lost). */
 int band_from_dense(band_mat *m, const double *dense);
 
+/* The dense column-major n×n copy of m (for dense solvers: the caller's
+   n·n doubles; entries outside the band are zero). */
+void band_to_dense(const band_mat *m, double *dense);
+
 /* y = alpha A x + beta y. */
 void band_matvec(const band_mat *m, double alpha, const double *x, double beta, double *y);
 
@@ -35,6 +39,20 @@ void band_solve(const band_mat *lu, const int *ipiv, double *b, int nrhs);
 static inline double *band_at(band_mat *m, int i, int j)
 {
     return &m->a[(2 * m->k + i - j) + (long)j * m->ld];
+}
+
+/* A(i, j), zero outside the band. */
+static inline double band_get(const band_mat *m, int i, int j)
+{
+    if (i - j > m->k || j - i > m->k) return 0.0;
+    return m->a[(2 * m->k + i - j) + (long)j * m->ld];
+}
+
+/* The bytes of an n×n band matrix of half-bandwidth k: (3k + 1)·n doubles. */
+static inline double band_bytes(int n, int k)
+{
+    if (k >= n) k = n > 0 ? n - 1 : 0;
+    return 8.0 * (3.0 * k + 1.0) * (double)n;
 }
 
 #endif

@@ -338,15 +338,19 @@ int modal_solve(const ir_model *ir, const asm_system *sys, const double *speeds,
                  n, MODAL_MAX_DOF, 8.0 * 4 * 4 * (double)n * n / 1e9);
         return -1;
     }
-    double *D = malloc((size_t)n * n * sizeof *D + 1);
-    if (!D) {
-        snprintf(err, errsize, "out of memory for the modes of %d DOFs", n);
+    /* the eigen-solver is dense: M, D and K as dense n×n matrices here */
+    size_t nn = (size_t)n * n;
+    double *M = malloc(nn * sizeof *M + 1), *D = malloc(nn * sizeof *D + 1),
+           *K = malloc(nn * sizeof *K + 1);
+    if (!M || !D || !K) {
+        free(M), free(D), free(K);
+        snprintf(err, errsize, "out of memory for the dense matrices of the modes of %d DOFs", n);
         return -1;
     }
-    asm_damping(sys, speeds, D);
+    asm_dense(sys, speeds, M, D, K);
     eig_result e;
-    int rc = eig_quadratic(n, sys->M, D, sys->K, &e, err, errsize);
-    free(D);
+    int rc = eig_quadratic(n, M, D, K, &e, err, errsize);
+    free(M), free(D), free(K);
     if (rc) return -1;
     out->singular_mass = e.singular_mass;
     rc = select_modes(ir, &e, spin_sign, max_modes, out);

@@ -12,21 +12,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static band_mat *banded(const double *dense, int n, int k, char *err, size_t errsize)
-{
-    band_mat *b = band_create(n, k);
-    if (!b) {
-        snprintf(err, errsize, "out of memory for the band matrices of %d DOFs", n);
-        return NULL;
-    }
-    if (band_from_dense(b, dense) != 0) {
-        snprintf(err, errsize, "internal error: a matrix entry lies outside the band");
-        band_free(b);
-        return NULL;
-    }
-    return b;
-}
-
 /* Gravity on every mass: f = M u, u the rigid translation by g (exact for
    consistent mass: the total force is the total mass times g). */
 static int gravity_load(const ir_model *ir, const asm_system *a, ts_system *s)
@@ -40,10 +25,11 @@ static int gravity_load(const ir_model *ir, const asm_system *a, ts_system *s)
             int dof = ir->nodes[k].dof[d == 2 ? IR_UZ : d];
             if (dof >= 0) u[dof] = ir->gravity[d];
         }
-    int n = s->n;
-    for (int j = 0; j < n; j++) {
+    int n = s->n, k = a->k;
+    for (int j = 0; j < n; j++) { /* outside the band M u adds zeros: nothing */
         if (u[j] == 0) continue;
-        for (int i = 0; i < n; i++) s->fgrav[i] += a->M[(size_t)j * n + i] * u[j];
+        for (int i = j - k < 0 ? 0 : j - k; i <= j + k && i < n; i++)
+            s->fgrav[i] += band_get(a->M, i, j) * u[j];
     }
     free(u);
     s->has_gravity = ir->gravity[0] != 0 || ir->gravity[1] != 0 || ir->gravity[2] != 0;
@@ -121,7 +107,6 @@ static void steady_loads(const ir_model *ir, ts_system *s)
    the weights of its mean twist rate (M 1)_i / 1ᵀ M 1. */
 static int twist_dofs(const ir_model *ir, const asm_system *a, ts_system *s)
 {
-    int n = s->n;
     s->frame = calloc((size_t)ir->nnodes + 1, sizeof *s->frame);
     s->spin_rotor = calloc((size_t)ir->nnodes + 1, sizeof *s->spin_rotor);
     s->spin_dof = calloc((size_t)ir->nnodes + 1, sizeof *s->spin_dof);
@@ -137,7 +122,7 @@ static int twist_dofs(const ir_model *ir, const asm_system *a, ts_system *s)
             double J = 0;
             for (int m = ro->first_node; m < ro->first_node + ro->nnodes; m++) {
                 int j = ir->nodes[m].dof[IR_RZ];
-                if (j >= 0) J += a->M[(size_t)j * n + i];
+                if (j >= 0) J += band_get(a->M, i, j);
             }
             s->frame[s->nframe++] = (ts_frame){i, r, J};
             total += J;
@@ -166,7 +151,7 @@ static void hold_if_free(const ir_model *ir, const asm_system *a, ts_system *s, 
         for (int m = ro->first_node; m < ro->first_node + ro->nnodes; m++) {
             int j = ir->nodes[m].dof[l];
             if (j < 0) continue;
-            double kij = a->K[(size_t)j * s->n + i];
+            double kij = band_get(a->K, i, j);
             sum += kij, mag += fabs(kij);
         }
     }
@@ -240,21 +225,15 @@ int ts_build(const ir_model *ir, ts_system *s, char *err, size_t errsize)
     s->k = ir->half_bandwidth;
     s->nrot = ir->nrotors;
     asm_system a;
-    if (asm_build(ir, &a) != 0) {
-        snprintf(err, errsize, "out of memory assembling %d DOFs", ir->ndof);
+    int rc = asm_build(ir, &a);
+    if (rc != 0) {
+        snprintf(err, errsize, "%s assembling the band matrices of %d DOFs", asm_strerror(rc),
+                 ir->ndof);
         return -1;
     }
-    int rc = -1;
-    s->G = calloc((size_t)(s->nrot ? s->nrot : 1), sizeof *s->G);
-    if (!s->G) {
-        snprintf(err, errsize, "out of memory for the matrices of %d DOFs", s->n);
-        goto done;
-    }
-    if (!(s->M = banded(a.M, s->n, s->k, err, errsize))) goto done;
-    if (!(s->C = banded(a.C, s->n, s->k, err, errsize))) goto done;
-    if (!(s->K = banded(a.K, s->n, s->k, err, errsize))) goto done;
-    for (int r = 0; r < s->nrot; r++)
-        if (!(s->G[r] = banded(a.G[r], s->n, s->k, err, errsize))) goto done;
+    rc = -1;
+    /* the system keeps the assembled band matrices */
+    s->M = a.M, s->C = a.C, s->K = a.K, s->G = a.G;
     if (gravity_load(ir, &a, s) || loads(ir, s) || twist_dofs(ir, &a, s) ||
         static_holds(ir, &a, s)) {
         snprintf(err, errsize, "out of memory for the loads of %d DOFs", s->n);
@@ -272,7 +251,6 @@ int ts_build(const ir_model *ir, ts_system *s, char *err, size_t errsize)
     }
     rc = 0;
 done:
-    asm_free(&a);
     if (rc) ts_free(s);
     return rc;
 }
