@@ -117,7 +117,8 @@ add_library(whirl_runtime STATIC
   runtime/stability.c runtime/spectrum.c
   runtime/band.c runtime/nlel.c runtime/tsys.c runtime/newmark.c runtime/rk.c runtime/integ.c
   runtime/probe.c runtime/simulation.c runtime/transient.c runtime/unbalance.c runtime/sweep.c
-  runtime/steady.c runtime/steady_spectrum.c runtime/waterfall.c runtime/analysis.c)
+  runtime/steady.c runtime/steady_spectrum.c runtime/waterfall.c runtime/analysis.c
+  runtime/memory.c)
 target_include_directories(whirl_runtime PUBLIC ${LAPACKE_INCLUDE_DIR} ${FFTW3_INCLUDE_DIR})
 target_link_libraries(whirl_runtime PUBLIC whirl_ir whirl_drive whirl_io whirl_numerics
   whirl_laws whirl_base ${LAPACKE_LIB} ${LAPACK_LIB} ${BLAS_LIB} ${FFTW3_LIB} m Threads::Threads)

@@ -3,6 +3,8 @@
  */
 #include "compiler/cli/cli.h"
 
+#include "runtime/memory.h"
+
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -101,6 +103,11 @@ static bool option_value(const char *cmd, char opt, const char *flag, const char
         o->modes = (int)n;
         return true;
     }
+    case 'M':
+        if (mem_parse(val, &o->max_memory) == 0) return true;
+        fprintf(stderr, "whirl %s: --max-memory expects a size, e.g. 200MB or 2GiB (got '%s')\n",
+                cmd, val);
+        return false;
     case 'o': o->out = val; return true;
     case 'r': o->reference = val; return true;
     case 'p': return parse_set(cmd, val, o);
@@ -124,11 +131,11 @@ static const struct {
     char opt;
     bool takes_value;
 } options[] = {
-    {"--speed", 's', true},    {"--speeds", 'S', true},  {"--modes", 'm', true},
-    {"--out", 'o', true},      {"-o", 'o', true},        {"--reference", 'r', true},
-    {"--set", 'p', true},      {"--quiet", 'q', false},  {"-q", 'q', false},
-    {"--analysis", 'a', true}, {"--threads", 't', true}, {"--resume", 'R', false},
-    {"--plot", 'P', false},
+    {"--speed", 's', true},    {"--speeds", 'S', true},     {"--modes", 'm', true},
+    {"--out", 'o', true},      {"-o", 'o', true},           {"--reference", 'r', true},
+    {"--set", 'p', true},      {"--quiet", 'q', false},     {"-q", 'q', false},
+    {"--analysis", 'a', true}, {"--threads", 't', true},    {"--resume", 'R', false},
+    {"--plot", 'P', false},    {"--max-memory", 'M', true},
 };
 
 int cli_parse(int argc, char **argv, const char *accepts, cli_opts *o)
@@ -181,6 +188,7 @@ session cli_session(const cli_opts *o, char *who, size_t whosize)
                  .quiet = o->quiet,
                  .threads = o->threads,
                  .resume = o->resume,
+                 .max_memory = o->max_memory,
                  .argc = o->argc,
                  .argv = o->argv};
     return s;

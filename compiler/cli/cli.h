@@ -29,12 +29,14 @@ typedef struct cli_opts {
     bool plot;            /* --plot (whirl run) */
     int threads;          /* --threads N */
     const char *analysis; /* --analysis KIND or N */
+    double max_memory;    /* --max-memory SIZE, bytes; 0: the default */
     int argc;             /* the command line, for result metadata */
     char **argv;
 } cli_opts;
 
 /* Option letters a command accepts: s speed, S speeds, m modes, o out,
-   r reference, p set, q quiet. */
+   r reference, p set, q quiet, a analysis, t threads, R resume,
+   M max-memory. */
 int cli_parse(int argc, char **argv, const char *accepts, cli_opts *o);
 void cli_opts_free(cli_opts *o);
 

@@ -7,6 +7,7 @@
 #include "runtime/assemble.h"
 #include "runtime/modal.h"
 #include "runtime/io/outfile.h"
+#include "runtime/memory.h"
 
 #include <errno.h>
 #include <math.h>
@@ -19,8 +20,10 @@ static const char check_help[] =
     "\n"
     "Checks the model and reports every error with its location.  When the\n"
     "model is valid, prints a summary: rotors, nodes, DOFs, masses, the first\n"
-    "natural frequencies at the design speed and the largest stable explicit\n"
-    "(RK4) time step.  Exit status: 0 valid, 1 errors in the model, 2 usage.\n";
+    "natural frequencies at the design speed, the largest stable explicit\n"
+    "(RK4) time step and the memory each declared analysis needs (estimated from\n"
+    "the model's size, as whirl run checks it against --max-memory).\n"
+    "Exit status: 0 valid, 1 errors in the model, 2 usage.\n";
 
 static const char ir_help[] =
     "usage: whirl ir MODEL.rotor [-o FILE] [--set NAME=VALUE]...\n"
@@ -57,6 +60,26 @@ static void print_counts(const ir_model *ir)
            ir_dofset_name(ir->dofset), ir->half_bandwidth);
 }
 
+/* The memory estimate of each declared analysis (runtime/memory.h), in
+   bytes, so a user (and a test) can check it against the formula. */
+static void print_memory(const ir_model *ir)
+{
+    for (int k = 0; k < ir->nanalyses; k++) {
+        mem_estimate e;
+        mem_analysis(ir, ir->analyses[k].kind, 1, &e);
+        char tot[32];
+        mem_format(e.total, tot, sizeof tot);
+        printf("  memory of %s: about %s (%.0f bytes: band matrices %.0f, workspace %.0f, dense "
+               "%.0f%s)\n",
+               ir_analysis_name(ir->analyses[k].kind), tot, e.total, e.matrices, e.workspace,
+               e.dense,
+               ir->analyses[k].kind == IR_ANALYSIS_SWEEP ||
+                       ir->analyses[k].kind == IR_ANALYSIS_BIFURCATION
+                   ? "; per worker thread"
+                   : "");
+    }
+}
+
 enum { CHECK_MAX_DOF = 1000 }; /* a summary should take seconds, not minutes */
 
 static int print_modes(const ir_model *ir)
@@ -66,8 +89,9 @@ static int print_modes(const ir_model *ir)
         return 0;
     }
     asm_system sys;
-    if (asm_build(ir, &sys) != 0) {
-        fprintf(stderr, "whirl check: out of memory assembling %d DOFs\n", ir->ndof);
+    int built = asm_build(ir, &sys);
+    if (built != 0) {
+        fprintf(stderr, "whirl check: %s assembling %d DOFs\n", asm_strerror(built), ir->ndof);
         return EXIT_RUN_ERROR;
     }
     double speeds[64];
@@ -120,6 +144,7 @@ int cmd_check(int argc, char **argv)
     printf("%s: ok\n", o.file);
     print_rotors(ir);
     print_counts(ir);
+    print_memory(ir);
     rc = print_modes(ir);
     ir_free(ir);
     front_unit_free(&unit);

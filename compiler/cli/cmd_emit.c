@@ -16,15 +16,19 @@
 #include <unistd.h>
 
 static const char emit_help[] =
-    "usage: whirl emit MODEL.rotor -o SOLVER.c [--set NAME=VALUE]... [--quiet]\n"
-    "       whirl build MODEL.rotor -o SOLVER [--set NAME=VALUE]... [--mpi] [--no-lapack]\n\n"
+    "usage: whirl emit MODEL.rotor -o SOLVER.c [--set NAME=VALUE]... [--max-memory SIZE]\n"
+    "                  [--quiet]\n"
+    "       whirl build MODEL.rotor -o SOLVER [--set NAME=VALUE]... [--max-memory SIZE]\n"
+    "                   [--mpi] [--no-lapack]\n\n"
     "emit writes one self-contained C file: the model's matrices and forces, its nonlinear\n"
     "elements, the Newmark integrator specialised for its sizes, and its transient, sweep\n"
     "and bifurcation analyses, with a command line (SOLVER --help).  build also compiles\n"
     "it with $CC (default cc; mpicc with --mpi, so that mpirun -n K SOLVER splits sweeps\n"
     "across ranks); --no-lapack builds without LAPACK (declared settings only).\n"
     "$CC may hold words (\"ccache gcc\"); $CFLAGS are added to whirl's -O2 -std=c11.\n"
-    "It lists which parameters the solver can change at run time (docs/codegen.md).\n";
+    "It lists which parameters the solver can change at run time (docs/codegen.md).\n"
+    "Emitting needs memory in proportion to the band matrices it bakes in; it is estimated\n"
+    "first and refused above SIZE (e.g. 500MB; default: half the physical memory).\n";
 
 /* Write the solver to path atomically (a temporary renamed into place). */
 static int write_solver(const cli_opts *o, const char *path, int quiet)
@@ -45,8 +49,8 @@ static int write_solver(const cli_opts *o, const char *path, int quiet)
         if (!strcmp(o->argv[i], "--set") && at + strlen(o->argv[i + 1]) + 8 < sizeof sets)
             at += (size_t)snprintf(sets + at, sizeof sets - at, "%s--set %s", at ? " " : "",
                                    o->argv[i + 1]);
-    int rc = emit_solver(f, o->file, path, o->sets, o->nsets, sets, quiet ? NULL : stderr, err,
-                         sizeof err);
+    int rc = emit_solver(f, o->file, path, o->sets, o->nsets, sets, quiet ? NULL : stderr,
+                         o->max_memory, err, sizeof err);
     if (fclose(f) != 0 && rc == 0) {
         snprintf(err, sizeof err, "cannot write %s: %s", tmp, strerror(errno));
         rc = -1;
@@ -146,7 +150,7 @@ int cmd_emit(int argc, char **argv)
             args[k++] = argv[i];
     }
     cli_opts o;
-    int rc = cli_parse(k, args, "opq", &o);
+    int rc = cli_parse(k, args, "opqM", &o);
     if (rc == 0 && !o.out) {
         fprintf(stderr, "whirl %s: give the output with -o (see whirl %s --help)\n", o.command,
                 o.command);

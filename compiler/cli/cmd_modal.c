@@ -20,24 +20,28 @@
 
 static const char modes_help[] =
     "usage: whirl modes MODEL.rotor [--speed Q] [--reference ROTOR] [--modes N]\n"
-    "                   [--out DIR] [--set NAME=VALUE]... [--quiet]\n"
+    "                   [--out DIR] [--set NAME=VALUE]... [--max-memory SIZE] [--quiet]\n"
     "\n"
     "Damped natural frequencies, damping ratios, log decrements, whirl directions\n"
     "and mode shapes at one speed of the reference rotor (other rotors follow\n"
     "their speed relations).  Defaults come from the model's 'analysis modes'\n"
     "block, else the design speed and 10 modes.  Writes modes.json, modes.csv\n"
     "and mode_shapes.csv to DIR/modes/ (DIR defaults to results/<model>/), the folder\n"
-    "of the model's modes analysis, as `whirl run` does.\n";
+    "of the model's modes analysis, as `whirl run` does.  The eigen-solver is dense:\n"
+    "its memory (about 160 n^2 bytes for n DOFs) is estimated first, and refused above\n"
+    "SIZE (default: half the physical memory).\n";
 
 static const char campbell_help[] =
     "usage: whirl campbell MODEL.rotor [--speeds FROM:TO:STEP] [--reference ROTOR]\n"
-    "                      [--modes N] [--out DIR] [--set NAME=VALUE]... [--quiet]\n"
+    "                      [--modes N] [--out DIR] [--set NAME=VALUE]... [--max-memory SIZE]\n"
+    "                      [--quiet]\n"
     "\n"
     "Campbell diagram over a range of reference-rotor speeds, modes tracked by\n"
     "mode-shape correlation, and the critical speeds where each rotor's 1X line\n"
     "crosses a mode (found by root-finding).  Speeds like 0:15000:250rpm.\n"
     "Defaults come from the model's 'analysis campbell' block.  Writes\n"
-    "campbell.json, campbell.csv and critical_speeds.csv to DIR/campbell/.\n";
+    "campbell.json, campbell.csv and critical_speeds.csv to DIR/campbell/.  Memory as\n"
+    "for whirl modes (--max-memory).\n";
 
 static const ir_analysis *find_analysis(const ir_model *ir, ir_analysis_kind kind)
 {
@@ -61,13 +65,15 @@ typedef struct job {
 static int job_start(job *j, int argc, char **argv, ir_analysis_kind kind)
 {
     memset(j, 0, sizeof *j);
-    int rc = cli_parse(argc, argv, "sSmorpq", &j->o);
+    int rc = cli_parse(argc, argv, "sSmorpqM", &j->o);
     if (rc) return rc;
     j->s = cli_session(&j->o, j->who, sizeof j->who);
     j->ir = session_compile(&j->s, &j->unit);
     if (!j->ir) return EXIT_MODEL_ERROR;
-    if (asm_build(j->ir, &j->sys) != 0) {
-        fprintf(stderr, "whirl %s: out of memory assembling %d DOFs\n", j->o.command, j->ir->ndof);
+    if ((rc = session_memory(&j->s, j->ir, kind))) return rc;
+    if ((rc = asm_build(j->ir, &j->sys)) != 0) {
+        fprintf(stderr, "whirl %s: %s assembling %d DOFs\n", j->o.command, asm_strerror(rc),
+                j->ir->ndof);
         return EXIT_RUN_ERROR;
     }
     j->dir = session_dir_of(&j->s, j->ir, kind);

@@ -11,6 +11,7 @@
 
 #include "compiler/emit/emit_sources.h"
 
+#include "runtime/memory.h"
 #include "runtime/newmark.h"
 
 #include <lapacke.h>
@@ -344,7 +345,8 @@ static int write_solver(FILE *f, emit_job *job, recorder *rec, char *err, size_t
 }
 
 int emit_solver(FILE *f, const char *path, const char *out_name, const param_override *sets,
-                int nsets, const char *sets_text, FILE *notes, char *err, size_t errsize)
+                int nsets, const char *sets_text, FILE *notes, double max_memory, char *err,
+                size_t errsize)
 {
     emit_job job;
     memset(&job, 0, sizeof job);
@@ -370,6 +372,10 @@ int emit_solver(FILE *f, const char *path, const char *out_name, const param_ove
         goto done;
     }
     if (choose(&job, notes, err, errsize)) goto done;
+    mem_estimate need;
+    mem_emit(job.ir, &need);
+    if (mem_check(job.ir, "emitting the solver", &need, max_memory, "--max-memory", err, errsize))
+        goto done;
     if (ts_build(job.ir, &job.sys, err, errsize)) goto done;
     if (emit_collect(job.ir, &job.sys, &job.values)) {
         snprintf(err, errsize, "out of memory");

@@ -90,8 +90,11 @@ void emit_comment_text(FILE *f, const char *s);
 /* The whole solver for `path` into f, which is the file out_name (for the
    compiler's messages; NULL: "solver.c"); sets_text: the emit-time --set
    options as written, recorded in the file; notes about what is not
-   emitted go to notes (may be NULL).  0, or −1 with a message. */
+   emitted go to notes (may be NULL); max_memory: the bytes emitting may
+   need (--max-memory; 0: the default, runtime/memory.h), checked before the
+   system is built.  0, or −1 with a message. */
 int emit_solver(FILE *f, const char *path, const char *out_name, const param_override *sets,
-                int nsets, const char *sets_text, FILE *notes, char *err, size_t errsize);
+                int nsets, const char *sets_text, FILE *notes, double max_memory, char *err,
+                size_t errsize);
 
 #endif

@@ -51,6 +51,14 @@ ir_model *lw_compile(lua_State *L, const lw_model *m, const char *extra);
 /* The model's text with `extra` appended (malloc'ed, *len), or NULL. */
 char *lw_model_text(const lw_model *m, const char *extra, size_t *len);
 
+/* The option max_memory of the options table at t (bytes, or a string with
+   a unit: "200MB"); 0 (the default limit) when absent.  Raises on a bad one. */
+double lw_opt_memory(lua_State *L, int t);
+/* Raise "KIND: the model has N DOFs ... needs about ..." unless an analysis
+   of this kind on ir fits max_memory of the options table at t
+   (runtime/memory.h), with threads from the same table. */
+void lw_memory_fits(lua_State *L, const ir_model *ir, ir_analysis_kind kind, int t);
+
 /* --- lw_analysis.c --- */
 void lw_analysis_register(lua_State *L); /* methods into the table on top */
 

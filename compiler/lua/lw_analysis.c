@@ -126,7 +126,7 @@ static const struct {
 } si_units[] = {{"duration", "s"}, {"step", "s"}, {"sample", "s"},   {"segment", "s"}, {"hop", "s"},
                 {"fmax", "Hz"},    {"atol", "m"}, {"settle", "rev"}, {"keep", "rev"}};
 
-static const char *const run_options[] = {"out", "threads", "resume", "quiet"};
+static const char *const run_options[] = {"out", "threads", "resume", "quiet", "max_memory"};
 
 static const char *unit_of(const char *key)
 {
@@ -309,11 +309,15 @@ static ir_model *compile_for(lua_State *L, const lw_model *m, const char *kind, 
         if (extra) *extra = text;
         ir = compile_boxed(L, m, text);
         *index = ir->nanalyses - 1;
+        lw_memory_fits(L, ir, k, 2);
         return ir;
     }
     ir = compile_boxed(L, m, NULL);
     for (int i = 0; i < ir->nanalyses; i++)
-        if (ir->analyses[i].kind == k) return *index = i, ir;
+        if (ir->analyses[i].kind == k) {
+            lw_memory_fits(L, ir, k, 2);
+            return *index = i, ir;
+        }
     luaL_error(L, "the model declares no %s analysis: give its settings, m:%s{ ... }", kind, kind);
     return NULL;
 }
@@ -467,7 +471,8 @@ static int opt_reference(lua_State *L, const ir_model *ir, int t, int dflt)
 static asm_system *assemble_boxed(lua_State *L, const ir_model *ir)
 {
     asm_system *sys = box_new(L, sizeof *sys, fin_asm);
-    if (asm_build(ir, sys)) luaL_error(L, "out of memory assembling %d DOFs", ir->ndof);
+    int rc = asm_build(ir, sys);
+    if (rc) luaL_error(L, "%s assembling %d DOFs", asm_strerror(rc), ir->ndof);
     box_live(sys);
     return sys;
 }
@@ -495,7 +500,7 @@ static void push_mode(lua_State *L, const modal_mode *md, int i)
 
 static int lw_modes(lua_State *L)
 {
-    static const char *const known[] = {"speed", "modes", "reference", NULL};
+    static const char *const known[] = {"speed", "modes", "reference", "max_memory", NULL};
     lw_model *m = lw_check_model(L, 1);
     check_option_names(L, 2, "modes", known);
     ir_model *ir = compile_boxed(L, m, NULL);
@@ -504,6 +509,7 @@ static int lw_modes(lua_State *L)
     double w = opt_speed(L, 2, "speed", ir->rotors[ref].speed, &given);
     if (!given && decl && ref == decl->reference) w = decl->speed;
     int n = opt_modes(L, 2, decl ? decl->nmodes : 10);
+    lw_memory_fits(L, ir, IR_ANALYSIS_MODES, 2);
     asm_system *sys = assemble_boxed(L, ir);
     double *speeds = lua_newuserdatauv(L, (size_t)ir->nrotors * sizeof *speeds, 0);
     ir_rotor_speeds(ir, ref, w, speeds);
@@ -548,7 +554,8 @@ static void push_criticals(lua_State *L, const ir_model *ir, const cb_result *cb
 
 static int lw_campbell(lua_State *L)
 {
-    static const char *const known[] = {"from", "to", "step", "modes", "reference", NULL};
+    static const char *const known[] = {"from",      "to",         "step", "modes",
+                                        "reference", "max_memory", NULL};
     lw_model *m = lw_check_model(L, 1);
     check_option_names(L, 2, "campbell", known);
     ir_model *ir = compile_boxed(L, m, NULL);
@@ -564,6 +571,7 @@ static int lw_campbell(lua_State *L)
         return luaL_error(L, "campbell: the speeds must increase by a positive step");
     if (cb_speed_count(from, to, step) > 10001)
         return luaL_error(L, "campbell: %d speeds; at most 10001", cb_speed_count(from, to, step));
+    lw_memory_fits(L, ir, IR_ANALYSIS_CAMPBELL, 2);
     asm_system *sys = assemble_boxed(L, ir);
     cb_result *cb = box_new(L, sizeof *cb, fin_cb);
     char err[512];

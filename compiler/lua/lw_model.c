@@ -15,6 +15,7 @@
 #include "compiler/lua/lw.h"
 
 #include "compiler/session/session.h"
+#include "runtime/memory.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -259,6 +260,31 @@ static int opt_bool(lua_State *L, int t, const char *key)
     return v;
 }
 
+double lw_opt_memory(lua_State *L, int t)
+{
+    if (lua_type(L, t) != LUA_TTABLE) return 0;
+    lua_getfield(L, t, "max_memory");
+    double v = 0;
+    int type = lua_type(L, -1);
+    if ((type == LUA_TNUMBER && !((v = lua_tonumber(L, -1)) > 0)) ||
+        (type == LUA_TSTRING && mem_parse(lua_tostring(L, -1), &v)) ||
+        (type != LUA_TNUMBER && type != LUA_TSTRING && type != LUA_TNIL))
+        luaL_error(L, "max_memory: give a size in bytes, or a string such as \"200MB\"");
+    lua_pop(L, 1);
+    return v;
+}
+
+void lw_memory_fits(lua_State *L, const ir_model *ir, ir_analysis_kind kind, int t)
+{
+    double limit = lw_opt_memory(L, t);
+    mem_estimate e;
+    mem_analysis(ir, kind, opt_int(L, t, "threads", 0), &e);
+    char err[768], what[64];
+    snprintf(what, sizeof what, "the %s analysis", ir_analysis_name(kind));
+    if (mem_check(ir, what, &e, limit, "max_memory", err, sizeof err))
+        luaL_error(L, "%s: %s", ir_analysis_name(kind), err);
+}
+
 static int model_run(lua_State *L)
 {
     lw_model *m = lw_check_model(L, 1);
@@ -288,6 +314,8 @@ static int model_run(lua_State *L)
     s.threads = opt_int(L, t, "threads", 0);
     s.resume = opt_bool(L, t, "resume");
     s.quiet = opt_bool(L, t, "quiet");
+    s.max_memory = lw_opt_memory(L, t);
+    s.memory_flag = "max_memory";
     if (session_run(&s, sel))
         return luaL_error(L, "run %s: failed (see the messages above)", m->path);
     char *dir = session_base(&s);

@@ -8,6 +8,7 @@
 #include "runtime/campbell.h"
 #include "runtime/drive/layout.h"
 #include "runtime/io/outfile.h"
+#include "runtime/memory.h"
 #include "runtime/simulation.h"
 #include "runtime/steady_spectrum.h"
 #include "runtime/transient.h"
@@ -62,11 +63,25 @@ static int selected(const char *which, const ir_model *ir, int k)
     return strcmp(which, ir_analysis_name(ir->analyses[k].kind)) == 0;
 }
 
+int session_memory(const session *s, const ir_model *ir, ir_analysis_kind kind)
+{
+    mem_estimate e;
+    mem_analysis(ir, kind, s->threads, &e);
+    char err[768], what[64];
+    snprintf(what, sizeof what, "the %s analysis", ir_analysis_name(kind));
+    if (mem_check(ir, what, &e, s->max_memory, s->memory_flag ? s->memory_flag : "--max-memory",
+                  err, sizeof err) == 0)
+        return 0;
+    fprintf(stderr, "%s: %s\n", s->who, err);
+    return EXIT_RUN_ERROR;
+}
+
 static int run_modal(const session *s, const ir_model *ir, const ir_analysis *a, const char *dir)
 {
     asm_system sys;
-    if (asm_build(ir, &sys) != 0) {
-        fprintf(stderr, "%s: out of memory assembling %d DOFs\n", s->who, ir->ndof);
+    int built = asm_build(ir, &sys);
+    if (built != 0) {
+        fprintf(stderr, "%s: %s assembling %d DOFs\n", s->who, asm_strerror(built), ir->ndof);
         return EXIT_RUN_ERROR;
     }
     int rc = a->kind == IR_ANALYSIS_MODES
@@ -170,7 +185,8 @@ static int run_one(const session *s, const ir_model *ir, int k, const char *dir)
                      .resume = s->resume};
     const char *kind = ir_analysis_name(a->kind);
     char err[1024];
-    int rc = 0;
+    int rc = session_memory(s, ir, a->kind);
+    if (rc) return rc;
     switch (a->kind) {
     case IR_ANALYSIS_MODES:
     case IR_ANALYSIS_CAMPBELL: return run_modal(s, ir, a, dir);

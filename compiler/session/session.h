@@ -35,6 +35,10 @@ typedef struct session {
     int resume;      /* sweeps: continue an interrupted run */
     int argc;        /* the command line, for the results' metadata */
     char *const *argv;
+    /* bytes an analysis may need (--max-memory, runtime/memory.h); 0: the
+       default; memory_flag: how that is set, for messages (NULL: the flag) */
+    double max_memory;
+    const char *memory_flag;
 } session;
 
 /* Compile the model: its text, or the file.  Diagnostics (warnings too)
@@ -66,6 +70,11 @@ int session_claim(const session *s, const ir_model *ir, const char *stem, const 
 /* The same, the failure not said but left in err: 0 or −1. */
 int session_claim_quiet(const session *s, const ir_model *ir, const char *stem,
                         const char *settings, const char *dir, char *err, size_t errsize);
+
+/* Whether an analysis of this kind on ir fits the session's memory limit
+   (runtime/memory.h), estimated before anything is allocated: 0, or an
+   exit code with the estimate and the fix said. */
+int session_memory(const session *s, const ir_model *ir, ir_analysis_kind kind);
 
 /* Say that dir held the results of another run, now replaced (on stderr,
    even when quiet: results were lost). */

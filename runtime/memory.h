@@ -1,0 +1,69 @@
+/*
+ * memory.h — the memory an analysis will need, estimated from the model's
+ * size before anything is allocated, and the limit it is held to.
+ *
+ * With n DOFs, half-bandwidth k, r rotors and s DOFs under nonlinear
+ * elements, a band matrix is B = 8·(3k + 1)·n bytes (band.h: LAPACK's band
+ * storage with the LU fill-in rows).  The estimates count what grows with
+ * the model (docs/performance.md, "Memory"):
+ *
+ *   time domain (transient, sweep, bifurcation, spectrum, waterfall), per
+ *   system integrated at once (a sweep runs one per worker thread):
+ *     the system M, C, K, G_1..G_r          (3 + r)·B
+ *     a band copy while it is built          B
+ *     the integrator: its matrix and D       2·B
+ *       M and D as padded rows               2·8·w·n,  w = 2k + 1 rounded up to 4
+ *       the factors L and U                  8·(3k + 1)·n
+ *       vectors and Newton's columns         8·(24 + s)·n
+ *   unbalance: the system, a band copy, and the complex band 2·B
+ *   modes, campbell: the band system (3 + r)·B, and the dense eigen-solve
+ *     (dense M, D and K, the Cholesky factor, the 2n×2n state matrices and
+ *     eigenvectors, the complex mode shapes): 20·8·n² bytes.
+ *   whirl emit: the transient's, and 160 bytes per band entry of the system
+ *     for the values written out and their text (20·(3 + r)·B).
+ *
+ * Not counted: the process itself (libraries, about 6 MB resident) and
+ * records whose size the analysis's settings give, not the model's.
+ */
+#ifndef WHIRL_MEMORY_H
+#define WHIRL_MEMORY_H
+
+#include "compiler/ir/ir.h"
+
+#include <stddef.h>
+
+typedef struct mem_estimate {
+    double total;     /* bytes */
+    double matrices;  /* the band matrices of the systems (all copies) */
+    double workspace; /* the solvers' band and vector workspace (all copies) */
+    double dense;     /* the dense matrices of an eigen-solve */
+    int copies;       /* systems at once (a sweep's worker threads) */
+} mem_estimate;
+
+/* The estimate for an analysis of this kind on ir; threads as given to a
+   sweep (0: all cores).  No allocation. */
+void mem_analysis(const ir_model *ir, ir_analysis_kind kind, int threads, mem_estimate *e);
+
+/* The estimate for `whirl emit` of ir: the transient's system and
+   workspace, and per entry of its band matrices the value it writes out
+   and its C text (160 bytes, measured: docs/performance.md). */
+void mem_emit(const ir_model *ir, mem_estimate *e);
+
+/* The default limit: half the physical memory (4 GiB if unknown). */
+double mem_default_limit(void);
+
+/* A size: a number of bytes, or with a unit: kB, MB, GB, TB (powers of
+   1000), KiB, MiB, GiB, TiB or K, M, G, T (powers of 1024).  0 on success,
+   −1 if text is no positive size. */
+int mem_parse(const char *text, double *bytes);
+
+/* "35.2 MB" (powers of 1000). */
+void mem_format(double bytes, char *buf, size_t size);
+
+/* 0 if e fits in limit (≤ 0: the default); else −1 with the message: what
+   needs it (an analysis's name), the model's size, the estimate and its parts, the limit and
+   what to change (flag: how the limit is set, "--max-memory"). */
+int mem_check(const ir_model *ir, const char *what, const mem_estimate *e, double limit,
+              const char *flag, char *err, size_t errsize);
+
+#endif
