@@ -213,3 +213,12 @@ endif()
 # floor, ceil and round in model expressions.
 add_test(NAME lua_expr_rounding COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_expr.lua
   ${CMAKE_CURRENT_BINARY_DIR}/lua-expr)
+
+# Memory grows with the model, not its square (runtime/memory.h): a
+# 20 004-DOF shaft's estimate against the band formula, --max-memory and
+# max_memory refusing it with the estimate, and a run under ulimit -v 1 GB
+# (not with the sanitizers: their shadow memory) giving the hand-computed sag.
+add_test(NAME cli_memory COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DMODEL=${CMAKE_CURRENT_SOURCE_DIR}/cli/long_shaft.rotor -DLUA=${CMAKE_CURRENT_SOURCE_DIR}/cli/memory.lua
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-memory -DSANITIZE=${WHIRL_SANITIZE}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_memory.cmake)
