@@ -114,13 +114,22 @@ static double gen_length_scale(const struct gen_data *d)
 }
 
 /* The static deflection under the constant load (the interpreter's
-   integ_static_start, with the baked factorisations). */
-static int gen_static_start(const struct gen_data *d, double *q0, double *work, int *ipiv)
+   integ_static_start, with the baked factorisations): 0; 1 if K is
+   singular there (q0 is zero); −1 out of memory.  Its band work space is
+   on the heap: GEN_LD × GEN_N doubles outgrow a thread's stack. */
+static int gen_static_start(const struct gen_data *d, double *q0)
 {
     memset(q0, 0, (size_t)GEN_N * sizeof *q0);
     if (!GEN_HAS_LOAD) return 0;
-    return band_ops_static(GEN_N, GEN_K, GEN_LD, d->K, d->load, gen_hold, GEN_NHOLD, gen_factor,
-                           NULL, work, ipiv, q0);
+    double *work = malloc((size_t)GEN_LD * GEN_N * sizeof *work);
+    int *ipiv = malloc((size_t)GEN_N * sizeof *ipiv), rc = -1;
+    if (work && ipiv)
+        rc = band_ops_static(GEN_N, GEN_K, GEN_LD, d->K, d->load, gen_hold, GEN_NHOLD, gen_factor,
+                             NULL, work, ipiv, q0) != 0;
+    free(work);
+    free(ipiv);
+    if (rc) memset(q0, 0, (size_t)GEN_N * sizeof *q0);
+    return rc;
 }
 
 /* --- the integration, as the drivers see it ---------------------------------------- */
@@ -140,9 +149,10 @@ static int gen_start(void *ctx, double h, char *err, size_t errsize)
     gen_run *r = ctx;
     for (int i = 0; i < GEN_NROT; i++) r->Gp[i] = r->d.G[i];
     nmk_mats mats = {.M = r->d.M, .C = r->d.C, .K = r->d.K, .G = r->Gp, .ctx = &r->d};
-    double q0[GEN_N + 1], work[GEN_LD * GEN_N + 1];
-    int ipiv[GEN_N + 1];
-    if (gen_static_start(&r->d, q0, work, ipiv) != 0) memset(q0, 0, sizeof q0);
+    double q0[GEN_N + 1];
+    if (gen_static_start(&r->d, q0) < 0)
+        return snprintf(err, errsize, "out of memory for the static deflection of %d DOFs", GEN_N),
+               -1;
     nm_opts o = nmk_defaults(h);
     o.beta = r->g->a.beta, o.gamma = r->g->a.gamma;
     int rc =
@@ -753,9 +763,13 @@ static int gen_write_system(const char *path, const gen_opts *o)
         fprintf(f, "%d %d %d %.17g %.17g\n", d->ub[i].dx, d->ub[i].dy, d->ub[i].rotor, d->ub[i].me,
                 d->ub[i].phase);
     gen_write_elements(f, d);
-    double q0[GEN_N + 1], work[GEN_LD * GEN_N + 1];
-    int ipiv[GEN_N + 1];
-    if (gen_static_start(d, q0, work, ipiv) != 0) memset(q0, 0, sizeof q0);
+    double q0[GEN_N + 1];
+    if (gen_static_start(d, q0) < 0) {
+        fprintf(stderr, "%s: out of memory for the static deflection\n", gen_program);
+        free(d);
+        fclose(f);
+        return -1;
+    }
     fprintf(f, "q0");
     for (int i = 0; i < GEN_N; i++) fprintf(f, " %.17g", q0[i]);
     fprintf(f, "\nend\n");
