@@ -14,7 +14,9 @@
  *     the integrator: its matrix and D       2·B
  *       M and D as padded rows               2·8·w·n,  w = 2k + 1 rounded up to 4
  *       the factors L and U                  8·(3k + 1)·n
- *       vectors and Newton's columns         8·(24 + s)·n
+ *       vectors and Newton's columns         about 8·(19 + s)·n
+ *     (nmk_workspace_bytes, runtime/numerics/newmark_core.h, counts them
+ *     exactly as nmk_alloc allocates them)
  *   unbalance: the system, a band copy, and the complex band 2·B
  *   modes, campbell: the band system (3 + r)·B, and the dense eigen-solve
  *     (dense M, D and K, the Cholesky factor, the 2n×2n state matrices and
@@ -29,6 +31,7 @@
 #define WHIRL_MEMORY_H
 
 #include "compiler/ir/ir.h"
+#include "runtime/drive/memlimit.h"
 
 #include <stddef.h>
 
@@ -49,18 +52,8 @@ void mem_analysis(const ir_model *ir, ir_analysis_kind kind, int threads, mem_es
    and its C text (160 bytes, measured: docs/performance.md). */
 void mem_emit(const ir_model *ir, mem_estimate *e);
 
-/* The default limit: half the physical memory (4 GiB if unknown). */
-double mem_default_limit(void);
-
-/* A size: a number of bytes, or with a unit: kB, MB, GB, TB (powers of
-   1000), KiB, MiB, GiB, TiB or K, M, G, T (powers of 1024).  0 on success,
-   −1 if text is no positive size. */
-int mem_parse(const char *text, double *bytes);
-
-/* "35.2 MB" (powers of 1000). */
-void mem_format(double bytes, char *buf, size_t size);
-
-/* 0 if e fits in limit (≤ 0: the default); else −1 with the message: what
+/* 0 if e fits in limit (≤ 0: the default, runtime/drive/memlimit.h; sizes
+   are read with dv_mem_parse); else −1 with the message: what
    needs it (an analysis's name), the model's size, the estimate and its parts, the limit and
    what to change (flag: how the limit is set, "--max-memory"). */
 int mem_check(const ir_model *ir, const char *what, const mem_estimate *e, double limit,

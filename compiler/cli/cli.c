@@ -104,7 +104,7 @@ static bool option_value(const char *cmd, char opt, const char *flag, const char
         return true;
     }
     case 'M':
-        if (mem_parse(val, &o->max_memory) == 0) return true;
+        if (dv_mem_parse(val, &o->max_memory) == 0) return true;
         fprintf(stderr, "whirl %s: --max-memory expects a size, e.g. 200MB or 2GiB (got '%s')\n",
                 cmd, val);
         return false;

@@ -68,7 +68,7 @@ static void print_memory(const ir_model *ir)
         mem_estimate e;
         mem_analysis(ir, ir->analyses[k].kind, 1, &e);
         char tot[32];
-        mem_format(e.total, tot, sizeof tot);
+        dv_mem_format(e.total, tot, sizeof tot);
         printf("  memory of %s: about %s (%.0f bytes: band matrices %.0f, workspace %.0f, dense "
                "%.0f%s)\n",
                ir_analysis_name(ir->analyses[k].kind), tot, e.total, e.matrices, e.workspace,

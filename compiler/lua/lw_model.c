@@ -267,7 +267,7 @@ double lw_opt_memory(lua_State *L, int t)
     double v = 0;
     int type = lua_type(L, -1);
     if ((type == LUA_TNUMBER && !((v = lua_tonumber(L, -1)) > 0)) ||
-        (type == LUA_TSTRING && mem_parse(lua_tostring(L, -1), &v)) ||
+        (type == LUA_TSTRING && dv_mem_parse(lua_tostring(L, -1), &v)) ||
         (type != LUA_TNUMBER && type != LUA_TSTRING && type != LUA_TNIL))
         luaL_error(L, "max_memory: give a size in bytes, or a string such as \"200MB\"");
     lua_pop(L, 1);

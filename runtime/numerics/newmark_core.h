@@ -171,6 +171,17 @@ static inline int nmk_alloc(const nmk_sys *y, nmk_state *s)
     return ok ? 0 : -1;
 }
 
+/* The bytes nmk_alloc allocates for y: the memory estimates of both back
+   ends (runtime/memory.h, a generated solver's --max-memory). */
+static inline double nmk_workspace_bytes(const nmk_sys *y)
+{
+    double n = y->n, ns = y->ns, k = y->k, W = band_ops_width(y->k);
+    double doubles = 2.0 * y->ld * n + 2 * W * n + 2 * (n + W + k) + k * n + (2 * k + 1) * n + n +
+                     13 * n + n * ns + 5 * ns * ns + 4 * ns + 5.0 * y->nrot +
+                     (double)y->nel * y->nout;
+    return 8 * doubles + (double)sizeof(int) * (2 * n + ns);
+}
+
 /* D = C + Σ_r w_r G_r (the rotors that turn). */
 static inline void nmk_damping(const nmk_sys *y, const nmk_mats *x, const double *w, double *D)
 {

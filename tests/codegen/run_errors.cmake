@@ -43,6 +43,12 @@ expect(2 "--duration: cannot read 'soon'" ${WORK}/params --duration soon)
 expect(2 "--analysis modes: not one of this solver's analyses" ${WORK}/params --analysis modes)
 expect(2 "unknown option --frobnicate" ${WORK}/params --frobnicate 1)
 expect(2 "--sweep expects NAME=FROM:TO:STEP" ${WORK}/params --sweep c0=1mm)
+# memory estimated before anything is allocated, refused above --max-memory
+expect(1 "has [0-9]+ DOFs \\(half-bandwidth [0-9]+\\): its analyses need about .* a run\\), more than the memory limit of 1 kB \\(--max-memory\\)"
+  ${WORK}/params --analysis transient --max-memory 1kB --out ${WORK}/mm -q)
+expect(2 "--max-memory expects a size" ${WORK}/params --max-memory lots)
+expect(1 "emitting the solver needs about .*more than the memory limit of 1 kB \\(--max-memory\\)"
+  ${WHIRL} emit ${P} -o ${WORK}/mm.c --max-memory 1kB)
 
 # a numerical failure names the element and its line, as in the interpreter
 set(N ${SRC}/tests/codegen/newton_fails.rotor)
