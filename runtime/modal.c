@@ -334,8 +334,8 @@ int modal_solve(const ir_model *ir, const asm_system *sys, const double *speeds,
     if (n > MODAL_MAX_DOF) {
         snprintf(err, errsize,
                  "the model has %d DOFs; the dense eigen-solver handles at most %d (it would need "
-                 "about %.0f GB): use fewer elements",
-                 n, MODAL_MAX_DOF, 8.0 * 4 * 4 * (double)n * n / 1e9);
+                 "about %.0f GB and time growing with the cube of the DOFs): use fewer elements",
+                 n, MODAL_MAX_DOF, 20.0 * 8 * (double)n * n / 1e9);
         return -1;
     }
     /* the eigen-solver is dense: M, D and K as dense n×n matrices here */
