@@ -72,6 +72,7 @@ figures: build
 bench: build
 	./$(BUILD)/whirl script bench/interpreter.lua
 	bench/codegen.sh 3 $(BUILD)
+	bench/memory.sh $(BUILD)
 
 format:
 	clang-format -i $(C_SOURCES)
