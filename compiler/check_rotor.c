@@ -4,6 +4,8 @@
  */
 #include "compiler/sema.h"
 
+#include "runtime/laws/shaft.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -238,13 +240,32 @@ static void check_station(chk *c, m_rotor *r, const ast_stmt *s)
 }
 
 /* `section 185 mm od 65 mm id 20 mm elements 4 material steel;` */
-static void check_section(chk *c, m_rotor *r, const ast_stmt *s, int shaft_mat)
+/* `theory timoshenko|rayleigh|euler_bernoulli` (a word) into *theory
+   (shaft_theory): true, or false with the error reported. */
+static bool beam_theory(chk *c, const ast_expr *e, src_loc at, int *theory)
+{
+    static const char *const words[] = {"timoshenko", "rayleigh", "euler_bernoulli"};
+    if (e && e->kind == AST_PATH && e->npath == 1)
+        for (int i = 0; i < 3; i++)
+            if (!strcmp(e->path[0], words[i])) {
+                *theory = i;
+                return true;
+            }
+    const char *word = e && e->kind == AST_PATH && e->npath == 1 ? e->path[0] : NULL;
+    CHK_ERROR(c, e ? e->loc : at,
+              "%s%s%sthe beam theory is timoshenko (shear and rotary inertia, the default), "
+              "rayleigh (rotary inertia, no shear) or euler_bernoulli (neither)",
+              word ? "unknown beam theory '" : "", word ? word : "", word ? "': " : "");
+    return false;
+}
+
+static void check_section(chk *c, m_rotor *r, const ast_stmt *s, int shaft_mat, int theory)
 {
     if (!s->value || s->has_body) {
         CHK_ERROR(c, s->head_loc, "'section' needs a length: 'section 185 mm od 65 mm;'");
         return;
     }
-    m_section sec = {s->head_loc, 0, 0, 0, shaft_mat < 0 ? -1 : shaft_mat, 1};
+    m_section sec = {s->head_loc, 0, 0, 0, shaft_mat < 0 ? -1 : shaft_mat, 1, theory};
     bool ok = eval_as(c, s->value, "m", "section", &sec.length) &&
               check_range(c, s->value->loc, "section length", sec.length, FLD_POSITIVE, "m");
     pairset ps;
@@ -257,7 +278,9 @@ static void check_section(chk *c, m_rotor *r, const ast_stmt *s, int shaft_mat)
     }
     const ast_expr *ne = pair_value(&ps, "elements");
     const ast_expr *me = pair_value(&ps, "material");
+    const ast_expr *te = pair_value(&ps, "theory");
     pairs_end(&ps);
+    if (te) ok &= beam_theory(c, te, s->head_loc, &sec.theory);
     double n;
     if (ne && eval_as(c, ne, NULL, "elements", &n)) {
         if (n != floor(n) || n < 1 || n > MAX_ELEMENTS_PER_SECTION) {
@@ -316,15 +339,20 @@ static void check_shaft(chk *c, m_rotor *r, const ast_stmt *s)
         return;
     }
     if (s->npairs) CHK_ERROR(c, s->pairs[0].key_loc, "unexpected '%s' in 'shaft'", s->pairs[0].key);
-    int nsec = 0;
+    int nsec = 0, theory = SHAFT_TIMOSHENKO;
+    for (int i = 0; i < s->nbody; i++) { /* the shaft's theory holds for all its sections */
+        const ast_stmt *b = s->body[i];
+        if (!strcmp(b->head, "theory") && !beam_theory(c, b->value, b->head_loc, &theory))
+            r->shaft_ok = 0;
+    }
     for (int i = 0; i < s->nbody; i++) {
         const ast_stmt *b = s->body[i];
         if (!strcmp(b->head, "section")) {
-            check_section(c, r, b, mat);
+            check_section(c, r, b, mat, theory);
             nsec++;
-        } else {
-            CHK_ERROR(c, b->head_loc, "unknown statement '%s' in 'shaft' (only 'section')",
-                      b->head);
+        } else if (strcmp(b->head, "theory") != 0) {
+            CHK_ERROR(c, b->head_loc,
+                      "unknown statement '%s' in 'shaft' (only 'section' and 'theory')", b->head);
         }
     }
     if (nsec == 0) {

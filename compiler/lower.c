@@ -124,6 +124,7 @@ static bool mesh_shaft(const model *m, int ri, const zlist *zl, ir_model *ir)
         el->density = mat->density;
         el->E = mat->E;
         el->G = mat->G;
+        el->theory = sec->theory;
         el->src.line = sec->loc.line;
         el->src.col = sec->loc.col;
         ir->rotors[ri].mass +=

@@ -21,6 +21,7 @@ typedef struct m_section {
     double length, od, id; /* m */
     int material;          /* index into model.materials */
     int elements;          /* number of equal elements (before station splits) */
+    int theory;            /* shaft_theory: the section's, else its shaft's */
 } m_section;
 
 typedef enum m_point_kind { M_DISK, M_MASS, M_STATION } m_point_kind;

@@ -36,7 +36,8 @@ static void scatter(asm_system *s, band_mat *A, const double *E, const int *dofs
 
 static void add_shaft_element(const ir_model *m, const ir_shaft_element *e, asm_system *s)
 {
-    shaft_props p = shaft_properties(e->length, e->od, e->id, e->density, e->E, e->G);
+    shaft_props p = shaft_with_theory(
+        shaft_properties(e->length, e->od, e->id, e->density, e->E, e->G), e->theory);
     double M[64], G[64], K[64];
     shaft_lateral_matrices(&p, M, G, K);
     const ir_node *a = &m->nodes[e->node1], *b = &m->nodes[e->node2];

@@ -89,6 +89,7 @@ typedef struct ir_shaft_element {
     int section;           /* index of the `section` (within its rotor) it meshes */
     double length, od, id; /* m */
     double density, E, G;  /* kg/m^3, Pa, Pa */
+    int theory;            /* shaft_theory (runtime/laws/shaft.h) */
     ir_src src;
 } ir_shaft_element;
 

@@ -112,6 +112,8 @@ static void write_elements(jw *w, const ir_model *m)
         jw_number(w, "density_kg_m3", e->density);
         jw_number(w, "E_Pa", e->E);
         jw_number(w, "G_Pa", e->G);
+        static const char *const theories[] = {"timoshenko", "rayleigh", "euler_bernoulli"};
+        jw_string(w, "theory", theories[e->theory]);
         src(w, e->src);
         jw_end(w);
     }

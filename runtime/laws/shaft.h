@@ -16,6 +16,9 @@
  * polynomials (degree ≤ 6).  Shear coefficient: Cowper (1966) for a
  * hollow circular section.
  *
+ * Rayleigh and Euler–Bernoulli elements (shaft_with_theory) are the same
+ * element with φ = 0 and, for Euler–Bernoulli, without ρI and ρJ.
+ *
  * Element DOFs: (x1, y1, θx1, θy1, x2, y2, θx2, θy2) with θy = ∂x/∂z and
  * θx = −∂y/∂z.  The x–z plane uses planar DOFs (x, θy), the y–z plane
  * (y, −θx).  All matrices are row-major.
@@ -35,7 +38,18 @@ typedef struct shaft_props {
     double GJ, EA;     /* torsional and axial rigidity */
     double rhoJ;       /* polar inertia per length (= 2 ρI) */
     double phi;        /* shear parameter 12EI/(κGAL²) */
+    double rotary;     /* 1: the rotary (and gyroscopic) inertia of the section; 0: none */
 } shaft_props;
+
+/* The beam theory of an element: Timoshenko (shear and rotary inertia, the
+   default), Rayleigh (rotary inertia, no shear), Euler–Bernoulli (neither:
+   textbook beams; the gyroscopic moments of the section go with its rotary
+   inertia). */
+typedef enum shaft_theory {
+    SHAFT_TIMOSHENKO = 0,
+    SHAFT_RAYLEIGH = 1,
+    SHAFT_EULER_BERNOULLI = 2
+} shaft_theory;
 
 static inline double shaft_area(double od, double id)
 {
@@ -70,6 +84,18 @@ static inline shaft_props shaft_properties(double L, double od, double id, doubl
     p.EA = E * A;
     p.rhoJ = rho * 2.0 * Ixx;
     p.phi = 12.0 * p.EI / (p.kGA * L * L);
+    p.rotary = 1.0;
+    return p;
+}
+
+/* The element under another beam theory: without shear, φ = 0 (the shape
+   functions become Hermite cubics, whose rotation is the slope) and no
+   shear energy; Euler–Bernoulli drops the section's rotary inertia too.
+   Torsion keeps its polar inertia. */
+static inline shaft_props shaft_with_theory(shaft_props p, int theory)
+{
+    if (theory != SHAFT_TIMOSHENKO) p.phi = 0.0, p.kGA = 0.0;
+    if (theory == SHAFT_EULER_BERNOULLI) p.rotary = 0.0;
     return p;
 }
 
@@ -122,7 +148,7 @@ static inline void shaft_lateral_matrices(const shaft_props *p, double M[64], do
         for (int i = 0; i < 4; i++)
             for (int j = 0; j < 4; j++) {
                 double k = w * (p->EI * dNb[i] * dNb[j] + p->kGA * gam[i] * gam[j]);
-                double m = w * (p->rhoA * Nw[i] * Nw[j] + p->rhoI * Nb[i] * Nb[j]);
+                double m = w * (p->rhoA * Nw[i] * Nw[j] + p->rotary * p->rhoI * Nb[i] * Nb[j]);
                 K[ix[i] * 8 + ix[j]] += k;
                 M[ix[i] * 8 + ix[j]] += m;
                 K[iy[i] * 8 + iy[j]] += sy[i] * sy[j] * k;
@@ -130,7 +156,8 @@ static inline void shaft_lateral_matrices(const shaft_props *p, double M[64], do
             }
         for (int i = 0; i < 8; i++)
             for (int j = 0; j < 8; j++)
-                G[i * 8 + j] += w * p->rhoJ * (Rtheta[i] * Rpsi[j] - Rpsi[i] * Rtheta[j]);
+                G[i * 8 + j] +=
+                    w * p->rotary * p->rhoJ * (Rtheta[i] * Rpsi[j] - Rpsi[i] * Rtheta[j]);
     }
 }
 

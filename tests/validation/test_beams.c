@@ -11,6 +11,8 @@
  *    large (4–25 %); elements much shorter than the diameter converge at h²
  *    (the interpolation tends to linear rotations), and the Richardson
  *    extrapolation of two meshes matches the exact value to 5e-7.
+ * 4. `theory rayleigh;` and `theory euler_bernoulli;`: the thick beam's
+ *    closed-form Rayleigh and Euler–Bernoulli frequencies.
  * 3. Free–free slender beam: (β_n L) = 4.7300408, 7.8532046, 10.9956078
  *    (Blevins, Formulas for Natural Frequency and Mode Shape, table 8-1),
  *    with the rigid-body modes left out.
@@ -22,6 +24,7 @@
 #include "tests/support/testlib.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 typedef struct beam {
     double L, d, rho, E, nu;
@@ -38,6 +41,15 @@ static double timoshenko_ss(const beam *b, int n)
     return sqrt(2 * c / (bb + sqrt(bb * bb - 4 * a * c)));
 }
 
+/* Exact simply supported Rayleigh beam (rotary inertia, no shear):
+   E I k⁴ = (ρA + ρI k²) ω². */
+static double rayleigh_ss(const beam *b, int n)
+{
+    double A = M_PI * b->d * b->d / 4, Iz = M_PI * pow(b->d, 4) / 64;
+    double k = n * M_PI / b->L;
+    return sqrt(b->E * Iz * pow(k, 4) / (b->rho * A + b->rho * Iz * k * k));
+}
+
 static double euler_bernoulli_ss(const beam *b, int n)
 {
     double A = M_PI * b->d * b->d / 4, Iz = M_PI * pow(b->d, 4) / 64;
@@ -47,14 +59,15 @@ static double euler_bernoulli_ss(const beam *b, int n)
 
 /* Frequencies (one per plane pair) of the beam with `nel` elements, ends
    on rigid (pinned) supports, or free-free. */
-static void fe_beam(const beam *b, int nel, int pinned, int nfreq, double *out, int *nrigid)
+static void fe_beam_theory(const beam *b, const char *theory, int nel, int pinned, int nfreq,
+                           double *out, int *nrigid)
 {
     char text[1024];
-    int n =
-        snprintf(text, sizeof text,
-                 "material mat { density %.17g kg/m^3; E %.17g Pa; poisson %.17g; }\n"
-                 "rotor R { speed 0 rpm; shaft mat { section %.17g m od %.17g m elements %d; } }\n",
-                 b->rho, b->E, b->nu, b->L, b->d, nel);
+    int n = snprintf(text, sizeof text,
+                     "material mat { density %.17g kg/m^3; E %.17g Pa; poisson %.17g; }\n"
+                     "rotor R { speed 0 rpm; shaft mat { theory %s; section %.17g m od %.17g m "
+                     "elements %d; } }\n",
+                     b->rho, b->E, b->nu, theory, b->L, b->d, nel);
     if (pinned)
         snprintf(text + n, sizeof text - (size_t)n,
                  "bearing A at R:0 m { rigid; }\nbearing B at R:%.17g m { rigid; }\n", b->L);
@@ -64,12 +77,19 @@ static void fe_beam(const beam *b, int nel, int pinned, int nfreq, double *out, 
     CHECK(mr.nmodes == 2 * nfreq);
     for (int i = 0; i < nfreq && 2 * i + 1 < mr.nmodes; i++) {
         out[i] = mr.modes[2 * i].freq;
-        /* x and y planes agree to round-off, ~ε (ωmax/ω)² */
-        CHECK_CLOSE(mr.modes[2 * i + 1].freq, out[i], 1e-9);
+        /* x and y planes agree to round-off, ~ε (ωmax/ω)²: larger without
+           rotary inertia, whose highest mesh modes are much higher */
+        CHECK_CLOSE(mr.modes[2 * i + 1].freq, out[i],
+                    strcmp(theory, "euler_bernoulli") ? 1e-9 : 1e-8);
     }
     if (nrigid) *nrigid = mr.nrigid;
     modal_free(&mr);
     ir_free(ir);
+}
+
+static void fe_beam(const beam *b, int nel, int pinned, int nfreq, double *out, int *nrigid)
+{
+    fe_beam_theory(b, "timoshenko", nel, pinned, nfreq, out, nrigid);
 }
 
 /* Slender beam, elements long against the diameter (φ = 12EI/κGAh² ≪ 1):
@@ -151,11 +171,47 @@ static void free_free(void)
     CHECK(nrigid >= 2); /* translation and tilt in each plane are left out */
 }
 
+/* `theory rayleigh;` and `theory euler_bernoulli;` on the thick beam
+   (L/d = 5), where the three theories differ by percents: without shear
+   the elements are Hermite cubics again, converging from above at h⁴
+   (measured from 20 to 40 elements, where the errors stand well above the
+   eigen-solver's round-off: rates 3.98–4.00), and 80 of them give the
+   exact Rayleigh and Euler–Bernoulli frequencies to < 2e-7 (mode 3:
+   1.3e-7); Timoshenko < Rayleigh < Euler–Bernoulli. */
+static void theories(void)
+{
+    beam b = {0.5, 0.1, 7850, 210e9, 0.3};
+    double ray20[3], ray40[3], ray[3], eb20[3], eb40[3], eb[3], tim[3];
+    fe_beam_theory(&b, "rayleigh", 20, 1, 3, ray20, NULL);
+    fe_beam_theory(&b, "rayleigh", 40, 1, 3, ray40, NULL);
+    fe_beam_theory(&b, "rayleigh", 80, 1, 3, ray, NULL);
+    fe_beam_theory(&b, "euler_bernoulli", 20, 1, 3, eb20, NULL);
+    fe_beam_theory(&b, "euler_bernoulli", 40, 1, 3, eb40, NULL);
+    fe_beam_theory(&b, "euler_bernoulli", 80, 1, 3, eb, NULL);
+    fe_beam(&b, 80, 1, 3, tim, NULL);
+    for (int n = 1; n <= 3; n++) {
+        double exr = rayleigh_ss(&b, n), exe = euler_bernoulli_ss(&b, n);
+        double rr = log2((ray20[n - 1] - exr) / (ray40[n - 1] - exr));
+        double re = log2((eb20[n - 1] - exe) / (eb40[n - 1] - exe));
+        printf("thick mode %d: Rayleigh FE %.9g exact %.9g (rate %.3f), Euler-Bernoulli FE %.9g "
+               "exact %.9g (rate %.3f)\n",
+               n, ray[n - 1], exr, rr, eb[n - 1], exe, re);
+        CHECK(ray[n - 1] > exr && eb[n - 1] > exe);
+        CHECK(rr >= 3.8 && rr <= 4.2);
+        CHECK(re >= 3.8 && re <= 4.2);
+        CHECK_CLOSE(ray[n - 1], exr, 2e-7);
+        CHECK_CLOSE(eb[n - 1], exe, 2e-7);
+        CHECK(tim[n - 1] < ray[n - 1] && ray[n - 1] < eb[n - 1]);
+    }
+    CHECK(rayleigh_ss(&b, 1) < 0.99 * euler_bernoulli_ss(&b, 1)); /* the theories differ here */
+}
+
 int main(void)
 {
     convergence_rate();
     slender_vs_euler_bernoulli();
     thick_beam();
     free_free();
+    theories();
     return test_report("beams");
 }
