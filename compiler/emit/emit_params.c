@@ -222,36 +222,66 @@ static void params_in_functions(const ast_file *f, names *out)
         }
 }
 
-/* Two settable parameters whose effects do not add (a product, a ratio):
-   both are fixed. */
+/* Does p move value m? */
+static int moves(const emit_param *p, int m)
+{
+    for (int k = 0; k < p->nmaps; k++)
+        if (p->maps[k].index == m) return 1;
+    return 0;
+}
+
+/* The value m predicted from the job's value and p's maps moved by d. */
+static double moved(const emit_job *job, const emit_param *p, int m, double d)
+{
+    double x = job->values.v[m].x;
+    for (int k = 0; k < p->nmaps; k++)
+        if (p->maps[k].index == m) x += p->maps[k].slope * d;
+    return x;
+}
+
+/* Two settable parameters whose effects do not add are fixed: a product, a
+   ratio.  But when moving both gives what moving one alone gives wherever
+   that one acts, that one replaces the other — a rotor's speed written with
+   a param (`speed n;`): `--set P.speed=…` replaces the expression whole —
+   and only it is fixed, with the param to set instead. */
 static int check_pairs(emit_job *job)
 {
     for (int i = 0; i < job->nparams; i++)
         for (int j = i + 1; j < job->nparams; j++) {
             emit_param *a = &job->params[i], *b = &job->params[j];
             if (a->refused[0] || b->refused[0] || !a->nmaps || !b->nmaps) continue;
+            /* unequal steps, so that two handles on one value (n and P.speed
+               of `speed n;`) are told apart by which one the value follows */
             double da = a->value != 0 ? 0.01 * fabs(a->value) : 1e-3,
-                   db = b->value != 0 ? 0.01 * fabs(b->value) : 1e-3;
+                   db = b->value != 0 ? 0.02 * fabs(b->value) : 2e-3;
             param_override both[2] = {{a->name, a->value + da, a->dim, 1},
                                       {b->name, b->value + db, b->dim, 1}};
             emit_values v;
             memset(&v, 0, sizeof v);
             if (values_with(job, both, 2, &v)) return -1;
-            for (int m = 0; m < v.n && !a->refused[0]; m++) {
-                double x = job->values.v[m].x, pred = x;
-                for (int k = 0; k < a->nmaps; k++)
-                    if (a->maps[k].index == m) pred += a->maps[k].slope * da;
-                for (int k = 0; k < b->nmaps; k++)
-                    if (b->maps[k].index == m) pred += b->maps[k].slope * db;
-                double scale = fmax(fmax(fabs(x), fabs(v.v[m].x)), job->scales[m]);
-                if (fabs(v.v[m].x - pred) > 1e-9 * scale) {
-                    snprintf(a->refused, sizeof a->refused,
-                             "acts together with %s (a product or ratio)", b->name);
-                    snprintf(b->refused, sizeof b->refused,
-                             "acts together with %s (a product or ratio)", a->name);
-                }
+            int adds = 1, a_alone = 1, b_alone = 1;
+            for (int m = 0; m < v.n; m++) {
+                double x = job->values.v[m].x, got = v.v[m].x;
+                double pa = moved(job, a, m, da), pb = moved(job, b, m, db);
+                double scale = fmax(fmax(fabs(x), fabs(got)), job->scales[m]), tol = 1e-9 * scale;
+                adds &= fabs(got - (pa + pb - x)) <= tol;
+                a_alone &= fabs(got - (moves(a, m) ? pa : pb)) <= tol; /* a over b */
+                b_alone &= fabs(got - (moves(b, m) ? pb : pa)) <= tol;
             }
             emit_values_free(&v);
+            if (adds) continue;
+            if (a_alone != b_alone) { /* one replaces the other */
+                emit_param *wins = a_alone ? a : b, *lost = a_alone ? b : a;
+                snprintf(wins->refused, sizeof wins->refused,
+                         "is written with %s: set %s instead (a --set of %s replaces that "
+                         "expression whole)",
+                         lost->name, lost->name, wins->name);
+                continue;
+            }
+            snprintf(a->refused, sizeof a->refused, "acts together with %s (a product or ratio)",
+                     b->name);
+            snprintf(b->refused, sizeof b->refused, "acts together with %s (a product or ratio)",
+                     a->name);
         }
     return 0;
 }

@@ -115,6 +115,19 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "gravity set at run time differs from the interpreter")
 endif()
 
+# a speed written with a param: the param is set at run time, exactly as the
+# interpreter sets it; the speed path, which would replace the expression, is fixed
+set(S ${SRC}/tests/codegen/param_speed.rotor)
+expect(0 "set at run time \\(--set\\): n \\[rad/s\\], kb.*fixed in this build: P.speed: is written with n: set n instead"
+  ${WHIRL} build ${S} -o ${WORK}/param_speed)
+expect(0 "" ${WORK}/param_speed --set n=3500rpm --out ${WORK}/sg -q)
+expect(0 "" ${WHIRL} run ${S} --set n=3500rpm --out ${WORK}/si -q)
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/sg/transient/transient.csv
+  ${WORK}/si/transient/transient.csv RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "a param speed set at run time differs from the interpreter")
+endif()
+
 # values the model's checker refuses are refused at run time too; units are required
 expect(2 "bearing 'BA': 'kxx' must not be negative" ${WORK}/params --set kb=-5e5N/m)
 expect(2 "rub 'R': 'clearance' must be positive" ${WORK}/params --set c0=-0.1mm)
