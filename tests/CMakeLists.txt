@@ -95,6 +95,17 @@ add_test(NAME lua_error_script COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:wh
   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/lua/error_lua.lua
   "-DPATTERNS=error_lua.lua:4: attempt to index a nil value@@stack traceback:@@in (local|upvalue|function) 'inner'@@in (local|upvalue|function) 'outer'"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/lua/run_error.cmake)
+# Lua: closed objects, wrong receivers, forged objects, raising callbacks.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lua-lifetime)
+add_test(NAME lua_lifetime COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_lifetime.lua
+  ${CMAKE_CURRENT_SOURCE_DIR}/lua/fuzz.rotor
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lua-lifetime)
+# Lua: random call sequences (fixed seed) on every object, closed or not,
+# with bad arguments; run from an empty folder, where it writes its results.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lua-fuzz)
+add_test(NAME lua_fuzz_api COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/fuzz_api.lua
+  ${CMAKE_CURRENT_SOURCE_DIR}/lua/fuzz.rotor 2500 1
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lua-fuzz)
 file(GLOB EXAMPLE_SCRIPTS ${CMAKE_SOURCE_DIR}/models/*.lua)
 foreach(script ${EXAMPLE_SCRIPTS})
   get_filename_component(stem ${script} NAME_WE)

@@ -6,6 +6,9 @@
  *   lw_analysis.c  analyses run into Lua values: modes, campbell, transient,
  *                  spectrum, waterfall, sweep, bifurcation, unbalance
  *   lw_table.c     results: tables of named columns, columns as arrays
+ *   lw_object.c    what every method checks first: its object's type, tag
+ *                  and closed flag; options copied into a plain table; a
+ *                  guard that keeps Lua code from running inside a method
  *
  * A script's model is its source text plus the values the script set on it;
  * every analysis compiles that text again through the same front end and
@@ -26,7 +29,19 @@ enum { LW_MAX_SETS = 64 }; /* values set on one model */
 #define LW_TABLE "whirl.table"
 #define LW_ARRAY "whirl.array"
 
+/* The first field of every userdata: checked with its metatable, so that a
+   block of another type (debug.setmetatable) is never taken for it. */
+enum {
+    LW_TAG_MODEL = 0x6c774d30,
+    LW_TAG_TABLE = 0x6c775430,
+    LW_TAG_ARRAY = 0x6c774130,
+    LW_TAG_BOX = 0x6c774230,
+    LW_TAG_GUARD = 0x6c774730
+};
+
 typedef struct lw_model {
+    unsigned tag;
+    int closed; /* by __gc or __close: everything below freed */
     char *path;
     char *text;
     size_t len;
@@ -44,7 +59,10 @@ int lw_run_script(const char *path, int argc, char **argv);
 void lw_model_register(lua_State *L);
 /* whirl.load(path): read and check a model; raises its diagnostics. */
 int lw_model_load(lua_State *L);
-lw_model *lw_check_model(lua_State *L, int idx);
+/* The model a method of nargs arguments was called on (argument 1), open;
+   else raises an error naming fn.  Enters the method (lw_enter): call it
+   first. */
+lw_model *lw_model_self(lua_State *L, const char *fn, int nargs);
 /* Compile the model with `extra` (analysis text, or NULL) appended.  On
    errors raises a Lua error holding the diagnostics.  Free with ir_free. */
 ir_model *lw_compile(lua_State *L, const lw_model *m, const char *extra);
@@ -64,6 +82,8 @@ void lw_analysis_register(lua_State *L); /* methods into the table on top */
 
 /* --- lw_table.c --- */
 typedef struct lw_table {
+    unsigned tag;
+    int closed; /* by __gc or __close: the columns are freed */
     int ncols;
     long nrows, cap;
     char **names;
@@ -81,5 +101,25 @@ void lw_table_name(lw_table *t, int col, const char *name);
 void lw_table_set_info(lua_State *L, int idx, const char *key);
 /* Push a table read from a CSV file; raises a Lua error on failure. */
 lw_table *lw_table_read(lua_State *L, const char *path);
+
+/* --- lw_object.c --- */
+void lw_object_register(lua_State *L);
+/* Start a method: Lua's collector is stopped until the method returns or
+   raises (a to-be-closed guard pushed on top restarts it), so that no
+   finalizer written in Lua runs while the method holds C pointers into its
+   objects.  Call it first: the stack is set to the method's nargs
+   arguments (missing ones nil, extra ones dropped), the guard above them. */
+void lw_enter(lua_State *L, int nargs);
+/* The userdata at idx if its metatable is tname's and it is a block of at
+   least size bytes starting with tag; else raises "fn: argument N: a TNAME
+   expected, got TYPE". */
+void *lw_check_object(lua_State *L, int idx, const char *tname, unsigned tag, size_t size,
+                      const char *fn);
+/* Replace the options table at idx, if it is one, by a plain copy read
+   with raw access (no metamethods run; lists are copied, one level), so
+   that what the method reads stays put and referenced. */
+void lw_plain_options(lua_State *L, int idx, const char *fn);
+/* Check a Lua integer for an int option in [lo, hi]. */
+int lw_int_in(lua_State *L, lua_Integer v, int lo, int hi, const char *fn, const char *what);
 
 #endif

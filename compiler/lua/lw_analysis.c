@@ -47,14 +47,15 @@
 /* --- C data freed by Lua's collector, so that errors cannot leak it --------- */
 
 typedef struct box {
-    void (*fin)(void *);
+    unsigned tag;
     int live;
+    void (*fin)(void *);
     double payload[]; /* aligned storage */
 } box;
 
 static int box_gc(lua_State *L)
 {
-    box *b = luaL_checkudata(L, 1, "whirl.box");
+    box *b = lw_check_object(L, 1, "whirl.box", LW_TAG_BOX, sizeof *b, "box __gc");
     if (b->live && b->fin) b->fin(b->payload);
     b->live = 0;
     return 0;
@@ -66,6 +67,7 @@ static void *box_new(lua_State *L, size_t size, void (*fin)(void *))
 {
     box *b = lua_newuserdatauv(L, sizeof *b + size, 0);
     memset(b, 0, sizeof *b + size);
+    b->tag = LW_TAG_BOX;
     b->fin = fin;
     if (luaL_newmetatable(L, "whirl.box")) {
         lua_pushcfunction(L, box_gc);
@@ -121,6 +123,15 @@ static ir_model *compile_boxed(lua_State *L, const lw_model *m, const char *extr
 
 /* --- options ------------------------------------------------------------------ */
 
+/* The model an analysis method was called on, its options (argument 2)
+   replaced by a plain copy. */
+static lw_model *analysis_self(lua_State *L, const char *fn)
+{
+    lw_model *m = lw_model_self(L, fn, 2);
+    lw_plain_options(L, 2, fn);
+    return m;
+}
+
 static const struct {
     const char *key, *unit;
 } si_units[] = {{"duration", "s"}, {"step", "s"}, {"sample", "s"},   {"segment", "s"}, {"hop", "s"},
@@ -152,6 +163,7 @@ static void push_value_text(lua_State *L, int idx, const char *unit, const char 
         /* the shortest of %.15g, %.17g that reads back exactly */
         char buf[96];
         double v = lua_tonumber(L, idx);
+        if (!isfinite(v)) luaL_error(L, "option '%s': %f is not a finite number", key, v);
         snprintf(buf, sizeof buf, "%.15g", v);
         if (strtod(buf, NULL) != v) snprintf(buf, sizeof buf, "%.17g", v);
         lua_pushfstring(L, "%s%s%s", buf, unit ? " " : "", unit ? unit : "");
@@ -343,7 +355,7 @@ static an_context run_context(lua_State *L, const lw_model *m, const char *kind,
     int t = lua_type(L, 2) == LUA_TTABLE;
     if (t) {
         lua_getfield(L, 2, "threads");
-        cx.threads = (int)luaL_optinteger(L, -1, 0);
+        cx.threads = lw_int_in(L, luaL_optinteger(L, -1, 0), -1, 1 << 20, kind, "threads");
         lua_getfield(L, 2, "resume");
         cx.resume = lua_toboolean(L, -1);
         lua_getfield(L, 2, "quiet");
@@ -398,6 +410,7 @@ static double opt_speed(lua_State *L, int t, const char *key, double dflt, int *
     double v = dflt;
     if (lua_type(L, -1) == LUA_TNUMBER) {
         v = lua_tonumber(L, -1);
+        if (!isfinite(v)) luaL_error(L, "%s: %f rad/s is not a finite speed", key, v);
         if (given) *given = 1;
     } else if (lua_type(L, -1) == LUA_TSTRING) {
         unit_dim d;
@@ -406,6 +419,7 @@ static double opt_speed(lua_State *L, int t, const char *key, double dflt, int *
             luaL_error(L, "%s: cannot read '%s' as a number and a unit", key, q);
         if (!dim_same(d, dim_of("rad/s")) && !(dim_is_none(d) && d.rad == 0))
             luaL_error(L, "%s: '%s' is not a speed (rpm, rad/s, Hz)", key, q);
+        if (!isfinite(v)) luaL_error(L, "%s: '%s' is not a finite speed", key, q);
         if (given) *given = 1;
     } else if (!lua_isnil(L, -1)) {
         luaL_error(L, "%s: give a number (rad/s) or a string with a unit", key);
@@ -440,8 +454,10 @@ static int opt_modes(lua_State *L, int t, int dflt)
     int n = dflt;
     if (lua_type(L, t) == LUA_TTABLE) {
         lua_getfield(L, t, "modes");
-        n = (int)luaL_optinteger(L, -1, dflt);
+        lua_Integer v = luaL_optinteger(L, -1, dflt);
+        n = v < 1 || v > 200 ? 0 : (int)v;
         lua_pop(L, 1);
+        if (!n) luaL_error(L, "modes: between 1 and 200, not %I", v);
     }
     if (n < 1 || n > 200) luaL_error(L, "modes: between 1 and 200, not %d", n);
     return n;
@@ -501,7 +517,7 @@ static void push_mode(lua_State *L, const modal_mode *md, int i)
 static int lw_modes(lua_State *L)
 {
     static const char *const known[] = {"speed", "modes", "reference", "max_memory", NULL};
-    lw_model *m = lw_check_model(L, 1);
+    lw_model *m = analysis_self(L, "m:modes");
     check_option_names(L, 2, "modes", known);
     ir_model *ir = compile_boxed(L, m, NULL);
     const ir_analysis *decl = declared(ir, IR_ANALYSIS_MODES);
@@ -556,7 +572,7 @@ static int lw_campbell(lua_State *L)
 {
     static const char *const known[] = {"from",      "to",         "step", "modes",
                                         "reference", "max_memory", NULL};
-    lw_model *m = lw_check_model(L, 1);
+    lw_model *m = analysis_self(L, "m:campbell");
     check_option_names(L, 2, "campbell", known);
     ir_model *ir = compile_boxed(L, m, NULL);
     const ir_analysis *decl = declared(ir, IR_ANALYSIS_CAMPBELL);
@@ -569,8 +585,8 @@ static int lw_campbell(lua_State *L)
     int n = opt_modes(L, 2, decl ? decl->nmodes : 8);
     if (!(step > 0) || !(to > from))
         return luaL_error(L, "campbell: the speeds must increase by a positive step");
-    if (cb_speed_count(from, to, step) > 10001)
-        return luaL_error(L, "campbell: %d speeds; at most 10001", cb_speed_count(from, to, step));
+    if (!isfinite(from) || !isfinite(to) || !((to - from) / step < 10001))
+        return luaL_error(L, "campbell: %f speeds; at most 10001", floor((to - from) / step) + 1);
     lw_memory_fits(L, ir, IR_ANALYSIS_CAMPBELL, 2);
     asm_system *sys = assemble_boxed(L, ir);
     cb_result *cb = box_new(L, sizeof *cb, fin_cb);
@@ -619,7 +635,7 @@ static void fin_names(void *p)
 
 static int lw_transient(lua_State *L)
 {
-    lw_model *m = lw_check_model(L, 1);
+    lw_model *m = analysis_self(L, "m:transient");
     int k;
     ir_model *ir = compile_for(L, m, "transient", IR_ANALYSIS_TRANSIENT, &k, NULL);
     const ir_analysis *a = &ir->analyses[k];
@@ -668,7 +684,7 @@ static void claim_dir(lua_State *L, const lw_model *m, const ir_model *ir, const
 
 static int lw_spectrum(lua_State *L)
 {
-    lw_model *m = lw_check_model(L, 1);
+    lw_model *m = analysis_self(L, "m:spectrum");
     int k;
     ir_model *ir = compile_for(L, m, "spectrum", IR_ANALYSIS_SPECTRUM, &k, NULL);
     char *dir;
@@ -708,7 +724,7 @@ static int lw_spectrum(lua_State *L)
 
 static int lw_waterfall(lua_State *L)
 {
-    lw_model *m = lw_check_model(L, 1);
+    lw_model *m = analysis_self(L, "m:waterfall");
     int k;
     ir_model *ir = compile_for(L, m, "waterfall", IR_ANALYSIS_WATERFALL, &k, NULL);
     char *dir;
@@ -731,7 +747,7 @@ static int lw_waterfall(lua_State *L)
 
 static int run_sweep(lua_State *L, const char *kind, ir_analysis_kind kk)
 {
-    lw_model *m = lw_check_model(L, 1);
+    lw_model *m = analysis_self(L, kk == IR_ANALYSIS_SWEEP ? "m:sweep" : "m:bifurcation");
     int k;
     const char *extra; /* compiled again for every point */
     ir_model *ir = compile_for(L, m, kind, kk, &k, &extra);
@@ -790,7 +806,7 @@ static int lw_bifurcation(lua_State *L)
 
 static int lw_unbalance(lua_State *L)
 {
-    lw_model *m = lw_check_model(L, 1);
+    lw_model *m = analysis_self(L, "m:unbalance");
     int k;
     ir_model *ir = compile_for(L, m, "unbalance", IR_ANALYSIS_UNBALANCE, &k, NULL);
     char *dir;

@@ -22,9 +22,19 @@
 #include <stdlib.h>
 #include <string.h>
 
-lw_model *lw_check_model(lua_State *L, int idx)
+static lw_model *check_model(lua_State *L, const char *fn)
 {
-    return luaL_checkudata(L, idx, LW_MODEL);
+    lw_model *m = lw_check_object(L, 1, LW_MODEL, LW_TAG_MODEL, sizeof *m, fn);
+    return m;
+}
+
+lw_model *lw_model_self(lua_State *L, const char *fn, int nargs)
+{
+    lw_enter(L, nargs);
+    lw_model *m = check_model(L, fn);
+    if (m->closed)
+        luaL_error(L, "%s: the model was closed (by __gc or __close); load it again", fn);
+    return m;
 }
 
 char *lw_model_text(const lw_model *m, const char *extra, size_t *len)
@@ -75,12 +85,16 @@ ir_model *lw_compile(lua_State *L, const lw_model *m, const char *extra)
 
 /* --- methods ---------------------------------------------------------------- */
 
-static int model_gc(lua_State *L)
+/* __gc and __close: free it all once; later calls do nothing. */
+static int model_close(lua_State *L)
 {
-    lw_model *m = lw_check_model(L, 1);
+    lw_model *m = check_model(L, "model __gc/__close");
+    if (m->closed) return 0;
     for (int i = 0; i < m->nsets; i++) free((char *)m->sets[i].name);
     free(m->sets), free(m->text), free(m->path);
     memset(m, 0, sizeof *m);
+    m->tag = LW_TAG_MODEL;
+    m->closed = 1;
     return 0;
 }
 
@@ -88,6 +102,7 @@ static lw_model *push_model(lua_State *L)
 {
     lw_model *m = lua_newuserdatauv(L, sizeof *m, 0);
     memset(m, 0, sizeof *m);
+    m->tag = LW_TAG_MODEL;
     luaL_setmetatable(L, LW_MODEL);
     return m;
 }
@@ -112,7 +127,7 @@ static int put_set(lw_model *m, const char *name, param_override v)
 
 static int model_set(lua_State *L)
 {
-    lw_model *m = lw_check_model(L, 1);
+    lw_model *m = lw_model_self(L, "m:set", 3);
     const char *path = luaL_checkstring(L, 2);
     param_override v = {NULL, 0, dim_none(), 0};
     if (lua_type(L, 3) == LUA_TNUMBER) {
@@ -155,7 +170,7 @@ static int model_set(lua_State *L)
 
 static int model_get(lua_State *L)
 {
-    lw_model *m = lw_check_model(L, 1);
+    lw_model *m = lw_model_self(L, "m:get", 2);
     const char *path = luaL_checkstring(L, 2);
     front_unit u;
     ir_model *ir = front_compile(&u, m->path, m->text, m->len, m->sets, m->nsets);
@@ -180,7 +195,7 @@ static int model_get(lua_State *L)
 
 static int model_info(lua_State *L)
 {
-    lw_model *m = lw_check_model(L, 1);
+    lw_model *m = lw_model_self(L, "m:info", 1);
     ir_model *ir = lw_compile(L, m, NULL);
     lua_createtable(L, 0, 8);
     lua_pushstring(L, m->path);
@@ -223,7 +238,7 @@ static int model_info(lua_State *L)
 
 static int model_copy(lua_State *L)
 {
-    lw_model *m = lw_check_model(L, 1);
+    lw_model *m = lw_model_self(L, "m:copy", 1);
     lw_model *c = push_model(L);
     c->path = strdup(m->path);
     c->text = malloc(m->len + 1);
@@ -237,7 +252,7 @@ static int model_copy(lua_State *L)
 
 static int model_text(lua_State *L)
 {
-    lw_model *m = lw_check_model(L, 1);
+    lw_model *m = lw_model_self(L, "m:text", 1);
     lua_pushlstring(L, m->text, m->len);
     return 1;
 }
@@ -246,7 +261,8 @@ static int opt_int(lua_State *L, int t, const char *key, int dflt)
 {
     if (lua_type(L, t) != LUA_TTABLE) return dflt;
     lua_getfield(L, t, key);
-    int v = lua_isnil(L, -1) ? dflt : (int)luaL_checkinteger(L, -1);
+    int v =
+        lua_isnil(L, -1) ? dflt : lw_int_in(L, luaL_checkinteger(L, -1), -1, 1 << 20, "m:run", key);
     lua_pop(L, 1);
     return v;
 }
@@ -287,12 +303,14 @@ void lw_memory_fits(lua_State *L, const ir_model *ir, ir_analysis_kind kind, int
 
 static int model_run(lua_State *L)
 {
-    lw_model *m = lw_check_model(L, 1);
+    lw_model *m = lw_model_self(L, "m:run", 3);
     int t = lua_type(L, 2) == LUA_TTABLE ? 2 : 3;
+    lw_plain_options(L, t, "m:run");
     char which[32];
     const char *sel = NULL;
     if (lua_type(L, 2) == LUA_TNUMBER) {
-        snprintf(which, sizeof which, "%d", (int)luaL_checkinteger(L, 2));
+        snprintf(which, sizeof which, "%d",
+                 lw_int_in(L, luaL_checkinteger(L, 2), 1, 1 << 20, "m:run", "the analysis number"));
         sel = which;
     } else if (lua_type(L, 2) == LUA_TSTRING) {
         sel = lua_tostring(L, 2);
@@ -326,7 +344,9 @@ static int model_run(lua_State *L)
 
 static int model_tostring(lua_State *L)
 {
-    lw_model *m = lw_check_model(L, 1);
+    lw_enter(L, 1);
+    lw_model *m = check_model(L, "model __tostring");
+    if (m->closed) return lua_pushliteral(L, "whirl model (closed)"), 1;
     lua_pushfstring(L, "whirl model %s (%d values set)", m->path, m->nsets);
     return 1;
 }
@@ -337,6 +357,7 @@ static const luaL_Reg model_methods[] = {
 
 int lw_model_load(lua_State *L)
 {
+    lw_enter(L, 1);
     const char *path = luaL_checkstring(L, 1);
     lw_model *m = push_model(L);
     if (!(m->path = strdup(path))) return luaL_error(L, "out of memory");
@@ -369,8 +390,10 @@ void lw_model_register(lua_State *L)
     luaL_setfuncs(L, model_methods, 0);
     lw_analysis_register(L);
     lua_setfield(L, -2, "__index");
-    lua_pushcfunction(L, model_gc);
+    lua_pushcfunction(L, model_close);
     lua_setfield(L, -2, "__gc");
+    lua_pushcfunction(L, model_close);
+    lua_setfield(L, -2, "__close");
     lua_pushcfunction(L, model_tostring);
     lua_setfield(L, -2, "__tostring");
     lua_pop(L, 1);

@@ -31,6 +31,7 @@ static int whirl_si(lua_State *L)
 
 static int whirl_read(lua_State *L)
 {
+    lw_enter(L, 1);
     lw_table_read(L, luaL_checkstring(L, 1));
     return 1;
 }
@@ -40,6 +41,7 @@ static const luaL_Reg module_functions[] = {
 
 int luaopen_whirl(lua_State *L)
 {
+    lw_object_register(L);
     lw_table_register(L);
     lw_model_register(L);
     luaL_newlib(L, module_functions);

@@ -23,8 +23,8 @@
 #include <string.h>
 
 typedef struct lw_array {
-    lw_table *t;
-    int col;
+    unsigned tag;
+    int col; /* of the result that is its uservalue */
 } lw_array;
 
 static void table_free_parts(lw_table *t)
@@ -40,6 +40,7 @@ lw_table *lw_table_push(lua_State *L, int ncols, long nrows)
 {
     lw_table *t = lua_newuserdatauv(L, sizeof *t, 1);
     memset(t, 0, sizeof *t);
+    t->tag = LW_TAG_TABLE;
     luaL_setmetatable(L, LW_TABLE);
     lua_newtable(L);
     lua_setiuservalue(L, -2, 1);
@@ -69,9 +70,18 @@ void lw_table_set_info(lua_State *L, int idx, const char *key)
     lua_pop(L, 1);
 }
 
-static lw_table *check_table(lua_State *L, int idx)
+static lw_table *check_table(lua_State *L, int idx, const char *fn)
 {
-    return luaL_checkudata(L, idx, LW_TABLE);
+    lw_table *t = lw_check_object(L, idx, LW_TABLE, LW_TAG_TABLE, sizeof *t, fn);
+    if (t->closed) luaL_error(L, "%s: the result was closed (by __gc or __close)", fn);
+    return t;
+}
+
+/* The result a method of nargs arguments was called on, open. */
+static lw_table *table_self(lua_State *L, const char *fn, int nargs)
+{
+    lw_enter(L, nargs);
+    return check_table(L, 1, fn);
 }
 
 static int find_column(const lw_table *t, const char *name)
@@ -85,7 +95,7 @@ static void push_array(lua_State *L, int table_idx, int col)
 {
     table_idx = lua_absindex(L, table_idx);
     lw_array *a = lua_newuserdatauv(L, sizeof *a, 1);
-    a->t = check_table(L, table_idx);
+    a->tag = LW_TAG_ARRAY;
     a->col = col;
     luaL_setmetatable(L, LW_ARRAY);
     lua_pushvalue(L, table_idx); /* the array keeps its table alive */
@@ -142,7 +152,7 @@ static int write_columns(const lw_table *t, int c0, int nc, const char *path, ch
 
 static int table_columns(lua_State *L)
 {
-    lw_table *t = check_table(L, 1);
+    lw_table *t = table_self(L, "r:columns", 1);
     lua_createtable(L, t->ncols, 0);
     for (int i = 0; i < t->ncols; i++) {
         lua_pushstring(L, t->names[i] ? t->names[i] : "");
@@ -153,13 +163,13 @@ static int table_columns(lua_State *L)
 
 static int table_rows(lua_State *L)
 {
-    lua_pushinteger(L, check_table(L, 1)->nrows);
+    lua_pushinteger(L, table_self(L, "r:rows", 1)->nrows);
     return 1;
 }
 
 static int table_row(lua_State *L)
 {
-    lw_table *t = check_table(L, 1);
+    lw_table *t = table_self(L, "r:row", 2);
     lua_Integer i = luaL_checkinteger(L, 2);
     luaL_argcheck(L, i >= 1 && i <= t->nrows, 2, "row out of range");
     lua_createtable(L, 0, t->ncols);
@@ -172,7 +182,7 @@ static int table_row(lua_State *L)
 
 static int table_write(lua_State *L)
 {
-    lw_table *t = check_table(L, 1);
+    lw_table *t = table_self(L, "r:write", 2);
     const char *path = luaL_checkstring(L, 2);
     char err[512];
     if (write_columns(t, 0, t->ncols, path, err, sizeof err)) return luaL_error(L, "%s", err);
@@ -188,8 +198,12 @@ static const luaL_Reg table_methods[] = {{"columns", table_columns},
 
 static int table_index(lua_State *L)
 {
-    lw_table *t = check_table(L, 1);
-    const char *key = luaL_checkstring(L, 2);
+    lw_enter(L, 2);
+    const char *key = lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2) : NULL;
+    lw_table *t = check_table(L, 1, key ? lua_pushfstring(L, "r.%s", key) : "r[...]");
+    if (!key)
+        return luaL_error(L, "a result's columns and methods are named by strings, not %s",
+                          luaL_typename(L, 2));
     for (const luaL_Reg *m = table_methods; m->name; m++)
         if (!strcmp(m->name, key)) {
             lua_pushcfunction(L, m->func);
@@ -218,40 +232,61 @@ static int table_index(lua_State *L)
 
 static int table_len(lua_State *L)
 {
-    lua_pushinteger(L, check_table(L, 1)->nrows);
+    lua_pushinteger(L, table_self(L, "#r", 1)->nrows);
     return 1;
 }
 
 static int table_tostring(lua_State *L)
 {
-    lw_table *t = check_table(L, 1);
+    lw_enter(L, 1);
+    lw_table *t = lw_check_object(L, 1, LW_TABLE, LW_TAG_TABLE, sizeof *t, "result __tostring");
+    if (t->closed) return lua_pushliteral(L, "whirl result (closed)"), 1;
     lua_pushfstring(L, "whirl result: %d columns, %d rows", t->ncols, (int)t->nrows);
     return 1;
 }
 
-static int table_gc(lua_State *L)
+/* __gc and __close: free the columns once; later calls do nothing.  Its
+   arrays hold it, and see it closed. */
+static int table_close(lua_State *L)
 {
-    table_free_parts(check_table(L, 1));
+    lw_table *t = lw_check_object(L, 1, LW_TABLE, LW_TAG_TABLE, sizeof *t, "result __gc/__close");
+    if (t->closed) return 0;
+    table_free_parts(t);
+    t->nrows = t->cap = 0;
+    t->closed = 1;
     return 0;
 }
 
 /* --- whirl.array ------------------------------------------------------------- */
 
-static lw_array *check_array(lua_State *L, int idx)
+/* The result the array at 1 holds (pushed), or NULL. */
+static lw_table *result_of_array(lua_State *L)
 {
-    return luaL_checkudata(L, idx, LW_ARRAY);
+    lua_getiuservalue(L, 1, 1);
+    lw_table *t = lua_type(L, -1) == LUA_TUSERDATA ? luaL_testudata(L, -1, LW_TABLE) : NULL;
+    return t && lua_rawlen(L, -1) >= sizeof *t && t->tag == LW_TAG_TABLE ? t : NULL;
 }
 
-static const double *array_values(const lw_array *a, long *n)
+/* The result of the array a method of nargs arguments was called on, open
+   (pushed above the guard), and the array's column in *col. */
+static lw_table *array_self(lua_State *L, const char *fn, int nargs, int *col)
 {
-    *n = a->t->nrows;
-    return a->t->cols[a->col];
+    lw_enter(L, nargs);
+    lw_array *a = lw_check_object(L, 1, LW_ARRAY, LW_TAG_ARRAY, sizeof *a, fn);
+    lw_table *t = result_of_array(L);
+    if (!t) luaL_error(L, "%s: the array has lost its result (debug.setuservalue)", fn);
+    if (t->closed) luaL_error(L, "%s: the array's result was closed (by __gc or __close)", fn);
+    if (a->col < 0 || a->col >= t->ncols) luaL_error(L, "%s: the array has no column", fn);
+    *col = a->col;
+    return t;
 }
 
-static int array_stat(lua_State *L, int which)
+static int array_stat(lua_State *L, int which, const char *fn)
 {
-    long n;
-    const double *x = array_values(check_array(L, 1), &n);
+    int col;
+    lw_table *t = array_self(L, fn, 1, &col);
+    long n = t->nrows;
+    const double *x = t->cols[col];
     if (n == 0) return luaL_error(L, "the array is empty");
     double lo = INFINITY, hi = -INFINITY, s = 0, s2 = 0;
     long at = 0;
@@ -270,29 +305,31 @@ static int array_stat(lua_State *L, int which)
 
 static int array_min(lua_State *L)
 {
-    return array_stat(L, 0);
+    return array_stat(L, 0, "a:min");
 }
 static int array_max(lua_State *L)
 {
-    return array_stat(L, 1);
+    return array_stat(L, 1, "a:max");
 }
 static int array_mean(lua_State *L)
 {
-    return array_stat(L, 2);
+    return array_stat(L, 2, "a:mean");
 }
 static int array_rms(lua_State *L)
 {
-    return array_stat(L, 3);
+    return array_stat(L, 3, "a:rms");
 }
 static int array_argmax(lua_State *L)
 {
-    return array_stat(L, 4);
+    return array_stat(L, 4, "a:argmax");
 }
 
 static int array_totable(lua_State *L)
 {
-    long n;
-    const double *x = array_values(check_array(L, 1), &n);
+    int col;
+    lw_table *t = array_self(L, "a:totable", 1, &col);
+    long n = t->nrows;
+    const double *x = t->cols[col];
     lua_createtable(L, (int)n, 0);
     for (long i = 0; i < n; i++) {
         lua_pushnumber(L, x[i]);
@@ -303,10 +340,11 @@ static int array_totable(lua_State *L)
 
 static int array_write(lua_State *L)
 {
-    lw_array *a = check_array(L, 1);
+    int col;
+    lw_table *t = array_self(L, "a:write", 2, &col);
     const char *path = luaL_checkstring(L, 2);
     char err[512];
-    if (write_columns(a->t, a->col, 1, path, err, sizeof err)) return luaL_error(L, "%s", err);
+    if (write_columns(t, col, 1, path, err, sizeof err)) return luaL_error(L, "%s", err);
     lua_pushstring(L, path);
     return 1;
 }
@@ -318,7 +356,8 @@ static const luaL_Reg array_methods[] = {{"min", array_min},       {"max", array
 
 static int array_index(lua_State *L)
 {
-    lw_array *a = check_array(L, 1);
+    int col;
+    lw_table *t = array_self(L, lua_type(L, 2) == LUA_TSTRING ? "a.<field>" : "a[i]", 2, &col);
     if (lua_type(L, 2) == LUA_TSTRING) {
         const char *key = lua_tostring(L, 2);
         for (const luaL_Reg *m = array_methods; m->name; m++)
@@ -327,14 +366,14 @@ static int array_index(lua_State *L)
                 return 1;
             }
         if (!strcmp(key, "name")) {
-            lua_pushstring(L, a->t->names[a->col] ? a->t->names[a->col] : "");
+            lua_pushstring(L, t->names[col] ? t->names[col] : "");
             return 1;
         }
         return luaL_error(L, "an array has no field '%s'", key);
     }
     lua_Integer i = luaL_checkinteger(L, 2);
-    long n;
-    const double *x = array_values(a, &n);
+    long n = t->nrows;
+    const double *x = t->cols[col];
     if (i < 1 || i > n)
         return luaL_error(L, "index %d is outside the array (1 .. %d)", (int)i, (int)n);
     lua_pushnumber(L, x[i - 1]);
@@ -343,15 +382,20 @@ static int array_index(lua_State *L)
 
 static int array_len(lua_State *L)
 {
-    lua_pushinteger(L, check_array(L, 1)->t->nrows);
+    int col;
+    lua_pushinteger(L, array_self(L, "#a", 1, &col)->nrows);
     return 1;
 }
 
 static int array_tostring(lua_State *L)
 {
-    lw_array *a = check_array(L, 1);
-    lua_pushfstring(L, "whirl array '%s' (%d values)",
-                    a->t->names[a->col] ? a->t->names[a->col] : "", (int)a->t->nrows);
+    lw_enter(L, 1);
+    lw_array *a = lw_check_object(L, 1, LW_ARRAY, LW_TAG_ARRAY, sizeof *a, "array __tostring");
+    lw_table *t = result_of_array(L);
+    if (!t || t->closed || a->col < 0 || a->col >= t->ncols)
+        return lua_pushliteral(L, "whirl array (its result was closed)"), 1;
+    lua_pushfstring(L, "whirl array '%s' (%d values)", t->names[a->col] ? t->names[a->col] : "",
+                    (int)t->nrows);
     return 1;
 }
 
@@ -395,8 +439,10 @@ void lw_table_register(lua_State *L)
     lua_setfield(L, -2, "__len");
     lua_pushcfunction(L, table_tostring);
     lua_setfield(L, -2, "__tostring");
-    lua_pushcfunction(L, table_gc);
+    lua_pushcfunction(L, table_close);
     lua_setfield(L, -2, "__gc");
+    lua_pushcfunction(L, table_close);
+    lua_setfield(L, -2, "__close");
     lua_pushcfunction(L, array_newindex);
     lua_setfield(L, -2, "__newindex");
     lua_pop(L, 1);

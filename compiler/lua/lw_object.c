@@ -1,0 +1,127 @@
+/*
+ * lw_object.c — what every method of the whirl module checks before it
+ * touches C memory, so that no script can crash the process:
+ *
+ *   lw_check_object    the object's type: its metatable, its size and the
+ *                      tag in its first field (a block given another type's
+ *                      metatable with debug.setmetatable is refused)
+ *   lw_enter           no Lua code runs inside a method: the collector is
+ *                      stopped while it runs, so that no finalizer written
+ *                      in Lua can close an object under it
+ *   lw_plain_options   options read with raw access, from a copy the method
+ *                      owns (an __index that raises, or that closes an
+ *                      object, never runs half-way through a method)
+ *
+ * Each type keeps a closed flag, set by its __gc and __close (which may be
+ * called by a script any number of times); its methods raise an error
+ * naming themselves once it is set (lw_model.c, lw_table.c).
+ */
+#include "compiler/lua/lw.h"
+
+#include <string.h>
+
+#define LW_GUARD "whirl.guard"
+
+typedef struct guard {
+    unsigned tag;
+    int restart; /* the collector ran before the method: restart it */
+} guard;
+
+static int guard_close(lua_State *L)
+{
+    guard *g = lw_check_object(L, 1, LW_GUARD, LW_TAG_GUARD, sizeof *g, "guard");
+    if (g->restart) lua_gc(L, LUA_GCRESTART);
+    g->restart = 0;
+    return 0;
+}
+
+void lw_object_register(lua_State *L)
+{
+    luaL_newmetatable(L, LW_GUARD);
+    lua_pushcfunction(L, guard_close);
+    lua_setfield(L, -2, "__close");
+    lua_pop(L, 1);
+}
+
+void lw_enter(lua_State *L, int nargs)
+{
+    lua_settop(L, nargs);
+    /* pushed while the collector still runs: a finalizer run now holds
+       nothing of ours */
+    guard *g = lua_newuserdatauv(L, sizeof *g, 0);
+    g->tag = LW_TAG_GUARD;
+    g->restart = 0;
+    luaL_setmetatable(L, LW_GUARD);
+    lua_toclose(L, -1);
+    /* 1 running, 0 stopped, −1 inside a finalizer (stopped anyway) */
+    g->restart = lua_gc(L, LUA_GCISRUNNING) == 1;
+    if (g->restart) lua_gc(L, LUA_GCSTOP);
+}
+
+static const char *type_name(lua_State *L, int idx)
+{
+    int t = luaL_getmetafield(L, idx, "__name"); /* raw */
+    if (t == LUA_TSTRING) {
+        const char *s = lua_tostring(L, -1);
+        lua_pop(L, 1); /* still referenced by the metatable */
+        return s;
+    }
+    if (t != LUA_TNIL) lua_pop(L, 1);
+    return luaL_typename(L, idx);
+}
+
+void *lw_check_object(lua_State *L, int idx, const char *tname, unsigned tag, size_t size,
+                      const char *fn)
+{
+    void *p = lua_type(L, idx) == LUA_TUSERDATA ? luaL_testudata(L, idx, tname) : NULL;
+    if (p && lua_rawlen(L, idx) >= size && *(const unsigned *)p == tag) return p;
+    if (p) /* debug.setmetatable gave another block this type's metatable */
+        luaL_error(L, "%s: argument %d is not a %s (it only has the metatable of one)", fn, idx,
+                   tname);
+    if (idx == 1)
+        luaL_error(L, "%s: self (argument 1) must be a %s, not %s", fn, tname, type_name(L, idx));
+    luaL_error(L, "%s: argument %d must be a %s, not %s", fn, idx, tname, type_name(L, idx));
+    return NULL;
+}
+
+int lw_int_in(lua_State *L, lua_Integer v, int lo, int hi, const char *fn, const char *what)
+{
+    if (v < lo || v > hi)
+        luaL_error(L, "%s: %s must be between %d and %d, not %I", fn, what, lo, hi, v);
+    return (int)v;
+}
+
+/* Push a copy of the list at idx (raw, one level: its items are values). */
+static void copy_list(lua_State *L, int idx, const char *fn, const char *key)
+{
+    idx = lua_absindex(L, idx);
+    lua_Unsigned n = lua_rawlen(L, idx);
+    if (n > 100000) luaL_error(L, "%s: option '%s': a list of %I values is too long", fn, key, n);
+    lua_createtable(L, (int)n, 0);
+    for (lua_Unsigned i = 1; i <= n; i++) {
+        if (lua_rawgeti(L, idx, (lua_Integer)i) == LUA_TTABLE)
+            luaL_error(L, "%s: option '%s': its items are numbers or strings, not lists", fn, key);
+        lua_rawseti(L, -2, (lua_Integer)i);
+    }
+}
+
+void lw_plain_options(lua_State *L, int idx, const char *fn)
+{
+    if (lua_type(L, idx) != LUA_TTABLE) return;
+    idx = lua_absindex(L, idx);
+    luaL_checkstack(L, 8, "options");
+    lua_newtable(L);
+    int copy = lua_gettop(L);
+    lua_pushnil(L);
+    while (lua_next(L, idx)) { /* raw: no __pairs, no __index */
+        if (lua_type(L, -1) == LUA_TTABLE) {
+            const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?";
+            copy_list(L, -1, fn, key);
+            lua_remove(L, -2);
+        }
+        lua_pushvalue(L, -2);
+        lua_insert(L, -2);
+        lua_rawset(L, copy);
+    }
+    lua_replace(L, idx);
+}
