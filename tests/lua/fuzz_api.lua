@@ -2,7 +2,8 @@
 -- crash the process (docs/lua.md, "Objects and their lifetime").
 --
 -- A fixed-seed generator (a 64-bit LCG, so the sequence is the same on
--- every machine) picks, step after step, one of:
+-- every machine; finalizers and call outcomes draw no numbers from it)
+-- picks, step after step, one of:
 --   * a method, metamethod or module function, called under pcall on a
 --     random receiver (a model, a result, an array, a closed one, or a
 --     number, string, table, function ...) with 0 to 3 random arguments:
@@ -33,8 +34,14 @@ local function pick(list) return list[rnd(#list)] end
 
 -- objects: everything the script holds, and what was closed
 local pool, closed, result_of = {}, setmetatable({}, {__mode = "k"}), setmetatable({}, {__mode = "k"})
-local function add(x)
-    if #pool < 24 then pool[#pool + 1] = x else pool[rnd(#pool)] = x end
+local slot = 0
+local function add(x) -- round robin: what a call returned draws no random numbers
+    if #pool < 24 then
+        pool[#pool + 1] = x
+    else
+        slot = slot % #pool + 1
+        pool[slot] = x
+    end
 end
 local function is_closed(x)
     return closed[x] or (result_of[x] ~= nil and closed[result_of[x]])
@@ -109,14 +116,14 @@ local values = {
 local selfish = {} -- a list that holds itself
 selfish[1] = selfish
 
-local function close_random()
-    local x = pool[rnd(#pool)]
+local function close(x, gc) -- by __gc, else by __close
     local m = getmetatable(x)
     if type(m) == "table" and (m.__gc or m.__close) then
-        local f = rnd(2) == 1 and m.__gc or m.__close
+        local f = gc and m.__gc or m.__close
         if f and pcall(f, x) and (m == mt.model or m == mt.table) then closed[x] = true end
     end
 end
+local function close_random() close(pool[rnd(#pool)], rnd(2) == 1) end
 
 local function options()
     local o = {}
@@ -130,7 +137,8 @@ local function options()
     if kind == 1 then
         setmetatable(o, {__index = function(_, k) error("options __index raised for " .. tostring(k)) end})
     elseif kind == 2 then
-        setmetatable(o, {__index = function() close_random() return 1e-3 end,
+        local victim, gc = pool[rnd(#pool)], rnd(2) == 1
+        setmetatable(o, {__index = function() close(victim, gc) return 1e-3 end,
                          __pairs = function() error("__pairs raised") end})
     elseif kind == 3 then
         o.record = setmetatable({}, {__len = function() return math.maxinteger end,
@@ -178,9 +186,12 @@ local function receiver(kind)
     return pool[rnd(#pool)]
 end
 
+-- the victim is drawn now: when the collector runs the finalizer depends on
+-- the build, but the random sequence does not
 local function plant_finalizer()
+    local victim, gc = pool[rnd(#pool)], rnd(2) == 1
     setmetatable({}, {__gc = function()
-        close_random()
+        close(victim, gc)
         error("raised in a finalizer")
     end})
 end
