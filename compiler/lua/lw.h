@@ -23,7 +23,8 @@
 #include <lauxlib.h>
 #include <lua.h>
 
-enum { LW_MAX_SETS = 64 }; /* values set on one model */
+enum { LW_MAX_SETS = 64 };     /* values set on one model */
+#define LW_MAX_TABLE_BYTES 4e9 /* the columns of one result held in memory */
 
 #define LW_MODEL "whirl.model"
 #define LW_TABLE "whirl.table"

@@ -355,7 +355,7 @@ static an_context run_context(lua_State *L, const lw_model *m, const char *kind,
     int t = lua_type(L, 2) == LUA_TTABLE;
     if (t) {
         lua_getfield(L, 2, "threads");
-        cx.threads = lw_int_in(L, luaL_optinteger(L, -1, 0), -1, 1 << 20, kind, "threads");
+        cx.threads = lw_int_in(L, luaL_optinteger(L, -1, 0), 0, 1024, kind, "threads");
         lua_getfield(L, 2, "resume");
         cx.resume = lua_toboolean(L, -1);
         lua_getfield(L, 2, "quiet");

@@ -261,8 +261,7 @@ static int opt_int(lua_State *L, int t, const char *key, int dflt)
 {
     if (lua_type(L, t) != LUA_TTABLE) return dflt;
     lua_getfield(L, t, key);
-    int v =
-        lua_isnil(L, -1) ? dflt : lw_int_in(L, luaL_checkinteger(L, -1), -1, 1 << 20, "m:run", key);
+    int v = lua_isnil(L, -1) ? dflt : lw_int_in(L, luaL_checkinteger(L, -1), 0, 1024, "m:run", key);
     lua_pop(L, 1);
     return v;
 }

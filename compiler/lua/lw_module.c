@@ -16,6 +16,7 @@
 #include <lualib.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 
 static int whirl_si(lua_State *L)
 {
@@ -32,7 +33,11 @@ static int whirl_si(lua_State *L)
 static int whirl_read(lua_State *L)
 {
     lw_enter(L, 1);
-    lw_table_read(L, luaL_checkstring(L, 1));
+    const char *path = luaL_checkstring(L, 1);
+    struct stat st; /* a device or a pipe would be read without end */
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode))
+        return luaL_error(L, "whirl.read: %s is not a regular file", path);
+    lw_table_read(L, path);
     return 1;
 }
 

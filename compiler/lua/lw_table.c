@@ -38,6 +38,14 @@ static void table_free_parts(lw_table *t)
 
 lw_table *lw_table_push(lua_State *L, int ncols, long nrows)
 {
+    double bytes = (double)(nrows + 1) * ncols * sizeof(double);
+    if (nrows < 0 || ncols < 0 || bytes > LW_MAX_TABLE_BYTES)
+        luaL_error(L,
+                   "a result of %I rows and %d columns would take %f GB of memory, more than the "
+                   "%d GB a script may hold; for a transient keep fewer rows (every, record) or "
+                   "stream them to files with m:run",
+                   (lua_Integer)nrows, ncols, floor(bytes / 1e8 + 0.5) / 10,
+                   (int)(LW_MAX_TABLE_BYTES / 1e9));
     lw_table *t = lua_newuserdatauv(L, sizeof *t, 1);
     memset(t, 0, sizeof *t);
     t->tag = LW_TAG_TABLE;
@@ -51,7 +59,7 @@ lw_table *lw_table_push(lua_State *L, int ncols, long nrows)
     t->nrows = t->cap = nrows;
     for (int i = 0; i < ncols; i++)
         if (!(t->cols[i] = calloc((size_t)nrows + 1, sizeof **t->cols)))
-            luaL_error(L, "out of memory for a table of %ld rows", nrows);
+            luaL_error(L, "out of memory for a table of %I rows", (lua_Integer)nrows);
     return t;
 }
 

@@ -100,6 +100,12 @@ local selfish = {}
 selfish[1] = selfish
 raises({"items are numbers or strings, not lists"}, m3.transient, m3, {record = selfish})
 
+-- resources: refused with the numbers, before anything is allocated or read
+-- 1000 s / 1 us + 1 rows of t, JR.C (4) and R1 (2): 7 columns of 8 bytes
+raises({"1000000002 rows and 7 columns would take 56.0 GB", "more than the 4 GB"}, m3.transient, m3,
+       {duration = 1e3, step = 1e-6, quiet = true})
+raises({"whirl.read: /dev/zero is not a regular file"}, whirl.read, "/dev/zero")
+
 -- callbacks: an options table's metamethods never run inside a method
 local ran = false
 local opts = setmetatable({duration = 1e-3, step = 1e-4, quiet = true},
