@@ -38,7 +38,7 @@ static void table_free_parts(lw_table *t)
 
 lw_table *lw_table_push(lua_State *L, int ncols, long nrows)
 {
-    double bytes = (double)(nrows + 1) * ncols * sizeof(double);
+    double bytes = ((double)nrows + 1) * ncols * sizeof(double);
     if (nrows < 0 || ncols < 0 || bytes > LW_MAX_TABLE_BYTES)
         luaL_error(L,
                    "a result of %I rows and %d columns would take %f GB of memory, more than the "
