@@ -20,11 +20,26 @@
 -- closed. Any crash fails the test (and under ASan/UBSan, any memory error).
 --
 --   whirl script tests/lua/fuzz_api.lua MODEL [STEPS] [SEED]
--- Run from an empty folder: analyses without `out` write results/ there.
+-- Run from an empty folder: analyses without `out` write results/ there,
+-- and random paths are relative, so nothing is written outside it.
 
-local model_path = assert(arg[1], "usage: fuzz_api.lua MODEL [STEPS] [SEED]")
+local source = assert(arg[1], "usage: fuzz_api.lua MODEL [STEPS] [SEED]")
 local steps = math.tointeger(tonumber(arg[2] or "2500"))
 local state = math.tointeger(tonumber(arg[3] or "1"))
+
+-- the model is copied here twice: the copy the fuzz loads is named by no
+-- random string; the other one may be written over by r:write and loaded
+local function copy(to)
+    local f = assert(io.open(source, "rb"))
+    local text = f:read("a")
+    f:close()
+    f = assert(io.open(to, "wb"))
+    f:write(text)
+    f:close()
+end
+local model_path = "fuzz-model.rotor"
+copy(model_path)
+copy("spare.rotor")
 
 local function rnd(n) -- 1 .. n; integer arithmetic wraps in Lua 5.4
     state = state * 6364136223846793005 + 1442695040888963407
@@ -80,7 +95,7 @@ local numbers = {0, 1, -1, 2, 3, 0.5, 1e-3, 2e-3, 5e-5, 1e-4, 100, 200, 300, 100
 local strings = {"clearance", "R1.clearance", "JR.speed", "BA.k", "JR.C", "R1", "t", "JR.C.x",
                  "3000 rpm", "0.1 mm", "1 ms", "50 us", "", "nosuch", "x.csv", "sub/y.npy",
                  "transient", "modes", "sweep", "spectrum", "nan", "1e999 m", ("x"):rep(300),
-                 "a.b.c.d.e", "JR.", ".", "..", "R1.clearance.x", "clearance = 1;", model_path}
+                 "a.b.c.d.e", "JR.", ".", "..", "R1.clearance.x", "clearance = 1;", "spare.rotor"}
 local keys = {"speed", "modes", "reference", "from", "to", "step", "by", "duration", "method",
               "record", "every", "out", "threads", "resume", "quiet", "settle", "keep",
               "steps_per_rev", "vary", "measure", "segment", "hop", "window", "fmax", "bogus", 1}
