@@ -7,8 +7,8 @@
  *                  spectrum, waterfall, sweep, bifurcation, unbalance
  *   lw_table.c     results: tables of named columns, columns as arrays
  *   lw_object.c    what every method checks first: its object's type, tag
- *                  and closed flag; options copied into a plain table; a
- *                  guard that keeps Lua code from running inside a method
+ *                  and closed flag, its arguments; options copied into a
+ *                  plain table; the collector held while a method runs
  *
  * A script's model is its source text plus the values the script set on it;
  * every analysis compiles that text again through the same front end and
@@ -36,8 +36,7 @@ enum {
     LW_TAG_MODEL = 0x6c774d30,
     LW_TAG_TABLE = 0x6c775430,
     LW_TAG_ARRAY = 0x6c774130,
-    LW_TAG_BOX = 0x6c774230,
-    LW_TAG_GUARD = 0x6c774730
+    LW_TAG_BOX = 0x6c774230
 };
 
 typedef struct lw_model {
@@ -61,8 +60,8 @@ void lw_model_register(lua_State *L);
 /* whirl.load(path): read and check a model; raises its diagnostics. */
 int lw_model_load(lua_State *L);
 /* The model a method of nargs arguments was called on (argument 1), open;
-   else raises an error naming fn.  Enters the method (lw_enter): call it
-   first. */
+   else raises an error naming fn.  Sets the stack to the nargs arguments
+   (lw_enter): call it first. */
 lw_model *lw_model_self(lua_State *L, const char *fn, int nargs);
 /* Compile the model with `extra` (analysis text, or NULL) appended.  On
    errors raises a Lua error holding the diagnostics.  Free with ir_free. */
@@ -104,13 +103,21 @@ void lw_table_set_info(lua_State *L, int idx, const char *key);
 lw_table *lw_table_read(lua_State *L, const char *path);
 
 /* --- lw_object.c --- */
-void lw_object_register(lua_State *L);
-/* Start a method: Lua's collector is stopped until the method returns or
-   raises (a to-be-closed guard pushed on top restarts it), so that no
-   finalizer written in Lua runs while the method holds C pointers into its
-   objects.  Call it first: the stack is set to the method's nargs
-   arguments (missing ones nil, extra ones dropped), the guard above them. */
+/* Push f as a method: it runs with Lua's collector stopped and restarted
+   when it returns or raises, so that no finalizer written in Lua runs while
+   it holds C pointers into its objects.  Every function and metamethod that
+   a script can call (but __gc and __close) is pushed so. */
+void lw_push_method(lua_State *L, lua_CFunction f);
+/* lw_push_method for each of r, into the table on top. */
+void lw_set_methods(lua_State *L, const luaL_Reg *r);
+/* Start a method: the stack set to its nargs arguments (missing ones nil,
+   extra ones dropped). */
 void lw_enter(lua_State *L, int nargs);
+/* The string (or number, as a string) at idx, else raises "fn: WHAT must
+   be a string, not TYPE". */
+const char *lw_string_arg(lua_State *L, int idx, const char *fn, const char *what);
+/* The integer at idx (an integral float too), else raises. */
+lua_Integer lw_integer_arg(lua_State *L, int idx, const char *fn, const char *what);
 /* The userdata at idx if its metatable is tname's and it is a block of at
    least size bytes starting with tag; else raises "fn: argument N: a TNAME
    expected, got TYPE". */

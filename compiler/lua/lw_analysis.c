@@ -216,7 +216,12 @@ static void path_unit(lua_State *L, const lw_model *m, const char *path, char *u
 static const char *opt_string(lua_State *L, int t, const char *key)
 {
     lua_getfield(L, t, key);
-    const char *s = lua_isnil(L, -1) ? NULL : luaL_checkstring(L, -1);
+    const char *s = NULL;
+    if (!lua_isnil(L, -1)) {
+        if (lua_type(L, -1) != LUA_TSTRING)
+            luaL_error(L, "option '%s' must be a string, not %s", key, luaL_typename(L, -1));
+        s = lua_tostring(L, -1);
+    }
     lua_pop(L, 1); /* still referenced by the options table */
     return s;
 }
@@ -355,7 +360,8 @@ static an_context run_context(lua_State *L, const lw_model *m, const char *kind,
     int t = lua_type(L, 2) == LUA_TTABLE;
     if (t) {
         lua_getfield(L, 2, "threads");
-        cx.threads = lw_int_in(L, luaL_optinteger(L, -1, 0), 0, 1024, kind, "threads");
+        lua_Integer n = lua_isnil(L, -1) ? 0 : lw_integer_arg(L, -1, kind, "option 'threads'");
+        cx.threads = lw_int_in(L, n, 0, 1024, kind, "threads");
         lua_getfield(L, 2, "resume");
         cx.resume = lua_toboolean(L, -1);
         lua_getfield(L, 2, "quiet");
@@ -454,7 +460,7 @@ static int opt_modes(lua_State *L, int t, int dflt)
     int n = dflt;
     if (lua_type(L, t) == LUA_TTABLE) {
         lua_getfield(L, t, "modes");
-        lua_Integer v = luaL_optinteger(L, -1, dflt);
+        lua_Integer v = lua_isnil(L, -1) ? dflt : lw_integer_arg(L, -1, "modes", "option 'modes'");
         n = v < 1 || v > 200 ? 0 : (int)v;
         lua_pop(L, 1);
         if (!n) luaL_error(L, "modes: between 1 and 200, not %I", v);
@@ -832,5 +838,5 @@ static const luaL_Reg analysis_methods[] = {{"modes", lw_modes},
 
 void lw_analysis_register(lua_State *L)
 {
-    luaL_setfuncs(L, analysis_methods, 0);
+    lw_set_methods(L, analysis_methods);
 }

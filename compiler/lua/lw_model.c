@@ -128,13 +128,13 @@ static int put_set(lw_model *m, const char *name, param_override v)
 static int model_set(lua_State *L)
 {
     lw_model *m = lw_model_self(L, "m:set", 3);
-    const char *path = luaL_checkstring(L, 2);
+    const char *path = lw_string_arg(L, 2, "m:set", "argument 2 (the path)");
     param_override v = {NULL, 0, dim_none(), 0};
     if (lua_type(L, 3) == LUA_TNUMBER) {
         v.value = lua_tonumber(L, 3);
         v.si = 1;
     } else {
-        const char *q = luaL_checkstring(L, 3);
+        const char *q = lw_string_arg(L, 3, "m:set", "argument 3 (the value)");
         if (!units_quantity(q, &v.value, &v.dim))
             return luaL_error(L, "set %s: cannot read '%s' as a number and a unit", path, q);
     }
@@ -171,7 +171,7 @@ static int model_set(lua_State *L)
 static int model_get(lua_State *L)
 {
     lw_model *m = lw_model_self(L, "m:get", 2);
-    const char *path = luaL_checkstring(L, 2);
+    const char *path = lw_string_arg(L, 2, "m:get", "argument 2 (the path)");
     front_unit u;
     ir_model *ir = front_compile(&u, m->path, m->text, m->len, m->sets, m->nsets);
     ir_free(ir);
@@ -261,7 +261,9 @@ static int opt_int(lua_State *L, int t, const char *key, int dflt)
 {
     if (lua_type(L, t) != LUA_TTABLE) return dflt;
     lua_getfield(L, t, key);
-    int v = lua_isnil(L, -1) ? dflt : lw_int_in(L, luaL_checkinteger(L, -1), 0, 1024, "m:run", key);
+    int v = lua_isnil(L, -1)
+                ? dflt
+                : lw_int_in(L, lw_integer_arg(L, -1, "m:run", key), 0, 1024, "m:run", key);
     lua_pop(L, 1);
     return v;
 }
@@ -309,7 +311,8 @@ static int model_run(lua_State *L)
     const char *sel = NULL;
     if (lua_type(L, 2) == LUA_TNUMBER) {
         snprintf(which, sizeof which, "%d",
-                 lw_int_in(L, luaL_checkinteger(L, 2), 1, 1 << 20, "m:run", "the analysis number"));
+                 lw_int_in(L, lw_integer_arg(L, 2, "m:run", "the analysis number"), 1, 1 << 20,
+                           "m:run", "the analysis number"));
         sel = which;
     } else if (lua_type(L, 2) == LUA_TSTRING) {
         sel = lua_tostring(L, 2);
@@ -325,7 +328,7 @@ static int model_run(lua_State *L)
                  .argv = argv};
     if (lua_type(L, t) == LUA_TTABLE) {
         lua_getfield(L, t, "out");
-        s.out = lua_isnil(L, -1) ? NULL : luaL_checkstring(L, -1);
+        s.out = lua_isnil(L, -1) ? NULL : lw_string_arg(L, -1, "m:run", "option 'out'");
         lua_pop(L, 1); /* the string stays referenced by the options table */
     }
     s.threads = opt_int(L, t, "threads", 0);
@@ -357,7 +360,7 @@ static const luaL_Reg model_methods[] = {
 int lw_model_load(lua_State *L)
 {
     lw_enter(L, 1);
-    const char *path = luaL_checkstring(L, 1);
+    const char *path = lw_string_arg(L, 1, "whirl.load", "argument 1 (the path)");
     lw_model *m = push_model(L);
     if (!(m->path = strdup(path))) return luaL_error(L, "out of memory");
     if (!(m->text = front_read_file(path, &m->len))) {
@@ -386,14 +389,14 @@ void lw_model_register(lua_State *L)
 {
     luaL_newmetatable(L, LW_MODEL);
     lua_newtable(L);
-    luaL_setfuncs(L, model_methods, 0);
+    lw_set_methods(L, model_methods);
     lw_analysis_register(L);
     lua_setfield(L, -2, "__index");
     lua_pushcfunction(L, model_close);
     lua_setfield(L, -2, "__gc");
     lua_pushcfunction(L, model_close);
     lua_setfield(L, -2, "__close");
-    lua_pushcfunction(L, model_tostring);
+    lw_push_method(L, model_tostring);
     lua_setfield(L, -2, "__tostring");
     lua_pop(L, 1);
 }

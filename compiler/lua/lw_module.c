@@ -20,7 +20,8 @@
 
 static int whirl_si(lua_State *L)
 {
-    const char *q = luaL_checkstring(L, 1);
+    lw_enter(L, 1);
+    const char *q = lw_string_arg(L, 1, "whirl.si", "argument 1 (the quantity)");
     double v;
     unit_dim d;
     if (!units_quantity(q, &v, &d)) return luaL_error(L, "cannot read '%s' as a quantity", q);
@@ -33,7 +34,7 @@ static int whirl_si(lua_State *L)
 static int whirl_read(lua_State *L)
 {
     lw_enter(L, 1);
-    const char *path = luaL_checkstring(L, 1);
+    const char *path = lw_string_arg(L, 1, "whirl.read", "argument 1 (the path)");
     struct stat st; /* a device or a pipe would be read without end */
     if (stat(path, &st) == 0 && !S_ISREG(st.st_mode))
         return luaL_error(L, "whirl.read: %s is not a regular file", path);
@@ -46,10 +47,10 @@ static const luaL_Reg module_functions[] = {
 
 int luaopen_whirl(lua_State *L)
 {
-    lw_object_register(L);
     lw_table_register(L);
     lw_model_register(L);
-    luaL_newlib(L, module_functions);
+    lua_createtable(L, 0, 4);
+    lw_set_methods(L, module_functions);
     lua_pushstring(L, WHIRL_VERSION);
     lua_setfield(L, -2, "version");
     return 1;

@@ -5,7 +5,7 @@
  *   lw_check_object    the object's type: its metatable, its size and the
  *                      tag in its first field (a block given another type's
  *                      metatable with debug.setmetatable is refused)
- *   lw_enter           no Lua code runs inside a method: the collector is
+ *   lw_push_method     no Lua code runs inside a method: the collector is
  *                      stopped while it runs, so that no finalizer written
  *                      in Lua can close an object under it
  *   lw_plain_options   options read with raw access, from a copy the method
@@ -20,46 +20,44 @@
 
 #include <string.h>
 
-#define LW_GUARD "whirl.guard"
-
-typedef struct guard {
-    unsigned tag;
-    int restart; /* the collector ran before the method: restart it */
-} guard;
-
-static int guard_close(lua_State *L)
+/* Every method runs through this: the collector is stopped (if it ran)
+   while the method, upvalue 1, runs under pcall, and restarted before its
+   results or its error go on, also when the error ends a coroutine. */
+static int guarded(lua_State *L)
 {
-    guard *g = lw_check_object(L, 1, LW_GUARD, LW_TAG_GUARD, sizeof *g, "guard");
-    if (g->restart) lua_gc(L, LUA_GCRESTART);
-    g->restart = 0;
-    return 0;
+    int n = lua_gettop(L);
+    int stop = lua_gc(L, LUA_GCISRUNNING) == 1; /* −1 inside a finalizer */
+    if (stop) lua_gc(L, LUA_GCSTOP);
+    lua_pushvalue(L, lua_upvalueindex(1));
+    lua_insert(L, 1);
+    int rc = lua_pcall(L, n, LUA_MULTRET, 0);
+    if (stop) lua_gc(L, LUA_GCRESTART);
+    if (rc != LUA_OK) return lua_error(L);
+    return lua_gettop(L);
 }
 
-void lw_object_register(lua_State *L)
+void lw_push_method(lua_State *L, lua_CFunction f)
 {
-    luaL_newmetatable(L, LW_GUARD);
-    lua_pushcfunction(L, guard_close);
-    lua_setfield(L, -2, "__close");
-    lua_pop(L, 1);
+    lua_pushcfunction(L, f);
+    lua_pushcclosure(L, guarded, 1);
+}
+
+void lw_set_methods(lua_State *L, const luaL_Reg *r)
+{
+    for (; r->name; r++) {
+        lw_push_method(L, r->func);
+        lua_setfield(L, -2, r->name);
+    }
 }
 
 void lw_enter(lua_State *L, int nargs)
 {
     lua_settop(L, nargs);
-    /* pushed while the collector still runs: a finalizer run now holds
-       nothing of ours */
-    guard *g = lua_newuserdatauv(L, sizeof *g, 0);
-    g->tag = LW_TAG_GUARD;
-    g->restart = 0;
-    luaL_setmetatable(L, LW_GUARD);
-    lua_toclose(L, -1);
-    /* 1 running, 0 stopped, −1 inside a finalizer (stopped anyway) */
-    g->restart = lua_gc(L, LUA_GCISRUNNING) == 1;
-    if (g->restart) lua_gc(L, LUA_GCSTOP);
 }
 
 static const char *type_name(lua_State *L, int idx)
 {
+    idx = lua_absindex(L, idx);
     int t = luaL_getmetafield(L, idx, "__name"); /* raw */
     if (t == LUA_TSTRING) {
         const char *s = lua_tostring(L, -1);
@@ -82,6 +80,25 @@ void *lw_check_object(lua_State *L, int idx, const char *tname, unsigned tag, si
         luaL_error(L, "%s: self (argument 1) must be a %s, not %s", fn, tname, type_name(L, idx));
     luaL_error(L, "%s: argument %d must be a %s, not %s", fn, idx, tname, type_name(L, idx));
     return NULL;
+}
+
+const char *lw_string_arg(lua_State *L, int idx, const char *fn, const char *what)
+{
+    int t = lua_type(L, idx);
+    if (t != LUA_TSTRING && t != LUA_TNUMBER)
+        luaL_error(L, "%s: %s must be a string, not %s", fn, what, type_name(L, idx));
+    return lua_tostring(L, idx);
+}
+
+lua_Integer lw_integer_arg(lua_State *L, int idx, const char *fn, const char *what)
+{
+    int isint = 0;
+    lua_Integer v = lua_tointegerx(L, idx, &isint);
+    if (isint) return v;
+    if (lua_type(L, idx) == LUA_TNUMBER)
+        luaL_error(L, "%s: %s must be a whole number, not %f", fn, what, lua_tonumber(L, idx));
+    luaL_error(L, "%s: %s must be a whole number, not %s", fn, what, type_name(L, idx));
+    return 0;
 }
 
 int lw_int_in(lua_State *L, lua_Integer v, int lo, int hi, const char *fn, const char *what)

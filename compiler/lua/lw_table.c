@@ -178,8 +178,10 @@ static int table_rows(lua_State *L)
 static int table_row(lua_State *L)
 {
     lw_table *t = table_self(L, "r:row", 2);
-    lua_Integer i = luaL_checkinteger(L, 2);
-    luaL_argcheck(L, i >= 1 && i <= t->nrows, 2, "row out of range");
+    lua_Integer i = lw_integer_arg(L, 2, "r:row", "argument 2 (the row)");
+    if (i < 1 || i > t->nrows)
+        return luaL_error(L, "r:row: row out of range (%I; the rows are 1 .. %I)", i,
+                          (lua_Integer)t->nrows);
     lua_createtable(L, 0, t->ncols);
     for (int c = 0; c < t->ncols; c++) {
         lua_pushnumber(L, t->cols[c][i - 1]);
@@ -191,7 +193,7 @@ static int table_row(lua_State *L)
 static int table_write(lua_State *L)
 {
     lw_table *t = table_self(L, "r:write", 2);
-    const char *path = luaL_checkstring(L, 2);
+    const char *path = lw_string_arg(L, 2, "r:write", "argument 2 (the path)");
     char err[512];
     if (write_columns(t, 0, t->ncols, path, err, sizeof err)) return luaL_error(L, "%s", err);
     lua_pushstring(L, path);
@@ -214,7 +216,7 @@ static int table_index(lua_State *L)
                           luaL_typename(L, 2));
     for (const luaL_Reg *m = table_methods; m->name; m++)
         if (!strcmp(m->name, key)) {
-            lua_pushcfunction(L, m->func);
+            lw_push_method(L, m->func);
             return 1;
         }
     if (!strcmp(key, "info")) {
@@ -276,7 +278,7 @@ static lw_table *result_of_array(lua_State *L)
 }
 
 /* The result of the array a method of nargs arguments was called on, open
-   (pushed above the guard), and the array's column in *col. */
+   (pushed), and the array's column in *col. */
 static lw_table *array_self(lua_State *L, const char *fn, int nargs, int *col)
 {
     lw_enter(L, nargs);
@@ -350,7 +352,7 @@ static int array_write(lua_State *L)
 {
     int col;
     lw_table *t = array_self(L, "a:write", 2, &col);
-    const char *path = luaL_checkstring(L, 2);
+    const char *path = lw_string_arg(L, 2, "a:write", "argument 2 (the path)");
     char err[512];
     if (write_columns(t, col, 1, path, err, sizeof err)) return luaL_error(L, "%s", err);
     lua_pushstring(L, path);
@@ -370,7 +372,7 @@ static int array_index(lua_State *L)
         const char *key = lua_tostring(L, 2);
         for (const luaL_Reg *m = array_methods; m->name; m++)
             if (!strcmp(m->name, key)) {
-                lua_pushcfunction(L, m->func);
+                lw_push_method(L, m->func);
                 return 1;
             }
         if (!strcmp(key, "name")) {
@@ -379,7 +381,7 @@ static int array_index(lua_State *L)
         }
         return luaL_error(L, "an array has no field '%s'", key);
     }
-    lua_Integer i = luaL_checkinteger(L, 2);
+    lua_Integer i = lw_integer_arg(L, 2, "a[i]", "the index");
     long n = t->nrows;
     const double *x = t->cols[col];
     if (i < 1 || i > n)
@@ -441,11 +443,11 @@ lw_table *lw_table_read(lua_State *L, const char *path)
 void lw_table_register(lua_State *L)
 {
     luaL_newmetatable(L, LW_TABLE);
-    lua_pushcfunction(L, table_index);
+    lw_push_method(L, table_index);
     lua_setfield(L, -2, "__index");
-    lua_pushcfunction(L, table_len);
+    lw_push_method(L, table_len);
     lua_setfield(L, -2, "__len");
-    lua_pushcfunction(L, table_tostring);
+    lw_push_method(L, table_tostring);
     lua_setfield(L, -2, "__tostring");
     lua_pushcfunction(L, table_close);
     lua_setfield(L, -2, "__gc");
@@ -455,11 +457,11 @@ void lw_table_register(lua_State *L)
     lua_setfield(L, -2, "__newindex");
     lua_pop(L, 1);
     luaL_newmetatable(L, LW_ARRAY);
-    lua_pushcfunction(L, array_index);
+    lw_push_method(L, array_index);
     lua_setfield(L, -2, "__index");
-    lua_pushcfunction(L, array_len);
+    lw_push_method(L, array_len);
     lua_setfield(L, -2, "__len");
-    lua_pushcfunction(L, array_tostring);
+    lw_push_method(L, array_tostring);
     lua_setfield(L, -2, "__tostring");
     lua_pushcfunction(L, array_newindex);
     lua_setfield(L, -2, "__newindex");

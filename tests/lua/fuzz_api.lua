@@ -15,7 +15,8 @@
 --     collector runs it in the middle of a later call;
 --   * a field read (r.t, r["JR.C.x"], a[3], a.name) that may add an array;
 --   * a collector step, or a full collection.
--- Every call must return or raise a Lua error. A method called on an object
+-- Some calls run in a coroutine. Every call must return or raise a Lua
+-- error, and leave the collector running. A method called on an object
 -- that was closed must raise an error that names the method and says it was
 -- closed. Any crash fails the test (and under ASan/UBSan, any memory error).
 --
@@ -238,7 +239,13 @@ local function call_method()
     end
     stats.calls = stats.calls + 1
     local was_closed = is_closed(self) -- a finalizer may close it from now on
-    local ok, res = pcall(f, self, table.unpack(args, 1, n))
+    local ok, res
+    if rnd(8) == 1 then -- in a coroutine, which an error ends
+        local co = coroutine.create(function(...) return f(...) end)
+        ok, res = coroutine.resume(co, self, table.unpack(args, 1, n))
+    else
+        ok, res = pcall(f, self, table.unpack(args, 1, n))
+    end
     if ok then
         stats.ok = stats.ok + 1
         ok_by[name] = (ok_by[name] or 0) + 1
@@ -297,6 +304,8 @@ for _ = 1, steps do
     else
         collectgarbage("collect")
     end
+    -- no method leaves the collector stopped, however it ended
+    if not collectgarbage("isrunning") then error("the collector was left stopped") end
 end
 collectgarbage("collect")
 

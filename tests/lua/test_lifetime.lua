@@ -87,6 +87,13 @@ raises({"a:max:", "lost its result"}, amax, a3)
 debug.setuservalue(a3, saved, 1)
 check(math.abs(a3:max() - 3000) < 1e-9, "the array back with its result")
 
+-- arguments: missing ones are nil, and each error names its method
+raises({"m:set: argument 3 (the value) must be a string, not nil"}, m3.set, m3, "clearance")
+raises({"m:get: argument 2 (the path) must be a string, not table"}, m3.get, m3, {})
+raises({"r:row: argument 2 (the row) must be a whole number, not 1.5"}, r3.row, r3, 1.5)
+raises({"r:row: row out of range (9; the rows are 1 .. 4)"}, r3.row, r3, 9)
+raises({"whirl.load: argument 1 (the path) must be a string, not nil"}, whirl.load)
+
 -- numbers out of range are errors, not undefined conversions
 raises({"modes: between 1 and 200, not 1099511627776"}, m3.modes, m3, {modes = 2 ^ 40})
 raises({"speed:", "not a finite speed"}, m3.modes, m3, {speed = 0 / 0})
@@ -125,6 +132,11 @@ pcall(function()
 end)
 collectgarbage("collect")
 raises({"m:info:", "closed"}, m3.info, m3)
+
+-- an error that ends a coroutine leaves the collector running
+local co = coroutine.create(function() return whirl.load(path):set("nosuch", 1) end)
+check(not coroutine.resume(co) and collectgarbage("isrunning"),
+      "the collector runs again after a method raised inside a coroutine")
 
 print(string.format("%d checks, %d failed", checks, failures))
 if failures > 0 then os.exit(1) end
