@@ -19,6 +19,7 @@
 #include "runtime/io/table.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -367,7 +368,9 @@ static const luaL_Reg array_methods[] = {{"min", array_min},       {"max", array
 static int array_index(lua_State *L)
 {
     int col;
-    lw_table *t = array_self(L, lua_type(L, 2) == LUA_TSTRING ? "a.<field>" : "a[i]", 2, &col);
+    char fn[64] = "a[i]";
+    if (lua_type(L, 2) == LUA_TSTRING) snprintf(fn, sizeof fn, "a.%s", lua_tostring(L, 2));
+    lw_table *t = array_self(L, fn, 2, &col);
     if (lua_type(L, 2) == LUA_TSTRING) {
         const char *key = lua_tostring(L, 2);
         for (const luaL_Reg *m = array_methods; m->name; m++)

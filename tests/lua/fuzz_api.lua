@@ -278,7 +278,7 @@ local function read_field()
     if was_closed and (getmetatable(x) == mt.table or getmetatable(x) == mt.array) then
         local str = type(k) == "string"
         local name = getmetatable(x) == mt.table and (str and "r." .. k or "r[...]")
-                     or (str and "a.<field>" or "a[i]")
+                     or (str and "a." .. k or "a[i]")
         expect_closed_error(name, ok, v)
     end
     pcall(function() return #x end)

@@ -50,7 +50,7 @@ raises({"r:rows:", "closed"}, rows, r) -- a method taken before
 raises({"r.t:", "closed"}, function() return r.t end)
 raises({"#r:", "closed"}, function() return #r end)
 raises({"a[i]:", "closed"}, function() return t[1] end)
-raises({"a.<field>:", "closed"}, function() return x:max() end)
+raises({"a.max:", "closed"}, function() return x:max() end)
 raises({"#a:", "closed"}, function() return #x end)
 check(tostring(r) == "whirl result (closed)", "tostring of a closed result")
 check(tostring(t) == "whirl array (its result was closed)", "tostring of an array of one")
