@@ -119,8 +119,8 @@ const char *lw_string_arg(lua_State *L, int idx, const char *fn, const char *wha
 /* The integer at idx (an integral float too), else raises. */
 lua_Integer lw_integer_arg(lua_State *L, int idx, const char *fn, const char *what);
 /* The userdata at idx if its metatable is tname's and it is a block of at
-   least size bytes starting with tag; else raises "fn: argument N: a TNAME
-   expected, got TYPE". */
+   least size bytes starting with tag; else raises "fn: argument N must be
+   a TNAME, not TYPE" (argument 1 is called self). */
 void *lw_check_object(lua_State *L, int idx, const char *tname, unsigned tag, size_t size,
                       const char *fn);
 /* Replace the options table at idx, if it is one, by a plain copy read
