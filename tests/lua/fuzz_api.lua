@@ -99,7 +99,8 @@ local strings = {"clearance", "R1.clearance", "JR.speed", "BA.k", "JR.C", "R1", 
                  "a.b.c.d.e", "JR.", ".", "..", "R1.clearance.x", "clearance = 1;", "spare.rotor"}
 local keys = {"speed", "modes", "reference", "from", "to", "step", "by", "duration", "method",
               "record", "every", "out", "threads", "resume", "quiet", "settle", "keep",
-              "steps_per_rev", "vary", "measure", "segment", "hop", "window", "fmax", "bogus", 1}
+              "steps_per_rev", "vary", "measure", "segment", "hop", "window", "fmax", "max_memory",
+              "bogus", 1}
 local values = {
     speed = {0, 300, "3000 rpm", "1 m", 0 / 0, 1e300, -300},
     modes = {1, 2, 0, 500, 2 ^ 40, 1.5, "2"},
@@ -125,6 +126,7 @@ local values = {
     hop = {5e-4, 0},
     window = {"hann", "flattop", "bogus"},
     fmax = {1000, 0, -1},
+    max_memory = {"200MB", 1e9, 1, 0, -1, 0 / 0, 1 / 0, "bogus"},
     bogus = {1},
     [1] = {1},
 }
