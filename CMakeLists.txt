@@ -74,8 +74,8 @@ target_link_libraries(whirl_numerics INTERFACE whirl_base)
 
 # --- io: result files ---------------------------------------------------------
 add_library(whirl_io STATIC runtime/io/outfile.c runtime/io/npy.c runtime/io/table.c
-  runtime/io/progress.c runtime/io/runinfo.c runtime/io/runstats.c)
-target_link_libraries(whirl_io PUBLIC whirl_base)
+  runtime/io/progress.c runtime/io/runinfo.c runtime/io/runstats.c runtime/io/runwarn.c)
+target_link_libraries(whirl_io PUBLIC whirl_base Threads::Threads)
 
 # --- drive: what both back ends run the same way ------------------------------
 add_library(whirl_drive STATIC runtime/drive/classify.c runtime/drive/analysis.c

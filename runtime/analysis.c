@@ -11,4 +11,5 @@ void an_meta_init(run_meta *m, const an_context *cx, const ir_model *ir, const i
     m->model_path = cx->model_path;
     m->model_hash = ir->hash;
     m->solver = ir_method_name(a->method);
+    m->warnings = cx->warnings;
 }

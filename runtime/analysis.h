@@ -13,9 +13,10 @@ typedef struct an_context {
     const char *model_path; /* for the metadata */
     int argc;
     char *const *argv;
-    int progress; /* a progress bar on a terminal */
-    int threads;  /* sweeps: worker threads (0: all cores) */
-    int resume;   /* sweeps: continue an interrupted run */
+    int progress;         /* a progress bar on a terminal */
+    int threads;          /* sweeps: worker threads (0: all cores) */
+    int resume;           /* sweeps: continue an interrupted run */
+    rwarn_list *warnings; /* the run's warnings (runtime/io/runwarn.h; NULL: none kept) */
 } an_context;
 
 /* Run metadata for the summary of analysis a of ir: kind, command line,

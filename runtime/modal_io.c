@@ -61,6 +61,7 @@ static void meta(jw *w, const run_info *ri, const ir_model *ir)
     jw_int(w, "ndof", ir->ndof);
     jw_string(w, "reference_rotor", ir->rotors[ri->reference].name);
     jw_string(w, "solver", "state-space eigenproblem, LAPACK dgeev (Cholesky-reduced) or dggev");
+    rwarn_write(w, ri->warnings);
 }
 
 /* --- modes ----------------------------------------------------------------- */

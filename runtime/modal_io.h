@@ -8,12 +8,14 @@
 #include "compiler/ir/ir.h"
 #include "runtime/campbell.h"
 #include "runtime/modal.h"
+#include "runtime/io/runwarn.h"
 
 /* Run metadata recorded in every JSON summary. */
 typedef struct run_info {
-    const char *command; /* "modes", "campbell" */
-    const char *model;   /* path of the .rotor file */
-    int reference;       /* reference rotor */
+    const char *command;        /* "modes", "campbell" */
+    const char *model;          /* path of the .rotor file */
+    int reference;              /* reference rotor */
+    const rwarn_list *warnings; /* the run's warnings (runtime/io/runwarn.h; NULL: none) */
 } run_info;
 
 /* modes.json, modes.csv, mode_shapes.csv.  Returns 0, or −1 with errno

@@ -173,10 +173,12 @@ static void print_waterfall(const char *dir, const wf_result *r)
     printf("results: %s/waterfall.csv, waterfall.npy, tracks.csv, waterfall.json\n", dir);
 }
 
-static int run_one(const session *s, const ir_model *ir, int k, const char *dir)
+static int run_analysis(const session *s, const ir_model *ir, int k, const char *dir,
+                        rwarn_list *warn)
 {
     const ir_analysis *a = &ir->analyses[k];
     an_context cx = {.dir = dir,
+                     .warnings = warn,
                      .model_path = s->path,
                      .argc = s->argc,
                      .argv = s->argv,
@@ -229,6 +231,18 @@ static int run_one(const session *s, const ir_model *ir, int k, const char *dir)
     }
     if (rc) fprintf(stderr, "%s: %s: %s\n", s->who, kind, err);
     return rc ? EXIT_RUN_ERROR : 0;
+}
+
+/* One analysis, and the warnings of its run said on stderr (even when
+   quiet: they qualify the results). */
+static int run_one(const session *s, const ir_model *ir, int k, const char *dir)
+{
+    rwarn_list warn;
+    rwarn_init(&warn);
+    int rc = run_analysis(s, ir, k, dir, &warn);
+    rwarn_print(stderr, NULL, &warn);
+    rwarn_free(&warn);
+    return rc;
 }
 
 int session_run(const session *s, const char *which)

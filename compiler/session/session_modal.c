@@ -65,7 +65,9 @@ int session_modes(const session *s, const ir_model *ir, const asm_system *sys, i
         return EXIT_RUN_ERROR;
     }
     if (!s->quiet) print_mode_table(ir, speeds, &mr);
-    run_info ri = {"modes", s->path, ref};
+    rwarn_list warn;
+    rwarn_init(&warn);
+    run_info ri = {"modes", s->path, ref, &warn};
     int rc = 0;
     if (mio_write_modes(dir, &ri, ir, speeds, &mr, err, sizeof err)) {
         fprintf(stderr, "%s: modes: %s\n", s->who, err);
@@ -73,6 +75,8 @@ int session_modes(const session *s, const ir_model *ir, const asm_system *sys, i
     } else if (!s->quiet) {
         printf("results: %s/modes.json, modes.csv, mode_shapes.csv\n", dir);
     }
+    rwarn_print(stderr, NULL, &warn);
+    rwarn_free(&warn);
     modal_free(&mr);
     free(speeds);
     return rc;
@@ -147,13 +151,17 @@ int session_campbell(const session *s, const ir_model *ir, const asm_system *sys
         print_campbell(ir, &cb);
         print_critical(ir, &cb);
     }
-    run_info ri = {"campbell", s->path, ref};
+    rwarn_list warn;
+    rwarn_init(&warn);
+    run_info ri = {"campbell", s->path, ref, &warn};
     if (mio_write_campbell(dir, &ri, ir, &cb, err, sizeof err)) {
         fprintf(stderr, "%s: campbell: %s\n", s->who, err);
         rc = EXIT_RUN_ERROR;
     } else if (!s->quiet) {
         printf("results: %s/campbell.json, campbell.csv, critical_speeds.csv\n", dir);
     }
+    rwarn_print(stderr, NULL, &warn);
+    rwarn_free(&warn);
     cb_free(&cb);
     return rc;
 }

@@ -25,6 +25,7 @@ void dv_meta(run_meta *m, const dv_context *cx, const dv_analysis *a, run_clock 
     m->model_path = cx->model_path;
     m->model_hash = cx->model_hash;
     m->solver = a->solver;
+    m->warnings = cx->warnings;
     if (cx->built_with && *cx->built_with) run_meta_text(m, "built_with", cx->built_with);
 }
 

@@ -106,9 +106,10 @@ typedef struct dv_context {
     char key[24];           /* the run's fingerprint, kept in its key file (layout.h); "": none */
     int argc;
     char *const *argv;
-    int progress; /* a progress bar on a terminal */
-    int threads;  /* sweeps: worker threads (0: all cores) */
-    int resume;   /* sweeps: continue an interrupted run */
+    int progress;         /* a progress bar on a terminal */
+    int threads;          /* sweeps: worker threads (0: all cores) */
+    int resume;           /* sweeps: continue an interrupted run */
+    rwarn_list *warnings; /* the run's warnings, for its summary (NULL: none kept) */
 } dv_context;
 
 /* Output interval of a transient (s), and the rows it gives (t = 0 included). */

@@ -115,6 +115,7 @@ void run_meta_write(jw *w, const run_meta *m)
     jw_end(w);
     jw_string(w, "started_utc", run_format_utc(m->started, when));
     jw_number(w, "duration_s", duration(m));
+    rwarn_write(w, m->warnings);
 }
 
 int run_model_stem(const char *model_path, char *out, size_t outsize)

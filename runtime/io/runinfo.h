@@ -10,9 +10,12 @@
  *     "solver_settings": {"step": {"value": 2e-05, "unit": "s"}, "window": "hann"},
  *     "command_line": ["run", "models/jeffcott_rub.rotor", "--analysis", "transient"],
  *     "started_utc": "2026-12-14T09:30:00Z",
- *     "duration_s": 1.27
+ *     "duration_s": 1.27,
+ *     "warnings": []
  *
- * (command_line is the command's own arguments, from its name on.)
+ * (command_line is the command's own arguments, from its name on;
+ * warnings are the run's, runtime/io/runwarn.h, always written, [] when
+ * the run kept none.)
  *
  * The struct borrows every string: they must live until run_meta_write.
  */
@@ -20,6 +23,7 @@
 #define WHIRL_RUNINFO_H
 
 #include "runtime/base/json.h"
+#include "runtime/io/runwarn.h"
 
 #include <stddef.h>
 #include <time.h>
@@ -44,9 +48,10 @@ typedef struct run_meta {
     int nsettings;
     int argc;
     char *const *argv;
-    time_t started;     /* wall clock at run_meta_init */
-    struct timespec t0; /* CLOCK_MONOTONIC at run_meta_init */
-    double duration_s;  /* < 0: measured from t0 by run_meta_write */
+    time_t started;             /* wall clock at run_meta_init */
+    struct timespec t0;         /* CLOCK_MONOTONIC at run_meta_init */
+    double duration_s;          /* < 0: measured from t0 by run_meta_write */
+    const rwarn_list *warnings; /* the run's warnings (NULL: none kept) */
 } run_meta;
 
 /* Zero m and record the start (now) and the command line. */

@@ -1,8 +1,9 @@
 /*
  * test_results_io.c — result-file writers: .npy (exact header bytes and an
  * independent reader), CSV tables (round trip, append after a torn write,
- * atomicity), the progress bar (silent when off, two threads) and the run
- * metadata.  A plain program: exits non-zero on failure.
+ * atomicity), the progress bar (silent when off, two threads), the run
+ * metadata and the run's warnings (bounded, keyed, from threads).  A plain program: exits non-zero
+ * on failure.
  */
 #include "runtime/base/json.h"
 #include "runtime/io/npy.h"
@@ -597,6 +598,7 @@ static void test_run_meta(void)
                        "  ],\n"
                        "  \"started_utc\": \"1970-01-02T01:01:01Z\",\n"
                        "  \"duration_s\": 1.5,\n"
+                       "  \"warnings\": [],\n"
                        "  \"ndof\": 40\n"
                        "}\n";
     CHECK(text && strcmp(text, want) == 0);
@@ -607,6 +609,81 @@ static void test_run_meta(void)
     CHECK(run_meta_text(&m, "k", "v") == -1 && errno == ENOSPC);
     char when[RUN_TIME_LEN];
     CHECK(strcmp(run_format_utc(0, when), "1970-01-01T00:00:00Z") == 0);
+}
+
+/* --- the run's warnings ------------------------------------------------------------ */
+
+static char *warnings_json(const rwarn_list *l)
+{
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    jw w;
+    jw_init(&w, f);
+    jw_object(&w, NULL);
+    rwarn_write(&w, l);
+    jw_end(&w);
+    jw_finish(&w);
+    fclose(f);
+    return text;
+}
+
+typedef struct warn_thread {
+    rwarn_list *l;
+    int id;
+} warn_thread;
+
+static void *add_warnings(void *arg)
+{
+    const warn_thread *t = arg;
+    for (int k = 0; k < 1000; k++) /* one keyed sentence per thread, updated 1000 times */
+        rwarn_add(t->l, t->id ? "clamp1" : "clamp0", "the clamp of thread %d acted %d times.",
+                  t->id, k + 1);
+    return NULL;
+}
+
+static void test_warnings(void)
+{
+    char *text = warnings_json(NULL); /* no list: an empty array, still written */
+    CHECK(text && strcmp(text, "{\n  \"warnings\": []\n}\n") == 0);
+    free(text);
+
+    rwarn_list l;
+    CHECK(rwarn_init(&l) == 0);
+    rwarn_add(&l, NULL, "the step gives %.2g steps per period.", 1.5);
+    rwarn_add(&l, "k", "first %d.", 1);
+    rwarn_add(&l, "k", "second %d.", 2); /* replaces "first" in its place */
+    CHECK(rwarn_count(&l) == 2);
+    CHECK(!strcmp(rwarn_text(&l, 0), "the step gives 1.5 steps per period."));
+    CHECK(!strcmp(rwarn_text(&l, 1), "second 2."));
+    CHECK(!strcmp(rwarn_text(&l, 2), ""));
+
+    pthread_t th[2];
+    warn_thread arg[2] = {{&l, 0}, {&l, 1}};
+    for (int i = 0; i < 2; i++) pthread_create(&th[i], NULL, add_warnings, &arg[i]);
+    for (int i = 0; i < 2; i++) pthread_join(th[i], NULL);
+    CHECK(rwarn_count(&l) == 4);
+    int seen = 0;
+    for (int i = 2; i < 4; i++)
+        seen += !strcmp(rwarn_text(&l, i), "the clamp of thread 0 acted 1000 times.") ||
+                !strcmp(rwarn_text(&l, i), "the clamp of thread 1 acted 1000 times.");
+    CHECK(seen == 2);
+
+    for (int i = 0; i < RWARN_MAX + 3; i++) rwarn_add(&l, NULL, "w%d.", i); /* past the bound */
+    CHECK(rwarn_count(&l) == RWARN_MAX);
+    text = warnings_json(&l);
+    CHECK(text && strstr(text, "\"7 more warnings were left out (only the first 32 are kept)\"\n"));
+    free(text);
+
+    char *out = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&out, &len);
+    rwarn_print(f, NULL, &l);
+    fclose(f);
+    const char *head = "warning: the step gives 1.5 steps per period.\nwarning: second 2.\n";
+    CHECK(out && !strncmp(out, head, strlen(head)));
+    free(out);
+    rwarn_free(&l);
 }
 
 static void test_results_dir(void)
@@ -673,6 +750,7 @@ int main(void)
     test_prog_threads();
     test_prog_rate();
     test_run_meta();
+    test_warnings();
     test_results_dir();
     if (!failures) remove_tree(dir, 0);
     printf("test_results_io: %d checks, %d failed%s%s\n", checks, failures,

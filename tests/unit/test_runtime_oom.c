@@ -310,7 +310,7 @@ static int run_modes(const prepared *p, char *msg, size_t n)
     double speeds[IR_MAX_ROTORS];
     ir_rotor_speeds(p->ir, a->reference, a->speed, speeds);
     modal_result mr;
-    run_info ri = {"modes", p->path, a->reference};
+    run_info ri = {"modes", p->path, a->reference, NULL};
     int rc = modal_solve(p->ir, &sys, speeds, a->speed < 0 ? -1 : 1, a->nmodes, &mr, msg, n);
     if (rc == 0) rc = mio_write_modes(p->dir, &ri, p->ir, speeds, &mr, msg, n);
     modal_free(&mr);
@@ -324,7 +324,7 @@ static int run_campbell(const prepared *p, char *msg, size_t n)
     if (asm_build(p->ir, &sys)) return snprintf(msg, n, "out of memory assembling"), -1;
     const ir_analysis *a = p->a;
     cb_result cb;
-    run_info ri = {"campbell", p->path, a->reference};
+    run_info ri = {"campbell", p->path, a->reference, NULL};
     int rc = cb_run(p->ir, &sys, a->reference, a->speed_from, a->speed_to, a->speed_step, a->nmodes,
                     NULL, NULL, &cb, msg, n);
     if (rc == 0) rc = mio_write_campbell(p->dir, &ri, p->ir, &cb, msg, n);

@@ -641,10 +641,15 @@ static int gen_transient(const gen_analysis *g, const gen_opts *o, const char *d
     gen_model(&r->d, o->sets, o->nsets, -1, 0.0);
     dv_analysis a = gen_settings(g, o);
     dv_context cx = gen_context(g, o, dir);
+    rwarn_list warn;
+    rwarn_init(&warn);
+    cx.warnings = &warn;
     dv_sim sim = gen_sim(r);
     dv_transient_result res;
     int rc = dv_transient_run(&a, &sim, &cx, &res, err, sizeof err);
     gen_replaced(res.replaced, dir);
+    rwarn_print(stderr, NULL, &warn);
+    rwarn_free(&warn);
     if (rc)
         fprintf(stderr, "%s: %s: %s\n", gen_program, a.name, err);
     else if (!o->quiet)
@@ -707,7 +712,12 @@ static int gen_sweep(const gen_analysis *g, const gen_opts *o, const char *dir)
     ranks = &mpi;
 #endif
     dv_sweep_summary sum;
+    rwarn_list warn;
+    rwarn_init(&warn);
+    cx.warnings = &warn;
     int rc = dv_sweep_run(&a, &pts, &cx, ranks, &sum, err, sizeof err);
+    if (gen_rank == 0) rwarn_print(stderr, NULL, &warn);
+    rwarn_free(&warn);
     if (gen_rank != 0) return rc;
     gen_replaced(sum.replaced, dir);
     if (rc)
