@@ -49,22 +49,42 @@ static int add_probe(chk *c, m_analysis *a, m_probe p)
 }
 
 /* Text of a probe as written ("LP.LPT", "R1", "LP:300 mm"), in the arena. */
+/* Whole, however long: two probes never share a name cut short (a name
+   is what tells them apart, add_probe). */
 static const char *probe_text(chk *c, const ast_expr *e)
 {
-    char buf[256];
-    size_t n = 0;
-    for (int i = 0; i < e->npath && n < sizeof buf; i++)
-        n += (size_t)snprintf(buf + n, sizeof buf - n, "%s%s", i ? "." : "", e->path[i]);
-    if (e->kind == AST_PLACE && n < sizeof buf) {
-        int len = e->b->loc.end_col - e->b->loc.col + 1;
-        const char *src = c->file->text;
-        int line = 1;
-        const char *p = src;
-        while (line < e->b->loc.line && (p = strchr(p, '\n'))) p++, line++;
-        if (p && len > 0 && len < 64)
-            n += (size_t)snprintf(buf + n, sizeof buf - n, ":%.*s", len, p + e->b->loc.col - 1);
+    const char *place = NULL;
+    int len = 0;
+    if (e->kind == AST_PLACE) {
+        len = e->b->loc.end_col - e->b->loc.col + 1;
+        const char *p = c->file->text;
+        for (int line = 1; p && line < e->b->loc.line; line++)
+            if ((p = strchr(p, '\n'))) p++;
+        if (p && len > 0) place = p + e->b->loc.col - 1;
     }
-    return chk_strdup(c, buf, n < sizeof buf ? n : sizeof buf - 1);
+    size_t n = place ? (size_t)len + 1 : 0;
+    for (int i = 0; i < e->npath; i++) n += strlen(e->path[i]) + 1;
+    char *buf = malloc(n + 1);
+    if (!buf) return diag_oom(c->diag), NULL;
+    size_t at = 0;
+    for (int i = 0; i < e->npath; i++)
+        at += (size_t)sprintf(buf + at, "%s%s", i ? "." : "", e->path[i]);
+    if (place) at += (size_t)sprintf(buf + at, ":%.*s", len, place);
+    const char *s = chk_strdup(c, buf, at);
+    free(buf);
+    return s;
+}
+
+/* "ROTOR.POINT", whole, in the arena. */
+static const char *point_name(chk *c, const char *rotor, const char *point)
+{
+    size_t a = strlen(rotor), b = strlen(point);
+    char *buf = malloc(a + b + 2);
+    if (!buf) return diag_oom(c->diag), NULL;
+    memcpy(buf, rotor, a), buf[a] = '.', memcpy(buf + a + 1, point, b + 1);
+    const char *s = chk_strdup(c, buf, a + b + 1);
+    free(buf);
+    return s;
 }
 
 /* A probe: a station, a rub or a bearing. */
@@ -112,10 +132,8 @@ static void default_probes(chk *c, m_analysis *a)
         const m_rotor *ro = &c->m->rotors[r];
         for (int k = 0; k < ro->npoints; k++) {
             if (ro->points[k].kind != M_DISK) continue;
-            char buf[256];
-            int n = snprintf(buf, sizeof buf, "%s.%s", ro->name, ro->points[k].name);
             m_probe p = {IR_PROBE_STATION,
-                         chk_strdup(c, buf, (size_t)n),
+                         point_name(c, ro->name, ro->points[k].name),
                          {r, ro->points[k].z, ro->points[k].loc},
                          0};
             add_probe(c, a, p);
@@ -164,7 +182,21 @@ static void check_transient(chk *c, fieldset *fs, m_analysis *a)
     a->every = 1;
     field_int(fs, "every", 1, 1000000, 0, &a->every);
     field_number(fs, "sample", "s", FLD_POSITIVE, &a->sample);
-    if (ok && a->duration / a->tstep > MAX_STEPS)
+    double dt_out = a->method == IR_DP54 ? (a->sample > 0 ? a->sample : a->tstep)
+                                         : a->tstep * a->every; /* as tr_output_interval */
+    if (ok && a->tstep > a->duration)
+        CHK_ERROR(c, field_stmt(fs, "step")->head_loc,
+                  a->method == IR_DP54 ? "DP5(4)'s first step %g s is longer than the duration "
+                                         "%g s; give a step of at most the duration"
+                                       : "the step %g s is longer than the duration %g s: no "
+                                         "step would be taken",
+                  a->tstep, a->duration);
+    else if (ok && dt_out > a->duration * (1 + 1e-9))
+        CHK_ERROR(c, field_stmt(fs, a->method == IR_DP54 ? "sample" : "every")->head_loc,
+                  "the output interval %g s is longer than the duration %g s: only t = 0 would "
+                  "be recorded",
+                  dt_out, a->duration);
+    else if (ok && a->duration / a->tstep > MAX_STEPS)
         CHK_ERROR(c, fs->block->head_loc, "%.3g steps are too many; make the step larger",
                   a->duration / a->tstep);
     else if (ok && a->sample > 0 && a->duration / a->sample > MAX_STEPS)
@@ -287,9 +319,7 @@ static int rub_station(chk *c, m_probe *out)
     const m_rotor *ro = &c->m->rotors[at->rotor];
     for (int k = 0; k < ro->npoints; k++) {
         if (fabs(ro->points[k].z - at->z) > 1e-12) continue;
-        char buf[256];
-        int n = snprintf(buf, sizeof buf, "%s.%s", ro->name, ro->points[k].name);
-        m_probe p = {IR_PROBE_STATION, chk_strdup(c, buf, (size_t)n), *at, 0};
+        m_probe p = {IR_PROBE_STATION, point_name(c, ro->name, ro->points[k].name), *at, 0};
         *out = p;
         return p.name ? 0 : -1;
     }

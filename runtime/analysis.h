@@ -17,6 +17,7 @@ typedef struct an_context {
     int threads;          /* sweeps: worker threads (0: all cores) */
     int resume;           /* sweeps: continue an interrupted run */
     rwarn_list *warnings; /* the run's warnings (runtime/io/runwarn.h; NULL: none kept) */
+    double max_output;    /* bytes of results a run may write (0: the default; inf: any) */
 } an_context;
 
 /* Run metadata for the summary of analysis a of ir: kind, command line,

@@ -3,6 +3,7 @@
  */
 #include "runtime/probe.h"
 
+#include "runtime/io/table.h"
 #include "runtime/laws/bearing.h"
 
 #include <math.h>
@@ -29,13 +30,21 @@ int probe_ncols(const ir_model *ir, const ir_probe *p)
     return 0;
 }
 
+static const char *col_suffix(const ir_model *ir, const ir_probe *p, int k)
+{
+    return p->kind == IR_PROBE_STATION   ? station_cols[k] /* z needs θz (check.c) */
+           : p->kind == IR_PROBE_BEARING ? bearing_cols[k]
+                                         : law_kind_of(ir->nl[p->index].kind)->outputs[k];
+}
+
 void probe_col_name(const ir_model *ir, const ir_probe *p, int k, char *buf, size_t size)
 {
-    const char *col = p->kind == IR_PROBE_STATION ? station_cols[k] /* z needs θz (check.c) */
-                      : p->kind == IR_PROBE_BEARING
-                          ? bearing_cols[k]
-                          : law_kind_of(ir->nl[p->index].kind)->outputs[k];
-    snprintf(buf, size, "%s.%s", p->name, col);
+    snprintf(buf, size, "%s.%s", p->name, col_suffix(ir, p, k));
+}
+
+char *probe_col_dup(const ir_model *ir, const ir_probe *p, int k)
+{
+    return tab_name("%s.%s", p->name, col_suffix(ir, p, k));
 }
 
 /* Relative motion of a bearing's station to its other side. */

@@ -16,6 +16,9 @@ enum { PROBE_MAX_COLS = NL_MAX_OUT, PROBE_NAME = 96 };
 int probe_ncols(const ir_model *ir, const ir_probe *p);
 /* Column k's name, "LP.LPT.x", into buf. */
 void probe_col_name(const ir_model *ir, const ir_probe *p, int k, char *buf, size_t size);
+/* The same, whole however long the probe's name (malloc'ed; NULL: out of
+   memory): what tables are headed with. */
+char *probe_col_dup(const ir_model *ir, const ir_probe *p, int k);
 /* Values at state (q, v) with element outputs el_out (NL_MAX_OUT per element). */
 void probe_values(const ts_system *sys, const ir_probe *p, const double *q, const double *v,
                   const double *el_out, double *vals);

@@ -235,7 +235,8 @@ int sim_context(const ir_model *ir, const an_context *cx, dv_context *out, char 
                     .progress = cx->progress,
                     .threads = cx->threads,
                     .resume = cx->resume,
-                    .warnings = cx->warnings};
+                    .warnings = cx->warnings,
+                    .max_output = cx->max_output};
     *out = d;
     if (ir_fingerprint(ir, out->key) == 0) return 0;
     snprintf(err, errsize, "out of memory for the model's fingerprint");

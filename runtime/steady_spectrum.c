@@ -115,11 +115,8 @@ static char **signal_names(const ir_analysis *a, const ssp_result *r, int lead, 
 {
     int n = *ncols = lead + r->nsig;
     char **nm = calloc((size_t)n, sizeof *nm);
-    for (int s = 0; nm && s < r->nsig; s++) {
-        char buf[PROBE_NAME + 4];
-        snprintf(buf, sizeof buf, "%s.%c", a->probes[r->sig_probe[s]].name, s % 2 ? 'y' : 'x');
-        nm[lead + s] = strdup(buf);
-    }
+    for (int s = 0; nm && s < r->nsig; s++)
+        nm[lead + s] = tab_name("%s.%c", a->probes[r->sig_probe[s]].name, s % 2 ? 'y' : 'x');
     return nm;
 }
 

@@ -21,10 +21,8 @@ int tr_columns(const ir_model *ir, const ir_analysis *a, char ***names, int *nco
     nm[0] = strdup("t");
     int c = 1;
     for (int p = 0; p < a->nprobes; p++)
-        for (int k = 0; k < probe_ncols(ir, &a->probes[p]); k++, c++) {
-            nm[c] = malloc(PROBE_NAME);
-            if (nm[c]) probe_col_name(ir, &a->probes[p], k, nm[c], PROBE_NAME);
-        }
+        for (int k = 0; k < probe_ncols(ir, &a->probes[p]); k++, c++)
+            nm[c] = probe_col_dup(ir, &a->probes[p], k);
     for (int i = 0; i < n; i++)
         if (!nm[i]) {
             tr_columns_free(nm, n);

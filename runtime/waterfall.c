@@ -192,12 +192,19 @@ typedef struct names {
     int n;
 } names;
 
+/* Add a name taken over (malloc'ed; NULL: out of memory). */
+static int names_take(names *nm, char *s)
+{
+    char **v = s ? realloc(nm->v, (size_t)(nm->n + 1) * sizeof *v) : NULL;
+    if (!v) return free(s), -1;
+    nm->v = v;
+    nm->v[nm->n++] = s;
+    return 0;
+}
+
 static int names_add(names *nm, const char *s)
 {
-    char **v = realloc(nm->v, (size_t)(nm->n + 1) * sizeof *v);
-    if (!v) return -1;
-    nm->v = v;
-    return (nm->v[nm->n++] = strdup(s)) ? 0 : -1;
+    return names_take(nm, strdup(s));
 }
 
 static void names_free(names *nm)
@@ -209,17 +216,15 @@ static void names_free(names *nm)
 static int names_lead(names *nm, const ir_model *ir)
 {
     int rc = names_add(nm, "t_s");
-    for (int k = 0; k < ir->nrotors; k++) {
-        char buf[128];
-        snprintf(buf, sizeof buf, "%s_rpm", ir->rotors[k].name);
-        rc |= names_add(nm, buf);
-    }
+    for (int k = 0; k < ir->nrotors; k++)
+        rc |= names_take(nm, tab_name("%s_rpm", ir->rotors[k].name));
     return rc;
 }
 
-static void signal_name(const ir_analysis *a, const wf_result *r, int s, char *buf, size_t n)
+/* "<probe>.x" or ".y" (malloc'ed; NULL: out of memory). */
+static char *signal_name(const ir_analysis *a, const wf_result *r, int s)
 {
-    snprintf(buf, n, "%s.%c", a->probes[r->sig_probe[s]].name, s % 2 ? 'y' : 'x');
+    return tab_name("%s.%c", a->probes[r->sig_probe[s]].name, s % 2 ? 'y' : 'x');
 }
 
 static int lead_values(const wf_result *r, const ir_model *ir, int g, double *v)
@@ -233,13 +238,8 @@ static int lead_values(const wf_result *r, const ir_model *ir, int g, double *v)
 static int waterfall_names(names *nm, const ir_model *ir, const ir_analysis *a, const wf_result *r)
 {
     int rc = names_lead(nm, ir) | names_add(nm, "f_Hz");
-    char buf[PROBE_NAME + 64];
-    snprintf(buf, sizeof buf, "order_%s", ir->rotors[a->reference].name);
-    rc |= names_add(nm, buf);
-    for (int s = 0; s < r->nsig; s++) {
-        signal_name(a, r, s, buf, sizeof buf);
-        rc |= names_add(nm, buf);
-    }
+    rc |= names_take(nm, tab_name("order_%s", ir->rotors[a->reference].name));
+    for (int s = 0; s < r->nsig; s++) rc |= names_take(nm, signal_name(a, r, s));
     return rc;
 }
 
@@ -256,10 +256,9 @@ static int track_names(names *nm, const ir_model *ir, const ir_analysis *a, cons
     int rc = names_lead(nm, ir);
     for (int k = 0; k < ir->nrotors; k++)
         for (int s = 0; turns(r, ir, k) && s < r->nsig; s++) {
-            char sig[PROBE_NAME + 4], buf[PROBE_NAME + 140];
-            signal_name(a, r, s, sig, sizeof sig);
-            snprintf(buf, sizeof buf, "%s@1X_%s", sig, ir->rotors[k].name);
-            rc |= names_add(nm, buf);
+            char *sig = signal_name(a, r, s);
+            rc |= names_take(nm, sig ? tab_name("%s@1X_%s", sig, ir->rotors[k].name) : NULL);
+            free(sig);
         }
     return rc;
 }
@@ -401,13 +400,11 @@ static void write_summary(FILE *f, const ir_model *ir, const ir_analysis *a, con
     jw_int(&w, "steps", r->sim.steps);
     jw_array(&w, "signals");
     for (int s = 0; s < r->nsig; s++) {
-        char name[PROBE_NAME + 4];
         double amp;
         int g, b;
-        signal_name(a, r, s, name, sizeof name);
         strongest(r, s, &amp, &g, &b);
         jw_object(&w, NULL);
-        jw_string(&w, "name", name);
+        jw_string_parts(&w, "name", a->probes[r->sig_probe[s]].name, s % 2 ? ".y" : ".x");
         jw_number(&w, "largest_amplitude_m", amp);
         jw_number(&w, "at_freq_hz", b * r->df);
         jw_number(&w, "at_t_s", r->t_mid[g]);

@@ -173,6 +173,12 @@ add_test(NAME cli_layout COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DMODEL=${CMAKE_SOURCE_DIR}/models/two_disk.rotor -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-layout
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_layout.cmake)
 
+# No wrong result reported as "completed": failed sweep points, run sizes,
+# whole column names, ... in both back ends (docs/results.md).
+add_test(NAME cli_verdicts COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-verdicts
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_verdicts.cmake)
+
 # Out of memory at every allocation of the runtime's analyses (modes, campbell,
 # unbalance, transient, sweep, spectrum, waterfall) is an error with a message,
 # never a crash or a wrong result, and leaves no result that looks complete

@@ -4,6 +4,7 @@
 #include "compiler/cli/cli.h"
 
 #include "runtime/memory.h"
+#include "runtime/drive/analysis.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -122,6 +123,10 @@ static bool option_value(const char *cmd, char opt, const char *flag, const char
         o->threads = (int)n;
         return true;
     }
+    case 'O':
+        if (dv_parse_size(val, &o->max_output) == 0) return true;
+        fprintf(stderr, "whirl %s: --max-output expects a size, e.g. 20G, 500MB or none\n", cmd);
+        return false;
     }
     return false;
 }
@@ -135,7 +140,7 @@ static const struct {
     {"--out", 'o', true},      {"-o", 'o', true},           {"--reference", 'r', true},
     {"--set", 'p', true},      {"--quiet", 'q', false},     {"-q", 'q', false},
     {"--analysis", 'a', true}, {"--threads", 't', true},    {"--resume", 'R', false},
-    {"--plot", 'P', false},    {"--max-memory", 'M', true},
+    {"--plot", 'P', false},    {"--max-memory", 'M', true}, {"--max-output", 'O', true},
 };
 
 int cli_parse(int argc, char **argv, const char *accepts, cli_opts *o)
@@ -189,6 +194,7 @@ session cli_session(const cli_opts *o, char *who, size_t whosize)
                  .threads = o->threads,
                  .resume = o->resume,
                  .max_memory = o->max_memory,
+                 .max_output = o->max_output,
                  .argc = o->argc,
                  .argv = o->argv};
     return s;

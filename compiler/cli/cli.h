@@ -28,6 +28,7 @@ typedef struct cli_opts {
     bool resume;          /* --resume */
     bool plot;            /* --plot (whirl run) */
     int threads;          /* --threads N */
+    double max_output;    /* --max-output SIZE (bytes; 0: the default) */
     const char *analysis; /* --analysis KIND or N */
     double max_memory;    /* --max-memory SIZE, bytes; 0: the default */
     int argc;             /* the command line, for result metadata */

@@ -11,7 +11,8 @@
 
 static const char run_help[] =
     "usage: whirl run MODEL.rotor [--analysis KIND|N] [--out DIR] [--set NAME=VALUE]...\n"
-    "                 [--threads N] [--resume] [--plot] [--max-memory SIZE] [--quiet]\n"
+    "                 [--threads N] [--resume] [--plot] [--max-memory SIZE]"
+    " [--max-output SIZE] [--quiet]\n"
     "\n"
     "Runs the analyses the model declares ('analysis modes', 'campbell', 'transient',\n"
     "'unbalance', 'sweep', 'bifurcation', 'spectrum', 'waterfall'), in file order, each into\n"
@@ -22,13 +23,15 @@ static const char run_help[] =
     "--plot then draws the figures and DIR/report.html as 'whirl plot DIR' does\n"
     "(without gnuplot: a message, and the run's exit status is unchanged).\n"
     "Each analysis's memory is estimated before it starts; one that needs more than\n"
-    "SIZE (e.g. 200MB, 2GiB; default: half the physical memory) is refused.\n";
+    "SIZE (e.g. 200MB, 2GiB; default: half the physical memory) is refused.\n"
+    "A run that would write more tables than --max-output SIZE (default 4G; 'none':\n"
+    "no limit) is refused before it starts, with its estimate.\n";
 
 int cmd_run(int argc, char **argv)
 {
     if (cli_wants_help(argc, argv, run_help)) return 0;
     cli_opts o;
-    int rc = cli_parse(argc, argv, "oparRtqPM", &o);
+    int rc = cli_parse(argc, argv, "oparRtqPMO", &o);
     if (rc == 0) {
         char who[64];
         session ses = cli_session(&o, who, sizeof who);

@@ -184,7 +184,8 @@ static int run_analysis(const session *s, const ir_model *ir, int k, const char 
                      .argv = s->argv,
                      .progress = !s->quiet && isatty(STDERR_FILENO),
                      .threads = s->threads,
-                     .resume = s->resume};
+                     .resume = s->resume,
+                     .max_output = s->max_output};
     const char *kind = ir_analysis_name(a->kind);
     char err[1024];
     int rc = session_memory(s, ir, a->kind);
@@ -210,6 +211,13 @@ static int run_analysis(const session *s, const ir_model *ir, int k, const char 
         rc = session_sweep(s, ir, a, &cx, &sum, err, sizeof err);
         session_replaced(s, sum.replaced, dir);
         if (!rc && !s->quiet) print_sweep(a, &sum, dir);
+        if (!rc && sum.failed) {
+            fprintf(stderr,
+                    "%s: %s: %d of %d points failed (their rows are NaN; every failure is in "
+                    "%s/sweep.json); the first, point %d: %s\n",
+                    s->who, kind, sum.failed, sum.points, dir, sum.first_failed, sum.first_error);
+            return EXIT_POINTS_FAILED;
+        }
         break;
     }
     case IR_ANALYSIS_SPECTRUM: {

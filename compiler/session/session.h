@@ -19,8 +19,9 @@
 
 #include <stddef.h>
 
-/* Exit codes of the whirl command. */
-enum { EXIT_MODEL_ERROR = 1, EXIT_USAGE = 2, EXIT_RUN_ERROR = 3 };
+/* Exit codes of the whirl command; EXIT_POINTS_FAILED: a sweep ran all
+   its points and kept their results, but some failed (docs/results.md). */
+enum { EXIT_MODEL_ERROR = 1, EXIT_USAGE = 2, EXIT_RUN_ERROR = 3, EXIT_POINTS_FAILED = 4 };
 
 typedef struct session {
     const char *who;  /* what messages start with: "whirl run", "m:run" */
@@ -29,11 +30,12 @@ typedef struct session {
     size_t len;
     const param_override *sets; /* values set from outside (--set, m:set) */
     int nsets;
-    const char *out; /* the results base (--out); NULL: results/<model stem> */
-    int quiet;       /* print nothing but errors */
-    int threads;     /* sweeps: worker threads (0: all cores) */
-    int resume;      /* sweeps: continue an interrupted run */
-    int argc;        /* the command line, for the results' metadata */
+    const char *out;   /* the results base (--out); NULL: results/<model stem> */
+    int quiet;         /* print nothing but errors */
+    int threads;       /* sweeps: worker threads (0: all cores) */
+    int resume;        /* sweeps: continue an interrupted run */
+    double max_output; /* bytes of results a run may write (--max-output; 0: the default) */
+    int argc;          /* the command line, for the results' metadata */
     char *const *argv;
     /* bytes an analysis may need (--max-memory, runtime/memory.h); 0: the
        default; memory_flag: how that is set, for messages (NULL: the flag) */

@@ -29,9 +29,8 @@ static void indent(jw *w)
     for (int i = 0; i < w->depth; i++) fputs("  ", w->f);
 }
 
-static void write_string(FILE *f, const char *s)
+static void write_chars(FILE *f, const char *s)
 {
-    fputc('"', f);
     for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
         switch (*p) {
         case '"': fputs("\\\"", f); break;
@@ -46,6 +45,12 @@ static void write_string(FILE *f, const char *s)
                 fputc(*p, f);
         }
     }
+}
+
+static void write_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    write_chars(f, s);
     fputc('"', f);
 }
 
@@ -121,6 +126,15 @@ void jw_string(jw *w, const char *key, const char *s)
         write_string(w->f, s);
     else
         fputs("null", w->f);
+}
+
+void jw_string_parts(jw *w, const char *key, const char *a, const char *b)
+{
+    begin_value(w, key);
+    fputc('"', w->f);
+    write_chars(w->f, a);
+    write_chars(w->f, b);
+    fputc('"', w->f);
 }
 
 void jw_bool(jw *w, const char *key, int v)

@@ -29,6 +29,8 @@ void jw_end(jw *w);
 void jw_number(jw *w, const char *key, double v);
 void jw_int(jw *w, const char *key, long v);
 void jw_string(jw *w, const char *key, const char *s);
+/* The string a followed by b, however long (no buffer to cut them short). */
+void jw_string_parts(jw *w, const char *key, const char *a, const char *b);
 void jw_bool(jw *w, const char *key, int v);
 /* Finish the document with a newline. */
 void jw_finish(jw *w);

@@ -4,6 +4,8 @@
 #include "runtime/drive/analysis.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 double dv_output_interval(const dv_analysis *a)
@@ -41,4 +43,106 @@ void dv_describe(const dv_analysis *a, run_meta *m)
     }
     if (a->kind == DV_TRANSIENT && !a->dense)
         run_meta_number(m, "every", a->every > 0 ? a->every : 1, "1");
+}
+
+int dv_transient_plan(const dv_analysis *a, char *err, size_t errsize)
+{
+    double T = a->duration, h = a->step, dt = dv_output_interval(a);
+    if (!(isfinite(T) && T > 0))
+        return snprintf(err, errsize, "the duration %g s is not a finite positive time", T), -1;
+    if (!(isfinite(h) && h > 0))
+        return snprintf(err, errsize, "the step %g s is not a finite positive time", h), -1;
+    if (a->dense && h > T)
+        return snprintf(err, errsize,
+                        "DP5(4)'s first step %g s is longer than the duration %g s; give a step "
+                        "of at most the duration (the method adapts it from there)",
+                        h, T),
+               -1;
+    if (!a->dense && h > T)
+        return snprintf(err, errsize,
+                        "the step %g s is longer than the duration %g s: no step would be taken; "
+                        "make the step shorter",
+                        h, T),
+               -1;
+    if (dt > T * (1 + 1e-9))
+        return snprintf(err, errsize,
+                        "the output interval %g s (%s) is longer than the duration %g s: only "
+                        "t = 0 would be recorded; record more often",
+                        dt, a->dense ? "'sample', or the first step without it" : "step × 'every'",
+                        T),
+               -1;
+    if (!a->dense && T / h > DV_MAX_STEPS)
+        return snprintf(err, errsize,
+                        "%.3g steps of %g s over %g s are too many (at most %.0e); make the step "
+                        "longer or the duration shorter",
+                        T / h, h, T, DV_MAX_STEPS),
+               -1;
+    if (a->dense && T / dt > DV_MAX_STEPS)
+        return snprintf(err, errsize,
+                        "%.3g output samples are too many (at most %.0e); make the 'sample' "
+                        "interval longer or the duration shorter",
+                        T / dt, DV_MAX_STEPS),
+               -1;
+    return 0;
+}
+
+double dv_transient_bytes(const dv_analysis *a)
+{
+    double rows = floor(a->duration / dv_output_interval(a) + 1e-9) + 1;
+    return rows * a->ncols * (DV_CSV_BYTES + 8.0);
+}
+
+double dv_sweep_bytes(const dv_analysis *a)
+{
+    int poincare = 0, ncols = 3;
+    for (int m = 0; m < a->nmeasures; m++) {
+        int k = a->measures[m].kind;
+        poincare |= k == DV_POINCARE;
+        ncols += k == DV_POINCARE ? 2 : k == DV_SPECTRUM ? 4 : 1;
+    }
+    double points = a->vary_count, keep = floor(a->keep_rev + 1e-9);
+    return points * DV_CSV_BYTES * (ncols + (poincare ? 5.0 * keep : 0.0));
+}
+
+const char *dv_format_size(double b, char *buf, size_t size)
+{
+    static const char *const units[] = {"bytes", "kB", "MB", "GB", "TB", "PB", "EB"};
+    int u = 0;
+    while (b >= 1000 && u < 6) b /= 1000, u++;
+    snprintf(buf, size, u ? "%.3g %s" : "%.0f %s", b, units[u]);
+    return buf;
+}
+
+int dv_output_fits(double bytes, double max_output, const char *what, const char *fix, char *err,
+                   size_t errsize)
+{
+    double limit = max_output > 0 ? max_output : DV_MAX_OUTPUT;
+    if (bytes <= limit) return 0;
+    char b[32], l[32];
+    snprintf(err, errsize,
+             "%s would take about %s, more than the limit of %s: %s, or raise the limit with "
+             "--max-output SIZE",
+             what, isfinite(bytes) ? dv_format_size(bytes, b, sizeof b) : "too many bytes",
+             dv_format_size(limit, l, sizeof l), fix);
+    return -1;
+}
+
+int dv_parse_size(const char *text, double *bytes)
+{
+    if (!strcmp(text, "none")) return *bytes = INFINITY, 0;
+    char *end;
+    double v = strtod(text, &end);
+    while (*end == ' ') end++;
+    static const char pre[] = "kMGT";
+    double f = 1;
+    const char *at = *end ? strchr(pre, *end == 'K' ? 'k' : *end) : NULL;
+    if (at) {
+        int p = (int)(at - pre) + 1, bin = end[1] == 'i';
+        for (int i = 0; i < p; i++) f *= bin ? 1024 : 1000;
+        end += 1 + bin;
+    }
+    if (*end == 'B') end++;
+    if (*end || !(v > 0) || !isfinite(v * f)) return -1;
+    *bytes = v * f;
+    return 0;
 }

@@ -110,7 +110,37 @@ typedef struct dv_context {
     int threads;          /* sweeps: worker threads (0: all cores) */
     int resume;           /* sweeps: continue an interrupted run */
     rwarn_list *warnings; /* the run's warnings, for its summary (NULL: none kept) */
+    double max_output;    /* bytes of results a run may write (0: DV_MAX_OUTPUT; inf: any) */
 } dv_context;
+
+/* The size of a run, checked before it starts (docs/results.md, "Run
+   size"): at most DV_MAX_STEPS steps of a fixed-step transient, and at
+   most max_output bytes of tables (DV_MAX_OUTPUT unless the command's
+   --max-output says otherwise).  A table value is counted as 25 bytes of
+   CSV ("%.17g" and its comma, the longest) and, for a transient, 8 of NPY. */
+#define DV_MAX_STEPS  2e9
+#define DV_MAX_OUTPUT 4e9
+enum { DV_CSV_BYTES = 25 };
+
+/* Is a transient's plan sound: a finite positive duration and step, an
+   output interval no longer than the duration (else nothing but t = 0 is
+   recorded), DP5(4)'s first step no longer than it, and no more than
+   DV_MAX_STEPS steps?  0, or −1 with the numbers and the fix in err. */
+int dv_transient_plan(const dv_analysis *a, char *err, size_t errsize);
+/* The bytes a transient's tables take (ncols columns), and whether that
+   fits max_output (0: DV_MAX_OUTPUT): 0, or −1 with the estimate. */
+double dv_transient_bytes(const dv_analysis *a);
+int dv_output_fits(double bytes, double max_output, const char *what, const char *fix, char *err,
+                   size_t errsize);
+/* The bytes a sweep's tables take: a row per point, and a Poincaré row per
+   kept revolution of every point. */
+double dv_sweep_bytes(const dv_analysis *a);
+
+/* "4G", "500 MB", "1.5e9", "none" (no limit) as bytes (k, M, G, T: powers
+   of 1000; Ki, Mi, Gi, Ti: of 1024; a trailing "B" optional).  0, or −1. */
+int dv_parse_size(const char *text, double *bytes);
+/* bytes as "12.3 GB" into buf. */
+const char *dv_format_size(double bytes, char *buf, size_t size);
 
 /* Output interval of a transient (s), and the rows it gives (t = 0 included). */
 double dv_output_interval(const dv_analysis *a);

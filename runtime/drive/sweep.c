@@ -35,7 +35,8 @@ typedef struct sweep_run {
     const dv_ranks *ranks;
     int npoints, ncols, nrev;
     point *pts;
-    int *mine, nmine, next; /* this rank's points still to compute; the next to take */
+    int *mine, nmine, next;       /* this rank's points still to compute; the next to take */
+    unsigned char *failed_before; /* points of the resumed part whose row is NaN */
     pthread_mutex_t lock;
     pthread_cond_t done;
 } sweep_run;
@@ -138,26 +139,22 @@ char **dv_sweep_columns(const dv_analysis *a, int *ncols)
     *ncols = 3 + nm;
     char **n = calloc((size_t)*ncols, sizeof *n);
     if (!n) return NULL;
-    char vunit[192];
-    snprintf(vunit, sizeof vunit, "%s [%s]", a->vary, a->vary_unit[0] ? a->vary_unit : "SI");
     n[0] = strdup("point");
     n[1] = strdup(a->vary);
-    n[2] = strdup(vunit);
+    n[2] = tab_name("%s [%s]", a->vary, a->vary_unit[0] ? a->vary_unit : "SI");
     int c = 3;
     static const char *const kinds[] = {"rms", "pp", "maxforce", "poincare", "spectrum"};
     for (int m = 0; m < a->nmeasures; m++) {
         const dv_measure *me = &a->measures[m];
         const char *pn = a->probe_names[me->probe];
-        char buf[192];
         if (me->kind == DV_POINCARE) {
-            snprintf(buf, sizeof buf, "poincare(%s).period", pn), n[c++] = strdup(buf);
-            snprintf(buf, sizeof buf, "poincare(%s).measure", pn), n[c++] = strdup(buf);
+            n[c++] = tab_name("poincare(%s).period", pn);
+            n[c++] = tab_name("poincare(%s).measure", pn);
         } else if (me->kind == DV_SPECTRUM) {
             static const char *const sp[] = {"x_peak_hz", "x_peak_amp", "y_peak_hz", "y_peak_amp"};
-            for (int k = 0; k < 4; k++)
-                snprintf(buf, sizeof buf, "spectrum(%s).%s", pn, sp[k]), n[c++] = strdup(buf);
+            for (int k = 0; k < 4; k++) n[c++] = tab_name("spectrum(%s).%s", pn, sp[k]);
         } else {
-            snprintf(buf, sizeof buf, "%s(%s)", kinds[me->kind], pn), n[c++] = strdup(buf);
+            n[c++] = tab_name("%s(%s)", kinds[me->kind], pn);
         }
     }
     for (int i = 0; i < *ncols; i++)
@@ -228,7 +225,7 @@ static int check_key(const dv_context *cx, int *replaced, char *err, size_t errs
 /* The class counts and failures of the points a resumed sweep takes over.
    0, or −1 with a message (the table cannot be read). */
 static int tally_resumed(dv_sweep_summary *sum, const dv_analysis *a, const char *table, int done,
-                         char *err, size_t errsize)
+                         unsigned char *failed_before, char *err, size_t errsize)
 {
     int ncols;
     char **names = dv_sweep_columns(a, &ncols);
@@ -243,6 +240,7 @@ static int tally_resumed(dv_sweep_summary *sum, const dv_analysis *a, const char
         rc = tab_read_column(table, names[period_col], &period, &n2, err, errsize);
     for (long i = 0; rc == 0 && i < n1 && i < done; i++) {
         if (isnan(first[i])) {
+            failed_before[i] = 1;
             if (sum->failed++ == 0) {
                 sum->first_failed = (int)i;
                 snprintf(sum->first_error, sizeof sum->first_error, "(in the resumed part)");
@@ -340,9 +338,31 @@ static void json_meta(const dv_analysis *a, const dv_context *cx, run_clock star
     dv_describe(a, m);
 }
 
-static void json_body(jw *w, const dv_analysis *a, const dv_sweep_summary *sum, const char *failure)
+/* Every failed point: its index, value and why (a resumed one: its row
+   only says that it failed). */
+static void json_failures(jw *w, const sweep_run *s)
 {
-    jw_string(w, "status", failure ? "interrupted" : "completed");
+    jw_array(w, "failures");
+    for (int i = 0; i < s->npoints; i++) {
+        const point *p = &s->pts[i];
+        int before = s->failed_before && s->failed_before[i];
+        if (!before && (!p->ready || p->ok)) continue;
+        jw_object(w, NULL);
+        jw_int(w, "point", i);
+        jw_number(w, "value", s->a->vary_from + i * s->a->vary_step);
+        jw_string(w, "error", before ? "failed in the run this one resumed" : p->err);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void json_body(jw *w, const sweep_run *s, const dv_sweep_summary *sum, const char *failure)
+{
+    const dv_analysis *a = s->a;
+    jw_string(w, "status",
+              failure           ? "interrupted"
+              : sum->failed > 0 ? "completed_with_failures"
+                                : "completed");
     if (failure) jw_string(w, "error", failure);
     jw_string(w, "vary", a->vary);
     jw_number(w, "from", a->vary_from);
@@ -356,6 +376,7 @@ static void json_body(jw *w, const dv_analysis *a, const dv_sweep_summary *sum, 
         jw_int(w, "first_failed_point", sum->first_failed);
         jw_string(w, "first_failure", sum->first_error);
     }
+    json_failures(w, s);
     jw_int(w, "threads", sum->threads);
     if (sum->ranks > 1) jw_int(w, "mpi_ranks", sum->ranks);
     jw_string(w, "revolutions_of", a->rev_rotor_name);
@@ -373,7 +394,8 @@ static int alloc_points(sweep_run *s)
 {
     s->pts = calloc((size_t)s->npoints + 1, sizeof *s->pts);
     s->mine = calloc((size_t)s->npoints + 1, sizeof *s->mine);
-    if (!s->pts || !s->mine) return -1;
+    s->failed_before = calloc((size_t)s->npoints + 1, 1);
+    if (!s->pts || !s->mine || !s->failed_before) return -1;
     for (int i = 0; i < s->npoints; i++) {
         point *p = &s->pts[i];
         p->values = calloc((size_t)s->ncols + 1, sizeof *p->values);
@@ -390,6 +412,7 @@ static void free_points(sweep_run *s)
         free(s->pts[i].values), free(s->pts[i].px), free(s->pts[i].py);
     free(s->pts);
     free(s->mine);
+    free(s->failed_before);
 }
 
 static int worker_count(int asked, int points)
@@ -432,6 +455,7 @@ static int collect(sweep_run *s, files *fl, int done, const dv_context *cx, dv_s
             unpack(s, p, buf);
         else
             snprintf(p->err, sizeof p->err, "lost on its way from rank %d", owner(s, i));
+        if (owner(s, i) != 0) p->ready = 1; /* received, or lost */
         if (rc) continue;
         if (write_point(fl, s, i, p, row)) {
             snprintf(err, errsize, "cannot write the sweep results: %s", io_strerror(errno));
@@ -491,9 +515,10 @@ static int run_points(sweep_run *s, files *fl, int done, const dv_context *cx,
 /* Rank 0: the summary, opened before the tables are renamed into place (a
    sweep whose summary cannot be written stays partial, to be resumed),
    then the tables, then what the summary says (rc: how the run went). */
-static int sweep_finish(files *fl, const dv_analysis *a, const dv_context *cx, run_clock start,
+static int sweep_finish(files *fl, const sweep_run *s, const dv_context *cx, run_clock start,
                         const dv_sweep_summary *sum, int rc, char *err, size_t errsize)
 {
+    const dv_analysis *a = s->a;
     run_meta m;
     json_meta(a, cx, start, &m);
     dv_summary js;
@@ -508,7 +533,7 @@ static int sweep_finish(files *fl, const dv_analysis *a, const dv_context *cx, r
         rc = -1;
     }
     if (!have) return rc;
-    json_body(&js.w, a, sum, rc ? err : NULL);
+    json_body(&js.w, s, sum, rc ? err : NULL);
     if (dv_summary_close(&js) && rc == 0) {
         snprintf(err, errsize, "cannot write %s/sweep.json: %s", cx->dir, io_strerror(errno));
         rc = -1;
@@ -518,11 +543,13 @@ static int sweep_finish(files *fl, const dv_analysis *a, const dv_context *cx, r
 
 /* Rank 0: the folder, the tables (a resume's rows counted), and the point
    to start from in *done.  0, or −1 with a message. */
-static int start_files(files *fl, const dv_analysis *a, const dv_context *cx, int *done,
+static int start_files(files *fl, sweep_run *s, const dv_context *cx, int *done,
                        dv_sweep_summary *sum, char *err, size_t errsize)
 {
+    const dv_analysis *a = s->a;
     if (open_files(fl, a, cx, done, &sum->replaced, err, errsize)) return -1;
-    return *done > 0 ? tally_resumed(sum, a, fl->table_path, *done, err, errsize) : 0;
+    return *done > 0 ? tally_resumed(sum, a, fl->table_path, *done, s->failed_before, err, errsize)
+                     : 0;
 }
 
 int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *cx,
@@ -539,6 +566,9 @@ int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *c
     sum->points = s.npoints;
     sum->ranks = s.ranks ? s.ranks->ranks : 1;
     int rank0 = my_rank(&s) == 0;
+    if (dv_output_fits(dv_sweep_bytes(a), cx->max_output, "the sweep's tables",
+                       "keep fewer revolutions or sweep fewer points", err, errsize))
+        return -1; /* every rank says the same, without a word between them */
     if (rank0 && make_dirs(cx->dir) != 0) {
         snprintf(err, errsize, "cannot create the results folder %s: %s", cx->dir,
                  io_strerror(errno));
@@ -549,7 +579,7 @@ int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *c
     memset(&fl, 0, sizeof fl);
     int done = 0, rc = alloc_points(&s), opened = 0;
     if (rc) snprintf(err, errsize, "out of memory for %d points", s.npoints);
-    if (rc == 0 && rank0) opened = (rc = start_files(&fl, a, cx, &done, sum, err, errsize)) == 0;
+    if (rc == 0 && rank0) opened = (rc = start_files(&fl, &s, cx, &done, sum, err, errsize)) == 0;
     if (s.ranks) { /* every rank starts from rank 0's point, or stops with it */
         int shared = rc ? -1 : done;
         s.ranks->share(s.ranks->ctx, &shared);
@@ -569,7 +599,7 @@ int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *c
     clock_gettime(CLOCK_MONOTONIC, &t1);
     sum->wall_s = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
     if (opened) /* a refused resume leaves the summary as it was */
-        rc = sweep_finish(&fl, a, cx, start, sum, rc, err, errsize);
+        rc = sweep_finish(&fl, &s, cx, start, sum, rc, err, errsize);
     else if (rank0)
         close_files(&fl, 0, NULL, 0);
     free_points(&s);

@@ -78,6 +78,7 @@ int dv_transient_rows(const dv_analysis *a, const dv_sim *sim, int progress, dv_
                       void *ctx, dv_transient_result *res, char *err, size_t errsize)
 {
     memset(res, 0, sizeof *res);
+    if (dv_transient_plan(a, err, errsize)) return -1;
     int ncols = row_columns(a);
     double *row = calloc((size_t)ncols, sizeof *row);
     if (!row) {
@@ -200,6 +201,11 @@ int dv_transient_run(const dv_analysis *a, const dv_sim *sim, const dv_context *
 {
     run_clock start = run_clock_now();
     memset(res, 0, sizeof *res);
+    if (dv_transient_plan(a, err, errsize) ||
+        dv_output_fits(dv_transient_bytes(a), cx->max_output, "transient.csv and transient.npy",
+                       "shorten the duration or record less often ('every', 'sample')", err,
+                       errsize))
+        return -1;
     if (make_dirs(cx->dir) != 0) {
         snprintf(err, errsize, "cannot create the results folder %s: %s", cx->dir,
                  io_strerror(errno));

@@ -8,6 +8,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -66,6 +67,13 @@ static char *header_line(const char *path, int ncols, const char *const *names, 
                 i + 1);
         return NULL;
     }
+    for (int i = 0; i < ncols; i++) /* a reader finds a column by its name */
+        for (int j = 0; j < i; j++)
+            if (!strcmp(names[i], names[j])) {
+                io_fail(err, n, EINVAL, "cannot write %s: columns %d and %d are both named '%s'",
+                        path, j + 1, i + 1, names[i]);
+                return NULL;
+            }
     char *buf = NULL;
     size_t len = 0;
     FILE *m = open_memstream(&buf, &len);
@@ -351,6 +359,20 @@ tab_writer *tab_open_append(const char *path, int ncols, const char *const *name
     }
     if (t && rows_present) *rows_present = rows;
     return t;
+}
+
+char *tab_name(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vsnprintf(NULL, 0, fmt, ap);
+    va_end(ap);
+    char *s = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (!s) return NULL;
+    va_start(ap, fmt);
+    vsnprintf(s, (size_t)n + 1, fmt, ap);
+    va_end(ap);
+    return s;
 }
 
 /* --- reading --------------------------------------------------------------- */

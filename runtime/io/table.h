@@ -27,6 +27,16 @@ typedef struct tab_writer tab_writer;
    err.  Names may not contain line breaks. */
 tab_writer *tab_open(const char *path, int ncols, const char *const *names, char *err,
                      size_t errsize);
+/* (Both opens refuse a header with two columns of the same name.) */
+
+/* A column name made with printf's format, whole however long its parts
+   (malloc'ed; NULL when out of memory): names are never cut short, so two
+   columns never share a truncated name. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 1, 2)))
+#endif
+char *
+tab_name(const char *fmt, ...);
 
 /* Open `path` for appending.  A missing file is created (atomically) with
    the header.  An existing file must have exactly this header; its complete

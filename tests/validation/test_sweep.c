@@ -88,7 +88,7 @@ static int same_file(const char *a, const char *b)
 static int run_in(const char *dir, int threads, int resume, sw_summary *s)
 {
     ir_model *ir = make(NULL, 0, NULL, 0);
-    an_context cx = {dir, "sweep.rotor", 0, NULL, 0, threads, resume, NULL};
+    an_context cx = {dir, "sweep.rotor", 0, NULL, 0, threads, resume, NULL, 0};
     char err[256];
     int rc = sw_run(ir, 0, make, NULL, &cx, s, err, sizeof err);
     if (rc) fprintf(stderr, "sweep: %s\n", err);
