@@ -24,7 +24,8 @@ typedef struct point {
     int ready, ok;
     double value;
     double *values;  /* measure columns */
-    double *px, *py; /* Poincaré points of the first poincare measure */
+    int nrev;        /* revolutions this point keeps (its own analysis's keep) */
+    double *px, *py; /* Poincaré points of the first poincare measure (nrev each) */
     cls_result cls;
     char err[256];
 } point;
@@ -33,7 +34,7 @@ typedef struct sweep_run {
     const dv_analysis *a;
     const dv_points *make;
     const dv_ranks *ranks;
-    int npoints, ncols, nrev;
+    int npoints, ncols;
     point *pts;
     int *mine, nmine, next;       /* this rank's points still to compute; the next to take */
     unsigned char *failed_before; /* points of the resumed part whose row is NaN */
@@ -51,14 +52,30 @@ static int my_rank(const sweep_run *s)
     return s->ranks ? s->ranks->rank : 0;
 }
 
+static int has_poincare(const dv_analysis *a);
+
+/* A point's Poincaré rows, as many as its own analysis keeps revolutions
+   (keep may depend on the swept value). */
+static int alloc_revolutions(point *p, const dv_analysis *a)
+{
+    p->nrev = has_poincare(a) ? (int)floor(a->keep_rev + 1e-9) : 0;
+    p->px = calloc((size_t)p->nrev + 1, sizeof *p->px);
+    p->py = calloc((size_t)p->nrev + 1, sizeof *p->py);
+    if (p->px && p->py) return 0;
+    snprintf(p->err, sizeof p->err, "out of memory for %d kept revolutions", p->nrev);
+    p->nrev = 0;
+    return -1;
+}
+
 static void compute(sweep_run *s, int i, point *p)
 {
     const dv_analysis *a = s->a;
     p->value = a->vary_from + i * a->vary_step;
     dv_sim sim;
     if (s->make->make(s->make->ctx, p->value, &sim, &a, p->err, sizeof p->err)) return;
-    p->ok = dv_steady_point(a, &sim, s->make->spectrum, p->values, p->px, p->py, &p->cls, p->err,
-                            sizeof p->err) == 0;
+    if (alloc_revolutions(p, a) == 0)
+        p->ok = dv_steady_point(a, &sim, s->make->spectrum, p->values, p->px, p->py, &p->cls,
+                                p->err, sizeof p->err) == 0;
     s->make->release(s->make->ctx, &sim);
 }
 
@@ -95,35 +112,79 @@ static int has_poincare(const dv_analysis *a)
 
 /* --- a point between ranks ------------------------------------------------------ */
 
+/* A point travels as two messages of the same tag: this fixed part, with
+   its revolution count, then its 2·nrev Poincaré coordinates (when
+   nrev > 0), whose size the receiver learns from the first. */
 static size_t point_bytes(const sweep_run *s)
 {
-    return sizeof(int) + sizeof(cls_result) +
-           sizeof(double) * (size_t)(1 + s->ncols + 2 * s->nrev) + sizeof((point *)0)->err;
+    return 2 * sizeof(int) + sizeof(cls_result) + sizeof(double) * (size_t)(1 + s->ncols) +
+           sizeof((point *)0)->err;
 }
 
 static void pack(const sweep_run *s, const point *p, unsigned char *b)
 {
     memcpy(b, &p->ok, sizeof p->ok), b += sizeof p->ok;
+    memcpy(b, &p->nrev, sizeof p->nrev), b += sizeof p->nrev;
     memcpy(b, &p->cls, sizeof p->cls), b += sizeof p->cls;
     memcpy(b, &p->value, sizeof p->value), b += sizeof p->value;
     memcpy(b, p->values, (size_t)s->ncols * sizeof *p->values),
         b += (size_t)s->ncols * sizeof(double);
-    memcpy(b, p->px, (size_t)s->nrev * sizeof *p->px), b += (size_t)s->nrev * sizeof(double);
-    memcpy(b, p->py, (size_t)s->nrev * sizeof *p->py), b += (size_t)s->nrev * sizeof(double);
     memcpy(b, p->err, sizeof p->err);
 }
 
 static void unpack(const sweep_run *s, point *p, const unsigned char *b)
 {
     memcpy(&p->ok, b, sizeof p->ok), b += sizeof p->ok;
+    memcpy(&p->nrev, b, sizeof p->nrev), b += sizeof p->nrev;
     memcpy(&p->cls, b, sizeof p->cls), b += sizeof p->cls;
     memcpy(&p->value, b, sizeof p->value), b += sizeof p->value;
     memcpy(p->values, b, (size_t)s->ncols * sizeof *p->values),
         b += (size_t)s->ncols * sizeof(double);
-    memcpy(p->px, b, (size_t)s->nrev * sizeof *p->px), b += (size_t)s->nrev * sizeof(double);
-    memcpy(p->py, b, (size_t)s->nrev * sizeof *p->py), b += (size_t)s->nrev * sizeof(double);
     memcpy(p->err, b, sizeof p->err);
     p->err[sizeof p->err - 1] = '\0';
+}
+
+/* Send point i to rank 0: its fixed part, then its revolutions. */
+static int send_point(const sweep_run *s, int i, unsigned char *buf)
+{
+    const dv_ranks *r = s->ranks;
+    point p = s->pts[i]; /* what is sent */
+    size_t n = (size_t)(p.nrev > 0 ? p.nrev : 0) * sizeof(double);
+    double *xy = n ? malloc(2 * n) : NULL;
+    if (n && !xy) { /* the point fails, and no second message follows */
+        snprintf(p.err, sizeof p.err, "out of memory for sending %d revolutions", p.nrev);
+        p.ok = 0, p.nrev = 0, n = 0;
+    }
+    pack(s, &p, buf);
+    int rc = r->send(r->ctx, 0, i, buf, point_bytes(s));
+    if (n) {
+        memcpy(xy, p.px, n), memcpy((char *)xy + n, p.py, n);
+        if (r->send(r->ctx, 0, i, xy, 2 * n)) rc = -1;
+    }
+    free(xy);
+    return rc;
+}
+
+/* Receive point i from its rank into p; 0, or −1 (lost). */
+static int recv_point(sweep_run *s, int i, point *p, unsigned char *buf)
+{
+    const dv_ranks *r = s->ranks;
+    int from = owner(s, i);
+    if (r->recv(r->ctx, from, i, buf, point_bytes(s))) return -1;
+    unpack(s, p, buf);
+    if (p->nrev <= 0) return p->nrev = 0, 0;
+    size_t n = (size_t)p->nrev * sizeof(double);
+    double *xy = malloc(2 * n);
+    p->px = malloc(n), p->py = malloc(n);
+    int rc = xy && p->px && p->py ? r->recv(r->ctx, from, i, xy, 2 * n) : -1;
+    if (rc == 0) memcpy(p->px, xy, n), memcpy(p->py, (char *)xy + n, n);
+    free(xy);
+    if (rc) {
+        free(p->px), free(p->py);
+        p->px = p->py = NULL;
+        p->ok = 0, p->nrev = 0;
+    }
+    return rc;
 }
 
 /* --- result files ------------------------------------------------------------ */
@@ -300,7 +361,7 @@ static int write_point(files *fl, const sweep_run *s, int i, const point *p, dou
     row[2] = p->value / s->a->vary_unit_factor;
     for (int c = 0; c < s->ncols; c++) row[3 + c] = p->ok ? p->values[c] : NAN;
     int rc = 0;
-    for (int k = 0; p->ok && has_poincare(s->a) && k < s->nrev && rc == 0; k++) {
+    for (int k = 0; p->ok && k < p->nrev && rc == 0; k++) {
         double pr[5] = {i, p->value, k, p->px[k], p->py[k]};
         rc = tab_row(fl->poinc, pr);
     }
@@ -399,9 +460,7 @@ static int alloc_points(sweep_run *s)
     for (int i = 0; i < s->npoints; i++) {
         point *p = &s->pts[i];
         p->values = calloc((size_t)s->ncols + 1, sizeof *p->values);
-        p->px = calloc((size_t)s->nrev + 1, sizeof *p->px);
-        p->py = calloc((size_t)s->nrev + 1, sizeof *p->py);
-        if (!p->values || !p->px || !p->py) return -1;
+        if (!p->values) return -1; /* Poincaré rows: per point (alloc_revolutions) */
     }
     return 0;
 }
@@ -451,9 +510,7 @@ static int collect(sweep_run *s, files *fl, int done, const dv_context *cx, dv_s
         point *p = &s->pts[i];
         if (owner(s, i) == 0)
             wait_ready(s, i);
-        else if (buf && r->recv(r->ctx, owner(s, i), i, buf, nb) == 0)
-            unpack(s, p, buf);
-        else
+        else if (!buf || recv_point(s, i, p, buf) != 0)
             snprintf(p->err, sizeof p->err, "lost on its way from rank %d", owner(s, i));
         if (owner(s, i) != 0) p->ready = 1; /* received, or lost */
         if (rc) continue;
@@ -477,7 +534,6 @@ static int collect(sweep_run *s, files *fl, int done, const dv_context *cx, dv_s
 /* Other ranks: their points in order to rank 0. */
 static int deliver(sweep_run *s, char *err, size_t errsize)
 {
-    const dv_ranks *r = s->ranks;
     size_t nb = point_bytes(s);
     unsigned char *buf = malloc(nb);
     int rc = buf ? 0 : -1;
@@ -485,8 +541,7 @@ static int deliver(sweep_run *s, char *err, size_t errsize)
     for (int k = 0; k < s->nmine; k++) {
         int i = s->mine[k];
         wait_ready(s, i);
-        if (buf) pack(s, &s->pts[i], buf);
-        if (buf && r->send(r->ctx, 0, i, buf, nb)) rc = -1;
+        if (buf && send_point(s, i, buf)) rc = -1;
     }
     free(buf);
     return rc;
@@ -562,7 +617,6 @@ int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *c
     s.a = a, s.make = pts, s.ranks = ranks && ranks->ranks > 1 ? ranks : NULL;
     s.npoints = a->vary_count;
     s.ncols = dv_measure_columns(a);
-    s.nrev = (int)floor(a->keep_rev + 1e-9);
     sum->points = s.npoints;
     sum->ranks = s.ranks ? s.ranks->ranks : 1;
     int rank0 = my_rank(&s) == 0;
