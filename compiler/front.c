@@ -5,6 +5,7 @@
 
 #include "grammar/parse.h"
 #include "compiler/lower.h"
+#include "compiler/magnitude.h"
 
 #include <errno.h>
 #include <stdint.h>
@@ -95,6 +96,10 @@ ir_model *front_compile(front_unit *unit, const char *path, const char *text, si
     model_free(m);
     if (!ir) {
         diag_oom(&unit->diag);
+        return NULL;
+    }
+    if (mag_check(ir, &unit->diag) > 0) { /* before any solver sees the numbers */
+        ir_free(ir);
         return NULL;
     }
     ir_hash_text(unit->ast->text, unit->ast->len, ir->hash);

@@ -160,10 +160,31 @@ done:
     return rc;
 }
 
+/* A matrix entry that is not finite, said as the model's (LAPACK would
+   only say "info = -5"): 0, or −1 with the message. */
+static int check_finite(int n, const double *A, const char *what, char *err, size_t errsize)
+{
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++)
+            if (!isfinite(AT(A, n, i, j))) {
+                snprintf(err, errsize,
+                         "the %s matrix holds %g at DOF %d, %d: a value of the model overflows "
+                         "double precision (the checker bounds each coefficient; a product of "
+                         "large values, a speed times a polar inertia say, can still overflow): "
+                         "check the model's magnitudes and units",
+                         what, AT(A, n, i, j), i, j);
+                return -1;
+            }
+    return 0;
+}
+
 int eig_quadratic(int n, const double *M, const double *D, const double *K, eig_result *out,
                   char *err, size_t errsize)
 {
     memset(out, 0, sizeof *out);
+    if (check_finite(n, M, "mass", err, errsize) || check_finite(n, D, "damping", err, errsize) ||
+        check_finite(n, K, "stiffness", err, errsize))
+        return -1;
     size_t nn = (size_t)n * n;
     double *L = malloc((nn ? nn : 1) * sizeof *L);
     if (!L) {
