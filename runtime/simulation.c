@@ -30,6 +30,36 @@ static int probe_kind(const ir_model *ir, const ir_probe *p)
     return DV_PROBE_FORCE; /* a bearing, or an element whose outputs start with (f_x, f_y) */
 }
 
+void sim_excitation(const ir_model *ir, double *order, double *fixed_w, double *contact_w)
+{
+    *fixed_w = *contact_w = 0;
+    for (int r = 0; r < ir->nrotors; r++) order[r] = 0;
+    for (int i = 0; i < ir->ndisks; i++)
+        if (ir->disks[i].unbalance != 0 && ir->disks[i].rotor >= 0)
+            order[ir->disks[i].rotor] = fmax(order[ir->disks[i].rotor], 1);
+    for (int i = 0; i < ir->nforces; i++) {
+        const ir_force *f = &ir->forces[i];
+        int r = f->at.rotor;
+        if (f->blades > 0 && r >= 0) {
+            int k = 0;
+            for (int j = 0; j < 3; j++)
+                if (f->harm[j] != 0) k = j + 1;
+            order[r] = fmax(order[r], k ? (double)f->blades * k : 1);
+        } else if (f->misalign && r >= 0) {
+            order[r] = fmax(order[r], 2);
+        } else if (!f->steady) {
+            *fixed_w = fmax(*fixed_w, fabs(f->omega));
+        }
+    }
+    for (int i = 0; i < ir->nnl; i++) {
+        const ir_element *e = &ir->nl[i];
+        int ip = law_param_of(law_kind_of(e->kind)->stiffness), r = e->at.rotor;
+        double m = r >= 0 ? ir->rotors[r].mass : 0;
+        if (ip >= 0 && m > 0 && e->param[ip] > 0)
+            *contact_w = fmax(*contact_w, sqrt(e->param[ip] / m));
+    }
+}
+
 int sim_analysis_init(sim_analysis *s, const ir_model *ir, const ir_analysis *a)
 {
     memset(s, 0, sizeof *s);
@@ -38,9 +68,15 @@ int sim_analysis_init(sim_analysis *s, const ir_model *ir, const ir_analysis *a)
     s->ncols = calloc((size_t)np + 1, sizeof *s->ncols);
     s->names = calloc((size_t)np + 1, sizeof *s->names);
     s->measures = calloc((size_t)a->nmeasures + 1, sizeof *s->measures);
+    s->exc_order = calloc((size_t)ir->nrotors + 1, sizeof *s->exc_order);
+    s->rotor_names = calloc((size_t)ir->nrotors + 1, sizeof *s->rotor_names);
     int ncols = 0;
-    if (!s->kind || !s->ncols || !s->names || !s->measures || tr_columns(ir, a, &s->cols, &ncols))
+    if (!s->kind || !s->ncols || !s->names || !s->measures || !s->exc_order || !s->rotor_names ||
+        tr_columns(ir, a, &s->cols, &ncols))
         return -1;
+    double fixed_w, contact_w;
+    sim_excitation(ir, s->exc_order, &fixed_w, &contact_w);
+    for (int r = 0; r < ir->nrotors; r++) s->rotor_names[r] = ir->rotors[r].name;
     for (int p = 0; p < np; p++) {
         s->kind[p] = probe_kind(ir, &a->probes[p]);
         s->ncols[p] = probe_ncols(ir, &a->probes[p]);
@@ -84,13 +120,19 @@ int sim_analysis_init(sim_analysis *s, const ir_model *ir, const ir_analysis *a)
                          .rev_rotor_name = ir->rotors[a->rev_rotor].name,
                          .steps_per_rev = a->steps_per_rev,
                          .nmeasures = a->nmeasures,
-                         .measures = s->measures};
+                         .measures = s->measures,
+                         .nrotors = ir->nrotors,
+                         .rotor_names = s->rotor_names,
+                         .exc_order = s->exc_order,
+                         .exc_fixed_w = fixed_w,
+                         .contact_w = contact_w};
     return 0;
 }
 
 void sim_analysis_free(sim_analysis *s)
 {
     free(s->kind), free(s->ncols), free(s->names), free(s->measures);
+    free(s->exc_order), free((void *)s->rotor_names);
     tr_columns_free(s->cols, s->a.ncols);
     memset(s, 0, sizeof *s);
 }
@@ -159,6 +201,15 @@ static double sim_speed(void *ctx, int rotor)
     return w[rotor];
 }
 
+static double sim_speed_at(void *ctx, int rotor, double t)
+{
+    sim_run *s = ctx;
+    double w[IR_MAX_ROTORS], al[IR_MAX_ROTORS], th[IR_MAX_ROTORS];
+    if (s->ir->nrotors > IR_MAX_ROTORS) return 0;
+    ir_speeds_at(s->ir, t, w, al, th);
+    return w[rotor];
+}
+
 static const char *sim_unsteady(void *ctx)
 {
     sim_run *s = ctx;
@@ -187,6 +238,7 @@ void sim_run_init(sim_run *s, const ir_model *ir, const ir_analysis *a, dv_sim *
                     .probe = sim_probe,
                     .stats = sim_stats,
                     .speed = sim_speed,
+                    .speed_at = sim_speed_at,
                     .unsteady = sim_unsteady,
                     .finish = sim_finish};
 }

@@ -22,7 +22,17 @@ typedef struct sim_analysis {
     const char **names; /* per probe, borrowed from the IR */
     char **cols;        /* the transient's columns */
     dv_measure *measures;
+    double *exc_order;        /* per rotor (dv_analysis.exc_order) */
+    const char **rotor_names; /* per rotor, borrowed from the IR */
 } sim_analysis;
+
+/* What the step of a run of ir must resolve (runtime/drive/analysis.h,
+   dv_step_check): per rotor the highest order it excites — 1 with an
+   unbalance, Z·k for blade excitation (k its highest harmonic; 1 without
+   one), 2 for a misaligned coupling — the fastest force at a fixed
+   frequency (rad/s), and the fastest contact, sqrt(k/m) with k an
+   element's contact stiffness and m the mass of its rotor (rad/s). */
+void sim_excitation(const ir_model *ir, double *order, double *fixed_w, double *contact_w);
 
 /* 0, or −1 when out of memory; free with sim_analysis_free either way. */
 int sim_analysis_init(sim_analysis *s, const ir_model *ir, const ir_analysis *a);

@@ -113,6 +113,9 @@ static void write_tables(FILE *f, const dv_analysis *a, int k)
     for (int m = 0; m < a->nmeasures; m++)
         fprintf(f, "{.kind = %d, .probe = %d}, ", a->measures[m].kind, a->measures[m].probe);
     fprintf(f, "{0, 0}};\n");
+    fprintf(f, "static const double gen_exc_order_%d[] = {", k);
+    for (int r = 0; r < a->nrotors; r++) fprintf(f, "%a, ", a->exc_order[r]);
+    fprintf(f, "0};\n");
 }
 
 static void write_number(FILE *f, const char *name, double x)
@@ -162,8 +165,14 @@ static void write_dv(FILE *f, const dv_analysis *a, int k)
     write_text(f, "rev_rotor_name", a->rev_rotor_name);
     fprintf(f,
             "          .steps_per_rev = %d,\n          .nmeasures = %d,\n"
-            "          .measures = gen_measures_%d},\n",
+            "          .measures = gen_measures_%d,\n",
             a->steps_per_rev, a->nmeasures, k);
+    fprintf(f,
+            "          .nrotors = %d,\n          .rotor_names = gen_rotor_name,\n"
+            "          .exc_order = gen_exc_order_%d,\n",
+            a->nrotors, k);
+    write_number(f, "exc_fixed_w", a->exc_fixed_w);
+    fprintf(f, "          .contact_w = %a},\n", a->contact_w);
 }
 
 int emit_analyses(FILE *f, const emit_job *job, char *err, size_t errsize)

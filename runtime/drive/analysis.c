@@ -146,3 +146,67 @@ int dv_parse_size(const char *text, double *bytes)
     *bytes = v * f;
     return 0;
 }
+
+void dv_max_speeds(const dv_analysis *a, const dv_sim *sim, double T, double *wmax)
+{
+    for (int r = 0; r < a->nrotors; r++) wmax[r] = fabs(sim->speed(sim->ctx, r));
+    if (!sim->speed_at || !sim->unsteady || !sim->unsteady(sim->ctx)) return;
+    for (int k = 0; k <= 1000; k++)
+        for (int r = 0; r < a->nrotors; r++)
+            wmax[r] = fmax(wmax[r], fabs(sim->speed_at(sim->ctx, r, T * k / 1000.0)));
+}
+
+/* The highest excitation frequency (rad/s) and what sets it. */
+static double excitation_w(const dv_analysis *a, const double *wmax, char *what, size_t size)
+{
+    double w = a->exc_fixed_w;
+    snprintf(what, size, "a harmonic force");
+    for (int r = 0; r < a->nrotors; r++) {
+        double o = a->exc_order ? a->exc_order[r] : 0, wr = o * wmax[r];
+        if (!(wr > w)) continue;
+        w = wr;
+        snprintf(what, size, "order %g of %s at %.6g rpm", o,
+                 a->rotor_names ? a->rotor_names[r] : "a rotor", wmax[r] * 30 / M_PI);
+    }
+    return w;
+}
+
+int dv_step_check(const dv_analysis *a, const double *wmax, double h, const char *step_name,
+                  char *note, size_t notesize, char *err, size_t errsize)
+{
+    char what[96];
+    double w = excitation_w(a, wmax, what, sizeof what), f = w / (2 * M_PI), n = 1 / (f * h);
+    const char *m = !strcmp(a->solver, "newmark") ? "Newmark"
+                    : !strcmp(a->solver, "rk4")   ? "RK4"
+                                                  : a->solver;
+    note[0] = '\0';
+    if (a->dense && f > 0 && n < DV_SAMPLES_WARN)
+        snprintf(note, notesize,
+                 "the output interval %g s gives %.3g samples per period of the highest "
+                 "excitation (%.6g Hz, %s): the record aliases it; sample at most every %.3g s",
+                 h, n, f, what, 1 / (f * DV_SAMPLES_WARN));
+    if (a->dense) return 0;
+    if (f > 0 && n < DV_STEPS_REFUSE)
+        return snprintf(err, errsize,
+                        "the %s %g s gives %.3g steps per period of the highest excitation "
+                        "(%.6g Hz, %s); %s needs at least %d (and %d for 1 %% accuracy): make "
+                        "the step at most %.3g s",
+                        step_name, h, n, f, what, m, DV_STEPS_REFUSE, DV_STEPS_WARN,
+                        1 / (f * DV_STEPS_WARN)),
+               -1;
+    if (f > 0 && n < DV_STEPS_WARN)
+        snprintf(note, notesize,
+                 "the %s %g s gives %.3g steps per period of the highest excitation (%.6g Hz, "
+                 "%s): %s's period error is about %.2g %% a period; make the step at most %.3g s "
+                 "for %d steps",
+                 step_name, h, n, f, what, m, 100 * pow(2 * M_PI / n, 2) / 12,
+                 1 / (f * DV_STEPS_WARN), DV_STEPS_WARN);
+    double fc = a->contact_w / (2 * M_PI), nc = 1 / (fc * h);
+    if (!note[0] && fc > 0 && nc < DV_STEPS_WARN)
+        snprintf(note, notesize,
+                 "the %s %g s gives %.3g steps per period of the stiffest contact's frequency "
+                 "sqrt(k/m) = %.6g Hz: impacts are resolved poorly; make the step at most %.3g s "
+                 "for %d steps",
+                 step_name, h, nc, fc, 1 / (fc * DV_STEPS_WARN), DV_STEPS_WARN);
+    return 0;
+}

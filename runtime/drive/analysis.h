@@ -68,6 +68,12 @@ typedef struct dv_analysis {
     int steps_per_rev; /* 0: from the step */
     int nmeasures;
     const dv_measure *measures;
+    /* what the step must resolve ("Step resolution", docs/results.md) */
+    int nrotors; /* at most DV_MAX_ROTORS */
+    const char *const *rotor_names;
+    const double *exc_order; /* per rotor: the highest order it excites (0: none) */
+    double exc_fixed_w;      /* rad/s: the fastest force at a fixed frequency (0: none) */
+    double contact_w;        /* rad/s: the fastest contact, sqrt(k/m) of its rotor (0: none) */
 } dv_analysis;
 
 /* A time integration's counters. */
@@ -93,6 +99,7 @@ typedef struct dv_sim {
     void (*probe)(void *ctx, int p, double *vals);
     void (*stats)(void *ctx, dv_stats *out);
     double (*speed)(void *ctx, int rotor);
+    double (*speed_at)(void *ctx, int rotor, double t); /* its speed at t (NULL: speed) */
     const char *(*unsteady)(void *ctx);
     void (*finish)(void *ctx);
 } dv_sim;
@@ -141,6 +148,23 @@ double dv_sweep_bytes(const dv_analysis *a);
 int dv_parse_size(const char *text, double *bytes);
 /* bytes as "12.3 GB" into buf. */
 const char *dv_format_size(double bytes, char *buf, size_t size);
+
+/* Step resolution: the step h of a run whose rotors turn at most at
+   wmax[] (rad/s) against the highest excitation frequency, f = max_r
+   wmax_r · exc_order_r / 2π and exc_fixed_w / 2π, in steps per period
+   N = 1 / (f h).  Newmark and RK4 (h the step): N < DV_STEPS_REFUSE is an
+   error, N < DV_STEPS_WARN a warning; DP5(4) chooses its steps by its
+   tolerances, and h is its output interval: N < DV_SAMPLES_WARN is a
+   warning (the record aliases).  A contact (contact_w) under
+   DV_STEPS_WARN steps per period of sqrt(k/m) is a warning for every
+   method but DP5(4).  0 (a warning, if any, in note; "" none), or −1 with
+   the numbers and the fix in err. */
+enum { DV_MAX_ROTORS = 64, DV_STEPS_REFUSE = 8, DV_STEPS_WARN = 20, DV_SAMPLES_WARN = 8 };
+int dv_step_check(const dv_analysis *a, const double *wmax, double h, const char *step_name,
+                  char *note, size_t notesize, char *err, size_t errsize);
+/* The largest |speed| of each rotor over [0, T] (sampled at 1001 times;
+   rotors at constant speed: their speed), into wmax (a->nrotors). */
+void dv_max_speeds(const dv_analysis *a, const dv_sim *sim, double T, double *wmax);
 
 /* Output interval of a transient (s), and the rows it gives (t = 0 included). */
 double dv_output_interval(const dv_analysis *a);

@@ -28,6 +28,7 @@ typedef struct point {
     double *px, *py; /* Poincaré points of the first poincare measure (nrev each) */
     cls_result cls;
     char err[256];
+    char note[RWARN_LEN]; /* a warning of its step (dv_step_check), "" none */
 } point;
 
 typedef struct sweep_run {
@@ -67,13 +68,25 @@ static int alloc_revolutions(point *p, const dv_analysis *a)
     return -1;
 }
 
+/* The point's step against what it must resolve: 0 (a warning, if any,
+   in p->note), or −1 (the point fails). */
+static int point_step(const dv_analysis *a, const dv_sim *sim, point *p)
+{
+    double T, h, wmax[DV_MAX_ROTORS];
+    int per_rev;
+    if (a->nrotors > DV_MAX_ROTORS) return 0;
+    if (dv_steady_plan(a, sim, &T, &per_rev, &h, p->err, sizeof p->err)) return -1;
+    dv_max_speeds(a, sim, 0, wmax);
+    return dv_step_check(a, wmax, h, "step", p->note, sizeof p->note, p->err, sizeof p->err);
+}
+
 static void compute(sweep_run *s, int i, point *p)
 {
     const dv_analysis *a = s->a;
     p->value = a->vary_from + i * a->vary_step;
     dv_sim sim;
     if (s->make->make(s->make->ctx, p->value, &sim, &a, p->err, sizeof p->err)) return;
-    if (alloc_revolutions(p, a) == 0)
+    if (point_step(a, &sim, p) == 0 && alloc_revolutions(p, a) == 0)
         p->ok = dv_steady_point(a, &sim, s->make->spectrum, p->values, p->px, p->py, &p->cls,
                                 p->err, sizeof p->err) == 0;
     s->make->release(s->make->ctx, &sim);
@@ -118,7 +131,7 @@ static int has_poincare(const dv_analysis *a)
 static size_t point_bytes(const sweep_run *s)
 {
     return 2 * sizeof(int) + sizeof(cls_result) + sizeof(double) * (size_t)(1 + s->ncols) +
-           sizeof((point *)0)->err;
+           sizeof((point *)0)->err + sizeof((point *)0)->note;
 }
 
 static void pack(const sweep_run *s, const point *p, unsigned char *b)
@@ -129,7 +142,8 @@ static void pack(const sweep_run *s, const point *p, unsigned char *b)
     memcpy(b, &p->value, sizeof p->value), b += sizeof p->value;
     memcpy(b, p->values, (size_t)s->ncols * sizeof *p->values),
         b += (size_t)s->ncols * sizeof(double);
-    memcpy(b, p->err, sizeof p->err);
+    memcpy(b, p->err, sizeof p->err), b += sizeof p->err;
+    memcpy(b, p->note, sizeof p->note);
 }
 
 static void unpack(const sweep_run *s, point *p, const unsigned char *b)
@@ -140,8 +154,10 @@ static void unpack(const sweep_run *s, point *p, const unsigned char *b)
     memcpy(&p->value, b, sizeof p->value), b += sizeof p->value;
     memcpy(p->values, b, (size_t)s->ncols * sizeof *p->values),
         b += (size_t)s->ncols * sizeof(double);
-    memcpy(p->err, b, sizeof p->err);
+    memcpy(p->err, b, sizeof p->err), b += sizeof p->err;
     p->err[sizeof p->err - 1] = '\0';
+    memcpy(p->note, b, sizeof p->note);
+    p->note[sizeof p->note - 1] = '\0';
 }
 
 /* Send point i to rank 0: its fixed part, then its revolutions. */
@@ -506,6 +522,7 @@ static int collect(sweep_run *s, files *fl, int done, const dv_context *cx, dv_s
     int rc = (r && !buf) || !row ? -1 : 0;
     if (rc) snprintf(err, errsize, "out of memory for the rows of a point");
     prog_bar *bar = prog_start(s->a->name, s->npoints - done, cx->progress);
+    int first_note = -1;
     for (int i = done; i < s->npoints; i++) {
         point *p = &s->pts[i];
         if (owner(s, i) == 0)
@@ -521,11 +538,18 @@ static int collect(sweep_run *s, files *fl, int done, const dv_context *cx, dv_s
             s->next = s->nmine;
             pthread_mutex_unlock(&s->lock);
         }
+        if (p->note[0] && !sum->noted++) first_note = i; /* in point order: any thread count */
         tally(sum, s, i, p);
         sum->computed++;
         prog_update(bar, i + 1 - done);
     }
     prog_finish(bar);
+    if (first_note >= 0) {
+        const point *p = &s->pts[first_note];
+        rwarn_add(cx->warnings, "step",
+                  "%d point%s drew this warning; the first, point %d (%s = %g): %s", sum->noted,
+                  sum->noted == 1 ? "" : "s", first_note, s->a->vary, p->value, p->note);
+    }
     free(buf);
     free(row);
     return rc;

@@ -53,6 +53,7 @@ typedef struct dv_sweep_summary {
     int first_failed; /* the first point that failed, and why */
     char first_error[256];
     int replaced; /* the folder held the results of another run (runtime/drive/layout.h) */
+    int noted;    /* points whose step drew a warning (the first is in the run's warnings) */
 } dv_sweep_summary;
 
 /* Run sweep a into cx->dir (a resume needs cx->key).  0, or −1 with a

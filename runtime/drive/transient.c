@@ -196,6 +196,23 @@ static int transient_finish(const dv_analysis *a, const dv_context *cx, run_cloc
     return rc;
 }
 
+/* The step against what it must resolve (analysis.h): an error, or a
+   warning for the summary. */
+static int step_resolution(const dv_analysis *a, const dv_sim *sim, const dv_context *cx, char *err,
+                           size_t errsize)
+{
+    double wmax[DV_MAX_ROTORS];
+    char note[RWARN_LEN];
+    if (a->nrotors > DV_MAX_ROTORS) return 0; /* the checker refuses more */
+    dv_max_speeds(a, sim, a->duration, wmax);
+    double h = a->dense ? dv_output_interval(a) : a->step;
+    if (dv_step_check(a, wmax, h, a->dense ? "output interval" : "step", note, sizeof note, err,
+                      errsize))
+        return -1;
+    if (note[0]) rwarn_add(cx->warnings, "step", "%s", note);
+    return 0;
+}
+
 int dv_transient_run(const dv_analysis *a, const dv_sim *sim, const dv_context *cx,
                      dv_transient_result *res, char *err, size_t errsize)
 {
@@ -204,7 +221,8 @@ int dv_transient_run(const dv_analysis *a, const dv_sim *sim, const dv_context *
     if (dv_transient_plan(a, err, errsize) ||
         dv_output_fits(dv_transient_bytes(a), cx->max_output, "transient.csv and transient.npy",
                        "shorten the duration or record less often ('every', 'sample')", err,
-                       errsize))
+                       errsize) ||
+        step_resolution(a, sim, cx, err, errsize))
         return -1;
     if (make_dirs(cx->dir) != 0) {
         snprintf(err, errsize, "cannot create the results folder %s: %s", cx->dir,

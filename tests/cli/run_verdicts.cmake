@@ -106,3 +106,19 @@ foreach(pt 0 1 2 3)
     message(FATAL_ERROR "point ${pt} has ${count} Poincaré rows, not ${want} (its own keep)")
   endif()
 endforeach()
+expect_file(${WORK}/ks/sweep/sweep.json "\"warnings\": \\[\n *\"4 points drew this warning; the first, point 0 \\(JR.speed = 200\\): the step 0.00196[0-9]* s gives 16 steps per period of the highest excitation")
+
+# --- under-resolved steps: 2900 rpm (48.33 Hz) unbalance; 10 ms gives 2.07 steps a period
+set(msg "the step 0.01 s gives 2.07 steps per period of the highest excitation \\(48.3333 Hz, order 1 of JR at 2900 rpm\\); Newmark needs at least 8 \\(and 20 for 1 % accuracy\\): make the step at most 0.00103 s")
+expect(3 "${msg}" ${WHIRL} run ${FP} --analysis transient --set H=10ms --out ${WORK}/h1 -q)
+expect(1 "${msg}" ${WORK}/fpgen --analysis transient --step 10ms --out ${WORK}/h2 -q)
+# 1.5 ms: 13.8 steps a period, a warning in the summary and on stderr, the same in both
+set(warn "the step 0.0015 s gives 13.8 steps per period of the highest excitation \\(48.3333 Hz, order 1 of JR at 2900 rpm\\): Newmark's period error is about 1.7 % a period")
+expect(0 "warning: ${warn}" ${WHIRL} run ${FP} --analysis transient --set H=1.5ms --out ${WORK}/h3 -q)
+expect(0 "warning: ${warn}" ${WORK}/fpgen --analysis transient --step 1.5ms --out ${WORK}/h4 -q)
+expect_file(${WORK}/h3/transient/transient.json "\"warnings\": \\[\n *\"${warn}")
+expect_file(${WORK}/h4/transient/transient.json "\"warnings\": \\[\n *\"${warn}")
+# a well-resolved run has none, and every summary carries the array
+expect_file(${WORK}/small/transient/transient.json "\"warnings\": \\[\\]")
+expect(0 "" ${WHIRL} modes ${SRC}/models/two_disk.rotor --out ${WORK}/modes -q)
+expect_file(${WORK}/modes/modes/modes.json "\"warnings\": \\[\\]")

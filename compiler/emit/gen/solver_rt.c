@@ -213,6 +213,14 @@ static double gen_speed(void *ctx, int rotor)
     return w[rotor];
 }
 
+static double gen_speed_at(void *ctx, int rotor, double t)
+{
+    gen_run *r = ctx;
+    double w[GEN_NROT], al[GEN_NROT], th[GEN_NROT];
+    gen_speeds(&r->d, t, w, al, th);
+    return w[rotor];
+}
+
 static const char *gen_unsteady(void *ctx)
 {
     gen_run *r = ctx;
@@ -238,6 +246,7 @@ static dv_sim gen_sim(gen_run *r)
                     .probe = gen_probe,
                     .stats = gen_stats,
                     .speed = gen_speed,
+                    .speed_at = gen_speed_at,
                     .unsteady = gen_unsteady,
                     .finish = gen_finish};
 }
