@@ -122,6 +122,12 @@ int dv_steady_run(const dv_analysis *a, const dv_sim *sim, const unsigned char *
     memset(r, 0, sizeof *r);
     double h;
     if (dv_steady_plan(a, sim, &r->T, &r->per_rev, &h, err, errsize)) return -1;
+    double wmax[DV_MAX_ROTORS];
+    char note[8]; /* warnings are the callers' (a sweep's point_step); errors stop here too */
+    if (a->nrotors <= DV_MAX_ROTORS) {
+        dv_max_speeds(a, sim, 0, wmax);
+        if (dv_step_check(a, wmax, h, "step", note, sizeof note, err, errsize)) return -1;
+    }
     r->dt = r->T / r->per_rev;
     double n = floor(a->keep_rev + 1e-9) * r->per_rev;
     if (n > DV_MAX_SAMPLES) {

@@ -74,6 +74,19 @@ static int integrate(const dv_analysis *a, const dv_sim *sim, double *row, int n
     return rc ? -1 : 0;
 }
 
+/* The step against what it must resolve (analysis.h): 0, or −1 with the
+   error (the warnings are dv_transient_run's). */
+static int step_error(const dv_analysis *a, const dv_sim *sim, char *err, size_t errsize)
+{
+    double wmax[DV_MAX_ROTORS];
+    char note[8];
+    if (a->nrotors > DV_MAX_ROTORS) return 0; /* the checker refuses more */
+    dv_max_speeds(a, sim, a->duration, wmax);
+    double h = a->dense ? dv_output_interval(a) : a->step;
+    return dv_step_check(a, wmax, h, a->dense ? "output interval" : "step", note, sizeof note, err,
+                         errsize);
+}
+
 int dv_transient_rows(const dv_analysis *a, const dv_sim *sim, int progress, dv_row_fn fn,
                       void *ctx, dv_transient_result *res, char *err, size_t errsize)
 {
@@ -85,7 +98,8 @@ int dv_transient_rows(const dv_analysis *a, const dv_sim *sim, int progress, dv_
         snprintf(err, errsize, "out of memory for a row of %d columns", ncols);
         return -1;
     }
-    int rc = sim->start(sim->ctx, a->step, err, errsize);
+    int rc = sim->start(sim->ctx, a->step, err, errsize), started = rc == 0;
+    if (rc == 0) rc = step_error(a, sim, err, errsize); /* after start: RK4's limit is said first */
     if (rc == 0) {
         double t0 = now_s();
         rc = integrate(a, sim, row, ncols, progress, fn, ctx, err, errsize);
@@ -94,8 +108,8 @@ int dv_transient_rows(const dv_analysis *a, const dv_sim *sim, int progress, dv_
         res->steps_per_s = res->wall_s > 0 ? res->stats.steps / res->wall_s : 0;
         res->t_end = sim->time(sim->ctx);
         res->failed = rc != 0;
-        sim->finish(sim->ctx);
     }
+    if (started) sim->finish(sim->ctx);
     free(row);
     return rc;
 }
