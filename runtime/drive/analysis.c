@@ -189,16 +189,16 @@ int dv_step_check(const dv_analysis *a, const double *wmax, double h, const char
     if (f > 0 && n < DV_STEPS_REFUSE)
         return snprintf(err, errsize,
                         "the %s %g s gives %.3g steps per period of the highest excitation "
-                        "(%.6g Hz, %s); %s needs at least %d (and %d for 1 %% accuracy): make "
-                        "the step at most %.3g s",
+                        "(%.6g Hz, %s); %s needs at least %d (and %d for a few per cent near a "
+                        "resonance): make the step at most %.3g s",
                         step_name, h, n, f, what, m, DV_STEPS_REFUSE, DV_STEPS_WARN,
                         1 / (f * DV_STEPS_WARN)),
                -1;
     if (f > 0 && n < DV_STEPS_WARN)
         snprintf(note, notesize,
                  "the %s %g s gives %.3g steps per period of the highest excitation (%.6g Hz, "
-                 "%s): %s's period error is about %.2g %% a period; make the step at most %.3g s "
-                 "for %d steps",
+                 "%s): %s's period error is about %.2g %% a period, and a response near a "
+                 "resonance can be off by far more; make the step at most %.3g s for %d steps",
                  step_name, h, n, f, what, m, 100 * pow(2 * M_PI / n, 2) / 12,
                  1 / (f * DV_STEPS_WARN), DV_STEPS_WARN);
     double fc = a->contact_w / (2 * M_PI), nc = 1 / (fc * h);

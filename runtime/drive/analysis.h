@@ -159,7 +159,7 @@ const char *dv_format_size(double bytes, char *buf, size_t size);
    DV_STEPS_WARN steps per period of sqrt(k/m) is a warning for every
    method but DP5(4).  0 (a warning, if any, in note; "" none), or −1 with
    the numbers and the fix in err. */
-enum { DV_MAX_ROTORS = 64, DV_STEPS_REFUSE = 8, DV_STEPS_WARN = 20, DV_SAMPLES_WARN = 8 };
+enum { DV_MAX_ROTORS = 64, DV_STEPS_REFUSE = 10, DV_STEPS_WARN = 40, DV_SAMPLES_WARN = 8 };
 int dv_step_check(const dv_analysis *a, const double *wmax, double h, const char *step_name,
                   char *note, size_t notesize, char *err, size_t errsize);
 /* The largest |speed| of each rotor over [0, T] (sampled at 1001 times;

@@ -109,7 +109,7 @@ endforeach()
 expect_file(${WORK}/ks/sweep/sweep.json "\"warnings\": \\[\n *\"4 points drew this warning; the first, point 0 \\(JR.speed = 200\\): the step 0.00196[0-9]* s gives 16 steps per period of the highest excitation")
 
 # --- under-resolved steps: 2900 rpm (48.33 Hz) unbalance; 10 ms gives 2.07 steps a period
-set(msg "the step 0.01 s gives 2.07 steps per period of the highest excitation \\(48.3333 Hz, order 1 of JR at 2900 rpm\\); Newmark needs at least 8 \\(and 20 for 1 % accuracy\\): make the step at most 0.00103 s")
+set(msg "the step 0.01 s gives 2.07 steps per period of the highest excitation \\(48.3333 Hz, order 1 of JR at 2900 rpm\\); Newmark needs at least 10 \\(and 40 for a few per cent near a resonance\\): make the step at most 0.000517 s")
 expect(3 "${msg}" ${WHIRL} run ${FP} --analysis transient --set H=10ms --out ${WORK}/h1 -q)
 expect(1 "${msg}" ${WORK}/fpgen --analysis transient --step 10ms --out ${WORK}/h2 -q)
 # 1.5 ms: 13.8 steps a period, a warning in the summary and on stderr, the same in both
