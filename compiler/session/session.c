@@ -173,16 +173,19 @@ static void print_waterfall(const char *dir, const wf_result *r)
     printf("results: %s/waterfall.csv, waterfall.npy, tracks.csv, waterfall.json\n", dir);
 }
 
-static int run_one(const session *s, const ir_model *ir, int k, const char *dir)
+static int run_analysis(const session *s, const ir_model *ir, int k, const char *dir,
+                        rwarn_list *warn)
 {
     const ir_analysis *a = &ir->analyses[k];
     an_context cx = {.dir = dir,
+                     .warnings = warn,
                      .model_path = s->path,
                      .argc = s->argc,
                      .argv = s->argv,
                      .progress = !s->quiet && isatty(STDERR_FILENO),
                      .threads = s->threads,
-                     .resume = s->resume};
+                     .resume = s->resume,
+                     .max_output = s->max_output};
     const char *kind = ir_analysis_name(a->kind);
     char err[1024];
     int rc = session_memory(s, ir, a->kind);
@@ -208,6 +211,13 @@ static int run_one(const session *s, const ir_model *ir, int k, const char *dir)
         rc = session_sweep(s, ir, a, &cx, &sum, err, sizeof err);
         session_replaced(s, sum.replaced, dir);
         if (!rc && !s->quiet) print_sweep(a, &sum, dir);
+        if (!rc && sum.failed) {
+            fprintf(stderr,
+                    "%s: %s: %d of %d points failed (their rows are NaN; every failure is in "
+                    "%s/sweep.json); the first, point %d: %s\n",
+                    s->who, kind, sum.failed, sum.points, dir, sum.first_failed, sum.first_error);
+            return EXIT_POINTS_FAILED;
+        }
         break;
     }
     case IR_ANALYSIS_SPECTRUM: {
@@ -229,6 +239,18 @@ static int run_one(const session *s, const ir_model *ir, int k, const char *dir)
     }
     if (rc) fprintf(stderr, "%s: %s: %s\n", s->who, kind, err);
     return rc ? EXIT_RUN_ERROR : 0;
+}
+
+/* One analysis, and the warnings of its run said on stderr (even when
+   quiet: they qualify the results). */
+static int run_one(const session *s, const ir_model *ir, int k, const char *dir)
+{
+    rwarn_list warn;
+    rwarn_init(&warn);
+    int rc = run_analysis(s, ir, k, dir, &warn);
+    rwarn_print(stderr, NULL, &warn);
+    rwarn_free(&warn);
+    return rc;
 }
 
 int session_run(const session *s, const char *which)

@@ -24,18 +24,21 @@ typedef struct point {
     int ready, ok;
     double value;
     double *values;  /* measure columns */
-    double *px, *py; /* Poincaré points of the first poincare measure */
+    int nrev;        /* revolutions this point keeps (its own analysis's keep) */
+    double *px, *py; /* Poincaré points of the first poincare measure (nrev each) */
     cls_result cls;
     char err[256];
+    char note[RWARN_LEN]; /* a warning of its step (dv_step_check), "" none */
 } point;
 
 typedef struct sweep_run {
     const dv_analysis *a;
     const dv_points *make;
     const dv_ranks *ranks;
-    int npoints, ncols, nrev;
+    int npoints, ncols;
     point *pts;
-    int *mine, nmine, next; /* this rank's points still to compute; the next to take */
+    int *mine, nmine, next;       /* this rank's points still to compute; the next to take */
+    unsigned char *failed_before; /* points of the resumed part whose row is NaN */
     pthread_mutex_t lock;
     pthread_cond_t done;
 } sweep_run;
@@ -50,14 +53,42 @@ static int my_rank(const sweep_run *s)
     return s->ranks ? s->ranks->rank : 0;
 }
 
+static int has_poincare(const dv_analysis *a);
+
+/* A point's Poincaré rows, as many as its own analysis keeps revolutions
+   (keep may depend on the swept value). */
+static int alloc_revolutions(point *p, const dv_analysis *a)
+{
+    p->nrev = has_poincare(a) ? (int)floor(a->keep_rev + 1e-9) : 0;
+    p->px = calloc((size_t)p->nrev + 1, sizeof *p->px);
+    p->py = calloc((size_t)p->nrev + 1, sizeof *p->py);
+    if (p->px && p->py) return 0;
+    snprintf(p->err, sizeof p->err, "out of memory for %d kept revolutions", p->nrev);
+    p->nrev = 0;
+    return -1;
+}
+
+/* The point's step against what it must resolve: 0 (a warning, if any,
+   in p->note), or −1 (the point fails). */
+static int point_step(const dv_analysis *a, const dv_sim *sim, point *p)
+{
+    double T, h, wmax[DV_MAX_ROTORS];
+    int per_rev;
+    if (a->nrotors > DV_MAX_ROTORS) return 0;
+    if (dv_steady_plan(a, sim, &T, &per_rev, &h, p->err, sizeof p->err)) return -1;
+    dv_max_speeds(a, sim, 0, wmax);
+    return dv_step_check(a, wmax, h, "step", p->note, sizeof p->note, p->err, sizeof p->err);
+}
+
 static void compute(sweep_run *s, int i, point *p)
 {
     const dv_analysis *a = s->a;
     p->value = a->vary_from + i * a->vary_step;
     dv_sim sim;
     if (s->make->make(s->make->ctx, p->value, &sim, &a, p->err, sizeof p->err)) return;
-    p->ok = dv_steady_point(a, &sim, s->make->spectrum, p->values, p->px, p->py, &p->cls, p->err,
-                            sizeof p->err) == 0;
+    if (point_step(a, &sim, p) == 0 && alloc_revolutions(p, a) == 0)
+        p->ok = dv_steady_point(a, &sim, s->make->spectrum, p->values, p->px, p->py, &p->cls,
+                                p->err, sizeof p->err) == 0;
     s->make->release(s->make->ctx, &sim);
 }
 
@@ -94,35 +125,82 @@ static int has_poincare(const dv_analysis *a)
 
 /* --- a point between ranks ------------------------------------------------------ */
 
+/* A point travels as two messages of the same tag: this fixed part, with
+   its revolution count, then its 2·nrev Poincaré coordinates (when
+   nrev > 0), whose size the receiver learns from the first. */
 static size_t point_bytes(const sweep_run *s)
 {
-    return sizeof(int) + sizeof(cls_result) +
-           sizeof(double) * (size_t)(1 + s->ncols + 2 * s->nrev) + sizeof((point *)0)->err;
+    return 2 * sizeof(int) + sizeof(cls_result) + sizeof(double) * (size_t)(1 + s->ncols) +
+           sizeof((point *)0)->err + sizeof((point *)0)->note;
 }
 
 static void pack(const sweep_run *s, const point *p, unsigned char *b)
 {
     memcpy(b, &p->ok, sizeof p->ok), b += sizeof p->ok;
+    memcpy(b, &p->nrev, sizeof p->nrev), b += sizeof p->nrev;
     memcpy(b, &p->cls, sizeof p->cls), b += sizeof p->cls;
     memcpy(b, &p->value, sizeof p->value), b += sizeof p->value;
     memcpy(b, p->values, (size_t)s->ncols * sizeof *p->values),
         b += (size_t)s->ncols * sizeof(double);
-    memcpy(b, p->px, (size_t)s->nrev * sizeof *p->px), b += (size_t)s->nrev * sizeof(double);
-    memcpy(b, p->py, (size_t)s->nrev * sizeof *p->py), b += (size_t)s->nrev * sizeof(double);
-    memcpy(b, p->err, sizeof p->err);
+    memcpy(b, p->err, sizeof p->err), b += sizeof p->err;
+    memcpy(b, p->note, sizeof p->note);
 }
 
 static void unpack(const sweep_run *s, point *p, const unsigned char *b)
 {
     memcpy(&p->ok, b, sizeof p->ok), b += sizeof p->ok;
+    memcpy(&p->nrev, b, sizeof p->nrev), b += sizeof p->nrev;
     memcpy(&p->cls, b, sizeof p->cls), b += sizeof p->cls;
     memcpy(&p->value, b, sizeof p->value), b += sizeof p->value;
     memcpy(p->values, b, (size_t)s->ncols * sizeof *p->values),
         b += (size_t)s->ncols * sizeof(double);
-    memcpy(p->px, b, (size_t)s->nrev * sizeof *p->px), b += (size_t)s->nrev * sizeof(double);
-    memcpy(p->py, b, (size_t)s->nrev * sizeof *p->py), b += (size_t)s->nrev * sizeof(double);
-    memcpy(p->err, b, sizeof p->err);
+    memcpy(p->err, b, sizeof p->err), b += sizeof p->err;
     p->err[sizeof p->err - 1] = '\0';
+    memcpy(p->note, b, sizeof p->note);
+    p->note[sizeof p->note - 1] = '\0';
+}
+
+/* Send point i to rank 0: its fixed part, then its revolutions. */
+static int send_point(const sweep_run *s, int i, unsigned char *buf)
+{
+    const dv_ranks *r = s->ranks;
+    point p = s->pts[i]; /* what is sent */
+    size_t n = (size_t)(p.nrev > 0 ? p.nrev : 0) * sizeof(double);
+    double *xy = n ? malloc(2 * n) : NULL;
+    if (n && !xy) { /* the point fails, and no second message follows */
+        snprintf(p.err, sizeof p.err, "out of memory for sending %d revolutions", p.nrev);
+        p.ok = 0, p.nrev = 0, n = 0;
+    }
+    pack(s, &p, buf);
+    int rc = r->send(r->ctx, 0, i, buf, point_bytes(s));
+    if (n) {
+        memcpy(xy, p.px, n), memcpy((char *)xy + n, p.py, n);
+        if (r->send(r->ctx, 0, i, xy, 2 * n)) rc = -1;
+    }
+    free(xy);
+    return rc;
+}
+
+/* Receive point i from its rank into p; 0, or −1 (lost). */
+static int recv_point(sweep_run *s, int i, point *p, unsigned char *buf)
+{
+    const dv_ranks *r = s->ranks;
+    int from = owner(s, i);
+    if (r->recv(r->ctx, from, i, buf, point_bytes(s))) return -1;
+    unpack(s, p, buf);
+    if (p->nrev <= 0) return p->nrev = 0, 0;
+    size_t n = (size_t)p->nrev * sizeof(double);
+    double *xy = malloc(2 * n);
+    p->px = malloc(n), p->py = malloc(n);
+    int rc = xy && p->px && p->py ? r->recv(r->ctx, from, i, xy, 2 * n) : -1;
+    if (rc == 0) memcpy(p->px, xy, n), memcpy(p->py, (char *)xy + n, n);
+    free(xy);
+    if (rc) {
+        free(p->px), free(p->py);
+        p->px = p->py = NULL;
+        p->ok = 0, p->nrev = 0;
+    }
+    return rc;
 }
 
 /* --- result files ------------------------------------------------------------ */
@@ -138,26 +216,22 @@ char **dv_sweep_columns(const dv_analysis *a, int *ncols)
     *ncols = 3 + nm;
     char **n = calloc((size_t)*ncols, sizeof *n);
     if (!n) return NULL;
-    char vunit[192];
-    snprintf(vunit, sizeof vunit, "%s [%s]", a->vary, a->vary_unit[0] ? a->vary_unit : "SI");
     n[0] = strdup("point");
     n[1] = strdup(a->vary);
-    n[2] = strdup(vunit);
+    n[2] = tab_name("%s [%s]", a->vary, a->vary_unit[0] ? a->vary_unit : "SI");
     int c = 3;
     static const char *const kinds[] = {"rms", "pp", "maxforce", "poincare", "spectrum"};
     for (int m = 0; m < a->nmeasures; m++) {
         const dv_measure *me = &a->measures[m];
         const char *pn = a->probe_names[me->probe];
-        char buf[192];
         if (me->kind == DV_POINCARE) {
-            snprintf(buf, sizeof buf, "poincare(%s).period", pn), n[c++] = strdup(buf);
-            snprintf(buf, sizeof buf, "poincare(%s).measure", pn), n[c++] = strdup(buf);
+            n[c++] = tab_name("poincare(%s).period", pn);
+            n[c++] = tab_name("poincare(%s).measure", pn);
         } else if (me->kind == DV_SPECTRUM) {
             static const char *const sp[] = {"x_peak_hz", "x_peak_amp", "y_peak_hz", "y_peak_amp"};
-            for (int k = 0; k < 4; k++)
-                snprintf(buf, sizeof buf, "spectrum(%s).%s", pn, sp[k]), n[c++] = strdup(buf);
+            for (int k = 0; k < 4; k++) n[c++] = tab_name("spectrum(%s).%s", pn, sp[k]);
         } else {
-            snprintf(buf, sizeof buf, "%s(%s)", kinds[me->kind], pn), n[c++] = strdup(buf);
+            n[c++] = tab_name("%s(%s)", kinds[me->kind], pn);
         }
     }
     for (int i = 0; i < *ncols; i++)
@@ -228,7 +302,7 @@ static int check_key(const dv_context *cx, int *replaced, char *err, size_t errs
 /* The class counts and failures of the points a resumed sweep takes over.
    0, or −1 with a message (the table cannot be read). */
 static int tally_resumed(dv_sweep_summary *sum, const dv_analysis *a, const char *table, int done,
-                         char *err, size_t errsize)
+                         unsigned char *failed_before, char *err, size_t errsize)
 {
     int ncols;
     char **names = dv_sweep_columns(a, &ncols);
@@ -243,6 +317,7 @@ static int tally_resumed(dv_sweep_summary *sum, const dv_analysis *a, const char
         rc = tab_read_column(table, names[period_col], &period, &n2, err, errsize);
     for (long i = 0; rc == 0 && i < n1 && i < done; i++) {
         if (isnan(first[i])) {
+            failed_before[i] = 1;
             if (sum->failed++ == 0) {
                 sum->first_failed = (int)i;
                 snprintf(sum->first_error, sizeof sum->first_error, "(in the resumed part)");
@@ -302,7 +377,7 @@ static int write_point(files *fl, const sweep_run *s, int i, const point *p, dou
     row[2] = p->value / s->a->vary_unit_factor;
     for (int c = 0; c < s->ncols; c++) row[3 + c] = p->ok ? p->values[c] : NAN;
     int rc = 0;
-    for (int k = 0; p->ok && has_poincare(s->a) && k < s->nrev && rc == 0; k++) {
+    for (int k = 0; p->ok && k < p->nrev && rc == 0; k++) {
         double pr[5] = {i, p->value, k, p->px[k], p->py[k]};
         rc = tab_row(fl->poinc, pr);
     }
@@ -340,9 +415,31 @@ static void json_meta(const dv_analysis *a, const dv_context *cx, run_clock star
     dv_describe(a, m);
 }
 
-static void json_body(jw *w, const dv_analysis *a, const dv_sweep_summary *sum, const char *failure)
+/* Every failed point: its index, value and why (a resumed one: its row
+   only says that it failed). */
+static void json_failures(jw *w, const sweep_run *s)
 {
-    jw_string(w, "status", failure ? "interrupted" : "completed");
+    jw_array(w, "failures");
+    for (int i = 0; i < s->npoints; i++) {
+        const point *p = &s->pts[i];
+        int before = s->failed_before && s->failed_before[i];
+        if (!before && (!p->ready || p->ok)) continue;
+        jw_object(w, NULL);
+        jw_int(w, "point", i);
+        jw_number(w, "value", s->a->vary_from + i * s->a->vary_step);
+        jw_string(w, "error", before ? "failed in the run this one resumed" : p->err);
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
+static void json_body(jw *w, const sweep_run *s, const dv_sweep_summary *sum, const char *failure)
+{
+    const dv_analysis *a = s->a;
+    jw_string(w, "status",
+              failure           ? "interrupted"
+              : sum->failed > 0 ? "completed_with_failures"
+                                : "completed");
     if (failure) jw_string(w, "error", failure);
     jw_string(w, "vary", a->vary);
     jw_number(w, "from", a->vary_from);
@@ -356,6 +453,7 @@ static void json_body(jw *w, const dv_analysis *a, const dv_sweep_summary *sum, 
         jw_int(w, "first_failed_point", sum->first_failed);
         jw_string(w, "first_failure", sum->first_error);
     }
+    json_failures(w, s);
     jw_int(w, "threads", sum->threads);
     if (sum->ranks > 1) jw_int(w, "mpi_ranks", sum->ranks);
     jw_string(w, "revolutions_of", a->rev_rotor_name);
@@ -373,13 +471,12 @@ static int alloc_points(sweep_run *s)
 {
     s->pts = calloc((size_t)s->npoints + 1, sizeof *s->pts);
     s->mine = calloc((size_t)s->npoints + 1, sizeof *s->mine);
-    if (!s->pts || !s->mine) return -1;
+    s->failed_before = calloc((size_t)s->npoints + 1, 1);
+    if (!s->pts || !s->mine || !s->failed_before) return -1;
     for (int i = 0; i < s->npoints; i++) {
         point *p = &s->pts[i];
         p->values = calloc((size_t)s->ncols + 1, sizeof *p->values);
-        p->px = calloc((size_t)s->nrev + 1, sizeof *p->px);
-        p->py = calloc((size_t)s->nrev + 1, sizeof *p->py);
-        if (!p->values || !p->px || !p->py) return -1;
+        if (!p->values) return -1; /* Poincaré rows: per point (alloc_revolutions) */
     }
     return 0;
 }
@@ -390,6 +487,7 @@ static void free_points(sweep_run *s)
         free(s->pts[i].values), free(s->pts[i].px), free(s->pts[i].py);
     free(s->pts);
     free(s->mine);
+    free(s->failed_before);
 }
 
 static int worker_count(int asked, int points)
@@ -424,14 +522,14 @@ static int collect(sweep_run *s, files *fl, int done, const dv_context *cx, dv_s
     int rc = (r && !buf) || !row ? -1 : 0;
     if (rc) snprintf(err, errsize, "out of memory for the rows of a point");
     prog_bar *bar = prog_start(s->a->name, s->npoints - done, cx->progress);
+    int first_note = -1;
     for (int i = done; i < s->npoints; i++) {
         point *p = &s->pts[i];
         if (owner(s, i) == 0)
             wait_ready(s, i);
-        else if (buf && r->recv(r->ctx, owner(s, i), i, buf, nb) == 0)
-            unpack(s, p, buf);
-        else
+        else if (!buf || recv_point(s, i, p, buf) != 0)
             snprintf(p->err, sizeof p->err, "lost on its way from rank %d", owner(s, i));
+        if (owner(s, i) != 0) p->ready = 1; /* received, or lost */
         if (rc) continue;
         if (write_point(fl, s, i, p, row)) {
             snprintf(err, errsize, "cannot write the sweep results: %s", io_strerror(errno));
@@ -440,11 +538,18 @@ static int collect(sweep_run *s, files *fl, int done, const dv_context *cx, dv_s
             s->next = s->nmine;
             pthread_mutex_unlock(&s->lock);
         }
+        if (p->note[0] && !sum->noted++) first_note = i; /* in point order: any thread count */
         tally(sum, s, i, p);
         sum->computed++;
         prog_update(bar, i + 1 - done);
     }
     prog_finish(bar);
+    if (first_note >= 0) {
+        const point *p = &s->pts[first_note];
+        rwarn_add(cx->warnings, "step",
+                  "%d point%s drew this warning; the first, point %d (%s = %g): %s", sum->noted,
+                  sum->noted == 1 ? "" : "s", first_note, s->a->vary, p->value, p->note);
+    }
     free(buf);
     free(row);
     return rc;
@@ -453,7 +558,6 @@ static int collect(sweep_run *s, files *fl, int done, const dv_context *cx, dv_s
 /* Other ranks: their points in order to rank 0. */
 static int deliver(sweep_run *s, char *err, size_t errsize)
 {
-    const dv_ranks *r = s->ranks;
     size_t nb = point_bytes(s);
     unsigned char *buf = malloc(nb);
     int rc = buf ? 0 : -1;
@@ -461,8 +565,7 @@ static int deliver(sweep_run *s, char *err, size_t errsize)
     for (int k = 0; k < s->nmine; k++) {
         int i = s->mine[k];
         wait_ready(s, i);
-        if (buf) pack(s, &s->pts[i], buf);
-        if (buf && r->send(r->ctx, 0, i, buf, nb)) rc = -1;
+        if (buf && send_point(s, i, buf)) rc = -1;
     }
     free(buf);
     return rc;
@@ -491,9 +594,10 @@ static int run_points(sweep_run *s, files *fl, int done, const dv_context *cx,
 /* Rank 0: the summary, opened before the tables are renamed into place (a
    sweep whose summary cannot be written stays partial, to be resumed),
    then the tables, then what the summary says (rc: how the run went). */
-static int sweep_finish(files *fl, const dv_analysis *a, const dv_context *cx, run_clock start,
+static int sweep_finish(files *fl, const sweep_run *s, const dv_context *cx, run_clock start,
                         const dv_sweep_summary *sum, int rc, char *err, size_t errsize)
 {
+    const dv_analysis *a = s->a;
     run_meta m;
     json_meta(a, cx, start, &m);
     dv_summary js;
@@ -508,7 +612,7 @@ static int sweep_finish(files *fl, const dv_analysis *a, const dv_context *cx, r
         rc = -1;
     }
     if (!have) return rc;
-    json_body(&js.w, a, sum, rc ? err : NULL);
+    json_body(&js.w, s, sum, rc ? err : NULL);
     if (dv_summary_close(&js) && rc == 0) {
         snprintf(err, errsize, "cannot write %s/sweep.json: %s", cx->dir, io_strerror(errno));
         rc = -1;
@@ -518,11 +622,13 @@ static int sweep_finish(files *fl, const dv_analysis *a, const dv_context *cx, r
 
 /* Rank 0: the folder, the tables (a resume's rows counted), and the point
    to start from in *done.  0, or −1 with a message. */
-static int start_files(files *fl, const dv_analysis *a, const dv_context *cx, int *done,
+static int start_files(files *fl, sweep_run *s, const dv_context *cx, int *done,
                        dv_sweep_summary *sum, char *err, size_t errsize)
 {
+    const dv_analysis *a = s->a;
     if (open_files(fl, a, cx, done, &sum->replaced, err, errsize)) return -1;
-    return *done > 0 ? tally_resumed(sum, a, fl->table_path, *done, err, errsize) : 0;
+    return *done > 0 ? tally_resumed(sum, a, fl->table_path, *done, s->failed_before, err, errsize)
+                     : 0;
 }
 
 int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *cx,
@@ -535,10 +641,12 @@ int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *c
     s.a = a, s.make = pts, s.ranks = ranks && ranks->ranks > 1 ? ranks : NULL;
     s.npoints = a->vary_count;
     s.ncols = dv_measure_columns(a);
-    s.nrev = (int)floor(a->keep_rev + 1e-9);
     sum->points = s.npoints;
     sum->ranks = s.ranks ? s.ranks->ranks : 1;
     int rank0 = my_rank(&s) == 0;
+    if (dv_output_fits(dv_sweep_bytes(a), cx->max_output, "the sweep's tables",
+                       "keep fewer revolutions or sweep fewer points", err, errsize))
+        return -1; /* every rank says the same, without a word between them */
     if (rank0 && make_dirs(cx->dir) != 0) {
         snprintf(err, errsize, "cannot create the results folder %s: %s", cx->dir,
                  io_strerror(errno));
@@ -549,7 +657,7 @@ int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *c
     memset(&fl, 0, sizeof fl);
     int done = 0, rc = alloc_points(&s), opened = 0;
     if (rc) snprintf(err, errsize, "out of memory for %d points", s.npoints);
-    if (rc == 0 && rank0) opened = (rc = start_files(&fl, a, cx, &done, sum, err, errsize)) == 0;
+    if (rc == 0 && rank0) opened = (rc = start_files(&fl, &s, cx, &done, sum, err, errsize)) == 0;
     if (s.ranks) { /* every rank starts from rank 0's point, or stops with it */
         int shared = rc ? -1 : done;
         s.ranks->share(s.ranks->ctx, &shared);
@@ -569,7 +677,7 @@ int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *c
     clock_gettime(CLOCK_MONOTONIC, &t1);
     sum->wall_s = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
     if (opened) /* a refused resume leaves the summary as it was */
-        rc = sweep_finish(&fl, a, cx, start, sum, rc, err, errsize);
+        rc = sweep_finish(&fl, &s, cx, start, sum, rc, err, errsize);
     else if (rank0)
         close_files(&fl, 0, NULL, 0);
     free_points(&s);
