@@ -166,12 +166,12 @@ int cmd_ir(int argc, char **argv)
     if (ir && o.out) {
         outfile f;
         if (outfile_open(&f, o.out) != 0) {
-            fprintf(stderr, "whirl ir: cannot write %s: %s\n", o.out, strerror(errno));
+            fprintf(stderr, "whirl ir: cannot write %s: %s\n", o.out, io_strerror(errno));
             rc = EXIT_RUN_ERROR;
         } else {
             ir_write_json(ir, f.f);
             if (outfile_close(&f, 1) != 0) {
-                fprintf(stderr, "whirl ir: cannot write %s: %s\n", o.out, strerror(errno));
+                fprintf(stderr, "whirl ir: cannot write %s: %s\n", o.out, io_strerror(errno));
                 rc = EXIT_RUN_ERROR;
             }
         }

@@ -7,6 +7,7 @@
  */
 #include "compiler/cli/cli.h"
 #include "compiler/emit/emit.h"
+#include "runtime/io/outfile.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -30,17 +31,13 @@ static const char emit_help[] =
     "Emitting needs memory in proportion to the band matrices it bakes in; it is estimated\n"
     "first and refused above SIZE (e.g. 500MB; default: half the physical memory).\n";
 
-/* Write the solver to path atomically (a temporary renamed into place). */
+/* Write the solver to path atomically (a temporary renamed into place;
+   only over a regular file, never through a link: runtime/io/outfile.h). */
 static int write_solver(const cli_opts *o, const char *path, int quiet)
 {
-    size_t n = strlen(path) + 8;
-    char *tmp = malloc(n);
-    if (!tmp) return EXIT_RUN_ERROR;
-    snprintf(tmp, n, "%s.tmp", path);
-    FILE *f = fopen(tmp, "w");
-    if (!f) {
-        fprintf(stderr, "whirl %s: cannot write %s: %s\n", o->command, path, strerror(errno));
-        free(tmp);
+    outfile f;
+    if (outfile_open(&f, path) != 0) {
+        fprintf(stderr, "whirl %s: cannot write %s: %s\n", o->command, path, io_strerror(errno));
         return EXIT_RUN_ERROR;
     }
     char err[1024] = "", sets[2048] = "";
@@ -49,21 +46,13 @@ static int write_solver(const cli_opts *o, const char *path, int quiet)
         if (!strcmp(o->argv[i], "--set") && at + strlen(o->argv[i + 1]) + 8 < sizeof sets)
             at += (size_t)snprintf(sets + at, sizeof sets - at, "%s--set %s", at ? " " : "",
                                    o->argv[i + 1]);
-    int rc = emit_solver(f, o->file, path, o->sets, o->nsets, sets, quiet ? NULL : stderr,
+    int rc = emit_solver(f.f, o->file, path, o->sets, o->nsets, sets, quiet ? NULL : stderr,
                          o->max_memory, err, sizeof err);
-    if (fclose(f) != 0 && rc == 0) {
-        snprintf(err, sizeof err, "cannot write %s: %s", tmp, strerror(errno));
+    if (outfile_close(&f, rc == 0) != 0 && rc == 0) {
+        snprintf(err, sizeof err, "cannot write %s: %s", path, io_strerror(errno));
         rc = -1;
     }
-    if (rc == 0 && rename(tmp, path) != 0) {
-        snprintf(err, sizeof err, "cannot rename %s into place: %s", tmp, strerror(errno));
-        rc = -1;
-    }
-    if (rc) {
-        unlink(tmp);
-        fprintf(stderr, "whirl %s: %s\n", o->command, err);
-    }
-    free(tmp);
+    if (rc) fprintf(stderr, "whirl %s: %s\n", o->command, err);
     return rc ? EXIT_MODEL_ERROR : 0;
 }
 
@@ -114,7 +103,15 @@ static int build(const cli_opts *o, int mpi, int lapack)
     if (!src || !log) return EXIT_RUN_ERROR;
     snprintf(src, n, "%s.c", o->out);
     snprintf(log, n, "%s.build.log", o->out);
-    int rc = write_solver(o, src, o->quiet);
+    int rc = 0;
+    const char *bad = io_check_target(o->out) != 0 ? o->out /* the compiler writes these */
+                      : io_check_target(log) != 0  ? log
+                                                   : NULL;
+    if (bad) {
+        fprintf(stderr, "whirl build: cannot write %s: %s\n", bad, io_strerror(errno));
+        rc = EXIT_RUN_ERROR;
+    }
+    if (rc == 0) rc = write_solver(o, src, o->quiet);
     if (rc == 0) {
         const char *cc = mpi ? "mpicc" : getenv("CC") && *getenv("CC") ? getenv("CC") : "cc";
         int status = compile(cc, src, o->out, log, mpi, lapack);

@@ -4,6 +4,7 @@
 #include "runtime/io/outfile.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,9 +27,42 @@ char *path_join(const char *dir, const char *name)
     return p;
 }
 
+int io_check_target(const char *path)
+{
+    struct stat st;
+    if (!path || !*path) return errno = EINVAL, -1;
+    if (lstat(path, &st) != 0) return errno == ENOENT ? 0 : -1;
+    if (S_ISLNK(st.st_mode)) return errno = IO_ELINK, -1;
+    if (!S_ISREG(st.st_mode)) return errno = IO_ENOTREG, -1;
+    return 0;
+}
+
+/* The temporary, created new (never through a link, never an old file). */
+static FILE *of_open_tmp(const char *tmp)
+{
+    int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd < 0 && errno == EEXIST) { /* left by a killed run with this pid */
+        struct stat st;
+        if (lstat(tmp, &st) == 0 && S_ISREG(st.st_mode) && unlink(tmp) == 0)
+            fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+        else
+            errno = EEXIST;
+    }
+    if (fd < 0) return NULL;
+    FILE *f = fdopen(fd, "w");
+    if (!f) {
+        int e = errno;
+        close(fd);
+        unlink(tmp);
+        errno = e;
+    }
+    return f;
+}
+
 int outfile_open(outfile *o, const char *path)
 {
     memset(o, 0, sizeof *o);
+    if (io_check_target(path) != 0) return -1;
     size_t n = strlen(path);
     o->path = malloc(n + 1);
     o->tmp = malloc(n + 32);
@@ -40,7 +74,7 @@ int outfile_open(outfile *o, const char *path)
     }
     memcpy(o->path, path, n + 1);
     snprintf(o->tmp, n + 32, "%s.tmp.%ld", path, (long)getpid());
-    o->f = fopen(o->tmp, "w");
+    o->f = of_open_tmp(o->tmp);
     if (!o->f) {
         int e = errno;
         free(o->path);
@@ -60,6 +94,7 @@ int outfile_close(outfile *o, int ok)
     if (ok && fsync(fileno(o->f)) != 0) ok = 0, err = errno;
     if (fclose(o->f) != 0 && ok) ok = 0, err = errno;
     o->f = NULL;
+    if (ok && io_check_target(o->path) != 0) ok = 0, err = errno; /* made meanwhile */
     if (ok && rename(o->tmp, o->path) != 0) ok = 0, err = errno;
     if (!ok) {
         unlink(o->tmp);
@@ -119,7 +154,42 @@ int io_errno(void)
     return errno ? errno : EIO;
 }
 
+/* The symbols of the errors a results folder meets. */
+static const char *of_errno_name(int e)
+{
+    static const struct {
+        int e;
+        const char *name;
+    } names[] = {
+        {ENOSPC, "ENOSPC"},   {EDQUOT, "EDQUOT"},
+        {EFBIG, "EFBIG"},     {EIO, "EIO"},
+        {EROFS, "EROFS"},     {EACCES, "EACCES"},
+        {EPERM, "EPERM"},     {ENOENT, "ENOENT"},
+        {ENOTDIR, "ENOTDIR"}, {EISDIR, "EISDIR"},
+        {EEXIST, "EEXIST"},   {ENOTEMPTY, "ENOTEMPTY"},
+        {ELOOP, "ELOOP"},     {EMFILE, "EMFILE"},
+        {ENFILE, "ENFILE"},   {ENAMETOOLONG, "ENAMETOOLONG"},
+        {EBUSY, "EBUSY"},     {EXDEV, "EXDEV"},
+        {EINVAL, "EINVAL"},   {EAGAIN, "EAGAIN"},
+        {EINTR, "EINTR"},     {ETXTBSY, "ETXTBSY"},
+        {ESTALE, "ESTALE"},
+    };
+    for (size_t i = 0; i < sizeof names / sizeof *names; i++)
+        if (names[i].e == e) return names[i].name;
+    return NULL;
+}
+
 const char *io_strerror(int e)
 {
-    return e == ENOMEM ? "out of memory" : strerror(e);
+    static _Thread_local char buf[160];
+    if (e == ENOMEM) return "out of memory";
+    if (e == IO_ELINK) return "it is a symbolic link (whirl does not write through links)";
+    if (e == IO_ENOTREG)
+        return "it is not a regular file (a device, pipe, socket or folder): whirl replaces only "
+               "regular files";
+    if (e == IO_ENOTOURS) return "it holds files whirl did not write";
+    const char *name = of_errno_name(e);
+    if (!name) return strerror(e);
+    snprintf(buf, sizeof buf, "%s: %s", name, strerror(e));
+    return buf;
 }

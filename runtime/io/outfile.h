@@ -4,6 +4,11 @@
  * A result is written to a temporary file next to its final name and
  * renamed into place only when complete, so a reader (or a crash) never
  * sees half a file and an old result is never destroyed by a failed run.
+ *
+ * Only regular files are replaced: a final name that is a symbolic link, a
+ * device, a pipe or a folder is refused (checked with lstat, and again just
+ * before the rename), and the temporary is created with O_EXCL|O_NOFOLLOW,
+ * so whirl never writes through a link or over what it did not write.
  */
 #ifndef WHIRL_OUTFILE_H
 #define WHIRL_OUTFILE_H
@@ -18,7 +23,8 @@ typedef struct outfile {
 } outfile;
 
 /* Open `path` for writing through a temporary file.  Returns 0, or −1 with
-   errno set (the message is the caller's to give). */
+   errno set (the message is the caller's to give): EINVAL for an empty
+   path, IO_ELINK / IO_ENOTREG when path is a link / not a regular file. */
 int outfile_open(outfile *o, const char *path);
 /* Commit (ok != 0: flush, sync, rename) or discard the file.  Returns 0,
    or −1 with errno set when the commit failed (the temporary is removed). */
@@ -39,11 +45,23 @@ __attribute__((format(printf, 4, 5)))
 #endif
 int io_fail(char *err, size_t n, int e, const char *fmt, ...);
 
+/* Whether path may be replaced by a result: 0 when it is missing or a
+   regular file; −1 with errno IO_ELINK (a symbolic link), IO_ENOTREG (a
+   device, pipe, socket or folder), EINVAL (empty), or lstat's error. */
+int io_check_target(const char *path);
+
+/* whirl's own errno values for io_strerror: a target that is a symbolic
+   link, one that is not a regular file, a folder whirl did not write. */
+enum { IO_ELINK = 100001, IO_ENOTREG = 100002, IO_ENOTOURS = 100003 };
+
 /* errno after a failed write, or EIO if the library left it zero. */
 int io_errno(void);
 
-/* strerror(e), but "out of memory" for ENOMEM: the words every message of
-   whirl uses for it. */
+/* The OS error e as "ENOSPC: No space left on device" (the symbol, when
+   known, then strerror's words), but "out of memory" for ENOMEM: the words
+   every message of whirl uses for it; and the reasons of IO_ELINK,
+   IO_ENOTREG and IO_ENOTOURS.  The text stays valid until the thread's
+   next call. */
 const char *io_strerror(int e);
 
 #endif

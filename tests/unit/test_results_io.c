@@ -374,14 +374,14 @@ static void test_atomicity(void)
     CHECK(npy_stream_close(s, 0, err, sizeof err) == 0);
     CHECK(file_is(in_dir("keep.npy"), "old") && temporaries() == 0);
 
-    /* The rename fails (the name is a folder): error, no temporary left. */
+    /* The name is a folder: refused at once (whirl replaces only regular
+       files), no temporary left. */
     mkdir(in_dir("adir"), 0777);
     err[0] = '\0';
     CHECK(npy_write_f64(in_dir("adir"), row, 2, 0, err, sizeof err) == -1);
     CHECK(strstr(err, "adir") != NULL && temporaries() == 0);
     t = tab_open(in_dir("adir"), 1, names, err, sizeof err);
-    CHECK(t && tab_row(t, &one) == 0);
-    CHECK(tab_close(t, 1, err, sizeof err) == -1 && strstr(err, "cannot write") != NULL);
+    CHECK(!t && strstr(err, "cannot write") && strstr(err, "not a regular file"));
     CHECK(temporaries() == 0);
     CHECK(npy_write_f64(in_dir("no/such/dir/x.npy"), row, 2, 0, err, sizeof err) == -1);
     CHECK(strstr(err, "No such file") != NULL);
