@@ -307,8 +307,10 @@ void ir_write_json(const ir_model *m, FILE *out);
 /* FNV-1a 64 of len bytes, as 16 hex digits. */
 void ir_hash_text(const char *text, size_t len, char out[17]);
 /* The fingerprint of the model as understood — every value after
-   overrides, every analysis setting: the hash of its JSON (ir_write_json).
-   Two models with equal fingerprints compute the same numbers.  0, or −1
+   overrides, every analysis setting, the hash of its text, and its file
+   by canonical path (realpath: "./d.rotor" and "d.rotor" are one model):
+   the hash of its JSON (ir_write_json) with that path as "source".  Two
+   models with equal fingerprints compute the same numbers.  0, or −1
    when out of memory. */
 int ir_fingerprint(const ir_model *m, char out[17]);
 

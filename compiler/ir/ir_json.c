@@ -426,13 +426,44 @@ void ir_hash_text(const char *text, size_t len, char out[17])
     snprintf(out, 17, "%016llx", (unsigned long long)hash_fnv1a(HASH_FNV_OFFSET, text, len));
 }
 
+/* The model's path made canonical (malloc'ed; NULL when out of memory):
+   realpath's when the file exists, else the path with its "." components
+   and repeated '/' dropped — so "./d.rotor", "d.rotor" and "a/../d.rotor"
+   name one model. */
+static char *canonical_path(const char *path)
+{
+    if (!path) path = "";
+    char *real = realpath(path, NULL);
+    if (real) return real;
+    size_t n = strlen(path);
+    char *c = malloc(n + 1), *w = c;
+    if (!c) return NULL;
+    for (const char *r = path; *r;) {
+        if (r[0] == '/' && w > c && w[-1] == '/') {
+            r++;
+        } else if (r[0] == '.' && (r[1] == '/' || r[1] == '\0') && (r == path || r[-1] == '/')) {
+            r += r[1] ? 2 : 1;
+        } else {
+            *w++ = *r++;
+        }
+    }
+    *w = '\0';
+    return c;
+}
+
 int ir_fingerprint(const ir_model *m, char out[17])
 {
-    char *buf = NULL;
+    char *buf = NULL, *canon = canonical_path(m->source);
     size_t n = 0;
-    FILE *f = open_memstream(&buf, &n);
-    if (!f) return -1;
-    ir_write_json(m, f);
+    FILE *f = canon ? open_memstream(&buf, &n) : NULL;
+    if (!f) {
+        free(canon);
+        return -1;
+    }
+    ir_model c = *m; /* the same model, named by its canonical path */
+    c.source = canon;
+    ir_write_json(&c, f);
+    free(canon);
     if (fclose(f) != 0 || !buf) {
         free(buf);
         return -1;
