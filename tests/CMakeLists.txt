@@ -13,6 +13,9 @@ whirl_test(unit_units unit/test_units.c)
 whirl_test(unit_shaft_element unit/test_shaft_element.c)
 whirl_test(unit_dof_order unit/test_dof_order.c)
 whirl_test(unit_results_io unit/test_results_io.c)
+# A results folder holds one whole run: a full disk (an fsync shim), two runs
+# at once, targets whirl did not write (docs/results.md, "One run, whole").
+whirl_test(unit_results_folder unit/test_results_folder.c)
 whirl_test(unit_spectrum unit/test_spectrum.c)
 whirl_test(unit_classify unit/test_classify.c)
 whirl_test(unit_band unit/test_band.c)

@@ -107,6 +107,10 @@ static void fin_wf(void *p)
 {
     wf_result_free(p);
 }
+static void fin_run(void *p)
+{
+    dv_run_release(p);
+}
 static void fin_mem(void *p)
 {
     free(*(void **)p);
@@ -348,8 +352,10 @@ static an_context run_context(lua_State *L, const lw_model *m, const char *kind,
     if (out) { /* the analysis's folder itself */
         *slot = strdup(out);
     } else { /* as `whirl run` would write it (runtime/drive/layout.h) */
-        char *base = dv_layout_base(NULL, m->path);
-        *slot = base ? path_join(base, kind) : NULL;
+        char err[512];
+        char *base = dv_layout_base(NULL, m->path, err, sizeof err);
+        if (!base) luaL_error(L, "%s: %s", kind, err);
+        *slot = path_join(base, kind);
         free(base);
     }
     if (!*slot) luaL_error(L, "out of memory");
@@ -677,15 +683,35 @@ static int lw_transient(lua_State *L)
 
 /* --- analyses that write their folder -------------------------------------------------- */
 
-/* Take dir for this model and analysis, as `whirl run` does (a note on
-   stderr when it held another model's results). */
-static void claim_dir(lua_State *L, const lw_model *m, const ir_model *ir, const char *kind,
-                      const char *dir)
+/* Begin a run of this model's analysis into dir, as `whirl run` does (a
+   note on stderr when it held another model's results): locked, written
+   in the stage returned, swapped in by commit_dir.  Boxed on the stack;
+   a failure releases it before raising, keeping the previous results. */
+static dv_run *begin_dir(lua_State *L, const lw_model *m, const ir_model *ir, const char *kind,
+                         const char *dir)
 {
+    dv_run *run = box_new(L, sizeof *run, fin_run);
+    run->fd = -1;
     session ses = {.who = kind, .path = m->path};
     char err[512];
-    if (session_claim_quiet(&ses, ir, kind, "", dir, err, sizeof err))
+    if (session_begin(&ses, ir, kind, "", dir, run, err, sizeof err))
         luaL_error(L, "%s: %s", kind, err);
+    box_live(run);
+    return run;
+}
+
+static void commit_dir(lua_State *L, dv_run *run, const char *kind)
+{
+    char err[512];
+    if (session_end(run, 1, err, sizeof err)) luaL_error(L, "%s: %s", kind, err);
+}
+
+/* The analysis failed: release its folder (the previous results stay),
+   then raise. */
+static int fail_dir(lua_State *L, dv_run *run, const char *kind, const char *err)
+{
+    dv_run_release(run);
+    return luaL_error(L, "%s: %s", kind, err);
 }
 
 static int lw_spectrum(lua_State *L)
@@ -695,12 +721,14 @@ static int lw_spectrum(lua_State *L)
     ir_model *ir = compile_for(L, m, "spectrum", IR_ANALYSIS_SPECTRUM, &k, NULL);
     char *dir;
     an_context cx = run_context(L, m, "spectrum", &dir);
-    claim_dir(L, m, ir, "spectrum", dir);
+    dv_run *run = begin_dir(L, m, ir, "spectrum", dir);
     ssp_result *r = box_new(L, sizeof *r, fin_ssp);
     box_live(r);
     char err[512];
+    cx.dir = run->stage;
     if (ssp_run(ir, &ir->analyses[k], &cx, r, err, sizeof err))
-        return luaL_error(L, "spectrum: %s", err);
+        return fail_dir(L, run, "spectrum", err);
+    commit_dir(L, run, "spectrum");
     push_file_table(L, dir, "spectrum.csv");
     int res = lua_gettop(L);
     push_file_table(L, dir, "orbit.csv");
@@ -735,12 +763,14 @@ static int lw_waterfall(lua_State *L)
     ir_model *ir = compile_for(L, m, "waterfall", IR_ANALYSIS_WATERFALL, &k, NULL);
     char *dir;
     an_context cx = run_context(L, m, "waterfall", &dir);
-    claim_dir(L, m, ir, "waterfall", dir);
+    dv_run *run = begin_dir(L, m, ir, "waterfall", dir);
     wf_result *r = box_new(L, sizeof *r, fin_wf);
     box_live(r);
     char err[512];
+    cx.dir = run->stage;
     if (wf_run(ir, &ir->analyses[k], &cx, r, err, sizeof err))
-        return luaL_error(L, "waterfall: %s", err);
+        return fail_dir(L, run, "waterfall", err);
+    commit_dir(L, run, "waterfall");
     push_file_table(L, dir, "tracks.csv");
     int res = lua_gettop(L);
     push_file_table(L, dir, "waterfall.csv");
@@ -817,10 +847,12 @@ static int lw_unbalance(lua_State *L)
     ir_model *ir = compile_for(L, m, "unbalance", IR_ANALYSIS_UNBALANCE, &k, NULL);
     char *dir;
     an_context cx = run_context(L, m, "unbalance", &dir);
-    claim_dir(L, m, ir, "unbalance", dir);
+    dv_run *run = begin_dir(L, m, ir, "unbalance", dir);
     char err[512];
+    cx.dir = run->stage;
     if (ub_run(ir, &ir->analyses[k], &cx, err, sizeof err))
-        return luaL_error(L, "unbalance: %s", err);
+        return fail_dir(L, run, "unbalance", err);
+    commit_dir(L, run, "unbalance");
     push_file_table(L, dir, "unbalance.csv");
     set_info_string(L, -1, "dir", dir);
     return 1;

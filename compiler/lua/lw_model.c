@@ -338,7 +338,8 @@ static int model_run(lua_State *L)
     s.memory_flag = "max_memory";
     if (session_run(&s, sel))
         return luaL_error(L, "run %s: failed (see the messages above)", m->path);
-    char *dir = session_base(&s);
+    char err[512];
+    char *dir = session_base(&s, err, sizeof err);
     lua_pushstring(L, dir ? dir : "");
     free(dir);
     return 1;

@@ -31,9 +31,9 @@ ir_model *session_compile(const session *s, front_unit *unit)
     return ir;
 }
 
-char *session_base(const session *s)
+char *session_base(const session *s, char *err, size_t errsize)
 {
-    return dv_layout_base(s->out, s->path);
+    return dv_layout_base(s->out, s->path, err, errsize);
 }
 
 /* The folder of the k-th analysis under base (runtime/drive/layout.h). */
@@ -46,7 +46,9 @@ static char *analysis_dir(const char *base, const ir_model *ir, int k)
 
 char *session_dir_of(const session *s, const ir_model *ir, ir_analysis_kind kind)
 {
-    char *base = session_base(s), *dir = NULL;
+    char err[512];
+    char *base = session_base(s, err, sizeof err), *dir = NULL;
+    if (!base) fprintf(stderr, "%s: %s\n", s->who, err);
     for (int k = 0; base && !dir && k < ir->nanalyses; k++)
         if (ir->analyses[k].kind == kind) dir = analysis_dir(base, ir, k);
     if (base && !dir) dir = path_join(base, ir_analysis_name(kind));
@@ -101,27 +103,63 @@ void session_replaced(const session *s, int replaced, const char *dir)
                 s->who, dir);
 }
 
-int session_claim_quiet(const session *s, const ir_model *ir, const char *stem,
-                        const char *settings, const char *dir, char *err, size_t errsize)
+int session_begin(const session *s, const ir_model *ir, const char *stem, const char *settings,
+                  const char *dir, dv_run *run, char *err, size_t errsize)
 {
     char fp[17], key[24];
+    memset(run, 0, sizeof *run);
+    run->fd = -1;
     if (ir_fingerprint(ir, fp)) return snprintf(err, errsize, "out of memory"), -1;
     uint64_t h =
         hash_fnv1a(hash_fnv1a(HASH_FNV_OFFSET, fp, strlen(fp)), settings, strlen(settings));
     snprintf(key, sizeof key, "%016llx", (unsigned long long)h);
-    int replaced;
-    if (dv_layout_claim(dir, stem, key, &replaced, err, errsize)) return -1;
-    session_replaced(s, replaced, dir);
+    if (dv_run_begin(run, dir, stem, key, 0, err, errsize)) return -1;
+    session_replaced(s, run->replaced, dir);
     return 0;
 }
 
-int session_claim(const session *s, const ir_model *ir, const char *stem, const char *settings,
-                  const char *dir)
+int session_end(dv_run *run, int ok, char *err, size_t errsize)
 {
-    char err[512];
-    if (session_claim_quiet(s, ir, stem, settings, dir, err, sizeof err) == 0) return 0;
-    fprintf(stderr, "%s: %s\n", s->who, err);
-    return EXIT_RUN_ERROR;
+    if (ok) return dv_run_commit(run, err, errsize);
+    dv_run_release(run);
+    return 0;
+}
+
+/* Run an analysis that writes its folder through a stage: begin, fn into
+   the stage, commit.  0, or −1 with a message in err. */
+static int staged(const session *s, const ir_model *ir, const char *stem, an_context *cx,
+                  int (*fn)(const ir_model *, const ir_analysis *, const an_context *, void *,
+                            char *, size_t),
+                  const ir_analysis *a, void *out, char *err, size_t errsize)
+{
+    dv_run run;
+    if (session_begin(s, ir, stem, "", cx->dir, &run, err, errsize)) return -1;
+    const char *dir = cx->dir;
+    cx->dir = run.stage;
+    int rc = fn(ir, a, cx, out, err, errsize);
+    cx->dir = dir;
+    if (rc == 0) return session_end(&run, 1, err, errsize);
+    session_end(&run, 0, NULL, 0);
+    return -1;
+}
+
+static int run_unbalance(const ir_model *ir, const ir_analysis *a, const an_context *cx, void *out,
+                         char *err, size_t errsize)
+{
+    (void)out;
+    return ub_run(ir, a, cx, err, errsize);
+}
+
+static int run_spectrum(const ir_model *ir, const ir_analysis *a, const an_context *cx, void *out,
+                        char *err, size_t errsize)
+{
+    return ssp_run(ir, a, cx, out, err, errsize);
+}
+
+static int run_waterfall(const ir_model *ir, const ir_analysis *a, const an_context *cx, void *out,
+                         char *err, size_t errsize)
+{
+    return wf_run(ir, a, cx, out, err, errsize);
 }
 
 static void print_transient(const char *dir, const tr_summary *s)
@@ -198,8 +236,7 @@ static int run_one(const session *s, const ir_model *ir, int k, const char *dir)
         break;
     }
     case IR_ANALYSIS_UNBALANCE:
-        if (session_claim(s, ir, kind, "", dir)) return EXIT_RUN_ERROR;
-        rc = ub_run(ir, a, &cx, err, sizeof err);
+        rc = staged(s, ir, kind, &cx, run_unbalance, a, NULL, err, sizeof err);
         if (!rc && !s->quiet) printf("unbalance response: %s/unbalance.csv, unbalance.json\n", dir);
         break;
     case IR_ANALYSIS_SWEEP:
@@ -212,16 +249,16 @@ static int run_one(const session *s, const ir_model *ir, int k, const char *dir)
     }
     case IR_ANALYSIS_SPECTRUM: {
         ssp_result r;
-        if (session_claim(s, ir, kind, "", dir)) return EXIT_RUN_ERROR;
-        rc = ssp_run(ir, a, &cx, &r, err, sizeof err);
+        memset(&r, 0, sizeof r);
+        rc = staged(s, ir, kind, &cx, run_spectrum, a, &r, err, sizeof err);
         if (!rc && !s->quiet) print_spectrum(dir, ir, a, &r);
         ssp_result_free(&r);
         break;
     }
     case IR_ANALYSIS_WATERFALL: {
         wf_result r;
-        if (session_claim(s, ir, kind, "", dir)) return EXIT_RUN_ERROR;
-        rc = wf_run(ir, a, &cx, &r, err, sizeof err);
+        memset(&r, 0, sizeof r);
+        rc = staged(s, ir, kind, &cx, run_waterfall, a, &r, err, sizeof err);
         if (!rc && !s->quiet) print_waterfall(dir, &r);
         wf_result_free(&r);
         break;
@@ -242,11 +279,16 @@ int session_run(const session *s, const char *which)
     /* sweep points compile the text this run compiled (read once) */
     session run = *s;
     run.text = unit.ast->text, run.len = unit.ast->len;
-    char *base = session_base(s);
+    char err[512];
+    char *base = session_base(s, err, sizeof err);
     int ran = 0, rc = 0;
+    if (!base) {
+        fprintf(stderr, "%s: %s\n", s->who, err);
+        rc = EXIT_USAGE;
+    }
     for (int k = 0; k < ir->nanalyses && rc == 0; k++) {
         if (!selected(which, ir, k)) continue;
-        char *dir = base ? analysis_dir(base, ir, k) : NULL;
+        char *dir = analysis_dir(base, ir, k);
         if (!dir) fprintf(stderr, "%s: out of memory for the results folder's name\n", s->who);
         rc = dir ? run_one(&run, ir, k, dir) : EXIT_RUN_ERROR;
         free(dir);

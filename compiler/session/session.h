@@ -15,6 +15,7 @@
 #include "compiler/front.h"
 #include "runtime/analysis.h"
 #include "runtime/assemble.h"
+#include "runtime/drive/layout.h"
 #include "runtime/sweep.h"
 
 #include <stddef.h>
@@ -46,8 +47,9 @@ typedef struct session {
 ir_model *session_compile(const session *s, front_unit *unit);
 
 /* The results base of the session: --out, or results/<model stem>
-   (malloc'ed, NULL when out of memory). */
-char *session_base(const session *s);
+   (malloc'ed; NULL with a message in err: an empty --out, a model name
+   that leaves no folder name, out of memory). */
+char *session_base(const session *s, char *err, size_t errsize);
 
 /* The folder an analysis of this kind writes: that of the model's first
    analysis of the kind, or the kind's own (base/modes) if it declares none
@@ -60,16 +62,17 @@ char *session_dir_of(const session *s, const ir_model *ir, ir_analysis_kind kind
    folder under the base.  Returns an exit code. */
 int session_run(const session *s, const char *which);
 
-/* Take the results folder dir for a run of the model ir with these
-   settings (as text, "" when the IR holds them all): its key is the
-   model's fingerprint with them, kept in dir/STEM.key; a folder that held
-   another run's results is said to be replaced (runtime/drive/layout.h).
-   0, or an exit code (said). */
-int session_claim(const session *s, const ir_model *ir, const char *stem, const char *settings,
-                  const char *dir);
-/* The same, the failure not said but left in err: 0 or −1. */
-int session_claim_quiet(const session *s, const ir_model *ir, const char *stem,
-                        const char *settings, const char *dir, char *err, size_t errsize);
+/* Begin a run of the model ir with these settings (as text, "" when the
+   IR holds them all) into the results folder dir (runtime/drive/layout.h:
+   locked, written in run->stage, swapped in by session_end): its key is
+   the model's fingerprint with the settings, kept in STEM.key; a folder
+   that held another run's results is said to be replaced.  0, or −1 with
+   a message in err. */
+int session_begin(const session *s, const ir_model *ir, const char *stem, const char *settings,
+                  const char *dir, dv_run *run, char *err, size_t errsize);
+/* End it: ok, the stage becomes the folder (0, or −1 with a message);
+   else the folder keeps the previous results (0). */
+int session_end(dv_run *run, int ok, char *err, size_t errsize);
 
 /* Whether an analysis of this kind on ir fits the session's memory limit
    (runtime/memory.h), estimated before anything is allocated: 0, or an

@@ -49,25 +49,32 @@ int session_modes(const session *s, const ir_model *ir, const asm_system *sys, i
 {
     char settings[160];
     snprintf(settings, sizeof settings, "modes reference %d speed %a modes %d", ref, w, nmodes);
-    int crc = session_claim(s, ir, "modes", settings, dir);
-    if (crc) return crc;
+    dv_run run;
+    char err[512];
+    if (session_begin(s, ir, "modes", settings, dir, &run, err, sizeof err)) {
+        fprintf(stderr, "%s: modes: %s\n", s->who, err);
+        return EXIT_RUN_ERROR;
+    }
     double *speeds = malloc((size_t)ir->nrotors * sizeof *speeds);
     modal_result mr;
-    char err[512];
     if (!speeds) {
         fprintf(stderr, "%s: modes: out of memory\n", s->who);
+        session_end(&run, 0, NULL, 0);
         return EXIT_RUN_ERROR;
     }
     ir_rotor_speeds(ir, ref, w, speeds);
     if (modal_solve(ir, sys, speeds, w < 0 ? -1 : 1, nmodes, &mr, err, sizeof err)) {
         fprintf(stderr, "%s: modes: %s\n", s->who, err);
         free(speeds);
+        session_end(&run, 0, NULL, 0);
         return EXIT_RUN_ERROR;
     }
     if (!s->quiet) print_mode_table(ir, speeds, &mr);
     run_info ri = {"modes", s->path, ref};
     int rc = 0;
-    if (mio_write_modes(dir, &ri, ir, speeds, &mr, err, sizeof err)) {
+    if (mio_write_modes(run.stage, &ri, ir, speeds, &mr, err, sizeof err) ||
+        session_end(&run, 1, err, sizeof err)) {
+        session_end(&run, 0, NULL, 0);
         fprintf(stderr, "%s: modes: %s\n", s->who, err);
         rc = EXIT_RUN_ERROR;
     } else if (!s->quiet) {
@@ -133,14 +140,18 @@ int session_campbell(const session *s, const ir_model *ir, const asm_system *sys
     char settings[200];
     snprintf(settings, sizeof settings, "campbell reference %d speeds %a %a %a modes %d", ref, from,
              to, step, nmodes);
-    int crc = session_claim(s, ir, "campbell", settings, dir);
-    if (crc) return crc;
-    cb_result cb;
+    dv_run run;
     char err[512];
+    if (session_begin(s, ir, "campbell", settings, dir, &run, err, sizeof err)) {
+        fprintf(stderr, "%s: campbell: %s\n", s->who, err);
+        return EXIT_RUN_ERROR;
+    }
+    cb_result cb;
     int rc = 0, tty = !s->quiet && isatty(STDERR_FILENO);
     if (cb_run(ir, sys, ref, from, to, step, nmodes, tty ? progress : NULL, NULL, &cb, err,
                sizeof err)) {
         fprintf(stderr, "%s: campbell: %s\n", s->who, err);
+        session_end(&run, 0, NULL, 0);
         return EXIT_RUN_ERROR;
     }
     if (!s->quiet) {
@@ -148,7 +159,9 @@ int session_campbell(const session *s, const ir_model *ir, const asm_system *sys
         print_critical(ir, &cb);
     }
     run_info ri = {"campbell", s->path, ref};
-    if (mio_write_campbell(dir, &ri, ir, &cb, err, sizeof err)) {
+    if (mio_write_campbell(run.stage, &ri, ir, &cb, err, sizeof err) ||
+        session_end(&run, 1, err, sizeof err)) {
+        session_end(&run, 0, NULL, 0);
         fprintf(stderr, "%s: campbell: %s\n", s->who, err);
         rc = EXIT_RUN_ERROR;
     } else if (!s->quiet) {

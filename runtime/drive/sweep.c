@@ -5,6 +5,7 @@
 #include "runtime/drive/sweep.h"
 
 #include "runtime/drive/layout.h"
+#include "runtime/drive/resume.h"
 #include "runtime/drive/summary.h"
 #include "runtime/io/outfile.h"
 #include "runtime/io/progress.h"
@@ -128,8 +129,9 @@ static void unpack(const sweep_run *s, point *p, const unsigned char *b)
 /* --- result files ------------------------------------------------------------ */
 
 typedef struct files {
+    dv_run run; /* the tables are written in run.stage, swapped in when complete */
     tab_writer *table, *poinc;
-    char *table_path, *poinc_path, *table_final, *poinc_final;
+    char *table_path, *poinc_path;
 } files;
 
 char **dv_sweep_columns(const dv_analysis *a, int *ncols)
@@ -174,57 +176,6 @@ void dv_sweep_columns_free(char **n, int k)
     free(n);
 }
 
-/* Drop the rows of points ≥ keep from a partial Poincaré table (a crash
-   may have written them before their point's row in the sweep table). */
-static int trim_poincare(const char *path, int keep, char *err, size_t errsize)
-{
-    FILE *f = fopen(path, "r");
-    if (!f) return 0;
-    outfile o;
-    if (outfile_open(&o, path) != 0) {
-        int e = errno;
-        fclose(f);
-        snprintf(err, errsize, "cannot rewrite %s: %s", path, io_strerror(e));
-        return -1;
-    }
-    char line[4096];
-    int header = 1;
-    while (fgets(line, sizeof line, f)) {
-        size_t len = strlen(line);
-        if (len == 0 || line[len - 1] != '\n') break; /* torn last line */
-        if (!header && atoi(line) >= keep) continue;
-        fputs(line, o.f);
-        header = 0;
-    }
-    fclose(f);
-    if (outfile_close(&o, 1) == 0) return 0;
-    snprintf(err, errsize, "cannot rewrite %s: %s", path, io_strerror(errno));
-    return -1;
-}
-
-/* sweep.key holds the fingerprint of the model and settings a sweep runs
-   (layout.h): a resume must find the same, or its rows would mix two
-   different sweeps. */
-static int check_key(const dv_context *cx, int *replaced, char *err, size_t errsize)
-{
-    char old[64], *part = path_join(cx->dir, "sweep.csv.partial");
-    if (!part) return snprintf(err, errsize, "out of memory"), -1;
-    if (dv_layout_key(cx->dir, "sweep", old, sizeof old)) {
-        free(part);
-        return snprintf(err, errsize, "out of memory"), -1;
-    }
-    int partial = access(part, F_OK) == 0;
-    free(part);
-    if (cx->resume && partial && strcmp(old, cx->key) != 0) {
-        snprintf(err, errsize,
-                 "cannot resume the sweep in %s: it was run with another model or other settings "
-                 "(start it again without --resume, or give another --out)",
-                 cx->dir);
-        return -1;
-    }
-    return dv_layout_claim(cx->dir, "sweep", cx->key, replaced, err, errsize);
-}
-
 /* The class counts and failures of the points a resumed sweep takes over.
    0, or −1 with a message (the table cannot be read). */
 static int tally_resumed(dv_sweep_summary *sum, const dv_analysis *a, const char *table, int done,
@@ -257,39 +208,35 @@ static int tally_resumed(dv_sweep_summary *sum, const dv_analysis *a, const char
     return rc;
 }
 
+/* Take the folder (its stage kept for a resume of the same key), cut what
+   an interrupted run left to its whole points (resume.h), and open the
+   tables there for appending. */
 static int open_files(files *fl, const dv_analysis *a, const dv_context *cx, int *done,
                       int *replaced, char *err, size_t errsize)
 {
     int bif = a->kind == DV_BIFURCATION, ncols;
-    const char *pname = bif ? "bifurcation.csv" : "poincare.csv";
-    char part[64];
-    fl->table_final = path_join(cx->dir, "sweep.csv");
-    fl->poinc_final = path_join(cx->dir, pname);
-    fl->table_path = path_join(cx->dir, "sweep.csv.partial");
-    snprintf(part, sizeof part, "%s.partial", pname);
-    fl->poinc_path = path_join(cx->dir, part);
+    if (dv_run_begin(&fl->run, cx->dir, "sweep", cx->key, cx->resume, err, errsize)) return -1;
+    *replaced = fl->run.replaced;
+    fl->table_path = path_join(fl->run.stage, "sweep.csv");
+    fl->poinc_path = path_join(fl->run.stage, bif ? "bifurcation.csv" : "poincare.csv");
     char **names = dv_sweep_columns(a, &ncols);
     static const char *const pnames[] = {"point", "value", "rev", "x", "y"};
     long present = 0, pp;
-    if (!fl->table_final || !fl->poinc_final || !fl->table_path || !fl->poinc_path || !names) {
+    if (!fl->table_path || !fl->poinc_path || !names) {
         dv_sweep_columns_free(names, ncols);
         snprintf(err, errsize, "out of memory");
         return -1;
     }
-    if (cx->key[0] && check_key(cx, replaced, err, errsize)) {
+    if (fl->run.resumed &&
+        dv_resume_cut(a, fl->table_path, fl->poinc_path, done, err, errsize) != 0) {
         dv_sweep_columns_free(names, ncols);
         return -1;
-    }
-    if (!cx->resume) {
-        unlink(fl->table_path);
-        unlink(fl->poinc_path);
     }
     fl->table =
         tab_open_append(fl->table_path, ncols, (const char *const *)names, &present, err, errsize);
     dv_sweep_columns_free(names, ncols);
     if (!fl->table) return -1;
     *done = (int)present;
-    if (trim_poincare(fl->poinc_path, *done, err, errsize)) return -1;
     fl->poinc = tab_open_append(fl->poinc_path, 5, pnames, &pp, err, errsize);
     return fl->poinc ? 0 : -1;
 }
@@ -310,19 +257,17 @@ static int write_point(files *fl, const sweep_run *s, int i, const point *p, dou
     return rc;
 }
 
-static int close_files(files *fl, int complete, char *err, size_t errsize)
+/* Close the tables; a complete sweep's folder is swapped in (after its
+   summary: sweep_finish), an incomplete one stays in the stage for
+   --resume. */
+static int close_files(files *fl, char *err, size_t errsize)
 {
     int rc = 0;
     if (fl->poinc && tab_close(fl->poinc, 1, err, errsize)) rc = -1;
     if (fl->table && tab_close(fl->table, 1, err, errsize)) rc = -1;
-    if (rc == 0 && complete) {
-        if (rename(fl->poinc_path, fl->poinc_final) || rename(fl->table_path, fl->table_final)) {
-            snprintf(err, errsize, "cannot rename the results into place: %s", io_strerror(errno));
-            rc = -1;
-        }
-    }
-    free(fl->table_path), free(fl->poinc_path), free(fl->table_final), free(fl->poinc_final);
-    memset(fl, 0, sizeof *fl);
+    free(fl->table_path), free(fl->poinc_path);
+    fl->table = fl->poinc = NULL;
+    fl->table_path = fl->poinc_path = NULL;
     return rc;
 }
 
@@ -488,30 +433,42 @@ static int run_points(sweep_run *s, files *fl, int done, const dv_context *cx,
     return rc;
 }
 
-/* Rank 0: the summary, opened before the tables are renamed into place (a
-   sweep whose summary cannot be written stays partial, to be resumed),
-   then the tables, then what the summary says (rc: how the run went). */
+/* Rank 0: the summary, opened before the tables are closed (a sweep whose
+   summary cannot be written stays in its stage, to be resumed), then the
+   tables, then what the summary says (rc: how the run went); a complete
+   sweep's stage is swapped in as its folder, an interrupted one's is kept
+   for --resume. */
 static int sweep_finish(files *fl, const dv_analysis *a, const dv_context *cx, run_clock start,
                         const dv_sweep_summary *sum, int rc, char *err, size_t errsize)
 {
     run_meta m;
     json_meta(a, cx, start, &m);
     dv_summary js;
-    int have = dv_summary_open(&js, cx->dir, "sweep.json", &m) == 0;
+    const char *stage = fl->run.stage;
+    int have = dv_summary_open(&js, stage, "sweep.json", &m) == 0;
     if (!have && rc == 0) {
-        snprintf(err, errsize, "cannot write %s/sweep.json: %s", cx->dir, io_strerror(errno));
+        snprintf(err, errsize, "cannot write %s/sweep.json: %s", stage, io_strerror(errno));
         rc = -1;
     }
     char cerr[256] = "";
-    if (close_files(fl, rc == 0, cerr, sizeof cerr) && rc == 0) {
+    if (close_files(fl, cerr, sizeof cerr) && rc == 0) {
         snprintf(err, errsize, "%s", cerr);
         rc = -1;
     }
-    if (!have) return rc;
-    json_body(&js.w, a, sum, rc ? err : NULL);
-    if (dv_summary_close(&js) && rc == 0) {
-        snprintf(err, errsize, "cannot write %s/sweep.json: %s", cx->dir, io_strerror(errno));
-        rc = -1;
+    if (have) {
+        json_body(&js.w, a, sum, rc ? err : NULL);
+        if (dv_summary_close(&js) && rc == 0) {
+            snprintf(err, errsize, "cannot write %s/sweep.json: %s", stage, io_strerror(errno));
+            rc = -1;
+        }
+    }
+    if (rc == 0 && dv_run_commit(&fl->run, err, errsize)) rc = -1;
+    if (rc) {
+        size_t n = strlen(err);
+        if (n + 1 < errsize && fl->run.stage)
+            snprintf(err + n, errsize - n, "; the points done are kept in %s (--resume continues)",
+                     fl->run.stage);
+        dv_run_release(&fl->run);
     }
     return rc;
 }
@@ -539,14 +496,9 @@ int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *c
     sum->points = s.npoints;
     sum->ranks = s.ranks ? s.ranks->ranks : 1;
     int rank0 = my_rank(&s) == 0;
-    if (rank0 && make_dirs(cx->dir) != 0) {
-        snprintf(err, errsize, "cannot create the results folder %s: %s", cx->dir,
-                 io_strerror(errno));
-        if (s.ranks) s.ranks->share(s.ranks->ctx, &(int){-1});
-        return -1;
-    }
     files fl;
     memset(&fl, 0, sizeof fl);
+    fl.run.fd = -1;
     int done = 0, rc = alloc_points(&s), opened = 0;
     if (rc) snprintf(err, errsize, "out of memory for %d points", s.npoints);
     if (rc == 0 && rank0) opened = (rc = start_files(&fl, a, cx, &done, sum, err, errsize)) == 0;
@@ -571,7 +523,7 @@ int dv_sweep_run(const dv_analysis *a, const dv_points *pts, const dv_context *c
     if (opened) /* a refused resume leaves the summary as it was */
         rc = sweep_finish(&fl, a, cx, start, sum, rc, err, errsize);
     else if (rank0)
-        close_files(&fl, 0, NULL, 0);
+        close_files(&fl, NULL, 0), dv_run_release(&fl.run);
     free_points(&s);
     return rc;
 }

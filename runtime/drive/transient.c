@@ -70,7 +70,9 @@ static int integrate(const dv_analysis *a, const dv_sim *sim, double *row, int n
         k++;
     }
     prog_finish(bar);
-    if (rc == -2) snprintf(err, errsize, "cannot keep the results");
+    if (rc == -2)
+        snprintf(err, errsize, "cannot write the results at t = %.6g s: %s", sim->time(sim->ctx),
+                 io_strerror(io_errno()));
     return rc ? -1 : 0;
 }
 
@@ -166,33 +168,46 @@ static void summary_body(jw *w, const dv_analysis *a, const writer *wr,
     rstat_cols_write(w, &wr->stats, a->cols);
 }
 
-/* Put the tables and the summary into place (rc: how the run went).  The
-   summary is opened first, so tables never stand without one: when it
-   cannot be, they are discarded and the folder keeps what it held. */
-static int transient_finish(const dv_analysis *a, const dv_context *cx, run_clock start, writer *wr,
-                            const dv_transient_result *r, int rc, char *err, size_t errsize)
+/* Put the tables and the summary into place in the stage (rc: how the run
+   went; *whole: all three files were written, even for a failed
+   integration, which they record).  The summary is opened first, so
+   tables never stand without one. */
+static int transient_finish(const dv_analysis *a, const dv_context *cx, const char *dir,
+                            run_clock start, writer *wr, const dv_transient_result *r, int rc,
+                            int *whole, char *err, size_t errsize)
 {
     run_meta m;
     summary_meta(a, cx, start, &m);
     dv_summary s;
-    if (dv_summary_open(&s, cx->dir, "transient.json", &m)) {
+    *whole = 0;
+    if (dv_summary_open(&s, dir, "transient.json", &m)) {
         int e = errno;
         writer_close(wr, 0, NULL, 0);
         if (rc == 0)
-            snprintf(err, errsize, "cannot write %s/transient.json: %s", cx->dir, io_strerror(e));
+            snprintf(err, errsize, "cannot write %s/transient.json: %s", dir, io_strerror(e));
         return -1;
     }
     char cerr[256];
-    if (writer_close(wr, 1, cerr, sizeof cerr) && rc == 0) {
-        snprintf(err, errsize, "%s", cerr);
-        rc = -1;
-    }
+    int tables = writer_close(wr, 1, cerr, sizeof cerr) == 0;
+    if (!tables && rc == 0) snprintf(err, errsize, "%s", cerr);
+    if (!tables) rc = -1;
     summary_body(&s.w, a, wr, r, rc ? err : NULL);
-    if (dv_summary_close(&s) && rc == 0) {
-        snprintf(err, errsize, "cannot write %s/transient.json: %s", cx->dir, io_strerror(errno));
-        rc = -1;
-    }
+    int summary = dv_summary_close(&s) == 0;
+    if (!summary && rc == 0)
+        snprintf(err, errsize, "cannot write %s/transient.json: %s", dir, io_strerror(errno));
+    if (!summary) rc = -1;
+    *whole = tables && summary && (rc == 0 || r->failed);
     return rc;
+}
+
+/* After a failure to write: where the previous and the partial results are. */
+static void say_kept(const dv_run *run, char *err, size_t errsize)
+{
+    size_t n = strlen(err);
+    if (n + 1 < errsize)
+        snprintf(err + n, errsize - n,
+                 "; the previous results in %s are kept, this run's partial ones are in %s",
+                 run->dir, run->stage);
 }
 
 int dv_transient_run(const dv_analysis *a, const dv_sim *sim, const dv_context *cx,
@@ -200,19 +215,23 @@ int dv_transient_run(const dv_analysis *a, const dv_sim *sim, const dv_context *
 {
     run_clock start = run_clock_now();
     memset(res, 0, sizeof *res);
-    if (make_dirs(cx->dir) != 0) {
-        snprintf(err, errsize, "cannot create the results folder %s: %s", cx->dir,
-                 io_strerror(errno));
+    dv_run run; /* the run writes run.stage, swapped in as cx->dir when whole */
+    if (dv_run_begin(&run, cx->dir, "transient", cx->key, 0, err, errsize)) return -1;
+    writer w;
+    int rc = writer_open(&w, a, run.stage, err, errsize), whole = 0;
+    if (rc == 0) rc = dv_transient_rows(a, sim, cx->progress, write_row, &w, res, err, errsize);
+    rc = transient_finish(a, cx, run.stage, start, &w, res, rc, &whole, err, errsize);
+    rstat_cols_free(&w.stats);
+    res->replaced = run.replaced;
+    if (!whole) {
+        say_kept(&run, err, errsize);
+        dv_run_release(&run);
         return -1;
     }
-    int replaced = 0;
-    if (cx->key[0] && dv_layout_claim(cx->dir, "transient", cx->key, &replaced, err, errsize))
-        return -1;
-    writer w;
-    int rc = writer_open(&w, a, cx->dir, err, errsize);
-    if (rc == 0) rc = dv_transient_rows(a, sim, cx->progress, write_row, &w, res, err, errsize);
-    rc = transient_finish(a, cx, start, &w, res, rc, err, errsize);
-    rstat_cols_free(&w.stats);
-    res->replaced = replaced;
+    char cerr[512];
+    if (dv_run_commit(&run, cerr, sizeof cerr) && rc == 0) {
+        snprintf(err, errsize, "%s", cerr);
+        rc = -1;
+    }
     return rc;
 }

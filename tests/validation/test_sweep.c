@@ -10,9 +10,16 @@
  *    (period-1) and the rub force is zero.
  * 2. A sweep on two threads writes the same files, byte for byte, as on
  *    one thread.
- * 3. An interrupted sweep (its partial tables cut after 4 of 8 points, with
- *    Poincaré rows of a 5th point written before the crash) resumes to the
- *    same files as an uninterrupted run.
+ * 3. An interrupted sweep (its tables in the stage folder DIR.partial/ cut
+ *    after 4 of 8 points, with Poincaré rows of a 5th point written before
+ *    the crash) resumes to the same files as an uninterrupted run.
+ * 4. --resume trusts no row count: a stage whose tables are damaged — a
+ *    sweep row repeated, a swept value that is not this sweep's, a
+ *    Poincaré row missing or repeated in the middle of a point, rows of a
+ *    point that failed — is cut before the first point it does not hold
+ *    whole and right (counted by hand for each case below), and the
+ *    resumed files are still byte for byte those of an uninterrupted run:
+ *    nothing is duplicated, nothing lost.
  */
 #include "tests/support/testlib.h"
 
@@ -96,19 +103,88 @@ static int run_in(const char *dir, int threads, int resume, sw_summary *s)
     return rc;
 }
 
-/* Keep the first `rows` data lines of a CSV (plus the header). */
-static void cut(const char *from, const char *to, int rows, const char *extra)
+/* The lines of a file (each with its '\n'), *n of them. */
+static char **lines_of(const char *path, int *n)
 {
-    FILE *in = fopen(from, "r"), *out = fopen(to, "w");
-    char line[4096];
-    int n = -1;
-    while (in && out && fgets(line, sizeof line, in) && n < rows) {
-        fputs(line, out);
-        n++;
+    char *text = slurp(path), **v = NULL;
+    *n = 0;
+    for (char *p = text, *nl; *p; p = nl + 1) {
+        nl = strchr(p, '\n');
+        if (!nl) break;
+        v = realloc(v, (size_t)(*n + 1) * sizeof *v);
+        v[(*n)++] = strndup(p, (size_t)(nl - p + 1));
     }
-    if (out && extra) fputs(extra, out); /* a later point's row, written before a crash */
-    if (in) fclose(in);
-    if (out) fclose(out);
+    free(text);
+    return v;
+}
+
+static void free_lines(char **v, int n)
+{
+    for (int i = 0; i < n; i++) free(v[i]);
+    free(v);
+}
+
+/* Write lines which[0..k) of v (−1 ends the list) and then extra to path. */
+static void write_lines(const char *path, char **v, const int *which, const char *extra)
+{
+    FILE *f = fopen(path, "w");
+    for (int i = 0; f && which[i] >= 0; i++) fputs(v[which[i]], f);
+    if (f && extra) fputs(extra, f); /* a later point's row, written before a crash */
+    if (f) fclose(f);
+}
+
+/* Lines [from, to) appended to list at *k. */
+static void span(int *list, int *k, int from, int to)
+{
+    for (int i = from; i < to; i++) list[(*k)++] = i;
+    list[*k] = -1;
+}
+
+enum { REV = 16 }; /* kept revolutions: Poincaré rows per point */
+
+/* The stage of an interrupted run in d3.partial: the sweep rows and the
+   Poincaré rows listed (line numbers of the complete run's files, 0 the
+   header), the complete run's key. */
+static void stage(const char *d1, const char *d3, const int *rows, const int *prows,
+                  const char *extra)
+{
+    char p[512], q[512], cmd[1100];
+    snprintf(cmd, sizeof cmd, "rm -rf %s %s.partial && mkdir -p %s.partial", d3, d3, d3);
+    CHECK(system(cmd) == 0);
+    int n;
+    snprintf(p, sizeof p, "%s/sweep.csv", d1);
+    char **v = lines_of(p, &n);
+    snprintf(q, sizeof q, "%s.partial/sweep.csv", d3);
+    write_lines(q, v, rows, NULL);
+    free_lines(v, n);
+    snprintf(p, sizeof p, "%s/poincare.csv", d1);
+    v = lines_of(p, &n);
+    snprintf(q, sizeof q, "%s.partial/poincare.csv", d3);
+    write_lines(q, v, prows, extra);
+    free_lines(v, n);
+    snprintf(cmd, sizeof cmd, "cp %s/sweep.key %s.partial/", d1, d3);
+    CHECK(system(cmd) == 0);
+}
+
+/* Resume in d3: `resumed` points taken over, the files those of d1. */
+static void resumes_to(const char *d1, const char *d3, int resumed, const char *what)
+{
+    sw_summary s3, s1;
+    memset(&s1, 0, sizeof s1);
+    CHECK(run_in(d3, 2, 1, &s3) == 0);
+    if (s3.resumed != resumed)
+        printf("%s: %d points resumed, %d expected\n", what, s3.resumed, resumed);
+    CHECK(s3.resumed == resumed && s3.computed == s3.points - resumed);
+    static const char *files[] = {"sweep.csv", "poincare.csv"};
+    char p[512], q[512];
+    for (int i = 0; i < 2; i++) {
+        snprintf(p, sizeof p, "%s/%s", d1, files[i]);
+        snprintf(q, sizeof q, "%s/%s", d3, files[i]);
+        if (!same_file(p, q)) printf("%s: %s differs from the uninterrupted run's\n", what, q);
+        CHECK(same_file(p, q));
+    }
+    snprintf(p, sizeof p, "%s.partial", d3);
+    CHECK(access(p, F_OK) != 0); /* swapped in */
 }
 
 static void bookkeeping(void)
@@ -129,30 +205,65 @@ static void bookkeeping(void)
         CHECK(same_file(p, q));
     }
     /* an interrupted run: 4 complete points, and Poincaré rows of the 5th */
-    char cmd[1024];
-    snprintf(cmd, sizeof cmd, "mkdir -p %s", d3);
-    CHECK(system(cmd) == 0);
-    snprintf(p, sizeof p, "%s/sweep.csv", d1);
-    snprintf(q, sizeof q, "%s/sweep.csv.partial", d3);
-    cut(p, q, 4, NULL);
-    snprintf(p, sizeof p, "%s/poincare.csv", d1);
-    snprintf(q, sizeof q, "%s/poincare.csv.partial", d3);
-    cut(p, q, 4 * 16, "4,280,0,1,1\n4,280,1,");
+    int rows[64], prows[512], k = 0, pk = 0;
+    span(rows, &k, 0, 5);
+    span(prows, &pk, 0, 1 + 4 * REV);
+    stage(d1, d3, rows, prows, "4,280,0,1,1\n4,280,1,");
     /* without the interrupted run's key (model and settings) it is refused */
+    snprintf(p, sizeof p, "%s.partial/sweep.key", d3);
+    unlink(p);
     CHECK(run_in(d3, 2, 1, &s3) != 0);
-    snprintf(cmd, sizeof cmd, "cp %s/sweep.key %s/", d1, d3);
-    CHECK(system(cmd) == 0);
+    stage(d1, d3, rows, prows, "4,280,0,1,1\n4,280,1,");
     CHECK(run_in(d3, 2, 1, &s3) == 0);
     /* the resumed run counts the points it took over */
     CHECK(s3.resumed == 4 && s3.computed == s1.points - 4);
-    for (int k = 0; k < 4; k++) CHECK(s3.classes[k] == s1.classes[k]);
+    for (int c = 0; c < 4; c++) CHECK(s3.classes[c] == s1.classes[c]);
     for (int i = 0; i < 2; i++) {
         snprintf(p, sizeof p, "%s/%s", d1, files[i]);
         snprintf(q, sizeof q, "%s/%s", d3, files[i]);
         CHECK(same_file(p, q));
     }
-    snprintf(cmd, sizeof cmd, "rm -rf %s", base);
-    CHECK(system(cmd) == 0);
+
+    /* damaged stages: sweep rows 0..5 are lines 1..6, point i's Poincaré
+       rows lines 1 + 16 i .. 16 (i + 1) */
+    k = pk = 0; /* point 3's sweep row twice: points 0–3 are whole */
+    span(rows, &k, 0, 5), span(rows, &k, 4, 7);
+    span(prows, &pk, 0, 1 + 6 * REV);
+    stage(d1, d3, rows, prows, NULL);
+    resumes_to(d1, d3, 4, "a repeated sweep row");
+
+    k = pk = 0; /* point 2's row with the value of point 3: points 0–1 */
+    span(rows, &k, 0, 3), span(rows, &k, 4, 5), span(rows, &k, 4, 7);
+    span(prows, &pk, 0, 1 + 6 * REV);
+    stage(d1, d3, rows, prows, NULL);
+    resumes_to(d1, d3, 2, "a sweep row of another value");
+
+    k = pk = 0; /* point 2's 6th revolution missing: points 0–1 */
+    span(rows, &k, 0, 7);
+    span(prows, &pk, 0, 1 + 2 * REV + 5), span(prows, &pk, 1 + 2 * REV + 6, 1 + 6 * REV);
+    stage(d1, d3, rows, prows, NULL);
+    resumes_to(d1, d3, 2, "a Poincaré row missing");
+
+    k = pk = 0; /* point 1's Poincaré rows twice: point 0 */
+    span(rows, &k, 0, 7);
+    span(prows, &pk, 0, 1 + 2 * REV), span(prows, &pk, 1 + REV, 1 + 6 * REV);
+    stage(d1, d3, rows, prows, NULL);
+    resumes_to(d1, d3, 1, "Poincaré rows repeated");
+
+    k = pk = 0; /* a line of garbage after point 4's rows: points 0–3 */
+    span(rows, &k, 0, 7);
+    span(prows, &pk, 0, 1 + 5 * REV);
+    stage(d1, d3, rows, prows, "\x01\x02 not a row\n");
+    resumes_to(d1, d3, 4, "garbage in the Poincaré table");
+
+    k = pk = 0; /* no Poincaré rows at all: nothing can be kept */
+    span(rows, &k, 0, 7);
+    span(prows, &pk, 0, 1);
+    stage(d1, d3, rows, prows, NULL);
+    resumes_to(d1, d3, 0, "no Poincaré rows");
+
+    snprintf(p, sizeof p, "rm -rf %s", base);
+    CHECK(system(p) == 0);
 }
 
 int main(void)

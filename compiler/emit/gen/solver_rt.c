@@ -739,11 +739,12 @@ static int gen_write_system(const char *path, const gen_opts *o)
         return -1;
     }
     struct gen_data *d = calloc(1, sizeof *d);
-    FILE *f = fopen(path, "w");
+    outfile of; /* only over a regular file, never through a link (outfile.h) */
+    FILE *f = d && outfile_open(&of, path) == 0 ? of.f : NULL;
     if (!d || !f) {
-        fprintf(stderr, "%s: cannot write %s: %s\n", gen_program, path, strerror(errno));
+        fprintf(stderr, "%s: cannot write %s: %s\n", gen_program, path,
+                io_strerror(d ? errno : ENOMEM));
         free(d);
-        if (f) fclose(f);
         return -1;
     }
     gen_model(d, o->sets, o->nsets, -1, 0.0);
@@ -783,7 +784,9 @@ static int gen_write_system(const char *path, const gen_opts *o)
     for (int i = 0; i < GEN_N; i++) fprintf(f, " %.17g", q0[i]);
     fprintf(f, "\nend\n");
     free(d);
-    return fclose(f) == 0 ? 0 : -1;
+    if (outfile_close(&of, 1) == 0) return 0;
+    fprintf(stderr, "%s: cannot write %s: %s\n", gen_program, path, io_strerror(errno));
+    return -1;
 }
 
 /* --- main ------------------------------------------------------------------------- */
@@ -854,7 +857,9 @@ static int gen_main(int argc, char **argv)
         return 2;
     }
     if (gen_memory(&o)) return 1;
-    char *base = dv_layout_base(o.out, GEN_MODEL_PATH);
+    char berr[512];
+    char *base = dv_layout_base(o.out, GEN_MODEL_PATH, berr, sizeof berr);
+    if (!base && gen_rank == 0) fprintf(stderr, "%s: %s\n", gen_program, berr);
     for (int i = 0; base && rc == 0 && i < GEN_NANALYSES; i++) {
         const gen_analysis *g = &gen_analyses[i];
         if (!gen_selected(g, &o)) continue;
@@ -867,7 +872,7 @@ static int gen_main(int argc, char **argv)
             rc = 1;
         free(dir);
     }
-    if (!base) rc = 1;
+    if (!base) rc = 2;
     free(base);
     return rc;
 }
