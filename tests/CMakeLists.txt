@@ -236,3 +236,10 @@ add_test(NAME cli_memory COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DMODEL=${CMAKE_CURRENT_SOURCE_DIR}/cli/long_shaft.rotor -DLUA=${CMAKE_CURRENT_SOURCE_DIR}/cli/memory.lua
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-memory -DSANITIZE=${WHIRL_SANITIZE}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_memory.cmake)
+
+# Never outside --out, never over what is not whirl's, one run per folder:
+# degenerate names, links and pipes as targets, a resume through ./MODEL,
+# and a real full disk where a tmpfs can be mounted (docs/results.md).
+add_test(NAME cli_folders COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DMODEL=${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-folders
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_folders.cmake)

@@ -76,10 +76,11 @@ static int job_start(job *j, int argc, char **argv, ir_analysis_kind kind)
                 j->ir->ndof);
         return EXIT_RUN_ERROR;
     }
-    j->dir = session_dir_of(&j->s, j->ir, kind);
+    char err[512];
+    j->dir = session_dir_of(&j->s, j->ir, kind, err, sizeof err);
     if (j->dir) return 0;
-    fprintf(stderr, "whirl %s: out of memory for the results folder's name\n", j->o.command);
-    return EXIT_RUN_ERROR;
+    fprintf(stderr, "whirl %s: %s\n", j->o.command, err);
+    return EXIT_USAGE;
 }
 
 static void job_end(job *j)

@@ -44,14 +44,14 @@ static char *analysis_dir(const char *base, const ir_model *ir, int k)
     return path_join(base, name);
 }
 
-char *session_dir_of(const session *s, const ir_model *ir, ir_analysis_kind kind)
+char *session_dir_of(const session *s, const ir_model *ir, ir_analysis_kind kind, char *err,
+                     size_t errsize)
 {
-    char err[512];
-    char *base = session_base(s, err, sizeof err), *dir = NULL;
-    if (!base) fprintf(stderr, "%s: %s\n", s->who, err);
+    char *base = session_base(s, err, errsize), *dir = NULL;
     for (int k = 0; base && !dir && k < ir->nanalyses; k++)
         if (ir->analyses[k].kind == kind) dir = analysis_dir(base, ir, k);
     if (base && !dir) dir = path_join(base, ir_analysis_name(kind));
+    if (base && !dir) snprintf(err, errsize, "out of memory for the results folder's name");
     free(base);
     return dir;
 }

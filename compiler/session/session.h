@@ -54,8 +54,9 @@ char *session_base(const session *s, char *err, size_t errsize);
 /* The folder an analysis of this kind writes: that of the model's first
    analysis of the kind, or the kind's own (base/modes) if it declares none
    — so `whirl modes` and `whirl run` of the model's modes analysis write
-   the same folder.  malloc'ed; NULL when out of memory. */
-char *session_dir_of(const session *s, const ir_model *ir, ir_analysis_kind kind);
+   the same folder.  malloc'ed; NULL with a message in err (session_base). */
+char *session_dir_of(const session *s, const ir_model *ir, ir_analysis_kind kind, char *err,
+                     size_t errsize);
 
 /* Run the declared analyses that `which` selects — a kind ("sweep"), a
    1-based position ("2"), or NULL for all — in file order, each into its

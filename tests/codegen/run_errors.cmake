@@ -158,3 +158,24 @@ execute_process(COMMAND ${CC} -std=c11 -fsyntax-only "-Dnl_port_gather1=(" ${WOR
 if(rc EQUAL 0 OR NOT "${out}${err}" MATCHES "runtime/numerics/nl_port\\.h:[0-9]+")
   message(FATAL_ERROR "the compiler's message does not name runtime/numerics/nl_port.h:\n${out}${err}")
 endif()
+
+# results folders (docs/results.md, "One run, whole"): an empty --out is an
+# error, and a folder that is a link, or holds files whirl did not write, is
+# refused, saying why, and left as it was
+expect(2 "--out needs a folder name" sh -c "'${WORK}/params' --out '' --duration 1ms")
+file(MAKE_DIRECTORY ${WORK}/mine ${WORK}/lnk)
+file(WRITE ${WORK}/mine/notes.txt "mine\n")
+file(CREATE_LINK ${WORK}/mine ${WORK}/lnk/transient SYMBOLIC)
+expect(1 "will not replace .*lnk/transient: it is a symbolic link" ${WORK}/params --analysis transient --duration 1ms --out ${WORK}/lnk)
+file(RENAME ${WORK}/mine ${WORK}/lnk2)
+file(REMOVE ${WORK}/lnk/transient)
+file(RENAME ${WORK}/lnk2 ${WORK}/lnk/transient)
+expect(1 "will not replace .*lnk/transient: it holds files whirl did not write" ${WORK}/params --analysis transient --duration 1ms --out ${WORK}/lnk)
+file(GLOB left RELATIVE ${WORK}/lnk/transient ${WORK}/lnk/transient/*)
+if(NOT left STREQUAL "notes.txt")
+  message(FATAL_ERROR "a refused run changed the folder: ${left}")
+endif()
+expect(0 "" ${WORK}/params --analysis transient --duration 1ms --out ${WORK}/ok)
+if(NOT EXISTS ${WORK}/ok/transient/transient.csv OR EXISTS ${WORK}/ok/transient.partial)
+  message(FATAL_ERROR "the generated solver's run was not swapped into place")
+endif()
