@@ -12,8 +12,9 @@
  * Files (docs/results.md): sweep.csv, poincare.csv (bifurcation.csv for a
  * bifurcation), sweep.json, and sweep.key, the fingerprint of the model and
  * settings (runtime/drive/layout.h) that a resume must find again; while
- * running, the tables are *.partial and are renamed when the sweep
- * completes.
+ * running, they are in the stage DIR.partial/, swapped in as DIR when the
+ * sweep completes, kept for --resume when it does not (whose rows are
+ * checked and cut: runtime/drive/resume.h).
  */
 #ifndef WHIRL_DV_SWEEP_H
 #define WHIRL_DV_SWEEP_H
