@@ -33,7 +33,8 @@ int cmd_run(int argc, char **argv)
         char who[64];
         session ses = cli_session(&o, who, sizeof who);
         rc = session_run(&ses, o.analysis);
-        char *base = rc == 0 && o.plot ? session_base(&ses) : NULL;
+        char err[512];
+        char *base = rc == 0 && o.plot ? session_base(&ses, err, sizeof err) : NULL;
         if (base) cli_plot_after_run(base, o.quiet);
         free(base);
     }

@@ -109,6 +109,24 @@ static int lo_ends_with(const char *s, const char *tail)
     return a >= b && !strcmp(s + a - b, tail);
 }
 
+/* whirl plot's folder of figures inside a results folder (compiler/plot/):
+   regular files only.  1 if path is one, else 0. */
+static int lo_is_plots(const char *path, const char *name)
+{
+    if (strcmp(name, "plots") != 0) return 0;
+    DIR *d = opendir(path);
+    int ok = d != NULL;
+    for (struct dirent *e; ok && (e = readdir(d));) {
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
+        char *p = path_join(path, e->d_name);
+        struct stat st;
+        ok = p && lstat(p, &st) == 0 && S_ISREG(st.st_mode);
+        free(p);
+    }
+    if (d) closedir(d);
+    return ok;
+}
+
 /* Is dir whirl's?  1 missing, 0 whirl's (regular files only, with
    need_key a key file among them, or empty), −1 with a message (errno
    set).  A stage (DIR.partial, named by whirl) needs no key: a run can
@@ -137,8 +155,10 @@ static int lo_check_ours(const char *dir, int need_key, char *err, size_t errsiz
         char *path = path_join(dir, e->d_name);
         oom |= !path;
         int regular = path && lstat(path, &st) == 0 && S_ISREG(st.st_mode);
+        int plots = path && !regular && S_ISDIR(st.st_mode) && lo_is_plots(path, e->d_name);
         free(path);
         if (!path) continue;
+        if (plots) continue; /* whirl plot's figures of these results */
         if (!regular && !stranger[0]) snprintf(stranger, sizeof stranger, "%s", e->d_name);
         files++;
         key |= regular && lo_ends_with(e->d_name, ".key");
@@ -170,7 +190,12 @@ static int lo_clear_dir(const char *dir, int remove_it)
         if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
         char *path = path_join(dir, e->d_name);
         struct stat st;
-        if (!path || lstat(path, &st) != 0 || !S_ISREG(st.st_mode) || unlink(path) != 0) rc = -1;
+        int ok = path && lstat(path, &st) == 0;
+        if (ok && S_ISDIR(st.st_mode) && lo_is_plots(path, e->d_name))
+            ok = lo_clear_dir(path, 1) == 0; /* figures of the results removed */
+        else
+            ok = ok && S_ISREG(st.st_mode) && unlink(path) == 0;
+        if (!ok) rc = -1;
         free(path);
         if (!path) errno = ENOMEM;
     }
