@@ -7,6 +7,7 @@
 
 #include "compiler/plot/plot_fig.h"
 #include "compiler/plot/plot_report.h"
+#include "runtime/io/outfile.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -116,15 +117,15 @@ static int draw(const char *plots, const plot_fig *fig, int format, const char *
     snprintf(out, sizeof out, "%s.%s", fig->name, ext);
     snprintf(log, sizeof log, "%s.%s.log", fig->name, ext);
     plot_path(path, sizeof path, plots, script);
-    FILE *f = fopen(path, "w");
-    if (!f) {
-        snprintf(err, errsize, "cannot write %s: %s", path, strerror(errno));
+    outfile of; /* only over a regular file, never through a link (outfile.h) */
+    if (outfile_open(&of, path) != 0) {
+        snprintf(err, errsize, "cannot write %s: %s", path, io_strerror(errno));
         return PLOT_FAILED;
     }
-    fprintf(f, "# %s — drawn by whirl plot from the results beside this folder\n", fig->title);
-    fprintf(f, "%s\nset output '%s'\n%s", terminal(format), tmp, fig->body);
-    if (fclose(f) != 0) {
-        snprintf(err, errsize, "cannot write %s: %s", path, strerror(errno));
+    fprintf(of.f, "# %s — drawn by whirl plot from the results beside this folder\n", fig->title);
+    fprintf(of.f, "%s\nset output '%s'\n%s", terminal(format), tmp, fig->body);
+    if (outfile_close(&of, 1) != 0) {
+        snprintf(err, errsize, "cannot write %s: %s", path, io_strerror(errno));
         return PLOT_FAILED;
     }
     int rc = run_gnuplot(gnuplot, plots, script, log);
@@ -150,8 +151,9 @@ static int draw(const char *plots, const plot_fig *fig, int format, const char *
     if (msg[0]) fprintf(stderr, "whirl plot: warning: gnuplot on %s/%s:\n%s\n", plots, script, msg);
     plot_path(path, sizeof path, plots, log);
     unlink(path);
-    if (rename(from, to) != 0) {
-        snprintf(err, errsize, "cannot put %s into place: %s", to, strerror(errno));
+    if (io_check_target(to) != 0 || rename(from, to) != 0) {
+        snprintf(err, errsize, "cannot put %s into place: %s", to, io_strerror(errno));
+        unlink(from);
         return PLOT_FAILED;
     }
     return 0;
