@@ -23,6 +23,7 @@
 /* One computed point, waiting to be written in order. */
 typedef struct point {
     int ready, ok;
+    int taken; /* by a worker: it will be ready */
     double value;
     double *values;  /* measure columns */
     double *px, *py; /* Poincaré points of the first poincare measure */
@@ -37,6 +38,7 @@ typedef struct sweep_run {
     int npoints, ncols, nrev;
     point *pts;
     int *mine, nmine, next; /* this rank's points still to compute; the next to take */
+    int stopped;            /* no more points are taken (a write failed) */
     pthread_mutex_t lock;
     pthread_cond_t done;
 } sweep_run;
@@ -68,6 +70,7 @@ static void *worker(void *arg)
     for (;;) {
         pthread_mutex_lock(&s->lock);
         int k = s->next < s->nmine ? s->next++ : -1;
+        if (k >= 0) s->pts[s->mine[k]].taken = 1;
         pthread_mutex_unlock(&s->lock);
         if (k < 0) return NULL;
         point *p = &s->pts[s->mine[k]];
@@ -79,10 +82,13 @@ static void *worker(void *arg)
     }
 }
 
+/* Wait for point i, unless the sweep stopped before a worker took it
+   (then it never comes: a full disk no longer hangs the sweep). */
 static void wait_ready(sweep_run *s, int i)
 {
     pthread_mutex_lock(&s->lock);
-    while (!s->pts[i].ready) pthread_cond_wait(&s->done, &s->lock);
+    while (!s->pts[i].ready && (s->pts[i].taken || !s->stopped))
+        pthread_cond_wait(&s->done, &s->lock);
     pthread_mutex_unlock(&s->lock);
 }
 
@@ -383,6 +389,7 @@ static int collect(sweep_run *s, files *fl, int done, const dv_context *cx, dv_s
             rc = -1;
             pthread_mutex_lock(&s->lock); /* stop this rank's workers early */
             s->next = s->nmine;
+            s->stopped = 1;
             pthread_mutex_unlock(&s->lock);
         }
         tally(sum, s, i, p);

@@ -10,6 +10,9 @@
  *    run beside the summary of another), and the partial files are in
  *    DIR.partial/.  Past the last commit the run succeeds and the folder
  *    holds the new run whole.
+ *    A sweep meeting a full disk at each of its commits in turn keeps the
+ *    previous sweep whole, and --resume from what it left ends with the
+ *    files of an uninterrupted sweep, byte for byte.
  * 2. A disk that fills up in the middle of the run (RLIMIT_FSIZE of 64 KiB
  *    in a child process: writes fail with EFBIG): the message names the
  *    time and "EFBIG: File too large"; the previous run stays whole.
@@ -31,6 +34,7 @@
 #include "compiler/front.h"
 #include "runtime/drive/layout.h"
 #include "runtime/io/outfile.h"
+#include "runtime/sweep.h"
 #include "runtime/transient.h"
 
 #include <dirent.h>
@@ -174,6 +178,80 @@ static void full_disk(void)
            failures, k - 1);
     CHECK(failures >= 4); /* key, CSV, NPY and JSON commits at least */
     snap_free(&before);
+}
+
+static const char *sweep_text =
+    "rigid JR { speed 250 rad/s; mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2;\n"
+    "  unbalance 200 g*mm; station A at -100 mm; station B at 100 mm; station C at 0 mm; }\n"
+    "bearing BA at JR.A { k 5e5 N/m; c 100 N*s/m; }\n"
+    "bearing BB at JR.B { k 5e5 N/m; c 100 N*s/m; }\n"
+    "analysis sweep { vary JR.speed over 200 rad/s .. 300 rad/s step 50 rad/s;\n"
+    "  settle 5 rev; keep 4 rev; steps_per_rev 32; measure rms(JR.C), poincare(JR.C); }\n";
+
+static ir_model *sweep_model(void *ctx, double value, char *err, size_t errsize)
+{
+    (void)ctx;
+    param_override ov = {"JR.speed", value, {0, 0, -1, 1}, 0};
+    front_unit u;
+    ir_model *ir = front_compile(&u, "sweep.rotor", sweep_text, strlen(sweep_text), &ov, 1);
+    if (!ir) snprintf(err, errsize, "the sweep's model does not compile");
+    front_unit_free(&u);
+    return ir;
+}
+
+static int run_sweep(const char *dir, int resume, char *err, size_t errsize)
+{
+    ir_model *ir = sweep_model(NULL, 0, err, errsize);
+    if (!ir) return -1;
+    an_context cx = {dir, "sweep.rotor", 0, NULL, 0, 1, resume};
+    sw_summary sum;
+    int rc = sw_run(ir, 0, sweep_model, NULL, &cx, &sum, err, errsize);
+    ir_free(ir);
+    return rc;
+}
+
+static void full_disk_sweep(void)
+{
+    char err[1024];
+    const char *ref = at("sweep-ref/sweep"), *dir = at("sweep-full/sweep");
+    CHECK(run_sweep(ref, 0, err, sizeof err) == 0);
+    snapshot want, before, now;
+    snap(&want, ref);
+    int k, failures = 0;
+    for (k = 1; k < 40; k++) {
+        CHECK(run_sweep(dir, 0, err, sizeof err) == 0); /* a complete sweep in place */
+        snap(&before, dir);
+        fail_io.calls = fail_io.refused = 0;
+        fail_io.fail_at = k;
+        fail_io.armed = 1;
+        int rc = run_sweep(dir, 0, err, sizeof err);
+        fail_io.armed = 0;
+        if (fail_io.refused == 0) {
+            CHECK(rc == 0);
+            snap_free(&before);
+            break;
+        }
+        if (rc != 0) {
+            failures++;
+            CHECK(strstr(err, "ENOSPC: No space left on device") != NULL);
+            snap(&now, dir);
+            CHECK(snap_same(&before, &now));
+            snap_free(&now);
+        }
+        /* what it left resumes to the uninterrupted sweep's tables */
+        CHECK(run_sweep(dir, 1, err, sizeof err) == 0);
+        snap(&now, dir);
+        CHECK(now.n == want.n && now.n >= 4);
+        for (int i = 0; i < now.n && i < want.n; i++)
+            if (strstr(now.name[i], ".csv")) /* sweep.json holds times */
+                CHECK(!strcmp(now.name[i], want.name[i]) && now.len[i] == want.len[i] &&
+                      !memcmp(now.text[i], want.text[i], now.len[i]));
+        snap_free(&now), snap_free(&before);
+    }
+    printf("full disk in a sweep: %d of %d commits refused failed it, each resumed whole\n",
+           failures, k - 1);
+    CHECK(failures >= 3); /* key, tables, summary */
+    snap_free(&want);
 }
 
 /* --- 2. a disk that fills up while the run writes ------------------------------------ */
@@ -353,6 +431,7 @@ int main(void)
 {
     CHECK(mkdtemp(root) != NULL);
     full_disk();
+    full_disk_sweep();
     filling_disk();
     concurrent_runs();
     foreign_targets();
