@@ -13,6 +13,9 @@ whirl_test(unit_units unit/test_units.c)
 whirl_test(unit_shaft_element unit/test_shaft_element.c)
 whirl_test(unit_dof_order unit/test_dof_order.c)
 whirl_test(unit_results_io unit/test_results_io.c)
+# A results folder holds one whole run: a full disk (an fsync shim), two runs
+# at once, targets whirl did not write (docs/results.md, "One run, whole").
+whirl_test(unit_results_folder unit/test_results_folder.c)
 whirl_test(unit_spectrum unit/test_spectrum.c)
 whirl_test(unit_classify unit/test_classify.c)
 whirl_test(unit_band unit/test_band.c)
@@ -239,3 +242,10 @@ add_test(NAME cli_memory COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DMODEL=${CMAKE_CURRENT_SOURCE_DIR}/cli/long_shaft.rotor -DLUA=${CMAKE_CURRENT_SOURCE_DIR}/cli/memory.lua
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-memory -DSANITIZE=${WHIRL_SANITIZE}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_memory.cmake)
+
+# Never outside --out, never over what is not whirl's, one run per folder:
+# degenerate names, links and pipes as targets, a resume through ./MODEL,
+# and a real full disk where a tmpfs can be mounted (docs/results.md).
+add_test(NAME cli_folders COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DMODEL=${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-folders
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_folders.cmake)
