@@ -490,6 +490,21 @@ static ast_expr *path_expr(chk *c, const char *path)
     return e;
 }
 
+/* The params in file order, as check_file evaluates them, so that a chain
+   of params written in order of use is as shallow here as there; quietly,
+   and what failed is forgotten, so the path's own evaluation reports it. */
+static void eval_params_in_order(chk *c)
+{
+    c->quiet++;
+    for (int i = 0; i < c->file->nstmts && !c->diag->oom; i++) {
+        ast_stmt *s = c->file->stmts[i];
+        sym *y = s->is_param ? sym_find(c, s->param_name) : NULL;
+        if (y && y->stmt == s) eval_param(c, y);
+    }
+    c->quiet--;
+    memo_forget_failed(&c->values);
+}
+
 int check_eval_path(ast_file *f, diag_ctx *d, const param_override *ov, int nov, const char *path,
                     double *out_value, unit_dim *out_dim)
 {
@@ -498,6 +513,7 @@ int check_eval_path(ast_file *f, diag_ctx *d, const param_override *ov, int nov,
     value v = {0, {0, 0, 0, 0}, false};
     if (chk_init(&c, f, d, ov, nov)) {
         collect_symbols(&c);
+        if (!d->oom) eval_params_in_order(&c);
         ast_expr *e = d->oom ? NULL : path_expr(&c, path);
         if (e && e->npath > 0) v = eval_expr(&c, e);
     }

@@ -70,9 +70,20 @@ typedef struct chk {
     double override_value;
     check_override *overrides;
     int noverrides;
-    int seen_dofs; /* a `dofs` statement was checked */
+    int seen_dofs;      /* a `dofs` statement was checked */
+    int eval_depth;     /* expressions being evaluated, one within another */
+    int ref_depth;      /* references to params and fields being evaluated, nested */
+    int depth_reported; /* CHECK_MAX_EVAL_DEPTH or CHECK_MAX_REF_DEPTH exceeded, said once */
+    int rotors_refused; /* more than IR_MAX_ROTORS rotors, said once */
     model *m;
 } chk;
+
+/* Evaluation recurses: through the operations of an expression (each at
+   most PARSE_MAX_EXPR_DEPTH deep) and into the params and fields it names
+   that are not evaluated yet.  Both nestings are bounded, so a chain of
+   params or fields written in reverse order of use is an error at the
+   reference that goes too deep, not a stack overflow. */
+enum { CHECK_MAX_EVAL_DEPTH = 1000, CHECK_MAX_REF_DEPTH = 200 };
 
 /* A value as evaluated: SI number and dimension. */
 typedef struct value {
@@ -105,6 +116,8 @@ void memo_clear(memo_table *t);
 void memo_free(memo_table *t);
 /* True if this expression was evaluated before and failed (already reported). */
 bool memo_failed(chk *c, const ast_expr *e);
+/* Forget the evaluations that failed: evaluated again when next used. */
+void memo_forget_failed(memo_table *t);
 /* The override for field `field` of block `owner` (NULL: a param named
    field), or NULL.  Marks it used. */
 check_override *override_find(chk *c, const char *owner, const char *field);
