@@ -12,12 +12,21 @@
 
 enum { MAX_ELEMENTS_PER_SECTION = 1000, MAX_NODES_PER_ROTOR = 20000 };
 
-/* NULL when out of memory (reported). */
+/* NULL when out of memory (reported), or past IR_MAX_ROTORS: the rotors
+   beyond are refused (said once) before anything of them is checked, so
+   nothing after depends on more than IR_MAX_ROTORS of them. */
 static m_rotor *new_rotor(chk *c, const ast_stmt *s, sym *y, int rigid)
 {
     model *m = c->m;
-    if (m->nrotors == IR_MAX_ROTORS)
-        CHK_ERROR(c, s->value->loc, "at most %d rotors are allowed in one model", IR_MAX_ROTORS);
+    if (m->nrotors == IR_MAX_ROTORS) {
+        if (!c->rotors_refused)
+            CHK_ERROR(c, s->value->loc,
+                      "at most %d rotors are allowed in one model; this one and those after it "
+                      "are not checked",
+                      IR_MAX_ROTORS);
+        c->rotors_refused = 1;
+        return NULL;
+    }
     m_rotor *grown = chk_realloc(c, m->rotors, (size_t)m->nrotors + 1, sizeof *grown);
     if (!grown) return NULL;
     m->rotors = grown;

@@ -53,38 +53,50 @@ static int is_law(const ast_stmt *s)
             (v->kind == AST_PATH && v->npath == 1 && !strcmp(v->path[0], "table") && s->has_body));
 }
 
-/* Find rotors on a loop of `follows` links; report each loop once. */
-static void find_loops(chk *c, speed_info *si, int r)
+/* The loop of `follows` links that rotor r is on: reported, its rotors bad. */
+static void report_loop(chk *c, speed_info *si, int r)
 {
-    if (si[r].state == SPEED_DONE || si[r].dep < 0) {
+    const m_rotor *ro = &c->m->rotors[r];
+    if (memo_failed(c, si[r].stmt->value))
+        ; /* already reported while evaluating a param */
+    else if (si[r].dep == r)
+        CHK_ERROR(c, si[r].stmt->value->loc,
+                  "the speed of rotor '%s' refers to itself (a speed ratio must refer to "
+                  "another rotor's speed)",
+                  ro->name);
+    else
+        CHK_ERROR(c, si[r].stmt->value->loc,
+                  "the speeds of rotors '%s' and '%s' refer to each other in a loop", ro->name,
+                  c->m->rotors[si[r].dep].name);
+    int k = r;
+    do {
+        si[k].bad = 1;
+        si[k].state = SPEED_DONE;
+        k = si[k].dep;
+    } while (k != r && k >= 0 && !si[k].bad);
+}
+
+/* Follow the `follows` links from rotor r (without recursion: `chain`
+   holds the rotors walked, room for all): report each loop once, and mark
+   bad every rotor that follows a bad one. */
+static void find_loops(chk *c, speed_info *si, int r, int *chain)
+{
+    int n = 0;
+    while (si[r].state == SPEED_UNSEEN && si[r].dep >= 0) {
+        si[r].state = SPEED_VISITING;
+        chain[n++] = r;
+        r = si[r].dep;
+    }
+    if (si[r].state == SPEED_VISITING)
+        report_loop(c, si, r);
+    else
         si[r].state = SPEED_DONE;
-        return;
+    while (n > 0) {
+        int k = chain[--n];
+        if (si[k].state == SPEED_DONE) continue; /* on the loop: reported */
+        si[k].state = SPEED_DONE;
+        if (si[si[k].dep].bad) si[k].bad = 1;
     }
-    if (si[r].state == SPEED_VISITING) {
-        const m_rotor *ro = &c->m->rotors[r];
-        if (memo_failed(c, si[r].stmt->value))
-            ; /* already reported while evaluating a param */
-        else if (si[r].dep == r)
-            CHK_ERROR(c, si[r].stmt->value->loc,
-                      "the speed of rotor '%s' refers to itself (a speed ratio must refer to "
-                      "another rotor's speed)",
-                      ro->name);
-        else
-            CHK_ERROR(c, si[r].stmt->value->loc,
-                      "the speeds of rotors '%s' and '%s' refer to each other in a loop", ro->name,
-                      c->m->rotors[si[r].dep].name);
-        int k = r;
-        do {
-            si[k].bad = 1;
-            si[k].state = SPEED_DONE;
-            k = si[k].dep;
-        } while (k != r && k >= 0 && !si[k].bad);
-        return;
-    }
-    si[r].state = SPEED_VISITING;
-    find_loops(c, si, si[r].dep);
-    si[r].state = SPEED_DONE;
-    if (si[si[r].dep].bad) si[r].bad = 1;
 }
 
 /* Evaluate rotor r's speed expression with its reference rotor's speed set
@@ -267,12 +279,17 @@ void check_rotor_speeds(chk *c)
     int n = c->m->nrotors;
     if (n == 0) return;
     speed_info *si = chk_calloc(c, (size_t)n, sizeof *si);
-    if (!si) return;
+    int *chain = chk_calloc(c, (size_t)n, sizeof *chain);
+    if (!si || !chain) {
+        free(si);
+        free(chain);
+        return;
+    }
     collect(c, si, n);
     for (int r = 0; r < n; r++)
         if (!si[r].bad && si[r].dep >= 0 && si[si[r].dep].stmt == NULL) si[r].bad = 1;
     for (int r = 0; r < n; r++)
-        if (!si[r].bad) find_loops(c, si, r);
+        if (!si[r].bad) find_loops(c, si, r, chain);
     /* in dependency order: a follower needs its reference's design speed */
     for (int r = 0; r < n; r++)
         if (!si[r].bad && si[r].dep < 0) {
@@ -291,5 +308,6 @@ void check_rotor_speeds(chk *c)
             si[r].done = progress = 1;
         }
     }
+    free(chain);
     free(si);
 }

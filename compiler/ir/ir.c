@@ -148,17 +148,24 @@ static void law_at(const ir_rotor *r, double t, double *w, double *a, double *th
     speed_law_at(&law, t, w, a, th);
 }
 
-double ir_rotor_peak_speed(const ir_model *m, int r)
+/* Recursion depth bounded by the number of rotors (at most IR_MAX_ROTORS;
+   the checker rejects loops of followers, and depth stops one anyway). */
+static double peak_speed(const ir_model *m, int r, int depth)
 {
     const ir_rotor *ro = &m->rotors[r];
-    if (ro->speed_of >= 0 && ro->speed_of != r)
-        return fabs(ro->speed_ratio) * ir_rotor_peak_speed(m, ro->speed_of) +
+    if (ro->speed_of >= 0 && ro->speed_of != r && depth < m->nrotors)
+        return fabs(ro->speed_ratio) * peak_speed(m, ro->speed_of, depth + 1) +
                fabs(ro->speed_offset);
     double top = fabs(ro->speed);
     if (ro->law == IR_SPEED_RAMP) top = fmax(fabs(ro->ramp_w0), fabs(ro->ramp_w1));
     for (int i = 0; ro->law == IR_SPEED_TABLE && i < ro->ntable; i++)
         top = fmax(top, fabs(ro->table_w[i]));
     return top;
+}
+
+double ir_rotor_peak_speed(const ir_model *m, int r)
+{
+    return peak_speed(m, r, 0);
 }
 
 void ir_speeds_at(const ir_model *m, double t, double *speed, double *accel, double *angle)
