@@ -57,6 +57,12 @@ void diag_vadd(diag_ctx *d, diag_level level, src_loc loc, const char *fmt, va_l
     if (d->oom) return; /* what follows is most likely a consequence */
     if (level == DIAG_ERROR && d->nerrors >= d->max_errors) {
         d->nerrors++; /* counted for "too many errors", not kept */
+        d->last_primary = -1;
+        return;
+    }
+    if (level == DIAG_WARNING && d->nwarnings >= d->max_errors) {
+        d->nwarnings++; /* as many as errors are kept: printing them is not free */
+        d->last_primary = -1;
         return;
     }
     if (level == DIAG_NOTE && d->last_primary < 0) return; /* its owner was dropped */
@@ -206,6 +212,9 @@ void diag_print(const diag_ctx *d, FILE *out)
         for (int i = 0; i < d->n; i++)
             if (d->entries[i].level != DIAG_NOTE) print_with_notes(d, &d->entries[i], out);
     }
+    if (d->nwarnings > d->max_errors)
+        fprintf(out, "%s: warning: %d more warnings not shown\n", d->path,
+                d->nwarnings - d->max_errors);
     if (d->nerrors > d->max_errors)
         fprintf(out, "%s: error: too many errors (%d); stopped after %d\n", d->path, d->nerrors,
                 d->max_errors);

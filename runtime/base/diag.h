@@ -38,7 +38,7 @@ typedef struct diag_ctx {
     diag_entry *entries;
     int n, cap;
     int nerrors, nwarnings;
-    int max_errors;   /* stop recording errors beyond this (0: default) */
+    int max_errors;   /* stop recording errors, and warnings, beyond this many */
     int last_primary; /* index of the last error/warning, for notes */
     int oom;          /* out of memory (diag_oom) */
 } diag_ctx;
