@@ -211,7 +211,9 @@ static void params_in_functions(const ast_file *f, names *out)
         for (int k = 0; k < tmp.n; k++) add_name(out, tmp.v[k]);
         free(tmp.v);
     }
-    for (int pass = 0; pass < f->nstmts; pass++) /* through params' definitions */
+    /* through params' definitions, until no param is added */
+    for (int pass = 0, before = -1; pass < f->nstmts && out->n != before; pass++) {
+        before = out->n;
         for (int i = 0; i < f->nstmts; i++) {
             const ast_stmt *s = f->stmts[i];
             if (!s->is_param || !has_name(out, s->param_name)) continue;
@@ -220,6 +222,7 @@ static void params_in_functions(const ast_file *f, names *out)
             for (int k = 0; k < deps.n; k++) add_name(out, deps.v[k]);
             free(deps.v);
         }
+    }
 }
 
 /* Does p move value m? */
