@@ -6,10 +6,11 @@ JOBS       ?= 2
 SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 # Debian packages the build and the tests need.
-DEB_PACKAGES := cmake make gcc clang clang-format flex bison liblapacke-dev liblapack-dev \
-                libopenblas0-serial liblua5.4-dev libfftw3-dev openmpi-bin libopenmpi-dev gnuplot-nox
+DEB_PACKAGES := cmake make gcc clang libclang-rt-dev clang-format flex bison liblapacke-dev \
+                liblapack-dev libopenblas0-serial liblua5.4-dev libfftw3-dev openmpi-bin \
+                libopenmpi-dev gnuplot-nox
 
-.PHONY: all deps build test format-check check asan demo bench format clean install figures
+.PHONY: all deps build test format-check check asan fuzz demo bench format clean install figures
 
 all: build
 
@@ -28,8 +29,9 @@ build: deps
 	@cmake --build $(BUILD) -j$(JOBS)
 
 # The C sources' layout (.clang-format), the whole suite with gcc, then again
-# built by clang with AddressSanitizer and UndefinedBehaviorSanitizer.
-test: format-check check asan
+# built by clang with AddressSanitizer and UndefinedBehaviorSanitizer, then
+# the front end under libFuzzer for a bounded time.
+test: format-check check asan fuzz
 
 # Every C file as clang-format lays it out (`make format` fixes them).
 C_SOURCES = $$(git ls-files '*.c' '*.h' 2>/dev/null || find . -name '*.[ch]' -not -path './build*')
@@ -47,6 +49,16 @@ asan: deps
 	       -DWHIRL_WERROR=ON -DCMAKE_BUILD_TYPE=Debug >/dev/null
 	@cmake --build $(ASAN_BUILD) -j$(JOBS)
 	ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS)
+
+# The front end under libFuzzer with ASan and UBSan (tests/fuzz/README.md):
+# seed 1, at most FUZZ_RUNS inputs or FUZZ_SECONDS, from the corpus kept in
+# tests/fuzz; a crash fails the target.
+FUZZ_BUILD   ?= build-fuzz
+FUZZ_RUNS    ?= 20000
+FUZZ_SECONDS ?= 55
+fuzz: deps
+	@JOBS=$(JOBS) tests/fuzz/build.sh $(FUZZ_BUILD) >/dev/null
+	tests/fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_RUNS) $(FUZZ_SECONDS)
 
 # The dual-rotor rig: its Campbell diagram and critical speeds, then with a
 # rub of the HP turbine disk a transient and a sweep of the LP speed; then
@@ -86,4 +98,4 @@ install: build
 	else $(SUDO) cmake --install $(BUILD) --prefix "$(PREFIX)"; fi
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) results
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD) results
