@@ -181,6 +181,11 @@ static bool table_law(chk *c, const ast_stmt *s, m_rotor *ro)
 {
     int n = 0;
     bool ok = true;
+    if (s->nbody > MAX_TABLE_POINTS) { /* said before the points are read */
+        CHK_ERROR(c, s->body[MAX_TABLE_POINTS]->head_loc, "a speed table holds at most %d points",
+                  MAX_TABLE_POINTS);
+        return false;
+    }
     ro->table_t = chk_calloc(c, (size_t)s->nbody + 1, sizeof *ro->table_t);
     ro->table_w = chk_calloc(c, (size_t)s->nbody + 1, sizeof *ro->table_w);
     if (!ro->table_t || !ro->table_w) return false; /* model_free frees either */

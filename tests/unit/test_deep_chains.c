@@ -294,6 +294,20 @@ static void speeds_loop(void)
     expect_error("speeds in a loop", &t, 2, c, "refer to each other in a loop");
 }
 
+/* A speed table one point longer than allowed: refused at that point,
+   before any is read (it used to drop the points past the limit). */
+static void long_speed_table(void)
+{
+    enum { MAX_POINTS = 100000 };
+    text t = {0};
+    put(&t, "%s", MATERIAL);
+    put(&t, "rotor R { shaft steel { section 500 mm od 40 mm elements 2; }\nspeed table {\n");
+    int first = t.lines + 1;
+    for (int i = 0; i <= MAX_POINTS; i++) put(&t, "point %d s, %d rpm;\n", i, i % 3000);
+    put(&t, "} }\n");
+    expect_error("speed table", &t, first + MAX_POINTS, 1, "at most 100000 points");
+}
+
 /* --- expressions --------------------------------------------------------- */
 
 /* param a = 1 + 1 + ...: the parser bounds the tree's height. */
@@ -443,6 +457,7 @@ static const struct {
     {"speeds_from_param", speeds_from_param},
     {"speeds_longest", speeds_longest},
     {"speeds_loop", speeds_loop},
+    {"long_speed_table", long_speed_table},
     {"sums", sums},
     {"products", products},
     {"quotients", quotients},
