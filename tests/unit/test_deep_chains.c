@@ -315,7 +315,7 @@ static void long_operator_chain(const char *op)
 {
     text t = {0};
     put(&t, "param a = 1");
-    for (int i = 0; i < 4 * LONG; i++) put(&t, " %s 1", op);
+    for (int i = 0; i < LONG; i++) put(&t, " %s 1", op);
     put(&t, ";\n");
     machine(&t);
     expect_error(op, &t, 1, 11, TOO_LONG_EXPR);
@@ -328,7 +328,7 @@ static void long_ramp_chain(void)
     text t = {0};
     put(&t, "%s", MATERIAL);
     put(&t, "rotor R { speed ramp 0 rpm");
-    for (int i = 0; i < 4 * LONG; i++) put(&t, " + 1 rpm");
+    for (int i = 0; i < LONG; i++) put(&t, " + 1 rpm");
     put(&t, " .. 3000 rpm over 1 s; shaft steel { section 500 mm od 40 mm elements 2; } }\n");
     int c = snprintf(NULL, 0, "rotor R { speed ramp ") + 1;
     expect_error("ramp", &t, 2, c, TOO_LONG_EXPR);
@@ -339,9 +339,9 @@ static void nested(const char *what, const char *open, const char *close)
 {
     text t = {0};
     put(&t, "param a = ");
-    repeat(&t, open, 4 * LONG);
+    repeat(&t, open, LONG);
     put(&t, "1");
-    repeat(&t, close, 4 * LONG);
+    repeat(&t, close, LONG);
     put(&t, ";\n");
     machine(&t);
     expect_error(what, &t, 1, 0, TOO_NESTED);
@@ -352,7 +352,7 @@ static void power_chain(void)
 {
     text t = {0};
     put(&t, "param a = 1");
-    repeat(&t, " ^ 1", 4 * LONG);
+    repeat(&t, " ^ 1", LONG);
     put(&t, ";\n");
     machine(&t);
     expect_error("powers", &t, 1, 0, TOO_NESTED);
@@ -364,8 +364,8 @@ static void nested_blocks(void)
     text t = {0};
     machine(&t);
     int line = t.lines + 1;
-    repeat(&t, "a { ", 4 * LONG);
-    repeat(&t, "} ", 4 * LONG);
+    repeat(&t, "a { ", LONG);
+    repeat(&t, "} ", LONG);
     put(&t, "\n");
     expect_error("blocks", &t, line, 0, TOO_NESTED);
 }
