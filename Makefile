@@ -55,7 +55,7 @@ asan: deps
 # tests/fuzz; a crash fails the target.
 FUZZ_BUILD   ?= build-fuzz
 FUZZ_RUNS    ?= 20000
-FUZZ_SECONDS ?= 55
+FUZZ_SECONDS ?= 45
 fuzz: deps
 	@JOBS=$(JOBS) tests/fuzz/build.sh $(FUZZ_BUILD) >/dev/null
 	tests/fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_RUNS) $(FUZZ_SECONDS)

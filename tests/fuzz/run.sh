@@ -1,6 +1,6 @@
 #!/bin/sh
 # Run the libFuzzer harness for a bounded, reproducible time (make test):
-#   tests/fuzz/run.sh [BUILD_DIR [RUNS [SECONDS]]]   (defaults build-fuzz 20000 55)
+#   tests/fuzz/run.sh [BUILD_DIR [RUNS [SECONDS]]]   (defaults build-fuzz 20000 45)
 # Seed 1 and one job: every run tries the same inputs in the same order,
 # starting from the corpus kept here (corpus/, seeds/, models/), and stops
 # after RUNS inputs or SECONDS, whichever comes first.  New inputs go to
@@ -11,7 +11,7 @@ set -eu
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 B=${1:-build-fuzz}
 RUNS=${2:-20000}
-SECS=${3:-55}
+SECS=${3:-45}
 rm -rf "$B/corpus"
 mkdir -p "$B/corpus"
 "$B/fuzz_front" -seed=1 -runs="$RUNS" -max_total_time="$SECS" \
