@@ -123,6 +123,11 @@ target_include_directories(whirl_runtime PUBLIC ${LAPACKE_INCLUDE_DIR} ${FFTW3_I
 target_link_libraries(whirl_runtime PUBLIC whirl_ir whirl_drive whirl_io whirl_numerics
   whirl_laws whirl_base ${LAPACKE_LIB} ${LAPACK_LIB} ${BLAS_LIB} ${FFTW3_LIB} m Threads::Threads)
 
+# --- plot: the figures of results folders, drawn by gnuplot --------------------
+add_library(whirl_plot STATIC compiler/plot/plot.c compiler/plot/plot_csv.c compiler/plot/plot_fig.c
+  compiler/plot/plot_modal.c compiler/plot/plot_time.c compiler/plot/plot_report.c)
+target_link_libraries(whirl_plot PUBLIC whirl_io m)
+
 # --- session, the Lua module, the command line -----------------------------------
 add_library(whirl_session STATIC compiler/session/session.c compiler/session/session_modal.c
   compiler/session/session_sweep.c)
@@ -133,7 +138,7 @@ target_link_libraries(whirl_session PUBLIC whirl_compiler whirl_runtime)
 add_library(whirl_lua OBJECT compiler/lua/lw_module.c compiler/lua/lw_model.c
   compiler/lua/lw_analysis.c compiler/lua/lw_table.c compiler/lua/lw_object.c)
 target_include_directories(whirl_lua PUBLIC ${LUA_INCLUDE_DIR})
-target_link_libraries(whirl_lua PUBLIC whirl_session)
+target_link_libraries(whirl_lua PUBLIC whirl_session whirl_plot)
 add_library(whirl_lua_module MODULE)
 target_link_libraries(whirl_lua_module PRIVATE whirl_lua)
 set_target_properties(whirl_lua_module PROPERTIES OUTPUT_NAME whirl PREFIX ""
@@ -165,11 +170,6 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c
 add_library(whirl_emit STATIC compiler/emit/emit.c compiler/emit/emit_model.c
   compiler/emit/emit_analysis.c compiler/emit/emit_params.c ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c)
 target_link_libraries(whirl_emit PUBLIC whirl_compiler whirl_runtime)
-
-# --- plot: the figures of results folders, drawn by gnuplot --------------------
-add_library(whirl_plot STATIC compiler/plot/plot.c compiler/plot/plot_csv.c compiler/plot/plot_fig.c
-  compiler/plot/plot_modal.c compiler/plot/plot_time.c compiler/plot/plot_report.c)
-target_link_libraries(whirl_plot PUBLIC whirl_io m)
 
 # The commit whirl is built from (whirl --version), refreshed at every build.
 add_custom_target(whirl_commit

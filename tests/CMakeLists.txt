@@ -250,3 +250,7 @@ add_test(NAME cli_memory COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
 add_test(NAME cli_folders COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DMODEL=${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-folders
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_folders.cmake)
+
+# r:plot(): a Lua result's folder drawn by gnuplot.
+add_test(NAME lua_plot COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_plot.lua
+  ${CMAKE_CURRENT_BINARY_DIR}/lua-plot)

@@ -14,6 +14,8 @@
  */
 #include "compiler/lua/lw.h"
 
+#include "compiler/plot/plot.h"
+
 #include "runtime/io/npy.h"
 #include "runtime/io/outfile.h"
 #include "runtime/io/table.h"
@@ -201,11 +203,51 @@ static int table_write(lua_State *L)
     return 1;
 }
 
-static const luaL_Reg table_methods[] = {{"columns", table_columns},
-                                         {"rows", table_rows},
-                                         {"row", table_row},
-                                         {"write", table_write},
-                                         {NULL, NULL}};
+/* r:plot([opts]): the figures and report.html of the result's folder
+   (info.dir), drawn by gnuplot as `whirl plot` draws them. */
+static int table_plot(lua_State *L)
+{
+    table_self(L, "r:plot", 2);
+    lw_plain_options(L, 2, "r:plot");
+    plot_options o = {.format = PLOT_PNG, .report = 1, .quiet = 1};
+    if (!lua_isnoneornil(L, 2)) {
+        if (!lua_istable(L, 2))
+            return luaL_error(L, "r:plot: argument 2 (the options) must be a table, not %s",
+                              luaL_typename(L, 2));
+        lua_getfield(L, 2, "what");
+        if (!lua_isnil(L, -1)) o.what = lw_string_arg(L, -1, "r:plot", "what");
+        lua_getfield(L, 2, "format");
+        if (!lua_isnil(L, -1)) {
+            o.format = plot_format_parse(lw_string_arg(L, -1, "r:plot", "format"));
+            if (o.format < 0)
+                return luaL_error(L,
+                                  "r:plot: format must be \"png\", \"svg\" or \"pdf\", not "
+                                  "\"%s\"",
+                                  lua_tostring(L, -1));
+        }
+        lua_getfield(L, 2, "report");
+        if (!lua_isnil(L, -1)) o.report = lua_toboolean(L, -1);
+        lua_pop(L, 3);
+    }
+    lua_getiuservalue(L, 1, 1); /* info */
+    const char *dir = lua_istable(L, -1) && lua_getfield(L, -1, "dir") == LUA_TSTRING
+                          ? lua_tostring(L, -1)
+                          : NULL;
+    if (!dir)
+        return luaL_error(L, "r:plot: this result has no results folder (info.dir): m:transient "
+                             "keeps its rows in memory; m:run writes the folders whirl plot draws");
+    char err[2048];
+    if (plot_results(dir, &o, err, sizeof err)) return luaL_error(L, "r:plot: %s", err);
+    if (o.report)
+        lua_pushfstring(L, "%s/report.html", dir);
+    else
+        lua_pushstring(L, dir);
+    return 1;
+}
+
+static const luaL_Reg table_methods[] = {{"columns", table_columns}, {"rows", table_rows},
+                                         {"row", table_row},         {"write", table_write},
+                                         {"plot", table_plot},       {NULL, NULL}};
 
 static int table_index(lua_State *L)
 {
