@@ -254,3 +254,6 @@ add_test(NAME cli_folders COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
 # r:plot(): a Lua result's folder drawn by gnuplot.
 add_test(NAME lua_plot COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_plot.lua
   ${CMAKE_CURRENT_BINARY_DIR}/lua-plot)
+
+# Lua analysis methods refuse options that are not a table.
+add_test(NAME lua_args COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_args.lua)

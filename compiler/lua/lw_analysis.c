@@ -132,6 +132,23 @@ static ir_model *compile_boxed(lua_State *L, const lw_model *m, const char *extr
 static lw_model *analysis_self(lua_State *L, const char *fn)
 {
     lw_model *m = lw_model_self(L, fn, 2);
+    /* m:modes(3000) or m:transient("abc") would run with the declared
+       settings and look like an answer: only a table (or nothing) is one */
+    if (!lua_isnoneornil(L, 2) && !lua_istable(L, 2)) {
+        static const struct {
+            const char *fn, *example;
+        } examples[] = {
+            {"m:modes", "{speed = \"3000 rpm\"}"},
+            {"m:campbell", "{from = \"0 rpm\", to = \"6000 rpm\", step = \"100 rpm\"}"},
+            {"m:transient", "{duration = \"0.5 s\", step = \"20 us\"}"},
+            {"m:unbalance", "{from = \"500 rpm\", to = \"6000 rpm\", by = \"50 rpm\"}"}};
+        const char *ex = "{out = \"results/run\"}";
+        for (size_t i = 0; i < sizeof examples / sizeof examples[0]; i++)
+            if (!strcmp(fn, examples[i].fn)) ex = examples[i].example;
+        const char *v = lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2) : NULL;
+        luaL_error(L, "%s: argument 2 (the options) must be a table, e.g. %s%s, not %s%s%s%s", fn,
+                   fn, ex, luaL_typename(L, 2), v ? " \"" : "", v ? v : "", v ? "\"" : "");
+    }
     lw_plain_options(L, 2, fn);
     return m;
 }
