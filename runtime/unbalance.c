@@ -3,6 +3,7 @@
  */
 #include "runtime/unbalance.h"
 
+#include "runtime/api684.h"
 #include "runtime/base/json.h"
 #include "runtime/io/outfile.h"
 #include "runtime/io/runinfo.h"
@@ -139,15 +140,21 @@ typedef struct ub_data {
     int *ex, nex; /* the rotors that excite */
     char **names;
     int ncols;
-    double *row, *speeds, *peak, *peak_at; /* peaks per excitation and station */
+    double *row, *speeds, *peak, *peak_at; /* largest per excitation and station */
     double complex *X, *ab;
     lapack_int *ipiv;
+    long npts;               /* speeds of the grid */
+    int nstations, nseries;  /* station probes; × excitations */
+    double *grid_W, *grid_a; /* the grid, and major at [series · npts + point] */
+    ub_peak *peaks;          /* the refined resonances */
+    int npeaks;
 } ub_data;
 
 static void data_free(ub_data *d)
 {
     free(d->ex), free(d->row), free(d->speeds), free(d->peak), free(d->peak_at);
     free(d->X), free(d->ab), free(d->ipiv);
+    free(d->grid_W), free(d->grid_a), free(d->peaks);
     free_names(d->names, d->ncols);
 }
 
@@ -172,17 +179,26 @@ static int data_init(ub_data *d, const ir_model *ir, const ir_analysis *a, const
     d->X = malloc(n * sizeof *d->X);
     d->ab = malloc(nab * sizeof *d->ab);
     d->ipiv = malloc(n * sizeof *d->ipiv);
-    if (d->names && d->row && d->speeds && d->peak && d->peak_at && d->X && d->ab && d->ipiv)
+    d->npts = (long)floor((a->speed_to - a->speed_from) / a->speed_step + 1e-9) + 1;
+    for (int p = 0; p < a->nprobes; p++) d->nstations += a->probes[p].kind == IR_PROBE_STATION;
+    d->nseries = d->nex * d->nstations;
+    size_t ng = (size_t)d->npts * (size_t)(d->nseries + 1);
+    d->grid_W = malloc((size_t)d->npts * sizeof *d->grid_W);
+    d->grid_a = malloc(ng * sizeof *d->grid_a);
+    if (d->names && d->row && d->speeds && d->peak && d->peak_at && d->X && d->ab && d->ipiv &&
+        d->grid_W && d->grid_a)
         return 0;
 oom:
     snprintf(err, errsize, "out of memory for the unbalance response of %d DOFs", sys->n);
     return -1;
 }
 
-/* One speed W of the reference rotor into d->row, the peaks updated. */
+/* One speed W (grid point i) of the reference rotor into d->row, the grid
+   and the largest values updated. */
 static void speed_row(const ir_model *ir, const ir_analysis *a, const ts_system *sys, ub_data *d,
-                      double W)
+                      long i, double W)
 {
+    d->grid_W[i] = W;
     ir_rotor_speeds(ir, a->reference, W, d->speeds);
     d->row[0] = W * 30 / M_PI;
     d->row[1] = W;
@@ -197,9 +213,89 @@ static void speed_row(const ir_model *ir, const ir_analysis *a, const ts_system 
                 for (int k = 0; k < NCOLS; k++)
                     d->row[c + k] = NAN; /* at a resonance of an undamped model */
             if (d->row[c + 4] > d->peak[s]) d->peak[s] = d->row[c + 4], d->peak_at[s] = W;
+            d->grid_a[(size_t)s * d->npts + i] = d->row[c + 4];
             c += NCOLS, s++;
         }
     }
+}
+
+/* --- peaks found, not sampled (runtime/peak.h) ------------------------------ */
+
+typedef struct ub_probe_fn {
+    const ir_model *ir;
+    const ir_analysis *a;
+    const ts_system *sys;
+    ub_data *d;
+    int e, probe; /* excitation (index into d->ex), probe */
+    double row[NCOLS];
+} ub_probe_fn;
+
+/* The station's response at reference speed W into q->row; its major. */
+static double major_at(void *ctx, double W)
+{
+    ub_probe_fn *q = ctx;
+    ir_rotor_speeds(q->ir, q->a->reference, W, q->d->speeds);
+    if (solve(q->sys, q->d->speeds, q->d->ex[q->e], q->d->X, q->d->ab, q->d->ipiv)) return NAN;
+    station_row(q->ir, &q->a->probes[q->probe], q->d->X, q->row);
+    return q->row[4];
+}
+
+/* Every local maximum of every series refined, into d->peaks; the largest
+   values raised to the refined ones.  0, or −1 when out of memory. */
+static int refine_peaks(const ir_model *ir, const ir_analysis *a, const ts_system *sys, ub_data *d)
+{
+    int cap = 0;
+    for (int s = 0; s < d->nseries; s++)
+        for (long i = 1; i + 1 < d->npts; i++) {
+            const double *g = d->grid_a + (size_t)s * d->npts;
+            cap += g[i] > g[i - 1] && g[i] >= g[i + 1];
+        }
+    d->peaks = malloc((size_t)(cap + 1) * sizeof *d->peaks);
+    pk_peak *pk = malloc((size_t)(cap + 1) * sizeof *pk);
+    if (!d->peaks || !pk) return free(pk), -1;
+    int s = 0;
+    for (int e = 0; e < d->nex; e++)
+        for (int p = 0; p < a->nprobes; p++) {
+            if (a->probes[p].kind != IR_PROBE_STATION) continue;
+            ub_probe_fn q = {ir, a, sys, d, e, p, {0}};
+            int n = pk_find(major_at, &q, d->grid_W, d->grid_a + (size_t)s * d->npts, (int)d->npts,
+                            pk, cap - d->npeaks);
+            for (int k = 0; k < n; k++) {
+                ub_peak *u = &d->peaks[d->npeaks++];
+                u->probe = p, u->excitation = d->ex[e], u->pk = pk[k];
+                major_at(&q, pk[k].W);
+                u->x_amp = q.row[0], u->x_phase = q.row[1];
+                u->y_amp = q.row[2], u->y_phase = q.row[3];
+                if (pk[k].a > d->peak[s]) d->peak[s] = pk[k].a, d->peak_at[s] = pk[k].W;
+            }
+            s++;
+        }
+    free(pk);
+    return 0;
+}
+
+static void write_peak(jw *w, const ir_model *ir, const ir_analysis *a, const ub_peak *u)
+{
+    const pk_peak *p = &u->pk;
+    double sp[IR_MAX_ROTORS];
+    jw_object(w, NULL);
+    jw_number(w, "reference_rpm", p->W * 30 / M_PI);
+    jw_number(w, "reference_rad_s", p->W);
+    ir_rotor_speeds(ir, a->reference, p->W, sp);
+    jw_number(w, "excitation_hz", fabs(sp[u->excitation]) / (2 * M_PI));
+    jw_number(w, "major_m", p->a);
+    jw_number(w, "x_amp_m", u->x_amp);
+    jw_number(w, "x_phase_deg", u->x_phase);
+    jw_number(w, "y_amp_m", u->y_amp);
+    jw_number(w, "y_phase_deg", u->y_phase);
+    jw_number(w, "n1_rpm", p->n1 * 30 / M_PI);
+    jw_number(w, "n2_rpm", p->n2 * 30 / M_PI);
+    jw_number(w, "amplification_factor", p->af);
+    if (p->band != PK_BAND_OK) jw_string(w, "band_note", pk_band_note(p->band));
+    jw_bool(w, "undamped", p->band == PK_BAND_UNDAMPED);
+    jw_bool(w, "critically_damped", p->af < API684_AF_CRITICAL);
+    jw_int(w, "grid_point", p->grid);
+    jw_end(w);
 }
 
 static void write_summary(FILE *f, const ir_model *ir, const ir_analysis *a, const an_context *cx,
@@ -211,6 +307,7 @@ static void write_summary(FILE *f, const ir_model *ir, const ir_analysis *a, con
     run_meta_number(&m, "from", a->speed_from, "rad/s");
     run_meta_number(&m, "to", a->speed_to, "rad/s");
     run_meta_number(&m, "step", a->speed_step, "rad/s");
+    run_meta_number(&m, "peak_rel_tol", PK_REL_TOL, "");
     jw w;
     jw_init(&w, f);
     jw_object(&w, NULL);
@@ -227,6 +324,11 @@ static void write_summary(FILE *f, const ir_model *ir, const ir_analysis *a, con
             jw_string(&w, "excitation", ir->rotors[d->ex[e]].name);
             jw_number(&w, "major_m", d->peak[s]);
             jw_number(&w, "at_reference_rpm", d->peak_at[s] * 30 / M_PI);
+            jw_array(&w, "resonances");
+            for (int k = 0; k < d->npeaks; k++)
+                if (d->peaks[k].probe == p && d->peaks[k].excitation == d->ex[e])
+                    write_peak(&w, ir, a, &d->peaks[k]);
+            jw_end(&w);
             jw_end(&w);
             s++;
         }
@@ -268,9 +370,22 @@ static int files_close(ub_files *f, const char *dir, int ok, char *err, size_t e
     return rc;
 }
 
+void ub_report_free(ub_report *rep)
+{
+    free(rep->peaks);
+    memset(rep, 0, sizeof *rep);
+}
+
 int ub_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, char *err,
            size_t errsize)
 {
+    return ub_run_report(ir, a, cx, NULL, err, errsize);
+}
+
+int ub_run_report(const ir_model *ir, const ir_analysis *a, const an_context *cx, ub_report *rep,
+                  char *err, size_t errsize)
+{
+    if (rep) memset(rep, 0, sizeof *rep);
     run_clock start = run_clock_now();
     if (make_dirs(cx->dir) != 0) {
         snprintf(err, errsize, "cannot create the results folder %s: %s", cx->dir,
@@ -283,14 +398,19 @@ int ub_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, char 
     ub_files f = {0};
     int rc = data_init(&d, ir, a, &sys, err, errsize);
     if (rc == 0) rc = files_open(&f, cx->dir, &d, err, errsize);
-    long npts = (long)floor((a->speed_to - a->speed_from) / a->speed_step + 1e-9) + 1;
-    for (long i = 0; rc == 0 && i < npts; i++) {
-        speed_row(ir, a, &sys, &d, a->speed_from + i * a->speed_step);
+    for (long i = 0; rc == 0 && i < d.npts; i++) {
+        speed_row(ir, a, &sys, &d, i, a->speed_from + i * a->speed_step);
         if (tab_row(f.table, d.row))
             rc = -1, snprintf(err, errsize, "cannot write %s/unbalance.csv: %s", cx->dir,
                               io_strerror(errno));
     }
+    if (rc == 0 && refine_peaks(ir, a, &sys, &d))
+        rc = -1, snprintf(err, errsize, "out of memory refining the unbalance response's peaks");
     if (rc == 0) write_summary(f.json.f, ir, a, cx, start, &d);
+    if (rc == 0 && rep) {
+        rep->peaks = d.peaks, rep->npeaks = d.npeaks;
+        d.peaks = NULL;
+    }
     if (files_close(&f, cx->dir, rc == 0, err, errsize)) rc = -1;
     data_free(&d);
     ts_free(&sys);

@@ -14,14 +14,37 @@
  *                   amplitudes and phases of x and y and the orbit's
  *                   semi-major axis
  *   unbalance.json  metadata and, per excitation and probe, the peak response
+ *                   and every resonance peak refined (runtime/peak.h): its
+ *                   speed, amplitude, phases, half-power band and API 684
+ *                   amplification factor
  */
 #ifndef WHIRL_UNBALANCE_H
 #define WHIRL_UNBALANCE_H
 
 #include "runtime/transient.h"
 
+#include "runtime/peak.h"
+
+/* A resonance peak of one station probe under one rotor's unbalance. */
+typedef struct ub_peak {
+    int probe;      /* index into the analysis' probes */
+    int excitation; /* the rotor */
+    pk_peak pk;     /* W: reference speed (rad/s), a: orbit semi-major axis (m) */
+    double x_amp, x_phase, y_amp, y_phase; /* at the peak: m, deg */
+} ub_peak;
+
+typedef struct ub_report {
+    ub_peak *peaks; /* by excitation, probe, speed */
+    int npeaks;
+} ub_report;
+
 int ub_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, char *err,
            size_t errsize);
+/* The same, the refined peaks also into rep (ub_report_free it; may be
+   NULL). */
+int ub_run_report(const ir_model *ir, const ir_analysis *a, const an_context *cx, ub_report *rep,
+                  char *err, size_t errsize);
+void ub_report_free(ub_report *rep);
 
 /* The complex response X (n) to rotor e's unbalance with all rotors at the
    given speeds; 0, −1 if the dynamic stiffness is singular, or −2 when out

@@ -12,6 +12,7 @@
 #include "runtime/simulation.h"
 #include "runtime/steady_spectrum.h"
 #include "runtime/transient.h"
+#include "runtime/api684.h"
 #include "runtime/unbalance.h"
 #include "runtime/waterfall.h"
 
@@ -165,6 +166,31 @@ static void print_spectrum(const char *dir, const ir_model *ir, const ir_analysi
     printf("results: %s/spectrum.csv, orbit.csv, spectrum.json\n", dir);
 }
 
+/* The refined resonance peaks (runtime/peak.h), one line each. */
+static void print_unbalance(const char *dir, const ir_model *ir, const ir_analysis *a,
+                            const ub_report *r)
+{
+    printf("unbalance response: %d resonance peak%s (refined to %.0e in speed)\n", r->npeaks,
+           r->npeaks == 1 ? "" : "s", PK_REL_TOL);
+    for (int k = 0; k < r->npeaks; k++) {
+        const ub_peak *u = &r->peaks[k];
+        const pk_peak *p = &u->pk;
+        printf("  %-16s [%s 1X] %10.2f rpm  ", a->probes[u->probe].name,
+               ir->rotors[u->excitation].name, p->W * 30 / M_PI);
+        if (p->band == PK_BAND_UNDAMPED) {
+            printf("%s\n", pk_band_note(p->band));
+            continue;
+        }
+        printf("major %-10.4g m  x %7.1f deg  ", p->a, u->x_phase);
+        if (p->band == PK_BAND_OK)
+            printf("N1..N2 %.2f..%.2f rpm  AF %.4g%s\n", p->n1 * 30 / M_PI, p->n2 * 30 / M_PI,
+                   p->af, p->af < API684_AF_CRITICAL ? " (critically damped)" : "");
+        else
+            printf("AF -: %s\n", pk_band_note(p->band));
+    }
+    printf("results: %s/unbalance.csv, unbalance.json\n", dir);
+}
+
 static void print_waterfall(const char *dir, const wf_result *r)
 {
     printf("waterfall: %d segments of %d samples (%.4g Hz resolution, up to %.5g Hz), "
@@ -200,11 +226,14 @@ static int run_analysis(const session *s, const ir_model *ir, int k, const char 
         if (!rc && !s->quiet) print_transient(dir, &sum);
         break;
     }
-    case IR_ANALYSIS_UNBALANCE:
+    case IR_ANALYSIS_UNBALANCE: {
         if (session_claim(s, ir, kind, "", dir)) return EXIT_RUN_ERROR;
-        rc = ub_run(ir, a, &cx, err, sizeof err);
-        if (!rc && !s->quiet) printf("unbalance response: %s/unbalance.csv, unbalance.json\n", dir);
+        ub_report rep;
+        rc = ub_run_report(ir, a, &cx, &rep, err, sizeof err);
+        if (!rc && !s->quiet) print_unbalance(dir, ir, a, &rep);
+        ub_report_free(&rep);
         break;
+    }
     case IR_ANALYSIS_SWEEP:
     case IR_ANALYSIS_BIFURCATION: {
         sw_summary sum;
