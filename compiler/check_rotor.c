@@ -386,6 +386,30 @@ static void rotor_spin(chk *c, fieldset *fs, m_rotor *r)
     r->spin_loc = st->head_loc;
 }
 
+/* `operating LO .. HI;`: the operating speed range the critical speeds'
+   separation margins are measured from (docs/results.md, API 684). */
+static void rotor_operating(chk *c, fieldset *fs, m_rotor *r)
+{
+    const ast_stmt *s = field_stmt(fs, "operating");
+    if (!s) return;
+    if (!s->value || s->value->kind != AST_RANGE || s->has_body) {
+        CHK_ERROR(c, s->value ? s->value->loc : s->head_loc,
+                  "'operating' expects a speed range: 'operating 9000 rpm .. 12000 rpm;'");
+        return;
+    }
+    double lo, hi;
+    bool ok = eval_as(c, s->value->a, "rad/s", "operating", &lo);
+    ok &= eval_as(c, s->value->b, "rad/s", "operating", &hi);
+    if (!ok) return;
+    if (!(lo > 0 && hi > lo)) {
+        CHK_ERROR(c, s->value->loc,
+                  "the operating range must be positive and increase (from %g rpm to %g rpm)",
+                  lo * 30 / M_PI, hi * 30 / M_PI);
+        return;
+    }
+    r->has_operating = 1, r->operating_lo = lo, r->operating_hi = hi;
+}
+
 void check_rotor(chk *c, const ast_stmt *s, sym *y)
 {
     m_rotor *r = new_rotor(c, s, y, 0);
@@ -417,6 +441,7 @@ void check_rotor(chk *c, const ast_stmt *s, sym *y)
     field_known(&fs, "station");
     r = &c->m->rotors[ri];
     rotor_spin(c, &fs, r);
+    rotor_operating(c, &fs, r);
     fields_end(&fs);
     if (shaft && r->shaft_ok) check_positions(c, r);
     int nodes = 1 + r->npoints;
@@ -447,6 +472,7 @@ void check_rigid(chk *c, const ast_stmt *s, sym *y)
         if (!strcmp(s->body[i]->head, "station")) check_station(c, r, s->body[i]);
     field_known(&fs, "station");
     rotor_spin(c, &fs, r);
+    rotor_operating(c, &fs, r);
     fields_end(&fs);
     double lo = r->cg, hi = r->cg;
     for (int i = 0; i < r->npoints; i++) {

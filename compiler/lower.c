@@ -300,6 +300,8 @@ static bool lower_twist(const model *m, ir_model *ir)
         const m_rotor *mr = &m->rotors[r];
         ir_rotor *ro = &ir->rotors[r];
         ro->spin_free = mr->spin_free;
+        ro->has_operating = mr->has_operating;
+        ro->operating_lo = mr->operating_lo, ro->operating_hi = mr->operating_hi;
         ro->drive_node = -1;
         if (mr->has_drive) {
             ro->drive_node = point_of(ir, mr->drive_at).node;

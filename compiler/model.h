@@ -61,7 +61,9 @@ typedef struct m_rotor {
     name_table children; /* element name → index in points */
     int spin_free;       /* `spin free;`: its speed is integrated */
     src_loc spin_loc;
-    int has_drive; /* a `drive` couples it to its speed law */
+    int has_operating;                 /* `operating LO .. HI;` */
+    double operating_lo, operating_hi; /* rad/s, 0 < lo < hi */
+    int has_drive;                     /* a `drive` couples it to its speed law */
     struct m_place {
         int rotor;
         double z;

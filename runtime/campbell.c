@@ -3,6 +3,8 @@
  */
 #include "runtime/campbell.h"
 
+#include "runtime/api684.h"
+
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -209,6 +211,29 @@ static int refine(sweep *s, int r, int c, double a, double ga, double b, double 
     return 0;
 }
 
+void cb_assess(const ir_model *ir, cb_critical *c)
+{
+    c->af = api684_af_of_zeta(c->zeta);
+    c->heavily_damped = c->zeta >= API684_ZETA_HEAVY;
+    c->has_unbalance = 0;
+    for (int i = 0; i < ir->ndisks; i++)
+        if (ir->disks[i].rotor == c->rotor && ir->disks[i].unbalance != 0) c->has_unbalance = 1;
+    c->by_unbalance = c->has_unbalance && c->whirl != WHIRL_BACKWARD;
+    c->margin = c->required = NAN;
+    c->above = 0;
+    const ir_rotor *ro = &ir->rotors[c->rotor];
+    if (ro->has_operating) {
+        c->margin = api684_margin(c->rotor_speed, ro->operating_lo, ro->operating_hi, &c->above);
+        c->required = api684_required_margin(c->af, c->above);
+    }
+}
+
+const char *cb_unbalance_note(const cb_critical *c)
+{
+    if (!c->has_unbalance) return "no unbalance declared on the rotor";
+    return c->whirl == WHIRL_BACKWARD ? "no: backward whirl" : "yes";
+}
+
 static int add_critical(cb_result *out, const cb_critical *c)
 {
     cb_critical *p = realloc(out->crit, (size_t)(out->ncrit + 1) * sizeof *p);
@@ -235,6 +260,7 @@ static int find_crossings(sweep *s, cb_result *out, int k)
             if ((ga >= 0) == (gb >= 0)) continue;
             cb_critical cr;
             rc = refine(s, r, c, a, ga, b, gb, s->prev + (size_t)c * s->n, &cr);
+            if (rc == 0) cb_assess(s->ir, &cr);
             if (rc == 0 && (rc = add_critical(out, &cr)))
                 snprintf(s->err, s->errsize, "out of memory for %d critical speeds",
                          out->ncrit + 1);

@@ -3,6 +3,15 @@
  * rotor speeds by mode-shape correlation (MAC), and critical speeds where
  * a tracked mode's frequency meets a rotor's 1X excitation line, found by
  * root-finding on the crossing (not read off the grid).
+ *
+ * Each crossing is reported as an API 684 critical-speed list would:
+ * forward or backward whirl, the excitation (1X of which rotor), whether
+ * that rotor's synchronous unbalance can excite it, its amplification
+ * factor AF ≈ 1/(2ζ), and — when the exciting rotor declares
+ * `operating LO .. HI;` — its separation margin beside the margin API 684
+ * requires (runtime/api684.h).  A mode with ζ ≥ API684_ZETA_HEAVY (AF <
+ * 2.5, critically damped in API's terms) is heavily damped: listed apart,
+ * not as a critical speed.
  */
 #ifndef WHIRL_CAMPBELL_H
 #define WHIRL_CAMPBELL_H
@@ -20,7 +29,26 @@ typedef struct cb_critical {
     double zeta;
     modal_whirl whirl;
     int iterations; /* eigen-solves spent refining */
+    /* the API 684 report (cb_assess) */
+    double af;          /* amplification factor 1/(2ζ) (infinite undamped) */
+    int heavily_damped; /* ζ ≥ API684_ZETA_HEAVY: not a critical speed */
+    int by_unbalance;   /* 1X of a rotor that carries unbalance, a forward or mixed mode */
+    int has_unbalance;  /* the exciting rotor carries unbalance */
+    double margin;      /* separation margin from the operating range, %; NaN: none declared */
+    double required;    /* the margin API 684 requires, % (0: critically damped) */
+    int above;          /* the critical lies above the operating range */
 } cb_critical;
+
+/* Fill the report fields of c (the exciting rotor's operating range and
+   unbalance from ir). */
+void cb_assess(const ir_model *ir, cb_critical *c);
+
+/* "forward", "backward", ... with what excites it: whether the rotor's
+   unbalance can ("yes"; "no (backward whirl)": an isotropic rotor's
+   synchronous unbalance is a purely forward force, so only the supports'
+   anisotropy couples it weakly into backward modes; "no unbalance
+   declared"). */
+const char *cb_unbalance_note(const cb_critical *c);
 
 typedef struct cb_result {
     int reference;

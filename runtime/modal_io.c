@@ -3,6 +3,7 @@
  */
 #include "runtime/modal_io.h"
 
+#include "runtime/api684.h"
 #include "runtime/base/json.h"
 #include "runtime/io/outfile.h"
 
@@ -199,11 +200,13 @@ typedef struct cb_ctx {
     const cb_result *cb;
 } cb_ctx;
 
-static void critical_json(jw *w, const ir_model *ir, const cb_result *cb)
+/* Critical speeds (heavy = 0) or the heavily damped crossings (heavy = 1). */
+static void critical_json(jw *w, const ir_model *ir, const cb_result *cb, int heavy)
 {
-    jw_array(w, "critical_speeds");
+    jw_array(w, heavy ? "heavily_damped" : "critical_speeds");
     for (int i = 0; i < cb->ncrit; i++) {
         const cb_critical *cr = &cb->crit[i];
+        if (cr->heavily_damped != heavy) continue;
         jw_object(w, NULL);
         jw_string(w, "excitation", ir->rotors[cr->rotor].name);
         jw_string(w, "order", "1X");
@@ -214,6 +217,16 @@ static void critical_json(jw *w, const ir_model *ir, const cb_result *cb)
         jw_number(w, "reference_speed_rpm", RPM(cr->ref_speed));
         jw_number(w, "frequency_hz", HZ(cr->freq));
         jw_number(w, "damping_ratio", cr->zeta);
+        jw_number(w, "frequency_rad_s", cr->freq);
+        jw_number(w, "reference_speed_rad_s", cr->ref_speed);
+        jw_number(w, "amplification_factor", cr->af);
+        jw_bool(w, "unbalance_excites", cr->by_unbalance);
+        jw_string(w, "unbalance", cb_unbalance_note(cr));
+        if (ir->rotors[cr->rotor].has_operating) {
+            jw_number(w, "separation_margin_pct", cr->margin);
+            jw_number(w, "required_margin_pct", cr->required);
+            jw_bool(w, "margin_met", cr->margin >= cr->required);
+        }
         jw_int(w, "refinement_solves", cr->iterations);
         jw_end(w);
     }
@@ -251,7 +264,9 @@ static void campbell_json(FILE *f, const void *p)
         jw_end(&w);
     }
     jw_end(&w);
-    critical_json(&w, c->ir, cb);
+    jw_number(&w, "heavily_damped_zeta", API684_ZETA_HEAVY);
+    critical_json(&w, c->ir, cb, 0);
+    critical_json(&w, c->ir, cb, 1);
     jw_end(&w);
     jw_finish(&w);
 }
@@ -279,12 +294,15 @@ static void critical_csv(FILE *f, const void *p)
 {
     const cb_ctx *c = p;
     fprintf(f, "excitation,order,mode,whirl,rotor_speed_rpm,reference_speed_rpm,frequency_hz,"
-               "damping_ratio\n");
+               "damping_ratio,rotor_speed_rad_s,frequency_rad_s,amplification_factor,"
+               "heavily_damped,unbalance_excites,separation_margin_pct,required_margin_pct\n");
     for (int i = 0; i < c->cb->ncrit; i++) {
         const cb_critical *cr = &c->cb->crit[i];
-        fprintf(f, "%s,1X,%d,%s,%.10g,%.10g,%.10g,%.6g\n", c->ir->rotors[cr->rotor].name,
+        fprintf(f, "%s,1X,%d,%s,%.10g,%.10g,%.10g,%.6g", c->ir->rotors[cr->rotor].name,
                 cr->curve + 1, modal_whirl_name(cr->whirl), RPM(cr->rotor_speed),
                 RPM(cr->ref_speed), HZ(cr->freq), cr->zeta);
+        fprintf(f, ",%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g\n", cr->rotor_speed, cr->freq, cr->af,
+                cr->heavily_damped, cr->by_unbalance, cr->margin, cr->required);
     }
 }
 

@@ -69,8 +69,10 @@ typedef struct ir_rotor {
     int first_node, nnodes;    /* nodes of a rotor are contiguous in ir_model.nodes */
     double mass;               /* total rotating mass, kg */
     int spin_free;             /* its speed is integrated (torsion DOFs; docs/physics.md §9h) */
-    int drive_node;            /* a drive's torsional coupling at this node, −1: none */
-    double drive_k, drive_c;   /* N·m/rad, N·m·s/rad */
+    int has_operating;         /* an operating speed range is declared */
+    double operating_lo, operating_hi; /* rad/s, magnitudes: the separation margins' range */
+    int drive_node;                    /* a drive's torsional coupling at this node, −1: none */
+    double drive_k, drive_c;           /* N·m/rad, N·m·s/rad */
 } ir_rotor;
 
 /* A named point of a rotor: disk, point mass, `station`.  On a flexible

@@ -58,6 +58,10 @@ static void write_rotors(jw *w, const ir_model *m)
         jw_int(w, "nodes", r->nnodes);
         jw_number(w, "mass_kg", r->mass);
         if (r->spin_free) jw_bool(w, "spin_free", 1);
+        if (r->has_operating) {
+            jw_number(w, "operating_from_rad_s", r->operating_lo);
+            jw_number(w, "operating_to_rad_s", r->operating_hi);
+        }
         if (r->drive_node >= 0) {
             jw_object(w, "drive");
             jw_int(w, "node", r->drive_node);

@@ -7,6 +7,7 @@
  */
 #include "compiler/session/session.h"
 
+#include "runtime/api684.h"
 #include "runtime/campbell.h"
 #include "runtime/modal.h"
 #include "runtime/modal_io.h"
@@ -26,6 +27,13 @@ static void print_speeds(const ir_model *ir, const double *speeds)
         printf("%s%s %.6g rpm", r ? ", " : "", ir->rotors[r].name, RPM(speeds[r]));
 }
 
+/* A damping ratio as printed: round-off below the last digit shown is 0, so
+   that an undamped mode never reads -0.00000. */
+static double shown_zeta(double z)
+{
+    return fabs(z) < 5e-6 ? 0.0 : z;
+}
+
 static void print_mode_table(const ir_model *ir, const double *speeds, const modal_result *mr)
 {
     printf("modes at ");
@@ -34,9 +42,18 @@ static void print_mode_table(const ir_model *ir, const double *speeds, const mod
     printf("  mode     freq [Hz]   freq [rad/s]   damping ratio   log dec   whirl\n");
     for (int k = 0; k < mr->nmodes; k++) {
         const modal_mode *md = &mr->modes[k];
-        printf("  %4d  %12.4f  %13.4f   %13.5f  %8.5f   %s\n", k + 1, HZ(md->freq), md->freq,
-               md->zeta, md->logdec, modal_whirl_name(md->whirl));
+        printf("  %4d  %12.4f  %13.4f   %13.5f  %8.5f   %s%s\n", k + 1, HZ(md->freq), md->freq,
+               shown_zeta(md->zeta), md->zeta < 5e-6 && md->zeta > -5e-6 ? 0.0 : md->logdec,
+               modal_whirl_name(md->whirl),
+               md->zeta >= API684_ZETA_HEAVY ? "  (heavily damped)" : "");
     }
+    for (int k = 0; k < mr->nmodes; k++)
+        if (mr->modes[k].zeta >= API684_ZETA_HEAVY) {
+            printf("  (heavily damped: zeta >= %.2g, AF = 1/(2 zeta) < %.2g; no critical speed in "
+                   "API 684's sense)\n",
+                   API684_ZETA_HEAVY, API684_AF_CRITICAL);
+            break;
+        }
     if (mr->nrigid)
         printf("  (%d rigid-body mode%s left out)\n", mr->nrigid, mr->nrigid > 1 ? "s" : "");
     if (mr->nreal)
@@ -112,23 +129,59 @@ static void print_campbell(const ir_model *ir, const cb_result *cb)
         printf("\n");
     }
     printf("  (F forward, B backward whirl)\n");
+    if (rows < cb->nspeeds)
+        printf("  (%d of %d speeds shown; all of them are in campbell.csv)\n", rows, cb->nspeeds);
+}
+
+static void print_one_critical(const ir_model *ir, const cb_critical *c)
+{
+    printf("  %-6s 1X  %4d  %-8s  %9.2f %9.2f %9.3f  %9.3f %8.4f  %8.3g  %s\n",
+           ir->rotors[c->rotor].name, c->curve + 1, modal_whirl_name(c->whirl), RPM(c->rotor_speed),
+           c->rotor_speed, HZ(c->freq), RPM(c->ref_speed), shown_zeta(c->zeta), c->af,
+           cb_unbalance_note(c));
+}
+
+static void print_margins(const ir_model *ir, const cb_result *cb)
+{
+    int any = 0;
+    for (int i = 0; i < cb->ncrit; i++) {
+        const cb_critical *c = &cb->crit[i];
+        const ir_rotor *ro = &ir->rotors[c->rotor];
+        if (c->heavily_damped || !ro->has_operating) continue;
+        if (!any++) printf("separation margins (API 684) from the operating ranges:\n");
+        printf("  %-6s mode %d at %.2f rpm, operating %.6g .. %.6g rpm: margin %.1f %%, "
+               "required %.1f %%  %s\n",
+               ro->name, c->curve + 1, RPM(fabs(c->rotor_speed)), RPM(ro->operating_lo),
+               RPM(ro->operating_hi), c->margin, c->required,
+               c->margin >= c->required ? "ok"
+               : c->margin < 0          ? "INSIDE the range"
+                                        : "TOO CLOSE");
+    }
 }
 
 static void print_critical(const ir_model *ir, const cb_result *cb)
 {
+    int heavy = 0, crit = 0;
+    for (int i = 0; i < cb->ncrit; i++) heavy += cb->crit[i].heavily_damped;
+    crit = cb->ncrit - heavy;
     printf("critical speeds (1X excitation lines crossing the tracked modes):\n");
-    if (cb->ncrit == 0) {
-        printf("  none in the range\n");
-        return;
+    if (crit == 0) printf("  none in the range\n");
+    const char *head = "  excitation mode  whirl      rotor speed [rpm, rad/s]  freq [Hz]"
+                       "  %s [rpm]  damping     AF  excited by unbalance\n";
+    if (crit) printf(head, ir->rotors[cb->reference].name);
+    for (int i = 0; i < cb->ncrit; i++)
+        if (!cb->crit[i].heavily_damped) print_one_critical(ir, &cb->crit[i]);
+    if (heavy) {
+        printf("heavily damped crossings (zeta >= %.2g, AF < %.2g: critically damped, not critical "
+               "speeds):\n",
+               API684_ZETA_HEAVY, API684_AF_CRITICAL);
+        printf(head, ir->rotors[cb->reference].name);
+        for (int i = 0; i < cb->ncrit; i++)
+            if (cb->crit[i].heavily_damped) print_one_critical(ir, &cb->crit[i]);
     }
-    printf("  excitation  mode  whirl      rotor speed [rpm]  %s speed [rpm]  freq [Hz]  damping\n",
-           ir->rotors[cb->reference].name);
-    for (int i = 0; i < cb->ncrit; i++) {
-        const cb_critical *c = &cb->crit[i];
-        printf("  %-6s 1X  %5d  %-9s  %17.2f  %14.2f  %9.3f  %7.4f\n", ir->rotors[c->rotor].name,
-               c->curve + 1, modal_whirl_name(c->whirl), RPM(c->rotor_speed), RPM(c->ref_speed),
-               HZ(c->freq), c->zeta);
-    }
+    printf("  (an isotropic rotor's unbalance is a forward force: it excites forward modes; "
+           "backward ones only through anisotropic supports)\n");
+    print_margins(ir, cb);
 }
 
 int session_campbell(const session *s, const ir_model *ir, const asm_system *sys, int ref,
