@@ -784,9 +784,9 @@ static int run_sweep(lua_State *L, const char *kind, ir_analysis_kind kk)
     int res = lua_gettop(L);
     push_file_table(L, dir, kk == IR_ANALYSIS_BIFURCATION ? "bifurcation.csv" : "poincare.csv");
     lw_table_set_info(L, res, "poincare");
-    const char *cls[4] = {"periodic", "quasi_periodic", "chaotic", "undetermined"};
-    lua_createtable(L, 0, 4);
-    for (int i = 0; i < 4; i++) {
+    const char *cls[5] = {"periodic", "quasi_periodic", "chaotic", "undetermined", "not_settled"};
+    lua_createtable(L, 0, 5);
+    for (int i = 0; i < 5; i++) {
         lua_pushinteger(L, s.classes[i]);
         lua_setfield(L, -2, cls[i]);
     }

@@ -138,9 +138,13 @@ static void print_sweep(const ir_analysis *a, const sw_summary *s, const char *d
     printf("%s of %s: %d points (%d computed, %d resumed) on %d thread%s in %.3g s\n",
            ir_analysis_name(a->kind), a->vary, s->points, s->computed, s->resumed, s->threads,
            s->threads == 1 ? "" : "s", s->wall_s);
-    if (s->classes[0] + s->classes[1] + s->classes[2] + s->classes[3] > 0)
-        printf("  motion: %d periodic, %d quasi-periodic, %d chaotic, %d undetermined\n",
-               s->classes[0], s->classes[1], s->classes[2], s->classes[3]);
+    if (s->classes[0] + s->classes[1] + s->classes[2] + s->classes[3] + s->classes[4] > 0)
+        printf("  motion: %d periodic, %d quasi-periodic, %d chaotic, %d undetermined, %d not "
+               "settled\n",
+               s->classes[0], s->classes[1], s->classes[2], s->classes[3], s->classes[4]);
+    if (s->unsettled)
+        printf("  %d point%s not settled; the first (point %d): %s\n", s->unsettled,
+               s->unsettled == 1 ? "" : "s", s->first_unsettled, s->first_unsettled_note);
     if (s->failed)
         printf("  %d point%s failed; the first (point %d): %s\n", s->failed,
                s->failed == 1 ? "" : "s", s->first_failed, s->first_error);

@@ -32,6 +32,7 @@ const char *cls_name(cls_kind kind)
     case CLS_QUASIPERIODIC: return "quasi-periodic";
     case CLS_CHAOTIC: return "chaotic";
     case CLS_UNDETERMINED: return "undetermined";
+    case CLS_UNSETTLED: return "not settled";
     }
     return "undetermined";
 }

@@ -48,7 +48,16 @@
 #ifndef WHIRL_CLASSIFY_H
 #define WHIRL_CLASSIFY_H
 
-typedef enum { CLS_PERIODIC, CLS_QUASIPERIODIC, CLS_CHAOTIC, CLS_UNDETERMINED } cls_kind;
+/* CLS_UNSETTLED is never returned by cls_classify: the steady-state driver
+   (runtime/drive/steady.h) gives it to a record that is not settled, which
+   is not classified at all. */
+typedef enum {
+    CLS_PERIODIC,
+    CLS_QUASIPERIODIC,
+    CLS_CHAOTIC,
+    CLS_UNDETERMINED,
+    CLS_UNSETTLED
+} cls_kind;
 
 typedef struct {
     cls_kind kind;
@@ -62,7 +71,7 @@ typedef struct {
 cls_result cls_classify(const double *x, const double *y, int n, int max_period);
 cls_result cls_classify_tol(const double *x, const double *y, int n, int max_period, double tol);
 
-/* "periodic", "quasi-periodic", "chaotic", "undetermined". */
+/* "periodic", "quasi-periodic", "chaotic", "undetermined", "not settled". */
 const char *cls_name(cls_kind kind);
 
 #endif

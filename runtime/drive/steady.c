@@ -96,11 +96,66 @@ static int advance_to(const dv_sim *sim, double t, char *err, size_t errsize)
     return 0;
 }
 
-static int integrate_steady(const dv_analysis *a, const dv_sim *sim, double h, dv_record *r,
-                            char *err, size_t errsize)
+/* --- is it settled? ------------------------------------------------------------ */
+
+/* Poincaré spread of revolutions [k0, k1) of x, y: the RMS distance of the
+   points from their centroid. */
+static double window_spread(const dv_record *r, const double *x, const double *y, int k0, int k1)
 {
-    if (sim->start(sim->ctx, h, err, errsize)) return -1;
-    double t0 = floor(a->settle_rev + 0.5) * r->T;
+    double cx = 0, cy = 0, ss = 0;
+    for (int k = k0; k < k1; k++)
+        cx += x[(k + 1) * r->per_rev - 1], cy += y[(k + 1) * r->per_rev - 1];
+    cx /= k1 - k0, cy /= k1 - k0;
+    for (int k = k0; k < k1; k++) {
+        double dx = x[(k + 1) * r->per_rev - 1] - cx, dy = y[(k + 1) * r->per_rev - 1] - cy;
+        ss += dx * dx + dy * dy;
+    }
+    return sqrt(ss / (k1 - k0));
+}
+
+/* A monotone change of v[0..n) by more than DV_SETTLE_CHANGE of its largest
+   value and more than floor: the time constant of the change over dt_span
+   (> 0 decay, < 0 growth), else 0. */
+static double trend(const double *v, int n, double floor_, double dt_span)
+{
+    int up = 1, down = 1;
+    double big = 0;
+    for (int w = 0; w < n; w++) big = fmax(big, v[w]);
+    for (int w = 1; w < n; w++) up &= v[w] > v[w - 1], down &= v[w] < v[w - 1];
+    double change = fabs(v[n - 1] - v[0]);
+    if (!(up || down) || !(change > DV_SETTLE_CHANGE * big) || !(change > floor_)) return 0;
+    if (!(v[0] > 0) || !(v[n - 1] > 0)) return up ? -INFINITY : INFINITY;
+    return dt_span / log(v[0] / v[n - 1]);
+}
+
+/* r->settled and r->tau from the windows of the record (steady.h). */
+static void check_settled(const dv_analysis *a, dv_record *r)
+{
+    int nrev = r->n / r->per_rev, nw = nrev >= 32 ? DV_WINDOWS : nrev >= 8 ? 2 : 0;
+    r->settled = 1, r->tau = 0;
+    if (nw == 0) return;
+    double A[DV_WINDOWS], R[DV_WINDOWS], span = (nrev - nrev / nw) * r->T;
+    for (int p = 0; p < a->nprobes; p++) {
+        if (!r->x[p]) continue;
+        double big = 0;
+        for (int w = 0; w < nw; w++) {
+            int k0 = w * nrev / nw, k1 = (w + 1) * nrev / nw, i0 = k0 * r->per_rev;
+            double pp;
+            orbit_rms_pp(r->x[p] + i0, r->y[p] + i0, (k1 - k0) * r->per_rev, &A[w], &pp);
+            R[w] = window_spread(r, r->x[p], r->y[p], k0, k1);
+            big = fmax(big, A[w]);
+        }
+        double ta = trend(A, nw, 0.0, span), tr = trend(R, nw, CLS_DEFAULT_TOL * big, span);
+        double t = fabs(tr) > fabs(ta) ? tr : ta;
+        if (t != 0) r->settled = 0;
+        if (t != 0 && (r->tau == 0 || fabs(t) > fabs(r->tau))) r->tau = t;
+    }
+}
+
+/* Keep r->n samples after t0; the time after the last. */
+static int keep_window(const dv_analysis *a, const dv_sim *sim, dv_record *r, double t0, char *err,
+                       size_t errsize)
+{
     r->t_first = t0 + r->dt;
     int rc = advance_to(sim, t0, err, errsize);
     for (int i = 0; rc == 0 && i < r->n; i++) {
@@ -108,6 +163,25 @@ static int integrate_steady(const dv_analysis *a, const dv_sim *sim, double h, d
         if ((rc = advance_to(sim, t, err, errsize))) break;
         sim->sample(sim->ctx, t);
         record_sample(r, a, sim, i);
+    }
+    return rc;
+}
+
+static int integrate_steady(const dv_analysis *a, const dv_sim *sim, double h, dv_record *r,
+                            char *err, size_t errsize)
+{
+    if (sim->start(sim->ctx, h, err, errsize)) return -1;
+    double settle = floor(a->settle_rev + 0.5), keep = floor(a->keep_rev + 1e-9);
+    double t0 = settle * r->T;
+    int rc = keep_window(a, sim, r, t0, err, errsize);
+    r->revs = settle + keep;
+    if (rc == 0) check_settled(a, r);
+    for (int ext = 0; rc == 0 && !r->settled && ext < DV_SETTLE_EXTENSIONS; ext++) {
+        double more = fmax(settle, keep);
+        t0 = (r->revs + more) * r->T;
+        rc = keep_window(a, sim, r, t0, err, errsize);
+        r->revs += more + keep;
+        if (rc == 0) check_settled(a, r);
     }
     dv_stats st;
     sim->stats(sim->ctx, &st);
@@ -160,12 +234,13 @@ int dv_measure_columns(const dv_analysis *a)
 }
 
 /* The period of a class as sweep.csv codes it: n > 0 period-n, 0
-   quasi-periodic, −1 chaotic, −2 undetermined. */
+   quasi-periodic, −1 chaotic, −2 undetermined, −3 not settled. */
 static double period_code(cls_result c)
 {
     return c.kind == CLS_PERIODIC        ? c.period
            : c.kind == CLS_QUASIPERIODIC ? 0
            : c.kind == CLS_CHAOTIC       ? -1
+           : c.kind == CLS_UNSETTLED     ? -3
                                          : -2;
 }
 
@@ -201,7 +276,8 @@ static int measures(const dv_analysis *a, const dv_record *r, dv_spectrum_fn spe
                 xs[k] = r->x[p][(k + 1) * per_rev - 1], ys[k] = r->y[p][(k + 1) * per_rev - 1];
             /* a period needs two repetitions in the kept revolutions */
             int maxp = nrev / 2 < MAX_PERIOD ? nrev / 2 : MAX_PERIOD;
-            cls_result cr = cls_classify(xs, ys, nrev, maxp > 0 ? maxp : 1);
+            cls_result cr = r->settled ? cls_classify(xs, ys, nrev, maxp > 0 ? maxp : 1)
+                                       : (cls_result){CLS_UNSETTLED, 0, r->tau};
             values[c] = period_code(cr);
             values[c + 1] = cr.measure;
             if (first_poincare) {
@@ -237,6 +313,19 @@ int dv_steady_point(const dv_analysis *a, const dv_sim *sim, dv_spectrum_fn spec
     dv_record r;
     int rc = dv_steady_run(a, sim, want, &r, err, errsize);
     if (rc == 0) rc = measures(a, &r, spectrum, values, px, py, cls, err, errsize);
+    if (rc == 0 && !r.settled) {
+        if (cls) cls->kind = CLS_UNSETTLED, cls->period = 0, cls->measure = r.tau;
+        if (r.tau > 0)
+            snprintf(err, errsize,
+                     "not settled after %.0f revolutions (the slowest motion decays with time "
+                     "constant %.3g s: settle for about %.0f revolutions)",
+                     r.revs, r.tau, ceil(r.revs + 7 * r.tau / r.T));
+        else
+            snprintf(err, errsize,
+                     "not settled after %.0f revolutions (the response grows with time constant "
+                     "%.3g s: the motion may be unstable at this point)",
+                     r.revs, -r.tau);
+    }
     dv_record_free(&r);
     free(want);
     return rc;

@@ -19,6 +19,24 @@
  *                (runtime/drive/classify.h): the period code and its measure
  *   spectrum(P)  the strongest line of the Hann-windowed spectra of x and y
  *                (a back end that can: dv_spectrum_fn)
+ *
+ * Steady means steady.  A motion is classified only when the record is
+ * shown to be settled: its kept revolutions are cut into DV_WINDOWS
+ * consecutive windows (2 when fewer than 32 revolutions are kept, none
+ * below 8), and for every station probe kept, the RMS orbit amplitude A_w
+ * and the Poincaré spread R_w (RMS distance of the window's
+ * once-per-revolution points from their centroid) are compared.  The
+ * record is not settled when either grows or shrinks from window to window
+ * without a break (monotone) by more than DV_SETTLE_CHANGE of its largest
+ * value, changes smaller than CLS_DEFAULT_TOL · max A_w not counting (the
+ * coincidence tolerance of a period-1 point).  A record that is not settled
+ * is integrated further — settle (at least keep) more revolutions, then
+ * keep again — up to DV_SETTLE_EXTENSIONS times; if it is still not
+ * settled its class is CLS_UNSETTLED (period code −3) and the note says
+ * "not settled after N revolutions" with the decay (or growth) time
+ * constant measured from the windows' spreads.  A lightly damped linear
+ * rotor whose free vibration has not died out is thus never called
+ * quasi-periodic or chaotic.
  */
 #ifndef WHIRL_DV_STEADY_H
 #define WHIRL_DV_STEADY_H
@@ -27,6 +45,8 @@
 #include "runtime/drive/classify.h"
 
 enum { DV_MAX_PER_REV = 1000000, DV_MAX_SAMPLES = 100000000 };
+enum { DV_WINDOWS = 4, DV_SETTLE_EXTENSIONS = 3 };
+#define DV_SETTLE_CHANGE 0.02 /* relative change across the windows that is a trend */
 
 typedef struct dv_record {
     int n;          /* samples kept: keep_rev · per_rev */
@@ -37,6 +57,9 @@ typedef struct dv_record {
     double **x, **y; /* per station probe asked for, else NULL (m) */
     double *fmax;    /* per force probe: the largest force (N; NaN: not computed) */
     long steps;      /* integrator steps taken */
+    int settled;     /* the windows agree (or too few revolutions to tell) */
+    double revs;     /* revolutions integrated in all, the extensions too */
+    double tau;      /* time constant of the slowest trend, s (> 0 decays, < 0 grows) */
 } dv_record;
 
 /* Period, samples per revolution and step of analysis a on the model of
@@ -66,7 +89,8 @@ int dv_measure_columns(const dv_analysis *a);
    (dv_measure_columns of them), the Poincaré points of its first poincare
    measure into px, py (keep_rev each; may be NULL) and their class into
    cls (may be NULL).  spectrum may be NULL if a has no spectrum measure.
-   0, or −1 with a message. */
+   0, or −1 with a message.  A point that is not settled returns 0 with
+   cls CLS_UNSETTLED and the note ("not settled after …") in err. */
 int dv_steady_point(const dv_analysis *a, const dv_sim *sim, dv_spectrum_fn spectrum,
                     double *values, double *px, double *py, cls_result *cls, char *err,
                     size_t errsize);

@@ -324,7 +324,7 @@ static int tally_resumed(dv_sweep_summary *sum, const dv_analysis *a, const char
             }
         } else if (period && i < n2) {
             double p = period[i];
-            sum->classes[p > 0 ? 0 : p == 0 ? 1 : p == -1 ? 2 : 3]++;
+            sum->classes[p > 0 ? 0 : p == 0 ? 1 : p == -1 ? 2 : p == -3 ? 4 : 3]++;
         }
     }
     free(first), free(period);
@@ -458,11 +458,18 @@ static void json_body(jw *w, const sweep_run *s, const dv_sweep_summary *sum, co
     if (sum->ranks > 1) jw_int(w, "mpi_ranks", sum->ranks);
     jw_string(w, "revolutions_of", a->rev_rotor_name);
     jw_object(w, "motion");
-    static const char *const k[] = {"periodic", "quasi-periodic", "chaotic", "undetermined"};
-    for (int i = 0; i < 4; i++) jw_int(w, k[i], sum->classes[i]);
+    static const char *const k[] = {"periodic", "quasi-periodic", "chaotic", "undetermined",
+                                    "not settled"};
+    for (int i = 0; i < 5; i++) jw_int(w, k[i], sum->classes[i]);
     jw_end(w);
     jw_string(w, "period_code",
-              "poincare(P).period: n > 0 period-n, 0 quasi-periodic, -1 chaotic, -2 undetermined");
+              "poincare(P).period: n > 0 period-n, 0 quasi-periodic, -1 chaotic, -2 undetermined, "
+              "-3 not settled");
+    if (sum->unsettled) {
+        jw_int(w, "not_settled_points", sum->unsettled);
+        jw_int(w, "first_not_settled_point", sum->first_unsettled);
+        jw_string(w, "first_not_settled", sum->first_unsettled_note);
+    }
 }
 
 /* --- the run ------------------------------------------------------------------ */
@@ -506,6 +513,10 @@ static void tally(dv_sweep_summary *sum, const sweep_run *s, int i, const point 
             snprintf(sum->first_error, sizeof sum->first_error, "%s", p->err);
         }
         return;
+    }
+    if (p->cls.kind == CLS_UNSETTLED && sum->unsettled++ == 0) {
+        sum->first_unsettled = i;
+        snprintf(sum->first_unsettled_note, sizeof sum->first_unsettled_note, "%s", p->err);
     }
     if (has_poincare(s->a)) sum->classes[p->cls.kind]++;
 }

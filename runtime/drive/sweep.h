@@ -49,7 +49,11 @@ typedef struct dv_ranks {
 typedef struct dv_sweep_summary {
     int points, computed, resumed, failed, threads, ranks;
     double wall_s;
-    int classes[4]; /* periodic, quasi-periodic, chaotic, undetermined (first Poincaré measure) */
+    int classes[5]; /* periodic, quasi-periodic, chaotic, undetermined, not settled (first
+                       Poincaré measure; runtime/drive/steady.h) */
+    int unsettled;  /* points not settled, and the first one's note */
+    int first_unsettled;
+    char first_unsettled_note[256];
     int first_failed; /* the first point that failed, and why */
     char first_error[256];
     int replaced; /* the folder held the results of another run (runtime/drive/layout.h) */
