@@ -69,16 +69,20 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
 {
     int ne = sys->nl.count;
     const char **nm = calloc((size_t)ne + 1, sizeof *nm),
-               **why = calloc((size_t)ne + 1, sizeof *why);
+               **why = calloc((size_t)ne + 1, sizeof *why),
+               **grows = calloc((size_t)ne + 1, sizeof *grows);
     int *line = calloc((size_t)ne + 1, sizeof *line);
-    if (!nm || !line || !why) {
-        free(nm), free(line), free(why);
+    unsigned char *normal = calloc((size_t)ne + 1, 1);
+    if (!nm || !line || !why || !grows || !normal) {
+        free(nm), free(line), free(why), free(grows), free(normal);
         snprintf(err, errsize, "out of memory for the Newmark integrator");
         return -1;
     }
     for (int e = 0; e < ne; e++) {
         nm[e] = sys->nl.el[e].el->name, line[e] = sys->nl.el[e].el->src.line;
         why[e] = sys->nl.el[e].kind->beyond;
+        grows[e] = sys->nl.el[e].kind->diverges;
+        normal[e] = (unsigned char)sys->nl.el[e].kind->normal_force;
     }
     nmk_sys y = {.n = sys->n,
                  .k = sys->K->k,
@@ -96,6 +100,8 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
                  .el_name = nm,
                  .el_line = line,
                  .el_beyond = why,
+                 .el_diverges = grows,
+                 .el_normal = normal,
                  .accel = sys->nl.inertia,
                  .nspin = sys->nspin,
                  .spin_rotor = sys->spin_rotor,
@@ -104,7 +110,7 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
                  .twist = sys->twist};
     const double **G = calloc((size_t)sys->nrot + 1, sizeof *G);
     if (!G) {
-        free(nm), free(line), free(why);
+        free(nm), free(line), free(why), free(grows), free(normal);
         snprintf(err, errsize, "out of memory for the Newmark integrator");
         return -1;
     }
@@ -116,7 +122,7 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
                      .ctx = (void *)sys,
                      .factor_ctx = (void *)sys};
     if (nmk_init(&y, &mats, s, o, q0, v0, t0, nm_length_scale(&sys->nl), err, errsize)) {
-        free(nm), free(line), free(why), free(G);
+        free(nm), free(line), free(why), free(grows), free(normal), free(G);
         return -1;
     }
     s->view = y;
@@ -134,6 +140,8 @@ void nm_free(nm_state *s)
     free((void *)s->view.el_name);
     free((void *)s->view.el_line);
     free((void *)s->view.el_beyond);
+    free((void *)s->view.el_diverges);
+    free((void *)s->view.el_normal);
     free((void *)s->mat.G);
     nmk_free(s);
 }

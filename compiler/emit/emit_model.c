@@ -317,7 +317,18 @@ static void write_tables(FILE *f, const emit_job *job)
             fputs("NULL", f);
         fputs(", ", f);
     }
-    fprintf(f, "NULL};\nstatic const int gen_el_length[GEN_NEL + 1] = {");
+    fprintf(f, "NULL};\nstatic const char *const gen_el_diverges[GEN_NEL + 1] = {");
+    for (int e = 0; e < ir->nnl; e++) {
+        const char *why = law_kind_of(ir->nl[e].kind)->diverges;
+        if (why)
+            emit_string(f, why);
+        else
+            fputs("NULL", f);
+        fputs(", ", f);
+    }
+    fprintf(f, "NULL};\nstatic const unsigned char gen_el_normal[GEN_NEL + 1] = {");
+    for (int e = 0; e < ir->nnl; e++) fprintf(f, "%d, ", law_kind_of(ir->nl[e].kind)->normal_force);
+    fprintf(f, "0};\nstatic const int gen_el_length[GEN_NEL + 1] = {");
     for (int e = 0; e < s->nl.count; e++)
         fprintf(f, "%d, ", law_param_of(s->nl.el[e].kind->length));
     fprintf(f, "0};\n");

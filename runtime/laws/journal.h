@@ -57,6 +57,12 @@ enum { JOURNAL_PARAMS(LAW_ENUM) JOURNAL_NPARAM };
 /* The outputs a probe records, in out[]'s order. */
 #define JOURNAL_OUTPUTS "fx", "fy", "fr", "ft", "eccentricity"
 enum { JOURNAL_NOUT = 5 };
+/* A response growing without bound at a journal bearing. */
+#define JOURNAL_DIVERGES                                                                           \
+    "oil whip: a plain journal bearing's film destabilises the rotor's forward whirl at about "    \
+    "half the running speed once that speed exceeds about twice the first critical speed; lower "  \
+    "the speed, or stiffen or damp the support; a smaller step will not help"
+
 #define JOURNAL_BEYOND                                                                             \
     "the journal touches its bearing (eccentricity 0.99), where the film model ends: the film "    \
     "does not carry this load at this speed (raise the speed, the viscosity or the length, or "    \

@@ -70,6 +70,13 @@ enum { RUB_LINEAR, RUB_HERTZ, RUB_IMPACT };
 enum { RUB_PARAMS(LAW_ENUM) RUB_NPARAM };
 /* The outputs a probe records, in out[]'s order. */
 #define RUB_OUTPUTS "fn", "ft", "penetration", "torque", "fx", "fy"
+
+/* A response growing without bound at a rub (the Newmark core's divergence
+   check, runtime/numerics/newmark_core.h). */
+#define RUB_DIVERGES                                                                               \
+    "a rub in full-annular contact with friction drives dry-friction whip (backward whirl near "   \
+    "the natural frequency of the rotor on the contact stiffness): lower the friction or the "     \
+    "contact stiffness, open the clearance or damp the supports; a smaller step will not help"
 enum { RUB_NOUT = 6 };
 
 /* The normal force of the contact law at penetration p > 0 and rate pd,

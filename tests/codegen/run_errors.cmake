@@ -53,12 +53,20 @@ expect(1 "emitting the solver needs about .*more than the memory limit of 1 kB \
 # a numerical failure names the element and its line, as in the interpreter
 set(N ${SRC}/tests/codegen/newton_fails.rotor)
 expect(0 "" ${WHIRL} build ${N} -o ${WORK}/newton -q)
-set(msg "Newton's method did not converge at t = 0.005 s on element 'R1' \\(line 23\\)")
+set(msg "Newton's method did not converge at t = 0.005 s on element 'R1' \\(line 23\\) \\(residual [^)]*\\): reduce the step")
 expect(3 "${msg}" ${WHIRL} run ${N} --analysis transient --out ${WORK}/ni -q)
 expect(1 "${msg}" ${WORK}/newton --analysis transient --out ${WORK}/ng -q)
 if(NOT EXISTS ${WORK}/ng/transient/transient.csv)
   message(FATAL_ERROR "the failed run did not keep what it computed")
 endif()
+
+# a response growing without bound (dry-friction whip) is named, in both
+# back ends, with the hint of the element; not Newton's step advice
+set(D ${SRC}/tests/codegen/rub_whip.rotor)
+set(msg "the response diverges at t = 0.03996 s \\(displacement 5.04 mm at a nonlinear element, 101 x the largest clearance 0.05 mm; contact force 5.15e\\+04 N on element 'R1' \\(line 26\\)\\): the motion is unstable at this speed; a rub in full-annular contact with friction drives dry-friction whip")
+expect(3 "${msg}" ${WHIRL} run ${D} --analysis transient --out ${WORK}/di -q)
+expect(0 "" ${WHIRL} build ${D} -o ${WORK}/whip -q)
+expect(1 "${msg}" ${WORK}/whip --analysis transient --out ${WORK}/dg -q)
 
 # a law's state outside its range (a damper's journal at its housing) stops
 # every integrator, and a generated solver, at the same place with the reason
