@@ -117,7 +117,7 @@ add_library(whirl_runtime STATIC
   runtime/stability.c runtime/spectrum.c
   runtime/band.c runtime/nlel.c runtime/tsys.c runtime/newmark.c runtime/rk.c runtime/integ.c
   runtime/probe.c runtime/simulation.c runtime/transient.c runtime/unbalance.c
-  runtime/peak.c runtime/api684.c runtime/sweep.c
+  runtime/peak.c runtime/api684.c runtime/tr_report.c runtime/sweep.c
   runtime/steady.c runtime/steady_spectrum.c runtime/waterfall.c runtime/analysis.c
   runtime/memory.c)
 target_include_directories(whirl_runtime PUBLIC ${LAPACKE_INCLUDE_DIR} ${FFTW3_INCLUDE_DIR})

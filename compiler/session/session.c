@@ -13,6 +13,7 @@
 #include "runtime/steady_spectrum.h"
 #include "runtime/transient.h"
 #include "runtime/api684.h"
+#include "runtime/tr_report.h"
 #include "runtime/unbalance.h"
 #include "runtime/waterfall.h"
 
@@ -125,12 +126,38 @@ int session_claim(const session *s, const ir_model *ir, const char *stem, const 
     return EXIT_RUN_ERROR;
 }
 
-static void print_transient(const char *dir, const tr_summary *s)
+/* The last half's peak-to-peak and dominant frequencies per station
+   (runtime/tr_report.h). */
+static void print_stations(const char *dir, const ir_model *ir, const ir_analysis *a)
+{
+    tr_report r;
+    char err[256];
+    if (tr_report_read(dir, ir, a, &r, err, sizeof err) == 0 && r.nst > 0) {
+        printf("  last half, t = %.4g .. %.4g s (steady if the motion settled by then):\n", r.t0,
+               r.t1);
+        for (int i = 0; i < r.nst; i++) {
+            const tr_station *s = &r.st[i];
+            printf("  %-16s pp %-10.4g m  dominant x:", a->probes[s->probe].name, s->pp);
+            for (int k = 0; k < s->nlines; k++) {
+                printf("%s %.4g Hz", k ? "," : "", s->hz[k]);
+                if (r.order_hz > 0) printf(" (%.3gX)", s->hz[k] / r.order_hz);
+                printf(" %.3g m", s->amp[k]);
+            }
+            printf("\n");
+        }
+    }
+    tr_report_free(&r);
+}
+
+static void print_transient(const char *dir, const ir_model *ir, const ir_analysis *a,
+                            const tr_summary *s)
 {
     printf("transient: %ld steps in %.3g s (%.0f steps/s), t = %.6g s", s->steps, s->wall_s,
            s->steps_per_s, s->t_end);
     if (s->newton_iterations) printf(", %ld Newton iterations", s->newton_iterations);
-    printf("\nresults: %s/transient.csv, transient.npy, transient.json\n", dir);
+    printf("\n");
+    print_stations(dir, ir, a);
+    printf("results: %s/transient.csv, transient.npy, transient.json\n", dir);
 }
 
 static void print_sweep(const ir_analysis *a, const sw_summary *s, const char *dir)
@@ -227,7 +254,7 @@ static int run_analysis(const session *s, const ir_model *ir, int k, const char 
         tr_summary sum;
         rc = tr_run(ir, a, &cx, &sum, err, sizeof err);
         session_replaced(s, sum.replaced, dir);
-        if (!rc && !s->quiet) print_transient(dir, &sum);
+        if (!rc && !s->quiet) print_transient(dir, ir, a, &sum);
         break;
     }
     case IR_ANALYSIS_UNBALANCE: {
