@@ -189,6 +189,9 @@ add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR}
 add_test(NAME cli_layout COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DMODEL=${CMAKE_SOURCE_DIR}/models/two_disk.rotor -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-layout
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_layout.cmake)
+add_test(NAME cli_summaries COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-summaries
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_summaries.cmake)
 
 # No wrong result reported as "completed": failed sweep points, run sizes,
 # whole column names, ... in both back ends (docs/results.md).

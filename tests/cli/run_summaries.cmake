@@ -1,0 +1,45 @@
+# What the console summaries print first (docs/results.md, "whirl run"):
+# the Campbell table says how many of its speeds it shows, the critical
+# speeds are an API 684 report (rad/s beside rpm, AF, unbalance, heavily
+# damped apart, separation margins), no damping ratio reads -0.0000, and an
+# unbalance response prints its refined peaks with AF.  Each pattern fails
+# on the summaries before these rules.
+#   -DWHIRL=... -DSRC=repo -DWORK=dir
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+function(expect patterns)
+  execute_process(COMMAND ${WHIRL} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+    ERROR_VARIABLE err TIMEOUT 120)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "whirl ${ARGN}: exit ${rc}\n${out}${err}")
+  endif()
+  foreach(pattern ${patterns})
+    if(NOT out MATCHES "${pattern}")
+      message(FATAL_ERROR "whirl ${ARGN}: output lacks /${pattern}/:\n${out}")
+    endif()
+  endforeach()
+  if(out MATCHES "-0\\.0000")
+    message(FATAL_ERROR "whirl ${ARGN}: a damping ratio printed as -0.0000:\n${out}")
+  endif()
+endfunction()
+
+expect("\\(12 of 41 speeds shown; all of them are in campbell.csv\\);rotor speed \\[rpm, rad/s\\].*R +1X +2 +forward +829.87 +86.90 +13.831[^\n]* yes\n"
+  campbell ${SRC}/models/two_disk.rotor --out ${WORK}/tdc)
+expect("modes at" modes ${SRC}/models/two_disk.rotor --out ${WORK}/td)
+expect("modes at" modes ${SRC}/models/jeffcott.rotor --out ${WORK}/j)
+set(A ${SRC}/tests/cli/api684.rotor)
+expect("R +1X +4 +forward +4931.20 +516.39[^\n]* yes\nheavily damped crossings \\(zeta >= 0.2, AF < 2.5: critically damped, not critical speeds\\):;mode 4 at 4931.20 rpm, operating 6000 .. 7000 rpm: margin 17.8 %, required 16.0 %  ok"
+  campbell ${A} --out ${WORK}/api)
+expect("\\(heavily damped\\)" modes ${A} --speed 3000rpm --out ${WORK}/apim)
+
+# the refined peaks of a lightly damped Jeffcott rotor (zeta = 1e-4, AF = 1/(2 zeta) = 5000)
+file(WRITE ${WORK}/light.rotor
+  "material steel { density 0 kg/m^3; E 211 GPa; poisson 0.3; }\n"
+  "rotor R { speed 1000 rpm;\n"
+  "  shaft steel { section 250 mm od 10 mm elements 2; section 250 mm od 10 mm elements 2; }\n"
+  "  disk D at 250 mm { mass 1 kg; unbalance 10 g*mm at 0 deg; } }\n"
+  "bearing A at R:0 mm { k 1e12 N/m; }\nbearing B at R:500 mm { k 1e12 N/m; }\n"
+  "bearing C at R:250 mm { k 0 N/m; c 0.039868580673139709 N*s/m; }\n"
+  "analysis unbalance { speeds 1000 rpm .. 3000 rpm step 50 rpm; record R.D; }\n")
+expect("1 resonance peak .*R.D +\\[R 1X\\] +1903.58 rpm +major 0.05 +m +x +-90.0 deg +N1..N2 1903.39..1903.77 rpm +AF 5000"
+  run ${WORK}/light.rotor --out ${WORK}/light)
