@@ -82,6 +82,36 @@ void check_speed_range(chk *c, fieldset *fs, m_analysis *a, const char *kind, in
         CHK_ERROR(c, s->value->loc, "the range holds a single speed; make the step smaller");
 }
 
+/* `orders 1, 2, 23;`: the excitation orders whose lines the Campbell
+   diagram's critical speeds are found on (positive numbers; at most 8). */
+static void check_orders(chk *c, fieldset *fs, m_analysis *a)
+{
+    const ast_stmt *s = field_stmt(fs, "orders");
+    if (!s) return;
+    if (!s->value || s->has_body) {
+        CHK_ERROR(c, s->head_loc, "'orders' expects numbers: 'orders 1, 2, 23;'");
+        return;
+    }
+    const ast_expr *const *items = s->value->kind == AST_LIST
+                                       ? (const ast_expr *const *)s->value->items
+                                       : (const ast_expr *const *)&s->value;
+    int n = s->value->kind == AST_LIST ? s->value->nitems : 1;
+    if (n > (int)(sizeof a->orders / sizeof *a->orders)) {
+        CHK_ERROR(c, s->value->loc, "at most %d orders are allowed",
+                  (int)(sizeof a->orders / sizeof *a->orders));
+        return;
+    }
+    for (int k = 0; k < n; k++) {
+        double v;
+        if (!eval_as(c, items[k], NULL, "orders", &v)) return;
+        if (!(v > 0)) {
+            CHK_ERROR(c, items[k]->loc, "an excitation order must be positive (1 for 1X)");
+            return;
+        }
+        a->orders[a->norders++] = v;
+    }
+}
+
 void check_analysis(chk *c, const ast_stmt *s)
 {
     const ast_expr *v = s->value;
@@ -126,8 +156,10 @@ void check_analysis(chk *c, const ast_stmt *s)
     a.reference = check_reference(c, &fs);
     if (a.kind == IR_ANALYSIS_MODES)
         a.has_speed = field_number(&fs, "speed", "rad/s", 0, &a.speed);
-    else
+    else {
         check_speed_range(c, &fs, &a, "campbell", MAX_SPEEDS);
+        check_orders(c, &fs, &a);
+    }
     fields_end(&fs);
     append_analysis(c, &a);
 }

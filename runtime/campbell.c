@@ -23,6 +23,9 @@ typedef struct sweep {
     double *prev_freq;     /* per curve, previous speed */
     char *err;
     size_t errsize;
+    const double *orders; /* the excitation orders, and the one being refined */
+    int norders;
+    double order;
 } sweep;
 
 int cb_speed_count(double from, double to, double step)
@@ -164,7 +167,7 @@ static int crossing_gap(sweep *s, double w, int r, const double complex *phi, do
         snprintf(s->err, s->errsize, "no mode found while refining a critical speed");
         return -1;
     }
-    *g = mr->modes[j].freq - fabs(s->speeds[r]);
+    *g = mr->modes[j].freq - s->order * fabs(s->speeds[r]);
     /* keep only the matched mode in slot 0 for the caller */
     if (j != 0) {
         modal_mode t = mr->modes[0];
@@ -200,6 +203,7 @@ static int refine(sweep *s, int r, int c, double a, double ga, double b, double 
         }
     }
     out->rotor = r;
+    out->order = s->order;
     out->curve = c;
     out->ref_speed = w;
     out->rotor_speed = s->speeds[r];
@@ -218,7 +222,7 @@ void cb_assess(const ir_model *ir, cb_critical *c)
     c->has_unbalance = 0;
     for (int i = 0; i < ir->ndisks; i++)
         if (ir->disks[i].rotor == c->rotor && ir->disks[i].unbalance != 0) c->has_unbalance = 1;
-    c->by_unbalance = c->has_unbalance && c->whirl != WHIRL_BACKWARD;
+    c->by_unbalance = c->has_unbalance && c->whirl != WHIRL_BACKWARD && c->order == 1.0;
     c->margin = c->required = NAN;
     c->above = 0;
     const ir_rotor *ro = &ir->rotors[c->rotor];
@@ -230,6 +234,7 @@ void cb_assess(const ir_model *ir, cb_critical *c)
 
 const char *cb_unbalance_note(const cb_critical *c)
 {
+    if (c->order != 1.0) return "no: not synchronous";
     if (!c->has_unbalance) return "no unbalance declared on the rotor";
     return c->whirl == WHIRL_BACKWARD ? "no: backward whirl" : "yes";
 }
@@ -243,7 +248,13 @@ static int add_critical(cb_result *out, const cb_critical *c)
     return 0;
 }
 
-/* Crossings of every curve with every rotor's 1X line between speeds k−1 and k. */
+const char *cb_order_name(double order, char *buf, size_t size)
+{
+    snprintf(buf, size, "%.6gX", order);
+    return buf;
+}
+
+/* Crossings of every curve with every rotor's lines between speeds k−1 and k. */
 static int find_crossings(sweep *s, cb_result *out, int k)
 {
     double a = out->speeds[k - 1], b = out->speeds[k];
@@ -253,18 +264,20 @@ static int find_crossings(sweep *s, cb_result *out, int k)
     ir_rotor_speeds(s->ir, s->ref, a, sa);
     ir_rotor_speeds(s->ir, s->ref, b, sb);
     int rc = 0;
-    for (int c = 0; c < out->ncurves && rc == 0; c++)
-        for (int r = 0; r < s->ir->nrotors && rc == 0; r++) {
-            double ga = s->prev_freq[c] - fabs(sa[r]);
-            double gb = out->freq[c * out->nspeeds + k] - fabs(sb[r]);
-            if ((ga >= 0) == (gb >= 0)) continue;
-            cb_critical cr;
-            rc = refine(s, r, c, a, ga, b, gb, s->prev + (size_t)c * s->n, &cr);
-            if (rc == 0) cb_assess(s->ir, &cr);
-            if (rc == 0 && (rc = add_critical(out, &cr)))
-                snprintf(s->err, s->errsize, "out of memory for %d critical speeds",
-                         out->ncrit + 1);
-        }
+    for (int o = 0; o < s->norders && rc == 0; o++)
+        for (int c = 0; c < out->ncurves && rc == 0; c++)
+            for (int r = 0; r < s->ir->nrotors && rc == 0; r++) {
+                s->order = s->orders[o];
+                double ga = s->prev_freq[c] - s->order * fabs(sa[r]);
+                double gb = out->freq[c * out->nspeeds + k] - s->order * fabs(sb[r]);
+                if ((ga >= 0) == (gb >= 0)) continue;
+                cb_critical cr;
+                rc = refine(s, r, c, a, ga, b, gb, s->prev + (size_t)c * s->n, &cr);
+                if (rc == 0) cb_assess(s->ir, &cr);
+                if (rc == 0 && (rc = add_critical(out, &cr)))
+                    snprintf(s->err, s->errsize, "out of memory for %d critical speeds",
+                             out->ncrit + 1);
+            }
     free(sa);
     return rc;
 }
@@ -339,13 +352,35 @@ int cb_run(const ir_model *ir, const asm_system *sys, int ref, double from, doub
            int nmodes, cb_progress_fn progress, void *pctx, cb_result *out, char *err,
            size_t errsize)
 {
+    return cb_run_orders(ir, sys, ref, from, to, step, nmodes, NULL, 0, progress, pctx, out, err,
+                         errsize);
+}
+
+int cb_run_orders(const ir_model *ir, const asm_system *sys, int ref, double from, double to,
+                  double step, int nmodes, const double *orders, int norders,
+                  cb_progress_fn progress, void *pctx, cb_result *out, char *err, size_t errsize)
+{
+    static const double one = 1.0;
     memset(out, 0, sizeof *out);
     out->reference = ref;
     if (nmodes > 128) nmodes = 128;
     int ns = cb_speed_count(from, to, step);
-    sweep s = {ir,     sys,  ref,    nmodes, nmodes + (nmodes > 4 ? nmodes : 4),
-               sys->n, step, NULL,   NULL,   NULL,
-               NULL,   err,  errsize};
+    sweep s = {ir,
+               sys,
+               ref,
+               nmodes,
+               nmodes + (nmodes > 4 ? nmodes : 4),
+               sys->n,
+               step,
+               NULL,
+               NULL,
+               NULL,
+               NULL,
+               err,
+               errsize,
+               norders > 0 ? orders : &one,
+               norders > 0 ? norders : 1,
+               1.0};
     s.speeds = malloc((size_t)(ir->nrotors + 1) * sizeof *s.speeds);
     s.shape = malloc((size_t)nmodes * s.n * sizeof *s.shape + 1);
     s.prev = malloc((size_t)nmodes * s.n * sizeof *s.prev + 1);

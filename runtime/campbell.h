@@ -21,7 +21,8 @@
 #include "runtime/modal.h"
 
 typedef struct cb_critical {
-    int rotor;          /* whose 1X excitation line */
+    int rotor;          /* whose excitation line */
+    double order;       /* which: frequency = order × |Ω_rotor| (1 for 1X) */
     int curve;          /* tracked mode (0-based) */
     double ref_speed;   /* reference rotor speed at the crossing, rad/s */
     double rotor_speed; /* the exciting rotor's speed there, rad/s (signed) */
@@ -65,10 +66,19 @@ typedef struct cb_result {
 typedef void (*cb_progress_fn)(void *ctx, int done, int total);
 
 /* Run the diagram for speeds from..to step `step` of rotor `ref`, tracking
-   `nmodes` modes.  Returns 0, or −1 with a message in err. */
+   `nmodes` modes, with the critical speeds on every rotor's 1X line.
+   Returns 0, or −1 with a message in err. */
 int cb_run(const ir_model *ir, const asm_system *sys, int ref, double from, double to, double step,
            int nmodes, cb_progress_fn progress, void *pctx, cb_result *out, char *err,
            size_t errsize);
+/* The same on the lines of the given excitation orders (norders ≤ 8; none:
+   1X only), e.g. {1, 2} for 1X and 2X (misalignment), or a blade count. */
+int cb_run_orders(const ir_model *ir, const asm_system *sys, int ref, double from, double to,
+                  double step, int nmodes, const double *orders, int norders,
+                  cb_progress_fn progress, void *pctx, cb_result *out, char *err, size_t errsize);
+
+/* "1X", "2X", "0.5X", "23X" into buf. */
+const char *cb_order_name(double order, char *buf, size_t size);
 void cb_free(cb_result *r);
 
 /* Number of grid points of a range (inclusive of `from`, not beyond `to`). */

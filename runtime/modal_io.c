@@ -209,7 +209,9 @@ static void critical_json(jw *w, const ir_model *ir, const cb_result *cb, int he
         if (cr->heavily_damped != heavy) continue;
         jw_object(w, NULL);
         jw_string(w, "excitation", ir->rotors[cr->rotor].name);
-        jw_string(w, "order", "1X");
+        char on[32];
+        jw_string(w, "order", cb_order_name(cr->order, on, sizeof on));
+        jw_number(w, "order_number", cr->order);
         jw_int(w, "mode", cr->curve + 1);
         jw_string(w, "whirl", modal_whirl_name(cr->whirl));
         jw_number(w, "rotor_speed_rpm", RPM(cr->rotor_speed));
@@ -298,9 +300,10 @@ static void critical_csv(FILE *f, const void *p)
                "heavily_damped,unbalance_excites,separation_margin_pct,required_margin_pct\n");
     for (int i = 0; i < c->cb->ncrit; i++) {
         const cb_critical *cr = &c->cb->crit[i];
-        fprintf(f, "%s,1X,%d,%s,%.10g,%.10g,%.10g,%.6g", c->ir->rotors[cr->rotor].name,
-                cr->curve + 1, modal_whirl_name(cr->whirl), RPM(cr->rotor_speed),
-                RPM(cr->ref_speed), HZ(cr->freq), cr->zeta);
+        char on[32];
+        fprintf(f, "%s,%s,%d,%s,%.10g,%.10g,%.10g,%.6g", c->ir->rotors[cr->rotor].name,
+                cb_order_name(cr->order, on, sizeof on), cr->curve + 1, modal_whirl_name(cr->whirl),
+                RPM(cr->rotor_speed), RPM(cr->ref_speed), HZ(cr->freq), cr->zeta);
         fprintf(f, ",%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g\n", cr->rotor_speed, cr->freq, cr->af,
                 cr->heavily_damped, cr->by_unbalance, cr->margin, cr->required);
     }

@@ -211,6 +211,8 @@ typedef struct ir_analysis {
     double speed;                            /* modes: reference speed, rad/s */
     double speed_from, speed_to, speed_step; /* campbell, unbalance, rad/s */
     int nmodes;
+    double orders[8]; /* campbell: the excitation orders asked for (1X when none) */
+    int norders;
     /* time integration (transient, sweep, bifurcation) */
     ir_method method;
     double duration, step; /* s */

@@ -393,6 +393,11 @@ static void write_analyses(jw *w, const ir_model *m)
             jw_number(w, "step_rad_s", a->speed_step);
         }
         if (a->kind <= IR_ANALYSIS_CAMPBELL) jw_int(w, "modes", a->nmodes);
+        if (a->norders) {
+            jw_array_inline(w, "orders");
+            for (int k = 0; k < a->norders; k++) jw_number(w, NULL, a->orders[k]);
+            jw_end(w);
+        }
         if (a->kind == IR_ANALYSIS_TRANSIENT || a->kind >= IR_ANALYSIS_SWEEP)
             write_time_settings(w, a);
         if (a->kind >= IR_ANALYSIS_TRANSIENT) write_probes(w, m, a);

@@ -88,8 +88,8 @@ static int run_modal(const session *s, const ir_model *ir, const ir_analysis *a,
     }
     int rc = a->kind == IR_ANALYSIS_MODES
                  ? session_modes(s, ir, &sys, a->reference, a->speed, a->nmodes, dir)
-                 : session_campbell(s, ir, &sys, a->reference, a->speed_from, a->speed_to,
-                                    a->speed_step, a->nmodes, dir);
+                 : session_campbell_orders(s, ir, &sys, a->reference, a->speed_from, a->speed_to,
+                                           a->speed_step, a->nmodes, a->orders, a->norders, dir);
     asm_free(&sys);
     return rc;
 }

@@ -88,6 +88,11 @@ int session_modes(const session *s, const ir_model *ir, const asm_system *sys, i
                   int nmodes, const char *dir);
 int session_campbell(const session *s, const ir_model *ir, const asm_system *sys, int ref,
                      double from, double to, double step, int nmodes, const char *dir);
+/* The same on the lines of the given excitation orders (session_campbell
+   takes those of the model's first campbell analysis; none: 1X). */
+int session_campbell_orders(const session *s, const ir_model *ir, const asm_system *sys, int ref,
+                            double from, double to, double step, int nmodes, const double *orders,
+                            int norders, const char *dir);
 
 /* Analysis a of ir (compiled from the session's text) as a sweep whose
    points compile the text again with the swept param or field set, so

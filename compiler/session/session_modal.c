@@ -135,10 +135,11 @@ static void print_campbell(const ir_model *ir, const cb_result *cb)
 
 static void print_one_critical(const ir_model *ir, const cb_critical *c)
 {
-    printf("  %-6s 1X  %4d  %-8s  %9.2f %9.2f %9.3f  %9.3f %8.4f  %8.3g  %s\n",
-           ir->rotors[c->rotor].name, c->curve + 1, modal_whirl_name(c->whirl), RPM(c->rotor_speed),
-           c->rotor_speed, HZ(c->freq), RPM(c->ref_speed), shown_zeta(c->zeta), c->af,
-           cb_unbalance_note(c));
+    char on[32];
+    printf("  %-6s %-3s %4d  %-8s  %9.2f %9.2f %9.3f  %9.3f %8.4f  %8.3g  %s\n",
+           ir->rotors[c->rotor].name, cb_order_name(c->order, on, sizeof on), c->curve + 1,
+           modal_whirl_name(c->whirl), RPM(c->rotor_speed), c->rotor_speed, HZ(c->freq),
+           RPM(c->ref_speed), shown_zeta(c->zeta), c->af, cb_unbalance_note(c));
 }
 
 static void print_margins(const ir_model *ir, const cb_result *cb)
@@ -164,7 +165,7 @@ static void print_critical(const ir_model *ir, const cb_result *cb)
     int heavy = 0, crit = 0;
     for (int i = 0; i < cb->ncrit; i++) heavy += cb->crit[i].heavily_damped;
     crit = cb->ncrit - heavy;
-    printf("critical speeds (1X excitation lines crossing the tracked modes):\n");
+    printf("critical speeds (excitation lines crossing the tracked modes):\n");
     if (crit == 0) printf("  none in the range\n");
     const char *head = "  excitation mode  whirl      rotor speed [rpm, rad/s]  freq [Hz]"
                        "  %s [rpm]  damping     AF  excited by unbalance\n";
@@ -187,16 +188,29 @@ static void print_critical(const ir_model *ir, const cb_result *cb)
 int session_campbell(const session *s, const ir_model *ir, const asm_system *sys, int ref,
                      double from, double to, double step, int nmodes, const char *dir)
 {
-    char settings[200];
-    snprintf(settings, sizeof settings, "campbell reference %d speeds %a %a %a modes %d", ref, from,
-             to, step, nmodes);
+    for (int i = 0; i < ir->nanalyses; i++)
+        if (ir->analyses[i].kind == IR_ANALYSIS_CAMPBELL)
+            return session_campbell_orders(s, ir, sys, ref, from, to, step, nmodes,
+                                           ir->analyses[i].orders, ir->analyses[i].norders, dir);
+    return session_campbell_orders(s, ir, sys, ref, from, to, step, nmodes, NULL, 0, dir);
+}
+
+int session_campbell_orders(const session *s, const ir_model *ir, const asm_system *sys, int ref,
+                            double from, double to, double step, int nmodes, const double *orders,
+                            int norders, const char *dir)
+{
+    char settings[400];
+    int at = snprintf(settings, sizeof settings, "campbell reference %d speeds %a %a %a modes %d",
+                      ref, from, to, step, nmodes);
+    for (int k = 0; k < norders && at > 0 && at < (int)sizeof settings - 40; k++)
+        at += snprintf(settings + at, sizeof settings - (size_t)at, " order %a", orders[k]);
     int crc = session_claim(s, ir, "campbell", settings, dir);
     if (crc) return crc;
     cb_result cb;
     char err[512];
     int rc = 0, tty = !s->quiet && isatty(STDERR_FILENO);
-    if (cb_run(ir, sys, ref, from, to, step, nmodes, tty ? progress : NULL, NULL, &cb, err,
-               sizeof err)) {
+    if (cb_run_orders(ir, sys, ref, from, to, step, nmodes, orders, norders, tty ? progress : NULL,
+                      NULL, &cb, err, sizeof err)) {
         fprintf(stderr, "%s: campbell: %s\n", s->who, err);
         return EXIT_RUN_ERROR;
     }

@@ -13,6 +13,11 @@
  * gyroscopic, at sqrt(2k/m) = 447.21 rad/s.  The damping c = 20 N·s/m per
  * bearing shifts them by ζ² ≈ 1e-5 (checked to 1e-3).
  *
+ * Asked for 2X as well (`orders 1, 2;`), the backward tilting mode meets
+ * the 2X line ω = 2Ω where ω²(I_d + I_p/2) = 2ka²: ω = sqrt(8e4/0.6) =
+ * 365.15 rad/s at Ω = 182.57 rad/s; not excited by unbalance (not
+ * synchronous).
+ *
  * Operating range 6000 .. 7000 rpm (628.3 .. 733.0 rad/s): every critical
  * lies below it, so SM = (N_min − N_c)/N_min and API 684 requires
  * min(16, 17 (1 − 1/(AF − 1.5))) % with AF = 1/(2ζ).
@@ -90,6 +95,25 @@ int main(void)
         CHECK(!f->above);
         CHECK_CLOSE(f->required, fmin(16, 17 * (1 - 1 / (f->af - 1.5))), 1e-12);
     }
+    /* the 2X line */
+    const double orders[2] = {1, 2};
+    cb_result c2;
+    rc = cb_run_orders(ir, &sys, 0, a->speed_from, a->speed_to, a->speed_step, a->nmodes, orders, 2,
+                       NULL, NULL, &c2, err, sizeof err);
+    CHECK(rc == 0);
+    const cb_critical *b2 = NULL;
+    for (int i = 0; rc == 0 && i < c2.ncrit; i++)
+        if (c2.crit[i].order == 2 && c2.crit[i].whirl == WHIRL_BACKWARD &&
+            fabs(c2.crit[i].freq - sqrt(8e4 / 0.6)) < 1)
+            b2 = &c2.crit[i];
+    CHECK(b2 != NULL);
+    if (b2) {
+        CHECK_CLOSE(b2->rotor_speed, sqrt(8e4 / 0.6) / 2, 1e-3);
+        CHECK_CLOSE(b2->freq, 2 * fabs(b2->rotor_speed), 1e-9);
+        CHECK(!b2->by_unbalance);
+    }
+    CHECK(c2.ncrit > cb.ncrit);
+    if (rc == 0) cb_free(&c2);
     /* a heavily damped crossing is no critical speed */
     cb_critical h = *f;
     h.zeta = 0.25;
