@@ -73,8 +73,10 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
                **grows = calloc((size_t)ne + 1, sizeof *grows);
     int *line = calloc((size_t)ne + 1, sizeof *line);
     unsigned char *normal = calloc((size_t)ne + 1, 1);
-    if (!nm || !line || !why || !grows || !normal) {
-        free(nm), free(line), free(why), free(grows), free(normal);
+    int *pen = calloc((size_t)ne + 1, sizeof *pen);
+    double *len = calloc((size_t)ne + 1, sizeof *len);
+    if (!nm || !line || !why || !grows || !normal || !pen || !len) {
+        free(nm), free(line), free(why), free(grows), free(normal), free(pen), free(len);
         snprintf(err, errsize, "out of memory for the Newmark integrator");
         return -1;
     }
@@ -83,6 +85,9 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
         why[e] = sys->nl.el[e].kind->beyond;
         grows[e] = sys->nl.el[e].kind->diverges;
         normal[e] = (unsigned char)sys->nl.el[e].kind->normal_force;
+        pen[e] = law_output_of(sys->nl.el[e].kind->penetration);
+        int ip = law_param_of(sys->nl.el[e].kind->length);
+        len[e] = ip >= 0 ? sys->nl.el[e].el->param[ip] : 0.0;
     }
     nmk_sys y = {.n = sys->n,
                  .k = sys->K->k,
@@ -102,6 +107,7 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
                  .el_beyond = why,
                  .el_diverges = grows,
                  .el_normal = normal,
+                 .el_penetration = pen,
                  .accel = sys->nl.inertia,
                  .nspin = sys->nspin,
                  .spin_rotor = sys->spin_rotor,
@@ -110,7 +116,7 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
                  .twist = sys->twist};
     const double **G = calloc((size_t)sys->nrot + 1, sizeof *G);
     if (!G) {
-        free(nm), free(line), free(why), free(grows), free(normal);
+        free(nm), free(line), free(why), free(grows), free(normal), free(pen), free(len);
         snprintf(err, errsize, "out of memory for the Newmark integrator");
         return -1;
     }
@@ -120,9 +126,10 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
                      .K = sys->K->a,
                      .G = G,
                      .ctx = (void *)sys,
+                     .el_length = len,
                      .factor_ctx = (void *)sys};
     if (nmk_init(&y, &mats, s, o, q0, v0, t0, nm_length_scale(&sys->nl), err, errsize)) {
-        free(nm), free(line), free(why), free(grows), free(normal), free(G);
+        free(nm), free(line), free(why), free(grows), free(normal), free(pen), free(len), free(G);
         return -1;
     }
     s->view = y;
@@ -142,6 +149,8 @@ void nm_free(nm_state *s)
     free((void *)s->view.el_beyond);
     free((void *)s->view.el_diverges);
     free((void *)s->view.el_normal);
+    free((void *)s->view.el_penetration);
+    free((void *)s->mat.el_length);
     free((void *)s->mat.G);
     nmk_free(s);
 }

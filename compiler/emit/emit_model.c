@@ -328,6 +328,9 @@ static void write_tables(FILE *f, const emit_job *job)
     }
     fprintf(f, "NULL};\nstatic const unsigned char gen_el_normal[GEN_NEL + 1] = {");
     for (int e = 0; e < ir->nnl; e++) fprintf(f, "%d, ", law_kind_of(ir->nl[e].kind)->normal_force);
+    fprintf(f, "0};\nstatic const int gen_el_penetration[GEN_NEL + 1] = {");
+    for (int e = 0; e < ir->nnl; e++)
+        fprintf(f, "%d, ", law_output_of(law_kind_of(ir->nl[e].kind)->penetration));
     fprintf(f, "0};\nstatic const int gen_el_length[GEN_NEL + 1] = {");
     for (int e = 0; e < s->nl.count; e++)
         fprintf(f, "%d, ", law_param_of(s->nl.el[e].kind->length));

@@ -57,7 +57,7 @@ enum { JOURNAL_PARAMS(LAW_ENUM) JOURNAL_NPARAM };
 /* The outputs a probe records, in out[]'s order. */
 #define JOURNAL_OUTPUTS "fx", "fy", "fr", "ft", "eccentricity"
 enum { JOURNAL_NOUT = 5 };
-/* A response growing without bound at a journal bearing. */
+/* An orbit that grows to the clearance: what it usually is. */
 #define JOURNAL_DIVERGES                                                                           \
     "oil whip: a plain journal bearing's film destabilises the rotor's forward whirl at about "    \
     "half the running speed once that speed exceeds about twice the first critical speed; lower "  \
@@ -66,7 +66,8 @@ enum { JOURNAL_NOUT = 5 };
 #define JOURNAL_BEYOND                                                                             \
     "the journal touches its bearing (eccentricity 0.99), where the film model ends: the film "    \
     "does not carry this load at this speed (raise the speed, the viscosity or the length, or "    \
-    "lower the clearance), or add a rub there for the metal contact"
+    "lower the clearance), or add a rub there for the metal contact; if the orbit grew to the "    \
+    "clearance over many revolutions, it is " JOURNAL_DIVERGES
 
 static inline int journal_force(const double *p, const law_motion *mo, double *f, double *dfdq,
                                 double *dfdv, double *dfda, double *out)

@@ -22,7 +22,7 @@
     X(LAW_RUB, RUB_PARAMS, .word = "rub", .label = "rub", .json = "rub", LAW_KERNEL(rub_force),    \
       .coords = LAW_XY, LAW_OUTPUTS(RUB_OUTPUTS), .length = LAW_P(RUB_CLEARANCE),                  \
       .stiffness = LAW_P(RUB_STIFFNESS), .normal_force = 1, .port2 = "casing",                     \
-      .diverges = RUB_DIVERGES,                                                                    \
+      .diverges = RUB_DIVERGES, .penetration = LAW_O(RUB_PENETRATION),                             \
       .port2_same = "a rub's casing is another body than the rotor it rubs",                       \
       .with_port2 = LAW_RUB_CASING, .with_torsion = LAW_RUB_TORSION)                               \
     X(LAW_SFD, SFD_PARAMS, .word = "sfd", .label = "sfd", .json = "sfd", LAW_KERNEL(sfd_force),    \
@@ -36,7 +36,7 @@
     X(LAW_RUB_CASING, RUB_PARAMS, .word = "rub", .label = "rub", .json = "rub",                    \
       LAW_KERNEL(rub_casing_force), .ports = 2, .port2 = "casing", .coords = LAW_XY,               \
       LAW_OUTPUTS(RUB_OUTPUTS), .length = LAW_P(RUB_CLEARANCE), .stiffness = LAW_P(RUB_STIFFNESS), \
-      .normal_force = 1, .diverges = RUB_DIVERGES)                                                 \
+      .normal_force = 1, .diverges = RUB_DIVERGES, .penetration = LAW_O(RUB_PENETRATION))          \
     X(LAW_ROLLING_PAIR, ROLLING_PARAMS, .word = "rolling", .label = "rolling bearing",             \
       .json = "rolling", LAW_KERNEL(rolling_pair_force), .ports = 2, .port2 = "outer",             \
       .coords = LAW_XY, LAW_OUTPUTS(ROLLING_OUTPUTS), .length = LAW_P(ROLLING_CLEARANCE))          \
@@ -50,11 +50,10 @@
     X(LAW_RUB_TORSION, RUB_PARAMS, .word = "rub", .label = "rub", .json = "rub",                   \
       LAW_KERNEL(rub_torsion_force), .coords = LAW_XYT, LAW_OUTPUTS(RUB_OUTPUTS),                  \
       .length = LAW_P(RUB_CLEARANCE), .stiffness = LAW_P(RUB_STIFFNESS), .normal_force = 1,        \
-      .diverges = RUB_DIVERGES)                                                                    \
+      .diverges = RUB_DIVERGES, .penetration = LAW_O(RUB_PENETRATION))                             \
     X(LAW_JOURNAL, JOURNAL_PARAMS, .word = "journal", .label = "journal bearing",                  \
       .json = "journal", LAW_KERNEL(journal_force), .coords = LAW_XY,                              \
-      LAW_OUTPUTS(JOURNAL_OUTPUTS), .length = LAW_P(JOURNAL_CLEARANCE), .beyond = JOURNAL_BEYOND,  \
-      .diverges = JOURNAL_DIVERGES)
+      LAW_OUTPUTS(JOURNAL_OUTPUTS), .length = LAW_P(JOURNAL_CLEARANCE), .beyond = JOURNAL_BEYOND)
 
 /* The kinds' ids; 0 is no kind. */
 #define LAW_KIND_ENUM(name, ...) name,
@@ -88,7 +87,15 @@ typedef struct law_kind {
     const char *newmark_only; /* integrated by Newmark only: what the model "has", for messages */
     const char *beyond;       /* what a state outside the law's range is, and what to do */
     const char *diverges;     /* what a response growing without bound here usually is */
+    int penetration;          /* LAW_O(the output of its penetration beyond its length), 0: none */
 } law_kind;
+
+/* An output named in a row: LAW_O(RUB_PENETRATION); law_output_of gives it back (−1: none). */
+#define LAW_O(i) ((i) + 1)
+static inline int law_output_of(int ref)
+{
+    return ref - 1;
+}
 
 /* A parameter named in a row: LAW_P(RUB_CLEARANCE); law_param_of gives it back (−1: none). */
 #define LAW_P(i) ((i) + 1)

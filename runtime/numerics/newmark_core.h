@@ -44,6 +44,8 @@ typedef struct nmk_sys {
     const char *const *el_diverges; /* per element: what unbounded growth there is (may be NULL) */
     const unsigned char *el_normal; /* per element: output 0 is its normal force, else (fx, fy)
                                        are outputs 0, 1 (may be NULL) */
+    const int *el_penetration;      /* per element: the output of its penetration beyond its
+                                       clearance, −1: none (may be NULL) */
     int accel;                      /* an element's force depends on accelerations */
     /* rotors whose spin is free (docs/physics.md §9h): the gyroscopic
        matrices see Ω_r + Σ wgt·φ̇ over these (rotor, θz DOF, weight) */
@@ -63,6 +65,7 @@ typedef struct nmk_mats {
     const double *M, *C, *K; /* band arrays, ld × n */
     const double *const *G;  /* per rotor, per rad/s */
     void *ctx;               /* of the speeds, external and nonlinear callbacks */
+    const double *el_length; /* per element: its clearance (length parameter), m (may be NULL) */
     void *factor_ctx;        /* of the factorisation */
 } nmk_mats;
 
@@ -108,18 +111,16 @@ typedef struct nmk_state {
     double *out;                       /* element outputs of the last step */
     int factored;
     double length_scale;
-    double diverge_bound; /* NMK_DIVERGE × the largest clearance; 0: none */
-    nmk_sys view;         /* the interpreter's view of its system (runtime/newmark.c) */
-    const void *sys;      /* the interpreter's ts_system */
+    nmk_sys view;    /* the interpreter's view of its system (runtime/newmark.c) */
+    const void *sys; /* the interpreter's ts_system */
 } nmk_state;
 
 /* What the nonlinear callback returns instead of a count (nlel.h). */
 enum { NMK_NOT_FINITE = -1, NMK_BEYOND = -2 };
 
-/* The response diverges when a displacement at a nonlinear element exceeds
-   NMK_DIVERGE times the largest of the elements' clearances (their length
-   parameters): the step stops with "the response diverges", not with
-   Newton's step advice. */
+/* The response diverges when an element's orbit (its penetration plus its
+   clearance) exceeds NMK_DIVERGE times its clearance: the step stops with
+   "the response diverges", not with Newton's step advice. */
 #define NMK_DIVERGE 100.0
 
 /* Refactorise when the drift iteration would converge slower than this. */
@@ -318,7 +319,6 @@ static inline int nmk_init(const nmk_sys *y, const nmk_mats *mat, nmk_state *s, 
     if (q0) memcpy(s->q, q0, (size_t)y->n * sizeof *s->q);
     if (v0) memcpy(s->v, v0, (size_t)y->n * sizeof *s->v);
     s->length_scale = L > 0 ? L : 1e-6;
-    s->diverge_bound = L > 0 ? NMK_DIVERGE * L : 0.0;
     band_ops_rows(y->n, y->k, y->ld, s->mat.M, s->Mr);
     nmk_speeds(y, s, t0);
     if (nmk_initial_acceleration(y, s, err, errsize)) {
@@ -503,39 +503,38 @@ static inline int nmk_drift_solve(const nmk_sys *y, nmk_state *s, char *err, siz
     return 1;
 }
 
-/* The largest displacement on S (lengths only). */
-static inline double nmk_largest_displacement(const nmk_sys *y, const nmk_state *s)
+/* The element whose orbit is beyond NMK_DIVERGE × its clearance, or −1;
+ *orbit its orbit radius (penetration + clearance). */
+static inline int nmk_diverging(const nmk_sys *y, const nmk_state *s, double *orbit)
 {
-    double m = 0;
-    for (int i = 0; i < y->ns; i++)
-        if (!y->twist || !y->twist[y->S[i]]) m = fmax(m, fabs(s->q[y->S[i]]));
-    return m;
+    if (!y->el_penetration || !s->mat.el_length) return -1;
+    for (int e = 0; e < y->nel; e++) {
+        double c = s->mat.el_length[e];
+        if (y->el_penetration[e] < 0 || !(c > 0)) continue;
+        double r = s->out[(size_t)e * y->nout + y->el_penetration[e]] + c;
+        if (r > NMK_DIVERGE * c) return *orbit = r, e;
+    }
+    return -1;
 }
 
-/* "the response diverges at t = …": where, how far, the contact force, and
-   what it usually is (the element with the largest force says). */
-static inline int nmk_divergence(const nmk_sys *y, const nmk_state *s, double m, char *err,
-                                 size_t errsize)
+/* "the response diverges at t = …": where, how far, its contact force, and
+   what it usually is. */
+static inline int nmk_divergence(const nmk_sys *y, const nmk_state *s, int e, double orbit,
+                                 char *err, size_t errsize)
 {
-    int worst = -1;
-    double fmax_ = -1;
-    for (int e = 0; e < y->nel; e++) {
-        const double *o = s->out + (size_t)e * y->nout;
-        double f = y->el_normal && y->el_normal[e] ? fabs(o[0]) : hypot(o[0], o[1]);
-        if (f > fmax_) fmax_ = f, worst = e;
-    }
-    char what[160] = "the nonlinear elements";
-    if (worst >= 0) nmk_element_message(y, worst, what, sizeof what);
-    const char *hint = worst >= 0 && y->el_diverges && y->el_diverges[worst]
-                           ? y->el_diverges[worst]
-                           : "a self-excited instability (cross-coupled stiffness, internal "
-                             "damping) at this speed; a smaller step will not help";
-    double L = s->diverge_bound / NMK_DIVERGE;
+    const double *o = s->out + (size_t)e * y->nout;
+    double f = y->el_normal && y->el_normal[e] ? fabs(o[0]) : hypot(o[0], o[1]);
+    double c = s->mat.el_length[e];
+    char what[160];
+    nmk_element_message(y, e, what, sizeof what);
+    const char *hint =
+        y->el_diverges && y->el_diverges[e]
+            ? y->el_diverges[e]
+            : "a self-excited instability at this speed; a smaller step will not help";
     snprintf(err, errsize,
-             "the response diverges at t = %.6g s (displacement %.3g mm at a nonlinear element, "
-             "%.0f x the largest clearance %.3g mm; contact force %.3g N on %s): the motion is "
-             "unstable at this speed; %s",
-             s->t, m * 1e3, m / L, L * 1e3, fmax_, what, hint);
+             "the response diverges at t = %.6g s (orbit %.3g mm at %s, %.0f x its clearance "
+             "%.3g mm, contact force %.3g N): the motion is unstable at this speed; %s",
+             s->t, orbit * 1e3, what, orbit / c, c * 1e3, f, hint);
     return -1;
 }
 
@@ -572,10 +571,9 @@ static inline int nmk_step(const nmk_sys *y, nmk_state *s, char *err, size_t err
             s->stats.contact_steps++;
             break;
         }
-    if (s->diverge_bound > 0 && isfinite(sum)) {
-        double m = nmk_largest_displacement(y, s);
-        if (m > s->diverge_bound) return nmk_divergence(y, s, m, err, errsize);
-    }
+    double orbit;
+    int e = isfinite(sum) ? nmk_diverging(y, s, &orbit) : -1;
+    if (e >= 0) return nmk_divergence(y, s, e, orbit, err, errsize);
     if (!isfinite(sum)) {
         snprintf(err, errsize,
                  "the solution is not finite at t = %.9g s: the model diverged (check supports "

@@ -63,7 +63,7 @@ endif()
 # a response growing without bound (dry-friction whip) is named, in both
 # back ends, with the hint of the element; not Newton's step advice
 set(D ${SRC}/tests/codegen/rub_whip.rotor)
-set(msg "the response diverges at t = 0.03996 s \\(displacement 5.04 mm at a nonlinear element, 101 x the largest clearance 0.05 mm; contact force 5.15e\\+04 N on element 'R1' \\(line 26\\)\\): the motion is unstable at this speed; a rub in full-annular contact with friction drives dry-friction whip")
+set(msg "the response diverges at t = 0.03974 s \\(orbit 5 mm at element 'R1' \\(line 26\\), 100 x its clearance 0.05 mm, contact force 4.95e\\+04 N\\): the motion is unstable at this speed; a rub in full-annular contact with friction drives dry-friction whip")
 expect(3 "${msg}" ${WHIRL} run ${D} --analysis transient --out ${WORK}/di -q)
 expect(0 "" ${WHIRL} build ${D} -o ${WORK}/whip -q)
 expect(1 "${msg}" ${WORK}/whip --analysis transient --out ${WORK}/dg -q)

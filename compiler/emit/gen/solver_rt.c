@@ -102,6 +102,7 @@ static const nmk_sys gen_sys = {.n = GEN_N,
                                 .el_beyond = gen_el_beyond,
                                 .el_diverges = gen_el_diverges,
                                 .el_normal = gen_el_normal,
+                                .el_penetration = gen_el_penetration,
                                 .accel = GEN_ACCEL,
                                 .nspin = GEN_NSPIN,
                                 .spin_rotor = gen_spin_rotor,
@@ -148,13 +149,17 @@ typedef struct gen_run {
     int started;
     double qs[GEN_N], vs[GEN_N], w[GEN_NROT], wa[GEN_NROT], wth[GEN_NROT];
     double fS[GEN_NS + 1], out[(GEN_NEL + 1) * GEN_OUT];
+    double el_length[GEN_NEL + 1]; /* each element's clearance, for the divergence check */
 } gen_run;
 
 static int gen_start(void *ctx, double h, char *err, size_t errsize)
 {
     gen_run *r = ctx;
     for (int i = 0; i < GEN_NROT; i++) r->Gp[i] = r->d.G[i];
-    nmk_mats mats = {.M = r->d.M, .C = r->d.C, .K = r->d.K, .G = r->Gp, .ctx = &r->d};
+    for (int e = 0; e < GEN_NEL; e++)
+        r->el_length[e] = gen_el_length[e] >= 0 ? r->d.P[e][gen_el_length[e]] : 0.0;
+    nmk_mats mats = {
+        .M = r->d.M, .C = r->d.C, .K = r->d.K, .G = r->Gp, .ctx = &r->d, .el_length = r->el_length};
     double q0[GEN_N + 1];
     if (gen_static_start(&r->d, q0) < 0)
         return snprintf(err, errsize, "out of memory for the static deflection of %d DOFs", GEN_N),
