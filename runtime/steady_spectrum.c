@@ -278,6 +278,17 @@ static void write_summary(FILE *f, const ir_model *ir, const ir_analysis *a, con
     jw_number(&w, "resolution_hz", r->df);
     jw_int(&w, "bins", r->nbins);
     jw_int(&w, "steps", r->rec.steps);
+    /* steady means steady (runtime/drive/steady.h): the record may have been extended */
+    jw_bool(&w, "settled", r->rec.settled);
+    jw_number(&w, "revolutions_integrated", r->rec.revs);
+    if (!r->rec.settled) {
+        char note[200];
+        snprintf(note, sizeof note,
+                 "not settled after %.0f revolutions (trend time constant %.3g s): the spectrum "
+                 "holds a decaying or growing transient",
+                 r->rec.revs, r->rec.tau);
+        jw_string(&w, "note", note);
+    }
     jw_object(&w, "speeds_rpm");
     for (int k = 0; k < ir->nrotors; k++)
         jw_number(&w, ir->rotors[k].name, ir->rotors[k].speed * 30 / M_PI);

@@ -194,6 +194,10 @@ static void print_spectrum(const char *dir, const ir_model *ir, const ir_analysi
                    r->peaks[s][0].freq_hz);
         printf("\n");
     }
+    if (!r->rec.settled)
+        printf("  not settled after %.0f revolutions (trend time constant %.3g s): the spectrum "
+               "holds a transient\n",
+               r->rec.revs, r->rec.tau);
     printf("results: %s/spectrum.csv, orbit.csv, spectrum.json\n", dir);
 }
 
