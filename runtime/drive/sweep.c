@@ -561,6 +561,13 @@ static int collect(sweep_run *s, files *fl, int done, const dv_context *cx, dv_s
                   "%d point%s drew this warning; the first, point %d (%s = %g): %s", sum->noted,
                   sum->noted == 1 ? "" : "s", first_note, s->a->vary, p->value, p->note);
     }
+    if (sum->unsettled) { /* steady means steady (steady.h): no class was guessed */
+        const point *p = &s->pts[sum->first_unsettled];
+        rwarn_add(cx->warnings, "settle",
+                  "%d point%s not settled; the first, point %d (%s = %g): %s", sum->unsettled,
+                  sum->unsettled == 1 ? "" : "s", sum->first_unsettled, s->a->vary, p->value,
+                  sum->first_unsettled_note);
+    }
     free(buf);
     free(row);
     return rc;
