@@ -61,7 +61,9 @@ typedef struct m_rotor {
     name_table children; /* element name → index in points */
     int spin_free;       /* `spin free;`: its speed is integrated */
     src_loc spin_loc;
-    int has_drive; /* a `drive` couples it to its speed law */
+    int has_operating;                 /* `operating LO .. HI;` */
+    double operating_lo, operating_hi; /* rad/s, 0 < lo < hi */
+    int has_drive;                     /* a `drive` couples it to its speed law */
     struct m_place {
         int rotor;
         double z;
@@ -126,6 +128,8 @@ typedef struct m_analysis {
     int has_speed;
     double speed, from, to, step;
     int nmodes;
+    double orders[8]; /* campbell: excitation orders (`orders 1, 2;`), none: 1X */
+    int norders;
     /* time integration */
     ir_method method;
     double duration, tstep, beta, gamma, rtol, atol, sample;

@@ -27,6 +27,7 @@ whirl_test(unit_axial_rub unit/test_axial_rub.c)
 whirl_test(unit_journal unit/test_journal.c)
 whirl_test(unit_invariant unit/test_invariant.c)
 whirl_test(unit_deep_chains unit/test_deep_chains.c)
+whirl_test(unit_peak unit/test_peak.c)
 whirl_test(validation_jeffcott validation/test_jeffcott.c)
 whirl_test(validation_beams validation/test_beams.c)
 whirl_test(validation_gyroscopic validation/test_gyroscopic.c)
@@ -47,6 +48,12 @@ whirl_test(validation_axial_torsion validation/test_axial_torsion.c)
 whirl_test(validation_steady_state validation/test_steady_state.c)
 whirl_test(validation_sweep validation/test_sweep.c)
 whirl_test(validation_spectra validation/test_spectra.c)
+whirl_test(validation_unbalance_peaks validation/test_unbalance_peaks.c)
+whirl_test(validation_critical_report validation/test_critical_report.c)
+whirl_test(validation_settled validation/test_settled.c)
+add_executable(validation_divergence validation/test_divergence.c)
+target_link_libraries(validation_divergence PRIVATE whirl_testlib)
+add_test(NAME validation_divergence COMMAND validation_divergence ${CMAKE_SOURCE_DIR})
 add_executable(validation_friswell validation/test_friswell.c)
 target_link_libraries(validation_friswell PRIVATE whirl_testlib)
 add_test(NAME validation_friswell COMMAND validation_friswell ${CMAKE_SOURCE_DIR}/models/two_disk.rotor)
@@ -187,6 +194,9 @@ add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR}
 add_test(NAME cli_layout COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DMODEL=${CMAKE_SOURCE_DIR}/models/two_disk.rotor -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-layout
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_layout.cmake)
+add_test(NAME cli_summaries COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-summaries
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_summaries.cmake)
 
 # No wrong result reported as "completed": failed sweep points, run sizes,
 # whole column names, ... in both back ends (docs/results.md).

@@ -58,6 +58,10 @@ static void write_rotors(jw *w, const ir_model *m)
         jw_int(w, "nodes", r->nnodes);
         jw_number(w, "mass_kg", r->mass);
         if (r->spin_free) jw_bool(w, "spin_free", 1);
+        if (r->has_operating) {
+            jw_number(w, "operating_from_rad_s", r->operating_lo);
+            jw_number(w, "operating_to_rad_s", r->operating_hi);
+        }
         if (r->drive_node >= 0) {
             jw_object(w, "drive");
             jw_int(w, "node", r->drive_node);
@@ -389,6 +393,11 @@ static void write_analyses(jw *w, const ir_model *m)
             jw_number(w, "step_rad_s", a->speed_step);
         }
         if (a->kind <= IR_ANALYSIS_CAMPBELL) jw_int(w, "modes", a->nmodes);
+        if (a->norders) {
+            jw_array_inline(w, "orders");
+            for (int k = 0; k < a->norders; k++) jw_number(w, NULL, a->orders[k]);
+            jw_end(w);
+        }
         if (a->kind == IR_ANALYSIS_TRANSIENT || a->kind >= IR_ANALYSIS_SWEEP)
             write_time_settings(w, a);
         if (a->kind >= IR_ANALYSIS_TRANSIENT) write_probes(w, m, a);

@@ -12,6 +12,8 @@
 #include "runtime/simulation.h"
 #include "runtime/steady_spectrum.h"
 #include "runtime/transient.h"
+#include "runtime/api684.h"
+#include "runtime/tr_report.h"
 #include "runtime/unbalance.h"
 #include "runtime/waterfall.h"
 
@@ -88,8 +90,8 @@ static int run_modal(const session *s, const ir_model *ir, const ir_analysis *a,
     }
     int rc = a->kind == IR_ANALYSIS_MODES
                  ? session_modes(s, ir, &sys, a->reference, a->speed, a->nmodes, dir)
-                 : session_campbell(s, ir, &sys, a->reference, a->speed_from, a->speed_to,
-                                    a->speed_step, a->nmodes, dir);
+                 : session_campbell_orders(s, ir, &sys, a->reference, a->speed_from, a->speed_to,
+                                           a->speed_step, a->nmodes, a->orders, a->norders, dir);
     asm_free(&sys);
     return rc;
 }
@@ -146,8 +148,7 @@ static int staged(const session *s, const ir_model *ir, const char *stem, an_con
 static int run_unbalance(const ir_model *ir, const ir_analysis *a, const an_context *cx, void *out,
                          char *err, size_t errsize)
 {
-    (void)out;
-    return ub_run(ir, a, cx, err, errsize);
+    return ub_run_report(ir, a, cx, out, err, errsize); /* out: the refined peaks */
 }
 
 static int run_spectrum(const ir_model *ir, const ir_analysis *a, const an_context *cx, void *out,
@@ -162,12 +163,38 @@ static int run_waterfall(const ir_model *ir, const ir_analysis *a, const an_cont
     return wf_run(ir, a, cx, out, err, errsize);
 }
 
-static void print_transient(const char *dir, const tr_summary *s)
+/* The last half's peak-to-peak and dominant frequencies per station
+   (runtime/tr_report.h). */
+static void print_stations(const char *dir, const ir_model *ir, const ir_analysis *a)
+{
+    tr_report r;
+    char err[256];
+    if (tr_report_read(dir, ir, a, &r, err, sizeof err) == 0 && r.nst > 0) {
+        printf("  last half, t = %.4g .. %.4g s (steady if the motion settled by then):\n", r.t0,
+               r.t1);
+        for (int i = 0; i < r.nst; i++) {
+            const tr_station *s = &r.st[i];
+            printf("  %-16s pp %-10.4g m  dominant x:", a->probes[s->probe].name, s->pp);
+            for (int k = 0; k < s->nlines; k++) {
+                printf("%s %.4g Hz", k ? "," : "", s->hz[k]);
+                if (r.order_hz > 0) printf(" (%.3gX)", s->hz[k] / r.order_hz);
+                printf(" %.3g m", s->amp[k]);
+            }
+            printf("\n");
+        }
+    }
+    tr_report_free(&r);
+}
+
+static void print_transient(const char *dir, const ir_model *ir, const ir_analysis *a,
+                            const tr_summary *s)
 {
     printf("transient: %ld steps in %.3g s (%.0f steps/s), t = %.6g s", s->steps, s->wall_s,
            s->steps_per_s, s->t_end);
     if (s->newton_iterations) printf(", %ld Newton iterations", s->newton_iterations);
-    printf("\nresults: %s/transient.csv, transient.npy, transient.json\n", dir);
+    printf("\n");
+    print_stations(dir, ir, a);
+    printf("results: %s/transient.csv, transient.npy, transient.json\n", dir);
 }
 
 static void print_sweep(const ir_analysis *a, const sw_summary *s, const char *dir)
@@ -175,9 +202,13 @@ static void print_sweep(const ir_analysis *a, const sw_summary *s, const char *d
     printf("%s of %s: %d points (%d computed, %d resumed) on %d thread%s in %.3g s\n",
            ir_analysis_name(a->kind), a->vary, s->points, s->computed, s->resumed, s->threads,
            s->threads == 1 ? "" : "s", s->wall_s);
-    if (s->classes[0] + s->classes[1] + s->classes[2] + s->classes[3] > 0)
-        printf("  motion: %d periodic, %d quasi-periodic, %d chaotic, %d undetermined\n",
-               s->classes[0], s->classes[1], s->classes[2], s->classes[3]);
+    if (s->classes[0] + s->classes[1] + s->classes[2] + s->classes[3] + s->classes[4] > 0)
+        printf("  motion: %d periodic, %d quasi-periodic, %d chaotic, %d undetermined, %d not "
+               "settled\n",
+               s->classes[0], s->classes[1], s->classes[2], s->classes[3], s->classes[4]);
+    if (s->unsettled)
+        printf("  %d point%s not settled; the first (point %d): %s\n", s->unsettled,
+               s->unsettled == 1 ? "" : "s", s->first_unsettled, s->first_unsettled_note);
     if (s->failed)
         printf("  %d point%s failed; the first (point %d): %s\n", s->failed,
                s->failed == 1 ? "" : "s", s->first_failed, s->first_error);
@@ -200,7 +231,36 @@ static void print_spectrum(const char *dir, const ir_model *ir, const ir_analysi
                    r->peaks[s][0].freq_hz);
         printf("\n");
     }
+    if (!r->rec.settled)
+        printf("  not settled after %.0f revolutions (trend time constant %.3g s): the spectrum "
+               "holds a transient\n",
+               r->rec.revs, r->rec.tau);
     printf("results: %s/spectrum.csv, orbit.csv, spectrum.json\n", dir);
+}
+
+/* The refined resonance peaks (runtime/peak.h), one line each. */
+static void print_unbalance(const char *dir, const ir_model *ir, const ir_analysis *a,
+                            const ub_report *r)
+{
+    printf("unbalance response: %d resonance peak%s (refined to %.0e in speed)\n", r->npeaks,
+           r->npeaks == 1 ? "" : "s", PK_REL_TOL);
+    for (int k = 0; k < r->npeaks; k++) {
+        const ub_peak *u = &r->peaks[k];
+        const pk_peak *p = &u->pk;
+        printf("  %-16s [%s 1X] %10.2f rpm  ", a->probes[u->probe].name,
+               ir->rotors[u->excitation].name, p->W * 30 / M_PI);
+        if (p->band == PK_BAND_UNDAMPED) {
+            printf("%s\n", pk_band_note(p->band));
+            continue;
+        }
+        printf("major %-10.4g m  x %7.1f deg  ", p->a, u->x_phase);
+        if (p->band == PK_BAND_OK)
+            printf("N1..N2 %.2f..%.2f rpm  AF %.4g%s\n", p->n1 * 30 / M_PI, p->n2 * 30 / M_PI,
+                   p->af, p->af < API684_AF_CRITICAL ? " (critically damped)" : "");
+        else
+            printf("AF -: %s\n", pk_band_note(p->band));
+    }
+    printf("results: %s/unbalance.csv, unbalance.json\n", dir);
 }
 
 static void print_waterfall(const char *dir, const wf_result *r)
@@ -235,13 +295,16 @@ static int run_analysis(const session *s, const ir_model *ir, int k, const char 
         tr_summary sum;
         rc = tr_run(ir, a, &cx, &sum, err, sizeof err);
         session_replaced(s, sum.replaced, dir);
-        if (!rc && !s->quiet) print_transient(dir, &sum);
+        if (!rc && !s->quiet) print_transient(dir, ir, a, &sum);
         break;
     }
-    case IR_ANALYSIS_UNBALANCE:
-        rc = staged(s, ir, kind, &cx, run_unbalance, a, NULL, err, sizeof err);
-        if (!rc && !s->quiet) printf("unbalance response: %s/unbalance.csv, unbalance.json\n", dir);
+    case IR_ANALYSIS_UNBALANCE: {
+        ub_report rep = {0};
+        rc = staged(s, ir, kind, &cx, run_unbalance, a, &rep, err, sizeof err);
+        if (!rc && !s->quiet) print_unbalance(dir, ir, a, &rep);
+        ub_report_free(&rep);
         break;
+    }
     case IR_ANALYSIS_SWEEP:
     case IR_ANALYSIS_BIFURCATION: {
         sw_summary sum;

@@ -40,8 +40,13 @@ typedef struct nmk_sys {
     int (*factor)(void *ctx, double *a, int *ipiv); /* band LU in place: 0, or a zero pivot */
     const char *const *el_name;                     /* for messages */
     const int *el_line;
-    const char *const *el_beyond; /* per element: what a state beyond its law is (may be NULL) */
-    int accel;                    /* an element's force depends on accelerations */
+    const char *const *el_beyond;   /* per element: what a state beyond its law is (may be NULL) */
+    const char *const *el_diverges; /* per element: what unbounded growth there is (may be NULL) */
+    const unsigned char *el_normal; /* per element: output 0 is its normal force, else (fx, fy)
+                                       are outputs 0, 1 (may be NULL) */
+    const int *el_penetration;      /* per element: the output of its penetration beyond its
+                                       clearance, −1: none (may be NULL) */
+    int accel;                      /* an element's force depends on accelerations */
     /* rotors whose spin is free (docs/physics.md §9h): the gyroscopic
        matrices see Ω_r + Σ wgt·φ̇ over these (rotor, θz DOF, weight) */
     int nspin;
@@ -60,6 +65,7 @@ typedef struct nmk_mats {
     const double *M, *C, *K; /* band arrays, ld × n */
     const double *const *G;  /* per rotor, per rad/s */
     void *ctx;               /* of the speeds, external and nonlinear callbacks */
+    const double *el_length; /* per element: its clearance (length parameter), m (may be NULL) */
     void *factor_ctx;        /* of the factorisation */
 } nmk_mats;
 
@@ -111,6 +117,11 @@ typedef struct nmk_state {
 
 /* What the nonlinear callback returns instead of a count (nlel.h). */
 enum { NMK_NOT_FINITE = -1, NMK_BEYOND = -2 };
+
+/* The response diverges when an element's orbit (its penetration plus its
+   clearance) exceeds NMK_DIVERGE times its clearance: the step stops with
+   "the response diverges", not with Newton's step advice. */
+#define NMK_DIVERGE 100.0
 
 /* Refactorise when the drift iteration would converge slower than this. */
 #define NMK_MAX_DRIFT 1e-4
@@ -492,6 +503,41 @@ static inline int nmk_drift_solve(const nmk_sys *y, nmk_state *s, char *err, siz
     return 1;
 }
 
+/* The element whose orbit is beyond NMK_DIVERGE × its clearance, or −1;
+ *orbit its orbit radius (penetration + clearance). */
+static inline int nmk_diverging(const nmk_sys *y, const nmk_state *s, double *orbit)
+{
+    if (!y->el_penetration || !s->mat.el_length) return -1;
+    for (int e = 0; e < y->nel; e++) {
+        double c = s->mat.el_length[e];
+        if (y->el_penetration[e] < 0 || !(c > 0)) continue;
+        double r = s->out[(size_t)e * y->nout + y->el_penetration[e]] + c;
+        if (r > NMK_DIVERGE * c) return *orbit = r, e;
+    }
+    return -1;
+}
+
+/* "the response diverges at t = …": where, how far, its contact force, and
+   what it usually is. */
+static inline int nmk_divergence(const nmk_sys *y, const nmk_state *s, int e, double orbit,
+                                 char *err, size_t errsize)
+{
+    const double *o = s->out + (size_t)e * y->nout;
+    double f = y->el_normal && y->el_normal[e] ? fabs(o[0]) : hypot(o[0], o[1]);
+    double c = s->mat.el_length[e];
+    char what[160];
+    nmk_element_message(y, e, what, sizeof what);
+    const char *hint =
+        y->el_diverges && y->el_diverges[e]
+            ? y->el_diverges[e]
+            : "a self-excited instability at this speed; a smaller step will not help";
+    snprintf(err, errsize,
+             "the response diverges at t = %.6g s (orbit %.3g mm at %s, %.0f x its clearance "
+             "%.3g mm, contact force %.3g N): the motion is unstable at this speed; %s",
+             s->t, orbit * 1e3, what, orbit / c, c * 1e3, f, hint);
+    return -1;
+}
+
 /* Advance one step.  0, or −1 with a message naming the time and element. */
 static inline int nmk_step(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
 {
@@ -525,6 +571,9 @@ static inline int nmk_step(const nmk_sys *y, nmk_state *s, char *err, size_t err
             s->stats.contact_steps++;
             break;
         }
+    double orbit;
+    int e = isfinite(sum) ? nmk_diverging(y, s, &orbit) : -1;
+    if (e >= 0) return nmk_divergence(y, s, e, orbit, err, errsize);
     if (!isfinite(sum)) {
         snprintf(err, errsize,
                  "the solution is not finite at t = %.9g s: the model diverged (check supports "
