@@ -29,13 +29,16 @@ static const double D[7] = {-12715105075.0 / 11282082432.0,  0,
                             69997945.0 / 29380423.0};
 
 /* dx = f(t, x): q̇ = v, v̇ = M⁻¹(f_ext + f_nl − K q − D v).  −1 if not
-   finite, −2 if beyond an element's law (the element in s->beyond). */
-static int rhs(rk_state *s, double t, const double *x, double *dx)
+   finite, −2 if beyond an element's law (the element in s->beyond).  The
+   speed laws are read at t from the side of the step the stage belongs to
+   (side < 0: a stage at the step's end), so that a breakpoint of a law on a
+   step boundary costs no order. */
+static int rhs(rk_state *s, double t, int side, const double *x, double *dx)
 {
     const ts_system *sys = s->sys;
     int n = sys->n;
     const double *q = x, *v = x + n;
-    ir_speeds_at(sys->ir, t, s->w, s->alpha, s->theta);
+    ir_speeds_at_side(sys->ir, t, side, s->w, s->alpha, s->theta);
     ts_external(sys, t, s->w, s->alpha, s->theta, s->f);
     double *acc = dx + n;
     if (!s->has_D || memcmp(s->wD, s->w, (size_t)sys->nrot * sizeof *s->w) != 0) {
@@ -168,10 +171,10 @@ static int fail(const rk_state *s, double t, char *err, size_t errsize)
     return -1;
 }
 
-static int rk4_step(rk_state *s, char *err, size_t errsize)
+/* One classic RK4 step of h from t on s->x. */
+static int rk4_advance(rk_state *s, double t, double h, char *err, size_t errsize)
 {
     int n2 = s->n2;
-    double h = s->h, t = s->t;
     static const double cw[4] = {0, 0.5, 0.5, 1};
     for (int st = 0; st < 4; st++) {
         const double *xin = s->x;
@@ -179,14 +182,35 @@ static int rk4_step(rk_state *s, char *err, size_t errsize)
             for (int i = 0; i < n2; i++) s->xs[i] = s->x[i] + cw[st] * h * s->k[st - 1][i];
             xin = s->xs;
         }
-        int rc = rhs(s, t + cw[st] * h, xin, s->k[st]);
+        int rc = rhs(s, t + cw[st] * h, st == 3 ? -1 : 1, xin, s->k[st]);
         if (rc) return rc == -2 ? beyond(s, t, err, errsize) : fail(s, t, err, errsize);
     }
-    double sum = 0;
-    for (int i = 0; i < n2; i++) {
+    for (int i = 0; i < n2; i++)
         s->x[i] += h / 6 * (s->k[0][i] + 2 * s->k[1][i] + 2 * s->k[2][i] + s->k[3][i]);
-        sum += s->x[i];
-    }
+    return 0;
+}
+
+/* t, or the breakpoint of a speed law within tol of it. */
+static double snap_to_break(const ir_model *ir, double t, double tol)
+{
+    double b = ir_speed_break_after(ir, t - tol);
+    return b <= t + tol ? b : t;
+}
+
+/* A step of h; where a speed law has breakpoints inside it, steps that meet
+   there (the law's acceleration jumps: a step across it would be only
+   first-order accurate). */
+static int rk4_step(rk_state *s, char *err, size_t errsize)
+{
+    int n2 = s->n2;
+    const ir_model *ir = s->sys->ir;
+    double h = s->h, t = s->t, tol = 1e-9 * h;
+    double a = snap_to_break(ir, t, tol), end = snap_to_break(ir, t + h, tol);
+    for (double b; (b = ir_speed_break_after(ir, a + tol)) < end - tol; a = b)
+        if (rk4_advance(s, a, b - a, err, errsize)) return -1;
+    if (rk4_advance(s, a, end - a, err, errsize)) return -1;
+    double sum = 0;
+    for (int i = 0; i < n2; i++) sum += s->x[i];
     s->t_last = t;
     s->h_last = h;
     s->stats.steps++;
@@ -200,7 +224,7 @@ static double dp_try(rk_state *s, double h, int *bad)
     int n = s->sys->n, n2 = s->n2;
     double t = s->t;
     int rc;
-    if (!s->fsal && (rc = rhs(s, t, s->x, s->k[0]))) {
+    if (!s->fsal && (rc = rhs(s, t, 1, s->x, s->k[0]))) {
         *bad = rc == -2 ? 2 : 1;
         return INFINITY;
     }
@@ -211,7 +235,7 @@ static double dp_try(rk_state *s, double h, int *bad)
             for (int j = 0; j < st; j++) acc += h * A[st][j] * s->k[j][i];
             s->xs[i] = acc;
         }
-        if ((rc = rhs(s, t + C[st] * h, s->xs, s->k[st]))) {
+        if ((rc = rhs(s, t + C[st] * h, C[st] == 1 ? -1 : 1, s->xs, s->k[st]))) {
             *bad = rc == -2 ? 2 : 1;
             return INFINITY;
         }
@@ -250,8 +274,10 @@ static void dp_dense_prepare(rk_state *s, double h)
 static int dp_step(rk_state *s, double h_max, char *err, size_t errsize)
 {
     for (int tries = 0; tries < 100; tries++) {
-        double h = s->h;
+        double h = s->h, tb = ir_speed_break_after(s->sys->ir, s->t);
         if (h_max > 0 && h > h_max) h = h_max;
+        int at_break = s->t + h >= tb - 1e-9 * h; /* end the step on a law's breakpoint */
+        if (at_break) h = tb - s->t;
         int bad = 0;
         double en = dp_try(s, h, &bad);
         if (bad == 2) return beyond(s, s->t, err, errsize);
@@ -272,7 +298,8 @@ static int dp_step(rk_state *s, double h_max, char *err, size_t errsize)
             s->k[6] = tmp;
             s->t_last = s->t;
             s->h_last = h;
-            s->t += h;
+            s->t = at_break ? tb : s->t + h;
+            if (at_break) s->fsal = 0; /* f(t+h) from the other side of the breakpoint */
             s->h = h * fac;
             s->stats.steps++;
             return 0;

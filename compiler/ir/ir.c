@@ -141,11 +141,22 @@ const char *ir_window_name(ir_window w)
 }
 
 /* The law of an independent rotor at t (runtime/laws/speed_law.h). */
-static void law_at(const ir_rotor *r, double t, double *w, double *a, double *th)
+static speed_law law_of(const ir_rotor *r)
 {
     speed_law law = {(int)r->law, r->speed,  r->ramp_t0, r->ramp_t1, r->ramp_w0,
                      r->ramp_w1,  r->ntable, r->table_t, r->table_w};
-    speed_law_at(&law, t, w, a, th);
+    return law;
+}
+
+double ir_speed_break_after(const ir_model *m, double t)
+{
+    double next = 1e300;
+    for (int r = 0; r < m->nrotors; r++)
+        if (m->rotors[r].speed_of < 0) {
+            speed_law law = law_of(&m->rotors[r]);
+            next = fmin(next, speed_law_next_break(&law, t));
+        }
+    return next;
 }
 
 /* Recursion depth bounded by the number of rotors (at most IR_MAX_ROTORS;
@@ -170,10 +181,19 @@ double ir_rotor_peak_speed(const ir_model *m, int r)
 
 void ir_speeds_at(const ir_model *m, double t, double *speed, double *accel, double *angle)
 {
+    ir_speeds_at_side(m, t, 1, speed, accel, angle);
+}
+
+void ir_speeds_at_side(const ir_model *m, double t, int side, double *speed, double *accel,
+                       double *angle)
+{
     /* independent rotors first, then followers in dependency order (the
        checker rejects loops, so nrotors passes suffice) */
     for (int r = 0; r < m->nrotors; r++)
-        if (m->rotors[r].speed_of < 0) law_at(&m->rotors[r], t, &speed[r], &accel[r], &angle[r]);
+        if (m->rotors[r].speed_of < 0) {
+            speed_law law = law_of(&m->rotors[r]);
+            speed_law_at_side(&law, t, side, &speed[r], &accel[r], &angle[r]);
+        }
     for (int pass = 0; pass < m->nrotors; pass++)
         for (int r = 0; r < m->nrotors; r++) {
             const ir_rotor *ro = &m->rotors[r];

@@ -292,6 +292,13 @@ void ir_rotor_speeds(const ir_model *m, int ref, double speed, double *speeds);
 /* Speed of every rotor at time t under their speed laws (rad/s), their
    angular accelerations (rad/s²) and angles (rad, from 0 at t = 0). */
 void ir_speeds_at(const ir_model *m, double t, double *speed, double *accel, double *angle);
+/* The same with the side of a breakpoint of a law: side ≥ 0 the values from
+   t on (ir_speeds_at), side < 0 those up to t (runtime/laws/speed_law.h). */
+void ir_speeds_at_side(const ir_model *m, double t, int side, double *speed, double *accel,
+                       double *angle);
+/* The first breakpoint of any rotor's speed law after t (where an
+   acceleration jumps), or 1e300 if none. */
+double ir_speed_break_after(const ir_model *m, double t);
 
 /* The largest |speed| rotor r reaches under its law (a bound for a follower:
    |ratio| · the other's + |offset|), rad/s. */

@@ -4,6 +4,15 @@
  * solvers.  Laws: constant, linear ramp between (t0, w0) and (t1, w1), and a
  * piecewise-linear table; a follower runs at ratio × its leader + offset.
  * Angles are exact integrals of the piecewise-linear speed, zero at t = 0.
+ *
+ * At a breakpoint of a law (a ramp's ends, a table's points) the
+ * acceleration jumps.  speed_law_at gives the value from t on (the right
+ * limit: what a step starting at t sees); speed_law_at_side with side < 0
+ * the value up to t (the left limit: what a step ending at t sees).  A
+ * time integrator that took the wrong side at a step's end points would
+ * lose its order there (one O(h) local error; docs/physics.md §10).
+ * speed_law_next_break gives the next breakpoint after t, so that steps
+ * can end on it.
  */
 #ifndef WHIRL_KERNEL_SPEED_LAW_H
 #define WHIRL_KERNEL_SPEED_LAW_H
@@ -18,15 +27,17 @@ typedef struct speed_law {
     const double *table_t, *table_w; /* table points */
 } speed_law;
 
-/* Speed, acceleration and an antiderivative G of the speed at t. */
-static inline void speed_law_raw(const speed_law *r, double t, double *w, double *a, double *th)
+/* Speed, acceleration and an antiderivative G of the speed at t: the right
+   limit at a breakpoint if side ≥ 0, the left one if side < 0. */
+static inline void speed_law_raw(const speed_law *r, double t, int side, double *w, double *a,
+                                 double *th)
 {
     if (r->law == SPEED_LAW_RAMP) {
         double t0 = r->ramp_t0, t1 = r->ramp_t1, w0 = r->ramp_w0, w1 = r->ramp_w1;
         double slope = (w1 - w0) / (t1 - t0);
-        if (t <= t0) {
+        if (side >= 0 ? t < t0 : t <= t0) {
             *w = w0, *a = 0, *th = w0 * t;
-        } else if (t < t1) {
+        } else if (side >= 0 ? t < t1 : t <= t1) {
             *w = w0 + slope * (t - t0), *a = slope;
             *th = w0 * t + 0.5 * slope * (t - t0) * (t - t0);
         } else {
@@ -38,14 +49,14 @@ static inline void speed_law_raw(const speed_law *r, double t, double *w, double
     if (r->law == SPEED_LAW_TABLE && r->ntable > 0) {
         const double *T = r->table_t, *W = r->table_w;
         int n = r->ntable;
-        if (t <= T[0]) {
+        if (side >= 0 ? t < T[0] : t <= T[0]) {
             *w = W[0], *a = 0, *th = W[0] * t;
             return;
         }
         double th0 = W[0] * T[0]; /* constant speed before the first point */
         for (int i = 0; i + 1 < n; i++) {
             double dt = T[i + 1] - T[i], slope = (W[i + 1] - W[i]) / dt;
-            if (t < T[i + 1]) {
+            if (side >= 0 ? t < T[i + 1] : t <= T[i + 1]) {
                 double s = t - T[i];
                 *w = W[i] + slope * s, *a = slope;
                 *th = th0 + W[i] * s + 0.5 * slope * s * s;
@@ -59,14 +70,33 @@ static inline void speed_law_raw(const speed_law *r, double t, double *w, double
     *w = r->speed, *a = 0, *th = r->speed * t;
 }
 
-/* The law at t, with the angle θ(t) = G(t) − G(0): zero at t = 0 whatever
-   the law does before. */
-static inline void speed_law_at(const speed_law *r, double t, double *w, double *a, double *th)
+/* The law at t (side ≥ 0: from t on; side < 0: up to t), with the angle
+   θ(t) = G(t) − G(0): zero at t = 0 whatever the law does before. */
+static inline void speed_law_at_side(const speed_law *r, double t, int side, double *w, double *a,
+                                     double *th)
 {
     double w0, a0, g0;
-    speed_law_raw(r, 0.0, &w0, &a0, &g0);
-    speed_law_raw(r, t, w, a, th);
+    speed_law_raw(r, 0.0, 1, &w0, &a0, &g0);
+    speed_law_raw(r, t, side, w, a, th);
     *th -= g0;
+}
+
+static inline void speed_law_at(const speed_law *r, double t, double *w, double *a, double *th)
+{
+    speed_law_at_side(r, t, 1, w, a, th);
+}
+
+/* The first breakpoint of the law after t, or INFINITY-like 1e300 if none. */
+static inline double speed_law_next_break(const speed_law *r, double t)
+{
+    if (r->law == SPEED_LAW_RAMP) {
+        if (t < r->ramp_t0) return r->ramp_t0;
+        if (t < r->ramp_t1) return r->ramp_t1;
+    }
+    if (r->law == SPEED_LAW_TABLE)
+        for (int i = 0; i < r->ntable; i++)
+            if (t < r->table_t[i]) return r->table_t[i];
+    return 1e300;
 }
 
 /* A follower of a leader (speed ws, acceleration as, angle ths). */
