@@ -29,16 +29,21 @@
  * M_y = −k_a θy π (R2⁴ − R1⁴)/4 (either side) and the lateral friction
  * F_x = s μσ k_a θx π (R2³ − R1³)/3, F_y = s μσ k_a θy π (R2³ − R1³)/3.
  *
- * Quadrature: 4-point Gauss–Legendre in r over [R1, R2] times 36 equal
- * angles ψ_j = (j + ½) 2π/36.  In full contact the integrands are
- * polynomials of degree ≤ 3 in r and trigonometric polynomials of degree ≤ 2
- * in ψ, so the rule is exact; in partial contact (the kink δ = 0 crosses the
- * face) it is an approximation: against a fine integration, ~1e-4 relative
- * in F_z and T_z and up to ~2e-3 in the smaller lateral forces and moments
- * for the tilts of tests/unit/test_axial_rub.c.
- * A quadrature point is in contact when δ > 0; its pressure may still be 0
- * (separating faster than the spring pushes).  The Jacobians are the exact
- * derivatives of this discrete force (including ∂σ/∂θ̇z and the damping).
+ * Integration.  Along a ray ψ, δ and p are linear in r, so the pressed span
+ * (the part of [R1, R2] where δ > 0 and p > 0) and the radial integrals over
+ * it are exact, in closed form.  The span's ends are smooth in ψ except at
+ * breakpoints found in closed form (δ or p changing sign at R1 or R2, and
+ * the edges δ = 0 and p = 0 crossing): the arcs between them are integrated
+ * by 8-point Gauss–Legendre on pieces of at most π/4, graded geometrically
+ * toward an end near a singularity of the span's ends (d1 = 0 or P1 = 0,
+ * outside the arc); with no breakpoint the integrands are trigonometric
+ * polynomials of degree ≤ 2 and 8 equal angles are exact.  So a thin
+ * crescent of a grazing touch is integrated as well as a wide one: the
+ * force and moments are within 1e-9 of |F_z| (forces) and |F_z| R2
+ * (moments) at every contact share (docs/physics.md §9f gives the
+ * measurements).  The Jacobians are the exact derivatives of the integrals
+ * (including ∂σ/∂θ̇z, the damping and, where an approaching face's pressure
+ * jumps at δ = 0, the moving edge's term ∮ φ p e r / |∂δ/∂r| dψ).
  *
  * The clearance g(t) is piecewise linear through npts points (t_i, g_i),
  * t increasing, constant before the first and after the last; g < 0 is a
@@ -50,8 +55,10 @@
  * the clearance profile: npts (1..AXR_MAX_POINTS) points t_i, g_i.
  * Outputs: f (6, on the rotor in q's order), df/dq and df/dv (6×6,
  * row-major, [i*6 + j] = ∂f_i/∂q_j), and out = {F_z, T_z, s z − g (mean
- * penetration), contact fraction (share of ∫dA), F_x, F_y}.
- * Returns 1 if any quadrature point is in contact, else 0.
+ * penetration), contact (the pressed share of the face's area: ∫dA where
+ * p > 0, over A), F_x, F_y}.
+ * Returns 1 if the face overlaps the stator anywhere (δ > 0; its pressure
+ * may still be 0 where it separates faster than the spring pushes), else 0.
  */
 #ifndef WHIRL_KERNEL_AXIAL_RUB_H
 #define WHIRL_KERNEL_AXIAL_RUB_H
@@ -120,29 +127,201 @@ static inline double axial_rub_sigma(double vf, double rm, double Os, double *ds
     return Os > 0 ? 1 : Os < 0 ? -1 : 0;
 }
 
-/* Add one quadrature point (radius r, sn = sin ψ, cs = cos ψ, weight
-   W = w_r r dψ) to the pressure moments mom_k = ∫ φ_k p dA, φ = (sin ψ,
-   cos ψ, r, r sin ψ, r cos ψ, 1), and to N[k*6 + j] = ∫ φ_k e_j dA over the
-   pressed points, e = ∂w/∂q = (0, 0, r sin ψ, −r cos ψ, 0, 1); then
-   ∂mom_k/∂q_j = k_a s N_kj and ∂mom_k/∂v_j = c_a s N_kj.  Returns 1 if δ > 0. */
-static inline int axial_rub_point(const double *p, const double *q, const double *v, double g,
-                                  double r, double sn, double cs, double W, double mom[6],
-                                  double N[36])
+/* The face at one instant, as the rays ψ see it: along a ray
+   δ(r) = d0 + d1 r and p(r) = P0 + P1 r (before the clip at 0), with
+   d1 = s a(ψ), a = θx sin ψ − θy cos ψ, P1 = k_a d1 + c_a s b(ψ),
+   b = θ̇x sin ψ − θ̇y cos ψ. */
+typedef struct axr_face {
+    double s, ka, ca, R1, R2, d0, P0, vz, q2, q3, v2, v3;
+    int damped; /* c_a ≠ 0: p > 0 is a second constraint */
+} axr_face;
+
+/* Sums over the pressed region: mom_k = ∫ φ_k p dA, φ = (sin ψ, cos ψ, r,
+   r sin ψ, r cos ψ, 1); N[k][j] = ∫ φ_k e_j dA, e = ∂w/∂q on (θx, θy, z)
+   = (r sin ψ, −r cos ψ, 1); B[k][j] = ∮ φ_k p e_j r / |d1| dψ along the
+   edge δ = 0 where p jumps there (the damping of an approaching face);
+   area = ∫ dA. */
+enum { AXR_MOM = 0, AXR_N = 6, AXR_B = 24, AXR_AREA = 42, AXR_NACC = 43 };
+
+/* Where a ray is pressed: [*ra, *rb] ⊂ [R1, R2]; *lo, *hi = 1 if the end is
+   on the edge δ = 0 inside the face.  0 if nowhere. */
+static inline int axial_rub_span(const axr_face *F, double d1, double P1, double *ra, double *rb,
+                                 int *lo, int *hi)
 {
-    const double K = p[AXR_K], C = p[AXR_C], s = p[AXR_SIDE];
-    const double A = 3.141592653589793 * (p[AXR_R2] * p[AXR_R2] - p[AXR_R1] * p[AXR_R1]);
-    double e[6] = {0, 0, r * sn, -r * cs, 0, 1};
-    double w = q[5] + r * (q[2] * sn - q[3] * cs), wd = v[5] + r * (v[2] * sn - v[3] * cs);
-    double delta = s * w - g;
-    if (!(delta > 0)) return 0;
-    double pr = (K * delta + C * s * wd) / A;
-    if (!(pr > 0)) return 1; /* separating: no pull, no tangent */
-    double phi[6] = {sn, cs, r, r * sn, r * cs, 1};
-    for (int k = 0; k < 6; k++) {
-        mom[k] += W * phi[k] * pr;
-        for (int j = 2; j < 6; j++) N[6 * k + j] += W * phi[k] * e[j];
+    double a = F->R1, b = F->R2;
+    *lo = *hi = 0;
+    for (int c = 0; c < 1 + F->damped; c++) { /* δ > 0, then p > 0 */
+        double c0 = c ? F->P0 : F->d0, c1 = c ? P1 : d1;
+        if (c1 > 0 && -c0 / c1 > a) a = -c0 / c1, *lo = !c;
+        if (c1 < 0 && -c0 / c1 < b) b = -c0 / c1, *hi = !c;
+        if (c1 == 0 && !(c0 > 0)) return 0;
     }
-    return 1;
+    *ra = a, *rb = b;
+    return b > a;
+}
+
+/* Add W times the radial integrals (exact: p is linear in r) of the ray ψ,
+   sn = sin ψ, cs = cos ψ, to acc. */
+static inline void axial_rub_ray(const axr_face *F, double sn, double cs, double W,
+                                 double acc[AXR_NACC])
+{
+    double d1 = F->s * (F->q2 * sn - F->q3 * cs);
+    double bv = F->v2 * sn - F->v3 * cs, P1 = F->ka * d1 + F->ca * F->s * bv, ra, rb;
+    int lo, hi;
+    if (!axial_rub_span(F, d1, P1, &ra, &rb, &lo, &hi)) return;
+    /* p from the pressed span's inner end, p = pa + P1 x, x = r − ra ∈ [0, h]: no
+       cancellation between P0 and P1 r on a thin crescent */
+    double h = rb - ra, h2 = h * h, h3 = h2 * h, h4 = h3 * h;
+    double pa = F->ca * F->s * (F->vz + ra * bv) + (lo ? 0 : F->ka * (F->d0 + d1 * ra));
+    if (F->damped && !lo && ra > F->R1) pa = 0; /* the edge p = 0 */
+    double J[4] = {0, ra * h + h2 / 2, ra * ra * h + ra * h2 + h3 / 3,
+                   ra * ra * ra * h + 1.5 * ra * ra * h2 + ra * h3 + h4 / 4};
+    double I1 = pa * J[1] + P1 * (ra * h2 / 2 + h3 / 3);
+    double I2 = pa * J[2] + P1 * (ra * ra * h2 / 2 + 2 * ra * h3 / 3 + h4 / 4);
+    const double tk[6] = {sn, cs, 1, sn, cs, 1}, tj[3] = {sn, -cs, 1};
+    static const int pk[6] = {0, 0, 1, 1, 1, 0}, pj[3] = {1, 1, 0};
+    for (int k = 0; k < 6; k++) {
+        acc[AXR_MOM + k] += W * tk[k] * (pk[k] ? I2 : I1);
+        for (int j = 0; j < 3; j++)
+            acc[AXR_N + 3 * k + j] += W * tk[k] * tj[j] * J[1 + pk[k] + pj[j]];
+    }
+    acc[AXR_AREA] += W * J[1];
+    for (int end = 0; end < 2; end++) { /* moving edges δ = 0 where p > 0 */
+        double r = end ? rb : ra;
+        if (!(end ? hi : lo)) continue;
+        double pe = F->ca * F->s * (F->vz + r * bv);
+        if (!(pe > 0)) continue;
+        double rp[3] = {1, r, r * r}, c = W * pe * r / fabs(d1);
+        for (int k = 0; k < 6; k++)
+            for (int j = 0; j < 3; j++)
+                acc[AXR_B + 3 * k + j] += c * tk[k] * tj[j] * rp[pk[k] + pj[j]];
+    }
+}
+
+/* The angles ψ in [0, 2π) where α + β sin ψ + γ cos ψ = 0 (a sign change),
+   appended to br. */
+static inline int axial_rub_roots(double al, double be, double ga, double *br, int n)
+{
+    const double two_pi = 6.283185307179586;
+    double rho = hypot(be, ga);
+    if (!(rho > fabs(al))) return n;
+    double ph = atan2(ga, be), u = asin(-al / rho), x[2] = {u - ph, 3.141592653589793 - u - ph};
+    for (int i = 0; i < 2; i++) {
+        double y = fmod(x[i], two_pi);
+        br[n++] = y < 0 ? y + two_pi : y;
+    }
+    return n;
+}
+
+/* Angular distance from ψ to the nearest of the m angles sg (and sg + π). */
+static inline double axial_rub_gapto(double psi, const double *sg, int m)
+{
+    double best = 1e300;
+    for (int i = 0; i < m; i++) {
+        double d = fmod(fabs(psi - sg[i]), 3.141592653589793);
+        best = fmin(best, fmin(d, 3.141592653589793 - d));
+    }
+    return best;
+}
+
+#ifndef AXR_PIECE
+#define AXR_PIECE 0.7853981633974483
+#endif
+#ifndef AXR_GRADE
+#define AXR_GRADE 0.5
+#endif
+/* 8-point Gauss–Legendre over [a, b], split into pieces of at most
+   AXR_PIECE; sin and cos of the nodes mid ± half x_i by the angle sums. */
+static inline void axial_rub_gl8(const axr_face *F, double a, double b, double acc[AXR_NACC])
+{
+    int np = (int)ceil((b - a) / AXR_PIECE);
+    double len = (b - a) / (np > 0 ? np : 1), half = 0.5 * len, sx[4], cx[4];
+    for (int i = 0; i < 4 && np > 0; i++)
+        sx[i] = sin(half * quad_gl8_x[i]), cx[i] = cos(half * quad_gl8_x[i]);
+    for (int p = 0; p < np; p++) {
+        double mid = a + (p + 0.5) * len, sm = sin(mid), cm = cos(mid);
+        for (int i = 0; i < 4; i++) {
+            double w = half * quad_gl8_w[i];
+            axial_rub_ray(F, sm * cx[i] + cm * sx[i], cm * cx[i] - sm * sx[i], w, acc);
+            axial_rub_ray(F, sm * cx[i] - cm * sx[i], cm * cx[i] + sm * sx[i], w, acc);
+        }
+    }
+}
+
+/* One arc between breakpoints, over which the span's ends are smooth in ψ.
+   Their singularities lie where d1 = 0 (or P1 = 0) outside the arc; the
+   halves of the arc are cut in pieces whose lengths double away from each
+   end, starting at the end's distance to the nearest singularity, so every
+   piece is at least its own length away from one (geometric grading). */
+static inline void axial_rub_arc(const axr_face *F, double a, double b, double acc[AXR_NACC])
+{
+    double m = 0.5 * (a + b), sn = sin(m), cs = cos(m), d1 = F->s * (F->q2 * sn - F->q3 * cs);
+    double P1 = F->ka * d1 + F->ca * F->s * (F->v2 * sn - F->v3 * cs), ra, rb, sg[2];
+    int lo, hi, ns = 0;
+    if (!axial_rub_span(F, d1, P1, &ra, &rb, &lo, &hi)) return;
+    if (lo || hi) sg[ns++] = atan2(F->q3, F->q2); /* d1 = 0 */
+    if (F->damped && ((!lo && ra > F->R1) || (!hi && rb < F->R2)))
+        sg[ns++] = atan2(F->ka * F->q3 + F->ca * F->v3, F->ka * F->q2 + F->ca * F->v2); /* P1 = 0 */
+    double ga = axial_rub_gapto(a, sg, ns), gb = axial_rub_gapto(b, sg, ns);
+    if (fmin(ga, gb) >= AXR_GRADE * (b - a)) {
+        axial_rub_gl8(F, a, b, acc);
+        return;
+    }
+    for (int side = 0; side < 2; side++) {
+        double e = side ? b : a, dir = side ? -1 : 1, g = side ? gb : ga, x = e;
+        for (int lev = 0; lev < 60 && g < 0.5 * (b - a); lev++, g *= 2) {
+            double y = e + dir * g;
+            if (dir * (y - m) >= 0) break;
+            axial_rub_gl8(F, fmin(x, y), fmax(x, y), acc);
+            x = y;
+        }
+        axial_rub_gl8(F, fmin(x, m), fmax(x, m), acc);
+    }
+}
+
+/* The integrals over the face: the breakpoints of the pressed span (δ or p
+   changing sign at R1 or R2, the edges δ = 0 and p = 0 crossing) cut the
+   circle into arcs, each integrated by axial_rub_arc; with none the
+   integrands are trigonometric polynomials of degree ≤ 2 in ψ and 8 equal
+   angles are exact. */
+static inline void axial_rub_integrate(const axr_face *F, double acc[AXR_NACC])
+{
+    const double two_pi = 6.283185307179586;
+    double br[10], Rs[2] = {F->R1, F->R2};
+    int n = 0;
+    for (int i = 0; i < AXR_NACC; i++) acc[i] = 0;
+    for (int i = 0; i < 2; i++) {
+        double R = Rs[i] * F->s;
+        n = axial_rub_roots(F->d0, R * F->q2, -R * F->q3, br, n);
+        if (F->damped)
+            n = axial_rub_roots(F->P0, R * (F->ka * F->q2 + F->ca * F->v2),
+                                -R * (F->ka * F->q3 + F->ca * F->v3), br, n);
+    }
+    if (F->damped) { /* d0 P1 − P0 d1 = 0, where the edges δ = 0 and p = 0 cross on the face */
+        int n0 = n;
+        n = axial_rub_roots(0, F->d0 * F->v2 - F->s * F->vz * F->q2,
+                            F->s * F->vz * F->q3 - F->d0 * F->v3, br, n);
+        for (int i = n0; i < n; i++) {
+            double d1 = F->s * (F->q2 * sin(br[i]) - F->q3 * cos(br[i])), r = -F->d0 / d1;
+            if (!(r > F->R1 && r < F->R2)) br[i--] = br[--n];
+        }
+    }
+    if (n == 0) {
+        for (int j = 0; j < 8; j++) {
+            double psi = (j + 0.5) * two_pi / 8;
+            axial_rub_ray(F, sin(psi), cos(psi), two_pi / 8, acc);
+        }
+        return;
+    }
+    for (int i = 1; i < n; i++) /* insertion sort */
+        for (int j = i; j > 0 && br[j - 1] > br[j]; j--) {
+            double t = br[j];
+            br[j] = br[j - 1], br[j - 1] = t;
+        }
+    for (int i = 0; i < n; i++) {
+        double a = br[i], b = i + 1 < n ? br[i + 1] : br[0] + two_pi;
+        if (b > a) axial_rub_arc(F, a, b, acc);
+    }
 }
 
 /* The rub at time mo->t, spin mo->omega (q, v: the 6 port coordinates
@@ -153,47 +332,39 @@ static inline int axial_rub_force(const double *p, const law_motion *mo, double 
 {
     (void)dfda;
     const double *q = mo->q, *v = mo->v, omega = mo->omega, t = mo->t;
-    const double *gx = quad_gl4_x, *gw = quad_gl4_w; /* runtime/laws/quadrature.h */
     const double K = p[AXR_K], C = p[AXR_C], mu = p[AXR_MU], s = p[AXR_SIDE];
-    const double R1 = p[AXR_R1], R2 = p[AXR_R2], two_pi = 6.283185307179586;
-    double g = axial_rub_gap(p, t), mom[6] = {0}, N[36] = {0}, Wc = 0, Wall = 0;
-    int touch = 0;
+    const double R1 = p[AXR_R1], R2 = p[AXR_R2];
+    double g = axial_rub_gap(p, t);
     for (int i = 0; i < 6; i++) f[i] = 0;
     for (int i = 0; i < 36; i++) dfdq[i] = dfdv[i] = 0;
     for (int i = 0; i < AXR_NOUT; i++) out[i] = 0;
     out[2] = s * q[5] - g;
     if (!(R2 > R1)) return 0;
-    double mid = 0.5 * (R2 + R1), half = 0.5 * (R2 - R1), dpsi = two_pi / AXR_NANG;
-    for (int j = 0; j < AXR_NANG; j++) {
-        double sn = sin((j + 0.5) * dpsi), cs = cos((j + 0.5) * dpsi);
-        for (int a = 0; a < 4; a++) {
-            double r = mid + half * gx[a], W = half * gw[a] * r * dpsi;
-            int c = axial_rub_point(p, q, v, g, r, sn, cs, W, mom, N);
-            touch |= c;
-            Wc += c * W;
-            Wall += W;
-        }
-    }
-    if (!touch) return 0;
+    if (!(s * q[5] - g + hypot(q[2], q[3]) * R2 > 0)) return 0; /* nowhere δ > 0 */
+    const double A = 3.141592653589793 * (R2 * R2 - R1 * R1), ka = K / A, ca = C / A;
+    axr_face F = {s,    ka,   ca,   R1,   R2,   s * q[5] - g, ka * (s * q[5] - g) + ca * s * v[5],
+                  v[5], q[2], q[3], v[2], v[3], ca != 0};
+    double acc[AXR_NACC];
+    axial_rub_integrate(&F, acc);
     double rm = 2 * (R2 * R2 * R2 - R1 * R1 * R1) / (3 * (R2 * R2 - R1 * R1)), dsig;
     double sig = axial_rub_sigma(p[AXR_VF], rm, omega + v[4], &dsig);
     /* f_i = L_i mom_k(i): the friction rows scale with σ, the normal ones with s */
-    static const int row[6] = {0, 1, 3, 4, 2, 5};
+    static const int row[6] = {0, 1, 3, 4, 2, 5}, col[3] = {2, 3, 5};
     double L[6] = {mu * sig, -mu * sig, -s, s, -mu * sig, -s};
     double dL[6] = {mu * dsig, -mu * dsig, 0, 0, -mu * dsig, 0};
-    const double A = 3.141592653589793 * (R2 * R2 - R1 * R1), ka = K / A, ca = C / A;
     for (int i = 0; i < 6; i++) {
         int k = row[i];
-        f[i] = L[i] * mom[k];
-        for (int j = 0; j < 6; j++) {
-            dfdq[6 * i + j] = L[i] * ka * s * N[6 * k + j];
-            dfdv[6 * i + j] = L[i] * ca * s * N[6 * k + j];
+        f[i] = L[i] * acc[AXR_MOM + k];
+        for (int j = 0; j < 3; j++) {
+            double Nkj = acc[AXR_N + 3 * k + j], Bkj = acc[AXR_B + 3 * k + j];
+            dfdq[6 * i + col[j]] = L[i] * s * (ka * Nkj + Bkj);
+            dfdv[6 * i + col[j]] = L[i] * ca * s * Nkj;
         }
-        dfdv[6 * i + 4] += dL[i] * mom[k];
+        dfdv[6 * i + 4] += dL[i] * acc[AXR_MOM + k];
     }
     out[0] = f[5];
     out[1] = f[4];
-    out[3] = Wc / Wall;
+    out[3] = acc[AXR_AREA] / A;
     out[4] = f[0];
     out[5] = f[1];
     return 1;

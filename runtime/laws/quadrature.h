@@ -7,12 +7,15 @@
  * 4 points (exact to degree 7): shaft.h over an element's length,
  * axial_rub.h over a face's radius.  Nodes ±√(3/7 ∓ (2/7)√(6/5)), weights
  * (18 ± √30)/36.
+ * 8 points (exact to degree 15): axial_rub.h over pieces of a contact arc;
+ * the table holds the 4 positive nodes and their weights, like the 32.
  * 32 points (exact to degree 63): sfd.h and journal.h around a film's
  * circumference.  The table holds the 16 positive nodes x[i] and their
  * weights; the rule is x[i] and −x[i], each with w[i].
- * Both from Abramowitz & Stegun, Handbook of Mathematical Functions, 1964,
- * table 25.4 (n = 4, n = 32), written to 17 significant digits: each is the
- * double nearest the exact value.  Pure data, so that it compiles pasted
+ * From Abramowitz & Stegun, Handbook of Mathematical Functions, 1964,
+ * table 25.4 (n = 4, 8, 32), written to 17 significant digits: each is the
+ * double nearest the exact value (n = 8 checked by Newton's method on P₈
+ * in 50-digit decimal arithmetic).  Pure data, so that it compiles pasted
  * into a generated solver.
  */
 #ifndef WHIRL_KERNEL_QUADRATURE_H
@@ -22,6 +25,11 @@ static const double quad_gl4_x[4] = {-0.86113631159405258, -0.33998104358485626,
                                      0.33998104358485626, 0.86113631159405258};
 static const double quad_gl4_w[4] = {0.34785484513745385, 0.65214515486254614, 0.65214515486254614,
                                      0.34785484513745385};
+
+static const double quad_gl8_x[4] = {0.18343464249564981, 0.52553240991632899, 0.79666647741362673,
+                                     0.96028985649753629};
+static const double quad_gl8_w[4] = {0.36268378337836199, 0.31370664587788727, 0.22238103445337448,
+                                     0.10122853629037626};
 
 static const double quad_gl32_x[16] = {
     0.99726386184948157, 0.98561151154526838, 0.96476225558750639, 0.93490607593773967,

@@ -6,7 +6,9 @@
  *   no contact; full contact without tilt, both sides and both spins
  *   (F_z = −s K (s z − g), T_z = −μ σ r_m |F_z|); full contact with a tilt
  *   (the restoring moments and the lateral friction it gives); partial
- *   contact of a strongly tilted face against a 2000 × 2000 midpoint rule;
+ *   contact, every contact share from 100 % down to a grazing crescent, with
+ *   and without damping, against a 2000 × 2000 midpoint rule fitted to the
+ *   overlap (box_force: written here, independent of the kernel);
  *   the clearance profile of the axial-rub paper; face damping and its
  *   no-pull limit; and the Jacobians against central differences.
  *
@@ -41,41 +43,80 @@ static void params(double *p, double s, double C, double vf, double g)
     p[AXR_SIDE] = s, p[AXR_C] = C, p[AXR_VF] = vf, p[AXR_NPTS] = 1, p[AXR_G0] = g;
 }
 
-/* f = (F_x, F_y, M_x, M_y, T_z, F_z) straight from the model's integrals by
-   an n × n midpoint rule in (r, ψ) — independent of the kernel's quadrature. */
-static void fine_force(const double *p, const double *q, const double *v, double omega, double t,
-                       int n, double f[6])
+/* f = (F_x, F_y, M_x, M_y, T_z, F_z) and the pressed share of the face straight
+   from the model's integrals by an n × n midpoint rule in (r, ψ) over the
+   angles [ψ0, ψ1], which must hold all of the contact — independent of the
+   kernel's integration.  Along each ray the n cells in r span the overlap
+   δ > 0 alone (δ is linear in r: its root is found from two values), so the
+   jump of a damped pressure at δ = 0 falls on a cell boundary and the rule
+   converges as 1/n². */
+static void box_force(const double *p, const double *q, const double *v, double omega, double t,
+                      int n, const double box[4], double f[6], double *share)
 {
     const double R1 = p[AXR_R1], R2 = p[AXR_R2], s = p[AXR_SIDE], mu = p[AXR_MU];
     const double A = PI * (R2 * R2 - R1 * R1), ka = p[AXR_K] / A, ca = p[AXR_C] / A;
-    double g = axial_rub_gap(p, t), Os = omega + v[4], dr = (R2 - R1) / n, dp = 2 * PI / n;
+    double g = axial_rub_gap(p, t), Os = omega + v[4], dp = (box[1] - box[0]) / n;
     double sig = p[AXR_VF] > 0 ? tanh(Os * RM / p[AXR_VF]) : (Os > 0) - (Os < 0);
-    double Ip = 0, Is = 0, Ic = 0, Ir = 0, Irs = 0, Irc = 0;
+    double Ip = 0, Is = 0, Ic = 0, Ir = 0, Irs = 0, Irc = 0, area = 0;
     for (int j = 0; j < n; j++) {
-        double psi = (j + 0.5) * dp, sn = sin(psi), cs = cos(psi);
+        double psi = box[0] + (j + 0.5) * dp, sn = sin(psi), cs = cos(psi);
+        double dA_ = s * (q[5] + R1 * (q[2] * sn - q[3] * cs)) - g; /* δ at R1 */
+        double dB_ = s * (q[5] + R2 * (q[2] * sn - q[3] * cs)) - g; /* δ at R2 */
+        double a = R1, b = R2;
+        if (!(dA_ > 0) && !(dB_ > 0)) continue;
+        if (!(dA_ > 0)) a = R1 + (R2 - R1) * dA_ / (dA_ - dB_);
+        if (!(dB_ > 0)) b = R1 + (R2 - R1) * dA_ / (dA_ - dB_);
+        double dr = (b - a) / n;
         for (int i = 0; i < n; i++) {
-            double r = R1 + (i + 0.5) * dr, dA = r * dr * dp;
+            double r = a + (i + 0.5) * dr, dA = r * dr * dp;
             double d = s * (q[5] + r * (q[2] * sn - q[3] * cs)) - g;
             double dd = s * (v[5] + r * (v[2] * sn - v[3] * cs));
             double pr = d > 0 ? fmax(ka * d + ca * dd, 0) : 0;
             Ip += pr * dA, Is += pr * sn * dA, Ic += pr * cs * dA;
             Ir += pr * r * dA, Irs += pr * r * sn * dA, Irc += pr * r * cs * dA;
+            area += pr > 0 ? dA : 0;
         }
     }
     f[0] = mu * sig * Is, f[1] = -mu * sig * Ic, f[2] = -s * Irs, f[3] = s * Irc;
     f[4] = -mu * sig * Ir, f[5] = -s * Ip;
+    *share = area / A;
 }
 
-/* Largest |kernel − fine| / |fine| over the components with |fine| above
-   1e-6 of the largest. */
-static double fine_error(const double *p, const double *q, const double *v, double omega, double t)
+/* A box around the overlap δ > 0.  With d0 = s z − g and the tilt written as
+   s (θx sin ψ − θy cos ψ) = ρ cos(ψ − ψc) (ρ cos ψc = −s θy, ρ sin ψc = s θx),
+   δ = d0 + r ρ cos(ψ − ψc) is positive where cos(ψ − ψc) > −d0 / (r ρ): for
+   d0 < 0 only within acos(−d0 / (R2 ρ)) of ψc and for r > −d0 / ρ, for d0 ≥ 0
+   everywhere outside acos(−d0 / (R1 ρ)) of ψc + π.  Widened by 1e-3 of its
+   size (any box holding the overlap gives the same integrals). */
+static void overlap_box(const double *p, const double *q, double t, double box[4])
 {
-    double f[6], J[36], Jv[36], out[AXR_NOUT], fine[6], big = 0, worst = 0;
+    double s = p[AXR_SIDE], d0 = s * q[5] - axial_rub_gap(p, t), rho = hypot(q[2], q[3]);
+    double R1 = p[AXR_R1], R2 = p[AXR_R2], pc = atan2(s * q[2], -s * q[3]);
+    double c = !(rho > 0) ? -2 : d0 < 0 ? -d0 / (R2 * rho) : R1 > 0 ? -d0 / (R1 * rho) : -2;
+    double half = c <= -1 ? PI : c >= 1 ? 0 : fmin(PI, 1.001 * acos(c) + 1e-9);
+    box[0] = pc - half, box[1] = pc + half;
+    box[2] = R1, box[3] = R2;
+    if (d0 < 0 && rho > 0) {
+        double rmin = fmin(R2, -d0 / rho);
+        box[2] = fmax(R1, rmin - 1e-3 * (R2 - rmin));
+    }
+}
+
+/* Largest |kernel − fine| over the components, forces relative to |F_z| and
+   moments to |F_z| R2 of the fine rule (n × n over the overlap's box); the
+   difference in the pressed share in *dshare. */
+static double fine_error(const double *p, const double *q, const double *v, double omega, double t,
+                         int n, double *dshare)
+{
+    double f[6], J[36], Jv[36], out[AXR_NOUT], fine[6], box[4], worst = 0;
     axial_at(p, q, v, omega, t, f, J, Jv, out);
-    fine_force(p, q, v, omega, t, 2000, fine);
-    for (int i = 0; i < 6; i++) big = fmax(big, fabs(fine[i]));
-    for (int i = 0; i < 6; i++)
-        if (fabs(fine[i]) > 1e-6 * big) worst = fmax(worst, fabs(f[i] - fine[i]) / fabs(fine[i]));
+    overlap_box(p, q, t, box);
+    box_force(p, q, v, omega, t, n, box, fine, dshare);
+    for (int i = 0; i < 6; i++) {
+        double scale = fabs(fine[5]) * (i >= 2 && i <= 4 ? p[AXR_R2] : 1);
+        worst = fmax(worst, fabs(f[i] - fine[i]) / scale);
+    }
+    *dshare = fabs(out[3] - *dshare);
     return worst;
 }
 
@@ -174,13 +215,8 @@ static void tilt(void)
 
 /* Partial contact: z = 2e-7, θx = 1.2e-5, θy = −0.5e-5 (tilt 1.3e-5 rad, which
    lifts 3.25e-7 to 5.85e-7 m across the face, more than z): only a crescent
-   touches.  Against the 2000 × 2000 midpoint rule of fine_force (converged: it
-   agrees with 4000 × 4000 to 2e-8).  Measured, kernel against it: F_z 7.3e-5,
-   T_z 7.3e-5, F_x 4.3e-5, F_y 5.9e-4, M_x 6.8e-5, M_y 7.2e-4 (contact fraction
-   0.648); the light touch below: F_z 2.9e-4, T_z 3.4e-4, largest M_y 1.6e-3
-   (fraction 0.413).  The 36-angle rule is not exact across the kink δ = 0;
-   checked to 5e-3 (the brief's ~1e-2 with margin). */
-static double partial(void)
+   touches.  The mirror image on the other side gives the same magnitudes. */
+static void partial(void)
 {
     double p[AXR_NPARAM], f[6], J[36], Jv[36], out[AXR_NOUT], v[6] = {0};
     params(p, 1, 0, 0, 0);
@@ -188,9 +224,6 @@ static double partial(void)
     CHECK(axial_at(p, q, v, 300, 0, f, J, Jv, out) == 1);
     CHECK(out[3] > 0.2 && out[3] < 0.8);
     CHECK(f[5] < 0); /* pushed back toward −z */
-    double worst = fine_error(p, q, v, 300, 0);
-    CHECK(worst < 5e-3);
-    /* the other side, mirrored: the same magnitudes */
     params(p, -1, 0, 0, 0);
     double qm[6] = {0, 0, -1.2e-5, 0.5e-5, 0, -2e-7}, fm[6];
     CHECK(axial_at(p, qm, v, 300, 0, fm, J, Jv, out) == 1);
@@ -198,15 +231,35 @@ static double partial(void)
     CHECK_CLOSE(fm[4], f[4], 1e-12);
     CHECK_CLOSE(fm[2], -f[2], 1e-12); /* M_x = −s ∫ r sin ψ p: the same p, s flips */
     CHECK_CLOSE(fm[0], f[0], 1e-12);
-    worst = fmax(worst, fine_error(p, qm, v, 300, 0));
-    CHECK(worst < 5e-3);
-    /* a lighter touch: z = −1e-7, so only the edge of the face rubs */
-    params(p, 1, 0, 0, 0);
-    double q2[6] = {0, 0, 1.0e-5, 0.3e-5, 0, -1e-7};
-    CHECK(axial_at(p, q2, v, 300, 0, f, J, Jv, out) == 1);
-    CHECK(out[3] > 0 && out[3] < 0.5 && f[5] < 0);
-    worst = fmax(worst, fine_error(p, q2, v, 300, 0));
-    CHECK(worst < 5e-3);
+}
+
+/* Every contact share, from full contact down to a grazing touch, against the
+   n × n midpoint rule over the overlap's box (fine_error): the tilt above, z
+   from 6e-7 (full) down to −5.8499e-7 (the edge of the face at R2 enters by
+   1e-11 m: a crescent 0.9 mrad wide, far thinner than the 10° between the
+   old rule's angles, which gave no force at all there).  Also with damping
+   and a tilt rate, whose pressure jumps at the edge δ = 0 (the midpoint rule
+   converges only as 1/n there) and is clipped where the face separates. */
+static double shares(void)
+{
+    static const double zs[] = {6e-7,    3e-7,     0,        -2e-7,   -3.5e-7,   -4.5e-7,
+                                -5.2e-7, -5.55e-7, -5.72e-7, -5.8e-7, -5.835e-7, -5.8499e-7};
+    double p[AXR_NPARAM], f[6], J[36], Jv[36], out[AXR_NOUT], worst = 0;
+    for (int damped = 0; damped < 3; damped++) /* 2: damped, and a solid face (R1 = 0) */
+        for (size_t i = 0; i < sizeof zs / sizeof zs[0]; i++) {
+            params(p, 1, damped ? 2e4 : 0, 0.01, 0);
+            if (damped == 2) p[AXR_R1] = 0;
+            double q[6] = {0, 0, 1.2e-5, -0.5e-5, 0, zs[i]};
+            double v[6] = {0, 0, damped ? 0.8 : 0, damped ? 0.3 : 0, 0, damped ? 2e-3 : 0};
+            double ds, e = fine_error(p, q, v, 300, 0, 2000, &ds);
+            axial_at(p, q, v, 300, 0, f, J, Jv, out);
+            printf("  z %-10g share %-12.6g F_z %-12.6g N: off by %.2g, share by %.2g\n", zs[i],
+                   out[3], f[5], e, ds);
+            CHECK(f[5] < 0);
+            CHECK(e < (damped ? 5e-7 : 1e-7));
+            CHECK(ds < 1e-5);
+            worst = fmax(worst, e);
+        }
     return worst;
 }
 
@@ -274,10 +327,22 @@ static double damping(void)
     double q[6] = {0, 0, 0, 0, 0, 1e-7}, v[6] = {0, 0, 2, 0, 0, 0};
     CHECK(axial_at(p, q, v, 300, 0, f, J, Jv, out) == 1);
     CHECK(f[5] < -500 * (1 + 1e-3));
-    CHECK_CLOSE(out[3], 1, 1e-14);
-    double worst = fine_error(p, q, v, 300, 0);
-    CHECK(worst < 5e-3);
-    return worst;
+    /* the pressed share: at radius r the angles with sin ψ > −0.0125 / r, an arc of
+       π + 2 asin(0.0125 / r), so share = ∫ r (π + 2 asin(0.0125 / r)) dr / (π (R2² − R1²))
+       = 0.616519150345 (Simpson's rule, 2000 intervals; 200000 midpoints agree to 5e-15) */
+    CHECK_CLOSE(out[3], 0.61651915034498, 1e-11);
+    double ds, worst = fine_error(p, q, v, 300, 0, 2000, &ds);
+    CHECK(worst < 1e-7);
+    CHECK(ds < 1e-5);
+    /* a crescent whose damping presses one side and lifts the other: the edges
+       δ = 0 and p = 0 cross on the face (the midpoint rule's own error here:
+       4.6e-6, 5.6e-7, 1.5e-7, 3.4e-8, 9.8e-9 at n = 1000 … 16000, falling as
+       1/n² onto the kernel's value) */
+    double qc[6] = {0, 0, 1.2e-5, -0.5e-5, 0, -2e-7}, vc[6] = {0, 0, 1.5, 3.6, 0, 1e-3};
+    double e = fine_error(p, qc, vc, 300, 0, 2000, &ds);
+    CHECK(e < 1e-6);
+    CHECK(ds < 1e-5);
+    return fmax(worst, e);
 }
 
 /* Central differences, step 1e-9 of each coordinate's scale: the length and
@@ -332,6 +397,10 @@ static void jacobians(void)
         {-1, 0, 0.01, 0.05, 0.13, {0, 0, -0.8e-5, 0.6e-5, 0, 1e-7}, {0, 0, 0, 0, -0.02, 0}},
         /* full overlap, damping clipped on part of the face */
         {1, 2e4, 0.01, 0.1, 0, {0, 0, 0, 0, 0, 1e-7}, {0, 0, 2, 0.5, 0, 0}},
+        /* a thin crescent (share 1.1e-4) approaching: the pressure jumps at δ = 0 */
+        {1, 2e4, 0.01, 0.1, 0, {0, 0, 1.2e-5, -0.5e-5, 0, -5.835e-7}, {0, 0, 0.8, 0.3, 0, 2e-3}},
+        /* the edges δ = 0 and p = 0 crossing on the face */
+        {1, 2e4, 0.01, 0.1, 0, {0, 0, 1.2e-5, -0.5e-5, 0, -2e-7}, {0, 0, 1.5, 3.6, 0, 1e-3}},
     };
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         params(p, cases[k].s, cases[k].C, cases[k].vf, 0);
@@ -342,6 +411,7 @@ static void jacobians(void)
         if (worst >= 1e-5) printf("case %zu: Jacobian off by %.3g\n", k, worst);
         CHECK(worst < 1e-5);
         if (cases[k].vf > 0) CHECK(Jv[6 * 4 + 4] != 0); /* ∂T_z/∂θ̇z through σ */
+        printf("  Jacobian case %zu: share %.4g, off by %.2g\n", k, out[3], worst);
     }
 }
 
@@ -351,7 +421,8 @@ int main(void)
     no_contact();
     full_contact(&Fz, &Tz);
     tilt();
-    double ep = partial(), ed = damping();
+    partial();
+    double ep = shares(), ed = damping();
     gap_profile();
     jacobians();
     printf("full contact: F_z %.6g N (hand -500), T_z %.6g N m (hand %.6g); partial contact "
