@@ -224,6 +224,9 @@ static inline double axial_rub_gapto(double psi, const double *sg, int m)
     return best;
 }
 
+/* The longest piece of arc and the grading threshold (ends nearer a
+   singularity than AXR_GRADE times the arc are graded); overridable when
+   compiling, to check the rule against a finer one (docs/physics.md §9f). */
 #ifndef AXR_PIECE
 #define AXR_PIECE 0.7853981633974483
 #endif
