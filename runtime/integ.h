@@ -16,6 +16,14 @@ typedef struct integ {
     double *qs, *vs;      /* sampled state (dense output) */
     double *fS, *out;     /* element forces and outputs at a sample */
     double *w, *wa, *wth; /* rotor speeds at a sample */
+    /* Samples whose element outputs came from a law held at the edge of its
+       range (a film at ε = 0.99: the law returned LAW_BEYOND), the first
+       one's time and element.  A step that ends beyond a law stops the run;
+       a sample between steps (DP5(4)'s continuous extension) may still fall
+       beyond, and is counted here for the run's warnings. */
+    long beyond_samples;
+    double beyond_t;
+    int beyond_el;
 } integ;
 
 typedef struct integ_settings {

@@ -189,7 +189,14 @@ static void sim_stats(void *ctx, dv_stats *out)
                       .rejected = st[1],
                       .newton_iterations = st[2],
                       .max_iterations = (int)st[3],
-                      .factorisations = st[4]};
+                      .factorisations = st[4],
+                      .beyond_samples = s->g.beyond_samples,
+                      .beyond_t = s->g.beyond_t};
+    if (s->g.beyond_samples > 0) {
+        const nl_inst *e = &s->sys.nl.el[s->g.beyond_el];
+        snprintf(out->beyond_what, sizeof out->beyond_what, "element '%s' (line %d): %s",
+                 e->el->name, e->el->src.line, e->kind->beyond ? e->kind->beyond : "");
+    }
 }
 
 static double sim_speed(void *ctx, int rotor)

@@ -80,6 +80,12 @@ typedef struct dv_analysis {
 typedef struct dv_stats {
     long steps, rejected, newton_iterations, factorisations;
     int max_iterations; /* most Newton iterations in one step */
+    /* recorded samples taken where an element's law was held at the edge of
+       its range (integ.h), the first one's time, and which element and why
+       ("element 'SA' (line 12): the journal touches ..."): for a warning */
+    long beyond_samples;
+    double beyond_t;
+    char beyond_what[240];
 } dv_stats;
 
 /* A model and its integrator, as the drivers drive it.  start begins at

@@ -15,6 +15,7 @@
  */
 #include "tests/support/testlib.h"
 
+#include "runtime/integ.h"
 #include "runtime/transient.h"
 
 #include <stdlib.h>
@@ -84,8 +85,48 @@ static void run(const char *film, double ceq)
     ir_free(ir);
 }
 
+/* The film's hold at ε = 0.99 is reported when it acts on a recorded sample:
+   the journal of SA placed at ε = 1.1 (x = 0.22 mm, the cg 100 mm away with no
+   tilt) and sampled there (as DP5(4)'s continuous extension may between two
+   steps that end inside the film) counts one sample beyond, at t = 0, on SA;
+   its output is the film at 0.99.  A sample inside the film counts none. */
+static void hold_reported(void)
+{
+    const char *text =
+        "rigid JR { speed 250 rad/s; mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2;\n"
+        "  station A at -100 mm; station B at 100 mm; }\n"
+        "sfd SA at JR.A { clearance 0.2 mm; radius 50 mm; length 20 mm; viscosity 0.01 Pa*s;\n"
+        "  centring_stiffness 5e5 N/m; }\n"
+        "bearing BB at JR.B { k 5e5 N/m; }\n";
+    ir_model *ir = test_compile(text);
+    ts_system sys;
+    char err[256];
+    if (!ir || ts_build(ir, &sys, err, sizeof err)) {
+        CHECK(!"model builds");
+        return;
+    }
+    double q0[8] = {0};
+    q0[ir->nodes[0].dof[IR_UX]] = 2.2e-4;
+    integ_settings st = {IR_DP54, 1e-5, 0.25, 0.5, 1e-6, 1e-12};
+    integ g;
+    CHECK(integ_init(&g, &sys, &st, q0, NULL, 0.0, err, sizeof err) == 0);
+    integ_sample(&g, 0.0);
+    CHECK(g.beyond_samples == 1 && g.beyond_t == 0 && g.beyond_el == 0);
+    CHECK_CLOSE(g.out[4], 0.99, 1e-12); /* the eccentricity the film was held at */
+    integ_free(&g);
+    q0[ir->nodes[0].dof[IR_UX]] = 1e-4; /* ε = 0.5 */
+    CHECK(integ_init(&g, &sys, &st, q0, NULL, 0.0, err, sizeof err) == 0);
+    integ_sample(&g, 0.0);
+    CHECK(g.beyond_samples == 0);
+    CHECK_CLOSE(g.out[4], 0.5, 1e-12);
+    integ_free(&g);
+    ts_free(&sys);
+    ir_free(ir);
+}
+
 int main(void)
 {
+    hold_reported();
     double ceq = M_PI * 0.01 * 0.05 * pow(0.02, 3) / pow(2e-4, 3);
     CHECK_CLOSE(ceq, 1570.796, 1e-6);
     run("full", ceq);
