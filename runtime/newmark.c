@@ -26,10 +26,16 @@ nm_opts nm_defaults(double h)
     return nmk_defaults(h);
 }
 
-static void speeds_cb(void *ctx, double t, double *w, double *alpha, double *theta)
+static void speeds_cb(void *ctx, double t, int side, double *w, double *alpha, double *theta)
 {
     const ts_system *sys = ctx;
-    ir_speeds_at(sys->ir, t, w, alpha, theta);
+    ir_speeds_at_side(sys->ir, t, side, w, alpha, theta);
+}
+
+static double next_break_cb(void *ctx, double t)
+{
+    const ts_system *sys = ctx;
+    return ir_speed_break_after(sys->ir, t);
 }
 
 static void external_cb(void *ctx, double t, const double *w, const double *alpha,
@@ -90,6 +96,7 @@ int nm_init(nm_state *s, const ts_system *sys, const nm_opts *o, const double *q
                  .S = sys->nl.S,
                  .mass_singular = sys->mass_singular,
                  .speeds = speeds_cb,
+                 .next_break = next_break_cb,
                  .external = external_cb,
                  .nonlinear = nonlinear_cb,
                  .factor = factor_cb,

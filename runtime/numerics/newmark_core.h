@@ -26,7 +26,11 @@ typedef struct nmk_sys {
     int n, k, ld, ns, nrot, nel, nout; /* nout: outputs per element (NL_MAX_OUT) */
     const int *S;                      /* DOFs of the nonlinear elements, increasing */
     int mass_singular;                 /* massless DOFs: start from zero acceleration */
-    void (*speeds)(void *ctx, double t, double *w, double *alpha, double *theta);
+    /* the rotors' speed laws at t: side ≥ 0 from t on, side < 0 up to t
+       (runtime/laws/speed_law.h); next_break: the first breakpoint of a
+       law after t (where an acceleration jumps), 1e300 if none */
+    void (*speeds)(void *ctx, double t, int side, double *w, double *alpha, double *theta);
+    double (*next_break)(void *ctx, double t);
     void (*external)(void *ctx, double t, const double *w, const double *alpha, const double *theta,
                      double *f);
     /* forces on S at time t (overwritten), Jacobians with respect to q, v
@@ -224,9 +228,9 @@ static inline int nmk_factorise(const nmk_sys *y, nmk_state *s, char *err, size_
 /* The rotors' speeds at t from their laws, and the speeds the gyroscopic
    matrices see: a free spin adds its rotor's mean twist rate, from the
    last step's velocities (one step behind). */
-static inline void nmk_speeds(const nmk_sys *y, nmk_state *s, double t)
+static inline void nmk_speeds(const nmk_sys *y, nmk_state *s, double t, int side)
 {
-    y->speeds(s->mat.ctx, t, s->w, s->alpha, s->theta);
+    y->speeds(s->mat.ctx, t, side, s->w, s->alpha, s->theta);
     memcpy(s->wg, s->w, (size_t)y->nrot * sizeof *s->w);
     for (int i = 0; i < y->nspin; i++)
         s->wg[y->spin_rotor[i]] += y->spin_wgt[i] * s->v[y->spin_dof[i]];
@@ -309,7 +313,7 @@ static inline int nmk_init(const nmk_sys *y, const nmk_mats *mat, nmk_state *s, 
     if (v0) memcpy(s->v, v0, (size_t)y->n * sizeof *s->v);
     s->length_scale = L > 0 ? L : 1e-6;
     band_ops_rows(y->n, y->k, y->ld, s->mat.M, s->Mr);
-    nmk_speeds(y, s, t0);
+    nmk_speeds(y, s, t0, 1);
     if (nmk_initial_acceleration(y, s, err, errsize)) {
         nmk_free(s);
         return -1;
@@ -492,12 +496,34 @@ static inline int nmk_drift_solve(const nmk_sys *y, nmk_state *s, char *err, siz
     return 1;
 }
 
+/* A breakpoint of a speed law within tol of t, or t. */
+static inline double nmk_snap_break(const nmk_sys *y, const nmk_state *s, double t, double tol)
+{
+    double b = y->next_break ? y->next_break(s->mat.ctx, t - tol) : 1e300;
+    return b <= t + tol ? b : t;
+}
+
+/* At a breakpoint of a speed law (an acceleration jumps) the step starts
+   from the acceleration after it, solved again as at the start (the last
+   step ended with the one before it); A is factorised again after. */
+static inline int nmk_restart_at_break(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
+{
+    if (!y->next_break || y->mass_singular || s->stats.steps == 0) return 0; /* massless: q̈ = 0 */
+    double tol = 1e-9 * s->o.h, tb = y->next_break(s->mat.ctx, s->t - tol);
+    if (!(tb <= s->t + tol)) return 0;
+    nmk_speeds(y, s, tb, 1);
+    s->factored = 0;
+    return nmk_initial_acceleration(y, s, err, errsize);
+}
+
 /* Advance one step.  0, or −1 with a message naming the time and element. */
 static inline int nmk_step(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
 {
     int n = y->n, ns = y->ns;
     double h = s->o.h, be = s->o.beta, ga = s->o.gamma, c0 = 1.0 / (be * h * h);
-    nmk_speeds(y, s, s->t + h);
+    if (nmk_restart_at_break(y, s, err, errsize)) return -1;
+    nmk_speeds(y, s, nmk_snap_break(y, s, s->t + h, 1e-9 * h),
+               -1); /* the step's end, from before */
     if ((!s->factored || nmk_speed_drift(y, s) > NMK_MAX_DRIFT) &&
         nmk_factorise(y, s, err, errsize))
         return -1;

@@ -17,15 +17,18 @@
  * and a few oscillations long: converged to round-off; 200 panels agree
  * to 1e-15 relative).  Nothing of the integrators is used.
  *
- * Checked: the error in (x, y) at T = 0.04 s (mid-ramp, T1 = 0.05 s) at
- * three steps h, h/2, h/4 falls with the observed order
- *   RK4: 4 (3.7 .. 4.3),   Newmark average acceleration: 2 (1.9 .. 2.1),
+ * Checked: the error in (x, y) at T = 0.04 s at three steps h, h/2, h/4
+ * falls with the observed order, for a ramp from rest at t = 0 (to T1 =
+ * 0.05 s), one from 600 rpm whose ends fall inside steps, and one whose
+ * ends fall on steps:
+ *   RK4: 4 (3.7 .. 4.3),   Newmark average acceleration: 2 (1.9 .. 2.1;
+ *   not checked with breakpoints inside its steps, which it does not cut),
  *   DP5(4): tolerance proportionality — the global error of an error-per-
  *   step controller with local extrapolation falls like rtol (slope 0.8 ..
  *   1.2 in log error against log rtol at rtol = 1e-6, 1e-7, 1e-8) and stays
  *   within 50 rtol of the amplitude.
- * Before the stages saw the speed law at their own times RK4's error fell
- * only as h (slope ≈ 1).
+ * Before the stages saw the speed law from their own side of a breakpoint
+ * RK4's error fell only as h (slope 1.00) and Newmark's at 1.3–1.4.
  */
 #include "tests/support/testlib.h"
 
@@ -190,6 +193,12 @@ int main(void)
     if (setup_init(&s, &inside)) return 2;
     order(&s, "rk4", IR_RK4, 2e-4, 3.7, 4.3);
     dp54_proportional(&s);
+    setup_free(&s);
+    /* 3. a ramp from 10 ms to 30 ms: its ends fall on Newmark's steps, which
+       start again from the acceleration after a breakpoint */
+    ramp aligned = {600, 0.01, 0.03};
+    if (setup_init(&s, &aligned)) return 2;
+    order(&s, "newmark", IR_NEWMARK, 1e-4, 1.9, 2.1);
     setup_free(&s);
     return test_report("ramp_order");
 }

@@ -59,11 +59,12 @@ static int gen_factor(void *ctx, double *a, int *ipiv)
 
 /* --- the system the Newmark core integrates -------------------------------------- */
 
-static void gen_speeds(void *ctx, double t, double *w, double *alpha, double *theta)
+static void gen_speeds_side(void *ctx, double t, int side, double *w, double *alpha, double *theta)
 {
     const struct gen_data *d = ctx;
     for (int r = 0; r < GEN_NROT; r++)
-        if (gen_speed_of[r] < 0) speed_law_at(&d->law[r], t, &w[r], &alpha[r], &theta[r]);
+        if (gen_speed_of[r] < 0)
+            speed_law_at_side(&d->law[r], t, side, &w[r], &alpha[r], &theta[r]);
     for (int pass = 0; pass < GEN_NROT; pass++)
         for (int r = 0; r < GEN_NROT; r++) {
             int s = gen_speed_of[r];
@@ -71,6 +72,20 @@ static void gen_speeds(void *ctx, double t, double *w, double *alpha, double *th
             speed_law_follow(d->ratio[r], d->offset[r], t, w[s], alpha[s], theta[s], &w[r],
                              &alpha[r], &theta[r]);
         }
+}
+
+static void gen_speeds(void *ctx, double t, double *w, double *alpha, double *theta)
+{
+    gen_speeds_side(ctx, t, 1, w, alpha, theta);
+}
+
+static double gen_next_break(void *ctx, double t)
+{
+    const struct gen_data *d = ctx;
+    double next = 1e300;
+    for (int r = 0; r < GEN_NROT; r++)
+        if (gen_speed_of[r] < 0) next = fmin(next, speed_law_next_break(&d->law[r], t));
+    return next;
 }
 
 static void gen_external(void *ctx, double t, const double *w, const double *alpha,
@@ -93,7 +108,8 @@ static const nmk_sys gen_sys = {.n = GEN_N,
                                 .nout = GEN_OUT,
                                 .S = gen_S,
                                 .mass_singular = GEN_MASS_SINGULAR,
-                                .speeds = gen_speeds,
+                                .speeds = gen_speeds_side,
+                                .next_break = gen_next_break,
                                 .external = gen_external,
                                 .nonlinear = gen_nl_eval,
                                 .factor = gen_factor,
