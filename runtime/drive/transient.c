@@ -258,6 +258,11 @@ int dv_transient_run(const dv_analysis *a, const dv_sim *sim, const dv_context *
     writer w;
     int rc = writer_open(&w, a, run.stage, err, errsize), whole = 0;
     if (rc == 0) rc = dv_transient_rows(a, sim, cx->progress, write_row, &w, res, err, errsize);
+    if (res->stats.beyond_samples > 0) /* a law held at its edge at samples between steps */
+        rwarn_add(cx->warnings, "beyond",
+                  "%ld recorded samples, the first at t = %.9g s, lie beyond the law of %s; their "
+                  "element outputs are the law held at its edge",
+                  res->stats.beyond_samples, res->stats.beyond_t, res->stats.beyond_what);
     rc = transient_finish(a, cx, run.stage, start, &w, res, rc, &whole, err, errsize);
     rstat_cols_free(&w.stats);
     res->replaced = run.replaced;
