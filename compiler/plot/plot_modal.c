@@ -112,7 +112,26 @@ void plot_campbell(const plot_folder *pf, plot_figs *figs)
     }
     int cref = have_cs ? pcsv_col(&cs, "reference_speed_rpm") : -1;
     int cfq = have_cs ? pcsv_col(&cs, "frequency_hz") : -1, cwh = pcsv_col(&cs, "whirl");
-    if (cref >= 0 && cfq >= 0 && cs.nrows > 0) {
+    int chd = pcsv_col(&cs, "heavily_damped"), cue = pcsv_col(&cs, "unbalance_excites");
+    if (cref >= 0 && cfq >= 0 && cs.nrows > 0 && chd >= 0 && cue >= 0) {
+        /* the API 684 report's classes: critical speeds that unbalance
+           excites, the others, and crossings too damped to be critical */
+        static const struct {
+            const char *test, *style, *title;
+        } marks[] = {{"column(%d) == 0 && column(%d) == 1", "pt 7 ps 1.4 lc rgb 'black'",
+                      "critical speed (unbalance excites it)"},
+                     {"column(%d) == 0 && column(%d) != 1", "pt 6 ps 1.4 lc rgb 'black'",
+                      "critical speed (not excited by unbalance)"},
+                     {"column(%d) == 1", "pt 2 ps 1.2 lc rgb '#808080'",
+                      "heavily damped crossing (zeta >= 0.2)"}};
+        for (int k = 0; k < 3; k++) {
+            fprintf(f, ", \\\n  '../critical_speeds.csv' skip 1 using %d:((", cref + 1);
+            fprintf(f, marks[k].test, chd + 1, cue + 1);
+            fprintf(f, ") ? column(%d) : NaN) with points %s title \"%s\"", cfq + 1, marks[k].style,
+                    marks[k].title);
+            curves++;
+        }
+    } else if (cref >= 0 && cfq >= 0 && cs.nrows > 0) {
         for (int fwd = 1; fwd >= 0; fwd--) {
             fprintf(f, ", \\\n  '../critical_speeds.csv' skip 1 using %d:(", cref + 1);
             if (cwh >= 0) {
