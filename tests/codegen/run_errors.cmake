@@ -12,6 +12,18 @@ function(expect rc_want pattern)
   endif()
 endfunction()
 
+# The solver at WORK/NAME and `whirl run MODEL` with the same --set write
+# the same transient.csv, byte for byte.
+function(same_as_interpreter name model set what)
+  expect(0 "" ${WORK}/${name} --set ${set} --out ${WORK}/${name}-g -q)
+  expect(0 "" ${WHIRL} run ${model} --set ${set} --out ${WORK}/${name}-i -q)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/${name}-g/transient/transient.csv
+    ${WORK}/${name}-i/transient/transient.csv RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} set at run time differs from the interpreter")
+  endif()
+endfunction()
+
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 set(J ${SRC}/models/jeffcott_rub.rotor)
@@ -115,26 +127,14 @@ endif()
 set(I ${SRC}/tests/codegen/interact.rotor)
 expect(0 "set at run time \\(--set\\): gg \\[m/s\\^2\\], Q.speed.*kb: enters a function.*kmin: enters a function.*f: acts together with ks.*ks: acts together with f"
   ${WHIRL} build ${I} -o ${WORK}/interact)
-expect(0 "" ${WORK}/interact --set gg=2gn --out ${WORK}/ig -q)
-expect(0 "" ${WHIRL} run ${I} --set gg=2gn --out ${WORK}/ii -q)
-execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/ig/transient/transient.csv
-  ${WORK}/ii/transient/transient.csv RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "gravity set at run time differs from the interpreter")
-endif()
+same_as_interpreter(interact ${I} gg=2gn "gravity")
 
 # a speed written with a param: the param is set at run time, exactly as the
 # interpreter sets it; the speed path, which would replace the expression, is fixed
 set(S ${SRC}/tests/codegen/param_speed.rotor)
 expect(0 "set at run time \\(--set\\): n \\[rad/s\\], kb.*fixed in this build: P.speed: is written with n: set n instead"
   ${WHIRL} build ${S} -o ${WORK}/param_speed)
-expect(0 "" ${WORK}/param_speed --set n=3500rpm --out ${WORK}/sg -q)
-expect(0 "" ${WHIRL} run ${S} --set n=3500rpm --out ${WORK}/si -q)
-execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/sg/transient/transient.csv
-  ${WORK}/si/transient/transient.csv RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "a param speed set at run time differs from the interpreter")
-endif()
+same_as_interpreter(param_speed ${S} n=3500rpm "a param speed")
 
 # values the model's checker refuses are refused at run time too; units are required
 expect(2 "bearing 'BA': 'kxx' must not be negative" ${WORK}/params --set kb=-5e5N/m)
