@@ -107,7 +107,7 @@ add_library(whirl_compiler STATIC
   compiler/eval.c compiler/fields.c compiler/names.c
   compiler/check.c compiler/check_rotor.c compiler/check_speed.c compiler/check_bearing.c
   compiler/check_analysis.c compiler/check_element.c compiler/check_axial.c compiler/check_sim.c
-  compiler/check_law.c compiler/magnitude.c
+  compiler/check_law.c compiler/magnitude.c compiler/check_damping.c
   compiler/lower.c compiler/dof_order.c compiler/front.c)
 target_link_libraries(whirl_compiler PUBLIC whirl_grammar whirl_ir)
 

@@ -210,7 +210,7 @@ void check_material(chk *c, const ast_stmt *s)
     snprintf(what, sizeof what, "material '%s'", s->value->path[0]);
     fieldset fs;
     fields_begin(&fs, c, s, what);
-    m_material mat = {s->value->path[0], s->value->loc, 0, 0, 0};
+    m_material mat = {s->value->path[0], s->value->loc, 0, 0, 0, 0, 0};
     fs.owner = mat.name;
     field_number(&fs, "density", "kg/m^3", FLD_REQUIRED | FLD_NONNEG, &mat.density);
     bool hasE = field_number(&fs, "E", "Pa", FLD_REQUIRED | FLD_POSITIVE, &mat.E);
@@ -232,6 +232,7 @@ void check_material(chk *c, const ast_stmt *s)
     } else if (hasnu && hasE) {
         mat.G = mat.E / (2.0 * (1.0 + nu));
     }
+    check_damping_field(c, &fs, &mat.damp_alpha, &mat.damp_beta);
     fields_end(&fs);
     model *m = c->m;
     m_material *grown = chk_realloc(c, m->materials, (size_t)m->nmaterials + 1, sizeof *grown);

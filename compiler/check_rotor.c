@@ -274,7 +274,7 @@ static void check_section(chk *c, m_rotor *r, const ast_stmt *s, int shaft_mat, 
         CHK_ERROR(c, s->head_loc, "'section' needs a length: 'section 185 mm od 65 mm;'");
         return;
     }
-    m_section sec = {s->head_loc, 0, 0, 0, shaft_mat < 0 ? -1 : shaft_mat, 1, theory};
+    m_section sec = {s->head_loc, 0, 0, 0, shaft_mat < 0 ? -1 : shaft_mat, 1, theory, 0, 0, 0};
     bool ok = eval_as(c, s->value, "m", "section", &sec.length) &&
               check_range(c, s->value->loc, "section length", sec.length, FLD_POSITIVE, "m");
     pairset ps;
@@ -288,7 +288,12 @@ static void check_section(chk *c, m_rotor *r, const ast_stmt *s, int shaft_mat, 
     const ast_expr *ne = pair_value(&ps, "elements");
     const ast_expr *me = pair_value(&ps, "material");
     const ast_expr *te = pair_value(&ps, "theory");
+    const ast_expr *de = pair_value(&ps, "damping");
     pairs_end(&ps);
+    if (de) {
+        sec.has_damping = 1;
+        ok &= check_damping_value(c, de, s->head_loc, &sec.damp_alpha, &sec.damp_beta);
+    }
     if (te) ok &= beam_theory(c, te, s->head_loc, &sec.theory);
     double n;
     if (ne && eval_as(c, ne, NULL, "elements", &n)) {
@@ -451,6 +456,7 @@ void check_rotor(chk *c, const ast_stmt *s, sym *y)
     r = &c->m->rotors[ri];
     rotor_spin(c, &fs, r);
     rotor_operating(c, &fs, r);
+    check_damping_field(c, &fs, &r->damp_alpha, &r->damp_beta);
     fields_end(&fs);
     if (shaft && r->shaft_ok) check_positions(c, r);
     int nodes = 1 + r->npoints;
@@ -482,6 +488,7 @@ void check_rigid(chk *c, const ast_stmt *s, sym *y)
     field_known(&fs, "station");
     rotor_spin(c, &fs, r);
     rotor_operating(c, &fs, r);
+    check_damping_field(c, &fs, &r->damp_alpha, &r->damp_beta);
     fields_end(&fs);
     double lo = r->cg, hi = r->cg;
     for (int i = 0; i < r->npoints; i++) {

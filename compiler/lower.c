@@ -125,6 +125,8 @@ static bool mesh_shaft(const model *m, int ri, const zlist *zl, ir_model *ir)
         el->E = mat->E;
         el->G = mat->G;
         el->theory = sec->theory;
+        el->damp_alpha = sec->has_damping ? sec->damp_alpha : mat->damp_alpha;
+        el->damp_beta = sec->has_damping ? sec->damp_beta : mat->damp_beta;
         el->src.line = sec->loc.line;
         el->src.col = sec->loc.col;
         ir->rotors[ri].mass +=
@@ -302,6 +304,8 @@ static bool lower_twist(const model *m, ir_model *ir)
         ro->spin_free = mr->spin_free;
         ro->has_operating = mr->has_operating;
         ro->operating_lo = mr->operating_lo, ro->operating_hi = mr->operating_hi;
+        ro->damp_alpha = mr->damp_alpha;
+        ro->damp_beta = mr->damp_beta;
         ro->drive_node = -1;
         if (mr->has_drive) {
             ro->drive_node = point_of(ir, mr->drive_at).node;

@@ -14,6 +14,8 @@ typedef struct m_material {
     const char *name;
     src_loc loc;
     double density, E, G; /* kg/m^3, Pa, Pa */
+    /* `damping rayleigh α, β;`: 1/s, s (0: none) */
+    double damp_alpha, damp_beta;
 } m_material;
 
 typedef struct m_section {
@@ -22,6 +24,8 @@ typedef struct m_section {
     int material;          /* index into model.materials */
     int elements;          /* number of equal elements (before station splits) */
     int theory;            /* shaft_theory: the section's, else its shaft's */
+    int has_damping;       /* its own `damping rayleigh α, β`, else its material's */
+    double damp_alpha, damp_beta;
 } m_section;
 
 typedef enum m_point_kind { M_DISK, M_MASS, M_STATION } m_point_kind;
@@ -71,6 +75,7 @@ typedef struct m_rotor {
     } drive_at;
     double drive_k, drive_c;
     src_loc drive_loc;
+    double damp_alpha, damp_beta; /* rotor-level `damping rayleigh α, β;` */
 } m_rotor;
 
 /* A place on a rotor: `LP:330 mm` or `LP.LPC`. */

@@ -256,6 +256,12 @@ bool check_sim_analysis(chk *c, const ast_stmt *s, m_analysis *a, const char *ki
 /* An angle written with its unit (`200 rev`); a plain number is refused. */
 bool eval_angle(chk *c, const ast_expr *e, const char *what, double *out);
 bool check_place(chk *c, const ast_expr *e, const char *what, m_place *out);
+/* `damping rayleigh ALPHA, BETA;` (check_damping.c): the value v of a
+   statement or a section's pair (at: where to point when it is missing),
+   α ≥ 0 in 1/s, β ≥ 0 in s; false (reported) if wrong. */
+bool check_damping_value(chk *c, const ast_expr *v, src_loc at, double *alpha, double *beta);
+/* The block's `damping` field, if given (true when absent). */
+bool check_damping_field(chk *c, fieldset *fs, double *alpha, double *beta);
 /* Name a material: `steel`; −1 with a message (and a suggestion) if it is not one. */
 int check_material_ref(chk *c, const ast_expr *e, const char *what);
 

@@ -34,8 +34,21 @@ static void scatter(asm_system *s, band_mat *A, const double *E, const int *dofs
     }
 }
 
+/* Rayleigh damping C += α E_M + β E_K of a k×k element (M and K blocks),
+   on its DOFs: stationary viscous damping (docs/physics.md §2b). */
+static void scatter_rayleigh(asm_system *s, const double *EM, const double *EK, double alpha,
+                             double beta, const int *dofs, int k)
+{
+    if (alpha == 0.0 && beta == 0.0) return;
+    double E[64];
+    for (int i = 0; i < k * k; i++) E[i] = alpha * EM[i] + beta * EK[i];
+    scatter(s, s->C, E, dofs, k);
+}
+
 static void add_shaft_element(const ir_model *m, const ir_shaft_element *e, asm_system *s)
 {
+    const ir_rotor *ro = &m->rotors[e->rotor]; /* its own damping and its rotor's add */
+    double alpha = e->damp_alpha + ro->damp_alpha, beta = e->damp_beta + ro->damp_beta;
     shaft_props p = shaft_with_theory(
         shaft_properties(e->length, e->od, e->id, e->density, e->E, e->G), e->theory);
     double M[64], G[64], K[64];
@@ -49,17 +62,20 @@ static void add_shaft_element(const ir_model *m, const ir_shaft_element *e, asm_
     scatter(s, s->M, M, dofs, 8);
     scatter(s, s->K, K, dofs, 8);
     scatter(s, s->G[e->rotor], G, dofs, 8);
+    scatter_rayleigh(s, M, K, alpha, beta, dofs, 8);
     double m2[4], k2[4];
     int tz[2] = {a->dof[IR_RZ], b->dof[IR_RZ]}, az[2] = {a->dof[IR_UZ], b->dof[IR_UZ]};
     if (tz[0] >= 0) {
         shaft_torsion_matrices(&p, m2, k2);
         scatter(s, s->M, m2, tz, 2);
         scatter(s, s->K, k2, tz, 2);
+        scatter_rayleigh(s, m2, k2, alpha, beta, tz, 2);
     }
     if (az[0] >= 0) {
         shaft_axial_matrices(&p, m2, k2);
         scatter(s, s->M, m2, az, 2);
         scatter(s, s->K, k2, az, 2);
+        scatter_rayleigh(s, m2, k2, alpha, beta, az, 2);
     }
 }
 
@@ -72,6 +88,12 @@ static void add_disk(const ir_model *m, const ir_disk *d, asm_system *s)
     scatter(s, s->G[d->rotor], G, nd->dof, 4);
     if (nd->dof[IR_RZ] >= 0) add_at(s, s->M, nd->dof[IR_RZ], nd->dof[IR_RZ], d->Ip);
     if (nd->dof[IR_UZ] >= 0) add_at(s, s->M, nd->dof[IR_UZ], nd->dof[IR_UZ], d->mass);
+    double alpha = m->rotors[d->rotor].damp_alpha; /* rotor-level: C += α M of the disk */
+    if (alpha == 0.0) return;
+    for (int i = 0; i < 16; i++) M[i] *= alpha;
+    scatter(s, s->C, M, nd->dof, 4);
+    if (nd->dof[IR_RZ] >= 0) add_at(s, s->C, nd->dof[IR_RZ], nd->dof[IR_RZ], alpha * d->Ip);
+    if (nd->dof[IR_UZ] >= 0) add_at(s, s->C, nd->dof[IR_UZ], nd->dof[IR_UZ], alpha * d->mass);
 }
 
 /* One side of a bearing: its DOFs and station map (pedestal: x, y only). */

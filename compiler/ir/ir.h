@@ -73,6 +73,9 @@ typedef struct ir_rotor {
     double operating_lo, operating_hi; /* rad/s, magnitudes: the separation margins' range */
     int drive_node;                    /* a drive's torsional coupling at this node, −1: none */
     double drive_k, drive_c;           /* N·m/rad, N·m·s/rad */
+    /* rotor-level Rayleigh damping, C += α M + β K of its shaft and disks
+       (not its bearings): α in 1/s, β in s */
+    double damp_alpha, damp_beta;
 } ir_rotor;
 
 /* A named point of a rotor: disk, point mass, `station`.  On a flexible
@@ -92,6 +95,9 @@ typedef struct ir_shaft_element {
     double length, od, id; /* m */
     double density, E, G;  /* kg/m^3, Pa, Pa */
     int theory;            /* shaft_theory (runtime/laws/shaft.h) */
+    /* Rayleigh damping of its section (or material), C_e = α M_e + β K_e,
+       stationary (docs/physics.md §2b): α in 1/s, β in s */
+    double damp_alpha, damp_beta;
     ir_src src;
 } ir_shaft_element;
 

@@ -62,6 +62,12 @@ static void write_rotors(jw *w, const ir_model *m)
             jw_number(w, "operating_from_rad_s", r->operating_lo);
             jw_number(w, "operating_to_rad_s", r->operating_hi);
         }
+        if (r->damp_alpha != 0 || r->damp_beta != 0) {
+            jw_object(w, "damping_rayleigh");
+            jw_number(w, "alpha_1_s", r->damp_alpha);
+            jw_number(w, "beta_s", r->damp_beta);
+            jw_end(w);
+        }
         if (r->drive_node >= 0) {
             jw_object(w, "drive");
             jw_int(w, "node", r->drive_node);
@@ -118,6 +124,12 @@ static void write_elements(jw *w, const ir_model *m)
         jw_number(w, "G_Pa", e->G);
         static const char *const theories[] = {"timoshenko", "rayleigh", "euler_bernoulli"};
         jw_string(w, "theory", theories[e->theory]);
+        if (e->damp_alpha != 0 || e->damp_beta != 0) {
+            jw_object(w, "damping_rayleigh");
+            jw_number(w, "alpha_1_s", e->damp_alpha);
+            jw_number(w, "beta_s", e->damp_beta);
+            jw_end(w);
+        }
         src(w, e->src);
         jw_end(w);
     }
