@@ -33,9 +33,21 @@ static bool damping_alpha(chk *c, const ast_expr *e, double *out)
     return true;
 }
 
+/* `rayleigh -0.5 s^-1, …` reads as the difference `rayleigh − 0.5 s^-1`. */
+static bool negative_alpha(chk *c, const ast_expr *e)
+{
+    if (!e || e->kind != AST_SUB || e->a->kind != AST_PATH || e->a->npath != 1 ||
+        strcmp(e->a->path[0], "rayleigh") != 0)
+        return false;
+    value v = eval_expr(c, e->b);
+    if (v.ok) CHK_ERROR(c, e->loc, "'alpha' must not be negative (got %g 1/s)", -v.v);
+    return true;
+}
+
 bool check_damping_value(chk *c, const ast_expr *v, src_loc at, double *alpha, double *beta)
 {
     const ast_expr *tag = v && v->kind == AST_LIST ? v->items[0] : v;
+    if (negative_alpha(c, tag)) return false;
     if (!tag || tag->kind != AST_TAG) {
         const ast_expr *w = tag && tag->kind == AST_PATH && tag->npath == 1 ? tag : NULL;
         if (w && strcmp(w->path[0], "rayleigh") != 0)
@@ -54,7 +66,7 @@ bool check_damping_value(chk *c, const ast_expr *v, src_loc at, double *alpha, d
     }
     double a = 0, b = 0;
     bool ok = damping_alpha(c, tag->a, &a);
-    if (eval_as(c, v->items[1], "s", "the damping's beta", &b) &&
+    if (eval_as(c, v->items[1], "s", "beta", &b) &&
         check_range(c, v->items[1]->loc, "beta", b, FLD_NONNEG, "s")) {
         *beta = b;
     } else {
