@@ -14,6 +14,8 @@
 /* |λ| below this fraction of the largest |λ| counts as a rigid-body mode:
    round-off leaves free-body eigenvalues near sqrt(ε) |λ|max. */
 #define RIGID_FRACTION 1e-6
+/* |Re λ| / |Im λ| beyond which a decaying pair counts as non-oscillating */
+#define OVERDAMPED 100.0
 
 const char *modal_whirl_name(modal_whirl w)
 {
@@ -295,7 +297,11 @@ static int select_modes(const ir_model *ir, const eig_result *e, double spin_sig
             continue;
         }
         if (creal(l) > 1e-9 * cabs(l)) out->nunstable += cimag(l) >= 0;
-        if (fabs(cimag(l)) <= 1e-9 * cabs(l)) {
+        /* real, or overdamped in effect: a pair that decays by more than
+           e^(−200π) a turn (|Re λ| > 100 |Im λ|, ζ > 0.99995) — at speed,
+           gyroscopic coupling turns an overdamped pair (a high mode under
+           stiffness-proportional damping) into such a slowly turning one */
+        if (fabs(cimag(l)) <= 1e-9 * cabs(l) || -creal(l) > OVERDAMPED * fabs(cimag(l))) {
             out->nreal++;
             continue;
         }
