@@ -153,6 +153,11 @@ whirl_codegen_test(dual_rotor_intershaft ${CMAKE_SOURCE_DIR}/models/dual_rotor_i
 whirl_codegen_test(axial_rub ${CMAKE_SOURCE_DIR}/models/axial_rub.rotor "transient" "-DSETS=mu=0.1")
 whirl_codegen_test(journal_rotor ${CMAKE_SOURCE_DIR}/models/journal_rotor.rotor "transient" "-DSETS=visc=0.03Pa*s")
 whirl_codegen_test(torsion_rub ${CMAKE_SOURCE_DIR}/models/torsion_rub.rotor "transient" "-DSETS=kt=5000N*m/rad")
+whirl_codegen_test(damped_rotor ${CMAKE_SOURCE_DIR}/models/damped_rotor.rotor "transient;sweep")
+# Rayleigh damping through a param: C = C₀ + slope·(β − β₀), round-off as for params_overrides
+# (the sweep: a transient's summary quotes its columns' statistics to the last digit)
+whirl_codegen_test(damped_rotor_beta ${CMAKE_SOURCE_DIR}/models/damped_rotor.rotor "sweep"
+  "-DSETS=beta=4e-5s" -DCLOSE=$<TARGET_FILE:csv_close> -DTOL=1e-9)
 whirl_codegen_test(params ${CG}/params.rotor "transient;sweep;bifurcation")
 whirl_codegen_test(params_speed ${CG}/params.rotor "transient;sweep" "-DSETS=P.speed=2500rpm")
 # stiffness: K = K₀ + slope·(k − k₀), round-off from the assembly's k: 1e-9 of each column's largest value
