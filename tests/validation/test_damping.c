@@ -6,8 +6,8 @@
  *    whose material carries C = α M + β K.  Proportional damping leaves the
  *    undamped modes as they are, and each mode's damping ratio is exactly
  *        ζ_n = α/(2ω_n) + β ω_n/2
- *    (Rayleigh 1877, §97; Friswell et al. 2010, Dynamics of Rotating
- *    Machines, §2.6; Chopra, Dynamics of Structures, §11.4.1).  At zero
+ *    (Rayleigh, The Theory of Sound, 1877, §97; Chopra, Dynamics of
+ *    Structures, §11.4.1: Rayleigh damping).  At zero
  *    speed this holds to round-off against the FE model's own undamped
  *    ω_n, and to the mesh error (≤ 6.2e-6, test_beams.c) against the
  *    closed-form Timoshenko ω_n, for modes 1–3.  The same damping given at
