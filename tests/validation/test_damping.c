@@ -195,10 +195,96 @@ static void free_decay(void)
     ir_free(ir);
 }
 
+/* Newmark free decay of the pinned beam of (1) with material damping,
+   released in its first mode's shape: proportional damping keeps it in
+   that mode, so the midspan decays with ζ₁ = α/(2ω₁) + βω₁/2 (ω₁ the
+   mesh's).  Both α and β act in the time integration. */
+static void beam_decay(void)
+{
+    char text[1024];
+    snprintf(text, sizeof text,
+             "material mat { density %.17g kg/m^3; E %.17g Pa; poisson %.17g;\n"
+             "  damping rayleigh 5 s^-1, 2e-5 s; }\n"
+             "rotor R { speed 0 rpm; shaft mat { section %.17g m od %.17g m elements 16; } }\n"
+             "bearing A at R:0 m { rigid; }\nbearing B at R:%.17g m { rigid; }\n",
+             RHO, E, NU, L, D, L);
+    ir_model *ir = test_compile(text);
+    modal_result mr;
+    test_modes(ir, 0.0, 2, &mr);
+    ts_system sys;
+    char err[256];
+    CHECK(ts_build(ir, &sys, err, sizeof err) == 0);
+    int n = sys.n, mid = -1;
+    for (int i = 0; i < ir->nnodes; i++)
+        if (fabs(ir->nodes[i].z - 0.5 * L) < 1e-9) mid = i;
+    double *q0 = calloc((size_t)n, sizeof *q0);
+    for (int i = 0; i < n; i++) q0[i] = 1e-3 * creal(mr.modes[0].phi[i]);
+    int dx = ir->nodes[mid].dof[IR_UX], dy = ir->nodes[mid].dof[IR_UY];
+    int d = fabs(q0[dx]) >= fabs(q0[dy]) ? dx : dy;
+    double w = mr.modes[0].wn, zeta = ALPHA / (2 * w) + BETA * w / 2, T = 2 * M_PI / w;
+    double want = 2 * M_PI * zeta / sqrt(1 - zeta * zeta), h = T / 200;
+    int nsamp = 200 * 12, failed = 0;
+    double *x = calloc((size_t)nsamp, sizeof *x);
+    integ g;
+    integ_settings st = {IR_NEWMARK, h, 0.25, 0.5, 0, 0};
+    CHECK(integ_init(&g, &sys, &st, q0, NULL, 0.0, err, sizeof err) == 0);
+    x[0] = q0[d];
+    for (int i = 1; i < nsamp && !failed; i++) {
+        failed = integ_step(&g, i * h, err, sizeof err) != 0;
+        integ_sample(&g, integ_time(&g));
+        x[i] = g.qs[d];
+    }
+    CHECK(!failed);
+    double got = decrement(x, nsamp);
+    printf("beam free decay, newmark: log decrement %.9f, 2 pi zeta/sqrt(1 - zeta^2) = %.9f "
+           "(zeta %.6f)\n",
+           got, want, zeta);
+    CHECK_CLOSE(got, want, 1e-3);
+    integ_free(&g);
+    free(x);
+    free(q0);
+    ts_free(&sys);
+    modal_free(&mr);
+    ir_free(ir);
+}
+
+/* At speed, gyroscopic coupling turns the overdamped high modes of β
+   damping into slowly turning pairs with ζ ≈ 1; they are not modes of the
+   table (docs/physics.md §4).  The rotor of models/damped_rotor.rotor at
+   6000 rpm: its first modes are its bending modes, as at rest (913 rad/s
+   backward, 927 forward), not ζ = 1 pairs below 8 Hz. */
+static void overdamped_left_out(void)
+{
+    const char *text =
+        "material steel { density 7850 kg/m^3; E 210 GPa; poisson 0.3; damping rayleigh 0 s^-1, "
+        "2e-5 s; }\n"
+        "rotor R { speed 6000 rpm; damping rayleigh 1 s^-1, 0 s;\n"
+        "  shaft steel { section 600 mm od 40 mm elements 8;\n"
+        "    section 100 mm od 40 mm elements 2 damping rayleigh 4 s^-1, 1e-4 s; }\n"
+        "  disk D1 at 200 mm { od 160 mm; width 20 mm; material steel; }\n"
+        "  disk D2 at 700 mm { od 120 mm; width 20 mm; material steel; } }\n"
+        "bearing B1 at R:0 mm { k 2e7 N/m; }\nbearing B2 at R:600 mm { k 2e7 N/m; }\n";
+    ir_model *ir = test_compile(text);
+    modal_result rest, run;
+    test_modes(ir, 0.0, 6, &rest);
+    test_modes(ir, 6000 * M_PI / 30, 6, &run);
+    CHECK(run.nmodes == 6 && run.nreal > 0);
+    for (int k = 0; k < run.nmodes; k++) CHECK(run.modes[k].zeta < 0.05);
+    printf("damped rotor at 6000 rpm: first modes %.4f, %.4f rad/s (at rest %.4f); %d "
+           "non-oscillating left out\n",
+           run.modes[0].freq, run.modes[1].freq, rest.modes[0].freq, run.nreal);
+    CHECK_CLOSE(run.modes[0].freq, rest.modes[0].freq, 0.02);
+    modal_free(&rest);
+    modal_free(&run);
+    ir_free(ir);
+}
+
 int main(void)
 {
     beam_ratios();
     jeffcott_unbalance();
     free_decay();
+    beam_decay();
+    overdamped_left_out();
     return test_report("validation_damping");
 }
