@@ -195,6 +195,36 @@ static void free_decay(void)
     ir_free(ir);
 }
 
+/* With `dofs all;` the torsion and axial bars carry (2b.1) too: the
+   free–free torsional and axial modes of the pinned beam (ω = nπ/L √(G/ρ),
+   nπ/L √(E/ρ)) have ζ = α/(2ω) + βω/2 against their own |λ|. */
+static void bar_ratios(void)
+{
+    char text[1024];
+    snprintf(text, sizeof text,
+             "dofs all;\nmaterial mat { density %.17g kg/m^3; E %.17g Pa; poisson %.17g;\n"
+             "  damping rayleigh 5 s^-1, 2e-5 s; }\n"
+             "rotor R { speed 0 rpm; shaft mat { section %.17g m od %.17g m elements 16; } }\n"
+             "bearing A at R:0 m { rigid; }\nbearing B at R:%.17g m { rigid; }\n",
+             RHO, E, NU, L, D, L);
+    ir_model *ir = test_compile(text);
+    modal_result mr;
+    test_modes(ir, 0.0, 40, &mr);
+    int nbar = 0;
+    for (int k = 0; k < mr.nmodes; k++) {
+        const modal_mode *md = &mr.modes[k];
+        if (md->whirl != WHIRL_NONLATERAL) continue;
+        nbar++;
+        CHECK_CLOSE(md->zeta, ALPHA / (2 * md->wn) + BETA * md->wn / 2, 1e-9);
+        if (nbar == 1) /* the first torsional mode, nearly the exact bar's */
+            CHECK_CLOSE(md->wn, M_PI / L * sqrt(E / (2 * (1 + NU)) / RHO), 2e-2);
+    }
+    printf("bars: %d torsional and axial modes with zeta = alpha/2w + beta w/2\n", nbar);
+    CHECK(nbar >= 2);
+    modal_free(&mr);
+    ir_free(ir);
+}
+
 /* Newmark free decay of the pinned beam of (1) with material damping,
    released in its first mode's shape: proportional damping keeps it in
    that mode, so the midspan decays with ζ₁ = α/(2ω₁) + βω₁/2 (ω₁ the
@@ -284,6 +314,7 @@ int main(void)
     beam_ratios();
     jeffcott_unbalance();
     free_decay();
+    bar_ratios();
     beam_decay();
     overdamped_left_out();
     return test_report("validation_damping");
