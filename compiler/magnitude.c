@@ -36,8 +36,11 @@ static int check_shafts(const ir_model *ir, diag_ctx *d)
         double M[64], G[64], K[64];
         shaft_lateral_matrices(&p, M, G, K);
         double big = fmax(largest(M, 64), fmax(largest(G, 64), largest(K, 64)));
+        const ir_rotor *ro = &ir->rotors[el->rotor]; /* C_e = α M_e + β K_e (docs/physics.md §2b) */
+        double damping[] = {(el->damp_alpha + ro->damp_alpha) * largest(M, 64),
+                            (el->damp_beta + ro->damp_beta) * largest(K, 64)};
         double props[] = {p.EI, p.kGA, p.rhoA, p.rhoI, p.GJ, p.EA};
-        big = fmax(big, largest(props, 6));
+        big = fmax(big, fmax(largest(props, 6), largest(damping, 2)));
         if (!too_big(big)) continue;
         diag_error(d, place(el->src),
                    "this section's element matrices reach %.3g (od %g mm, id %g mm, elements of "
@@ -67,8 +70,9 @@ int mag_check(const ir_model *ir, diag_ctx *d)
     int errors = check_shafts(ir, d);
     for (int i = 0; i < ir->nrotors; i++) {
         const ir_rotor *r = &ir->rotors[i];
-        double v[] = {r->speed, r->ramp_w0, r->ramp_w1, r->drive_k, r->drive_c, r->speed_offset};
-        errors += check_values(d, r->src, "rotor", r->name, v, 6);
+        double v[] = {r->speed,   r->ramp_w0,      r->ramp_w1,    r->drive_k,
+                      r->drive_c, r->speed_offset, r->damp_alpha, r->damp_beta};
+        errors += check_values(d, r->src, "rotor", r->name, v, 8);
     }
     for (int i = 0; i < ir->ndisks; i++) {
         const ir_disk *k = &ir->disks[i];
