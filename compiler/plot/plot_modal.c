@@ -287,6 +287,35 @@ static int partner(const pcsv *t, int c, const char *from, const char *to)
     return pcsv_col(t, want);
 }
 
+/* The refined resonance peaks of unbalance.json (its `resonances`, each
+   with `reference_rpm` before `major_m`), as gnuplot data lines
+   "rpm,major,AF" into out; how many.  The numbers are the summary's,
+   printed back in full. */
+static int refined_peaks(const char *dir, FILE *out)
+{
+    char path[4096];
+    plot_path(path, sizeof path, dir, "unbalance.json");
+    FILE *f = fopen(path, "r");
+    if (!f) return 0;
+    char *text = NULL;
+    size_t cap = 0;
+    ssize_t len = getdelim(&text, &cap, '\0', f);
+    fclose(f);
+    int n = 0;
+    for (const char *at = len > 0 ? text : NULL; at && (at = strstr(at, "\"reference_rpm\": "));) {
+        double rpm = strtod(at + 17, NULL);
+        const char *m = strstr(at, "\"major_m\": "), *af = strstr(at, "\"amplification_factor\": ");
+        at += 17;
+        if (!m) break;
+        double major = strtod(m + 11, NULL), a = af ? strtod(af + 24, NULL) : NAN;
+        if (!isfinite(rpm) || !(major > 0)) continue;       /* an undamped one: null */
+        fprintf(out, "%.17g,%.17g,%.17g\n", rpm, major, a); /* the separator is a comma */
+        n++;
+    }
+    free(text);
+    return n;
+}
+
 void plot_unbalance(const plot_folder *pf, plot_figs *figs)
 {
     char path[4096], err[256];
@@ -304,12 +333,23 @@ void plot_unbalance(const plot_folder *pf, plot_figs *figs)
         fprintf(f, "set multiplot layout 2,1 title ");
         gp_str(f, w.fig.title);
         fputs("\nunset title\nset xlabel \"reference rotor speed [rpm]\"\n", f);
-        fputs("set ylabel \"amplitude [m]\"\nset logscale y\nset key outside right\nplot \\\n", f);
+        fputs("set ylabel \"amplitude [m]\"\nset logscale y\nset key outside right\n", f);
+        /* the refined peaks (unbalance.json), which the grid may miss */
+        fputs("$peaks << EOD\n", f);
+        int npk = refined_peaks(pf->dir, f);
+        fputs("EOD\nplot \\\n", f);
         for (int i = 0; i < nmaj; i++) {
             fprintf(f, "%s'../unbalance.csv' skip 1 using %d:%d with lines lw 2 title ",
                     i ? ", \\\n  " : "  ", cs + 1, major[i] + 1);
             gp_str(f, pcsv_name(&t, major[i]));
             curves++;
+        }
+        if (npk) {
+            fputs(", \\\n  $peaks using 1:2 with points pt 7 ps 1.2 lc rgb 'black' "
+                  "title \"refined peaks\", \\\n  $peaks using 1:2:(sprintf(\"%.0f rpm, AF %.3g\", "
+                  "$1, $3)) with labels offset 0,1 font \",8\" notitle",
+                  f);
+            curves += 2;
         }
         fputs("\nunset logscale y\nset ylabel \"phase of x [deg]\"\n", f);
         fputs("set yrange [-180:180]\nset ytics 90\nplot \\\n", f);

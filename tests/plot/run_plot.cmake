@@ -35,10 +35,11 @@ endif()
 # critical speeds unbalance excites, of those it does not, and of heavily
 # damped crossings; modes: the two-disk rotor's 6 modes
 # (models/two_disk.rotor's modes analysis), 6 panels × (x, y, semi-major axis);
-# bode: JR.C's semi-major axis and its x phase; time: JR.C.x, .y and the
+# bode: JR.C's semi-major axis, the refined peak of its one resonance
+# (the bounce mode) as a point and a label, and its x phase; time: JR.C.x, .y and the
 # rub's fn, ft, fx, fy; amplitude: rms, pp, maxforce; spectrum: x and y.
 set(figures
-  campbell/campbell:12 flexible-modes/modes:18 unbalance/bode:2 unbalance/polar:1
+  campbell/campbell:12 flexible-modes/modes:18 unbalance/bode:4 unbalance/polar:1
   transient/time:6 transient/orbit-JR.C:1 sweep/amplitude:3 sweep/bifurcation:1
   spectrum/spectrum:2 spectrum/orbit-JR.C:1)
 find_program(PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
