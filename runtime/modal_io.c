@@ -157,8 +157,9 @@ static void modes_csv(FILE *f, const void *p)
                "forward_fraction\n");
     for (int k = 0; k < c->mr->nmodes; k++) {
         const modal_mode *md = &c->mr->modes[k];
-        fprintf(f, "%d,%.10g,%.10g,%.10g,%.6g,%.6g,%s,%.4f\n", k + 1, HZ(md->freq), md->freq,
-                md->wn, md->zeta, md->logdec, modal_whirl_name(md->whirl), md->forward_fraction);
+        fprintf(f, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g\n", k + 1, HZ(md->freq), md->freq,
+                md->wn, md->zeta + 0.0, md->logdec + 0.0, modal_whirl_name(md->whirl),
+                md->forward_fraction);
     }
 }
 
@@ -173,7 +174,7 @@ static void shapes_csv(FILE *f, const void *p)
             modal_point_xy(c->ir, c->mr->modes[k].phi, j, 0.0, &X, &Y);
             double rf, rb;
             modal_orbit(X, Y, &rf, &rb);
-            fprintf(f, "%d,%d,%s,%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g\n", k + 1, j,
+            fprintf(f, "%d,%d,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", k + 1, j,
                     nd->rotor >= 0 ? c->ir->rotors[nd->rotor].name : "pedestal", node_z(c->ir, nd),
                     creal(X), cimag(X), creal(Y), cimag(Y), rf + rb, fabs(rf - rb));
         }
@@ -282,10 +283,10 @@ static void campbell_csv(FILE *f, const void *p)
         fprintf(f, ",mode%d_hz,mode%d_zeta,mode%d_whirl", m + 1, m + 1, m + 1);
     fputc('\n', f);
     for (int k = 0; k < cb->nspeeds; k++) {
-        fprintf(f, "%.10g,%.10g", RPM(cb->speeds[k]), cb->speeds[k]);
+        fprintf(f, "%.17g,%.17g", RPM(cb->speeds[k]), cb->speeds[k]);
         for (int m = 0; m < cb->ncurves; m++) {
             size_t at = (size_t)m * cb->nspeeds + k;
-            fprintf(f, ",%.10g,%.6g,%s", HZ(cb->freq[at]), cb->zeta[at],
+            fprintf(f, ",%.17g,%.17g,%s", HZ(cb->freq[at]), cb->zeta[at] + 0.0,
                     modal_whirl_name((modal_whirl)cb->whirl[at]));
         }
         fputc('\n', f);
@@ -301,9 +302,9 @@ static void critical_csv(FILE *f, const void *p)
     for (int i = 0; i < c->cb->ncrit; i++) {
         const cb_critical *cr = &c->cb->crit[i];
         char on[32];
-        fprintf(f, "%s,%s,%d,%s,%.10g,%.10g,%.10g,%.6g", c->ir->rotors[cr->rotor].name,
+        fprintf(f, "%s,%s,%d,%s,%.17g,%.17g,%.17g,%.17g", c->ir->rotors[cr->rotor].name,
                 cb_order_name(cr->order, on, sizeof on), cr->curve + 1, modal_whirl_name(cr->whirl),
-                RPM(cr->rotor_speed), RPM(cr->ref_speed), HZ(cr->freq), cr->zeta);
+                RPM(cr->rotor_speed), RPM(cr->ref_speed), HZ(cr->freq), cr->zeta + 0.0);
         fprintf(f, ",%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g\n", cr->rotor_speed, cr->freq, cr->af,
                 cr->heavily_damped, cr->by_unbalance, cr->margin, cr->required);
     }
