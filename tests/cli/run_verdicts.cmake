@@ -1,16 +1,7 @@
 # No wrong result reported as "completed" (docs/results.md): every class of
 # run that used to exit 0 with wrong or empty results, in both back ends.
 #   -DWHIRL=... -DSRC=repo -DWORK=dir
-function(expect rc_want pattern)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-    TIMEOUT 120)
-  if(NOT rc EQUAL ${rc_want})
-    message(FATAL_ERROR "${ARGN}: exit ${rc}, expected ${rc_want}\n${out}${err}")
-  endif()
-  if(NOT "${out}${err}" MATCHES "${pattern}")
-    message(FATAL_ERROR "${ARGN}: output lacks /${pattern}/:\n${out}${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../support/expect.cmake)
 function(expect_file path pattern)
   file(READ ${path} text)
   if(NOT text MATCHES "${pattern}")

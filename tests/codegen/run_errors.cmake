@@ -1,16 +1,7 @@
 # What a generated solver does with bad input, and what whirl emit/build do
 # when they cannot help (docs/codegen.md):
 #   -DWHIRL=... -DSRC=repo -DWORK=dir -DCC=compiler
-function(expect rc_want pattern)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
-    TIMEOUT 120)
-  if(NOT rc EQUAL ${rc_want})
-    message(FATAL_ERROR "${ARGN}: exit ${rc}, expected ${rc_want}\n${out}${err}")
-  endif()
-  if(NOT "${out}${err}" MATCHES "${pattern}")
-    message(FATAL_ERROR "${ARGN}: output lacks /${pattern}/:\n${out}${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../support/expect.cmake)
 
 # The solver at WORK/NAME and `whirl run MODEL` with the same --set write
 # the same transient.csv, byte for byte.
