@@ -9,7 +9,16 @@
 -- counts.  Steps are sized for each method: RK4 needs a step below its
 -- stability limit (from the modal analysis), Newmark does not.
 
+--
+-- `whirl script bench/interpreter.lua 1 smoke DIR` (bench/smoke.sh, the test
+-- bench_smoke): every case once, a tenth of the steps, two-point sweeps,
+-- results under DIR; the numbers mean nothing, but a case that no longer
+-- runs fails.
+
 local repeats = tonumber(arg[1] or "3")
+local smoke = arg[2] == "smoke"
+local out = smoke and arg[3] or "results/bench"
+local scale = smoke and 0.1 or 1
 local here = arg[0]:match("^(.*/)") or "./"
 local models = here .. "../models/"
 
@@ -32,14 +41,15 @@ end
 
 local jr = whirl.load(models .. "jeffcott_rub.rotor")
 local cases = {
-    {"jeffcott_rub (4 DOFs, rub)", jr, "newmark", 20e-6, 0.5},
-    {"jeffcott_rub (4 DOFs, rub)", jr, "rk4", 20e-6, 0.5},
+    {"jeffcott_rub (4 DOFs, rub)", jr, "newmark", 20e-6, 0.5 * scale},
+    {"jeffcott_rub (4 DOFs, rub)", jr, "rk4", 20e-6, 0.5 * scale},
 }
 local dr = whirl.load(models .. "dual_rotor_rub.rotor")
 local rk4_limit = dr:modes{modes = 2}.rk4_step_s
 local dual = {
-    {"dual_rotor_rub (200 DOFs, rub)", dr, "newmark", 10e-6, 0.1},
-    {"dual_rotor_rub (200 DOFs, rub)", dr, "rk4", math.floor(0.6 * rk4_limit * 1e7) / 1e7, 0.1},
+    {"dual_rotor_rub (200 DOFs, rub)", dr, "newmark", 10e-6, 0.1 * scale},
+    {"dual_rotor_rub (200 DOFs, rub)", dr, "rk4", math.floor(0.6 * rk4_limit * 1e7) / 1e7,
+     0.1 * scale},
 }
 for _, c in ipairs(dual) do table.insert(cases, c) end
 local rates = {}
@@ -66,7 +76,7 @@ print("\nsweep                                      points   1 thread   2 thread
 local function sweep(name, m, opts)
     local walls = {}
     for _, threads in ipairs({1, 2}) do
-        opts.threads, opts.quiet, opts.out = threads, true, "results/bench/sweep"
+        opts.threads, opts.quiet, opts.out = threads, true, out .. "/sweep"
         walls[threads] = best(function()
             local r = m:sweep(opts)
             return {wall = r.info.wall_s, points = r.info.points}
@@ -76,9 +86,11 @@ local function sweep(name, m, opts)
                         walls[1].wall, walls[2].wall, walls[1].wall / walls[2].wall))
 end
 sweep("jeffcott_rub, JR.speed 200..500 rad/s", jr,
-      {vary = "JR.speed", from = 200, to = 500, by = 10, settle = 100, keep = 32,
+      {vary = "JR.speed", from = 200, to = smoke and 210 or 500, by = 10,
+       settle = smoke and 20 or 100, keep = smoke and 8 or 32,
        steps_per_rev = 128, measure = {"rms(JR.C)", "maxforce(R1)", "poincare(JR.C)"}})
 sweep("dual_rotor_rub, LP.speed 7000..9000 rpm", dr,
-      {vary = "LP.speed", from = "7000 rpm", to = "9000 rpm", by = "500 rpm", settle = 60,
-       keep = 16, steps_per_rev = 256, revolutions = "LP",
+      {vary = "LP.speed", from = "7000 rpm", to = smoke and "7500 rpm" or "9000 rpm",
+       by = "500 rpm", settle = smoke and 4 or 60, keep = smoke and 4 or 16, steps_per_rev = 256,
+       revolutions = "LP",
        measure = {"rms(HP.HPT)", "maxforce(R1)", "poincare(HP.HPT)"}})

@@ -8,6 +8,7 @@
 #   bench/memory.sh [BUILD_DIR]
 #
 # Not a test: the machine is noisy; the numbers are in docs/performance.md.
+# BENCH_SMOKE=1 (bench/smoke.sh): the smallest shaft for 200 steps.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-$here/../build}
@@ -33,12 +34,18 @@ bearing B2 at R:$((len - 80)) mm { k 1e6 N/m; c 2000 N*s/m; }
 analysis transient { duration $4; step 50 us; method newmark; every 10; record R.D, R.MID; }
 ROTOR
 }
-model fe2k 1 500 1s
-model fe5k 3 415 0.4s
-model fe20k 5 1000 0.1s
+models="fe2k fe5k fe20k"
+if [ "${BENCH_SMOKE:-0}" = 1 ]; then
+    model fe2k 1 500 0.01s
+    models=fe2k
+else
+    model fe2k 1 500 1s
+    model fe5k 3 415 0.4s
+    model fe20k 5 1000 0.1s
+fi
 
 printf '| DOFs | steps/s | ns/step/DOF | peak RSS | estimate |\n|---|---|---|---|---|\n'
-for m in fe2k fe5k fe20k; do
+for m in $models; do
     n=$("$whirl" check "$work/$m.rotor" | sed -n 's/.*DOFs \([0-9]*\) .*/\1/p')
     est=$("$whirl" check "$work/$m.rotor" | sed -n 's/.*memory of transient: about \([^(]*[^ (]\) *(.*/\1/p')
     /usr/bin/time -v "$whirl" run "$work/$m.rotor" --out "$work/$m" -q 2> "$work/time"

@@ -12,6 +12,8 @@
 # Steps per second are transient.json's steps_per_s (the integration loop
 # with its output); "whole" is the wall time of the process.  Best of
 # REPEATS (default 3).  Not a test: only ratios within one run mean much.
+# BENCH_SMOKE=1 (bench/smoke.sh): the 4-DOF model alone, 2 500 steps; a
+# table that differs between the back ends then fails.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 repeats=${1:-3}
@@ -46,8 +48,14 @@ add_case() {
     echo "$dur $(awk -v s="$step" 'BEGIN { print s * 1e-6 }') $*" > "$work/$name.args"
     cases+=("$name")
 }
-add_case jeffcott_rub jeffcott_rub 1 20 JR.C R1
-add_case dual_rotor_rub dual_rotor_rub 0.1 10 LP.LPC LP.LPT HP.HPC HP.HPT R1 K4
+smoke=${BENCH_SMOKE:-0}
+if [ "$smoke" = 1 ]; then
+    add_case jeffcott_rub jeffcott_rub 0.05 20 JR.C R1
+else
+    add_case jeffcott_rub jeffcott_rub 1 20 JR.C R1
+    add_case dual_rotor_rub dual_rotor_rub 0.1 10 LP.LPC LP.LPT HP.HPC HP.HPT R1 K4
+fi
+differ() { echo "warning: $*" >&2; [ "$smoke" != 1 ] || exit 1; }
 
 # one WHIRL NAME TAG: a line "TAG memory run whole" into NAME.TAG
 one() {
@@ -68,7 +76,7 @@ gen() { # the generated solver: a line "rate whole" into NAME.gen
     t1=$(now)
     echo "$(rate "$work/gen-$name/transient/transient.json") $(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')" >> "$work/$name.gen"
     cmp -s "$work/gen-$name/transient/transient.csv" "$work/after-$name/transient/transient.csv" ||
-        echo "warning: $name: the generated solver's table differs" >&2
+        differ "$name: the generated solver's table differs"
 }
 
 printf 'whirl %s, best of %d, every step recorded\n\n' "$("$build/whirl" --version | cut -d' ' -f2)" "$repeats"

@@ -430,3 +430,10 @@ add_test(NAME cli_set_analysis COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:wh
 add_executable(validation_arnoldi validation/test_arnoldi.c)
 target_link_libraries(validation_arnoldi PRIVATE whirl_testlib)
 add_test(NAME validation_arnoldi COMMAND validation_arnoldi ${CMAKE_SOURCE_DIR}/models)
+
+# Every benchmark of `make bench` once on its smallest models (bench/smoke.sh,
+# no timing asserted): a benchmark that stops running fails here; the
+# hand-written baseline's end state is compared with the interpreter's.
+if(NOT WHIRL_SANITIZE)
+  add_test(NAME bench_smoke COMMAND ${CMAKE_SOURCE_DIR}/bench/smoke.sh ${CMAKE_BINARY_DIR})
+endif()

@@ -41,7 +41,7 @@
  * integration fails (singular matrix, Newton diverges, q not finite).
  *
  * The system file: whitespace-separated tokens,
- *     whirl-system 1
+ *     whirl-system 2
  *     n N k K ld LD nrot R
  *     speeds w_0 .. w_{R-1}
  *     step H beta BETA gamma GAMMA duration T
@@ -49,9 +49,17 @@
  *                word G before each, or only before the first)
  *     gravity <N>
  *     unbalance U   then U times: dx dy rotor me phase
- *     rub E         then E times: rotor ndof dof.. Tx.. Ty.. p_0..p_7
+ *     rub E         then E times: rotor ndof dof.. Tx.. Ty.. params P KEY VALUE ..
  *     q0 <N>
  *     end
+ * The version (2) changes whenever the format does; a reader refuses any
+ * other.  Version 1 gave a rub's first eight parameters by position; now
+ * each rub names its P parameters by their keys in runtime/laws/rub.h
+ * (`whirl ir`'s JSON keys: clearance_m, stiffness_N_m, ...), every one of
+ * its law's, so a parameter added to the law reaches the file with its
+ * name.  A key this reader does not know is an error; one the file leaves
+ * out takes the law's default.  Only linear full-ring rubs (law 0, no
+ * sector) are integrated here.  docs/codegen.md describes the format too.
  * A matrix is its LAPACK band array (kl = ku = K plus K fill rows) in
  * memory order: the number at position r + j*LD (0-based) is A(i, j) with
  * i = r - 2K + j; positions outside the band or the matrix must be 0.
@@ -71,7 +79,8 @@
 
 _Static_assert(sizeof(lapack_int) == sizeof(int), "LAPACK integers must be C ints");
 
-enum { RUB_MAX_DOF = 4 }; /* one port: x, y and the two tilts */
+enum { SYSTEM_FORMAT = 2 }; /* the version of the system file this reader knows */
+enum { RUB_MAX_DOF = 4 };   /* one port: x, y and the two tilts */
 enum { NEWTON_MAX_ITER = 30 };
 static const double NEWTON_TOL = 1e-10;
 
@@ -250,6 +259,36 @@ static void read_band(reader *r, const char *name, int which, const model *m, do
         }
 }
 
+/* The rub law's parameters, by the keys of its schema (runtime/laws/rub.h):
+   the file names each parameter it gives, so a law that gains one does not
+   shift the others.  Parameters the file leaves out take their defaults. */
+static const law_param rub_schema[RUB_NPARAM] = {RUB_PARAMS(LAW_ROW)};
+
+static void read_rub_params(reader *r, rub_el *el, int e)
+{
+    char what[96];
+    snprintf(what, sizeof what, "the parameter count of rub %d", e);
+    expect_word(r, "params", what);
+    int np = (int)read_int(r, what, 0, 1000);
+    for (int j = 0; j < RUB_NPARAM; j++) el->p[j] = rub_schema[j].dflt;
+    int seen[RUB_NPARAM] = {0};
+    for (int j = 0; j < np; j++) {
+        snprintf(what, sizeof what, "the key of parameter %d of rub %d", j, e);
+        next_token(r);
+        if (!r->tok) fail_file(r, "%s", what);
+        int slot = -1;
+        for (int q = 0; q < RUB_NPARAM && slot < 0; q++)
+            if (token_is(r, rub_schema[q].json)) slot = q;
+        if (slot < 0) fail_file(r, "a rub parameter key of runtime/laws/rub.h (%s)", what);
+        if (seen[slot]) fail_file(r, "each key once (rub %d)", e);
+        seen[slot] = 1;
+        snprintf(what, sizeof what, "the value of %s of rub %d", rub_schema[slot].json, e);
+        el->p[slot] = read_double(r, what);
+    }
+    if (el->p[RUB_LAW] != RUB_LINEAR || el->p[RUB_SECTOR_SPAN] > 0)
+        fail_file(r, "a linear full-ring rub (rub %d): this baseline integrates no other", e);
+}
+
 static void read_model(const char *path, model *m)
 {
     FILE *fp = fopen(path, "rb");
@@ -281,8 +320,11 @@ static void read_model(const char *path, model *m)
     reader rd = {path, buf, len, 0, 1, 0, NULL, 0}, *r = &rd;
     memset(m, 0, sizeof *m);
     expect_word(r, "whirl-system", "the first word of a system file");
-    if (read_int(r, "the format version", 0, 1000000) != 1)
-        fail_file(r, "format version 1 (the only one this reader knows)");
+    if (read_int(r, "the format version", 0, 1000000) != SYSTEM_FORMAT)
+        fail_file(r,
+                  "format version %d (the only one this reader knows: rebuild the solver "
+                  "with this whirl and write the system again)",
+                  SYSTEM_FORMAT);
 
     expect_word(r, "n", "the size line 'n N k K ld LD nrot R'");
     m->n = (int)read_int(r, "the number of DOFs N", 1, 10000000);
@@ -386,18 +428,7 @@ static void read_model(const char *path, model *m)
             snprintf(what, sizeof what, "Ty_%d of rub %d", j, e);
             el->Ty[j] = read_double(r, what);
         }
-        /* the file's eight parameters of a linear full-ring rub, by name */
-        static const int slot[8] = {RUB_CLEARANCE, RUB_STIFFNESS,        RUB_FRICTION,
-                                    RUB_DAMPING,   RUB_RADIUS,           RUB_STATOR_X,
-                                    RUB_STATOR_Y,  RUB_FRICTION_VELOCITY};
-        static const char *const pname[8] = {
-            "clearance", "stiffness", "friction", "contact damping",
-            "radius",    "cx",        "cy",       "v_eps (friction velocity)"};
-        memset(el->p, 0, sizeof el->p); /* the law linear, no sector */
-        for (int j = 0; j < 8; j++) {
-            snprintf(what, sizeof what, "parameter %d (%s) of rub %d", j, pname[j], e);
-            el->p[slot[j]] = read_double(r, what);
-        }
+        read_rub_params(r, el, e);
         if (!(el->p[RUB_CLEARANCE] >= 0)) fail_file(r, "a clearance >= 0 for rub %d", e);
         if (!(el->p[RUB_FRICTION_VELOCITY] > 0)) fail_file(r, "a positive v_eps for rub %d", e);
     }

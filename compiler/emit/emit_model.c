@@ -520,6 +520,9 @@ static void write_elements(FILE *f, const emit_job *job)
             "static void gen_write_elements(FILE *f, const struct gen_data *d)\n{\n"
             "    fprintf(f, \"rub %d\\n\");\n    (void)d;\n",
             s->nl.count);
+    if (s->nl.count) /* each parameter by its key (bench/hand/hand_newmark.c) */
+        fprintf(f, "    static const law_param gen_rub_schema[RUB_NPARAM] = "
+                   "{RUB_PARAMS(LAW_ROW)};\n");
     for (int e = 0; e < s->nl.count; e++) {
         const nl_inst *in = &s->nl.el[e];
         fprintf(f, "    fprintf(f, \"%d %d", in->rotor, in->ndof);
@@ -527,11 +530,9 @@ static void write_elements(FILE *f, const emit_job *job)
         for (int r = 0; r < 2; r++)
             for (int j = 0; j < in->ndof; j++) fprintf(f, " %.17g", in->T[r * NL_MAX_ELDOF + j]);
         fprintf(f,
-                "\");\n    { static const int k[8] = {RUB_CLEARANCE, RUB_STIFFNESS, RUB_FRICTION, "
-                "RUB_DAMPING,\n"
-                "                               RUB_RADIUS, RUB_STATOR_X, RUB_STATOR_Y, "
-                "RUB_FRICTION_VELOCITY};\n"
-                "      for (int j = 0; j < 8; j++) fprintf(f, \" %%.17g\", d->P[%d][k[j]]); }\n"
+                " params %%d\", RUB_NPARAM);\n"
+                "    for (int j = 0; j < RUB_NPARAM; j++)\n"
+                "        fprintf(f, \" %%s %%.17g\", gen_rub_schema[j].json, d->P[%d][j]);\n"
                 "    fprintf(f, \"\\n\");\n",
                 e);
     }

@@ -990,6 +990,10 @@ static int gen_sweep(const gen_analysis *g, const gen_opts *o, const char *dir)
 
 /* --- the system for bench/hand/ --------------------------------------------------------- */
 
+/* The version of the --write-system format (docs/codegen.md); bench/hand
+   reads this one only. */
+enum { GEN_SYSTEM_FORMAT = 2 };
+
 /* The system at the first transient's settings, for bench/hand/ (a text
    file: docs/codegen.md). */
 static int gen_write_system(const char *path, const gen_opts *o)
@@ -1021,7 +1025,8 @@ static int gen_write_system(const char *path, const gen_opts *o)
         if (gen_analyses[i].a.kind == DV_TRANSIENT) g = &gen_analyses[i];
     double w[GEN_NROT], al[GEN_NROT], th[GEN_NROT];
     gen_speeds(d, 0.0, w, al, th);
-    fprintf(f, "whirl-system 1\nn %d k %d ld %d nrot %d\nspeeds", GEN_N, GEN_K, GEN_LD, GEN_NROT);
+    fprintf(f, "whirl-system %d\nn %d k %d ld %d nrot %d\nspeeds", GEN_SYSTEM_FORMAT, GEN_N, GEN_K,
+            GEN_LD, GEN_NROT);
     for (int r = 0; r < GEN_NROT; r++) fprintf(f, " %.17g", w[r]);
     fprintf(f, "\nstep %.17g beta %.17g gamma %.17g duration %.17g\n",
             g ? (o->step > 0 ? o->step : g->a.step) : 1e-5, g ? g->a.beta : 0.25,
