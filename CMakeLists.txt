@@ -66,6 +66,7 @@ endif()
 # One library per layer (docs/architecture.md); a layer links only the
 # layers below it.
 include_directories(${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+include(GNUInstallDirs)
 
 # --- base: source places, diagnostics, units, JSON ----------------------------
 add_library(whirl_base STATIC runtime/base/diag.c runtime/base/units.c runtime/base/json.c)
@@ -179,9 +180,24 @@ foreach(f ${WHIRL_EMBEDDED})
   list(APPEND EMBED_ARGS "${f}=${CMAKE_CURRENT_SOURCE_DIR}/${f}")
   list(APPEND EMBED_DEPS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
 endforeach()
-add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c
-  COMMAND embed_tool ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c ${EMBED_ARGS}
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c ${CMAKE_CURRENT_BINARY_DIR}/core_stamp.c
+  COMMAND embed_tool ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c --stamp ${CMAKE_CURRENT_BINARY_DIR}/core_stamp.c ${EMBED_ARGS}
   DEPENDS embed_tool ${EMBED_DEPS} COMMENT "Embedding the generated-solver sources")
+
+# The solver core: the embedded sources a generated solver links rather
+# than compiles (every embedded .c but the solver runtime: units, JSON, the
+# result writers, the drivers), compiled once here, so `whirl build` emits
+# and compiles only the model, its specialised step and the solver runtime
+# (docs/codegen.md). Plain -O2 (no sanitizer, no warnings-as-errors: it is
+# the same text the libraries above compile) and position-independent, so
+# any compiler's solver links it. Found next to the whirl binary in the
+# build tree and in LIBDIR/whirl once installed.
+set(WHIRL_CORE_SOURCES ${WHIRL_EMBEDDED})
+list(FILTER WHIRL_CORE_SOURCES INCLUDE REGEX "\\.c$")
+list(REMOVE_ITEM WHIRL_CORE_SOURCES compiler/emit/gen/solver_rt.c)
+add_library(whirl_solver_core STATIC ${WHIRL_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/core_stamp.c)
+set_target_properties(whirl_solver_core PROPERTIES COMPILE_OPTIONS "-O2" POSITION_INDEPENDENT_CODE ON
+  ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_library(whirl_emit STATIC compiler/emit/emit.c compiler/emit/emit_model.c
   compiler/emit/emit_analysis.c compiler/emit/emit_params.c ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c)
 target_link_libraries(whirl_emit PUBLIC whirl_compiler whirl_runtime)
@@ -197,7 +213,11 @@ add_executable(whirl compiler/cli/main.c compiler/cli/cli.c compiler/cli/cmd_che
   compiler/cli/cmd_plot.c
   compiler/cli/cmd_static.c)
 target_link_libraries(whirl PRIVATE whirl_lua whirl_emit whirl_session whirl_plot ${LUA_LIB})
-add_dependencies(whirl whirl_commit)
+add_dependencies(whirl whirl_commit whirl_solver_core)
+# where an installed whirl finds its solver core, from its own folder
+file(RELATIVE_PATH WHIRL_CORE_FROM_BIN ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+  ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/whirl)
+target_compile_definitions(whirl PRIVATE WHIRL_CORE_FROM_BIN="${WHIRL_CORE_FROM_BIN}")
 
 # The man page, from the commands' --help texts.
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/whirl.1
@@ -213,6 +233,7 @@ include(GNUInstallDirs)
 set(WHIRL_LUA_CMOD_DIR "lib/lua/5.4" CACHE STRING "Where the Lua module whirl.so is installed")
 install(TARGETS whirl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS whirl_lua_module LIBRARY DESTINATION ${WHIRL_LUA_CMOD_DIR})
+install(TARGETS whirl_solver_core ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}/whirl)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/whirl.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/whirl/models)
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})

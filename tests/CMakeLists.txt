@@ -192,6 +192,8 @@ function(whirl_codegen_test name model analyses)
 endfunction()
 whirl_codegen_test(jeffcott_rub ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor "transient;sweep")
 whirl_codegen_test(dual_rotor_rub ${CMAKE_SOURCE_DIR}/models/dual_rotor_rub.rotor "transient;sweep")
+# the one self-contained file (whirl build --standalone), as before the solver core
+whirl_codegen_test(standalone ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor "transient" -DSTANDALONE=1)
 # a sweep over listed values (tests/codegen/listed_sweep.rotor)
 whirl_codegen_test(listed_sweep ${CG}/listed_sweep.rotor "sweep")
 # a free spin's recorded speed (tests/codegen/spin_speed.rotor)

@@ -20,12 +20,14 @@ static const char emit_help[] =
     "usage: whirl emit MODEL.rotor -o SOLVER.c [--set NAME=VALUE]... [--max-memory SIZE]\n"
     "                  [--quiet]\n"
     "       whirl build MODEL.rotor -o SOLVER [--set NAME=VALUE]... [--max-memory SIZE]\n"
-    "                   [--mpi] [--no-lapack]\n\n"
+    "                   [--mpi] [--no-lapack] [--standalone]\n\n"
     "emit writes one self-contained C file: the model's matrices and forces, its nonlinear\n"
     "elements, the Newmark integrator specialised for its sizes, and its transient, sweep\n"
     "and bifurcation analyses, with a command line (SOLVER --help).  build also compiles\n"
     "it with $CC (default cc; mpicc with --mpi, so that mpirun -n K SOLVER splits sweeps\n"
-    "across ranks); --no-lapack builds without LAPACK (declared settings only).\n"
+    "across ranks); --no-lapack builds without LAPACK (declared settings only).  build\n"
+    "links whirl's solver core, compiled with whirl (libwhirl_solver_core.a), and compiles\n"
+    "only the model's part; --standalone compiles the one self-contained file instead.\n"
     "$CC may hold words (\"ccache gcc\"); $CFLAGS are added to whirl's -O2 -std=c11.\n"
     "It lists which parameters the solver can change at run time (docs/codegen.md).\n"
     "Emitting needs memory in proportion to the band matrices it bakes in; it is estimated\n"
@@ -33,7 +35,7 @@ static const char emit_help[] =
 
 /* Write the solver to path atomically (a temporary renamed into place;
    only over a regular file, never through a link: runtime/io/outfile.h). */
-static int write_solver(const cli_opts *o, const char *path, int quiet)
+static int write_solver(const cli_opts *o, const char *path, const char *core, int quiet)
 {
     outfile f;
     if (outfile_open(&f, path) != 0) {
@@ -46,7 +48,7 @@ static int write_solver(const cli_opts *o, const char *path, int quiet)
         if (!strcmp(o->argv[i], "--set") && at + strlen(o->argv[i + 1]) + 8 < sizeof sets)
             at += (size_t)snprintf(sets + at, sizeof sets - at, "%s--set %s", at ? " " : "",
                                    o->argv[i + 1]);
-    int rc = emit_solver(f.f, o->file, path, o->sets, o->nsets, sets, quiet ? NULL : stderr,
+    int rc = emit_solver(f.f, o->file, path, o->sets, o->nsets, sets, core, quiet ? NULL : stderr,
                          o->max_memory, err, sizeof err);
     if (outfile_close(&f, rc == 0) != 0 && rc == 0) {
         snprintf(err, sizeof err, "cannot write %s: %s", path, io_strerror(errno));
@@ -56,10 +58,35 @@ static int write_solver(const cli_opts *o, const char *path, int quiet)
     return rc ? EXIT_MODEL_ERROR : 0;
 }
 
+/* The solver core library (CMakeLists.txt, whirl_solver_core) of this
+   whirl: next to the binary in the build tree, or in LIBDIR/whirl of an
+   installed tree, found from the binary's own path.  0 with its path, or
+   −1 with the places looked in. */
+static const char core_name[] = "libwhirl_solver_core.a";
+
+static int find_core(char *path, size_t size, char *looked, size_t lsize)
+{
+    char exe[4096];
+    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (n <= 0) return snprintf(looked, lsize, "(the whirl binary's own path is unknown)"), -1;
+    exe[n] = '\0';
+    char *slash = strrchr(exe, '/');
+    if (slash) *slash = '\0';
+    const char *dirs[2] = {"", "/" WHIRL_CORE_FROM_BIN};
+    looked[0] = '\0';
+    for (int i = 0; i < 2; i++) {
+        snprintf(path, size, "%s%s/%s", exe, dirs[i], core_name);
+        if (access(path, R_OK) == 0) return 0;
+        size_t at = strlen(looked);
+        snprintf(looked + at, lsize - at, "%s%s", at ? " or " : "", path);
+    }
+    return -1;
+}
+
 /* Run the compiler ($CC may hold words: "ccache gcc", "gcc -m64"); its
-   output goes to log. */
+   output goes to log.  core: the solver core library to link, or NULL. */
 static int compile(const char *cc, const char *src, const char *out, const char *log, int mpi,
-                   int lapack)
+                   int lapack, const char *core)
 {
     char words[512];
     snprintf(words, sizeof words, "%s", cc);
@@ -77,6 +104,7 @@ static int compile(const char *cc, const char *src, const char *out, const char 
     argv[a++] = "-o";
     argv[a++] = out;
     argv[a++] = src;
+    if (core) argv[a++] = core;
     if (lapack) argv[a++] = "-llapack";
     argv[a++] = "-lm";
     argv[a++] = "-lpthread";
@@ -96,8 +124,17 @@ static int compile(const char *cc, const char *src, const char *out, const char 
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-static int build(const cli_opts *o, int mpi, int lapack)
+static int build(const cli_opts *o, int mpi, int lapack, int standalone)
 {
+    char core[4200], looked[8600];
+    if (!standalone && find_core(core, sizeof core, looked, sizeof looked) != 0) {
+        fprintf(stderr,
+                "whirl build: the solver core %s is not where this whirl's build or install "
+                "put it (looked for %s): rebuild or reinstall whirl, or build one "
+                "self-contained file with --standalone\n",
+                core_name, looked);
+        return EXIT_RUN_ERROR;
+    }
     size_t n = strlen(o->out) + 16;
     char *src = malloc(n), *log = malloc(n);
     if (!src || !log) return EXIT_RUN_ERROR;
@@ -111,10 +148,10 @@ static int build(const cli_opts *o, int mpi, int lapack)
         fprintf(stderr, "whirl build: cannot write %s: %s\n", bad, io_strerror(errno));
         rc = EXIT_RUN_ERROR;
     }
-    if (rc == 0) rc = write_solver(o, src, o->quiet);
+    if (rc == 0) rc = write_solver(o, src, standalone ? NULL : core, o->quiet);
     if (rc == 0) {
         const char *cc = mpi ? "mpicc" : getenv("CC") && *getenv("CC") ? getenv("CC") : "cc";
-        int status = compile(cc, src, o->out, log, mpi, lapack);
+        int status = compile(cc, src, o->out, log, mpi, lapack, standalone ? NULL : core);
         if (status != 0) {
             fprintf(stderr,
                     "whirl build: internal error: the generated solver did not compile (%s "
@@ -134,7 +171,7 @@ static int build(const cli_opts *o, int mpi, int lapack)
 int cmd_emit(int argc, char **argv)
 {
     if (cli_wants_help(argc, argv, emit_help)) return 0;
-    int mpi = 0, lapack = 1, k = 0;
+    int mpi = 0, lapack = 1, standalone = 0, k = 0;
     char **args = calloc((size_t)argc + 1, sizeof *args);
     if (!args) return EXIT_RUN_ERROR;
     for (int i = 0; i < argc; i++) {
@@ -143,6 +180,8 @@ int cmd_emit(int argc, char **argv)
             mpi = 1;
         else if (is_build && !strcmp(argv[i], "--no-lapack"))
             lapack = 0;
+        else if (is_build && !strcmp(argv[i], "--standalone"))
+            standalone = 1;
         else
             args[k++] = argv[i];
     }
@@ -154,8 +193,8 @@ int cmd_emit(int argc, char **argv)
         rc = EXIT_USAGE;
     }
     if (rc == 0)
-        rc =
-            !strcmp(o.command, "build") ? build(&o, mpi, lapack) : write_solver(&o, o.out, o.quiet);
+        rc = !strcmp(o.command, "build") ? build(&o, mpi, lapack, standalone)
+                                         : write_solver(&o, o.out, NULL, o.quiet);
     if (rc == 0 && !o.quiet && !strcmp(o.command, "emit"))
         printf("wrote %s (from %s)\n", o.out, o.file);
     cli_opts_free(&o);

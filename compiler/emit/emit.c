@@ -140,7 +140,24 @@ static void write_baked(FILE *f, const recorder *r, const ts_system *s)
 typedef struct pasting {
     FILE *f;
     unsigned char *done; /* per emit_sources entry */
+    int linked;          /* the solver links the core library: its sources' bodies stay out */
 } pasting;
+
+/* Is the embedded source one of the solver core's (whirl_solver_core in
+   CMakeLists.txt: every embedded .c but the solver runtime)? */
+static int core_source(const char *name)
+{
+    size_t n = strlen(name);
+    return n > 2 && !strcmp(name + n - 2, ".c") && strcmp(name, "compiler/emit/gen/solver_rt.c");
+}
+
+unsigned long long emit_core_stamp(void)
+{
+    unsigned long long h = HASH_FNV_OFFSET; /* as embed_tool's stamp */
+    for (int i = 0; emit_sources[i].name; i++)
+        h = hash_fnv1a(h, emit_sources[i].text, strlen(emit_sources[i].text));
+    return h;
+}
 
 static int source_index(const char *name, size_t len)
 {
@@ -158,8 +175,12 @@ static void write_source(pasting *ps, int i)
 {
     const emit_source *s = &emit_sources[i];
     FILE *f = ps->f;
+    int body = !(ps->linked && core_source(s->name)); /* else only the headers it includes */
     ps->done[i] = 1;
-    fprintf(f, "/* ==== %s (whirl sources) ==== */\n#line 1 \"%s\"\n", s->name, s->name);
+    if (body)
+        fprintf(f, "/* ==== %s (whirl sources) ==== */\n#line 1 \"%s\"\n", s->name, s->name);
+    else
+        fprintf(f, "/* ==== %s: compiled in the solver core library ==== */\n", s->name);
     const char *p = s->text;
     for (int line = 1; *p; line++) {
         const char *nl = strchr(p, '\n');
@@ -169,15 +190,15 @@ static void write_source(pasting *ps, int i)
             int k = end ? source_index(p + 10, (size_t)(end - (p + 10))) : -1;
             if (k >= 0 && !ps->done[k]) {
                 write_source(ps, k);
-                fprintf(f, "#line %d \"%s\"\n", line, s->name); /* the include's own, empty */
+                if (body) fprintf(f, "#line %d \"%s\"\n", line, s->name); /* the include's */
             }
-            fputc('\n', f); /* pasted: the line stays, empty */
-        } else {
+            if (body) fputc('\n', f); /* pasted: the line stays, empty */
+        } else if (body) {
             fprintf(f, "%.*s\n", (int)len, p);
         }
         p += len + (nl ? 1 : 0);
     }
-    fputs(SELF_LINE "\n", f);
+    if (body) fputs(SELF_LINE "\n", f);
 }
 
 /* Copy the text to f, each marker line made `#line N "name"`. */
@@ -328,13 +349,30 @@ static void write_header(FILE *f, const emit_job *job)
     }
     fprintf(f,
             "\n * (model hash %s): %d DOFs, band %d, %d nonlinear element(s).\n"
-            " *\n *   cc -O2 solver.c -lm -lpthread                       declared analyses\n"
-            " *   cc -O2 -DWHIRL_LAPACK solver.c -llapack -lm -lpthread        any settings\n"
+            " *\n",
+            job->ir->hash, job->sys.n, job->sys.k, job->sys.nl.count);
+    if (job->core) {
+        fprintf(f, " * It links whirl's solver core, compiled when whirl was built:\n *   cc -O2 "
+                   "-std=c11 -DWHIRL_LAPACK solver.c ");
+        emit_comment_text(f, job->core);
+        fprintf(f, " -llapack -lm -lpthread\n");
+    } else {
+        fprintf(f,
+                " *   cc -O2 solver.c -lm -lpthread                       declared analyses\n"
+                " *   cc -O2 -DWHIRL_LAPACK solver.c -llapack -lm -lpthread        any settings\n");
+    }
+    fprintf(f,
             " *   ./solver --help\n *\n"
             " * Generated code: edit the model, not this file (docs/codegen.md).\n */\n"
             "#ifndef _XOPEN_SOURCE\n#define _XOPEN_SOURCE 700\n#endif\n"
             "#define WHIRL_VERSION \"%s\"\n#define WHIRL_GENERATED 1\n\n",
-            job->ir->hash, job->sys.n, job->sys.k, job->sys.nl.count, WHIRL_VERSION);
+            WHIRL_VERSION);
+    if (job->core) /* a core from another whirl fails to link, naming this symbol */
+        fprintf(f,
+                "extern const char whirl_solver_core_%016llx;\n"
+                "__attribute__((used)) static const char *const gen_core_stamp = "
+                "&whirl_solver_core_%016llx;\n\n",
+                emit_core_stamp(), emit_core_stamp());
 }
 
 /* The solver into f (see emit.h), built in memory first for its #line directives. */
@@ -342,7 +380,7 @@ static int write_solver(FILE *f, emit_job *job, recorder *rec, char *err, size_t
 {
     int n = 0;
     while (emit_sources[n].name) n++;
-    pasting ps = {f, calloc((size_t)n + 1, 1)};
+    pasting ps = {f, calloc((size_t)n + 1, 1), job->core != NULL};
     if (!ps.done) return snprintf(err, errsize, "out of memory"), -1;
     write_header(f, job);
     write_sources(&ps, 0);
@@ -356,11 +394,12 @@ static int write_solver(FILE *f, emit_job *job, recorder *rec, char *err, size_t
 }
 
 int emit_solver(FILE *f, const char *path, const char *out_name, const param_override *sets,
-                int nsets, const char *sets_text, FILE *notes, double max_memory, char *err,
-                size_t errsize)
+                int nsets, const char *sets_text, const char *core, FILE *notes, double max_memory,
+                char *err, size_t errsize)
 {
     emit_job job;
     memset(&job, 0, sizeof job);
+    job.core = core;
     job.maneuver = -1;
     job.path = path, job.sets = sets, job.nsets = nsets;
     job.sets_text = (char *)sets_text;

@@ -69,9 +69,10 @@ typedef struct emit_job {
     int nparams;
     int *analyses; /* indices of the analyses emitted */
     int nanalyses;
-    int maneuver;    /* the maneuver they all fly (index in ir->maneuvers), −1: none */
-    char *sets_text; /* the emit-time --set options, as written, for the record */
-    double *scales;  /* while classifying: each value's array magnitude */
+    int maneuver;     /* the maneuver they all fly (index in ir->maneuvers), −1: none */
+    char *sets_text;  /* the emit-time --set options, as written, for the record */
+    const char *core; /* the solver core library it links (emit_solver), NULL: standalone */
+    double *scales;   /* while classifying: each value's array magnitude */
 } emit_job;
 
 enum { EMIT_MAX_SWEEP_POINTS = 100000 }; /* as the checker's limit (check_sim.c) */
@@ -93,9 +94,18 @@ void emit_comment_text(FILE *f, const char *s);
    options as written, recorded in the file; notes about what is not
    emitted go to notes (may be NULL); max_memory: the bytes emitting may
    need (--max-memory; 0: the default, runtime/memory.h), checked before the
-   system is built.  0, or −1 with a message. */
+   system is built; core: the solver core library the file will be linked
+   with (whirl build), whose sources it then leaves out, or NULL for one
+   self-contained file (whirl emit, whirl build --standalone).  0, or −1
+   with a message. */
 int emit_solver(FILE *f, const char *path, const char *out_name, const param_override *sets,
-                int nsets, const char *sets_text, FILE *notes, double max_memory, char *err,
-                size_t errsize);
+                int nsets, const char *sets_text, const char *core, FILE *notes, double max_memory,
+                char *err, size_t errsize);
+
+/* The stamp of the embedded sources (FNV-1a over their texts, in order):
+   the solver core library built from them defines the symbol
+   whirl_solver_core_<stamp in 16 hex digits> (embed_tool --stamp), which a
+   linked solver refers to, so a core from another whirl cannot link. */
+unsigned long long emit_core_stamp(void);
 
 #endif

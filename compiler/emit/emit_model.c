@@ -448,6 +448,16 @@ static void write_tables(FILE *f, const emit_job *job)
     fprintf(f, "0};\n\n");
 }
 
+/* Code that runs once per run (the checks of --set values, writing the
+   system): GCC compiles it without optimisation, as the solver runtime's
+   command line (compiler/emit/gen/solver_rt.c); the numbers are the same. */
+static void cold_code(FILE *f, int begin)
+{
+    fprintf(f, "#if defined(__GNUC__) && !defined(__clang__)\n%s\n#endif\n",
+            begin ? "#pragma GCC push_options\n#pragma GCC optimize(\"O0\")"
+                  : "#pragma GCC pop_options");
+}
+
 static void write_elements(FILE *f, const emit_job *job)
 {
     const ts_system *s = &job->sys;
@@ -516,6 +526,7 @@ static void write_elements(FILE *f, const emit_job *job)
                "NMK_BEYOND;\n    }\n"
                "    return contacts;\n}\n\n");
     /* the elements for --write-system */
+    cold_code(f, 1);
     fprintf(f,
             "static void gen_write_elements(FILE *f, const struct gen_data *d)\n{\n"
             "    fprintf(f, \"rub %d\\n\");\n    (void)d;\n",
@@ -537,6 +548,7 @@ static void write_elements(FILE *f, const emit_job *job)
                 e);
     }
     fprintf(f, "}\n\n");
+    cold_code(f, 0);
 }
 
 /* Where slot k of the timeline lives in struct gen_data, as the C text of
@@ -806,7 +818,9 @@ int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize)
     write_vary(f, job);
     write_elements(f, job);
     write_events(f, job);
+    cold_code(f, 1);
     write_validate(f, job);
+    cold_code(f, 0);
     write_params(f, job);
     return emit_analyses(f, job, err, errsize);
 }

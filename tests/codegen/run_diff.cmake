@@ -2,7 +2,11 @@
 #
 #   -DWHIRL=... -DMODEL=... -DWORK=dir -DANALYSES="transient;sweep"
 #   [-DSETS="kb=5e5N/m;c0=0.1mm"] [-DCLOSE=csv_close -DTOL=1e-9] [-DMPIRUN=mpirun]
+#   [-DSTANDALONE=1]
 #
+# The solver links whirl's solver core (libwhirl_solver_core.a) unless
+# STANDALONE builds the one self-contained file (--standalone); the C file
+# is checked to hold the drivers' text in the one case and not the other.
 # Builds the solver (whirl build; --mpi with MPIRUN), runs each analysis
 # both ways into WORK/int and WORK/gen, and compares every CSV and NPY file:
 # byte for byte, or within TOL by csv_close when CLOSE is given (runs with
@@ -17,10 +21,19 @@ set(build_args)
 if(MPIRUN)
   set(build_args --mpi)
 endif()
+if(STANDALONE)
+  list(APPEND build_args --standalone)
+endif()
 execute_process(COMMAND ${WHIRL} build ${MODEL} -o ${WORK}/solver -q ${build_args}
   RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 120)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "whirl build failed (${rc}):\n${out}${err}")
+endif()
+file(STRINGS ${WORK}/solver.c drivers REGEX "^/\\* ==== runtime/drive/transient\\.c")
+if(STANDALONE AND NOT drivers MATCHES "whirl sources")
+  message(FATAL_ERROR "whirl build --standalone: solver.c lacks the drivers' sources: '${drivers}'")
+elseif(NOT STANDALONE AND NOT drivers MATCHES "compiled in the solver core library")
+  message(FATAL_ERROR "whirl build: solver.c does not link the solver core: '${drivers}'")
 endif()
 foreach(a ${ANALYSES})
   execute_process(COMMAND ${WHIRL} run ${MODEL} --analysis ${a} --out ${WORK}/int -q ${set_args}

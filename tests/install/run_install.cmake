@@ -64,6 +64,29 @@ foreach(r ${requests})
   endif()
 endforeach()
 
+# whirl build of the installed whirl links the installed solver core
+file(GLOB core ${WORK}/lib*/whirl/libwhirl_solver_core.a ${WORK}/lib*/*/whirl/libwhirl_solver_core.a)
+if(NOT core)
+  message(FATAL_ERROR "cmake --install did not install the solver core libwhirl_solver_core.a")
+endif()
+file(WRITE ${WORK}/lin.rotor "rigid R { speed 1000 rpm; mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2;
+  cg 0 mm; unbalance 100 g*mm at 0 deg; station A at 0 mm; }
+bearing B at R.A { k 1e6 N/m; c 100 N*s/m; }
+analysis transient { duration 0.01 s; step 100 us; method newmark; record R.A; }\n")
+execute_process(COMMAND ${whirl} build ${WORK}/lin.rotor -o ${WORK}/lin -q
+  RESULT_VARIABLE rc ERROR_VARIABLE err)
+file(STRINGS ${WORK}/lin.c linked REGEX "compiled in the solver core library")
+if(NOT rc EQUAL 0 OR NOT linked)
+  message(FATAL_ERROR "the installed whirl build did not link the installed solver core (${rc}):\n${err}")
+endif()
+execute_process(COMMAND ${WORK}/lin --out ${WORK}/lin-out -q RESULT_VARIABLE rc ERROR_VARIABLE err)
+execute_process(COMMAND ${whirl} run ${WORK}/lin.rotor --out ${WORK}/lin-int -q)
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/lin-out/transient/transient.csv
+  ${WORK}/lin-int/transient/transient.csv RESULT_VARIABLE same)
+if(NOT rc EQUAL 0 OR NOT same EQUAL 0)
+  message(FATAL_ERROR "the installed solver failed (${rc}) or differs from whirl run (${same}):\n${err}")
+endif()
+
 execute_process(COMMAND ${HOST} ${WORK}/lib/lua/5.4 ${WORK}/share/whirl/models/jeffcott_rub.rotor
   ${VERSION} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)

@@ -480,6 +480,16 @@ static dv_sim gen_sim(gen_run *r)
 
 /* --- parameters ---------------------------------------------------------------------- */
 
+/* From here on the code runs once per run or sweep point (the command
+   line, --set, the analyses' settings, writing the system): GCC compiles
+   it without optimisation, which takes about a quarter off `whirl build`
+   (docs/performance.md); the step above and the model's code keep -O2.
+   Its arithmetic is IEEE double either way, so the numbers are the same. */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC push_options
+#pragma GCC optimize("O0")
+#endif
+
 typedef struct gen_set {
     int param;
     double value;
@@ -1167,3 +1177,7 @@ int main(int argc, char **argv)
 #endif
     return rc;
 }
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC pop_options
+#endif
