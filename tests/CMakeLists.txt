@@ -296,6 +296,12 @@ add_test(NAME cli_summaries COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl
 
 # No wrong result reported as "completed": failed sweep points, run sizes,
 # whole column names, ... in both back ends (docs/results.md).
+# A tight rub's failed sweep points are dry-friction whirl, stopped as a
+# divergence, never a Newton failure; below the friction threshold none fail.
+add_test(NAME cli_friction_whirl COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-friction-whirl
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_friction_whirl.cmake)
+
 add_test(NAME cli_verdicts COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-verdicts
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_verdicts.cmake)
