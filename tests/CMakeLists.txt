@@ -190,10 +190,12 @@ function(whirl_codegen_test name model analyses)
     -DMODEL=${model} "-DANALYSES=${analyses}" -DWORK=${CMAKE_CURRENT_BINARY_DIR}/codegen/${name}
     ${ARGN} -P ${CG}/run_diff.cmake)
 endfunction()
-whirl_codegen_test(jeffcott_rub ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor "transient;sweep")
+# jeffcott_rub as the one self-contained file (whirl build --standalone; under
+# the sanitizers the drivers' text is then instrumented in a solver too); every
+# other codegen test links the solver core (docs/codegen.md)
+whirl_codegen_test(jeffcott_rub ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor "transient;sweep"
+  -DSTANDALONE=1)
 whirl_codegen_test(dual_rotor_rub ${CMAKE_SOURCE_DIR}/models/dual_rotor_rub.rotor "transient;sweep")
-# the one self-contained file (whirl build --standalone), as before the solver core
-whirl_codegen_test(standalone ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor "transient" -DSTANDALONE=1)
 # a sweep over listed values (tests/codegen/listed_sweep.rotor)
 whirl_codegen_test(listed_sweep ${CG}/listed_sweep.rotor "sweep")
 # a free spin's recorded speed (tests/codegen/spin_speed.rotor)
