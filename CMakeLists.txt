@@ -109,7 +109,7 @@ target_link_libraries(whirl_grammar PUBLIC whirl_base)
 
 # --- compiler: the checker and lowering (text to IR) ---------------------------
 add_library(whirl_compiler STATIC
-  compiler/eval.c compiler/fields.c compiler/names.c
+  compiler/eval.c compiler/fields.c compiler/names.c compiler/override.c
   compiler/check.c compiler/check_rotor.c compiler/check_speed.c compiler/check_bearing.c
   compiler/check_coef_table.c compiler/coef_range.c
   compiler/check_analysis.c compiler/check_element.c compiler/check_crack.c compiler/check_axial.c compiler/check_sim.c

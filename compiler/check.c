@@ -440,6 +440,9 @@ static bool chk_init(chk *c, ast_file *f, diag_ctx *d, const param_override *ov,
             c->overrides[i].value = ov[i].value;
             c->overrides[i].dim = ov[i].dim;
             c->overrides[i].si = ov[i].si;
+            c->overrides[i].form = ov[i].form;
+            c->overrides[i].value2 = ov[i].value2;
+            c->overrides[i].dim2 = ov[i].dim2;
         }
         c->noverrides = nov;
     }

@@ -14,13 +14,26 @@
 #include "compiler/model.h"
 #include "runtime/base/units.h"
 
-/* A parameter set from outside the file: `--set c0=0.08mm`. */
+/* What a value set from outside is: one quantity, a range `A .. B` (a
+   rub's sector) or a pair `A, B` (an offset). */
+enum { OVR_ONE = 0, OVR_RANGE = 1, OVR_PAIR = 2 };
+
+/* A parameter set from outside the file: `--set c0=0.08mm`,
+   `--set R1.sector=0deg..90deg`, `--set R1.offset=1mm,0mm`. */
 typedef struct param_override {
     const char *name;
     double value; /* SI */
     unit_dim dim;
-    int si; /* a bare SI number (scripts): takes the dimension of what it sets */
+    int si;        /* a bare SI number (scripts): takes the dimension of what it sets */
+    int form;      /* OVR_ONE (value), OVR_RANGE or OVR_PAIR (value, value2) */
+    double value2; /* SI: the range's end, the pair's second */
+    unit_dim dim2;
 } param_override;
+
+/* Read the text of a set value: "0.08mm", "30deg .. 120deg", "1mm, 0mm"
+   (a part without a unit takes the other's).  The name is not touched.
+   False if the text is none of these. */
+bool override_parse(const char *text, param_override *o);
 
 /* Returns 0 and a model (free with model_free) when the file is valid;
    returns 1 (errors reported) otherwise. */

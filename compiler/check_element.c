@@ -310,14 +310,18 @@ static bool rub_sector(chk *c, fieldset *fs, double *p)
         CHK_ERROR(c, st->head_loc, "'sector' is a range of angles: 'sector 30 deg .. 120 deg;'");
         return false;
     }
-    double a, b;
-    if (!eval_as(c, st->value->a, "rad", "sector start", &a) ||
-        !eval_as(c, st->value->b, "rad", "sector end", &b))
+    double v[2];
+    if (!eval_as(c, st->value->a, "rad", "sector start", &v[0]) ||
+        !eval_as(c, st->value->b, "rad", "sector end", &v[1]))
         return false;
+    check_override *o = fs->owner ? override_find(c, fs->owner, "sector") : NULL;
+    if (o && !override_apply2(c, o, OVR_RANGE, dim_of("rad"), v)) return false;
+    double a = v[0], b = v[1];
     if (!(b > a) || b - a >= 2 * M_PI) {
         CHK_ERROR(c, st->value->loc,
                   "a sector runs counter-clockwise from its start to a larger end angle, less than "
-                  "a full turn (the full ring: leave 'sector' out)");
+                  "a full turn (the full ring: leave 'sector' out)%s",
+                  o ? "; the sector is the one --set gave" : "");
         return false;
     }
     p[RUB_SECTOR_START] = a, p[RUB_SECTOR_SPAN] = b - a;
@@ -527,7 +531,7 @@ void check_misalignment(chk *c, const ast_stmt *s)
         ok = false;
     } else if (off) {
         double d[2], L = 0;
-        ok &= stmt_pair(c, off, "m", "offset", d);
+        ok &= field_pair(&fs, "offset", "m", d);
         ok &= field_number(&fs, "span", "m", FLD_REQUIRED | FLD_POSITIVE, &L);
         if (ok) f.mis[0] = atan(hypot(d[0], d[1]) / L), f.mis[1] = atan2(d[0], d[1]);
     } else {

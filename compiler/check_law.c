@@ -59,7 +59,7 @@ bool law_field(fieldset *fs, const law_kind *k, int i, unsigned extra, double *p
     const law_param *q = &k->params[i];
     unsigned flags = q->flags | extra;
     if (q->when.param != i && !law_holds(q->when, p)) return true; /* (on itself: when shown) */
-    if (flags & LAW_PAIR) return stmt_pair(fs->c, field_stmt(fs, q->name), q->unit, q->name, &p[i]);
+    if (flags & LAW_PAIR) return field_pair(fs, q->name, q->unit, &p[i]);
     if (flags & LAW_CHOICE) return choice_field(fs, q, &p[i]);
     if (flags & (LAW_RANGE | LAW_INT)) return ranged_field(fs, q, flags, &p[i]);
     bool present = field_find(fs, q->name) != NULL;

@@ -226,8 +226,41 @@ check_override *override_find(chk *c, const char *owner, const char *field)
     return NULL;
 }
 
+static const char *const form_words[] = {"one value", "a range 'A .. B'", "two values 'A, B'"};
+
+/* A set value of another form than the field's: said once. */
+static bool wrong_form(chk *c, check_override *o, int form)
+{
+    if (!o->reported && !c->quiet)
+        diag_error(c->diag, diag_noloc(), "--set %s: expects %s, e.g. %s, but got %s", o->name,
+                   form_words[form],
+                   form == OVR_RANGE  ? "30deg..120deg"
+                   : form == OVR_PAIR ? "1mm,0mm"
+                                      : "0.08mm",
+                   form_words[o->form]);
+    o->reported = 1;
+    return false;
+}
+
+bool override_apply2(chk *c, check_override *o, int form, unit_dim dim, double v[2])
+{
+    if (o->form != form) return wrong_form(c, o, form);
+    unit_dim got = dim_same(o->dim, dim) ? o->dim2 : o->dim; /* the part that differs */
+    if (!o->si && !dim_same(got, dim)) {
+        char want[48], gotw[48];
+        if (!o->reported && !c->quiet)
+            diag_error(c->diag, diag_noloc(), "--set %s: expects %s but got %s", o->name,
+                       dim_format(dim, want, sizeof want), dim_format(got, gotw, sizeof gotw));
+        o->reported = 1;
+        return false;
+    }
+    v[0] = o->value, v[1] = o->value2;
+    return true;
+}
+
 bool override_apply(chk *c, check_override *o, unit_dim dim, double *v)
 {
+    if (o->form != OVR_ONE) return wrong_form(c, o, OVR_ONE);
     if (!o->si && !dim_same(o->dim, dim)) {
         char want[48], got[48];
         if (!o->reported && !c->quiet)

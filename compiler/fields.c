@@ -170,6 +170,18 @@ static void report_missing(fieldset *fs)
     }
 }
 
+bool field_pair(fieldset *fs, const char *name, const char *unit, double out[2])
+{
+    const ast_stmt *s = field_stmt(fs, name);
+    if (!s) return true;
+    double v[2];
+    if (!stmt_pair(fs->c, s, unit, name, v)) return false;
+    check_override *o = fs->owner ? override_find(fs->c, fs->owner, name) : NULL;
+    if (o && !override_apply2(fs->c, o, OVR_PAIR, dim_of(unit), v)) return false;
+    out[0] = v[0], out[1] = v[1];
+    return true;
+}
+
 bool field_number(fieldset *fs, const char *name, const char *unit, unsigned flags, double *out)
 {
     const ast_stmt *s = field_stmt(fs, name);

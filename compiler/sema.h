@@ -9,6 +9,7 @@
 #include "grammar/ast.h"
 #include "runtime/base/diag.h"
 #include "compiler/model.h"
+#include "compiler/check.h"
 #include "compiler/names.h"
 #include "runtime/base/units.h"
 
@@ -52,7 +53,10 @@ typedef struct check_override {
     const char *name;
     double value; /* SI */
     unit_dim dim;
-    int si; /* takes the dimension of what it sets */
+    int si;   /* takes the dimension of what it sets */
+    int form; /* OVR_ONE, OVR_RANGE, OVR_PAIR (check.h) */
+    double value2;
+    unit_dim dim2;
     int used;
     int reported; /* a dimension mismatch already said */
 } check_override;
@@ -125,6 +129,9 @@ check_override *override_find(chk *c, const char *owner, const char *field);
 /* Apply an override to a value just evaluated with dimension `dim`:
    false (reported) if the dimensions disagree. */
 bool override_apply(chk *c, check_override *o, unit_dim dim, double *v);
+/* The same for a field of two values written in the given form (OVR_RANGE:
+   `sector A .. B`, OVR_PAIR: `offset DX, DY`): both replaced. */
+bool override_apply2(chk *c, check_override *o, int form, unit_dim dim, double v[2]);
 
 /* Report an error unless the checker is probing quietly. */
 #define CHK_ERROR(c, loc, ...)                                                                     \
@@ -186,6 +193,9 @@ int field_choice(chk *c, fieldset *fs, const char *key, const char *const *names
 bool stmt_plain(chk *c, const ast_stmt *s);
 /* `name X, Y;` (s may be NULL: nothing given), both in unit. */
 bool stmt_pair(chk *c, const ast_stmt *s, const char *unit, const char *what, double out[2]);
+/* Field `name` of fs as `name A, B;` (stmt_pair), a --set of it applied:
+   true when absent. */
+bool field_pair(fieldset *fs, const char *name, const char *unit, double out[2]);
 
 typedef struct pairset {
     chk *c;

@@ -413,6 +413,11 @@ endif()
 add_test(NAME cli_set_counts COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-set-counts
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_set_counts.cmake)
+# --set on a rub's sector (a range) and offset (a pair): the same bytes as
+# the values written in the model, from the command line and m:set.
+add_test(NAME cli_set_ranges COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-set-ranges
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_set_ranges.cmake)
 # hertz_constant K (N/m^n) gives the forces of contact F at P with K = F / P^n.
 add_test(NAME cli_hertz_constant COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DCLOSE=$<TARGET_FILE:csv_close> -DSRC=${CMAKE_SOURCE_DIR}

@@ -78,7 +78,8 @@ static bool parse_set(const char *cmd, const char *text, cli_opts *o)
     if (!name) return false;
     memcpy(name, text, (size_t)(eq - text));
     name[eq - text] = '\0';
-    if (!units_quantity(eq + 1, &s->value, &s->dim)) {
+    memset(s, 0, sizeof *s);
+    if (!override_parse(eq + 1, s)) {
         fprintf(stderr, "whirl %s: --set %s: cannot read '%s'\n", cmd, name, eq + 1);
         free(name);
         return false;

@@ -52,7 +52,7 @@ static int values_with(const emit_job *job, const param_override *mine, int nmin
 static int values_at(const emit_job *job, const char *path, double value, unit_dim dim,
                      emit_values *ev)
 {
-    param_override mine = {path, value, dim, 1};
+    param_override mine = {.name = path, .value = value, .dim = dim, .si = 1};
     return values_with(job, &mine, 1, ev);
 }
 
@@ -260,8 +260,9 @@ static int check_pairs(emit_job *job)
                of `speed n;`) are told apart by which one the value follows */
             double da = a->value != 0 ? 0.01 * fabs(a->value) : 1e-3,
                    db = b->value != 0 ? 0.02 * fabs(b->value) : 2e-3;
-            param_override both[2] = {{a->name, a->value + da, a->dim, 1},
-                                      {b->name, b->value + db, b->dim, 1}};
+            param_override both[2] = {
+                {.name = a->name, .value = a->value + da, .dim = a->dim, .si = 1},
+                {.name = b->name, .value = b->value + db, .dim = b->dim, .si = 1}};
             emit_values v;
             memset(&v, 0, sizeof v);
             if (values_with(job, both, 2, &v)) return -1;

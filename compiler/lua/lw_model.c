@@ -146,17 +146,20 @@ static int model_set(lua_State *L)
 {
     lw_model *m = lw_model_self(L, "m:set", 3);
     const char *path = lw_string_arg(L, 2, "m:set", "argument 2 (the path)");
-    param_override v = {NULL, 0, dim_none(), 0};
+    param_override v = {.name = NULL, .dim = dim_none()};
     if (lua_type(L, 3) == LUA_TNUMBER) {
         v.value = lua_tonumber(L, 3);
         v.si = 1;
     } else {
         const char *q = lw_string_arg(L, 3, "m:set", "argument 3 (the value)");
-        if (!units_quantity(q, &v.value, &v.dim))
-            return luaL_error(L, "set %s: cannot read '%s' as a number and a unit", path, q);
+        if (!override_parse(q, &v))
+            return luaL_error(L,
+                              "m:set %s: cannot read '%s' as a number and a unit (or a range "
+                              "'A .. B', or a pair 'A, B', of them)",
+                              path, q);
     }
     /* keep the old value, to put back if the new one is refused */
-    param_override old = {NULL, 0, dim_none(), 0};
+    param_override old = {.name = NULL, .dim = dim_none()};
     int had = -1;
     for (int i = 0; i < m->nsets; i++)
         if (!strcmp(m->sets[i].name, path)) had = i, old = m->sets[i];

@@ -34,6 +34,7 @@ static ir_model *point_model(void *arg, double value, char *err, size_t errsize)
     ov[at].value = value;
     ov[at].dim = c->dim;
     ov[at].si = 0;
+    ov[at].form = OVR_ONE;
     front_unit u;
     ir_model *ir = front_compile(&u, c->s->path, c->s->text, c->s->len, ov, at == n ? n + 1 : n);
     if (!ir) /* out of memory, or the first message says what is wrong with this value */

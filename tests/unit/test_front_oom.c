@@ -36,9 +36,12 @@ static const struct {
     const char *model;
     param_override set;
 } with_set[] = {
-    {"models/rolling_rotor.rotor", {"gap", 5e-6, {1, 0, 0, 0}, 0}}, /* a param */
-    {"tests/codegen/params.rotor", {"P.speed", 2500 * 3.141592653589793 / 30, {0, 0, -1, 1}, 0}},
-    {"tests/codegen/params.rotor", {"BA.k", 5e5, {0, 0, 0, 0}, 1}}, /* a field, in SI */
+    {"models/rolling_rotor.rotor",
+     {.name = "gap", .value = 5e-6, .dim = {1, 0, 0, 0}}}, /* a param */
+    {"tests/codegen/params.rotor",
+     {.name = "P.speed", .value = 2500 * 3.141592653589793 / 30, .dim = {0, 0, -1, 1}}},
+    {"tests/codegen/params.rotor",
+     {.name = "BA.k", .value = 5e5, .dim = {0, 0, 0, 0}, .si = 1}}, /* a field, in SI */
 };
 
 static char printed[1 << 16]; /* what one run's diag_print wrote */

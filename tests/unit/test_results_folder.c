@@ -191,7 +191,7 @@ static const char *sweep_text =
 static ir_model *sweep_model(void *ctx, double value, char *err, size_t errsize)
 {
     (void)ctx;
-    param_override ov = {"JR.speed", value, {0, 0, -1, 1}, 0};
+    param_override ov = {.name = "JR.speed", .value = value, .dim = {0, 0, -1, 1}};
     front_unit u;
     ir_model *ir = front_compile(&u, "sweep.rotor", sweep_text, strlen(sweep_text), &ov, 1);
     if (!ir) snprintf(err, errsize, "the sweep's model does not compile");

@@ -379,7 +379,7 @@ static ir_model *point_model(void *arg, double value, char *err, size_t errsize)
 {
     const prepared *p = arg;
     const signed char *d = p->a->vary_dim;
-    param_override ov = {p->a->vary, value, {d[0], d[1], d[2], d[3]}, 0};
+    param_override ov = {.name = p->a->vary, .value = value, .dim = {d[0], d[1], d[2], d[3]}};
     fail_exempt = 1;
     front_unit u;
     ir_model *ir = front_compile(&u, p->path, p->text, p->len, &ov, 1);

@@ -43,7 +43,7 @@ static const char *sweep_model =
 static ir_model *make(void *ctx, double value, char *err, size_t errsize)
 {
     (void)ctx;
-    param_override ov = {"JR.speed", value, {0, 0, -1, 1}, 0};
+    param_override ov = {.name = "JR.speed", .value = value, .dim = {0, 0, -1, 1}};
     front_unit u;
     ir_model *ir = front_compile(&u, "sweep.rotor", sweep_model, strlen(sweep_model), &ov, 1);
     if (!ir) snprintf(err, errsize, "%s", u.diag.n ? u.diag.entries[0].msg : "compile failed");
