@@ -3,6 +3,8 @@
  */
 #include "runtime/rk.h"
 
+#include "runtime/numerics/newmark_core.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,7 +35,7 @@ static const double D[7] = {-12715105075.0 / 11282082432.0,  0,
    speed laws are read at t from the side of the step the stage belongs to
    (side < 0: a stage at the step's end), so that a breakpoint of a law on a
    step boundary costs no order. */
-static int rhs(rk_state *s, double t, int side, const double *x, double *dx)
+static int rhs(rk_state *s, double t, int side, const double *x, double *dx, double *out)
 {
     const ts_system *sys = s->sys;
     int n = sys->n;
@@ -52,8 +54,7 @@ static int rhs(rk_state *s, double t, int side, const double *x, double *dx)
     for (int i = 0; i < n; i++) acc[i] = s->f[i] - acc[i];
     if (sys->nl.count > 0) {
         nl_rotors rot = {s->w, s->alpha, s->theta};
-        int bad = 0,
-            c = nl_eval(&sys->nl, t, q, v, NULL, &rot, s->fS, NULL, NULL, NULL, NULL, &bad);
+        int bad = 0, c = nl_eval(&sys->nl, t, q, v, NULL, &rot, s->fS, NULL, NULL, NULL, out, &bad);
         if (c == NL_NOT_FINITE) return -1;
         if (c == NL_BEYOND) return s->beyond = bad, -2;
         for (int j = 0; j < sys->nl.ns; j++) acc[sys->nl.S[j]] += s->fS[j];
@@ -122,7 +123,8 @@ int rk_init(rk_state *s, const ts_system *sys, rk_method m, double h, double rto
          (s->fS = malloc((size_t)(sys->nl.ns + 1) * sizeof *s->fS)) &&
          (s->rcont = malloc(5 * bytes)) && (s->w = calloc((size_t)sys->nrot + 1, sizeof *s->w)) &&
          (s->alpha = calloc((size_t)sys->nrot + 1, sizeof *s->alpha)) &&
-         (s->theta = calloc((size_t)sys->nrot + 1, sizeof *s->theta));
+         (s->theta = calloc((size_t)sys->nrot + 1, sizeof *s->theta)) &&
+         (s->out = calloc((size_t)sys->nl.count * NL_MAX_OUT + 1, sizeof *s->out));
     if (!ok) {
         rk_free(s);
         snprintf(err, errsize, "out of memory for the Runge-Kutta integrator");
@@ -173,7 +175,31 @@ static int fail(const rk_state *s, double t, char *err, size_t errsize)
     return -1;
 }
 
-/* One classic RK4 step of h from t on s->x. */
+/* The response diverges when an element's orbit (its penetration plus its
+   clearance, from the outputs of the last state checked) is beyond
+   NMK_DIVERGE times its clearance, the bound the Newmark core uses: the
+   run stops with "the response diverges", not with step advice. */
+static int diverging(const rk_state *s, double t, char *err, size_t errsize)
+{
+    const nl_set *nl = &s->sys->nl;
+    for (int e = 0; e < nl->count; e++) {
+        const nl_inst *el = &nl->el[e];
+        int pen = law_output_of(el->kind->penetration), ip = law_param_of(el->kind->length);
+        double c = ip >= 0 ? el->param[ip] : 0;
+        if (pen < 0 || !(c > 0)) continue;
+        const double *o = s->out + (size_t)e * NL_MAX_OUT;
+        double orbit = o[pen] + c;
+        if (!(orbit > NMK_DIVERGE * c)) continue;
+        char what[160];
+        snprintf(what, sizeof what, "element '%s' (line %d)", el->el->name, el->el->src.line);
+        double f = el->kind->normal_force ? fabs(o[0]) : hypot(o[0], o[1]);
+        return nmk_divergence_text(err, errsize, t, orbit, what, c, f, el->kind->diverges);
+    }
+    return 0;
+}
+
+/* One classic RK4 step of h from t on s->x; the elements' outputs at its
+   start are checked for divergence. */
 static int rk4_advance(rk_state *s, double t, double h, char *err, size_t errsize)
 {
     int n2 = s->n2;
@@ -184,8 +210,9 @@ static int rk4_advance(rk_state *s, double t, double h, char *err, size_t errsiz
             for (int i = 0; i < n2; i++) s->xs[i] = s->x[i] + cw[st] * h * s->k[st - 1][i];
             xin = s->xs;
         }
-        int rc = rhs(s, t + cw[st] * h, st == 3 ? -1 : 1, xin, s->k[st]);
+        int rc = rhs(s, t + cw[st] * h, st == 3 ? -1 : 1, xin, s->k[st], st == 0 ? s->out : NULL);
         if (rc) return rc == -2 ? beyond(s, t, err, errsize) : fail(s, t, err, errsize);
+        if (st == 0 && diverging(s, t, err, errsize)) return -1;
     }
     for (int i = 0; i < n2; i++)
         s->x[i] += h / 6 * (s->k[0][i] + 2 * s->k[1][i] + 2 * s->k[2][i] + s->k[3][i]);
@@ -226,7 +253,7 @@ static double dp_try(rk_state *s, double h, int *bad)
     int n = s->sys->n, n2 = s->n2;
     double t = s->t;
     int rc;
-    if (!s->fsal && (rc = rhs(s, t, 1, s->x, s->k[0]))) {
+    if (!s->fsal && (rc = rhs(s, t, 1, s->x, s->k[0], NULL))) {
         *bad = rc == -2 ? 2 : 1;
         return INFINITY;
     }
@@ -237,7 +264,8 @@ static double dp_try(rk_state *s, double h, int *bad)
             for (int j = 0; j < st; j++) acc += h * A[st][j] * s->k[j][i];
             s->xs[i] = acc;
         }
-        if ((rc = rhs(s, t + C[st] * h, C[st] == 1 ? -1 : 1, s->xs, s->k[st]))) {
+        if ((rc = rhs(s, t + C[st] * h, C[st] == 1 ? -1 : 1, s->xs, s->k[st],
+                      st == 6 ? s->out : NULL))) { /* stage 7: the new state's outputs */
             *bad = rc == -2 ? 2 : 1;
             return INFINITY;
         }
@@ -304,7 +332,7 @@ static int dp_step(rk_state *s, double h_max, char *err, size_t errsize)
             if (at_break) s->fsal = 0; /* f(t+h) from the other side of the breakpoint */
             s->h = h * fac;
             s->stats.steps++;
-            return 0;
+            return diverging(s, s->t, err, errsize);
         }
         s->h = h * fac;
         s->stats.rejected++;
@@ -342,6 +370,6 @@ void rk_free(rk_state *s)
     free(s->ipiv);
     for (int i = 0; i < 7; i++) free(s->k[i]);
     free(s->x), free(s->xs), free(s->xnew), free(s->err), free(s->f), free(s->fS);
-    free(s->rcont), free(s->w), free(s->alpha), free(s->theta);
+    free(s->rcont), free(s->w), free(s->alpha), free(s->theta), free(s->out);
     memset(s, 0, sizeof *s);
 }

@@ -39,6 +39,7 @@ typedef struct rk_state {
     int *ipiv;
     double *k[7], *xs, *xnew, *err, *f, *fS, *rcont;
     double *w, *alpha, *theta;
+    double *out; /* the elements' outputs at the last state checked for divergence */
     double vscale;
     int fsal;   /* k[0] holds f(t, x) from the last step (DP54) */
     int beyond; /* the element whose law a stage went beyond */

@@ -731,6 +731,21 @@ static inline int nmk_diverging(const nmk_sys *y, const nmk_state *s, double *or
     return -1;
 }
 
+/* The message of a response beyond NMK_DIVERGE × an element's clearance c
+   at t (orbit its radius, f its contact force, what the element, hint what
+   such growth there usually is, or NULL), for every integrator: −1. */
+static inline int nmk_divergence_text(char *err, size_t errsize, double t, double orbit,
+                                      const char *what, double c, double f, const char *hint)
+{
+    snprintf(err, errsize,
+             "the response diverges at t = %.6g s (orbit %.3g mm at %s, %.0f x its clearance "
+             "%.3g mm, contact force %.3g N): the motion is unstable at this speed; %s",
+             t, orbit * 1e3, what, orbit / c, c * 1e3, f,
+             hint ? hint
+                  : "a self-excited instability at this speed; a smaller step will not help");
+    return -1;
+}
+
 /* "the response diverges at t = …": where, how far, its contact force, and
    what it usually is. */
 static inline int nmk_divergence(const nmk_sys *y, const nmk_state *s, int e, double orbit,
@@ -738,18 +753,10 @@ static inline int nmk_divergence(const nmk_sys *y, const nmk_state *s, int e, do
 {
     const double *o = s->out + (size_t)e * y->nout;
     double f = y->el_normal && y->el_normal[e] ? fabs(o[0]) : hypot(o[0], o[1]);
-    double c = s->mat.el_length[e];
     char what[160];
     nmk_element_message(y, e, what, sizeof what);
-    const char *hint =
-        y->el_diverges && y->el_diverges[e]
-            ? y->el_diverges[e]
-            : "a self-excited instability at this speed; a smaller step will not help";
-    snprintf(err, errsize,
-             "the response diverges at t = %.6g s (orbit %.3g mm at %s, %.0f x its clearance "
-             "%.3g mm, contact force %.3g N): the motion is unstable at this speed; %s",
-             s->t, orbit * 1e3, what, orbit / c, c * 1e3, f, hint);
-    return -1;
+    return nmk_divergence_text(err, errsize, s->t, orbit, what, s->mat.el_length[e], f,
+                               y->el_diverges ? y->el_diverges[e] : NULL);
 }
 
 /* A breakpoint of a speed law within tol of t, or t. */
