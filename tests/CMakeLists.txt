@@ -380,6 +380,10 @@ add_test(NAME cli_static COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
 add_test(NAME lua_plot COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_plot.lua
   ${CMAKE_CURRENT_BINARY_DIR}/lua-plot)
 
+# The spectrum of a bearing's force on a linear Jeffcott rotor against the
+# closed forms of its 1X line.
+add_test(NAME lua_force_spectrum COMMAND whirl script
+  ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_force_spectrum.lua ${CMAKE_CURRENT_BINARY_DIR}/lua-force-spectrum)
 # Lua analysis methods refuse options that are not a table.
 add_test(NAME lua_args COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_args.lua)
 

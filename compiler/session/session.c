@@ -292,9 +292,13 @@ static void print_spectrum(const char *dir, const ir_model *ir, const ir_analysi
         int p = r->sig_probe[s];
         double rms, pp;
         st_rms_pp(r->rec.x[p], r->rec.y[p], r->rec.n, &rms, &pp);
-        printf("  %-20s rms %.4g um", a->probes[p].name, rms * 1e6);
+        /* a station's displacement in um, an element's or a bearing's force in N */
+        int station = a->probes[p].kind == IR_PROBE_STATION;
+        double scale = station ? 1e6 : 1;
+        const char *unit = station ? "um" : "N";
+        printf("  %-20s rms %.4g %s", a->probes[p].name, rms * scale, unit);
         if (r->npeaks[s] > 0)
-            printf(", strongest x line %.4g um at %.5g Hz", r->peaks[s][0].amplitude * 1e6,
+            printf(", strongest x line %.4g %s at %.5g Hz", r->peaks[s][0].amplitude * scale, unit,
                    r->peaks[s][0].freq_hz);
         printf("\n");
     }
