@@ -124,6 +124,9 @@ lw_table *lw_table_read(lua_State *L, const char *path);
 void lw_push_method(lua_State *L, lua_CFunction f);
 /* lw_push_method for each of r, into the table on top. */
 void lw_set_methods(lua_State *L, const luaL_Reg *r);
+/* The same, with each error a method raises naming it: prefix "m:" names
+   r->name "modes" m:modes (lw_object.c). */
+void lw_set_named_methods(lua_State *L, const luaL_Reg *r, const char *prefix);
 /* Start a method: the stack set to its nargs arguments (missing ones nil,
    extra ones dropped). */
 void lw_enter(lua_State *L, int nargs);

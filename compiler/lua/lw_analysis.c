@@ -1209,5 +1209,5 @@ static const luaL_Reg analysis_methods[] = {{"modes", lw_modes},
 
 void lw_analysis_register(lua_State *L)
 {
-    lw_set_methods(L, analysis_methods);
+    lw_set_named_methods(L, analysis_methods, "m:");
 }

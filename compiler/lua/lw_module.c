@@ -50,7 +50,7 @@ int luaopen_whirl(lua_State *L)
     lw_table_register(L);
     lw_model_register(L);
     lua_createtable(L, 0, 4);
-    lw_set_methods(L, module_functions);
+    lw_set_named_methods(L, module_functions, "whirl.");
     lua_pushstring(L, WHIRL_VERSION);
     lua_setfield(L, -2, "version");
     return 1;

@@ -22,8 +22,9 @@
 
 /* Every method runs through this: the collector is stopped (if it ran)
    while the method, upvalue 1, runs under pcall, and restarted before its
-   results or its error go on, also when the error ends a coroutine. */
-static int guarded(lua_State *L)
+   results or its error go on, also when the error ends a coroutine.  The
+   pcall's status; the results (or the error) on the stack. */
+static int run_guarded(lua_State *L)
 {
     int n = lua_gettop(L);
     int stop = lua_gc(L, LUA_GCISRUNNING) == 1; /* −1 inside a finalizer */
@@ -32,8 +33,43 @@ static int guarded(lua_State *L)
     lua_insert(L, 1);
     int rc = lua_pcall(L, n, LUA_MULTRET, 0);
     if (stop) lua_gc(L, LUA_GCRESTART);
-    if (rc != LUA_OK) return lua_error(L);
+    return rc;
+}
+
+static int guarded(lua_State *L)
+{
+    if (run_guarded(L) != LUA_OK) return lua_error(L);
     return lua_gettop(L);
+}
+
+/* A named method (upvalue 2, "m:modes") runs guarded, and an error it
+   raises names it: "modes: x" becomes "m:modes: x", a message that does
+   not start with the name gets it in front ("m:modes: speed: …", a
+   checker's diagnostics of the options). */
+static int guarded_named(lua_State *L)
+{
+    if (run_guarded(L) == LUA_OK) return lua_gettop(L);
+    const char *msg = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
+    const char *full = lua_tostring(L, lua_upvalueindex(2)), *bare = strchr(full, ':');
+    if (!bare) bare = strchr(full, '.');
+    bare = bare ? bare + 1 : full;
+    size_t nf = strlen(full), nb = strlen(bare);
+    if (!msg || !strncmp(msg, full, nf)) return lua_error(L);
+    if (!strncmp(msg, bare, nb) && msg[nb] == ':')
+        lua_pushfstring(L, "%s%s", full, msg + nb);
+    else
+        lua_pushfstring(L, "%s: %s", full, msg);
+    return lua_error(L);
+}
+
+void lw_set_named_methods(lua_State *L, const luaL_Reg *r, const char *prefix)
+{
+    for (; r->name; r++) {
+        lua_pushcfunction(L, r->func);
+        lua_pushfstring(L, "%s%s", prefix, r->name);
+        lua_pushcclosure(L, guarded_named, 2);
+        lua_setfield(L, -2, r->name);
+    }
 }
 
 void lw_push_method(lua_State *L, lua_CFunction f)
