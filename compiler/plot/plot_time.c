@@ -17,6 +17,7 @@ typedef struct group {
     char name[256];
     int first, n; /* columns first .. first + n − 1 */
     int x, y;     /* a station's displacement columns, or −1 */
+    int fx, fy;   /* an element's or a bearing's lateral force columns, or −1 */
 } group;
 
 /* Group the columns after column `skip` by probe name. */
@@ -29,12 +30,14 @@ static int groups_of(const pcsv *t, int from, group *g, int max)
         if (n == 0 || strncmp(g[n - 1].name, name, (size_t)len) || g[n - 1].name[len]) {
             if (n == max) break;
             snprintf(g[n].name, sizeof g[n].name, "%.*s", len, name);
-            g[n].first = c, g[n].n = 0, g[n].x = g[n].y = -1;
+            g[n].first = c, g[n].n = 0, g[n].x = g[n].y = g[n].fx = g[n].fy = -1;
             n++;
         }
         g[n - 1].n++;
         if (dot && !strcmp(dot, ".x")) g[n - 1].x = c;
         if (dot && !strcmp(dot, ".y")) g[n - 1].y = c;
+        if (dot && !strcmp(dot, ".fx")) g[n - 1].fx = c;
+        if (dot && !strcmp(dot, ".fy")) g[n - 1].fy = c;
     }
     return n;
 }
@@ -47,22 +50,27 @@ static int is_force(const char *name)
                    !strcmp(dot, ".fy") || !strcmp(dot, ".fr"));
 }
 
-/* One orbit figure per station of file (columns x, y), rows from `from`. */
+/* One orbit figure per station of file (columns x, y) and per recorded
+   force (f_x, f_y: the force's orbit, what a support transmits), rows from
+   `from`. */
 static void orbits(const plot_folder *pf, plot_figs *figs, const char *file, const pcsv *t,
                    const group *g, int ng, long from, const char *span)
 {
     for (int i = 0, drawn = 0; i < ng && drawn < MAX_PANELS; i++) {
-        if (g[i].x < 0 || g[i].y < 0) continue;
+        int station = g[i].x >= 0 && g[i].y >= 0, force = !station && g[i].fx >= 0 && g[i].fy >= 0;
+        if (!station && !force) continue;
         char name[96], what[320];
         snprintf(name, sizeof name, "orbit-%s", g[i].name);
-        snprintf(what, sizeof what, "orbit of %s%s", g[i].name, span);
+        snprintf(what, sizeof what, "%s %s%s", station ? "orbit of" : "orbit of the force of",
+                 g[i].name, span);
         fig_writer w;
         FILE *f = fig_begin(&w, figs, pf, "orbit", name, what);
         if (!f) continue;
         drawn++;
-        fputs("set size ratio -1\nset xlabel \"x [m]\"\nset ylabel \"y [m]\"\nunset key\n", f);
+        fprintf(f, "set size ratio -1\nset xlabel \"%s\"\nset ylabel \"%s\"\nunset key\n",
+                station ? "x [m]" : "f_x [N]", station ? "y [m]" : "f_y [N]");
         fprintf(f, "plot '../%s' skip %ld using %d:%d with lines lw 1 lc rgb '#1f5fbf' ", file,
-                1 + from, g[i].x + 1, g[i].y + 1);
+                1 + from, (station ? g[i].x : g[i].fx) + 1, (station ? g[i].y : g[i].fy) + 1);
         fputs("title ", f);
         gp_str(f, g[i].name);
         fputc('\n', f);

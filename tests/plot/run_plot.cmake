@@ -52,11 +52,12 @@ endif()
 # (the bounce mode) as a point and a label, and its x phase; time: JR.C.x, .y and the
 # rub's fn, ft, fx, fy; amplitude: rms, pp, maxforce; spectrum: x and y;
 # shaft: the two-disk rotor's deflection, shear and moment, x and y each;
+# orbit-R1: the rub's force f_x against f_y (a recorded force's orbit);
 # frf: |H| and phase of three outputs; critical_map: 4 criticals and the two
 # bearings' kxx, kyy; stability: the log decrement.
 set(figures
   campbell/campbell:12 flexible-modes/modes:18 unbalance/bode:4 unbalance/polar:1
-  transient/time:6 transient/orbit-JR.C:1 sweep/amplitude:3 sweep/bifurcation:1
+  transient/time:6 transient/orbit-JR.C:1 transient/orbit-R1:1 sweep/amplitude:3 sweep/bifurcation:1
   spectrum/spectrum:2 spectrum/orbit-JR.C:1 static/shaft:6
   frf/frf:6 critical_map/critical_map:8 stability/stability:1)
 find_program(PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -106,6 +107,18 @@ foreach(entry ${figures})
     endif()
   endforeach()
 endforeach()
+
+# the force's orbit reads the rub's f_x and f_y columns of transient.csv
+file(STRINGS ${WORK}/res/transient/transient.csv header LIMIT_COUNT 1)
+string(REPLACE "," ";" header "${header}")
+list(FIND header "R1.fx [N]" cfx)
+list(FIND header "R1.fy [N]" cfy)
+math(EXPR cfx "${cfx} + 1")
+math(EXPR cfy "${cfy} + 1")
+file(READ ${WORK}/res/transient/plots/orbit-R1.svg.gp script)
+if(NOT script MATCHES "'\\.\\./transient\\.csv' skip [0-9]+ using ${cfx}:${cfy} ")
+  message(FATAL_ERROR "orbit-R1 does not draw columns ${cfx}:${cfy} (R1.fx, R1.fy):\n${script}")
+endif()
 
 # the report: every figure inside the page, the tables filled, the model's hash
 file(READ ${WORK}/res/report.html page)
