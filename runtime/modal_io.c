@@ -146,6 +146,50 @@ static void shapes_csv(FILE *f, const void *p)
         }
 }
 
+/* The rotors' outline, for the drawing under the mode shapes: per shaft
+   element its ends and outer radii, per disk its place and the radius of
+   a solid disk of its mass and polar inertia, √(2 Ip / m), per bearing its
+   place on each rotor it holds. */
+static void outline_csv(FILE *f, const void *p)
+{
+    const ir_model *ir = ((const modes_ctx *)p)->ir;
+    fprintf(f, "rotor [-],kind [-],z0_m [m],z1_m [m],r0_m [m],r1_m [m]\n");
+    for (int e = 0; e < ir->nelements; e++) {
+        const ir_shaft_element *se = &ir->elements[e];
+        fprintf(f, "%d,1,%.17g,%.17g,%.17g,%.17g\n", se->rotor + 1,
+                node_z(ir, &ir->nodes[se->node1]), node_z(ir, &ir->nodes[se->node2]), se->od / 2,
+                se->od2 / 2);
+    }
+    for (int d = 0; d < ir->ndisks; d++) {
+        const ir_disk *dk = &ir->disks[d];
+        double z = node_z(ir, &ir->nodes[dk->node]);
+        double r = dk->mass > 0 && dk->Ip > 0 ? sqrt(2 * dk->Ip / dk->mass) : 0;
+        fprintf(f, "%d,2,%.17g,%.17g,%.17g,%.17g\n", dk->rotor + 1, z, z, r, r);
+    }
+    for (int b = 0; b < ir->nbearings; b++) {
+        const ir_bearing *br = &ir->bearings[b];
+        int ends[2] = {br->node_a, br->node_b};
+        double offset[2] = {br->offset_a, br->offset_b}; /* from a rigid body's node */
+        for (int k = 0; k < 2; k++) {
+            if (ends[k] < 0 || ir->nodes[ends[k]].rotor < 0) continue; /* ground, a pedestal */
+            double z = node_z(ir, &ir->nodes[ends[k]]) + offset[k];
+            fprintf(f, "%d,3,%.17g,%.17g,0,0\n", ir->nodes[ends[k]].rotor + 1, z, z);
+        }
+    }
+    for (int e = 0; e < ir->nnl; e++) { /* the nonlinear bearings: rolling, journal, sfd */
+        const ir_element *el = &ir->nl[e];
+        if (el->kind != LAW_ROLLING && el->kind != LAW_ROLLING_PAIR && el->kind != LAW_JOURNAL &&
+            el->kind != LAW_SFD)
+            continue;
+        const ir_point *ends[2] = {&el->at, el->kind == LAW_ROLLING_PAIR ? &el->at2 : NULL};
+        for (int k = 0; k < 2; k++) {
+            if (!ends[k] || ends[k]->node < 0 || ir->nodes[ends[k]->node].rotor < 0) continue;
+            double z = node_z(ir, &ir->nodes[ends[k]->node]) + ends[k]->offset;
+            fprintf(f, "%d,3,%.17g,%.17g,0,0\n", ir->nodes[ends[k]->node].rotor + 1, z, z);
+        }
+    }
+}
+
 int mio_write_modes(const char *dir, const run_info *ri, const ir_model *ir, const double *speeds,
                     const modal_result *mr, char *err, size_t errsize)
 {
@@ -154,9 +198,11 @@ int mio_write_modes(const char *dir, const run_info *ri, const ir_model *ir, con
         return -1;
     }
     modes_ctx c = {ri, ir, speeds, mr};
-    static const outfile_part files[] = {
-        {"modes.json", modes_json}, {"modes.csv", modes_csv}, {"mode_shapes.csv", shapes_csv}};
-    return outfile_write_parts(dir, files, 3, &c, err, errsize);
+    static const outfile_part files[] = {{"modes.json", modes_json},
+                                         {"modes.csv", modes_csv},
+                                         {"mode_shapes.csv", shapes_csv},
+                                         {"rotor_outline.csv", outline_csv}};
+    return outfile_write_parts(dir, files, 4, &c, err, errsize);
 }
 
 /* --- Campbell -------------------------------------------------------------- */

@@ -212,6 +212,42 @@ static double largest_phase(const pcsv *t, int k, int cm, int cxr, int cyr)
     return phi;
 }
 
+/* The largest radius of rotor_outline.csv (shaft sections and disks), or 0
+   when the folder has none. */
+static double outline_radius(const plot_folder *pf)
+{
+    char path[4096], err[256];
+    pcsv t;
+    plot_path(path, sizeof path, pf->dir, "rotor_outline.csv");
+    if (pcsv_read(path, 1000000, &t, err, sizeof err)) return 0;
+    int c0 = pcsv_col(&t, "r0_m"), c1 = pcsv_col(&t, "r1_m");
+    double r = 0;
+    for (long i = 0; c0 >= 0 && c1 >= 0 && i < t.nrows; i++)
+        r = fmax(r, fmax(pcsv_num(&t, i, c0), pcsv_num(&t, i, c1)));
+    pcsv_free(&t);
+    return r;
+}
+
+/* The rotor drawn along the axis in the lower part of a mode's panel, on
+   the y2 axis in metres (radii to scale): the shaft's outer contour (its
+   two edges), the disks as bars of their radius, the bearings as
+   triangles under the shaft.  Four curves. */
+static int outline_curves(FILE *f)
+{
+    static const char *const parts[4] = {
+        "(column(2) == 1 ? column(3) : NaN):5:($4 - $3):($6 - $5) with vectors nohead lw 1.5 "
+        "lc rgb '#707070' title \"shaft\"",
+        "(column(2) == 1 ? column(3) : NaN):(-$5):($4 - $3):($5 - $6) with vectors nohead lw 1.5 "
+        "lc rgb '#707070' notitle",
+        "(column(2) == 2 ? column(3) : NaN):(-$5):(0):(2 * $5) with vectors nohead lw 4 "
+        "lc rgb '#303030' title \"disks\"",
+        "(column(2) == 3 ? column(3) : NaN):(y2_bearing) with points pt 9 ps 1.5 "
+        "lc rgb '#b03030' title \"bearings\""};
+    for (int i = 0; i < 4; i++)
+        fprintf(f, ", \\\n  '../rotor_outline.csv' skip 1 using %s axes x1y2", parts[i]);
+    return 4;
+}
+
 void plot_modes(const plot_folder *pf, plot_figs *figs)
 {
     char path[4096], err[256];
@@ -240,6 +276,13 @@ void plot_modes(const plot_folder *pf, plot_figs *figs)
         fputs("\nunset title\nset xlabel \"axial position z [m]\"\n", f);
         fputs("set ylabel \"displacement (normalised)\"\nset key top right font \",8\"\n", f);
         fputs("# x and y at the instant the largest component is real (plot_modal.c)\n", f);
+        double R = outline_radius(pf);
+        if (R > 0) /* the rotor's drawing in the lowest fifth: y2 from −1.4 R to 8 R */
+            fprintf(f,
+                    "# the rotor outline (rotor_outline.csv) to scale on y2, under the shapes\n"
+                    "set y2range [%.17g:%.17g]\nunset y2tics\nset ytics nomirror\n"
+                    "y2_bearing = %.17g\n",
+                    -1.4 * R, 8.0 * R, -1.2 * R);
         for (int k = 1; k <= nmodes; k++) {
             char head[160] = "";
             if (have_md) {
@@ -279,6 +322,7 @@ void plot_modes(const plot_folder *pf, plot_figs *figs)
                     curves++;
                 }
             }
+            if (R > 0) curves += outline_curves(f);
             fputc('\n', f);
         }
         fputs("unset multiplot\n", f);

@@ -47,7 +47,8 @@ endif()
 # campbell: 4 modes × (forward, backward) + the 1X line + the markers of
 # critical speeds unbalance excites, of those it does not, and of heavily
 # damped crossings; modes: the two-disk rotor's 6 modes
-# (models/two_disk.rotor's modes analysis), 6 panels × (x, y, semi-major axis);
+# (models/two_disk.rotor's modes analysis), 6 panels × (x, y, semi-major axis,
+# and the rotor outline: the shaft's two edges, the disks, the bearings);
 # bode: JR.C's semi-major axis, the refined peak of its one resonance
 # (the bounce mode) as a point and a label, and its x phase; time: JR.C.x, .y and the
 # rub's fn, ft, fx, fy; amplitude: rms, pp, maxforce; spectrum: x and y;
@@ -56,7 +57,7 @@ endif()
 # frf: |H| and phase of three outputs; critical_map: 4 criticals and the two
 # bearings' kxx, kyy; stability: the log decrement.
 set(figures
-  campbell/campbell:12 flexible-modes/modes:18 unbalance/bode:4 unbalance/polar:1
+  campbell/campbell:12 flexible-modes/modes:42 unbalance/bode:4 unbalance/polar:1
   transient/time:6 transient/orbit-JR.C:1 transient/orbit-R1:1 sweep/amplitude:3 sweep/bifurcation:1
   spectrum/spectrum:2 spectrum/orbit-JR.C:1 static/shaft:6
   frf/frf:6 critical_map/critical_map:8 stability/stability:1)
@@ -107,6 +108,27 @@ foreach(entry ${figures})
     endif()
   endforeach()
 endforeach()
+
+# the rotor outline under the mode shapes is the two-disk rotor's geometry
+# (models/two_disk.rotor): six 250 mm elements of 50 mm outer diameter from
+# z = 0 to 1.5 m; disks at 0.5 m and 1 m drawn with sqrt(2 Ip / m), for an
+# annulus sqrt(ro² + ri²): sqrt(0.14² + 0.025²) = 0.14221462653 m and
+# sqrt(0.175² + 0.025²) = 0.17677669530 m; bearings at 0 and 1.5 m
+file(READ ${WORK}/res/flexible-modes/rotor_outline.csv outline)
+foreach(row "\n1,1,0,0\\.25,0\\.025000000000000001,0\\.025000000000000001\n"
+    "\n1,1,1\\.25,1\\.5,0\\.025000000000000001,0\\.025000000000000001\n"
+    "\n1,2,0\\.5,0\\.5,0\\.142214626533[0-9]*,0\\.142214626533[0-9]*\n"
+    "\n1,2,1,1,0\\.176776695296[0-9]*,0\\.176776695296[0-9]*\n"
+    "\n1,3,0,0,0,0\n" "\n1,3,1\\.5,1\\.5,0,0\n")
+  if(NOT outline MATCHES "${row}")
+    message(FATAL_ERROR "rotor_outline.csv lacks a row matching ${row}:\n${outline}")
+  endif()
+endforeach()
+string(REGEX MATCHALL "\n1,1," elements "${outline}")
+list(LENGTH elements nel)
+if(NOT nel EQUAL 6)
+  message(FATAL_ERROR "rotor_outline.csv has ${nel} shaft elements, expected 6")
+endif()
 
 # the force's orbit reads the rub's f_x and f_y columns of transient.csv
 file(STRINGS ${WORK}/res/transient/transient.csv header LIMIT_COUNT 1)
