@@ -37,10 +37,9 @@ function(same name field value from to)
     message(FATAL_ERROR "--set ${field}=${value} changed nothing")
   endif()
 endfunction()
-# a range, with units on both ends, with spaces, and with the unit on one end only
+# a range, with units on both ends and with the unit on one end only (with
+# spaces: the Lua case below)
 same(sector R1.sector "-30deg..60deg" "sector 10 deg .. 200 deg;" "sector -30 deg .. 60 deg;")
-same(sector_spaced R1.sector "-30 deg .. 60 deg" "sector 10 deg .. 200 deg;"
-  "sector -30 deg .. 60 deg;")
 same(sector_one_unit R1.sector "0..1.5rad" "sector 10 deg .. 200 deg;" "sector 0 rad .. 1.5 rad;")
 # a pair
 same(offset R1.offset "0.03mm,-0.02mm" "offset 0 mm, 0 mm;" "offset 0.03 mm, -0.02 mm;")
