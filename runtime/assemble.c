@@ -10,6 +10,7 @@
 
 #include "runtime/laws/bearing.h"
 #include "runtime/laws/coef_table.h"
+#include "runtime/journal_finite.h"
 #include "runtime/laws/journal.h"
 #include "runtime/laws/disk.h"
 #include "runtime/laws/shaft.h"
@@ -471,9 +472,16 @@ void asm_bearing_stamp(const ir_model *m, const ir_bearing *b, const double *spe
 int asm_journal_stamp(const ir_model *m, const ir_element *e, const double *speeds, asm_stamp *st)
 {
     double coef[BEARING_NCOEF] = {0}, eps;
-    if (e->kind != LAW_JOURNAL || !journal_linear(e->param, speeds[e->at.rotor], coef + BEARING_KXX,
-                                                  coef + BEARING_CXX, &eps))
-        return 0;
+    if (e->kind != LAW_JOURNAL) return 0;
+    const double *p = e->param;
+    double w = speeds[e->at.rotor];
+    int rc =
+        p[JOURNAL_MODEL] == JOURNAL_FINITE
+            ? jfin_linear(p, w, JFIN_GRID_DEFAULT, coef + BEARING_KXX, coef + BEARING_CXX, &eps)
+            : journal_linear(p, w, coef + BEARING_KXX, coef + BEARING_CXX, &eps);
+    if (rc == 0) return 0;
+    if (rc < 0) /* the finite film's solve failed: no silent stiff-less bearing */
+        for (int i = 0; i < BEARING_NCOEF; i++) coef[i] = NAN;
     bearing_seat seat;
     seat_of(m, e->at.node, e->at.offset, -1, 0.0, -1, &seat);
     bearing_stamp_make(&seat, coef, st);

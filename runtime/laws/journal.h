@@ -58,8 +58,14 @@
     X(JOURNAL_LOAD_X, .name = "load", .unit = "N", .json = "load_x_N",                             \
       .flags = LAW_FIELD | LAW_PAIR, .when = LAW_IF(JOURNAL_FILM, EQ, SFD_PI))                     \
     X(JOURNAL_LOAD_Y, .name = "load", .unit = "N", .json = "load_y_N",                             \
-      .when = LAW_IF(JOURNAL_FILM, EQ, SFD_PI))
+      .when = LAW_IF(JOURNAL_FILM, EQ, SFD_PI))                                                    \
+    X(JOURNAL_MODEL, .name = "model", .json = "model", .flags = LAW_FIELD | LAW_CHOICE,            \
+      .words = "short finite",                                                                     \
+      .hint = "short (Ocvirk) or finite (a Reynolds solve on a grid, for the linearised film)")
 enum { JOURNAL_PARAMS(LAW_ENUM) JOURNAL_NPARAM };
+/* JOURNAL_MODEL: the film the linearised coefficients come from
+   (runtime/journal_finite.h for the finite one); in time the film is short. */
+enum { JOURNAL_SHORT, JOURNAL_FINITE };
 
 /* The outputs a probe records, in out[]'s order. */
 #define JOURNAL_OUTPUTS      "fx", "fy", "fr", "ft", "eccentricity"
@@ -176,6 +182,29 @@ static inline int journal_equilibrium(const double *p, double omega, double d[2]
     return 1;
 }
 
+/* The stiffness k and damping c of the journal (xx, xy, yx, yy) from those
+   of its canonical frame, kc and cc (the load along −y, the spin about +z):
+   mirrored for a spin about −z (x → −x), turned from −y to the load. */
+static inline void journal_frame(const double *p, double omega, const double kc[4],
+                                 const double cc[4], double k[4], double c[4])
+{
+    const double pi = 3.141592653589793;
+    double m = omega < 0 ? -1 : 1, beta = atan2(p[JOURNAL_LOAD_Y], p[JOURNAL_LOAD_X]) + 0.5 * pi;
+    double R[4] = {cos(beta), -sin(beta), sin(beta), cos(beta)};
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2; j++) {
+            double sk = 0, sc = 0;
+            for (int r = 0; r < 2; r++)
+                for (int q = 0; q < 2; q++) {
+                    double mir = (r == 0 ? m : 1) * (q == 0 ? m : 1); /* S a S, S = diag(m, 1) */
+                    sk += R[2 * i + r] * mir * kc[2 * r + q] * R[2 * j + q];
+                    sc += R[2 * i + r] * mir * cc[2 * r + q] * R[2 * j + q];
+                }
+            k[2 * i + j] = sk;
+            c[2 * i + j] = sc;
+        }
+}
+
 /* The linearised stiffness k and damping c (xx, xy, yx, yy, row-major; the
    force on the journal is −k δd − c δḋ) about the equilibrium under the
    load at speed omega, and its eccentricity; false when it has no load. */
@@ -198,21 +227,8 @@ static inline int journal_linear(const double *p, double omega, double k[4], dou
     b[2] = b[1];
     double G = p[JOURNAL_VISCOSITY] * 0.5 * p[JOURNAL_DIAMETER] * L * L * L *
                journal_sommerfeld(e) / (4 * cl * cl * cl);
-    /* the frame: mirrored for a spin about −z, turned from −y to the load */
-    double m = omega < 0 ? -1 : 1, beta = atan2(ly, lx) + 0.5 * pi;
-    double R[4] = {cos(beta), -sin(beta), sin(beta), cos(beta)};
-    for (int i = 0; i < 2; i++)
-        for (int j = 0; j < 2; j++) {
-            double sk = 0, sc = 0;
-            for (int r = 0; r < 2; r++)
-                for (int q = 0; q < 2; q++) {
-                    double mir = (r == 0 ? m : 1) * (q == 0 ? m : 1); /* S a S, S = diag(m, 1) */
-                    sk += R[2 * i + r] * mir * a[2 * r + q] * R[2 * j + q];
-                    sc += R[2 * i + r] * mir * b[2 * r + q] * R[2 * j + q];
-                }
-            k[2 * i + j] = G * fabs(omega) * sk;
-            c[2 * i + j] = G * sc;
-        }
+    for (int i = 0; i < 4; i++) a[i] *= G * fabs(omega), b[i] *= G;
+    journal_frame(p, omega, a, b, k, c);
     *eps = e;
     return 1;
 }
