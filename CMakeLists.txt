@@ -111,7 +111,7 @@ target_link_libraries(whirl_grammar PUBLIC whirl_base)
 add_library(whirl_compiler STATIC
   compiler/eval.c compiler/fields.c compiler/names.c
   compiler/check.c compiler/check_rotor.c compiler/check_speed.c compiler/check_bearing.c
-  compiler/check_coef_table.c compiler/coef_range.c
+  compiler/check_coef_table.c compiler/coef_range.c compiler/check_journal.c
   compiler/check_analysis.c compiler/check_element.c compiler/check_crack.c compiler/check_axial.c compiler/check_sim.c
   compiler/check_law.c compiler/magnitude.c compiler/check_damping.c compiler/check_section.c
   compiler/check_modal.c compiler/check_maneuver.c compiler/check_events.c

@@ -3,6 +3,7 @@
  */
 #include "compiler/front.h"
 
+#include "compiler/check_journal.h"
 #include "compiler/coef_range.h"
 
 #include "grammar/parse.h"
@@ -100,7 +101,8 @@ ir_model *front_compile(front_unit *unit, const char *path, const char *text, si
         diag_oom(&unit->diag);
         return NULL;
     }
-    if (mag_check(ir, &unit->diag) > 0) { /* before any solver sees the numbers */
+    if (mag_check(ir, &unit->diag) + check_journal_models(ir, &unit->diag) > 0) {
+        /* before any solver sees the numbers */
         ir_free(ir);
         return NULL;
     }
