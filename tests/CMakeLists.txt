@@ -55,6 +55,8 @@ whirl_test(validation_sfd validation/test_sfd.c)
 whirl_test(validation_journal validation/test_journal.c)
 # The finite-length film against Raimondi & Boyd, grid convergence, the short limit.
 whirl_test(validation_journal_finite validation/test_journal_finite.c)
+# A rigid rotor on short journals: the oil-whip threshold closed form, modes and time.
+whirl_test(validation_journal_whip validation/test_journal_whip.c)
 whirl_test(validation_misalignment validation/test_misalignment.c)
 whirl_test(validation_rolling validation/test_rolling.c)
 whirl_test(validation_casing validation/test_casing.c)
