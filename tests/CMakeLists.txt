@@ -57,6 +57,11 @@ whirl_test(validation_journal validation/test_journal.c)
 whirl_test(validation_journal_finite validation/test_journal_finite.c)
 # A rigid rotor on short journals: the oil-whip threshold closed form, modes and time.
 whirl_test(validation_journal_whip validation/test_journal_whip.c)
+# models/compressor_whip.rotor: the whip onset in a run-up against its modes' threshold.
+add_executable(validation_compressor_whip validation/test_compressor_whip.c)
+target_link_libraries(validation_compressor_whip PRIVATE whirl_testlib)
+add_test(NAME validation_compressor_whip COMMAND validation_compressor_whip
+  ${CMAKE_SOURCE_DIR}/models/compressor_whip.rotor)
 whirl_test(validation_misalignment validation/test_misalignment.c)
 whirl_test(validation_rolling validation/test_rolling.c)
 whirl_test(validation_casing validation/test_casing.c)
