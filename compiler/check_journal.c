@@ -8,12 +8,16 @@
 
 #include <math.h>
 
-/* The analyses that run the journal's nonlinear film. */
-static int runs_film(int kind)
+/* The analyses that run the journal's nonlinear film (a static analysis
+   unless it leaves the nonlinear elements out; modes about the equilibrium
+   take the film's tangent there). */
+static int runs_film(const ir_analysis *a)
 {
-    return kind == IR_ANALYSIS_TRANSIENT || kind == IR_ANALYSIS_SWEEP ||
-           kind == IR_ANALYSIS_BIFURCATION || kind == IR_ANALYSIS_SPECTRUM ||
-           kind == IR_ANALYSIS_WATERFALL || kind == IR_ANALYSIS_STATIC || kind == IR_ANALYSIS_HBM;
+    int k = a->kind;
+    if (k == IR_ANALYSIS_STATIC) return !a->rigid_supports && !a->exclude_nonlinear;
+    if (k == IR_ANALYSIS_MODES || k == IR_ANALYSIS_CAMPBELL) return a->about_equilibrium;
+    return k == IR_ANALYSIS_TRANSIENT || k == IR_ANALYSIS_SWEEP || k == IR_ANALYSIS_BIFURCATION ||
+           k == IR_ANALYSIS_SPECTRUM || k == IR_ANALYSIS_WATERFALL || k == IR_ANALYSIS_HBM;
 }
 
 int check_journal_models(const ir_model *ir, diag_ctx *d)
@@ -33,12 +37,13 @@ int check_journal_models(const ir_model *ir, diag_ctx *d)
             continue;
         }
         for (int k = 0; k < ir->nanalyses; k++) {
-            if (!runs_film(ir->analyses[k].kind)) continue;
+            if (!runs_film(&ir->analyses[k])) continue;
             diag_error(d, at,
                        "journal '%s' has model finite, which analysis %s (line %d) cannot run: "
-                       "in time the film is the short (Ocvirk) one, and a Reynolds solve on the "
-                       "grid at every step is not built; use model short for it, or keep the "
-                       "finite film for modes, campbell, unbalance and frf",
+                       "it uses the journal's nonlinear film, which is the short (Ocvirk) one (a "
+                       "Reynolds solve on the grid at each evaluation of the film is not built); "
+                       "use model short for it, or keep the finite film for modes, campbell, "
+                       "unbalance and frf about the loaded equilibrium",
                        el->name, ir_analysis_name(ir->analyses[k].kind), ir->analyses[k].src.line);
             errors++;
             break;
