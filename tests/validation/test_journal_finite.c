@@ -19,7 +19,8 @@
  *                    ε 0.6: 1.07, 46.72  0.8: 0.261, 31.04  0.9: 0.0736, 21.85
  *
  *    Their numbers are three-figure results of a relaxation on a coarse
- *    grid (1958): within 2 % in S and 1° in φ is the test;
+ *    grid (1958): within 2 % in S and 1° in φ is the test; the other way,
+ *    the load of their S at L/D = 1 puts the journal at their ε;
  *  - grid convergence: S at L/D = 1/2, ε = 0.6 on grids 30×3 … 240×24
  *    converges at the scheme's order 2 (observed order 1.7 … 2.4);
  *  - the short-bearing limit: as L/D → 0 the load and attitude tend to
@@ -71,6 +72,25 @@ static void raimondi_boyd(void)
     }
     printf("against Raimondi & Boyd: S within %.2g, phi within %.2f deg\n", worst_s, worst_p);
     jfin_free(w);
+}
+
+/* The other way: the load of R&B's S at L/D = 1 (W = μΩR³L/(πc²S)) puts
+   the journal at their ε (within 0.005: S within 2 % moves ε by less
+   where |d ln S/dε| > 4, as here), and the film carries it there. */
+static void load_to_eccentricity(void)
+{
+    static const double eps[] = {0.2, 0.4, 0.6, 0.8, 0.9},
+                        S[] = {0.631, 0.264, 0.121, 0.0446, 0.0188};
+    double p[JOURNAL_NPARAM] = {0}, k[4], c[4], e, w = 500, R = 0.02, cl = 60e-6;
+    p[JOURNAL_CLEARANCE] = cl, p[JOURNAL_DIAMETER] = 2 * R, p[JOURNAL_LENGTH] = 2 * R;
+    p[JOURNAL_VISCOSITY] = 0.02, p[JOURNAL_MODEL] = JOURNAL_FINITE;
+    for (int i = 0; i < 5; i++) {
+        p[JOURNAL_LOAD_Y] = -0.02 * w * R * R * R * 2 * R / (M_PI * cl * cl * S[i]);
+        CHECK(jfin_linear(p, w, JFIN_GRID_DEFAULT, k, c, &e) == 1);
+        printf("L/D 1, S %.4g (W %.5g N): eps %.5f (R&B %.1f)\n", S[i], -p[JOURNAL_LOAD_Y], e,
+               eps[i]);
+        CHECK(fabs(e - eps[i]) < 0.005);
+    }
 }
 
 static void convergence(void)
@@ -186,6 +206,7 @@ static void modes_use_it(void)
 int main(void)
 {
     raimondi_boyd();
+    load_to_eccentricity();
     convergence();
     short_limit();
     frames();
