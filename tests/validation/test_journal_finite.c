@@ -76,7 +76,7 @@ static void raimondi_boyd(void)
 
 /* The other way: the load of R&B's S at L/D = 1 (W = μΩR³L/(πc²S)) puts
    the journal at their ε (within 0.005: S within 2 % moves ε by less
-   where |d ln S/dε| > 4, as here), and the film carries it there. */
+   where |d ln S/dε| > 4, as here). */
 static void load_to_eccentricity(void)
 {
     static const double eps[] = {0.2, 0.4, 0.6, 0.8, 0.9},
