@@ -103,7 +103,7 @@ int main(int argc, char **argv)
     if (!ir) return test_report("compressor_whip");
     double lo = 6000 * RPM, hi = 9000 * RPM;
     CHECK(creal(weakest(ir, lo)) < 0 && creal(weakest(ir, hi)) > 0);
-    for (int i = 0; i < 50 && hi - lo > 1e-9 * hi; i++) {
+    for (int i = 0; i < 50 && hi - lo > 1e-7 * hi; i++) { /* far below the 1.6 % tolerance */
         double w = 0.5 * (lo + hi);
         if (creal(weakest(ir, w)) < 0)
             lo = w;
