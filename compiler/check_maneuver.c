@@ -301,13 +301,6 @@ void check_maneuver(chk *c, const ast_stmt *s)
     if (s->npairs)
         CHK_ERROR(c, s->pairs[0].key_loc, "unexpected '%s' in 'maneuver %s'", s->pairs[0].key,
                   v.name);
-    if (c->m->dofset == IR_DOFS_ALL) {
-        CHK_ERROR(c, s->head_loc,
-                  "maneuvers act on lateral and torsion DOFs only so far; this model has 'dofs "
-                  "all' (the maneuver's axial terms are not built yet): use 'dofs lateral + "
-                  "torsion;'");
-        return;
-    }
     man_slots sl = {NULL, NULL, NULL};
     int errors = c->diag->nerrors, nprofiles = 0;
     for (int i = 0; i < s->nbody && !c->diag->oom; i++)

@@ -1,9 +1,9 @@
 /*
  * maneuver.c — a maneuver's matrices and loads on the assembled system
  * (maneuver.h), body by body from runtime/laws/maneuver.h: disks, point
- * masses and rigid bodies at their node, shaft elements integrated over
- * their length with their own shape functions (4-point Gauss, exact for
- * these polynomials), pedestal masses at their bearing's seat.
+ * masses and rigid bodies at their node (axial DOF included with `dofs
+ * all`), shaft elements integrated over their length with their own shape functions (4-point Gauss,
+ * exact for these polynomials), pedestal masses at their bearing's seat.
  */
 #include "runtime/maneuver.h"
 
@@ -82,13 +82,13 @@ static double node_z(const ir_model *ir, int node)
 
 static void add_disks(const ir_model *ir, mv_system *s)
 {
-    double I5[MAN_NC * MAN_NC] = {0}; /* the node's x, y, θx, θy, θz (IR_UX … IR_RZ) */
-    for (int i = 0; i < MAN_NC; i++) I5[i * MAN_NC + i] = 1;
+    double I6[MAN_NC * MAN_NC] = {0}; /* the node's x, y, θx, θy, θz, z (IR_UX … IR_UZ) */
+    for (int i = 0; i < MAN_NC; i++) I6[i * MAN_NC + i] = 1;
     for (int d = 0; d < ir->ndisks; d++) {
         const ir_disk *dk = &ir->disks[d];
         mv_body b;
         body_at(s, dk->mass, dk->Id, dk->Ip, dk->Ip, node_z(ir, dk->node), &b);
-        scatter_body(s, dk->rotor, &b, I5, ir->nodes[dk->node].dof, MAN_NC);
+        scatter_body(s, dk->rotor, &b, I6, ir->nodes[dk->node].dof, MAN_NC);
     }
 }
 
@@ -126,10 +126,11 @@ static void add_shaft(const ir_model *ir, const ir_shaft_element *e, mv_system *
         t = shaft_tapered_solve(L, ends);
     }
     const ir_node *a = &ir->nodes[e->node1], *b = &ir->nodes[e->node2];
-    enum { ND = 10 }; /* the lateral DOFs of both nodes, then their twists */
+    enum { ND = 12 }; /* the lateral DOFs of both nodes, their twists, their axial DOFs */
     int dofs[ND];
     for (int i = 0; i < 4; i++) dofs[i] = a->dof[i], dofs[4 + i] = b->dof[i];
     dofs[8] = a->dof[IR_RZ], dofs[9] = b->dof[IR_RZ];
+    dofs[10] = a->dof[IR_UZ], dofs[11] = b->dof[IR_UZ];
     double z1 = node_z(ir, e->node1);
     for (int q = 0; q < (tapered ? 8 : 4); q++) {
         double z, w, Nw[4], Nb[4], dNw[4], dNb[4], R[MAN_NC * ND] = {0};
@@ -148,7 +149,8 @@ static void add_shaft(const ir_model *ir, const ir_shaft_element *e, mv_system *
             R[2 * ND + iy[j]] = -sy[j] * Nb[j]; /* θx */
             R[3 * ND + ix[j]] = Nb[j];          /* θy */
         }
-        R[4 * ND + 8] = 1.0 - xi, R[4 * ND + 9] = xi; /* θz: the bar's linear twist */
+        R[4 * ND + 8] = 1.0 - xi, R[4 * ND + 9] = xi;   /* θz: the bar's linear twist */
+        R[5 * ND + 10] = 1.0 - xi, R[5 * ND + 11] = xi; /* z: the bar's linear stretch */
         mv_body bd;
         body_at(s, w * p.rhoA, w * p.rotary * p.rhoI, w * p.rotary * p.rhoJ, w * p.rhoJ, z1 + z,
                 &bd);
@@ -192,9 +194,13 @@ int mv_build(const ir_model *ir, const ir_maneuver *man, const band_mat *M, mv_s
     if (M) {
         s->gx = calloc((size_t)s->n + 1, sizeof *s->gx);
         s->gy = calloc((size_t)s->n + 1, sizeof *s->gy);
+        s->gz = calloc((size_t)s->n + 1, sizeof *s->gz);
         double *u = calloc((size_t)s->n + 1, sizeof *u);
-        int ok = s->gx && s->gy && u;
-        if (ok) unit_gravity(ir, M, IR_UX, u, s->gx), unit_gravity(ir, M, IR_UY, u, s->gy);
+        int ok = s->gx && s->gy && s->gz && u;
+        if (ok) {
+            unit_gravity(ir, M, IR_UX, u, s->gx), unit_gravity(ir, M, IR_UY, u, s->gy);
+            unit_gravity(ir, M, IR_UZ, u, s->gz); /* zero without axial DOFs */
+        }
         free(u);
         if (!ok) goto oom;
     }
@@ -223,7 +229,7 @@ void mv_free(mv_system *s)
     if (s->K)
         for (int j = 0; j < s->nk; j++) band_free(s->K[j]);
     free(s->K);
-    free(s->fa), free(s->fd), free(s->fc), free(s->fg), free(s->gx), free(s->gy);
+    free(s->fa), free(s->fd), free(s->fc), free(s->fg), free(s->gx), free(s->gy), free(s->gz);
     memset(s, 0, sizeof *s);
 }
 
@@ -245,8 +251,8 @@ void mv_coefs(const mv_system *s, double sc, double sdot, const double *w, doubl
 
 void mv_loads(const mv_system *s, double sc, double sdot, double integ, const double *w, double *f)
 {
-    maneuver_add_loads(s->n, s->nrot, s->fa, s->fd, s->fc, s->fg, s->gx, s->gy, s->g0, s->axis,
-                       s->wnorm, sc, sdot, integ, w, f);
+    maneuver_add_loads(s->n, s->nrot, s->fa, s->fd, s->fc, s->fg, s->gx, s->gy, s->gz, s->g0,
+                       s->axis, s->wnorm, sc, sdot, integ, w, f);
 }
 
 static void add_scaled(band_mat *A, double c, const band_mat *X)

@@ -26,7 +26,7 @@ typedef struct mv_system {
     int nk;               /* 2, or 2 + nrot when the maneuver turns about z */
     double *fa, *fd, *fc; /* loads per s, ṡ, s² (n each) */
     double *fg;           /* per s Ω_r: nrot × n */
-    double *gx, *gy;      /* M u for a unit gravity along x, y (NULL: no mass matrix given) */
+    double *gx, *gy, *gz; /* M u for a unit gravity along x, y, z (NULL: no mass matrix given) */
     double g0[3], axis[3], wnorm; /* the model's gravity; ω_0 / |ω_0|, |ω_0| */
     double rate_d, rate_k[2]; /* bounds of ‖M⁻¹ X‖ per unit coefficient (drift measure) */
 } mv_system;

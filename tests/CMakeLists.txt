@@ -204,6 +204,8 @@ whirl_codegen_test(runup_rub ${CG}/runup_rub.rotor "transient")
 # torsion, a pedestal and a rub in a profiled turn with pitch and roll rates
 whirl_codegen_test(maneuver_turn ${CMAKE_SOURCE_DIR}/models/maneuver_turn.rotor "transient")
 whirl_codegen_test(maneuver_dual ${CG}/maneuver_dual.rotor "transient;sweep")
+# a maneuver on axial DOFs (dofs all): the axial rows of the frame's terms, gravity turning axial
+whirl_codegen_test(maneuver_axial ${CG}/maneuver_axial.rotor "transient")
 # the frame's acceleration through a param, set at run time: loads = f₀ + slope·(n − n₀)
 # (a sweep: a transient's summary quotes its columns' statistics to the last digit)
 whirl_codegen_test(maneuver_dual_set ${CG}/maneuver_dual.rotor "sweep"

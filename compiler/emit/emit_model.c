@@ -160,9 +160,9 @@ static int collect_maneuver(const ts_system *s, emit_values *ev)
     for (int j = 0; j < m->nk; j++)
         for (long i = 0; i < (long)m->K[j]->ld * n; i++)
             rc |= add(ev, m->K[j]->a[i], "MK[%d][%ld]", j, i);
-    const double *vec[] = {m->fa, m->fd, m->fc, m->gx, m->gy};
-    static const char *const name[] = {"mfa", "mfd", "mfc", "mgx", "mgy"};
-    for (int v = 0; v < 5; v++)
+    const double *vec[] = {m->fa, m->fd, m->fc, m->gx, m->gy, m->gz};
+    static const char *const name[] = {"mfa", "mfd", "mfc", "mgx", "mgy", "mgz"};
+    for (int v = 0; v < 6; v++)
         for (int i = 0; i < n; i++) rc |= add(ev, vec[v][i], "%s[%d]", name[v], i);
     for (long i = 0; i < (long)s->nrot * n; i++) rc |= add(ev, m->fg[i], "mfg[%ld]", i);
     shape(ev, m->nk), shape(ev, m->man->nprofile);
@@ -299,7 +299,8 @@ static void write_struct(FILE *f, const emit_job *job)
             "    double bk[GEN_NBEAR + 1][4], bc[GEN_NBEAR + 1][4], bm[GEN_NBEAR + 1][4];\n"
             "    /* the maneuver's matrices and loads (runtime/maneuver.h), if it flies one */\n"
             "    double MD[GEN_MLEN], MK[GEN_MAN_NK + 1][GEN_MLEN];\n"
-            "    double mfa[GEN_MN], mfd[GEN_MN], mfc[GEN_MN], mgx[GEN_MN], mgy[GEN_MN];\n"
+            "    double mfa[GEN_MN], mfd[GEN_MN], mfc[GEN_MN], mgx[GEN_MN], mgy[GEN_MN],\n"
+            "        mgz[GEN_MN];\n"
             "    double mfg[GEN_NROT * GEN_MN];\n"
             "    /* the event timeline: on in a transient, the values at its start */\n"
             "    int ev_on;\n"

@@ -34,7 +34,11 @@
  *   stiffness ṡ K1 + s² K2 + s Ω K3
  *
  * and this file gives the blocks D, K1, K2, K3 and the loads on the body's
- * coordinates (x, y, θx, θy, θz), per unit of their coefficient (MAN_NC).  Shaft elements
+ * coordinates (x, y, θx, θy, θz, z), per unit of their coefficient (MAN_NC).
+ * The translational equation is the full 3-vector one: with axial DOFs
+ * (`dofs all`) its z row and the x–z, y–z couplings of 2m[ω_b×],
+ * m[ω̇_b×] and m[ω_b×]² act on them (models without axial DOFs drop the
+ * z row and column, the thrust bearing's reaction).  Shaft elements
  * integrate the same blocks over their length (ρA, ρI, ρJ per metre).
  */
 #ifndef WHIRL_KERNEL_MANEUVER_H
@@ -45,7 +49,7 @@
 /* The coefficients of the maneuver's matrices, in this order: D's (s), then
    K's (ṡ, s², and s Ω_r for each rotor r). */
 enum { MAN_K_RATE, MAN_K_SQUARE, MAN_K_SPIN };
-enum { MAN_NC = 5 }; /* a body's coordinates: x, y, θx, θy, θz */
+enum { MAN_NC = 6 }; /* a body's coordinates: x, y, θx, θy, θz, z (ir.h's order) */
 
 /* The profile's scale s(t), its rate ṡ and its integral ∫₀ᵗ s from points
    (t_i, s_i), increasing t: piecewise linear, constant outside.  At a point,
@@ -104,12 +108,13 @@ static inline void maneuver_coefs(int nk, double s, double sdot, const double *w
 
 /* f += the loads of (9j.4) at s, ṡ, ∫s and speeds w: fa, fd, fc (n each),
    fg (nrot × n), and the attitude's turn of gravity g0 about the unit axis
-   by wnorm ∫s on the unit-gravity loads gx, gy (NULL: none). */
+   by wnorm ∫s on the unit-gravity loads gx, gy, gz (NULL: none; gz NULL
+   without axial DOFs). */
 static inline void maneuver_add_loads(int n, int nrot, const double *fa, const double *fd,
                                       const double *fc, const double *fg, const double *gx,
-                                      const double *gy, const double g0[3], const double axis[3],
-                                      double wnorm, double s, double sdot, double integral,
-                                      const double *w, double *f)
+                                      const double *gy, const double *gz, const double g0[3],
+                                      const double axis[3], double wnorm, double s, double sdot,
+                                      double integral, const double *w, double *f)
 {
     double s2 = s * s;
     for (int i = 0; i < n; i++) f[i] += s * fa[i] + sdot * fd[i] + s2 * fc[i];
@@ -122,35 +127,48 @@ static inline void maneuver_add_loads(int n, int nrot, const double *fa, const d
     if (!gx || wnorm == 0.0 || (g0[0] == 0 && g0[1] == 0 && g0[2] == 0)) return;
     double g[3]; /* the attitude turned gravity: the change from g_B(0) */
     maneuver_attitude(g0, axis, wnorm * integral, g);
-    double dx = g[0] - g0[0], dy = g[1] - g0[1];
+    double dx = g[0] - g0[0], dy = g[1] - g0[1], dz = g[2] - g0[2];
     for (int i = 0; i < n; i++) f[i] += dx * gx[i] + dy * gy[i];
+    if (gz && dz != 0.0)
+        for (int i = 0; i < n; i++) f[i] += dz * gz[i];
 }
 
-/* The blocks of one body, row-major 5×5 over (x, y, θx, θy, θz), added to
-   D, K1, K2, K3 (per s, ṡ, s², s Ω), for the maneuver's ω_0 = w. */
+/* The translational blocks m (2[ω×], [ω×], [ω×]²) over (x, y, z): the
+   Coriolis, Euler and centripetal terms of (9j.2) on the body's
+   coordinates i[3] (x, y, z) of an n-wide block. */
+static inline void maneuver_translation_blocks(double m, const double w[3], const int i[3], int n,
+                                               double *D, double *K1, double *K2)
+{
+    double W[3][3] = {{0, -w[2], w[1]}, {w[2], 0, -w[0]}, {-w[1], w[0], 0}}; /* [ω×] */
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++) {
+            int at = i[a] * n + i[b], p = (a + 1) % 3, q = (a + 2) % 3;
+            D[at] += 2.0 * m * W[a][b];
+            K1[at] += m * W[a][b];
+            /* ωωᵀ − |ω|² I: centrifugal softening on the diagonal */
+            K2[at] += a == b ? -m * (w[p] * w[p] + w[q] * w[q]) : m * w[a] * w[b];
+        }
+}
+
+/* The blocks of one body, row-major 6×6 over (x, y, θx, θy, θz, z), added
+   to D, K1, K2, K3 (per s, ṡ, s², s Ω), for the maneuver's ω_0 = w. */
 static inline void maneuver_body_blocks(double m, double Id, double Ip, const double w[3],
-                                        double D[25], double K1[25], double K2[25], double K3[25])
+                                        double D[36], double K1[36], double K2[36], double K3[36])
 {
     double wx = w[0], wy = w[1], wz = w[2], e = Ip - Id;
-    enum { X, Y, TX, TY, TZ, N = MAN_NC };
-    D[X * N + Y] += -2.0 * m * wz; /* Coriolis 2m ω×u̇ */
-    D[Y * N + X] += 2.0 * m * wz;
+    enum { X, Y, TX, TY, TZ, Z, N = MAN_NC };
+    static const int xyz[3] = {X, Y, Z};
+    maneuver_translation_blocks(m, w, xyz, N, D, K1, K2); /* Coriolis, m ω̇×u, m ω×(ω×u) */
     D[TX * N + TY] += (Ip - 2.0 * Id) * wz;
     D[TY * N + TX] += -(Ip - 2.0 * Id) * wz;
     D[TX * N + TZ] += Ip * wy; /* the twist rate's spin momentum turned by ω_b */
     D[TY * N + TZ] += -Ip * wx;
     D[TZ * N + TX] += -Ip * wy;
     D[TZ * N + TY] += Ip * wx;
-    K1[X * N + Y] += -m * wz; /* m ω̇×u */
-    K1[Y * N + X] += m * wz;
     K1[TX * N + TY] += e * wz;
     K1[TY * N + TX] += -e * wz;
     K1[TZ * N + TX] += -e * wy;
     K1[TZ * N + TY] += e * wx;
-    K2[X * N + X] += -m * (wy * wy + wz * wz); /* m ω×(ω×u): centrifugal softening */
-    K2[X * N + Y] += m * wx * wy;
-    K2[Y * N + X] += m * wx * wy;
-    K2[Y * N + Y] += -m * (wx * wx + wz * wz);
     K2[TX * N + TX] += e * (wz * wz - wy * wy);
     K2[TX * N + TY] += e * wx * wy;
     K2[TY * N + TX] += e * wx * wy;
@@ -163,22 +181,24 @@ static inline void maneuver_body_blocks(double m, double Id, double Ip, const do
     K3[TZ * N + TY] += -Ip * wy;
 }
 
-/* The loads on one body at r (from C), over (x, y, θx, θy, θz), added to
+/* The loads on one body at r (from C), over (x, y, θx, θy, θz, z), added to
    fa, fd, fc, fg (per s, ṡ, s², s Ω), for the maneuver's a_0 = a and
    ω_0 = w; Jz is the inertia of its twist (Ip; a shaft's ρJ even where its
    lateral rotary inertia is left out). */
 static inline void maneuver_body_loads(double m, double Id, double Ip, double Jz, const double a[3],
-                                       const double w[3], const double r[3], double fa[5],
-                                       double fd[5], double fc[5], double fg[5])
+                                       const double w[3], const double r[3], double fa[6],
+                                       double fd[6], double fc[6], double fg[6])
 {
     double wr[3] = {w[1] * r[2] - w[2] * r[1], w[2] * r[0] - w[0] * r[2],
                     w[0] * r[1] - w[1] * r[0]};
-    double wwr[2] = {w[1] * wr[2] - w[2] * wr[1], w[2] * wr[0] - w[0] * wr[2]};
+    double wwr[3] = {w[1] * wr[2] - w[2] * wr[1], w[2] * wr[0] - w[0] * wr[2],
+                     w[0] * wr[1] - w[1] * wr[0]};
     double e = Ip - Id;
-    for (int i = 0; i < 2; i++) {
-        fa[i] += -m * a[i];
-        fd[i] += -m * wr[i];
-        fc[i] += -m * wwr[i];
+    static const int at[3] = {0, 1, 5}; /* x, y, z */
+    for (int i = 0; i < 3; i++) {
+        fa[at[i]] += -m * a[i];
+        fd[at[i]] += -m * wr[i];
+        fc[at[i]] += -m * wwr[i];
     }
     fd[2] += -Id * w[0];
     fd[3] += -Id * w[1];

@@ -43,6 +43,23 @@
  *    M = Ḣ + ω_b × H, differentiated numerically in φ, φ̇ at φ = 0: its
  *    damping, stiffness and constant torque equal s D + Ω G, ṡ K1 + s² K2 +
  *    s Ω K3 and −(ṡ f_α + s² f_c + s Ω f_g) for every ω_0, s, ṡ, Ω.
+ * 11. Axial DOFs (`dofs all`), the same body on an axial spring k_z at A
+ *    (and a drive K_d on its twist), in a frame yawing steadily at w about
+ *    y with an axial acceleration a_z, its origin at X = (X0, 0, Z0) from
+ *    the centre (the body's centre at r = X + 0.2 m ẑ).  The translational
+ *    equation m(ü + 2ω×u̇ + ω×(ω×u)) + K u = −m(a + ω×(ω×r)) with ω = w ŷ,
+ *    ω×u̇ = w(ż, 0, −ẋ), ω×(ω×u) = −w²(x, 0, z), reads
+ *        m ẍ + 2m w ż + (2k − m w²) x = m w² r_x
+ *        m z̈ − 2m w ẋ + (k_z − m w²) z = −m a_z + m w² r_z
+ *        m ÿ + 2k y = 0
+ *    so the static offsets are x = m w² r_x/(2k − m w²) and
+ *    z = m (w² r_z − a_z)/(k_z − m w²), and for x, z ∝ e^{iνt}
+ *        (k_x' − m ν²)(k_z' − m ν²) − 4 m² w² ν² = 0,
+ *    k_x' = 2k − m w², k_z' = k_z − m w²: a quadratic in ν², whose two
+ *    roots (the Coriolis-coupled pair) and √(2k/m) must be modes.  And a
+ *    frame pitched by φ about x (a pull-up's ∫ω) sees gravity −g ŷ turned
+ *    to (0, −g cos φ, g sin φ): the axial load m g sin φ (the change from
+ *    level flight) on the body's axial DOF.
  * 7. Energy: an undamped spinning rotor under a pure translational
  *    acceleration a_b(t) (a load −M u_a s(t), no frame rotation): average-
  *    acceleration Newmark keeps ½vᵀMv + ½qᵀKq − Σ Δqᵀ(f_n + f_n+1)/2
@@ -255,7 +272,7 @@ static const char *general = "gravity 1 gn direction -y;\n"
 static void convergence_of(ir_model *ir, const char *what)
 {
     const double T = 0.04, h0 = 4e-4;
-    enum { MAXN = 5 };
+    enum { MAXN = 6 };
     double ref[MAXN], qn[3][MAXN], qr[3][MAXN];
     int nq = ir->ndof;
     if (nq > MAXN) exit(2);
@@ -484,8 +501,8 @@ static void body_kernel(void)
     const double w0[3] = {3, -2, 25}, sc = 0.7, sd = 1.3, W = 300, e = 1e-6;
     double w[3], dw[3], zero[3] = {0, 0, 0};
     for (int i = 0; i < 3; i++) w[i] = sc * w0[i], dw[i] = sd * w0[i];
-    double D[25] = {0}, K1[25] = {0}, K2[25] = {0}, K3[25] = {0};
-    double fa[5] = {0}, fd[5] = {0}, fc[5] = {0}, fg[5] = {0}, r[3] = {0, 0, 0};
+    double D[36] = {0}, K1[36] = {0}, K2[36] = {0}, K3[36] = {0};
+    double fa[6] = {0}, fd[6] = {0}, fc[6] = {0}, fg[6] = {0}, r[3] = {0, 0, 0};
     maneuver_body_blocks(m, Id, Ip, w0, D, K1, K2, K3);
     maneuver_body_loads(m, Id, Ip, Ip, zero, w0, r, fa, fd, fc, fg);
     double M0[3];
@@ -500,13 +517,93 @@ static void body_kernel(void)
         euler_torque(w, dw, W, zero, up, Dp);
         euler_torque(w, dw, W, zero, um, Dm);
         for (int i = 0; i < 3; i++) {
-            int at = (2 + i) * 5 + (2 + j);
+            int at = (2 + i) * MAN_NC + (2 + j);
             double G = (i == 0 && j == 1) ? Ip : (i == 1 && j == 0) ? -Ip : 0; /* disk.h */
             double kw = sd * K1[at] + sc * sc * K2[at] + sc * W * K3[at];
             CHECK_NEAR((Mp[i] - Mm[i]) / (2 * e), kw, 1e-6 * (1 + fabs(kw)));
             CHECK_NEAR((Dp[i] - Dm[i]) / (2 * e), sc * D[at] + W * G, 1e-6 * (1 + W * Ip));
         }
     }
+}
+
+static const char *axial_fmt =
+    "dofs all;\n"
+    "rigid R { speed %s; mass 10 kg; Id 0.5 kg*m^2; Ip 0.2 kg*m^2; cg 200 mm;\n"
+    "  station A at 0 mm; station B at 400 mm; }\n"
+    "bearing BA at R.A { k 1e6 N/m; kzz 5e5 N/m; } bearing BB at R.B { k 1e6 N/m; }\n"
+    "drive DR at R.A { stiffness 2e4 N*m/rad; }\n%s";
+
+static void axial_dofs(void)
+{
+    const double w = 20, kz = 5e5, az = 30, rx = 0.5, rz = 1.0 + 0.2, g = 9.80665;
+    const char *yaw = "maneuver Y { acceleration 0 m/s^2, 0 m/s^2, 30 m/s^2;\n"
+                      "  angular_velocity 0 rad/s, 20 rad/s, 0 rad/s; at 0.5 m, 0 m, 1 m; }\n"
+                      "analysis modes { modes 6; maneuver Y; }\n";
+    char text[2048];
+    static const double spins[] = {0, 400};
+    for (int i = 0; i < 2; i++) {
+        char sp[64];
+        snprintf(sp, sizeof sp, "%g rad/s", spins[i]);
+        snprintf(text, sizeof text, axial_fmt, sp, yaw);
+        ir_model *ir = test_compile(text);
+        if (!ir) exit(2);
+        CHECK(ir->ndof == 6);
+        CHECK(fabs(ir->nodes[0].z - 0.2) < 1e-15); /* the body's node at its centre */
+        double q[6];
+        static_state(ir, q);
+        const int *d = ir->nodes[0].dof;
+        CHECK_CLOSE(q[d[IR_UX]], m * w * w * rx / (2 * k - m * w * w), 1e-12);
+        CHECK_CLOSE(q[d[IR_UZ]], m * (w * w * rz - az) / (kz - m * w * w), 1e-12);
+        CHECK_NEAR(q[d[IR_UY]], 0.0, 1e-18);
+        ir_free(ir);
+    }
+    snprintf(text, sizeof text, axial_fmt, "0 rpm", yaw);
+    ir_model *ir = test_compile(text);
+    if (!ir) exit(2);
+    double kx = 2 * k - m * w * w, kzp = kz - m * w * w;
+    double B = -(m * kx + m * kzp + 4 * m * m * w * w), disc = sqrt(B * B - 4 * m * m * kx * kzp);
+    double want[3] = {sqrt((-B + disc) / (2 * m * m)), sqrt((-B - disc) / (2 * m * m)),
+                      sqrt(2 * k / m)};
+    asm_system sys;
+    char err[256];
+    CHECK(asm_build(ir, &sys) == 0);
+    CHECK(asm_set_maneuver(&sys, ir, ir_maneuver_of(ir, &ir->analyses[0]), err, sizeof err) == 0);
+    double speeds[1] = {0};
+    modal_result mr;
+    CHECK(modal_solve(ir, &sys, speeds, 1, 6, &mr, err, sizeof err) == 0);
+    int found[3] = {0, 0, 0};
+    for (int j = 0; j < mr.nmodes; j++)
+        for (int i = 0; i < 3; i++) found[i] += fabs(mr.modes[j].freq - want[i]) <= 1e-9 * want[i];
+    printf("axial yaw: coupled pair %.12g, %.12g rad/s (uncoupled %.12g, %.12g)\n", want[0],
+           want[1], sqrt(kx / m), sqrt(kzp / m));
+    for (int i = 0; i < 3; i++) CHECK(found[i] == 1);
+    CHECK(fabs(want[1] - sqrt(kzp / m)) > 1e-4 * want[1]); /* the coupling is seen */
+    modal_free(&mr);
+    asm_free(&sys);
+    ir_free(ir);
+
+    /* a pitch about x: gravity turns into the axial direction */
+    snprintf(text, sizeof text, axial_fmt, "0 rpm",
+             "gravity 1 gn direction -y;\n"
+             "maneuver P { angular_velocity 0.5 rad/s, 0 rad/s, 0 rad/s; }\n"
+             "analysis transient { duration 1 ms; step 1 ms; maneuver P; }\n");
+    ir = test_compile(text);
+    if (!ir) exit(2);
+    ts_system ts;
+    CHECK(ts_build_maneuver(ir, ir_maneuver_of(ir, &ir->analyses[0]), &ts, err, sizeof err) == 0);
+    double f[6] = {0}, f0[6] = {0}, spin[1] = {0}, T = 1.3, phi = 0.5 * T;
+    mv_loads(ts.man, 1.0, 0.0, T, spin, f);
+    mv_loads(ts.man, 1.0, 0.0, 0.0, spin, f0);
+    const int *d = ir->nodes[0].dof;
+    CHECK_CLOSE(f[d[IR_UZ]] - f0[d[IR_UZ]], m * g * sin(phi), 1e-12);
+    CHECK_CLOSE(f[d[IR_UY]] - f0[d[IR_UY]], -m * g * (cos(phi) - 1), 1e-12);
+    ts_free(&ts);
+    ir_free(ir);
+    /* every term at once, spinning, with the axial DOF: the integrators agree */
+    snprintf(text, sizeof text, axial_fmt, "4000 rpm", general);
+    ir = test_compile(text);
+    if (!ir) exit(2);
+    convergence_of(ir, "with axial DOFs");
 }
 
 int main(void)
@@ -521,5 +618,6 @@ int main(void)
     casing_offsets();
     torsion_turn();
     body_kernel();
+    axial_dofs();
     return test_report("validation_maneuver");
 }

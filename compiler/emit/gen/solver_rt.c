@@ -108,7 +108,7 @@ static void gen_external(void *ctx, double t, const double *w, const double *alp
                   alpha, theta, f);
     excite_frame(gen_frame, GEN_NFRAME, alpha, f);
     if (GEN_MAN)
-        maneuver_add_loads(GEN_N, GEN_NROT, d->mfa, d->mfd, d->mfc, d->mfg, d->mgx, d->mgy,
+        maneuver_add_loads(GEN_N, GEN_NROT, d->mfa, d->mfd, d->mfc, d->mfg, d->mgx, d->mgy, d->mgz,
                            gen_man_g0, gen_man_axis, gen_man_wnorm, w[GEN_NROT], alpha[GEN_NROT],
                            theta[GEN_NROT], w, f);
 }
@@ -272,8 +272,9 @@ static void gen_maneuver_static(const struct gen_data *d, const double *K0, doub
         if (ck[j] == 0.0) continue;
         for (size_t i = 0; i < len; i++) Km[i] += ck[j] * d->MK[j][i];
     }
-    maneuver_add_loads(GEN_N, GEN_NROT, d->mfa, d->mfd, d->mfc, d->mfg, d->mgx, d->mgy, gen_man_g0,
-                       gen_man_axis, gen_man_wnorm, w[GEN_NROT], al[GEN_NROT], th[GEN_NROT], w, fm);
+    maneuver_add_loads(GEN_N, GEN_NROT, d->mfa, d->mfd, d->mfc, d->mfg, d->mgx, d->mgy, d->mgz,
+                       gen_man_g0, gen_man_axis, gen_man_wnorm, w[GEN_NROT], al[GEN_NROT],
+                       th[GEN_NROT], w, fm);
 }
 
 static int gen_static_start(const struct gen_data *d, double *q0)
