@@ -314,6 +314,7 @@ void check_maneuver(chk *c, const ast_stmt *s)
 
 int check_maneuver_ref(chk *c, fieldset *fs, ir_analysis_kind kind)
 {
+    (void)kind; /* every analysis that asks takes one */
     src_loc loc;
     const char *name = field_name(fs, "maneuver", 0, &loc);
     if (!name) return -1;
@@ -322,12 +323,6 @@ int check_maneuver_ref(chk *c, fieldset *fs, ir_analysis_kind kind)
         const char *near = sym_suggest(c, name, SYM_MANEUVER);
         CHK_ERROR(c, loc, "'maneuver' expects a maneuver, and '%s' is not one%s%s%s", name,
                   near ? "; did you mean '" : "", near ? near : "", near ? "'?" : "");
-        return -1;
-    }
-    if (kind == IR_ANALYSIS_UNBALANCE) {
-        CHK_ERROR(c, loc,
-                  "the unbalance analysis does not take a maneuver yet (its static offset and "
-                  "frame terms are not in the harmonic solution): use a transient or a sweep");
         return -1;
     }
     return y->index; /* −1 if the maneuver itself had errors (reported there) */

@@ -1,10 +1,12 @@
 /*
  * dynamic.c — dynamic stiffness in band storage and its complex solve
- * (LAPACK zgbsv), shared by the unbalance response and the FRFs.
+ * (LAPACK zgbsv), shared by the unbalance response and the FRFs; a
+ * steady maneuver's terms added when the system flies one.
  */
 #include "runtime/dynamic.h"
 
 #include "runtime/assemble.h"
+#include "runtime/maneuver.h"
 
 #include <lapacke.h>
 #include <string.h>
@@ -35,6 +37,23 @@ static void add_dynamic(void *ctx, const asm_stamp *st)
         }
 }
 
+/* Z += K_m + iω D_m of a steady maneuver (s = 1, ṡ = 0: K₂ + Σ Ω_r K₃,r and
+   D, docs/physics.md §9j), in complex band storage. */
+static void add_maneuver(const ts_system *sys, const double *speeds, double w, double complex *ab)
+{
+    const mv_system *m = sys->man;
+    int n = sys->n, k = sys->k, ld = 3 * k + 1;
+    double cd, ck[2 + IR_MAX_ROTORS];
+    mv_coefs(m, 1.0, 0.0, speeds, &cd, ck);
+    for (int j = 0; j < n; j++)
+        for (int i = j - k < 0 ? 0 : j - k; i <= j + k && i < n; i++) {
+            size_t at = (size_t)(2 * k + i - j) + (size_t)j * m->D->ld;
+            double kk = 0;
+            for (int c = 0; c < m->nk; c++) kk += ck[c] * m->K[c]->a[at];
+            ab[(size_t)(2 * k + i - j) + (size_t)j * ld] += kk + I * w * cd * m->D->a[at];
+        }
+}
+
 void dyn_assemble(const ts_system *sys, const double *speeds, double w, double complex *ab)
 {
     int n = sys->n, k = sys->k, ld = 3 * k + 1;
@@ -49,6 +68,7 @@ void dyn_assemble(const ts_system *sys, const double *speeds, double w, double c
         }
     dyn_target t = {k, w, ab}; /* bearings that vary and loaded journals: at these speeds */
     asm_frequency_stamps(sys->ir, speeds, add_dynamic, &t);
+    if (sys->man) add_maneuver(sys, speeds, w, ab);
 }
 
 /* Lateral motion alone: the twist and axial DOFs' rows and columns become
@@ -78,7 +98,7 @@ int dyn_solve(const ts_system *sys, const double *speeds, double w, double compl
 {
     int n = sys->n, k = sys->k, ld = 3 * k + 1;
     dyn_assemble(sys, speeds, w, ab);
-    dyn_lateral_only(sys, ab);
+    if (!sys->man) dyn_lateral_only(sys, ab); /* a maneuver couples twist and axial motion */
     _Static_assert(sizeof(lapack_int) == sizeof(int), "lapack_int is int");
     return LAPACKE_zgbsv(LAPACK_COL_MAJOR, n, k, k, 1, (lapack_complex_double *)ab, ld,
                          (lapack_int *)ipiv, (lapack_complex_double *)X, n) == 0

@@ -6,7 +6,11 @@
  *
  * for a force F e^{iωt} with the rotors at speeds Ω_r: x(t) = Re(X e^{iωt}),
  * bearings whose coefficients vary with speed and loaded journals taken at
- * those speeds (asm_frequency_stamps).
+ * those speeds (asm_frequency_stamps).  When the system flies a maneuver
+ * (sys->man), its steady terms join: Z += K₂ + Σ Ω_r K₃,r + iω D
+ * (docs/physics.md §9j, s = 1), and the solve keeps the twist and axial
+ * DOFs, which the frame's Coriolis and stiffness terms couple to lateral
+ * motion.
  * Z has the band of the system (half-bandwidth k); it is stored for
  * LAPACK's zgbsv (kl = ku = k, leading dimension 3k + 1) and solved there.
  * The unbalance response (runtime/unbalance.h) and the frequency response
@@ -32,8 +36,8 @@ void dyn_lateral_only(const ts_system *sys, double complex *ab);
 
 /* X = Z(w)⁻¹ F of the lateral motion: X holds F on entry (n), the response
    on return (0 on twist and axial DOFs, which no linear term couples to
-   lateral motion); ab and ipiv (n) are the work space.  0, or −1 if Z(w) is singular (a resonance
-   of an undamped model). */
+   lateral motion; under a maneuver, their coupled response); ab and ipiv (n) are the work space. 0,
+   or −1 if Z(w) is singular (a resonance of an undamped model). */
 int dyn_solve(const ts_system *sys, const double *speeds, double w, double complex *X,
               double complex *ab, int *ipiv);
 

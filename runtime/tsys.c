@@ -255,6 +255,31 @@ int ts_static_stiffness(const ts_system *s, double *K)
     return 0;
 }
 
+int ts_maneuver_steady(const ts_system *s, const double *speeds, double *q)
+{
+    int n = s->n;
+    size_t size = (size_t)s->K->ld * n;
+    double *work = malloc(size * sizeof *work + 1), *K = malloc(size * sizeof *K + 1);
+    double *f = malloc((size_t)n * sizeof *f + 1);
+    int *ipiv = malloc((size_t)(n ? n : 1) * sizeof *ipiv), rc = -1;
+    if (work && K && f && ipiv) {
+        double ck[2 + IR_MAX_ROTORS], cd;
+        band_mat kv = {.n = n, .k = s->k, .ld = s->K->ld, .a = K};
+        memcpy(K, s->K->a, size * sizeof *K);
+        asm_varying_add(s->ir, speeds, 1.0, NULL, NULL, &kv);
+        mv_coefs(s->man, 1.0, 0.0, speeds, &cd, ck);
+        mv_add_stiffness(s->man, ck, &kv);
+        memcpy(f, s->fgrav, (size_t)n * sizeof *f);
+        mv_loads(s->man, 1.0, 0.0, 0.0, speeds, f);
+        rc = band_ops_static(n, s->k, s->K->ld, K, f, s->hold, s->nhold, factor_band, (void *)s,
+                             work, ipiv, q)
+                 ? 1
+                 : 0;
+    }
+    free(work), free(K), free(f), free(ipiv);
+    return rc;
+}
+
 /* The static deflection (tsys.h), so that a run's start allocates nothing;
    bearings that vary with speed at the speeds of t = 0, a maneuver's
    steady terms at t = 0.  0, or −1 when out of memory. */

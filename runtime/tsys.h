@@ -97,6 +97,13 @@ void ts_free(ts_system *s);
    out of memory. */
 int ts_static_stiffness(const ts_system *s, double *K);
 
+/* The static state of the steady maneuver (full scale: s = 1, ṡ = 0,
+   gravity at its t = 0 attitude) with the rotors at `speeds`:
+   (K + K_m) q = f_grav + f_m, the bearings that vary with speed at those
+   speeds, the held DOFs at zero.  0, 1 when K + K_m is singular (q zero),
+   or −1 when out of memory.  Needs s->man. */
+int ts_maneuver_steady(const ts_system *s, const double *speeds, double *q);
+
 /* External force at time t given the rotors' speeds, accelerations and
    angles: f = gravity + unbalance + harmonic.  No allocation. */
 void ts_external(const ts_system *s, double t, const double *w, const double *alpha,

@@ -12,6 +12,7 @@
 #include "runtime/io/table.h"
 #include "runtime/laws/bearing.h"
 #include "runtime/laws/shaft.h"
+#include "runtime/maneuver.h"
 #include "runtime/modal.h"
 #include "runtime/probe.h"
 
@@ -569,7 +570,13 @@ static void write_summary(FILE *f, const ir_model *ir, const ir_analysis *a, con
     jw_string(&w, "reference_rotor", ir->rotors[a->reference].name);
     if (nonlinear_elements(ir))
         jw_string(&w, "note", "linear model: the nonlinear elements are left out");
-    if (ir->dofset != IR_DOFS_LATERAL)
+    if (sys->man) {
+        jw_string(&w, "maneuver", sys->man->man->name);
+        jw_string(&w, "maneuver_note",
+                  "the steady maneuver's Coriolis, stiffness and gyroscopic terms are in the "
+                  "response; its constant loads (with gravity) give a static offset, apart from "
+                  "it, in unbalance_static.csv");
+    } else if (ir->dofset != IR_DOFS_LATERAL)
         jw_string(&w, "torsion_note",
                   "lateral and torsional motion are uncoupled in the linear response: the "
                   "unbalance's coupling is of second order, so torsion is not excited");
@@ -597,12 +604,76 @@ static void write_summary(FILE *f, const ir_model *ir, const ir_analysis *a, con
     jw_finish(&w);
 }
 /* The table and the summary, both opened before anything is written, so
-   that a run puts both into place or neither. */
+   that a run puts both into place or neither; under a maneuver also the
+   static offsets' table. */
 typedef struct ub_files {
-    tab_writer *table;
+    tab_writer *table, *statics;
     outfile json;
     int json_open;
 } ub_files;
+
+/* --- the steady maneuver's static offset, apart from the response ---------- */
+
+/* Whether the maneuver turns gravity in the engine frame (its rotation not
+   along gravity): gravity's load is then harmonic at |ω_b|, not static. */
+static int gravity_turns(const ts_system *sys)
+{
+    const mv_system *m = sys->man;
+    if (!sys->has_gravity || m->wnorm == 0.0) return 0;
+    const double *g = m->g0, *e = m->axis;
+    double c[3] = {e[1] * g[2] - e[2] * g[1], e[2] * g[0] - e[0] * g[2], e[0] * g[1] - e[1] * g[0]};
+    double gn = sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    return sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) > 1e-12 * gn;
+}
+
+/* The static table: the speed, then x and y of every station probe. */
+static tab_writer *statics_open(const char *dir, const ir_analysis *a, int nstations, char *err,
+                                size_t errsize)
+{
+    int nc = 2 + 2 * nstations;
+    char **names = calloc((size_t)nc, sizeof *names);
+    const char **units = calloc((size_t)nc, sizeof *units);
+    char *path = path_join(dir, "unbalance_static.csv");
+    tab_writer *t = NULL;
+    int ok = names && units && path && (names[0] = strdup("speed_rpm")) &&
+             (names[1] = strdup("speed_rad_s"));
+    for (int p = 0, c = 2; ok && p < a->nprobes; p++) {
+        if (a->probes[p].kind != IR_PROBE_STATION) continue;
+        for (int k = 0; ok && k < 2; k++) {
+            size_t len = strlen(a->probes[p].name) + 12;
+            if (!(names[c] = malloc(len)))
+                ok = 0;
+            else
+                snprintf(names[c++], len, "%s.%s_static", a->probes[p].name, k ? "y" : "x");
+        }
+    }
+    for (int c = 0; units && c < nc; c++) units[c] = c == 0 ? "rpm" : c == 1 ? "rad/s" : "m";
+    if (!ok)
+        snprintf(err, errsize, "out of memory for the result files");
+    else
+        t = tab_open(path, nc, (const char *const *)names, units, err, errsize);
+    free_names(names, nc), free(units), free(path);
+    return t;
+}
+
+/* The static offset at the speeds of d (set by speed_row) into a row of
+   the static table: the speed, then each station's x, y.  0, or −1: out
+   of memory. */
+static int statics_row(const ir_model *ir, const ir_analysis *a, const ts_system *sys, ub_data *d,
+                       double W, double *q, double *row)
+{
+    int rc = ts_maneuver_steady(sys, d->speeds, q);
+    if (rc < 0) return -1;
+    for (int i = 0; i < sys->n; i++) d->X[i] = rc ? NAN : q[i];
+    row[0] = W * 30 / M_PI, row[1] = W;
+    for (int p = 0, c = 2; p < a->nprobes; p++) {
+        if (a->probes[p].kind != IR_PROBE_STATION) continue;
+        double complex x, y;
+        modal_point_xy(ir, d->X, a->probes[p].at.node, a->probes[p].at.offset, &x, &y);
+        row[c++] = creal(x), row[c++] = creal(y);
+    }
+    return 0;
+}
 
 static int files_open(ub_files *f, const char *dir, const ub_data *d, char *err, size_t errsize)
 {
@@ -630,6 +701,7 @@ static int files_close(ub_files *f, const char *dir, int ok, char *err, size_t e
 {
     int rc = 0;
     if (f->table && tab_close(f->table, ok, err, errsize)) rc = -1, ok = 0;
+    if (f->statics && tab_close(f->statics, ok, err, errsize)) rc = -1, ok = 0;
     if (f->json_open && outfile_close(&f->json, ok) && ok) {
         snprintf(err, errsize, "cannot write %s/unbalance.json: %s", dir, io_strerror(errno));
         rc = -1;
@@ -665,17 +737,42 @@ int ub_run_report(const ir_model *ir, const ir_analysis *a, const an_context *cx
         return -1;
     }
     ts_system sys;
-    if (ts_build(ir, &sys, err, errsize)) return -1;
+    const ir_maneuver *man = ir_maneuver_of(ir, a);
+    if (ts_build_maneuver(ir, man, &sys, err, errsize)) return -1;
+    if (man && gravity_turns(&sys)) {
+        snprintf(err, errsize,
+                 "maneuver '%s' turns gravity in the engine frame (its rotation is not along "
+                 "gravity), so gravity's load is harmonic at %.6g rad/s, not static: the unbalance "
+                 "analysis takes a steady maneuver whose rotation is along gravity, or a model "
+                 "without gravity; use a transient or a sweep",
+                 man->name, sys.man->wnorm);
+        ts_free(&sys);
+        return -1;
+    }
     ub_data d;
     ub_files f = {0};
+    double *qs = man ? calloc((size_t)sys.n + 1, sizeof *qs) : NULL, *srow = NULL;
     int rc = data_init(&d, ir, a, &sys, err, errsize);
     if (rc == 0) rc = files_open(&f, cx->dir, &d, err, errsize);
+    if (rc == 0 && man) {
+        srow = calloc((size_t)(2 + 2 * d.nstations), sizeof *srow);
+        if (!qs || !srow)
+            rc = -1, snprintf(err, errsize, "out of memory for the maneuver's static offsets");
+        else if (!(f.statics = statics_open(cx->dir, a, d.nstations, err, errsize)))
+            rc = -1;
+    }
     for (long i = 0; rc == 0 && i < d.npts; i++) {
         speed_row(ir, a, &sys, &d, i, ub_speed(a, i));
         if (tab_row(f.table, d.row))
             rc = -1, snprintf(err, errsize, "cannot write %s/unbalance.csv: %s", cx->dir,
                               io_strerror(errno));
+        if (rc == 0 && man && statics_row(ir, a, &sys, &d, ub_speed(a, i), qs, srow))
+            rc = -1, snprintf(err, errsize, "out of memory for the maneuver's static offsets");
+        if (rc == 0 && man && tab_row(f.statics, srow))
+            rc = -1, snprintf(err, errsize, "cannot write %s/unbalance_static.csv: %s", cx->dir,
+                              io_strerror(errno));
     }
+    free(qs), free(srow);
     if (rc == 0 && refine_peaks(ir, a, &sys, &d))
         rc = -1, snprintf(err, errsize, "out of memory refining the unbalance response's peaks");
     if (rc == 0) write_summary(f.json.f, ir, a, cx, start, &sys, &d);

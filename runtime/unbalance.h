@@ -10,7 +10,10 @@
  *     and axial motion are not excited in this linear response),
  * so x(t) = Re(X e^{iωt}).  Rotors at different speeds excite different
  * frequencies; their responses are given separately.  Nonlinear elements
- * are not part of this linear analysis (a note says so).
+ * are not part of this linear analysis (a note says so).  Under a steady
+ * maneuver (the analysis' `maneuver M;`) the frame's terms join the solve
+ * (runtime/dynamic.h) and its constant loads' static offset is written
+ * apart (unbalance_static.csv); one that turns gravity is refused.
  *
  *   unbalance.csv   per speed: for each excitation and station probe, the
  *                   amplitudes and phases of x and y and the orbit's

@@ -61,6 +61,7 @@ whirl_test(validation_steady_state validation/test_steady_state.c)
 whirl_test(validation_sweep validation/test_sweep.c)
 # Maneuvering flight: the frame's terms against closed forms (docs/physics.md §10).
 whirl_test(validation_maneuver validation/test_maneuver.c)
+whirl_test(validation_maneuver_unbalance validation/test_maneuver_unbalance.c)
 whirl_test(validation_bearing_tables validation/test_bearing_tables.c)
 whirl_test(validation_spectra validation/test_spectra.c)
 whirl_test(validation_unbalance_peaks validation/test_unbalance_peaks.c)
