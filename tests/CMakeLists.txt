@@ -166,7 +166,11 @@ add_test(NAME lua_fuzz_api COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/
 file(GLOB EXAMPLE_SCRIPTS ${CMAKE_SOURCE_DIR}/models/*.lua)
 foreach(script ${EXAMPLE_SCRIPTS})
   get_filename_component(stem ${script} NAME_WE)
-  add_test(NAME lua_example_${stem} COMMAND whirl script ${script}
+  set(script_args)
+  if(stem STREQUAL "maneuver_dual_rotor") # the whole scenario takes minutes: a short run
+    set(script_args quick ${CMAKE_CURRENT_BINARY_DIR}/maneuver_dual_rotor.out)
+  endif()
+  add_test(NAME lua_example_${stem} COMMAND whirl script ${script} ${script_args}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 

@@ -1,0 +1,200 @@
+-- The maneuvering-flight paper's computations on models/maneuver_dual_rotor.rotor,
+-- for level flight and for the hovering turn at 10 gn:
+--   1. the amplitude of disk 4 against the inner-rotor speed, 10-550 rad/s
+--      step 10, without rub (the paper's Fig. 7), with the static offset
+--      (the mean position of disk 4: the turn moves it in x and y);
+--   2. the rub sweep, 200-300 rad/s step 2, with rub (clearance 0.05 mm level,
+--      0.1 mm in the turn): lateral and torsional amplitude of disk 4 (the
+--      torsional one its twist relative to disk 1, as the paper defines it),
+--      the share of the cycle in contact and the contact's angular extent
+--      (local or full-cycle rub), Poincare points once an inner revolution
+--      (bifurcation diagram, with period counts), and the spectrum of disk 4's
+--      x at each speed (waterfall).
+--
+--   whirl script models/maneuver_dual_rotor.lua [quick] [OUTDIR]
+--
+-- "quick" runs three speeds of each range with short settling (the test,
+-- tests/CMakeLists.txt); without it the full ranges run.  The tables are
+-- written to OUTDIR (default maneuver_dual_rotor.out/): curve_LEVEL.csv,
+-- rub_LEVEL.csv, poincare_LEVEL.csv, waterfall_LEVEL.csv for LEVEL in level
+-- and turn.  Step sizes and revolutions are the options below.
+
+local quick = arg[1] == "quick"
+local outdir = arg[quick and 2 or 1] or "maneuver_dual_rotor.out"
+local here = arg[0]:match("^(.*/)") or "./"
+local m = whirl.load(here .. "maneuver_dual_rotor.rotor")
+
+local opt = {
+    steps_per_rev = 128, -- steps an inner revolution
+    max_step = 2.5e-4, -- s, at low speeds
+    settle_rev = 40, settle_min = 1.0, -- revolutions, and at least this many seconds
+    keep_rev = 16, -- revolutions kept for the measures
+    samples_per_rev = 32, -- recorded samples an inner revolution
+    curve = {10, 550, 10}, rub = {200, 300, 2}, -- rad/s
+}
+if quick then
+    opt.settle_rev, opt.settle_min, opt.keep_rev = 6, 0.0, 4
+    opt.curve, opt.rub = {150, 450, 300}, {240, 250, 10}
+end
+
+local conditions = {
+    {name = "level", maneuver = nil, clearance = "0.05 mm"},
+    {name = "turn", maneuver = "TURN", clearance = "0.1 mm"},
+}
+
+-- One steady state at inner speed W (rad/s): the kept samples.
+local function steady(W, cond, clearance)
+    m:set("W1", string.format("%.17g rad/s", W))
+    m:set("clearance", clearance)
+    local T = 2 * math.pi / W
+    local every = opt.steps_per_rev // opt.samples_per_rev
+    local h = T / opt.steps_per_rev
+    if h > opt.max_step then -- keep the samples at fixed angles: whole steps a sample
+        local k = math.ceil(h / opt.max_step)
+        h, every = h / k, every * k
+    end
+    local settle = math.max(opt.settle_rev, math.ceil(opt.settle_min / T))
+    local nrev = settle + opt.keep_rev
+    local r, err = m:transient{duration = nrev * T, step = h, every = every, quiet = true,
+                               record = {"LP.D1", "LP.D4", "CASE.C", "R4"},
+                               maneuver = cond.maneuver}
+    if err then io.stderr:write(string.format("W = %g rad/s: %s\n", W, err)) end
+    local n = #r.t
+    local first = n - opt.keep_rev * opt.samples_per_rev
+    return r, math.max(first, 1), n, T
+end
+
+-- The measures of the kept samples [a, b] of r.
+local function measures(r, a, b)
+    local x, y = r["LP.D4.x"], r["LP.D4.y"]
+    local mx, my, n = 0, 0, b - a + 1
+    for i = a, b do mx, my = mx + x[i], my + y[i] end
+    mx, my = mx / n, my / n
+    local amp, tmin, tmax, contact = 0, math.huge, -math.huge, 0
+    local bins, nb = {}, 36
+    for i = a, b do
+        amp = math.max(amp, math.sqrt((x[i] - mx) ^ 2 + (y[i] - my) ^ 2))
+        local tw = r["LP.D4.twist"][i] - r["LP.D1.twist"][i]
+        tmin, tmax = math.min(tmin, tw), math.max(tmax, tw)
+        if r["R4.fn"][i] > 0 then
+            contact = contact + 1
+            local ang = math.atan(y[i] - r["CASE.C.y"][i], x[i] - r["CASE.C.x"][i])
+            bins[math.floor((ang + math.pi) / (2 * math.pi) * nb) % nb] = true
+        end
+    end
+    local span = 0
+    for _ in pairs(bins) do span = span + 1 end
+    return {mx = mx, my = my, amp = amp, tors = 0.5 * (tmax - tmin),
+            contact = contact / n, span_deg = span * 360 / nb}
+end
+
+-- Poincare points (x, y of disk 4 once an inner revolution) and their count
+-- of distinct clusters: n <= 8 is period-n, more is quasi-periodic or chaotic.
+local function poincare(r, a, b)
+    local pts, step = {}, opt.samples_per_rev
+    for i = b, a, -step do pts[#pts + 1] = {r["LP.D4.x"][i], r["LP.D4.y"][i]} end
+    local scale = 0
+    for _, p in ipairs(pts) do scale = math.max(scale, math.abs(p[1]), math.abs(p[2])) end
+    local distinct = {}
+    for _, p in ipairs(pts) do
+        local new = true
+        for _, q in ipairs(distinct) do
+            if math.abs(p[1] - q[1]) + math.abs(p[2] - q[2]) < 1e-3 * scale then new = false end
+        end
+        if new then distinct[#distinct + 1] = p end
+    end
+    return pts, #distinct
+end
+
+-- The one-sided amplitude spectrum of disk 4's x over the kept samples (Hann
+-- window, amplitude-corrected), at multiples 0.25 .. 4 of the inner speed.
+local function spectrum(r, a, b, W)
+    local out, x, t = {}, r["LP.D4.x"], r.t
+    local n = b - a + 1
+    for k = 1, 16 do
+        local f = k * 0.25 * W
+        local re, im, wsum = 0, 0, 0
+        for i = a, b do
+            local w = 0.5 - 0.5 * math.cos(2 * math.pi * (i - a) / (n - 1))
+            re, im = re + w * x[i] * math.cos(f * t[i]), im + w * x[i] * math.sin(f * t[i])
+            wsum = wsum + w
+        end
+        out[#out + 1] = {f / (2 * math.pi), 2 * math.sqrt(re * re + im * im) / wsum}
+    end
+    return out
+end
+
+local function range(spec)
+    local v = {}
+    for W = spec[1], spec[2] + 1e-9, spec[3] do v[#v + 1] = W end
+    return v
+end
+
+os.execute("mkdir -p '" .. outdir .. "'")
+local clock0 = os.clock()
+local summary = {}
+for _, cond in ipairs(conditions) do
+    -- 1. without rub: the casing far away
+    local f = assert(io.open(outdir .. "/curve_" .. cond.name .. ".csv", "w"))
+    f:write("speed [rad/s],amp [m],x_mean [m],y_mean [m]\n")
+    local peak, at, offsets = 0, 0, {}
+    for _, W in ipairs(range(opt.curve)) do
+        local r, a, b = steady(W, cond, "10 mm")
+        local s = measures(r, a, b)
+        f:write(string.format("%.17g,%.17g,%.17g,%.17g\n", W, s.amp, s.mx, s.my))
+        if s.amp > peak then peak, at = s.amp, W end
+        offsets[#offsets + 1] = {W, s.mx, s.my}
+    end
+    f:close()
+    -- 2. the rub sweep
+    local fr = assert(io.open(outdir .. "/rub_" .. cond.name .. ".csv", "w"))
+    fr:write("speed [rad/s],amp [m],torsion [rad],amp_norub [m],torsion_norub [rad],"
+             .. "contact [-],contact_span [deg],poincare_points [-]\n")
+    local fp = assert(io.open(outdir .. "/poincare_" .. cond.name .. ".csv", "w"))
+    fp:write("speed [rad/s],x [m],y [m]\n")
+    local fw = assert(io.open(outdir .. "/waterfall_" .. cond.name .. ".csv", "w"))
+    fw:write("speed [rad/s],f [Hz],x_amp [m]\n")
+    local rows = {}
+    for _, W in ipairs(range(opt.rub)) do
+        local r0, a0, b0 = steady(W, cond, "10 mm")
+        local s0 = measures(r0, a0, b0)
+        local r, a, b = steady(W, cond, cond.clearance)
+        local s = measures(r, a, b)
+        local pts, ndist = poincare(r, a, b)
+        for _, p in ipairs(pts) do fp:write(string.format("%.17g,%.17g,%.17g\n", W, p[1], p[2])) end
+        for _, l in ipairs(spectrum(r, a, b, W)) do
+            fw:write(string.format("%.17g,%.17g,%.17g\n", W, l[1], l[2]))
+        end
+        fr:write(string.format("%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", W, s.amp, s.tors,
+                               s0.amp, s0.tors, s.contact, s.span_deg, ndist))
+        rows[#rows + 1] = {W = W, s = s, s0 = s0, nd = ndist}
+    end
+    fr:close()
+    fp:close()
+    fw:close()
+    summary[#summary + 1] = {cond = cond, peak = peak, at = at, offsets = offsets, rows = rows}
+end
+
+for _, S in ipairs(summary) do
+    print(string.format("%s flight (rub clearance %s):", S.cond.name, S.cond.clearance))
+    print(string.format("  no rub: largest amplitude of disk 4 %.4g mm at %g rad/s", S.peak * 1e3,
+                        S.at))
+    local o1, o2 = S.offsets[1], S.offsets[#S.offsets]
+    print(string.format("  static offset of disk 4 (mean position): %g rad/s (%.4f, %.4f) mm, "
+                        .. "%g rad/s (%.4f, %.4f) mm", o1[1], o1[2] * 1e3, o1[3] * 1e3, o2[1],
+                        o2[2] * 1e3, o2[3] * 1e3))
+    print("   W (rad/s)  amp (mm) no rub   tors (mrad) no rub  contact  span (deg)  Poincare")
+    for _, row in ipairs(S.rows) do
+        print(string.format("  %8g  %7.4f %7.4f   %8.5f %8.5f   %6.3f  %6g  %4d", row.W,
+                            row.s.amp * 1e3, row.s0.amp * 1e3, row.s.tors * 1e3,
+                            row.s0.tors * 1e3, row.s.contact, row.s.span_deg, row.nd))
+    end
+end
+print(string.format("cpu %.1f s; tables in %s/", os.clock() - clock0, outdir))
+
+-- The turn's static offset (the paper's): horizontal the same at every speed,
+-- vertical changing with it (the maneuver gyroscopic moment Ip Omega w).
+local o = summary[2].offsets
+local dx, dy = math.abs(o[#o][2] - o[1][2]), math.abs(o[#o][3] - o[1][3])
+assert(dx < 0.01 * math.abs(o[1][2]) and dy > 0.1 * math.abs(o[1][3]),
+       "the turn's static offset should stay in x and move in y with the speed")
