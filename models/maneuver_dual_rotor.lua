@@ -33,8 +33,8 @@ local opt = {
     curve = {10, 550, 10}, rub = {200, 300, 2}, -- rad/s
 }
 if quick then
-    opt.settle_rev, opt.settle_min, opt.keep_rev = 6, 0.0, 4
-    opt.curve, opt.rub = {150, 450, 300}, {240, 250, 10}
+    opt.settle_rev, opt.settle_min, opt.keep_rev = 4, 0.0, 3
+    opt.curve, opt.rub = {150, 450, 300}, {240, 240, 10}
 end
 
 local conditions = {
