@@ -77,6 +77,11 @@ void fields_end(fieldset *fs)
         const char *near = suggest(s->head, fs->known, fs->nknown);
         if (s->is_param)
             CHK_ERROR(c, s->head_loc, "'param' is only allowed at the top level of the file");
+        else if (strcmp(s->head, "maneuver") == 0 && strncmp(fs->what, "analysis ", 9) == 0)
+            CHK_ERROR(c, s->head_loc,
+                      "%s does not fly a maneuver (transient, sweep, bifurcation, spectrum, "
+                      "waterfall, modes, campbell and unbalance do)",
+                      fs->what);
         else if (is_top_level_word(s->head))
             CHK_ERROR(c, s->head_loc, "'%s' belongs at the top level of the file, not in %s",
                       s->head, fs->what);
