@@ -53,6 +53,15 @@ whirl_test(validation_rub_laws validation/test_rub_laws.c)
 whirl_test(validation_blade_force validation/test_blade_force.c)
 whirl_test(validation_sfd validation/test_sfd.c)
 whirl_test(validation_journal validation/test_journal.c)
+# The finite-length film against Raimondi & Boyd, grid convergence, the short limit.
+whirl_test(validation_journal_finite validation/test_journal_finite.c)
+# A rigid rotor on short journals: the oil-whip threshold closed form, modes and time.
+whirl_test(validation_journal_whip validation/test_journal_whip.c)
+# models/compressor_whip.rotor: the whip onset in a run-up against its modes' threshold.
+add_executable(validation_compressor_whip validation/test_compressor_whip.c)
+target_link_libraries(validation_compressor_whip PRIVATE whirl_testlib)
+add_test(NAME validation_compressor_whip COMMAND validation_compressor_whip
+  ${CMAKE_SOURCE_DIR}/models/compressor_whip.rotor)
 whirl_test(validation_misalignment validation/test_misalignment.c)
 whirl_test(validation_rolling validation/test_rolling.c)
 whirl_test(validation_casing validation/test_casing.c)
@@ -387,6 +396,10 @@ add_test(NAME cli_static COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
 add_test(NAME lua_plot COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_plot.lua
   ${CMAKE_CURRENT_BINARY_DIR}/lua-plot)
 
+# The spectrum of a bearing's force on a linear Jeffcott rotor against the
+# closed forms of its 1X line.
+add_test(NAME lua_force_spectrum COMMAND whirl script
+  ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_force_spectrum.lua ${CMAKE_CURRENT_BINARY_DIR}/lua-force-spectrum)
 # Lua analysis methods refuse options that are not a table.
 add_test(NAME lua_args COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_args.lua)
 
@@ -420,6 +433,11 @@ endif()
 add_test(NAME cli_set_counts COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-set-counts
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_set_counts.cmake)
+# --set on a rub's sector (a range) and offset (a pair): the same bytes as
+# the values written in the model, from the command line and m:set.
+add_test(NAME cli_set_ranges COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-set-ranges
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_set_ranges.cmake)
 # hertz_constant K (N/m^n) gives the forces of contact F at P with K = F / P^n.
 add_test(NAME cli_hertz_constant COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DCLOSE=$<TARGET_FILE:csv_close> -DSRC=${CMAKE_SOURCE_DIR}
