@@ -70,6 +70,7 @@ whirl_test(validation_steady_state validation/test_steady_state.c)
 whirl_test(validation_sweep validation/test_sweep.c)
 # Maneuvering flight: the frame's terms against closed forms (docs/physics.md §10).
 whirl_test(validation_maneuver validation/test_maneuver.c)
+whirl_test(validation_maneuver_unbalance validation/test_maneuver_unbalance.c)
 whirl_test(validation_bearing_tables validation/test_bearing_tables.c)
 whirl_test(validation_spectra validation/test_spectra.c)
 whirl_test(validation_unbalance_peaks validation/test_unbalance_peaks.c)
@@ -174,7 +175,11 @@ add_test(NAME lua_fuzz_api COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/
 file(GLOB EXAMPLE_SCRIPTS ${CMAKE_SOURCE_DIR}/models/*.lua)
 foreach(script ${EXAMPLE_SCRIPTS})
   get_filename_component(stem ${script} NAME_WE)
-  add_test(NAME lua_example_${stem} COMMAND whirl script ${script}
+  set(script_args)
+  if(stem STREQUAL "maneuver_dual_rotor") # the whole scenario takes minutes: a short run
+    set(script_args quick ${CMAKE_CURRENT_BINARY_DIR}/maneuver_dual_rotor.out)
+  endif()
+  add_test(NAME lua_example_${stem} COMMAND whirl script ${script} ${script_args}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 
@@ -217,6 +222,8 @@ whirl_codegen_test(runup_rub ${CG}/runup_rub.rotor "transient")
 # torsion, a pedestal and a rub in a profiled turn with pitch and roll rates
 whirl_codegen_test(maneuver_turn ${CMAKE_SOURCE_DIR}/models/maneuver_turn.rotor "transient")
 whirl_codegen_test(maneuver_dual ${CG}/maneuver_dual.rotor "transient;sweep")
+# a maneuver on axial DOFs (dofs all): the axial rows of the frame's terms, gravity turning axial
+whirl_codegen_test(maneuver_axial ${CG}/maneuver_axial.rotor "transient")
 # the frame's acceleration through a param, set at run time: loads = f₀ + slope·(n − n₀)
 # (a sweep: a transient's summary quotes its columns' statistics to the last digit)
 whirl_codegen_test(maneuver_dual_set ${CG}/maneuver_dual.rotor "sweep"
