@@ -10,6 +10,7 @@ function(whirl_test name source)
 endfunction()
 
 whirl_test(unit_units unit/test_units.c)
+whirl_test(unit_rng unit/test_rng.c)
 whirl_test(unit_shaft_element unit/test_shaft_element.c)
 whirl_test(unit_shaft_sections unit/test_shaft_sections.c)
 whirl_test(unit_dof_order unit/test_dof_order.c)
@@ -129,6 +130,13 @@ add_test(NAME lua_api COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lua-events)
 add_test(NAME lua_events COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_events.lua
   ${CMAKE_SOURCE_DIR}/models/blade_off.rotor ${CMAKE_CURRENT_BINARY_DIR}/lua-events)
+# Many runs at once: whirl.map in input order, whirl.sample against the analytic
+# distribution of a linear response (docs/lua.md).
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lua-map ${CMAKE_CURRENT_BINARY_DIR}/lua-sample)
+add_test(NAME lua_map COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_map.lua
+  ${CMAKE_CURRENT_SOURCE_DIR}/lua/mc_jeffcott.rotor ${CMAKE_CURRENT_BINARY_DIR}/lua-map)
+add_test(NAME lua_sample COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_sample.lua
+  ${CMAKE_CURRENT_SOURCE_DIR}/lua/mc_jeffcott.rotor ${CMAKE_CURRENT_BINARY_DIR}/lua-sample)
 # A failed transient keeps its rows in Lua: r, err = m:transient{...} (docs/lua.md).
 add_test(NAME lua_failed_transient COMMAND whirl script
   ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_failed_transient.lua

@@ -6,12 +6,14 @@
  *   whirl.si("3000 rpm")    a quantity in SI units, and its unit
  *   whirl.read(path)        a CSV table of numbers (a results file) as a result
  *   whirl.version           the whirl version
+ *   whirl.map, whirl.sample many runs at once (lw_map.h)
  *
  * `whirl script FILE.lua ARGS...` runs FILE with the module loaded (as the
  * global `whirl`, and for require "whirl"), the arguments in `arg` as the
  * lua command gives them; an error prints its message and a traceback.
  */
 #include "compiler/lua/lw.h"
+#include "compiler/lua/lw_map.h"
 
 #include <lualib.h>
 #include <stdio.h>
@@ -42,8 +44,9 @@ static int whirl_read(lua_State *L)
     return 1;
 }
 
-static const luaL_Reg module_functions[] = {
-    {"load", lw_model_load}, {"si", whirl_si}, {"read", whirl_read}, {NULL, NULL}};
+static const luaL_Reg module_functions[] = {{"load", lw_model_load}, {"si", whirl_si},
+                                            {"read", whirl_read},    {"map", lw_map},
+                                            {"sample", lw_sample},   {NULL, NULL}};
 
 int luaopen_whirl(lua_State *L)
 {
