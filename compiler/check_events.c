@@ -270,16 +270,43 @@ static void check_action(chk *c, const ast_stmt *s, double time, int trig)
     }
 }
 
-/* `when E.OUTPUT above|below VALUE { ... }`: an element's output
-   (its probe column, R1.penetration) against a value in its unit. */
+/* `rearm VALUE` of a `when` (pair 1), in the output's unit, on the side
+   the output comes back from: below the trigger's value for `above`. */
+static bool check_rearm(chk *c, const ast_stmt *s, const char *unit, const char *what, m_trigger *g)
+{
+    if (s->npairs < 2) return true;
+    const ast_pair *r = &s->pairs[1];
+    if (strcmp(r->key, "rearm") != 0) {
+        CHK_ERROR(c, r->key_loc,
+                  "'when' takes 'rearm VALUE' after its condition, not '%s': 'when "
+                  "R1.penetration above 20 um rearm 5 um { ... }'",
+                  r->key);
+        return false;
+    }
+    if (!eval_as(c, r->value, unit, what, &g->rearm_value)) return false;
+    g->rearm = 1;
+    if (g->above ? g->rearm_value > g->value : g->rearm_value < g->value) {
+        CHK_ERROR(c, r->value->loc,
+                  "a 'when ... %s' re-arms once the output is back %s its value: the rearm "
+                  "value must not be %s it",
+                  g->above ? "above" : "below", g->above ? "below" : "above",
+                  g->above ? "above" : "below");
+        return false;
+    }
+    return true;
+}
+
+/* `when E.OUTPUT above|below VALUE [rearm VALUE2] { ... }`: an element's
+   output (its probe column, R1.penetration) against a value in its unit. */
 static void check_when(chk *c, const ast_stmt *s)
 {
-    const char *key = s->npairs == 1 ? s->pairs[0].key : "";
+    const char *key = s->npairs == 1 || s->npairs == 2 ? s->pairs[0].key : "";
     int above = !strcmp(key, "above");
     if (!s->value || !s->has_body || (!above && strcmp(key, "below") != 0)) {
         CHK_ERROR(c, s->head_loc,
-                  "'when' takes an element's output, 'above' or 'below' a value, and a block: "
-                  "'when R1.penetration above 20 um { set R1.friction to 0.3; }'");
+                  "'when' takes an element's output, 'above' or 'below' a value, an optional "
+                  "'rearm VALUE', and a block: 'when R1.penetration above 20 um { set "
+                  "R1.friction to 0.3; }'");
         return;
     }
     const ast_expr *p = s->value;
@@ -303,6 +330,7 @@ static void check_when(chk *c, const ast_stmt *s)
     char what[160];
     snprintf(what, sizeof what, "%s.%s", y->name, k->outputs[o]);
     if (!eval_as(c, s->pairs[0].value, unit, what, &g.value)) return;
+    if (!check_rearm(c, s, unit, what, &g)) return;
     model *m = c->m;
     m_trigger *grown = chk_realloc(c, m->triggers, (size_t)m->ntriggers + 1, sizeof *grown);
     if (!grown) return;
@@ -392,6 +420,30 @@ static void check_overlaps(chk *c)
         }
 }
 
+/* A re-armed `when` fires any number of times, its actions moved to the
+   latest firing (runtime/numerics/timeline.h): they must be steps, and so
+   must every other change of the values it changes, so that the latest
+   change is the value. */
+static void check_rearmed(chk *c)
+{
+    const model *m = c->m;
+    for (int i = 0; i < m->nevents; i++) {
+        const m_event *a = &m->events[i];
+        if (a->trigger < 0 || !m->triggers[a->trigger].rearm) continue;
+        for (int j = 0; j < m->nevents; j++) {
+            const m_event *b = &m->events[j];
+            if (!same_slot(a, b) || !(b->dur > 0)) continue;
+            CHK_ERROR(c, b->loc,
+                      b == a ? "a 'when' with 'rearm' fires again and again: it sets values, it "
+                               "does not ramp them"
+                             : "a 'when' with 'rearm' changes this value: its other changes must "
+                               "be 'set' too (the latest change is its value)");
+            if (b != a && !c->quiet) diag_note(c->diag, a->loc, "the re-armed change is here");
+            return;
+        }
+    }
+}
+
 /* Against the transients: within the longest, and Newmark (the steps
    split at events). */
 static void check_runs(chk *c)
@@ -425,5 +477,6 @@ void check_event_timeline(chk *c)
     if (m->nevents == 0) return;
     qsort(m->events, (size_t)m->nevents, sizeof *m->events, by_time);
     check_overlaps(c);
+    check_rearmed(c);
     check_runs(c);
 }

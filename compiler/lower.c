@@ -597,6 +597,7 @@ static bool lower_triggers(const model *m, ir_model *ir)
                        *to = law_kind_of(ir->nl[g->element].kind);
         v->src = src_of(g->loc);
         v->element = g->element, v->above = g->above, v->value = g->value, v->output = -1;
+        v->rearm = g->rearm, v->rearm_value = g->rearm_value;
         for (int j = 0; j < to->nout; j++)
             if (!strcmp(to->outputs[j], from->outputs[g->output])) v->output = j;
         if (v->output < 0) return false;

@@ -220,11 +220,14 @@ typedef struct m_event {
     int trigger;  /* the `when` that starts it (model.triggers), −1: at t */
 } m_event;
 
-/* `when E.OUTPUT above|below VALUE { ... }`: of element `element`. */
+/* `when E.OUTPUT above|below VALUE [rearm VALUE2] { ... }`: of element
+   `element`; rearm: fires again once re-armed beyond rearm_value. */
 typedef struct m_trigger {
     src_loc loc;
     int element, output, above;
     double value; /* SI */
+    int rearm;
+    double rearm_value; /* SI */
 } m_trigger;
 
 typedef struct model {

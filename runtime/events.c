@@ -103,8 +103,12 @@ int ev_build(const ir_model *ir, ts_system *s, ev_timeline *t, char *err, size_t
     if (!t->bk || !t->trig) return ev_oom(t, ir, err, errsize);
     for (int g = 0; g < ir->ntriggers; g++) {
         const ir_trigger *w = &ir->triggers[g];
-        t->trig[t->ntrig++] =
-            (tl_trigger){.el = w->element, .out = w->output, .above = w->above, .value = w->value};
+        t->trig[t->ntrig++] = (tl_trigger){.el = w->element,
+                                           .out = w->output,
+                                           .above = w->above,
+                                           .value = w->value,
+                                           .rearm = w->rearm,
+                                           .rearm_value = w->rearm_value};
     }
     for (int b = 0; b < ir->nbearings; b++)
         memcpy(t->bk + 4 * b, ir->bearings[b].k, 4 * sizeof(double));

@@ -570,9 +570,10 @@ static void write_events(FILE *f, const emit_job *job)
     fprintf(f, "{0, 0, 0, 0, -1}};\nstatic const tl_trigger gen_ev_trig[GEN_NTRIG + 1] = {");
     for (int k = 0; k < s->ev.ntrig; k++) {
         const tl_trigger *g = &s->ev.trig[k];
-        fprintf(f, "{%d, %d, %d, %a, 0}, ", g->el, g->out, g->above, g->value);
+        fprintf(f, "{%d, %d, %d, %a, 0, %d, %a}, ", g->el, g->out, g->above, g->value, g->rearm,
+                g->rearm_value);
     }
-    fprintf(f, "{0, 0, 0, 0, 0}};\nstatic const size_t gen_ev_off[GEN_NSLOT + 1] = {");
+    fprintf(f, "{0, 0, 0, 0, 0, 0, 0}};\nstatic const size_t gen_ev_off[GEN_NSLOT + 1] = {");
     for (int k = 0; k < s->ev.nslots; k++) {
         char m[64];
         slot_member(s, k, m, sizeof m);

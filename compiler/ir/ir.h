@@ -369,13 +369,16 @@ typedef struct ir_event {
     int trigger;  /* the trigger (ir->triggers) that starts it, −1: at t */
 } ir_event;
 
-/* `when E.OUTPUT above|below VALUE { ... }`: once, at the end of the
-   first step after which output `output` of element `element` (ir->nl)
-   is beyond value (SI). */
+/* `when E.OUTPUT above|below VALUE [rearm VALUE2] { ... }`: at the end of
+   the first step after which output `output` of element `element`
+   (ir->nl) is beyond value (SI); once, or with rearm again each time after
+   the output went back beyond rearm_value (below it for `above`). */
 typedef struct ir_trigger {
     ir_src src;
     int element, output, above;
     double value;
+    int rearm;
+    double rearm_value;
 } ir_trigger;
 
 typedef struct ir_model {

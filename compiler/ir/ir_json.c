@@ -443,6 +443,7 @@ static void write_events(jw *w, const ir_model *m)
         jw_string(w, "output", k->outputs[g->output]);
         jw_string(w, "when", g->above ? "above" : "below");
         jw_number(w, "value", g->value);
+        if (g->rearm) jw_number(w, "rearm", g->rearm_value);
         src(w, g->src);
         jw_end(w);
     }

@@ -21,8 +21,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const keys[] = {"at",    "set",  "ramp",  "to",   "over",
-                                   "angle", "when", "above", "below"};
+static const char *const keys[] = {"at",    "set",  "ramp",  "to",    "over",
+                                   "angle", "when", "above", "below", "rearm"};
 
 enum { EVENT_TEXT = 512 };
 
@@ -72,10 +72,11 @@ static void event_text(lua_State *L, const lw_model *m, int t, int i, char *buf,
         for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++)
             known |= lua_type(L, -1) == LUA_TSTRING && !strcmp(lua_tostring(L, -1), keys[k]);
         if (!known)
-            luaL_error(L,
-                       "m:events: event %d: unknown key '%s' (at or when with above or below, "
-                       "set or ramp, to, over, angle)",
-                       i, lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "?");
+            luaL_error(
+                L,
+                "m:events: event %d: unknown key '%s' (at or when with above or below and rearm, "
+                "set or ramp, to, over, angle)",
+                i, lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "?");
     }
     char path[128], at[96], to[96], over[96] = "", angle[96] = "", unit[48];
     int set = field_text(L, t, i, "set", NULL, path, sizeof path);
@@ -89,6 +90,8 @@ static void event_text(lua_State *L, const lw_model *m, int t, int i, char *buf,
     const char *wu = *wunit ? wunit : NULL;
     int above = has_when && field_text(L, t, i, "above", wu, lim, sizeof lim);
     int below = has_when && !above && field_text(L, t, i, "below", wu, lim, sizeof lim);
+    char rearm[96] = "";
+    int has_rearm = has_when && field_text(L, t, i, "rearm", wu, rearm, sizeof rearm);
     if (has_when && !above && !below)
         luaL_error(L, "m:events: event %d: 'when' needs 'above' or 'below' (a value)", i);
     if (!has_when && !field_text(L, t, i, "at", "s", at, sizeof at))
@@ -99,7 +102,8 @@ static void event_text(lua_State *L, const lw_model *m, int t, int i, char *buf,
     int has_angle = field_text(L, t, i, "angle", "rad", angle, sizeof angle);
     char head[256];
     if (has_when)
-        snprintf(head, sizeof head, "when %s %s %s", when, above ? "above" : "below", lim);
+        snprintf(head, sizeof head, "when %s %s %s%s%s", when, above ? "above" : "below", lim,
+                 has_rearm ? " rearm " : "", rearm);
     else
         snprintf(head, sizeof head, "at %s", at);
     snprintf(buf, size, "    %s { %s %s to %s%s%s%s%s; }\n", head, ramp ? "ramp" : "set", path, to,

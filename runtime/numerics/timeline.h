@@ -33,13 +33,17 @@ typedef struct tl_action {
     int trigger; /* the trigger that starts it (tl_trigger), −1: its time */
 } tl_action;
 
-/* `when E.OUTPUT above|below VALUE { ... }`: its actions start at the end
-   of the first step after which element el's output `out` is beyond
-   value; once. */
+/* `when E.OUTPUT above|below VALUE [rearm R] { ... }`: its actions start
+   at the end of the first step after which element el's output `out` is
+   beyond value; once, or (rearm) again after each step end at which the
+   output was back beyond R (below R for `above`, above R for `below`):
+   hysteresis between R and value, both judged at step ends. */
 typedef struct tl_trigger {
     int el, out, above;
     double value;
     int fired;
+    int rearm;
+    double rearm_value;
 } tl_trigger;
 
 /* Slot `slot`'s value at t (side: of a step at t), from base: its
@@ -78,14 +82,21 @@ static inline double tl_next_step(const tl_action *a, int n, double t)
 
 /* After a step that ended at t with the elements' outputs out (nout per
    element): each trigger not fired whose condition holds fires, its
-   actions starting at t.  Returns how many fired. */
+   actions starting at t (a re-armed one's actions move to t: they are
+   steps only, so the latest wins, tl_value); a fired one with rearm is
+   re-armed when its output is back beyond rearm_value.  Returns how many
+   fired. */
 static inline int tl_watch(tl_action *a, int n, tl_trigger *g, int ng, int nout, const double *out,
                            double t)
 {
     int fired = 0;
     for (int k = 0; k < ng; k++) {
-        if (g[k].fired) continue;
         double v = out[(size_t)g[k].el * nout + g[k].out];
+        if (g[k].fired) { /* re-armed back beyond its rearm value */
+            if (g[k].rearm && (g[k].above ? v < g[k].rearm_value : v > g[k].rearm_value))
+                g[k].fired = 0;
+            continue;
+        }
         if (g[k].above ? !(v > g[k].value) : !(v < g[k].value)) continue;
         g[k].fired = 1, fired++;
         for (int i = 0; i < n; i++)

@@ -95,5 +95,31 @@ m:events{}
 local none = m:transient{duration = 0.32, step = 2e-5, record = {"JR.C", "R1"}, quiet = true}
 check(none["JR.C.x"][#none["t"]] == before["JR.C.x"][#before["t"]], "m:events{} removes the timeline")
 
+-- re-armed triggers from a script mean the file's (tests/codegen/events_rearm.rotor):
+-- the same rows and the same number of fires
+local rearm_file = arg[0]:gsub("lua/test_events%.lua$", "codegen/events_rearm.rotor")
+local declared_rearm = whirl.load(rearm_file)
+local rtext = declared_rearm:text():gsub("\nevents %b{}", "\n")
+local rplain = out .. "/rearm_plain.rotor"
+f = assert(io.open(rplain, "w"))
+f:write(rtext)
+f:close()
+local rm = whirl.load(rplain)
+rm:events{{when = "R1.penetration", above = "5 um", rearm = "1 um", set = "R1.friction", to = 0.3},
+          {when = "R1.penetration", below = "2 um", rearm = 4e-6, set = "R1.friction", to = 0.1}}
+local ropts = {duration = 0.15, step = 2e-5, record = {"JR.C", "R1"}, quiet = true}
+local rwant = declared_rearm:transient(ropts)
+local rgot = rm:transient(ropts)
+local rsame = #rgot["t"] == #rwant["t"]
+for i = 1, #rwant["t"] do
+    if rgot["R1.ft"][i] ~= rwant["R1.ft"][i] or rgot["JR.C.x"][i] ~= rwant["JR.C.x"][i] then
+        rsame = false
+    end
+end
+check(rsame, "scripted re-armed triggers give the file's rows, bit for bit")
+local rdir = rm:run("transient", {out = out .. "/rearm-run", quiet = true})
+local rjs = assert(io.open(rdir .. "/transient/transient.json")):read("a")
+check(rjs:find('"triggers_fired": 7', 1, true), "the re-armed triggers fire 7 times")
+
 print(string.format("test_events.lua: %d failed", failures))
 os.exit(failures == 0 and 0 or 1)

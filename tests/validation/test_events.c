@@ -57,6 +57,19 @@
  *    orbit stays below 50 µm (about 12 µm: the start-up's beat); the rows equal those without
  * events, bit for bit (a parameter of a law out of contact enters no arithmetic, and a ramp does
  * not split steps).
+ * 6. A re-armed trigger fires as often as the hand count of its crossings says.  The rotor of
+ *    check 1 from rest with U₀ alone: its orbit |z| = |Z e^{iΩt} + A e^{λ₊t} + B e^{λ₋t}| beats
+ *    (the forward and backward free whirls against the forced one), decaying as e^{−σt}.  Its
+ *    extrema from this closed form, sampled at the step ends t_k = k·20 µs: above 8 µm the peaks
+ *    8.87, 11.91, 8.04, 10.15, 8.96, 8.16 µm at 0.010, 0.020, 0.030, 0.060, 0.099, 0.139 s; the
+ *    troughs between them 8.18, 7.76, 2.16, 3.61, 4.58 µm (0.013, 0.027, 0.040, 0.080, 0.119 s),
+ *    none below 5.2 µm after.  In a ring of 3 µm whose contact is negligible (1e-3 N/m: the
+ *    penetration is |z| − 3 µm), `when R1.penetration above 5 um rearm 1 um` fires when |z|
+ *    exceeds 8 µm and re-arms once it is below 4 µm: 3 times (0.010, 0.060, 0.099 s; the trough
+ *    of 4.58 µm does not re-arm it); `rearm 5 um` (no hysteresis) re-arms below 8 µm: 5 times
+ *    (0.010, 0.030, 0.060, 0.099, 0.139 s); without `rearm`, once.  The test also counts by the
+ *    same rule over the exact |z(t_k)| and over Newmark's rows, and shows the count decided: the
+ *    same with both thresholds moved by twice the integration's largest error.
  */
 #include "tests/support/testlib.h"
 
@@ -271,6 +284,66 @@ static void ramp_out_of_contact(rows *a, rows *b)
     CHECK(sb.factorisations == sa.factorisations && sb.factorisations == 1);
 }
 
+/* Fires of `above hi rearm lo` over |z| at the step ends of the exact solution (exact = 1) or
+   of the rows; *margin the closest any sample came to a threshold. */
+static long count_fires(const rows *r, int exact_z, double hi, double lo, double *margin)
+{
+    long fires = 0;
+    int armed = 1;
+    *margin = INFINITY;
+    for (int i = 1; i < r->n; i++) { /* row 0 is t = 0: no step ended there */
+        const double *row = r->v + (size_t)i * r->ncols;
+        double z = exact_z ? cabs(respond(200e-6 * pow(1500 * M_PI / 30, 2), 0, row[0]))
+                           : hypot(row[1], row[2]);
+        *margin = fmin(*margin, fmin(fabs(z - hi), fabs(z - lo)));
+        if (armed && z > hi)
+            armed = 0, fires++;
+        else if (!armed && z < lo)
+            armed = 1;
+    }
+    return fires;
+}
+
+static void trigger_rearms(rows *r)
+{
+    const char *base =
+        "rigid JR {\n    speed 1500 rpm;\n    mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2; cg 0 "
+        "mm;\n"
+        "    unbalance 200 g*mm at 0 deg;\n"
+        "    station A at -100 mm; station B at 100 mm; station C at 0 mm;\n}\n"
+        "bearing BA at JR.A { k 5e5 N/m; c 100 N*s/m; }\n"
+        "bearing BB at JR.B { k 5e5 N/m; c 100 N*s/m; }\n"
+        "rub R1 at JR.C { clearance 3 um; stiffness 1e-3 N/m; friction 0; radius 50 mm; }\n"
+        "analysis transient { duration 0.3 s; step 20 us; method newmark; record JR.C; }\n";
+    const char *rules[] = {"rearm 1 um", "", "rearm 5 um"};
+    const double lo[] = {4e-6, -1, 8e-6};
+    const long hand[] = {3, 1, 5};
+    for (int k = 0; k < 3; k++) {
+        char text[2048];
+        snprintf(text, sizeof text,
+                 "%sevents {\n  when R1.penetration above 5 um %s { set R1.friction to 0.3; }\n}\n",
+                 base, rules[k]);
+        tr_summary s;
+        CHECK(run(text, r, &s) == 0);
+        double m_exact, m_rows, err = 0;
+        long want = count_fires(r, 1, 8e-6, lo[k], &m_exact);
+        long rows_count = count_fires(r, 0, 8e-6, lo[k], &m_rows);
+        for (int i = 0; i < r->n; i++) {
+            const double *row = r->v + (size_t)i * r->ncols;
+            double complex z = respond(200e-6 * pow(1500 * M_PI / 30, 2), 0, row[0]);
+            err = fmax(err, cabs(row[1] + I * row[2] - z));
+        }
+        printf("trigger '%s': %ld fired, by hand %ld, by the rule on the exact orbit %ld, on the "
+               "rows %ld; largest error %.3g um\n",
+               rules[k][0] ? rules[k] : "once", s.triggers, hand[k], want, rows_count, err * 1e6);
+        for (int sh = 0; sh < 4; sh++) { /* decided: the same with the thresholds moved */
+            double d_hi = (sh & 1 ? 2 : -2) * err, d_lo = (sh & 2 ? 2 : -2) * err, unused;
+            CHECK(count_fires(r, 1, 8e-6 + d_hi, lo[k] + d_lo, &unused) == want);
+        }
+        CHECK(s.triggers == want && rows_count == want && want == hand[k]);
+    }
+}
+
 int main(void)
 {
     rows a = {0, 0, malloc((size_t)MAXROWS * 16 * sizeof(double))},
@@ -282,6 +355,7 @@ int main(void)
         stiffness_step(&a, "0.1000025", 0.1000025, 4);
         trigger_fires(&a);
         ramp_out_of_contact(&a, &b);
+        trigger_rearms(&a);
     }
     free(a.v), free(b.v);
     return test_report("events");
