@@ -166,6 +166,11 @@ typedef struct nmk_state {
     /* with varying terms (nmk_sys.vary_add): M, C, K with them at the
        factorisation's speeds, A's diagonal there, accelerations in drift */
     double *Mv, *Cv, *Kv, *Adiag, *ak;
+    /* with a timeline (nmk_sys.next_event): K at the factorisation, its
+       change since (K − Kf, once a ramp moved it), A's diagonal there and
+       the change's drift contraction, max_i Σ_j |ΔK_ij| / |A_ii| */
+    double *Kf, *Kd, *Adg, kdrift;
+    int k_moved;
     int factored;
     int newton_failed; /* the last step failed in Newton's iteration (not elsewhere) */
     int cannot_factor; /* the factorisation is not available (a solver without LAPACK) */
@@ -193,12 +198,13 @@ static inline double *nmk_vec(size_t n)
 
 static inline void nmk_free(nmk_state *s)
 {
-    double *bufs[] = {s->q,   s->v,     s->a,     s->b,     s->qt,  s->vt,  s->tmp, s->fext, s->p,
-                      s->Z,   s->W,     s->Jq,    s->Jv,    s->J,   s->fS,  s->g,   s->dS,   s->qS,
-                      s->w,   s->alpha, s->theta, s->wfact, s->out, s->bf,  s->vk,  s->qk,   s->wg,
-                      s->an,  s->Ja,    s->A,     s->D,     s->Mr,  s->Dr,  s->xm,  s->xd,   s->F.l,
-                      s->F.u, s->F.rd,  s->Ke,    s->cd,    s->ck,  s->cdf, s->ckf, s->Mv,   s->Cv,
-                      s->Kv,  s->Adiag, s->ak,    s->alphaf};
+    double *bufs[] = {s->q,      s->v,   s->a,   s->b,     s->qt,    s->vt,    s->tmp,   s->fext,
+                      s->p,      s->Z,   s->W,   s->Jq,    s->Jv,    s->J,     s->fS,    s->g,
+                      s->dS,     s->qS,  s->w,   s->alpha, s->theta, s->wfact, s->out,   s->bf,
+                      s->vk,     s->qk,  s->wg,  s->an,    s->Ja,    s->A,     s->D,     s->Mr,
+                      s->Dr,     s->xm,  s->xd,  s->F.l,   s->F.u,   s->F.rd,  s->Ke,    s->cd,
+                      s->ck,     s->cdf, s->ckf, s->Mv,    s->Cv,    s->Kv,    s->Adiag, s->ak,
+                      s->alphaf, s->Kf,  s->Kd,  s->Adg};
     for (size_t i = 0; i < sizeof bufs / sizeof bufs[0]; i++) free(bufs[i]);
     free(s->ipiv);
     free(s->piv_s);
@@ -253,6 +259,12 @@ static inline int nmk_alloc(const nmk_sys *y, nmk_state *s)
         s->ak = nmk_vec(n);
         ok = s->Mv && s->Cv && s->Kv && s->Adiag && s->ak;
     }
+    if (ok && y->next_event) {
+        s->Kf = nmk_vec((size_t)y->ld * n);
+        s->Kd = nmk_vec((size_t)y->ld * n);
+        s->Adg = nmk_vec(n);
+        ok = s->Kf && s->Kd && s->Adg;
+    }
     return ok ? 0 : -1;
 }
 
@@ -266,6 +278,7 @@ static inline double nmk_workspace_bytes(const nmk_sys *y)
                      (double)y->nel * y->nout;
     if (y->nxd > 0 || y->nxk > 0 || y->kst) doubles += (double)y->ld * n + 2.0 * (y->nxd + y->nxk);
     if (y->vary_add) doubles += 3.0 * y->ld * n + 2 * n;
+    if (y->next_event) doubles += 2.0 * y->ld * n + n;
     return 8 * doubles + (double)sizeof(int) * (2 * n + ns);
 }
 
@@ -338,6 +351,11 @@ static inline int nmk_factorise(const nmk_sys *y, nmk_state *s, char *err, size_
         band_ops_rows(y->n, y->k, y->ld, s->Mv, s->Mr);
         for (int i = 0; i < y->n; i++) s->Adiag[i] = s->A[(size_t)2 * y->k + (size_t)i * y->ld];
     }
+    if (s->Kf) { /* a timeline's stiffness ramps drift from here (nmk_k_moved) */
+        memcpy(s->Kf, s->mat.K, (size_t)y->ld * y->n * sizeof *s->Kf);
+        for (int i = 0; i < y->n; i++) s->Adg[i] = s->A[(size_t)2 * y->k + (size_t)i * y->ld];
+        s->k_moved = 0, s->kdrift = 0;
+    }
     int info = y->factor(s->mat.factor_ctx, s->A, s->ipiv);
     s->cannot_factor = info < 0;
     if (info != 0) {
@@ -393,11 +411,34 @@ static inline double nmk_speed_drift(const nmk_sys *y, const nmk_state *s)
     return d * h + x;
 }
 
-/* The drift's contraction: the speeds' (gyroscopic) and, with varying
-   terms, theirs; the larger. */
+/* K moved by a timeline's ramp since the factorisation: ΔK = K − Kf into
+   Kd and its drift contraction max_i Σ_j |ΔK_ij| / |A_ii| (A's diagonal
+   at the factorisation), as the varying bearings' (vary_drift).  The step
+   then iterates on ΔK q (nmk_drift_solve) and factorises again only when
+   that exceeds NMK_MAX_DRIFT, not at every step of the ramp. */
+static inline void nmk_k_moved(const nmk_sys *y, nmk_state *s)
+{
+    int n = y->n, k = y->k, ld = y->ld;
+    size_t len = (size_t)ld * n;
+    int moved = 0;
+    for (size_t i = 0; i < len; i++) {
+        s->Kd[i] = s->mat.K[i] - s->Kf[i];
+        moved |= s->Kd[i] != 0.0;
+    }
+    s->k_moved = moved, s->kdrift = 0;
+    for (int i = 0; moved && i < n; i++) { /* row i: entries (i, j) at Kd[2k + i − j + j·ld] */
+        double sum = 0;
+        for (int j = i - k < 0 ? 0 : i - k; j <= i + k && j < n; j++)
+            sum += fabs(s->Kd[(size_t)(2 * k + i - j) + (size_t)j * ld]);
+        s->kdrift = fmax(s->kdrift, sum / fabs(s->Adg[i]));
+    }
+}
+
+/* The drift's contraction: the speeds' (gyroscopic), with varying terms
+   theirs, and a timeline's stiffness ramp's; the largest. */
 static inline double nmk_drift(const nmk_sys *y, const nmk_state *s)
 {
-    double d = nmk_speed_drift(y, s);
+    double d = fmax(nmk_speed_drift(y, s), s->k_moved ? s->kdrift : 0.0);
     if (!y->vary_add || !s->factored) return d;
     double h = s->o.h, c0 = 1.0 / (s->o.beta * h * h), c1 = s->o.gamma / (s->o.beta * h);
     return fmax(d, y->vary_drift(s->mat.vary_ctx, s->wg, s->wfact, c0, c1, s->Adiag));
@@ -693,6 +734,7 @@ static inline int nmk_drift_solve(const nmk_sys *y, nmk_state *s, char *err, siz
             double da = s->alpha[r] - s->alphaf[r];
             if (da != 0.0) band_ops_matvec(n, y->k, y->ld, s->mat.Kst[r], -da, s->qk, 1.0, s->b);
         }
+        if (s->k_moved) band_ops_matvec(n, y->k, y->ld, s->Kd, -1.0, s->qk, 1.0, s->b);
         if (y->vary_add) { /* the varying terms' change, at the guess */
             for (int i = 0; i < n; i++) s->ak[i] = c0 * (s->qk[i] - s->qt[i]);
             y->vary_force(s->mat.vary_ctx, s->wg, s->wfact, s->qk, s->vk, s->ak, s->b);
@@ -798,7 +840,12 @@ static inline int nmk_step_to(const nmk_sys *y, nmk_state *s, double t_end, char
     double h = s->o.h, be = s->o.beta, ga = s->o.gamma, c0 = 1.0 / (be * h * h);
     s->newton_failed = 0;
     if (nmk_restart_at_break(y, s, err, errsize)) return -1;
-    if (y->events && y->events(s->mat.ctx, t_end, -1)) s->factored = 0; /* the step's values */
+    if (y->events && y->events(s->mat.ctx, t_end, -1)) { /* the step's values: a ramp */
+        if (s->Kf && s->factored)
+            nmk_k_moved(y, s);
+        else
+            s->factored = 0;
+    }
     nmk_speeds(y, s, nmk_snap_break(y, s, s->t + h, 1e-9 * h),
                -1); /* the step's end, from before */
     if ((!s->factored || nmk_drift(y, s) > NMK_MAX_DRIFT) && nmk_factorise(y, s, err, errsize))

@@ -70,6 +70,14 @@
  *    (0.010, 0.030, 0.060, 0.099, 0.139 s); without `rearm`, once.  The test also counts by the
  *    same rule over the exact |z(t_k)| and over Newmark's rows, and shows the count decided: the
  *    same with both thresholds moved by twice the integration's largest error.
+ * 7. A bearing-stiffness ramp is not factorised at every step: both bearings (here with c_b =
+ *    1000 N·s/m, σ = c/2m = 100 s⁻¹) soften from 5e5 to 2e5 N/m over 0.1 s from t = 0.05 s.
+ *    K moves by at most 6e5 N/m against A's diagonal of about 4m/h² = 1e11: the drift
+ *    contraction 6e-6 stays below the core's 1e-4, so the step iterates on ΔK q on the first
+ *    factorisation (1 in all; 5000 before this change) instead.  After the ramp the motion is the
+ *    new system's forced response plus a free vibration decaying as e^{−σ(t − 0.15)}; from
+ *    0.27 s on (e^{−12} = 6e-6 of it left) the orbit is Z' e^{iΩt}, Z' = F/(k' − mΩ² + icΩ),
+ *    k' = 4e5, to 2e-5 of |Z'| (Newmark's phase error over 0.3 s, check 1, plus that residue).
  */
 #include "tests/support/testlib.h"
 
@@ -344,6 +352,34 @@ static void trigger_rearms(rows *r)
     }
 }
 
+static void stiffness_ramp(rows *r)
+{
+    const char *text =
+        "rigid JR {\n    speed 1500 rpm;\n    mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2; cg 0 "
+        "mm;\n"
+        "    unbalance 200 g*mm at 0 deg;\n"
+        "    station A at -100 mm; station B at 100 mm; station C at 0 mm;\n}\n"
+        "bearing BA at JR.A { k 5e5 N/m; c 1000 N*s/m; }\n"
+        "bearing BB at JR.B { k 5e5 N/m; c 1000 N*s/m; }\n"
+        "analysis transient { duration 0.3 s; step 20 us; method newmark; record JR.C; }\n"
+        "events { at 0.05 s { ramp BA.k to 2e5 N/m over 0.1 s; ramp BB.k to 2e5 N/m over 0.1 s; } "
+        "}\n";
+    tr_summary s;
+    CHECK(run(text, r, &s) == 0);
+    const double m = 10, k1 = 4e5, c = 2000, W = 1500 * M_PI / 30;
+    double complex Z = 200e-6 * W * W / (k1 - m * W * W + I * c * W);
+    double err = 0;
+    for (int i = 0; i < r->n; i++) {
+        const double *row = r->v + (size_t)i * r->ncols;
+        if (row[0] >= 0.27) err = fmax(err, cabs(row[1] + I * row[2] - Z * cexp(I * W * row[0])));
+    }
+    printf("stiffness ramp: %ld factorisations over 15000 steps; after it the orbit is the new "
+           "forced response to %.3g of it\n",
+           s.factorisations, err / cabs(Z));
+    CHECK(s.factorisations == 1);
+    CHECK(err <= 2e-5 * cabs(Z));
+}
+
 int main(void)
 {
     rows a = {0, 0, malloc((size_t)MAXROWS * 16 * sizeof(double))},
@@ -356,6 +392,7 @@ int main(void)
         trigger_fires(&a);
         ramp_out_of_contact(&a, &b);
         trigger_rearms(&a);
+        stiffness_ramp(&a);
     }
     free(a.v), free(b.v);
     return test_report("events");
