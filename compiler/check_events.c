@@ -208,17 +208,70 @@ static void push(chk *c, const ev_target *t, ir_event_target kind, src_loc loc, 
     add_event(c, &e);
 }
 
+/* `disable B;` / `enable B;` of a bearing: its four stiffness terms set to 0
+   or back to its own (the linear part: K rebuilt, factorised again).  Its
+   damping and mass coefficients are not changed by events, so a bearing
+   with them is refused rather than half switched off. */
+static void switch_bearing(chk *c, const ast_stmt *s, const sym *y, int on, double time, int trig)
+{
+    const m_bearing *b = &c->m->bearings[y->index];
+    int damped = b->speed_rotor >= 0;
+    for (int j = 0; j < 4; j++) damped |= b->c[j] != 0.0 || b->m[j] != 0.0;
+    if (b->rigid || damped) {
+        CHK_ERROR(c, s->value->loc,
+                  "bearing '%s' %s: '%s' switches a bearing's stiffness, and events do not "
+                  "change its %s yet ('set %s.k to 0 N/m' removes the stiffness alone)",
+                  y->name,
+                  b->rigid              ? "is rigid (a constraint)"
+                  : b->speed_rotor >= 0 ? "has coefficients against speed"
+                                        : "has damping or mass coefficients",
+                  s->head, b->rigid ? "constraints" : "other coefficients", y->name);
+        return;
+    }
+    ev_target t = {IR_EVENT_BEARING_K, y->index, -1, 0, "N/m", NULL, 0};
+    for (int j = 0; j < 4; j++) {
+        t.param = j;
+        push(c, &t, IR_EVENT_BEARING_K, s->head_loc, time, 0, on ? b->k[j] : 0.0, trig);
+    }
+}
+
+/* `disable E;` / `enable E;`: a nonlinear element (no force while off) or a
+   bearing without damping (switch_bearing). */
+static void check_switch(chk *c, const ast_stmt *s, double time, int trig)
+{
+    int on = !strcmp(s->head, "enable");
+    const ast_expr *p = s->value;
+    sym *y = p && p->kind == AST_PATH && p->npath == 1 ? sym_find(c, p->path[0]) : NULL;
+    if (!y || s->has_body || s->npairs || (y->kind != SYM_ELEMENT && y->kind != SYM_BEARING)) {
+        CHK_ERROR(c, p ? p->loc : s->head_loc,
+                  "'%s' takes a nonlinear element or a bearing by its name: '%s R1;'", s->head,
+                  s->head);
+        return;
+    }
+    if (y->index < 0) return; /* its own errors are reported */
+    if (y->kind == SYM_BEARING) {
+        switch_bearing(c, s, y, on, time, trig);
+        return;
+    }
+    ev_target t = {IR_EVENT_ENABLE, y->index, -1, -1, NULL, NULL, 0};
+    push(c, &t, IR_EVENT_ENABLE, s->head_loc, time, 0, on, trig);
+}
+
 /* `set PATH to V [at ANGLE];` or `ramp PATH to V over D;` at time `time`,
-   or when trigger `trig` (≥ 0) fires. */
+   or when trigger `trig` (≥ 0) fires; `disable E;`, `enable E;`. */
 static void check_action(chk *c, const ast_stmt *s, double time, int trig)
 {
+    if (!s->is_param && (!strcmp(s->head, "disable") || !strcmp(s->head, "enable"))) {
+        check_switch(c, s, time, trig);
+        return;
+    }
     int ramp = !strcmp(s->head, "ramp");
     if (s->is_param || (!ramp && strcmp(s->head, "set") != 0)) {
-        static const char *const words[] = {"set", "ramp"};
-        const char *near = s->is_param ? NULL : suggest(s->head, words, 2);
+        static const char *const words[] = {"set", "ramp", "disable", "enable"};
+        const char *near = s->is_param ? NULL : suggest(s->head, words, 4);
         CHK_ERROR(c, s->head_loc,
-                  "an event block holds 'set PATH to VALUE;' and 'ramp PATH to VALUE over "
-                  "DURATION;'%s%s%s",
+                  "an event block holds 'set PATH to VALUE;', 'ramp PATH to VALUE over "
+                  "DURATION;', 'disable E;' and 'enable E;'%s%s%s",
                   near ? "; did you mean '" : "", near ? near : "", near ? "'?" : "");
         return;
     }

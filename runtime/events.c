@@ -24,9 +24,11 @@ int ev_changes_disk(const ir_model *ir, int d)
 static double *slot_of(const ir_event *e, ts_system *s, ev_timeline *t)
 {
     if (e->target == IR_EVENT_BEARING_K) return &t->bk[4 * e->index + e->param];
-    if (e->target == IR_EVENT_PARAM) {
+    if (e->target == IR_EVENT_PARAM || e->target == IR_EVENT_ENABLE) {
         for (int i = 0; i < s->nl.count; i++)
-            if (s->nl.el[i].el == &s->ir->nl[e->index]) return &s->nl.el[i].param[e->param];
+            if (s->nl.el[i].el == &s->ir->nl[e->index])
+                return e->target == IR_EVENT_ENABLE ? &s->nl.el[i].on
+                                                    : &s->nl.el[i].param[e->param];
         return NULL;
     }
     for (int u = 0; u < s->nub; u++)

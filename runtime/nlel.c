@@ -60,6 +60,7 @@ int nl_build(const ir_model *ir, nl_set *set, char *err, size_t errsize)
         nl_inst *e = &set->el[i];
         e->el = &ir->nl[i];
         memcpy(e->param, e->el->param, sizeof e->param);
+        e->on = 1;
         e->kind = law_kind_of(e->el->kind);
         e->rotor = e->el->at.rotor;
         e->rotor2 = e->kind && law_ports(e->kind) == 2 ? e->el->at2.rotor : e->rotor;
@@ -137,6 +138,10 @@ int nl_eval(const nl_set *set, double t, const double *q, const double *v, const
     if (Ja) memset(Ja, 0, nn * sizeof *Ja);
     for (int i = 0; i < set->count; i++) {
         const nl_inst *e = &set->el[i];
+        if (e->on == 0.0) { /* disabled by an event: no force, no outputs */
+            if (out) memset(out + (size_t)i * NL_MAX_OUT, 0, NL_MAX_OUT * sizeof *out);
+            continue;
+        }
         law_motion mo = {.omega = rot->w[e->rotor],
                          .alpha = rot->alpha[e->rotor],
                          .theta = rot->theta[e->rotor],

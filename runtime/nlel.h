@@ -26,11 +26,12 @@ enum { NL_NOT_FINITE = -1, NL_BEYOND = -2 };
 typedef struct nl_inst {
     const law_kind *kind;
     const ir_element *el;
-    double param[LAW_MAX_PARAMS];          /* the law's parameters: el's, as events change them */
-    int rotor, rotor2;                     /* the ports' rotors (rotor2 = rotor for one port) */
-    int ndof;                              /* DOFs touched */
-    int dof[NL_MAX_ELDOF];                 /* global DOF numbers */
-    int s[NL_MAX_ELDOF];                   /* their positions in S */
+    double param[LAW_MAX_PARAMS]; /* the law's parameters: el's, as events change them */
+    double on;                    /* 1; 0 while an event disables it: no force, outputs 0 */
+    int rotor, rotor2;            /* the ports' rotors (rotor2 = rotor for one port) */
+    int ndof;                     /* DOFs touched */
+    int dof[NL_MAX_ELDOF];        /* global DOF numbers */
+    int s[NL_MAX_ELDOF];          /* their positions in S */
     double T[NL_MAX_COORD * NL_MAX_ELDOF]; /* port coordinates = T · q_el */
 } nl_inst;
 

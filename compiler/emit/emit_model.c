@@ -296,6 +296,7 @@ static void write_struct(FILE *f, const emit_job *job)
             "    speed_law law[GEN_NROT];\n"
             "    double ratio[GEN_NROT], offset[GEN_NROT];\n"
             "    double P[GEN_NEL + 1][%d];\n"
+            "    double on[GEN_NEL + 1]; /* 1; 0 while an event disables the element */\n"
             "    double bk[GEN_NBEAR + 1][4], bc[GEN_NBEAR + 1][4], bm[GEN_NBEAR + 1][4];\n"
             "    /* the maneuver's matrices and loads (runtime/maneuver.h), if it flies one */\n"
             "    double MD[GEN_MLEN], MK[GEN_MAN_NK + 1][GEN_MLEN];\n"
@@ -325,7 +326,9 @@ static void write_base(FILE *f, const emit_job *job)
 {
     const ir_model *ir = job->ir;
     const ts_system *s = &job->sys;
-    fprintf(f, "static const struct gen_data gen_base = {\n");
+    fprintf(f, "static const struct gen_data gen_base = {\n    .on = {");
+    for (int e = 0; e <= s->nl.count; e++) fprintf(f, "%s1", e ? ", " : "");
+    fprintf(f, "},\n");
     const emit_value *v = job->values.v;
     for (int i = 0; i < job->values.n;) {
         /* whole arrays (band matrices, the load) positionally: quicker to compile */
@@ -464,10 +467,17 @@ static void write_elements(FILE *f, const emit_job *job)
                "    if (Jq) memset(Jq, 0, (size_t)GEN_NS * GEN_NS * sizeof *Jq);\n"
                "    if (Jv) memset(Jv, 0, (size_t)GEN_NS * GEN_NS * sizeof *Jv);\n"
                "    if (Ja) memset(Ja, 0, (size_t)GEN_NS * GEN_NS * sizeof *Ja);\n");
+    int switched = 0; /* an event enables or disables an element */
+    for (int i = 0; i < s->ir->nevents; i++) switched |= s->ir->events[i].target == IR_EVENT_ENABLE;
     for (int e = 0; e < s->nl.count; e++) {
         const nl_inst *in = &s->nl.el[e];
         const law_kind *k = in->kind;
         int m = k->coords * law_ports(k), inertia = k->inertia;
+        if (switched) /* as nl_eval: a disabled element has no force and its outputs are 0 */
+            fprintf(f,
+                    "    if (d->on[%d] == 0.0) {\n        if (out) memset(out + %d * GEN_OUT, 0, "
+                    "GEN_OUT * sizeof *out);\n    } else\n",
+                    e, e);
         fprintf(f, "    { /* %s ", k->label);
         emit_comment_text(f, in->el->name);
         fprintf(f, ", ");
@@ -554,6 +564,7 @@ static void slot_member(const ts_system *s, int k, char *buf, size_t size)
         const nl_inst *in = &s->nl.el[e];
         if (d >= in->param && d < in->param + LAW_MAX_PARAMS)
             snprintf(buf, size, "P[%d][%s]", e, in->kind->params[d - in->param].id);
+        if (d == &in->on) snprintf(buf, size, "on[%d]", e);
     }
 }
 

@@ -357,7 +357,8 @@ typedef enum ir_event_target {
     IR_EVENT_PARAM,     /* parameter `param` of nonlinear element `index` (ir->nl) */
     IR_EVENT_UNBALANCE, /* the unbalance m·e of disk `index` (ir->disks), kg·m */
     IR_EVENT_PHASE,     /* its angle, rad */
-    IR_EVENT_BEARING_K  /* stiffness term `param` (xx, xy, yx, yy) of bearing `index`, N/m */
+    IR_EVENT_BEARING_K, /* stiffness term `param` (xx, xy, yx, yy) of bearing `index`, N/m */
+    IR_EVENT_ENABLE     /* nonlinear element `index` (ir->nl) on (value 1) or off (0) */
 } ir_event_target;
 
 typedef struct ir_event {

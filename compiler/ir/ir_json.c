@@ -406,7 +406,7 @@ static void write_maneuvers(jw *w, const ir_model *m)
 static void write_events(jw *w, const ir_model *m)
 {
     if (m->nevents == 0) return;
-    static const char *const targets[] = {"param", "unbalance", "phase", "bearing_k"};
+    static const char *const targets[] = {"param", "unbalance", "phase", "bearing_k", "enable"};
     static const char *const terms[] = {"kxx", "kxy", "kyx", "kyy"};
     jw_array(w, "events");
     for (int i = 0; i < m->nevents; i++) {
@@ -422,6 +422,8 @@ static void write_events(jw *w, const ir_model *m)
             const law_kind *k = law_kind_of(m->nl[e->index].kind);
             jw_string(w, "element", m->nl[e->index].name);
             jw_string(w, "field", k->params[e->param].json);
+        } else if (e->target == IR_EVENT_ENABLE) {
+            jw_string(w, "element", m->nl[e->index].name);
         } else if (e->target == IR_EVENT_BEARING_K) {
             jw_string(w, "bearing", m->bearings[e->index].name);
             jw_string(w, "field", terms[e->param]);

@@ -78,6 +78,16 @@
  *    new system's forced response plus a free vibration decaying as e^{−σ(t − 0.15)}; from
  *    0.27 s on (e^{−12} = 6e-6 of it left) the orbit is Z' e^{iΩt}, Z' = F/(k' − mΩ² + icΩ),
  *    k' = 4e5, to 2e-5 of |Z'| (Newmark's phase error over 0.3 s, check 1, plus that residue).
+ * 8. Disabling a linear spring is a stiffness step: the bearings of check 1 at 4e5 N/m each and a
+ *    spring `bearing BC at JR.C { k 2e5 N/m; }` (k = 1e6 in all, check 1's system) until
+ *    `disable BC;` at 0.1000025 s, half a step off the grid; after it k' = 8e5 and the motion is
+ *    check 3's superposition (the new forced response plus the free vibration from the state
+ *    then), to 2e-5 of the peak; the split step's parts and the steps after are factorised (4).
+ * 9. A disabled nonlinear element has no force: a stiff ring (5 µm, 1e7 N/m) that the orbit of
+ *    check 1 (|Z| = 6.5 µm from rest, beating up to 13 µm) would hit is disabled half a step
+ *    in, before the orbit reaches it, and enabled at 0.2000025 s.  Until then the orbit is the
+ *    linear response of check 1 (U₀ alone) to 2e-5 of its peak and the ring's outputs are 0;
+ *    after, it is in contact (a normal force).
  */
 #include "tests/support/testlib.h"
 
@@ -380,6 +390,64 @@ static void stiffness_ramp(rows *r)
     CHECK(err <= 2e-5 * cabs(Z));
 }
 
+static void disable_spring(rows *r)
+{
+    const char *text =
+        "rigid JR {\n    speed 1500 rpm;\n    mass 10 kg; Id 0.05 kg*m^2; Ip 0.08 kg*m^2; cg 0 "
+        "mm;\n"
+        "    unbalance 200 g*mm at 0 deg;\n"
+        "    station A at -100 mm; station B at 100 mm; station C at 0 mm;\n}\n"
+        "bearing BA at JR.A { k 4e5 N/m; c 100 N*s/m; }\n"
+        "bearing BB at JR.B { k 4e5 N/m; c 100 N*s/m; }\n"
+        "bearing BC at JR.C { k 2e5 N/m; }\n"
+        "analysis transient { duration 0.3 s; step 5 us; method newmark; record JR.C; every 10; }\n"
+        "events { at 0.1000025 s { disable BC; } }\n";
+    tr_summary s;
+    CHECK(run(text, r, &s) == 0);
+    double peak = 0, err = 0;
+    for (int i = 0; i < r->n; i++) {
+        const double *row = r->v + (size_t)i * r->ncols;
+        double complex want = after_stiffness(row[0], 0.1000025, 8e5);
+        peak = fmax(peak, cabs(want));
+        err = fmax(err, cabs(row[1] + I * row[2] - want));
+    }
+    printf("disable a spring at 0.1000025 s: error %.3g of the peak; %ld factorisations, %ld split "
+           "steps\n",
+           err / peak, s.factorisations, s.split_steps);
+    CHECK(err <= 2e-5 * peak);
+    CHECK(s.factorisations == 4 && s.split_steps == 1);
+}
+
+static void disable_ring(rows *r)
+{
+    const char *text = JEFFCOTT
+        "rub R1 at JR.C { clearance 5 um; stiffness 1e7 N/m; friction 0.1; radius 50 mm; }\n"
+        "analysis transient { duration 0.3 s; step 5 us; method newmark; record JR.C, R1; "
+        "every 10; }\n"
+        "events { at 0.0000025 s { disable R1; } at 0.2000025 s { enable R1; } }\n";
+    tr_summary s;
+    CHECK(run(text, r, &s) == 0);
+    const double W = 1500 * M_PI / 30;
+    double peak = 0, err = 0, f_off = 0, f_on = 0;
+    for (int i = 0; i < r->n; i++) {
+        const double *row = r->v + (size_t)i * r->ncols; /* t, x, y, vx, vy, rx, ry, fn, ... */
+        if (row[0] < 0.2) {
+            double complex want = respond(200e-6 * W * W, 0, row[0]);
+            peak = fmax(peak, cabs(want));
+            err = fmax(err, cabs(row[1] + I * row[2] - want));
+            for (int j = 7; j < r->ncols; j++) f_off = fmax(f_off, fabs(row[j]));
+        } else {
+            f_on = fmax(f_on, row[7]);
+        }
+    }
+    printf("ring disabled until 0.2000025 s: the linear response to %.3g of its peak %.3g um, the "
+           "ring's outputs at most %g; enabled, a normal force up to %.3g N\n",
+           err / peak, peak * 1e6, f_off, f_on);
+    CHECK(err <= 2e-5 * peak && peak > 10e-6);
+    CHECK(f_off == 0 && f_on > 1);
+    CHECK(s.events == 2 && s.split_steps == 2);
+}
+
 int main(void)
 {
     rows a = {0, 0, malloc((size_t)MAXROWS * 16 * sizeof(double))},
@@ -393,6 +461,8 @@ int main(void)
         ramp_out_of_contact(&a, &b);
         trigger_rearms(&a);
         stiffness_ramp(&a);
+        disable_spring(&a);
+        disable_ring(&a);
     }
     free(a.v), free(b.v);
     return test_report("events");
