@@ -21,8 +21,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const keys[] = {"at",    "set",  "ramp",  "to",    "over",
-                                   "angle", "when", "above", "below", "rearm"};
+static const char *const keys[] = {"at",   "set",   "ramp",  "to",    "over",    "angle",
+                                   "when", "above", "below", "rearm", "disable", "enable"};
 
 enum { EVENT_TEXT = 512 };
 
@@ -62,8 +62,8 @@ static void output_unit(lua_State *L, const lw_model *m, const char *path, char 
     ir_free(ir);
 }
 
-/* The statement of event i (the table at t), `at T { set P to V; }`, into buf. */
-static void event_text(lua_State *L, const lw_model *m, int t, int i, char *buf, size_t size)
+/* Event i's keys are all known ones. */
+static void known_keys(lua_State *L, int t, int i)
 {
     lua_pushnil(L);
     while (lua_next(L, t)) {
@@ -72,40 +72,55 @@ static void event_text(lua_State *L, const lw_model *m, int t, int i, char *buf,
         for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++)
             known |= lua_type(L, -1) == LUA_TSTRING && !strcmp(lua_tostring(L, -1), keys[k]);
         if (!known)
-            luaL_error(
-                L,
-                "m:events: event %d: unknown key '%s' (at or when with above or below and rearm, "
-                "set or ramp, to, over, angle)",
-                i, lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "?");
+            luaL_error(L,
+                       "m:events: event %d: unknown key '%s' (at or when with above or below and "
+                       "rearm, set or ramp, to, over, angle, disable or enable)",
+                       i, lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "?");
     }
-    char path[128], at[96], to[96], over[96] = "", angle[96] = "", unit[48];
-    int set = field_text(L, t, i, "set", NULL, path, sizeof path);
-    int ramp = field_text(L, t, i, "ramp", NULL, path, sizeof path);
-    if (set == ramp)
-        luaL_error(L, "m:events: event %d needs one of 'set' and 'ramp' (a field path)", i);
-    lw_path_unit(L, m, path, unit, sizeof unit);
-    char when[128], lim[96], wunit[48] = "";
+}
+
+/* Event i's head: `at T` or `when E.OUT above V [rearm R]`, into head. */
+static void event_head(lua_State *L, const lw_model *m, int t, int i, char *head, size_t size)
+{
+    char at[96], when[128], lim[96], wunit[48] = "", rearm[96] = "";
     int has_when = field_text(L, t, i, "when", NULL, when, sizeof when);
     if (has_when) output_unit(L, m, when, wunit, sizeof wunit);
     const char *wu = *wunit ? wunit : NULL;
     int above = has_when && field_text(L, t, i, "above", wu, lim, sizeof lim);
     int below = has_when && !above && field_text(L, t, i, "below", wu, lim, sizeof lim);
-    char rearm[96] = "";
-    int has_rearm = has_when && field_text(L, t, i, "rearm", wu, rearm, sizeof rearm);
     if (has_when && !above && !below)
         luaL_error(L, "m:events: event %d: 'when' needs 'above' or 'below' (a value)", i);
+    int has_rearm = has_when && field_text(L, t, i, "rearm", wu, rearm, sizeof rearm);
     if (!has_when && !field_text(L, t, i, "at", "s", at, sizeof at))
         luaL_error(L, "m:events: event %d needs 'at' (its time) or 'when'", i);
+    if (has_when)
+        snprintf(head, size, "when %s %s %s%s%s", when, above ? "above" : "below", lim,
+                 has_rearm ? " rearm " : "", rearm);
+    else
+        snprintf(head, size, "at %s", at);
+}
+
+/* The statement of event i (the table at t), `at T { set P to V; }`, into buf. */
+static void event_text(lua_State *L, const lw_model *m, int t, int i, char *buf, size_t size)
+{
+    known_keys(L, t, i);
+    char head[256], path[128], to[96], over[96] = "", angle[96] = "", unit[48];
+    event_head(L, m, t, i, head, sizeof head);
+    int off = field_text(L, t, i, "disable", NULL, path, sizeof path);
+    int on = !off && field_text(L, t, i, "enable", NULL, path, sizeof path);
+    if (on || off) {
+        snprintf(buf, size, "    %s { %s %s; }\n", head, on ? "enable" : "disable", path);
+        return;
+    }
+    int set = field_text(L, t, i, "set", NULL, path, sizeof path);
+    int ramp = field_text(L, t, i, "ramp", NULL, path, sizeof path);
+    if (set == ramp)
+        luaL_error(L, "m:events: event %d needs one of 'set' and 'ramp' (a field path)", i);
+    lw_path_unit(L, m, path, unit, sizeof unit);
     if (!field_text(L, t, i, "to", *unit ? unit : NULL, to, sizeof to))
         luaL_error(L, "m:events: event %d needs 'to' (the value)", i);
     int has_over = field_text(L, t, i, "over", "s", over, sizeof over);
     int has_angle = field_text(L, t, i, "angle", "rad", angle, sizeof angle);
-    char head[256];
-    if (has_when)
-        snprintf(head, sizeof head, "when %s %s %s%s%s", when, above ? "above" : "below", lim,
-                 has_rearm ? " rearm " : "", rearm);
-    else
-        snprintf(head, sizeof head, "at %s", at);
     snprintf(buf, size, "    %s { %s %s to %s%s%s%s%s; }\n", head, ramp ? "ramp" : "set", path, to,
              has_over ? " over " : "", over, has_angle ? " at " : "", angle);
 }

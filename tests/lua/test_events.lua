@@ -121,5 +121,26 @@ local rdir = rm:run("transient", {out = out .. "/rearm-run", quiet = true})
 local rjs = assert(io.open(rdir .. "/transient/transient.json")):read("a")
 check(rjs:find('"triggers_fired": 7', 1, true), "the re-armed triggers fire 7 times")
 
+-- elements switched from a script mean the file's (tests/codegen/events_switch.rotor)
+local switch_file = arg[0]:gsub("lua/test_events%.lua$", "codegen/events_switch.rotor")
+local declared_switch = whirl.load(switch_file)
+local stext = declared_switch:text():gsub("\nevents %b{}", "\n")
+local splain = out .. "/switch_plain.rotor"
+f = assert(io.open(splain, "w"))
+f:write(stext)
+f:close()
+local sm = whirl.load(splain)
+sm:events{{at = 0.000005, disable = "R1"}, {at = "0.1000025 s", enable = "R1"},
+          {at = 0.15, enable = "BC"}, {when = "R1.fn", above = "2 N", disable = "BC"}}
+local sopts = {duration = 0.2, step = 1e-5, record = {"JR.C", "R1"}, quiet = true}
+local swant, sgot = declared_switch:transient(sopts), sm:transient(sopts)
+local ssame = #sgot["t"] == #swant["t"]
+for i = 1, #swant["t"] do
+    if sgot["R1.fn"][i] ~= swant["R1.fn"][i] or sgot["JR.C.x"][i] ~= swant["JR.C.x"][i] then
+        ssame = false
+    end
+end
+check(ssame, "scripted disable/enable give the file's rows, bit for bit")
+
 print(string.format("test_events.lua: %d failed", failures))
 os.exit(failures == 0 and 0 or 1)
