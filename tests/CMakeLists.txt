@@ -238,9 +238,8 @@ whirl_codegen_test(damped_rotor ${CMAKE_SOURCE_DIR}/models/damped_rotor.rotor "t
 whirl_codegen_test(blade_off ${CMAKE_SOURCE_DIR}/models/blade_off.rotor "transient")
 whirl_codegen_test(clearance_closure ${CMAKE_SOURCE_DIR}/models/clearance_closure.rotor "transient")
 whirl_codegen_test(events_bearing ${CG}/events_bearing.rotor "transient")
-# a re-armed trigger and its opposite toggling a value (hysteresis)
-whirl_codegen_test(events_rearm ${CG}/events_rearm.rotor "transient")
-# elements disabled and enabled by events: a ring, a spring (K changes)
+# elements disabled and enabled by events: a ring, a spring (K changes); re-armed
+# triggers toggling a value (hysteresis)
 whirl_codegen_test(events_switch ${CG}/events_switch.rotor "transient")
 whirl_codegen_test(crack ${CG}/crack.rotor "transient;sweep" "-DSETS=a=4mm")
 # Rayleigh damping through a param: C = C₀ + slope·(β − β₀), round-off as for params_overrides

@@ -131,7 +131,10 @@ f:write(stext)
 f:close()
 local sm = whirl.load(splain)
 sm:events{{at = 0.000005, disable = "R1"}, {at = "0.1000025 s", enable = "R1"},
-          {at = 0.15, enable = "BC"}, {when = "R1.fn", above = "2 N", disable = "BC"}}
+          {at = 0.15, enable = "BC"}, {when = "R1.fn", above = "2 N", disable = "BC"},
+          {when = "R1.penetration", above = "3 um", rearm = "1 um", set = "R1.friction", to = 0.2},
+          {when = "R1.penetration", below = "0.5 um", rearm = "2 um", set = "R1.friction",
+           to = 0.1}}
 local sopts = {duration = 0.2, step = 1e-5, record = {"JR.C", "R1"}, quiet = true}
 local swant, sgot = declared_switch:transient(sopts), sm:transient(sopts)
 local ssame = #sgot["t"] == #swant["t"]
