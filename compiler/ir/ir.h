@@ -357,7 +357,8 @@ typedef enum ir_event_target {
     IR_EVENT_PARAM,     /* parameter `param` of nonlinear element `index` (ir->nl) */
     IR_EVENT_UNBALANCE, /* the unbalance m·e of disk `index` (ir->disks), kg·m */
     IR_EVENT_PHASE,     /* its angle, rad */
-    IR_EVENT_BEARING_K  /* stiffness term `param` (xx, xy, yx, yy) of bearing `index`, N/m */
+    IR_EVENT_BEARING_K, /* stiffness term `param` (xx, xy, yx, yy) of bearing `index`, N/m */
+    IR_EVENT_ENABLE     /* nonlinear element `index` (ir->nl) on (value 1) or off (0) */
 } ir_event_target;
 
 typedef struct ir_event {
@@ -369,13 +370,16 @@ typedef struct ir_event {
     int trigger;  /* the trigger (ir->triggers) that starts it, −1: at t */
 } ir_event;
 
-/* `when E.OUTPUT above|below VALUE { ... }`: once, at the end of the
-   first step after which output `output` of element `element` (ir->nl)
-   is beyond value (SI). */
+/* `when E.OUTPUT above|below VALUE [rearm VALUE2] { ... }`: at the end of
+   the first step after which output `output` of element `element`
+   (ir->nl) is beyond value (SI); once, or with rearm again each time after
+   the output went back beyond rearm_value (below it for `above`). */
 typedef struct ir_trigger {
     ir_src src;
     int element, output, above;
     double value;
+    int rearm;
+    double rearm_value;
 } ir_trigger;
 
 typedef struct ir_model {
