@@ -48,19 +48,22 @@ static int cmp_int(const void *a, const void *b)
 int nl_build(const ir_model *ir, nl_set *set, char *err, size_t errsize)
 {
     memset(set, 0, sizeof *set);
-    if (ir->nnl == 0) return 0;
-    set->el = calloc((size_t)ir->nnl, sizeof *set->el);
-    set->S = malloc((size_t)ir->nnl * NL_MAX_ELDOF * sizeof *set->S);
+    int count = ir->nnl + ir->next;
+    if (count == 0) return 0;
+    set->el = calloc((size_t)count, sizeof *set->el);
+    set->S = malloc((size_t)count * NL_MAX_ELDOF * sizeof *set->S);
     if (!set->el || !set->S) {
         snprintf(err, errsize, "out of memory");
         return -1;
     }
     int nall = 0;
-    for (int i = 0; i < ir->nnl; i++) {
+    for (int i = 0; i < count; i++) {
         nl_inst *e = &set->el[i];
-        e->el = &ir->nl[i];
+        const ir_extern *x = i < ir->nnl ? NULL : &ir->ext[i - ir->nnl];
+        e->el = x ? &x->el : &ir->nl[i];
         memcpy(e->param, e->el->param, sizeof e->param);
-        e->kind = law_kind_of(e->el->kind);
+        e->kind = x ? x->kind : law_kind_of(e->el->kind);
+        e->ctx = x ? x->ctx : NULL;
         e->rotor = e->el->at.rotor;
         e->rotor2 = e->kind && law_ports(e->kind) == 2 ? e->el->at2.rotor : e->rotor;
         if (!e->kind) {
@@ -72,7 +75,7 @@ int nl_build(const ir_model *ir, nl_set *set, char *err, size_t errsize)
         if (law_ports(e->kind) == 2) port_dofs(ir, e->el->at2, e, 1);
         for (int j = 0; j < e->ndof; j++) set->S[nall++] = e->dof[j];
     }
-    set->count = ir->nnl;
+    set->count = count;
     qsort(set->S, (size_t)nall, sizeof *set->S, cmp_int);
     int w = 0;
     for (int i = 0; i < nall; i++)
@@ -141,7 +144,9 @@ int nl_eval(const nl_set *set, double t, const double *q, const double *v, const
                          .alpha = rot->alpha[e->rotor],
                          .theta = rot->theta[e->rotor],
                          .theta2 = rot->theta[e->rotor2],
-                         .t = t};
+                         .t = t,
+                         .ctx = e->ctx,
+                         .jacobian = Jq != NULL};
         int c = eval_one(set, e, &mo, q, v, a, fS, Jq, Jv, Ja,
                          out ? out + (size_t)i * NL_MAX_OUT : NULL);
         if (c == NL_NOT_FINITE) {

@@ -32,6 +32,7 @@ typedef struct nl_inst {
     int dof[NL_MAX_ELDOF];                 /* global DOF numbers */
     int s[NL_MAX_ELDOF];                   /* their positions in S */
     double T[NL_MAX_COORD * NL_MAX_ELDOF]; /* port coordinates = T · q_el */
+    void *ctx;                             /* law_motion.ctx: an ir_extern's, else NULL */
 } nl_inst;
 
 typedef struct nl_set {
@@ -42,7 +43,8 @@ typedef struct nl_set {
     int inertia; /* some element's force depends on accelerations */
 } nl_set;
 
-/* Build the element instances of a model.  0, or −1 with a message. */
+/* Build the element instances of a model: ir->nl's, then ir->ext's (a
+   script's forces).  0, or −1 with a message. */
 int nl_build(const ir_model *ir, nl_set *set, char *err, size_t errsize);
 void nl_free(nl_set *set);
 

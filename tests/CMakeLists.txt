@@ -133,6 +133,9 @@ add_test(NAME lua_events COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/te
 add_test(NAME lua_failed_transient COMMAND whirl script
   ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_failed_transient.lua
   ${CMAKE_CURRENT_SOURCE_DIR}/codegen/newton_fails.rotor)
+# m:force: the linear rub written in Lua equals the built-in rub (issue 13).
+add_test(NAME lua_force COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_lua_force.lua
+  ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor ${CMAKE_CURRENT_BINARY_DIR}/lua-force)
 # m:hbm{} against the sweep of the same model, and the hysteresis loop's folds.
 add_test(NAME lua_hbm COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_hbm.lua
   ${CMAKE_CURRENT_BINARY_DIR}/lua-hbm)

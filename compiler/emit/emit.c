@@ -387,6 +387,10 @@ int emit_solver(FILE *f, const char *path, const char *out_name, const param_ove
         snprintf(err, errsize, "%s has errors", path);
         goto done;
     }
+    if (job.ir->next > 0) { /* a .rotor file has none; kept so that no path ever emits one */
+        snprintf(err, errsize, "%s: forces written in Lua run in the interpreter only", path);
+        goto done;
+    }
     if (choose(&job, notes, err, errsize)) goto done;
     mem_estimate need;
     mem_emit(job.ir, &need);

@@ -378,6 +378,17 @@ typedef struct ir_trigger {
     double value;
 } ir_trigger;
 
+/* A force element whose law is not in the language: a kind of its own
+   (kind->kernel reads ctx through law_motion.ctx) at el.at, with el's name
+   and line for messages.  Made by a script (m:force, compiler/lua/
+   lw_force.c), never by a .rotor file; only the interpreter runs it, and
+   `whirl emit` refuses it.  The IR does not own it. */
+typedef struct ir_extern {
+    const law_kind *kind;
+    void *ctx;
+    ir_element el;
+} ir_extern;
+
 typedef struct ir_model {
     char *source;  /* .rotor file name */
     char hash[17]; /* FNV-1a 64 of the source text, hex */
@@ -399,6 +410,8 @@ typedef struct ir_model {
     int nbearings;
     ir_element *nl; /* nonlinear force elements */
     int nnl;
+    ir_extern *ext; /* forces from a script, after nl in the interpreter's element set */
+    int next;
     ir_force *forces;
     int nforces;
     double gravity[3]; /* m/s^2, along x, y, z */

@@ -5,6 +5,7 @@
  *   lw_model.c     a model object: set, get, info, text, run
  *   lw_analysis.c  analyses run into Lua values: modes, campbell, transient,
  *                  spectrum, waterfall, sweep, bifurcation, unbalance
+ *   lw_force.c     forces written in Lua (m:force), run by m:transient
  *   lw_table.c     results: tables of named columns, columns as arrays
  *   lw_object.c    what every method checks first: its object's type, tag
  *                  and closed flag, its arguments; options copied into a
@@ -90,6 +91,26 @@ void lw_path_unit(lua_State *L, const lw_model *m, const char *path, char *unit,
 /* --- lw_events.c --- */
 /* m:events{...}: the script's event timeline of the model. */
 int lw_model_events(lua_State *L);
+
+/* --- lw_force.c --- */
+/* m:force{at, f, jacobian, length}: a force written in Lua (m:force{}: none). */
+int lw_model_force(lua_State *L);
+void lw_force_register(lua_State *L); /* m:force into the method table on top */
+/* The number of Lua forces of the model at idx. */
+int lw_force_count(lua_State *L, int idx);
+/* Raise "FN: the model has forces written in Lua ..." if the model at idx has any. */
+void lw_force_refuse(lua_State *L, int idx, const char *fn);
+/* Give the model at `to` the forces of the model at `from`. */
+void lw_force_copy(lua_State *L, int from, int to);
+/* Put the Lua forces of the model at idx into ir (ir->ext) for one
+   transient run on this thread: their state stays on the stack, below
+   what is pushed next, until the method returns.  NULL when it has none. */
+void *lw_force_attach(lua_State *L, int idx, ir_model *ir);
+/* After the run: 1 with the first error a force raised (its traceback),
+   written to err; else 0. */
+int lw_force_failure(const void *forces, char *err, size_t errsize);
+/* The number of calls of the forces' F (finite differences included) in the run. */
+long lw_force_calls(const void *forces);
 
 /* --- lw_table.c --- */
 typedef struct lw_table {

@@ -175,6 +175,7 @@ static lw_model *analysis_self(lua_State *L, const char *fn)
                    fn, ex, luaL_typename(L, 2), v ? " \"" : "", v ? v : "", v ? "\"" : "");
     }
     lw_plain_options(L, 2, fn);
+    if (strcmp(fn, "m:transient") != 0) lw_force_refuse(L, 1, fn);
     return m;
 }
 
@@ -774,6 +775,7 @@ static int lw_transient(lua_State *L)
     lw_model *m = analysis_self(L, "m:transient");
     int k;
     ir_model *ir = compile_for(L, m, "transient", IR_ANALYSIS_TRANSIENT, &k, NULL);
+    const void *forces = lw_force_attach(L, 1, ir); /* m:force's, on the stack */
     const ir_analysis *a = &ir->analyses[k];
     struct {
         char **v;
@@ -794,8 +796,9 @@ static int lw_transient(lua_State *L)
         lua_pop(L, 1);
     }
     tr_summary s;
-    char err[512];
+    char err[4096]; /* room for a Lua force's traceback */
     int rc = tr_simulate(ir, a, !quiet && isatty(STDERR_FILENO), keep_row, t, &s, err, sizeof err);
+    if (rc) lw_force_failure(forces, err, sizeof err); /* a Lua error, with its traceback */
     if (rc && !s.failed) return luaL_error(L, "transient: %s", err);
     /* an integration that failed keeps its rows: r, err (docs/lua.md) */
     set_info_string(L, -1, "status", rc ? "failed" : "completed");
@@ -808,6 +811,7 @@ static int lw_transient(lua_State *L)
     set_info_number(L, -1, "wall_s", s.wall_s);
     set_info_number(L, -1, "t_end", s.t_end);
     set_info_string(L, -1, "method", ir_method_name(a->method));
+    if (forces) set_info_int(L, -1, "lua_force_calls", lw_force_calls(forces));
     if (!rc) return 1;
     lua_pushfstring(L, "transient: %s", err);
     return 2;

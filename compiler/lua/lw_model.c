@@ -366,6 +366,7 @@ static int model_copy(lua_State *L)
     if (m->events && !(c->events = strdup(m->events))) return luaL_error(L, "out of memory");
     for (int i = 0; i < m->nsets; i++)
         if (put_set(c, m->sets[i].name, m->sets[i]) < 0) return luaL_error(L, "out of memory");
+    lw_force_copy(L, 1, -1);
     return 1;
 }
 
@@ -424,6 +425,7 @@ void lw_memory_fits(lua_State *L, const ir_model *ir, ir_analysis_kind kind, int
 static int model_run(lua_State *L)
 {
     lw_model *m = lw_model_self(L, "m:run", 3);
+    lw_force_refuse(L, 1, "m:run");
     int t = lua_type(L, 2) == LUA_TTABLE ? 2 : 3;
     lw_plain_options(L, t, "m:run");
     char which[32];
@@ -517,6 +519,7 @@ void lw_model_register(lua_State *L)
     lua_newtable(L);
     lw_set_methods(L, model_methods);
     lw_analysis_register(L);
+    lw_force_register(L); /* m:force */
     lua_setfield(L, -2, "__index");
     lua_pushcfunction(L, model_close);
     lua_setfield(L, -2, "__gc");

@@ -34,10 +34,16 @@ enum { LAW_XY = 2, LAW_XYT = 3, LAW_BEND = 4, LAW_ALL = 6 };
 /* What a kernel sees: its ports' coordinates q (coords per port, ports
    one after the other), their rates v and accelerations a (NULL unless
    the kind has inertia); the rotor's speed, angular acceleration and
-   angle from its law, the second port's rotor's angle, and the time. */
+   angle from its law, the second port's rotor's angle, and the time.
+   ctx is the element's own context (NULL but for a force whose law comes
+   from outside the language: a Lua function, compiler/lua/lw_force.c);
+   jacobian is 0 when the caller reads no Jacobian (a kernel may then skip
+   them, and the built-in laws compute them anyway). */
 typedef struct law_motion {
     const double *q, *v, *a;
     double omega, alpha, theta, theta2, t;
+    void *ctx;
+    int jacobian;
 } law_motion;
 
 /* A kernel: from the parameters p (SI, indexed by the law's enum) and the
