@@ -151,7 +151,7 @@ target_link_libraries(whirl_session PUBLIC whirl_compiler whirl_runtime)
 # The Lua API does not link Lua itself: the whirl command links it, and the
 # module whirl.so takes it from the interpreter that loads it (one Lua).
 add_library(whirl_lua OBJECT compiler/lua/lw_module.c compiler/lua/lw_model.c
-  compiler/lua/lw_force.c
+  compiler/lua/lw_force.c compiler/lua/lw_sandbox.c
   compiler/lua/lw_analysis.c compiler/lua/lw_table.c compiler/lua/lw_object.c compiler/lua/lw_events.c)
 target_include_directories(whirl_lua PUBLIC ${LUA_INCLUDE_DIR})
 target_link_libraries(whirl_lua PUBLIC whirl_session whirl_plot)

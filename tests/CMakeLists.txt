@@ -136,6 +136,9 @@ add_test(NAME lua_failed_transient COMMAND whirl script
 # m:force: the linear rub written in Lua equals the built-in rub (issue 13).
 add_test(NAME lua_force COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_lua_force.lua
   ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor ${CMAKE_CURRENT_BINARY_DIR}/lua-force)
+# whirl script --sandbox: no io, os, package, debug, dofile, loadfile, binary load; a model runs.
+add_test(NAME lua_sandbox COMMAND whirl script --sandbox ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_sandbox.lua
+  ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor)
 # m:hbm{} against the sweep of the same model, and the hysteresis loop's folds.
 add_test(NAME lua_hbm COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_hbm.lua
   ${CMAKE_CURRENT_BINARY_DIR}/lua-hbm)

@@ -6,6 +6,7 @@
  *   lw_analysis.c  analyses run into Lua values: modes, campbell, transient,
  *                  spectrum, waterfall, sweep, bifurcation, unbalance
  *   lw_force.c     forces written in Lua (m:force), run by m:transient
+ *   lw_sandbox.c   the libraries of `whirl script --sandbox`
  *   lw_table.c     results: tables of named columns, columns as arrays
  *   lw_object.c    what every method checks first: its object's type, tag
  *                  and closed flag, its arguments; options copied into a
@@ -54,8 +55,13 @@ typedef struct lw_model {
 /* --- lw_module.c --- */
 int luaopen_whirl(lua_State *L);
 /* Run a script file with arguments (the global `arg`, as lua(1) does).
-   Errors print with a traceback.  Returns an exit status. */
-int lw_run_script(const char *path, int argc, char **argv);
+   Errors print with a traceback.  Returns an exit status.  sandbox: with
+   the libraries of lw_sandbox_open only, and a text script only. */
+int lw_run_script(const char *path, int argc, char **argv, int sandbox);
+/* --- lw_sandbox.c --- */
+/* Open Lua's libraries without io, os, package, debug, dofile, loadfile;
+   load of text only; require of 'whirl' only (whirl script --sandbox). */
+void lw_sandbox_open(lua_State *L);
 
 /* --- lw_model.c --- */
 void lw_model_register(lua_State *L);

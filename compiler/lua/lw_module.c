@@ -10,6 +10,7 @@
  * `whirl script FILE.lua ARGS...` runs FILE with the module loaded (as the
  * global `whirl`, and for require "whirl"), the arguments in `arg` as the
  * lua command gives them; an error prints its message and a traceback.
+ * With --sandbox, the libraries of lw_sandbox.c only.
  */
 #include "compiler/lua/lw.h"
 
@@ -77,19 +78,22 @@ static void set_args(lua_State *L, const char *path, int argc, char **argv)
     lua_setglobal(L, "arg");
 }
 
-int lw_run_script(const char *path, int argc, char **argv)
+int lw_run_script(const char *path, int argc, char **argv, int sandbox)
 {
     lua_State *L = luaL_newstate();
     if (!L) {
         fprintf(stderr, "whirl script: cannot start Lua (out of memory)\n");
         return 3;
     }
-    luaL_openlibs(L);
+    if (sandbox)
+        lw_sandbox_open(L); /* lw_sandbox.c */
+    else
+        luaL_openlibs(L);
     luaL_requiref(L, "whirl", luaopen_whirl, 1);
     lua_pop(L, 1);
     set_args(L, path, argc, argv);
     lua_pushcfunction(L, traceback);
-    int rc = luaL_loadfile(L, path);
+    int rc = luaL_loadfilex(L, path, sandbox ? "t" : NULL); /* sandboxed: no binary chunk */
     if (rc == LUA_OK) rc = lua_pcall(L, 0, 0, 1);
     int status = 0;
     if (rc != LUA_OK) {
