@@ -139,6 +139,9 @@ add_test(NAME lua_force COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/tes
 # whirl script --sandbox: no io, os, package, debug, dofile, loadfile, binary load; a model runs.
 add_test(NAME lua_sandbox COMMAND whirl script --sandbox ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_sandbox.lua
   ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor)
+# A diverging transient keeps its rows in Lua: r, err (dry-friction whip at a rub).
+add_test(NAME lua_diverged_transient COMMAND whirl script
+  ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_diverged_transient.lua ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor)
 # m:hbm{} against the sweep of the same model, and the hysteresis loop's folds.
 add_test(NAME lua_hbm COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_hbm.lua
   ${CMAKE_CURRENT_BINARY_DIR}/lua-hbm)
