@@ -5,14 +5,14 @@
  *
  * adds to the model a force acting on station R.S:
  *
- *   F(t, q, v, omega)  → fx, fy                   N, on the rotor at the station
- *   J(t, q, v, omega)  → dfx/dx, dfx/dy, dfy/dx, dfy/dy          (N/m)
+ *   F(t, q, v, omega, theta)  → fx, fy            N, on the rotor at the station
+ *   J(t, q, v, omega, theta)  → dfx/dx, dfx/dy, dfy/dx, dfy/dy   (N/m)
  *                        [, dfx/dvx, dfx/dvy, dfy/dvx, dfy/dvy]   (N·s/m; none: 0)
  *
  * with q = {x, y} (m) and v = {vx, vy} (m/s) the station's displacement
  * and velocity (on a rigid rotor x + a θy, y − a θx, as every element
- * sees them), t the time (s) and omega its rotor's speed from its law
- * (rad/s).  Without J, Newton's method gets a forward-difference tangent
+ * sees them), t the time (s), omega and theta its rotor's speed (rad/s)
+ * and angle (rad) from its speed law.  Without J, Newton's method gets a forward-difference tangent
  * of F.  m:transient runs each such force as a nonlinear element of its
  * own kind (compiler/ir/ir.h: ir_extern) through the same element set
  * (runtime/nlel.c) and the same Newmark and RK loops as the built-in laws;
@@ -221,7 +221,7 @@ static int traceback(lua_State *L)
     return 1;
 }
 
-/* Call F (fn = fidx) or J at (t, q, v, omega) for nres results into res:
+/* Call F (fn = fidx) or J at (t, q, v, omega, theta) for nres results into res:
    the first need must be numbers, the rest numbers or all nil (0).  0, or
    −1 with the message in c->msg. */
 static int call(lw_force_ctx *c, int fn, const law_motion *mo, const double *q, const double *v,
@@ -237,9 +237,10 @@ static int call(lw_force_ctx *c, int fn, const law_motion *mo, const double *q, 
     lua_pushvalue(L, c->qidx);
     lua_pushvalue(L, c->vidx);
     lua_pushnumber(L, mo->omega);
+    lua_pushnumber(L, mo->theta);
     const char *what = fn == c->fidx ? "f" : "jacobian";
     if (fn == c->fidx && ++c->calls % LW_GC_EVERY == 0) lua_gc(L, LUA_GCSTEP, 0); /* F's garbage */
-    if (lua_pcall(L, 4, nres, c->hidx) != LUA_OK) {
+    if (lua_pcall(L, 5, nres, c->hidx) != LUA_OK) {
         snprintf(c->msg, sizeof c->msg, "%s raised an error: %s", what, lua_tostring(L, -1));
         lua_pop(L, 1);
         return -1;

@@ -130,6 +130,14 @@ local rref, rlua = base:transient(rk), m:transient(rk)
 check(#rref.t == #rlua.t and maxdiff(rref, rlua) <= 1e-12 * P,
       "RK with the Lua rub equals RK with the built-in one: " .. maxdiff(rref, rlua))
 
+-- theta: the rotor's angle from its (constant) speed law, omega t
+local worst, seen = 0, 0
+whirl.load(path):force{at = "JR.C", f = function(t, q, v, omega, theta)
+    worst, seen = math.max(worst, math.abs(theta - omega * t)), seen + 1
+    return 0, 0
+end}:transient{duration = 0.01, step = 2e-5, record = "JR.C", quiet = true}
+check(seen > 500 and worst <= 1e-12 * 303.7 * 0.01, "theta = omega t: " .. worst)
+
 -- an error inside the force: the run stops there, with the traceback, and keeps its rows
 local calls = 0
 local bad = whirl.load(path):force{at = "JR.C", length = delta, f = function(t, q, v, omega)
