@@ -43,6 +43,7 @@ end
 local w0, r0 = best(base)
 local w1, r1 = best(whirl.load(path):force{at = "JR.C", f = f, jacobian = J, length = delta})
 local w2, r2 = best(whirl.load(path):force{at = "JR.C", f = f, length = delta})
+print("Newton iterations:", r0.info.newton_iterations, r1.info.newton_iterations, r2.info.newton_iterations)
 os.remove(path)
 print(string.format("%-28s %8s %10s %12s %14s", "force", "wall s", "steps/s", "calls of f", "extra us/call"))
 print(string.format("%-28s %8.3f %10.0f %12s %14s", "built-in rub (C)", w0, r0.info.steps / w0, "-", "-"))
