@@ -241,7 +241,8 @@ static int call(lw_force_ctx *c, int fn, const law_motion *mo, const double *q, 
     const char *what = fn == c->fidx ? "f" : "jacobian";
     if (fn == c->fidx && ++c->calls % LW_GC_EVERY == 0) lua_gc(L, LUA_GCSTEP, 0); /* F's garbage */
     if (lua_pcall(L, 5, nres, c->hidx) != LUA_OK) {
-        snprintf(c->msg, sizeof c->msg, "%s raised an error: %s", what, lua_tostring(L, -1));
+        const char *m = lua_tostring(L, -1); /* the handler's traceback, or Lua's own message */
+        snprintf(c->msg, sizeof c->msg, "%s raised an error: %s", what, m ? m : "(no message)");
         lua_pop(L, 1);
         return -1;
     }
