@@ -1,15 +1,15 @@
 -- Forces written in Lua (m:force, docs/lua.md): the built-in linear rub of
--- models/jeffcott_rub.rotor (its clearance set to 0.05 mm) written again in Lua, on the same rotor without
--- its rub block.  Both runs do the same floating-point operations on the
+-- models/jeffcott_rub.rotor (its clearance set to 0.05 mm) written again in
+-- Lua, on the same rotor without its rub block.  Both runs do the same floating-point operations on the
 -- same doubles (the Lua law is rub.h's rub_contact term by term, tanh
 -- saturating to exactly ±1 at the surface speed Ω R / v_ε ≈ 15000), so the
 -- response must agree to round-off: 1e-12 of the peak amplitude (a few ulps
--- of a step's state, carried over 5000 steps).  Without the Jacobian,
+-- of a step's state, carried over 2500 steps; the orbit is in contact from
+-- t = 0.017 s, in 1207 of the 2501 rows).  Without the Jacobian,
 -- Newton's method runs on a forward-difference tangent (relative error about
 -- √ε ≈ 1.5e-8): it converges to the same tolerance, so the response agrees to
 -- Newton's increment tolerance summed over the steps (1e-10 of the clearance
--- per step).  Then: the errors a Lua
--- force raises, the refusals, and RK.
+-- per step).  Then: RK, theta, the errors a Lua force raises, the refusals.
 --
 --   whirl script test_lua_force.lua MODEL OUTDIR
 local failures = 0
@@ -83,7 +83,7 @@ local function jacobian(t, q, v, omega)
     return dq[1], dq[2], dq[3], dq[4], dv[1], dv[2], dv[3], dv[4]
 end
 
-local opts = {duration = 0.1, step = 2e-5, method = "newmark", record = "JR.C", quiet = true}
+local opts = {duration = 0.05, step = 2e-5, method = "newmark", record = "JR.C", quiet = true}
 local ref = base:transient(opts)
 local function peak(r)
     local p = 0
