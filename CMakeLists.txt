@@ -109,9 +109,9 @@ target_link_libraries(whirl_grammar PUBLIC whirl_base)
 
 # --- compiler: the checker and lowering (text to IR) ---------------------------
 add_library(whirl_compiler STATIC
-  compiler/eval.c compiler/fields.c compiler/names.c
+  compiler/eval.c compiler/fields.c compiler/names.c compiler/override.c
   compiler/check.c compiler/check_rotor.c compiler/check_speed.c compiler/check_bearing.c
-  compiler/check_coef_table.c compiler/coef_range.c
+  compiler/check_coef_table.c compiler/coef_range.c compiler/check_journal.c
   compiler/check_analysis.c compiler/check_element.c compiler/check_crack.c compiler/check_axial.c compiler/check_sim.c
   compiler/check_law.c compiler/magnitude.c compiler/check_damping.c compiler/check_section.c
   compiler/check_modal.c compiler/check_maneuver.c compiler/check_events.c
@@ -129,7 +129,7 @@ add_library(whirl_runtime STATIC
   runtime/peak.c runtime/api684.c runtime/tr_report.c runtime/sweep.c
   runtime/steady.c runtime/steady_spectrum.c runtime/waterfall.c runtime/analysis.c
   runtime/memory.c runtime/buckling.c runtime/modal_damping.c
-  runtime/statics.c runtime/statics_io.c runtime/statics_nl.c runtime/linearise.c
+  runtime/journal_finite.c runtime/statics.c runtime/statics_io.c runtime/statics_nl.c runtime/linearise.c
   runtime/hbm.c runtime/hbm_floquet.c runtime/hbm_cont.c runtime/hbm_run.c)
 target_include_directories(whirl_runtime PUBLIC ${LAPACKE_INCLUDE_DIR} ${FFTW3_INCLUDE_DIR}
   ${ARPACK_INCLUDE_DIR})
