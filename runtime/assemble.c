@@ -10,6 +10,7 @@
 
 #include "runtime/laws/bearing.h"
 #include "runtime/laws/coef_table.h"
+#include "runtime/laws/crack.h"
 #include "runtime/laws/journal.h"
 #include "runtime/laws/disk.h"
 #include "runtime/laws/shaft.h"
@@ -480,6 +481,28 @@ int asm_journal_stamp(const ir_model *m, const ir_element *e, const double *spee
     return 1;
 }
 
+int asm_crack_stamp(const ir_model *m, const ir_element *e, asm_stamp *st)
+{
+    if (e->kind != LAW_CRACK) return 0;
+    double K[64];
+    crack_mean_stiffness(e->param, K);
+    memset(st, 0, sizeof *st);
+    st->ndof = 8;
+    for (int port = 0; port < 2; port++) {
+        const int *d = m->nodes[port ? e->at2.node : e->at.node].dof;
+        const int local[4] = {d[IR_UX], d[IR_UY], d[IR_RX], d[IR_RY]};
+        for (int c = 0; c < 4; c++) st->dof[4 * port + c] = local[c]; /* −1: held, absent */
+    }
+    for (int i = BEARING_STAMP_DOFS - 1; i >= 8; i--) st->dof[i] = -1;
+    memcpy(st->K, K, sizeof K);
+    return 1;
+}
+
+int asm_element_stamp(const ir_model *m, const ir_element *e, const double *speeds, asm_stamp *st)
+{
+    return asm_journal_stamp(m, e, speeds, st) || asm_crack_stamp(m, e, st);
+}
+
 void asm_frequency_stamps(const ir_model *m, const double *speeds, asm_stamp_fn add, void *ctx)
 {
     asm_stamp st;
@@ -489,7 +512,7 @@ void asm_frequency_stamps(const ir_model *m, const double *speeds, asm_stamp_fn 
             add(ctx, &st);
         }
     for (int e = 0; e < m->nnl; e++)
-        if (asm_journal_stamp(m, &m->nl[e], speeds, &st)) add(ctx, &st);
+        if (asm_element_stamp(m, &m->nl[e], speeds, &st)) add(ctx, &st);
 }
 
 void asm_stamp_add(const asm_stamp *st, double scale, band_mat *M, band_mat *C, band_mat *K)

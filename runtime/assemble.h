@@ -85,8 +85,16 @@ void asm_bearing_stamp(const ir_model *m, const ir_bearing *b, const double *spe
    journal_linear): 1 and its stamp, or 0 if e is no such element.  For the
    frequency-domain analyses only: in time the film stays nonlinear. */
 int asm_journal_stamp(const ir_model *m, const ir_element *e, const double *speeds, asm_stamp *st);
+/* A crack's stiffness in the linear analyses: its fixed-frame stiffness
+   averaged over a revolution (runtime/laws/crack.h, crack_mean_stiffness;
+   docs/physics.md §9k): 1 and its stamp, or 0 if e is no crack.  In time
+   the crack stays nonlinear. */
+int asm_crack_stamp(const ir_model *m, const ir_element *e, asm_stamp *st);
+/* The linear stamp of a nonlinear element in the frequency-domain
+   analyses: a loaded journal's or a crack's (1), or none (0). */
+int asm_element_stamp(const ir_model *m, const ir_element *e, const double *speeds, asm_stamp *st);
 /* Every stamp a frequency-domain analysis adds at the rotors' speeds: the
-   varying bearings and the loaded journals, each passed to add. */
+   varying bearings, the loaded journals and the cracks, each passed to add. */
 typedef void (*asm_stamp_fn)(void *ctx, const asm_stamp *st);
 void asm_frequency_stamps(const ir_model *m, const double *speeds, asm_stamp_fn add, void *ctx);
 /* A += scale · the stamp's K, C, M into band matrices of its model's band

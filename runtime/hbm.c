@@ -302,16 +302,16 @@ static void external(const hb_problem *p, int k, double complex *F)
     }
 }
 
-/* A loaded journal's linearised film, which dyn_assemble adds for the
-   linear analyses, taken out again: here the journal acts through its
-   nonlinear law (the element), as in time. */
+/* A loaded journal's linearised film and a crack's mean stiffness, which
+   dyn_assemble adds for the linear analyses, taken out again: here they
+   act through their nonlinear laws (the elements), as in time. */
 static void without_journals(const hb_problem *p, double w, double complex *ab)
 {
     const ir_model *ir = p->sys->ir;
     int k = p->sys->k, ld = 3 * k + 1;
     for (int e = 0; e < ir->nnl; e++) {
         asm_stamp st;
-        if (!asm_journal_stamp(ir, &ir->nl[e], p->speeds, &st)) continue;
+        if (!asm_element_stamp(ir, &ir->nl[e], p->speeds, &st)) continue;
         for (int a = 0; a < st.ndof; a++)
             for (int b = 0; b < st.ndof; b++) {
                 int i = st.dof[a], j = st.dof[b], c = a * st.ndof + b;

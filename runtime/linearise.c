@@ -47,6 +47,7 @@ int lin_about_equilibrium(const ir_model *ir, asm_system *sys, const double *spe
     int rc = 0;
     for (int i = 0; i < set.count && rc == 0; i++) {
         const nl_inst *e = &set.el[i];
+        if (e->kind->internal) continue; /* a crack: its mean, asm_crack_stamp, at every speed */
         int m = e->kind->coords * law_ports(e->kind);
         double pq[NL_MAX_COORD] = {0}, pv[NL_MAX_COORD] = {0}, pa[NL_MAX_COORD] = {0};
         double qe[NL_MAX_ELDOF];

@@ -111,6 +111,35 @@ static inline void crack_compliance(double a, double D, double E, double nu, dou
     *cn = k * sn, *ct = k * st;
 }
 
+/* crack_compliance, computed once per crack: the last few (depth,
+   diameter, E, ν) seen by this thread and their compliances.  A kernel
+   call finds its crack here and skips the 8 × 8 quadrature; a new depth
+   (an event, --set, a sweep point) misses and is computed and kept.  The
+   values are those of crack_compliance, bit for bit. */
+enum { CRACK_MEMO = 8 };
+typedef struct crack_memo_row {
+    double key[4], cn, ct;
+} crack_memo_row;
+
+static inline void crack_compliance_once(double a, double D, double E, double nu, double *cn,
+                                         double *ct)
+{
+    static _Thread_local crack_memo_row memo[CRACK_MEMO];
+    static _Thread_local int used, next;
+    for (int i = 0; i < used; i++) {
+        const double *k = memo[i].key;
+        if (k[0] == a && k[1] == D && k[2] == E && k[3] == nu) {
+            *cn = memo[i].cn, *ct = memo[i].ct;
+            return;
+        }
+    }
+    crack_compliance(a, D, E, nu, cn, ct);
+    crack_memo_row *r = &memo[next];
+    r->key[0] = a, r->key[1] = D, r->key[2] = E, r->key[3] = nu, r->cn = *cn, r->ct = *ct;
+    next = (next + 1) % CRACK_MEMO;
+    if (used < CRACK_MEMO) used++;
+}
+
 /* The opening g of the crack whose direction is n, under the bending
    moment b (fixed frame), and its gradient dg/db. */
 static inline double crack_opening(int model, const double n[2], const double b[2], double dg[2])
@@ -134,20 +163,56 @@ static inline void crack_plane(int P, int idx[4], double sg[4])
     sg[1] = sg[3] = P == 0 ? 1.0 : -1.0;
 }
 
-static inline int crack_force(const double *p, const law_motion *mo, double *f, double *dfdq,
-                              double *dfdv, double *dfda, double *out)
+/* The hinge of the crack in its element: a = Tᵀu (the moment b = a·q per
+   plane) and the stiffness losses γ_n, γ_t across and along the crack. */
+static inline void crack_hinge(const double *p, double a[4], double *gn, double *gt)
 {
-    (void)dfda;
-    enum { M = 8 };
     double L = p[CRACK_L], EI = p[CRACK_EI], cn, ct;
-    crack_compliance(p[CRACK_DEPTH], p[CRACK_DIAMETER], p[CRACK_E], p[CRACK_NU], &cn, &ct);
+    crack_compliance_once(p[CRACK_DEPTH], p[CRACK_DIAMETER], p[CRACK_E], p[CRACK_NU], &cn, &ct);
     /* K₀ = F₀⁻¹ and u = K₀ v */
     double F00 = L * L * L / (3.0 * EI) + L * p[CRACK_SHEAR], F01 = L * L / (2.0 * EI),
            F11 = L / EI;
     double det = F00 * F11 - F01 * F01, v0 = p[CRACK_AT_END] != 0 ? 0.0 : L;
     double u[2] = {(F11 * v0 - F01) / det, (-F01 * v0 + F00) / det};
-    double vu = v0 * u[0] + u[1], gn = cn / (1.0 + cn * vu), gt = ct / (1.0 + ct * vu);
-    double a[4] = {-u[0], -L * u[0] - u[1], u[0], u[1]};
+    double vu = v0 * u[0] + u[1];
+    *gn = cn / (1.0 + cn * vu), *gt = ct / (1.0 + ct * vu);
+    a[0] = -u[0], a[1] = -L * u[0] - u[1], a[2] = u[0], a[3] = u[1];
+}
+
+/* The crack's mean opening over a revolution in the linear analyses: 1
+   open; ½ breathing (Gasch open half a turn, Mayes' (1 + cos φ)/2 averaging
+   ½, as when the weight dominates: docs/physics.md §9k). */
+static inline double crack_mean_opening(int model)
+{
+    return model == CRACK_OPEN ? 1.0 : 0.5;
+}
+
+/* The stiffness the crack adds in the linear analyses (modes, campbell,
+   unbalance, frf): the fixed-frame stiffness −g (γ_n n nᵀ + γ_t t tᵀ)
+   averaged over a revolution of ψ, −ḡ (γ_n + γ_t)/2 I per plane, on the
+   port coordinates (x, y, θx, θy of each port), K (8 × 8, row-major). */
+static inline void crack_mean_stiffness(const double *p, double *K)
+{
+    double a[4], gn, gt;
+    crack_hinge(p, a, &gn, &gt);
+    double h = crack_mean_opening((int)p[CRACK_MODEL]) * 0.5 * (gn + gt);
+    memset(K, 0, 64 * sizeof *K);
+    for (int P = 0; P < 2; P++) {
+        int idx[4];
+        double sg[4];
+        crack_plane(P, idx, sg);
+        for (int k = 0; k < 4; k++)
+            for (int l = 0; l < 4; l++) K[idx[k] * 8 + idx[l]] -= h * sg[k] * a[k] * a[l] * sg[l];
+    }
+}
+
+static inline int crack_force(const double *p, const law_motion *mo, double *f, double *dfdq,
+                              double *dfdv, double *dfda, double *out)
+{
+    (void)dfda;
+    enum { M = 8 };
+    double a[4], gn, gt;
+    crack_hinge(p, a, &gn, &gt);
     int idx[2][4];
     double sg[2][4], b[2] = {0, 0};
     for (int P = 0; P < 2; P++) {

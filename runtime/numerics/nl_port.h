@@ -48,19 +48,28 @@ static inline void nl_port_scatter_force(const double *T, const int *s, int nd, 
 }
 
 /* Add Tᵀ D T of one port Jacobian D (m × m, row-major) onto J (ns × ns,
-   column-major). */
+   column-major): W = D T first (m × nd), then Tᵀ W, O(m² nd + m nd²)
+   rather than O(m² nd²); T's zeros (most of it) are skipped. */
 static inline void nl_port_scatter_one(const double *T, const int *s, int nd, int m, int ns,
                                        const double *D, double *J)
 {
-    for (int i = 0; i < nd; i++)
+    WHIRL_ASSERT(m >= 0 && m <= 8 && nd >= 0 && nd <= NL_PORT_MAXDOF,
+                 "a port Jacobian fits W (NL_MAX_COORD × NL_MAX_ELDOF)");
+    double W[8 * NL_PORT_MAXDOF];
+    for (int r = 0; r < m; r++)
+        for (int j = 0; j < nd; j++) W[r * NL_PORT_MAXDOF + j] = 0;
+    for (int c = 0; c < m; c++)
         for (int j = 0; j < nd; j++) {
-            double acc = 0;
-            for (int r = 0; r < m; r++)
-                for (int c = 0; c < m; c++) {
-                    double w = T[r * NL_PORT_MAXDOF + i] * T[c * NL_PORT_MAXDOF + j];
-                    acc += w * D[r * m + c];
-                }
-            J[(size_t)s[j] * ns + s[i]] += acc;
+            double t = T[c * NL_PORT_MAXDOF + j];
+            if (t == 0) continue;
+            for (int r = 0; r < m; r++) W[r * NL_PORT_MAXDOF + j] += D[r * m + c] * t;
+        }
+    for (int r = 0; r < m; r++)
+        for (int i = 0; i < nd; i++) {
+            double t = T[r * NL_PORT_MAXDOF + i];
+            if (t == 0) continue;
+            for (int j = 0; j < nd; j++)
+                J[(size_t)s[j] * ns + s[i]] += t * W[r * NL_PORT_MAXDOF + j];
         }
 }
 
