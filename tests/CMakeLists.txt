@@ -373,6 +373,10 @@ add_test(NAME cli_folders COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DMODEL=${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-folders
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_folders.cmake)
 
+# modes about the static equilibrium: whirl modes/campbell --about, check, Lua.
+add_test(NAME cli_about COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-about -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_about.cmake)
+
 # whirl static, whirl run's static analysis, m:static (docs/analyses.md).
 add_test(NAME cli_static COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-static

@@ -121,6 +121,13 @@ static bool option_value(const char *cmd, char opt, const char *flag, const char
         return parse_set(cmd, set, o);
     }
     case 'r': o->reference = val; return true;
+    case 'b':
+        if (!strcmp(val, "rest") || !strcmp(val, "equilibrium")) {
+            o->about = strcmp(val, "rest") ? 2 : 1;
+            return true;
+        }
+        fprintf(stderr, "whirl %s: --about expects rest or equilibrium (got '%s')\n", cmd, val);
+        return false;
     case 'p': return parse_set(cmd, val, o);
     case 'a': o->analysis = val; return true;
     case 't': {
@@ -151,7 +158,7 @@ static const struct {
     {"--set", 'p', true},      {"--quiet", 'q', false},     {"-q", 'q', false},
     {"--analysis", 'a', true}, {"--threads", 't', true},    {"--resume", 'R', false},
     {"--plot", 'P', false},    {"--max-memory", 'M', true}, {"--max-output", 'O', true},
-    {"--duration", 'd', true}, {"--step", 'h', true},
+    {"--duration", 'd', true}, {"--step", 'h', true},       {"--about", 'b', true},
 };
 
 int cli_parse(int argc, char **argv, const char *accepts, cli_opts *o)

@@ -31,13 +31,14 @@ typedef struct cli_opts {
     double max_output;    /* --max-output SIZE (bytes; 0: the default) */
     const char *analysis; /* --analysis KIND or N */
     double max_memory;    /* --max-memory SIZE, bytes; 0: the default */
+    int about;            /* --about: 0 from the model, 1 rest, 2 equilibrium */
     int argc;             /* the command line, for result metadata */
     char **argv;
 } cli_opts;
 
 /* Option letters a command accepts: s speed, S speeds, m modes, o out,
    r reference, p set, q quiet, a analysis, t threads, R resume,
-   M max-memory. */
+   M max-memory, b about. */
 int cli_parse(int argc, char **argv, const char *accepts, cli_opts *o);
 void cli_opts_free(cli_opts *o);
 

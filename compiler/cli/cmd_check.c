@@ -5,6 +5,8 @@
 #include "compiler/cli/cli.h"
 
 #include "runtime/assemble.h"
+#include "runtime/linearise.h"
+#include "runtime/laws/kinds.h"
 #include "runtime/buckling.h"
 #include "runtime/modal.h"
 #include "runtime/io/outfile.h"
@@ -102,12 +104,24 @@ static void print_buckling(const ir_model *ir)
 
 enum { CHECK_MAX_DOF = 1000 }; /* a summary should take seconds, not minutes */
 
-static int print_modes(const ir_model *ir)
+/* Whether check also shows the modes about the static equilibrium: a
+   modes or campbell analysis declares `about equilibrium`, or the linear
+   model has rigid-body modes and nonlinear elements (other than cracks,
+   which the linear model holds) may carry the rotor. */
+static int wants_equilibrium(const ir_model *ir, int nrigid)
 {
-    if (ir->ndof > CHECK_MAX_DOF) {
-        printf("  (%d DOFs: natural frequencies not computed here; run 'whirl modes')\n", ir->ndof);
-        return 0;
-    }
+    for (int k = 0; k < ir->nanalyses; k++)
+        if (ir->analyses[k].about_equilibrium) return 1;
+    for (int e = 0; nrigid && e < ir->nnl; e++)
+        if (!law_kind_of(ir->nl[e].kind)->internal) return 1;
+    return 0;
+}
+
+/* The first modes at the design speeds, linear or about the equilibrium
+   (about: 1); 0, 1 when about the equilibrium none was found (said), or an
+   exit code. */
+static int modes_at_design(const ir_model *ir, int about, modal_result *mr)
+{
     asm_system sys;
     int built = asm_build(ir, &sys);
     if (built != 0) {
@@ -118,30 +132,59 @@ static int print_modes(const ir_model *ir)
     double *sp = ir->nrotors <= 64 ? speeds : malloc((size_t)ir->nrotors * sizeof *sp);
     for (int r = 0; r < ir->nrotors; r++) sp[r] = ir->rotors[r].speed;
     double sign = ir->rotors[ir->reference].speed < 0 ? -1 : 1;
-    modal_result mr;
-    char err[256];
-    int rc = modal_solve(ir, &sys, sp, sign, 6, &mr, err, sizeof err);
+    char err[512];
+    int rc = 0;
+    if (about && lin_about_equilibrium(ir, &sys, sp, err, sizeof err)) {
+        printf("  (about the static equilibrium: none found: %s)\n", err);
+        rc = 1;
+    }
+    if (rc == 0 && modal_solve(ir, &sys, sp, sign, 6, mr, err, sizeof err)) {
+        fprintf(stderr, "whirl check: modal analysis failed: %s\n", err);
+        rc = EXIT_RUN_ERROR;
+    }
     if (sp != speeds) free(sp);
     asm_free(&sys);
-    if (rc) {
-        fprintf(stderr, "whirl check: modal analysis failed: %s\n", err);
-        return EXIT_RUN_ERROR;
-    }
-    printf("  first natural frequencies at the design speed:\n");
-    for (int k = 0; k < mr.nmodes; k++)
+    return rc;
+}
+
+static void print_mode_list(const modal_result *mr)
+{
+    for (int k = 0; k < mr->nmodes; k++)
         printf("    %2d  %12.4f Hz  %-9s damping ratio %.4f\n", k + 1,
-               mr.modes[k].freq / (2 * M_PI), modal_whirl_name(mr.modes[k].whirl),
-               mr.modes[k].zeta);
-    if (mr.nrigid)
-        printf("    (%d rigid-body mode%s left out)\n", mr.nrigid, mr.nrigid > 1 ? "s" : "");
-    if (mr.nunstable)
-        printf("    warning: %d mode%s grow at the design speed (unstable)\n", mr.nunstable,
-               mr.nunstable > 1 ? "s" : "");
+               mr->modes[k].freq / (2 * M_PI), modal_whirl_name(mr->modes[k].whirl),
+               mr->modes[k].zeta);
+    if (mr->nrigid)
+        printf("    (%d rigid-body mode%s left out)\n", mr->nrigid, mr->nrigid > 1 ? "s" : "");
+    if (mr->nunstable)
+        printf("    warning: %d mode%s grow at the design speed (unstable)\n", mr->nunstable,
+               mr->nunstable > 1 ? "s" : "");
+}
+
+static int print_modes(const ir_model *ir)
+{
+    if (ir->ndof > CHECK_MAX_DOF) {
+        printf("  (%d DOFs: natural frequencies not computed here; run 'whirl modes')\n", ir->ndof);
+        return 0;
+    }
+    modal_result mr;
+    int rc = modes_at_design(ir, 0, &mr);
+    if (rc) return rc;
+    printf("  first natural frequencies at the design speed:\n");
+    print_mode_list(&mr);
     if (mr.singular_mass)
         printf("  explicit RK4: not applicable (some DOFs have no mass or inertia)\n");
     else if (isfinite(mr.rk4_step))
         printf("  largest stable RK4 step: %.4g s (set by an eigenvalue of magnitude %.4g Hz)\n",
                mr.rk4_step, mr.rk4_limit_freq / (2 * M_PI));
+    int about = wants_equilibrium(ir, mr.nrigid);
+    modal_free(&mr);
+    if (!about) return 0;
+    rc = modes_at_design(ir, 1, &mr);
+    if (rc == 1) return 0;
+    if (rc) return rc;
+    printf("  first natural frequencies about the static equilibrium (the nonlinear elements' "
+           "tangents):\n");
+    print_mode_list(&mr);
     modal_free(&mr);
     return 0;
 }

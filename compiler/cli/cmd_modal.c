@@ -20,7 +20,8 @@
 
 static const char modes_help[] =
     "usage: whirl modes MODEL.rotor [--speed Q] [--reference ROTOR] [--modes N]\n"
-    "                   [--out DIR] [--set NAME=VALUE]... [--max-memory SIZE] [--quiet]\n"
+    "                   [--about rest|equilibrium] [--out DIR] [--set NAME=VALUE]...\n"
+    "                   [--max-memory SIZE] [--quiet]\n"
     "\n"
     "Damped natural frequencies, damping ratios, log decrements, whirl directions\n"
     "and mode shapes at one speed of the reference rotor (other rotors follow\n"
@@ -29,19 +30,22 @@ static const char modes_help[] =
     "and mode_shapes.csv to DIR/modes/ (DIR defaults to results/<model>/), the folder\n"
     "of the model's modes analysis, as `whirl run` does.  The eigen-solver is dense:\n"
     "its memory (about 160 n^2 bytes for n DOFs) is estimated first, and refused above\n"
-    "SIZE (default: half the physical memory).\n";
+    "SIZE (default: half the physical memory).  --about equilibrium linearises about the\n"
+    "static equilibrium with the nonlinear elements' tangents (as 'about equilibrium;'\n"
+    "in the block, which it overrides; rest: the linear model).\n";
 
 static const char campbell_help[] =
     "usage: whirl campbell MODEL.rotor [--speeds FROM:TO:STEP] [--reference ROTOR]\n"
-    "                      [--modes N] [--out DIR] [--set NAME=VALUE]... [--max-memory SIZE]\n"
-    "                      [--quiet]\n"
+    "                      [--modes N] [--about rest|equilibrium] [--out DIR]\n"
+    "                      [--set NAME=VALUE]... [--max-memory SIZE] [--quiet]\n"
     "\n"
     "Campbell diagram over a range of reference-rotor speeds, modes tracked by\n"
     "mode-shape correlation, and the critical speeds where each rotor's 1X line\n"
     "crosses a mode (found by root-finding).  Speeds like 0:15000:250rpm.\n"
     "Defaults come from the model's 'analysis campbell' block.  Writes\n"
     "campbell.json, campbell.csv and critical_speeds.csv to DIR/campbell/.  Memory as\n"
-    "for whirl modes (--max-memory).\n";
+    "for whirl modes (--max-memory); --about as for whirl modes (the equilibrium solved\n"
+    "once, its tangents held at every speed).\n";
 
 static const ir_analysis *find_analysis(const ir_model *ir, ir_analysis_kind kind)
 {
@@ -65,7 +69,7 @@ typedef struct job {
 static int job_start(job *j, int argc, char **argv, ir_analysis_kind kind)
 {
     memset(j, 0, sizeof *j);
-    int rc = cli_parse(argc, argv, "sSmorpqM", &j->o);
+    int rc = cli_parse(argc, argv, "sSmorpqMb", &j->o);
     if (rc) return rc;
     j->s = cli_session(&j->o, j->who, sizeof j->who);
     j->ir = session_compile(&j->s, &j->unit);
@@ -83,13 +87,19 @@ static int job_start(job *j, int argc, char **argv, ir_analysis_kind kind)
     return EXIT_USAGE;
 }
 
-/* The maneuver the model's analysis flies, as the modes see it. */
-static int job_maneuver(job *j, const ir_analysis *a)
+/* The maneuver the model's analysis flies, as the modes see it; and the
+   equilibrium it is linearised about (--about, else the block's
+   `about`), the reference rotor ref at w. */
+static int job_maneuver(job *j, const ir_analysis *a, int ref, double w)
 {
     char err[256];
-    if (asm_set_maneuver(&j->sys, j->ir, ir_maneuver_of(j->ir, a), err, sizeof err) == 0) return 0;
-    fprintf(stderr, "whirl %s: %s\n", j->o.command, err);
-    return -1;
+    if (asm_set_maneuver(&j->sys, j->ir, ir_maneuver_of(j->ir, a), err, sizeof err)) {
+        fprintf(stderr, "whirl %s: %s\n", j->o.command, err);
+        return -1;
+    }
+    int about = j->o.about ? j->o.about == 2 : a && a->about_equilibrium;
+    if (about && session_about_equilibrium(&j->s, j->ir, &j->sys, ref, w, j->o.command)) return -1;
+    return 0;
 }
 
 static void job_end(job *j)
@@ -120,7 +130,7 @@ int cmd_modes(int argc, char **argv)
                : a && ref == a->reference ? a->speed
                                           : j.ir->rotors[ref].speed;
     int nmodes = j.o.modes ? j.o.modes : a ? a->nmodes : 10;
-    if (job_maneuver(&j, a)) {
+    if (job_maneuver(&j, a, ref, w)) {
         job_end(&j);
         return EXIT_RUN_ERROR;
     }
@@ -156,7 +166,7 @@ int cmd_campbell(int argc, char **argv)
         job_end(&j);
         return EXIT_USAGE;
     }
-    if (job_maneuver(&j, a)) {
+    if (job_maneuver(&j, a, ref, a && ref == a->reference ? a->speed : 0.0)) {
         job_end(&j);
         return EXIT_RUN_ERROR;
     }

@@ -39,6 +39,7 @@
 #include "runtime/frf.h"
 #include "runtime/hbm_run.h"
 #include "runtime/level1.h"
+#include "runtime/linearise.h"
 #include "runtime/ucs.h"
 #include "runtime/io/outfile.h"
 #include "runtime/modal.h"
@@ -619,6 +620,24 @@ static asm_system *assemble_boxed(lua_State *L, const ir_model *ir, const ir_man
     return sys;
 }
 
+/* `about = "equilibrium"` (or "rest") of m:modes and m:campbell, else the
+   declared analysis's `about`: sys linearised about the static
+   equilibrium with the nonlinear elements, rotor ref at w. */
+static void opt_about(lua_State *L, const ir_model *ir, int t, const ir_analysis *decl,
+                      asm_system *sys, int ref, double w)
+{
+    const char *about = lua_type(L, t) == LUA_TTABLE ? opt_string(L, t, "about") : NULL;
+    if (about && strcmp(about, "rest") && strcmp(about, "equilibrium"))
+        luaL_error(L, "about: \"rest\" or \"equilibrium\", not \"%s\"", about);
+    if (about ? strcmp(about, "equilibrium") : !(decl && decl->about_equilibrium)) return;
+    double *speeds = lua_newuserdatauv(L, (size_t)ir->nrotors * sizeof *speeds + 1, 0);
+    ir_rotor_speeds(ir, ref, w, speeds);
+    char err[512];
+    if (lin_about_equilibrium(ir, sys, speeds, err, sizeof err))
+        luaL_error(L, "about the equilibrium: %s", err);
+    lua_pop(L, 1);
+}
+
 static void push_mode(lua_State *L, const modal_mode *md, int i)
 {
     lua_createtable(L, 0, 8);
@@ -642,8 +661,8 @@ static void push_mode(lua_State *L, const modal_mode *md, int i)
 
 static int lw_modes(lua_State *L)
 {
-    static const char *const known[] = {"speed",      "modes",    "reference",
-                                        "max_memory", "maneuver", NULL};
+    static const char *const known[] = {"speed",    "modes", "reference", "max_memory",
+                                        "maneuver", "about", NULL};
     lw_model *m = analysis_self(L, "m:modes");
     check_option_names(L, 2, "modes", known);
     ir_model *ir = compile_boxed(L, m, NULL);
@@ -654,6 +673,7 @@ static int lw_modes(lua_State *L)
     int n = opt_modes(L, 2, decl ? decl->nmodes : 10);
     lw_memory_fits(L, ir, IR_ANALYSIS_MODES, 2);
     asm_system *sys = assemble_boxed(L, ir, opt_maneuver(L, ir, 2, decl));
+    opt_about(L, ir, 2, decl, sys, ref, w);
     double *speeds = lua_newuserdatauv(L, (size_t)ir->nrotors * sizeof *speeds, 0);
     ir_rotor_speeds(ir, ref, w, speeds);
     modal_result *mr = box_new(L, sizeof *mr, fin_modal);
@@ -697,8 +717,8 @@ static void push_criticals(lua_State *L, const ir_model *ir, const cb_result *cb
 
 static int lw_campbell(lua_State *L)
 {
-    static const char *const known[] = {"from",      "to",         "step",     "modes",
-                                        "reference", "max_memory", "maneuver", NULL};
+    static const char *const known[] = {"from",       "to",       "step",  "modes", "reference",
+                                        "max_memory", "maneuver", "about", NULL};
     lw_model *m = analysis_self(L, "m:campbell");
     check_option_names(L, 2, "campbell", known);
     ir_model *ir = compile_boxed(L, m, NULL);
@@ -716,6 +736,7 @@ static int lw_campbell(lua_State *L)
         return luaL_error(L, "campbell: %f speeds; at most 10001", floor((to - from) / step) + 1);
     lw_memory_fits(L, ir, IR_ANALYSIS_CAMPBELL, 2);
     asm_system *sys = assemble_boxed(L, ir, opt_maneuver(L, ir, 2, decl));
+    opt_about(L, ir, 2, decl, sys, ref, decl && ref == decl->reference ? decl->speed : 0.0);
     cb_result *cb = box_new(L, sizeof *cb, fin_cb);
     char err[512];
     if (cb_run(ir, sys, ref, from, to, step, n, NULL, NULL, cb, err, sizeof err))

@@ -92,6 +92,20 @@ int session_memory(const session *s, const ir_model *ir, ir_analysis_kind kind)
     return EXIT_RUN_ERROR;
 }
 
+int session_about_equilibrium(const session *s, const ir_model *ir, asm_system *sys, int ref,
+                              double w, const char *what)
+{
+    char err[512] = "out of memory";
+    double *sp = malloc((size_t)ir->nrotors * sizeof *sp + 1);
+    int bad = !sp;
+    if (sp) ir_rotor_speeds(ir, ref, w, sp);
+    bad = bad || lin_about_equilibrium(ir, sys, sp, err, sizeof err);
+    free(sp);
+    if (!bad) return 0;
+    fprintf(stderr, "%s: %s: about the equilibrium: %s\n", s->who, what, err);
+    return EXIT_RUN_ERROR;
+}
+
 static int run_modal(const session *s, const ir_model *ir, const ir_analysis *a, const char *dir)
 {
     asm_system sys;
@@ -106,19 +120,10 @@ static int run_modal(const session *s, const ir_model *ir, const ir_analysis *a,
         asm_free(&sys);
         return EXIT_RUN_ERROR;
     }
-    if (a->about_equilibrium) {
-        double *sp = malloc((size_t)ir->nrotors * sizeof *sp + 1);
-        int bad = !sp;
-        if (sp) ir_rotor_speeds(ir, a->reference, a->speed, sp);
-        if (bad) snprintf(err, sizeof err, "out of memory");
-        bad = bad || lin_about_equilibrium(ir, &sys, sp, err, sizeof err);
-        free(sp);
-        if (bad) {
-            fprintf(stderr, "%s: %s: about the equilibrium: %s\n", s->who,
-                    ir_analysis_name(a->kind), err);
-            asm_free(&sys);
-            return EXIT_RUN_ERROR;
-        }
+    if (a->about_equilibrium &&
+        session_about_equilibrium(s, ir, &sys, a->reference, a->speed, ir_analysis_name(a->kind))) {
+        asm_free(&sys);
+        return EXIT_RUN_ERROR;
     }
     int rc = a->kind == IR_ANALYSIS_MODES
                  ? session_modes(s, ir, &sys, a->reference, a->speed, a->nmodes, dir)

@@ -86,6 +86,13 @@ int session_memory(const session *s, const ir_model *ir, ir_analysis_kind kind);
    even when quiet: results were lost). */
 void session_replaced(const session *s, int replaced, const char *dir);
 
+/* sys linearised about the static equilibrium with the nonlinear
+   elements (runtime/linearise.h), the rotors at the reference rotor ref's
+   speed w (their relations): 0, or an exit code with the message printed
+   (`what`: the analysis, for it). */
+int session_about_equilibrium(const session *s, const ir_model *ir, asm_system *sys, int ref,
+                              double w, const char *what);
+
 /* The modal analyses at the given settings into dir: print the table
    (unless quiet), write the files.  An exit code. */
 int session_modes(const session *s, const ir_model *ir, const asm_system *sys, int ref, double w,
