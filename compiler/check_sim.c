@@ -690,13 +690,28 @@ static void check_sweep(chk *c, fieldset *fs, m_analysis *a, int bifurcation)
 }
 
 /* `analysis static { [supports bearings | rigid;] [nonlinear include |
-   exclude;] [record P, ...;] }`: the probes are stations (default: every
-   disk). */
+   exclude;] [seals include | exclude;] [record P, ...;] }`: the probes are
+   stations (default: every disk); `seals exclude` in a model without a
+   seal is refused (it would say nothing). */
+static int has_seal(const chk *c)
+{
+    for (int b = 0; b < c->m->nbearings; b++)
+        if (c->m->bearings[b].seal) return 1;
+    return 0;
+}
+
 static void check_static(chk *c, fieldset *fs, m_analysis *a)
 {
     static const char *const names[] = {"bearings", "rigid"}, *const nl[] = {"include", "exclude"};
     a->rigid_supports = field_choice(c, fs, "supports", names, 2, 0, "bearings or rigid");
     a->exclude_nonlinear = field_choice(c, fs, "nonlinear", nl, 2, 0, "include or exclude");
+    a->exclude_seals = field_choice(c, fs, "seals", nl, 2, 0, "include or exclude");
+    if (a->exclude_seals && !has_seal(c)) {
+        const ast_stmt *st = field_stmt(fs, "seals");
+        CHK_ERROR(c, st && st->value ? st->value->loc : fs->block->head_loc,
+                  "'seals exclude': the model has no seal to leave out (a seal is declared "
+                  "`seal NAME at PLACE { … }`)");
+    }
     check_record(c, fs, a);
     for (int i = 0; i < a->nprobes; i++)
         if (a->probes[i].kind != IR_PROBE_STATION) {

@@ -693,6 +693,7 @@ static bool lower_analyses(const model *m, ir_model *ir)
         ia->fmax = a->fmax / (2 * M_PI); /* checked as a frequency (rad/s), kept in Hz */
         ia->rigid_supports = a->rigid_supports;
         ia->exclude_nonlinear = a->exclude_nonlinear;
+        ia->exclude_seals = a->exclude_seals;
         ia->frf_input = a->frf_input;
         memcpy(ia->frf_outputs, a->frf_outputs, sizeof ia->frf_outputs);
         ia->nfrf_outputs = a->nfrf_outputs;

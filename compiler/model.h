@@ -184,6 +184,7 @@ typedef struct m_analysis {
     double segment, hop, fmax;
     int rigid_supports;    /* static: `supports rigid;` */
     int exclude_nonlinear; /* static: `nonlinear exclude;` */
+    int exclude_seals;     /* static: `seals exclude;` */
     /* frf: input and outputs (probe indices, directions), the axis */
     ir_frf_end frf_input;
     ir_frf_end frf_outputs[IR_MAX_FRF_OUTPUTS];

@@ -68,9 +68,11 @@ static int ground_spring(const ir_bearing *b)
     return b->node_b < 0 && !b->rigid;
 }
 
-/* On rigid supports: the model without the ground bearings' springs, and
-   a constraint on x and y of each of their stations.  0, or −1 (memory). */
-static int rigid_model(const ir_model *ir, sta_work *w)
+/* The model a solve sees: with the seals' coefficients zero (no_seals:
+   `seals exclude;`), and on rigid supports without the ground bearings'
+   springs and with a constraint on x and y of each of their stations (an
+   excluded seal is no support).  0, or −1 (memory). */
+static int solve_model(const ir_model *ir, int rigid, int no_seals, sta_work *w)
 {
     w->model = *ir;
     w->bearings = malloc((size_t)(ir->nbearings + 1) * sizeof *w->bearings);
@@ -80,7 +82,13 @@ static int rigid_model(const ir_model *ir, sta_work *w)
     w->model.bearings = w->bearings;
     for (int b = 0; b < ir->nbearings; b++) {
         ir_bearing *br = &w->bearings[b];
-        if (!ground_spring(br)) continue;
+        if (no_seals && br->seal) {
+            memset(br->k, 0, sizeof br->k), memset(br->c, 0, sizeof br->c);
+            memset(br->m, 0, sizeof br->m);
+            br->kzz = br->czz = 0, br->rigid = 0, br->speed_rotor = -1;
+            continue;
+        }
+        if (!rigid || !ground_spring(br)) continue;
         memset(br->k, 0, sizeof br->k);
         double T[8];
         bearing_station_map(br->offset_a, T);
@@ -360,11 +368,11 @@ static int nonlinear_count(const ir_model *ir)
 }
 
 /* Everything a solve needs; 0, or −1 with a message. */
-static int work_init(const ir_model *ir, int rigid, sta_work *w, sta_result *r, char *err,
-                     size_t errsize)
+static int work_init(const ir_model *ir, int rigid, int no_seals, sta_work *w, sta_result *r,
+                     char *err, size_t errsize)
 {
-    if (rigid && rigid_model(ir, w)) goto oom;
-    if (ts_build(rigid ? &w->model : ir, &w->sys, err, errsize)) return -1;
+    if ((rigid || no_seals) && solve_model(ir, rigid, no_seals, w)) goto oom;
+    if (ts_build(rigid || no_seals ? &w->model : ir, &w->sys, err, errsize)) return -1;
     w->built = 1;
     int n = w->sys.n;
     w->A = band_create(n, w->sys.k);
@@ -428,11 +436,17 @@ static int with_elements(const ir_model *ir, sta_work *w, sta_result *r, int lin
 int sta_solve(const ir_model *ir, int rigid, int nonlinear, sta_result *r, char *err,
               size_t errsize)
 {
+    return sta_solve_seals(ir, rigid, nonlinear, 0, r, err, errsize);
+}
+
+int sta_solve_seals(const ir_model *ir, int rigid, int nonlinear, int no_seals, sta_result *r,
+                    char *err, size_t errsize)
+{
     memset(r, 0, sizeof *r);
     sta_work w;
     memset(&w, 0, sizeof w);
     double(*acc)[2] = NULL;
-    int rc = work_init(ir, rigid, &w, r, err, errsize);
+    int rc = work_init(ir, rigid, no_seals, &w, r, err, errsize);
     if (rc == 0 && !(acc = calloc((size_t)ir->nnodes + 1, sizeof *acc))) {
         snprintf(err, errsize, "out of memory for the static solution of %d DOFs", ir->ndof);
         rc = -1;
@@ -449,7 +463,7 @@ int sta_solve(const ir_model *ir, int rigid, int nonlinear, sta_result *r, char 
     if (rc == 0) {
         section_forces(ir, r->q, r, acc);
         element_loads(r, acc, r->support);
-        reactions(ir, &w, r->q, r, acc);
+        reactions(no_seals ? &w.model : ir, &w, r->q, r, acc); /* an excluded seal's: 0 */
         r->nonlinear = nonlinear_count(ir);
     }
     free(acc);

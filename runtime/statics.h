@@ -63,6 +63,10 @@ typedef struct sta_result {
    out of memory).  sta_result_free either way. */
 int sta_solve(const ir_model *ir, int rigid, int nonlinear, sta_result *r, char *err,
               size_t errsize);
+/* The same with the seals (ir_bearing.seal) left out when no_seals: their
+   coefficients taken as zero, their reactions zero (`seals exclude;`). */
+int sta_solve_seals(const ir_model *ir, int rigid, int nonlinear, int no_seals, sta_result *r,
+                    char *err, size_t errsize);
 void sta_result_free(sta_result *r);
 
 /* The global axial position of a node, m. */

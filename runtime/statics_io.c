@@ -254,6 +254,7 @@ static void static_json(FILE *f, const void *p)
     jw_object(&w, NULL);
     run_meta_write(&w, &m);
     jw_string(&w, "supports", c->a->rigid_supports ? "rigid" : "bearings");
+    jw_string(&w, "seals", c->a->exclude_seals ? "exclude" : "include");
     jw_array_inline(&w, "rotors"); /* the CSVs' rotor codes: 1 is the first */
     for (int r = 0; r < c->ir->nrotors; r++) jw_string(&w, NULL, c->ir->rotors[r].name);
     jw_end(&w);
@@ -286,7 +287,9 @@ int sta_run(const ir_model *ir, const ir_analysis *a, const an_context *cx, sta_
         return -1;
     }
     sta_result r;
-    if (sta_solve(ir, a->rigid_supports, !a->exclude_nonlinear, &r, err, errsize)) return -1;
+    if (sta_solve_seals(ir, a->rigid_supports, !a->exclude_nonlinear, a->exclude_seals, &r, err,
+                        errsize))
+        return -1;
     if (imbalance(&r) > 1e-6)
         rwarn_add(cx->warnings, "static-equilibrium",
                   "the supports' forces balance the load only to %.3g of it: the stiffness "

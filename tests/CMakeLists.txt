@@ -69,6 +69,7 @@ whirl_test(validation_unbalance_loads validation/test_unbalance_loads.c)
 whirl_test(validation_static validation/test_static.c)
 whirl_test(validation_crack validation/test_crack.c)
 whirl_test(validation_crack_linear validation/test_crack_linear.c)
+whirl_test(validation_static_seals validation/test_static_seals.c)
 whirl_test(validation_accel_gyro validation/test_accel_gyro.c)
 whirl_test(validation_modes_equilibrium validation/test_modes_equilibrium.c)
 whirl_test(validation_frf validation/test_frf.c)
@@ -376,6 +377,11 @@ add_test(NAME cli_folders COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
 # modes about the static equilibrium: whirl modes/campbell --about, check, Lua.
 add_test(NAME cli_about COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-about -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_about.cmake)
+
+# a seal left out of the static analysis: whirl run, static.json, m:static.
+add_test(NAME cli_static_seals COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-static-seals
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_static_seals.cmake)
 
 # whirl static, whirl run's static analysis, m:static (docs/analyses.md).
 add_test(NAME cli_static COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>

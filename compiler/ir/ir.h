@@ -297,6 +297,7 @@ typedef struct ir_analysis {
        0 on the bearings as they are */
     int rigid_supports;
     int exclude_nonlinear; /* static: 1 leaves the nonlinear elements out */
+    int exclude_seals;     /* static: 1 leaves the seals out (ir_bearing.seal) */
     /* frf: the force's place and direction, the responses', and the axis:
        synchronous (the force's frequency is the reference speed, over
        speed_from .. speed_to) or frequencies at each speed (speed, or

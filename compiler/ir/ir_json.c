@@ -625,7 +625,8 @@ static void write_analyses(jw *w, const ir_model *m)
             write_time_settings(w, a);
         if (a->kind == IR_ANALYSIS_STATIC)
             jw_string(w, "supports", a->rigid_supports ? "rigid" : "bearings"),
-                jw_string(w, "nonlinear", a->exclude_nonlinear ? "exclude" : "include");
+                jw_string(w, "nonlinear", a->exclude_nonlinear ? "exclude" : "include"),
+                jw_string(w, "seals", a->exclude_seals ? "exclude" : "include");
         if (a->kind >= IR_ANALYSIS_TRANSIENT) write_probes(w, m, a);
         src(w, a->src);
         jw_end(w);
