@@ -319,7 +319,12 @@ static void check_section(chk *c, m_rotor *r, const ast_stmt *s, int shaft_mat, 
     const ast_expr *te = pair_value(&ps, "theory");
     const ast_expr *de = pair_value(&ps, "damping");
     const ast_expr *pe = pair_value(&ps, "axial_force");
+    const ast_expr *tqe = pair_value(&ps, "torque");
     pairs_end(&ps);
+    if (tqe) { /* docs/physics.md §2e */
+        sec.has_torque = 1;
+        ok &= eval_as(c, tqe, "N*m", "torque", &sec.torque);
+    }
     if (pe) {
         sec.has_axial = 1;
         sec.axial_loc = pe->loc;
@@ -492,6 +497,7 @@ void check_rotor(chk *c, const ast_stmt *s, sym *y)
     const ast_stmt *ax = field_stmt(&fs, "axial_force"); /* docs/physics.md §2d */
     if (ax) r->axial_loc = ax->value ? ax->value->loc : ax->head_loc;
     field_number(&fs, "axial_force", "N", 0, &r->axial_force);
+    field_number(&fs, "torque", "N*m", 0, &r->torque); /* docs/physics.md §2e */
     fields_end(&fs);
     if (shaft && r->shaft_ok) check_positions(c, r);
     int nodes = 1 + r->npoints;

@@ -151,6 +151,7 @@ static void element_geometry(const model *m, const m_rotor *r, int s, double za,
         *mass += tube_mass(lm->density, el->length, ly.od1, ly.od2, ly.id1, ly.id2);
     }
     el->axial_force = sec->has_axial ? sec->axial_force : r->axial_force;
+    el->torque = sec->has_torque ? sec->torque : r->torque;
     src_loc at = sec->has_axial ? sec->axial_loc : r->axial_loc;
     el->axial_src.line = at.line, el->axial_src.col = at.col;
 }

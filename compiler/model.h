@@ -39,6 +39,8 @@ typedef struct m_section {
     m_layer layers[IR_MAX_LAYERS];
     int has_axial; /* its own `axial_force`, else its rotor's */
     double axial_force;
+    int has_torque; /* its own `torque`, else its rotor's */
+    double torque;
     src_loc axial_loc;
 } m_section;
 
@@ -91,6 +93,7 @@ typedef struct m_rotor {
     src_loc drive_loc;
     double damp_alpha, damp_beta; /* rotor-level `damping rayleigh α, β;` */
     double axial_force;           /* `axial_force P;`, N, tension positive */
+    double torque;                /* `torque T;`, N·m, along +z (docs/physics.md §2e) */
     src_loc axial_loc;
 } m_rotor;
 

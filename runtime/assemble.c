@@ -62,14 +62,16 @@ static void element_dofs(const ir_model *m, const ir_shaft_element *e, int dofs[
     }
 }
 
-/* The geometric stiffness of the element's axial force (docs/physics.md
-   §2d), with the shape functions its stiffness uses: 0 when it has none. */
-static int axial_load_matrix(const ir_shaft_element *e, double Kg[64])
+/* The geometric stiffness of the element's axial force and (torque: 1)
+   its torque (docs/physics.md §2d, §2e), with the shape functions its
+   stiffness uses: 0 when it has neither. */
+static int axial_load_matrix(const ir_shaft_element *e, int torque, double Kg[64])
 {
-    if (e->axial_force == 0.0) return 0;
+    double T = torque ? e->torque : 0.0;
+    if (e->axial_force == 0.0 && T == 0.0) return 0;
     shaft_layer ly[SHAFT_MAX_LAYERS];
     int n = ir_element_layers(e, ly);
-    shaft_layered_axial_load(ly, n, e->length, e->theory, e->axial_force, Kg);
+    shaft_layered_geometric(ly, n, e->length, e->theory, e->axial_force, T, Kg);
     return 1;
 }
 
@@ -89,7 +91,7 @@ static void add_shaft_element(const ir_model *m, const ir_shaft_element *e, asm_
     scatter(s, s->G[e->rotor], G, dofs, 8);
     scatter_rayleigh(s, M, K, alpha, beta, dofs, 8); /* β: of the elastic stiffness */
     double Kg[64];
-    if (axial_load_matrix(e, Kg)) scatter(s, s->K, Kg, dofs, 8);
+    if (axial_load_matrix(e, 1, Kg)) scatter(s, s->K, Kg, dofs, 8);
     double mt[4], kt[4], ma[4], ka[4];
     int tz[2] = {a->dof[IR_RZ], b->dof[IR_RZ]}, az[2] = {a->dof[IR_UZ], b->dof[IR_UZ]};
     if (tz[0] < 0 && az[0] < 0) return;
@@ -334,7 +336,7 @@ int asm_axial_load(const ir_model *m, band_mat *Kg)
     for (int e = 0; e < m->nelements; e++) {
         double E[64];
         int dofs[8];
-        if (!axial_load_matrix(&m->elements[e], E)) continue;
+        if (!axial_load_matrix(&m->elements[e], 0, E)) continue; /* symmetric: no torque */
         element_dofs(m, &m->elements[e], dofs);
         scatter(&s, Kg, E, dofs, 8);
     }

@@ -265,7 +265,7 @@ static void element_forces(const ir_model *ir, const ir_shaft_element *e, const 
     int nly = ir_element_layers(e, ly);
     double M[64], G[64], K[64], Kg[64], u[8], qe[8], mt[4], kt[4], ma[4], ka[4];
     shaft_layered_lateral(ly, nly, e->length, e->theory, M, G, K);
-    shaft_layered_axial_load(ly, nly, e->length, e->theory, e->axial_force, Kg);
+    shaft_layered_geometric(ly, nly, e->length, e->theory, e->axial_force, e->torque, Kg);
     shaft_layered_bars(ly, nly, e->length, mt, kt, ma, ka);
     const ir_node *a = &ir->nodes[e->node1], *b = &ir->nodes[e->node2];
     for (int i = 0; i < 4; i++) {

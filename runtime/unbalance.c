@@ -198,7 +198,7 @@ static void element_rows(const ir_model *ir, const ir_shaft_element *e, const do
     int nly = ir_element_layers(e, ly);
     double M[64], G[64], K[64], Kg[64];
     shaft_layered_lateral(ly, nly, e->length, e->theory, M, G, K);
-    shaft_layered_axial_load(ly, nly, e->length, e->theory, e->axial_force, Kg);
+    shaft_layered_geometric(ly, nly, e->length, e->theory, e->axial_force, e->torque, Kg);
     const ir_node *a = &ir->nodes[e->node1], *b = &ir->nodes[e->node2];
     double complex xe[8];
     for (int i = 0; i < 4; i++) {

@@ -157,6 +157,7 @@ static void write_elements(jw *w, const ir_model *m)
             jw_end(w);
         }
         if (e->axial_force != 0) jw_number(w, "axial_force_N", e->axial_force);
+        if (e->torque != 0) jw_number(w, "torque_N_m", e->torque);
         if (e->nlayers) write_layers(w, e);
         src(w, e->src);
         jw_end(w);

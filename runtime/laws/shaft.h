@@ -461,4 +461,61 @@ static inline void shaft_layered_axial_load(const shaft_layer *ly, int n, double
     }
 }
 
+/* Geometric stiffness of a constant axial torque T (N·m, its moment vector
+   along +z and along the shaft's tangent) over the element.  The torque's
+   bending components on the bent shaft, EI x'' = T y', EI y'' = −T x'
+   (Greenhill 1883; Timoshenko & Gere, Theory of Elastic Stability, 1961,
+   buckling of a shaft under torque), give EI x'''' − T y''' = 0 and
+   EI y'''' + T x''' = 0, whose weak form
+       a(δ, u) = T ∫ (δx' y'' − δy' x'') dz
+   couples the planes only, and is not symmetric (a torque that follows
+   the tangent is circulatory: it derives from no potential):
+       K_T[x_i, y_j] = T ∫ Nw'_i Nb'_j dz,   K_T[y_j, x_i] = −T ∫ Nw'_j Nb'_i dz
+   (with y's signs), slope × curvature with the element's shapes of shear
+   parameter phi (Nb' = Nw'' for φ = 0), by the 4-point rule (exact:
+   degree 3).  Its antisymmetric part is, assembled, only the end terms
+   T[N'N'] (the jumps between elements cancel): they make the end moment
+   EI x'' = T y' of the tangent torque, so a pinned–pinned shaft buckles
+   at Greenhill's T_cr = 2π EI/L (docs/physics.md §2e). */
+static inline void shaft_torque_load_matrix(double L, double phi, double T, double Kg[64])
+{
+    static const int ix[4] = {0, 3, 4, 7}, iy[4] = {1, 2, 5, 6};
+    static const double sy[4] = {1.0, -1.0, 1.0, -1.0};
+    memset(Kg, 0, 64 * sizeof *Kg);
+    if (T == 0.0) return;
+    for (int q = 0; q < 4; q++) {
+        double xi = 0.5 * (1.0 + quad_gl4_x[q]), w = 0.5 * quad_gl4_w[q] * L;
+        double Nw[4], Nb[4], dNw[4], dNb[4];
+        shaft_shape(xi, L, phi, Nw, Nb, dNw, dNb);
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++) {
+                Kg[ix[i] * 8 + iy[j]] += w * T * dNw[i] * dNb[j] * sy[j];
+                Kg[iy[j] * 8 + ix[i]] -= w * T * sy[j] * dNw[j] * dNb[i];
+            }
+    }
+}
+
+/* The geometric stiffness of an element of n layers under axial torque T:
+   shaft_torque_load_matrix with the summed section's φ (at mid-element
+   when a layer tapers). */
+static inline void shaft_layered_torque_load(const shaft_layer *ly, int n, double L, int theory,
+                                             double T, double Kg[64])
+{
+    double xi = shaft_layers_uniform(ly, n) ? 0.0 : 0.5;
+    double phi = shaft_with_theory(shaft_layers_at(ly, n, L, xi), theory).phi;
+    shaft_torque_load_matrix(L, phi, T, Kg);
+}
+
+/* Both geometric stiffnesses of an element: of its axial force P and of
+   its axial torque T (§2d, §2e), summed into Kg. */
+static inline void shaft_layered_geometric(const shaft_layer *ly, int n, double L, int theory,
+                                           double P, double T, double Kg[64])
+{
+    double KT[64];
+    shaft_layered_axial_load(ly, n, L, theory, P, Kg);
+    if (T == 0.0) return;
+    shaft_layered_torque_load(ly, n, L, theory, T, KT);
+    for (int i = 0; i < 64; i++) Kg[i] += KT[i];
+}
+
 #endif
