@@ -151,6 +151,7 @@ static void element_geometry(const model *m, const m_rotor *r, int s, double za,
         *mass += tube_mass(lm->density, el->length, ly.od1, ly.od2, ly.id1, ly.id2);
     }
     el->axial_force = sec->has_axial ? sec->axial_force : r->axial_force;
+    el->torque = sec->has_torque ? sec->torque : r->torque;
     src_loc at = sec->has_axial ? sec->axial_loc : r->axial_loc;
     el->axial_src.line = at.line, el->axial_src.col = at.col;
 }
@@ -695,6 +696,7 @@ static bool lower_analyses(const model *m, ir_model *ir)
         ia->fmax = a->fmax / (2 * M_PI); /* checked as a frequency (rad/s), kept in Hz */
         ia->rigid_supports = a->rigid_supports;
         ia->exclude_nonlinear = a->exclude_nonlinear;
+        ia->exclude_seals = a->exclude_seals;
         ia->frf_input = a->frf_input;
         memcpy(ia->frf_outputs, a->frf_outputs, sizeof ia->frf_outputs);
         ia->nfrf_outputs = a->nfrf_outputs;

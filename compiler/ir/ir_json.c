@@ -157,6 +157,7 @@ static void write_elements(jw *w, const ir_model *m)
             jw_end(w);
         }
         if (e->axial_force != 0) jw_number(w, "axial_force_N", e->axial_force);
+        if (e->torque != 0) jw_number(w, "torque_N_m", e->torque);
         if (e->nlayers) write_layers(w, e);
         src(w, e->src);
         jw_end(w);
@@ -628,7 +629,8 @@ static void write_analyses(jw *w, const ir_model *m)
             write_time_settings(w, a);
         if (a->kind == IR_ANALYSIS_STATIC)
             jw_string(w, "supports", a->rigid_supports ? "rigid" : "bearings"),
-                jw_string(w, "nonlinear", a->exclude_nonlinear ? "exclude" : "include");
+                jw_string(w, "nonlinear", a->exclude_nonlinear ? "exclude" : "include"),
+                jw_string(w, "seals", a->exclude_seals ? "exclude" : "include");
         if (a->kind >= IR_ANALYSIS_TRANSIENT) write_probes(w, m, a);
         src(w, a->src);
         jw_end(w);
