@@ -101,6 +101,24 @@ static bool axial_side(chk *c, fieldset *fs, double *s)
     return true;
 }
 
+/* `pitch on;` (the default: the face tilts with the disk) or `pitch off;`
+   (the face stays normal to z, as in the axial-rub paper's model). */
+static bool axial_pitch(chk *c, fieldset *fs, double *on)
+{
+    *on = 1;
+    const ast_stmt *st = field_stmt(fs, "pitch");
+    if (!st) return true;
+    const ast_expr *v = st->value;
+    int word = v && v->kind == AST_PATH && v->npath == 1;
+    if (!word || (strcmp(v->path[0], "on") && strcmp(v->path[0], "off"))) {
+        CHK_ERROR(c, v ? v->loc : st->head_loc,
+                  "'pitch' says whether the face tilts with the disk: 'pitch on;' or 'pitch off;'");
+        return false;
+    }
+    *on = strcmp(v->path[0], "on") == 0;
+    return true;
+}
+
 void check_axial_rub(chk *c, const ast_stmt *s)
 {
     const law_kind *k = law_kind_of(LAW_AXIAL_RUB);
@@ -112,6 +130,7 @@ void check_axial_rub(chk *c, const ast_stmt *s)
     double *p = e.p;
     ok &= law_fields(&fs, k, p);
     ok &= axial_side(c, &fs, &p[AXR_SIDE]);
+    ok &= axial_pitch(c, &fs, &p[AXR_PITCH]);
     ok &= axial_clearance(c, &fs, p);
     fields_end(&fs);
     if (ok && !(p[AXR_R2] > p[AXR_R1])) {

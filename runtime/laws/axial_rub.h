@@ -85,6 +85,7 @@
       .flags = LAW_FIELD | LAW_NONNEG)                                                             \
     X(AXR_VF, .name = "friction_velocity", .unit = "m/s", .json = "friction_velocity_m_s",         \
       .flags = LAW_FIELD | LAW_POSITIVE, .dflt = 1e-3)                                             \
+    X(AXR_PITCH, .name = "pitch", .json = "pitch", .dflt = 1)                                      \
     X(AXR_NPTS, .name = "clearance_points", .flags = LAW_HIDDEN)                                   \
     X(AXR_T0, .name = "clearance_time", .unit = "s", .json = "clearance_times_s",                  \
       .array = LAW_ARRAY_BY(AXR_NPTS), .stride = 2)                                                \
@@ -338,16 +339,21 @@ static inline int axial_rub_force(const double *p, const law_motion *mo, double 
     const double *q = mo->q, *v = mo->v, omega = mo->omega, t = mo->t;
     const double K = p[AXR_K], C = p[AXR_C], mu = p[AXR_MU], s = p[AXR_SIDE];
     const double R1 = p[AXR_R1], R2 = p[AXR_R2];
+    /* `pitch off`: the face stays normal to z (the paper's full-annular
+       model): the tilt neither moves the face nor feels its moments */
+    const int pitch = p[AXR_PITCH] != 0;
+    const double tx = pitch ? q[2] : 0, ty = pitch ? q[3] : 0;
+    const double vtx = pitch ? v[2] : 0, vty = pitch ? v[3] : 0;
     double g = axial_rub_gap(p, t);
     for (int i = 0; i < 6; i++) f[i] = 0;
     for (int i = 0; i < 36; i++) dfdq[i] = dfdv[i] = 0;
     for (int i = 0; i < AXR_NOUT; i++) out[i] = 0;
     out[2] = s * q[5] - g;
     if (!(R2 > R1)) return 0;
-    if (!(s * q[5] - g + hypot(q[2], q[3]) * R2 > 0)) return 0; /* nowhere δ > 0 */
+    if (!(s * q[5] - g + hypot(tx, ty) * R2 > 0)) return 0; /* nowhere δ > 0 */
     const double A = 3.141592653589793 * (R2 * R2 - R1 * R1), ka = K / A, ca = C / A;
-    axr_face F = {s,    ka,   ca,   R1,   R2,   s * q[5] - g, ka * (s * q[5] - g) + ca * s * v[5],
-                  v[5], q[2], q[3], v[2], v[3], ca != 0};
+    axr_face F = {s,    ka, ca, R1,  R2,  s * q[5] - g, ka * (s * q[5] - g) + ca * s * v[5],
+                  v[5], tx, ty, vtx, vty, ca != 0};
     double acc[AXR_NACC];
     axial_rub_integrate(&F, acc);
     double rm = 2 * (R2 * R2 * R2 - R1 * R1 * R1) / (3 * (R2 * R2 - R1 * R1)), dsig;
@@ -358,8 +364,9 @@ static inline int axial_rub_force(const double *p, const law_motion *mo, double 
     double dL[6] = {mu * dsig, -mu * dsig, 0, 0, -mu * dsig, 0};
     for (int i = 0; i < 6; i++) {
         int k = row[i];
+        if (!pitch && (i == 2 || i == 3)) continue; /* no tilt moments */
         f[i] = L[i] * acc[AXR_MOM + k];
-        for (int j = 0; j < 3; j++) {
+        for (int j = pitch ? 0 : 2; j < 3; j++) {
             double Nkj = acc[AXR_N + 3 * k + j], Bkj = acc[AXR_B + 3 * k + j];
             dfdq[6 * i + col[j]] = L[i] * s * (ka * Nkj + Bkj);
             dfdv[6 * i + col[j]] = L[i] * ca * s * Nkj;

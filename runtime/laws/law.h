@@ -24,7 +24,7 @@
 
 #include <stddef.h>
 
-enum { LAW_MAX_PARAMS = 16 }; /* parameters of one element */
+enum { LAW_MAX_PARAMS = 20 }; /* parameters of one element */
 
 /* The coordinates of a port: a station's (x, y); or (x, y, θz), adding the
    twist (torsion DOFs); or (x, y, θx, θy), the bending DOFs; or all six
