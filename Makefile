@@ -10,7 +10,7 @@ DEB_PACKAGES := cmake make gcc clang libclang-rt-dev clang-format flex bison lib
                 liblapack-dev libopenblas0-serial liblua5.4-dev libfftw3-dev libarpack2-dev openmpi-bin \
                 libopenmpi-dev gnuplot-nox python3-numpy
 
-.PHONY: all deps build test format-check check asan fuzz demo bench format clean install figures
+.PHONY: all deps build test format-check check asan fuzz demo bench format clean install figures papers
 
 all: build
 
@@ -69,6 +69,13 @@ demo: build
 	./$(BUILD)/whirl script models/dual_rotor_demo.lua
 	./$(BUILD)/whirl plot results/dual_rotor
 	./$(BUILD)/whirl plot results/dual_rotor_rub
+
+# The papers reproduced (docs/validation/): each scenario of models/papers/
+# into $(BUILD)/papers/; not part of `make test` (tests/papers/ pins the
+# key numbers there).  About 2 min CPU on 2 threads.
+papers: build
+	./$(BUILD)/whirl script models/papers/misalignment-rub/scenario.lua $(BUILD)/papers/misalignment-rub 2
+	./$(BUILD)/whirl script models/papers/axial-rub/scenario.lua $(BUILD)/papers/axial-rub
 
 # The figures README.md shows, drawn from the bundled models.
 figures: build

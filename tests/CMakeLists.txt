@@ -430,3 +430,11 @@ add_test(NAME cli_set_analysis COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:wh
 add_executable(validation_arnoldi validation/test_arnoldi.c)
 target_link_libraries(validation_arnoldi PRIVATE whirl_testlib)
 add_test(NAME validation_arnoldi COMMAND validation_arnoldi ${CMAKE_SOURCE_DIR}/models)
+
+# Paper reproductions (docs/validation/): each paper's key numbers on its
+# model in models/papers/, reduced runs; `make papers` runs the full scenarios.
+add_test(NAME paper_misalignment_rub_criticals COMMAND whirl script
+  ${CMAKE_CURRENT_SOURCE_DIR}/papers/test_misalignment_rub.lua ${CMAKE_SOURCE_DIR}/models
+  ${CMAKE_CURRENT_BINARY_DIR}/paper-misalignment-rub)
+add_test(NAME paper_axial_rub_friction COMMAND whirl script
+  ${CMAKE_CURRENT_SOURCE_DIR}/papers/test_axial_rub.lua ${CMAKE_SOURCE_DIR}/models)
