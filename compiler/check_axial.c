@@ -102,10 +102,11 @@ static bool axial_side(chk *c, fieldset *fs, double *s)
 }
 
 /* `pitch on;` (the default: the face tilts with the disk) or `pitch off;`
-   (the face stays normal to z, as in the axial-rub paper's model). */
-static bool axial_pitch(chk *c, fieldset *fs, double *on)
+   (the face stays normal to z, as in the axial-rub paper's model): 1 in
+   the element's `pitch_off` parameter. */
+static bool axial_pitch(chk *c, fieldset *fs, double *off)
 {
-    *on = 1;
+    *off = 0;
     const ast_stmt *st = field_stmt(fs, "pitch");
     if (!st) return true;
     const ast_expr *v = st->value;
@@ -115,7 +116,7 @@ static bool axial_pitch(chk *c, fieldset *fs, double *on)
                   "'pitch' says whether the face tilts with the disk: 'pitch on;' or 'pitch off;'");
         return false;
     }
-    *on = strcmp(v->path[0], "on") == 0;
+    *off = strcmp(v->path[0], "off") == 0;
     return true;
 }
 
@@ -130,7 +131,7 @@ void check_axial_rub(chk *c, const ast_stmt *s)
     double *p = e.p;
     ok &= law_fields(&fs, k, p);
     ok &= axial_side(c, &fs, &p[AXR_SIDE]);
-    ok &= axial_pitch(c, &fs, &p[AXR_PITCH]);
+    ok &= axial_pitch(c, &fs, &p[AXR_NOPITCH]);
     ok &= axial_clearance(c, &fs, p);
     fields_end(&fs);
     if (ok && !(p[AXR_R2] > p[AXR_R1])) {

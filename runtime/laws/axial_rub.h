@@ -85,7 +85,7 @@
       .flags = LAW_FIELD | LAW_NONNEG)                                                             \
     X(AXR_VF, .name = "friction_velocity", .unit = "m/s", .json = "friction_velocity_m_s",         \
       .flags = LAW_FIELD | LAW_POSITIVE, .dflt = 1e-3)                                             \
-    X(AXR_PITCH, .name = "pitch", .json = "pitch", .dflt = 1)                                      \
+    X(AXR_NOPITCH, .name = "pitch", .json = "pitch_off", .dflt = 0)                                \
     X(AXR_NPTS, .name = "clearance_points", .flags = LAW_HIDDEN)                                   \
     X(AXR_T0, .name = "clearance_time", .unit = "s", .json = "clearance_times_s",                  \
       .array = LAW_ARRAY_BY(AXR_NPTS), .stride = 2)                                                \
@@ -341,7 +341,7 @@ static inline int axial_rub_force(const double *p, const law_motion *mo, double 
     const double R1 = p[AXR_R1], R2 = p[AXR_R2];
     /* `pitch off`: the face stays normal to z (the paper's full-annular
        model): the tilt neither moves the face nor feels its moments */
-    const int pitch = p[AXR_PITCH] != 0;
+    const int pitch = p[AXR_NOPITCH] == 0;
     const double tx = pitch ? q[2] : 0, ty = pitch ? q[3] : 0;
     const double vtx = pitch ? v[2] : 0, vty = pitch ? v[3] : 0;
     double g = axial_rub_gap(p, t);

@@ -60,7 +60,7 @@ local f = io.open(tmp, "w"); f:write(text); f:close()
 local on = whirl.load(tmp)
 os.remove(tmp)
 local function onset(step)
-    local rr = on:transient{duration = 0.08, step = step, method = "newmark", record = rec, quiet = true}
+    local rr = on:transient{duration = 0.07, step = step, method = "newmark", record = rec, quiet = true}
     for i = 1, #rr do
         if rr["t"][i] > 0.06 and math.abs(rr["R.TD.x"][i]) > 1e-5 then return rr["t"][i] end
     end
@@ -68,5 +68,5 @@ local function onset(step)
 end
 local a, b = onset(1e-5), onset(5e-6)
 print(string.format("pitch on, mu 0.3: onset %.5f s (10 us), %.5f s (5 us)", a, b))
-yes("onset before 0.08 s, step-independent", a < 0.08 and math.abs(a - b) < 1e-3)
+yes("onset before 0.07 s, step-independent", a < 0.07 and math.abs(a - b) < 1e-3)
 if fails > 0 then error(fails .. " checks failed") end
