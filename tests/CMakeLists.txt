@@ -100,6 +100,14 @@ foreach(model ${GOOD_MODELS})
   get_filename_component(stem ${model} NAME_WE)
   add_test(NAME check_good_${stem} COMMAND whirl check ${model})
 endforeach()
+# The papers' models (models/papers/<paper>/*.rotor), named by their paper.
+file(GLOB PAPER_MODELS ${CMAKE_SOURCE_DIR}/models/papers/*/*.rotor)
+foreach(model ${PAPER_MODELS})
+  get_filename_component(dir ${model} DIRECTORY)
+  get_filename_component(paper ${dir} NAME)
+  get_filename_component(stem ${model} NAME_WE)
+  add_test(NAME check_good_paper_${paper}_${stem} COMMAND whirl check ${model})
+endforeach()
 
 # Golden IR: `whirl ir` must print exactly the stored JSON.
 file(GLOB GOLDEN_MODELS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.rotor)
