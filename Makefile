@@ -72,7 +72,8 @@ demo: build
 
 # The papers reproduced (docs/validation/): each scenario of models/papers/
 # into $(BUILD)/papers/; not part of `make test` (tests/papers/ pins the
-# key numbers there).  About 2 min CPU on 2 threads.
+# key numbers there).  About 1 min CPU; 4.3 min wall on the shared 2-core
+# machine (docs/validation/*.md give each scenario's time).
 papers: build
 	./$(BUILD)/whirl script models/papers/misalignment-rub/scenario.lua $(BUILD)/papers/misalignment-rub 2
 	./$(BUILD)/whirl script models/papers/axial-rub/scenario.lua $(BUILD)/papers/axial-rub
