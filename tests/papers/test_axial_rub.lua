@@ -18,7 +18,7 @@
 --  * the twist rate falls, z rises (the paper's description) and the
 --    lateral offsets stay below 0.2 um (no pitch: no lateral friction).
 -- And the diagnosis of mu = 0.3 with the pitch kept (`pitch on`): the
--- whirl takes off at the same time, within 1 ms, at steps 10 and 5 us.
+-- whirl takes off at the same time, within 1 ms, at steps 20 and 10 us.
 local dir = assert(arg[1], "usage: MODELS_DIR")
 local path = dir .. "/papers/axial-rub/rotor.rotor"
 local m = whirl.load(path)
@@ -66,7 +66,7 @@ local function onset(step)
     end
     return math.huge
 end
-local a, b = onset(1e-5), onset(5e-6)
-print(string.format("pitch on, mu 0.3: onset %.5f s (10 us), %.5f s (5 us)", a, b))
+local a, b = onset(2e-5), onset(1e-5)
+print(string.format("pitch on, mu 0.3: onset %.5f s (20 us), %.5f s (10 us)", a, b))
 yes("onset before 0.07 s, step-independent", a < 0.07 and math.abs(a - b) < 1e-3)
 if fails > 0 then error(fails .. " checks failed") end
