@@ -115,6 +115,14 @@ foreach(model ${GOOD_MODELS})
   get_filename_component(stem ${model} NAME_WE)
   add_test(NAME check_good_${stem} COMMAND whirl check ${model})
 endforeach()
+# The papers' models (models/papers/<paper>/*.rotor), named by their paper.
+file(GLOB PAPER_MODELS ${CMAKE_SOURCE_DIR}/models/papers/*/*.rotor)
+foreach(model ${PAPER_MODELS})
+  get_filename_component(dir ${model} DIRECTORY)
+  get_filename_component(paper ${dir} NAME)
+  get_filename_component(stem ${model} NAME_WE)
+  add_test(NAME check_good_paper_${paper}_${stem} COMMAND whirl check ${model})
+endforeach()
 
 # Golden IR: `whirl ir` must print exactly the stored JSON.
 file(GLOB GOLDEN_MODELS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.rotor)
@@ -505,3 +513,10 @@ add_test(NAME validation_arnoldi COMMAND validation_arnoldi ${CMAKE_SOURCE_DIR}/
 if(NOT WHIRL_SANITIZE)
   add_test(NAME bench_smoke COMMAND ${CMAKE_SOURCE_DIR}/bench/smoke.sh ${CMAKE_BINARY_DIR})
 endif()
+# Paper reproductions (docs/validation/): each paper's key numbers on its
+# model in models/papers/, reduced runs; `make papers` runs the full scenarios.
+add_test(NAME paper_misalignment_rub_criticals COMMAND whirl script
+  ${CMAKE_CURRENT_SOURCE_DIR}/papers/test_misalignment_rub.lua ${CMAKE_SOURCE_DIR}/models
+  ${CMAKE_CURRENT_BINARY_DIR}/paper-misalignment-rub)
+add_test(NAME paper_axial_rub_friction COMMAND whirl script
+  ${CMAKE_CURRENT_SOURCE_DIR}/papers/test_axial_rub.lua ${CMAKE_SOURCE_DIR}/models)
