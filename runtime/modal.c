@@ -31,6 +31,11 @@ const char *modal_whirl_name(modal_whirl w)
     return "?";
 }
 
+double modal_zeta_shown(double zeta, int decimals)
+{
+    return fabs(zeta) < 0.5 * pow(10.0, -decimals) ? 0.0 : zeta;
+}
+
 void modal_orbit(double complex X, double complex Y, double *rf, double *rb)
 {
     *rf = 0.5 * cabs(X + I * Y);

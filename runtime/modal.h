@@ -75,6 +75,10 @@ void modal_orbit(double complex X, double complex Y, double *rf, double *rb);
 
 const char *modal_whirl_name(modal_whirl w);
 
+/* A damping ratio as printed with `decimals` digits after the point: a value
+   that rounds to zero is 0, so an undamped mode never reads -0.0000. */
+double modal_zeta_shown(double zeta, int decimals);
+
 /* Lateral motion (X, Y) of a point at axial offset a from node `node` in the
    DOF vector phi: X = x + a θy, Y = y − a θx (held DOFs count as zero). */
 void modal_point_xy(const ir_model *ir, const double complex *phi, int node, double a,

@@ -152,7 +152,7 @@ static void print_mode_list(const modal_result *mr)
     for (int k = 0; k < mr->nmodes; k++)
         printf("    %2d  %12.4f Hz  %-9s damping ratio %.4f\n", k + 1,
                mr->modes[k].freq / (2 * M_PI), modal_whirl_name(mr->modes[k].whirl),
-               mr->modes[k].zeta);
+               modal_zeta_shown(mr->modes[k].zeta, 4));
     if (mr->nrigid)
         printf("    (%d rigid-body mode%s left out)\n", mr->nrigid, mr->nrigid > 1 ? "s" : "");
     if (mr->nunstable)

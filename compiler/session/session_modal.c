@@ -27,13 +27,6 @@ static void print_speeds(const ir_model *ir, const double *speeds)
         printf("%s%s %.6g rpm", r ? ", " : "", ir->rotors[r].name, RPM(speeds[r]));
 }
 
-/* A damping ratio as printed: round-off below the last digit shown is 0, so
-   that an undamped mode never reads -0.00000. */
-static double shown_zeta(double z)
-{
-    return fabs(z) < 5e-6 ? 0.0 : z;
-}
-
 static void print_mode_table(const ir_model *ir, const double *speeds, const modal_result *mr)
 {
     printf("modes at ");
@@ -43,7 +36,7 @@ static void print_mode_table(const ir_model *ir, const double *speeds, const mod
     for (int k = 0; k < mr->nmodes; k++) {
         const modal_mode *md = &mr->modes[k];
         printf("  %4d  %12.4f  %13.4f   %13.5f  %8.5f   %s%s\n", k + 1, HZ(md->freq), md->freq,
-               shown_zeta(md->zeta), md->zeta < 5e-6 && md->zeta > -5e-6 ? 0.0 : md->logdec,
+               modal_zeta_shown(md->zeta, 5), modal_zeta_shown(md->zeta, 5) == 0 ? 0.0 : md->logdec,
                modal_whirl_name(md->whirl),
                md->zeta >= API684_ZETA_HEAVY ? "  (heavily damped)" : "");
     }
@@ -146,7 +139,7 @@ static void print_one_critical(const ir_model *ir, const cb_critical *c)
     printf("  %-6s %-3s %4d  %-8s  %9.2f %9.2f %9.3f  %9.3f %8.4f  %8.3g  %s\n",
            ir->rotors[c->rotor].name, cb_order_name(c->order, on, sizeof on), c->curve + 1,
            modal_whirl_name(c->whirl), RPM(c->rotor_speed), c->rotor_speed, HZ(c->freq),
-           RPM(c->ref_speed), shown_zeta(c->zeta), c->af, cb_unbalance_note(c));
+           RPM(c->ref_speed), modal_zeta_shown(c->zeta, 5), c->af, cb_unbalance_note(c));
 }
 
 static void print_margins(const ir_model *ir, const cb_result *cb)

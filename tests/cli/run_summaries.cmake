@@ -29,6 +29,9 @@ expect("\\(12 of 41 speeds shown; all of them are in campbell.csv\\);rotor speed
   campbell ${SRC}/models/two_disk.rotor --out ${WORK}/tdc)
 expect("modes at" modes ${SRC}/models/two_disk.rotor --out ${WORK}/td)
 expect("modes at" modes ${SRC}/models/jeffcott.rotor --out ${WORK}/j)
+# whirl check's list of the first modes: the undamped Jeffcott rotor's pair
+# at sqrt(k/m)/(2 pi) = 31.7264 Hz has damping ratio 0 (it read -0.0000)
+expect("31.7264 Hz  backward  damping ratio 0.0000\n[^\n]*31.7264 Hz  forward   damping ratio 0.0000" check ${SRC}/models/jeffcott.rotor)
 set(A ${SRC}/tests/cli/api684.rotor)
 expect("R +1X +4 +forward +4931.20 +516.39[^\n]* yes\nheavily damped crossings \\(zeta >= 0.2, AF < 2.5: critically damped, not critical speeds\\):;mode 4 at 4931.20 rpm, operating 6000 .. 7000 rpm: margin 17.8 %, required 16.0 %  ok"
   campbell ${A} --out ${WORK}/api)
