@@ -26,6 +26,7 @@ _Static_assert((int)DV_MAX_PROBE_COLS >= (int)PROBE_MAX_COLS, "a probe's values 
 static int probe_kind(const ir_model *ir, const ir_probe *p)
 {
     if (p->kind == IR_PROBE_STATION) return DV_PROBE_STATION;
+    if (p->kind == IR_PROBE_SPEED) return DV_PROBE_SIGNAL;
     if (p->kind == IR_PROBE_ELEMENT && law_kind_of(ir->nl[p->index].kind)->normal_force)
         return DV_PROBE_NORMAL;
     return DV_PROBE_FORCE; /* a bearing, or an element whose outputs start with (f_x, f_y) */

@@ -49,19 +49,24 @@ static int find_peaks(const double *amp, int n, int nall, double df, ssp_line *o
 }
 
 /* Two signals per probe: a station's x, y, an element's or a bearing's
-   lateral force f_x, f_y. */
+   lateral force f_x, f_y; one for a speed probe, the station's spin
+   speed. */
 static int alloc_signals(ssp_result *r, const ir_analysis *a, int nb)
 {
-    r->nsig = 2 * a->nprobes;
+    r->nsig = 0;
+    for (int p = 0; p < a->nprobes; p++) r->nsig += a->probes[p].kind == IR_PROBE_SPEED ? 1 : 2;
     int n = r->nsig + 1;
     r->sig_probe = calloc((size_t)n, sizeof *r->sig_probe);
+    r->sig_comp = calloc((size_t)n, sizeof *r->sig_comp);
     r->amp = calloc((size_t)n, sizeof *r->amp);
     r->peaks = calloc((size_t)n, sizeof *r->peaks);
     r->npeaks = calloc((size_t)n, sizeof *r->npeaks);
-    if (!r->sig_probe || !r->amp || !r->peaks || !r->npeaks) return -1;
+    if (!r->sig_probe || !r->sig_comp || !r->amp || !r->peaks || !r->npeaks) return -1;
     for (int p = 0, s = 0; p < a->nprobes; p++) {
-        for (int c = 0; c < 2; c++, s++) {
+        int nc = a->probes[p].kind == IR_PROBE_SPEED ? 1 : 2;
+        for (int c = 0; c < nc; c++, s++) {
             r->sig_probe[s] = p;
+            r->sig_comp[s] = c;
             if (!(r->amp[s] = malloc((size_t)nb * sizeof **r->amp))) return -1;
         }
     }
@@ -90,7 +95,7 @@ int ssp_compute(const ir_model *ir, const ir_analysis *a, ssp_result *r, char *e
     }
     for (int s = 0; s < r->nsig; s++) {
         int p = r->sig_probe[s];
-        sp_amplitude(plan, s % 2 ? r->rec.y[p] : r->rec.x[p], r->amp[s]);
+        sp_amplitude(plan, r->sig_comp[s] ? r->rec.y[p] : r->rec.x[p], r->amp[s]);
         r->npeaks[s] = find_peaks(r->amp[s], r->nbins, nb, r->df, r->peaks[s]);
     }
     sp_plan_free(plan);
@@ -101,27 +106,44 @@ int ssp_compute(const ir_model *ir, const ir_analysis *a, ssp_result *r, char *e
 void ssp_result_free(ssp_result *r)
 {
     for (int s = 0; r->amp && s < r->nsig; s++) free(r->amp[s]);
-    free(r->amp), free(r->sig_probe), free(r->peaks), free(r->npeaks);
+    free(r->amp), free(r->sig_probe), free(r->sig_comp), free(r->peaks), free(r->npeaks);
     st_record_free(&r->rec);
     memset(r, 0, sizeof *r);
 }
 
 /* --- files ----------------------------------------------------------------- */
 
-static int is_station(const ir_analysis *a, const ssp_result *r, int s)
+static int probe_kind_of(const ir_analysis *a, const ssp_result *r, int s)
 {
-    return a->probes[r->sig_probe[s]].kind == IR_PROBE_STATION;
+    return a->probes[r->sig_probe[s]].kind;
 }
 
-/* Column names: a leading block, then "<probe>.x", "<probe>.y" per station
-   and "<probe>.fx", "<probe>.fy" per force (the caller fills the block). */
+static int is_station(const ir_analysis *a, const ssp_result *r, int s)
+{
+    return probe_kind_of(a, r, s) == IR_PROBE_STATION;
+}
+
+/* A signal's SI unit: a station's m, a speed's rad/s, a force's N. */
+static const char *signal_unit(const ir_analysis *a, const ssp_result *r, int s)
+{
+    int k = probe_kind_of(a, r, s);
+    return k == IR_PROBE_STATION ? "m" : k == IR_PROBE_SPEED ? "rad/s" : "N";
+}
+
+/* Column names: a leading block, then "<probe>.x", "<probe>.y" per station,
+   "<probe>.fx", "<probe>.fy" per force and "<probe>.speed" per speed probe
+   (the caller fills the block). */
 static char **signal_names(const ir_analysis *a, const ssp_result *r, int lead, int *ncols)
 {
     int n = *ncols = lead + r->nsig;
     char **nm = calloc((size_t)n, sizeof *nm);
-    for (int s = 0; nm && s < r->nsig; s++)
-        nm[lead + s] = tab_name("%s.%s%c", a->probes[r->sig_probe[s]].name,
-                                is_station(a, r, s) ? "" : "f", s % 2 ? 'y' : 'x');
+    for (int s = 0; nm && s < r->nsig; s++) {
+        const char *name = a->probes[r->sig_probe[s]].name;
+        nm[lead + s] = probe_kind_of(a, r, s) == IR_PROBE_SPEED
+                           ? tab_name("%s.speed", name)
+                           : tab_name("%s.%s%c", name, is_station(a, r, s) ? "" : "f",
+                                      r->sig_comp[s] ? 'y' : 'x');
+    }
     return nm;
 }
 
@@ -133,7 +155,8 @@ static void names_free(char **nm, int n)
 
 /* Open dir/file with these columns (names: all allocated, or out of
    memory): the first in unit lead_unit, then `lead` more plain numbers
-   (orders), then the signals (in metres, forces in newtons).  NULL with a
+   (orders), then the signals (in metres, forces in newtons, speeds in
+   rad/s).  NULL with a
    message. */
 static tab_writer *open_table(const char *dir, const char *file, char **names, int ncols,
                               const char *lead_unit, int lead, const ir_analysis *a,
@@ -144,10 +167,7 @@ static tab_writer *open_table(const char *dir, const char *file, char **names, i
     const char **units = named ? calloc((size_t)ncols, sizeof *units) : NULL;
     char *path = units ? path_join(dir, file) : NULL;
     for (int i = 0; units && i < ncols; i++)
-        units[i] = i == 0                           ? lead_unit
-                   : i <= lead                      ? "-"
-                   : is_station(a, r, i - lead - 1) ? "m"
-                                                    : "N";
+        units[i] = i == 0 ? lead_unit : i <= lead ? "-" : signal_unit(a, r, i - lead - 1);
     tab_writer *t =
         path ? tab_open(path, ncols, (const char *const *)names, units, err, errsize) : NULL;
     if (!path) snprintf(err, errsize, "out of memory for %s", file);
@@ -218,7 +238,7 @@ static void orbit_row(const ssp_result *r, const ir_model *ir, int i, double *v)
     v[0] = r->rec.t_first + i * r->rec.dt;
     for (int s = 0; s < r->nsig; s++) {
         int p = r->sig_probe[s];
-        v[1 + s] = s % 2 ? r->rec.y[p][i] : r->rec.x[p][i];
+        v[1 + s] = r->sig_comp[s] ? r->rec.y[p][i] : r->rec.x[p][i];
     }
 }
 
@@ -249,12 +269,32 @@ static void write_lines(jw *w, const ir_model *ir, const ssp_result *r, int s, c
     jw_end(w);
 }
 
+/* The speed probes' mean, range and lines. */
+static void write_speeds(jw *w, const ir_model *ir, const ir_analysis *a, const ssp_result *r)
+{
+    jw_array(w, "speeds");
+    for (int s = 0; s < r->nsig; s++) {
+        if (probe_kind_of(a, r, s) != IR_PROBE_SPEED) continue;
+        const double *x = r->rec.x[r->sig_probe[s]];
+        double mean = 0, lo = INFINITY, hi = -INFINITY;
+        for (int i = 0; i < r->rec.n; i++) mean += x[i], lo = fmin(lo, x[i]), hi = fmax(hi, x[i]);
+        jw_object(w, NULL);
+        jw_string(w, "name", a->probes[r->sig_probe[s]].name);
+        jw_number(w, "mean_rad_s", mean / r->rec.n);
+        jw_number(w, "pp_rad_s", hi - lo);
+        write_lines(w, ir, r, s, "amplitude_rad_s");
+        jw_end(w);
+    }
+    jw_end(w);
+}
+
 /* The stations' orbits and lines (forces: 1), with their measures. */
 static void write_signals(jw *w, const ir_model *ir, const ir_analysis *a, const ssp_result *r,
                           int forces)
 {
     jw_array(w, forces ? "forces" : "stations");
-    for (int s = 0; s < r->nsig; s += 2) {
+    for (int s = 0; s < r->nsig; s++) {
+        if (r->sig_comp[s] || probe_kind_of(a, r, s) == IR_PROBE_SPEED) continue;
         if (is_station(a, r, s) == forces) continue;
         int p = r->sig_probe[s];
         const double *x = r->rec.x[p], *y = r->rec.y[p];
@@ -315,6 +355,7 @@ static void write_summary(FILE *f, const ir_model *ir, const ir_analysis *a, con
     jw_end(&w);
     write_signals(&w, ir, a, r, 0);
     write_signals(&w, ir, a, r, 1);
+    write_speeds(&w, ir, a, r);
     jw_end(&w);
     jw_finish(&w);
 }

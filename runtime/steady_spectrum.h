@@ -10,9 +10,11 @@
  * it falls (spectrum.h).
  *
  * Files (docs/results.md):
- *   orbit.csv      t, then x and y of every station over the kept revolutions
+ *   orbit.csv      t, then x and y of every station (f_x, f_y of a force,
+ *                  the speed of a speed probe) over the kept revolutions
  *   spectrum.csv   f_Hz, order_<ROTOR> per turning rotor, then the amplitude
- *                  of x and y of every station (m, peak)
+ *                  of x and y of every station (m, peak; forces N; speeds
+ *                  rad/s)
  *   spectrum.json  metadata, settings, and per signal its largest lines
  *                  (frequency, orders, amplitude) and orbit measures
  */
@@ -35,8 +37,9 @@ typedef struct ssp_result {
     st_record rec;  /* the orbits */
     int nbins;      /* bins written (up to fmax) */
     double df;      /* bin spacing, Hz */
-    int nsig;       /* 2 per probe: a station's x, y; a force's f_x, f_y */
+    int nsig;       /* 2 per probe: a station's x, y; a force's f_x, f_y; 1 per speed probe */
     int *sig_probe; /* per signal: its probe */
+    int *sig_comp;  /* per signal: 0 x (f_x, or the one signal of a speed probe), 1 y */
     double **amp;   /* per signal: nbins amplitudes (m; forces: N) */
     ssp_line (*peaks)[SSP_PEAKS];
     int *npeaks;

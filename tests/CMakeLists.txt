@@ -445,3 +445,7 @@ add_test(NAME validation_arnoldi COMMAND validation_arnoldi ${CMAKE_SOURCE_DIR}/
 add_test(NAME cli_bundled_intershaft COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-bundled-intershaft
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_bundled_intershaft.cmake)
+# A speed probe in a spectrum: the steady record keeps the spin speed as one
+# signal, against a free rotor's analytic speed (constant, and a run-up).
+add_test(NAME lua_speed_spectrum COMMAND whirl script
+  ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_speed_spectrum.lua ${CMAKE_CURRENT_BINARY_DIR}/lua-speed-spectrum)

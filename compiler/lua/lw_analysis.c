@@ -876,8 +876,11 @@ static int lw_spectrum(lua_State *L)
             lua_setfield(L, -2, "amplitude");
             lua_rawseti(L, -2, i + 1);
         }
-        lua_pushfstring(L, "%s.%c", ir->analyses[k].probes[r->sig_probe[s]].name,
-                        s % 2 ? 'y' : 'x');
+        const ir_probe *pr = &ir->analyses[k].probes[r->sig_probe[s]];
+        if (pr->kind == IR_PROBE_SPEED)
+            lua_pushfstring(L, "%s.speed", pr->name);
+        else
+            lua_pushfstring(L, "%s.%c", pr->name, r->sig_comp[s] ? 'y' : 'x');
         lua_insert(L, -2);
         lua_settable(L, -3);
     }

@@ -171,7 +171,7 @@ static double last_frequency(const char *path)
 }
 
 /* The spectrum figure of the signals of spectrum.csv in unit (m: the
-   stations' motion, N: the forces), named name. */
+   stations' motion, N: the forces, rad/s: the speed probes), named name. */
 static void spectrum_figure(const plot_folder *pf, plot_figs *figs, const pcsv *t, const char *path,
                             int first_signal, const char *unit, const char *name, const char *what)
 {
@@ -221,6 +221,8 @@ void plot_spectrum(const plot_folder *pf, plot_figs *figs)
     spectrum_figure(pf, figs, &t, path, first_signal, "m", "spectrum", "amplitude spectrum");
     spectrum_figure(pf, figs, &t, path, first_signal, "N", "spectrum-forces",
                     "amplitude spectrum of the forces");
+    spectrum_figure(pf, figs, &t, path, first_signal, "rad/s", "spectrum-speeds",
+                    "amplitude spectrum of the spin speeds (mean removed)");
     pcsv_free(&t);
     pcsv o;
     plot_path(path, sizeof path, pf->dir, "orbit.csv");

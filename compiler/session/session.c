@@ -288,8 +288,23 @@ static void print_spectrum(const char *dir, const ir_model *ir, const ir_analysi
 {
     printf("spectrum: %d revolutions of %s, %d samples, resolution %.4g Hz, in %.3g s\n",
            r->rec.n / r->rec.per_rev, ir->rotors[a->rev_rotor].name, r->rec.n, r->df, r->wall_s);
-    for (int s = 0; s < r->nsig; s += 2) {
+    for (int s = 0; s < r->nsig; s++) {
         int p = r->sig_probe[s];
+        if (r->sig_comp[s]) continue;
+        if (a->probes[p].kind == IR_PROBE_SPEED) { /* one signal: its mean and range */
+            double mean = 0, lo = INFINITY, hi = -INFINITY;
+            for (int i = 0; i < r->rec.n; i++) {
+                double v = r->rec.x[p][i];
+                mean += v, lo = fmin(lo, v), hi = fmax(hi, v);
+            }
+            printf("  %-20s mean %.10g rad/s, pp %.4g rad/s", a->probes[p].name, mean / r->rec.n,
+                   hi - lo);
+            if (r->npeaks[s] > 0)
+                printf(", strongest line %.4g rad/s at %.5g Hz", r->peaks[s][0].amplitude,
+                       r->peaks[s][0].freq_hz);
+            printf("\n");
+            continue;
+        }
         double rms, pp;
         st_rms_pp(r->rec.x[p], r->rec.y[p], r->rec.n, &rms, &pp);
         /* a station's displacement in um, an element's or a bearing's force in N */

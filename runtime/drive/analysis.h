@@ -22,8 +22,14 @@ typedef enum dv_kind { DV_TRANSIENT, DV_SWEEP, DV_BIFURCATION } dv_kind;
 /* What a probe records: a station's motion (x, y, vx, vy, then the twist
    and axial columns its node has); an element's outputs, the first a
    normal force; or a force whose first two values are (f_x, f_y) (a
-   bearing, another element). */
-typedef enum dv_probe_kind { DV_PROBE_STATION, DV_PROBE_NORMAL, DV_PROBE_FORCE } dv_probe_kind;
+   bearing, another element); or one signal, its first value (a station's
+   spin speed: a steady record keeps it in x alone). */
+typedef enum dv_probe_kind {
+    DV_PROBE_STATION,
+    DV_PROBE_NORMAL,
+    DV_PROBE_FORCE,
+    DV_PROBE_SIGNAL
+} dv_probe_kind;
 
 /* ORDER IR_MEASURE: as ir_measure_kind (compiler/ir/ir.h), which the
    interpreter checks (runtime/simulation.c). */

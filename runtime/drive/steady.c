@@ -55,8 +55,12 @@ static int record_init(dv_record *r, const dv_analysis *a, const unsigned char *
     r->fmax = calloc((size_t)a->nprobes + 1, sizeof *r->fmax);
     if (!r->x || !r->y || !r->fmax) return -1;
     for (int p = 0; p < a->nprobes; p++) {
-        if (!want[p]) continue; /* a station's (x, y), a force's (f_x, f_y) */
+        if (!want[p]) continue; /* a station's (x, y), a force's (f_x, f_y); a signal in x */
         r->x[p] = malloc((size_t)(r->n + 1) * sizeof **r->x);
+        if (a->probe_kind[p] == DV_PROBE_SIGNAL) {
+            if (!r->x[p]) return -1;
+            continue;
+        }
         r->y[p] = malloc((size_t)(r->n + 1) * sizeof **r->y);
         if (!r->x[p] || !r->y[p]) return -1;
     }
@@ -81,11 +85,9 @@ static void record_sample(dv_record *r, const dv_analysis *a, const dv_sim *sim,
         int kind = a->probe_kind[p];
         if (kind == DV_PROBE_STATION && !r->x[p]) continue;
         sim->probe(sim->ctx, p, vals);
-        if (r->x[p]) {
-            r->x[p][i] = vals[a->probe_xy[p]];
-            r->y[p][i] = vals[a->probe_xy[p] + 1];
-        }
-        if (kind != DV_PROBE_STATION) {
+        if (r->x[p]) r->x[p][i] = vals[a->probe_xy[p]];
+        if (r->y[p]) r->y[p][i] = vals[a->probe_xy[p] + 1];
+        if (kind == DV_PROBE_NORMAL || kind == DV_PROBE_FORCE) {
             double f = kind == DV_PROBE_NORMAL ? fabs(vals[0]) : hypot(vals[0], vals[1]);
             if (isnan(f) || f > r->fmax[p]) r->fmax[p] = f; /* not computed (rigid): NaN */
         }

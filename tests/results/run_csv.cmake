@@ -38,6 +38,15 @@ expect(0 "" ${WHIRL} run ${WORK}/runup_forces.rotor --out ${WORK}/runup_forces -
 file(READ ${SRC}/models/torsion_rub.rotor text)
 string(REPLACE "record JR.C, R1;" "record JR.C, R1, JR.unbalance, BA, JR.C.speed;" text "${text}")
 file(WRITE ${WORK}/torsion.rotor "${text}")
+# a spectrum of a free rotor's spin speed (record R.S.speed;)
+file(WRITE ${WORK}/spin_spectrum.rotor "dofs lateral + torsion;
+rigid JR { speed 1000 rpm; spin free; mass 10 kg; unbalance 10 g*mm at 0 deg; Id 0.05 kg*m^2;
+    Ip 0.08 kg*m^2; station A at -100 mm; station B at 100 mm; station C at 0 mm; }
+bearing BA at JR.A { k 5e5 N/m; c 100 N*s/m; }
+bearing BB at JR.B { k 5e5 N/m; c 100 N*s/m; }
+analysis spectrum { settle 4 rev; keep 16 rev; steps_per_rev 64; record JR.C, JR.C.speed; }
+")
+expect(0 "" ${WHIRL} run ${WORK}/spin_spectrum.rotor --out ${WORK}/spin_spectrum -q)
 foreach(m axial_rub rolling_defect jeffcott_sfd journal_rotor cracked_rotor)
   expect(0 "" ${WHIRL} run ${SRC}/models/${m}.rotor --analysis transient --duration 2ms
     --out ${WORK}/elements/${m} -q)
