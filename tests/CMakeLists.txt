@@ -53,6 +53,15 @@ whirl_test(validation_rub_laws validation/test_rub_laws.c)
 whirl_test(validation_blade_force validation/test_blade_force.c)
 whirl_test(validation_sfd validation/test_sfd.c)
 whirl_test(validation_journal validation/test_journal.c)
+# The finite-length film against Raimondi & Boyd, grid convergence, the short limit.
+whirl_test(validation_journal_finite validation/test_journal_finite.c)
+# A rigid rotor on short journals: the oil-whip threshold closed form, modes and time.
+whirl_test(validation_journal_whip validation/test_journal_whip.c)
+# models/compressor_whip.rotor: the whip onset in a run-up against its modes' threshold.
+add_executable(validation_compressor_whip validation/test_compressor_whip.c)
+target_link_libraries(validation_compressor_whip PRIVATE whirl_testlib)
+add_test(NAME validation_compressor_whip COMMAND validation_compressor_whip
+  ${CMAKE_SOURCE_DIR}/models/compressor_whip.rotor)
 whirl_test(validation_misalignment validation/test_misalignment.c)
 whirl_test(validation_rolling validation/test_rolling.c)
 whirl_test(validation_casing validation/test_casing.c)
@@ -190,7 +199,11 @@ function(whirl_codegen_test name model analyses)
     -DMODEL=${model} "-DANALYSES=${analyses}" -DWORK=${CMAKE_CURRENT_BINARY_DIR}/codegen/${name}
     ${ARGN} -P ${CG}/run_diff.cmake)
 endfunction()
-whirl_codegen_test(jeffcott_rub ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor "transient;sweep")
+# jeffcott_rub as the one self-contained file (whirl build --standalone; under
+# the sanitizers the drivers' text is then instrumented in a solver too); every
+# other codegen test links the solver core (docs/codegen.md)
+whirl_codegen_test(jeffcott_rub ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor "transient;sweep"
+  -DSTANDALONE=1)
 whirl_codegen_test(dual_rotor_rub ${CMAKE_SOURCE_DIR}/models/dual_rotor_rub.rotor "transient;sweep")
 # a sweep over listed values (tests/codegen/listed_sweep.rotor)
 whirl_codegen_test(listed_sweep ${CG}/listed_sweep.rotor "sweep")
@@ -294,6 +307,12 @@ add_test(NAME cli_summaries COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl
 
 # No wrong result reported as "completed": failed sweep points, run sizes,
 # whole column names, ... in both back ends (docs/results.md).
+# A tight rub's failed sweep points are dry-friction whirl, stopped as a
+# divergence, never a Newton failure; below the friction threshold none fail.
+add_test(NAME cli_friction_whirl COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-friction-whirl
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_friction_whirl.cmake)
+
 add_test(NAME cli_verdicts COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-verdicts
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_verdicts.cmake)
@@ -449,3 +468,10 @@ add_test(NAME cli_bundled_intershaft COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_F
 # signal, against a free rotor's analytic speed (constant, and a run-up).
 add_test(NAME lua_speed_spectrum COMMAND whirl script
   ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_speed_spectrum.lua ${CMAKE_CURRENT_BINARY_DIR}/lua-speed-spectrum)
+
+# Every benchmark of `make bench` once on its smallest models (bench/smoke.sh,
+# no timing asserted): a benchmark that stops running fails here; the
+# hand-written baseline's end state is compared with the interpreter's.
+if(NOT WHIRL_SANITIZE)
+  add_test(NAME bench_smoke COMMAND ${CMAKE_SOURCE_DIR}/bench/smoke.sh ${CMAKE_BINARY_DIR})
+endif()

@@ -448,6 +448,16 @@ static void write_tables(FILE *f, const emit_job *job)
     fprintf(f, "0};\n\n");
 }
 
+/* Code that runs once per run (the checks of --set values, writing the
+   system): GCC compiles it without optimisation, as the solver runtime's
+   command line (compiler/emit/gen/solver_rt.c); the numbers are the same. */
+static void cold_code(FILE *f, int begin)
+{
+    fprintf(f, "#if defined(__GNUC__) && !defined(__clang__)\n%s\n#endif\n",
+            begin ? "#pragma GCC push_options\n#pragma GCC optimize(\"O0\")"
+                  : "#pragma GCC pop_options");
+}
+
 static void write_elements(FILE *f, const emit_job *job)
 {
     const ts_system *s = &job->sys;
@@ -516,10 +526,14 @@ static void write_elements(FILE *f, const emit_job *job)
                "NMK_BEYOND;\n    }\n"
                "    return contacts;\n}\n\n");
     /* the elements for --write-system */
+    cold_code(f, 1);
     fprintf(f,
             "static void gen_write_elements(FILE *f, const struct gen_data *d)\n{\n"
             "    fprintf(f, \"rub %d\\n\");\n    (void)d;\n",
             s->nl.count);
+    if (s->nl.count) /* each parameter by its key (bench/hand/hand_newmark.c) */
+        fprintf(f, "    static const law_param gen_rub_schema[RUB_NPARAM] = "
+                   "{RUB_PARAMS(LAW_ROW)};\n");
     for (int e = 0; e < s->nl.count; e++) {
         const nl_inst *in = &s->nl.el[e];
         fprintf(f, "    fprintf(f, \"%d %d", in->rotor, in->ndof);
@@ -527,15 +541,14 @@ static void write_elements(FILE *f, const emit_job *job)
         for (int r = 0; r < 2; r++)
             for (int j = 0; j < in->ndof; j++) fprintf(f, " %.17g", in->T[r * NL_MAX_ELDOF + j]);
         fprintf(f,
-                "\");\n    { static const int k[8] = {RUB_CLEARANCE, RUB_STIFFNESS, RUB_FRICTION, "
-                "RUB_DAMPING,\n"
-                "                               RUB_RADIUS, RUB_STATOR_X, RUB_STATOR_Y, "
-                "RUB_FRICTION_VELOCITY};\n"
-                "      for (int j = 0; j < 8; j++) fprintf(f, \" %%.17g\", d->P[%d][k[j]]); }\n"
+                " params %%d\", RUB_NPARAM);\n"
+                "    for (int j = 0; j < RUB_NPARAM; j++)\n"
+                "        fprintf(f, \" %%s %%.17g\", gen_rub_schema[j].json, d->P[%d][j]);\n"
                 "    fprintf(f, \"\\n\");\n",
                 e);
     }
     fprintf(f, "}\n\n");
+    cold_code(f, 0);
 }
 
 /* Where slot k of the timeline lives in struct gen_data, as the C text of
@@ -805,7 +818,9 @@ int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize)
     write_vary(f, job);
     write_elements(f, job);
     write_events(f, job);
+    cold_code(f, 1);
     write_validate(f, job);
+    cold_code(f, 0);
     write_params(f, job);
     return emit_analyses(f, job, err, errsize);
 }
