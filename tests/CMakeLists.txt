@@ -458,9 +458,8 @@ add_test(NAME cli_set_analysis COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:wh
 add_executable(validation_arnoldi validation/test_arnoldi.c)
 target_link_libraries(validation_arnoldi PRIVATE whirl_testlib)
 add_test(NAME validation_arnoldi COMMAND validation_arnoldi ${CMAKE_SOURCE_DIR}/models)
-# models/dual_rotor_intershaft.rotor runs as bundled: its steps resolve the
-# fan's order-72 harmonic and its spectrum settles, with the defect's line
-# on its exact bin.
+# models/dual_rotor_intershaft.rotor passes its step checks: its steps resolve the
+# fan's order-72 harmonic, and the defect's line sits on its exact bin.
 add_test(NAME cli_bundled_intershaft COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-bundled-intershaft
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_bundled_intershaft.cmake)
