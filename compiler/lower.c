@@ -151,6 +151,7 @@ static void element_geometry(const model *m, const m_rotor *r, int s, double za,
         *mass += tube_mass(lm->density, el->length, ly.od1, ly.od2, ly.id1, ly.id2);
     }
     el->axial_force = sec->has_axial ? sec->axial_force : r->axial_force;
+    el->torque = sec->has_torque ? sec->torque : r->torque;
     src_loc at = sec->has_axial ? sec->axial_loc : r->axial_loc;
     el->axial_src.line = at.line, el->axial_src.col = at.col;
 }
@@ -597,6 +598,7 @@ static bool lower_triggers(const model *m, ir_model *ir)
                        *to = law_kind_of(ir->nl[g->element].kind);
         v->src = src_of(g->loc);
         v->element = g->element, v->above = g->above, v->value = g->value, v->output = -1;
+        v->rearm = g->rearm, v->rearm_value = g->rearm_value;
         for (int j = 0; j < to->nout; j++)
             if (!strcmp(to->outputs[j], from->outputs[g->output])) v->output = j;
         if (v->output < 0) return false;
@@ -615,7 +617,8 @@ static bool lower_events(const model *m, ir_model *ir)
         v->src = src_of(e->loc);
         v->t = e->t, v->dur = e->dur, v->target = e->target, v->value = e->value;
         v->index = e->index, v->param = e->param, v->trigger = e->trigger;
-        if (e->target == IR_EVENT_BEARING_K) continue; /* bearings keep their order */
+        if (e->target == IR_EVENT_BEARING_K || e->target == IR_EVENT_ENABLE)
+            continue; /* bearings and elements keep their order */
         if (e->target != IR_EVENT_PARAM) {
             v->index = event_disk(m, ir, e->index, e->point);
             if (v->index < 0) return false;
@@ -693,6 +696,7 @@ static bool lower_analyses(const model *m, ir_model *ir)
         ia->fmax = a->fmax / (2 * M_PI); /* checked as a frequency (rad/s), kept in Hz */
         ia->rigid_supports = a->rigid_supports;
         ia->exclude_nonlinear = a->exclude_nonlinear;
+        ia->exclude_seals = a->exclude_seals;
         ia->frf_input = a->frf_input;
         memcpy(ia->frf_outputs, a->frf_outputs, sizeof ia->frf_outputs);
         ia->nfrf_outputs = a->nfrf_outputs;

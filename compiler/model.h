@@ -39,6 +39,8 @@ typedef struct m_section {
     m_layer layers[IR_MAX_LAYERS];
     int has_axial; /* its own `axial_force`, else its rotor's */
     double axial_force;
+    int has_torque; /* its own `torque`, else its rotor's */
+    double torque;
     src_loc axial_loc;
 } m_section;
 
@@ -91,6 +93,7 @@ typedef struct m_rotor {
     src_loc drive_loc;
     double damp_alpha, damp_beta; /* rotor-level `damping rayleigh α, β;` */
     double axial_force;           /* `axial_force P;`, N, tension positive */
+    double torque;                /* `torque T;`, N·m, along +z (docs/physics.md §2e) */
     src_loc axial_loc;
 } m_rotor;
 
@@ -184,6 +187,7 @@ typedef struct m_analysis {
     double segment, hop, fmax;
     int rigid_supports;    /* static: `supports rigid;` */
     int exclude_nonlinear; /* static: `nonlinear exclude;` */
+    int exclude_seals;     /* static: `seals exclude;` */
     /* frf: input and outputs (probe indices, directions), the axis */
     ir_frf_end frf_input;
     ir_frf_end frf_outputs[IR_MAX_FRF_OUTPUTS];
@@ -220,11 +224,14 @@ typedef struct m_event {
     int trigger;  /* the `when` that starts it (model.triggers), −1: at t */
 } m_event;
 
-/* `when E.OUTPUT above|below VALUE { ... }`: of element `element`. */
+/* `when E.OUTPUT above|below VALUE [rearm VALUE2] { ... }`: of element
+   `element`; rearm: fires again once re-armed beyond rearm_value. */
 typedef struct m_trigger {
     src_loc loc;
     int element, output, above;
     double value; /* SI */
+    int rearm;
+    double rearm_value; /* SI */
 } m_trigger;
 
 typedef struct model {

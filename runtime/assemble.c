@@ -11,6 +11,7 @@
 #include "runtime/laws/bearing.h"
 #include "runtime/laws/coef_table.h"
 #include "runtime/journal_finite.h"
+#include "runtime/laws/crack.h"
 #include "runtime/laws/journal.h"
 #include "runtime/laws/disk.h"
 #include "runtime/laws/shaft.h"
@@ -62,14 +63,16 @@ static void element_dofs(const ir_model *m, const ir_shaft_element *e, int dofs[
     }
 }
 
-/* The geometric stiffness of the element's axial force (docs/physics.md
-   §2d), with the shape functions its stiffness uses: 0 when it has none. */
-static int axial_load_matrix(const ir_shaft_element *e, double Kg[64])
+/* The geometric stiffness of the element's axial force and (torque: 1)
+   its torque (docs/physics.md §2d, §2e), with the shape functions its
+   stiffness uses: 0 when it has neither. */
+static int axial_load_matrix(const ir_shaft_element *e, int torque, double Kg[64])
 {
-    if (e->axial_force == 0.0) return 0;
+    double T = torque ? e->torque : 0.0;
+    if (e->axial_force == 0.0 && T == 0.0) return 0;
     shaft_layer ly[SHAFT_MAX_LAYERS];
     int n = ir_element_layers(e, ly);
-    shaft_layered_axial_load(ly, n, e->length, e->theory, e->axial_force, Kg);
+    shaft_layered_geometric(ly, n, e->length, e->theory, e->axial_force, T, Kg);
     return 1;
 }
 
@@ -89,7 +92,7 @@ static void add_shaft_element(const ir_model *m, const ir_shaft_element *e, asm_
     scatter(s, s->G[e->rotor], G, dofs, 8);
     scatter_rayleigh(s, M, K, alpha, beta, dofs, 8); /* β: of the elastic stiffness */
     double Kg[64];
-    if (axial_load_matrix(e, Kg)) scatter(s, s->K, Kg, dofs, 8);
+    if (axial_load_matrix(e, 1, Kg)) scatter(s, s->K, Kg, dofs, 8);
     double mt[4], kt[4], ma[4], ka[4];
     int tz[2] = {a->dof[IR_RZ], b->dof[IR_RZ]}, az[2] = {a->dof[IR_UZ], b->dof[IR_UZ]};
     if (tz[0] < 0 && az[0] < 0) return;
@@ -334,7 +337,7 @@ int asm_axial_load(const ir_model *m, band_mat *Kg)
     for (int e = 0; e < m->nelements; e++) {
         double E[64];
         int dofs[8];
-        if (!axial_load_matrix(&m->elements[e], E)) continue;
+        if (!axial_load_matrix(&m->elements[e], 0, E)) continue; /* symmetric: no torque */
         element_dofs(m, &m->elements[e], dofs);
         scatter(&s, Kg, E, dofs, 8);
     }
@@ -488,6 +491,28 @@ int asm_journal_stamp(const ir_model *m, const ir_element *e, const double *spee
     return 1;
 }
 
+int asm_crack_stamp(const ir_model *m, const ir_element *e, asm_stamp *st)
+{
+    if (e->kind != LAW_CRACK) return 0;
+    double K[64];
+    crack_mean_stiffness(e->param, K);
+    memset(st, 0, sizeof *st);
+    st->ndof = 8;
+    for (int port = 0; port < 2; port++) {
+        const int *d = m->nodes[port ? e->at2.node : e->at.node].dof;
+        const int local[4] = {d[IR_UX], d[IR_UY], d[IR_RX], d[IR_RY]};
+        for (int c = 0; c < 4; c++) st->dof[4 * port + c] = local[c]; /* −1: held, absent */
+    }
+    for (int i = BEARING_STAMP_DOFS - 1; i >= 8; i--) st->dof[i] = -1;
+    memcpy(st->K, K, sizeof K);
+    return 1;
+}
+
+int asm_element_stamp(const ir_model *m, const ir_element *e, const double *speeds, asm_stamp *st)
+{
+    return asm_journal_stamp(m, e, speeds, st) || asm_crack_stamp(m, e, st);
+}
+
 void asm_frequency_stamps(const ir_model *m, const double *speeds, asm_stamp_fn add, void *ctx)
 {
     asm_stamp st;
@@ -497,7 +522,7 @@ void asm_frequency_stamps(const ir_model *m, const double *speeds, asm_stamp_fn 
             add(ctx, &st);
         }
     for (int e = 0; e < m->nnl; e++)
-        if (asm_journal_stamp(m, &m->nl[e], speeds, &st)) add(ctx, &st);
+        if (asm_element_stamp(m, &m->nl[e], speeds, &st)) add(ctx, &st);
 }
 
 void asm_stamp_add(const asm_stamp *st, double scale, band_mat *M, band_mat *C, band_mat *K)

@@ -26,12 +26,14 @@ enum { NL_NOT_FINITE = -1, NL_BEYOND = -2 };
 typedef struct nl_inst {
     const law_kind *kind;
     const ir_element *el;
-    double param[LAW_MAX_PARAMS];          /* the law's parameters: el's, as events change them */
-    int rotor, rotor2;                     /* the ports' rotors (rotor2 = rotor for one port) */
-    int ndof;                              /* DOFs touched */
-    int dof[NL_MAX_ELDOF];                 /* global DOF numbers */
-    int s[NL_MAX_ELDOF];                   /* their positions in S */
+    double param[LAW_MAX_PARAMS]; /* the law's parameters: el's, as events change them */
+    double on;                    /* 1; 0 while an event disables it: no force, outputs 0 */
+    int rotor, rotor2;            /* the ports' rotors (rotor2 = rotor for one port) */
+    int ndof;                     /* DOFs touched */
+    int dof[NL_MAX_ELDOF];        /* global DOF numbers */
+    int s[NL_MAX_ELDOF];          /* their positions in S */
     double T[NL_MAX_COORD * NL_MAX_ELDOF]; /* port coordinates = T · q_el */
+    void *ctx;                             /* law_motion.ctx: an ir_extern's, else NULL */
 } nl_inst;
 
 typedef struct nl_set {
@@ -42,7 +44,8 @@ typedef struct nl_set {
     int inertia; /* some element's force depends on accelerations */
 } nl_set;
 
-/* Build the element instances of a model.  0, or −1 with a message. */
+/* Build the element instances of a model: ir->nl's, then ir->ext's (a
+   script's forces).  0, or −1 with a message. */
 int nl_build(const ir_model *ir, nl_set *set, char *err, size_t errsize);
 void nl_free(nl_set *set);
 

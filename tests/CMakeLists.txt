@@ -10,8 +10,10 @@ function(whirl_test name source)
 endfunction()
 
 whirl_test(unit_units unit/test_units.c)
+whirl_test(unit_rng unit/test_rng.c)
 whirl_test(unit_shaft_element unit/test_shaft_element.c)
 whirl_test(unit_shaft_sections unit/test_shaft_sections.c)
+whirl_test(unit_crack_memo unit/test_crack_memo.c)
 whirl_test(unit_dof_order unit/test_dof_order.c)
 whirl_test(unit_results_io unit/test_results_io.c)
 # A results folder holds one whole run: a full disk (an fsync shim), two runs
@@ -70,12 +72,16 @@ whirl_test(validation_steady_state validation/test_steady_state.c)
 whirl_test(validation_sweep validation/test_sweep.c)
 # Maneuvering flight: the frame's terms against closed forms (docs/physics.md §10).
 whirl_test(validation_maneuver validation/test_maneuver.c)
+whirl_test(validation_maneuver_unbalance validation/test_maneuver_unbalance.c)
 whirl_test(validation_bearing_tables validation/test_bearing_tables.c)
 whirl_test(validation_spectra validation/test_spectra.c)
 whirl_test(validation_unbalance_peaks validation/test_unbalance_peaks.c)
 whirl_test(validation_unbalance_loads validation/test_unbalance_loads.c)
 whirl_test(validation_static validation/test_static.c)
 whirl_test(validation_crack validation/test_crack.c)
+whirl_test(validation_crack_linear validation/test_crack_linear.c)
+whirl_test(validation_static_seals validation/test_static_seals.c)
+whirl_test(validation_torque validation/test_torque.c)
 whirl_test(validation_accel_gyro validation/test_accel_gyro.c)
 whirl_test(validation_modes_equilibrium validation/test_modes_equilibrium.c)
 whirl_test(validation_frf validation/test_frf.c)
@@ -109,6 +115,14 @@ foreach(model ${GOOD_MODELS})
   get_filename_component(stem ${model} NAME_WE)
   add_test(NAME check_good_${stem} COMMAND whirl check ${model})
 endforeach()
+# The papers' models (models/papers/<paper>/*.rotor), named by their paper.
+file(GLOB PAPER_MODELS ${CMAKE_SOURCE_DIR}/models/papers/*/*.rotor)
+foreach(model ${PAPER_MODELS})
+  get_filename_component(dir ${model} DIRECTORY)
+  get_filename_component(paper ${dir} NAME)
+  get_filename_component(stem ${model} NAME_WE)
+  add_test(NAME check_good_paper_${paper}_${stem} COMMAND whirl check ${model})
+endforeach()
 
 # Golden IR: `whirl ir` must print exactly the stored JSON.
 file(GLOB GOLDEN_MODELS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*.rotor)
@@ -138,10 +152,26 @@ add_test(NAME lua_api COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lua-events)
 add_test(NAME lua_events COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_events.lua
   ${CMAKE_SOURCE_DIR}/models/blade_off.rotor ${CMAKE_CURRENT_BINARY_DIR}/lua-events)
+# Many runs at once: whirl.map in input order, whirl.sample against the analytic
+# distribution of a linear response (docs/lua.md).
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lua-map ${CMAKE_CURRENT_BINARY_DIR}/lua-sample)
+add_test(NAME lua_map COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_map.lua
+  ${CMAKE_CURRENT_SOURCE_DIR}/lua/mc_jeffcott.rotor ${CMAKE_CURRENT_BINARY_DIR}/lua-map)
+add_test(NAME lua_sample COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_sample.lua
+  ${CMAKE_CURRENT_SOURCE_DIR}/lua/mc_jeffcott.rotor ${CMAKE_CURRENT_BINARY_DIR}/lua-sample)
 # A failed transient keeps its rows in Lua: r, err = m:transient{...} (docs/lua.md).
 add_test(NAME lua_failed_transient COMMAND whirl script
   ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_failed_transient.lua
   ${CMAKE_CURRENT_SOURCE_DIR}/codegen/newton_fails.rotor)
+# m:force: the linear rub written in Lua equals the built-in rub (issue 13).
+add_test(NAME lua_force COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_lua_force.lua
+  ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor ${CMAKE_CURRENT_BINARY_DIR}/lua-force)
+# whirl script --sandbox: no io, os, package, debug, dofile, loadfile, binary load; a model runs.
+add_test(NAME lua_sandbox COMMAND whirl script --sandbox ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_sandbox.lua
+  ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor)
+# A diverging transient keeps its rows in Lua: r, err (dry-friction whip at a rub).
+add_test(NAME lua_diverged_transient COMMAND whirl script
+  ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_diverged_transient.lua ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor)
 # m:hbm{} against the sweep of the same model, and the hysteresis loop's folds.
 add_test(NAME lua_hbm COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_hbm.lua
   ${CMAKE_CURRENT_BINARY_DIR}/lua-hbm)
@@ -174,7 +204,11 @@ add_test(NAME lua_fuzz_api COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/
 file(GLOB EXAMPLE_SCRIPTS ${CMAKE_SOURCE_DIR}/models/*.lua)
 foreach(script ${EXAMPLE_SCRIPTS})
   get_filename_component(stem ${script} NAME_WE)
-  add_test(NAME lua_example_${stem} COMMAND whirl script ${script}
+  set(script_args)
+  if(stem STREQUAL "maneuver_dual_rotor") # the whole scenario takes minutes: a short run
+    set(script_args quick ${CMAKE_CURRENT_BINARY_DIR}/maneuver_dual_rotor.out)
+  endif()
+  add_test(NAME lua_example_${stem} COMMAND whirl script ${script} ${script_args}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 
@@ -217,6 +251,8 @@ whirl_codegen_test(runup_rub ${CG}/runup_rub.rotor "transient")
 # torsion, a pedestal and a rub in a profiled turn with pitch and roll rates
 whirl_codegen_test(maneuver_turn ${CMAKE_SOURCE_DIR}/models/maneuver_turn.rotor "transient")
 whirl_codegen_test(maneuver_dual ${CG}/maneuver_dual.rotor "transient;sweep")
+# a maneuver on axial DOFs (dofs all): the axial rows of the frame's terms, gravity turning axial
+whirl_codegen_test(maneuver_axial ${CG}/maneuver_axial.rotor "transient")
 # the frame's acceleration through a param, set at run time: loads = f₀ + slope·(n − n₀)
 # (a sweep: a transient's summary quotes its columns' statistics to the last digit)
 whirl_codegen_test(maneuver_dual_set ${CG}/maneuver_dual.rotor "sweep"
@@ -243,6 +279,9 @@ whirl_codegen_test(damped_rotor ${CMAKE_SOURCE_DIR}/models/damped_rotor.rotor "t
 whirl_codegen_test(blade_off ${CMAKE_SOURCE_DIR}/models/blade_off.rotor "transient")
 whirl_codegen_test(clearance_closure ${CMAKE_SOURCE_DIR}/models/clearance_closure.rotor "transient")
 whirl_codegen_test(events_bearing ${CG}/events_bearing.rotor "transient")
+# elements disabled and enabled by events: a ring, a spring (K changes); re-armed
+# triggers toggling a value (hysteresis)
+whirl_codegen_test(events_switch ${CG}/events_switch.rotor "transient")
 whirl_codegen_test(crack ${CG}/crack.rotor "transient;sweep" "-DSETS=a=4mm")
 # Rayleigh damping through a param: C = C₀ + slope·(β − β₀), round-off as for params_overrides
 # (the sweep: a transient's summary quotes its columns' statistics to the last digit)
@@ -390,6 +429,15 @@ add_test(NAME cli_folders COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DMODEL=${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-folders
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_folders.cmake)
 
+# modes about the static equilibrium: whirl modes/campbell --about, check, Lua.
+add_test(NAME cli_about COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-about -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_about.cmake)
+
+# a seal left out of the static analysis: whirl run, static.json, m:static.
+add_test(NAME cli_static_seals COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-static-seals
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_static_seals.cmake)
+
 # whirl static, whirl run's static analysis, m:static (docs/analyses.md).
 add_test(NAME cli_static COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-static
@@ -474,3 +522,10 @@ add_test(NAME lua_speed_spectrum COMMAND whirl script
 if(NOT WHIRL_SANITIZE)
   add_test(NAME bench_smoke COMMAND ${CMAKE_SOURCE_DIR}/bench/smoke.sh ${CMAKE_BINARY_DIR})
 endif()
+# Paper reproductions (docs/validation/): each paper's key numbers on its
+# model in models/papers/, reduced runs; `make papers` runs the full scenarios.
+add_test(NAME paper_misalignment_rub_criticals COMMAND whirl script
+  ${CMAKE_CURRENT_SOURCE_DIR}/papers/test_misalignment_rub.lua ${CMAKE_SOURCE_DIR}/models
+  ${CMAKE_CURRENT_BINARY_DIR}/paper-misalignment-rub)
+add_test(NAME paper_axial_rub_friction COMMAND whirl script
+  ${CMAKE_CURRENT_SOURCE_DIR}/papers/test_axial_rub.lua ${CMAKE_SOURCE_DIR}/models)

@@ -103,6 +103,7 @@ typedef struct ir_shaft_element {
     shaft_layer layers[IR_MAX_LAYERS]; /* node1 and node2, their material and stiffness */
     double axial_force;                /* N, tension positive (docs/physics.md §2d) */
     ir_src axial_src;                  /* where it was written */
+    double torque;                     /* N·m, axial torque along +z (docs/physics.md §2e) */
     double density, E, G;              /* kg/m^3, Pa, Pa */
     int theory;                        /* shaft_theory (runtime/laws/shaft.h) */
     /* Rayleigh damping of its section (or material), C_e = α M_e + β K_e,
@@ -297,6 +298,7 @@ typedef struct ir_analysis {
        0 on the bearings as they are */
     int rigid_supports;
     int exclude_nonlinear; /* static: 1 leaves the nonlinear elements out */
+    int exclude_seals;     /* static: 1 leaves the seals out (ir_bearing.seal) */
     /* frf: the force's place and direction, the responses', and the axis:
        synchronous (the force's frequency is the reference speed, over
        speed_from .. speed_to) or frequencies at each speed (speed, or
@@ -357,7 +359,8 @@ typedef enum ir_event_target {
     IR_EVENT_PARAM,     /* parameter `param` of nonlinear element `index` (ir->nl) */
     IR_EVENT_UNBALANCE, /* the unbalance m·e of disk `index` (ir->disks), kg·m */
     IR_EVENT_PHASE,     /* its angle, rad */
-    IR_EVENT_BEARING_K  /* stiffness term `param` (xx, xy, yx, yy) of bearing `index`, N/m */
+    IR_EVENT_BEARING_K, /* stiffness term `param` (xx, xy, yx, yy) of bearing `index`, N/m */
+    IR_EVENT_ENABLE     /* nonlinear element `index` (ir->nl) on (value 1) or off (0) */
 } ir_event_target;
 
 typedef struct ir_event {
@@ -369,14 +372,28 @@ typedef struct ir_event {
     int trigger;  /* the trigger (ir->triggers) that starts it, −1: at t */
 } ir_event;
 
-/* `when E.OUTPUT above|below VALUE { ... }`: once, at the end of the
-   first step after which output `output` of element `element` (ir->nl)
-   is beyond value (SI). */
+/* `when E.OUTPUT above|below VALUE [rearm VALUE2] { ... }`: at the end of
+   the first step after which output `output` of element `element`
+   (ir->nl) is beyond value (SI); once, or with rearm again each time after
+   the output went back beyond rearm_value (below it for `above`). */
 typedef struct ir_trigger {
     ir_src src;
     int element, output, above;
     double value;
+    int rearm;
+    double rearm_value;
 } ir_trigger;
+
+/* A force element whose law is not in the language: a kind of its own
+   (kind->kernel reads ctx through law_motion.ctx) at el.at, with el's name
+   and line for messages.  Made by a script (m:force, compiler/lua/
+   lw_force.c), never by a .rotor file; only the interpreter runs it, and
+   `whirl emit` refuses it.  The IR does not own it. */
+typedef struct ir_extern {
+    const law_kind *kind;
+    void *ctx;
+    ir_element el;
+} ir_extern;
 
 typedef struct ir_model {
     char *source;  /* .rotor file name */
@@ -399,6 +416,8 @@ typedef struct ir_model {
     int nbearings;
     ir_element *nl; /* nonlinear force elements */
     int nnl;
+    ir_extern *ext; /* forces from a script, after nl in the interpreter's element set */
+    int next;
     ir_force *forces;
     int nforces;
     double gravity[3]; /* m/s^2, along x, y, z */
