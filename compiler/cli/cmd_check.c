@@ -147,12 +147,19 @@ static int modes_at_design(const ir_model *ir, int about, modal_result *mr)
     return rc;
 }
 
+/* Round-off below the last digit shown is 0: an undamped mode never reads
+   -0.0000. */
+static double shown_zeta(double z)
+{
+    return fabs(z) < 5e-5 ? 0.0 : z;
+}
+
 static void print_mode_list(const modal_result *mr)
 {
     for (int k = 0; k < mr->nmodes; k++)
         printf("    %2d  %12.4f Hz  %-9s damping ratio %.4f\n", k + 1,
                mr->modes[k].freq / (2 * M_PI), modal_whirl_name(mr->modes[k].whirl),
-               mr->modes[k].zeta);
+               shown_zeta(mr->modes[k].zeta));
     if (mr->nrigid)
         printf("    (%d rigid-body mode%s left out)\n", mr->nrigid, mr->nrigid > 1 ? "s" : "");
     if (mr->nunstable)

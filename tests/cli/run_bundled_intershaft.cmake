@@ -30,3 +30,10 @@ if(NOT rows MATCHES "^252,4\\.2[0-9]*,2\\.8[0-9]*,")
   message(FATAL_ERROR "no 252 Hz row at orders 4.2 of LP and 2.8 of HP: '${rows}'")
 endif()
 message(STATUS "${out}")
+# whirl check's mode list of this undamped-in-the-linear-sense model (its
+# two modes have zeta = 0 up to round-off) prints 0.0000, never -0.0000.
+execute_process(COMMAND ${WHIRL} check ${model} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+  ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "damping ratio 0\\.0000" OR out MATCHES "-0\\.0000")
+  message(FATAL_ERROR "whirl check: exit ${rc}, a damping ratio -0.0000 or none:\n${out}${err}")
+endif()
