@@ -506,6 +506,15 @@ add_test(NAME cli_set_analysis COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:wh
 add_executable(validation_arnoldi validation/test_arnoldi.c)
 target_link_libraries(validation_arnoldi PRIVATE whirl_testlib)
 add_test(NAME validation_arnoldi COMMAND validation_arnoldi ${CMAKE_SOURCE_DIR}/models)
+# models/dual_rotor_intershaft.rotor passes its step checks: its steps resolve the
+# fan's order-72 harmonic, and the defect's line sits on its exact bin.
+add_test(NAME cli_bundled_intershaft COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-bundled-intershaft
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_bundled_intershaft.cmake)
+# A speed probe in a spectrum: the steady record keeps the spin speed as one
+# signal, against a free rotor's analytic speed (constant, and a run-up).
+add_test(NAME lua_speed_spectrum COMMAND whirl script
+  ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_speed_spectrum.lua ${CMAKE_CURRENT_BINARY_DIR}/lua-speed-spectrum)
 
 # Every benchmark of `make bench` once on its smallest models (bench/smoke.sh,
 # no timing asserted): a benchmark that stops running fails here; the
