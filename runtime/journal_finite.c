@@ -303,15 +303,17 @@ int jfin_linear(const double *p, double omega, jfin_grid g, double k[4], double 
     jfin_work *w = jfin_create(g);
     if (!w) return -1;
     double cl = p[JOURNAL_CLEARANCE], R = 0.5 * p[JOURNAL_DIAMETER], om = fabs(omega);
-    double ld = p[JOURNAL_LENGTH] / p[JOURNAL_DIAMETER], load, phi, e = JOURNAL_EPS_MAX;
+    double ld = p[JOURNAL_LENGTH] / p[JOURNAL_DIAMETER], load, phi = 0, e = JOURNAL_EPS_MAX;
     double scale = p[JOURNAL_VISCOSITY] * om * R * R * R * R / (cl * cl);
     int rc = scale > 0 ? eccentricity(w, ld, W / scale, &e) : 0;
     if (rc == 0) rc = jfin_static(w, ld, e, &load, &phi);
     /* in the frame of the line of centres (the journal along +x, the film
        starting at θ = π, its widest), turned by a to the canonical one */
-    double kl[4], cl4[4], kc[4], cc[4], a = -0.5 * M_PI + phi, d0[2] = {e * cl, 0};
+    double kl[4], cl4[4], kc[4], cc[4], d0[2] = {e * cl, 0};
     if (rc == 0) rc = jacobians(w, p, om, d0, kl, cl4);
-    double Q[4] = {cos(a), -sin(a), sin(a), cos(a)};
+    jfin_free(w);
+    if (rc != 0) return -1;
+    double a = -0.5 * M_PI + phi, Q[4] = {cos(a), -sin(a), sin(a), cos(a)};
     for (int i = 0; i < 2; i++)
         for (int j = 0; j < 2; j++) {
             kc[2 * i + j] = cc[2 * i + j] = 0;
@@ -321,8 +323,6 @@ int jfin_linear(const double *p, double omega, jfin_grid g, double k[4], double 
                     cc[2 * i + j] += Q[2 * i + r] * cl4[2 * r + q] * Q[2 * j + q];
                 }
         }
-    jfin_free(w);
-    if (rc != 0) return -1;
     journal_frame(p, omega, kc, cc, k, c);
     *eps = e;
     return 1;

@@ -100,7 +100,7 @@ static void convergence(void)
     for (int i = 0; i < 4; i++) {
         jfin_grid g = {.ntheta = nt[i], .nz = nt[i] / 10, .cavitation = JFIN_REYNOLDS, .feed = 1};
         jfin_work *w = jfin_create(g);
-        double load, phi;
+        double load = NAN, phi;
         CHECK(w && jfin_static(w, 0.5, 0.6, &load, &phi) == 0);
         S[i] = sommerfeld_of(0.5, load);
         jfin_free(w);
