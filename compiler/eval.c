@@ -200,7 +200,8 @@ static value eval_field(chk *c, const ast_stmt *block, const ast_expr *path, int
         if (c->override_expr && f->value == c->override_expr) /* probing a speed relation */
             return num(c->override_value, dim_of("rad/s"));
         check_override *o = field_override(c, path, nowner);
-        if (o && is_speed) return num(o->value, o->dim); /* a set speed stands alone */
+        if (o && is_speed) /* a set speed stands alone; a plain number is SI: rad/s */
+            return num(o->value, o->si ? dim_of("rad/s") : o->dim);
         value v =
             eval_memo(c, f->value, path->path, is_speed ? nowner : nowner + 1, path->loc, is_speed);
         if (v.ok && o && !override_apply(c, o, v.dim, &v.v)) return bad();

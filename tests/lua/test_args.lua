@@ -43,4 +43,14 @@ assert(#r.t == 501 and math.abs(r.t[#r.t] - 0.01) < 1e-12, "transient with strin
 -- nothing, or a table, is still an answer: the modes at a speed given as a string with its unit
 local modes = m:modes{speed = "0 rpm", modes = 2}
 assert(math.abs(modes[1].freq_rad_s - 316.228 * math.sqrt(1 - 0.0316228 ^ 2)) < 1e-5 * 316.07)
+-- a speed set as a plain number is SI (rad/s), like every plain number: the
+-- model's own `vary JR.speed over 200 rad/s .. 500 rad/s` still checks, and
+-- the modes equal those of the same speed written with its unit (a bare
+-- number used to make the speed dimensionless, refusing the vary)
+local plain = whirl.load(here .. "../../models/jeffcott_rub.rotor"):set("JR.speed", 300)
+local unit = whirl.load(here .. "../../models/jeffcott_rub.rotor"):set("JR.speed", "300 rad/s")
+local mp, mu = plain:modes{}, unit:modes{}
+assert(#mp == #mu and #mp > 0, "modes after a plain-number speed")
+for i = 1, #mp do assert(mp[i].freq_rad_s == mu[i].freq_rad_s, "mode " .. i) end
+assert(plain:get("JR.speed") == 300, "JR.speed reads back 300 rad/s")
 print(string.format("argument checks: %d refusals and a table accepted", n))
