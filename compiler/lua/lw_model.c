@@ -164,7 +164,8 @@ static int model_set(lua_State *L)
     for (int i = 0; i < m->nsets; i++)
         if (!strcmp(m->sets[i].name, path)) had = i, old = m->sets[i];
     int at = put_set(m, path, v);
-    if (at < 0) return luaL_error(L, "set %s: too many values set (at most %d)", path, LW_MAX_SETS);
+    if (at < 0)
+        return luaL_error(L, "m:set %s: too many values set (at most %d)", path, LW_MAX_SETS);
     size_t len = 0;
     char *text = lw_model_text(m, NULL, &len);
     if (!text) return luaL_error(L, "out of memory");
@@ -202,7 +203,7 @@ static int model_get(lua_State *L)
     int rc = u.ast ? check_eval_path(u.ast, &d, m->sets, m->nsets, path, &v, &dim) : 1;
     char msg[512] = "";
     if (rc)
-        snprintf(msg, sizeof msg, "get %s: %s", path,
+        snprintf(msg, sizeof msg, "m:get %s: %s", path,
                  d.n > 0 ? d.entries[0].msg : "the model has errors");
     diag_free(&d);
     front_unit_free(&u);

@@ -53,4 +53,7 @@ local mp, mu = plain:modes{}, unit:modes{}
 assert(#mp == #mu and #mp > 0, "modes after a plain-number speed")
 for i = 1, #mp do assert(mp[i].freq_rad_s == mu[i].freq_rad_s, "mode " .. i) end
 assert(plain:get("JR.speed") == 300, "JR.speed reads back 300 rad/s")
+-- m:get names itself, like every method
+local okg, msgg = pcall(plain.get, plain, "JR.nothing")
+assert(not okg and msgg:find("m:get JR.nothing: ", 1, true) == 1, tostring(msgg))
 print(string.format("argument checks: %d refusals and a table accepted", n))
