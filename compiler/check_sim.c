@@ -135,16 +135,17 @@ static int unbalance_probe(chk *c, const ast_expr *e, m_probe *p)
     return 0;
 }
 
-/* `record R.S.speed;`: the spin speed at station R.S (a transient's or a
-   spectrum's). */
+/* `record R.S.speed;`: the spin speed at station R.S (a transient's, a
+   spectrum's or a waterfall's). */
 static int speed_probe(chk *c, m_analysis *a, const ast_expr *e)
 {
     m_probe p;
     memset(&p, 0, sizeof p);
-    if (a->kind != IR_ANALYSIS_TRANSIENT && a->kind != IR_ANALYSIS_SPECTRUM) {
+    if (a->kind != IR_ANALYSIS_TRANSIENT && a->kind != IR_ANALYSIS_SPECTRUM &&
+        a->kind != IR_ANALYSIS_WATERFALL) {
         CHK_ERROR(c, e->loc,
-                  "a speed probe is recorded by a transient or a spectrum (its column is one "
-                  "signal, not the pair a sweep measures)");
+                  "a speed probe is recorded by a transient, a spectrum or a waterfall (its "
+                  "column is one signal, not the pair a sweep measures)");
         return -1;
     }
     ast_expr station = *e;

@@ -106,17 +106,21 @@ static void spin_free_all(collector *c)
 static int collector_init(collector *c, wf_result *r, const ir_model *ir, const ir_analysis *a)
 {
     memset(c, 0, sizeof *c);
-    int nsig = 2 * a->nprobes;
+    int nsig = 0;
+    for (int p = 0; p < a->nprobes; p++) nsig += a->probes[p].kind == IR_PROBE_SPEED ? 1 : 2;
     c->nsig = r->nsig = nsig;
     c->cap = tr_output_rows(a) + 1;
     c->col = calloc((size_t)nsig + 1, sizeof *c->col);
     c->x = calloc((size_t)nsig + 1, sizeof *c->x);
     r->sig_probe = calloc((size_t)nsig + 1, sizeof *r->sig_probe);
-    if (!c->col || !c->x || !r->sig_probe) return -1;
+    r->sig_comp = calloc((size_t)nsig + 1, sizeof *r->sig_comp);
+    if (!c->col || !c->x || !r->sig_probe || !r->sig_comp) return -1;
     for (int p = 0, col = 1, s = 0; p < a->nprobes; p++) {
-        for (int k = 0; k < 2; k++, s++) {
-            c->col[s] = col + pair_column(ir, &a->probes[p]) + k;
+        int speed = a->probes[p].kind == IR_PROBE_SPEED;
+        for (int k = 0; k < (speed ? 1 : 2); k++, s++) {
+            c->col[s] = col + (speed ? 0 : pair_column(ir, &a->probes[p]) + k);
             r->sig_probe[s] = p;
+            r->sig_comp[s] = speed ? WF_SPEED : k ? WF_Y : WF_X;
             if (!(c->x[s] = malloc((size_t)c->cap * sizeof **c->x))) return -1;
         }
         col += probe_ncols(ir, &a->probes[p]);
@@ -240,7 +244,7 @@ void wf_result_free(wf_result *r)
     for (int s = 0; r->x && s < r->nsig; s++) free(r->x[s]);
     for (int k = 0; r->theta && k < r->nir; k++) free(r->theta[k]);
     free(r->amp), free(r->x), free(r->theta), free(r->win);
-    free(r->sig_probe), free(r->t_mid), free(r->speed);
+    free(r->sig_probe), free(r->sig_comp), free(r->t_mid), free(r->speed);
     memset(r, 0, sizeof *r);
 }
 
@@ -302,14 +306,23 @@ static int names_lead(names *nm, const ir_model *ir)
 
 static int is_force(const ir_analysis *a, const wf_result *r, int s)
 {
-    return a->probes[r->sig_probe[s]].kind != IR_PROBE_STATION;
+    int kind = a->probes[r->sig_probe[s]].kind;
+    return kind != IR_PROBE_STATION && kind != IR_PROBE_SPEED;
 }
 
-/* "<probe>.x" or ".y", a force's ".fx" or ".fy" (malloc'ed; NULL: out of memory). */
+/* After the probe's name: ".x" or ".y", a force's ".fx" or ".fy", a speed's ".speed". */
+static const char *signal_suffix(const ir_analysis *a, const wf_result *r, int s)
+{
+    int comp = r->sig_comp[s];
+    if (comp == WF_SPEED) return ".speed";
+    if (is_force(a, r, s)) return comp == WF_Y ? ".fy" : ".fx";
+    return comp == WF_Y ? ".y" : ".x";
+}
+
+/* The signal's column name (malloc'ed; NULL: out of memory). */
 static char *signal_name(const ir_analysis *a, const wf_result *r, int s)
 {
-    return tab_name("%s.%s%c", a->probes[r->sig_probe[s]].name, is_force(a, r, s) ? "f" : "",
-                    s % 2 ? 'y' : 'x');
+    return tab_name("%s%s", a->probes[r->sig_probe[s]].name, signal_suffix(a, r, s));
 }
 
 static int lead_values(const wf_result *r, const ir_model *ir, int g, double *v)
@@ -358,6 +371,7 @@ static const char *column_unit(const char *name, int c, const ir_model *ir)
            : !strcmp(name, "f_Hz")                             ? "Hz"
            : !strncmp(name, "order_", 6) && !strchr(name, '.') ? "-"
            : dot && dot[1] == 'f'                              ? "N" /* ".fx", ".fy@1X_R" */
+           : dot && !strncmp(dot, ".speed", 6)                 ? "rad/s"
                                                                : "m";
 }
 
@@ -506,10 +520,13 @@ static void write_summary(FILE *f, const ir_model *ir, const ir_analysis *a, con
         int g, b;
         strongest(r, s, &amp, &g, &b);
         jw_object(&w, NULL);
-        int force = is_force(a, r, s);
-        jw_string_parts(&w, "name", a->probes[r->sig_probe[s]].name,
-                        force ? (s % 2 ? ".fy" : ".fx") : (s % 2 ? ".y" : ".x"));
-        jw_number(&w, force ? "largest_amplitude_n" : "largest_amplitude_m", amp);
+        int force = is_force(a, r, s), speed = r->sig_comp[s] == WF_SPEED;
+        jw_string_parts(&w, "name", a->probes[r->sig_probe[s]].name, signal_suffix(a, r, s));
+        jw_number(&w,
+                  speed   ? "largest_amplitude_rad_s"
+                  : force ? "largest_amplitude_n"
+                          : "largest_amplitude_m",
+                  amp);
         jw_number(&w, "at_freq_hz", b * r->df);
         jw_number(&w, "at_t_s", r->t_mid[g]);
         jw_number(&w, "at_reference_rpm",

@@ -33,6 +33,8 @@
 
 #include <stddef.h>
 
+enum { WF_X, WF_Y, WF_SPEED }; /* what a signal is of its probe */
+
 typedef struct wf_result {
     int nseg;        /* segments */
     int seglen, hop; /* samples */
@@ -41,11 +43,13 @@ typedef struct wf_result {
     double dt, df, fmax;
     double *t_mid; /* per segment, s */
     double *speed; /* per segment × rotor, rad/s at the centre */
-    int nsig;      /* 2 per probe: a station's x, y; an element's or a bearing's f_x, f_y */
+    int nsig;      /* 2 per probe: a station's x, y; an element's or a bearing's f_x, f_y;
+                      1 for a speed probe */
     int *sig_probe;
-    double **amp;   /* per signal: nseg × stride amplitudes (m; forces: N) */
+    int *sig_comp;  /* per signal: WF_X, WF_Y or WF_SPEED */
+    double **amp;   /* per signal: nseg × stride amplitudes (m; forces: N; speeds: rad/s) */
     long nsamples;  /* the signals, for order tracking */
-    double **x;     /* per signal: nsamples values (m; forces: N) */
+    double **x;     /* per signal: nsamples values (m; forces: N; speeds: rad/s) */
     double **theta; /* per rotor: angle at every sample (rad) */
     int nir;        /* rotors (of theta) */
     double *win;    /* the window, seglen values */

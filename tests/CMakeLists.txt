@@ -515,6 +515,10 @@ add_test(NAME cli_bundled_intershaft COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_F
 # signal, against a free rotor's analytic speed (constant, and a run-up).
 add_test(NAME lua_speed_spectrum COMMAND whirl script
   ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_speed_spectrum.lua ${CMAKE_CURRENT_BINARY_DIR}/lua-speed-spectrum)
+# A speed probe in a waterfall: a triangle-wave speed law's odd harmonics
+# against their closed form.
+add_test(NAME lua_speed_waterfall COMMAND whirl script
+  ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_speed_waterfall.lua ${CMAKE_CURRENT_BINARY_DIR}/lua-speed-waterfall)
 
 # Every benchmark of `make bench` once on its smallest models (bench/smoke.sh,
 # no timing asserted): a benchmark that stops running fails here; the
