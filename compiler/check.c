@@ -443,6 +443,7 @@ static bool chk_init(chk *c, ast_file *f, diag_ctx *d, const param_override *ov,
             c->overrides[i].form = ov[i].form;
             c->overrides[i].value2 = ov[i].value2;
             c->overrides[i].dim2 = ov[i].dim2;
+            c->overrides[i].text = ov[i].text;
         }
         c->noverrides = nov;
     }

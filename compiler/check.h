@@ -16,7 +16,7 @@
 
 /* What a value set from outside is: one quantity, a range `A .. B` (a
    rub's sector) or a pair `A, B` (an offset). */
-enum { OVR_ONE = 0, OVR_RANGE = 1, OVR_PAIR = 2 };
+enum { OVR_ONE = 0, OVR_RANGE = 1, OVR_PAIR = 2, OVR_TABLE = 3 };
 
 /* A parameter set from outside the file: `--set c0=0.08mm`,
    `--set R1.sector=0deg..90deg`, `--set R1.offset=1mm,0mm`. */
@@ -28,9 +28,11 @@ typedef struct param_override {
     int form;      /* OVR_ONE (value), OVR_RANGE or OVR_PAIR (value, value2) */
     double value2; /* SI: the range's end, the pair's second */
     unit_dim dim2;
+    const char *text; /* OVR_TABLE: the text `table { point T, G; ... }` (not owned) */
 } param_override;
 
-/* Read the text of a set value: "0.08mm", "30deg .. 120deg", "1mm, 0mm"
+/* Read the text of a set value: "0.08mm", "30deg .. 120deg", "1mm, 0mm",
+   "table { point 0 s, 50 um; ... }" (OVR_TABLE: the text kept, read by the checker)
    (a part without a unit takes the other's).  The name is not touched.
    False if the text is none of these. */
 bool override_parse(const char *text, param_override *o);

@@ -13,10 +13,12 @@
  * (docs/physics.md §9f–9h).
  */
 #include "compiler/sema.h"
+#include "grammar/parse.h"
 
 #include "runtime/laws/axial_rub.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -55,6 +57,44 @@ static bool clearance_table(chk *c, const ast_stmt *st, double *p)
     return true;
 }
 
+/* --set 'B2.clearance=table { point T, G; ... }': the text read by the
+   language's parser as the statement `clearance table { ... }` and checked
+   as one written in the file; its errors name --set and point into it. */
+static bool set_clearance_table(chk *c, check_override *o, double *p)
+{
+    char path[200], *src = NULL;
+    snprintf(path, sizeof path, "--set %s", o->name);
+    size_t len = strlen("clearance ") + strlen(o->text);
+    if (!(src = malloc(len + 1))) return false;
+    snprintf(src, len + 1, "clearance %s", o->text);
+    diag_ctx sub;
+    diag_init(&sub, path, NULL, 0);
+    ast_file *f = parse_source(path, src, len, &sub);
+    bool ok = f && !f->syntax_errors && sub.nerrors == 0;
+    const ast_stmt *st = ok && f->nstmts == 1 ? f->stmts[0] : NULL;
+    if (ok && (!st || !st->has_body || !st->value || st->value->kind != AST_PATH ||
+               strcmp(st->value->path[0], "table"))) {
+        diag_error(&sub, diag_noloc(), "expects 'table { point T, G; ... }'");
+        ok = false;
+    }
+    if (ok) {
+        diag_ctx *main_diag = c->diag;
+        c->diag = &sub; /* the points' errors point into the --set text */
+        ok = clearance_table(c, st, p) && sub.nerrors == 0;
+        c->diag = main_diag;
+    }
+    if (!ok && !c->quiet) {
+        diag_print(&sub, stderr);
+        diag_error(c->diag, diag_noloc(), "--set %s: the table given is refused (see above)",
+                   o->name);
+    }
+    o->reported = 1;
+    diag_free(&sub);
+    if (f) ast_file_free(f);
+    free(src);
+    return ok;
+}
+
 /* `clearance G;` (may be negative: a preload) or a table in time. */
 static bool axial_clearance(chk *c, fieldset *fs, double *p)
 {
@@ -67,6 +107,7 @@ static bool axial_clearance(chk *c, fieldset *fs, double *p)
         return false;
     }
     check_override *o = fs->owner ? override_find(c, fs->owner, "clearance") : NULL;
+    if (o && o->form == OVR_TABLE) return set_clearance_table(c, o, p);
     if (o) { /* --set B2.clearance=5um: a constant, in place of the table too */
         p[AXR_NPTS] = 1;
         return override_apply(c, o, dim_of("m"), &p[AXR_G0]);

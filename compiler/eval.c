@@ -226,7 +226,8 @@ check_override *override_find(chk *c, const char *owner, const char *field)
     return NULL;
 }
 
-static const char *const form_words[] = {"one value", "a range 'A .. B'", "two values 'A, B'"};
+static const char *const form_words[] = {"one value", "a range 'A .. B'", "two values 'A, B'",
+                                         "a table"};
 
 /* A set value of another form than the field's: said once. */
 static bool wrong_form(chk *c, check_override *o, int form)

@@ -1,6 +1,7 @@
 /*
  * override.c — the text of a value set from outside the file (--set,
- * m:set): one quantity, a range "A .. B" or a pair "A, B" (check.h).
+ * m:set): one quantity, a range "A .. B", a pair "A, B" or a table
+ * "table { point T, V; ... }" (check.h).
  */
 #include "compiler/check.h"
 
@@ -49,7 +50,13 @@ static bool read_two(const char *a, const char *b, param_override *o)
 
 bool override_parse(const char *text, param_override *o)
 {
-    o->form = OVR_ONE, o->value2 = 0, o->dim2 = dim_none();
+    o->form = OVR_ONE, o->value2 = 0, o->dim2 = dim_none(), o->text = NULL;
+    const char *t = text;
+    while (isspace((unsigned char)*t)) t++;
+    if (!strncmp(t, "table", 5) && (t[5] == '{' || isspace((unsigned char)t[5]))) {
+        o->form = OVR_TABLE, o->text = text, o->dim = dim_none();
+        return true; /* read by the checker with the language's parser */
+    }
     const char *dots = strstr(text, ".."), *comma = strchr(text, ',');
     if (!dots && !comma) return units_quantity(text, &o->value, &o->dim);
     if (dots && comma) return false;

@@ -57,6 +57,7 @@ typedef struct check_override {
     int form; /* OVR_ONE, OVR_RANGE, OVR_PAIR (check.h) */
     double value2;
     unit_dim dim2;
+    const char *text; /* OVR_TABLE: the table's text */
     int used;
     int reported; /* a dimension mismatch already said */
 } check_override;

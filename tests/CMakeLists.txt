@@ -489,6 +489,10 @@ add_test(NAME cli_set_counts COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whir
 add_test(NAME cli_set_ranges COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-set-ranges
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_set_ranges.cmake)
+# --set on a table-valued field (a clearance profile), in the table syntax.
+add_test(NAME cli_set_table COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-set-table
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_set_table.cmake)
 # hertz_constant K (N/m^n) gives the forces of contact F at P with K = F / P^n.
 add_test(NAME cli_hertz_constant COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DCLOSE=$<TARGET_FILE:csv_close> -DSRC=${CMAKE_SOURCE_DIR}

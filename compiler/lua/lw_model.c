@@ -157,6 +157,8 @@ static int model_set(lua_State *L)
                               "m:set %s: cannot read '%s' as a number and a unit (or a range "
                               "'A .. B', or a pair 'A, B', of them)",
                               path, q);
+        if (v.form == OVR_TABLE)
+            return luaL_error(L, "m:set %s: a table is set with whirl run --set, not m:set", path);
     }
     /* keep the old value, to put back if the new one is refused */
     param_override old = {.name = NULL, .dim = dim_none()};
