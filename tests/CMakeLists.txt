@@ -383,6 +383,10 @@ add_test(NAME plot_figures COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DTWO_DISK=${CMAKE_SOURCE_DIR}/models/two_disk.rotor -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plot
   -P ${CMAKE_CURRENT_SOURCE_DIR}/plot/run_plot.cmake)
 set_tests_properties(plot_figures PROPERTIES FIXTURES_SETUP plot_results)
+# whirl plot on a spectrum that is exactly zero: drawn with a note, not a gnuplot failure.
+add_test(NAME plot_zero_spectrum COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DMODEL=${CMAKE_CURRENT_SOURCE_DIR}/plot/zero_spectrum.rotor -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plot-zero
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/plot/run_plot_zero.cmake)
 # ... and its report rendered by a browser, where Chromium is installed
 find_program(CHROMIUM NAMES chromium chromium-browser)
 if(CHROMIUM)

@@ -6,6 +6,7 @@
  */
 #include "compiler/plot/plot_fig.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -170,6 +171,22 @@ static double last_frequency(const char *path)
     return time_span(path, &rows, &mid, &end) == 0 ? end : NAN;
 }
 
+/* Whether a column of unit from first_signal on holds a positive value
+   anywhere in path (a log axis needs one: a centred, balanced rotor's
+   spectrum is exactly zero).  Unreadable: assumed so. */
+static int any_positive(const char *path, int first_signal, const char *unit)
+{
+    pcsv t;
+    char err[256];
+    if (pcsv_read(path, LONG_MAX, &t, err, sizeof err)) return pcsv_free(&t), 1;
+    int any = 0;
+    for (int c = first_signal; c < t.ncols && !any; c++)
+        if (!strcmp(pcsv_unit(&t, c), unit))
+            for (long r = 0; r < t.nrows && !any; r++) any = pcsv_num(&t, r, c) > 0;
+    pcsv_free(&t);
+    return any;
+}
+
 /* The spectrum figure of the signals of spectrum.csv in unit (m: the
    stations' motion, N: the forces, rad/s: the speed probes), named name. */
 static void spectrum_figure(const plot_folder *pf, plot_figs *figs, const pcsv *t, const char *path,
@@ -181,7 +198,12 @@ static void spectrum_figure(const plot_folder *pf, plot_figs *figs, const pcsv *
     FILE *f = any ? fig_begin(&w, figs, pf, name, name, what) : NULL;
     if (!f) return;
     fprintf(f, "set xlabel \"frequency [Hz]\"\nset ylabel \"amplitude [%s]\"\n", unit);
-    fputs("set logscale y\nset key outside right\n", f);
+    if (any_positive(path, first_signal, unit)) /* else a linear axis, and a note */
+        fputs("set logscale y\nset key outside right\n", f);
+    else
+        fputs("set yrange [0:1]\nset key outside right\nset label \"all zero: every "
+              "amplitude of these signals is 0\" at graph 0.5, 0.5 center\n",
+              f);
     /* the first turning rotor's orders on the top axis: f = order · F */
     double fr = pcsv_num(t, 1, 0), order = first_signal > 1 ? pcsv_num(t, 1, 1) : NAN;
     if (fr > 0 && order > 0) {
