@@ -450,6 +450,9 @@ add_test(NAME cli_static COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
 # r:plot(): a Lua result's folder drawn by gnuplot.
 add_test(NAME lua_plot COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_plot.lua
   ${CMAKE_CURRENT_BINARY_DIR}/lua-plot)
+# m:transient{out = DIR}: the results folder written, its numbers those returned.
+add_test(NAME lua_transient_out COMMAND whirl script ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_transient_out.lua
+  ${CMAKE_CURRENT_BINARY_DIR}/lua-transient-out)
 
 # The spectrum of a bearing's force on a linear Jeffcott rotor against the
 # closed forms of its 1X line.

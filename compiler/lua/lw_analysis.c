@@ -4,7 +4,8 @@
  *   m:modes{speed=, modes=, reference=}               a list of modes (and
  *                      rk4_step_s, the largest stable RK4 step; unstable)
  *   m:campbell{from=, to=, step=, modes=, reference=}  a table; info.critical
- *   m:transient{...}   the probes' time histories, in memory
+ *   m:transient{...}   the probes' time histories, in memory (with out = DIR:
+ *                      transient.csv read back from the folder written)
  *   m:spectrum{...}    spectrum.csv as a table; info.orbit, info.lines
  *   m:waterfall{...}   tracks.csv as a table; info.spectra (waterfall.csv)
  *   m:sweep{...}, m:bifurcation{...}
@@ -26,7 +27,8 @@
  * give record and measure.  Sweeps take vary = PATH, from, to, by (numbers
  * in the SI unit of what PATH names); unbalance takes from, to, by (rad/s).
  * Analyses that write files (all but modes, campbell, transient) write the
- * results folder `whirl run` would (results/<model>/<kind>), or out = DIR.
+ * results folder `whirl run` would (results/<model>/<kind>), or out = DIR;
+ * a transient writes one only when given out = DIR.
  * Run options: out, threads, resume, quiet.
  */
 #include "compiler/lua/lw.h"
@@ -791,6 +793,50 @@ static void fin_names(void *p)
     tr_columns_free(nm->v, nm->n);
 }
 
+/* The run's info on the result table at the top: r, or r, err when the
+   integration failed (it keeps its rows, docs/lua.md). */
+static int transient_info(lua_State *L, const void *forces, const ir_analysis *a,
+                          const tr_summary *s, int rc, const char *err)
+{
+    set_info_string(L, -1, "status", rc ? "failed" : "completed");
+    if (rc) set_info_string(L, -1, "error", err);
+    set_info_int(L, -1, "steps", s->steps);
+    set_info_int(L, -1, "rejected_steps", s->rejected);
+    set_info_int(L, -1, "newton_iterations", s->newton_iterations);
+    set_info_int(L, -1, "factorisations", s->factorisations);
+    set_info_number(L, -1, "steps_per_s", s->steps_per_s);
+    set_info_number(L, -1, "wall_s", s->wall_s);
+    set_info_number(L, -1, "t_end", s->t_end);
+    set_info_string(L, -1, "method", ir_method_name(a->method));
+    if (forces) set_info_int(L, -1, "lua_force_calls", lw_force_calls(forces));
+    if (!rc) return 1;
+    lua_pushfstring(L, "transient: %s", err);
+    return 2;
+}
+
+/* With out = DIR: the run writes DIR as `whirl run` does (transient.csv,
+   transient.npy, transient.json, all or nothing; a failed integration's
+   rows too), and the table is read back from transient.csv. */
+static int transient_out(lua_State *L, const lw_model *m, const ir_model *ir, const void *forces,
+                         const ir_analysis *a)
+{
+    char *dir;
+    an_context cx = run_context(L, m, "transient", &dir);
+    tr_summary s;
+    char err[4096]; /* room for a Lua force's traceback */
+    int rc = tr_run(ir, a, &cx, &s, err, sizeof err);
+    if (s.replaced) /* even when quiet: results were lost */
+        fprintf(stderr,
+                "m:transient: %s held the results of another model or other settings: replaced "
+                "(a different out = DIR keeps both)\n",
+                dir);
+    if (rc) lw_force_failure(forces, err, sizeof err); /* a Lua error, with its traceback */
+    if (rc && !s.failed) return luaL_error(L, "transient: %s", err); /* the previous stay */
+    push_file_table(L, dir, "transient.csv");
+    set_info_string(L, -1, "dir", dir);
+    return transient_info(L, forces, a, &s, rc, err);
+}
+
 static int lw_transient(lua_State *L)
 {
     lw_model *m = analysis_self(L, "m:transient");
@@ -798,6 +844,8 @@ static int lw_transient(lua_State *L)
     ir_model *ir = compile_for(L, m, "transient", IR_ANALYSIS_TRANSIENT, &k, NULL);
     const void *forces = lw_force_attach(L, 1, ir); /* m:force's, on the stack */
     const ir_analysis *a = &ir->analyses[k];
+    if (lua_type(L, 2) == LUA_TTABLE && opt_string(L, 2, "out"))
+        return transient_out(L, m, ir, forces, a);
     struct {
         char **v;
         int n;
@@ -821,21 +869,7 @@ static int lw_transient(lua_State *L)
     int rc = tr_simulate(ir, a, !quiet && isatty(STDERR_FILENO), keep_row, t, &s, err, sizeof err);
     if (rc) lw_force_failure(forces, err, sizeof err); /* a Lua error, with its traceback */
     if (rc && !s.failed) return luaL_error(L, "transient: %s", err);
-    /* an integration that failed keeps its rows: r, err (docs/lua.md) */
-    set_info_string(L, -1, "status", rc ? "failed" : "completed");
-    if (rc) set_info_string(L, -1, "error", err);
-    set_info_int(L, -1, "steps", s.steps);
-    set_info_int(L, -1, "rejected_steps", s.rejected);
-    set_info_int(L, -1, "newton_iterations", s.newton_iterations);
-    set_info_int(L, -1, "factorisations", s.factorisations);
-    set_info_number(L, -1, "steps_per_s", s.steps_per_s);
-    set_info_number(L, -1, "wall_s", s.wall_s);
-    set_info_number(L, -1, "t_end", s.t_end);
-    set_info_string(L, -1, "method", ir_method_name(a->method));
-    if (forces) set_info_int(L, -1, "lua_force_calls", lw_force_calls(forces));
-    if (!rc) return 1;
-    lua_pushfstring(L, "transient: %s", err);
-    return 2;
+    return transient_info(L, forces, a, &s, rc, err);
 }
 
 /* --- analyses that write their folder -------------------------------------------------- */
