@@ -171,17 +171,17 @@ static double last_frequency(const char *path)
     return time_span(path, &rows, &mid, &end) == 0 ? end : NAN;
 }
 
-/* Whether a column of unit from first_signal on holds a positive value
-   anywhere in path (a log axis needs one: a centred, balanced rotor's
-   spectrum is exactly zero).  Unreadable: assumed so. */
-static int any_positive(const char *path, int first_signal, const char *unit)
+/* Whether a column of unit (NULL: any) among columns first .. last holds a
+   positive value anywhere in path (a log axis needs one: a centred,
+   balanced rotor's spectrum is exactly zero).  Unreadable: assumed so. */
+static int any_positive(const char *path, int first, int last, const char *unit)
 {
     pcsv t;
     char err[256];
     if (pcsv_read(path, LONG_MAX, &t, err, sizeof err)) return pcsv_free(&t), 1;
     int any = 0;
-    for (int c = first_signal; c < t.ncols && !any; c++)
-        if (!strcmp(pcsv_unit(&t, c), unit))
+    for (int c = first; c < t.ncols && c <= last && !any; c++)
+        if (!unit || !strcmp(pcsv_unit(&t, c), unit))
             for (long r = 0; r < t.nrows && !any; r++) any = pcsv_num(&t, r, c) > 0;
     pcsv_free(&t);
     return any;
@@ -198,7 +198,7 @@ static void spectrum_figure(const plot_folder *pf, plot_figs *figs, const pcsv *
     FILE *f = any ? fig_begin(&w, figs, pf, name, name, what) : NULL;
     if (!f) return;
     fprintf(f, "set xlabel \"frequency [Hz]\"\nset ylabel \"amplitude [%s]\"\n", unit);
-    if (any_positive(path, first_signal, unit)) /* else a linear axis, and a note */
+    if (any_positive(path, first_signal, INT_MAX, unit)) /* else a linear axis, and a note */
         fputs("set logscale y\nset key outside right\n", f);
     else
         fputs("set yrange [0:1]\nset key outside right\nset label \"all zero: every "
@@ -315,8 +315,14 @@ void plot_waterfall(const plot_folder *pf, plot_figs *figs)
         char ylab[160];
         snprintf(ylab, sizeof ylab, "%s [rpm]", pcsv_name(&t, cref));
         gp_str(f, ylab);
-        fprintf(f, "\nset cblabel \"amplitude [%s]\"\nset logscale cb\nset palette rgb 33,13,10\n",
+        fprintf(f, "\nset cblabel \"amplitude [%s]\"\nset palette rgb 33,13,10\n",
                 pcsv_unit(&t, c)[0] ? pcsv_unit(&t, c) : "m");
+        if (any_positive(path, c, c, NULL)) /* else every point is left out: say so */
+            fputs("set logscale cb\n", f);
+        else
+            fputs("set cbrange [0:1]\nset label \"all zero: every amplitude of this signal "
+                  "is 0\" at graph 0.5, 0.5 center\n",
+                  f);
         fputs("set key outside bottom horizontal\nset xrange [0:*]\nplot \\\n", f);
         fprintf(f,
                 "  '../waterfall.csv' skip 1 using %d:(abs(column(%d))):(column(%d) > 0 ? "

@@ -1,4 +1,4 @@
-# whirl plot on a spectrum that is exactly zero (tests/plot/zero_spectrum.rotor):
+# whirl plot on a spectrum and a waterfall that are exactly zero (tests/plot/zero_spectrum.rotor):
 # a log axis has no positive value to show, so the figure is drawn on a
 # linear axis with the note "all zero" instead of gnuplot stopping.  The
 # figure exists as SVG (with the note) and as PNG (its signature).
@@ -36,4 +36,15 @@ endif()
 file(READ ${WORK}/spectrum/plots/spectrum.png head LIMIT 8 HEX)
 if(NOT head STREQUAL "89504e470d0a1a0a")
   message(FATAL_ERROR "spectrum.png has no PNG signature: ${head}")
+endif()
+# the waterfall's colour axis, log scale when there is a positive value:
+# drawn linear with the note instead
+execute_process(COMMAND ${WHIRL} plot ${WORK}/waterfall --format svg RESULT_VARIABLE rc
+  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "whirl plot of the waterfall: exit ${rc}\n${out}${err}")
+endif()
+file(READ ${WORK}/waterfall/plots/waterfall-JR.C.x.svg svg)
+if(NOT svg MATCHES "</svg>[ \n]*$" OR NOT svg MATCHES "all zero")
+  message(FATAL_ERROR "waterfall-JR.C.x.svg is not a whole SVG with the note 'all zero'")
 endif()
