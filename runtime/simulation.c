@@ -6,6 +6,7 @@
 
 #include "runtime/base/units.h"
 #include "runtime/drive/layout.h"
+#include "runtime/laws/rub.h"
 #include "runtime/probe.h"
 #include "runtime/spectrum.h"
 #include "runtime/transient.h"
@@ -60,6 +61,43 @@ void sim_excitation(const ir_model *ir, double *order, double *fixed_w, double *
         if (ip >= 0 && m > 0 && e->param[ip] > 0)
             *contact_w = fmax(*contact_w, sqrt(e->param[ip] / m));
     }
+}
+
+enum { RUB_STATION_BYTES = 160 };
+
+/* The rubs on a fixed stator, their stations and geometry (dv_analysis.rub_*). */
+static int rubs_init(sim_analysis *s, const ir_model *ir)
+{
+    int n = 0;
+    for (int i = 0; i < ir->nnl; i++)
+        if (ir->nl[i].kind == LAW_RUB || ir->nl[i].kind == LAW_RUB_TORSION) n++;
+    s->rub_names = calloc((size_t)n + 1, sizeof *s->rub_names);
+    s->rub_stations = calloc((size_t)n + 1, sizeof *s->rub_stations);
+    s->rub_text = calloc((size_t)n + 1, RUB_STATION_BYTES);
+    s->rub_geom = calloc(3 * (size_t)n + 1, sizeof *s->rub_geom);
+    s->rub_elements = calloc((size_t)n + 1, sizeof *s->rub_elements);
+    if (!s->rub_names || !s->rub_stations || !s->rub_text || !s->rub_geom || !s->rub_elements)
+        return -1;
+    int k = 0;
+    for (int i = 0; i < ir->nnl; i++) {
+        const ir_element *e = &ir->nl[i];
+        if (e->kind != LAW_RUB && e->kind != LAW_RUB_TORSION) continue;
+        char *st = s->rub_text + (size_t)k * RUB_STATION_BYTES;
+        for (int j = 0; j < ir->nstations && !st[0]; j++) {
+            const ir_station *p = &ir->stations[j];
+            if (p->rotor == e->at.rotor && p->node == e->at.node && p->offset == e->at.offset)
+                snprintf(st, RUB_STATION_BYTES, "%s.%s", ir->rotors[p->rotor].name, p->name);
+        }
+        s->rub_names[k] = e->name, s->rub_stations[k] = st, s->rub_elements[k] = i;
+        s->rub_geom[3 * k] = e->param[RUB_CLEARANCE];
+        s->rub_geom[3 * k + 1] = e->param[RUB_STATOR_X];
+        s->rub_geom[3 * k + 2] = e->param[RUB_STATOR_Y];
+        k++;
+    }
+    s->a.nrubs = n;
+    s->a.rub_names = s->rub_names, s->a.rub_stations = s->rub_stations;
+    s->a.rub_elements = s->rub_elements, s->a.rub_geom = s->rub_geom;
+    return 0;
 }
 
 int sim_analysis_init(sim_analysis *s, const ir_model *ir, const ir_analysis *a)
@@ -146,13 +184,15 @@ int sim_analysis_init(sim_analysis *s, const ir_model *ir, const ir_analysis *a)
                          .contact_w = contact_w,
                          .nevents = ir->nevents,
                          .ntriggers = ir->ntriggers};
-    return 0;
+    return rubs_init(s, ir);
 }
 
 void sim_analysis_free(sim_analysis *s)
 {
     free(s->kind), free(s->ncols), free(s->xy), free(s->names), free(s->measures);
     free(s->exc_order), free((void *)s->rotor_names);
+    free((void *)s->rub_names), free((void *)s->rub_stations), free(s->rub_text), free(s->rub_geom);
+    free(s->rub_elements);
     tr_columns_free(s->cols, s->a.ncols);
     free((void *)s->units);
     memset(s, 0, sizeof *s);

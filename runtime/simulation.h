@@ -24,8 +24,13 @@ typedef struct sim_analysis {
     const char **units;     /* and their units (static strings) */
     char vary_si_unit[32];
     dv_measure *measures;
-    double *exc_order;        /* per rotor (dv_analysis.exc_order) */
-    const char **rotor_names; /* per rotor, borrowed from the IR */
+    double *exc_order;         /* per rotor (dv_analysis.exc_order) */
+    const char **rotor_names;  /* per rotor, borrowed from the IR */
+    const char **rub_names;    /* per rub (dv_analysis.rub_names), borrowed */
+    const char **rub_stations; /* into rub_text */
+    char *rub_text;
+    int *rub_elements;
+    double *rub_geom;
 } sim_analysis;
 
 /* What the step of a run of ir must resolve (runtime/drive/analysis.h,

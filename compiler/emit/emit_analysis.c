@@ -160,6 +160,9 @@ static void write_tables(FILE *f, const dv_analysis *a, int k)
     fprintf(f, "static const double gen_exc_order_%d[] = {", k);
     for (int r = 0; r < a->nrotors; r++) fprintf(f, "%a, ", a->exc_order[r]);
     fprintf(f, "0};\n");
+    write_strings(f, "gen_rub_names", k, a->rub_names, a->nrubs);
+    write_strings(f, "gen_rub_stations", k, a->rub_stations, a->nrubs);
+    write_ints(f, "gen_rub_elements", k, a->rub_elements, a->nrubs);
 }
 
 static void write_number(FILE *f, const char *name, double x)
@@ -220,9 +223,13 @@ static void write_dv(FILE *f, const dv_analysis *a, int k)
             "          .exc_order = gen_exc_order_%d,\n",
             a->nrotors, k);
     write_number(f, "exc_fixed_w", a->exc_fixed_w);
-    fprintf(f,
-            "          .contact_w = %a,\n          .nevents = %d,\n          .ntriggers = %d},\n",
+    fprintf(f, "          .contact_w = %a,\n          .nevents = %d,\n          .ntriggers = %d,\n",
             a->contact_w, a->nevents, a->ntriggers);
+    fprintf(f,
+            "          .nrubs = %d,\n          .rub_names = gen_rub_names_%d,\n"
+            "          .rub_stations = gen_rub_stations_%d,\n          .rub_elements = "
+            "gen_rub_elements_%d},\n",
+            a->nrubs, k, k, k);
 }
 
 int emit_analyses(FILE *f, const emit_job *job, char *err, size_t errsize)

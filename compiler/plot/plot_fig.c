@@ -4,6 +4,7 @@
  */
 #include "compiler/plot/plot_fig.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -129,6 +130,65 @@ void plot_json_string(const char *path, const char *key, char *out, size_t size)
     snprintf(want, sizeof want, "\"%s\": \"", key);
     char *at = strstr(text, want);
     if (at) json_copy(at + strlen(want), out, size);
+}
+
+/* The whole of a file, NUL-terminated (free it), or NULL. */
+static char *json_all(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) return NULL;
+    size_t n = 0, cap = 0;
+    char *text = NULL;
+    for (;;) {
+        if (n + 4097 > cap) {
+            char *t = realloc(text, cap = 2 * cap + 8192);
+            if (!t) break;
+            text = t;
+        }
+        size_t got = fread(text + n, 1, cap - n - 1, f);
+        if (got == 0) break;
+        n += got;
+    }
+    fclose(f);
+    if (text) text[n] = '\0';
+    return text;
+}
+
+/* The number after `"key": ` from at (NAN when absent), and where it ends. */
+static double json_number_after(const char *at, const char *key, const char **end)
+{
+    char want[80];
+    snprintf(want, sizeof want, "\"%s\": ", key);
+    const char *p = strstr(at, want);
+    if (!p) return *end = at, NAN;
+    p += strlen(want);
+    if (*p == '[') p++;
+    char *e;
+    double v = strtod(p, &e);
+    *end = e;
+    return e == p ? NAN : v;
+}
+
+int plot_json_rub(const char *path, int k, char *station, size_t size, double *clearance,
+                  double *dx, double *dy)
+{
+    char *text = json_all(path);
+    if (!text) return -1;
+    const char *at = strstr(text, "\"rubs\": [");
+    for (int i = 0; at && i <= k; i++) at = strstr(at + 1, "\"station\": \"");
+    int rc = -1;
+    if (at) {
+        json_copy(at + strlen("\"station\": \""), station, size);
+        const char *e;
+        *clearance = json_number_after(at, "clearance_m", &e);
+        *dx = json_number_after(e, "offset_m", &e);
+        while (*e == ',' || *e == ' ' || *e == '\n') e++;
+        char *e2;
+        *dy = strtod(e, &e2);
+        rc = isfinite(*clearance) && isfinite(*dx) && e2 != e ? 0 : -1;
+    }
+    free(text);
+    return rc;
 }
 
 void plot_json_list_item(const char *path, const char *key, int k, char *out, size_t size)

@@ -66,6 +66,12 @@ void plot_json_string(const char *path, const char *key, char *out, size_t size)
    plot_json_string; "" when absent. */
 void plot_json_list_item(const char *path, const char *key, int k, char *out, size_t size);
 
+/* Rub k (0-based) of a transient summary's "rubs" list: its station
+   ("JR.C", into station), clearance and stator offset (m).  0, or −1 when
+   there is no rub k. */
+int plot_json_rub(const char *path, int k, char *station, size_t size, double *clearance,
+                  double *dx, double *dy);
+
 /* The figures of each kind of analysis folder. */
 void plot_campbell(const plot_folder *pf, plot_figs *figs);
 void plot_modes(const plot_folder *pf, plot_figs *figs);

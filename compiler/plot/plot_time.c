@@ -52,9 +52,11 @@ static int is_force(const char *name)
 
 /* One orbit figure per station of file (columns x, y) and per recorded
    force (f_x, f_y: the force's orbit, what a support transmits), rows from
-   `from`. */
+   `from`; a station's with the clearance circle of each rub that acts there
+   (centre the stator's offset, radius the clearance) when the summary
+   (NULL: none) lists rubs. */
 static void orbits(const plot_folder *pf, plot_figs *figs, const char *file, const pcsv *t,
-                   const group *g, int ng, long from, const char *span)
+                   const group *g, int ng, long from, const char *span, const char *summary)
 {
     for (int i = 0, drawn = 0; i < ng && drawn < MAX_PANELS; i++) {
         int station = g[i].x >= 0 && g[i].y >= 0, force = !station && g[i].fx >= 0 && g[i].fy >= 0;
@@ -73,9 +75,22 @@ static void orbits(const plot_folder *pf, plot_figs *figs, const char *file, con
                 1 + from, (station ? g[i].x : g[i].fx) + 1, (station ? g[i].y : g[i].fy) + 1);
         fputs("title ", f);
         gp_str(f, g[i].name);
+        int curves = 1;
+        char st[256];
+        double c, dx, dy;
+        for (int k = 0;
+             station && summary && !plot_json_rub(summary, k, st, sizeof st, &c, &dx, &dy); k++) {
+            if (strcmp(st, g[i].name)) continue;
+            /* the clearance circle, parametric in gnuplot's sample variable */
+            fprintf(f,
+                    ", [t=0:2*pi] '+' using (%.17g + %.17g*cos($1)):(%.17g + %.17g*sin($1)) "
+                    "with lines dt 2 lc rgb '#bf1f1f' title 'clearance'",
+                    dx, c, dy, c);
+            curves++;
+        }
         fputc('\n', f);
         (void)t;
-        fig_end(&w, figs, 1);
+        fig_end(&w, figs, curves);
     }
 }
 
@@ -154,9 +169,10 @@ void plot_transient(const plot_folder *pf, plot_figs *figs)
     double t_mid, t_end;
     plot_path(path, sizeof path, pf->dir, "transient.csv");
     if (time_span(path, &rows, &t_mid, &t_end) == 0 && rows > 1) {
-        char span[96];
+        char span[96], summary[4096];
+        plot_path(summary, sizeof summary, pf->dir, "transient.json");
         snprintf(span, sizeof span, ", t = %.4g s to %.4g s", t_mid, t_end);
-        orbits(pf, figs, "transient.csv", &t, g, ng, rows / 2, span);
+        orbits(pf, figs, "transient.csv", &t, g, ng, rows / 2, span, summary);
     }
     pcsv_free(&t);
 }
@@ -229,7 +245,7 @@ void plot_spectrum(const plot_folder *pf, plot_figs *figs)
     if (pcsv_read(path, 0, &o, err, sizeof err) == 0) {
         group g[MAX_GROUPS];
         int ng = groups_of(&o, 1, g, MAX_GROUPS);
-        orbits(pf, figs, "orbit.csv", &o, g, ng, 0, " (the kept revolutions)");
+        orbits(pf, figs, "orbit.csv", &o, g, ng, 0, " (the kept revolutions)", NULL);
         pcsv_free(&o);
     }
 }

@@ -86,6 +86,13 @@ typedef struct dv_analysis {
     double contact_w;        /* rad/s: the fastest contact, sqrt(k/m) of its rotor (0: none) */
     int nevents;             /* the model's events (a transient runs them) */
     int ntriggers;           /* of them, conditional ones (`when`) */
+    /* the rubs on a fixed stator (not a casing's): their names, the stations
+       they act at ("JR.C") and per rub clearance, offset dx, dy (m), for the
+       transient's summary (its orbit figures draw the clearance circles) */
+    int nrubs;
+    const char *const *rub_names, *const *rub_stations;
+    const int *rub_elements; /* their indices among the model's elements */
+    const double *rub_geom;  /* a generated solver fills it in after its --set */
 } dv_analysis;
 
 /* A time integration's counters. */

@@ -217,6 +217,21 @@ static void summary_body(jw *w, const dv_analysis *a, const writer *wr,
         if (st->triggers > 0) jw_number(w, "first_trigger_s", st->trigger_t);
     }
     rstat_cols_write(w, &wr->stats, a->cols);
+    if (a->nrubs > 0) { /* the clearance circles the orbit figures draw */
+        jw_array(w, "rubs");
+        for (int i = 0; i < a->nrubs; i++) {
+            jw_object(w, NULL);
+            jw_string(w, "name", a->rub_names[i]);
+            jw_string(w, "station", a->rub_stations[i]);
+            jw_number(w, "clearance_m", a->rub_geom[3 * i]);
+            jw_array_inline(w, "offset_m");
+            jw_number(w, NULL, a->rub_geom[3 * i + 1]);
+            jw_number(w, NULL, a->rub_geom[3 * i + 2]);
+            jw_end(w);
+            jw_end(w);
+        }
+        jw_end(w);
+    }
 }
 
 /* Put the tables and the summary into place in the stage (rc: how the run

@@ -53,12 +53,13 @@ endif()
 # (the bounce mode) as a point and a label, and its x phase; time: JR.C.x, .y and the
 # rub's fn, ft, fx, fy; amplitude: rms, pp, maxforce; spectrum: x and y;
 # shaft: the two-disk rotor's deflection, shear and moment, x and y each;
+# orbit-JR.C: the orbit and R1's clearance circle (it acts at JR.C);
 # orbit-R1: the rub's force f_x against f_y (a recorded force's orbit);
 # frf: |H| and phase of three outputs; critical_map: 4 criticals and the two
 # bearings' kxx, kyy; stability: the log decrement.
 set(figures
   campbell/campbell:12 flexible-modes/modes:42 unbalance/bode:4 unbalance/polar:1
-  transient/time:6 transient/orbit-JR.C:1 transient/orbit-R1:1 sweep/amplitude:3 sweep/bifurcation:1
+  transient/time:6 transient/orbit-JR.C:2 transient/orbit-R1:1 sweep/amplitude:3 sweep/bifurcation:1
   spectrum/spectrum:2 spectrum/orbit-JR.C:1 static/shaft:6
   frf/frf:6 critical_map/critical_map:8 stability/stability:1)
 find_program(PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -141,6 +142,28 @@ file(READ ${WORK}/res/transient/plots/orbit-R1.svg.gp script)
 if(NOT script MATCHES "'\\.\\./transient\\.csv' skip [0-9]+ using ${cfx}:${cfy} ")
   message(FATAL_ERROR "orbit-R1 does not draw columns ${cfx}:${cfy} (R1.fx, R1.fy):\n${script}")
 endif()
+
+# the clearance circle of R1 around JR.C's orbit: centre the model's
+# `offset 0.02 mm, -0.01 mm`, radius its `clearance 0.1 mm` (plot_rotor.rotor),
+# to 1e-7 relative (the script prints 17 digits)
+file(READ ${WORK}/res/transient/plots/orbit-JR.C.svg.gp script)
+set(num "([-+0-9.eE]+)")
+if(NOT script MATCHES "'\\+' using \\(${num} \\+ ${num}\\*cos\\(\\$1\\)\\):\\(${num} \\+ ${num}\\*sin")
+  message(FATAL_ERROR "orbit-JR.C draws no clearance circle:\n${script}")
+endif()
+set(dx ${CMAKE_MATCH_1})
+set(r1 ${CMAKE_MATCH_2})
+set(dy ${CMAKE_MATCH_3})
+set(r2 ${CMAKE_MATCH_4})
+foreach(check "dx;1.9999998e-05;2.0000002e-05" "dy;-1.0000001e-05;-0.9999999e-05"
+              "r1;0.99999990e-04;1.0000001e-04" "r2;0.99999990e-04;1.0000001e-04")
+  list(GET check 0 v)
+  list(GET check 1 lo)
+  list(GET check 2 hi)
+  if(NOT (${v} GREATER ${lo} AND ${v} LESS ${hi}))
+    message(FATAL_ERROR "clearance circle: ${v} = ${${v}}, expected in (${lo}, ${hi}):\n${script}")
+  endif()
+endforeach()
 
 # the report: every figure inside the page, the tables filled, the model's hash
 file(READ ${WORK}/res/report.html page)

@@ -901,6 +901,13 @@ static int gen_transient(const gen_analysis *g, const gen_opts *o, const char *d
     r->g = g;
     gen_model(&r->d, o->sets, o->nsets, -1, 0.0);
     dv_analysis a = gen_settings(g, o);
+    double rub_geom[3 * (GEN_NEL + 1)]; /* the rubs' clearances and offsets as --set left them */
+    for (int k = 0; k < a.nrubs && k <= GEN_NEL; k++) {
+        const double *p = r->d.P[a.rub_elements[k]];
+        rub_geom[3 * k] = p[RUB_CLEARANCE];
+        rub_geom[3 * k + 1] = p[RUB_STATOR_X], rub_geom[3 * k + 2] = p[RUB_STATOR_Y];
+    }
+    a.rub_geom = rub_geom;
     dv_context cx = gen_context(g, o, dir);
     rwarn_list warn;
     rwarn_init(&warn);
