@@ -26,7 +26,9 @@ typedef struct sweep {
     const double *orders; /* the excitation orders, and the one being refined */
     int norders;
     double order;
-    int nev_hint; /* Arnoldi's eigenvalue count from the last speed (modal.h) */
+    int nev_hint;    /* Arnoldi's eigenvalue count from the last speed (modal.h) */
+    int banded_only; /* never the dense eigen-solver (cb_request) */
+    int needs_dense; /* a solve would have needed it */
 } sweep;
 
 int cb_speed_count(double from, double to, double step)
@@ -42,7 +44,17 @@ static int modes_at(sweep *s, double w, int want, modal_result *mr)
     ir_rotor_speeds(s->ir, s->ref, w, s->speeds);
     double sign = w < 0 ? -1.0 : 1.0;
     int *hint = want == s->ncand ? &s->nev_hint : NULL; /* the sweep's speeds */
-    return modal_solve_lowest(s->ir, s->sys, s->speeds, sign, want, hint, mr, s->err, s->errsize);
+    if (!s->banded_only)
+        return modal_solve_lowest(s->ir, s->sys, s->speeds, sign, want, hint, mr, s->err,
+                                  s->errsize);
+    int rc = modal_solve_banded(s->ir, s->sys, s->speeds, sign, want, hint, mr, s->err, s->errsize);
+    if (rc == MODAL_NEEDS_DENSE) {
+        s->needs_dense = 1;
+        snprintf(s->err, s->errsize, "the modes at %g rpm need the dense eigen-solver",
+                 w * 30 / M_PI);
+        return -1;
+    }
+    return rc;
 }
 
 /* Candidate mode best matching shape `phi`; its MAC in *mac. */
@@ -378,36 +390,37 @@ int cb_run(const ir_model *ir, const asm_system *sys, int ref, double from, doub
            int nmodes, cb_progress_fn progress, void *pctx, cb_result *out, char *err,
            size_t errsize)
 {
-    return cb_run_orders(ir, sys, ref, from, to, step, nmodes, NULL, 0, progress, pctx, out, err,
-                         errsize);
+    cb_request rq = {.reference = ref,
+                     .from = from,
+                     .to = to,
+                     .step = step,
+                     .nmodes = nmodes,
+                     .progress = progress,
+                     .pctx = pctx};
+    return cb_run_request(ir, sys, &rq, out, err, errsize);
 }
 
-int cb_run_orders(const ir_model *ir, const asm_system *sys, int ref, double from, double to,
-                  double step, int nmodes, const double *orders, int norders,
-                  cb_progress_fn progress, void *pctx, cb_result *out, char *err, size_t errsize)
+int cb_run_request(const ir_model *ir, const asm_system *sys, const cb_request *rq, cb_result *out,
+                   char *err, size_t errsize)
 {
     static const double one = 1.0;
     memset(out, 0, sizeof *out);
-    out->reference = ref;
-    if (nmodes > 128) nmodes = 128;
-    int ns = cb_speed_count(from, to, step);
-    sweep s = {ir,
-               sys,
-               ref,
-               nmodes,
-               nmodes + (nmodes > 4 ? nmodes : 4),
-               sys->n,
-               step,
-               NULL,
-               NULL,
-               NULL,
-               NULL,
-               err,
-               errsize,
-               norders > 0 ? orders : &one,
-               norders > 0 ? norders : 1,
-               1.0,
-               0};
+    out->reference = rq->reference;
+    int nmodes = rq->nmodes > 128 ? 128 : rq->nmodes;
+    int ns = cb_speed_count(rq->from, rq->to, rq->step);
+    sweep s = {.ir = ir,
+               .sys = sys,
+               .ref = rq->reference,
+               .nmodes = nmodes,
+               .ncand = cb_candidates(nmodes),
+               .n = sys->n,
+               .step = rq->step,
+               .err = err,
+               .errsize = errsize,
+               .orders = rq->norders > 0 ? rq->orders : &one,
+               .norders = rq->norders > 0 ? rq->norders : 1,
+               .order = 1.0,
+               .banded_only = rq->banded_only};
     s.speeds = malloc((size_t)(ir->nrotors + 1) * sizeof *s.speeds);
     s.shape = malloc((size_t)nmodes * s.n * sizeof *s.shape + 1);
     s.prev = malloc((size_t)nmodes * s.n * sizeof *s.prev + 1);
@@ -417,16 +430,22 @@ int cb_run_orders(const ir_model *ir, const asm_system *sys, int ref, double fro
         snprintf(err, errsize, "out of memory for the Campbell diagram");
         goto done;
     }
-    for (int k = 0; k < ns; k++) out->speeds[k] = from + k * step;
+    for (int k = 0; k < ns; k++) out->speeds[k] = rq->from + k * rq->step;
     for (int k = 0; k < ns; k++) {
         if (sweep_point(&s, out, k)) goto done;
-        if (progress) progress(pctx, k + 1, ns);
+        if (rq->progress) rq->progress(rq->pctx, k + 1, ns);
     }
     rc = 0;
 done:
     free(s.speeds), free(s.shape), free(s.prev), free(s.prev_freq);
     if (rc) cb_free(out);
-    return rc;
+    return rc && s.needs_dense ? MODAL_NEEDS_DENSE : rc;
+}
+
+int cb_candidates(int nmodes)
+{
+    if (nmodes > 128) nmodes = 128;
+    return nmodes + (nmodes > 4 ? nmodes : 4);
 }
 
 void cb_free(cb_result *r)

@@ -71,11 +71,28 @@ typedef void (*cb_progress_fn)(void *ctx, int done, int total);
 int cb_run(const ir_model *ir, const asm_system *sys, int ref, double from, double to, double step,
            int nmodes, cb_progress_fn progress, void *pctx, cb_result *out, char *err,
            size_t errsize);
-/* The same on the lines of the given excitation orders (norders ≤ 8; none:
-   1X only), e.g. {1, 2} for 1X and 2X (misalignment), or a blade count. */
-int cb_run_orders(const ir_model *ir, const asm_system *sys, int ref, double from, double to,
-                  double step, int nmodes, const double *orders, int norders,
-                  cb_progress_fn progress, void *pctx, cb_result *out, char *err, size_t errsize);
+
+/* What a Campbell diagram is asked for, by name. */
+typedef struct cb_request {
+    int reference;           /* the rotor whose speed is swept */
+    double from, to, step;   /* its speeds, rad/s */
+    int nmodes;              /* modes tracked (at most 128) */
+    const double *orders;    /* the excitation lines' orders (NULL: 1X only), */
+    int norders;             /* at most 8, e.g. {1, 2} for misalignment, or a blade count */
+    int banded_only;         /* never the dense eigen-solver (a memory limit it exceeds) */
+    cb_progress_fn progress; /* NULL, or called after each speed */
+    void *pctx;
+} cb_request;
+
+/* The diagram rq asks for: 0, or −1 with a message in err, or with
+   rq->banded_only MODAL_NEEDS_DENSE (err says at which speed) where a
+   speed's modes would need the dense eigen-solver (runtime/modal.h). */
+int cb_run_request(const ir_model *ir, const asm_system *sys, const cb_request *rq, cb_result *out,
+                   char *err, size_t errsize);
+
+/* The candidate modes solved at each speed to track nmodes curves
+   (runtime/memory.c estimates their eigen-solve from it). */
+int cb_candidates(int nmodes);
 
 /* "1X", "2X", "0.5X", "23X" into buf. */
 const char *cb_order_name(double order, char *buf, size_t size);

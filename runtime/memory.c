@@ -5,6 +5,7 @@
 
 #include "runtime/assemble.h"
 #include "runtime/band.h"
+#include "runtime/campbell.h"
 #include "runtime/modal.h"
 #include "runtime/nlel.h"
 #include "runtime/numerics/newmark_core.h"
@@ -71,20 +72,21 @@ static double integrator_bytes(const ir_model *ir, int n, int k, int ns)
     return nmk_workspace_bytes(&y) + 8.0 * (2.0 * n + ns + (double)ir->nnl * NL_MAX_OUT);
 }
 
-/* The modes the model's modes analysis asks for (whirl modes: 10). */
-static int modes_wanted(const ir_model *ir)
+/* The modes the model's analysis of this kind asks for (whirl modes: 10,
+   whirl campbell: 8, their defaults in compiler/cli/cmd_modal.c). */
+static int modes_wanted(const ir_model *ir, ir_analysis_kind kind)
 {
     for (int i = 0; i < ir->nanalyses; i++)
-        if (ir->analyses[i].kind == IR_ANALYSIS_MODES && ir->analyses[i].nmodes > 0)
+        if (ir->analyses[i].kind == kind && ir->analyses[i].nmodes > 0)
             return ir->analyses[i].nmodes;
-    return 10;
+    return kind == IR_ANALYSIS_CAMPBELL ? 8 : 10;
 }
 
-/* The lowest-modes path's workspace (memory.h), or 0 when the modes of this
-   model are solved densely (modal.h's choice, without WHIRL_EIGEN). */
-static double lowest_modes_bytes(int n, int k, int m)
+/* Arnoldi's workspace for the lowest m modes (memory.h), or 0 when they are
+   solved densely (modal.c's choice, without WHIRL_EIGEN). */
+static double arnoldi_bytes(int n, int k, int m)
 {
-    if (n <= MODAL_WHOLE_MAX || n < MODAL_ARNOLDI_MIN || 4 * m + 40 > n) return 0;
+    if (n < MODAL_ARNOLDI_MIN || 4 * m + 40 > n) return 0;
     double B = band_bytes(n, k), n2 = 2.0 * n;
     double nev = 2.0 * m + 4, ncv = nev + (nev / 2 > 20 ? nev / 2 : 20);
     if (ncv > n2) ncv = n2;
@@ -92,6 +94,17 @@ static double lowest_modes_bytes(int n, int k, int m)
     double arpack = 8 * (4 * n2 + n2 * ncv + n2 * (nev + 2) + 3 * ncv * ncv + 9 * ncv);
     double found = 16.0 * n * (nev + 2), shapes = 16.0 * n * m;
     return bands + arpack + found + shapes;
+}
+
+/* The eigen-solve of the lowest m modes: Arnoldi's workspace, or the dense
+   solve; with Arnoldi, the dense solve it falls back to as e->fallback. */
+static void lowest_modes(mem_estimate *e, double system, int n, int k, int m, int arnoldi)
+{
+    double dense = 20.0 * 8.0 * (double)n * (double)n;
+    e->matrices = system;
+    e->workspace = arnoldi ? arnoldi_bytes(n, k, m) : 0;
+    e->dense = e->workspace > 0 ? 0 : dense;
+    e->fallback = e->workspace > 0 ? system + dense : 0;
 }
 
 void mem_modes_dense(const ir_model *ir, mem_estimate *e)
@@ -116,13 +129,12 @@ void mem_analysis(const ir_model *ir, ir_analysis_kind kind, int threads, mem_es
     memset(e, 0, sizeof *e);
     e->copies = 1;
     switch (kind) {
-    case IR_ANALYSIS_MODES:
-        e->matrices = system;
-        e->workspace = lowest_modes_bytes(n, k, modes_wanted(ir));
-        e->dense = e->workspace > 0 ? 0 : 20.0 * 8.0 * (double)n * (double)n;
-        e->fallback = e->workspace > 0 ? system + 20.0 * 8.0 * (double)n * (double)n : 0;
+    case IR_ANALYSIS_MODES: /* the whole spectrum up to MODAL_WHOLE_MAX DOFs */
+        lowest_modes(e, system, n, k, modes_wanted(ir, kind), n > MODAL_WHOLE_MAX);
         break;
-    case IR_ANALYSIS_CAMPBELL:
+    case IR_ANALYSIS_CAMPBELL: /* its candidates at every speed (campbell.c) */
+        lowest_modes(e, system, n, k, cb_candidates(modes_wanted(ir, kind)), 1);
+        break;
     case IR_ANALYSIS_STABILITY:
         e->matrices = system;
         e->dense = 20.0 * 8.0 * (double)n * (double)n;

@@ -24,7 +24,9 @@
  *     (dense M, D and K, the Cholesky factor, the 2n×2n state matrices and
  *     eigenvectors, the complex mode shapes): 20·8·n² bytes.
  *   modes of m modes that take the lowest-modes path (runtime/modal.h:
- *     n > MODAL_WHOLE_MAX, n ≥ MODAL_ARNOLDI_MIN, 4m + 40 ≤ n), as workspace
+ *     n > MODAL_WHOLE_MAX, n ≥ MODAL_ARNOLDI_MIN, 4m + 40 ≤ n), and a
+ *     Campbell diagram's m = cb_candidates(modes) at each speed (the same
+ *     path without the MODAL_WHOLE_MAX condition), as workspace
  *     instead of the dense solve: the count's bands M, D, K and its
  *     Hermitian factor 4·B; Arnoldi's operator M, D + σM, K, K_σ and its
  *     pivots 4·B + 12·n; ARPACK's arrays for nev = 2m + 4 wanted and

@@ -531,10 +531,10 @@ int modal_solve_lowest(const ir_model *ir, const asm_system *sys, const double *
 }
 
 int modal_solve_banded(const ir_model *ir, const asm_system *sys, const double *speeds,
-                       double spin_sign, int max_modes, modal_result *out, char *err,
+                       double spin_sign, int max_modes, int *nev_hint, modal_result *out, char *err,
                        size_t errsize)
 {
-    return solve_lowest(ir, sys, speeds, spin_sign, max_modes, NULL, out, 0, err, errsize);
+    return solve_lowest(ir, sys, speeds, spin_sign, max_modes, nev_hint, out, 0, err, errsize);
 }
 
 /* The lowest max_modes of any system, proved complete by the radius of the

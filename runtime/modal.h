@@ -76,7 +76,7 @@ int modal_solve_lowest(const ir_model *ir, const asm_system *sys, const double *
    limit the dense solve exceeds (docs/performance.md, "Memory"). */
 enum { MODAL_NEEDS_DENSE = 2 };
 int modal_solve_banded(const ir_model *ir, const asm_system *sys, const double *speeds,
-                       double spin_sign, int max_modes, modal_result *out, char *err,
+                       double spin_sign, int max_modes, int *nev_hint, modal_result *out, char *err,
                        size_t errsize);
 void modal_free(modal_result *r);
 

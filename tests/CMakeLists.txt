@@ -474,7 +474,7 @@ add_test(NAME cli_memory COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-memory -DSANITIZE=${WHIRL_SANITIZE}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_memory.cmake)
 
-# The memory estimate of whirl modes follows its path: a 2000-DOF shaft's
+# The memory estimate of whirl modes and whirl campbell follows their path: a 2000-DOF shaft's
 # lowest modes against the hand value and the peak RSS growth, run under
 # a limit its dense solve exceeds; refused where it must fall back, and a
 # densely solved model refused before it starts.

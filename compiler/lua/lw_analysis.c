@@ -42,6 +42,7 @@
 #include "runtime/hbm_run.h"
 #include "runtime/level1.h"
 #include "runtime/linearise.h"
+#include "runtime/memory.h"
 #include "runtime/ucs.h"
 #include "runtime/io/outfile.h"
 #include "runtime/modal.h"
@@ -744,9 +745,21 @@ static int lw_campbell(lua_State *L)
     asm_system *sys = assemble_boxed(L, ir, opt_maneuver(L, ir, 2, decl));
     opt_about(L, ir, 2, decl, sys, ref, decl && ref == decl->reference ? decl->speed : 0.0);
     cb_result *cb = box_new(L, sizeof *cb, fin_cb);
-    char err[512];
-    if (cb_run(ir, sys, ref, from, to, step, n, NULL, NULL, cb, err, sizeof err))
-        return luaL_error(L, "campbell: %s", err);
+    /* the dense eigen-solve only where it fits max_memory (as whirl campbell) */
+    double limit = lw_opt_memory(L, 2);
+    mem_estimate dense;
+    mem_modes_dense(ir, &dense);
+    char err[512], why[768];
+    cb_request rq = {.reference = ref,
+                     .from = from,
+                     .to = to,
+                     .step = step,
+                     .nmodes = n,
+                     .banded_only = mem_check(ir, "the campbell analysis", &dense, limit,
+                                              "max_memory", why, sizeof why)};
+    int rc = cb_run_request(ir, sys, &rq, cb, err, sizeof err);
+    if (rc == MODAL_NEEDS_DENSE) return luaL_error(L, "campbell: %s: %s", err, why);
+    if (rc) return luaL_error(L, "campbell: %s", err);
     box_live(cb);
     /* the columns of campbell.csv (docs/results.md): per mode its
        frequency, damping ratio and whirl code */

@@ -68,7 +68,7 @@ static int solve_lowest(const session *s, const ir_model *ir, const asm_system *
     const char *flag = s->memory_flag ? s->memory_flag : "--max-memory";
     if (mem_check(ir, "the modes analysis", &dense, s->max_memory, flag, err, errsize) == 0)
         return modal_solve_lowest(ir, sys, speeds, sign, nmodes, NULL, mr, err, errsize);
-    int rc = modal_solve_banded(ir, sys, speeds, sign, nmodes, mr, err, errsize);
+    int rc = modal_solve_banded(ir, sys, speeds, sign, nmodes, NULL, mr, err, errsize);
     if (rc == MODAL_NEEDS_DENSE) /* the limit's message again in err */
         rc = mem_check(ir, "the modes analysis", &dense, s->max_memory, flag, err, errsize);
     return rc;
@@ -238,9 +238,30 @@ int session_campbell_orders(const session *s, const ir_model *ir, const asm_syst
     }
     cb_result cb;
     int rc = 0, tty = !s->quiet && isatty(STDERR_FILENO);
-    if (cb_run_orders(ir, sys, ref, from, to, step, nmodes, orders, norders, tty ? progress : NULL,
-                      NULL, &cb, err, sizeof err)) {
+    /* the dense eigen-solve only where it fits the memory limit: else the
+       limit's message (its estimate, the option) when a speed needs it */
+    mem_estimate dense;
+    mem_modes_dense(ir, &dense);
+    const char *flag = s->memory_flag ? s->memory_flag : "--max-memory";
+    cb_request rq = {.reference = ref,
+                     .from = from,
+                     .to = to,
+                     .step = step,
+                     .nmodes = nmodes,
+                     .orders = orders,
+                     .norders = norders,
+                     .banded_only = mem_check(ir, "the campbell analysis", &dense, s->max_memory,
+                                              flag, err, sizeof err) != 0,
+                     .progress = tty ? progress : NULL};
+    int rc_cb = cb_run_request(ir, sys, &rq, &cb, err, sizeof err);
+    if (rc_cb == MODAL_NEEDS_DENSE) {
+        char why[sizeof err];
+        snprintf(why, sizeof why, "%s", err);
+        mem_check(ir, "the campbell analysis", &dense, s->max_memory, flag, err, sizeof err);
+        fprintf(stderr, "%s: campbell: %s: %s\n", s->who, why, err);
+    } else if (rc_cb)
         fprintf(stderr, "%s: campbell: %s\n", s->who, err);
+    if (rc_cb) {
         session_end(&run, 0, NULL, 0);
         return EXIT_RUN_ERROR;
     }

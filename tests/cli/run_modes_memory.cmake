@@ -1,4 +1,5 @@
-# The memory of `whirl modes` follows the path it takes (runtime/memory.h):
+# The memory of `whirl modes` and `whirl campbell` follows the path they
+# take (runtime/memory.h):
 # bench/models/long_shaft_2000.rotor (n = 2000 DOFs, half-bandwidth k = 7,
 # one rotor at constant speed, 10 modes) takes the lowest-modes path.
 #   -DWHIRL=... -DMODEL=long_shaft_2000.rotor -DDENSE=dual_rotor.rotor -DWORK=dir
@@ -77,4 +78,83 @@ execute_process(COMMAND ${WHIRL} modes ${DENSE} -o ${WORK}/small -q --max-memory
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
 if(NOT rc EQUAL 3 OR NOT err MATCHES "needs about 6\\.67 MB .*dense eigen-solve 6\\.4 MB.*--max-memory 7MB")
   message(FATAL_ERROR "the 200-DOF model under 5 MB: exit ${rc}:\n${err}")
+endif()
+
+# 6. a Campbell diagram takes the same lowest-modes path at each speed, for
+#    cb_candidates(8) = 8 + 8 = 16 candidate modes: nev = 2·16 + 4 = 36,
+#    ncv = 36 + 20 = 56.  By hand: bands 8·B + 12·n = 2 840 000; ARPACK
+#    8·(4·4000 + 4000·56 + 4000·38 + 3·56² + 9·56) = 3 215 296; the
+#    eigenvectors 16·2000·38 = 1 216 000; the shapes 16·2000·16 = 512 000:
+#    workspace 7 783 296 bytes beside the system's 1 408 000
+file(READ ${MODEL} text)
+file(WRITE ${WORK}/campbell.rotor "${text}\nanalysis campbell { speeds 0 rpm .. 3000 rpm step 1000 rpm; }\n")
+execute_process(COMMAND ${WHIRL} check ${WORK}/campbell.rotor RESULT_VARIABLE rc OUTPUT_VARIABLE out
+  ERROR_VARIABLE err TIMEOUT 60)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "memory of campbell: about [^(]*\\([0-9]+ bytes: band matrices ([0-9]+), workspace ([0-9]+), dense ([0-9]+)")
+  message(FATAL_ERROR "whirl check: exit ${rc}, no estimate of the campbell:\n${out}${err}")
+endif()
+if(NOT CMAKE_MATCH_1 EQUAL 1408000 OR NOT CMAKE_MATCH_2 EQUAL 7783296 OR NOT CMAKE_MATCH_3 EQUAL 0)
+  message(FATAL_ERROR "the campbell estimate is not the hand value (1408000, 7783296, 0):\n${out}")
+endif()
+
+# 7. it runs under --max-memory 50MB, and at its first speed (0 rpm) mode 1
+#    has the modes run's first frequency (the same lowest-modes solve of the
+#    same matrices, with other Arnoldi sizes: 10 significant digits)
+execute_process(COMMAND ${WHIRL} campbell ${WORK}/campbell.rotor -o ${WORK}/cb -q --max-memory 50MB
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK}/cb/campbell/campbell.csv)
+  message(FATAL_ERROR "campbell under --max-memory 50MB: exit ${rc}:\n${out}${err}")
+endif()
+file(STRINGS ${WORK}/cb/campbell/campbell.csv cb_rows)
+file(STRINGS ${WORK}/fast/modes/modes.csv mode_rows)
+list(GET cb_rows 0 cb_head)
+list(GET cb_rows 1 cb_first)
+list(GET mode_rows 1 mode_first)
+string(REPLACE "," ";" cb_head "${cb_head}")
+string(REPLACE "," ";" cb_first "${cb_first}")
+string(REPLACE "," ";" mode_first "${mode_first}")
+list(FIND cb_head "mode1_hz [Hz]" at)
+if(at LESS 0)
+  message(FATAL_ERROR "campbell.csv has no column mode1_hz: ${cb_head}")
+endif()
+list(GET cb_first ${at} f_cb)
+list(GET mode_first 1 f_modes)
+string(SUBSTRING "${f_cb}" 0 11 a)
+string(SUBSTRING "${f_modes}" 0 11 b)
+if(NOT a STREQUAL b OR NOT f_modes MATCHES "^[1-9][.]")
+  message(FATAL_ERROR "campbell's mode 1 at 0 rpm, ${f_cb} Hz, is not the modes run's ${f_modes} Hz")
+endif()
+
+# 8. where it must fall back it is refused then, with the limit's message
+execute_process(COMMAND ${CMAKE_COMMAND} -E env WHIRL_EIGEN=dense
+  ${WHIRL} campbell ${WORK}/campbell.rotor -o ${WORK}/cbdense -q --max-memory 50MB
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+foreach(p "need the dense eigen-solver" "2000 DOFs" "needs about 641 MB" "--max-memory 642MB")
+  if(NOT err MATCHES "${p}")
+    message(FATAL_ERROR "campbell's fallback: stderr lacks /${p}/ (exit ${rc}):\n${err}")
+  endif()
+endforeach()
+if(NOT rc EQUAL 3 OR EXISTS ${WORK}/cbdense/campbell/campbell.csv)
+  message(FATAL_ERROR "campbell's fallback: exit ${rc} (expected 3), or results written")
+endif()
+
+# 9. m:campbell the same way: under max_memory "50MB" it runs, and where it
+#    must fall back it is refused with the limit's message
+file(WRITE ${WORK}/campbell.lua [[
+local m = whirl.load(arg[1])
+local ok, e = pcall(function()
+  return m:campbell{from = "0 rpm", to = "2000 rpm", step = "1000 rpm", max_memory = "50MB"}
+end)
+print(ok and ("ok " .. e:rows() .. " speeds") or e)
+]])
+execute_process(COMMAND ${WHIRL} script ${WORK}/campbell.lua ${MODEL}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+if(NOT out MATCHES "^ok 3 speeds")
+  message(FATAL_ERROR "m:campbell under max_memory 50MB: exit ${rc}:\n${out}${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env WHIRL_EIGEN=dense
+  ${WHIRL} script ${WORK}/campbell.lua ${MODEL}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+if(NOT out MATCHES "need the dense eigen-solver.*needs about 641 MB.*max_memory 642MB")
+  message(FATAL_ERROR "m:campbell's fallback: exit ${rc}:\n${out}${err}")
 endif()

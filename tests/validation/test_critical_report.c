@@ -98,8 +98,13 @@ int main(void)
     /* the 2X line */
     const double orders[2] = {1, 2};
     cb_result c2;
-    rc = cb_run_orders(ir, &sys, 0, a->speed_from, a->speed_to, a->speed_step, a->nmodes, orders, 2,
-                       NULL, NULL, &c2, err, sizeof err);
+    cb_request rq = {.from = a->speed_from,
+                     .to = a->speed_to,
+                     .step = a->speed_step,
+                     .nmodes = a->nmodes,
+                     .orders = orders,
+                     .norders = 2};
+    rc = cb_run_request(ir, &sys, &rq, &c2, err, sizeof err);
     CHECK(rc == 0);
     const cb_critical *b2 = NULL;
     for (int i = 0; rc == 0 && i < c2.ncrit; i++)
