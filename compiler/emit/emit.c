@@ -35,6 +35,7 @@ typedef struct recorder {
     baked *b;
     int n, cap;
     int failed;
+    int ku; /* U's superdiagonals of the first Newmark matrix (band_ops_split), 0: none */
 } recorder;
 
 /* A factorisation callback that keeps what it factorises. */
@@ -108,6 +109,7 @@ static int bake_transient(const ts_system *sys, const ir_analysis *a, recorder *
             memcpy(s.A, s.Mv ? s.Mv : sys->M->a, (size_t)sys->M->ld * n * sizeof *s.A);
             if (!sys->mass_singular) record_factor(r, s.A, s.ipiv);
             rc = nm_step(&s, err, sizeof err) == 0 ? 0 : -1;
+            if (rc == 0 && r->ku == 0) r->ku = s.F.ku;
             nm_free(&s);
         }
     }
@@ -514,6 +516,7 @@ int emit_solver(FILE *f, const char *path, const char *out_name, const param_ove
         else if (a->kind == IR_ANALYSIS_TRANSIENT && !job.sys.man)
             bake_mass(&job.sys, &rec);
     }
+    job.small_ku = rec.ku;
     if (!(mem = open_memstream(&buf, &buflen))) {
         snprintf(err, errsize, "out of memory");
         goto done;

@@ -84,6 +84,9 @@ typedef struct emit_job {
        0: the full model): sys is then the reduced system, rb its basis
        with the probes' recovery rows, red_stats the summaries' block */
     int reduce, reduce_modes;
+    /* U's superdiagonals in the split factors of the first Newmark
+       transient's matrix, as emitting it found them (0: none taken) */
+    int small_ku;
     rd_basis rb;
     dv_stats red_stats;
 } emit_job;
@@ -96,6 +99,12 @@ enum { EMIT_MAX_SWEEP_POINTS = 100000 }; /* as the checker's limit (check_sim.c)
    the step is most of `whirl build` (docs/performance.md). */
 enum { EMIT_STEP_ANY_DOFS = 64 };
 
+/* Up to this many DOFs a solver's Newmark step has its band products and
+   solve written out for the model's sizes (compiler/emit/emit_small.c,
+   runtime/numerics/newmark_small.h): for 4 DOFs they were a third of a
+   step's instructions as loops (docs/performance.md). */
+enum { EMIT_SMALL_DOFS = 16 };
+
 /* Write the band matrices and the load of a linked solver into
    job->bands_path, the solver's file out_name with ".bands" for ".c" (an
    absolute path, for the assembler's .incbin), and set job->nbands; where
@@ -106,6 +115,11 @@ int emit_bands(emit_job *job, const char *out_name, char *err, size_t errsize);
 /* Does the solver take its Newmark step from the core (EMIT_STEP_ANY_DOFS)?
    Its own code is then compiled at -O1: none of it is the step. */
 int emit_step_any(const emit_job *job);
+
+/* Does the solver take the small model's Newmark step (EMIT_SMALL_DOFS)? */
+int emit_small_step(const emit_job *job);
+/* Its written-out parts, or GEN_SMALL_STEP 0. */
+void emit_small(FILE *f, const emit_job *job);
 
 /* Classify the model's params, independent rotors' speeds and swept
    paths.  0, or −1 with a message. */

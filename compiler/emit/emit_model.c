@@ -1143,6 +1143,7 @@ int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize)
     write_tables(f, job);
     write_vary(f, job);
     write_elements(f, job);
+    emit_small(f, job);
     write_events(f, job);
     cold_code(f, 1);
     write_validate(f, job);

@@ -36,6 +36,7 @@ extern void dgbtrf_(const int *m, const int *n, const int *kl, const int *ku, do
 #include "compiler/emit/gen/solver_step.h"
 #include "runtime/drive/static_newton.h"
 #include "runtime/numerics/hermite.h"
+#include "runtime/numerics/newmark_small.h"
 #include "runtime/numerics/rk_core.h"
 
 /* --- factorisations ------------------------------------------------------------ */
@@ -582,6 +583,8 @@ static int gen_step(void *ctx, double t_limit, char *err, size_t errsize)
     r->t_prev = r->s.t, r->has_prev = 1;
 #if GEN_STEP_LINKED /* a large model: the core's step, on this system */
     return gen_step_any(&gen_sys, &r->s, err, errsize);
+#elif GEN_SMALL_STEP /* a small one: its band loops written out (newmark_small.h) */
+    return nmk_small_step(&gen_sys, &gen_small, &r->s, err, errsize);
 #else
     return nmk_step(&gen_sys, &r->s, err, errsize);
 #endif

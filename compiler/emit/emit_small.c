@@ -1,0 +1,98 @@
+/*
+ * emit_small.c — the Newmark step of a small model, written out for its
+ * sizes (runtime/numerics/newmark_small.h): the rows of M and D times the
+ * predictor's vectors and the band solve as straight-line C, the same
+ * operations in the same order as band_ops_dot2 and band_ops_solve_split
+ * less the terms outside the band (exact zeros), so the numbers stay the
+ * interpreter's (docs/codegen.md, "What is specialised").
+ */
+#include "compiler/emit/emit.h"
+
+#include "runtime/assemble.h"
+#include "runtime/numerics/band_ops.h"
+
+#include <stdio.h>
+
+int emit_small_step(const emit_job *job)
+{
+    const ts_system *s = &job->sys;
+    int newmark = 0, vary = 0;
+    for (int k = 0; k < job->nanalyses; k++)
+        newmark |= job->ir->analyses[job->analyses[k]].method == IR_NEWMARK;
+    for (int b = 0; b < job->ir->nbearings; b++) vary |= asm_bearing_varies(&job->ir->bearings[b]);
+    return newmark && !emit_step_any(job) && s->n <= EMIT_SMALL_DOFS && s->k > 0 && !job->reduce &&
+           !s->man && !vary && s->ev.nact == 0 && s->ev.ntrig == 0 && s->ev.nsw == 0 &&
+           job->small_ku > 0;
+}
+
+/* b[i] += band_ops_dot2 of row i of Mr, Dr (width w) against xm, xd from
+   i: its four partial sums over the columns in the band only. */
+static void write_rows(FILE *f, int n, int k)
+{
+    int w = band_ops_width(k);
+    fprintf(f, "static void gen_small_rows(const double *restrict Mr, const double *restrict xm,\n"
+               "                           const double *restrict Dr, const double *restrict xd,\n"
+               "                           double *restrict b)\n{\n");
+    for (int i = 0; i < n; i++) {
+        fprintf(f, "    { /* row %d */\n", i);
+        for (int r = 0; r < 4; r++) {
+            fprintf(f, "        double s%d = 0.0;\n", r);
+            for (int c = r; c < w; c += 4) {
+                int j = i - k + c;
+                if (j < 0 || j >= n || c > 2 * k) continue; /* 0 in Mr and Dr */
+                fprintf(f, "        s%d += Mr[%d] * xm[%d] + Dr[%d] * xd[%d];\n", r, i * w + c,
+                        i + c, i * w + c, i + c);
+            }
+        }
+        fprintf(f, "        b[%d] += (s0 + s1) + (s2 + s3);\n    }\n", i);
+    }
+    fprintf(f, "}\n\n");
+}
+
+/* band_ops_solve_split for n, k and U with ku superdiagonals (ku ≥ 1). */
+static void write_solve(FILE *f, int n, int k, int ku)
+{
+    fprintf(f, "static void gen_small_solve(const band_ops_split *F, double *restrict b)\n{\n"
+               "    const double *restrict l = F->l, *restrict u = F->u, *restrict rd = F->rd;\n"
+               "    const int pivoted = F->pivoted;\n"
+               "    double bj = b[0], next, t;\n");
+    for (int j = 0; j < n - 1; j++) { /* L, with the interchanges */
+        fprintf(f,
+                "    if (pivoted && F->piv[%d] != %d) {\n"
+                "        t = b[F->piv[%d]];\n        b[F->piv[%d]] = bj, bj = t;\n    }\n"
+                "    b[%d] = bj;\n    next = b[%d] - l[%d] * bj;\n",
+                j, j, j, j, j, j + 1, j * k);
+        int lm = k < n - 1 - j ? k : n - 1 - j;
+        for (int i = 2; i <= lm; i++)
+            fprintf(f, "    b[%d] -= l[%d] * bj;\n", j + i, j * k + i - 1);
+        fprintf(f, "    bj = next;\n");
+    }
+    fprintf(f, "    b[%d] = bj;\n    bj = b[%d];\n", n - 1, n - 1);
+    for (int j = n - 1; j >= 0; j--) { /* U: col[i] = U(i, j) = u[j (ku + 1) + ku − j + i] */
+        int col = j * (ku + 1) + ku - j;
+        fprintf(f, "    t = bj * rd[%d];\n    b[%d] = t;\n", j, j);
+        if (j == 0) break;
+        int lo = j - ku > 0 ? j - ku : 0;
+        fprintf(f, "    bj = b[%d] - u[%d] * t;\n", j - 1, col + j - 1);
+        for (int i = lo; i < j - 1; i++) fprintf(f, "    b[%d] -= u[%d] * t;\n", i, col + i);
+    }
+    fprintf(f, "}\n\n");
+}
+
+void emit_small(FILE *f, const emit_job *job)
+{
+    if (!emit_small_step(job)) {
+        fprintf(f, "#define GEN_SMALL_STEP 0 /* the Newmark step is nmk_step's loops */\n\n");
+        return;
+    }
+    const ts_system *s = &job->sys;
+    fprintf(f,
+            "/* The Newmark step's band products and solve for %d DOFs, band %d, U with %d\n"
+            "   superdiagonals, written out (runtime/numerics/newmark_small.h). */\n"
+            "#define GEN_SMALL_STEP 1\n",
+            s->n, s->k, job->small_ku);
+    write_rows(f, s->n, s->k);
+    write_solve(f, s->n, s->k, job->small_ku);
+    fprintf(f, "static const nmk_small gen_small = {gen_small_rows, gen_small_solve, %d};\n\n",
+            job->small_ku);
+}
