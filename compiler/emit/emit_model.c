@@ -640,6 +640,44 @@ static const char *write_cage(FILE *f, const nl_inst *in)
     return "(void *)&cage";
 }
 
+/* Can the solver change the value named expr ("P[0][RUB_CLEARANCE]") at
+   run time: a parameter that is not refused maps onto it, or the model
+   has a timeline (whose slots write the values)? */
+static int value_settable(const emit_job *job, const char *expr)
+{
+    if (job->sys.ev.nslots > 0 || job->sys.ev.nsw > 0) return 1;
+    for (int i = 0; i < job->nparams; i++) {
+        const emit_param *p = &job->params[i];
+        for (int m = 0; !p->refused[0] && m < p->nmaps; m++)
+            if (!strcmp(job->values.v[p->maps[m].index].expr, expr)) return 1;
+    }
+    return 0;
+}
+
+/* A rub's parameters as its kernel reads them (rub.h, small and inlined):
+   those the solver cannot change as constants, the same numbers as
+   gen_base holds, so that the C compiler folds the law's branches (law,
+   sector, stator offset) and loads; the others from struct gen_data.
+   Other kinds read d->P[e] (a kernel that is not inlined would copy the
+   array at every call).  The C expression of the parameters' array. */
+static const char *write_element_params(FILE *f, const emit_job *job, int e, const law_kind *k)
+{
+    if (k->id != LAW_RUB && k->id != LAW_RUB_CASING && k->id != LAW_RUB_TORSION) return NULL;
+    fprintf(f, "        const double Pk[RUB_NPARAM] = {");
+    for (int j = 0; j < k->nparams; j++) {
+        char expr[48];
+        snprintf(expr, sizeof expr, "P[%d][%s]", e, k->params[j].id);
+        int i = job->values.n - 1; /* gen_base's value: the element values are near the end */
+        while (i >= 0 && strcmp(job->values.v[i].expr, expr)) i--;
+        if (i < 0 || value_settable(job, expr))
+            fprintf(f, "%sd->P[%d][%d]", j ? ", " : "", e, j);
+        else
+            fprintf(f, "%s%a", j ? ", " : "", job->values.v[i].x);
+    }
+    fprintf(f, "};\n");
+    return "Pk";
+}
+
 /* gen_nl_eval, or (statics) gen_nl_static: the same without the
    unbalances' lateral–torsional couplings, as runtime/statics_nl.c's
    sta_static_elements. */
@@ -699,12 +737,15 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
                     "        if (a) nl_port_gather1(T, dof, %d, %d, a, pa);\n",
                     m, m * m, in->ndof, m);
         const char *ctx = write_cage(f, in);
+        const char *prm = write_element_params(f, job, e, k);
+        char dp[32];
+        snprintf(dp, sizeof dp, "d->P[%d]", e);
         fprintf(f,
                 "        const law_motion mo = {.q = pq, .v = pv, .a = %s, .omega = w[%d], .alpha "
                 "= al[%d],\n"
                 "                               .theta = th[%d], .theta2 = th[%d], .t = t, .ctx "
                 "= %s};\n"
-                "        int c = %s(d->P[%d], &mo, f, dq, dv, %s, o);\n"
+                "        int c = %s(%s, &mo, f, dq, dv, %s, o);\n"
                 "        for (int r = 0; r < %d; r++)\n"
                 "            if (!isfinite(f[r])) {\n                if (bad) *bad = %d;\n"
                 "                return NMK_NOT_FINITE;\n            }\n"
@@ -714,7 +755,8 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
                 "        if (Jq && c) nl_port_scatter_jacobian(T, s, %d, %d, GEN_NS, dq, dv, Jq, "
                 "Jv);\n",
                 inertia ? "pa" : "NULL", in->rotor, in->rotor, in->rotor, in->rotor2, ctx,
-                k->kernel_name, e, inertia ? "da" : "NULL", m, e, e, e, k->nout, in->ndof, m);
+                k->kernel_name, prm ? prm : dp, inertia ? "da" : "NULL", m, e, e, e, k->nout,
+                in->ndof, m);
         write_scatter(f, in, m);
         if (inertia)
             fprintf(f, "        if (Ja && c) nl_port_scatter_one(T, s, %d, %d, GEN_NS, da, Ja);\n",
