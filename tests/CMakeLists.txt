@@ -277,6 +277,12 @@ whirl_codegen_test(spin_speed ${CG}/spin_speed.rotor "transient")
 whirl_codegen_test(free_step_sweep ${CG}/free_step_sweep.rotor "sweep")
 whirl_codegen_test(golden_jeffcott_rub ${CMAKE_CURRENT_SOURCE_DIR}/golden/jeffcott_rub.rotor "transient")
 whirl_codegen_test(runup_rub ${CG}/runup_rub.rotor "transient")
+# a small model's written-out Newmark step handing failed steps back to the
+# core's (step cuts), bit for bit with their statistics; and which models take it
+whirl_codegen_test(small_cut ${CG}/small_cut.rotor "transient")
+add_test(NAME codegen_small_step COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
+  -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/codegen/small_step
+  -P ${CG}/small_step.cmake)
 # a reduced model (reduce craig_bampton 8): its matrices as data, probes recovered from T
 whirl_codegen_test(reduced ${CG}/reduced.rotor "transient;sweep")
 # the explicit Runge-Kutta methods (runtime/numerics/rk_core.h in both back ends):
