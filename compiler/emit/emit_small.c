@@ -93,6 +93,9 @@ void emit_small(FILE *f, const emit_job *job)
             s->n, s->k, job->small_ku);
     write_rows(f, s->n, s->k);
     write_solve(f, s->n, s->k, job->small_ku);
-    fprintf(f, "static const nmk_small gen_small = {gen_small_rows, gen_small_solve, %d};\n\n",
-            job->small_ku);
+    int breaks = 0; /* a speed law with breakpoints (speed_law_next_break) */
+    for (int r = 0; r < job->ir->nrotors; r++)
+        breaks |= job->ir->rotors[r].speed_of < 0 && job->ir->rotors[r].law != IR_SPEED_CONSTANT;
+    fprintf(f, "static const nmk_small gen_small = {gen_small_rows, gen_small_solve, %d, %d};\n\n",
+            job->small_ku, breaks);
 }

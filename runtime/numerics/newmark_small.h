@@ -32,6 +32,7 @@ typedef struct nmk_small {
     /* band_ops_solve_split for factors whose U has ku superdiagonals */
     void (*solve)(const band_ops_split *F, double *restrict b);
     int ku;
+    int breaks; /* 0: the speed laws have no breakpoints (all constant): next_break is 1e300 */
 } nmk_small;
 
 /* Is this step the plain one (above) as far as it shows before the speeds? */
@@ -40,9 +41,20 @@ static inline int nmk_small_plain(const nmk_sys *y, const nmk_small *x, const nm
     if (y->next_event || y->events || y->watch || y->vary_add || y->dense) return 0;
     if (y->ns > NMK_SMALL_MAX_NS) return 0;
     if (!s->factored || s->o.h != s->h_grid || s->k_moved || s->F.ku != x->ku) return 0;
-    if (!y->next_break || y->mass_singular || s->stats.steps == 0) return 1;
+    if (!x->breaks || !y->next_break || y->mass_singular || s->stats.steps == 0) return 1;
     double tol = 1e-9 * s->o.h; /* nmk_restart_at_break: none at the start */
     return !(y->next_break(s->mat.ctx, s->t - tol) <= s->t + tol);
+}
+
+/* nmk_drift(y, s) != 0 in the plain step (no varying terms, K not moved),
+   with compares for fmax where the speeds alone drift: the largest
+   |Ω − Ω_f| never is NaN, and fmax(d h, 0) is not 0 exactly when d h > 0. */
+static inline int nmk_small_drifts(const nmk_sys *y, const nmk_state *s)
+{
+    if (y->nxd || y->nxk || y->kst) return nmk_drift(y, s) != 0.0;
+    double d = 0;
+    for (int r = 0; r < y->nrot; r++) d = nmk_max(d, fabs(s->wg[r] - s->wfact[r]));
+    return d * s->o.h > 0;
 }
 
 /* nmk_linear_predictor with the rows written out. */
@@ -70,8 +82,8 @@ static inline int nmk_small_step(const nmk_sys *y, const nmk_small *x, nmk_state
     int n = y->n, ns = y->ns;
     double h = s->o.h, ga = s->o.gamma, c0 = 1.0 / (s->o.beta * h * h);
     double t1 = s->t0 + (s->grid + 1) * s->h_grid;
-    nmk_speeds(y, s, nmk_snap_break(y, s, s->t + h, 1e-9 * h), -1); /* as nmk_step_to */
-    if (nmk_drift(y, s) != 0.0) return nmk_step(y, s, err, errsize);
+    nmk_speeds(y, s, x->breaks ? nmk_snap_break(y, s, s->t + h, 1e-9 * h) : s->t + h, -1);
+    if (nmk_small_drifts(y, s)) return nmk_step(y, s, err, errsize); /* as nmk_step_to */
     double fS[NMK_SMALL_MAX_NS]; /* what a step taken again starts from */
     long iterations = s->stats.newton_iterations;
     int most = s->stats.max_iterations;
