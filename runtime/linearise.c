@@ -165,7 +165,7 @@ int lin_about_equilibrium(const ir_model *ir, asm_system *sys, const double *spe
         for (int j = 0; j < e->ndof; j++) qe[j] = r.q[e->dof[j]];
         for (int c = 0; c < m; c++)
             for (int j = 0; j < e->ndof; j++) pq[c] += e->T[c * NL_MAX_ELDOF + j] * qe[j];
-        law_motion mo = {.q = pq, .v = pv, .a = pa, .omega = speeds[e->rotor]};
+        law_motion mo = {.q = pq, .v = pv, .a = pa, .omega = speeds[e->rotor], .jacobian = 1};
         double dq[NL_MAX_COORD * NL_MAX_COORD], dv[NL_MAX_COORD * NL_MAX_COORD];
         element_tangent(e, &mo, m, dq, dv);
         if (scatter_tangent(e, m, dq, sys->K, sys->k) ||

@@ -179,7 +179,8 @@ static void element_states(const nl_set *set, const double *q, const nl_rotors *
                          .omega = rot->w[e->rotor],
                          .theta = 0.0,
                          .theta2 = 0.0,
-                         .t = 0.0};
+                         .t = 0.0,
+                         .jacobian = 1};
         double f[NL_MAX_COORD], dq[NL_MAX_COORD * NL_MAX_COORD], dv[NL_MAX_COORD * NL_MAX_COORD],
             da[NL_MAX_COORD * NL_MAX_COORD], o[NL_MAX_OUT];
         int c = e->kind->kernel(e->el->param, &mo, f, dq, dv, e->kind->inertia ? da : NULL, o);

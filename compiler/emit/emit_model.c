@@ -625,8 +625,9 @@ static void write_scatter(FILE *f, const nl_inst *in, int m)
 }
 
 /* A rolling bearing's cage geometry (rolling_cage_make) as a constant,
-   its law's ctx, as runtime/nlel.c makes it for the interpreter; "NULL"
-   for other kinds. */
+   its law's ctx, as runtime/nlel.c makes it for the interpreter, and
+   whether the caller reads the Jacobians (law_motion.jacobian, as nl_eval
+   sets it: the law skips them when not); "NULL" for other kinds. */
 static const char *write_cage(FILE *f, const nl_inst *in)
 {
     if (in->kind->id != LAW_ROLLING && in->kind->id != LAW_ROLLING_PAIR) return "NULL";
@@ -637,7 +638,7 @@ static const char *write_cage(FILE *f, const nl_inst *in)
     fprintf(f, "}, {");
     for (int j = 0; j < g.nb; j++) fprintf(f, "%s%a", j ? ", " : "", g.s[j]);
     fprintf(f, "}};\n");
-    return "(void *)&cage";
+    return "(void *)&cage, .jacobian = Jq != NULL";
 }
 
 /* gen_nl_eval, or (statics) gen_nl_static: the same without the

@@ -8,6 +8,8 @@
 #ifndef WHIRL_KERNEL_EXCITE_H
 #define WHIRL_KERNEL_EXCITE_H
 
+#include "runtime/laws/angle.h"
+
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
@@ -110,11 +112,17 @@ static inline void excite_forces(int n, const double *load, const ts_unbalance *
             excite_misalignment(h->mis, w[h->rotor], alpha[h->rotor], theta[h->rotor], m);
             fx = m[0], fy = m[1]; /* on the rotations: T maps them there */
         } else if (h->blades > 0) {
-            double th = theta[h->rotor], z = h->blades * th, fb = 1;
-            for (int k = 0; k < 3; k++) fb += h->harm[k] * cos((k + 1) * z + h->hphase[k]);
+            /* its four cosines by angle_sincos (angle.h): a quarter of the C
+               library's cost, within an ulp of ½ (docs/performance.md) */
+            double th = theta[h->rotor], z = h->blades * th, fb = 1, ck, sk;
+            for (int k = 0; k < 3; k++) {
+                angle_sincos((k + 1) * z + h->hphase[k], &sk, &ck);
+                fb += h->harm[k] * ck;
+            }
             fb *= h->amplitude;
-            fx = fb * cos(th + h->phase);
-            fy = fb * sin(th + h->phase);
+            angle_sincos(th + h->phase, &sk, &ck);
+            fx = fb * ck;
+            fy = fb * sk;
         } else if (h->rotating) {
             fx = h->amplitude * cos(ph);
             fy = h->amplitude * sin(ph);

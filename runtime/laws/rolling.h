@@ -37,6 +37,7 @@
 #ifndef WHIRL_KERNEL_ROLLING_H
 #define WHIRL_KERNEL_ROLLING_H
 
+#include "runtime/laws/angle.h"
 #include "runtime/laws/law.h"
 
 #include "runtime/laws/rolling_pitch.h"
@@ -194,57 +195,42 @@ static inline int rolling_in_defect(double dt0, double step, double half, int j)
     return fabs(dt) < half;
 }
 
-/* The sums over the nl elements jl compressed by dl before the defect:
-   those within the defect lose δ_e (dt0: element 0's angle from it), and
-   those still compressed push; the count of those. */
-static inline int rolling_loaded(const double *p, const rolling_cage *g, const double *dl,
-                                 const int *jl, int nl, double dt0, double step, const int defect,
-                                 rolling_sums *sum)
-{
-    const double K = p[ROLLING_STIFFNESS], n = p[ROLLING_EXPONENT];
-    const double half = p[ROLLING_DEFECT_HALF_ANGLE], depth = p[ROLLING_DEFECT_DEPTH];
-    double fa = 0, fb = 0, jaa = 0, jab = 0, jbb = 0;
-    int loaded = 0;
-    for (int k = 0; k < nl; k++) {
-        const int j = jl[k];
-        const double c = g->c[j], s = g->s[j];
-        double d = dl[k];
-        if (defect && rolling_in_defect(dt0, step, half, j) && !((d -= depth) > 0)) continue;
-        double r = rolling_power_less_one(d, n), F = K * (d * r), dF = K * n * r;
-        double dc = dF * c;
-        fa -= F * c, fb -= F * s;
-        jaa -= dc * c, jab -= dc * s, jbb -= dF * s * s;
-        loaded++;
-    }
-    sum->fa = fa, sum->fb = fb, sum->jaa = jaa, sum->jab = jab, sum->jbb = jbb;
-    return loaded;
-}
-
 /* The loop over the N_b elements with the motion (a, b) in the cage's
    frame: element j is compressed by δ_j = a c_j + b s_j − γ (x cos θ_j +
    y sin θ_j − γ with the cage's turn taken out once a call rather than
-   once an element: two products an element, independent of each other).
-   The compressed elements are listed first, without a branch, and their
-   powers taken after (a loop that calls pow or divides keeps its values in
-   memory: every vector register is the callee's on x86-64); a defect
-   (element 0 at dt0 from it) takes its depth off those it holds, and
-   whether it holds any, loaded or not, is read from the three elements
-   nearest it (the nearest is one of them).  defect is a constant at each
-   call site, so the compiler makes the code without the defect's tests
-   for bearings without one. */
+   once an element: two products an element).  An element not compressed
+   costs that and one test; those that are lose a defect's depth δ_e if
+   they are in it (dt0: element 0's angle from it) and, still compressed,
+   push: the sums in the loop's order, and their count.  Whether the
+   defect holds an element, loaded or not, is read from the three elements
+   nearest it (the nearest is one of them).  defect and jac (the
+   Jacobian's sums) are constants at each call site, so the compiler makes
+   the code without the defect's tests for bearings without one, and
+   without the Jacobian's sums where no caller reads them. */
 static inline void rolling_elements(const double *p, const rolling_cage *g, double a, double b,
-                                    double dt0, double step, const int defect, rolling_sums *sum)
+                                    double dt0, double step, const int defect, const int jac,
+                                    rolling_sums *sum)
 {
     const double gap = p[ROLLING_CLEARANCE], half = p[ROLLING_DEFECT_HALF_ANGLE];
+    const double K = p[ROLLING_STIFFNESS], n = p[ROLLING_EXPONENT], depth = p[ROLLING_DEFECT_DEPTH];
     const int nb = g->nb;
-    double dl[ROLLING_MAX_ELEMENTS];
-    int jl[ROLLING_MAX_ELEMENTS], nl = 0, in_defect = 0;
+    double fa = 0, fb = 0, jaa = 0, jab = 0, jbb = 0;
+    int loaded = 0, in_defect = 0;
     for (int j = 0; j < nb; j++) {
-        double d = a * g->c[j] + b * g->s[j] - gap;
-        jl[nl] = j, dl[nl] = d;
-        nl += d > 0;
+        const double c = g->c[j], s = g->s[j];
+        double d = a * c + b * s - gap;
+        if (!(d > 0)) continue;
+        if (defect && rolling_in_defect(dt0, step, half, j) && !((d -= depth) > 0)) continue;
+        double r = rolling_power_less_one(d, n), F = K * (d * r);
+        fa -= F * c, fb -= F * s;
+        if (jac) {
+            double dF = K * n * r, dc = dF * c;
+            jaa -= dc * c, jab -= dc * s, jbb -= dF * s * s;
+        }
+        loaded++;
     }
-    sum->loaded = rolling_loaded(p, g, dl, jl, nl, dt0, step, defect, sum);
+    sum->fa = fa, sum->fb = fb, sum->jaa = jaa, sum->jab = jab, sum->jbb = jbb;
+    sum->loaded = loaded;
     if (defect) {
         int j0 = (int)floor(-dt0 / step + 0.5);
         for (int k = -1; k <= 1; k++)
@@ -255,10 +241,12 @@ static inline void rolling_elements(const double *p, const rolling_cage *g, doub
 
 /* The elements on the relative motion q, v of the inner ring in the outer,
    the cage at tc and the defect at te, the cage geometry g (NULL, or one
-   for another N_b: made here): force on the inner ring.  The sums in the
-   cage's frame turn back by θ_c: f = −c v + R (f_a, f_b), J = R J_c Rᵀ. */
+   for another N_b: made here): force on the inner ring, and its Jacobians
+   if jac (law_motion.jacobian: otherwise dfdq and dfdv are not written).
+   The sums in the cage's frame turn back by θ_c: f = −c v + R (f_a, f_b),
+   J = R J_c Rᵀ; cos θ_c, sin θ_c by angle_sincos (angle.h). */
 static inline int rolling_contact(const double *p, const rolling_cage *g, const double q[2],
-                                  const double v[2], double tc, double te, double f[2],
+                                  const double v[2], double tc, double te, int jac, double f[2],
                                   double dfdq[4], double dfdv[4], double out[ROLLING_NOUT])
 {
     const double c = p[ROLLING_DAMPING];
@@ -266,30 +254,43 @@ static inline int rolling_contact(const double *p, const rolling_cage *g, const 
     const double two_pi = 6.283185307179586, step = two_pi / nb;
     rolling_cage own;
     if (!g || g->nb != nb) rolling_cage_make(nb, &own), g = &own;
-    const double cs = cos(tc), sn = sin(tc);
+    double cs, sn;
+    angle_sincos(tc, &sn, &cs);
     const double a = q[0] * cs + q[1] * sn, b = q[1] * cs - q[0] * sn;
     rolling_sums sum;
+    double dt0 = 0;
     if (defect) {
-        double dt0 = tc - te; /* element 0 from the defect, into [−π, π) */
+        dt0 = tc - te; /* element 0 from the defect, into [−π, π) */
         dt0 -= two_pi * floor(dt0 / two_pi + 0.5);
-        rolling_elements(p, g, a, b, dt0, step, 1, &sum);
-    } else {
-        rolling_elements(p, g, a, b, 0.0, step, 0, &sum);
     }
+    if (defect && jac)
+        rolling_elements(p, g, a, b, dt0, step, 1, 1, &sum);
+    else if (defect)
+        rolling_elements(p, g, a, b, dt0, step, 1, 0, &sum);
+    else if (jac)
+        rolling_elements(p, g, a, b, 0.0, step, 0, 1, &sum);
+    else
+        rolling_elements(p, g, a, b, 0.0, step, 0, 0, &sum);
     f[0] = -c * v[0] + (sum.fa * cs - sum.fb * sn);
     f[1] = -c * v[1] + (sum.fa * sn + sum.fb * cs);
-    const double cc = cs * cs, ss = sn * sn, cn = cs * sn;
-    dfdq[0] = cc * sum.jaa - 2 * cn * sum.jab + ss * sum.jbb;
-    dfdq[1] = dfdq[2] = cn * (sum.jaa - sum.jbb) + (cc - ss) * sum.jab;
-    dfdq[3] = ss * sum.jaa + 2 * cn * sum.jab + cc * sum.jbb;
-    dfdv[0] = dfdv[3] = -c, dfdv[1] = dfdv[2] = 0;
+    if (jac) {
+        const double cc = cs * cs, ss = sn * sn, cn = cs * sn;
+        dfdq[0] = cc * sum.jaa - 2 * cn * sum.jab + ss * sum.jbb;
+        dfdq[1] = dfdq[2] = cn * (sum.jaa - sum.jbb) + (cc - ss) * sum.jab;
+        dfdq[3] = ss * sum.jaa + 2 * cn * sum.jab + cc * sum.jbb;
+        dfdv[0] = dfdv[3] = -c, dfdv[1] = dfdv[2] = 0;
+    }
     /* the impact, −A (cos θ_e, sin θ_e): away from the defect, as the
        loaded elements push */
     const double A = sum.in_defect ? p[ROLLING_DEFECT_FORCE] : 0;
     out[0] = f[0], out[1] = f[1], out[2] = sum.loaded, out[3] = tc;
     out[4] = f[0], out[5] = f[1];
     out[6] = out[7] = 0;
-    if (A != 0) out[6] = -A * cos(te), out[7] = -A * sin(te);
+    if (A != 0) {
+        double ce, se;
+        angle_sincos(te, &se, &ce);
+        out[6] = -A * ce, out[7] = -A * se;
+    }
     return sum.loaded > 0;
 }
 
@@ -302,7 +303,7 @@ static inline int rolling_force(const double *p, const law_motion *mo, double *f
     double tc = theta * Ri / (Ri + Ro) + p[ROLLING_CAGE_ANGLE];
     double te = p[ROLLING_DEFECT] == ROLLING_INNER ? theta + p[ROLLING_DEFECT_ANGLE]
                                                    : p[ROLLING_DEFECT_ANGLE];
-    int c = rolling_contact(p, mo->ctx, mo->q, mo->v, tc, te, f, dfdq, dfdv, out);
+    int c = rolling_contact(p, mo->ctx, mo->q, mo->v, tc, te, mo->jacobian, f, dfdq, dfdv, out);
     f[0] += out[6], f[1] += out[7]; /* the rotor takes the impact (the checker allows no other) */
     out[0] = f[0], out[1] = f[1];
     return c;
@@ -323,8 +324,11 @@ static inline int rolling_pair_force(const double *p, const law_motion *mo, doub
     double tc = (theta_i * Ri + theta_o * Ro) / (Ri + Ro) + p[ROLLING_CAGE_ANGLE];
     double te = (p[ROLLING_DEFECT] == ROLLING_INNER ? theta_i : theta_o) + p[ROLLING_DEFECT_ANGLE];
     double f1[2], J[4], Jv[4];
-    int c = rolling_contact(p, mo->ctx, dq, dv, tc, te, f1, J, Jv, out);
-    law_two_port(f1, J, Jv, f, dfdq, dfdv);
+    int c = rolling_contact(p, mo->ctx, dq, dv, tc, te, mo->jacobian, f1, J, Jv, out);
+    if (mo->jacobian)
+        law_two_port(f1, J, Jv, f, dfdq, dfdv);
+    else
+        f[0] = f1[0], f[1] = f1[1], f[2] = -f1[0], f[3] = -f1[1];
     /* the impact on the rings asked for: both (equal and opposite, the
        default) or one alone (the synchronous-impact paper: the LP rotor) */
     const int on = (int)p[ROLLING_IMPACT_ON];

@@ -12,14 +12,15 @@
 static int rolling_at(const double *p, const double *q, const double *v, double omega, double theta,
                       double *f, double *J, double *Jv, double *out)
 {
-    law_motion mo = {.q = q, .v = v, .omega = omega, .theta = theta};
+    law_motion mo = {.q = q, .v = v, .omega = omega, .theta = theta, .jacobian = 1};
     return rolling_force(p, &mo, f, J, Jv, NULL, out);
 }
 
 static int pair_at(const double *p, const double *q, const double *v, double omega, double theta_i,
                    double theta_o, double *f, double *J, double *Jv, double *out)
 {
-    law_motion mo = {.q = q, .v = v, .omega = omega, .theta = theta_i, .theta2 = theta_o};
+    law_motion mo = {
+        .q = q, .v = v, .omega = omega, .theta = theta_i, .theta2 = theta_o, .jacobian = 1};
     return rolling_pair_force(p, &mo, f, J, Jv, NULL, out);
 }
 
@@ -269,7 +270,7 @@ static void cage_kept(void)
                q[4] = {r * cos(ph), r * sin(ph), 1e-7 * (i % 3), 0};
         double v[4] = {0.01, -0.02, 0, 0}, f[4], J[16], Jv[16], o[ROLLING_NOUT], f2[4], J2[16],
                Jv2[16], o2[ROLLING_NOUT];
-        law_motion mo = {.q = q, .v = v, .theta = th, .theta2 = -0.4 * th};
+        law_motion mo = {.q = q, .v = v, .theta = th, .theta2 = -0.4 * th, .jacobian = 1};
         rolling_pair_force(p, &mo, f, J, Jv, NULL, o);
         mo.ctx = i % 2 ? (void *)&g : (void *)&other;
         rolling_pair_force(p, &mo, f2, J2, Jv2, NULL, o2);
