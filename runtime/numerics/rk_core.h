@@ -394,12 +394,14 @@ static inline int rkc_diverging(const nmk_sys *y, const rkc_state *s, double t, 
     return 0;
 }
 
-/* One classic RK4 step of h from t on s->x; the elements' outputs at its
-   start are checked for divergence. */
-static inline int rkc_rk4_advance(const nmk_sys *y, rkc_state *s, double t, double h, char *err,
-                                  size_t errsize)
+/* One classic RK4 step from t to t_end on s->x, the last stage at t_end
+   from the side end_side; the elements' outputs at its start are checked
+   for divergence. */
+static inline int rkc_rk4_advance(const nmk_sys *y, rkc_state *s, double t, double t_end,
+                                  int end_side, char *err, size_t errsize)
 {
     int n2 = 2 * y->n;
+    const double h = t_end - t;
     static const double cw[4] = {0, 0.5, 0.5, 1};
     for (int st = 0; st < 4; st++) {
         const double *xin = s->x;
@@ -407,8 +409,8 @@ static inline int rkc_rk4_advance(const nmk_sys *y, rkc_state *s, double t, doub
             for (int i = 0; i < n2; i++) s->xs[i] = s->x[i] + cw[st] * h * s->k[st - 1][i];
             xin = s->xs;
         }
-        int rc =
-            rkc_rhs(y, s, t + cw[st] * h, st == 3 ? -1 : 1, xin, s->k[st], st == 0 ? s->out : NULL);
+        int rc = rkc_rhs(y, s, st == 3 ? t_end : t + cw[st] * h, st == 3 ? end_side : 1, xin,
+                         s->k[st], st == 0 ? s->out : NULL);
         if (rc) return rc == -2 ? rkc_beyond(y, s, t, err, errsize) : rkc_fail(s, t, err, errsize);
         if (st == 0 && rkc_diverging(y, s, t, err, errsize)) return -1;
     }
@@ -452,17 +454,25 @@ static inline int rkc_rk4_watch(const nmk_sys *y, rkc_state *s, char *err, size_
     return 0;
 }
 
-/* A step of h; where a speed law has breakpoints inside it, steps that meet
-   there (the law's acceleration jumps: a step across it would be only
-   first-order accurate). */
+/* A step of h, to the next step's time t₀ + (steps + 1) h; where a speed
+   law has breakpoints inside it, steps that meet there (the law's
+   acceleration jumps: a step across it would be only first-order
+   accurate).  The last stage reads the speeds and f_ext at the step's end
+   from the side the next step's first stage reads them (the same values
+   where no law breaks there), so that stage takes them from rkc_rhs's
+   cache instead of a second evaluation; with events or triggers (which
+   may change f_ext between steps) from the step's side, as at a
+   breakpoint. */
 static inline int rkc_rk4_step(const nmk_sys *y, rkc_state *s, char *err, size_t errsize)
 {
     int n2 = 2 * y->n;
-    double h = s->h, t = s->t, tol = 1e-9 * h;
-    double a = rkc_snap_to_break(y, s, t, tol), end = rkc_snap_to_break(y, s, t + h, tol);
+    double h = s->h, t = s->t, tol = 1e-9 * h, t1 = s->t0 + (s->stats.steps + 1) * h;
+    double a = rkc_snap_to_break(y, s, t, tol), b1 = rkc_break_after(y, s, t1 - tol);
+    double end = b1 <= t1 + tol ? b1 : t1;
+    int end_side = b1 <= t1 + tol || y->next_event || y->events || y->watch ? -1 : 1;
     for (double b; (b = rkc_break_after(y, s, a + tol)) < end - tol; a = b)
-        if (rkc_rk4_advance(y, s, a, b - a, err, errsize)) return -1;
-    if (rkc_rk4_advance(y, s, a, end - a, err, errsize)) return -1;
+        if (rkc_rk4_advance(y, s, a, b, -1, err, errsize)) return -1;
+    if (rkc_rk4_advance(y, s, a, end, end_side, err, errsize)) return -1;
     double sum = 0;
     for (int i = 0; i < n2; i++) sum += s->x[i];
     s->t_last = t;
