@@ -52,7 +52,9 @@ typedef struct rkc_state {
        dense n × n rows, and the right-hand side r = f + f_nl */
     int small;
     double *Mi, *MK, *MC, *MG, *MD, *r;
-    int *nz, *nzlen; /* row i's columns where M⁻¹, M⁻¹K or M⁻¹D may be nonzero */
+    /* the entries where M⁻¹, M⁻¹K or M⁻¹D may be nonzero, row by row: row i's
+       are nzrow[i] … nzrow[i + 1] − 1, at column nz[k], index nzij[k] = i n + j */
+    int *nz, *nzij, *nzrow;
     /* the speeds and f_ext at t_f from side_f (stages at the same time share them) */
     int has_f, side_f;
     double t_f;
@@ -101,7 +103,8 @@ static inline void rkc_free(rkc_state *s)
     for (int i = 0; i < 7; i++) free(s->k[i]);
     free(s->ipiv);
     free(s->nz);
-    free(s->nzlen);
+    free(s->nzij);
+    free(s->nzrow);
     memset(s, 0, sizeof *s);
 }
 
@@ -124,8 +127,10 @@ static inline int rkc_alloc(const nmk_sys *y, rkc_state *s)
         s->small = 1;
         s->Mi = nmk_vec(nn), s->MK = nmk_vec(nn), s->MC = nmk_vec(nn), s->MD = nmk_vec(nn);
         s->MG = nmk_vec(nn * (size_t)y->nrot), s->r = nmk_vec(n);
-        s->nz = malloc((nn ? nn : 1) * sizeof *s->nz), s->nzlen = malloc(n * sizeof *s->nzlen);
-        ok = s->Mi && s->MK && s->MC && s->MD && s->MG && s->r && s->nz && s->nzlen;
+        s->nz = malloc((nn ? nn : 1) * sizeof *s->nz),
+        s->nzij = malloc((nn ? nn : 1) * sizeof *s->nzij);
+        s->nzrow = malloc((n + 1) * sizeof *s->nzrow);
+        ok = s->Mi && s->MK && s->MC && s->MD && s->MG && s->r && s->nz && s->nzij && s->nzrow;
     }
     return ok ? 0 : -1;
 }
@@ -157,15 +162,16 @@ static inline void rkc_small_prepare(const nmk_sys *y, rkc_state *s)
     rkc_solve_dense(y, s, s->mat.K, s->MK, s->r);
     rkc_solve_dense(y, s, s->mat.C, s->MC, s->r);
     for (int r = 0; r < y->nrot; r++) rkc_solve_dense(y, s, s->mat.G[r], s->MG + r * nn, s->r);
+    int len = 0;
     for (size_t i = 0; i < n; i++) {
-        int len = 0;
+        s->nzrow[i] = len;
         for (size_t j = 0, ij = i * n + j; j < n; j++, ij++) {
             int any = s->Mi[ij] != 0 || s->MK[ij] != 0 || s->MC[ij] != 0;
             for (int r = 0; r < y->nrot; r++) any |= s->MG[r * nn + ij] != 0;
-            if (any) s->nz[i * n + (size_t)len++] = (int)j;
+            if (any) s->nz[len] = (int)j, s->nzij[len++] = (int)ij;
         }
-        s->nzlen[i] = len;
     }
+    s->nzrow[n] = len;
 }
 
 /* M⁻¹D at the speeds w: M⁻¹C + Σ w_r M⁻¹G_r (rotors at rest skipped). */
@@ -184,15 +190,13 @@ static inline void rkc_small_damping(const nmk_sys *y, rkc_state *s, const doubl
 static inline void rkc_small_accel(const nmk_sys *y, const rkc_state *s, const double *q,
                                    const double *v, double *acc)
 {
-    int n = y->n;
-    for (int i = 0; i < n; i++) {
-        const double *mi = s->Mi + (size_t)i * n, *mk = s->MK + (size_t)i * n,
-                     *md = s->MD + (size_t)i * n;
-        const int *nz = s->nz + (size_t)i * n;
+    const double *mi = s->Mi, *mk = s->MK, *md = s->MD, *r = s->r;
+    const int *nz = s->nz, *nzij = s->nzij, *nzrow = s->nzrow;
+    for (int i = 0, k = 0; i < y->n; i++) {
         double a = 0;
-        for (int k = 0; k < s->nzlen[i]; k++) {
-            int j = nz[k];
-            a += mi[j] * s->r[j] - mk[j] * q[j] - md[j] * v[j];
+        for (const int end = nzrow[i + 1]; k < end; k++) {
+            const int j = nz[k], ij = nzij[k];
+            a += mi[ij] * r[j] - mk[ij] * q[j] - md[ij] * v[j];
         }
         acc[i] = a;
     }
