@@ -295,6 +295,50 @@ static void pitch_table(void)
     CHECK(law_kind_of(LAW_ROLLING)->params[ROLLING_ELEMENTS].hi == ROLLING_MAX_ELEMENTS);
 }
 
+/* The kernel against its arithmetic before angle_sincos (2026-12-17
+   night): the same sums with the cage's turn by the C library's cos and
+   sin, written out here.  cos θ_c and sin θ_c move by at most an ulp of ½
+   (unit_angle), so the motion in the cage's frame by 2.2e-16 |q| and each
+   element's force by n K |q|ⁿ⁻¹ times that: the force agrees within 1e-15
+   N_b K |q|ⁿ (1.5e-16 measured), balls and rollers, 3 … 200 elements,
+   cage angles to 1e4 rad.  The stiffness n K δⁿ⁻¹ of an element that
+   barely touches has an unbounded slope in δ (n < 2): it agrees within
+   1e-14 N_b K |q|ⁿ⁻¹ (5.1e-15 measured, 3 rollers, one grazing). */
+static void old_turn(void)
+{
+    double worst_f = 0, worst_j = 0;
+    for (int i = 0; i < 3000; i++) {
+        const int nb = 3 + (i * 7) % 198;
+        const double n = i % 2 ? 1.5 : 10.0 / 9.0, K = 1e9, r = 1e-6 * (1 + i % 17);
+        double p[ROLLING_NPARAM] = {2e-6, K, n, nb, 0.02, 0.03, 0.1 * (i % 5), 50};
+        double q[2] = {r * cos(0.37 * i), r * sin(0.37 * i)}, v[2] = {1e-3, -2e-3}, f[2], J[4],
+               Jv[4], o[ROLLING_NOUT];
+        const double theta = 1e4 * sin(0.013 * i);
+        rolling_at(p, q, v, 100, theta, f, J, Jv, o);
+        rolling_cage g;
+        rolling_cage_make(nb, &g);
+        const double tc = theta * p[4] / (p[4] + p[5]) + p[6], cs = cos(tc), sn = sin(tc);
+        const double a = q[0] * cs + q[1] * sn, b = q[1] * cs - q[0] * sn;
+        double fa = 0, fb = 0, jaa = 0, jab = 0, jbb = 0;
+        for (int j = 0; j < nb; j++) {
+            double d = a * g.c[j] + b * g.s[j] - 2e-6;
+            if (!(d > 0)) continue;
+            double rr = rolling_power_less_one(d, n), F = K * (d * rr), dF = K * n * rr;
+            fa -= F * g.c[j], fb -= F * g.s[j];
+            jaa -= dF * g.c[j] * g.c[j], jab -= dF * g.c[j] * g.s[j], jbb -= dF * g.s[j] * g.s[j];
+        }
+        double rf[2] = {-50 * v[0] + (fa * cs - fb * sn), -50 * v[1] + (fa * sn + fb * cs)};
+        double rj0 = cs * cs * jaa - 2 * cs * sn * jab + sn * sn * jbb;
+        double fs = nb * K * pow(r, n), js = nb * K * pow(r, n - 1);
+        worst_f = fmax(worst_f, fmax(fabs(f[0] - rf[0]), fabs(f[1] - rf[1])) / fs);
+        worst_j = fmax(worst_j, fabs(J[0] - rj0) / js);
+    }
+    printf("against the turn by cos and sin: force within %.2g N_b K |q|^n, stiffness within "
+           "%.2g N_b K |q|^(n-1)\n",
+           worst_f, worst_j);
+    CHECK(worst_f <= 1e-15 && worst_j <= 1e-14);
+}
+
 int main(void)
 {
     pitch_table();
@@ -302,6 +346,7 @@ int main(void)
     ninth_root();
     cage_recurrence();
     cage_kept();
+    old_turn();
     values();
     pair();
     defect();
