@@ -3,11 +3,14 @@
  * turn a frame by a rotor's angle at every call (rolling.h's cage, from
  * the rotors' angles θ at each Runge–Kutta stage).  glibc's sincos takes
  * about 135 instructions at the angles a run reaches (hundreds of
- * radians); this takes about 35 (docs/performance.md, "Runge-Kutta in
- * generated solvers", 2026-12-17 night), within ANGLE_ULPS of the exact
- * sin x and cos x, in units of their last place or of ½'s where they are
- * smaller (an error against the unit vector (cos x, sin x); 0.98
- * measured: tests/unit/test_angle.c, against sinl and cosl).
+ * radians); this takes about 60 inlined (docs/performance.md, "Runge–Kutta
+ * in generated solvers and the RK4 step", 2026-12-17 night), within
+ * ANGLE_ULPS of the exact sin x and cos x, in units of their last place
+ * or of ½'s where they are smaller (an error against the unit vector
+ * (cos x, sin x); 0.98 measured: tests/unit/test_angle.c, against sinl
+ * and cosl).  The table comes from 60-digit values (a Python script with
+ * the decimal module: cos and sin of 2πj/128 by their series, rounded to
+ * the nearest double).
  *
  * x = j·2π/128 + d, j the nearest integer to x·128/(2π) and d by Cody and
  * Waite's reduction (2π/128 in three parts, the first two of 25 bits, so
@@ -17,7 +20,7 @@
  *     cos x = c_j − (c_j (1 − cos d) + s_j sin d),
  *     sin x = s_j + (c_j sin d − s_j (1 − cos d))
  * with (c_j, s_j) = (cos, sin)(j·2π/128) from the table below (rounded to
- * nearest from 60-digit values).  Beyond |x| = 2²² (or not finite): the C
+ * nearest).  Beyond |x| = 2²² (or not finite): the C
  * library's sin and cos.
  */
 #ifndef WHIRL_KERNEL_ANGLE_H
