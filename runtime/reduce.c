@@ -8,6 +8,7 @@
 #include "runtime/laws/excite.h"
 #include "runtime/numerics/band_ops.h"
 
+#include <cblas.h>
 #include <complex.h>
 #include "runtime/la_guard.h"
 #include <math.h>
@@ -86,8 +87,8 @@ static void sym_dense_at(const band_mat *A, const int *idx, int n, double *D)
    rotations update an n × n Q), and shift-invert Lanczos (ARPACK) sees a
    rotor's x and y modes as double eigenvalues, which one Krylov space
    finds one direction of (runtime/arnoldi.c).  0, or −1. */
-static int lowest_modes(const band_mat *K, const band_mat *M, const int *idx, int n, int m,
-                        double *w, double *Z)
+static int lowest_modes_dense(const band_mat *K, const band_mat *M, const int *idx, int n, int m,
+                              double *w, double *Z)
 {
     if (m == 0) return 0;
     double *Kd = malloc((size_t)n * n * sizeof *Kd), *Md = malloc((size_t)n * n * sizeof *Md);
@@ -106,18 +107,97 @@ static int lowest_modes(const band_mat *K, const band_mat *M, const int *idx, in
     return rc;
 }
 
-/* Dense Tᵀ A T (nr × nr) of a band matrix A. */
-static int project(const band_mat *A, const double *T, int nr, double *out, double *col)
+/* The bending plane of each DOF (n entries): 1 the x–z plane (u_x, θ_y),
+   2 the y–z plane (u_y, θ_x), 0 the others (axial, twist). */
+static void dof_planes(const ts_system *s, unsigned char *plane)
+{
+    memset(plane, 0, (size_t)s->n);
+    for (int i = 0; i < s->ir->nnodes; i++) {
+        const int *d = s->ir->nodes[i].dof;
+        if (d[IR_UX] >= 0) plane[d[IR_UX]] = 1;
+        if (d[IR_RY] >= 0) plane[d[IR_RY]] = 1;
+        if (d[IR_UY] >= 0) plane[d[IR_UY]] = 2;
+        if (d[IR_RX] >= 0) plane[d[IR_RX]] = 2;
+    }
+}
+
+/* Do the symmetric parts of K and M (the basis' matrices) couple no two
+   of DOFs idx (increasing) in different planes?  (A bearing's kxy = −kyx
+   is all in the skew part.) */
+static int planes_apart(const band_mat *K, const band_mat *M, const int *idx, int n,
+                        const unsigned char *plane)
+{
+    int k = K->k > M->k ? K->k : M->k;
+    for (int i = 0; i < n; i++)
+        for (int j = i + 1; j < n && idx[j] - idx[i] <= k; j++) {
+            int r = idx[i], c = idx[j];
+            if (plane[r] == plane[c]) continue;
+            if (c - r <= K->k && band_get(K, r, c) + band_get(K, c, r) != 0) return 0;
+            if (c - r <= M->k && band_get(M, r, c) + band_get(M, c, r) != 0) return 0;
+        }
+    return 1;
+}
+
+/* lowest_modes_dense's pairs, by plane when K and M leave the planes apart
+   (no cross-coupled bearing or seal, as a rotor usually is): then the
+   pencil is block diagonal, its eigenpairs are the blocks', and each
+   block is solved alone — three dense solves of about n/2 instead of one
+   of n, a quarter of the work (dsygvx is O(n³)), and a rotor's x and y
+   modes, equal in frequency when its supports are isotropic, come one
+   from each plane instead of as an arbitrary pair of one double
+   eigenvalue.  Merged by frequency, the x–z plane's first at a tie.
+   plane: dof_planes's; 0, or −1. */
+static int lowest_modes(const band_mat *K, const band_mat *M, const unsigned char *plane,
+                        const int *idx, int n, int m, double *w, double *Z)
+{
+    if (m == 0) return 0;
+    if (!planes_apart(K, M, idx, n, plane)) return lowest_modes_dense(K, M, idx, n, m, w, Z);
+    int *gidx = malloc(((size_t)n + 1) * sizeof *gidx),
+        *pos = malloc(((size_t)n + 1) * sizeof *pos);
+    double *gw = malloc(((size_t)3 * m + 3) * sizeof *gw);
+    double *gz = malloc(((size_t)n * m + 1) * sizeof *gz);
+    int rc = -1, ng[3] = {0, 0, 0}, want[3], at[3] = {0, 0, 0}, off[3];
+    if (!gidx || !pos || !gw || !gz) goto done;
+    for (int i = 0; i < n; i++) ng[plane[idx[i]] % 3]++;
+    off[0] = 0, off[1] = ng[0], off[2] = ng[0] + ng[1];
+    for (int g = 0, k = 0; g < 3; g++)
+        for (int i = 0; i < n; i++)
+            if (plane[idx[i]] % 3 == g) gidx[k] = idx[i], pos[k++] = i;
+    size_t zoff[3], z = 0;
+    for (int g = 0; g < 3; g++) {
+        want[g] = ng[g] < m ? ng[g] : m;
+        zoff[g] = z, z += (size_t)ng[g] * want[g];
+        if (lowest_modes_dense(K, M, gidx + off[g], ng[g], want[g], gw + (size_t)g * m,
+                               gz + zoff[g]))
+            goto done;
+    }
+    memset(Z, 0, (size_t)n * m * sizeof *Z);
+    for (int j = 0; j < m; j++) { /* the lowest left of the three, the x–z plane's at a tie */
+        int best = -1;
+        for (int g = 0; g < 3; g++)
+            if (at[g] < want[g] &&
+                (best < 0 || gw[(size_t)g * m + at[g]] < gw[(size_t)best * m + at[best]] ||
+                 (gw[(size_t)g * m + at[g]] == gw[(size_t)best * m + at[best]] && g == 1)))
+                best = g;
+        if (best < 0) goto done;
+        w[j] = gw[(size_t)best * m + at[best]];
+        const double *v = gz + zoff[best] + (size_t)at[best] * ng[best];
+        for (int i = 0; i < ng[best]; i++) Z[IDX(pos[off[best] + i], j, n)] = v[i];
+        at[best]++;
+    }
+    rc = 0;
+done:
+    free(gidx), free(pos), free(gw), free(gz);
+    return rc;
+}
+
+/* Dense Tᵀ A T (nr × nr) of a band matrix A: A T column by column (band
+   products), then Tᵀ (A T) in one BLAS dgemm.  AT: n × nr. */
+static int project(const band_mat *A, const double *T, int nr, double *out, double *AT)
 {
     int n = A->n;
-    for (int j = 0; j < nr; j++) {
-        band_matvec(A, 1.0, &T[IDX(0, j, n)], 0.0, col);
-        for (int i = 0; i < nr; i++) {
-            double s = 0;
-            for (int k = 0; k < n; k++) s += T[IDX(k, i, n)] * col[k];
-            out[IDX(i, j, nr)] = s;
-        }
-    }
+    for (int j = 0; j < nr; j++) band_matvec(A, 1.0, &T[IDX(0, j, n)], 0.0, &AT[IDX(0, j, n)]);
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, nr, nr, n, 1.0, T, n, AT, n, 0.0, out, nr);
     return 0;
 }
 
@@ -209,11 +289,13 @@ static int make_basis(const ts_system *s, rd_basis *b, char *err, size_t errsize
     double *Z = malloc(((size_t)n * (nm + 1) + 1) * sizeof *Z);
     double *w = malloc(((size_t)n + 1) * sizeof *w);
     double *Ks = NULL, *Ms = NULL;
+    unsigned char *plane = malloc((size_t)n + 1);
     int rc = -1;
-    if (!isb || !in || !all || !Psi || !Z || !w) {
+    if (!isb || !in || !all || !Psi || !Z || !w || !plane) {
         snprintf(err, errsize, "out of memory for the reduced model");
         goto done;
     }
+    dof_planes(s, plane);
     for (int k = 0; k < nb; k++) isb[b->bdof[k]] = 1;
     for (int i = 0, k = 0; i < n; i++) {
         all[i] = i;
@@ -226,7 +308,7 @@ static int make_basis(const ts_system *s, rd_basis *b, char *err, size_t errsize
         goto done;
     }
     if (b->method == IR_REDUCE_CB) { /* fixed-interface modes */
-        if (lowest_modes(s->K, s->M, in, ni, nm < ni ? nm + 1 : nm, w, Z)) goto eig;
+        if (lowest_modes(s->K, s->M, plane, in, ni, nm < ni ? nm + 1 : nm, w, Z)) goto eig;
         b->w_next = nm < ni ? w[nm] : 0;
         for (int k = 0; k < nm; k++) {
             double *t = &b->T[IDX(0, nb + k, n)];
@@ -234,7 +316,7 @@ static int make_basis(const ts_system *s, rd_basis *b, char *err, size_t errsize
         }
     } else { /* free modes, their boundary part taken out through Ψ */
         int want = nm < n ? nm + 1 : nm;
-        if (lowest_modes(s->K, s->M, all, n, want, w, Z)) goto eig;
+        if (lowest_modes(s->K, s->M, plane, all, n, want, w, Z)) goto eig;
         b->w_next = nm < n ? w[nm] : 0;
         for (int k = 0; k < nm; k++) {
             double *t = &b->T[IDX(0, nb + k, n)], *z = &Z[IDX(0, k, n)];
@@ -273,7 +355,7 @@ eig:
              "the reduction's eigen-solve failed (a DOF without mass, or a mass matrix that is "
              "not positive definite)");
 done:
-    free(isb), free(in), free(all), free(Ks), free(Ms), free(Psi), free(Z), free(w);
+    free(isb), free(in), free(all), free(Ks), free(Ms), free(Psi), free(Z), free(w), free(plane);
     return rc;
 }
 
@@ -446,7 +528,7 @@ int rd_build_like(const ts_system *s, int method, int nmodes, const rd_basis *li
     b->w_modes = calloc((size_t)b->nm + 1, sizeof *b->w_modes);
     b->scratch = calloc(3 * (size_t)n + 1, sizeof *b->scratch);
     double *dense = malloc(((size_t)nr * nr + 1) * sizeof *dense);
-    double *col = malloc(((size_t)n + 1) * sizeof *col);
+    double *col = malloc(((size_t)n * nr + 1) * sizeof *col); /* A T, for the projections */
     int rc = -1;
     if (!b->T || !b->w_modes || !b->scratch || !dense || !col) {
         snprintf(err, errsize, "out of memory for the reduced model");
@@ -505,34 +587,45 @@ void rd_flag_probes(const ir_model *ir, const ir_analysis *a, unsigned char *f)
 int rd_watch(rd_basis *b, const unsigned char *flags)
 {
     int n = b->n, nr = b->nr, k = 0;
-    free(b->rows), free(b->Trows);
-    b->rows = malloc(((size_t)n + 1) * sizeof *b->rows);
+    free(b->rows), free(b->Trows), free(b->Tblk);
+    b->rows = malloc(((size_t)n + 4) * sizeof *b->rows);
     b->Trows = malloc(((size_t)n * nr + 1) * sizeof *b->Trows);
-    if (!b->rows || !b->Trows) return -1;
+    b->Tblk = calloc(((size_t)n + 3) * nr + 1, sizeof *b->Tblk);
+    if (!b->rows || !b->Trows || !b->Tblk) return -1;
     for (int i = 0; i < n; i++) {
         if (!flags[i]) continue;
-        for (int j = 0; j < nr; j++) b->Trows[(size_t)k * nr + j] = b->T[IDX(i, j, n)];
+        for (int j = 0; j < nr; j++) {
+            double t = b->T[IDX(i, j, n)];
+            b->Trows[(size_t)k * nr + j] = t;
+            b->Tblk[((size_t)(k / 4) * nr + j) * 4 + k % 4] = t;
+        }
         b->rows[k++] = i;
     }
     b->nrows = k;
     return 0;
 }
 
+/* Four rows at a time, their entries of each column side by side (Tblk):
+   gcc -O2 keeps the four sums in two SSE2 registers, each summed in the
+   columns' order as one row's loop would (a generated solver's, so the
+   recovered motion is the same to the bit), at a third of the
+   instructions of a row at a time. */
 void rd_recover_rows(const rd_basis *b, const double *p, double *q)
 {
     int nr = b->nr;
-    for (int k = 0; k < b->nrows; k++) {
-        const double *t = &b->Trows[(size_t)k * nr];
-        double s = 0;
-        for (int j = 0; j < nr; j++) s += t[j] * p[j];
-        q[b->rows[k]] = s;
+    for (int k = 0; k < b->nrows; k += 4) {
+        const double *t = &b->Tblk[(size_t)(k / 4) * nr * 4];
+        double a[4] = {0, 0, 0, 0};
+        for (int j = 0; j < nr; j++)
+            for (int r = 0; r < 4; r++) a[r] += t[4 * j + r] * p[j];
+        for (int r = 0; r < 4 && k + r < b->nrows; r++) q[b->rows[k + r]] = a[r];
     }
 }
 
 void rd_free(rd_basis *b)
 {
     free(b->bdof), free(b->T), free(b->w_modes), free(b->scratch);
-    free(b->rows), free(b->Trows), free(b->K0), free(b->M0);
+    free(b->rows), free(b->Trows), free(b->Tblk), free(b->K0), free(b->M0);
     memset(b, 0, sizeof *b);
 }
 

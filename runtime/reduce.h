@@ -45,6 +45,7 @@ typedef struct rd_basis {
     int nrows;
     int *rows;
     double *Trows;
+    double *Tblk; /* the same rows in blocks of four, each column's four side by side */
     /* what T was made from: the full K's and M's band arrays (ld × n each,
        half-bandwidth kk), for rd_build_like */
     int kk, ld;

@@ -27,11 +27,21 @@
  *    the orbit after 20 000 steps of that rub.
  * 5. A sweep point reuses the declared model's basis only when its K and
  *    M are the declared ones (another speed: yes; another bearing: no).
+ * 6. The basis' eigen-solves, done plane by plane when K and M leave the
+ *    bending planes apart: the kept modes' frequencies and the first left
+ *    out equal LAPACK's dsygvx on the whole interior (Craig–Bampton) or
+ *    the whole model (modes), dense, solved here, to 1e-9 relative; each
+ *    fixed-interface mode solves K_ii φ = ω² M_ii φ to 1e-9 and is M_ii-
+ *    orthonormal; the same with a cross-coupled bearing (kxy = kyx, in the
+ *    symmetric part), which couples the planes and takes the whole solve.
  */
 #include "tests/support/testlib.h"
 
+#include "runtime/band.h"
 #include "runtime/newmark.h"
 #include "runtime/reduce.h"
+
+#include <lapacke.h>
 
 #include <stdlib.h>
 #include <string.h>
@@ -313,8 +323,110 @@ static void reuse(void)
     ir_free(ir0), ir_free(ir1), ir_free(ir2);
 }
 
+/* The symmetric part of band matrix A at (r, c). */
+static double sym_at(const band_mat *A, int r, int c)
+{
+    return abs(r - c) <= A->k ? 0.5 * (band_get(A, r, c) + band_get(A, c, r)) : 0;
+}
+
+/* The symmetric parts of K and M at DOFs idx (n), dense, and their lowest
+   m + 1 frequencies by dsygvx, into w (n entries: LAPACK's). */
+static void dense_frequencies(const ts_system *s, const int *idx, int n, int m, double *w)
+{
+    double *K = malloc((size_t)n * n * sizeof *K), *M = malloc((size_t)n * n * sizeof *M);
+    double *Z = malloc((size_t)n * (m + 1) * sizeof *Z);
+    lapack_int found = 0, *ifail = malloc((size_t)n * sizeof *ifail);
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++) {
+            int r = idx[i], c = idx[j];
+            K[(size_t)j * n + i] = sym_at(s->K, r, c), M[(size_t)j * n + i] = sym_at(s->M, r, c);
+        }
+    CHECK(LAPACKE_dsygvx(LAPACK_COL_MAJOR, 1, 'V', 'I', 'U', n, K, n, M, n, 0, 0, 1, m + 1, 0.0,
+                         &found, w, Z, n, ifail) == 0 &&
+          found == m + 1);
+    for (int k = 0; k <= m; k++) w[k] = sqrt(w[k]);
+    free(K), free(M), free(Z), free(ifail);
+}
+
+/* A fixed-interface mode's residual ‖K_ii φ − ω² M_ii φ‖ / ‖K_ii φ‖ and
+   |φᵀ M_ii φ − 1| (φ: column c of T, zero on the boundary; K, M their
+   symmetric parts, which the basis is of). */
+static void mode_check(const ts_system *s, const rd_basis *b, int c, double w, double *res,
+                       double *norm)
+{
+    int n = s->n;
+    const double *phi = &b->T[(size_t)c * n];
+    unsigned char *isb = calloc((size_t)n, 1);
+    for (int k = 0; k < b->nb; k++) isb[b->bdof[k]] = 1;
+    double e = 0, a = 0, m = 0;
+    for (int i = 0; i < n; i++) {
+        if (isb[i]) continue;
+        double kp = 0, mp = 0;
+        for (int j = 0; j < n; j++)
+            kp += sym_at(s->K, i, j) * phi[j], mp += sym_at(s->M, i, j) * phi[j];
+        double d = kp - w * w * mp;
+        e += d * d, a += kp * kp, m += phi[i] * mp;
+    }
+    *res = sqrt(e / a), *norm = fabs(m - 1);
+    free(isb);
+}
+
+static void planes_one(const char *text, const char *what)
+{
+    ir_model *ir;
+    ts_system full;
+    build(text, &ir, &full);
+    int n = full.n, m = 8;
+    int *idx = malloc((size_t)n * sizeof *idx);
+    double *w = malloc((size_t)n * sizeof *w); /* dsygvx writes n */
+    for (int method = IR_REDUCE_MODES; method <= IR_REDUCE_CB; method++) {
+        ts_system red;
+        rd_basis b;
+        reduce(&full, method, m, &red, &b);
+        int ni = 0;
+        for (int i = 0, k = 0; i < n; i++) {
+            int bound = k < b.nb && b.bdof[k] == i;
+            if (bound) k++;
+            if (method == IR_REDUCE_MODES || !bound) idx[ni++] = i;
+        }
+        dense_frequencies(&full, idx, ni, m, w);
+        double worst = fabs(b.w_next - w[m]) / w[m], res = 0, norm = 0;
+        for (int k = 0; k < m; k++) {
+            worst = fmax(worst, fabs(b.w_modes[k] - w[k]) / w[k]);
+            if (method != IR_REDUCE_CB) continue;
+            double r, o;
+            mode_check(&full, &b, b.nb + k, b.w_modes[k], &r, &o);
+            res = fmax(res, r), norm = fmax(norm, o);
+        }
+        printf("%s, %s %d modes: frequencies against a dense solve %.3g, first left out %.6g "
+               "rad/s",
+               what, method == IR_REDUCE_CB ? "craig_bampton" : "modes", m, worst, b.w_next);
+        if (method == IR_REDUCE_CB) printf(", residual %.3g, M-norm %.3g", res, norm);
+        printf("\n");
+        CHECK(worst < 1e-9);
+        CHECK(res < 1e-9 && norm < 1e-9);
+        ts_free(&red), rd_free(&b);
+    }
+    free(idx), free(w);
+    ts_free(&full), ir_free(ir);
+}
+
+static void planes(void)
+{
+    planes_one(rotor, "isotropic bearings");
+    char text[2048];
+    snprintf(text, sizeof text, "%s", rotor);
+    char *at = strstr(text, "{ k 2e6 N/m; c 1000 N*s/m; }");
+    char coupled[2048];
+    snprintf(coupled, sizeof coupled,
+             "%.*s{ k 2e6 N/m; kxy 5e5 N/m; kyx 5e5 N/m; c 1000 N*s/m; }%s", (int)(at - text), text,
+             at + strlen("{ k 2e6 N/m; c 1000 N*s/m; }"));
+    planes_one(coupled, "a cross-coupled bearing");
+}
+
 int main(void)
 {
+    planes();
     reuse();
     all_modes();
     convergence();
