@@ -5,6 +5,11 @@
 # steady peak-to-peak over 16 revolutions at four stations and the rub's
 # largest force; the runs interleaved REPEATS times (full, each reduction,
 # full, ...), user + system CPU seconds of the whole `whirl run` process.
+# With valgrind installed (and INSTR unset or 1; INSTR=0 skips it), each
+# variant runs once more under callgrind: its instructions, the whole
+# process's, and their ratio to the full model's — the measure that does
+# not move with the machine's load.  VARIANTS picks the models (default
+# below; cbN: reduce craig_bampton N, modesN: reduce modes N).
 #
 #   bench/reduce.sh [REPEATS [BUILD_DIR [SETTLE [METHOD]]]]   (METHOD: newmark, rk4, dp54)
 set -euo pipefail
@@ -17,7 +22,8 @@ work=$(mktemp -d /tmp/whirl-reduce.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 model="$here/../models/dual_rotor_rub.rotor"
 n=$(grep -n '^analysis transient' "$model" | cut -d: -f1)
-variants="full cb10 cb20 modes10 modes20"
+variants=${VARIANTS:-"full cb8 cb10 cb20 modes8 modes10 modes20"}
+case " $variants " in *" full "*) ;; *) variants="full $variants" ;; esac
 for v in $variants; do
     case $v in
         full) r="" ;; cb*) r="reduce craig_bampton ${v#cb};" ;; modes*) r="reduce modes ${v#modes};" ;;
@@ -33,8 +39,19 @@ for i in $(seq "$repeats"); do
             --out "$work/$v" > /dev/null 2>&1
     done
 done
-echo "| model | CPU s (range over $repeats runs) | speed-up (medians) | pp LP.LPC | pp LP.LPT | pp HP.HPC | pp HP.HPT | max rub force | worst pp error |"
-echo "|---|---|---|---|---|---|---|---|---|"
+instr=${INSTR:-1}
+if [ "$instr" != 0 ] && command -v valgrind > /dev/null; then
+    for v in $variants; do
+        valgrind --tool=callgrind --callgrind-out-file=/dev/null "$build/whirl" run "$work/$v.rotor" \
+            --out "$work/$v.cg" 2>&1 > /dev/null | sed -n 's/.*Collected : \([0-9]*\).*/\1/p' \
+            > "$work/$v.instr"
+    done
+else
+    for v in $variants; do echo 0 > "$work/$v.instr"; done
+fi
+full_instr=$(cat "$work/full.instr")
+echo "| model | CPU s (range over $repeats runs) | speed-up (medians) | instructions | speed-up (instructions) | pp LP.LPC | pp LP.LPT | pp HP.HPC | pp HP.HPT | max rub force | worst pp error |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|"
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 full_med=$(for i in $(seq "$repeats"); do awk '{print $1 + $2}' "$work/full.time.$i"; done | median)
 full_row=$(tail -n 1 "$work/full/sweep/sweep.csv")
@@ -42,9 +59,10 @@ for v in $variants; do
     times=$(for i in $(seq "$repeats"); do awk '{print $1 + $2}' "$work/$v.time.$i"; done | sort -g)
     med=$(echo "$times" | median)
     row=$(tail -n 1 "$work/$v/sweep/sweep.csv")
-    echo "$full_row|$row|$v|$med|$full_med|$(echo "$times" | head -1)|$(echo "$times" | tail -1)" | awk -F'|' '{
+    echo "$full_row|$row|$v|$med|$full_med|$(echo "$times" | head -1)|$(echo "$times" | tail -1)|$(cat "$work/$v.instr")|$full_instr" | awk -F'|' '{
         split($1, f, ","); split($2, r, ","); worst = 0
         for (k = 4; k <= 7; k++) { e = (r[k] - f[k]) / f[k]; if (e < 0) e = -e; if (e > worst) worst = e }
-        printf "| %s | %.2f–%.2f | %.2f× | %.4e | %.4e | %.4e | %.4e | %.1f N | %.3f %% |\n",
-            $3, $6, $7, $5 / $4, r[4], r[5], r[6], r[7], r[8], 100 * worst }'
+        ins = $8 > 0 ? sprintf("%.3f G", $8 / 1e9) : "–"; ir = $8 > 0 ? sprintf("%.2f×", $9 / $8) : "–"
+        printf "| %s | %.2f–%.2f | %.2f× | %s | %s | %.4e | %.4e | %.4e | %.4e | %.1f N | %.3f %% |\n",
+            $3, $6, $7, $5 / $4, ins, ir, r[4], r[5], r[6], r[7], r[8], 100 * worst }'
 done
