@@ -86,7 +86,8 @@ static void sym_dense_at(const band_mat *A, const int *idx, int n, double *D)
    instructions a solve to dsygvx's 18 M (callgrind; the band reduction's
    rotations update an n × n Q), and shift-invert Lanczos (ARPACK) sees a
    rotor's x and y modes as double eigenvalues, which one Krylov space
-   finds one direction of (runtime/arnoldi.c).  0, or −1. */
+   finds one direction of (runtime/arnoldi.c).  w: n entries (dsygvx
+   writes them all).  0, or −1. */
 static int lowest_modes_dense(const band_mat *K, const band_mat *M, const int *idx, int n, int m,
                               double *w, double *Z)
 {
@@ -154,7 +155,7 @@ static int lowest_modes(const band_mat *K, const band_mat *M, const unsigned cha
     if (!planes_apart(K, M, idx, n, plane)) return lowest_modes_dense(K, M, idx, n, m, w, Z);
     int *gidx = malloc(((size_t)n + 1) * sizeof *gidx),
         *pos = malloc(((size_t)n + 1) * sizeof *pos);
-    double *gw = malloc(((size_t)3 * m + 3) * sizeof *gw);
+    double *gw = malloc(((size_t)n + 1) * sizeof *gw); /* dsygvx writes a group's ng */
     double *gz = malloc(((size_t)n * m + 1) * sizeof *gz);
     int rc = -1, ng[3] = {0, 0, 0}, want[3], at[3] = {0, 0, 0}, off[3];
     if (!gidx || !pos || !gw || !gz) goto done;
@@ -167,20 +168,18 @@ static int lowest_modes(const band_mat *K, const band_mat *M, const unsigned cha
     for (int g = 0; g < 3; g++) {
         want[g] = ng[g] < m ? ng[g] : m;
         zoff[g] = z, z += (size_t)ng[g] * want[g];
-        if (lowest_modes_dense(K, M, gidx + off[g], ng[g], want[g], gw + (size_t)g * m,
-                               gz + zoff[g]))
+        if (lowest_modes_dense(K, M, gidx + off[g], ng[g], want[g], gw + off[g], gz + zoff[g]))
             goto done;
     }
     memset(Z, 0, (size_t)n * m * sizeof *Z);
     for (int j = 0; j < m; j++) { /* the lowest left of the three, the x–z plane's at a tie */
         int best = -1;
         for (int g = 0; g < 3; g++)
-            if (at[g] < want[g] &&
-                (best < 0 || gw[(size_t)g * m + at[g]] < gw[(size_t)best * m + at[best]] ||
-                 (gw[(size_t)g * m + at[g]] == gw[(size_t)best * m + at[best]] && g == 1)))
+            if (at[g] < want[g] && (best < 0 || gw[off[g] + at[g]] < gw[off[best] + at[best]] ||
+                                    (gw[off[g] + at[g]] == gw[off[best] + at[best]] && g == 1)))
                 best = g;
         if (best < 0) goto done;
-        w[j] = gw[(size_t)best * m + at[best]];
+        w[j] = gw[off[best] + at[best]];
         const double *v = gz + zoff[best] + (size_t)at[best] * ng[best];
         for (int i = 0; i < ng[best]; i++) Z[IDX(pos[off[best] + i], j, n)] = v[i];
         at[best]++;
