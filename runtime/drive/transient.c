@@ -141,10 +141,9 @@ static int write_row(void *ctx, const double *row, int ncols)
 static int write_block(void *ctx, const double *rows, long nrows, int ncols)
 {
     writer *w = ctx;
-    for (long r = 0; r < nrows; r++) {
-        if (tab_row(w->csv, rows + r * ncols)) return w->fail_t = rows[r * ncols], 1;
-        rstat_cols_row(&w->stats, rows + r * ncols);
-    }
+    long done = tab_write_rows(w->csv, rows, nrows);
+    if (done < nrows) return w->fail_t = rows[(done > 0 ? done : 0) * ncols], 1;
+    rstat_cols_rows(&w->stats, rows, nrows);
     if (npy_stream_rows(w->npy, rows, nrows)) return w->fail_t = rows[0], 1;
     return 0;
 }

@@ -22,17 +22,30 @@ int rstat_cols_init(rstat_cols *s, int ncols)
     return 0;
 }
 
+/* One row into the columns' sums.  lo < x ? lo : x and hi > x ? hi : x are
+   what fmin and fmax give here (x finite, lo and hi never NaN): one
+   instruction each, minsd and maxsd, as glibc's fmin and fmax use, instead
+   of a call; the arrays are read through locals, which the stores cannot
+   change. */
 void rstat_cols_row(rstat_cols *s, const double *row)
 {
+    double *mean = s->mean, *m2 = s->m2, *lo = s->lo, *hi = s->hi;
+    long *count = s->count;
     s->nrows++;
     for (int i = 1; i < s->ncols; i++) {
-        double x = row[i], d = x - s->mean[i];
+        double x = row[i];
         if (!isfinite(x)) continue;
-        s->mean[i] += d / ++s->count[i];
-        s->m2[i] += d * (x - s->mean[i]);
-        s->lo[i] = fmin(s->lo[i], x);
-        s->hi[i] = fmax(s->hi[i], x);
+        double d = x - mean[i];
+        mean[i] += d / (double)++count[i];
+        m2[i] += d * (x - mean[i]);
+        lo[i] = lo[i] < x ? lo[i] : x;
+        hi[i] = hi[i] > x ? hi[i] : x;
     }
+}
+
+void rstat_cols_rows(rstat_cols *s, const double *rows, long nrows)
+{
+    for (long r = 0; r < nrows; r++) rstat_cols_row(s, rows + r * s->ncols);
 }
 
 void rstat_cols_write(jw *w, const rstat_cols *s, const char *const *names)

@@ -21,6 +21,8 @@ typedef struct rstat_cols {
    0, or −1 when out of memory (free with rstat_cols_free either way). */
 int rstat_cols_init(rstat_cols *s, int ncols);
 void rstat_cols_row(rstat_cols *s, const double *row);
+/* rstat_cols_row on each of nrows rows (row-major). */
+void rstat_cols_rows(rstat_cols *s, const double *rows, long nrows);
 /* "columns": [{name, min, max, mean, std}, …] and "rows" into the object
    being written. */
 void rstat_cols_write(jw *w, const rstat_cols *s, const char *const *names);

@@ -22,10 +22,12 @@ struct tab_writer {
     outfile o;  /* atomic mode: the temporary file (f == o.f) */
     int append; /* in-place mode: every row flushed, synced at most once a second */
     int ncols;
-    long rows;        /* written through this writer */
-    int err;          /* errno of the first failed write, or 0 */
-    char *path;       /* owned, for messages */
-    char *line;       /* a row's text, ncols·NF_G17_MAX bytes (owned) */
+    long rows;   /* written through this writer */
+    int err;     /* errno of the first failed write, or 0 */
+    char *path;  /* owned, for messages */
+    char *line;  /* a row's text, ncols·NF_G17_MAX bytes (owned) */
+    char *chunk; /* tab_write_rows' text of many rows, chunk_size bytes, or NULL */
+    size_t chunk_size;
     double last_sync; /* CLOCK_MONOTONIC of the last fsync (append mode) */
 };
 
@@ -196,6 +198,7 @@ static tab_writer *writer_new(const char *path, int ncols, int append, char *err
 
 static void writer_free(tab_writer *t)
 {
+    free(t->chunk);
     free(t->line);
     free(t->path);
     free(t);
@@ -221,19 +224,26 @@ tab_writer *tab_open(const char *path, int ncols, const char *const *names,
     return t;
 }
 
+/* The text of a row of ncols values, each field with its ',' or '\n',
+   into o (room for ncols·NF_G17_MAX bytes); the end of the text. */
+static char *row_text(int ncols, const double *values, char *o)
+{
+    for (int i = 0; i < ncols; i++) {
+        if (isnan(values[i]))
+            memcpy(o, "nan", 3), o += 3;
+        else
+            o += nf_g17(values[i], o); /* printf's "%.17g", byte for byte */
+        *o++ = i + 1 < ncols ? ',' : '\n';
+    }
+    return o;
+}
+
 int tab_row(tab_writer *t, const double *values)
 {
     if (!t || !values) return errno = EINVAL, -1;
     if (t->err) return errno = t->err, -1;
     errno = 0;
-    char *o = t->line; /* each field's text and its ',' or '\n' fit in NF_G17_MAX */
-    for (int i = 0; i < t->ncols; i++) {
-        if (isnan(values[i]))
-            memcpy(o, "nan", 3), o += 3;
-        else
-            o += nf_g17(values[i], o); /* printf's "%.17g", byte for byte */
-        *o++ = i + 1 < t->ncols ? ',' : '\n';
-    }
+    char *o = row_text(t->ncols, values, t->line);
     fwrite(t->line, 1, (size_t)(o - t->line), t->f);
     /* append mode: every row reaches the OS at once (it survives the process
        being killed); it reaches the disk (fsync) at most once a second, so
@@ -244,6 +254,46 @@ int tab_row(tab_writer *t, const double *values)
     }
     t->rows++;
     return 0;
+}
+
+enum { TAB_CHUNK = 1 << 16 }; /* bytes of text tab_write_rows gathers for one fwrite */
+
+/* The chunk's n bytes (rows rows) to the file; 0, or −1 with t->err. */
+static int put_chunk(tab_writer *t, size_t n, long rows)
+{
+    errno = 0;
+    if (n && (fwrite(t->chunk, 1, n, t->f) != n || ferror(t->f))) {
+        t->err = io_errno();
+        return errno = t->err, -1;
+    }
+    t->rows += rows;
+    return 0;
+}
+
+long tab_write_rows(tab_writer *t, const double *rows, long nrows)
+{
+    if (!t || nrows < 0 || (nrows > 0 && !rows)) return errno = EINVAL, -1;
+    size_t room = (size_t)t->ncols * NF_G17_MAX; /* the longest row */
+    if (!t->chunk && !t->append && !t->err) {
+        t->chunk_size = room > TAB_CHUNK ? 2 * room : TAB_CHUNK;
+        if (!(t->chunk = malloc(t->chunk_size))) t->chunk_size = 0;
+    }
+    if (!t->chunk) { /* append mode (each row flushed), or no memory for the chunk */
+        for (long r = 0; r < nrows; r++)
+            if (tab_row(t, rows + r * t->ncols)) return r;
+        return nrows;
+    }
+    if (t->err) return errno = t->err, 0;
+    long first = 0; /* the first row in the chunk */
+    char *o = t->chunk;
+    for (long r = 0; r < nrows; r++) {
+        if ((size_t)(o - t->chunk) + room > t->chunk_size) {
+            if (put_chunk(t, (size_t)(o - t->chunk), r - first)) return first;
+            o = t->chunk, first = r;
+        }
+        o = row_text(t->ncols, rows + r * t->ncols, o);
+    }
+    return put_chunk(t, (size_t)(o - t->chunk), nrows - first) ? first : nrows;
 }
 
 long tab_rows(const tab_writer *t)

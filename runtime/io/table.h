@@ -56,6 +56,12 @@ tab_writer *tab_open_append(const char *path, int ncols, const char *const *name
    error is reported again by tab_close. */
 int tab_row(tab_writer *t, const double *values);
 
+/* Write nrows rows of ncols values (row-major), as tab_row would one by
+   one, the text of many rows gathered in one fwrite.  Returns nrows, or
+   the rows before the first one that could not be written, with errno set
+   (the error is reported again by tab_close); −1 for bad arguments. */
+long tab_write_rows(tab_writer *t, const double *rows, long nrows);
+
 /* Rows written through this writer (not counting rows already present). */
 long tab_rows(const tab_writer *t);
 

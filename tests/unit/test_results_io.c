@@ -1,14 +1,15 @@
 /*
  * test_results_io.c — result-file writers: .npy (exact header bytes and an
- * independent reader), CSV tables (round trip, append after a torn write,
- * atomicity), the progress bar (silent when off, two threads), the run
- * metadata and the run's warnings (bounded, keyed, from threads).  A plain program: exits non-zero
- * on failure.
+ * independent reader), CSV tables (round trip, many rows at once against
+ * snprintf's text, the summary's column statistics by hand, append after a torn write, atomicity),
+ * the progress bar (silent when off, two threads), the run metadata and the run's warnings
+ * (bounded, keyed, from threads).  A plain program: exits non-zero on failure.
  */
 #include "runtime/base/json.h"
 #include "runtime/io/npy.h"
 #include "runtime/io/progress.h"
 #include "runtime/io/runinfo.h"
+#include "runtime/io/runstats.h"
 #include "runtime/io/table.h"
 
 #include <dirent.h>
@@ -290,6 +291,92 @@ static void test_csv_round_trip(void)
     const char *bad[2] = {"x", "line\nbreak"};
     CHECK(tab_open(in_dir("bad.csv"), 2, bad, NULL, err, sizeof err) == NULL);
     CHECK(access(in_dir("bad.csv"), F_OK) != 0);
+}
+
+/* tab_write_rows: 6 000 rows of 13 columns (about 1.3 MB of text, so many
+   chunks), given in pieces of 1, 7, 2 500 rows and the rest, against the
+   text made by snprintf's "%.17g" field by field ("nan" for a NaN, as the
+   header says), byte for byte; the same rows through an append-mode
+   writer (which writes row by row) too. */
+static void test_csv_block_rows(void)
+{
+    enum { ROWS = 6000, COLS = 13 };
+    char err[256], cell[64];
+    const char *names[COLS];
+    for (int c = 0; c < COLS; c++) names[c] = tab_name("c%d", c);
+    double *v = malloc(sizeof(double) * ROWS * COLS);
+    size_t cap = (size_t)ROWS * COLS * 26 + 4096, n = 0;
+    char *want = malloc(cap);
+    n += (size_t)snprintf(want, cap, "c0");
+    for (int c = 1; c < COLS; c++) n += (size_t)snprintf(want + n, cap - n, ",c%d", c);
+    want[n++] = '\n';
+    const double odd[] = {NAN, INFINITY, -INFINITY, -0.0, 0.0, 5e-324, DBL_MAX, 1e16, 1e-5};
+    uint64_t r = 88172645463325252u;
+    for (long i = 0; i < ROWS * COLS; i++) {
+        r ^= r << 13, r ^= r >> 7, r ^= r << 17;
+        double x = (double)(r >> 11) / 9007199254740992.0;
+        v[i] = i % 37 == 0 ? odd[i / 37 % 9] : (r & 1 ? -1 : 1) * pow(10, -12 + 20 * x);
+        if (isnan(v[i]))
+            strcpy(cell, "nan");
+        else
+            snprintf(cell, sizeof cell, "%.17g", v[i]);
+        n += (size_t)snprintf(want + n, cap - n, "%s%c", cell, i % COLS + 1 < COLS ? ',' : '\n');
+    }
+    const long piece[] = {1, 7, 2500, ROWS - 2508};
+    tab_writer *t = tab_open(in_dir("block.csv"), COLS, names, NULL, err, sizeof err);
+    tab_writer *a =
+        tab_open_append(in_dir("block_append.csv"), COLS, names, NULL, NULL, err, sizeof err);
+    CHECK(t != NULL && a != NULL);
+    for (int k = 0, at = 0; k < 4 && t && a; at += (int)piece[k++]) {
+        CHECK(tab_write_rows(t, v + (size_t)at * COLS, piece[k]) == piece[k]);
+        CHECK(tab_write_rows(a, v + (size_t)at * COLS, piece[k]) == piece[k]);
+    }
+    CHECK(tab_rows(t) == ROWS && tab_rows(a) == ROWS);
+    CHECK(tab_close(t, 1, err, sizeof err) == 0 && tab_close(a, 1, err, sizeof err) == 0);
+    for (int f = 0; f < 2; f++) {
+        size_t len = 0;
+        char *got = slurp(in_dir(f ? "block_append.csv" : "block.csv"), &len);
+        CHECK(got && len == n && memcmp(got, want, n) == 0);
+        free(got);
+    }
+    for (int c = 0; c < COLS; c++) free((void *)names[c]);
+    free(want), free(v);
+}
+
+/* The summary's column statistics (runstats.h) over rows k = 1 .. 1001 of
+   (time, k, 2k or NaN for odd k, k or ±inf every 10th, −k): by hand, the
+   mean of 1 .. N is (N + 1)/2 and the population std sqrt((N² − 1)/12) —
+   501 and sqrt(83500) for N = 1001; of the 500 even k (2k = 4j, j = 1 ..
+   500), 4 · 250.5 and 4 · sqrt((500² − 1)/12); the non-finite values are
+   left out (901 finite in the fourth column).  The block
+   update (rstat_cols_rows, in two pieces) gives the same bits as the row
+   update. */
+static void test_run_stats(void)
+{
+    enum { N = 1001, C = 5 };
+    double rows[N][C];
+    for (int k = 1; k <= N; k++) {
+        double *r = rows[k - 1];
+        r[0] = 0.1 * k, r[1] = k, r[2] = k % 2 ? NAN : 2.0 * k, r[4] = -k;
+        r[3] = k % 10 ? (double)k : k % 20 ? INFINITY : -INFINITY;
+    }
+    rstat_cols a, b;
+    CHECK(rstat_cols_init(&a, C) == 0 && rstat_cols_init(&b, C) == 0);
+    for (int k = 0; k < N; k++) rstat_cols_row(&a, rows[k]);
+    rstat_cols_rows(&b, rows[0], 400);
+    rstat_cols_rows(&b, rows[400], N - 400);
+    CHECK(a.nrows == N && b.nrows == N);
+    CHECK(fabs(a.mean[1] - 501) < 1e-12 * 501 &&
+          fabs(sqrt(a.m2[1] / a.count[1]) - sqrt(83500.0)) < 1e-12 * 289);
+    CHECK(a.count[2] == 500 && fabs(a.mean[2] - 1002) < 1e-12 * 1002);
+    CHECK(fabs(sqrt(a.m2[2] / a.count[2]) - 4 * sqrt((500.0 * 500 - 1) / 12)) < 1e-12 * 578);
+    CHECK(a.count[3] == N - 100 && a.lo[3] == 1 && a.hi[3] == N);
+    CHECK(a.lo[1] == 1 && a.hi[1] == N && a.lo[4] == -N && a.hi[4] == -1);
+    for (int c = 1; c < C; c++)
+        CHECK(same_bits(a.mean[c], b.mean[c]) && same_bits(a.m2[c], b.m2[c]) &&
+              same_bits(a.lo[c], b.lo[c]) && same_bits(a.hi[c], b.hi[c]) &&
+              a.count[c] == b.count[c]);
+    rstat_cols_free(&a), rstat_cols_free(&b);
 }
 
 /* Units in the header: "name [unit]" cells, read back as the bare name
@@ -777,6 +864,8 @@ int main(void)
     test_npy_round_trip();
     test_npy_stream();
     test_csv_round_trip();
+    test_csv_block_rows();
+    test_run_stats();
     test_csv_units();
     test_csv_append();
     test_csv_append_refusals();
