@@ -7,6 +7,9 @@
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 
 enum { RP_BLOCK_VALUES = 1 << 15 }; /* 256 KB of doubles a block */
 
@@ -31,6 +34,9 @@ struct rp_pipe {
 static void *rp_writer(void *arg)
 {
     rp_pipe *p = arg;
+#ifdef __linux__
+    prctl(PR_SET_NAME, "whirl writer", 0, 0, 0); /* its own line in top -H and perf */
+#endif
     pthread_mutex_lock(&p->lock);
     for (;;) {
         while (p->pending < 0 && !p->quit) pthread_cond_wait(&p->work, &p->lock);
