@@ -682,10 +682,10 @@ static inline int nf_digits(uint64_t m, int e, uint64_t *q, int *E)
     int p = 16 - x0, sh = -(e + ((p * 1741647) >> 19) - 127);
     const uint64_t hi = nf_pow10[p - NF_P_MIN].hi, lo = nf_pow10[p - NF_P_MIN].lo;
     nf_u128 ml = (nf_u128)m * lo, mh = (nf_u128)m * hi;
-    nf_u128 mid = (ml >> 64) + (uint64_t)mh; /* bits 64 .. 191 of R */
-    nf_u128 top = (mh >> 64) + (mid >> 64);  /* bits 128 .. of R */
-    nf_u128 upper = top << 64 | (uint64_t)mid, lower = (nf_u128)(uint64_t)mid << 64 | (uint64_t)ml;
-    uint64_t I = (uint64_t)(upper >> (sh - 64)), F = (uint64_t)(lower >> (sh - 64));
+    nf_u128 mid = (ml >> 64) + (uint64_t)mh; /* R's limbs: (uint64_t)ml, (uint64_t)mid, r2 */
+    uint64_t r1 = (uint64_t)mid, r2 = (uint64_t)(mh >> 64) + (uint64_t)(mid >> 64);
+    int up = 128 - sh, down = sh - 64; /* both in 2 .. 62 */
+    uint64_t I = r2 << up | r1 >> down, F = r1 << up | (uint64_t)ml >> down;
     const uint64_t half = (uint64_t)1 << 63;
     if (I < NF_E17) {
         if (F >= half - 4 && F <= half + 4) return -1; /* near a tie */
@@ -703,9 +703,10 @@ static inline int nf_digits(uint64_t m, int e, uint64_t *q, int *E)
    for the characters), first in the lowest byte: x split in halves of 4 digits, then pairs, then
    digits, each split done in every lane of the word at once (m / 100 = m·10486 >> 20 for m < 10^4,
    p / 10 = p·103 >> 10 for p < 100). */
-static inline uint64_t nf_eight(uint64_t x)
+static inline uint64_t nf_eight(uint32_t x)
 {
-    uint64_t v = x / 10000 | (x % 10000) << 32;
+    uint32_t h = x / 10000; /* in 32 bits: one multiply by a 32-bit constant */
+    uint64_t v = h | (uint64_t)(x - 10000 * h) << 32;
     uint64_t q = (v * 10486 >> 20) & 0x0000007f0000007fu;
     v = q | (v - 100 * q) << 16;
     q = (v * 103 >> 10) & 0x000f000f000f000fu;
@@ -719,29 +720,40 @@ static inline int nf_last_digit(uint64_t w)
     return (63 - __builtin_clzll(w)) >> 3;
 }
 
+/* "00" .. "99": an exponent's last two digits at once. */
+static const char nf_pairs[201] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
 /* Text of the 17 digits of q (10^16 ≤ q < 10^17) with decimal exponent E,
    as %.17g lays them out: fixed for −4 ≤ E < 17, else scientific; trailing
-   zeros of the fraction and a bare point dropped.  Built in t with copies
-   of fixed size (no loops, no calls), then all NF_G17_MAX bytes of it go
-   to buf: the longest text, "-d.ddddddddddddddddde-308", is 24 characters. */
+   zeros of the fraction and a bare point dropped.  Written with copies of
+   fixed size (no loops, no calls), each within buf's NF_G17_MAX bytes: the
+   longest text, "-d.ddddddddddddddddde-308", is 24 characters. */
 static int nf_layout(int neg, uint64_t q, int E, char *buf)
 {
-    char d[40], t[64]; /* the 17 digits (and room for the copies), the text */
-    uint64_t top = q / 100000000u;
-    uint64_t w1 = nf_eight(top % 100000000u), w2 = nf_eight(q % 100000000u);
+    char d[40];                    /* the 17 digits, and room for the fixed-size copies */
+    uint64_t top = q / 100000000u; /* < 10^9 */
+    uint32_t t8 = (uint32_t)top / 100000000u;
+    uint64_t w1 = nf_eight((uint32_t)top - 100000000u * t8);
+    uint64_t w2 = nf_eight((uint32_t)(q - 100000000u * top));
     int last = w2 ? 9 + nf_last_digit(w2) : w1 ? 1 + nf_last_digit(w1) : 0;
     w1 += 0x3030303030303030u, w2 += 0x3030303030303030u;
-    d[0] = (char)('0' + top / 100000000u);
+    d[0] = (char)('0' + t8);
     memcpy(d + 1, &w1, 8), memcpy(d + 9, &w2, 8);
-    char *o = t + neg;
-    t[0] = '-';
+    char *o = buf + neg;
+    buf[0] = '-';
     if (E >= 0 && E < 17) {
         memcpy(o, d, 17); /* the integer part, then the fraction after its point */
         if (last <= E) {
             o += E + 1;
         } else {
             o[E + 1] = '.';
-            memcpy(o + E + 2, d + E + 1, 16);
+            if (E < 14) /* ends by o + 31 */
+                memcpy(o + E + 2, d + E + 1, 16);
+            else /* two digits at most */
+                memcpy(o + E + 2, d + E + 1, 8);
             o += last + 2;
         }
     } else if (E < 0 && E >= -4) {
@@ -754,12 +766,11 @@ static int nf_layout(int neg, uint64_t q, int E, char *buf)
         o += last ? last + 2 : 1;
         int ae = E < 0 ? -E : E;
         *o++ = 'e', *o++ = E < 0 ? '-' : '+';
-        if (ae >= 100) *o++ = (char)('0' + ae / 100);
-        *o++ = (char)('0' + ae / 10 % 10), *o++ = (char)('0' + ae % 10);
+        if (ae >= 100) *o++ = (char)('0' + ae / 100), ae %= 100;
+        memcpy(o, nf_pairs + 2 * ae, 2), o += 2;
     }
     *o = '\0';
-    memcpy(buf, t, NF_G17_MAX);
-    return (int)(o - t);
+    return (int)(o - buf);
 }
 
 /* A finite v ≠ 0 (bits), or what nf_g17 hands to snprintf. */

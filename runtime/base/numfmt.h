@@ -17,9 +17,8 @@
 enum { NF_G17_MAX = 32 }; /* room for any result with its NUL */
 
 /* Write v as snprintf(buf, NF_G17_MAX, "%.17g", v) would, in the default
-   rounding mode (to nearest).  Returns the length, without the NUL.  All
-   NF_G17_MAX bytes of buf may be written (the text is at most 24 and its
-   NUL). */
+   rounding mode (to nearest).  Returns the length, without the NUL.  Bytes of
+   buf after the NUL, up to NF_G17_MAX, may be written too. */
 int nf_g17(double v, char *buf);
 
 /* The shortest of "%.15g", "%.16g" and "%.17g" that reads back to v ("0"
