@@ -30,6 +30,11 @@
 #   pipeline keeps up with the integration when writer < main and the
 #   writer has a core of its own.
 # - "whole": the wall time of the `whirl run` process.
+# - Instructions (with valgrind, unless NO_VALGRIND is set; one run each,
+#   `valgrind --tool=callgrind --separate-threads=yes`, 2 000 steps): the same three —
+#   in memory per step, whirl run's main thread per step (both less the
+#   20-step start-up), its writer thread per row.  They do not move with
+#   the load, and compare the two builds where the times cannot.
 # Each cell is the median of REPEATS (default 5) with the range in
 # brackets.  Not a test: only numbers from one run compare.
 # BENCH_SMOKE=1 (bench/smoke.sh): the 4-DOF model alone, 2 500 steps, one
@@ -82,13 +87,15 @@ cpu_ms() {
 }
 
 # case NAME MODEL DURATION STEP RECORD...: the model with this duration and
-# step, recording every step; NAME-start the same for 20 steps (start-up)
+# step, recording every step; NAME-start the same for 20 steps (start-up),
+# NAME-ins for 2 000 (the instruction counts)
 cases=()
 add_case() {
-    local name=$1 model=$2 dur=$3 step=$4 short
+    local name=$1 model=$2 dur=$3 step=$4 short ins
     shift 4
     short=$(awk -v s="$step" 'BEGIN { print 20 * s * 1e-6 }')
-    for v in "$name:$dur" "$name-start:$short"; do
+    ins=$(awk -v s="$step" 'BEGIN { print 2000 * s * 1e-6 }')
+    for v in "$name:$dur" "$name-start:$short" "$name-ins:$ins"; do
         sed -e "s/duration [0-9.]* s;/duration ${v#*:} s;/" -e "s/step [0-9.]* us;/step $step us;/" \
             "$here/../models/$model.rotor" > "$work/${v%%:*}.rotor"
         echo "${v#*:} $(awk -v s="$step" 'BEGIN { print s * 1e-6 }') $*" > "$work/${v%%:*}.args"
@@ -155,6 +162,32 @@ for name in "${cases[@]}"; do
     fi
 done
 
+# instructions WHIRL NAME TAG: a line "memory main writer" of instruction
+# counts into NAME.TAG-cg-ins and NAME.TAG-cg-start (callgrind, one thread a file)
+instructions() {
+    local whirl=$1 name=$2 tag=$3 args v o
+    for v in "$name-start" "$name-ins"; do
+        read -r -a args < "$work/$v.args"
+        o=$work/cg-$tag-$v
+        valgrind --tool=callgrind --callgrind-out-file="$o-mem" "$whirl" script "$work/memory.lua" \
+            "$work/$v.rotor" "${args[@]}" > /dev/null 2>&1
+        valgrind --tool=callgrind --separate-threads=yes --callgrind-out-file="$o-run" "$whirl" run \
+            "$work/$v.rotor" --analysis transient --out "$work/cg-$tag-$v" -q > /dev/null 2>&1
+        # the main thread's file ends in -01, the others' (the writer) follow
+        awk '/^totals:/ { t[FILENAME] = $2 } END {
+            for (f in t) if (f ~ /-mem$/) m = t[f]; else if (f ~ /-01$/) r = t[f]; else w += t[f]
+            print m, r, w + 0 }' "$o-mem" "$o-run"-* > "$work/$name.$tag-cg${v#"$name"}"
+    done
+}
+use_valgrind=0
+if [ "$smoke" != 1 ] && [ -z "${NO_VALGRIND:-}" ] && command -v valgrind > /dev/null; then
+    use_valgrind=1
+    for name in "${cases[@]}"; do
+        instructions "$build/whirl" "$name" after
+        if [ -n "$before" ]; then instructions "$before/whirl" "$name" before; fi
+    done
+fi
+
 # med FORMAT SCALE: the median and range of stdin's numbers, times SCALE
 med() {
     sort -g | awk -v f="$1" -v s="$2" '{ v[NR] = $1 * s } END {
@@ -185,4 +218,20 @@ for name in "${cases[@]}"; do
             "$name" "$steps" "$tag" "$mem" "$run" "$ratio" "$whole" "$cm" "$cr" "$cw" "$g"
     done
 done
+if [ "$use_valgrind" = 1 ]; then
+    printf '\nInstructions (callgrind, one run of 2 000 steps each; start-up less):\n\n'
+    printf '| model | build | in memory, a step | whirl run main thread, a step | writer thread, a row | writer / main |\n'
+    printf '|---|---|---|---|---|---|\n'
+    for name in "${cases[@]}"; do
+        steps=2000
+        for tag in before after; do
+            [ -f "$work/$name.$tag-cg-ins" ] || continue
+            read -r m r w < "$work/$name.$tag-cg-ins"
+            read -r m0 r0 _ < "$work/$name.$tag-cg-start"
+            awk -v n="$name" -v t="$tag" -v s="$steps" -v m="$m" -v r="$r" -v w="$w" -v m0="$m0" -v r0="$r0" 'BEGIN {
+                a = (m - m0) / (s - 20); b = (r - r0) / (s - 20); c = w / (s + 1)
+                printf "| %s | %s | %.0f | %.0f | %.0f | %.2f |\n", n, t, a, b, c, c / b }'
+        done
+    done
+fi
 printf '\nload at the end %s\n' "$(cut -d' ' -f1-3 /proc/loadavg)"
