@@ -76,7 +76,7 @@ under_perf() {
 # the process's) and of its other threads (the writer), 0.1 ms a sample
 cpu_ms() {
     if [ "$use_perf" != 1 ]; then
-        echo "nan nan"
+        echo "- -"
         return
     fi
     perf report -i "$1" --sort pid -n --stdio 2> /dev/null | awk '
@@ -190,8 +190,8 @@ fi
 
 # med FORMAT SCALE: the median and range of stdin's numbers, times SCALE
 med() {
-    sort -g | awk -v f="$1" -v s="$2" '{ v[NR] = $1 * s } END {
-        if (NR == 0 || v[1] != v[1]) { print "–"; exit }
+    sort -g | awk -v f="$1" -v s="$2" '{ v[NR] = $1 * s; if ($1 == "-") none = 1 } END {
+        if (NR == 0 || none) { print "–"; exit }
         m = NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2
         if (NR == 1) printf f "\n", m; else printf f " [" f "–" f "]\n", m, v[1], v[NR] }'
 }
@@ -204,14 +204,14 @@ for name in "${cases[@]}"; do
     for tag in before after; do
         f=$work/$name.$tag
         [ -f "$f" ] || continue
-        s0=$(awk '{ m += $1; r += $2 } END { print m / NR, r / NR }' "$f-start") # start-up CPU, ms
+        s0=$(awk '{ m += $1; r += $2 } END { print m / NR, r / NR }' "$f-start") # start-up CPU, ms (0 without perf)
         mem=$(awk '{ print $1 }' "$f" | med "%.0f" 1e-3)
         run=$(awk '{ print $2 }' "$f" | med "%.0f" 1e-3)
         ratio=$(awk '{ print $2 / $1 }' "$f" | med "%.2f" 1)
         whole=$(awk '{ print $3 }' "$f" | med "%.3f" 1)
-        cm=$(awk -v s="${s0% *}" -v n="$steps" '{ print ($4 - s) / n }' "$f" | med "%.3f" 1e3)
-        cr=$(awk -v s="${s0#* }" -v n="$steps" '{ print ($5 - s) / n }' "$f" | med "%.3f" 1e3)
-        cw=$(awk -v n="$steps" '{ print $6 / (n + 1) }' "$f" | med "%.3f" 1e3)
+        cm=$(awk -v s="${s0% *}" -v n="$steps" '{ print $4 == "-" ? "-" : ($4 - s) / n }' "$f" | med "%.3f" 1e3)
+        cr=$(awk -v s="${s0#* }" -v n="$steps" '{ print $5 == "-" ? "-" : ($5 - s) / n }' "$f" | med "%.3f" 1e3)
+        cw=$(awk -v n="$steps" '{ print $6 == "-" ? "-" : $6 / (n + 1) }' "$f" | med "%.3f" 1e3)
         g=–
         [ "$tag" = after ] && g=$(awk '{ print $1 }' "$work/$name.gen" | med "%.0f" 1e-3)
         printf '| %s | %d | %s | %s k | %s k | %s | %s | %s | %s | %s | %s k |\n' \
