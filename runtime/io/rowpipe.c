@@ -15,18 +15,18 @@ enum { RP_BLOCK_VALUES = 1 << 15 }; /* 256 KB of doubles a block */
 
 struct rp_pipe {
     int ncols;
-    long cap;         /* rows a block */
-    double *block[2]; /* the one filling and the one the sink may hold */
-    int fill;         /* the block being filled */
-    long n;           /* its rows */
+    long cap;                 /* rows a block */
+    double *block[RP_BLOCKS]; /* a ring: the sink's from head on, then the one filling */
+    long rows[RP_BLOCKS];     /* of each block handed to the sink */
+    int head, queued;         /* the sink's next block; blocks handed and not yet done */
+    int fill;                 /* the block being filled: (head + queued) % RP_BLOCKS */
+    long n;                   /* its rows */
     rp_sink sink;
     void *ctx;
     int threaded;
     pthread_t thread;
     pthread_mutex_t lock;
     pthread_cond_t work, idle;
-    int pending; /* the block handed to the sink and not yet done, or −1 */
-    long pending_n;
     int quit;
     int err; /* errno of the sink's first failure, or 0 */
 };
@@ -39,17 +39,17 @@ static void *rp_writer(void *arg)
 #endif
     pthread_mutex_lock(&p->lock);
     for (;;) {
-        while (p->pending < 0 && !p->quit) pthread_cond_wait(&p->work, &p->lock);
-        if (p->pending < 0) break; /* quit, and nothing left */
-        int b = p->pending, skip = p->err != 0;
-        long nb = p->pending_n;
+        while (p->queued == 0 && !p->quit) pthread_cond_wait(&p->work, &p->lock);
+        if (p->queued == 0) break; /* quit, and nothing left */
+        int b = p->head, skip = p->err != 0;
+        long nb = p->rows[b];
         pthread_mutex_unlock(&p->lock);
         errno = 0;
         int rc = skip ? 0 : p->sink(p->ctx, p->block[b], nb, p->ncols);
         int e = rc ? (errno ? errno : EIO) : 0;
         pthread_mutex_lock(&p->lock);
         if (e && !p->err) p->err = e;
-        p->pending = -1;
+        p->head = (p->head + 1) % RP_BLOCKS, p->queued--;
         pthread_cond_broadcast(&p->idle);
     }
     pthread_mutex_unlock(&p->lock);
@@ -63,10 +63,13 @@ rp_pipe *rp_open(int ncols, rp_sink sink, void *ctx, int threaded)
     if (!p) return NULL;
     p->ncols = ncols;
     p->cap = RP_BLOCK_VALUES / ncols > 0 ? RP_BLOCK_VALUES / ncols : 1;
-    p->sink = sink, p->ctx = ctx, p->pending = -1;
-    for (int b = 0; b < 2; b++) p->block[b] = malloc((size_t)p->cap * ncols * sizeof(double));
-    if (!p->block[0] || !p->block[1]) {
-        free(p->block[0]), free(p->block[1]), free(p);
+    p->sink = sink, p->ctx = ctx;
+    int ok = 1;
+    for (int b = 0; b < RP_BLOCKS; b++)
+        ok &= (p->block[b] = malloc((size_t)p->cap * ncols * sizeof(double))) != NULL;
+    if (!ok) {
+        for (int b = 0; b < RP_BLOCKS; b++) free(p->block[b]);
+        free(p);
         return errno = ENOMEM, NULL;
     }
     pthread_mutex_init(&p->lock, NULL);
@@ -76,7 +79,8 @@ rp_pipe *rp_open(int ncols, rp_sink sink, void *ctx, int threaded)
     return p;
 }
 
-/* The filled block to the sink (or, unthreaded, through it); 0 or −1. */
+/* The filled block to the sink (or, unthreaded, through it), then a free
+   block to fill, waiting for one only when all are the sink's; 0 or −1. */
 static int rp_hand_off(rp_pipe *p)
 {
     if (!p->threaded) {
@@ -87,15 +91,16 @@ static int rp_hand_off(rp_pipe *p)
         return p->err ? (errno = p->err, -1) : 0;
     }
     pthread_mutex_lock(&p->lock);
-    while (p->pending >= 0) pthread_cond_wait(&p->idle, &p->lock);
     int e = p->err;
     if (!e) {
-        p->pending = p->fill, p->pending_n = p->n;
+        p->rows[p->fill] = p->n, p->queued++;
         pthread_cond_signal(&p->work);
+        while (p->queued == RP_BLOCKS) pthread_cond_wait(&p->idle, &p->lock);
+        e = p->err;
     }
     pthread_mutex_unlock(&p->lock);
     if (e) return errno = e, -1;
-    p->fill ^= 1, p->n = 0;
+    p->fill = (p->fill + 1) % RP_BLOCKS, p->n = 0;
     return 0;
 }
 
@@ -112,7 +117,7 @@ int rp_close(rp_pipe *p)
     if (p->n > 0) rp_hand_off(p);
     if (p->threaded) {
         pthread_mutex_lock(&p->lock);
-        while (p->pending >= 0) pthread_cond_wait(&p->idle, &p->lock);
+        while (p->queued > 0) pthread_cond_wait(&p->idle, &p->lock);
         p->quit = 1;
         pthread_cond_signal(&p->work);
         pthread_mutex_unlock(&p->lock);
@@ -122,6 +127,7 @@ int rp_close(rp_pipe *p)
     pthread_cond_destroy(&p->work);
     pthread_cond_destroy(&p->idle);
     pthread_mutex_destroy(&p->lock);
-    free(p->block[0]), free(p->block[1]), free(p);
+    for (int b = 0; b < RP_BLOCKS; b++) free(p->block[b]);
+    free(p);
     return e ? (errno = e, -1) : 0;
 }
