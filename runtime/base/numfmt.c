@@ -10,14 +10,15 @@
  * c ∈ [2^127, 2^128) is truncated (C − 1 < c ≤ C for the exact C), s =
  * floor(p·log2 10) − 127 = (p·1741647 >> 19) − 127.  Then R = m·c (two
  * 64 × 64-bit products, exact in 192 bits) and x·2^sh, sh = −(e + s) ∈
- * [123, 126], lies in [R, R + m): x − R·2^−sh < 2^53 − 123 = 2^−70.  The
+ * [123, 126], lies in [R, R + m): x − R·2^−sh < 2^(53 − 123) = 2^−70.  The
  * integer part I and 64 fraction bits F of R·2^−sh thus bound x:
  * I + F·2^−64 ≤ x < I + (F + 2)·2^−64.  Rounding to nearest is decided
  * unless that interval reaches a tie (F within a few units of 2^63; after
  * the division by 10, a remainder of 5 with F near 0 or of 4 with F near
  * 2^64); then, and for what is not finite, snprintf decides.  The table was
  * made with Python's exact fractions, for p = −291 .. 340:
- *     c = floor(Fraction(10)**p / 2**s), asserting 2**127 <= c < 2**128.
+ *     c = floor(Fraction(10)**p / 2**s), asserting 2**127 <= c < 2**128
+ * (which checks the formula for s too), and sh ∈ [123, 126] for every e.
  */
 #include "runtime/base/numfmt.h"
 
