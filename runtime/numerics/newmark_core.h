@@ -616,20 +616,42 @@ NMK_COLD int nmk_init(const nmk_sys *y, const nmk_mats *mat, nmk_state *s, const
 }
 #endif
 
+/* The predictors q̃ = q + h v + h² (½ − β) a, ṽ = v + (1 − γ) h a and the
+   vectors the linear part multiplies, c0 q̃ (xm) and c1 q̃ − ṽ (xd), two
+   DOFs a pass: separate arrays (restrict), so gcc and clang pair each
+   pass's two DOFs into SSE2 vectors at -O2 (a loop of run-time length
+   stays scalar there).  Each entry is the same operations in the same
+   order as one DOF at a time: the same numbers. */
+static inline void nmk_predict(int n, double h, double be, double ga, const double *restrict q,
+                               const double *restrict v, const double *restrict a,
+                               double *restrict qt, double *restrict vt, double *restrict xm,
+                               double *restrict xd)
+{
+    double c0 = 1.0 / (be * h * h), c1 = ga / (be * h);
+    double ha = h * h * (0.5 - be), va = (1.0 - ga) * h;
+    int i = 0;
+    for (; i + 2 <= n; i += 2) {
+        double q0 = q[i] + h * v[i] + ha * a[i], q1 = q[i + 1] + h * v[i + 1] + ha * a[i + 1];
+        double v0 = v[i] + va * a[i], v1 = v[i + 1] + va * a[i + 1];
+        qt[i] = q0, qt[i + 1] = q1, vt[i] = v0, vt[i + 1] = v1;
+        xm[i] = c0 * q0, xm[i + 1] = c0 * q1;
+        xd[i] = c1 * q0 - v0, xd[i + 1] = c1 * q1 - v1;
+    }
+    for (; i < n; i++) {
+        qt[i] = q[i] + h * v[i] + ha * a[i];
+        vt[i] = v[i] + va * a[i];
+        xm[i] = c0 * qt[i];
+        xd[i] = c1 * qt[i] - vt[i];
+    }
+}
+
 /* b = f_ext + c0 M q̃ + D (c1 q̃ − ṽ) (in s->b), D at the factorisation:
    one pass over the rows of M and D side by side. */
 static inline void nmk_linear_predictor(const nmk_sys *y, nmk_state *s)
 {
     int n = y->n, k = y->k, w = band_ops_width(k);
-    double h = s->o.h, be = s->o.beta, ga = s->o.gamma;
-    double c0 = 1.0 / (be * h * h), c1 = ga / (be * h);
-    double *restrict xm = s->xm + k, *restrict xd = s->xd + k;
-    for (int i = 0; i < n; i++) {
-        s->qt[i] = s->q[i] + h * s->v[i] + h * h * (0.5 - be) * s->a[i];
-        s->vt[i] = s->v[i] + (1.0 - ga) * h * s->a[i];
-        xm[i] = c0 * s->qt[i];
-        xd[i] = c1 * s->qt[i] - s->vt[i];
-    }
+    double h = s->o.h;
+    nmk_predict(n, h, s->o.beta, s->o.gamma, s->q, s->v, s->a, s->qt, s->vt, s->xm + k, s->xd + k);
     y->external(s->mat.ctx, s->t + h, s->w, s->alpha, s->theta, s->b);
     for (int i = 0; i < n; i++)
         s->b[i] +=
@@ -1032,6 +1054,34 @@ static inline int nmk_restart_at_event(const nmk_sys *y, nmk_state *s, char *err
     return nmk_initial_acceleration(y, s, err, errsize);
 }
 
+/* The step's end from its displacements y (s->b): a = c0 (y − q̃),
+   v = ṽ + γh a, q = y, two DOFs a pass as nmk_predict (the same numbers);
+   returns the sum of the q in two partial sums, whose only use is to tell
+   whether one is not finite. */
+static inline double nmk_update(int n, double c0, double gh, const double *restrict y,
+                                const double *restrict qt, const double *restrict vt,
+                                double *restrict q, double *restrict v, double *restrict a)
+{
+    double s0 = 0, s1 = 0;
+    int i = 0;
+    for (; i + 2 <= n; i += 2) {
+        double y0 = y[i], y1 = y[i + 1];
+        double a0 = c0 * (y0 - qt[i]), a1 = c0 * (y1 - qt[i + 1]);
+        v[i] = vt[i] + gh * a0, v[i + 1] = vt[i + 1] + gh * a1;
+        a[i] = a0, a[i + 1] = a1;
+        q[i] = y0, q[i + 1] = y1;
+        s0 += y0, s1 += y1;
+    }
+    for (; i < n; i++) {
+        double a0 = c0 * (y[i] - qt[i]);
+        v[i] = vt[i] + gh * a0;
+        a[i] = a0;
+        q[i] = y[i];
+        s0 += y[i];
+    }
+    return s0 + s1;
+}
+
 /* Advance one step of s->o.h, to t_end.  0, or −1 with a message naming
    the time and element; on −1, q, v, a and t are still the step's start. */
 static inline int nmk_step_to(const nmk_sys *y, nmk_state *s, double t_end, char *err,
@@ -1069,14 +1119,7 @@ static inline int nmk_step_to(const nmk_sys *y, nmk_state *s, double t_end, char
         rc = nmk_solve_step(y, s, err, errsize);
     }
     if (rc) return -1;
-    double sum = 0;
-    for (int i = 0; i < n; i++) {
-        double q1 = s->b[i], a1 = c0 * (q1 - s->qt[i]);
-        s->v[i] = s->vt[i] + ga * h * a1;
-        s->a[i] = a1;
-        s->q[i] = q1;
-        sum += q1;
-    }
+    double sum = nmk_update(n, c0, ga * h, s->b, s->qt, s->vt, s->q, s->v, s->a);
     s->t = t_end;
     int fired = y->watch ? y->watch(s->mat.ctx, s->t, s->out) : 0;
     if (fired && s->stats.triggers == 0) s->stats.trigger_t = s->t;
