@@ -57,6 +57,17 @@ if(NOT rc EQUAL 0)
 endif()
 expect(1 "the band matrices compiled in from .*/params.bands do not belong to this solver \\(its contents are not this solver's\\): build it again"
   ${WORK}/params_other --duration 1ms --out ${WORK}/other -q)
+# without its .bands file, params.c does not compile, and the compiler says
+# which file is missing and what to do (not the assembler's "file not found")
+file(RENAME ${WORK}/params.bands ${WORK}/params.bands.away)
+execute_process(COMMAND ${CC} -O2 -std=c11 -DWHIRL_LAPACK -o ${WORK}/params_none ${WORK}/params.c
+  ${bindir}/libwhirl_solver_core.a -llapack -lm -lpthread RESULT_VARIABLE rc ERROR_VARIABLE err
+  OUTPUT_VARIABLE out)
+file(RENAME ${WORK}/params.bands.away ${WORK}/params.bands)
+if(rc EQUAL 0 OR NOT "${err}${out}" MATCHES "band matrices of this solver: ${WORK}/params.bands"
+   OR NOT "${err}${out}" MATCHES "\\.bands file is not at the path above: put it back there, or run whirl build")
+  message(FATAL_ERROR "params.c without its .bands: exit ${rc}, not the message expected:\n${err}${out}")
+endif()
 # a solver's path that the assembler's string cannot hold keeps them as C text
 set(odd "${WORK}/o\"ut")
 expect(0 "" ${WHIRL} build ${J} -o ${odd} -q)

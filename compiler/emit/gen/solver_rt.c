@@ -803,6 +803,18 @@ static const dv_ranks gen_mpi = {
 
 /* --- the band matrices ---------------------------------------------------------------- */
 
+/* The assembler includes the band matrices from GEN_BANDS_FILE, an absolute
+   path; where the file is not there (the .c copied or moved without it,
+   or the .bands deleted), the assembler's own message names neither what
+   the file is nor what to do.  So the preprocessor looks first (gcc ≥ 5,
+   clang: __has_include) and says both. */
+#if GEN_BANDS && defined(__has_include)
+#if !__has_include(GEN_BANDS_FILE)
+#pragma message("the band matrices of this solver: " GEN_BANDS_FILE)
+#error "this solver's .bands file is not at the path above: put it back there, or run whirl build"
+#endif
+#endif
+
 #if GEN_BANDS
 /* The model's values with its band matrices and load from the bytes the
    assembler included (emit_model.c's write_bands): 0, or 1 with a message
