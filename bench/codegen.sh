@@ -17,7 +17,10 @@
 # model, assembling, integrating, writing the results; for (b) the same
 # less the parsing; for (c) reading --write-system's file, integrating).
 # Not a test: machines are noisy, so only the ratios within one run mean
-# much.
+# much.  Where valgrind is installed (and NO_VALGRIND is not set), the
+# table "instructions per step" counts each back end's instructions with
+# callgrind, which the load does not change: the measure to trust when
+# the times above disagree from one run to the next.
 #
 # BENCH_SMOKE=1 (bench/smoke.sh, the test bench_smoke): one short run of the
 # smallest model each way, a short sweep, no build timing; the numbers mean
@@ -115,6 +118,28 @@ awk 'function r(s, c) { return c > 0 ? s / c : 0 }
      function q(x, y) { return x > 0 && y > 0 ? sprintf("%.2f", x / y) : "-" }
      { a = r($3, $4); b = r($3, $5); c = r($3, $6)
        printf "| %s | %d | %s | %s | %s | %s | %s |\n", $1, $2, f(a), f(b), f(c), q(b, a), q(c, b) }' "$work/whole"
+
+# instructions per step by callgrind: the difference of a run of 500 and of
+# 1500 steps, over the 1000 between, so start-up (parsing, assembling,
+# reading the system file) cancels; the load of the machine does not
+# change it, where the times above vary by up to 2x between runs
+if [ "$smoke" != 1 ] && [ -z "${NO_VALGRIND:-}" ] && command -v valgrind > /dev/null; then
+    printf '\nthousands of instructions per step (callgrind, the 1000 steps between a run of 500 and one of 1500;\n'
+    printf 'the ratios as speeds, as above: the instructions of the second over the first):\n\n%s\n|---|---|---|---|---|---|---|\n' "$head"
+    ir() { valgrind --tool=callgrind --callgrind-out-file=/dev/null "$@" 2>&1 | sed -n 's/.*Collected : //p'; }
+    for m in $models; do
+        h=$(sed -n 's/^step \([0-9.e+-]*\) .*/\1/p' "$work/$m.sys")
+        d1=$(awk -v h="$h" 'BEGIN { printf "%.9gs", 500 * h }') d2=$(awk -v h="$h" 'BEGIN { printf "%.9gs", 1500 * h }')
+        i1=$(ir "$whirl" run "$work/$m.rotor" --analysis transient --out "$work/ci" -q --duration "$d1")
+        i2=$(ir "$whirl" run "$work/$m.rotor" --analysis transient --out "$work/ci" -q --duration "$d2")
+        g1=$(ir "$work/$m" --analysis transient --out "$work/cg" -q --duration "$d1")
+        g2=$(ir "$work/$m" --analysis transient --out "$work/cg" -q --duration "$d2")
+        h1=$(ir "$work/hand" "$work/$m.sys" --steps 500) h2=$(ir "$work/hand" "$work/$m.sys" --steps 1500)
+        dofs=$(sed -n 's/^n \([0-9]*\) .*/\1/p' "$work/$m.sys")
+        awk -v m="$m" -v d="$dofs" -v a=$((i2 - i1)) -v b=$((g2 - g1)) -v c=$((h2 - h1)) 'BEGIN {
+            printf "| %s | %d | %.1f | %.1f | %.1f | %.3f | %.3f |\n", m, d, a / 1e6, b / 1e6, c / 1e6, a / b, b / c }'
+    done
+fi
 
 if [ "$smoke" != 1 ]; then
     printf '\ncost per step of the generated solver, FE shaft:\n\n| model | DOFs | us/step | ns/step/DOF |\n|---|---|---|---|\n'
