@@ -110,11 +110,17 @@ static inline double band_ops_dot2(int w, const double *restrict a1, const doubl
 /* A dgbtrf factorisation rearranged for the solves of the time loop: L's
    k multipliers a column, U compact with its actual superdiagonals ku (k
    without row interchanges, up to 2k with), U's diagonal as reciprocals,
-   0-based pivots.  l: k·n, u: (2k + 1)·n, rd, piv: n entries. */
+   0-based pivots.  l: k·n, u: (2k + 1)·n, rd, piv: n entries; ext: 2n,
+   each column's extent: ext[j] the last of L's multipliers in column j
+   that is not zero (1 … k, 0: none), ext[n + j] the highest of U's
+   superdiagonals there that is not zero (0 … ku).  A band wider than most
+   of its columns (a model of several rotors: the dual rotor's k = 11
+   holds 41 % of U's entries and half of L's nonzero) is then solved over
+   its columns' own extents. */
 typedef struct band_ops_split {
     int n, k, ku, pivoted;
     double *l, *u, *rd;
-    int *piv;
+    int *piv, *ext;
 } band_ops_split;
 
 static inline void band_ops_split_lu(int ld, const double *lu, const int *ipiv, band_ops_split *f)
@@ -136,6 +142,14 @@ static inline void band_ops_split_lu(int ld, const double *lu, const int *ipiv, 
             f->u[(ku - d) + (size_t)j * (ku + 1)] = d <= j ? lu[(kd - d) + (size_t)j * ld] : 0.0;
         f->rd[j] = 1.0 / lu[kd + (size_t)j * ld];
     }
+    for (int j = 0; j < n; j++) {
+        int el = 0, eu = 0;
+        for (int i = k < n - 1 - j ? k : n - 1 - j; i >= 1 && !el; i--)
+            if (f->l[(i - 1) + (size_t)j * k] != 0.0) el = i;
+        for (int d = ku < j ? ku : j; d >= 1 && !eu; d--)
+            if (f->u[(ku - d) + (size_t)j * (ku + 1)] != 0.0) eu = d;
+        f->ext[j] = el, f->ext[n + j] = eu;
+    }
 }
 
 /* Solve A x = b in place with a split factorisation.  Both sweeps are
@@ -143,7 +157,12 @@ static inline void band_ops_split_lu(int ld, const double *lu, const int *ipiv, 
    of a link: the next unknown is updated first and carried in a register,
    then the rest of the column; U's diagonal is applied as a product.  The
    column updates stay scalar: their window slides by one entry a column,
-   so vector loads would straddle the last column's stores. */
+   so vector loads would straddle the last column's stores.  Each column
+   is updated over its extent (band_ops_split.ext) only: the entries left
+   out are exact zeros, whose update b − 0·t is b for every b but −0, and
+   no entry is −0 before it is final (a right-hand side that has none
+   gets none: x − y is −0 only for x = −0), so the numbers are those of
+   the whole band's loops. */
 static inline void band_ops_solve_split(const band_ops_split *f, double *restrict b)
 {
     const int n = f->n, k = f->k, ku = f->ku;
@@ -159,7 +178,7 @@ static inline void band_ops_solve_split(const band_ops_split *f, double *restric
         }
         b[j] = bj;
         const double *restrict col = l + (size_t)j * k; /* col[i − 1] = L(j + i, j) */
-        int lm = k < n - 1 - j ? k : n - 1 - j;
+        int lm = f->ext[j];                             /* ≤ min(k, n − 1 − j) */
         double next = b[j + 1] - col[0] * bj;
         for (int i = 2; i <= lm; i++) b[j + i] -= col[i - 1] * bj;
         bj = next;
@@ -175,7 +194,7 @@ static inline void band_ops_solve_split(const band_ops_split *f, double *restric
             bj = b[j - 1];
             continue;
         }
-        int lo = j - ku > 0 ? j - ku : 0;
+        int lo = j - f->ext[n + j]; /* ≥ max(j − ku, 0) */
         bj = b[j - 1] - col[j - 1] * t;
         for (int i = lo; i < j - 1; i++) b[i] -= col[i] * t;
     }

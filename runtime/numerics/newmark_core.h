@@ -261,6 +261,7 @@ NMK_COLD void nmk_free(nmk_state *s)
     free(s->ipiv);
     free(s->piv_s);
     free(s->F.piv);
+    free(s->F.ext);
     memset(s, 0, sizeof *s);
 }
 #endif
@@ -281,6 +282,7 @@ NMK_COLD int nmk_alloc(const nmk_sys *y, nmk_state *s)
     s->F.u = nmk_vec((size_t)(2 * y->k + 1) * n);
     s->F.rd = nmk_vec(n);
     s->F.piv = malloc((n ? n : 1) * sizeof *s->F.piv);
+    s->F.ext = malloc((n ? 2 * n : 1) * sizeof *s->F.ext);
     s->ipiv = malloc((n ? n : 1) * sizeof *s->ipiv);
     s->piv_s = malloc((ns ? ns : 1) * sizeof *s->piv_s);
     double **v[] = {&s->q,    &s->v, &s->a,  &s->b,  &s->qt, &s->vt, &s->tmp,
@@ -295,7 +297,7 @@ NMK_COLD int nmk_alloc(const nmk_sys *y, nmk_state *s)
     for (size_t i = 0; i < sizeof r / sizeof r[0]; i++) *r[i] = nmk_vec(nr + 1); /* + a profile */
     s->out = nmk_vec((size_t)y->nel * (size_t)y->nout);
     int ok = s->A && s->D && s->Mr && s->Dr && s->xm && s->xd && s->F.l && s->F.u && s->F.rd &&
-             s->F.piv && s->ipiv && s->piv_s && s->Z && s->out;
+             s->F.piv && s->F.ext && s->ipiv && s->piv_s && s->Z && s->out;
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) ok = ok && *v[i];
     for (size_t i = 0; i < 4; i++) ok = ok && *w[i] && *u[i] && *r[i];
     ok = ok && s->Ja && s->wg && s->alphaf;
@@ -341,7 +343,7 @@ NMK_COLD double nmk_workspace_bytes(const nmk_sys *y)
     if (y->vary_add) doubles += 3.0 * y->ld * n + 2 * n;
     if (y->next_event) doubles += 2.0 * y->ld * n + n;
     if (y->dense) doubles += 3 * n * (nmk_dense_rows(y->n) + 1.0);
-    return 8 * doubles + (double)sizeof(int) * (2 * n + ns);
+    return 8 * doubles + (double)sizeof(int) * (4 * n + ns);
 }
 #endif
 
