@@ -107,6 +107,26 @@ static inline double band_ops_dot2(int w, const double *restrict a1, const doubl
     return (s0 + s1) + (s2 + s3);
 }
 
+/* Where rows i of the padded rows a1 and a2 (band_ops_rows, width w) are
+   not both zero: ext[i] the first of its groups of 4 entries that is not
+   (its offset, a multiple of 4), ext[n + i] the end of the last; 0 and 0
+   for a row of zeros.  band_ops_dot2 over [ext[i], ext[n + i]) is the sum
+   over the whole row: the groups left out add 0·x to each partial sum,
+   which leaves every partial sum as it was (none is −0: each starts at
+   +0, and x + y is −0 only for x = y = −0). */
+static inline void band_ops_row_extents(int n, int w, const double *a1, const double *a2, int *ext)
+{
+    for (int i = 0; i < n; i++) {
+        int lo = -1, hi = 0;
+        for (int c = 0; c < w; c++)
+            if (a1[(size_t)i * w + c] != 0.0 || a2[(size_t)i * w + c] != 0.0) {
+                if (lo < 0) lo = c & ~3;
+                hi = (c + 4) & ~3;
+            }
+        ext[i] = lo < 0 ? 0 : lo, ext[n + i] = hi;
+    }
+}
+
 /* A dgbtrf factorisation rearranged for the solves of the time loop: L's
    k multipliers a column, U compact with its actual superdiagonals ku (k
    without row interchanges, up to 2k with), U's diagonal as reciprocals,

@@ -154,6 +154,8 @@ typedef struct nmk_state {
     /* workspace, allocated once */
     double *A, *D;    /* band arrays: the factorised Newmark matrix; C + Σ w_r G_r */
     double *Mr, *Dr;  /* M and D as padded rows (band_ops.h), for the time loop */
+    int *rx;          /* where each row of Mr and Dr is not zero (band_ops_row_extents) */
+    int rx_on;        /* use rx: it leaves out an eighth of the rows' entries or more */
     double *xm, *xd;  /* the vectors M and D multiply, with k + W zeros of padding */
     band_ops_split F; /* A's factors for the time loop's solves */
     int *ipiv;
@@ -262,6 +264,7 @@ NMK_COLD void nmk_free(nmk_state *s)
     free(s->piv_s);
     free(s->F.piv);
     free(s->F.ext);
+    free(s->rx);
     memset(s, 0, sizeof *s);
 }
 #endif
@@ -283,6 +286,7 @@ NMK_COLD int nmk_alloc(const nmk_sys *y, nmk_state *s)
     s->F.rd = nmk_vec(n);
     s->F.piv = malloc((n ? n : 1) * sizeof *s->F.piv);
     s->F.ext = malloc((n ? 2 * n : 1) * sizeof *s->F.ext);
+    s->rx = malloc((n ? 2 * n : 1) * sizeof *s->rx);
     s->ipiv = malloc((n ? n : 1) * sizeof *s->ipiv);
     s->piv_s = malloc((ns ? ns : 1) * sizeof *s->piv_s);
     double **v[] = {&s->q,    &s->v, &s->a,  &s->b,  &s->qt, &s->vt, &s->tmp,
@@ -297,7 +301,7 @@ NMK_COLD int nmk_alloc(const nmk_sys *y, nmk_state *s)
     for (size_t i = 0; i < sizeof r / sizeof r[0]; i++) *r[i] = nmk_vec(nr + 1); /* + a profile */
     s->out = nmk_vec((size_t)y->nel * (size_t)y->nout);
     int ok = s->A && s->D && s->Mr && s->Dr && s->xm && s->xd && s->F.l && s->F.u && s->F.rd &&
-             s->F.piv && s->F.ext && s->ipiv && s->piv_s && s->Z && s->out;
+             s->F.piv && s->F.ext && s->rx && s->ipiv && s->piv_s && s->Z && s->out;
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) ok = ok && *v[i];
     for (size_t i = 0; i < 4; i++) ok = ok && *w[i] && *u[i] && *r[i];
     ok = ok && s->Ja && s->wg && s->alphaf;
@@ -343,7 +347,7 @@ NMK_COLD double nmk_workspace_bytes(const nmk_sys *y)
     if (y->vary_add) doubles += 3.0 * y->ld * n + 2 * n;
     if (y->next_event) doubles += 2.0 * y->ld * n + n;
     if (y->dense) doubles += 3 * n * (nmk_dense_rows(y->n) + 1.0);
-    return 8 * doubles + (double)sizeof(int) * (4 * n + ns);
+    return 8 * doubles + (double)sizeof(int) * (6 * n + ns);
 }
 #endif
 
@@ -440,6 +444,11 @@ NMK_COLD int nmk_factorise(const nmk_sys *y, nmk_state *s, char *err, size_t err
         band_ops_rows(y->n, y->k, y->ld, s->Mv, s->Mr);
         for (int i = 0; i < y->n; i++) s->Adiag[i] = s->A[(size_t)2 * y->k + (size_t)i * y->ld];
     }
+    int w = band_ops_width(y->k);
+    band_ops_row_extents(y->n, w, s->Mr, s->Dr, s->rx);
+    long kept = 0; /* where they leave out little, the loop's bounds cost more than they save */
+    for (int i = 0; i < y->n; i++) kept += s->rx[y->n + i] - s->rx[i];
+    s->rx_on = 8 * kept <= 7 * (long)w * y->n;
     if (s->Kf) { /* a timeline's stiffness ramps drift from here (nmk_k_moved) */
         memcpy(s->Kf, s->mat.K, (size_t)y->ld * y->n * sizeof *s->Kf);
         for (int i = 0; i < y->n; i++) s->Adg[i] = s->A[(size_t)2 * y->k + (size_t)i * y->ld];
@@ -655,9 +664,17 @@ static inline void nmk_linear_predictor(const nmk_sys *y, nmk_state *s)
     double h = s->o.h;
     nmk_predict(n, h, s->o.beta, s->o.gamma, s->q, s->v, s->a, s->qt, s->vt, s->xm + k, s->xd + k);
     y->external(s->mat.ctx, s->t + h, s->w, s->alpha, s->theta, s->b);
-    for (int i = 0; i < n; i++)
-        s->b[i] +=
-            band_ops_dot2(w, s->Mr + (size_t)i * w, s->xm + i, s->Dr + (size_t)i * w, s->xd + i);
+    if (!s->rx_on) {
+        for (int i = 0; i < n; i++)
+            s->b[i] += band_ops_dot2(w, s->Mr + (size_t)i * w, s->xm + i, s->Dr + (size_t)i * w,
+                                     s->xd + i);
+        return;
+    }
+    for (int i = 0; i < n; i++) { /* over the row's extent (band_ops_row_extents) */
+        int lo = s->rx[i], hi = s->rx[n + i];
+        s->b[i] += band_ops_dot2(hi - lo, s->Mr + (size_t)i * w + lo, s->xm + i + lo,
+                                 s->Dr + (size_t)i * w + lo, s->xd + i + lo);
+    }
 }
 
 /* b = H x (H: nc columns of np rows, np a multiple of 4; b: n ≤ np

@@ -5,7 +5,7 @@ local here = arg[0]:match("^(.*/)") or "./"
 local m = whirl.load(here .. "long_shaft.rotor")
 local ok, err = pcall(function() return m:transient{max_memory = "20MB"} end)
 assert(not ok, "m:transient ran under a 20 MB limit")
-assert(err:match("20004 DOFs") and err:match("needs about 36%.5 MB") and err:match("max_memory"),
+assert(err:match("20004 DOFs") and err:match("needs about 36%.6 MB") and err:match("max_memory"),
        err)
 ok, err = pcall(function() return m:modes{max_memory = 1e9} end)
 assert(not ok and err:match("dense eigen%-solve"), tostring(err))

@@ -36,7 +36,7 @@ endif()
 # 2. a limit below the estimate refuses it, naming the size, the estimate and the fix
 execute_process(COMMAND ${WHIRL} run ${MODEL} --out ${WORK}/small --max-memory 20MB
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
-foreach(p "20004 DOFs" "half-bandwidth 7" "needs about 36\\.5 MB" "limit of 20 MB"
+foreach(p "20004 DOFs" "half-bandwidth 7" "needs about 36\\.6 MB" "limit of 20 MB"
     "use fewer elements" "--max-memory 37MB")
   if(NOT err MATCHES "${p}")
     message(FATAL_ERROR "--max-memory 20MB: stderr lacks /${p}/ (exit ${rc}):\n${err}")
