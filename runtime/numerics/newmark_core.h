@@ -154,6 +154,8 @@ typedef struct nmk_state {
     /* workspace, allocated once */
     double *A, *D;    /* band arrays: the factorised Newmark matrix; C + Σ w_r G_r */
     double *Mr, *Dr;  /* M and D as padded rows (band_ops.h), for the time loop */
+    int *rx;          /* where each row of Mr and Dr is not zero (band_ops_row_extents) */
+    int rx_on;        /* use rx: it leaves out an eighth of the rows' entries or more */
     double *xm, *xd;  /* the vectors M and D multiply, with k + W zeros of padding */
     band_ops_split F; /* A's factors for the time loop's solves */
     int *ipiv;
@@ -261,6 +263,8 @@ NMK_COLD void nmk_free(nmk_state *s)
     free(s->ipiv);
     free(s->piv_s);
     free(s->F.piv);
+    free(s->F.ext);
+    free(s->rx);
     memset(s, 0, sizeof *s);
 }
 #endif
@@ -281,6 +285,8 @@ NMK_COLD int nmk_alloc(const nmk_sys *y, nmk_state *s)
     s->F.u = nmk_vec((size_t)(2 * y->k + 1) * n);
     s->F.rd = nmk_vec(n);
     s->F.piv = malloc((n ? n : 1) * sizeof *s->F.piv);
+    s->F.ext = malloc((n ? 2 * n : 1) * sizeof *s->F.ext);
+    s->rx = malloc((n ? 2 * n : 1) * sizeof *s->rx);
     s->ipiv = malloc((n ? n : 1) * sizeof *s->ipiv);
     s->piv_s = malloc((ns ? ns : 1) * sizeof *s->piv_s);
     double **v[] = {&s->q,    &s->v, &s->a,  &s->b,  &s->qt, &s->vt, &s->tmp,
@@ -295,7 +301,7 @@ NMK_COLD int nmk_alloc(const nmk_sys *y, nmk_state *s)
     for (size_t i = 0; i < sizeof r / sizeof r[0]; i++) *r[i] = nmk_vec(nr + 1); /* + a profile */
     s->out = nmk_vec((size_t)y->nel * (size_t)y->nout);
     int ok = s->A && s->D && s->Mr && s->Dr && s->xm && s->xd && s->F.l && s->F.u && s->F.rd &&
-             s->F.piv && s->ipiv && s->piv_s && s->Z && s->out;
+             s->F.piv && s->F.ext && s->rx && s->ipiv && s->piv_s && s->Z && s->out;
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) ok = ok && *v[i];
     for (size_t i = 0; i < 4; i++) ok = ok && *w[i] && *u[i] && *r[i];
     ok = ok && s->Ja && s->wg && s->alphaf;
@@ -341,7 +347,7 @@ NMK_COLD double nmk_workspace_bytes(const nmk_sys *y)
     if (y->vary_add) doubles += 3.0 * y->ld * n + 2 * n;
     if (y->next_event) doubles += 2.0 * y->ld * n + n;
     if (y->dense) doubles += 3 * n * (nmk_dense_rows(y->n) + 1.0);
-    return 8 * doubles + (double)sizeof(int) * (2 * n + ns);
+    return 8 * doubles + (double)sizeof(int) * (6 * n + ns);
 }
 #endif
 
@@ -438,6 +444,11 @@ NMK_COLD int nmk_factorise(const nmk_sys *y, nmk_state *s, char *err, size_t err
         band_ops_rows(y->n, y->k, y->ld, s->Mv, s->Mr);
         for (int i = 0; i < y->n; i++) s->Adiag[i] = s->A[(size_t)2 * y->k + (size_t)i * y->ld];
     }
+    int w = band_ops_width(y->k);
+    band_ops_row_extents(y->n, w, s->Mr, s->Dr, s->rx);
+    long kept = 0; /* where they leave out little, the loop's bounds cost more than they save */
+    for (int i = 0; i < y->n; i++) kept += s->rx[y->n + i] - s->rx[i];
+    s->rx_on = 8 * kept <= 7 * (long)w * y->n;
     if (s->Kf) { /* a timeline's stiffness ramps drift from here (nmk_k_moved) */
         memcpy(s->Kf, s->mat.K, (size_t)y->ld * y->n * sizeof *s->Kf);
         for (int i = 0; i < y->n; i++) s->Adg[i] = s->A[(size_t)2 * y->k + (size_t)i * y->ld];
@@ -616,24 +627,54 @@ NMK_COLD int nmk_init(const nmk_sys *y, const nmk_mats *mat, nmk_state *s, const
 }
 #endif
 
+/* The predictors q̃ = q + h v + h² (½ − β) a, ṽ = v + (1 − γ) h a and the
+   vectors the linear part multiplies, c0 q̃ (xm) and c1 q̃ − ṽ (xd), two
+   DOFs a pass: separate arrays (restrict), so gcc and clang pair each
+   pass's two DOFs into SSE2 vectors at -O2 (a loop of run-time length
+   stays scalar there).  Each entry is the same operations in the same
+   order as one DOF at a time: the same numbers. */
+static inline void nmk_predict(int n, double h, double be, double ga, const double *restrict q,
+                               const double *restrict v, const double *restrict a,
+                               double *restrict qt, double *restrict vt, double *restrict xm,
+                               double *restrict xd)
+{
+    double c0 = 1.0 / (be * h * h), c1 = ga / (be * h);
+    double ha = h * h * (0.5 - be), va = (1.0 - ga) * h;
+    int i = 0;
+    for (; i + 2 <= n; i += 2) {
+        double q0 = q[i] + h * v[i] + ha * a[i], q1 = q[i + 1] + h * v[i + 1] + ha * a[i + 1];
+        double v0 = v[i] + va * a[i], v1 = v[i + 1] + va * a[i + 1];
+        qt[i] = q0, qt[i + 1] = q1, vt[i] = v0, vt[i + 1] = v1;
+        xm[i] = c0 * q0, xm[i + 1] = c0 * q1;
+        xd[i] = c1 * q0 - v0, xd[i + 1] = c1 * q1 - v1;
+    }
+    for (; i < n; i++) {
+        qt[i] = q[i] + h * v[i] + ha * a[i];
+        vt[i] = v[i] + va * a[i];
+        xm[i] = c0 * qt[i];
+        xd[i] = c1 * qt[i] - vt[i];
+    }
+}
+
 /* b = f_ext + c0 M q̃ + D (c1 q̃ − ṽ) (in s->b), D at the factorisation:
    one pass over the rows of M and D side by side. */
 static inline void nmk_linear_predictor(const nmk_sys *y, nmk_state *s)
 {
     int n = y->n, k = y->k, w = band_ops_width(k);
-    double h = s->o.h, be = s->o.beta, ga = s->o.gamma;
-    double c0 = 1.0 / (be * h * h), c1 = ga / (be * h);
-    double *restrict xm = s->xm + k, *restrict xd = s->xd + k;
-    for (int i = 0; i < n; i++) {
-        s->qt[i] = s->q[i] + h * s->v[i] + h * h * (0.5 - be) * s->a[i];
-        s->vt[i] = s->v[i] + (1.0 - ga) * h * s->a[i];
-        xm[i] = c0 * s->qt[i];
-        xd[i] = c1 * s->qt[i] - s->vt[i];
-    }
+    double h = s->o.h;
+    nmk_predict(n, h, s->o.beta, s->o.gamma, s->q, s->v, s->a, s->qt, s->vt, s->xm + k, s->xd + k);
     y->external(s->mat.ctx, s->t + h, s->w, s->alpha, s->theta, s->b);
-    for (int i = 0; i < n; i++)
-        s->b[i] +=
-            band_ops_dot2(w, s->Mr + (size_t)i * w, s->xm + i, s->Dr + (size_t)i * w, s->xd + i);
+    if (!s->rx_on) {
+        for (int i = 0; i < n; i++)
+            s->b[i] += band_ops_dot2(w, s->Mr + (size_t)i * w, s->xm + i, s->Dr + (size_t)i * w,
+                                     s->xd + i);
+        return;
+    }
+    for (int i = 0; i < n; i++) { /* over the row's extent (band_ops_row_extents) */
+        int lo = s->rx[i], hi = s->rx[n + i];
+        s->b[i] += band_ops_dot2(hi - lo, s->Mr + (size_t)i * w + lo, s->xm + i + lo,
+                                 s->Dr + (size_t)i * w + lo, s->xd + i + lo);
+    }
 }
 
 /* Two doubles as one SSE2 register (a GCC/Clang vector: plain scalar code
@@ -1058,6 +1099,34 @@ static inline int nmk_restart_at_event(const nmk_sys *y, nmk_state *s, char *err
     return nmk_initial_acceleration(y, s, err, errsize);
 }
 
+/* The step's end from its displacements y (s->b): a = c0 (y − q̃),
+   v = ṽ + γh a, q = y, two DOFs a pass as nmk_predict (the same numbers);
+   returns the sum of the q in two partial sums, whose only use is to tell
+   whether one is not finite. */
+static inline double nmk_update(int n, double c0, double gh, const double *restrict y,
+                                const double *restrict qt, const double *restrict vt,
+                                double *restrict q, double *restrict v, double *restrict a)
+{
+    double s0 = 0, s1 = 0;
+    int i = 0;
+    for (; i + 2 <= n; i += 2) {
+        double y0 = y[i], y1 = y[i + 1];
+        double a0 = c0 * (y0 - qt[i]), a1 = c0 * (y1 - qt[i + 1]);
+        v[i] = vt[i] + gh * a0, v[i + 1] = vt[i + 1] + gh * a1;
+        a[i] = a0, a[i + 1] = a1;
+        q[i] = y0, q[i + 1] = y1;
+        s0 += y0, s1 += y1;
+    }
+    for (; i < n; i++) {
+        double a0 = c0 * (y[i] - qt[i]);
+        v[i] = vt[i] + gh * a0;
+        a[i] = a0;
+        q[i] = y[i];
+        s0 += y[i];
+    }
+    return s0 + s1;
+}
+
 /* Advance one step of s->o.h, to t_end.  0, or −1 with a message naming
    the time and element; on −1, q, v, a and t are still the step's start. */
 static inline int nmk_step_to(const nmk_sys *y, nmk_state *s, double t_end, char *err,
@@ -1095,14 +1164,7 @@ static inline int nmk_step_to(const nmk_sys *y, nmk_state *s, double t_end, char
         rc = nmk_solve_step(y, s, err, errsize);
     }
     if (rc) return -1;
-    double sum = 0;
-    for (int i = 0; i < n; i++) {
-        double q1 = s->b[i], a1 = c0 * (q1 - s->qt[i]);
-        s->v[i] = s->vt[i] + ga * h * a1;
-        s->a[i] = a1;
-        s->q[i] = q1;
-        sum += q1;
-    }
+    double sum = nmk_update(n, c0, ga * h, s->b, s->qt, s->vt, s->q, s->v, s->a);
     s->t = t_end;
     int fired = y->watch ? y->watch(s->mat.ctx, s->t, s->out) : 0;
     if (fired && s->stats.triggers == 0) s->stats.trigger_t = s->t;
