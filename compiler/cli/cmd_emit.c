@@ -125,7 +125,6 @@ static int compile(const char *cc, const char *src, const char *out, const char 
     argv[a++] = out;
     argv[a++] = src;
     if (core) argv[a++] = core;
-    if (lapack) argv[a++] = "-llapack";
     argv[a++] = "-lm";
     argv[a++] = "-lpthread";
     argv[a] = NULL;

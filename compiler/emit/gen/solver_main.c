@@ -197,7 +197,7 @@ static void gen_help(const gen_desc *m)
 #else
     printf("\nBuilt without LAPACK: it runs the declared transients at their own settings;\n"
            "changing the step, a speed, a stiffness or sweeping needs a build with\n"
-           "-DWHIRL_LAPACK ... -llapack (whirl build does this).\n");
+           "-DWHIRL_LAPACK (whirl build does this).\n");
 #endif
 }
 
@@ -499,7 +499,7 @@ static int gen_sweep(const gen_analysis *g, const gen_opts *o, const char *dir)
     if (!m->lapack) {
         fprintf(stderr,
                 "%s: %s: every point factorises at its own speed and step, and this solver "
-                "has no LAPACK: build it with whirl build, or cc -DWHIRL_LAPACK ... -llapack\n",
+                "has no LAPACK: build it with whirl build, or cc -DWHIRL_LAPACK ...\n",
                 gen_program, g->a.name);
         return -1;
     }

@@ -23,10 +23,8 @@
 #include <stdlib.h>
 #include <string.h>
 #ifdef WHIRL_LAPACK
-/* LAPACK's band LU (Fortran interface; what LAPACKE_dgbtrf calls for
-   column-major storage, declared here so no LAPACKE header is needed). */
-extern void dgbtrf_(const int *m, const int *n, const int *kl, const int *ku, double *ab,
-                    const int *ldab, int *ipiv, int *info);
+#include <dlfcn.h>
+#include <pthread.h>
 #endif
 #ifdef WHIRL_MPI
 #include <mpi.h>
@@ -41,8 +39,38 @@ extern void dgbtrf_(const int *m, const int *n, const int *kl, const int *ku, do
 
 /* --- factorisations ------------------------------------------------------------ */
 
+#ifdef WHIRL_LAPACK
+/* LAPACK's band LU (Fortran interface; what LAPACKE_dgbtrf calls for
+   column-major storage), the one LAPACK routine a solver calls. */
+typedef void gen_dgbtrf_fn(const int *m, const int *n, const int *kl, const int *ku, double *ab,
+                           const int *ldab, int *ipiv, int *info);
+#define GEN_LAPACK_LIBRARY "liblapack.so.3" /* Debian's, and the reference LAPACK's, soname */
+static gen_dgbtrf_fn *gen_dgbtrf;
+static pthread_once_t gen_lapack_once = PTHREAD_ONCE_INIT;
+
+/* LAPACK is loaded at the first factorisation the solver did not bake, not
+   when it starts: binding OpenBLAS (15 000 relocations) was 8.5 M of the
+   10.1 M instructions a run of jeffcott_rub's solver took before its first
+   step (docs/performance.md), and a run at the model's settings factorises
+   nothing.  Where it cannot be loaded, say why once; the caller's message
+   follows. */
+static void gen_load_lapack(void)
+{
+    void *lib = dlopen(GEN_LAPACK_LIBRARY, RTLD_NOW | RTLD_LOCAL);
+    void *f = lib ? dlsym(lib, "dgbtrf_") : NULL;
+    if (!f) {
+        const char *why = dlerror();
+        fprintf(stderr, "solver: cannot load LAPACK's dgbtrf_ from %s: %s\n", GEN_LAPACK_LIBRARY,
+                why ? why : "not found");
+        return;
+    }
+    memcpy(&gen_dgbtrf, &f, sizeof f); /* ISO C has no cast from void * to a function */
+}
+#endif
+
 /* Band LU of a (GEN_LD × GEN_N) in place: a factorisation baked at emit time
-   if a is a matrix it was made for, else LAPACK's dgbtrf (if linked), else −1. */
+   if a is a matrix it was made for, else LAPACK's dgbtrf (if built with it
+   and it loads), else −1. */
 static int gen_factor(void *ctx, double *a, int *ipiv)
 {
     (void)ctx;
@@ -54,8 +82,10 @@ static int gen_factor(void *ctx, double *a, int *ipiv)
             return 0;
         }
 #ifdef WHIRL_LAPACK
+    pthread_once(&gen_lapack_once, gen_load_lapack);
+    if (!gen_dgbtrf) return -1;
     int n = GEN_N, k = GEN_K, ld = GEN_LD, info = 0;
-    dgbtrf_(&n, &n, &k, &k, a, &ld, ipiv, &info);
+    gen_dgbtrf(&n, &n, &k, &k, a, &ld, ipiv, &info);
     return info;
 #else
     return -1;
