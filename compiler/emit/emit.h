@@ -101,7 +101,7 @@ enum { EMIT_STEP_ANY_DOFS = 64 };
 
 /* Up to this many DOFs a solver's Newmark step has its band products and
    solve written out for the model's sizes (compiler/emit/emit_small.c,
-   runtime/numerics/newmark_small.h): for 4 DOFs they were a third of a
+   nmk_sys.band_rows, band_solve): for 4 DOFs they were a third of a
    step's instructions as loops (docs/performance.md). */
 enum { EMIT_SMALL_DOFS = 16 };
 

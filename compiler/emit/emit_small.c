@@ -1,6 +1,7 @@
 /*
- * emit_small.c — the Newmark step of a small model, written out for its
- * sizes (runtime/numerics/newmark_small.h): the rows of M and D times the
+ * emit_small.c — the band loops of a small model's Newmark step, written
+ * out for its sizes as nmk_step's hooks (runtime/numerics/newmark_core.h,
+ * nmk_sys.band_rows and band_solve): the rows of M and D times the
  * predictor's vectors and the band solve as straight-line C, the same
  * operations in the same order as band_ops_dot2 and band_ops_solve_split
  * less the terms outside the band (exact zeros), so the numbers stay the
@@ -82,20 +83,23 @@ static void write_solve(FILE *f, int n, int k, int ku)
 void emit_small(FILE *f, const emit_job *job)
 {
     if (!emit_small_step(job)) {
-        fprintf(f, "#define GEN_SMALL_STEP 0 /* the Newmark step is nmk_step's loops */\n\n");
+        fprintf(f, "#define GEN_SMALL_STEP 0 /* the Newmark step's band loops are nmk_step's */\n"
+                   "#define GEN_BAND_ROWS NULL\n#define GEN_BAND_SOLVE NULL\n"
+                   "#define GEN_BAND_KU 0\n#define GEN_SPEED_BREAKS 1\n\n");
         return;
     }
     const ts_system *s = &job->sys;
-    fprintf(f,
-            "/* The Newmark step's band products and solve for %d DOFs, band %d, U with %d\n"
-            "   superdiagonals, written out (runtime/numerics/newmark_small.h). */\n"
-            "#define GEN_SMALL_STEP 1\n",
-            s->n, s->k, job->small_ku);
-    write_rows(f, s->n, s->k);
-    write_solve(f, s->n, s->k, job->small_ku);
     int breaks = 0; /* a speed law with breakpoints (speed_law_next_break) */
     for (int r = 0; r < job->ir->nrotors; r++)
         breaks |= job->ir->rotors[r].speed_of < 0 && job->ir->rotors[r].law != IR_SPEED_CONSTANT;
-    fprintf(f, "static const nmk_small gen_small = {gen_small_rows, gen_small_solve, %d, %d};\n\n",
-            job->small_ku, breaks);
+    fprintf(f,
+            "/* The Newmark step's band products and solve for %d DOFs, band %d, U with %d\n"
+            "   superdiagonals, written out: nmk_step's hooks (nmk_sys.band_rows, band_solve). */\n"
+            "#define GEN_SMALL_STEP 1\n#define GEN_BAND_ROWS gen_small_rows\n"
+            "#define GEN_BAND_SOLVE gen_small_solve\n#define GEN_BAND_KU %d\n"
+            "/* 0: every speed law is constant, no breakpoint (nmk_sys.next_break NULL) */\n"
+            "#define GEN_SPEED_BREAKS %d\n",
+            s->n, s->k, job->small_ku, job->small_ku, breaks);
+    write_rows(f, s->n, s->k);
+    write_solve(f, s->n, s->k, job->small_ku);
 }

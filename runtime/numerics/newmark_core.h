@@ -100,6 +100,18 @@ typedef struct nmk_sys {
        factorisation (nmk_dense_predictor) instead of two band products and
        a band solve.  0: the band path */
     int dense;
+    /* a small model's band loops written out for its sizes (a generated
+       solver, compiler/emit/emit_small.c; NULL: the loops here).
+       band_rows: b[i] += Σ_c Mr[i][c] xm[i + c] + Dr[i][c] xd[i + c], row
+       i's band_ops_dot2 (over the full width: the same sums as over the
+       rows' extents); band_solve: band_ops_solve_split for
+       factors whose U has band_ku superdiagonals (taken when F has them).
+       The same operations in the same order, less terms that are exact
+       zeros (0 × a finite value): the same numbers. */
+    void (*band_rows)(const double *restrict Mr, const double *restrict xm,
+                      const double *restrict Dr, const double *restrict xd, double *restrict b);
+    void (*band_solve)(const band_ops_split *F, double *restrict b);
+    int band_ku;
 } nmk_sys;
 
 /* The matrices of one integration and the callbacks' context: apart from
@@ -664,6 +676,10 @@ static inline void nmk_linear_predictor(const nmk_sys *y, nmk_state *s)
     double h = s->o.h;
     nmk_predict(n, h, s->o.beta, s->o.gamma, s->q, s->v, s->a, s->qt, s->vt, s->xm + k, s->xd + k);
     y->external(s->mat.ctx, s->t + h, s->w, s->alpha, s->theta, s->b);
+    if (y->band_rows) { /* the same sums as over the rows' extents (band_ops_row_extents) */
+        y->band_rows(s->Mr, s->xm, s->Dr, s->xd, s->b);
+        return;
+    }
     if (!s->rx_on) {
         for (int i = 0; i < n; i++)
             s->b[i] += band_ops_dot2(w, s->Mr + (size_t)i * w, s->xm + i, s->Dr + (size_t)i * w,
@@ -956,7 +972,10 @@ static inline int nmk_solve_nonlinear(const nmk_sys *y, nmk_state *s, char *err,
    solve first. */
 static inline int nmk_solve_step(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
 {
-    band_ops_solve_split(&s->F, s->b);
+    if (y->band_solve && s->F.ku == y->band_ku)
+        y->band_solve(&s->F, s->b);
+    else
+        band_ops_solve_split(&s->F, s->b);
     return nmk_solve_nonlinear(y, s, err, errsize);
 }
 

@@ -1,8 +1,8 @@
 # The small model's written-out Newmark step (compiler/emit/emit_small.c,
-# runtime/numerics/newmark_small.h, docs/codegen.md): a 4-DOF model's
+# nmk_sys.band_rows and band_solve, docs/codegen.md): a 4-DOF model's
 # solver takes it, a 200-DOF one's does not, and the model of
-# codegen_small_cut does cut steps (so that test goes through the step's
-# hand-back to nmk_step).
+# codegen_small_cut does cut steps (so that test takes the cut halves
+# through the written-out loops).
 #   -DWHIRL=... -DSRC=repo -DWORK=dir
 include(${CMAKE_CURRENT_LIST_DIR}/../support/expect.cmake)
 file(REMOVE_RECURSE ${WORK})

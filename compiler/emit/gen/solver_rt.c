@@ -36,7 +36,6 @@ extern void dgbtrf_(const int *m, const int *n, const int *kl, const int *ku, do
 #include "compiler/emit/gen/solver_step.h"
 #include "runtime/drive/static_newton.h"
 #include "runtime/numerics/hermite.h"
-#include "runtime/numerics/newmark_small.h"
 #include "runtime/numerics/rk_core.h"
 
 /* --- factorisations ------------------------------------------------------------ */
@@ -250,7 +249,7 @@ static const nmk_sys gen_sys = {.n = GEN_N,
                                 .S = gen_S,
                                 .mass_singular = GEN_MASS_SINGULAR,
                                 .speeds = gen_core_speeds,
-                                .next_break = gen_next_break,
+                                .next_break = GEN_SPEED_BREAKS ? gen_next_break : NULL,
                                 .external = gen_external,
                                 .nonlinear = gen_nl_eval,
                                 .factor = gen_factor,
@@ -277,7 +276,10 @@ static const nmk_sys gen_sys = {.n = GEN_N,
                                 .dense = GEN_REDUCED, /* reduce.h: the dense step */
                                 .next_event = GEN_NEV ? gen_next_event : NULL,
                                 .events = GEN_NEV ? gen_events : NULL,
-                                .watch = GEN_NTRIG ? gen_watch : NULL};
+                                .watch = GEN_NTRIG ? gen_watch : NULL,
+                                .band_rows = GEN_BAND_ROWS,
+                                .band_solve = GEN_BAND_SOLVE,
+                                .band_ku = GEN_BAND_KU};
 
 #if defined(__GNUC__) && !defined(__clang__) /* once per run: compiled for less work */
 #pragma GCC push_options
@@ -583,9 +585,7 @@ static int gen_step(void *ctx, double t_limit, char *err, size_t errsize)
     r->t_prev = r->s.t, r->has_prev = 1;
 #if GEN_STEP_LINKED /* a large model: the core's step, on this system */
     return gen_step_any(&gen_sys, &r->s, err, errsize);
-#elif GEN_SMALL_STEP /* a small one: its band loops written out (newmark_small.h) */
-    return nmk_small_step(&gen_sys, &gen_small, &r->s, err, errsize);
-#else
+#else /* with a small model's band loops written out (GEN_BAND_ROWS) */
     return nmk_step(&gen_sys, &r->s, err, errsize);
 #endif
 }
