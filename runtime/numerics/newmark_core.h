@@ -496,6 +496,20 @@ NMK_COLD int nmk_factorise(const nmk_sys *y, nmk_state *s, char *err, size_t err
 }
 #endif
 
+/* fmax(m, a) for an m that is not NaN (a NaN a leaves m), as a compare:
+   gcc calls libm's fmax at -O2, once per element of every norm. */
+static inline double nmk_max(double m, double a)
+{
+    return a > m ? a : m;
+}
+
+/* fmax(a, b) as compares (a NaN gives the other), for the drift's and
+   Newton's bounds once a step: libm's call costs more than the step's use. */
+static inline double nmk_fmax(double a, double b)
+{
+    return a != a ? b : nmk_max(a, b);
+}
+
 /* The rotors' speeds at t from their laws, and the speeds the gyroscopic
    matrices see: a free spin adds its rotor's mean twist rate, from the
    last step's velocities (one step behind). */
@@ -513,7 +527,7 @@ static inline void nmk_speeds(const nmk_sys *y, nmk_state *s, double t, int side
 static inline double nmk_speed_drift(const nmk_sys *y, const nmk_state *s)
 {
     double d = 0;
-    for (int r = 0; r < y->nrot; r++) d = fmax(d, fabs(s->wg[r] - s->wfact[r]));
+    for (int r = 0; r < y->nrot; r++) d = nmk_max(d, fabs(s->wg[r] - s->wfact[r]));
     if (y->nxd == 0 && y->nxk == 0 && !y->kst) return d * s->o.h;
     double h = s->o.h, x = 0; /* the extra matrices' share: h ‖M⁻¹ΔD‖ + h² ‖M⁻¹ΔK‖ */
     for (int r = 0; y->kst && r < y->nrot; r++)
@@ -552,7 +566,7 @@ NMK_COLD void nmk_k_moved(const nmk_sys *y, nmk_state *s)
    theirs, and a timeline's stiffness ramp's; the largest. */
 static inline double nmk_drift(const nmk_sys *y, const nmk_state *s)
 {
-    double d = fmax(nmk_speed_drift(y, s), s->k_moved ? s->kdrift : 0.0);
+    double d = nmk_fmax(nmk_speed_drift(y, s), s->k_moved ? s->kdrift : 0.0);
     if (!y->vary_add || !s->factored) return d;
     double h = s->o.h, c0 = 1.0 / (s->o.beta * h * h), c1 = s->o.gamma / (s->o.beta * h);
     return fmax(d, y->vary_drift(s->mat.vary_ctx, s->wg, s->wfact, c0, c1, s->Adiag));
@@ -756,13 +770,6 @@ static inline void nmk_dense_predictor(const nmk_sys *y, nmk_state *s)
     nmk_dense_product(n, nmk_dense_rows(n), 3 * n, s->H, x, s->b);
 }
 
-/* fmax(m, a) for an m that is not NaN (a NaN a leaves m), as a compare:
-   gcc calls libm's fmax at -O2, once per element of every norm. */
-static inline double nmk_max(double m, double a)
-{
-    return a > m ? a : m;
-}
-
 static inline double nmk_inf_norm(const double *x, int n)
 {
     double m = 0;
@@ -800,7 +807,7 @@ static inline int nmk_newton_small(const nmk_sys *y, const double *x, const doub
 #define NMK_ROUNDING 32.0
 static inline double nmk_newton_reach(const nmk_state *s, double scale, double jnorm)
 {
-    return fmax(s->o.tol_res, NMK_ROUNDING * DBL_EPSILON * jnorm) * scale;
+    return nmk_fmax(s->o.tol_res, NMK_ROUNDING * DBL_EPSILON * jnorm) * scale;
 }
 
 /* ‖J‖∞ of the ns × ns column-major J. */
@@ -859,6 +866,18 @@ static inline int nmk_newton_settled(const nmk_sys *y, nmk_state *s, double scal
     return nmk_newton_small(y, s->dS, s->qS, s->o.tol_inc, scale);
 }
 
+/* Does Newton's first iterate pass its test because its residual is 0?
+   With no force in the last step (rest: every f_S 0, the predictor
+   q_S = y_S + W·0 finite) and none at the predictor, each
+   g_i = q_S,i − y_S,i − Σ W_ij·0 is ±0 exactly (W finite, x ± 0 = x), so
+   |g| = 0 is within reach of any finite scale, and a step without contact
+   is done: the same answer as computing g, without its sums and norms. */
+static inline int nmk_newton_rest(int ns, const double *fS, int rest)
+{
+    for (int j = 0; rest && j < ns; j++) rest = fS[j] == 0.0;
+    return rest;
+}
+
 /* Newton on q_S: g = q_S − y_S − W f_S(q_S, v_S).  q holds y with the S
    entries being iterated, v the matching velocities on S.  Converged: the
    residual within reach (nmk_newton_reach) and the last increment or the
@@ -877,10 +896,12 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
     int halvings = 0;
     double c0 = 1.0 / (s->o.beta * s->o.h * s->o.h);
     double *q = s->p, *v = s->tmp, *a = s->an; /* full-size scratch; the elements read only S */
-    for (int i = 0; i < ns; i++) {             /* predictor: last step's forces */
+    int rest = 1; /* no force in the last step: the predictor is the linear step's q_S */
+    for (int i = 0; i < ns; i++) { /* predictor: last step's forces */
         double acc = s->b[S[i]];
         for (int j = 0; j < ns; j++) acc += s->W[(size_t)j * ns + i] * s->fS[j];
         s->qS[i] = acc;
+        rest &= s->fS[i] == 0.0 && isfinite(acc);
     }
     for (it = 0; it <= s->o.max_iter; it++) {
         for (int i = 0; i < ns; i++) {
@@ -896,6 +917,10 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
         /* an iterate beyond an element's law may come back: only the step's end counts */
         beyond = contacts == NMK_BEYOND ? bad : -1;
         if (beyond >= 0) contacts = 1;
+        if (it == 0 && contacts == 0 && nmk_newton_rest(ns, s->fS, rest)) {
+            done = 1;
+            break; /* the test below, whose residual is 0 here: the predictor is the solution */
+        }
         for (int i = 0; i < ns; i++) {
             double acc = s->qS[i] - s->b[S[i]];
             for (int j = 0; j < ns; j++) acc -= s->W[(size_t)j * ns + i] * s->fS[j];
@@ -936,8 +961,7 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
         s->stats.newton_iterations++;
     }
     if (it > s->stats.max_iterations) s->stats.max_iterations = it;
-    double scale = nmk_newton_scale(y, s->qS, L);
-    if (!done && !nmk_newton_small(y, s->g, s->qS, s->o.tol_res, scale)) {
+    if (!done && !nmk_newton_small(y, s->g, s->qS, s->o.tol_res, nmk_newton_scale(y, s->qS, L))) {
         char what[160] = "the nonlinear elements";
         if (y->nel == 1) nmk_element_message(y, 0, what, sizeof what);
         s->newton_failed = 1;
