@@ -63,6 +63,20 @@ static int gen_factor(void *ctx, double *a, int *ipiv)
 
 /* --- the system the Newmark core integrates -------------------------------------- */
 
+/* speed_law_at_side with a constant law's arithmetic taken in line (its
+   speed, no acceleration, θ = Ω t − Ω·0), the same operations: a call of
+   speed_law_raw twice a rotor a step is most of a small model's speeds. */
+static inline void gen_law_at(const speed_law *l, double t, int side, double *w, double *alpha,
+                              double *theta)
+{
+    if (l->law == SPEED_LAW_RAMP || (l->law == SPEED_LAW_TABLE && l->ntable > 0)) {
+        speed_law_at_side(l, t, side, w, alpha, theta);
+        return;
+    }
+    double g0 = l->speed * 0.0, th = l->speed * t;
+    *w = l->speed, *alpha = 0, *theta = th - g0;
+}
+
 /* The rotors' speeds at t, each independent one's law switched by line[r]
    when a trigger switched it (NULL: the model's laws; ir_speeds_switched). */
 static void gen_law_side(const struct gen_data *d, const line_switch *line, double t, int side,
@@ -74,7 +88,7 @@ static void gen_law_side(const struct gen_data *d, const line_switch *line, doub
         else if (GEN_NSW && line && line_switch_covers(&line[r], t, side))
             line_switch_at(&line[r], t, side, &w[r], &alpha[r], &theta[r]);
         else
-            speed_law_at_side(&d->law[r], t, side, &w[r], &alpha[r], &theta[r]);
+            gen_law_at(&d->law[r], t, side, &w[r], &alpha[r], &theta[r]);
     for (int pass = 0; pass < GEN_NROT; pass++)
         for (int r = 0; r < GEN_NROT; r++) {
             int s = gen_speed_of[r];
