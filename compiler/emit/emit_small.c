@@ -13,6 +13,7 @@
 #include "runtime/numerics/band_ops.h"
 
 #include <stdio.h>
+#include <string.h>
 
 int emit_small_step(const emit_job *job)
 {
@@ -26,11 +27,44 @@ int emit_small_step(const emit_job *job)
            job->small_ku > 0;
 }
 
-/* b[i] += band_ops_dot2 of row i of Mr, Dr (width w) against xm, xd from
-   i: its four partial sums over the columns in the band only. */
-static void write_rows(FILE *f, int n, int k)
+/* Is entry (i, j) of the band matrix m (its values named stem[index] in
+   struct gen_data: "M", "C", "G[0]") 0 in every run of the solver: 0 here,
+   and no parameter it can set maps onto it (emit_params.c: a value moves
+   only where one does; a small model's step has no timeline)? */
+static int zero_always(const emit_job *job, const band_mat *m, const char *stem, int i, int j)
 {
-    int w = band_ops_width(k);
+    long at = (2L * m->k + i - j) + (long)j * m->ld;
+    if (m->a[at] != 0.0) return 0;
+    if (job->sys.ev.nslots > 0) return 0;
+    char expr[48];
+    snprintf(expr, sizeof expr, "%s[%ld]", stem, at);
+    for (int p = 0; p < job->nparams; p++)
+        for (int k = 0; !job->params[p].refused[0] && k < job->params[p].nmaps; k++)
+            if (!strcmp(job->values.v[job->params[p].maps[k].index].expr, expr)) return 0;
+    return 1;
+}
+
+/* D = C + Σ Ω_r G_r at (i, j) is 0 in every run. */
+static int damping_zero_always(const emit_job *job, int i, int j)
+{
+    const ts_system *s = &job->sys;
+    if (!zero_always(job, s->C, "C", i, j)) return 0;
+    for (int r = 0; r < s->nrot; r++) {
+        char stem[24];
+        snprintf(stem, sizeof stem, "G[%d]", r);
+        if (!zero_always(job, s->G[r], stem, i, j)) return 0;
+    }
+    return 1;
+}
+
+/* b[i] += band_ops_dot2 of row i of Mr, Dr (width w) against xm, xd from
+   i: its four partial sums over the columns in the band only, and of those
+   the products whose matrix entry is 0 in every run left out.  A product
+   0 · x (x finite) is ±0, and adding ±0 leaves each partial sum as it was
+   (it starts at +0 and so is never −0): the same numbers. */
+static void write_rows(FILE *f, const emit_job *job)
+{
+    int n = job->sys.n, k = job->sys.k, w = band_ops_width(k);
     fprintf(f, "static void gen_small_rows(const double *restrict Mr, const double *restrict xm,\n"
                "                           const double *restrict Dr, const double *restrict xd,\n"
                "                           double *restrict b)\n{\n");
@@ -41,8 +75,14 @@ static void write_rows(FILE *f, int n, int k)
             for (int c = r; c < w; c += 4) {
                 int j = i - k + c;
                 if (j < 0 || j >= n || c > 2 * k) continue; /* 0 in Mr and Dr */
-                fprintf(f, "        s%d += Mr[%d] * xm[%d] + Dr[%d] * xd[%d];\n", r, i * w + c,
-                        i + c, i * w + c, i + c);
+                int mz = zero_always(job, job->sys.M, "M", i, j),
+                    dz = damping_zero_always(job, i, j);
+                if (!mz && !dz)
+                    fprintf(f, "        s%d += Mr[%d] * xm[%d] + Dr[%d] * xd[%d];\n", r, i * w + c,
+                            i + c, i * w + c, i + c);
+                else if (!mz || !dz)
+                    fprintf(f, "        s%d += %cr[%d] * x%c[%d];\n", r, mz ? 'D' : 'M', i * w + c,
+                            mz ? 'd' : 'm', i + c);
             }
         }
         fprintf(f, "        b[%d] += (s0 + s1) + (s2 + s3);\n    }\n", i);
@@ -100,6 +140,6 @@ void emit_small(FILE *f, const emit_job *job)
             "/* 0: every speed law is constant, no breakpoint (nmk_sys.next_break NULL) */\n"
             "#define GEN_SPEED_BREAKS %d\n",
             s->n, s->k, job->small_ku, job->small_ku, breaks);
-    write_rows(f, s->n, s->k);
+    write_rows(f, job);
     write_solve(f, s->n, s->k, job->small_ku);
 }
