@@ -278,9 +278,11 @@ whirl_codegen_test(spin_speed ${CG}/spin_speed.rotor "transient")
 whirl_codegen_test(free_step_sweep ${CG}/free_step_sweep.rotor "sweep")
 whirl_codegen_test(golden_jeffcott_rub ${CMAKE_CURRENT_SOURCE_DIR}/golden/jeffcott_rub.rotor "transient")
 whirl_codegen_test(runup_rub ${CG}/runup_rub.rotor "transient")
-# a small model's written-out Newmark step handing failed steps back to the
-# core's (step cuts), bit for bit with their statistics; and which models take it
+# a small model's written-out band loops in the core's step, through its step
+# cuts, bit for bit with their statistics; and which models take them
 whirl_codegen_test(small_cut ${CG}/small_cut.rotor "transient")
+# their rows keep the products of entries that are 0 but set at run time
+whirl_codegen_test(small_zero ${CG}/small_zero.rotor "transient" "-DSETS=cb=300N*s/m")
 add_test(NAME codegen_small_step COMMAND ${CMAKE_COMMAND} -DWHIRL=$<TARGET_FILE:whirl>
   -DSRC=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/codegen/small_step
   -P ${CG}/small_step.cmake)
