@@ -868,10 +868,11 @@ static inline int nmk_newton_settled(const nmk_sys *y, nmk_state *s, double scal
 
 /* Does Newton's first iterate pass its test because its residual is 0?
    With no force in the last step (rest: every f_S 0, the predictor
-   q_S = y_S + W·0 finite) and none at the predictor, each
-   g_i = q_S,i − y_S,i − Σ W_ij·0 is ±0 exactly (W finite, x ± 0 = x), so
-   |g| = 0 is within reach of any finite scale, and a step without contact
-   is done: the same answer as computing g, without its sums and norms. */
+   q_S = y_S + W·0 finite, so W's entries are: W·0 would be NaN) and none
+   at the predictor, each g_i = q_S,i − y_S,i − Σ W_ij·0 is ±0 exactly
+   (x ± 0 = x), so |g| = 0 is within reach of any finite scale (tol_res ≥ 0:
+   nmk_defaults sets it, nothing else), and a step without contact is
+   done: the same answer as computing g, without its sums and norms. */
 static inline int nmk_newton_rest(int ns, const double *fS, int rest)
 {
     for (int j = 0; rest && j < ns; j++) rest = fS[j] == 0.0;
