@@ -1,6 +1,7 @@
 /*
- * emit_small.c — the Newmark step of a small model, written out for its
- * sizes (runtime/numerics/newmark_small.h): the rows of M and D times the
+ * emit_small.c — the band loops of a small model's Newmark step, written
+ * out for its sizes as nmk_step's hooks (runtime/numerics/newmark_core.h,
+ * nmk_sys.band_rows and band_solve): the rows of M and D times the
  * predictor's vectors and the band solve as straight-line C, the same
  * operations in the same order as band_ops_dot2 and band_ops_solve_split
  * less the terms outside the band (exact zeros), so the numbers stay the
@@ -12,6 +13,7 @@
 #include "runtime/numerics/band_ops.h"
 
 #include <stdio.h>
+#include <string.h>
 
 int emit_small_step(const emit_job *job)
 {
@@ -25,11 +27,44 @@ int emit_small_step(const emit_job *job)
            job->small_ku > 0;
 }
 
-/* b[i] += band_ops_dot2 of row i of Mr, Dr (width w) against xm, xd from
-   i: its four partial sums over the columns in the band only. */
-static void write_rows(FILE *f, int n, int k)
+/* Is entry (i, j) of the band matrix m (its values named stem[index] in
+   struct gen_data: "M", "C", "G[0]") 0 in every run of the solver: 0 here,
+   and no parameter it can set maps onto it (emit_params.c: a value moves
+   only where one does; a small model's step has no timeline)? */
+static int zero_always(const emit_job *job, const band_mat *m, const char *stem, int i, int j)
 {
-    int w = band_ops_width(k);
+    long at = (2L * m->k + i - j) + (long)j * m->ld;
+    if (m->a[at] != 0.0) return 0;
+    if (job->sys.ev.nslots > 0) return 0;
+    char expr[48];
+    snprintf(expr, sizeof expr, "%s[%ld]", stem, at);
+    for (int p = 0; p < job->nparams; p++)
+        for (int k = 0; !job->params[p].refused[0] && k < job->params[p].nmaps; k++)
+            if (!strcmp(job->values.v[job->params[p].maps[k].index].expr, expr)) return 0;
+    return 1;
+}
+
+/* D = C + Σ Ω_r G_r at (i, j) is 0 in every run. */
+static int damping_zero_always(const emit_job *job, int i, int j)
+{
+    const ts_system *s = &job->sys;
+    if (!zero_always(job, s->C, "C", i, j)) return 0;
+    for (int r = 0; r < s->nrot; r++) {
+        char stem[24];
+        snprintf(stem, sizeof stem, "G[%d]", r);
+        if (!zero_always(job, s->G[r], stem, i, j)) return 0;
+    }
+    return 1;
+}
+
+/* b[i] += band_ops_dot2 of row i of Mr, Dr (width w) against xm, xd from
+   i: its four partial sums over the columns in the band only, and of those
+   the products whose matrix entry is 0 in every run left out.  A product
+   0 · x (x finite) is ±0, and adding ±0 leaves each partial sum as it was
+   (it starts at +0 and so is never −0): the same numbers. */
+static void write_rows(FILE *f, const emit_job *job)
+{
+    int n = job->sys.n, k = job->sys.k, w = band_ops_width(k);
     fprintf(f, "static void gen_small_rows(const double *restrict Mr, const double *restrict xm,\n"
                "                           const double *restrict Dr, const double *restrict xd,\n"
                "                           double *restrict b)\n{\n");
@@ -40,8 +75,14 @@ static void write_rows(FILE *f, int n, int k)
             for (int c = r; c < w; c += 4) {
                 int j = i - k + c;
                 if (j < 0 || j >= n || c > 2 * k) continue; /* 0 in Mr and Dr */
-                fprintf(f, "        s%d += Mr[%d] * xm[%d] + Dr[%d] * xd[%d];\n", r, i * w + c,
-                        i + c, i * w + c, i + c);
+                int mz = zero_always(job, job->sys.M, "M", i, j),
+                    dz = damping_zero_always(job, i, j);
+                if (!mz && !dz)
+                    fprintf(f, "        s%d += Mr[%d] * xm[%d] + Dr[%d] * xd[%d];\n", r, i * w + c,
+                            i + c, i * w + c, i + c);
+                else if (!mz || !dz)
+                    fprintf(f, "        s%d += %cr[%d] * x%c[%d];\n", r, mz ? 'D' : 'M', i * w + c,
+                            mz ? 'd' : 'm', i + c);
             }
         }
         fprintf(f, "        b[%d] += (s0 + s1) + (s2 + s3);\n    }\n", i);
@@ -82,20 +123,23 @@ static void write_solve(FILE *f, int n, int k, int ku)
 void emit_small(FILE *f, const emit_job *job)
 {
     if (!emit_small_step(job)) {
-        fprintf(f, "#define GEN_SMALL_STEP 0 /* the Newmark step is nmk_step's loops */\n\n");
+        fprintf(f, "#define GEN_SMALL_STEP 0 /* the Newmark step's band loops are nmk_step's */\n"
+                   "#define GEN_BAND_ROWS NULL\n#define GEN_BAND_SOLVE NULL\n"
+                   "#define GEN_BAND_KU 0\n#define GEN_SPEED_BREAKS 1\n\n");
         return;
     }
     const ts_system *s = &job->sys;
-    fprintf(f,
-            "/* The Newmark step's band products and solve for %d DOFs, band %d, U with %d\n"
-            "   superdiagonals, written out (runtime/numerics/newmark_small.h). */\n"
-            "#define GEN_SMALL_STEP 1\n",
-            s->n, s->k, job->small_ku);
-    write_rows(f, s->n, s->k);
-    write_solve(f, s->n, s->k, job->small_ku);
     int breaks = 0; /* a speed law with breakpoints (speed_law_next_break) */
     for (int r = 0; r < job->ir->nrotors; r++)
         breaks |= job->ir->rotors[r].speed_of < 0 && job->ir->rotors[r].law != IR_SPEED_CONSTANT;
-    fprintf(f, "static const nmk_small gen_small = {gen_small_rows, gen_small_solve, %d, %d};\n\n",
-            job->small_ku, breaks);
+    fprintf(f,
+            "/* The Newmark step's band products and solve for %d DOFs, band %d, U with %d\n"
+            "   superdiagonals, written out: nmk_step's hooks (nmk_sys.band_rows, band_solve). */\n"
+            "#define GEN_SMALL_STEP 1\n#define GEN_BAND_ROWS gen_small_rows\n"
+            "#define GEN_BAND_SOLVE gen_small_solve\n#define GEN_BAND_KU %d\n"
+            "/* 0: every speed law is constant, no breakpoint (nmk_sys.next_break NULL) */\n"
+            "#define GEN_SPEED_BREAKS %d\n",
+            s->n, s->k, job->small_ku, job->small_ku, breaks);
+    write_rows(f, job);
+    write_solve(f, s->n, s->k, job->small_ku);
 }

@@ -100,6 +100,18 @@ typedef struct nmk_sys {
        factorisation (nmk_dense_predictor) instead of two band products and
        a band solve.  0: the band path */
     int dense;
+    /* a small model's band loops written out for its sizes (a generated
+       solver, compiler/emit/emit_small.c; NULL: the loops here).
+       band_rows: b[i] += Σ_c Mr[i][c] xm[i + c] + Dr[i][c] xd[i + c], row
+       i's band_ops_dot2 (over the full width: the same sums as over the
+       rows' extents); band_solve: band_ops_solve_split for
+       factors whose U has band_ku superdiagonals (taken when F has them).
+       The same operations in the same order, less terms that are exact
+       zeros (0 × a finite value): the same numbers. */
+    void (*band_rows)(const double *restrict Mr, const double *restrict xm,
+                      const double *restrict Dr, const double *restrict xd, double *restrict b);
+    void (*band_solve)(const band_ops_split *F, double *restrict b);
+    int band_ku;
 } nmk_sys;
 
 /* The matrices of one integration and the callbacks' context: apart from
@@ -484,6 +496,20 @@ NMK_COLD int nmk_factorise(const nmk_sys *y, nmk_state *s, char *err, size_t err
 }
 #endif
 
+/* fmax(m, a) for an m that is not NaN (a NaN a leaves m), as a compare:
+   gcc calls libm's fmax at -O2, once per element of every norm. */
+static inline double nmk_max(double m, double a)
+{
+    return a > m ? a : m;
+}
+
+/* fmax(a, b) as compares (a NaN gives the other), for the drift's and
+   Newton's bounds once a step: libm's call costs more than the step's use. */
+static inline double nmk_fmax(double a, double b)
+{
+    return a != a ? b : nmk_max(a, b);
+}
+
 /* The rotors' speeds at t from their laws, and the speeds the gyroscopic
    matrices see: a free spin adds its rotor's mean twist rate, from the
    last step's velocities (one step behind). */
@@ -501,7 +527,7 @@ static inline void nmk_speeds(const nmk_sys *y, nmk_state *s, double t, int side
 static inline double nmk_speed_drift(const nmk_sys *y, const nmk_state *s)
 {
     double d = 0;
-    for (int r = 0; r < y->nrot; r++) d = fmax(d, fabs(s->wg[r] - s->wfact[r]));
+    for (int r = 0; r < y->nrot; r++) d = nmk_max(d, fabs(s->wg[r] - s->wfact[r]));
     if (y->nxd == 0 && y->nxk == 0 && !y->kst) return d * s->o.h;
     double h = s->o.h, x = 0; /* the extra matrices' share: h ‖M⁻¹ΔD‖ + h² ‖M⁻¹ΔK‖ */
     for (int r = 0; y->kst && r < y->nrot; r++)
@@ -540,7 +566,7 @@ NMK_COLD void nmk_k_moved(const nmk_sys *y, nmk_state *s)
    theirs, and a timeline's stiffness ramp's; the largest. */
 static inline double nmk_drift(const nmk_sys *y, const nmk_state *s)
 {
-    double d = fmax(nmk_speed_drift(y, s), s->k_moved ? s->kdrift : 0.0);
+    double d = nmk_fmax(nmk_speed_drift(y, s), s->k_moved ? s->kdrift : 0.0);
     if (!y->vary_add || !s->factored) return d;
     double h = s->o.h, c0 = 1.0 / (s->o.beta * h * h), c1 = s->o.gamma / (s->o.beta * h);
     return fmax(d, y->vary_drift(s->mat.vary_ctx, s->wg, s->wfact, c0, c1, s->Adiag));
@@ -664,6 +690,10 @@ static inline void nmk_linear_predictor(const nmk_sys *y, nmk_state *s)
     double h = s->o.h;
     nmk_predict(n, h, s->o.beta, s->o.gamma, s->q, s->v, s->a, s->qt, s->vt, s->xm + k, s->xd + k);
     y->external(s->mat.ctx, s->t + h, s->w, s->alpha, s->theta, s->b);
+    if (y->band_rows) { /* the same sums as over the rows' extents (band_ops_row_extents) */
+        y->band_rows(s->Mr, s->xm, s->Dr, s->xd, s->b);
+        return;
+    }
     if (!s->rx_on) {
         for (int i = 0; i < n; i++)
             s->b[i] += band_ops_dot2(w, s->Mr + (size_t)i * w, s->xm + i, s->Dr + (size_t)i * w,
@@ -740,13 +770,6 @@ static inline void nmk_dense_predictor(const nmk_sys *y, nmk_state *s)
     nmk_dense_product(n, nmk_dense_rows(n), 3 * n, s->H, x, s->b);
 }
 
-/* fmax(m, a) for an m that is not NaN (a NaN a leaves m), as a compare:
-   gcc calls libm's fmax at -O2, once per element of every norm. */
-static inline double nmk_max(double m, double a)
-{
-    return a > m ? a : m;
-}
-
 static inline double nmk_inf_norm(const double *x, int n)
 {
     double m = 0;
@@ -784,7 +807,7 @@ static inline int nmk_newton_small(const nmk_sys *y, const double *x, const doub
 #define NMK_ROUNDING 32.0
 static inline double nmk_newton_reach(const nmk_state *s, double scale, double jnorm)
 {
-    return fmax(s->o.tol_res, NMK_ROUNDING * DBL_EPSILON * jnorm) * scale;
+    return nmk_fmax(s->o.tol_res, NMK_ROUNDING * DBL_EPSILON * jnorm) * scale;
 }
 
 /* ‖J‖∞ of the ns × ns column-major J. */
@@ -843,6 +866,19 @@ static inline int nmk_newton_settled(const nmk_sys *y, nmk_state *s, double scal
     return nmk_newton_small(y, s->dS, s->qS, s->o.tol_inc, scale);
 }
 
+/* Does Newton's first iterate pass its test because its residual is 0?
+   With no force in the last step (rest: every f_S 0, the predictor
+   q_S = y_S + W·0 finite, so W's entries are: W·0 would be NaN) and none
+   at the predictor, each g_i = q_S,i − y_S,i − Σ W_ij·0 is ±0 exactly
+   (x ± 0 = x), so |g| = 0 is within reach of any finite scale (tol_res ≥ 0:
+   nmk_defaults sets it, nothing else), and a step without contact is
+   done: the same answer as computing g, without its sums and norms. */
+static inline int nmk_newton_rest(int ns, const double *fS, int rest)
+{
+    for (int j = 0; rest && j < ns; j++) rest = fS[j] == 0.0;
+    return rest;
+}
+
 /* Newton on q_S: g = q_S − y_S − W f_S(q_S, v_S).  q holds y with the S
    entries being iterated, v the matching velocities on S.  Converged: the
    residual within reach (nmk_newton_reach) and the last increment or the
@@ -861,10 +897,12 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
     int halvings = 0;
     double c0 = 1.0 / (s->o.beta * s->o.h * s->o.h);
     double *q = s->p, *v = s->tmp, *a = s->an; /* full-size scratch; the elements read only S */
-    for (int i = 0; i < ns; i++) {             /* predictor: last step's forces */
+    int rest = 1; /* no force in the last step: the predictor is the linear step's q_S */
+    for (int i = 0; i < ns; i++) { /* predictor: last step's forces */
         double acc = s->b[S[i]];
         for (int j = 0; j < ns; j++) acc += s->W[(size_t)j * ns + i] * s->fS[j];
         s->qS[i] = acc;
+        rest &= s->fS[i] == 0.0 && isfinite(acc);
     }
     for (it = 0; it <= s->o.max_iter; it++) {
         for (int i = 0; i < ns; i++) {
@@ -880,6 +918,10 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
         /* an iterate beyond an element's law may come back: only the step's end counts */
         beyond = contacts == NMK_BEYOND ? bad : -1;
         if (beyond >= 0) contacts = 1;
+        if (it == 0 && contacts == 0 && nmk_newton_rest(ns, s->fS, rest)) {
+            done = 1;
+            break; /* the test below, whose residual is 0 here: the predictor is the solution */
+        }
         for (int i = 0; i < ns; i++) {
             double acc = s->qS[i] - s->b[S[i]];
             for (int j = 0; j < ns; j++) acc -= s->W[(size_t)j * ns + i] * s->fS[j];
@@ -920,8 +962,7 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
         s->stats.newton_iterations++;
     }
     if (it > s->stats.max_iterations) s->stats.max_iterations = it;
-    double scale = nmk_newton_scale(y, s->qS, L);
-    if (!done && !nmk_newton_small(y, s->g, s->qS, s->o.tol_res, scale)) {
+    if (!done && !nmk_newton_small(y, s->g, s->qS, s->o.tol_res, nmk_newton_scale(y, s->qS, L))) {
         char what[160] = "the nonlinear elements";
         if (y->nel == 1) nmk_element_message(y, 0, what, sizeof what);
         s->newton_failed = 1;
@@ -956,7 +997,10 @@ static inline int nmk_solve_nonlinear(const nmk_sys *y, nmk_state *s, char *err,
    solve first. */
 static inline int nmk_solve_step(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
 {
-    band_ops_solve_split(&s->F, s->b);
+    if (y->band_solve && s->F.ku == y->band_ku)
+        y->band_solve(&s->F, s->b);
+    else
+        band_ops_solve_split(&s->F, s->b);
     return nmk_solve_nonlinear(y, s, err, errsize);
 }
 

@@ -34,7 +34,6 @@
 #include "compiler/emit/gen/solver_step.h"
 #include "runtime/drive/static_newton.h"
 #include "runtime/numerics/hermite.h"
-#include "runtime/numerics/newmark_small.h"
 #include "runtime/numerics/rk_core.h"
 
 /* --- factorisations ------------------------------------------------------------ */
@@ -94,6 +93,20 @@ static int gen_factor(void *ctx, double *a, int *ipiv)
 
 /* --- the system the Newmark core integrates -------------------------------------- */
 
+/* speed_law_at_side with a constant law's arithmetic taken in line (its
+   speed, no acceleration, θ = Ω t − Ω·0), the same operations: a call of
+   speed_law_raw twice a rotor a step is most of a small model's speeds. */
+static inline void gen_law_at(const speed_law *l, double t, int side, double *w, double *alpha,
+                              double *theta)
+{
+    if (l->law == SPEED_LAW_RAMP || (l->law == SPEED_LAW_TABLE && l->ntable > 0)) {
+        speed_law_at_side(l, t, side, w, alpha, theta);
+        return;
+    }
+    double g0 = l->speed * 0.0, th = l->speed * t;
+    *w = l->speed, *alpha = 0, *theta = th - g0;
+}
+
 /* The rotors' speeds at t, each independent one's law switched by line[r]
    when a trigger switched it (NULL: the model's laws; ir_speeds_switched). */
 static void gen_law_side(const struct gen_data *d, const line_switch *line, double t, int side,
@@ -105,7 +118,7 @@ static void gen_law_side(const struct gen_data *d, const line_switch *line, doub
         else if (GEN_NSW && line && line_switch_covers(&line[r], t, side))
             line_switch_at(&line[r], t, side, &w[r], &alpha[r], &theta[r]);
         else
-            speed_law_at_side(&d->law[r], t, side, &w[r], &alpha[r], &theta[r]);
+            gen_law_at(&d->law[r], t, side, &w[r], &alpha[r], &theta[r]);
     for (int pass = 0; pass < GEN_NROT; pass++)
         for (int r = 0; r < GEN_NROT; r++) {
             int s = gen_speed_of[r];
@@ -280,7 +293,7 @@ static const nmk_sys gen_sys = {.n = GEN_N,
                                 .S = gen_S,
                                 .mass_singular = GEN_MASS_SINGULAR,
                                 .speeds = gen_core_speeds,
-                                .next_break = gen_next_break,
+                                .next_break = GEN_SPEED_BREAKS ? gen_next_break : NULL,
                                 .external = gen_external,
                                 .nonlinear = gen_nl_eval,
                                 .factor = gen_factor,
@@ -307,7 +320,10 @@ static const nmk_sys gen_sys = {.n = GEN_N,
                                 .dense = GEN_REDUCED, /* reduce.h: the dense step */
                                 .next_event = GEN_NEV ? gen_next_event : NULL,
                                 .events = GEN_NEV ? gen_events : NULL,
-                                .watch = GEN_NTRIG ? gen_watch : NULL};
+                                .watch = GEN_NTRIG ? gen_watch : NULL,
+                                .band_rows = GEN_BAND_ROWS,
+                                .band_solve = GEN_BAND_SOLVE,
+                                .band_ku = GEN_BAND_KU};
 
 #if defined(__GNUC__) && !defined(__clang__) /* once per run: compiled for less work */
 #pragma GCC push_options
@@ -613,9 +629,7 @@ static int gen_step(void *ctx, double t_limit, char *err, size_t errsize)
     r->t_prev = r->s.t, r->has_prev = 1;
 #if GEN_STEP_LINKED /* a large model: the core's step, on this system */
     return gen_step_any(&gen_sys, &r->s, err, errsize);
-#elif GEN_SMALL_STEP /* a small one: its band loops written out (newmark_small.h) */
-    return nmk_small_step(&gen_sys, &gen_small, &r->s, err, errsize);
-#else
+#else /* with a small model's band loops written out (GEN_BAND_ROWS) */
     return nmk_step(&gen_sys, &r->s, err, errsize);
 #endif
 }
