@@ -472,7 +472,7 @@ NMK_COLD int nmk_factorise(const nmk_sys *y, nmk_state *s, char *err, size_t err
         snprintf(err, errsize,
                  info < 0 ? "the Newmark matrix must be factorised at t = %g s (new settings) and "
                             "this solver has no LAPACK: build it with whirl build, or cc "
-                            "-DWHIRL_LAPACK ... -llapack"
+                            "-DWHIRL_LAPACK ..."
                           : "the Newmark matrix is singular at t = %g s (DOF %d): a part of the "
                             "model is free to move without stiffness or mass",
                  s->t, info - 1);
