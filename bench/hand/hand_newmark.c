@@ -74,6 +74,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
+#include "runtime/laws/angle.h"
 #include "runtime/laws/rub.h"
 
 #include <errno.h>
@@ -794,8 +795,10 @@ static int solver_init(solver *s, const model *m, double *q, double *v, double *
     for (int u = 0; u < m->nub; u++) {
         const unbalance *ub = &m->ub[u];
         double W = m->w[ub->rotor], ph = ub->phase; /* theta(0) = 0 */
-        if (ub->dx >= 0) a[ub->dx] += ub->me * (W * W * cos(ph));
-        if (ub->dy >= 0) a[ub->dy] += ub->me * (W * W * sin(ph));
+        double c, sn;
+        angle_sincos(ph, &sn, &c); /* as whirl's unbalance (runtime/laws/excite.h) */
+        if (ub->dx >= 0) a[ub->dx] += ub->me * (W * W * c);
+        if (ub->dy >= 0) a[ub->dy] += ub->me * (W * W * sn);
     }
     for (int i = 0; i < n; i++) s->b[i] = 0.0;
     band_matvec_add(n, k, ld, m->K, q, s->b);
@@ -837,8 +840,10 @@ static inline void load_at(const solver *s, double t, double *restrict b)
     for (int u = 0; u < m->nub; u++) {
         const unbalance *ub = &m->ub[u];
         double W = m->w[ub->rotor], ph = W * t + ub->phase;
-        if (ub->dx >= 0) b[ub->dx] += ub->me * (W * W * cos(ph));
-        if (ub->dy >= 0) b[ub->dy] += ub->me * (W * W * sin(ph));
+        double c, sn;
+        angle_sincos(ph, &sn, &c); /* as whirl's unbalance (runtime/laws/excite.h) */
+        if (ub->dx >= 0) b[ub->dx] += ub->me * (W * W * c);
+        if (ub->dy >= 0) b[ub->dy] += ub->me * (W * W * sn);
     }
 }
 

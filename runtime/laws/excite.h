@@ -99,8 +99,8 @@ static inline void excite_forces(int n, const double *load, const ts_unbalance *
         /* mass m at e(cos φ, sin φ), φ = θ + phase: force on the shaft is −m × its
            acceleration: m e (Ω² cos φ + Ω̇ sin φ, Ω² sin φ − Ω̇ cos φ) */
         const ts_unbalance *u = &ub[i];
-        double W = w[u->rotor], A = alpha[u->rotor], ph = theta[u->rotor] + u->phase;
-        double c = cos(ph), sn = sin(ph);
+        double W = w[u->rotor], A = alpha[u->rotor], ph = theta[u->rotor] + u->phase, c, sn;
+        angle_sincos(ph, &sn, &c); /* within an ulp, as the blades' (below) */
         if (u->dx >= 0) f[u->dx] += u->me * (W * W * c + A * sn);
         if (u->dy >= 0) f[u->dy] += u->me * (W * W * sn - A * c);
     }
