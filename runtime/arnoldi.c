@@ -6,6 +6,7 @@
 
 #include "runtime/band.h"
 #include "runtime/la_guard.h"
+#include "runtime/numerics/band_ops.h"
 
 #include <arpack.h>
 #include <complex.h>
@@ -26,19 +27,66 @@ enum { ARN_MAX_RESTARTS = 20 };
    (taken after this one, never before it). */
 static pthread_mutex_t arpack_lock = PTHREAD_MUTEX_INITIALIZER;
 
-/* The banded operands of OP and its work space. */
+/* The banded operands of OP and its work space: M and D + σM as padded
+   rows, multiplied side by side over each row's extent, and K_σ = K + σD +
+   σ²M factorised by dgbtrf, solved over each column's extent: the time
+   loop's forms (runtime/numerics/band_ops.h), for a band wider than most
+   of its rows and columns (the dual rotor's k = 11, set by the inter-shaft
+   bearing). */
 typedef struct arn_op {
-    int n;
+    int n, k, w;
     double sigma;
-    band_mat *M, *D, *K, *Ks; /* D: D + σM; Ks: K + σD + σ²M, factorised */
-    int *ipiv;
-    double *rhs; /* n */
+    double *Mr, *Dr; /* n × w */
+    int *rx;         /* 2n: band_ops_row_extents */
+    band_ops_split F;
+    double *x1, *x2; /* the halves of OP's argument, k zeros before, w after */
+    double *rhs;     /* n */
 } arn_op;
 
 static void op_free(arn_op *o)
 {
-    band_free(o->M), band_free(o->D), band_free(o->K), band_free(o->Ks);
-    free(o->ipiv), free(o->rhs);
+    free(o->Mr), free(o->Dr), free(o->rx), free(o->x1), free(o->x2), free(o->rhs);
+    free(o->F.l), free(o->F.u), free(o->F.rd), free(o->F.piv), free(o->F.ext);
+}
+
+/* The padded rows of M and of D + σM from the bands (freed here, as soon
+   as each is copied: the bands' memory is the estimate's, memory.c).
+   0, or −1 out of memory. */
+static int op_rows(arn_op *o, band_mat *M, band_mat *D)
+{
+    size_t nw = (size_t)o->n * o->w;
+    o->Mr = malloc(nw * sizeof *o->Mr);
+    if (o->Mr) band_ops_rows(o->n, o->k, M->ld, M->a, o->Mr);
+    band_free(M);
+    o->Dr = malloc(nw * sizeof *o->Dr);
+    if (o->Dr) band_ops_rows(o->n, o->k, D->ld, D->a, o->Dr);
+    band_free(D);
+    o->rx = malloc(2 * (size_t)o->n * sizeof *o->rx);
+    if (!o->Mr || !o->Dr || !o->rx) return -1;
+    band_ops_row_extents(o->n, o->w, o->Mr, o->Dr, o->rx);
+    return 0;
+}
+
+/* K_σ factorised (Ks freed here) into o->F.  0; −1 out of memory; −2 when
+   K_σ is singular. */
+static int op_factor(arn_op *o, band_mat *Ks)
+{
+    int n = o->n, k = o->k;
+    int *ipiv = malloc((size_t)n * sizeof *ipiv);
+    int rc = !ipiv ? -1 : band_lu(Ks, ipiv) ? -2 : 0;
+    o->F = (band_ops_split){.n = n, .k = k};
+    if (rc == 0) {
+        o->F.l = malloc(((size_t)k * n + 1) * sizeof *o->F.l);
+        o->F.u = malloc((size_t)(2 * k + 1) * n * sizeof *o->F.u);
+        o->F.rd = malloc((size_t)n * sizeof *o->F.rd);
+        o->F.piv = malloc((size_t)n * sizeof *o->F.piv);
+        o->F.ext = malloc(2 * (size_t)n * sizeof *o->F.ext);
+        rc = o->F.l && o->F.u && o->F.rd && o->F.piv && o->F.ext ? 0 : -1;
+    }
+    if (rc == 0) band_ops_split_lu(Ks->ld, Ks->a, ipiv, &o->F);
+    free(ipiv);
+    band_free(Ks);
+    return rc;
 }
 
 /* The matrices at the speeds and K_σ factorised.  0; −1 out of memory;
@@ -47,30 +95,45 @@ static int op_init(arn_op *o, const asm_system *sys, const double *speeds, doubl
 {
     int n = sys->n, k = sys->k;
     memset(o, 0, sizeof *o);
-    o->n = n, o->sigma = sigma;
-    o->M = band_create(n, k), o->D = band_create(n, k), o->K = band_create(n, k);
-    o->Ks = band_create(n, k);
-    o->ipiv = malloc((size_t)n * sizeof *o->ipiv);
-    o->rhs = malloc((size_t)n * sizeof *o->rhs);
-    if (!o->M || !o->D || !o->K || !o->Ks || !o->ipiv || !o->rhs) return -1;
-    asm_band_at(sys, speeds, o->M, o->D, o->K);
-    size_t len = (size_t)o->K->ld * n;
-    for (size_t i = 0; i < len; i++) {
-        o->Ks->a[i] = o->K->a[i] + sigma * o->D->a[i] + sigma * sigma * o->M->a[i];
-        o->D->a[i] += sigma * o->M->a[i]; /* one product fewer per application */
+    o->n = n, o->k = k, o->w = band_ops_width(k), o->sigma = sigma;
+    band_mat *M = band_create(n, k), *D = band_create(n, k), *K = band_create(n, k);
+    band_mat *Ks = band_create(n, k);
+    if (!M || !D || !K || !Ks) {
+        band_free(M), band_free(D), band_free(K), band_free(Ks);
+        return -1;
     }
-    return band_lu(o->Ks, o->ipiv) ? -2 : 0;
+    asm_band_at(sys, speeds, M, D, K);
+    size_t len = (size_t)K->ld * n;
+    for (size_t i = 0; i < len; i++) {
+        Ks->a[i] = K->a[i] + sigma * D->a[i] + sigma * sigma * M->a[i];
+        D->a[i] += sigma * M->a[i]; /* one product fewer per application */
+    }
+    band_free(K);
+    int rc = op_rows(o, M, D);
+    if (rc == 0)
+        rc = op_factor(o, Ks);
+    else
+        band_free(Ks);
+    size_t pad = (size_t)n + o->w + k;
+    o->x1 = calloc(pad, sizeof *o->x1), o->x2 = calloc(pad, sizeof *o->x2);
+    o->rhs = malloc((size_t)n * sizeof *o->rhs);
+    return rc ? rc : o->x1 && o->x2 && o->rhs ? 0 : -1;
 }
 
 /* y = OP x (2n each, real: σ is): y₁ = −K_σ⁻¹ (M x₂ + (D + σM) x₁),
    y₂ = x₁ + σ y₁. */
 static void op_apply(arn_op *o, const double *x, double *y)
 {
-    int n = o->n;
+    int n = o->n, w = o->w;
     double *r = o->rhs;
-    band_matvec(o->M, 1.0, x + n, 0.0, r);
-    band_matvec(o->D, 1.0, x, 1.0, r); /* D + σM */
-    band_solve(o->Ks, o->ipiv, r, 1);
+    memcpy(o->x1 + o->k, x, (size_t)n * sizeof *x);
+    memcpy(o->x2 + o->k, x + n, (size_t)n * sizeof *x);
+    for (int i = 0; i < n; i++) { /* over the row's extent */
+        int lo = o->rx[i], hi = o->rx[n + i];
+        const double *m = o->Mr + (size_t)i * w + lo, *d = o->Dr + (size_t)i * w + lo;
+        r[i] = band_ops_dot2(hi - lo, m, o->x2 + i + lo, d, o->x1 + i + lo);
+    }
+    band_ops_solve_split(&o->F, r);
     for (int i = 0; i < n; i++) {
         y[i] = -r[i];
         y[n + i] = x[i] - o->sigma * r[i];
@@ -91,7 +154,50 @@ static void work_free(arn_work *w)
     free(w->z), free(w->workev), free(w->select);
 }
 
-static int work_init(arn_work *w, int n2, int nev)
+void arn_start_free(arn_start *s)
+{
+    free(s->v);
+    s->v = NULL;
+    s->n2 = 0;
+}
+
+static double norm2(int n, const double *x)
+{
+    double s = 0;
+    for (int i = 0; i < n; i++) s += x[i] * x[i];
+    return sqrt(s);
+}
+
+/* ARPACK's start vector: the previous solve's when start holds one of this
+   size, else a fixed one (so that a solve does not depend on the ones
+   before it).  The previous one alone: mixing in even 1e-3 of the fixed
+   one gives back most of what it saves (docs/performance.md). */
+static void start_vector(arn_work *w, const arn_start *start)
+{
+    int n2 = w->n2;
+    if (start && start->n2 == n2 && norm2(n2, start->v) > 0) {
+        memcpy(w->resid, start->v, (size_t)n2 * sizeof *w->resid);
+        return;
+    }
+    for (int i = 0; i < n2; i++) w->resid[i] = 1.0 + 0.25 * sin(1.0 + i);
+}
+
+/* The sum of the found Ritz vectors into start (kept as it was when out of
+   memory: only a slower next solve). */
+static void keep_start(const arn_work *w, int found, arn_start *start)
+{
+    if (!start) return;
+    if (start->n2 != w->n2) {
+        double *v = realloc(start->v, (size_t)w->n2 * sizeof *v);
+        if (!v) return;
+        start->v = v, start->n2 = w->n2;
+    }
+    memset(start->v, 0, (size_t)w->n2 * sizeof *start->v);
+    for (int j = 0; j < found; j++)
+        for (int i = 0; i < w->n2; i++) start->v[i] += w->z[(size_t)j * w->n2 + i];
+}
+
+static int work_init(arn_work *w, int n2, int nev, const arn_start *start)
 {
     memset(w, 0, sizeof *w);
     w->n2 = n2, w->nev = nev;
@@ -107,8 +213,7 @@ static int work_init(arn_work *w, int n2, int nev)
     if (!w->resid || !w->v || !w->workd || !w->workl || !w->dr || !w->di || !w->z || !w->workev ||
         !w->select)
         return -1;
-    /* a fixed start, so that a solve does not depend on the ones before it */
-    for (int i = 0; i < n2; i++) w->resid[i] = 1.0 + 0.25 * sin(1.0 + i);
+    start_vector(w, start);
     return 0;
 }
 
@@ -162,7 +267,7 @@ static void unpack(const arn_work *w, int found, int n, double sigma, eig_result
 }
 
 int arn_quadratic(const asm_system *sys, const double *speeds, int nev, double sigma,
-                  eig_result *out, char *err, size_t errsize)
+                  arn_start *start, eig_result *out, char *err, size_t errsize)
 {
     memset(out, 0, sizeof *out);
     int n = sys->n;
@@ -173,7 +278,7 @@ int arn_quadratic(const asm_system *sys, const double *speeds, int nev, double s
     arn_work w;
     memset(&w, 0, sizeof w);
     int rc = op_init(&o, sys, speeds, sigma), info = 0;
-    if (rc == 0) rc = work_init(&w, 2 * n, nev);
+    if (rc == 0) rc = work_init(&w, 2 * n, nev, start);
     if (rc == 0) {
         out->lambda = malloc(((size_t)nev + 2) * sizeof *out->lambda);
         out->phi = malloc(((size_t)n * (nev + 2)) * sizeof *out->phi);
@@ -186,6 +291,7 @@ int arn_quadratic(const asm_system *sys, const double *speeds, int nev, double s
         la_leave();
         pthread_mutex_unlock(&arpack_lock);
         if (found >= 0) unpack(&w, found, n, sigma, out);
+        if (found > 0) keep_start(&w, found, start);
         if (found < 0) rc = -3;
     }
     if (rc == -1)

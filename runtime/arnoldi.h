@@ -17,6 +17,11 @@
  * found, so M may be singular.  The cost per speed is the factorisation
  * (n k²) and the Arnoldi iterations (n · ncv² with ncv ≈ 2 nev), not the
  * dense (2n)³.  ARPACK keeps state between its calls: solves are serialised.
+ *
+ * A sweep of neighbouring problems (the speeds of a Campbell diagram) may
+ * start each solve from the last one's Ritz vectors (arn_start): their sum
+ * lies close to the invariant subspace sought, so ARPACK needs fewer
+ * restarts (docs/performance.md, "Campbell diagrams of large models").
  */
 #ifndef WHIRL_ARNOLDI_H
 #define WHIRL_ARNOLDI_H
@@ -24,13 +29,24 @@
 #include "runtime/assemble.h"
 #include "runtime/eigen.h"
 
+/* The start vector of the next solve, kept by the caller between solves:
+   n2 = 0 (none yet: ARPACK starts from a fixed vector) or the state size
+   2n with v the sum of the last solve's converged Ritz vectors. */
+typedef struct arn_start {
+    int n2;
+    double *v;
+} arn_start;
+
+void arn_start_free(arn_start *s);
+
 /* The nev eigenvalues of sys at rotor speeds `speeds` nearest the real
    shift sigma (1/s), with their displacement parts, into out (eig_free;
+   start: NULL, or the vector to start from, replaced by this solve's;
    count is below nev when they did not all converge within the restarts
    allowed: a multiple eigenvalue, which one Krylov sequence resolves
    slowly).  0, or −1 with a message
    (K_σ singular: sigma is an eigenvalue; ARPACK failed; out of memory). */
 int arn_quadratic(const asm_system *sys, const double *speeds, int nev, double sigma,
-                  eig_result *out, char *err, size_t errsize);
+                  arn_start *start, eig_result *out, char *err, size_t errsize);
 
 #endif

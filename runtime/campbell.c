@@ -26,9 +26,10 @@ typedef struct sweep {
     const double *orders; /* the excitation orders, and the one being refined */
     int norders;
     double order;
-    int nev_hint;    /* Arnoldi's eigenvalue count from the last speed (modal.h) */
-    int banded_only; /* never the dense eigen-solver (cb_request) */
-    int needs_dense; /* a solve would have needed it */
+    modal_warm warm;  /* what the last speed's solve leaves the next one (modal.h) */
+    modal_warm local; /* the same for a crossing's refinement, from the speed after it */
+    int banded_only;  /* never the dense eigen-solver (cb_request) */
+    int needs_dense;  /* a solve would have needed it */
 } sweep;
 
 int cb_speed_count(double from, double to, double step)
@@ -39,15 +40,14 @@ int cb_speed_count(double from, double to, double step)
 /* The lowest `want` modes at reference speed w (at rest, degenerate pairs
    come split into backward and forward circular modes, the limit Ω → 0+:
    see modal.c). */
-static int modes_at(sweep *s, double w, int want, modal_result *mr)
+static int modes_at(sweep *s, double w, int want, modal_warm *warm, modal_result *mr)
 {
     ir_rotor_speeds(s->ir, s->ref, w, s->speeds);
     double sign = w < 0 ? -1.0 : 1.0;
-    int *hint = want == s->ncand ? &s->nev_hint : NULL; /* the sweep's speeds */
     if (!s->banded_only)
-        return modal_solve_lowest(s->ir, s->sys, s->speeds, sign, want, hint, mr, s->err,
+        return modal_solve_lowest(s->ir, s->sys, s->speeds, sign, want, warm, mr, s->err,
                                   s->errsize);
-    int rc = modal_solve_banded(s->ir, s->sys, s->speeds, sign, want, hint, mr, s->err, s->errsize);
+    int rc = modal_solve_banded(s->ir, s->sys, s->speeds, sign, want, warm, mr, s->err, s->errsize);
     if (rc == MODAL_NEEDS_DENSE) {
         s->needs_dense = 1;
         snprintf(s->err, s->errsize, "the modes at %g rpm need the dense eigen-solver",
@@ -177,12 +177,12 @@ done:
 static int crossing_gap(sweep *s, double w, int r, int want, const double complex *phi, double *g,
                         modal_result *mr)
 {
-    if (modes_at(s, w, want, mr)) return -1;
+    if (modes_at(s, w, want, &s->local, mr)) return -1;
     double mac;
     int j = best_match(s, mr, phi, NULL, &mac);
     if (want < s->ncand && (j < 0 || j >= mr->nmodes - 1 || mac < 0.8)) {
         modal_free(mr);
-        if (modes_at(s, w, s->ncand, mr)) return -1;
+        if (modes_at(s, w, s->ncand, &s->local, mr)) return -1;
         j = best_match(s, mr, phi, NULL, &mac);
     }
     if (j < 0) {
@@ -200,11 +200,30 @@ static int crossing_gap(sweep *s, double w, int r, int want, const double comple
     return 0;
 }
 
+/* A refinement's solves start from the sweep's last (that at the speed
+   after the crossing): 0, or −1 when out of memory. */
+static int start_local(sweep *s)
+{
+    const arn_start *from = &s->warm.start;
+    arn_start *to = &s->local.start;
+    if (to->n2 != from->n2) {
+        arn_start_free(to);
+        if (from->n2 == 0) return 0;
+        to->v = malloc((size_t)from->n2 * sizeof *to->v);
+        if (!to->v) return -1;
+        to->n2 = from->n2;
+    }
+    if (from->n2) memcpy(to->v, from->v, (size_t)from->n2 * sizeof *to->v);
+    return 0;
+}
+
 /* Illinois (modified regula falsi) on [a, b] where g changes sign. */
 static int refine(sweep *s, int r, int c, int want, double a, double ga, double b, double gb,
                   const double complex *phi, cb_critical *out)
 {
     modal_result mr = {0};
+    if (start_local(s))
+        return snprintf(s->err, s->errsize, "out of memory refining a critical speed"), -1;
     double w = a, gw = ga;
     int side = 0, it = 0;
     for (it = 0; it < 100; it++) {
@@ -354,7 +373,7 @@ static void store(cb_result *out, sweep *s, int k, int c, const modal_mode *md)
 static int sweep_point(sweep *s, cb_result *out, int k)
 {
     modal_result mr;
-    if (modes_at(s, out->speeds[k], s->ncand, &mr)) return -1;
+    if (modes_at(s, out->speeds[k], s->ncand, &s->warm, &mr)) return -1;
     int rc = 0;
     if (k == 0) {
         if (mr.nmodes < out->ncurves) out->ncurves = mr.nmodes;
@@ -438,6 +457,7 @@ int cb_run_request(const ir_model *ir, const asm_system *sys, const cb_request *
     rc = 0;
 done:
     free(s.speeds), free(s.shape), free(s.prev), free(s.prev_freq);
+    modal_warm_free(&s.warm), modal_warm_free(&s.local);
     if (rc) cb_free(out);
     return rc && s.needs_dense ? MODAL_NEEDS_DENSE : rc;
 }

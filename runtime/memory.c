@@ -134,6 +134,7 @@ void mem_analysis(const ir_model *ir, ir_analysis_kind kind, int threads, mem_es
         break;
     case IR_ANALYSIS_CAMPBELL: /* its candidates at every speed (campbell.c) */
         lowest_modes(e, system, n, k, cb_candidates(modes_wanted(ir, kind)), 1);
+        if (e->workspace > 0) e->workspace += 2 * 8.0 * 2 * n; /* the start vectors */
         break;
     case IR_ANALYSIS_STABILITY:
         e->matrices = system;

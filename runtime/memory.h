@@ -29,11 +29,14 @@
  *     path without the MODAL_WHOLE_MAX condition), as workspace
  *     instead of the dense solve: the count's bands M, D, K and its
  *     Hermitian factor 4·B; Arnoldi's operator M, D + σM, K, K_σ and its
- *     pivots 4·B + 12·n; ARPACK's arrays for nev = 2m + 4 wanted and
+ *     pivots 4·B + 12·n (while it is formed: the padded rows and split
+ *     factors it keeps take less); ARPACK's arrays for nev = 2m + 4 wanted and
  *     ncv = nev + max(nev/2, 20) real vectors of 2n (arnoldi.c): resid,
  *     workd 4·2n, the basis V 2n·ncv, the Ritz vectors 2n·(nev + 2), workl
  *     3 ncv² + 6 ncv (dnaupd's documented lworkl); the eigenvectors found
- *     n·(nev + 2) complex, and the m shapes n complex each.  The dense
+ *     n·(nev + 2) complex, and the m shapes n complex each; for a Campbell
+ *     diagram also the start vectors its sweep and its refinements keep
+ *     (arnoldi.h), 2·8·2n.  The dense
  *     solve it falls back to when Arnoldi cannot prove its modes complete is
  *     `fallback`: refused then, not before (session_modal.c).
  *   whirl emit: the transient's, and 160 bytes per band entry of the system

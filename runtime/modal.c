@@ -413,7 +413,7 @@ static int nev_needed(const eig_result *e, double sigma, double top)
 }
 
 static int lowest_by_test(const ir_model *ir, const asm_system *sys, const double *speeds,
-                          double spin_sign, int max_modes, int *nev_hint, modal_result *out,
+                          double spin_sign, int max_modes, modal_warm *warm, modal_result *out,
                           int dense_ok, char *err, size_t errsize);
 
 /* The banded matrices at the speeds, for the inertia count (sturm.h). */
@@ -468,12 +468,12 @@ static int found_below(const eig_result *e, double wc)
    does); −1 with a message. */
 static int lowest_by_count(const ir_model *ir, const asm_system *sys, const double *speeds,
                            double spin_sign, int max_modes, double sigma, const lowest_bands *b,
-                           modal_result *out, char *err, size_t errsize)
+                           arn_start *start, modal_result *out, char *err, size_t errsize)
 {
     int n = sys->n;
     for (int nev = 2 * max_modes + 4, tries = 0; tries < 3 && 2 * nev <= n; tries++) {
         eig_result e;
-        if (arn_quadratic(sys, speeds, nev, sigma, &e, err, errsize)) return 1;
+        if (arn_quadratic(sys, speeds, nev, sigma, start, &e, err, errsize)) return 1;
         memset(out, 0, sizeof *out);
         out->n = n;
         int rc = select_modes(ir, &e, spin_sign, max_modes, out), below = -1, cut = -1;
@@ -504,7 +504,7 @@ static int lowest_by_count(const ir_model *ir, const asm_system *sys, const doub
 }
 
 static int solve_lowest(const ir_model *ir, const asm_system *sys, const double *speeds,
-                        double spin_sign, int max_modes, int *nev_hint, modal_result *out,
+                        double spin_sign, int max_modes, modal_warm *warm, modal_result *out,
                         int dense_ok, char *err, size_t errsize)
 {
     if (!use_arnoldi(sys, max_modes))
@@ -513,43 +513,45 @@ static int solve_lowest(const ir_model *ir, const asm_system *sys, const double 
     lowest_bands b = {0};
     int cons = bands_conservative(sys, speeds, &b), rc = 1;
     if (cons == 1)
-        rc = lowest_by_count(ir, sys, speeds, spin_sign, max_modes, arnoldi_shift(sys), &b, out,
-                             err, errsize);
+        rc = lowest_by_count(ir, sys, speeds, spin_sign, max_modes, arnoldi_shift(sys), &b,
+                             warm ? &warm->start : NULL, out, err, errsize);
     bands_free(&b);
     if (cons < 0)
         return snprintf(err, errsize, "out of memory for the modes of %d DOFs", sys->n), -1;
     if (rc <= 0) return rc;
-    return lowest_by_test(ir, sys, speeds, spin_sign, max_modes, nev_hint, out, dense_ok, err,
-                          errsize);
+    return lowest_by_test(ir, sys, speeds, spin_sign, max_modes, warm, out, dense_ok, err, errsize);
 }
 
 int modal_solve_lowest(const ir_model *ir, const asm_system *sys, const double *speeds,
-                       double spin_sign, int max_modes, int *nev_hint, modal_result *out, char *err,
-                       size_t errsize)
+                       double spin_sign, int max_modes, modal_warm *warm, modal_result *out,
+                       char *err, size_t errsize)
 {
-    return solve_lowest(ir, sys, speeds, spin_sign, max_modes, nev_hint, out, 1, err, errsize);
+    return solve_lowest(ir, sys, speeds, spin_sign, max_modes, warm, out, 1, err, errsize);
 }
 
 int modal_solve_banded(const ir_model *ir, const asm_system *sys, const double *speeds,
-                       double spin_sign, int max_modes, int *nev_hint, modal_result *out, char *err,
-                       size_t errsize)
+                       double spin_sign, int max_modes, modal_warm *warm, modal_result *out,
+                       char *err, size_t errsize)
 {
-    return solve_lowest(ir, sys, speeds, spin_sign, max_modes, nev_hint, out, 0, err, errsize);
+    return solve_lowest(ir, sys, speeds, spin_sign, max_modes, warm, out, 0, err, errsize);
 }
 
 /* The lowest max_modes of any system, proved complete by the radius of the
    eigenvalues found (docs/physics.md §4), else by the dense solver. */
 static int lowest_by_test(const ir_model *ir, const asm_system *sys, const double *speeds,
-                          double spin_sign, int max_modes, int *nev_hint, modal_result *out,
+                          double spin_sign, int max_modes, modal_warm *warm, modal_result *out,
                           int dense_ok, char *err, size_t errsize)
 {
     int n = sys->n, first = 3 * max_modes + 12;
-    if (nev_hint && *nev_hint >= 2 * max_modes && *nev_hint < first) first = *nev_hint;
+    if (warm && warm->modes == max_modes && warm->nev_hint >= 2 * max_modes &&
+        warm->nev_hint < first)
+        first = warm->nev_hint;
     double sigma = arnoldi_shift(sys);
     for (int nev = first;; nev = 3 * nev / 2) {
         if (nev > 2 * n - 2) nev = 2 * n - 2;
         eig_result e;
-        if (arn_quadratic(sys, speeds, nev, sigma, &e, err, errsize)) /* the dense one decides */
+        if (arn_quadratic(sys, speeds, nev, sigma, warm ? &warm->start : NULL, &e, err,
+                          errsize)) /* the dense one decides */
             return dense_ok ? modal_solve(ir, sys, speeds, spin_sign, max_modes, out, err, errsize)
                             : MODAL_NEEDS_DENSE;
         double R = 0; /* every eigenvalue within R of σ was found */
@@ -563,7 +565,7 @@ static int lowest_by_test(const ir_model *ir, const asm_system *sys, const doubl
            critical speed) */
         double top = rc == 0 && out->nmodes ? out->modes[out->nmodes - 1].freq : 0;
         int complete = found >= nev && out->nmodes == max_modes && top <= (R + sigma) / 2;
-        if (complete && nev_hint) *nev_hint = nev_needed(&e, sigma, top);
+        if (complete && warm) warm->modes = max_modes, warm->nev_hint = nev_needed(&e, sigma, top);
         eig_free(&e);
         if (rc) {
             modal_free(out);
@@ -581,6 +583,12 @@ static int lowest_by_test(const ir_model *ir, const asm_system *sys, const doubl
             return dense_ok ? modal_solve(ir, sys, speeds, spin_sign, max_modes, out, err, errsize)
                             : MODAL_NEEDS_DENSE;
     }
+}
+
+void modal_warm_free(modal_warm *w)
+{
+    arn_start_free(&w->start);
+    w->modes = w->nev_hint = 0;
 }
 
 void modal_free(modal_result *r)

@@ -7,6 +7,7 @@
 #define WHIRL_MODAL_H
 
 #include "compiler/ir/ir.h"
+#include "runtime/arnoldi.h"
 #include "runtime/assemble.h"
 
 #include <complex.h>
@@ -59,25 +60,30 @@ int modal_solve(const ir_model *ir, const asm_system *sys, const double *speeds,
    (runtime/arnoldi.h) when it has MODAL_ARNOLDI_MIN DOFs or more and few
    modes are asked for, else, or when Arnoldi cannot show it found them
    all, modal_solve.  The whole-spectrum figures (lambda_max, rk4_step) are
-   then not computed (NaN, 0).  nev_hint (NULL, or kept by a sweep between
-   its speeds, 0 at first): the eigenvalue count Arnoldi starts from, which
-   a complete solve sets to what it needed (docs/physics.md §4); the result
-   is checked for completeness whatever the hint. */
+   then not computed (NaN, 0).  warm (NULL, or kept by a sweep between its
+   speeds, zeroed at first, modal_warm_free after): what Arnoldi starts
+   from; the result is checked for completeness whatever it holds. */
 enum { MODAL_ARNOLDI_MIN = 120 };
+typedef struct modal_warm {
+    int modes;       /* the max_modes of the solve that set nev_hint (0: none) */
+    int nev_hint;    /* the eigenvalue count that solve needed (docs/physics.md §4) */
+    arn_start start; /* its Ritz vectors, the next solve's start (arnoldi.h) */
+} modal_warm;
+void modal_warm_free(modal_warm *w);
 /* `whirl modes` solves the whole spectrum (dense: its RK4 step limit too)
    up to this many DOFs, above it the lowest modes only (a dense solve of
    2000 DOFs takes minutes). */
 enum { MODAL_WHOLE_MAX = 400 };
 int modal_solve_lowest(const ir_model *ir, const asm_system *sys, const double *speeds,
-                       double spin_sign, int max_modes, int *nev_hint, modal_result *out, char *err,
-                       size_t errsize);
+                       double spin_sign, int max_modes, modal_warm *warm, modal_result *out,
+                       char *err, size_t errsize);
 /* modal_solve_lowest without the dense solver: MODAL_NEEDS_DENSE (out
    empty) where that would fall back to it, for a caller whose memory
    limit the dense solve exceeds (docs/performance.md, "Memory"). */
 enum { MODAL_NEEDS_DENSE = 2 };
 int modal_solve_banded(const ir_model *ir, const asm_system *sys, const double *speeds,
-                       double spin_sign, int max_modes, int *nev_hint, modal_result *out, char *err,
-                       size_t errsize);
+                       double spin_sign, int max_modes, modal_warm *warm, modal_result *out,
+                       char *err, size_t errsize);
 void modal_free(modal_result *r);
 
 /* Modal assurance criterion of two complex vectors, 0..1. */

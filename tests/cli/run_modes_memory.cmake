@@ -84,8 +84,9 @@ endif()
 #    cb_candidates(8) = 8 + 8 = 16 candidate modes: nev = 2·16 + 4 = 36,
 #    ncv = 36 + 20 = 56.  By hand: bands 8·B + 12·n = 2 840 000; ARPACK
 #    8·(4·4000 + 4000·56 + 4000·38 + 3·56² + 9·56) = 3 215 296; the
-#    eigenvectors 16·2000·38 = 1 216 000; the shapes 16·2000·16 = 512 000:
-#    workspace 7 783 296 bytes beside the system's 1 408 000
+#    eigenvectors 16·2000·38 = 1 216 000; the shapes 16·2000·16 = 512 000;
+#    the start vectors of the sweep and of its refinements 2·8·4000 = 64 000:
+#    workspace 7 847 296 bytes beside the system's 1 408 000
 file(READ ${MODEL} text)
 file(WRITE ${WORK}/campbell.rotor "${text}\nanalysis campbell { speeds 0 rpm .. 3000 rpm step 1000 rpm; }\n")
 execute_process(COMMAND ${WHIRL} check ${WORK}/campbell.rotor RESULT_VARIABLE rc OUTPUT_VARIABLE out
@@ -93,8 +94,8 @@ execute_process(COMMAND ${WHIRL} check ${WORK}/campbell.rotor RESULT_VARIABLE rc
 if(NOT rc EQUAL 0 OR NOT out MATCHES "memory of campbell: about [^(]*\\([0-9]+ bytes: band matrices ([0-9]+), workspace ([0-9]+), dense ([0-9]+)")
   message(FATAL_ERROR "whirl check: exit ${rc}, no estimate of the campbell:\n${out}${err}")
 endif()
-if(NOT CMAKE_MATCH_1 EQUAL 1408000 OR NOT CMAKE_MATCH_2 EQUAL 7783296 OR NOT CMAKE_MATCH_3 EQUAL 0)
-  message(FATAL_ERROR "the campbell estimate is not the hand value (1408000, 7783296, 0):\n${out}")
+if(NOT CMAKE_MATCH_1 EQUAL 1408000 OR NOT CMAKE_MATCH_2 EQUAL 7847296 OR NOT CMAKE_MATCH_3 EQUAL 0)
+  message(FATAL_ERROR "the campbell estimate is not the hand value (1408000, 7847296, 0):\n${out}")
 endif()
 
 # 7. it runs under --max-memory 50MB, and at its first speed (0 rpm) mode 1
