@@ -144,6 +144,7 @@ static void op_apply(arn_op *o, const double *x, double *y)
    vectors (dnaupd, dneupd). */
 typedef struct arn_work {
     int n2, nev, ncv, lworkl;
+    double tol; /* ARPACK's: 0 (machine epsilon), or ARN_WARM_TOL */
     double *resid, *v, *workd, *workl, *dr, *di, *z, *workev;
     int *select;
 } arn_work;
@@ -168,15 +169,25 @@ static double norm2(int n, const double *x)
     return sqrt(s);
 }
 
-/* ARPACK's start vector: the previous solve's when start holds one of this
-   size, else a fixed one (so that a solve does not depend on the ones
-   before it).  The previous one alone: mixing in even 1e-3 of the fixed
-   one gives back most of what it saves (docs/performance.md). */
+/* The relative residual ARPACK accepts in a solve from a previous one's
+   vectors, ≈ 9 ε; a cold solve asks for machine epsilon.  At rest a cold
+   solve at 1e-15 left one copy of the dual rotor's double eigenvalues
+   1.4e-9 off the dense solver's; from a warm start at speed (its pairs
+   split by 2.4e-6 at 1 rpm, more above) the curves stay within 2.2e-11 of
+   the dense solver's even at 1e-12, and the sweep needs a third fewer
+   operator applications (docs/performance.md). */
+#define ARN_WARM_TOL 1e-15
+
+/* ARPACK's start vector and tolerance: the previous solve's vector when
+   start holds one of this size, else a fixed one (so that a solve does not
+   depend on the ones before it).  The previous one alone: mixing in even
+   1e-3 of the fixed one gives back most of what it saves. */
 static void start_vector(arn_work *w, const arn_start *start)
 {
     int n2 = w->n2;
     if (start && start->n2 == n2 && norm2(n2, start->v) > 0) {
         memcpy(w->resid, start->v, (size_t)n2 * sizeof *w->resid);
+        w->tol = ARN_WARM_TOL;
         return;
     }
     for (int i = 0; i < n2; i++) w->resid[i] = 1.0 + 0.25 * sin(1.0 + i);
@@ -228,15 +239,15 @@ static int iterate(arn_op *o, arn_work *w, int *info)
     iparam[6] = 1; /* OP given: the shift-invert operator above */
     *info = 1;     /* start from resid */
     for (;;) {
-        dnaupd_c(&ido, "I", w->n2, "LM", w->nev, 0.0, w->resid, w->ncv, w->v, w->n2, iparam, ipntr,
-                 w->workd, w->workl, w->lworkl, info);
+        dnaupd_c(&ido, "I", w->n2, "LM", w->nev, w->tol, w->resid, w->ncv, w->v, w->n2, iparam,
+                 ipntr, w->workd, w->workl, w->lworkl, info);
         if (ido != -1 && ido != 1) break;
         op_apply(o, w->workd + ipntr[0] - 1, w->workd + ipntr[1] - 1);
     }
 
     if (*info < 0) return -1;
     dneupd_c(1, "A", w->select, w->dr, w->di, w->z, w->n2, 0.0, 0.0, w->workev, "I", w->n2, "LM",
-             w->nev, 0.0, w->resid, w->ncv, w->v, w->n2, iparam, ipntr, w->workd, w->workl,
+             w->nev, w->tol, w->resid, w->ncv, w->v, w->n2, iparam, ipntr, w->workd, w->workl,
              w->lworkl, info);
     return *info != 0 ? -1 : iparam[4];
 }
