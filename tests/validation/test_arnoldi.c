@@ -20,7 +20,11 @@
  * measured; 2.5e-11 by the radius test the count replaced), and at every
  * critical speed the dense solver has a mode at the critical's frequency
  * to 1e-10 (7.3e-12 measured; 6e-12 before), on the exciting rotor's 1X
- * line.  Usage: test_arnoldi MODELS_DIR.
+ * line.  Each speed's solve starts from the last one's Ritz vectors and
+ * accepts ARPACK's residual 1e-15 (arnoldi.c): the same diagram from 0 to
+ * 10 rpm in 1 rpm steps, where the gyroscopic split of each pair is only
+ * 2.4e-6 of its frequency a rpm, against dense solves to 1e-10 too
+ * (2.2e-11 measured).  Usage: test_arnoldi MODELS_DIR.
  */
 #include "tests/support/testlib.h"
 
@@ -176,20 +180,23 @@ static double nearest(const modal_result *d, double f)
     return best;
 }
 
-/* The dual rotor's Campbell diagram on the default (counted) path against
-   dense solves at each of its speeds and at each critical speed. */
-static void check_dual_campbell(const char *dir)
+/* The dual rotor's Campbell diagram on the default (counted) path from 0
+   to `to` rpm in steps of `step` rpm against dense solves at each of its
+   speeds and at each critical speed (at least `ncrit`). */
+static void check_dual_campbell(const char *dir, double to, double step, int ncrit)
 {
     unsetenv("WHIRL_EIGEN");
     ir_model *ir = load(dir, "dual_rotor.rotor");
     if (!ir) return;
     asm_system sys;
     CHECK(asm_build(ir, &sys) == 0);
-    check_count(ir, &sys, 0.0);
-    check_count(ir, &sys, 10000 * M_PI / 30);
+    if (ncrit > 0) {
+        check_count(ir, &sys, 0.0);
+        check_count(ir, &sys, 10000 * M_PI / 30);
+    }
     cb_result r;
     char err[512];
-    int rc = cb_run(ir, &sys, 0, 0.0, 15000 * M_PI / 30, 1500 * M_PI / 30, 4, NULL, NULL, &r, err,
+    int rc = cb_run(ir, &sys, 0, 0.0, to * M_PI / 30, step * M_PI / 30, 4, NULL, NULL, &r, err,
                     sizeof err);
     if (rc) fprintf(stderr, "campbell: %s\n", err);
     CHECK(rc == 0);
@@ -205,7 +212,7 @@ static void check_dual_campbell(const char *dir)
         }
         modal_free(&d);
     }
-    CHECK(r.ncrit >= 6);
+    CHECK(r.ncrit >= ncrit);
     for (int i = 0; i < r.ncrit; i++) {
         const cb_critical *c = &r.crit[i];
         if (dense_at(ir, &sys, c->ref_speed, 8, &d)) continue;
@@ -231,6 +238,7 @@ int main(int argc, char **argv)
     check_model(dir, "compressor_tables.rotor", 8, 1);
     check_model(dir, "tapered_spindle.rotor", 6, 1);
     check_campbell(dir, "two_disk.rotor");
-    check_dual_campbell(dir);
+    check_dual_campbell(dir, 15000, 1500, 6);
+    check_dual_campbell(dir, 10, 1, 0);
     return test_report("arnoldi");
 }
