@@ -45,6 +45,9 @@
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 enum { ROLLING_INNER = 1, ROLLING_OUTER = 2 };
 
@@ -157,7 +160,9 @@ static inline double rolling_power_less_one(double d, double n)
    most about 2 j ε (≤ 1e-13 at N_b = 200; tests/unit/test_rolling.c).  It
    depends on N_b alone: an element that keeps one (law_motion.ctx, set by
    runtime/nlel.c and by generated solvers) is spared the turning at every
-   call; without one the kernel turns its own, the same numbers. */
+   call; without one the kernel turns its own, the same numbers.  Entry
+   N_b (when N_b is odd) is 0, so that the elements can be read two at a
+   time (rolling_compressed). */
 typedef struct rolling_cage {
     int nb;
     double c[ROLLING_MAX_ELEMENTS], s[ROLLING_MAX_ELEMENTS];
@@ -171,6 +176,7 @@ static inline void rolling_cage_make(int nb, rolling_cage *g)
     const double sstep = tab ? rolling_pitch[nb][1] : sin(step);
     double c = 1, s = 0;
     g->nb = nb;
+    if (nb >= 0 && nb < ROLLING_MAX_ELEMENTS) g->c[nb] = g->s[nb] = 0; /* an odd N_b's pair */
     for (int j = 0; j < nb && j < ROLLING_MAX_ELEMENTS; j++) {
         g->c[j] = c, g->s[j] = s;
         double cn = c * cstep - s * sstep;
@@ -195,11 +201,57 @@ static inline int rolling_in_defect(double dt0, double step, double half, int j)
     return fabs(dt) < half;
 }
 
+/* Two doubles as one SSE2 register, and a comparison's lanes (GCC/Clang
+   vectors: plain scalar code on a machine without them). */
+typedef double rolling_pair __attribute__((vector_size(16)));
+typedef long long rolling_lanes __attribute__((vector_size(16)));
+
+/* The elements j0 … j0 + m − 1 (m ≤ 64) that are compressed, bit j − j0
+   set where δ_j = a c_j + b s_j − γ > 0, and δ_j into d[j − j0]: two
+   elements a pass, the same operations in the same order as one at a
+   time, hence the same δ_j (an odd N_b's last pass reads the cage's zero
+   entry N_b, whose bit is cleared).  Most elements are not compressed
+   (the bearing's load is carried by an arc of them), so the loop over the
+   loaded ones (rolling_elements) visits only those, in the order of j. */
+static inline uint64_t rolling_compressed(const rolling_cage *g, int j0, int m, double a, double b,
+                                          double gap, double *d)
+{
+    const rolling_pair A = {a, a}, B = {b, b}, G = {gap, gap}, Z = {0, 0};
+    uint64_t set = 0;
+    for (int j = 0; j < m; j += 2) {
+        rolling_pair c, s;
+        memcpy(&c, g->c + j0 + j, sizeof c);
+        memcpy(&s, g->s + j0 + j, sizeof s);
+        const rolling_pair dj = A * c + B * s - G;
+        memcpy(d + j, &dj, sizeof dj);
+#ifdef __SSE2__
+        set |= (uint64_t)_mm_movemask_pd(_mm_cmpgt_pd((__m128d)dj, (__m128d)Z)) << j;
+#else
+        const rolling_lanes pos = dj > Z;
+        set |= (uint64_t)((pos[0] & 1) | (pos[1] & 2)) << j;
+#endif
+    }
+    return m < 64 ? set & ((UINT64_C(1) << m) - 1) : set;
+}
+
+/* The index of the lowest bit set in x (x ≠ 0). */
+static inline int rolling_lowest_bit(uint64_t x)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    return __builtin_ctzll(x);
+#else
+    int i = 0;
+    while (!(x & 1)) x >>= 1, i++;
+    return i;
+#endif
+}
+
 /* The loop over the N_b elements with the motion (a, b) in the cage's
    frame: element j is compressed by δ_j = a c_j + b s_j − γ (x cos θ_j +
    y sin θ_j − γ with the cage's turn taken out once a call rather than
-   once an element: two products an element).  An element not compressed
-   costs that and one test; those that are lose a defect's depth δ_e if
+   once an element: two products an element), two elements at a time into
+   a mask of those compressed (rolling_compressed); the loop then visits
+   only those, in the order of j.  They lose a defect's depth δ_e if
    they are in it (dt0: element 0's angle from it) and, still compressed,
    push: the sums in the loop's order, and their count.  Whether the
    defect holds an element, loaded or not, is read from the three elements
@@ -207,27 +259,33 @@ static inline int rolling_in_defect(double dt0, double step, double half, int j)
    Jacobian's sums) are constants at each call site, so the compiler makes
    the code without the defect's tests for bearings without one, and
    without the Jacobian's sums where no caller reads them. */
-static inline void rolling_elements(const double *p, const rolling_cage *g, double a, double b,
-                                    double dt0, double step, const int defect, const int jac,
-                                    rolling_sums *sum)
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((always_inline))
+#endif
+static inline void
+rolling_elements(const double *p, const rolling_cage *g, double a, double b, double dt0,
+                 double step, const int defect, const int jac, rolling_sums *sum)
 {
     const double gap = p[ROLLING_CLEARANCE], half = p[ROLLING_DEFECT_HALF_ANGLE];
     const double K = p[ROLLING_STIFFNESS], n = p[ROLLING_EXPONENT], depth = p[ROLLING_DEFECT_DEPTH];
     const int nb = g->nb;
-    double fa = 0, fb = 0, jaa = 0, jab = 0, jbb = 0;
+    double fa = 0, fb = 0, jaa = 0, jab = 0, jbb = 0, dd[64];
     int loaded = 0, in_defect = 0;
-    for (int j = 0; j < nb; j++) {
-        const double c = g->c[j], s = g->s[j];
-        double d = a * c + b * s - gap;
-        if (!(d > 0)) continue;
-        if (defect && rolling_in_defect(dt0, step, half, j) && !((d -= depth) > 0)) continue;
-        double r = rolling_power_less_one(d, n), F = K * (d * r);
-        fa -= F * c, fb -= F * s;
-        if (jac) {
-            double dF = K * n * r, dc = dF * c;
-            jaa -= dc * c, jab -= dc * s, jbb -= dF * s * s;
+    for (int j0 = 0; j0 < nb; j0 += 64) {
+        const int m = nb - j0 < 64 ? nb - j0 : 64;
+        for (uint64_t set = rolling_compressed(g, j0, m, a, b, gap, dd); set; set &= set - 1) {
+            const int j = j0 + rolling_lowest_bit(set);
+            const double c = g->c[j], s = g->s[j];
+            double d = dd[j - j0];
+            if (defect && rolling_in_defect(dt0, step, half, j) && !((d -= depth) > 0)) continue;
+            double r = rolling_power_less_one(d, n), F = K * (d * r);
+            fa -= F * c, fb -= F * s;
+            if (jac) {
+                double dF = K * n * r, dc = dF * c;
+                jaa -= dc * c, jab -= dc * s, jbb -= dF * s * s;
+            }
+            loaded++;
         }
-        loaded++;
     }
     sum->fa = fa, sum->fb = fb, sum->jaa = jaa, sum->jab = jab, sum->jbb = jbb;
     sum->loaded = loaded;
