@@ -679,6 +679,32 @@ static const char *write_element_params(FILE *f, const emit_job *job, int e, con
     return "Pk";
 }
 
+/* A rolling bearing's parameters as its law reads them (rolling.h, its
+   kernels inlined): those the solver cannot change as constants, the same
+   numbers as gen_base holds, as write_element_params does for a rub, so
+   that the C compiler folds the law's tests on them (the exponent's root,
+   the defect, the element count, hence the length of the loop over the
+   elements) and their loads; the others from struct gen_data.  The same
+   arithmetic as the interpreter's, so the same numbers.  NULL for other
+   kinds. */
+static const char *write_rolling_params(FILE *f, const emit_job *job, int e, const law_kind *k)
+{
+    if (k->id != LAW_ROLLING && k->id != LAW_ROLLING_PAIR) return NULL;
+    fprintf(f, "        const double Pr[ROLLING_NPARAM] = {");
+    for (int j = 0; j < k->nparams; j++) {
+        char expr[48];
+        snprintf(expr, sizeof expr, "P[%d][%s]", e, k->params[j].id);
+        int i = job->values.n - 1; /* gen_base's value: the element values are near the end */
+        while (i >= 0 && strcmp(job->values.v[i].expr, expr)) i--;
+        if (i < 0 || value_settable(job, expr))
+            fprintf(f, "%sd->P[%d][%d]", j ? ", " : "", e, j);
+        else
+            fprintf(f, "%s%a", j ? ", " : "", job->values.v[i].x);
+    }
+    fprintf(f, "};\n");
+    return "Pr";
+}
+
 /* gen_nl_eval, or (statics) gen_nl_static: the same without the
    unbalances' lateral–torsional couplings, as runtime/statics_nl.c's
    sta_static_elements. */
@@ -739,6 +765,7 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
                     m, m * m, in->ndof, m);
         const char *ctx = write_cage(f, in);
         const char *prm = write_element_params(f, job, e, k);
+        if (!prm) prm = write_rolling_params(f, job, e, k);
         char dp[32];
         snprintf(dp, sizeof dp, "d->P[%d]", e);
         fprintf(f,

@@ -51,6 +51,15 @@
 
 enum { ROLLING_INNER = 1, ROLLING_OUTER = 2 };
 
+/* The kernels inlined into their callers (nl_eval's per-kind entry, a
+   generated solver's element), so that the tests on parameters a caller
+   holds as constants fold there (compiler/emit/emit_model.c). */
+#if defined(__GNUC__) || defined(__clang__)
+#define ROLLING_INLINE __attribute__((always_inline))
+#else
+#define ROLLING_INLINE
+#endif
+
 /* The contact stiffness (from `contact F at P;`), the defect's race and
    its span (an arc length, kept as the half-angle h) are read by the
    checker's rule (compiler/check_element.c). */
@@ -259,12 +268,10 @@ static inline int rolling_lowest_bit(uint64_t x)
    Jacobian's sums) are constants at each call site, so the compiler makes
    the code without the defect's tests for bearings without one, and
    without the Jacobian's sums where no caller reads them. */
-#if defined(__GNUC__) || defined(__clang__)
-__attribute__((always_inline))
-#endif
-static inline void
-rolling_elements(const double *p, const rolling_cage *g, double a, double b, double dt0,
-                 double step, const int defect, const int jac, rolling_sums *sum)
+ROLLING_INLINE static inline void rolling_elements(const double *p, const rolling_cage *g, double a,
+                                                   double b, double dt0, double step,
+                                                   const int defect, const int jac,
+                                                   rolling_sums *sum)
 {
     const double gap = p[ROLLING_CLEARANCE], half = p[ROLLING_DEFECT_HALF_ANGLE];
     const double K = p[ROLLING_STIFFNESS], n = p[ROLLING_EXPONENT], depth = p[ROLLING_DEFECT_DEPTH];
@@ -303,9 +310,10 @@ rolling_elements(const double *p, const rolling_cage *g, double a, double b, dou
    if jac (law_motion.jacobian: otherwise dfdq and dfdv are not written).
    The sums in the cage's frame turn back by θ_c: f = −c v + R (f_a, f_b),
    J = R J_c Rᵀ; cos θ_c, sin θ_c by angle_sincos (angle.h). */
-static inline int rolling_contact(const double *p, const rolling_cage *g, const double q[2],
-                                  const double v[2], double tc, double te, int jac, double f[2],
-                                  double dfdq[4], double dfdv[4], double out[ROLLING_NOUT])
+ROLLING_INLINE static inline int rolling_contact(const double *p, const rolling_cage *g,
+                                                 const double q[2], const double v[2], double tc,
+                                                 double te, int jac, double f[2], double dfdq[4],
+                                                 double dfdv[4], double out[ROLLING_NOUT])
 {
     const double c = p[ROLLING_DAMPING];
     const int nb = (int)p[ROLLING_ELEMENTS], defect = p[ROLLING_DEFECT] != 0;
@@ -353,8 +361,9 @@ static inline int rolling_contact(const double *p, const rolling_cage *g, const 
 }
 
 /* A bearing to ground: the outer ring still. */
-static inline int rolling_force(const double *p, const law_motion *mo, double *f, double *dfdq,
-                                double *dfdv, double *dfda, double *out)
+ROLLING_INLINE static inline int rolling_force(const double *p, const law_motion *mo, double *f,
+                                               double *dfdq, double *dfdv, double *dfda,
+                                               double *out)
 {
     (void)dfda;
     const double Ri = p[ROLLING_INNER_RADIUS], Ro = p[ROLLING_OUTER_RADIUS], theta = mo->theta;
@@ -372,8 +381,9 @@ static inline int rolling_force(const double *p, const law_motion *mo, double *f
    (θ_i R_i + θ_o R_o)/(R_i + R_o) + θ₀, a defect turning with its ring;
    q, v = (x₁, y₁, x₂, y₂), −f on the outer ring, Jacobians 4×4 row-major
    [[J, −J], [−J, J]]. */
-static inline int rolling_pair_force(const double *p, const law_motion *mo, double *f, double *dfdq,
-                                     double *dfdv, double *dfda, double *out)
+ROLLING_INLINE static inline int rolling_pair_force(const double *p, const law_motion *mo,
+                                                    double *f, double *dfdq, double *dfdv,
+                                                    double *dfda, double *out)
 {
     (void)dfda;
     const double *q = mo->q, *v = mo->v, theta_i = mo->theta, theta_o = mo->theta2;
