@@ -339,9 +339,62 @@ static void old_turn(void)
     CHECK(worst_f <= 1e-15 && worst_j <= 1e-14);
 }
 
+/* The elements read two at a time into a mask of those compressed
+   (rolling_compressed, 2026-12-17 late) against the loop one element at a
+   time that it replaced, written out here with the same turn by
+   angle_sincos: the force, the Jacobian and the outputs bit for bit, for
+   every N_b the checker accepts (odd ones read the cage's zero padding;
+   more than 64 take two or more words of the mask), balls and rollers,
+   with and without the Jacobian, motions from inside the clearance (no
+   element loaded) to 8 clearances (most of a half loaded). */
+static void compressed_pairs(void)
+{
+    int cases = 0, same = 0, none = 0, many = 0;
+    for (int nb = 3; nb <= ROLLING_MAX_ELEMENTS; nb++)
+        for (int i = 0; i < 12; i++, cases++) {
+            const double n = i % 2 ? 1.5 : 10.0 / 9.0, K = 1e9, gap = 2e-6, r = 1.6e-6 * (i % 6);
+            double p[ROLLING_NPARAM] = {gap, K, n, nb, 0.02, 0.03, 0.1 * i, 50};
+            const double th = 3.7 * nb + 0.61 * i, ph = 0.29 * nb * i;
+            double q[2] = {r * cos(ph), r * sin(ph)}, v[2] = {1e-3, -2e-3}, f[2], J[4] = {0}, Jv[4],
+                   o[ROLLING_NOUT];
+            law_motion mo = {.q = q, .v = v, .omega = 100, .theta = th, .jacobian = i % 3 != 0};
+            rolling_force(p, &mo, f, J, Jv, NULL, o);
+            rolling_cage g;
+            rolling_cage_make(nb, &g);
+            double cs, sn, tc = th * p[4] / (p[4] + p[5]) + p[6];
+            angle_sincos(tc, &sn, &cs);
+            const double a = q[0] * cs + q[1] * sn, b = q[1] * cs - q[0] * sn;
+            double fa = 0, fb = 0, jaa = 0, jab = 0, jbb = 0;
+            int loaded = 0;
+            for (int j = 0; j < nb; j++) {
+                double d = a * g.c[j] + b * g.s[j] - gap;
+                if (!(d > 0)) continue;
+                double rr = rolling_power_less_one(d, n), F = K * (d * rr), dF = K * n * rr,
+                       dc = dF * g.c[j];
+                fa -= F * g.c[j], fb -= F * g.s[j];
+                jaa -= dc * g.c[j], jab -= dc * g.s[j], jbb -= dF * g.s[j] * g.s[j];
+                loaded++;
+            }
+            double rf[2] = {-50 * v[0] + (fa * cs - fb * sn), -50 * v[1] + (fa * sn + fb * cs)};
+            int ok = f[0] == rf[0] && f[1] == rf[1] && o[2] == loaded;
+            if (mo.jacobian) {
+                const double cc = cs * cs, ss = sn * sn, cn = cs * sn;
+                ok = ok && J[0] == cc * jaa - 2 * cn * jab + ss * jbb &&
+                     J[1] == cn * (jaa - jbb) + (cc - ss) * jab &&
+                     J[3] == ss * jaa + 2 * cn * jab + cc * jbb;
+            }
+            same += ok;
+            none += loaded == 0;
+            many += loaded > 64;
+        }
+    CHECK(same == cases);
+    CHECK(none > 100 && many > 10); /* both ends were reached */
+}
+
 int main(void)
 {
     pitch_table();
+    compressed_pairs();
     powers();
     ninth_root();
     cage_recurrence();
