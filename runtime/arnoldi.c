@@ -252,16 +252,29 @@ static int iterate(arn_op *o, arn_work *w, int *info)
     return *info != 0 ? -1 : iparam[4];
 }
 
-/* The Ritz pairs into out: ν = dr + i di, λ = σ + 1/ν.  A complex pair
+/* A Ritz value ν of OP this small against the largest found is an
+   infinite eigenvalue of the pencil (a DOF without mass: K_σ⁻¹M maps it to
+   0), left by rounding at about sqrt(ε) |ν|max (its Jordan block is of
+   size 2), not a mode; λ = σ + 1/ν would be a frequency of 10⁸ Hz. */
+#define ARN_INFINITE 1e-6
+
+/* The Ritz pairs into out: ν = dr + i di, λ = σ + 1/ν, those of infinite
+   eigenvalues left out (above).  A complex pair
    sits in two columns, the first (di > 0) holding Re and Im of its vector,
    z_j + i z_{j+1} (dneupd's storage, which may use column `found` for the
    partner of the last); the displacement part is the first n rows. */
 static void unpack(const arn_work *w, int found, int n, double sigma, eig_result *out)
 {
+    double numax = 0;
+    for (int j = 0; j < found; j++) numax = fmax(numax, cabs(w->dr[j] + I * w->di[j]));
     int m = 0;
     for (int j = 0; j < found; j++) {
         const double *re = w->z + (size_t)j * w->n2, *im = re + w->n2;
         double complex *phi = out->phi + (size_t)m * n;
+        if (cabs(w->dr[j] + I * w->di[j]) <= ARN_INFINITE * numax) { /* not a mode */
+            j += w->di[j] != 0.0;
+            continue;
+        }
         out->lambda[m++] = sigma + 1.0 / (w->dr[j] + I * w->di[j]);
         if (w->di[j] == 0.0) {
             for (int i = 0; i < n; i++) phi[i] = re[i];

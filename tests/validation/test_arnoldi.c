@@ -24,7 +24,12 @@
  * accepts ARPACK's residual 1e-15 (arnoldi.c): the same diagram from 0 to
  * 10 rpm in 1 rpm steps, where the gyroscopic split of each pair is only
  * 2.4e-6 of its frequency a rpm, against dense solves to 1e-10 too
- * (2.2e-11 measured).  Usage: test_arnoldi MODELS_DIR.
+ * (2.2e-11 measured).  The Jeffcott rotor's shaft nodes have no mass: most
+ * of its eigenvalues are infinite, which shift-invert maps to Ritz
+ * values near 0 that must not be taken for modes of 10⁸ Hz (they were,
+ * at rest and at 4900 rpm, before arnoldi.c left them out); its Campbell
+ * diagram forced onto Arnoldi equals the dense one to 1e-9.
+ * Usage: test_arnoldi MODELS_DIR.
  */
 #include "tests/support/testlib.h"
 
@@ -97,8 +102,9 @@ static void check_model(const char *dir, const char *name, int modes, int forced
     ir_free(ir);
 }
 
-/* The Campbell diagram of `name` (0 .. 8000 rpm, 6 modes) on both solvers. */
-static void check_campbell(const char *dir, const char *name)
+/* The Campbell diagram of `name` (0 .. 8000 rpm, `modes` modes) on both
+   solvers, with at least `ncrit` critical speeds. */
+static void check_campbell(const char *dir, const char *name, int modes, int ncrit)
 {
     ir_model *ir = load(dir, name);
     if (!ir) return;
@@ -109,14 +115,14 @@ static void check_campbell(const char *dir, const char *name)
     char err[512];
     for (int k = 0; k < 2; k++) {
         setenv("WHIRL_EIGEN", solver[k], 1);
-        int rc = cb_run(ir, &sys, 0, 0.0, 8000 * M_PI / 30, 200 * M_PI / 30, 6, NULL, NULL, &r[k],
-                        err, sizeof err);
+        int rc = cb_run(ir, &sys, 0, 0.0, 8000 * M_PI / 30, 200 * M_PI / 30, modes, NULL, NULL,
+                        &r[k], err, sizeof err);
         if (rc) fprintf(stderr, "campbell (%s): %s\n", solver[k], err);
         CHECK(rc == 0);
         if (rc) return;
     }
     unsetenv("WHIRL_EIGEN");
-    CHECK(r[0].ncrit >= 4 && r[1].ncrit == r[0].ncrit);
+    CHECK(r[0].ncrit >= ncrit && r[1].ncrit == r[0].ncrit);
     for (int i = 0; i < r[0].ncrit && i < r[1].ncrit; i++) {
         CHECK(r[1].crit[i].curve == r[0].crit[i].curve);
         CHECK_CLOSE(r[1].crit[i].ref_speed, r[0].crit[i].ref_speed, 1e-9);
@@ -237,7 +243,8 @@ int main(int argc, char **argv)
     check_model(dir, "two_disk.rotor", 6, 1);
     check_model(dir, "compressor_tables.rotor", 8, 1);
     check_model(dir, "tapered_spindle.rotor", 6, 1);
-    check_campbell(dir, "two_disk.rotor");
+    check_campbell(dir, "two_disk.rotor", 6, 4);
+    check_campbell(dir, "jeffcott.rotor", 2, 1);
     check_dual_campbell(dir, 15000, 1500, 6);
     check_dual_campbell(dir, 10, 1, 0);
     return test_report("arnoldi");
