@@ -677,68 +677,7 @@ static inline void nmk_linear_predictor(const nmk_sys *y, nmk_state *s)
     }
 }
 
-/* Two doubles as one SSE2 register (a GCC/Clang vector: plain scalar code
-   on a machine without one). */
-typedef double nmk_pair __attribute__((vector_size(16)));
-
-/* Rows i .. i + 15 of b = H x (nmk_dense_product): the 16 sums in eight
-   independent registers, so the columns' additions overlap instead of
-   waiting on one another; each sum still in the columns' order. */
-static inline void nmk_dense_rows16(int n, int np, int nc, int i, const double *restrict H,
-                                    const double *restrict x, double *restrict b)
-{
-    nmk_pair a0 = {0, 0}, a1 = a0, a2 = a0, a3 = a0, a4 = a0, a5 = a0, a6 = a0, a7 = a0, h[8];
-    for (int c = 0; c < nc; c++) {
-        nmk_pair xc = {x[c], x[c]};
-        memcpy(h, H + (size_t)c * np + i, sizeof h);
-        a0 += h[0] * xc, a1 += h[1] * xc, a2 += h[2] * xc, a3 += h[3] * xc;
-        a4 += h[4] * xc, a5 += h[5] * xc, a6 += h[6] * xc, a7 += h[7] * xc;
-    }
-    nmk_pair out[8] = {a0, a1, a2, a3, a4, a5, a6, a7};
-    double r16[16];
-    memcpy(r16, out, sizeof r16);
-    for (int r = 0; r < 16 && i + r < n; r++) b[i + r] = r16[r];
-}
-
-/* b = H x (H: nc columns of np rows, np a multiple of 4; b: n ≤ np
-   entries), sixteen rows at a time (nmk_dense_rows16), then four, in
-   registers along H's contiguous columns: each entry summed in the
-   columns' order, the same numbers for every caller and either width. */
-static inline void nmk_dense_product(int n, int np, int nc, const double *restrict H,
-                                     const double *restrict x, double *restrict b)
-{
-    int i = 0;
-    for (; i + 16 <= np; i += 16) nmk_dense_rows16(n, np, nc, i, H, x, b);
-    for (; i < np; i += 4) {
-        double a[4] = {0, 0, 0, 0}; /* gcc -O2 keeps these in two SSE2 registers */
-        for (int c = 0; c < nc; c++) {
-            const double *h = H + (size_t)c * np + i;
-            double xc = x[c];
-            for (int r = 0; r < 4; r++) a[r] += h[r] * xc;
-        }
-        for (int r = 0; r < 4 && i + r < n; r++) b[i + r] = a[r];
-    }
-}
-
-/* The dense step's linear part (nmk_sys.dense): y = A⁻¹ b of
-   nmk_linear_predictor's b, as H [f | c0 q̃ | c1 q̃ − ṽ] (nmk_dense_form),
-   into s->b: one n × 3n product in place of the band products and solve.
-   The same y up to rounding. */
-static inline void nmk_dense_predictor(const nmk_sys *y, nmk_state *s)
-{
-    int n = y->n;
-    double h = s->o.h, be = s->o.beta, ga = s->o.gamma;
-    double c0 = 1.0 / (be * h * h), c1 = ga / (be * h);
-    double *restrict x = s->x3;
-    for (int i = 0; i < n; i++) {
-        s->qt[i] = s->q[i] + h * s->v[i] + h * h * (0.5 - be) * s->a[i];
-        s->vt[i] = s->v[i] + (1.0 - ga) * h * s->a[i];
-        x[n + i] = c0 * s->qt[i];
-        x[2 * n + i] = c1 * s->qt[i] - s->vt[i];
-    }
-    y->external(s->mat.ctx, s->t + h, s->w, s->alpha, s->theta, x);
-    nmk_dense_product(n, nmk_dense_rows(n), 3 * n, s->H, x, s->b);
-}
+#include "runtime/numerics/newmark_dense.h" /* nmk_dense_predictor: the dense step */
 
 /* fmax(m, a) for an m that is not NaN (a NaN a leaves m), as a compare:
    gcc calls libm's fmax at -O2, once per element of every norm. */

@@ -34,6 +34,11 @@
  *    fixed-interface mode solves K_ii φ = ω² M_ii φ to 1e-9 and is M_ii-
  *    orthonormal; the same with a cross-coupled bearing (kxy = kyx, in the
  *    symmetric part), which couples the planes and takes the whole solve.
+ * 7. The dense step's product y = H x (newmark_dense.h) on its AVX path
+ *    and its SSE2 path equals, bit for bit, the plain sum in the columns'
+ *    order written out here, for the row counts its blocks split into
+ *    (16, 8 and 4 rows, padding rows) and signs, magnitudes and zeros
+ *    mixed: the claim that lets both back ends and every machine agree.
  */
 #include "tests/support/testlib.h"
 
@@ -424,8 +429,48 @@ static void planes(void)
     planes_one(coupled, "a cross-coupled bearing");
 }
 
+/* Test 7: b = H x three ways, bit for bit (the entries' sums in the
+   columns' order: one rounding a product, one an addition). */
+static void dense_paths(void)
+{
+    const int sizes[] = {1, 3, 4, 6, 14, 16, 17, 26, 28, 33, 40};
+    unsigned seed = 12345;
+    for (size_t t = 0; t < sizeof sizes / sizeof *sizes; t++) {
+        int n = sizes[t], np = nmk_dense_rows(n), nc = 3 * n, same = 1;
+        double *H = calloc((size_t)np * nc, sizeof *H), *x = malloc((size_t)nc * sizeof *x);
+        double *b0 = malloc((size_t)n * sizeof *b0), *b1 = malloc((size_t)n * sizeof *b1);
+        double *b2 = malloc((size_t)n * sizeof *b2);
+        for (int c = 0; c < nc; c++) {
+            for (int r = 0; r < n; r++) { /* |h| from 1e-6 to 1e6, a tenth of them 0 */
+                seed = seed * 1103515245u + 12345u;
+                double u = (double)(seed >> 8) / (1u << 24);
+                H[(size_t)c * np + r] = (seed & 7) == 0 ? 0 : (u - 0.5) * pow(10, 12 * u - 6);
+            }
+            seed = seed * 1103515245u + 12345u;
+            x[c] = ((double)(seed >> 8) / (1u << 24) - 0.3) * pow(10, (int)(seed % 7) - 3);
+        }
+        for (int r = 0; r < n; r++) {
+            double acc = 0;
+            for (int c = 0; c < nc; c++) acc += H[(size_t)c * np + r] * x[c];
+            b0[r] = acc;
+        }
+        nmk_dense_product(n, np, nc, H, x, b1);
+        nmk_dense_product_sse2(n, np, nc, H, x, b2);
+        same = memcmp(b0, b1, (size_t)n * sizeof *b0) == 0 &&
+               memcmp(b0, b2, (size_t)n * sizeof *b0) == 0;
+        if (!same) printf("dense product, n = %d: the paths differ from the plain sum\n", n);
+        CHECK(same);
+        free(H), free(x), free(b0), free(b1), free(b2);
+    }
+#if NMK_DENSE_AVX
+    printf("dense product: AVX %s on this machine\n",
+           __builtin_cpu_supports("avx") ? "taken" : "not available");
+#endif
+}
+
 int main(void)
 {
+    dense_paths();
     planes();
     reuse();
     all_modes();
