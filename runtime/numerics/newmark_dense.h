@@ -61,12 +61,14 @@ __attribute__((target("avx"))) static inline nmk_quad nmk_quad_at(const double *
     return v;
 }
 
-/* Rows i .. i + 4 wide − 1 of b = H x (wide ≤ 4 registers of four rows). */
+/* Rows i .. i + 4 wide − 1 of b = H x (wide: 4, 2 or 1 registers of four
+   rows), the sums in registers from the first column to the last. */
 __attribute__((target("avx"))) static inline void
 nmk_dense_rows_avx(int n, int np, int nc, int i, int wide, const double *restrict H,
                    const double *restrict x, double *restrict b)
 {
-    nmk_quad a[4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
+    nmk_quad a[4];
+    a[0] = a[1] = a[2] = a[3] = (nmk_quad){0, 0, 0, 0};
     if (wide == 4)
         for (int c = 0; c < nc; c++) {
             const double *h = H + (size_t)c * np + i;
@@ -86,7 +88,13 @@ nmk_dense_rows_avx(int n, int np, int nc, int i, int wide, const double *restric
             a[0] += nmk_quad_at(H + (size_t)c * np + i) * xc;
         }
     int rows = n - i < 4 * wide ? n - i : 4 * wide;
-    if (rows > 0) memcpy(b + i, a, (size_t)rows * sizeof *b);
+    if (rows == 4 * wide) { /* a constant size once inlined with wide */
+        memcpy(b + i, a, (size_t)wide * sizeof *a);
+        return;
+    }
+    double t[16];
+    memcpy(t, a, sizeof t);
+    for (int r = 0; r < rows; r++) b[i + r] = t[r];
 }
 
 /* nmk_dense_product with AVX's four-wide products and additions (no FMA:
@@ -140,6 +148,30 @@ static inline void nmk_dense_product(int n, int np, int nc, const double *restri
     nmk_dense_product_sse2(n, np, nc, H, x, b);
 }
 
+/* The predictors q̃, ṽ (qt, vt) and x's last 2n entries, c0 q̃ and
+   c1 q̃ − ṽ: nmk_predict's arithmetic, two DOFs a pass on restrict arrays
+   (SSE2 pairs at -O2), written here so that the band path keeps its own
+   inlined copy of nmk_predict. */
+static inline void nmk_dense_x(int n, double h, double be, double ga, const double *restrict q,
+                               const double *restrict v, const double *restrict a,
+                               double *restrict qt, double *restrict vt, double *restrict x)
+{
+    double c0 = 1.0 / (be * h * h), c1 = ga / (be * h);
+    double ha = h * h * (0.5 - be), va = (1.0 - ga) * h;
+    double *restrict xm = x + n, *restrict xd = x + 2 * n;
+    int i = 0;
+    for (; i + 2 <= n; i += 2) {
+        double q0 = q[i] + h * v[i] + ha * a[i], q1 = q[i + 1] + h * v[i + 1] + ha * a[i + 1];
+        double v0 = v[i] + va * a[i], v1 = v[i + 1] + va * a[i + 1];
+        qt[i] = q0, qt[i + 1] = q1, vt[i] = v0, vt[i + 1] = v1;
+        xm[i] = c0 * q0, xm[i + 1] = c0 * q1, xd[i] = c1 * q0 - v0, xd[i + 1] = c1 * q1 - v1;
+    }
+    for (; i < n; i++) {
+        qt[i] = q[i] + h * v[i] + ha * a[i], vt[i] = v[i] + va * a[i];
+        xm[i] = c0 * qt[i], xd[i] = c1 * qt[i] - vt[i];
+    }
+}
+
 /* The dense step's linear part (nmk_sys.dense): y = A⁻¹ b of
    nmk_linear_predictor's b, as H [f | c0 q̃ | c1 q̃ − ṽ] (nmk_dense_form),
    into s->b: one n × 3n product in place of the band products and solve.
@@ -147,10 +179,9 @@ static inline void nmk_dense_product(int n, int np, int nc, const double *restri
 static inline void nmk_dense_predictor(const nmk_sys *y, nmk_state *s)
 {
     int n = y->n;
-    double *x = s->x3; /* the predictors as the band path's (nmk_predict), x's last 2n entries */
-    nmk_predict(n, s->o.h, s->o.beta, s->o.gamma, s->q, s->v, s->a, s->qt, s->vt, x + n, x + 2 * n);
-    y->external(s->mat.ctx, s->t + s->o.h, s->w, s->alpha, s->theta, x);
-    nmk_dense_product(n, nmk_dense_rows(n), 3 * n, s->H, x, s->b);
+    nmk_dense_x(n, s->o.h, s->o.beta, s->o.gamma, s->q, s->v, s->a, s->qt, s->vt, s->x3);
+    y->external(s->mat.ctx, s->t + s->o.h, s->w, s->alpha, s->theta, s->x3);
+    nmk_dense_product(n, nmk_dense_rows(n), 3 * n, s->H, s->x3, s->b);
 }
 
 #endif
