@@ -7,6 +7,7 @@
 #include "runtime/assemble.h"
 #include "runtime/laws/excite.h"
 #include "runtime/numerics/band_ops.h"
+#include "runtime/numerics/dense_product.h"
 
 #include <cblas.h>
 #include <complex.h>
@@ -583,48 +584,47 @@ void rd_flag_probes(const ir_model *ir, const ir_analysis *a, unsigned char *f)
     }
 }
 
+/* The padded column length of the probes' rows: a multiple of 4. */
+static int rows_padded(int nrows)
+{
+    return (nrows + 3) & ~3;
+}
+
 int rd_watch(rd_basis *b, const unsigned char *flags)
 {
-    int n = b->n, nr = b->nr, k = 0;
-    free(b->rows), free(b->Trows), free(b->Tblk);
+    int n = b->n, nr = b->nr, k = 0, np = rows_padded(n);
+    free(b->rows), free(b->Trows), free(b->Tblk), free(b->rowq);
     b->rows = malloc(((size_t)n + 4) * sizeof *b->rows);
     b->Trows = malloc(((size_t)n * nr + 1) * sizeof *b->Trows);
-    b->Tblk = calloc(((size_t)n + 3) * nr + 1, sizeof *b->Tblk);
-    if (!b->rows || !b->Trows || !b->Tblk) return -1;
-    for (int i = 0; i < n; i++) {
-        if (!flags[i]) continue;
+    b->Tblk = calloc((size_t)np * nr + 1, sizeof *b->Tblk);
+    b->rowq = malloc(((size_t)n + 1) * sizeof *b->rowq);
+    if (!b->rows || !b->Trows || !b->Tblk || !b->rowq) return -1;
+    for (int i = 0; i < n; i++)
+        if (flags[i]) b->rows[k++] = i;
+    b->nrows = k, np = rows_padded(k);
+    for (int r = 0; r < k; r++)
         for (int j = 0; j < nr; j++) {
-            double t = b->T[IDX(i, j, n)];
-            b->Trows[(size_t)k * nr + j] = t;
-            b->Tblk[((size_t)(k / 4) * nr + j) * 4 + k % 4] = t;
+            double t = b->T[IDX(b->rows[r], j, n)];
+            b->Trows[(size_t)r * nr + j] = t;
+            b->Tblk[(size_t)j * np + r] = t;
         }
-        b->rows[k++] = i;
-    }
-    b->nrows = k;
     return 0;
 }
 
-/* Four rows at a time, their entries of each column side by side (Tblk):
-   gcc -O2 keeps the four sums in two SSE2 registers, each summed in the
+/* The rows by the reduced step's dense product (dense_product.h: AVX four
+   rows an instruction where the processor has it), each summed in the
    columns' order as one row's loop would (a generated solver's, so the
-   recovered motion is the same to the bit), at a third of the
-   instructions of a row at a time. */
+   recovered motion is the same to the bit), then scattered to q. */
 void rd_recover_rows(const rd_basis *b, const double *p, double *q)
 {
-    int nr = b->nr;
-    for (int k = 0; k < b->nrows; k += 4) {
-        const double *t = &b->Tblk[(size_t)(k / 4) * nr * 4];
-        double a[4] = {0, 0, 0, 0};
-        for (int j = 0; j < nr; j++)
-            for (int r = 0; r < 4; r++) a[r] += t[4 * j + r] * p[j];
-        for (int r = 0; r < 4 && k + r < b->nrows; r++) q[b->rows[k + r]] = a[r];
-    }
+    nmk_dense_product(b->nrows, rows_padded(b->nrows), b->nr, b->Tblk, p, b->rowq);
+    for (int r = 0; r < b->nrows; r++) q[b->rows[r]] = b->rowq[r];
 }
 
 void rd_free(rd_basis *b)
 {
     free(b->bdof), free(b->T), free(b->w_modes), free(b->scratch);
-    free(b->rows), free(b->Trows), free(b->Tblk), free(b->K0), free(b->M0);
+    free(b->rows), free(b->Trows), free(b->Tblk), free(b->rowq), free(b->K0), free(b->M0);
     memset(b, 0, sizeof *b);
 }
 

@@ -45,7 +45,8 @@ typedef struct rd_basis {
     int nrows;
     int *rows;
     double *Trows;
-    double *Tblk; /* the same rows in blocks of four, each column's four side by side */
+    double *Tblk; /* the same rows column-major, each column padded to nmk_dense_rows(nrows) */
+    double *rowq; /* nrows: the recovered rows before they are scattered to q */
     /* what T was made from: the full K's and M's band arrays (ld × n each,
        half-bandwidth kk), for rd_build_like */
     int kk, ld;
