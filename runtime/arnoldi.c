@@ -259,7 +259,9 @@ static int iterate(arn_op *o, arn_work *w, int *info)
 #define ARN_INFINITE 1e-6
 
 /* The Ritz pairs into out: ν = dr + i di, λ = σ + 1/ν, those of infinite
-   eigenvalues left out (above).  A complex pair
+   eigenvalues left out (above) and counted in out->infinite: ARPACK
+   returns the largest |ν| first, so a solve that reached them has found
+   every finite eigenvalue.  A complex pair
    sits in two columns, the first (di > 0) holding Re and Im of its vector,
    z_j + i z_{j+1} (dneupd's storage, which may use column `found` for the
    partner of the last); the displacement part is the first n rows. */
@@ -272,7 +274,8 @@ static void unpack(const arn_work *w, int found, int n, double sigma, eig_result
         const double *re = w->z + (size_t)j * w->n2, *im = re + w->n2;
         double complex *phi = out->phi + (size_t)m * n;
         if (cabs(w->dr[j] + I * w->di[j]) <= ARN_INFINITE * numax) { /* not a mode */
-            j += w->di[j] != 0.0;
+            int pair = w->di[j] != 0.0;
+            out->infinite += 1 + pair, j += pair;
             continue;
         }
         out->lambda[m++] = sigma + 1.0 / (w->dr[j] + I * w->di[j]);

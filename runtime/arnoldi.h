@@ -13,8 +13,11 @@
  *     y₁ = −K_σ⁻¹ (M x₂ + (D + σM) x₁),   y₂ = x₁ + σ y₁.
  *
  * With σ real and small (below the lowest frequency) these are the lowest
- * modes by |λ|; a massless DOF's infinite eigenvalues (ν = 0) are never
- * found, so M may be singular.  The cost per speed is the factorisation
+ * modes by |λ|, and M may be singular: a massless DOF's infinite
+ * eigenvalues have ν = 0 (left by rounding near sqrt(ε) |ν|max).  A solve
+ * that asks for more than the finite ones reaches them; they are left
+ * out and counted (eig_result.infinite), and such a solve has found every
+ * finite eigenvalue.  The cost per speed is the factorisation
  * (n k²) and the Arnoldi iterations (n · ncv² with ncv ≈ 2 nev), not the
  * dense (2n)³.  ARPACK keeps state between its calls: solves are serialised.
  *

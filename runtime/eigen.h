@@ -20,6 +20,7 @@ typedef struct eig_result {
     double complex *lambda;
     double complex *phi; /* n × count, column-major: displacement part */
     int singular_mass;   /* 1 if the dggev path was taken */
+    int infinite;        /* Arnoldi: infinite eigenvalues reached and left out (arnoldi.c) */
 } eig_result;
 
 /* Returns 0, or −1 with a message in err (solver failure, out of memory). */

@@ -477,6 +477,11 @@ static int lowest_by_count(const ir_model *ir, const asm_system *sys, const doub
         memset(out, 0, sizeof *out);
         out->n = n;
         int rc = select_modes(ir, &e, spin_sign, max_modes, out), below = -1, cut = -1;
+        if (rc == 0 && e.infinite > 0 && e.count + e.infinite >= nev) { /* every finite one */
+            eig_free(&e);
+            out->lambda_max = NAN, out->rk4_step = 0.0;
+            return 0;
+        }
         double top = rc == 0 && out->nmodes == max_modes ? out->modes[max_modes - 1].freq : 0;
         double next = top > 0 && e.count >= nev ? next_above(&e, top) : 0;
         if (next > 0) {
@@ -558,13 +563,14 @@ static int lowest_by_test(const ir_model *ir, const asm_system *sys, const doubl
         for (int j = 0; j < e.count; j++) R = fmax(R, cabs(e.lambda[j] - sigma));
         memset(out, 0, sizeof *out);
         out->n = n;
-        int rc = select_modes(ir, &e, spin_sign, max_modes, out), found = e.count;
+        int rc = select_modes(ir, &e, spin_sign, max_modes, out), found = e.count + e.infinite;
         /* complete when the highest mode kept lies within (R − |σ|)/2: a
            mode missed has |λ − σ| > R, so one below that frequency would
            need |Re λ| > √3 of it, ζ > 0.87 (a heavily damped mode, not a
            critical speed) */
         double top = rc == 0 && out->nmodes ? out->modes[out->nmodes - 1].freq : 0;
-        int complete = found >= nev && out->nmodes == max_modes && top <= (R + sigma) / 2;
+        int complete = found >= nev && (e.infinite > 0 || /* every finite one: above */
+                                        (out->nmodes == max_modes && top <= (R + sigma) / 2));
         if (complete && warm) warm->modes = max_modes, warm->nev_hint = nev_needed(&e, sigma, top);
         eig_free(&e);
         if (rc) {

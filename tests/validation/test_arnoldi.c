@@ -27,8 +27,11 @@
  * (2.2e-11 measured).  The Jeffcott rotor's shaft nodes have no mass: most
  * of its eigenvalues are infinite, which shift-invert maps to Ritz
  * values near 0 that must not be taken for modes of 10⁸ Hz (they were,
- * at rest and at 4900 rpm, before arnoldi.c left them out); its Campbell
- * diagram forced onto Arnoldi equals the dense one to 1e-9.
+ * at rest and at 4900 rpm, before arnoldi.c left them out); a solve
+ * that reached them has found every finite eigenvalue, so its modes,
+ * from Arnoldi alone, equal the dense solver's, and so does its Campbell
+ * diagram forced onto Arnoldi.  Every forced model's modes are Arnoldi's
+ * alone (modal_solve_banded: no dense fallback).
  * Usage: test_arnoldi MODELS_DIR.
  */
 #include "tests/support/testlib.h"
@@ -67,7 +70,9 @@ static void compare(const ir_model *ir, const asm_system *sys, double w, int mod
     char err[512] = "";
     int rd = modal_solve(ir, sys, speeds, 1.0, modes, &d, err, sizeof err);
     if (rd) fprintf(stderr, "dense: %s\n", err);
-    int ra = modal_solve_lowest(ir, sys, speeds, 1.0, modes, NULL, &a, err, sizeof err);
+    /* Arnoldi alone: MODAL_NEEDS_DENSE where it would hand the solve to the
+       dense solver, so that the comparison is never dense with dense */
+    int ra = modal_solve_banded(ir, sys, speeds, 1.0, modes, NULL, &a, err, sizeof err);
     if (ra) fprintf(stderr, "arnoldi: %s\n", err);
     CHECK(rd == 0 && ra == 0);
     if (rd || ra) return;
@@ -243,6 +248,7 @@ int main(int argc, char **argv)
     check_model(dir, "two_disk.rotor", 6, 1);
     check_model(dir, "compressor_tables.rotor", 8, 1);
     check_model(dir, "tapered_spindle.rotor", 6, 1);
+    check_model(dir, "jeffcott.rotor", 2, 1);
     check_campbell(dir, "two_disk.rotor", 6, 4);
     check_campbell(dir, "jeffcott.rotor", 2, 1);
     check_dual_campbell(dir, 15000, 1500, 6);
