@@ -127,6 +127,7 @@ static int compile(const char *cc, const char *src, const char *out, const char 
     if (core) argv[a++] = core;
     argv[a++] = "-lm";
     argv[a++] = "-lpthread";
+    if (lapack) argv[a++] = "-ldl"; /* dlopen of LAPACK (solver_rt.c): libc's since glibc 2.34 */
     argv[a] = NULL;
     fflush(NULL);
     pid_t pid = fork();

@@ -407,7 +407,7 @@ static void write_header(FILE *f, const emit_job *job)
         fprintf(f, " * It links whirl's solver core, compiled when whirl was built:\n *   cc -O2 "
                    "-std=c11 -DWHIRL_LAPACK solver.c ");
         emit_comment_text(f, job->core);
-        fprintf(f, " -lm -lpthread\n");
+        fprintf(f, " -lm -lpthread -ldl\n");
         if (job->bands_path) {
             fprintf(f, " * with its band matrices from ");
             emit_comment_text(f, job->bands_path);
@@ -416,7 +416,7 @@ static void write_header(FILE *f, const emit_job *job)
     } else {
         fprintf(f,
                 " *   cc -O2 solver.c -lm -lpthread                       declared analyses\n"
-                " *   cc -O2 -DWHIRL_LAPACK solver.c -lm -lpthread                 any settings\n"
+                " *   cc -O2 -DWHIRL_LAPACK solver.c -lm -lpthread -ldl            any settings\n"
                 " * (with WHIRL_LAPACK it loads liblapack.so.3 at its first factorisation)\n");
     }
     fprintf(f,

@@ -212,7 +212,7 @@ static inline int rolling_in_defect(double dt0, double step, double half, int j)
 
 /* Two doubles as one SSE2 register, and a comparison's lanes (GCC/Clang
    vectors: plain scalar code on a machine without them). */
-typedef double rolling_pair __attribute__((vector_size(16)));
+typedef double rolling_lanes2 __attribute__((vector_size(16)));
 typedef long long rolling_lanes __attribute__((vector_size(16)));
 
 /* The elements j0 … j0 + m − 1 (m ≤ 64) that are compressed, bit j − j0
@@ -225,13 +225,13 @@ typedef long long rolling_lanes __attribute__((vector_size(16)));
 static inline uint64_t rolling_compressed(const rolling_cage *g, int j0, int m, double a, double b,
                                           double gap, double *d)
 {
-    const rolling_pair A = {a, a}, B = {b, b}, G = {gap, gap}, Z = {0, 0};
+    const rolling_lanes2 A = {a, a}, B = {b, b}, G = {gap, gap}, Z = {0, 0};
     uint64_t set = 0;
     for (int j = 0; j < m; j += 2) {
-        rolling_pair c, s;
+        rolling_lanes2 c, s;
         memcpy(&c, g->c + j0 + j, sizeof c);
         memcpy(&s, g->s + j0 + j, sizeof s);
-        const rolling_pair dj = A * c + B * s - G;
+        const rolling_lanes2 dj = A * c + B * s - G;
         memcpy(d + j, &dj, sizeof dj);
 #ifdef __SSE2__
         set |= (uint64_t)_mm_movemask_pd(_mm_cmpgt_pd((__m128d)dj, (__m128d)Z)) << j;

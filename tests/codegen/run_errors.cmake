@@ -50,7 +50,7 @@ get_filename_component(bindir ${WHIRL} DIRECTORY)
 configure_file(${WORK}/params.bands ${WORK}/params.bands.kept COPYONLY)
 configure_file(${WORK}/params_kb.bands ${WORK}/params.bands COPYONLY)
 execute_process(COMMAND ${CC} -O2 -std=c11 -DWHIRL_LAPACK -o ${WORK}/params_other ${WORK}/params.c
-  ${bindir}/libwhirl_solver_core.a -llapack -lm -lpthread RESULT_VARIABLE rc ERROR_VARIABLE err)
+  ${bindir}/libwhirl_solver_core.a -lm -lpthread -ldl RESULT_VARIABLE rc ERROR_VARIABLE err)
 configure_file(${WORK}/params.bands.kept ${WORK}/params.bands COPYONLY)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "params.c with another .bands does not compile:\n${err}")
@@ -61,7 +61,7 @@ expect(1 "the band matrices compiled in from .*/params.bands do not belong to th
 # which file is missing and what to do (not the assembler's "file not found")
 file(RENAME ${WORK}/params.bands ${WORK}/params.bands.away)
 execute_process(COMMAND ${CC} -O2 -std=c11 -DWHIRL_LAPACK -o ${WORK}/params_none ${WORK}/params.c
-  ${bindir}/libwhirl_solver_core.a -llapack -lm -lpthread RESULT_VARIABLE rc ERROR_VARIABLE err
+  ${bindir}/libwhirl_solver_core.a -lm -lpthread -ldl RESULT_VARIABLE rc ERROR_VARIABLE err
   OUTPUT_VARIABLE out)
 file(RENAME ${WORK}/params.bands.away ${WORK}/params.bands)
 if(rc EQUAL 0 OR NOT "${err}${out}" MATCHES "band matrices of this solver: ${WORK}/params.bands"
