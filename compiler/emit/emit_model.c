@@ -768,23 +768,34 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
         if (!prm) prm = write_rolling_params(f, job, e, k);
         char dp[32];
         snprintf(dp, sizeof dp, "d->P[%d]", e);
-        fprintf(f,
-                "        const law_motion mo = {.q = pq, .v = pv, .a = %s, .omega = w[%d], .alpha "
-                "= al[%d],\n"
-                "                               .theta = th[%d], .theta2 = th[%d], .t = t, .ctx "
-                "= %s};\n"
-                "        int c = %s(%s, &mo, f, dq, dv, %s, o);\n"
-                "        for (int r = 0; r < %d; r++)\n"
-                "            if (!isfinite(f[r])) {\n                if (bad) *bad = %d;\n"
-                "                return NMK_NOT_FINITE;\n            }\n"
-                "        if (c == LAW_BEYOND && beyond < 0) beyond = %d;\n"
-                "        if (c == LAW_BEYOND) c = 1;\n"
-                "        if (out) memcpy(out + %d * GEN_OUT, o, %d * sizeof *o);\n"
-                "        if (Jq && c) nl_port_scatter_jacobian(T, s, %d, %d, GEN_NS, dq, dv, Jq, "
-                "Jv);\n",
-                inertia ? "pa" : "NULL", in->rotor, in->rotor, in->rotor, in->rotor2, ctx,
-                k->kernel_name, prm ? prm : dp, inertia ? "da" : "NULL", m, e, e, e, k->nout,
-                in->ndof, m);
+        int clear = k->id == LAW_RUB && prm; /* rub_clear first: out of contact, its zeros */
+        if (clear)
+            fprintf(f,
+                    "        int c = 0;\n"
+                    "        if (rub_clear(%s, pq)) { /* rub_contact's f, o 0 and c 0, as set */\n"
+                    "            f[0] = f[1] = 0.0;\n"
+                    "            if (out) memset(out + %d * GEN_OUT, 0, %d * sizeof *out);\n"
+                    "        } else {\n",
+                    prm, e, k->nout);
+        fprintf(
+            f,
+            "        %sconst law_motion mo = {.q = pq, .v = pv, .a = %s, .omega = w[%d], .alpha "
+            "= al[%d],\n"
+            "                               .theta = th[%d], .theta2 = th[%d], .t = t, .ctx "
+            "= %s};\n"
+            "        %s = %s(%s, &mo, f, dq, dv, %s, o);\n"
+            "        for (int r = 0; r < %d; r++)\n"
+            "            if (!isfinite(f[r])) {\n                if (bad) *bad = %d;\n"
+            "                return NMK_NOT_FINITE;\n            }\n"
+            "        if (c == LAW_BEYOND && beyond < 0) beyond = %d;\n"
+            "        if (c == LAW_BEYOND) c = 1;\n"
+            "        if (out) memcpy(out + %d * GEN_OUT, o, %d * sizeof *o);\n"
+            "        if (Jq && c) nl_port_scatter_jacobian(T, s, %d, %d, GEN_NS, dq, dv, Jq, "
+            "Jv);\n",
+            clear ? "    " : "", inertia ? "pa" : "NULL", in->rotor, in->rotor, in->rotor,
+            in->rotor2, ctx, clear ? "    c" : "int c", k->kernel_name, prm ? prm : dp,
+            inertia ? "da" : "NULL", m, e, e, e, k->nout, in->ndof, m);
+        if (clear) fprintf(f, "        }\n");
         write_scatter(f, in, m);
         if (inertia)
             fprintf(f, "        if (Ja && c) nl_port_scatter_one(T, s, %d, %d, GEN_NS, da, Ja);\n",

@@ -113,6 +113,15 @@ static inline int rub_in_sector(const double *prm, const double n[2])
     return a <= span;
 }
 
+/* Is the rotor's point q clear of the stator: rub_contact's own test, so
+   that out of contact (its force, Jacobians and outputs 0, no contact) a
+   generated solver skips the call (compiler/emit/emit_model.c)? */
+static inline int rub_clear(const double *p, const double q[2])
+{
+    double dx = q[0] - p[RUB_STATOR_X], dy = q[1] - p[RUB_STATOR_Y];
+    return !(sqrt(dx * dx + dy * dy) > p[RUB_CLEARANCE]);
+}
+
 /* The contact of the rotor's point q (velocity v, spinning at omega) with
    the stator: the law of the header's comment. */
 static inline int rub_contact(const double *p, const double q[2], const double v[2], double omega,

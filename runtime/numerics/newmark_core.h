@@ -222,6 +222,19 @@ typedef struct nmk_state {
 #define NMK_COLD_BODY 1
 #endif
 
+/* The step's helpers that run once a step (the speeds, their drift):
+   inlined into a generated solver's step, where the system is a constant
+   and a call's prologue and reloads of the state's pointers cost about
+   as much as their work (gcc at -O2 keeps them as calls).  The
+   interpreter's step keeps gcc's choice (nmk_speeds inlined there took 9
+   instructions more a step; docs/performance.md).  The same text, so the
+   same numbers. */
+#if defined(__GNUC__) && defined(WHIRL_GENERATED)
+#define NMK_HOT static inline __attribute__((always_inline))
+#else
+#define NMK_HOT static inline
+#endif
+
 NMK_COLD void nmk_free(nmk_state *s);
 NMK_COLD int nmk_alloc(const nmk_sys *y, nmk_state *s);
 NMK_COLD double nmk_workspace_bytes(const nmk_sys *y);
@@ -513,7 +526,7 @@ static inline double nmk_fmax(double a, double b)
 /* The rotors' speeds at t from their laws, and the speeds the gyroscopic
    matrices see: a free spin adds its rotor's mean twist rate, from the
    last step's velocities (one step behind). */
-static inline void nmk_speeds(const nmk_sys *y, nmk_state *s, double t, int side)
+NMK_HOT void nmk_speeds(const nmk_sys *y, nmk_state *s, double t, int side)
 {
     y->speeds(s->mat.ctx, t, side, s->w, s->alpha, s->theta);
     memcpy(s->wg, s->w, (size_t)y->nrot * sizeof *s->w);
@@ -524,7 +537,7 @@ static inline void nmk_speeds(const nmk_sys *y, nmk_state *s, double t, int side
 
 /* How far the speeds moved since the factorisation, as h·max|Ω − Ω_f|: the
    contraction factor of the drift iteration (nmk_step) is about this. */
-static inline double nmk_speed_drift(const nmk_sys *y, const nmk_state *s)
+NMK_HOT double nmk_speed_drift(const nmk_sys *y, const nmk_state *s)
 {
     double d = 0;
     for (int r = 0; r < y->nrot; r++) d = nmk_max(d, fabs(s->wg[r] - s->wfact[r]));
@@ -564,7 +577,7 @@ NMK_COLD void nmk_k_moved(const nmk_sys *y, nmk_state *s)
 
 /* The drift's contraction: the speeds' (gyroscopic), with varying terms
    theirs, and a timeline's stiffness ramp's; the largest. */
-static inline double nmk_drift(const nmk_sys *y, const nmk_state *s)
+NMK_HOT double nmk_drift(const nmk_sys *y, const nmk_state *s)
 {
     double d = nmk_fmax(nmk_speed_drift(y, s), s->k_moved ? s->kdrift : 0.0);
     if (!y->vary_add || !s->factored) return d;
