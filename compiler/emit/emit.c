@@ -130,10 +130,19 @@ static void bake_mass(const ts_system *sys, recorder *r)
     free(A), free(ipiv);
 }
 
+/* The factorisations recorded, for a solver without LAPACK, where dgbtrf
+   would compute exactly these; and for a small model's solver with it too:
+   a run at the model's settings then never loads LAPACK (solver_rt.c
+   loads it at the first factorisation not baked), which was 4 of the
+   6.6 ms jeffcott_rub's solver took for 1 ms of transient.  A large
+   model's would be megabytes of C text for the compiler to read. */
 static void write_baked(FILE *f, const recorder *r, const ts_system *s)
 {
     size_t len = (size_t)s->K->ld * s->n;
-    fprintf(f, "#ifndef WHIRL_LAPACK /* with LAPACK, dgbtrf computes exactly these */\n");
+    if (s->n <= EMIT_SMALL_DOFS)
+        fprintf(f, "#if 1 /* a small model's: also with LAPACK, whose dgbtrf computes these */\n");
+    else
+        fprintf(f, "#ifndef WHIRL_LAPACK /* with LAPACK, dgbtrf computes exactly these */\n");
     for (int i = 0; i < r->n; i++) {
         fprintf(f, "static const double gen_lu%d[] = {", i);
         for (size_t j = 0; j < len; j++)

@@ -258,6 +258,10 @@ enum { NMK_NOT_FINITE = -1, NMK_BEYOND = -2 };
    clearance) exceeds NMK_DIVERGE times its clearance: the step stops with
    "the response diverges", not with Newton's step advice. */
 #define NMK_DIVERGE 100.0
+/* nmk_sys.factor's answer where it was built with LAPACK but could not
+   load it (a generated solver, compiler/emit/gen/solver_rt.c); −1: built
+   without it */
+#define NMK_NO_LAPACK_LOADED (-1000)
 
 /* Refactorise when the drift iteration would converge slower than this. */
 #define NMK_MAX_DRIFT 1e-4
@@ -483,11 +487,15 @@ NMK_COLD int nmk_factorise(const nmk_sys *y, nmk_state *s, char *err, size_t err
     s->cannot_factor = info < 0;
     if (info != 0) {
         snprintf(err, errsize,
-                 info < 0 ? "the Newmark matrix must be factorised at t = %g s (new settings) and "
-                            "this solver has no LAPACK: build it with whirl build, or cc "
-                            "-DWHIRL_LAPACK ..."
-                          : "the Newmark matrix is singular at t = %g s (DOF %d): a part of the "
-                            "model is free to move without stiffness or mass",
+                 info == NMK_NO_LAPACK_LOADED
+                     ? "the Newmark matrix must be factorised at t = %g s (new settings) and "
+                       "LAPACK could not be loaded (the line above says why): install it, or "
+                       "build the solver at these settings (whirl build --set)"
+                 : info < 0 ? "the Newmark matrix must be factorised at t = %g s (new settings) "
+                              "and this solver has no LAPACK: build it with whirl build, or cc "
+                              "-DWHIRL_LAPACK ..."
+                            : "the Newmark matrix is singular at t = %g s (DOF %d): a part of the "
+                              "model is free to move without stiffness or mass",
                  s->t, info - 1);
         return -1;
     }

@@ -136,6 +136,14 @@ expect(1 "this solver has no LAPACK" ${WORK}/plain --analysis transient --set JR
 
 # --sweep on the command line: the same points as the model's own sweep
 expect(0 "" ${WHIRL} build ${J} -o ${WORK}/jr -q)
+# LAPACK is loaded at the first factorisation the solver did not bake: at
+# the model's settings none, so a library that cannot be loaded is not
+# noticed; at new settings the run stops, saying why and what to do
+expect(0 "" ${CMAKE_COMMAND} -E env WHIRL_LAPACK_LIBRARY=${WORK}/no-such-lapack.so
+  ${WORK}/jr --analysis transient --out ${WORK}/nl0 -q)
+expect(1 "cannot load LAPACK's dgbtrf_ from .*no-such-lapack.so.*LAPACK could not be loaded"
+  ${CMAKE_COMMAND} -E env WHIRL_LAPACK_LIBRARY=${WORK}/no-such-lapack.so
+  ${WORK}/jr --analysis transient --set JR.speed=3000rpm --out ${WORK}/nl1 -q)
 expect(0 "" ${WORK}/jr --analysis sweep --sweep "JR.speed=200rad/s:220rad/s:10rad/s" --out ${WORK}/sw -q)
 expect(0 "" ${WORK}/jr --analysis sweep --out ${WORK}/sw2 -q)
 file(STRINGS ${WORK}/sw/sweep/sweep.csv a)

@@ -50,17 +50,22 @@ static pthread_once_t gen_lapack_once = PTHREAD_ONCE_INIT;
 /* LAPACK is loaded at the first factorisation the solver did not bake, not
    when it starts: binding OpenBLAS (15 000 relocations) was 8.5 M of the
    10.1 M instructions a run of jeffcott_rub's solver took before its first
-   step (docs/performance.md), and a run at the model's settings factorises
-   nothing.  Where it cannot be loaded, say why once; the caller's message
-   follows. */
+   step (docs/codegen.md), and a small model's run at its settings
+   factorises nothing that is not baked (emit.c's write_baked).
+   WHIRL_LAPACK_LIBRARY names another library (a soname or a path).  Where
+   it cannot be loaded, say why once; the caller's message follows. */
 static void gen_load_lapack(void)
 {
-    void *lib = dlopen(GEN_LAPACK_LIBRARY, RTLD_NOW | RTLD_LOCAL);
+    const char *name = getenv("WHIRL_LAPACK_LIBRARY"); /* another soname or a path */
+    if (!name || !*name) name = GEN_LAPACK_LIBRARY;
+    void *lib = dlopen(name, RTLD_NOW | RTLD_LOCAL);
     void *f = lib ? dlsym(lib, "dgbtrf_") : NULL;
     if (!f) {
         const char *why = dlerror();
-        fprintf(stderr, "solver: cannot load LAPACK's dgbtrf_ from %s: %s\n", GEN_LAPACK_LIBRARY,
-                why ? why : "not found");
+        fprintf(stderr,
+                "solver: cannot load LAPACK's dgbtrf_ from %s: %s (WHIRL_LAPACK_LIBRARY names "
+                "another library)\n",
+                name, why ? why : "not found");
         return;
     }
     memcpy(&gen_dgbtrf, &f, sizeof f); /* ISO C has no cast from void * to a function */
@@ -69,7 +74,7 @@ static void gen_load_lapack(void)
 
 /* Band LU of a (GEN_LD × GEN_N) in place: a factorisation baked at emit time
    if a is a matrix it was made for, else LAPACK's dgbtrf (if built with it
-   and it loads), else −1. */
+   and it loads: else NMK_NO_LAPACK_LOADED), else −1. */
 static int gen_factor(void *ctx, double *a, int *ipiv)
 {
     (void)ctx;
@@ -82,7 +87,7 @@ static int gen_factor(void *ctx, double *a, int *ipiv)
         }
 #ifdef WHIRL_LAPACK
     pthread_once(&gen_lapack_once, gen_load_lapack);
-    if (!gen_dgbtrf) return -1;
+    if (!gen_dgbtrf) return NMK_NO_LAPACK_LOADED;
     int n = GEN_N, k = GEN_K, ld = GEN_LD, info = 0;
     gen_dgbtrf(&n, &n, &k, &k, a, &ld, ipiv, &info);
     return info;
