@@ -655,54 +655,45 @@ static int value_settable(const emit_job *job, const char *expr)
     return 0;
 }
 
-/* A rub's parameters as its kernel reads them (rub.h, small and inlined):
-   those the solver cannot change as constants, the same numbers as
-   gen_base holds, so that the C compiler folds the law's branches (law,
-   sector, stator offset) and loads; the others from struct gen_data.
-   Other kinds read d->P[e] (a kernel that is not inlined would copy the
-   array at every call).  The C expression of the parameters' array. */
+/* An element's parameters as a local array `name` of `size` for its
+   inlined kernel: those the solver cannot change as constants, the same
+   numbers as gen_base holds, so that the C compiler folds the law's tests
+   on them and their loads; the others from struct gen_data.  The same
+   arithmetic as the interpreter's, so the same numbers.  Returns name. */
+static const char *write_folded_params(FILE *f, const emit_job *job, int e, const law_kind *k,
+                                       const char *name, const char *size)
+{
+    fprintf(f, "        const double %s[%s] = {", name, size);
+    for (int j = 0; j < k->nparams; j++) {
+        char expr[48];
+        snprintf(expr, sizeof expr, "P[%d][%s]", e, k->params[j].id);
+        int i = job->values.n - 1; /* gen_base's value: the element values are near the end */
+        while (i >= 0 && strcmp(job->values.v[i].expr, expr)) i--;
+        if (i < 0 || value_settable(job, expr))
+            fprintf(f, "%sd->P[%d][%d]", j ? ", " : "", e, j);
+        else
+            fprintf(f, "%s%a", j ? ", " : "", job->values.v[i].x);
+    }
+    fprintf(f, "};\n");
+    return name;
+}
+
+/* A rub's parameters (rub.h, small and inlined), folded: the law's
+   branches (law, sector, stator offset).  Other kinds read d->P[e] (a
+   kernel that is not inlined would copy the array at every call): NULL. */
 static const char *write_element_params(FILE *f, const emit_job *job, int e, const law_kind *k)
 {
     if (k->id != LAW_RUB && k->id != LAW_RUB_CASING && k->id != LAW_RUB_TORSION) return NULL;
-    fprintf(f, "        const double Pk[RUB_NPARAM] = {");
-    for (int j = 0; j < k->nparams; j++) {
-        char expr[48];
-        snprintf(expr, sizeof expr, "P[%d][%s]", e, k->params[j].id);
-        int i = job->values.n - 1; /* gen_base's value: the element values are near the end */
-        while (i >= 0 && strcmp(job->values.v[i].expr, expr)) i--;
-        if (i < 0 || value_settable(job, expr))
-            fprintf(f, "%sd->P[%d][%d]", j ? ", " : "", e, j);
-        else
-            fprintf(f, "%s%a", j ? ", " : "", job->values.v[i].x);
-    }
-    fprintf(f, "};\n");
-    return "Pk";
+    return write_folded_params(f, job, e, k, "Pk", "RUB_NPARAM");
 }
 
-/* A rolling bearing's parameters as its law reads them (rolling.h, its
-   kernels inlined): those the solver cannot change as constants, the same
-   numbers as gen_base holds, as write_element_params does for a rub, so
-   that the C compiler folds the law's tests on them (the exponent's root,
-   the defect, the element count, hence the length of the loop over the
-   elements) and their loads; the others from struct gen_data.  The same
-   arithmetic as the interpreter's, so the same numbers.  NULL for other
-   kinds. */
+/* A rolling bearing's parameters (rolling.h, its kernels inlined), folded:
+   the exponent's root, the defect, the element count, hence the length of
+   the loop over the elements.  NULL for other kinds. */
 static const char *write_rolling_params(FILE *f, const emit_job *job, int e, const law_kind *k)
 {
     if (k->id != LAW_ROLLING && k->id != LAW_ROLLING_PAIR) return NULL;
-    fprintf(f, "        const double Pr[ROLLING_NPARAM] = {");
-    for (int j = 0; j < k->nparams; j++) {
-        char expr[48];
-        snprintf(expr, sizeof expr, "P[%d][%s]", e, k->params[j].id);
-        int i = job->values.n - 1; /* gen_base's value: the element values are near the end */
-        while (i >= 0 && strcmp(job->values.v[i].expr, expr)) i--;
-        if (i < 0 || value_settable(job, expr))
-            fprintf(f, "%sd->P[%d][%d]", j ? ", " : "", e, j);
-        else
-            fprintf(f, "%s%a", j ? ", " : "", job->values.v[i].x);
-    }
-    fprintf(f, "};\n");
-    return "Pr";
+    return write_folded_params(f, job, e, k, "Pr", "ROLLING_NPARAM");
 }
 
 /* gen_nl_eval, or (statics) gen_nl_static: the same without the
