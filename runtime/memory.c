@@ -120,6 +120,13 @@ static int copies_of(int threads)
 
 void mem_analysis(const ir_model *ir, ir_analysis_kind kind, int threads, mem_estimate *e)
 {
+    mem_analysis_modes(ir, kind, threads, 0, e);
+}
+
+void mem_analysis_modes(const ir_model *ir, ir_analysis_kind kind, int threads, int nmodes,
+                        mem_estimate *e)
+{
+    int m = nmodes > 0 ? nmodes : modes_wanted(ir, kind);
     int n = ir->ndof, k = ir->half_bandwidth;
     double B = band_bytes(n, k),
            system =
@@ -130,10 +137,10 @@ void mem_analysis(const ir_model *ir, ir_analysis_kind kind, int threads, mem_es
     e->copies = 1;
     switch (kind) {
     case IR_ANALYSIS_MODES: /* the whole spectrum up to MODAL_WHOLE_MAX DOFs */
-        lowest_modes(e, system, n, k, modes_wanted(ir, kind), n > MODAL_WHOLE_MAX);
+        lowest_modes(e, system, n, k, m, n > MODAL_WHOLE_MAX);
         break;
     case IR_ANALYSIS_CAMPBELL: /* its candidates at every speed (campbell.c) */
-        lowest_modes(e, system, n, k, cb_candidates(modes_wanted(ir, kind)), 1);
+        lowest_modes(e, system, n, k, cb_candidates(m), 1);
         if (e->workspace > 0) e->workspace += 2 * 8.0 * 2 * n; /* the start vectors */
         break;
     case IR_ANALYSIS_STABILITY:

@@ -67,6 +67,12 @@ typedef struct mem_estimate {
    sweep (0: all cores).  No allocation. */
 void mem_analysis(const ir_model *ir, ir_analysis_kind kind, int threads, mem_estimate *e);
 
+/* The same for a modes or Campbell analysis of nmodes modes, as a command
+   line's --modes or Lua's modes option asks (0: the model's analysis
+   block's, else the command's default). */
+void mem_analysis_modes(const ir_model *ir, ir_analysis_kind kind, int threads, int nmodes,
+                        mem_estimate *e);
+
 /* The dense eigen-solve's estimate of the modes of ir, the one a
    lowest-modes solve falls back to (e->fallback of mem_analysis). */
 void mem_modes_dense(const ir_model *ir, mem_estimate *e);

@@ -74,7 +74,7 @@ static int job_start(job *j, int argc, char **argv, ir_analysis_kind kind)
     j->s = cli_session(&j->o, j->who, sizeof j->who);
     j->ir = session_compile(&j->s, &j->unit);
     if (!j->ir) return EXIT_MODEL_ERROR;
-    if ((rc = session_memory(&j->s, j->ir, kind))) return rc;
+    if ((rc = session_memory_modes(&j->s, j->ir, kind, j->o.modes))) return rc; /* --modes */
     if ((rc = asm_build(j->ir, &j->sys)) != 0) {
         fprintf(stderr, "whirl %s: %s assembling %d DOFs\n", j->o.command, asm_strerror(rc),
                 j->ir->ndof);

@@ -466,6 +466,17 @@ double lw_opt_memory(lua_State *L, int t)
     return v;
 }
 
+/* The modes option of a modal method, for its estimate (0: none, or not
+   a count the method takes, which it then refuses with its own message). */
+static int modes_asked(lua_State *L, int t)
+{
+    if (lua_type(L, t) != LUA_TTABLE) return 0;
+    lua_getfield(L, t, "modes");
+    lua_Integer v = lua_isinteger(L, -1) ? lua_tointeger(L, -1) : 0;
+    lua_pop(L, 1);
+    return v >= 1 && v <= 200 ? (int)v : 0;
+}
+
 static void memory_fits(lua_State *L, const ir_model *ir, ir_analysis_kind kind, int t, int dense)
 {
     double limit = lw_opt_memory(L, t);
@@ -473,7 +484,7 @@ static void memory_fits(lua_State *L, const ir_model *ir, ir_analysis_kind kind,
     if (dense)
         mem_modes_dense(ir, &e);
     else
-        mem_analysis(ir, kind, opt_int(L, t, "threads", 0), &e);
+        mem_analysis_modes(ir, kind, opt_int(L, t, "threads", 0), modes_asked(L, t), &e);
     char err[768], what[64];
     snprintf(what, sizeof what, "the %s analysis", ir_analysis_name(kind));
     if (mem_check(ir, what, &e, limit, "max_memory", err, sizeof err))

@@ -81,8 +81,13 @@ static int selected(const char *which, const ir_model *ir, int k)
 
 int session_memory(const session *s, const ir_model *ir, ir_analysis_kind kind)
 {
+    return session_memory_modes(s, ir, kind, 0);
+}
+
+int session_memory_modes(const session *s, const ir_model *ir, ir_analysis_kind kind, int nmodes)
+{
     mem_estimate e;
-    mem_analysis(ir, kind, s->threads, &e);
+    mem_analysis_modes(ir, kind, s->threads, nmodes, &e);
     char err[768], what[64];
     snprintf(what, sizeof what, "the %s analysis", ir_analysis_name(kind));
     if (mem_check(ir, what, &e, s->max_memory, s->memory_flag ? s->memory_flag : "--max-memory",

@@ -82,6 +82,10 @@ int session_end(dv_run *run, int ok, char *err, size_t errsize);
    exit code with the estimate and the fix said. */
 int session_memory(const session *s, const ir_model *ir, ir_analysis_kind kind);
 
+/* The same for a modes or Campbell analysis of nmodes modes (0: the
+   model's count, as session_memory). */
+int session_memory_modes(const session *s, const ir_model *ir, ir_analysis_kind kind, int nmodes);
+
 /* Say that dir held the results of another run, now replaced (on stderr,
    even when quiet: results were lost). */
 void session_replaced(const session *s, int replaced, const char *dir);

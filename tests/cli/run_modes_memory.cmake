@@ -159,3 +159,35 @@ execute_process(COMMAND ${CMAKE_COMMAND} -E env WHIRL_EIGEN=dense
 if(NOT out MATCHES "need the dense eigen-solver.*needs about 641 MB.*max_memory 642MB")
   message(FATAL_ERROR "m:campbell's fallback: exit ${rc}:\n${out}${err}")
 endif()
+
+# 10. --modes and Lua's modes option size the estimate, not the model's
+#     block: 16 modes, 32 candidates, nev = 2·32 + 4 = 68, ncv = 68 + 34 =
+#     102: ARPACK 8·(4·4000 + 4000·102 + 4000·70 + 3·102² + 9·102) =
+#     5 889 040; the eigenvectors 16·2000·70 = 2 240 000; the shapes
+#     16·2000·32 = 1 024 000; with the bands' 2 840 000 and the start
+#     vectors' 64 000, workspace 12 057 040 bytes, total 13 465 040: over
+#     12 MB, where the block's 8 modes (9 255 296) fit
+execute_process(COMMAND ${WHIRL} campbell ${WORK}/campbell.rotor --modes 16 -o ${WORK}/cb16 -q
+  --max-memory 12MB RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+if(NOT rc EQUAL 3 OR NOT err MATCHES "needs about 13.5 MB \\(band matrices 1.41 MB, workspace 12.1 MB\\)"
+   OR EXISTS ${WORK}/cb16/campbell/campbell.csv)
+  message(FATAL_ERROR "campbell --modes 16 under 12MB: exit ${rc} (expected 3 and the estimate):\n${err}")
+endif()
+execute_process(COMMAND ${WHIRL} campbell ${WORK}/campbell.rotor -o ${WORK}/cb8 -q --max-memory 12MB
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "campbell of 8 modes under 12MB: exit ${rc}:\n${err}")
+endif()
+file(WRITE ${WORK}/campbell16.lua [[
+local m = whirl.load(arg[1])
+local ok, e = pcall(function()
+  return m:campbell{from = "0 rpm", to = "2000 rpm", step = "1000 rpm", modes = 16,
+                    max_memory = "12MB"}
+end)
+print(ok and "ran" or e)
+]])
+execute_process(COMMAND ${WHIRL} script ${WORK}/campbell16.lua ${MODEL}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+if(NOT out MATCHES "needs about 13.5 MB.*max_memory")
+  message(FATAL_ERROR "m:campbell{modes = 16} under 12MB: exit ${rc}:\n${out}${err}")
+endif()
