@@ -113,13 +113,20 @@ static inline int rub_in_sector(const double *prm, const double n[2])
     return a <= span;
 }
 
+/* The rotor's point q from the stator's centre: d, and its length. */
+static inline double rub_offset(const double *p, const double q[2], double d[2])
+{
+    d[0] = q[0] - p[RUB_STATOR_X], d[1] = q[1] - p[RUB_STATOR_Y];
+    return sqrt(d[0] * d[0] + d[1] * d[1]);
+}
+
 /* Is the rotor's point q clear of the stator: rub_contact's own test, so
    that out of contact (its force, Jacobians and outputs 0, no contact) a
    generated solver skips the call (compiler/emit/emit_model.c)? */
 static inline int rub_clear(const double *p, const double q[2])
 {
-    double dx = q[0] - p[RUB_STATOR_X], dy = q[1] - p[RUB_STATOR_Y];
-    return !(sqrt(dx * dx + dy * dy) > p[RUB_CLEARANCE]);
+    double d[2];
+    return !(rub_offset(p, q, d) > p[RUB_CLEARANCE]);
 }
 
 /* The contact of the rotor's point q (velocity v, spinning at omega) with
@@ -129,13 +136,12 @@ static inline int rub_contact(const double *p, const double q[2], const double v
 {
     const double delta = p[RUB_CLEARANCE], mu = p[RUB_FRICTION], R = p[RUB_RADIUS];
     const double veps = p[RUB_FRICTION_VELOCITY];
-    double dx = q[0] - p[RUB_STATOR_X], dy = q[1] - p[RUB_STATOR_Y];
-    double r = sqrt(dx * dx + dy * dy);
+    double d[2], r = rub_offset(p, q, d);
     for (int i = 0; i < 4; i++) dfdq[i] = dfdv[i] = 0.0;
     f[0] = f[1] = 0.0;
     for (int i = 0; i < RUB_NOUT; i++) out[i] = 0.0;
-    if (!(r > delta)) return 0;
-    double n[2] = {dx / r, dy / r}, t[2] = {-n[1], n[0]};
+    if (!(r > delta)) return 0; /* rub_clear */
+    double n[2] = {d[0] / r, d[1] / r}, t[2] = {-n[1], n[0]};
     if (!rub_in_sector(p, n)) return 0;
     double pen = r - delta, pdot = n[0] * v[0] + n[1] * v[1], Fp, Fv;
     double Fn = rub_normal(p, pen, pdot, &Fp, &Fv);
@@ -210,8 +216,8 @@ static inline int rub_torsion_force(const double *p, const law_motion *mo, doubl
     f[0] = f2[0], f[1] = f2[1], f[2] = out[3];
     if (!c) return 0;
     const double R = p[RUB_RADIUS];
-    double dx = q[0] - p[RUB_STATOR_X], dy = q[1] - p[RUB_STATOR_Y], r = sqrt(dx * dx + dy * dy);
-    double n[2] = {dx / r, dy / r}, t[2] = {-n[1], n[0]};
+    double d[2], r = rub_offset(p, q, d);
+    double n[2] = {d[0] / r, d[1] / r}, t[2] = {-n[1], n[0]};
     double dn[2][2] = {{(1 - n[0] * n[0]) / r, -n[0] * n[1] / r},
                        {-n[1] * n[0] / r, (1 - n[1] * n[1]) / r}};
     for (int i = 0; i < 2; i++) {
