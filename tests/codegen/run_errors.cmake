@@ -37,6 +37,10 @@ expect(0 "Parameters" ${WORK}/weird --help)
 
 # the solver's own command line
 expect(0 "" ${WHIRL} build ${P} -o ${WORK}/params -q)
+# its help says what it was built with: whirl build links LAPACK (the help
+# is the solver core's, compiled once without the model's flags: it said
+# "without" before)
+expect(0 "Built with LAPACK" ${WORK}/params --help)
 expect(0 "kb +default 400000 N/m.*c0 +default 0.00012 m.*P.speed.*Fixed in this build.*d +changes"
   ${WORK}/params --help)
 expect(2 "--set d: changes the mass matrix nonlinearly \\(as geometry does\\); rebuild: whirl build MODEL --set d=30mm" ${WORK}/params --set d=30mm)
@@ -132,6 +136,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/pg/transient/t
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the solver built without LAPACK differs from the interpreter")
 endif()
+expect(0 "Built without LAPACK" ${WORK}/plain --help)
 expect(1 "this solver has no LAPACK" ${WORK}/plain --analysis transient --set JR.speed=3000rpm --out ${WORK}/pg2 -q)
 
 # --sweep on the command line: the same points as the model's own sweep

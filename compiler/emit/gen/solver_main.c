@@ -192,13 +192,13 @@ static void gen_help(const gen_desc *m)
         header = 1;
         printf("  %-24s %s\n", m->params[i].name, m->params[i].refused);
     }
-#ifdef WHIRL_LAPACK
-    printf("\nBuilt with LAPACK: overrides that change the linear part and sweeps refactorise.\n");
-#else
-    printf("\nBuilt without LAPACK: it runs the declared transients at their own settings;\n"
-           "changing the step, a speed, a stiffness or sweeping needs a build with\n"
-           "-DWHIRL_LAPACK (whirl build does this).\n");
-#endif
+    if (m->lapack) /* the model's part says: this file is the solver core's, compiled once */
+        printf("\nBuilt with LAPACK: overrides that change the linear part and sweeps "
+               "refactorise.\n");
+    else
+        printf("\nBuilt without LAPACK: it runs the declared transients at their own settings;\n"
+               "changing the step, a speed, a stiffness or sweeping needs a build with\n"
+               "-DWHIRL_LAPACK (whirl build does this).\n");
 }
 
 static int gen_number(const char *opt, const char *text, double *v, int want_time)
