@@ -160,6 +160,9 @@ static void newton_message(int code, const sn_info *info, const nl_set *set, int
                  "journal bearing carries no load at rest: give the rotor its speed), or leave "
                  "them out with 'nonlinear exclude;'",
                  SN_MAX_ITER, info->residual, info->load);
+    else if (code == SN_NO_FACTOR)
+        snprintf(err, errsize,
+                 "the static equilibrium's tangent could not be factorised by LAPACK");
     else
         snprintf(err, errsize, "out of memory for the dense tangent of %d DOFs", n);
 }

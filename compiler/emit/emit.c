@@ -28,6 +28,7 @@ typedef struct baked {
     unsigned long long hash;
     double *lu;
     int *ipiv;
+    int info; /* dgbtrf's: > 0 singular, kept too (gen_baked) */
 } baked;
 
 typedef struct recorder {
@@ -38,7 +39,8 @@ typedef struct recorder {
     int ku; /* U's superdiagonals of the first Newmark matrix (band_ops_split), 0: none */
 } recorder;
 
-/* A factorisation callback that keeps what it factorises. */
+/* A factorisation callback that keeps what it factorises, singular or not
+   (a singular one is as deterministic, and the solver asks for it too). */
 static int record_factor(recorder *r, double *a, int *ipiv)
 {
     const ts_system *s = r->sys;
@@ -46,13 +48,13 @@ static int record_factor(recorder *r, double *a, int *ipiv)
     unsigned long long h = hash_fnv1a(HASH_FNV_OFFSET, a, len * sizeof *a); /* as gen_factor */
     int info =
         (int)LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, s->n, s->n, s->K->k, s->K->k, a, s->K->ld, ipiv);
-    if (info != 0) return info;
+    if (info < 0) return info;
     for (int i = 0; i < r->n; i++)
-        if (r->b[i].hash == h) return 0;
+        if (r->b[i].hash == h) return info;
     if (r->n == r->cap) {
         int cap = r->cap ? 2 * r->cap : 4;
         baked *nb = realloc(r->b, (size_t)cap * sizeof *nb);
-        if (!nb) return r->failed = 1, 0;
+        if (!nb) return r->failed = 1, info;
         r->b = nb, r->cap = cap;
     }
     baked *b = &r->b[r->n];
@@ -60,13 +62,13 @@ static int record_factor(recorder *r, double *a, int *ipiv)
     b->ipiv = malloc((size_t)s->n * sizeof *b->ipiv);
     if (!b->lu || !b->ipiv) {
         free(b->lu), free(b->ipiv);
-        return r->failed = 1, 0;
+        return r->failed = 1, info;
     }
-    b->hash = h;
+    b->hash = h, b->info = info;
     memcpy(b->lu, a, len * sizeof *a);
     memcpy(b->ipiv, ipiv, (size_t)s->n * sizeof *ipiv);
     r->n++;
-    return 0;
+    return info;
 }
 
 static int record_cb(void *ctx, double *a, int *ipiv)
@@ -74,53 +76,68 @@ static int record_cb(void *ctx, double *a, int *ipiv)
     return record_factor(ctx, a, ipiv);
 }
 
+/* The static start as the solver makes it (integ_static_start), keeping
+   its factorisations: q0 the deflection, or 0 where there is none or it
+   fails (the solver then starts at rest and says so). */
+static void bake_static(const ts_system *sys, recorder *r, double *q0)
+{
+    int n = sys->n;
+    double *K = calloc((size_t)sys->K->ld * n + 1, sizeof *K);
+    int *ipiv = calloc((size_t)n + 1, sizeof *ipiv);
+    double *Ks = calloc((size_t)sys->K->ld * n + 1, sizeof *Ks); /* K at t = 0 (tsys.h) */
+    double *f0 = calloc((size_t)n + 1, sizeof *f0); /* the load, the couplings' means */
+    memset(q0, 0, (size_t)n * sizeof *q0);
+    if (K && ipiv && Ks && f0 && ts_static_stiffness(sys, Ks) == 0) {
+        int moments = excite_mean_moments(sys->forces, sys->nforces, NULL);
+        memcpy(f0, sys->fgrav, (size_t)n * sizeof *f0);
+        excite_mean_moments(sys->forces, sys->nforces, f0);
+        if ((sys->has_gravity || moments) &&
+            band_ops_static(n, sys->k, sys->K->ld, Ks, f0, sys->hold, sys->nhold, record_cb, r, K,
+                            ipiv, q0) != 0) {
+            char why[320]; /* the nonlinear elements' start: its tangents kept (ts_build's) */
+            if (sys->nl.count == 0 ||
+                sta_start(sys, Ks, f0, q0, why, sizeof why, record_cb, r) != 0)
+                memset(q0, 0, (size_t)n * sizeof *q0);
+        }
+    }
+    free(K), free(ipiv), free(Ks), free(f0);
+}
+
 /* Take one Newmark step of transient a as the solver will, keeping the
    factorisations: the static start, M, and the Newmark matrix. */
 static int bake_transient(const ts_system *sys, const ir_analysis *a, recorder *r)
 {
     int n = sys->n;
-    double *q0 = calloc((size_t)n + 1, sizeof *q0),
-           *K = calloc((size_t)sys->K->ld * n + 1, sizeof *K);
-    int *ipiv = calloc((size_t)n + 1, sizeof *ipiv);
-    double *Ks = calloc((size_t)sys->K->ld * n + 1, sizeof *Ks); /* K at t = 0 (tsys.h) */
+    double *q0 = calloc((size_t)n + 1, sizeof *q0);
+    if (!q0) return -1;
+    bake_static(sys, r, q0);
+    nm_state s;
+    nm_opts o = nm_defaults(a->step);
+    o.beta = a->beta, o.gamma = a->gamma;
+    char err[256];
     int rc = -1;
-    if (q0 && K && ipiv && Ks && ts_static_stiffness(sys, Ks) == 0) {
-        double *f0 = calloc((size_t)n + 1, sizeof *f0); /* the load, the couplings' means */
-        int moments = excite_mean_moments(sys->forces, sys->nforces, NULL);
-        if (f0) memcpy(f0, sys->fgrav, (size_t)n * sizeof *f0);
-        if (f0) excite_mean_moments(sys->forces, sys->nforces, f0);
-        if ((sys->has_gravity || moments) && /* as integ_static_start */
-            (!f0 || band_ops_static(n, sys->k, sys->K->ld, Ks, f0, sys->hold, sys->nhold, record_cb,
-                                    r, K, ipiv, q0) != 0)) {
-            char why[320]; /* the nonlinear elements' start: its tangents kept (ts_build's) */
-            if (!f0 || sys->nl.count == 0 ||
-                sta_start(sys, Ks, f0, q0, why, sizeof why, record_cb, r) != 0)
-                memset(q0, 0, (size_t)n * sizeof *q0);
-        }
-        free(f0);
-        nm_state s;
-        nm_opts o = nm_defaults(a->step);
-        o.beta = a->beta, o.gamma = a->gamma;
-        char err[256];
-        if (nm_init(&s, sys, &o, q0, NULL, 0.0, err, sizeof err) == 0) {
-            s.view.factor = record_cb;
-            s.mat.factor_ctx = r;
-            /* the initial acceleration was factorised by LAPACK directly: once more, kept */
-            memcpy(s.A, s.Mv ? s.Mv : sys->M->a, (size_t)sys->M->ld * n * sizeof *s.A);
-            if (!sys->mass_singular) record_factor(r, s.A, s.ipiv);
-            rc = nm_step(&s, err, sizeof err) == 0 ? 0 : -1;
-            if (rc == 0 && r->ku == 0) r->ku = s.F.ku;
-            nm_free(&s);
-        }
+    if (nm_init(&s, sys, &o, q0, NULL, 0.0, err, sizeof err) == 0) {
+        s.view.factor = record_cb;
+        s.mat.factor_ctx = r;
+        /* the initial acceleration was factorised by LAPACK directly: once more, kept */
+        memcpy(s.A, s.Mv ? s.Mv : sys->M->a, (size_t)sys->M->ld * n * sizeof *s.A);
+        if (!sys->mass_singular) record_factor(r, s.A, s.ipiv);
+        rc = nm_step(&s, err, sizeof err) == 0 ? 0 : -1;
+        if (rc == 0 && r->ku == 0) r->ku = s.F.ku;
+        nm_free(&s);
     }
-    free(q0), free(K), free(ipiv), free(Ks);
+    free(q0);
     return rc;
 }
 
-/* M's factorisation, as a Runge-Kutta integration starts with (rk_core.h). */
+/* The static start's factorisations and M's, as a Runge-Kutta integration
+   starts with (rk_core.h). */
 static void bake_mass(const ts_system *sys, recorder *r)
 {
     size_t len = (size_t)sys->M->ld * sys->n;
+    double *q0 = calloc((size_t)sys->n + 1, sizeof *q0);
+    if (q0) bake_static(sys, r, q0);
+    free(q0);
     double *A = malloc(len * sizeof *A + 1);
     int *ipiv = malloc((size_t)sys->n * sizeof *ipiv + 1);
     if (A && ipiv && !sys->mass_singular) {
@@ -155,9 +172,9 @@ static void write_baked(FILE *f, const recorder *r, const ts_system *s)
             "enum { GEN_NBAKED = %d };\nstatic const gen_baked gen_baked_lu[GEN_NBAKED + 1] = {\n",
             r->n);
     for (int i = 0; i < r->n; i++)
-        fprintf(f, "    {0x%llxULL, gen_lu%d, gen_piv%d},\n", r->b[i].hash, i, i);
-    fprintf(f, "    {0, NULL, NULL}};\n#else\nenum { GEN_NBAKED = 0 };\n"
-               "static const gen_baked gen_baked_lu[1] = {{0, NULL, NULL}};\n#endif\n\n");
+        fprintf(f, "    {0x%llxULL, gen_lu%d, gen_piv%d, %d},\n", r->b[i].hash, i, i, r->b[i].info);
+    fprintf(f, "    {0, NULL, NULL, 0}};\n#else\nenum { GEN_NBAKED = 0 };\n"
+               "static const gen_baked gen_baked_lu[1] = {{0, NULL, NULL, 0}};\n#endif\n\n");
 }
 
 /* --- the embedded sources -------------------------------------------------------- */

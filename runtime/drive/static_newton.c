@@ -98,7 +98,8 @@ static void dense_hold(int n, double *D, int d)
 
 /* A = K − P Jq Pᵀ + μ I, the held DOFs the identity, factorised (band, or
    dense when a coupling lies outside the band): 0, −1 singular, −2 too
-   large for the dense tangent, −3 out of memory. */
+   large for the dense tangent, −3 out of memory, −5 the band factorisation
+   failed without a pivot to blame (its status < 0). */
 static int tangent(const sn_problem *p, sn_work *w, double mu)
 {
     int ns = p->ns, n = p->n;
@@ -131,7 +132,10 @@ static int tangent(const sn_problem *p, sn_work *w, double mu)
         else
             band_ops_hold(n, p->k, p->ld, w->A, p->hold[i]);
     }
-    if (!w->dense) return p->factor(p->factor_ctx, w->A, w->ipiv) ? -1 : 0;
+    if (!w->dense) {
+        int info = p->factor(p->factor_ctx, w->A, w->ipiv);
+        return info < 0 ? -5 : info > 0 ? -1 : 0;
+    }
     if (p->dense_factor) return p->dense_factor(n, w->D, w->dpiv) ? -1 : 0;
     return dense_lu_factor(n, w->D, w->dpiv) ? -1 : 0;
 }
@@ -203,6 +207,7 @@ int sn_solve(const sn_problem *p, sn_work *w, double *q, int linear_ok, sn_info 
         int t = tangent(p, w, mu);
         if (t == -2) return SN_DENSE_TOO_LARGE;
         if (t == -3) return -4;
+        if (t == -5) return SN_NO_FACTOR;
         if (t == -1) {
             mu = fmax(10 * mu, 1e-9 * s);
             continue;
@@ -242,6 +247,10 @@ void sn_start_reason(int code, const sn_info *info, int n, const char *element, 
             "hold the rotor at the speeds of t = 0: a journal bearing carries no load at rest, "
             "start the run at the rotor's speed",
             SN_MAX_ITER, info->residual, info->load);
+    else if (code == SN_NO_FACTOR)
+        snprintf(buf, size,
+                 "its tangent could not be factorised (the solver's LAPACK is missing or could not "
+                 "be loaded)");
     else
         snprintf(buf, size, "out of memory for the Newton of %d DOFs", n);
 }

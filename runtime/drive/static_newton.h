@@ -19,9 +19,11 @@
 /* What sn_solve returns. */
 enum {
     SN_OK = 0,
-    SN_NOT_FINITE = -1,     /* an element's force is not finite (info.bad) */
-    SN_NO_EQUILIBRIUM = -2, /* no convergence in SN_MAX_ITER iterations */
-    SN_DENSE_TOO_LARGE = -3 /* a coupling outside the band, n > dense_max */
+    SN_NOT_FINITE = -1,      /* an element's force is not finite (info.bad) */
+    SN_NO_EQUILIBRIUM = -2,  /* no convergence in SN_MAX_ITER iterations */
+    SN_DENSE_TOO_LARGE = -3, /* a coupling outside the band, n > dense_max */
+    SN_NO_FACTOR = -5        /* the band factorisation failed, not singular (a */
+                             /* generated solver whose LAPACK did not load) */
 };
 enum { SN_MAX_ITER = 300, SN_DENSE_MAX = 3000 }; /* iterations; DOFs of a dense tangent */
 

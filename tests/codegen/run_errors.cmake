@@ -149,6 +149,23 @@ expect(0 "" ${CMAKE_COMMAND} -E env WHIRL_LAPACK_LIBRARY=${WORK}/no-such-lapack.
 expect(1 "cannot load LAPACK's dgbtrf_ from .*no-such-lapack.so.*LAPACK could not be loaded"
   ${CMAKE_COMMAND} -E env WHIRL_LAPACK_LIBRARY=${WORK}/no-such-lapack.so
   ${WORK}/jr --analysis transient --set JR.speed=3000rpm --out ${WORK}/nl1 -q)
+# a model on bearings alone has K = 0, so its static start's first
+# factorisation is singular: that one is baked too (with its info), and
+# neither its Newmark nor its RK4 solver loads LAPACK at the model's
+# settings (both did before)
+file(READ ${SRC}/models/dual_rotor_intershaft.rotor dri)
+string(REPLACE "method newmark" "method rk4" dri_rk "${dri}")
+file(WRITE ${WORK}/dri_rk.rotor "${dri_rk}")
+foreach(m ${SRC}/models/dual_rotor_intershaft.rotor ${WORK}/dri_rk.rotor)
+  get_filename_component(name ${m} NAME_WE)
+  expect(0 "" ${WHIRL} build ${m} -o ${WORK}/${name} -q)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env WHIRL_LAPACK_LIBRARY=${WORK}/no-such-lapack.so
+    ${WORK}/${name} --analysis transient --duration 0.001s --out ${WORK}/${name}-nl -q
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR "${out}${err}" MATCHES "LAPACK|static start")
+    message(FATAL_ERROR "${name}'s solver at its settings wanted LAPACK (rc ${rc}):\n${out}${err}")
+  endif()
+endforeach()
 expect(0 "" ${WORK}/jr --analysis sweep --sweep "JR.speed=200rad/s:220rad/s:10rad/s" --out ${WORK}/sw -q)
 expect(0 "" ${WORK}/jr --analysis sweep --out ${WORK}/sw2 -q)
 file(STRINGS ${WORK}/sw/sweep/sweep.csv a)

@@ -83,7 +83,7 @@ static int gen_factor(void *ctx, double *a, int *ipiv)
         if (gen_baked_lu[i].hash == h) {
             memcpy(a, gen_baked_lu[i].lu, (size_t)GEN_LD * GEN_N * sizeof *a);
             memcpy(ipiv, gen_baked_lu[i].ipiv, (size_t)GEN_N * sizeof *ipiv);
-            return 0;
+            return gen_baked_lu[i].info;
         }
 #ifdef WHIRL_LAPACK
     pthread_once(&gen_lapack_once, gen_load_lapack);

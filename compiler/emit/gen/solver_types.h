@@ -48,11 +48,13 @@ typedef struct gen_param {
 } gen_param;
 
 /* A factorisation done at emit time: LAPACK's dgbtrf of the band matrix
-   whose bytes hash to `hash` (FNV-1a 64). */
+   whose bytes hash to `hash` (FNV-1a 64), and its info (> 0: singular, as
+   a static start on bearings alone has K = 0; the factors are dgbtrf's). */
 typedef struct gen_baked {
     unsigned long long hash;
     const double *lu;
     const int *ipiv;
+    int info;
 } gen_baked;
 
 /* A term of the nonlinear elements' stiffness diagonal (runtime/nlel.c's
