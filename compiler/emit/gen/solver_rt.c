@@ -43,29 +43,53 @@
    column-major storage), the one LAPACK routine a solver calls. */
 typedef void gen_dgbtrf_fn(const int *m, const int *n, const int *kl, const int *ku, double *ab,
                            const int *ldab, int *ipiv, int *info);
-#define GEN_LAPACK_LIBRARY "liblapack.so.3" /* Debian's, and the reference LAPACK's, soname */
+/* The libraries tried in turn when WHIRL_LAPACK_LIBRARY names none: the
+   reference LAPACK's soname (Debian's alternatives, Fedora, Arch), then
+   FlexiBLAS (Fedora's default), OpenBLAS and MKL, which carry LAPACK too. */
+static const char *const gen_lapack_names[] = {"liblapack.so.3", "libflexiblas.so.3",
+                                               "libopenblas.so.0", "libmkl_rt.so.2"};
 static gen_dgbtrf_fn *gen_dgbtrf;
 static pthread_once_t gen_lapack_once = PTHREAD_ONCE_INIT;
+
+/* dgbtrf_ from the library name (a soname or a path), or NULL with why
+   (dlerror's text, kept: the next dlerror overwrites it). */
+static void *gen_lapack_from(const char *name, char *why, size_t whysize)
+{
+    void *lib = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+    void *f = lib ? dlsym(lib, "dgbtrf_") : NULL;
+    if (!f) {
+        const char *e = dlerror();
+        snprintf(why, whysize, "%s", e ? e : "not found");
+    }
+    if (lib && !f) dlclose(lib);
+    return f;
+}
 
 /* LAPACK is loaded at the first factorisation the solver did not bake, not
    when it starts: binding OpenBLAS (15 000 relocations) was 8.5 M of the
    10.1 M instructions a run of jeffcott_rub's solver took before its first
    step (docs/codegen.md), and a small model's run at its settings
    factorises nothing that is not baked (emit.c's write_baked).
-   WHIRL_LAPACK_LIBRARY names another library (a soname or a path).  Where
-   it cannot be loaded, say why once; the caller's message follows. */
+   WHIRL_LAPACK_LIBRARY names the library (a soname or a path); otherwise
+   gen_lapack_names are tried in turn.  Where none loads, say why once (for
+   the first name); the caller's message follows. */
 static void gen_load_lapack(void)
 {
-    const char *name = getenv("WHIRL_LAPACK_LIBRARY"); /* another soname or a path */
-    if (!name || !*name) name = GEN_LAPACK_LIBRARY;
-    void *lib = dlopen(name, RTLD_NOW | RTLD_LOCAL);
-    void *f = lib ? dlsym(lib, "dgbtrf_") : NULL;
+    const char *name = getenv("WHIRL_LAPACK_LIBRARY");
+    char why[512] = "", other[512];
+    void *f = NULL;
+    int nnames = (int)(sizeof gen_lapack_names / sizeof *gen_lapack_names), own = name && *name;
+    if (own)
+        f = gen_lapack_from(name, why, sizeof why);
+    else
+        for (int i = 0; !f && i < nnames; i++)
+            f = gen_lapack_from(gen_lapack_names[i], i ? other : why,
+                                i ? sizeof other : sizeof why);
     if (!f) {
-        const char *why = dlerror();
         fprintf(stderr,
-                "solver: cannot load LAPACK's dgbtrf_ from %s: %s (WHIRL_LAPACK_LIBRARY names "
+                "solver: cannot load LAPACK's dgbtrf_ from %s%s: %s (WHIRL_LAPACK_LIBRARY names "
                 "another library)\n",
-                name, why ? why : "not found");
+                own ? name : gen_lapack_names[0], own ? "" : " or the other libraries tried", why);
         return;
     }
     memcpy(&gen_dgbtrf, &f, sizeof f); /* ISO C has no cast from void * to a function */
