@@ -737,23 +737,32 @@ static inline double nmk_inf_norm(const double *x, int n)
     return m;
 }
 
+/* Newton's functions take ns, the size of S, as their own argument (not
+   y->ns): nmk_newton passes a constant for the common sizes, which gcc
+   folds into their loops once they are inlined into it. */
+#if defined(__GNUC__)
+#define NMK_INLINE static inline __attribute__((always_inline))
+#else
+#define NMK_INLINE static inline
+#endif
+
 /* Newton's scale: |q_S|∞ over the lengths (twist angles left out) + L. */
-static inline double nmk_newton_scale(const nmk_sys *y, const double *qS, double L)
+NMK_INLINE double nmk_newton_scale(const nmk_sys *y, int ns, const double *qS, double L)
 {
-    if (!y->twist) return nmk_inf_norm(qS, y->ns) + L;
+    if (!y->twist) return nmk_inf_norm(qS, ns) + L;
     double m = 0;
-    for (int i = 0; i < y->ns; i++)
+    for (int i = 0; i < ns; i++)
         if (!y->twist[y->S[i]]) m = nmk_max(m, fabs(qS[i]));
     return m + L;
 }
 
 /* Is x (a residual or an increment on S) within tol: |x_i| ≤ tol·scale on
    the lengths, ≤ tol·(scale + |q_i|) on twist angles? */
-static inline int nmk_newton_small(const nmk_sys *y, const double *x, const double *qS, double tol,
-                                   double scale)
+NMK_INLINE int nmk_newton_small(const nmk_sys *y, int ns, const double *x, const double *qS,
+                                double tol, double scale)
 {
-    if (!y->twist) return nmk_inf_norm(x, y->ns) <= tol * scale;
-    for (int i = 0; i < y->ns; i++)
+    if (!y->twist) return nmk_inf_norm(x, ns) <= tol * scale;
+    for (int i = 0; i < ns; i++)
         if (!(fabs(x[i]) <= tol * (scale + (y->twist[y->S[i]] ? fabs(qS[i]) : 0.0)))) return 0;
     return 1;
 }
@@ -818,12 +827,12 @@ static inline void nmk_newton_column(const double *W, const double *Js, int j, i
    the factors Newton already has, no new evaluation of the elements.
    Overwrites s->dS with the correction when it tests it (the next
    increment is solved afresh). */
-static inline int nmk_newton_settled(const nmk_sys *y, nmk_state *s, double scale)
+NMK_INLINE int nmk_newton_settled(const nmk_sys *y, nmk_state *s, int ns, double scale)
 {
-    if (nmk_newton_small(y, s->dS, s->qS, s->o.tol_inc, scale)) return 1;
-    for (int i = 0; i < y->ns; i++) s->dS[i] = -s->g[i];
-    dense_lu_solve(y->ns, s->J, s->piv_s, s->dS);
-    return nmk_newton_small(y, s->dS, s->qS, s->o.tol_inc, scale);
+    if (nmk_newton_small(y, ns, s->dS, s->qS, s->o.tol_inc, scale)) return 1;
+    for (int i = 0; i < ns; i++) s->dS[i] = -s->g[i];
+    dense_lu_solve(ns, s->J, s->piv_s, s->dS);
+    return nmk_newton_small(y, ns, s->dS, s->qS, s->o.tol_inc, scale);
 }
 
 /* Does Newton's first iterate pass its test because its residual is 0?
@@ -847,10 +856,10 @@ static inline int nmk_newton_rest(int ns, const double *fS, int rest)
    residual did not decrease, unless that residual is already within
    reach (at the rounding floor |g| is noise, and does not decrease).
    After max_iter iterations a residual within tol_res is taken (the
-   increment is not). */
-static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
+   increment is not).  ns is y->ns (nmk_newton). */
+NMK_INLINE int nmk_newton_on(const nmk_sys *y, nmk_state *s, int ns, char *err, size_t errsize)
 {
-    int ns = y->ns, bad = -1, it, beyond = -1, done = 0;
+    int bad = -1, it, beyond = -1, done = 0;
     const int *S = y->S;
     double c1 = s->o.gamma / (s->o.beta * s->o.h), L = s->length_scale, jnorm = 0;
     double g2_base = 0, lambda = 1; /* the line search: |g|² where the step began, its length */
@@ -889,9 +898,9 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
         }
         double g2 = 0;
         for (int i = 0; i < ns; i++) g2 += s->g[i] * s->g[i];
-        double scale = nmk_newton_scale(y, s->qS, L);
+        double scale = nmk_newton_scale(y, ns, s->qS, L);
         int reached =
-            nmk_newton_small(y, s->g, s->qS, nmk_newton_reach(s, scale, jnorm) / scale, scale);
+            nmk_newton_small(y, ns, s->g, s->qS, nmk_newton_reach(s, scale, jnorm) / scale, scale);
         /* no decrease, and not at the rounding floor (where |g| is noise): back along the step */
         if (it > 0 && !reached && halvings < NMK_MAX_HALVINGS && it < s->o.max_iter &&
             !(g2 <= (1 - 2e-4 * lambda) * g2_base)) {
@@ -902,7 +911,7 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
         }
         g2_base = g2, lambda = 1, halvings = 0;
         if (reached &&
-            ((it > 0 && nmk_newton_settled(y, s, scale)) || (it == 0 && contacts == 0))) {
+            ((it > 0 && nmk_newton_settled(y, s, ns, scale)) || (it == 0 && contacts == 0))) {
             done = 1;
             break; /* a step without contact is linear: the predictor is the solution */
         }
@@ -922,7 +931,8 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
         s->stats.newton_iterations++;
     }
     if (it > s->stats.max_iterations) s->stats.max_iterations = it;
-    if (!done && !nmk_newton_small(y, s->g, s->qS, s->o.tol_res, nmk_newton_scale(y, s->qS, L))) {
+    if (!done &&
+        !nmk_newton_small(y, ns, s->g, s->qS, s->o.tol_res, nmk_newton_scale(y, ns, s->qS, L))) {
         char what[160] = "the nonlinear elements";
         if (y->nel == 1) nmk_element_message(y, 0, what, sizeof what);
         s->newton_failed = 1;
@@ -936,6 +946,30 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
     return 0;
 }
 
+/* Newton on S, its loops on a constant size for the elements of 2 DOFs (a
+   rub, a bearing, a squeeze film: one element in the plane) and on y->ns
+   otherwise: the same operations in the same order, so the same numbers
+   (a generated solver's constant ns folds the test away). */
+static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
+{
+    if (y->ns == 2) return nmk_newton_on(y, s, 2, err, errsize);
+    return nmk_newton_on(y, s, y->ns, err, errsize);
+}
+
+/* b += f z, two entries a pass on restrict arrays (gcc and clang pair them
+   into SSE2 vectors at -O2; a loop of run-time length on arrays that may
+   alias stays scalar): each entry the same product and sum as one at a
+   time, so the same numbers. */
+static inline void nmk_add_scaled(int n, double f, const double *restrict z, double *restrict b)
+{
+    int i = 0;
+    for (; i + 2 <= n; i += 2) {
+        double b0 = b[i] + z[i] * f, b1 = b[i + 1] + z[i + 1] * f;
+        b[i] = b0, b[i + 1] = b1;
+    }
+    for (; i < n; i++) b[i] += z[i] * f;
+}
+
 /* q_{n+1} (into s->b) from the linear step y = A⁻¹ b in s->b: Newton on S,
    q = y + Z f_S (a rank-ns update through the condensed compliance W).
    0 or −1. */
@@ -947,8 +981,7 @@ static inline int nmk_solve_nonlinear(const nmk_sys *y, nmk_state *s, char *err,
     for (int j = 0; j < ns; j++) {
         double fj = s->fS[j];
         if (fj == 0.0) continue;
-        const double *zj = s->Z + (size_t)j * n;
-        for (int i = 0; i < n; i++) s->b[i] += zj[i] * fj;
+        nmk_add_scaled(n, fj, s->Z + (size_t)j * n, s->b);
     }
     return 0;
 }
