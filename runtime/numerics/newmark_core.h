@@ -946,13 +946,9 @@ NMK_INLINE int nmk_newton_on(const nmk_sys *y, nmk_state *s, int ns, char *err, 
     return 0;
 }
 
-/* Newton on S, its loops on a constant size for the elements of 2 DOFs (a
-   rub, a bearing, a squeeze film: one element in the plane) and on y->ns
-   otherwise: the same operations in the same order, so the same numbers
-   (a generated solver's constant ns folds the test away). */
+/* Newton on S, its loops on y->ns (a generated solver's constant). */
 static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
 {
-    if (y->ns == 2) return nmk_newton_on(y, s, 2, err, errsize);
     return nmk_newton_on(y, s, y->ns, err, errsize);
 }
 
@@ -981,8 +977,27 @@ static inline int nmk_solve_nonlinear(const nmk_sys *y, nmk_state *s, char *err,
     for (int j = 0; j < ns; j++) {
         double fj = s->fS[j];
         if (fj == 0.0) continue;
-        nmk_add_scaled(n, fj, s->Z + (size_t)j * n, s->b);
+        const double *zj = s->Z + (size_t)j * n;
+        for (int i = 0; i < n; i++) s->b[i] += zj[i] * fj;
     }
+    return 0;
+}
+
+/* nmk_solve_nonlinear for the dense step (a reduced model): Newton's loops
+   on a constant size for the elements of 2 DOFs (a rub, a bearing, a
+   squeeze film: one element in the plane) and the update two entries a
+   pass (nmk_add_scaled).  The same operations in the same order as
+   nmk_solve_nonlinear, so the same numbers; the band path keeps its own
+   (docs/performance.md, "Model reduction": on its small models the pairs
+   cost more than they save). */
+static inline int nmk_solve_nonlinear_dense(const nmk_sys *y, nmk_state *s, char *err,
+                                            size_t errsize)
+{
+    int n = y->n, ns = y->ns;
+    if (ns == 0) return 0;
+    if (ns == 2 ? nmk_newton_on(y, s, 2, err, errsize) : nmk_newton(y, s, err, errsize)) return -1;
+    for (int j = 0; j < ns; j++)
+        if (s->fS[j] != 0.0) nmk_add_scaled(n, s->fS[j], s->Z + (size_t)j * n, s->b);
     return 0;
 }
 
@@ -1190,7 +1205,7 @@ static inline int nmk_step_to(const nmk_sys *y, nmk_state *s, double t_end, char
     int rc, drifting = drift > 0;
     if (y->dense && !drifting) { /* y = A⁻¹ b in one product (nmk_dense_predictor) */
         nmk_dense_predictor(y, s);
-        rc = nmk_solve_nonlinear(y, s, err, errsize);
+        rc = nmk_solve_nonlinear_dense(y, s, err, errsize);
     } else {
         nmk_linear_predictor(y, s);
         rc = drifting ? nmk_drift_solve(y, s, err, errsize) : nmk_solve_step(y, s, err, errsize);
