@@ -198,8 +198,9 @@ typedef struct nmk_state {
     int newton_failed; /* the last step failed in Newton's iteration (not elsewhere) */
     int cannot_factor; /* the factorisation is not available (a solver without LAPACK) */
     double length_scale;
-    nmk_sys view;    /* the interpreter's view of its system (runtime/newmark.c) */
-    const void *sys; /* the interpreter's ts_system */
+    nmk_sys view;            /* the interpreter's view of its system (runtime/newmark.c) */
+    const void *sys;         /* the interpreter's ts_system */
+    double brk_from, brk_at; /* nmk_next_break's last question and its answer */
 } nmk_state;
 
 /* The functions that run once per run or on rare paths (allocation, the
@@ -1114,10 +1115,24 @@ NMK_COLD int nmk_divergence(const nmk_sys *y, const nmk_state *s, int e, double 
 }
 #endif
 
-/* A breakpoint of a speed law within tol of t, or t. */
-static inline double nmk_snap_break(const nmk_sys *y, const nmk_state *s, double t, double tol)
+/* y->next_break(t), remembered on the dense step: the first breakpoint b
+   after t_q (strictly after, speed_law_next_break) is the first after
+   every t in [t_q, b) while the laws stay as they are, and only events
+   change them (nmk_sys.events, .watch: with those it asks every time, as
+   it does on the band path).  The step asks twice, at its start and at
+   its end (nmk_restart_at_break, nmk_snap_break). */
+static inline double nmk_next_break(const nmk_sys *y, nmk_state *s, double t)
 {
-    double b = y->next_break ? y->next_break(s->mat.ctx, t - tol) : 1e300;
+    if (!y->dense || y->events || y->watch) return y->next_break(s->mat.ctx, t);
+    if (!(t >= s->brk_from && t < s->brk_at))
+        s->brk_from = t, s->brk_at = y->next_break(s->mat.ctx, t);
+    return s->brk_at;
+}
+
+/* A breakpoint of a speed law within tol of t, or t. */
+static inline double nmk_snap_break(const nmk_sys *y, nmk_state *s, double t, double tol)
+{
+    double b = y->next_break ? nmk_next_break(y, s, t - tol) : 1e300;
     return b <= t + tol ? b : t;
 }
 
@@ -1127,7 +1142,7 @@ static inline double nmk_snap_break(const nmk_sys *y, const nmk_state *s, double
 static inline int nmk_restart_at_break(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
 {
     if (!y->next_break || y->mass_singular || s->stats.steps == 0) return 0; /* massless: q̈ = 0 */
-    double tol = 1e-9 * s->o.h, tb = y->next_break(s->mat.ctx, s->t - tol);
+    double tol = 1e-9 * s->o.h, tb = nmk_next_break(y, s, s->t - tol);
     if (!(tb <= s->t + tol)) return 0;
     nmk_speeds(y, s, tb, 1);
     s->factored = 0;
