@@ -69,14 +69,23 @@ nmk_dense_rows_avx(int n, int np, int nc, int i, int wide, const double *restric
 {
     nmk_quad a[4];
     a[0] = a[1] = a[2] = a[3] = (nmk_quad){0, 0, 0, 0};
-    if (wide == 4)
-        for (int c = 0; c < nc; c++) {
+    if (wide == 4) { /* two columns a pass (half the loop's own instructions), in order */
+        int c = 0;
+        for (; c + 2 <= nc; c += 2) {
+            const double *h = H + (size_t)c * np + i, *g = h + np;
+            nmk_quad xc = {x[c], x[c], x[c], x[c]}, xd = {x[c + 1], x[c + 1], x[c + 1], x[c + 1]};
+            a[0] += nmk_quad_at(h) * xc, a[1] += nmk_quad_at(h + 4) * xc;
+            a[2] += nmk_quad_at(h + 8) * xc, a[3] += nmk_quad_at(h + 12) * xc;
+            a[0] += nmk_quad_at(g) * xd, a[1] += nmk_quad_at(g + 4) * xd;
+            a[2] += nmk_quad_at(g + 8) * xd, a[3] += nmk_quad_at(g + 12) * xd;
+        }
+        for (; c < nc; c++) {
             const double *h = H + (size_t)c * np + i;
             nmk_quad xc = {x[c], x[c], x[c], x[c]};
             a[0] += nmk_quad_at(h) * xc, a[1] += nmk_quad_at(h + 4) * xc;
             a[2] += nmk_quad_at(h + 8) * xc, a[3] += nmk_quad_at(h + 12) * xc;
         }
-    else if (wide == 2)
+    } else if (wide == 2)
         for (int c = 0; c < nc; c++) {
             const double *h = H + (size_t)c * np + i;
             nmk_quad xc = {x[c], x[c], x[c], x[c]};
