@@ -198,8 +198,9 @@ typedef struct nmk_state {
     int newton_failed; /* the last step failed in Newton's iteration (not elsewhere) */
     int cannot_factor; /* the factorisation is not available (a solver without LAPACK) */
     double length_scale;
-    nmk_sys view;    /* the interpreter's view of its system (runtime/newmark.c) */
-    const void *sys; /* the interpreter's ts_system */
+    nmk_sys view;            /* the interpreter's view of its system (runtime/newmark.c) */
+    const void *sys;         /* the interpreter's ts_system */
+    double brk_from, brk_at; /* nmk_next_break's last question and its answer */
 } nmk_state;
 
 /* The functions that run once per run or on rare paths (allocation, the
@@ -737,23 +738,32 @@ static inline double nmk_inf_norm(const double *x, int n)
     return m;
 }
 
+/* Newton's functions take ns, the size of S, as their own argument (not
+   y->ns): nmk_newton passes a constant for the common sizes, which gcc
+   folds into their loops once they are inlined into it. */
+#if defined(__GNUC__)
+#define NMK_INLINE static inline __attribute__((always_inline))
+#else
+#define NMK_INLINE static inline
+#endif
+
 /* Newton's scale: |q_S|∞ over the lengths (twist angles left out) + L. */
-static inline double nmk_newton_scale(const nmk_sys *y, const double *qS, double L)
+NMK_INLINE double nmk_newton_scale(const nmk_sys *y, int ns, const double *qS, double L)
 {
-    if (!y->twist) return nmk_inf_norm(qS, y->ns) + L;
+    if (!y->twist) return nmk_inf_norm(qS, ns) + L;
     double m = 0;
-    for (int i = 0; i < y->ns; i++)
+    for (int i = 0; i < ns; i++)
         if (!y->twist[y->S[i]]) m = nmk_max(m, fabs(qS[i]));
     return m + L;
 }
 
 /* Is x (a residual or an increment on S) within tol: |x_i| ≤ tol·scale on
    the lengths, ≤ tol·(scale + |q_i|) on twist angles? */
-static inline int nmk_newton_small(const nmk_sys *y, const double *x, const double *qS, double tol,
-                                   double scale)
+NMK_INLINE int nmk_newton_small(const nmk_sys *y, int ns, const double *x, const double *qS,
+                                double tol, double scale)
 {
-    if (!y->twist) return nmk_inf_norm(x, y->ns) <= tol * scale;
-    for (int i = 0; i < y->ns; i++)
+    if (!y->twist) return nmk_inf_norm(x, ns) <= tol * scale;
+    for (int i = 0; i < ns; i++)
         if (!(fabs(x[i]) <= tol * (scale + (y->twist[y->S[i]] ? fabs(qS[i]) : 0.0)))) return 0;
     return 1;
 }
@@ -818,12 +828,12 @@ static inline void nmk_newton_column(const double *W, const double *Js, int j, i
    the factors Newton already has, no new evaluation of the elements.
    Overwrites s->dS with the correction when it tests it (the next
    increment is solved afresh). */
-static inline int nmk_newton_settled(const nmk_sys *y, nmk_state *s, double scale)
+NMK_INLINE int nmk_newton_settled(const nmk_sys *y, nmk_state *s, int ns, double scale)
 {
-    if (nmk_newton_small(y, s->dS, s->qS, s->o.tol_inc, scale)) return 1;
-    for (int i = 0; i < y->ns; i++) s->dS[i] = -s->g[i];
-    dense_lu_solve(y->ns, s->J, s->piv_s, s->dS);
-    return nmk_newton_small(y, s->dS, s->qS, s->o.tol_inc, scale);
+    if (nmk_newton_small(y, ns, s->dS, s->qS, s->o.tol_inc, scale)) return 1;
+    for (int i = 0; i < ns; i++) s->dS[i] = -s->g[i];
+    dense_lu_solve(ns, s->J, s->piv_s, s->dS);
+    return nmk_newton_small(y, ns, s->dS, s->qS, s->o.tol_inc, scale);
 }
 
 /* Does Newton's first iterate pass its test because its residual is 0?
@@ -847,10 +857,10 @@ static inline int nmk_newton_rest(int ns, const double *fS, int rest)
    residual did not decrease, unless that residual is already within
    reach (at the rounding floor |g| is noise, and does not decrease).
    After max_iter iterations a residual within tol_res is taken (the
-   increment is not). */
-static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
+   increment is not).  ns is y->ns (nmk_newton). */
+NMK_INLINE int nmk_newton_on(const nmk_sys *y, nmk_state *s, int ns, char *err, size_t errsize)
 {
-    int ns = y->ns, bad = -1, it, beyond = -1, done = 0;
+    int bad = -1, it, beyond = -1, done = 0;
     const int *S = y->S;
     double c1 = s->o.gamma / (s->o.beta * s->o.h), L = s->length_scale, jnorm = 0;
     double g2_base = 0, lambda = 1; /* the line search: |g|² where the step began, its length */
@@ -889,9 +899,9 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
         }
         double g2 = 0;
         for (int i = 0; i < ns; i++) g2 += s->g[i] * s->g[i];
-        double scale = nmk_newton_scale(y, s->qS, L);
+        double scale = nmk_newton_scale(y, ns, s->qS, L);
         int reached =
-            nmk_newton_small(y, s->g, s->qS, nmk_newton_reach(s, scale, jnorm) / scale, scale);
+            nmk_newton_small(y, ns, s->g, s->qS, nmk_newton_reach(s, scale, jnorm) / scale, scale);
         /* no decrease, and not at the rounding floor (where |g| is noise): back along the step */
         if (it > 0 && !reached && halvings < NMK_MAX_HALVINGS && it < s->o.max_iter &&
             !(g2 <= (1 - 2e-4 * lambda) * g2_base)) {
@@ -902,7 +912,7 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
         }
         g2_base = g2, lambda = 1, halvings = 0;
         if (reached &&
-            ((it > 0 && nmk_newton_settled(y, s, scale)) || (it == 0 && contacts == 0))) {
+            ((it > 0 && nmk_newton_settled(y, s, ns, scale)) || (it == 0 && contacts == 0))) {
             done = 1;
             break; /* a step without contact is linear: the predictor is the solution */
         }
@@ -922,7 +932,8 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
         s->stats.newton_iterations++;
     }
     if (it > s->stats.max_iterations) s->stats.max_iterations = it;
-    if (!done && !nmk_newton_small(y, s->g, s->qS, s->o.tol_res, nmk_newton_scale(y, s->qS, L))) {
+    if (!done &&
+        !nmk_newton_small(y, ns, s->g, s->qS, s->o.tol_res, nmk_newton_scale(y, ns, s->qS, L))) {
         char what[160] = "the nonlinear elements";
         if (y->nel == 1) nmk_element_message(y, 0, what, sizeof what);
         s->newton_failed = 1;
@@ -934,6 +945,26 @@ static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t e
     }
     if (beyond >= 0) return nmk_element_failure(y, NMK_BEYOND, beyond, s->t + s->o.h, err, errsize);
     return 0;
+}
+
+/* Newton on S, its loops on y->ns (a generated solver's constant). */
+static inline int nmk_newton(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
+{
+    return nmk_newton_on(y, s, y->ns, err, errsize);
+}
+
+/* b += f z, two entries a pass on restrict arrays (gcc and clang pair them
+   into SSE2 vectors at -O2; a loop of run-time length on arrays that may
+   alias stays scalar): each entry the same product and sum as one at a
+   time, so the same numbers. */
+static inline void nmk_add_scaled(int n, double f, const double *restrict z, double *restrict b)
+{
+    int i = 0;
+    for (; i + 2 <= n; i += 2) {
+        double b0 = b[i] + z[i] * f, b1 = b[i + 1] + z[i + 1] * f;
+        b[i] = b0, b[i + 1] = b1;
+    }
+    for (; i < n; i++) b[i] += z[i] * f;
 }
 
 /* q_{n+1} (into s->b) from the linear step y = A⁻¹ b in s->b: Newton on S,
@@ -950,6 +981,24 @@ static inline int nmk_solve_nonlinear(const nmk_sys *y, nmk_state *s, char *err,
         const double *zj = s->Z + (size_t)j * n;
         for (int i = 0; i < n; i++) s->b[i] += zj[i] * fj;
     }
+    return 0;
+}
+
+/* nmk_solve_nonlinear for the dense step (a reduced model): Newton's loops
+   on a constant size for the elements of 2 DOFs (a rub, a bearing, a
+   squeeze film: one element in the plane) and the update two entries a
+   pass (nmk_add_scaled).  The same operations in the same order as
+   nmk_solve_nonlinear, so the same numbers; the band path keeps its own
+   (docs/performance.md, "Model reduction": on its small models the pairs
+   cost more than they save). */
+static inline int nmk_solve_nonlinear_dense(const nmk_sys *y, nmk_state *s, char *err,
+                                            size_t errsize)
+{
+    int n = y->n, ns = y->ns;
+    if (ns == 0) return 0;
+    if (ns == 2 ? nmk_newton_on(y, s, 2, err, errsize) : nmk_newton(y, s, err, errsize)) return -1;
+    for (int j = 0; j < ns; j++)
+        if (s->fS[j] != 0.0) nmk_add_scaled(n, s->fS[j], s->Z + (size_t)j * n, s->b);
     return 0;
 }
 
@@ -1066,10 +1115,24 @@ NMK_COLD int nmk_divergence(const nmk_sys *y, const nmk_state *s, int e, double 
 }
 #endif
 
-/* A breakpoint of a speed law within tol of t, or t. */
-static inline double nmk_snap_break(const nmk_sys *y, const nmk_state *s, double t, double tol)
+/* y->next_break(t), remembered on the dense step: the first breakpoint b
+   after t_q (strictly after, speed_law_next_break) is the first after
+   every t in [t_q, b) while the laws stay as they are, and only events
+   change them (nmk_sys.events, .watch: with those it asks every time, as
+   it does on the band path).  The step asks twice, at its start and at
+   its end (nmk_restart_at_break, nmk_snap_break). */
+static inline double nmk_next_break(const nmk_sys *y, nmk_state *s, double t)
 {
-    double b = y->next_break ? y->next_break(s->mat.ctx, t - tol) : 1e300;
+    if (!y->dense || y->events || y->watch) return y->next_break(s->mat.ctx, t);
+    if (!(t >= s->brk_from && t < s->brk_at))
+        s->brk_from = t, s->brk_at = y->next_break(s->mat.ctx, t);
+    return s->brk_at;
+}
+
+/* A breakpoint of a speed law within tol of t, or t. */
+static inline double nmk_snap_break(const nmk_sys *y, nmk_state *s, double t, double tol)
+{
+    double b = y->next_break ? nmk_next_break(y, s, t - tol) : 1e300;
     return b <= t + tol ? b : t;
 }
 
@@ -1079,7 +1142,7 @@ static inline double nmk_snap_break(const nmk_sys *y, const nmk_state *s, double
 static inline int nmk_restart_at_break(const nmk_sys *y, nmk_state *s, char *err, size_t errsize)
 {
     if (!y->next_break || y->mass_singular || s->stats.steps == 0) return 0; /* massless: q̈ = 0 */
-    double tol = 1e-9 * s->o.h, tb = y->next_break(s->mat.ctx, s->t - tol);
+    double tol = 1e-9 * s->o.h, tb = nmk_next_break(y, s, s->t - tol);
     if (!(tb <= s->t + tol)) return 0;
     nmk_speeds(y, s, tb, 1);
     s->factored = 0;
@@ -1157,7 +1220,7 @@ static inline int nmk_step_to(const nmk_sys *y, nmk_state *s, double t_end, char
     int rc, drifting = drift > 0;
     if (y->dense && !drifting) { /* y = A⁻¹ b in one product (nmk_dense_predictor) */
         nmk_dense_predictor(y, s);
-        rc = nmk_solve_nonlinear(y, s, err, errsize);
+        rc = nmk_solve_nonlinear_dense(y, s, err, errsize);
     } else {
         nmk_linear_predictor(y, s);
         rc = drifting ? nmk_drift_solve(y, s, err, errsize) : nmk_solve_step(y, s, err, errsize);
