@@ -40,6 +40,42 @@ static void port_dofs(const ir_model *ir, ir_point p, nl_inst *e, int port)
     }
 }
 
+/* The shapes most elements have (nd DOFs, m coordinates: a station of a
+   rigid rotor 4, 2; two of them 8, 4; nodes without tilt 2, 2 and 4, 4). */
+#define NL_SHAPES(X)                X(4, 2, 2, 1) X(8, 4, 2, 1) X(2, 2, 1, 1) X(4, 4, 1, 1) X(4, 4, 2, 2)
+#define NL_SHAPE_KEY(ND, M, KG, KS) ((((ND)*16 + (M)) * 16 + (KG)) * 16 + (KS))
+
+/* T's nonzero entries by row and by column (nl_inst.kg ... scoef) in
+   T's order, padded to kg (ks) with terms 0 · x_0 (0 · f_0): a term ±0
+   leaves the sums unchanged for finite x (port_gather), as the dense
+   products' zeros do. */
+static void port_terms(nl_inst *e)
+{
+    e->kg = e->ks = 0;
+    memset(e->gcol, 0, sizeof e->gcol), memset(e->srow, 0, sizeof e->srow);
+    memset(e->gcoef, 0, sizeof e->gcoef), memset(e->scoef, 0, sizeof e->scoef);
+    for (int r = 0; r < e->m; r++) {
+        int k = 0;
+        for (int j = 0; j < e->ndof; j++) {
+            double t = e->T[r * NL_MAX_ELDOF + j];
+            if (t == 0.0) continue;
+            e->gcol[r * NL_MAX_ELDOF + k] = (unsigned char)j;
+            e->gcoef[r * NL_MAX_ELDOF + k++] = t;
+        }
+        e->kg = k > e->kg ? k : e->kg;
+    }
+    for (int j = 0; j < e->ndof; j++) {
+        int k = 0;
+        for (int r = 0; r < e->m; r++) {
+            double t = e->T[r * NL_MAX_ELDOF + j];
+            if (t == 0.0) continue;
+            e->srow[j * NL_MAX_COORD + k] = (unsigned char)r;
+            e->scoef[j * NL_MAX_COORD + k++] = t;
+        }
+        e->ks = k > e->ks ? k : e->ks;
+    }
+}
+
 static int cmp_int(const void *a, const void *b)
 {
     int x = *(const int *)a, y = *(const int *)b;
@@ -98,6 +134,9 @@ int nl_build(const ir_model *ir, nl_set *set, char *err, size_t errsize)
         set->inertia |= e->kind->inertia;
         port_dofs(ir, e->el->at, e, 0);
         if (law_ports(e->kind) == 2) port_dofs(ir, e->el->at2, e, 1);
+        e->m = e->kind->coords * law_ports(e->kind);
+        port_terms(e);
+        e->shape = NL_SHAPE_KEY(e->ndof, e->m, e->kg, e->ks);
         for (int j = 0; j < e->ndof; j++) set->S[nall++] = e->dof[j];
     }
     set->count = count;
@@ -130,71 +169,181 @@ _Static_assert((int)NL_PORT_MAXDOF == (int)NL_MAX_ELDOF, "T's row stride");
 _Static_assert((int)NL_NOT_FINITE == (int)NMK_NOT_FINITE && (int)NL_BEYOND == (int)NMK_BEYOND,
                "the Newmark core reads nl_eval's codes");
 
-/* The port map at the shapes most elements have (nd DOFs, m coordinates:
-   a station of a rigid rotor 4, 2; two of them 8, 4; nodes without tilt 2,
-   2 and 4, 4) with the sizes as constants, so that the compiler unrolls
-   nl_port's loops as it does in a generated solver; the same sums in the
-   same order as the general case, which any other shape takes. */
-#define NL_SHAPES(X)        X(4, 2) X(8, 4) X(2, 2) X(4, 4)
-#define NL_SHAPE_KEY(ND, M) ((ND)*16 + (M))
+#if defined(__GNUC__)
+#define NL_EVAL_INLINE static inline __attribute__((always_inline))
+#else
+#define NL_EVAL_INLINE static inline
+#endif
 
-static void map_gather(const nl_inst *e, int nd, int m, const double *q, const double *v,
-                       double *pq, double *pv)
+/* Port motion pq = T q, pv = T v from T's kg terms a row (port_terms):
+   nl_port_gather1's sums in its order without most of its terms 0 · x_j =
+   ±0, which leave a sum started at +0 unchanged (it is never −0), so the
+   same values for finite q, v, as a generated solver's gathers. */
+NL_EVAL_INLINE void port_gather(const nl_inst *e, int m, int kg, const double *q, const double *v,
+                                double *pq, double *pv)
 {
-    switch (NL_SHAPE_KEY(nd, m)) {
-#define NL_GATHER(ND, M)                                                                           \
-    case NL_SHAPE_KEY(ND, M): nl_port_gather(e->T, e->dof, ND, M, q, v, pq, pv); return;
-        NL_SHAPES(NL_GATHER)
-#undef NL_GATHER
-    default: nl_port_gather(e->T, e->dof, nd, m, q, v, pq, pv);
+    for (int r = 0; r < m; r++) {
+        double aq = 0.0, av = 0.0;
+        for (int k = 0; k < kg; k++) {
+            const int d = e->dof[e->gcol[r * NL_MAX_ELDOF + k]];
+            const double c = e->gcoef[r * NL_MAX_ELDOF + k];
+            aq += c * q[d];
+            av += c * v[d];
+        }
+        pq[r] = aq, pv[r] = av;
     }
 }
 
-static void map_scatter(const nl_inst *e, int nd, int m, int ns, const double *f, const double *dq,
-                        const double *dv, double *fS, double *Jq, double *Jv)
+/* fS += Tᵀ f from T's ks terms a column: nl_port_scatter_force's sums, as
+   port_gather. */
+NL_EVAL_INLINE void port_scatter(const nl_inst *e, int nd, int ks, const double *f, double *fS)
 {
-    switch (NL_SHAPE_KEY(nd, m)) {
-#define NL_SCATTER(ND, M)                                                                          \
-    case NL_SHAPE_KEY(ND, M):                                                                      \
-        nl_port_scatter_force(e->T, e->s, ND, M, f, fS);                                           \
-        if (Jq) nl_port_scatter_jacobian(e->T, e->s, ND, M, ns, dq, dv, Jq, Jv);                   \
-        return;
-        NL_SHAPES(NL_SCATTER)
-#undef NL_SCATTER
-    default:
-        nl_port_scatter_force(e->T, e->s, nd, m, f, fS);
-        if (Jq) nl_port_scatter_jacobian(e->T, e->s, nd, m, ns, dq, dv, Jq, Jv);
+    for (int j = 0; j < nd; j++) {
+        double acc = 0.0;
+        for (int k = 0; k < ks; k++)
+            acc += e->scoef[j * NL_MAX_COORD + k] * f[e->srow[j * NL_MAX_COORD + k]];
+        fS[e->s[j]] += acc;
     }
 }
 
-/* One element: port motion from global q, v (a); force and Jacobians back
-   onto S.  1 or 0 (in contact or not), NL_NOT_FINITE or NL_BEYOND. */
-static int eval_one(const nl_set *set, const nl_inst *e, law_motion *mo, const double *q,
-                    const double *v, const double *a, double *fS, double *Jq, double *Jv,
-                    double *Ja, double *out)
+/* Element i (e) of nd DOFs and m port coordinates: port motion from global
+   q, v (a); force and Jacobians back onto S; outputs into oe if not NULL.
+   1 or 0 (in contact or not), NL_NOT_FINITE or NL_BEYOND.  Inlined into
+   nl_eval's loop once for each shape of NL_SHAPES with nd, m constants,
+   so that nl_port's loops unroll as in a generated solver (the same sums
+   in the same order as at any other shape, which takes the general
+   copy). */
+NL_EVAL_INLINE int eval_one(const nl_set *set, const nl_inst *e, int i, int nd, int m, int kg,
+                            int ks, double t, const double *q, const double *v, const double *a,
+                            const nl_rotors *rot, double *fS, double *Jq, double *Jv, double *Ja,
+                            double *oe)
 {
     enum { MC = NL_MAX_COORD };
-    int m = e->kind->coords * law_ports(e->kind), nd = e->ndof;
-    double pq[MC] = {0}, pv[MC] = {0}, pa[MC] = {0};
-    map_gather(e, nd, m, q, v, pq, pv);
-    if (e->kind->inertia && a) nl_port_gather1(e->T, e->dof, nd, m, a, pa);
-    mo->q = pq, mo->v = pv, mo->a = pa;
+    const int inertia = e->kind->inertia;
+    double pq[MC], pv[MC], pa[MC] = {0};
+    if (kg > 0)
+        port_gather(e, m, kg, q, v, pq, pv);
+    else
+        nl_port_gather(e->T, e->dof, nd, m, q, v, pq, pv);
+    if (inertia && a) nl_port_gather1(e->T, e->dof, nd, m, a, pa);
+    const law_motion mo = {.q = pq,
+                           .v = pv,
+                           .a = pa,
+                           .omega = rot->w[e->rotor],
+                           .alpha = rot->alpha[e->rotor],
+                           .theta = rot->theta_el ? rot->theta_el[2 * i] : rot->theta[e->rotor],
+                           .theta2 =
+                               rot->theta_el ? rot->theta_el[2 * i + 1] : rot->theta[e->rotor2],
+                           .t = t,
+                           .ctx = e->ctx,
+                           .jacobian = Jq != NULL};
     double f[MC], dq[MC * MC], dv[MC * MC], da[MC * MC];
     double o[NL_MAX_OUT];
-    if (e->kind->inertia) memset(da, 0, sizeof da); /* read only for a kind with inertia */
-    int k = e->kind->kernel(e->param, mo, f, dq, dv, e->kind->inertia ? da : NULL, o);
+    if (inertia) memset(da, 0, sizeof da); /* read only for a kind with inertia */
+    int k = e->kind->kernel(e->param, &mo, f, dq, dv, inertia ? da : NULL, o);
     for (int r = 0; r < m; r++)
         if (!isfinite(f[r])) return NL_NOT_FINITE;
     int contact = k == LAW_BEYOND ? 1 : k;
-    if (out) memcpy(out, o, (size_t)e->kind->nout * sizeof *o);
-    map_scatter(e, nd, m, set->ns, f, dq, dv, fS, contact ? Jq : NULL, Jv);
-    if (Ja && contact && e->kind->inertia) nl_port_scatter_one(e->T, e->s, nd, m, set->ns, da, Ja);
+    if (oe) memcpy(oe, o, (size_t)e->kind->nout * sizeof *o);
+    if (ks > 0)
+        port_scatter(e, nd, ks, f, fS);
+    else
+        nl_port_scatter_force(e->T, e->s, nd, m, f, fS);
+    if (Jq && contact) nl_port_scatter_jacobian(e->T, e->s, nd, m, set->ns, dq, dv, Jq, Jv);
+    if (Ja && contact && inertia) nl_port_scatter_one(e->T, e->s, nd, m, set->ns, da, Ja);
     return k == LAW_BEYOND ? NL_BEYOND : contact;
 }
 
-int nl_eval(const nl_set *set, double t, const double *q, const double *v, const double *a,
-            const nl_rotors *rot, double *fS, double *Jq, double *Jv, double *Ja, double *out,
-            int *bad)
+enum { FORCE_NOT_FINITE = -3 }; /* force_one's: a kernel returns 1, 0 or LAW_BEYOND */
+
+/* The work arrays of an element's evaluation, one set for all shapes. */
+typedef struct nl_work {
+    double pq[NL_MAX_COORD], pv[NL_MAX_COORD], f[NL_MAX_COORD], o[NL_MAX_OUT];
+    double dq[NL_MAX_COORD * NL_MAX_COORD], dv[NL_MAX_COORD * NL_MAX_COORD],
+        da[NL_MAX_COORD * NL_MAX_COORD];
+} nl_work;
+
+/* The accelerations of the ports when the caller gives none (a = NULL). */
+static const double no_accel[NL_MAX_COORD];
+
+/* Element e's force alone (no Jacobians, no accelerations: an explicit
+   method's evaluation) at the motion mo (its rotors' speeds and angles
+   set): eval_one's arithmetic with less to carry.  The kernel's value, or
+   FORCE_NOT_FINITE. */
+NL_EVAL_INLINE int force_one(const nl_inst *e, int nd, int m, int kg, int ks, law_motion *mo,
+                             const double *q, const double *v, double *fS, double *oe, nl_work *w)
+{
+    if (kg > 0)
+        port_gather(e, m, kg, q, v, w->pq, w->pv);
+    else
+        nl_port_gather(e->T, e->dof, nd, m, q, v, w->pq, w->pv);
+    const law_kind *kind = e->kind;
+    if (kind->inertia) memset(w->da, 0, sizeof w->da);
+    int k = kind->kernel(e->param, mo, w->f, w->dq, w->dv, kind->inertia ? w->da : NULL, w->o);
+    for (int r = 0; r < m; r++)
+        if (!isfinite(w->f[r])) return FORCE_NOT_FINITE;
+    if (oe)
+        for (int r = 0; r < kind->nout; r++) oe[r] = w->o[r];
+    if (ks > 0)
+        port_scatter(e, nd, ks, w->f, fS);
+    else
+        nl_port_scatter_force(e->T, e->s, nd, m, w->f, fS);
+    return k;
+}
+
+#if defined(__GNUC__)
+#define NL_EVAL_NOINLINE __attribute__((noinline))
+#else
+#define NL_EVAL_NOINLINE
+#endif
+
+/* nl_eval without Jacobians and accelerations (out of line: nl_eval's
+   set-up for the other case is not paid here). */
+NL_EVAL_NOINLINE static int eval_forces(const nl_set *set, double t, const double *q,
+                                        const double *v, const nl_rotors *rot, double *fS,
+                                        double *out, int *bad)
+{
+    int contacts = 0, beyond = -1;
+    memset(fS, 0, (size_t)set->ns * sizeof *fS);
+    nl_work w;
+    law_motion mo = {.q = w.pq, .v = w.pv, .a = no_accel, .t = t, .jacobian = 0};
+    for (int i = 0; i < set->count; i++) {
+        const nl_inst *e = &set->el[i];
+        double *oe = out ? out + (size_t)i * NL_MAX_OUT : NULL;
+        if (e->on == 0.0) { /* disabled by an event: no force, no outputs */
+            if (oe) memset(oe, 0, NL_MAX_OUT * sizeof *oe);
+            continue;
+        }
+        mo.omega = rot->w[e->rotor], mo.alpha = rot->alpha[e->rotor];
+        mo.theta = rot->theta_el ? rot->theta_el[2 * i] : rot->theta[e->rotor];
+        mo.theta2 = rot->theta_el ? rot->theta_el[2 * i + 1] : rot->theta[e->rotor2];
+        mo.ctx = e->ctx;
+        int k;
+        switch (e->shape) {
+#define NL_FORCE_SHAPE(ND, M, KG, KS)                                                              \
+    case NL_SHAPE_KEY(ND, M, KG, KS): k = force_one(e, ND, M, KG, KS, &mo, q, v, fS, oe, &w); break;
+            NL_SHAPES(NL_FORCE_SHAPE)
+#undef NL_FORCE_SHAPE
+        default: k = force_one(e, e->ndof, e->m, 0, 0, &mo, q, v, fS, oe, &w);
+        }
+        if (k == FORCE_NOT_FINITE) {
+            if (bad) *bad = i;
+            return NL_NOT_FINITE;
+        }
+        if (k == LAW_BEYOND && beyond < 0) beyond = i;
+        contacts += k == LAW_BEYOND ? 1 : k;
+    }
+    if (beyond >= 0) {
+        if (bad) *bad = beyond;
+        return NL_BEYOND;
+    }
+    return contacts;
+}
+
+/* nl_eval with Jacobians or accelerations. */
+NL_EVAL_NOINLINE static int eval_all(const nl_set *set, double t, const double *q, const double *v,
+                                     const double *a, const nl_rotors *rot, double *fS, double *Jq,
+                                     double *Jv, double *Ja, double *out, int *bad)
 {
     int ns = set->ns, contacts = 0, beyond = -1;
     size_t nn = (size_t)ns * ns;
@@ -204,19 +353,22 @@ int nl_eval(const nl_set *set, double t, const double *q, const double *v, const
     if (Ja) memset(Ja, 0, nn * sizeof *Ja);
     for (int i = 0; i < set->count; i++) {
         const nl_inst *e = &set->el[i];
+        double *oe = out ? out + (size_t)i * NL_MAX_OUT : NULL;
         if (e->on == 0.0) { /* disabled by an event: no force, no outputs */
-            if (out) memset(out + (size_t)i * NL_MAX_OUT, 0, NL_MAX_OUT * sizeof *out);
+            if (oe) memset(oe, 0, NL_MAX_OUT * sizeof *oe);
             continue;
         }
-        law_motion mo = {.omega = rot->w[e->rotor],
-                         .alpha = rot->alpha[e->rotor],
-                         .theta = rot->theta_el ? rot->theta_el[2 * i] : rot->theta[e->rotor],
-                         .theta2 = rot->theta_el ? rot->theta_el[2 * i + 1] : rot->theta[e->rotor2],
-                         .t = t,
-                         .ctx = e->ctx,
-                         .jacobian = Jq != NULL};
-        int c = eval_one(set, e, &mo, q, v, a, fS, Jq, Jv, Ja,
-                         out ? out + (size_t)i * NL_MAX_OUT : NULL);
+        int c;
+        switch (e->shape) {
+#define NL_EVAL_SHAPE(ND, M, KG, KS)                                                               \
+    case NL_SHAPE_KEY(ND, M, KG, KS):                                                              \
+        c = eval_one(set, e, i, ND, M, KG, KS, t, q, v, a, rot, fS, Jq, Jv, Ja, oe);               \
+        break;
+            NL_SHAPES(NL_EVAL_SHAPE)
+#undef NL_EVAL_SHAPE
+        default: /* T's dense products */
+            c = eval_one(set, e, i, e->ndof, e->m, 0, 0, t, q, v, a, rot, fS, Jq, Jv, Ja, oe);
+        }
         if (c == NL_NOT_FINITE) {
             if (bad) *bad = i;
             return NL_NOT_FINITE;
@@ -232,6 +384,14 @@ int nl_eval(const nl_set *set, double t, const double *q, const double *v, const
         return NL_BEYOND;
     }
     return contacts;
+}
+
+int nl_eval(const nl_set *set, double t, const double *q, const double *v, const double *a,
+            const nl_rotors *rot, double *fS, double *Jq, double *Jv, double *Ja, double *out,
+            int *bad)
+{
+    if (!a && !Jq && !Jv && !Ja) return eval_forces(set, t, q, v, rot, fS, out, bad);
+    return eval_all(set, t, q, v, a, rot, fS, Jq, Jv, Ja, out, bad);
 }
 
 void nl_add_stiffness_diagonal(const nl_set *set, double *kdiag)

@@ -33,6 +33,15 @@ typedef struct nl_inst {
     int dof[NL_MAX_ELDOF];        /* global DOF numbers */
     int s[NL_MAX_ELDOF];          /* their positions in S */
     double T[NL_MAX_COORD * NL_MAX_ELDOF]; /* port coordinates = T · q_el */
+    int m;                                 /* port coordinates: kind->coords · ports */
+    /* T's nonzero entries (nlel.c's port_terms), kg a row and ks a column
+       at most: row r's columns and coefficients gcol/gcoef[r · NL_MAX_ELDOF
+       + k] and column j's rows and coefficients srow/scoef[j · NL_MAX_COORD
+       + k] for k < kg (ks), in T's order, padded with coefficients 0. */
+    int kg, ks;
+    int shape; /* nd, m, kg, ks as one key (nlel.c's NL_SHAPE_KEY) */
+    unsigned char gcol[NL_MAX_COORD * NL_MAX_ELDOF], srow[NL_MAX_ELDOF * NL_MAX_COORD];
+    double gcoef[NL_MAX_COORD * NL_MAX_ELDOF], scoef[NL_MAX_ELDOF * NL_MAX_COORD];
     void
         *ctx; /* law_motion.ctx: an ir_extern's, a rolling bearing's cage (rolling_cage), or NULL */
 } nl_inst;

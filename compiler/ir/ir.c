@@ -213,6 +213,7 @@ double ir_speed_break_switched(const ir_model *m, const line_switch *sw, double 
     double next = 1e300;
     for (int r = 0; r < m->nrotors; r++)
         if (m->rotors[r].speed_of < 0) {
+            if (!sw && m->rotors[r].law == IR_SPEED_CONSTANT) continue; /* no break: 1e300 */
             speed_law law = law_of(&m->rotors[r]);
             double b = speed_law_next_break(&law, t);
             next = fmin(next, sw ? line_switch_break(&sw[r], b, t) : b);
@@ -255,11 +256,16 @@ void ir_speeds_switched(const ir_model *m, const line_switch *sw, double t, int 
        checker rejects loops, so nrotors passes suffice) */
     for (int r = 0; r < m->nrotors; r++)
         if (m->rotors[r].speed_of < 0) {
-            speed_law law = law_of(&m->rotors[r]);
-            if (sw && line_switch_covers(&sw[r], t, side))
+            const ir_rotor *ro = &m->rotors[r];
+            if (sw && line_switch_covers(&sw[r], t, side)) {
                 line_switch_at(&sw[r], t, side, &speed[r], &accel[r], &angle[r]);
-            else
+            } else if (ro->law == IR_SPEED_CONSTANT) { /* speed_law_at_side's steps, in line */
+                speed[r] = ro->speed, accel[r] = 0;
+                angle[r] = ro->speed * t - ro->speed * 0.0; /* G(t) − G(0) */
+            } else {
+                speed_law law = law_of(ro);
                 speed_law_at_side(&law, t, side, &speed[r], &accel[r], &angle[r]);
+            }
         }
     for (int pass = 0; pass < m->nrotors; pass++)
         for (int r = 0; r < m->nrotors; r++) {
