@@ -29,6 +29,15 @@ whirl_test(unit_rub_laws unit/test_rub_laws.c)
 whirl_test(unit_sfd unit/test_sfd.c)
 whirl_test(unit_cubic unit/test_cubic.c)
 whirl_test(unit_rolling unit/test_rolling.c)
+# nl_eval's gathers and scatters over T's nonzero terms against the dense
+# products, bit for bit, on models reaching each of its shapes.
+add_executable(unit_nl_ports unit/test_nl_ports.c)
+target_link_libraries(unit_nl_ports PRIVATE whirl_testlib)
+add_test(NAME unit_nl_ports COMMAND unit_nl_ports
+  ${CMAKE_SOURCE_DIR}/models/dual_rotor_intershaft.rotor ${CMAKE_SOURCE_DIR}/models/jeffcott_rub.rotor
+  ${CMAKE_SOURCE_DIR}/models/axial_rub.rotor ${CMAKE_SOURCE_DIR}/models/torsion_rub.rotor
+  ${CMAKE_SOURCE_DIR}/models/cracked_rotor.rotor ${CMAKE_SOURCE_DIR}/models/dual_rotor_rub.rotor
+  ${CMAKE_SOURCE_DIR}/models/rolling_rotor.rotor)
 whirl_test(unit_angle unit/test_angle.c)
 whirl_test(unit_axial_rub unit/test_axial_rub.c)
 whirl_test(unit_journal unit/test_journal.c)
