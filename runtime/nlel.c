@@ -182,8 +182,10 @@ _Static_assert((int)NL_NOT_FINITE == (int)NMK_NOT_FINITE && (int)NL_BEYOND == (i
 NL_EVAL_INLINE void port_gather(const nl_inst *e, int m, int kg, const double *q, const double *v,
                                 double *pq, double *pv)
 {
+    NL_PORT_UNROLL
     for (int r = 0; r < m; r++) {
         double aq = 0.0, av = 0.0;
+        NL_PORT_UNROLL
         for (int k = 0; k < kg; k++) {
             const int d = e->dof[e->gcol[r * NL_MAX_ELDOF + k]];
             const double c = e->gcoef[r * NL_MAX_ELDOF + k];
@@ -198,8 +200,10 @@ NL_EVAL_INLINE void port_gather(const nl_inst *e, int m, int kg, const double *q
    port_gather. */
 NL_EVAL_INLINE void port_scatter(const nl_inst *e, int nd, int ks, const double *f, double *fS)
 {
+    NL_PORT_UNROLL
     for (int j = 0; j < nd; j++) {
         double acc = 0.0;
+        NL_PORT_UNROLL
         for (int k = 0; k < ks; k++)
             acc += e->scoef[j * NL_MAX_COORD + k] * f[e->srow[j * NL_MAX_COORD + k]];
         fS[e->s[j]] += acc;
