@@ -197,11 +197,17 @@ NL_EVAL_INLINE void port_gather(const nl_inst *e, int m, int kg, const double *q
 }
 
 /* fS += Tᵀ f from T's ks terms a column: nl_port_scatter_force's sums, as
-   port_gather. */
+   port_gather.  With one term, fS_j + t f_r without the sum's 0 + first:
+   the two differ only where t f_r = −0 and fS_j = −0, and fS, zeroed
+   (+0) by nl_eval and then only added to, is a sum started at +0. */
 NL_EVAL_INLINE void port_scatter(const nl_inst *e, int nd, int ks, const double *f, double *fS)
 {
     NL_PORT_UNROLL
     for (int j = 0; j < nd; j++) {
+        if (ks == 1) {
+            fS[e->s[j]] += e->scoef[j * NL_MAX_COORD] * f[e->srow[j * NL_MAX_COORD]];
+            continue;
+        }
         double acc = 0.0;
         NL_PORT_UNROLL
         for (int k = 0; k < ks; k++)
