@@ -219,10 +219,9 @@ NL_EVAL_INLINE void port_scatter(const nl_inst *e, int nd, int ks, const double 
 /* Element i (e) of nd DOFs and m port coordinates: port motion from global
    q, v (a); force and Jacobians back onto S; outputs into oe if not NULL.
    1 or 0 (in contact or not), NL_NOT_FINITE or NL_BEYOND.  Inlined into
-   nl_eval's loop once for each shape of NL_SHAPES with nd, m constants,
-   so that nl_port's loops unroll as in a generated solver (the same sums
-   in the same order as at any other shape, which takes the general
-   copy). */
+   eval_all's loop once for each shape of NL_SHAPES with nd, m, kg, ks
+   constants, so that the loops unroll as in a generated solver; any other
+   shape takes the general copy (kg = ks = 0: T's dense products). */
 NL_EVAL_INLINE int eval_one(const nl_set *set, const nl_inst *e, int i, int nd, int m, int kg,
                             int ks, double t, const double *q, const double *v, const double *a,
                             const nl_rotors *rot, double *fS, double *Jq, double *Jv, double *Ja,
