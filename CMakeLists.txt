@@ -231,7 +231,7 @@ list(APPEND WHIRL_CORE_SOURCES runtime/numerics/newmark_cold.c compiler/emit/gen
 add_library(whirl_solver_core STATIC ${WHIRL_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/core_stamp.c)
 set_target_properties(whirl_solver_core PROPERTIES COMPILE_OPTIONS "-O2" POSITION_INDEPENDENT_CODE ON
   ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-add_library(whirl_emit STATIC compiler/emit/emit.c compiler/emit/emit_model.c
+add_library(whirl_emit STATIC compiler/emit/emit.c compiler/emit/emit_model.c compiler/emit/emit_rk.c
   compiler/emit/emit_analysis.c compiler/emit/emit_params.c compiler/emit/emit_small.c ${CMAKE_CURRENT_BINARY_DIR}/emit_sources.c)
 target_link_libraries(whirl_emit PUBLIC whirl_compiler whirl_runtime)
 

@@ -4,6 +4,7 @@
  *
  *   emit.c         the file: header, embedded sources, model, runtime
  *   emit_model.c   the model section: values, tables, element and probe code
+ *   emit_rk.c      a small model's Runge–Kutta right-hand side, written out
  *   emit_analysis.c  the analyses: probes as code, settings as the drivers' data
  *   emit_params.c  which parameters a solver can take at run time
  *   cmd_emit.c     `whirl emit` and `whirl build`

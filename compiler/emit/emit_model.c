@@ -7,6 +7,7 @@
  * solver starts from exactly the interpreter's values.
  */
 #include "compiler/emit/emit.h"
+#include "compiler/emit/emit_rk.h"
 
 #include "runtime/base/hash.h"
 #include "runtime/laws/maneuver.h"
@@ -641,6 +642,43 @@ static const char *write_cage(FILE *f, const nl_inst *in)
     return "(void *)&cage, .jacobian = Jq != NULL";
 }
 
+/* The slot of gen_turn (the cage turns kept, write_turns) that element e
+   shares: the first rolling bearing of its kind on the same rotors with
+   the same radii and cage angle at emit time, whose cage angle it
+   computes with the same arithmetic; −1 for other kinds.  A slot is
+   reused only when its angle is the one asked for, so sharing is a matter
+   of how often it is, never of the values. */
+static int turn_slot(const ts_system *s, int e)
+{
+    const nl_inst *in = &s->nl.el[e];
+    law_kind_id id = in->kind->id;
+    if (id != LAW_ROLLING && id != LAW_ROLLING_PAIR) return -1;
+    for (int o = 0; o < e; o++) {
+        const nl_inst *x = &s->nl.el[o];
+        int same = x->kind->id == id && x->rotor == in->rotor &&
+                   (id == LAW_ROLLING || x->rotor2 == in->rotor2);
+        for (int j = ROLLING_INNER_RADIUS; same && j <= ROLLING_CAGE_ANGLE; j++)
+            same = x->param[j] == in->param[j];
+        if (same) return o;
+    }
+    return e;
+}
+
+/* The rolling bearings' cage turns as last computed, one slot per cage
+   angle (turn_slot), per thread: RK4's stages 2 and 3 share θ_c, its
+   stage 4 is the next step's stage 1, and bearings on one rotor with the
+   same radii share it, so a step of three cages computes 6 turns rather
+   than 4 a stage (docs/performance.md). */
+static void write_turns(FILE *f, const ts_system *s)
+{
+    int any = 0;
+    for (int e = 0; e < s->nl.count; e++) any |= turn_slot(s, e) >= 0;
+    if (!any) return;
+    fprintf(f, "static _Thread_local rolling_turn gen_turn[GEN_NEL] = {");
+    for (int e = 0; e < s->nl.count; e++) fprintf(f, "%s{NAN, 0, 0}", e ? ", " : "");
+    fprintf(f, "};\n\n");
+}
+
 /* Can the solver change the value named expr ("P[0][RUB_CLEARANCE]") at
    run time: a parameter that is not refused maps onto it, or the model
    has a timeline (whose slots write the values)? */
@@ -760,6 +798,19 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
         char dp[32];
         snprintf(dp, sizeof dp, "d->P[%d]", e);
         int clear = k->id == LAW_RUB && prm; /* rub_clear first: out of contact, its zeros */
+        char call[512];
+        int slot = turn_slot(s, e);
+        if (slot >= 0) /* the cage's turn from gen_turn, or into it */
+            snprintf(call, sizeof call,
+                     "        const double tc = %s(%s, &mo);\n"
+                     "        if (!(gen_turn[%d].tc == tc)) gen_turn[%d] = rolling_turn_at(tc);\n"
+                     "        int c = %s_turned(%s, &mo, gen_turn[%d], f, dq, dv, o);\n",
+                     k->id == LAW_ROLLING ? "rolling_cage_angle" : "rolling_pair_cage_angle",
+                     prm ? prm : dp, slot, slot, k->kernel_name, prm ? prm : dp, slot);
+        else
+            snprintf(call, sizeof call, "        %s = %s(%s, &mo, f, dq, dv, %s, o);\n",
+                     clear ? "    c" : "int c", k->kernel_name, prm ? prm : dp,
+                     inertia ? "da" : "NULL");
         if (clear)
             fprintf(f,
                     "        int c = 0;\n"
@@ -774,7 +825,7 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
             "= al[%d],\n"
             "                               .theta = th[%d], .theta2 = th[%d], .t = t, .ctx "
             "= %s};\n"
-            "        %s = %s(%s, &mo, f, dq, dv, %s, o);\n"
+            "%s"
             "        for (int r = 0; r < %d; r++)\n"
             "            if (!isfinite(f[r])) {\n                if (bad) *bad = %d;\n"
             "                return NMK_NOT_FINITE;\n            }\n"
@@ -784,8 +835,7 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
             "        if (Jq && c) nl_port_scatter_jacobian(T, s, %d, %d, GEN_NS, dq, dv, Jq, "
             "Jv);\n",
             clear ? "    " : "", inertia ? "pa" : "NULL", in->rotor, in->rotor, in->rotor,
-            in->rotor2, ctx, clear ? "    c" : "int c", k->kernel_name, prm ? prm : dp,
-            inertia ? "da" : "NULL", m, e, e, e, k->nout, in->ndof, m);
+            in->rotor2, ctx, call, m, e, e, e, k->nout, in->ndof, m);
         if (clear) fprintf(f, "        }\n");
         write_scatter(f, in, m);
         if (inertia)
@@ -852,6 +902,7 @@ static void write_static_start(FILE *f, const emit_job *job)
 static void write_elements(FILE *f, const emit_job *job)
 {
     const ts_system *s = &job->sys;
+    write_turns(f, s);
     write_eval(f, job, 0);
     write_static_start(f, job);
     /* the contacts' stiffness on the diagonal, for RK4's step limit (rk_core.h;
@@ -1215,6 +1266,7 @@ int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize)
     write_tables(f, job);
     write_vary(f, job);
     write_elements(f, job);
+    emit_rk_accel(f, job);
     emit_small(f, job);
     write_events(f, job);
     cold_code(f, 1);

@@ -304,24 +304,42 @@ ROLLING_INLINE static inline void rolling_elements(const double *p, const rollin
     sum->in_defect = in_defect;
 }
 
+/* The cage's turn: its angle θ_c with cos θ_c and sin θ_c, which the
+   kernels take from angle_sincos (angle.h).  A caller that evaluates a
+   bearing at the same θ_c again (RK4's stages 2 and 3 share a time, its
+   stage 4 is the next step's stage 1; bearings on one rotor with the same
+   radii share θ_c) may keep the turn and pass it to the _turned entry
+   points: the same values as the call it saves (rolling_turn_at is a
+   function of θ_c alone), so the same numbers. */
+typedef struct rolling_turn {
+    double tc, cs, sn;
+} rolling_turn;
+
+static inline rolling_turn rolling_turn_at(double tc)
+{
+    rolling_turn r = {tc, 0, 0};
+    angle_sincos(tc, &r.sn, &r.cs);
+    return r;
+}
+
 /* The elements on the relative motion q, v of the inner ring in the outer,
-   the cage at tc and the defect at te, the cage geometry g (NULL, or one
-   for another N_b: made here): force on the inner ring, and its Jacobians
-   if jac (law_motion.jacobian: otherwise dfdq and dfdv are not written).
-   The sums in the cage's frame turn back by θ_c: f = −c v + R (f_a, f_b),
-   J = R J_c Rᵀ; cos θ_c, sin θ_c by angle_sincos (angle.h). */
-ROLLING_INLINE static inline int rolling_contact(const double *p, const rolling_cage *g,
-                                                 const double q[2], const double v[2], double tc,
-                                                 double te, int jac, double f[2], double dfdq[4],
-                                                 double dfdv[4], double out[ROLLING_NOUT])
+   the cage at turn.tc and the defect at te, the cage geometry g (NULL, or
+   one for another N_b: made here): force on the inner ring, and its
+   Jacobians if jac (law_motion.jacobian: otherwise dfdq and dfdv are not
+   written).  The sums in the cage's frame turn back by θ_c: f = −c v +
+   R (f_a, f_b), J = R J_c Rᵀ, with turn.cs, turn.sn. */
+ROLLING_INLINE static inline int rolling_contact_turned(const double *p, const rolling_cage *g,
+                                                        const double q[2], const double v[2],
+                                                        rolling_turn turn, double te, int jac,
+                                                        double f[2], double dfdq[4], double dfdv[4],
+                                                        double out[ROLLING_NOUT])
 {
     const double c = p[ROLLING_DAMPING];
     const int nb = (int)p[ROLLING_ELEMENTS], defect = p[ROLLING_DEFECT] != 0;
     const double two_pi = 6.283185307179586, step = two_pi / nb;
     rolling_cage own;
     if (!g || g->nb != nb) rolling_cage_make(nb, &own), g = &own;
-    double cs, sn;
-    angle_sincos(tc, &sn, &cs);
+    const double tc = turn.tc, cs = turn.cs, sn = turn.sn;
     const double a = q[0] * cs + q[1] * sn, b = q[1] * cs - q[0] * sn;
     rolling_sums sum;
     double dt0 = 0;
@@ -360,39 +378,70 @@ ROLLING_INLINE static inline int rolling_contact(const double *p, const rolling_
     return sum.loaded > 0;
 }
 
+/* rolling_contact_turned with the cage at tc: the kernel that turns it. */
+ROLLING_INLINE static inline int rolling_contact(const double *p, const rolling_cage *g,
+                                                 const double q[2], const double v[2], double tc,
+                                                 double te, int jac, double f[2], double dfdq[4],
+                                                 double dfdv[4], double out[ROLLING_NOUT])
+{
+    return rolling_contact_turned(p, g, q, v, rolling_turn_at(tc), te, jac, f, dfdq, dfdv, out);
+}
+
+/* A bearing to ground: the cage angle θ_c from the rotor's θ. */
+static inline double rolling_cage_angle(const double *p, const law_motion *mo)
+{
+    const double Ri = p[ROLLING_INNER_RADIUS], Ro = p[ROLLING_OUTER_RADIUS];
+    return mo->theta * Ri / (Ri + Ro) + p[ROLLING_CAGE_ANGLE];
+}
+
+/* A bearing to ground, the outer ring still, with the cage's turn at
+   rolling_cage_angle (rolling_force: the kernel that turns it). */
+ROLLING_INLINE static inline int rolling_force_turned(const double *p, const law_motion *mo,
+                                                      rolling_turn turn, double *f, double *dfdq,
+                                                      double *dfdv, double *out)
+{
+    const double theta = mo->theta;
+    double te = p[ROLLING_DEFECT] == ROLLING_INNER ? theta + p[ROLLING_DEFECT_ANGLE]
+                                                   : p[ROLLING_DEFECT_ANGLE];
+    int c = rolling_contact_turned(p, mo->ctx, mo->q, mo->v, turn, te, mo->jacobian, f, dfdq, dfdv,
+                                   out);
+    f[0] += out[6], f[1] += out[7]; /* the rotor takes the impact (the checker allows no other) */
+    out[0] = f[0], out[1] = f[1];
+    return c;
+}
+
 /* A bearing to ground: the outer ring still. */
 ROLLING_INLINE static inline int rolling_force(const double *p, const law_motion *mo, double *f,
                                                double *dfdq, double *dfdv, double *dfda,
                                                double *out)
 {
     (void)dfda;
-    const double Ri = p[ROLLING_INNER_RADIUS], Ro = p[ROLLING_OUTER_RADIUS], theta = mo->theta;
-    double tc = theta * Ri / (Ri + Ro) + p[ROLLING_CAGE_ANGLE];
-    double te = p[ROLLING_DEFECT] == ROLLING_INNER ? theta + p[ROLLING_DEFECT_ANGLE]
-                                                   : p[ROLLING_DEFECT_ANGLE];
-    int c = rolling_contact(p, mo->ctx, mo->q, mo->v, tc, te, mo->jacobian, f, dfdq, dfdv, out);
-    f[0] += out[6], f[1] += out[7]; /* the rotor takes the impact (the checker allows no other) */
-    out[0] = f[0], out[1] = f[1];
-    return c;
+    return rolling_force_turned(p, mo, rolling_turn_at(rolling_cage_angle(p, mo)), f, dfdq, dfdv,
+                                out);
 }
 
 /* An inter-shaft bearing: the inner ring on rotor 1 (angle θ_i, port 1),
    the outer ring on rotor 2 (angle θ_o, port 2); the cage at
-   (θ_i R_i + θ_o R_o)/(R_i + R_o) + θ₀, a defect turning with its ring;
-   q, v = (x₁, y₁, x₂, y₂), −f on the outer ring, Jacobians 4×4 row-major
-   [[J, −J], [−J, J]]. */
-ROLLING_INLINE static inline int rolling_pair_force(const double *p, const law_motion *mo,
-                                                    double *f, double *dfdq, double *dfdv,
-                                                    double *dfda, double *out)
+   (θ_i R_i + θ_o R_o)/(R_i + R_o) + θ₀ (rolling_pair_cage_angle), a
+   defect turning with its ring; q, v = (x₁, y₁, x₂, y₂), −f on the outer
+   ring, Jacobians 4×4 row-major [[J, −J], [−J, J]] (rolling_pair_force;
+   rolling_pair_force_turned with the cage's turn given). */
+static inline double rolling_pair_cage_angle(const double *p, const law_motion *mo)
 {
-    (void)dfda;
-    const double *q = mo->q, *v = mo->v, theta_i = mo->theta, theta_o = mo->theta2;
     const double Ri = p[ROLLING_INNER_RADIUS], Ro = p[ROLLING_OUTER_RADIUS];
+    return (mo->theta * Ri + mo->theta2 * Ro) / (Ri + Ro) + p[ROLLING_CAGE_ANGLE];
+}
+
+/* rolling_pair_force with the cage's turn at rolling_pair_cage_angle. */
+ROLLING_INLINE static inline int rolling_pair_force_turned(const double *p, const law_motion *mo,
+                                                           rolling_turn turn, double *f,
+                                                           double *dfdq, double *dfdv, double *out)
+{
+    const double *q = mo->q, *v = mo->v, theta_i = mo->theta, theta_o = mo->theta2;
     double dq[2] = {q[0] - q[2], q[1] - q[3]}, dv[2] = {v[0] - v[2], v[1] - v[3]};
-    double tc = (theta_i * Ri + theta_o * Ro) / (Ri + Ro) + p[ROLLING_CAGE_ANGLE];
     double te = (p[ROLLING_DEFECT] == ROLLING_INNER ? theta_i : theta_o) + p[ROLLING_DEFECT_ANGLE];
     double f1[2], J[4], Jv[4];
-    int c = rolling_contact(p, mo->ctx, dq, dv, tc, te, mo->jacobian, f1, J, Jv, out);
+    int c = rolling_contact_turned(p, mo->ctx, dq, dv, turn, te, mo->jacobian, f1, J, Jv, out);
     if (mo->jacobian)
         law_two_port(f1, J, Jv, f, dfdq, dfdv);
     else
@@ -405,6 +454,15 @@ ROLLING_INLINE static inline int rolling_pair_force(const double *p, const law_m
     if (on == ROLLING_IMPACT_OUTER) out[6] = out[7] = 0; /* none on the inner ring */
     out[0] = f[0], out[1] = f[1];
     return c;
+}
+
+ROLLING_INLINE static inline int rolling_pair_force(const double *p, const law_motion *mo,
+                                                    double *f, double *dfdq, double *dfdv,
+                                                    double *dfda, double *out)
+{
+    (void)dfda;
+    return rolling_pair_force_turned(p, mo, rolling_turn_at(rolling_pair_cage_angle(p, mo)), f,
+                                     dfdq, dfdv, out);
 }
 
 #endif

@@ -202,6 +202,20 @@ static inline void rkc_small_accel(const nmk_sys *y, const rkc_state *s, const d
     }
 }
 
+#ifdef WHIRL_GENERATED
+/* A generated solver's v̇ of a small model, r = f + f_nl and the products
+   of rkc_small_accel written out for its sizes and its matrices' nonzero
+   pattern, reading s->f, s->fS, Mi, MK and MD (compiler/emit/emit_rk.c
+   writes it in the model section, after this header): 1, or 0 where the
+   model has none (the loops below).  The same sums in the same order,
+   less terms that are exact zeros, so the same numbers for finite motion
+   (docs/codegen.md). */
+static inline int gen_rk_accel(const rkc_state *s, const double *q, const double *v, double *acc);
+#define rkc_written_accel(s, q, v, acc) gen_rk_accel(s, q, v, acc)
+#else
+#define rkc_written_accel(s, q, v, acc) 0
+#endif
+
 /* The right-hand side of a small model (rkc_small) once the speeds and
    the external force are known: as rkc_rhs. */
 static inline int rkc_rhs_small(const nmk_sys *y, rkc_state *s, double t, const double *q,
@@ -213,15 +227,17 @@ static inline int rkc_rhs_small(const nmk_sys *y, rkc_state *s, double t, const 
         memcpy(s->wD, s->w, (size_t)y->nrot * sizeof *s->w);
         s->has_D = 1;
     }
-    memcpy(s->r, s->f, (size_t)n * sizeof *s->r);
     if (y->nel > 0) {
         int bad = 0, c = y->nonlinear(s->mat.ctx, t, q, v, NULL, s->w, s->alpha, s->theta, s->fS,
                                       NULL, NULL, NULL, out, &bad);
         if (c == NMK_NOT_FINITE) return -1;
         if (c == NMK_BEYOND) return s->beyond = bad, -2;
-        for (int j = 0; j < y->ns; j++) s->r[y->S[j]] += s->fS[j];
     }
-    rkc_small_accel(y, s, q, v, dx + n);
+    if (!rkc_written_accel(s, q, v, dx + n)) {
+        memcpy(s->r, s->f, (size_t)n * sizeof *s->r);
+        for (int j = 0; y->nel > 0 && j < y->ns; j++) s->r[y->S[j]] += s->fS[j];
+        rkc_small_accel(y, s, q, v, dx + n);
+    }
     memcpy(dx, v, (size_t)n * sizeof *dx);
     s->stats.evaluations++;
     return 0;
