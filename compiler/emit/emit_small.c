@@ -120,18 +120,28 @@ static void write_solve(FILE *f, int n, int k, int ku)
     fprintf(f, "}\n\n");
 }
 
+/* Can a speed law have breakpoints (speed_law_next_break): one that is not
+   constant, a maneuver's profile or a law an event switches? */
+static int speed_breaks(const emit_job *job)
+{
+    int breaks = job->sys.man || job->sys.ev.nact > 0 || job->sys.ev.nsw > 0;
+    for (int r = 0; r < job->ir->nrotors; r++)
+        breaks |= job->ir->rotors[r].speed_of < 0 && job->ir->rotors[r].law != IR_SPEED_CONSTANT;
+    return breaks;
+}
+
 void emit_small(FILE *f, const emit_job *job)
 {
-    if (!emit_small_step(job)) {
-        fprintf(f, "#define GEN_SMALL_STEP 0 /* the Newmark step's band loops are nmk_step's */\n"
-                   "#define GEN_BAND_ROWS NULL\n#define GEN_BAND_SOLVE NULL\n"
-                   "#define GEN_BAND_KU 0\n#define GEN_SPEED_BREAKS 1\n\n");
+    if (!emit_small_step(job)) { /* GEN_SPEED_BREAKS 0 also spares RK4 its three calls a step */
+        fprintf(f,
+                "#define GEN_SMALL_STEP 0 /* the Newmark step's band loops are nmk_step's */\n"
+                "#define GEN_BAND_ROWS NULL\n#define GEN_BAND_SOLVE NULL\n"
+                "#define GEN_BAND_KU 0\n#define GEN_SPEED_BREAKS %d\n\n",
+                speed_breaks(job));
         return;
     }
     const ts_system *s = &job->sys;
-    int breaks = 0; /* a speed law with breakpoints (speed_law_next_break) */
-    for (int r = 0; r < job->ir->nrotors; r++)
-        breaks |= job->ir->rotors[r].speed_of < 0 && job->ir->rotors[r].law != IR_SPEED_CONSTANT;
+    int breaks = speed_breaks(job); /* a speed law with breakpoints */
     fprintf(f,
             "/* The Newmark step's band products and solve for %d DOFs, band %d, U with %d\n"
             "   superdiagonals, written out: nmk_step's hooks (nmk_sys.band_rows, band_solve). */\n"

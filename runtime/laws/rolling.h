@@ -201,6 +201,26 @@ typedef struct rolling_sums {
     int loaded, in_defect;
 } rolling_sums;
 
+/* floor(x) by a conversion where |x| < 2⁵² (the C library's call where
+   not, or not finite): the same value, without the call, except +0 for
+   −0 (the callers' arguments are sums with +0.5, never −0). */
+static inline double rolling_floor(double x)
+{
+    if (!(fabs(x) < 0x1p+52)) return floor(x);
+    const double t = (double)(long long)x;
+    return t > x ? t - 1 : t;
+}
+
+/* ((j mod nb) + nb) mod nb, with a compare where j is within nb of
+   [0, nb) (the elements nearest the defect are): the same index. */
+static inline int rolling_wrap(int j, int nb)
+{
+    if (j >= 0 && j < nb) return j;
+    if (j < 0 && j >= -nb) return j + nb;
+    if (j >= nb && j < 2 * nb) return j - nb;
+    return (j % nb + nb) % nb;
+}
+
 /* Element j's angle from the defect, dt0 + jΔ in [−π, π) (dt0, element
    0's, in [−π, π): one turn back at most), within h of it. */
 static inline int rolling_in_defect(double dt0, double step, double half, int j)
@@ -297,9 +317,9 @@ ROLLING_INLINE static inline void rolling_elements(const double *p, const rollin
     sum->fa = fa, sum->fb = fb, sum->jaa = jaa, sum->jab = jab, sum->jbb = jbb;
     sum->loaded = loaded;
     if (defect) {
-        int j0 = (int)floor(-dt0 / step + 0.5);
+        int j0 = (int)rolling_floor(-dt0 / step + 0.5);
         for (int k = -1; k <= 1; k++)
-            in_defect |= rolling_in_defect(dt0, step, half, ((j0 + k) % nb + nb) % nb);
+            in_defect |= rolling_in_defect(dt0, step, half, rolling_wrap(j0 + k, nb));
     }
     sum->in_defect = in_defect;
 }
@@ -345,7 +365,7 @@ ROLLING_INLINE static inline int rolling_contact_turned(const double *p, const r
     double dt0 = 0;
     if (defect) {
         dt0 = tc - te; /* element 0 from the defect, into [−π, π) */
-        dt0 -= two_pi * floor(dt0 / two_pi + 0.5);
+        dt0 -= two_pi * rolling_floor(dt0 / two_pi + 0.5);
     }
     if (defect && jac)
         rolling_elements(p, g, a, b, dt0, step, 1, 1, &sum);

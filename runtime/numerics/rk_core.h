@@ -414,6 +414,50 @@ static inline int rkc_diverging(const nmk_sys *y, const rkc_state *s, double t, 
     return 0;
 }
 
+/* RK4's sums over the 2n state entries (2n is even) two at a time (GCC and
+   Clang vectors; the compiler vectorises no loop here), the same
+   operations per entry as one at a time, hence the same numbers. */
+#if defined(__GNUC__) || defined(__clang__)
+typedef double rkc_lanes __attribute__((vector_size(16)));
+#endif
+
+/* xs = x + c k: a stage's state. */
+static inline void rkc_stage_sum(int n2, double *xs, const double *x, double c, const double *k)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const rkc_lanes C = {c, c};
+    for (int i = 0; i < n2; i += 2) {
+        rkc_lanes a, b;
+        memcpy(&a, x + i, sizeof a);
+        memcpy(&b, k + i, sizeof b);
+        a = a + C * b;
+        memcpy(xs + i, &a, sizeof a);
+    }
+#else
+    for (int i = 0; i < n2; i++) xs[i] = x[i] + c * k[i];
+#endif
+}
+
+/* x += h6 (k0 + 2 k1 + 2 k2 + k3): the step. */
+static inline void rkc_rk4_sum(int n2, double *x, double h6, double *const k[])
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const rkc_lanes H = {h6, h6};
+    for (int i = 0; i < n2; i += 2) {
+        rkc_lanes a, k0, k1, k2, k3;
+        memcpy(&a, x + i, sizeof a);
+        memcpy(&k0, k[0] + i, sizeof k0);
+        memcpy(&k1, k[1] + i, sizeof k1);
+        memcpy(&k2, k[2] + i, sizeof k2);
+        memcpy(&k3, k[3] + i, sizeof k3);
+        a += H * (k0 + 2 * k1 + 2 * k2 + k3);
+        memcpy(x + i, &a, sizeof a);
+    }
+#else
+    for (int i = 0; i < n2; i++) x[i] += h6 * (k[0][i] + 2 * k[1][i] + 2 * k[2][i] + k[3][i]);
+#endif
+}
+
 /* One classic RK4 step from t to t_end on s->x, the last stage at t_end
    from the side end_side; the elements' outputs at its start are checked
    for divergence. */
@@ -426,7 +470,7 @@ static inline int rkc_rk4_advance(const nmk_sys *y, rkc_state *s, double t, doub
     for (int st = 0; st < 4; st++) {
         const double *xin = s->x;
         if (st > 0) {
-            for (int i = 0; i < n2; i++) s->xs[i] = s->x[i] + cw[st] * h * s->k[st - 1][i];
+            rkc_stage_sum(n2, s->xs, s->x, cw[st] * h, s->k[st - 1]);
             xin = s->xs;
         }
         int rc = rkc_rhs(y, s, st == 3 ? t_end : t + cw[st] * h, st == 3 ? end_side : 1, xin,
@@ -434,8 +478,7 @@ static inline int rkc_rk4_advance(const nmk_sys *y, rkc_state *s, double t, doub
         if (rc) return rc == -2 ? rkc_beyond(y, s, t, err, errsize) : rkc_fail(s, t, err, errsize);
         if (st == 0 && rkc_diverging(y, s, t, err, errsize)) return -1;
     }
-    for (int i = 0; i < n2; i++)
-        s->x[i] += h / 6 * (s->k[0][i] + 2 * s->k[1][i] + 2 * s->k[2][i] + s->k[3][i]);
+    rkc_rk4_sum(n2, s->x, h / 6, s->k);
     return 0;
 }
 
