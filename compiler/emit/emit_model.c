@@ -804,7 +804,8 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
             snprintf(call, sizeof call,
                      "        const double tc = %s(%s, &mo);\n"
                      "        if (!(gen_turn[%d].tc == tc)) gen_turn[%d] = rolling_turn_at(tc);\n"
-                     "        int c = %s_turned(%s, &mo, gen_turn[%d], f, dq, dv, o);\n",
+                     "        int c = %s_turned(%s, &mo, gen_turn[%d], f, dq, dv,\n"
+                     "            out ? o : NULL);\n",
                      k->id == LAW_ROLLING ? "rolling_cage_angle" : "rolling_pair_cage_angle",
                      prm ? prm : dp, slot, slot, k->kernel_name, prm ? prm : dp, slot);
         else

@@ -128,7 +128,10 @@ static inline double rolling_ninth_root(double d)
     if (!(d >= 0x1p-1000 && d <= 0x1p+1000)) return pow(d, 1.0 / 9.0); /* y⁹ stays normal */
     uint64_t bits;
     memcpy(&bits, &d, sizeof bits);
-    const int e = (int)(bits >> 52) - 1023, k = (e >= 0 ? e : e - 8) / 9, r = e - 9 * k;
+    /* k = floor(e / 9) for e = eb − 1023, eb the biased exponent (in 23 … 2023
+       here): (eb + 3) / 9 − 114, a division of a non-negative number */
+    const unsigned eb = (unsigned)(bits >> 52);
+    const int e = (int)eb - 1023, k = (int)((eb + 3) / 9) - 114, r = e - 9 * k;
     bits = (bits & 0x000fffffffffffffull) | 0x3ff0000000000000ull;
     double m, scale;
     memcpy(&m, &bits, sizeof m);
@@ -297,14 +300,27 @@ ROLLING_INLINE static inline void rolling_elements(const double *p, const rollin
     const double K = p[ROLLING_STIFFNESS], n = p[ROLLING_EXPONENT], depth = p[ROLLING_DEFECT_DEPTH];
     const int nb = g->nb;
     double fa = 0, fb = 0, jaa = 0, jab = 0, jbb = 0, dd[64];
-    int loaded = 0, in_defect = 0;
+    int loaded = 0, in_defect = 0, held[3] = {-1, -1, -1};
+    if (defect) { /* the three elements nearest the defect, those it holds */
+        int j0 = (int)rolling_floor(-dt0 / step + 0.5);
+        for (int k = -1; k <= 1; k++) {
+            const int j = rolling_wrap(j0 + k, nb);
+            if (rolling_in_defect(dt0, step, half, j)) held[k + 1] = j, in_defect = 1;
+        }
+    }
+    /* with h < Δ only those can be in it (any other is 1.5 Δ or more away) */
+    const int near = half < step;
     for (int j0 = 0; j0 < nb; j0 += 64) {
         const int m = nb - j0 < 64 ? nb - j0 : 64;
         for (uint64_t set = rolling_compressed(g, j0, m, a, b, gap, dd); set; set &= set - 1) {
             const int j = j0 + rolling_lowest_bit(set);
             const double c = g->c[j], s = g->s[j];
             double d = dd[j - j0];
-            if (defect && rolling_in_defect(dt0, step, half, j) && !((d -= depth) > 0)) continue;
+            if (defect &&
+                (near ? (j == held[0]) | (j == held[1]) | (j == held[2])
+                      : rolling_in_defect(dt0, step, half, j)) &&
+                !((d -= depth) > 0))
+                continue;
             double r = rolling_power_less_one(d, n), F = K * (d * r);
             fa -= F * c, fb -= F * s;
             if (jac) {
@@ -316,11 +332,6 @@ ROLLING_INLINE static inline void rolling_elements(const double *p, const rollin
     }
     sum->fa = fa, sum->fb = fb, sum->jaa = jaa, sum->jab = jab, sum->jbb = jbb;
     sum->loaded = loaded;
-    if (defect) {
-        int j0 = (int)rolling_floor(-dt0 / step + 0.5);
-        for (int k = -1; k <= 1; k++)
-            in_defect |= rolling_in_defect(dt0, step, half, rolling_wrap(j0 + k, nb));
-    }
     sum->in_defect = in_defect;
 }
 
@@ -344,7 +355,8 @@ static inline rolling_turn rolling_turn_at(double tc)
 
 /* The elements on the relative motion q, v of the inner ring in the outer,
    the cage at turn.tc and the defect at te, the cage geometry g (NULL, or
-   one for another N_b: made here): force on the inner ring, and its
+   one for another N_b: made here): force on the inner ring, the defect's
+   impact imp (outputs 6 and 7), the outputs if out is not NULL, and the
    Jacobians if jac (law_motion.jacobian: otherwise dfdq and dfdv are not
    written).  The sums in the cage's frame turn back by θ_c: f = −c v +
    R (f_a, f_b), J = R J_c Rᵀ, with turn.cs, turn.sn. */
@@ -352,7 +364,7 @@ ROLLING_INLINE static inline int rolling_contact_turned(const double *p, const r
                                                         const double q[2], const double v[2],
                                                         rolling_turn turn, double te, int jac,
                                                         double f[2], double dfdq[4], double dfdv[4],
-                                                        double out[ROLLING_NOUT])
+                                                        double out[ROLLING_NOUT], double imp[2])
 {
     const double c = p[ROLLING_DAMPING];
     const int nb = (int)p[ROLLING_ELEMENTS], defect = p[ROLLING_DEFECT] != 0;
@@ -387,13 +399,16 @@ ROLLING_INLINE static inline int rolling_contact_turned(const double *p, const r
     /* the impact, −A (cos θ_e, sin θ_e): away from the defect, as the
        loaded elements push */
     const double A = sum.in_defect ? p[ROLLING_DEFECT_FORCE] : 0;
-    out[0] = f[0], out[1] = f[1], out[2] = sum.loaded, out[3] = tc;
-    out[4] = f[0], out[5] = f[1];
-    out[6] = out[7] = 0;
+    imp[0] = imp[1] = 0;
     if (A != 0) {
         double ce, se;
         angle_sincos(te, &se, &ce);
-        out[6] = -A * ce, out[7] = -A * se;
+        imp[0] = -A * ce, imp[1] = -A * se;
+    }
+    if (out) {
+        out[0] = f[0], out[1] = f[1], out[2] = sum.loaded, out[3] = tc;
+        out[4] = f[0], out[5] = f[1];
+        out[6] = imp[0], out[7] = imp[1];
     }
     return sum.loaded > 0;
 }
@@ -404,7 +419,9 @@ ROLLING_INLINE static inline int rolling_contact(const double *p, const rolling_
                                                  double te, int jac, double f[2], double dfdq[4],
                                                  double dfdv[4], double out[ROLLING_NOUT])
 {
-    return rolling_contact_turned(p, g, q, v, rolling_turn_at(tc), te, jac, f, dfdq, dfdv, out);
+    double imp[2];
+    return rolling_contact_turned(p, g, q, v, rolling_turn_at(tc), te, jac, f, dfdq, dfdv, out,
+                                  imp);
 }
 
 /* A bearing to ground: the cage angle θ_c from the rotor's θ. */
@@ -415,7 +432,8 @@ static inline double rolling_cage_angle(const double *p, const law_motion *mo)
 }
 
 /* A bearing to ground, the outer ring still, with the cage's turn at
-   rolling_cage_angle (rolling_force: the kernel that turns it). */
+   rolling_cage_angle (rolling_force: the kernel that turns it); out may be
+   NULL (no outputs asked for). */
 ROLLING_INLINE static inline int rolling_force_turned(const double *p, const law_motion *mo,
                                                       rolling_turn turn, double *f, double *dfdq,
                                                       double *dfdv, double *out)
@@ -423,10 +441,11 @@ ROLLING_INLINE static inline int rolling_force_turned(const double *p, const law
     const double theta = mo->theta;
     double te = p[ROLLING_DEFECT] == ROLLING_INNER ? theta + p[ROLLING_DEFECT_ANGLE]
                                                    : p[ROLLING_DEFECT_ANGLE];
+    double imp[2];
     int c = rolling_contact_turned(p, mo->ctx, mo->q, mo->v, turn, te, mo->jacobian, f, dfdq, dfdv,
-                                   out);
-    f[0] += out[6], f[1] += out[7]; /* the rotor takes the impact (the checker allows no other) */
-    out[0] = f[0], out[1] = f[1];
+                                   out, imp);
+    f[0] += imp[0], f[1] += imp[1]; /* the rotor takes the impact (the checker allows no other) */
+    if (out) out[0] = f[0], out[1] = f[1];
     return c;
 }
 
@@ -452,7 +471,8 @@ static inline double rolling_pair_cage_angle(const double *p, const law_motion *
     return (mo->theta * Ri + mo->theta2 * Ro) / (Ri + Ro) + p[ROLLING_CAGE_ANGLE];
 }
 
-/* rolling_pair_force with the cage's turn at rolling_pair_cage_angle. */
+/* rolling_pair_force with the cage's turn at rolling_pair_cage_angle; out
+   may be NULL (no outputs asked for). */
 ROLLING_INLINE static inline int rolling_pair_force_turned(const double *p, const law_motion *mo,
                                                            rolling_turn turn, double *f,
                                                            double *dfdq, double *dfdv, double *out)
@@ -461,7 +481,8 @@ ROLLING_INLINE static inline int rolling_pair_force_turned(const double *p, cons
     double dq[2] = {q[0] - q[2], q[1] - q[3]}, dv[2] = {v[0] - v[2], v[1] - v[3]};
     double te = (p[ROLLING_DEFECT] == ROLLING_INNER ? theta_i : theta_o) + p[ROLLING_DEFECT_ANGLE];
     double f1[2], J[4], Jv[4];
-    int c = rolling_contact_turned(p, mo->ctx, dq, dv, turn, te, mo->jacobian, f1, J, Jv, out);
+    double imp[2];
+    int c = rolling_contact_turned(p, mo->ctx, dq, dv, turn, te, mo->jacobian, f1, J, Jv, out, imp);
     if (mo->jacobian)
         law_two_port(f1, J, Jv, f, dfdq, dfdv);
     else
@@ -469,8 +490,9 @@ ROLLING_INLINE static inline int rolling_pair_force_turned(const double *p, cons
     /* the impact on the rings asked for: both (equal and opposite, the
        default) or one alone (the synchronous-impact paper: the LP rotor) */
     const int on = (int)p[ROLLING_IMPACT_ON];
-    if (on != ROLLING_IMPACT_OUTER) f[0] += out[6], f[1] += out[7];
-    if (on != ROLLING_IMPACT_INNER) f[2] -= out[6], f[3] -= out[7];
+    if (on != ROLLING_IMPACT_OUTER) f[0] += imp[0], f[1] += imp[1];
+    if (on != ROLLING_IMPACT_INNER) f[2] -= imp[0], f[3] -= imp[1];
+    if (!out) return c;
     if (on == ROLLING_IMPACT_OUTER) out[6] = out[7] = 0; /* none on the inner ring */
     out[0] = f[0], out[1] = f[1];
     return c;
