@@ -293,6 +293,11 @@ whirl_codegen_test(reduced ${CG}/reduced.rotor "transient;sweep")
 # a DP5(4) sweep on a reduced model (reduce modes 8)
 whirl_codegen_test(rk_rub ${CG}/rk_rub.rotor "transient;sweep")
 whirl_codegen_test(reduced_rk ${CG}/reduced_rk.rotor "transient;sweep")
+# RK4's written-out right-hand side keeps the products of entries that are 0
+# but set at run time; issue 14's 20-roller dual rotor by RK4 (shared cage
+# turns, a defect)
+whirl_codegen_test(rk_zero ${CG}/rk_zero.rotor "transient" "-DSETS=cb=300N*s/m")
+whirl_codegen_test(intershaft_rk ${CG}/intershaft_rk.rotor "transient")
 # maneuvers: a rigid rotor in a profiled turn, and an FE dual rotor with
 # torsion, a pedestal and a rub in a profiled turn with pitch and roll rates
 whirl_codegen_test(maneuver_turn ${CMAKE_SOURCE_DIR}/models/maneuver_turn.rotor "transient")

@@ -391,10 +391,87 @@ static void compressed_pairs(void)
     CHECK(none > 100 && many > 10); /* both ends were reached */
 }
 
+/* A defect's elements (2026-12-18): the three nearest the defect found
+   before the loop, and where the defect's half-angle h is below the pitch
+   Δ only they tested for it (rolling_elements), against the loop one
+   element at a time with each element's angle tested, written out here
+   with the C library's floor and modulo: force, loaded count and impact
+   bit for bit, for every N_b, h from Δ/50 to 3Δ (both branches), inner
+   and outer defects, balls and rollers.  The _turned entry points with
+   rolling_turn_at and no outputs give the same force; rolling_floor and
+   rolling_wrap are floor and the double modulo. */
+static void defect_elements(void)
+{
+    int cases = 0, same = 0, held = 0;
+    for (int nb = 3; nb <= ROLLING_MAX_ELEMENTS; nb++)
+        for (int i = 0; i < 10; i++, cases++) {
+            const double n = i % 2 ? 1.5 : 10.0 / 9.0, K = 1e9, gap = 2e-6, r = 3e-6 + 1e-6 * i;
+            const double step = 6.283185307179586 / nb,
+                         half = step * (i < 5 ? 0.02 + 0.2 * i : i - 6);
+            const double depth = 1e-6, A = 40;
+            double p[ROLLING_NPARAM] = {gap, K,         n,     nb,   0.02,    0.03, 0.1 * i,
+                                        50,  1 + i % 2, depth, half, 0.3 * i, A,    0};
+            const double th = 3.7 * nb + 0.61 * i, ph = 0.29 * nb * i;
+            double q[2] = {r * cos(ph), r * sin(ph)}, v[2] = {1e-3, -2e-3}, f[2], J[4], Jv[4],
+                   o[ROLLING_NOUT], f2[2];
+            law_motion mo = {.q = q, .v = v, .omega = 100, .theta = th, .jacobian = 0};
+            rolling_force(p, &mo, f, J, Jv, NULL, o);
+            rolling_force_turned(p, &mo, rolling_turn_at(rolling_cage_angle(p, &mo)), f2, J, Jv,
+                                 NULL);
+            rolling_cage g;
+            rolling_cage_make(nb, &g);
+            double cs, sn, tc = th * p[4] / (p[4] + p[5]) + p[6];
+            const double te = p[8] == ROLLING_INNER ? th + p[11] : p[11];
+            angle_sincos(tc, &sn, &cs);
+            const double a = q[0] * cs + q[1] * sn, b = q[1] * cs - q[0] * sn;
+            double dt0 = tc - te;
+            dt0 -= 6.283185307179586 * floor(dt0 / 6.283185307179586 + 0.5);
+            double fa = 0, fb = 0;
+            int loaded = 0, in = 0;
+            for (int j = 0; j < nb; j++) {
+                double d = a * g.c[j] + b * g.s[j] - gap;
+                if (!(d > 0)) continue;
+                double dt = dt0 + j * step;
+                if (dt >= 3.141592653589793) dt -= 6.283185307179586;
+                if (fabs(dt) < half && !((d -= depth) > 0)) continue;
+                double rr = rolling_power_less_one(d, n), F = K * (d * rr);
+                fa -= F * g.c[j], fb -= F * g.s[j];
+                loaded++;
+            }
+            int j0 = (int)floor(-dt0 / step + 0.5);
+            for (int k = -1; k <= 1; k++) {
+                double dt = dt0 + (((j0 + k) % nb + nb) % nb) * step;
+                if (dt >= 3.141592653589793) dt -= 6.283185307179586;
+                in |= fabs(dt) < half;
+            }
+            double rf[2] = {-50 * v[0] + (fa * cs - fb * sn), -50 * v[1] + (fa * sn + fb * cs)};
+            double ce, se, ix = 0, iy = 0;
+            angle_sincos(te, &se, &ce);
+            if (in) ix = -A * ce, iy = -A * se;
+            rf[0] += ix, rf[1] += iy;
+            same += f[0] == rf[0] && f[1] == rf[1] && o[2] == loaded && o[6] == ix && o[7] == iy &&
+                    f2[0] == f[0] && f2[1] == f[1];
+            held += in;
+        }
+    CHECK(same == cases);
+    CHECK(held > cases / 10); /* the defect held an element in many of them */
+    int floors = 0, wraps = 0;
+    for (int i = 0; i < 20000; i++) {
+        const double x = (i - 10000) * 0.37 + 1e-9 * i;
+        floors += rolling_floor(x) == floor(x) && rolling_floor(x + 0.5) == floor(x + 0.5);
+        const int j = i % 1000 - 500, nb = 3 + i % 198;
+        wraps += rolling_wrap(j, nb) == (j % nb + nb) % nb;
+    }
+    CHECK(floors == 20000 && wraps == 20000);
+    CHECK(rolling_floor(0x1p+60) == 0x1p+60 && rolling_floor(-2.5) == -3 &&
+          isnan(rolling_floor(NAN)));
+}
+
 int main(void)
 {
     pitch_table();
     compressed_pairs();
+    defect_elements();
     powers();
     ninth_root();
     cage_recurrence();
