@@ -605,21 +605,55 @@ static void write_gather(FILE *f, const nl_inst *in, int m, const char *x, const
     }
 }
 
-/* fS += Tᵀ f over the element's positions in S (nl_port_scatter_force), its
-   nonzero terms only, as write_gather. */
-static void write_scatter(FILE *f, const nl_inst *in, int m)
+/* Up to this many entries of S, gen_nl_eval sums the forces on them in
+   locals fs0, fs1, … (stored into fS before it returns) rather than in
+   fS, which the compiler must load and store at every term (fS may alias
+   q and v): about 250 instructions of a 20-roller dual rotor's RK4 step. */
+enum { EMIT_FS_LOCALS = 32 };
+
+/* The sums' start: fS cleared, or its locals at +0. */
+static void write_fs_start(FILE *f, int ns)
 {
+    if (ns > EMIT_FS_LOCALS || ns == 0) {
+        fprintf(f, "    memset(fS, 0, (size_t)GEN_NS * sizeof *fS);\n");
+        return;
+    }
+    fprintf(f, "    double ");
+    for (int j = 0; j < ns; j++) fprintf(f, "%sfs%d = 0", j ? ", " : "", j);
+    fprintf(f, ";\n");
+}
+
+/* The locals into fS (before a return: as nl_eval leaves fS), or nothing. */
+static void write_fs_out(FILE *f, int ns, const char *indent)
+{
+    if (ns > EMIT_FS_LOCALS || ns == 0) return;
+    fprintf(f, "%s", indent);
+    for (int j = 0; j < ns; j++) fprintf(f, "%sfS[%d] = fs%d", j ? ", " : "", j, j);
+    fprintf(f, ";\n");
+}
+
+/* fS += Tᵀ f over the element's positions in S (nl_port_scatter_force), its
+   nonzero terms only, as write_gather: fS[s] += 0 + Σ t f_r, without the
+   0 where the sum is in a local (it starts at +0 and adds, so it is never
+   −0, and then fs + (0 + x) = fs + x for every x). */
+static void write_scatter(FILE *f, const nl_inst *in, int m, int ns)
+{
+    const int local = ns <= EMIT_FS_LOCALS;
     for (int j = 0; j < in->ndof; j++) {
         int any = 0;
         for (int r = 0; r < m; r++) any |= in->T[r * NL_MAX_ELDOF + j] != 0.0;
         if (!any) continue;
-        fprintf(f, "        fS[%d] += 0.0", in->s[j]);
+        if (local)
+            fprintf(f, "        fs%d +=", in->s[j]);
+        else
+            fprintf(f, "        fS[%d] += 0.0", in->s[j]);
+        const char *plus = local ? " " : " + ";
         for (int r = 0; r < m; r++) {
             double t = in->T[r * NL_MAX_ELDOF + j];
             if (t == 1.0)
-                fprintf(f, " + f[%d]", r);
+                fprintf(f, "%sf[%d]", plus, r), plus = " + ";
             else if (t != 0.0)
-                fprintf(f, " + %a * f[%d]", t, r);
+                fprintf(f, "%s%a * f[%d]", plus, t, r), plus = " + ";
         }
         fprintf(f, ";\n");
     }
@@ -734,6 +768,23 @@ static const char *write_rolling_params(FILE *f, const emit_job *job, int e, con
     return write_folded_params(f, job, e, k, "Pr", "ROLLING_NPARAM");
 }
 
+/* A non-finite force of element e (m values in f) stops the evaluation
+   (nl_eval's test): for m ≥ 2 in one test, 0 f_0 + 0 f_1 + … is ±0 when
+   all are finite and NaN when one is not. */
+static void write_finite_check(FILE *f, int m, int e, int ns)
+{
+    if (m >= 2) {
+        fprintf(f, "        if (!(0.0 * f[0]");
+        for (int r = 1; r < m; r++) fprintf(f, " + 0.0 * f[%d]", r);
+        fprintf(f, " == 0.0)) {\n");
+    } else {
+        fprintf(f, "        if (!isfinite(f[0])) {\n");
+    }
+    fprintf(f, "            if (bad) *bad = %d;\n", e);
+    write_fs_out(f, ns, "            ");
+    fprintf(f, "            return NMK_NOT_FINITE;\n        }\n");
+}
+
 /* gen_nl_eval, or (statics) gen_nl_static: the same without the
    unbalances' lateral–torsional couplings, as runtime/statics_nl.c's
    sta_static_elements. */
@@ -750,12 +801,12 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
             "    int contacts = 0, beyond = -1;\n"
             "    (void)d, (void)t, (void)q, (void)v, (void)a, (void)w, (void)al, (void)th;\n"
             "    (void)out, (void)bad;\n"
-            "    memset(fS, 0, (size_t)GEN_NS * sizeof *fS);\n"
             "    if (Jq) memset(Jq, 0, (size_t)GEN_NS * GEN_NS * sizeof *Jq);\n"
             "    if (Jv) memset(Jv, 0, (size_t)GEN_NS * GEN_NS * sizeof *Jv);\n"
             "    if (Ja) memset(Ja, 0, (size_t)GEN_NS * GEN_NS * sizeof *Ja);\n",
             statics ? ", for the static start: without the unbalances' couplings" : "",
             statics ? "gen_nl_static" : "gen_nl_eval");
+    write_fs_start(f, s->nl.ns);
     int switched = 0; /* an event enables or disables an element */
     for (int i = 0; i < s->ir->nevents; i++) switched |= s->ir->events[i].target == IR_EVENT_ENABLE;
     for (int e = 0; e < s->nl.count; e++) {
@@ -826,24 +877,25 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
             "= al[%d],\n"
             "                               .theta = th[%d], .theta2 = th[%d], .t = t, .ctx "
             "= %s};\n"
-            "%s"
-            "        for (int r = 0; r < %d; r++)\n"
-            "            if (!isfinite(f[r])) {\n                if (bad) *bad = %d;\n"
-            "                return NMK_NOT_FINITE;\n            }\n"
-            "        if (c == LAW_BEYOND && beyond < 0) beyond = %d;\n"
-            "        if (c == LAW_BEYOND) c = 1;\n"
-            "        if (out) memcpy(out + %d * GEN_OUT, o, %d * sizeof *o);\n"
-            "        if (Jq && c) nl_port_scatter_jacobian(T, s, %d, %d, GEN_NS, dq, dv, Jq, "
-            "Jv);\n",
+            "%s",
             clear ? "    " : "", inertia ? "pa" : "NULL", in->rotor, in->rotor, in->rotor,
-            in->rotor2, ctx, call, m, e, e, e, k->nout, in->ndof, m);
+            in->rotor2, ctx, call);
+        write_finite_check(f, m, e, s->nl.ns);
+        fprintf(f,
+                "        if (c == LAW_BEYOND && beyond < 0) beyond = %d;\n"
+                "        if (c == LAW_BEYOND) c = 1;\n"
+                "        if (out) memcpy(out + %d * GEN_OUT, o, %d * sizeof *o);\n"
+                "        if (Jq && c) nl_port_scatter_jacobian(T, s, %d, %d, GEN_NS, dq, dv, Jq, "
+                "Jv);\n",
+                e, e, k->nout, in->ndof, m);
         if (clear) fprintf(f, "        }\n");
-        write_scatter(f, in, m);
+        write_scatter(f, in, m, s->nl.ns);
         if (inertia)
             fprintf(f, "        if (Ja && c) nl_port_scatter_one(T, s, %d, %d, GEN_NS, da, Ja);\n",
                     in->ndof, m);
         fprintf(f, "        contacts += c;\n    }\n");
     }
+    write_fs_out(f, s->nl.ns, "    ");
     fprintf(f, "    if (beyond >= 0) {\n        if (bad) *bad = beyond;\n        return "
                "NMK_BEYOND;\n    }\n"
                "    return contacts;\n}\n\n");

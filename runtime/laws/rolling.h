@@ -238,17 +238,20 @@ static inline int rolling_in_defect(double dt0, double step, double half, int j)
 typedef double rolling_lanes2 __attribute__((vector_size(16)));
 typedef long long rolling_lanes __attribute__((vector_size(16)));
 
-/* The elements j0 … j0 + m − 1 (m ≤ 64) that are compressed, bit j − j0
-   set where δ_j = a c_j + b s_j − γ > 0, and δ_j into d[j − j0]: two
-   elements a pass, the same operations in the same order as one at a
-   time, hence the same δ_j (an odd N_b's last pass reads the cage's zero
-   entry N_b, whose bit is cleared).  Most elements are not compressed
-   (the bearing's load is carried by an arc of them), so the loop over the
-   loaded ones (rolling_elements) visits only those, in the order of j. */
+/* The elements j0 … j0 + m − 1 (m ≤ 64) that may be compressed, bit j − j0
+   set where δ_j = a c_j + b s_j − γ has its sign bit clear (with SSE2:
+   the sign bits are what movmskpd reads, with no compare; δ_j > 0 and
+   also δ_j = +0 or a NaN, which the caller tests away; without SSE2
+   δ_j > 0), and δ_j into d[j − j0]: two elements a pass, the same
+   operations in the same order as one at a time, hence the same δ_j (an
+   odd N_b's last pass reads the cage's zero entry N_b, whose bit is
+   cleared).  Most elements are not compressed (the bearing's load is
+   carried by an arc of them), so the loop over the loaded ones
+   (rolling_elements) visits only those, in the order of j. */
 static inline uint64_t rolling_compressed(const rolling_cage *g, int j0, int m, double a, double b,
                                           double gap, double *d)
 {
-    const rolling_lanes2 A = {a, a}, B = {b, b}, G = {gap, gap}, Z = {0, 0};
+    const rolling_lanes2 A = {a, a}, B = {b, b}, G = {gap, gap};
     uint64_t set = 0;
     for (int j = 0; j < m; j += 2) {
         rolling_lanes2 c, s;
@@ -257,12 +260,16 @@ static inline uint64_t rolling_compressed(const rolling_cage *g, int j0, int m, 
         const rolling_lanes2 dj = A * c + B * s - G;
         memcpy(d + j, &dj, sizeof dj);
 #ifdef __SSE2__
-        set |= (uint64_t)_mm_movemask_pd(_mm_cmpgt_pd((__m128d)dj, (__m128d)Z)) << j;
+        set |= (uint64_t)_mm_movemask_pd((__m128d)dj) << j; /* the negative ones */
 #else
+        const rolling_lanes2 Z = {0, 0};
         const rolling_lanes pos = dj > Z;
         set |= (uint64_t)((pos[0] & 1) | (pos[1] & 2)) << j;
 #endif
     }
+#ifdef __SSE2__
+    set = ~set;
+#endif
     return m < 64 ? set & ((UINT64_C(1) << m) - 1) : set;
 }
 
@@ -316,6 +323,7 @@ ROLLING_INLINE static inline void rolling_elements(const double *p, const rollin
             const int j = j0 + rolling_lowest_bit(set);
             const double c = g->c[j], s = g->s[j];
             double d = dd[j - j0];
+            if (!(d > 0)) continue; /* +0 or a NaN (rolling_compressed) */
             if (defect &&
                 (near ? (j == held[0]) | (j == held[1]) | (j == held[2])
                       : rolling_in_defect(dt0, step, half, j)) &&
