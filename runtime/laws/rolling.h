@@ -253,6 +253,7 @@ static inline uint64_t rolling_compressed(const rolling_cage *g, int j0, int m, 
 {
     const rolling_lanes2 A = {a, a}, B = {b, b}, G = {gap, gap};
     uint64_t set = 0;
+#pragma GCC unroll 32
     for (int j = 0; j < m; j += 2) {
         rolling_lanes2 c, s;
         memcpy(&c, g->c + j0 + j, sizeof c);

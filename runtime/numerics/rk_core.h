@@ -426,6 +426,7 @@ static inline void rkc_stage_sum(int n2, double *xs, const double *x, double c, 
 {
 #if defined(__GNUC__) || defined(__clang__)
     const rkc_lanes C = {c, c};
+#pragma GCC unroll 12
     for (int i = 0; i < n2; i += 2) {
         rkc_lanes a, b;
         memcpy(&a, x + i, sizeof a);
@@ -443,6 +444,7 @@ static inline void rkc_rk4_sum(int n2, double *x, double h6, double *const k[])
 {
 #if defined(__GNUC__) || defined(__clang__)
     const rkc_lanes H = {h6, h6};
+#pragma GCC unroll 12
     for (int i = 0; i < n2; i += 2) {
         rkc_lanes a, k0, k1, k2, k3;
         memcpy(&a, x + i, sizeof a);
@@ -537,6 +539,7 @@ static inline int rkc_rk4_step(const nmk_sys *y, rkc_state *s, char *err, size_t
         if (rkc_rk4_advance(y, s, a, b, -1, err, errsize)) return -1;
     if (rkc_rk4_advance(y, s, a, end, end_side, err, errsize)) return -1;
     double sum = 0;
+#pragma GCC unroll 16
     for (int i = 0; i < n2; i++) sum += s->x[i];
     s->t_last = t;
     s->h_last = h;
