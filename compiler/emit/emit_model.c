@@ -791,9 +791,13 @@ static void write_finite_check(FILE *f, int m, int e, int ns)
 static void write_eval(FILE *f, const emit_job *job, int statics)
 {
     const ts_system *s = &job->sys;
+    if (!statics) /* the body, inlined into gen_nl_eval and RK's gen_rk_nonlinear */
+        fprintf(f, "#if defined(__GNUC__) || defined(__clang__)\n"
+                   "#define GEN_NL_INLINE __attribute__((always_inline)) inline\n#else\n"
+                   "#define GEN_NL_INLINE inline\n#endif\n");
     fprintf(f,
             "/* The nonlinear elements (runtime/nlel.c's nl_eval, element by element)%s. */\n"
-            "static int %s(void *ctx, double t, const double *q, const double *v,\n"
+            "static %sint %s(void *ctx, double t, const double *q, const double *v,\n"
             "                       const double *a, const double *w, const double *al,\n"
             "                       const double *th, double *fS, double *Jq, double *Jv,\n"
             "                       double *Ja, double *out, int *bad)\n{\n"
@@ -805,7 +809,7 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
             "    if (Jv) memset(Jv, 0, (size_t)GEN_NS * GEN_NS * sizeof *Jv);\n"
             "    if (Ja) memset(Ja, 0, (size_t)GEN_NS * GEN_NS * sizeof *Ja);\n",
             statics ? ", for the static start: without the unbalances' couplings" : "",
-            statics ? "gen_nl_static" : "gen_nl_eval");
+            statics ? "" : "GEN_NL_INLINE ", statics ? "gen_nl_static" : "gen_nl_body");
     write_fs_start(f, s->nl.ns);
     int switched = 0; /* an event enables or disables an element */
     for (int i = 0; i < s->ir->nevents; i++) switched |= s->ir->events[i].target == IR_EVENT_ENABLE;
@@ -899,6 +903,13 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
     fprintf(f, "    if (beyond >= 0) {\n        if (bad) *bad = beyond;\n        return "
                "NMK_BEYOND;\n    }\n"
                "    return contacts;\n}\n\n");
+    if (!statics)
+        fprintf(f, "static int gen_nl_eval(void *ctx, double t, const double *q, const double *v,\n"
+                   "                       const double *a, const double *w, const double *al,\n"
+                   "                       const double *th, double *fS, double *Jq, double *Jv,\n"
+                   "                       double *Ja, double *out, int *bad)\n{\n"
+                   "    return gen_nl_body(ctx, t, q, v, a, w, al, th, fS, Jq, Jv, Ja, out, "
+                   "bad);\n}\n\n");
 }
 
 /* What the static start's Newton needs where K alone is singular

@@ -211,9 +211,19 @@ static inline void rkc_small_accel(const nmk_sys *y, const rkc_state *s, const d
    less terms that are exact zeros, so the same numbers for finite motion
    (docs/codegen.md). */
 static inline int gen_rk_accel(const rkc_state *s, const double *q, const double *v, double *acc);
+/* Its nonlinear forces: y->nonlinear's body inlined, without the
+   acceleration and the Jacobians (the same code, so the same numbers). */
+static inline int gen_rk_nonlinear(void *ctx, double t, const double *q, const double *v,
+                                   const double *w, const double *al, const double *th, double *fS,
+                                   double *out, int *bad);
 #define rkc_written_accel(s, q, v, acc) gen_rk_accel(s, q, v, acc)
+#define rkc_nonlinear(y, s, t, q, v, out, bad)                                                     \
+    gen_rk_nonlinear((s)->mat.ctx, t, q, v, (s)->w, (s)->alpha, (s)->theta, (s)->fS, out, bad)
 #else
 #define rkc_written_accel(s, q, v, acc) 0
+#define rkc_nonlinear(y, s, t, q, v, out, bad)                                                     \
+    (y)->nonlinear((s)->mat.ctx, t, q, v, NULL, (s)->w, (s)->alpha, (s)->theta, (s)->fS, NULL,     \
+                   NULL, NULL, out, bad)
 #endif
 
 /* The right-hand side of a small model (rkc_small) once the speeds and
@@ -228,8 +238,7 @@ static inline int rkc_rhs_small(const nmk_sys *y, rkc_state *s, double t, const 
         s->has_D = 1;
     }
     if (y->nel > 0) {
-        int bad = 0, c = y->nonlinear(s->mat.ctx, t, q, v, NULL, s->w, s->alpha, s->theta, s->fS,
-                                      NULL, NULL, NULL, out, &bad);
+        int bad = 0, c = rkc_nonlinear(y, s, t, q, v, out, &bad);
         if (c == NMK_NOT_FINITE) return -1;
         if (c == NMK_BEYOND) return s->beyond = bad, -2;
     }
