@@ -96,14 +96,15 @@ void emit_rk_accel(FILE *f, const emit_job *job)
 {
     const ts_system *s = &job->sys;
     int n = s->n, all = matrices_settable(job);
-    fprintf(f, "/* rk_core.h's nonlinear forces of a small model: gen_nl_eval's body inlined\n"
-               "   with no acceleration and no Jacobians (compiler/emit/emit_rk.c). */\n"
-               "static inline int gen_rk_nonlinear(void *ctx, double t, const double *q,\n"
-               "                                   const double *v, const double *w,\n"
-               "                                   const double *al, const double *th, double *fS,\n"
-               "                                   double *out, int *bad)\n{\n"
-               "    return gen_nl_body(ctx, t, q, v, NULL, w, al, th, fS, NULL, NULL, NULL, out, "
-               "bad);\n}\n\n");
+    fprintf(f,
+            "/* rk_core.h's nonlinear forces of a small model: gen_nl_eval's body inlined\n"
+            "   with no acceleration and no Jacobians (compiler/emit/emit_rk.c). */\n"
+            "static GEN_NL_INLINE int gen_rk_nonlinear(void *ctx, double t, const double *q,\n"
+            "                                   const double *v, const double *w,\n"
+            "                                   const double *al, const double *th, double *fS,\n"
+            "                                   double *out, int *bad)\n{\n"
+            "    return gen_nl_body(ctx, t, q, v, NULL, w, al, th, fS, NULL, NULL, NULL, out, "
+            "bad);\n}\n\n");
     fprintf(f, "/* rk_core.h's v̇ of a small model, written out (compiler/emit/emit_rk.c). */\n"
                "static inline int gen_rk_accel(const rkc_state *s, const double *q, const "
                "double *v,\n                               double *acc)\n{\n");
