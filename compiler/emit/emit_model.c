@@ -7,6 +7,7 @@
  * solver starts from exactly the interpreter's values.
  */
 #include "compiler/emit/emit.h"
+#include "compiler/emit/emit_rk.h"
 
 #include "runtime/base/hash.h"
 #include "runtime/laws/maneuver.h"
@@ -604,21 +605,55 @@ static void write_gather(FILE *f, const nl_inst *in, int m, const char *x, const
     }
 }
 
-/* fS += Tᵀ f over the element's positions in S (nl_port_scatter_force), its
-   nonzero terms only, as write_gather. */
-static void write_scatter(FILE *f, const nl_inst *in, int m)
+/* Up to this many entries of S, gen_nl_eval sums the forces on them in
+   locals fs0, fs1, … (stored into fS before it returns) rather than in
+   fS, which the compiler must load and store at every term (fS may alias
+   q and v): about 250 instructions of a 20-roller dual rotor's RK4 step. */
+enum { EMIT_FS_LOCALS = 32 };
+
+/* The sums' start: fS cleared, or its locals at +0. */
+static void write_fs_start(FILE *f, int ns)
 {
+    if (ns > EMIT_FS_LOCALS || ns == 0) {
+        fprintf(f, "    memset(fS, 0, (size_t)GEN_NS * sizeof *fS);\n");
+        return;
+    }
+    fprintf(f, "    double ");
+    for (int j = 0; j < ns; j++) fprintf(f, "%sfs%d = 0", j ? ", " : "", j);
+    fprintf(f, ";\n");
+}
+
+/* The locals into fS (before a return: as nl_eval leaves fS), or nothing. */
+static void write_fs_out(FILE *f, int ns, const char *indent)
+{
+    if (ns > EMIT_FS_LOCALS || ns == 0) return;
+    fprintf(f, "%s", indent);
+    for (int j = 0; j < ns; j++) fprintf(f, "%sfS[%d] = fs%d", j ? ", " : "", j, j);
+    fprintf(f, ";\n");
+}
+
+/* fS += Tᵀ f over the element's positions in S (nl_port_scatter_force), its
+   nonzero terms only, as write_gather: fS[s] += 0 + Σ t f_r, without the
+   0 where the sum is in a local (it starts at +0 and adds, so it is never
+   −0, and then fs + (0 + x) = fs + x for every x). */
+static void write_scatter(FILE *f, const nl_inst *in, int m, int ns)
+{
+    const int local = ns <= EMIT_FS_LOCALS;
     for (int j = 0; j < in->ndof; j++) {
         int any = 0;
         for (int r = 0; r < m; r++) any |= in->T[r * NL_MAX_ELDOF + j] != 0.0;
         if (!any) continue;
-        fprintf(f, "        fS[%d] += 0.0", in->s[j]);
+        if (local)
+            fprintf(f, "        fs%d +=", in->s[j]);
+        else
+            fprintf(f, "        fS[%d] += 0.0", in->s[j]);
+        const char *plus = local ? " " : " + ";
         for (int r = 0; r < m; r++) {
             double t = in->T[r * NL_MAX_ELDOF + j];
             if (t == 1.0)
-                fprintf(f, " + f[%d]", r);
+                fprintf(f, "%sf[%d]", plus, r), plus = " + ";
             else if (t != 0.0)
-                fprintf(f, " + %a * f[%d]", t, r);
+                fprintf(f, "%s%a * f[%d]", plus, t, r), plus = " + ";
         }
         fprintf(f, ";\n");
     }
@@ -639,6 +674,43 @@ static const char *write_cage(FILE *f, const nl_inst *in)
     for (int j = 0; j < g.nb; j++) fprintf(f, "%s%a", j ? ", " : "", g.s[j]);
     fprintf(f, "}};\n");
     return "(void *)&cage, .jacobian = Jq != NULL";
+}
+
+/* The slot of gen_turn (the cage turns kept, write_turns) that element e
+   shares: the first rolling bearing of its kind on the same rotors with
+   the same radii and cage angle at emit time, whose cage angle it
+   computes with the same arithmetic; −1 for other kinds.  A slot is
+   reused only when its angle is the one asked for, so sharing is a matter
+   of how often it is, never of the values. */
+static int turn_slot(const ts_system *s, int e)
+{
+    const nl_inst *in = &s->nl.el[e];
+    law_kind_id id = in->kind->id;
+    if (id != LAW_ROLLING && id != LAW_ROLLING_PAIR) return -1;
+    for (int o = 0; o < e; o++) {
+        const nl_inst *x = &s->nl.el[o];
+        int same = x->kind->id == id && x->rotor == in->rotor &&
+                   (id == LAW_ROLLING || x->rotor2 == in->rotor2);
+        for (int j = ROLLING_INNER_RADIUS; same && j <= ROLLING_CAGE_ANGLE; j++)
+            same = x->param[j] == in->param[j];
+        if (same) return o;
+    }
+    return e;
+}
+
+/* The rolling bearings' cage turns as last computed, one slot per cage
+   angle (turn_slot), per thread: RK4's stages 2 and 3 share θ_c, its
+   stage 4 is the next step's stage 1, and bearings on one rotor with the
+   same radii share it, so a step of three cages computes 6 turns rather
+   than 4 a stage (docs/performance.md). */
+static void write_turns(FILE *f, const ts_system *s)
+{
+    int any = 0;
+    for (int e = 0; e < s->nl.count; e++) any |= turn_slot(s, e) >= 0;
+    if (!any) return;
+    fprintf(f, "static _Thread_local rolling_turn gen_turn[GEN_NEL] = {");
+    for (int e = 0; e < s->nl.count; e++) fprintf(f, "%s{NAN, 0, 0}", e ? ", " : "");
+    fprintf(f, "};\n\n");
 }
 
 /* Can the solver change the value named expr ("P[0][RUB_CLEARANCE]") at
@@ -696,15 +768,36 @@ static const char *write_rolling_params(FILE *f, const emit_job *job, int e, con
     return write_folded_params(f, job, e, k, "Pr", "ROLLING_NPARAM");
 }
 
+/* A non-finite force of element e (m values in f) stops the evaluation
+   (nl_eval's test): for m ≥ 2 in one test, 0 f_0 + 0 f_1 + … is ±0 when
+   all are finite and NaN when one is not. */
+static void write_finite_check(FILE *f, int m, int e, int ns)
+{
+    if (m >= 2) {
+        fprintf(f, "        if (!(0.0 * f[0]");
+        for (int r = 1; r < m; r++) fprintf(f, " + 0.0 * f[%d]", r);
+        fprintf(f, " == 0.0)) {\n");
+    } else {
+        fprintf(f, "        if (!isfinite(f[0])) {\n");
+    }
+    fprintf(f, "            if (bad) *bad = %d;\n", e);
+    write_fs_out(f, ns, "            ");
+    fprintf(f, "            return NMK_NOT_FINITE;\n        }\n");
+}
+
 /* gen_nl_eval, or (statics) gen_nl_static: the same without the
    unbalances' lateral–torsional couplings, as runtime/statics_nl.c's
    sta_static_elements. */
 static void write_eval(FILE *f, const emit_job *job, int statics)
 {
     const ts_system *s = &job->sys;
+    if (!statics) /* the body, inlined into gen_nl_eval and RK's gen_rk_nonlinear */
+        fprintf(f, "#if defined(__GNUC__) || defined(__clang__)\n"
+                   "#define GEN_NL_INLINE __attribute__((always_inline)) inline\n#else\n"
+                   "#define GEN_NL_INLINE inline\n#endif\n");
     fprintf(f,
             "/* The nonlinear elements (runtime/nlel.c's nl_eval, element by element)%s. */\n"
-            "static int %s(void *ctx, double t, const double *q, const double *v,\n"
+            "static %sint %s(void *ctx, double t, const double *q, const double *v,\n"
             "                       const double *a, const double *w, const double *al,\n"
             "                       const double *th, double *fS, double *Jq, double *Jv,\n"
             "                       double *Ja, double *out, int *bad)\n{\n"
@@ -712,12 +805,12 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
             "    int contacts = 0, beyond = -1;\n"
             "    (void)d, (void)t, (void)q, (void)v, (void)a, (void)w, (void)al, (void)th;\n"
             "    (void)out, (void)bad;\n"
-            "    memset(fS, 0, (size_t)GEN_NS * sizeof *fS);\n"
             "    if (Jq) memset(Jq, 0, (size_t)GEN_NS * GEN_NS * sizeof *Jq);\n"
             "    if (Jv) memset(Jv, 0, (size_t)GEN_NS * GEN_NS * sizeof *Jv);\n"
             "    if (Ja) memset(Ja, 0, (size_t)GEN_NS * GEN_NS * sizeof *Ja);\n",
             statics ? ", for the static start: without the unbalances' couplings" : "",
-            statics ? "gen_nl_static" : "gen_nl_eval");
+            statics ? "" : "GEN_NL_INLINE ", statics ? "gen_nl_static" : "gen_nl_body");
+    write_fs_start(f, s->nl.ns);
     int switched = 0; /* an event enables or disables an element */
     for (int i = 0; i < s->ir->nevents; i++) switched |= s->ir->events[i].target == IR_EVENT_ENABLE;
     for (int e = 0; e < s->nl.count; e++) {
@@ -760,6 +853,20 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
         char dp[32];
         snprintf(dp, sizeof dp, "d->P[%d]", e);
         int clear = k->id == LAW_RUB && prm; /* rub_clear first: out of contact, its zeros */
+        char call[512];
+        int slot = turn_slot(s, e);
+        if (slot >= 0) /* the cage's turn from gen_turn, or into it */
+            snprintf(call, sizeof call,
+                     "        const double tc = %s(%s, &mo);\n"
+                     "        if (!(gen_turn[%d].tc == tc)) gen_turn[%d] = rolling_turn_at(tc);\n"
+                     "        int c = %s_turned(%s, &mo, gen_turn[%d], f, dq, dv,\n"
+                     "            out ? o : NULL);\n",
+                     k->id == LAW_ROLLING ? "rolling_cage_angle" : "rolling_pair_cage_angle",
+                     prm ? prm : dp, slot, slot, k->kernel_name, prm ? prm : dp, slot);
+        else
+            snprintf(call, sizeof call, "        %s = %s(%s, &mo, f, dq, dv, %s, o);\n",
+                     clear ? "    c" : "int c", k->kernel_name, prm ? prm : dp,
+                     inertia ? "da" : "NULL");
         if (clear)
             fprintf(f,
                     "        int c = 0;\n"
@@ -774,28 +881,35 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
             "= al[%d],\n"
             "                               .theta = th[%d], .theta2 = th[%d], .t = t, .ctx "
             "= %s};\n"
-            "        %s = %s(%s, &mo, f, dq, dv, %s, o);\n"
-            "        for (int r = 0; r < %d; r++)\n"
-            "            if (!isfinite(f[r])) {\n                if (bad) *bad = %d;\n"
-            "                return NMK_NOT_FINITE;\n            }\n"
-            "        if (c == LAW_BEYOND && beyond < 0) beyond = %d;\n"
-            "        if (c == LAW_BEYOND) c = 1;\n"
-            "        if (out) memcpy(out + %d * GEN_OUT, o, %d * sizeof *o);\n"
-            "        if (Jq && c) nl_port_scatter_jacobian(T, s, %d, %d, GEN_NS, dq, dv, Jq, "
-            "Jv);\n",
+            "%s",
             clear ? "    " : "", inertia ? "pa" : "NULL", in->rotor, in->rotor, in->rotor,
-            in->rotor2, ctx, clear ? "    c" : "int c", k->kernel_name, prm ? prm : dp,
-            inertia ? "da" : "NULL", m, e, e, e, k->nout, in->ndof, m);
+            in->rotor2, ctx, call);
+        write_finite_check(f, m, e, s->nl.ns);
+        fprintf(f,
+                "        if (c == LAW_BEYOND && beyond < 0) beyond = %d;\n"
+                "        if (c == LAW_BEYOND) c = 1;\n"
+                "        if (out) memcpy(out + %d * GEN_OUT, o, %d * sizeof *o);\n"
+                "        if (Jq && c) nl_port_scatter_jacobian(T, s, %d, %d, GEN_NS, dq, dv, Jq, "
+                "Jv);\n",
+                e, e, k->nout, in->ndof, m);
         if (clear) fprintf(f, "        }\n");
-        write_scatter(f, in, m);
+        write_scatter(f, in, m, s->nl.ns);
         if (inertia)
             fprintf(f, "        if (Ja && c) nl_port_scatter_one(T, s, %d, %d, GEN_NS, da, Ja);\n",
                     in->ndof, m);
         fprintf(f, "        contacts += c;\n    }\n");
     }
+    write_fs_out(f, s->nl.ns, "    ");
     fprintf(f, "    if (beyond >= 0) {\n        if (bad) *bad = beyond;\n        return "
                "NMK_BEYOND;\n    }\n"
                "    return contacts;\n}\n\n");
+    if (!statics)
+        fprintf(f, "static int gen_nl_eval(void *ctx, double t, const double *q, const double *v,\n"
+                   "                       const double *a, const double *w, const double *al,\n"
+                   "                       const double *th, double *fS, double *Jq, double *Jv,\n"
+                   "                       double *Ja, double *out, int *bad)\n{\n"
+                   "    return gen_nl_body(ctx, t, q, v, a, w, al, th, fS, Jq, Jv, Ja, out, "
+                   "bad);\n}\n\n");
 }
 
 /* What the static start's Newton needs where K alone is singular
@@ -852,6 +966,7 @@ static void write_static_start(FILE *f, const emit_job *job)
 static void write_elements(FILE *f, const emit_job *job)
 {
     const ts_system *s = &job->sys;
+    write_turns(f, s);
     write_eval(f, job, 0);
     write_static_start(f, job);
     /* the contacts' stiffness on the diagonal, for RK4's step limit (rk_core.h;
@@ -1215,6 +1330,7 @@ int emit_model(FILE *f, const emit_job *job, char *err, size_t errsize)
     write_tables(f, job);
     write_vary(f, job);
     write_elements(f, job);
+    emit_rk_accel(f, job);
     emit_small(f, job);
     write_events(f, job);
     cold_code(f, 1);

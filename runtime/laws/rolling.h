@@ -128,7 +128,10 @@ static inline double rolling_ninth_root(double d)
     if (!(d >= 0x1p-1000 && d <= 0x1p+1000)) return pow(d, 1.0 / 9.0); /* y⁹ stays normal */
     uint64_t bits;
     memcpy(&bits, &d, sizeof bits);
-    const int e = (int)(bits >> 52) - 1023, k = (e >= 0 ? e : e - 8) / 9, r = e - 9 * k;
+    /* k = floor(e / 9) for e = eb − 1023, eb the biased exponent (in 23 … 2023
+       here): (eb + 3) / 9 − 114, a division of a non-negative number */
+    const unsigned eb = (unsigned)(bits >> 52);
+    const int e = (int)eb - 1023, k = (int)((eb + 3) / 9) - 114, r = e - 9 * k;
     bits = (bits & 0x000fffffffffffffull) | 0x3ff0000000000000ull;
     double m, scale;
     memcpy(&m, &bits, sizeof m);
@@ -201,6 +204,26 @@ typedef struct rolling_sums {
     int loaded, in_defect;
 } rolling_sums;
 
+/* floor(x) by a conversion where |x| < 2⁵² (the C library's call where
+   not, or not finite): the same value, without the call, except +0 for
+   −0 (the callers' arguments are sums with +0.5, never −0). */
+static inline double rolling_floor(double x)
+{
+    if (!(fabs(x) < 0x1p+52)) return floor(x);
+    const double t = (double)(long long)x;
+    return t > x ? t - 1 : t;
+}
+
+/* ((j mod nb) + nb) mod nb, with a compare where j is within nb of
+   [0, nb) (the elements nearest the defect are): the same index. */
+static inline int rolling_wrap(int j, int nb)
+{
+    if (j >= 0 && j < nb) return j;
+    if (j < 0 && j >= -nb) return j + nb;
+    if (j >= nb && j < 2 * nb) return j - nb;
+    return (j % nb + nb) % nb;
+}
+
 /* Element j's angle from the defect, dt0 + jΔ in [−π, π) (dt0, element
    0's, in [−π, π): one turn back at most), within h of it. */
 static inline int rolling_in_defect(double dt0, double step, double half, int j)
@@ -215,18 +238,22 @@ static inline int rolling_in_defect(double dt0, double step, double half, int j)
 typedef double rolling_lanes2 __attribute__((vector_size(16)));
 typedef long long rolling_lanes __attribute__((vector_size(16)));
 
-/* The elements j0 … j0 + m − 1 (m ≤ 64) that are compressed, bit j − j0
-   set where δ_j = a c_j + b s_j − γ > 0, and δ_j into d[j − j0]: two
-   elements a pass, the same operations in the same order as one at a
-   time, hence the same δ_j (an odd N_b's last pass reads the cage's zero
-   entry N_b, whose bit is cleared).  Most elements are not compressed
-   (the bearing's load is carried by an arc of them), so the loop over the
-   loaded ones (rolling_elements) visits only those, in the order of j. */
+/* The elements j0 … j0 + m − 1 (m ≤ 64) that may be compressed, bit j − j0
+   set where δ_j = a c_j + b s_j − γ has its sign bit clear (with SSE2:
+   the sign bits are what movmskpd reads, with no compare; δ_j > 0 and
+   also δ_j = +0 or a NaN, which the caller tests away; without SSE2
+   δ_j > 0), and δ_j into d[j − j0]: two elements a pass, the same
+   operations in the same order as one at a time, hence the same δ_j (an
+   odd N_b's last pass reads the cage's zero entry N_b, whose bit is
+   cleared).  Most elements are not compressed (the bearing's load is
+   carried by an arc of them), so the loop over the loaded ones
+   (rolling_elements) visits only those, in the order of j. */
 static inline uint64_t rolling_compressed(const rolling_cage *g, int j0, int m, double a, double b,
                                           double gap, double *d)
 {
-    const rolling_lanes2 A = {a, a}, B = {b, b}, G = {gap, gap}, Z = {0, 0};
+    const rolling_lanes2 A = {a, a}, B = {b, b}, G = {gap, gap};
     uint64_t set = 0;
+#pragma GCC unroll 32
     for (int j = 0; j < m; j += 2) {
         rolling_lanes2 c, s;
         memcpy(&c, g->c + j0 + j, sizeof c);
@@ -234,12 +261,16 @@ static inline uint64_t rolling_compressed(const rolling_cage *g, int j0, int m, 
         const rolling_lanes2 dj = A * c + B * s - G;
         memcpy(d + j, &dj, sizeof dj);
 #ifdef __SSE2__
-        set |= (uint64_t)_mm_movemask_pd(_mm_cmpgt_pd((__m128d)dj, (__m128d)Z)) << j;
+        set |= (uint64_t)_mm_movemask_pd((__m128d)dj) << j; /* the negative ones */
 #else
+        const rolling_lanes2 Z = {0, 0};
         const rolling_lanes pos = dj > Z;
         set |= (uint64_t)((pos[0] & 1) | (pos[1] & 2)) << j;
 #endif
     }
+#ifdef __SSE2__
+    set = ~set;
+#endif
     return m < 64 ? set & ((UINT64_C(1) << m) - 1) : set;
 }
 
@@ -277,14 +308,28 @@ ROLLING_INLINE static inline void rolling_elements(const double *p, const rollin
     const double K = p[ROLLING_STIFFNESS], n = p[ROLLING_EXPONENT], depth = p[ROLLING_DEFECT_DEPTH];
     const int nb = g->nb;
     double fa = 0, fb = 0, jaa = 0, jab = 0, jbb = 0, dd[64];
-    int loaded = 0, in_defect = 0;
+    int loaded = 0, in_defect = 0, held[3] = {-1, -1, -1};
+    if (defect) { /* the three elements nearest the defect, those it holds */
+        int j0 = (int)rolling_floor(-dt0 / step + 0.5);
+        for (int k = -1; k <= 1; k++) {
+            const int j = rolling_wrap(j0 + k, nb);
+            if (rolling_in_defect(dt0, step, half, j)) held[k + 1] = j, in_defect = 1;
+        }
+    }
+    /* with h < Δ only those can be in it (any other is 1.5 Δ or more away) */
+    const int near = half < step;
     for (int j0 = 0; j0 < nb; j0 += 64) {
         const int m = nb - j0 < 64 ? nb - j0 : 64;
         for (uint64_t set = rolling_compressed(g, j0, m, a, b, gap, dd); set; set &= set - 1) {
             const int j = j0 + rolling_lowest_bit(set);
             const double c = g->c[j], s = g->s[j];
             double d = dd[j - j0];
-            if (defect && rolling_in_defect(dt0, step, half, j) && !((d -= depth) > 0)) continue;
+            if (!(d > 0)) continue; /* +0 or a NaN (rolling_compressed) */
+            if (defect &&
+                (near ? (j == held[0]) | (j == held[1]) | (j == held[2])
+                      : rolling_in_defect(dt0, step, half, j)) &&
+                !((d -= depth) > 0))
+                continue;
             double r = rolling_power_less_one(d, n), F = K * (d * r);
             fa -= F * c, fb -= F * s;
             if (jac) {
@@ -296,38 +341,52 @@ ROLLING_INLINE static inline void rolling_elements(const double *p, const rollin
     }
     sum->fa = fa, sum->fb = fb, sum->jaa = jaa, sum->jab = jab, sum->jbb = jbb;
     sum->loaded = loaded;
-    if (defect) {
-        int j0 = (int)floor(-dt0 / step + 0.5);
-        for (int k = -1; k <= 1; k++)
-            in_defect |= rolling_in_defect(dt0, step, half, ((j0 + k) % nb + nb) % nb);
-    }
     sum->in_defect = in_defect;
 }
 
+/* The cage's turn: its angle θ_c with cos θ_c and sin θ_c, which the
+   kernels take from angle_sincos (angle.h).  A caller that evaluates a
+   bearing at the same θ_c again (RK4's stages 2 and 3 share a time, its
+   stage 4 is the next step's stage 1; bearings on one rotor with the same
+   radii share θ_c) may keep the turn and pass it to the _turned entry
+   points: the same values as the call it saves (rolling_turn_at is a
+   function of θ_c alone), so the same numbers. */
+typedef struct rolling_turn {
+    double tc, cs, sn;
+} rolling_turn;
+
+static inline rolling_turn rolling_turn_at(double tc)
+{
+    rolling_turn r = {tc, 0, 0};
+    angle_sincos(tc, &r.sn, &r.cs);
+    return r;
+}
+
 /* The elements on the relative motion q, v of the inner ring in the outer,
-   the cage at tc and the defect at te, the cage geometry g (NULL, or one
-   for another N_b: made here): force on the inner ring, and its Jacobians
-   if jac (law_motion.jacobian: otherwise dfdq and dfdv are not written).
-   The sums in the cage's frame turn back by θ_c: f = −c v + R (f_a, f_b),
-   J = R J_c Rᵀ; cos θ_c, sin θ_c by angle_sincos (angle.h). */
-ROLLING_INLINE static inline int rolling_contact(const double *p, const rolling_cage *g,
-                                                 const double q[2], const double v[2], double tc,
-                                                 double te, int jac, double f[2], double dfdq[4],
-                                                 double dfdv[4], double out[ROLLING_NOUT])
+   the cage at turn.tc and the defect at te, the cage geometry g (NULL, or
+   one for another N_b: made here): force on the inner ring, the defect's
+   impact imp (outputs 6 and 7), the outputs if out is not NULL, and the
+   Jacobians if jac (law_motion.jacobian: otherwise dfdq and dfdv are not
+   written).  The sums in the cage's frame turn back by θ_c: f = −c v +
+   R (f_a, f_b), J = R J_c Rᵀ, with turn.cs, turn.sn. */
+ROLLING_INLINE static inline int rolling_contact_turned(const double *p, const rolling_cage *g,
+                                                        const double q[2], const double v[2],
+                                                        rolling_turn turn, double te, int jac,
+                                                        double f[2], double dfdq[4], double dfdv[4],
+                                                        double out[ROLLING_NOUT], double imp[2])
 {
     const double c = p[ROLLING_DAMPING];
     const int nb = (int)p[ROLLING_ELEMENTS], defect = p[ROLLING_DEFECT] != 0;
     const double two_pi = 6.283185307179586, step = two_pi / nb;
     rolling_cage own;
     if (!g || g->nb != nb) rolling_cage_make(nb, &own), g = &own;
-    double cs, sn;
-    angle_sincos(tc, &sn, &cs);
+    const double tc = turn.tc, cs = turn.cs, sn = turn.sn;
     const double a = q[0] * cs + q[1] * sn, b = q[1] * cs - q[0] * sn;
     rolling_sums sum;
     double dt0 = 0;
     if (defect) {
         dt0 = tc - te; /* element 0 from the defect, into [−π, π) */
-        dt0 -= two_pi * floor(dt0 / two_pi + 0.5);
+        dt0 -= two_pi * rolling_floor(dt0 / two_pi + 0.5);
     }
     if (defect && jac)
         rolling_elements(p, g, a, b, dt0, step, 1, 1, &sum);
@@ -349,15 +408,54 @@ ROLLING_INLINE static inline int rolling_contact(const double *p, const rolling_
     /* the impact, −A (cos θ_e, sin θ_e): away from the defect, as the
        loaded elements push */
     const double A = sum.in_defect ? p[ROLLING_DEFECT_FORCE] : 0;
-    out[0] = f[0], out[1] = f[1], out[2] = sum.loaded, out[3] = tc;
-    out[4] = f[0], out[5] = f[1];
-    out[6] = out[7] = 0;
+    imp[0] = imp[1] = 0;
     if (A != 0) {
         double ce, se;
         angle_sincos(te, &se, &ce);
-        out[6] = -A * ce, out[7] = -A * se;
+        imp[0] = -A * ce, imp[1] = -A * se;
+    }
+    if (out) {
+        out[0] = f[0], out[1] = f[1], out[2] = sum.loaded, out[3] = tc;
+        out[4] = f[0], out[5] = f[1];
+        out[6] = imp[0], out[7] = imp[1];
     }
     return sum.loaded > 0;
+}
+
+/* rolling_contact_turned with the cage at tc: the kernel that turns it. */
+ROLLING_INLINE static inline int rolling_contact(const double *p, const rolling_cage *g,
+                                                 const double q[2], const double v[2], double tc,
+                                                 double te, int jac, double f[2], double dfdq[4],
+                                                 double dfdv[4], double out[ROLLING_NOUT])
+{
+    double imp[2];
+    return rolling_contact_turned(p, g, q, v, rolling_turn_at(tc), te, jac, f, dfdq, dfdv, out,
+                                  imp);
+}
+
+/* A bearing to ground: the cage angle θ_c from the rotor's θ. */
+static inline double rolling_cage_angle(const double *p, const law_motion *mo)
+{
+    const double Ri = p[ROLLING_INNER_RADIUS], Ro = p[ROLLING_OUTER_RADIUS];
+    return mo->theta * Ri / (Ri + Ro) + p[ROLLING_CAGE_ANGLE];
+}
+
+/* A bearing to ground, the outer ring still, with the cage's turn at
+   rolling_cage_angle (rolling_force: the kernel that turns it); out may be
+   NULL (no outputs asked for). */
+ROLLING_INLINE static inline int rolling_force_turned(const double *p, const law_motion *mo,
+                                                      rolling_turn turn, double *f, double *dfdq,
+                                                      double *dfdv, double *out)
+{
+    const double theta = mo->theta;
+    double te = p[ROLLING_DEFECT] == ROLLING_INNER ? theta + p[ROLLING_DEFECT_ANGLE]
+                                                   : p[ROLLING_DEFECT_ANGLE];
+    double imp[2];
+    int c = rolling_contact_turned(p, mo->ctx, mo->q, mo->v, turn, te, mo->jacobian, f, dfdq, dfdv,
+                                   out, imp);
+    f[0] += imp[0], f[1] += imp[1]; /* the rotor takes the impact (the checker allows no other) */
+    if (out) out[0] = f[0], out[1] = f[1];
+    return c;
 }
 
 /* A bearing to ground: the outer ring still. */
@@ -366,33 +464,34 @@ ROLLING_INLINE static inline int rolling_force(const double *p, const law_motion
                                                double *out)
 {
     (void)dfda;
-    const double Ri = p[ROLLING_INNER_RADIUS], Ro = p[ROLLING_OUTER_RADIUS], theta = mo->theta;
-    double tc = theta * Ri / (Ri + Ro) + p[ROLLING_CAGE_ANGLE];
-    double te = p[ROLLING_DEFECT] == ROLLING_INNER ? theta + p[ROLLING_DEFECT_ANGLE]
-                                                   : p[ROLLING_DEFECT_ANGLE];
-    int c = rolling_contact(p, mo->ctx, mo->q, mo->v, tc, te, mo->jacobian, f, dfdq, dfdv, out);
-    f[0] += out[6], f[1] += out[7]; /* the rotor takes the impact (the checker allows no other) */
-    out[0] = f[0], out[1] = f[1];
-    return c;
+    return rolling_force_turned(p, mo, rolling_turn_at(rolling_cage_angle(p, mo)), f, dfdq, dfdv,
+                                out);
 }
 
 /* An inter-shaft bearing: the inner ring on rotor 1 (angle θ_i, port 1),
    the outer ring on rotor 2 (angle θ_o, port 2); the cage at
-   (θ_i R_i + θ_o R_o)/(R_i + R_o) + θ₀, a defect turning with its ring;
-   q, v = (x₁, y₁, x₂, y₂), −f on the outer ring, Jacobians 4×4 row-major
-   [[J, −J], [−J, J]]. */
-ROLLING_INLINE static inline int rolling_pair_force(const double *p, const law_motion *mo,
-                                                    double *f, double *dfdq, double *dfdv,
-                                                    double *dfda, double *out)
+   (θ_i R_i + θ_o R_o)/(R_i + R_o) + θ₀ (rolling_pair_cage_angle), a
+   defect turning with its ring; q, v = (x₁, y₁, x₂, y₂), −f on the outer
+   ring, Jacobians 4×4 row-major [[J, −J], [−J, J]] (rolling_pair_force;
+   rolling_pair_force_turned with the cage's turn given). */
+static inline double rolling_pair_cage_angle(const double *p, const law_motion *mo)
 {
-    (void)dfda;
-    const double *q = mo->q, *v = mo->v, theta_i = mo->theta, theta_o = mo->theta2;
     const double Ri = p[ROLLING_INNER_RADIUS], Ro = p[ROLLING_OUTER_RADIUS];
+    return (mo->theta * Ri + mo->theta2 * Ro) / (Ri + Ro) + p[ROLLING_CAGE_ANGLE];
+}
+
+/* rolling_pair_force with the cage's turn at rolling_pair_cage_angle; out
+   may be NULL (no outputs asked for). */
+ROLLING_INLINE static inline int rolling_pair_force_turned(const double *p, const law_motion *mo,
+                                                           rolling_turn turn, double *f,
+                                                           double *dfdq, double *dfdv, double *out)
+{
+    const double *q = mo->q, *v = mo->v, theta_i = mo->theta, theta_o = mo->theta2;
     double dq[2] = {q[0] - q[2], q[1] - q[3]}, dv[2] = {v[0] - v[2], v[1] - v[3]};
-    double tc = (theta_i * Ri + theta_o * Ro) / (Ri + Ro) + p[ROLLING_CAGE_ANGLE];
     double te = (p[ROLLING_DEFECT] == ROLLING_INNER ? theta_i : theta_o) + p[ROLLING_DEFECT_ANGLE];
     double f1[2], J[4], Jv[4];
-    int c = rolling_contact(p, mo->ctx, dq, dv, tc, te, mo->jacobian, f1, J, Jv, out);
+    double imp[2];
+    int c = rolling_contact_turned(p, mo->ctx, dq, dv, turn, te, mo->jacobian, f1, J, Jv, out, imp);
     if (mo->jacobian)
         law_two_port(f1, J, Jv, f, dfdq, dfdv);
     else
@@ -400,11 +499,21 @@ ROLLING_INLINE static inline int rolling_pair_force(const double *p, const law_m
     /* the impact on the rings asked for: both (equal and opposite, the
        default) or one alone (the synchronous-impact paper: the LP rotor) */
     const int on = (int)p[ROLLING_IMPACT_ON];
-    if (on != ROLLING_IMPACT_OUTER) f[0] += out[6], f[1] += out[7];
-    if (on != ROLLING_IMPACT_INNER) f[2] -= out[6], f[3] -= out[7];
+    if (on != ROLLING_IMPACT_OUTER) f[0] += imp[0], f[1] += imp[1];
+    if (on != ROLLING_IMPACT_INNER) f[2] -= imp[0], f[3] -= imp[1];
+    if (!out) return c;
     if (on == ROLLING_IMPACT_OUTER) out[6] = out[7] = 0; /* none on the inner ring */
     out[0] = f[0], out[1] = f[1];
     return c;
+}
+
+ROLLING_INLINE static inline int rolling_pair_force(const double *p, const law_motion *mo,
+                                                    double *f, double *dfdq, double *dfdv,
+                                                    double *dfda, double *out)
+{
+    (void)dfda;
+    return rolling_pair_force_turned(p, mo, rolling_turn_at(rolling_pair_cage_angle(p, mo)), f,
+                                     dfdq, dfdv, out);
 }
 
 #endif

@@ -202,6 +202,30 @@ static inline void rkc_small_accel(const nmk_sys *y, const rkc_state *s, const d
     }
 }
 
+#ifdef WHIRL_GENERATED
+/* A generated solver's v̇ of a small model, r = f + f_nl and the products
+   of rkc_small_accel written out for its sizes and its matrices' nonzero
+   pattern, reading s->f, s->fS, Mi, MK and MD (compiler/emit/emit_rk.c
+   writes it in the model section, after this header): 1, or 0 where the
+   model has none (the loops below).  The same sums in the same order,
+   less terms that are exact zeros, so the same numbers for finite motion
+   (docs/codegen.md). */
+static inline int gen_rk_accel(const rkc_state *s, const double *q, const double *v, double *acc);
+/* Its nonlinear forces: y->nonlinear's body inlined, without the
+   acceleration and the Jacobians (the same code, so the same numbers). */
+static inline int gen_rk_nonlinear(void *ctx, double t, const double *q, const double *v,
+                                   const double *w, const double *al, const double *th, double *fS,
+                                   double *out, int *bad);
+#define rkc_written_accel(s, q, v, acc) gen_rk_accel(s, q, v, acc)
+#define rkc_nonlinear(y, s, t, q, v, out, bad)                                                     \
+    gen_rk_nonlinear((s)->mat.ctx, t, q, v, (s)->w, (s)->alpha, (s)->theta, (s)->fS, out, bad)
+#else
+#define rkc_written_accel(s, q, v, acc) 0
+#define rkc_nonlinear(y, s, t, q, v, out, bad)                                                     \
+    (y)->nonlinear((s)->mat.ctx, t, q, v, NULL, (s)->w, (s)->alpha, (s)->theta, (s)->fS, NULL,     \
+                   NULL, NULL, out, bad)
+#endif
+
 /* The right-hand side of a small model (rkc_small) once the speeds and
    the external force are known: as rkc_rhs. */
 static inline int rkc_rhs_small(const nmk_sys *y, rkc_state *s, double t, const double *q,
@@ -213,15 +237,16 @@ static inline int rkc_rhs_small(const nmk_sys *y, rkc_state *s, double t, const 
         memcpy(s->wD, s->w, (size_t)y->nrot * sizeof *s->w);
         s->has_D = 1;
     }
-    memcpy(s->r, s->f, (size_t)n * sizeof *s->r);
     if (y->nel > 0) {
-        int bad = 0, c = y->nonlinear(s->mat.ctx, t, q, v, NULL, s->w, s->alpha, s->theta, s->fS,
-                                      NULL, NULL, NULL, out, &bad);
+        int bad = 0, c = rkc_nonlinear(y, s, t, q, v, out, &bad);
         if (c == NMK_NOT_FINITE) return -1;
         if (c == NMK_BEYOND) return s->beyond = bad, -2;
-        for (int j = 0; j < y->ns; j++) s->r[y->S[j]] += s->fS[j];
     }
-    rkc_small_accel(y, s, q, v, dx + n);
+    if (!rkc_written_accel(s, q, v, dx + n)) {
+        memcpy(s->r, s->f, (size_t)n * sizeof *s->r);
+        for (int j = 0; y->nel > 0 && j < y->ns; j++) s->r[y->S[j]] += s->fS[j];
+        rkc_small_accel(y, s, q, v, dx + n);
+    }
     memcpy(dx, v, (size_t)n * sizeof *dx);
     s->stats.evaluations++;
     return 0;
@@ -398,6 +423,52 @@ static inline int rkc_diverging(const nmk_sys *y, const rkc_state *s, double t, 
     return 0;
 }
 
+/* RK4's sums over the 2n state entries (2n is even) two at a time (GCC and
+   Clang vectors; the compiler vectorises no loop here), the same
+   operations per entry as one at a time, hence the same numbers. */
+#if defined(__GNUC__) || defined(__clang__)
+typedef double rkc_lanes __attribute__((vector_size(16)));
+#endif
+
+/* xs = x + c k: a stage's state. */
+static inline void rkc_stage_sum(int n2, double *xs, const double *x, double c, const double *k)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const rkc_lanes C = {c, c};
+#pragma GCC unroll 12
+    for (int i = 0; i < n2; i += 2) {
+        rkc_lanes a, b;
+        memcpy(&a, x + i, sizeof a);
+        memcpy(&b, k + i, sizeof b);
+        a = a + C * b;
+        memcpy(xs + i, &a, sizeof a);
+    }
+#else
+    for (int i = 0; i < n2; i++) xs[i] = x[i] + c * k[i];
+#endif
+}
+
+/* x += h6 (k0 + 2 k1 + 2 k2 + k3): the step. */
+static inline void rkc_rk4_sum(int n2, double *x, double h6, double *const k[])
+{
+#if defined(__GNUC__) || defined(__clang__)
+    const rkc_lanes H = {h6, h6};
+#pragma GCC unroll 12
+    for (int i = 0; i < n2; i += 2) {
+        rkc_lanes a, k0, k1, k2, k3;
+        memcpy(&a, x + i, sizeof a);
+        memcpy(&k0, k[0] + i, sizeof k0);
+        memcpy(&k1, k[1] + i, sizeof k1);
+        memcpy(&k2, k[2] + i, sizeof k2);
+        memcpy(&k3, k[3] + i, sizeof k3);
+        a += H * (k0 + 2 * k1 + 2 * k2 + k3);
+        memcpy(x + i, &a, sizeof a);
+    }
+#else
+    for (int i = 0; i < n2; i++) x[i] += h6 * (k[0][i] + 2 * k[1][i] + 2 * k[2][i] + k[3][i]);
+#endif
+}
+
 /* One classic RK4 step from t to t_end on s->x, the last stage at t_end
    from the side end_side; the elements' outputs at its start are checked
    for divergence. */
@@ -410,7 +481,7 @@ static inline int rkc_rk4_advance(const nmk_sys *y, rkc_state *s, double t, doub
     for (int st = 0; st < 4; st++) {
         const double *xin = s->x;
         if (st > 0) {
-            for (int i = 0; i < n2; i++) s->xs[i] = s->x[i] + cw[st] * h * s->k[st - 1][i];
+            rkc_stage_sum(n2, s->xs, s->x, cw[st] * h, s->k[st - 1]);
             xin = s->xs;
         }
         int rc = rkc_rhs(y, s, st == 3 ? t_end : t + cw[st] * h, st == 3 ? end_side : 1, xin,
@@ -418,8 +489,7 @@ static inline int rkc_rk4_advance(const nmk_sys *y, rkc_state *s, double t, doub
         if (rc) return rc == -2 ? rkc_beyond(y, s, t, err, errsize) : rkc_fail(s, t, err, errsize);
         if (st == 0 && rkc_diverging(y, s, t, err, errsize)) return -1;
     }
-    for (int i = 0; i < n2; i++)
-        s->x[i] += h / 6 * (s->k[0][i] + 2 * s->k[1][i] + 2 * s->k[2][i] + s->k[3][i]);
+    rkc_rk4_sum(n2, s->x, h / 6, s->k);
     return 0;
 }
 
@@ -478,6 +548,7 @@ static inline int rkc_rk4_step(const nmk_sys *y, rkc_state *s, char *err, size_t
         if (rkc_rk4_advance(y, s, a, b, -1, err, errsize)) return -1;
     if (rkc_rk4_advance(y, s, a, end, end_side, err, errsize)) return -1;
     double sum = 0;
+#pragma GCC unroll 16
     for (int i = 0; i < n2; i++) sum += s->x[i];
     s->t_last = t;
     s->h_last = h;
