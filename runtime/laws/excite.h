@@ -85,6 +85,31 @@ static inline void excite_frame(const ts_frame *fr, int nfr, const double *alpha
         if (alpha[fr[i].rotor] != 0.0) f[fr[i].dof] -= fr[i].inertia * alpha[fr[i].rotor];
 }
 
+/* The blades' factor 1 + Σ_k a_k cos(k z + φ_k), k = 1, 2, 3, at z = Z θ,
+   by angle_sincos (angle.h: a quarter of the C library's cost, within an
+   ulp of ½; docs/performance.md).  With the harmonics' phases all 0 (the
+   default) one sincos of z gives cos 2z = (c − s)(c + s), sin 2z = 2sc and
+   cos 3z = cos 2z c − sin 2z s, within a few ulps of 1 in absolute terms,
+   as the rounding of 2z and 3z themselves costs on a large angle
+   (docs/physics.md §9b). */
+static inline double excite_blade_factor(const ts_force *h, double z)
+{
+    double fb = 1, ck, sk;
+    if (h->hphase[0] == 0 && h->hphase[1] == 0 && h->hphase[2] == 0) {
+        angle_sincos(z, &sk, &ck);
+        double c2 = (ck - sk) * (ck + sk), s2 = 2 * sk * ck;
+        fb += h->harm[0] * ck;
+        fb += h->harm[1] * c2;
+        fb += h->harm[2] * (c2 * ck - s2 * sk);
+        return fb;
+    }
+    for (int k = 0; k < 3; k++) {
+        angle_sincos((k + 1) * z + h->hphase[k], &sk, &ck);
+        fb += h->harm[k] * ck;
+    }
+    return fb;
+}
+
 /* f = load + unbalance + harmonic at time t, given the rotors' speeds w,
    accelerations alpha and angles theta (load NULL: none). */
 static inline void excite_forces(int n, const double *load, const ts_unbalance *ub, int nub,
@@ -112,13 +137,7 @@ static inline void excite_forces(int n, const double *load, const ts_unbalance *
             excite_misalignment(h->mis, w[h->rotor], alpha[h->rotor], theta[h->rotor], m);
             fx = m[0], fy = m[1]; /* on the rotations: T maps them there */
         } else if (h->blades > 0) {
-            /* its four cosines by angle_sincos (angle.h): a quarter of the C
-               library's cost, within an ulp of ½ (docs/performance.md) */
-            double th = theta[h->rotor], z = h->blades * th, fb = 1, ck, sk;
-            for (int k = 0; k < 3; k++) {
-                angle_sincos((k + 1) * z + h->hphase[k], &sk, &ck);
-                fb += h->harm[k] * ck;
-            }
+            double th = theta[h->rotor], fb = excite_blade_factor(h, h->blades * th), ck, sk;
             fb *= h->amplitude;
             angle_sincos(th + h->phase, &sk, &ck);
             fx = fb * ck;

@@ -40,6 +40,37 @@ static void kernel_value(void)
     CHECK_CLOSE(f[1], fb * sin(0.5), 1e-14);
 }
 
+/* The harmonics' phases all 0 (the default): cos 2z and cos 3z come from
+   one sincos of z by the double- and triple-angle identities (excite.h).
+   Against long double cosl of the same double z, k z formed exactly in
+   long double: at θ = 0.3 and at θ = 1234.56789 rad (3.3 s at 3600 rpm,
+   z = 3703.7 rad, where rounding 3z to a double alone costs 2·10⁻¹³, as
+   the earlier angle_sincos((k + 1) z) did) the factor is within 4·10⁻¹⁵ of
+   the exact one (a few ulps of its terms). */
+static void kernel_zero_phases(void)
+{
+    ts_force h;
+    memset(&h, 0, sizeof h);
+    h.ndof = 2, h.dof[0] = 0, h.dof[1] = 1, h.T[0] = 1, h.T[5] = 1;
+    h.amplitude = 1, h.blades = 3, h.rotor = 0;
+    h.harm[0] = 1, h.harm[1] = 0.5, h.harm[2] = 1.0 / 3;
+    const double angles[2] = {0.3, 1234.56789};
+    for (int i = 0; i < 2; i++) {
+        double z = h.blades * angles[i];
+        long double zl = z;
+        long double exact = 1 + cosl(zl) + 0.5L * cosl(2 * zl) + cosl(3 * zl) / 3;
+        double fb = excite_blade_factor(&h, z);
+        CHECK(fabsl((long double)fb - exact) < 4e-15L);
+    }
+    /* as the forces use it: F₀ fb along θ + phase */
+    double w = 50, a = 0, th = 0.3, f[2];
+    h.amplitude = 10, h.phase = 0.2;
+    excite_forces(2, NULL, NULL, 0, &h, 1, 0.0, &w, &a, &th, f);
+    double fb = 10 * (1 + cos(0.9) + 0.5 * cos(1.8) + cos(2.7) / 3);
+    CHECK_CLOSE(f[0], fb * cos(0.5), 1e-14);
+    CHECK_CLOSE(f[1], fb * sin(0.5), 1e-14);
+}
+
 typedef struct proj {
     double t0, t1, w[3], c[3], s[3];
     long n;
@@ -92,6 +123,7 @@ static void response_lines(void)
 int main(void)
 {
     kernel_value();
+    kernel_zero_phases();
     response_lines();
     return test_report("blade force");
 }
