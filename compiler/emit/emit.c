@@ -177,6 +177,32 @@ static void write_baked(FILE *f, const recorder *r, const ts_system *s)
                "static const gen_baked gen_baked_lu[1] = {{0, NULL, NULL, 0}};\n#endif\n\n");
 }
 
+/* A reduced model's Ω̇ K_st per rotor (docs/physics.md §8), the
+   interpreter's: T^T K_st T of the full model's K_st, with the full
+   model's bound of ‖M⁻¹K_st‖ (runtime/reduce.c).  The solver takes these
+   instead of forming K_st from the reduced G (solver_rt.c's gen_start):
+   a modal coordinate is in no bending plane, so the reduced G's entries
+   are not the reduced K_st.  Empty for a full model, whose solver forms
+   K_st from G as the interpreter does (runtime/tsys.c). */
+static void write_reduced_kst(FILE *f, const emit_job *job)
+{
+    const ts_system *s = &job->sys;
+    int on = job->reduce != 0 && s->Kst != NULL;
+    fprintf(f, "enum { GEN_KST_BAKED = %d };\n", on);
+    for (int r = 0; on && r < s->nrot; r++) {
+        size_t len = (size_t)s->Kst[r]->ld * s->n;
+        fprintf(f, "static const double gen_kst%d[GEN_LD * GEN_N] = {", r);
+        for (size_t j = 0; j < len; j++)
+            fprintf(f, "%s%a", j == 0 ? "\n    " : j % 6 ? ", " : ",\n    ", s->Kst[r]->a[j]);
+        fprintf(f, "};\n");
+    }
+    fprintf(f, "static const double *const gen_kst_baked[GEN_NROT + 1] = {");
+    for (int r = 0; on && r < s->nrot; r++) fprintf(f, "gen_kst%d, ", r);
+    fprintf(f, "NULL};\nstatic const double gen_kst_rate_baked[GEN_NROT + 1] = {");
+    for (int r = 0; on && r < s->nrot; r++) fprintf(f, "%a, ", s->kst_rate[r]);
+    fprintf(f, "0};\n\n");
+}
+
 /* --- the embedded sources -------------------------------------------------------- */
 
 /* Each embedded source starts with `#line 1 "its path"` (its #include lines
@@ -476,6 +502,7 @@ static int write_solver(FILE *f, emit_job *job, recorder *rec, char *err, size_t
     int rc = emit_model(f, job, err, errsize);
     if (rc == 0) {
         write_baked(f, rec, &job->sys);
+        write_reduced_kst(f, job);
         write_sources(&ps, 1);
     }
     free(ps.done);

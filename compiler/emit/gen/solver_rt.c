@@ -593,8 +593,13 @@ static int gen_start(void *ctx, double h, char *err, size_t errsize)
     memcpy(r->d.ev_act, gen_ev_act, sizeof r->d.ev_act); /* a trigger sets its actions' time */
     memcpy(r->d.ev_trig, gen_ev_trig, sizeof r->d.ev_trig);
     for (int i = 0; GEN_KST && i < GEN_NROT; i++) {
-        r->kst_rate[i] =
-            band_ops_accel_stiffness(GEN_N, GEN_K, GEN_LD, r->d.G[i], gen_plane, r->d.M, r->Kst[i]);
+        if (GEN_KST_BAKED) { /* a reduced model's T^T K_st T (emit.c's write_reduced_kst) */
+            memcpy(r->Kst[i], gen_kst_baked[i], sizeof r->Kst[i]);
+            r->kst_rate[i] = gen_kst_rate_baked[i];
+        } else {
+            r->kst_rate[i] = band_ops_accel_stiffness(GEN_N, GEN_K, GEN_LD, r->d.G[i], gen_plane,
+                                                      r->d.M, r->Kst[i]);
+        }
         r->Kstp[i] = r->Kst[i];
     }
     for (int e = 0; e < GEN_NEL; e++)
