@@ -203,6 +203,25 @@ static void write_reduced_kst(FILE *f, const emit_job *job)
     fprintf(f, "0};\n\n");
 }
 
+/* A reduced model's K_st is solver data held fixed (write_reduced_kst):
+   a parameter that moves a gyroscopic matrix G_r (the values after M, C
+   and K, emit_collect) would move T^T K_st T too, so it is fixed in the
+   build instead of set at run time with G alone. */
+static void fix_reduced_gyro_params(emit_job *job)
+{
+    const ts_system *s = &job->sys;
+    if (!job->reduce || !s->Kst) return;
+    long len = (long)s->K->ld * s->n, g0 = 3 * len, g1 = g0 + s->nrot * len;
+    for (int i = 0; i < job->nparams; i++) {
+        emit_param *p = &job->params[i];
+        for (int k = 0; !p->refused[0] && k < p->nmaps; k++)
+            if (p->maps[k].index >= g0 && p->maps[k].index < g1)
+                snprintf(p->refused, sizeof p->refused,
+                         "moves a gyroscopic matrix of the reduced model, whose "
+                         "speed-change stiffness (T^T K_st T) the solver holds fixed");
+    }
+}
+
 /* --- the embedded sources -------------------------------------------------------- */
 
 /* Each embedded source starts with `#line 1 "its path"` (its #include lines
@@ -560,6 +579,7 @@ int emit_solver(FILE *f, const char *path, const char *out_name, const param_ove
         goto done;
     }
     if (emit_classify(&job, &unit, err, errsize) || check_sweeps(&job, err, errsize)) goto done;
+    fix_reduced_gyro_params(&job);
     if (core && out_name && emit_bands(&job, out_name, err, errsize)) goto done;
     if (notes) report_params(notes, &job);
     rec.sys = &job.sys;
