@@ -251,9 +251,10 @@ set(CG ${CMAKE_CURRENT_SOURCE_DIR}/codegen)
 # slower; there only these run, one for each part of the generated runtime
 # (Newmark with a rub, a maneuver, bearings with tables, rolling elements
 # with a defect, torsion, params set at run time, an inter-shaft bearing,
-# tapered and layered shafts, events, a crack). The normal build runs every one.
+# tapered and layered shafts, events, a crack, a reduced model under a ramp). The
+# normal build runs every one.
 set(WHIRL_CODEGEN_SANITIZED jeffcott_rub maneuver_turn bearing_tables rolling_defect
-  torsion_rub params dual_rotor_intershaft tapered_spindle events_bearing crack)
+  torsion_rub params dual_rotor_intershaft tapered_spindle events_bearing crack reduced_ramp)
 function(whirl_codegen_test name model analyses)
   if(WHIRL_SANITIZE AND NOT name IN_LIST WHIRL_CODEGEN_SANITIZED)
     return()
@@ -349,6 +350,9 @@ whirl_codegen_test(params_speed ${CG}/params.rotor "transient;sweep" "-DSETS=P.s
 # stiffness: K = K₀ + slope·(k − k₀), round-off from the assembly's k: 1e-9 of each column's largest value
 whirl_codegen_test(params_overrides ${CG}/params.rotor "transient;sweep"
   "-DSETS=kb=6.5e5N/m;c0=0.09mm" -DCLOSE=$<TARGET_FILE:csv_close> -DTOL=1e-9)
+# a reduced model under a speed ramp (Newmark and RK4): the reduced Ω̇ K_st is the
+# interpreter's Tᵀ K_st T, so the tables are the interpreter's bit for bit
+whirl_codegen_test(reduced_ramp ${CG}/reduced_ramp.rotor "transient")
 find_program(MPIRUN mpirun)
 find_program(MPICC mpicc)
 if(MPIRUN AND MPICC)

@@ -193,6 +193,16 @@ expect(0 "set at run time \\(--set\\): n \\[rad/s\\], kb.*fixed in this build: P
   ${WHIRL} build ${S} -o ${WORK}/param_speed)
 same_as_interpreter(param_speed ${S} n=3500rpm "a param speed")
 
+# a reduced model whose speeds change holds its Ω̇ K_st (Tᵀ K_st T) fixed: a param
+# that moves G (a disk's Ip) is fixed in the build, one that does not (the rub's
+# clearance) is set at run time, exactly as the interpreter sets it
+set(R ${SRC}/tests/codegen/reduced_ramp.rotor)
+expect(0 "set at run time \\(--set\\): gap \\[m\\].*fixed in this build: ip: moves a gyroscopic matrix of the reduced model"
+  ${WHIRL} build ${R} -o ${WORK}/reduced_ramp)
+expect(2 "--set ip: moves a gyroscopic matrix of the reduced model.*rebuild: whirl build MODEL --set ip=0.04kg\\*m\\^2"
+  ${WORK}/reduced_ramp --set ip=0.04kg*m^2)
+same_as_interpreter(reduced_ramp ${R} gap=25um "a reduced model's rub clearance")
+
 # values the model's checker refuses are refused at run time too; units are required
 expect(2 "bearing 'BA': 'kxx' must not be negative" ${WORK}/params --set kb=-5e5N/m)
 expect(2 "rub 'R': 'clearance' must be positive" ${WORK}/params --set c0=-0.1mm)
