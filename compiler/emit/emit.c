@@ -578,8 +578,9 @@ int emit_solver(FILE *f, const char *path, const char *out_name, const param_ove
         snprintf(err, errsize, "out of memory");
         goto done;
     }
-    if (emit_classify(&job, &unit, err, errsize) || check_sweeps(&job, err, errsize)) goto done;
+    if (emit_classify(&job, &unit, err, errsize)) goto done;
     fix_reduced_gyro_params(&job);
+    if (check_sweeps(&job, err, errsize)) goto done;
     if (core && out_name && emit_bands(&job, out_name, err, errsize)) goto done;
     if (notes) report_params(notes, &job);
     rec.sys = &job.sys;
