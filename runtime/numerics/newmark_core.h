@@ -201,7 +201,24 @@ typedef struct nmk_state {
     nmk_sys view;            /* the interpreter's view of its system (runtime/newmark.c) */
     const void *sys;         /* the interpreter's ts_system */
     double brk_from, brk_at; /* nmk_next_break's last question and its answer */
+    /* the Newmark coefficients of the step cf_h (nmk_coefs): c0 = 1/(βh²),
+       c1 = γ/(βh), ha = h²(½ − β), va = (1 − γ)h, gh = γh */
+    double cf_h, cf_c0, cf_c1, cf_ha, cf_va, cf_gh;
 } nmk_state;
+
+/* The coefficients of the step s->o.h, computed once a step length (the
+   same expressions as written out before, so the same numbers): a step of
+   a small model otherwise spent four divisions on them. */
+static inline const nmk_state *nmk_coefs(nmk_state *s)
+{
+    if (s->cf_h != s->o.h) {
+        double h = s->o.h, be = s->o.beta, ga = s->o.gamma;
+        s->cf_c0 = 1.0 / (be * h * h), s->cf_c1 = ga / (be * h);
+        s->cf_ha = h * h * (0.5 - be), s->cf_va = (1.0 - ga) * h, s->cf_gh = ga * h;
+        s->cf_h = h;
+    }
+    return s;
+}
 
 /* The functions that run once per run or on rare paths (allocation, the
    factorisation, the initial acceleration, the messages of a divergence,
@@ -234,6 +251,21 @@ typedef struct nmk_state {
 #define NMK_HOT static inline __attribute__((always_inline))
 #else
 #define NMK_HOT static inline
+#endif
+
+/* Newton's forces and Jacobians: in a generated solver the model's own
+   elements, gen_nl_body (compiler/emit/emit_model.c writes it, always
+   inlined, after this header), which is the body of its y->nonlinear
+   (gen_nl_eval): the same code, so the same numbers, without the call
+   through the system and its NULL tests; elsewhere y->nonlinear. */
+#ifdef WHIRL_GENERATED
+static inline int gen_nl_body(void *ctx, double t, const double *q, const double *v,
+                              const double *a, const double *w, const double *al, const double *th,
+                              double *fS, double *Jq, double *Jv, double *Ja, double *out,
+                              int *bad);
+#define nmk_nonlinear(y, ...) gen_nl_body(__VA_ARGS__)
+#else
+#define nmk_nonlinear(y, ...) (y)->nonlinear(__VA_ARGS__)
 #endif
 
 NMK_COLD void nmk_free(nmk_state *s);
@@ -681,13 +713,12 @@ NMK_COLD int nmk_init(const nmk_sys *y, const nmk_mats *mat, nmk_state *s, const
    pass's two DOFs into SSE2 vectors at -O2 (a loop of run-time length
    stays scalar there).  Each entry is the same operations in the same
    order as one DOF at a time: the same numbers. */
-static inline void nmk_predict(int n, double h, double be, double ga, const double *restrict q,
+static inline void nmk_predict(int n, const nmk_state *cf, const double *restrict q,
                                const double *restrict v, const double *restrict a,
                                double *restrict qt, double *restrict vt, double *restrict xm,
                                double *restrict xd)
 {
-    double c0 = 1.0 / (be * h * h), c1 = ga / (be * h);
-    double ha = h * h * (0.5 - be), va = (1.0 - ga) * h;
+    double h = cf->cf_h, c0 = cf->cf_c0, c1 = cf->cf_c1, ha = cf->cf_ha, va = cf->cf_va;
     int i = 0;
     for (; i + 2 <= n; i += 2) {
         double q0 = q[i] + h * v[i] + ha * a[i], q1 = q[i + 1] + h * v[i + 1] + ha * a[i + 1];
@@ -710,7 +741,7 @@ static inline void nmk_linear_predictor(const nmk_sys *y, nmk_state *s)
 {
     int n = y->n, k = y->k, w = band_ops_width(k);
     double h = s->o.h;
-    nmk_predict(n, h, s->o.beta, s->o.gamma, s->q, s->v, s->a, s->qt, s->vt, s->xm + k, s->xd + k);
+    nmk_predict(n, nmk_coefs(s), s->q, s->v, s->a, s->qt, s->vt, s->xm + k, s->xd + k);
     y->external(s->mat.ctx, s->t + h, s->w, s->alpha, s->theta, s->b);
     if (y->band_rows) { /* the same sums as over the rows' extents (band_ops_row_extents) */
         y->band_rows(s->Mr, s->xm, s->Dr, s->xd, s->b);
@@ -862,10 +893,10 @@ NMK_INLINE int nmk_newton_on(const nmk_sys *y, nmk_state *s, int ns, char *err, 
 {
     int bad = -1, it, beyond = -1, done = 0;
     const int *S = y->S;
-    double c1 = s->o.gamma / (s->o.beta * s->o.h), L = s->length_scale, jnorm = 0;
+    double c1 = nmk_coefs(s)->cf_c1, L = s->length_scale, jnorm = 0;
     double g2_base = 0, lambda = 1; /* the line search: |g|² where the step began, its length */
     int halvings = 0;
-    double c0 = 1.0 / (s->o.beta * s->o.h * s->o.h);
+    double c0 = s->cf_c0;
     double *q = s->p, *v = s->tmp, *a = s->an; /* full-size scratch; the elements read only S */
     int rest = 1; /* no force in the last step: the predictor is the linear step's q_S */
     for (int i = 0; i < ns; i++) { /* predictor: last step's forces */
@@ -881,8 +912,9 @@ NMK_INLINE int nmk_newton_on(const nmk_sys *y, nmk_state *s, int ns, char *err, 
             v[d] = s->vt[d] + c1 * (s->qS[i] - s->qt[d]);
             if (y->accel) a[d] = c0 * (s->qS[i] - s->qt[d]);
         }
-        int contacts = y->nonlinear(s->mat.ctx, s->t + s->o.h, q, v, a, s->w, s->alpha, s->theta,
-                                    s->fS, s->Jq, s->Jv, y->accel ? s->Ja : NULL, s->out, &bad);
+        int contacts =
+            nmk_nonlinear(y, s->mat.ctx, s->t + s->o.h, q, v, a, s->w, s->alpha, s->theta, s->fS,
+                          s->Jq, s->Jv, y->accel ? s->Ja : NULL, s->out, &bad);
         if (contacts == NMK_NOT_FINITE)
             return nmk_element_failure(y, contacts, bad, s->t + s->o.h, err, errsize);
         /* an iterate beyond an element's law may come back: only the step's end counts */
@@ -1200,7 +1232,7 @@ static inline int nmk_step_to(const nmk_sys *y, nmk_state *s, double t_end, char
                               size_t errsize)
 {
     int n = y->n, ns = y->ns;
-    double h = s->o.h, be = s->o.beta, ga = s->o.gamma, c0 = 1.0 / (be * h * h);
+    double h = s->o.h;
     s->newton_failed = 0;
     if (nmk_restart_at_break(y, s, err, errsize)) return -1;
     if (y->events && y->events(s->mat.ctx, t_end, -1)) { /* the step's values: a ramp */
@@ -1231,7 +1263,8 @@ static inline int nmk_step_to(const nmk_sys *y, nmk_state *s, double t_end, char
         rc = nmk_solve_step(y, s, err, errsize);
     }
     if (rc) return -1;
-    double sum = nmk_update(n, c0, ga * h, s->b, s->qt, s->vt, s->q, s->v, s->a);
+    nmk_coefs(s); /* this step's h: its coefficients */
+    double sum = nmk_update(n, s->cf_c0, s->cf_gh, s->b, s->qt, s->vt, s->q, s->v, s->a);
     s->t = t_end;
     int fired = y->watch ? y->watch(s->mat.ctx, s->t, s->out) : 0;
     if (fired && s->stats.triggers == 0) s->stats.trigger_t = s->t;
