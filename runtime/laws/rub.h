@@ -129,6 +129,16 @@ static inline int rub_clear(const double *p, const double q[2])
     return !(rub_offset(p, q, d) > p[RUB_CLEARANCE]);
 }
 
+/* No contact: the force, Jacobians and outputs 0 (rub_contact writes
+   every entry of each in contact, so only here). */
+static inline int rub_apart(double f[2], double dfdq[4], double dfdv[4], double out[RUB_NOUT])
+{
+    for (int i = 0; i < 4; i++) dfdq[i] = dfdv[i] = 0.0;
+    f[0] = f[1] = 0.0;
+    for (int i = 0; i < RUB_NOUT; i++) out[i] = 0.0;
+    return 0;
+}
+
 /* The contact of the rotor's point q (velocity v, spinning at omega) with
    the stator: the law of the header's comment. */
 static inline int rub_contact(const double *p, const double q[2], const double v[2], double omega,
@@ -137,37 +147,39 @@ static inline int rub_contact(const double *p, const double q[2], const double v
     const double delta = p[RUB_CLEARANCE], mu = p[RUB_FRICTION], R = p[RUB_RADIUS];
     const double veps = p[RUB_FRICTION_VELOCITY];
     double d[2], r = rub_offset(p, q, d);
-    for (int i = 0; i < 4; i++) dfdq[i] = dfdv[i] = 0.0;
-    f[0] = f[1] = 0.0;
-    for (int i = 0; i < RUB_NOUT; i++) out[i] = 0.0;
-    if (!(r > delta)) return 0; /* rub_clear */
+    if (!(r > delta)) return rub_apart(f, dfdq, dfdv, out); /* rub_clear */
     double n[2] = {d[0] / r, d[1] / r}, t[2] = {-n[1], n[0]};
-    if (!rub_in_sector(p, n)) return 0;
-    double pen = r - delta, pdot = n[0] * v[0] + n[1] * v[1], Fp, Fv;
-    double Fn = rub_normal(p, pen, pdot, &Fp, &Fv);
-    /* ∂n_i/∂q_j = (δ_ij − n_i n_j)/r ; t = (−n_y, n_x) */
-    double dn[2][2] = {{(1 - n[0] * n[0]) / r, -n[0] * n[1] / r},
-                       {-n[1] * n[0] / r, (1 - n[1] * n[1]) / r}};
-    double dt[2][2] = {{-dn[1][0], -dn[1][1]}, {dn[0][0], dn[0][1]}};
-    double dFn_q[2], dFn_v[2] = {Fv * n[0], Fv * n[1]};
-    for (int j = 0; j < 2; j++) dFn_q[j] = Fp * n[j] + Fv * (v[0] * dn[0][j] + v[1] * dn[1][j]);
-    if (Fn < 0) { /* separating faster than the spring pushes: no pull */
-        Fn = 0;
-        dFn_q[0] = dFn_q[1] = dFn_v[0] = dFn_v[1] = 0;
-    }
+    if (!rub_in_sector(p, n)) return rub_apart(f, dfdq, dfdv, out);
+    /* the sliding first: tanh is a call, and before it little is live */
     double vrel = omega * R + t[0] * v[0] + t[1] * v[1];
     double s = tanh(vrel / veps), ds = (1 - s * s) / veps;
-    double ds_q[2], ds_v[2] = {ds * t[0], ds * t[1]};
-    for (int j = 0; j < 2; j++) ds_q[j] = ds * (v[0] * dt[0][j] + v[1] * dt[1][j]);
-    for (int i = 0; i < 2; i++) {
-        double g = n[i] + mu * s * t[i];
-        f[i] = -Fn * g;
-        for (int j = 0; j < 2; j++) {
-            double dg_q = dn[i][j] + mu * (ds_q[j] * t[i] + s * dt[i][j]);
-            dfdq[2 * i + j] = -dFn_q[j] * g - Fn * dg_q;
-            dfdv[2 * i + j] = -dFn_v[j] * g - Fn * mu * ds_v[j] * t[i];
-        }
+    double pen = r - delta, pdot = n[0] * v[0] + n[1] * v[1], Fp, Fv;
+    double Fn = rub_normal(p, pen, pdot, &Fp, &Fv);
+    /* ∂n_i/∂q_j = (δ_ij − n_i n_j)/r ; t = (−n_y, n_x); the 2 × 2 entries
+       one by one in scalars (the same expressions as loops over i, j:
+       the same numbers, none of them through memory) */
+    const double n0 = n[0], n1 = n[1], t0 = t[0], t1 = t[1], v0 = v[0], v1 = v[1];
+    const double dn00 = (1 - n0 * n0) / r, dn01 = -n0 * n1 / r, dn10 = -n1 * n0 / r,
+                 dn11 = (1 - n1 * n1) / r;
+    const double dt00 = -dn10, dt01 = -dn11, dt10 = dn00, dt11 = dn01;
+    double dFn_q0 = Fp * n0 + Fv * (v0 * dn00 + v1 * dn10),
+           dFn_q1 = Fp * n1 + Fv * (v0 * dn01 + v1 * dn11), dFn_v0 = Fv * n0, dFn_v1 = Fv * n1;
+    if (Fn < 0) { /* separating faster than the spring pushes: no pull */
+        Fn = 0;
+        dFn_q0 = dFn_q1 = dFn_v0 = dFn_v1 = 0;
     }
+    const double ds_q0 = ds * (v0 * dt00 + v1 * dt10), ds_q1 = ds * (v0 * dt01 + v1 * dt11);
+    const double ds_v0 = ds * t0, ds_v1 = ds * t1;
+    const double g0 = n0 + mu * s * t0, g1 = n1 + mu * s * t1, Fmu = Fn * mu;
+    f[0] = -Fn * g0, f[1] = -Fn * g1;
+    dfdq[0] = -dFn_q0 * g0 - Fn * (dn00 + mu * (ds_q0 * t0 + s * dt00));
+    dfdq[1] = -dFn_q1 * g0 - Fn * (dn01 + mu * (ds_q1 * t0 + s * dt01));
+    dfdq[2] = -dFn_q0 * g1 - Fn * (dn10 + mu * (ds_q0 * t1 + s * dt10));
+    dfdq[3] = -dFn_q1 * g1 - Fn * (dn11 + mu * (ds_q1 * t1 + s * dt11));
+    dfdv[0] = -dFn_v0 * g0 - Fmu * ds_v0 * t0;
+    dfdv[1] = -dFn_v1 * g0 - Fmu * ds_v1 * t0;
+    dfdv[2] = -dFn_v0 * g1 - Fmu * ds_v0 * t1;
+    dfdv[3] = -dFn_v1 * g1 - Fmu * ds_v1 * t1;
     out[0] = Fn;
     out[1] = mu * Fn * s;
     out[2] = pen;
