@@ -486,6 +486,98 @@ static int keep_key(const ts_system *s, rd_basis *b)
     return 0;
 }
 
+/* The full C, G_r and K_st, the rest of the key, in order; their count
+   (0 when one has another shape than K: no key). */
+static int rest_mats(const ts_system *s, const band_mat **m)
+{
+    int n = 0;
+    m[n++] = s->C;
+    for (int r = 0; r < s->nrot; r++) m[n++] = s->G[r];
+    for (int r = 0; s->Kst && r < s->nrot; r++) m[n++] = s->Kst[r];
+    for (int i = 0; i < n; i++)
+        if (!m[i] || m[i]->k != s->K->k || m[i]->ld != s->K->ld) return 0;
+    return n;
+}
+
+/* The reduced M, C, K, G_r, K_st, in order (project_all's); their count. */
+static int red_mats(const ts_system *r, band_mat **m)
+{
+    int n = 0;
+    m[n++] = r->M, m[n++] = r->C, m[n++] = r->K;
+    for (int k = 0; k < r->nrot; k++) m[n++] = r->G[k];
+    for (int k = 0; r->Kst && k < r->nrot; k++) m[n++] = r->Kst[k];
+    return n;
+}
+
+/* Keep the rest of the key (rest_mats, the unbalances) and r's projections
+   (after keep_key).  0, or −1 when out of memory. */
+static int keep_rest(const ts_system *s, const ts_system *r, rd_basis *b)
+{
+    const band_mat *m[2 * IR_MAX_ROTORS + 1];
+    band_mat *p[2 * IR_MAX_ROTORS + 3];
+    if (!b->K0 || s->nrot > IR_MAX_ROTORS) return 0;
+    int nm = rest_mats(s, m), np = red_mats(r, p);
+    if (nm == 0) return 0;
+    size_t len = (size_t)b->ld * s->n, plen = (size_t)r->K->ld * r->n;
+    b->rest0 = malloc((size_t)nm * len * sizeof *b->rest0 + 1);
+    b->proj = malloc((size_t)np * plen * sizeof *b->proj + 1);
+    b->ub0 = malloc(((size_t)s->nub + 1) * sizeof *b->ub0);
+    if (!b->rest0 || !b->proj || !b->ub0) return -1;
+    for (int i = 0; i < nm; i++) memcpy(b->rest0 + i * len, m[i]->a, len * sizeof *b->rest0);
+    for (int i = 0; i < np; i++) memcpy(b->proj + i * plen, p[i]->a, plen * sizeof *b->proj);
+    memcpy(b->ub0, s->ub, (size_t)s->nub * sizeof *b->ub0);
+    b->nrest = nm, b->nub0 = s->nub, b->pld = r->K->ld;
+    return 0;
+}
+
+/* Were like's projections made from the same C, G_r, K_st and unbalances
+   as s has (like's basis the same: same_basis)? */
+static int same_rest(const ts_system *s, const rd_basis *like)
+{
+    const band_mat *m[2 * IR_MAX_ROTORS + 1];
+    if (!like->rest0 || s->nrot > IR_MAX_ROTORS || s->nub != like->nub0) return 0;
+    int nm = rest_mats(s, m);
+    if (nm != like->nrest) return 0;
+    size_t len = (size_t)like->ld * s->n;
+    for (int i = 0; i < nm; i++)
+        if (memcmp(like->rest0 + i * len, m[i]->a, len * sizeof *like->rest0)) return 0;
+    for (int u = 0; u < s->nub; u++) {
+        const ts_unbalance *a = &s->ub[u], *c = &like->ub0[u];
+        if (a->dx != c->dx || a->dy != c->dy || a->rotor != c->rotor || a->disk != c->disk ||
+            memcmp(&a->me, &c->me, sizeof a->me) || memcmp(&a->phase, &c->phase, sizeof a->phase))
+            return 0;
+    }
+    return 1;
+}
+
+/* project_all's matrices as like's projections (same_rest), and like's
+   remembered harmonic error into b.  0, or −1 when out of memory. */
+static int take_projections(const ts_system *s, ts_system *r, const rd_basis *like, rd_basis *b)
+{
+    int nr = b->nr, k = nr > 1 ? nr - 1 : 0;
+    r->G = calloc((size_t)s->nrot + 1, sizeof *r->G);
+    if (s->Kst) {
+        r->Kst = calloc((size_t)s->nrot + 1, sizeof *r->Kst);
+        r->kst_rate = calloc((size_t)s->nrot + 1, sizeof *r->kst_rate);
+        if (!r->Kst || !r->kst_rate) return -1;
+        for (int i = 0; i < s->nrot; i++) r->kst_rate[i] = s->kst_rate[i];
+    }
+    if (!r->G || !(r->M = band_create(nr, k)) || !(r->C = band_create(nr, k)) ||
+        !(r->K = band_create(nr, k)))
+        return -1;
+    for (int i = 0; i < s->nrot; i++)
+        if (!(r->G[i] = band_create(nr, k)) || (s->Kst && !(r->Kst[i] = band_create(nr, k))))
+            return -1;
+    band_mat *p[2 * IR_MAX_ROTORS + 3];
+    int np = red_mats(r, p);
+    size_t plen = (size_t)r->K->ld * nr;
+    if (r->K->ld != like->pld) return -1;
+    for (int i = 0; i < np; i++) memcpy(p[i]->a, like->proj + i * plen, plen * sizeof *like->proj);
+    if (like->herr_known && rd_remember_harmonic(b, like->herr_nrot, like->herr_w, like->herr))
+        return -1;
+    return 0;
+}
+
 /* Was like made from the same K, M, boundary and modes as b is asked for? */
 static int same_basis(const ts_system *s, const rd_basis *like, const rd_basis *b)
 {
@@ -534,20 +626,19 @@ int rd_build_like(const ts_system *s, int method, int nmodes, const rd_basis *li
         snprintf(err, errsize, "out of memory for the reduced model");
         goto done;
     }
-    if (same_basis(s, like, b)) { /* the eigen-solves' results, as they were */
+    int same = same_basis(s, like, b), again = same && same_rest(s, like);
+    if (same) { /* the eigen-solves' results, as they were */
         memcpy(b->T, like->T, (size_t)n * nr * sizeof *b->T);
         memcpy(b->w_modes, like->w_modes, (size_t)b->nm * sizeof *b->w_modes);
         b->w_next = like->w_next;
     } else if (make_basis(s, b, err, errsize)) {
         goto done;
     }
-    if (keep_key(s, b)) {
-        snprintf(err, errsize, "out of memory for the reduced model");
-        goto done;
-    }
     r->ir = s->ir, r->n = nr, r->k = nr > 1 ? nr - 1 : 0, r->nrot = s->nrot;
     r->dense = 1; /* Tᵀ(·)T is dense: the Newmark step's dense path (newmark_core.h) */
-    if (project_all(s, r, b, dense, col)) {
+    if (keep_key(s, b) ||
+        (again ? take_projections(s, r, like, b) : project_all(s, r, b, dense, col)) ||
+        keep_rest(s, r, b)) {
         snprintf(err, errsize, "out of memory for the reduced model");
         goto done;
     }
@@ -625,6 +716,7 @@ void rd_free(rd_basis *b)
 {
     free(b->bdof), free(b->T), free(b->w_modes), free(b->scratch);
     free(b->rows), free(b->Trows), free(b->Tblk), free(b->rowq), free(b->K0), free(b->M0);
+    free(b->rest0), free(b->proj), free(b->ub0), free(b->herr_w);
     memset(b, 0, sizeof *b);
 }
 
@@ -684,8 +776,21 @@ static int harmonic(const ts_system *s, int rot, const double *w, double complex
     return rc;
 }
 
+int rd_remember_harmonic(rd_basis *b, int nrot, const double *w, double err)
+{
+    double *hw = malloc(((size_t)nrot + 1) * sizeof *hw);
+    if (!hw) return -1;
+    memcpy(hw, w, (size_t)nrot * sizeof *hw);
+    free(b->herr_w);
+    b->herr_w = hw, b->herr_nrot = nrot, b->herr = err, b->herr_known = 1;
+    return 0;
+}
+
 double rd_harmonic_error(const ts_system *s, const ts_system *r, const rd_basis *b, const double *w)
 {
+    if (b->herr_known && b->herr_nrot == s->nrot &&
+        memcmp(b->herr_w, w, (size_t)s->nrot * sizeof *w) == 0)
+        return b->herr; /* the same system and basis (rd_build_like), the same speeds */
     int n = s->n, nr = b->nr;
     double complex *x = malloc((size_t)n * sizeof *x), *p = malloc((size_t)nr * sizeof *p);
     double worst = 0;

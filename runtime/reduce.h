@@ -51,6 +51,18 @@ typedef struct rd_basis {
        half-bandwidth kk), for rd_build_like */
     int kk, ld;
     double *K0, *M0;
+    /* the rest of the key, for rd_build_like to take the projections as
+       well: the full C, G_r and (if any) K_st band arrays, nrest of them
+       (0: no key), ld × n each, and the unbalances; the projections they
+       gave, the reduced M, C, K, G_r, K_st band arrays (pld × nr each) */
+    int nrest, nub0, pld;
+    double *rest0, *proj;
+    ts_unbalance *ub0;
+    /* the harmonic error at the speeds herr_w (nrot of them), when
+       herr_known (rd_remember_harmonic; rd_build_like takes it along with
+       the projections) */
+    int herr_known, herr_nrot;
+    double herr, *herr_w;
 } rd_basis;
 
 /* The reduced system red of full by method (IR_REDUCE_MODES, _CB) with
@@ -64,7 +76,10 @@ void rd_free(rd_basis *b);
 /* rd_build, with the basis (T, its modes' frequencies) taken from like
    instead of its eigen-solves when like was made from the same K, M,
    boundary, method and mode count (a sweep over speed: every point's
-   basis is the declared model's); like may be NULL. */
+   basis is the declared model's), and its projections Tᵀ(·)T and
+   remembered harmonic error too when also C, the G_r, K_st and the
+   unbalances are the same (a point where the declared model is); like
+   may be NULL. */
 int rd_build_like(const ts_system *full, int method, int nmodes, const rd_basis *like,
                   ts_system *red, rd_basis *b, char *err, size_t errsize);
 
@@ -88,5 +103,9 @@ void rd_recover_rows(const rd_basis *b, const double *p, double *q);
    when the model has no unbalance. */
 double rd_harmonic_error(const ts_system *full, const ts_system *red, const rd_basis *b,
                          const double *w);
+/* Remember err as b's harmonic error at the nrot speeds w (rd_harmonic_error
+   then returns it at the same speeds, bit for bit, without its solves).
+   0, or −1 when out of memory (then nothing is remembered). */
+int rd_remember_harmonic(rd_basis *b, int nrot, const double *w, double err);
 
 #endif

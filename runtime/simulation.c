@@ -101,6 +101,17 @@ static int rubs_init(sim_analysis *s, const ir_model *ir)
     return 0;
 }
 
+/* The rotors' speeds at t = 0, where the reduction's harmonic error is
+   taken (w: IR_MAX_ROTORS entries); 0, or −1 for more rotors (the checker
+   refuses them). */
+static int stats_speeds(const ir_model *ir, double *w)
+{
+    double al[IR_MAX_ROTORS], th[IR_MAX_ROTORS];
+    if (ir->nrotors > IR_MAX_ROTORS) return -1;
+    ir_speeds_at(ir, 0.0, w, al, th);
+    return 0;
+}
+
 /* A reduced sweep's block: the model as declared, reduced as its points
    are (a model the reduction refuses leaves none: its points say why). */
 static void declared_reduction(sim_analysis *s, const ir_model *ir, const ir_analysis *a)
@@ -112,6 +123,9 @@ static void declared_reduction(sim_analysis *s, const ir_model *ir, const ir_ana
     if (rd_build(&full, a->reduce, a->reduce_modes, &red, &b, err, sizeof err) == 0) {
         sim_reduction_stats(ir, &full, &red, &b, &s->reduction);
         s->a.reduction = &s->reduction;
+        double w[IR_MAX_ROTORS];
+        if (stats_speeds(ir, w) == 0) /* a point where this model is takes it (rd_build_like) */
+            rd_remember_harmonic(&b, full.nrot, w, s->reduction.reduce_harmonic_error);
         s->declared = b, s->has_declared = 1; /* the points' basis, if theirs is the same */
         ts_free(&red);
     }
@@ -291,14 +305,12 @@ void sim_reduction_stats(const ir_model *ir, const ts_system *full, const ts_sys
     r->reduce_w_kept = b->nm > 0 ? b->w_modes[b->nm - 1] : 0;
     r->reduce_w_next = b->w_next;
     r->reduce_static_residual = b->static_residual;
-    double order[IR_MAX_ROTORS], fixed_w, contact_w, w[IR_MAX_ROTORS], al[IR_MAX_ROTORS],
-        th[IR_MAX_ROTORS];
-    if (ir->nrotors > IR_MAX_ROTORS) return; /* the checker refuses more */
+    double order[IR_MAX_ROTORS], fixed_w, contact_w, w[IR_MAX_ROTORS];
+    if (stats_speeds(ir, w)) return; /* the checker refuses more */
     sim_excitation(ir, order, &fixed_w, &contact_w);
     double we = fixed_w;
     for (int k = 0; k < ir->nrotors; k++) we = fmax(we, order[k] * ir_rotor_peak_speed(ir, k));
     r->reduce_w_excite = we, r->reduce_w_contact = contact_w;
-    ir_speeds_at(ir, 0.0, w, al, th);
     r->reduce_harmonic_error = rd_harmonic_error(full, red, b, w);
 }
 

@@ -291,6 +291,43 @@ static void rubbing(void)
     ts_free(&full), ir_free(ir);
 }
 
+/* Are the reduced M, C, K and G of a and b the same bits? */
+static int same_projections(const ts_system *a, const ts_system *b)
+{
+    size_t len = (size_t)a->K->ld * a->n * sizeof *a->K->a;
+    int same = a->n == b->n && a->K->ld == b->K->ld && !memcmp(a->M->a, b->M->a, len) &&
+               !memcmp(a->C->a, b->C->a, len) && !memcmp(a->K->a, b->K->a, len);
+    for (int r = 0; same && r < a->nrot; r++) same = !memcmp(a->G[r]->a, b->G[r]->a, len);
+    return same;
+}
+
+/* A point's projections and harmonic error taken from the declared model
+   (s0, reduced to r0 by b0) by rd_build_like are the bits that computing
+   them afresh gives (rd_build): for the declared model again (s0) and for
+   one at another speed (s1, r1 by rd_build_like from b0; its C, G and
+   unbalances the same), and the remembered harmonic error is returned
+   only at the speed it was taken at. */
+static void reuse_projections(const ts_system *s0, const ts_system *r0, rd_basis *b0,
+                              const ts_system *s1, const ts_system *r1, const rd_basis *b1)
+{
+    char err[256];
+    double w0[1] = {3000 * M_PI / 30}, w1[1] = {2000 * M_PI / 30};
+    double e0 = rd_harmonic_error(s0, r0, b0, w0), e1 = rd_harmonic_error(s0, r0, b0, w1);
+    CHECK(rd_remember_harmonic(b0, 1, w0, e0) == 0);
+    ts_system ra, rf;
+    rd_basis ba, bf;
+    CHECK(rd_build_like(s0, IR_REDUCE_CB, 6, b0, &ra, &ba, err, sizeof err) == 0);
+    CHECK(ba.herr_known && same_projections(&ra, r0));
+    CHECK(rd_harmonic_error(s0, &ra, &ba, w0) == e0 && rd_harmonic_error(s0, &ra, &ba, w1) == e1);
+    printf("harmonic error of the declared model again: %.6e (remembered), at 2000 rpm %.6e\n", e0,
+           e1);
+    CHECK(e0 > 0 && e1 > 0 && e0 != e1);
+    reduce(s1, IR_REDUCE_CB, 6, &rf, &bf);                   /* s1 without the declared model */
+    CHECK(b1->herr_known == 0 && same_projections(r1, &rf)); /* b0 remembered nothing then */
+    CHECK(rd_harmonic_error(s1, r1, b1, w1) == rd_harmonic_error(s1, &rf, &bf, w1));
+    ts_free(&ra), ts_free(&rf), rd_free(&ba), rd_free(&bf);
+}
+
 /* A sweep point reuses the declared model's basis (rd_build_like) only
    when it was made from the same K and M: at another speed (the matrices
    the same) T is the declared one, bit for bit; with another bearing
@@ -322,6 +359,8 @@ static void reuse(void)
         d = fmax(d, fabs(b2.T[i] - br.T[i])), d0 = fmax(d0, fabs(b2.T[i] - b0.T[i]));
     printf("basis of a stiffer bearing: %.3g from its own, %.3g from the declared one\n", d, d0);
     CHECK(d == 0 && d0 > 1e-3);
+    CHECK(b2.herr_known == 0); /* nothing of the declared model's taken along */
+    reuse_projections(&s0, &r0, &b0, &s1, &r1, &b1);
     ts_free(&r0), ts_free(&r1), ts_free(&r2), ts_free(&rr);
     rd_free(&b0), rd_free(&b1), rd_free(&b2), rd_free(&br);
     ts_free(&s0), ts_free(&s1), ts_free(&s2);
