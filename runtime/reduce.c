@@ -80,31 +80,64 @@ static void sym_dense_at(const band_mat *A, const int *idx, int n, double *D)
         }
 }
 
+/* The lowest m eigenpairs of the symmetric pencil (K, M), dense n × n
+   column-major (both overwritten; only their upper triangles read), by
+   LAPACK's steps of dsygvx with two of them replaced: M = UᵀU (dpotrf),
+   C = U⁻ᵀ K U⁻¹ by two triangular solves (BLAS-3 dtrsm, where dsygvx's
+   dsygst runs its level-2 dsygs2 at these sizes), C's tridiagonal form
+   (dsytrd), the m lowest pairs of it by MRRR (dstemr, where dsygvx
+   bisects and inverse-iterates: dstebz, dstein), back to C's and then to
+   the pencil's vectors Z = U⁻¹ Y (dormtr, dtrsm), M-orthonormal; all
+   under the LAPACK lock (runtime/la_guard.h: the BLAS calls too).  w: n
+   entries; work: 3n.  0, or −1. */
+static int pencil_lowest(int n, int m, double *K, double *M, double *w, double *Z, double *work)
+{
+    double *d = work, *e = d + n, *tau = e + n;
+    lapack_int found = 0, *isuppz = (lapack_int *)malloc(((size_t)2 * m + 1) * sizeof *isuppz);
+    lapack_logical tryrac = 1;
+    int rc = -1;
+    la_enter();
+    if (!isuppz || LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'U', n, M, n) != 0) goto done;
+    cblas_dtrsm(CblasColMajor, CblasLeft, CblasUpper, CblasTrans, CblasNonUnit, n, n, 1.0, M, n, K,
+                n);
+    cblas_dtrsm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, n, n, 1.0, M, n,
+                K, n);
+    if (LAPACKE_dsytrd(LAPACK_COL_MAJOR, 'U', n, K, n, d, e, tau) != 0 ||
+        LAPACKE_dstemr(LAPACK_COL_MAJOR, 'V', 'I', n, d, e, 0, 0, 1, m, &found, w, Z, n, m, isuppz,
+                       &tryrac) != 0 ||
+        found != m || LAPACKE_dormtr(LAPACK_COL_MAJOR, 'L', 'U', 'N', n, m, K, n, tau, Z, n) != 0)
+        goto done;
+    cblas_dtrsm(CblasColMajor, CblasLeft, CblasUpper, CblasNoTrans, CblasNonUnit, n, m, 1.0, M, n,
+                Z, n);
+    rc = 0;
+done:
+    la_leave();
+    free(isuppz);
+    return rc;
+}
+
 /* The lowest m eigenpairs of the symmetric parts of K and M at DOFs idx
-   (n of them): w[k] = √λ_k, M-orthonormal modes in Z (n × m), by LAPACK's
-   dense dsygvx.  Measured against the band solver dsbgvx on the 194
-   interior DOFs of models/dual_rotor_rub.rotor: dsbgvx took 37 M
+   (n of them): w[k] = √λ_k, M-orthonormal modes in Z (n × m), dense
+   (pencil_lowest: 8.0 M instructions to dsygvx's 10.1 M for the two
+   97-DOF planes of models/dual_rotor_rub.rotor's interior, callgrind;
+   docs/performance.md, "Model reduction").  Measured against the band
+   solver dsbgvx on the 194 interior DOFs of models/dual_rotor_rub.rotor: dsbgvx took 37 M
    instructions a solve to dsygvx's 18 M (callgrind; the band reduction's
    rotations update an n × n Q), and shift-invert Lanczos (ARPACK) sees a
    rotor's x and y modes as double eigenvalues, which one Krylov space
-   finds one direction of (runtime/arnoldi.c).  w: n entries (dsygvx
-   writes them all).  0, or −1. */
+   finds one direction of (runtime/arnoldi.c).  w: n entries.  0, or −1. */
 static int lowest_modes_dense(const band_mat *K, const band_mat *M, const int *idx, int n, int m,
                               double *w, double *Z)
 {
     if (m == 0) return 0;
     double *Kd = malloc((size_t)n * n * sizeof *Kd), *Md = malloc((size_t)n * n * sizeof *Md);
-    lapack_int found = 0, *ifail = malloc((size_t)n * sizeof *ifail);
+    double *work = malloc((3 * (size_t)n + 1) * sizeof *work);
     int rc = -1;
-    if (Kd && Md && ifail) {
+    if (Kd && Md && work) {
         sym_dense_at(K, idx, n, Kd), sym_dense_at(M, idx, n, Md);
-        rc = LAPACKE_dsygvx(LAPACK_COL_MAJOR, 1, 'V', 'I', 'U', n, Kd, n, Md, n, 0, 0, 1, m, 0.0,
-                            &found, w, Z, n, ifail) != 0 ||
-                     found != m
-                 ? -1
-                 : 0;
+        rc = pencil_lowest(n, m, Kd, Md, w, Z, work);
     }
-    free(Kd), free(Md), free(ifail);
+    free(Kd), free(Md), free(work);
     for (int j = 0; rc == 0 && j < m; j++) w[j] = sqrt(fmax(w[j], 0));
     return rc;
 }
