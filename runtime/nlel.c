@@ -45,35 +45,36 @@ static void port_dofs(const ir_model *ir, ir_point p, nl_inst *e, int port)
 #define NL_SHAPES(X)                X(4, 2, 2, 1) X(8, 4, 2, 1) X(2, 2, 1, 1) X(4, 4, 1, 1) X(4, 4, 2, 2)
 #define NL_SHAPE_KEY(ND, M, KG, KS) ((((ND)*16 + (M)) * 16 + (KG)) * 16 + (KS))
 
+/* The nonzero entries of nl lines of T of len entries each, entry i of
+   line l at T[l * ls + i * is]: their indices into idx and values into
+   coef (line l's from l * cap on); the most a line has. */
+static int line_terms(const double *T, int nl, int len, int ls, int is, int cap, unsigned char *idx,
+                      double *coef)
+{
+    int most = 0;
+    for (int l = 0; l < nl; l++) {
+        int k = 0;
+        for (int i = 0; i < len; i++) {
+            double t = T[l * ls + i * is];
+            if (t == 0.0) continue;
+            idx[l * cap + k] = (unsigned char)i;
+            coef[l * cap + k++] = t;
+        }
+        most = k > most ? k : most;
+    }
+    return most;
+}
+
 /* T's nonzero entries by row and by column (nl_inst.kg ... scoef) in
    T's order, padded to kg (ks) with terms 0 · x_0 (0 · f_0): a term ±0
    leaves the sums unchanged for finite x (port_gather), as the dense
    products' zeros do. */
 static void port_terms(nl_inst *e)
 {
-    e->kg = e->ks = 0;
     memset(e->gcol, 0, sizeof e->gcol), memset(e->srow, 0, sizeof e->srow);
     memset(e->gcoef, 0, sizeof e->gcoef), memset(e->scoef, 0, sizeof e->scoef);
-    for (int r = 0; r < e->m; r++) {
-        int k = 0;
-        for (int j = 0; j < e->ndof; j++) {
-            double t = e->T[r * NL_MAX_ELDOF + j];
-            if (t == 0.0) continue;
-            e->gcol[r * NL_MAX_ELDOF + k] = (unsigned char)j;
-            e->gcoef[r * NL_MAX_ELDOF + k++] = t;
-        }
-        e->kg = k > e->kg ? k : e->kg;
-    }
-    for (int j = 0; j < e->ndof; j++) {
-        int k = 0;
-        for (int r = 0; r < e->m; r++) {
-            double t = e->T[r * NL_MAX_ELDOF + j];
-            if (t == 0.0) continue;
-            e->srow[j * NL_MAX_COORD + k] = (unsigned char)r;
-            e->scoef[j * NL_MAX_COORD + k++] = t;
-        }
-        e->ks = k > e->ks ? k : e->ks;
-    }
+    e->kg = line_terms(e->T, e->m, e->ndof, NL_MAX_ELDOF, 1, NL_MAX_ELDOF, e->gcol, e->gcoef);
+    e->ks = line_terms(e->T, e->ndof, e->m, 1, NL_MAX_ELDOF, NL_MAX_COORD, e->srow, e->scoef);
 }
 
 static int cmp_int(const void *a, const void *b)
@@ -306,6 +307,14 @@ NL_EVAL_INLINE int force_one(const nl_inst *e, int nd, int m, int kg, int ks, la
 #define NL_EVAL_NOINLINE
 #endif
 
+/* Is e disabled by an event (no force, and its outputs oe zeroed)? */
+static inline int element_off(const nl_inst *e, double *oe)
+{
+    if (e->on != 0.0) return 0;
+    if (oe) memset(oe, 0, NL_MAX_OUT * sizeof *oe);
+    return 1;
+}
+
 /* nl_eval without Jacobians and accelerations (out of line: nl_eval's
    set-up for the other case is not paid here). */
 NL_EVAL_NOINLINE static int eval_forces(const nl_set *set, double t, const double *q,
@@ -319,10 +328,7 @@ NL_EVAL_NOINLINE static int eval_forces(const nl_set *set, double t, const doubl
     for (int i = 0; i < set->count; i++) {
         const nl_inst *e = &set->el[i];
         double *oe = out ? out + (size_t)i * NL_MAX_OUT : NULL;
-        if (e->on == 0.0) { /* disabled by an event: no force, no outputs */
-            if (oe) memset(oe, 0, NL_MAX_OUT * sizeof *oe);
-            continue;
-        }
+        if (element_off(e, oe)) continue;
         mo.omega = rot->w[e->rotor], mo.alpha = rot->alpha[e->rotor];
         mo.theta = rot->theta_el ? rot->theta_el[2 * i] : rot->theta[e->rotor];
         mo.theta2 = rot->theta_el ? rot->theta_el[2 * i + 1] : rot->theta[e->rotor2];
@@ -363,10 +369,7 @@ NL_EVAL_NOINLINE static int eval_all(const nl_set *set, double t, const double *
     for (int i = 0; i < set->count; i++) {
         const nl_inst *e = &set->el[i];
         double *oe = out ? out + (size_t)i * NL_MAX_OUT : NULL;
-        if (e->on == 0.0) { /* disabled by an event: no force, no outputs */
-            if (oe) memset(oe, 0, NL_MAX_OUT * sizeof *oe);
-            continue;
-        }
+        if (element_off(e, oe)) continue;
         int c;
         switch (e->shape) {
 #define NL_EVAL_SHAPE(ND, M, KG, KS)                                                               \
