@@ -89,7 +89,8 @@ static void sym_dense_at(const band_mat *A, const int *idx, int n, double *D)
    bisects and inverse-iterates: dstebz, dstein), back to C's and then to
    the pencil's vectors Z = U⁻¹ Y (dormtr, dtrsm), M-orthonormal; all
    under the LAPACK lock (runtime/la_guard.h: the BLAS calls too).  w: n
-   entries; work: 3n.  0, or −1. */
+   entries; work: 3n.  0; −1 if M is not positive definite (dpotrf); −2
+   if a later step failed (MRRR on a tight cluster: the caller retries). */
 static int pencil_lowest(int n, int m, double *K, double *M, double *w, double *Z, double *work)
 {
     double *d = work, *e = d + n, *tau = e + n;
@@ -98,6 +99,7 @@ static int pencil_lowest(int n, int m, double *K, double *M, double *w, double *
     int rc = -1;
     la_enter();
     if (!isuppz || LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'U', n, M, n) != 0) goto done;
+    rc = -2;
     cblas_dtrsm(CblasColMajor, CblasLeft, CblasUpper, CblasTrans, CblasNonUnit, n, n, 1.0, M, n, K,
                 n);
     cblas_dtrsm(CblasColMajor, CblasRight, CblasUpper, CblasNoTrans, CblasNonUnit, n, n, 1.0, M, n,
@@ -125,7 +127,10 @@ done:
    instructions a solve to dsygvx's 18 M (callgrind; the band reduction's
    rotations update an n × n Q), and shift-invert Lanczos (ARPACK) sees a
    rotor's x and y modes as double eigenvalues, which one Krylov space
-   finds one direction of (runtime/arnoldi.c).  w: n entries.  0, or −1. */
+   finds one direction of (runtime/arnoldi.c).  Where a step after M's
+   Cholesky factor fails (dstemr can on tight clusters), dsygvx (bisection
+   and inverse iteration) solves it again from the matrices.  w: n entries
+   (dsygvx writes them all).  0, or −1. */
 static int lowest_modes_dense(const band_mat *K, const band_mat *M, const int *idx, int n, int m,
                               double *w, double *Z)
 {
@@ -137,6 +142,16 @@ static int lowest_modes_dense(const band_mat *K, const band_mat *M, const int *i
         sym_dense_at(K, idx, n, Kd), sym_dense_at(M, idx, n, Md);
         rc = pencil_lowest(n, m, Kd, Md, w, Z, work);
     }
+    lapack_int found = 0, *ifail = rc == -2 ? malloc((size_t)n * sizeof *ifail) : NULL;
+    if (ifail) { /* pencil_lowest overwrote Kd and Md */
+        sym_dense_at(K, idx, n, Kd), sym_dense_at(M, idx, n, Md);
+        rc = LAPACKE_dsygvx(LAPACK_COL_MAJOR, 1, 'V', 'I', 'U', n, Kd, n, Md, n, 0, 0, 1, m, 0.0,
+                            &found, w, Z, n, ifail) != 0 ||
+                     found != m
+                 ? -1
+                 : 0;
+    }
+    free(ifail);
     free(Kd), free(Md), free(work);
     for (int j = 0; rc == 0 && j < m; j++) w[j] = sqrt(fmax(w[j], 0));
     return rc;

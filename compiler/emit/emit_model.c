@@ -710,6 +710,10 @@ static void write_turns(FILE *f, const ts_system *s)
     if (!any) return;
     fprintf(f, "static _Thread_local rolling_turn gen_turn[GEN_NEL] = {");
     for (int e = 0; e < s->nl.count; e++) fprintf(f, "%s{NAN, 0, 0}", e ? ", " : "");
+    /* each slot's angle as bits, first a signalling NaN's, which no
+       arithmetic returns (a quiet NaN angle is kept like any other) */
+    fprintf(f, "};\nstatic _Thread_local uint64_t gen_turn_bits[GEN_NEL] = {");
+    for (int e = 0; e < s->nl.count; e++) fprintf(f, "%s0x7ff4000000000000u", e ? ", " : "");
     fprintf(f, "};\n\n");
 }
 
@@ -853,16 +857,19 @@ static void write_eval(FILE *f, const emit_job *job, int statics)
         char dp[32];
         snprintf(dp, sizeof dp, "d->P[%d]", e);
         int clear = k->id == LAW_RUB && prm; /* rub_clear first: out of contact, its zeros */
-        char call[512];
+        char call[768];
         int slot = turn_slot(s, e);
         if (slot >= 0) /* the cage's turn from gen_turn, or into it */
             snprintf(call, sizeof call,
                      "        const double tc = %s(%s, &mo);\n"
-                     "        if (!(gen_turn[%d].tc == tc)) gen_turn[%d] = rolling_turn_at(tc);\n"
+                     "        uint64_t tcb;\n"
+                     "        memcpy(&tcb, &tc, sizeof tcb); /* the same bits: ±0 apart */\n"
+                     "        if (tcb != gen_turn_bits[%d])\n"
+                     "            gen_turn[%d] = rolling_turn_at(tc), gen_turn_bits[%d] = tcb;\n"
                      "        int c = %s_turned(%s, &mo, gen_turn[%d], f, dq, dv,\n"
                      "            out ? o : NULL);\n",
                      k->id == LAW_ROLLING ? "rolling_cage_angle" : "rolling_pair_cage_angle",
-                     prm ? prm : dp, slot, slot, k->kernel_name, prm ? prm : dp, slot);
+                     prm ? prm : dp, slot, slot, slot, k->kernel_name, prm ? prm : dp, slot);
         else
             snprintf(call, sizeof call, "        %s = %s(%s, &mo, f, dq, dv, %s, o);\n",
                      clear ? "    c" : "int c", k->kernel_name, prm ? prm : dp,

@@ -27,7 +27,7 @@ static int matrices_settable(const emit_job *job)
         const emit_param *p = &job->params[i];
         for (int m = 0; !p->refused[0] && m < p->nmaps; m++) {
             const char *e = job->values.v[p->maps[m].index].expr;
-            if (strchr("MCKG", e[0]) && e[1] == '[') return 1;
+            if (e[0] && strchr("MCKG", e[0]) && e[1] == '[') return 1;
         }
     }
     return 0;

@@ -50,6 +50,13 @@ static const char *const gen_lapack_names[] = {"liblapack.so.3", "libflexiblas.s
                                                "libopenblas.so.0", "libmkl_rt.so.2"};
 static gen_dgbtrf_fn *gen_dgbtrf;
 static pthread_once_t gen_lapack_once = PTHREAD_ONCE_INIT;
+/* One dgbtrf at a time: a library loaded here is not seen by the
+   interpreter's check (runtime/la_guard.h), and an OpenBLAS built
+   single-threaded without locking gives threads that call it at once
+   each other's buffers (wrong numbers, silently).  A sweep's points
+   factorise once each, not in their time loops, so this costs them
+   nothing that shows. */
+static pthread_mutex_t gen_lapack_lock = PTHREAD_MUTEX_INITIALIZER;
 
 /* dgbtrf_ from the library name (a soname or a path), or NULL with why
    (dlerror's text, kept: the next dlerror overwrites it). */
@@ -113,7 +120,9 @@ static int gen_factor(void *ctx, double *a, int *ipiv)
     pthread_once(&gen_lapack_once, gen_load_lapack);
     if (!gen_dgbtrf) return NMK_NO_LAPACK_LOADED;
     int n = GEN_N, k = GEN_K, ld = GEN_LD, info = 0;
+    pthread_mutex_lock(&gen_lapack_lock);
     gen_dgbtrf(&n, &n, &k, &k, a, &ld, ipiv, &info);
+    pthread_mutex_unlock(&gen_lapack_lock);
     return info;
 #else
     return -1;
