@@ -129,18 +129,21 @@ done:
    rotor's x and y modes as double eigenvalues, which one Krylov space
    finds one direction of (runtime/arnoldi.c).  Where a step after M's
    Cholesky factor fails (dstemr can on tight clusters), dsygvx (bisection
-   and inverse iteration) solves it again from the matrices.  w: n entries
-   (dsygvx writes them all).  0, or −1. */
+   and inverse iteration) solves it again from the matrices; WHIRL_EIGEN=
+   dsygvx in the environment takes that path at once, for the test that
+   checks it (validation_reduce).  w: n entries (dsygvx writes them all).
+   0, or −1. */
 static int lowest_modes_dense(const band_mat *K, const band_mat *M, const int *idx, int n, int m,
                               double *w, double *Z)
 {
     if (m == 0) return 0;
     double *Kd = malloc((size_t)n * n * sizeof *Kd), *Md = malloc((size_t)n * n * sizeof *Md);
     double *work = malloc((3 * (size_t)n + 1) * sizeof *work);
+    const char *e = getenv("WHIRL_EIGEN");
     int rc = -1;
     if (Kd && Md && work) {
         sym_dense_at(K, idx, n, Kd), sym_dense_at(M, idx, n, Md);
-        rc = pencil_lowest(n, m, Kd, Md, w, Z, work);
+        rc = e && !strcmp(e, "dsygvx") ? -2 : pencil_lowest(n, m, Kd, Md, w, Z, work);
     }
     lapack_int found = 0, *ifail = rc == -2 ? malloc((size_t)n * sizeof *ifail) : NULL;
     if (ifail) { /* pencil_lowest overwrote Kd and Md */

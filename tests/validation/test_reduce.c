@@ -33,7 +33,8 @@
  *    the whole model (modes), dense, solved here, to 1e-9 relative; each
  *    fixed-interface mode solves K_ii φ = ω² M_ii φ to 1e-9 and is M_ii-
  *    orthonormal; the same with a cross-coupled bearing (kxy = kyx, in the
- *    symmetric part), which couples the planes and takes the whole solve.
+ *    symmetric part), which couples the planes and takes the whole solve;
+ *    both again by the fallback taken where MRRR fails (WHIRL_EIGEN=dsygvx).
  * 7. The dense step's product y = H x (newmark_dense.h) on its AVX path
  *    and its SSE2 path equals, bit for bit, the plain sum in the columns'
  *    order written out here, for the row counts its blocks split into
@@ -415,7 +416,10 @@ static void mode_check(const ts_system *s, const rd_basis *b, int c, double w, d
     free(isb);
 }
 
-static void planes_one(const char *text, const char *what)
+/* exact: the basis must be the test's own dsygvx solve, bit for bit (the
+   fallback on a model whose planes couple: the same call on the same
+   matrices, which shows the fallback ran). */
+static void planes_one(const char *text, const char *what, int exact)
 {
     ir_model *ir;
     ts_system full;
@@ -448,6 +452,7 @@ static void planes_one(const char *text, const char *what)
         if (method == IR_REDUCE_CB) printf(", residual %.3g, M-norm %.3g", res, norm);
         printf("\n");
         CHECK(worst < 1e-9);
+        CHECK(!exact || worst == 0);
         CHECK(res < 1e-9 && norm < 1e-9);
         ts_free(&red), rd_free(&b);
     }
@@ -457,7 +462,7 @@ static void planes_one(const char *text, const char *what)
 
 static void planes(void)
 {
-    planes_one(rotor, "isotropic bearings");
+    planes_one(rotor, "isotropic bearings", 0);
     char text[2048];
     snprintf(text, sizeof text, "%s", rotor);
     char *at = strstr(text, "{ k 2e6 N/m; c 1000 N*s/m; }");
@@ -465,7 +470,15 @@ static void planes(void)
     snprintf(coupled, sizeof coupled,
              "%.*s{ k 2e6 N/m; kxy 5e5 N/m; kyx 5e5 N/m; c 1000 N*s/m; }%s", (int)(at - text), text,
              at + strlen("{ k 2e6 N/m; c 1000 N*s/m; }"));
-    planes_one(coupled, "a cross-coupled bearing");
+    planes_one(coupled, "a cross-coupled bearing", 0);
+    /* the fallback where MRRR (dstemr) fails, which no input here makes it
+       do: dsygvx from the matrices again (runtime/reduce.c), taken at once
+       under WHIRL_EIGEN=dsygvx, held to the same checks; with the planes
+       coupled it is the whole solve, so it equals the test's own dsygvx */
+    setenv("WHIRL_EIGEN", "dsygvx", 1);
+    planes_one(rotor, "isotropic bearings, the dsygvx fallback", 0);
+    planes_one(coupled, "a cross-coupled bearing, the dsygvx fallback", 1);
+    unsetenv("WHIRL_EIGEN");
 }
 
 /* Test 7: b = H x three ways, bit for bit (the entries' sums in the
