@@ -475,10 +475,16 @@ static void planes(void)
        do: dsygvx from the matrices again (runtime/reduce.c), taken at once
        under WHIRL_EIGEN=dsygvx, held to the same checks; with the planes
        coupled it is the whole solve, so it equals the test's own dsygvx */
+    const char *was = getenv("WHIRL_EIGEN");
+    char *saved = was ? strdup(was) : NULL; /* the environment's, put back below */
     setenv("WHIRL_EIGEN", "dsygvx", 1);
     planes_one(rotor, "isotropic bearings, the dsygvx fallback", 0);
     planes_one(coupled, "a cross-coupled bearing, the dsygvx fallback", 1);
-    unsetenv("WHIRL_EIGEN");
+    if (saved)
+        setenv("WHIRL_EIGEN", saved, 1);
+    else
+        unsetenv("WHIRL_EIGEN");
+    free(saved);
 }
 
 /* Test 7: b = H x three ways, bit for bit (the entries' sums in the
